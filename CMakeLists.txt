@@ -1,0 +1,62 @@
+cmake_minimum_required(VERSION 3.16)
+project(btforge VERSION 0.1.0 LANGUAGES CXX)
+
+# C++17, not C++20: Simbody 3.7's headers break under C++20's rewritten comparisons.
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+# Never -DNDEBUG: Debian's Simbody is built with asserts on and client code compiled with
+# NDEBUG segfaults in realizeTopology() (layout mismatch, see shared/SIMBODY.md).
+set(CMAKE_CXX_FLAGS_RELEASE "-O2" CACHE STRING "" FORCE)
+set(CMAKE_CXX_FLAGS_RELWITHDEBINFO "-O2 -g" CACHE STRING "" FORCE)
+
+option(BTFORGE_WERROR "Treat warnings as errors" OFF)
+option(BTFORGE_TESTS "Build the tests" ON)
+option(BTFORGE_BENCH "Build the benchmarks" ON)
+option(BTFORGE_PHYSICS "Build the Simbody physics world" ON)
+option(BTFORGE_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+
+add_compile_options(-Wall -Wextra -Wpedantic)
+if(BTFORGE_WERROR)
+  add_compile_options(-Werror)
+endif()
+if(BTFORGE_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_package(yaml-cpp REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(tinyxml2 REQUIRED)
+find_package(Boost 1.71 REQUIRED COMPONENTS graph)
+find_package(CLI11 REQUIRED)
+find_package(TBB REQUIRED)
+find_package(Threads REQUIRED)
+if(BTFORGE_PHYSICS)
+  find_package(Simbody REQUIRED)
+endif()
+
+include_directories(${PROJECT_SOURCE_DIR})
+
+add_subdirectory(bt)
+add_subdirectory(model)
+add_subdirectory(sim)
+add_subdirectory(planner)
+add_subdirectory(ga)
+add_subdirectory(cli)
+
+if(BTFORGE_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  include(GoogleTest)
+  add_subdirectory(tests)
+endif()
+if(BTFORGE_BENCH)
+  find_package(benchmark REQUIRED)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,171 @@
+#include "bt/genome.hpp"
+
+#include <cctype>
+
+namespace btforge::bt {
+namespace {
+
+bool is_name_char(char c) {
+  return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-' || c == '.';
+}
+
+// "s", "f", "p", "p<digits>", "sm", "fm" followed by '(' open a control node.
+bool control_kind(std::string_view word, NodeKind& kind, std::int32_t& threshold) {
+  threshold = 0;
+  if (word == "s") { kind = NodeKind::Sequence; return true; }
+  if (word == "f") { kind = NodeKind::Fallback; return true; }
+  if (word == "sm") { kind = NodeKind::SequenceMemory; return true; }
+  if (word == "fm") { kind = NodeKind::FallbackMemory; return true; }
+  if (!word.empty() && word[0] == 'p') {
+    if (word.size() == 1) { kind = NodeKind::Parallel; return true; }
+    if (word.size() > 7) return false;
+    std::int32_t m = 0;
+    for (std::size_t k = 1; k < word.size(); ++k) {
+      if (!std::isdigit(static_cast<unsigned char>(word[k]))) return false;
+      m = m * 10 + (word[k] - '0');
+    }
+    if (word[1] == '0') return false;  // p0( / p01( are not tokens
+    kind = NodeKind::Parallel;
+    threshold = m;
+    return true;
+  }
+  return false;
+}
+
+}  // namespace
+
+std::vector<std::string> genome_tokens(std::string_view text, std::vector<std::size_t>* offsets) {
+  std::vector<std::string> tokens;
+  std::size_t i = 0;
+  const std::size_t n = text.size();
+  auto push = [&](std::string tok, std::size_t at) {
+    tokens.push_back(std::move(tok));
+    if (offsets) offsets->push_back(at);
+  };
+  while (i < n) {
+    const char c = text[i];
+    if (std::isspace(static_cast<unsigned char>(c))) { ++i; continue; }
+    const std::size_t start = i;
+    if (c == ')' || !is_name_char(c)) {
+      push(std::string(1, c), start);
+      ++i;
+      continue;
+    }
+    while (i < n && is_name_char(text[i])) ++i;
+    std::string word(text.substr(start, i - start));
+    NodeKind kind;
+    std::int32_t threshold;
+    if (i < n && text[i] == '(' && control_kind(word, kind, threshold)) {
+      push(word + "(", start);
+      ++i;
+      continue;
+    }
+    // A leaf with arguments: the name, optional spaces, then a parenthesised argument list.
+    std::size_t j = i;
+    while (j < n && std::isspace(static_cast<unsigned char>(text[j]))) ++j;
+    if (j < n && text[j] == '(') {
+      std::size_t close = j + 1;
+      while (close < n && text[close] != ')' && text[close] != '(') ++close;
+      if (close < n && text[close] == ')') {
+        push(canonical_leaf_name(text.substr(start, close + 1 - start)), start);
+        i = close + 1;
+        continue;
+      }
+      // Unbalanced: let the parser report the leaf with its opening parenthesis.
+      push(canonical_leaf_name(text.substr(start, j + 1 - start)), start);
+      i = j + 1;
+      continue;
+    }
+    push(word, start);
+  }
+  return tokens;
+}
+
+std::string control_token(const Node& node) {
+  switch (node.kind) {
+    case NodeKind::Sequence: return "s(";
+    case NodeKind::Fallback: return "f(";
+    case NodeKind::SequenceMemory: return "sm(";
+    case NodeKind::FallbackMemory: return "fm(";
+    case NodeKind::Parallel: return node.threshold == 0 ? "p(" : "p" + std::to_string(node.threshold) + "(";
+    default: return "";
+  }
+}
+
+GenomeParse parse_genome(std::string_view text, const Vocabulary& vocabulary) {
+  GenomeParse out;
+  std::vector<std::size_t> offsets;
+  const std::vector<std::string> tokens = genome_tokens(text, &offsets);
+  auto fail = [&](std::size_t t, std::string message) {
+    out.errors.push_back({t, t < offsets.size() ? offsets[t] : text.size(), std::move(message)});
+    out.tree = Tree{};
+    return out;
+  };
+  if (tokens.empty()) return fail(0, "empty genome");
+
+  std::vector<Node> nodes;
+  std::vector<std::int32_t> child_counts;
+  std::vector<std::int32_t> open;  // indices (into nodes) of unclosed control nodes
+  for (std::size_t t = 0; t < tokens.size(); ++t) {
+    const std::string& tok = tokens[t];
+    if (!open.empty() || nodes.empty()) {
+      // fine: inside the root, or the root itself
+    } else {
+      return fail(t, "token '" + tok + "' after the root was closed");
+    }
+    if (tok == ")") {
+      if (open.empty()) return fail(t, "')' without an open control node");
+      if (child_counts[open.back()] == 0) return fail(t, "control node '" + control_token(nodes[open.back()]) + "' has no children");
+      const Node& closing = nodes[open.back()];
+      if (closing.kind == NodeKind::Parallel && closing.threshold > child_counts[open.back()])
+        return fail(t, "'" + control_token(closing) + "' needs at least " + std::to_string(closing.threshold) +
+                           " children, has " + std::to_string(child_counts[open.back()]));
+      open.pop_back();
+      continue;
+    }
+    if (!open.empty()) ++child_counts[open.back()];
+    if (tok.size() >= 2 && tok.back() == '(') {
+      NodeKind kind;
+      std::int32_t threshold;
+      if (control_kind(std::string_view(tok).substr(0, tok.size() - 1), kind, threshold)) {
+        open.push_back(static_cast<std::int32_t>(nodes.size()));
+        nodes.push_back(Node::control(kind, threshold));
+        child_counts.push_back(0);
+        continue;
+      }
+      return fail(t, "unbalanced parentheses in '" + tok + "'");
+    }
+    if (tok.size() == 1 && !is_name_char(tok[0])) return fail(t, "unexpected character '" + tok + "'");
+    auto leaf = vocabulary.find(tok);
+    if (!leaf) return fail(t, "unknown leaf '" + tok + "' (not a ground condition or action of the domain)");
+    nodes.push_back(*leaf);
+    child_counts.push_back(0);
+  }
+  if (!open.empty())
+    return fail(tokens.size(), std::to_string(open.size()) + " control node(s) not closed: missing ')'");
+  out.tree = Tree::from_preorder(std::move(nodes), child_counts);
+  return out;
+}
+
+std::string to_genome(const Tree& tree, const Vocabulary& vocabulary) {
+  std::string out;
+  std::vector<std::int32_t> ends;
+  const auto& nodes = tree.nodes();
+  for (std::int32_t i = 0; i < static_cast<std::int32_t>(nodes.size()); ++i) {
+    while (!ends.empty() && ends.back() <= i) { out += ") "; ends.pop_back(); }
+    const Node& node = nodes[i];
+    if (is_control(node.kind)) {
+      out += control_token(node);
+      out += ' ';
+      ends.push_back(i + node.size);
+    } else {
+      out += vocabulary.name(node);
+      out += ' ';
+    }
+  }
+  while (!ends.empty()) { out += ") "; ends.pop_back(); }
+  if (!out.empty()) out.pop_back();
+  return out;
+}
+
+}  // namespace btforge::bt

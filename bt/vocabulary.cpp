@@ -1,0 +1,37 @@
+#include "bt/vocabulary.hpp"
+
+#include <cctype>
+
+namespace btforge::bt {
+
+std::string canonical_leaf_name(std::string_view name) {
+  std::string out;
+  out.reserve(name.size());
+  for (char c : name)
+    if (!std::isspace(static_cast<unsigned char>(c))) out.push_back(c);
+  return out;
+}
+
+LeafId Vocabulary::add_condition(LeafInfo info) {
+  const auto id = static_cast<LeafId>(conditions_.size());
+  info.name = canonical_leaf_name(info.name);
+  by_name_.emplace(info.name, Node::condition(id));
+  conditions_.push_back(std::move(info));
+  return id;
+}
+
+LeafId Vocabulary::add_action(LeafInfo info) {
+  const auto id = static_cast<LeafId>(actions_.size());
+  info.name = canonical_leaf_name(info.name);
+  by_name_.emplace(info.name, Node::action(id));
+  actions_.push_back(std::move(info));
+  return id;
+}
+
+std::optional<Node> Vocabulary::find(std::string_view name) const {
+  auto it = by_name_.find(canonical_leaf_name(name));
+  if (it == by_name_.end()) return std::nullopt;
+  return it->second;
+}
+
+}  // namespace btforge::bt

@@ -1,0 +1,6 @@
+add_library(btforge_model
+  diagnostic.cpp
+  domain.cpp
+  grounding.cpp
+)
+target_link_libraries(btforge_model PUBLIC btforge_bt yaml-cpp)

@@ -1,0 +1,121 @@
+#pragma once
+// The lifted task language of a YAML domain file (DESIGN.md "The task language"): what the file
+// says, with the location of every name for error messages. Grounding (model/grounding.hpp)
+// turns it into dense ids.
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <yaml-cpp/yaml.h>
+
+#include "model/diagnostic.hpp"
+
+namespace btforge::model {
+
+using ObjectId = int;
+using TypeId = int;
+using PredicateId = int;
+
+struct Type {
+  std::string name;
+  std::vector<ObjectId> objects;  // every object of the type, unions flattened, in file order
+  SourceLoc loc;
+};
+
+struct Object {
+  std::string name;
+  SourceLoc loc;
+};
+
+struct Predicate {
+  std::string name;
+  std::vector<TypeId> params;
+  SourceLoc loc;
+};
+
+// An argument of a literal inside an action template: a parameter (index into the action's
+// params) or a constant object.
+struct Term {
+  bool is_param = true;
+  int index = 0;  // parameter index when is_param, else ObjectId
+};
+
+struct LiteralTemplate {
+  PredicateId predicate = 0;
+  std::vector<Term> args;
+  SourceLoc loc;
+};
+
+struct ActionTemplate {
+  std::string name;
+  std::vector<std::string> param_names;
+  std::vector<TypeId> param_types;
+  std::vector<LiteralTemplate> pre, add, del;
+  int duration_ticks = 1;  // symbolic world: ticks from start to effects
+  SourceLoc loc;
+};
+
+// A ground atom: predicate applied to objects.
+struct Atom {
+  PredicateId predicate = 0;
+  std::vector<ObjectId> args;
+  SourceLoc loc;
+  bool operator==(const Atom& o) const { return predicate == o.predicate && args == o.args; }
+};
+
+struct Disturbances {
+  double drop_probability = 0.0;            // a carried brick slips out, per carry
+  double knock_probability = 0.0;           // a placed brick is knocked back to its start
+  double action_failure_probability = 0.0;  // an action fails at random, per execution
+};
+
+// Thesis defaults: millimetres of brick error + 0.1 per node.
+struct CostWeights {
+  double per_millimetre = 1.0;
+  double per_node = 0.1;
+  double per_unmet_goal = 100.0;  // symbolic stand-in for distance
+  double failure = 0.0;
+  double timeout = 0.0;
+  double per_tick = 0.0;
+};
+
+struct Domain {
+  std::string name;
+  std::string file;  // path as given to the loader
+  std::vector<Object> objects;
+  std::vector<Type> types;
+  std::vector<Predicate> predicates;
+  std::vector<ActionTemplate> actions;
+  std::vector<Atom> init;
+  std::vector<Atom> goal;
+  Disturbances disturbances;
+  CostWeights cost;
+  // Sections owned by other modules, kept as parsed YAML (with marks) for them to read:
+  YAML::Node physics;  // sim/physics
+  YAML::Node ga;       // ga/
+
+  std::optional<ObjectId> find_object(const std::string& name) const;
+  std::optional<TypeId> find_type(const std::string& name) const;
+  std::optional<PredicateId> find_predicate(const std::string& name) const;
+  std::optional<int> find_action(const std::string& name) const;
+  bool is_of_type(ObjectId object, TypeId type) const;
+  // "on(a,b)"
+  std::string atom_name(const Atom& atom) const;
+};
+
+struct LoadResult {
+  std::optional<Domain> domain;        // set when there are no errors
+  std::vector<Diagnostic> diagnostics; // errors and warnings, in file order
+};
+
+// Parses and validates a domain file. Never throws for bad input: every problem is a Diagnostic
+// naming file:line:col of the offending token.
+LoadResult load_domain_file(const std::string& path);
+// Same, from text; `file` is only used in locations.
+LoadResult load_domain_text(const std::string& text, const std::string& file);
+
+// Names the genome syntax reserves (s, f, p, p<digits>, sm, fm): no predicate or action may use them.
+bool is_reserved_name(const std::string& name);
+
+}  // namespace btforge::model

@@ -1,0 +1,52 @@
+#pragma once
+// Grounding: every ground literal and action interned once as a dense id. The planner, the
+// worlds and the GA speak these ids; names appear only at the edges.
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "bt/vocabulary.hpp"
+#include "model/domain.hpp"
+
+namespace btforge::model {
+
+using LiteralId = std::int32_t;  // == bt::LeafId of a Condition
+using ActionId = std::int32_t;   // == bt::LeafId of an Action
+
+struct GroundAction {
+  int template_index = 0;          // into Domain::actions
+  std::vector<ObjectId> args;      // one per template parameter
+  std::vector<LiteralId> pre, add, del;
+  int duration_ticks = 1;
+  std::string name;                // "place(green,red)"
+};
+
+struct GroundLimits {
+  std::size_t max_ground_actions = 10'000'000;
+};
+
+struct Grounded {
+  const Domain* domain = nullptr;  // the lifted domain (must outlive this)
+  std::vector<Atom> literals;      // LiteralId -> atom
+  std::vector<std::string> literal_names;
+  std::vector<GroundAction> actions;
+  std::vector<LiteralId> init, goal;
+  std::vector<std::vector<ActionId>> achievers;  // LiteralId -> actions that add it
+  std::vector<std::vector<ActionId>> deleters;   // LiteralId -> actions that delete it
+  bt::Vocabulary vocabulary;       // conditions == literals, actions == actions, same ids
+
+  std::size_t literal_count() const { return literals.size(); }
+  std::size_t action_count() const { return actions.size(); }
+  // -1 when the atom was not grounded.
+  LiteralId find_literal(const Atom& atom) const;
+};
+
+struct GroundResult {
+  std::optional<Grounded> grounded;
+  std::vector<Diagnostic> diagnostics;  // errors (limit exceeded) and warnings (never applicable)
+};
+
+// Grounds every type-correct literal and every action binding of distinct objects.
+GroundResult ground(const Domain& domain, const GroundLimits& limits = {});
+
+}  // namespace btforge::model

@@ -1,0 +1,1 @@
+# PA-BT planner (issue 3)

@@ -1,0 +1,55 @@
+#pragma once
+// Episodes: run a tree from a reset state until it succeeds, fails, or hits the tick limit.
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "bt/executor.hpp"
+#include "bt/tree.hpp"
+#include "model/domain.hpp"
+
+namespace btforge::sim {
+
+enum class Outcome { Success, Failure, Timeout, Error };
+const char* to_string(Outcome outcome);
+
+struct EpisodeOptions {
+  std::uint64_t max_ticks = 1000;
+  std::uint64_t seed = 0;
+};
+
+struct EpisodeResult {
+  Outcome outcome = Outcome::Failure;
+  std::uint64_t ticks = 0;
+  double sim_seconds = 0.0;
+  std::uint64_t node_visits = 0;
+  std::vector<std::string> executed_actions;  // ground names, in order
+  std::vector<std::string> unmet_goals;       // ground names
+  double goal_error_mm = 0.0;  // physics: brick position error against goal poses
+  std::string reason;          // why it failed / errored, when it did
+  double cost = 0.0;
+};
+
+// A world an episode can run in: resettable from a seed, and able to report how far from the goal
+// it ended. Symbolic and physics worlds implement it.
+class EpisodeWorld : public bt::World {
+ public:
+  // Back to the domain's initial state; disturbances draw from a generator seeded with `seed`.
+  virtual void reset(std::uint64_t seed) = 0;
+  // Non-empty when the world can no longer go on (e.g. a numerical blow-up): the episode ends
+  // with Outcome::Error and this reason.
+  virtual std::string fault() const { return {}; }
+  // Fills executed_actions, unmet_goals and goal_error_mm after the episode.
+  virtual void report(EpisodeResult& result) const = 0;
+};
+
+// Resets the world with options.seed and ticks the tree until Success, Failure, a fault or
+// options.max_ticks; then fills the result and its cost.
+EpisodeResult run_episode(const bt::Tree& tree, EpisodeWorld& world, const EpisodeOptions& options,
+                          const model::CostWeights& weights);
+
+// The thesis's cost: mm of brick error + per-node weight, plus the optional penalties.
+double episode_cost(const EpisodeResult& result, std::size_t tree_nodes, const model::CostWeights& w);
+
+}  // namespace btforge::sim

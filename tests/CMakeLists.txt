@@ -1,0 +1,6 @@
+# One folder per module; each adds its own GoogleTest executables.
+foreach(module bt model sim planner physics ga cli)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt)
+    add_subdirectory(${module})
+  endif()
+endforeach()
