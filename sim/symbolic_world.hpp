@@ -47,6 +47,7 @@ class SymbolicWorld : public EpisodeWorld {
     int remaining;
     bool done;
     bool failed;
+    bool started_this_tick;
   };
   Running* find_running(model::ActionId action);
 

@@ -1,0 +1,59 @@
+#include "sim/episode.hpp"
+
+namespace btforge::sim {
+
+const char* to_string(Outcome outcome) {
+  switch (outcome) {
+    case Outcome::Success: return "success";
+    case Outcome::Failure: return "failure";
+    case Outcome::Timeout: return "timeout";
+    case Outcome::Error: return "error";
+  }
+  return "?";
+}
+
+double episode_cost(const EpisodeResult& result, std::size_t tree_nodes, const model::CostWeights& w) {
+  double cost = w.per_millimetre * result.goal_error_mm + w.per_node * static_cast<double>(tree_nodes) +
+                w.per_unmet_goal * static_cast<double>(result.unmet_goals.size()) +
+                w.per_tick * static_cast<double>(result.ticks);
+  if (result.outcome == Outcome::Failure || result.outcome == Outcome::Error) cost += w.failure;
+  if (result.outcome == Outcome::Timeout) cost += w.timeout;
+  return cost;
+}
+
+EpisodeResult run_episode(const bt::Tree& tree, EpisodeWorld& world, const EpisodeOptions& options,
+                          const model::CostWeights& weights) {
+  world.reset(options.seed);
+  bt::Executor executor(tree);
+  EpisodeResult result;
+  bt::Status status = bt::Status::Running;
+  while (result.ticks < options.max_ticks) {
+    status = executor.tick(world);
+    ++result.ticks;
+    if (std::string fault = world.fault(); !fault.empty()) {
+      result.outcome = Outcome::Error;
+      result.reason = std::move(fault);
+      break;
+    }
+    if (status != bt::Status::Running) break;
+  }
+  if (result.reason.empty()) {
+    if (status == bt::Status::Success) {
+      result.outcome = Outcome::Success;
+    } else if (status == bt::Status::Failure) {
+      result.outcome = Outcome::Failure;
+      result.reason = "the tree returned failure";
+    } else {
+      result.outcome = Outcome::Timeout;
+      result.reason = "tick limit " + std::to_string(options.max_ticks) + " reached";
+    }
+  }
+  if (result.outcome != Outcome::Error) executor.halt_all(world);
+  result.node_visits = executor.visits();
+  result.sim_seconds = static_cast<double>(result.ticks) * bt::kTickSeconds;
+  world.report(result);
+  result.cost = episode_cost(result, tree.size(), weights);
+  return result;
+}
+
+}  // namespace btforge::sim
