@@ -1,4 +1,7 @@
 add_executable(btforge
   main.cpp
+  common.cpp
+  check.cpp
+  run.cpp
 )
 target_link_libraries(btforge PRIVATE btforge_sim btforge_model btforge_bt CLI11::CLI11 nlohmann_json::nlohmann_json)

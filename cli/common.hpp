@@ -1,0 +1,40 @@
+#pragma once
+// What every subcommand needs: load and ground a domain, read a tree, write output files.
+// Errors are printed here (the CLI is the only layer that prints) and turned into exit codes.
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "bt/tree.hpp"
+#include "model/domain.hpp"
+#include "model/grounding.hpp"
+
+namespace btforge::cli {
+
+struct LoadedDomain {
+  model::Domain domain;
+  model::Grounded grounded;  // points into `domain`: LoadedDomain never moves
+  std::vector<model::Diagnostic> warnings;
+};
+
+// Loads, validates and grounds; prints every diagnostic to stderr. nullptr on error.
+std::unique_ptr<LoadedDomain> load_domain(const std::string& path, std::size_t max_ground);
+
+// Reads the tree from --tree FILE (genome text, BT.CPP XML or JSON) or --genome TEXT; prints
+// FILE:LINE:COL errors. nullopt on error.
+std::optional<bt::Tree> read_tree(const LoadedDomain& loaded, const std::string& tree_file,
+                                  const std::string& genome_text);
+
+// Reads a whole file; nullopt (and a message on stderr) when it cannot.
+std::optional<std::string> read_file(const std::string& path);
+// Writes through a temporary file and rename, so a killed run never leaves a torn file.
+bool write_file_atomically(const std::string& path, const std::string& content);
+
+// The line and column (1-based) of a character offset in text.
+std::pair<int, int> line_column(const std::string& text, std::size_t offset);
+
+// True when stderr is a terminal (progress lines go there only then).
+bool stderr_is_terminal();
+
+}  // namespace btforge::cli

@@ -1,0 +1,8 @@
+#pragma once
+// The command contract's exit codes (DESIGN.md "The command").
+namespace btforge::cli {
+constexpr int kExitOk = 0;
+constexpr int kExitRuntime = 1;  // I/O, a crashed component
+constexpr int kExitInvalid = 2;  // invalid input or usage
+constexpr int kExitNoPlan = 3;   // goal unreachable, or the planner gave up
+}  // namespace btforge::cli

@@ -1,0 +1,34 @@
+#pragma once
+// Seed derivation: every random stream (an episode, a GA run's parts) gets its own seed mixed
+// from its parents, so results do not depend on evaluation order or thread count.
+#include <cstdint>
+#include <string_view>
+
+namespace btforge::sim {
+
+// SplitMix64's finaliser (Steele, Lea, Flood 2014): a cheap bijective mix with good avalanche.
+constexpr std::uint64_t mix64(std::uint64_t x) {
+  x += 0x9e3779b97f4a7c15ULL;
+  x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ULL;
+  x = (x ^ (x >> 27)) * 0x94d049bb133111ebULL;
+  return x ^ (x >> 31);
+}
+
+constexpr std::uint64_t mix_seed(std::uint64_t a, std::uint64_t b) { return mix64(a ^ mix64(b)); }
+
+// FNV-1a: a stable hash of text (std::hash is not stable across builds).
+constexpr std::uint64_t stable_hash(std::string_view text) {
+  std::uint64_t h = 0xcbf29ce484222325ULL;
+  for (char c : text) {
+    h ^= static_cast<unsigned char>(c);
+    h *= 0x100000001b3ULL;
+  }
+  return h;
+}
+
+// The seed of episode `index` of a run seeded with `run_seed`.
+constexpr std::uint64_t episode_seed(std::uint64_t run_seed, std::uint64_t index) {
+  return mix_seed(run_seed, index);
+}
+
+}  // namespace btforge::sim
