@@ -1,0 +1,135 @@
+#include "sim/symbolic_world.hpp"
+
+#include <gtest/gtest.h>
+
+#include "tests/sim/tower_fixture.hpp"
+
+namespace btforge {
+namespace {
+
+using testing::LoadedTestDomain;
+
+const LoadedTestDomain& tower() {
+  static LoadedTestDomain d("domains/tower3.yaml");
+  return d;
+}
+
+TEST(SymbolicWorld, ResetHoldsExactlyTheInitLiterals) {
+  sim::SymbolicWorld world(tower().grounded);
+  EXPECT_TRUE(world.evaluate(tower().literal("hand_empty")));
+  EXPECT_TRUE(world.evaluate(tower().literal("on(red,table)")));
+  EXPECT_FALSE(world.evaluate(tower().literal("on(red,target)")));
+  EXPECT_FALSE(world.evaluate(tower().literal("holding(red)")));
+  EXPECT_EQ(world.state().count(), tower().grounded.init.size());
+}
+
+TEST(SymbolicWorld, ActionRunsOneTickThenAppliesDeleteAndAddEffects) {
+  sim::SymbolicWorld world(tower().grounded);
+  const auto pick = tower().action("pick(red,table)");
+  EXPECT_EQ(world.start(pick), bt::Status::Running);
+  // Effects only after the tick ends.
+  EXPECT_FALSE(world.evaluate(tower().literal("holding(red)")));
+  EXPECT_EQ(world.resume(pick), bt::Status::Running);
+  world.advance();
+  EXPECT_TRUE(world.evaluate(tower().literal("holding(red)")));
+  EXPECT_FALSE(world.evaluate(tower().literal("hand_empty")));
+  EXPECT_FALSE(world.evaluate(tower().literal("on(red,table)")));
+  EXPECT_EQ(world.resume(pick), bt::Status::Success);
+  ASSERT_EQ(world.executed().size(), 1u);
+  EXPECT_EQ(world.executed()[0], pick);
+}
+
+TEST(SymbolicWorld, ActionWhosePreconditionsFailReturnsFailureWithoutEffects) {
+  sim::SymbolicWorld world(tower().grounded);
+  const auto before = world.state();
+  EXPECT_EQ(world.start(tower().action("place(red,target)")), bt::Status::Failure);
+  world.advance();
+  EXPECT_EQ(world.state(), before);
+  EXPECT_TRUE(world.executed().empty());
+}
+
+TEST(SymbolicWorld, HaltedActionNeverAppliesItsEffects) {
+  sim::SymbolicWorld world(tower().grounded);
+  const auto pick = tower().action("pick(red,table)");
+  EXPECT_EQ(world.start(pick), bt::Status::Running);
+  world.advance();  // the start tick is over: a halt on a later tick takes effect
+  EXPECT_TRUE(world.evaluate(tower().literal("holding(red)")));
+  // A longer action: give pick a duration of 3 ticks through a custom grounded copy.
+  model::Grounded slow = tower().grounded;
+  slow.actions[pick].duration_ticks = 3;
+  sim::SymbolicWorld slow_world(slow);
+  EXPECT_EQ(slow_world.start(pick), bt::Status::Running);
+  slow_world.advance();
+  EXPECT_EQ(slow_world.resume(pick), bt::Status::Running);
+  slow_world.advance();
+  slow_world.halt(pick);
+  slow_world.advance();
+  EXPECT_FALSE(slow_world.evaluate(tower().literal("holding(red)")));
+  EXPECT_TRUE(slow_world.executed().empty());
+}
+
+TEST(SymbolicWorld, DurationDelaysEffects) {
+  model::Grounded slow = tower().grounded;
+  const auto pick = tower().action("pick(red,table)");
+  slow.actions[pick].duration_ticks = 3;
+  sim::SymbolicWorld world(slow);
+  EXPECT_EQ(world.start(pick), bt::Status::Running);
+  for (int t = 0; t < 2; ++t) {
+    world.advance();
+    EXPECT_FALSE(world.evaluate(tower().literal("holding(red)"))) << "tick " << t;
+    EXPECT_EQ(world.resume(pick), bt::Status::Running);
+  }
+  world.advance();
+  EXPECT_TRUE(world.evaluate(tower().literal("holding(red)")));
+  EXPECT_EQ(world.resume(pick), bt::Status::Success);
+}
+
+TEST(SymbolicWorld, CertainActionFailureLeavesTheStateAlone) {
+  sim::SymbolicWorld world(tower().grounded);
+  world.set_action_failure_probability(1.0);
+  world.reset(7);
+  const auto before = world.state();
+  const auto pick = tower().action("pick(red,table)");
+  EXPECT_EQ(world.start(pick), bt::Status::Running);
+  world.advance();
+  EXPECT_EQ(world.resume(pick), bt::Status::Failure);
+  EXPECT_EQ(world.state(), before);
+}
+
+TEST(SymbolicWorld, RandomFailuresAreReproducibleFromTheSeed) {
+  auto failures = [](std::uint64_t seed) {
+    sim::SymbolicWorld world(tower().grounded);
+    world.set_action_failure_probability(0.5);
+    world.reset(seed);
+    std::vector<bool> out;
+    const auto pick = tower().action("pick(red,table)");
+    for (int i = 0; i < 64; ++i) {
+      world.start(pick);
+      world.advance();
+      out.push_back(world.resume(pick) == bt::Status::Failure);
+      world.reset(seed + 1000 + static_cast<std::uint64_t>(i));
+    }
+    return out;
+  };
+  EXPECT_EQ(failures(3), failures(3));
+  const auto f = failures(3);
+  const auto fails = std::count(f.begin(), f.end(), true);
+  EXPECT_GT(fails, 10);
+  EXPECT_LT(fails, 54);
+}
+
+TEST(SymbolicWorld, ApplicableAndApplyAgreeWithTheWorld) {
+  sim::State s = sim::initial_state(tower().grounded);
+  const auto pick = tower().action("pick(green,table)");
+  const auto place = tower().action("place(green,red)");
+  EXPECT_TRUE(sim::applicable(tower().grounded, pick, s));
+  EXPECT_FALSE(sim::applicable(tower().grounded, place, s));
+  sim::apply(tower().grounded, pick, s);
+  EXPECT_TRUE(sim::applicable(tower().grounded, place, s));
+  sim::apply(tower().grounded, place, s);
+  EXPECT_TRUE(s.test(static_cast<std::size_t>(tower().literal("on(green,red)"))));
+  EXPECT_FALSE(s.test(static_cast<std::size_t>(tower().literal("clear(red)"))));
+}
+
+}  // namespace
+}  // namespace btforge

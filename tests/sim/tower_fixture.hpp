@@ -1,0 +1,57 @@
+#pragma once
+// The tower3 domain, loaded and grounded, for tests of the worlds.
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include "bt/genome.hpp"
+#include "model/domain.hpp"
+#include "model/grounding.hpp"
+
+namespace btforge::testing {
+
+inline std::string slurp(const std::string& path) {
+  std::ifstream in(path);
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+struct LoadedTestDomain {
+  model::Domain domain;
+  model::Grounded grounded;
+
+  explicit LoadedTestDomain(const std::string& relative_path) {
+    auto loaded = model::load_domain_file(std::string(BTFORGE_SOURCE_DIR) + "/" + relative_path);
+    for (const auto& d : loaded.diagnostics)
+      if (d.severity == model::Severity::Error) ADD_FAILURE() << d.str();
+    if (!loaded.domain) throw std::runtime_error(relative_path + " does not load");
+    domain = std::move(*loaded.domain);
+    auto g = model::ground(domain);
+    if (!g.grounded) throw std::runtime_error(relative_path + " does not ground");
+    grounded = std::move(*g.grounded);
+    grounded.domain = &domain;
+  }
+  LoadedTestDomain(const LoadedTestDomain&) = delete;
+  LoadedTestDomain& operator=(const LoadedTestDomain&) = delete;
+
+  model::LiteralId literal(const std::string& name) const {
+    auto node = grounded.vocabulary.find(name);
+    if (!node || node->kind != bt::NodeKind::Condition) throw std::runtime_error("no literal " + name);
+    return node->leaf;
+  }
+  model::ActionId action(const std::string& name) const {
+    auto node = grounded.vocabulary.find(name);
+    if (!node || node->kind != bt::NodeKind::Action) throw std::runtime_error("no action " + name);
+    return node->leaf;
+  }
+  bt::Tree tree(const std::string& genome) const {
+    auto parsed = bt::parse_genome(genome, grounded.vocabulary);
+    if (!parsed.ok()) throw std::runtime_error("bad genome: " + parsed.errors.front().message);
+    return parsed.tree;
+  }
+};
+
+}  // namespace btforge::testing
