@@ -1,0 +1,115 @@
+// btforge end to end through its exit codes, messages and JSON.
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+
+#include "tests/cli/run_cli.hpp"
+
+namespace btforge {
+namespace {
+
+using testing::run_cli;
+
+TEST(CliCheck, ValidDomainExitsZeroWithASummary) {
+  const auto r = run_cli("check domains/tower3.yaml");
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("domain 'tower3' is valid"), std::string::npos) << r.out;
+}
+
+TEST(CliCheck, JsonSummaryCountsTheGrounding) {
+  const auto r = run_cli("check domains/tower3.yaml --json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["domain"], "tower3");
+  EXPECT_EQ(j["valid"], true);
+  EXPECT_EQ(j["predicates"], 5);
+  EXPECT_EQ(j["actions"], 3);
+  EXPECT_GT(j["ground_actions"].get<int>(), 0);
+}
+
+TEST(CliCheck, MissingFileIsInvalidInput) {
+  const auto r = run_cli("check domains/no_such_domain.yaml");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("no_such_domain.yaml"), std::string::npos) << r.err;
+}
+
+TEST(CliCheck, YamlSyntaxErrorNamesFileLineAndColumn) {
+  const std::string path = ::testing::TempDir() + "broken_domain.yaml";
+  {
+    std::ofstream out(path);
+    out << "domain: broken\ntypes:\n  block: [a, b\npredicates: {}\n";
+  }
+  const auto r = run_cli("check " + path);
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find(path + ":"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("error:"), std::string::npos) << r.err;
+}
+
+TEST(CliUsage, UnknownSubcommandAndMissingArgumentsExitTwo) {
+  EXPECT_EQ(run_cli("frobnicate").exit_code, 2);
+  EXPECT_EQ(run_cli("run").exit_code, 2);
+  EXPECT_EQ(run_cli("").exit_code, 2);
+  EXPECT_EQ(run_cli("--help").exit_code, 0);
+}
+
+TEST(CliRun, TowerSolutionSucceedsInEveryEpisode) {
+  const auto r = run_cli("run domains/tower3.yaml --tree tests/data/tower3.solution.genome --episodes 5 --seed 3 --json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  for (const char* key : {"episodes", "successes", "success_rate", "mean_ticks", "mean_cost", "sim_seconds", "wall_seconds"})
+    EXPECT_TRUE(j.contains(key)) << key;
+  EXPECT_EQ(j["episodes"], 5);
+  EXPECT_EQ(j["successes"], 5);
+  EXPECT_DOUBLE_EQ(j["success_rate"].get<double>(), 1.0);
+  EXPECT_DOUBLE_EQ(j["mean_ticks"].get<double>(), 9.0);
+  EXPECT_NEAR(j["sim_seconds"].get<double>(), 5 * 0.9, 1e-9);
+  ASSERT_EQ(j["results"].size(), 5u);
+  EXPECT_EQ(j["results"][0]["executed_actions"].size(), 8u);
+}
+
+TEST(CliRun, RandomActionFailuresAreReproducibleFromTheSeed) {
+  const std::string cmd = "run domains/tower3.yaml --tree tests/data/tower3.solution.genome --episodes 20 "
+                          "--action-failure 0.3 --max-ticks 30 --json --seed ";
+  const auto a = nlohmann::json::parse(run_cli(cmd + "11").out);
+  const auto b = nlohmann::json::parse(run_cli(cmd + "11").out);
+  EXPECT_EQ(a["results"], b["results"]);
+  EXPECT_EQ(a["mean_cost"], b["mean_cost"]);
+  // With failures the reactive tree retries, so episodes take longer than the undisturbed 9 ticks.
+  EXPECT_GT(a["mean_ticks"].get<double>(), 9.0);
+}
+
+TEST(CliRun, InlineGenomeAndTextOutput) {
+  const auto r = run_cli("run domains/tower3.yaml --genome 's( pick(red,table) place(red,target) )'");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("success rate"), std::string::npos) << r.out;
+}
+
+TEST(CliRun, BadGenomeNamesTheTokenAndExitsTwo) {
+  const auto r = run_cli("run domains/tower3.yaml --genome 's( pick(red,table) fly(red) )'");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("--genome:1:20: error: unknown leaf 'fly(red)'"), std::string::npos) << r.err;
+}
+
+TEST(CliRun, UnclosedGenomeIsAnError) {
+  const auto r = run_cli("run domains/tower3.yaml --genome 's( pick(red,table)'");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("not closed"), std::string::npos) << r.err;
+}
+
+TEST(CliRun, NeedsExactlyOneTreeSource) {
+  EXPECT_EQ(run_cli("run domains/tower3.yaml").exit_code, 2);
+  EXPECT_EQ(run_cli("run domains/tower3.yaml --genome 's( hand_empty )' --tree tests/data/tower3.solution.genome").exit_code, 2);
+}
+
+TEST(CliRun, DropInTheSymbolicWorldIsRejected) {
+  const auto r = run_cli("run domains/tower3.yaml --tree tests/data/tower3.solution.genome --drop 0.2");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("--world physics"), std::string::npos) << r.err;
+}
+
+TEST(CliRun, OutOfRangeProbabilityIsAUsageError) {
+  EXPECT_EQ(run_cli("run domains/tower3.yaml --tree tests/data/tower3.solution.genome --action-failure 1.5").exit_code, 2);
+}
+
+}  // namespace
+}  // namespace btforge

@@ -1,0 +1,41 @@
+#pragma once
+// Runs the btforge binary the way a user does and captures exit status, stdout and stderr.
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+namespace btforge::testing {
+
+struct CliResult {
+  int exit_code = -1;
+  std::string out, err;
+};
+
+inline std::string read_all(const std::string& path) {
+  std::ifstream in(path);
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+// `args` is appended to the binary path as shell words (quote them yourself when needed).
+inline CliResult run_cli(const std::string& args) {
+  static int counter = 0;
+  const std::string base = ::testing::TempDir() + "btforge_cli_" + std::to_string(::getpid()) + "_" + std::to_string(counter++);
+  const std::string cmd = std::string("cd ") + BTFORGE_SOURCE_DIR + " && " + BTFORGE_BINARY + " " + args + " >" +
+                          base + ".out 2>" + base + ".err </dev/null";
+  const int status = std::system(cmd.c_str());
+  CliResult r;
+  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+  r.out = read_all(base + ".out");
+  r.err = read_all(base + ".err");
+  std::remove((base + ".out").c_str());
+  std::remove((base + ".err").c_str());
+  return r;
+}
+
+}  // namespace btforge::testing
