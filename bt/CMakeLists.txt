@@ -3,5 +3,11 @@ add_library(btforge_bt
   vocabulary.cpp
   executor.cpp
   genome.cpp
+  tree_parse.cpp
+  xml.cpp
+  json.cpp
+  dot.cpp
+  text_view.cpp
+  tree_file.cpp
 )
 target_link_libraries(btforge_bt PUBLIC nlohmann_json::nlohmann_json PRIVATE tinyxml2::tinyxml2)

@@ -1,0 +1,19 @@
+#pragma once
+// Graphviz DOT, drawn as py_trees draws trees: Sequence an orange box '→', Fallback a cyan
+// octagon '?', Parallel a gold parallelogram '⇉' (with its threshold); memory variants carry a
+// '*' and a double border; conditions are ellipses, actions boxes. `ordering="out"` keeps
+// children left to right in tree order.
+#include <string>
+#include <vector>
+
+#include "bt/status.hpp"
+#include "bt/tree.hpp"
+#include "bt/vocabulary.hpp"
+
+namespace btforge::bt {
+
+// `status` (one entry per node, e.g. Executor::last_status()) outlines each node in its status
+// colour: success green, failure red, running blue, idle unchanged. Empty: no status colours.
+std::string to_dot(const Tree& tree, const Vocabulary& vocabulary, const std::vector<Status>& status = {});
+
+}  // namespace btforge::bt

@@ -1,0 +1,83 @@
+#include "bt/tree_file.hpp"
+
+#include <cctype>
+
+#include "bt/dot.hpp"
+#include "bt/genome.hpp"
+#include "bt/json.hpp"
+#include "bt/text_view.hpp"
+#include "bt/xml.hpp"
+
+namespace btforge::bt {
+
+std::optional<TreeFormat> tree_format_from_name(std::string_view name) {
+  if (name == "text") return TreeFormat::Text;
+  if (name == "genome") return TreeFormat::Genome;
+  if (name == "json") return TreeFormat::Json;
+  if (name == "dot") return TreeFormat::Dot;
+  if (name == "xml") return TreeFormat::Xml;
+  return std::nullopt;
+}
+
+std::string_view tree_format_name(TreeFormat format) {
+  switch (format) {
+    case TreeFormat::Text: return "text";
+    case TreeFormat::Genome: return "genome";
+    case TreeFormat::Json: return "json";
+    case TreeFormat::Dot: return "dot";
+    case TreeFormat::Xml: return "xml";
+  }
+  return "";
+}
+
+TreeFormat detect_tree_format(std::string_view content) {
+  if (content.substr(0, 3) == "\xEF\xBB\xBF") content.remove_prefix(3);
+  for (char c : content) {
+    if (std::isspace(static_cast<unsigned char>(c))) continue;
+    if (c == '<') return TreeFormat::Xml;
+    if (c == '{') return TreeFormat::Json;
+    break;
+  }
+  return TreeFormat::Genome;
+}
+
+TreeParse load_tree_text(std::string_view content, const Vocabulary& vocabulary) {
+  switch (detect_tree_format(content)) {
+    case TreeFormat::Xml: return parse_btcpp_xml(content, vocabulary);
+    case TreeFormat::Json: return parse_json_tree(content, vocabulary);
+    default: break;
+  }
+  TreeParse out;
+  try {
+    GenomeParse genome = parse_genome(content, vocabulary);
+    if (genome.ok()) {
+      out.tree = std::move(genome.tree);
+      return out;
+    }
+    const GenomeError& e = genome.errors.front();
+    out.error = error_at_offset(content, e.offset, "genome token " + std::to_string(e.token + 1) + ": " + e.message);
+  } catch (const std::exception& e) {
+    out.tree = Tree{};
+    out.error = ParseError{0, 0, std::string("cannot read the genome: ") + e.what()};
+  }
+  return out;
+}
+
+std::string format_tree(const Tree& tree, const Vocabulary& vocabulary, TreeFormat format) {
+  switch (format) {
+    case TreeFormat::Text: return to_text_view(tree, vocabulary);
+    case TreeFormat::Genome: return to_genome(tree, vocabulary) + "\n";
+    case TreeFormat::Json: return to_json_text(tree, vocabulary);
+    case TreeFormat::Dot: return to_dot(tree, vocabulary);
+    case TreeFormat::Xml: return to_btcpp_xml(tree, vocabulary);
+  }
+  return {};
+}
+
+std::optional<std::string> format_tree(const Tree& tree, const Vocabulary& vocabulary, std::string_view format) {
+  auto f = tree_format_from_name(format);
+  if (!f) return std::nullopt;
+  return format_tree(tree, vocabulary, *f);
+}
+
+}  // namespace btforge::bt

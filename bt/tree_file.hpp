@@ -1,0 +1,33 @@
+#pragma once
+// Reading and writing a tree in any of its formats. Content tells the input formats apart:
+// after leading whitespace (and a UTF-8 byte-order mark), '<' is BT.CPP XML, '{' is JSON,
+// anything else is genome text.
+#include <optional>
+#include <string>
+#include <string_view>
+
+#include "bt/tree.hpp"
+#include "bt/tree_parse.hpp"
+#include "bt/vocabulary.hpp"
+
+namespace btforge::bt {
+
+enum class TreeFormat { Text, Genome, Json, Dot, Xml };
+
+// "text", "genome", "json", "dot", "xml"; nullopt for anything else.
+std::optional<TreeFormat> tree_format_from_name(std::string_view name);
+std::string_view tree_format_name(TreeFormat format);
+
+// Genome, Xml or Json, by content.
+TreeFormat detect_tree_format(std::string_view content);
+
+// The tree, or an error with a 1-based line and column where the format gives them (genome
+// text and JSON syntax: line and column; XML: line; JSON schema errors: a JSON pointer in the
+// message).
+TreeParse load_tree_text(std::string_view content, const Vocabulary& vocabulary);
+
+std::string format_tree(const Tree& tree, const Vocabulary& vocabulary, TreeFormat format);
+// nullopt when `format` is not one of the names above.
+std::optional<std::string> format_tree(const Tree& tree, const Vocabulary& vocabulary, std::string_view format);
+
+}  // namespace btforge::bt

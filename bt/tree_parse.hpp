@@ -1,0 +1,28 @@
+#pragma once
+// The result of reading a tree from text in any format: the tree, or an error with a location.
+#include <cstddef>
+#include <optional>
+#include <string_view>
+#include <string>
+
+#include "bt/tree.hpp"
+
+namespace btforge::bt {
+
+struct ParseError {
+  std::size_t line = 0;    // 1-based; 0 when the format gives no line
+  std::size_t column = 0;  // 1-based; 0 when the format gives no column
+  std::string message;
+};
+
+struct TreeParse {
+  Tree tree;                         // empty when error is set
+  std::optional<ParseError> error;
+  bool ok() const { return !error.has_value(); }
+};
+
+// 1-based line and column of a 0-based byte offset in text (an offset past the end points just
+// after the last character).
+ParseError error_at_offset(std::string_view text, std::size_t offset, std::string message);
+
+}  // namespace btforge::bt
