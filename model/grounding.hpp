@@ -34,6 +34,11 @@ struct Grounded {
   std::vector<std::vector<ActionId>> achievers;  // LiteralId -> actions that add it
   std::vector<std::vector<ActionId>> deleters;   // LiteralId -> actions that delete it
   bt::Vocabulary vocabulary;       // conditions == literals, actions == actions, same ids
+  // Index tables behind find_literal, filled by ground(): literals are numbered predicate by
+  // predicate in file order, arguments in mixed radix over the slot types' object lists (last
+  // argument fastest).
+  std::vector<LiteralId> first_literal_of;                // PredicateId -> its first LiteralId
+  std::vector<std::vector<std::int32_t>> position_in_type;  // [TypeId][ObjectId] -> index, -1
 
   std::size_t literal_count() const { return literals.size(); }
   std::size_t action_count() const { return actions.size(); }

@@ -1,0 +1,1172 @@
+#include "model/domain.hpp"
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <functional>
+#include <sstream>
+#include <tuple>
+#include <unordered_map>
+#include <unordered_set>
+#include <utility>
+
+namespace btforge::model {
+
+// ---------------------------------------------------------------------------------------------
+// Domain queries
+// ---------------------------------------------------------------------------------------------
+
+std::optional<ObjectId> Domain::find_object(const std::string& n) const {
+  for (std::size_t i = 0; i < objects.size(); ++i)
+    if (objects[i].name == n) return static_cast<ObjectId>(i);
+  return std::nullopt;
+}
+
+std::optional<TypeId> Domain::find_type(const std::string& n) const {
+  for (std::size_t i = 0; i < types.size(); ++i)
+    if (types[i].name == n) return static_cast<TypeId>(i);
+  return std::nullopt;
+}
+
+std::optional<PredicateId> Domain::find_predicate(const std::string& n) const {
+  for (std::size_t i = 0; i < predicates.size(); ++i)
+    if (predicates[i].name == n) return static_cast<PredicateId>(i);
+  return std::nullopt;
+}
+
+std::optional<int> Domain::find_action(const std::string& n) const {
+  for (std::size_t i = 0; i < actions.size(); ++i)
+    if (actions[i].name == n) return static_cast<int>(i);
+  return std::nullopt;
+}
+
+bool Domain::is_of_type(ObjectId object, TypeId type) const {
+  if (type < 0 || static_cast<std::size_t>(type) >= types.size()) return false;
+  const auto& objs = types[static_cast<std::size_t>(type)].objects;
+  return std::find(objs.begin(), objs.end(), object) != objs.end();
+}
+
+std::string Domain::atom_name(const Atom& atom) const {
+  std::string out;
+  if (atom.predicate >= 0 && static_cast<std::size_t>(atom.predicate) < predicates.size())
+    out = predicates[static_cast<std::size_t>(atom.predicate)].name;
+  else
+    out = "?";
+  if (atom.args.empty()) return out;
+  out += '(';
+  for (std::size_t i = 0; i < atom.args.size(); ++i) {
+    if (i) out += ',';
+    const ObjectId o = atom.args[i];
+    if (o >= 0 && static_cast<std::size_t>(o) < objects.size())
+      out += objects[static_cast<std::size_t>(o)].name;
+    else
+      out += '?';
+  }
+  out += ')';
+  return out;
+}
+
+bool is_reserved_name(const std::string& name) {
+  if (name == "s" || name == "f" || name == "p" || name == "sm" || name == "fm") return true;
+  if (name.size() >= 2 && name[0] == 'p')
+    return std::all_of(name.begin() + 1, name.end(),
+                       [](char c) { return std::isdigit(static_cast<unsigned char>(c)) != 0; });
+  return false;
+}
+
+// ---------------------------------------------------------------------------------------------
+// Loader
+// ---------------------------------------------------------------------------------------------
+
+namespace {
+
+const std::vector<std::string>& known_sections() {
+  static const std::vector<std::string> names = {"domain",       "types", "predicates", "actions",
+                                                 "init",         "goal",  "disturbances", "cost",
+                                                 "physics",      "ga"};
+  return names;
+}
+const std::vector<std::string>& required_sections() {
+  static const std::vector<std::string> names = {"domain", "types",  "predicates",
+                                                 "actions", "init", "goal"};
+  return names;
+}
+const std::vector<std::string>& action_keys() {
+  static const std::vector<std::string> names = {"params", "pre", "add", "del", "duration"};
+  return names;
+}
+const std::vector<std::string>& disturbance_keys() {
+  static const std::vector<std::string> names = {"drop_probability", "knock_probability",
+                                                 "action_failure_probability"};
+  return names;
+}
+const std::vector<std::string>& cost_keys() {
+  static const std::vector<std::string> names = {"per_millimetre", "per_node", "per_unmet_goal",
+                                                 "failure",        "timeout",  "per_tick"};
+  return names;
+}
+
+std::size_t edit_distance(const std::string& a, const std::string& b) {
+  std::vector<std::size_t> prev(b.size() + 1), cur(b.size() + 1);
+  for (std::size_t j = 0; j <= b.size(); ++j) prev[j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    cur[0] = i;
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      const std::size_t subst = prev[j - 1] + (a[i - 1] == b[j - 1] ? 0 : 1);
+      cur[j] = std::min({prev[j] + 1, cur[j - 1] + 1, subst});
+    }
+    std::swap(prev, cur);
+  }
+  return prev[b.size()];
+}
+
+// The closest candidate within a small edit distance (a typo), or "" when none is close.
+template <class Names>
+std::string closest_name(const std::string& word, const Names& candidates) {
+  std::string best;
+  // One- and two-letter names are all within a typo of each other: a hint would be noise.
+  if (word.size() < 3) return best;
+  std::size_t best_d = std::max<std::size_t>(1, std::min<std::size_t>(3, word.size() / 3)) + 1;
+  for (const auto& c : candidates) {
+    const std::string& name = c;
+    if (name == word) continue;
+    // Edit distance is quadratic; skip names whose length alone rules them out.
+    const std::size_t len_diff = name.size() > word.size() ? name.size() - word.size()
+                                                           : word.size() - name.size();
+    if (len_diff >= best_d) continue;
+    const std::size_t d = edit_distance(word, name);
+    if (d < best_d) {
+      best_d = d;
+      best = name;
+    }
+  }
+  return best;
+}
+
+std::string suggestion(const std::string& best) {
+  return best.empty() ? std::string() : "; did you mean '" + best + "'?";
+}
+
+bool is_identifier(const std::string& s) {
+  if (s.empty()) return false;
+  const auto first = static_cast<unsigned char>(s[0]);
+  if (!std::isalpha(first) && s[0] != '_') return false;
+  return std::all_of(s.begin(), s.end(), [](char c) {
+    return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-';
+  });
+}
+
+std::string kind_name(const YAML::Node& n) {
+  switch (n.Type()) {
+    case YAML::NodeType::Map: return "a map";
+    case YAML::NodeType::Sequence: return "a list";
+    case YAML::NodeType::Scalar: return "a scalar '" + n.Scalar() + "'";
+    case YAML::NodeType::Null: return "nothing";
+    default: return "an undefined node";
+  }
+}
+
+std::string join(const std::vector<std::string>& parts, const std::string& sep) {
+  std::string out;
+  for (std::size_t i = 0; i < parts.size(); ++i) {
+    if (i) out += sep;
+    out += parts[i];
+  }
+  return out;
+}
+
+// A piece of literal text with the position of its first character. `exact` when the text is
+// the scalar's source spelling (plain or single-line quoted without escapes), so the column of
+// any character inside it is known; otherwise every character maps to the scalar's start.
+struct Fragment {
+  std::string text;
+  int line = 0;
+  int column = 0;
+  bool exact = false;
+};
+
+struct LitToken {
+  enum Kind { Name, Open, Close, Comma, Bad } kind = Name;
+  std::string text;
+  SourceLoc loc;
+};
+
+// A literal as written: a head and argument names with their locations.
+struct ParsedLiteral {
+  std::string head;
+  SourceLoc head_loc;
+  std::vector<std::string> args;
+  std::vector<SourceLoc> arg_locs;
+  std::string text;  // as written, fragments joined with ", "
+};
+
+class Loader {
+ public:
+  Loader(const std::string& text, const std::string& file) : text_(text), file_(file) {}
+
+  LoadResult run() {
+    domain_.file = file_;
+    try {
+      parse();
+    } catch (const YAML::Exception& e) {
+      // Defensive: every yaml-cpp access above is guarded, but a throw must never escape.
+      error(SourceLoc{file_, e.mark.line >= 0 ? e.mark.line + 1 : 0,
+                      e.mark.column >= 0 ? e.mark.column + 1 : 0},
+            std::string("cannot read the domain: ") + e.msg);
+    } catch (const std::exception& e) {
+      error(SourceLoc{file_, 0, 0}, std::string("cannot read the domain: ") + e.what());
+    }
+    std::stable_sort(diags_.begin(), diags_.end(), [](const Diagnostic& a, const Diagnostic& b) {
+      return std::tie(a.loc.line, a.loc.column) < std::tie(b.loc.line, b.loc.column);
+    });
+    LoadResult result;
+    if (!has_errors(diags_)) result.domain = std::move(domain_);
+    result.diagnostics = std::move(diags_);
+    return result;
+  }
+
+ private:
+  // ----- diagnostics and locations ----------------------------------------------------------
+  void error(SourceLoc loc, std::string msg) {
+    diags_.push_back(Diagnostic{Severity::Error, std::move(loc), std::move(msg)});
+  }
+  void warning(SourceLoc loc, std::string msg) {
+    diags_.push_back(Diagnostic{Severity::Warning, std::move(loc), std::move(msg)});
+  }
+  SourceLoc loc_of(const YAML::Node& n) const {
+    if (!n.IsDefined()) return SourceLoc{file_, 0, 0};
+    const YAML::Mark m = n.Mark();
+    if (m.line < 0) return SourceLoc{file_, 0, 0};
+    return SourceLoc{file_, m.line + 1, m.column + 1};
+  }
+  // Where a scalar's text starts, past an opening quote when the source shows one.
+  Fragment fragment_of(const YAML::Node& n) const {
+    Fragment f;
+    f.text = n.Scalar();
+    const SourceLoc loc = loc_of(n);
+    f.line = loc.line;
+    f.column = loc.column;
+    const YAML::Mark m = n.Mark();
+    if (m.pos < 0 || f.text.find('\n') != std::string::npos) return f;
+    const auto pos = static_cast<std::size_t>(m.pos);
+    const std::size_t len = f.text.size();
+    if (pos + len <= text_.size() && text_.compare(pos, len, f.text) == 0) {
+      f.exact = true;
+    } else if (pos < text_.size() && (text_[pos] == '"' || text_[pos] == '\'') &&
+               pos + 1 + len <= text_.size() && text_.compare(pos + 1, len, f.text) == 0) {
+      f.exact = true;
+      f.column += 1;
+    }
+    return f;
+  }
+  SourceLoc loc_in(const Fragment& f, std::size_t offset) const {
+    return SourceLoc{file_, f.line, f.exact ? f.column + static_cast<int>(offset) : f.column};
+  }
+
+  // ----- top level --------------------------------------------------------------------------
+  void parse() {
+    YAML::Node root;
+    try {
+      root = YAML::Load(text_);
+    } catch (const YAML::ParserException& e) {
+      error(SourceLoc{file_, e.mark.line >= 0 ? e.mark.line + 1 : 1,
+                      e.mark.column >= 0 ? e.mark.column + 1 : 1},
+            "YAML syntax error: " + e.msg);
+      return;
+    }
+    if (root.IsNull() || !root.IsDefined()) {
+      error(SourceLoc{file_, 1, 1},
+            "empty domain file; expected the sections " + join(required_sections(), ", "));
+      return;
+    }
+    if (!root.IsMap()) {
+      error(loc_of(root), "a domain file must be a map of sections (domain, types, ...), not " +
+                              kind_name(root));
+      return;
+    }
+    root_loc_ = loc_of(root);
+
+    // Which known sections the file names, so a typo is only taken for a section it lacks.
+    std::unordered_set<std::string> present;
+    for (auto it = root.begin(); it != root.end(); ++it)
+      if (it->first.IsScalar()) present.insert(it->first.Scalar());
+
+    for (auto it = root.begin(); it != root.end(); ++it) {
+      const YAML::Node key = it->first;
+      if (!key.IsScalar()) {
+        error(loc_of(key), "a section name must be a plain name, not " + kind_name(key));
+        continue;
+      }
+      std::string name = key.Scalar();
+      const auto& known = known_sections();
+      if (std::find(known.begin(), known.end(), name) == known.end()) {
+        const std::string best = closest_name(name, known);
+        if (best.empty()) {
+          error(loc_of(key), "unknown section '" + name + "' (known sections: " +
+                                 join(known, ", ") + ")");
+          continue;
+        }
+        error(loc_of(key), "unknown section '" + name + "'" + suggestion(best));
+        if (present.count(best)) continue;
+        // Read it as the section it was meant to be: its content still gets checked, and the
+        // typo does not also surface as "missing section" and a cascade of unknown names.
+        present.insert(best);
+        name = best;
+      }
+      if (sections_.count(name)) {
+        error(loc_of(key), "duplicate section '" + name + "'");
+        continue;
+      }
+      sections_.emplace(name, std::make_pair(key, it->second));
+    }
+    for (const auto& req : required_sections())
+      if (!sections_.count(req)) error(root_loc_, "missing required section '" + req + "'");
+
+    if (auto s = section("domain")) parse_name(s->first, s->second);
+    if (auto s = section("types")) parse_types(s->first, s->second);
+    build_membership();
+    if (auto s = section("predicates")) parse_predicates(s->first, s->second);
+    // Action names first, so a literal can tell "that is an action" from "unknown".
+    if (auto s = section("actions")) collect_action_names(s->second);
+    if (auto s = section("actions")) parse_actions(s->first, s->second);
+    if (auto s = section("init")) parse_ground_list(s->first, s->second, "init", domain_.init);
+    if (auto s = section("goal")) parse_ground_list(s->first, s->second, "goal", domain_.goal);
+    if (auto s = section("disturbances")) parse_disturbances(s->first, s->second);
+    if (auto s = section("cost")) parse_cost(s->first, s->second);
+    if (auto s = section("physics")) domain_.physics = s->second;
+    if (auto s = section("ga")) domain_.ga = s->second;
+    warn_unused_predicates();
+  }
+
+  const std::pair<YAML::Node, YAML::Node>* section(const std::string& name) const {
+    auto it = sections_.find(name);
+    return it == sections_.end() ? nullptr : &it->second;
+  }
+
+  // The location for a problem with a section or key's value: the value itself, or the key
+  // when the value is empty (yaml-cpp marks an empty value at the start of the next line).
+  SourceLoc value_loc(const YAML::Node& key, const YAML::Node& value) const {
+    return value.IsNull() ? loc_of(key) : loc_of(value);
+  }
+
+  void parse_name(const YAML::Node& key, const YAML::Node& value) {
+    if (!value.IsScalar() || value.Scalar().empty()) {
+      error(value_loc(key, value), "'domain' must be the domain's name, not " + kind_name(value));
+      return;
+    }
+    domain_.name = value.Scalar();
+  }
+
+  // ----- types ------------------------------------------------------------------------------
+  struct Member {
+    bool is_type = false;
+    int id = 0;
+    SourceLoc loc;
+  };
+
+  void parse_types(const YAML::Node& key, const YAML::Node& value) {
+    if (value.IsNull()) return;
+    if (!value.IsMap()) {
+      error(value_loc(key, value),
+            "'types' must be a map from type name to its objects, not " + kind_name(value));
+      return;
+    }
+    std::vector<YAML::Node> bodies;
+    for (auto it = value.begin(); it != value.end(); ++it) {
+      const YAML::Node k = it->first;
+      if (!k.IsScalar()) {
+        error(loc_of(k), "a type name must be a plain name, not " + kind_name(k));
+        continue;
+      }
+      const std::string& name = k.Scalar();
+      if (!check_identifier(name, loc_of(k), "type")) continue;
+      if (type_ids_.count(name)) {
+        error(loc_of(k), "duplicate type '" + name + "'");
+        continue;
+      }
+      type_ids_.emplace(name, static_cast<TypeId>(domain_.types.size()));
+      domain_.types.push_back(Type{name, {}, loc_of(k)});
+      bodies.push_back(it->second);
+    }
+    members_.assign(domain_.types.size(), {});
+    for (std::size_t t = 0; t < bodies.size(); ++t) {
+      const YAML::Node& body = bodies[t];
+      const std::string& tname = domain_.types[t].name;
+      if (body.IsNull()) {
+        warning(domain_.types[t].loc, "type '" + tname + "' has no objects");
+        continue;
+      }
+      if (!body.IsSequence()) {
+        error(loc_of(body), "type '" + tname +
+                                "' must list its objects and member types, e.g. [a, b], not " +
+                                kind_name(body));
+        continue;
+      }
+      std::unordered_set<std::string> seen;
+      for (const auto& item : body) {
+        if (!item.IsScalar()) {
+          error(value_loc(body, item),
+                "an entry of type '" + tname + "' must be an object or type name, not " +
+                    kind_name(item));
+          continue;
+        }
+        const std::string& name = item.Scalar();
+        const SourceLoc loc = loc_of(item);
+        if (!check_identifier(name, loc, "object")) continue;
+        if (!seen.insert(name).second) {
+          error(loc, "'" + name + "' is listed twice in type '" + tname + "'");
+          continue;
+        }
+        auto ti = type_ids_.find(name);
+        if (ti != type_ids_.end()) {
+          members_[t].push_back(Member{true, ti->second, loc});
+          continue;
+        }
+        auto oi = object_ids_.find(name);
+        ObjectId oid;
+        if (oi == object_ids_.end()) {
+          oid = static_cast<ObjectId>(domain_.objects.size());
+          object_ids_.emplace(name, oid);
+          domain_.objects.push_back(Object{name, loc});
+        } else {
+          oid = oi->second;
+        }
+        members_[t].push_back(Member{false, oid, loc});
+      }
+      if (body.size() == 0) warning(domain_.types[t].loc, "type '" + tname + "' has no objects");
+    }
+    flatten_types();
+  }
+
+  // Unions are flattened depth-first in file order; a type reached again while it is being
+  // flattened closes a cycle.
+  void flatten_types() {
+    const std::size_t n = domain_.types.size();
+    std::vector<int> state(n, 0);  // 0 new, 1 on the stack, 2 done
+    std::vector<int> stack;
+    std::function<void(std::size_t)> visit = [&](std::size_t t) {
+      state[t] = 1;
+      stack.push_back(static_cast<int>(t));
+      std::vector<ObjectId> flat;
+      std::vector<char> in_flat(domain_.objects.size(), 0);
+      auto add = [&](ObjectId o) {
+        if (!in_flat[static_cast<std::size_t>(o)]) {
+          in_flat[static_cast<std::size_t>(o)] = 1;
+          flat.push_back(o);
+        }
+      };
+      for (const Member& m : members_[t]) {
+        if (!m.is_type) {
+          add(m.id);
+          continue;
+        }
+        const auto sub = static_cast<std::size_t>(m.id);
+        if (state[sub] == 1) {
+          std::string path;
+          auto from = std::find(stack.begin(), stack.end(), m.id);
+          for (auto it = from; it != stack.end(); ++it)
+            path += domain_.types[static_cast<std::size_t>(*it)].name + " -> ";
+          path += domain_.types[sub].name;
+          error(m.loc, "type '" + domain_.types[sub].name + "' is part of a cycle: " + path);
+          continue;
+        }
+        if (state[sub] == 0) visit(sub);
+        for (ObjectId o : domain_.types[sub].objects) add(o);
+      }
+      domain_.types[t].objects = std::move(flat);
+      stack.pop_back();
+      state[t] = 2;
+    };
+    for (std::size_t t = 0; t < n; ++t)
+      if (state[t] == 0) visit(t);
+  }
+
+  void build_membership() {
+    member_of_.assign(domain_.types.size(), std::vector<char>(domain_.objects.size(), 0));
+    for (std::size_t t = 0; t < domain_.types.size(); ++t)
+      for (ObjectId o : domain_.types[t].objects) member_of_[t][static_cast<std::size_t>(o)] = 1;
+  }
+  bool member(ObjectId o, TypeId t) const {
+    return t >= 0 && o >= 0 && member_of_[static_cast<std::size_t>(t)][static_cast<std::size_t>(o)];
+  }
+  // Every object of `sub` is also of `super`.
+  bool subtype(TypeId sub, TypeId super) const {
+    if (sub == super) return true;
+    for (ObjectId o : domain_.types[static_cast<std::size_t>(sub)].objects)
+      if (!member(o, super)) return false;
+    return true;
+  }
+
+  bool check_identifier(const std::string& name, const SourceLoc& loc, const char* what) {
+    if (is_identifier(name)) return true;
+    error(loc, std::string("invalid ") + what + " name '" + name +
+                   "': names are letters, digits, '_' and '-', starting with a letter or '_'");
+    return false;
+  }
+
+  // A type reference by name; -1 (after an error) when unknown.
+  TypeId resolve_type(const YAML::Node& node, const YAML::Node& holder) {
+    if (!node.IsScalar()) {
+      error(value_loc(holder, node), "expected a type name, not " + kind_name(node));
+      return -1;
+    }
+    const std::string& name = node.Scalar();
+    auto it = type_ids_.find(name);
+    if (it != type_ids_.end()) return it->second;
+    if (object_ids_.count(name)) {
+      error(loc_of(node), "'" + name + "' is an object, not a type");
+      return -1;
+    }
+    std::vector<std::string> names;
+    for (const auto& t : domain_.types) names.push_back(t.name);
+    error(loc_of(node), "unknown type '" + name + "'" + suggestion(closest_name(name, names)));
+    return -1;
+  }
+
+  // ----- predicates -------------------------------------------------------------------------
+  void parse_predicates(const YAML::Node& key, const YAML::Node& value) {
+    if (value.IsNull()) return;
+    if (!value.IsMap()) {
+      error(value_loc(key, value),
+            "'predicates' must be a map from predicate name to its parameter types, not " +
+                kind_name(value));
+      return;
+    }
+    for (auto it = value.begin(); it != value.end(); ++it) {
+      const YAML::Node k = it->first;
+      const YAML::Node body = it->second;
+      if (!k.IsScalar()) {
+        error(loc_of(k), "a predicate name must be a plain name, not " + kind_name(k));
+        continue;
+      }
+      const std::string& name = k.Scalar();
+      const SourceLoc loc = loc_of(k);
+      if (!check_identifier(name, loc, "predicate")) continue;
+      if (is_reserved_name(name)) {
+        error(loc, "'" + name + "' is reserved by the genome syntax (s, f, p, pN, sm, fm) and " +
+                       "cannot name a predicate");
+        continue;
+      }
+      if (predicate_ids_.count(name)) {
+        error(loc, "duplicate predicate '" + name + "'");
+        continue;
+      }
+      Predicate p{name, {}, loc};
+      if (!body.IsNull()) {
+        if (!body.IsSequence()) {
+          error(loc_of(body), "predicate '" + name +
+                                  "' must list its parameter types, e.g. [block, support], not " +
+                                  kind_name(body));
+        } else {
+          for (const auto& t : body) p.params.push_back(resolve_type(t, body));
+        }
+      }
+      predicate_ids_.emplace(name, static_cast<PredicateId>(domain_.predicates.size()));
+      domain_.predicates.push_back(std::move(p));
+    }
+    predicate_used_.assign(domain_.predicates.size(), 0);
+  }
+
+  void warn_unused_predicates() {
+    for (std::size_t i = 0; i < domain_.predicates.size(); ++i)
+      if (!predicate_used_[i])
+        warning(domain_.predicates[i].loc, "predicate '" + domain_.predicates[i].name +
+                                               "' is never used by any action, init or goal");
+  }
+
+  // ----- literals ---------------------------------------------------------------------------
+  // A YAML list of literals. In a flow list `[on(x, s)]` YAML splits at the comma inside the
+  // parentheses ("on(x" and "s)"), so an entry whose parentheses are still open is joined with
+  // the entries that follow it until they close.
+  std::vector<std::vector<Fragment>> literal_groups(const YAML::Node& key, const YAML::Node& list,
+                                                    const std::string& what) {
+    std::vector<std::vector<Fragment>> groups;
+    if (list.IsNull()) return groups;
+    if (!list.IsSequence()) {
+      error(value_loc(key, list), what + " must be a list of literals, e.g. [on(a, b)], not " +
+                                      kind_name(list));
+      return groups;
+    }
+    const bool flow = list.Style() == YAML::EmitterStyle::Flow;
+    int depth = 0;
+    bool open = false;
+    for (const auto& item : list) {
+      if (!item.IsScalar()) {
+        error(value_loc(list, item), "an entry of " + what + " must be a literal such as " +
+                                         "on(a, b), not " + kind_name(item));
+        open = false;
+        depth = 0;
+        continue;
+      }
+      Fragment f = fragment_of(item);
+      int d = 0;
+      for (char c : f.text) d += c == '(' ? 1 : c == ')' ? -1 : 0;
+      // A piece that opens parentheses of its own starts a new literal (arguments never nest),
+      // so a forgotten ')' is reported on its own literal instead of swallowing the next one.
+      const bool opens = f.text.find('(') != std::string::npos;
+      if (open && flow && !opens) {
+        groups.back().push_back(std::move(f));
+        depth += d;
+      } else {
+        groups.push_back({std::move(f)});
+        depth = d;
+      }
+      open = depth > 0;
+    }
+    return groups;
+  }
+
+  std::vector<LitToken> tokenize(const std::vector<Fragment>& frags) {
+    std::vector<LitToken> toks;
+    for (std::size_t fi = 0; fi < frags.size(); ++fi) {
+      const Fragment& f = frags[fi];
+      if (fi > 0) toks.push_back(LitToken{LitToken::Comma, ",", loc_in(f, 0)});
+      std::size_t i = 0;
+      while (i < f.text.size()) {
+        const char c = f.text[i];
+        if (std::isspace(static_cast<unsigned char>(c))) {
+          ++i;
+          continue;
+        }
+        if (c == '(' || c == ')' || c == ',') {
+          toks.push_back(LitToken{c == '(' ? LitToken::Open
+                                  : c == ')' ? LitToken::Close
+                                             : LitToken::Comma,
+                                  std::string(1, c), loc_in(f, i)});
+          ++i;
+          continue;
+        }
+        if (std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-') {
+          const std::size_t start = i;
+          while (i < f.text.size() && (std::isalnum(static_cast<unsigned char>(f.text[i])) ||
+                                       f.text[i] == '_' || f.text[i] == '-'))
+            ++i;
+          toks.push_back(LitToken{LitToken::Name, f.text.substr(start, i - start), loc_in(f, start)});
+          continue;
+        }
+        toks.push_back(LitToken{LitToken::Bad, std::string(1, c), loc_in(f, i)});
+        ++i;
+      }
+    }
+    return toks;
+  }
+
+  // Syntax of one literal: NAME [ '(' [ NAME { ',' NAME } ] ')' ].
+  std::optional<ParsedLiteral> parse_literal(const std::vector<Fragment>& frags,
+                                             const std::string& what) {
+    ParsedLiteral lit;
+    for (std::size_t i = 0; i < frags.size(); ++i) lit.text += (i ? ", " : "") + frags[i].text;
+    const std::vector<LitToken> toks = tokenize(frags);
+    const SourceLoc start = loc_in(frags.front(), 0);
+    for (const auto& t : toks)
+      if (t.kind == LitToken::Bad) {
+        error(t.loc, "unexpected character '" + t.text + "' in literal '" + lit.text + "' of " +
+                         what);
+        return std::nullopt;
+      }
+    if (toks.empty()) {
+      error(start, "empty literal in " + what);
+      return std::nullopt;
+    }
+    std::size_t i = 0;
+    if (toks[0].kind != LitToken::Name) {
+      if (toks[0].kind == LitToken::Close)
+        error(toks[0].loc, "unbalanced parentheses in literal '" + lit.text + "': ')' without '('");
+      else
+        error(toks[0].loc, "literal '" + lit.text + "' of " + what +
+                               " must start with a predicate name");
+      return std::nullopt;
+    }
+    lit.head = toks[0].text;
+    lit.head_loc = toks[0].loc;
+    i = 1;
+    if (i < toks.size() && toks[i].kind == LitToken::Open) {
+      const SourceLoc open_loc = toks[i].loc;
+      ++i;
+      bool closed = false;
+      bool expect_name = true;
+      bool first = true;
+      while (i < toks.size()) {
+        const LitToken& t = toks[i];
+        if (t.kind == LitToken::Close) {
+          if (expect_name && !first) {
+            error(t.loc, "missing argument in literal '" + lit.text + "'");
+            return std::nullopt;
+          }
+          closed = true;
+          ++i;
+          break;
+        }
+        if (t.kind == LitToken::Open) {
+          error(t.loc, "nested parentheses in literal '" + lit.text +
+                           "': arguments must be object or parameter names");
+          return std::nullopt;
+        }
+        if (expect_name) {
+          if (t.kind != LitToken::Name) {
+            error(t.loc, "missing argument in literal '" + lit.text + "'");
+            return std::nullopt;
+          }
+          lit.args.push_back(t.text);
+          lit.arg_locs.push_back(t.loc);
+          expect_name = false;
+        } else {
+          if (t.kind != LitToken::Comma) {
+            error(t.loc, "expected ',' or ')' before '" + t.text + "' in literal '" + lit.text +
+                             "'");
+            return std::nullopt;
+          }
+          expect_name = true;
+        }
+        first = false;
+        ++i;
+      }
+      if (!closed) {
+        error(open_loc, "unbalanced parentheses in literal '" + lit.text + "': '(' is never closed");
+        return std::nullopt;
+      }
+    }
+    if (i < toks.size()) {
+      const LitToken& t = toks[i];
+      if (t.kind == LitToken::Close)
+        error(t.loc, "unbalanced parentheses in literal '" + lit.text + "': ')' without '('");
+      else if (t.kind == LitToken::Open)
+        error(t.loc, "unexpected '(' in literal '" + lit.text + "'");
+      else if (t.kind == LitToken::Comma && toks.size() > 1 && toks[1].kind != LitToken::Open)
+        error(t.loc, "unexpected ',' in literal '" + lit.text +
+                         "': write one literal per list entry, arguments inside parentheses");
+      else
+        error(t.loc, "unexpected '" + t.text + "' after literal '" + lit.text + "'");
+      return std::nullopt;
+    }
+    return lit;
+  }
+
+  // The predicate a literal names, after checking it exists and the arity matches.
+  std::optional<PredicateId> resolve_head(const ParsedLiteral& lit) {
+    auto it = predicate_ids_.find(lit.head);
+    if (it == predicate_ids_.end()) {
+      if (action_names_.count(lit.head)) {
+        error(lit.head_loc, "'" + lit.head + "' is an action, not a predicate");
+      } else {
+        std::vector<std::string> names;
+        for (const auto& p : domain_.predicates) names.push_back(p.name);
+        error(lit.head_loc,
+              "unknown predicate '" + lit.head + "'" + suggestion(closest_name(lit.head, names)));
+      }
+      return std::nullopt;
+    }
+    const PredicateId pid = it->second;
+    predicate_used_[static_cast<std::size_t>(pid)] = 1;
+    const Predicate& p = domain_.predicates[static_cast<std::size_t>(pid)];
+    if (lit.args.size() != p.params.size()) {
+      const std::string msg = "wrong arity: '" + p.name + "' takes " +
+                              std::to_string(p.params.size()) + " argument" +
+                              (p.params.size() == 1 ? "" : "s") + ", got " +
+                              std::to_string(lit.args.size());
+      // Too many: the first extra argument is the offending token; too few: the name.
+      if (lit.args.size() > p.params.size())
+        error(lit.arg_locs[p.params.size()], msg);
+      else
+        error(lit.head_loc, msg);
+      return std::nullopt;
+    }
+    return pid;
+  }
+
+  std::string type_name(TypeId t) const {
+    return t >= 0 ? domain_.types[static_cast<std::size_t>(t)].name : std::string("?");
+  }
+
+  // ----- actions ----------------------------------------------------------------------------
+  void collect_action_names(const YAML::Node& value) {
+    if (!value.IsMap()) return;
+    for (auto it = value.begin(); it != value.end(); ++it)
+      if (it->first.IsScalar()) action_names_.insert(it->first.Scalar());
+  }
+
+  void parse_actions(const YAML::Node& key, const YAML::Node& value) {
+    if (value.IsNull()) return;
+    if (!value.IsMap()) {
+      error(value_loc(key, value),
+            "'actions' must be a map from action name to its params, pre, add and del, not " +
+                kind_name(value));
+      return;
+    }
+    std::unordered_set<std::string> seen;
+    for (auto it = value.begin(); it != value.end(); ++it) {
+      const YAML::Node k = it->first;
+      if (!k.IsScalar()) {
+        error(loc_of(k), "an action name must be a plain name, not " + kind_name(k));
+        continue;
+      }
+      const std::string& name = k.Scalar();
+      const SourceLoc loc = loc_of(k);
+      bool name_ok = check_identifier(name, loc, "action");
+      if (name_ok && is_reserved_name(name)) {
+        error(loc, "'" + name + "' is reserved by the genome syntax (s, f, p, pN, sm, fm) and " +
+                       "cannot name an action");
+        name_ok = false;
+      }
+      if (name_ok && predicate_ids_.count(name)) {
+        error(loc, "'" + name + "' names both a predicate and an action; leaf names must say " +
+                       "which they are");
+        name_ok = false;
+      }
+      if (name_ok && !seen.insert(name).second) {
+        error(loc, "duplicate action '" + name + "'");
+        name_ok = false;
+      }
+      ActionTemplate a = parse_action_body(name, k, it->second);
+      a.name = name;
+      a.loc = loc;
+      if (name_ok) domain_.actions.push_back(std::move(a));
+    }
+  }
+
+  ActionTemplate parse_action_body(const std::string& name, const YAML::Node& key,
+                                   const YAML::Node& body) {
+    ActionTemplate a;
+    param_locs_.clear();
+    if (body.IsNull()) {
+      warning(loc_of(key), "action '" + name + "' has no params, pre, add or del");
+      return a;
+    }
+    if (!body.IsMap()) {
+      error(loc_of(body), "action '" + name +
+                              "' must be a map with params, pre, add, del (and duration), not " +
+                              kind_name(body));
+      return a;
+    }
+    std::map<std::string, std::pair<YAML::Node, YAML::Node>> parts;
+    for (auto it = body.begin(); it != body.end(); ++it) {
+      const YAML::Node k = it->first;
+      if (!k.IsScalar()) {
+        error(loc_of(k), "a key of action '" + name + "' must be a plain name, not " +
+                             kind_name(k));
+        continue;
+      }
+      const std::string& part = k.Scalar();
+      const auto& keys = action_keys();
+      if (std::find(keys.begin(), keys.end(), part) == keys.end()) {
+        const std::string best = closest_name(part, keys);
+        error(loc_of(k), "unknown key '" + part + "' in action '" + name + "'" +
+                             (best.empty() ? " (expected params, pre, add, del, duration)"
+                                           : suggestion(best)));
+        continue;
+      }
+      if (parts.count(part)) {
+        error(loc_of(k), "duplicate key '" + part + "' in action '" + name + "'");
+        continue;
+      }
+      parts.emplace(part, std::make_pair(k, it->second));
+    }
+    if (auto p = parts.find("params"); p != parts.end()) parse_params(name, p->second, a);
+    std::vector<char> used(a.param_names.size(), 0);
+    for (const char* part : {"pre", "add", "del"}) {
+      auto p = parts.find(part);
+      if (p == parts.end()) continue;
+      auto& out = part[0] == 'p' ? a.pre : part[0] == 'a' ? a.add : a.del;
+      const std::string what = std::string("'") + part + "' of action '" + name + "'";
+      for (const auto& group : literal_groups(p->second.first, p->second.second, what)) {
+        auto lit = parse_literal(group, what);
+        if (!lit) continue;
+        auto tmpl = resolve_template_literal(*lit, a, name, used);
+        if (tmpl) out.push_back(std::move(*tmpl));
+      }
+    }
+    for (std::size_t i = 0; i < a.param_names.size(); ++i)
+      if (!used[i])
+        warning(param_locs_[i], "parameter '" + a.param_names[i] + "' of action '" + name +
+                                    "' is never used");
+    if (auto p = parts.find("duration"); p != parts.end()) {
+      const YAML::Node& v = p->second.second;
+      long ticks = 0;
+      if (!parse_ticks(v, ticks)) {
+        error(value_loc(p->second.first, v),
+              "duration of action '" + name + "' must be a whole number of ticks >= 1, not " +
+                  (v.IsScalar() ? "'" + v.Scalar() + "'" : kind_name(v)));
+      } else {
+        a.duration_ticks = static_cast<int>(ticks);
+      }
+    }
+    return a;
+  }
+
+  static bool parse_ticks(const YAML::Node& v, long& out) {
+    if (!v.IsScalar()) return false;
+    const std::string& s = v.Scalar();
+    if (s.empty() || s.size() > 9) return false;
+    if (!std::all_of(s.begin(), s.end(),
+                     [](char c) { return std::isdigit(static_cast<unsigned char>(c)) != 0; }))
+      return false;
+    out = std::stol(s);
+    return out >= 1;
+  }
+
+  void parse_params(const std::string& action, const std::pair<YAML::Node, YAML::Node>& kv,
+                    ActionTemplate& a) {
+    param_locs_.clear();
+    const YAML::Node& params = kv.second;
+    if (params.IsNull()) return;
+    if (!params.IsMap()) {
+      error(loc_of(params), "params of action '" + action +
+                                "' must map parameter names to types, e.g. {x: block}, not " +
+                                kind_name(params));
+      return;
+    }
+    for (auto it = params.begin(); it != params.end(); ++it) {
+      const YAML::Node k = it->first;
+      if (!k.IsScalar()) {
+        error(loc_of(k), "a parameter name must be a plain name, not " + kind_name(k));
+        continue;
+      }
+      const std::string& pname = k.Scalar();
+      const SourceLoc loc = loc_of(k);
+      if (!check_identifier(pname, loc, "parameter")) continue;
+      if (std::find(a.param_names.begin(), a.param_names.end(), pname) != a.param_names.end()) {
+        error(loc, "duplicate parameter '" + pname + "' in action '" + action + "'");
+        continue;
+      }
+      const TypeId t = resolve_type(it->second, k);
+      a.param_names.push_back(pname);
+      a.param_types.push_back(t);
+      param_locs_.push_back(loc);
+      all_param_names_.insert(pname);
+    }
+  }
+
+  std::optional<LiteralTemplate> resolve_template_literal(const ParsedLiteral& lit,
+                                                          const ActionTemplate& a,
+                                                          const std::string& action,
+                                                          std::vector<char>& used) {
+    // A parameter named in a literal counts as used even when the literal has an error, so an
+    // error does not also surface as an "unused parameter" warning.
+    for (const auto& arg : lit.args) {
+      auto pi = std::find(a.param_names.begin(), a.param_names.end(), arg);
+      if (pi != a.param_names.end()) used[static_cast<std::size_t>(pi - a.param_names.begin())] = 1;
+    }
+    const auto pid = resolve_head(lit);
+    if (!pid) return std::nullopt;
+    const Predicate& p = domain_.predicates[static_cast<std::size_t>(*pid)];
+    LiteralTemplate out;
+    out.predicate = *pid;
+    out.loc = lit.head_loc;
+    bool ok = true;
+    for (std::size_t i = 0; i < lit.args.size(); ++i) {
+      const std::string& arg = lit.args[i];
+      const SourceLoc& loc = lit.arg_locs[i];
+      const TypeId slot = p.params[i];
+      auto pi = std::find(a.param_names.begin(), a.param_names.end(), arg);
+      if (pi != a.param_names.end()) {
+        const auto index = static_cast<std::size_t>(pi - a.param_names.begin());
+        used[index] = 1;
+        const TypeId pt = a.param_types[index];
+        if (pt >= 0 && slot >= 0 && !subtype(pt, slot)) {
+          error(loc, "type mismatch: parameter '" + arg + "' is a '" + type_name(pt) + "' but " +
+                         "argument " + std::to_string(i + 1) + " of '" + p.name +
+                         "' must be a '" + type_name(slot) + "'");
+          ok = false;
+        }
+        out.args.push_back(Term{true, static_cast<int>(index)});
+        continue;
+      }
+      auto oi = object_ids_.find(arg);
+      if (oi != object_ids_.end()) {
+        if (slot >= 0 && !member(oi->second, slot)) {
+          error(loc, "type mismatch: object '" + arg + "' is not a '" + type_name(slot) +
+                         "' (argument " + std::to_string(i + 1) + " of '" + p.name + "')");
+          ok = false;
+        }
+        out.args.push_back(Term{false, oi->second});
+        continue;
+      }
+      ok = false;
+      if (type_ids_.count(arg)) {
+        error(loc, "'" + arg + "' is a type; declare a parameter of that type in params of " +
+                       "action '" + action + "'");
+        continue;
+      }
+      std::vector<std::string> names = a.param_names;
+      for (const auto& o : domain_.objects) names.push_back(o.name);
+      error(loc, "unknown parameter or object '" + arg + "' in action '" + action + "'" +
+                     suggestion(closest_name(arg, names)));
+    }
+    if (!ok) return std::nullopt;
+    return out;
+  }
+
+  // ----- init and goal ----------------------------------------------------------------------
+  void parse_ground_list(const YAML::Node& key, const YAML::Node& value, const std::string& what,
+                         std::vector<Atom>& out) {
+    std::vector<std::string> object_names;
+    for (const auto& o : domain_.objects) object_names.push_back(o.name);
+    for (const auto& group : literal_groups(key, value, "'" + what + "'")) {
+      auto lit = parse_literal(group, "'" + what + "'");
+      if (!lit) continue;
+      const auto pid = resolve_head(*lit);
+      if (!pid) continue;
+      const Predicate& p = domain_.predicates[static_cast<std::size_t>(*pid)];
+      Atom atom;
+      atom.predicate = *pid;
+      atom.loc = lit->head_loc;
+      bool ok = true;
+      for (std::size_t i = 0; i < lit->args.size(); ++i) {
+        const std::string& arg = lit->args[i];
+        const SourceLoc& loc = lit->arg_locs[i];
+        auto oi = object_ids_.find(arg);
+        if (oi == object_ids_.end()) {
+          ok = false;
+          if (all_param_names_.count(arg))
+            error(loc, what + " literal '" + lit->text + "' is not ground: '" + arg +
+                           "' is a parameter name, not an object");
+          else if (type_ids_.count(arg))
+            error(loc, what + " literal '" + lit->text + "' is not ground: '" + arg +
+                           "' is a type, not an object");
+          else
+            error(loc, "unknown object '" + arg + "' in " + what +
+                           suggestion(closest_name(arg, object_names)));
+          continue;
+        }
+        const TypeId slot = p.params[i];
+        if (slot >= 0 && !member(oi->second, slot)) {
+          error(loc, "type mismatch: object '" + arg + "' is not a '" + type_name(slot) +
+                         "' (argument " + std::to_string(i + 1) + " of '" + p.name + "')");
+          ok = false;
+          continue;
+        }
+        atom.args.push_back(oi->second);
+      }
+      if (!ok) continue;
+      if (std::find(out.begin(), out.end(), atom) != out.end()) {
+        warning(atom.loc, "'" + lit->text + "' is listed twice in " + what);
+        continue;
+      }
+      out.push_back(std::move(atom));
+    }
+  }
+
+  // ----- numbers ----------------------------------------------------------------------------
+  static bool parse_number(const YAML::Node& v, double& out) {
+    if (!v.IsScalar()) return false;
+    const std::string& s = v.Scalar();
+    if (s.empty() || std::isspace(static_cast<unsigned char>(s[0]))) return false;
+    char* end = nullptr;
+    out = std::strtod(s.c_str(), &end);
+    return end == s.c_str() + s.size() && std::isfinite(out);
+  }
+
+  template <class Assign>
+  void parse_number_map(const YAML::Node& key, const YAML::Node& value, const std::string& section,
+                        const std::vector<std::string>& keys, bool probability, Assign assign) {
+    if (value.IsNull()) return;
+    if (!value.IsMap()) {
+      error(value_loc(key, value), "'" + section + "' must be a map of " + join(keys, ", ") +
+                                       ", not " + kind_name(value));
+      return;
+    }
+    std::unordered_set<std::string> seen;
+    for (auto it = value.begin(); it != value.end(); ++it) {
+      const YAML::Node k = it->first;
+      const YAML::Node v = it->second;
+      if (!k.IsScalar()) {
+        error(loc_of(k), "a key of '" + section + "' must be a plain name, not " + kind_name(k));
+        continue;
+      }
+      const std::string& name = k.Scalar();
+      if (std::find(keys.begin(), keys.end(), name) == keys.end()) {
+        const std::string best = closest_name(name, keys);
+        error(loc_of(k), "unknown key '" + name + "' in '" + section + "'" +
+                             (best.empty() ? " (expected " + join(keys, ", ") + ")"
+                                           : suggestion(best)));
+        continue;
+      }
+      if (!seen.insert(name).second) {
+        error(loc_of(k), "duplicate key '" + name + "' in '" + section + "'");
+        continue;
+      }
+      double x = 0;
+      const std::string shown = v.IsScalar() ? "'" + v.Scalar() + "'" : kind_name(v);
+      if (!parse_number(v, x)) {
+        error(value_loc(k, v), name + " must be a number, not " + shown);
+        continue;
+      }
+      if (probability && (x < 0.0 || x > 1.0)) {
+        error(loc_of(v), name + " is a probability and must lie in [0, 1], not " + shown);
+        continue;
+      }
+      if (!probability && x < 0.0) {
+        error(loc_of(v), name + " is a cost weight and must not be negative, not " + shown);
+        continue;
+      }
+      assign(name, x);
+    }
+  }
+
+  void parse_disturbances(const YAML::Node& key, const YAML::Node& value) {
+    Disturbances& d = domain_.disturbances;
+    parse_number_map(key, value, "disturbances", disturbance_keys(), true,
+                     [&d](const std::string& k, double x) {
+                       if (k == "drop_probability") d.drop_probability = x;
+                       else if (k == "knock_probability") d.knock_probability = x;
+                       else d.action_failure_probability = x;
+                     });
+  }
+
+  void parse_cost(const YAML::Node& key, const YAML::Node& value) {
+    CostWeights& c = domain_.cost;
+    parse_number_map(key, value, "cost", cost_keys(), false, [&c](const std::string& k, double x) {
+      if (k == "per_millimetre") c.per_millimetre = x;
+      else if (k == "per_node") c.per_node = x;
+      else if (k == "per_unmet_goal") c.per_unmet_goal = x;
+      else if (k == "failure") c.failure = x;
+      else if (k == "timeout") c.timeout = x;
+      else c.per_tick = x;
+    });
+  }
+
+  const std::string& text_;
+  std::string file_;
+  Domain domain_;
+  std::vector<Diagnostic> diags_;
+  SourceLoc root_loc_;
+  std::map<std::string, std::pair<YAML::Node, YAML::Node>> sections_;
+  std::unordered_map<std::string, TypeId> type_ids_;
+  std::unordered_map<std::string, ObjectId> object_ids_;
+  std::unordered_map<std::string, PredicateId> predicate_ids_;
+  std::unordered_set<std::string> action_names_;
+  std::unordered_set<std::string> all_param_names_;
+  std::vector<std::vector<Member>> members_;
+  std::vector<std::vector<char>> member_of_;  // [type][object]
+  std::vector<char> predicate_used_;
+  std::vector<SourceLoc> param_locs_;  // of the action being parsed
+};
+
+}  // namespace
+
+LoadResult load_domain_text(const std::string& text, const std::string& file) {
+  return Loader(text, file).run();
+}
+
+LoadResult load_domain_file(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) {
+    LoadResult r;
+    r.diagnostics.push_back(Diagnostic{Severity::Error, SourceLoc{path, 0, 0},
+                                       "cannot open domain file"});
+    return r;
+  }
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  if (in.bad()) {
+    LoadResult r;
+    r.diagnostics.push_back(Diagnostic{Severity::Error, SourceLoc{path, 0, 0},
+                                       "cannot read domain file"});
+    return r;
+  }
+  return load_domain_text(ss.str(), path);
+}
+
+}  // namespace btforge::model
