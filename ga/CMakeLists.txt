@@ -1,1 +1,15 @@
-# Genetic algorithm (issue 5)
+# Genetic algorithm over behavior trees (issue 5).
+add_library(btforge_ga
+  rng.cpp
+  config.cpp
+  genes.cpp
+  random_genome.cpp
+  mutation.cpp
+  crossover.cpp
+  selection.cpp
+  evaluation.cpp
+  checkpoint.cpp
+  evolve.cpp
+  output.cpp
+)
+target_link_libraries(btforge_ga PUBLIC btforge_sim btforge_model btforge_bt TBB::tbb nlohmann_json::nlohmann_json)

@@ -1,0 +1,280 @@
+#include "ga/config.hpp"
+
+#include <cmath>
+
+#include "bt/genome.hpp"
+
+namespace btforge::ga {
+
+const char* to_string(SelectionMethod m) { return m == SelectionMethod::Tournament ? "tournament" : "elitist"; }
+
+const char* to_string(Seeding s) {
+  switch (s) {
+    case Seeding::Planner: return "planner";
+    case Seeding::Random: return "random";
+    case Seeding::Mixed: return "mixed";
+  }
+  return "?";
+}
+
+bool parse_selection(const std::string& text, SelectionMethod& out) {
+  if (text == "tournament") { out = SelectionMethod::Tournament; return true; }
+  if (text == "elitist" || text == "elitism") { out = SelectionMethod::Elitist; return true; }
+  return false;
+}
+
+bool parse_seeding(const std::string& text, Seeding& out) {
+  if (text == "planner") { out = Seeding::Planner; return true; }
+  if (text == "random") { out = Seeding::Random; return true; }
+  if (text == "mixed") { out = Seeding::Mixed; return true; }
+  return false;
+}
+
+void GaConfig::set_population(int p) {
+  elites = std::max(1, static_cast<int>(std::lround(0.1 * p)));
+  if (elites > p) elites = p;
+  const int rest = p - elites;
+  crossovers = (rest / 2) & ~1;
+  mutations = rest - crossovers;
+}
+
+namespace {
+
+bool valid_control_token(const std::string& t) {
+  if (t == "s" || t == "f" || t == "sm" || t == "fm" || t == "p") return true;
+  if (t.size() < 2 || t.size() > 7 || t[0] != 'p' || t[1] == '0') return false;
+  for (std::size_t i = 1; i < t.size(); ++i)
+    if (t[i] < '0' || t[i] > '9') return false;
+  return true;
+}
+
+model::SourceLoc loc_of(const YAML::Node& node, const std::string& file) {
+  model::SourceLoc loc;
+  loc.file = file;
+  const YAML::Mark m = node.Mark();
+  if (m.line >= 0) {
+    loc.line = m.line + 1;
+    loc.column = m.column + 1;
+  }
+  return loc;
+}
+
+}  // namespace
+
+std::vector<std::string> validate(const GaConfig& c) {
+  std::vector<std::string> e;
+  if (c.elites < 0 || c.crossovers < 0 || c.mutations < 0) e.push_back("elites, crossovers and mutations must be >= 0");
+  if (c.population() < 2) e.push_back("population (elites + crossovers + mutations) must be at least 2");
+  if (c.generations < 1) e.push_back("generations must be at least 1");
+  if (c.start_length < 2) e.push_back("start_length must be at least 2 (a control node and a child)");
+  auto prob = [&](double p, const char* name) {
+    if (!(p >= 0.0 && p <= 1.0)) e.push_back(std::string(name) + " must be within 0..1");
+  };
+  prob(c.p_add, "p_add");
+  prob(c.p_delete, "p_delete");
+  prob(c.p_control, "p_control");
+  prob(c.p_up_node, "p_up_node");
+  if (c.p_add + c.p_delete > 1.0 + 1e-12) e.push_back("p_add + p_delete must not exceed 1");
+  if (c.control_nodes.empty()) e.push_back("control_nodes must list at least one control node");
+  for (const auto& t : c.control_nodes)
+    if (!valid_control_token(t)) e.push_back("control node '" + t + "' is not one of s f p pM sm fm");
+  if (c.attempts < 1) e.push_back("attempts must be at least 1");
+  if (c.episodes < 1) e.push_back("episodes must be at least 1");
+  if (c.max_episodes < 0) e.push_back("max_episodes must be >= 0");
+  if (c.max_episodes > 0 && c.max_episodes < c.episodes) e.push_back("max_episodes must be >= episodes");
+  if (c.max_ticks < 1) e.push_back("max_ticks must be at least 1");
+  if (c.threads < 0) e.push_back("threads must be >= 0");
+  return e;
+}
+
+ConfigParse read_ga_config(const YAML::Node& ga, const std::string& file, GaConfig base) {
+  ConfigParse out;
+  out.config = base;
+  if (!ga.IsDefined() || ga.IsNull()) return out;
+  auto error = [&](const YAML::Node& at, std::string message) {
+    out.diagnostics.push_back({model::Severity::Error, loc_of(at, file), std::move(message)});
+  };
+  if (!ga.IsMap()) {
+    error(ga, "'ga' must be a mapping of hyper-parameters");
+    return out;
+  }
+  GaConfig& c = out.config;
+  bool population_given = false;
+  YAML::Node population_node;
+  for (const auto& kv : ga) {
+    const std::string key = kv.first.as<std::string>();
+    const YAML::Node& v = kv.second;
+    auto as_int = [&](int& dst, long long lo) {
+      try {
+        const long long x = v.as<long long>();
+        if (x < lo || x > 1'000'000'000LL) {
+          error(v, "ga." + key + " must be an integer >= " + std::to_string(lo));
+          return;
+        }
+        dst = static_cast<int>(x);
+      } catch (const YAML::Exception&) {
+        error(v, "ga." + key + " must be an integer");
+      }
+    };
+    auto as_u64 = [&](std::uint64_t& dst, long long lo) {
+      try {
+        if (!v.IsScalar() || (!v.Scalar().empty() && v.Scalar()[0] == '-')) throw YAML::Exception(v.Mark(), "");
+        const auto x = v.as<unsigned long long>();
+        if (x < static_cast<unsigned long long>(lo)) {
+          error(v, "ga." + key + " must be >= " + std::to_string(lo));
+          return;
+        }
+        dst = x;
+      } catch (const YAML::Exception&) {
+        error(v, "ga." + key + " must be a non-negative integer");
+      }
+    };
+    auto as_prob = [&](double& dst) {
+      try {
+        const double x = v.as<double>();
+        if (!(x >= 0.0 && x <= 1.0)) {
+          error(v, "ga." + key + " must be a probability within 0..1");
+          return;
+        }
+        dst = x;
+      } catch (const YAML::Exception&) {
+        error(v, "ga." + key + " must be a number");
+      }
+    };
+    auto as_bool = [&](bool& dst) {
+      try {
+        dst = v.as<bool>();
+      } catch (const YAML::Exception&) {
+        error(v, "ga." + key + " must be true or false");
+      }
+    };
+    if (key == "population") {
+      population_given = true;
+      population_node = v;
+      int p = 0;
+      const auto before = out.diagnostics.size();
+      as_int(p, 2);
+      if (out.diagnostics.size() == before) c.set_population(p);
+    } else if (key == "elites") {
+      as_int(c.elites, 0);
+    } else if (key == "crossovers") {
+      as_int(c.crossovers, 0);
+    } else if (key == "mutations") {
+      as_int(c.mutations, 0);
+    } else if (key == "generations") {
+      as_int(c.generations, 1);
+    } else if (key == "start_length") {
+      as_int(c.start_length, 2);
+    } else if (key == "p_add") {
+      as_prob(c.p_add);
+    } else if (key == "p_delete") {
+      as_prob(c.p_delete);
+    } else if (key == "p_control") {
+      as_prob(c.p_control);
+    } else if (key == "p_up_node") {
+      as_prob(c.p_up_node);
+    } else if (key == "control_nodes") {
+      if (!v.IsSequence() || v.size() == 0) {
+        error(v, "ga.control_nodes must be a non-empty list such as [s, f]");
+        continue;
+      }
+      c.control_nodes.clear();
+      for (const auto& item : v) {
+        std::string t = item.IsScalar() ? item.Scalar() : std::string();
+        if (!t.empty() && t.back() == '(') t.pop_back();
+        if (!valid_control_token(t)) {
+          error(item, "ga.control_nodes: '" + (item.IsScalar() ? item.Scalar() : std::string("?")) +
+                          "' is not one of s f p pM sm fm");
+          continue;
+        }
+        c.control_nodes.push_back(t);
+      }
+    } else if (key == "selection") {
+      if (!v.IsScalar() || !parse_selection(v.Scalar(), c.selection)) error(v, "ga.selection must be tournament or elitist");
+    } else if (key == "from") {
+      if (!v.IsScalar() || !parse_seeding(v.Scalar(), c.from)) error(v, "ga.from must be planner, random or mixed");
+    } else if (key == "keep_baseline") {
+      as_bool(c.keep_baseline);
+    } else if (key == "allow_identical") {
+      as_bool(c.allow_identical);
+    } else if (key == "attempts") {
+      as_int(c.attempts, 1);
+    } else if (key == "episodes") {
+      as_int(c.episodes, 1);
+    } else if (key == "max_episodes") {
+      as_int(c.max_episodes, 0);
+    } else if (key == "max_ticks") {
+      as_u64(c.max_ticks, 1);
+    } else if (key == "threads") {
+      as_int(c.threads, 0);
+    } else if (key == "seed") {
+      as_u64(c.seed, 0);
+    } else {
+      error(kv.first, "unknown ga parameter '" + key +
+                          "' (known: population elites crossovers mutations generations start_length p_add "
+                          "p_delete p_control p_up_node control_nodes selection from keep_baseline "
+                          "allow_identical attempts episodes max_episodes max_ticks threads seed)");
+    }
+  }
+  (void)population_given;
+  if (out.ok()) {
+    for (const std::string& m : validate(c)) error(ga, "ga: " + m);
+  }
+  return out;
+}
+
+ConfigParse read_ga_config(const model::Domain& domain) { return read_ga_config(domain.ga, domain.file); }
+
+nlohmann::json to_json(const GaConfig& c) {
+  return nlohmann::json{
+      {"elites", c.elites},
+      {"crossovers", c.crossovers},
+      {"mutations", c.mutations},
+      {"generations", c.generations},
+      {"start_length", c.start_length},
+      {"p_add", c.p_add},
+      {"p_delete", c.p_delete},
+      {"p_control", c.p_control},
+      {"p_up_node", c.p_up_node},
+      {"control_nodes", c.control_nodes},
+      {"selection", to_string(c.selection)},
+      {"from", to_string(c.from)},
+      {"keep_baseline", c.keep_baseline},
+      {"allow_identical", c.allow_identical},
+      {"attempts", c.attempts},
+      {"episodes", c.episodes},
+      {"max_episodes", c.max_episodes},
+      {"max_ticks", c.max_ticks},
+      {"threads", c.threads},
+      {"seed", c.seed},
+  };
+}
+
+GaConfig config_from_json(const nlohmann::json& j) {
+  GaConfig c;
+  c.elites = j.at("elites").get<int>();
+  c.crossovers = j.at("crossovers").get<int>();
+  c.mutations = j.at("mutations").get<int>();
+  c.generations = j.at("generations").get<int>();
+  c.start_length = j.at("start_length").get<int>();
+  c.p_add = j.at("p_add").get<double>();
+  c.p_delete = j.at("p_delete").get<double>();
+  c.p_control = j.at("p_control").get<double>();
+  c.p_up_node = j.at("p_up_node").get<double>();
+  c.control_nodes = j.at("control_nodes").get<std::vector<std::string>>();
+  if (!parse_selection(j.at("selection").get<std::string>(), c.selection))
+    throw nlohmann::json::other_error::create(501, "bad selection", &j);
+  if (!parse_seeding(j.at("from").get<std::string>(), c.from))
+    throw nlohmann::json::other_error::create(501, "bad from", &j);
+  c.keep_baseline = j.at("keep_baseline").get<bool>();
+  c.allow_identical = j.at("allow_identical").get<bool>();
+  c.attempts = j.at("attempts").get<int>();
+  c.episodes = j.at("episodes").get<int>();
+  c.max_episodes = j.at("max_episodes").get<int>();
+  c.max_ticks = j.at("max_ticks").get<std::uint64_t>();
+  c.threads = j.at("threads").get<int>();
+  c.seed = j.at("seed").get<std::uint64_t>();
+  return c;
+}
+
+}  // namespace btforge::ga

@@ -1,0 +1,72 @@
+#pragma once
+// Every hyper-parameter of the GA, with the thesis's defaults, read from a domain's `ga:` section
+// (command-line flags override it in cli/). Population P = elites + crossovers + mutations.
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+#include <yaml-cpp/yaml.h>
+
+#include "model/diagnostic.hpp"
+#include "model/domain.hpp"
+
+namespace btforge::ga {
+
+enum class SelectionMethod { Tournament, Elitist };
+enum class Seeding { Planner, Random, Mixed };
+
+const char* to_string(SelectionMethod m);
+const char* to_string(Seeding s);
+bool parse_selection(const std::string& text, SelectionMethod& out);
+bool parse_seeding(const std::string& text, Seeding& out);
+
+struct GaConfig {
+  // Population P = elites + crossovers + mutations (16 = 2 + 6 + 8 as in the ICRA 2022 runs).
+  int elites = 2;
+  int crossovers = 6;
+  int mutations = 8;
+  int generations = 200;       // generation 0 (the initial population) counts as one
+  int start_length = 5;        // genes (nodes, up-nodes not counted) of a random initial genome
+  double p_add = 0.4;          // mutation adds a gene
+  double p_delete = 0.3;       // mutation deletes a gene; switch is the rest
+  double p_control = 0.5;      // a new gene is a control node rather than a leaf ("about 50-50")
+  double p_up_node = 0.1;      // an added or deleted gene is an up-node `)`
+  std::vector<std::string> control_nodes = {"s", "f"};  // tokens without '(': s f p pM sm fm
+  SelectionMethod selection = SelectionMethod::Tournament;
+  Seeding from = Seeding::Planner;
+  bool keep_baseline = false;  // the planner's tree stays in every generation
+  bool allow_identical = false;  // offspring may equal a member of the population
+  int attempts = 100;          // tries for an operator to produce a new, valid tree
+  int episodes = 1;            // K episodes per evaluation (disturbed worlds)
+  int max_episodes = 0;        // re-evaluations accumulate up to this many; 0 = 4 * K
+  std::uint64_t max_ticks = 1000;
+  int threads = 0;             // 0 = every hardware thread; never changes the result
+  std::uint64_t seed = 1;
+
+  int population() const { return elites + crossovers + mutations; }
+  int episode_cap() const { return max_episodes > 0 ? max_episodes : 4 * episodes; }
+  // Splits P the thesis's way: 10 % elites (at least 1), half of the rest (even) crossovers,
+  // the remainder mutations.
+  void set_population(int p);
+};
+
+struct ConfigParse {
+  GaConfig config;
+  std::vector<model::Diagnostic> diagnostics;  // errors name file:line:col
+  bool ok() const { return !model::has_errors(diagnostics); }
+};
+
+// Reads a `ga:` section over `base`. Unknown keys are errors (a typo must not silently become a
+// default). An undefined/null node returns `base` unchanged.
+ConfigParse read_ga_config(const YAML::Node& ga, const std::string& file, GaConfig base = {});
+// The domain's `ga:` section over the defaults.
+ConfigParse read_ga_config(const model::Domain& domain);
+// Range checks; messages without a location (for values that came from flags).
+std::vector<std::string> validate(const GaConfig& config);
+
+nlohmann::json to_json(const GaConfig& config);
+// Throws nlohmann::json::exception on a malformed object.
+GaConfig config_from_json(const nlohmann::json& j);
+
+}  // namespace btforge::ga

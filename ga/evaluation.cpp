@@ -1,0 +1,166 @@
+#include "ga/evaluation.hpp"
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <map>
+#include <mutex>
+
+#include <tbb/blocked_range.h>
+#include <tbb/enumerable_thread_specific.h>
+#include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
+
+#include "ga/rng.hpp"
+
+namespace btforge::ga {
+
+std::uint64_t genome_hash(std::string_view text) {
+  std::uint64_t h = 0xcbf29ce484222325ULL;
+  for (unsigned char c : text) {
+    h ^= c;
+    h *= 0x100000001b3ULL;
+  }
+  return h;
+}
+
+std::uint64_t episode_seed(std::uint64_t run_seed, std::uint64_t hash, std::uint64_t episode_index) {
+  return mix64(mix64(mix64(run_seed) ^ hash) + episode_index);
+}
+
+// ---- LocalEvaluator
+
+struct LocalEvaluator::Impl {
+  WorldFactory factory;
+  EpisodeSettings settings;
+  int threads;
+  std::mutex factory_mutex;
+  tbb::task_arena arena;
+  tbb::enumerable_thread_specific<std::unique_ptr<sim::EpisodeWorld>> worlds;
+
+  Impl(WorldFactory f, EpisodeSettings s, int t)
+      : factory(std::move(f)), settings(s), threads(t), arena(t > 0 ? t : tbb::task_arena::automatic) {}
+
+  sim::EpisodeWorld& world() {
+    auto& w = worlds.local();
+    if (!w) {
+      std::lock_guard<std::mutex> lock(factory_mutex);
+      w = factory();
+    }
+    return *w;
+  }
+};
+
+LocalEvaluator::LocalEvaluator(WorldFactory factory, EpisodeSettings settings, int threads)
+    : impl_(std::make_unique<Impl>(std::move(factory), settings, threads)) {}
+
+LocalEvaluator::~LocalEvaluator() = default;
+
+std::vector<std::vector<EpisodeSample>> LocalEvaluator::evaluate(const EvaluationBatch& batch,
+                                                                 const std::function<bool()>& cancel) {
+  // Flatten to (task, episode) jobs so a batch with few genomes and many episodes still spreads.
+  struct Job {
+    std::size_t task;
+    std::uint32_t k;
+  };
+  std::vector<Job> jobs;
+  std::vector<std::vector<EpisodeSample>> out(batch.tasks.size());
+  std::vector<std::uint64_t> hashes(batch.tasks.size());
+  for (std::size_t t = 0; t < batch.tasks.size(); ++t) {
+    out[t].resize(batch.tasks[t].episodes);
+    hashes[t] = genome_hash(batch.tasks[t].genome);
+    for (std::uint32_t k = 0; k < batch.tasks[t].episodes; ++k) jobs.push_back({t, k});
+  }
+  std::atomic<bool> cancelled{false};
+  auto run_job = [&](const Job& job) {
+    if (cancelled.load(std::memory_order_relaxed)) return;
+    if (cancel && cancel()) {
+      cancelled.store(true);
+      return;
+    }
+    const EvaluationTask& task = batch.tasks[job.task];
+    sim::EpisodeOptions options;
+    options.max_ticks = impl_->settings.max_ticks;
+    options.seed = episode_seed(batch.run_seed, hashes[job.task], task.first_episode + job.k);
+    const sim::EpisodeResult r = sim::run_episode(task.tree, impl_->world(), options, impl_->settings.weights);
+    out[job.task][job.k] = EpisodeSample{r.cost, r.outcome, r.ticks};
+  };
+  if (impl_->threads == 1) {
+    // No pool for one thread: the same jobs in order on the caller's thread.
+    for (const Job& job : jobs) run_job(job);
+  } else {
+    impl_->arena.execute([&] {
+      tbb::parallel_for(tbb::blocked_range<std::size_t>(0, jobs.size(), 1), [&](const tbb::blocked_range<std::size_t>& r) {
+        for (std::size_t j = r.begin(); j != r.end(); ++j) run_job(jobs[j]);
+      });
+    });
+  }
+  if (cancelled.load()) return {};
+  return out;
+}
+
+// ---- CostStats
+
+void CostStats::add(const EpisodeSample& s) {
+  ++episodes;
+  if (s.outcome == sim::Outcome::Success) ++successes;
+  sum += s.cost;
+  sum_squares += s.cost * s.cost;
+  min = std::min(min, s.cost);
+  max = std::max(max, s.cost);
+}
+
+double CostStats::stddev() const {
+  if (episodes < 2) return 0.0;
+  const double n = static_cast<double>(episodes);
+  const double m = sum / n;
+  return std::sqrt(std::max(0.0, (sum_squares - n * m * m) / (n - 1.0)));
+}
+
+bool CostStats::operator==(const CostStats& o) const {
+  return episodes == o.episodes && successes == o.successes && sum == o.sum && sum_squares == o.sum_squares &&
+         min == o.min && max == o.max;
+}
+
+nlohmann::json to_json(const CostStats& s) {
+  return nlohmann::json{{"episodes", s.episodes}, {"successes", s.successes}, {"sum", s.sum},
+                        {"sum_squares", s.sum_squares}, {"min", s.min}, {"max", s.max}};
+}
+
+CostStats cost_stats_from_json(const nlohmann::json& j) {
+  CostStats s;
+  s.episodes = j.at("episodes").get<std::uint64_t>();
+  s.successes = j.at("successes").get<std::uint64_t>();
+  s.sum = j.at("sum").get<double>();
+  s.sum_squares = j.at("sum_squares").get<double>();
+  s.min = j.at("min").get<double>();
+  s.max = j.at("max").get<double>();
+  return s;
+}
+
+// ---- EvaluationCache
+
+const CostStats* EvaluationCache::find(const std::string& genome) const {
+  auto it = entries_.find(genome);
+  return it == entries_.end() ? nullptr : &it->second;
+}
+
+nlohmann::json EvaluationCache::to_json() const {
+  std::map<std::string, const CostStats*> sorted;
+  for (const auto& [g, s] : entries_) sorted.emplace(g, &s);
+  nlohmann::json arr = nlohmann::json::array();
+  for (const auto& [g, s] : sorted) {
+    nlohmann::json e = ga::to_json(*s);
+    e["genome"] = g;
+    arr.push_back(std::move(e));
+  }
+  return arr;
+}
+
+EvaluationCache EvaluationCache::from_json(const nlohmann::json& j) {
+  EvaluationCache c;
+  for (const auto& e : j) c.entries_[e.at("genome").get<std::string>()] = cost_stats_from_json(e);
+  return c;
+}
+
+}  // namespace btforge::ga

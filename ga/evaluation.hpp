@@ -1,0 +1,116 @@
+#pragma once
+// Fitness evaluation behind an interface: the GA (and its cache) asks an Evaluator to run
+// episodes for a batch of genomes; the local one runs them on oneTBB threads, an MPI one (issue 8)
+// can send the same batch to other ranks. Each episode's seed derives from the run seed, the
+// canonical genome text and the episode index only, so results do not depend on which thread or
+// rank ran it.
+#include <cstdint>
+#include <functional>
+#include <limits>
+#include <memory>
+#include <string>
+#include <string_view>
+#include <unordered_map>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "bt/tree.hpp"
+#include "model/domain.hpp"
+#include "sim/episode.hpp"
+
+namespace btforge::ga {
+
+// Builds a fresh world; each worker thread calls it once for a world of its own. Calls are
+// serialised by the evaluator, so the factory need not be thread-safe.
+using WorldFactory = std::function<std::unique_ptr<sim::EpisodeWorld>()>;
+
+// FNV-1a 64 of the text: stable across platforms and builds (std::hash is not).
+std::uint64_t genome_hash(std::string_view canonical_text);
+std::uint64_t episode_seed(std::uint64_t run_seed, std::uint64_t genome_hash, std::uint64_t episode_index);
+
+struct EpisodeSample {
+  double cost = 0.0;
+  sim::Outcome outcome = sim::Outcome::Failure;
+  std::uint64_t ticks = 0;
+};
+
+// Episodes [first_episode, first_episode + episodes) of one genome.
+struct EvaluationTask {
+  std::string genome;  // canonical genome text (what a remote evaluator re-parses)
+  bt::Tree tree;
+  std::uint64_t first_episode = 0;
+  std::uint32_t episodes = 1;
+};
+
+struct EvaluationBatch {
+  std::uint64_t run_seed = 0;
+  std::vector<EvaluationTask> tasks;
+};
+
+struct EpisodeSettings {
+  model::CostWeights weights;
+  std::uint64_t max_ticks = 1000;
+};
+
+class Evaluator {
+ public:
+  virtual ~Evaluator() = default;
+  // One vector of samples per task, in task order, each in episode order. May return early with
+  // fewer results (an empty outer vector) when `cancel` says so; the GA then stops.
+  virtual std::vector<std::vector<EpisodeSample>> evaluate(const EvaluationBatch& batch,
+                                                           const std::function<bool()>& cancel) = 0;
+};
+
+// Runs the batch's episodes in parallel on at most `threads` oneTBB workers (0 = all), each with
+// its own world from the factory (kept for later batches).
+class LocalEvaluator : public Evaluator {
+ public:
+  LocalEvaluator(WorldFactory factory, EpisodeSettings settings, int threads);
+  ~LocalEvaluator() override;
+  std::vector<std::vector<EpisodeSample>> evaluate(const EvaluationBatch& batch,
+                                                   const std::function<bool()>& cancel) override;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+// Cost statistics of one genome over the episodes run so far. Samples are added in episode
+// order, so sums are the same floating-point values whatever the thread count.
+struct CostStats {
+  std::uint64_t episodes = 0;
+  std::uint64_t successes = 0;
+  double sum = 0.0;
+  double sum_squares = 0.0;
+  double min = std::numeric_limits<double>::infinity();
+  double max = -std::numeric_limits<double>::infinity();
+
+  void add(const EpisodeSample& sample);
+  double mean() const { return episodes ? sum / static_cast<double>(episodes) : std::numeric_limits<double>::infinity(); }
+  double stddev() const;
+  double success_rate() const { return episodes ? static_cast<double>(successes) / static_cast<double>(episodes) : 0.0; }
+  bool operator==(const CostStats& o) const;
+};
+
+nlohmann::json to_json(const CostStats& s);
+CostStats cost_stats_from_json(const nlohmann::json& j);
+
+// Canonical genome text -> cost statistics: no tree is evaluated twice in a deterministic world;
+// in a disturbed one re-evaluations add episodes up to a cap.
+class EvaluationCache {
+ public:
+  const CostStats* find(const std::string& genome) const;
+  CostStats& entry(const std::string& genome) { return entries_[genome]; }
+  std::size_t size() const { return entries_.size(); }
+  bool operator==(const EvaluationCache& o) const { return entries_ == o.entries_; }
+
+  // Entries sorted by genome text (a stable file for checkpoints).
+  nlohmann::json to_json() const;
+  static EvaluationCache from_json(const nlohmann::json& j);
+
+ private:
+  std::unordered_map<std::string, CostStats> entries_;
+};
+
+}  // namespace btforge::ga

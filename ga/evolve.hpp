@@ -1,0 +1,83 @@
+#pragma once
+// The generation loop (DESIGN.md "The GA"), shaped like the planner: a Problem (what to evolve
+// trees for), options (where to checkpoint, when to stop, whom to tell), and a Result. It never
+// prints; progress goes to a callback.
+#include <cstdint>
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "bt/tree.hpp"
+#include "bt/vocabulary.hpp"
+#include "ga/config.hpp"
+#include "ga/evaluation.hpp"
+#include "ga/state.hpp"
+#include "model/domain.hpp"
+#include "model/grounding.hpp"
+
+namespace btforge::ga {
+
+struct Problem {
+  const bt::Vocabulary* vocabulary = nullptr;  // leaves of the genomes (grounded.vocabulary)
+  WorldFactory make_world;                     // for the local evaluator
+  model::CostWeights weights;
+  // No disturbances: one episode per genome and never re-run (K and max_episodes are ignored).
+  bool deterministic = true;
+  // The planner's tree: the seed for --from planner|mixed and the baseline of --keep-baseline.
+  std::optional<bt::Tree> planner_tree;
+  // Optional: evaluate through this instead of a LocalEvaluator over make_world (e.g. MPI).
+  Evaluator* evaluator = nullptr;
+};
+
+// The symbolic world of a grounded domain with its disturbances (action failures), and whether
+// they make it non-deterministic. `grounded` must outlive the problem.
+Problem symbolic_problem(const model::Grounded& grounded, const model::Domain& domain);
+bool is_deterministic(const model::Disturbances& disturbances);
+
+struct RunOptions {
+  // When set: DIR/checkpoint.json after every generation, and at the end (also when interrupted)
+  // generations.csv, best.genome, best.xml and summary.json (ga/output.hpp).
+  std::string out_dir;
+  // Polled between generations and between episodes (e.g. ga::stop_requested).
+  std::function<bool()> stop;
+  // Called after every completed generation, generation 0 included.
+  std::function<void(const GenerationStats&)> progress;
+};
+
+enum class EvolveStatus { Finished, Interrupted, InvalidInput, IoError };
+const char* to_string(EvolveStatus status);
+
+struct EvolveResult {
+  EvolveStatus status = EvolveStatus::InvalidInput;
+  std::string message;  // the reason when not Finished
+  bt::Tree best;
+  std::string best_genome;
+  CostStats best_stats;
+  double best_cost = 0.0;
+  std::optional<double> planner_cost;  // when seeded
+  std::optional<std::string> planner_genome;
+  int generations = 0;  // completed, generation 0 included
+  RunCounters counters;
+  std::vector<GenerationStats> history;
+  GaConfig config;
+  bool deterministic = true;
+};
+
+// A fresh run.
+EvolveResult evolve(const Problem& problem, const GaConfig& config, const RunOptions& options = {});
+
+struct ResumeOverrides {
+  std::optional<int> threads;      // never changes the result
+  std::optional<int> generations;  // run longer (or stop earlier) than first asked
+};
+// Continues the run checkpointed in `dir` (its configuration, RNG, population and cache); output
+// goes to options.out_dir, or to `dir` when that is empty. A run resumed after any interruption
+// ends exactly as one that was never interrupted (wall time aside).
+EvolveResult resume(const Problem& problem, const std::string& dir, const RunOptions& options = {},
+                    const ResumeOverrides& overrides = {});
+
+// Hash of the vocabulary's leaf names (a checkpoint records it).
+std::uint64_t vocabulary_hash(const bt::Vocabulary& vocabulary);
+
+}  // namespace btforge::ga

@@ -1,0 +1,80 @@
+#include "ga/output.hpp"
+
+#include <filesystem>
+
+#include "bt/xml.hpp"
+#include "ga/checkpoint.hpp"
+
+namespace btforge::ga {
+namespace {
+
+// nlohmann writes the shortest round-trip representation of a double.
+std::string number(double x) { return nlohmann::json(x).dump(); }
+
+std::string in_dir(const std::string& dir, const char* name) { return (std::filesystem::path(dir) / name).string(); }
+
+}  // namespace
+
+std::string generations_csv(const std::vector<GenerationStats>& history) {
+  std::string out = "generation,best,median,mean,evaluations,cache_hits,episodes,wall_seconds\n";
+  for (const auto& g : history) {
+    out += std::to_string(g.generation) + "," + number(g.best) + "," + number(g.median) + "," + number(g.mean) + "," +
+           std::to_string(g.evaluations) + "," + std::to_string(g.cache_hits) + "," + std::to_string(g.episodes) +
+           "," + number(g.wall_seconds) + "\n";
+  }
+  return out;
+}
+
+nlohmann::json summary_json(const EvolveResult& r) {
+  nlohmann::json j{
+      {"status", to_string(r.status)},
+      {"best_cost", r.best_cost},
+      {"best_genome", r.best_genome},
+      {"best_nodes", r.best.size()},
+      {"best_episodes", r.best_stats.episodes},
+      {"best_success_rate", r.best_stats.success_rate()},
+      {"best_cost_stddev", r.best_stats.stddev()},
+      {"planner_cost", r.planner_cost ? nlohmann::json(*r.planner_cost) : nlohmann::json(nullptr)},
+      {"planner_genome", r.planner_genome ? nlohmann::json(*r.planner_genome) : nlohmann::json(nullptr)},
+      {"generations", r.generations},
+      {"evaluations", r.counters.evaluations},
+      {"cache_hits", r.counters.cache_hits},
+      {"episodes", r.counters.episodes},
+      {"wall_seconds", r.counters.wall_seconds},
+      {"deterministic", r.deterministic},
+      {"config", to_json(r.config)},
+  };
+  if (!r.message.empty()) j["message"] = r.message;
+  return j;
+}
+
+std::string write_generations_csv(const std::string& path, const std::vector<GenerationStats>& history) {
+  return write_file_atomically(path, generations_csv(history));
+}
+
+std::string write_best_genome(const std::string& path, const EvolveResult& result) {
+  return write_file_atomically(path, result.best_genome + "\n");
+}
+
+std::string write_best_xml(const std::string& path, const EvolveResult& result, const bt::Vocabulary& vocabulary) {
+  if (result.best.empty()) return "no best tree to write to " + path;
+  return write_file_atomically(path, bt::to_btcpp_xml(result.best, vocabulary));
+}
+
+std::string write_summary_json(const std::string& path, const EvolveResult& result) {
+  return write_file_atomically(path, summary_json(result).dump(2) + "\n");
+}
+
+std::string write_outputs(const std::string& dir, const EvolveResult& result, const bt::Vocabulary& vocabulary) {
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  if (ec) return "cannot create directory " + dir + ": " + ec.message();
+  if (std::string e = write_generations_csv(in_dir(dir, "generations.csv"), result.history); !e.empty()) return e;
+  if (!result.best.empty()) {
+    if (std::string e = write_best_genome(in_dir(dir, "best.genome"), result); !e.empty()) return e;
+    if (std::string e = write_best_xml(in_dir(dir, "best.xml"), result, vocabulary); !e.empty()) return e;
+  }
+  return write_summary_json(in_dir(dir, "summary.json"), result);
+}
+
+}  // namespace btforge::ga

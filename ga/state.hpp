@@ -1,0 +1,51 @@
+#pragma once
+// Everything a GA run is at the end of a generation: what a checkpoint holds, so that a resumed
+// run continues exactly as an uninterrupted one (RNG state, population, cache, counters).
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "ga/config.hpp"
+#include "ga/evaluation.hpp"
+#include "ga/rng.hpp"
+
+namespace btforge::ga {
+
+// One row of generations.csv. Counters and wall time are cumulative since the start of the run.
+struct GenerationStats {
+  int generation = 0;
+  double best = 0.0;
+  double median = 0.0;
+  double mean = 0.0;
+  std::uint64_t evaluations = 0;
+  std::uint64_t cache_hits = 0;
+  std::uint64_t episodes = 0;
+  double wall_seconds = 0.0;
+  std::string best_genome;  // best of this generation's population
+};
+
+struct RunCounters {
+  std::uint64_t evaluations = 0;  // genome evaluations run (a batch of 1..K episodes each)
+  std::uint64_t cache_hits = 0;   // offspring whose cost came from the cache without an episode
+  std::uint64_t episodes = 0;     // episodes run
+  double wall_seconds = 0.0;
+};
+
+struct RunState {
+  GaConfig config;
+  bool deterministic = true;
+  std::uint64_t vocabulary_hash = 0;  // the domain's leaves; a resume on another domain is refused
+  int generation = -1;                // last completed generation
+  Rng rng;
+  std::vector<std::string> population;  // canonical genome texts
+  EvaluationCache cache;
+  RunCounters counters;
+  std::vector<GenerationStats> history;
+  std::optional<std::string> baseline;  // the planner's tree, when seeded
+  std::string best;                     // best genome found so far
+
+  double cost_of(const std::string& genome) const;
+};
+
+}  // namespace btforge::ga
