@@ -159,23 +159,6 @@ GroundResult ground(const Domain& d, const GroundLimits& limits) {
   auto type_size = [&](TypeId t) {
     return static_cast<std::uint64_t>(d.types[static_cast<std::size_t>(t)].objects.size());
   };
-  std::uint64_t n_literals = 0;
-  std::size_t biggest_pred = 0;
-  std::uint64_t biggest_pred_count = 0;
-  for (std::size_t p = 0; p < d.predicates.size(); ++p) {
-    std::uint64_t c = 1;
-    for (TypeId t : d.predicates[p].params) c = mul_sat(c, type_size(t));
-    n_literals = add_sat(n_literals, c);
-    if (c > biggest_pred_count) {
-      biggest_pred_count = c;
-      biggest_pred = p;
-    }
-  }
-  if (n_literals > id_cap)
-    return fail(d.predicates[biggest_pred].loc,
-                "grounding would create " + count_text(n_literals) +
-                    " ground literals, more than the limit " + std::to_string(id_cap) +
-                    " (--max-ground)");
   std::uint64_t n_actions = 0;
   std::size_t biggest_action = 0;
   std::uint64_t biggest_action_count = 0;
@@ -194,6 +177,23 @@ GroundResult ground(const Domain& d, const GroundLimits& limits) {
                     " ground actions, more than the limit " + std::to_string(id_cap) +
                     " (--max-ground)");
 
+  std::uint64_t n_literals = 0;
+  std::size_t biggest_pred = 0;
+  std::uint64_t biggest_pred_count = 0;
+  for (std::size_t p = 0; p < d.predicates.size(); ++p) {
+    std::uint64_t c = 1;
+    for (TypeId t : d.predicates[p].params) c = mul_sat(c, type_size(t));
+    n_literals = add_sat(n_literals, c);
+    if (c > biggest_pred_count) {
+      biggest_pred_count = c;
+      biggest_pred = p;
+    }
+  }
+  if (n_literals > id_cap)
+    return fail(d.predicates[biggest_pred].loc,
+                "grounding would create " + count_text(n_literals) +
+                    " ground literals, more than the limit " + std::to_string(id_cap) +
+                    " (--max-ground)");
   Grounded g;
   g.domain = &d;
   const std::size_t n_obj = d.objects.size();

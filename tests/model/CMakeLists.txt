@@ -1,0 +1,12 @@
+add_executable(btforge_model_tests
+  loader_test.cpp
+  bad_corpus_test.cpp
+  grounding_test.cpp
+  domains_test.cpp
+  property_test.cpp
+)
+target_link_libraries(btforge_model_tests PRIVATE btforge_model btforge_bt GTest::gtest_main)
+target_compile_definitions(btforge_model_tests PRIVATE
+  BTFORGE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  BTFORGE_MODEL_BAD_DIR="${CMAKE_CURRENT_SOURCE_DIR}/bad")
+gtest_discover_tests(btforge_model_tests DISCOVERY_TIMEOUT 60)

@@ -1,0 +1,289 @@
+// Grounding: counts, ids, distinct-object bindings, achievers and deleters, the vocabulary, the
+// --max-ground bound and the never-applicable warnings.
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <cstdio>
+#include <string>
+
+#include "model/grounding.hpp"
+#include "tests/model/test_util.hpp"
+
+namespace btforge::model {
+namespace {
+
+Domain load_ok(const std::string& text) {
+  LoadResult r = load_domain_text(text, "d.yaml");
+  EXPECT_TRUE(r.domain.has_value()) << (r.diagnostics.empty() ? "" : r.diagnostics.front().str());
+  return r.domain ? std::move(*r.domain) : Domain{};
+}
+
+class BaseGrounding : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    domain = load_ok(testing::base_text());
+    GroundResult r = ground(domain);
+    ASSERT_TRUE(r.grounded.has_value());
+    EXPECT_TRUE(r.diagnostics.empty()) << r.diagnostics.front().str();
+    g = std::move(*r.grounded);
+  }
+  LiteralId lit(const std::string& name) const {
+    for (std::size_t i = 0; i < g.literal_names.size(); ++i)
+      if (g.literal_names[i] == name) return static_cast<LiteralId>(i);
+    return -1;
+  }
+  ActionId act(const std::string& name) const {
+    for (std::size_t i = 0; i < g.actions.size(); ++i)
+      if (g.actions[i].name == name) return static_cast<ActionId>(i);
+    return -1;
+  }
+  Domain domain;
+  Grounded g;
+};
+
+TEST_F(BaseGrounding, Counts) {
+  // on: block x support = 2 x 3, clear: 3, holding: 2, hand_empty: 1.
+  EXPECT_EQ(g.literal_count(), 12u);
+  // pick and place bind x (2 blocks) and s (3 supports) to distinct objects: 2 * 3 - 2 each.
+  EXPECT_EQ(g.action_count(), 8u);
+  EXPECT_EQ(g.domain, &domain);
+}
+
+TEST_F(BaseGrounding, LiteralIdsAreDenseInPredicateThenArgumentOrder) {
+  const std::vector<std::string> expected = {
+      "on(a,a)",  "on(a,b)",  "on(a,table)", "on(b,a)",    "on(b,b)",   "on(b,table)",
+      "clear(a)", "clear(b)", "clear(table)", "holding(a)", "holding(b)", "hand_empty"};
+  EXPECT_EQ(g.literal_names, expected);
+  for (std::size_t i = 0; i < g.literals.size(); ++i) {
+    EXPECT_EQ(domain.atom_name(g.literals[i]), g.literal_names[i]);
+    EXPECT_EQ(g.find_literal(g.literals[i]), static_cast<LiteralId>(i));
+  }
+}
+
+TEST_F(BaseGrounding, FindLiteralRejectsWhatWasNotGrounded) {
+  const PredicateId on = *domain.find_predicate("on");
+  const ObjectId a = *domain.find_object("a"), table = *domain.find_object("table");
+  EXPECT_EQ(g.find_literal(Atom{on, {a, table}, {}}), lit("on(a,table)"));
+  EXPECT_EQ(g.find_literal(Atom{on, {table, a}, {}}), -1);  // table is no block
+  EXPECT_EQ(g.find_literal(Atom{on, {a}, {}}), -1);         // arity
+  EXPECT_EQ(g.find_literal(Atom{99, {}, {}}), -1);
+  EXPECT_EQ(g.find_literal(Atom{on, {a, 42}, {}}), -1);
+}
+
+TEST_F(BaseGrounding, ActionsBindDistinctObjectsInParameterOrder) {
+  std::vector<std::string> names;
+  for (const auto& a : g.actions) names.push_back(a.name);
+  EXPECT_EQ(names, (std::vector<std::string>{"pick(a,b)", "pick(a,table)", "pick(b,a)", "pick(b,table)",
+                                             "place(a,b)", "place(a,table)", "place(b,a)",
+                                             "place(b,table)"}));
+  for (const auto& a : g.actions) {
+    ASSERT_EQ(a.args.size(), 2u);
+    EXPECT_NE(a.args[0], a.args[1]) << a.name;
+    EXPECT_EQ(a.duration_ticks, 1);
+  }
+  EXPECT_EQ(g.actions[static_cast<std::size_t>(act("place(b,a)"))].template_index, 1);
+}
+
+TEST_F(BaseGrounding, PreAddDelAreLiteralIds) {
+  const GroundAction& pick = g.actions[static_cast<std::size_t>(act("pick(a,b)"))];
+  EXPECT_EQ(pick.pre, (std::vector<LiteralId>{lit("hand_empty"), lit("clear(a)"), lit("on(a,b)")}));
+  EXPECT_EQ(pick.add, (std::vector<LiteralId>{lit("holding(a)"), lit("clear(b)")}));
+  EXPECT_EQ(pick.del, (std::vector<LiteralId>{lit("hand_empty"), lit("on(a,b)")}));
+  const GroundAction& place = g.actions[static_cast<std::size_t>(act("place(b,table)"))];
+  EXPECT_EQ(place.add, (std::vector<LiteralId>{lit("on(b,table)"), lit("hand_empty")}));
+}
+
+TEST_F(BaseGrounding, AchieversAndDeleters) {
+  ASSERT_EQ(g.achievers.size(), g.literal_count());
+  ASSERT_EQ(g.deleters.size(), g.literal_count());
+  EXPECT_EQ(g.achievers[static_cast<std::size_t>(lit("on(a,b)"))], (std::vector<ActionId>{act("place(a,b)")}));
+  EXPECT_EQ(g.deleters[static_cast<std::size_t>(lit("on(a,b)"))], (std::vector<ActionId>{act("pick(a,b)")}));
+  // clear(table) is added by picking either block off the table, deleted by placing on it.
+  EXPECT_EQ(g.achievers[static_cast<std::size_t>(lit("clear(table)"))],
+            (std::vector<ActionId>{act("pick(a,table)"), act("pick(b,table)")}));
+  EXPECT_EQ(g.deleters[static_cast<std::size_t>(lit("clear(table)"))],
+            (std::vector<ActionId>{act("place(a,table)"), act("place(b,table)")}));
+  EXPECT_TRUE(g.achievers[static_cast<std::size_t>(lit("on(a,a)"))].empty());
+  EXPECT_EQ(g.achievers[static_cast<std::size_t>(lit("hand_empty"))].size(), 4u);
+}
+
+TEST_F(BaseGrounding, InitAndGoal) {
+  EXPECT_EQ(g.init, (std::vector<LiteralId>{lit("hand_empty"), lit("on(a,table)"), lit("on(b,a)"),
+                                            lit("clear(b)"), lit("clear(table)")}));
+  EXPECT_EQ(g.goal, (std::vector<LiteralId>{lit("on(a,b)")}));
+}
+
+TEST_F(BaseGrounding, VocabularyMatchesIds) {
+  ASSERT_EQ(g.vocabulary.conditions().size(), g.literal_count());
+  ASSERT_EQ(g.vocabulary.actions().size(), g.action_count());
+  for (std::size_t i = 0; i < g.literal_count(); ++i) EXPECT_EQ(g.vocabulary.conditions()[i].name, g.literal_names[i]);
+  for (std::size_t i = 0; i < g.action_count(); ++i) EXPECT_EQ(g.vocabulary.actions()[i].name, g.actions[i].name);
+  const auto on_ab = g.vocabulary.find("on(a, b)");
+  ASSERT_TRUE(on_ab.has_value());
+  EXPECT_EQ(on_ab->kind, bt::NodeKind::Condition);
+  EXPECT_EQ(on_ab->leaf, lit("on(a,b)"));
+  const auto place = g.vocabulary.find("place(b,table)");
+  ASSERT_TRUE(place.has_value());
+  EXPECT_EQ(place->kind, bt::NodeKind::Action);
+  EXPECT_EQ(place->leaf, act("place(b,table)"));
+  const bt::LeafInfo& on_info = g.vocabulary.conditions()[static_cast<std::size_t>(lit("on(a,table)"))];
+  EXPECT_EQ(on_info.head, "on");
+  EXPECT_EQ(on_info.args, (std::vector<std::string>{"a", "table"}));
+  EXPECT_EQ(on_info.port_names, (std::vector<std::string>{"block", "support"}));
+  const bt::LeafInfo& pick_info = g.vocabulary.actions()[static_cast<std::size_t>(act("pick(b,a)"))];
+  EXPECT_EQ(pick_info.head, "pick");
+  EXPECT_EQ(pick_info.args, (std::vector<std::string>{"b", "a"}));
+  EXPECT_EQ(pick_info.port_names, (std::vector<std::string>{"x", "s"}));
+  EXPECT_TRUE(g.vocabulary.conditions()[static_cast<std::size_t>(lit("hand_empty"))].port_names.empty());
+}
+
+TEST(Grounding, RepeatedSlotTypesGetNumberedPorts) {
+  const Domain d = load_ok(testing::with_line(10, "  hand_empty: []\n  above: [block, block]"));
+  const GroundResult r = ground(d);
+  ASSERT_TRUE(r.grounded);
+  const auto above = r.grounded->vocabulary.find("above(b,a)");
+  ASSERT_TRUE(above.has_value());
+  const auto& info = r.grounded->vocabulary.conditions()[static_cast<std::size_t>(above->leaf)];
+  EXPECT_EQ(info.args, (std::vector<std::string>{"b", "a"}));
+  EXPECT_EQ(info.port_names, (std::vector<std::string>{"arg1", "arg2"}));
+}
+
+TEST(Grounding, LimitIsCheckedBeforeAllocating) {
+  const Domain d = load_ok(testing::base_text());
+  GroundLimits limits;
+  limits.max_ground_actions = 11;  // pick and place: 2 x 3 bindings each before distinctness
+  const GroundResult r = ground(d, limits);
+  EXPECT_FALSE(r.grounded);
+  ASSERT_EQ(r.diagnostics.size(), 1u);
+  EXPECT_EQ(r.diagnostics[0].severity, Severity::Error);
+  EXPECT_EQ(r.diagnostics[0].message,
+            "grounding would create 12 ground actions, more than the limit 11 (--max-ground)");
+  EXPECT_EQ(r.diagnostics[0].loc.line, 12);
+  limits.max_ground_actions = 12;
+  EXPECT_TRUE(ground(d, limits).grounded);
+}
+
+TEST(Grounding, HugeDomainFailsFastWithoutOverflow) {
+  // 12 parameters over 1000 objects: 10^36 bindings, far past 64 bits.
+  std::string objs;
+  for (int i = 0; i < 1000; ++i) objs += (i ? ", o" : "o") + std::to_string(i);
+  std::string params, pre;
+  for (int i = 0; i < 12; ++i) {
+    params += (i ? ", v" : "v") + std::to_string(i) + ": thing";
+    pre += (i ? ", q(v" : "q(v") + std::to_string(i) + ")";
+  }
+  const std::string text = "domain: huge\ntypes:\n  thing: [" + objs + "]\npredicates:\n  q: [thing]\n"
+                           "actions:\n  a:\n    params: {" + params + "}\n    pre: [" + pre + "]\n"
+                           "    add: [q(v0)]\ninit: [q(o1)]\ngoal: [q(o2)]\n";
+  const Domain d = load_ok(text);
+  const auto t0 = std::chrono::steady_clock::now();
+  const GroundResult r = ground(d);
+  const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  EXPECT_FALSE(r.grounded);
+  ASSERT_EQ(r.diagnostics.size(), 1u);
+  EXPECT_NE(r.diagnostics[0].message.find("ground actions, more than the limit 10000000 (--max-ground)"),
+            std::string::npos)
+      << r.diagnostics[0].message;
+  EXPECT_LT(ms, 100.0);
+}
+
+TEST(Grounding, LiteralCountIsBoundedToo) {
+  std::string objs;
+  for (int i = 0; i < 400; ++i) objs += (i ? ", o" : "o") + std::to_string(i);
+  const std::string text = "domain: wide\ntypes:\n  t: [" + objs + "]\npredicates:\n  r: [t, t, t]\n"
+                           "actions:\n  a:\n    params: {x: t}\n    pre: [r(x, x, x)]\n    add: []\n"
+                           "init: []\ngoal: [r(o1, o2, o3)]\n";
+  const Domain d = load_ok(text);
+  const GroundResult r = ground(d);  // 400^3 = 64 million literals
+  EXPECT_FALSE(r.grounded);
+  ASSERT_EQ(r.diagnostics.size(), 1u);
+  EXPECT_EQ(r.diagnostics[0].message,
+            "grounding would create 64000000 ground literals, more than the limit 10000000 (--max-ground)");
+}
+
+TEST(Grounding, WarnsAboutActionsThatCanNeverApply) {
+  auto lines = testing::base_lines();
+  lines[9] = "  hand_empty: []\n  broken: [block]";
+  lines[20] += "\n  fix:\n    params: {x: block}\n    pre: [broken(x)]\n    add: [clear(x)]";
+  const Domain d = load_ok(testing::join_lines(lines));
+  const GroundResult r = ground(d);
+  ASSERT_TRUE(r.grounded);
+  ASSERT_EQ(r.diagnostics.size(), 1u);
+  EXPECT_EQ(r.diagnostics[0].severity, Severity::Warning);
+  EXPECT_EQ(r.diagnostics[0].loc.line, 23);
+  EXPECT_EQ(r.diagnostics[0].loc.column, 3);
+  EXPECT_EQ(r.diagnostics[0].message,
+            "action 'fix' can never apply: no grounding's preconditions are reachable from init");
+}
+
+TEST(Grounding, ReachabilityFollowsChainsOfActions) {
+  // place is only reachable after pick: no warning for either.
+  const GroundResult r = ground(load_ok(testing::base_text()));
+  ASSERT_TRUE(r.grounded);
+  EXPECT_TRUE(r.diagnostics.empty());
+}
+
+TEST(Grounding, WarnsAboutActionsWithoutGroundings) {
+  const std::string text = testing::with_line(16, "    del: [hand_empty, on(x, s)]\n"
+                                                  "  swap:\n    params: {p1x: place, p2x: place}\n"
+                                                  "    pre: [clear(p1x), clear(p2x)]\n    add: [hand_empty]");
+  const GroundResult r = ground(load_ok(text));
+  ASSERT_TRUE(r.grounded);
+  ASSERT_EQ(r.diagnostics.size(), 1u);
+  EXPECT_EQ(r.diagnostics[0].loc.line, 17);
+  EXPECT_NE(r.diagnostics[0].message.find("action 'swap' has no grounding"), std::string::npos);
+}
+
+TEST(Grounding, HandBuiltInconsistentDomainIsAnErrorNotACrash) {
+  Domain d = load_ok(testing::base_text());
+  d.actions[0].pre[0].predicate = 77;
+  const GroundResult r = ground(d);
+  EXPECT_FALSE(r.grounded);
+  ASSERT_EQ(r.diagnostics.size(), 1u);
+  EXPECT_NE(r.diagnostics[0].message.find("inconsistent domain"), std::string::npos);
+}
+
+std::string blocksworld(int blocks) {
+  std::string objs, init = "hand_empty";
+  for (int i = 0; i < blocks; ++i) {
+    const std::string b = "b" + std::to_string(i);
+    objs += (i ? ", " : "") + b;
+    init += ", ontable(" + b + "), clear(" + b + ")";
+  }
+  return "domain: bw\ntypes:\n  block: [" + objs + "]\n"
+         "predicates: {on: [block, block], ontable: [block], clear: [block], holding: [block], hand_empty: []}\n"
+         "actions:\n"
+         "  pickup: {params: {x: block}, pre: [hand_empty, clear(x), ontable(x)], add: [holding(x)],"
+         " del: [hand_empty, clear(x), ontable(x)]}\n"
+         "  putdown: {params: {x: block}, pre: [holding(x)], add: [ontable(x), clear(x), hand_empty],"
+         " del: [holding(x)]}\n"
+         "  stack: {params: {x: block, y: block}, pre: [holding(x), clear(y)],"
+         " add: [on(x, y), clear(x), hand_empty], del: [holding(x), clear(y)]}\n"
+         "  unstack: {params: {x: block, y: block}, pre: [hand_empty, clear(x), on(x, y)],"
+         " add: [holding(x), clear(y)], del: [hand_empty, clear(x), on(x, y)]}\n"
+         "init: [" + init + "]\ngoal: [on(b0, b1)]\n";
+}
+
+TEST(Grounding, FiftyBlockBlocksworldIsFast) {
+  const Domain d = load_ok(blocksworld(50));
+  double best_ms = 1e9;
+  for (int run = 0; run < 5; ++run) {
+    const auto t0 = std::chrono::steady_clock::now();
+    const GroundResult r = ground(d);
+    best_ms = std::min(best_ms, std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+    ASSERT_TRUE(r.grounded);
+    EXPECT_EQ(r.grounded->literal_count(), 2500u + 3u * 50u + 1u);
+    EXPECT_EQ(r.grounded->action_count(), 50u + 50u + 2u * 50u * 49u);
+    EXPECT_TRUE(r.diagnostics.empty());
+  }
+  RecordProperty("ground_ms", std::to_string(best_ms));
+  std::printf("[ timing   ] grounding 50-block Blocksworld: best of 5 = %.3f ms\n", best_ms);
+#if defined(__SANITIZE_ADDRESS__)
+  GTEST_SKIP() << "timing not checked under sanitizers (best " << best_ms << " ms)";
+#else
+  EXPECT_LT(best_ms, 10.0);
+#endif
+}
+
+}  // namespace
+}  // namespace btforge::model

@@ -1,0 +1,55 @@
+#pragma once
+// A minimal STRIPS world over a Grounded domain, for checking the shipped solution trees
+// without depending on sim/: an action checks its preconditions when it starts, runs for its
+// duration in ticks, then applies del and add effects.
+#include <map>
+#include <vector>
+
+#include "bt/world.hpp"
+#include "model/grounding.hpp"
+
+namespace btforge::model::testing {
+
+class StripsWorld : public bt::World {
+ public:
+  explicit StripsWorld(const Grounded& g) : g_(g), state_(g.literal_count(), 0) {
+    for (LiteralId l : g.init) state_[static_cast<std::size_t>(l)] = 1;
+  }
+  bool evaluate(bt::LeafId c) override { return state_[static_cast<std::size_t>(c)] != 0; }
+  bt::Status start(bt::LeafId a) override {
+    for (LiteralId l : g_.actions[static_cast<std::size_t>(a)].pre)
+      if (!state_[static_cast<std::size_t>(l)]) return bt::Status::Failure;
+    running_[a] = g_.actions[static_cast<std::size_t>(a)].duration_ticks;
+    return bt::Status::Running;
+  }
+  bt::Status resume(bt::LeafId a) override {
+    auto it = running_.find(a);
+    if (it == running_.end()) return bt::Status::Failure;
+    if (it->second > 0) return bt::Status::Running;
+    running_.erase(it);
+    return bt::Status::Success;
+  }
+  void halt(bt::LeafId a) override { running_.erase(a); }
+  void advance() override {
+    for (auto& [a, left] : running_) {
+      if (left <= 0 || --left > 0) continue;
+      const GroundAction& ga = g_.actions[static_cast<std::size_t>(a)];
+      for (LiteralId l : ga.del) state_[static_cast<std::size_t>(l)] = 0;
+      for (LiteralId l : ga.add) state_[static_cast<std::size_t>(l)] = 1;
+      ++completed;
+    }
+  }
+  bool goal_reached() const {
+    for (LiteralId l : g_.goal)
+      if (!state_[static_cast<std::size_t>(l)]) return false;
+    return true;
+  }
+  int completed = 0;
+
+ private:
+  const Grounded& g_;
+  std::vector<char> state_;
+  std::map<bt::LeafId, int> running_;
+};
+
+}  // namespace btforge::model::testing
