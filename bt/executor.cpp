@@ -11,10 +11,12 @@ void Executor::reset() {
   status_.assign(n, Status::Idle);
   previous_.assign(n, Status::Idle);
   memory_.assign(n, 0);
+  halted_tick_.assign(n, 0);
   visits_ = 0;
 }
 
 Status Executor::tick(World& world) {
+  ++tick_number_;
   status_.swap(previous_);
   std::fill(status_.begin(), status_.end(), Status::Idle);
   const Status root = tree_->empty() ? Status::Failure : tick_node(0, world);
@@ -24,7 +26,8 @@ Status Executor::tick(World& world) {
   const auto& nodes = tree_->nodes();
   for (std::size_t j = 0; j < n; ++j) {
     if (previous_[j] != Status::Running || status_[j] != Status::Idle) continue;
-    if (nodes[j].kind == NodeKind::Action) world.halt(nodes[j].leaf);
+    // A Parallel that finished this tick has already halted its running children.
+    if (nodes[j].kind == NodeKind::Action && halted_tick_[j] != tick_number_) world.halt(nodes[j].leaf);
     memory_[j] = 0;
   }
   if (on_status_change)
@@ -51,8 +54,9 @@ void Executor::halt_subtree(std::int32_t i, World& world) {
     if (status_[j] == Status::Running) {
       if (nodes[j].kind == NodeKind::Action) world.halt(nodes[j].leaf);
       status_[j] = Status::Idle;
-      // Keeps the end-of-tick sweep from halting it a second time.
-      previous_[j] = Status::Idle;
+      // Keeps the end-of-tick sweep from halting it a second time. previous_ stays as it was,
+      // so on_status_change still reports Running -> Idle for a node that was running.
+      halted_tick_[j] = tick_number_;
     }
     memory_[j] = 0;
   }
