@@ -1,0 +1,3 @@
+# the file is a list, not a map of sections
+- domain
+- types
