@@ -8,4 +8,4 @@ add_executable(btforge_bt_tests
 target_link_libraries(btforge_bt_tests PRIVATE btforge_bt GTest::gtest_main tinyxml2::tinyxml2)
 # Tests read files under tests/data.
 target_compile_definitions(btforge_bt_tests PRIVATE BTFORGE_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../..")
-gtest_discover_tests(btforge_bt_tests DISCOVERY_TIMEOUT 60)
+gtest_discover_tests(btforge_bt_tests TEST_PREFIX "bt." DISCOVERY_TIMEOUT 60)
