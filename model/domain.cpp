@@ -329,6 +329,11 @@ class Loader {
     for (const auto& req : required_sections())
       if (!sections_.count(req)) error(root_loc_, "missing required section '" + req + "'");
 
+    // Without a usable types or predicates section every name that refers to them would be
+    // "unknown": report the section once and keep quiet about the cascade.
+    types_usable_ = section("types") && (section("types")->second.IsMap() || section("types")->second.IsNull());
+    predicates_usable_ = section("predicates") &&
+                         (section("predicates")->second.IsMap() || section("predicates")->second.IsNull());
     if (auto s = section("domain")) parse_name(s->first, s->second);
     if (auto s = section("types")) parse_types(s->first, s->second);
     build_membership();
@@ -524,6 +529,7 @@ class Loader {
       error(loc_of(node), "'" + name + "' is an object, not a type");
       return -1;
     }
+    if (!types_usable_) return -1;
     std::vector<std::string> names;
     for (const auto& t : domain_.types) names.push_back(t.name);
     error(loc_of(node), "unknown type '" + name + "'" + suggestion(closest_name(name, names)));
@@ -753,6 +759,7 @@ class Loader {
   std::optional<PredicateId> resolve_head(const ParsedLiteral& lit) {
     auto it = predicate_ids_.find(lit.head);
     if (it == predicate_ids_.end()) {
+      if (!predicates_usable_) return std::nullopt;
       if (action_names_.count(lit.head)) {
         error(lit.head_loc, "'" + lit.head + "' is an action, not a predicate");
       } else {
@@ -989,6 +996,7 @@ class Loader {
         continue;
       }
       ok = false;
+      if (!types_usable_) continue;
       if (type_ids_.count(arg)) {
         error(loc, "'" + arg + "' is a type; declare a parameter of that type in params of " +
                        "action '" + action + "'");
@@ -1024,6 +1032,7 @@ class Loader {
         auto oi = object_ids_.find(arg);
         if (oi == object_ids_.end()) {
           ok = false;
+          if (!types_usable_) continue;
           if (all_param_names_.count(arg))
             error(loc, what + " literal '" + lit->text + "' is not ground: '" + arg +
                            "' is a parameter name, not an object");
@@ -1137,6 +1146,8 @@ class Loader {
   Domain domain_;
   std::vector<Diagnostic> diags_;
   SourceLoc root_loc_;
+  bool types_usable_ = true;
+  bool predicates_usable_ = true;
   std::map<std::string, std::pair<YAML::Node, YAML::Node>> sections_;
   std::unordered_map<std::string, TypeId> type_ids_;
   std::unordered_map<std::string, ObjectId> object_ids_;

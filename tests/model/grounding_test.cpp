@@ -278,8 +278,8 @@ TEST(Grounding, FiftyBlockBlocksworldIsFast) {
   }
   RecordProperty("ground_ms", std::to_string(best_ms));
   std::printf("[ timing   ] grounding 50-block Blocksworld: best of 5 = %.3f ms\n", best_ms);
-#if defined(__SANITIZE_ADDRESS__)
-  GTEST_SKIP() << "timing not checked under sanitizers (best " << best_ms << " ms)";
+#if defined(__SANITIZE_ADDRESS__) || !defined(__OPTIMIZE__)
+  GTEST_SKIP() << "timing not checked in unoptimised or sanitizer builds (best " << best_ms << " ms)";
 #else
   EXPECT_LT(best_ms, 10.0);
 #endif

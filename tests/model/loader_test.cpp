@@ -460,3 +460,29 @@ TEST(Loader, BlockStyleLiteralsAndQuotedLiterals) {
 
 }  // namespace
 }  // namespace btforge::model
+
+namespace btforge::model {
+namespace {
+
+TEST(Loader, MissingPredicatesSectionDoesNotCascade) {
+  auto lines = testing::base_lines();
+  for (std::size_t i = 5; i < 10; ++i) lines[i] = "# no predicates";
+  const LoadResult r = load_domain_text(testing::join_lines(lines), "d.yaml");
+  ASSERT_FALSE(r.domain);
+  ASSERT_EQ(r.diagnostics.size(), 1u) << r.diagnostics.back().str();
+  EXPECT_EQ(r.diagnostics[0].message, "missing required section 'predicates'");
+}
+
+TEST(Loader, BrokenTypesSectionDoesNotCascade) {
+  auto lines = testing::base_lines();
+  lines[1] = "types: block";
+  for (std::size_t i = 2; i < 5; ++i) lines[i] = "# no types";
+  const LoadResult r = load_domain_text(testing::join_lines(lines), "d.yaml");
+  ASSERT_FALSE(r.domain);
+  ASSERT_EQ(r.diagnostics.size(), 1u) << r.diagnostics.back().str();
+  EXPECT_EQ(r.diagnostics[0].loc.line, 2);
+  EXPECT_EQ(r.diagnostics[0].loc.column, 8);
+}
+
+}  // namespace
+}  // namespace btforge::model
