@@ -1,0 +1,222 @@
+// Checkpoint and resume identity: an interrupted run, resumed, ends exactly as an uninterrupted
+// one, whether it was stopped cleanly, cancelled mid-generation or killed with SIGKILL.
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <csignal>
+#include <filesystem>
+#include <thread>
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include "ga/checkpoint.hpp"
+#include "ga/evolve.hpp"
+#include "ga_fixture.hpp"
+#include "run_compare.hpp"
+#include "sim/symbolic_world.hpp"
+
+namespace btforge::ga {
+namespace {
+
+testing::Tower& tower() {
+  static testing::Tower t;
+  return t;
+}
+
+std::string temp_dir(const std::string& name) {
+  const auto dir = std::filesystem::temp_directory_path() / ("btforge_ga_" + name + "_" + std::to_string(::getpid()));
+  std::filesystem::remove_all(dir);
+  return dir.string();
+}
+
+GaConfig disturbed_config(int generations) {
+  GaConfig c;
+  c.seed = 2024;
+  c.generations = generations;
+  c.episodes = 2;
+  c.threads = 1;
+  c.from = Seeding::Mixed;
+  return c;
+}
+
+// The checkpoint minus what legitimately differs between runs (wall time).
+nlohmann::json comparable(nlohmann::json j) {
+  j["counters"].erase("wall_seconds");
+  for (auto& row : j["history"]) row.erase("wall_seconds");
+  j["config"].erase("threads");
+  return j;
+}
+
+TEST(Checkpoint, StopAndResumeEqualsAnUninterruptedRun) {
+  const Problem p = tower().problem(0.2);
+  const GaConfig c = disturbed_config(30);
+  const std::string whole = temp_dir("whole"), parts = temp_dir("parts");
+  RunOptions o1;
+  o1.out_dir = whole;
+  const EvolveResult reference = evolve(p, c, o1);
+  ASSERT_EQ(reference.status, EvolveStatus::Finished) << reference.message;
+
+  int generations_seen = 0;
+  RunOptions o2;
+  o2.out_dir = parts;
+  o2.progress = [&](const GenerationStats&) { ++generations_seen; };
+  o2.stop = [&] { return generations_seen >= 7; };
+  const EvolveResult first = evolve(p, c, o2);
+  ASSERT_EQ(first.status, EvolveStatus::Interrupted);
+  EXPECT_EQ(first.generations, 7);
+  EXPECT_TRUE(std::filesystem::exists(parts + "/summary.json")) << "outputs are written when interrupted too";
+
+  ResumeOverrides threads2;
+  threads2.threads = 2;
+  const EvolveResult resumed = resume(p, parts, {}, threads2);
+  ASSERT_EQ(resumed.status, EvolveStatus::Finished) << resumed.message;
+  testing::expect_same_run(reference, resumed);
+  const auto a = load_checkpoint(whole), b = load_checkpoint(parts);
+  ASSERT_TRUE(a.state && b.state);
+  EXPECT_EQ(comparable(to_json(*a.state)), comparable(to_json(*b.state)));
+  std::filesystem::remove_all(whole);
+  std::filesystem::remove_all(parts);
+}
+
+TEST(Checkpoint, CancelledMidGenerationResumesFromTheLastCompleteOne) {
+  const Problem p = tower().problem(0.2);
+  const GaConfig c = disturbed_config(20);
+  const EvolveResult reference = evolve(p, c);
+  const std::string dir = temp_dir("cancel");
+  int polls = 0;
+  RunOptions o;
+  o.out_dir = dir;
+  o.stop = [&] { return ++polls > 400; };  // polled per episode: lands inside a generation
+  const EvolveResult first = evolve(p, c, o);
+  ASSERT_EQ(first.status, EvolveStatus::Interrupted);
+  ASSERT_LT(first.generations, 20);
+  const EvolveResult resumed = resume(p, dir);
+  testing::expect_same_run(reference, resumed);
+  std::filesystem::remove_all(dir);
+}
+
+// A world that takes its time, so the child is still running when it is killed.
+class SlowWorld : public sim::SymbolicWorld {
+ public:
+  using SymbolicWorld::SymbolicWorld;
+  void reset(std::uint64_t seed) override {
+    std::this_thread::sleep_for(std::chrono::microseconds(300));
+    SymbolicWorld::reset(seed);
+  }
+};
+
+TEST(Checkpoint, KilledWithSigkillAndResumedEqualsAnUninterruptedRun) {
+  Problem p = tower().problem(0.2);
+  GaConfig c = disturbed_config(150);
+  const std::string dir = temp_dir("sigkill");
+  std::filesystem::create_directories(dir);
+
+  const pid_t child = ::fork();
+  ASSERT_GE(child, 0);
+  if (child == 0) {
+    Problem slow = p;
+    slow.make_world = [] () -> std::unique_ptr<sim::EpisodeWorld> {
+      auto w = std::make_unique<SlowWorld>(tower().grounded);
+      w->set_action_failure_probability(0.2);
+      return w;
+    };
+    RunOptions o;
+    o.out_dir = dir;
+    const EvolveResult r = evolve(slow, c, o);
+    ::_exit(r.status == EvolveStatus::Finished ? 0 : 3);
+  }
+  // Kill it once a few generations are on disk, at whatever point it has reached.
+  int generation = -1;
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+  while (generation < 10 && std::chrono::steady_clock::now() < deadline) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    const auto cp = load_checkpoint(dir);
+    if (cp.state) generation = cp.state->generation;
+  }
+  ::kill(child, SIGKILL);
+  int status = 0;
+  ASSERT_EQ(::waitpid(child, &status, 0), child);
+  ASSERT_TRUE(WIFSIGNALED(status)) << "the child finished before it was killed";
+  ASSERT_EQ(WTERMSIG(status), SIGKILL);
+
+  const auto cp = load_checkpoint(dir);
+  ASSERT_TRUE(cp.state) << cp.error << " (the rename keeps the last checkpoint whole)";
+  EXPECT_GE(cp.state->generation, 10);
+  EXPECT_LT(cp.state->generation, 149);
+
+  const EvolveResult resumed = resume(p, dir);
+  ASSERT_EQ(resumed.status, EvolveStatus::Finished) << resumed.message;
+  const EvolveResult reference = evolve(p, c);
+  testing::expect_same_run(reference, resumed);
+  std::filesystem::remove_all(dir);
+}
+
+TEST(Checkpoint, ResumingAFinishedRunGivesItsResult) {
+  const Problem p = tower().problem();
+  GaConfig c = disturbed_config(8);
+  const std::string dir = temp_dir("finished");
+  RunOptions o;
+  o.out_dir = dir;
+  const EvolveResult a = evolve(p, c, o);
+  const EvolveResult b = resume(p, dir);
+  testing::expect_same_run(a, b);
+  // ... and more generations continue it.
+  ResumeOverrides longer;
+  longer.generations = 12;
+  const EvolveResult d = resume(p, dir, {}, longer);
+  EXPECT_EQ(d.generations, 12);
+  c.generations = 12;
+  testing::expect_same_run(evolve(p, c), d);
+  std::filesystem::remove_all(dir);
+}
+
+TEST(Checkpoint, RefusesAnotherDomainOrGarbage) {
+  const std::string dir = temp_dir("other");
+  RunOptions o;
+  o.out_dir = dir;
+  ASSERT_EQ(evolve(tower().problem(), disturbed_config(3), o).status, EvolveStatus::Finished);
+  testing::Tower blocks("domains/blocksworld4.yaml");
+  Problem other = symbolic_problem(blocks.grounded, blocks.domain);
+  const EvolveResult r = resume(other, dir);
+  EXPECT_EQ(r.status, EvolveStatus::InvalidInput);
+  EXPECT_NE(r.message.find("other leaves"), std::string::npos);
+  ASSERT_EQ(write_file_atomically(dir + "/checkpoint.json", "{\"format\": 3}"), "");
+  EXPECT_EQ(resume(tower().problem(), dir).status, EvolveStatus::InvalidInput);
+  EXPECT_EQ(resume(tower().problem(), dir + "/nowhere").status, EvolveStatus::InvalidInput);
+  std::filesystem::remove_all(dir);
+}
+
+TEST(Checkpoint, AtomicWriteLeavesNoTemporaryFile) {
+  const std::string dir = temp_dir("atomic");
+  std::filesystem::create_directories(dir);
+  ASSERT_EQ(write_file_atomically(dir + "/f.txt", "one"), "");
+  ASSERT_EQ(write_file_atomically(dir + "/f.txt", "two"), "");
+  EXPECT_EQ(testing::slurp(dir + "/f.txt"), "two");
+  int files = 0;
+  for (const auto& e : std::filesystem::directory_iterator(dir)) {
+    (void)e;
+    ++files;
+  }
+  EXPECT_EQ(files, 1);
+  EXPECT_NE(write_file_atomically(dir + "/no/such/dir/f.txt", "x"), "");
+  std::filesystem::remove_all(dir);
+}
+
+TEST(Checkpoint, SignalsSetTheStopFlag) {
+  clear_stop_request();
+  install_stop_signal_handlers();
+  EXPECT_FALSE(stop_requested());
+  ::raise(SIGTERM);
+  EXPECT_TRUE(stop_requested());
+  clear_stop_request();
+  install_stop_signal_handlers();
+  ::raise(SIGINT);
+  EXPECT_TRUE(stop_requested());
+  clear_stop_request();
+  std::signal(SIGINT, SIG_DFL);
+  std::signal(SIGTERM, SIG_DFL);
+}
+
+}  // namespace
+}  // namespace btforge::ga

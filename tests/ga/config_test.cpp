@@ -1,0 +1,115 @@
+#include <gtest/gtest.h>
+
+#include "ga/config.hpp"
+#include "ga_fixture.hpp"
+
+namespace btforge::ga {
+namespace {
+
+ConfigParse parse(const std::string& yaml) { return read_ga_config(YAML::Load(yaml)["ga"], "d.yaml"); }
+
+TEST(GaConfig, ThesisDefaults) {
+  const GaConfig c;
+  EXPECT_EQ(c.population(), 16);
+  EXPECT_EQ(c.generations, 200);
+  EXPECT_DOUBLE_EQ(c.p_add, 0.4);
+  EXPECT_DOUBLE_EQ(c.p_delete, 0.3);
+  EXPECT_EQ(c.selection, SelectionMethod::Tournament);
+  EXPECT_TRUE(validate(c).empty());
+}
+
+TEST(GaConfig, ReadsEveryKey) {
+  const auto p = parse(R"(ga:
+  elites: 1
+  crossovers: 4
+  mutations: 3
+  generations: 50
+  start_length: 7
+  p_add: 0.5
+  p_delete: 0.25
+  p_control: 0.4
+  p_up_node: 0.2
+  control_nodes: [s, f, p2, "sm("]
+  selection: elitist
+  from: mixed
+  keep_baseline: true
+  allow_identical: true
+  attempts: 20
+  episodes: 5
+  max_episodes: 20
+  max_ticks: 300
+  threads: 2
+  seed: 77
+)");
+  ASSERT_TRUE(p.ok()) << p.diagnostics.front().str();
+  const GaConfig& c = p.config;
+  EXPECT_EQ(c.population(), 8);
+  EXPECT_EQ(c.generations, 50);
+  EXPECT_EQ(c.start_length, 7);
+  EXPECT_DOUBLE_EQ(c.p_delete, 0.25);
+  EXPECT_EQ(c.control_nodes, (std::vector<std::string>{"s", "f", "p2", "sm"}));
+  EXPECT_EQ(c.selection, SelectionMethod::Elitist);
+  EXPECT_EQ(c.from, Seeding::Mixed);
+  EXPECT_TRUE(c.keep_baseline);
+  EXPECT_EQ(c.episode_cap(), 20);
+  EXPECT_EQ(c.max_ticks, 300u);
+  EXPECT_EQ(c.seed, 77u);
+  // JSON round trip (checkpoints store the configuration).
+  const GaConfig back = config_from_json(to_json(c));
+  EXPECT_EQ(to_json(back), to_json(c));
+}
+
+TEST(GaConfig, PopulationSplitsTheThesisWay) {
+  GaConfig c;
+  c.set_population(16);
+  EXPECT_EQ(c.elites, 2);
+  EXPECT_EQ(c.crossovers, 6);
+  EXPECT_EQ(c.mutations, 8);
+  c.set_population(5);
+  EXPECT_EQ(c.population(), 5);
+  EXPECT_GE(c.elites, 1);
+}
+
+TEST(GaConfig, ErrorsNameLineAndColumn) {
+  auto p = parse("ga:\n  generations: 10\n  p_add: 1.5\n");
+  ASSERT_FALSE(p.ok());
+  EXPECT_EQ(p.diagnostics.front().str(), "d.yaml:3:10: error: ga.p_add must be a probability within 0..1");
+  p = parse("ga:\n  populaton: 10\n");
+  ASSERT_FALSE(p.ok());
+  EXPECT_EQ(p.diagnostics.front().loc.line, 2);
+  EXPECT_EQ(p.diagnostics.front().loc.column, 3);
+  EXPECT_NE(p.diagnostics.front().message.find("unknown ga parameter 'populaton'"), std::string::npos);
+  p = parse("ga:\n  selection: roulette\n");
+  ASSERT_FALSE(p.ok());
+  EXPECT_EQ(p.diagnostics.front().loc.line, 2);
+  p = parse("ga:\n  control_nodes: [s, x]\n");
+  ASSERT_FALSE(p.ok());
+  EXPECT_EQ(p.diagnostics.front().loc.column, 22);
+  p = parse("ga:\n  seed: -3\n");
+  EXPECT_FALSE(p.ok());
+  p = parse("ga:\n  p_add: 0.8\n  p_delete: 0.5\n");
+  ASSERT_FALSE(p.ok());
+  EXPECT_NE(p.diagnostics.front().message.find("p_add + p_delete"), std::string::npos);
+}
+
+TEST(GaConfig, MissingSectionKeepsTheBase) {
+  GaConfig base;
+  base.generations = 3;
+  const auto p = read_ga_config(YAML::Node(), "d.yaml", base);
+  EXPECT_TRUE(p.ok());
+  EXPECT_EQ(p.config.generations, 3);
+}
+
+TEST(GaConfig, FromADomainFile) {
+  const std::string text = testing::slurp(std::string(BTFORGE_SOURCE_DIR) + "/domains/tower3.yaml") +
+                           "\nga:\n  population: 8\n  generations: 12\n";
+  auto loaded = model::load_domain_text(text, "t.yaml");
+  ASSERT_TRUE(loaded.domain) << (loaded.diagnostics.empty() ? "" : loaded.diagnostics.front().str());
+  const auto p = read_ga_config(*loaded.domain);
+  ASSERT_TRUE(p.ok());
+  EXPECT_EQ(p.config.population(), 8);
+  EXPECT_EQ(p.config.generations, 12);
+}
+
+}  // namespace
+}  // namespace btforge::ga

@@ -1,0 +1,116 @@
+#include <gtest/gtest.h>
+
+#include <atomic>
+
+#include "ga/evaluation.hpp"
+#include "ga/random_genome.hpp"
+#include "ga_fixture.hpp"
+#include "sim/symbolic_world.hpp"
+
+namespace btforge::ga {
+namespace {
+
+testing::Tower& tower() {
+  static testing::Tower t;
+  return t;
+}
+
+WorldFactory flaky_worlds(double failure, std::atomic<int>* made = nullptr) {
+  return [failure, made]() -> std::unique_ptr<sim::EpisodeWorld> {
+    if (made) ++*made;
+    auto w = std::make_unique<sim::SymbolicWorld>(tower().grounded);
+    w->set_action_failure_probability(failure);
+    return w;
+  };
+}
+
+EvaluationBatch some_batch(int genomes, std::uint32_t episodes) {
+  Rng rng(5);
+  const GeneSet genes = tower().genes();
+  EvaluationBatch batch;
+  batch.run_seed = 17;
+  batch.tasks.push_back({tower().text(tower().solution()), tower().solution(), 0, episodes});
+  for (int k = 1; k < genomes; ++k) {
+    bt::Tree t = random_genome(genes, {8, 0.5, 1000}, rng);
+    batch.tasks.push_back({tower().text(t), t, static_cast<std::uint64_t>(k % 3), episodes});
+  }
+  return batch;
+}
+
+TEST(Evaluation, EpisodeSeedDependsOnSeedGenomeAndIndexOnly) {
+  const auto h = genome_hash("s( a b )");
+  EXPECT_EQ(genome_hash("s( a b )"), h);
+  EXPECT_NE(genome_hash("s( b a )"), h);
+  EXPECT_EQ(genome_hash(""), 0xcbf29ce484222325ULL);  // FNV-1a offset basis: the hash is the documented one
+  EXPECT_EQ(episode_seed(1, h, 0), episode_seed(1, h, 0));
+  EXPECT_NE(episode_seed(1, h, 0), episode_seed(1, h, 1));
+  EXPECT_NE(episode_seed(1, h, 0), episode_seed(2, h, 0));
+}
+
+TEST(Evaluation, ThreadCountDoesNotChangeSamples) {
+  const EvaluationBatch batch = some_batch(24, 6);
+  LocalEvaluator one(flaky_worlds(0.3), {tower().domain.cost, 400}, 1);
+  LocalEvaluator two(flaky_worlds(0.3), {tower().domain.cost, 400}, 2);
+  const auto a = one.evaluate(batch, {});
+  const auto b = two.evaluate(batch, {});
+  ASSERT_EQ(a.size(), batch.tasks.size());
+  ASSERT_EQ(b.size(), batch.tasks.size());
+  int differing_episodes = 0;
+  for (std::size_t t = 0; t < a.size(); ++t) {
+    ASSERT_EQ(a[t].size(), 6u);
+    for (std::size_t k = 0; k < a[t].size(); ++k) {
+      EXPECT_EQ(a[t][k].cost, b[t][k].cost);
+      EXPECT_EQ(a[t][k].ticks, b[t][k].ticks);
+      EXPECT_EQ(a[t][k].outcome, b[t][k].outcome);
+      if (a[t][k].cost != a[t][0].cost) ++differing_episodes;
+    }
+  }
+  // The disturbances are real: the solution's episodes are not all alike.
+  EXPECT_GT(differing_episodes, 0);
+}
+
+TEST(Evaluation, SolutionCostsItsNodesInTheCleanWorld) {
+  EvaluationBatch batch;
+  batch.tasks.push_back({tower().text(tower().solution()), tower().solution(), 0, 1});
+  LocalEvaluator ev(flaky_worlds(0.0), {tower().domain.cost, 1000}, 1);
+  const auto r = ev.evaluate(batch, {});
+  ASSERT_EQ(r.size(), 1u);
+  EXPECT_EQ(r[0][0].outcome, sim::Outcome::Success);
+  EXPECT_DOUBLE_EQ(r[0][0].cost, 0.1 * static_cast<double>(tower().solution().size()));
+}
+
+TEST(Evaluation, OneWorldPerThreadKeptAcrossBatches) {
+  std::atomic<int> made{0};
+  LocalEvaluator ev(flaky_worlds(0.0, &made), {tower().domain.cost, 200}, 2);
+  const EvaluationBatch batch = some_batch(16, 2);
+  ev.evaluate(batch, {});
+  ev.evaluate(batch, {});
+  EXPECT_GE(made.load(), 1);
+  EXPECT_LE(made.load(), 2);
+}
+
+TEST(Evaluation, CancelReturnsNothing) {
+  LocalEvaluator ev(flaky_worlds(0.0), {tower().domain.cost, 200}, 2);
+  EXPECT_TRUE(ev.evaluate(some_batch(8, 2), [] { return true; }).empty());
+}
+
+TEST(Evaluation, CostStatsAndCache) {
+  CostStats s;
+  s.add({2.0, sim::Outcome::Success, 10});
+  s.add({4.0, sim::Outcome::Failure, 10});
+  EXPECT_DOUBLE_EQ(s.mean(), 3.0);
+  EXPECT_DOUBLE_EQ(s.success_rate(), 0.5);
+  EXPECT_NEAR(s.stddev(), 1.41421356, 1e-6);
+  EXPECT_EQ(s.min, 2.0);
+  EXPECT_EQ(s.max, 4.0);
+  EvaluationCache cache;
+  EXPECT_EQ(cache.find("x"), nullptr);
+  cache.entry("x") = s;
+  cache.entry("a").add({0.1 + 0.2, sim::Outcome::Success, 1});
+  const EvaluationCache back = EvaluationCache::from_json(nlohmann::json::parse(cache.to_json().dump()));
+  EXPECT_TRUE(back == cache) << "doubles survive the JSON text exactly";
+  EXPECT_EQ(cache.to_json()[0]["genome"], "a") << "sorted for stable checkpoints";
+}
+
+}  // namespace
+}  // namespace btforge::ga

@@ -1,0 +1,227 @@
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <filesystem>
+#include <fstream>
+
+#include "bt/xml.hpp"
+#include "ga/checkpoint.hpp"
+#include "ga/evolve.hpp"
+#include "ga/output.hpp"
+#include "ga_fixture.hpp"
+#include "run_compare.hpp"
+#include "sim/symbolic_world.hpp"
+
+namespace btforge::ga {
+namespace {
+
+testing::Tower& tower() {
+  static testing::Tower t;
+  return t;
+}
+
+std::string temp_dir(const std::string& name) {
+  const auto dir = std::filesystem::temp_directory_path() / ("btforge_ga_" + name + "_" + std::to_string(::getpid()));
+  std::filesystem::remove_all(dir);
+  return dir.string();
+}
+
+GaConfig small(std::uint64_t seed, int generations = 30) {
+  GaConfig c;
+  c.seed = seed;
+  c.generations = generations;
+  c.threads = 1;
+  return c;
+}
+
+// Counts episodes (resets) across all worlds.
+class CountingWorld : public sim::SymbolicWorld {
+ public:
+  CountingWorld(const model::Grounded& g, std::atomic<std::uint64_t>& resets) : SymbolicWorld(g), resets_(resets) {}
+  void reset(std::uint64_t seed) override {
+    ++resets_;
+    SymbolicWorld::reset(seed);
+  }
+
+ private:
+  std::atomic<std::uint64_t>& resets_;
+};
+
+TEST(Evolve, SeededNeverWorseThanThePlanner) {
+  const Problem p = tower().problem();
+  const double solution_cost = 0.1 * static_cast<double>(tower().solution().size());
+  for (std::uint64_t seed = 1; seed <= 6; ++seed) {
+    const EvolveResult r = evolve(p, small(seed));
+    ASSERT_EQ(r.status, EvolveStatus::Finished) << r.message;
+    ASSERT_TRUE(r.planner_cost.has_value());
+    EXPECT_DOUBLE_EQ(*r.planner_cost, solution_cost);
+    EXPECT_LE(r.best_cost, *r.planner_cost) << "seed " << seed;
+    EXPECT_EQ(r.generations, 30);
+    EXPECT_EQ(r.history.size(), 30u);
+    for (std::size_t g = 1; g < r.history.size(); ++g)
+      EXPECT_LE(r.history[g].best, r.history[g - 1].best) << "elites keep the best in a deterministic world";
+    EXPECT_EQ(r.best_genome, tower().text(r.best));
+    EXPECT_EQ(r.best_stats.episodes, 1u);
+  }
+}
+
+TEST(Evolve, NoGenomeIsEvaluatedTwiceInADeterministicWorld) {
+  std::atomic<std::uint64_t> resets{0};
+  Problem p = tower().problem();
+  p.make_world = [&]() -> std::unique_ptr<sim::EpisodeWorld> { return std::make_unique<CountingWorld>(tower().grounded, resets); };
+  const std::string dir = temp_dir("cache");
+  RunOptions options;
+  options.out_dir = dir;
+  const EvolveResult r = evolve(p, small(3, 60), options);
+  ASSERT_EQ(r.status, EvolveStatus::Finished) << r.message;
+  const auto checkpoint = load_checkpoint(dir);
+  ASSERT_TRUE(checkpoint.state) << checkpoint.error;
+  EXPECT_EQ(r.counters.episodes, resets.load());
+  EXPECT_EQ(r.counters.evaluations, r.counters.episodes);
+  EXPECT_EQ(r.counters.evaluations, checkpoint.state->cache.size()) << "one evaluation per distinct genome";
+  EXPECT_GT(r.counters.cache_hits, 0u) << "offspring that had been seen before";
+  std::filesystem::remove_all(dir);
+}
+
+TEST(Evolve, DisturbedWorldAccumulatesEpisodesUpToTheCap) {
+  const Problem p = tower().problem(0.2);
+  GaConfig c = small(5, 25);
+  c.episodes = 3;
+  c.max_episodes = 9;
+  const std::string dir = temp_dir("accumulate");
+  RunOptions options;
+  options.out_dir = dir;
+  const EvolveResult r = evolve(p, c, options);
+  ASSERT_EQ(r.status, EvolveStatus::Finished) << r.message;
+  EXPECT_FALSE(r.deterministic);
+  const auto checkpoint = load_checkpoint(dir);
+  ASSERT_TRUE(checkpoint.state);
+  std::uint64_t total = 0;
+  bool some_accumulated = false;
+  for (const auto& e : checkpoint.state->cache.to_json()) {
+    const auto n = e["episodes"].get<std::uint64_t>();
+    EXPECT_EQ(n % 3, 0u);
+    EXPECT_LE(n, 9u);
+    if (n > 3) some_accumulated = true;
+    total += n;
+  }
+  EXPECT_TRUE(some_accumulated) << "survivors are re-evaluated";
+  EXPECT_EQ(total, r.counters.episodes);
+  EXPECT_GT(r.counters.evaluations, checkpoint.state->cache.size());
+  EXPECT_LE(r.best_cost, *r.planner_cost);
+  std::filesystem::remove_all(dir);
+}
+
+TEST(Evolve, ThreadCountDoesNotChangeTheResult) {
+  for (double failure : {0.0, 0.25}) {
+    const Problem p = tower().problem(failure);
+    GaConfig c = small(11, 20);
+    c.episodes = 4;
+    c.from = Seeding::Mixed;
+    GaConfig c2 = c;
+    c2.threads = 2;
+    const EvolveResult a = evolve(p, c);
+    const EvolveResult b = evolve(p, c2);
+    ASSERT_EQ(a.status, EvolveStatus::Finished) << a.message;
+    testing::expect_same_run(a, b);
+  }
+}
+
+TEST(Evolve, SameSeedSameRunOtherSeedOtherRun) {
+  const Problem p = tower().problem();
+  GaConfig c = small(8, 15);
+  c.from = Seeding::Random;
+  const EvolveResult a = evolve(p, c);
+  const EvolveResult b = evolve(p, c);
+  testing::expect_same_run(a, b);
+  c.seed = 9;
+  const EvolveResult d = evolve(p, c);
+  EXPECT_NE(a.history.back().mean, d.history.back().mean);
+}
+
+TEST(Evolve, RandomSeedingNeedsNoPlanner) {
+  Problem p = tower().problem();
+  p.planner_tree.reset();
+  GaConfig c = small(2, 40);
+  c.from = Seeding::Random;
+  const EvolveResult r = evolve(p, c);
+  ASSERT_EQ(r.status, EvolveStatus::Finished) << r.message;
+  EXPECT_FALSE(r.planner_cost.has_value());
+  EXPECT_EQ(r.best.structure_error(), "");
+  EXPECT_LT(r.history.back().best, r.history.front().best + 1e-9);
+  c.from = Seeding::Planner;
+  const EvolveResult bad = evolve(p, c);
+  EXPECT_EQ(bad.status, EvolveStatus::InvalidInput);
+  EXPECT_NE(bad.message.find("planner"), std::string::npos);
+}
+
+TEST(Evolve, InvalidConfigurationIsReported) {
+  GaConfig c = small(1);
+  c.p_add = 0.9;
+  c.p_delete = 0.9;
+  const EvolveResult r = evolve(tower().problem(), c);
+  EXPECT_EQ(r.status, EvolveStatus::InvalidInput);
+  EXPECT_FALSE(r.message.empty());
+}
+
+TEST(Evolve, KeepBaselineKeepsThePlannersTreeInEveryGeneration) {
+  const std::string dir = temp_dir("baseline");
+  GaConfig c = small(4, 20);
+  c.keep_baseline = true;
+  c.elites = 0;  // so only keep_baseline can keep it
+  c.crossovers = 6;
+  c.mutations = 10;
+  const std::string seed_genome = tower().text(tower().solution());
+  int checked = 0;
+  RunOptions options;
+  options.out_dir = dir;
+  options.progress = [&](const GenerationStats&) {
+    const auto cp = load_checkpoint(dir);
+    ASSERT_TRUE(cp.state);
+    const auto& pop = cp.state->population;
+    EXPECT_NE(std::find(pop.begin(), pop.end(), seed_genome), pop.end()) << "generation " << cp.state->generation;
+    ++checked;
+  };
+  const EvolveResult r = evolve(tower().problem(), c, options);
+  ASSERT_EQ(r.status, EvolveStatus::Finished) << r.message;
+  EXPECT_EQ(checked, 20);
+  EXPECT_LE(r.best_cost, *r.planner_cost);
+  std::filesystem::remove_all(dir);
+}
+
+TEST(Evolve, ProgressAndOutputFiles) {
+  const std::string dir = temp_dir("outputs");
+  std::vector<int> seen;
+  RunOptions options;
+  options.out_dir = dir;
+  options.progress = [&](const GenerationStats& g) { seen.push_back(g.generation); };
+  const EvolveResult r = evolve(tower().problem(), small(6, 12), options);
+  ASSERT_EQ(r.status, EvolveStatus::Finished) << r.message;
+  ASSERT_EQ(seen.size(), 12u);
+  for (int g = 0; g < 12; ++g) EXPECT_EQ(seen[static_cast<std::size_t>(g)], g);
+
+  const std::string csv = testing::slurp(dir + "/generations.csv");
+  EXPECT_EQ(csv.substr(0, csv.find('\n')), "generation,best,median,mean,evaluations,cache_hits,episodes,wall_seconds");
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 13);
+  EXPECT_EQ(csv, generations_csv(r.history));
+
+  std::string genome = testing::slurp(dir + "/best.genome");
+  EXPECT_EQ(genome, r.best_genome + "\n");
+
+  const auto xml = bt::parse_btcpp_xml(testing::slurp(dir + "/best.xml"), tower().vocabulary());
+  ASSERT_TRUE(xml.ok());
+  EXPECT_EQ(xml.tree, r.best);
+
+  const auto summary = nlohmann::json::parse(testing::slurp(dir + "/summary.json"));
+  for (const char* key : {"best_cost", "planner_cost", "generations", "evaluations", "cache_hits", "episodes", "wall_seconds"})
+    EXPECT_TRUE(summary.contains(key)) << key;
+  EXPECT_EQ(summary["best_cost"].get<double>(), r.best_cost);
+  EXPECT_EQ(summary["planner_cost"].get<double>(), *r.planner_cost);
+  EXPECT_EQ(summary["generations"].get<int>(), 12);
+  EXPECT_EQ(summary["evaluations"].get<std::uint64_t>(), r.counters.evaluations);
+  EXPECT_EQ(summary["status"], "finished");
+  std::filesystem::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace btforge::ga
