@@ -74,8 +74,17 @@ TEST(CliRun, RandomActionFailuresAreReproducibleFromTheSeed) {
   const auto b = nlohmann::json::parse(run_cli(cmd + "11").out);
   EXPECT_EQ(a["results"], b["results"]);
   EXPECT_EQ(a["mean_cost"], b["mean_cost"]);
-  // With failures the reactive tree retries, so episodes take longer than the undisturbed 9 ticks.
-  EXPECT_GT(a["mean_ticks"].get<double>(), 9.0);
+  // A failed action fails its Fallback and so the root: those episodes end early as failures.
+  EXPECT_LT(a["successes"].get<int>(), 20);
+  EXPECT_LT(a["mean_ticks"].get<double>(), 9.0);
+  bool saw_failure = false;
+  for (const auto& e : a["results"])
+    if (e["outcome"] == "failure") {
+      saw_failure = true;
+      EXPECT_EQ(e["reason"], "the tree returned failure");
+    }
+  EXPECT_TRUE(saw_failure);
+  EXPECT_NE(a["results"], nlohmann::json::parse(run_cli(cmd + "12").out)["results"]);
 }
 
 TEST(CliRun, InlineGenomeAndTextOutput) {
