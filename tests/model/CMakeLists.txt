@@ -9,4 +9,4 @@ target_link_libraries(btforge_model_tests PRIVATE btforge_model btforge_bt GTest
 target_compile_definitions(btforge_model_tests PRIVATE
   BTFORGE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   BTFORGE_MODEL_BAD_DIR="${CMAKE_CURRENT_SOURCE_DIR}/bad")
-gtest_discover_tests(btforge_model_tests DISCOVERY_TIMEOUT 60)
+gtest_discover_tests(btforge_model_tests TEST_PREFIX "model." DISCOVERY_TIMEOUT 60)
