@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <fstream>
+#include <ostream>
 #include <sstream>
 #include <string>
 
@@ -27,6 +28,9 @@ struct Shipped {
   std::size_t actions;
   int min_actions_executed;  // length of the plan the solution tree carries out
 };
+
+// Stable test names for ctest: gtest would otherwise print the parameter's bytes (a pointer).
+void PrintTo(const Shipped& s, std::ostream* os) { *os << s.name; }
 
 class ShippedDomain : public ::testing::TestWithParam<Shipped> {};
 
