@@ -3,5 +3,7 @@ add_executable(btforge
   common.cpp
   check.cpp
   run.cpp
+  show.cpp
+  external_tools.cpp
 )
 target_link_libraries(btforge PRIVATE btforge_sim btforge_model btforge_bt CLI11::CLI11 nlohmann_json::nlohmann_json)

@@ -7,7 +7,7 @@
 #include <iostream>
 #include <sstream>
 
-#include "bt/genome.hpp"
+#include "bt/tree_file.hpp"
 
 namespace btforge::cli {
 
@@ -46,19 +46,6 @@ bool write_file_atomically(const std::string& path, const std::string& content) 
   return true;
 }
 
-std::pair<int, int> line_column(const std::string& text, std::size_t offset) {
-  int line = 1, column = 1;
-  for (std::size_t i = 0; i < offset && i < text.size(); ++i) {
-    if (text[i] == '\n') {
-      ++line;
-      column = 1;
-    } else {
-      ++column;
-    }
-  }
-  return {line, column};
-}
-
 bool stderr_is_terminal() { return ::isatty(STDERR_FILENO) == 1; }
 
 std::unique_ptr<LoadedDomain> load_domain(const std::string& path, std::size_t max_ground) {
@@ -91,13 +78,13 @@ std::optional<bt::Tree> read_tree(const LoadedDomain& loaded, const std::string&
     text = std::move(*content);
     source = tree_file;
   }
-  bt::GenomeParse parsed = bt::parse_genome(text, loaded.grounded.vocabulary);
+  bt::TreeParse parsed = bt::load_tree_text(text, loaded.grounded.vocabulary);
   if (!parsed.ok()) {
-    for (const auto& e : parsed.errors) {
-      auto [line, column] = line_column(text, e.offset);
-      std::cerr << source << ':' << line << ':' << column << ": error: " << e.message << " (token "
-                << e.token + 1 << ")\n";
-    }
+    const bt::ParseError& e = *parsed.error;
+    std::cerr << source;
+    if (e.line > 0) std::cerr << ':' << e.line;
+    if (e.line > 0 && e.column > 0) std::cerr << ':' << e.column;
+    std::cerr << ": error: " << e.message << '\n';
     return std::nullopt;
   }
   return parsed.tree;

@@ -31,9 +31,6 @@ std::optional<std::string> read_file(const std::string& path);
 // Writes through a temporary file and rename, so a killed run never leaves a torn file.
 bool write_file_atomically(const std::string& path, const std::string& content);
 
-// The line and column (1-based) of a character offset in text.
-std::pair<int, int> line_column(const std::string& text, std::size_t offset);
-
 // True when stderr is a terminal (progress lines go there only then).
 bool stderr_is_terminal();
 

@@ -21,6 +21,7 @@ int main(int argc, char** argv) {
   };
   add(add_check_command);
   add(add_run_command);
+  add(add_show_command);
 
   try {
     app.parse(argc, argv);

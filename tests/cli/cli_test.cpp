@@ -122,3 +122,64 @@ TEST(CliRun, OutOfRangeProbabilityIsAUsageError) {
 
 }  // namespace
 }  // namespace btforge
+
+namespace btforge {
+namespace {
+
+using testing::run_cli;
+
+TEST(CliShow, EveryTextFormatRoundTripsThroughTheTreeReader) {
+  const auto genome = run_cli("show domains/tower3.yaml --tree tests/data/tower3.solution.genome --format genome");
+  ASSERT_EQ(genome.exit_code, 0) << genome.err;
+  for (const char* format : {"xml", "json"}) {
+    const std::string path = ::testing::TempDir() + "tower3_tree." + format;
+    const auto written = run_cli(std::string("show domains/tower3.yaml --tree tests/data/tower3.solution.genome --format ") +
+                                 format + " -o " + path);
+    ASSERT_EQ(written.exit_code, 0) << written.err;
+    const auto back = run_cli("show domains/tower3.yaml --tree " + path + " --format genome");
+    ASSERT_EQ(back.exit_code, 0) << back.err;
+    EXPECT_EQ(back.out, genome.out) << format;
+  }
+}
+
+TEST(CliShow, TextViewAndDot) {
+  const auto text = run_cli("show domains/tower3.yaml --genome 's( f( holding(red) pick(red,table) ) )'");
+  ASSERT_EQ(text.exit_code, 0) << text.err;
+  EXPECT_NE(text.out.find("action pick(red,table)"), std::string::npos) << text.out;
+  const auto dot = run_cli("show domains/tower3.yaml --genome 's( hand_empty )' --format dot");
+  ASSERT_EQ(dot.exit_code, 0) << dot.err;
+  EXPECT_NE(dot.out.find("digraph"), std::string::npos);
+  EXPECT_NE(dot.out.find("ordering=\"out\""), std::string::npos);
+}
+
+TEST(CliShow, PngAndSvgThroughGraphviz) {
+  const std::string png = ::testing::TempDir() + "tower3_tree.png";
+  const auto r = run_cli("show domains/tower3.yaml --tree tests/data/tower3.solution.genome --format png -o " + png);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::string bytes = testing::read_all(png);
+  ASSERT_GT(bytes.size(), 8u);
+  EXPECT_EQ(bytes.substr(0, 8), std::string("\x89PNG\r\n\x1a\n", 8));
+  const auto svg = run_cli("show domains/tower3.yaml --tree tests/data/tower3.solution.genome --format svg");
+  ASSERT_EQ(svg.exit_code, 0) << svg.err;
+  EXPECT_NE(svg.out.find("<svg"), std::string::npos);
+  EXPECT_EQ(run_cli("show domains/tower3.yaml --genome 's( hand_empty )' --format png").exit_code, 2);
+}
+
+TEST(CliShow, BadXmlTreeFileNamesTheLine) {
+  const std::string path = ::testing::TempDir() + "bad_tree.xml";
+  {
+    std::ofstream out(path);
+    out << "<root BTCPP_format=\"4\">\n  <BehaviorTree ID=\"MainTree\">\n    <Fly name=\"fly(red)\"/>\n"
+           "  </BehaviorTree>\n</root>\n";
+  }
+  const auto r = run_cli("show domains/tower3.yaml --tree " + path);
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find(path + ":3"), std::string::npos) << r.err;
+}
+
+TEST(CliShow, UnknownFormatIsAUsageError) {
+  EXPECT_EQ(run_cli("show domains/tower3.yaml --genome 's( hand_empty )' --format pdf").exit_code, 2);
+}
+
+}  // namespace
+}  // namespace btforge
