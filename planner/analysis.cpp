@@ -1,0 +1,61 @@
+#include "planner/analysis.hpp"
+
+namespace btforge::planner {
+namespace {
+
+std::vector<char> usable_actions(const model::Grounded& g, const Reachability& r, const Mutexes& m, std::size_t& count) {
+  std::vector<char> usable(g.action_count(), 0);
+  count = 0;
+  for (std::size_t a = 0; a < g.action_count(); ++a) {
+    if (!r.applicable(static_cast<model::ActionId>(a))) continue;
+    const auto& pre = g.actions[a].pre;
+    bool ok = true;
+    for (std::size_t i = 0; i < pre.size() && ok; ++i)
+      for (std::size_t j = i + 1; j < pre.size() && ok; ++j) ok = !m.mutex(pre[i], pre[j]);
+    usable[a] = ok ? 1 : 0;
+    count += ok;
+  }
+  return usable;
+}
+
+}  // namespace
+
+Analysis::Analysis(const Problem& problem)
+    : problem_(problem),
+      reachability_(*problem.grounded, problem.init),
+      mutexes_(*problem.grounded, problem.init),
+      usable_(usable_actions(*problem.grounded, reachability_, mutexes_, usable_count_)),
+      cycles_(*problem.grounded, usable_),
+      threats_(*problem.grounded, mutexes_, usable_),
+      pre_order_(problem.grounded->action_count()),
+      pre_order_done_(problem.grounded->action_count(), 0) {}
+
+const std::vector<model::LiteralId>& Analysis::precondition_order(model::ActionId a) const {
+  const auto i = static_cast<std::size_t>(a);
+  if (!pre_order_done_[i]) {
+    const auto& pre = grounded().actions[i].pre;
+    pre_order_[i] = pre.size() <= 1 ? pre : order_literals(threats_, pre, nullptr).order;
+    pre_order_done_[i] = 1;
+  }
+  return pre_order_[i];
+}
+
+std::string Analysis::unreachable_goal(model::LiteralId* literal) const {
+  const model::Grounded& g = grounded();
+  for (model::LiteralId l : problem_.goal) {
+    if (reachability_.reachable(l)) continue;
+    if (literal) *literal = l;
+    return g.literal_names[static_cast<std::size_t>(l)] + ": " + reachability_.explain(l);
+  }
+  for (std::size_t i = 0; i < problem_.goal.size(); ++i)
+    for (std::size_t j = i + 1; j < problem_.goal.size(); ++j) {
+      const model::LiteralId a = problem_.goal[i], b = problem_.goal[j];
+      if (!mutexes_.mutex(a, b)) continue;
+      if (literal) *literal = b;
+      return g.literal_names[static_cast<std::size_t>(b)] + ": cannot hold together with " +
+             g.literal_names[static_cast<std::size_t>(a)] + " (" + mutexes_.explain(a, b, g) + ")";
+    }
+  return {};
+}
+
+}  // namespace btforge::planner

@@ -1,0 +1,50 @@
+#pragma once
+// Everything the planner knows about a problem before it ticks anything: reachability, mutexes,
+// the actions it may use, expansion cycles, threats between literals and the order of each
+// action's preconditions. Computed once per problem, shared by planning and run-time replanning.
+#include <vector>
+
+#include "planner/cycles.hpp"
+#include "planner/goal_order.hpp"
+#include "planner/mutex.hpp"
+#include "planner/problem.hpp"
+#include "planner/reachability.hpp"
+
+namespace btforge::planner {
+
+class Analysis {
+ public:
+  explicit Analysis(const Problem& problem);
+  Analysis(const Analysis&) = delete;
+  Analysis& operator=(const Analysis&) = delete;
+
+  const Problem& problem() const { return problem_; }
+  const model::Grounded& grounded() const { return *problem_.grounded; }
+  const Reachability& reachability() const { return reachability_; }
+  const Mutexes& mutexes() const { return mutexes_; }
+  const Cycles& cycles() const { return cycles_; }
+  const ThreatModel& threats() const { return threats_; }
+  // Reachable from init and its preconditions are not mutex with each other.
+  bool usable(model::ActionId a) const { return usable_[static_cast<std::size_t>(a)] != 0; }
+  std::size_t usable_count() const { return usable_count_; }
+  // The preconditions of `a` ordered so that achieving an earlier one does not break a later
+  // one (clear(y) before holding(x) for stack(x,y)); computed on first use.
+  const std::vector<model::LiteralId>& precondition_order(model::ActionId a) const;
+
+  // Why the goal can never be reached from init, naming the literal; empty when no proof.
+  // Sets *literal to the goal literal concerned.
+  std::string unreachable_goal(model::LiteralId* literal) const;
+
+ private:
+  Problem problem_;
+  Reachability reachability_;
+  Mutexes mutexes_;
+  std::vector<char> usable_;
+  std::size_t usable_count_ = 0;
+  Cycles cycles_;
+  ThreatModel threats_;
+  mutable std::vector<std::vector<model::LiteralId>> pre_order_;
+  mutable std::vector<char> pre_order_done_;
+};
+
+}  // namespace btforge::planner

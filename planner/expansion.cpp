@@ -1,0 +1,371 @@
+#include "planner/expansion.hpp"
+
+#include <algorithm>
+
+namespace btforge::planner {
+namespace {
+
+using bt::Node;
+using bt::NodeKind;
+using bt::Tree;
+
+bool is_sequence(NodeKind k) { return k == NodeKind::Sequence || k == NodeKind::SequenceMemory; }
+bool is_fallback(NodeKind k) { return k == NodeKind::Fallback || k == NodeKind::FallbackMemory; }
+
+bool adds(const model::Grounded& g, bt::LeafId action, model::LiteralId l) {
+  const auto& add = g.actions[static_cast<std::size_t>(action)].add;
+  return std::find(add.begin(), add.end(), l) != add.end();
+}
+
+}  // namespace
+
+model::LiteralId guarded_literal(const Tree& t, const model::Grounded& g, std::int32_t i) {
+  const auto& n = t.nodes();
+  if (n[i].kind == NodeKind::Condition) return n[i].leaf;
+  if (!is_fallback(n[i].kind) || n[i].size < 3 || n[i + 1].kind != NodeKind::Condition) return -1;
+  const model::LiteralId c = n[i + 1].leaf;
+  const std::int32_t end = i + n[i].size;
+  for (std::int32_t a = i + 2; a < end; a += n[a].size) {
+    if (n[a].kind == NodeKind::Action) {
+      if (!adds(g, n[a].leaf, c)) return -1;
+      continue;
+    }
+    if (!is_sequence(n[a].kind)) return -1;
+    std::int32_t last = a + 1;
+    for (std::int32_t k = a + 1; k < a + n[a].size; k += n[k].size) last = k;
+    if (n[last].kind != NodeKind::Action || !adds(g, n[last].leaf, c)) return -1;
+  }
+  return c;
+}
+
+// ---------------------------------------------------------------------------------------------
+PlanTree PlanTree::adopt(Tree tree) {
+  PlanTree t;
+  t.expanded.assign(tree.size(), 0);
+  const auto& n = tree.nodes();
+  for (std::size_t i = 0; i < n.size(); ++i)
+    if (is_fallback(n[i].kind) && n[i].size >= 3 && n[i + 1].kind == NodeKind::Condition) t.expanded[i + 1] = 1;
+  t.tree = std::move(tree);
+  return t;
+}
+
+void PlanTree::replace(std::int32_t i, const Tree& sub, const std::vector<std::uint8_t>& flags) {
+  const std::int32_t old = tree[static_cast<std::size_t>(i)].size;
+  tree.replace_subtree(i, sub);
+  expanded.erase(expanded.begin() + i, expanded.begin() + i + old);
+  expanded.insert(expanded.begin() + i, flags.begin(), flags.end());
+}
+
+std::int32_t PlanTree::child_at(std::int32_t i, std::int32_t position) const {
+  std::int32_t at = i + 1;
+  for (std::int32_t c = 0; c < position; ++c) at += tree[static_cast<std::size_t>(at)].size;
+  return at;
+}
+
+void PlanTree::insert_child(std::int32_t parent, std::int32_t position, const Tree& sub, const std::vector<std::uint8_t>& flags) {
+  const std::int32_t at = child_at(parent, position);
+  tree.insert_child(parent, position, sub);
+  expanded.insert(expanded.begin() + at, flags.begin(), flags.end());
+}
+
+void PlanTree::erase(std::int32_t i) {
+  const std::int32_t size = tree[static_cast<std::size_t>(i)].size;
+  tree.erase_subtree(i);
+  expanded.erase(expanded.begin() + i, expanded.begin() + i + size);
+}
+
+// ---------------------------------------------------------------------------------------------
+Expander::Expander(const Analysis& analysis, Statistics& stats)
+    : analysis_(analysis), g_(analysis.grounded()), stats_(stats) {
+  const std::size_t n = g_.literal_count();
+  pos_mark_.assign(n, 0);
+  neg_mark_.assign(n, 0);
+  group_mark_.assign(analysis.mutexes().group_count(), 0);
+  group_owner_.assign(analysis.mutexes().group_count(), -1);
+  bucket_.resize(n);
+}
+
+std::string Expander::dead_reason(model::LiteralId l) const {
+  auto it = dead_.find(l);
+  return it == dead_.end() ? std::string() : it->second;
+}
+
+void Expander::compute_context(const Tree& t, std::int32_t node) {
+  ++stamp_;
+  path_.clear();
+  path_pos_.clear();
+  positive_.clear();
+  negative_.clear();
+  const auto& n = t.nodes();
+  const Mutexes& m = analysis_.mutexes();
+  std::int32_t p = 0;
+  while (p != node) {
+    const NodeKind kind = n[p].kind;
+    std::int32_t c = p + 1, pos = 0;
+    while (!(c <= node && node < c + n[c].size)) {
+      const model::LiteralId l = guarded_literal(t, g_, c);
+      if (l >= 0 && is_sequence(kind)) {
+        positive_.push_back(Protected{l, p, pos, c, static_cast<std::int32_t>(path_.size())});
+        pos_mark_[static_cast<std::size_t>(l)] = stamp_;
+        for (const std::int32_t* grp = m.groups_begin(l); grp != m.groups_end(l); ++grp) {
+          group_mark_[static_cast<std::size_t>(*grp)] = stamp_;
+          group_owner_[static_cast<std::size_t>(*grp)] = l;
+        }
+      } else if (l >= 0 && is_fallback(kind)) {
+        negative_.push_back(l);
+        neg_mark_[static_cast<std::size_t>(l)] = stamp_;
+      }
+      c += n[c].size;
+      ++pos;
+    }
+    path_.push_back(p);
+    path_pos_.push_back(pos);
+    p = c;
+  }
+  const model::LiteralId self = n[node].leaf;
+  negative_.push_back(self);
+  neg_mark_[static_cast<std::size_t>(self)] = stamp_;
+}
+
+bool Expander::blocked_by(model::LiteralId p, model::LiteralId* by) const {
+  const Mutexes& m = analysis_.mutexes();
+  for (const std::int32_t* grp = m.groups_begin(p); grp != m.groups_end(p); ++grp) {
+    const auto gi = static_cast<std::size_t>(*grp);
+    if (group_mark_[gi] == stamp_ && group_owner_[gi] != p) {
+      *by = group_owner_[gi];
+      return true;
+    }
+  }
+  return false;
+}
+
+// No achiever of p can apply here: p is a guard, checked but never expanded usefully.
+bool Expander::is_guard(model::LiteralId p) const {
+  for (model::ActionId b : g_.achievers[static_cast<std::size_t>(p)]) {
+    if (!analysis_.usable(b)) continue;
+    bool ok = true;
+    for (model::LiteralId q : g_.actions[static_cast<std::size_t>(b)].pre)
+      if (neg_mark_[static_cast<std::size_t>(q)] == stamp_) { ok = false; break; }
+    if (ok) return false;
+  }
+  return true;
+}
+
+void Expander::collapse(PlanTree& t, std::int32_t i) {
+  if (bt::is_leaf(t.tree[static_cast<std::size_t>(i)].kind)) {
+    if (t.tree[static_cast<std::size_t>(i)].kind == NodeKind::Condition) t.expanded[static_cast<std::size_t>(i)] = 0;
+    return;
+  }
+  const model::LiteralId l = guarded_literal(t.tree, g_, i);
+  if (l < 0) return;
+  t.replace(i, Tree::make_leaf(Node::condition(l)), {0});
+}
+
+ExpandOutcome Expander::expand(PlanTree& t, std::int32_t node, const std::function<bool(model::LiteralId)>& holds,
+                               std::size_t max_nodes) {
+  const model::LiteralId c = t.tree[static_cast<std::size_t>(node)].leaf;
+  compute_context(t.tree, node);
+  alts_.clear();
+  std::size_t unusable = 0, cyclic = 0, blocked = 0;
+  model::LiteralId cycle_pre = -1, block_pre = -1, blocker = -1;
+  std::vector<model::LiteralId> triggers;
+  for (model::ActionId a : g_.achievers[static_cast<std::size_t>(c)]) {
+    if (!analysis_.usable(a)) { ++unusable; continue; }
+    const auto& act = g_.actions[static_cast<std::size_t>(a)];
+    bool skip = false;
+    for (model::LiteralId p : act.pre)
+      if (neg_mark_[static_cast<std::size_t>(p)] == stamp_) {
+        ++cyclic;
+        cycle_pre = p;
+        skip = true;
+        break;
+      }
+    if (skip) continue;
+    for (model::LiteralId p : act.pre) {
+      model::LiteralId by = -1;
+      if (pos_mark_[static_cast<std::size_t>(p)] != stamp_ && blocked_by(p, &by)) {
+        ++blocked;
+        block_pre = p;
+        blocker = by;
+        skip = true;
+        // A literal that the tree achieves blocks it (a goal, a fallback's literal, or a sibling
+        // precondition that can be achieved): a candidate for a priority increase. A guard does
+        // not: it is how things are (on(x,s) for pick(x,s)), not something the tree did.
+        for (const Protected& pr : positive_) {
+          if (pr.literal != by) continue;
+          const bool goal = pr.level == 0;
+          const bool achieved = !bt::is_leaf(t.tree[static_cast<std::size_t>(pr.child)].kind);
+          const bool sibling = pr.level + 1 == static_cast<std::int32_t>(path_.size()) && !is_guard(by);
+          if (goal || achieved || sibling) triggers.push_back(by);
+        }
+        break;
+      }
+    }
+    if (skip) continue;
+    model::LiteralId conflict = -1;
+    for (model::LiteralId d : act.del)
+      if (pos_mark_[static_cast<std::size_t>(d)] == stamp_ &&
+          std::find(act.add.begin(), act.add.end(), d) == act.add.end()) {
+        conflict = d;
+        break;
+      }
+    std::int32_t unmet = 0;
+    for (model::LiteralId p : act.pre)
+      if (pos_mark_[static_cast<std::size_t>(p)] != stamp_ && !holds(p)) ++unmet;
+    alts_.push_back(Alternative{a, conflict, unmet, static_cast<std::int32_t>(act.pre.size())});
+  }
+  std::sort(alts_.begin(), alts_.end(), [](const Alternative& x, const Alternative& y) {
+    if ((x.conflict >= 0) != (y.conflict >= 0)) return x.conflict < 0;
+    if (x.unmet != y.unmet) return x.unmet < y.unmet;
+    if (x.pre != y.pre) return x.pre < y.pre;
+    return x.action < y.action;
+  });
+
+  // Dominance: a kept alternative whose (not already guaranteed) preconditions are a subset of
+  // a later one's always runs first, so the later one's action can never start.
+  std::vector<Alternative> kept;
+  bool always = false;  // a kept alternative needs nothing beyond the context
+  std::size_t dominated = 0;
+  touched_.clear();
+  auto effective = [&](model::ActionId a, std::vector<model::LiteralId>& out) {
+    out.clear();
+    for (model::LiteralId p : g_.actions[static_cast<std::size_t>(a)].pre)
+      if (pos_mark_[static_cast<std::size_t>(p)] != stamp_) out.push_back(p);
+    std::sort(out.begin(), out.end());
+  };
+  std::vector<model::LiteralId> eb, ea;
+  for (const Alternative& alt : alts_) {
+    if (always) { ++dominated; continue; }
+    effective(alt.action, eb);
+    bool dom = false;
+    for (model::LiteralId p : eb) {
+      for (std::int32_t k : bucket_[static_cast<std::size_t>(p)]) {
+        effective(kept[static_cast<std::size_t>(k)].action, ea);
+        if (std::includes(eb.begin(), eb.end(), ea.begin(), ea.end())) { dom = true; break; }
+      }
+      if (dom) break;
+    }
+    if (dom) { ++dominated; continue; }
+    if (eb.empty()) {
+      always = true;
+    } else {
+      auto& b = bucket_[static_cast<std::size_t>(eb.front())];
+      if (b.empty()) touched_.push_back(eb.front());
+      b.push_back(static_cast<std::int32_t>(kept.size()));
+    }
+    kept.push_back(alt);
+  }
+  for (model::LiteralId l : touched_) bucket_[static_cast<std::size_t>(l)].clear();
+  stats_.alternatives_pruned += unusable + cyclic + blocked + dominated;
+
+  const bool any_clean = !kept.empty() && kept.front().conflict < 0;
+  if (!any_clean) {
+    for (const Alternative& alt : kept) triggers.push_back(alt.conflict);
+    std::sort(triggers.begin(), triggers.end());
+    triggers.erase(std::unique(triggers.begin(), triggers.end()), triggers.end());
+    if (!triggers.empty() && increase_priority(t, node, triggers)) return ExpandOutcome::Moved;
+  }
+  ++stats_.expansions;
+  if (kept.empty()) {
+    const auto& name = [&](model::LiteralId l) -> const std::string& { return g_.literal_names[static_cast<std::size_t>(l)]; };
+    std::string why;
+    if (g_.achievers[static_cast<std::size_t>(c)].empty()) why = "no action adds it";
+    else if (unusable == g_.achievers[static_cast<std::size_t>(c)].size()) why = "no action that adds it can ever apply";
+    else if (blocked > 0) why = "every achiever that could apply there needs " + name(block_pre) + ", which cannot hold while " + name(blocker) + " does (" + analysis_.mutexes().explain(block_pre, blocker, g_) + ")";
+    else why = "every achiever needs " + name(cycle_pre) + ", which is itself being achieved above it (an expansion cycle)";
+    dead_[c] = std::move(why);
+    t.expanded[static_cast<std::size_t>(node)] = 1;
+    return ExpandOutcome::Dead;
+  }
+
+  // Build Fallback(c, Sequence(pre..., a), ...).
+  std::vector<Tree> children;
+  children.reserve(kept.size() + 1);
+  children.push_back(Tree::make_leaf(Node::condition(c)));
+  std::vector<model::LiteralId> pre, guards, rest;
+  for (const Alternative& alt : kept) {
+    guards.clear();
+    rest.clear();
+    for (model::LiteralId p : analysis_.precondition_order(alt.action)) {
+      if (pos_mark_[static_cast<std::size_t>(p)] == stamp_) continue;  // guaranteed here
+      (is_guard(p) ? guards : rest).push_back(p);
+    }
+    if (guards.empty() && rest.empty()) {
+      children.push_back(Tree::make_leaf(Node::action(alt.action)));
+      continue;
+    }
+    std::vector<Tree> seq;
+    for (model::LiteralId p : guards) seq.push_back(Tree::make_leaf(Node::condition(p)));
+    for (model::LiteralId p : rest) seq.push_back(Tree::make_leaf(Node::condition(p)));
+    seq.push_back(Tree::make_leaf(Node::action(alt.action)));
+    children.push_back(Tree::make_control(NodeKind::Sequence, seq));
+  }
+  Tree sub = Tree::make_control(NodeKind::Fallback, children);
+  if (t.tree.size() + sub.size() - 1 > max_nodes) return ExpandOutcome::TooBig;
+  std::vector<std::uint8_t> flags(sub.size(), 0);
+  flags[1] = 1;
+  t.replace(node, sub, flags);
+  return ExpandOutcome::Expanded;
+}
+
+// The paper's IncreasePriority, generalised: the branch that needs to undo protected literal q
+// goes before q in q's Sequence. Tried top-down along the path: first the whole branch (the
+// paper's move), then the conditions inside it (for the Sussman anomaly: clear(a) goes before
+// on(b,c), the whole on(a,b) branch cannot since achieving on(b,c) breaks on(a,b)). A move is
+// valid when nothing that ends up after the moved literal breaks it (ThreatModel) and it does
+// not undo an earlier move. Expansions whose context changed are collapsed and re-expanded.
+bool Expander::increase_priority(PlanTree& t, std::int32_t node, const std::vector<model::LiteralId>& triggers) {
+  const ThreatModel& threats = analysis_.threats();
+  // Innermost owner first: the smallest change.
+  std::vector<Protected> qs;
+  for (const Protected& pr : positive_)
+    if (std::find(triggers.begin(), triggers.end(), pr.literal) != triggers.end()) qs.push_back(pr);
+  std::sort(qs.begin(), qs.end(), [](const Protected& a, const Protected& b) { return a.level > b.level; });
+  // Two passes: first a move that nothing after it can break even through a precondition
+  // (strict); failing that, one that nothing after it breaks directly. The current order is a
+  // dead end either way, and decided_ keeps a relaxed move from being undone (no oscillation).
+  for (int pass = 0; pass < 2; ++pass)
+  for (const Protected& q : qs) {
+    const std::int32_t s = q.owner;
+    const auto lvl = static_cast<std::size_t>(q.level);
+    const std::int32_t m = path_pos_[lvl];  // position of the branch in the owner
+    // Children of the owner with their guarded literals.
+    std::vector<std::int32_t> kids = t.tree.children(s);
+    std::vector<model::LiteralId> lits;
+    for (std::int32_t k : kids) lits.push_back(guarded_literal(t.tree, g_, k));
+    // Candidates along the path below the owner, top-down, then the node itself.
+    std::vector<std::int32_t> cands;
+    for (std::size_t k = lvl + 1; k < path_.size(); ++k) cands.push_back(path_[k]);
+    cands.push_back(node);
+    for (std::int32_t x : cands) {
+      const model::LiteralId l = guarded_literal(t.tree, g_, x);
+      if (l < 0) continue;
+      const bool whole = x == kids[static_cast<std::size_t>(m)];
+      bool already = false;
+      for (std::int32_t k = 0; k < q.position; ++k) already = already || lits[static_cast<std::size_t>(k)] == l;
+      if (already) continue;
+      const std::int32_t last = whole ? m - 1 : static_cast<std::int32_t>(kids.size()) - 1;
+      bool ok = true;
+      for (std::int32_t k = q.position; k <= last && ok; ++k) {
+        const model::LiteralId h = lits[static_cast<std::size_t>(k)];
+        if (h < 0 || h == l) continue;
+        ok = !threats.breaks(h, l, nullptr, pass == 1) && decided_.count({h, l}) == 0;
+      }
+      if (!ok) continue;
+      for (std::int32_t k = q.position; k <= last; ++k)
+        if (lits[static_cast<std::size_t>(k)] >= 0) decided_.insert({l, lits[static_cast<std::size_t>(k)]});
+      if (whole) t.erase(x);
+      else t.replace(x, Tree::make_leaf(Node::condition(l)), {0});
+      t.insert_child(s, q.position, Tree::make_leaf(Node::condition(l)), {0});
+      // Everything now after the moved literal (up to where it was) gained a protected literal.
+      const std::int32_t count = t.tree.child_count(s);
+      const std::int32_t upto = whole ? m : count - 1;
+      for (std::int32_t k = q.position + 1; k <= upto && k < count; ++k) collapse(t, t.child_at(s, k));
+      ++stats_.conflicts_resolved;
+      return true;
+    }
+  }
+  return false;
+}
+
+}  // namespace btforge::planner

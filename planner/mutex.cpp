@@ -1,0 +1,276 @@
+#include "planner/mutex.hpp"
+
+#include <algorithm>
+#include <deque>
+#include <set>
+#include <unordered_map>
+
+namespace btforge::planner {
+namespace {
+
+using model::ActionTemplate;
+using model::Domain;
+using model::LiteralTemplate;
+using model::Term;
+
+bool same_term(const Term& a, const Term& b) { return a.is_param == b.is_param && a.index == b.index; }
+
+// Whether two terms of one action can denote the same object. Parameters bind distinct objects,
+// so two different parameters never can.
+bool may_equal(const Term& a, const Term& b, const ActionTemplate& act, const Domain& d) {
+  if (a.is_param && b.is_param) return a.index == b.index;
+  if (!a.is_param && !b.is_param) return a.index == b.index;
+  const Term& p = a.is_param ? a : b;
+  const Term& c = a.is_param ? b : a;
+  return d.is_of_type(c.index, act.param_types[static_cast<std::size_t>(p.index)]);
+}
+
+bool same_atom(const LiteralTemplate& a, const LiteralTemplate& b) {
+  if (a.predicate != b.predicate || a.args.size() != b.args.size()) return false;
+  for (std::size_t i = 0; i < a.args.size(); ++i)
+    if (!same_term(a.args[i], b.args[i])) return false;
+  return true;
+}
+
+bool contains(const std::vector<LiteralTemplate>& list, const LiteralTemplate& l) {
+  return std::any_of(list.begin(), list.end(), [&](const LiteralTemplate& x) { return same_atom(x, l); });
+}
+
+// Some argument position where the two atoms certainly differ.
+bool surely_distinct(const LiteralTemplate& a, const LiteralTemplate& b, const ActionTemplate& act, const Domain& d) {
+  if (a.predicate != b.predicate || a.args.size() != b.args.size()) return true;
+  for (std::size_t i = 0; i < a.args.size(); ++i)
+    if (!may_equal(a.args[i], b.args[i], act, d)) return true;
+  return false;
+}
+
+const InvariantPart* part_of(const Invariant& inv, model::PredicateId p) {
+  for (const auto& part : inv.parts)
+    if (part.predicate == p) return &part;
+  return nullptr;
+}
+
+std::vector<Term> instance_terms(const LiteralTemplate& l, const InvariantPart& part) {
+  std::vector<Term> out;
+  out.reserve(part.param_positions.size());
+  for (int pos : part.param_positions) out.push_back(l.args[static_cast<std::size_t>(pos)]);
+  return out;
+}
+
+using Key = std::vector<std::vector<int>>;
+Key key_of(const Invariant& inv) {
+  Key k;
+  for (const auto& p : inv.parts) {
+    std::vector<int> row{p.predicate};
+    row.insert(row.end(), p.param_positions.begin(), p.param_positions.end());
+    k.push_back(std::move(row));
+  }
+  return k;
+}
+
+// All ways to add predicate `d`'s atom as a part whose parameter positions hold `terms`.
+void refinements(const Invariant& inv, const LiteralTemplate& d, const std::vector<Term>& terms,
+                 const Domain& domain, std::vector<Invariant>& out) {
+  const std::size_t n = d.args.size();
+  if (n < terms.size() || n - terms.size() > 1) return;
+  std::vector<int> chosen;
+  std::vector<char> used(n, 0);
+  // Small arities: plain recursion over positions.
+  auto rec = [&](auto&& self, std::size_t j) -> void {
+    if (j == terms.size()) {
+      InvariantPart part;
+      part.predicate = d.predicate;
+      part.param_positions = chosen;
+      for (std::size_t i = 0; i < n; ++i)
+        if (!used[i]) part.counted = static_cast<int>(i);
+      Invariant next = inv;
+      next.parts.push_back(std::move(part));
+      std::sort(next.parts.begin(), next.parts.end(),
+                [](const InvariantPart& a, const InvariantPart& b) { return a.predicate < b.predicate; });
+      out.push_back(std::move(next));
+      return;
+    }
+    for (std::size_t i = 0; i < n; ++i) {
+      if (used[i] || !same_term(d.args[i], terms[j])) continue;
+      used[i] = 1;
+      chosen.push_back(static_cast<int>(i));
+      self(self, j + 1);
+      chosen.pop_back();
+      used[i] = 0;
+    }
+  };
+  rec(rec, 0);
+  (void)domain;
+}
+
+enum class Check { Invariant, Heavy, Unbalanced };
+
+// Checks one candidate against every action; on Unbalanced fills the refinements to try.
+Check check(const Invariant& inv, const Domain& d, std::vector<Invariant>& refine) {
+  for (const ActionTemplate& act : d.actions) {
+    for (std::size_t ei = 0; ei < act.add.size(); ++ei) {
+      const LiteralTemplate& e = act.add[ei];
+      const InvariantPart* pe = part_of(inv, e.predicate);
+      if (pe == nullptr) continue;
+      if (contains(act.pre, e)) continue;  // already true before: the count does not change
+      const std::vector<Term> te = instance_terms(e, *pe);
+      // Too heavy: two new atoms of one instance.
+      for (std::size_t fi = 0; fi < act.add.size(); ++fi) {
+        if (fi == ei) continue;
+        const LiteralTemplate& f = act.add[fi];
+        const InvariantPart* pf = part_of(inv, f.predicate);
+        if (pf == nullptr || contains(act.pre, f) || same_atom(e, f)) continue;
+        const std::vector<Term> tf = instance_terms(f, *pf);
+        bool same_instance = true;
+        for (std::size_t j = 0; j < te.size() && same_instance; ++j)
+          same_instance = may_equal(te[j], tf[j], act, d);
+        if (same_instance) return Check::Heavy;
+      }
+      // Balanced: a true atom of the same instance is deleted.
+      bool balanced = false;
+      for (const LiteralTemplate& del : act.del) {
+        const InvariantPart* pd = part_of(inv, del.predicate);
+        if (pd == nullptr || !contains(act.pre, del) || contains(act.add, del)) continue;
+        if (!surely_distinct(del, e, act, d)) continue;
+        const std::vector<Term> td = instance_terms(del, *pd);
+        bool same = true;
+        for (std::size_t j = 0; j < te.size() && same; ++j) same = same_term(td[j], te[j]);
+        if (same) { balanced = true; break; }
+      }
+      if (balanced) continue;
+      for (const LiteralTemplate& del : act.del) {
+        if (part_of(inv, del.predicate) != nullptr || !contains(act.pre, del) || contains(act.add, del)) continue;
+        refinements(inv, del, te, d, refine);
+      }
+      return Check::Unbalanced;
+    }
+  }
+  return Check::Invariant;
+}
+
+}  // namespace
+
+std::string Invariant::describe(const model::Domain& domain) const {
+  static const char* names[] = {"x", "y", "z", "u", "v", "w"};
+  std::string out = "at most one of ";
+  for (std::size_t i = 0; i < parts.size(); ++i) {
+    const auto& p = parts[i];
+    const auto& pred = domain.predicates[static_cast<std::size_t>(p.predicate)];
+    if (i) out += ", ";
+    out += pred.name;
+    if (pred.params.empty()) continue;
+    out += '(';
+    for (std::size_t a = 0; a < pred.params.size(); ++a) {
+      if (a) out += ',';
+      if (static_cast<int>(a) == p.counted) { out += '*'; continue; }
+      for (std::size_t j = 0; j < p.param_positions.size(); ++j)
+        if (p.param_positions[j] == static_cast<int>(a)) out += j < 6 ? names[j] : "?";
+    }
+    out += ')';
+  }
+  return out;
+}
+
+std::vector<Invariant> synthesize_invariants(const model::Domain& d, std::size_t max_candidates) {
+  std::vector<Invariant> found;
+  std::deque<Invariant> queue;
+  std::set<Key> seen;
+  auto push = [&](Invariant inv) {
+    if (seen.insert(key_of(inv)).second) queue.push_back(std::move(inv));
+  };
+  // Only predicates some action changes can take part: a static predicate's instances are
+  // never constrained by balance.
+  std::vector<char> fluent(d.predicates.size(), 0);
+  for (const auto& a : d.actions) {
+    for (const auto& l : a.add) fluent[static_cast<std::size_t>(l.predicate)] = 1;
+    for (const auto& l : a.del) fluent[static_cast<std::size_t>(l.predicate)] = 1;
+  }
+  for (std::size_t p = 0; p < d.predicates.size(); ++p) {
+    if (!fluent[p]) continue;
+    const int n = static_cast<int>(d.predicates[p].params.size());
+    for (int counted = -1; counted < n; ++counted) {
+      InvariantPart part;
+      part.predicate = static_cast<model::PredicateId>(p);
+      part.counted = counted;
+      for (int i = 0; i < n; ++i)
+        if (i != counted) part.param_positions.push_back(i);
+      Invariant inv;
+      inv.arity = static_cast<int>(part.param_positions.size());
+      inv.parts.push_back(std::move(part));
+      push(std::move(inv));
+    }
+  }
+  std::size_t examined = 0;
+  while (!queue.empty() && examined < max_candidates) {
+    Invariant inv = std::move(queue.front());
+    queue.pop_front();
+    ++examined;
+    std::vector<Invariant> refine;
+    const Check c = check(inv, d, refine);
+    if (c == Check::Invariant) {
+      // A single part with every argument fixed says nothing ("at most one of p(x)").
+      if (inv.parts.size() > 1 || inv.parts[0].counted >= 0) found.push_back(std::move(inv));
+      continue;
+    }
+    if (c == Check::Unbalanced)
+      for (auto& r : refine) {
+        bool fl = fluent[static_cast<std::size_t>(r.parts.back().predicate)] != 0;
+        for (const auto& part : r.parts) fl = fl && fluent[static_cast<std::size_t>(part.predicate)];
+        if (fl) push(std::move(r));
+      }
+  }
+  return found;
+}
+
+Mutexes::Mutexes(const model::Grounded& g, const sim::State& init) {
+  const model::Domain& d = *g.domain;
+  invariants_ = synthesize_invariants(d);
+  const std::size_t n = g.literal_count();
+  std::vector<std::vector<std::int32_t>> of(n);
+  std::vector<int> init_true;
+  std::unordered_map<std::uint64_t, std::int32_t> index;
+  for (std::size_t iv = 0; iv < invariants_.size(); ++iv) {
+    const Invariant& inv = invariants_[iv];
+    if (inv.arity > 3) continue;  // keys below hold three 16-bit object ids
+    index.clear();
+    for (std::size_t l = 0; l < n; ++l) {
+      const model::Atom& atom = g.literals[l];
+      const InvariantPart* part = part_of(inv, atom.predicate);
+      if (part == nullptr) continue;
+      std::uint64_t key = 0;
+      bool ok = true;
+      for (int pos : part->param_positions) {
+        const auto o = static_cast<std::uint64_t>(atom.args[static_cast<std::size_t>(pos)]);
+        ok = ok && o < 0xffff;
+        key = (key << 16) | (o + 1);
+      }
+      if (!ok) continue;
+      auto [it, fresh] = index.emplace(key, static_cast<std::int32_t>(group_invariant_.size()));
+      if (fresh) {
+        group_invariant_.push_back(static_cast<std::int32_t>(iv));
+        init_true.push_back(0);
+      }
+      of[l].push_back(it->second);
+      if (init.test(l)) ++init_true[static_cast<std::size_t>(it->second)];
+    }
+  }
+  offsets_.assign(n + 1, 0);
+  for (std::size_t l = 0; l < n; ++l) {
+    auto& v = of[l];
+    v.erase(std::remove_if(v.begin(), v.end(), [&](std::int32_t grp) { return init_true[static_cast<std::size_t>(grp)] > 1; }), v.end());
+    std::sort(v.begin(), v.end());
+    offsets_[l + 1] = offsets_[l] + static_cast<std::uint32_t>(v.size());
+  }
+  groups_.reserve(offsets_[n]);
+  for (std::size_t l = 0; l < n; ++l) groups_.insert(groups_.end(), of[l].begin(), of[l].end());
+}
+
+std::string Mutexes::explain(model::LiteralId p, model::LiteralId q, const model::Grounded& g) const {
+  if (p == q) return {};
+  for (const std::int32_t* a = groups_begin(p); a != groups_end(p); ++a)
+    for (const std::int32_t* b = groups_begin(q); b != groups_end(q); ++b)
+      if (*a == *b) return invariants_[static_cast<std::size_t>(group_invariant_[static_cast<std::size_t>(*a)])].describe(*g.domain);
+  return {};
+}
+
+}  // namespace btforge::planner

@@ -1,0 +1,45 @@
+#pragma once
+// Run-time re-expansion (`btforge run --replan`): an episode like sim::run_episode, except that
+// when the tree fails because a condition fails that the tree does not cover (a disturbance put
+// the world somewhere the plan never saw), the planner expands that condition in place, using
+// what holds in the world now, and the episode goes on. The tree passed in is changed.
+#include <cstdint>
+#include <functional>
+
+#include "bt/tree.hpp"
+#include "model/domain.hpp"
+#include "planner/analysis.hpp"
+#include "planner/limits.hpp"
+#include "planner/problem.hpp"
+#include "sim/episode.hpp"
+
+namespace btforge::planner {
+
+struct ReplanOptions {
+  sim::EpisodeOptions episode;  // max_ticks, seed (the world is reset with it)
+  // Bounds on re-expansion during the episode (expansions, nodes, seconds; ticks come from
+  // episode.max_ticks).
+  Limits limits;
+  // Called before every tick with the tick index (0-based); may change the world. Tests and
+  // scripted disturbances use it; may be empty.
+  std::function<void(std::uint64_t tick, sim::EpisodeWorld& world)> before_tick;
+};
+
+struct ReplanStats {
+  std::uint64_t expansions = 0;
+  std::uint64_t conflicts_resolved = 0;
+  std::uint64_t failures_recovered = 0;  // times the tree failed and was expanded to go on
+};
+
+// Runs one episode of `tree` in `world` (reset with options.episode.seed), re-expanding on
+// failure. The result is filled as sim::run_episode fills it (cost from `weights`, with the
+// final tree's size); on a failure that cannot be expanded, reason names the condition.
+sim::EpisodeResult run_episode_with_replanning(const Analysis& analysis, bt::Tree& tree, sim::EpisodeWorld& world,
+                                               const ReplanOptions& options, const model::CostWeights& weights,
+                                               ReplanStats* stats = nullptr);
+// Same, analysing `problem` first.
+sim::EpisodeResult run_episode_with_replanning(const Problem& problem, bt::Tree& tree, sim::EpisodeWorld& world,
+                                               const ReplanOptions& options, const model::CostWeights& weights,
+                                               ReplanStats* stats = nullptr);
+
+}  // namespace btforge::planner

@@ -1,0 +1,41 @@
+#pragma once
+// What the planner answers (STYLE.md, OMPL's PlannerStatus): a status, the tree, statistics,
+// and the reason when there is no tree.
+#include <cstdint>
+#include <string>
+
+#include "bt/tree.hpp"
+#include "model/grounding.hpp"
+
+namespace btforge::planner {
+
+enum class Status {
+  Solved,       // the tree, ticked in the symbolic world from init, reaches Success
+  Unreachable,  // proved before searching: some goal literal can never hold
+  GaveUp,       // a bound was hit, or the search found no way on; `reason` says which
+};
+const char* to_string(Status status);
+
+struct Statistics {
+  std::uint64_t expansions = 0;          // conditions expanded into a fallback of achievers
+  std::uint64_t conflicts_resolved = 0;  // subtrees moved to a higher priority
+  std::uint64_t alternatives_pruned = 0; // achievers left out (unreachable, never applicable here, dominated)
+  std::uint64_t ticks = 0;               // symbolic-world ticks spent planning, all rounds
+  std::uint64_t rounds = 0;              // runs from init (the last one verifies the tree)
+  std::uint64_t executed_actions = 0;    // actions the final tree executes from init
+  double planning_seconds = 0.0;
+  std::size_t nodes = 0;                 // tree size
+  std::int32_t depth = 0;                // tree depth (a single leaf: 1)
+};
+
+struct Result {
+  Status status = Status::GaveUp;
+  bt::Tree tree;  // empty unless Solved
+  Statistics stats;
+  // Empty when Solved. Else names the goal literal and why, e.g.
+  // "on(a,b): no action adds it" or "tick limit 1000 reached while achieving on(a,b)".
+  std::string reason;
+  model::LiteralId literal = -1;  // the goal literal the reason is about, -1 when none
+};
+
+}  // namespace btforge::planner
