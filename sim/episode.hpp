@@ -19,6 +19,13 @@ struct EpisodeOptions {
   std::uint64_t seed = 0;
 };
 
+// Pose of a body at the end of an episode (physics world).
+struct BodyPose {
+  std::string name;
+  double position[3] = {0.0, 0.0, 0.0};            // m
+  double orientation[4] = {1.0, 0.0, 0.0, 0.0};    // unit quaternion w, x, y, z
+};
+
 struct EpisodeResult {
   Outcome outcome = Outcome::Failure;
   std::uint64_t ticks = 0;
@@ -29,6 +36,7 @@ struct EpisodeResult {
   double goal_error_mm = 0.0;  // physics: brick position error against goal poses
   std::string reason;          // why it failed / errored, when it did
   double cost = 0.0;
+  std::vector<BodyPose> final_poses;  // physics: every brick's pose at the end (empty elsewhere)
 };
 
 // A world an episode can run in: resettable from a seed, and able to report how far from the goal
