@@ -28,7 +28,16 @@ Analysis::Analysis(const Problem& problem)
       cycles_(*problem.grounded, usable_),
       threats_(*problem.grounded, mutexes_, usable_),
       pre_order_(problem.grounded->action_count()),
-      pre_order_done_(problem.grounded->action_count(), 0) {}
+      pre_order_done_(problem.grounded->action_count(), 0) {
+  const model::Grounded& g = *problem.grounded;
+  goal_relevant_.assign(g.literal_count(), 0);
+  for (model::LiteralId l : problem.goal) {
+    goal_relevant_[static_cast<std::size_t>(l)] = 1;
+    for (model::ActionId a : g.achievers[static_cast<std::size_t>(l)])
+      if (usable_[static_cast<std::size_t>(a)])
+        for (model::LiteralId p : g.actions[static_cast<std::size_t>(a)].pre) goal_relevant_[static_cast<std::size_t>(p)] = 1;
+  }
+}
 
 const std::vector<model::LiteralId>& Analysis::precondition_order(model::ActionId a) const {
   const auto i = static_cast<std::size_t>(a);

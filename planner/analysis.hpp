@@ -31,6 +31,10 @@ class Analysis {
   // one (clear(y) before holding(x) for stack(x,y)); computed on first use.
   const std::vector<model::LiteralId>& precondition_order(model::ActionId a) const;
 
+  // Goal literals and the preconditions of their usable achievers: deleting one of them is
+  // likely to cost work later (the expander's last tie-break).
+  bool goal_relevant(model::LiteralId l) const { return goal_relevant_[static_cast<std::size_t>(l)] != 0; }
+
   // Why the goal can never be reached from init, naming the literal; empty when no proof.
   // Sets *literal to the goal literal concerned.
   std::string unreachable_goal(model::LiteralId* literal) const;
@@ -43,6 +47,7 @@ class Analysis {
   std::size_t usable_count_ = 0;
   Cycles cycles_;
   ThreatModel threats_;
+  std::vector<char> goal_relevant_;
   mutable std::vector<std::vector<model::LiteralId>> pre_order_;
   mutable std::vector<char> pre_order_done_;
 };

@@ -212,11 +212,14 @@ ExpandOutcome Expander::expand(PlanTree& t, std::int32_t node, const std::functi
     std::int32_t unmet = 0;
     for (model::LiteralId p : act.pre)
       if (pos_mark_[static_cast<std::size_t>(p)] != stamp_ && !holds(p)) ++unmet;
-    alts_.push_back(Alternative{a, conflict, unmet, static_cast<std::int32_t>(act.pre.size())});
+    std::int32_t harm = 0;
+    for (model::LiteralId d : act.del) harm += analysis_.goal_relevant(d) ? 1 : 0;
+    alts_.push_back(Alternative{a, conflict, unmet, harm, static_cast<std::int32_t>(act.pre.size())});
   }
   std::sort(alts_.begin(), alts_.end(), [](const Alternative& x, const Alternative& y) {
     if ((x.conflict >= 0) != (y.conflict >= 0)) return x.conflict < 0;
     if (x.unmet != y.unmet) return x.unmet < y.unmet;
+    if (x.harm != y.harm) return x.harm < y.harm;
     if (x.pre != y.pre) return x.pre < y.pre;
     return x.action < y.action;
   });

@@ -14,7 +14,8 @@
 // runs first. Preconditions already guaranteed here are not repeated.
 //
 // Order: alternatives that undo no protected literal first; then fewer preconditions unmet now
-// (most likely to apply), fewer preconditions, action id. Inside an alternative the
+// (most likely to apply), fewer deleted goal-relevant literals (Analysis::goal_relevant),
+// fewer preconditions, action id. Inside an alternative the
 // preconditions that cannot be achieved here come first (guards such as on(x,s) for
 // pick(x,s)), then the action's precondition order (Analysis::precondition_order).
 #include <cstdint>
@@ -81,6 +82,7 @@ class Expander {
     model::ActionId action;
     model::LiteralId conflict;  // a protected literal it deletes, or -1
     std::int32_t unmet;
+    std::int32_t harm;  // goal-relevant literals it deletes
     std::int32_t pre;
   };
   void compute_context(const bt::Tree& tree, std::int32_t node);

@@ -44,10 +44,11 @@ bool surely_distinct(const LiteralTemplate& a, const LiteralTemplate& b, const A
   return false;
 }
 
-const InvariantPart* part_of(const Invariant& inv, model::PredicateId p) {
+std::vector<const InvariantPart*> parts_of(const Invariant& inv, model::PredicateId p) {
+  std::vector<const InvariantPart*> out;
   for (const auto& part : inv.parts)
-    if (part.predicate == p) return &part;
-  return nullptr;
+    if (part.predicate == p) out.push_back(&part);
+  return out;
 }
 
 std::vector<Term> instance_terms(const LiteralTemplate& l, const InvariantPart& part) {
@@ -70,23 +71,20 @@ Key key_of(const Invariant& inv) {
 
 // All ways to add predicate `d`'s atom as a part whose parameter positions hold `terms`.
 void refinements(const Invariant& inv, const LiteralTemplate& d, const std::vector<Term>& terms,
-                 const Domain& domain, std::vector<Invariant>& out) {
+                 std::vector<Invariant>& out) {
   const std::size_t n = d.args.size();
-  if (n < terms.size() || n - terms.size() > 1) return;
+  if (n < terms.size()) return;
   std::vector<int> chosen;
   std::vector<char> used(n, 0);
-  // Small arities: plain recursion over positions.
   auto rec = [&](auto&& self, std::size_t j) -> void {
     if (j == terms.size()) {
       InvariantPart part;
       part.predicate = d.predicate;
       part.param_positions = chosen;
-      for (std::size_t i = 0; i < n; ++i)
-        if (!used[i]) part.counted = static_cast<int>(i);
+      if (std::find(inv.parts.begin(), inv.parts.end(), part) != inv.parts.end()) return;
       Invariant next = inv;
       next.parts.push_back(std::move(part));
-      std::sort(next.parts.begin(), next.parts.end(),
-                [](const InvariantPart& a, const InvariantPart& b) { return a.predicate < b.predicate; });
+      std::sort(next.parts.begin(), next.parts.end());
       out.push_back(std::move(next));
       return;
     }
@@ -100,47 +98,48 @@ void refinements(const Invariant& inv, const LiteralTemplate& d, const std::vect
     }
   };
   rec(rec, 0);
-  (void)domain;
 }
 
 enum class Check { Invariant, Heavy, Unbalanced };
 
+bool same_terms(const std::vector<Term>& a, const std::vector<Term>& b) {
+  for (std::size_t j = 0; j < a.size(); ++j)
+    if (!same_term(a[j], b[j])) return false;
+  return true;
+}
+
 // Checks one candidate against every action; on Unbalanced fills the refinements to try.
 Check check(const Invariant& inv, const Domain& d, std::vector<Invariant>& refine) {
   for (const ActionTemplate& act : d.actions) {
-    for (std::size_t ei = 0; ei < act.add.size(); ++ei) {
-      const LiteralTemplate& e = act.add[ei];
-      const InvariantPart* pe = part_of(inv, e.predicate);
-      if (pe == nullptr) continue;
+    // Every (add effect, part) pair puts a possibly new atom into one instance.
+    struct Added { const LiteralTemplate* atom; std::vector<Term> inst; };
+    std::vector<Added> added;
+    for (const LiteralTemplate& e : act.add) {
       if (contains(act.pre, e)) continue;  // already true before: the count does not change
-      const std::vector<Term> te = instance_terms(e, *pe);
-      // Too heavy: two new atoms of one instance.
-      for (std::size_t fi = 0; fi < act.add.size(); ++fi) {
-        if (fi == ei) continue;
-        const LiteralTemplate& f = act.add[fi];
-        const InvariantPart* pf = part_of(inv, f.predicate);
-        if (pf == nullptr || contains(act.pre, f) || same_atom(e, f)) continue;
-        const std::vector<Term> tf = instance_terms(f, *pf);
+      for (const InvariantPart* pe : parts_of(inv, e.predicate)) added.push_back(Added{&e, instance_terms(e, *pe)});
+    }
+    // Too heavy: two distinct new atoms that may land in one instance.
+    for (std::size_t i = 0; i < added.size(); ++i)
+      for (std::size_t j = i + 1; j < added.size(); ++j) {
+        if (same_atom(*added[i].atom, *added[j].atom)) continue;
         bool same_instance = true;
-        for (std::size_t j = 0; j < te.size() && same_instance; ++j)
-          same_instance = may_equal(te[j], tf[j], act, d);
+        for (std::size_t k = 0; k < added[i].inst.size() && same_instance; ++k)
+          same_instance = may_equal(added[i].inst[k], added[j].inst[k], act, d);
         if (same_instance) return Check::Heavy;
       }
-      // Balanced: a true atom of the same instance is deleted.
+    // Balanced: each new atom's instance loses a true atom.
+    for (const Added& e : added) {
       bool balanced = false;
       for (const LiteralTemplate& del : act.del) {
-        const InvariantPart* pd = part_of(inv, del.predicate);
-        if (pd == nullptr || !contains(act.pre, del) || contains(act.add, del)) continue;
-        if (!surely_distinct(del, e, act, d)) continue;
-        const std::vector<Term> td = instance_terms(del, *pd);
-        bool same = true;
-        for (std::size_t j = 0; j < te.size() && same; ++j) same = same_term(td[j], te[j]);
-        if (same) { balanced = true; break; }
+        if (!contains(act.pre, del) || contains(act.add, del) || !surely_distinct(del, *e.atom, act, d)) continue;
+        for (const InvariantPart* pd : parts_of(inv, del.predicate))
+          if (same_terms(instance_terms(del, *pd), e.inst)) { balanced = true; break; }
+        if (balanced) break;
       }
       if (balanced) continue;
       for (const LiteralTemplate& del : act.del) {
-        if (part_of(inv, del.predicate) != nullptr || !contains(act.pre, del) || contains(act.add, del)) continue;
-        refinements(inv, del, te, d, refine);
+        if (!contains(act.pre, del) || contains(act.add, del)) continue;
+        refinements(inv, del, e.inst, refine);
       }
       return Check::Unbalanced;
     }
@@ -162,9 +161,13 @@ std::string Invariant::describe(const model::Domain& domain) const {
     out += '(';
     for (std::size_t a = 0; a < pred.params.size(); ++a) {
       if (a) out += ',';
-      if (static_cast<int>(a) == p.counted) { out += '*'; continue; }
+      bool param = false;
       for (std::size_t j = 0; j < p.param_positions.size(); ++j)
-        if (p.param_positions[j] == static_cast<int>(a)) out += j < 6 ? names[j] : "?";
+        if (p.param_positions[j] == static_cast<int>(a)) {
+          out += j < 6 ? names[j] : "?";
+          param = true;
+        }
+      if (!param) out += '*';
     }
     out += ')';
   }
@@ -191,7 +194,6 @@ std::vector<Invariant> synthesize_invariants(const model::Domain& d, std::size_t
     for (int counted = -1; counted < n; ++counted) {
       InvariantPart part;
       part.predicate = static_cast<model::PredicateId>(p);
-      part.counted = counted;
       for (int i = 0; i < n; ++i)
         if (i != counted) part.param_positions.push_back(i);
       Invariant inv;
@@ -209,12 +211,15 @@ std::vector<Invariant> synthesize_invariants(const model::Domain& d, std::size_t
     const Check c = check(inv, d, refine);
     if (c == Check::Invariant) {
       // A single part with every argument fixed says nothing ("at most one of p(x)").
-      if (inv.parts.size() > 1 || inv.parts[0].counted >= 0) found.push_back(std::move(inv));
+      const auto& only = inv.parts[0];
+      const bool trivial = inv.parts.size() == 1 &&
+                           only.param_positions.size() == d.predicates[static_cast<std::size_t>(only.predicate)].params.size();
+      if (!trivial) found.push_back(std::move(inv));
       continue;
     }
     if (c == Check::Unbalanced)
       for (auto& r : refine) {
-        bool fl = fluent[static_cast<std::size_t>(r.parts.back().predicate)] != 0;
+        bool fl = true;
         for (const auto& part : r.parts) fl = fl && fluent[static_cast<std::size_t>(part.predicate)];
         if (fl) push(std::move(r));
       }
@@ -235,23 +240,24 @@ Mutexes::Mutexes(const model::Grounded& g, const sim::State& init) {
     index.clear();
     for (std::size_t l = 0; l < n; ++l) {
       const model::Atom& atom = g.literals[l];
-      const InvariantPart* part = part_of(inv, atom.predicate);
-      if (part == nullptr) continue;
-      std::uint64_t key = 0;
-      bool ok = true;
-      for (int pos : part->param_positions) {
-        const auto o = static_cast<std::uint64_t>(atom.args[static_cast<std::size_t>(pos)]);
-        ok = ok && o < 0xffff;
-        key = (key << 16) | (o + 1);
+      for (const InvariantPart* part : parts_of(inv, atom.predicate)) {
+        std::uint64_t key = 0;
+        bool ok = true;
+        for (int pos : part->param_positions) {
+          const auto o = static_cast<std::uint64_t>(atom.args[static_cast<std::size_t>(pos)]);
+          ok = ok && o < 0xffff;
+          key = (key << 16) | (o + 1);
+        }
+        if (!ok) continue;
+        auto [it, fresh] = index.emplace(key, static_cast<std::int32_t>(group_invariant_.size()));
+        if (fresh) {
+          group_invariant_.push_back(static_cast<std::int32_t>(iv));
+          init_true.push_back(0);
+        }
+        if (std::find(of[l].begin(), of[l].end(), it->second) != of[l].end()) continue;
+        of[l].push_back(it->second);
+        if (init.test(l)) ++init_true[static_cast<std::size_t>(it->second)];
       }
-      if (!ok) continue;
-      auto [it, fresh] = index.emplace(key, static_cast<std::int32_t>(group_invariant_.size()));
-      if (fresh) {
-        group_invariant_.push_back(static_cast<std::int32_t>(iv));
-        init_true.push_back(0);
-      }
-      of[l].push_back(it->second);
-      if (init.test(l)) ++init_true[static_cast<std::size_t>(it->second)];
     }
   }
   offsets_.assign(n + 1, 0);

@@ -3,8 +3,9 @@
 // support, or held" or "something is on y, or y is clear, or y is held". Synthesised as in
 // Helmert (2009), "Concise finite-domain representations for PDDL planning tasks", section 5,
 // simplified to STRIPS templates whose parameters bind distinct objects: a candidate is a set of
-// predicates with some argument positions fixed (the invariant's parameters) and at most one
-// counted; it is an invariant when every action that adds one of its atoms also deletes a true
+// predicates with some argument positions fixed (the invariant's parameters) and the others
+// counted (Helmert allows one counted position, which suffices for a finite-domain encoding; a
+// mutex needs no such limit); it is an invariant when every action that adds one of its atoms also deletes a true
 // atom of the same instance and never adds two. Instances with more than one atom true in the
 // initial state are dropped (balance keeps the count from growing, not from being 3 at start).
 #include <cstdint>
@@ -18,13 +19,18 @@ namespace btforge::planner {
 
 struct InvariantPart {
   model::PredicateId predicate = 0;
-  std::vector<int> param_positions;  // argument position of each invariant parameter
-  int counted = -1;                  // the one free argument position, or -1
+  std::vector<int> param_positions;  // argument position of each invariant parameter; the others are counted
+  bool operator<(const InvariantPart& o) const {
+    return predicate != o.predicate ? predicate < o.predicate : param_positions < o.param_positions;
+  }
+  bool operator==(const InvariantPart& o) const { return predicate == o.predicate && param_positions == o.param_positions; }
 };
 
 struct Invariant {
   int arity = 0;
-  std::vector<InvariantPart> parts;  // at most one part per predicate, sorted by predicate
+  // Sorted. A predicate may appear in several parts (bridges(*,y,*) and bridges(*,*,y): a
+  // bridge rests on two bricks).
+  std::vector<InvariantPart> parts;
   std::string describe(const model::Domain& domain) const;  // "at most one of on(x,*), holding(x)"
 };
 
