@@ -7,7 +7,7 @@ DEBIAN_PACKAGES = cmake g++ make libsimbody-dev libeigen3-dev libboost-graph-dev
   graphviz gnuplot-nox
 BTFORGE = $(BUILD)/cli/btforge
 
-.PHONY: deps build demo test bench clean
+.PHONY: deps build demo test bench clean fuzz test-sanitize
 
 # Installs only what is missing, so a machine that has everything never touches apt.
 deps:
@@ -32,6 +32,30 @@ test: build
 
 bench: build
 	$(BUILD)/bench/bench_bt
+
+# libFuzzer (issue 7): clang++-14, every library instrumented for coverage and sanitized, each
+# target run for FUZZ_SECONDS from its seed corpus in tests/fuzz_corpus/<target>/ (new inputs go
+# to build-fuzz/corpus/, crash/leak/timeout inputs to build-fuzz/artifacts/). Exits non-zero when
+# any target found something; the artifact names the input to reproduce with.
+FUZZ_BUILD ?= build-fuzz
+FUZZ_SECONDS ?= 60
+FUZZ_TIMEOUT ?= 10
+FUZZ_TARGETS = fuzz_domain fuzz_genome fuzz_xml fuzz_json
+fuzz:
+	cmake -S . -B $(FUZZ_BUILD) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++-14 \
+	  -DCMAKE_CXX_FLAGS="-fsanitize=fuzzer-no-link,address,undefined" -DBTFORGE_SANITIZE=ON -DBTFORGE_FUZZ=ON \
+	  -DBTFORGE_TESTS=OFF -DBTFORGE_BENCH=OFF -DBTFORGE_PHYSICS=OFF $(if $(CI),-DBTFORGE_WERROR=ON)
+	cmake --build $(FUZZ_BUILD) -j$(JOBS) --target $(FUZZ_TARGETS)
+	@failed=""; for t in $(FUZZ_TARGETS); do \
+	  mkdir -p $(FUZZ_BUILD)/corpus/$$t $(FUZZ_BUILD)/artifacts/$$t; \
+	  echo "== $$t: $(FUZZ_SECONDS) s"; \
+	  $(FUZZ_BUILD)/fuzz/$$t -max_total_time=$(FUZZ_SECONDS) -timeout=$(FUZZ_TIMEOUT) -rss_limit_mb=2048 \
+	    -max_len=4096 -print_final_stats=1 -artifact_prefix=$(FUZZ_BUILD)/artifacts/$$t/ \
+	    $(FUZZ_BUILD)/corpus/$$t tests/fuzz_corpus/$$t 2>$(FUZZ_BUILD)/$$t.log; \
+	  rc=$$?; grep -E '^(stat::number_of_executed_units|==[0-9]+==ERROR|SUMMARY|artifact_prefix|Test unit written)' $(FUZZ_BUILD)/$$t.log; \
+	  if [ $$rc -ne 0 ]; then echo "$$t: FAILED (exit $$rc), log: $(FUZZ_BUILD)/$$t.log"; failed="$$failed $$t"; fi; \
+	done; \
+	if [ -n "$$failed" ]; then echo "fuzz: findings in:$$failed"; exit 1; fi; echo "fuzz: all targets clean"
 
 clean:
 	rm -rf $(BUILD)

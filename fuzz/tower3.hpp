@@ -1,0 +1,48 @@
+#pragma once
+// The tower3 domain (domains/tower3.yaml), loaded and grounded once per fuzzing process: the
+// tree-format targets parse against its vocabulary, as `btforge show domains/tower3.yaml --tree`
+// does.
+#include <cstdio>
+#include <cstdlib>
+#include <memory>
+
+#include "model/domain.hpp"
+#include "model/grounding.hpp"
+
+namespace btforge::fuzz {
+
+struct Tower3 {
+  model::Domain domain;
+  model::Grounded grounded;  // points into `domain`: never moved after construction
+};
+
+inline const Tower3& tower3() {
+  static const std::unique_ptr<Tower3> loaded = [] {
+    auto t = std::make_unique<Tower3>();
+    model::LoadResult result = model::load_domain_file(BTFORGE_SOURCE_DIR "/domains/tower3.yaml");
+    if (!result.domain) {
+      std::fprintf(stderr, "fuzz: cannot load domains/tower3.yaml\n");
+      std::abort();
+    }
+    t->domain = std::move(*result.domain);
+    model::GroundResult g = model::ground(t->domain);
+    if (!g.grounded) {
+      std::fprintf(stderr, "fuzz: cannot ground domains/tower3.yaml\n");
+      std::abort();
+    }
+    t->grounded = std::move(*g.grounded);
+    t->grounded.domain = &t->domain;
+    return t;
+  }();
+  return *loaded;
+}
+
+// A broken invariant is a finding: abort so libFuzzer saves the input.
+inline void require(bool condition, const char* what) {
+  if (!condition) {
+    std::fprintf(stderr, "fuzz: invariant broken: %s\n", what);
+    std::abort();
+  }
+}
+
+}  // namespace btforge::fuzz

@@ -1,0 +1,1 @@
+<root BTCPP_format="4"><BehaviorTree ID="MainTree"><Parallel success_count="5" failure_count="1"><HandEmpty/></Parallel></BehaviorTree></root>

@@ -1,0 +1,1 @@
+<root><BehaviorTree ID="MainTree"><ReactiveSequence><HandEmpty/>
