@@ -9,5 +9,7 @@ add_library(btforge_bt
   dot.cpp
   text_view.cpp
   tree_file.cpp
+  trace.cpp
+  trace_reader.cpp
 )
 target_link_libraries(btforge_bt PUBLIC nlohmann_json::nlohmann_json PRIVATE tinyxml2::tinyxml2)
