@@ -83,7 +83,7 @@ std::vector<std::vector<EpisodeSample>> LocalEvaluator::evaluate(const Evaluatio
     options.max_ticks = impl_->settings.max_ticks;
     options.seed = episode_seed(batch.run_seed, hashes[job.task], task.first_episode + job.k);
     const sim::EpisodeResult r = sim::run_episode(task.tree, impl_->world(), options, impl_->settings.weights);
-    out[job.task][job.k] = EpisodeSample{r.cost, r.outcome, r.ticks};
+    out[job.task][job.k] = EpisodeSample{r.cost, r.outcome, r.ticks, r.unmet_goals.empty() && r.outcome != sim::Outcome::Error};
   };
   if (impl_->threads == 1) {
     // No pool for one thread: the same jobs in order on the caller's thread.
@@ -104,6 +104,7 @@ std::vector<std::vector<EpisodeSample>> LocalEvaluator::evaluate(const Evaluatio
 void CostStats::add(const EpisodeSample& s) {
   ++episodes;
   if (s.outcome == sim::Outcome::Success) ++successes;
+  if (s.goal_reached) ++goals_reached;
   sum += s.cost;
   sum_squares += s.cost * s.cost;
   min = std::min(min, s.cost);
@@ -118,12 +119,13 @@ double CostStats::stddev() const {
 }
 
 bool CostStats::operator==(const CostStats& o) const {
-  return episodes == o.episodes && successes == o.successes && sum == o.sum && sum_squares == o.sum_squares &&
+  return episodes == o.episodes && successes == o.successes && goals_reached == o.goals_reached && sum == o.sum && sum_squares == o.sum_squares &&
          min == o.min && max == o.max;
 }
 
 nlohmann::json to_json(const CostStats& s) {
-  return nlohmann::json{{"episodes", s.episodes}, {"successes", s.successes}, {"sum", s.sum},
+  return nlohmann::json{{"episodes", s.episodes}, {"successes", s.successes},
+                        {"goals_reached", s.goals_reached}, {"sum", s.sum},
                         {"sum_squares", s.sum_squares}, {"min", s.min}, {"max", s.max}};
 }
 
@@ -131,6 +133,7 @@ CostStats cost_stats_from_json(const nlohmann::json& j) {
   CostStats s;
   s.episodes = j.at("episodes").get<std::uint64_t>();
   s.successes = j.at("successes").get<std::uint64_t>();
+  s.goals_reached = j.at("goals_reached").get<std::uint64_t>();
   s.sum = j.at("sum").get<double>();
   s.sum_squares = j.at("sum_squares").get<double>();
   s.min = j.at("min").get<double>();

@@ -33,6 +33,7 @@ struct EpisodeSample {
   double cost = 0.0;
   sim::Outcome outcome = sim::Outcome::Failure;
   std::uint64_t ticks = 0;
+  bool goal_reached = false;  // no unmet goal literal at the end (the tree may still have failed)
 };
 
 // Episodes [first_episode, first_episode + episodes) of one genome.
@@ -80,7 +81,8 @@ class LocalEvaluator : public Evaluator {
 // order, so sums are the same floating-point values whatever the thread count.
 struct CostStats {
   std::uint64_t episodes = 0;
-  std::uint64_t successes = 0;
+  std::uint64_t successes = 0;      // episodes where the tree returned Success
+  std::uint64_t goals_reached = 0;  // episodes that ended with every goal literal holding
   double sum = 0.0;
   double sum_squares = 0.0;
   double min = std::numeric_limits<double>::infinity();
@@ -90,6 +92,7 @@ struct CostStats {
   double mean() const { return episodes ? sum / static_cast<double>(episodes) : std::numeric_limits<double>::infinity(); }
   double stddev() const;
   double success_rate() const { return episodes ? static_cast<double>(successes) / static_cast<double>(episodes) : 0.0; }
+  double goal_rate() const { return episodes ? static_cast<double>(goals_reached) / static_cast<double>(episodes) : 0.0; }
   bool operator==(const CostStats& o) const;
 };
 

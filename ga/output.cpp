@@ -33,6 +33,7 @@ nlohmann::json summary_json(const EvolveResult& r) {
       {"best_nodes", r.best.size()},
       {"best_episodes", r.best_stats.episodes},
       {"best_success_rate", r.best_stats.success_rate()},
+      {"best_goal_rate", r.best_stats.goal_rate()},
       {"best_cost_stddev", r.best_stats.stddev()},
       {"planner_cost", r.planner_cost ? nlohmann::json(*r.planner_cost) : nlohmann::json(nullptr)},
       {"planner_genome", r.planner_genome ? nlohmann::json(*r.planner_genome) : nlohmann::json(nullptr)},

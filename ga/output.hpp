@@ -16,7 +16,8 @@ namespace btforge::ga {
 // written with the shortest text that reads back to the same double.
 std::string generations_csv(const std::vector<GenerationStats>& history);
 
-// {status, best_cost, best_genome, best_nodes, best_episodes, best_success_rate, best_cost_stddev,
+// {status, best_cost, best_genome, best_nodes, best_episodes, best_success_rate (tree returned Success),
+//  best_goal_rate (every goal literal held at the end), best_cost_stddev,
 //  planner_cost (when seeded), planner_genome, generations, evaluations, cache_hits, episodes,
 //  wall_seconds, deterministic, config}. The CLI's `--json` prints this.
 nlohmann::json summary_json(const EvolveResult& result);

@@ -76,6 +76,7 @@ TEST(Evaluation, SolutionCostsItsNodesInTheCleanWorld) {
   const auto r = ev.evaluate(batch, {});
   ASSERT_EQ(r.size(), 1u);
   EXPECT_EQ(r[0][0].outcome, sim::Outcome::Success);
+  EXPECT_TRUE(r[0][0].goal_reached);
   EXPECT_DOUBLE_EQ(r[0][0].cost, 0.1 * static_cast<double>(tower().solution().size()));
 }
 
@@ -96,17 +97,18 @@ TEST(Evaluation, CancelReturnsNothing) {
 
 TEST(Evaluation, CostStatsAndCache) {
   CostStats s;
-  s.add({2.0, sim::Outcome::Success, 10});
-  s.add({4.0, sim::Outcome::Failure, 10});
+  s.add({2.0, sim::Outcome::Success, 10, true});
+  s.add({4.0, sim::Outcome::Failure, 10, false});
   EXPECT_DOUBLE_EQ(s.mean(), 3.0);
   EXPECT_DOUBLE_EQ(s.success_rate(), 0.5);
+  EXPECT_DOUBLE_EQ(s.goal_rate(), 0.5);
   EXPECT_NEAR(s.stddev(), 1.41421356, 1e-6);
   EXPECT_EQ(s.min, 2.0);
   EXPECT_EQ(s.max, 4.0);
   EvaluationCache cache;
   EXPECT_EQ(cache.find("x"), nullptr);
   cache.entry("x") = s;
-  cache.entry("a").add({0.1 + 0.2, sim::Outcome::Success, 1});
+  cache.entry("a").add({0.1 + 0.2, sim::Outcome::Success, 1, true});
   const EvaluationCache back = EvaluationCache::from_json(nlohmann::json::parse(cache.to_json().dump()));
   EXPECT_TRUE(back == cache) << "doubles survive the JSON text exactly";
   EXPECT_EQ(cache.to_json()[0]["genome"], "a") << "sorted for stable checkpoints";

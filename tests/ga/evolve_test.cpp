@@ -9,6 +9,7 @@
 #include "ga/evolve.hpp"
 #include "ga/output.hpp"
 #include "ga_fixture.hpp"
+#include "planner/pabt.hpp"
 #include "run_compare.hpp"
 #include "sim/symbolic_world.hpp"
 
@@ -62,6 +63,23 @@ TEST(Evolve, SeededNeverWorseThanThePlanner) {
       EXPECT_LE(r.history[g].best, r.history[g - 1].best) << "elites keep the best in a deterministic world";
     EXPECT_EQ(r.best_genome, tower().text(r.best));
     EXPECT_EQ(r.best_stats.episodes, 1u);
+  }
+}
+
+TEST(Evolve, SeededFromThePlannersTreeNeverReturnsWorse) {
+  const planner::Result planned = planner::plan(planner::Problem::from_grounded(tower().grounded));
+  ASSERT_EQ(planned.status, planner::Status::Solved) << planned.reason;
+  for (double failure : {0.0, 0.1}) {
+    Problem p = tower().problem(failure);
+    p.planner_tree = planned.tree;
+    for (std::uint64_t seed = 1; seed <= 3; ++seed) {
+      GaConfig c = small(seed, 40);
+      c.episodes = 3;
+      const EvolveResult r = evolve(p, c);
+      ASSERT_EQ(r.status, EvolveStatus::Finished) << r.message;
+      ASSERT_EQ(r.planner_genome, tower().text(planned.tree));
+      EXPECT_LE(r.best_cost, *r.planner_cost) << "seed " << seed << " failure " << failure;
+    }
   }
 }
 

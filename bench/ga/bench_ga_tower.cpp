@@ -1,0 +1,224 @@
+// The ICRA 2022 tower budget (population 16, 200 generations, 10 seeds, symbolic world): does
+// the planner-seeded GA beat the planner's cost, how fast is a run, how often does the unseeded GA
+// solve the tower, how many evaluations per second on 1 and 2 threads, and the cost curve.
+//
+//   bench_ga_tower [--domain domains/tower3.yaml] [--runs 10] [--generations 200] [--population 16]
+//                  [--threads 1] [--seed-tree FILE] [--failure P --episodes K] [--out DIR]
+//
+// Prints a Markdown report on stdout (bench/RESULTS.md, "GA", is made from it).
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+
+#include <CLI/CLI.hpp>
+
+#include "bt/genome.hpp"
+#include "ga/evaluation.hpp"
+#include "ga/evolve.hpp"
+#include "ga/mutation.hpp"
+#include "ga/output.hpp"
+#include "model/domain.hpp"
+#include "model/grounding.hpp"
+#include "planner/pabt.hpp"
+
+using namespace btforge;
+
+namespace {
+
+std::string slurp(const std::string& path) {
+  std::ifstream in(path);
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+struct Run {
+  std::uint64_t seed = 0;
+  ga::EvolveResult result;
+};
+
+std::vector<Run> runs_of(const ga::Problem& problem, ga::GaConfig config, int runs) {
+  std::vector<Run> out;
+  for (int k = 1; k <= runs; ++k) {
+    config.seed = static_cast<std::uint64_t>(k);
+    out.push_back({config.seed, ga::evolve(problem, config)});
+  }
+  return out;
+}
+
+void print_curve(const char* title, const std::vector<Run>& runs, int generations) {
+  std::printf("\n%s: best cost per generation over %zu seeds (min / mean / max)\n\n", title, runs.size());
+  std::printf("| generation | min | mean | max |\n|---:|---:|---:|---:|\n");
+  for (int g : {0, 1, 2, 5, 10, 20, 50, 100, 150, generations - 1}) {
+    if (g < 0 || g >= generations) continue;
+    double lo = 1e300, hi = -1e300, sum = 0;
+    for (const auto& r : runs) {
+      const double b = r.result.history[static_cast<std::size_t>(g)].best;
+      lo = std::min(lo, b);
+      hi = std::max(hi, b);
+      sum += b;
+    }
+    std::printf("| %d | %.2f | %.2f | %.2f |\n", g, lo, sum / static_cast<double>(runs.size()), hi);
+  }
+}
+
+double evaluations_per_second(const ga::Problem& problem, const bt::Tree& seed, const bt::Vocabulary& vocabulary,
+                              int threads, int genomes, std::uint64_t max_ticks) {
+  // Mutants of the seed: trees of the size the seeded GA evaluates, most of them running long.
+  ga::Rng rng(7);
+  const ga::GeneSet genes = ga::GeneSet::from_vocabulary(vocabulary, {"s", "f"});
+  ga::EvaluationBatch batch;
+  batch.run_seed = 1;
+  for (int k = 0; k < genomes; ++k) {
+    const ga::Mutant m = ga::mutate(seed, genes, {}, rng);
+    batch.tasks.push_back({bt::to_genome(m.tree, vocabulary), m.tree, 0, 1});
+  }
+  ga::LocalEvaluator evaluator(problem.make_world, {problem.weights, max_ticks}, threads);
+  evaluator.evaluate(batch, {});  // warm-up: worlds built, pages touched
+  double best = 1e300;
+  for (int rep = 0; rep < 3; ++rep) {
+    const auto t0 = std::chrono::steady_clock::now();
+    evaluator.evaluate(batch, {});
+    best = std::min(best, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+  }
+  return static_cast<double>(genomes) / best;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"GA scenario benchmark on the tower"};
+  std::string domain_path = std::string(BTFORGE_SOURCE_DIR) + "/domains/tower3.yaml";
+  std::string seed_tree;
+  std::string out_dir;
+  int runs = 10, generations = 200, population = 16, threads = 1, episodes = 1, rate_genomes = 4000;
+  double failure = 0.0;
+  app.add_option("--domain", domain_path);
+  app.add_option("--runs", runs);
+  app.add_option("--generations", generations);
+  app.add_option("--population", population);
+  app.add_option("--threads", threads);
+  app.add_option("--seed-tree", seed_tree, "genome file to seed from instead of the planner's tree");
+  app.add_option("--failure", failure, "probability that an action fails (disturbed symbolic world)");
+  app.add_option("--episodes", episodes, "episodes per evaluation (K)");
+  app.add_option("--rate-genomes", rate_genomes);
+  app.add_option("--out", out_dir, "write each run's generations.csv here");
+  CLI11_PARSE(app, argc, argv);
+
+  auto loaded = model::load_domain_file(domain_path);
+  if (!loaded.domain) {
+    for (const auto& d : loaded.diagnostics) std::cerr << d.str() << "\n";
+    return 2;
+  }
+  model::Domain domain = std::move(*loaded.domain);
+  domain.disturbances.action_failure_probability = failure;
+  auto grounded_result = model::ground(domain);
+  if (!grounded_result.grounded) return 2;
+  model::Grounded grounded = std::move(*grounded_result.grounded);
+  grounded.domain = &domain;
+
+  bt::Tree seed;
+  std::string seed_source;
+  if (!seed_tree.empty()) {
+    auto parsed = bt::parse_genome(slurp(seed_tree), grounded.vocabulary);
+    if (!parsed.ok()) {
+      std::cerr << seed_tree << ": " << parsed.errors.front().message << "\n";
+      return 2;
+    }
+    seed = parsed.tree;
+    seed_source = seed_tree;
+  } else {
+    const auto t0 = std::chrono::steady_clock::now();
+    const planner::Result planned = planner::plan(planner::Problem::from_grounded(grounded));
+    if (planned.status != planner::Status::Solved) {
+      std::cerr << "planner: " << planned.reason << "\n";
+      return 3;
+    }
+    seed = planned.tree;
+    seed_source = "planner (" + std::to_string(planned.stats.nodes) + " nodes, " +
+                  std::to_string(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count()) + " s)";
+  }
+
+  ga::Problem problem = ga::symbolic_problem(grounded, domain);
+  problem.planner_tree = seed;
+  ga::GaConfig config;
+  config.set_population(population);
+  config.generations = generations;
+  config.threads = threads;
+  config.episodes = episodes;
+
+  std::printf("# GA on %s: population %d (%d elites, %d crossovers, %d mutations), %d generations, %d seeds, "
+              "%d thread(s), action failure %.2f, K = %d\n",
+              domain.name.c_str(), config.population(), config.elites, config.crossovers, config.mutations, generations,
+              runs, threads, failure, problem.deterministic ? 1 : episodes);
+  std::printf("seed tree: %s\n%s\n", seed_source.c_str(), bt::to_genome(seed, grounded.vocabulary).c_str());
+
+  // Seeded.
+  config.from = ga::Seeding::Planner;
+  const auto seeded = runs_of(problem, config, runs);
+  int beat = 0;
+  double slowest = 0, total = 0;
+  std::uint64_t evaluations = 0;
+  std::printf("\n## Seeded from the planner\n\n| seed | planner cost | best cost | beats planner | best nodes | "
+              "wall s | evaluations | cache hits | episodes |\n|---:|---:|---:|:---:|---:|---:|---:|---:|---:|\n");
+  for (const auto& r : seeded) {
+    const auto& x = r.result;
+    const bool b = x.best_cost < *x.planner_cost - 1e-9;
+    beat += b;
+    slowest = std::max(slowest, x.counters.wall_seconds);
+    total += x.counters.wall_seconds;
+    evaluations += x.counters.evaluations;
+    std::printf("| %llu | %.2f | %.2f | %s | %zu | %.3f | %llu | %llu | %llu |\n", static_cast<unsigned long long>(r.seed),
+                *x.planner_cost, x.best_cost, b ? "yes" : "no", x.best.size(), x.counters.wall_seconds,
+                static_cast<unsigned long long>(x.counters.evaluations),
+                static_cast<unsigned long long>(x.counters.cache_hits), static_cast<unsigned long long>(x.counters.episodes));
+  }
+  std::printf("\nbeats the planner in %d of %d seeds; wall per run: mean %.3f s, slowest %.3f s; "
+              "%.0f evaluations/s end to end\n",
+              beat, runs, total / runs, slowest, static_cast<double>(evaluations) / total);
+  const auto& best_run = *std::min_element(seeded.begin(), seeded.end(), [](const Run& a, const Run& b) {
+    return a.result.best_cost < b.result.best_cost;
+  });
+  std::printf("cheapest tree (seed %llu, cost %.2f): %s\n", static_cast<unsigned long long>(best_run.seed),
+              best_run.result.best_cost, best_run.result.best_genome.c_str());
+
+  // Unseeded.
+  config.from = ga::Seeding::Random;
+  const auto unseeded = runs_of(problem, config, runs);
+  int solved = 0;
+  double u_total = 0;
+  std::printf("\n## Unseeded (random initial population)\n\n| seed | best cost | goal reached | best nodes | wall s | "
+              "evaluations |\n|---:|---:|:---:|---:|---:|---:|\n");
+  for (const auto& r : unseeded) {
+    const auto& x = r.result;
+    const bool ok = x.best_stats.episodes > 0 && x.best_stats.goals_reached == x.best_stats.episodes;
+    solved += ok;
+    u_total += x.counters.wall_seconds;
+    std::printf("| %llu | %.2f | %s | %zu | %.3f | %llu |\n", static_cast<unsigned long long>(r.seed), x.best_cost,
+                ok ? "yes" : "no", x.best.size(), x.counters.wall_seconds,
+                static_cast<unsigned long long>(x.counters.evaluations));
+  }
+  std::printf("\nunseeded GA reaches the goal in %d of %d seeds; wall per run: mean %.3f s\n", solved, runs, u_total / runs);
+
+  print_curve("Seeded", seeded, generations);
+  print_curve("Unseeded", unseeded, generations);
+
+  std::printf("\n## Evaluation throughput (%d mutants of the seed tree, 1 episode each, best of 3)\n\n", rate_genomes);
+  std::printf("| threads | evaluations/s |\n|---:|---:|\n");
+  for (int t : {1, 2}) {
+    std::printf("| %d | %.0f |\n", t, evaluations_per_second(problem, seed, grounded.vocabulary, t, rate_genomes, config.max_ticks));
+  }
+
+  if (!out_dir.empty()) {
+    std::filesystem::create_directories(out_dir);
+    for (const auto& r : seeded)
+      ga::write_generations_csv(out_dir + "/seeded_" + std::to_string(r.seed) + ".csv", r.result.history);
+    for (const auto& r : unseeded)
+      ga::write_generations_csv(out_dir + "/unseeded_" + std::to_string(r.seed) + ".csv", r.result.history);
+  }
+  return 0;
+}
