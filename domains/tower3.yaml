@@ -30,3 +30,25 @@ actions:
 init: [hand_empty, on(red, table), on(green, table), on(blue, table),
        clear(red), clear(green), clear(blue), clear(table), clear(target)]
 goal: [on(red, target), on(green, red), on(blue, green), pressed(green), pressed(blue)]
+
+# The Simbody scene for `--world physics` (sim/physics/scene_config.hpp). SI units: m, kg, N/m,
+# s; angles in degrees. Poses are [x, y, yaw_deg] on the table top.
+physics:
+  brick: {size: [0.0318, 0.0318, 0.0192], mass: 0.006}     # a 2x2 Duplo brick, studs excluded
+  table: {height: 0.0}
+  contact: {stiffness: 1.0e4, damping_ratio: 0.3, friction: 0.5, transition_velocity: 0.01}
+  gripper: {mass: 0.3, stiffness: 3000, speed: 0.25, carry_height: 0.10, press_force: 3.0}
+  integrator: {method: cpodes, accuracy: 1.0e-3, fast_step: 0.002}
+  tolerances: {xy: 0.001, z: 0.001, yaw_deg: 2, reach: 0.0005}
+  bricks:
+    red:   {start: [0.08, -0.06, 0]}
+    green: {start: [0.08, 0.00, 0]}
+    blue:  {start: [0.08, 0.06, 0]}
+  places:
+    table:  {kind: table}                  # place(x, table) puts x back at its start pose
+    target: {kind: spot, at: [0.0, 0.0, 0]}
+  predicates: {on: on, clear: clear, holding: holding, hand_empty: hand_empty, pressed: pressed}
+  actions:
+    pick:  {skill: pick, brick: x}
+    place: {skill: place, brick: x, onto: s}
+    press: {skill: press, brick: x, onto: s}

@@ -1,0 +1,15 @@
+# The Simbody physics world. Only this folder includes Simbody headers (as SYSTEM, so their
+# warnings do not break -Werror builds). Never compile it with -DNDEBUG: Debian's Simbody is
+# built with asserts on and client code built with NDEBUG segfaults in realizeTopology()
+# (shared/SIMBODY.md); the root CMakeLists sets CMAKE_CXX_FLAGS_RELEASE to -O2 for that reason.
+add_library(btforge_physics
+  scene_config.cpp
+  box_contact.cpp
+  gripper.cpp
+  scene.cpp
+  predicates.cpp
+  skills.cpp
+  physics_world.cpp
+)
+target_include_directories(btforge_physics SYSTEM PUBLIC ${Simbody_INCLUDE_DIR})
+target_link_libraries(btforge_physics PUBLIC btforge_sim ${Simbody_LIBRARIES})

@@ -1,0 +1,100 @@
+#pragma once
+// The two-finger gripper and what it does to bricks, as Simbody forces:
+// - the gripper is a carriage (MobilizedBody::Translation) carrying a wrist (MobilizedBody::Pin,
+//   yaw), driven along a minimum-jerk reference by PD + feed-forward (shared/SIMBODY.md:
+//   kp = 3000 N/m, kd critical, M = 0.3 kg reaches 0.1 mm);
+// - the closed fingers hold a brick by a 6-DOF spring-damper "soft weld" from the grasp point
+//   (the wrist frame's origin, between the finger pads) to the brick's centre (the cheapest of
+//   the grasp options measured);
+// - press pushes a brick down; merged studs are another soft weld, brick to brick.
+// What the forces read lives in SceneControl, owned by the scene; the world snapshots it with
+// the State so a reset restores both.
+#include <vector>
+
+#include <Simbody.h>
+
+namespace btforge::sim::physics {
+
+// A minimum-jerk motion of the grasp point and the wrist yaw from `from` to `to`, starting at t0.
+struct GripperPath {
+  SimTK::Vec3 from{0}, to{0};
+  double yaw_from = 0.0, yaw_to = 0.0;
+  double t0 = 0.0, duration = 0.0;
+
+  struct Reference {
+    SimTK::Vec3 p{0}, v{0}, a{0};
+    double yaw = 0.0, yaw_rate = 0.0, yaw_acc = 0.0;
+  };
+  Reference at(double t) const;
+  double end_time() const { return t0 + duration; }
+};
+
+// A brick held in the pose X_below_brick relative to the brick below (merged studs).
+struct Merge {
+  int below = -1;
+  SimTK::Transform X_below_brick;
+};
+
+struct SceneControl {
+  GripperPath path;
+  int grasped = -1;            // brick index held by the fingers, -1 = open
+  int pushed = -1;             // brick index press pushes down, -1 = none
+  double push_force = 0.0;     // N
+  std::vector<Merge> merges;   // per brick
+};
+
+struct GripperGains {
+  double mass = 0.3;           // carriage + wrist
+  double stiffness = 3000.0;   // N/m
+  double wrist_inertia = 1e-4; // kg m^2 about z
+  double gravity = 9.81;
+  double brick_mass = 0.006;   // added to the feed-forward while a brick is held
+};
+
+class GripperDrive : public SimTK::Force::Custom::Implementation {
+ public:
+  GripperDrive(SimTK::MobilizedBody::Translation carriage, SimTK::MobilizedBody::Pin wrist,
+               const SceneControl* control, const GripperGains& gains)
+      : carriage_(carriage), wrist_(wrist), control_(control), gains_(gains) {}
+  void calcForce(const SimTK::State& state, SimTK::Vector_<SimTK::SpatialVec>& body_forces,
+                 SimTK::Vector_<SimTK::Vec3>& particle_forces, SimTK::Vector& mobility_forces) const override;
+  SimTK::Real calcPotentialEnergy(const SimTK::State&) const override { return 0.0; }
+  bool dependsOnlyOnPositions() const override { return false; }
+
+ private:
+  SimTK::MobilizedBody::Translation carriage_;
+  SimTK::MobilizedBody::Pin wrist_;
+  const SceneControl* control_;
+  GripperGains gains_;
+};
+
+struct WeldGains {
+  double stiffness = 3.0e4;      // N/m
+  double damping = 0.0;          // N s/m
+  double rot_stiffness = 0.0;    // N m/rad
+  double rot_damping = 0.0;      // N m s/rad
+  // 2 zeta sqrt(k m) for the translation, and the rotation against the brick's inertia about z.
+  static WeldGains for_brick(double stiffness, double damping_ratio, double mass, const SimTK::Vec3& size);
+};
+
+// The grasp weld, the merge welds and the press push.
+class Attachments : public SimTK::Force::Custom::Implementation {
+ public:
+  Attachments(std::vector<SimTK::MobilizedBody> bricks, SimTK::MobilizedBody wrist,
+              SimTK::MobilizedBody carriage, const SceneControl* control, const WeldGains& grasp,
+              const WeldGains& merge)
+      : bricks_(std::move(bricks)), wrist_(wrist), carriage_(carriage), control_(control), grasp_(grasp),
+        merge_(merge) {}
+  void calcForce(const SimTK::State& state, SimTK::Vector_<SimTK::SpatialVec>& body_forces,
+                 SimTK::Vector_<SimTK::Vec3>& particle_forces, SimTK::Vector& mobility_forces) const override;
+  SimTK::Real calcPotentialEnergy(const SimTK::State&) const override { return 0.0; }
+  bool dependsOnlyOnPositions() const override { return false; }
+
+ private:
+  std::vector<SimTK::MobilizedBody> bricks_;
+  SimTK::MobilizedBody wrist_, carriage_;
+  const SceneControl* control_;
+  WeldGains grasp_, merge_;
+};
+
+}  // namespace btforge::sim::physics

@@ -1,0 +1,639 @@
+#include "sim/physics/physics_world.hpp"
+
+#include <cmath>
+#include <functional>
+#include <optional>
+#include <random>
+
+#include <Simbody.h>
+
+#include "sim/physics/predicates.hpp"
+#include "sim/physics/scene.hpp"
+#include "sim/physics/skills.hpp"
+
+namespace btforge::sim::physics {
+
+using bt::Status;
+using SimTK::State;
+using SimTK::Transform;
+using SimTK::Vec3;
+
+namespace {
+
+constexpr double kMaxBrickSpeed = 5.0;        // m/s: faster is a numerical failure
+constexpr double kMaxBrickSpin = 1000.0;      // rad/s
+constexpr double kWristTurnRate = 2.0;        // rad/s: average wrist turn rate of a motion
+constexpr double kSleepSpin = 0.2;            // rad/s
+constexpr double kSleepDrift = 1e-4;          // m moved in a tick by a brick that goes to sleep
+constexpr int kSleepTicks = 2;                // still for this many tick ends in a row
+constexpr double kRestSpeed = 0.01;           // m/s: the gripper is at rest when slower
+constexpr double kWristTolerance = 0.01;      // rad
+
+// Uniform in [0, 1) from 53 random bits: the same on every standard library.
+double uniform01(std::mt19937_64& rng) { return static_cast<double>(rng() >> 11) * 0x1.0p-53; }
+
+std::string fmt(const char* format, double v) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, format, v);
+  return buf;
+}
+
+}  // namespace
+
+struct PhysicsWorld::Impl final : public SkillHost {
+  struct LiteralBinding {
+    GeometricTest test = GeometricTest::On;
+    int brick = -1, other_brick = -1;  // other_brick: on(x, brick) / clear(brick)
+    const PlaceConfig* place = nullptr;
+  };
+  struct ActionBind {
+    SkillKind skill = SkillKind::Pick;
+    int brick = -1, support_brick = -1;
+    const PlaceConfig* place = nullptr;
+  };
+  struct Active {
+    bt::LeafId action = -1;
+    std::unique_ptr<Skill> skill;
+  };
+
+  Impl(const model::Grounded& g, const SceneConfig& c) : grounded(g), scene(c), geometry_(scene.config()) {
+    const SceneConfig& cfg = scene.config();
+    if (cfg.integrator.method == IntegratorMethod::CPodes) {
+      integ = std::make_unique<SimTK::CPodesIntegrator>(scene.system(), SimTK::CPodes::BDF, SimTK::CPodes::Newton);
+    } else {
+      integ = std::make_unique<SimTK::RungeKuttaMersonIntegrator>(scene.system());
+    }
+    integ->setAccuracy(cfg.integrator.accuracy);
+    if (cfg.integrator.fixed_step > 0.0) integ->setFixedStepSize(cfg.integrator.fixed_step);
+    // Stop exactly at the times we ask for: a step never runs past a tick, a drop or a
+    // fast-motion chunk, which is what keeps a falling brick from tunnelling.
+    integ->setAllowInterpolation(false);
+    integ->setInternalStepLimit(1000000);
+    if (g.domain) disturbances = g.domain->disturbances;
+    bind();
+  }
+
+  void bind() {
+    const SceneConfig& cfg = scene.config();
+    literal_bindings.resize(grounded.literals.size());
+    for (std::size_t i = 0; i < grounded.literals.size(); ++i) {
+      const model::Atom& atom = grounded.literals[i];
+      LiteralBinding b;
+      const PredicateBinding* pb = cfg.predicate_binding(atom.predicate);
+      b.test = pb ? pb->test : GeometricTest::HandEmpty;
+      if (!atom.args.empty()) b.brick = cfg.brick_index(atom.args[0]);
+      if (b.test == GeometricTest::Clear) {
+        b.other_brick = b.brick;
+        b.brick = -1;
+        const int p = atom.args.empty() ? -1 : cfg.place_index(atom.args[0]);
+        if (p >= 0) b.place = &cfg.places[static_cast<std::size_t>(p)];
+      }
+      if (b.test == GeometricTest::On && atom.args.size() == 2) {
+        b.other_brick = cfg.brick_index(atom.args[1]);
+        const int p = cfg.place_index(atom.args[1]);
+        if (p >= 0) b.place = &cfg.places[static_cast<std::size_t>(p)];
+      }
+      literal_bindings[i] = b;
+    }
+    action_bindings.resize(grounded.actions.size());
+    for (std::size_t i = 0; i < grounded.actions.size(); ++i) {
+      const model::GroundAction& a = grounded.actions[i];
+      ActionBind b;
+      const ActionBinding* ab = cfg.action_binding(a.template_index);
+      if (!ab) continue;
+      b.skill = ab->skill;
+      b.brick = cfg.brick_index(a.args[static_cast<std::size_t>(ab->brick_param)]);
+      if (ab->support_param >= 0) {
+        const model::ObjectId s = a.args[static_cast<std::size_t>(ab->support_param)];
+        b.support_brick = cfg.brick_index(s);
+        const int p = cfg.place_index(s);
+        if (p >= 0) b.place = &cfg.places[static_cast<std::size_t>(p)];
+      }
+      action_bindings[i] = b;
+    }
+  }
+
+  // ---- episode state ----
+  void reset(std::uint64_t seed) {
+    scene.control() = scene.initial_control();
+    rng.seed(seed);
+    fault_.clear();
+    last_failure_.clear();
+    active.reset();
+    executed.clear();
+    drop_at.reset();
+    still_ticks.assign(scene.brick_count(), 0);
+    last_positions.assign(scene.brick_count(), Vec3(0));
+    stats = PhysicsStats{};
+    fast = false;
+    restart(scene.initial_state());
+  }
+
+  const State& state() const { return integ->getState(); }
+
+  // (Re-)initialise the integrator from `s`: after any discontinuous change (a grasp, a
+  // release, a lock, a teleport, a new gripper motion) the stepper must start over.
+  void restart(const State& s) {
+    if (integ_initialised) {
+      stats.steps += static_cast<std::uint64_t>(integ->getNumStepsTaken());
+      stats.realizations += static_cast<std::uint64_t>(integ->getNumRealizations());
+      ++stats.reinitialisations;
+    }
+    State copy = s;
+    copy.invalidateAllCacheAtOrAbove(SimTK::Stage::Dynamics);
+    scene.system().realize(copy, SimTK::Stage::Acceleration);
+    integ->initialize(copy);
+    integ->resetAllStatistics();
+    integ_initialised = true;
+    dirty = false;
+  }
+  void flush() {
+    if (dirty) restart(state());
+  }
+  // Copy of the current state for edits that restart the integrator.
+  State editable() const { return state(); }
+
+  // ---- SkillHost ----
+  double now() const override { return state().getTime(); }
+  const SceneConfig& config() const override { return scene.config(); }
+  const Geometry& geometry() const override { return geometry_; }
+  PoseSnapshot snapshot() const override {
+    PoseSnapshot s;
+    const State& st = state();
+    s.bricks.reserve(scene.brick_count());
+    for (std::size_t i = 0; i < scene.brick_count(); ++i) s.bricks.push_back(scene.brick(i).getBodyTransform(st));
+    s.grasp_point = scene.wrist().getBodyOriginLocation(st);
+    s.grasped = scene.control().grasped;
+    s.merges = scene.control().merges;
+    return s;
+  }
+  double wrist_yaw_reference() const override { return scene.control().path.at(now()).yaw; }
+  double motion_duration(const Vec3& from, const Vec3& to, double turn) const override {
+    const auto& g = scene.config().gripper;
+    return std::max({g.min_motion_seconds, (to - from).norm() / g.speed, std::abs(turn) / kWristTurnRate});
+  }
+  double move_to(const Vec3& target, double yaw) override {
+    GripperPath& path = scene.control().path;
+    const GripperPath::Reference ref = path.at(now());
+    path.from = ref.p;
+    path.yaw_from = ref.yaw;
+    path.to = target;
+    path.yaw_to = yaw;
+    path.t0 = now();
+    path.duration = motion_duration(path.from, target, yaw - ref.yaw);
+    dirty = true;
+    return path.duration;
+  }
+  Vec3 reference_end() const override { return scene.control().path.to; }
+  bool motion_done() const override {
+    const GripperPath& path = scene.control().path;
+    if (now() < path.end_time() - 1e-9) return false;
+    const State& st = state();
+    const Vec3 p = scene.carriage().getQ(st);
+    const Vec3 v = scene.carriage().getU(st);
+    return (p - path.to).norm() <= scene.config().tolerances.reach && v.norm() <= kRestSpeed &&
+           std::abs(scene.wrist().getAngle(st) - path.yaw_to) <= kWristTolerance;
+  }
+  void stop() override {
+    GripperPath& path = scene.control().path;
+    const GripperPath::Reference ref = path.at(now());
+    path.from = path.to = ref.p;
+    path.yaw_from = path.yaw_to = ref.yaw;
+    path.t0 = now();
+    path.duration = 0.0;
+    scene.control().pushed = -1;
+    scene.control().push_force = 0.0;
+    dirty = true;
+  }
+  void grasp(int brick) override {
+    SceneControl& c = scene.control();
+    c.merges[static_cast<std::size_t>(brick)].below = -1;  // picking a brick pulls its studs apart
+    c.grasped = brick;
+    wake(brick, false);
+    dirty = true;
+  }
+  void release() override {
+    scene.control().grasped = -1;
+    drop_at.reset();
+    dirty = true;
+  }
+  void push(int brick, double force) override {
+    scene.control().pushed = force > 0.0 ? brick : -1;
+    scene.control().push_force = force;
+    if (force > 0.0) wake(brick, false);
+    dirty = true;
+  }
+  void merge(int brick, int below) override {
+    State s = editable();
+    scene.system().realize(s, SimTK::Stage::Velocity);
+    const auto& b = scene.brick(static_cast<std::size_t>(brick));
+    const auto& under = scene.brick(static_cast<std::size_t>(below));
+    const Transform X_under = under.getBodyTransform(s);
+    const Transform X_brick = b.getBodyTransform(s);
+    const double relative = std::remainder(Geometry::yaw_of(X_brick.R()) - Geometry::yaw_of(X_under.R()), SimTK::Pi / 2);
+    const double quarter_turns = std::round((Geometry::yaw_of(X_brick.R()) - Geometry::yaw_of(X_under.R()) - relative) /
+                                            (SimTK::Pi / 2));
+    const Transform X_rel(SimTK::Rotation(quarter_turns * SimTK::Pi / 2, SimTK::ZAxis), Vec3(0, 0, scene.brick_height()));
+    const SimTK::SpatialVec V_under = under.getBodyVelocity(s);
+    // Read first, then write: after setQ the velocity cache of `s` is stale (SIMBODY.md).
+    b.setQToFitTransform(s, X_under * X_rel);
+    b.setUToFitVelocity(s, SimTK::SpatialVec(V_under[0], V_under[1]));
+    scene.control().merges[static_cast<std::size_t>(brick)] = Merge{below, X_rel};
+    restart(s);
+  }
+  void carry_started(double seconds) override {
+    drop_at.reset();
+    if (disturbances.drop_probability <= 0.0) return;
+    const double draw = uniform01(rng);
+    const double when = uniform01(rng);
+    if (draw < disturbances.drop_probability) drop_at = now() + when * seconds;
+  }
+  void placed(int brick) override {
+    if (disturbances.knock_probability <= 0.0) return;
+    if (uniform01(rng) >= disturbances.knock_probability) return;
+    const auto& start = scene.config().bricks[static_cast<std::size_t>(brick)];
+    if (geometry_.footprint_occupied(snapshot(), start.x, start.y, brick)) return;  // nowhere to go
+    if (!geometry_.clear_brick(snapshot(), brick)) return;
+    State s = editable();
+    const auto& b = scene.brick(static_cast<std::size_t>(brick));
+    b.unlock(s);
+    scene.control().merges[static_cast<std::size_t>(brick)].below = -1;
+    b.setQToFitTransform(s, scene.resting_on_table(start.x, start.y, start.yaw));
+    b.setUToFitVelocity(s, SimTK::SpatialVec(Vec3(0), Vec3(0)));
+    scene.system().realize(s, SimTK::Stage::Position);
+    b.lock(s, SimTK::Motion::Position);
+    ++stats.knocks;
+    restart(s);
+  }
+
+  // ---- sleeping ----
+  bool asleep(std::size_t i) const { return scene.brick(i).isLocked(state()); }
+
+  // Unlocks a brick (and, when `touching`, every sleeping brick in contact with it, transitively,
+  // and its merge partners always).
+  void wake(int brick, bool touching) {
+    std::vector<int> stack{brick};
+    State s = editable();
+    bool changed = false;
+    const double reach = 2.0 * scene.half_size().norm() + 1e-3;
+    while (!stack.empty()) {
+      const int i = stack.back();
+      stack.pop_back();
+      const auto& b = scene.brick(static_cast<std::size_t>(i));
+      if (!b.isLocked(s)) {
+        if (i != brick) continue;
+      } else {
+        b.unlock(s);
+        changed = true;
+      }
+      still_ticks[static_cast<std::size_t>(i)] = 0;
+      const auto& merges = scene.control().merges;
+      for (std::size_t j = 0; j < scene.brick_count(); ++j) {
+        if (static_cast<int>(j) == i || !scene.brick(j).isLocked(s)) continue;
+        const bool merged = merges[j].below == i || merges[static_cast<std::size_t>(i)].below == static_cast<int>(j);
+        const bool near = touching && (scene.brick(j).getBodyOriginLocation(state()) -
+                                       scene.brick(static_cast<std::size_t>(i)).getBodyOriginLocation(state()))
+                                              .norm() < reach;
+        if (merged || near) stack.push_back(static_cast<int>(j));
+      }
+    }
+    if (changed) restart(s);
+  }
+
+  // Wakes sleeping bricks a fast free brick may hit before the next check.
+  void wake_near_fast_bricks(double horizon) {
+    const State& st = state();
+    const double reach = 2.0 * scene.half_size().norm() + 5e-3;
+    for (std::size_t j = 0; j < scene.brick_count(); ++j) {
+      if (asleep(j) || static_cast<int>(j) == scene.control().grasped) continue;
+      const double speed = scene.brick(j).getBodyOriginVelocity(st).norm();
+      if (speed <= scene.config().integrator.fast_speed) continue;
+      for (std::size_t i = 0; i < scene.brick_count(); ++i) {
+        if (!asleep(i)) continue;
+        const double d = (scene.brick(i).getBodyOriginLocation(st) - scene.brick(j).getBodyOriginLocation(st)).norm();
+        if (d < reach + speed * horizon) wake(static_cast<int>(i), true);
+      }
+    }
+  }
+
+  bool any_fast_free_brick() const {
+    const State& st = state();
+    for (std::size_t j = 0; j < scene.brick_count(); ++j) {
+      if (asleep(j) || static_cast<int>(j) == scene.control().grasped) continue;
+      if (scene.brick(j).getBodyOriginVelocity(st).norm() > scene.config().integrator.fast_speed) return true;
+    }
+    return false;
+  }
+
+  void put_still_bricks_to_sleep() {
+    const State& st = state();
+    std::vector<int> sleepers;
+    for (std::size_t i = 0; i < scene.brick_count(); ++i) {
+      const auto& b = scene.brick(i);
+      if (b.isLocked(st)) continue;
+      const Vec3 p = b.getBodyOriginLocation(st);
+      const bool busy = static_cast<int>(i) == scene.control().grasped || static_cast<int>(i) == scene.control().pushed;
+      const bool still = b.getBodyOriginVelocity(st).norm() < scene.config().integrator.sleep_speed &&
+                         b.getBodyAngularVelocity(st).norm() < kSleepSpin && (p - last_positions[i]).norm() < kSleepDrift;
+      last_positions[i] = p;
+      still_ticks[i] = !busy && still ? still_ticks[i] + 1 : 0;
+      if (still_ticks[i] >= kSleepTicks) sleepers.push_back(static_cast<int>(i));
+    }
+    if (sleepers.empty()) return;
+    State s = editable();
+    for (int i : sleepers) scene.brick(static_cast<std::size_t>(i)).lock(s, SimTK::Motion::Position);
+    restart(s);
+  }
+
+  // ---- faults ----
+  std::string numerical_failure() const {
+    const State& st = state();
+    const std::string at = " at t = " + fmt("%.3f", st.getTime()) + " s";
+    for (int i = 0; i < st.getQ().size(); ++i)
+      if (SimTK::isNaN(st.getQ()[i])) return "numerical failure: NaN in the positions" + at;
+    for (int i = 0; i < st.getU().size(); ++i)
+      if (SimTK::isNaN(st.getU()[i])) return "numerical failure: NaN in the velocities" + at;
+    for (std::size_t i = 0; i < scene.brick_count(); ++i) {
+      const auto& b = scene.brick(i);
+      const std::string& name = scene.config().bricks[i].name;
+      const double v = b.getBodyOriginVelocity(st).norm();
+      if (v > kMaxBrickSpeed) return "numerical failure: brick " + name + " moves at " + fmt("%.3g", v) + " m/s (> 5)" + at;
+      const double w = b.getBodyAngularVelocity(st).norm();
+      if (w > kMaxBrickSpin)
+        return "numerical failure: brick " + name + " spins at " + fmt("%.3g", w) + " rad/s (> 1000)" + at;
+      if (b.getBodyOriginLocation(st)[2] < scene.table_z())
+        return "numerical failure: brick " + name + " is below the table" + at;
+    }
+    return {};
+  }
+
+  // ---- ticking ----
+  void advance() {
+    if (!fault_.empty()) return;
+    const SceneConfig& cfg = scene.config();
+    try {
+      flush();
+      const double t_end = now() + bt::kTickSeconds;
+      while (now() < t_end - 1e-9) {
+        double next = t_end;
+        if (drop_at) next = std::min(next, std::max(*drop_at, now()));
+        if (fast) next = std::min(next, now() + cfg.integrator.fast_step);
+        if (next > now() + 1e-12) integ->stepTo(next);
+        if (std::string f = numerical_failure(); !f.empty()) {
+          fault_ = f;
+          return;
+        }
+        if (drop_at && now() >= *drop_at - 1e-12) {
+          if (scene.control().grasped >= 0) ++stats.drops;
+          release();
+        }
+        fast = any_fast_free_brick();
+        if (fast) wake_near_fast_bricks(2.0 * cfg.integrator.fast_step);
+        flush();
+      }
+      put_still_bricks_to_sleep();
+    } catch (const std::exception& e) {
+      fault_ = std::string("numerical failure: Simbody: ") + e.what();
+    }
+  }
+
+  bool evaluate(bt::LeafId condition) const {
+    if (!fault_.empty()) return false;
+    const LiteralBinding& b = literal_bindings[static_cast<std::size_t>(condition)];
+    const PoseSnapshot s = snapshot();
+    switch (b.test) {
+      case GeometricTest::On:
+        if (b.other_brick >= 0) return geometry_.on_brick(s, b.brick, b.other_brick);
+        return b.place && geometry_.on_place(s, b.brick, *b.place);
+      case GeometricTest::Clear:
+        if (b.other_brick >= 0) return geometry_.clear_brick(s, b.other_brick);
+        return b.place && geometry_.clear_place(s, *b.place);
+      case GeometricTest::Holding: return geometry_.holding(s, b.brick);
+      case GeometricTest::HandEmpty: return geometry_.hand_empty(s);
+      case GeometricTest::Pressed: return geometry_.pressed(s, b.brick);
+    }
+    return false;
+  }
+
+  std::string action_name(bt::LeafId action) const { return grounded.actions[static_cast<std::size_t>(action)].name; }
+
+  Status finish(bt::LeafId action, Status s) {
+    if (s == Status::Success) {
+      executed.push_back(action);
+      active.reset();
+    } else if (s == Status::Failure) {
+      last_failure_ = action_name(action) + ": " + active->skill->failure_reason();
+      active.reset();
+    }
+    return s;
+  }
+
+  Status start(bt::LeafId action) {
+    if (!fault_.empty()) return Status::Failure;
+    // One gripper: a new skill preempts the running one (the executor halts that one after
+    // this tick; by then it is gone).
+    if (active) {
+      active->skill->halt(*this);
+      active.reset();
+    }
+    const ActionBind& b = action_bindings[static_cast<std::size_t>(action)];
+    std::unique_ptr<Skill> skill;
+    switch (b.skill) {
+      case SkillKind::Pick: skill = make_pick(b.brick); break;
+      case SkillKind::Place: skill = make_place(b.brick, b.support_brick, b.place); break;
+      case SkillKind::Press: skill = make_press(b.brick, b.support_brick); break;
+    }
+    if (disturbances.action_failure_probability > 0.0) {
+      const double draw = uniform01(rng);
+      const double when = uniform01(rng);
+      if (draw < disturbances.action_failure_probability) {
+        skill->fail_at(now() + when * skill->nominal_seconds(*this));
+        ++stats.random_failures;
+      }
+    }
+    active = Active{action, std::move(skill)};
+    return finish(action, active->skill->start(*this));
+  }
+
+  Status resume(bt::LeafId action) {
+    if (!fault_.empty()) return Status::Failure;
+    if (!active || active->action != action) {
+      last_failure_ = action_name(action) + ": preempted by another skill";
+      return Status::Failure;
+    }
+    return finish(action, active->skill->update(*this));
+  }
+
+  void halt(bt::LeafId action) {
+    if (!active || active->action != action) return;
+    if (fault_.empty()) active->skill->halt(*this);
+    active.reset();
+  }
+
+  // ---- results ----
+  // Goal positions implied by the goal's on() literals: a spot's pose, or the support brick's
+  // goal (or, without one, actual) position plus one brick height.
+  std::vector<std::optional<Vec3>> goal_positions() const {
+    const std::size_t n = scene.brick_count();
+    std::vector<int> support_brick(n, -1);
+    std::vector<const PlaceConfig*> support_place(n, nullptr);
+    for (model::LiteralId id : grounded.goal) {
+      const LiteralBinding& b = literal_bindings[static_cast<std::size_t>(id)];
+      if (b.test != GeometricTest::On || b.brick < 0) continue;
+      support_brick[static_cast<std::size_t>(b.brick)] = b.other_brick;
+      if (b.place && b.place->kind == PlaceKind::Spot) support_place[static_cast<std::size_t>(b.brick)] = b.place;
+    }
+    std::vector<std::optional<Vec3>> goal(n);
+    const double h = scene.brick_height();
+    const State& st = state();
+    std::function<std::optional<Vec3>(std::size_t, int)> resolve = [&](std::size_t i, int depth) -> std::optional<Vec3> {
+      if (goal[i]) return goal[i];
+      if (depth > static_cast<int>(n)) return std::nullopt;  // a cycle in the goal: no pose
+      if (support_place[i]) return Vec3(support_place[i]->x, support_place[i]->y, scene.table_z() + h / 2);
+      const int s = support_brick[i];
+      if (s < 0) return std::nullopt;
+      std::optional<Vec3> base = resolve(static_cast<std::size_t>(s), depth + 1);
+      if (!base) base = scene.brick(static_cast<std::size_t>(s)).getBodyOriginLocation(st);
+      return *base + Vec3(0, 0, h);
+    };
+    for (std::size_t i = 0; i < n; ++i) goal[i] = resolve(i, 0);
+    return goal;
+  }
+
+  double goal_error_mm() const {
+    const auto goal = goal_positions();
+    double error = 0.0;
+    for (std::size_t i = 0; i < goal.size(); ++i)
+      if (goal[i]) error += 1000.0 * (scene.brick(i).getBodyOriginLocation(state()) - *goal[i]).norm();
+    return error;
+  }
+
+  std::vector<BodyPose> brick_poses() const {
+    std::vector<BodyPose> poses;
+    for (std::size_t i = 0; i < scene.brick_count(); ++i) {
+      const Transform& X = scene.brick(i).getBodyTransform(state());
+      BodyPose p;
+      p.name = scene.config().bricks[i].name;
+      for (int k = 0; k < 3; ++k) p.position[k] = X.p()[k];
+      const SimTK::Quaternion q = X.R().convertRotationToQuaternion();
+      for (int k = 0; k < 4; ++k) p.orientation[k] = q[k];
+      poses.push_back(p);
+    }
+    return poses;
+  }
+
+  const model::Grounded& grounded;
+  Scene scene;
+  Geometry geometry_;
+  std::unique_ptr<SimTK::Integrator> integ;
+  bool integ_initialised = false;
+  model::Disturbances disturbances;
+  std::vector<LiteralBinding> literal_bindings;
+  std::vector<ActionBind> action_bindings;
+
+  std::mt19937_64 rng;
+  std::string fault_;
+  std::string last_failure_;
+  std::optional<Active> active;
+  std::vector<model::ActionId> executed;
+  std::optional<double> drop_at;
+  std::vector<int> still_ticks;
+  std::vector<Vec3> last_positions;
+  PhysicsStats stats;
+  mutable PhysicsStats stats_view;
+  bool dirty = false;
+  bool fast = false;
+};
+
+PhysicsWorld::PhysicsWorld(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
+PhysicsWorld::~PhysicsWorld() = default;
+
+PhysicsWorld::Created PhysicsWorld::create(const model::Grounded& grounded) {
+  if (!grounded.domain) {
+    Created c;
+    c.diagnostics.push_back({model::Severity::Error, {}, "the physics world needs the grounded domain"});
+    return c;
+  }
+  SceneConfigResult parsed = parse_scene_config(*grounded.domain);
+  if (!parsed.config) {
+    Created c;
+    c.diagnostics = std::move(parsed.diagnostics);
+    return c;
+  }
+  Created c = create(grounded, *parsed.config);
+  c.diagnostics.insert(c.diagnostics.begin(), parsed.diagnostics.begin(), parsed.diagnostics.end());
+  return c;
+}
+
+PhysicsWorld::Created PhysicsWorld::create(const model::Grounded& grounded, const SceneConfig& config) {
+  Created c;
+  std::unique_ptr<PhysicsWorld> world(new PhysicsWorld(std::make_unique<Impl>(grounded, config)));
+  world->reset(0);
+  // Every init literal must hold in the scene; literals that hold but are not in init are
+  // worth a warning (the planner would not know about them).
+  std::vector<bool> in_init(grounded.literals.size(), false);
+  const std::string file = grounded.domain ? grounded.domain->file : std::string();
+  for (model::LiteralId id : grounded.init) {
+    in_init[static_cast<std::size_t>(id)] = true;
+    if (!world->evaluate(id)) {
+      model::SourceLoc loc = grounded.literals[static_cast<std::size_t>(id)].loc;
+      if (loc.file.empty()) loc.file = file;
+      c.diagnostics.push_back({model::Severity::Error, loc,
+                               "init literal " + grounded.literal_names[static_cast<std::size_t>(id)] +
+                                   " does not hold in the physics scene (check physics.bricks start poses)"});
+    }
+  }
+  for (std::size_t id = 0; id < grounded.literals.size(); ++id)
+    if (!in_init[id] && world->evaluate(static_cast<bt::LeafId>(id)))
+      c.diagnostics.push_back({model::Severity::Warning, {file, 0, 0},
+                               "literal " + grounded.literal_names[id] +
+                                   " holds in the initial physics scene but is not in init"});
+  if (!model::has_errors(c.diagnostics)) c.world = std::move(world);
+  return c;
+}
+
+void PhysicsWorld::reset(std::uint64_t seed) { impl_->reset(seed); }
+std::string PhysicsWorld::fault() const { return impl_->fault_; }
+
+void PhysicsWorld::report(EpisodeResult& result) const {
+  result.executed_actions.clear();
+  for (model::ActionId a : impl_->executed) result.executed_actions.push_back(impl_->action_name(a));
+  result.unmet_goals.clear();
+  for (model::LiteralId g : impl_->grounded.goal)
+    if (!impl_->evaluate(g)) result.unmet_goals.push_back(impl_->grounded.literal_names[static_cast<std::size_t>(g)]);
+  result.goal_error_mm = impl_->goal_error_mm();
+  result.final_poses = impl_->brick_poses();
+  if (result.reason.empty() && !impl_->last_failure_.empty() && result.outcome == Outcome::Failure)
+    result.reason = "the tree returned failure (last skill failure: " + impl_->last_failure_ + ")";
+  else if (result.outcome == Outcome::Failure && !impl_->last_failure_.empty())
+    result.reason += " (last skill failure: " + impl_->last_failure_ + ")";
+}
+
+bool PhysicsWorld::evaluate(bt::LeafId condition) { return impl_->evaluate(condition); }
+Status PhysicsWorld::start(bt::LeafId action) { return impl_->start(action); }
+Status PhysicsWorld::resume(bt::LeafId action) { return impl_->resume(action); }
+void PhysicsWorld::halt(bt::LeafId action) { impl_->halt(action); }
+void PhysicsWorld::advance() { impl_->advance(); }
+
+void PhysicsWorld::set_disturbances(const model::Disturbances& d) { impl_->disturbances = d; }
+const model::Disturbances& PhysicsWorld::disturbances() const { return impl_->disturbances; }
+const SceneConfig& PhysicsWorld::config() const { return impl_->scene.config(); }
+double PhysicsWorld::time() const { return impl_->now(); }
+std::vector<BodyPose> PhysicsWorld::brick_poses() const { return impl_->brick_poses(); }
+std::vector<model::LiteralId> PhysicsWorld::failing(const std::vector<model::LiteralId>& literals) {
+  std::vector<model::LiteralId> out;
+  for (model::LiteralId l : literals)
+    if (!impl_->evaluate(l)) out.push_back(l);
+  return out;
+}
+const std::string& PhysicsWorld::last_failure() const { return impl_->last_failure_; }
+const PhysicsStats& PhysicsWorld::stats() const {
+  PhysicsStats& v = impl_->stats_view;
+  v = impl_->stats;
+  v.steps += static_cast<std::uint64_t>(impl_->integ->getNumStepsTaken());
+  v.realizations += static_cast<std::uint64_t>(impl_->integ->getNumRealizations());
+  return v;
+}
+double PhysicsWorld::goal_error_mm() const { return impl_->goal_error_mm(); }
+
+}  // namespace btforge::sim::physics

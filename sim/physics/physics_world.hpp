@@ -1,0 +1,74 @@
+#pragma once
+// The physics world (DESIGN.md "The worlds"): the same trees that run in the symbolic world act
+// here on a headless Simbody scene. Conditions are geometric tests on the bodies' poses, actions
+// are gripper skills, one tick is 0.1 s. Disturbances (drops, knocks, random action failures)
+// draw from a generator seeded by reset(seed), so an episode is reproducible bit for bit. A
+// numerical failure sets fault() and the episode ends as an error; the program goes on.
+// This header is Simbody-free (the Scene lives behind a pointer), so the CLI can include it.
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "model/grounding.hpp"
+#include "sim/episode.hpp"
+#include "sim/physics/scene_config.hpp"
+
+namespace btforge::sim::physics {
+
+struct PhysicsStats {
+  std::uint64_t steps = 0;             // integrator steps
+  std::uint64_t realizations = 0;      // state realizations (the cost unit)
+  std::uint64_t reinitialisations = 0; // integrator restarts (grasp, release, sleep, wake, ...)
+  std::uint64_t drops = 0, knocks = 0, random_failures = 0;
+};
+
+class PhysicsWorld : public EpisodeWorld {
+ public:
+  struct Created {
+    std::unique_ptr<PhysicsWorld> world;         // set when there are no errors
+    std::vector<model::Diagnostic> diagnostics;  // config errors, or the init literal that does not hold
+  };
+  // Builds the scene from `config`; checks that every init literal holds in it (an error naming
+  // the literal and its location otherwise). `grounded.domain` must outlive the world.
+  static Created create(const model::Grounded& grounded, const SceneConfig& config);
+  // Same, parsing the domain's physics: section.
+  static Created create(const model::Grounded& grounded);
+
+  ~PhysicsWorld() override;
+  PhysicsWorld(const PhysicsWorld&) = delete;
+  PhysicsWorld& operator=(const PhysicsWorld&) = delete;
+
+  void reset(std::uint64_t seed) override;
+  std::string fault() const override;
+  void report(EpisodeResult& result) const override;
+
+  bool evaluate(bt::LeafId condition) override;
+  bt::Status start(bt::LeafId action) override;
+  bt::Status resume(bt::LeafId action) override;
+  void halt(bt::LeafId action) override;
+  void advance() override;
+
+  // Defaults to the domain's disturbances: section.
+  void set_disturbances(const model::Disturbances& disturbances);
+  const model::Disturbances& disturbances() const;
+
+  const SceneConfig& config() const;
+  double time() const;
+  std::vector<BodyPose> brick_poses() const;
+  // Literals that do not hold now (ids), among `literals`.
+  std::vector<model::LiteralId> failing(const std::vector<model::LiteralId>& literals);
+  // Why the last skill that failed did so ("place(green,red): target occupied").
+  const std::string& last_failure() const;
+  const PhysicsStats& stats() const;
+  // Millimetres of brick position error against the goal poses the goal literals imply.
+  double goal_error_mm() const;
+
+ private:
+  struct Impl;
+  explicit PhysicsWorld(std::unique_ptr<Impl> impl);
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace btforge::sim::physics

@@ -1,0 +1,515 @@
+#include "sim/physics/scene_config.hpp"
+
+#include <cmath>
+#include <functional>
+#include <map>
+#include <set>
+
+namespace btforge::sim::physics {
+
+const char* to_string(GeometricTest test) {
+  switch (test) {
+    case GeometricTest::On: return "on";
+    case GeometricTest::Clear: return "clear";
+    case GeometricTest::Holding: return "holding";
+    case GeometricTest::HandEmpty: return "hand_empty";
+    case GeometricTest::Pressed: return "pressed";
+  }
+  return "?";
+}
+
+const char* to_string(SkillKind skill) {
+  switch (skill) {
+    case SkillKind::Pick: return "pick";
+    case SkillKind::Place: return "place";
+    case SkillKind::Press: return "press";
+  }
+  return "?";
+}
+
+int SceneConfig::brick_index(model::ObjectId object) const {
+  for (std::size_t i = 0; i < bricks.size(); ++i)
+    if (bricks[i].object == object) return static_cast<int>(i);
+  return -1;
+}
+
+int SceneConfig::place_index(model::ObjectId object) const {
+  for (std::size_t i = 0; i < places.size(); ++i)
+    if (places[i].object == object) return static_cast<int>(i);
+  return -1;
+}
+
+const PredicateBinding* SceneConfig::predicate_binding(model::PredicateId predicate) const {
+  for (const auto& b : predicates)
+    if (b.predicate == predicate) return &b;
+  return nullptr;
+}
+
+const ActionBinding* SceneConfig::action_binding(int template_index) const {
+  for (const auto& b : actions)
+    if (b.template_index == template_index) return &b;
+  return nullptr;
+}
+
+namespace {
+
+constexpr double kDegree = 3.14159265358979323846 / 180.0;
+
+// Reads the section with locations; collects diagnostics instead of throwing.
+class SectionReader {
+ public:
+  SectionReader(const model::Domain& domain, std::vector<model::Diagnostic>& diagnostics)
+      : domain_(domain), diagnostics_(diagnostics) {}
+
+  model::SourceLoc loc(const YAML::Node& node) const {
+    model::SourceLoc l;
+    l.file = domain_.file;
+    try {
+      const YAML::Mark mark = node.Mark();
+      if (mark.line >= 0) {
+        l.line = mark.line + 1;
+        l.column = mark.column + 1;
+      }
+    } catch (const std::exception&) {
+      // An invalid node has no mark: leave the location at the file.
+    }
+    return l;
+  }
+
+  void error(const YAML::Node& node, const std::string& message) {
+    diagnostics_.push_back({model::Severity::Error, loc(node), message});
+  }
+
+  // Calls `visit(key, value)` for each entry of a map node; entries whose key is not in
+  // `allowed` (when non-empty) are reported as unknown.
+  bool for_each(const YAML::Node& map, const std::string& what, const std::set<std::string>& allowed,
+                const std::function<void(const std::string&, const YAML::Node&, const YAML::Node&)>& visit) {
+    if (!map.IsMap()) {
+      error(map, what + " must be a map");
+      return false;
+    }
+    for (auto it = map.begin(); it != map.end(); ++it) {
+      const YAML::Node key = it->first;
+      if (!key.IsScalar()) {
+        error(key, what + ": keys must be names");
+        continue;
+      }
+      const std::string name = key.as<std::string>();
+      if (!allowed.empty() && allowed.count(name) == 0) {
+        std::string list;
+        for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
+        error(key, "unknown key '" + name + "' in " + what + " (expected one of: " + list + ")");
+        continue;
+      }
+      visit(name, key, it->second);
+    }
+    return true;
+  }
+
+  bool number(const YAML::Node& node, const std::string& what, double& out, double min, double max) {
+    double value = 0.0;
+    try {
+      if (!node.IsScalar()) throw std::runtime_error("not a scalar");
+      value = node.as<double>();
+    } catch (const std::exception&) {
+      error(node, what + " must be a number");
+      return false;
+    }
+    if (!std::isfinite(value) || value < min || value > max) {
+      error(node, what + " must be in [" + fmt(min) + ", " + fmt(max) + "], got " + node.as<std::string>());
+      return false;
+    }
+    out = value;
+    return true;
+  }
+
+  bool numbers(const YAML::Node& node, const std::string& what, std::size_t count, std::vector<double>& out) {
+    if (!node.IsSequence() || node.size() != count) {
+      error(node, what + " must be a list of " + std::to_string(count) + " numbers");
+      return false;
+    }
+    out.assign(count, 0.0);
+    bool ok = true;
+    for (std::size_t i = 0; i < count; ++i) ok = number(node[i], what, out[i], -1e6, 1e6) && ok;
+    return ok;
+  }
+
+  bool text(const YAML::Node& node, const std::string& what, std::string& out) {
+    if (!node.IsScalar()) {
+      error(node, what + " must be a name");
+      return false;
+    }
+    out = node.as<std::string>();
+    return true;
+  }
+
+  const model::Domain& domain() const { return domain_; }
+
+ private:
+  static std::string fmt(double v) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%g", v);
+    return buf;
+  }
+  const model::Domain& domain_;
+  std::vector<model::Diagnostic>& diagnostics_;
+};
+
+struct NumberField {
+  double* target;
+  double min, max;
+  double scale = 1.0;  // file unit -> SI (degrees -> radians)
+};
+
+void read_numbers(SectionReader& r, const YAML::Node& map, const std::string& what,
+                  const std::map<std::string, NumberField>& fields) {
+  std::set<std::string> allowed;
+  for (const auto& [name, field] : fields) allowed.insert(name);
+  r.for_each(map, what, allowed, [&](const std::string& name, const YAML::Node&, const YAML::Node& value) {
+    const NumberField& f = fields.at(name);
+    double v = 0.0;
+    if (r.number(value, what + "." + name, v, f.min, f.max)) *f.target = v * f.scale;
+  });
+}
+
+std::optional<GeometricTest> test_named(const std::string& name) {
+  for (GeometricTest t : {GeometricTest::On, GeometricTest::Clear, GeometricTest::Holding, GeometricTest::HandEmpty,
+                          GeometricTest::Pressed})
+    if (name == to_string(t)) return t;
+  return std::nullopt;
+}
+
+std::optional<SkillKind> skill_named(const std::string& name) {
+  for (SkillKind s : {SkillKind::Pick, SkillKind::Place, SkillKind::Press})
+    if (name == to_string(s)) return s;
+  return std::nullopt;
+}
+
+}  // namespace
+
+SceneConfigResult parse_scene_config(const model::Domain& domain) {
+  SceneConfigResult result;
+  auto& diags = result.diagnostics;
+  SectionReader r(domain, diags);
+  const YAML::Node& section = domain.physics;
+  if (!section || section.IsNull()) {
+    diags.push_back({model::Severity::Error, {domain.file, 0, 0},
+                     "the domain has no physics: section (needed by the physics world)"});
+    return result;
+  }
+  SceneConfig c;
+  YAML::Node bricks_node, places_node, predicates_node, actions_node;
+
+  r.for_each(section, "physics", {"brick", "table", "contact", "gripper", "integrator", "tolerances", "bricks",
+                                  "places", "predicates", "actions"},
+             [&](const std::string& key, const YAML::Node&, const YAML::Node& value) {
+               if (key == "brick") {
+                 r.for_each(value, "physics.brick", {"size", "mass"},
+                            [&](const std::string& k, const YAML::Node&, const YAML::Node& v) {
+                              if (k == "mass") {
+                                r.number(v, "physics.brick.mass", c.brick_mass, 1e-4, 10.0);
+                              } else {
+                                std::vector<double> s;
+                                if (r.numbers(v, "physics.brick.size", 3, s)) {
+                                  if (s[0] <= 0.002 || s[1] <= 0.002 || s[2] <= 0.002 || s[0] > 1 || s[1] > 1 ||
+                                      s[2] > 1)
+                                    r.error(v, "physics.brick.size must be between 0.002 and 1 m per side");
+                                  else
+                                    c.brick_size = {s[0], s[1], s[2]};
+                                }
+                              }
+                            });
+               } else if (key == "table") {
+                 read_numbers(r, value, "physics.table", {{"height", {&c.table_height, -10.0, 10.0}}});
+               } else if (key == "contact") {
+                 auto& k = c.contact;
+                 read_numbers(r, value, "physics.contact",
+                              {{"stiffness", {&k.stiffness, 1.0, 1e9}},
+                               {"damping_ratio", {&k.damping_ratio, 0.0, 10.0}},
+                               {"friction", {&k.friction, 0.0, 5.0}},
+                               {"transition_velocity", {&k.transition_velocity, 1e-6, 1.0}},
+                               {"damping_depth", {&k.damping_depth, 1e-9, 1e-2}}});
+               } else if (key == "gripper") {
+                 auto& g = c.gripper;
+                 read_numbers(r, value, "physics.gripper",
+                              {{"mass", {&g.mass, 0.01, 100.0}},
+                               {"stiffness", {&g.stiffness, 1.0, 1e7}},
+                               {"speed", {&g.speed, 1e-3, 5.0}},
+                               {"min_motion_seconds", {&g.min_motion_seconds, 0.01, 100.0}},
+                               {"carry_height", {&g.carry_height, 0.0, 10.0}},
+                               {"approach_clearance", {&g.approach_clearance, 0.0, 1.0}},
+                               {"release_height", {&g.release_height, 0.0, 0.05}},
+                               {"grasp_stiffness", {&g.grasp_stiffness, 1.0, 1e9}},
+                               {"grasp_damping_ratio", {&g.grasp_damping_ratio, 0.0, 10.0}},
+                               {"press_force", {&g.press_force, 0.0, 1000.0}},
+                               {"press_hold", {&g.press_hold, 0.0, 10.0}},
+                               {"timeout", {&g.timeout, 0.1, 1000.0}}});
+               } else if (key == "integrator") {
+                 auto& in = c.integrator;
+                 r.for_each(value, "physics.integrator",
+                            {"method", "accuracy", "fixed_step", "fast_step", "fast_speed", "sleep_speed"},
+                            [&](const std::string& k, const YAML::Node&, const YAML::Node& v) {
+                              if (k == "method") {
+                                std::string m;
+                                if (!r.text(v, "physics.integrator.method", m)) return;
+                                if (m == "cpodes")
+                                  in.method = IntegratorMethod::CPodes;
+                                else if (m == "rkm")
+                                  in.method = IntegratorMethod::RungeKuttaMerson;
+                                else
+                                  r.error(v, "physics.integrator.method must be cpodes or rkm, got '" + m + "'");
+                              } else if (k == "accuracy") {
+                                r.number(v, "physics.integrator.accuracy", in.accuracy, 1e-8, 0.5);
+                              } else if (k == "fixed_step") {
+                                r.number(v, "physics.integrator.fixed_step", in.fixed_step, 0.0, 0.1);
+                              } else if (k == "fast_step") {
+                                r.number(v, "physics.integrator.fast_step", in.fast_step, 1e-5, 0.1);
+                              } else if (k == "fast_speed") {
+                                r.number(v, "physics.integrator.fast_speed", in.fast_speed, 0.0, 10.0);
+                              } else {
+                                r.number(v, "physics.integrator.sleep_speed", in.sleep_speed, 0.0, 1.0);
+                              }
+                            });
+               } else if (key == "tolerances") {
+                 auto& t = c.tolerances;
+                 read_numbers(r, value, "physics.tolerances",
+                              {{"xy", {&t.xy, 1e-6, 0.1}},
+                               {"z", {&t.z, 1e-6, 0.1}},
+                               {"yaw_deg", {&t.yaw, 0.01, 45.0, kDegree}},
+                               {"tilt_deg", {&t.tilt, 0.01, 45.0, kDegree}},
+                               {"reach", {&t.reach, 1e-6, 0.1}},
+                               {"grasp", {&t.grasp, 1e-5, 0.1}},
+                               {"press_capture", {&t.press_capture, 1e-5, 0.1}}});
+               } else if (key == "bricks") {
+                 bricks_node = value;
+               } else if (key == "places") {
+                 places_node = value;
+               } else if (key == "predicates") {
+                 predicates_node = value;
+               } else {
+                 actions_node = value;
+               }
+             });
+
+  // Objects: every brick and every place by name, each declared once.
+  std::set<model::ObjectId> declared;
+  auto object_named = [&](const YAML::Node& key, const std::string& name) -> std::optional<model::ObjectId> {
+    auto id = domain.find_object(name);
+    if (!id) {
+      r.error(key, "'" + name + "' is not an object of domain " + domain.name);
+      return std::nullopt;
+    }
+    if (!declared.insert(*id).second) {
+      r.error(key, "'" + name + "' is declared twice in the physics section");
+      return std::nullopt;
+    }
+    return id;
+  };
+  if (!bricks_node) {
+    r.error(section, "physics: needs a bricks: map (name: {start: [x, y, yaw_deg]})");
+  } else {
+    r.for_each(bricks_node, "physics.bricks", {}, [&](const std::string& name, const YAML::Node& key, const YAML::Node& v) {
+      auto id = object_named(key, name);
+      if (!id) return;
+      BrickConfig b;
+      b.object = *id;
+      b.name = name;
+      bool has_start = false;
+      r.for_each(v, "physics.bricks." + name, {"start"}, [&](const std::string&, const YAML::Node&, const YAML::Node& s) {
+        std::vector<double> p;
+        if (r.numbers(s, "physics.bricks." + name + ".start", 3, p)) {
+          b.x = p[0];
+          b.y = p[1];
+          b.yaw = p[2] * kDegree;
+          has_start = true;
+        }
+      });
+      if (!has_start) {
+        r.error(key, "brick '" + name + "' needs start: [x, y, yaw_deg]");
+        return;
+      }
+      c.bricks.push_back(b);
+    });
+  }
+  if (places_node) {
+    r.for_each(places_node, "physics.places", {}, [&](const std::string& name, const YAML::Node& key, const YAML::Node& v) {
+      auto id = object_named(key, name);
+      if (!id) return;
+      PlaceConfig p;
+      p.object = *id;
+      p.name = name;
+      bool has_kind = false, has_at = false;
+      r.for_each(v, "physics.places." + name, {"kind", "at"}, [&](const std::string& k, const YAML::Node&, const YAML::Node& f) {
+        if (k == "kind") {
+          std::string kind;
+          if (!r.text(f, "physics.places." + name + ".kind", kind)) return;
+          if (kind == "table") {
+            p.kind = PlaceKind::Table;
+            has_kind = true;
+          } else if (kind == "spot") {
+            p.kind = PlaceKind::Spot;
+            has_kind = true;
+          } else {
+            r.error(f, "place kind must be table or spot, got '" + kind + "'");
+          }
+        } else {
+          std::vector<double> at;
+          if (r.numbers(f, "physics.places." + name + ".at", 3, at)) {
+            p.x = at[0];
+            p.y = at[1];
+            p.yaw = at[2] * kDegree;
+            has_at = true;
+          }
+        }
+      });
+      if (!has_kind) {
+        r.error(key, "place '" + name + "' needs kind: table or kind: spot");
+        return;
+      }
+      if (p.kind == PlaceKind::Spot && !has_at) {
+        r.error(key, "spot '" + name + "' needs at: [x, y, yaw_deg]");
+        return;
+      }
+      c.places.push_back(p);
+    });
+  }
+
+  // What kind of objects a type holds: all bricks, all places, or a mix.
+  auto all_of = [&](model::TypeId type, bool bricks, bool places) {
+    for (model::ObjectId o : domain.types[static_cast<std::size_t>(type)].objects) {
+      const bool is_brick = c.brick_index(o) >= 0, is_place = c.place_index(o) >= 0;
+      if (!((bricks && is_brick) || (places && is_place))) return false;
+    }
+    return true;
+  };
+
+  if (!predicates_node) {
+    r.error(section, "physics: needs a predicates: map binding each predicate to a geometric test");
+  } else {
+    r.for_each(predicates_node, "physics.predicates", {}, [&](const std::string& name, const YAML::Node& key, const YAML::Node& v) {
+      auto pid = domain.find_predicate(name);
+      if (!pid) {
+        r.error(key, "'" + name + "' is not a predicate of domain " + domain.name);
+        return;
+      }
+      std::string test_name;
+      if (!r.text(v, "physics.predicates." + name, test_name)) return;
+      auto test = test_named(test_name);
+      if (!test) {
+        r.error(v, "unknown geometric test '" + test_name + "' (expected on, clear, holding, hand_empty or pressed)");
+        return;
+      }
+      const auto& params = domain.predicates[static_cast<std::size_t>(*pid)].params;
+      const std::size_t arity = *test == GeometricTest::On ? 2 : *test == GeometricTest::HandEmpty ? 0 : 1;
+      if (params.size() != arity) {
+        r.error(v, "test " + test_name + " takes " + std::to_string(arity) + " argument(s) but predicate " + name +
+                       " has " + std::to_string(params.size()));
+        return;
+      }
+      bool types_ok = true;
+      switch (*test) {
+        case GeometricTest::On:
+          types_ok = all_of(params[0], true, false) && all_of(params[1], true, true);
+          break;
+        case GeometricTest::Clear:
+          types_ok = all_of(params[0], true, true);
+          break;
+        case GeometricTest::Holding:
+        case GeometricTest::Pressed:
+          types_ok = all_of(params[0], true, false);
+          break;
+        case GeometricTest::HandEmpty:
+          break;
+      }
+      if (!types_ok) {
+        r.error(v, "test " + test_name + " needs bricks (and, for supports, declared places) in predicate " + name);
+        return;
+      }
+      c.predicates.push_back({*pid, *test});
+    });
+    for (std::size_t p = 0; p < domain.predicates.size(); ++p)
+      if (!c.predicate_binding(static_cast<model::PredicateId>(p)))
+        r.error(predicates_node, "predicate " + domain.predicates[p].name + " has no geometric test");
+  }
+
+  if (!actions_node) {
+    r.error(section, "physics: needs an actions: map binding each action to a skill");
+  } else {
+    r.for_each(actions_node, "physics.actions", {}, [&](const std::string& name, const YAML::Node& key, const YAML::Node& v) {
+      auto aid = domain.find_action(name);
+      if (!aid) {
+        r.error(key, "'" + name + "' is not an action of domain " + domain.name);
+        return;
+      }
+      const auto& tmpl = domain.actions[static_cast<std::size_t>(*aid)];
+      ActionBinding b;
+      b.template_index = *aid;
+      bool has_skill = false;
+      YAML::Node support_key;
+      auto param_named = [&](const YAML::Node& node, int& out) {
+        std::string pname;
+        if (!r.text(node, "parameter", pname)) return;
+        for (std::size_t i = 0; i < tmpl.param_names.size(); ++i)
+          if (tmpl.param_names[i] == pname) out = static_cast<int>(i);
+        if (out < 0) r.error(node, "'" + pname + "' is not a parameter of action " + name);
+      };
+      r.for_each(v, "physics.actions." + name, {"skill", "brick", "onto"},
+                 [&](const std::string& k, const YAML::Node& kn, const YAML::Node& f) {
+                   if (k == "skill") {
+                     std::string s;
+                     if (!r.text(f, "skill", s)) return;
+                     auto skill = skill_named(s);
+                     if (!skill) {
+                       r.error(f, "unknown skill '" + s + "' (expected pick, place or press)");
+                       return;
+                     }
+                     b.skill = *skill;
+                     has_skill = true;
+                   } else if (k == "brick") {
+                     param_named(f, b.brick_param);
+                   } else {
+                     support_key = kn;
+                     param_named(f, b.support_param);
+                   }
+                 });
+      if (!has_skill) {
+        r.error(key, "action " + name + " needs skill: pick, place or press");
+        return;
+      }
+      if (b.brick_param < 0) {
+        r.error(key, "action " + name + " needs brick: <parameter>");
+        return;
+      }
+      if (!all_of(tmpl.param_types[static_cast<std::size_t>(b.brick_param)], true, false)) {
+        r.error(key, "the brick parameter of action " + name + " must be of a type made of declared bricks");
+        return;
+      }
+      if (b.skill != SkillKind::Pick) {
+        if (b.support_param < 0) {
+          r.error(key, "action " + name + " needs onto: <parameter> for skill " + to_string(b.skill));
+          return;
+        }
+        const bool places_ok = b.skill == SkillKind::Place;
+        if (!all_of(tmpl.param_types[static_cast<std::size_t>(b.support_param)], true, places_ok)) {
+          r.error(support_key, std::string("the onto parameter of action ") + name + " must be of a type made of " +
+                                   (places_ok ? "declared bricks and places" : "declared bricks"));
+          return;
+        }
+      } else if (b.support_param >= 0) {
+        r.error(support_key, "skill pick takes no onto: parameter");
+        return;
+      }
+      c.actions.push_back(b);
+    });
+    for (std::size_t a = 0; a < domain.actions.size(); ++a)
+      if (!c.action_binding(static_cast<int>(a)))
+        r.error(actions_node, "action " + domain.actions[a].name + " has no skill");
+  }
+  if (c.gripper.carry_height < 4.0 * c.brick_size[2])
+    r.error(section, "physics.gripper.carry_height must clear a stack of at least three bricks plus the carried one");
+
+  if (!model::has_errors(diags)) result.config = std::move(c);
+  return result;
+}
+
+}  // namespace btforge::sim::physics

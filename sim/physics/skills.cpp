@@ -1,0 +1,272 @@
+#include "sim/physics/skills.hpp"
+
+#include <cmath>
+
+namespace btforge::sim::physics {
+
+using bt::Status;
+using SimTK::Vec3;
+
+double nearest_equivalent_yaw(double yaw, double near) {
+  return near + std::remainder(yaw - near, SimTK::Pi / 2);
+}
+
+Status Skill::start(SkillHost& host) {
+  const Status s = on_start(host);
+  if (s == Status::Failure) host.stop();
+  return s;
+}
+
+Status Skill::update(SkillHost& host) {
+  if (fail_at_ && host.now() >= *fail_at_) {
+    host.stop();
+    return fail("random action failure (disturbance)");
+  }
+  if (host.now() > phase_deadline_) {
+    host.stop();
+    return fail("timed out");
+  }
+  const Status s = on_update(host);
+  if (s == Status::Failure) host.stop();
+  return s;
+}
+
+void Skill::begin_motion(SkillHost& host, const Vec3& target, double yaw) {
+  const double duration = host.move_to(target, yaw);
+  phase_deadline_ = host.now() + duration + host.config().gripper.timeout;
+}
+
+namespace {
+
+double carry_z(const SceneConfig& c) { return c.table_height + c.gripper.carry_height; }
+
+class Pick : public Skill {
+ public:
+  explicit Pick(int brick) : brick_(brick) {}
+  double nominal_seconds(const SkillHost& host) const override {
+    const auto& c = host.config();
+    return 3.0 * host.motion_duration(Vec3(0), Vec3(0, 0, c.gripper.carry_height), 0.0);
+  }
+
+ protected:
+  Status on_start(SkillHost& host) override {
+    const PoseSnapshot s = host.snapshot();
+    const auto& g = host.geometry();
+    if (!g.hand_empty(s)) return fail("the hand is not empty");
+    if (!g.clear_brick(s, brick_)) return fail("something rests on the brick");
+    const auto& pose = s.bricks[static_cast<std::size_t>(brick_)];
+    yaw_ = nearest_equivalent_yaw(Geometry::yaw_of(pose.R()), host.wrist_yaw_reference());
+    begin_motion(host, Vec3(pose.p()[0], pose.p()[1], carry_z(host.config())), yaw_);
+    phase_ = Phase::Transit;
+    return Status::Running;
+  }
+
+  Status on_update(SkillHost& host) override {
+    const PoseSnapshot s = host.snapshot();
+    switch (phase_) {
+      case Phase::Transit: {
+        if (!host.motion_done()) return Status::Running;
+        // The brick may have moved (a disturbance): aim at where it is now.
+        const auto& pose = s.bricks[static_cast<std::size_t>(brick_)];
+        const Vec3 above(pose.p()[0], pose.p()[1], carry_z(host.config()));
+        if ((above - host.reference_end()).norm() > host.config().tolerances.xy) {
+          yaw_ = nearest_equivalent_yaw(Geometry::yaw_of(pose.R()), host.wrist_yaw_reference());
+          begin_motion(host, above, yaw_);
+          return Status::Running;
+        }
+        begin_motion(host, pose.p(), yaw_);
+        phase_ = Phase::Descend;
+        return Status::Running;
+      }
+      case Phase::Descend:
+        if (!host.motion_done()) return Status::Running;
+        host.grasp(brick_);
+        begin_motion(host, host.reference_end(), yaw_);  // hold one tick while the fingers close
+        phase_ = Phase::Close;
+        return Status::Running;
+      case Phase::Close: {
+        const Vec3 end = host.reference_end();
+        begin_motion(host, Vec3(end[0], end[1], carry_z(host.config())), yaw_);
+        phase_ = Phase::Lift;
+        return Status::Running;
+      }
+      case Phase::Lift:
+        if (!host.geometry().holding(s, brick_)) return fail("the brick was lost from the grasp");
+        if (!host.motion_done()) return Status::Running;
+        return Status::Success;
+    }
+    return Status::Running;
+  }
+
+ private:
+  enum class Phase { Transit, Descend, Close, Lift };
+  int brick_;
+  double yaw_ = 0.0;
+  Phase phase_ = Phase::Transit;
+};
+
+class Place : public Skill {
+ public:
+  Place(int brick, int support_brick, const PlaceConfig* support_place)
+      : brick_(brick), support_brick_(support_brick), support_place_(support_place) {}
+  double nominal_seconds(const SkillHost& host) const override {
+    const auto& c = host.config();
+    return 3.0 * host.motion_duration(Vec3(0), Vec3(0, 0, c.gripper.carry_height), 0.0);
+  }
+
+ protected:
+  Status on_start(SkillHost& host) override {
+    const PoseSnapshot s = host.snapshot();
+    const auto& g = host.geometry();
+    const auto& c = host.config();
+    if (!g.holding(s, brick_)) return fail("not holding the brick");
+    const double h = c.brick_size[2];
+    double yaw = 0.0;
+    if (support_brick_ >= 0) {
+      if (!g.clear_brick(s, support_brick_)) return fail("target occupied");
+      const auto& below = s.bricks[static_cast<std::size_t>(support_brick_)];
+      if (Geometry::tilt_of(below.R()) > c.tolerances.tilt) return fail("the target brick is not upright");
+      target_ = below.p() + Vec3(0, 0, h);
+      yaw = Geometry::yaw_of(below.R());
+    } else if (support_place_->kind == PlaceKind::Spot) {
+      if (g.footprint_occupied(s, support_place_->x, support_place_->y, brick_)) return fail("target occupied");
+      target_ = Vec3(support_place_->x, support_place_->y, c.table_height + h / 2);
+      yaw = support_place_->yaw;
+    } else {
+      // On the table: back to the brick's start pose.
+      const auto& start = c.bricks[static_cast<std::size_t>(brick_)];
+      if (g.footprint_occupied(s, start.x, start.y, brick_)) return fail("target occupied");
+      target_ = Vec3(start.x, start.y, c.table_height + h / 2);
+      yaw = start.yaw;
+    }
+    yaw_ = nearest_equivalent_yaw(yaw, host.wrist_yaw_reference());
+    target_[2] += c.gripper.release_height;
+    const Vec3 above(target_[0], target_[1], carry_z(c));
+    const Vec3 from = host.reference_end();
+    const double carry = host.motion_duration(from, above, std::abs(yaw_ - host.wrist_yaw_reference())) +
+                         host.motion_duration(above, target_, 0.0);
+    begin_motion(host, above, yaw_);
+    host.carry_started(carry);
+    phase_ = Phase::Transit;
+    return Status::Running;
+  }
+
+  Status on_update(SkillHost& host) override {
+    const PoseSnapshot s = host.snapshot();
+    switch (phase_) {
+      case Phase::Transit:
+        if (!host.geometry().holding(s, brick_)) return fail("the brick was lost from the grasp");
+        if (!host.motion_done()) return Status::Running;
+        begin_motion(host, target_, yaw_);
+        phase_ = Phase::Descend;
+        return Status::Running;
+      case Phase::Descend:
+        if (!host.geometry().holding(s, brick_)) return fail("the brick was lost from the grasp");
+        if (!host.motion_done()) return Status::Running;
+        host.release();
+        begin_motion(host, host.reference_end(), yaw_);  // let it settle for a tick
+        phase_ = Phase::Release;
+        return Status::Running;
+      case Phase::Release: {
+        const Vec3 end = host.reference_end();
+        begin_motion(host, Vec3(end[0], end[1], carry_z(host.config())), yaw_);
+        phase_ = Phase::Retreat;
+        return Status::Running;
+      }
+      case Phase::Retreat:
+        if (!host.motion_done()) return Status::Running;
+        host.placed(brick_);
+        return Status::Success;
+    }
+    return Status::Running;
+  }
+
+ private:
+  enum class Phase { Transit, Descend, Release, Retreat };
+  int brick_;
+  int support_brick_;
+  const PlaceConfig* support_place_;
+  Vec3 target_{0};
+  double yaw_ = 0.0;
+  Phase phase_ = Phase::Transit;
+};
+
+class Press : public Skill {
+ public:
+  Press(int brick, int below) : brick_(brick), below_(below) {}
+  double nominal_seconds(const SkillHost& host) const override {
+    const auto& c = host.config();
+    return 3.0 * host.motion_duration(Vec3(0), Vec3(0, 0, c.gripper.carry_height), 0.0);
+  }
+
+ protected:
+  Status on_start(SkillHost& host) override {
+    const PoseSnapshot s = host.snapshot();
+    const auto& g = host.geometry();
+    const auto& c = host.config();
+    if (!g.hand_empty(s)) return fail("the hand is not empty");
+    if (!g.clear_brick(s, brick_)) return fail("something rests on the brick");
+    const auto& a = s.bricks[static_cast<std::size_t>(brick_)];
+    const auto& b = s.bricks[static_cast<std::size_t>(below_)];
+    const Vec3 d = a.p() - b.p();
+    const double capture = c.tolerances.press_capture;
+    if (std::hypot(d[0], d[1]) > capture || std::abs(d[2] - c.brick_size[2]) > capture ||
+        Geometry::tilt_of(a.R()) > 0.1 || Geometry::tilt_of(b.R()) > 0.1)
+      return fail("the brick does not rest on the one below closely enough to press");
+    yaw_ = nearest_equivalent_yaw(Geometry::yaw_of(a.R()), host.wrist_yaw_reference());
+    begin_motion(host, Vec3(a.p()[0], a.p()[1], carry_z(c)), yaw_);
+    phase_ = Phase::Transit;
+    return Status::Running;
+  }
+
+  Status on_update(SkillHost& host) override {
+    const PoseSnapshot s = host.snapshot();
+    const auto& c = host.config();
+    switch (phase_) {
+      case Phase::Transit: {
+        if (!host.motion_done()) return Status::Running;
+        const auto& a = s.bricks[static_cast<std::size_t>(brick_)];
+        // The palm touches the top face: the grasp point sits at the brick's centre.
+        begin_motion(host, a.p(), yaw_);
+        phase_ = Phase::Descend;
+        return Status::Running;
+      }
+      case Phase::Descend:
+        if (!host.motion_done()) return Status::Running;
+        host.push(brick_, c.gripper.press_force);
+        push_started_ = host.now();
+        phase_ = Phase::Push;
+        return Status::Running;
+      case Phase::Push: {
+        if (host.now() - push_started_ < c.gripper.press_hold) return Status::Running;
+        host.push(brick_, 0.0);
+        host.merge(brick_, below_);
+        const Vec3 end = host.reference_end();
+        begin_motion(host, Vec3(end[0], end[1], carry_z(c)), yaw_);
+        phase_ = Phase::Retreat;
+        return Status::Running;
+      }
+      case Phase::Retreat:
+        if (!host.motion_done()) return Status::Running;
+        return Status::Success;
+    }
+    return Status::Running;
+  }
+
+ private:
+  enum class Phase { Transit, Descend, Push, Retreat };
+  int brick_, below_;
+  double yaw_ = 0.0;
+  double push_started_ = 0.0;
+  Phase phase_ = Phase::Transit;
+};
+
+}  // namespace
+
+std::unique_ptr<Skill> make_pick(int brick) { return std::make_unique<Pick>(brick); }
+std::unique_ptr<Skill> make_place(int brick, int support_brick, const PlaceConfig* support_place) {
+  return std::make_unique<Place>(brick, support_brick, support_place);
+}
+std::unique_ptr<Skill> make_press(int brick, int below) { return std::make_unique<Press>(brick, below); }
+
+}  // namespace btforge::sim::physics

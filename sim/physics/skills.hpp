@@ -1,0 +1,89 @@
+#pragma once
+// Gripper skills as state machines over ticks (DESIGN.md "The worlds"): each update() runs at a
+// tick boundary, commands the gripper and returns Running until its last motion reaches its
+// reference within tolerance; Failure when it cannot (timeout, brick lost from the grasp, target
+// occupied, preconditions that do not hold physically).
+//   pick(b):     transit above b, descend to the grasp pose, close, lift to carry height
+//   place(b, s): transit above s, descend, release, retreat
+//   press(b, s): transit above b, descend onto it, push, merge studs (snap to s's grid), retreat
+#include <memory>
+#include <optional>
+#include <string>
+
+#include <Simbody.h>
+
+#include "bt/status.hpp"
+#include "sim/physics/predicates.hpp"
+#include "sim/physics/scene_config.hpp"
+
+namespace btforge::sim::physics {
+
+// What a skill may observe and command; the physics world implements it.
+class SkillHost {
+ public:
+  virtual ~SkillHost() = default;
+  virtual double now() const = 0;
+  virtual const SceneConfig& config() const = 0;
+  virtual const Geometry& geometry() const = 0;
+  virtual PoseSnapshot snapshot() const = 0;
+  virtual double wrist_yaw_reference() const = 0;
+  // Starts a minimum-jerk motion of the grasp point from the current reference; returns its
+  // duration (s).
+  virtual double move_to(const SimTK::Vec3& target, double yaw) = 0;
+  // Duration move_to would take from `from` to `to`, turning by `turn` radians.
+  virtual double motion_duration(const SimTK::Vec3& from, const SimTK::Vec3& to, double turn) const = 0;
+  virtual SimTK::Vec3 reference_end() const = 0;
+  // The current motion has ended and the gripper is within tolerance of its reference, at rest.
+  virtual bool motion_done() const = 0;
+  // Hold the current pose.
+  virtual void stop() = 0;
+  virtual void grasp(int brick) = 0;
+  virtual void release() = 0;
+  virtual void push(int brick, double force) = 0;
+  // Snap `brick` onto `below`'s stud grid and attach it.
+  virtual void merge(int brick, int below) = 0;
+  // A carry of `seconds` is about to start: the world may schedule a drop within it.
+  virtual void carry_started(double seconds) = 0;
+  // A place just succeeded: the world may knock the brick back to its start.
+  virtual void placed(int brick) = 0;
+};
+
+class Skill {
+ public:
+  virtual ~Skill() = default;
+  // First update, at start().
+  bt::Status start(SkillHost& host);
+  bt::Status update(SkillHost& host);
+  // Stops cleanly: the gripper holds where it is; a held brick stays held.
+  void halt(SkillHost& host) { host.stop(); }
+  const std::string& failure_reason() const { return reason_; }
+  // The skill fails at this time (a random action failure), if set.
+  void fail_at(double time) { fail_at_ = time; }
+  // Nominal duration (for scheduling random failures).
+  virtual double nominal_seconds(const SkillHost& host) const = 0;
+
+ protected:
+  virtual bt::Status on_start(SkillHost& host) = 0;
+  virtual bt::Status on_update(SkillHost& host) = 0;
+  bt::Status fail(std::string reason) {
+    reason_ = std::move(reason);
+    return bt::Status::Failure;
+  }
+  // Starts the next motion and sets the phase deadline.
+  void begin_motion(SkillHost& host, const SimTK::Vec3& target, double yaw);
+  double phase_deadline_ = 0.0;
+
+ private:
+  std::string reason_;
+  std::optional<double> fail_at_;
+};
+
+std::unique_ptr<Skill> make_pick(int brick);
+// Target: a brick (support_brick >= 0) or a place.
+std::unique_ptr<Skill> make_place(int brick, int support_brick, const PlaceConfig* support_place);
+std::unique_ptr<Skill> make_press(int brick, int below);
+
+// The yaw equivalent to `yaw` under the footprint's 90-degree symmetry closest to `near`.
+double nearest_equivalent_yaw(double yaw, double near);
+
+}  // namespace btforge::sim::physics

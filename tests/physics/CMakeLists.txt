@@ -1,0 +1,18 @@
+# Physics world tests. Fast tests (config, contact, predicates, skills) in one executable; the
+# whole-episode scenarios (tower, drops, determinism, blow-up) in another, labelled `slow`.
+add_executable(physics_tests
+  scene_config_test.cpp
+  box_contact_test.cpp
+  skills_test.cpp
+)
+target_link_libraries(physics_tests PRIVATE btforge_physics GTest::gtest_main)
+target_compile_definitions(physics_tests PRIVATE BTFORGE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(physics_tests TEST_PREFIX physics. DISCOVERY_TIMEOUT 60)
+
+add_executable(physics_scenario_tests
+  episode_test.cpp
+)
+target_link_libraries(physics_scenario_tests PRIVATE btforge_physics GTest::gtest_main)
+target_compile_definitions(physics_scenario_tests PRIVATE BTFORGE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(physics_scenario_tests TEST_PREFIX physics.scenario. DISCOVERY_TIMEOUT 60
+                     PROPERTIES LABELS slow)

@@ -1,0 +1,120 @@
+// Skill tests on the tower3 scene: pick, place, press, and the predicates they make true.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "tests/physics/physics_fixture.hpp"
+
+namespace btforge::testing {
+namespace {
+
+using bt::Status;
+
+struct SkillsTest : ::testing::Test {
+  static void SetUpTestSuite() { tower = PhysicsDomain::tower3().release(); }
+  static void TearDownTestSuite() {
+    delete tower;
+    tower = nullptr;
+  }
+  static PhysicsDomain* tower;
+  const sim::BodyPose& pose(const std::vector<sim::BodyPose>& poses, const std::string& name) {
+    for (const auto& p : poses)
+      if (p.name == name) return p;
+    throw std::runtime_error("no brick " + name);
+  }
+};
+PhysicsDomain* SkillsTest::tower = nullptr;
+
+TEST_F(SkillsTest, PickLiftsTheBrickAtLeastTwoCentimetres) {
+  auto world = tower->world();
+  const double z0 = pose(world->brick_poses(), "red").position[2];
+  ASSERT_EQ(run_action(*world, tower->action("pick(red,table)")), Status::Success) << world->last_failure();
+  EXPECT_TRUE(world->fault().empty()) << world->fault();
+  const double z1 = pose(world->brick_poses(), "red").position[2];
+  EXPECT_GE(z1 - z0, 0.02);
+  EXPECT_TRUE(world->evaluate(tower->literal("holding(red)")));
+  EXPECT_FALSE(world->evaluate(tower->literal("hand_empty")));
+  EXPECT_FALSE(world->evaluate(tower->literal("on(red,table)")));
+  // The others did not move.
+  EXPECT_TRUE(world->evaluate(tower->literal("on(green,table)")));
+  EXPECT_TRUE(world->evaluate(tower->literal("on(blue,table)")));
+}
+
+TEST_F(SkillsTest, PlaceOnABrickLandsWithinOneMillimetreAtTheRightHeight) {
+  auto world = tower->world();
+  ASSERT_EQ(run_action(*world, tower->action("pick(green,table)")), Status::Success) << world->last_failure();
+  ASSERT_EQ(run_action(*world, tower->action("place(green,red)")), Status::Success) << world->last_failure();
+  for (int i = 0; i < 5; ++i) world->advance();  // settle
+  const auto poses = world->brick_poses();
+  const auto& red = pose(poses, "red");
+  const auto& green = pose(poses, "green");
+  EXPECT_LT(std::abs(green.position[0] - red.position[0]), 1e-3);
+  EXPECT_LT(std::abs(green.position[1] - red.position[1]), 1e-3);
+  EXPECT_NEAR(green.position[2] - red.position[2], tower->config.brick_size[2], 1e-4);
+  EXPECT_TRUE(world->evaluate(tower->literal("on(green,red)")));
+  EXPECT_TRUE(world->evaluate(tower->literal("hand_empty")));
+  EXPECT_FALSE(world->evaluate(tower->literal("clear(red)")));
+  EXPECT_TRUE(world->evaluate(tower->literal("clear(green)")));
+  EXPECT_FALSE(world->evaluate(tower->literal("pressed(green)")));
+}
+
+TEST_F(SkillsTest, PlaceOnTheTargetSpotMakesOnTargetTrueAndTargetNotClear) {
+  auto world = tower->world();
+  EXPECT_TRUE(world->evaluate(tower->literal("clear(target)")));
+  ASSERT_EQ(run_action(*world, tower->action("pick(red,table)")), Status::Success) << world->last_failure();
+  ASSERT_EQ(run_action(*world, tower->action("place(red,target)")), Status::Success) << world->last_failure();
+  EXPECT_TRUE(world->evaluate(tower->literal("on(red,target)")));
+  EXPECT_FALSE(world->evaluate(tower->literal("on(red,table)")));
+  EXPECT_FALSE(world->evaluate(tower->literal("clear(target)")));
+  EXPECT_TRUE(world->evaluate(tower->literal("clear(table)")));
+}
+
+TEST_F(SkillsTest, PressMergesTheStuds) {
+  auto world = tower->world();
+  ASSERT_EQ(run_action(*world, tower->action("pick(green,table)")), Status::Success) << world->last_failure();
+  ASSERT_EQ(run_action(*world, tower->action("place(green,red)")), Status::Success) << world->last_failure();
+  ASSERT_EQ(run_action(*world, tower->action("press(green,red)")), Status::Success) << world->last_failure();
+  EXPECT_TRUE(world->evaluate(tower->literal("pressed(green)")));
+  EXPECT_TRUE(world->evaluate(tower->literal("on(green,red)")));
+  const auto poses = world->brick_poses();
+  // Merged: snapped onto the stud grid of the brick below.
+  EXPECT_NEAR(pose(poses, "green").position[0], pose(poses, "red").position[0], 1e-4);
+  EXPECT_NEAR(pose(poses, "green").position[1], pose(poses, "red").position[1], 1e-4);
+  // Picking it again pulls the studs apart.
+  ASSERT_EQ(run_action(*world, tower->action("pick(green,red)")), Status::Success) << world->last_failure();
+  EXPECT_FALSE(world->evaluate(tower->literal("pressed(green)")));
+}
+
+TEST_F(SkillsTest, SkillsFailWhenTheyCannotAct) {
+  auto world = tower->world();
+  // Not holding green: place fails at once.
+  EXPECT_EQ(world->start(tower->action("place(green,red)")), Status::Failure);
+  EXPECT_NE(world->last_failure().find("not holding"), std::string::npos) << world->last_failure();
+  ASSERT_EQ(run_action(*world, tower->action("pick(green,table)")), Status::Success);
+  // Hand full: pick fails.
+  EXPECT_EQ(world->start(tower->action("pick(blue,table)")), Status::Failure);
+  ASSERT_EQ(run_action(*world, tower->action("place(green,red)")), Status::Success);
+  // Red is covered: it cannot be picked, and blue cannot be placed on it.
+  EXPECT_EQ(world->start(tower->action("pick(red,table)")), Status::Failure);
+  ASSERT_EQ(run_action(*world, tower->action("pick(blue,table)")), Status::Success);
+  EXPECT_EQ(run_action(*world, tower->action("place(blue,red)")), Status::Failure);
+  EXPECT_NE(world->last_failure().find("occupied"), std::string::npos) << world->last_failure();
+}
+
+TEST_F(SkillsTest, HaltStopsTheGripperCleanly) {
+  auto world = tower->world();
+  const auto action = tower->action("pick(blue,table)");
+  ASSERT_EQ(world->start(action), Status::Running);
+  for (int i = 0; i < 3; ++i) world->advance();
+  world->halt(action);
+  for (int i = 0; i < 10; ++i) world->advance();
+  EXPECT_TRUE(world->fault().empty()) << world->fault();
+  EXPECT_TRUE(world->evaluate(tower->literal("hand_empty")));
+  EXPECT_TRUE(world->evaluate(tower->literal("on(blue,table)")));
+  // The halted action is gone: resuming it fails; starting anew works.
+  EXPECT_EQ(world->resume(action), Status::Failure);
+  EXPECT_EQ(run_action(*world, action), Status::Success) << world->last_failure();
+}
+
+}  // namespace
+}  // namespace btforge::testing
