@@ -26,6 +26,11 @@ EpisodeResult run_episode(const bt::Tree& tree, EpisodeWorld& world, const Episo
   world.reset(options.seed);
   bt::Executor executor(tree);
   EpisodeResult result;
+  // result.ticks counts finished ticks, so during a tick it is that tick's 0-based index.
+  if (options.on_status_change)
+    executor.on_status_change = [&options, &result](std::int32_t node, bt::Status previous, bt::Status now) {
+      options.on_status_change(result.ticks, node, previous, now);
+    };
   bt::Status status = bt::Status::Running;
   while (result.ticks < options.max_ticks) {
     status = executor.tick(world);

@@ -17,6 +17,9 @@ const char* to_string(Outcome outcome);
 struct EpisodeOptions {
   std::uint64_t max_ticks = 1000;
   std::uint64_t seed = 0;
+  // Called for every node whose status changes, with the 0-based tick it changed in (traces:
+  // bt::TraceRecorder::episode_sink()). Left empty, the executor skips its change scan.
+  std::function<void(std::uint64_t tick, std::int32_t node, bt::Status previous, bt::Status now)> on_status_change;
 };
 
 // Pose of a body at the end of an episode (physics world).
