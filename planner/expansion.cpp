@@ -79,6 +79,7 @@ Expander::Expander(const Analysis& analysis, Statistics& stats)
     : analysis_(analysis), g_(analysis.grounded()), stats_(stats) {
   const std::size_t n = g_.literal_count();
   pos_mark_.assign(n, 0);
+  soft_mark_.assign(n, 0);
   neg_mark_.assign(n, 0);
   group_mark_.assign(analysis.mutexes().group_count(), 0);
   group_owner_.assign(analysis.mutexes().group_count(), -1);
@@ -111,6 +112,17 @@ void Expander::compute_context(const Tree& t, std::int32_t node) {
           group_mark_[static_cast<std::size_t>(*grp)] = stamp_;
           group_owner_[static_cast<std::size_t>(*grp)] = l;
         }
+      } else if (l < 0 && is_sequence(kind) && is_fallback(n[c].kind)) {
+        // A guarded requirement (Fallback(L1, ..., Lj, l), see increase_priority): l holds here
+        // unless a guard does, so undoing l counts as a conflict (ordered last), softly.
+        std::int32_t last = c + 1;
+        bool conditions = true;
+        for (std::int32_t k = c + 1; k < c + n[c].size; k += n[k].size) {
+          last = k;
+          if (k + n[k].size < c + n[c].size) conditions = conditions && n[k].kind == NodeKind::Condition;
+        }
+        const model::LiteralId req = conditions && last != c + 1 ? guarded_literal(t, g_, last) : -1;
+        if (req >= 0) soft_mark_[static_cast<std::size_t>(req)] = stamp_;
       } else if (l >= 0 && is_fallback(kind)) {
         negative_.push_back(l);
         neg_mark_[static_cast<std::size_t>(l)] = stamp_;
@@ -169,6 +181,13 @@ ExpandOutcome Expander::expand(PlanTree& t, std::int32_t node, const std::functi
   std::size_t unusable = 0, cyclic = 0, blocked = 0;
   model::LiteralId cycle_pre = -1, block_pre = -1, blocker = -1;
   std::vector<model::LiteralId> triggers;
+  // Could it apply from here without changing what the tree has done: every precondition that
+  // cannot be achieved here (a guard) holds now.
+  const auto viable_now = [&](const model::GroundAction& act, model::LiteralId except) {
+    for (model::LiteralId p : act.pre)
+      if (p != except && pos_mark_[static_cast<std::size_t>(p)] != stamp_ && !holds(p) && is_guard(p)) return false;
+    return true;
+  };
   for (model::ActionId a : g_.achievers[static_cast<std::size_t>(c)]) {
     if (!analysis_.usable(a)) { ++unusable; continue; }
     const auto& act = g_.actions[static_cast<std::size_t>(a)];
@@ -196,7 +215,7 @@ ExpandOutcome Expander::expand(PlanTree& t, std::int32_t node, const std::functi
           const bool goal = pr.level == 0;
           const bool achieved = !bt::is_leaf(t.tree[static_cast<std::size_t>(pr.child)].kind);
           const bool sibling = pr.level + 1 == static_cast<std::int32_t>(path_.size()) && !is_guard(by);
-          if (goal || achieved || sibling) triggers.push_back(by);
+          if ((goal || achieved || sibling) && viable_now(act, p)) triggers.push_back(by);
         }
         break;
       }
@@ -204,7 +223,7 @@ ExpandOutcome Expander::expand(PlanTree& t, std::int32_t node, const std::functi
     if (skip) continue;
     model::LiteralId conflict = -1;
     for (model::LiteralId d : act.del)
-      if (pos_mark_[static_cast<std::size_t>(d)] == stamp_ &&
+      if ((pos_mark_[static_cast<std::size_t>(d)] == stamp_ || soft_mark_[static_cast<std::size_t>(d)] == stamp_) &&
           std::find(act.add.begin(), act.add.end(), d) == act.add.end()) {
         conflict = d;
         break;
@@ -214,7 +233,7 @@ ExpandOutcome Expander::expand(PlanTree& t, std::int32_t node, const std::functi
       if (pos_mark_[static_cast<std::size_t>(p)] != stamp_ && !holds(p)) ++unmet;
     std::int32_t harm = 0;
     for (model::LiteralId d : act.del) harm += analysis_.goal_relevant(d) ? 1 : 0;
-    alts_.push_back(Alternative{a, conflict, unmet, harm, static_cast<std::int32_t>(act.pre.size())});
+    alts_.push_back(Alternative{a, conflict, unmet, harm, static_cast<std::int32_t>(act.pre.size()), viable_now(act, -1)});
   }
   std::sort(alts_.begin(), alts_.end(), [](const Alternative& x, const Alternative& y) {
     if ((x.conflict >= 0) != (y.conflict >= 0)) return x.conflict < 0;
@@ -261,7 +280,9 @@ ExpandOutcome Expander::expand(PlanTree& t, std::int32_t node, const std::functi
   for (model::LiteralId l : touched_) bucket_[static_cast<std::size_t>(l)].clear();
   stats_.alternatives_pruned += unusable + cyclic + blocked + dominated;
 
-  const bool any_clean = !kept.empty() && kept.front().conflict < 0;
+  // A conflict when no alternative that undoes nothing could apply now: the tree cannot go on
+  // without undoing what a higher-priority part achieved (or what blocks an alternative).
+  const bool any_clean = std::any_of(kept.begin(), kept.end(), [](const Alternative& x) { return x.conflict < 0 && x.viable; });
   if (!any_clean) {
     for (const Alternative& alt : kept) triggers.push_back(alt.conflict);
     std::sort(triggers.begin(), triggers.end());
@@ -311,12 +332,20 @@ ExpandOutcome Expander::expand(PlanTree& t, std::int32_t node, const std::functi
   return ExpandOutcome::Expanded;
 }
 
-// The paper's IncreasePriority, generalised: the branch that needs to undo protected literal q
-// goes before q in q's Sequence. Tried top-down along the path: first the whole branch (the
-// paper's move), then the conditions inside it (for the Sussman anomaly: clear(a) goes before
-// on(b,c), the whole on(a,b) branch cannot since achieving on(b,c) breaks on(a,b)). A move is
-// valid when nothing that ends up after the moved literal breaks it (ThreatModel) and it does
-// not undo an earlier move. Expansions whose context changed are collapsed and re-expanded.
+// The paper's IncreasePriority, generalised. The branch of q's Sequence that needs to undo the
+// protected literal q (the branch being expanded) gets a higher priority than q, in the first
+// of these forms that is valid:
+//  1. the whole branch moves before q (the paper's move);
+//  2. q moves after the branch (the same priority change, when something between q and the
+//     branch must stay before the branch);
+//  3. a condition l inside the branch is required before q, guarded by the literals above it
+//     on the path: Fallback(L1, ..., Lj, l) -- "unless the branch's goal (or a subgoal on the
+//     way) holds already, l first". For the Sussman anomaly: f( on(a,b) holding(a) clear(a) )
+//     goes before on(b,c), so c leaves a before b is stacked on it. The guard makes the
+//     requirement vacuous once the branch's goal holds, so later goals may break l.
+// Valid: nothing that ends up after the moved part (and before the branch's goal) breaks it or
+// is blocked while it holds (ThreatModel), and no earlier move is undone (decided_). Moves 1
+// and 2 change contexts, so the expansions they touch are collapsed and re-expanded.
 bool Expander::increase_priority(PlanTree& t, std::int32_t node, const std::vector<model::LiteralId>& triggers) {
   const ThreatModel& threats = analysis_.threats();
   // Innermost owner first: the smallest change.
@@ -328,46 +357,82 @@ bool Expander::increase_priority(PlanTree& t, std::int32_t node, const std::vect
   // (strict); failing that, one that nothing after it breaks directly. The current order is a
   // dead end either way, and decided_ keeps a relaxed move from being undone (no oscillation).
   for (int pass = 0; pass < 2; ++pass)
-  for (const Protected& q : qs) {
-    const std::int32_t s = q.owner;
-    const auto lvl = static_cast<std::size_t>(q.level);
-    const std::int32_t m = path_pos_[lvl];  // position of the branch in the owner
-    // Children of the owner with their guarded literals.
-    std::vector<std::int32_t> kids = t.tree.children(s);
-    std::vector<model::LiteralId> lits;
-    for (std::int32_t k : kids) lits.push_back(guarded_literal(t.tree, g_, k));
-    // Candidates along the path below the owner, top-down, then the node itself.
-    std::vector<std::int32_t> cands;
-    for (std::size_t k = lvl + 1; k < path_.size(); ++k) cands.push_back(path_[k]);
-    cands.push_back(node);
-    for (std::int32_t x : cands) {
-      const model::LiteralId l = guarded_literal(t.tree, g_, x);
-      if (l < 0) continue;
-      const bool whole = x == kids[static_cast<std::size_t>(m)];
-      bool already = false;
-      for (std::int32_t k = 0; k < q.position; ++k) already = already || lits[static_cast<std::size_t>(k)] == l;
-      if (already) continue;
-      const std::int32_t last = whole ? m - 1 : static_cast<std::int32_t>(kids.size()) - 1;
-      bool ok = true;
-      for (std::int32_t k = q.position; k <= last && ok; ++k) {
-        const model::LiteralId h = lits[static_cast<std::size_t>(k)];
-        if (h < 0 || h == l) continue;
-        ok = !threats.breaks(h, l, nullptr, pass == 1) && decided_.count({h, l}) == 0;
+    for (const Protected& q : qs) {
+      const std::int32_t s = q.owner;
+      const auto lvl = static_cast<std::size_t>(q.level);
+      const std::int32_t m = path_pos_[lvl];  // position of the branch in the owner
+      std::vector<std::int32_t> kids = t.tree.children(s);
+      std::vector<model::LiteralId> lits;
+      for (std::int32_t k : kids) lits.push_back(guarded_literal(t.tree, g_, k));
+      const model::LiteralId ql = q.literal;
+      const auto fine_after = [&](model::LiteralId h, model::LiteralId l) {  // h achieved after l is held
+        return h < 0 || h == l ||
+               (!threats.breaks(h, l, nullptr, pass == 1) && !threats.blocked_while(h, l) && decided_.count({h, l}) == 0);
+      };
+      const std::int32_t branch = kids[static_cast<std::size_t>(m)];
+      const model::LiteralId bl = lits[static_cast<std::size_t>(m)];
+      // 1. The whole branch before q.
+      if (bl >= 0) {
+        bool ok = true;
+        for (std::int32_t k = q.position; k < m && ok; ++k) ok = fine_after(lits[static_cast<std::size_t>(k)], bl);
+        if (ok) {
+          for (std::int32_t k = q.position; k < m; ++k)
+            if (lits[static_cast<std::size_t>(k)] >= 0) decided_.insert({bl, lits[static_cast<std::size_t>(k)]});
+          t.erase(branch);
+          t.insert_child(s, q.position, Tree::make_leaf(Node::condition(bl)), {0});
+          for (std::int32_t k = q.position + 1; k <= m; ++k) collapse(t, t.child_at(s, k));
+          ++stats_.conflicts_resolved;
+          return true;
+        }
+        // 2. q after the branch.
+        bool later = true;
+        for (std::int32_t k = q.position + 1; k <= m && later; ++k) {
+          const model::LiteralId h = lits[static_cast<std::size_t>(k)];
+          later = h < 0 || (!threats.breaks(ql, h, nullptr, pass == 1) && !threats.blocked_while(ql, h) &&
+                            decided_.count({ql, h}) == 0);
+        }
+        if (later) {
+          for (std::int32_t k = q.position + 1; k <= m; ++k)
+            if (lits[static_cast<std::size_t>(k)] >= 0) decided_.insert({lits[static_cast<std::size_t>(k)], ql});
+          t.erase(q.child);
+          t.insert_child(s, m, Tree::make_leaf(Node::condition(ql)), {0});
+          for (std::int32_t k = q.position; k < m; ++k) collapse(t, t.child_at(s, k));
+          ++stats_.conflicts_resolved;
+          return true;
+        }
       }
-      if (!ok) continue;
-      for (std::int32_t k = q.position; k <= last; ++k)
-        if (lits[static_cast<std::size_t>(k)] >= 0) decided_.insert({l, lits[static_cast<std::size_t>(k)]});
-      if (whole) t.erase(x);
-      else t.replace(x, Tree::make_leaf(Node::condition(l)), {0});
-      t.insert_child(s, q.position, Tree::make_leaf(Node::condition(l)), {0});
-      // Everything now after the moved literal (up to where it was) gained a protected literal.
-      const std::int32_t count = t.tree.child_count(s);
-      const std::int32_t upto = whole ? m : count - 1;
-      for (std::int32_t k = q.position + 1; k <= upto && k < count; ++k) collapse(t, t.child_at(s, k));
-      ++stats_.conflicts_resolved;
-      return true;
+      // 3. A guarded requirement from inside the branch, top-down.
+      std::vector<std::int32_t> cands;
+      for (std::size_t k = lvl + 2; k < path_.size(); ++k) cands.push_back(path_[k]);
+      cands.push_back(node);
+      std::vector<model::LiteralId> guards;
+      if (bl >= 0) guards.push_back(bl);
+      for (std::int32_t x : cands) {
+        const model::LiteralId l = guarded_literal(t.tree, g_, x);
+        if (l < 0) continue;
+        if (std::find(guards.begin(), guards.end(), l) != guards.end()) continue;
+        bool ok = !guards.empty() && decided_.count({l, ql}) == 0;
+        for (std::int32_t k = q.position; k < m && ok; ++k) {
+          const model::LiteralId h = lits[static_cast<std::size_t>(k)];
+          ok = h < 0 || (!threats.blocked_while(h, l) && (pass == 1 || !threats.breaks(h, l, nullptr, true)) &&
+                         decided_.count({h, l}) == 0);
+        }
+        if (ok) {
+          for (std::int32_t k = q.position; k < m; ++k)
+            if (lits[static_cast<std::size_t>(k)] >= 0) decided_.insert({l, lits[static_cast<std::size_t>(k)]});
+          std::vector<Tree> alts;
+          for (model::LiteralId gl : guards) alts.push_back(Tree::make_leaf(Node::condition(gl)));
+          alts.push_back(Tree::make_leaf(Node::condition(l)));
+          std::vector<std::uint8_t> flags(alts.size() + 1, 1);
+          flags[0] = 0;
+          flags.back() = 0;
+          t.insert_child(s, q.position, Tree::make_control(NodeKind::Fallback, alts), flags);
+          ++stats_.conflicts_resolved;
+          return true;
+        }
+        guards.push_back(l);
+      }
     }
-  }
   return false;
 }
 

@@ -84,6 +84,7 @@ class Expander {
     std::int32_t unmet;
     std::int32_t harm;  // goal-relevant literals it deletes
     std::int32_t pre;
+    bool viable;  // its guards hold now
   };
   void compute_context(const bt::Tree& tree, std::int32_t node);
   bool blocked_by(model::LiteralId p, model::LiteralId* by) const;
@@ -95,7 +96,7 @@ class Expander {
   const model::Grounded& g_;
   Statistics& stats_;
   std::uint32_t stamp_ = 0;
-  std::vector<std::uint32_t> pos_mark_, neg_mark_, group_mark_;
+  std::vector<std::uint32_t> pos_mark_, soft_mark_, neg_mark_, group_mark_;
   std::vector<model::LiteralId> group_owner_;
   std::vector<std::int32_t> path_, path_pos_;
   std::vector<Protected> positive_;

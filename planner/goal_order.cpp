@@ -25,6 +25,19 @@ bool ThreatModel::action_breaks(model::ActionId a, model::LiteralId h) const {
   return false;
 }
 
+bool ThreatModel::blocked_while(model::LiteralId goal, model::LiteralId h) const {
+  bool any = false;
+  for (model::ActionId a : g_.achievers[static_cast<std::size_t>(goal)]) {
+    if (!usable_[static_cast<std::size_t>(a)]) continue;
+    any = true;
+    bool blocked = false;
+    for (model::LiteralId p : g_.actions[static_cast<std::size_t>(a)].pre)
+      if (mutexes_.mutex(p, h)) { blocked = true; break; }
+    if (!blocked) return false;
+  }
+  return any;
+}
+
 bool ThreatModel::all_achievers_break(model::LiteralId p, model::LiteralId h) const {
   const std::uint64_t key = (static_cast<std::uint64_t>(static_cast<std::uint32_t>(p)) << 32) | static_cast<std::uint32_t>(h);
   if (auto it = memo_.find(key); it != memo_.end()) return it->second;

@@ -25,6 +25,9 @@ class ThreatModel {
   ThreatModel(const model::Grounded& grounded, const Mutexes& mutexes, const std::vector<char>& usable);
 
   bool action_breaks(model::ActionId a, model::LiteralId h) const;
+  // Every usable achiever of g needs a precondition mutex with h: while h is kept true, g
+  // cannot be achieved (even when the achiever would restore h afterwards).
+  bool blocked_while(model::LiteralId g, model::LiteralId h) const;
   // `now` may be null (then every precondition counts as possibly false). With `direct_only`,
   // only the achievers themselves count (no look through their preconditions).
   bool breaks(model::LiteralId g, model::LiteralId h, const sim::State* now = nullptr, bool direct_only = false) const;

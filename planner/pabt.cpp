@@ -65,11 +65,15 @@ Result plan(const Analysis& analysis, const Limits& limits) {
   const Problem& problem = analysis.problem();
   const model::Grounded& g = analysis.grounded();
   Result result;
+  PlanTree t;
   auto finish = [&](Status status, std::string reason, model::LiteralId literal) {
     result.status = status;
     result.reason = std::move(reason);
     result.literal = literal;
-    if (status != Status::Solved) result.tree = bt::Tree();
+    if (status != Status::Solved) {
+      result.partial_tree = t.tree;
+      result.tree = bt::Tree();
+    }
     result.stats.nodes = result.tree.size();
     result.stats.depth = result.tree.depth();
     result.stats.planning_seconds = std::chrono::duration<double>(Clock::now() - start).count();
@@ -83,7 +87,6 @@ Result plan(const Analysis& analysis, const Limits& limits) {
 
   // The goals, ordered so that achieving one does not break an earlier one.
   const GoalOrder order = order_literals(analysis.threats(), problem.goal, &problem.init);
-  PlanTree t;
   {
     std::vector<bt::Tree> goals;
     for (model::LiteralId l : order.order) goals.push_back(bt::Tree::make_leaf(bt::Node::condition(l)));

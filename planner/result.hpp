@@ -36,6 +36,7 @@ struct Result {
   // "on(a,b): no action adds it" or "tick limit 1000 reached while achieving on(a,b)".
   std::string reason;
   model::LiteralId literal = -1;  // the goal literal the reason is about, -1 when none
+  bt::Tree partial_tree;          // when not Solved: the tree as it was when planning stopped (diagnosis)
 };
 
 }  // namespace btforge::planner

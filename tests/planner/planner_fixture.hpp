@@ -1,0 +1,69 @@
+#pragma once
+// Loading domains and checking planned trees in the symbolic world, shared by the planner tests.
+#include <gtest/gtest.h>
+
+#include <memory>
+#include <string>
+
+#include "bt/executor.hpp"
+#include "bt/genome.hpp"
+#include "model/domain.hpp"
+#include "model/grounding.hpp"
+#include "planner/pabt.hpp"
+#include "sim/episode.hpp"
+#include "sim/symbolic_world.hpp"
+
+namespace btforge::planner::testing {
+
+// A loaded and grounded domain; the Grounded points into the Domain, so both live here.
+struct Loaded {
+  std::unique_ptr<model::Domain> domain;
+  std::unique_ptr<model::Grounded> grounded;
+  std::string errors;  // diagnostics text when loading failed
+  bool ok() const { return grounded != nullptr; }
+  Problem problem() const { return Problem::from_grounded(*grounded); }
+};
+
+inline Loaded from_load(model::LoadResult lr) {
+  Loaded out;
+  for (const auto& d : lr.diagnostics)
+    if (d.severity == model::Severity::Error) out.errors += d.str() + "\n";
+  if (!lr.domain) return out;
+  out.domain = std::make_unique<model::Domain>(std::move(*lr.domain));
+  model::GroundResult gr = model::ground(*out.domain);
+  for (const auto& d : gr.diagnostics)
+    if (d.severity == model::Severity::Error) out.errors += d.str() + "\n";
+  if (gr.grounded) out.grounded = std::make_unique<model::Grounded>(std::move(*gr.grounded));
+  return out;
+}
+
+inline Loaded load_file(const std::string& relative) {
+  return from_load(model::load_domain_file(std::string(BTFORGE_SOURCE_DIR) + "/" + relative));
+}
+inline Loaded load_text(const std::string& text, const std::string& file = "<test>") {
+  return from_load(model::load_domain_text(text, file));
+}
+
+// Ticks `tree` in the symbolic world from `init` until it returns Success or Failure or
+// max_ticks pass; returns the last status and fills executed actions.
+inline bt::Status tick_from_init(const model::Grounded& g, const bt::Tree& tree, const sim::State& init,
+                                 std::uint64_t max_ticks, std::size_t* executed = nullptr,
+                                 sim::State* final_state = nullptr) {
+  sim::SymbolicWorld world(g);
+  world.reset(0);
+  world.set_state(init);
+  bt::Executor ex(tree);
+  bt::Status s = bt::Status::Running;
+  for (std::uint64_t t = 0; t < max_ticks && s == bt::Status::Running; ++t) s = ex.tick(world);
+  if (executed) *executed = world.executed().size();
+  if (final_state) *final_state = world.state();
+  return s;
+}
+
+inline bool goal_holds(const Problem& p, const sim::State& s) {
+  for (model::LiteralId l : p.goal)
+    if (!s.test(static_cast<std::size_t>(l))) return false;
+  return true;
+}
+
+}  // namespace btforge::planner::testing
