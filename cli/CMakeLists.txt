@@ -4,6 +4,8 @@ add_executable(btforge
   check.cpp
   run.cpp
   show.cpp
+  plan.cpp
+  planning.cpp
   external_tools.cpp
 )
-target_link_libraries(btforge PRIVATE btforge_sim btforge_model btforge_bt CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_link_libraries(btforge PRIVATE btforge_planner btforge_sim btforge_model btforge_bt CLI11::CLI11 nlohmann_json::nlohmann_json)

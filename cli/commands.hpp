@@ -11,6 +11,7 @@ using CommandRun = std::function<int()>;
 CommandRun add_check_command(CLI::App& app);
 CommandRun add_run_command(CLI::App& app);
 CommandRun add_show_command(CLI::App& app);
+CommandRun add_plan_command(CLI::App& app);
 
 
 }  // namespace btforge::cli

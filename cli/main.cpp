@@ -20,6 +20,7 @@ int main(int argc, char** argv) {
     commands[app.get_subcommands({})[before]] = std::move(run);
   };
   add(add_check_command);
+  add(add_plan_command);
   add(add_run_command);
   add(add_show_command);
 

@@ -183,3 +183,62 @@ TEST(CliShow, UnknownFormatIsAUsageError) {
 
 }  // namespace
 }  // namespace btforge
+
+namespace btforge {
+namespace {
+
+using testing::run_cli;
+
+TEST(CliPlan, TowerPlanIsATreeThatRunsToSuccess) {
+  const std::string path = ::testing::TempDir() + "tower3_planned.genome";
+  const auto planned = run_cli("plan domains/tower3.yaml --format genome -o " + path);
+  ASSERT_EQ(planned.exit_code, 0) << planned.err;
+  EXPECT_NE(planned.err.find("planned"), std::string::npos) << planned.err;
+  const auto ran = run_cli("run domains/tower3.yaml --tree " + path + " --json");
+  ASSERT_EQ(ran.exit_code, 0) << ran.err;
+  const auto j = nlohmann::json::parse(ran.out);
+  EXPECT_EQ(j["successes"], 1);
+  EXPECT_EQ(j["results"][0]["unmet_goals"].size(), 0u);
+}
+
+TEST(CliPlan, JsonReportsStatisticsAndTheTree) {
+  const auto r = run_cli("plan domains/door.yaml --json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  for (const char* key : {"nodes", "depth", "planning_seconds", "expansions", "conflicts_resolved", "tree", "genome"})
+    EXPECT_TRUE(j.contains(key)) << key;
+  EXPECT_EQ(j["status"], "solved");
+  EXPECT_GT(j["nodes"].get<int>(), 3);
+  EXPECT_GT(j["expansions"].get<int>(), 0);
+}
+
+TEST(CliPlan, UnreachableGoalExitsThreeNamingTheLiteral) {
+  const std::string path = ::testing::TempDir() + "unreachable.yaml";
+  {
+    std::ofstream out(path);
+    out << "domain: stuck\ntypes:\n  block: [a, b]\npredicates:\n  on: [block, block]\n  clear: [block]\n"
+           "actions:\n  touch:\n    params: {x: block}\n    pre: [clear(x)]\n    add: [clear(x)]\n    del: []\n"
+           "init: [clear(a), clear(b)]\ngoal: [on(a, b)]\n";
+  }
+  const auto r = run_cli("plan " + path);
+  EXPECT_EQ(r.exit_code, 3) << r.err;
+  EXPECT_NE(r.err.find("on(a,b)"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("no action adds it"), std::string::npos) << r.err;
+  const auto j = run_cli("plan " + path + " --json");
+  EXPECT_EQ(j.exit_code, 3);
+  EXPECT_NE(nlohmann::json::parse(j.out)["reason"].get<std::string>().find("on(a,b)"), std::string::npos);
+}
+
+TEST(CliPlan, BadDomainIsInvalidInputNotNoPlan) {
+  const std::string path = ::testing::TempDir() + "bad_plan_domain.yaml";
+  {
+    std::ofstream out(path);
+    out << "domain: bad\ntypes:\n  block: [a]\npredicates:\n  clear: [block]\nactions: {}\ninit: [clear(z)]\ngoal: []\n";
+  }
+  const auto r = run_cli("plan " + path);
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find(path + ":7:"), std::string::npos) << r.err;
+}
+
+}  // namespace
+}  // namespace btforge

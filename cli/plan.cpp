@@ -1,0 +1,82 @@
+// btforge plan DOMAIN: build a reactive tree with PA-BT.
+#include <iomanip>
+#include <iostream>
+#include <memory>
+
+#include <nlohmann/json.hpp>
+
+#include "bt/json.hpp"
+#include "bt/genome.hpp"
+#include "bt/tree_file.hpp"
+#include "cli/commands.hpp"
+#include "cli/common.hpp"
+#include "cli/exit_codes.hpp"
+#include "cli/planning.hpp"
+
+namespace btforge::cli {
+
+CommandRun add_plan_command(CLI::App& app) {
+  struct Options {
+    std::string domain, format = "text", output;
+    bool json = false;
+    std::size_t max_ground = 10'000'000;
+    planner::Limits limits;
+  };
+  auto opt = std::make_shared<Options>();
+  CLI::App* sub = app.add_subcommand("plan", "Plan a reactive tree for the domain's goal (PA-BT)");
+  sub->add_option("domain", opt->domain, "Domain YAML file")->required();
+  sub->add_option("--format", opt->format, "Tree format: text, genome, json, dot or xml")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"text", "genome", "json", "dot", "xml"}));
+  sub->add_option("-o,--output", opt->output, "Write the tree to FILE instead of stdout");
+  sub->add_flag("--json", opt->json, "Print statistics and the tree as JSON on stdout");
+  sub->add_option("--max-expansions", opt->limits.max_expansions, "Planner bound: condition expansions")
+      ->capture_default_str();
+  sub->add_option("--max-seconds", opt->limits.max_seconds, "Planner bound: wall-clock seconds")->capture_default_str();
+  sub->add_option("--max-ground", opt->max_ground, "Largest number of ground actions to allow")->capture_default_str();
+  return [opt]() {
+    auto loaded = load_domain(opt->domain, opt->max_ground);
+    if (!loaded) return kExitInvalid;
+    const planner::Result result = plan_domain(*loaded, opt->limits);
+    const planner::Statistics& s = result.stats;
+    const bt::Vocabulary& vocabulary = loaded->grounded.vocabulary;
+    const bool solved = result.status == planner::Status::Solved;
+
+    if (opt->json) {
+      nlohmann::json out = {{"domain", loaded->domain.name},
+                            {"status", planner::to_string(result.status)},
+                            {"nodes", s.nodes},
+                            {"depth", s.depth},
+                            {"planning_seconds", s.planning_seconds},
+                            {"expansions", s.expansions},
+                            {"conflicts_resolved", s.conflicts_resolved},
+                            {"alternatives_pruned", s.alternatives_pruned},
+                            {"rounds", s.rounds},
+                            {"executed_actions", s.executed_actions}};
+      if (solved) {
+        out["genome"] = bt::to_genome(result.tree, vocabulary);
+        out["tree"] = bt::to_json(result.tree, vocabulary);
+      } else {
+        out["reason"] = result.reason;
+      }
+      std::cout << out.dump(2) << '\n';
+    }
+    if (!solved) return kExitNoPlan;
+    if (!opt->output.empty() || !opt->json) {
+      std::string text = *bt::format_tree(result.tree, vocabulary, opt->format);
+      if (text.empty() || text.back() != '\n') text += '\n';
+      if (!opt->output.empty()) {
+        if (!write_file_atomically(opt->output, text)) return kExitRuntime;
+      } else {
+        std::cout << text;
+      }
+      std::cerr << loaded->domain.name << ": planned " << s.nodes << " nodes, depth " << s.depth << ", "
+                << s.expansions << " expansions, " << s.conflicts_resolved << " conflicts resolved in "
+                << std::fixed << std::setprecision(3) << s.planning_seconds * 1000.0 << " ms; executes "
+                << s.executed_actions << " actions from init\n";
+    }
+    return kExitOk;
+  };
+}
+
+}  // namespace btforge::cli
