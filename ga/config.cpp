@@ -66,6 +66,7 @@ std::vector<std::string> validate(const GaConfig& c) {
   if (c.elites < 0 || c.crossovers < 0 || c.mutations < 0) e.push_back("elites, crossovers and mutations must be >= 0");
   if (c.population() < 2) e.push_back("population (elites + crossovers + mutations) must be at least 2");
   if (c.generations < 1) e.push_back("generations must be at least 1");
+  if (c.min_length < 1) e.push_back("min_length must be at least 1");
   if (c.start_length < 2) e.push_back("start_length must be at least 2 (a control node and a child)");
   auto prob = [&](double p, const char* name) {
     if (!(p >= 0.0 && p <= 1.0)) e.push_back(std::string(name) + " must be within 0..1");
@@ -99,8 +100,6 @@ ConfigParse read_ga_config(const YAML::Node& ga, const std::string& file, GaConf
     return out;
   }
   GaConfig& c = out.config;
-  bool population_given = false;
-  YAML::Node population_node;
   for (const auto& kv : ga) {
     const std::string key = kv.first.as<std::string>();
     const YAML::Node& v = kv.second;
@@ -149,8 +148,6 @@ ConfigParse read_ga_config(const YAML::Node& ga, const std::string& file, GaConf
       }
     };
     if (key == "population") {
-      population_given = true;
-      population_node = v;
       int p = 0;
       const auto before = out.diagnostics.size();
       as_int(p, 2);
@@ -165,6 +162,8 @@ ConfigParse read_ga_config(const YAML::Node& ga, const std::string& file, GaConf
       as_int(c.generations, 1);
     } else if (key == "start_length") {
       as_int(c.start_length, 2);
+    } else if (key == "min_length") {
+      as_int(c.min_length, 1);
     } else if (key == "p_add") {
       as_prob(c.p_add);
     } else if (key == "p_delete") {
@@ -211,12 +210,11 @@ ConfigParse read_ga_config(const YAML::Node& ga, const std::string& file, GaConf
       as_u64(c.seed, 0);
     } else {
       error(kv.first, "unknown ga parameter '" + key +
-                          "' (known: population elites crossovers mutations generations start_length p_add "
+                          "' (known: population elites crossovers mutations generations start_length min_length p_add "
                           "p_delete p_control p_up_node control_nodes selection from keep_baseline "
                           "allow_identical attempts episodes max_episodes max_ticks threads seed)");
     }
   }
-  (void)population_given;
   if (out.ok()) {
     for (const std::string& m : validate(c)) error(ga, "ga: " + m);
   }
@@ -232,6 +230,7 @@ nlohmann::json to_json(const GaConfig& c) {
       {"mutations", c.mutations},
       {"generations", c.generations},
       {"start_length", c.start_length},
+      {"min_length", c.min_length},
       {"p_add", c.p_add},
       {"p_delete", c.p_delete},
       {"p_control", c.p_control},
@@ -257,6 +256,7 @@ GaConfig config_from_json(const nlohmann::json& j) {
   c.mutations = j.at("mutations").get<int>();
   c.generations = j.at("generations").get<int>();
   c.start_length = j.at("start_length").get<int>();
+  c.min_length = j.at("min_length").get<int>();
   c.p_add = j.at("p_add").get<double>();
   c.p_delete = j.at("p_delete").get<double>();
   c.p_control = j.at("p_control").get<double>();

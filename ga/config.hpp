@@ -28,6 +28,7 @@ struct GaConfig {
   int mutations = 8;
   int generations = 200;       // generation 0 (the initial population) counts as one
   int start_length = 5;        // genes (nodes, up-nodes not counted) of a random initial genome
+  int min_length = 2;          // offspring with fewer nodes are rejected (the thesis's min_length)
   double p_add = 0.4;          // mutation adds a gene
   double p_delete = 0.3;       // mutation deletes a gene; switch is the rest
   double p_control = 0.5;      // a new gene is a control node rather than a leaf ("about 50-50")

@@ -126,7 +126,9 @@ class Engine {
       s_.population.push_back(std::move(g));
       return true;
     };
-    auto fresh = [&](const bt::Tree& t) { return c.allow_identical || !taken.count(genome_of(t)); };
+    auto fresh = [&](const bt::Tree& t) {
+      return static_cast<int>(t.size()) >= c.min_length && (c.allow_identical || !taken.count(genome_of(t)));
+    };
     if (c.from != Seeding::Random) {
       if (!problem_.planner_tree) return std::string("--from ") + to_string(c.from) + " needs the planner's tree";
       const bt::Tree& seed = *problem_.planner_tree;
@@ -163,7 +165,10 @@ class Engine {
 
     std::unordered_set<std::string> taken(s_.population.begin(), s_.population.end());
     std::vector<std::string> next;
-    auto fresh = [&](const bt::Tree& t) { return c.allow_identical || !taken.count(genome_of(t)); };
+    auto fresh = [&](const bt::Tree& t) {
+      return static_cast<int>(t.size()) >= c.min_length && (c.allow_identical || !taken.count(genome_of(t)));
+    };
+    auto long_enough = [&](const bt::Tree& t) { return static_cast<int>(t.size()) >= c.min_length; };
     auto push = [&](const bt::Tree& t) {
       std::string g = genome_of(t);
       taken.insert(g);
@@ -172,7 +177,7 @@ class Engine {
     };
     auto push_mutant = [&](const bt::Tree& parent) {
       Mutant m = mutate(parent, genes_, mutation_, s_.rng, fresh);
-      if (!m.ok) m = mutate(parent, genes_, mutation_, s_.rng);  // identical is better than nothing
+      if (!m.ok) m = mutate(parent, genes_, mutation_, s_.rng, long_enough);  // identical is better than nothing
       if (!m.ok) m.tree = random_genome(genes_, {c.start_length, c.p_control, 1000}, s_.rng);
       push(m.tree);
     };

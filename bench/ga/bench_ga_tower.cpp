@@ -97,6 +97,7 @@ int main(int argc, char** argv) {
   std::string out_dir;
   int runs = 10, generations = 200, population = 16, threads = 1, episodes = 1, rate_genomes = 4000;
   double failure = 0.0;
+  bool rate_only = false;
   app.add_option("--domain", domain_path);
   app.add_option("--runs", runs);
   app.add_option("--generations", generations);
@@ -107,6 +108,7 @@ int main(int argc, char** argv) {
   app.add_option("--episodes", episodes, "episodes per evaluation (K)");
   app.add_option("--rate-genomes", rate_genomes);
   app.add_option("--out", out_dir, "write each run's generations.csv here");
+  app.add_flag("--rate-only", rate_only, "only the evaluation throughput");
   CLI11_PARSE(app, argc, argv);
 
   auto loaded = model::load_domain_file(domain_path);
@@ -157,55 +159,65 @@ int main(int argc, char** argv) {
               runs, threads, failure, problem.deterministic ? 1 : episodes);
   std::printf("seed tree: %s\n%s\n", seed_source.c_str(), bt::to_genome(seed, grounded.vocabulary).c_str());
 
-  // Seeded.
-  config.from = ga::Seeding::Planner;
-  const auto seeded = runs_of(problem, config, runs);
-  int beat = 0;
-  double slowest = 0, total = 0;
-  std::uint64_t evaluations = 0;
-  std::printf("\n## Seeded from the planner\n\n| seed | planner cost | best cost | beats planner | best nodes | "
-              "wall s | evaluations | cache hits | episodes |\n|---:|---:|---:|:---:|---:|---:|---:|---:|---:|\n");
-  for (const auto& r : seeded) {
-    const auto& x = r.result;
-    const bool b = x.best_cost < *x.planner_cost - 1e-9;
-    beat += b;
-    slowest = std::max(slowest, x.counters.wall_seconds);
-    total += x.counters.wall_seconds;
-    evaluations += x.counters.evaluations;
-    std::printf("| %llu | %.2f | %.2f | %s | %zu | %.3f | %llu | %llu | %llu |\n", static_cast<unsigned long long>(r.seed),
-                *x.planner_cost, x.best_cost, b ? "yes" : "no", x.best.size(), x.counters.wall_seconds,
-                static_cast<unsigned long long>(x.counters.evaluations),
-                static_cast<unsigned long long>(x.counters.cache_hits), static_cast<unsigned long long>(x.counters.episodes));
-  }
-  std::printf("\nbeats the planner in %d of %d seeds; wall per run: mean %.3f s, slowest %.3f s; "
-              "%.0f evaluations/s end to end\n",
-              beat, runs, total / runs, slowest, static_cast<double>(evaluations) / total);
-  const auto& best_run = *std::min_element(seeded.begin(), seeded.end(), [](const Run& a, const Run& b) {
-    return a.result.best_cost < b.result.best_cost;
-  });
-  std::printf("cheapest tree (seed %llu, cost %.2f): %s\n", static_cast<unsigned long long>(best_run.seed),
-              best_run.result.best_cost, best_run.result.best_genome.c_str());
+  if (!rate_only && runs > 0) {
+    // Seeded.
+    config.from = ga::Seeding::Planner;
+    const auto seeded = runs_of(problem, config, runs);
+    int beat = 0;
+    double slowest = 0, total = 0;
+    std::uint64_t evaluations = 0;
+    std::printf("\n## Seeded from the planner\n\n| seed | planner cost | best cost | beats planner | best nodes | "
+                "wall s | evaluations | cache hits | episodes |\n|---:|---:|---:|:---:|---:|---:|---:|---:|---:|\n");
+    for (const auto& r : seeded) {
+      const auto& x = r.result;
+      const bool b = x.best_cost < *x.planner_cost - 1e-9;
+      beat += b;
+      slowest = std::max(slowest, x.counters.wall_seconds);
+      total += x.counters.wall_seconds;
+      evaluations += x.counters.evaluations;
+      std::printf("| %llu | %.2f | %.2f | %s | %zu | %.3f | %llu | %llu | %llu |\n", static_cast<unsigned long long>(r.seed),
+                  *x.planner_cost, x.best_cost, b ? "yes" : "no", x.best.size(), x.counters.wall_seconds,
+                  static_cast<unsigned long long>(x.counters.evaluations),
+                  static_cast<unsigned long long>(x.counters.cache_hits), static_cast<unsigned long long>(x.counters.episodes));
+    }
+    std::printf("\nbeats the planner in %d of %d seeds; wall per run: mean %.3f s, slowest %.3f s; "
+                "%.0f evaluations/s end to end\n",
+                beat, runs, total / runs, slowest, static_cast<double>(evaluations) / total);
+    const auto& best_run = *std::min_element(seeded.begin(), seeded.end(), [](const Run& a, const Run& b) {
+      return a.result.best_cost < b.result.best_cost;
+    });
+    std::printf("cheapest tree (seed %llu, cost %.2f): %s\n", static_cast<unsigned long long>(best_run.seed),
+                best_run.result.best_cost, best_run.result.best_genome.c_str());
 
-  // Unseeded.
-  config.from = ga::Seeding::Random;
-  const auto unseeded = runs_of(problem, config, runs);
-  int solved = 0;
-  double u_total = 0;
-  std::printf("\n## Unseeded (random initial population)\n\n| seed | best cost | goal reached | best nodes | wall s | "
-              "evaluations |\n|---:|---:|:---:|---:|---:|---:|\n");
-  for (const auto& r : unseeded) {
-    const auto& x = r.result;
-    const bool ok = x.best_stats.episodes > 0 && x.best_stats.goals_reached == x.best_stats.episodes;
-    solved += ok;
-    u_total += x.counters.wall_seconds;
-    std::printf("| %llu | %.2f | %s | %zu | %.3f | %llu |\n", static_cast<unsigned long long>(r.seed), x.best_cost,
-                ok ? "yes" : "no", x.best.size(), x.counters.wall_seconds,
-                static_cast<unsigned long long>(x.counters.evaluations));
-  }
-  std::printf("\nunseeded GA reaches the goal in %d of %d seeds; wall per run: mean %.3f s\n", solved, runs, u_total / runs);
+    // Unseeded.
+    config.from = ga::Seeding::Random;
+    const auto unseeded = runs_of(problem, config, runs);
+    int solved = 0;
+    double u_total = 0;
+    std::printf("\n## Unseeded (random initial population)\n\n| seed | best cost | goal reached | best nodes | wall s | "
+                "evaluations |\n|---:|---:|:---:|---:|---:|---:|\n");
+    for (const auto& r : unseeded) {
+      const auto& x = r.result;
+      const bool ok = x.best_stats.episodes > 0 && x.best_stats.goals_reached == x.best_stats.episodes;
+      solved += ok;
+      u_total += x.counters.wall_seconds;
+      std::printf("| %llu | %.2f | %s | %zu | %.3f | %llu |\n", static_cast<unsigned long long>(r.seed), x.best_cost,
+                  ok ? "yes" : "no", x.best.size(), x.counters.wall_seconds,
+                  static_cast<unsigned long long>(x.counters.evaluations));
+    }
+    std::printf("\nunseeded GA reaches the goal in %d of %d seeds; wall per run: mean %.3f s\n", solved, runs, u_total / runs);
 
-  print_curve("Seeded", seeded, generations);
-  print_curve("Unseeded", unseeded, generations);
+    print_curve("Seeded", seeded, generations);
+    print_curve("Unseeded", unseeded, generations);
+
+    if (!out_dir.empty()) {
+      std::filesystem::create_directories(out_dir);
+      for (const auto& r : seeded)
+        ga::write_generations_csv(out_dir + "/seeded_" + std::to_string(r.seed) + ".csv", r.result.history);
+      for (const auto& r : unseeded)
+        ga::write_generations_csv(out_dir + "/unseeded_" + std::to_string(r.seed) + ".csv", r.result.history);
+    }
+  }
 
   std::printf("\n## Evaluation throughput (%d mutants of the seed tree, 1 episode each, best of 3)\n\n", rate_genomes);
   std::printf("| threads | evaluations/s |\n|---:|---:|\n");
@@ -213,12 +225,5 @@ int main(int argc, char** argv) {
     std::printf("| %d | %.0f |\n", t, evaluations_per_second(problem, seed, grounded.vocabulary, t, rate_genomes, config.max_ticks));
   }
 
-  if (!out_dir.empty()) {
-    std::filesystem::create_directories(out_dir);
-    for (const auto& r : seeded)
-      ga::write_generations_csv(out_dir + "/seeded_" + std::to_string(r.seed) + ".csv", r.result.history);
-    for (const auto& r : unseeded)
-      ga::write_generations_csv(out_dir + "/unseeded_" + std::to_string(r.seed) + ".csv", r.result.history);
-  }
   return 0;
 }

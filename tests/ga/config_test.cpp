@@ -25,6 +25,7 @@ TEST(GaConfig, ReadsEveryKey) {
   mutations: 3
   generations: 50
   start_length: 7
+  min_length: 3
   p_add: 0.5
   p_delete: 0.25
   p_control: 0.4
@@ -46,6 +47,7 @@ TEST(GaConfig, ReadsEveryKey) {
   EXPECT_EQ(c.population(), 8);
   EXPECT_EQ(c.generations, 50);
   EXPECT_EQ(c.start_length, 7);
+  EXPECT_EQ(c.min_length, 3);
   EXPECT_DOUBLE_EQ(c.p_delete, 0.25);
   EXPECT_EQ(c.control_nodes, (std::vector<std::string>{"s", "f", "p2", "sm"}));
   EXPECT_EQ(c.selection, SelectionMethod::Elitist);

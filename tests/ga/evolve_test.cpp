@@ -166,6 +166,8 @@ TEST(Evolve, RandomSeedingNeedsNoPlanner) {
   ASSERT_EQ(r.status, EvolveStatus::Finished) << r.message;
   EXPECT_FALSE(r.planner_cost.has_value());
   EXPECT_EQ(r.best.structure_error(), "");
+  // min_length (2) keeps the GA from collapsing to a single leaf, which deletes can reach.
+  for (const auto& row : r.history) EXPECT_GE(tower().tree(row.best_genome).size(), 2u) << row.best_genome;
   EXPECT_LT(r.history.back().best, r.history.front().best + 1e-9);
   c.from = Seeding::Planner;
   const EvolveResult bad = evolve(p, c);
