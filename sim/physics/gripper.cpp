@@ -1,5 +1,6 @@
 #include "sim/physics/gripper.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace btforge::sim::physics {
@@ -100,9 +101,12 @@ void Attachments::calcForce(const SimTK::State& state, SimTK::Vector_<SpatialVec
     weld(state, below, m.X_below_brick, brick, merge_, body_forces);
   }
   if (c.pushed >= 0 && c.push_force > 0.0) {
+    // A smooth ramp (cubic smoothstep): a step in force would ring the stiff contact.
+    const double tau = c.push_ramp > 0.0 ? std::clamp((state.getTime() - c.push_start) / c.push_ramp, 0.0, 1.0) : 1.0;
+    const double force = c.push_force * tau * tau * (3.0 - 2.0 * tau);
     const auto& brick = bricks_[static_cast<std::size_t>(c.pushed)];
-    body_forces[brick.getMobilizedBodyIndex()] += SpatialVec(Vec3(0), Vec3(0, 0, -c.push_force));
-    body_forces[carriage_.getMobilizedBodyIndex()] += SpatialVec(Vec3(0), Vec3(0, 0, c.push_force));
+    body_forces[brick.getMobilizedBodyIndex()] += SpatialVec(Vec3(0), Vec3(0, 0, -force));
+    body_forces[carriage_.getMobilizedBodyIndex()] += SpatialVec(Vec3(0), Vec3(0, 0, force));
   }
 }
 

@@ -39,7 +39,8 @@ struct SceneControl {
   GripperPath path;
   int grasped = -1;            // brick index held by the fingers, -1 = open
   int pushed = -1;             // brick index press pushes down, -1 = none
-  double push_force = 0.0;     // N
+  double push_force = 0.0;     // N, reached smoothly over push_ramp seconds from push_start
+  double push_start = 0.0, push_ramp = 0.05;
   std::vector<Merge> merges;   // per brick
 };
 

@@ -1,6 +1,8 @@
 #include "sim/physics/physics_world.hpp"
 
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <functional>
 #include <optional>
 #include <random>
@@ -25,7 +27,7 @@ constexpr double kMaxBrickSpin = 1000.0;      // rad/s
 constexpr double kWristTurnRate = 2.0;        // rad/s: average wrist turn rate of a motion
 constexpr double kSleepSpin = 0.2;            // rad/s
 constexpr double kSleepDrift = 1e-4;          // m moved in a tick by a brick that goes to sleep
-constexpr int kSleepTicks = 2;                // still for this many tick ends in a row
+constexpr int kSleepTicks = 1;                // still at this many tick ends in a row
 constexpr double kRestSpeed = 0.01;           // m/s: the gripper is at rest when slower
 constexpr double kWristTolerance = 0.01;      // rad
 
@@ -126,10 +128,11 @@ struct PhysicsWorld::Impl final : public SkillHost {
     last_positions.assign(scene.brick_count(), Vec3(0));
     stats = PhysicsStats{};
     fast = false;
+    dirty = false;
     restart(scene.initial_state());
   }
 
-  const State& state() const { return integ->getState(); }
+  const State& state() const { return kinematic ? kinematic_state : integ->getState(); }
 
   // (Re-)initialise the integrator from `s`: after any discontinuous change (a grasp, a
   // release, a lock, a teleport, a new gripper motion) the stepper must start over.
@@ -145,6 +148,7 @@ struct PhysicsWorld::Impl final : public SkillHost {
     integ->initialize(copy);
     integ->resetAllStatistics();
     integ_initialised = true;
+    kinematic = false;
     dirty = false;
   }
   void flush() {
@@ -157,12 +161,19 @@ struct PhysicsWorld::Impl final : public SkillHost {
   double now() const override { return state().getTime(); }
   const SceneConfig& config() const override { return scene.config(); }
   const Geometry& geometry() const override { return geometry_; }
+  // A brick's pose read from its generalized coordinates (a Free mobilizer on Ground: unit
+  // quaternion then position), valid at any stage, even after a failed step.
+  Transform brick_transform(std::size_t i) const {
+    const SimTK::Vec7& q = scene.brick(i).getQ(state());
+    SimTK::Quaternion quat(SimTK::Vec4(q[0], q[1], q[2], q[3]), true);
+    return Transform(SimTK::Rotation(quat), Vec3(q[4], q[5], q[6]));
+  }
   PoseSnapshot snapshot() const override {
     PoseSnapshot s;
     const State& st = state();
     s.bricks.reserve(scene.brick_count());
-    for (std::size_t i = 0; i < scene.brick_count(); ++i) s.bricks.push_back(scene.brick(i).getBodyTransform(st));
-    s.grasp_point = scene.wrist().getBodyOriginLocation(st);
+    for (std::size_t i = 0; i < scene.brick_count(); ++i) s.bricks.push_back(brick_transform(i));
+    s.grasp_point = scene.carriage().getQ(st);  // the wrist turns about the carriage origin
     s.grasped = scene.control().grasped;
     s.merges = scene.control().merges;
     return s;
@@ -174,6 +185,10 @@ struct PhysicsWorld::Impl final : public SkillHost {
   }
   double move_to(const Vec3& target, double yaw) override {
     GripperPath& path = scene.control().path;
+    // A new minimum-jerk motion from a reference at rest continues it smoothly (position,
+    // velocity and acceleration): no integrator restart needed. From a moving reference the
+    // velocity jumps, and the stepper must start over.
+    if (now() < path.end_time() - 1e-9) dirty = true;
     const GripperPath::Reference ref = path.at(now());
     path.from = ref.p;
     path.yaw_from = ref.yaw;
@@ -181,7 +196,6 @@ struct PhysicsWorld::Impl final : public SkillHost {
     path.yaw_to = yaw;
     path.t0 = now();
     path.duration = motion_duration(path.from, target, yaw - ref.yaw);
-    dirty = true;
     return path.duration;
   }
   Vec3 reference_end() const override { return scene.control().path.to; }
@@ -196,6 +210,7 @@ struct PhysicsWorld::Impl final : public SkillHost {
   }
   void stop() override {
     GripperPath& path = scene.control().path;
+    if (now() >= path.end_time() - 1e-9 && scene.control().pushed < 0) return;  // already at rest
     const GripperPath::Reference ref = path.at(now());
     path.from = path.to = ref.p;
     path.yaw_from = path.yaw_to = ref.yaw;
@@ -220,6 +235,7 @@ struct PhysicsWorld::Impl final : public SkillHost {
   void push(int brick, double force) override {
     scene.control().pushed = force > 0.0 ? brick : -1;
     scene.control().push_force = force;
+    scene.control().push_start = now();
     if (force > 0.0) wake(brick, false);
     dirty = true;
   }
@@ -239,6 +255,12 @@ struct PhysicsWorld::Impl final : public SkillHost {
     b.setQToFitTransform(s, X_under * X_rel);
     b.setUToFitVelocity(s, SimTK::SpatialVec(V_under[0], V_under[1]));
     scene.control().merges[static_cast<std::size_t>(brick)] = Merge{below, X_rel};
+    // Studs merged onto a resting brick: the two are one rigid body at rest, so the upper one
+    // sleeps at once (it wakes with the lower one).
+    if (under.isLocked(s)) {
+      scene.system().realize(s, SimTK::Stage::Position);
+      b.lock(s, SimTK::Motion::Position);
+    }
     restart(s);
   }
   void carry_started(double seconds) override {
@@ -367,18 +389,94 @@ struct PhysicsWorld::Impl final : public SkillHost {
     return {};
   }
 
+  // ---- kinematic fast-forward ----
+  // While every brick sleeps, or only the held brick is awake and stays clear of everything,
+  // nothing needs integrating: the gripper's PD + feed-forward tracks its minimum-jerk
+  // reference exactly from zero error, and the held brick sits at the grasp point (the soft
+  // weld's sag under a 6 g brick is 2 um). The stepper runs only while something touches, falls,
+  // settles or is pushed: this is what makes episodes cheap.
+  static constexpr double kClearance = 3e-3;  // m: kinematic carry needs this much air around
+
+  // World-axis bounding box half extents of a brick.
+  Vec3 box_half_extents(const SimTK::Rotation& R) const {
+    const Vec3 h = scene.half_size();
+    Vec3 e(0);
+    for (int a = 0; a < 3; ++a)
+      for (int k = 0; k < 3; ++k) e[a] += std::abs(R.col(k)[a]) * h[k];
+    return e;
+  }
+
+  // The held brick at the grasp point of reference `r`, clear of the table and other bricks.
+  bool carried_clear(const GripperPath::Reference& r) const {
+    const int held = scene.control().grasped;
+    const SimTK::Rotation R(r.yaw, SimTK::ZAxis);
+    const Vec3 e = box_half_extents(R);
+    if (r.p[2] - e[2] < scene.table_z() + kClearance) return false;
+    for (std::size_t i = 0; i < scene.brick_count(); ++i) {
+      if (static_cast<int>(i) == held) continue;
+      const Transform X = brick_transform(i);
+      const Vec3 ei = box_half_extents(X.R());
+      bool separated = false;
+      for (int a = 0; a < 3; ++a) separated = separated || std::abs(X.p()[a] - r.p[a]) - (e[a] + ei[a]) > kClearance;
+      if (!separated) return false;
+    }
+    return true;
+  }
+
+  bool kinematic_eligible(double until) const {
+    const SceneControl& c = scene.control();
+    if (c.pushed >= 0 || dirty) return false;
+    for (std::size_t i = 0; i < scene.brick_count(); ++i)
+      if (static_cast<int>(i) != c.grasped && !asleep(i)) return false;
+    if (c.grasped < 0) return true;
+    if (asleep(static_cast<std::size_t>(c.grasped))) return false;
+    // The whole interval of the held brick's path must be clear (sampled finely enough for
+    // the gripper's speed: 5 mm apart at 0.25 m/s average).
+    const double t0 = now();
+    const int samples = 1 + static_cast<int>(std::ceil((until - t0) / 0.01));
+    for (int k = 0; k <= samples; ++k)
+      if (!carried_clear(c.path.at(t0 + (until - t0) * k / samples))) return false;
+    return true;
+  }
+
+  void kinematic_advance(double until) {
+    if (!kinematic) {
+      kinematic_state = state();
+      kinematic = true;
+    }
+    State& s = kinematic_state;
+    const SceneControl& c = scene.control();
+    const GripperPath::Reference r = c.path.at(until);
+    s.setTime(until);
+    scene.carriage().setQ(s, r.p);
+    scene.carriage().setU(s, r.v);
+    scene.wrist().setQ(s, r.yaw);
+    scene.wrist().setU(s, r.yaw_rate);
+    if (c.grasped >= 0) {
+      const auto& b = scene.brick(static_cast<std::size_t>(c.grasped));
+      b.setQToFitTransform(s, Transform(SimTK::Rotation(r.yaw, SimTK::ZAxis), r.p));
+      b.setUToFitVelocity(s, SimTK::SpatialVec(Vec3(0, 0, r.yaw_rate), r.v));
+    }
+    scene.system().realize(s, SimTK::Stage::Velocity);
+    ++stats.kinematic_ticks;
+  }
+
   // ---- ticking ----
   void advance() {
     if (!fault_.empty()) return;
     const SceneConfig& cfg = scene.config();
     try {
-      flush();
       const double t_end = now() + bt::kTickSeconds;
       while (now() < t_end - 1e-9) {
         double next = t_end;
         if (drop_at) next = std::min(next, std::max(*drop_at, now()));
-        if (fast) next = std::min(next, now() + cfg.integrator.fast_step);
-        if (next > now() + 1e-12) integ->stepTo(next);
+        if (kinematic_eligible(next)) {
+          if (next > now() + 1e-12) kinematic_advance(next);
+        } else {
+          if (kinematic || dirty) restart(state());
+          if (fast) next = std::min(next, now() + cfg.integrator.fast_step);
+          if (next > now() + 1e-12) integ->stepTo(next);
+        }
         if (std::string f = numerical_failure(); !f.empty()) {
           fault_ = f;
           return;
@@ -392,6 +490,13 @@ struct PhysicsWorld::Impl final : public SkillHost {
         flush();
       }
       put_still_bricks_to_sleep();
+      if (std::getenv("PHYS_TRACE")) {
+        int awake = 0;
+        for (std::size_t i = 0; i < scene.brick_count(); ++i) awake += !asleep(i);
+        std::fprintf(stderr, "TRACE t=%.1f kin=%d steps=%d real=%d reinit=%llu awake=%d grasped=%d fast=%d\n", now(), (int)kinematic,
+                     integ->getNumStepsTaken(), integ->getNumRealizations(), (unsigned long long)stats.reinitialisations, awake,
+                     scene.control().grasped, (int)fast);
+      }
     } catch (const std::exception& e) {
       fault_ = std::string("numerical failure: Simbody: ") + e.what();
     }
@@ -468,6 +573,11 @@ struct PhysicsWorld::Impl final : public SkillHost {
     if (!active || active->action != action) return;
     if (fault_.empty()) active->skill->halt(*this);
     active.reset();
+    // A reactive tree halts a skill as soon as its effects hold (pick is halted once the brick
+    // is held, during the lift): it counts as executed when all its add effects hold.
+    bool achieved = fault_.empty();
+    for (model::LiteralId l : grounded.actions[static_cast<std::size_t>(action)].add) achieved = achieved && evaluate(l);
+    if (achieved) executed.push_back(action);
   }
 
   // ---- results ----
@@ -485,7 +595,6 @@ struct PhysicsWorld::Impl final : public SkillHost {
     }
     std::vector<std::optional<Vec3>> goal(n);
     const double h = scene.brick_height();
-    const State& st = state();
     std::function<std::optional<Vec3>(std::size_t, int)> resolve = [&](std::size_t i, int depth) -> std::optional<Vec3> {
       if (goal[i]) return goal[i];
       if (depth > static_cast<int>(n)) return std::nullopt;  // a cycle in the goal: no pose
@@ -493,7 +602,7 @@ struct PhysicsWorld::Impl final : public SkillHost {
       const int s = support_brick[i];
       if (s < 0) return std::nullopt;
       std::optional<Vec3> base = resolve(static_cast<std::size_t>(s), depth + 1);
-      if (!base) base = scene.brick(static_cast<std::size_t>(s)).getBodyOriginLocation(st);
+      if (!base) base = brick_transform(static_cast<std::size_t>(s)).p();
       return *base + Vec3(0, 0, h);
     };
     for (std::size_t i = 0; i < n; ++i) goal[i] = resolve(i, 0);
@@ -504,14 +613,14 @@ struct PhysicsWorld::Impl final : public SkillHost {
     const auto goal = goal_positions();
     double error = 0.0;
     for (std::size_t i = 0; i < goal.size(); ++i)
-      if (goal[i]) error += 1000.0 * (scene.brick(i).getBodyOriginLocation(state()) - *goal[i]).norm();
+      if (goal[i]) error += 1000.0 * (brick_transform(i).p() - *goal[i]).norm();
     return error;
   }
 
   std::vector<BodyPose> brick_poses() const {
     std::vector<BodyPose> poses;
     for (std::size_t i = 0; i < scene.brick_count(); ++i) {
-      const Transform& X = scene.brick(i).getBodyTransform(state());
+      const Transform X = brick_transform(i);
       BodyPose p;
       p.name = scene.config().bricks[i].name;
       for (int k = 0; k < 3; ++k) p.position[k] = X.p()[k];
@@ -543,6 +652,8 @@ struct PhysicsWorld::Impl final : public SkillHost {
   mutable PhysicsStats stats_view;
   bool dirty = false;
   bool fast = false;
+  bool kinematic = false;
+  State kinematic_state;
 };
 
 PhysicsWorld::PhysicsWorld(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
@@ -576,7 +687,12 @@ PhysicsWorld::Created PhysicsWorld::create(const model::Grounded& grounded, cons
   for (model::LiteralId id : grounded.init) {
     in_init[static_cast<std::size_t>(id)] = true;
     if (!world->evaluate(id)) {
-      model::SourceLoc loc = grounded.literals[static_cast<std::size_t>(id)].loc;
+      // The location of the literal in the domain's init: list.
+      const model::Atom& atom = grounded.literals[static_cast<std::size_t>(id)];
+      model::SourceLoc loc = atom.loc;
+      if (grounded.domain)
+        for (const model::Atom& a : grounded.domain->init)
+          if (a == atom) loc = a.loc;
       if (loc.file.empty()) loc.file = file;
       c.diagnostics.push_back({model::Severity::Error, loc,
                                "init literal " + grounded.literal_names[static_cast<std::size_t>(id)] +

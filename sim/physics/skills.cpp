@@ -238,7 +238,8 @@ class Press : public Skill {
         phase_ = Phase::Push;
         return Status::Running;
       case Phase::Push: {
-        if (host.now() - push_started_ < c.gripper.press_hold) return Status::Running;
+        // The force ramps up over 50 ms, then holds press_hold.
+        if (host.now() - push_started_ < 0.05 + c.gripper.press_hold - 1e-9) return Status::Running;
         host.push(brick_, 0.0);
         host.merge(brick_, below_);
         const Vec3 end = host.reference_end();

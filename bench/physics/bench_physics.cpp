@@ -1,0 +1,164 @@
+// Physics scenario benchmark (one core):
+//   bench_physics rtf [--episodes N] [--drop P] [--seed S]      real-time factor of tower episodes
+//   bench_physics reliability [--episodes N] [--drop P] [--seed S]  reactive vs open-loop success
+// Reads domains/tower3.yaml and tests/data/tower3.solution.genome from the source tree (or
+// --domain / --genome).
+#include <chrono>
+#include <ctime>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include "bt/genome.hpp"
+#include "model/domain.hpp"
+#include "model/grounding.hpp"
+#include "sim/episode.hpp"
+#include "sim/physics/physics_world.hpp"
+#include "sim/seed.hpp"
+
+using namespace btforge;
+
+namespace {
+
+std::string read_text(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) {
+    std::fprintf(stderr, "cannot read %s\n", path.c_str());
+    std::exit(1);
+  }
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+const char* kOpenLoop =
+    "sm( pick(red,table) place(red,target) pick(green,table) place(green,red) press(green,red) "
+    "pick(blue,table) place(blue,green) press(blue,green) )";
+
+struct Totals {
+  int episodes = 0, successes = 0, errors = 0;
+  double sim_seconds = 0.0, wall_seconds = 0.0, cpu_seconds = 0.0;
+  std::uint64_t drops = 0, realizations = 0, steps = 0;
+};
+
+Totals run(const bt::Tree& tree, sim::physics::PhysicsWorld& world, const model::Domain& domain, int episodes,
+           std::uint64_t seed, bool verbose) {
+  Totals t;
+  for (int e = 0; e < episodes; ++e) {
+    sim::EpisodeOptions options;
+    options.seed = sim::episode_seed(seed, static_cast<std::uint64_t>(e));
+    options.max_ticks = 3000;
+    const auto start = std::chrono::steady_clock::now();
+    const std::clock_t cpu_start = std::clock();
+    const sim::EpisodeResult r = sim::run_episode(tree, world, options, domain.cost);
+    t.cpu_seconds += static_cast<double>(std::clock() - cpu_start) / CLOCKS_PER_SEC;
+    t.wall_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    t.sim_seconds += r.sim_seconds;
+    ++t.episodes;
+    t.successes += r.outcome == sim::Outcome::Success;
+    t.errors += r.outcome == sim::Outcome::Error;
+    const auto& stats = world.stats();
+    t.drops += stats.drops;
+    t.realizations += stats.realizations;
+    t.steps += stats.steps;
+    if (verbose)
+      std::printf("  episode %3d: %-7s %5.1f s sim, drops %llu, steps %llu, realizations %llu%s%s\n", e,
+                  sim::to_string(r.outcome), r.sim_seconds, static_cast<unsigned long long>(stats.drops),
+                  static_cast<unsigned long long>(stats.steps), static_cast<unsigned long long>(stats.realizations),
+                  r.reason.empty() ? "" : ": ", r.reason.c_str());
+  }
+  return t;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc < 2) {
+    std::fprintf(stderr, "usage: bench_physics rtf|reliability [--episodes N] [--drop P] [--seed S] [--verbose]\n");
+    return 2;
+  }
+  const std::string mode = argv[1];
+  int episodes = mode == "rtf" ? 10 : 100;
+  double drop = mode == "rtf" ? 0.0 : 0.2;
+  std::uint64_t seed = 1;
+  bool verbose = false;
+  std::string domain_path = std::string(BTFORGE_SOURCE_DIR) + "/domains/tower3.yaml";
+  std::string genome_path = std::string(BTFORGE_SOURCE_DIR) + "/tests/data/tower3.solution.genome";
+  for (int i = 2; i < argc; ++i) {
+    const std::string a = argv[i];
+    auto next = [&]() -> std::string {
+      if (i + 1 >= argc) {
+        std::fprintf(stderr, "%s needs a value\n", a.c_str());
+        std::exit(2);
+      }
+      return argv[++i];
+    };
+    if (a == "--episodes") episodes = std::atoi(next().c_str());
+    else if (a == "--drop") drop = std::atof(next().c_str());
+    else if (a == "--seed") seed = std::strtoull(next().c_str(), nullptr, 10);
+    else if (a == "--domain") domain_path = next();
+    else if (a == "--genome") genome_path = next();
+    else if (a == "--verbose") verbose = true;
+    else {
+      std::fprintf(stderr, "unknown option %s\n", a.c_str());
+      return 2;
+    }
+  }
+  auto loaded = model::load_domain_file(domain_path);
+  if (!loaded.domain) {
+    for (const auto& d : loaded.diagnostics) std::fprintf(stderr, "%s\n", d.str().c_str());
+    return 2;
+  }
+  model::Domain domain = std::move(*loaded.domain);
+  auto g = model::ground(domain);
+  if (!g.grounded) return 2;
+  model::Grounded grounded = std::move(*g.grounded);
+  grounded.domain = &domain;
+  auto created = sim::physics::PhysicsWorld::create(grounded);
+  for (const auto& d : created.diagnostics) std::fprintf(stderr, "%s\n", d.str().c_str());
+  if (!created.world) return 2;
+  auto& world = *created.world;
+  model::Disturbances disturbances = domain.disturbances;
+  disturbances.drop_probability = drop;
+  world.set_disturbances(disturbances);
+
+  auto parse = [&](const std::string& text) {
+    auto p = bt::parse_genome(text, grounded.vocabulary);
+    if (!p.ok()) {
+      std::fprintf(stderr, "bad genome: %s\n", p.errors.front().message.c_str());
+      std::exit(2);
+    }
+    return p.tree;
+  };
+  const bt::Tree reactive = parse(read_text(genome_path));
+
+  if (mode == "rtf") {
+    const Totals t = run(reactive, world, domain, episodes, seed, verbose);
+    std::printf("tower3, reactive tree, drop probability %.2f, %d episodes: %d succeeded, %.1f s simulated in %.3f s "
+                "CPU (%.3f s wall): real-time factor %.1f per CPU second (%.1f per wall second); %.1f ms CPU per "
+                "episode; %llu drops, %.0f steps and %.0f realizations per simulated second\n",
+                drop, t.episodes, t.successes, t.sim_seconds, t.cpu_seconds, t.wall_seconds, t.sim_seconds / t.cpu_seconds,
+                t.sim_seconds / t.wall_seconds, 1000.0 * t.cpu_seconds / t.episodes,
+                static_cast<unsigned long long>(t.drops),
+                static_cast<double>(t.steps) / t.sim_seconds, static_cast<double>(t.realizations) / t.sim_seconds);
+    return 0;
+  }
+  if (mode == "reliability") {
+    const bt::Tree open_loop = parse(kOpenLoop);
+    const Totals r = run(reactive, world, domain, episodes, seed, verbose);
+    const Totals o = run(open_loop, world, domain, episodes, seed, verbose);
+    std::printf("tower3, drop probability %.2f per carry, %d episodes (seed %llu):\n", drop, episodes,
+                static_cast<unsigned long long>(seed));
+    std::printf("  reactive tree: %d/%d succeeded (%.0f%%), %d numerical errors, %llu drops, RTF %.1f per CPU s\n",
+                r.successes, r.episodes, 100.0 * r.successes / r.episodes, r.errors,
+                static_cast<unsigned long long>(r.drops), r.sim_seconds / r.cpu_seconds);
+    std::printf("  open loop:     %d/%d succeeded (%.0f%%), %d numerical errors, %llu drops, RTF %.1f per CPU s\n",
+                o.successes, o.episodes, 100.0 * o.successes / o.episodes, o.errors,
+                static_cast<unsigned long long>(o.drops), o.sim_seconds / o.cpu_seconds);
+    return 0;
+  }
+  std::fprintf(stderr, "unknown mode %s\n", mode.c_str());
+  return 2;
+}

@@ -1,0 +1,98 @@
+// The custom box-box / box-table penalty contact (sim/physics/box_contact.hpp).
+#include <gtest/gtest.h>
+
+#include "sim/physics/box_contact.hpp"
+
+namespace btforge::testing {
+namespace {
+
+using namespace SimTK;
+using sim::physics::BoxContactParams;
+
+const SpatialVec kAtRest(Vec3(0), Vec3(0));
+
+BoxContactParams params() {
+  BoxContactParams p;
+  p.half_size = Vec3(0.0159, 0.0159, 0.0096);
+  p.damping = 0.0;
+  return p;
+}
+
+TEST(BoxContact, BoxAboveTheTableFeelsNothing) {
+  const auto f = sim::physics::box_table_force(Transform(Vec3(0, 0, 0.0097)), kAtRest, params());
+  EXPECT_EQ(f.points, 0);
+  EXPECT_EQ(f.on_b[1].norm(), 0.0);
+}
+
+TEST(BoxContact, BoxSunkIntoTheTableIsPushedUpByNineGridPoints) {
+  const BoxContactParams p = params();
+  const double depth = 1e-5;
+  const auto f = sim::physics::box_table_force(Transform(Vec3(0, 0, 0.0096 - depth)), kAtRest, p);
+  EXPECT_EQ(f.points, 9);
+  EXPECT_NEAR(f.on_b[1][2], 9 * p.stiffness * depth, 1e-9);
+  EXPECT_NEAR(f.on_b[1][0], 0.0, 1e-12);
+  EXPECT_NEAR(f.on_b[0].norm(), 0.0, 1e-12);  // symmetric: no torque
+}
+
+TEST(BoxContact, FrictionOpposesSliding) {
+  const auto f = sim::physics::box_table_force(Transform(Vec3(0, 0, 0.0096 - 1e-5)),
+                                               SpatialVec(Vec3(0), Vec3(0.1, 0, 0)), params());
+  EXPECT_LT(f.on_b[1][0], 0.0);
+  // Regularised Coulomb: below mu * fn.
+  EXPECT_LE(-f.on_b[1][0], 0.5 * f.on_b[1][2] + 1e-12);
+}
+
+TEST(BoxContact, StackedBoxesPushApartEquallyAndOppositely) {
+  const BoxContactParams p = params();
+  const Transform below(Vec3(0, 0, 0.0096));
+  const Transform above(Rotation(5 * Pi / 180, ZAxis), Vec3(0.002, 0.001, 0.0096 + 0.0192 - 2e-6));
+  const auto f = sim::physics::box_box_force(below, kAtRest, above, kAtRest, p);
+  EXPECT_GT(f.points, 0);
+  EXPECT_GT(f.on_b[1][2], 0.0);  // the upper box is pushed up
+  EXPECT_NEAR(f.on_a[1][2], -f.on_b[1][2], 1e-12);
+  // At most 9 points' worth (two half-weight 3x3 grids) of k * d; the offset and the yaw put
+  // some grid points outside the other face.
+  EXPECT_LE(f.on_b[1][2], 9 * p.stiffness * 2e-6 + 1e-12);
+  EXPECT_GE(f.on_b[1][2], 3.5 * p.stiffness * 2e-6);
+}
+
+TEST(BoxContact, ASmallRelativeYawDoesNotLetABoxFallThrough) {
+  // Corner-only sampling misses this case: at 5 degrees every corner of each square lies
+  // outside the other's face (shared/SIMBODY.md). The grid's centre and edge points catch it.
+  const Transform below(Vec3(0, 0, 0.0096));
+  const Transform above(Rotation(5 * Pi / 180, ZAxis), Vec3(0, 0, 0.0096 + 0.0192 - 1e-5));
+  const auto f = sim::physics::box_box_force(below, kAtRest, above, kAtRest, params());
+  EXPECT_GE(f.points, 5);
+  EXPECT_GT(f.on_b[1][2], 0.0);
+}
+
+TEST(BoxContact, SeparatedOrSideBySideBoxesDoNotTouch) {
+  const Transform a(Vec3(0, 0, 0.0096));
+  EXPECT_EQ(sim::physics::box_box_force(a, kAtRest, Transform(Vec3(0, 0, 0.0096 + 0.0193)), kAtRest, params()).points, 0);
+  EXPECT_EQ(sim::physics::box_box_force(a, kAtRest, Transform(Vec3(0.0319, 0, 0.0096)), kAtRest, params()).points, 0);
+  EXPECT_EQ(sim::physics::box_box_force(a, kAtRest, Transform(Vec3(0.2, 0, 0.0096)), kAtRest, params()).points, 0);
+}
+
+TEST(BoxContact, SideContactPushesSideways) {
+  const Transform a(Vec3(0, 0, 0.0096));
+  const Transform b(Vec3(0.0318 - 1e-5, 0.003, 0.0096));
+  const auto f = sim::physics::box_box_force(a, kAtRest, b, kAtRest, params());
+  EXPECT_GT(f.points, 0);
+  EXPECT_GT(f.on_b[1][0], 0.0);
+  EXPECT_NEAR(f.on_b[1][2], 0.0, 1e-9);
+}
+
+TEST(BoxContact, DampingResistsApproachOnly) {
+  BoxContactParams p = params();
+  p.damping = 2.3;
+  const Transform X(Vec3(0, 0, 0.0096 - 1e-5));
+  const double approaching = sim::physics::box_table_force(X, SpatialVec(Vec3(0), Vec3(0, 0, -0.01)), p).on_b[1][2];
+  const double still = sim::physics::box_table_force(X, kAtRest, p).on_b[1][2];
+  const double leaving = sim::physics::box_table_force(X, SpatialVec(Vec3(0), Vec3(0, 0, 0.01)), p).on_b[1][2];
+  EXPECT_GT(approaching, still);
+  EXPECT_LT(leaving, still);
+  EXPECT_GE(leaving, 0.0);  // never pulls
+}
+
+}  // namespace
+}  // namespace btforge::testing

@@ -1,0 +1,113 @@
+// Whole episodes in the physics world (CTest label `slow`): the tower with the reactive tree,
+// recovery from drops, determinism, and a numerical blow-up reported as an error.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+
+#include "tests/physics/physics_fixture.hpp"
+
+namespace btforge::testing {
+namespace {
+
+struct EpisodeTest : ::testing::Test {
+  static void SetUpTestSuite() { tower = PhysicsDomain::tower3().release(); }
+  static void TearDownTestSuite() {
+    delete tower;
+    tower = nullptr;
+  }
+  static PhysicsDomain* tower;
+
+  static sim::EpisodeResult run(sim::physics::PhysicsWorld& world, const std::string& genome, std::uint64_t seed,
+                                std::uint64_t max_ticks = 1500) {
+    sim::EpisodeOptions options;
+    options.seed = seed;
+    options.max_ticks = max_ticks;
+    const bt::Tree tree = tower->tree(genome);
+    if (getenv("PHYS_DEBUG"))
+      options.on_status_change = [&](std::uint64_t tick, std::int32_t node, bt::Status prev, bt::Status now) {
+        if (tree[node].kind == bt::NodeKind::Action)
+          std::printf("tick %llu %s %s->%s t=%.2f\n", (unsigned long long)tick,
+                      tower->grounded.vocabulary.name(tree[node]).c_str(), std::string(bt::to_string(prev)).c_str(),
+                      std::string(bt::to_string(now)).c_str(), world.time());
+      };
+    return sim::run_episode(tree, world, options, tower->domain.cost);
+  }
+};
+PhysicsDomain* EpisodeTest::tower = nullptr;
+
+TEST_F(EpisodeTest, ReactiveTowerTreeBuildsTheTower) {
+  auto world = tower->world();
+  const auto r = run(*world, tower_genome(), 1);
+  EXPECT_EQ(r.outcome, sim::Outcome::Success) << r.reason;
+  EXPECT_TRUE(r.unmet_goals.empty());
+  EXPECT_LT(r.goal_error_mm, 3.0);
+  EXPECT_EQ(r.executed_actions.size(), 8u) << "ticks " << r.ticks << " visits " << r.node_visits;
+  ASSERT_EQ(r.final_poses.size(), 3u);
+  // Red at the target spot, the others stacked on it.
+  EXPECT_NEAR(r.final_poses[0].position[0], 0.0, 1e-3);
+  EXPECT_NEAR(r.final_poses[2].position[2], 2.5 * tower->config.brick_size[2], 2e-4);
+}
+
+TEST_F(EpisodeTest, ReactiveTreeRecoversFromDrops) {
+  auto world = tower->world();
+  model::Disturbances d;
+  d.drop_probability = 1.0;  // every carry drops once, somewhere along the motion
+  world->set_disturbances(d);
+  // A few seeds: every one must end with the tower built, after at least one drop.
+  for (std::uint64_t seed : {3u, 4u}) {
+    const auto r = run(*world, tower_genome(), seed, 3000);
+    EXPECT_EQ(r.outcome, sim::Outcome::Success) << "seed " << seed << ": " << r.reason;
+    EXPECT_GE(world->stats().drops, 1u);
+  }
+  // The open-loop sequence of the same actions cannot recover.
+  const auto open = run(*world, open_loop_tower_genome(), 3, 3000);
+  EXPECT_NE(open.outcome, sim::Outcome::Success);
+}
+
+TEST_F(EpisodeTest, SameSeedSameFinalPosesBitForBit) {
+  model::Disturbances d;
+  d.drop_probability = 0.5;
+  auto a = tower->world();
+  auto b = tower->world();
+  a->set_disturbances(d);
+  b->set_disturbances(d);
+  const auto r1 = run(*a, tower_genome(), 11, 3000);
+  const auto r2 = run(*a, tower_genome(), 11, 3000);  // same world, reset
+  const auto r3 = run(*b, tower_genome(), 11, 3000);  // a fresh world
+  ASSERT_EQ(r1.final_poses.size(), r2.final_poses.size());
+  for (const auto* other : {&r2, &r3}) {
+    EXPECT_EQ(r1.ticks, other->ticks);
+    EXPECT_EQ(r1.executed_actions, other->executed_actions);
+    for (std::size_t i = 0; i < r1.final_poses.size(); ++i) {
+      EXPECT_EQ(0, std::memcmp(r1.final_poses[i].position, other->final_poses[i].position, sizeof(double) * 3))
+          << r1.final_poses[i].name;
+      EXPECT_EQ(0, std::memcmp(r1.final_poses[i].orientation, other->final_poses[i].orientation, sizeof(double) * 4))
+          << r1.final_poses[i].name;
+    }
+  }
+}
+
+TEST_F(EpisodeTest, NumericalBlowUpEndsTheEpisodeAsAnErrorAndTheWorldGoesOn) {
+  // An explicit integrator at a fixed 1 ms step cannot hold a contact 10^5 times stiffer than
+  // the shipped one: the first brick that touches anything explodes.
+  sim::physics::SceneConfig stiff = tower->config;
+  stiff.contact.stiffness = 1.0e9;
+  stiff.integrator.method = sim::physics::IntegratorMethod::RungeKuttaMerson;
+  stiff.integrator.fixed_step = 1.0e-3;
+  auto world = tower->world(&stiff);
+  const auto r = run(*world, tower_genome(), 1, 300);
+  EXPECT_EQ(r.outcome, sim::Outcome::Error);
+  EXPECT_NE(r.reason.find("numerical failure"), std::string::npos) << r.reason;
+  // The same world resets and runs again (and fails the same way).
+  const auto again = run(*world, tower_genome(), 1, 300);
+  EXPECT_EQ(again.outcome, sim::Outcome::Error);
+  EXPECT_EQ(again.reason, r.reason);
+  // A healthy world built after it works.
+  auto healthy = tower->world();
+  EXPECT_TRUE(healthy->fault().empty());
+}
+
+}  // namespace
+}  // namespace btforge::testing

@@ -1,0 +1,134 @@
+// The physics: section: tower3's values, and located errors for bad sections.
+#include <gtest/gtest.h>
+
+#include <regex>
+
+#include "tests/physics/physics_fixture.hpp"
+
+namespace btforge::testing {
+namespace {
+
+using sim::physics::parse_scene_config;
+
+// tower3 with its physics: section replaced by `physics`.
+std::string tower_with_physics(const std::string& physics) {
+  std::string text = read_text(source_path("domains/tower3.yaml"));
+  text = text.substr(0, text.find("\nphysics:"));
+  return text + "\n" + physics;
+}
+
+sim::physics::SceneConfigResult parse_text(const std::string& text) {
+  static std::vector<std::unique_ptr<model::Domain>> keep;  // the config points at nothing, but be safe
+  auto loaded = model::load_domain_text(text, "t.yaml");
+  if (!loaded.domain) throw std::runtime_error(loaded.diagnostics.front().str());
+  keep.push_back(std::make_unique<model::Domain>(std::move(*loaded.domain)));
+  return parse_scene_config(*keep.back());
+}
+
+std::string first_error(const sim::physics::SceneConfigResult& r) {
+  for (const auto& d : r.diagnostics)
+    if (d.severity == model::Severity::Error) return d.str();
+  return "";
+}
+
+const char* kValid = R"(physics:
+  brick: {size: [0.0318, 0.0318, 0.0192], mass: 0.006}
+  bricks:
+    red:   {start: [0.05, -0.0866, 0]}
+    green: {start: [0.10, 0.0, 0]}
+    blue:  {start: [0.05, 0.0866, 90]}
+  places:
+    table:  {kind: table}
+    target: {kind: spot, at: [0.0, 0.0, 0]}
+  predicates: {on: on, clear: clear, holding: holding, hand_empty: hand_empty, pressed: pressed}
+  actions:
+    pick:  {skill: pick, brick: x}
+    place: {skill: place, brick: x, onto: s}
+    press: {skill: press, brick: x, onto: s}
+)";
+
+TEST(SceneConfig, ShippedTower3Parses) {
+  auto tower = PhysicsDomain::tower3();
+  const auto& c = tower->config;
+  EXPECT_EQ(c.bricks.size(), 3u);
+  EXPECT_EQ(c.places.size(), 2u);
+  EXPECT_DOUBLE_EQ(c.brick_size[2], 0.0192);
+  EXPECT_DOUBLE_EQ(c.brick_mass, 0.006);
+  EXPECT_EQ(c.predicates.size(), tower->domain.predicates.size());
+  EXPECT_EQ(c.actions.size(), tower->domain.actions.size());
+}
+
+TEST(SceneConfig, MinimalSectionTakesDefaultsAndDegrees) {
+  const auto r = parse_text(tower_with_physics(kValid));
+  ASSERT_TRUE(r.config) << first_error(r);
+  EXPECT_NEAR(r.config->bricks[2].yaw, 3.14159265358979 / 2, 1e-12);
+  EXPECT_DOUBLE_EQ(r.config->contact.stiffness, 1.0e4);
+  EXPECT_EQ(r.config->places[1].kind, sim::physics::PlaceKind::Spot);
+}
+
+struct BadSection {
+  std::string physics;
+  std::string expected;  // regex on the first error, "file:line:col: error: ..."
+};
+
+class SceneConfigErrors : public ::testing::TestWithParam<BadSection> {};
+
+TEST_P(SceneConfigErrors, NamesTheLocation) {
+  const auto r = parse_text(tower_with_physics(GetParam().physics));
+  EXPECT_FALSE(r.config);
+  const std::string e = first_error(r);
+  EXPECT_TRUE(std::regex_search(e, std::regex(GetParam().expected))) << e;
+}
+
+std::string replace(std::string s, const std::string& from, const std::string& to) {
+  const auto at = s.find(from);
+  if (at == std::string::npos) throw std::runtime_error("no " + from);
+  return s.replace(at, from.size(), to);
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Cases, SceneConfigErrors,
+    ::testing::Values(
+        BadSection{replace(kValid, "  brick: {", "  brik: {"), R"(t\.yaml:\d+:3: error: unknown key 'brik')"},
+        BadSection{replace(kValid, "mass: 0.006", "mass: heavy"), R"(t\.yaml:\d+:\d+: error: physics.brick.mass must be a number)"},
+        BadSection{replace(kValid, "mass: 0.006", "mass: -1"), R"(error: physics.brick.mass must be in)"},
+        BadSection{replace(kValid, "    red:   {start: [0.05, -0.0866, 0]}", "    rouge: {start: [0.05, -0.0866, 0]}"),
+                   R"(t\.yaml:\d+:5: error: 'rouge' is not an object)"},
+        BadSection{replace(kValid, "{start: [0.10, 0.0, 0]}", "{start: [0.10, 0.0]}"), R"(must be a list of 3 numbers)"},
+        BadSection{replace(kValid, "{kind: spot, at: [0.0, 0.0, 0]}", "{kind: spot}"), R"(spot 'target' needs at:)"},
+        BadSection{replace(kValid, "pressed: pressed}", "pressed: squashed}"), R"(unknown geometric test 'squashed')"},
+        BadSection{replace(kValid, "holding: holding,", "holding: hand_empty,"), R"(test hand_empty takes 0 argument)"},
+        BadSection{replace(kValid, ", pressed: pressed}", "}"), R"(predicate pressed has no geometric test)"},
+        BadSection{replace(kValid, "{skill: press, brick: x, onto: s}", "{skill: squash, brick: x, onto: s}"),
+                   R"(unknown skill 'squash')"},
+        BadSection{replace(kValid, "{skill: place, brick: x, onto: s}", "{skill: place, brick: y, onto: s}"),
+                   R"('y' is not a parameter of action place)"},
+        BadSection{replace(kValid, "{skill: place, brick: x, onto: s}", "{skill: place, brick: x}"),
+                   R"(action place needs onto:)"},
+        BadSection{replace(kValid, "    table:  {kind: table}\n", ""),
+                   R"(t\.yaml:\d+:\d+: error: test on needs bricks \(and, for supports, declared places\))"}));
+
+TEST(SceneConfig, InitLiteralThatDoesNotHoldIsAnErrorNamingIt) {
+  // Green starts on the target spot, but init says on(green, table) and clear(target).
+  auto tower = PhysicsDomain::tower3();
+  sim::physics::SceneConfig moved = tower->config;
+  moved.bricks[1].x = 0.0;
+  moved.bricks[1].y = 0.0;
+  auto created = sim::physics::PhysicsWorld::create(tower->grounded, moved);
+  EXPECT_FALSE(created.world);
+  std::string errors;
+  for (const auto& d : created.diagnostics)
+    if (d.severity == model::Severity::Error) errors += d.str() + "\n";
+  EXPECT_NE(errors.find("init literal on(green,table) does not hold"), std::string::npos) << errors;
+  EXPECT_NE(errors.find("init literal clear(target) does not hold"), std::string::npos) << errors;
+  EXPECT_TRUE(std::regex_search(errors, std::regex(R"(domains/tower3\.yaml:\d+:\d+: error: init literal)"))) << errors;
+}
+
+TEST(SceneConfig, NoPhysicsSectionIsAnError) {
+  const auto r = parse_text(tower_with_physics(""));
+  EXPECT_FALSE(r.config);
+  EXPECT_NE(first_error(r).find("no physics: section"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace btforge::testing
