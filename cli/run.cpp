@@ -1,5 +1,5 @@
-// btforge run DOMAIN --tree FILE|--genome TEXT: execute a tree for N episodes and report success
-// rate, ticks and cost.
+// btforge run DOMAIN [--tree FILE|--genome TEXT]: execute a tree (the planner's when none is
+// given) for N episodes and report success rate, ticks and cost.
 #include <chrono>
 #include <iomanip>
 #include <iostream>
@@ -7,82 +7,134 @@
 
 #include <nlohmann/json.hpp>
 
+#include "bt/trace.hpp"
 #include "cli/commands.hpp"
 #include "cli/common.hpp"
 #include "cli/exit_codes.hpp"
+#include "cli/planning.hpp"
+#include "cli/worlds.hpp"
+#include "planner/analysis.hpp"
+#include "planner/replan.hpp"
 #include "sim/episode.hpp"
 #include "sim/seed.hpp"
-#include "sim/symbolic_world.hpp"
 
 namespace btforge::cli {
 namespace {
 
 struct RunOptions {
-  std::string domain, tree_file, genome, world = "symbolic";
+  std::string domain, tree_file, genome, world = "symbolic", trace;
   std::size_t episodes = 1;
   std::uint64_t seed = 1;
-  double drop = -1.0, action_failure = -1.0;
+  double drop = -1.0, knock = -1.0, action_failure = -1.0;
   std::uint64_t max_ticks = 1000;
   std::size_t max_ground = 10'000'000;
-  bool json = false;
+  bool json = false, replan = false;
 };
 
 nlohmann::json episode_json(const sim::EpisodeResult& r, std::uint64_t seed) {
-  return {{"seed", seed},
-          {"outcome", sim::to_string(r.outcome)},
-          {"ticks", r.ticks},
-          {"sim_seconds", r.sim_seconds},
-          {"cost", r.cost},
-          {"goal_error_mm", r.goal_error_mm},
-          {"unmet_goals", r.unmet_goals},
-          {"executed_actions", r.executed_actions},
-          {"reason", r.reason}};
+  nlohmann::json j = {{"seed", seed},
+                      {"outcome", sim::to_string(r.outcome)},
+                      {"ticks", r.ticks},
+                      {"sim_seconds", r.sim_seconds},
+                      {"cost", r.cost},
+                      {"goal_error_mm", r.goal_error_mm},
+                      {"unmet_goals", r.unmet_goals},
+                      {"executed_actions", r.executed_actions},
+                      {"reason", r.reason}};
+  if (!r.final_poses.empty()) {
+    nlohmann::json poses = nlohmann::json::object();
+    for (const auto& p : r.final_poses)
+      poses[p.name] = {{"x_mm", p.position[0] * 1000.0}, {"y_mm", p.position[1] * 1000.0},
+                       {"z_mm", p.position[2] * 1000.0},
+                       {"quaternion_wxyz", {p.orientation[0], p.orientation[1], p.orientation[2], p.orientation[3]}}};
+    j["final_poses"] = std::move(poses);
+  }
+  return j;
 }
 
 int run(const RunOptions& opt) {
-  if (opt.tree_file.empty() == opt.genome.empty()) {
-    std::cerr << "btforge run: error: give exactly one of --tree FILE or --genome TEXT\n";
+  if (!opt.tree_file.empty() && !opt.genome.empty()) {
+    std::cerr << "btforge run: error: give at most one of --tree FILE or --genome TEXT\n";
+    return kExitInvalid;
+  }
+  if (!opt.trace.empty() && !bt::trace_format_for_path(opt.trace)) {
+    std::cerr << "btforge run: error: --trace wants FILE.btlog (Groot2) or FILE.jsonl\n";
+    return kExitInvalid;
+  }
+  if (!opt.trace.empty() && opt.replan) {
+    std::cerr << "btforge run: error: --trace records one fixed tree; it cannot be combined with --replan\n";
     return kExitInvalid;
   }
   auto loaded = load_domain(opt.domain, opt.max_ground);
   if (!loaded) return kExitInvalid;
-  auto tree = read_tree(*loaded, opt.tree_file, opt.genome);
-  if (!tree) return kExitInvalid;
+
+  bt::Tree tree;
+  std::string tree_source;
+  if (opt.tree_file.empty() && opt.genome.empty()) {
+    const planner::Result planned = plan_domain(*loaded, {});
+    if (planned.status != planner::Status::Solved) return kExitNoPlan;
+    tree = planned.tree;
+    tree_source = "the planner's tree";
+  } else {
+    auto read = read_tree(*loaded, opt.tree_file, opt.genome);
+    if (!read) return kExitInvalid;
+    tree = std::move(*read);
+    tree_source = opt.tree_file.empty() ? "the --genome tree" : opt.tree_file;
+  }
 
   model::Disturbances disturbances = loaded->domain.disturbances;
   if (opt.drop >= 0.0) disturbances.drop_probability = opt.drop;
+  if (opt.knock >= 0.0) disturbances.knock_probability = opt.knock;
   if (opt.action_failure >= 0.0) disturbances.action_failure_probability = opt.action_failure;
-
-  std::unique_ptr<sim::EpisodeWorld> world;
-  if (opt.world == "symbolic") {
-    if (opt.drop > 0.0) {
-      std::cerr << "btforge run: error: --drop needs --world physics (the symbolic world has no bricks to drop)\n";
-      return kExitInvalid;
-    }
-    auto symbolic = std::make_unique<sim::SymbolicWorld>(loaded->grounded);
-    symbolic->set_action_failure_probability(disturbances.action_failure_probability);
-    world = std::move(symbolic);
-  } else {
-    std::cerr << "btforge run: error: unknown world '" << opt.world << "' (symbolic)\n";
-    return kExitInvalid;
+  // The domain's physics disturbances do not stop a symbolic run; flags asking for them do.
+  if (opt.world == "symbolic" && opt.drop <= 0.0 && opt.knock <= 0.0) {
+    disturbances.drop_probability = 0.0;
+    disturbances.knock_probability = 0.0;
   }
+  const WorldFactory factory = world_factory(*loaded, opt.world, disturbances);
+  if (!factory) return kExitInvalid;
+  std::unique_ptr<sim::EpisodeWorld> world = factory();
+
+  std::unique_ptr<planner::Analysis> analysis;
+  if (opt.replan) analysis = std::make_unique<planner::Analysis>(planner::Problem::from_grounded(loaded->grounded));
 
   const auto wall_start = std::chrono::steady_clock::now();
   sim::EpisodeOptions episode;
   episode.max_ticks = opt.max_ticks;
+  bt::TraceRecorder recorder;
   nlohmann::json results = nlohmann::json::array();
-  std::size_t successes = 0;
+  std::size_t successes = 0, recovered = 0;
   double ticks = 0, cost = 0, sim_seconds = 0;
-  const bool progress = !opt.json && stderr_is_terminal() && opt.episodes > 1;
+  const bool progress = !opt.json && stderr_is_terminal() && (opt.episodes > 1 || opt.world == "physics");
   for (std::size_t i = 0; i < opt.episodes; ++i) {
     episode.seed = sim::episode_seed(opt.seed, i);
-    const sim::EpisodeResult r = sim::run_episode(*tree, *world, episode, loaded->domain.cost);
+    const bool tracing = i == 0 && !opt.trace.empty();
+    episode.on_status_change = tracing ? recorder.episode_sink() : nullptr;
+    sim::EpisodeResult r;
+    if (opt.replan) {
+      bt::Tree episode_tree = tree;  // every episode starts from the same tree
+      planner::ReplanOptions replan;
+      replan.episode = episode;
+      planner::ReplanStats stats;
+      r = planner::run_episode_with_replanning(*analysis, episode_tree, *world, replan, loaded->domain.cost, &stats);
+      recovered += stats.failures_recovered;
+    } else {
+      r = sim::run_episode(tree, *world, episode, loaded->domain.cost);
+    }
+    if (tracing) {
+      if (std::string error = bt::write_trace_file(opt.trace, tree, loaded->grounded.vocabulary, recorder);
+          !error.empty()) {
+        std::cerr << "btforge run: error: " << error << '\n';
+        return kExitRuntime;
+      }
+    }
     successes += r.outcome == sim::Outcome::Success;
     ticks += static_cast<double>(r.ticks);
     cost += r.cost;
     sim_seconds += r.sim_seconds;
     results.push_back(episode_json(r, episode.seed));
-    if (progress) std::cerr << "\repisode " << i + 1 << '/' << opt.episodes << std::flush;
+    if (progress)
+      std::cerr << "\repisode " << i + 1 << '/' << opt.episodes << ": " << successes << " succeeded" << std::flush;
   }
   if (progress) std::cerr << '\n';
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
@@ -92,7 +144,11 @@ int run(const RunOptions& opt) {
     nlohmann::json out = {{"domain", loaded->domain.name},
                           {"world", opt.world},
                           {"seed", opt.seed},
-                          {"nodes", tree->size()},
+                          {"nodes", tree.size()},
+                          {"drop_probability", disturbances.drop_probability},
+                          {"knock_probability", disturbances.knock_probability},
+                          {"action_failure_probability", disturbances.action_failure_probability},
+                          {"replan", opt.replan},
                           {"episodes", opt.episodes},
                           {"successes", successes},
                           {"success_rate", static_cast<double>(successes) / n},
@@ -101,22 +157,29 @@ int run(const RunOptions& opt) {
                           {"sim_seconds", sim_seconds},
                           {"wall_seconds", wall},
                           {"results", results}};
+    if (opt.replan) out["failures_recovered"] = recovered;
     std::cout << out.dump(2) << '\n';
-  } else {
-    std::cout << loaded->domain.name << ": " << opt.episodes << " episode(s) in the " << opt.world
-              << " world, seed " << opt.seed << ", tree of " << tree->size() << " nodes\n"
-              << std::fixed << std::setprecision(1) << "  success rate " << 100.0 * static_cast<double>(successes) / n
-              << "% (" << successes << '/' << opt.episodes << "), mean ticks " << ticks / n << ", mean cost "
-              << std::setprecision(2) << cost / n << '\n'
-              << "  simulated " << std::setprecision(1) << sim_seconds << " s in " << std::setprecision(3) << wall
-              << " s wall\n";
-    for (const auto& r : results) {
-      if (r["outcome"] == "success") continue;
-      std::cout << "  episode seed " << r["seed"].get<std::uint64_t>() << ": " << r["outcome"].get<std::string>()
-                << " after " << r["ticks"].get<std::uint64_t>() << " ticks: " << r["reason"].get<std::string>();
-      if (!r["unmet_goals"].empty()) std::cout << "; unmet goals " << r["unmet_goals"].dump();
-      std::cout << '\n';
-    }
+    return kExitOk;
+  }
+  std::cout << loaded->domain.name << ": " << opt.episodes << " episode(s) of " << tree_source << " (" << tree.size()
+            << " nodes) in the " << opt.world << " world, seed " << opt.seed;
+  if (disturbances.drop_probability > 0) std::cout << ", drop " << disturbances.drop_probability;
+  if (disturbances.knock_probability > 0) std::cout << ", knock " << disturbances.knock_probability;
+  if (disturbances.action_failure_probability > 0)
+    std::cout << ", action failure " << disturbances.action_failure_probability;
+  std::cout << '\n'
+            << std::fixed << std::setprecision(1) << "  success rate " << 100.0 * static_cast<double>(successes) / n
+            << "% (" << successes << '/' << opt.episodes << "), mean ticks " << ticks / n << ", mean cost "
+            << std::setprecision(2) << cost / n << '\n'
+            << "  simulated " << std::setprecision(1) << sim_seconds << " s in " << std::setprecision(3) << wall
+            << " s wall\n";
+  if (opt.replan) std::cout << "  replanning recovered " << recovered << " failure(s)\n";
+  for (const auto& r : results) {
+    if (r["outcome"] == "success") continue;
+    std::cout << "  episode seed " << r["seed"].get<std::uint64_t>() << ": " << r["outcome"].get<std::string>()
+              << " after " << r["ticks"].get<std::uint64_t>() << " ticks: " << r["reason"].get<std::string>();
+    if (!r["unmet_goals"].empty()) std::cout << "; unmet goals " << r["unmet_goals"].dump();
+    std::cout << '\n';
   }
   return kExitOk;
 }
@@ -125,17 +188,22 @@ int run(const RunOptions& opt) {
 
 CommandRun add_run_command(CLI::App& app) {
   auto opt = std::make_shared<RunOptions>();
-  CLI::App* sub = app.add_subcommand("run", "Execute a tree in a world for N episodes");
+  CLI::App* sub = app.add_subcommand("run", "Execute a tree (the planner's when none is given) for N episodes");
   sub->add_option("domain", opt->domain, "Domain YAML file")->required();
   sub->add_option("--tree", opt->tree_file, "Tree file: genome text, BT.CPP XML or JSON");
   sub->add_option("--genome", opt->genome, "Tree as genome text");
   sub->add_option("--world", opt->world, "symbolic or physics")->capture_default_str();
   sub->add_option("--episodes", opt->episodes, "Number of episodes")->capture_default_str()->check(CLI::PositiveNumber);
   sub->add_option("--seed", opt->seed, "Run seed; episode i uses a seed derived from it")->capture_default_str();
-  sub->add_option("--drop", opt->drop, "Probability that a carried brick is dropped, per carry")->check(CLI::Range(0.0, 1.0));
+  sub->add_option("--drop", opt->drop, "Probability that a carried brick is dropped, per carry (physics)")
+      ->check(CLI::Range(0.0, 1.0));
+  sub->add_option("--knock", opt->knock, "Probability that a placed brick is knocked back to its start (physics)")
+      ->check(CLI::Range(0.0, 1.0));
   sub->add_option("--action-failure", opt->action_failure, "Probability that an action fails at random")
       ->check(CLI::Range(0.0, 1.0));
   sub->add_option("--max-ticks", opt->max_ticks, "Tick limit per episode")->capture_default_str()->check(CLI::PositiveNumber);
+  sub->add_flag("--replan", opt->replan, "Let the planner expand conditions that fail at run time and the tree does not cover");
+  sub->add_option("--trace", opt->trace, "Record the first episode: FILE.btlog (Groot2 replay) or FILE.jsonl");
   sub->add_option("--max-ground", opt->max_ground, "Largest number of ground actions to allow")->capture_default_str();
   sub->add_flag("--json", opt->json, "Print the results as JSON on stdout");
   return [opt]() { return run(*opt); };

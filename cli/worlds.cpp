@@ -1,0 +1,66 @@
+#include "cli/worlds.hpp"
+
+#include <iostream>
+
+#include "sim/symbolic_world.hpp"
+#ifdef BTFORGE_HAS_PHYSICS
+#include "sim/physics/physics_world.hpp"
+#endif
+
+namespace btforge::cli {
+
+std::vector<std::string> world_names() {
+#ifdef BTFORGE_HAS_PHYSICS
+  return {"symbolic", "physics"};
+#else
+  return {"symbolic"};
+#endif
+}
+
+WorldFactory world_factory(const LoadedDomain& loaded, const std::string& name, const model::Disturbances& disturbances) {
+  const model::Grounded* grounded = &loaded.grounded;
+  if (name == "symbolic") {
+    if (disturbances.drop_probability > 0.0 || disturbances.knock_probability > 0.0) {
+      std::cerr << "btforge: error: drops and knocks need --world physics (the symbolic world has no bricks to "
+                   "drop); set them to 0 or choose the physics world\n";
+      return nullptr;
+    }
+    const double failure = disturbances.action_failure_probability;
+    return [grounded, failure]() -> std::unique_ptr<sim::EpisodeWorld> {
+      auto world = std::make_unique<sim::SymbolicWorld>(*grounded);
+      world->set_action_failure_probability(failure);
+      return world;
+    };
+  }
+#ifdef BTFORGE_HAS_PHYSICS
+  if (name == "physics") {
+    auto config = sim::physics::parse_scene_config(loaded.domain);
+    if (!config.config) {
+      for (const auto& d : config.diagnostics) std::cerr << d.str() << '\n';
+      return nullptr;
+    }
+    auto probe = sim::physics::PhysicsWorld::create(*grounded, *config.config);
+    for (const auto& d : probe.diagnostics) std::cerr << d.str() << '\n';
+    if (!probe.world) return nullptr;
+    auto shared_config = std::make_shared<sim::physics::SceneConfig>(*config.config);
+    // The probe built above is handed out first, so a single-world run builds the scene once.
+    auto first = std::make_shared<std::unique_ptr<sim::physics::PhysicsWorld>>(std::move(probe.world));
+    return [grounded, shared_config, disturbances, first]() -> std::unique_ptr<sim::EpisodeWorld> {
+      std::unique_ptr<sim::physics::PhysicsWorld> world;
+      if (*first) {
+        world = std::move(*first);
+      } else {
+        world = std::move(sim::physics::PhysicsWorld::create(*grounded, *shared_config).world);
+      }
+      world->set_disturbances(disturbances);
+      return world;
+    };
+  }
+#endif
+  std::cerr << "btforge: error: unknown world '" << name << "' (choose from:";
+  for (const auto& n : world_names()) std::cerr << ' ' << n;
+  std::cerr << ")\n";
+  return nullptr;
+}
+
+}  // namespace btforge::cli
