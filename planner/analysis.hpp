@@ -31,6 +31,13 @@ class Analysis {
   // one (clear(y) before holding(x) for stack(x,y)); computed on first use.
   const std::vector<model::LiteralId>& precondition_order(model::ActionId a) const;
 
+  // The usable achievers of c that are not dominated by another one: b is dominated by a when
+  // pre(a) is a proper subset of pre(b) (or equal, with a first) and del(a) a subset of
+  // del(b). Wherever b could be an alternative, a passes every filter b passes and sorts
+  // before it (fewer unmet, fewer harmed, fewer preconditions), so the expander's dominance
+  // pruning would drop b anyway (putdown(x) dominates stack(x,y) for hand_empty). Cached.
+  const std::vector<model::ActionId>& candidate_achievers(model::LiteralId c) const;
+
   // Goal literals and the preconditions of their usable achievers: deleting one of them is
   // likely to cost work later (the expander's last tie-break).
   bool goal_relevant(model::LiteralId l) const { return goal_relevant_[static_cast<std::size_t>(l)] != 0; }
@@ -48,6 +55,8 @@ class Analysis {
   Cycles cycles_;
   ThreatModel threats_;
   std::vector<char> goal_relevant_;
+  mutable std::vector<std::vector<model::ActionId>> candidates_;
+  mutable std::vector<char> candidates_done_;
   mutable std::vector<std::vector<model::LiteralId>> pre_order_;
   mutable std::vector<char> pre_order_done_;
 };

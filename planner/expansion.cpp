@@ -80,6 +80,8 @@ Expander::Expander(const Analysis& analysis, Statistics& stats)
   const std::size_t n = g_.literal_count();
   pos_mark_.assign(n, 0);
   soft_mark_.assign(n, 0);
+  guard_stamp_.assign(n, 0);
+  guard_value_.assign(n, 0);
   neg_mark_.assign(n, 0);
   group_mark_.assign(analysis.mutexes().group_count(), 0);
   group_owner_.assign(analysis.mutexes().group_count(), -1);
@@ -153,6 +155,14 @@ bool Expander::blocked_by(model::LiteralId p, model::LiteralId* by) const {
 
 // No achiever of p can apply here: p is a guard, checked but never expanded usefully.
 bool Expander::is_guard(model::LiteralId p) const {
+  const auto i = static_cast<std::size_t>(p);
+  if (guard_stamp_[i] == stamp_) return guard_value_[i] != 0;
+  guard_stamp_[i] = stamp_;
+  guard_value_[i] = guard_uncached(p) ? 1 : 0;
+  return guard_value_[i] != 0;
+}
+
+bool Expander::guard_uncached(model::LiteralId p) const {
   for (model::ActionId b : g_.achievers[static_cast<std::size_t>(p)]) {
     if (!analysis_.usable(b)) continue;
     bool ok = true;
@@ -181,6 +191,8 @@ ExpandOutcome Expander::expand(PlanTree& t, std::int32_t node, const std::functi
   std::size_t unusable = 0, cyclic = 0, blocked = 0;
   model::LiteralId cycle_pre = -1, block_pre = -1, blocker = -1;
   std::vector<model::LiteralId> triggers;
+  struct BlockedBy { model::ActionId action; model::LiteralId pre, by; };
+  std::vector<BlockedBy> blocked_candidates;
   // Could it apply from here without changing what the tree has done: every precondition that
   // cannot be achieved here (a guard) holds now.
   const auto viable_now = [&](const model::GroundAction& act, model::LiteralId except) {
@@ -188,8 +200,13 @@ ExpandOutcome Expander::expand(PlanTree& t, std::int32_t node, const std::functi
       if (p != except && pos_mark_[static_cast<std::size_t>(p)] != stamp_ && !holds(p) && is_guard(p)) return false;
     return true;
   };
-  for (model::ActionId a : g_.achievers[static_cast<std::size_t>(c)]) {
-    if (!analysis_.usable(a)) { ++unusable; continue; }
+  const auto& all = g_.achievers[static_cast<std::size_t>(c)];
+  const auto& candidates = analysis_.candidate_achievers(c);
+  std::size_t statically_dominated = 0;
+  for (model::ActionId a : all) statically_dominated += analysis_.usable(a) ? 1 : 0;
+  unusable = all.size() - statically_dominated;
+  statically_dominated -= candidates.size();
+  for (model::ActionId a : candidates) {
     const auto& act = g_.actions[static_cast<std::size_t>(a)];
     bool skip = false;
     for (model::LiteralId p : act.pre)
@@ -215,7 +232,7 @@ ExpandOutcome Expander::expand(PlanTree& t, std::int32_t node, const std::functi
           const bool goal = pr.level == 0;
           const bool achieved = !bt::is_leaf(t.tree[static_cast<std::size_t>(pr.child)].kind);
           const bool sibling = pr.level + 1 == static_cast<std::int32_t>(path_.size()) && !is_guard(by);
-          if ((goal || achieved || sibling) && viable_now(act, p)) triggers.push_back(by);
+          if (goal || achieved || sibling) blocked_candidates.push_back({a, p, by});
         }
         break;
       }
@@ -233,7 +250,7 @@ ExpandOutcome Expander::expand(PlanTree& t, std::int32_t node, const std::functi
       if (pos_mark_[static_cast<std::size_t>(p)] != stamp_ && !holds(p)) ++unmet;
     std::int32_t harm = 0;
     for (model::LiteralId d : act.del) harm += analysis_.goal_relevant(d) ? 1 : 0;
-    alts_.push_back(Alternative{a, conflict, unmet, harm, static_cast<std::int32_t>(act.pre.size()), viable_now(act, -1)});
+    alts_.push_back(Alternative{a, conflict, unmet, harm, static_cast<std::int32_t>(act.pre.size())});
   }
   std::sort(alts_.begin(), alts_.end(), [](const Alternative& x, const Alternative& y) {
     if ((x.conflict >= 0) != (y.conflict >= 0)) return x.conflict < 0;
@@ -278,12 +295,16 @@ ExpandOutcome Expander::expand(PlanTree& t, std::int32_t node, const std::functi
     kept.push_back(alt);
   }
   for (model::LiteralId l : touched_) bucket_[static_cast<std::size_t>(l)].clear();
-  stats_.alternatives_pruned += unusable + cyclic + blocked + dominated;
+  stats_.alternatives_pruned += unusable + cyclic + blocked + dominated + statically_dominated;
 
   // A conflict when no alternative that undoes nothing could apply now: the tree cannot go on
   // without undoing what a higher-priority part achieved (or what blocks an alternative).
-  const bool any_clean = std::any_of(kept.begin(), kept.end(), [](const Alternative& x) { return x.conflict < 0 && x.viable; });
+  bool any_clean = false;
+  for (const Alternative& x : kept)
+    if (x.conflict < 0 && viable_now(g_.actions[static_cast<std::size_t>(x.action)], -1)) { any_clean = true; break; }
   if (!any_clean) {
+    for (const BlockedBy& b : blocked_candidates)
+      if (viable_now(g_.actions[static_cast<std::size_t>(b.action)], b.pre)) triggers.push_back(b.by);
     for (const Alternative& alt : kept) triggers.push_back(alt.conflict);
     std::sort(triggers.begin(), triggers.end());
     triggers.erase(std::unique(triggers.begin(), triggers.end()), triggers.end());

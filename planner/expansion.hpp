@@ -84,11 +84,11 @@ class Expander {
     std::int32_t unmet;
     std::int32_t harm;  // goal-relevant literals it deletes
     std::int32_t pre;
-    bool viable;  // its guards hold now
   };
   void compute_context(const bt::Tree& tree, std::int32_t node);
   bool blocked_by(model::LiteralId p, model::LiteralId* by) const;
-  bool is_guard(model::LiteralId p) const;
+  bool is_guard(model::LiteralId p) const;  // memoised per expansion
+  bool guard_uncached(model::LiteralId p) const;
   bool increase_priority(PlanTree& t, std::int32_t node, const std::vector<model::LiteralId>& triggers);
   void collapse(PlanTree& t, std::int32_t i);
 
@@ -98,6 +98,8 @@ class Expander {
   std::uint32_t stamp_ = 0;
   std::vector<std::uint32_t> pos_mark_, soft_mark_, neg_mark_, group_mark_;
   std::vector<model::LiteralId> group_owner_;
+  mutable std::vector<std::uint32_t> guard_stamp_;
+  mutable std::vector<std::uint8_t> guard_value_;
   std::vector<std::int32_t> path_, path_pos_;
   std::vector<Protected> positive_;
   std::vector<model::LiteralId> negative_;

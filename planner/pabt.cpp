@@ -5,6 +5,7 @@
 
 #include "bt/executor.hpp"
 #include "planner/expansion.hpp"
+#include "planner/ticker.hpp"
 #include "sim/symbolic_world.hpp"
 
 namespace btforge::planner {
@@ -96,7 +97,7 @@ Result plan(const Analysis& analysis, const Limits& limits) {
 
   Expander expander(analysis, result.stats);
   sim::SymbolicWorld world(g);
-  bt::Executor executor(t.tree);
+  Ticker executor(t.tree);
   std::unordered_set<std::uint64_t> seen;
   std::vector<std::uint64_t> buf;
   const auto holds = [&](model::LiteralId l) { return world.holds(l); };
@@ -135,30 +136,32 @@ Result plan(const Analysis& analysis, const Limits& limits) {
         continue;
       }
       // Failure: the first failing condition that has not been expanded.
-      const auto& status = executor.last_status();
       std::int32_t node = -1;
-      for (std::size_t i = 0; i < status.size(); ++i)
-        if (status[i] == bt::Status::Failure && t.tree[i].kind == bt::NodeKind::Condition && !t.expanded[i]) {
-          node = static_cast<std::int32_t>(i);
+      for (std::int32_t i : executor.visited())
+        if (executor.status(i) == bt::Status::Failure && t.tree[static_cast<std::size_t>(i)].kind == bt::NodeKind::Condition &&
+            !t.expanded[static_cast<std::size_t>(i)]) {
+          node = i;
           break;
         }
       if (node < 0) {
         // Every failing condition was expanded: name the goal and the dead end below it.
         const model::LiteralId l = first_unmet_goal(problem, world.state(), t.tree, g);
         std::string why = name(l) + ": no way found";
-        for (std::size_t i = 0; i < status.size(); ++i)
-          if (status[i] == bt::Status::Failure && t.tree[i].kind == bt::NodeKind::Condition) {
-            const std::string dead = expander.dead_reason(t.tree[i].leaf);
-            if (dead.empty()) continue;
-            why += " (" + g.literal_names[static_cast<std::size_t>(t.tree[i].leaf)] + ": " + dead + ")";
-            break;
-          }
+        for (std::int32_t i : executor.visited()) {
+          const auto& n = t.tree[static_cast<std::size_t>(i)];
+          if (executor.status(i) != bt::Status::Failure || n.kind != bt::NodeKind::Condition) continue;
+          const std::string dead = expander.dead_reason(n.leaf);
+          if (dead.empty()) continue;
+          why += " (" + g.literal_names[static_cast<std::size_t>(n.leaf)] + ": " + dead + ")";
+          break;
+        }
         return finish(Status::GaveUp, why, l);
       }
       if (result.stats.expansions + result.stats.conflicts_resolved >= limits.max_expansions) {
         const model::LiteralId l = first_unmet_goal(problem, world.state(), t.tree, g);
         return finish(Status::GaveUp, "expansion limit " + std::to_string(limits.max_expansions) + " reached while achieving " + name(l), l);
       }
+      executor.reset();  // before the tree changes: it clears the statuses it set
       const ExpandOutcome outcome = expander.expand(t, node, holds, limits.max_nodes);
       if (outcome == ExpandOutcome::TooBig) {
         const model::LiteralId l = first_unmet_goal(problem, world.state(), t.tree, g);
