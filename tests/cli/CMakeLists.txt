@@ -3,4 +3,19 @@ target_link_libraries(test_cli PRIVATE GTest::gtest_main nlohmann_json::nlohmann
 target_compile_definitions(test_cli PRIVATE BTFORGE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                             BTFORGE_BINARY="$<TARGET_FILE:btforge>")
 add_dependencies(test_cli btforge)
+if(TARGET btforge_physics)
+  target_compile_definitions(test_cli PRIVATE BTFORGE_HAS_PHYSICS=1)
+endif()
 gtest_discover_tests(test_cli)
+
+add_executable(test_cli_bounds bounds_test.cpp)
+target_link_libraries(test_cli_bounds PRIVATE GTest::gtest_main)
+target_compile_definitions(test_cli_bounds PRIVATE BTFORGE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                                                   BTFORGE_BINARY="$<TARGET_FILE:btforge>")
+add_dependencies(test_cli_bounds btforge)
+gtest_discover_tests(test_cli_bounds)
+
+# write_file_atomically lives in the btforge executable's sources: compile it into the test.
+add_executable(test_cli_atomic_write atomic_write_test.cpp ${PROJECT_SOURCE_DIR}/cli/common.cpp)
+target_link_libraries(test_cli_atomic_write PRIVATE btforge_model btforge_bt GTest::gtest_main)
+gtest_discover_tests(test_cli_atomic_write)

@@ -3,6 +3,9 @@
 
 #include <nlohmann/json.hpp>
 
+#include <fstream>
+#include <sstream>
+
 #include "tests/cli/run_cli.hpp"
 
 namespace btforge {
@@ -96,7 +99,8 @@ TEST(CliRun, InlineGenomeAndTextOutput) {
 TEST(CliRun, BadGenomeNamesTheTokenAndExitsTwo) {
   const auto r = run_cli("run domains/tower3.yaml --genome 's( pick(red,table) fly(red) )'");
   EXPECT_EQ(r.exit_code, 2);
-  EXPECT_NE(r.err.find("--genome:1:20: error: unknown leaf 'fly(red)'"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("--genome:1:20: error: "), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("unknown leaf 'fly(red)'"), std::string::npos) << r.err;
 }
 
 TEST(CliRun, UnclosedGenomeIsAnError) {
@@ -105,8 +109,7 @@ TEST(CliRun, UnclosedGenomeIsAnError) {
   EXPECT_NE(r.err.find("not closed"), std::string::npos) << r.err;
 }
 
-TEST(CliRun, NeedsExactlyOneTreeSource) {
-  EXPECT_EQ(run_cli("run domains/tower3.yaml").exit_code, 2);
+TEST(CliRun, AcceptsAtMostOneTreeSource) {
   EXPECT_EQ(run_cli("run domains/tower3.yaml --genome 's( hand_empty )' --tree tests/data/tower3.solution.genome").exit_code, 2);
 }
 
@@ -239,6 +242,72 @@ TEST(CliPlan, BadDomainIsInvalidInputNotNoPlan) {
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find(path + ":7:"), std::string::npos) << r.err;
 }
+
+}  // namespace
+}  // namespace btforge
+
+namespace btforge {
+namespace {
+
+using testing::run_cli;
+
+TEST(CliRun, WithoutATreeRunsThePlannersTree) {
+  const auto r = run_cli("run domains/blocksworld4.yaml --json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["successes"], 1);
+  EXPECT_GT(j["nodes"].get<int>(), 10);
+}
+
+TEST(CliRun, TraceWritesAGroot2LogAndJsonLines) {
+  const std::string btlog = ::testing::TempDir() + "tower3_trace.btlog";
+  const std::string jsonl = ::testing::TempDir() + "tower3_trace.jsonl";
+  ASSERT_EQ(run_cli("run domains/tower3.yaml --tree tests/data/tower3.solution.genome --trace " + btlog).exit_code, 0);
+  ASSERT_EQ(run_cli("run domains/tower3.yaml --tree tests/data/tower3.solution.genome --trace " + jsonl).exit_code, 0);
+  const std::string bytes = testing::read_all(btlog);
+  ASSERT_GT(bytes.size(), 19u);
+  EXPECT_EQ(bytes.substr(0, 18), "BTCPP4-FileLogger2");
+  EXPECT_EQ(bytes[18], '\x01');
+  const std::string lines = testing::read_all(jsonl);
+  std::istringstream in(lines);
+  std::string line, last;
+  int count = 0;
+  while (std::getline(in, line)) {
+    if (line.empty()) continue;
+    last = line;
+    ++count;
+    EXPECT_TRUE(nlohmann::json::accept(line)) << line;
+  }
+  EXPECT_GT(count, 20);
+  EXPECT_EQ(run_cli("run domains/tower3.yaml --tree tests/data/tower3.solution.genome --trace out.txt").exit_code, 2);
+}
+
+TEST(CliRun, ReplanRecoversFromRandomActionFailures) {
+  const std::string args = "run domains/tower3.yaml --episodes 20 --action-failure 0.2 --seed 5 --json";
+  const auto plain = nlohmann::json::parse(run_cli(args).out);
+  const auto r = run_cli(args + " --replan");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto replanned = nlohmann::json::parse(r.out);
+  EXPECT_TRUE(replanned["replan"].get<bool>());
+  EXPECT_GE(replanned["successes"].get<int>(), plain["successes"].get<int>());
+  EXPECT_LT(plain["successes"].get<int>(), 20);  // without replanning some episodes fail
+}
+
+#ifdef BTFORGE_HAS_PHYSICS
+TEST(CliRunPhysics, PlannedTowerStandsInThePhysicsWorld) {
+  const auto r = run_cli("run domains/tower3.yaml --world physics --episodes 1 --seed 2 --json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["world"], "physics");
+  EXPECT_EQ(j["successes"], 1) << r.out;
+  const auto& e = j["results"][0];
+  ASSERT_TRUE(e.contains("final_poses"));
+  EXPECT_EQ(e["final_poses"].size(), 3u);
+  EXPECT_LT(e["goal_error_mm"].get<double>(), 3.0);
+  // The blue brick is on top: two brick heights above the table plus half its own.
+  EXPECT_GT(e["final_poses"]["blue"]["z_mm"].get<double>(), e["final_poses"]["green"]["z_mm"].get<double>());
+}
+#endif
 
 }  // namespace
 }  // namespace btforge
