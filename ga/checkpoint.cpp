@@ -47,8 +47,6 @@ GenerationStats row_from_json(const nlohmann::json& j) {
 }  // namespace
 
 nlohmann::json to_json(const RunState& s) {
-  nlohmann::json history = nlohmann::json::array();
-  for (const auto& g : s.history) history.push_back(row_json(g));
   const auto& r = s.rng.state();
   return nlohmann::json{
       {"format", kFormat},
@@ -66,8 +64,8 @@ nlohmann::json to_json(const RunState& s) {
         {"wall_seconds", s.counters.wall_seconds}}},
       {"baseline", s.baseline ? nlohmann::json(*s.baseline) : nlohmann::json(nullptr)},
       {"best", s.best},
-      {"history", std::move(history)},
-      {"cache", s.cache.to_json()},
+      {"journal", {{"file", kJournalFile}, {"bytes", s.journal_bytes}, {"rows", s.journaled_rows},
+                   {"cache_entries", s.cache.size()}}},
   };
 }
 
@@ -92,12 +90,12 @@ RunState run_state_from_json(const nlohmann::json& j) {
   s.counters.wall_seconds = c.at("wall_seconds").get<double>();
   if (!j.at("baseline").is_null()) s.baseline = j.at("baseline").get<std::string>();
   s.best = j.at("best").get<std::string>();
-  for (const auto& g : j.at("history")) s.history.push_back(row_from_json(g));
-  s.cache = EvaluationCache::from_json(j.at("cache"));
+  s.journal_bytes = j.at("journal").at("bytes").get<std::uint64_t>();
+  s.journaled_rows = j.at("journal").at("rows").get<std::size_t>();
   return s;
 }
 
-std::string write_file_atomically(const std::string& path, const std::string& content) {
+std::string write_file_atomically(const std::string& path, const std::string& content, bool sync) {
   const std::string tmp = path + ".tmp." + std::to_string(::getpid());
   const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
   if (fd < 0) return "cannot create " + tmp + ": " + std::strerror(errno);
@@ -115,7 +113,7 @@ std::string write_file_atomically(const std::string& path, const std::string& co
   }
   // fsync before rename: otherwise a crash of the machine (not just the process) can leave the
   // new name pointing at an empty file.
-  if (::fsync(fd) != 0 || ::close(fd) != 0) {
+  if ((sync && ::fsync(fd) != 0) || ::close(fd) != 0) {
     const std::string reason = "cannot flush " + tmp + ": " + std::strerror(errno);
     ::unlink(tmp.c_str());
     return reason;
@@ -128,11 +126,56 @@ std::string write_file_atomically(const std::string& path, const std::string& co
   return {};
 }
 
-std::string save_checkpoint(const std::string& dir, const RunState& state) {
+namespace {
+
+std::string journal_path(const std::string& dir) { return (std::filesystem::path(dir) / kJournalFile).string(); }
+
+// Appends `lines` at `offset` (dropping whatever lies beyond it). Empty string on success.
+std::string append_journal(const std::string& path, std::uint64_t offset, const std::string& lines, bool sync) {
+  const int fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_CLOEXEC, 0644);
+  if (fd < 0) return "cannot open " + path + ": " + std::strerror(errno);
+  auto fail = [&](const char* what) {
+    const std::string reason = std::string("cannot ") + what + " " + path + ": " + std::strerror(errno);
+    ::close(fd);
+    return reason;
+  };
+  if (::ftruncate(fd, static_cast<off_t>(offset)) != 0) return fail("truncate");
+  if (::lseek(fd, static_cast<off_t>(offset), SEEK_SET) < 0) return fail("seek in");
+  std::size_t done = 0;
+  while (done < lines.size()) {
+    const ssize_t n = ::write(fd, lines.data() + done, lines.size() - done);
+    if (n < 0) {
+      if (errno == EINTR) continue;
+      return fail("write");
+    }
+    done += static_cast<std::size_t>(n);
+  }
+  if (sync && ::fsync(fd) != 0) return fail("flush");
+  if (::close(fd) != 0) return "cannot close " + path + ": " + std::strerror(errno);
+  return {};
+}
+
+}  // namespace
+
+std::string save_checkpoint(const std::string& dir, RunState& state, bool sync) {
   std::error_code ec;
   std::filesystem::create_directories(dir, ec);
   if (ec) return "cannot create directory " + dir + ": " + ec.message();
-  return write_file_atomically((std::filesystem::path(dir) / kCheckpointFile).string(), to_json(state).dump());
+  std::string lines;
+  for (const std::string& genome : state.cache.take_changes()) {
+    nlohmann::json e = to_json(*state.cache.find(genome));
+    e["genome"] = genome;
+    lines += nlohmann::json{{"cache", std::move(e)}}.dump();
+    lines += '\n';
+  }
+  for (std::size_t k = state.journaled_rows; k < state.history.size(); ++k) {
+    lines += nlohmann::json{{"generation", row_json(state.history[k])}}.dump();
+    lines += '\n';
+  }
+  if (std::string e = append_journal(journal_path(dir), state.journal_bytes, lines, sync); !e.empty()) return e;
+  state.journal_bytes += lines.size();
+  state.journaled_rows = state.history.size();
+  return write_file_atomically((std::filesystem::path(dir) / kCheckpointFile).string(), to_json(state).dump(), sync);
 }
 
 CheckpointLoad load_checkpoint(const std::string& dir) {
@@ -145,11 +188,47 @@ CheckpointLoad load_checkpoint(const std::string& dir) {
   }
   std::stringstream buffer;
   buffer << in.rdbuf();
+  RunState state;
   try {
-    out.state = run_state_from_json(nlohmann::json::parse(buffer.str()));
+    state = run_state_from_json(nlohmann::json::parse(buffer.str()));
   } catch (const std::exception& e) {
     out.error = path + ": not a valid checkpoint: " + e.what();
+    return out;
   }
+  const std::string jpath = journal_path(dir);
+  std::ifstream journal(jpath, std::ios::binary);
+  std::string text(static_cast<std::size_t>(state.journal_bytes), '\0');
+  if (!journal || !journal.read(text.data(), static_cast<std::streamsize>(text.size()))) {
+    out.error = jpath + ": shorter than the " + std::to_string(state.journal_bytes) + " bytes the checkpoint commits";
+    return out;
+  }
+  std::size_t line_no = 0;
+  try {
+    std::size_t start = 0;
+    while (start < text.size()) {
+      const std::size_t end = text.find('\n', start);
+      if (end == std::string::npos) throw std::runtime_error("unterminated last line");
+      ++line_no;
+      const auto j = nlohmann::json::parse(text.begin() + static_cast<std::ptrdiff_t>(start),
+                                           text.begin() + static_cast<std::ptrdiff_t>(end));
+      if (j.contains("cache")) {
+        const auto& e = j.at("cache");
+        state.cache.restore(e.at("genome").get<std::string>(), cost_stats_from_json(e));
+      } else {
+        state.history.push_back(row_from_json(j.at("generation")));
+      }
+      start = end + 1;
+    }
+  } catch (const std::exception& e) {
+    out.error = jpath + ":" + std::to_string(line_no) + ": not a valid journal line: " + e.what();
+    return out;
+  }
+  if (state.history.size() != state.journaled_rows) {
+    out.error = jpath + ": holds " + std::to_string(state.history.size()) + " generations, the checkpoint says " +
+                std::to_string(state.journaled_rows);
+    return out;
+  }
+  out.state = std::move(state);
   return out;
 }
 

@@ -1,8 +1,14 @@
 #pragma once
-// Checkpoints: the RunState after every generation, written atomically (a temporary file in the
-// same directory, flushed and fsync'ed, then rename()d over checkpoint.json), so a run killed at
-// any moment, even with SIGKILL, leaves the last complete generation to resume from. Plus the
-// SIGINT/SIGTERM flag the CLI installs and the GA loop checks.
+// Checkpoints: the RunState after every generation, so a run killed at any moment, even with
+// SIGKILL, resumes from its last complete generation. Two files in the run directory:
+//   run.journal      JSON Lines, append-only: a line per cache entry that changed and per
+//                    generation row. Only appended to, so a generation costs what it added, not
+//                    the whole cache again.
+//   checkpoint.json  the rest (config, RNG state, population, counters) and the journal's
+//                    committed length; replaced atomically (temporary file, then rename()).
+// A kill between the journal append and the rename leaves journal bytes past the committed
+// length: loading ignores them and the next save truncates them. Plus the SIGINT/SIGTERM flag
+// the CLI installs and the GA loop polls.
 #include <optional>
 #include <string>
 
@@ -13,16 +19,23 @@
 namespace btforge::ga {
 
 inline constexpr const char* kCheckpointFile = "checkpoint.json";
+inline constexpr const char* kJournalFile = "run.journal";
 
+// checkpoint.json's content: everything but the cache and the history (those are journaled).
 nlohmann::json to_json(const RunState& state);
 // Throws nlohmann::json::exception (or std::runtime_error) on a malformed document.
 RunState run_state_from_json(const nlohmann::json& j);
 
-// Writes `content` to `path` atomically. Empty string on success, else the reason.
-std::string write_file_atomically(const std::string& path, const std::string& content);
+// Writes `content` to `path` atomically (temporary file in the same directory, then rename);
+// `sync` also fsyncs it first, so it survives a machine crash, not only a killed process.
+// Empty string on success, else the reason.
+std::string write_file_atomically(const std::string& path, const std::string& content, bool sync = true);
 
-// Creates `dir` if needed and writes DIR/checkpoint.json. Empty string on success, else the reason.
-std::string save_checkpoint(const std::string& dir, const RunState& state);
+// Creates `dir` if needed, appends the cache entries changed since the last save and the new
+// history rows to DIR/run.journal, then replaces DIR/checkpoint.json. `sync` fsyncs both (about
+// 10 ms on our VM: the GA does it every few seconds, not every generation). Empty string on
+// success, else the reason.
+std::string save_checkpoint(const std::string& dir, RunState& state, bool sync = true);
 
 struct CheckpointLoad {
   std::optional<RunState> state;

@@ -148,6 +148,18 @@ const CostStats* EvaluationCache::find(const std::string& genome) const {
   return it == entries_.end() ? nullptr : &it->second;
 }
 
+CostStats& EvaluationCache::entry(const std::string& genome) {
+  changed_.insert(genome);
+  return entries_[genome];
+}
+
+std::vector<std::string> EvaluationCache::take_changes() {
+  std::vector<std::string> out(changed_.begin(), changed_.end());
+  changed_.clear();
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
 nlohmann::json EvaluationCache::to_json() const {
   std::map<std::string, const CostStats*> sorted;
   for (const auto& [g, s] : entries_) sorted.emplace(g, &s);
@@ -162,7 +174,7 @@ nlohmann::json EvaluationCache::to_json() const {
 
 EvaluationCache EvaluationCache::from_json(const nlohmann::json& j) {
   EvaluationCache c;
-  for (const auto& e : j) c.entries_[e.at("genome").get<std::string>()] = cost_stats_from_json(e);
+  for (const auto& e : j) c.restore(e.at("genome").get<std::string>(), cost_stats_from_json(e));
   return c;
 }
 

@@ -11,6 +11,7 @@
 #include <string>
 #include <string_view>
 #include <unordered_map>
+#include <unordered_set>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -104,16 +105,24 @@ CostStats cost_stats_from_json(const nlohmann::json& j);
 class EvaluationCache {
  public:
   const CostStats* find(const std::string& genome) const;
-  CostStats& entry(const std::string& genome) { return entries_[genome]; }
+  // The entry to add samples to (created when new); remembered as changed for the checkpoint
+  // journal.
+  CostStats& entry(const std::string& genome);
+  // Replaces an entry without marking it changed (loading a checkpoint).
+  void restore(const std::string& genome, const CostStats& stats) { entries_[genome] = stats; }
   std::size_t size() const { return entries_.size(); }
   bool operator==(const EvaluationCache& o) const { return entries_ == o.entries_; }
 
-  // Entries sorted by genome text (a stable file for checkpoints).
+  // Genomes whose entries changed since the last call, sorted; clears the list.
+  std::vector<std::string> take_changes();
+
+  // Entries sorted by genome text.
   nlohmann::json to_json() const;
   static EvaluationCache from_json(const nlohmann::json& j);
 
  private:
   std::unordered_map<std::string, CostStats> entries_;
+  std::unordered_set<std::string> changed_;
 };
 
 }  // namespace btforge::ga

@@ -66,7 +66,12 @@ double median_of(std::vector<double> v) {
 class Engine {
  public:
   Engine(const Problem& problem, RunState& state, const RunOptions& options)
-      : problem_(problem), s_(state), options_(options), started_(Clock::now()), wall_base_(state.counters.wall_seconds) {}
+      : problem_(problem),
+        s_(state),
+        options_(options),
+        started_(Clock::now()),
+        last_sync_(started_),
+        wall_base_(state.counters.wall_seconds) {}
 
   // Empty on success, else the reason (InvalidInput).
   std::string prepare() {
@@ -303,13 +308,14 @@ class Engine {
     }
     while (s_.generation + 1 < s_.config.generations) {
       if (stop_now()) return EvolveStatus::Interrupted;
+      // A generation abandoned half-way must leave the state as the last checkpoint has it.
+      const Rng before = s_.rng;
       std::vector<std::string> next = breed();
       const auto elites = static_cast<std::size_t>(s_.config.elites);
       std::vector<bool> offspring(next.size(), true);
       for (std::size_t i = 0; i < next.size(); ++i)
         if (i < elites || (s_.baseline && next[i] == *s_.baseline && i + 1 == next.size() && s_.config.keep_baseline))
           offspring[i] = false;
-      const Rng before = s_.rng;
       if (!evaluate(next, offspring)) {
         s_.rng = before;
         return EvolveStatus::Interrupted;
@@ -324,7 +330,10 @@ class Engine {
 
   EvolveStatus after_generation(std::string& message) {
     if (!options_.out_dir.empty()) {
-      if (std::string e = save_checkpoint(options_.out_dir, s_); !e.empty()) {
+      const auto now = Clock::now();
+      const bool sync = std::chrono::duration<double>(now - last_sync_).count() >= options_.sync_seconds;
+      if (sync) last_sync_ = now;
+      if (std::string e = save_checkpoint(options_.out_dir, s_, sync); !e.empty()) {
         message = e;
         return EvolveStatus::IoError;
       }
@@ -342,19 +351,26 @@ class Engine {
     r.generations = s_.generation + 1;
     r.counters = s_.counters;
     r.history = s_.history;
+    std::string best = s_.best;
     if (s_.baseline) {
       r.planner_genome = s_.baseline;
       if (const CostStats* st = s_.cache.find(*s_.baseline)) r.planner_cost = st->mean();
       // Never worse than the seed: with estimates that moved, fall back to it.
-      if (!s_.best.empty() && s_.cost_of(*s_.baseline) < s_.cost_of(s_.best)) s_.best = *s_.baseline;
+      if (!best.empty() && s_.cost_of(*s_.baseline) < s_.cost_of(best)) best = *s_.baseline;
     }
-    if (!s_.best.empty()) {
-      r.best_genome = s_.best;
-      tree_of(s_.best, r.best);
-      if (const CostStats* st = s_.cache.find(s_.best)) r.best_stats = *st;
+    if (!best.empty()) {
+      r.best_genome = best;
+      tree_of(best, r.best);
+      if (const CostStats* st = s_.cache.find(best)) r.best_stats = *st;
       r.best_cost = r.best_stats.mean();
     }
     return r;
+  }
+
+  // The final checkpoint, fsync'ed. Empty on success.
+  std::string final_save() {
+    if (options_.out_dir.empty() || s_.generation < 0) return {};
+    return save_checkpoint(options_.out_dir, s_, true);
   }
 
  private:
@@ -362,6 +378,7 @@ class Engine {
   RunState& s_;
   const RunOptions& options_;
   Clock::time_point started_;
+  Clock::time_point last_sync_;
   double wall_base_;
   GeneSet genes_;
   MutationSettings mutation_;
@@ -380,7 +397,13 @@ EvolveResult run_engine(const Problem& problem, RunState& state, const RunOption
     return r;
   }
   std::string message;
-  const EvolveStatus status = engine.run(message);
+  EvolveStatus status = engine.run(message);
+  if (status != EvolveStatus::InvalidInput && status != EvolveStatus::IoError) {
+    if (std::string e = engine.final_save(); !e.empty()) {
+      status = EvolveStatus::IoError;
+      message = e;
+    }
+  }
   EvolveResult r = engine.result(status, message);
   if (!options.out_dir.empty() && status != EvolveStatus::InvalidInput && state.generation >= 0) {
     if (std::string e = write_outputs(options.out_dir, r, *problem.vocabulary); !e.empty() && r.status != EvolveStatus::IoError) {

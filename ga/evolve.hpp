@@ -43,6 +43,10 @@ struct RunOptions {
   std::function<bool()> stop;
   // Called after every completed generation, generation 0 included.
   std::function<void(const GenerationStats&)> progress;
+  // Checkpoints are fsync'ed at most this often (and always at the end): a fsync costs about
+  // 10 ms here, more than a symbolic generation. A killed process loses nothing either way; a
+  // crashed machine loses at most this many seconds.
+  double sync_seconds = 5.0;
 };
 
 enum class EvolveStatus { Finished, Interrupted, InvalidInput, IoError };

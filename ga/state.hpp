@@ -44,6 +44,10 @@ struct RunState {
   std::vector<GenerationStats> history;
   std::optional<std::string> baseline;  // the planner's tree, when seeded
   std::string best;                     // best genome found so far
+  // The checkpoint journal (ga/checkpoint.hpp): its committed length, and how many history rows
+  // it holds. Not part of the run's result.
+  std::uint64_t journal_bytes = 0;
+  std::size_t journaled_rows = 0;
 
   double cost_of(const std::string& genome) const;
 };

@@ -14,6 +14,8 @@
 #include <iostream>
 #include <sstream>
 
+#include <time.h>
+
 #include <CLI/CLI.hpp>
 
 #include "bt/genome.hpp"
@@ -39,13 +41,22 @@ std::string slurp(const std::string& path) {
 struct Run {
   std::uint64_t seed = 0;
   ga::EvolveResult result;
+  double cpu_seconds = 0.0;  // process CPU time: what the run costs when the machine is shared
 };
+
+double cpu_now() {
+  timespec ts{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
 
 std::vector<Run> runs_of(const ga::Problem& problem, ga::GaConfig config, int runs) {
   std::vector<Run> out;
   for (int k = 1; k <= runs; ++k) {
     config.seed = static_cast<std::uint64_t>(k);
-    out.push_back({config.seed, ga::evolve(problem, config)});
+    const double c0 = cpu_now();
+    ga::EvolveResult r = ga::evolve(problem, config);
+    out.push_back({config.seed, std::move(r), cpu_now() - c0});
   }
   return out;
 }
@@ -164,10 +175,10 @@ int main(int argc, char** argv) {
     config.from = ga::Seeding::Planner;
     const auto seeded = runs_of(problem, config, runs);
     int beat = 0;
-    double slowest = 0, total = 0;
+    double slowest = 0, total = 0, cpu_total = 0;
     std::uint64_t evaluations = 0;
     std::printf("\n## Seeded from the planner\n\n| seed | planner cost | best cost | beats planner | best nodes | "
-                "wall s | evaluations | cache hits | episodes |\n|---:|---:|---:|:---:|---:|---:|---:|---:|---:|\n");
+                "wall s | CPU s | evaluations | cache hits | episodes |\n|---:|---:|---:|:---:|---:|---:|---:|---:|---:|---:|\n");
     for (const auto& r : seeded) {
       const auto& x = r.result;
       const bool b = x.best_cost < *x.planner_cost - 1e-9;
@@ -175,14 +186,35 @@ int main(int argc, char** argv) {
       slowest = std::max(slowest, x.counters.wall_seconds);
       total += x.counters.wall_seconds;
       evaluations += x.counters.evaluations;
-      std::printf("| %llu | %.2f | %.2f | %s | %zu | %.3f | %llu | %llu | %llu |\n", static_cast<unsigned long long>(r.seed),
-                  *x.planner_cost, x.best_cost, b ? "yes" : "no", x.best.size(), x.counters.wall_seconds,
+      cpu_total += r.cpu_seconds;
+      std::printf("| %llu | %.2f | %.2f | %s | %zu | %.3f | %.3f | %llu | %llu | %llu |\n", static_cast<unsigned long long>(r.seed),
+                  *x.planner_cost, x.best_cost, b ? "yes" : "no", x.best.size(), x.counters.wall_seconds, r.cpu_seconds,
                   static_cast<unsigned long long>(x.counters.evaluations),
                   static_cast<unsigned long long>(x.counters.cache_hits), static_cast<unsigned long long>(x.counters.episodes));
     }
-    std::printf("\nbeats the planner in %d of %d seeds; wall per run: mean %.3f s, slowest %.3f s; "
-                "%.0f evaluations/s end to end\n",
-                beat, runs, total / runs, slowest, static_cast<double>(evaluations) / total);
+    std::printf("\nbeats the planner in %d of %d seeds; wall per run: mean %.3f s, slowest %.3f s; CPU per run: mean "
+                "%.3f s; %.0f evaluations per CPU second end to end\n",
+                beat, runs, total / runs, slowest, cpu_total / runs, static_cast<double>(evaluations) / cpu_total);
+    {
+      // The same run as seed 1, with a checkpoint and the output files after every generation.
+      const std::string dir = (std::filesystem::temp_directory_path() / "bench_ga_tower_out").string();
+      std::filesystem::remove_all(dir);
+      ga::GaConfig with_out = config;
+      with_out.seed = 1;
+      ga::RunOptions options;
+      options.out_dir = dir;
+      const auto t0 = std::chrono::steady_clock::now();
+      const double c0 = cpu_now();
+      const ga::EvolveResult r = ga::evolve(problem, with_out, options);
+      const double cpu = cpu_now() - c0;
+      const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      std::printf("seed 1 with --out (checkpoint + journal every generation, %zu cache entries, journal %.0f kB): "
+                  "wall %.3f s, CPU %.3f s, same best cost: %s\n",
+                  static_cast<std::size_t>(r.counters.evaluations),
+                  static_cast<double>(std::filesystem::file_size(dir + "/run.journal")) / 1024.0, wall, cpu,
+                  r.best_cost == seeded.front().result.best_cost ? "yes" : "NO");
+      std::filesystem::remove_all(dir);
+    }
     const auto& best_run = *std::min_element(seeded.begin(), seeded.end(), [](const Run& a, const Run& b) {
       return a.result.best_cost < b.result.best_cost;
     });

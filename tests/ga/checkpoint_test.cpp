@@ -5,6 +5,7 @@
 #include <chrono>
 #include <csignal>
 #include <filesystem>
+#include <fstream>
 #include <thread>
 
 #include <sys/wait.h>
@@ -43,8 +44,8 @@ GaConfig disturbed_config(int generations) {
 // The checkpoint minus what legitimately differs between runs (wall time).
 nlohmann::json comparable(nlohmann::json j) {
   j["counters"].erase("wall_seconds");
-  for (auto& row : j["history"]) row.erase("wall_seconds");
   j["config"].erase("threads");
+  j["journal"].erase("bytes");  // history rows hold wall seconds, whose text length varies
   return j;
 }
 
@@ -75,6 +76,8 @@ TEST(Checkpoint, StopAndResumeEqualsAnUninterruptedRun) {
   const auto a = load_checkpoint(whole), b = load_checkpoint(parts);
   ASSERT_TRUE(a.state && b.state);
   EXPECT_EQ(comparable(to_json(*a.state)), comparable(to_json(*b.state)));
+  EXPECT_TRUE(a.state->cache == b.state->cache);
+  EXPECT_EQ(a.state->history.size(), b.state->history.size());
   std::filesystem::remove_all(whole);
   std::filesystem::remove_all(parts);
 }
@@ -168,6 +171,36 @@ TEST(Checkpoint, ResumingAFinishedRunGivesItsResult) {
   EXPECT_EQ(d.generations, 12);
   c.generations = 12;
   testing::expect_same_run(evolve(p, c), d);
+  std::filesystem::remove_all(dir);
+}
+
+TEST(Checkpoint, ATornJournalTailIsIgnoredAndOverwritten) {
+  const Problem p = tower().problem(0.2);
+  GaConfig c = disturbed_config(8);
+  const std::string dir = temp_dir("torn");
+  RunOptions o;
+  o.out_dir = dir;
+  ASSERT_EQ(evolve(p, c, o).status, EvolveStatus::Finished);
+  const auto committed = std::filesystem::file_size(dir + "/run.journal");
+  {
+    // What a kill in the middle of an append leaves behind.
+    std::ofstream journal(dir + "/run.journal", std::ios::app | std::ios::binary);
+    journal << "{\"cache\": {\"genome\": \"s( hand_e";
+  }
+  ASSERT_TRUE(load_checkpoint(dir).state);
+  ResumeOverrides longer;
+  longer.generations = 12;
+  const EvolveResult resumed = resume(p, dir, {}, longer);
+  ASSERT_EQ(resumed.status, EvolveStatus::Finished) << resumed.message;
+  c.generations = 12;
+  testing::expect_same_run(evolve(p, c), resumed);
+  EXPECT_GT(std::filesystem::file_size(dir + "/run.journal"), committed);
+  ASSERT_TRUE(load_checkpoint(dir).state) << load_checkpoint(dir).error;
+  // A journal shorter than the checkpoint commits is an error, not a silent loss.
+  std::filesystem::resize_file(dir + "/run.journal", committed / 2);
+  const auto broken = load_checkpoint(dir);
+  EXPECT_FALSE(broken.state);
+  EXPECT_NE(broken.error.find("shorter"), std::string::npos) << broken.error;
   std::filesystem::remove_all(dir);
 }
 
