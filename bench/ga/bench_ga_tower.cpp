@@ -77,8 +77,13 @@ void print_curve(const char* title, const std::vector<Run>& runs, int generation
   }
 }
 
-double evaluations_per_second(const ga::Problem& problem, const bt::Tree& seed, const bt::Vocabulary& vocabulary,
-                              int threads, int genomes, std::uint64_t max_ticks) {
+struct Rate {
+  double per_wall_second = 0.0;
+  double cpu_per_wall = 0.0;  // cores the evaluator actually got (machine shared with builds)
+};
+
+Rate evaluations_per_second(const ga::Problem& problem, const bt::Tree& seed, const bt::Vocabulary& vocabulary,
+                            int threads, int genomes, std::uint64_t max_ticks) {
   // Mutants of the seed: trees of the size the seeded GA evaluates, most of them running long.
   ga::Rng rng(7);
   const ga::GeneSet genes = ga::GeneSet::from_vocabulary(vocabulary, {"s", "f"});
@@ -90,13 +95,16 @@ double evaluations_per_second(const ga::Problem& problem, const bt::Tree& seed, 
   }
   ga::LocalEvaluator evaluator(problem.make_world, {problem.weights, max_ticks}, threads);
   evaluator.evaluate(batch, {});  // warm-up: worlds built, pages touched
-  double best = 1e300;
-  for (int rep = 0; rep < 3; ++rep) {
+  Rate best;
+  for (int rep = 0; rep < 5; ++rep) {
     const auto t0 = std::chrono::steady_clock::now();
+    const double c0 = cpu_now();
     evaluator.evaluate(batch, {});
-    best = std::min(best, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    const double rate = static_cast<double>(genomes) / wall;
+    if (rate > best.per_wall_second) best = {rate, (cpu_now() - c0) / wall};
   }
-  return static_cast<double>(genomes) / best;
+  return best;
 }
 
 }  // namespace
@@ -251,10 +259,11 @@ int main(int argc, char** argv) {
     }
   }
 
-  std::printf("\n## Evaluation throughput (%d mutants of the seed tree, 1 episode each, best of 3)\n\n", rate_genomes);
-  std::printf("| threads | evaluations/s |\n|---:|---:|\n");
+  std::printf("\n## Evaluation throughput (%d mutants of the seed tree, 1 episode each, best of 5)\n\n", rate_genomes);
+  std::printf("| threads | evaluations/s | CPU s per wall s |\n|---:|---:|---:|\n");
   for (int t : {1, 2}) {
-    std::printf("| %d | %.0f |\n", t, evaluations_per_second(problem, seed, grounded.vocabulary, t, rate_genomes, config.max_ticks));
+    const Rate r = evaluations_per_second(problem, seed, grounded.vocabulary, t, rate_genomes, config.max_ticks);
+    std::printf("| %d | %.0f | %.2f |\n", t, r.per_wall_second, r.cpu_per_wall);
   }
 
   return 0;

@@ -1,6 +1,8 @@
 #include <gtest/gtest.h>
 
 #include <atomic>
+#include <chrono>
+#include <thread>
 
 #include "ga/evaluation.hpp"
 #include "ga/random_genome.hpp"
@@ -88,6 +90,37 @@ TEST(Evaluation, OneWorldPerThreadKeptAcrossBatches) {
   ev.evaluate(batch, {});
   EXPECT_GE(made.load(), 1);
   EXPECT_LE(made.load(), 2);
+}
+
+// Episodes that sleep overlap when two threads run them (sleeping needs no free core, so this
+// holds on a busy machine too).
+class SleepyWorld : public sim::SymbolicWorld {
+ public:
+  SleepyWorld(std::atomic<int>& in_flight, std::atomic<int>& most)
+      : SymbolicWorld(tower().grounded), in_flight_(in_flight), most_(most) {}
+  void reset(std::uint64_t seed) override {
+    const int now = ++in_flight_;
+    int seen = most_.load();
+    while (now > seen && !most_.compare_exchange_weak(seen, now)) {
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(3));
+    --in_flight_;
+    SymbolicWorld::reset(seed);
+  }
+
+ private:
+  std::atomic<int>& in_flight_;
+  std::atomic<int>& most_;
+};
+
+TEST(Evaluation, TwoThreadsRunEpisodesAtTheSameTime) {
+  for (int threads : {1, 2}) {
+    std::atomic<int> in_flight{0}, most{0};
+    LocalEvaluator ev([&]() -> std::unique_ptr<sim::EpisodeWorld> { return std::make_unique<SleepyWorld>(in_flight, most); },
+                      {tower().domain.cost, 50}, threads);
+    ASSERT_EQ(ev.evaluate(some_batch(20, 2), {}).size(), 20u);
+    EXPECT_EQ(most.load(), threads);
+  }
 }
 
 TEST(Evaluation, CancelReturnsNothing) {
