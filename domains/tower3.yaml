@@ -46,7 +46,8 @@ physics:
     blue:  {start: [0.05, 0.0866, 0]}
   places:
     table:  {kind: table}                  # place(x, table) puts x back at its start pose
-    target: {kind: spot, at: [0.0, 0.0, 0]}
+    # The tower's footprint: a tower knocked a little still stands on it (bricks on bricks: 1 mm).
+    target: {kind: spot, at: [0.0, 0.0, 0], tolerance: 0.005, yaw_tolerance_deg: 10}
   predicates: {on: on, clear: clear, holding: holding, hand_empty: hand_empty, pressed: pressed}
   actions:
     pick:  {skill: pick, brick: x}

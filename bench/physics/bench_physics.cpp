@@ -4,6 +4,7 @@
 // Reads domains/tower3.yaml and tests/data/tower3.solution.genome from the source tree (or
 // --domain / --genome).
 #include <chrono>
+#include <cmath>
 #include <ctime>
 #include <cstdio>
 #include <cstdlib>
@@ -43,10 +44,13 @@ struct Totals {
   std::uint64_t drops = 0, realizations = 0, steps = 0;
 };
 
+int only_episode = -1;  // --only E: run just episode E (for looking into one)
+
 Totals run(const bt::Tree& tree, sim::physics::PhysicsWorld& world, const model::Domain& domain, int episodes,
            std::uint64_t seed, bool verbose) {
   Totals t;
   for (int e = 0; e < episodes; ++e) {
+    if (only_episode >= 0 && e != only_episode) continue;
     sim::EpisodeOptions options;
     options.seed = sim::episode_seed(seed, static_cast<std::uint64_t>(e));
     options.max_ticks = 3000;
@@ -68,6 +72,16 @@ Totals run(const bt::Tree& tree, sim::physics::PhysicsWorld& world, const model:
                   sim::to_string(r.outcome), r.sim_seconds, static_cast<unsigned long long>(stats.drops),
                   static_cast<unsigned long long>(stats.steps), static_cast<unsigned long long>(stats.realizations),
                   r.reason.empty() ? "" : ": ", r.reason.c_str());
+    if (verbose && only_episode >= 0) {
+      for (const auto& a : r.executed_actions) std::printf("    executed %s\n", a.c_str());
+      for (const auto& p : r.final_poses)
+      {
+        const double* q = p.orientation;
+        const double yaw = std::atan2(2 * (q[0] * q[3] + q[1] * q[2]), 1 - 2 * (q[2] * q[2] + q[3] * q[3]));
+        std::printf("    %-6s at (%8.2f, %8.2f, %7.2f) mm, yaw %.1f deg\n", p.name.c_str(), 1000 * p.position[0],
+                    1000 * p.position[1], 1000 * p.position[2], yaw * 180 / 3.14159265358979);
+      }
+    }
   }
   return t;
 }
@@ -101,6 +115,7 @@ int main(int argc, char** argv) {
     else if (a == "--domain") domain_path = next();
     else if (a == "--genome") genome_path = next();
     else if (a == "--verbose") verbose = true;
+    else if (a == "--only") only_episode = std::atoi(next().c_str());
     else {
       std::fprintf(stderr, "unknown option %s\n", a.c_str());
       return 2;

@@ -28,6 +28,8 @@ constexpr double kWristTurnRate = 2.0;        // rad/s: average wrist turn rate 
 constexpr double kSleepSpin = 0.2;            // rad/s
 constexpr double kSleepDrift = 1e-4;          // m moved in a tick by a brick that goes to sleep
 constexpr int kSleepTicks = 1;                // still at this many tick ends in a row
+constexpr double kSettledSpeed = 0.01;        // m/s: a free brick slower than this has settled
+constexpr double kSettledSpin = 0.5;          // rad/s
 constexpr double kRestSpeed = 0.01;           // m/s: the gripper is at rest when slower
 constexpr double kWristTolerance = 0.01;      // rad
 
@@ -288,6 +290,17 @@ struct PhysicsWorld::Impl final : public SkillHost {
     restart(s);
   }
 
+  bool settling() const override {
+    const State& st = state();
+    for (std::size_t j = 0; j < scene.brick_count(); ++j) {
+      if (asleep(j) || static_cast<int>(j) == scene.control().grasped) continue;
+      if (scene.brick(j).getBodyOriginVelocity(st).norm() > kSettledSpeed ||
+          scene.brick(j).getBodyAngularVelocity(st).norm() > kSettledSpin)
+        return true;
+    }
+    return false;
+  }
+
   // ---- sleeping ----
   bool asleep(std::size_t i) const { return scene.brick(i).isLocked(state()); }
 
@@ -537,10 +550,7 @@ struct PhysicsWorld::Impl final : public SkillHost {
     if (!fault_.empty()) return Status::Failure;
     // One gripper: a new skill preempts the running one (the executor halts that one after
     // this tick; by then it is gone).
-    if (active) {
-      active->skill->halt(*this);
-      active.reset();
-    }
+    if (active) stop_active();
     const ActionBind& b = action_bindings[static_cast<std::size_t>(action)];
     std::unique_ptr<Skill> skill;
     switch (b.skill) {
@@ -570,11 +580,16 @@ struct PhysicsWorld::Impl final : public SkillHost {
   }
 
   void halt(bt::LeafId action) {
-    if (!active || active->action != action) return;
+    if (active && active->action == action) stop_active();
+  }
+
+  // Halts the running skill. A reactive tree moves on as soon as a skill's effects hold (pick is
+  // halted once the brick is held, during the lift): it counts as executed when all its add
+  // effects hold.
+  void stop_active() {
+    const bt::LeafId action = active->action;
     if (fault_.empty()) active->skill->halt(*this);
     active.reset();
-    // A reactive tree halts a skill as soon as its effects hold (pick is halted once the brick
-    // is held, during the lift): it counts as executed when all its add effects hold.
     bool achieved = fault_.empty();
     for (model::LiteralId l : grounded.actions[static_cast<std::size_t>(action)].add) achieved = achieved && evaluate(l);
     if (achieved) executed.push_back(action);

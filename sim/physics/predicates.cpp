@@ -43,8 +43,10 @@ bool Geometry::resting_on_table(const PoseSnapshot& s, int brick) const {
 bool Geometry::on_spot(const PoseSnapshot& s, int brick, const PlaceConfig& spot) const {
   if (!resting_on_table(s, brick)) return false;
   const auto& a = s.bricks[static_cast<std::size_t>(brick)];
-  if (std::hypot(a.p()[0] - spot.x, a.p()[1] - spot.y) > config_.tolerances.xy) return false;
-  return std::abs(yaw_difference_mod90(yaw_of(a.R()), spot.yaw)) <= config_.tolerances.yaw;
+  const double tolerance = spot.tolerance > 0.0 ? spot.tolerance : config_.tolerances.xy;
+  if (std::hypot(a.p()[0] - spot.x, a.p()[1] - spot.y) > tolerance) return false;
+  const double yaw_tolerance = spot.yaw_tolerance > 0.0 ? spot.yaw_tolerance : config_.tolerances.yaw;
+  return std::abs(yaw_difference_mod90(yaw_of(a.R()), spot.yaw)) <= yaw_tolerance;
 }
 
 bool Geometry::on_table(const PoseSnapshot& s, int brick) const {

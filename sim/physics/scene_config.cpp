@@ -339,8 +339,14 @@ SceneConfigResult parse_scene_config(const model::Domain& domain) {
       p.object = *id;
       p.name = name;
       bool has_kind = false, has_at = false;
-      r.for_each(v, "physics.places." + name, {"kind", "at"}, [&](const std::string& k, const YAML::Node&, const YAML::Node& f) {
-        if (k == "kind") {
+      r.for_each(v, "physics.places." + name, {"kind", "at", "tolerance", "yaw_tolerance_deg"},
+                 [&](const std::string& k, const YAML::Node&, const YAML::Node& f) {
+        if (k == "tolerance") {
+          r.number(f, "physics.places." + name + ".tolerance", p.tolerance, 1e-6, 0.1);
+        } else if (k == "yaw_tolerance_deg") {
+          if (r.number(f, "physics.places." + name + ".yaw_tolerance_deg", p.yaw_tolerance, 0.01, 45.0))
+            p.yaw_tolerance *= kDegree;
+        } else if (k == "kind") {
           std::string kind;
           if (!r.text(f, "physics.places." + name + ".kind", kind)) return;
           if (kind == "table") {

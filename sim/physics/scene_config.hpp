@@ -29,6 +29,10 @@ struct PlaceConfig {
   std::string name;
   PlaceKind kind = PlaceKind::Table;
   double x = 0.0, y = 0.0, yaw = 0.0;  // spots only
+  // Spots only: how far (m) a brick's centre may be from the spot's and still be on it; 0 means
+  // tolerances.xy. A spot marks where a tower stands, which needs less precision than stacking.
+  double tolerance = 0.0;
+  double yaw_tolerance = 0.0;  // rad; 0 means tolerances.yaw
 };
 
 // The geometric tests a predicate can be bound to (see sim/physics/predicates.hpp).

@@ -12,6 +12,12 @@ double nearest_equivalent_yaw(double yaw, double near) {
 }
 
 Status Skill::start(SkillHost& host) {
+  if (host.settling()) {
+    waiting_ = true;
+    host.stop();
+    phase_deadline_ = host.now() + host.config().gripper.timeout;
+    return Status::Running;
+  }
   const Status s = on_start(host);
   if (s == Status::Failure) host.stop();
   return s;
@@ -21,6 +27,16 @@ Status Skill::update(SkillHost& host) {
   if (fail_at_ && host.now() >= *fail_at_) {
     host.stop();
     return fail("random action failure (disturbance)");
+  }
+  if (waiting_) {
+    if (host.settling()) {
+      if (host.now() > phase_deadline_) return fail("timed out waiting for the bricks to come to rest");
+      return Status::Running;
+    }
+    waiting_ = false;
+    const Status s = on_start(host);
+    if (s == Status::Failure) host.stop();
+    return s;
   }
   if (host.now() > phase_deadline_) {
     host.stop();

@@ -46,12 +46,16 @@ class SkillHost {
   virtual void carry_started(double seconds) = 0;
   // A place just succeeded: the world may knock the brick back to its start.
   virtual void placed(int brick) = 0;
+  // Some free brick is still moving (falling, tumbling, sliding): geometric tests describe a
+  // passing moment, not where things will rest.
+  virtual bool settling() const = 0;
 };
 
 class Skill {
  public:
   virtual ~Skill() = default;
-  // First update, at start().
+  // First update, at start(). A skill started while bricks are still moving waits (Running) for
+  // them to come to rest before it checks its preconditions, up to the timeout.
   bt::Status start(SkillHost& host);
   bt::Status update(SkillHost& host);
   // Stops cleanly: the gripper holds where it is; a held brick stays held.
@@ -76,6 +80,7 @@ class Skill {
  private:
   std::string reason_;
   std::optional<double> fail_at_;
+  bool waiting_ = false;  // for the scene to settle before checking preconditions
 };
 
 std::unique_ptr<Skill> make_pick(int brick);

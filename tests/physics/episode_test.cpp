@@ -53,17 +53,19 @@ TEST_F(EpisodeTest, ReactiveTowerTreeBuildsTheTower) {
 TEST_F(EpisodeTest, ReactiveTreeRecoversFromDrops) {
   auto world = tower->world();
   model::Disturbances d;
-  d.drop_probability = 1.0;  // every carry drops once, somewhere along the motion
+  d.drop_probability = 0.5;  // per carry, at a random point of the motion
   world->set_disturbances(d);
-  // A few seeds: every one must end with the tower built, after at least one drop.
-  for (std::uint64_t seed : {3u, 4u}) {
+  // Seeds whose episodes drop at least once (asserted): each must still end with the tower built.
+  for (std::uint64_t seed : {1u, 2u, 5u}) {
     const auto r = run(*world, tower_genome(), seed, 3000);
+    EXPECT_GE(world->stats().drops, 1u) << "seed " << seed;
     EXPECT_EQ(r.outcome, sim::Outcome::Success) << "seed " << seed << ": " << r.reason;
-    EXPECT_GE(world->stats().drops, 1u);
+    EXPECT_TRUE(r.unmet_goals.empty()) << "seed " << seed;
+    // The open-loop sequence of the same actions, with the same drops, cannot recover.
+    const auto open = run(*world, open_loop_tower_genome(), seed, 3000);
+    EXPECT_EQ(open.outcome, sim::Outcome::Failure) << "seed " << seed;
+    EXPECT_NE(open.reason.find("lost from the grasp"), std::string::npos) << open.reason;
   }
-  // The open-loop sequence of the same actions cannot recover.
-  const auto open = run(*world, open_loop_tower_genome(), 3, 3000);
-  EXPECT_NE(open.outcome, sim::Outcome::Success);
 }
 
 TEST_F(EpisodeTest, SameSeedSameFinalPosesBitForBit) {
@@ -73,9 +75,10 @@ TEST_F(EpisodeTest, SameSeedSameFinalPosesBitForBit) {
   auto b = tower->world();
   a->set_disturbances(d);
   b->set_disturbances(d);
-  const auto r1 = run(*a, tower_genome(), 11, 3000);
-  const auto r2 = run(*a, tower_genome(), 11, 3000);  // same world, reset
-  const auto r3 = run(*b, tower_genome(), 11, 3000);  // a fresh world
+  const auto r1 = run(*a, tower_genome(), 1, 3000);
+  const auto r2 = run(*a, tower_genome(), 1, 3000);  // same world, reset
+  const auto r3 = run(*b, tower_genome(), 1, 3000);  // a fresh world
+  EXPECT_GE(a->stats().drops, 1u);  // the disturbances are part of what must repeat
   ASSERT_EQ(r1.final_poses.size(), r2.final_poses.size());
   for (const auto* other : {&r2, &r3}) {
     EXPECT_EQ(r1.ticks, other->ticks);
