@@ -136,9 +136,19 @@ void Expander::compute_context(const Tree& t, std::int32_t node) {
     path_pos_.push_back(pos);
     p = c;
   }
+  if (n[node].kind != NodeKind::Condition) return;
   const model::LiteralId self = n[node].leaf;
   negative_.push_back(self);
   neg_mark_[static_cast<std::size_t>(self)] = stamp_;
+}
+
+bool Expander::resolve_conflict(PlanTree& t, std::int32_t action_node, model::LiteralId undone) {
+  if (action_node < 0 || static_cast<std::size_t>(action_node) >= t.tree.size() ||
+      t.tree[static_cast<std::size_t>(action_node)].kind != NodeKind::Action)
+    return false;
+  compute_context(t.tree, action_node);
+  if (pos_mark_[static_cast<std::size_t>(undone)] != stamp_) return false;
+  return increase_priority(t, action_node, {undone});
 }
 
 bool Expander::blocked_by(model::LiteralId p, model::LiteralId* by) const {
@@ -432,10 +442,27 @@ bool Expander::increase_priority(PlanTree& t, std::int32_t node, const std::vect
         const model::LiteralId l = guarded_literal(t.tree, g_, x);
         if (l < 0) continue;
         if (std::find(guards.begin(), guards.end(), l) != guards.end()) continue;
-        bool ok = !guards.empty() && decided_.count({l, ql}) == 0;
+        // While the requirement is active (no guard holds) l holds, so whatever is achieved
+        // before the branch's goal -- the literals between q and the branch, and the branch's
+        // own literal -- needs an achiever whose preconditions are compatible with l, or are
+        // guards (holding(x) guards clear(x): holding x ends the requirement).
+        const auto compatible = [&](model::LiteralId h) {
+          if (h < 0) return true;
+          for (model::ActionId a : analysis_.candidate_achievers(h)) {
+            bool fine = true;
+            for (model::LiteralId p : g_.actions[static_cast<std::size_t>(a)].pre)
+              if (analysis_.mutexes().mutex(p, l) && std::find(guards.begin(), guards.end(), p) == guards.end()) {
+                fine = false;
+                break;
+              }
+            if (fine) return true;
+          }
+          return false;
+        };
+        bool ok = !guards.empty() && decided_.count({l, ql}) == 0 && compatible(bl);
         for (std::int32_t k = q.position; k < m && ok; ++k) {
           const model::LiteralId h = lits[static_cast<std::size_t>(k)];
-          ok = h < 0 || (!threats.blocked_while(h, l) && (pass == 1 || !threats.breaks(h, l, nullptr, true)) &&
+          ok = h < 0 || (compatible(h) && (pass == 1 || !threats.breaks(h, l, nullptr, true)) &&
                          decided_.count({h, l}) == 0);
         }
         if (ok) {

@@ -67,6 +67,11 @@ class Expander {
   ExpandOutcome expand(PlanTree& t, std::int32_t node, const std::function<bool(model::LiteralId)>& holds,
                        std::size_t max_nodes);
 
+  // A conflict seen while acting: the action at `action_node` deleted `undone`. When `undone` is
+  // protected there (a higher-priority part achieved it), increases the priority of the
+  // action's branch as expand() does; true when the tree changed.
+  bool resolve_conflict(PlanTree& t, std::int32_t action_node, model::LiteralId undone);
+
   // Why the condition could not be expanded the last time it was found dead (empty if never).
   std::string dead_reason(model::LiteralId l) const;
 

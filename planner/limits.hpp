@@ -15,6 +15,8 @@ struct Limits {
   // Planning acts in the symbolic world from init until the tree succeeds; the tree is solved
   // once a whole run from init succeeds without changing it. Each run is one round.
   std::uint32_t max_rounds = 64;
+  // Fresh attempts with another goal order after a dead end or a livelock (pabt.hpp).
+  std::uint32_t max_restarts = 16;
 };
 
 }  // namespace btforge::planner

@@ -1,7 +1,8 @@
 #include "planner/pabt.hpp"
 
 #include <chrono>
-#include <unordered_set>
+#include <random>
+#include <unordered_map>
 
 #include "bt/executor.hpp"
 #include "planner/expansion.hpp"
@@ -51,21 +52,15 @@ model::LiteralId first_unmet_goal(const Problem& p, const sim::State& s, const b
   return p.goal.empty() ? -1 : p.goal.front();
 }
 
-}  // namespace
-
-Result plan(const Problem& problem, const Limits& limits) {
-  const auto start = Clock::now();
-  Analysis analysis(problem);
-  Result r = plan(analysis, limits);
-  r.stats.planning_seconds = std::chrono::duration<double>(Clock::now() - start).count();
-  return r;
-}
-
-Result plan(const Analysis& analysis, const Limits& limits) {
-  const auto start = Clock::now();
+// One planning attempt from a given top-level goal order. `retryable` is set when it stopped on
+// a dead end or a livelock (not on a bound): another goal order may get through.
+Result attempt(const Analysis& analysis, const Limits& limits, const std::vector<model::LiteralId>& goal_order,
+               Clock::time_point start, const Statistics& carried, bool& retryable) {
   const Problem& problem = analysis.problem();
   const model::Grounded& g = analysis.grounded();
   Result result;
+  result.stats = carried;
+  retryable = false;
   PlanTree t;
   auto finish = [&](Status status, std::string reason, model::LiteralId literal) {
     result.status = status;
@@ -82,15 +77,9 @@ Result plan(const Analysis& analysis, const Limits& limits) {
   };
   const auto name = [&](model::LiteralId l) { return l < 0 ? std::string("the goal") : g.literal_names[static_cast<std::size_t>(l)]; };
 
-  if (problem.goal.empty()) return finish(Status::GaveUp, "the goal is empty: there is nothing to plan", -1);
-  model::LiteralId bad = -1;
-  if (std::string why = analysis.unreachable_goal(&bad); !why.empty()) return finish(Status::Unreachable, why, bad);
-
-  // The goals, ordered so that achieving one does not break an earlier one.
-  const GoalOrder order = order_literals(analysis.threats(), problem.goal, &problem.init);
   {
     std::vector<bt::Tree> goals;
-    for (model::LiteralId l : order.order) goals.push_back(bt::Tree::make_leaf(bt::Node::condition(l)));
+    for (model::LiteralId l : goal_order) goals.push_back(bt::Tree::make_leaf(bt::Node::condition(l)));
     t.tree = goals.size() == 1 ? goals.front() : bt::Tree::make_control(bt::NodeKind::Sequence, goals);
     t.expanded.assign(t.tree.size(), 0);
   }
@@ -98,7 +87,10 @@ Result plan(const Analysis& analysis, const Limits& limits) {
   Expander expander(analysis, result.stats);
   sim::SymbolicWorld world(g);
   Ticker executor(t.tree);
-  std::unordered_set<std::uint64_t> seen;
+  // Livelock detection: state hash -> index into `log` (the actions completed since the tree
+  // last changed, with the tree node that ran each).
+  std::unordered_map<std::uint64_t, std::size_t> seen;
+  std::vector<std::pair<std::int32_t, model::ActionId>> log;
   std::vector<std::uint64_t> buf;
   const auto holds = [&](model::LiteralId l) { return world.holds(l); };
 
@@ -108,6 +100,7 @@ Result plan(const Analysis& analysis, const Limits& limits) {
     world.set_state(problem.init);
     executor.reset();
     seen.clear();
+    log.clear();
     std::uint64_t changes = 0;
     std::size_t executed = 0;
     bool succeeded = false;
@@ -126,11 +119,38 @@ Result plan(const Analysis& analysis, const Limits& limits) {
       if (st == bt::Status::Running) {
         if (world.executed().size() != executed) {
           executed = world.executed().size();
-          if (!seen.insert(state_hash(world.state(), world.executed().back(), buf)).second) {
-            const model::LiteralId l = first_unmet_goal(problem, world.state(), t.tree, g);
-            return finish(Status::GaveUp, name(l) + ": the tree keeps undoing and redoing it (a state repeats after " +
-                          g.actions[static_cast<std::size_t>(world.executed().back())].name +
-                          "); the conflict could not be resolved by a priority increase", l);
+          const model::ActionId done = world.executed().back();
+          std::int32_t at = -1;
+          for (std::int32_t r : executor.running())
+            if (t.tree[static_cast<std::size_t>(r)].leaf == done) at = r;
+          log.emplace_back(at, done);
+          const auto [it, fresh] = seen.emplace(state_hash(world.state(), done, buf), log.size() - 1);
+          if (!fresh) {
+            // The same state after the same action with the same tree: it would repeat forever.
+            // The paper's run-time conflict: an action in the loop undid a literal that a
+            // higher-priority part of the tree had achieved; increase that action's priority.
+            bool resolved = false;
+            if (result.stats.expansions + result.stats.conflicts_resolved < limits.max_expansions) {
+              executor.reset();
+              for (std::size_t k = log.size(); k-- > it->second + 1 && !resolved;) {
+                if (log[k].first < 0) continue;
+                for (model::LiteralId d : g.actions[static_cast<std::size_t>(log[k].second)].del)
+                  if (expander.resolve_conflict(t, log[k].first, d)) { resolved = true; break; }
+              }
+            }
+              for (std::size_t k = it->second + 1; k < log.size(); ++k) std::fprintf(stderr, "cycle: %s at %d\n", g.actions[log[k].second].name.c_str(), log[k].first);
+            }
+            if (!resolved) {
+              retryable = true;
+              const model::LiteralId l = first_unmet_goal(problem, world.state(), t.tree, g);
+              return finish(Status::GaveUp, name(l) + ": the tree keeps undoing and redoing it (a state repeats after " +
+                            g.actions[static_cast<std::size_t>(done)].name +
+                            "); the conflict could not be resolved by a priority increase", l);
+            }
+            ++changes;
+            executor.reset();
+            seen.clear();
+            log.clear();
           }
         }
         continue;
@@ -145,6 +165,7 @@ Result plan(const Analysis& analysis, const Limits& limits) {
         }
       if (node < 0) {
         // Every failing condition was expanded: name the goal and the dead end below it.
+        retryable = true;
         const model::LiteralId l = first_unmet_goal(problem, world.state(), t.tree, g);
         std::string why = name(l) + ": no way found";
         for (std::int32_t i : executor.visited()) {
@@ -171,6 +192,7 @@ Result plan(const Analysis& analysis, const Limits& limits) {
       ++changes;
       executor.reset();
       seen.clear();
+      log.clear();
     }
     if (!succeeded) {
       const model::LiteralId l = first_unmet_goal(problem, world.state(), t.tree, g);
@@ -185,6 +207,101 @@ Result plan(const Analysis& analysis, const Limits& limits) {
   const model::LiteralId l = first_unmet_goal(problem, problem.init, t.tree, g);
   return finish(Status::GaveUp, "round limit " + std::to_string(limits.max_rounds) +
                 " reached: every run from init still changed the tree", l);
+}
+
+// The top-level goal order of a (partial) tree, goals it lacks appended in `fallback` order.
+std::vector<model::LiteralId> top_level_goals(const bt::Tree& tree, const model::Grounded& g, const Problem& p,
+                                              const std::vector<model::LiteralId>& fallback) {
+  std::vector<model::LiteralId> out;
+  const auto add = [&](model::LiteralId l) {
+    if (l >= 0 && std::find(p.goal.begin(), p.goal.end(), l) != p.goal.end() && std::find(out.begin(), out.end(), l) == out.end())
+      out.push_back(l);
+  };
+  if (!tree.empty() && tree[0].kind == bt::NodeKind::Sequence)
+    for (std::int32_t k : tree.children(0)) add(guarded_literal(tree, g, k));
+  for (model::LiteralId l : fallback) add(l);
+  return out;
+}
+
+}  // namespace
+
+Result plan(const Problem& problem, const Limits& limits) {
+  const auto start = Clock::now();
+  Analysis analysis(problem);
+  Result r = plan(analysis, limits);
+  r.stats.planning_seconds = std::chrono::duration<double>(Clock::now() - start).count();
+  return r;
+}
+
+Result plan(const Analysis& analysis, const Limits& limits) {
+  const auto start = Clock::now();
+  const Problem& problem = analysis.problem();
+  const model::Grounded& g = analysis.grounded();
+  Result result;
+  const auto stop = [&](Status status, std::string reason, model::LiteralId literal) {
+    result.status = status;
+    result.reason = std::move(reason);
+    result.literal = literal;
+    result.stats.planning_seconds = std::chrono::duration<double>(Clock::now() - start).count();
+    return result;
+  };
+  if (problem.goal.empty()) return stop(Status::GaveUp, "the goal is empty: there is nothing to plan", -1);
+  model::LiteralId bad = -1;
+  if (std::string why = analysis.unreachable_goal(&bad); !why.empty()) return stop(Status::Unreachable, why, bad);
+
+  // The goals, ordered so that achieving one does not break an earlier one.
+  const GoalOrder graph = order_literals(analysis.threats(), problem.goal, &problem.init);
+  const std::vector<model::LiteralId>& first = graph.order;
+  // Another topological order of the threat graph, ties broken by a generator seeded with the
+  // restart number (deterministic).
+  const auto shuffled = [&](std::uint32_t seed) {
+    std::mt19937_64 rng(0x5eedULL + seed);
+    std::vector<model::LiteralId> rest = first, out;
+    for (std::size_t guard = 0; !rest.empty() && guard < first.size(); ++guard) {
+      std::vector<std::size_t> ready;
+      for (std::size_t i = 0; i < rest.size(); ++i) {
+        bool free = true;
+        for (const auto& e : graph.edges)
+          if (e.second == rest[i] && std::find(rest.begin(), rest.end(), e.first) != rest.end() && e.first != rest[i]) free = false;
+        if (free) ready.push_back(i);
+      }
+      if (ready.empty()) ready.push_back(0);  // a cycle: take the earliest
+      const std::size_t pick = ready[static_cast<std::size_t>(rng() % ready.size())];
+      out.push_back(rest[pick]);
+      rest.erase(rest.begin() + static_cast<std::ptrdiff_t>(pick));
+    }
+    out.insert(out.end(), rest.begin(), rest.end());
+    return out;
+  };
+  // PA-BT's priority increases are local and the orders they decide may form a cycle (three
+  // goals each of which has to undo the next one in some state); then the attempt ends in a dead
+  // end or a livelock. A new attempt starts from the order the last one had reached, with the
+  // goal it was stuck on moved first (goal agenda learning, bounded by max_restarts).
+  std::vector<std::vector<model::LiteralId>> tried{first};
+  std::vector<model::LiteralId> order = first;
+  Statistics stats;
+  for (std::uint32_t restart = 0; restart <= limits.max_restarts; ++restart) {
+    bool retryable = false;
+    result = attempt(analysis, limits, order, start, stats, retryable);
+    result.stats.restarts = restart;
+    if (result.status == Status::Solved || !retryable) return result;
+    stats = result.stats;
+    std::vector<model::LiteralId> next = top_level_goals(result.partial_tree, g, problem, order);
+    const auto move_first = [&](std::vector<model::LiteralId> v) {
+      auto it = std::find(v.begin(), v.end(), result.literal);
+      if (it != v.end()) std::rotate(v.begin(), it, it + 1);
+      return v;
+    };
+    next = move_first(next);
+    if (std::find(tried.begin(), tried.end(), next) != tried.end()) next = move_first(order);
+    for (std::uint32_t k = 0; k < 8 && std::find(tried.begin(), tried.end(), next) != tried.end(); ++k)
+      next = shuffled(restart * 8 + k);
+    if (std::find(tried.begin(), tried.end(), next) != tried.end()) break;
+    tried.push_back(next);
+    order = std::move(next);
+  }
+  result.reason += " (after " + std::to_string(result.stats.restarts) + " restarts with other goal orders)";
+  return result;
 }
 
 }  // namespace btforge::planner

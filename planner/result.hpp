@@ -22,6 +22,7 @@ struct Statistics {
   std::uint64_t alternatives_pruned = 0; // achievers left out (unreachable, never applicable here, dominated)
   std::uint64_t ticks = 0;               // symbolic-world ticks spent planning, all rounds
   std::uint64_t rounds = 0;              // runs from init (the last one verifies the tree)
+  std::uint64_t restarts = 0;            // fresh attempts with another goal order
   std::uint64_t executed_actions = 0;    // actions the final tree executes from init
   double planning_seconds = 0.0;
   std::size_t nodes = 0;                 // tree size

@@ -40,6 +40,8 @@ class Ticker {
   // Nodes the last tick visited, in tick (pre-)order, and their statuses.
   const std::vector<std::int32_t>& visited() const { return visited_; }
   bt::Status status(std::int32_t i) const { return status_[static_cast<std::size_t>(i)]; }
+  // Action nodes that returned Running on the last tick.
+  const std::vector<std::int32_t>& running() const { return running_now_; }
 
   // The tree changed (only between ticks that ran no action): forget everything.
   void reset() {
