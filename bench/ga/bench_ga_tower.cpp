@@ -77,6 +77,20 @@ void print_curve(const char* title, const std::vector<Run>& runs, int generation
   }
 }
 
+// Mean cost and goal rate of a tree over `episodes` fresh episodes (seeds the GA never used): an
+// estimate free of the selection bias of the GA's own few-episode means.
+std::pair<double, double> validate(const ga::Problem& problem, const bt::Tree& tree, const bt::Vocabulary& vocabulary,
+                                   std::uint64_t seed, std::uint32_t episodes, std::uint64_t max_ticks) {
+  ga::EvaluationBatch batch;
+  batch.run_seed = 1'000'000 + seed;
+  batch.tasks.push_back({bt::to_genome(tree, vocabulary), tree, 0, episodes});
+  ga::LocalEvaluator evaluator(problem.make_world, {problem.weights, max_ticks}, 1);
+  ga::CostStats stats;
+  const auto samples = evaluator.evaluate(batch, {});
+  for (const auto& sample : samples.at(0)) stats.add(sample);
+  return {stats.mean(), stats.goal_rate()};
+}
+
 struct Rate {
   double per_wall_second = 0.0;
   double cpu_per_wall = 0.0;  // cores the evaluator actually got (machine shared with builds)
@@ -200,6 +214,20 @@ int main(int argc, char** argv) {
                   static_cast<unsigned long long>(x.counters.evaluations),
                   static_cast<unsigned long long>(x.counters.cache_hits), static_cast<unsigned long long>(x.counters.episodes));
     }
+    if (!problem.deterministic) {
+      std::printf("\nValidation over 500 fresh episodes (a disturbed world's GA means come from few episodes):\n\n"
+                  "| seed | planner cost | planner goal rate | best cost | best goal rate | beats planner |\n"
+                  "|---:|---:|---:|---:|---:|:---:|\n");
+      int validated_beat = 0;
+      for (const auto& r : seeded) {
+        const auto [pc, pg] = validate(problem, seed, grounded.vocabulary, r.seed, 500, config.max_ticks);
+        const auto [bc, bg] = validate(problem, r.result.best, grounded.vocabulary, r.seed, 500, config.max_ticks);
+        validated_beat += bc < pc;
+        std::printf("| %llu | %.2f | %.3f | %.2f | %.3f | %s |\n", static_cast<unsigned long long>(r.seed), pc, pg, bc, bg,
+                    bc < pc ? "yes" : "no");
+      }
+      std::printf("\nvalidated: beats the planner in %d of %d seeds\n", validated_beat, runs);
+    }
     std::printf("\nbeats the planner in %d of %d seeds; wall per run: mean %.3f s, slowest %.3f s; CPU per run: mean "
                 "%.3f s; %.0f evaluations per CPU second end to end\n",
                 beat, runs, total / runs, slowest, cpu_total / runs, static_cast<double>(evaluations) / cpu_total);
@@ -260,10 +288,10 @@ int main(int argc, char** argv) {
   }
 
   std::printf("\n## Evaluation throughput (%d mutants of the seed tree, 1 episode each, best of 5)\n\n", rate_genomes);
-  std::printf("| threads | evaluations/s | CPU s per wall s |\n|---:|---:|---:|\n");
+  std::printf("| threads | evaluations/s | CPU s per wall s | evaluations per CPU s |\n|---:|---:|---:|---:|\n");
   for (int t : {1, 2}) {
     const Rate r = evaluations_per_second(problem, seed, grounded.vocabulary, t, rate_genomes, config.max_ticks);
-    std::printf("| %d | %.0f | %.2f |\n", t, r.per_wall_second, r.cpu_per_wall);
+    std::printf("| %d | %.0f | %.2f | %.0f |\n", t, r.per_wall_second, r.cpu_per_wall, r.per_wall_second / r.cpu_per_wall);
   }
 
   return 0;
