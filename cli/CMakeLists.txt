@@ -8,8 +8,9 @@ add_executable(btforge
   planning.cpp
   external_tools.cpp
   worlds.cpp
+  evolve.cpp
 )
-target_link_libraries(btforge PRIVATE btforge_planner btforge_sim btforge_model btforge_bt CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_link_libraries(btforge PRIVATE btforge_ga btforge_planner btforge_sim btforge_model btforge_bt CLI11::CLI11 nlohmann_json::nlohmann_json)
 if(TARGET btforge_physics)
   target_link_libraries(btforge PRIVATE btforge_physics)
   target_compile_definitions(btforge PRIVATE BTFORGE_HAS_PHYSICS=1)

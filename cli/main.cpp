@@ -23,6 +23,7 @@ int main(int argc, char** argv) {
   add(add_plan_command);
   add(add_run_command);
   add(add_show_command);
+  add(add_evolve_command);
 
   try {
     app.parse(argc, argv);

@@ -311,3 +311,50 @@ TEST(CliRunPhysics, PlannedTowerStandsInThePhysicsWorld) {
 
 }  // namespace
 }  // namespace btforge
+
+namespace btforge {
+namespace {
+
+using testing::run_cli;
+
+TEST(CliEvolve, SeededRunBeatsOrMatchesThePlannerAndWritesItsFiles) {
+  const std::string dir = ::testing::TempDir() + "evolve_tower3_" + std::to_string(::getpid());
+  const auto r = run_cli("evolve domains/tower3.yaml --generations 30 --seed 4 --threads 2 --json --out " + dir);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  for (const char* key : {"best_cost", "planner_cost", "generations", "evaluations", "cache_hits", "episodes", "wall_seconds"})
+    EXPECT_TRUE(j.contains(key)) << key;
+  EXPECT_LE(j["best_cost"].get<double>(), j["planner_cost"].get<double>());
+  for (const char* file : {"generations.csv", "best.genome", "best.xml", "summary.json"})
+    EXPECT_FALSE(testing::read_all(dir + "/" + file).empty()) << file;
+  // The best genome is a tree the domain accepts and that still reaches the goal.
+  const auto ran = run_cli("run domains/tower3.yaml --tree " + dir + "/best.genome --json");
+  ASSERT_EQ(ran.exit_code, 0) << ran.err;
+  EXPECT_EQ(nlohmann::json::parse(ran.out)["successes"], 1);
+  // Same seed, other thread count: the same answer.
+  const auto one = nlohmann::json::parse(run_cli("evolve domains/tower3.yaml --generations 30 --seed 4 --threads 1 --json").out);
+  EXPECT_EQ(one["best_cost"], j["best_cost"]);
+  EXPECT_EQ(one["evaluations"], j["evaluations"]);
+}
+
+TEST(CliEvolve, ResumeContinuesToTheSameResult) {
+  const std::string dir = ::testing::TempDir() + "evolve_resume_" + std::to_string(::getpid());
+  ASSERT_EQ(run_cli("evolve domains/tower3.yaml --generations 10 --seed 9 --out " + dir).exit_code, 0);
+  const auto resumed = run_cli("evolve domains/tower3.yaml --resume " + dir + " --generations 25 --json");
+  ASSERT_EQ(resumed.exit_code, 0) << resumed.err;
+  const auto straight = run_cli("evolve domains/tower3.yaml --generations 25 --seed 9 --json");
+  ASSERT_EQ(straight.exit_code, 0) << straight.err;
+  const auto a = nlohmann::json::parse(resumed.out), b = nlohmann::json::parse(straight.out);
+  EXPECT_EQ(a["best_cost"], b["best_cost"]);
+  EXPECT_EQ(a["generations"], b["generations"]);
+}
+
+TEST(CliEvolve, BadOptionsAreUsageErrors) {
+  EXPECT_EQ(run_cli("evolve domains/tower3.yaml --from nowhere").exit_code, 2);
+  EXPECT_EQ(run_cli("evolve domains/tower3.yaml --selection lottery").exit_code, 2);
+  EXPECT_EQ(run_cli("evolve domains/tower3.yaml --population 1").exit_code, 2);
+  EXPECT_EQ(run_cli("evolve domains/tower3.yaml --resume /nonexistent/dir").exit_code == 0, false);
+}
+
+}  // namespace
+}  // namespace btforge

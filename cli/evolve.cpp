@@ -1,0 +1,168 @@
+// btforge evolve DOMAIN: the genetic algorithm, seeded from the planner's tree or from scratch.
+#include <iomanip>
+#include <iostream>
+#include <memory>
+
+#include <nlohmann/json.hpp>
+
+#include "cli/commands.hpp"
+#include "cli/common.hpp"
+#include "cli/exit_codes.hpp"
+#include "cli/planning.hpp"
+#include "cli/worlds.hpp"
+#include "ga/checkpoint.hpp"
+#include "ga/config.hpp"
+#include "ga/evolve.hpp"
+#include "ga/output.hpp"
+
+namespace btforge::cli {
+namespace {
+
+struct EvolveOptions {
+  std::string domain, from, selection, world = "symbolic", out, resume;
+  int population = 0, generations = 0, threads = 0, episodes = 0;
+  std::uint64_t seed = 0;
+  bool seed_given = false, keep_baseline = false, json = false;
+  double drop = -1.0, knock = -1.0, action_failure = -1.0;
+  std::size_t max_ground = 10'000'000;
+};
+
+int evolve(const EvolveOptions& opt) {
+  auto loaded = load_domain(opt.domain, opt.max_ground);
+  if (!loaded) return kExitInvalid;
+  ga::ConfigParse parsed = ga::read_ga_config(loaded->domain);
+  for (const auto& d : parsed.diagnostics) std::cerr << d.str() << '\n';
+  if (!parsed.ok()) return kExitInvalid;
+  ga::GaConfig config = parsed.config;
+  // Flags override the domain's ga: section.
+  if (opt.population > 0) config.set_population(opt.population);
+  if (opt.generations > 0) config.generations = opt.generations;
+  if (opt.threads > 0) config.threads = opt.threads;
+  if (opt.episodes > 0) config.episodes = opt.episodes;
+  if (opt.seed_given) config.seed = opt.seed;
+  if (opt.keep_baseline) config.keep_baseline = true;
+  if (!opt.from.empty() && !ga::parse_seeding(opt.from, config.from)) {
+    std::cerr << "btforge evolve: error: --from wants planner, random or mixed, not '" << opt.from << "'\n";
+    return kExitInvalid;
+  }
+  if (!opt.selection.empty() && !ga::parse_selection(opt.selection, config.selection)) {
+    std::cerr << "btforge evolve: error: --selection wants tournament or elitist, not '" << opt.selection << "'\n";
+    return kExitInvalid;
+  }
+  if (const auto problems = ga::validate(config); !problems.empty()) {
+    for (const auto& p : problems) std::cerr << "btforge evolve: error: " << p << '\n';
+    return kExitInvalid;
+  }
+
+  model::Disturbances disturbances = loaded->domain.disturbances;
+  if (opt.drop >= 0.0) disturbances.drop_probability = opt.drop;
+  if (opt.knock >= 0.0) disturbances.knock_probability = opt.knock;
+  if (opt.action_failure >= 0.0) disturbances.action_failure_probability = opt.action_failure;
+  if (opt.world == "symbolic" && opt.drop <= 0.0 && opt.knock <= 0.0) {
+    disturbances.drop_probability = 0.0;
+    disturbances.knock_probability = 0.0;
+  }
+  WorldFactory factory = world_factory(*loaded, opt.world, disturbances);
+  if (!factory) return kExitInvalid;
+
+  ga::Problem problem;
+  problem.vocabulary = &loaded->grounded.vocabulary;
+  problem.make_world = factory;
+  problem.weights = loaded->domain.cost;
+  problem.deterministic = opt.world == "symbolic" && ga::is_deterministic(disturbances);
+  const bool seeded = opt.resume.empty() ? config.from != ga::Seeding::Random || config.keep_baseline : true;
+  if (seeded) {
+    planner::Result planned = plan_domain(*loaded, {});
+    if (planned.status == planner::Status::Solved) {
+      problem.planner_tree = planned.tree;
+    } else if (opt.resume.empty() && config.from == ga::Seeding::Planner) {
+      return kExitNoPlan;  // plan_domain said why; --from random still works
+    }
+  }
+
+  ga::install_stop_signal_handlers();
+  ga::RunOptions run;
+  run.out_dir = opt.out;
+  run.stop = [] { return ga::stop_requested(); };
+  const bool progress = stderr_is_terminal() && !opt.json;
+  const int total = config.generations;
+  if (progress)
+    run.progress = [total](const ga::GenerationStats& g) {
+      std::cerr << "\rgeneration " << g.generation + 1 << '/' << total << "  best " << std::fixed
+                << std::setprecision(2) << g.best << "  median " << g.median << "  evaluations " << g.evaluations
+                << "  cache hits " << g.cache_hits << "  " << std::setprecision(1) << g.wall_seconds << " s   "
+                << std::flush;
+    };
+  ga::EvolveResult result;
+  if (opt.resume.empty()) {
+    result = ga::evolve(problem, config, run);
+  } else {
+    ga::ResumeOverrides overrides;
+    if (opt.threads > 0) overrides.threads = opt.threads;
+    if (opt.generations > 0) overrides.generations = opt.generations;
+    result = ga::resume(problem, opt.resume, run, overrides);
+  }
+  if (progress) std::cerr << '\n';
+
+  switch (result.status) {
+    case ga::EvolveStatus::InvalidInput:
+      std::cerr << "btforge evolve: error: " << result.message << '\n';
+      return kExitInvalid;
+    case ga::EvolveStatus::IoError:
+      std::cerr << "btforge evolve: error: " << result.message << '\n';
+      return kExitRuntime;
+    case ga::EvolveStatus::Interrupted:
+      std::cerr << "btforge evolve: interrupted after generation " << result.generations
+                << (opt.out.empty() ? "" : "; resume with --resume " + opt.out) << '\n';
+      break;
+    case ga::EvolveStatus::Finished:
+      break;
+  }
+  if (opt.json) {
+    std::cout << ga::summary_json(result).dump(2) << '\n';
+  } else {
+    std::cout << loaded->domain.name << ": " << result.generations << " generation(s) of " << result.config.population()
+              << " in the " << opt.world << " world, seed " << result.config.seed << ", from "
+              << ga::to_string(result.config.from) << '\n'
+              << std::fixed << std::setprecision(2) << "  best cost " << result.best_cost;
+    if (result.planner_cost) std::cout << " (planner's tree: " << *result.planner_cost << ")";
+    std::cout << ", " << result.best.size() << " nodes\n"
+              << "  " << result.counters.evaluations << " evaluations, " << result.counters.cache_hits
+              << " cache hits, " << result.counters.episodes << " episodes, " << std::setprecision(2)
+              << result.counters.wall_seconds << " s wall\n"
+              << "  best: " << result.best_genome << '\n';
+    if (!opt.out.empty()) std::cout << "  written to " << opt.out << "/ (generations.csv, best.genome, best.xml, summary.json)\n";
+  }
+  return result.status == ga::EvolveStatus::Interrupted ? kExitRuntime : kExitOk;
+}
+
+}  // namespace
+
+CommandRun add_evolve_command(CLI::App& app) {
+  auto opt = std::make_shared<EvolveOptions>();
+  CLI::App* sub = app.add_subcommand("evolve", "Evolve trees with the genetic algorithm");
+  sub->add_option("domain", opt->domain, "Domain YAML file")->required();
+  sub->add_option("--from", opt->from, "Initial population: planner, random or mixed (default: the ga: section, else planner)");
+  sub->add_option("--population", opt->population, "Population size P (elites + crossovers + mutations)")
+      ->check(CLI::Range(2, 100000));
+  sub->add_option("--generations", opt->generations, "Generations, the initial one included")->check(CLI::PositiveNumber);
+  sub->add_option("--threads", opt->threads, "Evaluation threads (never changes the result)")->check(CLI::PositiveNumber);
+  sub->add_option("--episodes", opt->episodes, "Episodes per evaluation (disturbed worlds)")->check(CLI::PositiveNumber);
+  auto* seed = sub->add_option("--seed", opt->seed, "Run seed");
+  sub->add_option("--selection", opt->selection, "tournament or elitist");
+  sub->add_flag("--keep-baseline", opt->keep_baseline, "Keep the planner's tree in every generation");
+  sub->add_option("--world", opt->world, "symbolic or physics")->capture_default_str();
+  sub->add_option("--drop", opt->drop, "Drop probability per carry (physics)")->check(CLI::Range(0.0, 1.0));
+  sub->add_option("--knock", opt->knock, "Knock-back probability per placed brick (physics)")->check(CLI::Range(0.0, 1.0));
+  sub->add_option("--action-failure", opt->action_failure, "Random action failure probability")->check(CLI::Range(0.0, 1.0));
+  sub->add_option("--out", opt->out, "Directory for checkpoints, generations.csv, best.genome, best.xml, summary.json");
+  sub->add_option("--resume", opt->resume, "Continue the run checkpointed in DIR");
+  sub->add_option("--max-ground", opt->max_ground, "Largest number of ground actions to allow")->capture_default_str();
+  sub->add_flag("--json", opt->json, "Print the summary as JSON on stdout");
+  return [opt, seed]() {
+    opt->seed_given = seed->count() > 0;
+    return evolve(*opt);
+  };
+}
+
+}  // namespace btforge::cli
