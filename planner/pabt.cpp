@@ -138,8 +138,6 @@ Result attempt(const Analysis& analysis, const Limits& limits, const std::vector
                   if (expander.resolve_conflict(t, log[k].first, d)) { resolved = true; break; }
               }
             }
-              for (std::size_t k = it->second + 1; k < log.size(); ++k) std::fprintf(stderr, "cycle: %s at %d\n", g.actions[log[k].second].name.c_str(), log[k].first);
-            }
             if (!resolved) {
               retryable = true;
               const model::LiteralId l = first_unmet_goal(problem, world.state(), t.tree, g);
