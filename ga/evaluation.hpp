@@ -59,7 +59,8 @@ class Evaluator {
  public:
   virtual ~Evaluator() = default;
   // One vector of samples per task, in task order, each in episode order. May return early with
-  // fewer results (an empty outer vector) when `cancel` says so; the GA then stops.
+  // fewer results (an empty outer vector) when `cancel` says so; the GA then stops. `cancel` may
+  // be empty, and may be called from several threads at once.
   virtual std::vector<std::vector<EpisodeSample>> evaluate(const EvaluationBatch& batch,
                                                            const std::function<bool()>& cancel) = 0;
 };

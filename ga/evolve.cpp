@@ -214,8 +214,9 @@ class Engine {
     const auto chosen = select_parents(c.selection, costs, static_cast<std::size_t>(c.mutations), s_.rng);
     for (std::size_t i : chosen) push_mutant(parents[i]);
 
-    if (c.keep_baseline && s_.baseline && std::find(next.begin(), next.end(), *s_.baseline) == next.end()) {
-      // The last mutant gives its place to the baseline, so P stays P.
+    if (c.keep_baseline && s_.baseline && std::find(next.begin(), next.end(), *s_.baseline) == next.end() &&
+        next.size() > static_cast<std::size_t>(c.elites)) {
+      // The last offspring gives its place to the baseline, so P stays P (elites are kept).
       next.back() = *s_.baseline;
     }
     return next;

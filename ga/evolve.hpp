@@ -39,7 +39,9 @@ struct RunOptions {
   // When set: DIR/checkpoint.json after every generation, and at the end (also when interrupted)
   // generations.csv, best.genome, best.xml and summary.json (ga/output.hpp).
   std::string out_dir;
-  // Polled between generations and between episodes (e.g. ga::stop_requested).
+  // Polled between generations and before every episode, from the evaluation threads too, so
+  // it must be thread-safe (ga::stop_requested is). true: the run ends Interrupted at the last
+  // complete generation.
   std::function<bool()> stop;
   // Called after every completed generation, generation 0 included.
   std::function<void(const GenerationStats&)> progress;
