@@ -134,6 +134,14 @@ class Engine {
     auto fresh = [&](const bt::Tree& t) {
       return static_cast<int>(t.size()) >= c.min_length && (c.allow_identical || !taken.count(genome_of(t)));
     };
+    if (c.from == Seeding::Random && c.keep_baseline) {
+      // --from random --keep-baseline: a random population that always holds the planner's tree.
+      if (!problem_.planner_tree) return "--keep-baseline needs the planner's tree";
+      if (const std::string e = problem_.planner_tree->structure_error(); !e.empty())
+        return "the planner's tree is invalid: " + e;
+      add(*problem_.planner_tree);
+      s_.baseline = s_.population.front();
+    }
     if (c.from != Seeding::Random) {
       if (!problem_.planner_tree) return std::string("--from ") + to_string(c.from) + " needs the planner's tree";
       const bt::Tree& seed = *problem_.planner_tree;

@@ -209,6 +209,19 @@ TEST(Evolve, KeepBaselineKeepsThePlannersTreeInEveryGeneration) {
   std::filesystem::remove_all(dir);
 }
 
+TEST(Evolve, RandomStartWithKeepBaselineHoldsThePlannersTree) {
+  GaConfig c = small(12, 15);
+  c.from = Seeding::Random;
+  c.keep_baseline = true;
+  const EvolveResult r = evolve(tower().problem(), c);
+  ASSERT_EQ(r.status, EvolveStatus::Finished) << r.message;
+  ASSERT_TRUE(r.planner_cost.has_value());
+  EXPECT_LE(r.best_cost, *r.planner_cost);
+  Problem no_tree = tower().problem();
+  no_tree.planner_tree.reset();
+  EXPECT_EQ(evolve(no_tree, c).status, EvolveStatus::InvalidInput);
+}
+
 TEST(Evolve, ProgressAndOutputFiles) {
   const std::string dir = temp_dir("outputs");
   std::vector<int> seen;
