@@ -11,4 +11,4 @@ add_executable(test_ga
 )
 target_link_libraries(test_ga PRIVATE btforge_ga btforge_planner GTest::gtest_main)
 target_compile_definitions(test_ga PRIVATE BTFORGE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-gtest_discover_tests(test_ga)
+gtest_discover_tests(test_ga TEST_PREFIX "ga." DISCOVERY_TIMEOUT 60)
