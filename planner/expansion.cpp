@@ -43,8 +43,14 @@ PlanTree PlanTree::adopt(Tree tree) {
   PlanTree t;
   t.expanded.assign(tree.size(), 0);
   const auto& n = tree.nodes();
-  for (std::size_t i = 0; i < n.size(); ++i)
-    if (is_fallback(n[i].kind) && n[i].size >= 3 && n[i + 1].kind == NodeKind::Condition) t.expanded[i + 1] = 1;
+  // In a Fallback every condition but the last child is a check that a later child stands in
+  // for: the PPA's own condition, a guarded requirement's guards.
+  for (std::size_t i = 0; i < n.size(); ++i) {
+    if (!is_fallback(n[i].kind) || n[i].size < 3) continue;
+    const auto end = static_cast<std::int32_t>(i) + n[i].size;
+    for (std::int32_t c = static_cast<std::int32_t>(i) + 1; c + n[static_cast<std::size_t>(c)].size < end; c += n[static_cast<std::size_t>(c)].size)
+      if (n[static_cast<std::size_t>(c)].kind == NodeKind::Condition) t.expanded[static_cast<std::size_t>(c)] = 1;
+  }
   t.tree = std::move(tree);
   return t;
 }
@@ -195,6 +201,22 @@ void Expander::collapse(PlanTree& t, std::int32_t i) {
 
 ExpandOutcome Expander::expand(PlanTree& t, std::int32_t node, const std::function<bool(model::LiteralId)>& holds,
                                std::size_t max_nodes) {
+  return expand_impl(t, node, holds, max_nodes, -1);
+}
+
+ExpandOutcome Expander::extend(PlanTree& t, std::int32_t fallback, const std::function<bool(model::LiteralId)>& holds,
+                               std::size_t max_nodes) {
+  const auto& n = t.tree.nodes();
+  if (fallback < 0 || static_cast<std::size_t>(fallback) + 1 >= n.size() || !is_fallback(n[static_cast<std::size_t>(fallback)].kind) ||
+      n[static_cast<std::size_t>(fallback) + 1].kind != NodeKind::Condition || t.expanded[static_cast<std::size_t>(fallback) + 1] > 1)
+    return ExpandOutcome::Dead;
+  const ExpandOutcome out = expand_impl(t, fallback + 1, holds, max_nodes, fallback);
+  if (out == ExpandOutcome::Dead) t.expanded[static_cast<std::size_t>(fallback) + 1] = 2;  // do not try again
+  return out;
+}
+
+ExpandOutcome Expander::expand_impl(PlanTree& t, std::int32_t node, const std::function<bool(model::LiteralId)>& holds,
+                                    std::size_t max_nodes, std::int32_t extend) {
   const model::LiteralId c = t.tree[static_cast<std::size_t>(node)].leaf;
   compute_context(t.tree, node);
   alts_.clear();
@@ -312,6 +334,19 @@ ExpandOutcome Expander::expand(PlanTree& t, std::int32_t node, const std::functi
   bool any_clean = false;
   for (const Alternative& x : kept)
     if (x.conflict < 0 && viable_now(g_.actions[static_cast<std::size_t>(x.action)], -1)) { any_clean = true; break; }
+  if (extend >= 0) {
+    // Keep only achievers the fallback does not have yet.
+    std::vector<bt::LeafId> present;
+    for (std::int32_t k : t.tree.children(extend)) {
+      const std::int32_t act = t.tree[static_cast<std::size_t>(k)].kind == NodeKind::Action ? k
+                               : bt::is_control(t.tree[static_cast<std::size_t>(k)].kind) ? t.tree.children(k).back() : -1;
+      if (act >= 0 && t.tree[static_cast<std::size_t>(act)].kind == NodeKind::Action) present.push_back(t.tree[static_cast<std::size_t>(act)].leaf);
+    }
+    kept.erase(std::remove_if(kept.begin(), kept.end(), [&](const Alternative& x) {
+                 return std::find(present.begin(), present.end(), x.action) != present.end();
+               }), kept.end());
+    any_clean = true;  // no priority increase on a tree built elsewhere
+  }
   if (!any_clean) {
     for (const BlockedBy& b : blocked_candidates)
       if (viable_now(g_.actions[static_cast<std::size_t>(b.action)], b.pre)) triggers.push_back(b.by);
@@ -327,7 +362,9 @@ ExpandOutcome Expander::expand(PlanTree& t, std::int32_t node, const std::functi
     if (g_.achievers[static_cast<std::size_t>(c)].empty()) why = "no action adds it";
     else if (unusable == g_.achievers[static_cast<std::size_t>(c)].size()) why = "no action that adds it can ever apply";
     else if (blocked > 0) why = "every achiever that could apply there needs " + name(block_pre) + ", which cannot hold while " + name(blocker) + " does (" + analysis_.mutexes().explain(block_pre, blocker, g_) + ")";
-    else why = "every achiever needs " + name(cycle_pre) + ", which is itself being achieved above it (an expansion cycle)";
+    else if (cycle_pre >= 0) why = "every achiever needs " + name(cycle_pre) + ", which is itself being achieved above it (an expansion cycle)";
+    else if (extend >= 0) why = "every achiever that can apply there is already an alternative";
+    else why = "no achiever can apply there";
     dead_[c] = std::move(why);
     t.expanded[static_cast<std::size_t>(node)] = 1;
     return ExpandOutcome::Dead;
@@ -354,6 +391,14 @@ ExpandOutcome Expander::expand(PlanTree& t, std::int32_t node, const std::functi
     for (model::LiteralId p : rest) seq.push_back(Tree::make_leaf(Node::condition(p)));
     seq.push_back(Tree::make_leaf(Node::action(alt.action)));
     children.push_back(Tree::make_control(NodeKind::Sequence, seq));
+  }
+  if (extend >= 0) {
+    std::size_t added = 0;
+    for (std::size_t k = 1; k < children.size(); ++k) added += children[k].size();
+    if (t.tree.size() + added > max_nodes) return ExpandOutcome::TooBig;
+    for (std::size_t k = 1; k < children.size(); ++k)
+      t.insert_child(extend, t.tree.child_count(extend), children[k], std::vector<std::uint8_t>(children[k].size(), 0));
+    return ExpandOutcome::Expanded;
   }
   Tree sub = Tree::make_control(NodeKind::Fallback, children);
   if (t.tree.size() + sub.size() - 1 > max_nodes) return ExpandOutcome::TooBig;

@@ -38,8 +38,8 @@ struct PlanTree {
   bt::Tree tree;
   std::vector<std::uint8_t> expanded;
 
-  // Flags for a tree built elsewhere: a condition that is the first child of a Fallback with
-  // alternatives counts as expanded.
+  // Flags for a tree built elsewhere: a condition followed by further children of a Fallback
+  // counts as expanded (the PPA's condition, a guarded requirement's guards).
   static PlanTree adopt(bt::Tree tree);
   void replace(std::int32_t i, const bt::Tree& sub, const std::vector<std::uint8_t>& flags);
   void insert_child(std::int32_t parent, std::int32_t position, const bt::Tree& sub, const std::vector<std::uint8_t>& flags);
@@ -67,6 +67,12 @@ class Expander {
   ExpandOutcome expand(PlanTree& t, std::int32_t node, const std::function<bool(model::LiteralId)>& holds,
                        std::size_t max_nodes);
 
+  // For trees built elsewhere (run-time replanning of a hand-written or evolved tree): the
+  // fallback at `fallback` guards a condition but lacks achievers that apply where it sits;
+  // appends them as further alternatives. Dead when there is nothing to add (then not again).
+  ExpandOutcome extend(PlanTree& t, std::int32_t fallback, const std::function<bool(model::LiteralId)>& holds,
+                       std::size_t max_nodes);
+
   // A conflict seen while acting: the action at `action_node` deleted `undone`. When `undone` is
   // protected there (a higher-priority part achieved it), increases the priority of the
   // action's branch as expand() does; true when the tree changed.
@@ -90,6 +96,8 @@ class Expander {
     std::int32_t harm;  // goal-relevant literals it deletes
     std::int32_t pre;
   };
+  ExpandOutcome expand_impl(PlanTree& t, std::int32_t node, const std::function<bool(model::LiteralId)>& holds,
+                            std::size_t max_nodes, std::int32_t extend);
   void compute_context(const bt::Tree& tree, std::int32_t node);
   bool blocked_by(model::LiteralId p, model::LiteralId* by) const;
   bool is_guard(model::LiteralId p) const;  // memoised per expansion

@@ -1,6 +1,9 @@
 #include "planner/replan.hpp"
 
 #include <chrono>
+#include <unordered_map>
+
+#include "sim/symbolic_world.hpp"
 
 #include "bt/executor.hpp"
 #include "planner/expansion.hpp"
@@ -29,11 +32,25 @@ sim::EpisodeResult run_episode_with_replanning(const Analysis& analysis, bt::Tre
 
   world.reset(options.episode.seed);
   bt::Executor executor(t.tree);
+  auto* symbolic = dynamic_cast<sim::SymbolicWorld*>(&world);
+  std::size_t executed = 0;
+  std::unordered_map<std::uint64_t, std::size_t> seen;
+  std::vector<std::pair<std::int32_t, model::ActionId>> log;
+  std::vector<std::uint64_t> buf;
+  sim::State before;
   sim::EpisodeResult result;
   std::uint64_t visits = 0;
   bt::Status status = bt::Status::Running;
   while (result.ticks < options.episode.max_ticks) {
-    if (options.before_tick) options.before_tick(result.ticks, world);
+    if (options.before_tick) {
+      if (symbolic != nullptr) before = symbolic->state();
+      options.before_tick(result.ticks, world);
+      // A disturbance is not the tree looping: forget the states seen so far.
+      if (symbolic != nullptr && symbolic->state() != before) {
+        seen.clear();
+        log.clear();
+      }
+    }
     status = executor.tick(world);
     ++result.ticks;
     if (std::string fault = world.fault(); !fault.empty()) {
@@ -43,6 +60,42 @@ sim::EpisodeResult run_episode_with_replanning(const Analysis& analysis, bt::Tre
     }
     if (status != bt::Status::Failure) {
       if (status == bt::Status::Success) break;
+      // In the symbolic world a state that repeats after the same action with the same tree
+      // repeats forever: resolve the conflict as the planner does (pabt.cpp), or stop.
+      if (symbolic != nullptr && symbolic->executed().size() != executed) {
+        executed = symbolic->executed().size();
+        const model::ActionId done = symbolic->executed().back();
+        std::int32_t at = -1;
+        const auto& now = executor.last_status();
+        for (std::size_t i = 0; i < now.size(); ++i)
+          if (now[i] == bt::Status::Running && t.tree[i].kind == bt::NodeKind::Action && t.tree[i].leaf == done)
+            at = static_cast<std::int32_t>(i);
+        log.emplace_back(at, done);
+        buf.clear();
+        boost::to_block_range(symbolic->state(), std::back_inserter(buf));
+        std::uint64_t h = 0x9e3779b97f4a7c15ULL ^ static_cast<std::uint64_t>(done);
+        for (std::uint64_t b : buf) h = (h ^ (b + 0x9e3779b97f4a7c15ULL + (h << 6) + (h >> 2))) * 0xff51afd7ed558ccdULL;
+        const auto [it, fresh] = seen.emplace(h, log.size() - 1);
+        if (!fresh) {
+          bool resolved = false;
+          for (std::size_t k = log.size(); k-- > it->second + 1 && !resolved;) {
+            if (log[k].first < 0) continue;
+            for (model::LiteralId d : g.actions[static_cast<std::size_t>(log[k].second)].del)
+              if (expander.resolve_conflict(t, log[k].first, d)) { resolved = true; break; }
+          }
+          if (!resolved) {
+            result.outcome = sim::Outcome::Failure;
+            result.reason = "livelock: the world state repeats after " + g.actions[static_cast<std::size_t>(done)].name +
+                            " and no priority increase resolves it";
+            break;
+          }
+          executor.halt_all(world);
+          visits += executor.visits();
+          executor.reset();
+          seen.clear();
+          log.clear();
+        }
+      }
       continue;
     }
     // The tree failed: expand the first failing condition it does not cover, then go on.
@@ -53,8 +106,31 @@ sim::EpisodeResult run_episode_with_replanning(const Analysis& analysis, bt::Tre
         node = static_cast<std::int32_t>(i);
         break;
       }
+    // A condition the tree did expand, but not with every achiever that applies there (a tree
+    // built elsewhere): extend that fallback instead.
+    std::int32_t extend = -1;
+    if (node < 0)
+      for (std::size_t i = 0; i + 1 < last.size() && extend < 0; ++i)
+        if (last[i] == bt::Status::Failure && (t.tree[i].kind == bt::NodeKind::Fallback) &&
+            t.tree[i + 1].kind == bt::NodeKind::Condition && t.expanded[i + 1] == 1)
+          extend = static_cast<std::int32_t>(i);
     std::string stop;
-    if (node < 0) {
+    if (extend >= 0) {
+      const ExpandOutcome out = expander.extend(t, extend, holds, options.limits.max_nodes);
+      if (out == ExpandOutcome::TooBig) {
+        stop = "replanning node limit " + std::to_string(options.limits.max_nodes) + " reached";
+      } else {
+        if (out == ExpandOutcome::Expanded) {
+          ++st.failures_recovered;
+          visits += executor.visits();
+          executor.reset();
+          seen.clear();
+          log.clear();
+        }
+        status = bt::Status::Running;
+        continue;
+      }
+    } else if (node < 0) {
       stop = "the tree returned failure and every failing condition is already expanded";
       for (std::size_t i = 0; i < last.size(); ++i)
         if (last[i] == bt::Status::Failure && t.tree[i].kind == bt::NodeKind::Condition) {
@@ -79,6 +155,8 @@ sim::EpisodeResult run_episode_with_replanning(const Analysis& analysis, bt::Tre
           ++st.failures_recovered;
           visits += executor.visits();
           executor.reset();
+          seen.clear();
+          log.clear();
         }
         status = bt::Status::Running;
         continue;
@@ -101,7 +179,7 @@ sim::EpisodeResult run_episode_with_replanning(const Analysis& analysis, bt::Tre
   }
   if (result.outcome != sim::Outcome::Error) executor.halt_all(world);
   st.expansions = planning.expansions;
-  st.conflicts_resolved = planning.conflicts_resolved;
+  st.conflicts_resolved = planning.conflicts_resolved;  // (run-time ones are counted there too)
   result.node_visits = visits + executor.visits();
   result.sim_seconds = static_cast<double>(result.ticks) * bt::kTickSeconds;
   world.report(result);

@@ -1,0 +1,160 @@
+// No tree: an unreachable goal is proved before searching, and every bound ends planning with
+// Status::GaveUp and a reason naming the goal literal and the bound.
+#include <gtest/gtest.h>
+
+#include "planner/pabt.hpp"
+#include "planner_fixture.hpp"
+
+namespace btforge::planner {
+namespace {
+
+using testing::load_file;
+using testing::load_text;
+
+const char* kTowerUnreachable = R"(domain: glue
+types:
+  brick: [red, green]
+  place: [table]
+  support: [brick, place]
+predicates:
+  on: [brick, support]
+  clear: [support]
+  holding: [brick]
+  hand_empty: []
+  glued: [brick]
+  ready: []
+actions:
+  pick:
+    params: {x: brick, s: support}
+    pre: [hand_empty, clear(x), on(x, s)]
+    add: [holding(x), clear(s)]
+    del: [hand_empty, on(x, s)]
+  place:
+    params: {x: brick, s: support}
+    pre: [holding(x), clear(s)]
+    add: [on(x, s), hand_empty]
+    del: [holding(x), clear(s)]
+  glue:
+    params: {x: brick}
+    pre: [ready, on(x, table)]
+    add: [glued(x)]
+    del: []
+init: [hand_empty, on(red, table), on(green, table), clear(red), clear(green), clear(table)]
+goal: [on(green, red), GOAL]
+)";
+
+std::string with_goal(const std::string& goal) {
+  std::string s = kTowerUnreachable;
+  s.replace(s.find("GOAL"), 4, goal);
+  return s;
+}
+
+TEST(Unreachable, NoActionAddsIt) {
+  const auto l = load_text(with_goal("ready"));
+  ASSERT_TRUE(l.ok()) << l.errors;
+  const Result r = plan(l.problem());
+  EXPECT_EQ(r.status, Status::Unreachable);
+  EXPECT_EQ(r.reason, "ready: no action adds it");
+  EXPECT_EQ(l.grounded->literal_names[static_cast<std::size_t>(r.literal)], "ready");
+  EXPECT_TRUE(r.tree.empty());
+  EXPECT_EQ(r.stats.expansions, 0u);
+}
+
+TEST(Unreachable, EveryAchieverNeedsSomethingUnreachable) {
+  const auto l = load_text(with_goal("glued(red)"));
+  ASSERT_TRUE(l.ok()) << l.errors;
+  const Result r = plan(l.problem());
+  EXPECT_EQ(r.status, Status::Unreachable);
+  EXPECT_EQ(r.reason, "glued(red): glue(red) needs ready, which no action adds");
+}
+
+TEST(Unreachable, GoalsThatCannotHoldTogether) {
+  const auto l = load_text(with_goal("on(green, table)"));
+  ASSERT_TRUE(l.ok()) << l.errors;
+  const Result r = plan(l.problem());
+  EXPECT_EQ(r.status, Status::Unreachable);
+  EXPECT_EQ(r.reason.rfind("on(green,table): cannot hold together with on(green,red) (at most one of", 0), 0u) << r.reason;
+}
+
+TEST(GaveUp, ExpansionLimit) {
+  const auto l = load_file("domains/tower3.yaml");
+  ASSERT_TRUE(l.ok()) << l.errors;
+  Limits lim;
+  lim.max_expansions = 2;
+  const Result r = plan(l.problem(), lim);
+  EXPECT_EQ(r.status, Status::GaveUp);
+  EXPECT_EQ(r.reason, "expansion limit 2 reached while achieving on(green,red)");
+  EXPECT_TRUE(r.tree.empty());
+  EXPECT_FALSE(r.partial_tree.empty());
+  EXPECT_EQ(r.stats.expansions, 2u);
+}
+
+TEST(GaveUp, TickLimit) {
+  const auto l = load_file("domains/tower3.yaml");
+  ASSERT_TRUE(l.ok()) << l.errors;
+  Limits lim;
+  lim.max_ticks = 5;
+  const Result r = plan(l.problem(), lim);
+  EXPECT_EQ(r.status, Status::GaveUp);
+  EXPECT_EQ(r.reason.rfind("tick limit 5 reached while achieving ", 0), 0u) << r.reason;
+  EXPECT_EQ(r.stats.ticks, 5u);
+}
+
+TEST(GaveUp, TimeLimit) {
+  const auto l = load_file("domains/tower3.yaml");
+  ASSERT_TRUE(l.ok()) << l.errors;
+  Limits lim;
+  lim.max_seconds = 0.0;
+  const Result r = plan(l.problem(), lim);
+  EXPECT_EQ(r.status, Status::GaveUp);
+  EXPECT_EQ(r.reason.rfind("time limit", 0), 0u) << r.reason;
+}
+
+TEST(GaveUp, NodeLimit) {
+  const auto l = load_file("domains/tower3.yaml");
+  ASSERT_TRUE(l.ok()) << l.errors;
+  Limits lim;
+  lim.max_nodes = 10;
+  const Result r = plan(l.problem(), lim);
+  EXPECT_EQ(r.status, Status::GaveUp);
+  EXPECT_EQ(r.reason, "node limit 10 reached while achieving on(red,target)");
+}
+
+TEST(GaveUp, RoundLimit) {
+  const auto l = load_file("domains/tower3.yaml");
+  ASSERT_TRUE(l.ok()) << l.errors;
+  Limits lim;
+  lim.max_rounds = 1;  // the first run always changes the tree; the second verifies it
+  const Result r = plan(l.problem(), lim);
+  EXPECT_EQ(r.status, Status::GaveUp);
+  EXPECT_EQ(r.reason.rfind("round limit 1 reached", 0), 0u) << r.reason;
+}
+
+TEST(GaveUp, DeadEndNamesTheGoalAndWhy) {
+  // Two single-use tokens, three jobs: reachable when deletes are ignored and no invariant rules
+  // it out, so only the search finds that the third job has no token left.
+  const auto l = load_text(R"(domain: tokens
+types:
+  job: [a, b, c]
+  token: [t1, t2]
+predicates:
+  done: [job]
+  have: [token]
+actions:
+  use:
+    params: {x: job, t: token}
+    pre: [have(t)]
+    add: [done(x)]
+    del: [have(t)]
+init: [have(t1), have(t2)]
+goal: [done(a), done(b), done(c)]
+)");
+  ASSERT_TRUE(l.ok()) << l.errors;
+  const Result r = plan(l.problem());
+  EXPECT_EQ(r.status, Status::GaveUp);
+  EXPECT_EQ(r.reason.rfind("done(c): no way found (have(t1): no action adds it)", 0), 0u) << r.reason;
+  EXPECT_EQ(l.grounded->literal_names[static_cast<std::size_t>(r.literal)], "done(c)");
+}
+
+}  // namespace
+}  // namespace btforge::planner

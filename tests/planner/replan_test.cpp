@@ -1,0 +1,127 @@
+// Run-time re-expansion: a disturbance puts the world in a state the tree never saw; the
+// episode recovers by expanding the failing condition in place.
+#include <gtest/gtest.h>
+
+#include "bt/genome.hpp"
+#include "planner/pabt.hpp"
+#include "planner/replan.hpp"
+#include "planner_fixture.hpp"
+
+#include <fstream>
+#include <sstream>
+
+namespace btforge::planner {
+namespace {
+
+std::string read(const std::string& relative) {
+  std::ifstream in(std::string(BTFORGE_SOURCE_DIR) + "/" + relative);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+model::LiteralId lit(const model::Grounded& g, const std::string& name) {
+  const auto it = std::find(g.literal_names.begin(), g.literal_names.end(), name);
+  return it == g.literal_names.end() ? -1 : static_cast<model::LiteralId>(it - g.literal_names.begin());
+}
+
+// tower3 after red is on the target: green is put on blue, blue on the table, hand empty. The
+// hand-written solution only knows pick(green,table).
+sim::State disturbed(const model::Grounded& g) {
+  sim::State s(g.literal_count());
+  for (const char* l : {"hand_empty", "on(red,target)", "on(blue,table)", "on(green,blue)", "clear(red)",
+                        "clear(green)", "clear(table)"})
+    s.set(static_cast<std::size_t>(lit(g, l)));
+  return s;
+}
+
+TEST(Replan, RecoversFromAStateTheTreeNeverSaw) {
+  const auto l = testing::load_file("domains/tower3.yaml");
+  ASSERT_TRUE(l.ok()) << l.errors;
+  const auto parse = bt::parse_genome(read("tests/data/tower3.solution.genome"), l.grounded->vocabulary);
+  ASSERT_TRUE(parse.ok());
+  const auto disturb = [&](std::uint64_t tick, sim::EpisodeWorld& w) {
+    if (tick == 4) static_cast<sim::SymbolicWorld&>(w).set_state(disturbed(*l.grounded));
+  };
+  // Without replanning the fixed tree fails: pick(green,table) does not apply.
+  {
+    sim::SymbolicWorld world(*l.grounded);
+    world.reset(0);
+    bt::Executor ex(parse.tree);
+    bt::Status st = bt::Status::Running;
+    for (std::uint64_t t = 0; t < 200 && st == bt::Status::Running; ++t) {
+      disturb(t, world);
+      st = ex.tick(world);
+    }
+    EXPECT_EQ(st, bt::Status::Failure);
+  }
+  // With replanning it expands holding(green) in place and finishes.
+  bt::Tree tree = parse.tree;
+  sim::SymbolicWorld world(*l.grounded);
+  ReplanOptions opt;
+  opt.episode.max_ticks = 500;
+  opt.before_tick = disturb;
+  ReplanStats stats;
+  const sim::EpisodeResult r = run_episode_with_replanning(l.problem(), tree, world, opt, l.domain->cost, &stats);
+  EXPECT_EQ(r.outcome, sim::Outcome::Success) << r.reason;
+  EXPECT_TRUE(r.unmet_goals.empty());
+  EXPECT_GE(stats.expansions, 1u);
+  EXPECT_GE(stats.failures_recovered, 1u);
+  EXPECT_GT(tree.size(), parse.tree.size());
+  EXPECT_EQ(tree.structure_error(), "");
+  // The grown tree now covers that state by itself.
+  sim::SymbolicWorld again(*l.grounded);
+  again.reset(0);
+  again.set_state(disturbed(*l.grounded));
+  bt::Executor ex(tree);
+  bt::Status st = bt::Status::Running;
+  for (int t = 0; t < 200 && st == bt::Status::Running; ++t) st = ex.tick(again);
+  EXPECT_EQ(st, bt::Status::Success);
+}
+
+TEST(Replan, PlannedTreeUnderRepeatedDisturbances) {
+  const auto l = testing::load_file("domains/sussman.yaml");
+  ASSERT_TRUE(l.ok()) << l.errors;
+  const Result planned = plan(l.problem());
+  ASSERT_EQ(planned.status, Status::Solved) << planned.reason;
+  bt::Tree tree = planned.tree;
+  const auto& g = *l.grounded;
+  // Every 7 ticks the world jumps back to a scrambled tower: a on c on b.
+  sim::State scrambled(g.literal_count());
+  for (const char* x : {"hand_empty", "on(b,table1)", "on(c,b)", "on(a,c)", "clear(a)", "clear(table2)", "clear(table3)"})
+    scrambled.set(static_cast<std::size_t>(lit(g, x)));
+  ReplanOptions opt;
+  opt.episode.max_ticks = 400;
+  opt.before_tick = [&](std::uint64_t tick, sim::EpisodeWorld& w) {
+    if (tick == 3 || tick == 10) static_cast<sim::SymbolicWorld&>(w).set_state(scrambled);
+  };
+  sim::SymbolicWorld world(g);
+  const sim::EpisodeResult r = run_episode_with_replanning(l.problem(), tree, world, opt, l.domain->cost);
+  EXPECT_EQ(r.outcome, sim::Outcome::Success) << r.reason;
+  EXPECT_GT(r.executed_actions.size(), 6u);  // it did more than the undisturbed plan
+}
+
+TEST(Replan, ReportsWhenNothingIsLeftToExpand) {
+  // The goal's only achiever needs a literal no action adds: the episode fails with the reason.
+  const auto l = testing::load_file("domains/tower3.yaml");
+  ASSERT_TRUE(l.ok()) << l.errors;
+  const auto& g = *l.grounded;
+  bt::Tree tree = bt::Tree::make_leaf(bt::Node::condition(lit(g, "on(red,target)")));
+  sim::SymbolicWorld world(g);
+  ReplanOptions opt;
+  opt.episode.max_ticks = 100;
+  opt.before_tick = [&](std::uint64_t tick, sim::EpisodeWorld& w) {
+    if (tick == 0) {  // nothing is clear and the hand is full: stuck for good
+      sim::State s(g.literal_count());
+      for (const char* x : {"holding(red)", "on(green,target)", "on(blue,green)", "on(blue,table)"})
+        s.set(static_cast<std::size_t>(lit(g, x)));
+      static_cast<sim::SymbolicWorld&>(w).set_state(s);
+    }
+  };
+  const sim::EpisodeResult r = run_episode_with_replanning(l.problem(), tree, world, opt, l.domain->cost);
+  EXPECT_NE(r.outcome, sim::Outcome::Success);
+  EXPECT_FALSE(r.reason.empty());
+}
+
+}  // namespace
+}  // namespace btforge::planner
