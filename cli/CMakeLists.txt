@@ -8,7 +8,10 @@ add_executable(btforge
   planning.cpp
   external_tools.cpp
   worlds.cpp
+  tree_output.cpp
   evolve.cpp
+  compare.cpp
+  compare_report.cpp
 )
 target_link_libraries(btforge PRIVATE btforge_ga btforge_planner btforge_sim btforge_model btforge_bt CLI11::CLI11 nlohmann_json::nlohmann_json)
 if(TARGET btforge_physics)

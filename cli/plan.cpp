@@ -7,11 +7,11 @@
 
 #include "bt/json.hpp"
 #include "bt/genome.hpp"
-#include "bt/tree_file.hpp"
 #include "cli/commands.hpp"
 #include "cli/common.hpp"
 #include "cli/exit_codes.hpp"
 #include "cli/planning.hpp"
+#include "cli/tree_output.hpp"
 
 namespace btforge::cli {
 
@@ -25,9 +25,9 @@ CommandRun add_plan_command(CLI::App& app) {
   auto opt = std::make_shared<Options>();
   CLI::App* sub = app.add_subcommand("plan", "Plan a reactive tree for the domain's goal (PA-BT)");
   sub->add_option("domain", opt->domain, "Domain YAML file")->required();
-  sub->add_option("--format", opt->format, "Tree format: text, genome, json, dot or xml")
+  sub->add_option("--format", opt->format, "Tree format: text, genome, json, dot, xml, png or svg")
       ->capture_default_str()
-      ->check(CLI::IsMember({"text", "genome", "json", "dot", "xml"}));
+      ->check(CLI::IsMember(tree_output_formats()));
   sub->add_option("-o,--output", opt->output, "Write the tree to FILE instead of stdout");
   sub->add_flag("--json", opt->json, "Print statistics and the tree as JSON on stdout");
   sub->add_option("--max-expansions", opt->limits.max_expansions, "Planner bound: condition expansions")
@@ -63,13 +63,8 @@ CommandRun add_plan_command(CLI::App& app) {
     }
     if (!solved) return kExitNoPlan;
     if (!opt->output.empty() || !opt->json) {
-      std::string text = *bt::format_tree(result.tree, vocabulary, opt->format);
-      if (text.empty() || text.back() != '\n') text += '\n';
-      if (!opt->output.empty()) {
-        if (!write_file_atomically(opt->output, text)) return kExitRuntime;
-      } else {
-        std::cout << text;
-      }
+      if (const int code = write_tree_output(result.tree, vocabulary, opt->format, opt->output); code != kExitOk)
+        return code;
       std::cerr << loaded->domain.name << ": planned " << s.nodes << " nodes, depth " << s.depth << ", "
                 << s.expansions << " expansions, " << s.conflicts_resolved << " conflicts resolved in "
                 << std::fixed << std::setprecision(3) << s.planning_seconds * 1000.0 << " ms; executes "

@@ -1,0 +1,21 @@
+#pragma once
+// Writes a tree in a named format to a file or stdout: the text formats of bt/tree_file.hpp, and
+// png/svg pictures through Graphviz. Shared by `plan` and `show`.
+#include <string>
+#include <vector>
+
+#include "bt/status.hpp"
+#include "bt/tree.hpp"
+#include "bt/vocabulary.hpp"
+
+namespace btforge::cli {
+
+// Every format name `--format` accepts.
+const std::vector<std::string>& tree_output_formats();
+
+// Writes `tree` as `format` to `output` (stdout when empty; png needs a file). Returns an exit
+// code and prints what went wrong.
+int write_tree_output(const bt::Tree& tree, const bt::Vocabulary& vocabulary, const std::string& format,
+                      const std::string& output);
+
+}  // namespace btforge::cli
