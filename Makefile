@@ -22,19 +22,39 @@ build: deps
 	cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=Release $(if $(CI),-DBTFORGE_WERROR=ON) $(CMAKE_FLAGS)
 	cmake --build $(BUILD) -j$(JOBS)
 
+# Plans the tower, runs it in the symbolic world with random action failures and in the physics
+# world with drops, and evolves a cheaper tree from the planner's.
 demo: build
 	$(BTFORGE) check domains/tower3.yaml
-	$(BTFORGE) show domains/tower3.yaml --tree tests/data/tower3.solution.genome --format text
-	$(BTFORGE) run domains/tower3.yaml --tree tests/data/tower3.solution.genome --episodes 10 --seed 1
+	$(BTFORGE) plan domains/tower3.yaml --format text
+	$(BTFORGE) run domains/tower3.yaml --episodes 100 --action-failure 0.1 --seed 1
+	$(BTFORGE) run domains/tower3.yaml --episodes 100 --action-failure 0.1 --seed 1 --replan
+	$(BTFORGE) run domains/tower3.yaml --world physics --drop 0.2 --episodes 10 --seed 1
+	$(BTFORGE) evolve domains/tower3.yaml --generations 200 --seed 1
 
+# The whole suite (slow-labelled scenarios included), then the unit tests again under
+# AddressSanitizer + UndefinedBehaviorSanitizer.
 test: build
 	cd $(BUILD) && ctest --output-on-failure -j$(JOBS)
+	$(MAKE) test-sanitize
 
 bench: build
 	$(BUILD)/bench/bench_bt
 
+# The unit tests under AddressSanitizer + UndefinedBehaviorSanitizer (issue 7), without the
+# physics world and the slow-labelled scenarios, at -O1 for speed. Any report fails its test:
+# UBSan does not recover (-fno-sanitize-recover, see CMakeLists.txt) and LeakSanitizer is on.
+SANITIZE_BUILD ?= build-asan
+test-sanitize: deps
+	cmake -S . -B $(SANITIZE_BUILD) -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS_DEBUG="-O1 -g" \
+	  -DBTFORGE_SANITIZE=ON -DBTFORGE_PHYSICS=OFF -DBTFORGE_BENCH=OFF $(if $(CI),-DBTFORGE_WERROR=ON)
+	cmake --build $(SANITIZE_BUILD) -j$(JOBS)
+	cd $(SANITIZE_BUILD) && ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:strict_string_checks=1 \
+	  UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 ctest --output-on-failure -j$(JOBS) -LE slow
+
 # libFuzzer (issue 7): clang++-14, every library instrumented for coverage and sanitized, each
-# target run for FUZZ_SECONDS from its seed corpus in tests/fuzz_corpus/<target>/ (new inputs go
+# target run for FUZZ_SECONDS (one process, one job) from its seed corpus in
+# tests/fuzz_corpus/<target>/ with the dictionary fuzz/<target>.dict (new inputs go
 # to build-fuzz/corpus/, crash/leak/timeout inputs to build-fuzz/artifacts/). Exits non-zero when
 # any target found something; the artifact names the input to reproduce with.
 FUZZ_BUILD ?= build-fuzz
@@ -50,7 +70,7 @@ fuzz:
 	  mkdir -p $(FUZZ_BUILD)/corpus/$$t $(FUZZ_BUILD)/artifacts/$$t; \
 	  echo "== $$t: $(FUZZ_SECONDS) s"; \
 	  $(FUZZ_BUILD)/fuzz/$$t -max_total_time=$(FUZZ_SECONDS) -timeout=$(FUZZ_TIMEOUT) -rss_limit_mb=2048 \
-	    -max_len=4096 -print_final_stats=1 -artifact_prefix=$(FUZZ_BUILD)/artifacts/$$t/ \
+	    -max_len=4096 -print_final_stats=1 -dict=fuzz/$$t.dict -artifact_prefix=$(FUZZ_BUILD)/artifacts/$$t/ \
 	    $(FUZZ_BUILD)/corpus/$$t tests/fuzz_corpus/$$t 2>$(FUZZ_BUILD)/$$t.log; \
 	  rc=$$?; grep -E '^(stat::number_of_executed_units|==[0-9]+==ERROR|SUMMARY|artifact_prefix|Test unit written)' $(FUZZ_BUILD)/$$t.log; \
 	  if [ $$rc -ne 0 ]; then echo "$$t: FAILED (exit $$rc), log: $(FUZZ_BUILD)/$$t.log"; failed="$$failed $$t"; fi; \
