@@ -1,7 +1,6 @@
 #include "planner/analysis.hpp"
 
 #include <algorithm>
-#include <map>
 
 namespace btforge::planner {
 namespace {
@@ -48,7 +47,33 @@ const std::vector<model::LiteralId>& Analysis::precondition_order(model::ActionI
   const auto i = static_cast<std::size_t>(a);
   if (!pre_order_done_[i]) {
     const auto& pre = grounded().actions[i].pre;
-    pre_order_[i] = pre.size() <= 1 ? pre : order_literals(threats_, pre, nullptr).order;
+    // A handful of literals: Kahn's algorithm on the pairwise threats, the given order breaking
+    // ties and cycles (order_literals does the same with Boost.Graph, for the goals).
+    const std::size_t n = pre.size();
+    if (n <= 1 || n > 16) {
+      pre_order_[i] = n <= 1 ? pre : order_literals(threats_, pre, nullptr).order;
+    } else {
+      std::uint32_t before[16] = {};  // bit j of before[k]: pre[j] must come before pre[k]
+      for (std::size_t j = 0; j < n; ++j)
+        for (std::size_t k = 0; k < n; ++k)
+          if (j != k && threats_.breaks(pre[j], pre[k])) before[k] |= 1u << j;
+      // Cycles: keep only the constraints that agree with the given order.
+      for (std::size_t j = 0; j < n; ++j)
+        for (std::size_t k = j + 1; k < n; ++k)
+          if ((before[k] >> j & 1u) && (before[j] >> k & 1u)) before[j] &= ~(1u << k);
+      std::uint32_t placed = 0;
+      auto& out = pre_order_[i];
+      for (std::size_t step = 0; step < n; ++step) {
+        std::size_t pick = n;
+        for (std::size_t k = 0; k < n && pick == n; ++k)
+          if (!(placed >> k & 1u) && (before[k] & ~placed) == 0) pick = k;
+        if (pick == n)  // a longer cycle: the earliest unplaced
+          for (std::size_t k = 0; k < n && pick == n; ++k)
+            if (!(placed >> k & 1u)) pick = k;
+        placed |= 1u << pick;
+        out.push_back(pre[pick]);
+      }
+    }
     pre_order_done_[i] = 1;
   }
   return pre_order_[i];
@@ -63,9 +88,11 @@ const std::vector<model::ActionId>& Analysis::candidate_achievers(model::Literal
     std::sort(v.begin(), v.end());
     return v;
   };
-  std::map<std::vector<model::LiteralId>, std::vector<model::ActionId>> by_pre;
+  // Achievers by their (sorted) precondition set, for subset lookups.
+  std::vector<std::pair<std::vector<model::LiteralId>, model::ActionId>> by_pre;
   for (model::ActionId a : g.achievers[ci])
-    if (usable(a)) by_pre[sorted(g.actions[static_cast<std::size_t>(a)].pre)].push_back(a);
+    if (usable(a)) by_pre.emplace_back(sorted(g.actions[static_cast<std::size_t>(a)].pre), a);
+  std::sort(by_pre.begin(), by_pre.end());
   const auto del_subset = [&](model::ActionId a, model::ActionId b) {
     auto da = sorted(g.actions[static_cast<std::size_t>(a)].del), db = sorted(g.actions[static_cast<std::size_t>(b)].del);
     return std::includes(db.begin(), db.end(), da.begin(), da.end());
@@ -82,9 +109,10 @@ const std::vector<model::ActionId>& Analysis::candidate_achievers(model::Literal
         sub.clear();
         for (std::size_t i = 0; i < pb.size(); ++i)
           if (mask & (1u << i)) sub.push_back(pb[i]);
-        auto it = by_pre.find(sub);
-        if (it == by_pre.end()) continue;
-        for (model::ActionId a : it->second) {
+        auto it = std::lower_bound(by_pre.begin(), by_pre.end(), sub,
+                                   [](const auto& e, const std::vector<model::LiteralId>& k) { return e.first < k; });
+        for (; it != by_pre.end() && it->first == sub; ++it) {
+          const model::ActionId a = it->second;
           if (a == b || (mask == full && a > b)) continue;
           if (del_subset(a, b)) { dominated = true; break; }
         }

@@ -44,13 +44,6 @@ bool surely_distinct(const LiteralTemplate& a, const LiteralTemplate& b, const A
   return false;
 }
 
-std::vector<const InvariantPart*> parts_of(const Invariant& inv, model::PredicateId p) {
-  std::vector<const InvariantPart*> out;
-  for (const auto& part : inv.parts)
-    if (part.predicate == p) out.push_back(&part);
-  return out;
-}
-
 std::vector<Term> instance_terms(const LiteralTemplate& l, const InvariantPart& part) {
   std::vector<Term> out;
   out.reserve(part.param_positions.size());
@@ -102,12 +95,6 @@ void refinements(const Invariant& inv, const LiteralTemplate& d, const std::vect
 
 enum class Check { Invariant, Heavy, Unbalanced };
 
-bool same_terms(const std::vector<Term>& a, const std::vector<Term>& b) {
-  for (std::size_t j = 0; j < a.size(); ++j)
-    if (!same_term(a[j], b[j])) return false;
-  return true;
-}
-
 // Checks one candidate against every action; on Unbalanced fills the refinements to try.
 Check check(const Invariant& inv, const Domain& d, std::vector<Invariant>& refine) {
   for (const ActionTemplate& act : d.actions) {
@@ -116,7 +103,8 @@ Check check(const Invariant& inv, const Domain& d, std::vector<Invariant>& refin
     std::vector<Added> added;
     for (const LiteralTemplate& e : act.add) {
       if (contains(act.pre, e)) continue;  // already true before: the count does not change
-      for (const InvariantPart* pe : parts_of(inv, e.predicate)) added.push_back(Added{&e, instance_terms(e, *pe)});
+      for (const InvariantPart& pe : inv.parts)
+        if (pe.predicate == e.predicate) added.push_back(Added{&e, instance_terms(e, pe)});
     }
     // Too heavy: two distinct new atoms that may land in one instance.
     for (std::size_t i = 0; i < added.size(); ++i)
@@ -132,8 +120,13 @@ Check check(const Invariant& inv, const Domain& d, std::vector<Invariant>& refin
       bool balanced = false;
       for (const LiteralTemplate& del : act.del) {
         if (!contains(act.pre, del) || contains(act.add, del) || !surely_distinct(del, *e.atom, act, d)) continue;
-        for (const InvariantPart* pd : parts_of(inv, del.predicate))
-          if (same_terms(instance_terms(del, *pd), e.inst)) { balanced = true; break; }
+        for (const InvariantPart& pd : inv.parts) {
+          if (pd.predicate != del.predicate) continue;
+          bool same = true;
+          for (std::size_t j = 0; j < pd.param_positions.size() && same; ++j)
+            same = same_term(del.args[static_cast<std::size_t>(pd.param_positions[j])], e.inst[j]);
+          if (same) { balanced = true; break; }
+        }
         if (balanced) break;
       }
       if (balanced) continue;
@@ -240,7 +233,9 @@ Mutexes::Mutexes(const model::Grounded& g, const sim::State& init) {
     index.clear();
     for (std::size_t l = 0; l < n; ++l) {
       const model::Atom& atom = g.literals[l];
-      for (const InvariantPart* part : parts_of(inv, atom.predicate)) {
+      for (const InvariantPart& part_ref : inv.parts) {
+        if (part_ref.predicate != atom.predicate) continue;
+        const InvariantPart* part = &part_ref;
         std::uint64_t key = 0;
         bool ok = true;
         for (int pos : part->param_positions) {

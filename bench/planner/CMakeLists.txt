@@ -1,0 +1,8 @@
+# Planner benchmarks (issue 3): Google Benchmark hot paths and the Blocksworld scenario table.
+add_executable(bench_planner bench_planner.cpp)
+target_link_libraries(bench_planner PRIVATE btforge_planner benchmark::benchmark)
+target_compile_definitions(bench_planner PRIVATE BTFORGE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+add_executable(bench_planner_blocksworld bench_planner_blocksworld.cpp)
+target_link_libraries(bench_planner_blocksworld PRIVATE btforge_planner)
+target_compile_definitions(bench_planner_blocksworld PRIVATE BTFORGE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -1,0 +1,93 @@
+// Scenario benchmark: planning time and executed actions for random Blocksworld (issue 3).
+// For each size, 20 instances (seeds 0..19, tests/planner/blocksworld_gen.hpp); each instance is
+// planned `--repeat` times and its fastest CPU time kept (other processes share the machine);
+// the table gives the median over instances, and the executed actions of the planned tree run
+// from init against 4N ("everything to the table, then build").
+//
+//   bench_planner_blocksworld [--repeat R] [--sizes 10,20,50] [--instances K]
+#include <time.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "model/domain.hpp"
+#include "model/grounding.hpp"
+#include "planner/pabt.hpp"
+#include "tests/planner/blocksworld_gen.hpp"
+
+using namespace btforge;
+
+namespace {
+
+double cpu_seconds() {
+  timespec ts{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
+
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  const std::size_t n = v.size();
+  return n == 0 ? 0.0 : (n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]));
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  int repeat = 3, instances = 20;
+  std::vector<int> sizes{10, 20, 50};
+  for (int i = 1; i < argc; ++i) {
+    if (!std::strcmp(argv[i], "--repeat") && i + 1 < argc) repeat = std::atoi(argv[++i]);
+    else if (!std::strcmp(argv[i], "--instances") && i + 1 < argc) instances = std::atoi(argv[++i]);
+    else if (!std::strcmp(argv[i], "--sizes") && i + 1 < argc) {
+      sizes.clear();
+      for (char* t = std::strtok(argv[++i], ","); t; t = std::strtok(nullptr, ",")) sizes.push_back(std::atoi(t));
+    }
+  }
+  std::printf("| blocks | instances solved | median plan CPU ms | max plan CPU ms | median wall ms | median nodes | median expansions | executed / 4N median | mean | max |\n");
+  std::printf("|---|---|---|---|---|---|---|---|---|---|\n");
+  for (int blocks : sizes) {
+    std::vector<double> cpu, wall, nodes, exps, ratio;
+    int solved = 0;
+    for (int seed = 0; seed < instances; ++seed) {
+      auto lr = model::load_domain_text(planner::testing::blocksworld_yaml(blocks, static_cast<std::uint64_t>(seed)), "bw");
+      if (!lr.domain) return 1;
+      auto domain = std::make_unique<model::Domain>(std::move(*lr.domain));
+      auto gr = model::ground(*domain);
+      if (!gr.grounded) return 1;
+      const planner::Problem p = planner::Problem::from_grounded(*gr.grounded);
+      double best_cpu = 1e9, best_wall = 1e9;
+      planner::Result r;
+      for (int k = 0; k < repeat; ++k) {
+        const double c0 = cpu_seconds();
+        const auto w0 = std::chrono::steady_clock::now();
+        r = planner::plan(p);
+        best_cpu = std::min(best_cpu, cpu_seconds() - c0);
+        best_wall = std::min(best_wall, std::chrono::duration<double>(std::chrono::steady_clock::now() - w0).count());
+      }
+      if (r.status != planner::Status::Solved) {
+        std::fprintf(stderr, "blocks %d seed %d: %s: %s\n", blocks, seed, planner::to_string(r.status), r.reason.c_str());
+        continue;
+      }
+      ++solved;
+      cpu.push_back(best_cpu * 1e3);
+      wall.push_back(best_wall * 1e3);
+      nodes.push_back(static_cast<double>(r.stats.nodes));
+      exps.push_back(static_cast<double>(r.stats.expansions));
+      ratio.push_back(static_cast<double>(r.stats.executed_actions) / (4.0 * blocks));
+    }
+    double mean = 0;
+    for (double x : ratio) mean += x;
+    mean /= ratio.empty() ? 1 : static_cast<double>(ratio.size());
+    std::printf("| %d | %d/%d | %.2f | %.2f | %.2f | %.0f | %.0f | %.2f | %.2f | %.2f |\n", blocks, solved, instances, median(cpu),
+                cpu.empty() ? 0.0 : *std::max_element(cpu.begin(), cpu.end()), median(wall), median(nodes), median(exps),
+                median(ratio), mean, ratio.empty() ? 0.0 : *std::max_element(ratio.begin(), ratio.end()));
+  }
+  return 0;
+}
