@@ -2,7 +2,6 @@
 
 #include <cmath>
 #include <cstdio>
-#include <cstdlib>
 #include <functional>
 #include <optional>
 #include <random>
@@ -28,6 +27,7 @@ constexpr double kWristTurnRate = 2.0;        // rad/s: average wrist turn rate 
 constexpr double kSleepSpin = 0.2;            // rad/s
 constexpr double kSleepDrift = 1e-4;          // m moved in a tick by a brick that goes to sleep
 constexpr int kSleepTicks = 1;                // still at this many tick ends in a row
+constexpr double kSpeedSlack = 0.1;           // m/s: speed-gain slack before a step is redone
 constexpr double kSettledSpeed = 0.01;        // m/s: a free brick slower than this has settled
 constexpr double kSettledSpin = 0.5;          // rad/s
 constexpr double kRestSpeed = 0.01;           // m/s: the gripper is at rest when slower
@@ -408,7 +408,10 @@ struct PhysicsWorld::Impl final : public SkillHost {
   // reference exactly from zero error, and the held brick sits at the grasp point (the soft
   // weld's sag under a 6 g brick is 2 um). The stepper runs only while something touches, falls,
   // settles or is pushed: this is what makes episodes cheap.
-  static constexpr double kClearance = 3e-3;  // m: kinematic carry needs this much air around
+  // The held brick moves kinematically while it does not touch anything: down to contact
+  // (1 um of overlap allowed, the sink of a resting brick; it costs a 0.1 N push at most when
+  // the stepper takes over). The stepper takes over once it touches or is let go.
+  static constexpr double kClearance = -1e-6;
 
   // World-axis bounding box half extents of a brick.
   Vec3 box_half_extents(const SimTK::Rotation& R) const {
@@ -438,7 +441,7 @@ struct PhysicsWorld::Impl final : public SkillHost {
 
   bool kinematic_eligible(double until) const {
     const SceneControl& c = scene.control();
-    if (c.pushed >= 0 || dirty) return false;
+    if (c.pushed >= 0) return false;
     for (std::size_t i = 0; i < scene.brick_count(); ++i)
       if (static_cast<int>(i) != c.grasped && !asleep(i)) return false;
     if (c.grasped < 0) return true;
@@ -474,6 +477,40 @@ struct PhysicsWorld::Impl final : public SkillHost {
     ++stats.kinematic_ticks;
   }
 
+  // Largest speed of a free brick.
+  double free_brick_speed() const {
+    double v = 0.0;
+    for (std::size_t j = 0; j < scene.brick_count(); ++j)
+      if (!asleep(j) && static_cast<int>(j) != scene.control().grasped)
+        v = std::max(v, scene.brick(j).getBodyOriginVelocity(state()).norm());
+    return v;
+  }
+
+  // Integrates to `until`. Where contacts switch on and off the penalty force is not smooth, and
+  // a large implicit step across such a switch can pump energy in (a brick let go at rest
+  // leaps up). Only gravity speeds up a free brick here, so a brick that gained more speed than
+  // gravity can give is a failed step: redo the interval from its start in fast_step chunks.
+  void step_dynamics(double until) {
+    const double t0 = now();
+    const double v0 = free_brick_speed();
+    const State saved = state();
+    bool suspicious = false;
+    try {
+      integ->stepTo(until);
+      suspicious = !numerical_failure().empty() || free_brick_speed() - v0 > 9.81 * (until - t0) + kSpeedSlack;
+    } catch (const std::exception&) {
+      suspicious = true;  // retried below; a second exception ends the episode
+    }
+    if (!suspicious) return;
+    ++stats.retried_steps;
+    restart(saved);
+    const double chunk = scene.config().integrator.fast_step;
+    while (now() < until - 1e-12) {
+      integ->stepTo(std::min(until, now() + chunk));
+      if (!numerical_failure().empty()) return;  // reported by the caller
+    }
+  }
+
   // ---- ticking ----
   void advance() {
     if (!fault_.empty()) return;
@@ -484,11 +521,14 @@ struct PhysicsWorld::Impl final : public SkillHost {
         double next = t_end;
         if (drop_at) next = std::min(next, std::max(*drop_at, now()));
         if (kinematic_eligible(next)) {
+          // Changes made for the stepper (a grasp, a new motion) take effect when it next runs.
+          dirty = false;
           if (next > now() + 1e-12) kinematic_advance(next);
         } else {
           if (kinematic || dirty) restart(state());
+          dirty = false;
           if (fast) next = std::min(next, now() + cfg.integrator.fast_step);
-          if (next > now() + 1e-12) integ->stepTo(next);
+          if (next > now() + 1e-12) step_dynamics(next);
         }
         if (std::string f = numerical_failure(); !f.empty()) {
           fault_ = f;
@@ -503,13 +543,6 @@ struct PhysicsWorld::Impl final : public SkillHost {
         flush();
       }
       put_still_bricks_to_sleep();
-      if (std::getenv("PHYS_TRACE")) {
-        int awake = 0;
-        for (std::size_t i = 0; i < scene.brick_count(); ++i) awake += !asleep(i);
-        std::fprintf(stderr, "TRACE t=%.1f kin=%d steps=%d real=%d reinit=%llu awake=%d grasped=%d fast=%d\n", now(), (int)kinematic,
-                     integ->getNumStepsTaken(), integ->getNumRealizations(), (unsigned long long)stats.reinitialisations, awake,
-                     scene.control().grasped, (int)fast);
-      }
     } catch (const std::exception& e) {
       fault_ = std::string("numerical failure: Simbody: ") + e.what();
     }

@@ -22,6 +22,7 @@ struct PhysicsStats {
   std::uint64_t realizations = 0;      // state realizations (the cost unit)
   std::uint64_t reinitialisations = 0; // integrator restarts (grasp, release, sleep, wake, ...)
   std::uint64_t kinematic_ticks = 0;   // intervals fast-forwarded without integrating
+  std::uint64_t retried_steps = 0;     // intervals redone in small steps after a suspect step
   std::uint64_t drops = 0, knocks = 0, random_failures = 0;
 };
 

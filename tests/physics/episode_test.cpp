@@ -2,8 +2,6 @@
 // recovery from drops, determinism, and a numerical blow-up reported as an error.
 #include <gtest/gtest.h>
 
-#include <cstdio>
-#include <cstdlib>
 #include <cstring>
 
 #include "tests/physics/physics_fixture.hpp"
@@ -25,13 +23,6 @@ struct EpisodeTest : ::testing::Test {
     options.seed = seed;
     options.max_ticks = max_ticks;
     const bt::Tree tree = tower->tree(genome);
-    if (getenv("PHYS_DEBUG"))
-      options.on_status_change = [&](std::uint64_t tick, std::int32_t node, bt::Status prev, bt::Status now) {
-        if (tree[node].kind == bt::NodeKind::Action)
-          std::printf("tick %llu %s %s->%s t=%.2f\n", (unsigned long long)tick,
-                      tower->grounded.vocabulary.name(tree[node]).c_str(), std::string(bt::to_string(prev)).c_str(),
-                      std::string(bt::to_string(now)).c_str(), world.time());
-      };
     return sim::run_episode(tree, world, options, tower->domain.cost);
   }
 };
