@@ -68,9 +68,10 @@ Totals run(const bt::Tree& tree, sim::physics::PhysicsWorld& world, const model:
     t.realizations += stats.realizations;
     t.steps += stats.steps;
     if (verbose)
-      std::printf("  episode %3d: %-7s %5.1f s sim, drops %llu, steps %llu, realizations %llu%s%s\n", e,
+      std::printf("  episode %3d: %-7s %5.1f s sim, drops %llu, steps %llu, realizations %llu, retried %llu%s%s\n", e,
                   sim::to_string(r.outcome), r.sim_seconds, static_cast<unsigned long long>(stats.drops),
                   static_cast<unsigned long long>(stats.steps), static_cast<unsigned long long>(stats.realizations),
+                  static_cast<unsigned long long>(stats.retried_steps),
                   r.reason.empty() ? "" : ": ", r.reason.c_str());
     if (verbose && only_episode >= 0) {
       for (const auto& a : r.executed_actions) std::printf("    executed %s\n", a.c_str());

@@ -116,5 +116,47 @@ TEST_F(SkillsTest, HaltStopsTheGripperCleanly) {
   EXPECT_EQ(run_action(*world, action), Status::Success) << world->last_failure();
 }
 
+TEST_F(SkillsTest, KnockDisturbanceSendsAPlacedBrickBackToItsStart) {
+  auto world = tower->world();
+  model::Disturbances d;
+  d.knock_probability = 1.0;
+  world->set_disturbances(d);
+  ASSERT_EQ(run_action(*world, tower->action("pick(red,table)")), Status::Success) << world->last_failure();
+  ASSERT_EQ(run_action(*world, tower->action("place(red,target)")), Status::Success) << world->last_failure();
+  EXPECT_EQ(world->stats().knocks, 1u);
+  EXPECT_FALSE(world->evaluate(tower->literal("on(red,target)")));
+  EXPECT_TRUE(world->evaluate(tower->literal("on(red,table)")));
+  const auto& red = pose(world->brick_poses(), "red");
+  EXPECT_NEAR(red.position[0], tower->config.bricks[0].x, 1e-9);
+  EXPECT_NEAR(red.position[1], tower->config.bricks[0].y, 1e-9);
+}
+
+TEST_F(SkillsTest, RandomActionFailureMakesASkillFail) {
+  auto world = tower->world();
+  model::Disturbances d;
+  d.action_failure_probability = 1.0;
+  world->set_disturbances(d);
+  EXPECT_EQ(run_action(*world, tower->action("pick(red,table)")), Status::Failure);
+  EXPECT_NE(world->last_failure().find("random action failure"), std::string::npos) << world->last_failure();
+  EXPECT_TRUE(world->fault().empty());
+}
+
+TEST_F(SkillsTest, DropDisturbanceLetsTheCarriedBrickFall) {
+  auto world = tower->world();
+  model::Disturbances d;
+  d.drop_probability = 1.0;
+  world->set_disturbances(d);
+  ASSERT_EQ(run_action(*world, tower->action("pick(blue,table)")), Status::Success) << world->last_failure();
+  EXPECT_EQ(run_action(*world, tower->action("place(blue,target)")), Status::Failure);
+  EXPECT_NE(world->last_failure().find("lost from the grasp"), std::string::npos) << world->last_failure();
+  EXPECT_EQ(world->stats().drops, 1u);
+  for (int i = 0; i < 20; ++i) world->advance();  // let it land and settle
+  EXPECT_TRUE(world->fault().empty()) << world->fault();
+  EXPECT_TRUE(world->evaluate(tower->literal("hand_empty")));
+  EXPECT_FALSE(world->evaluate(tower->literal("holding(blue)")));
+  // It fell: it is on the table again (somewhere), not in the air.
+  EXPECT_LT(pose(world->brick_poses(), "blue").position[2], 0.5 * 0.0192 + 0.003);
+}
+
 }  // namespace
 }  // namespace btforge::testing
