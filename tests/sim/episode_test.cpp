@@ -4,7 +4,7 @@
 
 #include "sim/seed.hpp"
 #include "sim/symbolic_world.hpp"
-#include "tests/sim/tower_fixture.hpp"
+#include "tests/common/domain_fixture.hpp"
 
 namespace btforge {
 namespace {

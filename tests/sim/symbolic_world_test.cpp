@@ -2,7 +2,7 @@
 
 #include <gtest/gtest.h>
 
-#include "tests/sim/tower_fixture.hpp"
+#include "tests/common/domain_fixture.hpp"
 
 namespace btforge {
 namespace {

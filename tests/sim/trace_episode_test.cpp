@@ -12,7 +12,7 @@
 #include "bt/trace_reader.hpp"
 #include "sim/episode.hpp"
 #include "sim/symbolic_world.hpp"
-#include "tests/sim/tower_fixture.hpp"
+#include "tests/common/domain_fixture.hpp"
 
 namespace btforge {
 namespace {

@@ -1,9 +1,10 @@
 #pragma once
-// The tower3 domain, loaded and grounded, for tests of the worlds.
+// A shipped domain, loaded and grounded, with name lookups: the fixture every test folder shares.
 #include <gtest/gtest.h>
 
 #include <fstream>
 #include <sstream>
+#include <stdexcept>
 #include <string>
 
 #include "bt/genome.hpp"
@@ -49,8 +50,14 @@ struct LoadedTestDomain {
   }
   bt::Tree tree(const std::string& genome) const {
     auto parsed = bt::parse_genome(genome, grounded.vocabulary);
-    if (!parsed.ok()) throw std::runtime_error("bad genome: " + parsed.errors.front().message);
+    if (!parsed.ok()) throw std::runtime_error("bad genome '" + genome + "': " + parsed.errors.front().message);
     return parsed.tree;
+  }
+  std::string text(const bt::Tree& t) const { return bt::to_genome(t, grounded.vocabulary); }
+  bt::Node leaf(const std::string& name) const {
+    auto n = grounded.vocabulary.find(name);
+    if (!n) throw std::runtime_error("no leaf " + name);
+    return *n;
   }
 };
 
