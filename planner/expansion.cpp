@@ -362,7 +362,10 @@ ExpandOutcome Expander::expand_impl(PlanTree& t, std::int32_t node, const std::f
     if (g_.achievers[static_cast<std::size_t>(c)].empty()) why = "no action adds it";
     else if (unusable == g_.achievers[static_cast<std::size_t>(c)].size()) why = "no action that adds it can ever apply";
     else if (blocked > 0) why = "every achiever that could apply there needs " + name(block_pre) + ", which cannot hold while " + name(blocker) + " does (" + analysis_.mutexes().explain(block_pre, blocker, g_) + ")";
-    else if (cycle_pre >= 0) why = "every achiever needs " + name(cycle_pre) + ", which is itself being achieved above it (an expansion cycle)";
+    else if (cycle_pre >= 0)
+      why = "every achiever needs " + name(cycle_pre) + ", which is itself being achieved above it" +
+            (analysis_.cycles().same_cycle(c, cycle_pre) ? " (an expansion cycle: both lie in one strong component of the literal/achiever graph)"
+                                                        : " (it does not hold there)");
     else if (extend >= 0) why = "every achiever that can apply there is already an alternative";
     else why = "no achiever can apply there";
     dead_[c] = std::move(why);
