@@ -13,6 +13,7 @@ CommandRun add_run_command(CLI::App& app);
 CommandRun add_show_command(CLI::App& app);
 CommandRun add_plan_command(CLI::App& app);
 CommandRun add_evolve_command(CLI::App& app);
+CommandRun add_compare_command(CLI::App& app);
 
 
 }  // namespace btforge::cli

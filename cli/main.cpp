@@ -24,6 +24,7 @@ int main(int argc, char** argv) {
   add(add_run_command);
   add(add_show_command);
   add(add_evolve_command);
+  add(add_compare_command);
 
   try {
     app.parse(argc, argv);

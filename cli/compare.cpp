@@ -1,0 +1,371 @@
+// btforge compare DOMAIN --out DIR: the planner, the planner-seeded GA and the GA from random
+// trees, each final tree evaluated on the same disturbed episodes; a report, CSV, JSON and plots.
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <iomanip>
+#include <iostream>
+#include <memory>
+#include <mutex>
+
+#include <tbb/enumerable_thread_specific.h>
+#include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
+
+#include <nlohmann/json.hpp>
+
+#include "bt/genome.hpp"
+#include "cli/commands.hpp"
+#include "cli/common.hpp"
+#include "cli/compare_report.hpp"
+#include "cli/exit_codes.hpp"
+#include "cli/external_tools.hpp"
+#include "cli/planning.hpp"
+#include "cli/worlds.hpp"
+#include "ga/checkpoint.hpp"
+#include "ga/config.hpp"
+#include "ga/evolve.hpp"
+#include "planner/result.hpp"
+#include "sim/episode.hpp"
+#include "sim/seed.hpp"
+
+namespace btforge::cli {
+namespace {
+
+struct CompareOptions {
+  std::string domain, world = "symbolic", out;
+  int runs = 5, generations = 0, population = 0, episodes = 100, ga_episodes = 0, threads = 0;
+  std::uint64_t seed = 1;
+  double drop = -1.0, knock = -1.0, action_failure = -1.0;
+  std::size_t max_ground = 10'000'000;
+  bool json = false;
+};
+
+// When neither the domain nor a flag disturbs the world, every episode would be the same and
+// "success under disturbances" would mean nothing: compare then fails actions at this rate.
+constexpr double kDefaultActionFailure = 0.1;
+// With one episode per evaluation in a disturbed world the GA keeps whichever tree was lucky
+// (tower3, action failure 0.1: estimated 5.7, 200 on fresh episodes); five, as in the
+// bench/RESULTS.md disturbed runs, unless the ga: section or --ga-episodes says otherwise.
+constexpr int kDisturbedGaEpisodes = 5;
+
+// Run r of both GA variants and the evaluation episodes draw from separate streams of --seed.
+std::uint64_t ga_seed(std::uint64_t seed, int run) {
+  return sim::mix_seed(sim::mix_seed(seed, sim::stable_hash("ga")), static_cast<std::uint64_t>(run));
+}
+std::uint64_t evaluation_seed(std::uint64_t seed) { return sim::mix_seed(seed, sim::stable_hash("evaluation")); }
+
+std::string in_dir(const std::string& dir, const std::string& name) { return (std::filesystem::path(dir) / name).string(); }
+
+// Runs every tree on episodes 0..N-1 of the evaluation seed (the same for every tree), in
+// parallel; each worker thread has a world of its own. Results are stored by index, so they do
+// not depend on the thread count.
+std::vector<std::vector<sim::EpisodeResult>> evaluate(const std::vector<const bt::Tree*>& trees, const WorldFactory& factory,
+                                                      std::uint64_t seed, int episodes, std::uint64_t max_ticks,
+                                                      const model::CostWeights& weights, int threads) {
+  std::vector<std::vector<sim::EpisodeResult>> results(trees.size(), std::vector<sim::EpisodeResult>(episodes));
+  std::mutex factory_mutex;  // world factories need not be thread-safe
+  tbb::enumerable_thread_specific<std::unique_ptr<sim::EpisodeWorld>> worlds;
+  const std::size_t jobs = trees.size() * static_cast<std::size_t>(episodes);
+  auto body = [&] {
+    tbb::parallel_for(std::size_t{0}, jobs, [&](std::size_t job) {
+      auto& world = worlds.local();
+      if (!world) {
+        std::lock_guard<std::mutex> lock(factory_mutex);
+        world = factory();
+      }
+      const std::size_t tree = job / static_cast<std::size_t>(episodes);
+      const std::size_t episode = job % static_cast<std::size_t>(episodes);
+      sim::EpisodeOptions options;
+      options.max_ticks = max_ticks;
+      options.seed = sim::episode_seed(seed, episode);
+      results[tree][episode] = sim::run_episode(*trees[tree], *world, options, weights);
+    });
+  };
+  if (threads > 0) {
+    tbb::task_arena arena(threads);
+    arena.execute(body);
+  } else {
+    body();
+  }
+  return results;
+}
+
+void fill_figures(compare::MethodRun& row, const std::vector<sim::EpisodeResult>& episodes) {
+  row.episodes = episodes.size();
+  double cost = 0.0, ticks = 0.0;
+  for (const auto& e : episodes) {
+    cost += e.cost;
+    if (e.outcome == sim::Outcome::Success) {
+      ++row.successes;
+      ticks += static_cast<double>(e.ticks);
+    }
+    row.goals_reached += e.unmet_goals.empty() && e.outcome != sim::Outcome::Error;
+  }
+  row.cost = episodes.empty() ? 0.0 : cost / static_cast<double>(episodes.size());
+  if (row.successes > 0) row.ticks_to_success = ticks / static_cast<double>(row.successes);
+}
+
+// Writes the data files and the script, then runs gnuplot on temporary picture names and
+// renames them, so a failed or killed gnuplot leaves no torn picture. Empty string on success.
+std::string draw_plots(const std::string& dir, compare::Comparison& c) {
+  for (const char* method : {"ga_seeded", "ga_random"}) {
+    const auto curve = compare::cost_curve(c, method);
+    if (curve.empty()) continue;
+    if (!write_file_atomically(in_dir(dir, compare::curve_file(method)), compare::curve_data(curve, method)))
+      return "cannot write " + in_dir(dir, compare::curve_file(method));
+  }
+  const std::string script = compare::gnuplot_script(c);
+  if (!write_file_atomically(in_dir(dir, compare::kScriptFile), script))
+    return "cannot write " + in_dir(dir, compare::kScriptFile);
+  const std::string png = std::string(compare::kPlotBase) + ".png", svg = std::string(compare::kPlotBase) + ".svg";
+  const std::string png_tmp = "." + png + ".tmp", svg_tmp = "." + svg + ".tmp";
+  // gnuplot strings in single quotes double a quote; `cd` makes the script's relative names work.
+  auto gp_quote = [](const std::string& text) {
+    std::string out = "'";
+    for (char ch : text) out += ch == '\'' ? std::string("''") : std::string(1, ch);
+    return out + "'";
+  };
+  const std::string prefix = "cd " + gp_quote(std::filesystem::absolute(dir).string()) + "\npng_file = " +
+                             gp_quote(png_tmp) + "\nsvg_file = " + gp_quote(svg_tmp) + "\n";
+  std::string error = run_with_input("gnuplot", "", prefix + script);
+  std::error_code ec;
+  if (error.empty()) {
+    for (const auto& [tmp, final_name] : {std::pair{png_tmp, png}, std::pair{svg_tmp, svg}}) {
+      std::filesystem::rename(in_dir(dir, tmp), in_dir(dir, final_name), ec);
+      if (ec) {
+        error = "cannot rename " + in_dir(dir, tmp) + ": " + ec.message();
+        break;
+      }
+    }
+  }
+  if (!error.empty()) {
+    std::filesystem::remove(in_dir(dir, png_tmp), ec);
+    std::filesystem::remove(in_dir(dir, svg_tmp), ec);
+    return error;
+  }
+  c.plots = {png, svg};
+  return {};
+}
+
+int compare_command(const CompareOptions& opt) {
+  auto loaded = load_domain(opt.domain, opt.max_ground);
+  if (!loaded) return kExitInvalid;
+  ga::ConfigParse parsed = ga::read_ga_config(loaded->domain);
+  for (const auto& d : parsed.diagnostics) std::cerr << d.str() << '\n';
+  if (!parsed.ok()) return kExitInvalid;
+  model::Disturbances disturbances = loaded->domain.disturbances;
+  if (opt.drop >= 0.0) disturbances.drop_probability = opt.drop;
+  if (opt.knock >= 0.0) disturbances.knock_probability = opt.knock;
+  if (opt.action_failure >= 0.0) disturbances.action_failure_probability = opt.action_failure;
+  if (opt.world == "symbolic" && opt.drop <= 0.0 && opt.knock <= 0.0) {
+    disturbances.drop_probability = 0.0;
+    disturbances.knock_probability = 0.0;
+  }
+  if (opt.action_failure < 0.0 && disturbances.drop_probability <= 0.0 && disturbances.knock_probability <= 0.0 &&
+      disturbances.action_failure_probability <= 0.0)
+    disturbances.action_failure_probability = kDefaultActionFailure;
+  ga::GaConfig config = parsed.config;
+  if (opt.population > 0) config.set_population(opt.population);
+  if (opt.generations > 0) config.generations = opt.generations;
+  if (opt.threads > 0) config.threads = opt.threads;
+  if (opt.ga_episodes > 0) {
+    config.episodes = opt.ga_episodes;
+  } else if (const YAML::Node& section = loaded->domain.ga;  // const: a lookup must not add the key
+             !(section.IsMap() && section["episodes"]) && !ga::is_deterministic(disturbances)) {
+    config.episodes = kDisturbedGaEpisodes;
+  }
+  // Each variant is what its name says, whatever the ga: section asks for.
+  config.keep_baseline = false;
+  if (const auto problems = ga::validate(config); !problems.empty()) {
+    for (const auto& p : problems) std::cerr << "btforge compare: error: " << p << '\n';
+    return kExitInvalid;
+  }
+
+  const WorldFactory factory = world_factory(*loaded, opt.world, disturbances);
+  if (!factory) return kExitInvalid;
+
+  std::error_code ec;
+  std::filesystem::create_directories(opt.out, ec);
+  if (ec || !std::filesystem::is_directory(opt.out)) {
+    std::cerr << "btforge compare: error: cannot create the directory " << opt.out
+              << (ec ? ": " + ec.message() : std::string()) << '\n';
+    return kExitRuntime;
+  }
+
+  const bool progress = stderr_is_terminal() && !opt.json;
+  compare::Comparison c;
+  c.domain = loaded->domain.name;
+  c.domain_file = opt.domain;
+  c.world = opt.world;
+  c.drop_probability = disturbances.drop_probability;
+  c.knock_probability = disturbances.knock_probability;
+  c.action_failure_probability = disturbances.action_failure_probability;
+  c.seed = opt.seed;
+  c.evaluation_seed = evaluation_seed(opt.seed);
+  c.runs = opt.runs;
+  c.episodes = opt.episodes;
+  c.max_ticks = config.max_ticks;
+  c.population = config.population();
+  c.generations = config.generations;
+  c.ga_episodes_per_evaluation = config.episodes;
+  c.selection = ga::to_string(config.selection);
+
+  // The planner: deterministic, so once.
+  if (progress) std::cerr << "planning..." << std::flush;
+  const auto plan_start = std::chrono::steady_clock::now();
+  const planner::Result planned = plan_domain(*loaded, {});
+  c.planner_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - plan_start).count();
+  c.planner_status = planner::to_string(planned.status);
+  c.planner_reason = planned.reason;
+  const bool solved = planned.status == planner::Status::Solved;
+  if (progress) std::cerr << "\r" << (solved ? "planned in " : "no plan after ") << std::fixed << std::setprecision(3)
+                          << c.planner_seconds << " s\n";
+  std::vector<bt::Tree> trees;  // the trees to evaluate, parallel to c.results
+  if (solved) {
+    compare::MethodRun row;
+    row.method = "planner";
+    row.genome = bt::to_genome(planned.tree, loaded->grounded.vocabulary);
+    row.nodes = planned.tree.size();
+    row.wall_seconds = c.planner_seconds;
+    c.results.push_back(std::move(row));
+    trees.push_back(planned.tree);
+  }
+
+  // The GA: R runs of each variant; run r of both has the same seed (paired).
+  ga::install_stop_signal_handlers();
+  ga::Problem problem;
+  problem.vocabulary = &loaded->grounded.vocabulary;
+  problem.make_world = factory;
+  problem.weights = loaded->domain.cost;
+  problem.deterministic = ga::is_deterministic(disturbances) && opt.world == "symbolic";
+  const int variants = solved ? 2 : 1;
+  for (int r = 0; r < opt.runs; ++r) {
+    for (const char* method : {"ga_seeded", "ga_random"}) {
+      const bool seeded = std::string(method) == "ga_seeded";
+      if (seeded && !solved) continue;
+      ga::GaConfig run_config = config;
+      run_config.seed = ga_seed(opt.seed, r);
+      run_config.from = seeded ? ga::Seeding::Planner : ga::Seeding::Random;
+      problem.planner_tree = seeded ? std::optional<bt::Tree>(planned.tree) : std::nullopt;
+      ga::RunOptions run;
+      run.stop = [] { return ga::stop_requested(); };
+      const int done = r * variants + (seeded || !solved ? 0 : 1);
+      const int total = opt.runs * variants, generations = run_config.generations;
+      if (progress)
+        run.progress = [=](const ga::GenerationStats& g) {
+          std::cerr << "\r[" << done + 1 << '/' << total << "] " << method << " run " << r << ": generation "
+                    << g.generation + 1 << '/' << generations << "  best " << std::fixed << std::setprecision(2)
+                    << g.best << "  " << std::setprecision(1) << g.wall_seconds << " s   " << std::flush;
+        };
+      ga::EvolveResult result = ga::evolve(problem, run_config, run);
+      switch (result.status) {
+        case ga::EvolveStatus::InvalidInput:
+          std::cerr << "\nbtforge compare: error: " << result.message << '\n';
+          return kExitInvalid;
+        case ga::EvolveStatus::IoError:
+          std::cerr << "\nbtforge compare: error: " << result.message << '\n';
+          return kExitRuntime;
+        case ga::EvolveStatus::Interrupted:
+          std::cerr << "\nbtforge compare: interrupted in " << method << " run " << r << "; nothing written\n";
+          return kExitRuntime;
+        case ga::EvolveStatus::Finished:
+          break;
+      }
+      if (seeded || !solved) c.ga_config = ga::to_json(result.config);
+      compare::MethodRun row;
+      row.method = method;
+      row.run = r;
+      row.seed = run_config.seed;
+      row.genome = result.best_genome;
+      row.nodes = result.best.size();
+      row.wall_seconds = result.counters.wall_seconds;
+      row.ga_cost = result.best_cost;
+      row.generations = result.generations;
+      row.evaluations = result.counters.evaluations;
+      row.ga_episodes = result.counters.episodes;
+      for (const auto& g : result.history) row.history.push_back({g.generation, g.episodes, g.best, g.median});
+      c.results.push_back(std::move(row));
+      trees.push_back(std::move(result.best));
+    }
+  }
+  if (progress) std::cerr << '\n';
+
+  // Every final tree on the same evaluation episodes.
+  if (progress)
+    std::cerr << "evaluating " << trees.size() << " trees on " << opt.episodes << " episodes each..." << std::flush;
+  std::vector<const bt::Tree*> tree_pointers;
+  for (const auto& t : trees) tree_pointers.push_back(&t);
+  const auto episodes = evaluate(tree_pointers, factory, c.evaluation_seed, opt.episodes, config.max_ticks,
+                                 loaded->domain.cost, opt.threads);
+  for (std::size_t i = 0; i < c.results.size(); ++i) fill_figures(c.results[i], episodes[i]);
+  if (progress) std::cerr << " done\n";
+
+  int exit_code = solved ? kExitOk : kExitNoPlan;
+  if (std::string error = draw_plots(opt.out, c); !error.empty()) {
+    std::cerr << "btforge compare: error: plots not drawn: " << error << '\n';
+    exit_code = kExitRuntime;
+  }
+  const std::string report = compare::report_markdown(c);
+  const nlohmann::json json = compare::comparison_json(c);
+  for (const auto& [name, text] : {std::pair<std::string, std::string>{"report.md", report},
+                                   {"comparison.csv", compare::comparison_csv(c)},
+                                   {"comparison.json", json.dump(2) + "\n"}}) {
+    if (!write_file_atomically(in_dir(opt.out, name), text)) {
+      std::cerr << "btforge compare: error: cannot write " << in_dir(opt.out, name) << '\n';
+      return kExitRuntime;
+    }
+  }
+
+  if (opt.json) {
+    std::cout << json.dump(2) << '\n';
+    return exit_code;
+  }
+  std::cout << c.domain << ": planner vs GA, " << opt.runs << " run(s) of " << c.generations << " generations x "
+            << c.population << ", every tree on the same " << opt.episodes << " episodes in the " << c.world
+            << " world";
+  if (c.action_failure_probability > 0) std::cout << ", action failure " << c.action_failure_probability;
+  if (c.drop_probability > 0) std::cout << ", drop " << c.drop_probability;
+  if (c.knock_probability > 0) std::cout << ", knock " << c.knock_probability;
+  std::cout << ", seed " << opt.seed << "\n\n" << compare::summary_table(c) << "\nwritten to " << opt.out
+            << "/: report.md, comparison.csv, comparison.json";
+  for (const auto& p : c.plots) std::cout << ", " << p;
+  if (!c.plots.empty()) std::cout << ", " << compare::kScriptFile;
+  std::cout << '\n';
+  return exit_code;
+}
+
+}  // namespace
+
+CommandRun add_compare_command(CLI::App& app) {
+  auto opt = std::make_shared<CompareOptions>();
+  CLI::App* sub = app.add_subcommand(
+      "compare", "Planner vs GA (seeded and unseeded): every final tree on the same disturbed episodes; table, CSV, JSON, plots");
+  sub->add_option("domain", opt->domain, "Domain YAML file")->required();
+  sub->add_option("--out", opt->out, "Directory for report.md, comparison.csv/json, plots and their gnuplot script")
+      ->required();
+  sub->add_option("--runs", opt->runs, "Runs (seeds) of each GA variant")->capture_default_str()->check(CLI::Range(1, 1000));
+  sub->add_option("--generations", opt->generations, "GA generations (default: the ga: section, else 200)")
+      ->check(CLI::PositiveNumber);
+  sub->add_option("--population", opt->population, "GA population P (default: the ga: section, else 16)")
+      ->check(CLI::Range(2, 100000));
+  sub->add_option("--episodes", opt->episodes, "Evaluation episodes per final tree (the same seeds for every tree)")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 1000000));
+  sub->add_option("--ga-episodes", opt->ga_episodes, "Episodes per GA evaluation K (default: the ga: section, else 1)")
+      ->check(CLI::PositiveNumber);
+  sub->add_option("--world", opt->world, "symbolic or physics")->capture_default_str();
+  sub->add_option("--drop", opt->drop, "Drop probability per carry (physics)")->check(CLI::Range(0.0, 1.0));
+  sub->add_option("--knock", opt->knock, "Knock-back probability per placed brick (physics)")->check(CLI::Range(0.0, 1.0));
+  sub->add_option("--action-failure", opt->action_failure,
+                  "Random action failure probability (default: the domain's; 0.1 when nothing else disturbs the world)")
+      ->check(CLI::Range(0.0, 1.0));
+  sub->add_option("--seed", opt->seed, "Seed of the GA runs and the evaluation episodes")->capture_default_str();
+  sub->add_option("--threads", opt->threads, "Threads for the GA and the evaluation (never changes the result)")
+      ->check(CLI::PositiveNumber);
+  sub->add_option("--max-ground", opt->max_ground, "Largest number of ground actions to allow")->capture_default_str();
+  sub->add_flag("--json", opt->json, "Print comparison.json on stdout");
+  return [opt]() { return compare_command(*opt); };
+}
+
+}  // namespace btforge::cli
