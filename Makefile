@@ -4,7 +4,7 @@ JOBS ?= 2
 CMAKE_FLAGS ?=
 DEBIAN_PACKAGES = cmake g++ make libsimbody-dev libeigen3-dev libboost-graph-dev libyaml-cpp-dev \
   libgtest-dev libcli11-dev nlohmann-json3-dev libtbb-dev libbenchmark-dev libtinyxml2-dev \
-  graphviz gnuplot-nox
+  graphviz gnuplot-nox libopenmpi-dev openmpi-bin
 BTFORGE = $(BUILD)/cli/btforge
 
 .PHONY: deps build demo test bench clean fuzz test-sanitize
@@ -38,8 +38,13 @@ test: build
 	cd $(BUILD) && ctest --output-on-failure -j$(JOBS)
 	$(MAKE) test-sanitize
 
+# Every benchmark program; figures and commands are recorded in bench/RESULTS.md.
 bench: build
 	$(BUILD)/bench/bench_bt
+	$(BUILD)/bench/planner/bench_planner
+	$(BUILD)/bench/planner/bench_planner_blocksworld
+	$(BUILD)/bench/ga/bench_ga_tower
+	if [ -x $(BUILD)/bench/physics/bench_physics ]; then $(BUILD)/bench/physics/bench_physics; fi
 
 # The unit tests under AddressSanitizer + UndefinedBehaviorSanitizer (issue 7), without the
 # physics world and the slow-labelled scenarios, at -O1 for speed. Any report fails its test:
