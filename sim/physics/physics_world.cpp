@@ -502,13 +502,20 @@ struct PhysicsWorld::Impl final : public SkillHost {
       suspicious = true;  // retried below; a second exception ends the episode
     }
     if (!suspicious) return;
-    ++stats.retried_steps;
-    restart(saved);
-    const double chunk = scene.config().integrator.fast_step;
-    while (now() < until - 1e-12) {
-      integ->stepTo(std::min(until, now() + chunk));
-      if (!numerical_failure().empty()) return;  // reported by the caller
+    // Redo in fast_step chunks; if that is still suspect, once more in chunks a quarter as long.
+    for (const double chunk : {scene.config().integrator.fast_step, scene.config().integrator.fast_step / 4}) {
+      ++stats.retried_steps;
+      restart(saved);
+      bool ok = true;
+      while (ok && now() < until - 1e-12) {
+        const double t = now();
+        const double v = free_brick_speed();
+        integ->stepTo(std::min(until, t + chunk));
+        ok = numerical_failure().empty() && free_brick_speed() - v <= 9.81 * (now() - t) + kSpeedSlack;
+      }
+      if (ok) return;
     }
+    // Still failing: the caller reports the numerical failure, if there is one.
   }
 
   // ---- ticking ----
