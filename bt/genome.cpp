@@ -2,6 +2,8 @@
 
 #include <cctype>
 
+#include "bt/tree_parse.hpp"
+
 namespace btforge::bt {
 namespace {
 
@@ -128,6 +130,9 @@ GenomeParse parse_genome(std::string_view text, const Vocabulary& vocabulary) {
       NodeKind kind;
       std::int32_t threshold;
       if (control_kind(std::string_view(tok).substr(0, tok.size() - 1), kind, threshold)) {
+        // A control node's children sit one level deeper: it may not itself be at the limit.
+        if (open.size() + 1 >= kMaxTreeDepth)
+          return fail(t, "tree nested deeper than " + std::to_string(kMaxTreeDepth) + " levels");
         open.push_back(static_cast<std::int32_t>(nodes.size()));
         nodes.push_back(Node::control(kind, threshold));
         child_counts.push_back(0);

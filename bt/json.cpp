@@ -35,80 +35,108 @@ json node_to_json(const Tree& tree, const Vocabulary& vocabulary, std::int32_t i
   return out;
 }
 
-constexpr int kMaxDepth = 2000;
-
+// Iterative, with the JSON pointer of a node rebuilt from the stack only for an error message: a
+// recursive reader that carried each node's pointer string overflowed the stack on deep input
+// under ASan (fuzz/fuzz_json) and used memory quadratic in the depth.
 class JsonReader {
  public:
   explicit JsonReader(const Vocabulary& vocabulary) : vocabulary_(vocabulary) {}
-  bool read(const json& value, const std::string& pointer, int depth);
+  bool read(const json& root);
   std::vector<Node> nodes;
   std::vector<std::int32_t> child_counts;
   std::string error;
 
  private:
-  bool fail(const std::string& pointer, const std::string& message) {
-    error = (pointer.empty() ? std::string("/") : pointer) + ": " + message;
+  struct Frame {
+    const json* children;  // the control node's "children" array
+    std::size_t next;      // index of the next child to read
+    std::size_t index;     // the control node's index in `nodes`
+  };
+  // Validates one node and appends it; a control node's children array goes to `children`.
+  bool read_node(const json& value, const json*& children);
+  // The JSON pointer of the node being read.
+  std::string pointer() const {
+    std::string out;
+    for (const Frame& f : stack_) out += "/children/" + std::to_string(f.next - 1);
+    return out;
+  }
+  bool fail(const std::string& suffix, const std::string& message) {
+    const std::string where = pointer() + suffix;
+    error = (where.empty() ? std::string("/") : where) + ": " + message;
     return false;
   }
   const Vocabulary& vocabulary_;
+  std::vector<Frame> stack_;
 };
 
-bool JsonReader::read(const json& value, const std::string& pointer, int depth) {
-  if (depth > kMaxDepth) return fail(pointer, "tree nested deeper than " + std::to_string(kMaxDepth) + " levels");
-  if (!value.is_object()) return fail(pointer, std::string("a node must be an object, found ") + value.type_name());
+bool JsonReader::read(const json& root) {
+  const json* value = &root;
+  for (;;) {
+    if (stack_.size() + 1 > kMaxTreeDepth)
+      return fail("", "tree nested deeper than " + std::to_string(kMaxTreeDepth) + " levels");
+    const json* children = nullptr;
+    if (!read_node(*value, children)) return false;
+    if (children) stack_.push_back(Frame{children, 0, nodes.size() - 1});
+    while (!stack_.empty() && stack_.back().next == stack_.back().children->size()) stack_.pop_back();
+    if (stack_.empty()) return true;
+    Frame& parent = stack_.back();
+    ++child_counts[parent.index];
+    value = &(*parent.children)[parent.next++];
+  }
+}
+
+bool JsonReader::read_node(const json& value, const json*& children_out) {
+  if (!value.is_object()) return fail("", std::string("a node must be an object, found ") + value.type_name());
   auto type_it = value.find("type");
-  if (type_it == value.end()) return fail(pointer, "missing \"type\"");
-  if (!type_it->is_string()) return fail(pointer + "/type", "\"type\" must be a string");
+  if (type_it == value.end()) return fail("", "missing \"type\"");
+  if (!type_it->is_string()) return fail("/type", "\"type\" must be a string");
   const std::string type = type_it->get<std::string>();
   const auto kind = kind_from_type(type);
   if (!kind)
-    return fail(pointer + "/type", "unknown type \"" + type +
-                                       "\" (sequence, fallback, parallel, sequence_memory, fallback_memory, condition, action)");
+    return fail("/type", "unknown type \"" + type +
+                             "\" (sequence, fallback, parallel, sequence_memory, fallback_memory, condition, action)");
   for (auto it = value.begin(); it != value.end(); ++it) {
     const std::string& key = it.key();
     const bool allowed = key == "type" || (is_leaf(*kind) ? key == "name" : key == "children") ||
                          (*kind == NodeKind::Parallel && key == "threshold");
-    if (!allowed) return fail(pointer + "/" + key, "unexpected key \"" + key + "\" in a " + type + " node");
+    if (!allowed) return fail("/" + key, "unexpected key \"" + key + "\" in a " + type + " node");
   }
 
   if (is_leaf(*kind)) {
     auto name_it = value.find("name");
-    if (name_it == value.end()) return fail(pointer, "a " + type + " needs a \"name\"");
-    if (!name_it->is_string()) return fail(pointer + "/name", "\"name\" must be a string");
+    if (name_it == value.end()) return fail("", "a " + type + " needs a \"name\"");
+    if (!name_it->is_string()) return fail("/name", "\"name\" must be a string");
     const std::string name = name_it->get<std::string>();
     auto leaf = vocabulary_.find(name);
-    if (!leaf) return fail(pointer + "/name", "unknown leaf '" + name + "' (not a ground condition or action of the domain)");
+    if (!leaf) return fail("/name", "unknown leaf '" + name + "' (not a ground condition or action of the domain)");
     if (leaf->kind != *kind)
-      return fail(pointer + "/type", "'" + name + "' is " + (leaf->kind == NodeKind::Action ? "an action" : "a condition") +
-                                         ", not " + (*kind == NodeKind::Action ? "an action" : "a condition"));
+      return fail("/type", "'" + name + "' is " + (leaf->kind == NodeKind::Action ? "an action" : "a condition") +
+                               ", not " + (*kind == NodeKind::Action ? "an action" : "a condition"));
     nodes.push_back(*leaf);
     child_counts.push_back(0);
     return true;
   }
 
   auto children_it = value.find("children");
-  if (children_it == value.end()) return fail(pointer, "a " + type + " needs \"children\"");
-  if (!children_it->is_array()) return fail(pointer + "/children", "\"children\" must be an array");
+  if (children_it == value.end()) return fail("", "a " + type + " needs \"children\"");
+  if (!children_it->is_array()) return fail("/children", "\"children\" must be an array");
   const json& children = *children_it;
-  if (children.empty()) return fail(pointer + "/children", "a " + type + " needs at least one child");
-  const std::size_t index = nodes.size();
-  nodes.push_back(Node::control(*kind));
-  child_counts.push_back(0);
+  if (children.empty()) return fail("/children", "a " + type + " needs at least one child");
+  Node node = Node::control(*kind);
   if (*kind == NodeKind::Parallel) {
     auto threshold_it = value.find("threshold");
     if (threshold_it != value.end()) {
       if (!threshold_it->is_number_integer())
-        return fail(pointer + "/threshold", "\"threshold\" must be an integer");
+        return fail("/threshold", "\"threshold\" must be an integer");
       const auto m = threshold_it->get<std::int64_t>();
       if (m < 1 || m > static_cast<std::int64_t>(children.size()))
-        return fail(pointer + "/threshold", "threshold " + std::to_string(m) + " not in 1.." + std::to_string(children.size()));
-      nodes[index].threshold = static_cast<std::int32_t>(m);
+        return fail("/threshold", "threshold " + std::to_string(m) + " not in 1.." + std::to_string(children.size()));
+      node.threshold = static_cast<std::int32_t>(m);
     }
   }
-  for (std::size_t k = 0; k < children.size(); ++k) {
-    if (!read(children[k], pointer + "/children/" + std::to_string(k), depth + 1)) return false;
-    ++child_counts[index];
-  }
+  nodes.push_back(node);
+  child_counts.push_back(0);
+  children_out = &children;
   return true;
 }
 
@@ -140,7 +168,7 @@ TreeParse tree_from_json(const json& document, const Vocabulary& vocabulary) {
   TreeParse out;
   try {
     JsonReader reader(vocabulary);
-    if (!reader.read(document, "", 1)) {
+    if (!reader.read(document)) {
       out.error = ParseError{0, 0, reader.error};
       return out;
     }

@@ -9,6 +9,11 @@
 
 namespace btforge::bt {
 
+// Importers (genome text, XML, JSON) refuse trees deeper than this (a single leaf has depth 1):
+// ticking and the JSON export recurse once per level, and a hostile file nested a hundred
+// thousand levels deep would exhaust the stack (found by fuzz/fuzz_json under ASan at ~2000).
+constexpr std::size_t kMaxTreeDepth = 1000;
+
 struct ParseError {
   std::size_t line = 0;    // 1-based; 0 when the format gives no line
   std::size_t column = 0;  // 1-based; 0 when the format gives no column

@@ -129,11 +129,11 @@ class XmlReader {
   const BtcppNames& names_;
 };
 
-// Deeper than any tree we make; keeps hostile input from exhausting the stack.
-constexpr int kMaxDepth = 2000;
-
+// tinyxml2 itself refuses documents nested deeper than TINYXML2_MAX_ELEMENT_DEPTH (100 in 9.0),
+// so this guard only matters with a tinyxml2 that allows more.
 bool XmlReader::read(const tinyxml2::XMLElement* e, int depth) {
-  if (depth > kMaxDepth) return fail(e, "tree nested deeper than " + std::to_string(kMaxDepth) + " levels");
+  if (static_cast<std::size_t>(depth) > kMaxTreeDepth)
+    return fail(e, "tree nested deeper than " + std::to_string(kMaxTreeDepth) + " levels");
   const std::string tag = e->Name();
   std::string type = tag;
   std::optional<NodeKind> required_leaf;

@@ -18,6 +18,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     return 0;
   }
   fuzz::require(parsed.tree.structure_error().empty(), "parsed tree is structurally valid");
+  fuzz::require(static_cast<std::size_t>(parsed.tree.depth()) <= bt::kMaxTreeDepth, "depth within the import limit");
+  fuzz::export_all_formats(parsed.tree, vocabulary);
   const std::string again = bt::to_genome(parsed.tree, vocabulary);
   bt::GenomeParse reparsed = bt::parse_genome(again, vocabulary);
   fuzz::require(reparsed.ok(), "printed genome parses");

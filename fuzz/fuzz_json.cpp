@@ -17,6 +17,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     return 0;
   }
   fuzz::require(parsed.tree.structure_error().empty(), "parsed tree is structurally valid");
+  fuzz::require(static_cast<std::size_t>(parsed.tree.depth()) <= bt::kMaxTreeDepth, "depth within the import limit");
+  fuzz::export_all_formats(parsed.tree, vocabulary);
   const std::string exported = bt::to_json_text(parsed.tree, vocabulary);
   bt::TreeParse reparsed = bt::parse_json_tree(exported, vocabulary);
   fuzz::require(reparsed.ok(), "exported JSON imports");

@@ -4,6 +4,7 @@ add_executable(btforge_bt_tests
   test_formats.cpp
   test_xml_btcpp_rules.cpp
   test_properties.cpp
+  test_deep_trees.cpp
   test_trace.cpp
 )
 target_link_libraries(btforge_bt_tests PRIVATE btforge_bt GTest::gtest_main tinyxml2::tinyxml2)
