@@ -103,7 +103,7 @@ int run(const RunOptions& opt) {
   episode.max_ticks = opt.max_ticks;
   bt::TraceRecorder recorder;
   nlohmann::json results = nlohmann::json::array();
-  std::size_t successes = 0, recovered = 0;
+  std::size_t successes = 0, goals_reached = 0, recovered = 0;
   double ticks = 0, cost = 0, sim_seconds = 0;
   const bool progress = !opt.json && stderr_is_terminal() && (opt.episodes > 1 || opt.world == "physics");
   for (std::size_t i = 0; i < opt.episodes; ++i) {
@@ -129,6 +129,7 @@ int run(const RunOptions& opt) {
       }
     }
     successes += r.outcome == sim::Outcome::Success;
+    goals_reached += r.unmet_goals.empty() && r.outcome != sim::Outcome::Error;
     ticks += static_cast<double>(r.ticks);
     cost += r.cost;
     sim_seconds += r.sim_seconds;
@@ -152,6 +153,8 @@ int run(const RunOptions& opt) {
                           {"episodes", opt.episodes},
                           {"successes", successes},
                           {"success_rate", static_cast<double>(successes) / n},
+                          {"goals_reached", goals_reached},
+                          {"goal_rate", static_cast<double>(goals_reached) / n},
                           {"mean_ticks", ticks / n},
                           {"mean_cost", cost / n},
                           {"sim_seconds", sim_seconds},
@@ -169,7 +172,7 @@ int run(const RunOptions& opt) {
     std::cout << ", action failure " << disturbances.action_failure_probability;
   std::cout << '\n'
             << std::fixed << std::setprecision(1) << "  success rate " << 100.0 * static_cast<double>(successes) / n
-            << "% (" << successes << '/' << opt.episodes << "), mean ticks " << ticks / n << ", mean cost "
+            << "% (" << successes << '/' << opt.episodes << "), goal reached in " << goals_reached << ", mean ticks " << ticks / n << ", mean cost "
             << std::setprecision(2) << cost / n << '\n'
             << "  simulated " << std::setprecision(1) << sim_seconds << " s in " << std::setprecision(3) << wall
             << " s wall\n";

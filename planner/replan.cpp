@@ -120,8 +120,10 @@ sim::EpisodeResult run_episode_with_replanning(const Analysis& analysis, bt::Tre
       if (out == ExpandOutcome::TooBig) {
         stop = "replanning node limit " + std::to_string(options.limits.max_nodes) + " reached";
       } else {
+        // Counted whether or not the tree changed: the episode goes on past a failure either way
+        // (an unchanged tree is re-ticked from the root, which retries the failed action).
+        ++st.failures_recovered;
         if (out == ExpandOutcome::Expanded) {
-          ++st.failures_recovered;
           visits += executor.visits();
           executor.reset();
           seen.clear();
@@ -151,8 +153,8 @@ sim::EpisodeResult run_episode_with_replanning(const Analysis& analysis, bt::Tre
       const ExpandOutcome out = expander.expand(t, at, holds, options.limits.max_nodes);
       if (out == ExpandOutcome::TooBig) stop = "replanning node limit " + std::to_string(options.limits.max_nodes) + " reached";
       else {
+        ++st.failures_recovered;
         if (out != ExpandOutcome::Dead) {
-          ++st.failures_recovered;
           visits += executor.visits();
           executor.reset();
           seen.clear();

@@ -28,7 +28,7 @@ struct ReplanOptions {
 struct ReplanStats {
   std::uint64_t expansions = 0;
   std::uint64_t conflicts_resolved = 0;
-  std::uint64_t failures_recovered = 0;  // times the tree failed and was expanded to go on
+  std::uint64_t failures_recovered = 0;  // times the tree failed and the episode went on (expanded, or re-ticked)
 };
 
 // Runs one episode of `tree` in `world` (reset with options.episode.seed), re-expanding on
