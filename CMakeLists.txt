@@ -41,6 +41,18 @@ find_package(Threads REQUIRED)
 if(BTFORGE_PHYSICS)
   find_package(Simbody REQUIRED)
 endif()
+# GA evaluation over MPI (issue 8): on by default when Open MPI is found.
+set(MPI_DETERMINE_LIBRARY_VERSION TRUE)  # fills MPI_CXX_LIBRARY_VERSION_STRING
+find_package(MPI QUIET COMPONENTS CXX)
+if(MPI_CXX_FOUND AND MPI_CXX_LIBRARY_VERSION_STRING MATCHES "Open MPI")
+  set(BTFORGE_MPI_DEFAULT ON)
+else()
+  set(BTFORGE_MPI_DEFAULT OFF)
+endif()
+option(BTFORGE_MPI "Distribute GA evaluation over MPI ranks (btforge evolve --mpi)" ${BTFORGE_MPI_DEFAULT})
+if(BTFORGE_MPI)
+  find_package(MPI REQUIRED COMPONENTS CXX)
+endif()
 
 include_directories(${PROJECT_SOURCE_DIR})
 

@@ -14,6 +14,11 @@
 #include "ga/config.hpp"
 #include "ga/evolve.hpp"
 #include "ga/output.hpp"
+#ifdef BTFORGE_HAS_MPI
+#include <mpi.h>
+
+#include "ga/mpi/mpi_evaluator.hpp"
+#endif
 
 namespace btforge::cli {
 namespace {
@@ -22,12 +27,23 @@ struct EvolveOptions {
   std::string domain, from, selection, world = "symbolic", out, resume;
   int population = 0, generations = 0, threads = 0, episodes = 0;
   std::uint64_t seed = 0;
-  bool seed_given = false, keep_baseline = false, json = false;
+  bool seed_given = false, keep_baseline = false, json = false, mpi = false;
+  double mpi_timeout = 120.0;
   double drop = -1.0, knock = -1.0, action_failure = -1.0;
   std::size_t max_ground = 10'000'000;
 };
 
-int evolve(const EvolveOptions& opt) {
+#ifdef BTFORGE_HAS_MPI
+// --mpi: this process's rank, and on rank 0 the evaluator that feeds the others.
+struct MpiSession {
+  int rank = 0, size = 1;
+  std::unique_ptr<ga::mpi::MpiEvaluator> evaluator;
+};
+#else
+struct MpiSession {};
+#endif
+
+int evolve(const EvolveOptions& opt, MpiSession* mpi) {
   auto loaded = load_domain(opt.domain, opt.max_ground);
   if (!loaded) return kExitInvalid;
   ga::ConfigParse parsed = ga::read_ga_config(loaded->domain);
@@ -68,6 +84,27 @@ int evolve(const EvolveOptions& opt) {
   ga::Problem problem;
   problem.vocabulary = &loaded->grounded.vocabulary;
   problem.make_world = factory;
+#ifdef BTFORGE_HAS_MPI
+  if (mpi && mpi->rank > 0)  // a worker: evaluates what rank 0 sends until it says stop
+    return ga::mpi::run_worker(MPI_COMM_WORLD, loaded->grounded.vocabulary, factory,
+                               ga::mpi::WorkerFaults::from_environment(mpi->rank)) == 0
+               ? kExitOk
+               : kExitRuntime;
+  if (mpi && mpi->size == 1) std::cerr << "btforge evolve: --mpi with one rank: evaluating on rank 0 alone\n";
+  if (mpi && mpi->size > 1) {
+    ga::mpi::MpiOptions mo;
+    mo.timeout_seconds = opt.mpi_timeout;
+    mo.log = [](const std::string& line) { std::cerr << "btforge evolve: mpi: " << line << '\n'; };
+    mpi->evaluator = std::make_unique<ga::mpi::MpiEvaluator>(MPI_COMM_WORLD, mo);
+    std::uint64_t max_ticks = config.max_ticks;
+    if (!opt.resume.empty())  // the run's tick limit is the checkpoint's
+      if (const auto cp = ga::load_checkpoint(opt.resume); cp.state) max_ticks = cp.state->config.max_ticks;
+    mpi->evaluator->set_settings(ga::EpisodeSettings{loaded->domain.cost, max_ticks});
+    problem.evaluator = mpi->evaluator.get();
+  }
+#else
+  (void)mpi;
+#endif
   problem.weights = loaded->domain.cost;
   problem.deterministic = opt.world == "symbolic" && ga::is_deterministic(disturbances);
   const bool seeded = opt.resume.empty() ? config.from != ga::Seeding::Random || config.keep_baseline : true;
@@ -103,6 +140,10 @@ int evolve(const EvolveOptions& opt) {
     result = ga::resume(problem, opt.resume, run, overrides);
   }
   if (progress) std::cerr << '\n';
+#ifdef BTFORGE_HAS_MPI
+  if (mpi && mpi->evaluator && !mpi->evaluator->failure().empty())
+    std::cerr << "btforge evolve: error: " << mpi->evaluator->failure() << '\n';
+#endif
 
   switch (result.status) {
     case ga::EvolveStatus::InvalidInput:
@@ -136,6 +177,45 @@ int evolve(const EvolveOptions& opt) {
   return result.status == ga::EvolveStatus::Interrupted ? kExitRuntime : kExitOk;
 }
 
+// Without --mpi, exactly the single-process command.
+int evolve(const EvolveOptions& opt) {
+  if (!opt.mpi) return evolve(opt, nullptr);
+#ifndef BTFORGE_HAS_MPI
+  std::cerr << "btforge evolve: error: --mpi: this btforge was built without MPI (configure with -DBTFORGE_MPI=ON and "
+               "libopenmpi-dev installed)\n";
+  return kExitInvalid;
+#else
+  MPI_Init(nullptr, nullptr);
+  MpiSession session;
+  MPI_Comm_rank(MPI_COMM_WORLD, &session.rank);
+  MPI_Comm_size(MPI_COMM_WORLD, &session.size);
+  int code = kExitRuntime;
+  try {
+    code = evolve(opt, &session);
+  } catch (const std::exception& e) {
+    std::cerr << "btforge evolve: rank " << session.rank << ": error: " << e.what() << '\n';
+  }
+  const bool clean = !session.evaluator || session.evaluator->shutdown();
+  if (session.evaluator) {
+    const std::vector<int> lost = session.evaluator->lost_ranks();
+    if (!lost.empty()) {
+      std::cerr << "btforge evolve: mpi: lost worker rank(s):";
+      for (int r : lost) std::cerr << ' ' << r;
+      std::cerr << '\n';
+    }
+  }
+  session.evaluator.reset();
+  if (!clean) {
+    // A hung rank would keep MPI_Finalize waiting for ever: end the job, with this run's code.
+    std::cout.flush();
+    std::cerr << "btforge evolve: mpi: a worker rank did not acknowledge the stop; ending the job with MPI_Abort" << std::endl;
+    MPI_Abort(MPI_COMM_WORLD, code);
+  }
+  MPI_Finalize();
+  return code;
+#endif
+}
+
 }  // namespace
 
 CommandRun add_evolve_command(CLI::App& app) {
@@ -159,6 +239,10 @@ CommandRun add_evolve_command(CLI::App& app) {
   sub->add_option("--resume", opt->resume, "Continue the run checkpointed in DIR");
   sub->add_option("--max-ground", opt->max_ground, "Largest number of ground actions to allow")->capture_default_str();
   sub->add_flag("--json", opt->json, "Print the summary as JSON on stdout");
+  sub->add_flag("--mpi", opt->mpi, "Under mpirun: rank 0 runs the GA, the other ranks evaluate (same result)");
+  sub->add_option("--mpi-timeout", opt->mpi_timeout, "With --mpi: seconds a worker may hold work without answering")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
   return [opt, seed]() {
     opt->seed_given = seed->count() > 0;
     return evolve(*opt);

@@ -13,3 +13,6 @@ add_library(btforge_ga
   output.cpp
 )
 target_link_libraries(btforge_ga PUBLIC btforge_sim btforge_model btforge_bt TBB::tbb nlohmann_json::nlohmann_json)
+if(BTFORGE_MPI)
+  add_subdirectory(mpi)
+endif()
