@@ -368,8 +368,17 @@ int run_worker(MPI_Comm comm, const bt::Vocabulary& vocabulary, WorldFactory fac
   long units = 0;
   std::string text;
   for (;;) {
+    // Polled with a sleep, not MPI_Probe: Open MPI's blocking calls spin a core, which an idle
+    // worker would take from the ranks that compute when ranks outnumber cores.
     MPI_Status status;
-    if (MPI_Probe(0, MPI_ANY_TAG, comm, &status) != MPI_SUCCESS) return 1;
+    int flag = 0;
+    for (auto idle = std::chrono::microseconds(20); !flag;) {
+      if (MPI_Iprobe(0, MPI_ANY_TAG, comm, &flag, &status) != MPI_SUCCESS) return 1;
+      if (!flag) {
+        std::this_thread::sleep_for(idle);
+        idle = std::min<std::chrono::microseconds>(idle * 2, std::chrono::microseconds(1000));
+      }
+    }
     int bytes = 0;
     MPI_Get_count(&status, MPI_CHAR, &bytes);
     text.assign(static_cast<std::size_t>(bytes), '\0');
