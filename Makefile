@@ -47,12 +47,12 @@ bench: build
 	if [ -x $(BUILD)/bench/physics/bench_physics ]; then $(BUILD)/bench/physics/bench_physics; fi
 
 # The unit tests under AddressSanitizer + UndefinedBehaviorSanitizer (issue 7), without the
-# physics world and the slow-labelled scenarios, at -O1 for speed. Any report fails its test:
+# physics world, MPI and the slow-labelled scenarios, at -O1 for speed. Any report fails its test:
 # UBSan does not recover (-fno-sanitize-recover, see CMakeLists.txt) and LeakSanitizer is on.
 SANITIZE_BUILD ?= build-asan
 test-sanitize: deps
 	cmake -S . -B $(SANITIZE_BUILD) -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS_DEBUG="-O1 -g" \
-	  -DBTFORGE_SANITIZE=ON -DBTFORGE_PHYSICS=OFF -DBTFORGE_BENCH=OFF $(if $(CI),-DBTFORGE_WERROR=ON)
+	  -DBTFORGE_SANITIZE=ON -DBTFORGE_PHYSICS=OFF -DBTFORGE_MPI=OFF -DBTFORGE_BENCH=OFF $(if $(CI),-DBTFORGE_WERROR=ON)
 	cmake --build $(SANITIZE_BUILD) -j$(JOBS)
 	cd $(SANITIZE_BUILD) && ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:strict_string_checks=1 \
 	  UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 ctest --output-on-failure -j$(JOBS) -LE slow

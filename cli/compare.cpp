@@ -154,14 +154,8 @@ int compare_command(const CompareOptions& opt) {
   ga::ConfigParse parsed = ga::read_ga_config(loaded->domain);
   for (const auto& d : parsed.diagnostics) std::cerr << d.str() << '\n';
   if (!parsed.ok()) return kExitInvalid;
-  model::Disturbances disturbances = loaded->domain.disturbances;
-  if (opt.drop >= 0.0) disturbances.drop_probability = opt.drop;
-  if (opt.knock >= 0.0) disturbances.knock_probability = opt.knock;
-  if (opt.action_failure >= 0.0) disturbances.action_failure_probability = opt.action_failure;
-  if (opt.world == "symbolic" && opt.drop <= 0.0 && opt.knock <= 0.0) {
-    disturbances.drop_probability = 0.0;
-    disturbances.knock_probability = 0.0;
-  }
+  model::Disturbances disturbances =
+      effective_disturbances(loaded->domain, opt.world, {opt.drop, opt.knock, opt.action_failure});
   if (opt.action_failure < 0.0 && disturbances.drop_probability <= 0.0 && disturbances.knock_probability <= 0.0 &&
       disturbances.action_failure_probability <= 0.0)
     disturbances.action_failure_probability = kDefaultActionFailure;

@@ -70,14 +70,8 @@ int evolve(const EvolveOptions& opt, MpiSession* mpi) {
     return kExitInvalid;
   }
 
-  model::Disturbances disturbances = loaded->domain.disturbances;
-  if (opt.drop >= 0.0) disturbances.drop_probability = opt.drop;
-  if (opt.knock >= 0.0) disturbances.knock_probability = opt.knock;
-  if (opt.action_failure >= 0.0) disturbances.action_failure_probability = opt.action_failure;
-  if (opt.world == "symbolic" && opt.drop <= 0.0 && opt.knock <= 0.0) {
-    disturbances.drop_probability = 0.0;
-    disturbances.knock_probability = 0.0;
-  }
+  const model::Disturbances disturbances =
+      effective_disturbances(loaded->domain, opt.world, {opt.drop, opt.knock, opt.action_failure});
   WorldFactory factory = world_factory(*loaded, opt.world, disturbances);
   if (!factory) return kExitInvalid;
 

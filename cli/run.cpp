@@ -82,15 +82,8 @@ int run(const RunOptions& opt) {
     tree_source = opt.tree_file.empty() ? "the --genome tree" : opt.tree_file;
   }
 
-  model::Disturbances disturbances = loaded->domain.disturbances;
-  if (opt.drop >= 0.0) disturbances.drop_probability = opt.drop;
-  if (opt.knock >= 0.0) disturbances.knock_probability = opt.knock;
-  if (opt.action_failure >= 0.0) disturbances.action_failure_probability = opt.action_failure;
-  // The domain's physics disturbances do not stop a symbolic run; flags asking for them do.
-  if (opt.world == "symbolic" && opt.drop <= 0.0 && opt.knock <= 0.0) {
-    disturbances.drop_probability = 0.0;
-    disturbances.knock_probability = 0.0;
-  }
+  const model::Disturbances disturbances =
+      effective_disturbances(loaded->domain, opt.world, {opt.drop, opt.knock, opt.action_failure});
   const WorldFactory factory = world_factory(*loaded, opt.world, disturbances);
   if (!factory) return kExitInvalid;
   std::unique_ptr<sim::EpisodeWorld> world = factory();

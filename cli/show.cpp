@@ -6,6 +6,8 @@
 #include "cli/common.hpp"
 #include "cli/exit_codes.hpp"
 #include "cli/tree_output.hpp"
+#include "cli/worlds.hpp"
+#include "sim/episode.hpp"
 
 namespace btforge::cli {
 
@@ -13,6 +15,9 @@ CommandRun add_show_command(CLI::App& app) {
   struct Options {
     std::string domain, tree_file, genome, format = "text", output;
     std::size_t max_ground = 10'000'000;
+    bool episode = false;
+    std::uint64_t seed = 1, max_ticks = 1000;
+    std::string world = "symbolic";
   };
   auto opt = std::make_shared<Options>();
   CLI::App* sub = app.add_subcommand("show", "Print a tree in another format, or draw it");
@@ -23,6 +28,11 @@ CommandRun add_show_command(CLI::App& app) {
       ->capture_default_str()
       ->check(CLI::IsMember(tree_output_formats()));
   sub->add_option("-o,--output", opt->output, "Write to FILE instead of stdout (required for png)");
+  sub->add_flag("--episode", opt->episode,
+                "Run one episode first and mark every node with its status on the last tick (colours in pictures)");
+  sub->add_option("--seed", opt->seed, "With --episode: the episode's seed")->capture_default_str();
+  sub->add_option("--world", opt->world, "With --episode: symbolic or physics")->capture_default_str();
+  sub->add_option("--max-ticks", opt->max_ticks, "With --episode: tick limit")->capture_default_str();
   sub->add_option("--max-ground", opt->max_ground, "Largest number of ground actions to allow")->capture_default_str();
   return [opt]() {
     if (opt->tree_file.empty() == opt->genome.empty()) {
@@ -33,7 +43,25 @@ CommandRun add_show_command(CLI::App& app) {
     if (!loaded) return kExitInvalid;
     auto tree = read_tree(*loaded, opt->tree_file, opt->genome);
     if (!tree) return kExitInvalid;
-    return write_tree_output(*tree, loaded->grounded.vocabulary, opt->format, opt->output);
+    std::vector<bt::Status> status;
+    if (opt->episode) {
+      const WorldFactory factory =
+          world_factory(*loaded, opt->world, effective_disturbances(loaded->domain, opt->world, {}));
+      if (!factory) return kExitInvalid;
+      const auto world = factory();
+      status.assign(tree->size(), bt::Status::Idle);
+      sim::EpisodeOptions episode;
+      episode.seed = opt->seed;
+      episode.max_ticks = opt->max_ticks;
+      // Transitions include those back to Idle, so the last one per node is its final status.
+      episode.on_status_change = [&status](std::uint64_t, std::int32_t node, bt::Status, bt::Status now) {
+        status[static_cast<std::size_t>(node)] = now;
+      };
+      const sim::EpisodeResult r = sim::run_episode(*tree, *world, episode, loaded->domain.cost);
+      std::cerr << loaded->domain.name << ": episode seed " << opt->seed << ": " << sim::to_string(r.outcome)
+                << " after " << r.ticks << " ticks" << (r.reason.empty() ? "" : ": " + r.reason) << '\n';
+    }
+    return write_tree_output(*tree, loaded->grounded.vocabulary, opt->format, opt->output, status);
   };
 }
 

@@ -6,6 +6,7 @@
 #include <iostream>
 
 #include "bt/dot.hpp"
+#include "bt/text_view.hpp"
 #include "bt/tree_file.hpp"
 #include "cli/common.hpp"
 #include "cli/exit_codes.hpp"
@@ -19,13 +20,13 @@ const std::vector<std::string>& tree_output_formats() {
 }
 
 int write_tree_output(const bt::Tree& tree, const bt::Vocabulary& vocabulary, const std::string& format,
-                      const std::string& output) {
+                      const std::string& output, const std::vector<bt::Status>& status) {
   if (format == "png" || format == "svg") {
     if (format == "png" && output.empty()) {
       std::cerr << "btforge: error: --format png needs -o FILE\n";
       return kExitInvalid;
     }
-    const std::string dot = bt::to_dot(tree, vocabulary);
+    const std::string dot = bt::to_dot(tree, vocabulary, status);
     if (output.empty()) {
       const std::string error = run_with_input("dot", "-Tsvg", dot);
       if (!error.empty()) std::cerr << "btforge: error: " << error << '\n';
@@ -42,7 +43,9 @@ int write_tree_output(const bt::Tree& tree, const bt::Vocabulary& vocabulary, co
     }
     return kExitOk;
   }
-  const auto text_or_none = bt::format_tree(tree, vocabulary, format);
+  const auto text_or_none = format == "text" ? std::optional<std::string>(bt::to_text_view(tree, vocabulary, status))
+                           : format == "dot"  ? std::optional<std::string>(bt::to_dot(tree, vocabulary, status))
+                                              : bt::format_tree(tree, vocabulary, format);
   if (!text_or_none) {
     std::cerr << "btforge: error: unknown tree format '" << format << "'\n";
     return kExitInvalid;

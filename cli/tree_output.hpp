@@ -13,9 +13,10 @@ namespace btforge::cli {
 // Every format name `--format` accepts.
 const std::vector<std::string>& tree_output_formats();
 
-// Writes `tree` as `format` to `output` (stdout when empty; png needs a file). Returns an exit
-// code and prints what went wrong.
+// Writes `tree` as `format` to `output` (stdout when empty; png needs a file). `status` (one per
+// node, or empty) marks the text view and colours the pictures. Returns an exit code and prints
+// what went wrong.
 int write_tree_output(const bt::Tree& tree, const bt::Vocabulary& vocabulary, const std::string& format,
-                      const std::string& output);
+                      const std::string& output, const std::vector<bt::Status>& status = {});
 
 }  // namespace btforge::cli

@@ -17,6 +17,19 @@ std::vector<std::string> world_names() {
 #endif
 }
 
+model::Disturbances effective_disturbances(const model::Domain& domain, const std::string& world,
+                                           const DisturbanceFlags& flags) {
+  model::Disturbances d = domain.disturbances;
+  if (flags.drop >= 0.0) d.drop_probability = flags.drop;
+  if (flags.knock >= 0.0) d.knock_probability = flags.knock;
+  if (flags.action_failure >= 0.0) d.action_failure_probability = flags.action_failure;
+  if (world == "symbolic" && flags.drop <= 0.0 && flags.knock <= 0.0) {
+    d.drop_probability = 0.0;
+    d.knock_probability = 0.0;
+  }
+  return d;
+}
+
 WorldFactory world_factory(const LoadedDomain& loaded, const std::string& name, const model::Disturbances& disturbances) {
   const model::Grounded* grounded = &loaded.grounded;
   if (name == "symbolic") {

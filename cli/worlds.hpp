@@ -10,6 +10,17 @@
 
 namespace btforge::cli {
 
+// Disturbance flags as the user gave them; a negative value means "not given".
+struct DisturbanceFlags {
+  double drop = -1.0, knock = -1.0, action_failure = -1.0;
+};
+
+// The domain's disturbances: section with the flags over it. The symbolic world has no bricks, so
+// the section's drops and knocks are left out there unless a flag asks for them (then
+// world_factory says why it cannot).
+model::Disturbances effective_disturbances(const model::Domain& domain, const std::string& world,
+                                           const DisturbanceFlags& flags);
+
 // "symbolic" always; "physics" when built with Simbody.
 std::vector<std::string> world_names();
 

@@ -358,3 +358,25 @@ TEST(CliEvolve, BadOptionsAreUsageErrors) {
 
 }  // namespace
 }  // namespace btforge
+
+namespace btforge {
+namespace {
+
+using testing::run_cli;
+
+TEST(CliShow, EpisodeMarksEveryNodeWithItsLastStatus) {
+  // After 4 ticks of the tower tree red stands on the target and green is being placed.
+  const auto r = run_cli("show domains/tower3.yaml --tree tests/data/tower3.solution.genome --episode --max-ticks 4");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("[+]     condition on(red,target)"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("[-]     condition on(green,red)"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("[~]       action place(green,red)"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("[ ]     condition on(blue,green)"), std::string::npos) << r.out;
+  EXPECT_NE(r.err.find("timeout after 4 ticks"), std::string::npos) << r.err;
+  const auto dot = run_cli("show domains/tower3.yaml --tree tests/data/tower3.solution.genome --episode --format dot");
+  ASSERT_EQ(dot.exit_code, 0) << dot.err;
+  EXPECT_NE(dot.out.find("green"), std::string::npos);  // success outlines
+}
+
+}  // namespace
+}  // namespace btforge
