@@ -20,7 +20,9 @@ CommandRun add_check_command(CLI::App& app) {
   CLI::App* sub = app.add_subcommand("check", "Validate a domain file");
   sub->add_option("domain", opt->domain, "Domain YAML file")->required();
   sub->add_flag("--json", opt->json, "Print a machine-readable summary on stdout");
-  sub->add_option("--max-ground", opt->max_ground, "Largest number of ground actions to allow")->capture_default_str();
+  sub->add_option("--max-ground", opt->max_ground, "Largest number of ground actions to allow")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
   return [opt]() {
     auto loaded = load_domain(opt->domain, opt->max_ground);
     if (!loaded) return kExitInvalid;

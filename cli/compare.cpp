@@ -357,7 +357,9 @@ CommandRun add_compare_command(CLI::App& app) {
   sub->add_option("--seed", opt->seed, "Seed of the GA runs and the evaluation episodes")->capture_default_str();
   sub->add_option("--threads", opt->threads, "Threads for the GA and the evaluation (never changes the result)")
       ->check(CLI::PositiveNumber);
-  sub->add_option("--max-ground", opt->max_ground, "Largest number of ground actions to allow")->capture_default_str();
+  sub->add_option("--max-ground", opt->max_ground, "Largest number of ground actions to allow")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
   sub->add_flag("--json", opt->json, "Print comparison.json on stdout");
   return [opt]() { return compare_command(*opt); };
 }

@@ -231,7 +231,9 @@ CommandRun add_evolve_command(CLI::App& app) {
   sub->add_option("--action-failure", opt->action_failure, "Random action failure probability")->check(CLI::Range(0.0, 1.0));
   sub->add_option("--out", opt->out, "Directory for checkpoints, generations.csv, best.genome, best.xml, summary.json");
   sub->add_option("--resume", opt->resume, "Continue the run checkpointed in DIR");
-  sub->add_option("--max-ground", opt->max_ground, "Largest number of ground actions to allow")->capture_default_str();
+  sub->add_option("--max-ground", opt->max_ground, "Largest number of ground actions to allow")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
   sub->add_flag("--json", opt->json, "Print the summary as JSON on stdout");
   sub->add_flag("--mpi", opt->mpi, "Under mpirun: rank 0 runs the GA, the other ranks evaluate (same result)");
   sub->add_option("--mpi-timeout", opt->mpi_timeout, "With --mpi: seconds a worker may hold work without answering")

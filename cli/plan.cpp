@@ -33,7 +33,9 @@ CommandRun add_plan_command(CLI::App& app) {
   sub->add_option("--max-expansions", opt->limits.max_expansions, "Planner bound: condition expansions")
       ->capture_default_str();
   sub->add_option("--max-seconds", opt->limits.max_seconds, "Planner bound: wall-clock seconds")->capture_default_str();
-  sub->add_option("--max-ground", opt->max_ground, "Largest number of ground actions to allow")->capture_default_str();
+  sub->add_option("--max-ground", opt->max_ground, "Largest number of ground actions to allow")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
   return [opt]() {
     auto loaded = load_domain(opt->domain, opt->max_ground);
     if (!loaded) return kExitInvalid;

@@ -200,7 +200,9 @@ CommandRun add_run_command(CLI::App& app) {
   sub->add_option("--max-ticks", opt->max_ticks, "Tick limit per episode")->capture_default_str()->check(CLI::PositiveNumber);
   sub->add_flag("--replan", opt->replan, "Let the planner expand conditions that fail at run time and the tree does not cover");
   sub->add_option("--trace", opt->trace, "Record the first episode: FILE.btlog (Groot2 replay) or FILE.jsonl");
-  sub->add_option("--max-ground", opt->max_ground, "Largest number of ground actions to allow")->capture_default_str();
+  sub->add_option("--max-ground", opt->max_ground, "Largest number of ground actions to allow")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
   sub->add_flag("--json", opt->json, "Print the results as JSON on stdout");
   return [opt]() { return run(*opt); };
 }

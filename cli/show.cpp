@@ -33,7 +33,9 @@ CommandRun add_show_command(CLI::App& app) {
   sub->add_option("--seed", opt->seed, "With --episode: the episode's seed")->capture_default_str();
   sub->add_option("--world", opt->world, "With --episode: symbolic or physics")->capture_default_str();
   sub->add_option("--max-ticks", opt->max_ticks, "With --episode: tick limit")->capture_default_str();
-  sub->add_option("--max-ground", opt->max_ground, "Largest number of ground actions to allow")->capture_default_str();
+  sub->add_option("--max-ground", opt->max_ground, "Largest number of ground actions to allow")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
   return [opt]() {
     if (opt->tree_file.empty() == opt->genome.empty()) {
       std::cerr << "btforge show: error: give exactly one of --tree FILE or --genome TEXT\n";

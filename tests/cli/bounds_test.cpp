@@ -104,8 +104,9 @@ TEST(CliBounds, GroundLiteralsAreBoundedToo) {
 
 TEST(CliBounds, NonsenseLimitIsAUsageError) {
   EXPECT_EQ(run_cli("check domains/tower3.yaml --max-ground many").exit_code, 2);
-  // Not checked here: `--max-ground -5` is accepted today (CLI11 wraps it to 2^64 - 5, so only
-  // the int32 id cap remains); reported to the owner of cli/check.cpp.
+  // CLI11 would wrap -5 to 2^64 - 5 (no limit at all): the option takes positive numbers only.
+  EXPECT_EQ(run_cli("check domains/tower3.yaml --max-ground -5").exit_code, 2);
+  EXPECT_EQ(run_cli("run domains/tower3.yaml --max-ground 0").exit_code, 2);
 }
 
 }  // namespace
