@@ -35,6 +35,13 @@ Vec3 point_velocity(const SpatialVec& V, const Vec3& origin, const Vec3& point) 
 
 const double kGrid[3] = {-1.0, 0.0, 1.0};
 
+// 1 for a point `inside` >= 0 within a face's edge, falling linearly to 0 at `margin` outside.
+double edge_weight(double inside, double margin) {
+  if (inside >= 0.0) return 1.0;
+  if (margin <= 0.0 || inside <= -margin) return 0.0;
+  return 1.0 + inside / margin;
+}
+
 }  // namespace
 
 namespace {
@@ -75,11 +82,15 @@ int sample_face(const Transform& X_ref, const SpatialVec& V_ref, int k, const Tr
       const Vec3 rel = point - cref;
       double depth = h[k] - SimTK::dot(rel, n);
       if (depth <= 0.0) continue;
-      // Only points over the reference face count.
-      if (std::abs(SimTK::dot(rel, a1)) > h[r1] || std::abs(SimTK::dot(rel, a2)) > h[r2]) continue;
+      // Only points over the reference face count, and a point fades out over edge_margin past
+      // the face's edge: a hard cut makes the force jump when a point sits on the edge, which is
+      // where every point of a stack aligned exactly lies (the implicit stepper then crawls).
+      const double over = edge_weight(h[r1] - std::abs(SimTK::dot(rel, a1)), p.edge_margin) *
+                          edge_weight(h[r2] - std::abs(SimTK::dot(rel, a2)), p.edge_margin);
+      if (over <= 0.0) continue;
       depth = std::min(depth, overlap);
       const Vec3 v_rel = point_velocity(V_inc, cinc, point) - point_velocity(V_ref, cref, point);
-      const Vec3 f = weight * point_force(n, depth, v_rel, p);
+      const Vec3 f = (weight * over) * point_force(n, depth, v_rel, p);
       add_at_point(on_inc, cinc, point, f);
       add_at_point(on_ref, cref, point, -f);
       ++points;

@@ -3,7 +3,8 @@
 // has no Brick-Brick contact tracker (such pairs are skipped silently), so this is our own; the
 // scheme is the one measured to work in shared/SIMBODY.md: the contact normal is the face normal
 // of least separating-axis overlap; a 3x3 grid on the other box's facing face is tested against
-// that face's plane (corner-only sampling lets a box at a small relative yaw fall through); depth
+// that face's plane (corner-only sampling lets a box at a small relative yaw fall through), each
+// point fading out over edge_margin past the face's edge so that the force is continuous; depth
 // is clamped to the overlap; fn = k d + b min(1, d/d0) ddot, clamped at >= 0; regularised
 // Coulomb friction -mu fn vt / sqrt(vt^2 + vtr^2).
 #include <vector>
@@ -20,6 +21,7 @@ struct BoxContactParams {
   double damping_depth = 1.0e-5;                   // m
   double friction = 0.5;
   double transition_velocity = 0.01;  // m/s
+  double edge_margin = 2.0e-4;        // m: a sample point's force fades out this far past a face edge
 };
 
 // Forces on the body origins (which are the box centres) of two touching boxes, expressed in

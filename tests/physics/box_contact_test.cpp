@@ -1,4 +1,6 @@
 // The custom box-box / box-table penalty contact (sim/physics/box_contact.hpp).
+#include <cmath>
+
 #include <gtest/gtest.h>
 
 #include "sim/physics/box_contact.hpp"
@@ -54,6 +56,26 @@ TEST(BoxContact, StackedBoxesPushApartEquallyAndOppositely) {
   // some grid points outside the other face.
   EXPECT_LE(f.on_b[1][2], 9 * p.stiffness * 2e-6 + 1e-12);
   EXPECT_GE(f.on_b[1][2], 3.5 * p.stiffness * 2e-6);
+}
+
+TEST(BoxContact, AnExactlyAlignedStackFeelsTheSameForceAfterANanometreShift) {
+  // A skill stacks bricks exactly aligned, so every edge and corner sample point sits on the
+  // other face's edge. With a hard in-or-out test those points drop out at the first nanometre
+  // of sideways motion, the force jumps, and the implicit stepper crawls (372,000 realizations
+  // for one press before the fade-out).
+  const BoxContactParams p = params();
+  const double depth = 2e-6;
+  const Transform below(Vec3(0, 0, 0.0096));
+  const auto force_at = [&](double dx) {
+    const Transform above(Vec3(dx, dx, 0.0096 + 0.0192 - depth));
+    return sim::physics::box_box_force(below, kAtRest, above, kAtRest, p).on_b[1][2];
+  };
+  const double aligned = force_at(0.0);
+  EXPECT_NEAR(aligned, 9 * p.stiffness * depth, 1e-12);
+  for (double dx : {1e-9, -1e-9, 1e-7})
+    EXPECT_NEAR(force_at(dx), aligned, aligned * (std::abs(dx) / p.edge_margin) * 2 + 1e-12) << "shift " << dx;
+  // Past the margin the outer points are gone: only the inner 2x2 block of each grid is left.
+  EXPECT_NEAR(force_at(2 * p.edge_margin), 4 * p.stiffness * depth, 1e-12);
 }
 
 TEST(BoxContact, ASmallRelativeYawDoesNotLetABoxFallThrough) {
