@@ -15,17 +15,21 @@ namespace btforge::testing {
 
 inline std::string slurp(const std::string& path) {
   std::ifstream in(path);
+  if (!in) throw std::runtime_error("cannot read " + path);
   std::ostringstream ss;
   ss << in.rdbuf();
   return ss.str();
 }
+
+// A path in the source tree, from one relative to its root ("domains/tower3.yaml").
+inline std::string source_path(const std::string& relative) { return std::string(BTFORGE_SOURCE_DIR) + "/" + relative; }
 
 struct LoadedTestDomain {
   model::Domain domain;
   model::Grounded grounded;
 
   explicit LoadedTestDomain(const std::string& relative_path) {
-    auto loaded = model::load_domain_file(std::string(BTFORGE_SOURCE_DIR) + "/" + relative_path);
+    auto loaded = model::load_domain_file(source_path(relative_path));
     for (const auto& d : loaded.diagnostics)
       if (d.severity == model::Severity::Error) ADD_FAILURE() << d.str();
     if (!loaded.domain) throw std::runtime_error(relative_path + " does not load");

@@ -9,13 +9,7 @@
 namespace btforge::testing {
 namespace {
 
-struct EpisodeTest : ::testing::Test {
-  static void SetUpTestSuite() { tower = PhysicsDomain::tower3().release(); }
-  static void TearDownTestSuite() {
-    delete tower;
-    tower = nullptr;
-  }
-  static PhysicsDomain* tower;
+struct EpisodeTest : Tower3PhysicsTest {
 
   static sim::EpisodeResult run(sim::physics::PhysicsWorld& world, const std::string& genome, std::uint64_t seed,
                                 std::uint64_t max_ticks = 1500) {
@@ -26,7 +20,6 @@ struct EpisodeTest : ::testing::Test {
     return sim::run_episode(tree, world, options, tower->domain.cost);
   }
 };
-PhysicsDomain* EpisodeTest::tower = nullptr;
 
 TEST_F(EpisodeTest, ReactiveTowerTreeBuildsTheTower) {
   auto world = tower->world();

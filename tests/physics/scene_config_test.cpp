@@ -12,7 +12,7 @@ using sim::physics::parse_scene_config;
 
 // tower3 with its physics: section replaced by `physics`.
 std::string tower_with_physics(const std::string& physics) {
-  std::string text = read_text(source_path("domains/tower3.yaml"));
+  std::string text = slurp(source_path("domains/tower3.yaml"));
   text = text.substr(0, text.find("\nphysics:"));
   return text + "\n" + physics;
 }

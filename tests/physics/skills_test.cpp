@@ -10,20 +10,13 @@ namespace {
 
 using bt::Status;
 
-struct SkillsTest : ::testing::Test {
-  static void SetUpTestSuite() { tower = PhysicsDomain::tower3().release(); }
-  static void TearDownTestSuite() {
-    delete tower;
-    tower = nullptr;
-  }
-  static PhysicsDomain* tower;
+struct SkillsTest : Tower3PhysicsTest {
   const sim::BodyPose& pose(const std::vector<sim::BodyPose>& poses, const std::string& name) {
     for (const auto& p : poses)
       if (p.name == name) return p;
     throw std::runtime_error("no brick " + name);
   }
 };
-PhysicsDomain* SkillsTest::tower = nullptr;
 
 TEST_F(SkillsTest, PickLiftsTheBrickAtLeastTwoCentimetres) {
   auto world = tower->world();
