@@ -9,19 +9,7 @@
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   using namespace btforge;
-  const auto& vocabulary = fuzz::tower3().grounded.vocabulary;
   const std::string_view text(reinterpret_cast<const char*>(data), size);
-  bt::TreeParse parsed = bt::parse_json_tree(text, vocabulary);
-  if (!parsed.ok()) {
-    fuzz::require(parsed.tree.empty(), "a failed parse returns an empty tree");
-    return 0;
-  }
-  fuzz::require(parsed.tree.structure_error().empty(), "parsed tree is structurally valid");
-  fuzz::require(static_cast<std::size_t>(parsed.tree.depth()) <= bt::kMaxTreeDepth, "depth within the import limit");
-  fuzz::export_all_formats(parsed.tree, vocabulary);
-  const std::string exported = bt::to_json_text(parsed.tree, vocabulary);
-  bt::TreeParse reparsed = bt::parse_json_tree(exported, vocabulary);
-  fuzz::require(reparsed.ok(), "exported JSON imports");
-  fuzz::require(reparsed.tree == parsed.tree, "JSON round trip gives the same tree");
+  fuzz::check_round_trip(text, fuzz::tower3().grounded.vocabulary, bt::parse_json_tree, bt::to_json_text);
   return 0;
 }

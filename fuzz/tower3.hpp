@@ -2,9 +2,12 @@
 // The tower3 domain (domains/tower3.yaml), loaded and grounded once per fuzzing process: the
 // tree-format targets parse against its vocabulary, as `btforge show domains/tower3.yaml --tree`
 // does.
+#include <cstddef>
 #include <cstdio>
 #include <cstdlib>
 #include <memory>
+#include <string>
+#include <string_view>
 
 #include "bt/tree_file.hpp"
 #include "model/domain.hpp"
@@ -52,6 +55,35 @@ inline void export_all_formats(const bt::Tree& tree, const bt::Vocabulary& vocab
   for (auto format : {bt::TreeFormat::Text, bt::TreeFormat::Genome, bt::TreeFormat::Json, bt::TreeFormat::Dot,
                       bt::TreeFormat::Xml})
     require(!bt::format_tree(tree, vocabulary, format).empty(), "every export format writes something");
+}
+
+// One input through a tree format: its parse, its printing and the parse of that printing.
+template <class Parse>
+struct RoundTrip {
+  Parse parsed;
+  std::string printed;  // empty when the parse failed
+  Parse reparsed;       // likewise
+};
+
+// What every tree-format target checks, for a format given by its parser and printer: a failed
+// parse returns an empty tree; a parsed tree is structurally valid, within the import depth limit
+// and exports in every format; printing it in its own format and parsing that gives it back.
+// Returns the round trip, so that a target can check what is particular to its format.
+template <class ParseFn, class PrintFn>
+auto check_round_trip(std::string_view text, const bt::Vocabulary& vocabulary, ParseFn parse, PrintFn print) {
+  RoundTrip<decltype(parse(text, vocabulary))> r{parse(text, vocabulary), {}, {}};
+  if (!r.parsed.ok()) {
+    require(r.parsed.tree.empty(), "a failed parse returns an empty tree");
+    return r;
+  }
+  require(r.parsed.tree.structure_error().empty(), "parsed tree is structurally valid");
+  require(static_cast<std::size_t>(r.parsed.tree.depth()) <= bt::kMaxTreeDepth, "depth within the import limit");
+  export_all_formats(r.parsed.tree, vocabulary);
+  r.printed = print(r.parsed.tree, vocabulary);
+  r.reparsed = parse(r.printed, vocabulary);
+  require(r.reparsed.ok(), "the printed tree parses again");
+  require(r.reparsed.tree == r.parsed.tree, "the round trip gives the same tree");
+  return r;
 }
 
 }  // namespace btforge::fuzz
