@@ -56,6 +56,7 @@ endif()
 
 include_directories(${PROJECT_SOURCE_DIR})
 
+add_subdirectory(io)
 add_subdirectory(bt)
 add_subdirectory(model)
 add_subdirectory(sim)

@@ -12,4 +12,4 @@ add_library(btforge_bt
   trace.cpp
   trace_reader.cpp
 )
-target_link_libraries(btforge_bt PUBLIC nlohmann_json::nlohmann_json PRIVATE tinyxml2::tinyxml2)
+target_link_libraries(btforge_bt PUBLIC nlohmann_json::nlohmann_json PRIVATE btforge_io tinyxml2::tinyxml2)

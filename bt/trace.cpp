@@ -1,7 +1,6 @@
 #include "bt/trace.hpp"
 
 #include <cmath>
-#include <fstream>
 
 #include <nlohmann/json.hpp>
 
@@ -9,6 +8,7 @@
 #include "bt/json.hpp"
 #include "bt/world.hpp"
 #include "bt/xml.hpp"
+#include "io/atomic_file.hpp"
 
 namespace btforge::bt {
 
@@ -96,12 +96,7 @@ std::string write_trace_file(const std::string& path, const Tree& tree, const Vo
   const std::string content = *format == TraceFormat::Btlog
                                   ? btlog_bytes(tree, vocabulary, recorder.transitions(), recorder.start_time_us())
                                   : trace_jsonl(tree, vocabulary, recorder.transitions());
-  std::ofstream out(path, std::ios::binary | std::ios::trunc);
-  if (!out) return "cannot open '" + path + "' for writing";
-  out.write(content.data(), static_cast<std::streamsize>(content.size()));
-  out.close();
-  if (!out) return "cannot write '" + path + "'";
-  return {};
+  return io::write_file_atomically(path, content);
 }
 
 }  // namespace btforge::bt

@@ -108,8 +108,9 @@ enum class TraceFormat { Btlog, Jsonl };
 // By extension: ".btlog" or ".jsonl"; nullopt for anything else.
 std::optional<TraceFormat> trace_format_for_path(std::string_view path);
 
-// Writes the recorder's transitions to `path` in the format its extension names. Returns an
-// empty string on success, else the reason ("unknown trace extension ...", "cannot write ...").
+// Writes the recorder's transitions to `path` in the format its extension names, atomically
+// (io::write_file_atomically). Returns an empty string on success, else the reason ("unknown
+// trace extension ...", "cannot open PATH for writing: ...", "cannot write PATH: ...").
 std::string write_trace_file(const std::string& path, const Tree& tree, const Vocabulary& vocabulary,
                              const TraceRecorder& recorder);
 

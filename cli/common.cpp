@@ -1,12 +1,7 @@
 #include "cli/common.hpp"
 
-#include <fcntl.h>
 #include <unistd.h>
 
-#include <atomic>
-#include <cerrno>
-#include <cstdio>
-#include <cstring>
 #include <fstream>
 #include <iostream>
 #include <sstream>
@@ -24,63 +19,6 @@ std::optional<std::string> read_file(const std::string& path) {
   std::ostringstream ss;
   ss << in.rdbuf();
   return ss.str();
-}
-
-bool write_file_atomically(const std::string& path, const std::string& content) {
-  // The temporary sits beside the target (rename is atomic only within one file system) and is
-  // unique per live process and call, so two writers never share one (a stale one left by a
-  // killed process whose pid came back is truncated).
-  static std::atomic<unsigned> counter{0};
-  const std::string tmp = path + ".tmp." + std::to_string(::getpid()) + "." + std::to_string(counter++);
-  auto fail = [&](const char* what) {
-    std::cerr << path << ": error: " << what << ": " << std::strerror(errno) << '\n';
-    return false;
-  };
-  const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0666);
-  if (fd < 0) return fail("cannot write file");
-  std::size_t done = 0;
-  while (done < content.size()) {
-    const ssize_t n = ::write(fd, content.data() + done, content.size() - done);
-    if (n < 0 && errno == EINTR) continue;
-    if (n <= 0) {
-      const int saved = errno;
-      ::close(fd);
-      ::unlink(tmp.c_str());
-      errno = saved;
-      return fail("write failed");
-    }
-    done += static_cast<std::size_t>(n);
-  }
-  // fsync before rename: a killed process cannot tear the file either way, but after a crash of
-  // the machine the new name could otherwise point at data that never reached the disk.
-  if (::fsync(fd) != 0) {
-    const int saved = errno;
-    ::close(fd);
-    ::unlink(tmp.c_str());
-    errno = saved;
-    return fail("write failed");
-  }
-  if (::close(fd) != 0) {
-    const int saved = errno;
-    ::unlink(tmp.c_str());
-    errno = saved;
-    return fail("write failed");
-  }
-  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
-    const int saved = errno;
-    ::unlink(tmp.c_str());
-    errno = saved;
-    return fail("cannot replace file");
-  }
-  // Make the rename itself durable; best effort (some file systems refuse fsync on directories).
-  const std::string::size_type slash = path.rfind('/');
-  const std::string dir = slash == std::string::npos ? "." : slash == 0 ? "/" : path.substr(0, slash);
-  const int dir_fd = ::open(dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
-  if (dir_fd >= 0) {
-    ::fsync(dir_fd);
-    ::close(dir_fd);
-  }
-  return true;
 }
 
 bool stderr_is_terminal() { return ::isatty(STDERR_FILENO) == 1; }

@@ -1,5 +1,6 @@
 #pragma once
-// What every subcommand needs: load and ground a domain, read a tree, write output files.
+// What every subcommand needs: load and ground a domain, read a tree (output files are written
+// with io::write_file_atomically).
 // Errors are printed here (the CLI is the only layer that prints) and turned into exit codes.
 #include <memory>
 #include <optional>
@@ -28,8 +29,6 @@ std::optional<bt::Tree> read_tree(const LoadedDomain& loaded, const std::string&
 
 // Reads a whole file; nullopt (and a message on stderr) when it cannot.
 std::optional<std::string> read_file(const std::string& path);
-// Writes through a temporary file and rename, so a killed run never leaves a torn file.
-bool write_file_atomically(const std::string& path, const std::string& content);
 
 // True when stderr is a terminal (progress lines go there only then).
 bool stderr_is_terminal();

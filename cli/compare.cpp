@@ -25,6 +25,7 @@
 #include "ga/checkpoint.hpp"
 #include "ga/config.hpp"
 #include "ga/evolve.hpp"
+#include "io/atomic_file.hpp"
 #include "planner/result.hpp"
 #include "sim/episode.hpp"
 #include "sim/seed.hpp"
@@ -112,12 +113,11 @@ std::string draw_plots(const std::string& dir, compare::Comparison& c) {
   for (const char* method : {"ga_seeded", "ga_random"}) {
     const auto curve = compare::cost_curve(c, method);
     if (curve.empty()) continue;
-    if (!write_file_atomically(in_dir(dir, compare::curve_file(method)), compare::curve_data(curve, method)))
-      return "cannot write " + in_dir(dir, compare::curve_file(method));
+    const std::string data_file = in_dir(dir, compare::curve_file(method));
+    if (std::string e = io::write_file_atomically(data_file, compare::curve_data(curve, method)); !e.empty()) return e;
   }
   const std::string script = compare::gnuplot_script(c);
-  if (!write_file_atomically(in_dir(dir, compare::kScriptFile), script))
-    return "cannot write " + in_dir(dir, compare::kScriptFile);
+  if (std::string e = io::write_file_atomically(in_dir(dir, compare::kScriptFile), script); !e.empty()) return e;
   const std::string png = std::string(compare::kPlotBase) + ".png", svg = std::string(compare::kPlotBase) + ".svg";
   const std::string png_tmp = "." + png + ".tmp", svg_tmp = "." + svg + ".tmp";
   // gnuplot strings in single quotes double a quote; `cd` makes the script's relative names work.
@@ -305,8 +305,8 @@ int compare_command(const CompareOptions& opt) {
   for (const auto& [name, text] : {std::pair<std::string, std::string>{"report.md", report},
                                    {"comparison.csv", compare::comparison_csv(c)},
                                    {"comparison.json", json.dump(2) + "\n"}}) {
-    if (!write_file_atomically(in_dir(opt.out, name), text)) {
-      std::cerr << "btforge compare: error: cannot write " << in_dir(opt.out, name) << '\n';
+    if (std::string e = io::write_file_atomically(in_dir(opt.out, name), text); !e.empty()) {
+      std::cerr << "btforge compare: error: " << e << '\n';
       return kExitRuntime;
     }
   }

@@ -11,6 +11,7 @@
 #include "cli/common.hpp"
 #include "cli/exit_codes.hpp"
 #include "cli/external_tools.hpp"
+#include "io/atomic_file.hpp"
 
 namespace btforge::cli {
 
@@ -56,7 +57,11 @@ int write_tree_output(const bt::Tree& tree, const bt::Vocabulary& vocabulary, co
     std::cout << text;
     return kExitOk;
   }
-  return write_file_atomically(output, text) ? kExitOk : kExitRuntime;
+  if (std::string error = io::write_file_atomically(output, text); !error.empty()) {
+    std::cerr << "btforge: error: " << error << '\n';
+    return kExitRuntime;
+  }
+  return kExitOk;
 }
 
 }  // namespace btforge::cli

@@ -12,7 +12,8 @@ add_library(btforge_ga
   evolve.cpp
   output.cpp
 )
-target_link_libraries(btforge_ga PUBLIC btforge_sim btforge_model btforge_bt TBB::tbb nlohmann_json::nlohmann_json)
+target_link_libraries(btforge_ga PUBLIC btforge_sim btforge_model btforge_bt TBB::tbb nlohmann_json::nlohmann_json
+                                 PRIVATE btforge_io)
 if(BTFORGE_MPI)
   add_subdirectory(mpi)
 endif()

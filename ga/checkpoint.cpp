@@ -1,9 +1,7 @@
 #include "ga/checkpoint.hpp"
 
-#include <atomic>
 #include <cerrno>
 #include <csignal>
-#include <cstdio>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -11,6 +9,8 @@
 
 #include <fcntl.h>
 #include <unistd.h>
+
+#include "io/atomic_file.hpp"
 
 namespace btforge::ga {
 
@@ -95,37 +95,6 @@ RunState run_state_from_json(const nlohmann::json& j) {
   return s;
 }
 
-std::string write_file_atomically(const std::string& path, const std::string& content, bool sync) {
-  const std::string tmp = path + ".tmp." + std::to_string(::getpid());
-  const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
-  if (fd < 0) return "cannot create " + tmp + ": " + std::strerror(errno);
-  std::size_t done = 0;
-  while (done < content.size()) {
-    const ssize_t n = ::write(fd, content.data() + done, content.size() - done);
-    if (n < 0) {
-      if (errno == EINTR) continue;
-      const std::string reason = "cannot write " + tmp + ": " + std::strerror(errno);
-      ::close(fd);
-      ::unlink(tmp.c_str());
-      return reason;
-    }
-    done += static_cast<std::size_t>(n);
-  }
-  // fsync before rename: otherwise a crash of the machine (not just the process) can leave the
-  // new name pointing at an empty file.
-  if ((sync && ::fsync(fd) != 0) || ::close(fd) != 0) {
-    const std::string reason = "cannot flush " + tmp + ": " + std::strerror(errno);
-    ::unlink(tmp.c_str());
-    return reason;
-  }
-  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
-    const std::string reason = "cannot rename " + tmp + " to " + path + ": " + std::strerror(errno);
-    ::unlink(tmp.c_str());
-    return reason;
-  }
-  return {};
-}
-
 namespace {
 
 std::string journal_path(const std::string& dir) { return (std::filesystem::path(dir) / kJournalFile).string(); }
@@ -175,7 +144,8 @@ std::string save_checkpoint(const std::string& dir, RunState& state, bool sync) 
   if (std::string e = append_journal(journal_path(dir), state.journal_bytes, lines, sync); !e.empty()) return e;
   state.journal_bytes += lines.size();
   state.journaled_rows = state.history.size();
-  return write_file_atomically((std::filesystem::path(dir) / kCheckpointFile).string(), to_json(state).dump(), sync);
+  return io::write_file_atomically((std::filesystem::path(dir) / kCheckpointFile).string(), to_json(state).dump(),
+                                   sync ? io::Durability::Machine : io::Durability::Process);
 }
 
 CheckpointLoad load_checkpoint(const std::string& dir) {

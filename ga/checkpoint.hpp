@@ -5,7 +5,7 @@
 //                    generation row. Only appended to, so a generation costs what it added, not
 //                    the whole cache again.
 //   checkpoint.json  the rest (config, RNG state, population, counters) and the journal's
-//                    committed length; replaced atomically (temporary file, then rename()).
+//                    committed length; replaced atomically (io::write_file_atomically).
 // A kill between the journal append and the rename leaves journal bytes past the committed
 // length: loading ignores them and the next save truncates them. Plus the SIGINT/SIGTERM flag
 // the CLI installs and the GA loop polls.
@@ -25,11 +25,6 @@ inline constexpr const char* kJournalFile = "run.journal";
 nlohmann::json to_json(const RunState& state);
 // Throws nlohmann::json::exception (or std::runtime_error) on a malformed document.
 RunState run_state_from_json(const nlohmann::json& j);
-
-// Writes `content` to `path` atomically (temporary file in the same directory, then rename);
-// `sync` also fsyncs it first, so it survives a machine crash, not only a killed process.
-// Empty string on success, else the reason.
-std::string write_file_atomically(const std::string& path, const std::string& content, bool sync = true);
 
 // Creates `dir` if needed, appends the cache entries changed since the last save and the new
 // history rows to DIR/run.journal, then replaces DIR/checkpoint.json. `sync` fsyncs both (about

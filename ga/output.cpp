@@ -3,7 +3,7 @@
 #include <filesystem>
 
 #include "bt/xml.hpp"
-#include "ga/checkpoint.hpp"
+#include "io/atomic_file.hpp"
 
 namespace btforge::ga {
 namespace {
@@ -50,20 +50,20 @@ nlohmann::json summary_json(const EvolveResult& r) {
 }
 
 std::string write_generations_csv(const std::string& path, const std::vector<GenerationStats>& history) {
-  return write_file_atomically(path, generations_csv(history));
+  return io::write_file_atomically(path, generations_csv(history));
 }
 
 std::string write_best_genome(const std::string& path, const EvolveResult& result) {
-  return write_file_atomically(path, result.best_genome + "\n");
+  return io::write_file_atomically(path, result.best_genome + "\n");
 }
 
 std::string write_best_xml(const std::string& path, const EvolveResult& result, const bt::Vocabulary& vocabulary) {
   if (result.best.empty()) return "no best tree to write to " + path;
-  return write_file_atomically(path, bt::to_btcpp_xml(result.best, vocabulary));
+  return io::write_file_atomically(path, bt::to_btcpp_xml(result.best, vocabulary));
 }
 
 std::string write_summary_json(const std::string& path, const EvolveResult& result) {
-  return write_file_atomically(path, summary_json(result).dump(2) + "\n");
+  return io::write_file_atomically(path, summary_json(result).dump(2) + "\n");
 }
 
 std::string write_outputs(const std::string& dir, const EvolveResult& result, const bt::Vocabulary& vocabulary) {

@@ -15,11 +15,6 @@ target_compile_definitions(test_cli_bounds PRIVATE BTFORGE_SOURCE_DIR="${PROJECT
 add_dependencies(test_cli_bounds btforge)
 gtest_discover_tests(test_cli_bounds)
 
-# write_file_atomically lives in the btforge executable's sources: compile it into the test.
-add_executable(test_cli_atomic_write atomic_write_test.cpp ${PROJECT_SOURCE_DIR}/cli/common.cpp)
-target_link_libraries(test_cli_atomic_write PRIVATE btforge_model btforge_bt GTest::gtest_main)
-gtest_discover_tests(test_cli_atomic_write)
-
 # btforge compare: the report builders are compiled in (unit tests), the binary runs end to end.
 add_executable(test_cli_compare compare_test.cpp ${PROJECT_SOURCE_DIR}/cli/compare_report.cpp)
 target_link_libraries(test_cli_compare PRIVATE GTest::gtest_main nlohmann_json::nlohmann_json tinyxml2::tinyxml2)

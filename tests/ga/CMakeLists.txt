@@ -9,6 +9,6 @@ add_executable(test_ga
   evolve_test.cpp
   checkpoint_test.cpp
 )
-target_link_libraries(test_ga PRIVATE btforge_ga btforge_planner GTest::gtest_main)
+target_link_libraries(test_ga PRIVATE btforge_ga btforge_planner btforge_io GTest::gtest_main)
 target_compile_definitions(test_ga PRIVATE BTFORGE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(test_ga TEST_PREFIX "ga." DISCOVERY_TIMEOUT 60)

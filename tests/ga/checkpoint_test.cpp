@@ -14,6 +14,7 @@
 #include "ga/checkpoint.hpp"
 #include "ga/evolve.hpp"
 #include "ga_fixture.hpp"
+#include "io/atomic_file.hpp"
 #include "run_compare.hpp"
 #include "sim/symbolic_world.hpp"
 
@@ -214,25 +215,9 @@ TEST(Checkpoint, RefusesAnotherDomainOrGarbage) {
   const EvolveResult r = resume(other, dir);
   EXPECT_EQ(r.status, EvolveStatus::InvalidInput);
   EXPECT_NE(r.message.find("other leaves"), std::string::npos);
-  ASSERT_EQ(write_file_atomically(dir + "/checkpoint.json", "{\"format\": 3}"), "");
+  ASSERT_EQ(io::write_file_atomically(dir + "/checkpoint.json", "{\"format\": 3}"), "");
   EXPECT_EQ(resume(tower().problem(), dir).status, EvolveStatus::InvalidInput);
   EXPECT_EQ(resume(tower().problem(), dir + "/nowhere").status, EvolveStatus::InvalidInput);
-  std::filesystem::remove_all(dir);
-}
-
-TEST(Checkpoint, AtomicWriteLeavesNoTemporaryFile) {
-  const std::string dir = temp_dir("atomic");
-  std::filesystem::create_directories(dir);
-  ASSERT_EQ(write_file_atomically(dir + "/f.txt", "one"), "");
-  ASSERT_EQ(write_file_atomically(dir + "/f.txt", "two"), "");
-  EXPECT_EQ(testing::slurp(dir + "/f.txt"), "two");
-  int files = 0;
-  for (const auto& e : std::filesystem::directory_iterator(dir)) {
-    (void)e;
-    ++files;
-  }
-  EXPECT_EQ(files, 1);
-  EXPECT_NE(write_file_atomically(dir + "/no/such/dir/f.txt", "x"), "");
   std::filesystem::remove_all(dir);
 }
 

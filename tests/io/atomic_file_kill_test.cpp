@@ -1,6 +1,6 @@
 // Result files are written atomically (issue 7): a writer killed at any moment leaves the
 // previous complete file or the new complete one, never a torn one. A child process rewrites a
-// large file in a loop with cli::write_file_atomically and is SIGKILLed at random moments; after
+// large file in a loop with io::write_file_atomically and is SIGKILLed at random moments; after
 // every kill the file must be one whole version. The same harness run against a plain truncating
 // writer must catch torn files, which shows the check can fail.
 #include <gtest/gtest.h>
@@ -21,7 +21,7 @@
 #include <string>
 #include <thread>
 
-#include "cli/common.hpp"
+#include "io/atomic_file.hpp"
 
 namespace btforge {
 namespace {
@@ -116,34 +116,17 @@ KillStats kill_writers(const std::string& path, int rounds, std::chrono::microse
 // How long one atomic write of the test file takes here, to aim the kills at writes.
 std::chrono::microseconds one_write_time(const std::string& path) {
   const auto start = std::chrono::steady_clock::now();
-  EXPECT_TRUE(cli::write_file_atomically(path, version_content(0)));
+  EXPECT_EQ(io::write_file_atomically(path, version_content(0)), "");
   return std::chrono::duration_cast<std::chrono::microseconds>(std::chrono::steady_clock::now() - start);
 }
 
-TEST(AtomicWrite, WritesTheWholeContentAndLeavesNoTemporary) {
-  const std::string path = ::testing::TempDir() + "btforge_atomic_plain_" + std::to_string(::getpid());
-  ASSERT_TRUE(cli::write_file_atomically(path, "first\n"));
-  ASSERT_TRUE(cli::write_file_atomically(path, version_content(3)));
-  EXPECT_EQ(complete_version(read_whole(path)), 3);
-  EXPECT_FALSE(temporary_exists(path));
-  ASSERT_TRUE(cli::write_file_atomically(path, ""));
-  EXPECT_EQ(read_whole(path), "");
-  std::remove(path.c_str());
-}
-
-TEST(AtomicWrite, MissingDirectoryFailsWithoutCreatingAnything) {
-  const std::string dir = ::testing::TempDir() + "btforge_no_such_dir_" + std::to_string(::getpid());
-  EXPECT_FALSE(cli::write_file_atomically(dir + "/out.json", "x"));
-  EXPECT_FALSE(std::filesystem::exists(dir));
-}
-
-TEST(AtomicWrite, KilledWriterNeverLeavesATornFile) {
+TEST(AtomicFileKill, KilledWriterNeverLeavesATornFile) {
   const std::string path = ::testing::TempDir() + "btforge_atomic_kill_" + std::to_string(::getpid());
   const auto write_time = one_write_time(path);  // also writes version 0, the "previous" file
   ASSERT_EQ(complete_version(read_whole(path)), 0);
   const KillStats stats = kill_writers(path, 60, 3 * write_time + std::chrono::microseconds(500),
                                        [](const std::string& p, const std::string& c) {
-                                         if (!cli::write_file_atomically(p, c)) ::_exit(3);
+                                         if (!io::write_file_atomically(p, c).empty()) ::_exit(3);
                                        });
   std::cout << stats.rounds << " kills: " << stats.killed_mid_write << " inside a write, "
             << stats.advanced << " after a newer version landed, " << stats.torn << " torn\n";
@@ -155,7 +138,7 @@ TEST(AtomicWrite, KilledWriterNeverLeavesATornFile) {
   std::remove(path.c_str());
 }
 
-TEST(AtomicWrite, TheHarnessCatchesATruncatingWriter) {
+TEST(AtomicFileKill, TheHarnessCatchesATruncatingWriter) {
   const std::string path = ::testing::TempDir() + "btforge_naive_kill_" + std::to_string(::getpid());
   const auto write_time = one_write_time(path);
   const KillStats stats = kill_writers(path, 60, 3 * write_time + std::chrono::microseconds(500),
