@@ -2,9 +2,12 @@
 // The tower3 domain, loaded and grounded, with helpers to write trees as genome text.
 #include <gtest/gtest.h>
 
+#include <filesystem>
 #include <memory>
 #include <stdexcept>
 #include <string>
+
+#include <unistd.h>
 
 #include "bt/genome.hpp"
 #include "ga/evolve.hpp"
@@ -37,6 +40,19 @@ std::string slurp(const std::string& path);
 
 inline bt::Tree Tower::solution() const {
   return tree(slurp(std::string(BTFORGE_SOURCE_DIR) + "/tests/data/tower3.solution.genome"));
+}
+
+// The tower3 fixture, loaded once per test program and shared by the tests that use it.
+inline Tower& tower() {
+  static Tower t;
+  return t;
+}
+
+// An emptied temporary directory path for one test, unique to this process (not created).
+inline std::string temp_dir(const std::string& name) {
+  const auto dir = std::filesystem::temp_directory_path() / ("btforge_ga_" + name + "_" + std::to_string(::getpid()));
+  std::filesystem::remove_all(dir);
+  return dir.string();
 }
 
 }  // namespace btforge::ga::testing
