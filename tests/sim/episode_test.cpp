@@ -4,17 +4,12 @@
 
 #include "sim/seed.hpp"
 #include "sim/symbolic_world.hpp"
-#include "tests/common/domain_fixture.hpp"
+#include "tests/sim/sim_fixture.hpp"
 
 namespace btforge {
 namespace {
 
-using testing::LoadedTestDomain;
-
-const LoadedTestDomain& tower() {
-  static LoadedTestDomain d("domains/tower3.yaml");
-  return d;
-}
+using testing::tower;
 
 TEST(Episode, HandWrittenTowerTreeSucceedsWithTheExpectedActions) {
   const bt::Tree tree = tower().tree(testing::slurp(std::string(BTFORGE_SOURCE_DIR) + "/tests/data/tower3.solution.genome"));

@@ -2,17 +2,12 @@
 
 #include <gtest/gtest.h>
 
-#include "tests/common/domain_fixture.hpp"
+#include "tests/sim/sim_fixture.hpp"
 
 namespace btforge {
 namespace {
 
-using testing::LoadedTestDomain;
-
-const LoadedTestDomain& tower() {
-  static LoadedTestDomain d("domains/tower3.yaml");
-  return d;
-}
+using testing::tower;
 
 TEST(SymbolicWorld, ResetHoldsExactlyTheInitLiterals) {
   sim::SymbolicWorld world(tower().grounded);
