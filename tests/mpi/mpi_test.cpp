@@ -1,47 +1,24 @@
 // btforge evolve --mpi under mpirun: the same result as one process with the same seed, also
 // when a worker hangs or dies (issue 8).
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
-#include <cstdio>
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 #include <string>
 
 #include <nlohmann/json.hpp>
 
+#include "tests/cli/run_cli.hpp"
+
 namespace {
 
-struct Outcome {
-  int exit_code = -1;
-  std::string out, err;
+struct Outcome : btforge::testing::CliResult {
   nlohmann::json json() const { return nlohmann::json::parse(out); }
 };
 
-std::string read_all(const std::string& path) {
-  std::ifstream in(path);
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
+Outcome shell(const std::string& command) { return {btforge::testing::run_shell(command)}; }
 
-Outcome shell(const std::string& command) {
-  static int counter = 0;
-  const std::string base = ::testing::TempDir() + "btforge_mpi_" + std::to_string(::getpid()) + "_" + std::to_string(counter++);
-  const std::string cmd = std::string("cd ") + BTFORGE_SOURCE_DIR + " && " + command + " >" + base + ".out 2>" + base + ".err </dev/null";
-  const int status = std::system(cmd.c_str());
-  Outcome r;
-  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-  r.out = read_all(base + ".out");
-  r.err = read_all(base + ".err");
-  std::remove((base + ".out").c_str());
-  std::remove((base + ".err").c_str());
-  return r;
-}
-
-Outcome single(const std::string& args) { return shell(std::string(BTFORGE_BINARY) + " " + args); }
+Outcome single(const std::string& args) { return {btforge::testing::run_cli(args)}; }
 
 // CI runs as root; two cores host three ranks.
 Outcome ranks(int k, const std::string& args, const std::string& mpirun_options = "") {
