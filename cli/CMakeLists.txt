@@ -8,6 +8,7 @@ add_executable(btforge
   planning.cpp
   external_tools.cpp
   worlds.cpp
+  ga_flags.cpp
   tree_output.cpp
   evolve.cpp
   compare.cpp

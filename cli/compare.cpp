@@ -20,6 +20,7 @@
 #include "cli/compare_report.hpp"
 #include "cli/exit_codes.hpp"
 #include "cli/external_tools.hpp"
+#include "cli/ga_flags.hpp"
 #include "cli/planning.hpp"
 #include "cli/worlds.hpp"
 #include "ga/checkpoint.hpp"
@@ -35,7 +36,8 @@ namespace {
 
 struct CompareOptions {
   std::string domain, world = "symbolic", out;
-  int runs = 5, generations = 0, population = 0, episodes = 100, ga_episodes = 0, threads = 0;
+  int runs = 5, episodes = 100;
+  GaFlags ga;  // --generations, --population, --threads, --ga-episodes
   std::uint64_t seed = 1;
   double drop = -1.0, knock = -1.0, action_failure = -1.0;
   std::size_t max_ground = 10'000'000;
@@ -151,30 +153,20 @@ std::string draw_plots(const std::string& dir, compare::Comparison& c) {
 int compare_command(const CompareOptions& opt) {
   auto loaded = load_domain(opt.domain, opt.max_ground);
   if (!loaded) return kExitInvalid;
-  ga::ConfigParse parsed = ga::read_ga_config(loaded->domain);
-  for (const auto& d : parsed.diagnostics) std::cerr << d.str() << '\n';
-  if (!parsed.ok()) return kExitInvalid;
   model::Disturbances disturbances =
       effective_disturbances(loaded->domain, opt.world, {opt.drop, opt.knock, opt.action_failure});
   if (opt.action_failure < 0.0 && disturbances.drop_probability <= 0.0 && disturbances.knock_probability <= 0.0 &&
       disturbances.action_failure_probability <= 0.0)
     disturbances.action_failure_probability = kDefaultActionFailure;
-  ga::GaConfig config = parsed.config;
-  if (opt.population > 0) config.set_population(opt.population);
-  if (opt.generations > 0) config.generations = opt.generations;
-  if (opt.threads > 0) config.threads = opt.threads;
-  if (opt.ga_episodes > 0) {
-    config.episodes = opt.ga_episodes;
-  } else if (const YAML::Node& section = loaded->domain.ga;  // const: a lookup must not add the key
-             !(section.IsMap() && section["episodes"]) && !ga::is_deterministic(disturbances)) {
-    config.episodes = kDisturbedGaEpisodes;
-  }
+  GaFlags flags = opt.ga;
+  if (const YAML::Node& section = loaded->domain.ga;  // const: a lookup must not add the key
+      flags.episodes <= 0 && !(section.IsMap() && section["episodes"]) && !ga::is_deterministic(disturbances))
+    flags.episodes = kDisturbedGaEpisodes;
   // Each variant is what its name says, whatever the ga: section asks for.
-  config.keep_baseline = false;
-  if (const auto problems = ga::validate(config); !problems.empty()) {
-    for (const auto& p : problems) std::cerr << "btforge compare: error: " << p << '\n';
-    return kExitInvalid;
-  }
+  flags.keep_baseline = false;
+  const std::optional<ga::GaConfig> configured = ga_config_with_flags(loaded->domain, flags, "btforge compare");
+  if (!configured) return kExitInvalid;
+  const ga::GaConfig& config = *configured;
 
   const WorldFactory factory = world_factory(*loaded, opt.world, disturbances);
   if (!factory) return kExitInvalid;
@@ -291,7 +283,7 @@ int compare_command(const CompareOptions& opt) {
   std::vector<const bt::Tree*> tree_pointers;
   for (const auto& t : trees) tree_pointers.push_back(&t);
   const auto episodes = evaluate(tree_pointers, factory, c.evaluation_seed, opt.episodes, config.max_ticks,
-                                 loaded->domain.cost, opt.threads);
+                                 loaded->domain.cost, opt.ga.threads);
   for (std::size_t i = 0; i < c.results.size(); ++i) fill_figures(c.results[i], episodes[i]);
   if (progress) std::cerr << " done\n";
 
@@ -339,14 +331,14 @@ CommandRun add_compare_command(CLI::App& app) {
   sub->add_option("--out", opt->out, "Directory for report.md, comparison.csv/json, plots and their gnuplot script")
       ->required();
   sub->add_option("--runs", opt->runs, "Runs (seeds) of each GA variant")->capture_default_str()->check(CLI::Range(1, 1000));
-  sub->add_option("--generations", opt->generations, "GA generations (default: the ga: section, else 200)")
+  sub->add_option("--generations", opt->ga.generations, "GA generations (default: the ga: section, else 200)")
       ->check(CLI::PositiveNumber);
-  sub->add_option("--population", opt->population, "GA population P (default: the ga: section, else 16)")
+  sub->add_option("--population", opt->ga.population, "GA population P (default: the ga: section, else 16)")
       ->check(CLI::Range(2, 100000));
   sub->add_option("--episodes", opt->episodes, "Evaluation episodes per final tree (the same seeds for every tree)")
       ->capture_default_str()
       ->check(CLI::Range(1, 1000000));
-  sub->add_option("--ga-episodes", opt->ga_episodes, "Episodes per GA evaluation K (default: the ga: section, else 1)")
+  sub->add_option("--ga-episodes", opt->ga.episodes, "Episodes per GA evaluation K (default: the ga: section, else 1)")
       ->check(CLI::PositiveNumber);
   sub->add_option("--world", opt->world, "symbolic or physics")->capture_default_str();
   sub->add_option("--drop", opt->drop, "Drop probability per carry (physics)")->check(CLI::Range(0.0, 1.0));
@@ -355,7 +347,7 @@ CommandRun add_compare_command(CLI::App& app) {
                   "Random action failure probability (default: the domain's; 0.1 when nothing else disturbs the world)")
       ->check(CLI::Range(0.0, 1.0));
   sub->add_option("--seed", opt->seed, "Seed of the GA runs and the evaluation episodes")->capture_default_str();
-  sub->add_option("--threads", opt->threads, "Threads for the GA and the evaluation (never changes the result)")
+  sub->add_option("--threads", opt->ga.threads, "Threads for the GA and the evaluation (never changes the result)")
       ->check(CLI::PositiveNumber);
   sub->add_option("--max-ground", opt->max_ground, "Largest number of ground actions to allow")
       ->capture_default_str()

@@ -8,6 +8,7 @@
 #include "cli/commands.hpp"
 #include "cli/common.hpp"
 #include "cli/exit_codes.hpp"
+#include "cli/ga_flags.hpp"
 #include "cli/planning.hpp"
 #include "cli/worlds.hpp"
 #include "ga/checkpoint.hpp"
@@ -24,10 +25,11 @@ namespace btforge::cli {
 namespace {
 
 struct EvolveOptions {
-  std::string domain, from, selection, world = "symbolic", out, resume;
-  int population = 0, generations = 0, threads = 0, episodes = 0;
-  std::uint64_t seed = 0;
-  bool seed_given = false, keep_baseline = false, json = false, mpi = false;
+  std::string domain, world = "symbolic", out, resume;
+  GaFlags ga;  // --from, --population, --generations, --threads, --episodes, --seed, --selection, --keep-baseline
+  std::uint64_t seed = 0;      // --seed as parsed; into ga.seed when given
+  bool keep_baseline = false;  // --keep-baseline as parsed; into ga.keep_baseline when given
+  bool json = false, mpi = false;
   double mpi_timeout = 120.0;
   double drop = -1.0, knock = -1.0, action_failure = -1.0;
   std::size_t max_ground = 10'000'000;
@@ -46,29 +48,9 @@ struct MpiSession {};
 int evolve(const EvolveOptions& opt, MpiSession* mpi) {
   auto loaded = load_domain(opt.domain, opt.max_ground);
   if (!loaded) return kExitInvalid;
-  ga::ConfigParse parsed = ga::read_ga_config(loaded->domain);
-  for (const auto& d : parsed.diagnostics) std::cerr << d.str() << '\n';
-  if (!parsed.ok()) return kExitInvalid;
-  ga::GaConfig config = parsed.config;
-  // Flags override the domain's ga: section.
-  if (opt.population > 0) config.set_population(opt.population);
-  if (opt.generations > 0) config.generations = opt.generations;
-  if (opt.threads > 0) config.threads = opt.threads;
-  if (opt.episodes > 0) config.episodes = opt.episodes;
-  if (opt.seed_given) config.seed = opt.seed;
-  if (opt.keep_baseline) config.keep_baseline = true;
-  if (!opt.from.empty() && !ga::parse_seeding(opt.from, config.from)) {
-    std::cerr << "btforge evolve: error: --from wants planner, random or mixed, not '" << opt.from << "'\n";
-    return kExitInvalid;
-  }
-  if (!opt.selection.empty() && !ga::parse_selection(opt.selection, config.selection)) {
-    std::cerr << "btforge evolve: error: --selection wants tournament or elitist, not '" << opt.selection << "'\n";
-    return kExitInvalid;
-  }
-  if (const auto problems = ga::validate(config); !problems.empty()) {
-    for (const auto& p : problems) std::cerr << "btforge evolve: error: " << p << '\n';
-    return kExitInvalid;
-  }
+  const std::optional<ga::GaConfig> configured = ga_config_with_flags(loaded->domain, opt.ga, "btforge evolve");
+  if (!configured) return kExitInvalid;
+  const ga::GaConfig& config = *configured;
 
   const model::Disturbances disturbances =
       effective_disturbances(loaded->domain, opt.world, {opt.drop, opt.knock, opt.action_failure});
@@ -129,8 +111,8 @@ int evolve(const EvolveOptions& opt, MpiSession* mpi) {
     result = ga::evolve(problem, config, run);
   } else {
     ga::ResumeOverrides overrides;
-    if (opt.threads > 0) overrides.threads = opt.threads;
-    if (opt.generations > 0) overrides.generations = opt.generations;
+    if (opt.ga.threads > 0) overrides.threads = opt.ga.threads;
+    if (opt.ga.generations > 0) overrides.generations = opt.ga.generations;
     result = ga::resume(problem, opt.resume, run, overrides);
   }
   if (progress) std::cerr << '\n';
@@ -216,14 +198,14 @@ CommandRun add_evolve_command(CLI::App& app) {
   auto opt = std::make_shared<EvolveOptions>();
   CLI::App* sub = app.add_subcommand("evolve", "Evolve trees with the genetic algorithm");
   sub->add_option("domain", opt->domain, "Domain YAML file")->required();
-  sub->add_option("--from", opt->from, "Initial population: planner, random or mixed (default: the ga: section, else planner)");
-  sub->add_option("--population", opt->population, "Population size P (elites + crossovers + mutations)")
+  sub->add_option("--from", opt->ga.from, "Initial population: planner, random or mixed (default: the ga: section, else planner)");
+  sub->add_option("--population", opt->ga.population, "Population size P (elites + crossovers + mutations)")
       ->check(CLI::Range(2, 100000));
-  sub->add_option("--generations", opt->generations, "Generations, the initial one included")->check(CLI::PositiveNumber);
-  sub->add_option("--threads", opt->threads, "Evaluation threads (never changes the result)")->check(CLI::PositiveNumber);
-  sub->add_option("--episodes", opt->episodes, "Episodes per evaluation (disturbed worlds)")->check(CLI::PositiveNumber);
+  sub->add_option("--generations", opt->ga.generations, "Generations, the initial one included")->check(CLI::PositiveNumber);
+  sub->add_option("--threads", opt->ga.threads, "Evaluation threads (never changes the result)")->check(CLI::PositiveNumber);
+  sub->add_option("--episodes", opt->ga.episodes, "Episodes per evaluation (disturbed worlds)")->check(CLI::PositiveNumber);
   auto* seed = sub->add_option("--seed", opt->seed, "Run seed");
-  sub->add_option("--selection", opt->selection, "tournament or elitist");
+  sub->add_option("--selection", opt->ga.selection, "tournament or elitist");
   sub->add_flag("--keep-baseline", opt->keep_baseline, "Keep the planner's tree in every generation");
   sub->add_option("--world", opt->world, "symbolic or physics")->capture_default_str();
   sub->add_option("--drop", opt->drop, "Drop probability per carry (physics)")->check(CLI::Range(0.0, 1.0));
@@ -240,7 +222,8 @@ CommandRun add_evolve_command(CLI::App& app) {
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
   return [opt, seed]() {
-    opt->seed_given = seed->count() > 0;
+    if (seed->count() > 0) opt->ga.seed = opt->seed;
+    if (opt->keep_baseline) opt->ga.keep_baseline = true;
     return evolve(*opt);
   };
 }

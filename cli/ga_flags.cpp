@@ -1,0 +1,34 @@
+#include "cli/ga_flags.hpp"
+
+#include <iostream>
+
+namespace btforge::cli {
+
+std::optional<ga::GaConfig> ga_config_with_flags(const model::Domain& domain, const GaFlags& flags,
+                                                 const std::string& command) {
+  ga::ConfigParse parsed = ga::read_ga_config(domain);
+  for (const auto& d : parsed.diagnostics) std::cerr << d.str() << '\n';
+  if (!parsed.ok()) return std::nullopt;
+  ga::GaConfig config = parsed.config;
+  if (flags.population > 0) config.set_population(flags.population);
+  if (flags.generations > 0) config.generations = flags.generations;
+  if (flags.threads > 0) config.threads = flags.threads;
+  if (flags.episodes > 0) config.episodes = flags.episodes;
+  if (flags.seed) config.seed = *flags.seed;
+  if (flags.keep_baseline) config.keep_baseline = *flags.keep_baseline;
+  if (!flags.from.empty() && !ga::parse_seeding(flags.from, config.from)) {
+    std::cerr << command << ": error: --from wants planner, random or mixed, not '" << flags.from << "'\n";
+    return std::nullopt;
+  }
+  if (!flags.selection.empty() && !ga::parse_selection(flags.selection, config.selection)) {
+    std::cerr << command << ": error: --selection wants tournament or elitist, not '" << flags.selection << "'\n";
+    return std::nullopt;
+  }
+  if (const auto problems = ga::validate(config); !problems.empty()) {
+    for (const auto& p : problems) std::cerr << command << ": error: " << p << '\n';
+    return std::nullopt;
+  }
+  return config;
+}
+
+}  // namespace btforge::cli

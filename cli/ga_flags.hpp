@@ -1,0 +1,26 @@
+#pragma once
+// The GA's command-line flags over a domain's `ga:` section, for evolve and compare.
+#include <cstdint>
+#include <optional>
+#include <string>
+
+#include "ga/config.hpp"
+#include "model/domain.hpp"
+
+namespace btforge::cli {
+
+// GA flags as the user gave them; 0, an empty string or nullopt means "not given".
+struct GaFlags {
+  int population = 0, generations = 0, threads = 0, episodes = 0;
+  std::optional<std::uint64_t> seed;
+  std::optional<bool> keep_baseline;
+  std::string from, selection;  // --from planner|random|mixed, --selection tournament|elitist
+};
+
+// The domain's ga: section with the flags over it, range-checked. Prints the section's
+// diagnostics and every flag error (as "<command>: error: ...") to stderr; nullopt when any is an
+// error (exit code 2).
+std::optional<ga::GaConfig> ga_config_with_flags(const model::Domain& domain, const GaFlags& flags,
+                                                 const std::string& command);
+
+}  // namespace btforge::cli
