@@ -10,6 +10,7 @@
 #include "bt/executor.hpp"
 #include "bt/genome.hpp"
 #include "model/grounding.hpp"
+#include "tests/common/param_name.hpp"
 #include "tests/model/strips_world.hpp"
 
 namespace btforge::model {
@@ -74,7 +75,7 @@ INSTANTIATE_TEST_SUITE_P(
         Shipped{"blocksworld4", 29, 32, 6},
         // door: open_door and close_door 2 each, move 2, grab 2, drop 2.
         Shipped{"door", 12, 10, 5}),
-    [](const ::testing::TestParamInfo<Shipped>& info) { return std::string(info.param.name); });
+    btforge::testing::ParamName());
 
 }  // namespace
 }  // namespace btforge::model

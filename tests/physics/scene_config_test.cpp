@@ -3,6 +3,7 @@
 
 #include <regex>
 
+#include "tests/common/param_name.hpp"
 #include "tests/physics/physics_fixture.hpp"
 
 namespace btforge::testing {
@@ -67,9 +68,11 @@ TEST(SceneConfig, MinimalSectionTakesDefaultsAndDegrees) {
 }
 
 struct BadSection {
+  const char* name;  // the test name's last part
   std::string physics;
   std::string expected;  // regex on the first error, "file:line:col: error: ..."
 };
+void PrintTo(const BadSection& b, std::ostream* os) { *os << b.name; }
 
 class SceneConfigErrors : public ::testing::TestWithParam<BadSection> {};
 
@@ -89,24 +92,36 @@ std::string replace(std::string s, const std::string& from, const std::string& t
 INSTANTIATE_TEST_SUITE_P(
     Cases, SceneConfigErrors,
     ::testing::Values(
-        BadSection{replace(kValid, "  brick: {", "  brik: {"), R"(t\.yaml:\d+:3: error: unknown key 'brik')"},
-        BadSection{replace(kValid, "mass: 0.006", "mass: heavy"), R"(t\.yaml:\d+:\d+: error: physics.brick.mass must be a number)"},
-        BadSection{replace(kValid, "mass: 0.006", "mass: -1"), R"(error: physics.brick.mass must be in)"},
-        BadSection{replace(kValid, "    red:   {start: [0.05, -0.0866, 0]}", "    rouge: {start: [0.05, -0.0866, 0]}"),
+        BadSection{"UnknownKey", replace(kValid, "  brick: {", "  brik: {"),
+                   R"(t\.yaml:\d+:3: error: unknown key 'brik')"},
+        BadSection{"MassNotANumber", replace(kValid, "mass: 0.006", "mass: heavy"),
+                   R"(t\.yaml:\d+:\d+: error: physics.brick.mass must be a number)"},
+        BadSection{"MassOutOfRange", replace(kValid, "mass: 0.006", "mass: -1"),
+                   R"(error: physics.brick.mass must be in)"},
+        BadSection{"UnknownBrick",
+                   replace(kValid, "    red:   {start: [0.05, -0.0866, 0]}", "    rouge: {start: [0.05, -0.0866, 0]}"),
                    R"(t\.yaml:\d+:5: error: 'rouge' is not an object)"},
-        BadSection{replace(kValid, "{start: [0.10, 0.0, 0]}", "{start: [0.10, 0.0]}"), R"(must be a list of 3 numbers)"},
-        BadSection{replace(kValid, "{kind: spot, at: [0.0, 0.0, 0]}", "{kind: spot}"), R"(spot 'target' needs at:)"},
-        BadSection{replace(kValid, "pressed: pressed}", "pressed: squashed}"), R"(unknown geometric test 'squashed')"},
-        BadSection{replace(kValid, "holding: holding,", "holding: hand_empty,"), R"(test hand_empty takes 0 argument)"},
-        BadSection{replace(kValid, ", pressed: pressed}", "}"), R"(predicate pressed has no geometric test)"},
-        BadSection{replace(kValid, "{skill: press, brick: x, onto: s}", "{skill: squash, brick: x, onto: s}"),
+        BadSection{"StartNotThreeNumbers", replace(kValid, "{start: [0.10, 0.0, 0]}", "{start: [0.10, 0.0]}"),
+                   R"(must be a list of 3 numbers)"},
+        BadSection{"SpotWithoutAt", replace(kValid, "{kind: spot, at: [0.0, 0.0, 0]}", "{kind: spot}"),
+                   R"(spot 'target' needs at:)"},
+        BadSection{"UnknownGeometricTest", replace(kValid, "pressed: pressed}", "pressed: squashed}"),
+                   R"(unknown geometric test 'squashed')"},
+        BadSection{"TestWithWrongArity", replace(kValid, "holding: holding,", "holding: hand_empty,"),
+                   R"(test hand_empty takes 0 argument)"},
+        BadSection{"PredicateWithoutTest", replace(kValid, ", pressed: pressed}", "}"),
+                   R"(predicate pressed has no geometric test)"},
+        BadSection{"UnknownSkill",
+                   replace(kValid, "{skill: press, brick: x, onto: s}", "{skill: squash, brick: x, onto: s}"),
                    R"(unknown skill 'squash')"},
-        BadSection{replace(kValid, "{skill: place, brick: x, onto: s}", "{skill: place, brick: y, onto: s}"),
+        BadSection{"BrickNotAParameter",
+                   replace(kValid, "{skill: place, brick: x, onto: s}", "{skill: place, brick: y, onto: s}"),
                    R"('y' is not a parameter of action place)"},
-        BadSection{replace(kValid, "{skill: place, brick: x, onto: s}", "{skill: place, brick: x}"),
+        BadSection{"PlaceWithoutOnto", replace(kValid, "{skill: place, brick: x, onto: s}", "{skill: place, brick: x}"),
                    R"(action place needs onto:)"},
-        BadSection{replace(kValid, "    table:  {kind: table}\n", ""),
-                   R"(t\.yaml:\d+:\d+: error: test on needs bricks \(and, for supports, declared places\))"}));
+        BadSection{"NoTablePlace", replace(kValid, "    table:  {kind: table}\n", ""),
+                   R"(t\.yaml:\d+:\d+: error: test on needs bricks \(and, for supports, declared places\))"}),
+    ParamName());
 
 TEST(SceneConfig, InitLiteralThatDoesNotHoldIsAnErrorNamingIt) {
   // Green starts on the target spot, but init says on(green, table) and clear(target).

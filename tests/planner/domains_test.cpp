@@ -6,6 +6,7 @@
 
 #include "planner/pabt.hpp"
 #include "planner_fixture.hpp"
+#include "tests/common/param_name.hpp"
 
 namespace btforge::planner {
 namespace {
@@ -47,7 +48,8 @@ TEST_P(MustSolve, PlannedTreeReachesTheGoalFromInit) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Domains, MustSolve,
-                         ::testing::Values("tower3", "sussman", "croissant", "blocking", "door", "blocksworld4"));
+                         ::testing::Values("tower3", "sussman", "croissant", "blocking", "door", "blocksworld4"),
+                         btforge::testing::ParamName());
 
 TEST(Tower3, BuildsBottomUpWithOneActionPerStep) {
   const auto l = load_file("domains/tower3.yaml");

@@ -10,6 +10,7 @@
 #include "planner/expansion.hpp"
 #include "planner/pabt.hpp"
 #include "planner_fixture.hpp"
+#include "tests/common/param_name.hpp"
 
 namespace btforge::planner {
 namespace {
@@ -79,7 +80,8 @@ class TreeShape : public ::testing::TestWithParam<const char*> {};
 TEST_P(TreeShape, SmallTrees) { check_domain(testing::load_file(std::string("domains/") + GetParam() + ".yaml")); }
 
 INSTANTIATE_TEST_SUITE_P(Domains, TreeShape,
-                         ::testing::Values("tower3", "sussman", "croissant", "blocking", "door", "blocksworld4"));
+                         ::testing::Values("tower3", "sussman", "croissant", "blocking", "door", "blocksworld4"),
+                         btforge::testing::ParamName());
 
 TEST(TreeShape, RandomBlocksworld) {
   for (int blocks : {4, 6, 10, 15}) {
