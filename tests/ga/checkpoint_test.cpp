@@ -21,16 +21,8 @@
 namespace btforge::ga {
 namespace {
 
-testing::Tower& tower() {
-  static testing::Tower t;
-  return t;
-}
-
-std::string temp_dir(const std::string& name) {
-  const auto dir = std::filesystem::temp_directory_path() / ("btforge_ga_" + name + "_" + std::to_string(::getpid()));
-  std::filesystem::remove_all(dir);
-  return dir.string();
-}
+using testing::temp_dir;
+using testing::tower;
 
 GaConfig disturbed_config(int generations) {
   GaConfig c;
