@@ -72,7 +72,6 @@ struct PhysicsWorld::Impl final : public SkillHost {
     // Stop exactly at the times we ask for: a step never runs past a tick, a drop or a
     // fast-motion chunk, which is what keeps a falling brick from tunnelling.
     integ->setAllowInterpolation(false);
-    integ->setInternalStepLimit(1000000);
     if (g.domain) disturbances = g.domain->disturbances;
     bind();
   }
@@ -128,10 +127,10 @@ struct PhysicsWorld::Impl final : public SkillHost {
     drop_at.reset();
     still_ticks.assign(scene.brick_count(), 0);
     last_positions.assign(scene.brick_count(), Vec3(0));
-    stats = PhysicsStats{};
     fast = false;
     dirty = false;
     restart(scene.initial_state());
+    stats = PhysicsStats{};  // after the restart, which adds the last episode's counts
   }
 
   const State& state() const { return kinematic ? kinematic_state : integ->getState(); }
@@ -496,7 +495,7 @@ struct PhysicsWorld::Impl final : public SkillHost {
     const State saved = state();
     bool suspicious = false;
     try {
-      integ->stepTo(until);
+      if (!step_to(until)) return;
       suspicious = !numerical_failure().empty() || free_brick_speed() - v0 > 9.81 * (until - t0) + kSpeedSlack;
     } catch (const std::exception&) {
       suspicious = true;  // retried below; a second exception ends the episode
@@ -510,12 +509,32 @@ struct PhysicsWorld::Impl final : public SkillHost {
       while (ok && now() < until - 1e-12) {
         const double t = now();
         const double v = free_brick_speed();
-        integ->stepTo(std::min(until, t + chunk));
+        if (!step_to(std::min(until, t + chunk))) return;
         ok = numerical_failure().empty() && free_brick_speed() - v <= 9.81 * (now() - t) + kSpeedSlack;
       }
       if (ok) return;
     }
     // Still failing: the caller reports the numerical failure, if there is one.
+  }
+
+  std::uint64_t total_steps() const { return stats.steps + static_cast<std::uint64_t>(integ->getNumStepsTaken()); }
+
+  // Steps to `until` within what is left of this tick's step budget; false (and a fault) when
+  // the budget runs out first.
+  bool step_to(double until) {
+    const std::uint64_t budget = static_cast<std::uint64_t>(scene.config().integrator.max_steps_per_tick);
+    // stepTo also returns early without a full step (at the start of a continuous interval,
+    // say), so call it until the time is reached or the budget is spent.
+    for (std::uint64_t used = total_steps() - tick_first_step; used < budget;
+         used = total_steps() - tick_first_step) {
+      integ->setInternalStepLimit(static_cast<int>(budget - used));
+      integ->stepTo(until);
+      if (now() >= until - 1e-12) return true;
+    }
+    fault_ = "numerical failure: the integrator took " + std::to_string(budget) + " steps (physics.integrator." +
+             "max_steps_per_tick) without finishing the tick at t = " + fmt("%.3f", now()) +
+             " s (contact too stiff for the stepper?)";
+    return false;
   }
 
   // ---- ticking ----
@@ -524,6 +543,7 @@ struct PhysicsWorld::Impl final : public SkillHost {
     const SceneConfig& cfg = scene.config();
     try {
       const double t_end = now() + bt::kTickSeconds;
+      tick_first_step = total_steps();
       while (now() < t_end - 1e-9) {
         double next = t_end;
         if (drop_at) next = std::min(next, std::max(*drop_at, now()));
@@ -536,6 +556,7 @@ struct PhysicsWorld::Impl final : public SkillHost {
           dirty = false;
           if (fast) next = std::min(next, now() + cfg.integrator.fast_step);
           if (next > now() + 1e-12) step_dynamics(next);
+          if (!fault_.empty()) return;
         }
         if (std::string f = numerical_failure(); !f.empty()) {
           fault_ = f;
@@ -708,6 +729,7 @@ struct PhysicsWorld::Impl final : public SkillHost {
   bool dirty = false;
   bool fast = false;
   bool kinematic = false;
+  std::uint64_t tick_first_step = 0;  // total_steps() when this tick began
   State kinematic_state;
 };
 

@@ -123,6 +123,17 @@ class SectionReader {
     return true;
   }
 
+  bool whole_number(const YAML::Node& node, const std::string& what, int& out, int min, int max) {
+    double value = 0.0;
+    if (!number(node, what, value, min, max)) return false;
+    if (value != std::floor(value)) {
+      error(node, what + " must be a whole number, got " + node.as<std::string>());
+      return false;
+    }
+    out = static_cast<int>(value);
+    return true;
+  }
+
   bool numbers(const YAML::Node& node, const std::string& what, std::size_t count, std::vector<double>& out) {
     if (!node.IsSequence() || node.size() != count) {
       error(node, what + " must be a list of " + std::to_string(count) + " numbers");
@@ -247,7 +258,8 @@ SceneConfigResult parse_scene_config(const model::Domain& domain) {
                } else if (key == "integrator") {
                  auto& in = c.integrator;
                  r.for_each(value, "physics.integrator",
-                            {"method", "accuracy", "fixed_step", "fast_step", "fast_speed", "sleep_speed"},
+                            {"method", "accuracy", "fixed_step", "fast_step", "fast_speed", "sleep_speed",
+                             "max_steps_per_tick"},
                             [&](const std::string& k, const YAML::Node&, const YAML::Node& v) {
                               if (k == "method") {
                                 std::string m;
@@ -266,8 +278,11 @@ SceneConfigResult parse_scene_config(const model::Domain& domain) {
                                 r.number(v, "physics.integrator.fast_step", in.fast_step, 1e-5, 0.1);
                               } else if (k == "fast_speed") {
                                 r.number(v, "physics.integrator.fast_speed", in.fast_speed, 0.0, 10.0);
-                              } else {
+                              } else if (k == "sleep_speed") {
                                 r.number(v, "physics.integrator.sleep_speed", in.sleep_speed, 0.0, 1.0);
+                              } else {
+                                r.whole_number(v, "physics.integrator.max_steps_per_tick", in.max_steps_per_tick, 10,
+                                               100000000);
                               }
                             });
                } else if (key == "tolerances") {

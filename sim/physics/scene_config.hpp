@@ -102,6 +102,9 @@ struct IntegratorConfig {
   double fast_step = 2.0e-3;  // s: largest step while anything moves fast (no tunnelling)
   double fast_speed = 0.05;   // m/s: a free brick faster than this counts as moving fast
   double sleep_speed = 2.0e-3;  // m/s: a free brick slower than this for a tick goes to sleep
+  // Integrator steps one 0.1 s tick may take; more ends the episode as a numerical failure
+  // instead of crawling on (a contact too stiff for the stepper can need millions).
+  int max_steps_per_tick = 20000;
 };
 
 struct SceneConfig {
