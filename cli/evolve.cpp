@@ -1,4 +1,5 @@
 // btforge evolve DOMAIN: the genetic algorithm, seeded from the planner's tree or from scratch.
+#include <filesystem>
 #include <iomanip>
 #include <iostream>
 #include <memory>
@@ -29,7 +30,7 @@ struct EvolveOptions {
   GaFlags ga;  // --from, --population, --generations, --threads, --episodes, --seed, --selection, --keep-baseline
   std::uint64_t seed = 0;      // --seed as parsed; into ga.seed when given
   bool keep_baseline = false;  // --keep-baseline as parsed; into ga.keep_baseline when given
-  bool json = false, mpi = false;
+  bool world_given = false, json = false, mpi = false;
   double mpi_timeout = 120.0;
   double drop = -1.0, knock = -1.0, action_failure = -1.0;
   std::size_t max_ground = 10'000'000;
@@ -45,6 +46,54 @@ struct MpiSession {
 struct MpiSession {};
 #endif
 
+// The world to evolve in. A new run: --world and the disturbance flags over the domain's
+// disturbances. --resume: the checkpoint's, so that the run continues as it began; a flag that
+// says otherwise is an error (printed; nullopt). A checkpoint written before the world was
+// recorded resumes with the flags over the domain's disturbances, which `notes` says on stderr.
+// A checkpoint that cannot be read is left to ga::resume to report.
+std::optional<ga::WorldChoice> choose_world(const EvolveOptions& opt, const model::Domain& domain,
+                                            const ga::RunState* checkpoint, bool notes) {
+  const ga::WorldChoice from_flags{opt.world,
+                                   effective_disturbances(domain, opt.world, {opt.drop, opt.knock, opt.action_failure})};
+  if (!checkpoint) return from_flags;
+  const std::string file = (std::filesystem::path(opt.resume) / ga::kCheckpointFile).string();
+  if (!checkpoint->world) {
+    const bool flags_given = opt.world_given || opt.drop >= 0.0 || opt.knock >= 0.0 || opt.action_failure >= 0.0;
+    if (notes)
+      std::cerr << "btforge evolve: note: " << file
+                << " does not record the world and its disturbances (an older btforge wrote it); resuming in "
+                << ga::to_string(from_flags) << ": the domain's disturbances"
+                << (flags_given ? " with the flags given over them\n" : "\n");
+    return from_flags;
+  }
+  const ga::WorldChoice& stored = *checkpoint->world;
+  const model::Disturbances& d = stored.disturbances;
+  // nlohmann writes the shortest text that reads back to the same double.
+  auto exact = [](double x) { return nlohmann::json(x).dump(); };
+  struct Check {
+    const char* flag;
+    bool contradicts;
+    std::string stored, given;
+  };
+  const Check checks[] = {
+      {"--world", opt.world_given && opt.world != stored.name, stored.name, opt.world},
+      {"--drop", opt.drop >= 0.0 && opt.drop != d.drop_probability, exact(d.drop_probability), exact(opt.drop)},
+      {"--knock", opt.knock >= 0.0 && opt.knock != d.knock_probability, exact(d.knock_probability), exact(opt.knock)},
+      {"--action-failure", opt.action_failure >= 0.0 && opt.action_failure != d.action_failure_probability,
+       exact(d.action_failure_probability), exact(opt.action_failure)},
+  };
+  bool contradicted = false;
+  for (const Check& c : checks) {
+    if (!c.contradicts) continue;
+    std::cerr << "btforge evolve: error: " << c.flag << ' ' << c.given << " contradicts the run in " << file
+              << ", which has " << c.flag << ' ' << c.stored << "; leave " << c.flag
+              << " out to resume with the stored value\n";
+    contradicted = true;
+  }
+  if (contradicted) return std::nullopt;
+  return stored;
+}
+
 int evolve(const EvolveOptions& opt, MpiSession* mpi) {
   auto loaded = load_domain(opt.domain, opt.max_ground);
   if (!loaded) return kExitInvalid;
@@ -52,14 +101,28 @@ int evolve(const EvolveOptions& opt, MpiSession* mpi) {
   if (!configured) return kExitInvalid;
   const ga::GaConfig& config = *configured;
 
-  const model::Disturbances disturbances =
-      effective_disturbances(loaded->domain, opt.world, {opt.drop, opt.knock, opt.action_failure});
-  WorldFactory factory = world_factory(*loaded, opt.world, disturbances);
+#ifdef BTFORGE_HAS_MPI
+  const bool worker = mpi && mpi->rank > 0;
+#else
+  const bool worker = false;
+#endif
+  std::optional<ga::WorldChoice> world;
+  [[maybe_unused]] std::uint64_t max_ticks = config.max_ticks;  // for the MPI workers' episodes
+  {
+    // Read here for the world and the tick limit; ga::resume reads it again for the rest.
+    std::optional<ga::RunState> checkpoint;
+    if (!opt.resume.empty()) checkpoint = std::move(ga::load_checkpoint(opt.resume).state);
+    world = choose_world(opt, loaded->domain, checkpoint ? &*checkpoint : nullptr, !worker);
+    if (!world) return kExitInvalid;
+    if (checkpoint) max_ticks = checkpoint->config.max_ticks;  // the run's tick limit is the checkpoint's
+  }
+  WorldFactory factory = world_factory(*loaded, world->name, world->disturbances);
   if (!factory) return kExitInvalid;
 
   ga::Problem problem;
   problem.vocabulary = &loaded->grounded.vocabulary;
   problem.make_world = factory;
+  problem.world = world;
 #ifdef BTFORGE_HAS_MPI
   if (mpi && mpi->rank > 0)  // a worker: evaluates what rank 0 sends until it says stop
     return ga::mpi::run_worker(MPI_COMM_WORLD, loaded->grounded.vocabulary, factory,
@@ -72,9 +135,6 @@ int evolve(const EvolveOptions& opt, MpiSession* mpi) {
     mo.timeout_seconds = opt.mpi_timeout;
     mo.log = [](const std::string& line) { std::cerr << "btforge evolve: mpi: " << line << '\n'; };
     mpi->evaluator = std::make_unique<ga::mpi::MpiEvaluator>(MPI_COMM_WORLD, mo);
-    std::uint64_t max_ticks = config.max_ticks;
-    if (!opt.resume.empty())  // the run's tick limit is the checkpoint's
-      if (const auto cp = ga::load_checkpoint(opt.resume); cp.state) max_ticks = cp.state->config.max_ticks;
     mpi->evaluator->set_settings(ga::EpisodeSettings{loaded->domain.cost, max_ticks});
     problem.evaluator = mpi->evaluator.get();
   }
@@ -82,7 +142,7 @@ int evolve(const EvolveOptions& opt, MpiSession* mpi) {
   (void)mpi;
 #endif
   problem.weights = loaded->domain.cost;
-  problem.deterministic = opt.world == "symbolic" && ga::is_deterministic(disturbances);
+  problem.deterministic = world->name == "symbolic" && ga::is_deterministic(world->disturbances);
   const bool seeded = opt.resume.empty() ? config.from != ga::Seeding::Random || config.keep_baseline : true;
   if (seeded) {
     planner::Result planned = plan_domain(*loaded, {});
@@ -139,7 +199,7 @@ int evolve(const EvolveOptions& opt, MpiSession* mpi) {
     std::cout << ga::summary_json(result).dump(2) << '\n';
   } else {
     std::cout << loaded->domain.name << ": " << result.generations << " generation(s) of " << result.config.population()
-              << " in the " << opt.world << " world, seed " << result.config.seed << ", from "
+              << " in the " << world->name << " world, seed " << result.config.seed << ", from "
               << ga::to_string(result.config.from) << '\n'
               << std::fixed << std::setprecision(2) << "  best cost " << result.best_cost;
     if (result.planner_cost) std::cout << " (planner's tree: " << *result.planner_cost << ")";
@@ -207,12 +267,12 @@ CommandRun add_evolve_command(CLI::App& app) {
   auto* seed = sub->add_option("--seed", opt->seed, "Run seed");
   sub->add_option("--selection", opt->ga.selection, "tournament or elitist");
   sub->add_flag("--keep-baseline", opt->keep_baseline, "Keep the planner's tree in every generation");
-  sub->add_option("--world", opt->world, "symbolic or physics")->capture_default_str();
+  auto* world = sub->add_option("--world", opt->world, "symbolic or physics")->capture_default_str();
   sub->add_option("--drop", opt->drop, "Drop probability per carry (physics)")->check(CLI::Range(0.0, 1.0));
   sub->add_option("--knock", opt->knock, "Knock-back probability per placed brick (physics)")->check(CLI::Range(0.0, 1.0));
   sub->add_option("--action-failure", opt->action_failure, "Random action failure probability")->check(CLI::Range(0.0, 1.0));
   sub->add_option("--out", opt->out, "Directory for checkpoints, generations.csv, best.genome, best.xml, summary.json");
-  sub->add_option("--resume", opt->resume, "Continue the run checkpointed in DIR");
+  sub->add_option("--resume", opt->resume, "Continue the run checkpointed in DIR (in its world, with its disturbances)");
   sub->add_option("--max-ground", opt->max_ground, "Largest number of ground actions to allow")
       ->capture_default_str()
       ->check(CLI::PositiveNumber);
@@ -221,7 +281,8 @@ CommandRun add_evolve_command(CLI::App& app) {
   sub->add_option("--mpi-timeout", opt->mpi_timeout, "With --mpi: seconds a worker may hold work without answering")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
-  return [opt, seed]() {
+  return [opt, seed, world]() {
+    opt->world_given = world->count() > 0;
     if (seed->count() > 0) opt->ga.seed = opt->seed;
     if (opt->keep_baseline) opt->ga.keep_baseline = true;
     return evolve(*opt);

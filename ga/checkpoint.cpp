@@ -19,6 +19,14 @@ double RunState::cost_of(const std::string& genome) const {
   return s ? s->mean() : std::numeric_limits<double>::infinity();
 }
 
+std::string to_string(const WorldChoice& w) {
+  // nlohmann writes the shortest text that reads back to the same double.
+  auto number = [](double x) { return nlohmann::json(x).dump(); };
+  return "the " + w.name + " world, drop " + number(w.disturbances.drop_probability) + ", knock " +
+         number(w.disturbances.knock_probability) + ", action failure " +
+         number(w.disturbances.action_failure_probability);
+}
+
 namespace {
 
 constexpr const char* kFormat = "btforge-ga-checkpoint";
@@ -28,6 +36,22 @@ nlohmann::json row_json(const GenerationStats& g) {
   return nlohmann::json{{"generation", g.generation}, {"best", g.best}, {"median", g.median}, {"mean", g.mean},
                         {"evaluations", g.evaluations}, {"cache_hits", g.cache_hits}, {"episodes", g.episodes},
                         {"wall_seconds", g.wall_seconds}, {"best_genome", g.best_genome}};
+}
+
+nlohmann::json world_json(const WorldChoice& w) {
+  return nlohmann::json{{"name", w.name},
+                        {"drop_probability", w.disturbances.drop_probability},
+                        {"knock_probability", w.disturbances.knock_probability},
+                        {"action_failure_probability", w.disturbances.action_failure_probability}};
+}
+
+WorldChoice world_from_json(const nlohmann::json& j) {
+  WorldChoice w;
+  w.name = j.at("name").get<std::string>();
+  w.disturbances.drop_probability = j.at("drop_probability").get<double>();
+  w.disturbances.knock_probability = j.at("knock_probability").get<double>();
+  w.disturbances.action_failure_probability = j.at("action_failure_probability").get<double>();
+  return w;
 }
 
 GenerationStats row_from_json(const nlohmann::json& j) {
@@ -54,6 +78,7 @@ nlohmann::json to_json(const RunState& s) {
       {"config", to_json(s.config)},
       {"deterministic", s.deterministic},
       {"vocabulary_hash", s.vocabulary_hash},
+      {"world", s.world ? world_json(*s.world) : nlohmann::json(nullptr)},
       {"generation", s.generation},
       {"rng", {r[0], r[1], r[2], r[3]}},
       {"population", s.population},
@@ -78,6 +103,8 @@ RunState run_state_from_json(const nlohmann::json& j) {
   s.config = config_from_json(j.at("config"));
   s.deterministic = j.at("deterministic").get<bool>();
   s.vocabulary_hash = j.at("vocabulary_hash").get<std::uint64_t>();
+  // Absent in checkpoints written before the world was recorded: they still load.
+  if (j.contains("world") && !j.at("world").is_null()) s.world = world_from_json(j.at("world"));
   s.generation = j.at("generation").get<int>();
   const auto& r = j.at("rng");
   s.rng.set_state({r.at(0).get<std::uint64_t>(), r.at(1).get<std::uint64_t>(), r.at(2).get<std::uint64_t>(),

@@ -4,8 +4,10 @@
 //   run.journal      JSON Lines, append-only: a line per cache entry that changed and per
 //                    generation row. Only appended to, so a generation costs what it added, not
 //                    the whole cache again.
-//   checkpoint.json  the rest (config, RNG state, population, counters) and the journal's
-//                    committed length; replaced atomically (io::write_file_atomically).
+//   checkpoint.json  the rest (config, world and disturbances, RNG state, population, counters)
+//                    and the journal's committed length; replaced atomically
+//                    (io::write_file_atomically). Checkpoints written before the world was
+//                    recorded have no "world" key and load with RunState::world empty.
 // A kill between the journal append and the rename leaves journal bytes past the committed
 // length: loading ignores them and the next save truncates them. Plus the SIGINT/SIGTERM flag
 // the CLI installs and the GA loop polls.

@@ -42,6 +42,7 @@ Problem symbolic_problem(const model::Grounded& grounded, const model::Domain& d
   p.weights = domain.cost;
   // The symbolic world only knows random action failures; drops and knocks are physics.
   p.deterministic = failure == 0.0;
+  p.world = WorldChoice{"symbolic", model::Disturbances{0.0, 0.0, failure}};
   return p;
 }
 
@@ -429,6 +430,7 @@ EvolveResult evolve(const Problem& problem, const GaConfig& config, const RunOpt
   RunState state;
   state.config = config;
   state.deterministic = problem.deterministic;
+  state.world = problem.world;
   state.rng.reseed(config.seed);
   if (problem.vocabulary) state.vocabulary_hash = vocabulary_hash(*problem.vocabulary);
   return run_engine(problem, state, options);
@@ -451,6 +453,15 @@ EvolveResult resume(const Problem& problem, const std::string& dir, const RunOpt
     r.config = state.config;
     return r;
   }
+  if (problem.world && state.world && *problem.world != *state.world) {
+    EvolveResult r;
+    r.status = EvolveStatus::InvalidInput;
+    r.message = dir + ": the checkpoint's run is in " + to_string(*state.world) + ", not in " +
+                to_string(*problem.world);
+    r.config = state.config;
+    return r;
+  }
+  if (!state.world) state.world = problem.world;  // the rest of the run is in this one
   if (overrides.threads) state.config.threads = *overrides.threads;
   if (overrides.generations) state.config.generations = *overrides.generations;
   RunOptions opts = options;

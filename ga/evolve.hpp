@@ -28,6 +28,9 @@ struct Problem {
   std::optional<bt::Tree> planner_tree;
   // Optional: evaluate through this instead of a LocalEvaluator over make_world (e.g. MPI).
   Evaluator* evaluator = nullptr;
+  // What make_world builds, when the caller says: recorded in checkpoints so that a resume can
+  // build the same world (the GA itself never reads it); resume refuses a different one.
+  std::optional<WorldChoice> world;
 };
 
 // The symbolic world of a grounded domain with its disturbances (action failures), and whether
@@ -79,7 +82,10 @@ struct ResumeOverrides {
 };
 // Continues the run checkpointed in `dir` (its configuration, RNG, population and cache); output
 // goes to options.out_dir, or to `dir` when that is empty. A run resumed after any interruption
-// ends exactly as one that was never interrupted (wall time aside).
+// ends exactly as one that was never interrupted (wall time aside), provided problem.make_world
+// builds the checkpoint's world (RunState::world, read it with load_checkpoint first): a
+// problem.world other than the checkpoint's is InvalidInput; a checkpoint without one takes
+// problem.world from then on.
 EvolveResult resume(const Problem& problem, const std::string& dir, const RunOptions& options = {},
                     const ResumeOverrides& overrides = {});
 

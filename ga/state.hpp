@@ -9,6 +9,7 @@
 #include "ga/config.hpp"
 #include "ga/evaluation.hpp"
 #include "ga/rng.hpp"
+#include "model/domain.hpp"
 
 namespace btforge::ga {
 
@@ -32,10 +33,26 @@ struct RunCounters {
   double wall_seconds = 0.0;
 };
 
+// The world the episodes run in, by name ("symbolic", "physics"), and its disturbances: what a
+// resumed run must rebuild to continue as the interrupted one would have.
+struct WorldChoice {
+  std::string name = "symbolic";
+  model::Disturbances disturbances;
+  bool operator==(const WorldChoice& o) const {
+    return name == o.name && disturbances.drop_probability == o.disturbances.drop_probability &&
+           disturbances.knock_probability == o.disturbances.knock_probability &&
+           disturbances.action_failure_probability == o.disturbances.action_failure_probability;
+  }
+  bool operator!=(const WorldChoice& o) const { return !(*this == o); }
+};
+// "the symbolic world, drop 0, knock 0, action failure 0.1" (numbers as they read back exactly).
+std::string to_string(const WorldChoice& world);
+
 struct RunState {
   GaConfig config;
   bool deterministic = true;
   std::uint64_t vocabulary_hash = 0;  // the domain's leaves; a resume on another domain is refused
+  std::optional<WorldChoice> world;   // Problem::world; nullopt in checkpoints older than the field
   int generation = -1;                // last completed generation
   Rng rng;
   std::vector<std::string> population;  // canonical genome texts

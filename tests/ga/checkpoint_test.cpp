@@ -42,6 +42,16 @@ nlohmann::json comparable(nlohmann::json j) {
   return j;
 }
 
+// A run checkpointed in `dir` and stopped cleanly after `generations` complete generations.
+EvolveResult stopped_after(int generations, const Problem& p, const GaConfig& c, const std::string& dir) {
+  int generations_seen = 0;
+  RunOptions o;
+  o.out_dir = dir;
+  o.progress = [&](const GenerationStats&) { ++generations_seen; };
+  o.stop = [&] { return generations_seen >= generations; };
+  return evolve(p, c, o);
+}
+
 TEST(Checkpoint, StopAndResumeEqualsAnUninterruptedRun) {
   const Problem p = tower().problem(0.2);
   const GaConfig c = disturbed_config(30);
@@ -51,12 +61,7 @@ TEST(Checkpoint, StopAndResumeEqualsAnUninterruptedRun) {
   const EvolveResult reference = evolve(p, c, o1);
   ASSERT_EQ(reference.status, EvolveStatus::Finished) << reference.message;
 
-  int generations_seen = 0;
-  RunOptions o2;
-  o2.out_dir = parts;
-  o2.progress = [&](const GenerationStats&) { ++generations_seen; };
-  o2.stop = [&] { return generations_seen >= 7; };
-  const EvolveResult first = evolve(p, c, o2);
+  const EvolveResult first = stopped_after(7, p, c, parts);
   ASSERT_EQ(first.status, EvolveStatus::Interrupted);
   EXPECT_EQ(first.generations, 7);
   EXPECT_TRUE(std::filesystem::exists(parts + "/summary.json")) << "outputs are written when interrupted too";
@@ -210,6 +215,51 @@ TEST(Checkpoint, RefusesAnotherDomainOrGarbage) {
   ASSERT_EQ(io::write_file_atomically(dir + "/checkpoint.json", "{\"format\": 3}"), "");
   EXPECT_EQ(resume(tower().problem(), dir).status, EvolveStatus::InvalidInput);
   EXPECT_EQ(resume(tower().problem(), dir + "/nowhere").status, EvolveStatus::InvalidInput);
+  std::filesystem::remove_all(dir);
+}
+
+TEST(Checkpoint, RecordsTheWorldAndRefusesToResumeInAnother) {
+  const std::string dir = temp_dir("world");
+  RunOptions o;
+  o.out_dir = dir;
+  ASSERT_EQ(evolve(tower().problem(0.2), disturbed_config(3), o).status, EvolveStatus::Finished);
+  const auto cp = load_checkpoint(dir);
+  ASSERT_TRUE(cp.state) << cp.error;
+  ASSERT_TRUE(cp.state->world);
+  EXPECT_EQ(cp.state->world->name, "symbolic");
+  EXPECT_EQ(cp.state->world->disturbances.action_failure_probability, 0.2);
+  EXPECT_EQ(cp.state->world->disturbances.drop_probability, 0.0);
+  const EvolveResult other = resume(tower().problem(0.1), dir);
+  EXPECT_EQ(other.status, EvolveStatus::InvalidInput);
+  EXPECT_NE(other.message.find("action failure 0.2, not in the symbolic world, drop 0.0, knock 0.0, action failure 0.1"),
+            std::string::npos)
+      << other.message;
+  // A caller that does not describe its world is not checked.
+  Problem undescribed = tower().problem(0.2);
+  undescribed.world.reset();
+  EXPECT_EQ(resume(undescribed, dir).status, EvolveStatus::Finished);
+  std::filesystem::remove_all(dir);
+}
+
+TEST(Checkpoint, WithoutAWorldStillResumesAndRecordsTheProblemsFromThenOn) {
+  const Problem p = tower().problem(0.2);
+  const GaConfig c = disturbed_config(12);
+  const EvolveResult reference = evolve(p, c);
+  const std::string dir = temp_dir("no_world");
+  ASSERT_EQ(stopped_after(5, p, c, dir).status, EvolveStatus::Interrupted);
+  // What a btforge from before the field wrote.
+  auto j = nlohmann::json::parse(testing::slurp(dir + "/checkpoint.json"));
+  j.erase("world");
+  ASSERT_EQ(io::write_file_atomically(dir + "/checkpoint.json", j.dump()), "");
+  const auto old = load_checkpoint(dir);
+  ASSERT_TRUE(old.state) << old.error;
+  EXPECT_FALSE(old.state->world);
+  const EvolveResult resumed = resume(p, dir);
+  ASSERT_EQ(resumed.status, EvolveStatus::Finished) << resumed.message;
+  testing::expect_same_run(reference, resumed);
+  const auto now = load_checkpoint(dir);
+  ASSERT_TRUE(now.state && now.state->world);
+  EXPECT_TRUE(*now.state->world == *p.world);
   std::filesystem::remove_all(dir);
 }
 

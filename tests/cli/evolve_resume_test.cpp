@@ -1,0 +1,118 @@
+// btforge evolve --resume continues in the world and with the disturbances the checkpoint
+// records: a user need not repeat --world, --drop, --knock or --action-failure, a flag that says
+// otherwise is a usage error, and a checkpoint from before they were recorded still resumes.
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include "tests/cli/run_cli.hpp"
+
+namespace btforge {
+namespace {
+
+using testing::run_cli;
+
+std::string run_dir(const std::string& name) {
+  const std::string dir = ::testing::TempDir() + "evolve_" + name + "_" + std::to_string(::getpid());
+  std::filesystem::remove_all(dir);
+  return dir;
+}
+
+// generations.csv without its last column (cumulative wall seconds, which differ run to run).
+std::string csv_without_wall_time(const std::string& path) {
+  std::istringstream in(testing::read_all(path));
+  std::string line, out;
+  while (std::getline(in, line)) out += line.substr(0, line.rfind(',')) + "\n";
+  return out;
+}
+
+// The summary fields that must be equal for two runs to be the same run.
+void expect_same_summary(const nlohmann::json& a, const nlohmann::json& b) {
+  for (const char* key : {"status", "best_cost", "best_genome", "best_episodes", "best_success_rate", "generations",
+                          "evaluations", "cache_hits", "episodes", "deterministic"})
+    EXPECT_EQ(a[key], b[key]) << key;
+}
+
+TEST(CliEvolveResume, KeepsTheDisturbancesWithoutRepeatingTheFlags) {
+  const std::string parts = run_dir("resume_disturbed"), whole = run_dir("straight_disturbed");
+  const auto first = run_cli("evolve domains/tower3.yaml --generations 10 --seed 9 --action-failure 0.1 --out " + parts);
+  ASSERT_EQ(first.exit_code, 0) << first.err;
+  const auto cp = nlohmann::json::parse(testing::read_all(parts + "/checkpoint.json"));
+  EXPECT_EQ(cp["world"]["name"], "symbolic");
+  EXPECT_EQ(cp["world"]["action_failure_probability"], 0.1);
+
+  const auto resumed = run_cli("evolve domains/tower3.yaml --resume " + parts + " --generations 25 --json");
+  ASSERT_EQ(resumed.exit_code, 0) << resumed.err;
+  EXPECT_EQ(resumed.err.find("note"), std::string::npos) << resumed.err;
+  const auto straight =
+      run_cli("evolve domains/tower3.yaml --generations 25 --seed 9 --action-failure 0.1 --json --out " + whole);
+  ASSERT_EQ(straight.exit_code, 0) << straight.err;
+  const auto a = nlohmann::json::parse(resumed.out), b = nlohmann::json::parse(straight.out);
+  expect_same_summary(a, b);
+  EXPECT_FALSE(b["deterministic"].get<bool>());
+  EXPECT_EQ(csv_without_wall_time(parts + "/generations.csv"), csv_without_wall_time(whole + "/generations.csv"));
+  // The domain has no disturbances: without the stored 0.1 the resumed run would differ.
+  const auto undisturbed = nlohmann::json::parse(run_cli("evolve domains/tower3.yaml --generations 25 --seed 9 --json").out);
+  EXPECT_NE(undisturbed["best_cost"], b["best_cost"]);
+
+  // Repeating the stored values is fine.
+  const auto repeated = run_cli("evolve domains/tower3.yaml --resume " + parts +
+                                " --generations 26 --world symbolic --action-failure 0.1 --drop 0 --json");
+  EXPECT_EQ(repeated.exit_code, 0) << repeated.err;
+  std::filesystem::remove_all(parts);
+  std::filesystem::remove_all(whole);
+}
+
+TEST(CliEvolveResume, AContradictingFlagExitsTwoNamingFlagStoredAndGivenValue) {
+  const std::string dir = run_dir("resume_contradiction");
+  ASSERT_EQ(run_cli("evolve domains/tower3.yaml --generations 5 --seed 3 --action-failure 0.1 --out " + dir).exit_code, 0);
+  const std::string before = testing::read_all(dir + "/checkpoint.json");
+
+  const auto failure = run_cli("evolve domains/tower3.yaml --resume " + dir + " --action-failure 0.25");
+  EXPECT_EQ(failure.exit_code, 2);
+  EXPECT_NE(failure.err.find("--action-failure 0.25 contradicts the run in " + dir + "/checkpoint.json, which has "
+                             "--action-failure 0.1"),
+            std::string::npos)
+      << failure.err;
+
+  const auto world = run_cli("evolve domains/tower3.yaml --resume " + dir + " --world physics --drop 0.3");
+  EXPECT_EQ(world.exit_code, 2);
+  EXPECT_NE(world.err.find("--world physics contradicts"), std::string::npos) << world.err;
+  EXPECT_NE(world.err.find("which has --world symbolic"), std::string::npos) << world.err;
+  EXPECT_NE(world.err.find("--drop 0.3 contradicts"), std::string::npos) << world.err;
+  EXPECT_NE(world.err.find("which has --drop 0.0"), std::string::npos) << world.err;
+
+  EXPECT_EQ(testing::read_all(dir + "/checkpoint.json"), before) << "a refused resume must not touch the run";
+  std::filesystem::remove_all(dir);
+}
+
+TEST(CliEvolveResume, ACheckpointWithoutTheWorldResumesWithTheDomainsDisturbances) {
+  const std::string dir = run_dir("resume_old_checkpoint");
+  ASSERT_EQ(run_cli("evolve domains/tower3.yaml --generations 10 --seed 9 --out " + dir).exit_code, 0);
+  // What a btforge from before the field wrote.
+  auto cp = nlohmann::json::parse(testing::read_all(dir + "/checkpoint.json"));
+  ASSERT_TRUE(cp.contains("world"));
+  cp.erase("world");
+  std::ofstream(dir + "/checkpoint.json") << cp.dump();
+
+  const auto resumed = run_cli("evolve domains/tower3.yaml --resume " + dir + " --generations 25 --json");
+  ASSERT_EQ(resumed.exit_code, 0) << resumed.err;
+  EXPECT_NE(resumed.err.find("does not record the world and its disturbances"), std::string::npos) << resumed.err;
+  EXPECT_NE(resumed.err.find("the symbolic world, drop 0.0, knock 0.0, action failure 0.0: the domain's disturbances"),
+            std::string::npos)
+      << resumed.err;
+  const auto straight = run_cli("evolve domains/tower3.yaml --generations 25 --seed 9 --json");
+  ASSERT_EQ(straight.exit_code, 0) << straight.err;
+  expect_same_summary(nlohmann::json::parse(resumed.out), nlohmann::json::parse(straight.out));
+  // From then on the run records the world it continued in.
+  EXPECT_EQ(nlohmann::json::parse(testing::read_all(dir + "/checkpoint.json"))["world"]["name"], "symbolic");
+  std::filesystem::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace btforge
