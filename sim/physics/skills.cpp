@@ -54,15 +54,59 @@ void Skill::begin_motion(SkillHost& host, const Vec3& target, double yaw) {
 
 namespace {
 
-double carry_z(const SceneConfig& c) { return c.table_height + c.gripper.carry_height; }
-
-class Pick : public Skill {
+// What pick, place and press share: one wrist yaw held through the skill, and the phases
+//   Transit (to carry height above the target), Descend (onto it), Act (close the fingers,
+//   release, push) and Rise (straight up to carry height: the lift or the retreat).
+class GripperSkill : public Skill {
  public:
-  explicit Pick(int brick) : brick_(brick) {}
   double nominal_seconds(const SkillHost& host) const override {
     const auto& c = host.config();
     return 3.0 * host.motion_duration(Vec3(0), Vec3(0, 0, c.gripper.carry_height), 0.0);
   }
+
+ protected:
+  enum class Phase { Transit, Descend, Act, Rise };
+
+  // Carry height above `p`.
+  static Vec3 above(const SkillHost& host, const Vec3& p) {
+    const auto& c = host.config();
+    return Vec3(p[0], p[1], c.table_height + c.gripper.carry_height);
+  }
+  // Turns the wrist, from now on, to `yaw` under the footprint's symmetry, nearest where it is.
+  void aim(const SkillHost& host, double yaw) {
+    yaw_ = nearest_equivalent_yaw(yaw, host.wrist_yaw_reference());
+  }
+  // Transit: starts the motion to carry height above `p`.
+  void transit_above(SkillHost& host, const Vec3& p) {
+    begin_motion(host, above(host, p), yaw_);
+    phase_ = Phase::Transit;
+  }
+  // Transit ends: starts the descent onto `target`.
+  Status descend(SkillHost& host, const Vec3& target) {
+    begin_motion(host, target, yaw_);
+    phase_ = Phase::Descend;
+    return Status::Running;
+  }
+  // Act, when the fingers close or open: holds the pose for a tick.
+  Status hold_a_tick(SkillHost& host) {
+    begin_motion(host, host.reference_end(), yaw_);
+    phase_ = Phase::Act;
+    return Status::Running;
+  }
+  // Act ends: starts the rise to carry height.
+  Status rise(SkillHost& host) {
+    begin_motion(host, above(host, host.reference_end()), yaw_);
+    phase_ = Phase::Rise;
+    return Status::Running;
+  }
+
+  double yaw_ = 0.0;
+  Phase phase_ = Phase::Transit;
+};
+
+class Pick : public GripperSkill {
+ public:
+  explicit Pick(int brick) : brick_(brick) {}
 
  protected:
   Status on_start(SkillHost& host) override {
@@ -71,9 +115,8 @@ class Pick : public Skill {
     if (!g.hand_empty(s)) return fail("the hand is not empty");
     if (!g.clear_brick(s, brick_)) return fail("something rests on the brick");
     const auto& pose = s.bricks[static_cast<std::size_t>(brick_)];
-    yaw_ = nearest_equivalent_yaw(Geometry::yaw_of(pose.R()), host.wrist_yaw_reference());
-    begin_motion(host, Vec3(pose.p()[0], pose.p()[1], carry_z(host.config())), yaw_);
-    phase_ = Phase::Transit;
+    aim(host, Geometry::yaw_of(pose.R()));
+    transit_above(host, pose.p());
     return Status::Running;
   }
 
@@ -84,29 +127,20 @@ class Pick : public Skill {
         if (!host.motion_done()) return Status::Running;
         // The brick may have moved (a disturbance): aim at where it is now.
         const auto& pose = s.bricks[static_cast<std::size_t>(brick_)];
-        const Vec3 above(pose.p()[0], pose.p()[1], carry_z(host.config()));
-        if ((above - host.reference_end()).norm() > host.config().tolerances.xy) {
-          yaw_ = nearest_equivalent_yaw(Geometry::yaw_of(pose.R()), host.wrist_yaw_reference());
-          begin_motion(host, above, yaw_);
+        if ((above(host, pose.p()) - host.reference_end()).norm() > host.config().tolerances.xy) {
+          aim(host, Geometry::yaw_of(pose.R()));
+          transit_above(host, pose.p());
           return Status::Running;
         }
-        begin_motion(host, pose.p(), yaw_);
-        phase_ = Phase::Descend;
-        return Status::Running;
+        return descend(host, pose.p());
       }
       case Phase::Descend:
         if (!host.motion_done()) return Status::Running;
         host.grasp(brick_);
-        begin_motion(host, host.reference_end(), yaw_);  // hold one tick while the fingers close
-        phase_ = Phase::Close;
-        return Status::Running;
-      case Phase::Close: {
-        const Vec3 end = host.reference_end();
-        begin_motion(host, Vec3(end[0], end[1], carry_z(host.config())), yaw_);
-        phase_ = Phase::Lift;
-        return Status::Running;
-      }
-      case Phase::Lift:
+        return hold_a_tick(host);  // while the fingers close
+      case Phase::Act:
+        return rise(host);
+      case Phase::Rise:
         if (!host.geometry().holding(s, brick_)) return fail("the brick was lost from the grasp");
         if (!host.motion_done()) return Status::Running;
         return Status::Success;
@@ -115,20 +149,13 @@ class Pick : public Skill {
   }
 
  private:
-  enum class Phase { Transit, Descend, Close, Lift };
   int brick_;
-  double yaw_ = 0.0;
-  Phase phase_ = Phase::Transit;
 };
 
-class Place : public Skill {
+class Place : public GripperSkill {
  public:
   Place(int brick, int support_brick, const PlaceConfig* support_place)
       : brick_(brick), support_brick_(support_brick), support_place_(support_place) {}
-  double nominal_seconds(const SkillHost& host) const override {
-    const auto& c = host.config();
-    return 3.0 * host.motion_duration(Vec3(0), Vec3(0, 0, c.gripper.carry_height), 0.0);
-  }
 
  protected:
   Status on_start(SkillHost& host) override {
@@ -155,15 +182,14 @@ class Place : public Skill {
       target_ = Vec3(start.x, start.y, c.table_height + h / 2);
       yaw = start.yaw;
     }
-    yaw_ = nearest_equivalent_yaw(yaw, host.wrist_yaw_reference());
+    aim(host, yaw);
     target_[2] += c.gripper.release_height;
-    const Vec3 above(target_[0], target_[1], carry_z(c));
+    const Vec3 over = above(host, target_);
     const Vec3 from = host.reference_end();
-    const double carry = host.motion_duration(from, above, std::abs(yaw_ - host.wrist_yaw_reference())) +
-                         host.motion_duration(above, target_, 0.0);
-    begin_motion(host, above, yaw_);
+    const double carry = host.motion_duration(from, over, std::abs(yaw_ - host.wrist_yaw_reference())) +
+                         host.motion_duration(over, target_, 0.0);
+    transit_above(host, target_);
     host.carry_started(carry);
-    phase_ = Phase::Transit;
     return Status::Running;
   }
 
@@ -173,23 +199,15 @@ class Place : public Skill {
       case Phase::Transit:
         if (!host.geometry().holding(s, brick_)) return fail("the brick was lost from the grasp");
         if (!host.motion_done()) return Status::Running;
-        begin_motion(host, target_, yaw_);
-        phase_ = Phase::Descend;
-        return Status::Running;
+        return descend(host, target_);
       case Phase::Descend:
         if (!host.geometry().holding(s, brick_)) return fail("the brick was lost from the grasp");
         if (!host.motion_done()) return Status::Running;
         host.release();
-        begin_motion(host, host.reference_end(), yaw_);  // let it settle for a tick
-        phase_ = Phase::Release;
-        return Status::Running;
-      case Phase::Release: {
-        const Vec3 end = host.reference_end();
-        begin_motion(host, Vec3(end[0], end[1], carry_z(host.config())), yaw_);
-        phase_ = Phase::Retreat;
-        return Status::Running;
-      }
-      case Phase::Retreat:
+        return hold_a_tick(host);  // let it settle
+      case Phase::Act:
+        return rise(host);
+      case Phase::Rise:
         if (!host.motion_done()) return Status::Running;
         host.placed(brick_);
         return Status::Success;
@@ -198,22 +216,15 @@ class Place : public Skill {
   }
 
  private:
-  enum class Phase { Transit, Descend, Release, Retreat };
   int brick_;
   int support_brick_;
   const PlaceConfig* support_place_;
   Vec3 target_{0};
-  double yaw_ = 0.0;
-  Phase phase_ = Phase::Transit;
 };
 
-class Press : public Skill {
+class Press : public GripperSkill {
  public:
   Press(int brick, int below) : brick_(brick), below_(below) {}
-  double nominal_seconds(const SkillHost& host) const override {
-    const auto& c = host.config();
-    return 3.0 * host.motion_duration(Vec3(0), Vec3(0, 0, c.gripper.carry_height), 0.0);
-  }
 
  protected:
   Status on_start(SkillHost& host) override {
@@ -229,9 +240,8 @@ class Press : public Skill {
     if (std::hypot(d[0], d[1]) > capture || std::abs(d[2] - c.brick_size[2]) > capture ||
         Geometry::tilt_of(a.R()) > 0.1 || Geometry::tilt_of(b.R()) > 0.1)
       return fail("the brick does not rest on the one below closely enough to press");
-    yaw_ = nearest_equivalent_yaw(Geometry::yaw_of(a.R()), host.wrist_yaw_reference());
-    begin_motion(host, Vec3(a.p()[0], a.p()[1], carry_z(c)), yaw_);
-    phase_ = Phase::Transit;
+    aim(host, Geometry::yaw_of(a.R()));
+    transit_above(host, a.p());
     return Status::Running;
   }
 
@@ -239,31 +249,23 @@ class Press : public Skill {
     const PoseSnapshot s = host.snapshot();
     const auto& c = host.config();
     switch (phase_) {
-      case Phase::Transit: {
+      case Phase::Transit:
         if (!host.motion_done()) return Status::Running;
-        const auto& a = s.bricks[static_cast<std::size_t>(brick_)];
         // The palm touches the top face: the grasp point sits at the brick's centre.
-        begin_motion(host, a.p(), yaw_);
-        phase_ = Phase::Descend;
-        return Status::Running;
-      }
+        return descend(host, s.bricks[static_cast<std::size_t>(brick_)].p());
       case Phase::Descend:
         if (!host.motion_done()) return Status::Running;
         host.push(brick_, c.gripper.press_force);
         push_started_ = host.now();
-        phase_ = Phase::Push;
+        phase_ = Phase::Act;
         return Status::Running;
-      case Phase::Push: {
+      case Phase::Act:
         // The force ramps up over 50 ms, then holds press_hold.
         if (host.now() - push_started_ < 0.05 + c.gripper.press_hold - 1e-9) return Status::Running;
         host.push(brick_, 0.0);
         host.merge(brick_, below_);
-        const Vec3 end = host.reference_end();
-        begin_motion(host, Vec3(end[0], end[1], carry_z(c)), yaw_);
-        phase_ = Phase::Retreat;
-        return Status::Running;
-      }
-      case Phase::Retreat:
+        return rise(host);
+      case Phase::Rise:
         if (!host.motion_done()) return Status::Running;
         return Status::Success;
     }
@@ -271,11 +273,8 @@ class Press : public Skill {
   }
 
  private:
-  enum class Phase { Transit, Descend, Push, Retreat };
   int brick_, below_;
-  double yaw_ = 0.0;
   double push_started_ = 0.0;
-  Phase phase_ = Phase::Transit;
 };
 
 }  // namespace
