@@ -1,5 +1,4 @@
 add_executable(test_ga
-  fixture.cpp
   mutation_test.cpp
   crossover_test.cpp
   selection_test.cpp

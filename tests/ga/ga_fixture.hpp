@@ -36,7 +36,7 @@ struct Tower : btforge::testing::LoadedTestDomain {
   }
 };
 
-std::string slurp(const std::string& path);
+using btforge::testing::slurp;
 
 inline bt::Tree Tower::solution() const {
   return tree(slurp(std::string(BTFORGE_SOURCE_DIR) + "/tests/data/tower3.solution.genome"));
