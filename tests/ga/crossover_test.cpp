@@ -7,10 +7,7 @@
 namespace btforge::ga {
 namespace {
 
-testing::Tower& tower() {
-  static testing::Tower t;
-  return t;
-}
+using testing::tower;
 
 TEST(Crossover, SwapsTheChosenSubtrees) {
   const bt::Tree x = tower().tree("s( f( on(red,target) place(red,target) ) pick(red,table) )");

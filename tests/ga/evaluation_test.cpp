@@ -12,10 +12,7 @@
 namespace btforge::ga {
 namespace {
 
-testing::Tower& tower() {
-  static testing::Tower t;
-  return t;
-}
+using testing::tower;
 
 WorldFactory flaky_worlds(double failure, std::atomic<int>* made = nullptr) {
   return [failure, made]() -> std::unique_ptr<sim::EpisodeWorld> {

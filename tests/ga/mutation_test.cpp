@@ -12,13 +12,10 @@ namespace {
 
 using bt::Node;
 using bt::NodeKind;
+using testing::tower;
 
 class MutationTest : public ::testing::Test {
  protected:
-  static testing::Tower& tower() {
-    static testing::Tower t;
-    return t;
-  }
   // 0 s, 1 f, 2 on(red,target), 3 place(red,target), 4 pick(red,table), 5 press(green,red)
   const std::string base = "s( f( on(red,target) place(red,target) ) pick(red,table) press(green,red) )";
   bt::Tree t = tower().tree(base);
