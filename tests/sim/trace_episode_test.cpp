@@ -12,22 +12,17 @@
 #include "bt/trace_reader.hpp"
 #include "sim/episode.hpp"
 #include "sim/symbolic_world.hpp"
-#include "tests/common/domain_fixture.hpp"
+#include "tests/sim/sim_fixture.hpp"
 
 namespace btforge {
 namespace {
 
 using bt::Status;
-using testing::LoadedTestDomain;
+using testing::tower;
 constexpr Status I = Status::Idle;
 constexpr Status R = Status::Running;
 constexpr Status S = Status::Success;
 constexpr Status F = Status::Failure;
-
-const LoadedTestDomain& tower() {
-  static LoadedTestDomain d("domains/tower3.yaml");
-  return d;
-}
 
 const bt::Tree& solution() {
   static const bt::Tree t =
