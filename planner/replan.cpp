@@ -41,6 +41,7 @@ sim::EpisodeResult run_episode_with_replanning(const Analysis& analysis, bt::Tre
   sim::EpisodeResult result;
   std::uint64_t visits = 0;
   bt::Status status = bt::Status::Running;
+  sim::SettlePause settle(options.episode.settle_ticks);
   while (result.ticks < options.episode.max_ticks) {
     if (options.before_tick) {
       if (symbolic != nullptr) before = symbolic->state();
@@ -51,13 +52,18 @@ sim::EpisodeResult run_episode_with_replanning(const Analysis& analysis, bt::Tre
         log.clear();
       }
     }
-    status = executor.tick(world);
+    const bool paused = settle.pauses(world);
+    if (paused)
+      world.advance();
+    else
+      status = executor.tick(world);
     ++result.ticks;
     if (std::string fault = world.fault(); !fault.empty()) {
       result.outcome = sim::Outcome::Error;
       result.reason = std::move(fault);
       break;
     }
+    if (paused) continue;
     if (status != bt::Status::Failure) {
       if (status == bt::Status::Success) break;
       // In the symbolic world a state that repeats after the same action with the same tree

@@ -32,8 +32,12 @@ EpisodeResult run_episode(const bt::Tree& tree, EpisodeWorld& world, const Episo
       options.on_status_change(result.ticks, node, previous, now);
     };
   bt::Status status = bt::Status::Running;
+  SettlePause settle(options.settle_ticks);
   while (result.ticks < options.max_ticks) {
-    status = executor.tick(world);
+    if (settle.pauses(world))
+      world.advance();
+    else
+      status = executor.tick(world);
     ++result.ticks;
     if (std::string fault = world.fault(); !fault.empty()) {
       result.outcome = Outcome::Error;

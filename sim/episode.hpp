@@ -17,6 +17,10 @@ const char* to_string(Outcome outcome);
 struct EpisodeOptions {
   std::uint64_t max_ticks = 1000;
   std::uint64_t seed = 0;
+  // While something in the world moves on its own (EpisodeWorld::at_rest false: a dropped brick
+  // falling and settling) the tree is not ticked, for at most this many ticks in a row: the
+  // robot waits for the scene to be still before it looks again.
+  std::uint64_t settle_ticks = 30;
   // Called for every node whose status changes, with the 0-based tick it changed in (traces:
   // bt::TraceRecorder::episode_sink()). Left empty, the executor skips its change scan.
   std::function<void(std::uint64_t tick, std::int32_t node, bt::Status previous, bt::Status now)> on_status_change;
@@ -53,10 +57,34 @@ class EpisodeWorld : public bt::World {
   virtual std::string fault() const { return {}; }
   // Fills executed_actions, unmet_goals and goal_error_mm after the episode.
   virtual void report(EpisodeResult& result) const = 0;
+  // False while something moves on its own (a dropped brick falling or settling).
+  virtual bool at_rest() const { return true; }
 };
 
-// Resets the world with options.seed and ticks the tree until Success, Failure, a fault or
-// options.max_ticks; then fills the result and its cost.
+// The waiting of EpisodeOptions::settle_ticks: pauses() says whether this tick should only
+// advance the world. Once the limit is spent the tree is ticked again until the world has been
+// at rest once (a brick that creeps for ever does not stall the tree).
+class SettlePause {
+ public:
+  explicit SettlePause(std::uint64_t limit) : limit_(limit) {}
+  bool pauses(const EpisodeWorld& world) {
+    if (world.at_rest()) {
+      paused_ = 0;
+      return false;
+    }
+    if (paused_ >= limit_) return false;
+    ++paused_;
+    return true;
+  }
+
+ private:
+  std::uint64_t limit_;
+  std::uint64_t paused_ = 0;
+};
+
+// Resets the world with options.seed and ticks the tree (not while the world settles, see
+// settle_ticks) until Success, Failure, a fault or options.max_ticks; then fills the result and
+// its cost.
 EpisodeResult run_episode(const bt::Tree& tree, EpisodeWorld& world, const EpisodeOptions& options,
                           const model::CostWeights& weights);
 

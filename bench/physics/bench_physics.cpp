@@ -1,6 +1,7 @@
 // Physics scenario benchmark (one core):
 //   bench_physics rtf [--episodes N] [--drop P] [--seed S]      real-time factor of tower episodes
-//   bench_physics reliability [--episodes N] [--drop P] [--seed S]  reactive vs open-loop success
+//   bench_physics reliability [--episodes N] [--drop P] [--seed S]  planner's tree, the thesis's
+//                                                                   reactive tree and an open loop
 // Reads domains/tower3.yaml and tests/data/tower3.solution.genome from the source tree (or
 // --domain / --genome).
 #include <chrono>
@@ -15,6 +16,8 @@
 #include "bt/genome.hpp"
 #include "model/domain.hpp"
 #include "model/grounding.hpp"
+#include "planner/pabt.hpp"
+#include "planner/problem.hpp"
 #include "sim/episode.hpp"
 #include "sim/physics/physics_world.hpp"
 #include "sim/seed.hpp"
@@ -162,17 +165,24 @@ int main(int argc, char** argv) {
     return 0;
   }
   if (mode == "reliability") {
+    const planner::Result planned = planner::plan(planner::Problem::from_grounded(grounded), planner::Limits{});
+    if (planned.status != planner::Status::Solved) {
+      std::fprintf(stderr, "no plan: %s\n", planned.reason.c_str());
+      return 2;
+    }
     const bt::Tree open_loop = parse(kOpenLoop);
-    const Totals r = run(reactive, world, domain, episodes, seed, verbose);
-    const Totals o = run(open_loop, world, domain, episodes, seed, verbose);
     std::printf("tower3, drop probability %.2f per carry, %d episodes (seed %llu):\n", drop, episodes,
                 static_cast<unsigned long long>(seed));
-    std::printf("  reactive tree: %d/%d succeeded (%.0f%%), %d numerical errors, %llu drops, RTF %.1f per CPU s\n",
-                r.successes, r.episodes, 100.0 * r.successes / r.episodes, r.errors,
-                static_cast<unsigned long long>(r.drops), r.sim_seconds / r.cpu_seconds);
-    std::printf("  open loop:     %d/%d succeeded (%.0f%%), %d numerical errors, %llu drops, RTF %.1f per CPU s\n",
-                o.successes, o.episodes, 100.0 * o.successes / o.episodes, o.errors,
-                static_cast<unsigned long long>(o.drops), o.sim_seconds / o.cpu_seconds);
+    const auto report = [&](const char* label, const bt::Tree& tree) {
+      if (verbose) std::printf("%s:\n", label);
+      const Totals t = run(tree, world, domain, episodes, seed, verbose);
+      std::printf("  %-16s %d/%d succeeded (%.0f%%), %d numerical errors, %llu drops, RTF %.1f per CPU s\n", label,
+                  t.successes, t.episodes, 100.0 * t.successes / t.episodes, t.errors,
+                  static_cast<unsigned long long>(t.drops), t.sim_seconds / t.cpu_seconds);
+    };
+    report("planner's tree:", planned.tree);
+    report("thesis tree:", reactive);
+    report("open loop:", open_loop);
     return 0;
   }
   std::fprintf(stderr, "unknown mode %s\n", mode.c_str());

@@ -787,6 +787,14 @@ PhysicsWorld::Created PhysicsWorld::create(const model::Grounded& grounded, cons
 
 void PhysicsWorld::reset(std::uint64_t seed) { impl_->reset(seed); }
 std::string PhysicsWorld::fault() const { return impl_->fault_; }
+bool PhysicsWorld::at_rest() const {
+  const SceneControl& c = impl_->scene.control();
+  for (std::size_t i = 0; i < impl_->scene.brick_count(); ++i) {
+    const int brick = static_cast<int>(i);
+    if (!impl_->asleep(i) && brick != c.grasped && brick != c.pushed) return false;
+  }
+  return true;
+}
 
 void PhysicsWorld::report(EpisodeResult& result) const {
   result.executed_actions.clear();

@@ -45,6 +45,8 @@ class PhysicsWorld : public EpisodeWorld {
   void reset(std::uint64_t seed) override;
   std::string fault() const override;
   void report(EpisodeResult& result) const override;
+  // Every brick asleep (still), in the hand or being pressed.
+  bool at_rest() const override;
 
   bool evaluate(bt::LeafId condition) override;
   bt::Status start(bt::LeafId action) override;

@@ -81,7 +81,9 @@ bool Geometry::footprint_occupied(const PoseSnapshot& s, double x, double y, int
 
 bool Geometry::clear_place(const PoseSnapshot& s, const PlaceConfig& place) const {
   if (place.kind == PlaceKind::Table) return true;  // the table always has room
-  return !footprint_occupied(s, place.x, place.y, -1);
+  for (std::size_t i = 0; i < s.bricks.size(); ++i)
+    if (on_spot(s, static_cast<int>(i), place)) return false;
+  return true;
 }
 
 bool Geometry::holding(const PoseSnapshot& s, int brick) const {

@@ -37,6 +37,10 @@ class Geometry {
   }
   // Nothing (not held) rests on it.
   bool clear_brick(const PoseSnapshot& s, int brick) const;
+  // No brick is on the spot, as on() sees it (what clear means in the symbolic model). A brick
+  // that lies across the spot without being on it does not count: place finds it in the way
+  // and fails ("target occupied"), unless it is the brick being placed, which can then be picked
+  // up from where it fell and put there.
   bool clear_place(const PoseSnapshot& s, const PlaceConfig& place) const;
   bool holding(const PoseSnapshot& s, int brick) const;
   bool hand_empty(const PoseSnapshot& s) const { return s.grasped < 0; }

@@ -13,7 +13,7 @@ add_executable(physics_scenario_tests
   episode_test.cpp
   step_budget_test.cpp
 )
-target_link_libraries(physics_scenario_tests PRIVATE btforge_physics GTest::gtest_main)
+target_link_libraries(physics_scenario_tests PRIVATE btforge_physics btforge_planner GTest::gtest_main)
 target_compile_definitions(physics_scenario_tests PRIVATE BTFORGE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(physics_scenario_tests TEST_PREFIX physics.scenario. DISCOVERY_TIMEOUT 60
                      PROPERTIES LABELS slow)

@@ -4,6 +4,9 @@
 
 #include <cstring>
 
+#include "planner/pabt.hpp"
+#include "planner/problem.hpp"
+#include "sim/seed.hpp"
 #include "tests/physics/physics_fixture.hpp"
 
 namespace btforge::testing {
@@ -49,6 +52,28 @@ TEST_F(EpisodeTest, ReactiveTreeRecoversFromDrops) {
     const auto open = run(*world, open_loop_tower_genome(), seed, 3000);
     EXPECT_EQ(open.outcome, sim::Outcome::Failure) << "seed " << seed;
     EXPECT_NE(open.reason.find("lost from the grasp"), std::string::npos) << open.reason;
+  }
+}
+
+TEST_F(EpisodeTest, PlannersTreeRecoversFromDrops) {
+  // The planner's tree checks its actions' preconditions, so it looks at a dropped brick: it
+  // must wait while the brick falls (not fail because nothing about it holds mid-air), and
+  // must cope with a brick that lands across the target spot. Episode 6 of the reliability
+  // benchmark (seed episode_seed(1, 6), drop 0.2) drops red near the target; 2 and 4 drop
+  // during other carries.
+  const planner::Result planned = planner::plan(planner::Problem::from_grounded(tower->grounded), planner::Limits{});
+  ASSERT_EQ(planned.status, planner::Status::Solved) << planned.reason;
+  auto world = tower->world();
+  model::Disturbances d;
+  d.drop_probability = 0.2;
+  world->set_disturbances(d);
+  for (std::uint64_t e : {2u, 4u, 6u}) {
+    sim::EpisodeOptions options;
+    options.seed = sim::episode_seed(1, e);
+    options.max_ticks = 3000;
+    const auto r = sim::run_episode(planned.tree, *world, options, tower->domain.cost);
+    EXPECT_GE(world->stats().drops, 1u) << "episode " << e;
+    EXPECT_EQ(r.outcome, sim::Outcome::Success) << "episode " << e << ": " << r.reason;
   }
 }
 

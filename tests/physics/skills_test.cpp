@@ -134,6 +134,27 @@ TEST_F(SkillsTest, RandomActionFailureMakesASkillFail) {
   EXPECT_TRUE(world->fault().empty());
 }
 
+TEST_F(SkillsTest, ABrickAcrossTheTargetIsNotOnItAndOnlyItCanBePutThere) {
+  // Green lies 17 mm off the target's centre (the spot's tolerance is 5 mm), as a brick dropped
+  // near the tower does: clear(target) holds as in the symbolic model (nothing is on it), but
+  // another brick does not fit there, and green itself can be picked up and put on the spot.
+  sim::physics::SceneConfig across = tower->config;
+  across.bricks[static_cast<std::size_t>(tower->brick("green"))].x = 0.017;
+  across.bricks[static_cast<std::size_t>(tower->brick("green"))].y = 0.0;
+  auto world = tower->world(&across);
+  EXPECT_TRUE(world->evaluate(tower->literal("clear(target)")));
+  EXPECT_FALSE(world->evaluate(tower->literal("on(green,target)")));
+  EXPECT_TRUE(world->evaluate(tower->literal("on(green,table)")));
+  ASSERT_EQ(run_action(*world, tower->action("pick(red,table)")), Status::Success) << world->last_failure();
+  EXPECT_EQ(run_action(*world, tower->action("place(red,target)")), Status::Failure);
+  EXPECT_NE(world->last_failure().find("target occupied"), std::string::npos) << world->last_failure();
+  ASSERT_EQ(run_action(*world, tower->action("place(red,table)")), Status::Success) << world->last_failure();
+  ASSERT_EQ(run_action(*world, tower->action("pick(green,table)")), Status::Success) << world->last_failure();
+  ASSERT_EQ(run_action(*world, tower->action("place(green,target)")), Status::Success) << world->last_failure();
+  EXPECT_TRUE(world->evaluate(tower->literal("on(green,target)")));
+  EXPECT_FALSE(world->evaluate(tower->literal("clear(target)")));
+}
+
 TEST_F(SkillsTest, DropDisturbanceLetsTheCarriedBrickFall) {
   auto world = tower->world();
   model::Disturbances d;

@@ -67,5 +67,60 @@ TEST(Seed, EpisodeSeedsDifferAndAreStable) {
   EXPECT_NE(sim::stable_hash("s( a )"), sim::stable_hash("s( b )"));
 }
 
+
+// A symbolic world that reports motion for its first `moving_ticks` advances, and counts how
+// often the tree looked at it.
+class SettlingWorld : public sim::SymbolicWorld {
+ public:
+  SettlingWorld(const model::Grounded& g, std::uint64_t moving_ticks) : SymbolicWorld(g), moving_(moving_ticks) {}
+  void reset(std::uint64_t seed) override {
+    SymbolicWorld::reset(seed);
+    advances_ = 0;
+    evaluations = 0;
+  }
+  bool evaluate(bt::LeafId c) override {
+    ++evaluations;
+    return SymbolicWorld::evaluate(c);
+  }
+  void advance() override {
+    ++advances_;
+    SymbolicWorld::advance();
+  }
+  bool at_rest() const override { return advances_ >= moving_; }
+  std::uint64_t evaluations = 0;
+
+ private:
+  std::uint64_t moving_;
+  std::uint64_t advances_ = 0;
+};
+
+TEST(Episode, TheTreeIsNotTickedWhileTheWorldSettles) {
+  // A lone condition that fails: without motion the episode ends on the first tick.
+  const bt::Tree tree = tower().tree("on(red,target)");
+  SettlingWorld still(tower().grounded, 0);
+  const auto r0 = sim::run_episode(tree, still, {}, tower().domain.cost);
+  EXPECT_EQ(r0.outcome, sim::Outcome::Failure);
+  EXPECT_EQ(r0.ticks, 1u);
+  // Moving for 4 ticks: 4 ticks only advance the world, the 5th ticks the tree once.
+  SettlingWorld moving(tower().grounded, 4);
+  const auto r4 = sim::run_episode(tree, moving, {}, tower().domain.cost);
+  EXPECT_EQ(r4.outcome, sim::Outcome::Failure);
+  EXPECT_EQ(r4.ticks, 5u);
+  EXPECT_EQ(moving.evaluations, 1u);
+  EXPECT_DOUBLE_EQ(r4.sim_seconds, 5 * bt::kTickSeconds);
+}
+
+TEST(Episode, SettlingWaitsAtMostSettleTicksInARow) {
+  // A world that never comes to rest: the tree is ticked again after settle_ticks.
+  const bt::Tree tree = tower().tree("on(red,target)");
+  SettlingWorld restless(tower().grounded, 1000000);
+  sim::EpisodeOptions options;
+  options.settle_ticks = 7;
+  const auto r = sim::run_episode(tree, restless, options, tower().domain.cost);
+  EXPECT_EQ(r.outcome, sim::Outcome::Failure);
+  EXPECT_EQ(r.ticks, 8u);
+  EXPECT_EQ(restless.evaluations, 1u);
+}
+
 }  // namespace
 }  // namespace btforge
