@@ -44,7 +44,10 @@ bench: build
 	$(BUILD)/bench/planner/bench_planner
 	$(BUILD)/bench/planner/bench_planner_blocksworld
 	$(BUILD)/bench/ga/bench_ga_tower
-	if [ -x $(BUILD)/bench/physics/bench_physics ]; then $(BUILD)/bench/physics/bench_physics; fi
+	if [ -x $(BUILD)/bench/physics/bench_physics ]; then \
+	  $(BUILD)/bench/physics/bench_physics rtf --episodes 20 && \
+	  $(BUILD)/bench/physics/bench_physics rtf --episodes 50 --drop 0.2 && \
+	  $(BUILD)/bench/physics/bench_physics reliability --episodes 100; fi
 
 # The unit tests under AddressSanitizer + UndefinedBehaviorSanitizer (issue 7), without the
 # physics world, MPI and the slow-labelled scenarios, at -O1 for speed. Any report fails its test:
