@@ -111,7 +111,17 @@ int evolve(const EvolveOptions& opt, MpiSession* mpi) {
   {
     // Read here for the world and the tick limit; ga::resume reads it again for the rest.
     std::optional<ga::RunState> checkpoint;
-    if (!opt.resume.empty()) checkpoint = std::move(ga::load_checkpoint(opt.resume).state);
+    if (!opt.resume.empty()) {
+      ga::CheckpointLoad load = ga::load_checkpoint(opt.resume);
+      // A worker that cannot read the checkpoint would evaluate in the flags' world, not the
+      // run's: stop it loudly (rank 0 carries on with the workers that are left).
+      if (worker && !load.state) {
+        std::cerr << "btforge evolve: error: --mpi worker cannot read the checkpoint to resume (" << load.error
+                  << "); every rank needs " << opt.resume << " on a file system it can read\n";
+        return kExitInvalid;
+      }
+      checkpoint = std::move(load.state);
+    }
     world = choose_world(opt, loaded->domain, checkpoint ? &*checkpoint : nullptr, !worker);
     if (!world) return kExitInvalid;
     if (checkpoint) max_ticks = checkpoint->config.max_ticks;  // the run's tick limit is the checkpoint's
