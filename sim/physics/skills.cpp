@@ -76,10 +76,33 @@ class GripperSkill : public Skill {
   void aim(const SkillHost& host, double yaw) {
     yaw_ = nearest_equivalent_yaw(yaw, host.wrist_yaw_reference());
   }
-  // Transit: starts the motion to carry height above `p`.
-  void transit_above(SkillHost& host, const Vec3& p) {
-    begin_motion(host, above(host, p), yaw_);
+  // Transit: starts the motion to carry height above `p`. From below carry height (a skill that
+  // was halted on its way down or up) it rises straight up first: a diagonal path would drag the
+  // hand, or the brick in it, through whatever stands in between.
+  // Returns how long the transit will take.
+  double transit_above(SkillHost& host, const Vec3& p) {
+    transit_goal_ = above(host, p);
+    const Vec3 from = host.reference_end();
+    const double turn = std::abs(yaw_ - host.wrist_yaw_reference());
+    const double dx = transit_goal_[0] - from[0], dy = transit_goal_[1] - from[1];
+    rising_first_ = from[2] < transit_goal_[2] - host.config().tolerances.z &&
+                    std::hypot(dx, dy) > host.config().tolerances.xy;
     phase_ = Phase::Transit;
+    if (!rising_first_) {
+      begin_motion(host, transit_goal_, yaw_);
+      return host.motion_duration(from, transit_goal_, turn);
+    }
+    const Vec3 up(from[0], from[1], transit_goal_[2]);
+    begin_motion(host, up, yaw_);
+    return host.motion_duration(from, up, turn) + host.motion_duration(up, transit_goal_, 0.0);
+  }
+  // True while the transit goes on (the rise first, then the move across).
+  bool in_transit(SkillHost& host) {
+    if (!host.motion_done()) return true;
+    if (!rising_first_) return false;
+    rising_first_ = false;
+    begin_motion(host, transit_goal_, yaw_);
+    return true;
   }
   // Transit ends: starts the descent onto `target`.
   Status descend(SkillHost& host, const Vec3& target) {
@@ -102,6 +125,10 @@ class GripperSkill : public Skill {
 
   double yaw_ = 0.0;
   Phase phase_ = Phase::Transit;
+
+ private:
+  Vec3 transit_goal_{0};
+  bool rising_first_ = false;
 };
 
 class Pick : public GripperSkill {
@@ -124,7 +151,7 @@ class Pick : public GripperSkill {
     const PoseSnapshot s = host.snapshot();
     switch (phase_) {
       case Phase::Transit: {
-        if (!host.motion_done()) return Status::Running;
+        if (in_transit(host)) return Status::Running;
         // The brick may have moved (a disturbance): aim at where it is now.
         const auto& pose = s.bricks[static_cast<std::size_t>(brick_)];
         if ((above(host, pose.p()) - host.reference_end()).norm() > host.config().tolerances.xy) {
@@ -184,12 +211,8 @@ class Place : public GripperSkill {
     }
     aim(host, yaw);
     target_[2] += c.gripper.release_height;
-    const Vec3 over = above(host, target_);
-    const Vec3 from = host.reference_end();
-    const double carry = host.motion_duration(from, over, std::abs(yaw_ - host.wrist_yaw_reference())) +
-                         host.motion_duration(over, target_, 0.0);
-    transit_above(host, target_);
-    host.carry_started(carry);
+    const double transit = transit_above(host, target_);
+    host.carry_started(transit + host.motion_duration(above(host, target_), target_, 0.0));
     return Status::Running;
   }
 
@@ -198,7 +221,7 @@ class Place : public GripperSkill {
     switch (phase_) {
       case Phase::Transit:
         if (!host.geometry().holding(s, brick_)) return fail("the brick was lost from the grasp");
-        if (!host.motion_done()) return Status::Running;
+        if (in_transit(host)) return Status::Running;
         return descend(host, target_);
       case Phase::Descend:
         if (!host.geometry().holding(s, brick_)) return fail("the brick was lost from the grasp");
@@ -250,7 +273,7 @@ class Press : public GripperSkill {
     const auto& c = host.config();
     switch (phase_) {
       case Phase::Transit:
-        if (!host.motion_done()) return Status::Running;
+        if (in_transit(host)) return Status::Running;
         // The palm touches the top face: the grasp point sits at the brick's centre.
         return descend(host, s.bricks[static_cast<std::size_t>(brick_)].p());
       case Phase::Descend:

@@ -55,26 +55,45 @@ TEST_F(EpisodeTest, ReactiveTreeRecoversFromDrops) {
   }
 }
 
-TEST_F(EpisodeTest, PlannersTreeRecoversFromDrops) {
-  // The planner's tree checks its actions' preconditions, so it looks at a dropped brick: it
-  // must wait while the brick falls (not fail because nothing about it holds mid-air), and
-  // must cope with a brick that lands across the target spot. Episode 6 of the reliability
-  // benchmark (seed episode_seed(1, 6), drop 0.2) drops red near the target; 2 and 4 drop
-  // during other carries.
-  const planner::Result planned = planner::plan(planner::Problem::from_grounded(tower->grounded), planner::Limits{});
-  ASSERT_EQ(planned.status, planner::Status::Solved) << planned.reason;
+struct PlannersTreeTest : EpisodeTest {
+  static bt::Tree planned() {
+    const planner::Result r = planner::plan(planner::Problem::from_grounded(tower->grounded), planner::Limits{});
+    if (r.status != planner::Status::Solved) throw std::runtime_error("no plan: " + r.reason);
+    return r.tree;
+  }
+  static sim::EpisodeResult run_planned(sim::physics::PhysicsWorld& world, std::uint64_t seed) {
+    sim::EpisodeOptions options;
+    options.seed = seed;
+    options.max_ticks = 3000;
+    return sim::run_episode(planned(), world, options, tower->domain.cost);
+  }
+};
+
+TEST_F(PlannersTreeTest, WaitsWhileADroppedBrickFalls) {
+  // The planner's tree checks its actions' preconditions, so it looks at a dropped brick; in
+  // mid-air nothing about it holds, and a tree ticked then fails. Episodes 2 and 6 of the
+  // reliability benchmark (seeds episode_seed(1, i), drop 0.2) fail so without the wait.
   auto world = tower->world();
   model::Disturbances d;
   d.drop_probability = 0.2;
   world->set_disturbances(d);
-  for (std::uint64_t e : {2u, 4u, 6u}) {
-    sim::EpisodeOptions options;
-    options.seed = sim::episode_seed(1, e);
-    options.max_ticks = 3000;
-    const auto r = sim::run_episode(planned.tree, *world, options, tower->domain.cost);
+  for (std::uint64_t e : {2u, 6u}) {
+    const auto r = run_planned(*world, sim::episode_seed(1, e));
     EXPECT_GE(world->stats().drops, 1u) << "episode " << e;
     EXPECT_EQ(r.outcome, sim::Outcome::Success) << "episode " << e << ": " << r.reason;
   }
+}
+
+TEST_F(PlannersTreeTest, PicksABrickThatLiesAcrossTheTargetAndPutsItThere) {
+  // Red starts 17 mm off the target's centre, as a brick dropped near it lands: not on the
+  // target, and the target counts as clear, so the tree picks red up and places it.
+  sim::physics::SceneConfig across = tower->config;
+  across.bricks[static_cast<std::size_t>(tower->brick("red"))].x = 0.0;
+  across.bricks[static_cast<std::size_t>(tower->brick("red"))].y = -0.017;
+  auto world = tower->world(&across);
+  const auto r = run_planned(*world, 1);
+  EXPECT_EQ(r.outcome, sim::Outcome::Success) << r.reason;
+  EXPECT_LT(r.goal_error_mm, 3.0);
 }
 
 TEST_F(EpisodeTest, SameSeedSameFinalPosesBitForBit) {

@@ -33,6 +33,44 @@ TEST_F(SkillsTest, PickLiftsTheBrickAtLeastTwoCentimetres) {
   EXPECT_TRUE(world->evaluate(tower->literal("on(blue,table)")));
 }
 
+TEST_F(SkillsTest, APlaceStartedLowRisesStraightUpBeforeMovingAcross) {
+  // A reactive tree halts pick as soon as the brick is held, low in the lift; the place that
+  // follows must not carry the brick on a diagonal through whatever stands in between.
+  auto world = tower->world();
+  const auto pick = tower->action("pick(red,table)");
+  const auto held = tower->literal("holding(red)");
+  Status s = world->start(pick);
+  world->advance();
+  for (int t = 0; t < 100 && s == Status::Running && !world->evaluate(held); ++t) {
+    s = world->resume(pick);
+    world->advance();
+  }
+  ASSERT_TRUE(world->evaluate(held)) << world->last_failure();
+  world->halt(pick);
+  const sim::BodyPose start = pose(world->brick_poses(), "red");
+  const double carry_z = tower->config.table_height + tower->config.gripper.carry_height;
+  ASSERT_LT(start.position[2], carry_z - 0.02);  // really low
+  const auto place = tower->action("place(red,target)");
+  s = world->start(place);
+  world->advance();
+  double highest_before_moving = 0.0;
+  for (int t = 0; t < 200 && s == Status::Running; ++t) {
+    const sim::BodyPose p = pose(world->brick_poses(), "red");
+    const double across = std::hypot(p.position[0] - start.position[0], p.position[1] - start.position[1]);
+    const double to_target = std::hypot(p.position[0], p.position[1]);  // the spot is at the origin
+    if (across > 0.002 && to_target > 0.002) {
+      EXPECT_GE(p.position[2], carry_z - 0.002) << "tick " << t << ": moved " << across << " m across at z " << p.position[2];
+    } else {
+      highest_before_moving = std::max(highest_before_moving, p.position[2]);
+    }
+    s = world->resume(place);
+    world->advance();
+  }
+  EXPECT_EQ(s, Status::Success) << world->last_failure();
+  EXPECT_GE(highest_before_moving, carry_z - 0.002);  // it did rise on the spot
+  EXPECT_TRUE(world->evaluate(tower->literal("on(red,target)")));
+}
+
 TEST_F(SkillsTest, PlaceOnABrickLandsWithinOneMillimetreAtTheRightHeight) {
   auto world = tower->world();
   ASSERT_EQ(run_action(*world, tower->action("pick(green,table)")), Status::Success) << world->last_failure();
