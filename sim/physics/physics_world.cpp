@@ -292,7 +292,7 @@ struct PhysicsWorld::Impl final : public SkillHost {
   bool settling() const override {
     const State& st = state();
     for (std::size_t j = 0; j < scene.brick_count(); ++j) {
-      if (asleep(j) || static_cast<int>(j) == scene.control().grasped) continue;
+      if (!free_awake(j)) continue;
       if (scene.brick(j).getBodyOriginVelocity(st).norm() > kSettledSpeed ||
           scene.brick(j).getBodyAngularVelocity(st).norm() > kSettledSpin)
         return true;
@@ -302,6 +302,8 @@ struct PhysicsWorld::Impl final : public SkillHost {
 
   // ---- sleeping ----
   bool asleep(std::size_t i) const { return scene.brick(i).isLocked(state()); }
+  // Awake and not in the hand: moved by gravity and contact alone.
+  bool free_awake(std::size_t i) const { return !asleep(i) && static_cast<int>(i) != scene.control().grasped; }
 
   // Unlocks a brick (and, when `touching`, every sleeping brick in contact with it, transitively,
   // and its merge partners always).
@@ -339,7 +341,7 @@ struct PhysicsWorld::Impl final : public SkillHost {
     const State& st = state();
     const double reach = 2.0 * scene.half_size().norm() + 5e-3;
     for (std::size_t j = 0; j < scene.brick_count(); ++j) {
-      if (asleep(j) || static_cast<int>(j) == scene.control().grasped) continue;
+      if (!free_awake(j)) continue;
       const double speed = scene.brick(j).getBodyOriginVelocity(st).norm();
       if (speed <= scene.config().integrator.fast_speed) continue;
       for (std::size_t i = 0; i < scene.brick_count(); ++i) {
@@ -353,7 +355,7 @@ struct PhysicsWorld::Impl final : public SkillHost {
   bool any_fast_free_brick() const {
     const State& st = state();
     for (std::size_t j = 0; j < scene.brick_count(); ++j) {
-      if (asleep(j) || static_cast<int>(j) == scene.control().grasped) continue;
+      if (!free_awake(j)) continue;
       if (scene.brick(j).getBodyOriginVelocity(st).norm() > scene.config().integrator.fast_speed) return true;
     }
     return false;
@@ -480,7 +482,7 @@ struct PhysicsWorld::Impl final : public SkillHost {
   double free_brick_speed() const {
     double v = 0.0;
     for (std::size_t j = 0; j < scene.brick_count(); ++j)
-      if (!asleep(j) && static_cast<int>(j) != scene.control().grasped)
+      if (free_awake(j))
         v = std::max(v, scene.brick(j).getBodyOriginVelocity(state()).norm());
     return v;
   }
@@ -788,11 +790,8 @@ PhysicsWorld::Created PhysicsWorld::create(const model::Grounded& grounded, cons
 void PhysicsWorld::reset(std::uint64_t seed) { impl_->reset(seed); }
 std::string PhysicsWorld::fault() const { return impl_->fault_; }
 bool PhysicsWorld::at_rest() const {
-  const SceneControl& c = impl_->scene.control();
-  for (std::size_t i = 0; i < impl_->scene.brick_count(); ++i) {
-    const int brick = static_cast<int>(i);
-    if (!impl_->asleep(i) && brick != c.grasped && brick != c.pushed) return false;
-  }
+  for (std::size_t i = 0; i < impl_->scene.brick_count(); ++i)
+    if (impl_->free_awake(i) && static_cast<int>(i) != impl_->scene.control().pushed) return false;
   return true;
 }
 
@@ -831,7 +830,7 @@ const std::string& PhysicsWorld::last_failure() const { return impl_->last_failu
 const PhysicsStats& PhysicsWorld::stats() const {
   PhysicsStats& v = impl_->stats_view;
   v = impl_->stats;
-  v.steps += static_cast<std::uint64_t>(impl_->integ->getNumStepsTaken());
+  v.steps = impl_->total_steps();
   v.realizations += static_cast<std::uint64_t>(impl_->integ->getNumRealizations());
   return v;
 }
