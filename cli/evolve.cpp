@@ -114,7 +114,7 @@ int evolve(const EvolveOptions& opt, MpiSession* mpi) {
     if (!opt.resume.empty()) {
       ga::CheckpointLoad load = ga::load_checkpoint(opt.resume);
       // A worker that cannot read the checkpoint would evaluate in the flags' world, not the
-      // run's: stop it loudly (rank 0 carries on with the workers that are left).
+      // run's: stop it with an error rather than let it give wrong fitness values.
       if (worker && !load.state) {
         std::cerr << "btforge evolve: error: --mpi worker cannot read the checkpoint to resume (" << load.error
                   << "); every rank needs " << opt.resume << " on a file system it can read\n";
