@@ -42,6 +42,13 @@ sim::EpisodeResult run_episode_with_replanning(const Analysis& analysis, bt::Tre
   std::uint64_t visits = 0;
   bt::Status status = bt::Status::Running;
   sim::SettlePause settle(options.episode.settle_ticks);
+  // The tree changed (or its conflict was resolved): tick it afresh and forget the states seen.
+  const auto restart_tree = [&] {
+    visits += executor.visits();
+    executor.reset();
+    seen.clear();
+    log.clear();
+  };
   while (result.ticks < options.episode.max_ticks) {
     if (options.before_tick) {
       if (symbolic != nullptr) before = symbolic->state();
@@ -96,10 +103,7 @@ sim::EpisodeResult run_episode_with_replanning(const Analysis& analysis, bt::Tre
             break;
           }
           executor.halt_all(world);
-          visits += executor.visits();
-          executor.reset();
-          seen.clear();
-          log.clear();
+          restart_tree();
         }
       }
       continue;
@@ -129,12 +133,7 @@ sim::EpisodeResult run_episode_with_replanning(const Analysis& analysis, bt::Tre
         // Counted whether or not the tree changed: the episode goes on past a failure either way
         // (an unchanged tree is re-ticked from the root, which retries the failed action).
         ++st.failures_recovered;
-        if (out == ExpandOutcome::Expanded) {
-          visits += executor.visits();
-          executor.reset();
-          seen.clear();
-          log.clear();
-        }
+        if (out == ExpandOutcome::Expanded) restart_tree();
         status = bt::Status::Running;
         continue;
       }
@@ -160,12 +159,7 @@ sim::EpisodeResult run_episode_with_replanning(const Analysis& analysis, bt::Tre
       if (out == ExpandOutcome::TooBig) stop = "replanning node limit " + std::to_string(options.limits.max_nodes) + " reached";
       else {
         ++st.failures_recovered;
-        if (out != ExpandOutcome::Dead) {
-          visits += executor.visits();
-          executor.reset();
-          seen.clear();
-          log.clear();
-        }
+        if (out != ExpandOutcome::Dead) restart_tree();
         status = bt::Status::Running;
         continue;
       }
