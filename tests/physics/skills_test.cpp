@@ -116,6 +116,45 @@ TEST_F(SkillsTest, PressMergesTheStuds) {
   EXPECT_FALSE(world->evaluate(tower->literal("pressed(green)")));
 }
 
+TEST_F(SkillsTest, AtRestWhileTheRobotPressesButNotWhileADroppedBrickFalls) {
+  // Episodes do not tick the tree while the world is not at rest: a brick the gripper pushes
+  // must not count as moving on its own, or every press would stall for settle_ticks.
+  auto world = tower->world();
+  ASSERT_EQ(run_action(*world, tower->action("pick(green,table)")), Status::Success) << world->last_failure();
+  ASSERT_EQ(run_action(*world, tower->action("place(green,red)")), Status::Success) << world->last_failure();
+  for (int i = 0; i < 5 && !world->at_rest(); ++i) world->advance();  // green settles and sleeps
+  ASSERT_TRUE(world->at_rest());
+  const auto press = tower->action("press(green,red)");
+  Status s = world->start(press);
+  world->advance();
+  int ticks = 0;
+  for (; s == Status::Running && ticks < 200; ++ticks) {
+    EXPECT_TRUE(world->at_rest()) << "tick " << ticks << " of the press";
+    s = world->resume(press);
+    world->advance();
+  }
+  EXPECT_EQ(s, Status::Success) << world->last_failure();
+  EXPECT_GT(ticks, 3);
+  // A dropped brick is not at rest until it has landed and settled.
+  model::Disturbances d;
+  d.drop_probability = 1.0;
+  world->set_disturbances(d);
+  ASSERT_EQ(run_action(*world, tower->action("pick(blue,table)")), Status::Success) << world->last_failure();
+  const auto place = tower->action("place(blue,target)");
+  s = world->start(place);
+  world->advance();
+  int moving_ticks = 0;
+  for (int t = 0; t < 200 && (s == Status::Running || !world->at_rest()); ++t) {
+    moving_ticks += world->at_rest() ? 0 : 1;
+    if (s == Status::Running) s = world->resume(place);
+    world->advance();
+  }
+  EXPECT_EQ(s, Status::Failure);
+  EXPECT_GE(world->stats().drops, 1u);
+  EXPECT_GE(moving_ticks, 1);  // the fall takes more than a tick
+  EXPECT_TRUE(world->at_rest());
+}
+
 TEST_F(SkillsTest, SkillsFailWhenTheyCannotAct) {
   auto world = tower->world();
   // Not holding green: place fails at once.
