@@ -1,14 +1,70 @@
-// btforge check DOMAIN: validate a domain; warnings for unused or unreachable parts.
+// btforge check DOMAIN: validate a domain; warnings for unused or unreachable parts. The
+// physics: section, when there is one, is checked as `run --world physics` would: its own
+// errors, the start layout against init, and the init literals on the built scene.
+#include <iomanip>
 #include <iostream>
 #include <memory>
+#include <sstream>
 
 #include <nlohmann/json.hpp>
 
 #include "cli/commands.hpp"
 #include "cli/common.hpp"
 #include "cli/exit_codes.hpp"
+#ifdef BTFORGE_HAS_PHYSICS
+#include "sim/physics/physics_world.hpp"
+#endif
 
 namespace btforge::cli {
+
+namespace {
+
+struct PhysicsCheck {
+  bool present = false;
+  bool valid = true;
+#ifdef BTFORGE_HAS_PHYSICS
+  std::optional<sim::physics::SceneConfig> config;
+#else
+  std::optional<int> config;  // a build without the physics world has no scene to check
+#endif
+  std::vector<model::Diagnostic> warnings;
+};
+
+// Prints the section's errors (located) on stderr.
+PhysicsCheck check_physics(const LoadedDomain& loaded) {
+  PhysicsCheck out;
+  const YAML::Node& section = loaded.domain.physics;
+  if (!section || section.IsNull()) return out;
+  out.present = true;
+#ifdef BTFORGE_HAS_PHYSICS
+  auto parsed = sim::physics::parse_scene_config(loaded.domain);
+  for (const auto& d : parsed.diagnostics) std::cerr << d.str() << '\n';
+  if (!parsed.config) {
+    out.valid = false;
+    return out;
+  }
+  // The scene itself, built once: an init literal that does not hold in it geometrically.
+  auto built = sim::physics::PhysicsWorld::create(loaded.grounded, *parsed.config);
+  for (const auto& d : built.diagnostics) {
+    std::cerr << d.str() << '\n';
+    if (d.severity == model::Severity::Warning) out.warnings.push_back(d);
+  }
+  if (!built.world) {
+    out.valid = false;
+    return out;
+  }
+  out.config = std::move(parsed.config);
+#endif
+  return out;
+}
+
+std::string metres(double v) {
+  std::ostringstream s;
+  s << std::setprecision(4) << v << " m";
+  return s.str();
+}
+
+}  // namespace
 
 CommandRun add_check_command(CLI::App& app) {
   struct Options {
@@ -28,6 +84,10 @@ CommandRun add_check_command(CLI::App& app) {
     if (!loaded) return kExitInvalid;
     const model::Domain& d = loaded->domain;
     const model::Grounded& g = loaded->grounded;
+    const PhysicsCheck physics = check_physics(*loaded);
+    if (!physics.valid) return kExitInvalid;
+    std::vector<model::Diagnostic> warnings = loaded->warnings;
+    warnings.insert(warnings.end(), physics.warnings.begin(), physics.warnings.end());
     if (opt->json) {
       nlohmann::json out = {
           {"domain", d.name},        {"file", opt->domain},
@@ -36,13 +96,25 @@ CommandRun add_check_command(CLI::App& app) {
           {"ground_literals", g.literal_count()}, {"ground_actions", g.action_count()},
           {"warnings", nlohmann::json::array()}, {"valid", true},
       };
-      for (const auto& w : loaded->warnings) out["warnings"].push_back(w.str());
+      for (const auto& w : warnings) out["warnings"].push_back(w.str());
+#ifdef BTFORGE_HAS_PHYSICS
+      if (physics.config)
+        out["physics"] = {{"bricks", physics.config->bricks.size()},
+                          {"places", physics.config->places.size()},
+                          {"carry_height", physics.config->gripper.carry_height}};
+#endif
       std::cout << out.dump(2) << '\n';
     } else {
       std::cout << opt->domain << ": domain '" << d.name << "' is valid: " << d.types.size() << " types, "
                 << d.objects.size() << " objects, " << d.predicates.size() << " predicates, " << d.actions.size()
                 << " action templates; " << g.literal_count() << " ground literals, " << g.action_count()
-                << " ground actions; " << loaded->warnings.size() << " warning(s)\n";
+                << " ground actions; " << warnings.size() << " warning(s)\n";
+#ifdef BTFORGE_HAS_PHYSICS
+      if (physics.config)
+        std::cout << opt->domain << ": physics scene: " << physics.config->bricks.size() << " bricks, "
+                  << physics.config->places.size() << " places, carry height "
+                  << metres(physics.config->gripper.carry_height) << '\n';
+#endif
     }
     return kExitOk;
   };

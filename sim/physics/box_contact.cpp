@@ -49,10 +49,9 @@ namespace {
 // Samples a 3x3 grid on the face of the incident box that faces the reference box's face with
 // normal +-axis k (n points from the reference into the incident box), and adds the forces of
 // the points that lie over the reference face. Returns the number of points in contact.
-int sample_face(const Transform& X_ref, const SpatialVec& V_ref, int k, const Transform& X_inc,
-                const SpatialVec& V_inc, double overlap, double weight, const BoxContactParams& p,
+int sample_face(const Transform& X_ref, const SpatialVec& V_ref, const Vec3& h_ref, int k, const Transform& X_inc,
+                const SpatialVec& V_inc, const Vec3& h, double overlap, double weight, const BoxContactParams& p,
                 SpatialVec& on_ref, SpatialVec& on_inc) {
-  const Vec3& h = p.half_size;
   const SimTK::Rotation& Rref = X_ref.R();
   const SimTK::Rotation& Rinc = X_inc.R();
   const Vec3 cref = X_ref.p(), cinc = X_inc.p();
@@ -80,13 +79,13 @@ int sample_face(const Transform& X_ref, const SpatialVec& V_ref, int k, const Tr
     for (double t : kGrid) {
       const Vec3 point = face_centre + s * eu + t * ev;
       const Vec3 rel = point - cref;
-      double depth = h[k] - SimTK::dot(rel, n);
+      double depth = h_ref[k] - SimTK::dot(rel, n);
       if (depth <= 0.0) continue;
       // Only points over the reference face count, and a point fades out over edge_margin past
       // the face's edge: a hard cut makes the force jump when a point sits on the edge, which is
       // where every point of a stack aligned exactly lies (the implicit stepper then crawls).
-      const double over = edge_weight(h[r1] - std::abs(SimTK::dot(rel, a1)), p.edge_margin) *
-                          edge_weight(h[r2] - std::abs(SimTK::dot(rel, a2)), p.edge_margin);
+      const double over = edge_weight(h_ref[r1] - std::abs(SimTK::dot(rel, a1)), p.edge_margin) *
+                          edge_weight(h_ref[r2] - std::abs(SimTK::dot(rel, a2)), p.edge_margin);
       if (over <= 0.0) continue;
       depth = std::min(depth, overlap);
       const Vec3 v_rel = point_velocity(V_inc, cinc, point) - point_velocity(V_ref, cref, point);
@@ -103,11 +102,16 @@ int sample_face(const Transform& X_ref, const SpatialVec& V_ref, int k, const Tr
 
 PairForce box_box_force(const Transform& X_GA, const SpatialVec& V_GA, const Transform& X_GB, const SpatialVec& V_GB,
                         const BoxContactParams& p) {
+  return box_box_force(X_GA, V_GA, p.half_size, X_GB, V_GB, p.half_size, p);
+}
+
+PairForce box_box_force(const Transform& X_GA, const SpatialVec& V_GA, const Vec3& ha, const Transform& X_GB,
+                        const SpatialVec& V_GB, const Vec3& hb, const BoxContactParams& p) {
   PairForce out;
-  const Vec3& h = p.half_size;
   const Vec3 d = X_GB.p() - X_GA.p();
   // Cheap reject: bounding spheres.
-  if (d.normSqr() > 4.0 * h.normSqr()) return out;
+  const double reach = ha.norm() + hb.norm();
+  if (d.normSqr() > reach * reach) return out;
 
   const SimTK::Rotation& RA = X_GA.R();
   const SimTK::Rotation& RB = X_GB.R();
@@ -118,8 +122,8 @@ PairForce box_box_force(const Transform& X_GA, const SpatialVec& V_GA, const Tra
     const Vec3 n = k < 3 ? Vec3(RA.col(k)) : Vec3(RB.col(k - 3));
     double rA = 0.0, rB = 0.0;
     for (int i = 0; i < 3; ++i) {
-      rA += h[i] * std::abs(SimTK::dot(Vec3(RA.col(i)), n));
-      rB += h[i] * std::abs(SimTK::dot(Vec3(RB.col(i)), n));
+      rA += ha[i] * std::abs(SimTK::dot(Vec3(RA.col(i)), n));
+      rB += hb[i] * std::abs(SimTK::dot(Vec3(RB.col(i)), n));
     }
     const double overlap = rA + rB - std::abs(SimTK::dot(d, n));
     if (overlap <= 0.0) return out;  // separated along this axis
@@ -140,9 +144,9 @@ PairForce box_box_force(const Transform& X_GA, const SpatialVec& V_GA, const Tra
   const bool parallel = std::abs(SimTK::dot(Vec3(RA.col(axis_a)), Vec3(RB.col(axis_b)))) > 0.999;
   const double weight = parallel ? 0.5 : 1.0;
   if (ref_is_a || parallel)
-    out.points += sample_face(X_GA, V_GA, axis_a, X_GB, V_GB, overlap, weight, p, out.on_a, out.on_b);
+    out.points += sample_face(X_GA, V_GA, ha, axis_a, X_GB, V_GB, hb, overlap, weight, p, out.on_a, out.on_b);
   if (!ref_is_a || parallel)
-    out.points += sample_face(X_GB, V_GB, axis_b, X_GA, V_GA, overlap, weight, p, out.on_b, out.on_a);
+    out.points += sample_face(X_GB, V_GB, hb, axis_b, X_GA, V_GA, ha, overlap, weight, p, out.on_b, out.on_a);
   return out;
 }
 
@@ -190,14 +194,18 @@ void BoxContact::calcForce(const SimTK::State& state, SimTK::Vector_<SpatialVec>
     const bool i_asleep = bi.isLocked(state);
     const Transform& Xi = bi.getBodyTransform(state);
     const SpatialVec& Vi = bi.getBodyVelocity(state);
+    const BoxContactParams& pi = params_[i];
     if (!i_asleep) {
-      const PairForce f = box_table_force(Xi, Vi, params_);
+      const PairForce f = box_table_force(Xi, Vi, pi);
       if (f.points) body_forces[bi.getMobilizedBodyIndex()] += f.on_b;
     }
     for (std::size_t j = i + 1; j < n; ++j) {
       const auto& bj = boxes_[j];
       if (i_asleep && bj.isLocked(state)) continue;
-      const PairForce f = box_box_force(Xi, Vi, bj.getBodyTransform(state), bj.getBodyVelocity(state), params_);
+      // The pair's damping is the lighter box's (per sample point, against its mass).
+      const BoxContactParams& pj = params_[j];
+      const PairForce f = box_box_force(Xi, Vi, pi.half_size, bj.getBodyTransform(state), bj.getBodyVelocity(state),
+                                        pj.half_size, pi.damping <= pj.damping ? pi : pj);
       if (!f.points) continue;
       body_forces[bi.getMobilizedBodyIndex()] += f.on_a;
       body_forces[bj.getMobilizedBodyIndex()] += f.on_b;

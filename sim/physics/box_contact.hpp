@@ -14,7 +14,7 @@
 namespace btforge::sim::physics {
 
 struct BoxContactParams {
-  SimTK::Vec3 half_size{0.0159, 0.0159, 0.0096};  // m, the same for every box
+  SimTK::Vec3 half_size{0.0159, 0.0159, 0.0096};  // m
   double table_z = 0.0;                            // m: the table is the half-space z < table_z
   double stiffness = 1.0e4;                        // N/m per sample point
   double damping = 2.3;                            // N s/m per sample point
@@ -32,14 +32,20 @@ struct PairForce {
   int points = 0;  // sample points in contact
 };
 
+// Two boxes of p.half_size.
 PairForce box_box_force(const SimTK::Transform& X_GA, const SimTK::SpatialVec& V_GA, const SimTK::Transform& X_GB,
                         const SimTK::SpatialVec& V_GB, const BoxContactParams& p);
+// Boxes of half sizes ha and hb (p.half_size unused).
+PairForce box_box_force(const SimTK::Transform& X_GA, const SimTK::SpatialVec& V_GA, const SimTK::Vec3& ha,
+                        const SimTK::Transform& X_GB, const SimTK::SpatialVec& V_GB, const SimTK::Vec3& hb,
+                        const BoxContactParams& p);
 PairForce box_table_force(const SimTK::Transform& X_GB, const SimTK::SpatialVec& V_GB, const BoxContactParams& p);
 
 class BoxContact : public SimTK::Force::Custom::Implementation {
  public:
-  BoxContact(std::vector<SimTK::MobilizedBody> boxes, const BoxContactParams& params)
-      : boxes_(std::move(boxes)), params_(params) {}
+  // params[i]: box i's size and damping (every box its own).
+  BoxContact(std::vector<SimTK::MobilizedBody> boxes, std::vector<BoxContactParams> params)
+      : boxes_(std::move(boxes)), params_(std::move(params)) {}
 
   void calcForce(const SimTK::State& state, SimTK::Vector_<SimTK::SpatialVec>& body_forces,
                  SimTK::Vector_<SimTK::Vec3>& particle_forces, SimTK::Vector& mobility_forces) const override;
@@ -49,7 +55,7 @@ class BoxContact : public SimTK::Force::Custom::Implementation {
 
  private:
   std::vector<SimTK::MobilizedBody> boxes_;
-  BoxContactParams params_;
+  std::vector<BoxContactParams> params_;
 };
 
 }  // namespace btforge::sim::physics

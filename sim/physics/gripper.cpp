@@ -36,7 +36,8 @@ GripperPath::Reference GripperPath::at(double t) const {
 void GripperDrive::calcForce(const SimTK::State& state, SimTK::Vector_<SpatialVec>&, SimTK::Vector_<Vec3>&,
                              SimTK::Vector& mobility_forces) const {
   const GripperPath::Reference ref = control_->path.at(state.getTime());
-  const double mass = gains_.mass + (control_->grasped >= 0 ? gains_.brick_mass : 0.0);
+  const double mass =
+      gains_.mass + (control_->grasped >= 0 ? gains_.brick_masses[static_cast<std::size_t>(control_->grasped)] : 0.0);
   const double kp = gains_.stiffness;
   const double kd = 2.0 * std::sqrt(kp * gains_.mass);
   const Vec3& q = carriage_.getQ(state);
@@ -91,14 +92,17 @@ void weld(const SimTK::State& state, const SimTK::MobilizedBody& A, const Transf
 void Attachments::calcForce(const SimTK::State& state, SimTK::Vector_<SpatialVec>& body_forces,
                             SimTK::Vector_<Vec3>&, SimTK::Vector&) const {
   const SceneControl& c = *control_;
-  if (c.grasped >= 0) weld(state, wrist_, Transform(), bricks_[static_cast<std::size_t>(c.grasped)], grasp_, body_forces);
+  if (c.grasped >= 0) {
+    const auto held = static_cast<std::size_t>(c.grasped);
+    weld(state, wrist_, Transform(), bricks_[held], grasp_[held], body_forces);
+  }
   for (std::size_t i = 0; i < c.merges.size(); ++i) {
     const Merge& m = c.merges[i];
     if (m.below < 0) continue;
     const auto& below = bricks_[static_cast<std::size_t>(m.below)];
     const auto& brick = bricks_[i];
     if (below.isLocked(state) && brick.isLocked(state)) continue;
-    weld(state, below, m.X_below_brick, brick, merge_, body_forces);
+    weld(state, below, m.X_below_brick, brick, merge_[i], body_forces);
   }
   if (c.pushed >= 0 && c.push_force > 0.0) {
     // A smooth ramp (cubic smoothstep): a step in force would ring the stiff contact.

@@ -49,7 +49,7 @@ struct GripperGains {
   double stiffness = 3000.0;   // N/m
   double wrist_inertia = 1e-4; // kg m^2 about z
   double gravity = 9.81;
-  double brick_mass = 0.006;   // added to the feed-forward while a brick is held
+  std::vector<double> brick_masses;  // per brick: added to the feed-forward while it is held
 };
 
 class GripperDrive : public SimTK::Force::Custom::Implementation {
@@ -81,11 +81,12 @@ struct WeldGains {
 // The grasp weld, the merge welds and the press push.
 class Attachments : public SimTK::Force::Custom::Implementation {
  public:
+  // grasp[i], merge[i]: the welds holding brick i (each brick its own gains).
   Attachments(std::vector<SimTK::MobilizedBody> bricks, SimTK::MobilizedBody wrist,
-              SimTK::MobilizedBody carriage, const SceneControl* control, const WeldGains& grasp,
-              const WeldGains& merge)
-      : bricks_(std::move(bricks)), wrist_(wrist), carriage_(carriage), control_(control), grasp_(grasp),
-        merge_(merge) {}
+              SimTK::MobilizedBody carriage, const SceneControl* control, std::vector<WeldGains> grasp,
+              std::vector<WeldGains> merge)
+      : bricks_(std::move(bricks)), wrist_(wrist), carriage_(carriage), control_(control), grasp_(std::move(grasp)),
+        merge_(std::move(merge)) {}
   void calcForce(const SimTK::State& state, SimTK::Vector_<SimTK::SpatialVec>& body_forces,
                  SimTK::Vector_<SimTK::Vec3>& particle_forces, SimTK::Vector& mobility_forces) const override;
   SimTK::Real calcPotentialEnergy(const SimTK::State&) const override { return 0.0; }
@@ -95,7 +96,7 @@ class Attachments : public SimTK::Force::Custom::Implementation {
   std::vector<SimTK::MobilizedBody> bricks_;
   SimTK::MobilizedBody wrist_, carriage_;
   const SceneControl* control_;
-  WeldGains grasp_, merge_;
+  std::vector<WeldGains> grasp_, merge_;
 };
 
 }  // namespace btforge::sim::physics

@@ -250,7 +250,7 @@ struct PhysicsWorld::Impl final : public SkillHost {
     const double relative = std::remainder(Geometry::yaw_of(X_brick.R()) - Geometry::yaw_of(X_under.R()), SimTK::Pi / 2);
     const double quarter_turns = std::round((Geometry::yaw_of(X_brick.R()) - Geometry::yaw_of(X_under.R()) - relative) /
                                             (SimTK::Pi / 2));
-    const Transform X_rel(SimTK::Rotation(quarter_turns * SimTK::Pi / 2, SimTK::ZAxis), Vec3(0, 0, scene.brick_height()));
+    const Transform X_rel(SimTK::Rotation(quarter_turns * SimTK::Pi / 2, SimTK::ZAxis), Vec3(0, 0, 0.5 * (scene.brick_height(below) + scene.brick_height(brick))));
     const SimTK::SpatialVec V_under = under.getBodyVelocity(s);
     // Read first, then write: after setQ the velocity cache of `s` is stale (SIMBODY.md).
     b.setQToFitTransform(s, X_under * X_rel);
@@ -281,7 +281,7 @@ struct PhysicsWorld::Impl final : public SkillHost {
     const auto& b = scene.brick(static_cast<std::size_t>(brick));
     b.unlock(s);
     scene.control().merges[static_cast<std::size_t>(brick)].below = -1;
-    b.setQToFitTransform(s, scene.resting_on_table(start.x, start.y, start.yaw));
+    b.setQToFitTransform(s, scene.resting_on_table(brick, start.x, start.y, start.yaw));
     b.setUToFitVelocity(s, SimTK::SpatialVec(Vec3(0), Vec3(0)));
     scene.system().realize(s, SimTK::Stage::Position);
     b.lock(s, SimTK::Motion::Position);
@@ -311,7 +311,7 @@ struct PhysicsWorld::Impl final : public SkillHost {
     std::vector<int> stack{brick};
     State s = editable();
     bool changed = false;
-    const double reach = 2.0 * scene.half_size().norm() + 1e-3;
+    const double reach = 2.0 * scene.largest_half_diagonal() + 1e-3;
     while (!stack.empty()) {
       const int i = stack.back();
       stack.pop_back();
@@ -339,7 +339,7 @@ struct PhysicsWorld::Impl final : public SkillHost {
   // Wakes sleeping bricks a fast free brick may hit before the next check.
   void wake_near_fast_bricks(double horizon) {
     const State& st = state();
-    const double reach = 2.0 * scene.half_size().norm() + 5e-3;
+    const double reach = 2.0 * scene.largest_half_diagonal() + 5e-3;
     for (std::size_t j = 0; j < scene.brick_count(); ++j) {
       if (!free_awake(j)) continue;
       const double speed = scene.brick(j).getBodyOriginVelocity(st).norm();
@@ -415,8 +415,8 @@ struct PhysicsWorld::Impl final : public SkillHost {
   static constexpr double kClearance = -1e-6;
 
   // World-axis bounding box half extents of a brick.
-  Vec3 box_half_extents(const SimTK::Rotation& R) const {
-    const Vec3 h = scene.half_size();
+  Vec3 box_half_extents(int brick, const SimTK::Rotation& R) const {
+    const Vec3 h = scene.half_size(brick);
     Vec3 e(0);
     for (int a = 0; a < 3; ++a)
       for (int k = 0; k < 3; ++k) e[a] += std::abs(R.col(k)[a]) * h[k];
@@ -427,12 +427,12 @@ struct PhysicsWorld::Impl final : public SkillHost {
   bool carried_clear(const GripperPath::Reference& r) const {
     const int held = scene.control().grasped;
     const SimTK::Rotation R(r.yaw, SimTK::ZAxis);
-    const Vec3 e = box_half_extents(R);
+    const Vec3 e = box_half_extents(held, R);
     if (r.p[2] - e[2] < scene.table_z() + kClearance) return false;
     for (std::size_t i = 0; i < scene.brick_count(); ++i) {
       if (static_cast<int>(i) == held) continue;
       const Transform X = brick_transform(i);
-      const Vec3 ei = box_half_extents(X.R());
+      const Vec3 ei = box_half_extents(static_cast<int>(i), X.R());
       bool separated = false;
       for (int a = 0; a < 3; ++a) separated = separated || std::abs(X.p()[a] - r.p[a]) - (e[a] + ei[a]) > kClearance;
       if (!separated) return false;
@@ -672,16 +672,16 @@ struct PhysicsWorld::Impl final : public SkillHost {
       if (b.place && b.place->kind == PlaceKind::Spot) support_place[static_cast<std::size_t>(b.brick)] = b.place;
     }
     std::vector<std::optional<Vec3>> goal(n);
-    const double h = scene.brick_height();
+    auto h = [&](std::size_t i) { return scene.brick_height(static_cast<int>(i)); };
     std::function<std::optional<Vec3>(std::size_t, int)> resolve = [&](std::size_t i, int depth) -> std::optional<Vec3> {
       if (goal[i]) return goal[i];
       if (depth > static_cast<int>(n)) return std::nullopt;  // a cycle in the goal: no pose
-      if (support_place[i]) return Vec3(support_place[i]->x, support_place[i]->y, scene.table_z() + h / 2);
+      if (support_place[i]) return Vec3(support_place[i]->x, support_place[i]->y, scene.table_z() + h(i) / 2);
       const int s = support_brick[i];
       if (s < 0) return std::nullopt;
       std::optional<Vec3> base = resolve(static_cast<std::size_t>(s), depth + 1);
       if (!base) base = brick_transform(static_cast<std::size_t>(s)).p();
-      return *base + Vec3(0, 0, h);
+      return *base + Vec3(0, 0, 0.5 * (h(static_cast<std::size_t>(s)) + h(i)));
     };
     for (std::size_t i = 0; i < n; ++i) goal[i] = resolve(i, 0);
     return goal;

@@ -28,7 +28,7 @@ bool Geometry::on_brick(const PoseSnapshot& s, int brick, int below) const {
   const auto& b = s.bricks[static_cast<std::size_t>(below)];
   if (tilt_of(a.R()) > t.tilt || tilt_of(b.R()) > t.tilt) return false;
   const Vec3 d = a.p() - b.p();
-  if (std::abs(d[2] - config_.brick_size[2]) > t.z) return false;
+  if (std::abs(d[2] - 0.5 * (config_.brick_height(brick) + config_.brick_height(below))) > t.z) return false;
   if (std::hypot(d[0], d[1]) > t.xy) return false;
   return std::abs(yaw_difference_mod90(yaw_of(a.R()), yaw_of(b.R()))) <= t.yaw;
 }
@@ -37,7 +37,7 @@ bool Geometry::resting_on_table(const PoseSnapshot& s, int brick) const {
   if (held(s, brick)) return false;
   const auto& a = s.bricks[static_cast<std::size_t>(brick)];
   if (tilt_of(a.R()) > config_.tolerances.tilt) return false;
-  return std::abs(a.p()[2] - (config_.table_height + config_.brick_size[2] / 2)) <= config_.tolerances.z;
+  return std::abs(a.p()[2] - (config_.table_height + config_.brick_height(brick) / 2)) <= config_.tolerances.z;
 }
 
 bool Geometry::on_spot(const PoseSnapshot& s, int brick, const PlaceConfig& spot) const {
@@ -58,10 +58,11 @@ bool Geometry::on_table(const PoseSnapshot& s, int brick) const {
 
 bool Geometry::clear_brick(const PoseSnapshot& s, int brick) const {
   const auto& b = s.bricks[static_cast<std::size_t>(brick)];
-  const double h = config_.brick_size[2];
-  const double footprint = std::max(config_.brick_size[0], config_.brick_size[1]);
   for (std::size_t i = 0; i < s.bricks.size(); ++i) {
     if (static_cast<int>(i) == brick || held(s, static_cast<int>(i))) continue;
+    const int k = static_cast<int>(i);
+    const double h = 0.5 * (config_.brick_height(brick) + config_.brick_height(k));  // centres apart when stacked
+    const double footprint = config_.footprint_radius(brick) + config_.footprint_radius(k);
     const Vec3 d = s.bricks[i].p() - b.p();
     if (d[2] > 0.5 * h && d[2] < 1.5 * h && std::hypot(d[0], d[1]) < footprint) return false;
   }
@@ -69,10 +70,11 @@ bool Geometry::clear_brick(const PoseSnapshot& s, int brick) const {
 }
 
 bool Geometry::footprint_occupied(const PoseSnapshot& s, double x, double y, int except) const {
-  const double h = config_.brick_size[2];
-  const double footprint = std::max(config_.brick_size[0], config_.brick_size[1]);
   for (std::size_t i = 0; i < s.bricks.size(); ++i) {
     if (static_cast<int>(i) == except || held(s, static_cast<int>(i))) continue;
+    const int k = static_cast<int>(i);
+    const double h = config_.brick_height(k);
+    const double footprint = config_.footprint_radius(k) + (except >= 0 ? config_.footprint_radius(except) : config_.footprint_radius(k));
     const Vec3& p = s.bricks[i].p();
     if (p[2] < config_.table_height + 1.5 * h && std::hypot(p[0] - x, p[1] - y) < footprint) return true;
   }

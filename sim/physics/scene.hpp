@@ -2,6 +2,7 @@
 // The Simbody scene built from a SceneConfig: table (a half-space in the box contact), free
 // bricks, the gripper carriage and wrist, gravity, contact and the gripper's forces. It owns the
 // System; the State lives with the world.
+#include <algorithm>
 #include <memory>
 #include <vector>
 
@@ -21,7 +22,7 @@ class Scene {
   const SceneConfig& config() const { return config_; }
   SimTK::MultibodySystem& system() { return system_; }
   const SimTK::MultibodySystem& system() const { return system_; }
-  // Bricks at their start poses, asleep; the gripper parked at home, open.
+  // Bricks at their start poses (the start layout, stacks included), asleep; the gripper parked at home, open.
   const SimTK::State& initial_state() const { return initial_; }
   const SceneControl& initial_control() const { return initial_control_; }
 
@@ -34,11 +35,20 @@ class Scene {
   const SceneControl& control() const { return control_; }
 
   // Geometry shortcuts.
-  SimTK::Vec3 half_size() const { return SimTK::Vec3(config_.brick_size[0], config_.brick_size[1], config_.brick_size[2]) / 2; }
-  double brick_height() const { return config_.brick_size[2]; }
+  SimTK::Vec3 half_size(int brick) const {
+    const auto& s = config_.bricks[static_cast<std::size_t>(brick)].size;
+    return SimTK::Vec3(s[0], s[1], s[2]) / 2;
+  }
+  // Half the largest brick's diagonal: a bound on how far apart touching brick centres are, halved.
+  double largest_half_diagonal() const {
+    double d = 0.0;
+    for (std::size_t i = 0; i < bricks_.size(); ++i) d = std::max(d, half_size(static_cast<int>(i)).norm());
+    return d;
+  }
+  double brick_height(int brick) const { return config_.brick_height(brick); }
   double table_z() const { return config_.table_height; }
-  // Pose of a brick resting on the table at (x, y, yaw).
-  SimTK::Transform resting_on_table(double x, double y, double yaw) const;
+  // Pose of `brick` resting on the table at (x, y, yaw).
+  SimTK::Transform resting_on_table(int brick, double x, double y, double yaw) const;
   SimTK::Vec3 home() const;
 
  private:

@@ -1,6 +1,8 @@
 #include "sim/physics/scene_config.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <functional>
 #include <map>
 #include <set>
@@ -51,6 +53,58 @@ const ActionBinding* SceneConfig::action_binding(int template_index) const {
   return nullptr;
 }
 
+double SceneConfig::footprint_radius(int i) const {
+  const auto& size = bricks[static_cast<std::size_t>(i)].size;
+  return 0.5 * std::max(size[0], size[1]);
+}
+
+std::vector<StartPose> SceneConfig::start_layout() const {
+  std::vector<StartPose> poses(bricks.size());
+  std::vector<int> state(bricks.size(), 0);  // 0 unresolved, 1 resolving, 2 done
+  std::function<void(std::size_t)> resolve = [&](std::size_t i) {
+    if (state[i] != 0) return;  // done, or a cycle (parse_scene_config rejects those)
+    state[i] = 1;
+    const BrickConfig& b = bricks[i];
+    StartPose& p = poses[i];
+    const double h = b.size[2];
+    if (b.start_brick >= 0) {
+      const auto below = static_cast<std::size_t>(b.start_brick);
+      resolve(below);
+      const StartPose& q = poses[below];
+      p = StartPose{q.x, q.y, q.z + 0.5 * (bricks[below].size[2] + h), q.yaw, b.start_brick, -1};
+    } else if (b.start_place >= 0) {
+      const PlaceConfig& spot = places[static_cast<std::size_t>(b.start_place)];
+      p = StartPose{spot.x, spot.y, table_height + 0.5 * h, spot.yaw, -1, b.start_place};
+    } else {
+      p = StartPose{b.x, b.y, table_height + 0.5 * h, b.yaw, -1, -1};
+      // On a spot when within its tolerance (the on() test of sim/physics/predicates.cpp), else on
+      // the table place.
+      for (std::size_t k = 0; k < places.size() && p.on_place < 0; ++k) {
+        const PlaceConfig& spot = places[k];
+        if (spot.kind != PlaceKind::Spot) continue;
+        const double tolerance = spot.tolerance > 0.0 ? spot.tolerance : tolerances.xy;
+        const double yaw_tolerance = spot.yaw_tolerance > 0.0 ? spot.yaw_tolerance : tolerances.yaw;
+        if (std::hypot(b.x - spot.x, b.y - spot.y) <= tolerance &&
+            std::abs(std::remainder(b.yaw - spot.yaw, 3.14159265358979323846 / 2)) <= yaw_tolerance)
+          p.on_place = static_cast<int>(k);
+      }
+      for (std::size_t k = 0; k < places.size() && p.on_place < 0; ++k)
+        if (places[k].kind == PlaceKind::Table) p.on_place = static_cast<int>(k);
+    }
+    state[i] = 2;
+  };
+  for (std::size_t i = 0; i < bricks.size(); ++i) resolve(i);
+  return poses;
+}
+
+double SceneConfig::tallest_start_stack() const {
+  double top = 0.0;
+  const auto layout = start_layout();
+  for (std::size_t i = 0; i < layout.size(); ++i)
+    top = std::max(top, layout[i].z + 0.5 * bricks[i].size[2] - table_height);
+  return top;
+}
+
 namespace {
 
 constexpr double kDegree = 3.14159265358979323846 / 180.0;
@@ -74,6 +128,11 @@ class SectionReader {
       // An invalid node has no mark: leave the location at the file.
     }
     return l;
+  }
+
+  void error_at(model::SourceLoc loc, const std::string& message) {
+    if (loc.file.empty()) loc.file = domain_.file;
+    diagnostics_.push_back({model::Severity::Error, loc, message});
   }
 
   void error(const YAML::Node& node, const std::string& message) {
@@ -183,6 +242,264 @@ void read_numbers(SectionReader& r, const YAML::Node& map, const std::string& wh
   });
 }
 
+// A brick's size [x, y, z] in m, each side in (0.002, 1].
+void read_size(SectionReader& r, const YAML::Node& node, const std::string& what, std::array<double, 3>& out) {
+  std::vector<double> s;
+  if (!r.numbers(node, what, 3, s)) return;
+  for (double side : s)
+    if (side <= 0.002 || side > 1.0) {
+      r.error(node, what + " must be between 0.002 and 1 m per side");
+      return;
+    }
+  out = {s[0], s[1], s[2]};
+}
+
+// A stacked start names its support, resolved once every brick and place is known.
+struct StartOn {
+  std::string support;
+  YAML::Node node;
+};
+
+std::string number_text(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%g", v);
+  return buf;
+}
+
+std::string mm(double metres) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.1f mm", 1000.0 * metres);
+  return buf;
+}
+
+// Resolves the bricks' `start: {on: NAME}` and checks the start layout: supports exist, no cycle,
+// one brick per support, no two bricks overlap, and a table pose (home:) for every stacked brick
+// when the domain has a table place.
+void resolve_start_layout(SectionReader& r, SceneConfig& c, const std::vector<std::optional<StartOn>>& on,
+                          const std::vector<YAML::Node>& keys, const std::vector<std::optional<YAML::Node>>& homes) {
+  const std::size_t n = c.bricks.size();
+  const model::Domain& domain = r.domain();
+  bool has_table = false;
+  for (const auto& p : c.places) has_table = has_table || p.kind == PlaceKind::Table;
+  bool ok = true;
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!on[i]) continue;
+    BrickConfig& b = c.bricks[i];
+    const std::string& support = on[i]->support;
+    const auto id = domain.find_object(support);
+    const int brick = id ? c.brick_index(*id) : -1;
+    const int place = id ? c.place_index(*id) : -1;
+    if (brick == static_cast<int>(i)) {
+      r.error(on[i]->node, "brick '" + b.name + "' cannot start on itself");
+      ok = false;
+    } else if (brick >= 0) {
+      b.start_brick = brick;
+    } else if (place >= 0 && c.places[static_cast<std::size_t>(place)].kind == PlaceKind::Spot) {
+      b.start_place = place;
+    } else if (place >= 0) {
+      r.error(on[i]->node, "brick '" + b.name + "' starts on the table place '" + support +
+                               "': give its table pose as start: [x, y, yaw_deg] instead");
+      ok = false;
+    } else {
+      r.error(on[i]->node, "brick '" + b.name + "' starts on '" + support +
+                               "', which is neither a brick in physics.bricks nor a spot in physics.places");
+      ok = false;
+    }
+    if (has_table && !homes[i]) {
+      r.error(keys[i], "brick '" + b.name + "' starts on '" + support +
+                           "': give it home: [x, y, yaw_deg], its table pose (where place(" + b.name +
+                           ", <table>) and knocks put it)");
+      ok = false;
+    }
+  }
+  if (!ok) return;
+  // One brick per support, and no cycle (a on b on a).
+  std::map<std::pair<int, int>, std::size_t> first_on;  // (brick, place) -> the first brick on it
+  std::vector<bool> reported(n, false);
+  for (std::size_t i = 0; i < n; ++i) {
+    const BrickConfig& b = c.bricks[i];
+    if (b.start_brick < 0 && b.start_place < 0) continue;
+    const auto support = std::make_pair(b.start_brick, b.start_place);
+    const auto [it, fresh] = first_on.emplace(support, i);
+    if (!fresh) {
+      r.error(on[i]->node, "bricks '" + c.bricks[it->second].name + "' and '" + b.name + "' both start on '" +
+                               on[i]->support + "'");
+      ok = false;
+    }
+    std::size_t at = i;
+    std::string chain = b.name;
+    for (std::size_t step = 0; step <= n && c.bricks[at].start_brick >= 0; ++step) {
+      at = static_cast<std::size_t>(c.bricks[at].start_brick);
+      chain += " on " + c.bricks[at].name;
+      if (at == i) {
+        if (!reported[i]) r.error(on[i]->node, "the start layout has a cycle: " + chain);
+        for (std::size_t k = i;;) {  // one error per cycle
+          reported[k] = true;
+          k = static_cast<std::size_t>(c.bricks[k].start_brick);
+          if (k == i) break;
+        }
+        ok = false;
+        break;
+      }
+    }
+  }
+  if (!ok) return;
+  // No two bricks overlap at the start, and no two table poses overlap (place(x, table) would
+  // find its pose occupied).
+  const std::vector<StartPose> layout = c.start_layout();
+  for (std::size_t j = 0; j < n; ++j) {
+    for (std::size_t i = 0; i < j; ++i) {
+      const double reach = c.footprint_radius(static_cast<int>(i)) + c.footprint_radius(static_cast<int>(j));
+      const double apart = std::hypot(layout[i].x - layout[j].x, layout[i].y - layout[j].y);
+      const double overlap_z = 0.5 * (c.bricks[i].size[2] + c.bricks[j].size[2]) - std::abs(layout[i].z - layout[j].z);
+      if (apart < reach - 1e-9 && overlap_z > 1e-9) {
+        r.error(keys[j], "bricks '" + c.bricks[i].name + "' and '" + c.bricks[j].name +
+                             "' overlap at the start (centres " + mm(apart) + " apart, footprints need " + mm(reach) +
+                             ")");
+        continue;
+      }
+      const bool flat_i = !on[i], flat_j = !on[j];
+      if (!has_table || (flat_i && flat_j)) continue;
+      const double home_apart = std::hypot(c.bricks[i].x - c.bricks[j].x, c.bricks[i].y - c.bricks[j].y);
+      if (home_apart < reach - 1e-9)
+        r.error(homes[j] ? *homes[j] : keys[j], "the table poses of bricks '" + c.bricks[i].name + "' and '" +
+                                                   c.bricks[j].name + "' overlap (" + mm(home_apart) + " apart, need " +
+                                                   mm(reach) + "): placing one on the table would find it occupied");
+    }
+  }
+}
+
+std::string literal_name(const model::Domain& domain, const model::Atom& atom) {
+  std::string name = domain.predicates[static_cast<std::size_t>(atom.predicate)].name + "(";
+  for (std::size_t i = 0; i < atom.args.size(); ++i)
+    name += (i ? "," : "") + domain.objects[static_cast<std::size_t>(atom.args[i])].name;
+  return name + ")";
+}
+
+std::string where(const model::SourceLoc& l) {
+  return l.file + ":" + std::to_string(l.line) + ":" + std::to_string(l.column);
+}
+
+// Every init literal whose predicate is bound to a geometric test must hold in the start layout,
+// and every brick's support must be an on() literal of init: an error naming the literal and the
+// brick otherwise. (PhysicsWorld::create checks the init literals once more on the built scene.)
+void check_init_against_layout(SectionReader& r, const SceneConfig& c) {
+  const model::Domain& domain = r.domain();
+  const std::vector<StartPose> layout = c.start_layout();
+  // The object a brick starts on: a brick, a spot or the table place (-1: none declared).
+  auto support_of = [&](std::size_t i) -> model::ObjectId {
+    if (layout[i].on_brick >= 0) return c.bricks[static_cast<std::size_t>(layout[i].on_brick)].object;
+    if (layout[i].on_place >= 0) return c.places[static_cast<std::size_t>(layout[i].on_place)].object;
+    return -1;
+  };
+  auto starts = [&](std::size_t i) {
+    const BrickConfig& b = c.bricks[i];
+    const model::ObjectId s = support_of(i);
+    std::string text = b.name + " starts ";
+    if (layout[i].on_brick >= 0 || (layout[i].on_place >= 0 && c.places[static_cast<std::size_t>(layout[i].on_place)].kind == PlaceKind::Spot))
+      text += "on " + domain.objects[static_cast<std::size_t>(s)].name;
+    else
+      text += "on the table at [" + number_text(b.x) + ", " + number_text(b.y) + "]";
+    return text + " (physics.bricks." + b.name + " at " + where(b.loc) + ")";
+  };
+  for (const model::Atom& atom : domain.init) {
+    const PredicateBinding* binding = c.predicate_binding(atom.predicate);
+    if (!binding) continue;
+    const std::string head = "init literal " + literal_name(domain, atom) + " does not hold in the start layout: ";
+    const int x = atom.args.empty() ? -1 : c.brick_index(atom.args[0]);
+    switch (binding->test) {
+      case GeometricTest::On: {
+        if (x < 0 || atom.args.size() != 2) break;
+        if (support_of(static_cast<std::size_t>(x)) != atom.args[1])
+          r.error_at(atom.loc, head + starts(static_cast<std::size_t>(x)));
+        break;
+      }
+      case GeometricTest::Clear: {
+        if (atom.args.empty()) break;
+        const int p = c.place_index(atom.args[0]);
+        if (p >= 0 && c.places[static_cast<std::size_t>(p)].kind == PlaceKind::Table) break;  // always clear
+        for (std::size_t i = 0; i < layout.size(); ++i)
+          if (support_of(i) == atom.args[0]) r.error_at(atom.loc, head + starts(i));
+        break;
+      }
+      case GeometricTest::Holding:
+        r.error_at(atom.loc, head + "every brick starts out of the hand");
+        break;
+      case GeometricTest::Pressed:
+        r.error_at(atom.loc, head + "every brick starts with its studs apart (press it in the plan)");
+        break;
+      case GeometricTest::HandEmpty:
+        break;
+    }
+  }
+  // The other way: where each brick starts is an on() literal of init.
+  for (std::size_t i = 0; i < layout.size(); ++i) {
+    const model::ObjectId s = support_of(i);
+    if (s < 0) continue;
+    for (const PredicateBinding& binding : c.predicates) {
+      if (binding.test != GeometricTest::On) continue;
+      const auto& params = domain.predicates[static_cast<std::size_t>(binding.predicate)].params;
+      auto typed = [&](std::size_t k, model::ObjectId o) {
+        const auto& objects = domain.types[static_cast<std::size_t>(params[k])].objects;
+        return std::find(objects.begin(), objects.end(), o) != objects.end();
+      };
+      if (!typed(0, c.bricks[i].object) || !typed(1, s)) continue;
+      model::Atom atom;
+      atom.predicate = binding.predicate;
+      atom.args = {c.bricks[i].object, s};
+      if (std::find(domain.init.begin(), domain.init.end(), atom) == domain.init.end())
+        r.error_at(c.bricks[i].loc, "brick " + starts(i) + ", but init has no " + literal_name(domain, atom));
+    }
+  }
+}
+
+// The grasp point's transit height: the tallest stack of the start layout or of the goal's
+// on(brick, brick) chains, plus the tallest brick (the carried one) must pass below it. Unless
+// given, it is that plus gripper.approach_clearance; a given one that is lower is an error.
+void derive_carry_height(SectionReader& r, SceneConfig& c, const std::optional<YAML::Node>& given) {
+  const model::Domain& domain = r.domain();
+  const std::size_t n = c.bricks.size();
+  std::vector<int> goal_below(n, -1);
+  for (const model::Atom& atom : domain.goal) {
+    const PredicateBinding* binding = c.predicate_binding(atom.predicate);
+    if (!binding || binding->test != GeometricTest::On || atom.args.size() != 2) continue;
+    const int x = c.brick_index(atom.args[0]), y = c.brick_index(atom.args[1]);
+    if (x >= 0 && y >= 0) goal_below[static_cast<std::size_t>(x)] = y;
+  }
+  double tallest = c.tallest_start_stack();
+  std::string stack = "the start layout's";
+  for (std::size_t i = 0; i < n; ++i) {
+    double height = 0.0;
+    std::string names;
+    int at = static_cast<int>(i);
+    for (std::size_t step = 0; at >= 0 && step < n; ++step) {  // a cyclic goal ends after n
+      height += c.brick_height(at);
+      names = c.bricks[static_cast<std::size_t>(at)].name + (names.empty() ? "" : ", ") + names;
+      at = goal_below[static_cast<std::size_t>(at)];
+    }
+    if (height > tallest + 1e-12) {
+      tallest = height;
+      stack = "the goal's (" + names + ")";
+    }
+  }
+  double carried = 0.0;
+  for (const auto& b : c.bricks) carried = std::max(carried, b.size[2]);
+  const double needed = tallest + carried;
+  if (!given) {
+    c.gripper.carry_height = needed + c.gripper.approach_clearance;
+    return;
+  }
+  if (c.gripper.carry_height < needed - 1e-12) {
+    char buf[256];
+    std::snprintf(buf, sizeof buf,
+                  "physics.gripper.carry_height %.3f m is too low: %s tallest stack is %.3f m high and the carried "
+                  "brick %.3f m, so it must be at least %.3f m (leave it out to derive %.3f m)",
+                  c.gripper.carry_height, stack.c_str(), tallest, carried, needed,
+                  needed + c.gripper.approach_clearance);
+    r.error(*given, buf);
+  }
+}
+
 std::optional<GeometricTest> test_named(const std::string& name) {
   for (GeometricTest t : {GeometricTest::On, GeometricTest::Clear, GeometricTest::Holding, GeometricTest::HandEmpty,
                           GeometricTest::Pressed})
@@ -220,14 +537,7 @@ SceneConfigResult parse_scene_config(const model::Domain& domain) {
                               if (k == "mass") {
                                 r.number(v, "physics.brick.mass", c.brick_mass, 1e-4, 10.0);
                               } else {
-                                std::vector<double> s;
-                                if (r.numbers(v, "physics.brick.size", 3, s)) {
-                                  if (s[0] <= 0.002 || s[1] <= 0.002 || s[2] <= 0.002 || s[0] > 1 || s[1] > 1 ||
-                                      s[2] > 1)
-                                    r.error(v, "physics.brick.size must be between 0.002 and 1 m per side");
-                                  else
-                                    c.brick_size = {s[0], s[1], s[2]};
-                                }
+                                read_size(r, v, "physics.brick.size", c.brick_size);
                               }
                             });
                } else if (key == "table") {
@@ -320,6 +630,9 @@ SceneConfigResult parse_scene_config(const model::Domain& domain) {
     }
     return id;
   };
+  std::vector<std::optional<StartOn>> start_on;
+  std::vector<YAML::Node> brick_keys;
+  std::vector<std::optional<YAML::Node>> home_nodes;
   if (!bricks_node) {
     r.error(section, "physics: needs a bricks: map (name: {start: [x, y, yaw_deg]})");
   } else {
@@ -329,10 +642,30 @@ SceneConfigResult parse_scene_config(const model::Domain& domain) {
       BrickConfig b;
       b.object = *id;
       b.name = name;
+      b.size = c.brick_size;
+      b.mass = c.brick_mass;
+      b.loc = r.loc(key);
+      const std::string what = "physics.bricks." + name;
       bool has_start = false;
-      r.for_each(v, "physics.bricks." + name, {"start"}, [&](const std::string&, const YAML::Node&, const YAML::Node& s) {
+      std::optional<StartOn> on;
+      std::optional<YAML::Node> home;
+      r.for_each(v, what, {"start", "home", "size", "mass"},
+                 [&](const std::string& k, const YAML::Node&, const YAML::Node& f) {
         std::vector<double> p;
-        if (r.numbers(s, "physics.bricks." + name + ".start", 3, p)) {
+        if (k == "size") {
+          read_size(r, f, what + ".size", b.size);
+        } else if (k == "mass") {
+          r.number(f, what + ".mass", b.mass, 1e-4, 10.0);
+        } else if (k == "home") {
+          if (r.numbers(f, what + ".home", 3, p)) home = f;
+          if (home) b.x = p[0], b.y = p[1], b.yaw = p[2] * kDegree;
+        } else if (f.IsMap()) {
+          r.for_each(f, what + ".start", {"on"}, [&](const std::string&, const YAML::Node&, const YAML::Node& o) {
+            std::string support;
+            if (r.text(o, what + ".start.on", support)) on = StartOn{support, o};
+          });
+          has_start = on.has_value();
+        } else if (r.numbers(f, what + ".start", 3, p)) {
           b.x = p[0];
           b.y = p[1];
           b.yaw = p[2] * kDegree;
@@ -340,10 +673,18 @@ SceneConfigResult parse_scene_config(const model::Domain& domain) {
         }
       });
       if (!has_start) {
-        r.error(key, "brick '" + name + "' needs start: [x, y, yaw_deg]");
+        r.error(key, "brick '" + name + "' needs start: [x, y, yaw_deg] (on the table) or start: {on: <brick or spot>}");
+        return;
+      }
+      if (!on && home) {
+        r.error(*home, "brick '" + name + "' starts on the table: its start: is its table pose, home: is only for a "
+                      "brick that starts on another brick or on a spot");
         return;
       }
       c.bricks.push_back(b);
+      start_on.push_back(on);
+      brick_keys.push_back(key);
+      home_nodes.push_back(home);
     });
   }
   if (places_node) {
@@ -395,9 +736,45 @@ SceneConfigResult parse_scene_config(const model::Domain& domain) {
     });
   }
 
+  // Every object of the domain is a brick or a place: one error per missing object, naming it,
+  // rather than one per predicate and action whose types hold it.
+  for (std::size_t o = 0; o < domain.objects.size(); ++o) {
+    if (declared.count(static_cast<model::ObjectId>(o))) continue;
+    const model::Object& object = domain.objects[o];
+    // Which map it belongs in: the one holding the objects of the smallest type it shares.
+    bool near_brick = false, near_place = false;
+    std::size_t smallest = domain.objects.size() + 1;
+    for (const auto& type : domain.types) {
+      if (type.objects.size() >= smallest ||
+          std::find(type.objects.begin(), type.objects.end(), static_cast<model::ObjectId>(o)) == type.objects.end())
+        continue;
+      bool brick = false, place = false;
+      for (model::ObjectId other : type.objects) {
+        brick = brick || c.brick_index(other) >= 0;
+        place = place || c.place_index(other) >= 0;
+      }
+      if (!brick && !place) continue;
+      smallest = type.objects.size();
+      near_brick = brick;
+      near_place = place;
+    }
+    const bool as_place = near_place && !near_brick;
+    const YAML::Node& where = as_place && places_node ? places_node : bricks_node ? bricks_node : section;
+    std::string hint = as_place ? "add it to physics.places ({kind: spot, at: [x, y, yaw_deg]} or {kind: table})"
+                       : near_brick ? "add it to physics.bricks ({start: [x, y, yaw_deg]})"
+                                    : "add it to physics.bricks or physics.places";
+    const model::SourceLoc& l = object.loc;
+    r.error(where, "object '" + object.name + "' (declared at " + l.file + ":" + std::to_string(l.line) + ":" +
+                       std::to_string(l.column) + ") is neither a brick nor a place of the physics scene: " + hint);
+  }
+
+  resolve_start_layout(r, c, start_on, brick_keys, home_nodes);
+
   // What kind of objects a type holds: all bricks, all places, or a mix.
   auto all_of = [&](model::TypeId type, bool bricks, bool places) {
     for (model::ObjectId o : domain.types[static_cast<std::size_t>(type)].objects) {
+      // An undeclared object, or one whose entry had errors, was reported above, once, by name.
+      if (c.brick_index(o) < 0 && c.place_index(o) < 0) continue;
       const bool is_brick = c.brick_index(o) >= 0, is_place = c.place_index(o) >= 0;
       if (!((bricks && is_brick) || (places && is_place))) return false;
     }
@@ -526,8 +903,12 @@ SceneConfigResult parse_scene_config(const model::Domain& domain) {
       if (!c.action_binding(static_cast<int>(a)))
         r.error(actions_node, "action " + domain.actions[a].name + " has no skill");
   }
-  if (c.gripper.carry_height < 4.0 * c.brick_size[2])
-    r.error(section, "physics.gripper.carry_height must clear a stack of at least three bricks plus the carried one");
+  if (!model::has_errors(diags)) {
+    check_init_against_layout(r, c);
+    std::optional<YAML::Node> carry;
+    if (const YAML::Node g = section["gripper"]; g && g.IsMap() && g["carry_height"]) carry = g["carry_height"];
+    derive_carry_height(r, c, carry);
+  }
 
   if (!model::has_errors(diags)) result.config = std::move(c);
   return result;

@@ -16,7 +16,25 @@ namespace btforge::sim::physics {
 struct BrickConfig {
   model::ObjectId object = -1;
   std::string name;
-  double x = 0.0, y = 0.0, yaw = 0.0;  // start pose, resting on the table
+  // The brick's table pose: where it starts when it starts on the table, and where
+  // place(brick, table) and a knock put it (`start: [x, y, yaw_deg]`, or `home:` for a brick
+  // that starts on another brick or on a spot).
+  double x = 0.0, y = 0.0, yaw = 0.0;
+  // `start: {on: NAME}`: starts centred on the brick (index into bricks) or on the spot (index
+  // into places), at its yaw; -1 and -1 = starts on the table at (x, y, yaw).
+  int start_brick = -1;
+  int start_place = -1;
+  std::array<double, 3> size{0.0318, 0.0318, 0.0192};  // m: footprint x, y and height
+  double mass = 0.006;                                  // kg
+  model::SourceLoc loc;                                 // its key in physics.bricks
+};
+
+// Where a brick starts (from SceneConfig::start_layout): its centre and yaw, and what it rests
+// on (the brick or the place index; on_place is a spot or the table place, -1 for neither).
+struct StartPose {
+  double x = 0.0, y = 0.0, z = 0.0, yaw = 0.0;
+  int on_brick = -1;
+  int on_place = -1;
 };
 
 enum class PlaceKind {
@@ -83,7 +101,9 @@ struct GripperConfig {
   double stiffness = 3000.0;         // N/m: PD gain; damping is critical
   double speed = 0.25;               // m/s: average speed of a minimum-jerk motion
   double min_motion_seconds = 0.2;   // no motion is shorter than this
-  double carry_height = 0.10;        // m above the table: grasp point height in transit
+  // m above the table: grasp point height in transit. Unless the file gives it, derived from the
+  // tallest stack in the start layout and the goal (see parse_scene_config).
+  double carry_height = 0.10;
   double approach_clearance = 0.02;  // m: gripper waits this high above a brick before descending
   double release_height = 0.5e-3;    // m: a placed brick is let go this high above its rest
   double grasp_stiffness = 3.0e4;    // N/m: the soft weld between fingers and brick
@@ -108,6 +128,7 @@ struct IntegratorConfig {
 };
 
 struct SceneConfig {
+  // physics.brick: the defaults of every brick's size and mass (BrickConfig has each one's own).
   std::array<double, 3> brick_size{0.0318, 0.0318, 0.0192};  // m: footprint x, y and height
   double brick_mass = 0.006;                                  // kg
   double table_height = 0.0;                                  // m: z of the table top
@@ -125,6 +146,15 @@ struct SceneConfig {
   int place_index(model::ObjectId object) const;
   const PredicateBinding* predicate_binding(model::PredicateId predicate) const;
   const ActionBinding* action_binding(int template_index) const;
+  // Brick i's height, and the radius within which another brick's centre overlaps its footprint
+  // (half its larger side).
+  double brick_height(int i) const { return bricks[static_cast<std::size_t>(i)].size[2]; }
+  double footprint_radius(int i) const;
+  // Every brick's start pose, in the order of `bricks` (supports resolved bottom up). The layout
+  // must be acyclic, which parse_scene_config checks.
+  std::vector<StartPose> start_layout() const;
+  // Height above the table of the top of the tallest stack in the start layout.
+  double tallest_start_stack() const;
 };
 
 struct SceneConfigResult {

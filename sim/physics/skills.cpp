@@ -190,13 +190,13 @@ class Place : public GripperSkill {
     const auto& g = host.geometry();
     const auto& c = host.config();
     if (!g.holding(s, brick_)) return fail("not holding the brick");
-    const double h = c.brick_size[2];
+    const double h = c.brick_height(brick_);
     double yaw = 0.0;
     if (support_brick_ >= 0) {
       if (!g.clear_brick(s, support_brick_)) return fail("target occupied");
       const auto& below = s.bricks[static_cast<std::size_t>(support_brick_)];
       if (Geometry::tilt_of(below.R()) > c.tolerances.tilt) return fail("the target brick is not upright");
-      target_ = below.p() + Vec3(0, 0, h);
+      target_ = below.p() + Vec3(0, 0, 0.5 * (c.brick_height(support_brick_) + h));
       yaw = Geometry::yaw_of(below.R());
     } else if (support_place_->kind == PlaceKind::Spot) {
       if (g.footprint_occupied(s, support_place_->x, support_place_->y, brick_)) return fail("target occupied");
@@ -260,7 +260,7 @@ class Press : public GripperSkill {
     const auto& b = s.bricks[static_cast<std::size_t>(below_)];
     const Vec3 d = a.p() - b.p();
     const double capture = c.tolerances.press_capture;
-    if (std::hypot(d[0], d[1]) > capture || std::abs(d[2] - c.brick_size[2]) > capture ||
+    if (std::hypot(d[0], d[1]) > capture || std::abs(d[2] - 0.5 * (c.brick_height(brick_) + c.brick_height(below_))) > capture ||
         Geometry::tilt_of(a.R()) > 0.1 || Geometry::tilt_of(b.R()) > 0.1)
       return fail("the brick does not rest on the one below closely enough to press");
     aim(host, Geometry::yaw_of(a.R()));

@@ -126,7 +126,8 @@ INSTANTIATE_TEST_SUITE_P(
                    replace(kValid, "  brick: {", "  integrator: {max_steps_per_tick: 3}\n  brick: {"),
                    R"(physics.integrator.max_steps_per_tick must be in \[10, )"},
         BadSection{"NoTablePlace", replace(kValid, "    table:  {kind: table}\n", ""),
-                   R"(t\.yaml:\d+:\d+: error: test on needs bricks \(and, for supports, declared places\))"}),
+                   R"(t\.yaml:\d+:\d+: error: object 'table' \(declared at t\.yaml:\d+:\d+\) is neither a brick nor a )"
+                   R"(place of the physics scene: add it to physics\.places)"}),
     ParamName());
 
 TEST(SceneConfig, InitLiteralThatDoesNotHoldIsAnErrorNamingIt) {
