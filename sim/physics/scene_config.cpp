@@ -402,6 +402,7 @@ void check_init_against_layout(SectionReader& r, const SceneConfig& c) {
       text += "on the table at [" + number_text(b.x) + ", " + number_text(b.y) + "]";
     return text + " (physics.bricks." + b.name + " at " + where(b.loc) + ")";
   };
+  std::vector<bool> misplaced(layout.size(), false);  // an init on() of the brick does not hold
   for (const model::Atom& atom : domain.init) {
     const PredicateBinding* binding = c.predicate_binding(atom.predicate);
     if (!binding) continue;
@@ -410,8 +411,10 @@ void check_init_against_layout(SectionReader& r, const SceneConfig& c) {
     switch (binding->test) {
       case GeometricTest::On: {
         if (x < 0 || atom.args.size() != 2) break;
-        if (support_of(static_cast<std::size_t>(x)) != atom.args[1])
+        if (support_of(static_cast<std::size_t>(x)) != atom.args[1]) {
           r.error_at(atom.loc, head + starts(static_cast<std::size_t>(x)));
+          misplaced[static_cast<std::size_t>(x)] = true;
+        }
         break;
       }
       case GeometricTest::Clear: {
@@ -432,10 +435,11 @@ void check_init_against_layout(SectionReader& r, const SceneConfig& c) {
         break;
     }
   }
-  // The other way: where each brick starts is an on() literal of init.
+  // The other way: where each brick starts is an on() literal of init (reported above already
+  // when init puts the brick elsewhere).
   for (std::size_t i = 0; i < layout.size(); ++i) {
     const model::ObjectId s = support_of(i);
-    if (s < 0) continue;
+    if (s < 0 || misplaced[i]) continue;
     for (const PredicateBinding& binding : c.predicates) {
       if (binding.test != GeometricTest::On) continue;
       const auto& params = domain.predicates[static_cast<std::size_t>(binding.predicate)].params;

@@ -2,6 +2,7 @@
 # whole-episode scenarios (tower, drops, determinism, blow-up) in another, labelled `slow`.
 add_executable(physics_tests
   scene_config_test.cpp
+  scene_layout_test.cpp
   box_contact_test.cpp
   skills_test.cpp
 )
@@ -17,3 +18,9 @@ target_link_libraries(physics_scenario_tests PRIVATE btforge_physics btforge_pla
 target_compile_definitions(physics_scenario_tests PRIVATE BTFORGE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(physics_scenario_tests TEST_PREFIX physics.scenario. DISCOVERY_TIMEOUT 60
                      PROPERTIES LABELS slow)
+
+# The planner's tree in scenes for real tasks (stacked start, 16 mixed bricks): a few seconds.
+add_executable(physics_scene_tests scene_episode_test.cpp)
+target_link_libraries(physics_scene_tests PRIVATE btforge_physics btforge_planner GTest::gtest_main)
+target_compile_definitions(physics_scene_tests PRIVATE BTFORGE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(physics_scene_tests TEST_PREFIX physics.scene. DISCOVERY_TIMEOUT 60)

@@ -1,0 +1,90 @@
+// btforge check on the physics: section: every error `run --world physics` would report about
+// the scene, at file:line:col, before anything is planned or run.
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+
+#include <fstream>
+#include <regex>
+
+#include "tests/cli/run_cli.hpp"
+
+namespace btforge {
+namespace {
+
+using testing::read_all;
+using testing::run_cli;
+
+#ifdef BTFORGE_HAS_PHYSICS
+
+// `domain` (a path in the source tree) with `from` replaced by `to`, written to a temp file.
+std::string edited(const std::string& domain, const std::string& from, const std::string& to) {
+  std::string text = read_all(std::string(BTFORGE_SOURCE_DIR) + "/" + domain);
+  const auto at = text.find(from);
+  if (at == std::string::npos) throw std::runtime_error("no " + from + " in " + domain);
+  text.replace(at, from.size(), to);
+  const std::string path = ::testing::TempDir() + "edited_" + std::to_string(std::hash<std::string>{}(from + to)) + ".yaml";
+  std::ofstream(path) << text;
+  return path;
+}
+
+int error_lines(const std::string& err) {
+  int n = 0;
+  for (std::size_t at = err.find("error:"); at != std::string::npos; at = err.find("error:", at + 1)) ++n;
+  return n;
+}
+
+TEST(CliCheckPhysics, ShippedScenesAreValidWithTheirCarryHeight) {
+  for (const char* d : {"tower3", "tower5", "towers2x3", "towers4x3", "reverse4", "mixed16"}) {
+    const auto r = run_cli(std::string("check domains/") + d + ".yaml");
+    EXPECT_EQ(r.exit_code, 0) << d << ": " << r.err;
+    EXPECT_NE(r.out.find("physics scene:"), std::string::npos) << r.out;
+  }
+  const auto r = run_cli("check domains/tower5.yaml --json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["physics"]["bricks"], 5);
+  EXPECT_NEAR(j["physics"]["carry_height"].get<double>(), 6 * 0.0192 + 0.02, 1e-9);
+}
+
+TEST(CliCheckPhysics, SpotMissingFromPlacesIsOneErrorNamingIt) {
+  const std::string path =
+      edited("domains/reverse4.yaml", "    spot_b: {kind: spot, at: [0.06, 0.0, 0], tolerance: 0.005, yaw_tolerance_deg: 10}\n", "");
+  const auto r = run_cli("check " + path);
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(error_lines(r.err), 1) << r.err;
+  EXPECT_TRUE(std::regex_search(r.err, std::regex(std::regex_replace(path, std::regex(R"([.])"), R"(\.)") +
+                                                  R"(:\d+:\d+: error: object 'spot_b' .* physics\.places)")))
+      << r.err;
+}
+
+TEST(CliCheckPhysics, CarryHeightBelowTheTallestStackIsAnError) {
+  // The 6-brick tower of the issue with tower3's carry_height would crawl at run time.
+  const std::string path = edited("domains/tower5.yaml", "speed: 0.25,", "speed: 0.25, carry_height: 0.10,");
+  const auto r = run_cli("check " + path);
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(error_lines(r.err), 1) << r.err;
+  EXPECT_TRUE(std::regex_search(r.err, std::regex(R"(:\d+:\d+: error: physics\.gripper\.carry_height 0\.100 m is too low)")))
+      << r.err;
+}
+
+TEST(CliCheckPhysics, InitThatTheStartLayoutContradictsIsAnError) {
+  const std::string path = edited("domains/reverse4.yaml", "on(green, red)", "on(green, table)");
+  const auto r = run_cli("check " + path);
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_TRUE(std::regex_search(r.err, std::regex(R"(:25:\d+: error: init literal on\(green,table\) does not hold in )"
+                                                  R"(the start layout: green starts on red)")))
+      << r.err;
+}
+
+TEST(CliCheckPhysics, BadPhysicsValueIsReportedByCheckNotOnlyByRun) {
+  const std::string path = edited("domains/tower3.yaml", "mass: 0.006}", "mass: heavy}");
+  const auto r = run_cli("check " + path);
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_TRUE(std::regex_search(r.err, std::regex(R"(:\d+:\d+: error: physics\.brick\.mass must be a number)"))) << r.err;
+}
+
+#endif
+
+}  // namespace
+}  // namespace btforge

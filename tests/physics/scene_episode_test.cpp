@@ -1,0 +1,61 @@
+// The planner's tree run in scenes for real tasks: a tower that starts stacked and is rebuilt
+// reversed on another spot, and sixteen bricks of four sizes built into four towers.
+#include <gtest/gtest.h>
+
+#include "planner/pabt.hpp"
+#include "planner/problem.hpp"
+#include "tests/physics/physics_fixture.hpp"
+
+namespace btforge::testing {
+namespace {
+
+sim::EpisodeResult run_planners_tree(const PhysicsDomain& d, std::uint64_t max_ticks) {
+  const planner::Result plan = planner::plan(planner::Problem::from_grounded(d.grounded), planner::Limits{});
+  if (plan.status != planner::Status::Solved) throw std::runtime_error("no plan: " + plan.reason);
+  auto world = d.world();
+  sim::EpisodeOptions options;
+  options.seed = 1;
+  options.max_ticks = max_ticks;
+  return sim::run_episode(plan.tree, *world, options, d.domain.cost);
+}
+
+const sim::BodyPose& pose(const sim::EpisodeResult& r, const std::string& name) {
+  for (const auto& p : r.final_poses)
+    if (p.name == name) return p;
+  throw std::runtime_error("no brick " + name);
+}
+
+TEST(SceneEpisode, StackedTowerIsRebuiltReversedOnTheOtherSpot) {
+  PhysicsDomain reverse("domains/reverse4.yaml");
+  const auto r = run_planners_tree(reverse, 2000);
+  EXPECT_EQ(r.outcome, sim::Outcome::Success) << r.reason;
+  EXPECT_TRUE(r.unmet_goals.empty());
+  // Unstacked from the top, yellow first: four picks and four places, no detour via the table.
+  EXPECT_EQ(r.executed_actions.size(), 8u);
+  const double h = 0.0192;
+  EXPECT_NEAR(pose(r, "yellow").position[0], 0.06, 1e-3);  // spot_b
+  EXPECT_NEAR(pose(r, "yellow").position[2], 0.5 * h, 2e-4);
+  EXPECT_NEAR(pose(r, "red").position[0], 0.06, 3e-3);
+  EXPECT_NEAR(pose(r, "red").position[2], 3.5 * h, 5e-4);
+  EXPECT_LT(r.goal_error_mm, 5.0);
+}
+
+TEST(SceneEpisode, SixteenBricksOfMixedSizesAreBuiltIntoFourTowers) {
+  PhysicsDomain mixed("domains/mixed16.yaml");
+  ASSERT_EQ(mixed.config.bricks.size(), 16u);
+  const auto r = run_planners_tree(mixed, 5000);
+  EXPECT_EQ(r.outcome, sim::Outcome::Success) << r.reason;
+  EXPECT_TRUE(r.unmet_goals.empty());
+  // Each tower: long (0.0192) + square (0.0192) + tall (0.0384) + small (0.0192), centres at
+  // the half sums of the heights below.
+  for (int t = 1; t <= 4; ++t) {
+    const std::string k = std::to_string(t);
+    EXPECT_NEAR(pose(r, "long" + k).position[2], 0.0096, 5e-4) << t;
+    EXPECT_NEAR(pose(r, "square" + k).position[2], 0.0288, 5e-4) << t;
+    EXPECT_NEAR(pose(r, "tall" + k).position[2], 0.0576, 5e-4) << t;
+    EXPECT_NEAR(pose(r, "small" + k).position[2], 0.0864, 5e-4) << t;
+  }
+}
+
+}  // namespace
+}  // namespace btforge::testing
