@@ -6,7 +6,11 @@ add_library(btforge_planner
   goal_order.cpp
   mutex.cpp
   pabt.cpp
+  plan_tree.cpp
   reachability.cpp
+  relaxed.cpp
   replan.cpp
+  search.cpp
+  solve.cpp
 )
 target_link_libraries(btforge_planner PUBLIC btforge_sim btforge_model btforge_bt Boost::graph)

@@ -71,6 +71,19 @@ sim::EpisodeResult run_episode_with_replanning(const Analysis& analysis, bt::Tre
       break;
     }
     if (paused) continue;
+    // An action that failed although its preconditions hold failed at random: like a
+    // disturbance, it is not the tree looping, and retrying it is the recovery.
+    bool failed_at_random = false;
+    if (symbolic != nullptr) {
+      const auto& now = executor.last_status();
+      for (std::size_t i = 0; i < now.size() && !failed_at_random; ++i)
+        failed_at_random = now[i] == bt::Status::Failure && t.tree[i].kind == bt::NodeKind::Action &&
+                           sim::applicable(g, t.tree[i].leaf, symbolic->state());
+      if (failed_at_random) {
+        seen.clear();
+        log.clear();
+      }
+    }
     if (status != bt::Status::Failure) {
       if (status == bt::Status::Success) break;
       // In the symbolic world a state that repeats after the same action with the same tree
@@ -106,6 +119,11 @@ sim::EpisodeResult run_episode_with_replanning(const Analysis& analysis, bt::Tre
           restart_tree();
         }
       }
+      continue;
+    }
+    if (failed_at_random) {
+      ++st.failures_recovered;  // the world is where the tree expects it: tick it again
+      status = bt::Status::Running;
       continue;
     }
     // The tree failed: expand the first failing condition it does not cover, then go on.

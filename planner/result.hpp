@@ -38,6 +38,10 @@ struct Result {
   std::string reason;
   model::LiteralId literal = -1;  // the goal literal the reason is about, -1 when none
   bt::Tree partial_tree;          // when not Solved: the tree as it was when planning stopped (diagnosis)
+  // What produced the tree (planner/solve.hpp): "pabt", or "search-gbfs-ff" for a plan found by
+  // the complete search and turned into a tree by regression (planner/plan_tree.hpp).
+  std::string method = "pabt";
+  std::size_t plan_length = 0;  // search methods: the plan's actions (0 for pabt)
 };
 
 }  // namespace btforge::planner

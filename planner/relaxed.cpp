@@ -1,0 +1,117 @@
+#include "planner/relaxed.hpp"
+
+#include <algorithm>
+#include <functional>
+
+namespace btforge::planner {
+
+namespace {
+bool bit(const std::uint64_t* s, model::LiteralId l) {
+  return (s[static_cast<std::size_t>(l) >> 6] >> (static_cast<std::size_t>(l) & 63)) & 1U;
+}
+}  // namespace
+
+RelaxedHeuristic::RelaxedHeuristic(const model::Grounded& grounded, std::vector<model::LiteralId> goal,
+                                   const std::vector<char>& usable)
+    : g_(grounded), goal_(std::move(goal)) {
+  std::sort(goal_.begin(), goal_.end());
+  goal_.erase(std::unique(goal_.begin(), goal_.end()), goal_.end());
+  const std::size_t n = g_.literal_count();
+  needed_by_.resize(n);
+  for (std::size_t a = 0; a < g_.action_count(); ++a) {
+    if (!usable.empty() && !usable[a]) continue;
+    const auto k = static_cast<std::int32_t>(actions_.size());
+    actions_.push_back(static_cast<model::ActionId>(a));
+    if (g_.actions[a].pre.empty()) no_pre_.push_back(k);
+    for (model::LiteralId p : g_.actions[a].pre) needed_by_[static_cast<std::size_t>(p)].push_back(k);
+  }
+  lit_cost_.assign(n, kInfinite);
+  supporter_.assign(n, -1);
+  goal_mark_.assign(n, 0);
+  plan_mark_.assign(actions_.size(), 0);
+  act_cost_.assign(actions_.size(), 0);
+  unsat_.assign(actions_.size(), 0);
+  for (model::LiteralId l : goal_) goal_mark_[static_cast<std::size_t>(l)] = 1;
+}
+
+int RelaxedHeuristic::explore(const std::uint64_t* state, bool use_max) {
+  std::fill(lit_cost_.begin(), lit_cost_.end(), kInfinite);
+  std::fill(supporter_.begin(), supporter_.end(), -1);
+  for (std::size_t k = 0; k < actions_.size(); ++k) {
+    unsat_[k] = static_cast<int>(g_.actions[static_cast<std::size_t>(actions_[k])].pre.size());
+    act_cost_[k] = 0;
+  }
+  heap_.clear();
+  const auto push = [&](model::LiteralId l, int c, std::int32_t by) {
+    if (c >= lit_cost_[static_cast<std::size_t>(l)]) return;
+    lit_cost_[static_cast<std::size_t>(l)] = c;
+    supporter_[static_cast<std::size_t>(l)] = by;
+    heap_.emplace_back(c, l);
+    std::push_heap(heap_.begin(), heap_.end(), std::greater<>());
+  };
+  const auto fire = [&](std::int32_t k) {
+    const int c = act_cost_[static_cast<std::size_t>(k)] + 1;
+    for (model::LiteralId q : g_.actions[static_cast<std::size_t>(actions_[static_cast<std::size_t>(k)])].add) push(q, c, k);
+  };
+  for (std::size_t l = 0; l < g_.literal_count(); ++l)
+    if (bit(state, static_cast<model::LiteralId>(l))) push(static_cast<model::LiteralId>(l), 0, -1);
+  for (std::int32_t k : no_pre_) fire(k);
+  std::size_t goals_left = 0;
+  for (model::LiteralId l : goal_) goals_left += goal_mark_[static_cast<std::size_t>(l)] == 1 ? 1 : 0;
+  // Settled goal literals are marked 2 until the end (a goal listed twice counts once).
+  while (!heap_.empty() && goals_left > 0) {
+    std::pop_heap(heap_.begin(), heap_.end(), std::greater<>());
+    const auto [c, l] = heap_.back();
+    heap_.pop_back();
+    if (c > lit_cost_[static_cast<std::size_t>(l)]) continue;  // stale entry
+    if (goal_mark_[static_cast<std::size_t>(l)] == 1) {
+      goal_mark_[static_cast<std::size_t>(l)] = 2;
+      --goals_left;
+    }
+    for (std::int32_t k : needed_by_[static_cast<std::size_t>(l)]) {
+      int& ac = act_cost_[static_cast<std::size_t>(k)];
+      ac = use_max ? std::max(ac, c) : ac + c;
+      if (--unsat_[static_cast<std::size_t>(k)] == 0) fire(k);
+    }
+  }
+  int total = 0;
+  for (model::LiteralId l : goal_) {
+    auto& m = goal_mark_[static_cast<std::size_t>(l)];
+    if (m == 2) m = 1;
+    const int c = lit_cost_[static_cast<std::size_t>(l)];
+    if (c == kInfinite) total = kInfinite;
+    if (total == kInfinite) continue;
+    total = use_max ? std::max(total, c) : total + c;
+  }
+  return total;
+}
+
+int RelaxedHeuristic::hmax(const std::uint64_t* state) { return explore(state, true); }
+
+int RelaxedHeuristic::ff(const std::uint64_t* state, std::vector<model::ActionId>* helpful) {
+  if (helpful) helpful->clear();
+  if (explore(state, false) == kInfinite) return kInfinite;
+  // Relaxed plan: the best supporters of the goal literals, backwards through their
+  // preconditions; each action counted once.
+  std::fill(plan_mark_.begin(), plan_mark_.end(), 0);
+  stack_.assign(goal_.begin(), goal_.end());
+  int h = 0;
+  while (!stack_.empty()) {
+    const model::LiteralId l = stack_.back();
+    stack_.pop_back();
+    const std::int32_t k = supporter_[static_cast<std::size_t>(l)];
+    if (k < 0 || plan_mark_[static_cast<std::size_t>(k)]) continue;  // holds now, or counted
+    plan_mark_[static_cast<std::size_t>(k)] = 1;
+    ++h;
+    const auto& a = g_.actions[static_cast<std::size_t>(actions_[static_cast<std::size_t>(k)])];
+    bool applicable = true;
+    for (model::LiteralId p : a.pre) {
+      if (supporter_[static_cast<std::size_t>(p)] >= 0) applicable = false;
+      stack_.push_back(p);
+    }
+    if (helpful && applicable) helpful->push_back(actions_[static_cast<std::size_t>(k)]);
+  }
+  return h;
+}
+
+}  // namespace btforge::planner

@@ -1,0 +1,47 @@
+#pragma once
+// Delete-relaxation heuristics for the complete search (planner/search): h_add with an FF-style
+// relaxed plan (Hoffmann and Nebel 2001) and its helpful actions, and the admissible h_max
+// (Bonet and Geffner 2001). Unit action costs. States are packed bit words, one bit per ground
+// literal (planner/search.hpp's PackedState layout).
+#include <cstdint>
+#include <limits>
+#include <vector>
+
+#include "model/grounding.hpp"
+
+namespace btforge::planner {
+
+class RelaxedHeuristic {
+ public:
+  static constexpr int kInfinite = std::numeric_limits<int>::max();
+
+  // `usable`: actions the relaxation may use (empty: all); `goal` the literals to reach.
+  RelaxedHeuristic(const model::Grounded& grounded, std::vector<model::LiteralId> goal,
+                   const std::vector<char>& usable = {});
+
+  // The number of distinct actions in a relaxed plan extracted from h_add's best supporters;
+  // kInfinite when some goal literal is unreachable even ignoring deletes (a proved dead end).
+  // When `helpful` is given, fills it with the relaxed plan's actions applicable in `state`.
+  int ff(const std::uint64_t* state, std::vector<model::ActionId>* helpful = nullptr);
+  // The cost of the most expensive goal literal with max-propagation: never more than the
+  // length of the shortest plan (admissible), kInfinite on a proved dead end.
+  int hmax(const std::uint64_t* state);
+
+ private:
+  // Dijkstra over literals; `use_max` picks max over preconditions instead of sum. Returns the
+  // goal cost (sum or max), kInfinite when a goal literal is not reached.
+  int explore(const std::uint64_t* state, bool use_max);
+
+  const model::Grounded& g_;
+  std::vector<model::LiteralId> goal_;
+  std::vector<model::ActionId> actions_;                       // the usable ones
+  std::vector<std::vector<std::int32_t>> needed_by_;           // literal -> indices into actions_
+  std::vector<std::int32_t> no_pre_;                           // actions_ indices without preconditions
+  std::vector<int> lit_cost_, act_cost_, unsat_;
+  std::vector<std::int32_t> supporter_;                        // literal -> actions_ index, -1
+  std::vector<std::uint8_t> goal_mark_, plan_mark_;
+  std::vector<std::pair<int, model::LiteralId>> heap_;
+  std::vector<model::LiteralId> stack_;
+};
+
+}  // namespace btforge::planner

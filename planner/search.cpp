@@ -1,0 +1,324 @@
+#include "planner/search.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <queue>
+
+#include "planner/relaxed.hpp"
+#include "sim/symbolic_world.hpp"
+
+namespace btforge::planner {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+// Every distinct state once, as packed words in one arena; open addressing on a hash.
+class StateTable {
+ public:
+  explicit StateTable(std::size_t words) : words_(words), slots_(1024, -1) {}
+  std::size_t words() const { return words_; }
+  std::size_t size() const { return count_; }
+  const std::uint64_t* get(std::int32_t id) const { return arena_.data() + static_cast<std::size_t>(id) * words_; }
+  // The id of `s`, and whether it was new. `s` must not point into the table.
+  std::pair<std::int32_t, bool> insert(const std::uint64_t* s) {
+    if ((count_ + 1) * 2 > slots_.size()) grow();
+    std::size_t i = hash(s) & (slots_.size() - 1);
+    while (slots_[i] >= 0) {
+      if (std::equal(s, s + words_, get(slots_[i]))) return {slots_[i], false};
+      i = (i + 1) & (slots_.size() - 1);
+    }
+    const auto id = static_cast<std::int32_t>(count_++);
+    arena_.insert(arena_.end(), s, s + words_);
+    slots_[i] = id;
+    return {id, true};
+  }
+
+ private:
+  std::uint64_t hash(const std::uint64_t* s) const {
+    std::uint64_t h = 0x9e3779b97f4a7c15ULL;
+    for (std::size_t k = 0; k < words_; ++k) {
+      h ^= s[k] + 0x9e3779b97f4a7c15ULL + (h << 6) + (h >> 2);
+      h *= 0xff51afd7ed558ccdULL;
+    }
+    return h ^ (h >> 29);
+  }
+  void grow() {
+    std::vector<std::int32_t> old(slots_.size() * 2, -1);
+    old.swap(slots_);
+    for (std::int32_t id : old) {
+      if (id < 0) continue;
+      std::size_t i = hash(get(id)) & (slots_.size() - 1);
+      while (slots_[i] >= 0) i = (i + 1) & (slots_.size() - 1);
+      slots_[i] = id;
+    }
+  }
+  std::size_t words_;
+  std::vector<std::uint64_t> arena_;
+  std::vector<std::int32_t> slots_;
+  std::size_t count_ = 0;
+};
+
+bool bit(const std::uint64_t* s, model::LiteralId l) {
+  return (s[static_cast<std::size_t>(l) >> 6] >> (static_cast<std::size_t>(l) & 63)) & 1U;
+}
+
+// The parts both searches share: packed states, applicability, successors, plan extraction.
+struct Space {
+  Space(const Problem& p, const std::vector<char>& usable) : g(*p.grounded), goal(p.goal), table((g.literal_count() + 63) / 64) {
+    for (std::size_t a = 0; a < g.action_count(); ++a)
+      if (usable.empty() || usable[a]) actions.push_back(static_cast<model::ActionId>(a));
+    std::vector<std::uint64_t> init(table.words(), 0);
+    for (std::size_t l = 0; l < p.init.size(); ++l)
+      if (p.init.test(l)) init[l >> 6] |= std::uint64_t{1} << (l & 63);
+    buf = init;
+    table.insert(init.data());
+    parent.push_back(-1);
+    via.push_back(-1);
+  }
+  bool is_goal(const std::uint64_t* s) const {
+    for (model::LiteralId l : goal)
+      if (!bit(s, l)) return false;
+    return true;
+  }
+  bool applicable(const std::uint64_t* s, model::ActionId a) const {
+    for (model::LiteralId l : g.actions[static_cast<std::size_t>(a)].pre)
+      if (!bit(s, l)) return false;
+    return true;
+  }
+  // Writes the successor of state `id` by `a` into buf.
+  void successor(std::int32_t id, model::ActionId a) {
+    const std::uint64_t* s = table.get(id);
+    std::copy(s, s + table.words(), buf.begin());
+    const auto& act = g.actions[static_cast<std::size_t>(a)];
+    for (model::LiteralId l : act.del) buf[static_cast<std::size_t>(l) >> 6] &= ~(std::uint64_t{1} << (static_cast<std::size_t>(l) & 63));
+    for (model::LiteralId l : act.add) buf[static_cast<std::size_t>(l) >> 6] |= std::uint64_t{1} << (static_cast<std::size_t>(l) & 63);
+  }
+  // Stores buf; a new state gets `from` and `a` as its parent.
+  std::pair<std::int32_t, bool> store(std::int32_t from, model::ActionId a) {
+    const auto r = table.insert(buf.data());
+    if (r.second) {
+      parent.push_back(from);
+      via.push_back(a);
+    }
+    return r;
+  }
+  std::vector<model::ActionId> plan_to(std::int32_t id) const {
+    std::vector<model::ActionId> plan;
+    for (; parent[static_cast<std::size_t>(id)] >= 0; id = parent[static_cast<std::size_t>(id)]) plan.push_back(via[static_cast<std::size_t>(id)]);
+    std::reverse(plan.begin(), plan.end());
+    return plan;
+  }
+
+  const model::Grounded& g;
+  std::vector<model::LiteralId> goal;
+  std::vector<model::ActionId> actions;
+  StateTable table;
+  std::vector<std::uint64_t> buf;
+  std::vector<std::int32_t> parent;
+  std::vector<model::ActionId> via;
+};
+
+std::string seconds_text(double s) {
+  std::string t = std::to_string(s);
+  while (!t.empty() && t.back() == '0') t.pop_back();
+  if (!t.empty() && t.back() == '.') t.pop_back();
+  return t;
+}
+
+struct Budget {
+  const SearchLimits& limits;
+  Clock::time_point start = Clock::now();
+  std::uint64_t polls = 0;
+  // Empty while within limits, else the limit's text.
+  std::string exceeded(std::size_t stored) {
+    if (stored >= limits.max_states) return "state limit " + std::to_string(limits.max_states);
+    if ((++polls & 127) == 0 && std::chrono::duration<double>(Clock::now() - start).count() > limits.max_seconds)
+      return "time limit " + seconds_text(limits.max_seconds) + " s";
+    return {};
+  }
+  double elapsed() const { return std::chrono::duration<double>(Clock::now() - start).count(); }
+};
+
+}  // namespace
+
+SearchResult greedy_search(const Problem& problem, const SearchLimits& limits, const std::vector<char>& usable) {
+  Budget budget{limits};
+  Space sp(problem, usable);
+  RelaxedHeuristic h(sp.g, problem.goal, usable);
+  SearchResult r;
+  const auto finish = [&](SearchOutcome o, std::string reason) {
+    r.outcome = o;
+    r.reason = std::move(reason);
+    r.stored = sp.table.size();
+    r.seconds = budget.elapsed();
+    return r;
+  };
+  // Open entries are (h of the parent, insertion number, parent state, action): lazy search
+  // evaluates a state only when its entry is popped.
+  struct Entry {
+    int h;
+    std::uint64_t seq;
+    std::int32_t parent;
+    model::ActionId action;
+    bool operator>(const Entry& o) const { return h != o.h ? h > o.h : seq > o.seq; }
+  };
+  using Queue = std::priority_queue<Entry, std::vector<Entry>, std::greater<>>;
+  Queue all, helpful;
+  std::uint64_t seq = 0;
+  std::vector<model::ActionId> preferred;
+  std::vector<std::uint8_t> is_preferred(sp.g.action_count(), 0);
+  int best = RelaxedHeuristic::kInfinite;
+  int boost = 0;
+  std::uint64_t turn = 0;
+
+  // Evaluates state `id` and queues its successors; false when it is a relaxed dead end.
+  const auto expand = [&](std::int32_t id) {
+    const int value = h.ff(sp.table.get(id), &preferred);
+    ++r.evaluated;
+    if (id == 0) r.initial_h = value;
+    if (value == RelaxedHeuristic::kInfinite) return;
+    if (value < best) {
+      best = value;
+      boost += 1000;  // progress: prefer the helpful actions for a while
+    }
+    ++r.expanded;
+    for (model::ActionId a : preferred) is_preferred[static_cast<std::size_t>(a)] = 1;
+    const std::uint64_t* s = sp.table.get(id);
+    for (model::ActionId a : sp.actions) {
+      if (!sp.applicable(s, a)) continue;
+      const Entry e{value, seq++, id, a};
+      all.push(e);
+      if (is_preferred[static_cast<std::size_t>(a)]) helpful.push(e);
+    }
+    for (model::ActionId a : preferred) is_preferred[static_cast<std::size_t>(a)] = 0;
+  };
+
+  if (sp.is_goal(sp.table.get(0))) return finish(SearchOutcome::Found, {});
+  expand(0);
+  if (r.initial_h == RelaxedHeuristic::kInfinite)
+    return finish(SearchOutcome::Unsolvable, "a goal literal is unreachable even ignoring delete effects");
+  while (!all.empty() || !helpful.empty()) {
+    if (std::string why = budget.exceeded(sp.table.size()); !why.empty()) return finish(SearchOutcome::GaveUp, why);
+    Queue* q = nullptr;
+    if (!helpful.empty() && (boost > 0 || (turn++ & 1) || all.empty())) {
+      q = &helpful;
+      if (boost > 0) --boost;
+    } else {
+      q = &all;
+    }
+    const Entry e = q->top();
+    q->pop();
+    sp.successor(e.parent, e.action);
+    const auto [id, fresh] = sp.store(e.parent, e.action);
+    if (!fresh) continue;
+    if (sp.is_goal(sp.table.get(id))) {
+      r.plan = sp.plan_to(id);
+      return finish(SearchOutcome::Found, {});
+    }
+    expand(id);
+  }
+  return finish(SearchOutcome::Unsolvable, "greedy best-first search exhausted all " + std::to_string(sp.table.size()) +
+                                               " reachable states that are not relaxed dead ends");
+}
+
+SearchResult astar_search(const Problem& problem, const SearchLimits& limits, const std::vector<char>& usable) {
+  Budget budget{limits};
+  Space sp(problem, usable);
+  RelaxedHeuristic h(sp.g, problem.goal, usable);
+  SearchResult r;
+  const auto finish = [&](SearchOutcome o, std::string reason) {
+    r.outcome = o;
+    r.reason = std::move(reason);
+    r.stored = sp.table.size();
+    r.seconds = budget.elapsed();
+    return r;
+  };
+  struct Entry {
+    int f, h;
+    std::int32_t id;
+    bool operator>(const Entry& o) const { return f != o.f ? f > o.f : h != o.h ? h > o.h : id < o.id; }
+  };
+  std::priority_queue<Entry, std::vector<Entry>, std::greater<>> open;
+  std::vector<int> g_of{0}, h_of;
+  std::vector<std::uint8_t> closed{0};
+  const int h0 = h.hmax(sp.table.get(0));
+  ++r.evaluated;
+  r.initial_h = h0;
+  h_of.push_back(h0);
+  if (h0 == RelaxedHeuristic::kInfinite)
+    return finish(SearchOutcome::Unsolvable, "a goal literal is unreachable even ignoring delete effects");
+  open.push({h0, h0, 0});
+  while (!open.empty()) {
+    if (std::string why = budget.exceeded(sp.table.size()); !why.empty()) return finish(SearchOutcome::GaveUp, why);
+    const Entry e = open.top();
+    open.pop();
+    const auto i = static_cast<std::size_t>(e.id);
+    if (closed[i] || e.f != g_of[i] + h_of[i]) continue;
+    closed[i] = 1;
+    if (sp.is_goal(sp.table.get(e.id))) {
+      r.plan = sp.plan_to(e.id);
+      return finish(SearchOutcome::Found, {});
+    }
+    ++r.expanded;
+    for (model::ActionId a : sp.actions) {
+      if (!sp.applicable(sp.table.get(e.id), a)) continue;
+      sp.successor(e.id, a);
+      const auto [id, fresh] = sp.store(e.id, a);
+      const auto j = static_cast<std::size_t>(id);
+      const int gn = g_of[i] + 1;
+      if (fresh) {
+        g_of.push_back(gn);
+        closed.push_back(0);
+        h_of.push_back(h.hmax(sp.table.get(id)));
+        ++r.evaluated;
+      } else if (gn < g_of[j]) {
+        g_of[j] = gn;
+        sp.parent[j] = e.id;
+        sp.via[j] = a;
+        closed[j] = 0;  // reopened (cannot happen with a consistent h, kept for safety)
+      } else {
+        continue;
+      }
+      if (h_of[j] != RelaxedHeuristic::kInfinite) open.push({gn + h_of[j], h_of[j], id});
+    }
+  }
+  return finish(SearchOutcome::Unsolvable, "A* exhausted all " + std::to_string(sp.table.size()) +
+                                               " reachable states that are not relaxed dead ends");
+}
+
+bool plan_reaches_goal(const model::Grounded& g, const sim::State& init, const std::vector<model::LiteralId>& goal,
+                       const std::vector<model::ActionId>& plan) {
+  sim::State s = init;
+  for (model::ActionId a : plan) {
+    if (!sim::applicable(g, a, s)) return false;
+    sim::apply(g, a, s);
+  }
+  for (model::LiteralId l : goal)
+    if (!s.test(static_cast<std::size_t>(l))) return false;
+  return true;
+}
+
+std::vector<model::ActionId> eliminate_redundant_actions(const model::Grounded& g, const sim::State& init,
+                                                         const std::vector<model::LiteralId>& goal,
+                                                         std::vector<model::ActionId> plan) {
+  std::vector<model::ActionId> trial;
+  for (std::size_t i = 0; i < plan.size();) {
+    // Drop plan[i], then every later action that no longer applies.
+    sim::State s = init;
+    for (std::size_t k = 0; k < i; ++k) sim::apply(g, plan[k], s);
+    trial.assign(plan.begin(), plan.begin() + static_cast<std::ptrdiff_t>(i));
+    for (std::size_t k = i + 1; k < plan.size(); ++k) {
+      if (!sim::applicable(g, plan[k], s)) continue;
+      sim::apply(g, plan[k], s);
+      trial.push_back(plan[k]);
+    }
+    bool reached = true;
+    for (model::LiteralId l : goal) reached = reached && s.test(static_cast<std::size_t>(l));
+    if (reached) plan.swap(trial);  // plan[i] is now the next action: try it at the same index
+    else ++i;
+  }
+  return plan;
+}
+
+}  // namespace btforge::planner

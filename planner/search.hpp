@@ -1,0 +1,56 @@
+#pragma once
+// Complete state-space search over a grounded task, the planner's fallback when PA-BT gives up
+// (planner/solve.hpp) and its quality reference:
+// - greedy_search: lazy greedy best-first search on the FF heuristic with helpful actions
+//   (two open lists, the helpful one boosted after progress, as in Fast Downward's lazy greedy
+//   search that LAMA-first starts with). Complete: every successor is queued, duplicates are
+//   dropped, and only relaxed dead ends (h = infinite, a proof) are pruned, so an exhausted open
+//   list proves the task unsolvable.
+// - astar_search: A* on h_max (admissible and consistent), so its plan is optimal; exhausting
+//   it also proves unsolvability. Used for lower bounds in the benchmark and as the second
+//   complete search.
+// - eliminate_redundant_actions: greedy action elimination (Nakhost and Müller 2010): drop an
+//   action and every later one that no longer applies whenever the goal still holds at the end.
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "planner/problem.hpp"
+
+namespace btforge::planner {
+
+struct SearchLimits {
+  std::uint64_t max_states = 4'000'000;  // distinct states stored
+  double max_seconds = 10.0;             // wall-clock time
+};
+
+enum class SearchOutcome {
+  Found,       // `plan` reaches the goal from init
+  Unsolvable,  // the whole reachable state space (relaxed dead ends pruned) was searched
+  GaveUp,      // a limit was hit; `reason` names it
+};
+
+struct SearchResult {
+  SearchOutcome outcome = SearchOutcome::GaveUp;
+  std::vector<model::ActionId> plan;
+  std::string reason;             // "state limit 4000000" / "time limit 10 s" / proof text
+  std::uint64_t expanded = 0;     // states whose successors were generated
+  std::uint64_t evaluated = 0;    // heuristic evaluations
+  std::uint64_t stored = 0;       // distinct states seen
+  int initial_h = 0;              // the heuristic of init (h_max for A*: a lower bound)
+  double seconds = 0.0;
+};
+
+// `usable` (optional, per action): actions the search may apply; the others are provably
+// useless (planner/analysis: unreachable from init), which keeps the branching factor low.
+SearchResult greedy_search(const Problem& problem, const SearchLimits& limits, const std::vector<char>& usable = {});
+SearchResult astar_search(const Problem& problem, const SearchLimits& limits, const std::vector<char>& usable = {});
+
+// Whether `plan` applies in order from `init` and ends in a state where every `goal` holds.
+bool plan_reaches_goal(const model::Grounded& g, const sim::State& init, const std::vector<model::LiteralId>& goal,
+                       const std::vector<model::ActionId>& plan);
+std::vector<model::ActionId> eliminate_redundant_actions(const model::Grounded& g, const sim::State& init,
+                                                         const std::vector<model::LiteralId>& goal,
+                                                         std::vector<model::ActionId> plan);
+
+}  // namespace btforge::planner

@@ -1,0 +1,123 @@
+#include "planner/solve.hpp"
+
+#include <algorithm>
+#include <chrono>
+
+#include "bt/executor.hpp"
+#include "planner/pabt.hpp"
+#include "planner/plan_tree.hpp"
+#include "sim/symbolic_world.hpp"
+
+namespace btforge::planner {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+// The regression tree of `plan`, checked as PA-BT's trees are: ticked in the symbolic world
+// from init it must reach Success. Fills the tree statistics.
+Result from_plan(const Problem& p, const std::vector<model::ActionId>& plan, Result base, const std::string& method) {
+  const model::Grounded& g = *p.grounded;
+  base.tree = tree_from_plan(g, p.goal, plan);
+  base.partial_tree = bt::Tree();
+  base.method = method;
+  base.plan_length = plan.size();
+  base.literal = -1;
+  base.reason.clear();
+  sim::SymbolicWorld world(g);
+  world.reset(0);
+  world.set_state(p.init);
+  bt::Executor ex(base.tree);
+  std::uint64_t budget = 16;
+  for (model::ActionId a : plan) budget += static_cast<std::uint64_t>(std::max(1, g.actions[static_cast<std::size_t>(a)].duration_ticks)) + 1;
+  bt::Status st = bt::Status::Running;
+  std::uint64_t ticks = 0;
+  for (; ticks < budget && st == bt::Status::Running; ++ticks) st = ex.tick(world);
+  base.stats.ticks += ticks;
+  base.stats.executed_actions = world.executed().size();
+  base.stats.nodes = base.tree.size();
+  base.stats.depth = base.tree.depth();
+  if (st != bt::Status::Success) {
+    // A bug, not a property of the task: say so rather than hand out a tree that fails.
+    base.status = Status::GaveUp;
+    base.reason = "internal error: the tree built from the " + std::to_string(plan.size()) +
+                  "-step search plan does not reach the goal from init";
+    base.partial_tree = std::move(base.tree);
+    base.tree = bt::Tree();
+    return base;
+  }
+  base.status = Status::Solved;
+  return base;
+}
+
+}  // namespace
+
+Result solve(const Problem& problem, const SolveOptions& options) {
+  const auto start = Clock::now();
+  const Analysis analysis(problem);
+  Result r = solve(analysis, options);
+  r.stats.planning_seconds = std::chrono::duration<double>(Clock::now() - start).count();
+  return r;
+}
+
+Result solve(const Analysis& analysis, const SolveOptions& options) {
+  const auto start = Clock::now();
+  const auto elapsed = [&] { return std::chrono::duration<double>(Clock::now() - start).count(); };
+  const Problem& p = analysis.problem();
+  const model::Grounded& g = analysis.grounded();
+  const auto done = [&](Result r) {
+    r.stats.planning_seconds = elapsed();
+    return r;
+  };
+
+  Result pabt;
+  if (options.use_pabt) {
+    pabt = plan(analysis, options.limits);
+    if (pabt.status == Status::Unreachable) {
+      pabt.reason = "unsolvable (proved: " + pabt.reason + ")";
+      return done(std::move(pabt));
+    }
+    if (p.goal.empty()) return done(std::move(pabt));
+    if (pabt.status == Status::Solved && !options.quality_check) return done(std::move(pabt));
+  } else if (p.goal.empty()) {
+    pabt.status = Status::GaveUp;
+    pabt.reason = "the goal is empty: there is nothing to plan";
+    return done(std::move(pabt));
+  }
+  const bool pabt_solved = options.use_pabt && pabt.status == Status::Solved;
+
+  std::vector<char> usable(g.action_count(), 0);
+  for (std::size_t a = 0; a < usable.size(); ++a) usable[a] = analysis.usable(static_cast<model::ActionId>(a)) ? 1 : 0;
+  SearchLimits sl = options.search;
+  sl.max_seconds = std::min(sl.max_seconds, std::max(0.05, options.limits.max_seconds - elapsed()));
+  if (pabt_solved) sl.max_states = std::min<std::uint64_t>(sl.max_states, options.quality_max_states);
+  const SearchResult s = greedy_search(p, sl, usable);
+
+  Result base = pabt;
+  base.partial_tree = bt::Tree();
+  if (pabt_solved) {
+    if (s.outcome != SearchOutcome::Found) return done(std::move(pabt));
+    const std::vector<model::ActionId> plan = eliminate_redundant_actions(g, p.init, p.goal, s.plan);
+    if (static_cast<double>(plan.size()) * options.quality_ratio >= static_cast<double>(pabt.stats.executed_actions))
+      return done(std::move(pabt));
+    Result r = from_plan(p, plan, std::move(base), "search-gbfs-ff");
+    return done(r.status == Status::Solved ? std::move(r) : std::move(pabt));
+  }
+  const std::string before = options.use_pabt ? "; PA-BT had stopped: " + pabt.reason : std::string();
+  switch (s.outcome) {
+    case SearchOutcome::Found:
+      return done(from_plan(p, eliminate_redundant_actions(g, p.init, p.goal, s.plan), std::move(base), "search-gbfs-ff"));
+    case SearchOutcome::Unsolvable:
+      base.status = Status::Unreachable;
+      base.reason = "unsolvable (proved: " + s.reason + ")";
+      return done(std::move(base));
+    case SearchOutcome::GaveUp:
+      break;
+  }
+  base.status = Status::GaveUp;
+  base.reason = "gave up (limit: search " + s.reason + ", " + std::to_string(s.stored) + " states)" + before;
+  base.partial_tree = pabt.partial_tree;
+  return done(std::move(base));
+}
+
+}  // namespace btforge::planner

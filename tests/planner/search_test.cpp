@@ -1,0 +1,227 @@
+// The complete fallback (planner/search, planner/plan_tree, planner/solve): a tree for tasks
+// PA-BT gives up on, proofs of unsolvability, and property tests on seeded random tasks.
+#include <gtest/gtest.h>
+
+#include "planner/plan_tree.hpp"
+#include "planner/relaxed.hpp"
+#include "planner/replan.hpp"
+#include "planner/search.hpp"
+#include "planner/solve.hpp"
+#include "blocksworld_gen.hpp"
+#include "planner_fixture.hpp"
+#include "random_strips_gen.hpp"
+
+namespace btforge::planner {
+namespace {
+
+// Seed 143 of the 20-literal, 40-action random tasks: PA-BT finds an expansion cycle (every
+// achiever of q1 needs q7, which is being achieved above it) and gives up.
+testing::Loaded pabt_cannot() { return testing::load_text(testing::random_strips_yaml(143, true, 20, 40)); }
+
+// Three pigeons, two holes, a hole holds one pigeon: every pair of goals is reachable (no
+// pairwise mutex proves it), all three are not.
+const char* kPigeonhole = R"(domain: pigeonhole
+types:
+  pigeon: [p_a, p_b, p_c]
+  hole: [h_1, h_2]
+predicates:
+  free: [hole]
+  outside: [pigeon]
+  housed: [pigeon]
+actions:
+  house:
+    params: {x: pigeon, h: hole}
+    pre: [outside(x), free(h)]
+    add: [housed(x)]
+    del: [outside(x), free(h)]
+init: [free(h_1), free(h_2), outside(p_a), outside(p_b), outside(p_c)]
+goal: [housed(p_a), housed(p_b), housed(p_c)]
+)";
+
+TEST(Solve, FallsBackToSearchWherePabtGivesUp) {
+  const auto l = pabt_cannot();
+  ASSERT_TRUE(l.ok()) << l.errors;
+  const Result pabt = plan(l.problem());
+  ASSERT_EQ(pabt.status, Status::GaveUp);
+  EXPECT_NE(pabt.reason.find("expansion cycle"), std::string::npos) << pabt.reason;
+
+  const Result r = solve(l.problem());
+  ASSERT_EQ(r.status, Status::Solved) << r.reason;
+  EXPECT_EQ(r.method, "search-gbfs-ff");
+  EXPECT_GT(r.plan_length, 0u);
+  EXPECT_EQ(r.tree.structure_error(), "");
+  std::size_t executed = 0;
+  sim::State end;
+  EXPECT_EQ(testing::tick_from_init(*l.grounded, r.tree, l.problem().init, 1000, &executed, &end), bt::Status::Success);
+  EXPECT_TRUE(testing::goal_holds(l.problem(), end));
+  EXPECT_EQ(executed, r.plan_length);
+  EXPECT_EQ(r.stats.executed_actions, r.plan_length);
+}
+
+TEST(Solve, FallbackTreeRecoversFromRandomActionFailuresWithReplanning) {
+  const auto l = pabt_cannot();
+  ASSERT_TRUE(l.ok()) << l.errors;
+  const Result r = solve(l.problem());
+  ASSERT_EQ(r.status, Status::Solved) << r.reason;
+  int failed_actions = 0;
+  for (std::uint64_t seed = 0; seed < 20; ++seed) {
+    bt::Tree tree = r.tree;
+    sim::SymbolicWorld world(*l.grounded);
+    world.set_action_failure_probability(0.3);
+    ReplanOptions opt;
+    opt.episode.max_ticks = 2000;
+    opt.episode.seed = seed;
+    ReplanStats stats;
+    const sim::EpisodeResult e = run_episode_with_replanning(l.problem(), tree, world, opt, l.domain->cost, &stats);
+    EXPECT_EQ(e.outcome, sim::Outcome::Success) << "seed " << seed << ": " << e.reason;
+    failed_actions += static_cast<int>(stats.failures_recovered);
+  }
+  EXPECT_GT(failed_actions, 0);  // the failures did happen and were recovered from
+}
+
+TEST(Solve, RegressionTreeResumesFromAnyStepOfThePlan) {
+  const auto l = pabt_cannot();
+  ASSERT_TRUE(l.ok()) << l.errors;
+  const SearchResult s = greedy_search(l.problem(), {});
+  ASSERT_EQ(s.outcome, SearchOutcome::Found);
+  const bt::Tree tree = tree_from_plan(*l.grounded, l.problem().goal, s.plan);
+  sim::State state = l.problem().init;
+  for (std::size_t k = 0; k <= s.plan.size(); ++k) {
+    std::size_t executed = 0;
+    EXPECT_EQ(testing::tick_from_init(*l.grounded, tree, state, 1000, &executed), bt::Status::Success) << k;
+    EXPECT_LE(executed, s.plan.size() - k) << k;
+    if (k < s.plan.size()) sim::apply(*l.grounded, s.plan[k], state);
+  }
+}
+
+TEST(Solve, ProvesUnsolvableByExhaustiveSearch) {
+  const auto l = testing::load_text(kPigeonhole);
+  ASSERT_TRUE(l.ok()) << l.errors;
+  const Result r = solve(l.problem());
+  EXPECT_EQ(r.status, Status::Unreachable);
+  EXPECT_EQ(r.reason.rfind("unsolvable (proved: ", 0), 0u) << r.reason;
+  EXPECT_NE(r.reason.find("exhausted"), std::string::npos) << r.reason;
+  EXPECT_TRUE(r.tree.empty());
+  EXPECT_EQ(astar_search(l.problem(), {}).outcome, SearchOutcome::Unsolvable);
+}
+
+TEST(Solve, NamesTheLimitWhenTheSearchGivesUp) {
+  const auto l = pabt_cannot();
+  ASSERT_TRUE(l.ok()) << l.errors;
+  SolveOptions o;
+  o.search.max_states = 2;
+  const Result r = solve(l.problem(), o);
+  EXPECT_EQ(r.status, Status::GaveUp);
+  EXPECT_EQ(r.reason.rfind("gave up (limit", 0), 0u) << r.reason;
+  EXPECT_NE(r.reason.find("state limit 2"), std::string::npos) << r.reason;
+  EXPECT_NE(r.reason.find("expansion cycle"), std::string::npos) << r.reason;  // what PA-BT said
+}
+
+TEST(Solve, KeepsPabtsTreeWhenTheSearchPlanIsNotClearlyShorter) {
+  const auto l = testing::load_file("domains/tower3.yaml");
+  ASSERT_TRUE(l.ok()) << l.errors;
+  const Result pabt = plan(l.problem());
+  const Result r = solve(l.problem());
+  ASSERT_EQ(r.status, Status::Solved);
+  EXPECT_EQ(r.method, "pabt");
+  EXPECT_EQ(r.tree, pabt.tree);
+}
+
+// Property: on seeded random solvable tasks the search-derived tree reaches the goal from init
+// in the symbolic world, executing exactly the plan; A*'s plan is optimal (no longer than the
+// greedy one, no shorter than h_max of init).
+TEST(SearchProperty, FallbackTreeReachesTheGoalOnRandomTasks) {
+  for (std::uint64_t seed = 0; seed < 300; ++seed) {
+    const bool big = seed % 3 == 0;
+    const std::string yaml = testing::random_strips_yaml(seed, true, big ? 20 : 10, big ? 40 : 16);
+    const auto l = testing::load_text(yaml);
+    ASSERT_TRUE(l.ok()) << l.errors;
+    SolveOptions o;
+    o.use_pabt = false;
+    const Result r = solve(l.problem(), o);
+    ASSERT_EQ(r.status, Status::Solved) << "seed " << seed << ": " << r.reason << "\n" << yaml;
+    std::size_t executed = 0;
+    sim::State end;
+    ASSERT_EQ(testing::tick_from_init(*l.grounded, r.tree, l.problem().init, 2000, &executed, &end), bt::Status::Success)
+        << "seed " << seed;
+    EXPECT_TRUE(testing::goal_holds(l.problem(), end)) << "seed " << seed;
+    EXPECT_EQ(executed, r.plan_length) << "seed " << seed;
+    const SearchResult g = greedy_search(l.problem(), {});
+    const SearchResult a = astar_search(l.problem(), {});
+    ASSERT_EQ(a.outcome, SearchOutcome::Found) << "seed " << seed;
+    EXPECT_TRUE(plan_reaches_goal(*l.grounded, l.problem().init, l.problem().goal, a.plan));
+    EXPECT_LE(a.plan.size(), g.plan.size()) << "seed " << seed;
+    EXPECT_LE(a.plan.size(), r.plan_length) << "seed " << seed;
+    EXPECT_LE(static_cast<std::size_t>(a.initial_h), a.plan.size()) << "seed " << seed;
+    // With PA-BT first, the task is solved too (by whichever method).
+    const Result both = solve(l.problem());
+    EXPECT_EQ(both.status, Status::Solved) << "seed " << seed << ": " << both.reason;
+  }
+}
+
+// Property: on random goals (often unsolvable) the two complete searches agree on whether
+// there is a plan, and every plan found is valid.
+TEST(SearchProperty, GreedyAndAStarAgreeOnSolvability) {
+  int unsolvable = 0;
+  for (std::uint64_t seed = 0; seed < 300; ++seed) {
+    const auto l = testing::load_text(testing::random_strips_yaml(seed, false));
+    ASSERT_TRUE(l.ok()) << l.errors;
+    const SearchResult g = greedy_search(l.problem(), {});
+    const SearchResult a = astar_search(l.problem(), {});
+    ASSERT_NE(g.outcome, SearchOutcome::GaveUp);
+    ASSERT_EQ(g.outcome, a.outcome) << "seed " << seed;
+    if (g.outcome == SearchOutcome::Unsolvable) {
+      ++unsolvable;
+      const Result r = solve(l.problem());
+      EXPECT_EQ(r.status, Status::Unreachable) << "seed " << seed << ": " << r.reason;
+      continue;
+    }
+    EXPECT_TRUE(plan_reaches_goal(*l.grounded, l.problem().init, l.problem().goal, g.plan)) << "seed " << seed;
+    EXPECT_TRUE(plan_reaches_goal(*l.grounded, l.problem().init, l.problem().goal, a.plan)) << "seed " << seed;
+    EXPECT_LE(a.plan.size(), g.plan.size()) << "seed " << seed;
+  }
+  EXPECT_GT(unsolvable, 10);  // the property is exercised on both sides
+}
+
+TEST(Search, ActionEliminationDropsAUselessDetour) {
+  const auto l = testing::load_text(testing::blocksworld_yaml(5, 3));
+  ASSERT_TRUE(l.ok()) << l.errors;
+  const SearchResult s = greedy_search(l.problem(), {});
+  ASSERT_EQ(s.outcome, SearchOutcome::Found);
+  // Lift a clear block and put it back where it was, in front of the plan.
+  const model::Grounded& g = *l.grounded;
+  std::vector<model::ActionId> detour;
+  const auto inverse = [](const std::string& n) {
+    if (n.rfind("pickup(", 0) == 0) return "putdown(" + n.substr(7);
+    if (n.rfind("unstack(", 0) == 0) return "stack(" + n.substr(8);
+    return std::string();
+  };
+  for (std::size_t a = 0; a < g.action_count() && detour.empty(); ++a)
+    if (sim::applicable(g, static_cast<model::ActionId>(a), l.problem().init))
+      for (std::size_t b = 0; b < g.action_count(); ++b)
+        if (g.actions[b].name == inverse(g.actions[a].name)) detour = {static_cast<model::ActionId>(a), static_cast<model::ActionId>(b)};
+  ASSERT_EQ(detour.size(), 2u);
+  std::vector<model::ActionId> longer = detour;
+  longer.insert(longer.end(), s.plan.begin(), s.plan.end());
+  ASSERT_TRUE(plan_reaches_goal(g, l.problem().init, l.problem().goal, longer));
+  const auto shorter = eliminate_redundant_actions(g, l.problem().init, l.problem().goal, longer);
+  EXPECT_TRUE(plan_reaches_goal(g, l.problem().init, l.problem().goal, shorter));
+  EXPECT_LE(shorter.size(), s.plan.size());
+}
+
+TEST(Search, HmaxIsAdmissibleAndFfInformativeOnBlocksworld) {
+  for (std::uint64_t seed = 0; seed < 5; ++seed) {
+    const auto l = testing::load_text(testing::blocksworld_yaml(5, seed));
+    ASSERT_TRUE(l.ok()) << l.errors;
+    const SearchResult a = astar_search(l.problem(), {});
+    ASSERT_EQ(a.outcome, SearchOutcome::Found);
+    const SearchResult g = greedy_search(l.problem(), {});
+    ASSERT_EQ(g.outcome, SearchOutcome::Found);
+    EXPECT_LE(a.initial_h, static_cast<int>(a.plan.size()));
+    EXPECT_GE(g.initial_h, a.initial_h);  // FF counts actions, h_max only the longest chain
+    EXPECT_LE(a.plan.size(), g.plan.size());
+  }
+}
+
+}  // namespace
+}  // namespace btforge::planner
