@@ -1,4 +1,5 @@
-// btforge plan DOMAIN: build a reactive tree with PA-BT.
+// btforge plan DOMAIN: build a reactive tree with PA-BT, or from a complete search's plan when
+// PA-BT gives up (planner/solve.hpp).
 #include <iomanip>
 #include <iostream>
 #include <memory>
@@ -17,13 +18,14 @@ namespace btforge::cli {
 
 CommandRun add_plan_command(CLI::App& app) {
   struct Options {
-    std::string domain, format = "text", output;
+    std::string domain, format = "text", output, method = "auto";
+    std::uint64_t max_states = planner::SearchLimits{}.max_states;
     bool json = false;
     std::size_t max_ground = 10'000'000;
     planner::Limits limits;
   };
   auto opt = std::make_shared<Options>();
-  CLI::App* sub = app.add_subcommand("plan", "Plan a reactive tree for the domain's goal (PA-BT)");
+  CLI::App* sub = app.add_subcommand("plan", "Plan a reactive tree for the domain's goal (PA-BT, then a complete search)");
   sub->add_option("domain", opt->domain, "Domain YAML file")->required();
   sub->add_option("--format", opt->format, "Tree format: text, genome, json, dot, xml, png or svg")
       ->capture_default_str()
@@ -33,13 +35,28 @@ CommandRun add_plan_command(CLI::App& app) {
   sub->add_option("--max-expansions", opt->limits.max_expansions, "Planner bound: condition expansions")
       ->capture_default_str();
   sub->add_option("--max-seconds", opt->limits.max_seconds, "Planner bound: wall-clock seconds")->capture_default_str();
+  sub->add_option("--method", opt->method,
+                  "auto: PA-BT, the search's tree when PA-BT gives up or plans much longer; pabt: PA-BT only; "
+                  "search: the complete search only")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"auto", "pabt", "search"}));
+  sub->add_option("--max-states", opt->max_states, "Search bound: distinct states stored")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
   sub->add_option("--max-ground", opt->max_ground, "Largest number of ground actions to allow")
       ->capture_default_str()
       ->check(CLI::PositiveNumber);
   return [opt]() {
     auto loaded = load_domain(opt->domain, opt->max_ground);
     if (!loaded) return kExitInvalid;
-    const planner::Result result = plan_domain(*loaded, opt->limits);
+    planner::SolveOptions options;
+    options.limits = opt->limits;
+    options.search.max_seconds = opt->limits.max_seconds;
+    options.search.max_states = opt->max_states;
+    options.use_pabt = opt->method != "search";
+    options.use_search = opt->method != "pabt";
+    options.quality_check = opt->method == "auto";
+    const planner::Result result = solve_domain(*loaded, options);
     const planner::Statistics& s = result.stats;
     const bt::Vocabulary& vocabulary = loaded->grounded.vocabulary;
     const bool solved = result.status == planner::Status::Solved;
@@ -47,6 +64,8 @@ CommandRun add_plan_command(CLI::App& app) {
     if (opt->json) {
       nlohmann::json out = {{"domain", loaded->domain.name},
                             {"status", planner::to_string(result.status)},
+                            {"method", result.method},
+                            {"plan_length", result.plan_length},
                             {"nodes", s.nodes},
                             {"depth", s.depth},
                             {"planning_seconds", s.planning_seconds},
@@ -67,7 +86,7 @@ CommandRun add_plan_command(CLI::App& app) {
     if (!opt->output.empty() || !opt->json) {
       if (const int code = write_tree_output(result.tree, vocabulary, opt->format, opt->output); code != kExitOk)
         return code;
-      std::cerr << loaded->domain.name << ": planned " << s.nodes << " nodes, depth " << s.depth << ", "
+      std::cerr << loaded->domain.name << ": planned (" << result.method << ") " << s.nodes << " nodes, depth " << s.depth << ", "
                 << s.expansions << " expansions, " << s.conflicts_resolved << " conflicts resolved in "
                 << std::fixed << std::setprecision(3) << s.planning_seconds * 1000.0 << " ms; executes "
                 << s.executed_actions << " actions from init\n";

@@ -79,6 +79,10 @@ Result solve(const Analysis& analysis, const SolveOptions& options) {
     }
     if (p.goal.empty()) return done(std::move(pabt));
     if (pabt.status == Status::Solved && !options.quality_check) return done(std::move(pabt));
+    if (!options.use_search) {
+      if (pabt.status != Status::Solved) pabt.reason = "gave up (limit or dead end of PA-BT): " + pabt.reason;
+      return done(std::move(pabt));
+    }
   } else if (p.goal.empty()) {
     pabt.status = Status::GaveUp;
     pabt.reason = "the goal is empty: there is nothing to plan";

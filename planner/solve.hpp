@@ -25,6 +25,7 @@ struct SolveOptions {
   Limits limits;          // PA-BT's bounds; max_seconds bounds the whole solve
   SearchLimits search;    // the fallback search's (its time is also capped by what remains)
   bool use_pabt = true;   // false: search only (tests, the benchmark's quality reference)
+  bool use_search = true; // false: PA-BT only (its result as planner::plan gives it, reasons reworded)
   bool quality_check = true;
   double quality_ratio = 1.25;
   std::uint64_t quality_max_states = 20'000;
