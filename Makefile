@@ -4,7 +4,7 @@ JOBS ?= 2
 CMAKE_FLAGS ?=
 DEBIAN_PACKAGES = cmake g++ make libsimbody-dev libeigen3-dev libboost-graph-dev libyaml-cpp-dev \
   libgtest-dev libcli11-dev nlohmann-json3-dev libtbb-dev libbenchmark-dev libtinyxml2-dev \
-  graphviz gnuplot-nox libopenmpi-dev openmpi-bin
+  graphviz gnuplot-nox libopenmpi-dev openmpi-bin libjs-three chromium
 BTFORGE = $(BUILD)/cli/btforge
 
 .PHONY: deps build demo test bench clean fuzz test-sanitize

@@ -29,14 +29,21 @@ const char* status_colour(Status s) {
 
 }  // namespace
 
-std::string to_dot(const Tree& tree, const Vocabulary& vocabulary, const std::vector<Status>& status) {
+std::string to_dot(const Tree& tree, const Vocabulary& vocabulary, const std::vector<Status>& status, int max_depth) {
   std::string out;
   out += "digraph behavior_tree {\n";
   out += "  graph [ordering=\"out\", fontname=\"Helvetica\"];\n";
   out += "  node [fontname=\"Helvetica\", fontsize=11, style=filled];\n";
   out += "  edge [arrowhead=none];\n";
   const auto n = static_cast<std::int32_t>(tree.size());
+  // Level of every node (root 1), from the pre-order sizes.
+  std::vector<int> level(tree.size(), 1);
+  for (std::int32_t i = 0; i < n; ++i)
+    for (std::int32_t c = i + 1; c < i + tree[static_cast<std::size_t>(i)].size; c += tree[static_cast<std::size_t>(c)].size)
+      level[static_cast<std::size_t>(c)] = level[static_cast<std::size_t>(i)] + 1;
+  const auto hidden = [&](std::int32_t i) { return max_depth > 0 && level[static_cast<std::size_t>(i)] > max_depth; };
   for (std::int32_t i = 0; i < n; ++i) {
+    if (hidden(i)) continue;
     const Node& node = tree[static_cast<std::size_t>(i)];
     std::string label, shape, fill, extra;
     switch (node.kind) {
@@ -54,6 +61,10 @@ std::string to_dot(const Tree& tree, const Vocabulary& vocabulary, const std::ve
       case NodeKind::Condition: label = vocabulary.name(node); shape = "ellipse"; fill = "lightgoldenrod1"; break;
       case NodeKind::Action: label = vocabulary.name(node); shape = "box"; fill = "gray90"; extra = ", style=\"filled,rounded\""; break;
     }
+    if (node.size > 1 && max_depth > 0 && level[static_cast<std::size_t>(i)] == max_depth) {
+      label += "\n(+" + std::to_string(node.size - 1) + " nodes)";
+      extra += ", style=\"filled,dashed\"";
+    }
     if (static_cast<std::size_t>(i) < status.size())
       if (const char* colour = status_colour(status[static_cast<std::size_t>(i)]))
         extra += std::string(", color=") + colour + ", penwidth=3";
@@ -63,7 +74,7 @@ std::string to_dot(const Tree& tree, const Vocabulary& vocabulary, const std::ve
     const Node& node = tree[static_cast<std::size_t>(i)];
     const std::int32_t end = i + node.size;
     for (std::int32_t c = i + 1; c < end; c += tree[static_cast<std::size_t>(c)].size)
-      out += "  n" + std::to_string(i) + " -> n" + std::to_string(c) + ";\n";
+      if (!hidden(c)) out += "  n" + std::to_string(i) + " -> n" + std::to_string(c) + ";\n";
   }
   out += "}\n";
   return out;

@@ -14,6 +14,9 @@ namespace btforge::bt {
 
 // `status` (one entry per node, e.g. Executor::last_status()) outlines each node in its status
 // colour: success green, failure red, running blue, idle unchanged. Empty: no status colours.
-std::string to_dot(const Tree& tree, const Vocabulary& vocabulary, const std::vector<Status>& status = {});
+// `max_depth` > 0 draws the first max_depth levels only (the root is level 1): a control node on
+// the last level whose children are hidden is dashed and says how many nodes it hides.
+std::string to_dot(const Tree& tree, const Vocabulary& vocabulary, const std::vector<Status>& status = {},
+                   int max_depth = 0);
 
 }  // namespace btforge::bt

@@ -14,7 +14,7 @@ add_executable(btforge
   compare.cpp
   compare_report.cpp
 )
-target_link_libraries(btforge PRIVATE btforge_ga btforge_planner btforge_sim btforge_model btforge_bt btforge_io CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_link_libraries(btforge PRIVATE btforge_viewer btforge_ga btforge_planner btforge_sim btforge_model btforge_bt btforge_io CLI11::CLI11 nlohmann_json::nlohmann_json)
 if(TARGET btforge_physics)
   target_link_libraries(btforge PRIVATE btforge_physics)
   target_compile_definitions(btforge PRIVATE BTFORGE_HAS_PHYSICS=1)

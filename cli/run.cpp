@@ -17,12 +17,13 @@
 #include "planner/replan.hpp"
 #include "sim/episode.hpp"
 #include "sim/seed.hpp"
+#include "viewer/record.hpp"
 
 namespace btforge::cli {
 namespace {
 
 struct RunOptions {
-  std::string domain, tree_file, genome, world = "symbolic", trace;
+  std::string domain, tree_file, genome, world = "symbolic", trace, record;
   std::size_t episodes = 1;
   std::uint64_t seed = 1;
   double drop = -1.0, knock = -1.0, action_failure = -1.0;
@@ -65,6 +66,10 @@ int run(const RunOptions& opt) {
     std::cerr << "btforge run: error: --trace records one fixed tree; it cannot be combined with --replan\n";
     return kExitInvalid;
   }
+  if (!opt.record.empty() && !viewer::is_record_path(opt.record)) {
+    std::cerr << "btforge run: error: --record wants FILE.html (the episode viewer page)\n";
+    return kExitInvalid;
+  }
   auto loaded = load_domain(opt.domain, opt.max_ground);
   if (!loaded) return kExitInvalid;
 
@@ -103,16 +108,34 @@ int run(const RunOptions& opt) {
     episode.seed = sim::episode_seed(opt.seed, i);
     const bool tracing = i == 0 && !opt.trace.empty();
     episode.on_status_change = tracing ? recorder.episode_sink() : nullptr;
+    // The first episode runs in the viewer's pass-through recording world (viewer/record.hpp).
+    std::unique_ptr<viewer::RecordSession> record;
+    if (i == 0 && !opt.record.empty()) {
+      record = viewer::RecordSession::open(opt.record, loaded->grounded, *world, opt.world);
+      if (!record->error().empty()) {
+        std::cerr << "btforge run: error: " << record->error() << '\n';
+        return kExitRuntime;
+      }
+      record->attach(episode, tree);
+    }
+    sim::EpisodeWorld& episode_world = record ? record->world() : *world;
     sim::EpisodeResult r;
     if (opt.replan) {
       bt::Tree episode_tree = tree;  // every episode starts from the same tree
       planner::ReplanOptions replan;
       replan.episode = episode;
+      if (record) replan.before_tick = record->tree_observer(episode_tree);
       planner::ReplanStats stats;
-      r = planner::run_episode_with_replanning(*analysis, episode_tree, *world, replan, loaded->domain.cost, &stats);
+      r = planner::run_episode_with_replanning(*analysis, episode_tree, episode_world, replan, loaded->domain.cost, &stats);
       recovered += stats.failures_recovered;
     } else {
-      r = sim::run_episode(tree, *world, episode, loaded->domain.cost);
+      r = sim::run_episode(tree, episode_world, episode, loaded->domain.cost);
+    }
+    if (record) {
+      if (std::string error = record->write(r, episode.seed); !error.empty()) {
+        std::cerr << "btforge run: error: " << error << '\n';
+        return kExitRuntime;
+      }
     }
     if (tracing) {
       if (std::string error = bt::write_trace_file(opt.trace, tree, loaded->grounded.vocabulary, recorder);
@@ -200,6 +223,9 @@ CommandRun add_run_command(CLI::App& app) {
   sub->add_option("--max-ticks", opt->max_ticks, "Tick limit per episode")->capture_default_str()->check(CLI::PositiveNumber);
   sub->add_flag("--replan", opt->replan, "Let the planner expand conditions that fail at run time and the tree does not cover");
   sub->add_option("--trace", opt->trace, "Record the first episode: FILE.btlog (Groot2 replay) or FILE.jsonl");
+  sub->add_option("--record", opt->record,
+                  "Record the first episode as FILE.html: 3D scene (physics), tree and events tick by tick, one "
+                  "self-contained page");
   sub->add_option("--max-ground", opt->max_ground, "Largest number of ground actions to allow")
       ->capture_default_str()
       ->check(CLI::PositiveNumber);

@@ -15,6 +15,7 @@ CommandRun add_show_command(CLI::App& app) {
   struct Options {
     std::string domain, tree_file, genome, format = "text", output;
     std::size_t max_ground = 10'000'000;
+    int depth = 0;
     bool episode = false;
     std::uint64_t seed = 1, max_ticks = 1000;
     std::string world = "symbolic";
@@ -24,10 +25,14 @@ CommandRun add_show_command(CLI::App& app) {
   sub->add_option("domain", opt->domain, "Domain YAML file")->required();
   sub->add_option("--tree", opt->tree_file, "Tree file: genome text, BT.CPP XML or JSON");
   sub->add_option("--genome", opt->genome, "Tree as genome text");
-  sub->add_option("--format", opt->format, "text, genome, json, dot, xml, png or svg")
+  sub->add_option("--format", opt->format, "text, genome, json, dot, xml, png, svg or html (collapsible, searchable page)")
       ->capture_default_str()
       ->check(CLI::IsMember(tree_output_formats()));
   sub->add_option("-o,--output", opt->output, "Write to FILE instead of stdout (required for png)");
+  sub->add_option("--depth", opt->depth,
+                  "dot/png/svg: draw only the first N levels (hidden subtrees are counted on their root); html: "
+                  "collapse below level N (default 4)")
+      ->check(CLI::PositiveNumber);
   sub->add_flag("--episode", opt->episode,
                 "Run one episode first and mark every node with its status on the last tick (colours in pictures)");
   sub->add_option("--seed", opt->seed, "With --episode: the episode's seed")->capture_default_str();
@@ -39,6 +44,11 @@ CommandRun add_show_command(CLI::App& app) {
   return [opt]() {
     if (opt->tree_file.empty() == opt->genome.empty()) {
       std::cerr << "btforge show: error: give exactly one of --tree FILE or --genome TEXT\n";
+      return kExitInvalid;
+    }
+    if (opt->episode && opt->format == "html") {
+      std::cerr << "btforge show: error: --episode with --format html: record the episode with btforge run DOMAIN "
+                   "--record FILE.html\n";
       return kExitInvalid;
     }
     auto loaded = load_domain(opt->domain, opt->max_ground);
@@ -63,7 +73,8 @@ CommandRun add_show_command(CLI::App& app) {
       std::cerr << loaded->domain.name << ": episode seed " << opt->seed << ": " << sim::to_string(r.outcome)
                 << " after " << r.ticks << " ticks" << (r.reason.empty() ? "" : ": " + r.reason) << '\n';
     }
-    return write_tree_output(*tree, loaded->grounded.vocabulary, opt->format, opt->output, status);
+    return write_tree_output(*tree, loaded->grounded.vocabulary, opt->format, opt->output, status, opt->depth,
+                             loaded->domain.name);
   };
 }
 

@@ -12,22 +12,24 @@
 #include "cli/exit_codes.hpp"
 #include "cli/external_tools.hpp"
 #include "io/atomic_file.hpp"
+#include "viewer/page.hpp"
 
 namespace btforge::cli {
 
 const std::vector<std::string>& tree_output_formats() {
-  static const std::vector<std::string> formats = {"text", "genome", "json", "dot", "xml", "png", "svg"};
+  static const std::vector<std::string> formats = {"text", "genome", "json", "dot", "xml", "png", "svg", "html"};
   return formats;
 }
 
 int write_tree_output(const bt::Tree& tree, const bt::Vocabulary& vocabulary, const std::string& format,
-                      const std::string& output, const std::vector<bt::Status>& status) {
+                      const std::string& output, const std::vector<bt::Status>& status, int max_depth,
+                      const std::string& title) {
   if (format == "png" || format == "svg") {
     if (format == "png" && output.empty()) {
       std::cerr << "btforge: error: --format png needs -o FILE\n";
       return kExitInvalid;
     }
-    const std::string dot = bt::to_dot(tree, vocabulary, status);
+    const std::string dot = bt::to_dot(tree, vocabulary, status, max_depth);
     if (output.empty()) {
       const std::string error = run_with_input("dot", "-Tsvg", dot);
       if (!error.empty()) std::cerr << "btforge: error: " << error << '\n';
@@ -45,7 +47,11 @@ int write_tree_output(const bt::Tree& tree, const bt::Vocabulary& vocabulary, co
     return kExitOk;
   }
   const auto text_or_none = format == "text" ? std::optional<std::string>(bt::to_text_view(tree, vocabulary, status))
-                           : format == "dot"  ? std::optional<std::string>(bt::to_dot(tree, vocabulary, status))
+                           : format == "dot"  ? std::optional<std::string>(bt::to_dot(tree, vocabulary, status, max_depth))
+                           : format == "html" ? std::optional<std::string>(viewer::tree_page(
+                                                    tree, vocabulary,
+                                                    (title.empty() ? "tree" : title) + " (" + std::to_string(tree.size()) + " nodes)",
+                                                    max_depth > 0 ? max_depth : 4))
                                               : bt::format_tree(tree, vocabulary, format);
   if (!text_or_none) {
     std::cerr << "btforge: error: unknown tree format '" << format << "'\n";

@@ -1,6 +1,7 @@
 #pragma once
 // Writes a tree in a named format to a file or stdout: the text formats of bt/tree_file.hpp, and
-// png/svg pictures through Graphviz. Shared by `plan` and `show`.
+// png/svg pictures through Graphviz, and html (viewer/page.hpp: collapsible, searchable). Shared by
+// `plan` and `show`.
 #include <string>
 #include <vector>
 
@@ -15,8 +16,10 @@ const std::vector<std::string>& tree_output_formats();
 
 // Writes `tree` as `format` to `output` (stdout when empty; png needs a file). `status` (one per
 // node, or empty) marks the text view and colours the pictures. Returns an exit code and prints
-// what went wrong.
+// what went wrong. `max_depth` > 0 limits dot/png/svg to that many levels and collapses the
+// html page below it; `title` names the html page.
 int write_tree_output(const bt::Tree& tree, const bt::Vocabulary& vocabulary, const std::string& format,
-                      const std::string& output, const std::vector<bt::Status>& status = {});
+                      const std::string& output, const std::vector<bt::Status>& status = {}, int max_depth = 0,
+                      const std::string& title = "");
 
 }  // namespace btforge::cli

@@ -42,6 +42,11 @@ sim::EpisodeResult run_episode_with_replanning(const Analysis& analysis, bt::Tre
   std::uint64_t visits = 0;
   bt::Status status = bt::Status::Running;
   sim::SettlePause settle(options.episode.settle_ticks);
+  // As sim::run_episode reports them (traces, the viewer); indices are t.tree's at that tick.
+  if (options.episode.on_status_change)
+    executor.on_status_change = [&](std::int32_t node, bt::Status from, bt::Status to) {
+      options.episode.on_status_change(result.ticks, node, from, to);
+    };
   // The tree changed (or its conflict was resolved): tick it afresh and forget the states seen.
   const auto restart_tree = [&] {
     visits += executor.visits();

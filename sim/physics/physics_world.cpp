@@ -820,6 +820,11 @@ const model::Disturbances& PhysicsWorld::disturbances() const { return impl_->di
 const SceneConfig& PhysicsWorld::config() const { return impl_->scene.config(); }
 double PhysicsWorld::time() const { return impl_->now(); }
 std::vector<BodyPose> PhysicsWorld::brick_poses() const { return impl_->brick_poses(); }
+PhysicsWorld::GripperPose PhysicsWorld::gripper_pose() const {
+  const SimTK::State& st = impl_->state();
+  const SimTK::Vec3 p = impl_->scene.carriage().getQ(st);  // the grasp point, as in snapshot()
+  return {{p[0], p[1], p[2]}, impl_->scene.wrist().getAngle(st), impl_->scene.control().grasped};
+}
 std::vector<model::LiteralId> PhysicsWorld::failing(const std::vector<model::LiteralId>& literals) {
   std::vector<model::LiteralId> out;
   for (model::LiteralId l : literals)

@@ -61,6 +61,13 @@ class PhysicsWorld : public EpisodeWorld {
   const SceneConfig& config() const;
   double time() const;
   std::vector<BodyPose> brick_poses() const;
+  // The grasp point (m), the wrist yaw (rad) and the brick held (-1: none): for recordings.
+  struct GripperPose {
+    double position[3];
+    double yaw;
+    int grasped;
+  };
+  GripperPose gripper_pose() const;
   // Literals that do not hold now (ids), among `literals`.
   std::vector<model::LiteralId> failing(const std::vector<model::LiteralId>& literals);
   // Why the last skill that failed did so ("place(green,red): target occupied").

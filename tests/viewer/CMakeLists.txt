@@ -1,0 +1,15 @@
+add_executable(test_viewer recorder_test.cpp page_test.cpp)
+target_link_libraries(test_viewer PRIVATE btforge_viewer GTest::gtest_main)
+target_compile_definitions(test_viewer PRIVATE BTFORGE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(test_viewer)
+
+# Headless Chromium drives the pages (each start costs seconds): labelled slow, so the sanitizer
+# run leaves them out; `make test` runs them. They skip, saying why, when Chromium is missing.
+add_executable(test_viewer_browser browser_test.cpp)
+target_link_libraries(test_viewer_browser PRIVATE btforge_viewer GTest::gtest_main)
+target_compile_definitions(test_viewer_browser PRIVATE BTFORGE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                                                       BTFORGE_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}")
+if(TARGET btforge_physics)
+  target_compile_definitions(test_viewer_browser PRIVATE BTFORGE_HAS_PHYSICS=1)
+endif()
+gtest_discover_tests(test_viewer_browser PROPERTIES LABELS slow TIMEOUT 600)

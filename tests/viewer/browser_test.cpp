@@ -1,0 +1,236 @@
+// The episode page in a real browser: headless Chromium opens the file at a tick (#tick=K&check),
+// the page writes what it shows into <pre id="btforge-check"> (viewer/page/viewer.js), and
+// --dump-dom hands the DOM back. Checked against btforge's own executor and world, run again
+// without the recorder: node statuses at that tick, the bricks' drawn poses, no console errors
+// or warnings, and (physics) that WebGL drew each brick in its colour. A screenshot of the drop
+// episode is written for people to look at. Skipped, saying so, only when Chromium is missing.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+
+#include "io/atomic_file.hpp"
+#include "sim/symbolic_world.hpp"
+#include "tests/viewer/viewer_fixture.hpp"
+#include "viewer/page.hpp"
+#ifdef BTFORGE_HAS_PHYSICS
+#include "sim/physics/physics_world.hpp"
+#endif
+
+namespace btforge {
+namespace {
+
+using testing::tower;
+
+// The flags verified on this kind of machine (no GPU: WebGL through SwiftShader).
+const char* const kChromiumFlags =
+    "--headless --no-sandbox --use-angle=swiftshader --enable-unsafe-swiftshader --disable-background-networking "
+    "--disable-extensions --disable-sync --no-first-run --mute-audio --window-size=1280,800";
+
+std::string chromium() {
+  if (const char* env = std::getenv("BTFORGE_CHROMIUM"); env != nullptr && *env != '\0') return env;
+  for (const char* path : {"/usr/bin/chromium", "/usr/bin/chromium-browser"})
+    if (::access(path, X_OK) == 0) return path;
+  return "";
+}
+
+std::string slurp_or_empty(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+class Browser : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    browser_ = chromium();
+    if (browser_.empty())
+      GTEST_SKIP() << "Chromium is not installed (Debian: apt-get install chromium, or make deps); the browser "
+                      "tests of the episode viewer are skipped";
+    dir_ = ::testing::TempDir() + "btforge_viewer_" + std::to_string(::getpid());
+    std::system(("mkdir -p " + dir_).c_str());
+  }
+
+  std::string write_page(const std::string& name, const std::string& html) {
+    const std::string path = dir_ + "/" + name;
+    EXPECT_EQ(io::write_file_atomically(path, html), "");
+    return path;
+  }
+
+  // Chromium on `path#fragment`; returns its exit status, output in out/err.
+  int run_browser(const std::string& mode, const std::string& path, const std::string& fragment, std::string& out,
+                  std::string& err) {
+    const std::string base = dir_ + "/chromium_" + std::to_string(runs_++);
+    const std::string profile = base + "_profile";
+    const std::string command = "timeout 180 " + browser_ + " " + kChromiumFlags + " --user-data-dir=" + profile +
+                                " " + mode + " 'file://" + path + "#" + fragment + "' >" + base + ".out 2>" + base +
+                                ".err </dev/null";
+    const int status = std::system(command.c_str());
+    out = slurp_or_empty(base + ".out");
+    err = slurp_or_empty(base + ".err");
+    std::system(("rm -rf " + profile).c_str());
+    return WIFEXITED(status) ? WEXITSTATUS(status) : 128;
+  }
+
+  // The page's self-check at tick `tick`.
+  nlohmann::json check(const std::string& path, std::uint64_t tick) {
+    std::string out, err;
+    const int rc = run_browser("--virtual-time-budget=4000 --dump-dom", path, "tick=" + std::to_string(tick) + "&check",
+                               out, err);
+    EXPECT_EQ(rc, 0) << err;
+    const std::string open = "<pre id=\"btforge-check\">";
+    // The last one: the page's script mentions the element in a comment, before it.
+    const auto from = out.rfind(open);
+    if (from == std::string::npos) {
+      ADD_FAILURE() << "the page wrote no self-check; chromium said:\n" << err.substr(0, 4000);
+      return nlohmann::json::object();
+    }
+    std::string text = out.substr(from + open.size(), out.find("</pre>", from) - from - open.size());
+    // Undo the DOM serialiser's escapes (&amp; last).
+    for (const auto& [entity, c] : {std::pair<std::string, std::string>{"&lt;", "<"}, {"&gt;", ">"}, {"&quot;", "\""},
+                                    {"&amp;", "&"}})
+      for (std::size_t at = 0; (at = text.find(entity, at)) != std::string::npos; at += c.size())
+        text.replace(at, entity.size(), c);
+    nlohmann::json j = nlohmann::json::parse(text);
+    EXPECT_TRUE(j["errors"].empty()) << "console errors or warnings: " << j["errors"].dump();
+    // Chromium logs what reached the console as "CONSOLE(line)"; the page logs nothing itself.
+    EXPECT_EQ(err.find("CONSOLE"), std::string::npos) << err.substr(0, 4000);
+    return j;
+  }
+
+  std::string browser_, dir_;
+  int runs_ = 0;
+};
+
+std::vector<std::string> status_names(const std::vector<bt::Status>& status) {
+  std::vector<std::string> out;
+  for (bt::Status s : status) out.emplace_back(bt::to_string(s));
+  return out;
+}
+
+TEST_F(Browser, SymbolicPageShowsTheExecutorsStatusesAndTheWorldsLiteralsAtATick) {
+  const bt::Tree tree = testing::tower_tree();
+  // A seed whose episode is long enough to step into the middle of.
+  viewer::Recording rec;
+  std::uint64_t seed = 1;
+  for (; seed < 60; ++seed) {
+    sim::SymbolicWorld world(tower().grounded);
+    world.set_action_failure_probability(0.05);
+    rec = testing::record_episode(tower().grounded, tree, world, "symbolic", seed);
+    if (rec.ticks >= 6) break;
+  }
+  ASSERT_GE(rec.ticks, 6u);
+  const std::uint64_t tick = rec.ticks / 2;
+
+  sim::SymbolicWorld again(tower().grounded);
+  again.set_action_failure_probability(0.05);
+  std::vector<std::string> literals_then;
+  const auto ref = testing::reference_episode(tree, again, seed, tick + 1, [&](std::uint64_t t) {
+    if (t != tick) return;
+    for (std::size_t l = 0; l < tower().grounded.literal_count(); ++l)
+      if (again.holds(static_cast<model::LiteralId>(l))) literals_then.push_back(tower().grounded.literal_names[l]);
+  });
+
+  const std::string path = write_page("symbolic.html", viewer::episode_page(rec, nullptr));
+  const nlohmann::json shown = check(path, tick);
+  ASSERT_TRUE(shown.contains("statuses"));
+  EXPECT_EQ(shown["tick"], tick);
+  EXPECT_EQ(shown["statuses"].get<std::vector<std::string>>(), status_names(ref[tick].status));
+  EXPECT_EQ(shown["literals_true"].get<std::vector<std::string>>(), literals_then);
+  EXPECT_EQ(shown["events"], rec.events.size());
+  EXPECT_FALSE(shown.contains("bricks")) << "the symbolic page has no 3D view";
+}
+
+TEST_F(Browser, StaticTreePageOpensWithoutErrors) {
+  const bt::Tree tree = testing::tower_tree();
+  const std::string path = write_page("tree.html", viewer::tree_page(tree, tower().grounded.vocabulary, "tower3", 2));
+  const nlohmann::json shown = check(path, 0);
+  ASSERT_TRUE(shown.contains("nodes"));
+  EXPECT_EQ(shown["nodes"], tree.size());
+}
+
+#ifdef BTFORGE_HAS_PHYSICS
+std::unique_ptr<sim::physics::PhysicsWorld> dropping_world(double drop) {
+  auto created = sim::physics::PhysicsWorld::create(tower().grounded);
+  if (!created.world) throw std::runtime_error(created.diagnostics.front().str());
+  model::Disturbances d = tower().domain.disturbances;
+  d.drop_probability = drop;
+  created.world->set_disturbances(d);
+  return std::move(created.world);
+}
+
+int dominant_channel(const nlohmann::json& rgb) {
+  int best = 0;
+  for (int c = 1; c < 3; ++c)
+    if (rgb[c].get<int>() > rgb[best].get<int>()) best = c;
+  return best;
+}
+
+TEST_F(Browser, PhysicsDropEpisodeDrawsTheRecordedPosesAndTheExecutorsStatuses) {
+  const viewer::ThreeJsLoad three = viewer::load_three_js();
+  ASSERT_TRUE(three.js) << three.error;
+  const bt::Tree tree = testing::tower_tree();
+  // The first seed whose episode has a drop.
+  viewer::Recording rec;
+  std::uint64_t seed = 1, drop_tick = 0;
+  bool dropped = false;
+  for (; seed <= 12 && !dropped; ++seed) {
+    auto world = dropping_world(0.5);
+    rec = testing::record_episode(tower().grounded, tree, *world, "physics", seed);
+    for (const auto& e : rec.events)
+      if (e.kind == viewer::Event::Kind::Drop && !dropped) dropped = true, drop_tick = e.tick;
+  }
+  --seed;
+  ASSERT_TRUE(dropped) << "no drop in 12 episodes at drop probability 0.5";
+  ASSERT_EQ(rec.frames.size(), rec.ticks);
+  const std::uint64_t tick = std::min(drop_tick + 3, rec.ticks - 1);
+
+  auto again = dropping_world(0.5);
+  std::vector<sim::BodyPose> poses_then;
+  const auto ref = testing::reference_episode(tree, *again, seed, tick + 1, [&](std::uint64_t t) {
+    if (t == tick) poses_then = again->brick_poses();
+  });
+
+  const std::string path = write_page("drop.html", viewer::episode_page(rec, &*three.js));
+  const nlohmann::json shown = check(path, tick);
+  ASSERT_TRUE(shown.contains("bricks")) << shown.dump();
+  EXPECT_EQ(shown["statuses"].get<std::vector<std::string>>(), status_names(ref[tick].status));
+  EXPECT_TRUE(shown["webgl"].get<bool>());
+  ASSERT_EQ(shown["bricks"].size(), poses_then.size());
+  int in_colour = 0;
+  for (std::size_t b = 0; b < poses_then.size(); ++b) {
+    const auto& drawn = shown["bricks"][b];
+    SCOPED_TRACE(poses_then[b].name);
+    EXPECT_EQ(drawn["name"], poses_then[b].name);
+    // Recorded to 0.01 mm; three.js holds world matrices in float32.
+    for (int k = 0; k < 3; ++k) EXPECT_NEAR(drawn["position"][k].get<double>(), poses_then[b].position[k], 2e-5);
+    double dot = 0.0;
+    for (int k = 0; k < 4; ++k) dot += drawn["quaternion"][k].get<double>() * poses_then[b].orientation[k];
+    EXPECT_NEAR(std::abs(dot), 1.0, 1e-4);
+    in_colour += drawn["on_canvas"].get<bool>() && dominant_channel(drawn["pixel"]) == dominant_channel(drawn["colour"]);
+  }
+  // The gripper may hide one brick's centre; the others are seen in their colours.
+  EXPECT_GE(in_colour, static_cast<int>(poses_then.size()) - 1) << shown["bricks"].dump();
+
+  // A picture for people, at the tick checked.
+  const std::string png = std::string(BTFORGE_TEST_OUTPUT_DIR) + "/viewer_drop_episode.png";
+  std::remove(png.c_str());
+  std::string out, err;
+  EXPECT_EQ(run_browser("--virtual-time-budget=4000 --screenshot=" + png, path, "tick=" + std::to_string(tick), out, err),
+            0)
+      << err;
+  const std::string bytes = slurp_or_empty(png);
+  ASSERT_GT(bytes.size(), 20'000u) << "no screenshot at " << png;
+  EXPECT_EQ(bytes.substr(1, 3), "PNG");
+  std::cout << "screenshot of the drop episode (seed " << seed << ", tick " << tick << "): " << png << '\n';
+}
+#endif
+
+}  // namespace
+}  // namespace btforge

@@ -1,0 +1,214 @@
+// btforge episode viewer: the 3D scene (three.js r111, global THREE, THREE.OrbitControls).
+// Scene units are millimetres, z up, as in the physics world (which works in metres).
+'use strict';
+
+var BtforgeScene3D = (function () {
+  var NAMED = {
+    red: 0xd0312d, green: 0x2e9e44, blue: 0x1f5fbf, yellow: 0xf2c500, orange: 0xf07f13, purple: 0x7d3c98,
+    violet: 0x7d3c98, pink: 0xe86aa6, cyan: 0x17becf, white: 0xf2f2f2, black: 0x333333, brown: 0x8b5a2b,
+    grey: 0x8a8a8a, gray: 0x8a8a8a, lime: 0x9bd11e, magenta: 0xc2185b, navy: 0x23395d, teal: 0x138d90
+  };
+  var PALETTE = [0xd0312d, 0x2e9e44, 0x1f5fbf, 0xf2c500, 0xf07f13, 0x7d3c98, 0x17becf, 0xe86aa6, 0x8b5a2b,
+                 0x9bd11e, 0x23395d, 0x8a8a8a];
+
+  // A brick named after a colour ("red", "red2", "big_blue") is drawn in it; others by index.
+  function brickColour(name, index) {
+    var lower = name.toLowerCase();
+    var keys = Object.keys(NAMED);
+    for (var k = 0; k < keys.length; ++k) if (lower.indexOf(keys[k]) >= 0) return NAMED[keys[k]];
+    return PALETTE[index % PALETTE.length];
+  }
+
+  // A text label as a sprite; the canvas is a power of two so WebGL1 mipmaps it without warning.
+  function label(text, colour) {
+    var canvas = document.createElement('canvas');
+    canvas.width = 256; canvas.height = 64;
+    var ctx = canvas.getContext('2d');
+    ctx.font = 'bold 34px sans-serif';
+    ctx.fillStyle = colour || '#333';
+    ctx.textAlign = 'center';
+    ctx.textBaseline = 'middle';
+    ctx.fillText(text, 128, 32);
+    var texture = new THREE.CanvasTexture(canvas);
+    var sprite = new THREE.Sprite(new THREE.SpriteMaterial({ map: texture, transparent: true, depthWrite: false }));
+    sprite.scale.set(64, 16, 1);
+    return sprite;
+  }
+
+  function Scene3D(container, scene, initial) {
+    var mm = 1000;
+    this.container = container;
+    this.sizeMm = scene.brick_size.map(function (v) { return v * mm; });
+    var sx = this.sizeMm[0], sy = this.sizeMm[1], sz = this.sizeMm[2];
+    var tableZ = scene.table_height * mm;
+
+    var renderer = new THREE.WebGLRenderer({ antialias: true, preserveDrawingBuffer: true });
+    renderer.setPixelRatio(window.devicePixelRatio || 1);
+    renderer.setClearColor(0xdfe6ee);
+    container.appendChild(renderer.domElement);
+    this.renderer = renderer;
+
+    var world = new THREE.Scene();
+    this.world = world;
+    world.add(new THREE.AmbientLight(0xffffff, 0.55));
+    var sun = new THREE.DirectionalLight(0xffffff, 0.65);
+    sun.position.set(150, -250, 500);
+    world.add(sun);
+
+    // Centre the view on the bricks and spots.
+    var xs = [], ys = [];
+    initial.bricks.forEach(function (p) { xs.push(p[0] * mm); ys.push(p[1] * mm); });
+    scene.spots.forEach(function (s) { xs.push(s.x * mm); ys.push(s.y * mm); });
+    var cx = xs.length ? (Math.min.apply(null, xs) + Math.max.apply(null, xs)) / 2 : 0;
+    var cy = ys.length ? (Math.min.apply(null, ys) + Math.max.apply(null, ys)) / 2 : 0;
+    var span = xs.length ? Math.max(Math.max.apply(null, xs) - Math.min.apply(null, xs),
+                                    Math.max.apply(null, ys) - Math.min.apply(null, ys)) : 200;
+    span = Math.max(span + 4 * sx, 150);
+
+    var table = new THREE.Mesh(new THREE.PlaneGeometry(span * 1.8, span * 1.8),
+                               new THREE.MeshLambertMaterial({ color: 0xcaa472 }));
+    table.position.set(cx, cy, tableZ);
+    world.add(table);
+    var grid = new THREE.GridHelper(span * 1.8, 18, 0xa8844f, 0xb89260);
+    grid.rotation.x = Math.PI / 2;
+    grid.position.set(cx, cy, tableZ + 0.05);
+    world.add(grid);
+
+    scene.spots.forEach(function (s) {
+      var spot = new THREE.Mesh(new THREE.PlaneGeometry(sx + 8, sy + 8),
+                                new THREE.MeshLambertMaterial({ color: 0xf5f5f0 }));
+      spot.position.set(s.x * mm, s.y * mm, tableZ + 0.1);
+      spot.rotation.z = s.yaw;
+      world.add(spot);
+      var tag = label(s.name, '#444');
+      tag.position.set(s.x * mm, s.y * mm - sy * 1.1, tableZ + 4);
+      world.add(tag);
+    });
+
+    // Bricks: a box with four studs on top (2x2 Duplo).
+    this.bricks = [];
+    this.colours = [];
+    var box = new THREE.BoxGeometry(sx, sy, sz);
+    var stud = new THREE.CylinderGeometry(sx * 0.15, sx * 0.15, sz * 0.18, 20);
+    for (var i = 0; i < scene.bricks.length; ++i) {
+      var colour = brickColour(scene.bricks[i], i);
+      this.colours.push(colour);
+      var material = new THREE.MeshLambertMaterial({ color: colour });
+      var group = new THREE.Group();
+      group.name = scene.bricks[i];
+      group.add(new THREE.Mesh(box, material));
+      for (var a = -1; a <= 1; a += 2)
+        for (var b = -1; b <= 1; b += 2) {
+          var s = new THREE.Mesh(stud, material);
+          s.rotation.x = Math.PI / 2;  // cylinders stand along y in three.js
+          s.position.set(a * sx / 4, b * sy / 4, sz / 2 + sz * 0.09);
+          group.add(s);
+        }
+      world.add(group);
+      this.bricks.push(group);
+    }
+
+    // Gripper: a carriage above the grasp point and two fingers either side of it along the
+    // wrist's x axis; closed fingers touch a held brick's sides.
+    var dark = new THREE.MeshLambertMaterial({ color: 0x4a4f57 });
+    var metal = new THREE.MeshLambertMaterial({ color: 0x9aa3ad });
+    this.gripper = new THREE.Group();
+    var carriage = new THREE.Mesh(new THREE.BoxGeometry(sx + 26, 14, 12), dark);
+    carriage.position.set(0, 0, sz / 2 + 22);
+    this.gripper.add(carriage);
+    var rod = new THREE.Mesh(new THREE.CylinderGeometry(4, 4, 120, 12), metal);
+    rod.rotation.x = Math.PI / 2;
+    rod.position.set(0, 0, sz / 2 + 28 + 60);
+    this.gripper.add(rod);
+    this.fingers = [];
+    for (var f = -1; f <= 1; f += 2) {
+      var finger = new THREE.Mesh(new THREE.BoxGeometry(4, 14, sz / 2 + 22), metal);
+      finger.userData.side = f;
+      this.gripper.add(finger);
+      this.fingers.push(finger);
+    }
+    world.add(this.gripper);
+
+    var camera = new THREE.PerspectiveCamera(40, 1, 1, 20000);
+    camera.up.set(0, 0, 1);
+    camera.position.set(cx + span * 0.55, cy - span * 1.05, tableZ + span * 0.75);
+    this.camera = camera;
+    var controls = new THREE.OrbitControls(camera, renderer.domElement);
+    controls.target.set(cx, cy, tableZ + sz);
+    controls.update();
+    var self = this;
+    controls.addEventListener('change', function () { self.render(); });
+    this.controls = controls;
+    this.resize();
+    window.addEventListener('resize', function () { self.resize(); self.render(); });
+  }
+
+  Scene3D.prototype.resize = function () {
+    var w = Math.max(this.container.clientWidth, 50), h = Math.max(this.container.clientHeight, 50);
+    this.renderer.setSize(w, h);
+    this.camera.aspect = w / h;
+    this.camera.updateProjectionMatrix();
+  };
+
+  var qa = new THREE.Quaternion(), qb = new THREE.Quaternion();
+  // Shows the bodies between frame a and frame b (alpha 0: a exactly).
+  Scene3D.prototype.show = function (a, b, alpha) {
+    var mm = 1000;
+    for (var i = 0; i < this.bricks.length; ++i) {
+      var pa = a.bricks[i], pb = b.bricks[i];
+      var g = this.bricks[i];
+      g.position.set((pa[0] + (pb[0] - pa[0]) * alpha) * mm, (pa[1] + (pb[1] - pa[1]) * alpha) * mm,
+                     (pa[2] + (pb[2] - pa[2]) * alpha) * mm);
+      // Recorded as w, x, y, z; three.js takes x, y, z, w.
+      qa.set(pa[4], pa[5], pa[6], pa[3]);
+      qb.set(pb[4], pb[5], pb[6], pb[3]);
+      if (alpha > 0) THREE.Quaternion.slerp(qa, qb, g.quaternion, alpha); else g.quaternion.copy(qa);
+    }
+    var ga = a.gripper, gb = b.gripper;
+    this.gripper.position.set((ga[0] + (gb[0] - ga[0]) * alpha) * mm, (ga[1] + (gb[1] - ga[1]) * alpha) * mm,
+                              (ga[2] + (gb[2] - ga[2]) * alpha) * mm);
+    this.gripper.rotation.set(0, 0, ga[3] + (gb[3] - ga[3]) * alpha);
+    var closed = (alpha < 0.5 ? ga : gb)[4] >= 0;
+    var sx = this.sizeMm[0], sz = this.sizeMm[2];
+    for (var f = 0; f < this.fingers.length; ++f) {
+      var finger = this.fingers[f];
+      finger.position.set(finger.userData.side * (sx / 2 + 2 + (closed ? 0 : 9)), 0, sz / 4 + 5);  // from under the carriage down to 6 mm below the grasp point
+    }
+  };
+
+  Scene3D.prototype.render = function () {
+    this.renderer.render(this.world, this.camera);
+  };
+
+  // For the page's self-check: each brick's drawn pose (metres, w x y z) and the colour of the
+  // pixel at its projected centre, read back from the canvas.
+  Scene3D.prototype.probe = function () {
+    this.render();
+    var gl = this.renderer.getContext();
+    var canvas = this.renderer.domElement;
+    var out = [];
+    var v = new THREE.Vector3();
+    for (var i = 0; i < this.bricks.length; ++i) {
+      var g = this.bricks[i];
+      g.updateMatrixWorld(true);
+      g.getWorldPosition(v);
+      var pos = [v.x / 1000, v.y / 1000, v.z / 1000];
+      v.project(this.camera);
+      var px = Math.round((v.x + 1) / 2 * gl.drawingBufferWidth);
+      var py = Math.round((v.y + 1) / 2 * gl.drawingBufferHeight);
+      var pixel = new Uint8Array(4);
+      if (px >= 0 && py >= 0 && px < gl.drawingBufferWidth && py < gl.drawingBufferHeight)
+        gl.readPixels(px, py, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, pixel);
+      var c = this.colours[i];
+      out.push({ name: g.name, position: pos,
+                 quaternion: [g.quaternion.w, g.quaternion.x, g.quaternion.y, g.quaternion.z],
+                 pixel: [pixel[0], pixel[1], pixel[2]], colour: [(c >> 16) & 255, (c >> 8) & 255, c & 255],
+                 on_canvas: px >= 0 && py >= 0 && px < canvas.width && py < canvas.height });
+    }
+    var gp = new THREE.Vector3();
+    this.gripper.getWorldPosition(gp);
+    return { bricks: out, gripper: [gp.x / 1000, gp.y / 1000, gp.z / 1000] };
+  };
+
+  return Scene3D;
+})();
