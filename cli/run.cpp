@@ -124,7 +124,7 @@ int run(const RunOptions& opt) {
       bt::Tree episode_tree = tree;  // every episode starts from the same tree
       planner::ReplanOptions replan;
       replan.episode = episode;
-      if (record) replan.before_tick = record->tree_observer(episode_tree);
+      if (record) replan.on_tree = record->tree_observer();
       planner::ReplanStats stats;
       r = planner::run_episode_with_replanning(*analysis, episode_tree, episode_world, replan, loaded->domain.cost, &stats);
       recovered += stats.failures_recovered;

@@ -55,6 +55,7 @@ sim::EpisodeResult run_episode_with_replanning(const Analysis& analysis, bt::Tre
     log.clear();
   };
   while (result.ticks < options.episode.max_ticks) {
+    if (options.on_tree) options.on_tree(result.ticks, t.tree);
     if (options.before_tick) {
       if (symbolic != nullptr) before = symbolic->state();
       options.before_tick(result.ticks, world);

@@ -23,6 +23,9 @@ struct ReplanOptions {
   // Called before every tick with the tick index (0-based); may change the world. Tests and
   // scripted disturbances use it; may be empty.
   std::function<void(std::uint64_t tick, sim::EpisodeWorld& world)> before_tick;
+  // Called before every tick with the tree about to be ticked (the episode's working copy, which
+  // expansion changes); the viewer's recorder uses it. May be empty.
+  std::function<void(std::uint64_t tick, const bt::Tree& tree)> on_tree;
 };
 
 struct ReplanStats {

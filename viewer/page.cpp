@@ -5,6 +5,7 @@
 //   literals     names; goal, initial_true: indices; true_literals [[tick, [indices]]] at the ticks
 //                the set changed
 //   events       [[tick, kind, text], ...]  kinds as viewer::to_string(Event::Kind)
+//   paused       ticks in which the tree was not ticked (the world settled)
 //   scene        physics only: {brick_size, table_height, bricks: names, spots: [{name, x, y, yaw}]}
 //   initial      {bricks: [[x, y, z, qw, qx, qy, qz]], gripper: [x, y, z, yaw, grasped]}
 //   frames       [[tick, [[brick, x, y, z, qw, qx, qy, qz], ...], gripper or null], ...] at the
@@ -93,7 +94,7 @@ std::string page(const std::string& title, const nlohmann::json& data, const Thr
   html += R"html(<header><h1 id="title"></h1><span id="outcome" class="outcome"></span>
 <div id="player"><button id="prev" title="previous tick (left arrow)">&#9664;&#9664;</button><button id="play" title="play / pause (space)">&#9654;</button><button id="next" title="next tick (right arrow)">&#9654;&#9654;</button>
 <label>speed <select id="speed"><option value="0.25">0.25&times;</option><option value="0.5">0.5&times;</option><option value="1" selected>1&times;</option><option value="2">2&times;</option><option value="4">4&times;</option><option value="8">8&times;</option></select></label>
-<input id="slider" type="range" min="0" max="0" value="0"><span id="ticklabel"></span></div></header>
+<input id="slider" type="range" min="0" max="0" value="0"><span id="ticklabel"></span><span id="paused-note"></span></div></header>
 <main><div id="left"><div id="view3d" class="panel"></div>
 <div id="literals" class="panel"><h2>Literals <span id="literal-count" class="legend"></span><label class="legend"><input id="only-true" type="checkbox"> only true</label><span class="legend">&#9733; goal</span></h2><div id="literal-list"></div></div></div>
 <div id="tree-panel" class="panel"><h2>Tree <span id="tree-count" class="legend"></span><input id="search" type="text" placeholder="search by name (Enter: next)"><span id="search-count" class="legend"></span>
@@ -188,6 +189,7 @@ nlohmann::json recording_json(const Recording& r) {
   nlohmann::json events = nlohmann::json::array();
   for (const Event& e : r.events) events.push_back({e.tick, to_string(e.kind), e.text});
   j["events"] = std::move(events);
+  j["paused"] = r.paused;
   if (r.scene) {
     const SceneInfo& s = *r.scene;
     nlohmann::json spots = nlohmann::json::array();

@@ -35,8 +35,8 @@ void RecordSession::attach(sim::EpisodeOptions& options, const bt::Tree& tree) {
   recorder_.observe_tree(0, tree);
 }
 
-std::function<void(std::uint64_t, sim::EpisodeWorld&)> RecordSession::tree_observer(const bt::Tree& tree) {
-  return [this, &tree](std::uint64_t tick, sim::EpisodeWorld&) { recorder_.observe_tree(tick, tree); };
+std::function<void(std::uint64_t, const bt::Tree&)> RecordSession::tree_observer() {
+  return [this](std::uint64_t tick, const bt::Tree& tree) { recorder_.observe_tree(tick, tree); };
 }
 
 std::string RecordSession::write(const sim::EpisodeResult& result, std::uint64_t seed) {

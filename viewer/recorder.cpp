@@ -16,20 +16,28 @@ class EpisodeRecorder::Wrapper : public sim::EpisodeWorld {
   std::string fault() const override { return inner_.fault(); }
   void report(sim::EpisodeResult& result) const override { inner_.report(result); }
   bool at_rest() const override { return inner_.at_rest(); }
-  bool evaluate(bt::LeafId condition) override { return inner_.evaluate(condition); }
+  bool evaluate(bt::LeafId condition) override {
+    touched_ = true;
+    return inner_.evaluate(condition);
+  }
   bt::Status start(bt::LeafId action) override { return noted(action, inner_.start(action)); }
   bt::Status resume(bt::LeafId action) override { return noted(action, inner_.resume(action)); }
   void halt(bt::LeafId action) override { inner_.halt(action); }
+  // A tick of the tree reaches at least one leaf before it advances the world; a settling pause
+  // only advances it.
   void advance() override {
     inner_.advance();
-    recorder_.end_tick();
+    recorder_.end_tick(touched_);
+    touched_ = false;
   }
 
  private:
   bt::Status noted(bt::LeafId action, bt::Status status) {
+    touched_ = true;
     if (status == bt::Status::Failure) recorder_.action_failed(action);
     return status;
   }
+  bool touched_ = false;
   EpisodeRecorder& recorder_;
   sim::EpisodeWorld& inner_;
 };
@@ -95,6 +103,7 @@ std::vector<std::int32_t> EpisodeRecorder::true_literals() const {
 void EpisodeRecorder::sample_initial() {
   tick_ = 0;
   recording_.changes.clear();
+  recording_.paused.clear();
   recording_.true_literals.clear();
   recording_.frames.clear();
   // Replan events belong to the trees observed; keep those, drop the rest of an earlier run.
@@ -140,8 +149,9 @@ std::size_t farthest_moved(const BodyFrame& before, const BodyFrame& after) {
 
 }  // namespace
 
-void EpisodeRecorder::end_tick() {
+void EpisodeRecorder::end_tick(bool tree_ticked) {
   const std::uint64_t tick = tick_++;
+  if (!tree_ticked) recording_.paused.push_back(tick);
   recording_.true_literals.push_back(true_literals());
   const auto& now = recording_.true_literals.back();
   for (std::size_t g = 0; g < recording_.goal.size(); ++g) {

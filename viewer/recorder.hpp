@@ -3,7 +3,7 @@
 // in world(), a pass-through wrapper round the real world that samples it after every advance()
 // (once per tick, paused or not) and notes every action that fails. Node statuses come through
 // status_sink() (sim::EpisodeOptions::on_status_change); with replanning, observe_tree() before
-// every tick notices the tree changing (planner::ReplanOptions::before_tick).
+// every tick notices the tree changing (planner::ReplanOptions::on_tree).
 //
 //   viewer::EpisodeRecorder recorder(grounded, *world, "physics");
 //   options.on_status_change = recorder.status_sink();
@@ -64,7 +64,7 @@ class EpisodeRecorder {
  private:
   class Wrapper;
   void sample_initial();
-  void end_tick();
+  void end_tick(bool tree_ticked);
   void action_failed(bt::LeafId action);
   std::vector<std::int32_t> true_literals() const;
 

@@ -79,6 +79,9 @@ struct Recording {
   std::vector<std::int32_t> goal;          // indices into literal_names
   std::vector<std::vector<std::int32_t>> true_literals;  // per tick: indices that hold after it
   std::vector<std::int32_t> initial_true;                // before tick 0
+  // Ticks in which the tree was not ticked (sim::SettlePause: the world settled after a drop);
+  // the statuses shown then are those of the last tick the tree ran.
+  std::vector<std::uint64_t> paused;
   std::vector<Event> events;
 
   std::optional<SceneInfo> scene;  // physics only

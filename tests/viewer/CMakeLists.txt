@@ -13,3 +13,14 @@ if(TARGET btforge_physics)
   target_compile_definitions(test_viewer_browser PRIVATE BTFORGE_HAS_PHYSICS=1)
 endif()
 gtest_discover_tests(test_viewer_browser PROPERTIES LABELS slow TIMEOUT 600)
+
+# The commands end to end: run --record, show --format html, show --depth.
+add_executable(test_viewer_cli record_cli_test.cpp)
+target_link_libraries(test_viewer_cli PRIVATE GTest::gtest_main nlohmann_json::nlohmann_json)
+target_compile_definitions(test_viewer_cli PRIVATE BTFORGE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                                                   BTFORGE_BINARY="$<TARGET_FILE:btforge>")
+add_dependencies(test_viewer_cli btforge)
+if(TARGET btforge_physics)
+  target_compile_definitions(test_viewer_cli PRIVATE BTFORGE_HAS_PHYSICS=1)
+endif()
+gtest_discover_tests(test_viewer_cli)

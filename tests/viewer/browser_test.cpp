@@ -193,15 +193,21 @@ TEST_F(Browser, PhysicsDropEpisodeDrawsTheRecordedPosesAndTheExecutorsStatuses) 
 
   auto again = dropping_world(0.5);
   std::vector<sim::BodyPose> poses_then;
-  const auto ref = testing::reference_episode(tree, *again, seed, tick + 1, [&](std::uint64_t t) {
+  const auto ref = testing::reference_episode(tree, *again, seed, rec.ticks, [&](std::uint64_t t) {
     if (t == tick) poses_then = again->brick_poses();
   });
+  std::vector<std::uint64_t> paused;
+  for (std::uint64_t t = 0; t < rec.ticks; ++t)
+    if (ref[t].paused) paused.push_back(t);
+  EXPECT_EQ(rec.paused, paused) << "the recorder tells the ticks the tree waited for the world to settle";
+  EXPECT_FALSE(paused.empty()) << "a drop makes the tree wait";
 
   const std::string path = write_page("drop.html", viewer::episode_page(rec, &*three.js));
   const nlohmann::json shown = check(path, tick);
   ASSERT_TRUE(shown.contains("bricks")) << shown.dump();
   EXPECT_EQ(shown["statuses"].get<std::vector<std::string>>(), status_names(ref[tick].status));
   EXPECT_TRUE(shown["webgl"].get<bool>());
+  EXPECT_EQ(shown["paused_note"].get<std::string>().empty(), !ref[tick].paused);
   ASSERT_EQ(shown["bricks"].size(), poses_then.size());
   int in_colour = 0;
   for (std::size_t b = 0; b < poses_then.size(); ++b) {

@@ -40,6 +40,7 @@ inline viewer::Recording record_episode(const model::Grounded& grounded, const b
 // (Executor::last_status) and, through `after_tick`, whatever the test reads from the world.
 struct ReferenceTick {
   std::vector<bt::Status> status;
+  bool paused = false;  // the world settled; the tree was not ticked
 };
 template <typename AfterTick>
 std::vector<ReferenceTick> reference_episode(const bt::Tree& tree, sim::EpisodeWorld& world, std::uint64_t seed,
@@ -49,11 +50,12 @@ std::vector<ReferenceTick> reference_episode(const bt::Tree& tree, sim::EpisodeW
   sim::SettlePause settle(sim::EpisodeOptions{}.settle_ticks);
   std::vector<ReferenceTick> out;
   for (std::uint64_t t = 0; t < ticks; ++t) {
-    if (settle.pauses(world))
+    const bool paused = settle.pauses(world);
+    if (paused)
       world.advance();
     else
       executor.tick(world);
-    out.push_back({executor.last_status()});
+    out.push_back({executor.last_status(), paused});
     after_tick(t);
   }
   return out;

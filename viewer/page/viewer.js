@@ -311,6 +311,8 @@
   }
 
   // ---- player ----
+  var paused = {};
+  (data.paused || []).forEach(function (t) { paused[t] = true; });
   var shown = -1, position = 0, playing = false, lastTime = 0;
   function currentTick() { return Math.max(0, Math.min(ticks - 1, Math.floor(position))); }
   function showTick(t, alpha) {
@@ -344,6 +346,7 @@
     showLiterals(t);
     $('slider').value = t;
     $('ticklabel').textContent = 'tick ' + t + ' / ' + (ticks - 1) + ' \u00b7 ' + (t * data.tick_seconds).toFixed(1) + ' s';
+    $('paused-note').textContent = paused[t] ? 'tree not ticked: it waits while the world settles' : '';
     var rows = $('events').children;
     for (var r = 0; r < rows.length; ++r) if (rows[r].dataset.tick !== undefined)
       rows[r].classList.toggle('past', parseInt(rows[r].dataset.tick, 10) > t);
@@ -392,6 +395,7 @@
   // ---- self-check for tests ----
   if (hash.check !== undefined) {
     var check = { tick: episode ? currentTick() : -1, version: tree.version, statuses: [], current: [],
+                  paused_note: $('paused-note').textContent,
                   literals_true: [], nodes: tree.els.length };
     tree.els.forEach(function (e, i) {
       check.statuses.push(e.dataset.status);
