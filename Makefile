@@ -6,6 +6,9 @@ DEBIAN_PACKAGES = cmake g++ make libsimbody-dev libeigen3-dev libboost-graph-dev
   libgtest-dev libcli11-dev nlohmann-json3-dev libtbb-dev libbenchmark-dev libtinyxml2-dev \
   graphviz gnuplot-nox libopenmpi-dev openmpi-bin libjs-three chromium
 BTFORGE = $(BUILD)/cli/btforge
+# ccache, when the machine has it, makes a rebuild of unchanged sources (a second clone, the
+# sanitizer build after a branch switch) nearly free; without it the build is the same.
+LAUNCHER = $(if $(shell command -v ccache 2>/dev/null),-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
 
 .PHONY: deps build demo test bench clean fuzz test-sanitize
 
@@ -19,7 +22,7 @@ deps:
 	fi
 
 build: deps
-	cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=Release $(if $(CI),-DBTFORGE_WERROR=ON) $(CMAKE_FLAGS)
+	cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=Release $(LAUNCHER) $(if $(CI),-DBTFORGE_WERROR=ON) $(CMAKE_FLAGS)
 	cmake --build $(BUILD) -j$(JOBS)
 
 # Plans the tower, runs it in the symbolic world with random action failures and in the physics
@@ -54,7 +57,7 @@ bench: build
 # UBSan does not recover (-fno-sanitize-recover, see CMakeLists.txt) and LeakSanitizer is on.
 SANITIZE_BUILD ?= build-asan
 test-sanitize: deps
-	cmake -S . -B $(SANITIZE_BUILD) -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS_DEBUG="-O1 -g" \
+	cmake -S . -B $(SANITIZE_BUILD) -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS_DEBUG="-O1 -g" $(LAUNCHER) \
 	  -DBTFORGE_SANITIZE=ON -DBTFORGE_PHYSICS=OFF -DBTFORGE_MPI=OFF -DBTFORGE_BENCH=OFF $(if $(CI),-DBTFORGE_WERROR=ON)
 	cmake --build $(SANITIZE_BUILD) -j$(JOBS)
 	cd $(SANITIZE_BUILD) && ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:strict_string_checks=1 \
