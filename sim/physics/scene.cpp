@@ -56,6 +56,13 @@ Scene::Scene(const SceneConfig& config) : config_(config), matter_(system_), for
   SimTK::Force::Custom(forces_, new Attachments(boxes, wrist_, carriage_, &control_, std::move(grasp), std::move(merge)));
 
   control_.merges.assign(bricks_.size(), Merge{});
+  // A brick that starts pressed: its studs merged with the brick below, centred at its yaw.
+  for (std::size_t i = 0; i < bricks_.size(); ++i) {
+    const BrickConfig& b = config_.bricks[i];
+    if (!b.start_pressed) continue;
+    const double up = 0.5 * (brick_height(b.start_brick) + b.size[2]);
+    control_.merges[i] = Merge{b.start_brick, Transform(Vec3(0, 0, up))};
+  }
   control_.path.from = control_.path.to = home();
   initial_control_ = control_;
 

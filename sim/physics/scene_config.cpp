@@ -258,6 +258,7 @@ void read_size(SectionReader& r, const YAML::Node& node, const std::string& what
 struct StartOn {
   std::string support;
   YAML::Node node;
+  std::optional<YAML::Node> pressed;  // `pressed: true`
 };
 
 std::string number_text(double v) {
@@ -294,6 +295,10 @@ void resolve_start_layout(SectionReader& r, SceneConfig& c, const std::vector<st
       ok = false;
     } else if (brick >= 0) {
       b.start_brick = brick;
+    } else if (b.start_pressed) {
+      r.error(*on[i]->pressed, "brick '" + b.name + "' starts on '" + support +
+                                   "', not on a brick: only a brick on a brick can start pressed");
+      ok = false;
     } else if (place >= 0 && c.places[static_cast<std::size_t>(place)].kind == PlaceKind::Spot) {
       b.start_place = place;
     } else if (place >= 0) {
@@ -429,7 +434,9 @@ void check_init_against_layout(SectionReader& r, const SceneConfig& c) {
         r.error_at(atom.loc, head + "every brick starts out of the hand");
         break;
       case GeometricTest::Pressed:
-        r.error_at(atom.loc, head + "every brick starts with its studs apart (press it in the plan)");
+        if (x >= 0 && !c.bricks[static_cast<std::size_t>(x)].start_pressed)
+          r.error_at(atom.loc, head + c.bricks[static_cast<std::size_t>(x)].name +
+                                   " starts with its studs apart (start: {on: BRICK, pressed: true} merges them)");
         break;
       case GeometricTest::HandEmpty:
         break;
@@ -453,6 +460,16 @@ void check_init_against_layout(SectionReader& r, const SceneConfig& c) {
       atom.args = {c.bricks[i].object, s};
       if (std::find(domain.init.begin(), domain.init.end(), atom) == domain.init.end())
         r.error_at(c.bricks[i].loc, "brick " + starts(i) + ", but init has no " + literal_name(domain, atom));
+    }
+    if (!c.bricks[i].start_pressed) continue;
+    for (const PredicateBinding& binding : c.predicates) {
+      if (binding.test != GeometricTest::Pressed) continue;
+      model::Atom atom;
+      atom.predicate = binding.predicate;
+      atom.args = {c.bricks[i].object};
+      if (std::find(domain.init.begin(), domain.init.end(), atom) == domain.init.end())
+        r.error_at(c.bricks[i].loc, "brick " + c.bricks[i].name + " starts pressed, but init has no " +
+                                        literal_name(domain, atom));
     }
   }
 }
@@ -664,10 +681,20 @@ SceneConfigResult parse_scene_config(const model::Domain& domain) {
           if (r.numbers(f, what + ".home", 3, p)) home = f;
           if (home) b.x = p[0], b.y = p[1], b.yaw = p[2] * kDegree;
         } else if (f.IsMap()) {
-          r.for_each(f, what + ".start", {"on"}, [&](const std::string&, const YAML::Node&, const YAML::Node& o) {
-            std::string support;
-            if (r.text(o, what + ".start.on", support)) on = StartOn{support, o};
+          std::optional<YAML::Node> pressed;
+          r.for_each(f, what + ".start", {"on", "pressed"}, [&](const std::string& sk, const YAML::Node&, const YAML::Node& o) {
+            std::string text;
+            if (sk == "on") {
+              if (r.text(o, what + ".start.on", text)) on = StartOn{text, o, std::nullopt};
+            } else if (!r.text(o, what + ".start.pressed", text) || (text != "true" && text != "false")) {
+              r.error(o, what + ".start.pressed must be true or false");
+            } else {
+              b.start_pressed = text == "true";
+              pressed = o;
+            }
           });
+          if (on) on->pressed = pressed;
+          if (!on) r.error(f, what + ".start needs on: <brick or spot> (or give start: [x, y, yaw_deg])");
           has_start = on.has_value();
         } else if (r.numbers(f, what + ".start", 3, p)) {
           b.x = p[0];

@@ -24,6 +24,7 @@ struct BrickConfig {
   // into places), at its yaw; -1 and -1 = starts on the table at (x, y, yaw).
   int start_brick = -1;
   int start_place = -1;
+  bool start_pressed = false;  // `start: {on: BRICK, pressed: true}`: studs merged with it
   std::array<double, 3> size{0.0318, 0.0318, 0.0192};  // m: footprint x, y and height
   double mass = 0.006;                                  // kg
   model::SourceLoc loc;                                 // its key in physics.bricks

@@ -126,6 +126,42 @@ TEST(SceneLayout, AMissingSpotIsOneErrorNamingIt) {
       << e[0];
 }
 
+// tower3 built already, studs merged: red on the target, green pressed on red, blue on green.
+std::string built_tower3() {
+  std::string t = slurp(source_path("domains/tower3.yaml"));
+  t = replace(t, "init: [hand_empty, on(red, table), on(green, table), on(blue, table),\n"
+                 "       clear(red), clear(green), clear(blue), clear(table), clear(target)]",
+              "init: [hand_empty, on(red, target), on(green, red), on(blue, green), pressed(green),\n"
+              "       clear(blue), clear(table)]");
+  t = replace(t, "red:   {start: [0.05, -0.0866, 0]}", "red:   {start: {on: target}, home: [0.05, -0.0866, 0]}");
+  t = replace(t, "green: {start: [0.10, 0.0, 0]}", "green: {start: {on: red, pressed: true}, home: [0.10, 0.0, 0]}");
+  t = replace(t, "blue:  {start: [0.05, 0.0866, 0]}", "blue:  {start: {on: green}, home: [0.05, 0.0866, 0]}");
+  return t;
+}
+
+TEST(SceneLayout, ABrickMayStartPressedOnTheOneBelowAndPickingPullsItsStudsApart) {
+  auto loaded = model::load_domain_text(built_tower3(), "t.yaml");
+  ASSERT_TRUE(loaded.domain) << loaded.diagnostics.front().str();
+  auto grounded = model::ground(*loaded.domain);
+  ASSERT_TRUE(grounded.grounded);
+  grounded.grounded->domain = &*loaded.domain;
+  const auto parsed = parse_scene_config(*loaded.domain);
+  ASSERT_TRUE(parsed.config) << joined(errors(parsed));
+  auto created = sim::physics::PhysicsWorld::create(*grounded.grounded, *parsed.config);
+  ASSERT_TRUE(created.world) << created.diagnostics.front().str();
+  auto& world = *created.world;
+  const auto& names = grounded.grounded->vocabulary;
+  auto leaf = [&](const std::string& name) { return names.find(name)->leaf; };
+  EXPECT_TRUE(world.evaluate(leaf("pressed(green)")));
+  EXPECT_FALSE(world.evaluate(leaf("pressed(blue)")));
+  // Unstack: blue off, then green, whose studs come apart as it is picked.
+  ASSERT_EQ(run_action(world, leaf("pick(blue,green)")), bt::Status::Success) << world.last_failure();
+  ASSERT_EQ(run_action(world, leaf("place(blue,table)")), bt::Status::Success) << world.last_failure();
+  ASSERT_EQ(run_action(world, leaf("pick(green,red)")), bt::Status::Success) << world.last_failure();
+  EXPECT_FALSE(world.evaluate(leaf("pressed(green)")));
+  EXPECT_TRUE(world.evaluate(leaf("holding(green)")));
+}
+
 struct BadLayout {
   const char* name;
   std::string text;
@@ -181,8 +217,13 @@ INSTANTIATE_TEST_SUITE_P(
                   R"(^t\.yaml:26:\d+: error: init literal clear\(blue\) does not hold in the start layout: )"
                   R"(yellow starts on blue)"},
         BadLayout{"InitPressed", replace(slurp(source_path("domains/tower3.yaml")), "clear(target)]", "clear(target), pressed(red)]"),
-                  R"(error: init literal pressed\(red\) does not hold in the start layout: every brick starts with )"
-                  R"(its studs apart)"},
+                  R"(error: init literal pressed\(red\) does not hold in the start layout: red starts with its )"
+                  R"(studs apart)"},
+        BadLayout{"StartsPressedWithoutInitLiteral", replace(built_tower3(), " pressed(green),", ""),
+                  R"(^t\.yaml:\d+:5: error: brick green starts pressed, but init has no pressed\(green\))"},
+        BadLayout{"PressedOnASpot", replace(built_tower3(), "{on: target}", "{on: target, pressed: true}"),
+                  R"(^t\.yaml:\d+:\d+: error: brick 'red' starts on 'target', not on a brick: only a brick on a )"
+                  R"(brick can start pressed)"},
         BadLayout{"StartWithoutInitLiteral", replace(reverse4(), "on(yellow, blue),", ""),
                   R"(^t\.yaml:41:5: error: brick yellow starts on blue \(physics\.bricks\.yellow at t\.yaml:41:5\), )"
                   R"(but init has no on\(yellow,blue\))"}),
