@@ -372,6 +372,22 @@ void resolve_start_layout(SectionReader& r, SceneConfig& c, const std::vector<st
                                                    mm(reach) + "): placing one on the table would find it occupied");
     }
   }
+  // A table pose is on a spot or clear of it: a brick half on a spot is on neither, and place()
+  // onto the spot would find it occupied at run time.
+  double largest = 0.0;
+  for (std::size_t i = 0; i < n; ++i) largest = std::max(largest, c.footprint_radius(static_cast<int>(i)));
+  for (std::size_t i = 0; i < n; ++i) {
+    for (const PlaceConfig& spot : c.places) {
+      if (spot.kind != PlaceKind::Spot) continue;
+      const double apart = std::hypot(c.bricks[i].x - spot.x, c.bricks[i].y - spot.y);
+      const double tolerance = spot.tolerance > 0.0 ? spot.tolerance : c.tolerances.xy;
+      const double clear = c.footprint_radius(static_cast<int>(i)) + largest;
+      if (apart > tolerance && apart < clear - 1e-9)
+        r.error(homes[i] ? *homes[i] : keys[i],
+                "the table pose of brick '" + c.bricks[i].name + "' is " + mm(apart) + " from spot '" + spot.name +
+                    "': on it needs at most " + mm(tolerance) + ", clear of it at least " + mm(clear));
+    }
+  }
 }
 
 std::string literal_name(const model::Domain& domain, const model::Atom& atom) {

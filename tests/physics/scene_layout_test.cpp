@@ -207,6 +207,11 @@ INSTANTIATE_TEST_SUITE_P(
                   R"(apart, footprints need 31\.8 mm\))"},
         BadLayout{"OverlappingHomes", replace(reverse4(), "home: [0.02, -0.08, 0]", "home: [-0.01, -0.08, 0]"),
                   R"(^t\.yaml:40:\d+: error: the table poses of bricks 'green' and 'blue' overlap \(10\.0 mm apart)"},
+        BadLayout{"HalfOnASpot",
+                  replace(slurp(source_path("domains/tower3.yaml")), "green: {start: [0.10, 0.0, 0]}",
+                          "green: {start: [0.02, 0.0, 0]}"),
+                  R"(^t\.yaml:\d+:5: error: the table pose of brick 'green' is 20\.0 mm from spot 'target': on it )"
+                  R"(needs at most 5\.0 mm, clear of it at least 31\.8 mm)"},
         BadLayout{"SizeOutOfRange", replace(reverse4(), "home: [0.06, -0.08, 0]}", "home: [0.06, -0.08, 0], size: [0.03, 0.03, 2]}"),
                   R"(^t\.yaml:41:\d+: error: physics\.bricks\.yellow\.size must be between 0\.002 and 1 m per side)"},
         // Init and the start layout disagree: the literal, and where the brick starts.
