@@ -1,5 +1,6 @@
 // The planner's tree run in scenes for real tasks: a tower that starts stacked and is rebuilt
-// reversed on another spot, and sixteen bricks of four sizes built into four towers.
+// reversed on another spot, sixteen bricks of four sizes built into four towers, and the other
+// scenes of domains/ the benchmarks use.
 #include <gtest/gtest.h>
 
 #include "planner/pabt.hpp"
@@ -56,6 +57,20 @@ TEST(SceneEpisode, SixteenBricksOfMixedSizesAreBuiltIntoFourTowers) {
     EXPECT_NEAR(pose(r, "small" + k).position[2], 0.0864, 5e-4) << t;
   }
 }
+
+// The scenes the physics benchmarks run: the planner's tree builds each without disturbances.
+class ShippedScene : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(ShippedScene, PlannersTreeReachesTheGoal) {
+  PhysicsDomain scene(std::string("domains/") + GetParam() + ".yaml");
+  const auto r = run_planners_tree(scene, 5000);
+  EXPECT_EQ(r.outcome, sim::Outcome::Success) << r.reason;
+  EXPECT_TRUE(r.unmet_goals.empty());
+  EXPECT_LT(r.goal_error_mm, 0.5 * static_cast<double>(scene.config.bricks.size()));
+}
+
+INSTANTIATE_TEST_SUITE_P(Scenes, ShippedScene, ::testing::Values("tower5", "towers2x3", "towers4x3"),
+                         [](const ::testing::TestParamInfo<const char*>& info) { return std::string(info.param); });
 
 }  // namespace
 }  // namespace btforge::testing
