@@ -377,6 +377,7 @@ void resolve_start_layout(SectionReader& r, SceneConfig& c, const std::vector<st
   double largest = 0.0;
   for (std::size_t i = 0; i < n; ++i) largest = std::max(largest, c.footprint_radius(static_cast<int>(i)));
   for (std::size_t i = 0; i < n; ++i) {
+    if (on[i] && !homes[i]) continue;  // no table pose (the domain has no table place)
     for (const PlaceConfig& spot : c.places) {
       if (spot.kind != PlaceKind::Spot) continue;
       const double apart = std::hypot(c.bricks[i].x - spot.x, c.bricks[i].y - spot.y);

@@ -63,6 +63,18 @@ TEST(SceneLayout, StackedStartIsResolvedBottomUp) {
   EXPECT_NEAR(c.tallest_start_stack(), 4 * h, 1e-12);
 }
 
+TEST(SceneLayout, WithoutATablePlaceAStackedBrickNeedsNoHome) {
+  std::string t = replace(reverse4(), "place: [table, spot_a, spot_b]", "place: [spot_a, spot_b]");
+  t = replace(t, " clear(table),", "");
+  t = replace(t, "    table:  {kind: table}\n", "");
+  t = std::regex_replace(t, std::regex(R"(,\s+home: \[[^\]]*\])"), "");
+  ASSERT_EQ(t.find("home:"), t.find("home: where"));  // only the comment is left
+  // A spot 20 mm from the origin, where a brick without a table pose has its unused x, y.
+  t = replace(t, "at: [-0.06, 0.0, 0]", "at: [-0.02, 0.0, 0]");
+  const auto r = parse_text(t);
+  EXPECT_TRUE(r.config) << joined(errors(r));
+}
+
 TEST(SceneLayout, StackedStartIsBuiltAndItsInitHoldsInTheScene) {
   PhysicsDomain reverse("domains/reverse4.yaml");
   auto world = reverse.world();  // throws on an init literal that does not hold
