@@ -276,7 +276,8 @@ std::string mm(double metres) {
 // Resolves the bricks' `start: {on: NAME}` and checks the start layout: supports exist, no cycle,
 // one brick per support, no two bricks overlap, and a table pose (home:) for every stacked brick
 // when the domain has a table place.
-void resolve_start_layout(SectionReader& r, SceneConfig& c, const std::vector<std::optional<StartOn>>& on,
+void resolve_start_layout(SectionReader& r, SceneConfig& c, const std::set<model::ObjectId>& declared,
+                          const std::vector<std::optional<StartOn>>& on,
                           const std::vector<YAML::Node>& keys, const std::vector<std::optional<YAML::Node>>& homes) {
   const std::size_t n = c.bricks.size();
   const model::Domain& domain = r.domain();
@@ -301,6 +302,8 @@ void resolve_start_layout(SectionReader& r, SceneConfig& c, const std::vector<st
       ok = false;
     } else if (place >= 0 && c.places[static_cast<std::size_t>(place)].kind == PlaceKind::Spot) {
       b.start_place = place;
+    } else if (id && place < 0 && declared.count(*id)) {
+      ok = false;  // declared, but its entry has an error (reported there)
     } else if (place >= 0) {
       r.error(on[i]->node, "brick '" + b.name + "' starts on the table place '" + support +
                                "': give its table pose as start: [x, y, yaw_deg] instead");
@@ -684,7 +687,7 @@ SceneConfigResult parse_scene_config(const model::Domain& domain) {
       b.mass = c.brick_mass;
       b.loc = r.loc(key);
       const std::string what = "physics.bricks." + name;
-      bool has_start = false;
+      bool has_start = false, start_given = false;  // valid / present (an invalid one is reported)
       std::optional<StartOn> on;
       std::optional<YAML::Node> home;
       r.for_each(v, what, {"start", "home", "size", "mass"},
@@ -698,10 +701,13 @@ SceneConfigResult parse_scene_config(const model::Domain& domain) {
           if (r.numbers(f, what + ".home", 3, p)) home = f;
           if (home) b.x = p[0], b.y = p[1], b.yaw = p[2] * kDegree;
         } else if (f.IsMap()) {
+          start_given = true;
+          bool on_given = false;
           std::optional<YAML::Node> pressed;
           r.for_each(f, what + ".start", {"on", "pressed"}, [&](const std::string& sk, const YAML::Node&, const YAML::Node& o) {
             std::string text;
             if (sk == "on") {
+              on_given = true;
               if (r.text(o, what + ".start.on", text)) on = StartOn{text, o, std::nullopt};
             } else if (!r.text(o, what + ".start.pressed", text) || (text != "true" && text != "false")) {
               r.error(o, what + ".start.pressed must be true or false");
@@ -711,9 +717,9 @@ SceneConfigResult parse_scene_config(const model::Domain& domain) {
             }
           });
           if (on) on->pressed = pressed;
-          if (!on) r.error(f, what + ".start needs on: <brick or spot> (or give start: [x, y, yaw_deg])");
+          if (!on_given) r.error(f, what + ".start needs on: <brick or spot> (or give start: [x, y, yaw_deg])");
           has_start = on.has_value();
-        } else if (r.numbers(f, what + ".start", 3, p)) {
+        } else if (start_given = true; r.numbers(f, what + ".start", 3, p)) {
           b.x = p[0];
           b.y = p[1];
           b.yaw = p[2] * kDegree;
@@ -721,7 +727,8 @@ SceneConfigResult parse_scene_config(const model::Domain& domain) {
         }
       });
       if (!has_start) {
-        r.error(key, "brick '" + name + "' needs start: [x, y, yaw_deg] (on the table) or start: {on: <brick or spot>}");
+        if (!start_given)
+          r.error(key, "brick '" + name + "' needs start: [x, y, yaw_deg] (on the table) or start: {on: <brick or spot>}");
         return;
       }
       if (!on && home) {
@@ -816,7 +823,7 @@ SceneConfigResult parse_scene_config(const model::Domain& domain) {
                        std::to_string(l.column) + ") is neither a brick nor a place of the physics scene: " + hint);
   }
 
-  resolve_start_layout(r, c, start_on, brick_keys, home_nodes);
+  resolve_start_layout(r, c, declared, start_on, brick_keys, home_nodes);
 
   // What kind of objects a type holds: all bricks, all places, or a mix.
   auto all_of = [&](model::TypeId type, bool bricks, bool places) {

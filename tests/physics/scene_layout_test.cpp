@@ -199,6 +199,11 @@ INSTANTIATE_TEST_SUITE_P(
         BadLayout{"UnknownSupport", replace(reverse4(), "{on: red}", "{on: purple}"),
                   R"(^t\.yaml:39:\d+: error: brick 'green' starts on 'purple', which is neither a brick in )"
                   R"(physics\.bricks nor a spot in physics\.places)"},
+        // The brick with the bad start is not reported again as the unknown support of the next.
+        BadLayout{"SupportNotAName", replace(reverse4(), "{on: green}", "{on: [green]}"),
+                  R"(^t\.yaml:40:\d+: error: physics\.bricks\.blue\.start\.on must be a name$)"},
+        BadLayout{"StartMapWithoutOn", replace(reverse4(), "{on: green}", "{}"),
+                  R"(^t\.yaml:40:\d+: error: physics\.bricks\.blue\.start needs on: <brick or spot>)"},
         BadLayout{"OnTheTablePlace", replace(reverse4(), "{on: red}", "{on: table}"),
                   R"(^t\.yaml:39:\d+: error: brick 'green' starts on the table place 'table': give its table pose )"
                   R"(as start: \[x, y, yaw_deg\] instead)"},
