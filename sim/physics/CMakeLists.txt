@@ -4,6 +4,7 @@
 # (shared/SIMBODY.md); the root CMakeLists sets CMAKE_CXX_FLAGS_RELEASE to -O2 for that reason.
 add_library(btforge_physics
   scene_config.cpp
+  start_layout.cpp
   box_contact.cpp
   gripper.cpp
   scene.cpp
