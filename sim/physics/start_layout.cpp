@@ -297,18 +297,21 @@ void check_init_against_layout(SectionReader& r, const SceneConfig& c) {
 }
 
 // The grasp point's transit height: the tallest stack of the start layout or of the goal's
-// on(brick, brick) chains, plus the tallest brick (the carried one) must pass below it. Unless
-// given, it is that plus gripper.approach_clearance; a given one that is lower is an error.
+// on(brick, brick) chains (below a brick the goal does not place: what it starts on), plus the
+// tallest brick (the carried one), must pass below it. Unless given, it is that plus
+// gripper.approach_clearance; a given one that is lower is an error.
 void derive_carry_height(SectionReader& r, SceneConfig& c, const std::optional<YAML::Node>& given) {
   const model::Domain& domain = r.domain();
   const std::size_t n = c.bricks.size();
-  std::vector<int> goal_below(n, -1);
+  constexpr int kUnsaid = -2;  // the goal does not say where the brick goes
+  std::vector<int> goal_below(n, kUnsaid);  // else the brick below it, -1 for a place
   for (const model::Atom& atom : domain.goal) {
     const PredicateBinding* binding = c.predicate_binding(atom.predicate);
     if (!binding || binding->test != GeometricTest::On || atom.args.size() != 2) continue;
-    const int x = c.brick_index(atom.args[0]), y = c.brick_index(atom.args[1]);
-    if (x >= 0 && y >= 0) goal_below[static_cast<std::size_t>(x)] = y;
+    const int x = c.brick_index(atom.args[0]);
+    if (x >= 0) goal_below[static_cast<std::size_t>(x)] = c.brick_index(atom.args[1]);
   }
+  const std::vector<StartPose> layout = c.start_layout();
   double tallest = c.tallest_start_stack();
   std::string stack = "the start layout's";
   for (std::size_t i = 0; i < n; ++i) {
@@ -318,7 +321,9 @@ void derive_carry_height(SectionReader& r, SceneConfig& c, const std::optional<Y
     for (std::size_t step = 0; at >= 0 && step < n; ++step) {  // a cyclic goal ends after n
       height += c.brick_height(at);
       names = c.bricks[static_cast<std::size_t>(at)].name + (names.empty() ? "" : ", ") + names;
-      at = goal_below[static_cast<std::size_t>(at)];
+      // Below a brick the goal says nothing about is where it starts (it need not move).
+      const int below = goal_below[static_cast<std::size_t>(at)];
+      at = below != kUnsaid ? below : layout[static_cast<std::size_t>(at)].on_brick;
     }
     if (height > tallest + 1e-12) {
       tallest = height;

@@ -115,6 +115,24 @@ TEST(SceneLayout, CarryHeightIsDerivedFromTheTallestGoalStack) {
   EXPECT_DOUBLE_EQ(PhysicsDomain::tower3()->config.gripper.carry_height, 0.10);
 }
 
+TEST(SceneLayout, CarryHeightCountsTheStartStackBelowAGoalBrick) {
+  // Goal: blue on the already built tower (red on the target, green on red): a 3-brick stack,
+  // though the goal names only on(blue, green).
+  std::string t = slurp(source_path("domains/tower3.yaml"));
+  t = replace(t, "init: [hand_empty, on(red, table), on(green, table), on(blue, table),\n"
+                 "       clear(red), clear(green), clear(blue), clear(table), clear(target)]",
+              "init: [hand_empty, on(red, target), on(green, red), on(blue, table), clear(blue), clear(green),\n"
+              "       clear(table)]");
+  t = replace(t, "goal: [on(red, target), on(green, red), on(blue, green), pressed(green), pressed(blue)]",
+              "goal: [on(blue, green)]");
+  t = replace(t, "red:   {start: [0.05, -0.0866, 0]}", "red:   {start: {on: target}, home: [0.05, -0.0866, 0]}");
+  t = replace(t, "green: {start: [0.10, 0.0, 0]}", "green: {start: {on: red}, home: [0.10, 0.0, 0]}");
+  t = replace(t, " carry_height: 0.10,", "");
+  const auto r = parse_text(t);
+  ASSERT_TRUE(r.config) << joined(errors(r));
+  EXPECT_NEAR(r.config->gripper.carry_height, 4 * 0.0192 + 0.02, 1e-9);
+}
+
 TEST(SceneLayout, GivenCarryHeightBelowTheTallestStackIsAnErrorAtIt) {
   // tower5 with tower3's carry_height: the 5-brick goal tower plus the carried brick is 0.115 m.
   const std::string text = replace(slurp(source_path("domains/tower5.yaml")), "speed: 0.25,", "speed: 0.25, carry_height: 0.10,");
