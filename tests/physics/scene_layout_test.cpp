@@ -63,6 +63,18 @@ TEST(SceneLayout, StackedStartIsResolvedBottomUp) {
   EXPECT_NEAR(c.tallest_start_stack(), 4 * h, 1e-12);
 }
 
+TEST(SceneLayout, WithoutATablePlaceAStackedBrickNeedsNoHome) {
+  std::string t = replace(reverse4(), "place: [table, spot_a, spot_b]", "place: [spot_a, spot_b]");
+  t = replace(t, " clear(table),", "");
+  t = replace(t, "    table:  {kind: table}\n", "");
+  t = std::regex_replace(t, std::regex(R"(,\s+home: \[[^\]]*\])"), "");
+  ASSERT_EQ(t.find("home:"), t.find("home: where"));  // only the comment is left
+  // A spot 20 mm from the origin, where a brick without a table pose has its unused x, y.
+  t = replace(t, "at: [-0.06, 0.0, 0]", "at: [-0.02, 0.0, 0]");
+  const auto r = parse_text(t);
+  EXPECT_TRUE(r.config) << joined(errors(r));
+}
+
 TEST(SceneLayout, StackedStartIsBuiltAndItsInitHoldsInTheScene) {
   PhysicsDomain reverse("domains/reverse4.yaml");
   auto world = reverse.world();  // throws on an init literal that does not hold
@@ -103,6 +115,24 @@ TEST(SceneLayout, CarryHeightIsDerivedFromTheTallestGoalStack) {
   EXPECT_DOUBLE_EQ(PhysicsDomain::tower3()->config.gripper.carry_height, 0.10);
 }
 
+TEST(SceneLayout, CarryHeightCountsTheStartStackBelowAGoalBrick) {
+  // Goal: blue on the already built tower (red on the target, green on red): a 3-brick stack,
+  // though the goal names only on(blue, green).
+  std::string t = slurp(source_path("domains/tower3.yaml"));
+  t = replace(t, "init: [hand_empty, on(red, table), on(green, table), on(blue, table),\n"
+                 "       clear(red), clear(green), clear(blue), clear(table), clear(target)]",
+              "init: [hand_empty, on(red, target), on(green, red), on(blue, table), clear(blue), clear(green),\n"
+              "       clear(table)]");
+  t = replace(t, "goal: [on(red, target), on(green, red), on(blue, green), pressed(green), pressed(blue)]",
+              "goal: [on(blue, green)]");
+  t = replace(t, "red:   {start: [0.05, -0.0866, 0]}", "red:   {start: {on: target}, home: [0.05, -0.0866, 0]}");
+  t = replace(t, "green: {start: [0.10, 0.0, 0]}", "green: {start: {on: red}, home: [0.10, 0.0, 0]}");
+  t = replace(t, " carry_height: 0.10,", "");
+  const auto r = parse_text(t);
+  ASSERT_TRUE(r.config) << joined(errors(r));
+  EXPECT_NEAR(r.config->gripper.carry_height, 4 * 0.0192 + 0.02, 1e-9);
+}
+
 TEST(SceneLayout, GivenCarryHeightBelowTheTallestStackIsAnErrorAtIt) {
   // tower5 with tower3's carry_height: the 5-brick goal tower plus the carried brick is 0.115 m.
   const std::string text = replace(slurp(source_path("domains/tower5.yaml")), "speed: 0.25,", "speed: 0.25, carry_height: 0.10,");
@@ -124,6 +154,42 @@ TEST(SceneLayout, AMissingSpotIsOneErrorNamingIt) {
                                                  R"(\d+\) is neither a brick nor a place of the physics scene: add it )"
                                                  R"(to physics\.places)")))
       << e[0];
+}
+
+// tower3 built already, studs merged: red on the target, green pressed on red, blue on green.
+std::string built_tower3() {
+  std::string t = slurp(source_path("domains/tower3.yaml"));
+  t = replace(t, "init: [hand_empty, on(red, table), on(green, table), on(blue, table),\n"
+                 "       clear(red), clear(green), clear(blue), clear(table), clear(target)]",
+              "init: [hand_empty, on(red, target), on(green, red), on(blue, green), pressed(green),\n"
+              "       clear(blue), clear(table)]");
+  t = replace(t, "red:   {start: [0.05, -0.0866, 0]}", "red:   {start: {on: target}, home: [0.05, -0.0866, 0]}");
+  t = replace(t, "green: {start: [0.10, 0.0, 0]}", "green: {start: {on: red, pressed: true}, home: [0.10, 0.0, 0]}");
+  t = replace(t, "blue:  {start: [0.05, 0.0866, 0]}", "blue:  {start: {on: green}, home: [0.05, 0.0866, 0]}");
+  return t;
+}
+
+TEST(SceneLayout, ABrickMayStartPressedOnTheOneBelowAndPickingPullsItsStudsApart) {
+  auto loaded = model::load_domain_text(built_tower3(), "t.yaml");
+  ASSERT_TRUE(loaded.domain) << loaded.diagnostics.front().str();
+  auto grounded = model::ground(*loaded.domain);
+  ASSERT_TRUE(grounded.grounded);
+  grounded.grounded->domain = &*loaded.domain;
+  const auto parsed = parse_scene_config(*loaded.domain);
+  ASSERT_TRUE(parsed.config) << joined(errors(parsed));
+  auto created = sim::physics::PhysicsWorld::create(*grounded.grounded, *parsed.config);
+  ASSERT_TRUE(created.world) << created.diagnostics.front().str();
+  auto& world = *created.world;
+  const auto& names = grounded.grounded->vocabulary;
+  auto leaf = [&](const std::string& name) { return names.find(name)->leaf; };
+  EXPECT_TRUE(world.evaluate(leaf("pressed(green)")));
+  EXPECT_FALSE(world.evaluate(leaf("pressed(blue)")));
+  // Unstack: blue off, then green, whose studs come apart as it is picked.
+  ASSERT_EQ(run_action(world, leaf("pick(blue,green)")), bt::Status::Success) << world.last_failure();
+  ASSERT_EQ(run_action(world, leaf("place(blue,table)")), bt::Status::Success) << world.last_failure();
+  ASSERT_EQ(run_action(world, leaf("pick(green,red)")), bt::Status::Success) << world.last_failure();
+  EXPECT_FALSE(world.evaluate(leaf("pressed(green)")));
+  EXPECT_TRUE(world.evaluate(leaf("holding(green)")));
 }
 
 struct BadLayout {
@@ -151,6 +217,11 @@ INSTANTIATE_TEST_SUITE_P(
         BadLayout{"UnknownSupport", replace(reverse4(), "{on: red}", "{on: purple}"),
                   R"(^t\.yaml:39:\d+: error: brick 'green' starts on 'purple', which is neither a brick in )"
                   R"(physics\.bricks nor a spot in physics\.places)"},
+        // The brick with the bad start is not reported again as the unknown support of the next.
+        BadLayout{"SupportNotAName", replace(reverse4(), "{on: green}", "{on: [green]}"),
+                  R"(^t\.yaml:40:\d+: error: physics\.bricks\.blue\.start\.on must be a name$)"},
+        BadLayout{"StartMapWithoutOn", replace(reverse4(), "{on: green}", "{}"),
+                  R"(^t\.yaml:40:\d+: error: physics\.bricks\.blue\.start needs on: <brick or spot>)"},
         BadLayout{"OnTheTablePlace", replace(reverse4(), "{on: red}", "{on: table}"),
                   R"(^t\.yaml:39:\d+: error: brick 'green' starts on the table place 'table': give its table pose )"
                   R"(as start: \[x, y, yaw_deg\] instead)"},
@@ -171,6 +242,11 @@ INSTANTIATE_TEST_SUITE_P(
                   R"(apart, footprints need 31\.8 mm\))"},
         BadLayout{"OverlappingHomes", replace(reverse4(), "home: [0.02, -0.08, 0]", "home: [-0.01, -0.08, 0]"),
                   R"(^t\.yaml:40:\d+: error: the table poses of bricks 'green' and 'blue' overlap \(10\.0 mm apart)"},
+        BadLayout{"HalfOnASpot",
+                  replace(slurp(source_path("domains/tower3.yaml")), "green: {start: [0.10, 0.0, 0]}",
+                          "green: {start: [0.02, 0.0, 0]}"),
+                  R"(^t\.yaml:\d+:5: error: the table pose of brick 'green' is 20\.0 mm from spot 'target': on it )"
+                  R"(needs at most 5\.0 mm, clear of it at least 31\.8 mm)"},
         BadLayout{"SizeOutOfRange", replace(reverse4(), "home: [0.06, -0.08, 0]}", "home: [0.06, -0.08, 0], size: [0.03, 0.03, 2]}"),
                   R"(^t\.yaml:41:\d+: error: physics\.bricks\.yellow\.size must be between 0\.002 and 1 m per side)"},
         // Init and the start layout disagree: the literal, and where the brick starts.
@@ -181,8 +257,13 @@ INSTANTIATE_TEST_SUITE_P(
                   R"(^t\.yaml:26:\d+: error: init literal clear\(blue\) does not hold in the start layout: )"
                   R"(yellow starts on blue)"},
         BadLayout{"InitPressed", replace(slurp(source_path("domains/tower3.yaml")), "clear(target)]", "clear(target), pressed(red)]"),
-                  R"(error: init literal pressed\(red\) does not hold in the start layout: every brick starts with )"
-                  R"(its studs apart)"},
+                  R"(error: init literal pressed\(red\) does not hold in the start layout: red starts with its )"
+                  R"(studs apart)"},
+        BadLayout{"StartsPressedWithoutInitLiteral", replace(built_tower3(), " pressed(green),", ""),
+                  R"(^t\.yaml:\d+:5: error: brick green starts pressed, but init has no pressed\(green\))"},
+        BadLayout{"PressedOnASpot", replace(built_tower3(), "{on: target}", "{on: target, pressed: true}"),
+                  R"(^t\.yaml:\d+:\d+: error: brick 'red' starts on 'target', not on a brick: only a brick on a )"
+                  R"(brick can start pressed)"},
         BadLayout{"StartWithoutInitLiteral", replace(reverse4(), "on(yellow, blue),", ""),
                   R"(^t\.yaml:41:5: error: brick yellow starts on blue \(physics\.bricks\.yellow at t\.yaml:41:5\), )"
                   R"(but init has no on\(yellow,blue\))"}),
