@@ -313,7 +313,12 @@
   // ---- player ----
   var paused = {};
   (data.paused || []).forEach(function (t) { paused[t] = true; });
-  var shown = -1, position = 0, playing = false, lastTime = 0;
+  var shown = -1, position = 0, playing = false, lastTime = 0, lastRunning = -1;
+  // Scrolls the tree panel only (scrollIntoView would scroll the page too).
+  function scrollIntoTree(e) {
+    var box = $('tree'), top = e.offsetTop;  // #tree is positioned: offsets are within it
+    if (top < box.scrollTop || top > box.scrollTop + box.clientHeight - 30) box.scrollTop = top - box.clientHeight / 3;
+  }
   function currentTick() { return Math.max(0, Math.min(ticks - 1, Math.floor(position))); }
   function showTick(t, alpha) {
     if (view) {
@@ -326,15 +331,18 @@
     var v = versionAt(t);
     if (v !== tree.version) { buildTree(v); selected = -1; }
     var s = statusesAt(t);
-    var follow = $('follow').checked;
+    var follow = $('follow').checked, running = -1;
     for (var i = 0; i < s.length; ++i) {
       var e = tree.els[i];
       var name = STATUS[s[i]];
       if (e.dataset.status !== name) e.dataset.status = name;
       var current = s[i] === 1 && tree.nodes[i][0] === 'action';
       e.classList.toggle('current', current);
-      if (current && follow) expandTo(i);
+      if (current && follow) { expandTo(i); running = i; }
     }
+    // Scrolled to only when another action starts running, so reading elsewhere is not disturbed.
+    if (running >= 0 && running !== lastRunning) scrollIntoTree(tree.els[running]);
+    lastRunning = running;
     // A collapsed subtree says when something in it runs.
     for (var j = 0; j < s.length; ++j) {
       var more = tree.more[j];
