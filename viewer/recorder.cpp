@@ -43,8 +43,11 @@ class EpisodeRecorder::Wrapper : public sim::EpisodeWorld {
 };
 
 EpisodeRecorder::EpisodeRecorder(const model::Grounded& grounded, sim::EpisodeWorld& world, std::string world_name)
-    : grounded_(grounded), inner_(world), wrapper_(std::make_unique<Wrapper>(*this, world)),
-      probe_(make_body_probe(world)) {
+    : EpisodeRecorder(grounded, world, std::move(world_name), make_body_probe(world)) {}
+
+EpisodeRecorder::EpisodeRecorder(const model::Grounded& grounded, sim::EpisodeWorld& world, std::string world_name,
+                                 std::unique_ptr<BodyProbe> probe)
+    : grounded_(grounded), inner_(world), wrapper_(std::make_unique<Wrapper>(*this, world)), probe_(std::move(probe)) {
   recording_.domain = grounded.domain != nullptr ? grounded.domain->name : "";
   recording_.world = std::move(world_name);
   recording_.vocabulary = &grounded.vocabulary;

@@ -44,6 +44,9 @@ class EpisodeRecorder {
   // `world` must outlive the recorder; `world_name` is what the page calls it. The body probe is
   // found by make_body_probe() (nullptr for the symbolic world).
   EpisodeRecorder(const model::Grounded& grounded, sim::EpisodeWorld& world, std::string world_name);
+  // With the given probe (nullptr: no bodies) instead of make_body_probe(world)'s.
+  EpisodeRecorder(const model::Grounded& grounded, sim::EpisodeWorld& world, std::string world_name,
+                  std::unique_ptr<BodyProbe> probe);
   ~EpisodeRecorder();
   EpisodeRecorder(const EpisodeRecorder&) = delete;
   EpisodeRecorder& operator=(const EpisodeRecorder&) = delete;

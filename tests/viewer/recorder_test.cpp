@@ -137,3 +137,59 @@ TEST(Recorder, ATreeThatChangesStartsAVersionFromIdleAndAReplanEvent) {
 
 }  // namespace
 }  // namespace btforge
+
+namespace btforge {
+namespace {
+
+// Bodies the test moves by hand, with disturbance counters it bumps.
+struct ScriptedBodies {
+  viewer::BodyFrame frame;
+  std::uint64_t drops = 0, knocks = 0;
+};
+class ScriptedProbe : public viewer::BodyProbe {
+ public:
+  explicit ScriptedProbe(const ScriptedBodies& bodies) : bodies_(bodies) {}
+  viewer::SceneInfo scene() const override {
+    viewer::SceneInfo s;
+    s.bricks = {"red", "green", "blue"};
+    return s;
+  }
+  viewer::BodyFrame frame() const override { return bodies_.frame; }
+  std::uint64_t drops() const override { return bodies_.drops; }
+  std::uint64_t knocks() const override { return bodies_.knocks; }
+  std::string last_failure() const override { return ""; }
+
+ private:
+  const ScriptedBodies& bodies_;
+};
+
+TEST(Recorder, DropsAndKnocksAreEventsNamingTheBrick) {
+  ScriptedBodies bodies;
+  bodies.frame.bricks.assign(3, viewer::Pose{0.0, 0.0, 0.0096, 1.0, 0.0, 0.0, 0.0});
+  sim::SymbolicWorld world(testing::tower().grounded);
+  viewer::EpisodeRecorder recorder(testing::tower().grounded, world, "physics", std::make_unique<ScriptedProbe>(bodies));
+  recorder.world().reset(1);
+  bodies.frame.gripper.grasped = 1;  // green in the hand after tick 0
+  recorder.world().advance();
+  bodies.drops = 1;  // and dropped in tick 1
+  bodies.frame.gripper.grasped = -1;
+  recorder.world().advance();
+  bodies.knocks = 1;  // blue knocked back in tick 2: it moves farthest
+  bodies.frame.bricks[2][0] = 0.05;
+  bodies.frame.bricks[0][0] = 0.001;
+  recorder.world().advance();
+  recorder.world().advance();  // nothing in tick 3
+  const viewer::Recording& rec = recorder.recording();
+  ASSERT_EQ(rec.frames.size(), 4u);
+  ASSERT_EQ(rec.events.size(), 2u);
+  EXPECT_EQ(rec.events[0].kind, viewer::Event::Kind::Drop);
+  EXPECT_EQ(rec.events[0].tick, 1u);
+  EXPECT_EQ(rec.events[0].text, "drop: green fell from the gripper");
+  EXPECT_EQ(rec.events[1].kind, viewer::Event::Kind::Knock);
+  EXPECT_EQ(rec.events[1].tick, 2u);
+  EXPECT_EQ(rec.events[1].text, "knock: blue was knocked back to its start");
+  EXPECT_EQ(rec.paused, (std::vector<std::uint64_t>{0, 1, 2, 3})) << "no leaf was reached: the tree was not ticked";
+}
+
+}  // namespace
+}  // namespace btforge

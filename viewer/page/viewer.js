@@ -343,13 +343,13 @@
     // Scrolled to only when another action starts running, so reading elsewhere is not disturbed.
     if (running >= 0 && running !== lastRunning) scrollIntoTree(tree.els[running]);
     lastRunning = running;
-    // A collapsed subtree says when something in it runs.
-    for (var j = 0; j < s.length; ++j) {
-      var more = tree.more[j];
-      if (!more) continue;
-      var running = false;
-      for (var d = j + 1; d < j + tree.nodes[j][2] && !running; ++d) running = s[d] === 1;
-      more.classList.toggle('has-running', running);
+    // A collapsed subtree says when something in it runs (one pass from the leaves up).
+    var below = new Array(s.length);
+    for (var j = s.length - 1; j >= 0; --j) {
+      if (below[j] === undefined) below[j] = false;
+      var p = tree.parents[j];
+      if (p >= 0 && (s[j] === 1 || below[j])) below[p] = true;
+      if (tree.more[j]) tree.more[j].classList.toggle('has-running', below[j]);
     }
     showLiterals(t);
     $('slider').value = t;
