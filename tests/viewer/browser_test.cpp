@@ -79,10 +79,10 @@ class Browser : public ::testing::Test {
   }
 
   // The page's self-check at tick `tick`.
-  nlohmann::json check(const std::string& path, std::uint64_t tick) {
+  nlohmann::json check(const std::string& path, std::uint64_t tick, const std::string& more = "") {
     std::string out, err;
-    const int rc = run_browser("--virtual-time-budget=4000 --dump-dom", path, "tick=" + std::to_string(tick) + "&check",
-                               out, err);
+    const int rc = run_browser("--virtual-time-budget=4000 --dump-dom", path,
+                               "tick=" + std::to_string(tick) + "&check" + more, out, err);
     EXPECT_EQ(rc, 0) << err;
     const std::string open = "<pre id=\"btforge-check\">";
     // The last one: the page's script mentions the element in a comment, before it.
@@ -114,7 +114,7 @@ std::vector<std::string> status_names(const std::vector<bt::Status>& status) {
   return out;
 }
 
-TEST_F(Browser, SymbolicPageShowsTheExecutorsStatusesAndTheWorldsLiteralsAtATick) {
+TEST_F(Browser, SymbolicPageJumpsToAnEventAndShowsTheExecutorsStatusesTheLiteralsAndANodesTicks) {
   const bt::Tree tree = testing::tower_tree();
   // A seed whose episode is long enough to step into the middle of.
   viewer::Recording rec;
@@ -126,7 +126,30 @@ TEST_F(Browser, SymbolicPageShowsTheExecutorsStatusesAndTheWorldsLiteralsAtATick
     if (rec.ticks >= 6) break;
   }
   ASSERT_GE(rec.ticks, 6u);
-  const std::uint64_t tick = rec.ticks / 2;
+  // The page is opened at tick 0 and the timeline row nearest the middle is clicked.
+  ASSERT_FALSE(rec.events.empty());
+  std::size_t event = 0;
+  for (std::size_t e = 0; e < rec.events.size(); ++e)
+    if (std::llabs(static_cast<long long>(rec.events[e].tick) - static_cast<long long>(rec.ticks / 2)) <
+        std::llabs(static_cast<long long>(rec.events[event].tick) - static_cast<long long>(rec.ticks / 2)))
+      event = e;
+  const std::uint64_t tick = rec.events[event].tick;
+  // Then an action that ran is clicked: the details name it and its running ticks.
+  std::int32_t node = -1;
+  for (const auto& c : rec.changes)
+    if (c.to == bt::Status::Running && tree[static_cast<std::size_t>(c.node)].kind == bt::NodeKind::Action) node = c.node;
+  ASSERT_GE(node, 0);
+  std::vector<std::uint64_t> running;
+  for (std::uint64_t t = 0; t < rec.ticks; ++t)
+    if (rec.statuses_at(t)[static_cast<std::size_t>(node)] == bt::Status::Running) running.push_back(t);
+  std::string ranges;
+  for (std::size_t i = 0; i < running.size();) {
+    std::size_t j = i;
+    while (j + 1 < running.size() && running[j + 1] == running[j] + 1) ++j;
+    ranges += (ranges.empty() ? "" : ", ") + std::to_string(running[i]) +
+              (i == j ? "" : "\u2013" + std::to_string(running[j]));
+    i = j + 1;
+  }
 
   sim::SymbolicWorld again(tower().grounded);
   again.set_action_failure_probability(0.05);
@@ -138,9 +161,14 @@ TEST_F(Browser, SymbolicPageShowsTheExecutorsStatusesAndTheWorldsLiteralsAtATick
   });
 
   const std::string path = write_page("symbolic.html", viewer::episode_page(rec, nullptr));
-  const nlohmann::json shown = check(path, tick);
+  const nlohmann::json shown =
+      check(path, 0, "&event=" + std::to_string(event) + "&select=" + std::to_string(node));
   ASSERT_TRUE(shown.contains("statuses"));
-  EXPECT_EQ(shown["tick"], tick);
+  EXPECT_EQ(shown["tick"], tick) << "the timeline row jumps to its tick";
+  const std::string details = shown["details"];
+  EXPECT_NE(details.find(tower().grounded.vocabulary.name(tree[static_cast<std::size_t>(node)])), std::string::npos)
+      << details;
+  EXPECT_NE(details.find("running in ticks: " + ranges), std::string::npos) << details;
   EXPECT_EQ(shown["statuses"].get<std::vector<std::string>>(), status_names(ref[tick].status));
   EXPECT_EQ(shown["literals_true"].get<std::vector<std::string>>(), literals_then);
   EXPECT_EQ(shown["events"], rec.events.size());

@@ -1,7 +1,8 @@
 // btforge episode viewer: the player, the tree, the literals and the timeline. The data is the
 // JSON in <script id="btforge-data"> written by viewer/page.cpp (its format is described there).
 // URL hash: #tick=N opens at tick N; &check writes a self-check (statuses, drawn poses, errors)
-// into <pre id="btforge-check"> for the browser test (tests/viewer/browser_test.cpp).
+// into <pre id="btforge-check"> for the browser test (tests/viewer/browser_test.cpp), after
+// &event=E / &select=N have clicked a timeline row / a node.
 'use strict';
 
 (function () {
@@ -401,6 +402,9 @@
   showDetails();
 
   // ---- self-check for tests ----
+  // &event=E clicks the E-th timeline row, &select=N clicks node N, as a user would.
+  if (hash.event !== undefined) $('events').querySelectorAll('.event')[parseInt(hash.event, 10)].click();
+  if (hash.select !== undefined) tree.els[parseInt(hash.select, 10)].click();
   if (hash.check !== undefined) {
     var check = { tick: episode ? currentTick() : -1, version: tree.version, statuses: [], current: [],
                   paused_note: $('paused-note').textContent,
@@ -418,6 +422,7 @@
       check.webgl = !!gl && !gl.isContextLost();
     }
     check.events = $('events').querySelectorAll('.event').length;
+    check.details = $('details').textContent;
     check.errors = window.btforgeErrors.slice();
     var pre = el('pre', '', JSON.stringify(check));
     pre.id = 'btforge-check';
