@@ -390,7 +390,8 @@
     $('prev').addEventListener('click', function () { pause(); goTo(currentTick() - 1); });
     $('next').addEventListener('click', function () { pause(); goTo(currentTick() + 1); });
     document.addEventListener('keydown', function (e) {
-      if (e.target.tagName === 'INPUT' && e.target.type === 'text') return;
+      // The slider, the search box and the speed menu handle their own keys.
+      if (e.target.tagName === 'INPUT' && e.target.type !== 'checkbox' || e.target.tagName === 'SELECT') return;
       if (e.key === ' ') { e.preventDefault(); if (playing) pause(); else play(); }
       if (e.key === 'ArrowRight') { pause(); goTo(currentTick() + 1); }
       if (e.key === 'ArrowLeft') { pause(); goTo(currentTick() - 1); }
