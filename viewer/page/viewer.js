@@ -1,7 +1,8 @@
 // btforge episode viewer: the player, the tree, the literals and the timeline. The data is the
 // JSON in <script id="btforge-data"> written by viewer/page.cpp (its format is described there).
 // URL hash: #tick=N opens at tick N; &check writes a self-check (statuses, drawn poses, errors)
-// into <pre id="btforge-check"> for the browser test (tests/viewer/browser_test.cpp).
+// into <pre id="btforge-check"> for the browser test (tests/viewer/browser_test.cpp), after
+// &event=E / &select=N have clicked a timeline row / a node.
 'use strict';
 
 (function () {
@@ -313,7 +314,12 @@
   // ---- player ----
   var paused = {};
   (data.paused || []).forEach(function (t) { paused[t] = true; });
-  var shown = -1, position = 0, playing = false, lastTime = 0;
+  var shown = -1, position = 0, playing = false, lastTime = 0, lastRunning = -1;
+  // Scrolls the tree panel only (scrollIntoView would scroll the page too).
+  function scrollIntoTree(e) {
+    var box = $('tree'), top = e.offsetTop;  // #tree is positioned: offsets are within it
+    if (top < box.scrollTop || top > box.scrollTop + box.clientHeight - 30) box.scrollTop = top - box.clientHeight / 3;
+  }
   function currentTick() { return Math.max(0, Math.min(ticks - 1, Math.floor(position))); }
   function showTick(t, alpha) {
     if (view) {
@@ -326,22 +332,25 @@
     var v = versionAt(t);
     if (v !== tree.version) { buildTree(v); selected = -1; }
     var s = statusesAt(t);
-    var follow = $('follow').checked;
+    var follow = $('follow').checked, running = -1;
     for (var i = 0; i < s.length; ++i) {
       var e = tree.els[i];
       var name = STATUS[s[i]];
       if (e.dataset.status !== name) e.dataset.status = name;
       var current = s[i] === 1 && tree.nodes[i][0] === 'action';
       e.classList.toggle('current', current);
-      if (current && follow) expandTo(i);
+      if (current && follow) { expandTo(i); running = i; }
     }
-    // A collapsed subtree says when something in it runs.
-    for (var j = 0; j < s.length; ++j) {
-      var more = tree.more[j];
-      if (!more) continue;
-      var running = false;
-      for (var d = j + 1; d < j + tree.nodes[j][2] && !running; ++d) running = s[d] === 1;
-      more.classList.toggle('has-running', running);
+    // Scrolled to only when another action starts running, so reading elsewhere is not disturbed.
+    if (running >= 0 && running !== lastRunning) scrollIntoTree(tree.els[running]);
+    lastRunning = running;
+    // A collapsed subtree says when something in it runs (one pass from the leaves up).
+    var below = new Array(s.length);
+    for (var j = s.length - 1; j >= 0; --j) {
+      if (below[j] === undefined) below[j] = false;
+      var p = tree.parents[j];
+      if (p >= 0 && (s[j] === 1 || below[j])) below[p] = true;
+      if (tree.more[j]) tree.more[j].classList.toggle('has-running', below[j]);
     }
     showLiterals(t);
     $('slider').value = t;
@@ -381,7 +390,8 @@
     $('prev').addEventListener('click', function () { pause(); goTo(currentTick() - 1); });
     $('next').addEventListener('click', function () { pause(); goTo(currentTick() + 1); });
     document.addEventListener('keydown', function (e) {
-      if (e.target.tagName === 'INPUT' && e.target.type === 'text') return;
+      // The slider, the search box and the speed menu handle their own keys.
+      if (e.target.tagName === 'INPUT' && e.target.type !== 'checkbox' || e.target.tagName === 'SELECT') return;
       if (e.key === ' ') { e.preventDefault(); if (playing) pause(); else play(); }
       if (e.key === 'ArrowRight') { pause(); goTo(currentTick() + 1); }
       if (e.key === 'ArrowLeft') { pause(); goTo(currentTick() - 1); }
@@ -393,6 +403,9 @@
   showDetails();
 
   // ---- self-check for tests ----
+  // &event=E clicks the E-th timeline row, &select=N clicks node N, as a user would.
+  if (hash.event !== undefined) $('events').querySelectorAll('.event')[parseInt(hash.event, 10)].click();
+  if (hash.select !== undefined) tree.els[parseInt(hash.select, 10)].click();
   if (hash.check !== undefined) {
     var check = { tick: episode ? currentTick() : -1, version: tree.version, statuses: [], current: [],
                   paused_note: $('paused-note').textContent,
@@ -410,6 +423,7 @@
       check.webgl = !!gl && !gl.isContextLost();
     }
     check.events = $('events').querySelectorAll('.event').length;
+    check.details = $('details').textContent;
     check.errors = window.btforgeErrors.slice();
     var pre = el('pre', '', JSON.stringify(check));
     pre.id = 'btforge-check';
