@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <ctime>
 #include <queue>
 
 #include "planner/relaxed.hpp"
@@ -66,8 +67,25 @@ bool bit(const std::uint64_t* s, model::LiteralId l) {
 // The parts both searches share: packed states, applicability, successors, plan extraction.
 struct Space {
   Space(const Problem& p, const std::vector<char>& usable) : g(*p.grounded), goal(p.goal), table((g.literal_count() + 63) / 64) {
+    // Successor generator: each action filed under its precondition with the fewest actions,
+    // so a state only looks at the actions filed under the literals that hold in it.
+    std::vector<std::size_t> uses(g.literal_count(), 0);
     for (std::size_t a = 0; a < g.action_count(); ++a)
-      if (usable.empty() || usable[a]) actions.push_back(static_cast<model::ActionId>(a));
+      if (usable.empty() || usable[a])
+        for (model::LiteralId l : g.actions[a].pre) ++uses[static_cast<std::size_t>(l)];
+    by_key.resize(g.literal_count());
+    for (std::size_t a = 0; a < g.action_count(); ++a) {
+      if (!usable.empty() && !usable[a]) continue;
+      const auto& pre = g.actions[a].pre;
+      if (pre.empty()) {
+        no_pre.push_back(static_cast<model::ActionId>(a));
+        continue;
+      }
+      model::LiteralId key = pre.front();
+      for (model::LiteralId l : pre)
+        if (uses[static_cast<std::size_t>(l)] < uses[static_cast<std::size_t>(key)]) key = l;
+      by_key[static_cast<std::size_t>(key)].push_back(static_cast<model::ActionId>(a));
+    }
     std::vector<std::uint64_t> init(table.words(), 0);
     for (std::size_t l = 0; l < p.init.size(); ++l)
       if (p.init.test(l)) init[l >> 6] |= std::uint64_t{1} << (l & 63);
@@ -80,6 +98,16 @@ struct Space {
     for (model::LiteralId l : goal)
       if (!bit(s, l)) return false;
     return true;
+  }
+  // The actions applicable in s, in a fixed order (by key literal, then action id).
+  void applicable_actions(const std::uint64_t* s, std::vector<model::ActionId>& out) const {
+    out = no_pre;
+    for (std::size_t w = 0; w < table.words(); ++w)
+      for (std::uint64_t bits = s[w]; bits != 0; bits &= bits - 1) {
+        const std::size_t l = w * 64 + static_cast<std::size_t>(__builtin_ctzll(bits));
+        for (model::ActionId a : by_key[l])
+          if (applicable(s, a)) out.push_back(a);
+      }
   }
   bool applicable(const std::uint64_t* s, model::ActionId a) const {
     for (model::LiteralId l : g.actions[static_cast<std::size_t>(a)].pre)
@@ -112,7 +140,8 @@ struct Space {
 
   const model::Grounded& g;
   std::vector<model::LiteralId> goal;
-  std::vector<model::ActionId> actions;
+  std::vector<std::vector<model::ActionId>> by_key;  // literal -> actions filed under it
+  std::vector<model::ActionId> no_pre;
   StateTable table;
   std::vector<std::uint64_t> buf;
   std::vector<std::int32_t> parent;
@@ -129,18 +158,28 @@ std::string seconds_text(double s) {
 struct Budget {
   const SearchLimits& limits;
   Clock::time_point start = Clock::now();
+  double cpu_start = thread_cpu_seconds();
   std::uint64_t polls = 0;
+  double spent() const {
+    return limits.cpu_time ? thread_cpu_seconds() - cpu_start : std::chrono::duration<double>(Clock::now() - start).count();
+  }
   // Empty while within limits, else the limit's text.
   std::string exceeded(std::size_t stored) {
     if (stored >= limits.max_states) return "state limit " + std::to_string(limits.max_states);
-    if ((++polls & 127) == 0 && std::chrono::duration<double>(Clock::now() - start).count() > limits.max_seconds)
-      return "time limit " + seconds_text(limits.max_seconds) + " s";
+    if ((++polls & 3) == 0 && spent() > limits.max_seconds)
+      return "time limit " + seconds_text(limits.max_seconds) + (limits.cpu_time ? " s CPU" : " s");
     return {};
   }
   double elapsed() const { return std::chrono::duration<double>(Clock::now() - start).count(); }
 };
 
 }  // namespace
+
+double thread_cpu_seconds() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
 
 SearchResult greedy_search(const Problem& problem, const SearchLimits& limits, const std::vector<char>& usable) {
   Budget budget{limits};
@@ -166,7 +205,7 @@ SearchResult greedy_search(const Problem& problem, const SearchLimits& limits, c
   using Queue = std::priority_queue<Entry, std::vector<Entry>, std::greater<>>;
   Queue all, helpful;
   std::uint64_t seq = 0;
-  std::vector<model::ActionId> preferred;
+  std::vector<model::ActionId> preferred, successors;
   std::vector<std::uint8_t> is_preferred(sp.g.action_count(), 0);
   int best = RelaxedHeuristic::kInfinite;
   int boost = 0;
@@ -184,9 +223,8 @@ SearchResult greedy_search(const Problem& problem, const SearchLimits& limits, c
     }
     ++r.expanded;
     for (model::ActionId a : preferred) is_preferred[static_cast<std::size_t>(a)] = 1;
-    const std::uint64_t* s = sp.table.get(id);
-    for (model::ActionId a : sp.actions) {
-      if (!sp.applicable(s, a)) continue;
+    sp.applicable_actions(sp.table.get(id), successors);
+    for (model::ActionId a : successors) {
       const Entry e{value, seq++, id, a};
       all.push(e);
       if (is_preferred[static_cast<std::size_t>(a)]) helpful.push(e);
@@ -222,7 +260,11 @@ SearchResult greedy_search(const Problem& problem, const SearchLimits& limits, c
                                                " reachable states that are not relaxed dead ends");
 }
 
-SearchResult astar_search(const Problem& problem, const SearchLimits& limits, const std::vector<char>& usable) {
+namespace {
+
+// A* on f = g + weight * h, h = h_max (weight 1: optimal) or FF (weighted A*, not optimal).
+SearchResult best_first(const Problem& problem, const SearchLimits& limits, const std::vector<char>& usable, int weight,
+                        bool use_ff) {
   Budget budget{limits};
   Space sp(problem, usable);
   RelaxedHeuristic h(sp.g, problem.goal, usable);
@@ -242,27 +284,29 @@ SearchResult astar_search(const Problem& problem, const SearchLimits& limits, co
   std::priority_queue<Entry, std::vector<Entry>, std::greater<>> open;
   std::vector<int> g_of{0}, h_of;
   std::vector<std::uint8_t> closed{0};
-  const int h0 = h.hmax(sp.table.get(0));
+  std::vector<model::ActionId> successors;
+  const auto heuristic = [&](const std::uint64_t* state) { return use_ff ? h.ff(state) : h.hmax(state); };
+  const int h0 = heuristic(sp.table.get(0));
   ++r.evaluated;
   r.initial_h = h0;
   h_of.push_back(h0);
   if (h0 == RelaxedHeuristic::kInfinite)
     return finish(SearchOutcome::Unsolvable, "a goal literal is unreachable even ignoring delete effects");
-  open.push({h0, h0, 0});
+  open.push({weight * h0, h0, 0});
   while (!open.empty()) {
     if (std::string why = budget.exceeded(sp.table.size()); !why.empty()) return finish(SearchOutcome::GaveUp, why);
     const Entry e = open.top();
     open.pop();
     const auto i = static_cast<std::size_t>(e.id);
-    if (closed[i] || e.f != g_of[i] + h_of[i]) continue;
+    if (closed[i] || e.f != g_of[i] + weight * h_of[i]) continue;
     closed[i] = 1;
     if (sp.is_goal(sp.table.get(e.id))) {
       r.plan = sp.plan_to(e.id);
       return finish(SearchOutcome::Found, {});
     }
     ++r.expanded;
-    for (model::ActionId a : sp.actions) {
-      if (!sp.applicable(sp.table.get(e.id), a)) continue;
+    sp.applicable_actions(sp.table.get(e.id), successors);
+    for (model::ActionId a : successors) {
       sp.successor(e.id, a);
       const auto [id, fresh] = sp.store(e.id, a);
       const auto j = static_cast<std::size_t>(id);
@@ -270,7 +314,7 @@ SearchResult astar_search(const Problem& problem, const SearchLimits& limits, co
       if (fresh) {
         g_of.push_back(gn);
         closed.push_back(0);
-        h_of.push_back(h.hmax(sp.table.get(id)));
+        h_of.push_back(heuristic(sp.table.get(id)));
         ++r.evaluated;
       } else if (gn < g_of[j]) {
         g_of[j] = gn;
@@ -280,11 +324,22 @@ SearchResult astar_search(const Problem& problem, const SearchLimits& limits, co
       } else {
         continue;
       }
-      if (h_of[j] != RelaxedHeuristic::kInfinite) open.push({gn + h_of[j], h_of[j], id});
+      if (h_of[j] != RelaxedHeuristic::kInfinite) open.push({gn + weight * h_of[j], h_of[j], id});
     }
   }
   return finish(SearchOutcome::Unsolvable, "A* exhausted all " + std::to_string(sp.table.size()) +
                                                " reachable states that are not relaxed dead ends");
+}
+
+}  // namespace
+
+SearchResult astar_search(const Problem& problem, const SearchLimits& limits, const std::vector<char>& usable) {
+  return best_first(problem, limits, usable, 1, false);
+}
+
+SearchResult weighted_astar_search(const Problem& problem, const SearchLimits& limits, int weight,
+                                   const std::vector<char>& usable) {
+  return best_first(problem, limits, usable, weight, true);
 }
 
 bool plan_reaches_goal(const model::Grounded& g, const sim::State& init, const std::vector<model::LiteralId>& goal,

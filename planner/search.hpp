@@ -9,6 +9,7 @@
 // - astar_search: A* on h_max (admissible and consistent), so its plan is optimal; exhausting
 //   it also proves unsolvability. Used for lower bounds in the benchmark and as the second
 //   complete search.
+// - weighted_astar_search: the same with f = g + w * h_FF, for shorter plans than greedy's.
 // - eliminate_redundant_actions: greedy action elimination (Nakhost and Müller 2010): drop an
 //   action and every later one that no longer applies whenever the goal still holds at the end.
 #include <cstdint>
@@ -21,7 +22,8 @@ namespace btforge::planner {
 
 struct SearchLimits {
   std::uint64_t max_states = 4'000'000;  // distinct states stored
-  double max_seconds = 10.0;             // wall-clock time
+  double max_seconds = 10.0;             // wall-clock time, or CPU time of the thread if cpu_time
+  bool cpu_time = false;                 // quality passes: a budget other processes do not eat
 };
 
 enum class SearchOutcome {
@@ -45,6 +47,13 @@ struct SearchResult {
 // useless (planner/analysis: unreachable from init), which keeps the branching factor low.
 SearchResult greedy_search(const Problem& problem, const SearchLimits& limits, const std::vector<char>& usable = {});
 SearchResult astar_search(const Problem& problem, const SearchLimits& limits, const std::vector<char>& usable = {});
+// Eager weighted A* on FF, f = g + weight * h_FF: not optimal, but its plans are usually shorter
+// than greedy search's (the quality pass of planner/solve).
+SearchResult weighted_astar_search(const Problem& problem, const SearchLimits& limits, int weight,
+                                   const std::vector<char>& usable = {});
+
+// CPU seconds of the calling thread (SearchLimits::cpu_time).
+double thread_cpu_seconds();
 
 // Whether `plan` applies in order from `init` and ends in a state where every `goal` holds.
 bool plan_reaches_goal(const model::Grounded& g, const sim::State& init, const std::vector<model::LiteralId>& goal,

@@ -50,6 +50,17 @@ Result from_plan(const Problem& p, const std::vector<model::ActionId>& plan, Res
   return base;
 }
 
+// The actions `tree` executes ticked from init in the symbolic world.
+std::vector<model::ActionId> executed_plan(const Problem& p, const bt::Tree& tree) {
+  sim::SymbolicWorld world(*p.grounded);
+  world.reset(0);
+  world.set_state(p.init);
+  bt::Executor ex(tree);
+  bt::Status st = bt::Status::Running;
+  for (std::uint64_t t = 0; t < 1'000'000 && st == bt::Status::Running; ++t) st = ex.tick(world);
+  return world.executed();
+}
+
 }  // namespace
 
 Result solve(const Problem& problem, const SolveOptions& options) {
@@ -71,8 +82,11 @@ Result solve(const Analysis& analysis, const SolveOptions& options) {
   };
 
   Result pabt;
+  double pabt_cpu = 0.0;
   if (options.use_pabt) {
+    const double c0 = thread_cpu_seconds();
     pabt = plan(analysis, options.limits);
+    pabt_cpu = thread_cpu_seconds() - c0;
     if (pabt.status == Status::Unreachable) {
       pabt.reason = "unsolvable (proved: " + pabt.reason + ")";
       return done(std::move(pabt));
@@ -92,25 +106,55 @@ Result solve(const Analysis& analysis, const SolveOptions& options) {
 
   std::vector<char> usable(g.action_count(), 0);
   for (std::size_t a = 0; a < usable.size(); ++a) usable[a] = analysis.usable(static_cast<model::ActionId>(a)) ? 1 : 0;
-  SearchLimits sl = options.search;
-  sl.max_seconds = std::min(sl.max_seconds, std::max(0.05, options.limits.max_seconds - elapsed()));
-  if (pabt_solved) sl.max_states = std::min<std::uint64_t>(sl.max_states, options.quality_max_states);
-  const SearchResult s = greedy_search(p, sl, usable);
+  const double remaining = std::max(0.05, options.limits.max_seconds - elapsed());
+  // The quality passes get a state budget inversely proportional to the number of actions
+  // (each stored state costs a scan of them and a relaxed exploration): about the same work on
+  // every task, deterministic, and small next to PA-BT on big ones.
+  SearchLimits quality;
+  quality.max_seconds = std::min(remaining, options.search.max_seconds);
+  quality.max_states = std::clamp<std::uint64_t>(options.quality_work / std::max<std::size_t>(1, analysis.usable_count()),
+                                                  options.quality_min_states, options.quality_max_states);
+  SearchLimits complete = options.search;
+  complete.max_seconds = std::min(options.search.max_seconds, remaining);
+  if (pabt_solved) {
+    // PA-BT has a tree: the quality passes may take a few times its time, not more.
+    quality.max_seconds = std::min(quality.max_seconds,
+                                   std::max(options.quality_min_seconds, options.quality_time_factor * pabt_cpu));
+    quality.cpu_time = true;
+    complete = quality;
+  }
 
+  // Candidate plans, shortest wins: the greedy search's, weighted A*'s, and PA-BT's own
+  // executed actions; each after removing redundant actions.
+  std::vector<model::ActionId> best;
+  std::string best_method;
+  const auto offer = [&](const std::vector<model::ActionId>& plan, const char* method) {
+    std::vector<model::ActionId> shorter = eliminate_redundant_actions(g, p.init, p.goal, plan);
+    if (best_method.empty() || shorter.size() < best.size()) {
+      best = std::move(shorter);
+      best_method = method;
+    }
+  };
+  const SearchResult s = greedy_search(p, complete, usable);
+  if (s.outcome == SearchOutcome::Found) {
+    offer(s.plan, "search-gbfs-ff");
+    const SearchResult w = weighted_astar_search(p, quality, 2, usable);
+    if (w.outcome == SearchOutcome::Found) offer(w.plan, "search-wastar-ff");
+  }
   Result base = pabt;
   base.partial_tree = bt::Tree();
   if (pabt_solved) {
-    if (s.outcome != SearchOutcome::Found) return done(std::move(pabt));
-    const std::vector<model::ActionId> plan = eliminate_redundant_actions(g, p.init, p.goal, s.plan);
-    if (static_cast<double>(plan.size()) * options.quality_ratio >= static_cast<double>(pabt.stats.executed_actions))
+    if (best_method.empty()) return done(std::move(pabt));
+    offer(executed_plan(p, pabt.tree), "pabt-plan");
+    if (static_cast<double>(best.size()) * options.quality_ratio >= static_cast<double>(pabt.stats.executed_actions))
       return done(std::move(pabt));
-    Result r = from_plan(p, plan, std::move(base), "search-gbfs-ff");
+    Result r = from_plan(p, best, std::move(base), best_method);
     return done(r.status == Status::Solved ? std::move(r) : std::move(pabt));
   }
   const std::string before = options.use_pabt ? "; PA-BT had stopped: " + pabt.reason : std::string();
   switch (s.outcome) {
     case SearchOutcome::Found:
-      return done(from_plan(p, eliminate_redundant_actions(g, p.init, p.goal, s.plan), std::move(base), "search-gbfs-ff"));
+      return done(from_plan(p, best, std::move(base), best_method));
     case SearchOutcome::Unsolvable:
       base.status = Status::Unreachable;
       base.reason = "unsolvable (proved: " + s.reason + ")";

@@ -3,11 +3,15 @@
 // complete search (planner/search.hpp) whose plan becomes a reactive tree by regression
 // (planner/plan_tree.hpp). Result::method names which produced the tree.
 //
-// Quality rule: when PA-BT solves the task, a bounded greedy search (quality_max_states) looks
-// for a plan too; if that plan, after redundant actions are removed, is shorter than
-// PA-BT's executed actions divided by quality_ratio, the search-derived tree is used instead.
-// PA-BT's trees cover more states (each condition has its own fallback of achievers), so they
-// are kept unless the search plan is clearly shorter.
+// Quality rule: when PA-BT solves the task, a bounded greedy search and a bounded weighted A*
+// (w = 2, FF) look for plans too (state budget: quality_work / usable actions, clamped to
+// [quality_min_states, quality_max_states], and a time cap relative to PA-BT's); with PA-BT's own executed actions they are
+// candidates, each after removing redundant actions. If the shortest candidate times
+// quality_ratio is shorter than PA-BT's executed actions, its regression tree is used
+// (method "search-gbfs-ff", "search-wastar-ff" or "pabt-plan"). PA-BT's trees cover more
+// states (each condition has its own fallback of achievers), so they are kept unless the plan
+// is clearly shorter. When PA-BT gives up, the greedy search runs with the full limits and the
+// weighted A* pass may still shorten its plan.
 //
 // Outcomes when there is no tree:
 // - Status::Unreachable, reason "unsolvable (proved: WHY)": PA-BT's analysis proved a goal
@@ -27,8 +31,16 @@ struct SolveOptions {
   bool use_pabt = true;   // false: search only (tests, the benchmark's quality reference)
   bool use_search = true; // false: PA-BT only (its result as planner::plan gives it, reasons reworded)
   bool quality_check = true;
-  double quality_ratio = 1.25;
+  double quality_ratio = 1.15;
+  // State budget of each quality pass: quality_work / usable actions, clamped to the bounds.
+  std::uint64_t quality_work = 4'000'000;
+  std::uint64_t quality_min_states = 200;
   std::uint64_t quality_max_states = 20'000;
+  // And each pass at most max(quality_min_seconds, quality_time_factor x PA-BT's time), in CPU
+  // seconds of the thread: on big tasks where PA-BT is fast the passes must not dominate (this
+  // makes the choice depend on the machine's speed there; the tree is correct either way).
+  double quality_min_seconds = 0.03;
+  double quality_time_factor = 1.0;
 };
 
 Result solve(const Problem& problem, const SolveOptions& options = {});

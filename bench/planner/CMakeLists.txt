@@ -6,3 +6,8 @@ target_compile_definitions(bench_planner PRIVATE BTFORGE_SOURCE_DIR="${PROJECT_S
 add_executable(bench_planner_blocksworld bench_planner_blocksworld.cpp)
 target_link_libraries(bench_planner_blocksworld PRIVATE btforge_planner)
 target_compile_definitions(bench_planner_blocksworld PRIVATE BTFORGE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# The STRIPS suite (issue 14): solved, time, plan length, tree size per domain.
+add_executable(bench_planner_suite bench_planner_suite.cpp)
+target_link_libraries(bench_planner_suite PRIVATE btforge_planner)
+target_include_directories(bench_planner_suite PRIVATE ${PROJECT_SOURCE_DIR})

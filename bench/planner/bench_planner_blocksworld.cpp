@@ -4,7 +4,11 @@
 // the table gives the median over instances, and the executed actions of the planned tree run
 // from init against 4N ("everything to the table, then build").
 //
-//   bench_planner_blocksworld [--repeat R] [--sizes 10,20,50] [--instances K]
+//   bench_planner_blocksworld [--repeat R] [--sizes 10,20,50] [--instances K] [--tall] [--pabt]
+//
+// What is timed is planner::solve (PA-BT, its quality passes, the search when PA-BT gives up);
+// --pabt times planner::plan alone. --tall draws states with a few tall towers (a block goes on
+// the table with probability 1/12 instead of 1/4), closer to the IPC-2000 instances.
 #include <time.h>
 
 #include <algorithm>
@@ -19,6 +23,7 @@
 #include "model/domain.hpp"
 #include "model/grounding.hpp"
 #include "planner/pabt.hpp"
+#include "planner/solve.hpp"
 #include "tests/planner/blocksworld_gen.hpp"
 
 using namespace btforge;
@@ -41,20 +46,24 @@ double median(std::vector<double> v) {
 
 int main(int argc, char** argv) {
   int repeat = 3, instances = 20;
+  std::uint64_t table_one_in = 4;
+  bool pabt_only = false;
   std::vector<int> sizes{10, 20, 50};
   for (int i = 1; i < argc; ++i) {
     if (!std::strcmp(argv[i], "--repeat") && i + 1 < argc) repeat = std::atoi(argv[++i]);
     else if (!std::strcmp(argv[i], "--instances") && i + 1 < argc) instances = std::atoi(argv[++i]);
+    else if (!std::strcmp(argv[i], "--tall")) table_one_in = 12;
+    else if (!std::strcmp(argv[i], "--pabt")) pabt_only = true;
     else if (!std::strcmp(argv[i], "--sizes") && i + 1 < argc) {
       sizes.clear();
       for (char* t = std::strtok(argv[++i], ","); t; t = std::strtok(nullptr, ",")) sizes.push_back(std::atoi(t));
     }
   }
-  std::printf("| blocks | instances solved | median plan CPU ms | max plan CPU ms | median wall ms | median nodes | median expansions | executed / 4N median | mean | max |\n");
-  std::printf("|---|---|---|---|---|---|---|---|---|---|\n");
+  std::printf("| blocks | instances solved | median plan CPU ms | max plan CPU ms | median wall ms | median nodes | median expansions | executed / 4N median | mean | max | executed / N median | trees not by PA-BT |\n");
+  std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|\n");
   for (int blocks : sizes) {
-    std::vector<double> cpu, wall, nodes, exps, ratio;
-    int solved = 0;
+    std::vector<double> cpu, wall, nodes, exps, ratio, per_block;
+    int solved = 0, not_pabt = 0;
     for (int seed = 0; seed < instances; ++seed) {
       auto lr = model::load_domain_text(planner::testing::blocksworld_yaml(blocks, static_cast<std::uint64_t>(seed)), "bw");
       if (!lr.domain) return 1;
@@ -67,7 +76,7 @@ int main(int argc, char** argv) {
       for (int k = 0; k < repeat; ++k) {
         const double c0 = cpu_seconds();
         const auto w0 = std::chrono::steady_clock::now();
-        r = planner::plan(p);
+        r = pabt_only ? planner::plan(p) : planner::solve(p);
         best_cpu = std::min(best_cpu, cpu_seconds() - c0);
         best_wall = std::min(best_wall, std::chrono::duration<double>(std::chrono::steady_clock::now() - w0).count());
       }
@@ -81,13 +90,15 @@ int main(int argc, char** argv) {
       nodes.push_back(static_cast<double>(r.stats.nodes));
       exps.push_back(static_cast<double>(r.stats.expansions));
       ratio.push_back(static_cast<double>(r.stats.executed_actions) / (4.0 * blocks));
+      per_block.push_back(static_cast<double>(r.stats.executed_actions) / blocks);
+      not_pabt += r.method != "pabt";
     }
     double mean = 0;
     for (double x : ratio) mean += x;
     mean /= ratio.empty() ? 1 : static_cast<double>(ratio.size());
-    std::printf("| %d | %d/%d | %.2f | %.2f | %.2f | %.0f | %.0f | %.2f | %.2f | %.2f |\n", blocks, solved, instances, median(cpu),
+    std::printf("| %d | %d/%d | %.2f | %.2f | %.2f | %.0f | %.0f | %.2f | %.2f | %.2f | %.2f | %d |\n", blocks, solved, instances, median(cpu),
                 cpu.empty() ? 0.0 : *std::max_element(cpu.begin(), cpu.end()), median(wall), median(nodes), median(exps),
-                median(ratio), mean, ratio.empty() ? 0.0 : *std::max_element(ratio.begin(), ratio.end()));
+                median(ratio), mean, ratio.empty() ? 0.0 : *std::max_element(ratio.begin(), ratio.end()), median(per_block), not_pabt);
   }
   return 0;
 }

@@ -22,24 +22,26 @@ struct BlocksworldState {
 
 inline std::uint64_t bounded(std::mt19937_64& rng, std::uint64_t n) { return rng() % n; }
 
-inline BlocksworldState random_blocksworld_state(int blocks, std::mt19937_64& rng) {
+// A block goes on the table with probability 1/table_one_in (4: towers of about four blocks;
+// 12: a few tall towers, closer to the IPC-2000 instances' uniformly random states).
+inline BlocksworldState random_blocksworld_state(int blocks, std::mt19937_64& rng, std::uint64_t table_one_in = 4) {
   std::vector<int> order(static_cast<std::size_t>(blocks));
   for (int i = 0; i < blocks; ++i) order[static_cast<std::size_t>(i)] = i;
   for (int i = blocks - 1; i > 0; --i) std::swap(order[static_cast<std::size_t>(i)], order[bounded(rng, static_cast<std::uint64_t>(i) + 1)]);
   BlocksworldState s;
   s.below.assign(static_cast<std::size_t>(blocks), -1);
   for (int k = 1; k < blocks; ++k)
-    if (bounded(rng, 4) != 0) s.below[static_cast<std::size_t>(order[static_cast<std::size_t>(k)])] = order[static_cast<std::size_t>(k) - 1];
+    if (bounded(rng, table_one_in) != 0) s.below[static_cast<std::size_t>(order[static_cast<std::size_t>(k)])] = order[static_cast<std::size_t>(k) - 1];
   return s;
 }
 
 inline std::string block_name(int i) { return "b" + std::to_string(i + 1); }
 
 // The YAML text of a random instance with `blocks` blocks (4..50 and beyond).
-inline std::string blocksworld_yaml(int blocks, std::uint64_t seed) {
+inline std::string blocksworld_yaml(int blocks, std::uint64_t seed, std::uint64_t table_one_in = 4) {
   std::mt19937_64 rng(seed * 0x9e3779b97f4a7c15ULL + static_cast<std::uint64_t>(blocks));
-  const BlocksworldState init = random_blocksworld_state(blocks, rng);
-  BlocksworldState goal = random_blocksworld_state(blocks, rng);
+  const BlocksworldState init = random_blocksworld_state(blocks, rng, table_one_in);
+  BlocksworldState goal = random_blocksworld_state(blocks, rng, table_one_in);
   bool any = false;
   for (int b : goal.below) any = any || b >= 0;
   if (!any && blocks > 1) goal.below[0] = 1;  // at least one on(x,y) goal
