@@ -5,6 +5,7 @@ target_compile_definitions(bench_planner PRIVATE BTFORGE_SOURCE_DIR="${PROJECT_S
 
 add_executable(bench_planner_blocksworld bench_planner_blocksworld.cpp)
 target_link_libraries(bench_planner_blocksworld PRIVATE btforge_planner)
+target_include_directories(bench_planner_blocksworld PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(bench_planner_blocksworld PRIVATE BTFORGE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 # The STRIPS suite (issue 14): solved, time, plan length, tree size per domain.

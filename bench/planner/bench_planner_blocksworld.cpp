@@ -24,23 +24,15 @@
 #include "model/grounding.hpp"
 #include "planner/pabt.hpp"
 #include "planner/solve.hpp"
+#include "bench/planner/bench_util.hpp"
 #include "tests/planner/blocksworld_gen.hpp"
 
 using namespace btforge;
+using bench::cpu_seconds;
+using bench::median;
 
 namespace {
 
-double cpu_seconds() {
-  timespec ts{};
-  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
-  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
-}
-
-double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  const std::size_t n = v.size();
-  return n == 0 ? 0.0 : (n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]));
-}
 
 }  // namespace
 
