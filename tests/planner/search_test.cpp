@@ -10,6 +10,9 @@
 #include "blocksworld_gen.hpp"
 #include "planner_fixture.hpp"
 #include "random_strips_gen.hpp"
+#include "bench/planner/suite/domains.hpp"
+
+#include <set>
 
 namespace btforge::planner {
 namespace {
@@ -221,6 +224,49 @@ TEST(Search, HmaxIsAdmissibleAndFfInformativeOnBlocksworld) {
     EXPECT_GE(g.initial_h, a.initial_h);  // FF counts actions, h_max only the longest chain
     EXPECT_LE(a.plan.size(), g.plan.size());
   }
+}
+
+}  // namespace
+}  // namespace btforge::planner
+
+namespace btforge::planner {
+namespace {
+
+// The quality rule (planner/solve.hpp): on visitall PA-BT walks back and forth; the search's
+// plan is much shorter and its tree is used.
+TEST(SolveQuality, UsesTheSearchTreeWhenPabtsPlanIsMuchLonger) {
+  const auto l = testing::load_text(bench::visitall_yaml(4, 2));
+  ASSERT_TRUE(l.ok()) << l.errors;
+  const Result pabt = plan(l.problem());
+  ASSERT_EQ(pabt.status, Status::Solved);
+  const Result r = solve(l.problem());
+  ASSERT_EQ(r.status, Status::Solved) << r.reason;
+  EXPECT_NE(r.method, "pabt");
+  EXPECT_LT(static_cast<double>(r.stats.executed_actions) * SolveOptions{}.quality_ratio,
+            static_cast<double>(pabt.stats.executed_actions));
+  std::size_t executed = 0;
+  EXPECT_EQ(testing::tick_from_init(*l.grounded, r.tree, l.problem().init, 5000, &executed), bt::Status::Success);
+  EXPECT_EQ(executed, r.stats.executed_actions);
+  SolveOptions keep;
+  keep.quality_check = false;
+  EXPECT_EQ(solve(l.problem(), keep).method, "pabt");
+}
+
+// The benchmark's generators (bench/planner/suite/domains.hpp) load, and their small instances
+// are solved by a tree that reaches the goal from init.
+TEST(SolveSuite, SmallInstancesOfEveryDomainAreSolved) {
+  std::set<std::string> domains;
+  for (const bench::Instance& inst : bench::suite(2)) {
+    const auto l = testing::load_text(inst.yaml, inst.name);
+    ASSERT_TRUE(l.ok()) << inst.name << ": " << l.errors;
+    const Result r = solve(l.problem());
+    ASSERT_EQ(r.status, Status::Solved) << inst.name << ": " << r.reason;
+    sim::State end;
+    EXPECT_EQ(testing::tick_from_init(*l.grounded, r.tree, l.problem().init, 20000, nullptr, &end), bt::Status::Success) << inst.name;
+    EXPECT_TRUE(testing::goal_holds(l.problem(), end)) << inst.name;
+    domains.insert(inst.domain);
+  }
+  EXPECT_EQ(domains.size(), 12u);
 }
 
 }  // namespace
