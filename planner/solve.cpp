@@ -6,6 +6,7 @@
 #include "bt/executor.hpp"
 #include "planner/pabt.hpp"
 #include "planner/plan_tree.hpp"
+#include "planner/relaxed.hpp"
 #include "sim/symbolic_world.hpp"
 
 namespace btforge::planner {
@@ -121,6 +122,18 @@ Result solve(const Analysis& analysis, const SolveOptions& options) {
     quality.max_seconds = std::min(quality.max_seconds,
                                    std::max(options.quality_min_seconds, options.quality_time_factor * pabt_cpu));
     quality.cpu_time = true;
+    // A PA-BT plan much longer than the FF estimate of init (a relaxed plan's length) is
+    // likely poor: the passes get `suspicious_boost` times the budget.
+    RelaxedHeuristic ff(g, p.goal, usable);
+    std::vector<std::uint64_t> words((g.literal_count() + 63) / 64, 0);
+    for (std::size_t l = 0; l < p.init.size(); ++l)
+      if (p.init.test(l)) words[l >> 6] |= std::uint64_t{1} << (l & 63);
+    const int h0 = ff.ff(words.data());
+    if (h0 != RelaxedHeuristic::kInfinite &&
+        static_cast<double>(pabt.stats.executed_actions) > options.suspicious_ratio * static_cast<double>(h0)) {
+      quality.max_seconds = std::min(remaining, quality.max_seconds * options.suspicious_boost);
+      quality.max_states = std::min<std::uint64_t>(options.search.max_states, quality.max_states * static_cast<std::uint64_t>(options.suspicious_boost));
+    }
     complete = quality;
   }
 

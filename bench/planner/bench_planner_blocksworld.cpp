@@ -57,7 +57,7 @@ int main(int argc, char** argv) {
     std::vector<double> cpu, wall, nodes, exps, ratio, per_block;
     int solved = 0, not_pabt = 0;
     for (int seed = 0; seed < instances; ++seed) {
-      auto lr = model::load_domain_text(planner::testing::blocksworld_yaml(blocks, static_cast<std::uint64_t>(seed)), "bw");
+      auto lr = model::load_domain_text(planner::testing::blocksworld_yaml(blocks, static_cast<std::uint64_t>(seed), table_one_in), "bw");
       if (!lr.domain) return 1;
       auto domain = std::make_unique<model::Domain>(std::move(*lr.domain));
       auto gr = model::ground(*domain);

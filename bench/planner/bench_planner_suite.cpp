@@ -5,7 +5,9 @@
 // search's plan (after action elimination), the stand-in for LAMA-first that cannot run here.
 //
 //   bench_planner_suite [--per-domain K] [--domains a,b] [--astar-states N] [--astar-seconds S]
-//                       [--csv FILE] [--write-dir DIR]
+//                       [--csv FILE] [--write-dir DIR] [--cpu-limit]
+//
+// --cpu-limit: the search's 10 s bound counts CPU seconds of the thread instead of wall time.
 //
 // Times are CPU seconds of this (single-threaded) process; wall seconds are printed too.
 #include <time.h>
@@ -65,6 +67,7 @@ int main(int argc, char** argv) {
   astar.max_states = 300'000;
   astar.max_seconds = 3.0;
   std::string csv, write_dir;
+  bool cpu_limit = false;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     const bool more = i + 1 < argc;
@@ -72,6 +75,7 @@ int main(int argc, char** argv) {
     else if (a == "--astar-states" && more) astar.max_states = std::strtoull(argv[++i], nullptr, 10);
     else if (a == "--astar-seconds" && more) astar.max_seconds = std::atof(argv[++i]);
     else if (a == "--csv" && more) csv = argv[++i];
+    else if (a == "--cpu-limit") cpu_limit = true;
     else if (a == "--write-dir" && more) write_dir = argv[++i];
     else if (a == "--domains" && more) {
       std::string s = argv[++i];
@@ -81,7 +85,7 @@ int main(int argc, char** argv) {
         p = q == std::string::npos ? q : q + 1;
       }
     } else {
-      std::fprintf(stderr, "usage: %s [--per-domain K] [--domains a,b] [--astar-states N] [--astar-seconds S] [--csv FILE] [--write-dir DIR]\n", argv[0]);
+      std::fprintf(stderr, "usage: %s [--per-domain K] [--domains a,b] [--astar-states N] [--astar-seconds S] [--csv FILE] [--write-dir DIR] [--cpu-limit]\n", argv[0]);
       return 2;
     }
   }
@@ -118,7 +122,14 @@ int main(int argc, char** argv) {
 
     c0 = cpu_seconds();
     const double w0 = wall_seconds();
-    const planner::Result res = planner::solve(problem);
+    planner::SolveOptions options;
+    if (cpu_limit) {
+      // The 10 s bound in CPU seconds of this thread: on a loaded machine wall time is not ours.
+      options.limits.max_seconds = 1e6;
+      options.search.max_seconds = 10.0;
+      options.search.cpu_time = true;
+    }
+    const planner::Result res = planner::solve(problem, options);
     r.plan_s = cpu_seconds() - c0;
     r.plan_wall_s = wall_seconds() - w0;
     r.status = planner::to_string(res.status);
