@@ -22,7 +22,7 @@ namespace btforge::cli {
 namespace {
 
 struct RunOptions {
-  std::string domain, tree_file, genome, world = "symbolic", trace;
+  std::string domain, tree_file, genome, world = "symbolic", trace, until = "status";
   std::size_t episodes = 1;
   std::uint64_t seed = 1;
   double drop = -1.0, knock = -1.0, action_failure = -1.0;
@@ -40,7 +40,8 @@ nlohmann::json episode_json(const sim::EpisodeResult& r, std::uint64_t seed) {
                       {"goal_error_mm", r.goal_error_mm},
                       {"unmet_goals", r.unmet_goals},
                       {"executed_actions", r.executed_actions},
-                      {"reason", r.reason}};
+                      {"reason", r.reason},
+                      {"tree_failures", r.tree_failures}};
   if (!r.final_poses.empty()) {
     nlohmann::json poses = nlohmann::json::object();
     for (const auto& p : r.final_poses)
@@ -94,6 +95,7 @@ int run(const RunOptions& opt) {
   const auto wall_start = std::chrono::steady_clock::now();
   sim::EpisodeOptions episode;
   episode.max_ticks = opt.max_ticks;
+  episode.until = opt.until == "goal" ? sim::Until::Goal : sim::Until::Status;
   bt::TraceRecorder recorder;
   nlohmann::json results = nlohmann::json::array();
   std::size_t successes = 0, goals_reached = 0, recovered = 0;
@@ -143,6 +145,7 @@ int run(const RunOptions& opt) {
                           {"knock_probability", disturbances.knock_probability},
                           {"action_failure_probability", disturbances.action_failure_probability},
                           {"replan", opt.replan},
+                          {"until", opt.until},
                           {"episodes", opt.episodes},
                           {"successes", successes},
                           {"success_rate", static_cast<double>(successes) / n},
@@ -198,6 +201,11 @@ CommandRun add_run_command(CLI::App& app) {
   sub->add_option("--action-failure", opt->action_failure, "Probability that an action fails at random")
       ->check(CLI::Range(0.0, 1.0));
   sub->add_option("--max-ticks", opt->max_ticks, "Tick limit per episode")->capture_default_str()->check(CLI::PositiveNumber);
+  sub->add_option("--until", opt->until,
+                  "status: an episode ends at the tree's first Success or Failure; goal: a failed tree is ticked "
+                  "again until it succeeds or --max-ticks")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"status", "goal"}));
   sub->add_flag("--replan", opt->replan, "Let the planner expand conditions that fail at run time and the tree does not cover");
   sub->add_option("--trace", opt->trace, "Record the first episode: FILE.btlog (Groot2 replay) or FILE.jsonl");
   sub->add_option("--max-ground", opt->max_ground, "Largest number of ground actions to allow")

@@ -34,27 +34,41 @@ EpisodeResult run_episode(const bt::Tree& tree, EpisodeWorld& world, const Episo
   bt::Status status = bt::Status::Running;
   SettlePause settle(options.settle_ticks);
   while (result.ticks < options.max_ticks) {
-    if (settle.pauses(world))
+    bool ticked = false;
+    if (settle.pauses(world)) {
       world.advance();
-    else
+    } else {
       status = executor.tick(world);
+      ticked = true;
+    }
     ++result.ticks;
     if (std::string fault = world.fault(); !fault.empty()) {
       result.outcome = Outcome::Error;
       result.reason = std::move(fault);
       break;
     }
-    if (status != bt::Status::Running) break;
+    if (std::string dead_end = world.dead_end(); !dead_end.empty()) {
+      result.outcome = Outcome::Failure;
+      result.reason = "unrecoverable: " + dead_end;
+      break;
+    }
+    if (status == bt::Status::Success) break;
+    if (status == bt::Status::Failure && ticked) {
+      ++result.tree_failures;
+      if (options.until == Until::Status) break;
+    }
   }
   if (result.reason.empty()) {
     if (status == bt::Status::Success) {
       result.outcome = Outcome::Success;
-    } else if (status == bt::Status::Failure) {
+    } else if (status == bt::Status::Failure && options.until == Until::Status) {
       result.outcome = Outcome::Failure;
       result.reason = "the tree returned failure";
     } else {
       result.outcome = Outcome::Timeout;
       result.reason = "tick limit " + std::to_string(options.max_ticks) + " reached";
+      if (result.tree_failures > 0)
+        result.reason += " (the tree failed in " + std::to_string(result.tree_failures) + " tick(s))";
     }
   }
   if (result.outcome != Outcome::Error) executor.halt_all(world);

@@ -14,8 +14,15 @@ namespace btforge::sim {
 enum class Outcome { Success, Failure, Timeout, Error };
 const char* to_string(Outcome outcome);
 
+// When an episode ends (`run --until`): at the first Success or Failure of the root (Status, the
+// thesis's rule), or only once the tree succeeds, ticking a failed tree again each tick as a
+// robot that ticks its tree at 10 Hz does (Goal). Both end at max_ticks (Timeout), a fault
+// (Error) or a dead end (Failure).
+enum class Until { Status, Goal };
+
 struct EpisodeOptions {
   std::uint64_t max_ticks = 1000;
+  Until until = Until::Status;
   std::uint64_t seed = 0;
   // While something in the world moves on its own (EpisodeWorld::at_rest false: a dropped brick
   // falling and settling) the tree is not ticked, for at most this many ticks in a row: the
@@ -41,7 +48,8 @@ struct EpisodeResult {
   std::vector<std::string> executed_actions;  // ground names, in order
   std::vector<std::string> unmet_goals;       // ground names
   double goal_error_mm = 0.0;  // physics: brick position error against goal poses
-  std::string reason;          // why it failed / errored, when it did
+  std::string reason;          // why it failed / errored, when it did ("unrecoverable: ..." for a dead end)
+  std::uint64_t tree_failures = 0;  // ticks in which the root returned Failure (Until::Goal goes on)
   double cost = 0.0;
   std::vector<BodyPose> final_poses;  // physics: every brick's pose at the end (empty elsewhere)
 };
@@ -55,6 +63,10 @@ class EpisodeWorld : public bt::World {
   // Non-empty when the world can no longer go on (e.g. a numerical blow-up): the episode ends
   // with Outcome::Error and this reason.
   virtual std::string fault() const { return {}; }
+  // Non-empty when the world knows the tree cannot go on (a brick lies where no action of the
+  // domain can move it from, e.g. across the target of a place): the episode ends with
+  // Outcome::Failure and the reason "unrecoverable: " + this.
+  virtual std::string dead_end() const { return {}; }
   // Fills executed_actions, unmet_goals and goal_error_mm after the episode.
   virtual void report(EpisodeResult& result) const = 0;
   // False while something moves on its own (a dropped brick falling or settling).

@@ -1,9 +1,13 @@
 // Physics scenario benchmark (one core):
-//   bench_physics rtf [--episodes N] [--drop P] [--seed S]      real-time factor of tower episodes
-//   bench_physics reliability [--episodes N] [--drop P] [--seed S]  planner's tree, the thesis's
-//                                                                   reactive tree and an open loop
+//   bench_physics rtf [--episodes N] [--drop P] [--seed S] [--planner]   real-time factor of
+//                                     episodes of the thesis's tree (--planner: the planner's tree)
+//   bench_physics reliability [--episodes N] [--drop P] [--seed S] [--until status|goal]
+//                                     the planner's tree, the thesis's reactive tree (tower3
+//                                     only) and the open-loop sequence of the planner's actions
 // Reads domains/tower3.yaml and tests/data/tower3.solution.genome from the source tree (or
-// --domain / --genome).
+// --domain / --genome; --genome none skips the thesis's tree). Every failed episode is listed
+// with its outcome and reason; "unrecoverable" counts the dead ends the world names
+// (sim::EpisodeWorld::dead_end) apart from the other failures.
 #include <chrono>
 #include <cmath>
 #include <ctime>
@@ -21,6 +25,7 @@
 #include "sim/episode.hpp"
 #include "sim/physics/physics_world.hpp"
 #include "sim/seed.hpp"
+#include "sim/symbolic_world.hpp"
 
 using namespace btforge;
 
@@ -37,17 +42,15 @@ std::string read_text(const std::string& path) {
   return ss.str();
 }
 
-const char* kOpenLoop =
-    "sm( pick(red,table) place(red,target) pick(green,table) place(green,red) press(green,red) "
-    "pick(blue,table) place(blue,green) press(blue,green) )";
-
 struct Totals {
-  int episodes = 0, successes = 0, errors = 0;
+  int episodes = 0, successes = 0, errors = 0, unrecoverable = 0;
+  std::vector<std::string> failures;  // "episode E: outcome: reason", one per episode that did not succeed
   double sim_seconds = 0.0, wall_seconds = 0.0, cpu_seconds = 0.0;
   std::uint64_t drops = 0, realizations = 0, steps = 0;
 };
 
 int only_episode = -1;  // --only E: run just episode E (for looking into one)
+sim::Until until = sim::Until::Status;
 
 Totals run(const bt::Tree& tree, sim::physics::PhysicsWorld& world, const model::Domain& domain, int episodes,
            std::uint64_t seed, bool verbose) {
@@ -57,6 +60,7 @@ Totals run(const bt::Tree& tree, sim::physics::PhysicsWorld& world, const model:
     sim::EpisodeOptions options;
     options.seed = sim::episode_seed(seed, static_cast<std::uint64_t>(e));
     options.max_ticks = 3000;
+    options.until = until;
     const auto start = std::chrono::steady_clock::now();
     const std::clock_t cpu_start = std::clock();
     const sim::EpisodeResult r = sim::run_episode(tree, world, options, domain.cost);
@@ -66,6 +70,11 @@ Totals run(const bt::Tree& tree, sim::physics::PhysicsWorld& world, const model:
     ++t.episodes;
     t.successes += r.outcome == sim::Outcome::Success;
     t.errors += r.outcome == sim::Outcome::Error;
+    const bool dead_end = r.reason.rfind("unrecoverable: ", 0) == 0;
+    t.unrecoverable += dead_end;
+    if (r.outcome != sim::Outcome::Success)
+      t.failures.push_back("episode " + std::to_string(e) + ": " + sim::to_string(r.outcome) + " after " +
+                           std::to_string(r.ticks) + " ticks: " + r.reason);
     const auto& stats = world.stats();
     t.drops += stats.drops;
     t.realizations += stats.realizations;
@@ -101,7 +110,7 @@ int main(int argc, char** argv) {
   int episodes = mode == "rtf" ? 10 : 100;
   double drop = mode == "rtf" ? 0.0 : 0.2;
   std::uint64_t seed = 1;
-  bool verbose = false;
+  bool verbose = false, use_planner = false;
   std::string domain_path = std::string(BTFORGE_SOURCE_DIR) + "/domains/tower3.yaml";
   std::string genome_path = std::string(BTFORGE_SOURCE_DIR) + "/tests/data/tower3.solution.genome";
   for (int i = 2; i < argc; ++i) {
@@ -119,6 +128,15 @@ int main(int argc, char** argv) {
     else if (a == "--domain") domain_path = next();
     else if (a == "--genome") genome_path = next();
     else if (a == "--verbose") verbose = true;
+    else if (a == "--planner") use_planner = true;
+    else if (a == "--until") {
+      const std::string u = next();
+      if (u != "status" && u != "goal") {
+        std::fprintf(stderr, "--until wants status or goal\n");
+        return 2;
+      }
+      until = u == "goal" ? sim::Until::Goal : sim::Until::Status;
+    }
     else if (a == "--only") only_episode = std::atoi(next().c_str());
     else {
       std::fprintf(stderr, "unknown option %s\n", a.c_str());
@@ -151,37 +169,53 @@ int main(int argc, char** argv) {
     }
     return p.tree;
   };
-  const bt::Tree reactive = parse(read_text(genome_path));
+  const bool thesis_tree = genome_path != "none";
+  const bt::Tree reactive = thesis_tree ? parse(read_text(genome_path)) : bt::Tree{};
+  const planner::Result planned = planner::plan(planner::Problem::from_grounded(grounded), planner::Limits{});
+  if (planned.status != planner::Status::Solved) {
+    std::fprintf(stderr, "no plan: %s\n", planned.reason.c_str());
+    return 2;
+  }
+  const char* name = domain.name.c_str();
 
   if (mode == "rtf") {
-    const Totals t = run(reactive, world, domain, episodes, seed, verbose);
-    std::printf("tower3, reactive tree, drop probability %.2f, %d episodes: %d succeeded, %.1f s simulated in %.3f s "
+    if (!thesis_tree && !use_planner) {
+      std::fprintf(stderr, "rtf without a genome needs --planner\n");
+      return 2;
+    }
+    const Totals t = run(use_planner ? planned.tree : reactive, world, domain, episodes, seed, verbose);
+    std::printf("%s, %s, drop probability %.2f, %d episodes: %d succeeded, %.1f s simulated in %.3f s "
                 "CPU (%.3f s wall): real-time factor %.1f per CPU second (%.1f per wall second); %.1f ms CPU per "
                 "episode; %llu drops, %.0f steps and %.0f realizations per simulated second\n",
-                drop, t.episodes, t.successes, t.sim_seconds, t.cpu_seconds, t.wall_seconds, t.sim_seconds / t.cpu_seconds,
+                name, use_planner ? "planner's tree" : "reactive tree", drop, t.episodes, t.successes, t.sim_seconds, t.cpu_seconds, t.wall_seconds, t.sim_seconds / t.cpu_seconds,
                 t.sim_seconds / t.wall_seconds, 1000.0 * t.cpu_seconds / t.episodes,
                 static_cast<unsigned long long>(t.drops),
                 static_cast<double>(t.steps) / t.sim_seconds, static_cast<double>(t.realizations) / t.sim_seconds);
     return 0;
   }
   if (mode == "reliability") {
-    const planner::Result planned = planner::plan(planner::Problem::from_grounded(grounded), planner::Limits{});
-    if (planned.status != planner::Status::Solved) {
-      std::fprintf(stderr, "no plan: %s\n", planned.reason.c_str());
-      return 2;
-    }
-    const bt::Tree open_loop = parse(kOpenLoop);
-    std::printf("tower3, drop probability %.2f per carry, %d episodes (seed %llu):\n", drop, episodes,
-                static_cast<unsigned long long>(seed));
+    // The open loop: the actions the planner's tree executes from init in the symbolic world,
+    // as a sequence with memory.
+    sim::SymbolicWorld symbolic(grounded);
+    const sim::EpisodeResult plan_run = sim::run_episode(planned.tree, symbolic, sim::EpisodeOptions{}, domain.cost);
+    std::string open_loop_text = "sm(";
+    for (const auto& a : plan_run.executed_actions) open_loop_text += " " + a;
+    open_loop_text += " )";
+    const bt::Tree open_loop = parse(open_loop_text);
+    std::printf("%s, drop probability %.2f per carry, %d episodes (seed %llu), until %s:\n", name, drop, episodes,
+                static_cast<unsigned long long>(seed), until == sim::Until::Goal ? "goal" : "status");
     const auto report = [&](const char* label, const bt::Tree& tree) {
       if (verbose) std::printf("%s:\n", label);
       const Totals t = run(tree, world, domain, episodes, seed, verbose);
-      std::printf("  %-16s %d/%d succeeded (%.0f%%), %d numerical errors, %llu drops, RTF %.1f per CPU s\n", label,
-                  t.successes, t.episodes, 100.0 * t.successes / t.episodes, t.errors,
+      std::printf("  %-16s %d/%d succeeded (%.0f%%), %d unrecoverable (named), %d numerical errors, %llu drops, RTF "
+                  "%.1f per CPU s\n",
+                  label, t.successes, t.episodes, 100.0 * t.successes / t.episodes, t.unrecoverable, t.errors,
                   static_cast<unsigned long long>(t.drops), t.sim_seconds / t.cpu_seconds);
+      for (const auto& f : t.failures) std::printf("    %s\n", f.c_str());
     };
     report("planner's tree:", planned.tree);
-    report("thesis tree:", reactive);
+    if (thesis_tree) report("thesis tree:", reactive);
+    std::printf("  open loop: %s\n", open_loop_text.c_str());
     report("open loop:", open_loop);
     return 0;
   }

@@ -1,7 +1,10 @@
 #include "sim/physics/physics_world.hpp"
 
+#include <time.h>
+
 #include <cmath>
 #include <cstdio>
+#include <deque>
 #include <functional>
 #include <optional>
 #include <random>
@@ -32,6 +35,8 @@ constexpr double kSettledSpeed = 0.01;        // m/s: a free brick slower than t
 constexpr double kSettledSpin = 0.5;          // rad/s
 constexpr double kRestSpeed = 0.01;           // m/s: the gripper is at rest when slower
 constexpr double kWristTolerance = 0.01;      // rad
+constexpr std::uint64_t kCrawlCheckSteps = 1000;  // integrator steps between two crawl checks
+constexpr std::size_t kCrawlWindowTicks = 10;     // the crawl guard looks at the last simulated second
 
 // Uniform in [0, 1) from 53 random bits: the same on every standard library.
 double uniform01(std::mt19937_64& rng) { return static_cast<double>(rng() >> 11) * 0x1.0p-53; }
@@ -122,6 +127,8 @@ struct PhysicsWorld::Impl final : public SkillHost {
     rng.seed(seed);
     fault_.clear();
     last_failure_.clear();
+    dead_end_.clear();
+    tick_cpu.clear();
     active.reset();
     executed.clear();
     drop_at.reset();
@@ -276,7 +283,7 @@ struct PhysicsWorld::Impl final : public SkillHost {
     if (uniform01(rng) >= disturbances.knock_probability) return;
     const auto& start = scene.config().bricks[static_cast<std::size_t>(brick)];
     if (geometry_.footprint_occupied(snapshot(), start.x, start.y, brick)) return;  // nowhere to go
-    if (!geometry_.clear_brick(snapshot(), brick)) return;
+    if (geometry_.rests_on_top(snapshot(), brick) >= 0) return;
     State s = editable();
     const auto& b = scene.brick(static_cast<std::size_t>(brick));
     b.unlock(s);
@@ -529,9 +536,11 @@ struct PhysicsWorld::Impl final : public SkillHost {
     // say), so call it until the time is reached or the budget is spent.
     for (std::uint64_t used = total_steps() - tick_first_step; used < budget;
          used = total_steps() - tick_first_step) {
-      integ->setInternalStepLimit(static_cast<int>(budget - used));
+      // In chunks, so a crawl is caught within a chunk of steps (max_cpu_seconds).
+      integ->setInternalStepLimit(static_cast<int>(std::min<std::uint64_t>(budget - used, kCrawlCheckSteps)));
       integ->stepTo(until);
       if (now() >= until - 1e-12) return true;
+      if (crawling()) return false;
     }
     fault_ = "numerical failure: the integrator took " + std::to_string(budget) + " steps (physics.integrator." +
              "max_steps_per_tick) without finishing the tick at t = " + fmt("%.3f", now()) +
@@ -539,9 +548,49 @@ struct PhysicsWorld::Impl final : public SkillHost {
     return false;
   }
 
+  // ---- crawl guard ----
+  // This thread's CPU clock: neither a loaded machine nor other threads (GA evaluation) make a
+  // healthy episode look slow.
+  static double cpu_seconds() {
+    timespec t{};
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+    return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+  }
+  // CPU seconds advance() took in the last kCrawlWindowTicks ticks, this one so far included.
+  double window_cpu_seconds() const {
+    double sum = cpu_seconds() - tick_cpu_start;
+    for (double c : tick_cpu) sum += c;
+    return sum;
+  }
+  // The integration of the last simulated second took more than max_cpu_seconds of CPU time:
+  // sets the fault. Healthy scenes run at a real-time factor of 20-300 per CPU second, a crawl
+  // below 1; on an idle core the crawl ends within about max_cpu_seconds of wall time. (Wall
+  // time was tried: on this 2-core machine loaded six times over, healthy drop episodes of
+  // tower3 took more than 1 s of wall time per simulated second and were ended.)
+  bool crawling() {
+    const double limit = scene.config().integrator.max_cpu_seconds;
+    const double wall = window_cpu_seconds();
+    if (wall <= limit) return false;
+    fault_ = "numerical failure: the integrator crawls: the last " +
+             fmt("%.1f", bt::kTickSeconds * static_cast<double>(tick_cpu.size() + 1)) + " s simulated took " +
+             fmt("%.2f", wall) + " s CPU (physics.integrator.max_cpu_seconds " + fmt("%g", limit) + ") at t = " +
+             fmt("%.3f", now()) + " s, " + std::to_string(total_steps() - tick_first_step) +
+             " steps in this tick; a contact too stiff for the stepper (physics.contact.stiffness, "
+             "physics.integrator.accuracy) or a held brick dragged through others (physics.gripper.carry_height)";
+    return true;
+  }
+
   // ---- ticking ----
   void advance() {
     if (!fault_.empty()) return;
+    tick_cpu_start = cpu_seconds();
+    advance_tick();
+    tick_cpu.push_back(cpu_seconds() - tick_cpu_start);
+    if (tick_cpu.size() >= kCrawlWindowTicks) tick_cpu.pop_front();
+    if (fault_.empty()) crawling();
+  }
+
+  void advance_tick() {
     const SceneConfig& cfg = scene.config();
     try {
       const double t_end = now() + bt::kTickSeconds;
@@ -604,6 +653,7 @@ struct PhysicsWorld::Impl final : public SkillHost {
       active.reset();
     } else if (s == Status::Failure) {
       last_failure_ = action_name(action) + ": " + active->skill->failure_reason();
+      if (active->skill->blocked() && dead_end_.empty()) dead_end_ = last_failure_;
       active.reset();
     }
     return s;
@@ -695,6 +745,26 @@ struct PhysicsWorld::Impl final : public SkillHost {
     return error;
   }
 
+  bool set_brick_pose(const BodyPose& pose) {
+    int brick = -1;
+    for (std::size_t i = 0; i < scene.brick_count(); ++i)
+      if (scene.config().bricks[i].name == pose.name) brick = static_cast<int>(i);
+    if (brick < 0 || brick == scene.control().grasped) return false;
+    const auto i = static_cast<std::size_t>(brick);
+    State s = editable();
+    const auto& b = scene.brick(i);
+    if (b.isLocked(s)) b.unlock(s);
+    for (auto& m : scene.control().merges)
+      if (m.below == brick) m.below = -1;
+    scene.control().merges[i].below = -1;
+    const SimTK::Quaternion q(SimTK::Vec4(pose.orientation[0], pose.orientation[1], pose.orientation[2], pose.orientation[3]));
+    b.setQToFitTransform(s, Transform(SimTK::Rotation(q), Vec3(pose.position[0], pose.position[1], pose.position[2])));
+    b.setUToFitVelocity(s, SimTK::SpatialVec(Vec3(0), Vec3(0)));
+    still_ticks[i] = 0;
+    restart(s);
+    return true;
+  }
+
   std::vector<BodyPose> brick_poses() const {
     std::vector<BodyPose> poses;
     for (std::size_t i = 0; i < scene.brick_count(); ++i) {
@@ -721,6 +791,9 @@ struct PhysicsWorld::Impl final : public SkillHost {
   std::mt19937_64 rng;
   std::string fault_;
   std::string last_failure_;
+  std::string dead_end_;      // the first blocked skill failure (Skill::blocked)
+  std::deque<double> tick_cpu;  // CPU seconds of the last ticks' advance(), newest last
+  double tick_cpu_start = 0.0;  // CPU clock when this tick began
   std::optional<Active> active;
   std::vector<model::ActionId> executed;
   std::optional<double> drop_at;
@@ -789,6 +862,7 @@ PhysicsWorld::Created PhysicsWorld::create(const model::Grounded& grounded, cons
 
 void PhysicsWorld::reset(std::uint64_t seed) { impl_->reset(seed); }
 std::string PhysicsWorld::fault() const { return impl_->fault_; }
+std::string PhysicsWorld::dead_end() const { return impl_->dead_end_; }
 bool PhysicsWorld::at_rest() const {
   for (std::size_t i = 0; i < impl_->scene.brick_count(); ++i)
     if (impl_->free_awake(i) && static_cast<int>(i) != impl_->scene.control().pushed) return false;
@@ -803,9 +877,9 @@ void PhysicsWorld::report(EpisodeResult& result) const {
     if (!impl_->evaluate(g)) result.unmet_goals.push_back(impl_->grounded.literal_names[static_cast<std::size_t>(g)]);
   result.goal_error_mm = impl_->goal_error_mm();
   result.final_poses = impl_->brick_poses();
-  if (result.reason.empty() && !impl_->last_failure_.empty() && result.outcome == Outcome::Failure)
-    result.reason = "the tree returned failure (last skill failure: " + impl_->last_failure_ + ")";
-  else if (result.outcome == Outcome::Failure && !impl_->last_failure_.empty())
+  const bool tree_failed = result.outcome == Outcome::Failure || result.tree_failures > 0;
+  const bool named = result.reason.rfind("unrecoverable: ", 0) == 0;  // names the failure already
+  if (tree_failed && !named && !impl_->last_failure_.empty())
     result.reason += " (last skill failure: " + impl_->last_failure_ + ")";
 }
 
@@ -820,6 +894,7 @@ const model::Disturbances& PhysicsWorld::disturbances() const { return impl_->di
 const SceneConfig& PhysicsWorld::config() const { return impl_->scene.config(); }
 double PhysicsWorld::time() const { return impl_->now(); }
 std::vector<BodyPose> PhysicsWorld::brick_poses() const { return impl_->brick_poses(); }
+bool PhysicsWorld::set_brick_pose(const BodyPose& pose) { return impl_->set_brick_pose(pose); }
 std::vector<model::LiteralId> PhysicsWorld::failing(const std::vector<model::LiteralId>& literals) {
   std::vector<model::LiteralId> out;
   for (model::LiteralId l : literals)

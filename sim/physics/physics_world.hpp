@@ -44,6 +44,8 @@ class PhysicsWorld : public EpisodeWorld {
 
   void reset(std::uint64_t seed) override;
   std::string fault() const override;
+  // The first skill failure caused by a brick lying in the way (Skill::blocked), named.
+  std::string dead_end() const override;
   void report(EpisodeResult& result) const override;
   // Every brick asleep (still), in the hand or being pressed.
   bool at_rest() const override;
@@ -61,6 +63,10 @@ class PhysicsWorld : public EpisodeWorld {
   const SceneConfig& config() const;
   double time() const;
   std::vector<BodyPose> brick_poses() const;
+  // Puts the brick `pose.name` at `pose`, at rest and awake, its studs free: it falls and settles
+  // from there as the world advances (tests set up how a drop came to rest with it). False when
+  // there is no such brick or it is in the hand.
+  bool set_brick_pose(const BodyPose& pose);
   // Literals that do not hold now (ids), among `literals`.
   std::vector<model::LiteralId> failing(const std::vector<model::LiteralId>& literals);
   // Why the last skill that failed did so ("place(green,red): target occupied").

@@ -1,6 +1,8 @@
 #include "sim/physics/predicates.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 namespace btforge::sim::physics {
 
@@ -50,33 +52,76 @@ bool Geometry::on_spot(const PoseSnapshot& s, int brick, const PlaceConfig& spot
 }
 
 bool Geometry::on_table(const PoseSnapshot& s, int brick) const {
-  if (!resting_on_table(s, brick)) return false;
+  if (held(s, brick)) return false;
+  for (std::size_t i = 0; i < s.bricks.size(); ++i)
+    if (on_brick(s, brick, static_cast<int>(i))) return false;
   for (const auto& place : config_.places)
     if (place.kind == PlaceKind::Spot && on_spot(s, brick, place)) return false;
   return true;
 }
 
 bool Geometry::clear_brick(const PoseSnapshot& s, int brick) const {
-  const auto& b = s.bricks[static_cast<std::size_t>(brick)];
-  const double h = config_.brick_size[2];
-  const double footprint = std::max(config_.brick_size[0], config_.brick_size[1]);
-  for (std::size_t i = 0; i < s.bricks.size(); ++i) {
-    if (static_cast<int>(i) == brick || held(s, static_cast<int>(i))) continue;
-    const Vec3 d = s.bricks[i].p() - b.p();
-    if (d[2] > 0.5 * h && d[2] < 1.5 * h && std::hypot(d[0], d[1]) < footprint) return false;
-  }
+  for (std::size_t i = 0; i < s.bricks.size(); ++i)
+    if (on_brick(s, static_cast<int>(i), brick)) return false;
   return true;
 }
 
-bool Geometry::footprint_occupied(const PoseSnapshot& s, double x, double y, int except) const {
+bool Geometry::lies_on(const PoseSnapshot& s, int upper, int lower) const {
+  if (upper == lower || held(s, upper) || held(s, lower)) return false;
+  const double h = config_.brick_size[2];
+  const double footprint = std::max(config_.brick_size[0], config_.brick_size[1]);
+  const Vec3 d = s.bricks[static_cast<std::size_t>(upper)].p() - s.bricks[static_cast<std::size_t>(lower)].p();
+  // A brick resting on another has its centre over the lower one's footprint (within a corner's
+  // reach, 0.71 footprints; 0.75 with slack): farther out it would tip off. A brick standing
+  // beside a stack, a footprint away, does not lie on the bricks of the stack.
+  return d[2] > 0.5 * h && d[2] < 1.5 * h && std::hypot(d[0], d[1]) < 0.75 * footprint;
+}
+
+int Geometry::rests_on_top(const PoseSnapshot& s, int brick, int except) const {
+  for (std::size_t i = 0; i < s.bricks.size(); ++i)
+    if (static_cast<int>(i) != except && lies_on(s, static_cast<int>(i), brick)) return static_cast<int>(i);
+  return -1;
+}
+
+int Geometry::footprint_occupant(const PoseSnapshot& s, double x, double y, int except) const {
   const double h = config_.brick_size[2];
   const double footprint = std::max(config_.brick_size[0], config_.brick_size[1]);
   for (std::size_t i = 0; i < s.bricks.size(); ++i) {
     if (static_cast<int>(i) == except || held(s, static_cast<int>(i))) continue;
     const Vec3& p = s.bricks[i].p();
-    if (p[2] < config_.table_height + 1.5 * h && std::hypot(p[0] - x, p[1] - y) < footprint) return true;
+    if (p[2] < config_.table_height + 1.5 * h && std::hypot(p[0] - x, p[1] - y) < footprint)
+      return static_cast<int>(i);
   }
-  return false;
+  return -1;
+}
+
+std::string Geometry::describe(const PoseSnapshot& s, int brick) const {
+  const auto& a = s.bricks[static_cast<std::size_t>(brick)];
+  char buf[160];
+  const double tilt = tilt_of(a.R()) * 180.0 / SimTK::Pi;
+  if (tilt > config_.tolerances.tilt * 180.0 / SimTK::Pi) {
+    std::snprintf(buf, sizeof buf, "%s leans %.0f degrees", name(brick).c_str(), tilt);
+    return buf;
+  }
+  // Upright: on the brick below it, if any, else on the table.
+  const double h = config_.brick_size[2];
+  for (std::size_t i = 0; i < s.bricks.size(); ++i) {
+    const int j = static_cast<int>(i);
+    if (!lies_on(s, brick, j)) continue;
+    const Vec3 d = a.p() - s.bricks[i].p();
+    const double yaw = yaw_difference_mod90(yaw_of(a.R()), yaw_of(s.bricks[i].R())) * 180.0 / SimTK::Pi;
+    std::snprintf(buf, sizeof buf, "%s rests on %s %.1f mm off-centre, rotated %.0f degrees", name(brick).c_str(),
+                  name(j).c_str(), 1000.0 * std::hypot(d[0], d[1]), std::abs(yaw));
+    return buf;
+  }
+  if (std::abs(a.p()[2] - (config_.table_height + h / 2)) <= config_.tolerances.z) {
+    std::snprintf(buf, sizeof buf, "%s lies on the table at (%.1f, %.1f) mm", name(brick).c_str(), 1000.0 * a.p()[0],
+                  1000.0 * a.p()[1]);
+    return buf;
+  }
+  std::snprintf(buf, sizeof buf, "%s is %.1f mm above the table", name(brick).c_str(),
+                1000.0 * (a.p()[2] - config_.table_height - h / 2));
+  return buf;
 }
 
 bool Geometry::clear_place(const PoseSnapshot& s, const PlaceConfig& place) const {

@@ -105,6 +105,10 @@ struct IntegratorConfig {
   // Integrator steps one 0.1 s tick may take; more ends the episode as a numerical failure
   // instead of crawling on (a contact too stiff for the stepper can need millions).
   int max_steps_per_tick = 20000;
+  // CPU seconds (this thread's) the integration of one simulated second (the last 10 ticks) may
+  // take; more is a crawl (real-time factor below 1, where healthy scenes run at 20-300) and ends the episode
+  // as a numerical failure, within about this long (sim/physics/physics_world.cpp).
+  double max_cpu_seconds = 1.0;
 };
 
 struct SceneConfig {

@@ -140,7 +140,9 @@ class Pick : public GripperSkill {
     const PoseSnapshot s = host.snapshot();
     const auto& g = host.geometry();
     if (!g.hand_empty(s)) return fail("the hand is not empty");
-    if (!g.clear_brick(s, brick_)) return fail("something rests on the brick");
+    if (const int top = g.rests_on_top(s, brick_); top >= 0)
+      return block("something rests on the brick (" + g.describe(s, top) + ")");
+    // Any pose the brick came to rest in: the fingers close about its centre at its yaw.
     const auto& pose = s.bricks[static_cast<std::size_t>(brick_)];
     aim(host, Geometry::yaw_of(pose.R()));
     transit_above(host, pose.p());
@@ -179,6 +181,27 @@ class Pick : public GripperSkill {
   int brick_;
 };
 
+// The first free table position among `near` and rings round it (one and a half footprints
+// apart, 8 directions, up to 3 rings) that overlaps no brick and no spot: a brick dropped on its
+// start pose does not leave the other one nowhere to go.
+std::optional<Vec3> free_table_position(const Geometry& g, const PoseSnapshot& s, const SceneConfig& c, const Vec3& near) {
+  const double step = 1.5 * std::max(c.brick_size[0], c.brick_size[1]);
+  const auto usable = [&](double x, double y) {
+    if (g.footprint_occupied(s, x, y, s.grasped)) return false;
+    for (const auto& place : c.places)
+      if (place.kind == PlaceKind::Spot && std::hypot(place.x - x, place.y - y) < step) return false;
+    return true;
+  };
+  if (!g.footprint_occupied(s, near[0], near[1], s.grasped)) return near;  // the start pose itself
+  for (int ring = 1; ring <= 3; ++ring)
+    for (int k = 0; k < 8; ++k) {
+      const double a = k * SimTK::Pi / 4;
+      const double x = near[0] + ring * step * std::cos(a), y = near[1] + ring * step * std::sin(a);
+      if (usable(x, y)) return Vec3(x, y, 0.0);
+    }
+  return std::nullopt;
+}
+
 class Place : public GripperSkill {
  public:
   Place(int brick, int support_brick, const PlaceConfig* support_place)
@@ -193,20 +216,23 @@ class Place : public GripperSkill {
     const double h = c.brick_size[2];
     double yaw = 0.0;
     if (support_brick_ >= 0) {
-      if (!g.clear_brick(s, support_brick_)) return fail("target occupied");
+      if (const int top = g.rests_on_top(s, support_brick_, brick_); top >= 0)
+        return block("target occupied (" + g.describe(s, top) + ")");
       const auto& below = s.bricks[static_cast<std::size_t>(support_brick_)];
       if (Geometry::tilt_of(below.R()) > c.tolerances.tilt) return fail("the target brick is not upright");
       target_ = below.p() + Vec3(0, 0, h);
       yaw = Geometry::yaw_of(below.R());
     } else if (support_place_->kind == PlaceKind::Spot) {
-      if (g.footprint_occupied(s, support_place_->x, support_place_->y, brick_)) return fail("target occupied");
+      if (const int in_way = g.footprint_occupant(s, support_place_->x, support_place_->y, brick_); in_way >= 0)
+        return block("target occupied (" + g.describe(s, in_way) + ")");
       target_ = Vec3(support_place_->x, support_place_->y, c.table_height + h / 2);
       yaw = support_place_->yaw;
     } else {
-      // On the table: back to the brick's start pose.
+      // On the table: back to the brick's start pose, or the nearest free place round it.
       const auto& start = c.bricks[static_cast<std::size_t>(brick_)];
-      if (g.footprint_occupied(s, start.x, start.y, brick_)) return fail("target occupied");
-      target_ = Vec3(start.x, start.y, c.table_height + h / 2);
+      const std::optional<Vec3> free = free_table_position(g, s, c, Vec3(start.x, start.y, 0.0));
+      if (!free) return block("no free room on the table near the start pose");
+      target_ = Vec3((*free)[0], (*free)[1], c.table_height + h / 2);
       yaw = start.yaw;
     }
     aim(host, yaw);
@@ -255,7 +281,8 @@ class Press : public GripperSkill {
     const auto& g = host.geometry();
     const auto& c = host.config();
     if (!g.hand_empty(s)) return fail("the hand is not empty");
-    if (!g.clear_brick(s, brick_)) return fail("something rests on the brick");
+    if (const int top = g.rests_on_top(s, brick_); top >= 0)
+      return block("something rests on the brick (" + g.describe(s, top) + ")");
     const auto& a = s.bricks[static_cast<std::size_t>(brick_)];
     const auto& b = s.bricks[static_cast<std::size_t>(below_)];
     const Vec3 d = a.p() - b.p();

@@ -61,6 +61,9 @@ class Skill {
   // Stops cleanly: the gripper holds where it is; a held brick stays held.
   void halt(SkillHost& host) { host.stop(); }
   const std::string& failure_reason() const { return reason_; }
+  // The failure was a brick lying in the way that no precondition of the domain describes (a
+  // loose brick on the target or on the brick to pick): ticking the tree again cannot help.
+  bool blocked() const { return blocked_; }
   // The skill fails at this time (a random action failure), if set.
   void fail_at(double time) { fail_at_ = time; }
   // Nominal duration (for scheduling random failures).
@@ -73,12 +76,17 @@ class Skill {
     reason_ = std::move(reason);
     return bt::Status::Failure;
   }
+  bt::Status block(std::string reason) {
+    blocked_ = true;
+    return fail(std::move(reason));
+  }
   // Starts the next motion and sets the phase deadline.
   void begin_motion(SkillHost& host, const SimTK::Vec3& target, double yaw);
   double phase_deadline_ = 0.0;
 
  private:
   std::string reason_;
+  bool blocked_ = false;
   std::optional<double> fail_at_;
   bool waiting_ = false;  // for the scene to settle before checking preconditions
 };

@@ -12,6 +12,7 @@ gtest_discover_tests(physics_tests TEST_PREFIX physics. DISCOVERY_TIMEOUT 60)
 add_executable(physics_scenario_tests
   episode_test.cpp
   step_budget_test.cpp
+  recovery_test.cpp
 )
 target_link_libraries(physics_scenario_tests PRIVATE btforge_physics btforge_planner GTest::gtest_main)
 target_compile_definitions(physics_scenario_tests PRIVATE BTFORGE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

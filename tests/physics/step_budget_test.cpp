@@ -20,6 +20,7 @@ TEST_F(StepBudgetTest, AStepperThatCrawlsEndsTheEpisodeAsAnErrorNamingTheBudget)
   sim::physics::SceneConfig stiff = tower->config;
   stiff.contact.stiffness = 1.0e8;  // 10^4 times the shipped contact: CPodes needs tiny steps
   stiff.integrator.max_steps_per_tick = 2000;
+  stiff.integrator.max_cpu_seconds = 1e6;  // the step budget, not the crawl guard, is under test
   auto world = tower->world(&stiff);
   const auto r = run_tower(*world, *tower);
   EXPECT_EQ(r.outcome, sim::Outcome::Error) << r.reason;

@@ -124,3 +124,54 @@ TEST(Episode, SettlingWaitsAtMostSettleTicksInARow) {
 
 }  // namespace
 }  // namespace btforge
+
+namespace btforge {
+namespace {
+
+using testing::tower;
+
+// `run --until goal`: a tree that fails is ticked again (as a robot ticking at 10 Hz does)
+// until it succeeds; `--until status` (the default) ends at the first Failure.
+TEST(EpisodeUntil, GoalKeepsTickingAFailedTreeUntilItSucceeds) {
+  const bt::Tree tree = tower().tree(testing::slurp(std::string(BTFORGE_SOURCE_DIR) + "/tests/data/tower3.solution.genome"));
+  sim::SymbolicWorld world(tower().grounded);
+  world.set_action_failure_probability(0.3);
+  std::uint64_t failing_seed = 0;
+  bool found = false;
+  for (std::uint64_t seed = 0; seed < 50 && !found; ++seed) {
+    sim::EpisodeOptions options;
+    options.seed = seed;
+    if (sim::run_episode(tree, world, options, tower().domain.cost).outcome == sim::Outcome::Failure) {
+      failing_seed = seed;
+      found = true;
+    }
+  }
+  ASSERT_TRUE(found) << "no seed in 0..49 makes the tree fail with action failures 0.3";
+  sim::EpisodeOptions options;
+  options.seed = failing_seed;
+  options.until = sim::Until::Goal;
+  const auto r = sim::run_episode(tree, world, options, tower().domain.cost);
+  EXPECT_EQ(r.outcome, sim::Outcome::Success) << r.reason;
+  EXPECT_GE(r.tree_failures, 1u);
+  EXPECT_TRUE(r.unmet_goals.empty());
+}
+
+TEST(EpisodeUntil, GoalEndsAtTheTickLimitNamingTheFailedTicks) {
+  const bt::Tree tree = tower().tree("s( on(green,red) )");  // fails every tick, never succeeds
+  sim::SymbolicWorld world(tower().grounded);
+  sim::EpisodeOptions options;
+  options.max_ticks = 20;
+  options.until = sim::Until::Goal;
+  const auto r = sim::run_episode(tree, world, options, tower().domain.cost);
+  EXPECT_EQ(r.outcome, sim::Outcome::Timeout);
+  EXPECT_EQ(r.ticks, 20u);
+  EXPECT_EQ(r.tree_failures, 20u);
+  EXPECT_NE(r.reason.find("the tree failed in 20 tick(s)"), std::string::npos) << r.reason;
+  options.until = sim::Until::Status;  // the default ends at once
+  const auto once = sim::run_episode(tree, world, options, tower().domain.cost);
+  EXPECT_EQ(once.outcome, sim::Outcome::Failure);
+  EXPECT_EQ(once.ticks, 1u);
+}
+
+}  // namespace
+}  // namespace btforge

@@ -1,0 +1,51 @@
+# Five bricks stacked on the target spot (bench/physics development scene).
+domain: tower5
+types:
+  brick: [red, green, blue, yellow, white]
+  place: [table, target]
+  support: [brick, place]
+predicates:
+  on: [brick, support]
+  clear: [support]
+  holding: [brick]
+  hand_empty: []
+  pressed: [brick]
+actions:
+  pick:
+    params: {x: brick, s: support}
+    pre: [hand_empty, clear(x), on(x, s)]
+    add: [holding(x), clear(s)]
+    del: [hand_empty, on(x, s), pressed(x)]
+  place:
+    params: {x: brick, s: support}
+    pre: [holding(x), clear(s)]
+    add: [on(x, s), hand_empty]
+    del: [holding(x), clear(s)]
+  press:
+    params: {x: brick, s: brick}
+    pre: [hand_empty, clear(x), on(x, s)]
+    add: [pressed(x)]
+    del: []
+init: [hand_empty, on(red, table), on(green, table), on(blue, table), on(yellow, table), on(white, table), clear(red), clear(green), clear(blue), clear(yellow), clear(white), clear(table), clear(target)]
+goal: [on(red, target), on(green, red), pressed(green), on(blue, green), pressed(blue), on(yellow, blue), pressed(yellow), on(white, yellow), pressed(white)]
+physics:
+  brick: {size: [0.0318, 0.0318, 0.0192], mass: 0.006}
+  table: {height: 0.0}
+  contact: {stiffness: 1.0e4, damping_ratio: 0.3, friction: 0.5, transition_velocity: 0.01, damping_depth: 1.0e-7}
+  gripper: {mass: 0.3, stiffness: 3000, speed: 0.25, carry_height: 0.14, release_height: 0.0, press_force: 3.0}
+  integrator: {method: cpodes, accuracy: 1.0e-3, fast_step: 0.002}
+  tolerances: {xy: 0.001, z: 0.001, yaw_deg: 2, reach: 0.0005}
+  bricks:
+    red: {start: [0.0000, -0.1000, 0]}
+    green: {start: [0.0951, -0.0309, 0]}
+    blue: {start: [0.0588, 0.0809, 0]}
+    yellow: {start: [-0.0588, 0.0809, 0]}
+    white: {start: [-0.0951, -0.0309, 0]}
+  places:
+    table: {kind: table}
+    target: {kind: spot, at: [0.0, 0.0, 0], tolerance: 0.005, yaw_tolerance_deg: 10}
+  predicates: {on: on, clear: clear, holding: holding, hand_empty: hand_empty, pressed: pressed}
+  actions:
+    pick:  {skill: pick, brick: x}
+    place: {skill: place, brick: x, onto: s}
+    press: {skill: press, brick: x, onto: s}
