@@ -30,7 +30,7 @@ bool Geometry::on_brick(const PoseSnapshot& s, int brick, int below) const {
   const auto& b = s.bricks[static_cast<std::size_t>(below)];
   if (tilt_of(a.R()) > t.tilt || tilt_of(b.R()) > t.tilt) return false;
   const Vec3 d = a.p() - b.p();
-  if (std::abs(d[2] - config_.brick_size[2]) > t.z) return false;
+  if (std::abs(d[2] - 0.5 * (config_.brick_height(brick) + config_.brick_height(below))) > t.z) return false;
   if (std::hypot(d[0], d[1]) > t.xy) return false;
   return std::abs(yaw_difference_mod90(yaw_of(a.R()), yaw_of(b.R()))) <= t.yaw;
 }
@@ -39,7 +39,7 @@ bool Geometry::resting_on_table(const PoseSnapshot& s, int brick) const {
   if (held(s, brick)) return false;
   const auto& a = s.bricks[static_cast<std::size_t>(brick)];
   if (tilt_of(a.R()) > config_.tolerances.tilt) return false;
-  return std::abs(a.p()[2] - (config_.table_height + config_.brick_size[2] / 2)) <= config_.tolerances.z;
+  return std::abs(a.p()[2] - (config_.table_height + config_.brick_height(brick) / 2)) <= config_.tolerances.z;
 }
 
 bool Geometry::on_spot(const PoseSnapshot& s, int brick, const PlaceConfig& spot) const {
@@ -68,8 +68,8 @@ bool Geometry::clear_brick(const PoseSnapshot& s, int brick) const {
 
 bool Geometry::lies_on(const PoseSnapshot& s, int upper, int lower) const {
   if (upper == lower || held(s, upper) || held(s, lower)) return false;
-  const double h = config_.brick_size[2];
-  const double footprint = std::max(config_.brick_size[0], config_.brick_size[1]);
+  const double h = 0.5 * (config_.brick_height(upper) + config_.brick_height(lower));  // centres apart when stacked
+  const double footprint = config_.footprint_radius(upper) + config_.footprint_radius(lower);
   const Vec3 d = s.bricks[static_cast<std::size_t>(upper)].p() - s.bricks[static_cast<std::size_t>(lower)].p();
   // A brick resting on another has its centre over the lower one's footprint (within a corner's
   // reach, 0.71 footprints; 0.75 with slack): farther out it would tip off. A brick standing
@@ -84,10 +84,11 @@ int Geometry::rests_on_top(const PoseSnapshot& s, int brick, int except) const {
 }
 
 int Geometry::footprint_occupant(const PoseSnapshot& s, double x, double y, int except) const {
-  const double h = config_.brick_size[2];
-  const double footprint = std::max(config_.brick_size[0], config_.brick_size[1]);
   for (std::size_t i = 0; i < s.bricks.size(); ++i) {
     if (static_cast<int>(i) == except || held(s, static_cast<int>(i))) continue;
+    const int k = static_cast<int>(i);
+    const double h = config_.brick_height(k);
+    const double footprint = config_.footprint_radius(k) + (except >= 0 ? config_.footprint_radius(except) : config_.footprint_radius(k));
     const Vec3& p = s.bricks[i].p();
     if (p[2] < config_.table_height + 1.5 * h && std::hypot(p[0] - x, p[1] - y) < footprint)
       return static_cast<int>(i);
@@ -104,10 +105,14 @@ std::string Geometry::describe(const PoseSnapshot& s, int brick) const {
     return buf;
   }
   // Upright: on the brick below it, if any, else on the table.
-  const double h = config_.brick_size[2];
+  const double h = config_.brick_height(brick);
   for (std::size_t i = 0; i < s.bricks.size(); ++i) {
     const int j = static_cast<int>(i);
     if (!lies_on(s, brick, j)) continue;
+    if (on_brick(s, brick, j)) {
+      std::snprintf(buf, sizeof buf, "%s stands aligned on %s", name(brick).c_str(), name(j).c_str());
+      return buf;
+    }
     const Vec3 d = a.p() - s.bricks[i].p();
     const double yaw = yaw_difference_mod90(yaw_of(a.R()), yaw_of(s.bricks[i].R())) * 180.0 / SimTK::Pi;
     std::snprintf(buf, sizeof buf, "%s rests on %s %.1f mm off-centre, rotated %.0f degrees", name(brick).c_str(),

@@ -185,7 +185,7 @@ class Pick : public GripperSkill {
 // apart, 8 directions, up to 3 rings) that overlaps no brick and no spot: a brick dropped on its
 // start pose does not leave the other one nowhere to go.
 std::optional<Vec3> free_table_position(const Geometry& g, const PoseSnapshot& s, const SceneConfig& c, const Vec3& near) {
-  const double step = 1.5 * std::max(c.brick_size[0], c.brick_size[1]);
+  const double step = 3.0 * c.footprint_radius(std::max(s.grasped, 0));
   const auto usable = [&](double x, double y) {
     if (g.footprint_occupied(s, x, y, s.grasped)) return false;
     for (const auto& place : c.places)
@@ -213,14 +213,14 @@ class Place : public GripperSkill {
     const auto& g = host.geometry();
     const auto& c = host.config();
     if (!g.holding(s, brick_)) return fail("not holding the brick");
-    const double h = c.brick_size[2];
+    const double h = c.brick_height(brick_);
     double yaw = 0.0;
     if (support_brick_ >= 0) {
       if (const int top = g.rests_on_top(s, support_brick_, brick_); top >= 0)
         return block("target occupied (" + g.describe(s, top) + ")");
       const auto& below = s.bricks[static_cast<std::size_t>(support_brick_)];
       if (Geometry::tilt_of(below.R()) > c.tolerances.tilt) return fail("the target brick is not upright");
-      target_ = below.p() + Vec3(0, 0, h);
+      target_ = below.p() + Vec3(0, 0, 0.5 * (c.brick_height(support_brick_) + h));
       yaw = Geometry::yaw_of(below.R());
     } else if (support_place_->kind == PlaceKind::Spot) {
       if (const int in_way = g.footprint_occupant(s, support_place_->x, support_place_->y, brick_); in_way >= 0)
@@ -287,7 +287,7 @@ class Press : public GripperSkill {
     const auto& b = s.bricks[static_cast<std::size_t>(below_)];
     const Vec3 d = a.p() - b.p();
     const double capture = c.tolerances.press_capture;
-    if (std::hypot(d[0], d[1]) > capture || std::abs(d[2] - c.brick_size[2]) > capture ||
+    if (std::hypot(d[0], d[1]) > capture || std::abs(d[2] - 0.5 * (c.brick_height(brick_) + c.brick_height(below_))) > capture ||
         Geometry::tilt_of(a.R()) > 0.1 || Geometry::tilt_of(b.R()) > 0.1)
       return fail("the brick does not rest on the one below closely enough to press");
     aim(host, Geometry::yaw_of(a.R()));
