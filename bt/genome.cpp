@@ -48,11 +48,14 @@ std::vector<std::string> genome_tokens(std::string_view text, std::vector<std::s
     const char c = text[i];
     if (std::isspace(static_cast<unsigned char>(c))) { ++i; continue; }
     const std::size_t start = i;
-    if (c == ')' || !is_name_char(c)) {
+    // "!locked(door)": a negated condition's name starts with the negation prefix.
+    const bool negated = c == kNegationPrefix && i + 1 < n && is_name_char(text[i + 1]);
+    if (!negated && (c == ')' || !is_name_char(c))) {
       push(std::string(1, c), start);
       ++i;
       continue;
     }
+    if (negated) ++i;
     while (i < n && is_name_char(text[i])) ++i;
     std::string word(text.substr(start, i - start));
     NodeKind kind;

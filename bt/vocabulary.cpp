@@ -12,6 +12,12 @@ std::string canonical_leaf_name(std::string_view name) {
   return out;
 }
 
+std::string negated_leaf_name(std::string_view positive) {
+  std::string out(1, kNegationPrefix);
+  out += positive;
+  return out;
+}
+
 LeafId Vocabulary::add_condition(LeafInfo info) {
   const auto id = static_cast<LeafId>(conditions_.size());
   info.name = canonical_leaf_name(info.name);

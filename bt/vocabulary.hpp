@@ -40,6 +40,13 @@ class Vocabulary {
   std::unordered_map<std::string, Node> by_name_;
 };
 
+// A condition that holds when a literal does not (a negative precondition) is spelt with this
+// prefix in every format: "!locked(door)" in genome text, JSON and the XML name attribute (the
+// XML element ID is "Not" + the positive ID). No predicate name can start with it.
+constexpr char kNegationPrefix = '!';
+// "!locked(door)" for "locked(door)".
+std::string negated_leaf_name(std::string_view positive);
+
 // Removes all whitespace: the canonical spelling of a ground name.
 std::string canonical_leaf_name(std::string_view name);
 

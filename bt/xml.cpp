@@ -37,6 +37,8 @@ bool is_ascii_alpha(char c) { return (c >= 'a' && c <= 'z') || (c >= 'A' && c <=
 bool is_ascii_alnum(char c) { return is_ascii_alpha(c) || (c >= '0' && c <= '9'); }
 
 std::string camel_case_id(std::string_view head) {
+  // A negated condition "!locked" becomes NotLocked (bt/vocabulary.hpp kNegationPrefix).
+  if (!head.empty() && head[0] == kNegationPrefix) return "Not" + camel_case_id(head.substr(1));
   std::string out;
   bool upper = true;
   for (char c : head) {

@@ -13,6 +13,7 @@ add_executable(btforge
   evolve.cpp
   compare.cpp
   compare_report.cpp
+  convert.cpp
 )
 target_link_libraries(btforge PRIVATE btforge_ga btforge_planner btforge_sim btforge_model btforge_bt btforge_io CLI11::CLI11 nlohmann_json::nlohmann_json)
 if(TARGET btforge_physics)

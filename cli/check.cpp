@@ -12,19 +12,19 @@ namespace btforge::cli {
 
 CommandRun add_check_command(CLI::App& app) {
   struct Options {
-    std::string domain;
+    std::string domain, problem;
     bool json = false;
     std::size_t max_ground = 10'000'000;
   };
   auto opt = std::make_shared<Options>();
   CLI::App* sub = app.add_subcommand("check", "Validate a domain file");
-  sub->add_option("domain", opt->domain, "Domain YAML file")->required();
+  add_domain_arguments(*sub, opt->domain, opt->problem);
   sub->add_flag("--json", opt->json, "Print a machine-readable summary on stdout");
   sub->add_option("--max-ground", opt->max_ground, "Largest number of ground actions to allow")
       ->capture_default_str()
       ->check(CLI::PositiveNumber);
   return [opt]() {
-    auto loaded = load_domain(opt->domain, opt->max_ground);
+    auto loaded = load_domain(opt->domain, opt->max_ground, opt->problem);
     if (!loaded) return kExitInvalid;
     const model::Domain& d = loaded->domain;
     const model::Grounded& g = loaded->grounded;

@@ -14,6 +14,7 @@ CommandRun add_show_command(CLI::App& app);
 CommandRun add_plan_command(CLI::App& app);
 CommandRun add_evolve_command(CLI::App& app);
 CommandRun add_compare_command(CLI::App& app);
+CommandRun add_convert_command(CLI::App& app);
 
 
 }  // namespace btforge::cli

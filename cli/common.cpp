@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "bt/tree_file.hpp"
+#include "model/pddl_reader.hpp"
 
 namespace btforge::cli {
 
@@ -23,8 +24,37 @@ std::optional<std::string> read_file(const std::string& path) {
 
 bool stderr_is_terminal() { return ::isatty(STDERR_FILENO) == 1; }
 
-std::unique_ptr<LoadedDomain> load_domain(const std::string& path, std::size_t max_ground) {
-  model::LoadResult loaded = model::load_domain_file(path);
+void add_domain_arguments(CLI::App& sub, std::string& domain, std::string& problem) {
+  sub.add_option("domain", domain, "Domain file: YAML, or PDDL followed by its problem file")->required();
+  sub.add_option("problem", problem, "PDDL problem file (with a PDDL domain file)");
+}
+
+namespace {
+
+// Reads a YAML domain, or a PDDL domain with its problem; a mismatched pair is refused by name.
+model::LoadResult read_domain_files(const std::string& path, const std::string& problem) {
+  const bool pddl = model::is_pddl_file(path);
+  if (!problem.empty() && !pddl) {
+    model::LoadResult r;
+    r.diagnostics.push_back({model::Severity::Error, model::SourceLoc{problem, 0, 0},
+                             "a problem file goes with a PDDL domain, but " + path +
+                                 " is a YAML domain, which has its own init and goal"});
+    return r;
+  }
+  if (pddl && problem.empty()) {
+    model::LoadResult r;
+    r.diagnostics.push_back({model::Severity::Error, model::SourceLoc{path, 0, 0},
+                             "a PDDL domain needs its problem file after it: DOMAIN.pddl PROBLEM.pddl"});
+    return r;
+  }
+  return pddl ? model::load_pddl_files(path, problem) : model::load_domain_file(path);
+}
+
+}  // namespace
+
+std::unique_ptr<LoadedDomain> load_domain(const std::string& path, std::size_t max_ground,
+                                          const std::string& problem) {
+  model::LoadResult loaded = read_domain_files(path, problem);
   for (const auto& d : loaded.diagnostics) std::cerr << d.str() << '\n';
   if (!loaded.domain) return nullptr;
   auto out = std::make_unique<LoadedDomain>();

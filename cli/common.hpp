@@ -7,6 +7,8 @@
 #include <string>
 #include <vector>
 
+#include <CLI/CLI.hpp>
+
 #include "bt/tree.hpp"
 #include "model/domain.hpp"
 #include "model/grounding.hpp"
@@ -19,8 +21,14 @@ struct LoadedDomain {
   std::vector<model::Diagnostic> warnings;
 };
 
-// Loads, validates and grounds; prints every diagnostic to stderr. nullptr on error.
-std::unique_ptr<LoadedDomain> load_domain(const std::string& path, std::size_t max_ground);
+// Loads, validates and grounds; prints every diagnostic to stderr. nullptr on error. `path` is a
+// YAML domain, or a PDDL domain when `problem` names its PDDL problem file.
+std::unique_ptr<LoadedDomain> load_domain(const std::string& path, std::size_t max_ground,
+                                          const std::string& problem = "");
+
+// Registers the positional DOMAIN [PROBLEM] of every command that reads a domain: a YAML file,
+// or a PDDL domain file followed by a PDDL problem file.
+void add_domain_arguments(CLI::App& sub, std::string& domain, std::string& problem);
 
 // Reads the tree from --tree FILE (genome text, BT.CPP XML or JSON) or --genome TEXT; prints
 // FILE:LINE:COL errors. nullopt on error.

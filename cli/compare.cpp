@@ -35,7 +35,7 @@ namespace btforge::cli {
 namespace {
 
 struct CompareOptions {
-  std::string domain, world = "symbolic", out;
+  std::string domain, problem, world = "symbolic", out;
   int runs = 5, episodes = 100;
   GaFlags ga;  // --generations, --population, --threads, --ga-episodes
   std::uint64_t seed = 1;
@@ -151,7 +151,7 @@ std::string draw_plots(const std::string& dir, compare::Comparison& c) {
 }
 
 int compare_command(const CompareOptions& opt) {
-  auto loaded = load_domain(opt.domain, opt.max_ground);
+  auto loaded = load_domain(opt.domain, opt.max_ground, opt.problem);
   if (!loaded) return kExitInvalid;
   model::Disturbances disturbances =
       effective_disturbances(loaded->domain, opt.world, {opt.drop, opt.knock, opt.action_failure});
@@ -327,7 +327,7 @@ CommandRun add_compare_command(CLI::App& app) {
   auto opt = std::make_shared<CompareOptions>();
   CLI::App* sub = app.add_subcommand(
       "compare", "Planner vs GA (seeded and unseeded): every final tree on the same disturbed episodes; table, CSV, JSON, plots");
-  sub->add_option("domain", opt->domain, "Domain YAML file")->required();
+  add_domain_arguments(*sub, opt->domain, opt->problem);
   sub->add_option("--out", opt->out, "Directory for report.md, comparison.csv/json, plots and their gnuplot script")
       ->required();
   sub->add_option("--runs", opt->runs, "Runs (seeds) of each GA variant")->capture_default_str()->check(CLI::Range(1, 1000));

@@ -26,7 +26,7 @@ namespace btforge::cli {
 namespace {
 
 struct EvolveOptions {
-  std::string domain, world = "symbolic", out, resume;
+  std::string domain, problem, world = "symbolic", out, resume;
   GaFlags ga;  // --from, --population, --generations, --threads, --episodes, --seed, --selection, --keep-baseline
   std::uint64_t seed = 0;      // --seed as parsed; into ga.seed when given
   bool keep_baseline = false;  // --keep-baseline as parsed; into ga.keep_baseline when given
@@ -95,7 +95,7 @@ std::optional<ga::WorldChoice> choose_world(const EvolveOptions& opt, const mode
 }
 
 int evolve(const EvolveOptions& opt, MpiSession* mpi) {
-  auto loaded = load_domain(opt.domain, opt.max_ground);
+  auto loaded = load_domain(opt.domain, opt.max_ground, opt.problem);
   if (!loaded) return kExitInvalid;
   const std::optional<ga::GaConfig> configured = ga_config_with_flags(loaded->domain, opt.ga, "btforge evolve");
   if (!configured) return kExitInvalid;
@@ -267,7 +267,7 @@ int evolve(const EvolveOptions& opt) {
 CommandRun add_evolve_command(CLI::App& app) {
   auto opt = std::make_shared<EvolveOptions>();
   CLI::App* sub = app.add_subcommand("evolve", "Evolve trees with the genetic algorithm");
-  sub->add_option("domain", opt->domain, "Domain YAML file")->required();
+  add_domain_arguments(*sub, opt->domain, opt->problem);
   sub->add_option("--from", opt->ga.from, "Initial population: planner, random or mixed (default: the ga: section, else planner)");
   sub->add_option("--population", opt->ga.population, "Population size P (elites + crossovers + mutations)")
       ->check(CLI::Range(2, 100000));

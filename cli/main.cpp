@@ -25,6 +25,7 @@ int main(int argc, char** argv) {
   add(add_show_command);
   add(add_evolve_command);
   add(add_compare_command);
+  add(add_convert_command);
 
   try {
     app.parse(argc, argv);

@@ -17,14 +17,14 @@ namespace btforge::cli {
 
 CommandRun add_plan_command(CLI::App& app) {
   struct Options {
-    std::string domain, format = "text", output;
+    std::string domain, problem, format = "text", output;
     bool json = false;
     std::size_t max_ground = 10'000'000;
     planner::Limits limits;
   };
   auto opt = std::make_shared<Options>();
   CLI::App* sub = app.add_subcommand("plan", "Plan a reactive tree for the domain's goal (PA-BT)");
-  sub->add_option("domain", opt->domain, "Domain YAML file")->required();
+  add_domain_arguments(*sub, opt->domain, opt->problem);
   sub->add_option("--format", opt->format, "Tree format: text, genome, json, dot, xml, png or svg")
       ->capture_default_str()
       ->check(CLI::IsMember(tree_output_formats()));
@@ -37,7 +37,7 @@ CommandRun add_plan_command(CLI::App& app) {
       ->capture_default_str()
       ->check(CLI::PositiveNumber);
   return [opt]() {
-    auto loaded = load_domain(opt->domain, opt->max_ground);
+    auto loaded = load_domain(opt->domain, opt->max_ground, opt->problem);
     if (!loaded) return kExitInvalid;
     const planner::Result result = plan_domain(*loaded, opt->limits);
     const planner::Statistics& s = result.stats;

@@ -22,7 +22,7 @@ namespace btforge::cli {
 namespace {
 
 struct RunOptions {
-  std::string domain, tree_file, genome, world = "symbolic", trace;
+  std::string domain, problem, tree_file, genome, world = "symbolic", trace;
   std::size_t episodes = 1;
   std::uint64_t seed = 1;
   double drop = -1.0, knock = -1.0, action_failure = -1.0;
@@ -65,7 +65,7 @@ int run(const RunOptions& opt) {
     std::cerr << "btforge run: error: --trace records one fixed tree; it cannot be combined with --replan\n";
     return kExitInvalid;
   }
-  auto loaded = load_domain(opt.domain, opt.max_ground);
+  auto loaded = load_domain(opt.domain, opt.max_ground, opt.problem);
   if (!loaded) return kExitInvalid;
 
   bt::Tree tree;
@@ -185,7 +185,7 @@ int run(const RunOptions& opt) {
 CommandRun add_run_command(CLI::App& app) {
   auto opt = std::make_shared<RunOptions>();
   CLI::App* sub = app.add_subcommand("run", "Execute a tree (the planner's when none is given) for N episodes");
-  sub->add_option("domain", opt->domain, "Domain YAML file")->required();
+  add_domain_arguments(*sub, opt->domain, opt->problem);
   sub->add_option("--tree", opt->tree_file, "Tree file: genome text, BT.CPP XML or JSON");
   sub->add_option("--genome", opt->genome, "Tree as genome text");
   sub->add_option("--world", opt->world, "symbolic or physics")->capture_default_str();

@@ -13,7 +13,7 @@ namespace btforge::cli {
 
 CommandRun add_show_command(CLI::App& app) {
   struct Options {
-    std::string domain, tree_file, genome, format = "text", output;
+    std::string domain, problem, tree_file, genome, format = "text", output;
     std::size_t max_ground = 10'000'000;
     bool episode = false;
     std::uint64_t seed = 1, max_ticks = 1000;
@@ -21,7 +21,7 @@ CommandRun add_show_command(CLI::App& app) {
   };
   auto opt = std::make_shared<Options>();
   CLI::App* sub = app.add_subcommand("show", "Print a tree in another format, or draw it");
-  sub->add_option("domain", opt->domain, "Domain YAML file")->required();
+  add_domain_arguments(*sub, opt->domain, opt->problem);
   sub->add_option("--tree", opt->tree_file, "Tree file: genome text, BT.CPP XML or JSON");
   sub->add_option("--genome", opt->genome, "Tree as genome text");
   sub->add_option("--format", opt->format, "text, genome, json, dot, xml, png or svg")
@@ -41,7 +41,7 @@ CommandRun add_show_command(CLI::App& app) {
       std::cerr << "btforge show: error: give exactly one of --tree FILE or --genome TEXT\n";
       return kExitInvalid;
     }
-    auto loaded = load_domain(opt->domain, opt->max_ground);
+    auto loaded = load_domain(opt->domain, opt->max_ground, opt->problem);
     if (!loaded) return kExitInvalid;
     auto tree = read_tree(*loaded, opt->tree_file, opt->genome);
     if (!tree) return kExitInvalid;

@@ -1,6 +1,10 @@
 add_library(btforge_model
   diagnostic.cpp
   domain.cpp
+  names.cpp
+  pddl_lexer.cpp
+  pddl_reader.cpp
+  yaml_writer.cpp
   grounding.cpp
 )
 target_link_libraries(btforge_model PUBLIC btforge_bt yaml-cpp)

@@ -1,5 +1,8 @@
 #include "model/domain.hpp"
 
+#include "bt/vocabulary.hpp"
+#include "model/names.hpp"
+
 #include <algorithm>
 #include <cctype>
 #include <cmath>
@@ -49,11 +52,11 @@ bool Domain::is_of_type(ObjectId object, TypeId type) const {
 }
 
 std::string Domain::atom_name(const Atom& atom) const {
-  std::string out;
+  std::string out = atom.negated ? std::string(1, bt::kNegationPrefix) : std::string();
   if (atom.predicate >= 0 && static_cast<std::size_t>(atom.predicate) < predicates.size())
-    out = predicates[static_cast<std::size_t>(atom.predicate)].name;
+    out += predicates[static_cast<std::size_t>(atom.predicate)].name;
   else
-    out = "?";
+    out += "?";
   if (atom.args.empty()) return out;
   out += '(';
   for (std::size_t i = 0; i < atom.args.size(); ++i) {
@@ -85,7 +88,7 @@ namespace {
 const std::vector<std::string>& known_sections() {
   static const std::vector<std::string> names = {"domain",       "types", "predicates", "actions",
                                                  "init",         "goal",  "disturbances", "cost",
-                                                 "physics",      "ga"};
+                                                 "physics",      "ga",    "distinct_parameters"};
   return names;
 }
 const std::vector<std::string>& required_sections() {
@@ -94,7 +97,7 @@ const std::vector<std::string>& required_sections() {
   return names;
 }
 const std::vector<std::string>& action_keys() {
-  static const std::vector<std::string> names = {"params", "pre", "add", "del", "duration"};
+  static const std::vector<std::string> names = {"params", "pre", "add", "del", "duration", "distinct"};
   return names;
 }
 const std::vector<std::string>& disturbance_keys() {
@@ -106,61 +109,6 @@ const std::vector<std::string>& cost_keys() {
   static const std::vector<std::string> names = {"per_millimetre", "per_node", "per_unmet_goal",
                                                  "failure",        "timeout",  "per_tick"};
   return names;
-}
-
-// Optimal string alignment distance: insertions, deletions, substitutions and swaps of
-// adjacent letters each cost 1 ("tabel" is one typo away from "table").
-std::size_t edit_distance(const std::string& a, const std::string& b) {
-  const std::size_t w = b.size() + 1;
-  std::vector<std::size_t> d((a.size() + 1) * w);
-  for (std::size_t i = 0; i <= a.size(); ++i) d[i * w] = i;
-  for (std::size_t j = 0; j <= b.size(); ++j) d[j] = j;
-  for (std::size_t i = 1; i <= a.size(); ++i)
-    for (std::size_t j = 1; j <= b.size(); ++j) {
-      const std::size_t cost = a[i - 1] == b[j - 1] ? 0 : 1;
-      std::size_t v = std::min({d[(i - 1) * w + j] + 1, d[i * w + j - 1] + 1,
-                                d[(i - 1) * w + j - 1] + cost});
-      if (i > 1 && j > 1 && a[i - 1] == b[j - 2] && a[i - 2] == b[j - 1])
-        v = std::min(v, d[(i - 2) * w + j - 2] + 1);
-      d[i * w + j] = v;
-    }
-  return d[a.size() * w + b.size()];
-}
-
-// The closest candidate within a small edit distance (a typo), or "" when none is close.
-template <class Names>
-std::string closest_name(const std::string& word, const Names& candidates) {
-  std::string best;
-  // One- and two-letter names are all within a typo of each other: a hint would be noise.
-  if (word.size() < 3) return best;
-  std::size_t best_d = std::max<std::size_t>(1, std::min<std::size_t>(3, word.size() / 3)) + 1;
-  for (const auto& c : candidates) {
-    const std::string& name = c;
-    if (name == word) continue;
-    // Edit distance is quadratic; skip names whose length alone rules them out.
-    const std::size_t len_diff = name.size() > word.size() ? name.size() - word.size()
-                                                           : word.size() - name.size();
-    if (len_diff >= best_d) continue;
-    const std::size_t d = edit_distance(word, name);
-    if (d < best_d) {
-      best_d = d;
-      best = name;
-    }
-  }
-  return best;
-}
-
-std::string suggestion(const std::string& best) {
-  return best.empty() ? std::string() : "; did you mean '" + best + "'?";
-}
-
-bool is_identifier(const std::string& s) {
-  if (s.empty()) return false;
-  const auto first = static_cast<unsigned char>(s[0]);
-  if (!std::isalpha(first) && s[0] != '_') return false;
-  return std::all_of(s.begin(), s.end(), [](char c) {
-    return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-';
-  });
 }
 
 std::string kind_name(const YAML::Node& n) {
@@ -200,6 +148,10 @@ struct LitToken {
 
 // A literal as written: a head and argument names with their locations.
 struct ParsedLiteral {
+  // "x != y" and "x == y" (preconditions only) are constraints between two terms: head and
+  // args[0] hold them.
+  enum Kind { Atom, Equal, NotEqual } kind = Atom;
+  bool negated = false;  // "not on(a, b)"
   std::string head;
   SourceLoc head_loc;
   std::vector<std::string> args;
@@ -338,6 +290,15 @@ class Loader {
     if (auto s = section("types")) parse_types(s->first, s->second);
     build_membership();
     if (auto s = section("predicates")) parse_predicates(s->first, s->second);
+    if (auto s = section("distinct_parameters")) {
+      bool b = true;
+      if (!parse_bool(s->second, b))
+        error(value_loc(s->first, s->second),
+              "distinct_parameters must be true (every action's parameters bind different objects, the " +
+                  std::string("default) or false (they may coincide unless an action says distinct: true)"));
+      else
+        distinct_default_ = b;
+    }
     // Action names first, so a literal can tell "that is an action" from "unknown".
     if (auto s = section("actions")) collect_action_names(s->second);
     if (auto s = section("actions")) parse_actions(s->first, s->second);
@@ -611,6 +572,15 @@ class Loader {
         depth = 0;
         continue;
       }
+      const std::string& tag = item.Tag();
+      if (tag.size() > 1 && tag[0] == '!' && tag != "!!str") {
+        // `- !locked(d)`: YAML takes a leading '!' for a tag, and the literal would vanish.
+        error(loc_of(item), "YAML reads '" + tag + "' as a tag, not a literal; write a negated " +
+                                "literal as 'not " + tag.substr(1) + "' (or quote it: \"" + tag + "\")");
+        open = false;
+        depth = 0;
+        continue;
+      }
       Fragment f = fragment_of(item);
       int d = 0;
       for (char c : f.text) d += c == '(' ? 1 : c == ')' ? -1 : 0;
@@ -669,8 +639,30 @@ class Loader {
                                              const std::string& what) {
     ParsedLiteral lit;
     for (std::size_t i = 0; i < frags.size(); ++i) lit.text += (i ? ", " : "") + frags[i].text;
-    const std::vector<LitToken> toks = tokenize(frags);
+    std::vector<LitToken> toks = tokenize(frags);
     const SourceLoc start = loc_in(frags.front(), 0);
+    if (!refuse_unsupported(toks, lit.text, what)) return std::nullopt;
+    // "not on(a, b)" / "!on(a, b)" (quoted): a negated literal.
+    if (toks.size() >= 2 && toks[1].kind == LitToken::Name &&
+        ((toks[0].kind == LitToken::Name && toks[0].text == "not") ||
+         (toks[0].kind == LitToken::Bad && toks[0].text == "!"))) {
+      lit.negated = true;
+      toks.erase(toks.begin());
+    }
+    // "x != y", "x == y": a constraint between two terms.
+    if (!lit.negated && toks.size() >= 3 && toks[0].kind == LitToken::Name &&
+        toks.back().kind == LitToken::Name) {
+      std::string op;
+      for (std::size_t k = 1; k + 1 < toks.size(); ++k) op += toks[k].kind == LitToken::Bad ? toks[k].text : " ";
+      if (op == "!=" || op == "==" || op == "=") {
+        lit.kind = op == "!=" ? ParsedLiteral::NotEqual : ParsedLiteral::Equal;
+        lit.head = toks[0].text;
+        lit.head_loc = toks[0].loc;
+        lit.args = {toks.back().text};
+        lit.arg_locs = {toks.back().loc};
+        return lit;
+      }
+    }
     for (const auto& t : toks)
       if (t.kind == LitToken::Bad) {
         error(t.loc, "unexpected character '" + t.text + "' in literal '" + lit.text + "' of " +
@@ -753,6 +745,38 @@ class Loader {
       return std::nullopt;
     }
     return lit;
+  }
+
+  // Conditions STRIPS cannot say, named: true when the literal has none of them.
+  bool refuse_unsupported(const std::vector<LitToken>& toks, const std::string& text,
+                          const std::string& what) {
+    const bool goal = what.find("'goal'") != std::string::npos;
+    int depth = 0;
+    for (std::size_t k = 0; k < toks.size(); ++k) {
+      const LitToken& t = toks[k];
+      depth += t.kind == LitToken::Open ? 1 : t.kind == LitToken::Close ? -1 : 0;
+      const bool word = t.kind == LitToken::Name && depth == 0;
+      if ((word && (t.text == "or" || t.text == "OR")) || (t.kind == LitToken::Bad && t.text == "|")) {
+        error(t.loc, std::string(goal ? "disjunctive goals are not supported"
+                                      : "disjunctive preconditions are not supported") +
+                         " ('" + text + "'): " + what + " is a conjunction; list each literal as an entry");
+        return false;
+      }
+      if (word && k == 0 && (t.text == "forall" || t.text == "exists")) {
+        error(t.loc, "quantified conditions ('" + t.text + "') are not supported in " + what);
+        return false;
+      }
+      if (word && k == 0 && t.text == "when") {
+        error(t.loc, "conditional effects ('when') are not supported in " + what);
+        return false;
+      }
+      if (t.kind == LitToken::Bad && (t.text == "<" || t.text == ">" || t.text == "+" || t.text == "*")) {
+        error(t.loc, "numeric conditions and effects (numeric fluents) are not supported ('" + text + "' in " +
+                         what + ")");
+        return false;
+      }
+    }
+    return true;
   }
 
   // The predicate a literal names, after checking it exists and the arity matches.
@@ -885,6 +909,16 @@ class Loader {
       for (const auto& group : literal_groups(p->second.first, p->second.second, what)) {
         auto lit = parse_literal(group, what);
         if (!lit) continue;
+        if (part[0] != 'p' && (lit->negated || lit->kind != ParsedLiteral::Atom)) {
+          error(lit->negated ? loc_in(group.front(), 0) : lit->head_loc,
+                "'" + lit->text + "' cannot be an effect: " + what + " lists atoms" +
+                    (lit->negated ? "; to make an atom false, list it in del" : ""));
+          continue;
+        }
+        if (lit->kind != ParsedLiteral::Atom) {
+          if (auto c = resolve_constraint(*lit, a, name, used)) a.constraints.push_back(*c);
+          continue;
+        }
         auto tmpl = resolve_template_literal(*lit, a, name, used);
         if (tmpl) out.push_back(std::move(*tmpl));
       }
@@ -893,6 +927,19 @@ class Loader {
       if (!used[i])
         warning(param_locs_[i], "parameter '" + a.param_names[i] + "' of action '" + name +
                                     "' is never used");
+    if (auto p = parts.find("distinct"); p != parts.end()) {
+      const YAML::Node& v = p->second.second;
+      bool b = true;
+      if (!parse_bool(v, b))
+        error(value_loc(p->second.first, v), "distinct of action '" + name +
+                                                 "' must be true (parameters bind different objects) or " +
+                                                 "false (they may coincide), not " +
+                                                 (v.IsScalar() ? "'" + v.Scalar() + "'" : kind_name(v)));
+      else
+        a.distinct_params = b;
+    } else {
+      a.distinct_params = distinct_default_;
+    }
     if (auto p = parts.find("duration"); p != parts.end()) {
       const YAML::Node& v = p->second.second;
       long ticks = 0;
@@ -905,6 +952,40 @@ class Loader {
       }
     }
     return a;
+  }
+
+  static bool parse_bool(const YAML::Node& v, bool& out) {
+    if (!v.IsScalar()) return false;
+    const std::string& s = v.Scalar();
+    if (s == "true") out = true;
+    else if (s == "false") out = false;
+    else return false;
+    return true;
+  }
+
+  // A term of a constraint: a parameter or an object.
+  std::optional<Term> resolve_term(const std::string& name, const SourceLoc& loc, const ActionTemplate& a,
+                                   const std::string& action, std::vector<char>& used) {
+    auto pi = std::find(a.param_names.begin(), a.param_names.end(), name);
+    if (pi != a.param_names.end()) {
+      used[static_cast<std::size_t>(pi - a.param_names.begin())] = 1;
+      return Term{true, static_cast<int>(pi - a.param_names.begin())};
+    }
+    auto oi = object_ids_.find(name);
+    if (oi != object_ids_.end()) return Term{false, oi->second};
+    std::vector<std::string> names = a.param_names;
+    for (const auto& o : domain_.objects) names.push_back(o.name);
+    error(loc, "unknown parameter or object '" + name + "' in action '" + action + "'" +
+                   suggestion(closest_name(name, names)));
+    return std::nullopt;
+  }
+
+  std::optional<TermConstraint> resolve_constraint(const ParsedLiteral& lit, const ActionTemplate& a,
+                                                   const std::string& action, std::vector<char>& used) {
+    const auto l = resolve_term(lit.head, lit.head_loc, a, action, used);
+    const auto r = resolve_term(lit.args[0], lit.arg_locs[0], a, action, used);
+    if (!l || !r) return std::nullopt;
+    return TermConstraint{*l, *r, lit.kind == ParsedLiteral::Equal, lit.head_loc};
   }
 
   static bool parse_ticks(const YAML::Node& v, long& out) {
@@ -966,6 +1047,7 @@ class Loader {
     LiteralTemplate out;
     out.predicate = *pid;
     out.loc = lit.head_loc;
+    out.negated = lit.negated;
     bool ok = true;
     for (std::size_t i = 0; i < lit.args.size(); ++i) {
       const std::string& arg = lit.args[i];
@@ -1019,12 +1101,22 @@ class Loader {
     for (const auto& group : literal_groups(key, value, "'" + what + "'")) {
       auto lit = parse_literal(group, "'" + what + "'");
       if (!lit) continue;
+      if (lit->kind != ParsedLiteral::Atom) {
+        error(lit->head_loc, "'" + lit->text + "' compares objects; (in)equalities belong in an action's pre");
+        continue;
+      }
+      if (lit->negated && what == "init") {
+        error(loc_in(group.front(), 0), "'" + lit->text + "' in init: init lists the atoms that hold; " +
+                                            "every other atom is false already");
+        continue;
+      }
       const auto pid = resolve_head(*lit);
       if (!pid) continue;
       const Predicate& p = domain_.predicates[static_cast<std::size_t>(*pid)];
       Atom atom;
       atom.predicate = *pid;
       atom.loc = lit->head_loc;
+      atom.negated = lit->negated;
       bool ok = true;
       for (std::size_t i = 0; i < lit->args.size(); ++i) {
         const std::string& arg = lit->args[i];
@@ -1158,6 +1250,7 @@ class Loader {
   std::vector<std::vector<char>> member_of_;  // [type][object]
   std::vector<char> predicate_used_;
   std::vector<SourceLoc> param_locs_;  // of the action being parsed
+  bool distinct_default_ = true;       // distinct_parameters
 };
 
 }  // namespace
@@ -1166,23 +1259,29 @@ LoadResult load_domain_text(const std::string& text, const std::string& file) {
   return Loader(text, file).run();
 }
 
-LoadResult load_domain_file(const std::string& path) {
+std::optional<std::string> read_source_file(const std::string& path, const std::string& what,
+                                            std::vector<Diagnostic>& diagnostics) {
   std::ifstream in(path, std::ios::binary);
   if (!in) {
-    LoadResult r;
-    r.diagnostics.push_back(Diagnostic{Severity::Error, SourceLoc{path, 0, 0},
-                                       "cannot open domain file"});
-    return r;
+    diagnostics.push_back(
+        Diagnostic{Severity::Error, SourceLoc{path, 0, 0}, "cannot open " + what + " file"});
+    return std::nullopt;
   }
   std::ostringstream ss;
   ss << in.rdbuf();
   if (in.bad()) {
-    LoadResult r;
-    r.diagnostics.push_back(Diagnostic{Severity::Error, SourceLoc{path, 0, 0},
-                                       "cannot read domain file"});
-    return r;
+    diagnostics.push_back(
+        Diagnostic{Severity::Error, SourceLoc{path, 0, 0}, "cannot read " + what + " file"});
+    return std::nullopt;
   }
-  return load_domain_text(ss.str(), path);
+  return ss.str();
+}
+
+LoadResult load_domain_file(const std::string& path) {
+  LoadResult r;
+  const std::optional<std::string> text = read_source_file(path, "domain", r.diagnostics);
+  if (!text) return r;
+  return load_domain_text(*text, path);
 }
 
 }  // namespace btforge::model

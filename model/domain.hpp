@@ -45,6 +45,15 @@ struct LiteralTemplate {
   PredicateId predicate = 0;
   std::vector<Term> args;
   SourceLoc loc;
+  bool negated = false;  // a precondition "not p(...)": holds when the atom does not
+};
+
+// An (in)equality between two terms of an action ("x != y", PDDL `(not (= ?x ?y))`): a binding
+// that violates it is never grounded.
+struct TermConstraint {
+  Term left, right;
+  bool equal = false;  // true: the terms must be the same object; false: different objects
+  SourceLoc loc;
 };
 
 struct ActionTemplate {
@@ -52,6 +61,10 @@ struct ActionTemplate {
   std::vector<std::string> param_names;
   std::vector<TypeId> param_types;
   std::vector<LiteralTemplate> pre, add, del;
+  std::vector<TermConstraint> constraints;
+  // True: the parameters bind pairwise distinct objects (btforge's YAML default). False: they
+  // may coincide, as in PDDL, unless a constraint says otherwise.
+  bool distinct_params = true;
   int duration_ticks = 1;  // symbolic world: ticks from start to effects
   SourceLoc loc;
 };
@@ -61,7 +74,10 @@ struct Atom {
   PredicateId predicate = 0;
   std::vector<ObjectId> args;
   SourceLoc loc;
-  bool operator==(const Atom& o) const { return predicate == o.predicate && args == o.args; }
+  bool negated = false;  // goals only: the atom must not hold
+  bool operator==(const Atom& o) const {
+    return predicate == o.predicate && args == o.args && negated == o.negated;
+  }
 };
 
 struct Disturbances {
@@ -83,6 +99,8 @@ struct CostWeights {
 struct Domain {
   std::string name;
   std::string file;  // path as given to the loader
+  std::string problem_file;  // PDDL: the problem file's path (init and goal come from it)
+  std::string problem_name;  // PDDL: (problem NAME)
   std::vector<Object> objects;
   std::vector<Type> types;
   std::vector<Predicate> predicates;
@@ -100,7 +118,7 @@ struct Domain {
   std::optional<PredicateId> find_predicate(const std::string& name) const;
   std::optional<int> find_action(const std::string& name) const;
   bool is_of_type(ObjectId object, TypeId type) const;
-  // "on(a,b)"
+  // "on(a,b)"; "!on(a,b)" for a negated atom (the leaf spelling, bt/vocabulary.hpp)
   std::string atom_name(const Atom& atom) const;
 };
 
@@ -112,6 +130,10 @@ struct LoadResult {
 // Parses and validates a domain file. Never throws for bad input: every problem is a Diagnostic
 // naming file:line:col of the offending token.
 LoadResult load_domain_file(const std::string& path);
+// The whole text of a domain or problem file (`what`: "domain", "problem"); nullopt, with an
+// error naming the file in `diagnostics`, when it cannot be read. Every reader reads through it.
+std::optional<std::string> read_source_file(const std::string& path, const std::string& what,
+                                            std::vector<Diagnostic>& diagnostics);
 // Same, from text; `file` is only used in locations.
 LoadResult load_domain_text(const std::string& text, const std::string& file);
 

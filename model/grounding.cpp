@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cctype>
 #include <limits>
+#include <utility>
 
 namespace btforge::model {
 namespace {
@@ -96,6 +97,13 @@ std::string inconsistency(const Domain& d) {
       return "action '" + a.name + "' has parameter names and types of different lengths";
     for (TypeId t : a.param_types)
       if (t < 0 || t >= n_type) return "action '" + a.name + "' has an unknown parameter type";
+    for (const auto& c : a.constraints)
+      for (const Term* term : {&c.left, &c.right}) {
+        if (term->is_param && (term->index < 0 || term->index >= static_cast<int>(a.param_names.size())))
+          return "action '" + a.name + "' constrains an unknown parameter index";
+        if (!term->is_param && (term->index < 0 || term->index >= n_obj))
+          return "action '" + a.name + "' constrains an unknown object";
+      }
     for (const auto* list : {&a.pre, &a.add, &a.del})
       for (const auto& lt : *list) {
         if (lt.predicate < 0 || lt.predicate >= n_pred)
@@ -117,10 +125,18 @@ std::string inconsistency(const Domain& d) {
 // in slot type i).
 struct CompiledLiteral {
   LiteralId base = 0;
+  std::size_t block = 0;  // which literal table: predicate, or predicate count + predicate if negated
+  bool is_static = false;
   std::vector<const std::int32_t*> position;  // per arg: position_in_type row of its slot type
   std::vector<std::int64_t> stride;
   std::vector<Term> args;
 };
+
+struct CompiledAction {
+  std::vector<CompiledLiteral> pre, add, del;
+};
+
+constexpr ObjectId kUnbound = -1;
 
 }  // namespace
 
@@ -130,6 +146,9 @@ LiteralId Grounded::find_literal(const Atom& atom) const {
     return -1;
   const Predicate& p = domain->predicates[static_cast<std::size_t>(atom.predicate)];
   if (atom.args.size() != p.params.size()) return -1;
+  const LiteralId base = atom.negated ? first_negated_of[static_cast<std::size_t>(atom.predicate)]
+                                      : first_literal_of[static_cast<std::size_t>(atom.predicate)];
+  if (base < 0) return -1;
   std::int64_t id = 0;
   for (std::size_t i = 0; i < atom.args.size(); ++i) {
     const ObjectId o = atom.args[i];
@@ -140,98 +159,162 @@ LiteralId Grounded::find_literal(const Atom& atom) const {
         domain->types[static_cast<std::size_t>(p.params[i])].objects.size());
     id = id * size + row[static_cast<std::size_t>(o)];
   }
-  return first_literal_of[static_cast<std::size_t>(atom.predicate)] + static_cast<LiteralId>(id);
+  return base + static_cast<LiteralId>(id);
 }
 
-GroundResult ground(const Domain& d, const GroundLimits& limits) {
-  GroundResult result;
-  auto fail = [&](SourceLoc loc, std::string msg) {
-    result.diagnostics.push_back(Diagnostic{Severity::Error, std::move(loc), std::move(msg)});
-    return std::move(result);
-  };
-  if (const std::string why = inconsistency(d); !why.empty())
-    return fail(SourceLoc{d.file, 0, 0}, "inconsistent domain: " + why);
+namespace {
 
-  // Bounds first, before anything is allocated: ids are int32 and the limit is the user's.
-  const std::uint64_t id_cap =
-      std::min<std::uint64_t>(limits.max_ground_actions,
-                              static_cast<std::uint64_t>(std::numeric_limits<LiteralId>::max()));
-  auto type_size = [&](TypeId t) {
-    return static_cast<std::uint64_t>(d.types[static_cast<std::size_t>(t)].objects.size());
-  };
-  std::uint64_t n_actions = 0;
-  std::size_t biggest_action = 0;
-  std::uint64_t biggest_action_count = 0;
-  for (std::size_t a = 0; a < d.actions.size(); ++a) {
-    std::uint64_t c = 1;
-    for (TypeId t : d.actions[a].param_types) c = mul_sat(c, type_size(t));
-    n_actions = add_sat(n_actions, c);
-    if (c > biggest_action_count) {
-      biggest_action_count = c;
-      biggest_action = a;
-    }
-  }
-  if (n_actions > id_cap)
-    return fail(d.actions[biggest_action].loc,
-                "grounding would create " + count_text(n_actions) +
-                    " ground actions, more than the limit " + std::to_string(id_cap) +
-                    " (--max-ground)");
+// Builds a Grounded: the literal tables, then the actions (all bindings, or the reachable ones).
+class Grounder {
+ public:
+  Grounder(const Domain& d, const GroundLimits& limits, GroundResult& result)
+      : d_(d), limits_(limits), result_(result) {}
 
-  std::uint64_t n_literals = 0;
-  std::size_t biggest_pred = 0;
-  std::uint64_t biggest_pred_count = 0;
-  for (std::size_t p = 0; p < d.predicates.size(); ++p) {
-    std::uint64_t c = 1;
-    for (TypeId t : d.predicates[p].params) c = mul_sat(c, type_size(t));
-    n_literals = add_sat(n_literals, c);
-    if (c > biggest_pred_count) {
-      biggest_pred_count = c;
-      biggest_pred = p;
+  bool run() {
+    if (const std::string why = inconsistency(d_); !why.empty())
+      return fail(SourceLoc{d_.file, 0, 0}, "inconsistent domain: " + why);
+    id_cap_ = std::min<std::uint64_t>(limits_.max_ground_actions,
+                                      static_cast<std::uint64_t>(std::numeric_limits<LiteralId>::max()));
+    find_static_and_negated();
+    if (!limits_.reachable_only && !check_full_action_count()) return false;
+    if (!build_literals()) return false;
+    compile_actions();
+    if (limits_.reachable_only) {
+      explore();
+    } else {
+      enumerate_all();
     }
-  }
-  if (n_literals > id_cap)
-    return fail(d.predicates[biggest_pred].loc,
-                "grounding would create " + count_text(n_literals) +
-                    " ground literals, more than the limit " + std::to_string(id_cap) +
-                    " (--max-ground)");
-  Grounded g;
-  g.domain = &d;
-  const std::size_t n_obj = d.objects.size();
-  g.position_in_type.assign(d.types.size(), std::vector<std::int32_t>(n_obj, -1));
-  for (std::size_t t = 0; t < d.types.size(); ++t) {
-    const auto& objs = d.types[t].objects;
-    for (std::size_t i = 0; i < objs.size(); ++i) {
-      auto& slot = g.position_in_type[t][static_cast<std::size_t>(objs[i])];
-      if (slot < 0) slot = static_cast<std::int32_t>(i);
-    }
+    if (failed_) return false;
+    finish();
+    return true;
   }
 
-  // Literals: predicate by predicate, arguments in mixed radix (last argument fastest).
-  g.literals.reserve(n_literals);
-  g.literal_names.reserve(n_literals);
-  g.first_literal_of.resize(d.predicates.size());
-  for (std::size_t p = 0; p < d.predicates.size(); ++p) {
-    const Predicate& pred = d.predicates[p];
-    g.first_literal_of[p] = static_cast<LiteralId>(g.literals.size());
+  Grounded take() { return std::move(g_); }
+
+ private:
+  bool fail(SourceLoc loc, std::string msg) {
+    result_.diagnostics.push_back(Diagnostic{Severity::Error, std::move(loc), std::move(msg)});
+    failed_ = true;
+    return false;
+  }
+  std::uint64_t type_size(TypeId t) const {
+    return static_cast<std::uint64_t>(d_.types[static_cast<std::size_t>(t)].objects.size());
+  }
+
+  // Static: no action adds or deletes the predicate. Negated: some precondition or goal says
+  // "not", so the predicate gets a table of negated literals.
+  void find_static_and_negated() {
+    const std::size_t np = d_.predicates.size();
+    static_.assign(np, 1);
+    negated_.assign(np, 0);
+    for (const auto& a : d_.actions) {
+      for (const auto* list : {&a.add, &a.del})
+        for (const auto& lt : *list) static_[static_cast<std::size_t>(lt.predicate)] = 0;
+      for (const auto& lt : a.pre)
+        if (lt.negated) negated_[static_cast<std::size_t>(lt.predicate)] = 1;
+    }
+    for (const auto& atom : d_.goal)
+      if (atom.negated) negated_[static_cast<std::size_t>(atom.predicate)] = 1;
+  }
+
+  bool check_full_action_count() {
+    std::uint64_t n_actions = 0;
+    std::size_t biggest = 0;
+    std::uint64_t biggest_count = 0;
+    for (std::size_t a = 0; a < d_.actions.size(); ++a) {
+      std::uint64_t c = 1;
+      for (TypeId t : d_.actions[a].param_types) c = mul_sat(c, type_size(t));
+      n_actions = add_sat(n_actions, c);
+      if (c > biggest_count) {
+        biggest_count = c;
+        biggest = a;
+      }
+    }
+    if (n_actions > id_cap_)
+      return fail(d_.actions[biggest].loc, "grounding would create " + count_text(n_actions) +
+                                               " ground actions, more than the limit " +
+                                               std::to_string(id_cap_) + " (--max-ground)");
+    return true;
+  }
+
+  bool build_literals() {
+    const std::size_t np = d_.predicates.size();
+    std::uint64_t n_literals = 0;
+    std::size_t biggest = 0;
+    std::uint64_t biggest_count = 0;
+    for (std::size_t p = 0; p < np; ++p) {
+      std::uint64_t c = 1;
+      for (TypeId t : d_.predicates[p].params) c = mul_sat(c, type_size(t));
+      if (negated_[p]) c = mul_sat(c, 2);
+      n_literals = add_sat(n_literals, c);
+      if (c > biggest_count) {
+        biggest_count = c;
+        biggest = p;
+      }
+    }
+    const std::uint64_t literal_cap = std::min<std::uint64_t>(
+        limits_.max_ground_literals, static_cast<std::uint64_t>(std::numeric_limits<LiteralId>::max()));
+    if (n_literals > literal_cap)
+      return fail(d_.predicates[biggest].loc,
+                  "grounding would create " + count_text(n_literals) +
+                      " ground literals, more than the limit " + std::to_string(literal_cap));
+    g_.domain = &d_;
+    const std::size_t n_obj = d_.objects.size();
+    g_.position_in_type.assign(d_.types.size(), std::vector<std::int32_t>(n_obj, -1));
+    for (std::size_t t = 0; t < d_.types.size(); ++t) {
+      const auto& objs = d_.types[t].objects;
+      for (std::size_t i = 0; i < objs.size(); ++i) {
+        auto& slot = g_.position_in_type[t][static_cast<std::size_t>(objs[i])];
+        if (slot < 0) slot = static_cast<std::int32_t>(i);
+      }
+    }
+    g_.literals.reserve(n_literals);
+    g_.literal_names.reserve(n_literals);
+    g_.first_literal_of.assign(np, 0);
+    g_.first_negated_of.assign(np, -1);
+    // Positive tables predicate by predicate, then the negated ones in the same order.
+    for (int pass = 0; pass < 2; ++pass)
+      for (std::size_t p = 0; p < np; ++p) {
+        if (pass == 1 && !negated_[p]) continue;
+        (pass == 0 ? g_.first_literal_of : g_.first_negated_of)[p] = static_cast<LiteralId>(g_.literals.size());
+        add_literal_table(p, pass == 1);
+      }
+    g_.complement.assign(g_.literals.size(), -1);
+    for (std::size_t p = 0; p < np; ++p) {
+      if (!negated_[p]) continue;
+      const LiteralId pos = g_.first_literal_of[p], neg = g_.first_negated_of[p];
+      std::uint64_t count = 1;  // both tables of a predicate have this many literals
+      for (TypeId t : d_.predicates[p].params) count *= type_size(t);
+      for (LiteralId i = 0; i < static_cast<LiteralId>(count); ++i) {
+        g_.complement[static_cast<std::size_t>(pos + i)] = neg + i;
+        g_.complement[static_cast<std::size_t>(neg + i)] = pos + i;
+      }
+    }
+    return true;
+  }
+
+  void add_literal_table(std::size_t p, bool negated) {
+    const Predicate& pred = d_.predicates[p];
     const std::size_t arity = pred.params.size();
     std::vector<std::size_t> digit(arity, 0);
-    bool empty = false;
-    for (TypeId t : pred.params) empty = empty || type_size(t) == 0;
-    if (empty) continue;
-    const auto ports = predicate_ports(d, pred);
+    for (TypeId t : pred.params)
+      if (type_size(t) == 0) return;
+    const auto ports = predicate_ports(d_, pred);
+    const std::string head = negated ? bt::negated_leaf_name(pred.name) : pred.name;
     while (true) {
       Atom atom;
       atom.predicate = static_cast<PredicateId>(p);
+      atom.negated = negated;
       atom.args.resize(arity);
       std::vector<std::string> arg_names(arity);
       for (std::size_t i = 0; i < arity; ++i) {
-        atom.args[i] = d.types[static_cast<std::size_t>(pred.params[i])].objects[digit[i]];
-        arg_names[i] = d.objects[static_cast<std::size_t>(atom.args[i])].name;
+        atom.args[i] = d_.types[static_cast<std::size_t>(pred.params[i])].objects[digit[i]];
+        arg_names[i] = d_.objects[static_cast<std::size_t>(atom.args[i])].name;
       }
-      std::string name = leaf_name(pred.name, arg_names);
-      g.vocabulary.add_condition(bt::LeafInfo{name, pred.name, std::move(arg_names), ports});
-      g.literal_names.push_back(std::move(name));
-      g.literals.push_back(std::move(atom));
+      std::string name = leaf_name(head, arg_names);
+      g_.vocabulary.add_condition(bt::LeafInfo{name, head, std::move(arg_names), ports});
+      g_.literal_names.push_back(std::move(name));
+      g_.literals.push_back(std::move(atom));
       bool done = true;
       for (std::size_t i = arity; i-- > 0;) {
         if (++digit[i] < type_size(pred.params[i])) {
@@ -244,174 +327,451 @@ GroundResult ground(const Domain& d, const GroundLimits& limits) {
     }
   }
 
-  // Actions: every binding of distinct objects, parameters in order, last parameter fastest.
-  std::vector<std::size_t> template_first(d.actions.size() + 1, 0);
-  std::vector<char> used(n_obj, 0);
-  for (std::size_t ai = 0; ai < d.actions.size(); ++ai) {
-    const ActionTemplate& a = d.actions[ai];
-    template_first[ai] = g.actions.size();
-    auto compile = [&](const std::vector<LiteralTemplate>& list) {
-      std::vector<CompiledLiteral> out;
-      for (const auto& lt : list) {
-        const Predicate& pred = d.predicates[static_cast<std::size_t>(lt.predicate)];
-        CompiledLiteral c;
-        c.base = g.first_literal_of[static_cast<std::size_t>(lt.predicate)];
-        c.args = lt.args;
-        std::int64_t stride = 1;
-        c.stride.assign(pred.params.size(), 0);
-        c.position.assign(pred.params.size(), nullptr);
-        for (std::size_t i = pred.params.size(); i-- > 0;) {
-          c.stride[i] = stride;
-          c.position[i] = g.position_in_type[static_cast<std::size_t>(pred.params[i])].data();
-          stride *= static_cast<std::int64_t>(type_size(pred.params[i]));
-        }
-        out.push_back(std::move(c));
-      }
-      return out;
-    };
-    const auto pre = compile(a.pre), add = compile(a.add), del = compile(a.del);
-    const auto ports = action_ports(a);
-    const std::size_t n_params = a.param_types.size();
-    std::vector<ObjectId> args(n_params);
-    // Ids of a compiled list under the current binding; false when some argument is not of its
-    // slot's type (only possible in a hand-built domain), which drops the binding.
-    auto instantiate = [&](const std::vector<CompiledLiteral>& list, std::vector<LiteralId>& out) {
-      out.clear();
-      for (const auto& c : list) {
-        std::int64_t id = c.base;
-        for (std::size_t i = 0; i < c.args.size(); ++i) {
-          const ObjectId o = c.args[i].is_param ? args[static_cast<std::size_t>(c.args[i].index)]
-                                                : c.args[i].index;
-          const std::int32_t pos = c.position[i][o];
-          if (pos < 0) return false;
-          id += c.stride[i] * pos;
-        }
-        const auto lid = static_cast<LiteralId>(id);
-        if (std::find(out.begin(), out.end(), lid) == out.end()) out.push_back(lid);
-      }
-      return true;
-    };
-    std::vector<LiteralId> pre_ids, add_ids, del_ids;
-    auto emit = [&]() {
-      if (!instantiate(pre, pre_ids) || !instantiate(add, add_ids) || !instantiate(del, del_ids))
-        return;
-      GroundAction ga;
-      ga.template_index = static_cast<int>(ai);
-      ga.args = args;
-      ga.pre = pre_ids;
-      ga.add = add_ids;
-      ga.del = del_ids;
-      ga.duration_ticks = a.duration_ticks;
-      std::vector<std::string> arg_names(n_params);
-      for (std::size_t i = 0; i < n_params; ++i)
-        arg_names[i] = d.objects[static_cast<std::size_t>(args[i])].name;
-      ga.name = leaf_name(a.name, arg_names);
-      g.vocabulary.add_action(bt::LeafInfo{ga.name, a.name, std::move(arg_names), ports});
-      g.actions.push_back(std::move(ga));
-    };
-    // Depth-first over parameters; `used` enforces distinct objects as the binding grows, so
-    // a clash prunes the whole subtree of bindings below it.
-    std::vector<std::size_t> choice(n_params, 0);
-    std::size_t depth = 0;
-    if (n_params == 0) {
-      emit();
-      continue;
+  CompiledLiteral compile(const LiteralTemplate& lt) const {
+    const Predicate& pred = d_.predicates[static_cast<std::size_t>(lt.predicate)];
+    const auto p = static_cast<std::size_t>(lt.predicate);
+    CompiledLiteral c;
+    // A negated literal of a predicate without a negated table cannot happen: every negated
+    // precondition gave its predicate one (find_static_and_negated).
+    c.base = lt.negated ? g_.first_negated_of[p] : g_.first_literal_of[p];
+    c.block = lt.negated ? d_.predicates.size() + p : p;
+    c.is_static = static_[p] != 0;
+    c.args = lt.args;
+    std::int64_t stride = 1;
+    c.stride.assign(pred.params.size(), 0);
+    c.position.assign(pred.params.size(), nullptr);
+    for (std::size_t i = pred.params.size(); i-- > 0;) {
+      c.stride[i] = stride;
+      c.position[i] = g_.position_in_type[static_cast<std::size_t>(pred.params[i])].data();
+      stride *= static_cast<std::int64_t>(type_size(pred.params[i]));
     }
-    while (true) {
-      const auto& objs = d.types[static_cast<std::size_t>(a.param_types[depth])].objects;
-      if (choice[depth] >= objs.size()) {
-        choice[depth] = 0;
-        if (depth == 0) break;
-        --depth;
-        used[static_cast<std::size_t>(args[depth])] = 0;
-        ++choice[depth];
-        continue;
-      }
-      const ObjectId o = objs[choice[depth]];
-      if (used[static_cast<std::size_t>(o)]) {
-        ++choice[depth];
-        continue;
-      }
+    return c;
+  }
+
+  void compile_actions() {
+    compiled_.resize(d_.actions.size());
+    for (std::size_t ai = 0; ai < d_.actions.size(); ++ai) {
+      const ActionTemplate& a = d_.actions[ai];
+      for (const auto& lt : a.pre) compiled_[ai].pre.push_back(compile(lt));
+      for (const auto& lt : a.add) compiled_[ai].add.push_back(compile(lt));
+      for (const auto& lt : a.del) compiled_[ai].del.push_back(compile(lt));
+    }
+  }
+
+  // The literal a compiled template names under `args`; -1 when an argument is unbound or not
+  // of its slot's type (only possible in a hand-built domain).
+  static LiteralId literal_of(const CompiledLiteral& c, const std::vector<ObjectId>& args) {
+    std::int64_t id = c.base;
+    for (std::size_t i = 0; i < c.args.size(); ++i) {
+      const ObjectId o = c.args[i].is_param ? args[static_cast<std::size_t>(c.args[i].index)] : c.args[i].index;
+      if (o < 0) return -1;
+      const std::int32_t pos = c.position[i][o];
+      if (pos < 0) return -1;
+      id += c.stride[i] * pos;
+    }
+    return static_cast<LiteralId>(id);
+  }
+
+  static ObjectId value(const Term& t, const std::vector<ObjectId>& args) {
+    return t.is_param ? args[static_cast<std::size_t>(t.index)] : t.index;
+  }
+
+  // Whether the bound part of `args` meets the action's constraints (distinct parameters and
+  // (in)equalities); unbound parameters are not judged yet.
+  bool consistent(std::size_t ai, const std::vector<ObjectId>& args) const {
+    const ActionTemplate& a = d_.actions[ai];
+    if (a.distinct_params)
+      for (std::size_t i = 0; i < args.size(); ++i)
+        for (std::size_t j = i + 1; j < args.size(); ++j)
+          if (args[i] >= 0 && args[i] == args[j]) return false;
+    for (const TermConstraint& c : a.constraints) {
+      const ObjectId l = value(c.left, args), r = value(c.right, args);
+      if (l < 0 || r < 0) continue;
+      if ((l == r) != c.equal) return false;
+    }
+    return true;
+  }
+
+  bool of_type(ObjectId o, TypeId t) const {
+    return g_.position_in_type[static_cast<std::size_t>(t)][static_cast<std::size_t>(o)] >= 0;
+  }
+
+  // Records the ground action of a complete binding. In reachable mode, preconditions on static
+  // predicates are left out (they hold: exploration matched them against init) and the add
+  // effects become reached.
+  void emit(std::size_t ai, const std::vector<ObjectId>& args) {
+    if (failed_) return;
+    const CompiledAction& ca = compiled_[ai];
+    GroundAction ga;
+    ga.template_index = static_cast<int>(ai);
+    ga.args = args;
+    auto push_unique = [](std::vector<LiteralId>& v, LiteralId l) {
+      if (std::find(v.begin(), v.end(), l) == v.end()) v.push_back(l);
+    };
+    for (const auto& c : ca.pre) {
+      const LiteralId l = literal_of(c, args);
+      if (l < 0) return;
+      if (limits_.reachable_only && c.is_static) continue;
+      push_unique(ga.pre, l);
+    }
+    for (const auto& c : ca.add) {
+      const LiteralId l = literal_of(c, args);
+      if (l < 0) return;
+      push_unique(ga.add, l);
+    }
+    for (const auto& c : ca.del) {
+      const LiteralId l = literal_of(c, args);
+      if (l < 0) return;
+      push_unique(ga.del, l);
+    }
+    // Negated literals follow their atoms: adding an atom deletes its negation, deleting one
+    // (that the action does not also add) adds it.
+    const std::size_t n_add = ga.add.size();
+    for (std::size_t i = 0; i < n_add; ++i)
+      if (const LiteralId c = g_.complement[static_cast<std::size_t>(ga.add[i])]; c >= 0) push_unique(ga.del, c);
+    for (LiteralId l : std::vector<LiteralId>(ga.del)) {
+      const LiteralId c = g_.complement[static_cast<std::size_t>(l)];
+      if (c < 0 || g_.literals[static_cast<std::size_t>(l)].negated) continue;
+      if (std::find(ga.add.begin(), ga.add.begin() + static_cast<std::ptrdiff_t>(n_add), l) ==
+          ga.add.begin() + static_cast<std::ptrdiff_t>(n_add))
+        push_unique(ga.add, c);
+    }
+    if (g_.actions.size() >= id_cap_) {
+      fail(d_.actions[ai].loc, "grounding reached more than " + std::to_string(id_cap_) +
+                                   " ground actions, the limit (--max-ground)");
+      return;
+    }
+    ga.duration_ticks = d_.actions[ai].duration_ticks;
+    if (limits_.reachable_only)
+      for (LiteralId l : ga.add) reach(l);
+    g_.actions.push_back(std::move(ga));
+  }
+
+  // ----- every binding ------------------------------------------------------------------------
+  // Depth-first over parameters in order, last parameter fastest; a constraint broken by a
+  // prefix prunes every binding below it.
+  template <class Visit>
+  void for_each_binding(std::size_t ai, std::vector<ObjectId>& args, std::size_t depth, Visit&& visit) {
+    const ActionTemplate& a = d_.actions[ai];
+    if (failed_) return;
+    if (depth == a.param_types.size()) {
+      visit(args);
+      return;
+    }
+    if (args[depth] != kUnbound) {
+      for_each_binding(ai, args, depth + 1, visit);
+      return;
+    }
+    for (ObjectId o : d_.types[static_cast<std::size_t>(a.param_types[depth])].objects) {
       args[depth] = o;
-      if (depth + 1 == n_params) {
-        emit();
-        ++choice[depth];
-        continue;
-      }
-      used[static_cast<std::size_t>(o)] = 1;
-      ++depth;
+      if (consistent(ai, args)) for_each_binding(ai, args, depth + 1, visit);
+      if (failed_ || stop_enumeration_) break;
+    }
+    args[depth] = kUnbound;
+  }
+
+  void enumerate_all() {
+    for (std::size_t ai = 0; ai < d_.actions.size(); ++ai) {
+      std::vector<ObjectId> args(d_.actions[ai].param_types.size(), kUnbound);
+      for_each_binding(ai, args, 0, [&](const std::vector<ObjectId>& b) { emit(ai, b); });
     }
   }
-  template_first[d.actions.size()] = g.actions.size();
 
-  g.achievers.assign(g.literals.size(), {});
-  g.deleters.assign(g.literals.size(), {});
-  for (std::size_t a = 0; a < g.actions.size(); ++a) {
-    for (LiteralId l : g.actions[a].add)
-      g.achievers[static_cast<std::size_t>(l)].push_back(static_cast<ActionId>(a));
-    for (LiteralId l : g.actions[a].del)
-      g.deleters[static_cast<std::size_t>(l)].push_back(static_cast<ActionId>(a));
+  // ----- reachable bindings (the lifted delete relaxation) -----------------------------------
+  // Literals are reached in order; a binding is found when its latest-reached precondition is
+  // processed: that precondition is matched against the literal, the others against literals
+  // reached no later (earlier-listed ones strictly earlier, so each binding is found once),
+  // choosing at each step the precondition with the most arguments already bound and the
+  // shortest list of candidates.
+  void reach(LiteralId l) {
+    auto& order = order_[static_cast<std::size_t>(l)];
+    if (order >= 0) return;
+    order = static_cast<std::int32_t>(queue_.size());
+    queue_.push_back(l);
+    const Atom& atom = g_.literals[static_cast<std::size_t>(l)];
+    const std::size_t block = block_of(atom);
+    by_block_[block].push_back(l);
+    for (std::size_t i = 0; i < atom.args.size(); ++i)
+      by_arg_[arg_slot(block, i, atom.args[i])].push_back(l);
   }
-  for (const Atom& atom : d.init) {
-    const LiteralId l = g.find_literal(atom);
-    if (l >= 0 && std::find(g.init.begin(), g.init.end(), l) == g.init.end()) g.init.push_back(l);
+  std::size_t block_of(const Atom& atom) const {
+    return atom.negated ? d_.predicates.size() + static_cast<std::size_t>(atom.predicate)
+                        : static_cast<std::size_t>(atom.predicate);
   }
-  for (const Atom& atom : d.goal) {
-    const LiteralId l = g.find_literal(atom);
-    if (l >= 0 && std::find(g.goal.begin(), g.goal.end(), l) == g.goal.end()) g.goal.push_back(l);
+  std::size_t arg_slot(std::size_t block, std::size_t position, ObjectId o) const {
+    return block_arg_offset_[block] + position * d_.objects.size() + static_cast<std::size_t>(o);
   }
 
-  // Delete relaxation from init: an action is reachable when all its preconditions are; a
-  // template none of whose groundings is reachable can never apply.
-  std::vector<char> reached(g.literals.size(), 0);
-  std::vector<std::vector<ActionId>> consumers(g.literals.size());
-  std::vector<std::size_t> missing(g.actions.size(), 0);
-  std::vector<char> applicable(g.actions.size(), 0);
-  std::vector<LiteralId> queue;
-  for (std::size_t a = 0; a < g.actions.size(); ++a) {
-    missing[a] = g.actions[a].pre.size();
-    for (LiteralId l : g.actions[a].pre)
-      consumers[static_cast<std::size_t>(l)].push_back(static_cast<ActionId>(a));
+  void explore() {
+    const std::size_t np = d_.predicates.size();
+    const std::size_t n_obj = d_.objects.size();
+    order_.assign(g_.literals.size(), -1);
+    by_block_.assign(2 * np, {});
+    block_arg_offset_.assign(2 * np, 0);
+    std::size_t slots = 0;
+    for (std::size_t b = 0; b < 2 * np; ++b) {
+      block_arg_offset_[b] = slots;
+      slots += d_.predicates[b % np].params.size() * n_obj;
+    }
+    by_arg_.assign(slots, {});
+    triggers_.assign(2 * np, {});
+    for (std::size_t ai = 0; ai < d_.actions.size(); ++ai)
+      for (std::size_t k = 0; k < compiled_[ai].pre.size(); ++k)
+        triggers_[compiled_[ai].pre[k].block].push_back({ai, k});
+
+    for (LiteralId l : initial_literals()) reach(l);
+    for (std::size_t ai = 0; ai < d_.actions.size() && !failed_; ++ai)
+      if (compiled_[ai].pre.empty()) {
+        std::vector<ObjectId> args(d_.actions[ai].param_types.size(), kUnbound);
+        for_each_binding(ai, args, 0, [&](const std::vector<ObjectId>& b) { emit(ai, b); });
+      }
+    for (std::size_t head = 0; head < queue_.size() && !failed_; ++head) {
+      const LiteralId t = queue_[head];
+      const std::size_t block = block_of(g_.literals[static_cast<std::size_t>(t)]);
+      for (std::size_t i = 0; i < triggers_[block].size() && !failed_; ++i) {
+        const auto [ai, k] = triggers_[block][i];
+        std::vector<ObjectId> args(d_.actions[ai].param_types.size(), kUnbound);
+        std::vector<char> matched(compiled_[ai].pre.size(), 0);
+        if (!match(ai, compiled_[ai].pre[k], t, args)) continue;
+        matched[k] = 1;
+        extend(ai, k, static_cast<std::int32_t>(head), args, matched);
+      }
+    }
+    // Bindings were found in reach order; the full grounder's order (template, then parameter
+    // positions, last fastest) keeps ids independent of how exploration went.
+    std::vector<std::size_t> perm(g_.actions.size());
+    for (std::size_t i = 0; i < perm.size(); ++i) perm[i] = i;
+    auto key = [&](const GroundAction& a, std::size_t i) {
+      const auto& types = d_.actions[static_cast<std::size_t>(a.template_index)].param_types;
+      return g_.position_in_type[static_cast<std::size_t>(types[i])][static_cast<std::size_t>(a.args[i])];
+    };
+    std::sort(perm.begin(), perm.end(), [&](std::size_t x, std::size_t y) {
+      const GroundAction& a = g_.actions[x];
+      const GroundAction& b = g_.actions[y];
+      if (a.template_index != b.template_index) return a.template_index < b.template_index;
+      for (std::size_t i = 0; i < a.args.size(); ++i)
+        if (key(a, i) != key(b, i)) return key(a, i) < key(b, i);
+      return false;
+    });
+    std::vector<GroundAction> sorted;
+    sorted.reserve(perm.size());
+    for (std::size_t i : perm) sorted.push_back(std::move(g_.actions[i]));
+    g_.actions = std::move(sorted);
   }
-  auto reach_action = [&](std::size_t a) {
-    applicable[a] = 1;
-    for (LiteralId l : g.actions[a].add)
+
+  std::vector<LiteralId> initial_literals() const {
+    std::vector<LiteralId> out;
+    std::vector<char> in_init(g_.literals.size(), 0);
+    for (const Atom& atom : d_.init) {
+      const LiteralId l = g_.find_literal(atom);
+      if (l >= 0 && !in_init[static_cast<std::size_t>(l)]) {
+        in_init[static_cast<std::size_t>(l)] = 1;
+        out.push_back(l);
+      }
+    }
+    // Closed world: the negation of every atom init does not list holds.
+    for (std::size_t l = 0; l < g_.literals.size(); ++l)
+      if (g_.literals[l].negated && !in_init[static_cast<std::size_t>(g_.complement[l])]) out.push_back(static_cast<LiteralId>(l));
+    return out;
+  }
+
+  // Binds the arguments of precondition `c` to those of literal `l`; false on a clash.
+  bool match(std::size_t ai, const CompiledLiteral& c, LiteralId l, std::vector<ObjectId>& args) const {
+    const Atom& atom = g_.literals[static_cast<std::size_t>(l)];
+    const auto& types = d_.actions[ai].param_types;
+    for (std::size_t i = 0; i < c.args.size(); ++i) {
+      const Term& t = c.args[i];
+      const ObjectId o = atom.args[i];
+      if (!t.is_param) {
+        if (t.index != o) return false;
+        continue;
+      }
+      ObjectId& slot = args[static_cast<std::size_t>(t.index)];
+      if (slot == kUnbound) {
+        if (!of_type(o, types[static_cast<std::size_t>(t.index)])) return false;
+        slot = o;
+      } else if (slot != o) {
+        return false;
+      }
+    }
+    return consistent(ai, args);
+  }
+
+  void extend(std::size_t ai, std::size_t trigger, std::int32_t latest, std::vector<ObjectId>& args,
+              std::vector<char>& matched) {
+    if (failed_) return;
+    const auto& pre = compiled_[ai].pre;
+    // The unmatched precondition with the most bound arguments.
+    std::size_t best = pre.size();
+    int best_bound = -1;
+    for (std::size_t j = 0; j < pre.size(); ++j) {
+      if (matched[j]) continue;
+      int bound = 0;
+      for (const Term& t : pre[j].args) bound += !t.is_param || args[static_cast<std::size_t>(t.index)] != kUnbound;
+      if (bound > best_bound) {
+        best_bound = bound;
+        best = j;
+      }
+    }
+    if (best == pre.size()) {
+      for_each_binding(ai, args, 0, [&](const std::vector<ObjectId>& b) { emit(ai, b); });
+      return;
+    }
+    const CompiledLiteral& c = pre[best];
+    // Earlier-listed preconditions must be reached strictly before the trigger.
+    const std::int32_t limit = best < trigger ? latest - 1 : latest;
+    matched[best] = 1;
+    if (best_bound == static_cast<int>(c.args.size())) {
+      const LiteralId l = literal_of(c, args);
+      if (l >= 0) {
+        const std::int32_t o = order_[static_cast<std::size_t>(l)];
+        if (o >= 0 && o <= limit) extend(ai, trigger, latest, args, matched);
+      }
+      matched[best] = 0;
+      return;
+    }
+    // Candidates: the shortest list among the bound positions, or every reached literal.
+    const std::vector<LiteralId>* list = &by_block_[c.block];
+    for (std::size_t i = 0; i < c.args.size(); ++i) {
+      const Term& t = c.args[i];
+      const ObjectId o = t.is_param ? args[static_cast<std::size_t>(t.index)] : t.index;
+      if (o == kUnbound) continue;
+      const auto& candidates = by_arg_[arg_slot(c.block, i, o)];
+      if (candidates.size() < list->size()) list = &candidates;
+    }
+    const std::vector<ObjectId> saved = args;
+    // Indices, not iterators: emitting actions appends to these lists while they are walked.
+    for (std::size_t i = 0; i < list->size() && !failed_; ++i) {
+      const LiteralId l = (*list)[i];
+      if (order_[static_cast<std::size_t>(l)] > limit) break;  // lists are in reach order
+      if (match(ai, c, l, args)) extend(ai, trigger, latest, args, matched);
+      args = saved;
+    }
+    matched[best] = 0;
+  }
+
+  // ----- tables and warnings -----------------------------------------------------------------
+  void finish() {
+    const std::size_t nl = g_.literals.size();
+    g_.achievers.assign(nl, {});
+    g_.deleters.assign(nl, {});
+    std::vector<std::size_t> per_template(d_.actions.size(), 0);
+    for (std::size_t a = 0; a < g_.actions.size(); ++a) {
+      GroundAction& ga = g_.actions[a];
+      const ActionTemplate& t = d_.actions[static_cast<std::size_t>(ga.template_index)];
+      ++per_template[static_cast<std::size_t>(ga.template_index)];
+      std::vector<std::string> arg_names(ga.args.size());
+      for (std::size_t i = 0; i < ga.args.size(); ++i) arg_names[i] = d_.objects[static_cast<std::size_t>(ga.args[i])].name;
+      ga.name = leaf_name(t.name, arg_names);
+      g_.vocabulary.add_action(bt::LeafInfo{ga.name, t.name, std::move(arg_names), action_ports(t)});
+      for (LiteralId l : ga.add) g_.achievers[static_cast<std::size_t>(l)].push_back(static_cast<ActionId>(a));
+      for (LiteralId l : ga.del) g_.deleters[static_cast<std::size_t>(l)].push_back(static_cast<ActionId>(a));
+    }
+    std::vector<char> in_init(nl, 0);
+    for (const Atom& atom : d_.init) {
+      const LiteralId l = g_.find_literal(atom);
+      if (l >= 0 && !in_init[static_cast<std::size_t>(l)]) {
+        in_init[static_cast<std::size_t>(l)] = 1;
+        g_.init.push_back(l);
+      }
+    }
+    for (std::size_t l = 0; l < nl; ++l)
+      if (g_.literals[l].negated && !in_init[static_cast<std::size_t>(g_.complement[l])])
+        g_.init.push_back(static_cast<LiteralId>(l));
+    for (const Atom& atom : d_.goal) {
+      const LiteralId l = g_.find_literal(atom);
+      if (l >= 0 && std::find(g_.goal.begin(), g_.goal.end(), l) == g_.goal.end()) g_.goal.push_back(l);
+    }
+    const std::vector<char> applicable = relaxed_applicable();
+    std::vector<char> any_applicable(d_.actions.size(), 0);
+    for (std::size_t a = 0; a < g_.actions.size(); ++a)
+      if (applicable[a]) any_applicable[static_cast<std::size_t>(g_.actions[a].template_index)] = 1;
+    for (std::size_t ai = 0; ai < d_.actions.size(); ++ai) {
+      if (any_applicable[ai]) continue;
+      const ActionTemplate& a = d_.actions[ai];
+      if (per_template[ai] == 0 && !has_binding(ai)) {
+        result_.diagnostics.push_back(Diagnostic{
+            Severity::Warning, a.loc,
+            "action '" + a.name + "' has no grounding: its parameters cannot bind " +
+                (a.distinct_params ? "distinct " : "") + "objects of their types" +
+                (a.constraints.empty() ? "" : " that meet its (in)equalities")});
+        continue;
+      }
+      result_.diagnostics.push_back(Diagnostic{
+          Severity::Warning, a.loc,
+          "action '" + a.name + "' can never apply: no grounding's preconditions are reachable from init"});
+    }
+  }
+
+  bool has_binding(std::size_t ai) {
+    std::vector<ObjectId> args(d_.actions[ai].param_types.size(), kUnbound);
+    bool found = false;
+    stop_enumeration_ = false;
+    for_each_binding(ai, args, 0, [&](const std::vector<ObjectId>&) {
+      found = true;
+      stop_enumeration_ = true;
+    });
+    stop_enumeration_ = false;
+    return found;
+  }
+
+  // Delete relaxation over the ground actions from init: which can ever apply.
+  std::vector<char> relaxed_applicable() const {
+    const std::size_t nl = g_.literals.size(), na = g_.actions.size();
+    std::vector<char> reached(nl, 0), applicable(na, 0);
+    std::vector<std::vector<ActionId>> consumers(nl);
+    std::vector<std::size_t> missing(na, 0);
+    std::vector<LiteralId> queue;
+    for (std::size_t a = 0; a < na; ++a) {
+      missing[a] = g_.actions[a].pre.size();
+      for (LiteralId l : g_.actions[a].pre) consumers[static_cast<std::size_t>(l)].push_back(static_cast<ActionId>(a));
+    }
+    auto reach_literal = [&](LiteralId l) {
       if (!reached[static_cast<std::size_t>(l)]) {
         reached[static_cast<std::size_t>(l)] = 1;
         queue.push_back(l);
       }
-  };
-  for (LiteralId l : g.init)
-    if (!reached[static_cast<std::size_t>(l)]) {
-      reached[static_cast<std::size_t>(l)] = 1;
-      queue.push_back(l);
+    };
+    auto reach_action = [&](std::size_t a) {
+      applicable[a] = 1;
+      for (LiteralId l : g_.actions[a].add) reach_literal(l);
+    };
+    for (LiteralId l : g_.init) reach_literal(l);
+    for (std::size_t a = 0; a < na; ++a)
+      if (missing[a] == 0) reach_action(a);
+    while (!queue.empty()) {
+      const LiteralId l = queue.back();
+      queue.pop_back();
+      for (ActionId a : consumers[static_cast<std::size_t>(l)])
+        if (--missing[static_cast<std::size_t>(a)] == 0) reach_action(static_cast<std::size_t>(a));
     }
-  for (std::size_t a = 0; a < g.actions.size(); ++a)
-    if (missing[a] == 0) reach_action(a);
-  while (!queue.empty()) {
-    const LiteralId l = queue.back();
-    queue.pop_back();
-    for (ActionId a : consumers[static_cast<std::size_t>(l)])
-      if (--missing[static_cast<std::size_t>(a)] == 0) reach_action(static_cast<std::size_t>(a));
+    return applicable;
   }
-  for (std::size_t ai = 0; ai < d.actions.size(); ++ai) {
-    const std::size_t begin = template_first[ai], end = template_first[ai + 1];
-    if (begin == end) {
-      result.diagnostics.push_back(Diagnostic{
-          Severity::Warning, d.actions[ai].loc,
-          "action '" + d.actions[ai].name +
-              "' has no grounding: its parameters cannot bind distinct objects of their types"});
-      continue;
-    }
-    bool any = false;
-    for (std::size_t a = begin; a < end && !any; ++a) any = applicable[a] != 0;
-    if (!any)
-      result.diagnostics.push_back(Diagnostic{
-          Severity::Warning, d.actions[ai].loc,
-          "action '" + d.actions[ai].name +
-              "' can never apply: no grounding's preconditions are reachable from init"});
-  }
-  result.grounded = std::move(g);
+
+  const Domain& d_;
+  const GroundLimits& limits_;
+  GroundResult& result_;
+  Grounded g_;
+  bool failed_ = false;
+  bool stop_enumeration_ = false;
+  std::uint64_t id_cap_ = 0;
+  std::vector<char> static_, negated_;  // per predicate
+  std::vector<CompiledAction> compiled_;
+  // Exploration state.
+  std::vector<std::int32_t> order_;                   // LiteralId -> when reached, -1
+  std::vector<LiteralId> queue_;                      // reached literals in order
+  std::vector<std::vector<LiteralId>> by_block_;      // table -> its reached literals
+  std::vector<std::size_t> block_arg_offset_;
+  std::vector<std::vector<LiteralId>> by_arg_;        // (table, position, object) -> literals
+  std::vector<std::vector<std::pair<std::size_t, std::size_t>>> triggers_;  // table -> (action, pre)
+};
+
+}  // namespace
+
+GroundResult ground(const Domain& d, const GroundLimits& limits) {
+  GroundResult result;
+  Grounder grounder(d, limits, result);
+  if (grounder.run()) result.grounded = grounder.take();
   return result;
 }
 

@@ -23,11 +23,21 @@ struct GroundAction {
 
 struct GroundLimits {
   std::size_t max_ground_actions = 10'000'000;
+  std::size_t max_ground_literals = 10'000'000;
+  // True (the default): only the actions reachable from init in the delete relaxation, found by
+  // exploring the lifted task the way Fast Downward's translator does, with preconditions on
+  // static predicates (never added or deleted) compiled away. False: every type-correct binding
+  // that meets the parameter constraints, preconditions as written (what tests compare with).
+  bool reachable_only = true;
 };
 
 struct Grounded {
   const Domain* domain = nullptr;  // the lifted domain (must outlive this)
-  std::vector<Atom> literals;      // LiteralId -> atom
+  // LiteralId -> atom. Every type-correct atom of every predicate, then, for each predicate a
+  // precondition or goal uses negated, every negated atom ("!locked(d)", Atom::negated): a
+  // negative precondition is a literal of its own that actions deleting the atom add, so the
+  // planner and the worlds need nothing new for it.
+  std::vector<Atom> literals;
   std::vector<std::string> literal_names;
   std::vector<GroundAction> actions;
   std::vector<LiteralId> init, goal;
@@ -38,6 +48,8 @@ struct Grounded {
   // predicate in file order, arguments in mixed radix over the slot types' object lists (last
   // argument fastest).
   std::vector<LiteralId> first_literal_of;                // PredicateId -> its first LiteralId
+  std::vector<LiteralId> first_negated_of;                // PredicateId -> first negated, or -1
+  std::vector<LiteralId> complement;                      // LiteralId -> its negation, or -1
   std::vector<std::vector<std::int32_t>> position_in_type;  // [TypeId][ObjectId] -> index, -1
 
   std::size_t literal_count() const { return literals.size(); }
@@ -51,7 +63,8 @@ struct GroundResult {
   std::vector<Diagnostic> diagnostics;  // errors (limit exceeded) and warnings (never applicable)
 };
 
-// Grounds every type-correct literal and every action binding of distinct objects.
+// Grounds every type-correct literal (and the negations the domain uses) and the actions
+// `limits` asks for (by default the reachable ones).
 GroundResult ground(const Domain& domain, const GroundLimits& limits = {});
 
 }  // namespace btforge::model

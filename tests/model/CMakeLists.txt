@@ -4,9 +4,13 @@ add_executable(btforge_model_tests
   grounding_test.cpp
   domains_test.cpp
   property_test.cpp
+  pddl_bad_corpus_test.cpp
+  pddl_test.cpp
+  reachability_test.cpp
 )
 target_link_libraries(btforge_model_tests PRIVATE btforge_model btforge_bt GTest::gtest_main)
 target_compile_definitions(btforge_model_tests PRIVATE
   BTFORGE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-  BTFORGE_MODEL_BAD_DIR="${CMAKE_CURRENT_SOURCE_DIR}/bad")
+  BTFORGE_MODEL_BAD_DIR="${CMAKE_CURRENT_SOURCE_DIR}/bad"
+  BTFORGE_MODEL_BAD_PDDL_DIR="${CMAKE_CURRENT_SOURCE_DIR}/bad_pddl")
 gtest_discover_tests(btforge_model_tests TEST_PREFIX "model." DISCOVERY_TIMEOUT 60)

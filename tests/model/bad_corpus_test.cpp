@@ -11,36 +11,15 @@
 #include <vector>
 
 #include "model/domain.hpp"
+#include "tests/model/corpus_manifest.hpp"
 #include "model/grounding.hpp"
 
 namespace btforge::model {
 namespace {
 
-struct Expected {
-  std::string file;
-  int line = 0;
-  int column = 0;
-  std::string fragment;
-};
+using testing::Expected;
 
-std::vector<Expected> read_manifest() {
-  std::ifstream in(std::string(BTFORGE_MODEL_BAD_DIR) + "/EXPECTED.tsv");
-  std::vector<Expected> out;
-  std::string row;
-  while (std::getline(in, row)) {
-    if (row.empty() || row[0] == '#') continue;
-    std::vector<std::string> cols;
-    std::stringstream ss(row);
-    std::string col;
-    while (std::getline(ss, col, '\t')) cols.push_back(col);
-    if (cols.size() != 4) {
-      ADD_FAILURE() << "malformed manifest row: " << row;
-      continue;
-    }
-    out.push_back(Expected{cols[0], std::stoi(cols[1]), std::stoi(cols[2]), cols[3]});
-  }
-  return out;
-}
+std::vector<Expected> read_manifest() { return testing::read_manifest(std::string(BTFORGE_MODEL_BAD_DIR) + "/EXPECTED.tsv"); }
 
 std::set<std::string> yaml_files() {
   std::set<std::string> out;

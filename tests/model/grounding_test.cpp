@@ -148,9 +148,10 @@ TEST(Grounding, RepeatedSlotTypesGetNumberedPorts) {
   EXPECT_EQ(info.port_names, (std::vector<std::string>{"arg1", "arg2"}));
 }
 
-TEST(Grounding, LimitIsCheckedBeforeAllocating) {
+TEST(Grounding, FullGroundingLimitIsCheckedBeforeAllocating) {
   const Domain d = load_ok(testing::base_text());
   GroundLimits limits;
+  limits.reachable_only = false;
   limits.max_ground_actions = 11;  // pick and place: 2 x 3 bindings each before distinctness
   const GroundResult r = ground(d, limits);
   EXPECT_FALSE(r.grounded);
@@ -160,6 +161,18 @@ TEST(Grounding, LimitIsCheckedBeforeAllocating) {
             "grounding would create 12 ground actions, more than the limit 11 (--max-ground)");
   EXPECT_EQ(r.diagnostics[0].loc.line, 12);
   limits.max_ground_actions = 12;
+  EXPECT_TRUE(ground(d, limits).grounded);
+}
+
+TEST(Grounding, ReachableGroundingStopsAtTheLimit) {
+  const Domain d = load_ok(testing::base_text());
+  GroundLimits limits;
+  limits.max_ground_actions = 7;  // 8 reachable
+  const GroundResult r = ground(d, limits);
+  EXPECT_FALSE(r.grounded);
+  ASSERT_EQ(r.diagnostics.size(), 1u);
+  EXPECT_EQ(r.diagnostics[0].message, "grounding reached more than 7 ground actions, the limit (--max-ground)");
+  limits.max_ground_actions = 8;
   EXPECT_TRUE(ground(d, limits).grounded);
 }
 
@@ -176,14 +189,24 @@ TEST(Grounding, HugeDomainFailsFastWithoutOverflow) {
                            "actions:\n  a:\n    params: {" + params + "}\n    pre: [" + pre + "]\n"
                            "    add: [q(v0)]\ninit: [q(o1)]\ngoal: [q(o2)]\n";
   const Domain d = load_ok(text);
-  const auto t0 = std::chrono::steady_clock::now();
-  const GroundResult r = ground(d);
-  const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  GroundLimits full;
+  full.reachable_only = false;
+  auto t0 = std::chrono::steady_clock::now();
+  const GroundResult r = ground(d, full);
+  double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   EXPECT_FALSE(r.grounded);
   ASSERT_EQ(r.diagnostics.size(), 1u);
   EXPECT_NE(r.diagnostics[0].message.find("ground actions, more than the limit 10000000 (--max-ground)"),
             std::string::npos)
       << r.diagnostics[0].message;
+  EXPECT_LT(ms, 100.0);
+  // By reachability only q(o1) holds, so every parameter must be o1, which distinct parameters
+  // forbid: no action, found without enumerating the bindings.
+  t0 = std::chrono::steady_clock::now();
+  const GroundResult reach = ground(d);
+  ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  ASSERT_TRUE(reach.grounded);
+  EXPECT_EQ(reach.grounded->action_count(), 0u);
   EXPECT_LT(ms, 100.0);
 }
 
@@ -198,7 +221,7 @@ TEST(Grounding, LiteralCountIsBoundedToo) {
   EXPECT_FALSE(r.grounded);
   ASSERT_EQ(r.diagnostics.size(), 1u);
   EXPECT_EQ(r.diagnostics[0].message,
-            "grounding would create 64000000 ground literals, more than the limit 10000000 (--max-ground)");
+            "grounding would create 64000000 ground literals, more than the limit 10000000");
 }
 
 TEST(Grounding, WarnsAboutActionsThatCanNeverApply) {

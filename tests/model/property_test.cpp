@@ -100,12 +100,19 @@ std::string random_domain(std::mt19937& rng) {
 
 void check_consistent(const Domain& d, const Grounded& g) {
   ASSERT_EQ(g.domain, &d);
-  // Literal count is the sum over predicates of the product of slot type sizes.
+  // Literal count is the sum over predicates of the product of slot type sizes, twice for a
+  // predicate used negated (its table of negated literals).
+  std::set<PredicateId> negated;
+  for (const auto& a : d.actions)
+    for (const auto& lt : a.pre)
+      if (lt.negated) negated.insert(lt.predicate);
+  for (const auto& atom : d.goal)
+    if (atom.negated) negated.insert(atom.predicate);
   std::size_t expected_literals = 0;
-  for (const auto& p : d.predicates) {
+  for (std::size_t p = 0; p < d.predicates.size(); ++p) {
     std::size_t c = 1;
-    for (TypeId t : p.params) c *= d.types[static_cast<std::size_t>(t)].objects.size();
-    expected_literals += c;
+    for (TypeId t : d.predicates[p].params) c *= d.types[static_cast<std::size_t>(t)].objects.size();
+    expected_literals += negated.count(static_cast<PredicateId>(p)) ? 2 * c : c;
   }
   ASSERT_EQ(g.literal_count(), expected_literals);
   ASSERT_EQ(g.literal_names.size(), g.literal_count());
@@ -143,6 +150,7 @@ void check_consistent(const Domain& d, const Grounded& g) {
   ASSERT_EQ(g.action_count(), expected_actions);
   auto instantiate = [&](const LiteralTemplate& lt, const std::vector<ObjectId>& args) {
     Atom atom{lt.predicate, {}, {}};
+    atom.negated = lt.negated;
     for (const Term& t : lt.args) atom.args.push_back(t.is_param ? args[static_cast<std::size_t>(t.index)] : t.index);
     return g.find_literal(atom);
   };
@@ -181,6 +189,7 @@ void check_consistent(const Domain& d, const Grounded& g) {
   }
   ASSERT_EQ(g.goal.size(), d.goal.size());
   for (std::size_t i = 0; i < d.goal.size(); ++i) EXPECT_EQ(g.goal[i], g.find_literal(d.goal[i]));
+  if (!negated.empty()) return;  // init also holds the negations of what it does not list
   ASSERT_EQ(g.init.size(), d.init.size());
 }
 
@@ -192,7 +201,9 @@ TEST(Property, RandomValidDomainsGroundConsistently) {
     const LoadResult r = load_domain_text(text, "random.yaml");
     ASSERT_TRUE(r.domain.has_value()) << (r.diagnostics.empty() ? "" : r.diagnostics.front().str()) << "\n" << text;
     for (const auto& d : r.diagnostics) ASSERT_EQ(d.severity, Severity::Warning) << d.str();
-    const GroundResult gr = ground(*r.domain);
+    GroundLimits full;
+    full.reachable_only = false;  // check_consistent counts every binding
+    const GroundResult gr = ground(*r.domain, full);
     ASSERT_TRUE(gr.grounded.has_value());
     for (const auto& d : gr.diagnostics) ASSERT_EQ(d.severity, Severity::Warning) << d.str();
     check_consistent(*r.domain, *gr.grounded);
@@ -232,6 +243,7 @@ TEST(Property, RandomEditsNeverCrashTheLoader) {
     }
     GroundLimits limits;
     limits.max_ground_actions = 100000;
+    limits.reachable_only = false;
     const GroundResult gr = ground(*r.domain, limits);
     if (gr.grounded) check_consistent(*r.domain, *gr.grounded);
     if (::testing::Test::HasFatalFailure()) return;

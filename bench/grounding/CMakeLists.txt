@@ -1,0 +1,2 @@
+add_executable(bench_grounding bench_grounding.cpp)
+target_link_libraries(bench_grounding PRIVATE btforge_model)

@@ -1,0 +1,42 @@
+// btforge convert DOMAIN.pddl PROBLEM.pddl: write the task as a btforge YAML domain.
+#include <iostream>
+#include <memory>
+
+#include "cli/commands.hpp"
+#include "cli/common.hpp"
+#include "cli/exit_codes.hpp"
+#include "io/atomic_file.hpp"
+#include "model/pddl_reader.hpp"
+#include "model/yaml_writer.hpp"
+
+namespace btforge::cli {
+
+CommandRun add_convert_command(CLI::App& app) {
+  struct Options {
+    std::string domain, problem, output;
+  };
+  auto opt = std::make_shared<Options>();
+  CLI::App* sub = app.add_subcommand("convert", "Write a PDDL domain and problem as a btforge YAML domain");
+  sub->add_option("domain", opt->domain, "PDDL domain file")->required();
+  sub->add_option("problem", opt->problem, "PDDL problem file")->required();
+  sub->add_option("-o,--output", opt->output, "Write the YAML to FILE instead of stdout");
+  return [opt]() {
+    const model::LoadResult loaded = model::load_pddl_files(opt->domain, opt->problem);
+    for (const auto& d : loaded.diagnostics) std::cerr << d.str() << '\n';
+    if (!loaded.domain) return kExitInvalid;
+    const std::string yaml = model::to_yaml(
+        *loaded.domain, "Converted by btforge convert from " + opt->domain + " and " + opt->problem + ".\n" +
+                            "PDDL semantics: parameters may bind the same object unless 'x != y' says otherwise.");
+    if (opt->output.empty()) {
+      std::cout << yaml;
+      return kExitOk;
+    }
+    if (const std::string error = io::write_file_atomically(opt->output, yaml); !error.empty()) {
+      std::cerr << "btforge convert: error: " << error << '\n';
+      return kExitRuntime;
+    }
+    return kExitOk;
+  };
+}
+
+}  // namespace btforge::cli

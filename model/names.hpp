@@ -1,0 +1,23 @@
+#pragma once
+// Names in domain files, shared by the YAML and PDDL readers: what a name may look like and the
+// "did you mean" hint for a misspelt one.
+#include <cstddef>
+#include <string>
+#include <vector>
+
+namespace btforge::model {
+
+// Optimal string alignment distance: insertions, deletions, substitutions and swaps of
+// adjacent letters each cost 1 ("tabel" is one typo away from "table").
+std::size_t edit_distance(const std::string& a, const std::string& b);
+
+// The closest candidate within a small edit distance (a typo), or "" when none is close.
+std::string closest_name(const std::string& word, const std::vector<std::string>& candidates);
+
+// "; did you mean 'BEST'?", or "" when `best` is empty.
+std::string suggestion(const std::string& best);
+
+// Letters, digits, '_' and '-', starting with a letter or '_'.
+bool is_identifier(const std::string& s);
+
+}  // namespace btforge::model

@@ -1,0 +1,13 @@
+#pragma once
+// The YAML spelling of a lifted task (what `btforge convert` writes): loading the text again
+// gives a Domain that grounds to the same literals and actions, in the same order.
+#include <string>
+
+#include "model/domain.hpp"
+
+namespace btforge::model {
+
+// `header` becomes comment lines at the top.
+std::string to_yaml(const Domain& domain, const std::string& header = "");
+
+}  // namespace btforge::model

@@ -1,0 +1,187 @@
+// The PDDL reader: types, constants, negative preconditions, equality and PDDL's parameter
+// semantics, down to grounding; and its YAML conversion grounds to the same task.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <string>
+
+#include "model/grounding.hpp"
+#include "model/pddl_reader.hpp"
+#include "model/yaml_writer.hpp"
+
+namespace btforge::model {
+namespace {
+
+const std::string kDomains = std::string(BTFORGE_SOURCE_DIR) + "/domains/pddl/";
+
+Domain load_pair(const std::string& domain, const std::string& problem) {
+  LoadResult r = load_pddl_text(domain, "d.pddl", problem, "p.pddl");
+  std::string all;
+  for (const auto& d : r.diagnostics) all += d.str() + "\n";
+  EXPECT_TRUE(r.domain.has_value()) << all;
+  return r.domain ? std::move(*r.domain) : Domain{};
+}
+
+Grounded ground_ok(const Domain& d, bool reachable_only = true) {
+  GroundLimits limits;
+  limits.reachable_only = reachable_only;
+  GroundResult r = ground(d, limits);
+  EXPECT_TRUE(r.grounded.has_value()) << (r.diagnostics.empty() ? "" : r.diagnostics.front().str());
+  return r.grounded ? std::move(*r.grounded) : Grounded{};
+}
+
+bool has_action(const Grounded& g, const std::string& name) {
+  return std::any_of(g.actions.begin(), g.actions.end(), [&](const GroundAction& a) { return a.name == name; });
+}
+LiteralId literal(const Grounded& g, const std::string& name) {
+  auto it = std::find(g.literal_names.begin(), g.literal_names.end(), name);
+  return it == g.literal_names.end() ? -1 : static_cast<LiteralId>(it - g.literal_names.begin());
+}
+const GroundAction* action(const Grounded& g, const std::string& name) {
+  for (const auto& a : g.actions)
+    if (a.name == name) return &a;
+  return nullptr;
+}
+
+TEST(Pddl, DoorDomainReadsTypesConstantsNegationAndEquality) {
+  const LoadResult r = load_pddl_files(kDomains + "door-domain.pddl", kDomains + "door-problem.pddl");
+  ASSERT_TRUE(r.domain.has_value()) << r.diagnostics.front().str();
+  const Domain& d = *r.domain;
+  EXPECT_EQ(d.name, "door");
+  EXPECT_EQ(d.problem_name, "fetch-cup");
+  // The constant comes first, then the problem's objects.
+  ASSERT_EQ(d.objects.size(), 5u);
+  EXPECT_EQ(d.objects[0].name, "hall");
+  // item covers its subtype key: cup and brass-key.
+  const auto item = d.find_type("item");
+  ASSERT_TRUE(item);
+  EXPECT_EQ(d.types[static_cast<std::size_t>(*item)].objects.size(), 2u);
+  const auto open = d.find_action("open-door");
+  ASSERT_TRUE(open);
+  const ActionTemplate& a = d.actions[static_cast<std::size_t>(*open)];
+  EXPECT_FALSE(a.distinct_params);
+  ASSERT_EQ(a.pre.size(), 4u);
+  EXPECT_TRUE(a.pre[2].negated);
+  const ActionTemplate& move = d.actions[static_cast<std::size_t>(*d.find_action("move"))];
+  ASSERT_EQ(move.constraints.size(), 1u);
+  EXPECT_FALSE(move.constraints[0].equal);
+  ASSERT_EQ(d.goal.size(), 2u);
+  EXPECT_TRUE(d.goal[1].negated);
+}
+
+TEST(Pddl, NegatedLiteralsAreAddedByTheActionsThatDeleteTheAtom) {
+  const LoadResult r = load_pddl_files(kDomains + "door-domain.pddl", kDomains + "door-problem.pddl");
+  ASSERT_TRUE(r.domain.has_value());
+  const Grounded g = ground_ok(*r.domain);
+  const LiteralId locked = literal(g, "locked(kitchen-door)");
+  const LiteralId unlocked = literal(g, "!locked(kitchen-door)");
+  ASSERT_GE(locked, 0);
+  ASSERT_GE(unlocked, 0);
+  EXPECT_EQ(g.complement[static_cast<std::size_t>(locked)], unlocked);
+  EXPECT_EQ(g.find_literal(g.literals[static_cast<std::size_t>(unlocked)]), unlocked);
+  // Locked in init: its negation is not.
+  EXPECT_NE(std::find(g.init.begin(), g.init.end(), locked), g.init.end());
+  EXPECT_EQ(std::find(g.init.begin(), g.init.end(), unlocked), g.init.end());
+  // Never opened in init: "!open" holds.
+  EXPECT_NE(std::find(g.init.begin(), g.init.end(), literal(g, "!open(kitchen-door)")), g.init.end());
+  const GroundAction* unlock = action(g, "unlock(kitchen-door,brass-key,hall,kitchen)");
+  ASSERT_NE(unlock, nullptr);
+  EXPECT_NE(std::find(unlock->add.begin(), unlock->add.end(), unlocked), unlock->add.end());
+  EXPECT_NE(std::find(unlock->del.begin(), unlock->del.end(), locked), unlock->del.end());
+  const auto& achievers = g.achievers[static_cast<std::size_t>(unlocked)];
+  EXPECT_EQ(achievers.size(), 2u);  // unlock from either side of the door
+  const GroundAction* open = action(g, "open-door(kitchen-door,hall,kitchen)");
+  ASSERT_NE(open, nullptr);
+  EXPECT_NE(std::find(open->pre.begin(), open->pre.end(), unlocked), open->pre.end());
+  // The negated leaf's spelling is a condition of the vocabulary.
+  EXPECT_TRUE(g.vocabulary.find("!locked(kitchen-door)").has_value());
+  // Static connects(...) is compiled away, the equality constraint prunes move(hall,hall,...).
+  EXPECT_EQ(open->pre.size(), 3u);
+  EXPECT_FALSE(has_action(g, "move(hall,hall,kitchen-door)"));
+  EXPECT_TRUE(has_action(g, "move(hall,kitchen,kitchen-door)"));
+}
+
+TEST(Pddl, ParametersMayCoincideUnlessTheDomainSaysOtherwise) {
+  const std::string domain = R"((define (domain rovers-ish)
+    (:requirements :strips :typing :equality)
+    (:types rover waypoint)
+    (:predicates (at ?r - rover ?w - waypoint) (visible ?a ?b - waypoint) (sent ?w - waypoint))
+    (:action communicate
+      :parameters (?r - rover ?x ?y - waypoint)
+      :precondition (and (at ?r ?x) (visible ?x ?y))
+      :effect (sent ?y))
+    (:action beam
+      :parameters (?r - rover ?x ?y - waypoint)
+      :precondition (and (at ?r ?x) (visible ?x ?y) (not (= ?x ?y)))
+      :effect (sent ?y))))";
+  const std::string problem = R"((define (problem p) (:domain rovers-ish)
+    (:objects r1 - rover w1 w2 - waypoint)
+    (:init (at r1 w1) (visible w1 w1) (visible w1 w2))
+    (:goal (and (sent w1)))))";
+  const Grounded g = ground_ok(load_pair(domain, problem));
+  EXPECT_TRUE(has_action(g, "communicate(r1,w1,w1)"));
+  EXPECT_TRUE(has_action(g, "communicate(r1,w1,w2)"));
+  EXPECT_FALSE(has_action(g, "beam(r1,w1,w1)"));
+  EXPECT_TRUE(has_action(g, "beam(r1,w1,w2)"));
+}
+
+TEST(Pddl, CaseInsensitiveNamesEitherTypesAndComments) {
+  const std::string domain = R"(; comment
+    (DEFINE (DOMAIN Mixed) ; trailing comment
+    (:REQUIREMENTS :STRIPS :TYPING)
+    (:types cat dog - animal bowl)
+    (:predicates (fed ?a - (either cat dog)) (full ?b - bowl))
+    (:action feed :parameters (?a - (either cat dog) ?b - bowl)
+      :precondition (Full ?b) :effect (and (fed ?a) (not (full ?b))))))";
+  const std::string problem = R"((define (problem p) (:domain mixed)
+    (:objects Tom - cat rex - dog b1 - bowl)
+    (:init (full b1))
+    (:goal (and (fed tom)))))";
+  const Domain d = load_pair(domain, problem);
+  EXPECT_EQ(d.name, "mixed");
+  const Grounded g = ground_ok(d);
+  EXPECT_TRUE(has_action(g, "feed(tom,b1)"));
+  EXPECT_TRUE(has_action(g, "feed(rex,b1)"));
+}
+
+TEST(Pddl, ProblemFileFirstIsNamed) {
+  const LoadResult r = load_pddl_files(kDomains + "door-problem.pddl", kDomains + "door-domain.pddl");
+  ASSERT_FALSE(r.domain.has_value());
+  EXPECT_NE(r.diagnostics.front().message.find("btforge takes the domain file first"), std::string::npos)
+      << r.diagnostics.front().str();
+}
+
+TEST(Pddl, IsPddlFileByExtensionOrFirstCharacter) {
+  EXPECT_TRUE(is_pddl_file(kDomains + "door-domain.pddl"));
+  EXPECT_FALSE(is_pddl_file(std::string(BTFORGE_SOURCE_DIR) + "/domains/door.yaml"));
+}
+
+// The converted YAML grounds to the same literals and actions, in the same order.
+void expect_same_grounding(const Grounded& a, const Grounded& b) {
+  EXPECT_EQ(a.literal_names, b.literal_names);
+  ASSERT_EQ(a.actions.size(), b.actions.size());
+  for (std::size_t i = 0; i < a.actions.size(); ++i) {
+    EXPECT_EQ(a.actions[i].name, b.actions[i].name);
+    EXPECT_EQ(a.actions[i].pre, b.actions[i].pre) << a.actions[i].name;
+    EXPECT_EQ(a.actions[i].add, b.actions[i].add) << a.actions[i].name;
+    EXPECT_EQ(a.actions[i].del, b.actions[i].del) << a.actions[i].name;
+  }
+  EXPECT_EQ(a.init, b.init);
+  EXPECT_EQ(a.goal, b.goal);
+}
+
+TEST(Pddl, ConvertedYamlGroundsToTheSameTask) {
+  for (const std::string& name : {"door", "blocksworld", "logistics"}) {
+    SCOPED_TRACE(name);
+    const LoadResult p = load_pddl_files(kDomains + name + "-domain.pddl", kDomains + name + "-problem.pddl");
+    ASSERT_TRUE(p.domain.has_value()) << p.diagnostics.front().str();
+    const std::string yaml = to_yaml(*p.domain, "converted");
+    const LoadResult y = load_domain_text(yaml, "converted.yaml");
+    ASSERT_TRUE(y.domain.has_value()) << y.diagnostics.front().str() << "\n" << yaml;
+    for (const auto& d : y.diagnostics) EXPECT_NE(d.severity, Severity::Error) << d.str();
+    for (bool reachable : {true, false}) expect_same_grounding(ground_ok(*p.domain, reachable), ground_ok(*y.domain, reachable));
+  }
+}
+
+}  // namespace
+}  // namespace btforge::model
