@@ -2,28 +2,36 @@
 
 #include <unistd.h>
 
-#include <fstream>
 #include <iostream>
-#include <sstream>
 
 #include "bt/tree_file.hpp"
+#include "io/atomic_file.hpp"
+#include "io/input_file.hpp"
 
 namespace btforge::cli {
 
 std::optional<std::string> read_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    std::cerr << path << ": error: cannot open file\n";
+  std::string content;
+  if (std::string e = io::read_input_file(path, content); !e.empty()) {
+    std::cerr << path << ": error: " << e << '\n';
     return std::nullopt;
   }
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
+  io::protect_input(path);
+  return content;
+}
+
+bool output_path_ok(const std::string& path) {
+  if (std::string e = io::output_problem(path); !e.empty()) {
+    std::cerr << "btforge: error: " << e << '\n';
+    return false;
+  }
+  return true;
 }
 
 bool stderr_is_terminal() { return ::isatty(STDERR_FILENO) == 1; }
 
 std::unique_ptr<LoadedDomain> load_domain(const std::string& path, std::size_t max_ground) {
+  io::protect_input(path);  // no -o, --trace or --out may write over the domain
   model::LoadResult loaded = model::load_domain_file(path);
   for (const auto& d : loaded.diagnostics) std::cerr << d.str() << '\n';
   if (!loaded.domain) return nullptr;

@@ -1,6 +1,6 @@
 #pragma once
-// What every subcommand needs: load and ground a domain, read a tree (output files are written
-// with io::write_file_atomically).
+// What every subcommand needs: load and ground a domain, read a tree, check an output path (output
+// files are written with io::write_file_atomically).
 // Errors are printed here (the CLI is the only layer that prints) and turned into exit codes.
 #include <memory>
 #include <optional>
@@ -27,8 +27,13 @@ std::unique_ptr<LoadedDomain> load_domain(const std::string& path, std::size_t m
 std::optional<bt::Tree> read_tree(const LoadedDomain& loaded, const std::string& tree_file,
                                   const std::string& genome_text);
 
-// Reads a whole file; nullopt (and a message on stderr) when it cannot.
+// Reads a whole file (up to io::max_input_bytes) and marks it as an input of this run (no output
+// may overwrite it); nullopt (and "PATH: error: REASON" on stderr) when it cannot.
 std::optional<std::string> read_file(const std::string& path);
+
+// Whether an output path may be written (io::output_problem); prints the reason when not (the
+// caller exits 2). Check before the work, so a long run does not fail at its end.
+bool output_path_ok(const std::string& path);
 
 // True when stderr is a terminal (progress lines go there only then).
 bool stderr_is_terminal();

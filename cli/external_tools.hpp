@@ -8,6 +8,11 @@ namespace btforge::cli {
 // Returns an empty string on success, else what went wrong (missing program, non-zero exit).
 std::string run_with_input(const std::string& program, const std::string& args, const std::string& input);
 
+// The same, with the program's standard output captured into `output` (so that the caller writes
+// it with io::write_file_atomically: the program never opens the user's path itself).
+std::string run_capturing(const std::string& program, const std::string& args, const std::string& input,
+                          std::string& output);
+
 // Single-quotes a word for /bin/sh.
 std::string shell_quote(const std::string& word);
 

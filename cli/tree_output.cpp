@@ -22,42 +22,43 @@ const std::vector<std::string>& tree_output_formats() {
 
 int write_tree_output(const bt::Tree& tree, const bt::Vocabulary& vocabulary, const std::string& format,
                       const std::string& output, const std::vector<bt::Status>& status) {
+  const bool to_stdout = output.empty() || output == "-";
+  if (!to_stdout && !output_path_ok(output)) return kExitInvalid;
+  std::string content;
   if (format == "png" || format == "svg") {
     if (format == "png" && output.empty()) {
-      std::cerr << "btforge: error: --format png needs -o FILE\n";
+      std::cerr << "btforge: error: --format png needs -o FILE (or -o - for standard output)\n";
       return kExitInvalid;
     }
-    const std::string dot = bt::to_dot(tree, vocabulary, status);
-    if (output.empty()) {
-      const std::string error = run_with_input("dot", "-Tsvg", dot);
-      if (!error.empty()) std::cerr << "btforge: error: " << error << '\n';
-      return error.empty() ? kExitOk : kExitRuntime;
-    }
-    // Render next to the target, then rename: a failed or killed render leaves no torn file.
-    const std::string tmp = output + ".tmp." + std::to_string(::getpid());
-    std::string error = run_with_input("dot", "-T" + format + " -o " + shell_quote(tmp), dot);
-    if (error.empty() && std::rename(tmp.c_str(), output.c_str()) != 0) error = "cannot write " + output;
-    if (!error.empty()) {
-      std::remove(tmp.c_str());
+    // dot writes to a pipe, never to the user's path: the bytes then go through the same safe
+    // write as every other format (devices written through, no torn or planted files).
+    if (std::string error = run_capturing("dot", "-T" + format, bt::to_dot(tree, vocabulary, status), content);
+        !error.empty()) {
       std::cerr << "btforge: error: " << error << '\n';
       return kExitRuntime;
     }
-    return kExitOk;
+  } else {
+    std::string problem;
+    const auto text = format == "text"  ? std::optional<std::string>(bt::to_text_view(tree, vocabulary, status))
+                      : format == "dot" ? std::optional<std::string>(bt::to_dot(tree, vocabulary, status))
+                                        : bt::format_tree(tree, vocabulary, format, &problem);
+    if (!problem.empty()) {
+      std::cerr << "btforge: error: " << problem << '\n';
+      return kExitInvalid;
+    }
+    if (!text) {
+      std::cerr << "btforge: error: unknown tree format '" << format << "'\n";
+      return kExitInvalid;
+    }
+    content = *text;
+    if (content.empty() || content.back() != '\n') content += '\n';
   }
-  const auto text_or_none = format == "text" ? std::optional<std::string>(bt::to_text_view(tree, vocabulary, status))
-                           : format == "dot"  ? std::optional<std::string>(bt::to_dot(tree, vocabulary, status))
-                                              : bt::format_tree(tree, vocabulary, format);
-  if (!text_or_none) {
-    std::cerr << "btforge: error: unknown tree format '" << format << "'\n";
-    return kExitInvalid;
+  if (to_stdout) {
+    std::cout.write(content.data(), static_cast<std::streamsize>(content.size()));
+    std::cout.flush();
+    return std::cout ? kExitOk : kExitRuntime;
   }
-  std::string text = *text_or_none;
-  if (text.empty() || text.back() != '\n') text += '\n';
-  if (output.empty()) {
-    std::cout << text;
-    return kExitOk;
-  }
-  if (std::string error = io::write_file_atomically(output, text); !error.empty()) {
+  if (std::string error = io::write_file_atomically(output, content); !error.empty()) {
     std::cerr << "btforge: error: " << error << '\n';
     return kExitRuntime;
   }

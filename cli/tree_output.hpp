@@ -13,7 +13,8 @@ namespace btforge::cli {
 // Every format name `--format` accepts.
 const std::vector<std::string>& tree_output_formats();
 
-// Writes `tree` as `format` to `output` (stdout when empty; png needs a file). `status` (one per
+// Writes `tree` as `format` to `output` (stdout when empty or "-"; png needs -o). An output path
+// that must not be written (a directory, an input of the run: io::output_problem) is exit 2. `status` (one per
 // node, or empty) marks the text view and colours the pictures. Returns an exit code and prints
 // what went wrong.
 int write_tree_output(const bt::Tree& tree, const bt::Vocabulary& vocabulary, const std::string& format,

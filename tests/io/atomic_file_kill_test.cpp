@@ -55,14 +55,14 @@ long complete_version(const std::string& text) {
 void remove_temporaries(const std::string& path) {
   const std::filesystem::path p(path);
   for (const auto& entry : std::filesystem::directory_iterator(p.parent_path()))
-    if (entry.path().filename().string().rfind(p.filename().string() + ".tmp.", 0) == 0)
+    if (entry.path().filename().string().rfind("." + p.filename().string() + ".tmp-", 0) == 0)
       std::filesystem::remove(entry.path());
 }
 
 bool temporary_exists(const std::string& path) {
   const std::filesystem::path p(path);
   for (const auto& entry : std::filesystem::directory_iterator(p.parent_path()))
-    if (entry.path().filename().string().rfind(p.filename().string() + ".tmp.", 0) == 0) return true;
+    if (entry.path().filename().string().rfind("." + p.filename().string() + ".tmp-", 0) == 0) return true;
   return false;
 }
 

@@ -16,32 +16,16 @@
 #include <vector>
 
 #include "io/atomic_file.hpp"
+#include "tests/io/io_test_files.hpp"
 
 namespace btforge {
 namespace {
 
 namespace fs = std::filesystem;
 
-// A fresh empty directory per test.
-std::string fresh_dir(const std::string& name) {
-  const fs::path dir = fs::path(::testing::TempDir()) / ("btforge_io_" + name + "_" + std::to_string(::getpid()));
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir.string();
-}
-
-std::string read_whole(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
-std::vector<std::string> entries(const std::string& dir) {
-  std::vector<std::string> names;
-  for (const auto& e : fs::directory_iterator(dir)) names.push_back(e.path().filename().string());
-  return names;
-}
+using io_testing::entries;
+using io_testing::fresh_dir;
+using io_testing::read_whole;
 
 TEST(AtomicFile, WritesTheWholeContent) {
   const std::string dir = fresh_dir("writes");
@@ -87,14 +71,13 @@ TEST(AtomicFile, ReportsAMissingDirectoryWithPathAndReason) {
   fs::remove_all(fs::path(dir).parent_path().parent_path());
 }
 
-TEST(AtomicFile, AFailedReplaceLeavesTheTargetAndNoTemporary) {
-  // A non-empty directory under the target name: the temporary is written, the rename refused.
-  const std::string dir = fresh_dir("failed_replace");
+TEST(AtomicFile, ADirectoryIsRefusedAndLeftAlone) {
+  const std::string dir = fresh_dir("directory");
   const std::string path = dir + "/taken";
   fs::create_directories(path + "/inside");
   const std::string error = io::write_file_atomically(path, "x");
-  EXPECT_EQ(error.rfind("cannot replace " + path + ": ", 0), 0u) << error;
-  EXPECT_GT(error.size(), ("cannot replace " + path + ": ").size()) << "no system reason: " << error;
+  EXPECT_EQ(error, path + " is a directory; give a file name");
+  EXPECT_EQ(io::output_problem(path), error);
   EXPECT_TRUE(fs::is_directory(path + "/inside"));
   EXPECT_EQ(entries(dir), std::vector<std::string>{"taken"});
   fs::remove_all(dir);
