@@ -36,49 +36,60 @@ bool control_kind(std::string_view word, NodeKind& kind, std::int32_t& threshold
 
 }  // namespace
 
+namespace {
+
+// One token at a time from `i` (skipping whitespace), so that the parser stops at the first bad
+// token of a huge input instead of tokenising all of it first. false at the end of the text.
+bool next_genome_token(std::string_view text, std::size_t& i, std::string& tok, std::size_t& at) {
+  const std::size_t n = text.size();
+  while (i < n && std::isspace(static_cast<unsigned char>(text[i]))) ++i;
+  if (i >= n) return false;
+  const char c = text[i];
+  const std::size_t start = i;
+  at = start;
+  if (c == ')' || !is_name_char(c)) {
+    tok.assign(1, c);
+    ++i;
+    return true;
+  }
+  while (i < n && is_name_char(text[i])) ++i;
+  std::string word(text.substr(start, i - start));
+  NodeKind kind;
+  std::int32_t threshold;
+  if (i < n && text[i] == '(' && control_kind(word, kind, threshold)) {
+    tok = word + "(";
+    ++i;
+    return true;
+  }
+  // A leaf with arguments: the name, optional spaces, then a parenthesised argument list.
+  std::size_t j = i;
+  while (j < n && std::isspace(static_cast<unsigned char>(text[j]))) ++j;
+  if (j < n && text[j] == '(') {
+    std::size_t close = j + 1;
+    while (close < n && text[close] != ')' && text[close] != '(') ++close;
+    if (close < n && text[close] == ')') {
+      tok = canonical_leaf_name(text.substr(start, close + 1 - start));
+      i = close + 1;
+      return true;
+    }
+    // Unbalanced: let the parser report the leaf with its opening parenthesis.
+    tok = canonical_leaf_name(text.substr(start, j + 1 - start));
+    i = j + 1;
+    return true;
+  }
+  tok = std::move(word);
+  return true;
+}
+
+}  // namespace
+
 std::vector<std::string> genome_tokens(std::string_view text, std::vector<std::size_t>* offsets) {
   std::vector<std::string> tokens;
-  std::size_t i = 0;
-  const std::size_t n = text.size();
-  auto push = [&](std::string tok, std::size_t at) {
-    tokens.push_back(std::move(tok));
+  std::size_t i = 0, at = 0;
+  std::string tok;
+  while (next_genome_token(text, i, tok, at)) {
+    tokens.push_back(tok);
     if (offsets) offsets->push_back(at);
-  };
-  while (i < n) {
-    const char c = text[i];
-    if (std::isspace(static_cast<unsigned char>(c))) { ++i; continue; }
-    const std::size_t start = i;
-    if (c == ')' || !is_name_char(c)) {
-      push(std::string(1, c), start);
-      ++i;
-      continue;
-    }
-    while (i < n && is_name_char(text[i])) ++i;
-    std::string word(text.substr(start, i - start));
-    NodeKind kind;
-    std::int32_t threshold;
-    if (i < n && text[i] == '(' && control_kind(word, kind, threshold)) {
-      push(word + "(", start);
-      ++i;
-      continue;
-    }
-    // A leaf with arguments: the name, optional spaces, then a parenthesised argument list.
-    std::size_t j = i;
-    while (j < n && std::isspace(static_cast<unsigned char>(text[j]))) ++j;
-    if (j < n && text[j] == '(') {
-      std::size_t close = j + 1;
-      while (close < n && text[close] != ')' && text[close] != '(') ++close;
-      if (close < n && text[close] == ')') {
-        push(canonical_leaf_name(text.substr(start, close + 1 - start)), start);
-        i = close + 1;
-        continue;
-      }
-      // Unbalanced: let the parser report the leaf with its opening parenthesis.
-      push(canonical_leaf_name(text.substr(start, j + 1 - start)), start);
-      i = j + 1;
-      continue;
-    }
-    push(word, start);
   }
   return tokens;
 }
@@ -96,24 +107,23 @@ std::string control_token(const Node& node) {
 
 GenomeParse parse_genome(std::string_view text, const Vocabulary& vocabulary) {
   GenomeParse out;
-  std::vector<std::size_t> offsets;
-  const std::vector<std::string> tokens = genome_tokens(text, &offsets);
-  auto fail = [&](std::size_t t, std::string message) {
-    out.errors.push_back({t, t < offsets.size() ? offsets[t] : text.size(), std::move(message)});
+  std::size_t cursor = 0, offset = text.size();
+  std::string tok;
+  std::size_t t = 0;  // index of the current token
+  auto fail = [&](std::size_t token, std::string message) {
+    out.errors.push_back({token, offset, std::move(message)});
     out.tree = Tree{};
     return out;
   };
-  if (tokens.empty()) return fail(0, "empty genome");
 
   std::vector<Node> nodes;
   std::vector<std::int32_t> child_counts;
   std::vector<std::int32_t> open;  // indices (into nodes) of unclosed control nodes
-  for (std::size_t t = 0; t < tokens.size(); ++t) {
-    const std::string& tok = tokens[t];
+  for (; next_genome_token(text, cursor, tok, offset); ++t) {
     if (!open.empty() || nodes.empty()) {
       // fine: inside the root, or the root itself
     } else {
-      return fail(t, "token '" + tok + "' after the root was closed");
+      return fail(t, "token " + shown_token(tok) + " after the root was closed");
     }
     if (tok == ")") {
       if (open.empty()) return fail(t, "')' without an open control node");
@@ -138,16 +148,19 @@ GenomeParse parse_genome(std::string_view text, const Vocabulary& vocabulary) {
         child_counts.push_back(0);
         continue;
       }
-      return fail(t, "unbalanced parentheses in '" + tok + "'");
+      const std::string head = tok.substr(0, tok.find('('));
+      return fail(t, "no ')' closes the arguments of " + shown_token(tok) + ", and '" + shown_token(head, false) +
+                         "' is not a control node (s f sm fm p pN)");
     }
-    if (tok.size() == 1 && !is_name_char(tok[0])) return fail(t, "unexpected character '" + tok + "'");
+    if (tok.size() == 1 && !is_name_char(tok[0])) return fail(t, "unexpected character " + shown_token(tok));
     auto leaf = vocabulary.find(tok);
-    if (!leaf) return fail(t, "unknown leaf '" + tok + "' (not a ground condition or action of the domain)");
+    if (!leaf) return fail(t, "unknown leaf " + shown_token(tok) + " (not a ground condition or action of the domain)");
     nodes.push_back(*leaf);
     child_counts.push_back(0);
   }
-  if (!open.empty())
-    return fail(tokens.size(), std::to_string(open.size()) + " control node(s) not closed: missing ')'");
+  offset = text.size();
+  if (nodes.empty()) return fail(0, "empty genome");
+  if (!open.empty()) return fail(t, std::to_string(open.size()) + " control node(s) not closed: missing ')'");
   out.tree = Tree::from_preorder(std::move(nodes), child_counts);
   return out;
 }

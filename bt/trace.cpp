@@ -6,6 +6,7 @@
 
 #include "bt/genome.hpp"
 #include "bt/json.hpp"
+#include "bt/tree_file.hpp"
 #include "bt/world.hpp"
 #include "bt/xml.hpp"
 #include "io/atomic_file.hpp"
@@ -89,10 +90,22 @@ std::optional<TraceFormat> trace_format_for_path(std::string_view path) {
   return std::nullopt;
 }
 
-std::string write_trace_file(const std::string& path, const Tree& tree, const Vocabulary& vocabulary,
-                             const TraceRecorder& recorder) {
+std::string trace_problem(const std::string& path, const Tree& tree) {
   const auto format = trace_format_for_path(path);
   if (!format) return "unknown trace extension in '" + path + "' (use .btlog or .jsonl)";
+  if (*format == TraceFormat::Btlog && tree.size() > kMaxBtlogNodes)
+    return path + ": a .btlog numbers nodes with 16 bits, at most " + std::to_string(kMaxBtlogNodes) +
+           " nodes; this tree has " + std::to_string(tree.size()) + " (record it as .jsonl)";
+  // A .btlog carries the tree as BT.CPP XML, which must read back.
+  if (*format == TraceFormat::Btlog)
+    if (std::string p = write_problem(tree, TreeFormat::Xml); !p.empty()) return path + ": " + p + " (record it as .jsonl)";
+  return {};
+}
+
+std::string write_trace_file(const std::string& path, const Tree& tree, const Vocabulary& vocabulary,
+                             const TraceRecorder& recorder) {
+  if (std::string p = trace_problem(path, tree); !p.empty()) return p;
+  const auto format = trace_format_for_path(path);
   const std::string content = *format == TraceFormat::Btlog
                                   ? btlog_bytes(tree, vocabulary, recorder.transitions(), recorder.start_time_us())
                                   : trace_jsonl(tree, vocabulary, recorder.transitions());

@@ -108,6 +108,12 @@ enum class TraceFormat { Btlog, Jsonl };
 // By extension: ".btlog" or ".jsonl"; nullopt for anything else.
 std::optional<TraceFormat> trace_format_for_path(std::string_view path);
 
+// A .btlog's node uids are 16 bits wide (uid = pre-order index + 1): larger trees would wrap.
+constexpr std::size_t kMaxBtlogNodes = 65535;
+// Why `tree` cannot be recorded to `path`, or an empty string: an unknown extension, or a .btlog
+// of a tree over kMaxBtlogNodes nodes. write_trace_file checks it too.
+std::string trace_problem(const std::string& path, const Tree& tree);
+
 // Writes the recorder's transitions to `path` in the format its extension names, atomically
 // (io::write_file_atomically). Returns an empty string on success, else the reason ("unknown
 // trace extension ...", "cannot open PATH for writing: ...", "cannot write PATH: ...").

@@ -47,6 +47,8 @@ TreeParse load_tree_text(std::string_view content, const Vocabulary& vocabulary)
     case TreeFormat::Json: return parse_json_tree(content, vocabulary);
     default: break;
   }
+  // A byte-order mark, as the XML and JSON readers accept it (editors on Windows add one).
+  if (content.substr(0, 3) == "\xEF\xBB\xBF") content.remove_prefix(3);
   TreeParse out;
   try {
     GenomeParse genome = parse_genome(content, vocabulary);
@@ -74,9 +76,24 @@ std::string format_tree(const Tree& tree, const Vocabulary& vocabulary, TreeForm
   return {};
 }
 
-std::optional<std::string> format_tree(const Tree& tree, const Vocabulary& vocabulary, std::string_view format) {
+std::string write_problem(const Tree& tree, TreeFormat format) {
+  if (format == TreeFormat::Text || format == TreeFormat::Dot || tree.empty()) return {};
+  const std::size_t limit = format == TreeFormat::Xml ? kMaxXmlTreeDepth : kMaxTreeDepth;
+  const auto depth = static_cast<std::size_t>(tree.depth());
+  if (depth <= limit) return {};
+  return "the tree is " + std::to_string(depth) + " levels deep; " + std::string(tree_format_name(format)) +
+         " is read back only up to " + std::to_string(limit) + " levels" +
+         (format == TreeFormat::Xml ? " (tinyxml2's nesting limit): write it as genome or json" : "");
+}
+
+std::optional<std::string> format_tree(const Tree& tree, const Vocabulary& vocabulary, std::string_view format,
+                                       std::string* problem) {
   auto f = tree_format_from_name(format);
   if (!f) return std::nullopt;
+  if (std::string p = write_problem(tree, *f); !p.empty()) {
+    if (problem) *problem = std::move(p);
+    return std::nullopt;
+  }
   return format_tree(tree, vocabulary, *f);
 }
 

@@ -27,7 +27,14 @@ TreeFormat detect_tree_format(std::string_view content);
 TreeParse load_tree_text(std::string_view content, const Vocabulary& vocabulary);
 
 std::string format_tree(const Tree& tree, const Vocabulary& vocabulary, TreeFormat format);
-// nullopt when `format` is not one of the names above.
-std::optional<std::string> format_tree(const Tree& tree, const Vocabulary& vocabulary, std::string_view format);
+// nullopt when `format` is not one of the names above, or when the format could not read the tree
+// back (write_problem); then `problem`, when given, says why.
+std::optional<std::string> format_tree(const Tree& tree, const Vocabulary& vocabulary, std::string_view format,
+                                       std::string* problem = nullptr);
+
+// Why `tree` must not be written as `format`, or an empty string: every format btforge writes
+// must read back, so a tree deeper than the format's reader accepts (kMaxTreeDepth; for XML
+// kMaxXmlTreeDepth, tinyxml2's nesting limit) is refused rather than written.
+std::string write_problem(const Tree& tree, TreeFormat format);
 
 }  // namespace btforge::bt

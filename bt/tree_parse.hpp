@@ -13,6 +13,10 @@ namespace btforge::bt {
 // ticking and the JSON export recurse once per level, and a hostile file nested a hundred
 // thousand levels deep would exhaust the stack (found by fuzz/fuzz_json under ASan at ~2000).
 constexpr std::size_t kMaxTreeDepth = 1000;
+// BT.CPP XML nests the tree in <root><BehaviorTree>, and tinyxml2 refuses documents nested
+// deeper than TINYXML2_MAX_ELEMENT_DEPTH (100 in Debian's 9.0): the XML reader and writer both
+// stop here, so every XML file btforge writes reads back (tests/bt/test_format_limits.cpp).
+constexpr std::size_t kMaxXmlTreeDepth = 97;
 
 struct ParseError {
   std::size_t line = 0;    // 1-based; 0 when the format gives no line
@@ -25,6 +29,12 @@ struct TreeParse {
   std::optional<ParseError> error;
   bool ok() const { return !error.has_value(); }
 };
+
+// A token of the input as an error message echoes it: in single quotes (unless `quoted` is
+// false), control bytes written as \xNN, cut to kMaxShownToken characters with "..." after, so
+// that a hostile file cannot flood the terminal or move its cursor.
+constexpr std::size_t kMaxShownToken = 80;
+std::string shown_token(std::string_view token, bool quoted = true);
 
 // 1-based line and column of a 0-based byte offset in text (an offset past the end points just
 // after the last character).

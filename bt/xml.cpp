@@ -110,7 +110,8 @@ std::size_t child_element_count(const tinyxml2::XMLElement* e) {
 
 class XmlReader {
  public:
-  XmlReader(const Vocabulary& vocabulary, const BtcppNames& names) : vocabulary_(vocabulary), names_(names) {}
+  XmlReader(const Vocabulary& vocabulary, const BtcppNames& names, std::string_view xml)
+      : vocabulary_(vocabulary), names_(names), xml_(xml) {}
 
   bool read(const tinyxml2::XMLElement* e, int depth);
   std::vector<Node> nodes;
@@ -119,21 +120,36 @@ class XmlReader {
 
  private:
   bool fail(const tinyxml2::XMLElement* e, std::string message) {
-    error = ParseError{static_cast<std::size_t>(std::max(e->GetLineNum(), 0)), 0, std::move(message)};
+    const auto line = static_cast<std::size_t>(std::max(e->GetLineNum(), 0));
+    error = ParseError{line, column_of(line, e->Name()), std::move(message)};
     return false;
+  }
+  // tinyxml2 gives lines only: the column is where "<TAG" first starts on that line (0 when it
+  // does not, e.g. a tag split over lines).
+  std::size_t column_of(std::size_t line, const char* tag) const {
+    std::size_t start = 0;
+    for (std::size_t l = 1; l < line && start != std::string_view::npos; ++l) {
+      start = xml_.find('\n', start);
+      if (start != std::string_view::npos) ++start;
+    }
+    if (start == std::string_view::npos) return 0;
+    const std::size_t end = std::min(xml_.find('\n', start), xml_.size());
+    const std::size_t at = xml_.substr(start, end - start).find("<" + std::string(tag));
+    return at == std::string_view::npos ? 0 : at + 1;
   }
   bool read_parallel_thresholds(const tinyxml2::XMLElement* e, std::size_t index);
   bool read_leaf(const tinyxml2::XMLElement* e, const std::string& type, std::optional<NodeKind> required);
 
   const Vocabulary& vocabulary_;
   const BtcppNames& names_;
+  std::string_view xml_;
 };
 
 // tinyxml2 itself refuses documents nested deeper than TINYXML2_MAX_ELEMENT_DEPTH (100 in 9.0),
 // so this guard only matters with a tinyxml2 that allows more.
 bool XmlReader::read(const tinyxml2::XMLElement* e, int depth) {
-  if (static_cast<std::size_t>(depth) > kMaxTreeDepth)
-    return fail(e, "tree nested deeper than " + std::to_string(kMaxTreeDepth) + " levels");
+  if (static_cast<std::size_t>(depth) > kMaxXmlTreeDepth)
+    return fail(e, "tree nested deeper than " + std::to_string(kMaxXmlTreeDepth) + " levels");
   const std::string tag = e->Name();
   std::string type = tag;
   std::optional<NodeKind> required_leaf;
@@ -203,32 +219,35 @@ bool XmlReader::read_parallel_thresholds(const tinyxml2::XMLElement* e, std::siz
 }
 
 bool XmlReader::read_leaf(const tinyxml2::XMLElement* e, const std::string& type, std::optional<NodeKind> required) {
-  if (child_element_count(e) != 0) return fail(e, "leaf <" + type + "> must not have children");
-  std::optional<Node> leaf;
+  if (child_element_count(e) != 0) return fail(e, "leaf <" + shown_token(type, false) + "> must not have children");
+  // BT.CPP runs a leaf by its ID and ports, so those decide; `name` is only a label for it, and
+  // one that names another leaf (or nothing) is an error, not a second way to say which leaf.
   const char* name = e->Attribute("name");
-  if (name) leaf = vocabulary_.find(name);
-  if (!leaf) {
-    // No usable name: rebuild the ground name from the ID and the ports.
-    const BtcppNames::Model* model = names_.find_id(type);
-    if (!model) {
-      std::string message = "unknown node <" + type + ">";
-      if (name) message += " with name '" + std::string(name) + "' (not a ground condition or action of the domain)";
-      return fail(e, message);
+  const BtcppNames::Model* model = names_.find_id(type);
+  if (!model) {
+    std::string message = "unknown node <" + shown_token(type, false) + ">";
+    if (name) message += " with name " + shown_token(name) + " (no leaf of the domain has this ID)";
+    return fail(e, message);
+  }
+  std::string ground = model->head;
+  if (!model->ports.empty()) {
+    ground += '(';
+    for (std::size_t k = 0; k < model->ports.size(); ++k) {
+      const char* value = e->Attribute(model->ports[k].c_str());
+      if (!value) return fail(e, "<" + type + "> misses the port '" + model->ports[k] + "'");
+      if (k) ground += ',';
+      ground += value;
     }
-    std::string ground = model->head;
-    if (!model->ports.empty()) {
-      ground += '(';
-      for (std::size_t k = 0; k < model->ports.size(); ++k) {
-        const char* value = e->Attribute(model->ports[k].c_str());
-        if (!value) return fail(e, "<" + type + "> misses the port '" + model->ports[k] + "'");
-        if (k) ground += ',';
-        ground += value;
-      }
-      ground += ')';
-    }
-    leaf = vocabulary_.find(ground);
-    if (!leaf && model->ports.empty()) leaf = vocabulary_.find(ground + "()");
-    if (!leaf) return fail(e, "unknown leaf '" + ground + "' (not a ground condition or action of the domain)");
+    ground += ')';
+  }
+  std::optional<Node> leaf = vocabulary_.find(ground);
+  if (!leaf && model->ports.empty()) leaf = vocabulary_.find(ground + "()");
+  if (!leaf) return fail(e, "unknown leaf " + shown_token(ground) + " (not a ground condition or action of the domain)");
+  if (name) {
+    const std::optional<Node> named = vocabulary_.find(name);
+    if (!named || !(*named == *leaf))
+      return fail(e, "name=" + shown_token(name) + " contradicts <" + type + "> and its ports, which are the leaf '" +
+                         vocabulary_.name(*leaf) + "' (BT.CPP runs a node by its ID and ports)");
   }
   if (required && leaf->kind != *required)
     return fail(e, "'" + vocabulary_.name(*leaf) + "' is " + (leaf->kind == NodeKind::Action ? "an action" : "a condition") +
@@ -275,7 +294,7 @@ TreeParse parse_xml_impl(std::string_view xml, const Vocabulary& vocabulary) {
   const char* tree_id = tree->Attribute("ID");
 
   const BtcppNames names(vocabulary, tree_id ? tree_id : "MainTree");
-  XmlReader reader(vocabulary, names);
+  XmlReader reader(vocabulary, names, xml);
   if (!reader.read(tree->FirstChildElement(), 1)) {
     TreeParse out;
     out.error = std::move(reader.error);

@@ -3,4 +3,4 @@ add_library(btforge_model
   domain.cpp
   grounding.cpp
 )
-target_link_libraries(btforge_model PUBLIC btforge_bt yaml-cpp)
+target_link_libraries(btforge_model PUBLIC btforge_bt yaml-cpp PRIVATE btforge_io)

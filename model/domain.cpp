@@ -1,5 +1,7 @@
 #include "model/domain.hpp"
 
+#include "io/input_file.hpp"
+
 #include <algorithm>
 #include <cctype>
 #include <cmath>
@@ -1167,22 +1169,29 @@ LoadResult load_domain_text(const std::string& text, const std::string& file) {
 }
 
 LoadResult load_domain_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
+  // Capped (a device or a huge file is an error, not gigabytes), directories named as such.
+  std::string text;
+  if (std::string e = io::read_input_file(path, text); !e.empty()) {
     LoadResult r;
-    r.diagnostics.push_back(Diagnostic{Severity::Error, SourceLoc{path, 0, 0},
-                                       "cannot open domain file"});
+    r.diagnostics.push_back(Diagnostic{Severity::Error, SourceLoc{path, 0, 0}, "cannot read domain file: " + e});
     return r;
   }
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  if (in.bad()) {
-    LoadResult r;
-    r.diagnostics.push_back(Diagnostic{Severity::Error, SourceLoc{path, 0, 0},
-                                       "cannot read domain file"});
-    return r;
+  // A second YAML document would be ignored silently: name it instead.
+  if (text.find("\n---") != std::string::npos || text.find("\n...") != std::string::npos) {
+    try {
+      const std::vector<YAML::Node> documents = YAML::LoadAll(text);
+      if (documents.size() > 1) {
+        LoadResult r;
+        const YAML::Mark m = documents[1].Mark();
+        r.diagnostics.push_back(Diagnostic{Severity::Error, SourceLoc{path, m.line >= 0 ? m.line + 1 : 0, m.column >= 0 ? m.column + 1 : 0},
+                                           "a domain file holds one YAML document; this is document 2"});
+        return r;
+      }
+    } catch (const YAML::Exception&) {
+      // the loader reports the syntax error with its location
+    }
   }
-  return load_domain_text(ss.str(), path);
+  return load_domain_text(text, path);
 }
 
 }  // namespace btforge::model

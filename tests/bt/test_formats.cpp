@@ -102,19 +102,22 @@ TEST(Xml, NodeUidsArePreorderFromOne) {
 
 TEST(Xml, ImportsHandWrittenBtcppFiles) {
   const Vocabulary v = make_test_vocabulary();
-  // Explicit forms, no names (ID + ports), BT.CPP's Parallel defaults, a second tree.
+  // Explicit forms, no names (ID + ports), BT.CPP's Parallel defaults, a second tree. The ID and
+  // the ports decide which leaf an element is; a name must agree with them (issue 12: a name
+  // that names another leaf, or none such as "renamed in Groot", is an error,
+  // tests/bt/test_format_limits.cpp).
   const char* xml = R"XML(<?xml version="1.0"?>
 <root BTCPP_format="4" main_tree_to_execute="Main">
   <BehaviorTree ID="Other"><AlwaysSuccess/></BehaviorTree>
   <BehaviorTree ID="Main">
     <Control ID="ReactiveSequence">
       <Condition ID="On" x="a" s="b"/>
-      <Action ID="Pick_2" name="pick(a,c)"/>
+      <Action ID="Pick_2" name="pick(a,c)" x="a" s="c"/>
       <Parallel>
         <Wait/>
         <Place x="a" s="table"/>
       </Parallel>
-      <HandEmpty name="renamed in Groot"/>
+      <HandEmpty/>
     </Control>
   </BehaviorTree>
 </root>)XML";

@@ -122,13 +122,13 @@ TEST(Genome, EveryErrorNamesItsToken) {
       {"p3( pressed(red) pressed(blue) )", 3, 31, "needs at least 3 children, has 2"},
       {"s( pressed(red) flying(red) )", 2, 16, "unknown leaf 'flying(red)'"},
       {"s( on(green,red )", 2, 17, "not closed"},
-      {"s( on(green,red", 1, 3, "unbalanced parentheses in 'on('"},
+      {"s( on(green,red", 1, 3, "no ')' closes the arguments of 'on('"},
       {"s( pressed(red)", 2, 15, "1 control node(s) not closed"},
       {"s( f( pressed(red)", 3, 18, "2 control node(s) not closed"},
       {"s( pressed(red) , pressed(blue) )", 2, 16, "unexpected character ','"},
       {"s( ( pressed(red) )", 1, 3, "unexpected character '('"},
-      {"q( pressed(red) )", 0, 0, "unbalanced parentheses in 'q('"},
-      {"s( p0( pressed(red) ) )", 1, 3, "unbalanced parentheses"},
+      {"q( pressed(red) )", 0, 0, "'q' is not a control node"},
+      {"s( p0( pressed(red) ) )", 1, 3, "'p0' is not a control node"},
       {"s( pressed(red)) pick(red,table)", 3, 17, "after the root was closed"},
   };
   for (const ExpectedError& c : cases) {

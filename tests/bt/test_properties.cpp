@@ -74,7 +74,8 @@ TEST(Properties, TreeXmlTreeIsIdentity) {
 }
 
 TEST(Properties, XmlWithoutNamesImportsThroughIdsAndPorts) {
-  // Groot2 users rename nodes: the ID and the ports alone must still give the same tree.
+  // Without names the ID and the ports alone give the same tree. (A name is no free label: one
+  // that is not the leaf's ground name is an error since issue 12, tests/bt/test_format_limits.cpp.)
   const Vocabulary v = make_test_vocabulary();
   std::mt19937_64 rng(4);
   for (int k = 0; k < 500; ++k) {
@@ -82,9 +83,9 @@ TEST(Properties, XmlWithoutNamesImportsThroughIdsAndPorts) {
     const std::string exported = to_btcpp_xml(t, v);
     const std::size_t model = exported.find("<TreeNodesModel");
     std::string xml = exported.substr(0, model);
-    for (std::size_t at = xml.find(" name=\""); at != std::string::npos; at = xml.find(" name=\"", at + 1)) {
+    for (std::size_t at = xml.find(" name=\""); at != std::string::npos; at = xml.find(" name=\"", at)) {
       const std::size_t end = xml.find('"', at + 7);
-      xml.replace(at, end + 1 - at, " name=\"renamed\"");
+      xml.erase(at, end + 1 - at);
     }
     xml += exported.substr(model);
     ASSERT_EQ(xml.find("name=\"on("), std::string::npos);
