@@ -1,6 +1,7 @@
 #include "ga/checkpoint.hpp"
 
 #include <cerrno>
+#include <cmath>
 #include <csignal>
 #include <cstring>
 #include <filesystem>
@@ -11,6 +12,7 @@
 #include <unistd.h>
 
 #include "io/atomic_file.hpp"
+#include "io/interrupt.hpp"
 
 namespace btforge::ga {
 
@@ -30,7 +32,23 @@ std::string to_string(const WorldChoice& w) {
 namespace {
 
 constexpr const char* kFormat = "btforge-ga-checkpoint";
-constexpr int kVersion = 1;
+// Version 2 added the checksum; version 1 files (no checksum) still load, without the check.
+constexpr int kVersion = 2;
+constexpr int kLegacyVersion = 1;
+constexpr const char* kChecksumKey = ",\"checksum\":\"";
+
+std::string hex64(std::uint64_t h) {
+  static const char kHex[] = "0123456789abcdef";
+  std::string out(16, '0');
+  for (int k = 15; k >= 0; --k, h >>= 4) out[static_cast<std::size_t>(k)] = kHex[h & 15];
+  return out;
+}
+
+// The journal's running hash: each committed line folded into the previous value, so a save
+// hashes only what it appends.
+std::uint64_t journal_hash_step(std::uint64_t previous, std::string_view line) {
+  return genome_hash(hex64(previous) + std::string(line));
+}
 
 nlohmann::json row_json(const GenerationStats& g) {
   return nlohmann::json{{"generation", g.generation}, {"best", g.best}, {"median", g.median}, {"mean", g.mean},
@@ -90,15 +108,22 @@ nlohmann::json to_json(const RunState& s) {
       {"baseline", s.baseline ? nlohmann::json(*s.baseline) : nlohmann::json(nullptr)},
       {"best", s.best},
       {"journal", {{"file", kJournalFile}, {"bytes", s.journal_bytes}, {"rows", s.journaled_rows},
-                   {"cache_entries", s.cache.size()}}},
+                   {"cache_entries", s.cache.size()}, {"hash", hex64(s.journal_hash)}}},
   };
+}
+
+std::string checkpoint_file_text(const nlohmann::json& body) {
+  std::string text = body.dump();
+  const std::string sum = hex64(genome_hash(text));
+  text.pop_back();  // the closing brace: the checksum goes last, outside what it sums
+  return text + kChecksumKey + sum + "\"}";
 }
 
 RunState run_state_from_json(const nlohmann::json& j) {
   if (j.at("format").get<std::string>() != kFormat) throw std::runtime_error("not a btforge GA checkpoint");
-  if (j.at("version").get<int>() != kVersion)
-    throw std::runtime_error("checkpoint version " + std::to_string(j.at("version").get<int>()) + " is not " +
-                             std::to_string(kVersion));
+  if (!j.at("version").is_number_integer() ||
+      (j.at("version").get<int>() != kVersion && j.at("version").get<int>() != kLegacyVersion))
+    throw std::runtime_error("checkpoint version " + j.at("version").dump() + " is not " + std::to_string(kVersion));
   RunState s;
   s.config = config_from_json(j.at("config"));
   s.deterministic = j.at("deterministic").get<bool>();
@@ -119,6 +144,12 @@ RunState run_state_from_json(const nlohmann::json& j) {
   s.best = j.at("best").get<std::string>();
   s.journal_bytes = j.at("journal").at("bytes").get<std::uint64_t>();
   s.journaled_rows = j.at("journal").at("rows").get<std::size_t>();
+  if (j.at("journal").contains("hash")) {
+    const std::string h = j.at("journal").at("hash").get<std::string>();
+    if (h.size() != 16 || h.find_first_not_of("0123456789abcdef") != std::string::npos)
+      throw std::runtime_error("journal.hash is not 16 hex digits");
+    s.journal_hash = std::stoull(h, nullptr, 16);
+  }
   return s;
 }
 
@@ -128,7 +159,7 @@ std::string journal_path(const std::string& dir) { return (std::filesystem::path
 
 // Appends `lines` at `offset` (dropping whatever lies beyond it). Empty string on success.
 std::string append_journal(const std::string& path, std::uint64_t offset, const std::string& lines, bool sync) {
-  const int fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_CLOEXEC, 0644);
+  const int fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_NOFOLLOW | O_CLOEXEC, 0644);
   if (fd < 0) return "cannot open " + path + ": " + std::strerror(errno);
   auto fail = [&](const char* what) {
     const std::string reason = std::string("cannot ") + what + " " + path + ": " + std::strerror(errno);
@@ -158,22 +189,56 @@ std::string save_checkpoint(const std::string& dir, RunState& state, bool sync) 
   std::filesystem::create_directories(dir, ec);
   if (ec) return "cannot create directory " + dir + ": " + ec.message();
   std::string lines;
+  std::uint64_t hash = state.journal_hash;
+  auto add_line = [&](const nlohmann::json& j) {
+    const std::string line = j.dump();
+    hash = journal_hash_step(hash, line);
+    lines += line;
+    lines += '\n';
+  };
   for (const std::string& genome : state.cache.take_changes()) {
     nlohmann::json e = to_json(*state.cache.find(genome));
     e["genome"] = genome;
-    lines += nlohmann::json{{"cache", std::move(e)}}.dump();
-    lines += '\n';
+    add_line(nlohmann::json{{"cache", std::move(e)}});
   }
-  for (std::size_t k = state.journaled_rows; k < state.history.size(); ++k) {
-    lines += nlohmann::json{{"generation", row_json(state.history[k])}}.dump();
-    lines += '\n';
-  }
+  for (std::size_t k = state.journaled_rows; k < state.history.size(); ++k)
+    add_line(nlohmann::json{{"generation", row_json(state.history[k])}});
   if (std::string e = append_journal(journal_path(dir), state.journal_bytes, lines, sync); !e.empty()) return e;
   state.journal_bytes += lines.size();
   state.journaled_rows = state.history.size();
-  return io::write_file_atomically((std::filesystem::path(dir) / kCheckpointFile).string(), to_json(state).dump(),
+  state.journal_hash = hash;
+  return io::write_file_atomically((std::filesystem::path(dir) / kCheckpointFile).string(),
+                                   checkpoint_file_text(to_json(state)),
                                    sync ? io::Durability::Machine : io::Durability::Process);
 }
+
+namespace {
+
+// The semantic checks a parsed checkpoint must pass: what the flags and the GA would refuse, and
+// what would crash or silently change the run. Empty when fine.
+std::string state_problem(const RunState& s) {
+  if (const auto problems = validate(s.config); !problems.empty()) return "config: " + problems.front();
+  if (s.generation < 0 || s.generation >= s.config.generations)
+    return "generation " + std::to_string(s.generation) + " is not in 0.." + std::to_string(s.config.generations - 1);
+  if (s.journaled_rows != static_cast<std::size_t>(s.generation) + 1)
+    return "journal.rows " + std::to_string(s.journaled_rows) + " is not generation + 1";
+  if (s.population.size() != static_cast<std::size_t>(s.config.population()))
+    return "the population holds " + std::to_string(s.population.size()) + " genomes, the config says " +
+           std::to_string(s.config.population());
+  if (s.best.empty()) return "no best genome";
+  const auto& r = s.rng.state();
+  if (r[0] == 0 && r[1] == 0 && r[2] == 0 && r[3] == 0) return "the random generator's state is all zero";
+  if (!(s.counters.wall_seconds >= 0.0) || !std::isfinite(s.counters.wall_seconds)) return "counters.wall_seconds is invalid";
+  if (s.world) {
+    if (s.world->name != "symbolic" && s.world->name != "physics") return "unknown world '" + s.world->name + "'";
+    for (double p : {s.world->disturbances.drop_probability, s.world->disturbances.knock_probability,
+                     s.world->disturbances.action_failure_probability})
+      if (!(p >= 0.0 && p <= 1.0)) return "a world probability is not in [0, 1]";
+  }
+  return {};
+}
+
+}  // namespace
 
 CheckpointLoad load_checkpoint(const std::string& dir) {
   CheckpointLoad out;
@@ -185,29 +250,74 @@ CheckpointLoad load_checkpoint(const std::string& dir) {
   }
   std::stringstream buffer;
   buffer << in.rdbuf();
+  const std::string text = buffer.str();
+  auto damaged = [&](const std::string& file, const std::string& why) {
+    out.error = "checkpoint damaged: " + file + ": " + why;
+    return out;
+  };
   RunState state;
+  bool sealed = false;
+  std::uint64_t cache_entries = 0;
   try {
-    state = run_state_from_json(nlohmann::json::parse(buffer.str()));
+    const nlohmann::json j = nlohmann::json::parse(text);
+    sealed = j.is_object() && j.contains("version") && j.at("version") == kVersion;
+    if (sealed) {
+      // The checksum is the last key, over the text before it: any changed byte shows.
+      const std::size_t at = text.rfind(kChecksumKey);
+      const std::size_t digits = at == std::string::npos ? 0 : at + std::strlen(kChecksumKey);
+      if (at == std::string::npos || text.size() != digits + 18 || text.compare(digits + 16, 2, "\"}") != 0)
+        return damaged(path, "no checksum at its end");
+      if (text.substr(digits, 16) != hex64(genome_hash(text.substr(0, at) + "}")))
+        return damaged(path, "its content does not match its checksum (edited or corrupted)");
+    }
+    state = run_state_from_json(j);
+    // Every value must be what btforge writes, read back exactly: a float where a count goes, a
+    // negative count, an unknown name or a missing key all differ in the round trip.
+    nlohmann::json again = to_json(state);
+    nlohmann::json given = j;
+    given.erase("checksum");
+    // The cache is journaled: its size is checked once the journal is read.
+    if (given.contains("journal") && given["journal"].contains("cache_entries")) {
+      again["journal"]["cache_entries"] = given["journal"]["cache_entries"];
+      if (!given["journal"]["cache_entries"].is_number_unsigned()) return damaged(path, "field 'journal' does not hold a valid value");
+      cache_entries = given["journal"]["cache_entries"].get<std::uint64_t>();
+    }
+    if (!sealed) {
+      again["journal"].erase("hash");
+      given["journal"].erase("hash");
+      if (!j.contains("world")) again.erase("world");
+      if (given["version"] == kLegacyVersion) again["version"] = kLegacyVersion;
+    }
+    // Compared as text: nlohmann's == takes -1 and 18446744073709551615 for the same number.
+    if (again.dump() != given.dump()) {
+      for (auto it = given.begin(); it != given.end(); ++it)
+        if (!again.contains(it.key()) || again[it.key()].dump() != it.value().dump())
+          return damaged(path, "field '" + it.key() + "' does not hold a valid value");
+      return damaged(path, "a field is missing or invalid");
+    }
   } catch (const std::exception& e) {
     out.error = path + ": not a valid checkpoint: " + e.what();
     return out;
   }
+  if (std::string why = state_problem(state); !why.empty()) return damaged(path, why);
   const std::string jpath = journal_path(dir);
   std::ifstream journal(jpath, std::ios::binary);
-  std::string text(static_cast<std::size_t>(state.journal_bytes), '\0');
-  if (!journal || !journal.read(text.data(), static_cast<std::streamsize>(text.size()))) {
+  std::string lines(static_cast<std::size_t>(state.journal_bytes), '\0');
+  if (!journal || !journal.read(lines.data(), static_cast<std::streamsize>(lines.size()))) {
     out.error = jpath + ": shorter than the " + std::to_string(state.journal_bytes) + " bytes the checkpoint commits";
     return out;
   }
   std::size_t line_no = 0;
+  std::uint64_t hash = kJournalHashStart;
   try {
     std::size_t start = 0;
-    while (start < text.size()) {
-      const std::size_t end = text.find('\n', start);
+    while (start < lines.size()) {
+      const std::size_t end = lines.find('\n', start);
       if (end == std::string::npos) throw std::runtime_error("unterminated last line");
       ++line_no;
-      const auto j = nlohmann::json::parse(text.begin() + static_cast<std::ptrdiff_t>(start),
-                                           text.begin() + static_cast<std::ptrdiff_t>(end));
+      const std::string_view line(lines.data() + start, end - start);
+      hash = journal_hash_step(hash, line);
+      const auto j = nlohmann::json::parse(line);
       if (j.contains("cache")) {
         const auto& e = j.at("cache");
         state.cache.restore(e.at("genome").get<std::string>(), cost_stats_from_json(e));
@@ -220,32 +330,32 @@ CheckpointLoad load_checkpoint(const std::string& dir) {
     out.error = jpath + ":" + std::to_string(line_no) + ": not a valid journal line: " + e.what();
     return out;
   }
+  if (sealed && hash != state.journal_hash)
+    return damaged(jpath, "its committed lines do not match the checkpoint's checksum (edited or corrupted)");
+  state.journal_hash = hash;  // a version 1 checkpoint has none: the next save continues from here
   if (state.history.size() != state.journaled_rows) {
     out.error = jpath + ": holds " + std::to_string(state.history.size()) + " generations, the checkpoint says " +
                 std::to_string(state.journaled_rows);
     return out;
   }
+  if (sealed && state.cache.size() != cache_entries)
+    return damaged(jpath, "holds " + std::to_string(state.cache.size()) + " cache entries, the checkpoint says " +
+                              std::to_string(cache_entries));
+  for (const std::string& g : state.population)
+    if (!state.cache.find(g)) return damaged(jpath, "a genome of the population was never evaluated");
   out.state = std::move(state);
   return out;
 }
 
-namespace {
-volatile std::sig_atomic_t g_stop = 0;
-extern "C" void on_stop_signal(int) { g_stop = 1; }
-}  // namespace
-
+// The process-wide handlers of io/interrupt.hpp, in graceful mode: the first signal sets the flag
+// the loops poll, a second one ends the process (exit 130) at once.
 void install_stop_signal_handlers() {
-  struct sigaction sa;
-  std::memset(&sa, 0, sizeof sa);
-  sa.sa_handler = on_stop_signal;
-  sigemptyset(&sa.sa_mask);
-  sa.sa_flags = SA_RESETHAND;  // a second signal takes the default action
-  ::sigaction(SIGINT, &sa, nullptr);
-  ::sigaction(SIGTERM, &sa, nullptr);
+  io::install_interrupt_handlers();
+  io::set_graceful_stop(true);
 }
 
-bool stop_requested() { return g_stop != 0; }
+bool stop_requested() { return io::stop_requested(); }
 
-void clear_stop_request() { g_stop = 0; }
+void clear_stop_request() { io::clear_stop_request(); }
 
 }  // namespace btforge::ga

@@ -27,6 +27,11 @@ inline constexpr const char* kJournalFile = "run.journal";
 nlohmann::json to_json(const RunState& state);
 // Throws nlohmann::json::exception (or std::runtime_error) on a malformed document.
 RunState run_state_from_json(const nlohmann::json& j);
+// checkpoint.json's text for `body` (to_json's): the body with a last key "checksum", the FNV-1a
+// hash (ga::genome_hash) of the text before it. With journal.hash (over the committed journal
+// lines) any changed byte of either file is "checkpoint damaged: ..." on loading. A check
+// against damage, not a signature: whoever can write the run directory can reseal it.
+std::string checkpoint_file_text(const nlohmann::json& body);
 
 // Creates `dir` if needed, appends the cache entries changed since the last save and the new
 // history rows to DIR/run.journal, then replaces DIR/checkpoint.json. `sync` fsyncs both (about
@@ -38,6 +43,10 @@ struct CheckpointLoad {
   std::optional<RunState> state;
   std::string error;  // why it could not be loaded
 };
+// Checks the checksum (version 2; version 1 files have none), that every value reads back
+// exactly as btforge writes it, and what validate() and the GA need (a generation in range, a
+// population of config.population() evaluated genomes, ...); any failure is "checkpoint
+// damaged: FILE: why". That the genomes are genomes of the domain is ga::resume's check.
 CheckpointLoad load_checkpoint(const std::string& dir);
 
 // SIGINT and SIGTERM set a flag instead of killing the process; the GA finishes (or abandons)

@@ -6,6 +6,7 @@
 #include <unordered_set>
 
 #include "bt/genome.hpp"
+#include "bt/tree_parse.hpp"
 #include "ga/checkpoint.hpp"
 #include "ga/crossover.hpp"
 #include "ga/mutation.hpp"
@@ -119,6 +120,8 @@ class Engine {
     return trees_.emplace(genome, std::move(tree)).first->second;
   }
 
+  static constexpr std::size_t kGiveUp = 20;
+
   // Initial population (generation 0, not yet evaluated). Empty on success.
   std::string initial_population() {
     const GaConfig& c = s_.config;
@@ -151,16 +154,27 @@ class Engine {
       s_.baseline = s_.population.front();
       // The thesis's hot start: the planner's tree and mutants of it.
       const std::size_t seeded = c.from == Seeding::Planner ? P : std::max<std::size_t>(1, P / 2);
-      for (std::size_t tries = 0; s_.population.size() < seeded && tries < 10 * P; ++tries) {
+      // One tree has only so many distinct single mutants: once kGiveUp tries in a row find no new
+      // one the rest comes from random genomes. Without this a large P from a small tree spent
+      // 10 P tries of `attempts` mutations each (P = 12000: 26-55 s before generation 0 ran).
+      std::size_t failed_in_a_row = 0;
+      for (std::size_t tries = 0;
+           s_.population.size() < seeded && tries < 10 * P && failed_in_a_row < kGiveUp && !stop_now(); ++tries) {
         Mutant m = mutate(seed, genes_, mutation_, s_.rng, fresh);
-        if (m.ok) add(m.tree);
+        failed_in_a_row = m.ok && add(m.tree) ? 0 : failed_in_a_row + 1;
       }
     }
     RandomGenomeSettings rs{c.start_length, c.p_control, 1000};
-    while (s_.population.size() < P) {
+    // Likewise for random genomes: once kGiveUp in a row found nothing new within the attempts,
+    // the space is exhausted and duplicates are taken at once.
+    std::size_t duplicates_in_a_row = 0;
+    while (s_.population.size() < P && !stop_now()) {
       bt::Tree t = random_genome(genes_, rs, s_.rng);
-      for (int a = 1; a < c.attempts && !fresh(t); ++a) t = random_genome(genes_, rs, s_.rng);
-      if (!add(t)) {  // no new genome within the attempts: allow a duplicate
+      const int attempts = duplicates_in_a_row < kGiveUp ? c.attempts : 1;
+      for (int a = 1; a < attempts && !fresh(t); ++a) t = random_genome(genes_, rs, s_.rng);
+      const bool added = add(t);
+      duplicates_in_a_row = added ? 0 : duplicates_in_a_row + 1;
+      if (!added) {  // no new genome within the attempts: allow a duplicate
         std::string g = genome_of(t);
         remember(g, t);
         s_.population.push_back(std::move(g));
@@ -204,7 +218,7 @@ class Engine {
       const std::size_t pairs = (co + 1) / 2;
       const auto chosen = select_parents(c.selection, costs, 2 * pairs, s_.rng);
       std::size_t made = 0;
-      for (std::size_t k = 0; k < pairs; ++k) {
+      for (std::size_t k = 0; k < pairs && !stop_now(); ++k) {
         const bt::Tree& x = parents[chosen[2 * k]];
         const bt::Tree& y = parents[chosen[2 * k + 1]];
         auto offspring = crossover(x, y, s_.rng, c.attempts, [&](const bt::Tree& a, const bt::Tree& b) {
@@ -221,7 +235,10 @@ class Engine {
       }
     }
     const auto chosen = select_parents(c.selection, costs, static_cast<std::size_t>(c.mutations), s_.rng);
-    for (std::size_t i : chosen) push_mutant(parents[i]);
+    for (std::size_t i : chosen) {
+      if (stop_now()) break;  // the caller sees the flag and abandons the generation
+      push_mutant(parents[i]);
+    }
 
     if (c.keep_baseline && s_.baseline && std::find(next.begin(), next.end(), *s_.baseline) == next.end() &&
         next.size() > static_cast<std::size_t>(c.elites)) {
@@ -311,6 +328,7 @@ class Engine {
         message = e;
         return EvolveStatus::InvalidInput;
       }
+      if (stop_now()) return EvolveStatus::Interrupted;  // generation 0 not complete: nothing to keep
       if (!evaluate(s_.population, std::vector<bool>(s_.population.size(), true))) return EvolveStatus::Interrupted;
       s_.generation = 0;
       record_generation();
@@ -321,6 +339,10 @@ class Engine {
       // A generation abandoned half-way must leave the state as the last checkpoint has it.
       const Rng before = s_.rng;
       std::vector<std::string> next = breed();
+      if (stop_now()) {
+        s_.rng = before;
+        return EvolveStatus::Interrupted;
+      }
       const auto elites = static_cast<std::size_t>(s_.config.elites);
       std::vector<bool> offspring(next.size(), true);
       for (std::size_t i = 0; i < next.size(); ++i)
@@ -450,6 +472,25 @@ EvolveResult resume(const Problem& problem, const std::string& dir, const RunOpt
     EvolveResult r;
     r.status = EvolveStatus::InvalidInput;
     r.message = dir + ": the checkpoint was made for a domain with other leaves";
+    r.config = state.config;
+    return r;
+  }
+  // Genomes that do not parse (or are not in canonical form) would crash or silently change the
+  // run: the checkpoint is damaged.
+  auto not_a_genome = [&](const std::string& g) {
+    const bt::GenomeParse p = bt::parse_genome(g, *problem.vocabulary);
+    return !p.ok() || bt::to_genome(p.tree, *problem.vocabulary) != g;
+  };
+  std::string bad;
+  for (const std::string& g : state.population)
+    if (bad.empty() && not_a_genome(g)) bad = g;
+  if (bad.empty() && not_a_genome(state.best)) bad = state.best;
+  if (bad.empty() && state.baseline && not_a_genome(*state.baseline)) bad = *state.baseline;
+  if (!bad.empty()) {
+    EvolveResult r;
+    r.status = EvolveStatus::InvalidInput;
+    r.message = "checkpoint damaged: " + dir + "/" + kCheckpointFile + ": " + bt::shown_token(bad) +
+                " is not a genome of this domain";
     r.config = state.config;
     return r;
   }

@@ -2,6 +2,7 @@
 
 #include <filesystem>
 
+#include "bt/tree_file.hpp"
 #include "bt/xml.hpp"
 #include "io/atomic_file.hpp"
 
@@ -45,6 +46,12 @@ nlohmann::json summary_json(const EvolveResult& r) {
       {"deterministic", r.deterministic},
       {"config", to_json(r.config)},
   };
+  if (r.best_genome.empty()) {
+    // Nothing was evaluated (interrupted before generation 0 was complete): no best to report.
+    for (const char* key : {"best_cost", "best_genome", "best_nodes", "best_episodes", "best_success_rate",
+                            "best_goal_rate", "best_cost_stddev"})
+      j[key] = nullptr;
+  }
   if (!r.message.empty()) j["message"] = r.message;
   return j;
 }
@@ -59,6 +66,8 @@ std::string write_best_genome(const std::string& path, const EvolveResult& resul
 
 std::string write_best_xml(const std::string& path, const EvolveResult& result, const bt::Vocabulary& vocabulary) {
   if (result.best.empty()) return "no best tree to write to " + path;
+  // Refused rather than written unreadable (best.genome holds the tree either way).
+  if (std::string p = bt::write_problem(result.best, bt::TreeFormat::Xml); !p.empty()) return path + ": " + p;
   return io::write_file_atomically(path, bt::to_btcpp_xml(result.best, vocabulary));
 }
 
@@ -73,7 +82,12 @@ std::string write_outputs(const std::string& dir, const EvolveResult& result, co
   if (std::string e = write_generations_csv(in_dir(dir, "generations.csv"), result.history); !e.empty()) return e;
   if (!result.best.empty()) {
     if (std::string e = write_best_genome(in_dir(dir, "best.genome"), result); !e.empty()) return e;
-    if (std::string e = write_best_xml(in_dir(dir, "best.xml"), result, vocabulary); !e.empty()) return e;
+    // A tree deeper than XML reads back has best.genome only (no stale best.xml either).
+    if (bt::write_problem(result.best, bt::TreeFormat::Xml).empty()) {
+      if (std::string e = write_best_xml(in_dir(dir, "best.xml"), result, vocabulary); !e.empty()) return e;
+    } else {
+      std::filesystem::remove(in_dir(dir, "best.xml"), ec);
+    }
   }
   return write_summary_json(in_dir(dir, "summary.json"), result);
 }

@@ -48,6 +48,8 @@ struct WorldChoice {
 // "the symbolic world, drop 0, knock 0, action failure 0.1" (numbers as they read back exactly).
 std::string to_string(const WorldChoice& world);
 
+inline constexpr std::uint64_t kJournalHashStart = 0xcbf29ce484222325ULL;
+
 struct RunState {
   GaConfig config;
   bool deterministic = true;
@@ -65,6 +67,7 @@ struct RunState {
   // it holds. Not part of the run's result.
   std::uint64_t journal_bytes = 0;
   std::size_t journaled_rows = 0;
+  std::uint64_t journal_hash = kJournalHashStart;  // over the committed lines (checkpoint.json holds it)
 
   double cost_of(const std::string& genome) const;
 };

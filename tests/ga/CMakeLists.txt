@@ -7,6 +7,7 @@ add_executable(test_ga
   evaluation_test.cpp
   evolve_test.cpp
   checkpoint_test.cpp
+  checkpoint_validation_test.cpp
 )
 target_link_libraries(test_ga PRIVATE btforge_ga btforge_planner btforge_io GTest::gtest_main)
 target_compile_definitions(test_ga PRIVATE BTFORGE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

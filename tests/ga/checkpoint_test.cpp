@@ -39,6 +39,8 @@ nlohmann::json comparable(nlohmann::json j) {
   j["counters"].erase("wall_seconds");
   j["config"].erase("threads");
   j["journal"].erase("bytes");  // history rows hold wall seconds, whose text length varies
+  j["journal"].erase("hash");   // ... and so does their hash
+  j.erase("checksum");
   return j;
 }
 
@@ -247,9 +249,12 @@ TEST(Checkpoint, WithoutAWorldStillResumesAndRecordsTheProblemsFromThenOn) {
   const EvolveResult reference = evolve(p, c);
   const std::string dir = temp_dir("no_world");
   ASSERT_EQ(stopped_after(5, p, c, dir).status, EvolveStatus::Interrupted);
-  // What a btforge from before the field wrote.
+  // What a btforge from before the field wrote (version 1: no checksum either).
   auto j = nlohmann::json::parse(testing::slurp(dir + "/checkpoint.json"));
   j.erase("world");
+  j.erase("checksum");
+  j["journal"].erase("hash");
+  j["version"] = 1;
   ASSERT_EQ(io::write_file_atomically(dir + "/checkpoint.json", j.dump()), "");
   const auto old = load_checkpoint(dir);
   ASSERT_TRUE(old.state) << old.error;

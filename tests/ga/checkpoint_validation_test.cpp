@@ -1,0 +1,113 @@
+// A checkpoint is validated as strictly as the flags and the domain (issue 12, item 6): any edit
+// of checkpoint.json or of the committed journal is "checkpoint damaged", and values that parse
+// but are wrong are refused even in a correctly sealed file, never crashing (on 4074738 an empty
+// population made --resume crash with SIGSEGV and the rest was accepted).
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <functional>
+
+#include "ga/checkpoint.hpp"
+#include "ga/evolve.hpp"
+#include "ga_fixture.hpp"
+#include "io/atomic_file.hpp"
+
+namespace btforge::ga {
+namespace {
+
+using testing::temp_dir;
+using testing::tower;
+
+GaConfig small_config() {
+  GaConfig c;
+  c.seed = 7;
+  c.generations = 4;
+  c.threads = 1;
+  c.from = Seeding::Mixed;
+  return c;
+}
+
+std::string finished_run(const std::string& name) {
+  const std::string dir = temp_dir(name);
+  RunOptions o;
+  o.out_dir = dir;
+  EXPECT_EQ(evolve(tower().problem(), small_config(), o).status, EvolveStatus::Finished);
+  return dir;
+}
+
+std::string damage(const std::string& dir) {
+  const EvolveResult r = resume(tower().problem(), dir);
+  EXPECT_EQ(r.status, EvolveStatus::InvalidInput);
+  return r.message;
+}
+
+// Rewrites the checkpoint with `edit` applied and a valid checksum: what a buggy or hostile
+// writer would leave.
+void reseal(const std::string& dir, const std::function<void(nlohmann::json&)>& edit) {
+  auto j = nlohmann::json::parse(testing::slurp(dir + "/checkpoint.json"));
+  j.erase("checksum");
+  edit(j);
+  ASSERT_EQ(io::write_file_atomically(dir + "/checkpoint.json", checkpoint_file_text(j)), "");
+}
+
+TEST(CheckpointValidation, AFlippedByteThatKeepsTheJsonValidIsDamage) {
+  const std::string dir = finished_run("flip");
+  std::string text = testing::slurp(dir + "/checkpoint.json");
+  const std::size_t at = text.find("\"wall_seconds\":") + 15;
+  text[at] = text[at] == '1' ? '2' : '1';
+  ASSERT_NO_THROW((void)nlohmann::json::parse(text));
+  std::ofstream(dir + "/checkpoint.json", std::ios::binary) << text;
+  EXPECT_NE(damage(dir).find("checkpoint damaged: " + dir + "/checkpoint.json: its content does not match its checksum"),
+            std::string::npos);
+  std::filesystem::remove_all(dir);
+}
+
+TEST(CheckpointValidation, AnEditedJournalLineIsDamage) {
+  const std::string dir = finished_run("journal");
+  std::string text = testing::slurp(dir + "/run.journal");
+  const std::size_t at = text.find("\"best\":") + 7;
+  text[at] = text[at] == '1' ? '2' : '1';
+  std::ofstream(dir + "/run.journal", std::ios::binary) << text;
+  EXPECT_NE(damage(dir).find("run.journal: its committed lines do not match"), std::string::npos) << damage(dir);
+  std::filesystem::remove_all(dir);
+}
+
+TEST(CheckpointValidation, SealedButWrongValuesAreRefused) {
+  struct Case {
+    const char* what;
+    std::function<void(nlohmann::json&)> edit;
+    const char* message;
+  };
+  const Case cases[] = {
+      {"empty population", [](nlohmann::json& j) { j["population"] = nlohmann::json::array(); },
+       "the population holds 0 genomes"},
+      {"not in the cache", [](nlohmann::json& j) { j["population"][0] = "s( foo("; }, "was never evaluated"},
+      {"not a genome", [](nlohmann::json& j) { j["best"] = "s( foo("; }, "'s( foo(' is not a genome"},
+      {"negative generation", [](nlohmann::json& j) { j["generation"] = -5; }, "generation -5 is not in 0..3"},
+      {"huge generation", [](nlohmann::json& j) { j["generation"] = 1e30; }, "field 'generation' does not hold a valid value"},
+      {"probability 7", [](nlohmann::json& j) { j["config"]["p_add"] = 7.0; }, "config: "},
+      {"1000 elites", [](nlohmann::json& j) { j["config"]["elites"] = 1000; }, "checkpoint damaged"},
+      {"negative count", [](nlohmann::json& j) { j["counters"]["episodes"] = -1; }, "field 'counters'"},
+  };
+  for (const Case& c : cases) {
+    const std::string dir = finished_run("sealed");
+    reseal(dir, c.edit);
+    const std::string message = damage(dir);
+    EXPECT_NE(message.find("checkpoint damaged"), std::string::npos) << c.what << ": " << message;
+    EXPECT_NE(message.find(c.message), std::string::npos) << c.what << ": " << message;
+    std::filesystem::remove_all(dir);
+  }
+}
+
+TEST(CheckpointValidation, AnUntouchedRunStillResumes) {
+  const std::string dir = finished_run("untouched");
+  ASSERT_TRUE(load_checkpoint(dir).state) << load_checkpoint(dir).error;
+  ResumeOverrides more;
+  more.generations = 6;
+  EXPECT_EQ(resume(tower().problem(), dir, {}, more).status, EvolveStatus::Finished);
+  std::filesystem::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace btforge::ga
