@@ -10,6 +10,7 @@ add_executable(btforge
   worlds.cpp
   ga_flags.cpp
   tree_output.cpp
+  flag_checks.cpp
   evolve.cpp
   compare.cpp
   compare_report.cpp

@@ -7,6 +7,7 @@
 #include "cli/commands.hpp"
 #include "cli/common.hpp"
 #include "cli/exit_codes.hpp"
+#include "cli/flag_checks.hpp"
 
 namespace btforge::cli {
 
@@ -22,7 +23,7 @@ CommandRun add_check_command(CLI::App& app) {
   sub->add_flag("--json", opt->json, "Print a machine-readable summary on stdout");
   sub->add_option("--max-ground", opt->max_ground, "Largest number of ground actions to allow")
       ->capture_default_str()
-      ->check(CLI::PositiveNumber);
+      ->check(count_in(1, 1'000'000'000));
   return [opt]() {
     auto loaded = load_domain(opt->domain, opt->max_ground);
     if (!loaded) return kExitInvalid;

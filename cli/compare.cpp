@@ -19,6 +19,7 @@
 #include "cli/common.hpp"
 #include "cli/compare_report.hpp"
 #include "cli/exit_codes.hpp"
+#include "cli/flag_checks.hpp"
 #include "cli/external_tools.hpp"
 #include "cli/ga_flags.hpp"
 #include "cli/planning.hpp"
@@ -330,28 +331,30 @@ CommandRun add_compare_command(CLI::App& app) {
   sub->add_option("domain", opt->domain, "Domain YAML file")->required();
   sub->add_option("--out", opt->out, "Directory for report.md, comparison.csv/json, plots and their gnuplot script")
       ->required();
-  sub->add_option("--runs", opt->runs, "Runs (seeds) of each GA variant")->capture_default_str()->check(CLI::Range(1, 1000));
+  sub->add_option("--runs", opt->runs, "Runs (seeds) of each GA variant")->capture_default_str()->check(count_in(1, 1000));
   sub->add_option("--generations", opt->ga.generations, "GA generations (default: the ga: section, else 200)")
-      ->check(CLI::PositiveNumber);
+      ->check(count_in(1, 10'000'000));
   sub->add_option("--population", opt->ga.population, "GA population P (default: the ga: section, else 16)")
-      ->check(CLI::Range(2, 100000));
+      ->check(count_in(2, 100000));
   sub->add_option("--episodes", opt->episodes, "Evaluation episodes per final tree (the same seeds for every tree)")
       ->capture_default_str()
-      ->check(CLI::Range(1, 1000000));
-  sub->add_option("--ga-episodes", opt->ga.episodes, "Episodes per GA evaluation K (default: the ga: section, else 1)")
-      ->check(CLI::PositiveNumber);
+      ->check(count_in(1, 1000000));
+  sub->add_option("--ga-episodes", opt->ga.episodes,
+                  "Episodes per GA evaluation K (default: the ga: section, else 5 in a disturbed world, which "
+                  "compare's always is unless the ga: section makes it deterministic, else 1)")
+      ->check(count_in(1, 1000000));
   sub->add_option("--world", opt->world, "symbolic or physics")->capture_default_str();
-  sub->add_option("--drop", opt->drop, "Drop probability per carry (physics)")->check(CLI::Range(0.0, 1.0));
-  sub->add_option("--knock", opt->knock, "Knock-back probability per placed brick (physics)")->check(CLI::Range(0.0, 1.0));
+  sub->add_option("--drop", opt->drop, "Drop probability per carry (physics)")->check(probability());
+  sub->add_option("--knock", opt->knock, "Knock-back probability per placed brick (physics)")->check(probability());
   sub->add_option("--action-failure", opt->action_failure,
                   "Random action failure probability (default: the domain's; 0.1 when nothing else disturbs the world)")
-      ->check(CLI::Range(0.0, 1.0));
-  sub->add_option("--seed", opt->seed, "Seed of the GA runs and the evaluation episodes")->capture_default_str();
+      ->check(probability());
+  sub->add_option("--seed", opt->seed, "Seed of the GA runs and the evaluation episodes")->capture_default_str()->check(seed_value());
   sub->add_option("--threads", opt->ga.threads, "Threads for the GA and the evaluation (never changes the result)")
-      ->check(CLI::PositiveNumber);
+      ->check(count_in(1, 1024));
   sub->add_option("--max-ground", opt->max_ground, "Largest number of ground actions to allow")
       ->capture_default_str()
-      ->check(CLI::PositiveNumber);
+      ->check(count_in(1, 1'000'000'000));
   sub->add_flag("--json", opt->json, "Print comparison.json on stdout");
   return [opt]() { return compare_command(*opt); };
 }

@@ -9,6 +9,7 @@
 #include "cli/commands.hpp"
 #include "cli/common.hpp"
 #include "cli/exit_codes.hpp"
+#include "cli/flag_checks.hpp"
 #include "cli/ga_flags.hpp"
 #include "cli/planning.hpp"
 #include "cli/worlds.hpp"
@@ -16,6 +17,7 @@
 #include "ga/config.hpp"
 #include "ga/evolve.hpp"
 #include "ga/output.hpp"
+#include "io/run_lock.hpp"
 #ifdef BTFORGE_HAS_MPI
 #include <mpi.h>
 
@@ -30,7 +32,8 @@ struct EvolveOptions {
   GaFlags ga;  // --from, --population, --generations, --threads, --episodes, --seed, --selection, --keep-baseline
   std::uint64_t seed = 0;      // --seed as parsed; into ga.seed when given
   bool keep_baseline = false;  // --keep-baseline as parsed; into ga.keep_baseline when given
-  bool world_given = false, json = false, mpi = false;
+  bool world_given = false, seed_given = false, keep_baseline_given = false, json = false, mpi = false;
+  bool force = false;
   double mpi_timeout = 120.0;
   double drop = -1.0, knock = -1.0, action_failure = -1.0;
   std::size_t max_ground = 10'000'000;
@@ -45,6 +48,27 @@ struct MpiSession {
 #else
 struct MpiSession {};
 #endif
+
+// A flag given with --resume and the value the checkpoint stores for it.
+struct FlagCheck {
+  const char* flag;
+  bool contradicts;
+  std::string stored, given;
+};
+
+// Prints every contradicting flag (the flag, the stored and the given value); true when none.
+template <std::size_t N>
+bool flags_agree(const FlagCheck (&checks)[N], const std::string& file) {
+  bool agree = true;
+  for (const FlagCheck& c : checks) {
+    if (!c.contradicts) continue;
+    std::cerr << "btforge evolve: error: " << c.flag << ' ' << c.given << " contradicts the run in " << file
+              << ", which has " << c.flag << ' ' << c.stored << "; leave " << c.flag
+              << " out to resume with the stored value\n";
+    agree = false;
+  }
+  return agree;
+}
 
 // The world to evolve in. A new run: --world and the disturbance flags over the domain's
 // disturbances. --resume: the checkpoint's, so that the run continues as it began; a flag that
@@ -70,42 +94,94 @@ std::optional<ga::WorldChoice> choose_world(const EvolveOptions& opt, const mode
   const model::Disturbances& d = stored.disturbances;
   // nlohmann writes the shortest text that reads back to the same double.
   auto exact = [](double x) { return nlohmann::json(x).dump(); };
-  struct Check {
-    const char* flag;
-    bool contradicts;
-    std::string stored, given;
-  };
-  const Check checks[] = {
+  const FlagCheck checks[] = {
       {"--world", opt.world_given && opt.world != stored.name, stored.name, opt.world},
       {"--drop", opt.drop >= 0.0 && opt.drop != d.drop_probability, exact(d.drop_probability), exact(opt.drop)},
       {"--knock", opt.knock >= 0.0 && opt.knock != d.knock_probability, exact(d.knock_probability), exact(opt.knock)},
       {"--action-failure", opt.action_failure >= 0.0 && opt.action_failure != d.action_failure_probability,
        exact(d.action_failure_probability), exact(opt.action_failure)},
   };
-  bool contradicted = false;
-  for (const Check& c : checks) {
-    if (!c.contradicts) continue;
-    std::cerr << "btforge evolve: error: " << c.flag << ' ' << c.given << " contradicts the run in " << file
-              << ", which has " << c.flag << ' ' << c.stored << "; leave " << c.flag
-              << " out to resume with the stored value\n";
-    contradicted = true;
-  }
-  if (contradicted) return std::nullopt;
+  if (!flags_agree(checks, file)) return std::nullopt;
   return stored;
 }
 
+// --resume continues the run as it began: a GA flag that says otherwise is an error naming the
+// flag, the stored and the given value (printed; false), as choose_world does for the world.
+bool resume_flags_agree(const EvolveOptions& opt, const ga::RunState& checkpoint) {
+  const ga::GaConfig& c = checkpoint.config;
+  const std::string file = (std::filesystem::path(opt.resume) / ga::kCheckpointFile).string();
+  ga::Seeding from = c.from;
+  ga::SelectionMethod selection = c.selection;
+  const bool from_ok = opt.ga.from.empty() || ga::parse_seeding(opt.ga.from, from);
+  const bool selection_ok = opt.ga.selection.empty() || ga::parse_selection(opt.ga.selection, selection);
+  const int done = checkpoint.generation + 1;
+  const FlagCheck checks[] = {
+      {"--seed", opt.seed_given && opt.seed != c.seed, std::to_string(c.seed), std::to_string(opt.seed)},
+      {"--population", opt.ga.population > 0 && opt.ga.population != c.population(), std::to_string(c.population()),
+       std::to_string(opt.ga.population)},
+      {"--from", !opt.ga.from.empty() && (!from_ok || from != c.from), ga::to_string(c.from), opt.ga.from},
+      {"--selection", !opt.ga.selection.empty() && (!selection_ok || selection != c.selection),
+       ga::to_string(c.selection), opt.ga.selection},
+      {"--episodes", opt.ga.episodes > 0 && opt.ga.episodes != c.episodes, std::to_string(c.episodes),
+       std::to_string(opt.ga.episodes)},
+      {"--keep-baseline", opt.keep_baseline_given && !c.keep_baseline, "off", "on"},
+  };
+  bool agree = flags_agree(checks, file);
+  if (opt.ga.generations > 0 && opt.ga.generations < done) {
+    std::cerr << "btforge evolve: error: --generations " << opt.ga.generations << " is below the " << done
+              << " generation(s) the run in " << file << " has done already\n";
+    agree = false;
+  }
+  return agree;
+}
+
+// The run directory of a new run (or of a resume into another --out) must not hold a run already,
+// unless --force says to start over in it (then its old files go first, so that an interrupted
+// new run never mixes with the old one). Prints; false on refusal.
+bool claim_run_directory(const EvolveOptions& opt, const std::string& dir) {
+  const char* files[] = {ga::kCheckpointFile, ga::kJournalFile, "generations.csv", "best.genome", "best.xml", "summary.json"};
+  const std::filesystem::path d(dir);
+  std::error_code ec;
+  const bool holds_run = std::filesystem::exists(d / ga::kCheckpointFile, ec) || std::filesystem::exists(d / ga::kJournalFile, ec);
+  if (holds_run && !opt.force) {
+    std::cerr << "btforge evolve: error: " << dir << " holds a run already (" << ga::kCheckpointFile
+              << "); continue it with --resume " << dir << ", or give --force to start over in it\n";
+    return false;
+  }
+  if (holds_run)
+    for (const char* f : files) std::filesystem::remove(d / f, ec);
+  return true;
+}
+
 int evolve(const EvolveOptions& opt, MpiSession* mpi) {
+#ifdef BTFORGE_HAS_MPI
+  const bool worker = mpi && mpi->rank > 0;
+#else
+  const bool worker = false;
+#endif
+  // The directory this process writes: --out, else the resumed run's. Locked for the whole run
+  // (a second btforge on it is refused with this one's pid); workers of --mpi write nothing.
+  const std::string run_dir = opt.out.empty() ? opt.resume : opt.out;
+  io::RunLock lock;
+  if (!worker && !run_dir.empty()) {
+    std::error_code ec;
+    if (std::filesystem::exists(run_dir, ec) && !std::filesystem::is_directory(run_dir, ec)) {
+      std::cerr << "btforge evolve: error: " << run_dir << " is not a directory\n";
+      return kExitInvalid;
+    }
+    if (std::string e = lock.acquire(run_dir); !e.empty()) {
+      std::cerr << "btforge evolve: error: " << e << '\n';
+      return kExitInvalid;
+    }
+    const bool new_run_dir = opt.resume.empty() || std::filesystem::path(opt.out) != std::filesystem::path(opt.resume);
+    if (!opt.out.empty() && new_run_dir && !claim_run_directory(opt, opt.out)) return kExitInvalid;
+  }
   auto loaded = load_domain(opt.domain, opt.max_ground);
   if (!loaded) return kExitInvalid;
   const std::optional<ga::GaConfig> configured = ga_config_with_flags(loaded->domain, opt.ga, "btforge evolve");
   if (!configured) return kExitInvalid;
   const ga::GaConfig& config = *configured;
 
-#ifdef BTFORGE_HAS_MPI
-  const bool worker = mpi && mpi->rank > 0;
-#else
-  const bool worker = false;
-#endif
   std::optional<ga::WorldChoice> world;
   [[maybe_unused]] std::uint64_t max_ticks = config.max_ticks;  // for the MPI workers' episodes
   {
@@ -121,6 +197,11 @@ int evolve(const EvolveOptions& opt, MpiSession* mpi) {
         return kExitInvalid;
       }
       checkpoint = std::move(load.state);
+      if (!worker && !checkpoint) {
+        std::cerr << "btforge evolve: error: " << load.error << '\n';
+        return kExitInvalid;
+      }
+      if (checkpoint && !resume_flags_agree(opt, *checkpoint)) return kExitInvalid;
     }
     world = choose_world(opt, loaded->domain, checkpoint ? &*checkpoint : nullptr, !worker);
     if (!world) return kExitInvalid;
@@ -191,6 +272,7 @@ int evolve(const EvolveOptions& opt, MpiSession* mpi) {
     std::cerr << "btforge evolve: error: " << mpi->evaluator->failure() << '\n';
 #endif
 
+  const bool interrupted = result.status == ga::EvolveStatus::Interrupted;
   switch (result.status) {
     case ga::EvolveStatus::InvalidInput:
       std::cerr << "btforge evolve: error: " << result.message << '\n';
@@ -199,8 +281,16 @@ int evolve(const EvolveOptions& opt, MpiSession* mpi) {
       std::cerr << "btforge evolve: error: " << result.message << '\n';
       return kExitRuntime;
     case ga::EvolveStatus::Interrupted:
-      std::cerr << "btforge evolve: interrupted after generation " << result.generations
-                << (opt.out.empty() ? "" : "; resume with --resume " + opt.out) << '\n';
+      if (result.generations == 0) {
+        // Nothing complete to report or to write: say so, not "best cost 0.00".
+        std::cerr << "btforge evolve: interrupted before generation 0 was complete; nothing was written"
+                  << (opt.resume.empty() ? "" : " (the run in " + opt.resume + " is as it was)") << '\n';
+        if (opt.json) std::cout << ga::summary_json(result).dump(2) << '\n';
+        return kExitInterrupted;
+      }
+      std::cerr << "btforge evolve: interrupted after generation " << result.generations - 1 << " ("
+                << result.generations << " complete)"
+                << (run_dir.empty() ? "" : "; resume with --resume " + run_dir) << '\n';
       break;
     case ga::EvolveStatus::Finished:
       break;
@@ -210,17 +300,21 @@ int evolve(const EvolveOptions& opt, MpiSession* mpi) {
   } else {
     std::cout << loaded->domain.name << ": " << result.generations << " generation(s) of " << result.config.population()
               << " in the " << world->name << " world, seed " << result.config.seed << ", from "
-              << ga::to_string(result.config.from) << '\n'
-              << std::fixed << std::setprecision(2) << "  best cost " << result.best_cost;
-    if (result.planner_cost) std::cout << " (planner's tree: " << *result.planner_cost << ")";
-    std::cout << ", " << result.best.size() << " nodes\n"
-              << "  " << result.counters.evaluations << " evaluations, " << result.counters.cache_hits
-              << " cache hits, " << result.counters.episodes << " episodes, " << std::setprecision(2)
-              << result.counters.wall_seconds << " s wall\n"
-              << "  best: " << result.best_genome << '\n';
-    if (!opt.out.empty()) std::cout << "  written to " << opt.out << "/ (generations.csv, best.genome, best.xml, summary.json)\n";
+              << ga::to_string(result.config.from) << '\n';
+    if (!result.best_genome.empty()) {
+      std::cout << std::fixed << std::setprecision(2) << "  best cost " << result.best_cost;
+      if (result.planner_cost) std::cout << " (planner's tree: " << *result.planner_cost << ")";
+      std::cout << ", " << result.best.size() << " nodes\n";
+    }
+    std::cout << "  " << result.counters.evaluations << " evaluations, " << result.counters.cache_hits
+              << " cache hits, " << result.counters.episodes << " episodes, " << std::fixed << std::setprecision(2)
+              << result.counters.wall_seconds << " s wall\n";
+    if (!result.best_genome.empty()) std::cout << "  best: " << result.best_genome << '\n';
+    if (!run_dir.empty())
+      std::cout << "  written to " << run_dir << "/ (checkpoint.json, run.journal, generations.csv, "
+                << (result.best_genome.empty() ? "" : "best.genome, best.xml, ") << "summary.json)\n";
   }
-  return result.status == ga::EvolveStatus::Interrupted ? kExitRuntime : kExitOk;
+  return interrupted ? kExitInterrupted : kExitOk;
 }
 
 // Without --mpi, exactly the single-process command.
@@ -270,29 +364,34 @@ CommandRun add_evolve_command(CLI::App& app) {
   sub->add_option("domain", opt->domain, "Domain YAML file")->required();
   sub->add_option("--from", opt->ga.from, "Initial population: planner, random or mixed (default: the ga: section, else planner)");
   sub->add_option("--population", opt->ga.population, "Population size P (elites + crossovers + mutations)")
-      ->check(CLI::Range(2, 100000));
-  sub->add_option("--generations", opt->ga.generations, "Generations, the initial one included")->check(CLI::PositiveNumber);
-  sub->add_option("--threads", opt->ga.threads, "Evaluation threads (never changes the result)")->check(CLI::PositiveNumber);
-  sub->add_option("--episodes", opt->ga.episodes, "Episodes per evaluation (disturbed worlds)")->check(CLI::PositiveNumber);
-  auto* seed = sub->add_option("--seed", opt->seed, "Run seed");
+      ->check(count_in(2, 100000));
+  sub->add_option("--generations", opt->ga.generations, "Generations, the initial one included")->check(count_in(1, 10'000'000));
+  sub->add_option("--threads", opt->ga.threads, "Evaluation threads (never changes the result)")->check(count_in(1, 1024));
+  sub->add_option("--episodes", opt->ga.episodes, "Episodes per evaluation (disturbed worlds)")->check(count_in(1, 1'000'000));
+  auto* seed = sub->add_option("--seed", opt->seed, "Run seed")->check(seed_value());
   sub->add_option("--selection", opt->ga.selection, "tournament or elitist");
-  sub->add_flag("--keep-baseline", opt->keep_baseline, "Keep the planner's tree in every generation");
+  auto* keep_baseline = sub->add_flag("--keep-baseline", opt->keep_baseline, "Keep the planner's tree in every generation");
   auto* world = sub->add_option("--world", opt->world, "symbolic or physics")->capture_default_str();
-  sub->add_option("--drop", opt->drop, "Drop probability per carry (physics)")->check(CLI::Range(0.0, 1.0));
-  sub->add_option("--knock", opt->knock, "Knock-back probability per placed brick (physics)")->check(CLI::Range(0.0, 1.0));
-  sub->add_option("--action-failure", opt->action_failure, "Random action failure probability")->check(CLI::Range(0.0, 1.0));
-  sub->add_option("--out", opt->out, "Directory for checkpoints, generations.csv, best.genome, best.xml, summary.json");
+  sub->add_option("--drop", opt->drop, "Drop probability per carry (physics)")->check(probability());
+  sub->add_option("--knock", opt->knock, "Knock-back probability per placed brick (physics)")->check(probability());
+  sub->add_option("--action-failure", opt->action_failure, "Random action failure probability")->check(probability());
+  sub->add_option("--out", opt->out,
+                  "Directory for checkpoints, generations.csv, best.genome, best.xml, summary.json (locked while the "
+                  "run lasts; one holding a run is refused without --resume or --force)");
+  sub->add_flag("--force", opt->force, "Start a new run in an --out directory that holds one (its files are removed)");
   sub->add_option("--resume", opt->resume, "Continue the run checkpointed in DIR (in its world, with its disturbances)");
   sub->add_option("--max-ground", opt->max_ground, "Largest number of ground actions to allow")
       ->capture_default_str()
-      ->check(CLI::PositiveNumber);
+      ->check(count_in(1, 1'000'000'000));
   sub->add_flag("--json", opt->json, "Print the summary as JSON on stdout");
   sub->add_flag("--mpi", opt->mpi, "Under mpirun: rank 0 runs the GA, the other ranks evaluate (same result)");
   sub->add_option("--mpi-timeout", opt->mpi_timeout, "With --mpi: seconds a worker may hold work without answering")
-      ->check(CLI::PositiveNumber)
+      ->check(positive_seconds())
       ->capture_default_str();
-  return [opt, seed, world]() {
+  return [opt, seed, world, keep_baseline]() {
     opt->world_given = world->count() > 0;
+    opt->seed_given = seed->count() > 0;
+    opt->keep_baseline_given = keep_baseline->count() > 0;
     if (seed->count() > 0) opt->ga.seed = opt->seed;
     if (opt->keep_baseline) opt->ga.keep_baseline = true;
     return evolve(*opt);

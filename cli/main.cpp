@@ -7,12 +7,19 @@
 
 #include "cli/commands.hpp"
 #include "cli/exit_codes.hpp"
+#include "cli/flag_checks.hpp"
+#include "io/input_file.hpp"
+#include "io/interrupt.hpp"
 
 int main(int argc, char** argv) {
   using namespace btforge::cli;
+  // Ctrl-C and SIGTERM end every command with exit 130 (evolve stops at a consistent point
+  // first); temporaries being written are removed (io/interrupt.hpp).
+  btforge::io::install_interrupt_handlers();
   CLI::App app{"btforge: behavior trees for robot tasks, planned (PA-BT) and evolved (GA)"};
   app.require_subcommand(1);
   app.set_version_flag("--version", "btforge 0.1.0");
+  app.failure_message(flag_failure_message);
   std::map<const CLI::App*, CommandRun> commands;
   auto add = [&](CommandRun (*register_command)(CLI::App&)) {
     const std::size_t before = app.get_subcommands({}).size();
@@ -25,6 +32,14 @@ int main(int argc, char** argv) {
   add(add_show_command);
   add(add_evolve_command);
   add(add_compare_command);
+  // Every input file (domain, tree) is read up to this size (README "Files and safety").
+  std::uint64_t max_input_mb = btforge::io::kDefaultMaxInputBytes >> 20;
+  for (CLI::App* sub : app.get_subcommands({})) {
+    sub->failure_message(flag_failure_message);
+    sub->add_option("--max-input-mb", max_input_mb, "Largest input file (domain, tree) to read, in MiB")
+        ->capture_default_str()
+        ->check(count_in(1, 1u << 20));
+  }
 
   try {
     app.parse(argc, argv);
@@ -32,6 +47,7 @@ int main(int argc, char** argv) {
     const int code = app.exit(e);
     return code == 0 ? kExitOk : kExitInvalid;  // --help exits 0; usage errors are invalid input
   }
+  btforge::io::set_max_input_bytes(max_input_mb << 20);
   try {
     for (const CLI::App* sub : app.get_subcommands())
       if (auto it = commands.find(sub); it != commands.end()) return it->second();

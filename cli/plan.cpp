@@ -10,6 +10,7 @@
 #include "cli/commands.hpp"
 #include "cli/common.hpp"
 #include "cli/exit_codes.hpp"
+#include "cli/flag_checks.hpp"
 #include "cli/planning.hpp"
 #include "cli/tree_output.hpp"
 
@@ -31,11 +32,14 @@ CommandRun add_plan_command(CLI::App& app) {
   sub->add_option("-o,--output", opt->output, "Write the tree to FILE instead of stdout");
   sub->add_flag("--json", opt->json, "Print statistics and the tree as JSON on stdout");
   sub->add_option("--max-expansions", opt->limits.max_expansions, "Planner bound: condition expansions")
-      ->capture_default_str();
-  sub->add_option("--max-seconds", opt->limits.max_seconds, "Planner bound: wall-clock seconds")->capture_default_str();
+      ->capture_default_str()
+      ->check(count_in(1, 1'000'000'000));
+  sub->add_option("--max-seconds", opt->limits.max_seconds, "Planner bound: wall-clock seconds")
+      ->capture_default_str()
+      ->check(positive_seconds());
   sub->add_option("--max-ground", opt->max_ground, "Largest number of ground actions to allow")
       ->capture_default_str()
-      ->check(CLI::PositiveNumber);
+      ->check(count_in(1, 1'000'000'000));
   return [opt]() {
     auto loaded = load_domain(opt->domain, opt->max_ground);
     if (!loaded) return kExitInvalid;

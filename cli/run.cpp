@@ -11,6 +11,7 @@
 #include "cli/commands.hpp"
 #include "cli/common.hpp"
 #include "cli/exit_codes.hpp"
+#include "cli/flag_checks.hpp"
 #include "cli/planning.hpp"
 #include "cli/worlds.hpp"
 #include "planner/analysis.hpp"
@@ -81,6 +82,12 @@ int run(const RunOptions& opt) {
     tree = std::move(*read);
     tree_source = opt.tree_file.empty() ? "the --genome tree" : opt.tree_file;
   }
+  if (!opt.trace.empty() && !output_path_ok(opt.trace)) return kExitInvalid;  // after the inputs are known
+  if (!opt.trace.empty())
+    if (std::string problem = bt::trace_problem(opt.trace, tree); !problem.empty()) {
+      std::cerr << "btforge run: error: " << problem << '\n';
+      return kExitInvalid;
+    }
 
   const model::Disturbances disturbances =
       effective_disturbances(loaded->domain, opt.world, {opt.drop, opt.knock, opt.action_failure});
@@ -95,7 +102,9 @@ int run(const RunOptions& opt) {
   sim::EpisodeOptions episode;
   episode.max_ticks = opt.max_ticks;
   bt::TraceRecorder recorder;
-  nlohmann::json results = nlohmann::json::array();
+  nlohmann::json results = nlohmann::json::array();  // per episode: only with --json (memory grows with it)
+  constexpr std::size_t kShownFailures = 20;         // without --json: the first failures, then a count
+  std::size_t unshown_failures = 0;
   std::size_t successes = 0, goals_reached = 0, recovered = 0;
   double ticks = 0, cost = 0, sim_seconds = 0;
   const bool progress = !opt.json && stderr_is_terminal() && (opt.episodes > 1 || opt.world == "physics");
@@ -126,7 +135,10 @@ int run(const RunOptions& opt) {
     ticks += static_cast<double>(r.ticks);
     cost += r.cost;
     sim_seconds += r.sim_seconds;
-    results.push_back(episode_json(r, episode.seed));
+    if (opt.json || (r.outcome != sim::Outcome::Success && results.size() < kShownFailures))
+      results.push_back(episode_json(r, episode.seed));
+    else if (r.outcome != sim::Outcome::Success)
+      ++unshown_failures;
     if (progress)
       std::cerr << "\repisode " << i + 1 << '/' << opt.episodes << ": " << successes << " succeeded" << std::flush;
   }
@@ -177,6 +189,7 @@ int run(const RunOptions& opt) {
     if (!r["unmet_goals"].empty()) std::cout << "; unmet goals " << r["unmet_goals"].dump();
     std::cout << '\n';
   }
+  if (unshown_failures > 0) std::cout << "  ... and " << unshown_failures << " more episode(s) that did not succeed (--json lists all)\n";
   return kExitOk;
 }
 
@@ -189,20 +202,20 @@ CommandRun add_run_command(CLI::App& app) {
   sub->add_option("--tree", opt->tree_file, "Tree file: genome text, BT.CPP XML or JSON");
   sub->add_option("--genome", opt->genome, "Tree as genome text");
   sub->add_option("--world", opt->world, "symbolic or physics")->capture_default_str();
-  sub->add_option("--episodes", opt->episodes, "Number of episodes")->capture_default_str()->check(CLI::PositiveNumber);
-  sub->add_option("--seed", opt->seed, "Run seed; episode i uses a seed derived from it")->capture_default_str();
+  sub->add_option("--episodes", opt->episodes, "Number of episodes")->capture_default_str()->check(count_in(1, 1'000'000'000));
+  sub->add_option("--seed", opt->seed, "Run seed; episode i uses a seed derived from it")->capture_default_str()->check(seed_value());
   sub->add_option("--drop", opt->drop, "Probability that a carried brick is dropped, per carry (physics)")
-      ->check(CLI::Range(0.0, 1.0));
+      ->check(probability());
   sub->add_option("--knock", opt->knock, "Probability that a placed brick is knocked back to its start (physics)")
-      ->check(CLI::Range(0.0, 1.0));
+      ->check(probability());
   sub->add_option("--action-failure", opt->action_failure, "Probability that an action fails at random")
-      ->check(CLI::Range(0.0, 1.0));
-  sub->add_option("--max-ticks", opt->max_ticks, "Tick limit per episode")->capture_default_str()->check(CLI::PositiveNumber);
+      ->check(probability());
+  sub->add_option("--max-ticks", opt->max_ticks, "Tick limit per episode")->capture_default_str()->check(count_in(1, 1'000'000'000));
   sub->add_flag("--replan", opt->replan, "Let the planner expand conditions that fail at run time and the tree does not cover");
   sub->add_option("--trace", opt->trace, "Record the first episode: FILE.btlog (Groot2 replay) or FILE.jsonl");
   sub->add_option("--max-ground", opt->max_ground, "Largest number of ground actions to allow")
       ->capture_default_str()
-      ->check(CLI::PositiveNumber);
+      ->check(count_in(1, 1'000'000'000));
   sub->add_flag("--json", opt->json, "Print the results as JSON on stdout");
   return [opt]() { return run(*opt); };
 }

@@ -5,6 +5,7 @@
 #include "cli/commands.hpp"
 #include "cli/common.hpp"
 #include "cli/exit_codes.hpp"
+#include "cli/flag_checks.hpp"
 #include "cli/tree_output.hpp"
 #include "cli/worlds.hpp"
 #include "sim/episode.hpp"
@@ -30,12 +31,12 @@ CommandRun add_show_command(CLI::App& app) {
   sub->add_option("-o,--output", opt->output, "Write to FILE instead of stdout (required for png)");
   sub->add_flag("--episode", opt->episode,
                 "Run one episode first and mark every node with its status on the last tick (colours in pictures)");
-  sub->add_option("--seed", opt->seed, "With --episode: the episode's seed")->capture_default_str();
+  sub->add_option("--seed", opt->seed, "With --episode: the episode's seed")->capture_default_str()->check(seed_value());
   sub->add_option("--world", opt->world, "With --episode: symbolic or physics")->capture_default_str();
-  sub->add_option("--max-ticks", opt->max_ticks, "With --episode: tick limit")->capture_default_str();
+  sub->add_option("--max-ticks", opt->max_ticks, "With --episode: tick limit")->capture_default_str()->check(count_in(1, 1'000'000'000));
   sub->add_option("--max-ground", opt->max_ground, "Largest number of ground actions to allow")
       ->capture_default_str()
-      ->check(CLI::PositiveNumber);
+      ->check(count_in(1, 1'000'000'000));
   return [opt]() {
     if (opt->tree_file.empty() == opt->genome.empty()) {
       std::cerr << "btforge show: error: give exactly one of --tree FILE or --genome TEXT\n";

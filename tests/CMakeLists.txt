@@ -11,3 +11,8 @@ foreach(module io bt model sim planner physics ga cli mpi)
     add_subdirectory(${module})
   endif()
 endforeach()
+
+# Hostile inputs end to end (issue 12): exit codes, messages, and no file changed outside a run's
+# outputs.
+add_test(NAME hostile_inputs COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/hostile_inputs.sh $<TARGET_FILE:btforge>
+                                     ${PROJECT_SOURCE_DIR})

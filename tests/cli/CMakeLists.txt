@@ -22,3 +22,11 @@ target_compile_definitions(test_cli_compare PRIVATE BTFORGE_SOURCE_DIR="${PROJEC
                                                     BTFORGE_BINARY="$<TARGET_FILE:btforge>")
 add_dependencies(test_cli_compare btforge)
 gtest_discover_tests(test_cli_compare)
+
+# Safe files and honest runs (issue 12): output paths, run directories, signals, input caps.
+add_executable(test_cli_safety safety_test.cpp)
+target_link_libraries(test_cli_safety PRIVATE GTest::gtest_main nlohmann_json::nlohmann_json)
+target_compile_definitions(test_cli_safety PRIVATE BTFORGE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                                                   BTFORGE_BINARY="$<TARGET_FILE:btforge>")
+add_dependencies(test_cli_safety btforge)
+gtest_discover_tests(test_cli_safety)

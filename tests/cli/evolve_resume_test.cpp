@@ -94,10 +94,13 @@ TEST(CliEvolveResume, AContradictingFlagExitsTwoNamingFlagStoredAndGivenValue) {
 TEST(CliEvolveResume, ACheckpointWithoutTheWorldResumesWithTheDomainsDisturbances) {
   const std::string dir = run_dir("resume_old_checkpoint");
   ASSERT_EQ(run_cli("evolve domains/tower3.yaml --generations 10 --seed 9 --out " + dir).exit_code, 0);
-  // What a btforge from before the field wrote.
+  // What a btforge from before the field wrote (version 1, before the checksum too).
   auto cp = nlohmann::json::parse(testing::read_all(dir + "/checkpoint.json"));
   ASSERT_TRUE(cp.contains("world"));
   cp.erase("world");
+  cp.erase("checksum");
+  cp["journal"].erase("hash");
+  cp["version"] = 1;
   std::ofstream(dir + "/checkpoint.json") << cp.dump();
 
   const auto resumed = run_cli("evolve domains/tower3.yaml --resume " + dir + " --generations 25 --json");

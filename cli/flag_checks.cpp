@@ -1,0 +1,89 @@
+#include "cli/flag_checks.hpp"
+
+#include <charconv>
+#include <cmath>
+#include <cstdlib>
+#include <string>
+
+#include "bt/tree_parse.hpp"
+
+namespace btforge::cli {
+namespace {
+
+// The value as the user typed it, cut and with control bytes escaped, for the message.
+std::string shown(const std::string& text) { return bt::shown_token(text, false); }
+
+bool whole_number(const std::string& text, std::uint64_t& value) {
+  const char* begin = text.data();
+  const char* end = begin + text.size();
+  if (begin != end && *begin == '+') ++begin;
+  if (begin == end) return false;
+  auto [ptr, ec] = std::from_chars(begin, end, value);
+  return ptr == end && ec == std::errc();
+}
+
+bool finite_number(const std::string& text, double& value) {
+  if (text.empty()) return false;
+  char* end = nullptr;
+  value = std::strtod(text.c_str(), &end);
+  return end == text.c_str() + text.size() && std::isfinite(value);
+}
+
+}  // namespace
+
+CLI::Validator count_in(std::uint64_t lo, std::uint64_t hi) {
+  return CLI::Validator(
+      [lo, hi](std::string& text) -> std::string {
+        std::uint64_t v = 0;
+        if (!whole_number(text, v)) {
+          const bool digits = !text.empty() && text.find_first_not_of("+0123456789") == std::string::npos;
+          if (digits) return "must be at most " + std::to_string(hi);  // too large for 64 bits
+          return "must be a whole number, not '" + shown(text) + "'";
+        }
+        if (v < lo) return "must be at least " + std::to_string(lo);
+        if (v > hi) return "must be at most " + std::to_string(hi);
+        return {};
+      },
+      "INT in [" + std::to_string(lo) + " - " + std::to_string(hi) + "]");
+}
+
+CLI::Validator probability() {
+  return CLI::Validator(
+      [](std::string& text) -> std::string {
+        double v = 0;
+        if (!finite_number(text, v) || v < 0.0 || v > 1.0)
+          return "must be a probability from 0 to 1, not '" + shown(text) + "'";
+        return {};
+      },
+      "PROBABILITY in [0 - 1]");
+}
+
+CLI::Validator positive_seconds() {
+  return CLI::Validator(
+      [](std::string& text) -> std::string {
+        double v = 0;
+        if (!finite_number(text, v) || v <= 0.0) return "must be a positive number of seconds, not '" + shown(text) + "'";
+        return {};
+      },
+      "SECONDS > 0");
+}
+
+CLI::Validator seed_value() {
+  return CLI::Validator(
+      [](std::string& text) -> std::string {
+        std::uint64_t v = 0;
+        if (!whole_number(text, v)) return "must be a whole number from 0 to 18446744073709551615, not '" + shown(text) + "'";
+        return {};
+      },
+      "UINT64");
+}
+
+std::string flag_failure_message(const CLI::App* app, const CLI::Error& e) {
+  std::string what = e.what();
+  if (const auto at = what.find(": must "); at != std::string::npos) what.erase(at, 1);
+  std::string out = "btforge: error: " + what + "\n";
+  if (app && app->get_help_ptr() != nullptr) out += "Run with " + app->get_help_ptr()->get_name() + " for more information.\n";
+  return out;
+}
+
+}  // namespace btforge::cli

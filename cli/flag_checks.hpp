@@ -1,0 +1,23 @@
+#pragma once
+// Range checks for numeric flags, applied to the text before CLI11 converts it, so that "1e23",
+// "-1", "nan" or "inf" never reach an integer or a probability. Messages are short sentences
+// that main.cpp prints as "btforge: error: --episodes must be at least 1" (exit 2).
+#include <cstdint>
+
+#include <CLI/CLI.hpp>
+
+namespace btforge::cli {
+
+// A whole number in [lo, hi], digits only.
+CLI::Validator count_in(std::uint64_t lo, std::uint64_t hi);
+// A finite number in [0, 1].
+CLI::Validator probability();
+// A finite number > 0 (seconds, a timeout).
+CLI::Validator positive_seconds();
+// Any 64-bit unsigned whole number (a seed).
+CLI::Validator seed_value();
+
+// "--episodes: must be at least 1" -> "--episodes must be at least 1", for App::failure_message.
+std::string flag_failure_message(const CLI::App* app, const CLI::Error& e);
+
+}  // namespace btforge::cli

@@ -1,0 +1,100 @@
+#!/usr/bin/env bash
+# Hostile inputs (issue 12): every case runs btforge on something a careless or hostile user
+# could give it and asserts the exit code, a piece of the message, and that no file changed
+# except the outputs the case declares (a snapshot of the sandbox and of domains/ before and
+# after: type, mode, size and content hash of every entry).
+#   tests/hostile_inputs.sh BTFORGE_BINARY SOURCE_DIR
+# Registered with CTest (tests/CMakeLists.txt), so part of `make test`. Never touches a real
+# device: FIFOs are made in the sandbox.
+set -u
+BTFORGE=${1:?usage: hostile_inputs.sh BTFORGE_BINARY SOURCE_DIR}
+SRC=${2:?usage: hostile_inputs.sh BTFORGE_BINARY SOURCE_DIR}
+BOX=$(mktemp -d "${TMPDIR:-/tmp}/btforge_hostile.XXXXXX")
+trap 'rm -rf "$BOX"' EXIT
+cd "$SRC" || exit 1
+failures=0
+cases=0
+
+snapshot() {
+  find "$BOX" "$SRC/domains" -mindepth 1 -printf '%p %y %m %s\n' | sort | while read -r path type mode size; do
+    hash=-
+    [ "$type" = f ] && hash=$(sha256sum "$path" | cut -c1-16)
+    echo "$path $type $mode $size $hash"
+  done
+}
+
+# check NAME CODE MESSAGE OUTPUTS -- ARGS...: OUTPUTS is a space-separated list of paths the
+# case may create or change (prefix match), or "none".
+check() {
+  local name=$1 code=$2 message=$3 outputs=$4
+  shift 5
+  cases=$((cases + 1))
+  local before after err got
+  before=$(snapshot)
+  err=$(timeout 60 "$BTFORGE" "$@" 2>&1 >"$BOX/.stdout" </dev/null)
+  got=$?
+  rm -f "$BOX/.stdout"
+  after=$(snapshot)
+  local changed
+  changed=$(diff <(echo "$before") <(echo "$after") | grep '^[<>]' | cut -c3- | cut -d' ' -f1 | sort -u)
+  if [ "$outputs" != none ]; then
+    for o in $outputs; do changed=$(echo "$changed" | grep -v "^$o" || true); done
+  fi
+  local ok=1
+  [ "$got" = "$code" ] || { echo "FAIL $name: exit $got, expected $code"; ok=0; }
+  case "$err" in *"$message"*) ;; *) echo "FAIL $name: message lacks '$message'; got: ${err:0:300}"; ok=0 ;; esac
+  [ -z "$changed" ] || { echo "FAIL $name: files changed outside its outputs: $changed"; ok=0; }
+  [ "$ok" = 1 ] && echo "ok   $name" || failures=$((failures + 1))
+}
+
+D=domains/tower3.yaml
+cp "$D" "$BOX/domain.yaml"
+"$BTFORGE" plan "$D" --format genome -o "$BOX/tree.genome" 2>/dev/null
+mkfifo "$BOX/fifo"
+mkdir "$BOX/dir"
+ln -s domain.yaml "$BOX/link-to-domain.xml"
+ln -s domain.yaml "$BOX/link-to-domain.jsonl"
+ln -s "$BOX/nowhere" "$BOX/dangling.xml"
+printf 'x%.0s' $(seq 5000) >"$BOX/long.genome"
+printf 's( \033[2J\033[H )' >"$BOX/escape.genome"
+head -c $((17 << 20)) /dev/zero | tr '\0' '(' >"$BOX/parens.genome"
+{ cat "$D"; printf '\n---\ndomain: second\n'; } >"$BOX/two-documents.yaml"
+
+# 1-3: output paths
+cat "$BOX/fifo" >/dev/null &
+check "-o FIFO is written through" 0 "" none -- plan "$D" --format genome -o "$BOX/fifo"
+wait
+[ -p "$BOX/fifo" ] || { echo "FAIL the FIFO is no longer a FIFO"; failures=$((failures + 1)); }
+check "-o directory" 2 "is a directory" none -- plan "$D" --format genome -o "$BOX/dir"
+check "-o the domain" 2 "is an input of this run" none -- plan "$BOX/domain.yaml" -o "$BOX/domain.yaml"
+check "-o a link to the domain" 2 "is an input of this run" none -- plan "$BOX/domain.yaml" --format xml -o "$BOX/link-to-domain.xml"
+check "-o a dangling link" 2 "symbolic link to nothing" none -- plan "$D" --format xml -o "$BOX/dangling.xml"
+check "show -o its own tree" 2 "is an input of this run" none -- show "$D" --tree "$BOX/tree.genome" --format xml -o "$BOX/tree.genome"
+check "--trace onto the domain" 2 "is an input of this run" none -- run "$BOX/domain.yaml" --trace "$BOX/link-to-domain.jsonl"
+check "-o - is stdout" 0 "" none -- plan "$D" --format genome -o -
+# 4-7: run directories and checkpoints. A refused evolve still takes the directory's lock for a
+# moment (run.lock then holds its pid): that file is the run's own, nothing else may change.
+check "evolve --out new" 0 "" "$BOX/run" -- evolve "$D" --generations 3 --out "$BOX/run"
+check "evolve --out over a run" 2 "holds a run already" "$BOX/run/run.lock" -- evolve "$D" --generations 3 --out "$BOX/run"
+check "--resume with another seed" 2 "--seed 5 contradicts the run" "$BOX/run/run.lock" -- evolve "$D" --resume "$BOX/run" --seed 5
+check "--resume fewer generations" 2 "is below the 3 generation(s)" "$BOX/run/run.lock" -- evolve "$D" --resume "$BOX/run" --generations 2
+sed -i 's/"wall_seconds":\([0-9]\)/"wall_seconds":9\1/' "$BOX/run/checkpoint.json"
+check "--resume an edited checkpoint" 2 "checkpoint damaged" "$BOX/run/run.lock" -- evolve "$D" --resume "$BOX/run"
+# 10: inputs
+check "domain /dev/zero" 2 "input limit" none -- check /dev/zero
+check "--tree /dev/zero" 2 "input limit" none -- run "$D" --tree /dev/zero
+check "a 17 MiB run of (" 2 "input limit" none -- run "$D" --tree "$BOX/parens.genome"
+check "a 17 MiB run of ( under a raised cap" 2 "unexpected character '('" none -- run "$D" --max-input-mb 32 --tree "$BOX/parens.genome"
+check "a 5000-character token" 2 "xxxxxxxx...'" none -- run "$D" --tree "$BOX/long.genome"
+check "terminal escapes in a token" 2 "\\x1b" none -- run "$D" --tree "$BOX/escape.genome"
+check "a directory as domain" 2 "is a directory, not a file" none -- check "$BOX/dir"
+check "two YAML documents" 2 "this is document 2" none -- check "$BOX/two-documents.yaml"
+# 11-12: flags
+check "--episodes 1e23" 2 "--episodes must be a whole number" none -- run "$D" --episodes 1e23
+check "--drop nan" 2 "--drop must be a probability" none -- run "$D" --drop nan
+check "--seed -1" 2 "--seed must be a whole number" none -- run "$D" --seed -1
+check "--max-seconds -1" 2 "--max-seconds must be a positive number" none -- plan "$D" --max-seconds -1
+check "--mpi-timeout nan" 2 "--mpi-timeout must be a positive number" none -- evolve "$D" --mpi-timeout nan
+
+echo "$((cases - failures))/$cases hostile-input cases passed"
+[ "$failures" = 0 ]
