@@ -14,6 +14,7 @@
 #ifdef BTFORGE_HAS_PHYSICS
 #include "sim/physics/physics_world.hpp"
 #endif
+#include "cli/flag_checks.hpp"
 
 namespace btforge::cli {
 
@@ -78,7 +79,7 @@ CommandRun add_check_command(CLI::App& app) {
   sub->add_flag("--json", opt->json, "Print a machine-readable summary on stdout");
   sub->add_option("--max-ground", opt->max_ground, "Largest number of ground actions to allow")
       ->capture_default_str()
-      ->check(CLI::PositiveNumber);
+      ->check(count_in(1, 1'000'000'000));
   return [opt]() {
     auto loaded = load_domain(opt->domain, opt->max_ground, opt->problem);
     if (!loaded) return kExitInvalid;

@@ -14,7 +14,8 @@ namespace btforge::cli {
 // Every format name `--format` accepts.
 const std::vector<std::string>& tree_output_formats();
 
-// Writes `tree` as `format` to `output` (stdout when empty; png needs a file). `status` (one per
+// Writes `tree` as `format` to `output` (stdout when empty or "-"; png needs -o). An output path
+// that must not be written (a directory, an input of the run: io::output_problem) is exit 2. `status` (one per
 // node, or empty) marks the text view and colours the pictures. Returns an exit code and prints
 // what went wrong. `max_depth` > 0 limits dot/png/svg to that many levels and collapses the
 // html page below it; `title` names the html page.

@@ -7,4 +7,4 @@ add_library(btforge_model
   yaml_writer.cpp
   grounding.cpp
 )
-target_link_libraries(btforge_model PUBLIC btforge_bt yaml-cpp)
+target_link_libraries(btforge_model PUBLIC btforge_bt yaml-cpp PRIVATE btforge_io)

@@ -2,6 +2,7 @@
 
 #include "bt/vocabulary.hpp"
 #include "model/names.hpp"
+#include "io/input_file.hpp"
 
 #include <algorithm>
 #include <cctype>
@@ -1261,27 +1262,35 @@ LoadResult load_domain_text(const std::string& text, const std::string& file) {
 
 std::optional<std::string> read_source_file(const std::string& path, const std::string& what,
                                             std::vector<Diagnostic>& diagnostics) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    diagnostics.push_back(
-        Diagnostic{Severity::Error, SourceLoc{path, 0, 0}, "cannot open " + what + " file"});
+  // Capped (a device or a huge file is an error, not gigabytes), directories named as such.
+  std::string text;
+  if (std::string e = io::read_input_file(path, text); !e.empty()) {
+    diagnostics.push_back(Diagnostic{Severity::Error, SourceLoc{path, 0, 0}, "cannot read " + what + " file: " + e});
     return std::nullopt;
   }
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  if (in.bad()) {
-    diagnostics.push_back(
-        Diagnostic{Severity::Error, SourceLoc{path, 0, 0}, "cannot read " + what + " file"});
-    return std::nullopt;
-  }
-  return ss.str();
+  return text;
 }
 
 LoadResult load_domain_file(const std::string& path) {
   LoadResult r;
-  const std::optional<std::string> text = read_source_file(path, "domain", r.diagnostics);
-  if (!text) return r;
-  return load_domain_text(*text, path);
+  const std::optional<std::string> read = read_source_file(path, "domain", r.diagnostics);
+  if (!read) return r;
+  const std::string& text = *read;
+  // A second YAML document would be ignored silently: name it instead.
+  if (text.find("\n---") != std::string::npos || text.find("\n...") != std::string::npos) {
+    try {
+      const std::vector<YAML::Node> documents = YAML::LoadAll(text);
+      if (documents.size() > 1) {
+        const YAML::Mark m = documents[1].Mark();
+        r.diagnostics.push_back(Diagnostic{Severity::Error, SourceLoc{path, m.line >= 0 ? m.line + 1 : 0, m.column >= 0 ? m.column + 1 : 0},
+                                           "a domain file holds one YAML document; this is document 2"});
+        return r;
+      }
+    } catch (const YAML::Exception&) {
+      // the loader reports the syntax error with its location
+    }
+  }
+  return load_domain_text(text, path);
 }
 
 }  // namespace btforge::model
