@@ -93,13 +93,13 @@ bool JsonReader::read_node(const json& value, const json*& children_out) {
   const std::string type = type_it->get<std::string>();
   const auto kind = kind_from_type(type);
   if (!kind)
-    return fail("/type", "unknown type \"" + type +
-                             "\" (sequence, fallback, parallel, sequence_memory, fallback_memory, condition, action)");
+    return fail("/type", "unknown type " + shown_token(type) +
+                             " (sequence, fallback, parallel, sequence_memory, fallback_memory, condition, action)");
   for (auto it = value.begin(); it != value.end(); ++it) {
     const std::string& key = it.key();
     const bool allowed = key == "type" || (is_leaf(*kind) ? key == "name" : key == "children") ||
                          (*kind == NodeKind::Parallel && key == "threshold");
-    if (!allowed) return fail("/" + key, "unexpected key \"" + key + "\" in a " + type + " node");
+    if (!allowed) return fail("/" + shown_token(key, false), "unexpected key " + shown_token(key) + " in a " + type + " node");
   }
 
   if (is_leaf(*kind)) {
@@ -108,7 +108,7 @@ bool JsonReader::read_node(const json& value, const json*& children_out) {
     if (!name_it->is_string()) return fail("/name", "\"name\" must be a string");
     const std::string name = name_it->get<std::string>();
     auto leaf = vocabulary_.find(name);
-    if (!leaf) return fail("/name", "unknown leaf '" + name + "' (not a ground condition or action of the domain)");
+    if (!leaf) return fail("/name", "unknown leaf " + shown_token(name) + " (not a ground condition or action of the domain)");
     if (leaf->kind != *kind)
       return fail("/type", "'" + name + "' is " + (leaf->kind == NodeKind::Action ? "an action" : "a condition") +
                                ", not " + (*kind == NodeKind::Action ? "an action" : "a condition"));

@@ -62,8 +62,12 @@ head -c $((17 << 20)) /dev/zero | tr '\0' '(' >"$BOX/parens.genome"
 
 # 1-3: output paths
 cat "$BOX/fifo" >/dev/null &
+reader=$!
 check "-o FIFO is written through" 0 "" none -- plan "$D" --format genome -o "$BOX/fifo"
-wait
+# A btforge that replaced the FIFO never opened it: the reader would wait for ever.
+sleep 0.2
+kill "$reader" 2>/dev/null
+wait "$reader" 2>/dev/null
 [ -p "$BOX/fifo" ] || { echo "FAIL the FIFO is no longer a FIFO"; failures=$((failures + 1)); }
 check "-o directory" 2 "is a directory" none -- plan "$D" --format genome -o "$BOX/dir"
 check "-o the domain" 2 "is an input of this run" none -- plan "$BOX/domain.yaml" -o "$BOX/domain.yaml"
@@ -71,7 +75,9 @@ check "-o a link to the domain" 2 "is an input of this run" none -- plan "$BOX/d
 check "-o a dangling link" 2 "symbolic link to nothing" none -- plan "$D" --format xml -o "$BOX/dangling.xml"
 check "show -o its own tree" 2 "is an input of this run" none -- show "$D" --tree "$BOX/tree.genome" --format xml -o "$BOX/tree.genome"
 check "--trace onto the domain" 2 "is an input of this run" none -- run "$BOX/domain.yaml" --trace "$BOX/link-to-domain.jsonl"
+rm -f "$SRC/-"
 check "-o - is stdout" 0 "" none -- plan "$D" --format genome -o -
+[ ! -e "$SRC/-" ] || { echo "FAIL -o - wrote a file named -"; rm -f "$SRC/-"; failures=$((failures + 1)); }
 # 4-7: run directories and checkpoints. A refused evolve still takes the directory's lock for a
 # moment (run.lock then holds its pid): that file is the run's own, nothing else may change.
 check "evolve --out new" 0 "" "$BOX/run" -- evolve "$D" --generations 3 --out "$BOX/run"

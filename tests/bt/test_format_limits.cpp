@@ -116,6 +116,10 @@ TEST(FormatLimits, AnEchoedTokenIsCutAndEscaped) {
   ASSERT_FALSE(p.ok());
   EXPECT_NE(p.error->message.find("unknown leaf '" + std::string(80, 'x') + "...'"), std::string::npos);
   EXPECT_LT(p.error->message.size(), 200u);
+  p = load_tree_text(R"({"type":"condition","name":")" + name + "\"}", v);
+  ASSERT_FALSE(p.ok());
+  EXPECT_NE(p.error->message.find("unknown leaf '" + std::string(80, 'x') + "...'"), std::string::npos)
+      << p.error->message.substr(0, 200);
   p = load_tree_text("s( \x1b[2J )", v);
   ASSERT_FALSE(p.ok());
   EXPECT_EQ(p.error->message.find('\x1b'), std::string::npos) << "a control byte reached the message";

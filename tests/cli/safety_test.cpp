@@ -51,7 +51,9 @@ TEST(SafeOutput, AFifoIsWrittenThroughAndStaysAFifo) {
                            " plan domains/tower3.yaml --format genome -o " + dir + "/pipe; code=$?; wait; exit $code");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_TRUE(fs::is_fifo(dir + "/pipe"));
-  EXPECT_EQ(read_all(dir + "/received").rfind("s( f(", 0), 0u);
+  const auto expected = run_cli("plan domains/tower3.yaml --format genome");
+  ASSERT_EQ(expected.exit_code, 0);
+  EXPECT_EQ(read_all(dir + "/received"), expected.out);
   fs::remove_all(dir);
 }
 
@@ -67,7 +69,8 @@ TEST(SafeOutput, ADirectoryIsRefusedWithExit2) {
 TEST(SafeOutput, DashIsStandardOutput) {
   const auto r = run_cli("plan domains/tower3.yaml --format genome -o -");
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  EXPECT_EQ(r.out.rfind("s( f(", 0), 0u) << r.out;
+  EXPECT_EQ(r.out, run_cli("plan domains/tower3.yaml --format genome").out);
+  EXPECT_FALSE(r.out.empty());
   EXPECT_FALSE(fs::exists(std::string(BTFORGE_SOURCE_DIR) + "/-"));
   const auto png = run_cli("plan domains/tower3.yaml --format png -o -");
   ASSERT_EQ(png.exit_code, 0) << png.err;
