@@ -31,7 +31,7 @@ CommandRun add_show_command(CLI::App& app) {
   sub->add_option("-o,--output", opt->output, "Write to FILE instead of stdout (required for png)");
   sub->add_option("--depth", opt->depth,
                   "dot/png/svg: draw only the first N levels (hidden subtrees are counted on their root); html: "
-                  "collapse below level N (default 4)")
+                  "show N levels, deeper subtrees collapsed (default 4)")
       ->check(CLI::PositiveNumber);
   sub->add_flag("--episode", opt->episode,
                 "Run one episode first and mark every node with its status on the last tick (colours in pictures)");

@@ -38,7 +38,8 @@ nlohmann::json recording_json(const Recording& recording);
 // The episode page. `three` is needed when the recording has a scene (physics); the symbolic
 // page has no 3D view and embeds no three.js.
 std::string episode_page(const Recording& recording, const ThreeJs* three);
-// A static page of a tree: collapsible (collapsed below `collapse_depth`), searchable by name.
+// A static page of a tree: collapsible (`collapse_depth` levels shown, the root is level 1),
+// searchable by name.
 std::string tree_page(const bt::Tree& tree, const bt::Vocabulary& vocabulary, const std::string& title,
                       int collapse_depth = 4);
 

@@ -175,12 +175,32 @@ TEST_F(Browser, SymbolicPageJumpsToAnEventAndShowsTheExecutorsStatusesTheLiteral
   EXPECT_FALSE(shown.contains("bricks")) << "the symbolic page has no 3D view";
 }
 
-TEST_F(Browser, StaticTreePageOpensWithoutErrors) {
+TEST_F(Browser, StaticTreePageCollapsesBelowItsDepthAndSearchOpensEveryMatch) {
   const bt::Tree tree = testing::tower_tree();
   const std::string path = write_page("tree.html", viewer::tree_page(tree, tower().grounded.vocabulary, "tower3", 2));
-  const nlohmann::json shown = check(path, 0);
+  const nlohmann::json shown = check(path, 0, "&search=pick(");
   ASSERT_TRUE(shown.contains("nodes"));
   EXPECT_EQ(shown["nodes"], tree.size());
+  // Expected: two levels shown, so every control node from level 2 on (depth 1, the root at 0)
+  // collapsed, except the ancestors of a match.
+  std::vector<int> depth(tree.size(), 0);
+  std::vector<bool> opened(tree.size(), false);
+  std::size_t picks = 0;
+  for (std::int32_t i = 0; i < static_cast<std::int32_t>(tree.size()); ++i) {
+    for (std::int32_t c : tree.children(i)) depth[static_cast<std::size_t>(c)] = depth[static_cast<std::size_t>(i)] + 1;
+    const bt::Node& n = tree[static_cast<std::size_t>(i)];
+    if (n.kind != bt::NodeKind::Action || tower().grounded.vocabulary.name(n).rfind("pick(", 0) != 0) continue;
+    ++picks;
+    for (std::int32_t p = tree.parent(i); p >= 0; p = tree.parent(p)) opened[static_cast<std::size_t>(p)] = true;
+  }
+  std::size_t collapsed = 0;
+  for (std::size_t i = 0; i < tree.size(); ++i)
+    collapsed += bt::is_control(tree[i].kind) && depth[i] >= 1 && !opened[i];
+  ASSERT_GT(picks, 0u);
+  EXPECT_EQ(shown["matches"], picks);
+  EXPECT_EQ(shown["hidden_matches"], 0) << "search opens the subtrees its matches are in";
+  EXPECT_EQ(shown["collapsed"], collapsed);
+  EXPECT_GT(collapsed, 0u) << "the test would not see the default collapse";
 }
 
 #ifdef BTFORGE_HAS_PHYSICS

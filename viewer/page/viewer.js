@@ -128,7 +128,8 @@
         var ul = el('ul');
         for (var c = i + 1; c < i + n[2]; c += nodes[c][2]) build(c, depth + 1, i, ul);
         li.appendChild(ul);
-        if (depth >= COLLAPSE_DEPTH) setCollapsed(i, true, li);
+        // COLLAPSE_DEPTH levels are shown (the root is level 1, as in show --depth for pictures).
+        if (depth + 1 >= COLLAPSE_DEPTH) setCollapsed(i, true, li);
       }
       into.appendChild(li);
     }
@@ -171,7 +172,7 @@
   });
   $('collapse-all').addEventListener('click', function () {
     for (var i = 0; i < tree.nodes.length; ++i)
-      if (tree.nodes[i][2] > 1) setCollapsed(i, tree.depth[i] >= COLLAPSE_DEPTH);
+      if (tree.nodes[i][2] > 1) setCollapsed(i, tree.depth[i] + 1 >= COLLAPSE_DEPTH);
   });
   function select(i) {
     if (selected >= 0 && tree.els[selected]) tree.els[selected].classList.remove('selected');
@@ -406,6 +407,10 @@
   // &event=E clicks the E-th timeline row, &select=N clicks node N, as a user would.
   if (hash.event !== undefined) $('events').querySelectorAll('.event')[parseInt(hash.event, 10)].click();
   if (hash.select !== undefined) tree.els[parseInt(hash.select, 10)].click();
+  if (hash.search !== undefined) {
+    $('search').value = hash.search;
+    $('search').dispatchEvent(new Event('input'));
+  }
   if (hash.check !== undefined) {
     var check = { tick: episode ? currentTick() : -1, version: tree.version, statuses: [], current: [],
                   paused_note: $('paused-note').textContent,
@@ -424,6 +429,10 @@
     }
     check.events = $('events').querySelectorAll('.event').length;
     check.details = $('details').textContent;
+    check.collapsed = $('tree').querySelectorAll('li.collapsed').length;
+    check.matches = matches.length;
+    // A match inside a collapsed subtree would not be seen: offsetParent is null when hidden.
+    check.hidden_matches = matches.filter(function (i) { return tree.els[i].offsetParent === null; }).length;
     check.errors = window.btforgeErrors.slice();
     var pre = el('pre', '', JSON.stringify(check));
     pre.id = 'btforge-check';
