@@ -1,5 +1,16 @@
 cmake_minimum_required(VERSION 3.16)
+# Before project(): whether whoever configures gave release flags of their own (see below).
+if(DEFINED CACHE{CMAKE_CXX_FLAGS_RELEASE})
+  set(BTFORGE_RELEASE_FLAGS_GIVEN TRUE)
+endif()
 project(btforge VERSION 0.1.0 LANGUAGES CXX)
+# btforge included by another project (add_subdirectory, FetchContent): its cache and its build
+# type are the includer's, and tests and benchmarks are off unless asked for.
+if(CMAKE_SOURCE_DIR STREQUAL PROJECT_SOURCE_DIR)
+  set(BTFORGE_TOP_LEVEL ON)
+else()
+  set(BTFORGE_TOP_LEVEL OFF)
+endif()
 
 # C++17, not C++20: Simbody 3.7's headers break under C++20's rewritten comparisons.
 set(CMAKE_CXX_STANDARD 17)
@@ -7,17 +18,23 @@ set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
-if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+if(BTFORGE_TOP_LEVEL AND NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
-# Never -DNDEBUG: Debian's Simbody is built with asserts on and client code compiled with
-# NDEBUG segfaults in realizeTopology() (layout mismatch, see shared/SIMBODY.md).
-set(CMAKE_CXX_FLAGS_RELEASE "-O2" CACHE STRING "" FORCE)
-set(CMAKE_CXX_FLAGS_RELWITHDEBINFO "-O2 -g" CACHE STRING "" FORCE)
+# Debian's Simbody is built with asserts on, and client code compiled with NDEBUG segfaults in
+# realizeTopology() (layout mismatch). The physics target and everything that includes its
+# headers are compiled with -UNDEBUG whatever the flags (cmake/btforge_install.cmake). Our own
+# default stays -O2 without NDEBUG for every module, so asserts and figures are as they were;
+# set once on the first configure, so -DCMAKE_CXX_FLAGS_RELEASE=... is honoured.
+if(BTFORGE_TOP_LEVEL AND NOT BTFORGE_RELEASE_FLAGS_GIVEN)
+  set(CMAKE_CXX_FLAGS_RELEASE "-O2" CACHE STRING "" FORCE)
+  set(CMAKE_CXX_FLAGS_RELWITHDEBINFO "-O2 -g" CACHE STRING "" FORCE)
+endif()
 
 option(BTFORGE_WERROR "Treat warnings as errors" OFF)
-option(BTFORGE_TESTS "Build the tests" ON)
-option(BTFORGE_BENCH "Build the benchmarks" ON)
+option(BTFORGE_TESTS "Build the tests" ${BTFORGE_TOP_LEVEL})
+option(BTFORGE_BENCH "Build the benchmarks" ${BTFORGE_TOP_LEVEL})
+option(BTFORGE_INSTALL "Generate the install rules and the btforge CMake package" ON)
 option(BTFORGE_PHYSICS "Build the Simbody physics world" ON)
 option(BTFORGE_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(BTFORGE_FUZZ "Build the libFuzzer targets in fuzz/ (clang only)" OFF)
@@ -54,7 +71,9 @@ if(BTFORGE_MPI)
   find_package(MPI REQUIRED COMPONENTS CXX)
 endif()
 
-include_directories(${PROJECT_SOURCE_DIR})
+# No global include of the source root: every module library carries it as a usage requirement
+# (cmake/btforge_install.cmake), so consumers of the installed package and of the build tree
+# write the same #include "bt/tree.hpp".
 
 add_subdirectory(io)
 add_subdirectory(bt)
@@ -64,6 +83,9 @@ add_subdirectory(planner)
 add_subdirectory(ga)
 add_subdirectory(viewer)
 add_subdirectory(cli)
+# tests/, bench/ and fuzz/ include their own helpers and some compile cli/ sources without
+# linking a module library: the source root for those folders only, never a usage requirement.
+include_directories(${PROJECT_SOURCE_DIR})
 if(BTFORGE_FUZZ)
   add_subdirectory(fuzz)
 endif()
@@ -78,3 +100,7 @@ if(BTFORGE_BENCH)
   find_package(benchmark REQUIRED)
   add_subdirectory(bench)
 endif()
+
+# Include directories, btforge:: aliases, install rules, the CMake package and the test that
+# builds examples/ against an install (after the tests block: it adds a test).
+include(cmake/btforge_install.cmake)

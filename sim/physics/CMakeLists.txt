@@ -1,7 +1,7 @@
 # The Simbody physics world. Only this folder includes Simbody headers (as SYSTEM, so their
 # warnings do not break -Werror builds). Never compile it with -DNDEBUG: Debian's Simbody is
 # built with asserts on and client code built with NDEBUG segfaults in realizeTopology()
-# (shared/SIMBODY.md); the root CMakeLists sets CMAKE_CXX_FLAGS_RELEASE to -O2 for that reason.
+# (layout mismatch); cmake/btforge_install.cmake adds -UNDEBUG to this target and its users.
 add_library(btforge_physics
   scene_config.cpp
   start_layout.cpp
