@@ -6,7 +6,7 @@
 // Quality rule: when PA-BT solves the task, a bounded greedy search and a bounded weighted A*
 // (w = 2, FF) look for plans too (state budget: quality_work / usable actions, clamped to
 // [quality_min_states, quality_max_states], and a time cap relative to PA-BT's; ten times both
-// when PA-BT's plan is over 1.5 times the FF estimate of init); with PA-BT's own executed actions they are
+// when PA-BT's plan is over twice the FF estimate of init); with PA-BT's own executed actions they are
 // candidates, each after removing redundant actions. If the shortest candidate times
 // quality_ratio is shorter than PA-BT's executed actions, its regression tree is used
 // (method "search-gbfs-ff", "search-wastar-ff" or "pabt-plan"). PA-BT's trees cover more
@@ -43,7 +43,7 @@ struct SolveOptions {
   double quality_min_seconds = 0.03;
   double quality_time_factor = 1.0;
   // PA-BT's executed actions above suspicious_ratio x FF(init): both budgets x suspicious_boost.
-  double suspicious_ratio = 1.5;
+  double suspicious_ratio = 2.0;
   double suspicious_boost = 10.0;
 };
 
