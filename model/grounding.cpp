@@ -159,7 +159,9 @@ LiteralId Grounded::find_literal(const Atom& atom) const {
         domain->types[static_cast<std::size_t>(p.params[i])].objects.size());
     id = id * size + row[static_cast<std::size_t>(o)];
   }
-  return base + static_cast<LiteralId>(id);
+  const std::int64_t rid = base + id;
+  if (radix_to_id.empty()) return static_cast<LiteralId>(rid);
+  return rid < static_cast<std::int64_t>(radix_to_id.size()) ? radix_to_id[static_cast<std::size_t>(rid)] : -1;
 }
 
 namespace {
@@ -177,7 +179,7 @@ class Grounder {
                                       static_cast<std::uint64_t>(std::numeric_limits<LiteralId>::max()));
     find_static_and_negated();
     if (!limits_.reachable_only && !check_full_action_count()) return false;
-    if (!build_literals()) return false;
+    if (!build_layout()) return false;
     compile_actions();
     if (limits_.reachable_only) {
       explore();
@@ -185,6 +187,7 @@ class Grounder {
       enumerate_all();
     }
     if (failed_) return false;
+    materialize();
     finish();
     return true;
   }
@@ -237,7 +240,7 @@ class Grounder {
     return true;
   }
 
-  bool build_literals() {
+  bool build_layout() {
     const std::size_t np = d_.predicates.size();
     std::uint64_t n_literals = 0;
     std::size_t biggest = 0;
@@ -268,63 +271,109 @@ class Grounder {
         if (slot < 0) slot = static_cast<std::int32_t>(i);
       }
     }
-    g_.literals.reserve(n_literals);
-    g_.literal_names.reserve(n_literals);
     g_.first_literal_of.assign(np, 0);
     g_.first_negated_of.assign(np, -1);
-    // Positive tables predicate by predicate, then the negated ones in the same order.
+    block_size_.assign(np, 0);
+    // Radix ids: positive tables predicate by predicate, then the negated ones in the same order.
+    LiteralId next = 0;
     for (int pass = 0; pass < 2; ++pass)
       for (std::size_t p = 0; p < np; ++p) {
         if (pass == 1 && !negated_[p]) continue;
-        (pass == 0 ? g_.first_literal_of : g_.first_negated_of)[p] = static_cast<LiteralId>(g_.literals.size());
-        add_literal_table(p, pass == 1);
+        std::uint64_t count = 1;
+        for (TypeId t : d_.predicates[p].params) count *= type_size(t);
+        block_size_[p] = static_cast<LiteralId>(count);
+        (pass == 0 ? g_.first_literal_of : g_.first_negated_of)[p] = next;
+        if (count > 0) block_starts_.push_back({next, pass == 0 ? p : np + p});
+        next += static_cast<LiteralId>(count);
       }
-    g_.complement.assign(g_.literals.size(), -1);
-    for (std::size_t p = 0; p < np; ++p) {
-      if (!negated_[p]) continue;
-      const LiteralId pos = g_.first_literal_of[p], neg = g_.first_negated_of[p];
-      std::uint64_t count = 1;  // both tables of a predicate have this many literals
-      for (TypeId t : d_.predicates[p].params) count *= type_size(t);
-      for (LiteralId i = 0; i < static_cast<LiteralId>(count); ++i) {
-        g_.complement[static_cast<std::size_t>(pos + i)] = neg + i;
-        g_.complement[static_cast<std::size_t>(neg + i)] = pos + i;
-      }
-    }
+    rid_count_ = static_cast<std::size_t>(next);
     return true;
   }
 
-  void add_literal_table(std::size_t p, bool negated) {
-    const Predicate& pred = d_.predicates[p];
-    const std::size_t arity = pred.params.size();
-    std::vector<std::size_t> digit(arity, 0);
-    for (TypeId t : pred.params)
-      if (type_size(t) == 0) return;
-    const auto ports = predicate_ports(d_, pred);
-    const std::string head = negated ? bt::negated_leaf_name(pred.name) : pred.name;
-    while (true) {
+  // The table (block) a radix id lies in: predicate p, or predicate count + p when negated.
+  std::size_t rid_block(LiteralId rid) const {
+    auto it = std::upper_bound(block_starts_.begin(), block_starts_.end(), std::make_pair(rid, ~std::size_t{0}));
+    return std::prev(it)->second;
+  }
+  LiteralId block_base(std::size_t block) const {
+    const std::size_t np = d_.predicates.size();
+    return block < np ? g_.first_literal_of[block] : g_.first_negated_of[block - np];
+  }
+  // The objects of a radix id, into `args` (mixed radix, last argument fastest).
+  void decode(LiteralId rid, std::size_t block, std::vector<ObjectId>& args) const {
+    const Predicate& pred = d_.predicates[block % d_.predicates.size()];
+    std::int64_t rest = rid - block_base(block);
+    args.resize(pred.params.size());
+    for (std::size_t i = pred.params.size(); i-- > 0;) {
+      const auto& objs = d_.types[static_cast<std::size_t>(pred.params[i])].objects;
+      const auto size = static_cast<std::int64_t>(objs.size());
+      args[i] = objs[static_cast<std::size_t>(rest % size)];
+      rest /= size;
+    }
+  }
+  // The negation of a radix id (or the atom of a negation); -1 when its predicate has none.
+  LiteralId rid_complement(LiteralId rid) const {
+    const std::size_t np = d_.predicates.size();
+    const std::size_t block = rid_block(rid);
+    const std::size_t p = block % np;
+    if (!negated_[p]) return -1;
+    return block < np ? rid - g_.first_literal_of[p] + g_.first_negated_of[p]
+                      : rid - g_.first_negated_of[p] + g_.first_literal_of[p];
+  }
+
+  // The literal table: every radix id, or when pruning (GroundLimits::keep_all_literals_up_to)
+  // the literals exploration reached, those init and the goal name, and the negations of all of
+  // them (an atom and its negation are both literals or neither). Ids keep the radix order.
+  void materialize() {
+    const bool prune = limits_.reachable_only && rid_count_ > limits_.keep_all_literals_up_to;
+    std::vector<char> keep(rid_count_, prune ? 0 : 1);
+    if (prune) {
+      for (LiteralId rid : queue_) keep[static_cast<std::size_t>(rid)] = 1;
+      for (const auto* list : {&d_.init, &d_.goal})
+        for (const Atom& atom : *list)
+          if (const LiteralId rid = g_.find_literal(atom); rid >= 0) keep[static_cast<std::size_t>(rid)] = 1;
+      for (std::size_t rid = 0; rid < rid_count_; ++rid)
+        if (keep[rid])
+          if (const LiteralId c = rid_complement(static_cast<LiteralId>(rid)); c >= 0) keep[static_cast<std::size_t>(c)] = 1;
+      g_.radix_to_id.assign(rid_count_, -1);
+    }
+    std::vector<ObjectId> args;
+    std::vector<std::vector<std::string>> ports(d_.predicates.size());
+    for (std::size_t p = 0; p < d_.predicates.size(); ++p) ports[p] = predicate_ports(d_, d_.predicates[p]);
+    const std::size_t np = d_.predicates.size();
+    std::vector<LiteralId> rid_of_id;
+    for (std::size_t rid = 0; rid < rid_count_; ++rid) {
+      if (!keep[rid]) continue;
+      const std::size_t block = rid_block(static_cast<LiteralId>(rid));
+      const std::size_t p = block % np;
+      decode(static_cast<LiteralId>(rid), block, args);
       Atom atom;
       atom.predicate = static_cast<PredicateId>(p);
-      atom.negated = negated;
-      atom.args.resize(arity);
-      std::vector<std::string> arg_names(arity);
-      for (std::size_t i = 0; i < arity; ++i) {
-        atom.args[i] = d_.types[static_cast<std::size_t>(pred.params[i])].objects[digit[i]];
-        arg_names[i] = d_.objects[static_cast<std::size_t>(atom.args[i])].name;
-      }
+      atom.negated = block >= np;
+      atom.args = args;
+      std::vector<std::string> arg_names(args.size());
+      for (std::size_t i = 0; i < args.size(); ++i) arg_names[i] = d_.objects[static_cast<std::size_t>(args[i])].name;
+      const std::string head = atom.negated ? bt::negated_leaf_name(d_.predicates[p].name) : d_.predicates[p].name;
       std::string name = leaf_name(head, arg_names);
-      g_.vocabulary.add_condition(bt::LeafInfo{name, head, std::move(arg_names), ports});
+      if (!g_.radix_to_id.empty()) g_.radix_to_id[rid] = static_cast<LiteralId>(g_.literals.size());
+      rid_of_id.push_back(static_cast<LiteralId>(rid));
+      g_.vocabulary.add_condition(bt::LeafInfo{name, head, std::move(arg_names), ports[p]});
       g_.literal_names.push_back(std::move(name));
       g_.literals.push_back(std::move(atom));
-      bool done = true;
-      for (std::size_t i = arity; i-- > 0;) {
-        if (++digit[i] < type_size(pred.params[i])) {
-          done = false;
-          break;
-        }
-        digit[i] = 0;
-      }
-      if (done) break;
     }
+    auto id_of = [&](LiteralId rid) { return g_.radix_to_id.empty() ? rid : g_.radix_to_id[static_cast<std::size_t>(rid)]; };
+    g_.complement.assign(g_.literals.size(), -1);
+    for (std::size_t id = 0; id < rid_of_id.size(); ++id)
+      if (const LiteralId c = rid_complement(rid_of_id[id]); c >= 0) g_.complement[id] = id_of(c);
+    // Actions speak radix ids until now; a deleted atom that is no literal never holds.
+    for (GroundAction& a : g_.actions)
+      for (auto* list : {&a.pre, &a.add, &a.del}) {
+        std::vector<LiteralId> out;
+        out.reserve(list->size());
+        for (LiteralId rid : *list)
+          if (const LiteralId id = id_of(rid); id >= 0) out.push_back(id);
+        *list = std::move(out);
+      }
   }
 
   CompiledLiteral compile(const LiteralTemplate& lt) const {
@@ -428,10 +477,10 @@ class Grounder {
     // (that the action does not also add) adds it.
     const std::size_t n_add = ga.add.size();
     for (std::size_t i = 0; i < n_add; ++i)
-      if (const LiteralId c = g_.complement[static_cast<std::size_t>(ga.add[i])]; c >= 0) push_unique(ga.del, c);
+      if (const LiteralId c = rid_complement(ga.add[i]); c >= 0) push_unique(ga.del, c);
     for (LiteralId l : std::vector<LiteralId>(ga.del)) {
-      const LiteralId c = g_.complement[static_cast<std::size_t>(l)];
-      if (c < 0 || g_.literals[static_cast<std::size_t>(l)].negated) continue;
+      const LiteralId c = rid_complement(l);
+      if (c < 0 || rid_block(l) >= d_.predicates.size()) continue;
       if (std::find(ga.add.begin(), ga.add.begin() + static_cast<std::ptrdiff_t>(n_add), l) ==
           ga.add.begin() + static_cast<std::ptrdiff_t>(n_add))
         push_unique(ga.add, c);
@@ -488,15 +537,10 @@ class Grounder {
     if (order >= 0) return;
     order = static_cast<std::int32_t>(queue_.size());
     queue_.push_back(l);
-    const Atom& atom = g_.literals[static_cast<std::size_t>(l)];
-    const std::size_t block = block_of(atom);
+    const std::size_t block = rid_block(l);
+    decode(l, block, scratch_);
     by_block_[block].push_back(l);
-    for (std::size_t i = 0; i < atom.args.size(); ++i)
-      by_arg_[arg_slot(block, i, atom.args[i])].push_back(l);
-  }
-  std::size_t block_of(const Atom& atom) const {
-    return atom.negated ? d_.predicates.size() + static_cast<std::size_t>(atom.predicate)
-                        : static_cast<std::size_t>(atom.predicate);
+    for (std::size_t i = 0; i < scratch_.size(); ++i) by_arg_[arg_slot(block, i, scratch_[i])].push_back(l);
   }
   std::size_t arg_slot(std::size_t block, std::size_t position, ObjectId o) const {
     return block_arg_offset_[block] + position * d_.objects.size() + static_cast<std::size_t>(o);
@@ -505,7 +549,7 @@ class Grounder {
   void explore() {
     const std::size_t np = d_.predicates.size();
     const std::size_t n_obj = d_.objects.size();
-    order_.assign(g_.literals.size(), -1);
+    order_.assign(rid_count_, -1);
     by_block_.assign(2 * np, {});
     block_arg_offset_.assign(2 * np, 0);
     std::size_t slots = 0;
@@ -527,7 +571,7 @@ class Grounder {
       }
     for (std::size_t head = 0; head < queue_.size() && !failed_; ++head) {
       const LiteralId t = queue_[head];
-      const std::size_t block = block_of(g_.literals[static_cast<std::size_t>(t)]);
+      const std::size_t block = rid_block(t);
       for (std::size_t i = 0; i < triggers_[block].size() && !failed_; ++i) {
         const auto [ai, k] = triggers_[block][i];
         std::vector<ObjectId> args(d_.actions[ai].param_types.size(), kUnbound);
@@ -561,27 +605,30 @@ class Grounder {
 
   std::vector<LiteralId> initial_literals() const {
     std::vector<LiteralId> out;
-    std::vector<char> in_init(g_.literals.size(), 0);
+    std::vector<char> in_init(rid_count_, 0);
     for (const Atom& atom : d_.init) {
-      const LiteralId l = g_.find_literal(atom);
+      const LiteralId l = g_.find_literal(atom);  // a radix id: nothing is materialized yet
       if (l >= 0 && !in_init[static_cast<std::size_t>(l)]) {
         in_init[static_cast<std::size_t>(l)] = 1;
         out.push_back(l);
       }
     }
     // Closed world: the negation of every atom init does not list holds.
-    for (std::size_t l = 0; l < g_.literals.size(); ++l)
-      if (g_.literals[l].negated && !in_init[static_cast<std::size_t>(g_.complement[l])]) out.push_back(static_cast<LiteralId>(l));
+    for (std::size_t p = 0; p < d_.predicates.size(); ++p) {
+      if (!negated_[p]) continue;
+      for (LiteralId i = 0; i < block_size_[p]; ++i)
+        if (!in_init[static_cast<std::size_t>(g_.first_literal_of[p] + i)]) out.push_back(g_.first_negated_of[p] + i);
+    }
     return out;
   }
 
   // Binds the arguments of precondition `c` to those of literal `l`; false on a clash.
-  bool match(std::size_t ai, const CompiledLiteral& c, LiteralId l, std::vector<ObjectId>& args) const {
-    const Atom& atom = g_.literals[static_cast<std::size_t>(l)];
+  bool match(std::size_t ai, const CompiledLiteral& c, LiteralId l, std::vector<ObjectId>& args) {
+    decode(l, c.block, scratch_);
     const auto& types = d_.actions[ai].param_types;
     for (std::size_t i = 0; i < c.args.size(); ++i) {
       const Term& t = c.args[i];
-      const ObjectId o = atom.args[i];
+      const ObjectId o = scratch_[i];
       if (!t.is_param) {
         if (t.index != o) return false;
         continue;
@@ -757,6 +804,11 @@ class Grounder {
   std::uint64_t id_cap_ = 0;
   std::vector<char> static_, negated_;  // per predicate
   std::vector<CompiledAction> compiled_;
+  // Radix ids: every type-correct literal's place in the mixed-radix layout (find_literal).
+  std::size_t rid_count_ = 0;
+  std::vector<LiteralId> block_size_;                              // per predicate
+  std::vector<std::pair<LiteralId, std::size_t>> block_starts_;    // (first radix id, block), sorted
+  std::vector<ObjectId> scratch_;                                  // decode's output
   // Exploration state.
   std::vector<std::int32_t> order_;                   // LiteralId -> when reached, -1
   std::vector<LiteralId> queue_;                      // reached literals in order

@@ -29,6 +29,10 @@ struct GroundLimits {
   // static predicates (never added or deleted) compiled away. False: every type-correct binding
   // that meets the parameter constraints, preconditions as written (what tests compare with).
   bool reachable_only = true;
+  // Reachable mode on a task with more type-correct literals than this: only the literals
+  // exploration reached (and init's, the goal's and their negations) become conditions. Smaller
+  // tasks keep every type-correct literal, so trees (and the GA) may name any of them.
+  std::size_t keep_all_literals_up_to = 20'000;
 };
 
 struct Grounded {
@@ -45,11 +49,15 @@ struct Grounded {
   std::vector<std::vector<ActionId>> deleters;   // LiteralId -> actions that delete it
   bt::Vocabulary vocabulary;       // conditions == literals, actions == actions, same ids
   // Index tables behind find_literal, filled by ground(): literals are numbered predicate by
-  // predicate in file order, arguments in mixed radix over the slot types' object lists (last
-  // argument fastest).
+  // predicate in file order (negated tables after all positive ones), arguments in mixed radix
+  // over the slot types' object lists (last argument fastest), leaving out those not kept.
   std::vector<LiteralId> first_literal_of;                // PredicateId -> its first LiteralId
   std::vector<LiteralId> first_negated_of;                // PredicateId -> first negated, or -1
   std::vector<LiteralId> complement;                      // LiteralId -> its negation, or -1
+  // first_literal_of and first_negated_of give an atom's place in the mixed-radix layout of all
+  // type-correct atoms (its radix id); this maps it to its LiteralId, -1 when the atom was not
+  // kept (grounding by reachability keeps the reachable literals). Empty: the identity.
+  std::vector<LiteralId> radix_to_id;
   std::vector<std::vector<std::int32_t>> position_in_type;  // [TypeId][ObjectId] -> index, -1
 
   std::size_t literal_count() const { return literals.size(); }

@@ -71,8 +71,9 @@ bool parse_sexpr(const std::string& text, const std::string& file, SExpr& out,
     }
     SExpr atom;
     atom.loc = loc;
+    // A '?' inside a name starts a variable: "(aircraft?a)" is (aircraft ?a), as IPC files write.
     while (i < n && !std::isspace(static_cast<unsigned char>(text[i])) && text[i] != '(' &&
-           text[i] != ')' && text[i] != ';') {
+           text[i] != ')' && text[i] != ';' && !(text[i] == '?' && !atom.atom.empty())) {
       atom.atom.push_back(static_cast<char>(std::tolower(static_cast<unsigned char>(text[i]))));
       ++i;
       ++column;

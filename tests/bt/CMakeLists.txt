@@ -6,6 +6,7 @@ add_executable(btforge_bt_tests
   test_properties.cpp
   test_deep_trees.cpp
   test_trace.cpp
+  test_negated_leaf.cpp
 )
 target_link_libraries(btforge_bt_tests PRIVATE btforge_bt GTest::gtest_main tinyxml2::tinyxml2)
 # Tests read files under tests/data.

@@ -143,7 +143,9 @@ std::vector<Signature> pruned_full(const Domain& d, const Grounded& g) {
   return out;
 }
 
-TEST(Reachability, EqualsThePrunedFullGroundingOnRandomSmallTasks) {
+// With literal pruning the reachable grounding keeps fewer literals; the actions' effects on
+// the dropped ones (atoms that never hold) are left out, so the reference drops them too.
+void check_random_tasks(bool prune_literals) {
   int with_actions = 0, pruned_something = 0;
   for (unsigned seed = 1; seed <= 400; ++seed) {
     SCOPED_TRACE("seed " + std::to_string(seed));
@@ -152,15 +154,23 @@ TEST(Reachability, EqualsThePrunedFullGroundingOnRandomSmallTasks) {
     GroundLimits full_limits;
     full_limits.reachable_only = false;
     const GroundResult full = ground(d, full_limits);
-    const GroundResult reach = ground(d);
+    GroundLimits reach_limits;
+    if (prune_literals) reach_limits.keep_all_literals_up_to = 0;
+    const GroundResult reach = ground(d, reach_limits);
     ASSERT_TRUE(full.grounded.has_value()) << full.diagnostics.front().str();
     ASSERT_TRUE(reach.grounded.has_value()) << reach.diagnostics.front().str();
     const Grounded& f = *full.grounded;
     const Grounded& r = *reach.grounded;
-    EXPECT_EQ(f.literal_names, r.literal_names);
-    EXPECT_EQ(f.init, r.init);
-    EXPECT_EQ(f.goal, r.goal);
-    const std::vector<Signature> expected = pruned_full(d, f);
+    if (!prune_literals) {
+      EXPECT_EQ(f.literal_names, r.literal_names);
+      EXPECT_EQ(f.init, r.init);
+      EXPECT_EQ(f.goal, r.goal);
+    }
+    std::vector<Signature> expected = pruned_full(d, f);
+    const std::set<std::string> kept(r.literal_names.begin(), r.literal_names.end());
+    for (auto& sig : expected)
+      for (auto* set : {&sig.pre, &sig.add, &sig.del})
+        for (auto it = set->begin(); it != set->end();) it = kept.count(*it) ? std::next(it) : set->erase(it);
     std::vector<Signature> got;
     for (const auto& a : r.actions) got.push_back(Signature{a.name, names(r, a.pre), names(r, a.add), names(r, a.del)});
     ASSERT_EQ(got.size(), expected.size());
@@ -172,6 +182,10 @@ TEST(Reachability, EqualsThePrunedFullGroundingOnRandomSmallTasks) {
   EXPECT_GT(with_actions, 200);
   EXPECT_GT(pruned_something, 100);
 }
+
+TEST(Reachability, EqualsThePrunedFullGroundingOnRandomSmallTasks) { check_random_tasks(false); }
+
+TEST(Reachability, EqualsThePrunedFullGroundingWhenLiteralsArePrunedToo) { check_random_tasks(true); }
 
 }  // namespace
 }  // namespace btforge::model

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include "model/pddl_reader.hpp"
 #include "tests/sim/sim_fixture.hpp"
 
 namespace btforge {
@@ -124,6 +125,36 @@ TEST(SymbolicWorld, ApplicableAndApplyAgreeWithTheWorld) {
   sim::apply(tower().grounded, place, s);
   EXPECT_TRUE(s.test(static_cast<std::size_t>(tower().literal("on(green,red)"))));
   EXPECT_FALSE(s.test(static_cast<std::size_t>(tower().literal("clear(red)"))));
+}
+
+}  // namespace
+}  // namespace btforge
+
+namespace btforge {
+namespace {
+
+// A negative precondition: open-door needs "!locked(kitchen-door)", which unlock adds.
+TEST(SymbolicWorld, NegativePreconditionBlocksUntilTheAtomIsDeleted) {
+  const auto loaded = model::load_pddl_files(testing::source_path("domains/pddl/door-domain.pddl"),
+                                             testing::source_path("domains/pddl/door-problem.pddl"));
+  ASSERT_TRUE(loaded.domain.has_value()) << loaded.diagnostics.front().str();
+  const auto grounded = model::ground(*loaded.domain);
+  ASSERT_TRUE(grounded.grounded.has_value());
+  const model::Grounded& g = *grounded.grounded;
+  auto leaf = [&](const std::string& name) { return g.vocabulary.find(name)->leaf; };
+  sim::SymbolicWorld world(g);
+  EXPECT_TRUE(world.evaluate(leaf("locked(kitchen-door)")));
+  EXPECT_FALSE(world.evaluate(leaf("!locked(kitchen-door)")));
+  EXPECT_EQ(world.start(leaf("open-door(kitchen-door,hall,kitchen)")), bt::Status::Failure);
+  for (const char* step : {"grab(brass-key,hall)", "unlock(kitchen-door,brass-key,hall,kitchen)"}) {
+    const auto a = leaf(step);
+    ASSERT_EQ(world.start(a), bt::Status::Running) << step;
+    world.advance();
+    ASSERT_EQ(world.resume(a), bt::Status::Success) << step;
+  }
+  EXPECT_FALSE(world.evaluate(leaf("locked(kitchen-door)")));
+  EXPECT_TRUE(world.evaluate(leaf("!locked(kitchen-door)")));
+  EXPECT_EQ(world.start(leaf("open-door(kitchen-door,hall,kitchen)")), bt::Status::Running);
 }
 
 }  // namespace

@@ -1,0 +1,73 @@
+// PDDL on the command line: every command reads DOMAIN.pddl PROBLEM.pddl, `convert` writes the
+// YAML that plans the same tree, a negated precondition works end to end, and mismatched pairs
+// are refused by name.
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+
+#include <string>
+
+#include "tests/cli/run_cli.hpp"
+
+namespace btforge::testing {
+namespace {
+
+const std::string kDoor = "domains/pddl/door-domain.pddl domains/pddl/door-problem.pddl";
+
+TEST(CliPddl, CheckAndPlanTakeADomainAndAProblem) {
+  const auto checked = run_cli("check " + kDoor + " --json");
+  ASSERT_EQ(checked.exit_code, 0) << checked.err;
+  EXPECT_EQ(nlohmann::json::parse(checked.out)["domain"], "door");
+  const auto planned = run_cli("plan " + kDoor + " --json");
+  ASSERT_EQ(planned.exit_code, 0) << planned.err;
+  const auto j = nlohmann::json::parse(planned.out);
+  EXPECT_EQ(j["status"], "solved");
+  // The door is locked: the tree must check the negated literal before opening it.
+  EXPECT_NE(j["genome"].get<std::string>().find("!locked(kitchen-door)"), std::string::npos) << j["genome"];
+  // grab key, unlock, drop key, open, move, grab cup, move back, drop cup, close.
+  EXPECT_EQ(j["executed_actions"], 9);
+}
+
+TEST(CliPddl, RunAndShowExecuteThePlannersTreeToTheGoal) {
+  const auto ran = run_cli("run " + kDoor + " --json");
+  ASSERT_EQ(ran.exit_code, 0) << ran.err;
+  const auto j = nlohmann::json::parse(ran.out);
+  EXPECT_EQ(j["successes"], 1);
+  // A tree with a negated leaf, given as genome text.
+  const auto shown = run_cli("show " + kDoor + " --genome 'f( !open(kitchen-door) open(kitchen-door) )' --format json");
+  ASSERT_EQ(shown.exit_code, 0) << shown.err;
+  EXPECT_NE(shown.out.find("\"!open(kitchen-door)\""), std::string::npos) << shown.out;
+}
+
+TEST(CliPddl, ConvertedYamlPlansTheSameTree) {
+  for (const std::string name : {"door", "blocksworld", "logistics"}) {
+    SCOPED_TRACE(name);
+    const std::string pair = "domains/pddl/" + name + "-domain.pddl domains/pddl/" + name + "-problem.pddl";
+    const std::string yaml = ::testing::TempDir() + "converted_" + name + ".yaml";
+    const auto converted = run_cli("convert " + pair + " -o " + yaml);
+    ASSERT_EQ(converted.exit_code, 0) << converted.err;
+    const auto from_pddl = run_cli("plan " + pair + " --format genome");
+    const auto from_yaml = run_cli("plan " + yaml + " --format genome");
+    ASSERT_EQ(from_pddl.exit_code, 0) << from_pddl.err;
+    ASSERT_EQ(from_yaml.exit_code, 0) << from_yaml.err;
+    EXPECT_FALSE(from_pddl.out.empty());
+    EXPECT_EQ(from_pddl.out, from_yaml.out);
+  }
+}
+
+TEST(CliPddl, MismatchedFilesAreRefusedByName) {
+  const auto alone = run_cli("plan domains/pddl/door-domain.pddl");
+  EXPECT_EQ(alone.exit_code, 2);
+  EXPECT_NE(alone.err.find("a PDDL domain needs its problem file"), std::string::npos) << alone.err;
+  const auto yaml_with_problem = run_cli("plan domains/door.yaml domains/pddl/door-problem.pddl");
+  EXPECT_EQ(yaml_with_problem.exit_code, 2);
+  EXPECT_NE(yaml_with_problem.err.find("is a YAML domain"), std::string::npos) << yaml_with_problem.err;
+  const auto unsupported = run_cli("check tests/model/bad_pddl/when_effect.pddl tests/model/bad_pddl/good-problem.pddl");
+  EXPECT_EQ(unsupported.exit_code, 2);
+  EXPECT_NE(unsupported.err.find("when_effect.pddl:15:19: error: conditional effects (:conditional-effects) are not supported"),
+            std::string::npos)
+      << unsupported.err;
+}
+
+}  // namespace
+}  // namespace btforge::testing
