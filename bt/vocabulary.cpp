@@ -18,6 +18,12 @@ std::string negated_leaf_name(std::string_view positive) {
   return out;
 }
 
+void Vocabulary::reserve(std::size_t conditions, std::size_t actions) {
+  conditions_.reserve(conditions);
+  actions_.reserve(actions);
+  by_name_.reserve(conditions + actions);
+}
+
 LeafId Vocabulary::add_condition(LeafInfo info) {
   const auto id = static_cast<LeafId>(conditions_.size());
   info.name = canonical_leaf_name(info.name);

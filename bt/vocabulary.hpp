@@ -21,6 +21,8 @@ struct LeafInfo {
 
 class Vocabulary {
  public:
+  // Room for this many leaves in all, so adding them does not rehash (grounding adds thousands).
+  void reserve(std::size_t conditions, std::size_t actions);
   LeafId add_condition(LeafInfo info);
   LeafId add_action(LeafInfo info);
 

@@ -181,8 +181,17 @@ class Grounder {
     if (!limits_.reachable_only && !check_full_action_count()) return false;
     if (!build_layout()) return false;
     compile_actions();
-    if (limits_.reachable_only) {
+    reachable_ = limits_.reachable_only;
+    if (reachable_) {
       explore();
+      // A goal the relaxation never reaches makes the task unsolvable; a small task is then
+      // grounded in full, so the planner can say which precondition no action provides
+      // (planner/reachability.cpp explains through the unreachable actions).
+      if (!failed_ && !goal_reached() && full_action_count() <= kFullFallbackActions) {
+        reachable_ = false;
+        g_.actions.clear();
+        enumerate_all();
+      }
     } else {
       enumerate_all();
     }
@@ -218,6 +227,24 @@ class Grounder {
     }
     for (const auto& atom : d_.goal)
       if (atom.negated) negated_[static_cast<std::size_t>(atom.predicate)] = 1;
+  }
+
+  std::uint64_t full_action_count() const {
+    std::uint64_t n = 0;
+    for (const auto& a : d_.actions) {
+      std::uint64_t c = 1;
+      for (TypeId t : a.param_types) c = mul_sat(c, type_size(t));
+      n = add_sat(n, c);
+    }
+    return n;
+  }
+
+  bool goal_reached() const {
+    for (const Atom& atom : d_.goal) {
+      const LiteralId rid = g_.find_literal(atom);  // a radix id: nothing is materialized yet
+      if (rid < 0 || order_[static_cast<std::size_t>(rid)] < 0) return false;
+    }
+    return true;
   }
 
   bool check_full_action_count() {
@@ -325,7 +352,7 @@ class Grounder {
   // the literals exploration reached, those init and the goal name, and the negations of all of
   // them (an atom and its negation are both literals or neither). Ids keep the radix order.
   void materialize() {
-    const bool prune = limits_.reachable_only && rid_count_ > limits_.keep_all_literals_up_to;
+    const bool prune = reachable_ && rid_count_ > limits_.keep_all_literals_up_to;
     std::vector<char> keep(rid_count_, prune ? 0 : 1);
     if (prune) {
       for (LiteralId rid : queue_) keep[static_cast<std::size_t>(rid)] = 1;
@@ -337,6 +364,10 @@ class Grounder {
           if (const LiteralId c = rid_complement(static_cast<LiteralId>(rid)); c >= 0) keep[static_cast<std::size_t>(c)] = 1;
       g_.radix_to_id.assign(rid_count_, -1);
     }
+    const auto kept = static_cast<std::size_t>(std::count(keep.begin(), keep.end(), 1));
+    g_.vocabulary.reserve(kept, g_.actions.size());
+    g_.literals.reserve(kept);
+    g_.literal_names.reserve(kept);
     std::vector<ObjectId> args;
     std::vector<std::vector<std::string>> ports(d_.predicates.size());
     for (std::size_t p = 0; p < d_.predicates.size(); ++p) ports[p] = predicate_ports(d_, d_.predicates[p]);
@@ -460,7 +491,7 @@ class Grounder {
     for (const auto& c : ca.pre) {
       const LiteralId l = literal_of(c, args);
       if (l < 0) return;
-      if (limits_.reachable_only && c.is_static) continue;
+      if (reachable_ && c.is_static) continue;
       push_unique(ga.pre, l);
     }
     for (const auto& c : ca.add) {
@@ -491,7 +522,7 @@ class Grounder {
       return;
     }
     ga.duration_ticks = d_.actions[ai].duration_ticks;
-    if (limits_.reachable_only)
+    if (reachable_)
       for (LiteralId l : ga.add) reach(l);
     g_.actions.push_back(std::move(ga));
   }
@@ -801,6 +832,8 @@ class Grounder {
   Grounded g_;
   bool failed_ = false;
   bool stop_enumeration_ = false;
+  bool reachable_ = true;  // grounding by reachability (false: every binding, as written)
+  static constexpr std::uint64_t kFullFallbackActions = 100'000;
   std::uint64_t id_cap_ = 0;
   std::vector<char> static_, negated_;  // per predicate
   std::vector<CompiledAction> compiled_;

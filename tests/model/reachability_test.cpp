@@ -112,8 +112,9 @@ std::set<std::string> names(const Grounded& g, const std::vector<LiteralId>& ids
 }
 
 // The full grounding pruned by hand: the delete relaxation from init over ground actions,
-// then static preconditions dropped.
-std::vector<Signature> pruned_full(const Domain& d, const Grounded& g) {
+// then static preconditions dropped; when the relaxation does not reach the goal, the full
+// grounding itself (ground() falls back to it on small tasks so the planner can explain).
+std::vector<Signature> pruned_full(const Domain& d, const Grounded& g, bool& goal_reached) {
   std::vector<char> is_static(d.predicates.size(), 1);
   for (const auto& a : d.actions)
     for (const auto* list : {&a.add, &a.del})
@@ -132,9 +133,14 @@ std::vector<Signature> pruned_full(const Domain& d, const Grounded& g) {
       for (LiteralId l : g.actions[a].add) reached[static_cast<std::size_t>(l)] = 1;
     }
   }
+  goal_reached = std::all_of(g.goal.begin(), g.goal.end(), [&](LiteralId l) { return reached[static_cast<std::size_t>(l)] != 0; });
   std::vector<Signature> out;
   for (std::size_t a = 0; a < g.action_count(); ++a) {
-    if (!applied[a]) continue;
+    if (!applied[a] && goal_reached) continue;
+    if (!goal_reached) {  // ground() falls back to the full grounding, preconditions as written
+      out.push_back(Signature{g.actions[a].name, names(g, g.actions[a].pre), names(g, g.actions[a].add), names(g, g.actions[a].del)});
+      continue;
+    }
     std::vector<LiteralId> pre;
     for (LiteralId l : g.actions[a].pre)
       if (!is_static[static_cast<std::size_t>(g.literals[static_cast<std::size_t>(l)].predicate)]) pre.push_back(l);
@@ -146,7 +152,7 @@ std::vector<Signature> pruned_full(const Domain& d, const Grounded& g) {
 // With literal pruning the reachable grounding keeps fewer literals; the actions' effects on
 // the dropped ones (atoms that never hold) are left out, so the reference drops them too.
 void check_random_tasks(bool prune_literals) {
-  int with_actions = 0, pruned_something = 0;
+  int with_actions = 0, pruned_something = 0, unreached_goals = 0;
   for (unsigned seed = 1; seed <= 400; ++seed) {
     SCOPED_TRACE("seed " + std::to_string(seed));
     std::mt19937 rng(seed);
@@ -166,7 +172,9 @@ void check_random_tasks(bool prune_literals) {
       EXPECT_EQ(f.init, r.init);
       EXPECT_EQ(f.goal, r.goal);
     }
-    std::vector<Signature> expected = pruned_full(d, f);
+    bool goal_reached = true;
+    std::vector<Signature> expected = pruned_full(d, f, goal_reached);
+    unreached_goals += !goal_reached;
     const std::set<std::string> kept(r.literal_names.begin(), r.literal_names.end());
     for (auto& sig : expected)
       for (auto* set : {&sig.pre, &sig.add, &sig.del})
@@ -181,6 +189,7 @@ void check_random_tasks(bool prune_literals) {
   // The generator is worth something: most tasks have reachable actions, many have pruned ones.
   EXPECT_GT(with_actions, 200);
   EXPECT_GT(pruned_something, 100);
+  EXPECT_GT(unreached_goals, 10);  // the full-grounding fallback is exercised too
 }
 
 TEST(Reachability, EqualsThePrunedFullGroundingOnRandomSmallTasks) { check_random_tasks(false); }

@@ -100,7 +100,9 @@ goal: [made(a)]
   EXPECT_EQ(r.level(lit(g, "made(a)")), 1);
   EXPECT_FALSE(r.reachable(lit(g, "made(b)")));
   EXPECT_EQ(r.explain(lit(g, "glued(a)")), "no action adds it");
-  EXPECT_EQ(r.explain(lit(g, "made(b)")), "make(b) needs have(b), whose only achiever unlock(b) needs key, which no action adds");
+  // Grounding by reachability (model/grounding.hpp) leaves out make(b) and unlock(b), which can
+  // never apply; an unreachable *goal* still gets the whole chain (limits_test, Unreachable).
+  EXPECT_EQ(r.explain(lit(g, "made(b)")), "no action adds it");
   EXPECT_EQ(r.explain(lit(g, "made(a)")), "");
 }
 
