@@ -90,6 +90,20 @@ TEST(CliRun, RandomActionFailuresAreReproducibleFromTheSeed) {
   EXPECT_NE(a["results"], nlohmann::json::parse(run_cli(cmd + "12").out)["results"]);
 }
 
+TEST(CliRun, UntilGoalTicksAFailedTreeAgainUntilItSucceeds) {
+  const std::string cmd = "run domains/tower3.yaml --episodes 20 --action-failure 0.3 --seed 11 --json --until ";
+  const auto status = nlohmann::json::parse(run_cli(cmd + "status").out);
+  const auto goal = nlohmann::json::parse(run_cli(cmd + "goal").out);
+  EXPECT_EQ(status["until"], "status");
+  EXPECT_EQ(goal["until"], "goal");
+  EXPECT_LT(status["successes"].get<int>(), 20);  // failed actions end those episodes at once
+  EXPECT_EQ(goal["successes"].get<int>(), 20);
+  std::uint64_t failed_ticks = 0;
+  for (const auto& e : goal["results"]) failed_ticks += e["tree_failures"].get<std::uint64_t>();
+  EXPECT_GT(failed_ticks, 0u);
+  EXPECT_NE(run_cli("run domains/tower3.yaml --until sometimes").exit_code, 0);
+}
+
 TEST(CliRun, InlineGenomeAndTextOutput) {
   const auto r = run_cli("run domains/tower3.yaml --genome 's( pick(red,table) place(red,target) )'");
   ASSERT_EQ(r.exit_code, 0) << r.err;
