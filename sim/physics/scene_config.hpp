@@ -128,8 +128,10 @@ struct IntegratorConfig {
   int max_steps_per_tick = 20000;
   // CPU seconds (this thread's) the integration of one simulated second (the last 10 ticks) may
   // take; more is a crawl (real-time factor below 1, where healthy scenes run at 20-300) and ends the episode
-  // as a numerical failure, within about this long (sim/physics/physics_world.cpp).
-  double max_cpu_seconds = 1.5;
+  // as a numerical failure, within about this long (sim/physics/physics_world.cpp). 4, not
+  // lower: a drop among 12 bricks legitimately costs up to 2.2 CPU s per simulated second on a
+  // loaded 2-core machine (bench/RESULTS.md, towers4x3 at 1.5: 12 of 30 episodes cut short).
+  double max_cpu_seconds = 4.0;
 };
 
 struct SceneConfig {

@@ -137,6 +137,7 @@ TEST_F(RecoveryTest, AnIntegrationThatCrawlsEndsWithinTwoCpuSecondsNamingTheKey)
   sim::physics::SceneConfig stiff = tower->config;
   stiff.contact.stiffness = 1.0e8;                  // CPodes needs tiny steps on every contact
   stiff.integrator.max_steps_per_tick = 100000000;  // the per-tick step budget does not catch it
+  stiff.integrator.max_cpu_seconds = 1.0;           // what a user who wants a 2 s answer sets
   auto world = tower->world(&stiff);
   sim::EpisodeOptions options;
   options.seed = 1;
