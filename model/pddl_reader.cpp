@@ -822,14 +822,22 @@ bool is_pddl_file(const std::string& path) {
                    [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
     if (tail == ext) return true;
   }
+  // Character by character and bounded: a getline on /dev/zero or a huge one-line file would read
+  // for ever before the capped reader could refuse it.
   std::ifstream in(path, std::ios::binary);
-  std::string line;
-  while (std::getline(in, line)) {
-    for (char c : line) {
-      if (c == ';') break;
-      if (std::isspace(static_cast<unsigned char>(c))) continue;
-      return c == '(';
+  bool in_comment = false;
+  char c = 0;
+  for (int seen = 0; seen < 65536 && in.get(c); ++seen) {
+    if (in_comment) {
+      in_comment = c != '\n';
+      continue;
     }
+    if (c == ';') {
+      in_comment = true;
+      continue;
+    }
+    if (std::isspace(static_cast<unsigned char>(c))) continue;
+    return c == '(';
   }
   return false;
 }
