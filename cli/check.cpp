@@ -71,7 +71,7 @@ CommandRun add_check_command(CLI::App& app) {
   struct Options {
     std::string domain, problem;
     bool json = false;
-    std::size_t max_ground = 10'000'000;
+    std::size_t max_ground = model::GroundLimits::kDefaultMaxGroundActions;
   };
   auto opt = std::make_shared<Options>();
   CLI::App* sub = app.add_subcommand("check", "Validate a domain file");

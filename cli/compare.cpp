@@ -41,7 +41,7 @@ struct CompareOptions {
   GaFlags ga;  // --generations, --population, --threads, --ga-episodes
   std::uint64_t seed = 1;
   double drop = -1.0, knock = -1.0, action_failure = -1.0;
-  std::size_t max_ground = 10'000'000;
+  std::size_t max_ground = model::GroundLimits::kDefaultMaxGroundActions;
   bool json = false;
 };
 

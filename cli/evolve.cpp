@@ -36,7 +36,7 @@ struct EvolveOptions {
   bool force = false;
   double mpi_timeout = 120.0;
   double drop = -1.0, knock = -1.0, action_failure = -1.0;
-  std::size_t max_ground = 10'000'000;
+  std::size_t max_ground = model::GroundLimits::kDefaultMaxGroundActions;
 };
 
 #ifdef BTFORGE_HAS_MPI
@@ -267,10 +267,16 @@ int evolve(const EvolveOptions& opt, MpiSession* mpi) {
     result = ga::resume(problem, opt.resume, run, overrides);
   }
   if (progress) std::cerr << '\n';
+  // An MPI job that lost its workers stops like an interrupted run (checkpoint written), but it
+  // is a runtime failure (exit 1), not the user's Ctrl-C (130).
+  bool evaluator_failed = false;
 #ifdef BTFORGE_HAS_MPI
-  if (mpi && mpi->evaluator && !mpi->evaluator->failure().empty())
+  if (mpi && mpi->evaluator && !mpi->evaluator->failure().empty()) {
     std::cerr << "btforge evolve: error: " << mpi->evaluator->failure() << '\n';
+    evaluator_failed = true;
+  }
 #endif
+  const int interrupted_exit = evaluator_failed ? kExitRuntime : kExitInterrupted;
 
   const bool interrupted = result.status == ga::EvolveStatus::Interrupted;
   switch (result.status) {
@@ -286,7 +292,7 @@ int evolve(const EvolveOptions& opt, MpiSession* mpi) {
         std::cerr << "btforge evolve: interrupted before generation 0 was complete; nothing was written"
                   << (opt.resume.empty() ? "" : " (the run in " + opt.resume + " is as it was)") << '\n';
         if (opt.json) std::cout << ga::summary_json(result).dump(2) << '\n';
-        return kExitInterrupted;
+        return interrupted_exit;
       }
       std::cerr << "btforge evolve: interrupted after generation " << result.generations - 1 << " ("
                 << result.generations << " complete)"
@@ -314,7 +320,7 @@ int evolve(const EvolveOptions& opt, MpiSession* mpi) {
       std::cout << "  written to " << run_dir << "/ (checkpoint.json, run.journal, generations.csv, "
                 << (result.best_genome.empty() ? "" : "best.genome, best.xml, ") << "summary.json)\n";
   }
-  return interrupted ? kExitInterrupted : kExitOk;
+  return interrupted ? interrupted_exit : kExitOk;
 }
 
 // Without --mpi, exactly the single-process command.

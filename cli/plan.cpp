@@ -22,7 +22,7 @@ CommandRun add_plan_command(CLI::App& app) {
     std::string domain, problem, format = "text", output, method = "auto";
     std::uint64_t max_states = planner::SearchLimits{}.max_states;
     bool json = false;
-    std::size_t max_ground = 10'000'000;
+    std::size_t max_ground = model::GroundLimits::kDefaultMaxGroundActions;
     planner::Limits limits;
   };
   auto opt = std::make_shared<Options>();

@@ -29,7 +29,7 @@ struct RunOptions {
   std::uint64_t seed = 1;
   double drop = -1.0, knock = -1.0, action_failure = -1.0;
   std::uint64_t max_ticks = 1000;
-  std::size_t max_ground = 10'000'000;
+  std::size_t max_ground = model::GroundLimits::kDefaultMaxGroundActions;
   bool json = false, replan = false;
 };
 

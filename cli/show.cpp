@@ -15,7 +15,7 @@ namespace btforge::cli {
 CommandRun add_show_command(CLI::App& app) {
   struct Options {
     std::string domain, problem, tree_file, genome, format = "text", output;
-    std::size_t max_ground = 10'000'000;
+    std::size_t max_ground = model::GroundLimits::kDefaultMaxGroundActions;
     int depth = 0;
     bool episode = false;
     std::uint64_t seed = 1, max_ticks = 1000;

@@ -22,7 +22,10 @@ struct GroundAction {
 };
 
 struct GroundLimits {
-  std::size_t max_ground_actions = 10'000'000;
+  // Reachable grounding only knows the count once it has built that many actions (about 360
+  // bytes each), so the default keeps a refused task near 400 MB; --max-ground raises it.
+  static constexpr std::size_t kDefaultMaxGroundActions = 1'000'000;
+  std::size_t max_ground_actions = kDefaultMaxGroundActions;
   std::size_t max_ground_literals = 10'000'000;
   // True (the default): only the actions reachable from init in the delete relaxation, found by
   // exploring the lifted task the way Fast Downward's translator does, with preconditions on
