@@ -782,7 +782,10 @@ class Grounder {
   }
 
   bool has_binding(std::size_t ai) {
-    std::vector<ObjectId> args(d_.actions[ai].param_types.size(), kUnbound);
+    // A member buffer, not a local: GCC 12 at -O2 reports a false -Wfree-nonheap-object on the
+    // local vector's destructor once for_each_binding is inlined here.
+    std::vector<ObjectId>& args = binding_probe_;
+    args.assign(d_.actions[ai].param_types.size(), kUnbound);
     bool found = false;
     stop_enumeration_ = false;
     for_each_binding(ai, args, 0, [&](const std::vector<ObjectId>&) {
@@ -832,6 +835,7 @@ class Grounder {
   Grounded g_;
   bool failed_ = false;
   bool stop_enumeration_ = false;
+  std::vector<ObjectId> binding_probe_;  // has_binding's argument buffer
   bool reachable_ = true;  // grounding by reachability (false: every binding, as written)
   static constexpr std::uint64_t kFullFallbackActions = 100'000;
   std::uint64_t id_cap_ = 0;

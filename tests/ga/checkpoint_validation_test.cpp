@@ -56,7 +56,10 @@ TEST(CheckpointValidation, AFlippedByteThatKeepsTheJsonValidIsDamage) {
   std::string text = testing::slurp(dir + "/checkpoint.json");
   const std::size_t at = text.find("\"wall_seconds\":") + 15;
   text[at] = text[at] == '1' ? '2' : '1';
-  ASSERT_NO_THROW((void)nlohmann::json::parse(text));
+  ASSERT_NO_THROW({
+    const nlohmann::json still_json = nlohmann::json::parse(text);
+    (void)still_json;
+  });
   std::ofstream(dir + "/checkpoint.json", std::ios::binary) << text;
   EXPECT_NE(damage(dir).find("checkpoint damaged: " + dir + "/checkpoint.json: its content does not match its checksum"),
             std::string::npos);

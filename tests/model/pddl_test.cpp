@@ -171,7 +171,7 @@ void expect_same_grounding(const Grounded& a, const Grounded& b) {
 }
 
 TEST(Pddl, ConvertedYamlGroundsToTheSameTask) {
-  for (const std::string& name : {"door", "blocksworld", "logistics"}) {
+  for (const std::string name : {"door", "blocksworld", "logistics"}) {
     SCOPED_TRACE(name);
     const LoadResult p = load_pddl_files(kDomains + name + "-domain.pddl", kDomains + name + "-problem.pddl");
     ASSERT_TRUE(p.domain.has_value()) << p.diagnostics.front().str();
