@@ -1,5 +1,5 @@
 #pragma once
-// Ticks a Tree against a World with the thesis's semantics (see DESIGN.md "The tree").
+// Ticks a Tree against a World with the thesis's semantics (docs/ARCHITECTURE.md, "Data flow": Tree).
 #include <cstdint>
 #include <functional>
 #include <vector>

@@ -1,5 +1,5 @@
 #pragma once
-// The command contract's exit codes (DESIGN.md "The command").
+// The command contract's exit codes (docs/ARCHITECTURE.md, "The dependency rule").
 namespace btforge::cli {
 constexpr int kExitOk = 0;
 constexpr int kExitRuntime = 1;  // I/O, a crashed component

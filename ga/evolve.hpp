@@ -1,5 +1,5 @@
 #pragma once
-// The generation loop (DESIGN.md "The GA"), shaped like the planner: a Problem (what to evolve
+// The generation loop (docs/ARCHITECTURE.md, "Data flow": GA), shaped like the planner: a Problem (what to evolve
 // trees for), options (where to checkpoint, when to stop, whom to tell), and a Result. It never
 // prints; progress goes to a callback.
 #include <cstdint>

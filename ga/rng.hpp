@@ -1,5 +1,5 @@
 #pragma once
-// The GA's one random generator, passed down explicitly (STYLE.md). xoshiro256** rather than
+// The GA's one random generator, passed down explicitly (docs/ARCHITECTURE.md, "Randomness and reproducibility"). xoshiro256** rather than
 // std::mt19937_64 + <random> distributions: the distributions are implementation-defined, and a
 // checkpoint must restore the exact stream, so the state is four words we can write out.
 #include <array>

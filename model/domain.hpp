@@ -1,5 +1,5 @@
 #pragma once
-// The lifted task language of a YAML domain file (DESIGN.md "The task language"): what the file
+// The lifted task language of a YAML domain file (docs/ARCHITECTURE.md, "Data flow": Domain): what the file
 // says, with the location of every name for error messages. Grounding (model/grounding.hpp)
 // turns it into dense ids.
 #include <map>

@@ -1,5 +1,5 @@
 #pragma once
-// What makes the planner stop (STYLE.md, OMPL's PlannerTerminationCondition). Every loop of the
+// What makes the planner stop (OMPL's PlannerTerminationCondition). Every loop of the
 // planner is bounded by one of these; hitting one ends planning with Status::GaveUp and names
 // the bound in the reason.
 #include <cstddef>

@@ -1,6 +1,6 @@
 #pragma once
 // PA-BT (Colledanchise, Almeida and Ögren, ICRA 2019; "Behavior Trees in Robotics and AI",
-// ch. 7), planning offline by acting in the symbolic world (DESIGN.md, "The planner"):
+// ch. 7), planning offline by acting in the symbolic world (docs/ARCHITECTURE.md, "Data flow": Planner):
 //
 //   tree = Sequence(goal literals, ordered by planner/goal_order)
 //   repeat (bounded by Limits):

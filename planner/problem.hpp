@@ -1,5 +1,5 @@
 #pragma once
-// What the planner is asked to do (STYLE.md, OMPL's ProblemDefinition): reach the goal literals
+// What the planner is asked to do (OMPL's ProblemDefinition): reach the goal literals
 // of a grounded domain from an initial state.
 #include <vector>
 

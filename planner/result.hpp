@@ -1,5 +1,5 @@
 #pragma once
-// What the planner answers (STYLE.md, OMPL's PlannerStatus): a status, the tree, statistics,
+// What the planner answers (OMPL's PlannerStatus): a status, the tree, statistics,
 // and the reason when there is no tree.
 #include <cstdint>
 #include <string>

@@ -1,7 +1,7 @@
 #pragma once
 // Box-box and box-table penalty contact with friction, as a Simbody Force::Custom. Simbody 3.7
 // has no Brick-Brick contact tracker (such pairs are skipped silently), so this is our own; the
-// scheme is the one measured to work in shared/SIMBODY.md: the contact normal is the face normal
+// scheme is the one measured to work in docs/ARCHITECTURE.md, "Simbody facts": the contact normal is the face normal
 // of least separating-axis overlap; a 3x3 grid on the other box's facing face is tested against
 // that face's plane (corner-only sampling lets a box at a small relative yaw fall through), each
 // point fading out over edge_margin past the face's edge so that the force is continuous; depth

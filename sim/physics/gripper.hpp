@@ -1,7 +1,7 @@
 #pragma once
 // The two-finger gripper and what it does to bricks, as Simbody forces:
 // - the gripper is a carriage (MobilizedBody::Translation) carrying a wrist (MobilizedBody::Pin,
-//   yaw), driven along a minimum-jerk reference by PD + feed-forward (shared/SIMBODY.md:
+//   yaw), driven along a minimum-jerk reference by PD + feed-forward (docs/ARCHITECTURE.md, "Simbody facts":
 //   kp = 3000 N/m, kd critical, M = 0.3 kg reaches 0.1 mm);
 // - the closed fingers hold a brick by a 6-DOF spring-damper "soft weld" from the grasp point
 //   (the wrist frame's origin, between the finger pads) to the brick's centre (the cheapest of

@@ -259,7 +259,7 @@ struct PhysicsWorld::Impl final : public SkillHost {
                                             (SimTK::Pi / 2));
     const Transform X_rel(SimTK::Rotation(quarter_turns * SimTK::Pi / 2, SimTK::ZAxis), Vec3(0, 0, 0.5 * (scene.brick_height(below) + scene.brick_height(brick))));
     const SimTK::SpatialVec V_under = under.getBodyVelocity(s);
-    // Read first, then write: after setQ the velocity cache of `s` is stale (SIMBODY.md).
+    // Read first, then write: after setQ the velocity cache of `s` is stale (docs/ARCHITECTURE.md, "Simbody facts").
     b.setQToFitTransform(s, X_under * X_rel);
     b.setUToFitVelocity(s, SimTK::SpatialVec(V_under[0], V_under[1]));
     scene.control().merges[static_cast<std::size_t>(brick)] = Merge{below, X_rel};

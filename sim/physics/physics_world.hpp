@@ -1,5 +1,5 @@
 #pragma once
-// The physics world (DESIGN.md "The worlds"): the same trees that run in the symbolic world act
+// The physics world (docs/ARCHITECTURE.md, "Data flow": Worlds): the same trees that run in the symbolic world act
 // here on a headless Simbody scene. Conditions are geometric tests on the bodies' poses, actions
 // are gripper skills, one tick is 0.1 s. Disturbances (drops, knocks, random action failures)
 // draw from a generator seeded by reset(seed), so an episode is reproducible bit for bit. A

@@ -1,6 +1,6 @@
 #pragma once
 // The geometric tests predicates are bound to (scene_config.hpp GeometricTest), on a snapshot of
-// the bodies' poses. Tolerances come from the physics: section (DESIGN.md: 0.1-1 mm).
+// the bodies' poses. Tolerances come from the physics: section (0.1-1 mm, as in the thesis).
 #include <string>
 #include <vector>
 

@@ -1,5 +1,5 @@
 #pragma once
-// Gripper skills as state machines over ticks (DESIGN.md "The worlds"): each update() runs at a
+// Gripper skills as state machines over ticks (docs/ARCHITECTURE.md, "Data flow": Worlds): each update() runs at a
 // tick boundary, commands the gripper and returns Running until its last motion reaches its
 // reference within tolerance; Failure when it cannot (timeout, brick lost from the grasp, target
 // occupied, preconditions that do not hold physically).

@@ -80,7 +80,7 @@ TEST(BoxContact, AnExactlyAlignedStackFeelsTheSameForceAfterANanometreShift) {
 
 TEST(BoxContact, ASmallRelativeYawDoesNotLetABoxFallThrough) {
   // Corner-only sampling misses this case: at 5 degrees every corner of each square lies
-  // outside the other's face (shared/SIMBODY.md). The grid's centre and edge points catch it.
+  // outside the other's face (docs/ARCHITECTURE.md, "Simbody facts"). The grid's centre and edge points catch it.
   const Transform below(Vec3(0, 0, 0.0096));
   const Transform above(Rotation(5 * Pi / 180, ZAxis), Vec3(0, 0, 0.0096 + 0.0192 - 1e-5));
   const auto f = sim::physics::box_box_force(below, kAtRest, above, kAtRest, params());
