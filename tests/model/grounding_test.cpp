@@ -196,7 +196,7 @@ TEST(Grounding, HugeDomainFailsFastWithoutOverflow) {
   double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   EXPECT_FALSE(r.grounded);
   ASSERT_EQ(r.diagnostics.size(), 1u);
-  EXPECT_NE(r.diagnostics[0].message.find("ground actions, more than the limit 10000000 (--max-ground)"),
+  EXPECT_NE(r.diagnostics[0].message.find("ground actions, more than the limit " + std::to_string(GroundLimits::kDefaultMaxGroundActions) + " (--max-ground)"),
             std::string::npos)
       << r.diagnostics[0].message;
   EXPECT_LT(ms, 100.0);
