@@ -54,6 +54,7 @@ struct PhysicsWorld::Impl final : public SkillHost {
     GeometricTest test = GeometricTest::On;
     int brick = -1, other_brick = -1;  // other_brick: on(x, brick) / clear(brick)
     const PlaceConfig* place = nullptr;
+    bool negated = false;  // "!p(...)": a negative precondition holds when the test does not
   };
   struct ActionBind {
     SkillKind skill = SkillKind::Pick;
@@ -87,6 +88,7 @@ struct PhysicsWorld::Impl final : public SkillHost {
     for (std::size_t i = 0; i < grounded.literals.size(); ++i) {
       const model::Atom& atom = grounded.literals[i];
       LiteralBinding b;
+      b.negated = atom.negated;
       const PredicateBinding* pb = cfg.predicate_binding(atom.predicate);
       b.test = pb ? pb->test : GeometricTest::HandEmpty;
       if (!atom.args.empty()) b.brick = cfg.brick_index(atom.args[0]);
@@ -630,6 +632,10 @@ struct PhysicsWorld::Impl final : public SkillHost {
   bool evaluate(bt::LeafId condition) const {
     if (!fault_.empty()) return false;
     const LiteralBinding& b = literal_bindings[static_cast<std::size_t>(condition)];
+    return test_holds(b) != b.negated;
+  }
+
+  bool test_holds(const LiteralBinding& b) const {
     const PoseSnapshot s = snapshot();
     switch (b.test) {
       case GeometricTest::On:
