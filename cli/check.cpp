@@ -59,11 +59,13 @@ PhysicsCheck check_physics(const LoadedDomain& loaded) {
   return out;
 }
 
+#ifdef BTFORGE_HAS_PHYSICS
 std::string metres(double v) {
   std::ostringstream s;
   s << std::setprecision(4) << v << " m";
   return s.str();
 }
+#endif
 
 }  // namespace
 
