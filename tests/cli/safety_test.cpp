@@ -322,6 +322,9 @@ Usage measure(const std::vector<std::string>& args) {
 TEST(SafeMemory, RunMemoryDoesNotGrowWithEpisodesWithoutJson) {
   // On 4074738 every episode's JSON was kept (1M episodes: 1.9 GB) even without --json; now
   // 300,000 episodes take what 3,000 take (14 MB here).
+#if defined(__SANITIZE_ADDRESS__)
+  GTEST_SKIP() << "AddressSanitizer's quarantine keeps freed memory resident; the Release suite checks this";
+#endif
   const long few = measure({"run", "domains/tower3.yaml", "--episodes", "3000", "--action-failure", "0.5"}).kib;
   const long many = measure({"run", "domains/tower3.yaml", "--episodes", "300000", "--action-failure", "0.5"}).kib;
   ASSERT_GT(few, 0);
