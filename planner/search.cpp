@@ -173,6 +173,24 @@ struct Budget {
   double elapsed() const { return std::chrono::duration<double>(Clock::now() - start).count(); }
 };
 
+// What every search here holds: its budget, its state space, the relaxed heuristic over it, and
+// the result it fills in when it ends.
+struct SearchRun {
+  SearchRun(const Problem& problem, const SearchLimits& limits, const std::vector<char>& usable)
+      : budget{limits}, sp(problem, usable), h(sp.g, problem.goal, usable) {}
+  SearchResult finish(SearchOutcome outcome, std::string reason) {
+    result.outcome = outcome;
+    result.reason = std::move(reason);
+    result.stored = sp.table.size();
+    result.seconds = budget.elapsed();
+    return result;
+  }
+  Budget budget;
+  Space sp;
+  RelaxedHeuristic h;
+  SearchResult result;
+};
+
 }  // namespace
 
 double thread_cpu_seconds() {
@@ -182,17 +200,12 @@ double thread_cpu_seconds() {
 }
 
 SearchResult greedy_search(const Problem& problem, const SearchLimits& limits, const std::vector<char>& usable) {
-  Budget budget{limits};
-  Space sp(problem, usable);
-  RelaxedHeuristic h(sp.g, problem.goal, usable);
-  SearchResult r;
-  const auto finish = [&](SearchOutcome o, std::string reason) {
-    r.outcome = o;
-    r.reason = std::move(reason);
-    r.stored = sp.table.size();
-    r.seconds = budget.elapsed();
-    return r;
-  };
+  SearchRun run(problem, limits, usable);
+  Budget& budget = run.budget;
+  Space& sp = run.sp;
+  RelaxedHeuristic& h = run.h;
+  SearchResult& r = run.result;
+  const auto finish = [&](SearchOutcome o, std::string reason) { return run.finish(o, std::move(reason)); };
   // Open entries are (h of the parent, insertion number, parent state, action): lazy search
   // evaluates a state only when its entry is popped.
   struct Entry {
@@ -265,17 +278,12 @@ namespace {
 // A* on f = g + weight * h, h = h_max (weight 1: optimal) or FF (weighted A*, not optimal).
 SearchResult best_first(const Problem& problem, const SearchLimits& limits, const std::vector<char>& usable, int weight,
                         bool use_ff) {
-  Budget budget{limits};
-  Space sp(problem, usable);
-  RelaxedHeuristic h(sp.g, problem.goal, usable);
-  SearchResult r;
-  const auto finish = [&](SearchOutcome o, std::string reason) {
-    r.outcome = o;
-    r.reason = std::move(reason);
-    r.stored = sp.table.size();
-    r.seconds = budget.elapsed();
-    return r;
-  };
+  SearchRun run(problem, limits, usable);
+  Budget& budget = run.budget;
+  Space& sp = run.sp;
+  RelaxedHeuristic& h = run.h;
+  SearchResult& r = run.result;
+  const auto finish = [&](SearchOutcome o, std::string reason) { return run.finish(o, std::move(reason)); };
   struct Entry {
     int f, h;
     std::int32_t id;
