@@ -132,6 +132,7 @@ struct PhysicsWorld::Impl final : public SkillHost {
     dead_end_.clear();
     tick_cpu.clear();
     active.reset();
+    frozen.reset();
     executed.clear();
     drop_at.reset();
     still_ticks.assign(scene.brick_count(), 0);
@@ -296,6 +297,13 @@ struct PhysicsWorld::Impl final : public SkillHost {
     b.lock(s, SimTK::Motion::Position);
     ++stats.knocks;
     restart(s);
+  }
+
+  void freeze_conditions(bool on) override {
+    if (on)
+      frozen = snapshot();
+    else
+      frozen.reset();
   }
 
   bool settling() const override {
@@ -636,7 +644,7 @@ struct PhysicsWorld::Impl final : public SkillHost {
   }
 
   bool test_holds(const LiteralBinding& b) const {
-    const PoseSnapshot s = snapshot();
+    const PoseSnapshot s = frozen ? *frozen : snapshot();
     switch (b.test) {
       case GeometricTest::On:
         if (b.other_brick >= 0) return geometry_.on_brick(s, b.brick, b.other_brick);
@@ -654,6 +662,7 @@ struct PhysicsWorld::Impl final : public SkillHost {
   std::string action_name(bt::LeafId action) const { return grounded.actions[static_cast<std::size_t>(action)].name; }
 
   Status finish(bt::LeafId action, Status s) {
+    if (s != Status::Running) frozen.reset();
     if (s == Status::Success) {
       executed.push_back(action);
       active.reset();
@@ -709,6 +718,7 @@ struct PhysicsWorld::Impl final : public SkillHost {
     const bt::LeafId action = active->action;
     if (fault_.empty()) active->skill->halt(*this);
     active.reset();
+    frozen.reset();
     bool achieved = fault_.empty();
     for (model::LiteralId l : grounded.actions[static_cast<std::size_t>(action)].add) achieved = achieved && evaluate(l);
     if (achieved) executed.push_back(action);
@@ -801,6 +811,7 @@ struct PhysicsWorld::Impl final : public SkillHost {
   std::deque<double> tick_cpu;  // CPU seconds of the last ticks' advance(), newest last
   double tick_cpu_start = 0.0;  // CPU clock when this tick began
   std::optional<Active> active;
+  std::optional<PoseSnapshot> frozen;  // conditions see these poses (SkillHost::freeze_conditions)
   std::vector<model::ActionId> executed;
   std::optional<double> drop_at;
   std::vector<int> still_ticks;

@@ -1,6 +1,8 @@
 #include "sim/physics/skills.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <vector>
 
 namespace btforge::sim::physics {
 
@@ -24,7 +26,9 @@ Status Skill::start(SkillHost& host) {
 }
 
 Status Skill::update(SkillHost& host) {
-  if (fail_at_ && host.now() >= *fail_at_) {
+  // A random failure in the middle of moving a brick aside would leave that brick in the hand,
+  // which no condition of the tree describes: it waits for the sub-motion to end.
+  if (fail_at_ && host.now() >= *fail_at_ && !in_sub_motion()) {
     host.stop();
     return fail("random action failure (disturbance)");
   }
@@ -53,6 +57,43 @@ void Skill::begin_motion(SkillHost& host, const Vec3& target, double yaw) {
 }
 
 namespace {
+
+// The first free table position among `near` and rings round it (one and a half footprints
+// apart, 8 directions, up to 3 rings) that overlaps no brick and no spot: a brick dropped on its
+// start pose does not leave the other one nowhere to go. `near` itself is taken when no brick
+// covers it (a brick's own start pose may be a spot it starts on); with `strict` it must be
+// clear of the spots too, and every candidate keeps a corner's reach (any yaw) from other bricks.
+std::optional<Vec3> free_table_position(const Geometry& g, const PoseSnapshot& s, const SceneConfig& c, const Vec3& near,
+                                        int moving, bool strict) {
+  const double r = c.footprint_radius(moving);
+  const double step = 3.0 * r;
+  const auto clear_of_bricks = [&](double x, double y) {
+    if (g.footprint_occupied(s, x, y, moving)) return false;
+    if (!strict) return true;
+    for (std::size_t i = 0; i < s.bricks.size(); ++i) {
+      const int k = static_cast<int>(i);
+      if (k == moving || k == s.grasped) continue;
+      // Two squares of any yaw do not overlap when their centres are their half-diagonals apart.
+      const double apart = std::sqrt(2.0) * (r + c.footprint_radius(k)) + 2e-3;
+      if (std::hypot(s.bricks[i].p()[0] - x, s.bricks[i].p()[1] - y) < apart) return false;
+    }
+    return true;
+  };
+  const auto clear_of_spots = [&](double x, double y) {
+    for (const auto& place : c.places)
+      if (place.kind == PlaceKind::Spot && std::hypot(place.x - x, place.y - y) < step) return false;
+    return true;
+  };
+  const auto usable = [&](double x, double y) { return clear_of_bricks(x, y) && clear_of_spots(x, y); };
+  if (strict ? usable(near[0], near[1]) : !g.footprint_occupied(s, near[0], near[1], moving)) return near;
+  for (int ring = 1; ring <= 3; ++ring)
+    for (int k = 0; k < 8; ++k) {
+      const double a = k * SimTK::Pi / 4;
+      const double x = near[0] + ring * step * std::cos(a), y = near[1] + ring * step * std::sin(a);
+      if (usable(x, y)) return Vec3(x, y, 0.0);
+    }
+  return std::nullopt;
+}
 
 // What pick, place and press share: one wrist yaw held through the skill, and the phases
 //   Transit (to carry height above the target), Descend (onto it), Act (close the fingers,
@@ -123,12 +164,148 @@ class GripperSkill : public Skill {
     return Status::Running;
   }
 
+  // ---- moving a loose brick out of the way (README "Physics predicates") ----
+  // `obstacle` lies loose where this skill must act (on the brick to pick, on the target);
+  // `own` is the brick this skill carries (place) or -1. Moves the topmost loose brick of what
+  // lies there to free table room, `own` set down first and picked up again, then starts the
+  // skill over (on_start looks again). Blocked, with the reason named, when it cannot: a brick
+  // stands aligned on the loose one (moving it would change an on() atom), the brick leans too
+  // far to grasp, the table has no room, or bricks keep coming back.
+  Status clear_way(SkillHost& host, int obstacle, int own, const std::string& what) {
+    const PoseSnapshot s = host.snapshot();
+    const auto& g = host.geometry();
+    const auto& c = host.config();
+    int top = obstacle;
+    for (std::size_t n = 0; n < s.bricks.size(); ++n) {
+      const int above = g.rests_on_top(s, top, own);
+      if (above < 0) break;
+      if (g.on_brick(s, above, top))
+        return block(what + " (" + g.describe(s, obstacle) + "), and " + g.describe(s, above) +
+                     ": moving it aside would undo that");
+      top = above;
+    }
+    if (Geometry::tilt_of(s.bricks[static_cast<std::size_t>(top)].R()) > kGraspableTilt)
+      return block(what + " (" + g.describe(s, top) + "): the gripper grasps bricks tilted up to " +
+                   std::to_string(static_cast<int>(std::lround(kGraspableTilt * 180.0 / SimTK::Pi))) + " degrees");
+    if (asides_ >= kMaxAsides)
+      return block(what + " (" + g.describe(s, top) + ") after moving " + std::to_string(asides_) + " bricks aside");
+    if (!free_table_position(g, s, c, home_of(c, top), top, true))
+      return block(what + " (" + g.describe(s, top) + ") and no free table room to move it to");
+    ops_.clear();
+    if (own >= 0) ops_.push_back({Op::Put, own});
+    ops_.push_back({Op::Fetch, top});
+    ops_.push_back({Op::Put, top});
+    if (own >= 0) ops_.push_back({Op::Fetch, own});
+    next_op_ = 0;
+    op_started_ = false;
+    ++asides_;
+    host.freeze_conditions(true);
+    return step_aside(host);
+  }
+  bool in_sub_motion() const override { return next_op_ < ops_.size(); }
+  void halt(SkillHost& host) override {
+    host.stop();
+    // A brick being moved aside is let go where it is (the skill's own brick stays held).
+    if (!in_sub_motion()) return;
+    const int held = host.snapshot().grasped;
+    if (held >= 0 && held != own_brick()) host.release();
+  }
+  // The sub-motion goes on; on_update calls this first while in_sub_motion().
+  Status step_aside(SkillHost& host) {
+    const Op& op = ops_[next_op_];
+    const PoseSnapshot s = host.snapshot();
+    const auto& g = host.geometry();
+    const auto& c = host.config();
+    const auto b = static_cast<std::size_t>(op.brick);
+    const std::string lost = "moving " + c.bricks[b].name + " aside: the brick was lost from the grasp";
+    if (op.kind == Op::Fetch) {
+      if (!op_started_) {
+        op_started_ = true;
+        aim(host, Geometry::yaw_of(s.bricks[b].R()));
+        transit_above(host, s.bricks[b].p());
+        return Status::Running;
+      }
+      switch (phase_) {
+        case Phase::Transit:
+          if (in_transit(host)) return Status::Running;
+          if ((above(host, s.bricks[b].p()) - host.reference_end()).norm() > c.tolerances.xy) {
+            aim(host, Geometry::yaw_of(s.bricks[b].R()));  // it moved meanwhile
+            transit_above(host, s.bricks[b].p());
+            return Status::Running;
+          }
+          return descend(host, s.bricks[b].p());
+        case Phase::Descend:
+          if (!host.motion_done()) return Status::Running;
+          host.grasp(op.brick);
+          return hold_a_tick(host);
+        case Phase::Act: return rise(host);
+        case Phase::Rise:
+          if (!g.holding(s, op.brick)) return fail(lost);
+          if (!host.motion_done()) return Status::Running;
+          return next_op(host);
+      }
+      return Status::Running;
+    }
+    if (!op_started_) {
+      const std::optional<Vec3> free = free_table_position(g, s, c, home_of(c, op.brick), op.brick, true);
+      if (!free) return block("moving " + c.bricks[b].name + " aside: no free table room");
+      op_started_ = true;
+      op_target_ = Vec3((*free)[0], (*free)[1], c.table_height + c.brick_height(op.brick) / 2 + c.gripper.release_height);
+      aim(host, host.wrist_yaw_reference());  // any yaw will do on the table: no turn
+      transit_above(host, op_target_);
+      return Status::Running;
+    }
+    switch (phase_) {
+      case Phase::Transit:
+        if (!g.holding(s, op.brick)) return fail(lost);
+        if (in_transit(host)) return Status::Running;
+        return descend(host, op_target_);
+      case Phase::Descend:
+        if (!g.holding(s, op.brick)) return fail(lost);
+        if (!host.motion_done()) return Status::Running;
+        host.release();
+        return hold_a_tick(host);
+      case Phase::Act: return rise(host);
+      case Phase::Rise:
+        if (!host.motion_done()) return Status::Running;
+        return next_op(host);
+    }
+    return Status::Running;
+  }
+
   double yaw_ = 0.0;
   Phase phase_ = Phase::Transit;
 
  private:
+  static constexpr double kGraspableTilt = 20.0 * static_cast<double>(SimTK_PI) / 180.0;
+  static constexpr int kMaxAsides = 6;  // per skill: bricks that keep coming back end it
+  struct Op {
+    enum Kind { Fetch, Put } kind;
+    int brick;
+  };
+  // The skill's own brick (the one pick takes, place carries).
+  virtual int own_brick() const = 0;
+  // A brick's table pose (its start, or home: for a stacked start): where it goes aside.
+  static Vec3 home_of(const SceneConfig& c, int brick) {
+    const auto& b = c.bricks[static_cast<std::size_t>(brick)];
+    return Vec3(b.x, b.y, 0.0);
+  }
+  Status next_op(SkillHost& host) {
+    op_started_ = false;
+    if (++next_op_ < ops_.size()) return step_aside(host);
+    ops_.clear();
+    next_op_ = 0;
+    host.freeze_conditions(false);
+    return on_start(host);  // look again: another brick may lie there
+  }
+
   Vec3 transit_goal_{0};
   bool rising_first_ = false;
+  std::vector<Op> ops_;
+  std::size_t next_op_ = 0;
+  bool op_started_ = false;
+  Vec3 op_target_{0};
+  int asides_ = 0;
 };
 
 class Pick : public GripperSkill {
@@ -140,8 +317,10 @@ class Pick : public GripperSkill {
     const PoseSnapshot s = host.snapshot();
     const auto& g = host.geometry();
     if (!g.hand_empty(s)) return fail("the hand is not empty");
-    if (const int top = g.rests_on_top(s, brick_); top >= 0)
-      return block("something rests on the brick (" + g.describe(s, top) + ")");
+    if (const int top = g.rests_on_top(s, brick_); top >= 0) {
+      if (g.on_brick(s, top, brick_)) return block("something rests on the brick (" + g.describe(s, top) + ")");
+      return clear_way(host, top, -1, "something rests on the brick");
+    }
     // Any pose the brick came to rest in: the fingers close about its centre at its yaw.
     const auto& pose = s.bricks[static_cast<std::size_t>(brick_)];
     aim(host, Geometry::yaw_of(pose.R()));
@@ -150,6 +329,7 @@ class Pick : public GripperSkill {
   }
 
   Status on_update(SkillHost& host) override {
+    if (in_sub_motion()) return step_aside(host);
     const PoseSnapshot s = host.snapshot();
     switch (phase_) {
       case Phase::Transit: {
@@ -178,29 +358,9 @@ class Pick : public GripperSkill {
   }
 
  private:
+  int own_brick() const override { return brick_; }
   int brick_;
 };
-
-// The first free table position among `near` and rings round it (one and a half footprints
-// apart, 8 directions, up to 3 rings) that overlaps no brick and no spot: a brick dropped on its
-// start pose does not leave the other one nowhere to go.
-std::optional<Vec3> free_table_position(const Geometry& g, const PoseSnapshot& s, const SceneConfig& c, const Vec3& near) {
-  const double step = 3.0 * c.footprint_radius(std::max(s.grasped, 0));
-  const auto usable = [&](double x, double y) {
-    if (g.footprint_occupied(s, x, y, s.grasped)) return false;
-    for (const auto& place : c.places)
-      if (place.kind == PlaceKind::Spot && std::hypot(place.x - x, place.y - y) < step) return false;
-    return true;
-  };
-  if (!g.footprint_occupied(s, near[0], near[1], s.grasped)) return near;  // the start pose itself
-  for (int ring = 1; ring <= 3; ++ring)
-    for (int k = 0; k < 8; ++k) {
-      const double a = k * SimTK::Pi / 4;
-      const double x = near[0] + ring * step * std::cos(a), y = near[1] + ring * step * std::sin(a);
-      if (usable(x, y)) return Vec3(x, y, 0.0);
-    }
-  return std::nullopt;
-}
 
 class Place : public GripperSkill {
  public:
@@ -216,21 +376,25 @@ class Place : public GripperSkill {
     const double h = c.brick_height(brick_);
     double yaw = 0.0;
     if (support_brick_ >= 0) {
-      if (const int top = g.rests_on_top(s, support_brick_, brick_); top >= 0)
-        return block("target occupied (" + g.describe(s, top) + ")");
+      if (const int top = g.rests_on_top(s, support_brick_, brick_); top >= 0) {
+        if (g.on_brick(s, top, support_brick_)) return block("target occupied (" + g.describe(s, top) + ")");
+        return clear_way(host, top, brick_, "target occupied");
+      }
       const auto& below = s.bricks[static_cast<std::size_t>(support_brick_)];
       if (Geometry::tilt_of(below.R()) > c.tolerances.tilt) return fail("the target brick is not upright");
       target_ = below.p() + Vec3(0, 0, 0.5 * (c.brick_height(support_brick_) + h));
       yaw = Geometry::yaw_of(below.R());
     } else if (support_place_->kind == PlaceKind::Spot) {
-      if (const int in_way = g.footprint_occupant(s, support_place_->x, support_place_->y, brick_); in_way >= 0)
-        return block("target occupied (" + g.describe(s, in_way) + ")");
+      if (const int in_way = g.footprint_occupant(s, support_place_->x, support_place_->y, brick_); in_way >= 0) {
+        if (g.on_spot(s, in_way, *support_place_)) return block("target occupied (" + g.describe(s, in_way) + ")");
+        return clear_way(host, in_way, brick_, "target occupied");
+      }
       target_ = Vec3(support_place_->x, support_place_->y, c.table_height + h / 2);
       yaw = support_place_->yaw;
     } else {
       // On the table: back to the brick's start pose, or the nearest free place round it.
       const auto& start = c.bricks[static_cast<std::size_t>(brick_)];
-      const std::optional<Vec3> free = free_table_position(g, s, c, Vec3(start.x, start.y, 0.0));
+      const std::optional<Vec3> free = free_table_position(g, s, c, Vec3(start.x, start.y, 0.0), brick_, false);
       if (!free) return block("no free room on the table near the start pose");
       target_ = Vec3((*free)[0], (*free)[1], c.table_height + h / 2);
       yaw = start.yaw;
@@ -243,6 +407,7 @@ class Place : public GripperSkill {
   }
 
   Status on_update(SkillHost& host) override {
+    if (in_sub_motion()) return step_aside(host);
     const PoseSnapshot s = host.snapshot();
     switch (phase_) {
       case Phase::Transit:
@@ -253,18 +418,19 @@ class Place : public GripperSkill {
         if (!host.geometry().holding(s, brick_)) return fail("the brick was lost from the grasp");
         if (!host.motion_done()) return Status::Running;
         host.release();
+        host.placed(brick_);  // now: the tree moves on once on() holds, before the retreat
         return hold_a_tick(host);  // let it settle
       case Phase::Act:
         return rise(host);
       case Phase::Rise:
         if (!host.motion_done()) return Status::Running;
-        host.placed(brick_);
         return Status::Success;
     }
     return Status::Running;
   }
 
  private:
+  int own_brick() const override { return brick_; }
   int brick_;
   int support_brick_;
   const PlaceConfig* support_place_;
@@ -281,8 +447,10 @@ class Press : public GripperSkill {
     const auto& g = host.geometry();
     const auto& c = host.config();
     if (!g.hand_empty(s)) return fail("the hand is not empty");
-    if (const int top = g.rests_on_top(s, brick_); top >= 0)
-      return block("something rests on the brick (" + g.describe(s, top) + ")");
+    if (const int top = g.rests_on_top(s, brick_); top >= 0) {
+      if (g.on_brick(s, top, brick_)) return block("something rests on the brick (" + g.describe(s, top) + ")");
+      return clear_way(host, top, -1, "something rests on the brick");
+    }
     const auto& a = s.bricks[static_cast<std::size_t>(brick_)];
     const auto& b = s.bricks[static_cast<std::size_t>(below_)];
     const Vec3 d = a.p() - b.p();
@@ -296,6 +464,7 @@ class Press : public GripperSkill {
   }
 
   Status on_update(SkillHost& host) override {
+    if (in_sub_motion()) return step_aside(host);
     const PoseSnapshot s = host.snapshot();
     const auto& c = host.config();
     switch (phase_) {
@@ -323,6 +492,7 @@ class Press : public GripperSkill {
   }
 
  private:
+  int own_brick() const override { return brick_; }
   int brick_, below_;
   double push_started_ = 0.0;
 };

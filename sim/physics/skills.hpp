@@ -6,6 +6,9 @@
 //   pick(b):     transit above b, descend to the grasp pose, close, lift to carry height
 //   place(b, s): transit above s, descend, release, retreat
 //   press(b, s): transit above b, descend onto it, push, merge studs (snap to s's grid), retreat
+// A loose brick in the way of pick (lying on b) or place (lying on s or across the spot) is moved
+// to free table room first, as a sub-motion of the skill (README "Physics predicates": it is
+// on(z, table) before and after); place first sets its own brick down and picks it up again.
 #include <memory>
 #include <optional>
 #include <string>
@@ -44,8 +47,15 @@ class SkillHost {
   virtual void merge(int brick, int below) = 0;
   // A carry of `seconds` is about to start: the world may schedule a drop within it.
   virtual void carry_started(double seconds) = 0;
-  // A place just succeeded: the world may knock the brick back to its start.
+  // A place just let its brick go on the target: the world may knock the brick back to its
+  // start. Called at the release, not at the end of the retreat: a reactive tree halts the
+  // place as soon as its effects hold, before the retreat ends.
   virtual void placed(int brick) = 0;
+  // While on, conditions are evaluated on the poses of the moment it was switched on: a skill's
+  // sub-motion (moving a loose brick out of its way) changes no symbolic atom once done, and
+  // the tree must not react to the hand holding another brick meanwhile. The world switches it
+  // off when the skill ends, fails or is halted.
+  virtual void freeze_conditions(bool on) = 0;
   // Some free brick is still moving (falling, tumbling, sliding): geometric tests describe a
   // passing moment, not where things will rest.
   virtual bool settling() const = 0;
@@ -58,8 +68,11 @@ class Skill {
   // them to come to rest before it checks its preconditions, up to the timeout.
   bt::Status start(SkillHost& host);
   bt::Status update(SkillHost& host);
-  // Stops cleanly: the gripper holds where it is; a held brick stays held.
-  void halt(SkillHost& host) { host.stop(); }
+  // Stops cleanly: the gripper holds where it is; a held brick stays held (a brick being moved
+  // out of the way is let go where it is).
+  virtual void halt(SkillHost& host) { host.stop(); }
+  // Moving a loose brick out of the way (conditions frozen, a random failure waits for its end).
+  virtual bool in_sub_motion() const { return false; }
   const std::string& failure_reason() const { return reason_; }
   // The failure was a brick lying in the way that no precondition of the domain describes (a
   // loose brick on the target or on the brick to pick): ticking the tree again cannot help.

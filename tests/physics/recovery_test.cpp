@@ -12,6 +12,7 @@
 #include "bt/executor.hpp"
 #include "planner/pabt.hpp"
 #include "planner/problem.hpp"
+#include "planner/replan.hpp"
 #include "tests/physics/physics_fixture.hpp"
 
 namespace btforge::testing {
@@ -121,16 +122,148 @@ TEST_F(RecoveryTest, AMisalignedBrickInTheGoalPositionIsNeverCountedDoneAndIsPla
   EXPECT_LT(off, tower->config.tolerances.xy);
 }
 
-TEST_F(RecoveryTest, ABrickInTheWayNoActionCanMoveEndsTheEpisodeWithItsName) {
-  // Blue lies loose on red where green must go: the domain has no action that clears red of a
-  // loose brick, so place(green, red) is blocked and the episode ends naming blue.
+TEST_F(RecoveryTest, ALooseBrickOnTheTargetBrickIsMovedAsideAndThePlaceGoesOn) {
+  // Blue lies loose on red where green must go. It is on(blue, table) wherever it lies, so the
+  // place moves it to free table room (green set down and picked up again) and no atom changes.
   auto world = tower->world();
   for (const char* a : {"pick(red,table)", "place(red,target)", "pick(green,table)"})
     ASSERT_EQ(run_action(*world, tower->action(a)), Status::Success) << a << ": " << world->last_failure();
   ASSERT_TRUE(world->set_brick_pose(on_top_of(*world, "blue", "red", 0.009, 0.0)));
   settle(*world);
-  EXPECT_EQ(run_action(*world, tower->action("place(green,red)")), Status::Failure);
-  EXPECT_NE(world->dead_end().find("blue rests on red 9"), std::string::npos) << world->dead_end();
+  ASSERT_TRUE(holds(*world, "on(blue,table)"));
+  EXPECT_EQ(run_action(*world, tower->action("place(green,red)"), 600), Status::Success) << world->last_failure();
+  EXPECT_TRUE(world->dead_end().empty()) << world->dead_end();
+  settle(*world);
+  EXPECT_TRUE(holds(*world, "on(green,red)"));
+  EXPECT_TRUE(holds(*world, "on(blue,table)"));
+  EXPECT_TRUE(holds(*world, "hand_empty"));
+  // Blue lies flat on the table, clear of the target and of the other bricks.
+  const auto blue = pose_of(*world, "blue");
+  EXPECT_NEAR(blue.position[2], tower->config.table_height + tower->config.brick_size[2] / 2, 1e-3);
+  EXPECT_GT(std::hypot(blue.position[0], blue.position[1]), 0.04);
+}
+
+TEST_F(RecoveryTest, ConditionsDoNotChangeWhileABrickIsMovedAside) {
+  // The tree ticks place(green, red) while the hand sets green down and carries blue: every
+  // condition reads as when the sub-motion began (holding(green), not hand_empty), so the
+  // reactive tree does not preempt the place.
+  auto world = tower->world();
+  for (const char* a : {"pick(red,table)", "place(red,target)", "pick(green,table)"})
+    ASSERT_EQ(run_action(*world, tower->action(a)), Status::Success) << a << ": " << world->last_failure();
+  ASSERT_TRUE(world->set_brick_pose(on_top_of(*world, "blue", "red", 0.009, 0.0)));
+  settle(*world);
+  const model::ActionId place = tower->action("place(green,red)");
+  Status s = world->start(place);
+  bool held_blue = false;
+  for (int t = 0; s == Status::Running && t < 600; ++t) {
+    world->advance();
+    const int grasped = world->gripper_pose().grasped;
+    held_blue = held_blue || grasped == tower->brick("blue");
+    const sim::BodyPose green = pose_of(*world, "green"), red = pose_of(*world, "red");
+    const bool green_set_down = std::hypot(green.position[0] - red.position[0], green.position[1] - red.position[1]) > 0.02;
+    if (grasped == tower->brick("blue") || (grasped < 0 && green_set_down)) {  // the sub-motion
+      EXPECT_TRUE(holds(*world, "holding(green)")) << "tick " << t;
+      EXPECT_FALSE(holds(*world, "hand_empty")) << "tick " << t;
+    }
+    s = world->resume(place);
+  }
+  EXPECT_TRUE(held_blue);
+  EXPECT_EQ(s, Status::Success) << world->last_failure();
+  EXPECT_TRUE(holds(*world, "hand_empty"));  // live again once the skill ended
+}
+
+TEST_F(RecoveryTest, TheTreeMovesALooseBrickLyingOnTheBrickToPick) {
+  // Blue dropped onto green where green waits on the table: pick(green, table) moves blue
+  // aside first, and the planner's tree builds the tower.
+  auto world = tower->world();
+  ASSERT_TRUE(world->set_brick_pose(on_top_of(*world, "blue", "green", 0.007, 0.2)));
+  settle(*world);
+  ASSERT_TRUE(holds(*world, "on(blue,table)"));
+  ASSERT_TRUE(holds(*world, "on(green,table)"));
+  EXPECT_EQ(tick_until_done(planned(), *world, 3000), Status::Success) << world->last_failure() << world->fault();
+  EXPECT_TRUE(world->dead_end().empty()) << world->dead_end();
+  expect_tower_built(*world);
+}
+
+TEST_F(RecoveryTest, TheTreeMovesALooseBrickLyingAcrossTheTargetSpot) {
+  // Blue lies flat 14 mm off the target's centre (tolerance 5 mm: not on it) while red is to go
+  // there: place(red, target) moves blue aside; the tree then builds the tower with it.
+  auto world = tower->world();
+  sim::BodyPose blue = pose_of(*world, "blue");
+  blue.position[0] = 0.0;
+  blue.position[1] = 0.014;
+  ASSERT_TRUE(world->set_brick_pose(blue));
+  settle(*world);
+  ASSERT_TRUE(holds(*world, "clear(target)"));
+  EXPECT_EQ(tick_until_done(planned(), *world, 3000), Status::Success) << world->last_failure() << world->fault();
+  EXPECT_TRUE(world->dead_end().empty()) << world->dead_end();
+  expect_tower_built(*world);
+}
+
+TEST_F(RecoveryTest, ABrickInTheWayTheGripperCannotGraspEndsTheEpisodeWithItsName) {
+  // Blue on its side across the target: the gripper grasps only near-upright bricks, so the
+  // place is blocked and the reason names blue and how it lies.
+  auto world = tower->world();
+  ASSERT_EQ(run_action(*world, tower->action("pick(red,table)")), Status::Success) << world->last_failure();
+  sim::BodyPose blue = pose_of(*world, "blue");
+  const SimTK::Quaternion q = SimTK::Rotation(SimTK::Pi / 2, SimTK::XAxis).convertRotationToQuaternion();
+  for (int k = 0; k < 4; ++k) blue.orientation[k] = q[k];
+  blue.position[0] = 0.0;
+  blue.position[1] = 0.004;
+  blue.position[2] = tower->config.table_height + tower->config.brick_size[1] / 2;
+  ASSERT_TRUE(world->set_brick_pose(blue));
+  settle(*world);
+  EXPECT_EQ(run_action(*world, tower->action("place(red,target)")), Status::Failure);
+  EXPECT_NE(world->dead_end().find("blue leans 90 degrees"), std::string::npos) << world->dead_end();
+  EXPECT_NE(world->dead_end().find("grasps bricks tilted up to"), std::string::npos) << world->dead_end();
+}
+
+TEST_F(RecoveryTest, ABrickRotatedEighteenDegreesOnTheTableIsPickedWhereItLies) {
+  auto world = tower->world();
+  sim::BodyPose green = pose_of(*world, "green");
+  const SimTK::Quaternion q = SimTK::Rotation(18.0 * SimTK::Pi / 180, SimTK::ZAxis).convertRotationToQuaternion();
+  for (int k = 0; k < 4; ++k) green.orientation[k] = q[k];
+  green.position[0] += 0.009;
+  ASSERT_TRUE(world->set_brick_pose(green));
+  settle(*world);
+  ASSERT_TRUE(holds(*world, "on(green,table)"));
+  EXPECT_EQ(tick_until_done(planned(), *world, 3000), Status::Success) << world->last_failure() << world->fault();
+  expect_tower_built(*world);
+}
+
+TEST_F(RecoveryTest, ALooseBaseCarryingAnAlignedBrickIsRecoveredByReplanning) {
+  // Red knocked off the target with green still aligned on it (tower3 benchmark episodes 28 and
+  // 88): clear(red) is false, which held while planning, so the static tree has no branch for
+  // it and fails; `--replan` expands clear(red) at run time and builds the tower.
+  const auto disturb = [](sim::EpisodeWorld& w) {
+    auto& world = static_cast<sim::physics::PhysicsWorld&>(w);
+    sim::BodyPose red = pose_of(world, "red");
+    red.position[0] = 0.012;
+    red.position[1] = -0.004;
+    ASSERT_TRUE(world.set_brick_pose(red));
+    ASSERT_TRUE(world.set_brick_pose(on_top_of(world, "green", "red", 0.0, 0.0)));
+    settle(world);
+  };
+  auto world = tower->world();
+  world->reset(1);
+  disturb(*world);
+  ASSERT_TRUE(holds(*world, "on(green,red)"));
+  ASSERT_TRUE(holds(*world, "on(red,table)"));
+  EXPECT_EQ(tick_until_done(planned(), *world, 3000), Status::Failure);
+
+  bt::Tree tree = planned();
+  planner::ReplanOptions options;
+  options.episode.seed = 1;
+  options.episode.max_ticks = 3000;
+  options.before_tick = [&](std::uint64_t tick, sim::EpisodeWorld& w) {
+    if (tick == 0) disturb(w);
+  };
+  planner::ReplanStats stats;
+  const auto r = planner::run_episode_with_replanning(planner::Problem::from_grounded(tower->grounded), tree, *world,
+                                                      options, tower->domain.cost, &stats);
+  EXPECT_EQ(r.outcome, sim::Outcome::Success) << r.reason;
+  EXPECT_GE(stats.expansions, 1u);
+  expect_tower_built(*world);
 }
 
 TEST_F(RecoveryTest, AnIntegrationThatCrawlsEndsWithinTwoCpuSecondsNamingTheKey) {

@@ -201,6 +201,22 @@ TEST_F(SkillsTest, KnockDisturbanceSendsAPlacedBrickBackToItsStart) {
   EXPECT_NEAR(red.position[1], tower->config.bricks[0].y, 1e-9);
 }
 
+TEST_F(SkillsTest, KnockDisturbanceHitsABrickPlacedByAReactiveTree) {
+  // A reactive tree halts place as soon as on() holds, before the retreat ends: the knock is
+  // drawn at the release, so a tree meets knocks too (it met none when they were drawn at the
+  // end of the retreat).
+  auto world = tower->world();
+  model::Disturbances d;
+  d.knock_probability = 1.0;
+  world->set_disturbances(d);
+  sim::EpisodeOptions options;
+  options.seed = 1;
+  options.max_ticks = 150;
+  const auto r = sim::run_episode(tower->tree(tower_genome()), *world, options, tower->domain.cost);
+  EXPECT_NE(r.outcome, sim::Outcome::Success);
+  EXPECT_GE(world->stats().knocks, 1u);
+}
+
 TEST_F(SkillsTest, RandomActionFailureMakesASkillFail) {
   auto world = tower->world();
   model::Disturbances d;
@@ -211,10 +227,11 @@ TEST_F(SkillsTest, RandomActionFailureMakesASkillFail) {
   EXPECT_TRUE(world->fault().empty());
 }
 
-TEST_F(SkillsTest, ABrickAcrossTheTargetIsNotOnItAndOnlyItCanBePutThere) {
+TEST_F(SkillsTest, ABrickAcrossTheTargetIsNotOnItAndIsMovedAsideForAnother) {
   // Green lies 17 mm off the target's centre (the spot's tolerance is 5 mm), as a brick dropped
   // near the tower does: clear(target) holds as in the symbolic model (nothing is on it), but
-  // another brick does not fit there, and green itself can be picked up and put on the spot.
+  // another brick does not fit there, so place(red, target) first moves green to free table room
+  // (README "Physics predicates"); green itself can be put on the spot too.
   sim::physics::SceneConfig across = tower->config;
   across.bricks[static_cast<std::size_t>(tower->brick("green"))].x = 0.017;
   across.bricks[static_cast<std::size_t>(tower->brick("green"))].y = 0.0;
@@ -223,8 +240,12 @@ TEST_F(SkillsTest, ABrickAcrossTheTargetIsNotOnItAndOnlyItCanBePutThere) {
   EXPECT_FALSE(world->evaluate(tower->literal("on(green,target)")));
   EXPECT_TRUE(world->evaluate(tower->literal("on(green,table)")));
   ASSERT_EQ(run_action(*world, tower->action("pick(red,table)")), Status::Success) << world->last_failure();
-  EXPECT_EQ(run_action(*world, tower->action("place(red,target)")), Status::Failure);
-  EXPECT_NE(world->last_failure().find("target occupied"), std::string::npos) << world->last_failure();
+  ASSERT_EQ(run_action(*world, tower->action("place(red,target)"), 600), Status::Success) << world->last_failure();
+  EXPECT_TRUE(world->evaluate(tower->literal("on(red,target)")));
+  EXPECT_TRUE(world->evaluate(tower->literal("on(green,table)")));
+  const auto& green = pose(world->brick_poses(), "green");
+  EXPECT_GT(std::hypot(green.position[0], green.position[1]), 0.04);
+  ASSERT_EQ(run_action(*world, tower->action("pick(red,target)")), Status::Success) << world->last_failure();
   ASSERT_EQ(run_action(*world, tower->action("place(red,table)")), Status::Success) << world->last_failure();
   ASSERT_EQ(run_action(*world, tower->action("pick(green,table)")), Status::Success) << world->last_failure();
   ASSERT_EQ(run_action(*world, tower->action("place(green,target)")), Status::Success) << world->last_failure();
