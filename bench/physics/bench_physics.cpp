@@ -1,9 +1,12 @@
 // Physics scenario benchmark (one core):
 //   bench_physics rtf [--episodes N] [--drop P] [--seed S] [--planner]   real-time factor of
 //                                     episodes of the thesis's tree (--planner: the planner's tree)
-//   bench_physics reliability [--episodes N] [--drop P] [--seed S] [--until status|goal]
-//                                     the planner's tree, the thesis's reactive tree (tower3
-//                                     only) and the open-loop sequence of the planner's actions
+//   bench_physics reliability [--episodes N] [--drop P] [--seed S] [--until status|goal] [--replan]
+//                             [--rows planner,replan,thesis,open]
+//                                     the planner's tree, with --replan also the planner's tree
+//                                     re-expanded at run time (`btforge run --replan`), the
+//                                     thesis's reactive tree (tower3 only) and the open-loop
+//                                     sequence of the planner's actions; --rows picks which
 // Reads domains/tower3.yaml and tests/data/tower3.solution.genome from the source tree (or
 // --domain / --genome; --genome none skips the thesis's tree). Every failed episode is listed
 // with its outcome and reason; "unrecoverable" counts the dead ends the world names
@@ -22,6 +25,7 @@
 #include "model/grounding.hpp"
 #include "planner/pabt.hpp"
 #include "planner/problem.hpp"
+#include "planner/replan.hpp"
 #include "sim/episode.hpp"
 #include "sim/physics/physics_world.hpp"
 #include "sim/seed.hpp"
@@ -52,8 +56,10 @@ struct Totals {
 int only_episode = -1;  // --only E: run just episode E (for looking into one)
 sim::Until until = sim::Until::Status;
 
+// Runs `tree` in `world`; with `replan`, each episode re-expands a copy of it at run time as
+// `btforge run --replan` does.
 Totals run(const bt::Tree& tree, sim::physics::PhysicsWorld& world, const model::Domain& domain, int episodes,
-           std::uint64_t seed, bool verbose) {
+           std::uint64_t seed, bool verbose, const planner::Analysis* replan = nullptr) {
   Totals t;
   for (int e = 0; e < episodes; ++e) {
     if (only_episode >= 0 && e != only_episode) continue;
@@ -63,7 +69,15 @@ Totals run(const bt::Tree& tree, sim::physics::PhysicsWorld& world, const model:
     options.until = until;
     const auto start = std::chrono::steady_clock::now();
     const std::clock_t cpu_start = std::clock();
-    const sim::EpisodeResult r = sim::run_episode(tree, world, options, domain.cost);
+    sim::EpisodeResult r;
+    if (replan) {
+      bt::Tree working = tree;
+      planner::ReplanOptions replan_options;
+      replan_options.episode = options;
+      r = planner::run_episode_with_replanning(*replan, working, world, replan_options, domain.cost);
+    } else {
+      r = sim::run_episode(tree, world, options, domain.cost);
+    }
     t.cpu_seconds += static_cast<double>(std::clock() - cpu_start) / CLOCKS_PER_SEC;
     t.wall_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     t.sim_seconds += r.sim_seconds;
@@ -102,8 +116,10 @@ Totals run(const bt::Tree& tree, sim::physics::PhysicsWorld& world, const model:
 }  // namespace
 
 int main(int argc, char** argv) {
+  std::setvbuf(stdout, nullptr, _IOLBF, 0);  // progress reaches a log file as it happens
   if (argc < 2) {
-    std::fprintf(stderr, "usage: bench_physics rtf|reliability [--episodes N] [--drop P] [--seed S] [--verbose]\n");
+    std::fprintf(stderr, "usage: bench_physics rtf|reliability [--episodes N] [--drop P] [--seed S] [--verbose] "
+                         "[--replan] [--rows planner,replan,thesis,open]\n");
     return 2;
   }
   const std::string mode = argv[1];
@@ -111,6 +127,7 @@ int main(int argc, char** argv) {
   double drop = mode == "rtf" ? 0.0 : 0.2;
   std::uint64_t seed = 1;
   bool verbose = false, use_planner = false;
+  std::string rows = "planner,thesis,open";
   std::string domain_path = std::string(BTFORGE_SOURCE_DIR) + "/domains/tower3.yaml";
   std::string genome_path = std::string(BTFORGE_SOURCE_DIR) + "/tests/data/tower3.solution.genome";
   for (int i = 2; i < argc; ++i) {
@@ -129,6 +146,8 @@ int main(int argc, char** argv) {
     else if (a == "--genome") genome_path = next();
     else if (a == "--verbose") verbose = true;
     else if (a == "--planner") use_planner = true;
+    else if (a == "--replan") rows = "planner,replan,thesis,open";
+    else if (a == "--rows") rows = next();
     else if (a == "--until") {
       const std::string u = next();
       if (u != "status" && u != "goal") {
@@ -204,19 +223,24 @@ int main(int argc, char** argv) {
     const bt::Tree open_loop = parse(open_loop_text);
     std::printf("%s, drop probability %.2f per carry, %d episodes (seed %llu), until %s:\n", name, drop, episodes,
                 static_cast<unsigned long long>(seed), until == sim::Until::Goal ? "goal" : "status");
-    const auto report = [&](const char* label, const bt::Tree& tree) {
+    const auto wanted = [&](const char* row) { return ("," + rows + ",").find(std::string(",") + row + ",") != std::string::npos; };
+    const planner::Analysis analysis(planner::Problem::from_grounded(grounded));
+    const auto report = [&](const char* label, const bt::Tree& tree, const planner::Analysis* replan = nullptr) {
       if (verbose) std::printf("%s:\n", label);
-      const Totals t = run(tree, world, domain, episodes, seed, verbose);
+      const Totals t = run(tree, world, domain, episodes, seed, verbose, replan);
       std::printf("  %-16s %d/%d succeeded (%.0f%%), %d unrecoverable (named), %d numerical errors, %llu drops, RTF "
                   "%.1f per CPU s\n",
                   label, t.successes, t.episodes, 100.0 * t.successes / t.episodes, t.unrecoverable, t.errors,
                   static_cast<unsigned long long>(t.drops), t.sim_seconds / t.cpu_seconds);
       for (const auto& f : t.failures) std::printf("    %s\n", f.c_str());
     };
-    report("planner's tree:", planned.tree);
-    if (thesis_tree) report("thesis tree:", reactive);
-    std::printf("  open loop: %s\n", open_loop_text.c_str());
-    report("open loop:", open_loop);
+    if (wanted("planner")) report("planner's tree:", planned.tree);
+    if (wanted("replan")) report("with --replan:", planned.tree, &analysis);
+    if (thesis_tree && wanted("thesis")) report("thesis tree:", reactive);
+    if (wanted("open")) {
+      std::printf("  open loop: %s\n", open_loop_text.c_str());
+      report("open loop:", open_loop);
+    }
     return 0;
   }
   std::fprintf(stderr, "unknown mode %s\n", mode.c_str());
