@@ -33,6 +33,28 @@ GripperPath::Reference GripperPath::at(double t) const {
   return r;
 }
 
+namespace {
+// Fraction of the turn upright done at height z: a smoothstep, so the turn starts and ends at rest.
+double upright_fraction(const GraspTilt& t, double z, double* rate_per_metre = nullptr) {
+  const double span = t.to_z - t.from_z;
+  const double u = span > 0.0 ? std::clamp((z - t.from_z) / span, 0.0, 1.0) : 1.0;
+  if (rate_per_metre) *rate_per_metre = span > 0.0 && u > 0.0 && u < 1.0 ? 6.0 * u * (1.0 - u) / span : 0.0;
+  return u * u * (3.0 - 2.0 * u);
+}
+}  // namespace
+
+SimTK::Rotation GraspTilt::offset(double z) const {
+  if (angle == 0.0) return SimTK::Rotation();
+  return SimTK::Rotation((1.0 - upright_fraction(*this, z)) * angle, SimTK::UnitVec3(axis));
+}
+
+double GraspTilt::turn_rate(double z, double vz) const {
+  if (angle == 0.0) return 0.0;
+  double per_metre = 0.0;
+  upright_fraction(*this, z, &per_metre);
+  return -angle * per_metre * vz;
+}
+
 void GripperDrive::calcForce(const SimTK::State& state, SimTK::Vector_<SpatialVec>&, SimTK::Vector_<Vec3>&,
                              SimTK::Vector& mobility_forces) const {
   const GripperPath::Reference ref = control_->path.at(state.getTime());
@@ -94,7 +116,8 @@ void Attachments::calcForce(const SimTK::State& state, SimTK::Vector_<SpatialVec
   const SceneControl& c = *control_;
   if (c.grasped >= 0) {
     const auto held = static_cast<std::size_t>(c.grasped);
-    weld(state, wrist_, Transform(), bricks_[held], grasp_[held], body_forces);
+    const double z = wrist_.getBodyOriginLocation(state)[2];
+    weld(state, wrist_, Transform(c.grasp_tilt.offset(z), Vec3(0)), bricks_[held], grasp_[held], body_forces);
   }
   for (std::size_t i = 0; i < c.merges.size(); ++i) {
     const Merge& m = c.merges[i];

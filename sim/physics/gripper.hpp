@@ -35,9 +35,24 @@ struct Merge {
   SimTK::Transform X_below_brick;
 };
 
+// How the fingers hold a brick that was grasped tilted (lying on its side, leaning): at first
+// in the pose it lay in relative to the wrist, then turned upright, in proportion to the grasp
+// point's height, while the lift takes it from `from_z` to `to_z` (clear of the table and of
+// what it leant against). An upright brick is held upright from the start (angle 0).
+struct GraspTilt {
+  double angle = 0.0;          // rad: the brick's rotation from the wrist frame at the grasp
+  SimTK::Vec3 axis{0, 0, 1};   // its axis, in the wrist frame
+  double from_z = 0.0, to_z = 0.0;
+  // The held brick's rotation in the wrist frame with the grasp point at height `z`, and how
+  // fast that rotation turns (rad/s about `axis`) when the grasp point rises at `vz`.
+  SimTK::Rotation offset(double z) const;
+  double turn_rate(double z, double vz) const;
+};
+
 struct SceneControl {
   GripperPath path;
   int grasped = -1;            // brick index held by the fingers, -1 = open
+  GraspTilt grasp_tilt;        // of the brick held
   int pushed = -1;             // brick index press pushes down, -1 = none
   double push_force = 0.0;     // N, reached smoothly over push_ramp seconds from push_start
   double push_start = 0.0, push_ramp = 0.05;

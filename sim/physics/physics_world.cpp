@@ -235,11 +235,33 @@ struct PhysicsWorld::Impl final : public SkillHost {
     SceneControl& c = scene.control();
     c.merges[static_cast<std::size_t>(brick)].below = -1;  // picking a brick pulls its studs apart
     c.grasped = brick;
+    // A brick grasped tilted is held as it lay and turned upright in the middle of the lift
+    // (gripper.hpp GraspTilt): snapping it upright at once flings it or drives it into the table.
+    c.grasp_tilt = GraspTilt{};
+    const Transform X = brick_transform(static_cast<std::size_t>(brick));
+    if (Geometry::tilt_of(X.R()) > scene.config().tolerances.tilt) {
+      const SimTK::Rotation R_wrist(scene.wrist().getAngle(state()), SimTK::ZAxis);
+      const SimTK::Vec4 aa = (~R_wrist * X.R()).convertRotationToAngleAxis();
+      const double z0 = scene.carriage().getQ(state())[2];
+      const double carry = scene.table_z() + scene.config().gripper.carry_height;
+      c.grasp_tilt.angle = aa[0];
+      c.grasp_tilt.axis = Vec3(aa[1], aa[2], aa[3]);
+      c.grasp_tilt.from_z = z0 + 0.3 * (carry - z0);
+      c.grasp_tilt.to_z = z0 + 0.8 * (carry - z0);
+    }
     wake(brick, false);
     dirty = true;
   }
+  // A brick turned upright in the lift stays upright when the hand goes down again (GraspTilt
+  // turns by height): once the lift has passed to_z the turn is over. The offset is the identity
+  // there, so the forces do not change.
+  void upright_done() {
+    GraspTilt& tilt = scene.control().grasp_tilt;
+    if (tilt.angle != 0.0 && scene.carriage().getQ(state())[2] >= tilt.to_z) tilt = GraspTilt{};
+  }
   void release() override {
     scene.control().grasped = -1;
+    scene.control().grasp_tilt = GraspTilt{};
     drop_at.reset();
     dirty = true;
   }
@@ -443,7 +465,7 @@ struct PhysicsWorld::Impl final : public SkillHost {
   // The held brick at the grasp point of reference `r`, clear of the table and other bricks.
   bool carried_clear(const GripperPath::Reference& r) const {
     const int held = scene.control().grasped;
-    const SimTK::Rotation R(r.yaw, SimTK::ZAxis);
+    const SimTK::Rotation R = SimTK::Rotation(r.yaw, SimTK::ZAxis) * scene.control().grasp_tilt.offset(r.p[2]);
     const Vec3 e = box_half_extents(held, R);
     if (r.p[2] - e[2] < scene.table_z() + kClearance) return false;
     for (std::size_t i = 0; i < scene.brick_count(); ++i) {
@@ -488,8 +510,11 @@ struct PhysicsWorld::Impl final : public SkillHost {
     scene.wrist().setU(s, r.yaw_rate);
     if (c.grasped >= 0) {
       const auto& b = scene.brick(static_cast<std::size_t>(c.grasped));
-      b.setQToFitTransform(s, Transform(SimTK::Rotation(r.yaw, SimTK::ZAxis), r.p));
-      b.setUToFitVelocity(s, SimTK::SpatialVec(Vec3(0, 0, r.yaw_rate), r.v));
+      const SimTK::Rotation R_wrist(r.yaw, SimTK::ZAxis);
+      const GraspTilt& tilt = c.grasp_tilt;
+      const Vec3 w = Vec3(0, 0, r.yaw_rate) + R_wrist * (tilt.axis * tilt.turn_rate(r.p[2], r.v[2]));
+      b.setQToFitTransform(s, Transform(R_wrist * tilt.offset(r.p[2]), r.p));
+      b.setUToFitVelocity(s, SimTK::SpatialVec(w, r.v));
     }
     scene.system().realize(s, SimTK::Stage::Velocity);
     ++stats.kinematic_ticks;
@@ -595,6 +620,7 @@ struct PhysicsWorld::Impl final : public SkillHost {
     if (!fault_.empty()) return;
     tick_cpu_start = cpu_seconds();
     advance_tick();
+    upright_done();
     tick_cpu.push_back(cpu_seconds() - tick_cpu_start);
     if (tick_cpu.size() >= kCrawlWindowTicks) tick_cpu.pop_front();
     if (fault_.empty()) crawling();

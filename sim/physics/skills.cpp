@@ -169,8 +169,8 @@ class GripperSkill : public Skill {
   // `own` is the brick this skill carries (place) or -1. Moves the topmost loose brick of what
   // lies there to free table room, `own` set down first and picked up again, then starts the
   // skill over (on_start looks again). Blocked, with the reason named, when it cannot: a brick
-  // stands aligned on the loose one (moving it would change an on() atom), the brick leans too
-  // far to grasp, the table has no room, or bricks keep coming back.
+  // stands aligned on the loose one (moving it would change an on() atom), the table has no
+  // room, or bricks keep coming back. A tilted brick is grasped as it lies (GraspTilt).
   Status clear_way(SkillHost& host, int obstacle, int own, const std::string& what) {
     const PoseSnapshot s = host.snapshot();
     const auto& g = host.geometry();
@@ -184,9 +184,6 @@ class GripperSkill : public Skill {
                      ": moving it aside would undo that");
       top = above;
     }
-    if (Geometry::tilt_of(s.bricks[static_cast<std::size_t>(top)].R()) > kGraspableTilt)
-      return block(what + " (" + g.describe(s, top) + "): the gripper grasps bricks tilted up to " +
-                   std::to_string(static_cast<int>(std::lround(kGraspableTilt * 180.0 / SimTK::Pi))) + " degrees");
     if (asides_ >= kMaxAsides)
       return block(what + " (" + g.describe(s, top) + ") after moving " + std::to_string(asides_) + " bricks aside");
     if (!free_table_position(g, s, c, home_of(c, top), top, true))
@@ -277,7 +274,6 @@ class GripperSkill : public Skill {
   Phase phase_ = Phase::Transit;
 
  private:
-  static constexpr double kGraspableTilt = 20.0 * static_cast<double>(SimTK_PI) / 180.0;
   static constexpr int kMaxAsides = 6;  // per skill: bricks that keep coming back end it
   struct Op {
     enum Kind { Fetch, Put } kind;

@@ -63,6 +63,17 @@ struct RecoveryTest : Tower3PhysicsTest {
     }
     return s;
   }
+  // A brick lying on its side (a drop's outcome) at (x, y).
+  static sim::BodyPose on_its_side(const sim::physics::PhysicsWorld& world, const std::string& name, double x,
+                                   double y) {
+    sim::BodyPose p = pose_of(world, name);
+    const SimTK::Quaternion q = SimTK::Rotation(SimTK::Pi / 2, SimTK::XAxis).convertRotationToQuaternion();
+    for (int k = 0; k < 4; ++k) p.orientation[k] = q[k];
+    p.position[0] = x;
+    p.position[1] = y;
+    p.position[2] = tower->config.table_height + tower->config.brick_size[1] / 2;
+    return p;
+  }
   bool holds(sim::physics::PhysicsWorld& world, const std::string& literal) {
     return world.evaluate(tower->literal(literal));
   }
@@ -200,22 +211,50 @@ TEST_F(RecoveryTest, TheTreeMovesALooseBrickLyingAcrossTheTargetSpot) {
   expect_tower_built(*world);
 }
 
-TEST_F(RecoveryTest, ABrickInTheWayTheGripperCannotGraspEndsTheEpisodeWithItsName) {
-  // Blue on its side across the target: the gripper grasps only near-upright bricks, so the
-  // place is blocked and the reason names blue and how it lies.
+TEST_F(RecoveryTest, ABrickLyingOnItsSideIsPickedTurnedUprightInTheLiftAndPlaced) {
+  // Red on its side at its start: the fingers hold it as it lies and turn it upright while the
+  // lift takes it clear of the table; the planner's tree builds the tower.
+  auto world = tower->world();
+  const sim::BodyPose red = pose_of(*world, "red");
+  ASSERT_TRUE(world->set_brick_pose(on_its_side(*world, "red", red.position[0], red.position[1])));
+  settle(*world);
+  ASSERT_TRUE(holds(*world, "on(red,table)"));
+  ASSERT_EQ(run_action(*world, tower->action("pick(red,table)")), Status::Success) << world->last_failure();
+  EXPECT_TRUE(world->fault().empty()) << world->fault();
+  const sim::BodyPose held = pose_of(*world, "red");
+  const SimTK::Rotation R(SimTK::Quaternion(SimTK::Vec4(held.orientation[0], held.orientation[1], held.orientation[2],
+                                                        held.orientation[3])));
+  EXPECT_GT(std::abs(R.col(2)[2]), std::cos(2.0 * SimTK::Pi / 180)) << "held upright";
+  EXPECT_EQ(tick_until_done(planned(), *world, 3000), Status::Success) << world->last_failure() << world->fault();
+  expect_tower_built(*world);
+}
+
+TEST_F(RecoveryTest, ABrickOnItsSideAcrossTheTargetIsMovedAside) {
   auto world = tower->world();
   ASSERT_EQ(run_action(*world, tower->action("pick(red,table)")), Status::Success) << world->last_failure();
-  sim::BodyPose blue = pose_of(*world, "blue");
-  const SimTK::Quaternion q = SimTK::Rotation(SimTK::Pi / 2, SimTK::XAxis).convertRotationToQuaternion();
-  for (int k = 0; k < 4; ++k) blue.orientation[k] = q[k];
-  blue.position[0] = 0.0;
-  blue.position[1] = 0.004;
-  blue.position[2] = tower->config.table_height + tower->config.brick_size[1] / 2;
-  ASSERT_TRUE(world->set_brick_pose(blue));
+  ASSERT_TRUE(world->set_brick_pose(on_its_side(*world, "blue", 0.0, 0.004)));
   settle(*world);
-  EXPECT_EQ(run_action(*world, tower->action("place(red,target)")), Status::Failure);
-  EXPECT_NE(world->dead_end().find("blue leans 90 degrees"), std::string::npos) << world->dead_end();
-  EXPECT_NE(world->dead_end().find("grasps bricks tilted up to"), std::string::npos) << world->dead_end();
+  EXPECT_EQ(run_action(*world, tower->action("place(red,target)"), 600), Status::Success) << world->last_failure();
+  EXPECT_TRUE(world->fault().empty()) << world->fault();
+  settle(*world);
+  EXPECT_TRUE(holds(*world, "on(red,target)"));
+  EXPECT_TRUE(holds(*world, "on(blue,table)"));
+}
+
+TEST_F(RecoveryTest, ALooseBrickCarryingAnAlignedOneIsNotMovedAsideAndEndsTheEpisodeNamingBoth) {
+  // Green lies loose on red (9 mm off) and blue stands aligned on green: moving green aside
+  // would undo on(blue, green), so pick(red, target) is blocked and names both.
+  auto world = tower->world();
+  for (const char* a : {"pick(red,table)", "place(red,target)"})
+    ASSERT_EQ(run_action(*world, tower->action(a)), Status::Success) << a << ": " << world->last_failure();
+  ASSERT_TRUE(world->set_brick_pose(on_top_of(*world, "green", "red", 0.009, 0.0)));
+  settle(*world);
+  ASSERT_TRUE(world->set_brick_pose(on_top_of(*world, "blue", "green", 0.0, 0.0)));
+  settle(*world);
+  ASSERT_TRUE(holds(*world, "on(blue,green)"));
+  EXPECT_EQ(run_action(*world, tower->action("pick(red,target)")), Status::Failure);
+  EXPECT_NE(world->dead_end().find("green rests on red 9"), std::string::npos) << world->dead_end();
+  EXPECT_NE(world->dead_end().find("blue stands aligned on green"), std::string::npos) << world->dead_end();
 }
 
 TEST_F(RecoveryTest, ABrickRotatedEighteenDegreesOnTheTableIsPickedWhereItLies) {
