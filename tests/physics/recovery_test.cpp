@@ -183,6 +183,43 @@ TEST_F(RecoveryTest, ConditionsDoNotChangeWhileABrickIsMovedAside) {
   EXPECT_TRUE(holds(*world, "hand_empty"));  // live again once the skill ended
 }
 
+TEST_F(RecoveryTest, ARandomFailureWaitsForTheMoveAsideToEnd) {
+  // A random action failure drawn within place's nominal duration falls in the sub-motion: it
+  // takes effect once blue is aside and green is back in the hand, so the hand never fails
+  // holding a brick no condition of the tree describes.
+  auto world = tower->world();
+  for (const char* a : {"pick(red,table)", "place(red,target)", "pick(green,table)"})
+    ASSERT_EQ(run_action(*world, tower->action(a)), Status::Success) << a << ": " << world->last_failure();
+  ASSERT_TRUE(world->set_brick_pose(on_top_of(*world, "blue", "red", 0.009, 0.0)));
+  settle(*world);
+  model::Disturbances d;
+  d.action_failure_probability = 1.0;
+  world->set_disturbances(d);
+  EXPECT_EQ(run_action(*world, tower->action("place(green,red)"), 600), Status::Failure);
+  EXPECT_NE(world->last_failure().find("random action failure"), std::string::npos) << world->last_failure();
+  EXPECT_TRUE(holds(*world, "holding(green)"));
+  const sim::BodyPose blue = pose_of(*world, "blue"), red = pose_of(*world, "red");
+  EXPECT_GT(std::hypot(blue.position[0] - red.position[0], blue.position[1] - red.position[1]), 0.03);
+}
+
+TEST_F(RecoveryTest, HaltingAMoveAsideLetsTheCarriedBrickGo) {
+  auto world = tower->world();
+  for (const char* a : {"pick(red,table)", "place(red,target)", "pick(green,table)"})
+    ASSERT_EQ(run_action(*world, tower->action(a)), Status::Success) << a << ": " << world->last_failure();
+  ASSERT_TRUE(world->set_brick_pose(on_top_of(*world, "blue", "red", 0.009, 0.0)));
+  settle(*world);
+  const model::ActionId place = tower->action("place(green,red)");
+  Status s = world->start(place);
+  for (int t = 0; t < 300 && s == Status::Running && world->gripper_pose().grasped != tower->brick("blue"); ++t) {
+    world->advance();
+    s = world->resume(place);
+  }
+  ASSERT_EQ(world->gripper_pose().grasped, tower->brick("blue"));
+  world->halt(place);
+  EXPECT_TRUE(holds(*world, "hand_empty"));  // conditions are live again, and the hand is open
+  EXPECT_FALSE(holds(*world, "holding(blue)"));
+}
+
 TEST_F(RecoveryTest, TheTreeMovesALooseBrickLyingOnTheBrickToPick) {
   // Blue dropped onto green where green waits on the table: pick(green, table) moves blue
   // aside first, and the planner's tree builds the tower.
