@@ -1,13 +1,16 @@
 // Physics scenario benchmark (one core):
 //   bench_physics rtf [--episodes N] [--drop P] [--seed S] [--planner]   real-time factor of
-//                                     episodes of the thesis's tree (--planner: the planner's tree)
+//                                     episodes of the thesis's tree (--planner, or a --domain
+//                                     without --genome: the planner's tree), and the slowest
+//                                     simulated second (what the crawl guard measures)
 //   bench_physics reliability [--episodes N] [--drop P] [--seed S] [--until status|goal]
 //                                     the planner's tree, the thesis's reactive tree (tower3
 //                                     only) and the open-loop sequence of the planner's actions
 // Reads domains/tower3.yaml and tests/data/tower3.solution.genome from the source tree (or
-// --domain / --genome; --genome none skips the thesis's tree). Every failed episode is listed
+// --domain / --genome; --genome none, the default with --domain, skips the thesis's tree). Every failed episode is listed
 // with its outcome and reason; "unrecoverable" counts the dead ends the world names
 // (sim::EpisodeWorld::dead_end) apart from the other failures.
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <ctime>
@@ -46,7 +49,8 @@ struct Totals {
   int episodes = 0, successes = 0, errors = 0, unrecoverable = 0;
   std::vector<std::string> failures;  // "episode E: outcome: reason", one per episode that did not succeed
   double sim_seconds = 0.0, wall_seconds = 0.0, cpu_seconds = 0.0;
-  std::uint64_t drops = 0, realizations = 0, steps = 0;
+  std::uint64_t drops = 0, realizations = 0, steps = 0, reinitialisations = 0;
+  double slowest_second_cpu = 0.0;  // the most CPU seconds one simulated second took
 };
 
 int only_episode = -1;  // --only E: run just episode E (for looking into one)
@@ -79,11 +83,15 @@ Totals run(const bt::Tree& tree, sim::physics::PhysicsWorld& world, const model:
     t.drops += stats.drops;
     t.realizations += stats.realizations;
     t.steps += stats.steps;
+    t.reinitialisations += stats.reinitialisations;
+    t.slowest_second_cpu = std::max(t.slowest_second_cpu, stats.slowest_second_cpu);
     if (verbose)
-      std::printf("  episode %3d: %-7s %5.1f s sim, drops %llu, steps %llu, realizations %llu, retried %llu%s%s\n", e,
-                  sim::to_string(r.outcome), r.sim_seconds, static_cast<unsigned long long>(stats.drops),
+      std::printf("  episode %3d: %-7s %5.1f s sim, drops %llu, steps %llu, realizations %llu, restarts %llu, retried "
+                  "%llu, slowest second %.3f s CPU%s%s\n",
+                  e, sim::to_string(r.outcome), r.sim_seconds, static_cast<unsigned long long>(stats.drops),
                   static_cast<unsigned long long>(stats.steps), static_cast<unsigned long long>(stats.realizations),
-                  static_cast<unsigned long long>(stats.retried_steps),
+                  static_cast<unsigned long long>(stats.reinitialisations),
+                  static_cast<unsigned long long>(stats.retried_steps), stats.slowest_second_cpu,
                   r.reason.empty() ? "" : ": ", r.reason.c_str());
     if (verbose && only_episode >= 0) {
       for (const auto& a : r.executed_actions) std::printf("    executed %s\n", a.c_str());
@@ -113,6 +121,7 @@ int main(int argc, char** argv) {
   bool verbose = false, use_planner = false;
   std::string domain_path = std::string(BTFORGE_SOURCE_DIR) + "/domains/tower3.yaml";
   std::string genome_path = std::string(BTFORGE_SOURCE_DIR) + "/tests/data/tower3.solution.genome";
+  bool domain_given = false, genome_given = false;
   for (int i = 2; i < argc; ++i) {
     const std::string a = argv[i];
     auto next = [&]() -> std::string {
@@ -125,8 +134,13 @@ int main(int argc, char** argv) {
     if (a == "--episodes") episodes = std::atoi(next().c_str());
     else if (a == "--drop") drop = std::atof(next().c_str());
     else if (a == "--seed") seed = std::strtoull(next().c_str(), nullptr, 10);
-    else if (a == "--domain") domain_path = next();
-    else if (a == "--genome") genome_path = next();
+    else if (a == "--domain") {
+      domain_path = next();
+      domain_given = true;
+    } else if (a == "--genome") {
+      genome_path = next();
+      genome_given = true;
+    }
     else if (a == "--verbose") verbose = true;
     else if (a == "--planner") use_planner = true;
     else if (a == "--until") {
@@ -143,6 +157,7 @@ int main(int argc, char** argv) {
       return 2;
     }
   }
+  if (domain_given && !genome_given) genome_path = "none";  // the thesis's genome is tower3's
   auto loaded = model::load_domain_file(domain_path);
   if (!loaded.domain) {
     for (const auto& d : loaded.diagnostics) std::fprintf(stderr, "%s\n", d.str().c_str());
@@ -179,18 +194,17 @@ int main(int argc, char** argv) {
   const char* name = domain.name.c_str();
 
   if (mode == "rtf") {
-    if (!thesis_tree && !use_planner) {
-      std::fprintf(stderr, "rtf without a genome needs --planner\n");
-      return 2;
-    }
+    if (!thesis_tree) use_planner = true;
     const Totals t = run(use_planner ? planned.tree : reactive, world, domain, episodes, seed, verbose);
     std::printf("%s, %s, drop probability %.2f, %d episodes: %d succeeded, %.1f s simulated in %.3f s "
                 "CPU (%.3f s wall): real-time factor %.1f per CPU second (%.1f per wall second); %.1f ms CPU per "
-                "episode; %llu drops, %.0f steps and %.0f realizations per simulated second\n",
+                "episode; %llu drops, %.0f steps and %.0f realizations per simulated second, %llu restarts; slowest "
+                "simulated second %.3f s CPU\n",
                 name, use_planner ? "planner's tree" : "reactive tree", drop, t.episodes, t.successes, t.sim_seconds, t.cpu_seconds, t.wall_seconds, t.sim_seconds / t.cpu_seconds,
                 t.sim_seconds / t.wall_seconds, 1000.0 * t.cpu_seconds / t.episodes,
                 static_cast<unsigned long long>(t.drops),
-                static_cast<double>(t.steps) / t.sim_seconds, static_cast<double>(t.realizations) / t.sim_seconds);
+                static_cast<double>(t.steps) / t.sim_seconds, static_cast<double>(t.realizations) / t.sim_seconds,
+                static_cast<unsigned long long>(t.reinitialisations), t.slowest_second_cpu);
     return 0;
   }
   if (mode == "reliability") {

@@ -10,6 +10,7 @@ add_library(btforge_physics
   scene.cpp
   predicates.cpp
   skills.cpp
+  stepper.cpp
   physics_world.cpp
 )
 target_include_directories(btforge_physics SYSTEM PUBLIC ${Simbody_INCLUDE_DIR})

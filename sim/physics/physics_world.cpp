@@ -14,6 +14,7 @@
 #include "sim/physics/predicates.hpp"
 #include "sim/physics/scene.hpp"
 #include "sim/physics/skills.hpp"
+#include "sim/physics/stepper.hpp"
 
 namespace btforge::sim::physics {
 
@@ -35,7 +36,7 @@ constexpr double kSettledSpeed = 0.01;        // m/s: a free brick slower than t
 constexpr double kSettledSpin = 0.5;          // rad/s
 constexpr double kRestSpeed = 0.01;           // m/s: the gripper is at rest when slower
 constexpr double kWristTolerance = 0.01;      // rad
-constexpr std::uint64_t kCrawlCheckSteps = 1000;  // integrator steps between two crawl checks
+constexpr std::uint64_t kCrawlCheckSteps = 200;  // integrator steps between two crawl checks (well under 0.1 s CPU)
 constexpr std::size_t kCrawlWindowTicks = 10;     // the crawl guard looks at the last simulated second
 
 // Uniform in [0, 1) from 53 random bits: the same on every standard library.
@@ -67,17 +68,9 @@ struct PhysicsWorld::Impl final : public SkillHost {
   };
 
   Impl(const model::Grounded& g, const SceneConfig& c) : grounded(g), scene(c), geometry_(scene.config()) {
-    const SceneConfig& cfg = scene.config();
-    if (cfg.integrator.method == IntegratorMethod::CPodes) {
-      integ = std::make_unique<SimTK::CPodesIntegrator>(scene.system(), SimTK::CPodes::BDF, SimTK::CPodes::Newton);
-    } else {
-      integ = std::make_unique<SimTK::RungeKuttaMersonIntegrator>(scene.system());
-    }
-    integ->setAccuracy(cfg.integrator.accuracy);
-    if (cfg.integrator.fixed_step > 0.0) integ->setFixedStepSize(cfg.integrator.fixed_step);
-    // Stop exactly at the times we ask for: a step never runs past a tick, a drop or a
-    // fast-motion chunk, which is what keeps a falling brick from tunnelling.
-    integ->setAllowInterpolation(false);
+    // The stepper stops exactly at the times we ask for: a step never runs past a tick, a drop
+    // or a fast-motion chunk, which is what keeps a falling brick from tunnelling.
+    integ = make_stepper(scene.system(), scene.config().integrator);
     if (g.domain) disturbances = g.domain->disturbances;
     bind();
   }
@@ -142,21 +135,20 @@ struct PhysicsWorld::Impl final : public SkillHost {
     stats = PhysicsStats{};  // after the restart, which adds the last episode's counts
   }
 
-  const State& state() const { return kinematic ? kinematic_state : integ->getState(); }
+  const State& state() const { return kinematic ? kinematic_state : integ->state(); }
 
   // (Re-)initialise the integrator from `s`: after any discontinuous change (a grasp, a
   // release, a lock, a teleport, a new gripper motion) the stepper must start over.
   void restart(const State& s) {
     if (integ_initialised) {
-      stats.steps += static_cast<std::uint64_t>(integ->getNumStepsTaken());
-      stats.realizations += static_cast<std::uint64_t>(integ->getNumRealizations());
+      stats.steps += integ->steps();
+      stats.realizations += integ->realizations();
       ++stats.reinitialisations;
     }
+    // The forces read SceneControl, which lives outside the State: recompute them.
     State copy = s;
     copy.invalidateAllCacheAtOrAbove(SimTK::Stage::Dynamics);
-    scene.system().realize(copy, SimTK::Stage::Acceleration);
     integ->initialize(copy);
-    integ->resetAllStatistics();
     integ_initialised = true;
     kinematic = false;
     dirty = false;
@@ -503,7 +495,9 @@ struct PhysicsWorld::Impl final : public SkillHost {
   void step_dynamics(double until) {
     const double t0 = now();
     const double v0 = free_brick_speed();
-    const State saved = state();
+    // Time and Y suffice to redo the interval (locks and SceneControl do not change in it); a
+    // whole State copy costs as much as several realizations and this runs every 2 ms chunk.
+    const SimTK::Vector saved_y = state().getY();
     bool suspicious = false;
     try {
       if (!step_to(until)) return;
@@ -515,7 +509,10 @@ struct PhysicsWorld::Impl final : public SkillHost {
     // Redo in fast_step chunks; if that is still suspect, once more in chunks a quarter as long.
     for (const double chunk : {scene.config().integrator.fast_step, scene.config().integrator.fast_step / 4}) {
       ++stats.retried_steps;
-      restart(saved);
+      State s = state();
+      s.updTime() = t0;
+      s.updY() = saved_y;
+      restart(s);
       bool ok = true;
       while (ok && now() < until - 1e-12) {
         const double t = now();
@@ -528,21 +525,18 @@ struct PhysicsWorld::Impl final : public SkillHost {
     // Still failing: the caller reports the numerical failure, if there is one.
   }
 
-  std::uint64_t total_steps() const { return stats.steps + static_cast<std::uint64_t>(integ->getNumStepsTaken()); }
+  std::uint64_t total_steps() const { return stats.steps + integ->steps(); }
 
   // Steps to `until` within what is left of this tick's step budget; false (and a fault) when
   // the budget runs out first.
   bool step_to(double until) {
     const std::uint64_t budget = static_cast<std::uint64_t>(scene.config().integrator.max_steps_per_tick);
-    // stepTo also returns early without a full step (at the start of a continuous interval,
-    // say), so call it until the time is reached or the budget is spent.
     for (std::uint64_t used = total_steps() - tick_first_step; used < budget;
          used = total_steps() - tick_first_step) {
       // In chunks, so a crawl is caught within a chunk of steps (max_cpu_seconds).
-      integ->setInternalStepLimit(static_cast<int>(std::min<std::uint64_t>(budget - used, kCrawlCheckSteps)));
-      integ->stepTo(until);
-      if (now() >= until - 1e-12) return true;
-      if (crawling()) return false;
+      if (integ->step_to(until, static_cast<int>(std::min<std::uint64_t>(budget - used, kCrawlCheckSteps))))
+        return true;
+      if (crawling(window_cpu_seconds(), window_ticks())) return false;
     }
     fault_ = "numerical failure: the integrator took " + std::to_string(budget) + " steps (physics.integrator." +
              "max_steps_per_tick) without finishing the tick at t = " + fmt("%.3f", now()) +
@@ -561,21 +555,24 @@ struct PhysicsWorld::Impl final : public SkillHost {
   // CPU seconds advance() took in the last kCrawlWindowTicks ticks, this one so far included.
   double window_cpu_seconds() const {
     double sum = cpu_seconds() - tick_cpu_start;
-    for (double c : tick_cpu) sum += c;
+    const std::size_t first = tick_cpu.size() >= kCrawlWindowTicks ? tick_cpu.size() - (kCrawlWindowTicks - 1) : 0;
+    for (std::size_t i = first; i < tick_cpu.size(); ++i) sum += tick_cpu[i];
     return sum;
   }
-  // The integration of the last simulated second took more than max_cpu_seconds of CPU time:
-  // sets the fault. Healthy scenes run at a real-time factor of 20-300 per CPU second, a crawl
-  // below 1; on an idle core the crawl ends within about max_cpu_seconds of wall time. (Wall
-  // time was tried: on this 2-core machine loaded six times over, healthy drop episodes of
-  // tower3 took more than 1 s of wall time per simulated second and were ended.)
-  bool crawling() {
+  std::size_t window_ticks() const { return std::min(tick_cpu.size() + 1, kCrawlWindowTicks); }
+  // The integration of the last simulated second took `spent` > max_cpu_seconds of CPU time:
+  // sets the fault. Checked every kCrawlCheckSteps steps and at each tick's end, so a crawl ends
+  // after about max_cpu_seconds of CPU time (1 by default: within 2 s of wall time while the
+  // thread gets at least half a core). CPU time, not wall time, so that the outcome of an episode
+  // does not depend on the machine's load (on this 2-core machine loaded six times over, healthy
+  // drop episodes took more than 1 s of wall time per simulated second).
+  bool crawling(double spent, std::size_t ticks) {
     const double limit = scene.config().integrator.max_cpu_seconds;
-    const double wall = window_cpu_seconds();
-    if (wall <= limit) return false;
+    if (spent <= limit) return false;
     fault_ = "numerical failure: the integrator crawls: the last " +
-             fmt("%.1f", bt::kTickSeconds * static_cast<double>(tick_cpu.size() + 1)) + " s simulated took " +
-             fmt("%.2f", wall) + " s CPU (physics.integrator.max_cpu_seconds " + fmt("%g", limit) + ") at t = " +
+             fmt("%.1f", bt::kTickSeconds * static_cast<double>(ticks)) +
+             " s simulated took " + fmt("%.2f", spent) + " s CPU (physics.integrator.max_cpu_seconds " +
+             fmt("%g", limit) + ") at t = " +
              fmt("%.3f", now()) + " s, " + std::to_string(total_steps() - tick_first_step) +
              " steps in this tick; a contact too stiff for the stepper (physics.contact.stiffness, "
              "physics.integrator.accuracy) or a held brick dragged through others (physics.gripper.carry_height)";
@@ -588,8 +585,11 @@ struct PhysicsWorld::Impl final : public SkillHost {
     tick_cpu_start = cpu_seconds();
     advance_tick();
     tick_cpu.push_back(cpu_seconds() - tick_cpu_start);
-    if (tick_cpu.size() >= kCrawlWindowTicks) tick_cpu.pop_front();
-    if (fault_.empty()) crawling();
+    if (tick_cpu.size() > kCrawlWindowTicks) tick_cpu.pop_front();
+    double second = 0.0;
+    for (double c : tick_cpu) second += c;
+    stats.slowest_second_cpu = std::max(stats.slowest_second_cpu, second);
+    if (fault_.empty()) crawling(second, tick_cpu.size());
   }
 
   void advance_tick() {
@@ -788,7 +788,7 @@ struct PhysicsWorld::Impl final : public SkillHost {
   const model::Grounded& grounded;
   Scene scene;
   Geometry geometry_;
-  std::unique_ptr<SimTK::Integrator> integ;
+  std::unique_ptr<Stepper> integ;
   bool integ_initialised = false;
   model::Disturbances disturbances;
   std::vector<LiteralBinding> literal_bindings;
@@ -931,7 +931,7 @@ const PhysicsStats& PhysicsWorld::stats() const {
   PhysicsStats& v = impl_->stats_view;
   v = impl_->stats;
   v.steps = impl_->total_steps();
-  v.realizations += static_cast<std::uint64_t>(impl_->integ->getNumRealizations());
+  v.realizations += impl_->integ->realizations();
   return v;
 }
 double PhysicsWorld::goal_error_mm() const { return impl_->goal_error_mm(); }

@@ -24,6 +24,9 @@ struct PhysicsStats {
   std::uint64_t kinematic_ticks = 0;   // intervals fast-forwarded without integrating
   std::uint64_t retried_steps = 0;     // intervals redone in small steps after a suspect step
   std::uint64_t drops = 0, knocks = 0, random_failures = 0;
+  // The most CPU seconds (this thread's) the integration of one simulated second took: what the
+  // crawl guard (physics.integrator.max_cpu_seconds) compares with its limit.
+  double slowest_second_cpu = 0.0;
 };
 
 class PhysicsWorld : public EpisodeWorld {

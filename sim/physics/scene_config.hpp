@@ -127,11 +127,11 @@ struct IntegratorConfig {
   // instead of crawling on (a contact too stiff for the stepper can need millions).
   int max_steps_per_tick = 20000;
   // CPU seconds (this thread's) the integration of one simulated second (the last 10 ticks) may
-  // take; more is a crawl (real-time factor below 1, where healthy scenes run at 20-300) and ends the episode
-  // as a numerical failure, within about this long (sim/physics/physics_world.cpp). 4, not
-  // lower: a drop among 12 bricks legitimately costs up to 2.2 CPU s per simulated second on a
-  // loaded 2-core machine (bench/RESULTS.md, towers4x3 at 1.5: 12 of 30 episodes cut short).
-  double max_cpu_seconds = 4.0;
+  // take; more is a crawl and ends the episode as a numerical failure after about this much CPU
+  // time (sim/physics/physics_world.cpp): with 1, within 2 s of wall time while the thread gets
+  // half a core. The slowest simulated second of the benchmark scenes under drops takes a fraction
+  // of that (bench/RESULTS.md, "The stall guard").
+  double max_cpu_seconds = 1.0;
 };
 
 struct SceneConfig {

@@ -6,6 +6,7 @@ add_executable(physics_tests
   box_contact_test.cpp
   skills_test.cpp
   negated_condition_test.cpp
+  stepper_test.cpp
 )
 target_link_libraries(physics_tests PRIVATE btforge_physics GTest::gtest_main)
 target_compile_definitions(physics_tests PRIVATE BTFORGE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -4,7 +4,6 @@
 // goal position is never counted done. CTest label `slow`.
 #include <gtest/gtest.h>
 
-#include <ctime>
 #include <cmath>
 
 #include <Simbody.h>
@@ -131,26 +130,6 @@ TEST_F(RecoveryTest, ABrickInTheWayNoActionCanMoveEndsTheEpisodeWithItsName) {
   settle(*world);
   EXPECT_EQ(run_action(*world, tower->action("place(green,red)")), Status::Failure);
   EXPECT_NE(world->dead_end().find("blue rests on red 9"), std::string::npos) << world->dead_end();
-}
-
-TEST_F(RecoveryTest, AnIntegrationThatCrawlsEndsWithinTwoCpuSecondsNamingTheKey) {
-  sim::physics::SceneConfig stiff = tower->config;
-  stiff.contact.stiffness = 1.0e8;                  // CPodes needs tiny steps on every contact
-  stiff.integrator.max_steps_per_tick = 100000000;  // the per-tick step budget does not catch it
-  stiff.integrator.max_cpu_seconds = 1.0;           // what a user who wants a 2 s answer sets
-  auto world = tower->world(&stiff);
-  sim::EpisodeOptions options;
-  options.seed = 1;
-  options.max_ticks = 300;
-  // CPU time of this (single) thread: the limit is on CPU time, so that a loaded machine does not
-  // end healthy episodes; on an idle core it is the wall time.
-  const std::clock_t start = std::clock();
-  const auto r = sim::run_episode(tower->tree(tower_genome()), *world, options, tower->domain.cost);
-  const double cpu = static_cast<double>(std::clock() - start) / CLOCKS_PER_SEC;
-  EXPECT_EQ(r.outcome, sim::Outcome::Error) << r.reason;
-  EXPECT_NE(r.reason.find("crawls"), std::string::npos) << r.reason;
-  EXPECT_NE(r.reason.find("physics.integrator.max_cpu_seconds"), std::string::npos) << r.reason;
-  EXPECT_LT(cpu, 2.0);
 }
 
 }  // namespace

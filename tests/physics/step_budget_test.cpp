@@ -1,6 +1,11 @@
 // A contact too stiff for the implicit stepper must end the episode as a numerical failure
-// within the per-tick step budget (physics.integrator.max_steps_per_tick), not crawl for hours.
+// within the per-tick step budget (physics.integrator.max_steps_per_tick) or, with the default
+// settings, within 2 s (the crawl guard, physics.integrator.max_cpu_seconds), not crawl for hours.
 #include <gtest/gtest.h>
+
+#include <time.h>
+
+#include <chrono>
 
 #include "tests/physics/physics_fixture.hpp"
 
@@ -18,7 +23,7 @@ sim::EpisodeResult run_tower(sim::physics::PhysicsWorld& world, const PhysicsDom
 
 TEST_F(StepBudgetTest, AStepperThatCrawlsEndsTheEpisodeAsAnErrorNamingTheBudget) {
   sim::physics::SceneConfig stiff = tower->config;
-  stiff.contact.stiffness = 1.0e8;  // 10^4 times the shipped contact: CPodes needs tiny steps
+  stiff.contact.stiffness = 1.0e7;  // 10^3 times the shipped contact: CPodes needs tiny steps
   stiff.integrator.max_steps_per_tick = 2000;
   stiff.integrator.max_cpu_seconds = 1e6;  // the step budget, not the crawl guard, is under test
   auto world = tower->world(&stiff);
@@ -35,6 +40,39 @@ TEST_F(StepBudgetTest, TheShippedSceneStaysWellInsideTheBudget) {
   auto world = tower->world(&tight);
   const auto r = run_tower(*world, *tower);
   EXPECT_EQ(r.outcome, sim::Outcome::Success) << r.reason;
+}
+
+double thread_cpu_seconds() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
+
+// Issue 13: "an episode whose integration crawls ends within 2 s of wall time as a numerical
+// failure naming the cause and the key to change". Nothing but the contact is changed: the
+// default guard must do it. (At stiffness 1e7 the tower's episode crawls at t = 9.3 s, about
+// 20,000 steps per tick, below the default step budget, so the CPU-time guard ends it.)
+TEST_F(StepBudgetTest, WithTheDefaultsACrawlEndsWithinTwoSecondsNamingTheCauseAndTheKey) {
+  ASSERT_EQ(tower->config.integrator.max_cpu_seconds, sim::physics::IntegratorConfig{}.max_cpu_seconds);
+  ASSERT_EQ(tower->config.integrator.max_steps_per_tick, sim::physics::IntegratorConfig{}.max_steps_per_tick);
+  sim::physics::SceneConfig stiff = tower->config;
+  stiff.contact.stiffness = 1.0e7;
+  auto world = tower->world(&stiff);
+  const auto wall_start = std::chrono::steady_clock::now();
+  const double cpu_start = thread_cpu_seconds();
+  const auto r = run_tower(*world, *tower);
+  const double cpu = thread_cpu_seconds() - cpu_start;
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  EXPECT_EQ(r.outcome, sim::Outcome::Error) << r.reason;
+  EXPECT_NE(r.reason.find("crawls"), std::string::npos) << r.reason;
+  EXPECT_NE(r.reason.find("physics.integrator.max_cpu_seconds"), std::string::npos) << r.reason;
+  EXPECT_NE(r.reason.find("physics.contact.stiffness"), std::string::npos) << r.reason;  // the likely cause
+  // The guard measures this thread's CPU time, so that a loaded machine does not end healthy
+  // episodes; 2 s of wall time is promised while the thread gets at least half a core.
+  EXPECT_LT(cpu, 1.5) << "wall " << wall << " s";
+  if (cpu > 0.5 * wall) {
+    EXPECT_LT(wall, 2.0) << "CPU " << cpu << " s";
+  }
 }
 
 }  // namespace
