@@ -51,6 +51,7 @@ struct Totals {
   double sim_seconds = 0.0, wall_seconds = 0.0, cpu_seconds = 0.0;
   std::uint64_t drops = 0, realizations = 0, steps = 0, reinitialisations = 0;
   double slowest_second_cpu = 0.0;  // the most CPU seconds one simulated second took
+  double slowest_tick_cpu = 0.0;    // and one 0.1 s tick
 };
 
 int only_episode = -1;  // --only E: run just episode E (for looking into one)
@@ -85,13 +86,14 @@ Totals run(const bt::Tree& tree, sim::physics::PhysicsWorld& world, const model:
     t.steps += stats.steps;
     t.reinitialisations += stats.reinitialisations;
     t.slowest_second_cpu = std::max(t.slowest_second_cpu, stats.slowest_second_cpu);
+    t.slowest_tick_cpu = std::max(t.slowest_tick_cpu, stats.slowest_tick_cpu);
     if (verbose)
       std::printf("  episode %3d: %-7s %5.1f s sim, drops %llu, steps %llu, realizations %llu, restarts %llu, retried "
-                  "%llu, slowest second %.3f s CPU%s%s\n",
+                  "%llu, slowest second %.3f s CPU, slowest tick %.3f%s%s\n",
                   e, sim::to_string(r.outcome), r.sim_seconds, static_cast<unsigned long long>(stats.drops),
                   static_cast<unsigned long long>(stats.steps), static_cast<unsigned long long>(stats.realizations),
                   static_cast<unsigned long long>(stats.reinitialisations),
-                  static_cast<unsigned long long>(stats.retried_steps), stats.slowest_second_cpu,
+                  static_cast<unsigned long long>(stats.retried_steps), stats.slowest_second_cpu, stats.slowest_tick_cpu,
                   r.reason.empty() ? "" : ": ", r.reason.c_str());
     if (verbose && only_episode >= 0) {
       for (const auto& a : r.executed_actions) std::printf("    executed %s\n", a.c_str());
@@ -199,12 +201,12 @@ int main(int argc, char** argv) {
     std::printf("%s, %s, drop probability %.2f, %d episodes: %d succeeded, %.1f s simulated in %.3f s "
                 "CPU (%.3f s wall): real-time factor %.1f per CPU second (%.1f per wall second); %.1f ms CPU per "
                 "episode; %llu drops, %.0f steps and %.0f realizations per simulated second, %llu restarts; slowest "
-                "simulated second %.3f s CPU\n",
+                "simulated second %.3f s CPU, slowest tick %.3f s CPU\n",
                 name, use_planner ? "planner's tree" : "reactive tree", drop, t.episodes, t.successes, t.sim_seconds, t.cpu_seconds, t.wall_seconds, t.sim_seconds / t.cpu_seconds,
                 t.sim_seconds / t.wall_seconds, 1000.0 * t.cpu_seconds / t.episodes,
                 static_cast<unsigned long long>(t.drops),
                 static_cast<double>(t.steps) / t.sim_seconds, static_cast<double>(t.realizations) / t.sim_seconds,
-                static_cast<unsigned long long>(t.reinitialisations), t.slowest_second_cpu);
+                static_cast<unsigned long long>(t.reinitialisations), t.slowest_second_cpu, t.slowest_tick_cpu);
     return 0;
   }
   if (mode == "reliability") {

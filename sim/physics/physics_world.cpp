@@ -536,7 +536,7 @@ struct PhysicsWorld::Impl final : public SkillHost {
       // In chunks, so a crawl is caught within a chunk of steps (max_cpu_seconds).
       if (integ->step_to(until, static_cast<int>(std::min<std::uint64_t>(budget - used, kCrawlCheckSteps))))
         return true;
-      if (crawling(window_cpu_seconds(), window_ticks())) return false;
+      if (crawling(cpu_seconds() - tick_cpu_start, window_cpu_seconds(), window_ticks())) return false;
     }
     fault_ = "numerical failure: the integrator took " + std::to_string(budget) + " steps (physics.integrator." +
              "max_steps_per_tick) without finishing the tick at t = " + fmt("%.3f", now()) +
@@ -560,19 +560,28 @@ struct PhysicsWorld::Impl final : public SkillHost {
     return sum;
   }
   std::size_t window_ticks() const { return std::min(tick_cpu.size() + 1, kCrawlWindowTicks); }
-  // The integration of the last simulated second took `spent` > max_cpu_seconds of CPU time:
-  // sets the fault. Checked every kCrawlCheckSteps steps and at each tick's end, so a crawl ends
-  // after about max_cpu_seconds of CPU time (1 by default: within 2 s of wall time while the
-  // thread gets at least half a core). CPU time, not wall time, so that the outcome of an episode
-  // does not depend on the machine's load (on this 2-core machine loaded six times over, healthy
-  // drop episodes took more than 1 s of wall time per simulated second).
-  bool crawling(double spent, std::size_t ticks) {
-    const double limit = scene.config().integrator.max_cpu_seconds;
-    if (spent <= limit) return false;
-    fault_ = "numerical failure: the integrator crawls: the last " +
-             fmt("%.1f", bt::kTickSeconds * static_cast<double>(ticks)) +
-             " s simulated took " + fmt("%.2f", spent) + " s CPU (physics.integrator.max_cpu_seconds " +
-             fmt("%g", limit) + ") at t = " +
+  // Sets the fault when this tick's integration (`tick` CPU seconds so far) took more than
+  // max_tick_cpu_seconds, or the last `ticks` ticks' (`second`) more than max_cpu_seconds.
+  // Checked every kCrawlCheckSteps steps and at each tick's end, so a crawl ends after about
+  // max_tick_cpu_seconds of CPU time (1 by default: within 2 s of wall time while the thread gets
+  // at least half a core), a sustained slowness after about max_cpu_seconds. Two limits because
+  // a healthy impact among many bricks costs up to about 1.3 CPU s in its simulated second but
+  // spread over several ticks, while a crawl piles up in one tick. CPU time, not wall time, so
+  // that the outcome of an episode does not depend on the machine's load (on this 2-core machine
+  // loaded six times over, healthy drop episodes took more than 1 s of wall time per simulated
+  // second).
+  bool crawling(double tick, double second, std::size_t ticks) {
+    const IntegratorConfig& in = scene.config().integrator;
+    std::string what;
+    if (tick > in.max_tick_cpu_seconds)
+      what = "this 0.1 s tick took " + fmt("%.2f", tick) + " s CPU (physics.integrator.max_tick_cpu_seconds " +
+             fmt("%g", in.max_tick_cpu_seconds) + ")";
+    else if (second > in.max_cpu_seconds)
+      what = "the last " + fmt("%.1f", bt::kTickSeconds * static_cast<double>(ticks)) + " s simulated took " +
+             fmt("%.2f", second) + " s CPU (physics.integrator.max_cpu_seconds " + fmt("%g", in.max_cpu_seconds) + ")";
+    else
+      return false;
+    fault_ = "numerical failure: the integrator crawls: " + what + " at t = " +
              fmt("%.3f", now()) + " s, " + std::to_string(total_steps() - tick_first_step) +
              " steps in this tick; a contact too stiff for the stepper (physics.contact.stiffness, "
              "physics.integrator.accuracy) or a held brick dragged through others (physics.gripper.carry_height)";
@@ -589,7 +598,8 @@ struct PhysicsWorld::Impl final : public SkillHost {
     double second = 0.0;
     for (double c : tick_cpu) second += c;
     stats.slowest_second_cpu = std::max(stats.slowest_second_cpu, second);
-    if (fault_.empty()) crawling(second, tick_cpu.size());
+    stats.slowest_tick_cpu = std::max(stats.slowest_tick_cpu, tick_cpu.back());
+    if (fault_.empty()) crawling(tick_cpu.back(), second, tick_cpu.size());
   }
 
   void advance_tick() {

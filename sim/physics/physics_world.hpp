@@ -27,6 +27,8 @@ struct PhysicsStats {
   // The most CPU seconds (this thread's) the integration of one simulated second took: what the
   // crawl guard (physics.integrator.max_cpu_seconds) compares with its limit.
   double slowest_second_cpu = 0.0;
+  // The most CPU seconds one 0.1 s tick's integration took (physics.integrator.max_tick_cpu_seconds).
+  double slowest_tick_cpu = 0.0;
 };
 
 class PhysicsWorld : public EpisodeWorld {

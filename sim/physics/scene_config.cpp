@@ -157,7 +157,7 @@ SceneConfigResult parse_scene_config(const model::Domain& domain) {
                  auto& in = c.integrator;
                  r.for_each(value, "physics.integrator",
                             {"method", "accuracy", "fixed_step", "fast_step", "fast_speed", "sleep_speed",
-                             "max_steps_per_tick", "max_cpu_seconds"},
+                             "max_steps_per_tick", "max_cpu_seconds", "max_tick_cpu_seconds"},
                             [&](const std::string& k, const YAML::Node&, const YAML::Node& v) {
                               if (k == "method") {
                                 std::string m;
@@ -180,6 +180,9 @@ SceneConfigResult parse_scene_config(const model::Domain& domain) {
                                 r.number(v, "physics.integrator.sleep_speed", in.sleep_speed, 0.0, 1.0);
                               } else if (k == "max_cpu_seconds") {
                                 r.number(v, "physics.integrator.max_cpu_seconds", in.max_cpu_seconds, 0.01, 1e6);
+                              } else if (k == "max_tick_cpu_seconds") {
+                                r.number(v, "physics.integrator.max_tick_cpu_seconds", in.max_tick_cpu_seconds, 0.01,
+                                         1e6);
                               } else {
                                 r.whole_number(v, "physics.integrator.max_steps_per_tick", in.max_steps_per_tick, 10,
                                                100000000);

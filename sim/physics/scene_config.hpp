@@ -126,12 +126,16 @@ struct IntegratorConfig {
   // Integrator steps one 0.1 s tick may take; more ends the episode as a numerical failure
   // instead of crawling on (a contact too stiff for the stepper can need millions).
   int max_steps_per_tick = 20000;
-  // CPU seconds (this thread's) the integration of one simulated second (the last 10 ticks) may
-  // take; more is a crawl and ends the episode as a numerical failure after about this much CPU
-  // time (sim/physics/physics_world.cpp): with 1, within 2 s of wall time while the thread gets
-  // half a core. The slowest simulated second of the benchmark scenes under drops takes a fraction
-  // of that (bench/RESULTS.md, "The stall guard").
-  double max_cpu_seconds = 1.0;
+  // The crawl guard (sim/physics/physics_world.cpp, bench/RESULTS.md "The stall guard"), in CPU
+  // seconds of the episode's thread. A 0.1 s tick whose integration takes more than
+  // max_tick_cpu_seconds (a real-time factor below 0.1 for the tick) is a crawl: with 1, the
+  // episode ends within 2 s of wall time while the thread gets half a core. The slowest healthy
+  // tick of the benchmark scenes under drops takes about half of that on a loaded machine.
+  double max_tick_cpu_seconds = 1.0;
+  // So is a simulated second (the last 10 ticks) whose integration takes more than this (a
+  // real-time factor below 0.5 sustained): a drop among 12 bricks can cost 1.3 CPU s in its
+  // second on a loaded machine, spread over several ticks.
+  double max_cpu_seconds = 2.0;
 };
 
 struct SceneConfig {

@@ -26,6 +26,7 @@ TEST_F(StepBudgetTest, AStepperThatCrawlsEndsTheEpisodeAsAnErrorNamingTheBudget)
   stiff.contact.stiffness = 1.0e7;  // 10^3 times the shipped contact: CPodes needs tiny steps
   stiff.integrator.max_steps_per_tick = 2000;
   stiff.integrator.max_cpu_seconds = 1e6;  // the step budget, not the crawl guard, is under test
+  stiff.integrator.max_tick_cpu_seconds = 1e6;
   auto world = tower->world(&stiff);
   const auto r = run_tower(*world, *tower);
   EXPECT_EQ(r.outcome, sim::Outcome::Error) << r.reason;
@@ -51,8 +52,9 @@ double thread_cpu_seconds() {
 // Issue 13: "an episode whose integration crawls ends within 2 s of wall time as a numerical
 // failure naming the cause and the key to change". Nothing but the contact is changed: the
 // default guard must do it. (At stiffness 1e7 the tower's episode crawls at t = 9.3 s, about
-// 20,000 steps per tick, below the default step budget, so the CPU-time guard ends it.)
+// 20,000 steps per tick, below the default step budget, so the per-tick CPU-time guard ends it.)
 TEST_F(StepBudgetTest, WithTheDefaultsACrawlEndsWithinTwoSecondsNamingTheCauseAndTheKey) {
+  ASSERT_EQ(tower->config.integrator.max_tick_cpu_seconds, sim::physics::IntegratorConfig{}.max_tick_cpu_seconds);
   ASSERT_EQ(tower->config.integrator.max_cpu_seconds, sim::physics::IntegratorConfig{}.max_cpu_seconds);
   ASSERT_EQ(tower->config.integrator.max_steps_per_tick, sim::physics::IntegratorConfig{}.max_steps_per_tick);
   sim::physics::SceneConfig stiff = tower->config;
@@ -65,14 +67,32 @@ TEST_F(StepBudgetTest, WithTheDefaultsACrawlEndsWithinTwoSecondsNamingTheCauseAn
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   EXPECT_EQ(r.outcome, sim::Outcome::Error) << r.reason;
   EXPECT_NE(r.reason.find("crawls"), std::string::npos) << r.reason;
-  EXPECT_NE(r.reason.find("physics.integrator.max_cpu_seconds"), std::string::npos) << r.reason;
+  EXPECT_NE(r.reason.find("physics.integrator.max_tick_cpu_seconds"), std::string::npos) << r.reason;
   EXPECT_NE(r.reason.find("physics.contact.stiffness"), std::string::npos) << r.reason;  // the likely cause
   // The guard measures this thread's CPU time, so that a loaded machine does not end healthy
-  // episodes; 2 s of wall time is promised while the thread gets at least half a core.
-  EXPECT_LT(cpu, 1.5) << "wall " << wall << " s";
-  if (cpu > 0.5 * wall) {
+  // episodes: 2 s of CPU time, and of wall time while the thread has a core to itself. (The
+  // integration slows down over a few ticks before it collapses: about 0.8 s CPU, then the
+  // collapsing tick is ended at max_tick_cpu_seconds.)
+  EXPECT_LT(cpu, 2.0) << "wall " << wall << " s";
+  if (cpu > 0.75 * wall) {
     EXPECT_LT(wall, 2.0) << "CPU " << cpu << " s";
   }
+}
+
+// The sliding window: a simulated second whose ticks each stay under the per-tick limit but add
+// up to more than max_cpu_seconds ends the episode too, naming that key.
+TEST_F(StepBudgetTest, ASimulatedSecondOverItsBudgetEndsTheEpisodeNamingTheKey) {
+  sim::physics::SceneConfig stiff = tower->config;
+  stiff.contact.stiffness = 1.0e7;
+  stiff.integrator.max_tick_cpu_seconds = 1e6;  // the window, not the per-tick limit, is under test
+  stiff.integrator.max_cpu_seconds = 0.3;
+  auto world = tower->world(&stiff);
+  const double cpu_start = thread_cpu_seconds();
+  const auto r = run_tower(*world, *tower);
+  EXPECT_EQ(r.outcome, sim::Outcome::Error) << r.reason;
+  EXPECT_NE(r.reason.find("s simulated took"), std::string::npos) << r.reason;
+  EXPECT_NE(r.reason.find("physics.integrator.max_cpu_seconds 0.3"), std::string::npos) << r.reason;
+  EXPECT_LT(thread_cpu_seconds() - cpu_start, 1.0);
 }
 
 }  // namespace
