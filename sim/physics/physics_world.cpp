@@ -563,9 +563,10 @@ struct PhysicsWorld::Impl final : public SkillHost {
   // Sets the fault when this tick's integration (`tick` CPU seconds so far) took more than
   // max_tick_cpu_seconds, or the last `ticks` ticks' (`second`) more than max_cpu_seconds.
   // Checked every kCrawlCheckSteps steps and at each tick's end, so a crawl ends after about
-  // max_tick_cpu_seconds of CPU time (1 by default: within 2 s of wall time while the thread gets
-  // at least half a core), a sustained slowness after about max_cpu_seconds. Two limits because
-  // a healthy impact among many bricks costs up to about 1.3 CPU s in its simulated second but
+  // max_tick_cpu_seconds of CPU time once it collapses into tiny steps (1 by default: 2 s, with
+  // the slowdown before, of wall time while the thread has a core to itself), a sustained
+  // slowness after about max_cpu_seconds. Two limits because a
+  // pile-up after drops among 12 bricks costs up to about 2 CPU s in its simulated second but
   // spread over several ticks, while a crawl piles up in one tick. CPU time, not wall time, so
   // that the outcome of an episode does not depend on the machine's load (on this 2-core machine
   // loaded six times over, healthy drop episodes took more than 1 s of wall time per simulated

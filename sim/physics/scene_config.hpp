@@ -129,13 +129,14 @@ struct IntegratorConfig {
   // The crawl guard (sim/physics/physics_world.cpp, bench/RESULTS.md "The stall guard"), in CPU
   // seconds of the episode's thread. A 0.1 s tick whose integration takes more than
   // max_tick_cpu_seconds (a real-time factor below 0.1 for the tick) is a crawl: with 1, the
-  // episode ends within 2 s of wall time while the thread gets half a core. The slowest healthy
-  // tick of the benchmark scenes under drops takes about half of that on a loaded machine.
+  // episode ends within 2 s of CPU time (of wall time while the thread has a core to itself).
+  // The slowest tick of the benchmark scenes under drops took 0.26-0.82 s on a 2-core machine
+  // loaded four times over.
   double max_tick_cpu_seconds = 1.0;
   // So is a simulated second (the last 10 ticks) whose integration takes more than this (a
-  // real-time factor below 0.5 sustained): a drop among 12 bricks can cost 1.3 CPU s in its
-  // second on a loaded machine, spread over several ticks.
-  double max_cpu_seconds = 2.0;
+  // real-time factor below 1/3 sustained): a pile-up after drops among 12 bricks cost up to 2.1
+  // CPU s in its second on that machine, spread over several ticks.
+  double max_cpu_seconds = 3.0;
 };
 
 struct SceneConfig {
