@@ -130,7 +130,7 @@ struct IntegratorConfig {
   // seconds of the episode's thread. A 0.1 s tick whose integration takes more than
   // max_tick_cpu_seconds (a real-time factor below 0.1 for the tick) is a crawl: with 1, the
   // episode ends within 2 s of CPU time (of wall time while the thread has a core to itself).
-  // The slowest tick of the benchmark scenes under drops took 0.26-0.82 s on a 2-core machine
+  // The slowest tick of the benchmark scenes under drops took 0.22-0.85 s on a 2-core machine
   // loaded four times over.
   double max_tick_cpu_seconds = 1.0;
   // So is a simulated second (the last 10 ticks) whose integration takes more than this (a
