@@ -533,7 +533,7 @@ struct PhysicsWorld::Impl final : public SkillHost {
     const std::uint64_t budget = static_cast<std::uint64_t>(scene.config().integrator.max_steps_per_tick);
     for (std::uint64_t used = total_steps() - tick_first_step; used < budget;
          used = total_steps() - tick_first_step) {
-      // In chunks, so a crawl is caught within a chunk of steps (max_cpu_seconds).
+      // In chunks, so a crawl is caught within a chunk of steps (the crawl guard below).
       if (integ->step_to(until, static_cast<int>(std::min<std::uint64_t>(budget - used, kCrawlCheckSteps))))
         return true;
       if (crawling(cpu_seconds() - tick_cpu_start, window_cpu_seconds(), window_ticks())) return false;
@@ -565,9 +565,9 @@ struct PhysicsWorld::Impl final : public SkillHost {
   // Checked every kCrawlCheckSteps steps and at each tick's end, so a crawl ends after about
   // max_tick_cpu_seconds of CPU time once it collapses into tiny steps (1 by default: 2 s, with
   // the slowdown before, of wall time while the thread has a core to itself), a sustained
-  // slowness after about max_cpu_seconds. Two limits because a
-  // pile-up after drops among 12 bricks costs up to about 2 CPU s in its simulated second but
-  // spread over several ticks, while a crawl piles up in one tick. CPU time, not wall time, so
+  // slowness after about max_cpu_seconds. Two limits because a pile-up after drops among 12
+  // bricks costs up to about 2 CPU s in its simulated second but spread over several ticks,
+  // while a crawl piles up in one tick. CPU time, not wall time, so
   // that the outcome of an episode does not depend on the machine's load (on this 2-core machine
   // loaded six times over, healthy drop episodes took more than 1 s of wall time per simulated
   // second).
