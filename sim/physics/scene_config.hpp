@@ -126,12 +126,17 @@ struct IntegratorConfig {
   // Integrator steps one 0.1 s tick may take; more ends the episode as a numerical failure
   // instead of crawling on (a contact too stiff for the stepper can need millions).
   int max_steps_per_tick = 20000;
-  // CPU seconds (this thread's) the integration of one simulated second (the last 10 ticks) may
-  // take; more is a crawl (real-time factor below 1, where healthy scenes run at 20-300) and ends the episode
-  // as a numerical failure, within about this long (sim/physics/physics_world.cpp). 4, not
-  // lower: a drop among 12 bricks legitimately costs up to 2.2 CPU s per simulated second on a
-  // loaded 2-core machine (bench/RESULTS.md, towers4x3 at 1.5: 12 of 30 episodes cut short).
-  double max_cpu_seconds = 4.0;
+  // The crawl guard (sim/physics/physics_world.cpp, bench/RESULTS.md "The stall guard"), in CPU
+  // seconds of the episode's thread. A 0.1 s tick whose integration takes more than
+  // max_tick_cpu_seconds (a real-time factor below 0.1 for the tick) is a crawl: with 1, the
+  // episode ends within 2 s of CPU time (of wall time while the thread has a core to itself).
+  // The slowest tick of the benchmark scenes under drops took 0.22-0.85 s on a 2-core machine
+  // loaded four times over.
+  double max_tick_cpu_seconds = 1.0;
+  // So is a simulated second (the last 10 ticks) whose integration takes more than this (a
+  // real-time factor below 1/3 sustained): a pile-up after drops among 12 bricks cost up to 2.1
+  // CPU s in its second on that machine, spread over several ticks.
+  double max_cpu_seconds = 3.0;
 };
 
 struct SceneConfig {
