@@ -4,7 +4,9 @@ add_library(btforge_planner
   cycles.cpp
   expansion.cpp
   goal_order.cpp
+  landmarks.cpp
   mutex.cpp
+  open_list.cpp
   pabt.cpp
   plan_tree.cpp
   reachability.cpp

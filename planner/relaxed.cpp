@@ -25,6 +25,10 @@ RelaxedHeuristic::RelaxedHeuristic(const model::Grounded& grounded, std::vector<
     if (g_.actions[a].pre.empty()) no_pre_.push_back(k);
     for (model::LiteralId p : g_.actions[a].pre) needed_by_[static_cast<std::size_t>(p)].push_back(k);
   }
+  adders_.resize(n);
+  for (std::size_t k = 0; k < actions_.size(); ++k)
+    for (model::LiteralId q : g_.actions[static_cast<std::size_t>(actions_[k])].add)
+      adders_[static_cast<std::size_t>(q)].push_back(static_cast<std::int32_t>(k));
   lit_cost_.assign(n, kInfinite);
   supporter_.assign(n, -1);
   goal_mark_.assign(n, 0);
@@ -112,6 +116,106 @@ int RelaxedHeuristic::ff(const std::uint64_t* state, std::vector<model::ActionId
     if (helpful && applicable) helpful->push_back(actions_[static_cast<std::size_t>(k)]);
   }
   return h;
+}
+
+int RelaxedHeuristic::lmcut(const std::uint64_t* state, std::uint64_t max_work) {
+  const std::size_t n = g_.literal_count(), m = actions_.size();
+  const auto kInit = static_cast<std::int32_t>(n);  // kInit: the state's facts and empty preconditions
+  std::vector<int> cost(m, 1), hm(n + 1), pre_max(m);
+  std::vector<std::int32_t> pcf(m);  // precondition choice: the costliest precondition (h_max)
+  std::vector<std::uint8_t> zone(n, 0), seen(n + 1, 0);
+  std::vector<std::int32_t> goal_pcf(1), todo, cut;
+  std::vector<std::vector<std::int32_t>> by_pcf(n + 1);
+  std::uint64_t work = 0;
+  int total = 0;
+  for (;;) {
+    // h_max with the current costs, remembering each action's costliest precondition.
+    std::fill(hm.begin(), hm.end(), kInfinite);
+    hm[static_cast<std::size_t>(kInit)] = 0;
+    for (std::size_t k = 0; k < m; ++k) {
+      unsat_[k] = static_cast<int>(g_.actions[static_cast<std::size_t>(actions_[k])].pre.size());
+      pre_max[k] = 0;
+      pcf[k] = kInit;
+    }
+    heap_.clear();
+    const auto push = [&](model::LiteralId l, int c) {
+      if (c >= hm[static_cast<std::size_t>(l)]) return;
+      hm[static_cast<std::size_t>(l)] = c;
+      heap_.emplace_back(c, l);
+      std::push_heap(heap_.begin(), heap_.end(), std::greater<>());
+    };
+    const auto fire = [&](std::size_t k) {
+      for (model::LiteralId q : g_.actions[static_cast<std::size_t>(actions_[k])].add) push(q, pre_max[k] + cost[k]);
+    };
+    for (std::size_t l = 0; l < n; ++l)
+      if (bit(state, static_cast<model::LiteralId>(l))) push(static_cast<model::LiteralId>(l), 0);
+    for (std::int32_t k : no_pre_) fire(static_cast<std::size_t>(k));
+    while (!heap_.empty()) {
+      std::pop_heap(heap_.begin(), heap_.end(), std::greater<>());
+      const auto [c, l] = heap_.back();
+      heap_.pop_back();
+      if (c > hm[static_cast<std::size_t>(l)]) continue;
+      for (std::int32_t k : needed_by_[static_cast<std::size_t>(l)]) {
+        const auto ks = static_cast<std::size_t>(k);
+        if (c >= pre_max[ks]) pre_max[ks] = c, pcf[ks] = l;
+        if (--unsat_[ks] == 0) fire(ks);
+      }
+    }
+    work += m + n;
+    int goal_cost = 0;
+    goal_pcf[0] = kInit;
+    for (model::LiteralId l : goal_) {
+      const int c = hm[static_cast<std::size_t>(l)];
+      if (c == kInfinite) return kInfinite;
+      if (c >= goal_cost) goal_cost = c, goal_pcf[0] = l;
+    }
+    if (goal_cost == 0) return total;
+    if (work > max_work) return -1;
+    // The goal zone: facts from which a zero-cost path of the justification graph reaches the goal.
+    std::fill(zone.begin(), zone.end(), 0);
+    todo.assign(1, goal_pcf[0]);
+    zone[static_cast<std::size_t>(goal_pcf[0])] = 1;
+    while (!todo.empty()) {
+      const auto q = static_cast<std::size_t>(todo.back());
+      todo.pop_back();
+      for (std::int32_t k : adders_[q]) {
+        const auto ks = static_cast<std::size_t>(k);
+        if (unsat_[ks] != 0 || cost[ks] != 0 || pcf[ks] == kInit) continue;
+        const auto p = static_cast<std::size_t>(pcf[ks]);
+        if (!zone[p]) zone[p] = 1, todo.push_back(pcf[ks]);
+      }
+    }
+    // Forward from the state without entering the zone; actions crossing into it are the cut.
+    for (auto& v : by_pcf) v.clear();
+    for (std::size_t k = 0; k < m; ++k)
+      if (unsat_[k] == 0) by_pcf[static_cast<std::size_t>(pcf[k])].push_back(static_cast<std::int32_t>(k));
+    std::fill(seen.begin(), seen.end(), 0);
+    todo.assign(1, kInit);
+    seen[static_cast<std::size_t>(kInit)] = 1;
+    for (std::size_t l = 0; l < n; ++l)
+      if (bit(state, static_cast<model::LiteralId>(l))) seen[l] = 1, todo.push_back(static_cast<std::int32_t>(l));
+    cut.clear();
+    while (!todo.empty()) {
+      const auto f = static_cast<std::size_t>(todo.back());
+      todo.pop_back();
+      for (std::int32_t k : by_pcf[f]) {
+        bool crosses = false;
+        for (model::LiteralId q : g_.actions[static_cast<std::size_t>(actions_[static_cast<std::size_t>(k)])].add) {
+          const auto qs = static_cast<std::size_t>(q);
+          if (zone[qs]) crosses = true;
+          else if (!seen[qs]) seen[qs] = 1, todo.push_back(q);
+        }
+        if (crosses) cut.push_back(k);
+      }
+    }
+    std::sort(cut.begin(), cut.end());
+    cut.erase(std::unique(cut.begin(), cut.end()), cut.end());
+    int least = kInfinite;
+    for (std::int32_t k : cut) least = std::min(least, cost[static_cast<std::size_t>(k)]);
+    if (cut.empty() || least <= 0) return total;  // cannot happen with h_max > 0; stay admissible
+    total += least;
+    for (std::int32_t k : cut) cost[static_cast<std::size_t>(k)] -= least;
+  }
 }
 
 }  // namespace btforge::planner

@@ -26,6 +26,11 @@ class RelaxedHeuristic {
   // The cost of the most expensive goal literal with max-propagation: never more than the
   // length of the shortest plan (admissible), kInfinite on a proved dead end.
   int hmax(const std::uint64_t* state);
+  // LM-cut (Helmert and Domshlak 2009): admissible and at least h_max, usually much closer to
+  // the optimum. Each round finds a cut of the justification graph of h_max and lowers its
+  // actions' costs; `max_work` bounds the action visits of all rounds together: -1 when the
+  // bound was hit (no value), kInfinite on a proved dead end.
+  int lmcut(const std::uint64_t* state, std::uint64_t max_work = 50'000'000);
 
  private:
   // Dijkstra over literals; `use_max` picks max over preconditions instead of sum. Returns the
@@ -41,6 +46,7 @@ class RelaxedHeuristic {
   std::vector<std::int32_t> supporter_;                        // literal -> actions_ index, -1
   std::vector<std::uint8_t> goal_mark_, plan_mark_;
   std::vector<std::pair<int, model::LiteralId>> heap_;
+  std::vector<std::vector<std::int32_t>> adders_;              // literal -> indices into actions_
   std::vector<model::LiteralId> stack_;
 };
 

@@ -24,6 +24,7 @@ struct Statistics {
   std::uint64_t rounds = 0;              // runs from init (the last one verifies the tree)
   std::uint64_t restarts = 0;            // fresh attempts with another goal order
   std::uint64_t executed_actions = 0;    // actions the final tree executes from init
+  std::uint32_t searches = 0;            // complete or quality searches planner::solve ran (planner/solve.hpp)
   double planning_seconds = 0.0;
   std::size_t nodes = 0;                 // tree size
   std::int32_t depth = 0;                // tree depth (a single leaf: 1)

@@ -3,8 +3,12 @@
 #include <algorithm>
 #include <chrono>
 #include <ctime>
+#include <limits>
+#include <optional>
 #include <queue>
 
+#include "planner/landmarks.hpp"
+#include "planner/open_list.hpp"
 #include "planner/relaxed.hpp"
 #include "sim/symbolic_world.hpp"
 
@@ -200,69 +204,86 @@ double thread_cpu_seconds() {
 }
 
 SearchResult greedy_search(const Problem& problem, const SearchLimits& limits, const std::vector<char>& usable) {
+  return greedy_search(problem, limits, GreedyOptions{}, usable);
+}
+
+SearchResult greedy_search(const Problem& problem, const SearchLimits& limits, const GreedyOptions& options,
+                           const std::vector<char>& usable) {
   SearchRun run(problem, limits, usable);
   Budget& budget = run.budget;
   Space& sp = run.sp;
   RelaxedHeuristic& h = run.h;
   SearchResult& r = run.result;
   const auto finish = [&](SearchOutcome o, std::string reason) { return run.finish(o, std::move(reason)); };
-  // Open entries are (h of the parent, insertion number, parent state, action): lazy search
-  // evaluates a state only when its entry is popped.
-  struct Entry {
-    int h;
-    std::uint64_t seq;
-    std::int32_t parent;
-    model::ActionId action;
-    bool operator>(const Entry& o) const { return h != o.h ? h > o.h : seq > o.seq; }
-  };
-  using Queue = std::priority_queue<Entry, std::vector<Entry>, std::greater<>>;
-  Queue all, helpful;
-  std::uint64_t seq = 0;
-  std::vector<model::ActionId> preferred, successors;
+  // Lazy (deferred) evaluation: an entry is (parent, action), queued under the parent's values,
+  // and the state it leads to is made and evaluated only when popped.
+  const std::optional<LandmarkGraph> lm =
+      options.landmarks ? std::optional<LandmarkGraph>(std::in_place, sp.g, problem.goal, sp.table.get(0), usable) : std::nullopt;
+  const std::size_t lw = lm ? lm->words() : 0;
+  std::vector<std::uint64_t> accepted(lw);  // state id -> its accepted landmarks, lw words each
+  if (lm) lm->initial(sp.table.get(0), accepted.data());
+  std::vector<std::int32_t> depth{0};
+  AlternatingOpenList open(options.seed);
+  const int q_ff = open.add_queue(false);
+  const int q_ff_pref = options.preferred ? open.add_queue(true) : -1;
+  const int q_lm = lm ? open.add_queue(false) : -1;
+  const int q_lm_pref = lm && options.preferred ? open.add_queue(true) : -1;
+  const int q_type = options.type_based ? open.add_type_queue() : -1;
+  std::vector<model::ActionId> helpful, lm_helpful, successors;
   std::vector<std::uint8_t> is_preferred(sp.g.action_count(), 0);
-  int best = RelaxedHeuristic::kInfinite;
-  int boost = 0;
-  std::uint64_t turn = 0;
+  int best_ff = RelaxedHeuristic::kInfinite, best_lm = RelaxedHeuristic::kInfinite;
 
-  // Evaluates state `id` and queues its successors; false when it is a relaxed dead end.
+  // Evaluates state `id` and queues its successors; nothing when it is a relaxed dead end.
   const auto expand = [&](std::int32_t id) {
-    const int value = h.ff(sp.table.get(id), &preferred);
+    const std::uint64_t* state = sp.table.get(id);
+    const int value = h.ff(state, options.preferred ? &helpful : nullptr);
     ++r.evaluated;
     if (id == 0) r.initial_h = value;
     if (value == RelaxedHeuristic::kInfinite) return;
-    if (value < best) {
-      best = value;
-      boost += 1000;  // progress: prefer the helpful actions for a while
-    }
+    const std::uint64_t* acc = accepted.data() + static_cast<std::size_t>(id) * lw;
+    const int lm_value = lm ? lm->count(acc, state) : 0;
+    bool progress = false;
+    if (value < best_ff) best_ff = value, progress = true;
+    if (lm && lm_value < best_lm) best_lm = lm_value, progress = true;
+    if (progress && options.boost > 0) open.boost(options.boost);
     ++r.expanded;
-    for (model::ActionId a : preferred) is_preferred[static_cast<std::size_t>(a)] = 1;
-    sp.applicable_actions(sp.table.get(id), successors);
-    for (model::ActionId a : successors) {
-      const Entry e{value, seq++, id, a};
-      all.push(e);
-      if (is_preferred[static_cast<std::size_t>(a)]) helpful.push(e);
+    sp.applicable_actions(state, successors);
+    if (options.preferred) {
+      if (lm) lm->preferred(acc, state, successors, lm_helpful);
+      for (model::ActionId a : helpful) is_preferred[static_cast<std::size_t>(a)] = 1;
+      for (model::ActionId a : lm_helpful) is_preferred[static_cast<std::size_t>(a)] = 1;
     }
-    for (model::ActionId a : preferred) is_preferred[static_cast<std::size_t>(a)] = 0;
+    const std::int64_t type = (static_cast<std::int64_t>(value) << 32) | depth[static_cast<std::size_t>(id)];
+    for (model::ActionId a : successors) {
+      const OpenEntry e{id, a};
+      open.push(q_ff, value, e);
+      if (q_lm >= 0) open.push(q_lm, lm_value, e);
+      if (q_type >= 0) open.push(q_type, type, e);
+      if (is_preferred[static_cast<std::size_t>(a)]) {
+        if (q_ff_pref >= 0) open.push(q_ff_pref, value, e);
+        if (q_lm_pref >= 0) open.push(q_lm_pref, lm_value, e);
+      }
+    }
+    for (model::ActionId a : helpful) is_preferred[static_cast<std::size_t>(a)] = 0;
+    for (model::ActionId a : lm_helpful) is_preferred[static_cast<std::size_t>(a)] = 0;
   };
 
   if (sp.is_goal(sp.table.get(0))) return finish(SearchOutcome::Found, {});
   expand(0);
   if (r.initial_h == RelaxedHeuristic::kInfinite)
     return finish(SearchOutcome::Unsolvable, "a goal literal is unreachable even ignoring delete effects");
-  while (!all.empty() || !helpful.empty()) {
+  while (!open.empty()) {
     if (std::string why = budget.exceeded(sp.table.size()); !why.empty()) return finish(SearchOutcome::GaveUp, why);
-    Queue* q = nullptr;
-    if (!helpful.empty() && (boost > 0 || (turn++ & 1) || all.empty())) {
-      q = &helpful;
-      if (boost > 0) --boost;
-    } else {
-      q = &all;
-    }
-    const Entry e = q->top();
-    q->pop();
+    const OpenEntry e = open.pop();
     sp.successor(e.parent, e.action);
     const auto [id, fresh] = sp.store(e.parent, e.action);
-    if (!fresh) continue;
+    if (!fresh) continue;  // an entry sits in several sub-queues; the state is made once
+    depth.push_back(depth[static_cast<std::size_t>(e.parent)] + 1);
+    if (lm) {
+      accepted.resize(accepted.size() + lw);
+      lm->progress(accepted.data() + static_cast<std::size_t>(e.parent) * lw, sp.table.get(id),
+                   accepted.data() + static_cast<std::size_t>(id) * lw);
+    }
     if (sp.is_goal(sp.table.get(id))) {
       r.plan = sp.plan_to(id);
       return finish(SearchOutcome::Found, {});
@@ -276,8 +297,10 @@ SearchResult greedy_search(const Problem& problem, const SearchLimits& limits, c
 namespace {
 
 // A* on f = g + weight * h, h = h_max (weight 1: optimal) or FF (weighted A*, not optimal).
+// `below`: only plans shorter than it are wanted; longer paths are pruned, and exhausting the
+// space then proves nothing about solvability.
 SearchResult best_first(const Problem& problem, const SearchLimits& limits, const std::vector<char>& usable, int weight,
-                        bool use_ff) {
+                        bool use_ff, std::size_t below = std::numeric_limits<std::size_t>::max()) {
   SearchRun run(problem, limits, usable);
   Budget& budget = run.budget;
   Space& sp = run.sp;
@@ -300,7 +323,7 @@ SearchResult best_first(const Problem& problem, const SearchLimits& limits, cons
   h_of.push_back(h0);
   if (h0 == RelaxedHeuristic::kInfinite)
     return finish(SearchOutcome::Unsolvable, "a goal literal is unreachable even ignoring delete effects");
-  open.push({weight * h0, h0, 0});
+  if ((h0 > 0 ? 1U : 0U) < below) open.push({weight * h0, h0, 0});
   while (!open.empty()) {
     if (std::string why = budget.exceeded(sp.table.size()); !why.empty()) return finish(SearchOutcome::GaveUp, why);
     const Entry e = open.top();
@@ -332,9 +355,13 @@ SearchResult best_first(const Problem& problem, const SearchLimits& limits, cons
       } else {
         continue;
       }
+      // A non-goal state (h > 0) needs one more action at least.
+      if (static_cast<std::size_t>(gn) + (h_of[j] > 0 ? 1 : 0) >= below) continue;
       if (h_of[j] != RelaxedHeuristic::kInfinite) open.push({gn + weight * h_of[j], h_of[j], id});
     }
   }
+  if (below != std::numeric_limits<std::size_t>::max())
+    return finish(SearchOutcome::GaveUp, "no plan shorter than " + std::to_string(below));
   return finish(SearchOutcome::Unsolvable, "A* exhausted all " + std::to_string(sp.table.size()) +
                                                " reachable states that are not relaxed dead ends");
 }
@@ -346,8 +373,8 @@ SearchResult astar_search(const Problem& problem, const SearchLimits& limits, co
 }
 
 SearchResult weighted_astar_search(const Problem& problem, const SearchLimits& limits, int weight,
-                                   const std::vector<char>& usable) {
-  return best_first(problem, limits, usable, weight, true);
+                                   const std::vector<char>& usable, std::size_t below) {
+  return best_first(problem, limits, usable, weight, true, below);
 }
 
 bool plan_reaches_goal(const model::Grounded& g, const sim::State& init, const std::vector<model::LiteralId>& goal,

@@ -1,9 +1,9 @@
 #pragma once
 // Complete state-space search over a grounded task, the planner's fallback when PA-BT gives up
 // (planner/solve.hpp) and its quality reference:
-// - greedy_search: lazy greedy best-first search on the FF heuristic with helpful actions
-//   (two open lists, the helpful one boosted after progress, as in Fast Downward's lazy greedy
-//   search that LAMA-first starts with). Complete: every successor is queued, duplicates are
+// - greedy_search: lazy greedy best-first search as LAMA-first runs it, FF and the landmark
+//   count (planner/landmarks.hpp) alternating, each with a preferred-operator queue boosted
+//   after progress, and a type-based queue for plateaus (planner/open_list.hpp). Complete: every successor is queued, duplicates are
 //   dropped, and only relaxed dead ends (h = infinite, a proof) are pruned, so an exhausted open
 //   list proves the task unsolvable.
 // - astar_search: A* on h_max (admissible and consistent), so its plan is optimal; exhausting
@@ -13,6 +13,7 @@
 // - eliminate_redundant_actions: greedy action elimination (Nakhost and Müller 2010): drop an
 //   action and every later one that no longer applies whenever the goal still holds at the end.
 #include <cstdint>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -43,14 +44,29 @@ struct SearchResult {
   double seconds = 0.0;
 };
 
+// The greedy search's configuration (planner/search.cpp). Defaults: LAMA-first's lazy greedy
+// search, the FF and landmark-count heuristics alternating with a preferred-operator queue each,
+// boosted by 1000 on progress, plus a type-based exploration queue.
+struct GreedyOptions {
+  bool landmarks = true;   // the landmark-count heuristic's two queues (planner/landmarks.hpp)
+  bool preferred = true;   // preferred-operator queues: FF's helpful actions, landmark achievers
+  bool type_based = true;  // a type-based queue on (h_FF, depth) (planner/open_list.hpp)
+  int boost = 1000;        // preferred queues' head start after a heuristic improves
+  std::uint64_t seed = 0;  // the type-based queue's random choices
+};
+
 // `usable` (optional, per action): actions the search may apply; the others are provably
 // useless (planner/analysis: unreachable from init), which keeps the branching factor low.
 SearchResult greedy_search(const Problem& problem, const SearchLimits& limits, const std::vector<char>& usable = {});
+SearchResult greedy_search(const Problem& problem, const SearchLimits& limits, const GreedyOptions& options,
+                           const std::vector<char>& usable = {});
 SearchResult astar_search(const Problem& problem, const SearchLimits& limits, const std::vector<char>& usable = {});
 // Eager weighted A* on FF, f = g + weight * h_FF: not optimal, but its plans are usually shorter
-// than greedy search's (the quality pass of planner/solve).
+// than greedy search's (the quality pass of planner/solve). `below`: only plans shorter than it
+// are looked for (paths that cannot beat it are pruned; exhausting them gives GaveUp).
 SearchResult weighted_astar_search(const Problem& problem, const SearchLimits& limits, int weight,
-                                   const std::vector<char>& usable = {});
+                                   const std::vector<char>& usable = {},
+                                   std::size_t below = std::numeric_limits<std::size_t>::max());
 
 // CPU seconds of the calling thread (SearchLimits::cpu_time).
 double thread_cpu_seconds();

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 
 #include "bt/executor.hpp"
 #include "planner/pabt.hpp"
@@ -104,6 +105,7 @@ Result solve(const Analysis& analysis, const SolveOptions& options) {
     return done(std::move(pabt));
   }
   const bool pabt_solved = options.use_pabt && pabt.status == Status::Solved;
+  std::size_t lower_bound = 0;  // no plan is shorter (h_max or LM-cut of init, when computed)
 
   std::vector<char> usable(g.action_count(), 0);
   for (std::size_t a = 0; a < usable.size(); ++a) usable[a] = analysis.usable(static_cast<model::ActionId>(a)) ? 1 : 0;
@@ -122,15 +124,28 @@ Result solve(const Analysis& analysis, const SolveOptions& options) {
     quality.max_seconds = std::min(quality.max_seconds,
                                    std::max(options.quality_min_seconds, options.quality_time_factor * pabt_cpu));
     quality.cpu_time = true;
-    // A PA-BT plan much longer than the FF estimate of init (a relaxed plan's length) is
-    // likely poor: the passes get `suspicious_boost` times the budget.
     RelaxedHeuristic ff(g, p.goal, usable);
     std::vector<std::uint64_t> words((g.literal_count() + 63) / 64, 0);
     for (std::size_t l = 0; l < p.init.size(); ++l)
       if (p.init.test(l)) words[l >> 6] |= std::uint64_t{1} << (l & 63);
+    // A candidate replaces PA-BT's tree only when quality_ratio times its length is below
+    // PA-BT's, and no plan is shorter than an admissible bound: when the bound rules that out,
+    // the passes cannot help (on small tasks PA-BT's plans are often optimal).
+    const double executed = static_cast<double>(pabt.stats.executed_actions);
+    const int hmax0 = ff.hmax(words.data());
+    if (hmax0 != RelaxedHeuristic::kInfinite && static_cast<double>(hmax0) * options.quality_ratio >= executed)
+      return done(std::move(pabt));
+    lower_bound = static_cast<std::size_t>(hmax0);
+    const std::uint64_t lmcut_work = static_cast<std::uint64_t>(options.lmcut_work_factor * pabt_cpu * 1e9) + 200'000;
+    const int lmcut0 = ff.lmcut(words.data(), lmcut_work);
+    if (lmcut0 >= 0 && lmcut0 != RelaxedHeuristic::kInfinite && static_cast<double>(lmcut0) * options.quality_ratio >= executed)
+      return done(std::move(pabt));
+    if (lmcut0 >= 0 && lmcut0 != RelaxedHeuristic::kInfinite) lower_bound = std::max(lower_bound, static_cast<std::size_t>(lmcut0));
+    // A PA-BT plan much longer than the FF estimate of init (a relaxed plan's length) is
+    // likely poor: the passes get `suspicious_boost` times the budget.
     const int h0 = ff.ff(words.data());
     if (h0 != RelaxedHeuristic::kInfinite &&
-        static_cast<double>(pabt.stats.executed_actions) > options.suspicious_ratio * static_cast<double>(h0)) {
+        executed > options.suspicious_ratio * static_cast<double>(h0)) {
       quality.max_seconds = std::min(remaining, quality.max_seconds * options.suspicious_boost);
       quality.max_states = std::min<std::uint64_t>(options.search.max_states, quality.max_states * static_cast<std::uint64_t>(options.suspicious_boost));
     }
@@ -149,13 +164,26 @@ Result solve(const Analysis& analysis, const SolveOptions& options) {
     }
   };
   const SearchResult s = greedy_search(p, complete, usable);
+  std::uint32_t searches = 1;
   if (s.outcome == SearchOutcome::Found) {
     offer(s.plan, "search-gbfs-ff");
-    const SearchResult w = weighted_astar_search(p, quality, 2, usable);
-    if (w.outcome == SearchOutcome::Found) offer(w.plan, "search-wastar-ff");
+    // Anytime improvement (LAMA's restarts): weighted A* with falling weights, each looking
+    // only for plans shorter than the best so far and, when PA-BT has a tree, short enough to
+    // replace it.
+    for (int weight : options.quality_weights) {
+      std::size_t below = best.size();
+      if (pabt_solved)
+        below = std::min(below, static_cast<std::size_t>(std::ceil(static_cast<double>(pabt.stats.executed_actions) / options.quality_ratio)));
+      if (below <= lower_bound) break;  // nothing shorter exists
+      const SearchResult w = weighted_astar_search(p, quality, weight, usable, below);
+      ++searches;
+      if (w.outcome == SearchOutcome::Found) offer(w.plan, "search-wastar-ff");
+    }
   }
   Result base = pabt;
   base.partial_tree = bt::Tree();
+  pabt.stats.searches = searches;
+  base.stats.searches = searches;
   if (pabt_solved) {
     if (best_method.empty()) return done(std::move(pabt));
     offer(executed_plan(p, pabt.tree), "pabt-plan");

@@ -3,7 +3,8 @@
 // complete search (planner/search.hpp) whose plan becomes a reactive tree by regression
 // (planner/plan_tree.hpp). Result::method names which produced the tree.
 //
-// Quality rule: when PA-BT solves the task, a bounded greedy search and a bounded weighted A*
+// Quality rule: when PA-BT solves the task and its executed actions are more than quality_ratio
+// times an admissible bound of init (h_max, then LM-cut), a bounded greedy search and a bounded weighted A*
 // (w = 2, FF) look for plans too (state budget: quality_work / usable actions, clamped to
 // [quality_min_states, quality_max_states], and a time cap relative to PA-BT's; ten times both
 // when PA-BT's plan is over twice the FF estimate of init); with PA-BT's own executed actions they are
@@ -18,6 +19,8 @@
 // - Status::Unreachable, reason "unsolvable (proved: WHY)": PA-BT's analysis proved a goal
 //   unreachable, or the search exhausted every reachable state;
 // - Status::GaveUp, reason "gave up (limit WHICH): ..." with what PA-BT and the search hit.
+#include <vector>
+
 #include "planner/analysis.hpp"
 #include "planner/limits.hpp"
 #include "planner/problem.hpp"
@@ -45,6 +48,13 @@ struct SolveOptions {
   // PA-BT's executed actions above suspicious_ratio x FF(init): both budgets x suspicious_boost.
   double suspicious_ratio = 2.0;
   double suspicious_boost = 10.0;
+  // Before the passes: no plan is shorter than LM-cut of init, so when quality_ratio x LM-cut
+  // reaches PA-BT's executed actions they are skipped. LM-cut's work (action visits) is capped
+  // at 200000 + lmcut_work_factor x PA-BT's CPU nanoseconds, small next to PA-BT itself.
+  double lmcut_work_factor = 0.05;
+  // After the greedy search's plan: weighted A* on FF with these weights in turn, each pass
+  // bounded by the best plan so far (and each with the quality budget).
+  std::vector<int> quality_weights = {2, 1};
 };
 
 Result solve(const Problem& problem, const SolveOptions& options = {});

@@ -128,6 +128,9 @@ TEST(Solve, KeepsPabtsTreeWhenTheSearchPlanIsNotClearlyShorter) {
   ASSERT_EQ(r.status, Status::Solved);
   EXPECT_EQ(r.method, "pabt");
   EXPECT_EQ(r.tree, pabt.tree);
+  // PA-BT's 8 actions equal LM-cut of init: no plan is shorter, so no quality search runs.
+  EXPECT_EQ(r.stats.executed_actions, 8u);
+  EXPECT_EQ(r.stats.searches, 0u);
 }
 
 // Property: on seeded random solvable tasks the search-derived tree reaches the goal from init
@@ -162,8 +165,19 @@ TEST(SearchProperty, FallbackTreeReachesTheGoalOnRandomTasks) {
   }
 }
 
-// Property: on random goals (often unsolvable) the two complete searches agree on whether
-// there is a plan, and every plan found is valid.
+// The greedy search's configurations (planner/search.hpp GreedyOptions): every one is complete.
+std::vector<GreedyOptions> greedy_variants() {
+  std::vector<GreedyOptions> v(5);
+  v[1].landmarks = false;
+  v[2].preferred = false;
+  v[3].type_based = false;
+  v[4].landmarks = v[4].preferred = v[4].type_based = false;
+  v[4].seed = 9;
+  return v;
+}
+
+// Property: on random goals (often unsolvable) the complete searches, and the greedy search in
+// each configuration, agree on whether there is a plan, and every plan found is valid.
 TEST(SearchProperty, GreedyAndAStarAgreeOnSolvability) {
   int unsolvable = 0;
   for (std::uint64_t seed = 0; seed < 300; ++seed) {
@@ -173,6 +187,22 @@ TEST(SearchProperty, GreedyAndAStarAgreeOnSolvability) {
     const SearchResult a = astar_search(l.problem(), {});
     ASSERT_NE(g.outcome, SearchOutcome::GaveUp);
     ASSERT_EQ(g.outcome, a.outcome) << "seed " << seed;
+    for (const GreedyOptions& o : greedy_variants()) {
+      const SearchResult v = greedy_search(l.problem(), {}, o);
+      ASSERT_EQ(v.outcome, a.outcome) << "seed " << seed;
+      if (v.outcome == SearchOutcome::Found) {
+        EXPECT_TRUE(plan_reaches_goal(*l.grounded, l.problem().init, l.problem().goal, v.plan)) << "seed " << seed;
+        EXPECT_LE(a.plan.size(), v.plan.size()) << "seed " << seed;
+      }
+    }
+    // Weighted A* bounded by the optimum finds nothing shorter, and says so without claiming
+    // the task unsolvable; bounded one above, it finds an optimal plan.
+    if (a.outcome == SearchOutcome::Found) {
+      EXPECT_EQ(weighted_astar_search(l.problem(), {}, 1, {}, a.plan.size()).outcome, SearchOutcome::GaveUp) << "seed " << seed;
+      const SearchResult b = weighted_astar_search(l.problem(), {}, 2, {}, a.plan.size() + 1);
+      ASSERT_EQ(b.outcome, SearchOutcome::Found) << "seed " << seed;
+      EXPECT_EQ(b.plan.size(), a.plan.size()) << "seed " << seed;
+    }
     if (g.outcome == SearchOutcome::Unsolvable) {
       ++unsolvable;
       const Result r = solve(l.problem());

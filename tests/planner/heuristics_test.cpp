@@ -1,0 +1,240 @@
+// The search's parts (planner/landmarks, planner/open_list, planner/relaxed's LM-cut): each
+// against values worked out by hand, and the bounds against optimal plans on random tasks.
+#include <gtest/gtest.h>
+
+#include <set>
+
+#include "planner/landmarks.hpp"
+#include "planner/open_list.hpp"
+#include "planner/relaxed.hpp"
+#include "planner/search.hpp"
+#include "planner_fixture.hpp"
+#include "random_strips_gen.hpp"
+
+namespace btforge::planner {
+namespace {
+
+std::vector<std::uint64_t> packed(const model::Grounded& g, const sim::State& s) {
+  std::vector<std::uint64_t> w((g.literal_count() + 63) / 64, 0);
+  for (std::size_t l = 0; l < s.size(); ++l)
+    if (s.test(l)) w[l >> 6] |= std::uint64_t{1} << (l & 63);
+  return w;
+}
+
+model::ActionId action_named(const model::Grounded& g, const std::string& name) {
+  for (std::size_t a = 0; a < g.action_count(); ++a)
+    if (g.actions[a].name == name) return static_cast<model::ActionId>(a);
+  ADD_FAILURE() << "no action " << name;
+  return -1;
+}
+
+model::LiteralId literal_named(const model::Grounded& g, const std::string& name) {
+  for (std::size_t l = 0; l < g.literal_count(); ++l)
+    if (g.literal_names[l] == name) return static_cast<model::LiteralId>(l);
+  ADD_FAILURE() << "no literal " << name;
+  return -1;
+}
+
+// The room is reached by enter (needs open) or climb (needs ladder): neither is a landmark, and
+// backchaining stops at inside (key, needed by both ways, is a landmark it does not find: the
+// graph is sound, not complete).
+const char* kKeyDoor = R"(domain: keydoor
+types:
+  thing: [token]
+predicates:
+  start: []
+  key: []
+  open: []
+  ladder: []
+  inside: []
+actions:
+  take_key: {pre: [start], add: [key]}
+  unlock: {pre: [key], add: [open]}
+  enter: {pre: [open], add: [inside]}
+  fetch_ladder: {pre: [key], add: [ladder]}
+  climb: {pre: [ladder], add: [inside]}
+init: [start]
+goal: [inside]
+)";
+
+TEST(Landmarks, AlternativeAchieversShareNoLandmark) {
+  const auto l = testing::load_text(kKeyDoor);
+  ASSERT_TRUE(l.ok()) << l.errors;
+  const model::Grounded& g = *l.grounded;
+  const auto init = packed(g, l.problem().init);
+  const LandmarkGraph lm(g, l.problem().goal, init.data());
+  ASSERT_EQ(lm.size(), 1u);
+  EXPECT_EQ(lm.fact(0), literal_named(g, "inside"));
+  EXPECT_TRUE(lm.is_goal(0));
+  EXPECT_TRUE(lm.parents(0).empty());
+  EXPECT_EQ(lm.index_of(literal_named(g, "open")), -1);
+}
+
+// key -> open -> inside, one way only: every step is a landmark, ordered.
+const char* kChain = R"(domain: chain
+types:
+  thing: [token]
+predicates:
+  start: []
+  key: []
+  open: []
+  inside: []
+actions:
+  take_key: {pre: [start], add: [key]}
+  drop_key: {pre: [key], del: [key]}
+  unlock: {pre: [key], add: [open]}
+  enter: {pre: [open], add: [inside]}
+init: [start]
+goal: [inside]
+)";
+
+TEST(Landmarks, CountFallsAsLandmarksAreReachedAndRisesWhenOneIsNeededAgain) {
+  const auto l = testing::load_text(kChain);
+  ASSERT_TRUE(l.ok()) << l.errors;
+  const model::Grounded& g = *l.grounded;
+  sim::State s = l.problem().init;
+  auto w = packed(g, s);
+  const LandmarkGraph lm(g, l.problem().goal, w.data());
+  std::set<std::string> names;
+  for (std::size_t i = 0; i < lm.size(); ++i) names.insert(g.literal_names[static_cast<std::size_t>(lm.fact(i))]);
+  // start never changes: grounding compiles it away (model/grounding.hpp).
+  EXPECT_EQ(names, (std::set<std::string>{"inside", "open", "key"}));
+  const std::int32_t open = lm.index_of(literal_named(g, "open"));
+  const std::int32_t key = lm.index_of(literal_named(g, "key"));
+  EXPECT_EQ(lm.parents(static_cast<std::size_t>(open)), std::vector<std::int32_t>{key});
+  std::vector<std::uint64_t> acc(lm.words()), next(lm.words());
+  lm.initial(w.data(), acc.data());
+  EXPECT_EQ(lm.count(acc.data(), w.data()), 3);
+  const auto step = [&](const std::string& name) {
+    sim::apply(g, action_named(g, name), s);
+    w = packed(g, s);
+    lm.progress(acc.data(), w.data(), next.data());
+    acc = next;
+    return lm.count(acc.data(), w.data());
+  };
+  // Preferred: the action making the next landmark true.
+  std::vector<model::ActionId> app{action_named(g, "take_key")}, pref;
+  lm.preferred(acc.data(), w.data(), app, pref);
+  EXPECT_EQ(pref, app);
+  EXPECT_EQ(step("take_key"), 2);
+  EXPECT_EQ(step("drop_key"), 3);  // key is reached but false, and open still needs it
+  EXPECT_EQ(step("take_key"), 2);
+  EXPECT_EQ(step("unlock"), 1);
+  EXPECT_EQ(step("drop_key"), 1);  // open is reached: key is not needed again
+  EXPECT_EQ(step("enter"), 0);
+}
+
+TEST(Landmarks, ALandmarkMadeTrueBeforeItsParentIsNotAccepted) {
+  const auto l = testing::load_text(kChain);
+  ASSERT_TRUE(l.ok()) << l.errors;
+  const model::Grounded& g = *l.grounded;
+  const auto w0 = packed(g, l.problem().init);
+  const LandmarkGraph lm(g, l.problem().goal, w0.data());
+  // A state where open holds although key was never reached (as a disturbance could make it).
+  sim::State s = l.problem().init;
+  s.set(static_cast<std::size_t>(literal_named(g, "open")));
+  const auto w = packed(g, s);
+  std::vector<std::uint64_t> acc(lm.words()), next(lm.words());
+  lm.initial(w0.data(), acc.data());
+  lm.progress(acc.data(), w.data(), next.data());
+  EXPECT_EQ(lm.count(next.data(), w.data()), 3);
+}
+
+TEST(OpenList, AlternatesAndBoostsThePreferredQueues) {
+  AlternatingOpenList open;
+  const int a = open.add_queue(false), b = open.add_queue(true);
+  for (int i = 0; i < 10; ++i) {
+    open.push(a, 10 - i, {i, 0});
+    open.push(b, i, {100 + i, 0});
+  }
+  EXPECT_EQ(open.size(), 20u);
+  // Alternation: a, b, a, b; each queue in ascending key.
+  EXPECT_EQ(open.pop().parent, 9);
+  EXPECT_EQ(open.pop().parent, 100);
+  EXPECT_EQ(open.pop().parent, 8);
+  EXPECT_EQ(open.pop().parent, 101);
+  open.boost(3);  // b: three pops in a row, then they alternate again
+  std::vector<int> from;
+  for (int i = 0; i < 6; ++i) from.push_back(open.pop().parent >= 100 ? 1 : 0);
+  EXPECT_EQ(from, (std::vector<int>{1, 1, 1, 0, 1, 0}));
+  EXPECT_EQ(open.next_queue(), b);
+  // An emptied queue is skipped.
+  while (!open.empty()) open.pop();
+  open.push(b, 5, {7, 1});
+  EXPECT_EQ(open.next_queue(), b);
+  EXPECT_EQ(open.pop(), (OpenEntry{7, 1}));
+  EXPECT_EQ(open.next_queue(), -1);
+}
+
+TEST(OpenList, EqualKeysComeOutFirstInFirstOut) {
+  AlternatingOpenList open;
+  const int q = open.add_queue(false);
+  for (int i = 0; i < 5; ++i) open.push(q, 3, {i, 0});
+  open.push(q, 1, {9, 0});
+  std::vector<int> order;
+  while (!open.empty()) order.push_back(open.pop().parent);
+  EXPECT_EQ(order, (std::vector<int>{9, 0, 1, 2, 3, 4}));
+}
+
+TEST(OpenList, TypeBasedQueuePicksBucketsUniformlyAndReturnsEveryEntryOnce) {
+  // One entry of type 1 among 1000 of type 0: a uniform choice of bucket pops it first about
+  // half the time; a uniform choice of entry would almost never.
+  int first = 0;
+  for (std::uint64_t seed = 0; seed < 200; ++seed) {
+    AlternatingOpenList open(seed);
+    const int t = open.add_type_queue();
+    for (int i = 0; i < 1000; ++i) open.push(t, 0, {i, 0});
+    open.push(t, 1, {-5, 0});
+    first += open.pop().parent == -5 ? 1 : 0;
+  }
+  EXPECT_GT(first, 70);
+  EXPECT_LT(first, 130);
+  AlternatingOpenList open(3);
+  const int t = open.add_type_queue();
+  std::set<int> pushed, popped;
+  for (int i = 0; i < 300; ++i) {
+    open.push(t, i % 7, {i, i % 3});
+    pushed.insert(i);
+  }
+  while (!open.empty()) EXPECT_TRUE(popped.insert(open.pop().parent).second);
+  EXPECT_EQ(popped, pushed);
+}
+
+TEST(LmCut, IsExactOnTheTowerAndAtLeastHmax) {
+  const auto l = testing::load_file("domains/tower3.yaml");
+  ASSERT_TRUE(l.ok()) << l.errors;
+  const auto w = packed(*l.grounded, l.problem().init);
+  RelaxedHeuristic h(*l.grounded, l.problem().goal);
+  const SearchResult a = astar_search(l.problem(), {});
+  ASSERT_EQ(a.outcome, SearchOutcome::Found);
+  EXPECT_EQ(h.lmcut(w.data()), static_cast<int>(a.plan.size()));
+  EXPECT_LT(h.hmax(w.data()), h.lmcut(w.data()));
+  EXPECT_EQ(h.lmcut(w.data(), 1), -1);  // the work bound
+}
+
+// Property: on random tasks h_max <= LM-cut <= the optimal length, and LM-cut proves the same
+// dead ends as h_max.
+TEST(LmCut, IsAdmissibleOnRandomTasks) {
+  int stronger = 0;
+  for (std::uint64_t seed = 0; seed < 200; ++seed) {
+    const auto l = testing::load_text(testing::random_strips_yaml(seed, seed % 2 == 0, 12, 24));
+    ASSERT_TRUE(l.ok()) << l.errors;
+    const auto w = packed(*l.grounded, l.problem().init);
+    RelaxedHeuristic h(*l.grounded, l.problem().goal);
+    const int hm = h.hmax(w.data()), lc = h.lmcut(w.data());
+    if (hm == RelaxedHeuristic::kInfinite) {
+      EXPECT_EQ(lc, RelaxedHeuristic::kInfinite) << "seed " << seed;
+      continue;
+    }
+    EXPECT_GE(lc, hm) << "seed " << seed;
+    stronger += lc > hm ? 1 : 0;
+    const SearchResult a = astar_search(l.problem(), {});
+    if (a.outcome == SearchOutcome::Found) {
+      EXPECT_LE(lc, static_cast<int>(a.plan.size())) << "seed " << seed;
+    }
+  }
+  EXPECT_GT(stronger, 10);
+}
+
+}  // namespace
+}  // namespace btforge::planner
