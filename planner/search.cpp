@@ -229,6 +229,11 @@ SearchResult greedy_search(const Problem& problem, const SearchLimits& limits, c
   const int q_lm = lm ? open.add_queue(false) : -1;
   const int q_lm_pref = lm && options.preferred ? open.add_queue(true) : -1;
   const int q_type = options.type_based ? open.add_type_queue() : -1;
+  const int q_novel = options.novelty ? open.add_queue(false) : -1;
+  // Width-1 novelty per FF value (the idea of best-first width search, Lipovetzky and Geffner
+  // 2017): seen[h] marks the literals true in some expanded state with FF value h; a successor
+  // whose action adds a literal unseen at its parent's value goes to the novelty queue too.
+  std::vector<std::vector<std::uint8_t>> seen;
   std::vector<model::ActionId> helpful, lm_helpful, successors;
   std::vector<std::uint8_t> is_preferred(sp.g.action_count(), 0);
   int best_ff = RelaxedHeuristic::kInfinite, best_lm = RelaxedHeuristic::kInfinite;
@@ -254,9 +259,22 @@ SearchResult greedy_search(const Problem& problem, const SearchLimits& limits, c
       for (model::ActionId a : lm_helpful) is_preferred[static_cast<std::size_t>(a)] = 1;
     }
     const std::int64_t type = (static_cast<std::int64_t>(value) << 32) | depth[static_cast<std::size_t>(id)];
+    std::vector<std::uint8_t>* novel = nullptr;
+    if (q_novel >= 0) {
+      if (seen.size() <= static_cast<std::size_t>(value)) seen.resize(static_cast<std::size_t>(value) + 1);
+      novel = &seen[static_cast<std::size_t>(value)];
+      if (novel->empty()) novel->assign(sp.g.literal_count(), 0);
+      for (std::size_t w = 0; w < sp.table.words(); ++w)
+        for (std::uint64_t bits = state[w]; bits != 0; bits &= bits - 1) (*novel)[w * 64 + static_cast<std::size_t>(__builtin_ctzll(bits))] = 1;
+    }
     for (model::ActionId a : successors) {
       const OpenEntry e{id, a};
       open.push(q_ff, value, e);
+      if (novel) {
+        bool fresh = false;
+        for (model::LiteralId q : sp.g.actions[static_cast<std::size_t>(a)].add) fresh = fresh || !(*novel)[static_cast<std::size_t>(q)];
+        if (fresh) open.push(q_novel, value, e);
+      }
       if (q_lm >= 0) open.push(q_lm, lm_value, e);
       if (q_type >= 0) open.push(q_type, type, e);
       if (is_preferred[static_cast<std::size_t>(a)]) {

@@ -51,6 +51,7 @@ struct GreedyOptions {
   bool landmarks = true;   // the landmark-count heuristic's two queues (planner/landmarks.hpp)
   bool preferred = true;   // preferred-operator queues: FF's helpful actions, landmark achievers
   bool type_based = true;  // a type-based queue on (h_FF, depth) (planner/open_list.hpp)
+  bool novelty = true;     // a queue of successors that make a literal true first at their FF value
   int boost = 1000;        // preferred queues' head start after a heuristic improves
   std::uint64_t seed = 0;  // the type-based queue's random choices
 };
