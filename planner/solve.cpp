@@ -163,7 +163,14 @@ Result solve(const Analysis& analysis, const SolveOptions& options) {
       best_method = method;
     }
   };
-  const SearchResult s = greedy_search(p, complete, usable);
+  // With PA-BT's tree in hand the passes share one CPU budget, quality.max_seconds in all.
+  const double passes_start = thread_cpu_seconds();
+  const auto budget_left = [&] {
+    SearchLimits l = quality;
+    if (pabt_solved) l.max_seconds -= thread_cpu_seconds() - passes_start;
+    return l;
+  };
+  const SearchResult s = greedy_search(p, complete, pabt_solved ? options.quality_greedy : options.greedy, usable);
   std::uint32_t searches = 1;
   if (s.outcome == SearchOutcome::Found) {
     offer(s.plan, "search-gbfs-ff");
@@ -175,7 +182,9 @@ Result solve(const Analysis& analysis, const SolveOptions& options) {
       if (pabt_solved)
         below = std::min(below, static_cast<std::size_t>(std::ceil(static_cast<double>(pabt.stats.executed_actions) / options.quality_ratio)));
       if (below <= lower_bound) break;  // nothing shorter exists
-      const SearchResult w = weighted_astar_search(p, quality, weight, usable, below);
+      const SearchLimits left = budget_left();
+      if (left.max_seconds <= 0.0) break;
+      const SearchResult w = weighted_astar_search(p, left, weight, usable, below);
       ++searches;
       if (w.outcome == SearchOutcome::Found) offer(w.plan, "search-wastar-ff");
     }

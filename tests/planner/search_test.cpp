@@ -301,3 +301,27 @@ TEST(SolveSuite, SmallInstancesOfEveryDomainAreSolved) {
 
 }  // namespace
 }  // namespace btforge::planner
+
+namespace btforge::planner {
+namespace {
+
+// Storage with 8 crates (bench/planner/suite/domains.hpp): the FF ordering alone wanders on the
+// plateau of crates dropped by the entrance; the landmark, type-based and novelty queues get
+// the greedy search out of it with far fewer states.
+TEST(GreedySearch, ExplorationQueuesSolveAStoragePlateauTheFfQueuesDoNot) {
+  const auto l = testing::load_text(bench::storage_yaml(8, 6));
+  ASSERT_TRUE(l.ok()) << l.errors;
+  SearchLimits limits;
+  limits.max_states = 30'000;
+  const SearchResult full = greedy_search(l.problem(), limits, GreedyOptions{});
+  ASSERT_EQ(full.outcome, SearchOutcome::Found) << full.reason;
+  EXPECT_TRUE(plan_reaches_goal(*l.grounded, l.problem().init, l.problem().goal, full.plan));
+  GreedyOptions ff_only;
+  ff_only.landmarks = ff_only.type_based = ff_only.novelty = false;
+  const SearchResult ff = greedy_search(l.problem(), limits, ff_only);
+  EXPECT_EQ(ff.outcome, SearchOutcome::GaveUp);
+  EXPECT_NE(ff.reason.find("state limit 30000"), std::string::npos) << ff.reason;
+}
+
+}  // namespace
+}  // namespace btforge::planner
