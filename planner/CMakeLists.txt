@@ -8,6 +8,7 @@ add_library(btforge_planner
   mutex.cpp
   open_list.cpp
   pabt.cpp
+  plan_improve.cpp
   plan_tree.cpp
   reachability.cpp
   relaxed.cpp

@@ -6,6 +6,7 @@
 
 #include "bt/executor.hpp"
 #include "planner/pabt.hpp"
+#include "planner/plan_improve.hpp"
 #include "planner/plan_tree.hpp"
 #include "planner/relaxed.hpp"
 #include "sim/symbolic_world.hpp"
@@ -106,6 +107,7 @@ Result solve(const Analysis& analysis, const SolveOptions& options) {
   }
   const bool pabt_solved = options.use_pabt && pabt.status == Status::Solved;
   std::size_t lower_bound = 0;  // no plan is shorter (h_max or LM-cut of init, when computed)
+  bool suspicious = false;      // PA-BT's plan is much longer than FF(init)
 
   std::vector<char> usable(g.action_count(), 0);
   for (std::size_t a = 0; a < usable.size(); ++a) usable[a] = analysis.usable(static_cast<model::ActionId>(a)) ? 1 : 0;
@@ -146,6 +148,7 @@ Result solve(const Analysis& analysis, const SolveOptions& options) {
     const int h0 = ff.ff(words.data());
     if (h0 != RelaxedHeuristic::kInfinite &&
         executed > options.suspicious_ratio * static_cast<double>(h0)) {
+      suspicious = true;
       quality.max_seconds = std::min(remaining, quality.max_seconds * options.suspicious_boost);
       quality.max_states = std::min<std::uint64_t>(options.search.max_states, quality.max_states * static_cast<std::uint64_t>(options.suspicious_boost));
     }
@@ -193,9 +196,16 @@ Result solve(const Analysis& analysis, const SolveOptions& options) {
   base.partial_tree = bt::Tree();
   pabt.stats.searches = searches;
   base.stats.searches = searches;
+  // Window shortening of the best plan, on a budget of its own (at most the passes' budget).
+  const auto shorten = [&](double cap) {
+    ShortenLimits sl = options.shorten;
+    sl.max_seconds = std::min(sl.max_seconds, cap);
+    if (best.size() > lower_bound && sl.max_seconds > 0.0) best = shorten_windows(g, p.init, p.goal, std::move(best), sl, usable);
+  };
   if (pabt_solved) {
-    if (best_method.empty()) return done(std::move(pabt));
     offer(executed_plan(p, pabt.tree), "pabt-plan");
+    // Where PA-BT's plan looks fine (Blocksworld) shortening never found anything in the suite.
+    if (suspicious) shorten(quality.max_seconds);
     if (static_cast<double>(best.size()) * options.quality_ratio >= static_cast<double>(pabt.stats.executed_actions))
       return done(std::move(pabt));
     Result r = from_plan(p, best, std::move(base), best_method);
@@ -204,6 +214,7 @@ Result solve(const Analysis& analysis, const SolveOptions& options) {
   const std::string before = options.use_pabt ? "; PA-BT had stopped: " + pabt.reason : std::string();
   switch (s.outcome) {
     case SearchOutcome::Found:
+      shorten(options.shorten.max_seconds);
       return done(from_plan(p, best, std::move(base), best_method));
     case SearchOutcome::Unsolvable:
       base.status = Status::Unreachable;

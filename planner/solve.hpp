@@ -11,7 +11,9 @@
 // search, clamped to [quality_min_states, quality_max_states], and CPU time
 // max(quality_min_seconds, quality_time_factor x PA-BT's) for all; ten times both when PA-BT's
 // plan is over twice the FF estimate of init. With PA-BT's own executed actions they are
-// candidates, each after removing redundant actions. If the shortest candidate times
+// candidates, each after removing redundant actions; the shortest is then shortened window by
+// window (planner/plan_improve.hpp) when PA-BT's plan was over suspicious_ratio x FF(init) or
+// PA-BT gave up. If the shortest candidate times
 // quality_ratio is shorter than PA-BT's executed actions, its regression tree is used
 // (method "search-gbfs-ff", "search-wastar-ff" or "pabt-plan"). PA-BT's trees cover more
 // states (each condition has its own fallback of achievers), so they are kept unless the plan
@@ -26,6 +28,7 @@
 
 #include "planner/analysis.hpp"
 #include "planner/limits.hpp"
+#include "planner/plan_improve.hpp"
 #include "planner/problem.hpp"
 #include "planner/result.hpp"
 #include "planner/search.hpp"
@@ -48,6 +51,9 @@ struct SolveOptions {
     o.landmarks = false;
     return o;
   }();
+  // Window shortening (planner/plan_improve.hpp) of the chosen plan; when PA-BT solved the
+  // task its time is also capped by the passes' budget.
+  ShortenLimits shorten;
   bool quality_check = true;
   double quality_ratio = 1.15;
   // State budget of each quality pass: quality_work / usable actions, clamped to the bounds.

@@ -2,6 +2,7 @@
 // PA-BT gives up on, proofs of unsolvability, and property tests on seeded random tasks.
 #include <gtest/gtest.h>
 
+#include "planner/plan_improve.hpp"
 #include "planner/plan_tree.hpp"
 #include "planner/relaxed.hpp"
 #include "planner/replan.hpp"
@@ -321,6 +322,79 @@ TEST(GreedySearch, ExplorationQueuesSolveAStoragePlateauTheFfQueuesDoNot) {
   const SearchResult ff = greedy_search(l.problem(), limits, ff_only);
   EXPECT_EQ(ff.outcome, SearchOutcome::GaveUp);
   EXPECT_NE(ff.reason.find("state limit 30000"), std::string::npos) << ff.reason;
+}
+
+}  // namespace
+}  // namespace btforge::planner
+
+namespace btforge::planner {
+namespace {
+
+std::vector<model::ActionId> executed_actions(const testing::Loaded& l, const bt::Tree& tree) {
+  sim::SymbolicWorld world(*l.grounded);
+  world.reset(0);
+  world.set_state(l.problem().init);
+  bt::Executor ex(tree);
+  bt::Status st = bt::Status::Running;
+  for (int t = 0; t < 10000 && st == bt::Status::Running; ++t) st = ex.tick(world);
+  return world.executed();
+}
+
+// Gripper, 6 balls: PA-BT carries one ball per trip (4n - 1 = 23 actions); window shortening
+// finds the two-gripper trips of the optimum (3n - 1 = 17).
+TEST(ShortenWindows, TurnsOneBallTripsIntoTwoBallTrips) {
+  const auto l = testing::load_text(bench::gripper_yaml(6));
+  ASSERT_TRUE(l.ok()) << l.errors;
+  const Result pabt = plan(l.problem());
+  ASSERT_EQ(pabt.status, Status::Solved);
+  const std::vector<model::ActionId> before = executed_actions(l, pabt.tree);
+  ASSERT_EQ(before.size(), 23u);
+  ShortenLimits limits;
+  limits.max_seconds = 10.0;
+  const auto after = shorten_windows(*l.grounded, l.problem().init, l.problem().goal, before, limits);
+  EXPECT_TRUE(plan_reaches_goal(*l.grounded, l.problem().init, l.problem().goal, after));
+  EXPECT_EQ(after.size(), 17u);
+  limits.window = 2;  // no two actions of one trip can be done in one
+  EXPECT_EQ(shorten_windows(*l.grounded, l.problem().init, l.problem().goal, before, limits), before);
+}
+
+// Property: on random tasks, shortening the greedy plan with a detour in front gives a valid
+// plan no longer than the greedy one and never shorter than the optimum.
+TEST(ShortenWindows, KeepsPlansValidOnRandomTasks) {
+  int shortened = 0;
+  for (std::uint64_t seed = 0; seed < 150; ++seed) {
+    const auto l = testing::load_text(testing::random_strips_yaml(seed, true, 12, 24));
+    ASSERT_TRUE(l.ok()) << l.errors;
+    const model::Grounded& g = *l.grounded;
+    if (g.action_count() == 0) continue;  // the goal holds in init
+    const SearchResult a = astar_search(l.problem(), {});
+    ASSERT_EQ(a.outcome, SearchOutcome::Found) << "seed " << seed;
+    // A random applicable walk of three actions in front, then the plan from where it ends.
+    std::vector<model::ActionId> walk;
+    sim::State at = l.problem().init;
+    for (int k = 0; k < 3; ++k)
+      for (std::size_t x = (seed * 7 + static_cast<std::uint64_t>(k)) % g.action_count(), n = 0; n < g.action_count(); ++n, x = (x + 1) % g.action_count())
+        if (sim::applicable(g, static_cast<model::ActionId>(x), at)) {
+          walk.push_back(static_cast<model::ActionId>(x));
+          sim::apply(g, static_cast<model::ActionId>(x), at);
+          break;
+        }
+    Problem rest = l.problem();
+    rest.init = at;
+    const SearchResult tail = greedy_search(rest, {});
+    if (tail.outcome != SearchOutcome::Found) continue;  // the walk went where the goal is out of reach
+    std::vector<model::ActionId> longer = walk;
+    longer.insert(longer.end(), tail.plan.begin(), tail.plan.end());
+    ASSERT_TRUE(plan_reaches_goal(g, l.problem().init, l.problem().goal, longer));
+    ShortenLimits limits;
+    limits.max_seconds = 10.0;
+    const auto after = shorten_windows(g, l.problem().init, l.problem().goal, longer, limits);
+    EXPECT_TRUE(plan_reaches_goal(g, l.problem().init, l.problem().goal, after)) << "seed " << seed;
+    EXPECT_LE(after.size(), longer.size()) << "seed " << seed;
+    EXPECT_GE(after.size(), a.plan.size()) << "seed " << seed;
+    shortened += after.size() < longer.size() ? 1 : 0;
+  }
+  EXPECT_GT(shortened, 20);
 }
 
 }  // namespace

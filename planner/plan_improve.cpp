@@ -1,0 +1,53 @@
+#include "planner/plan_improve.hpp"
+
+#include "planner/plan_tree.hpp"
+#include "planner/problem.hpp"
+#include "planner/search.hpp"
+
+namespace btforge::planner {
+
+std::vector<model::ActionId> shorten_windows(const model::Grounded& g, const sim::State& init,
+                                             const std::vector<model::LiteralId>& goal, std::vector<model::ActionId> plan,
+                                             const ShortenLimits& limits, const std::vector<char>& usable) {
+  const double start = thread_cpu_seconds();
+  Problem sub;
+  sub.grounded = &g;
+  std::vector<sim::State> states;
+  std::vector<std::vector<model::LiteralId>> regressed;
+  bool changed = true;
+  std::size_t i = 0;
+  while (i + 1 < plan.size()) {
+    if (changed) {
+      // States along the plan and the regressed conditions, again after every splice.
+      states.assign(1, init);
+      for (model::ActionId a : plan) {
+        states.push_back(states.back());
+        sim::apply(g, a, states.back());
+      }
+      regressed = regress_plan(g, goal, plan);
+      changed = false;
+    }
+    const double left = limits.max_seconds - (thread_cpu_seconds() - start);
+    if (left <= 0.0) break;
+    const std::size_t j = std::min(plan.size(), i + limits.window);
+    sub.init = states[i];
+    sub.goal = regressed[j];
+    SearchLimits sl;
+    sl.max_states = limits.states_per_window;
+    sl.max_seconds = left;
+    sl.cpu_time = true;
+    const SearchResult r = weighted_astar_search(sub, sl, 2, usable, j - i);
+    if (r.outcome == SearchOutcome::Found && r.plan.size() < j - i) {
+      std::vector<model::ActionId> next(plan.begin(), plan.begin() + static_cast<std::ptrdiff_t>(i));
+      next.insert(next.end(), r.plan.begin(), r.plan.end());
+      next.insert(next.end(), plan.begin() + static_cast<std::ptrdiff_t>(j), plan.end());
+      plan.swap(next);
+      changed = true;
+      continue;  // the same start may shorten again
+    }
+    ++i;
+  }
+  return plan;
+}
+
+}  // namespace btforge::planner

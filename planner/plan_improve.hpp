@@ -1,0 +1,28 @@
+#pragma once
+// Plan post-processing by window shortening: for each stretch a_{i+1}..a_j of a plan (at most
+// `window` actions), a small bounded search from the state s_i looks for fewer actions that
+// reach the regressed condition R_j (planner/plan_tree.hpp: what the rest of the plan needs),
+// and splices them in. Because the rest of the plan runs from any state satisfying R_j, the
+// result is again a plan; it also finds reorderings the state s_j itself would rule out (in
+// gripper it turns "carry one ball, come back, carry the next" into one trip with both
+// grippers). A local version of plan neighbourhood graph search (Nakhost and Müller 2010).
+#include <cstdint>
+#include <vector>
+
+#include "model/grounding.hpp"
+#include "sim/symbolic_world.hpp"
+
+namespace btforge::planner {
+
+struct ShortenLimits {
+  std::size_t window = 8;                // actions replaced at most at once
+  std::uint64_t states_per_window = 300; // each window's search
+  double max_seconds = 0.05;             // CPU seconds of the thread, all windows together
+};
+
+// `plan` must reach `goal` from `init`; the result does too and is never longer.
+std::vector<model::ActionId> shorten_windows(const model::Grounded& g, const sim::State& init,
+                                             const std::vector<model::LiteralId>& goal, std::vector<model::ActionId> plan,
+                                             const ShortenLimits& limits, const std::vector<char>& usable = {});
+
+}  // namespace btforge::planner
