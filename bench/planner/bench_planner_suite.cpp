@@ -2,7 +2,8 @@
 // instances solved, grounding and planning time, plan length (the executed actions of the
 // planned tree ticked from init), tree size and which method produced the tree; plan length
 // against the optimum where A* on h_max finds it within its bound, and against the greedy
-// search's plan (after action elimination), the stand-in for LAMA-first that cannot run here.
+// search's plan in LAMA-first's configuration (FF and landmark count with preferred operators,
+// lazy, after action elimination), the stand-in for LAMA-first that cannot run here.
 //
 //   bench_planner_suite [--per-domain K] [--domains a,b] [--astar-states N] [--astar-seconds S]
 //                       [--csv FILE] [--write-dir DIR] [--cpu-limit]
@@ -143,7 +144,10 @@ int main(int argc, char** argv) {
     r.pabt_executed = pabt.stats.executed_actions;
     planner::SearchLimits gl;
     gl.max_seconds = 10.0;
-    const planner::SearchResult gs = planner::greedy_search(problem, gl);
+    // LAMA-first's configuration: FF and landmark count, each with a preferred-operator queue.
+    planner::GreedyOptions lama;
+    lama.type_based = lama.novelty = false;
+    const planner::SearchResult gs = planner::greedy_search(problem, gl, lama);
     if (gs.outcome == planner::SearchOutcome::Found)
       r.greedy = static_cast<long>(planner::eliminate_redundant_actions(g, problem.init, problem.goal, gs.plan).size());
     if (std::getenv("BENCH_WASTAR")) {
