@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <set>
+#include <string>
 
 #include "planner/landmarks.hpp"
 #include "planner/open_list.hpp"
@@ -38,24 +39,15 @@ model::LiteralId literal_named(const model::Grounded& g, const std::string& name
 // The room is reached by enter (needs open) or climb (needs ladder): neither is a landmark, and
 // backchaining stops at inside (key, needed by both ways, is a landmark it does not find: the
 // graph is sound, not complete).
-const char* kKeyDoor = R"(domain: keydoor
-types:
-  thing: [token]
-predicates:
-  start: []
-  key: []
-  open: []
-  ladder: []
-  inside: []
-actions:
-  take_key: {pre: [start], add: [key]}
-  unlock: {pre: [key], add: [open]}
-  enter: {pre: [open], add: [inside]}
-  fetch_ladder: {pre: [key], add: [ladder]}
-  climb: {pre: [ladder], add: [inside]}
-init: [start]
-goal: [inside]
-)";
+// A door task: take a key from the start, `actions` (YAML lines) do the rest; goal inside.
+std::string door_task(const std::string& actions) {
+  return "domain: door\ntypes:\n  thing: [token]\npredicates:\n  start: []\n  key: []\n  open: []\n  ladder: []\n"
+         "  inside: []\nactions:\n  take_key: {pre: [start], add: [key]}\n" +
+         actions + "init: [start]\ngoal: [inside]\n";
+}
+const std::string kKeyDoor = door_task(
+    "  unlock: {pre: [key], add: [open]}\n  enter: {pre: [open], add: [inside]}\n"
+    "  fetch_ladder: {pre: [key], add: [ladder]}\n  climb: {pre: [ladder], add: [inside]}\n");
 
 TEST(Landmarks, AlternativeAchieversShareNoLandmark) {
   const auto l = testing::load_text(kKeyDoor);
@@ -71,22 +63,8 @@ TEST(Landmarks, AlternativeAchieversShareNoLandmark) {
 }
 
 // key -> open -> inside, one way only: every step is a landmark, ordered.
-const char* kChain = R"(domain: chain
-types:
-  thing: [token]
-predicates:
-  start: []
-  key: []
-  open: []
-  inside: []
-actions:
-  take_key: {pre: [start], add: [key]}
-  drop_key: {pre: [key], del: [key]}
-  unlock: {pre: [key], add: [open]}
-  enter: {pre: [open], add: [inside]}
-init: [start]
-goal: [inside]
-)";
+const std::string kChain = door_task(
+    "  drop_key: {pre: [key], del: [key]}\n  unlock: {pre: [key], add: [open]}\n  enter: {pre: [open], add: [inside]}\n");
 
 TEST(Landmarks, CountFallsAsLandmarksAreReachedAndRisesWhenOneIsNeededAgain) {
   const auto l = testing::load_text(kChain);
