@@ -17,7 +17,7 @@ namespace btforge::planner {
 struct ShortenLimits {
   std::size_t window = 8;                // actions replaced at most at once
   std::uint64_t states_per_window = 300; // each window's search
-  double max_seconds = 0.05;             // CPU seconds of the thread, all windows together
+  double max_seconds = 0.1;              // CPU seconds of the thread, all windows together
 };
 
 // `plan` must reach `goal` from `init`; the result does too and is never longer.

@@ -214,7 +214,11 @@ SearchResult greedy_search(const Problem& problem, const SearchLimits& limits, c
   Space& sp = run.sp;
   RelaxedHeuristic& h = run.h;
   SearchResult& r = run.result;
-  const auto finish = [&](SearchOutcome o, std::string reason) { return run.finish(o, std::move(reason)); };
+  int best_ff = RelaxedHeuristic::kInfinite, best_lm = RelaxedHeuristic::kInfinite;
+  const auto finish = [&](SearchOutcome o, std::string reason) {
+    r.best_h = o == SearchOutcome::Found ? 0 : best_ff;
+    return run.finish(o, std::move(reason));
+  };
   // Lazy (deferred) evaluation: an entry is (parent, action), queued under the parent's values,
   // and the state it leads to is made and evaluated only when popped.
   const std::optional<LandmarkGraph> lm =
@@ -236,7 +240,6 @@ SearchResult greedy_search(const Problem& problem, const SearchLimits& limits, c
   std::vector<std::vector<std::uint8_t>> seen;
   std::vector<model::ActionId> helpful, lm_helpful, successors;
   std::vector<std::uint8_t> is_preferred(sp.g.action_count(), 0);
-  int best_ff = RelaxedHeuristic::kInfinite, best_lm = RelaxedHeuristic::kInfinite;
 
   // Evaluates state `id` and queues its successors; nothing when it is a relaxed dead end.
   const auto expand = [&](std::int32_t id) {

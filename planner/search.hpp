@@ -41,6 +41,7 @@ struct SearchResult {
   std::uint64_t evaluated = 0;    // heuristic evaluations
   std::uint64_t stored = 0;       // distinct states seen
   int initial_h = 0;              // the heuristic of init (h_max for A*: a lower bound)
+  int best_h = 0;                 // greedy search: the least FF value of an expanded state
   double seconds = 0.0;
 };
 

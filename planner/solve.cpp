@@ -108,6 +108,7 @@ Result solve(const Analysis& analysis, const SolveOptions& options) {
   const bool pabt_solved = options.use_pabt && pabt.status == Status::Solved;
   std::size_t lower_bound = 0;  // no plan is shorter (h_max or LM-cut of init, when computed)
   bool suspicious = false;      // PA-BT's plan is much longer than FF(init)
+  SearchLimits boosted;         // the passes' budget when suspicious and the greedy pass makes headway
 
   std::vector<char> usable(g.action_count(), 0);
   for (std::size_t a = 0; a < usable.size(); ++a) usable[a] = analysis.usable(static_cast<model::ActionId>(a)) ? 1 : 0;
@@ -149,8 +150,9 @@ Result solve(const Analysis& analysis, const SolveOptions& options) {
     if (h0 != RelaxedHeuristic::kInfinite &&
         executed > options.suspicious_ratio * static_cast<double>(h0)) {
       suspicious = true;
-      quality.max_seconds = std::min(remaining, quality.max_seconds * options.suspicious_boost);
-      quality.max_states = std::min<std::uint64_t>(options.search.max_states, quality.max_states * static_cast<std::uint64_t>(options.suspicious_boost));
+      boosted = quality;
+      boosted.max_seconds = std::min(remaining, quality.max_seconds * options.suspicious_boost);
+      boosted.max_states = std::min<std::uint64_t>(options.search.max_states, quality.max_states * static_cast<std::uint64_t>(options.suspicious_boost));
     }
     complete = quality;
   }
@@ -173,8 +175,25 @@ Result solve(const Analysis& analysis, const SolveOptions& options) {
     if (pabt_solved) l.max_seconds -= thread_cpu_seconds() - passes_start;
     return l;
   };
-  const SearchResult s = greedy_search(p, complete, pabt_solved ? options.quality_greedy : options.greedy, usable);
+  const GreedyOptions& greedy = pabt_solved ? options.quality_greedy : options.greedy;
+  SearchResult s = greedy_search(p, complete, greedy, usable);
   std::uint32_t searches = 1;
+  if (suspicious) {
+    // The boosted budget only where it can pay: the greedy pass found a plan in the normal one,
+    // or its FF progress there, scaled by the boost, projects a plan with room to spare (on tall
+    // Blocksworld it moves FF by 2-13% in 30 ms and never gets there; logistics 23-40%).
+    const bool found = s.outcome == SearchOutcome::Found;
+    const double progress = s.initial_h > 0 && s.initial_h != RelaxedHeuristic::kInfinite
+                                ? 1.0 - static_cast<double>(s.best_h) / static_cast<double>(s.initial_h) : 0.0;
+    suspicious = found || progress * options.suspicious_boost >= options.boost_margin;
+    if (suspicious) {
+      quality = boosted;
+      if (!found) {
+        s = greedy_search(p, boosted, greedy, usable);
+        ++searches;
+      }
+    }
+  }
   if (s.outcome == SearchOutcome::Found) {
     offer(s.plan, "search-gbfs-ff");
     // Anytime improvement (LAMA's restarts): weighted A* with falling weights, each looking

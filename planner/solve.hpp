@@ -10,7 +10,8 @@
 // far, look for shorter plans. They share one budget: states quality_work / usable actions per
 // search, clamped to [quality_min_states, quality_max_states], and CPU time
 // max(quality_min_seconds, quality_time_factor x PA-BT's) for all; ten times both when PA-BT's
-// plan is over twice the FF estimate of init. With PA-BT's own executed actions they are
+// plan is over suspicious_ratio x the FF estimate of init and the greedy pass shows it can use
+// them (boost_margin). With PA-BT's own executed actions they are
 // candidates, each after removing redundant actions; the shortest is then shortened window by
 // window (planner/plan_improve.hpp) when PA-BT's plan was over suspicious_ratio x FF(init) or
 // PA-BT gave up. If the shortest candidate times
@@ -68,6 +69,10 @@ struct SolveOptions {
   // PA-BT's executed actions above suspicious_ratio x FF(init): both budgets x suspicious_boost.
   double suspicious_ratio = 1.75;
   double suspicious_boost = 10.0;
+  // ... but only when the greedy pass found a plan within the normal budget, or its progress
+  // there (1 - best FF / FF(init)) times suspicious_boost reaches boost_margin; then it runs
+  // again with the boosted budget.
+  double boost_margin = 1.5;
   // Before the passes: no plan is shorter than LM-cut of init, so when quality_ratio x LM-cut
   // reaches PA-BT's executed actions they are skipped. LM-cut's work (action visits) is capped
   // at 200000 + lmcut_work_factor x PA-BT's CPU nanoseconds, small next to PA-BT itself.
