@@ -248,7 +248,7 @@ SearchResult greedy_search(const Problem& problem, const SearchLimits& limits, c
     ++r.evaluated;
     if (id == 0) r.initial_h = value;
     if (value == RelaxedHeuristic::kInfinite) return;
-    const std::uint64_t* acc = accepted.data() + static_cast<std::size_t>(id) * lw;
+    const std::uint64_t* acc = lm ? accepted.data() + static_cast<std::size_t>(id) * lw : nullptr;
     const int lm_value = lm ? lm->count(acc, state) : 0;
     bool progress = false;
     if (value < best_ff) best_ff = value, progress = true;
