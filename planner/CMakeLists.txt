@@ -4,8 +4,11 @@ add_library(btforge_planner
   cycles.cpp
   expansion.cpp
   goal_order.cpp
+  landmarks.cpp
   mutex.cpp
+  open_list.cpp
   pabt.cpp
+  plan_improve.cpp
   plan_tree.cpp
   reachability.cpp
   relaxed.cpp

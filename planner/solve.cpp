@@ -2,9 +2,11 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 
 #include "bt/executor.hpp"
 #include "planner/pabt.hpp"
+#include "planner/plan_improve.hpp"
 #include "planner/plan_tree.hpp"
 #include "planner/relaxed.hpp"
 #include "sim/symbolic_world.hpp"
@@ -104,6 +106,9 @@ Result solve(const Analysis& analysis, const SolveOptions& options) {
     return done(std::move(pabt));
   }
   const bool pabt_solved = options.use_pabt && pabt.status == Status::Solved;
+  std::size_t lower_bound = 0;  // no plan is shorter (h_max or LM-cut of init, when computed)
+  bool suspicious = false;      // PA-BT's plan is much longer than FF(init)
+  SearchLimits boosted;         // the passes' budget when suspicious and the greedy pass makes headway
 
   std::vector<char> usable(g.action_count(), 0);
   for (std::size_t a = 0; a < usable.size(); ++a) usable[a] = analysis.usable(static_cast<model::ActionId>(a)) ? 1 : 0;
@@ -122,17 +127,32 @@ Result solve(const Analysis& analysis, const SolveOptions& options) {
     quality.max_seconds = std::min(quality.max_seconds,
                                    std::max(options.quality_min_seconds, options.quality_time_factor * pabt_cpu));
     quality.cpu_time = true;
-    // A PA-BT plan much longer than the FF estimate of init (a relaxed plan's length) is
-    // likely poor: the passes get `suspicious_boost` times the budget.
     RelaxedHeuristic ff(g, p.goal, usable);
     std::vector<std::uint64_t> words((g.literal_count() + 63) / 64, 0);
     for (std::size_t l = 0; l < p.init.size(); ++l)
       if (p.init.test(l)) words[l >> 6] |= std::uint64_t{1} << (l & 63);
+    // A candidate replaces PA-BT's tree only when quality_ratio times its length is below
+    // PA-BT's, and no plan is shorter than an admissible bound: when the bound rules that out,
+    // the passes cannot help (on small tasks PA-BT's plans are often optimal).
+    const double executed = static_cast<double>(pabt.stats.executed_actions);
+    const int hmax0 = ff.hmax(words.data());
+    if (hmax0 != RelaxedHeuristic::kInfinite && static_cast<double>(hmax0) * options.quality_ratio >= executed)
+      return done(std::move(pabt));
+    lower_bound = static_cast<std::size_t>(hmax0);
+    const std::uint64_t lmcut_work = static_cast<std::uint64_t>(options.lmcut_work_factor * pabt_cpu * 1e9) + 200'000;
+    const int lmcut0 = ff.lmcut(words.data(), lmcut_work);
+    if (lmcut0 >= 0 && lmcut0 != RelaxedHeuristic::kInfinite && static_cast<double>(lmcut0) * options.quality_ratio >= executed)
+      return done(std::move(pabt));
+    if (lmcut0 >= 0 && lmcut0 != RelaxedHeuristic::kInfinite) lower_bound = std::max(lower_bound, static_cast<std::size_t>(lmcut0));
+    // A PA-BT plan much longer than the FF estimate of init (a relaxed plan's length) is
+    // likely poor: the passes get `suspicious_boost` times the budget.
     const int h0 = ff.ff(words.data());
     if (h0 != RelaxedHeuristic::kInfinite &&
-        static_cast<double>(pabt.stats.executed_actions) > options.suspicious_ratio * static_cast<double>(h0)) {
-      quality.max_seconds = std::min(remaining, quality.max_seconds * options.suspicious_boost);
-      quality.max_states = std::min<std::uint64_t>(options.search.max_states, quality.max_states * static_cast<std::uint64_t>(options.suspicious_boost));
+        executed > options.suspicious_ratio * static_cast<double>(h0)) {
+      suspicious = true;
+      boosted = quality;
+      boosted.max_seconds = std::min(remaining, quality.max_seconds * options.suspicious_boost);
+      boosted.max_states = std::min<std::uint64_t>(options.search.max_states, quality.max_states * static_cast<std::uint64_t>(options.suspicious_boost));
     }
     complete = quality;
   }
@@ -148,17 +168,63 @@ Result solve(const Analysis& analysis, const SolveOptions& options) {
       best_method = method;
     }
   };
-  const SearchResult s = greedy_search(p, complete, usable);
+  // With PA-BT's tree in hand the passes share one CPU budget, quality.max_seconds in all.
+  const double passes_start = thread_cpu_seconds();
+  const auto budget_left = [&] {
+    SearchLimits l = quality;
+    if (pabt_solved) l.max_seconds -= thread_cpu_seconds() - passes_start;
+    return l;
+  };
+  const GreedyOptions& greedy = pabt_solved ? options.quality_greedy : options.greedy;
+  SearchResult s = greedy_search(p, complete, greedy, usable);
+  std::uint32_t searches = 1;
+  if (suspicious) {
+    // The boosted budget only where it can pay: the greedy pass found a plan in the normal one,
+    // or its FF progress there, scaled by the boost, projects a plan with room to spare (on tall
+    // Blocksworld it moves FF by 2-13% in 30 ms and never gets there; logistics 23-40%).
+    const bool found = s.outcome == SearchOutcome::Found;
+    const double progress = s.initial_h > 0 && s.initial_h != RelaxedHeuristic::kInfinite
+                                ? 1.0 - static_cast<double>(s.best_h) / static_cast<double>(s.initial_h) : 0.0;
+    suspicious = found || progress * options.suspicious_boost >= options.boost_margin;
+    if (suspicious) {
+      quality = boosted;
+      if (!found) {
+        s = greedy_search(p, boosted, greedy, usable);
+        ++searches;
+      }
+    }
+  }
   if (s.outcome == SearchOutcome::Found) {
     offer(s.plan, "search-gbfs-ff");
-    const SearchResult w = weighted_astar_search(p, quality, 2, usable);
-    if (w.outcome == SearchOutcome::Found) offer(w.plan, "search-wastar-ff");
+    // Anytime improvement (LAMA's restarts): weighted A* with falling weights, each looking
+    // only for plans shorter than the best so far and, when PA-BT has a tree, short enough to
+    // replace it.
+    for (int weight : options.quality_weights) {
+      std::size_t below = best.size();
+      if (pabt_solved)
+        below = std::min(below, static_cast<std::size_t>(std::ceil(static_cast<double>(pabt.stats.executed_actions) / options.quality_ratio)));
+      if (below <= lower_bound) break;  // nothing shorter exists
+      const SearchLimits left = budget_left();
+      if (left.max_seconds <= 0.0) break;
+      const SearchResult w = weighted_astar_search(p, left, weight, usable, below);
+      ++searches;
+      if (w.outcome == SearchOutcome::Found) offer(w.plan, "search-wastar-ff");
+    }
   }
   Result base = pabt;
   base.partial_tree = bt::Tree();
+  pabt.stats.searches = searches;
+  base.stats.searches = searches;
+  // Window shortening of the best plan, on a budget of its own (at most the passes' budget).
+  const auto shorten = [&](double cap) {
+    ShortenLimits sl = options.shorten;
+    sl.max_seconds = std::min(sl.max_seconds, cap);
+    if (best.size() > lower_bound && sl.max_seconds > 0.0) best = shorten_windows(g, p.init, p.goal, std::move(best), sl, usable);
+  };
   if (pabt_solved) {
-    if (best_method.empty()) return done(std::move(pabt));
     offer(executed_plan(p, pabt.tree), "pabt-plan");
+    // Where PA-BT's plan looks fine (Blocksworld) shortening never found anything in the suite.
+    if (suspicious) shorten(quality.max_seconds);
     if (static_cast<double>(best.size()) * options.quality_ratio >= static_cast<double>(pabt.stats.executed_actions))
       return done(std::move(pabt));
     Result r = from_plan(p, best, std::move(base), best_method);
@@ -167,6 +233,7 @@ Result solve(const Analysis& analysis, const SolveOptions& options) {
   const std::string before = options.use_pabt ? "; PA-BT had stopped: " + pabt.reason : std::string();
   switch (s.outcome) {
     case SearchOutcome::Found:
+      shorten(options.shorten.max_seconds);
       return done(from_plan(p, best, std::move(base), best_method));
     case SearchOutcome::Unsolvable:
       base.status = Status::Unreachable;

@@ -2,6 +2,7 @@
 // PA-BT gives up on, proofs of unsolvability, and property tests on seeded random tasks.
 #include <gtest/gtest.h>
 
+#include "planner/plan_improve.hpp"
 #include "planner/plan_tree.hpp"
 #include "planner/relaxed.hpp"
 #include "planner/replan.hpp"
@@ -128,6 +129,9 @@ TEST(Solve, KeepsPabtsTreeWhenTheSearchPlanIsNotClearlyShorter) {
   ASSERT_EQ(r.status, Status::Solved);
   EXPECT_EQ(r.method, "pabt");
   EXPECT_EQ(r.tree, pabt.tree);
+  // PA-BT's 8 actions equal LM-cut of init: no plan is shorter, so no quality search runs.
+  EXPECT_EQ(r.stats.executed_actions, 8u);
+  EXPECT_EQ(r.stats.searches, 0u);
 }
 
 // Property: on seeded random solvable tasks the search-derived tree reaches the goal from init
@@ -162,8 +166,19 @@ TEST(SearchProperty, FallbackTreeReachesTheGoalOnRandomTasks) {
   }
 }
 
-// Property: on random goals (often unsolvable) the two complete searches agree on whether
-// there is a plan, and every plan found is valid.
+// The greedy search's configurations (planner/search.hpp GreedyOptions): every one is complete.
+std::vector<GreedyOptions> greedy_variants() {
+  std::vector<GreedyOptions> v(5);
+  v[1].landmarks = false;
+  v[2].preferred = false;
+  v[3].type_based = false;
+  v[4].landmarks = v[4].preferred = v[4].type_based = false;
+  v[4].seed = 9;
+  return v;
+}
+
+// Property: on random goals (often unsolvable) the complete searches, and the greedy search in
+// each configuration, agree on whether there is a plan, and every plan found is valid.
 TEST(SearchProperty, GreedyAndAStarAgreeOnSolvability) {
   int unsolvable = 0;
   for (std::uint64_t seed = 0; seed < 300; ++seed) {
@@ -173,6 +188,22 @@ TEST(SearchProperty, GreedyAndAStarAgreeOnSolvability) {
     const SearchResult a = astar_search(l.problem(), {});
     ASSERT_NE(g.outcome, SearchOutcome::GaveUp);
     ASSERT_EQ(g.outcome, a.outcome) << "seed " << seed;
+    for (const GreedyOptions& o : greedy_variants()) {
+      const SearchResult v = greedy_search(l.problem(), {}, o);
+      ASSERT_EQ(v.outcome, a.outcome) << "seed " << seed;
+      if (v.outcome == SearchOutcome::Found) {
+        EXPECT_TRUE(plan_reaches_goal(*l.grounded, l.problem().init, l.problem().goal, v.plan)) << "seed " << seed;
+        EXPECT_LE(a.plan.size(), v.plan.size()) << "seed " << seed;
+      }
+    }
+    // Weighted A* bounded by the optimum finds nothing shorter, and says so without claiming
+    // the task unsolvable; bounded one above, it finds an optimal plan.
+    if (a.outcome == SearchOutcome::Found) {
+      EXPECT_EQ(weighted_astar_search(l.problem(), {}, 1, {}, a.plan.size()).outcome, SearchOutcome::GaveUp) << "seed " << seed;
+      const SearchResult b = weighted_astar_search(l.problem(), {}, 2, {}, a.plan.size() + 1);
+      ASSERT_EQ(b.outcome, SearchOutcome::Found) << "seed " << seed;
+      EXPECT_EQ(b.plan.size(), a.plan.size()) << "seed " << seed;
+    }
     if (g.outcome == SearchOutcome::Unsolvable) {
       ++unsolvable;
       const Result r = solve(l.problem());
@@ -267,6 +298,103 @@ TEST(SolveSuite, SmallInstancesOfEveryDomainAreSolved) {
     domains.insert(inst.domain);
   }
   EXPECT_EQ(domains.size(), 12u);
+}
+
+}  // namespace
+}  // namespace btforge::planner
+
+namespace btforge::planner {
+namespace {
+
+// Storage with 8 crates (bench/planner/suite/domains.hpp): the FF ordering alone wanders on the
+// plateau of crates dropped by the entrance; the landmark, type-based and novelty queues get
+// the greedy search out of it with far fewer states.
+TEST(GreedySearch, ExplorationQueuesSolveAStoragePlateauTheFfQueuesDoNot) {
+  const auto l = testing::load_text(bench::storage_yaml(8, 6));
+  ASSERT_TRUE(l.ok()) << l.errors;
+  SearchLimits limits;
+  limits.max_states = 30'000;
+  const SearchResult full = greedy_search(l.problem(), limits, GreedyOptions{});
+  ASSERT_EQ(full.outcome, SearchOutcome::Found) << full.reason;
+  EXPECT_TRUE(plan_reaches_goal(*l.grounded, l.problem().init, l.problem().goal, full.plan));
+  GreedyOptions ff_only;
+  ff_only.landmarks = ff_only.type_based = ff_only.novelty = false;
+  const SearchResult ff = greedy_search(l.problem(), limits, ff_only);
+  EXPECT_EQ(ff.outcome, SearchOutcome::GaveUp);
+  EXPECT_NE(ff.reason.find("state limit 30000"), std::string::npos) << ff.reason;
+}
+
+}  // namespace
+}  // namespace btforge::planner
+
+namespace btforge::planner {
+namespace {
+
+std::vector<model::ActionId> executed_actions(const testing::Loaded& l, const bt::Tree& tree) {
+  sim::SymbolicWorld world(*l.grounded);
+  world.reset(0);
+  world.set_state(l.problem().init);
+  bt::Executor ex(tree);
+  bt::Status st = bt::Status::Running;
+  for (int t = 0; t < 10000 && st == bt::Status::Running; ++t) st = ex.tick(world);
+  return world.executed();
+}
+
+// Gripper, 6 balls: PA-BT carries one ball per trip (4n - 1 = 23 actions); window shortening
+// finds the two-gripper trips of the optimum (3n - 1 = 17).
+TEST(ShortenWindows, TurnsOneBallTripsIntoTwoBallTrips) {
+  const auto l = testing::load_text(bench::gripper_yaml(6));
+  ASSERT_TRUE(l.ok()) << l.errors;
+  const Result pabt = plan(l.problem());
+  ASSERT_EQ(pabt.status, Status::Solved);
+  const std::vector<model::ActionId> before = executed_actions(l, pabt.tree);
+  ASSERT_EQ(before.size(), 23u);
+  ShortenLimits limits;
+  limits.max_seconds = 10.0;
+  const auto after = shorten_windows(*l.grounded, l.problem().init, l.problem().goal, before, limits);
+  EXPECT_TRUE(plan_reaches_goal(*l.grounded, l.problem().init, l.problem().goal, after));
+  EXPECT_EQ(after.size(), 17u);
+  limits.window = 2;  // no two actions of one trip can be done in one
+  EXPECT_EQ(shorten_windows(*l.grounded, l.problem().init, l.problem().goal, before, limits), before);
+}
+
+// Property: on random tasks, shortening the greedy plan with a detour in front gives a valid
+// plan no longer than the greedy one and never shorter than the optimum.
+TEST(ShortenWindows, KeepsPlansValidOnRandomTasks) {
+  int shortened = 0;
+  for (std::uint64_t seed = 0; seed < 150; ++seed) {
+    const auto l = testing::load_text(testing::random_strips_yaml(seed, true, 12, 24));
+    ASSERT_TRUE(l.ok()) << l.errors;
+    const model::Grounded& g = *l.grounded;
+    if (g.action_count() == 0) continue;  // the goal holds in init
+    const SearchResult a = astar_search(l.problem(), {});
+    ASSERT_EQ(a.outcome, SearchOutcome::Found) << "seed " << seed;
+    // A random applicable walk of three actions in front, then the plan from where it ends.
+    std::vector<model::ActionId> walk;
+    sim::State at = l.problem().init;
+    for (int k = 0; k < 3; ++k)
+      for (std::size_t x = (seed * 7 + static_cast<std::uint64_t>(k)) % g.action_count(), n = 0; n < g.action_count(); ++n, x = (x + 1) % g.action_count())
+        if (sim::applicable(g, static_cast<model::ActionId>(x), at)) {
+          walk.push_back(static_cast<model::ActionId>(x));
+          sim::apply(g, static_cast<model::ActionId>(x), at);
+          break;
+        }
+    Problem rest = l.problem();
+    rest.init = at;
+    const SearchResult tail = greedy_search(rest, {});
+    if (tail.outcome != SearchOutcome::Found) continue;  // the walk went where the goal is out of reach
+    std::vector<model::ActionId> longer = walk;
+    longer.insert(longer.end(), tail.plan.begin(), tail.plan.end());
+    ASSERT_TRUE(plan_reaches_goal(g, l.problem().init, l.problem().goal, longer));
+    ShortenLimits limits;
+    limits.max_seconds = 10.0;
+    const auto after = shorten_windows(g, l.problem().init, l.problem().goal, longer, limits);
+    EXPECT_TRUE(plan_reaches_goal(g, l.problem().init, l.problem().goal, after)) << "seed " << seed;
+    EXPECT_LE(after.size(), longer.size()) << "seed " << seed;
+    EXPECT_GE(after.size(), a.plan.size()) << "seed " << seed;
+    shortened += after.size() < longer.size() ? 1 : 0;
+  }
+  EXPECT_GT(shortened, 20);
 }
 
 }  // namespace
