@@ -13,6 +13,7 @@
 
 #include "io/atomic_file.hpp"
 #include "io/interrupt.hpp"
+#include "sim/seed.hpp"
 
 namespace btforge::ga {
 
@@ -47,7 +48,7 @@ std::string hex64(std::uint64_t h) {
 // The journal's running hash: each committed line folded into the previous value, so a save
 // hashes only what it appends.
 std::uint64_t journal_hash_step(std::uint64_t previous, std::string_view line) {
-  return genome_hash(hex64(previous) + std::string(line));
+  return sim::stable_hash(hex64(previous) + std::string(line));
 }
 
 nlohmann::json row_json(const GenerationStats& g) {
@@ -114,7 +115,7 @@ nlohmann::json to_json(const RunState& s) {
 
 std::string checkpoint_file_text(const nlohmann::json& body) {
   std::string text = body.dump();
-  const std::string sum = hex64(genome_hash(text));
+  const std::string sum = hex64(sim::stable_hash(text));
   text.pop_back();  // the closing brace: the checksum goes last, outside what it sums
   return text + kChecksumKey + sum + "\"}";
 }
@@ -267,7 +268,7 @@ CheckpointLoad load_checkpoint(const std::string& dir) {
       const std::size_t digits = at == std::string::npos ? 0 : at + std::strlen(kChecksumKey);
       if (at == std::string::npos || text.size() != digits + 18 || text.compare(digits + 16, 2, "\"}") != 0)
         return damaged(path, "no checksum at its end");
-      if (text.substr(digits, 16) != hex64(genome_hash(text.substr(0, at) + "}")))
+      if (text.substr(digits, 16) != hex64(sim::stable_hash(text.substr(0, at) + "}")))
         return damaged(path, "its content does not match its checksum (edited or corrupted)");
     }
     state = run_state_from_json(j);

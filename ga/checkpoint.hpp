@@ -28,7 +28,7 @@ nlohmann::json to_json(const RunState& state);
 // Throws nlohmann::json::exception (or std::runtime_error) on a malformed document.
 RunState run_state_from_json(const nlohmann::json& j);
 // checkpoint.json's text for `body` (to_json's): the body with a last key "checksum", the FNV-1a
-// hash (ga::genome_hash) of the text before it. With journal.hash (over the committed journal
+// hash (sim::stable_hash) of the text before it. With journal.hash (over the committed journal
 // lines) any changed byte of either file is "checkpoint damaged: ..." on loading. A check
 // against damage, not a signature: whoever can write the run directory can reseal it.
 std::string checkpoint_file_text(const nlohmann::json& body);

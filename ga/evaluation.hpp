@@ -18,17 +18,14 @@
 
 #include "bt/tree.hpp"
 #include "model/domain.hpp"
+#include "ga/episode_pool.hpp"
 #include "sim/episode.hpp"
 
 namespace btforge::ga {
 
-// Builds a fresh world; each worker thread calls it once for a world of its own. Calls are
-// serialised by the evaluator, so the factory need not be thread-safe.
-using WorldFactory = std::function<std::unique_ptr<sim::EpisodeWorld>()>;
 
-// FNV-1a 64 of the text: stable across platforms and builds (std::hash is not).
-std::uint64_t genome_hash(std::string_view canonical_text);
-std::uint64_t episode_seed(std::uint64_t run_seed, std::uint64_t genome_hash, std::uint64_t episode_index);
+// Hashes and seeds are sim/seed.hpp's: a genome's episode stream is keyed by
+// sim::stable_hash(canonical text), episode k of it seeded sim::episode_seed(run seed, hash, k).
 
 struct EpisodeSample {
   double cost = 0.0;

@@ -13,6 +13,7 @@
 #include "ga/output.hpp"
 #include "ga/random_genome.hpp"
 #include "ga/selection.hpp"
+#include "sim/seed.hpp"
 #include "sim/symbolic_world.hpp"
 
 namespace btforge::ga {
@@ -51,7 +52,7 @@ std::uint64_t vocabulary_hash(const bt::Vocabulary& v) {
   std::string all;
   for (const auto& c : v.conditions()) all += "c:" + c.name + ";";
   for (const auto& a : v.actions()) all += "a:" + a.name + ";";
-  return genome_hash(all);
+  return sim::stable_hash(all);
 }
 
 namespace {

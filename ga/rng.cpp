@@ -1,22 +1,17 @@
 #include "ga/rng.hpp"
 
+#include "sim/seed.hpp"
+
 namespace btforge::ga {
 namespace {
 std::uint64_t rotl(std::uint64_t x, int k) { return (x << k) | (x >> (64 - k)); }
 }  // namespace
 
-std::uint64_t mix64(std::uint64_t x) {
-  x += 0x9e3779b97f4a7c15ULL;
-  x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ULL;
-  x = (x ^ (x >> 27)) * 0x94d049bb133111ebULL;
-  return x ^ (x >> 31);
-}
-
 void Rng::reseed(std::uint64_t seed) {
   std::uint64_t x = seed;
   for (auto& w : s_) {
     x += 0x9e3779b97f4a7c15ULL;
-    w = mix64(x);
+    w = sim::mix64(x);
   }
 }
 

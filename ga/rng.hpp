@@ -38,7 +38,4 @@ class Rng {
   State s_{};
 };
 
-// splitmix64: a strong 64-bit mixer, used for seeding and for deriving episode seeds.
-std::uint64_t mix64(std::uint64_t x);
-
 }  // namespace btforge::ga

@@ -26,9 +26,25 @@ constexpr std::uint64_t stable_hash(std::string_view text) {
   return h;
 }
 
-// The seed of episode `index` of a run seeded with `run_seed`.
+// The seed of episode `index` of a run seeded with `run_seed` (run, compare, the benchmarks).
 constexpr std::uint64_t episode_seed(std::uint64_t run_seed, std::uint64_t index) {
   return mix_seed(run_seed, index);
+}
+
+// The seed of episode `index` of one stream of a run: the GA gives every genome its own stream,
+// keyed by the stable_hash of its canonical text, so a genome meets the same episodes whichever
+// rank, thread or generation evaluates it.
+constexpr std::uint64_t episode_seed(std::uint64_t run_seed, std::uint64_t stream, std::uint64_t index) {
+  return mix64(mix64(mix64(run_seed) ^ stream) + index);
+}
+
+// A uniform double in [0, 1) from 64 random bits, as libstdc++'s
+// std::uniform_real_distribution<double>(0, 1) makes it from one std::mt19937_64 draw (x / 2^64,
+// kept below 1). The distribution's algorithm is the standard library's choice and differs
+// between them; this function is ours, so a seeded stream means the same on every library.
+inline double unit_interval(std::uint64_t bits) {
+  const double u = static_cast<double>(bits) * 0x1.0p-64;
+  return u < 1.0 ? u : 0x1.fffffffffffffp-1;
 }
 
 }  // namespace btforge::sim

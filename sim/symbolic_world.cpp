@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "sim/seed.hpp"
+
 namespace btforge::sim {
 
 State initial_state(const model::Grounded& grounded) {
@@ -45,7 +47,7 @@ SymbolicWorld::Running* SymbolicWorld::find_running(model::ActionId action) {
 bt::Status SymbolicWorld::start(bt::LeafId action) {
   if (!applicable(grounded_, action, state_)) return bt::Status::Failure;
   const bool fails = failure_probability_ > 0.0 &&
-                     std::uniform_real_distribution<double>(0.0, 1.0)(rng_) < failure_probability_;
+                     unit_interval(rng_()) < failure_probability_;
   const int duration = std::max(1, grounded_.actions[action].duration_ticks);
   // The same ground action can sit at two places of a tree; a start there while the other one
   // is about to be halted restarts the one execution instead of running it twice.

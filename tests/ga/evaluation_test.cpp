@@ -36,16 +36,6 @@ EvaluationBatch some_batch(int genomes, std::uint32_t episodes) {
   return batch;
 }
 
-TEST(Evaluation, EpisodeSeedDependsOnSeedGenomeAndIndexOnly) {
-  const auto h = genome_hash("s( a b )");
-  EXPECT_EQ(genome_hash("s( a b )"), h);
-  EXPECT_NE(genome_hash("s( b a )"), h);
-  EXPECT_EQ(genome_hash(""), 0xcbf29ce484222325ULL);  // FNV-1a offset basis: the hash is the documented one
-  EXPECT_EQ(episode_seed(1, h, 0), episode_seed(1, h, 0));
-  EXPECT_NE(episode_seed(1, h, 0), episode_seed(1, h, 1));
-  EXPECT_NE(episode_seed(1, h, 0), episode_seed(2, h, 0));
-}
-
 TEST(Evaluation, ThreadCountDoesNotChangeSamples) {
   const EvaluationBatch batch = some_batch(24, 6);
   LocalEvaluator one(flaky_worlds(0.3), {tower().domain.cost, 400}, 1);
