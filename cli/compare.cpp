@@ -6,11 +6,6 @@
 #include <iomanip>
 #include <iostream>
 #include <memory>
-#include <mutex>
-
-#include <tbb/enumerable_thread_specific.h>
-#include <tbb/parallel_for.h>
-#include <tbb/task_arena.h>
 
 #include <nlohmann/json.hpp>
 
@@ -26,8 +21,10 @@
 #include "cli/worlds.hpp"
 #include "ga/checkpoint.hpp"
 #include "ga/config.hpp"
+#include "ga/episode_pool.hpp"
 #include "ga/evolve.hpp"
 #include "io/atomic_file.hpp"
+#include "model/yaml_section.hpp"
 #include "planner/result.hpp"
 #include "sim/episode.hpp"
 #include "sim/seed.hpp"
@@ -68,30 +65,15 @@ std::vector<std::vector<sim::EpisodeResult>> evaluate(const std::vector<const bt
                                                       std::uint64_t seed, int episodes, std::uint64_t max_ticks,
                                                       const model::CostWeights& weights, int threads) {
   std::vector<std::vector<sim::EpisodeResult>> results(trees.size(), std::vector<sim::EpisodeResult>(episodes));
-  std::mutex factory_mutex;  // world factories need not be thread-safe
-  tbb::enumerable_thread_specific<std::unique_ptr<sim::EpisodeWorld>> worlds;
-  const std::size_t jobs = trees.size() * static_cast<std::size_t>(episodes);
-  auto body = [&] {
-    tbb::parallel_for(std::size_t{0}, jobs, [&](std::size_t job) {
-      auto& world = worlds.local();
-      if (!world) {
-        std::lock_guard<std::mutex> lock(factory_mutex);
-        world = factory();
-      }
-      const std::size_t tree = job / static_cast<std::size_t>(episodes);
-      const std::size_t episode = job % static_cast<std::size_t>(episodes);
-      sim::EpisodeOptions options;
-      options.max_ticks = max_ticks;
-      options.seed = sim::episode_seed(seed, episode);
-      results[tree][episode] = sim::run_episode(*trees[tree], *world, options, weights);
-    });
-  };
-  if (threads > 0) {
-    tbb::task_arena arena(threads);
-    arena.execute(body);
-  } else {
-    body();
-  }
+  ga::EpisodePool pool(factory, threads);
+  pool.run(trees.size() * static_cast<std::size_t>(episodes), [&](std::size_t job, sim::EpisodeWorld& world) {
+    const std::size_t tree = job / static_cast<std::size_t>(episodes);
+    const std::size_t episode = job % static_cast<std::size_t>(episodes);
+    sim::EpisodeOptions options;
+    options.max_ticks = max_ticks;
+    options.seed = sim::episode_seed(seed, episode);
+    results[tree][episode] = sim::run_episode(*trees[tree], world, options, weights);
+  });
   return results;
 }
 
@@ -155,17 +137,17 @@ int compare_command(const CompareOptions& opt) {
   auto loaded = load_domain(opt.domain, opt.max_ground, opt.problem);
   if (!loaded) return kExitInvalid;
   model::Disturbances disturbances =
-      effective_disturbances(loaded->domain, opt.world, {opt.drop, opt.knock, opt.action_failure});
+      effective_disturbances(loaded->domain(), opt.world, {opt.drop, opt.knock, opt.action_failure});
   if (opt.action_failure < 0.0 && disturbances.drop_probability <= 0.0 && disturbances.knock_probability <= 0.0 &&
       disturbances.action_failure_probability <= 0.0)
     disturbances.action_failure_probability = kDefaultActionFailure;
   GaFlags flags = opt.ga;
-  if (const YAML::Node& section = loaded->domain.ga;  // const: a lookup must not add the key
+  if (const YAML::Node& section = model::yaml_of(loaded->domain().ga);  // const: a lookup must not add the key
       flags.episodes <= 0 && !(section.IsMap() && section["episodes"]) && !ga::is_deterministic(disturbances))
     flags.episodes = kDisturbedGaEpisodes;
   // Each variant is what its name says, whatever the ga: section asks for.
   flags.keep_baseline = false;
-  const std::optional<ga::GaConfig> configured = ga_config_with_flags(loaded->domain, flags, "btforge compare");
+  const std::optional<ga::GaConfig> configured = ga_config_with_flags(loaded->domain(), flags, "btforge compare");
   if (!configured) return kExitInvalid;
   const ga::GaConfig& config = *configured;
 
@@ -182,7 +164,7 @@ int compare_command(const CompareOptions& opt) {
 
   const bool progress = stderr_is_terminal() && !opt.json;
   compare::Comparison c;
-  c.domain = loaded->domain.name;
+  c.domain = loaded->domain().name;
   c.domain_file = opt.domain;
   c.world = opt.world;
   c.drop_probability = disturbances.drop_probability;
@@ -224,7 +206,7 @@ int compare_command(const CompareOptions& opt) {
   ga::Problem problem;
   problem.vocabulary = &loaded->grounded.vocabulary;
   problem.make_world = factory;
-  problem.weights = loaded->domain.cost;
+  problem.weights = loaded->domain().cost;
   problem.deterministic = ga::is_deterministic(disturbances) && opt.world == "symbolic";
   const int variants = solved ? 2 : 1;
   for (int r = 0; r < opt.runs; ++r) {
@@ -284,7 +266,7 @@ int compare_command(const CompareOptions& opt) {
   std::vector<const bt::Tree*> tree_pointers;
   for (const auto& t : trees) tree_pointers.push_back(&t);
   const auto episodes = evaluate(tree_pointers, factory, c.evaluation_seed, opt.episodes, config.max_ticks,
-                                 loaded->domain.cost, opt.ga.threads);
+                                 loaded->domain().cost, opt.ga.threads);
   for (std::size_t i = 0; i < c.results.size(); ++i) fill_figures(c.results[i], episodes[i]);
   if (progress) std::cerr << " done\n";
 

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "cli/common.hpp"
+#include "ga/episode_pool.hpp"
 #include "sim/episode.hpp"
 
 namespace btforge::cli {
@@ -24,7 +25,7 @@ model::Disturbances effective_disturbances(const model::Domain& domain, const st
 // "symbolic" always; "physics" when built with Simbody.
 std::vector<std::string> world_names();
 
-using WorldFactory = std::function<std::unique_ptr<sim::EpisodeWorld>()>;
+using WorldFactory = ga::WorldFactory;  // ga/episode_pool.hpp
 
 // A factory for the named world with these disturbances, or nullptr after printing why (an
 // unknown name, a disturbance the world cannot apply, a physics: section error or an init

@@ -7,6 +7,7 @@ add_library(btforge_ga
   mutation.cpp
   crossover.cpp
   selection.cpp
+  episode_pool.cpp
   evaluation.cpp
   checkpoint.cpp
   evolve.cpp

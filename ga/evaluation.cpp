@@ -1,54 +1,19 @@
 #include "ga/evaluation.hpp"
 
 #include <algorithm>
-#include <atomic>
 #include <cmath>
 #include <map>
-#include <mutex>
 
-#include <tbb/blocked_range.h>
-#include <tbb/enumerable_thread_specific.h>
-#include <tbb/parallel_for.h>
-#include <tbb/task_arena.h>
-
-#include "ga/rng.hpp"
+#include "sim/seed.hpp"
 
 namespace btforge::ga {
-
-std::uint64_t genome_hash(std::string_view text) {
-  std::uint64_t h = 0xcbf29ce484222325ULL;
-  for (unsigned char c : text) {
-    h ^= c;
-    h *= 0x100000001b3ULL;
-  }
-  return h;
-}
-
-std::uint64_t episode_seed(std::uint64_t run_seed, std::uint64_t hash, std::uint64_t episode_index) {
-  return mix64(mix64(mix64(run_seed) ^ hash) + episode_index);
-}
 
 // ---- LocalEvaluator
 
 struct LocalEvaluator::Impl {
-  WorldFactory factory;
+  EpisodePool pool;
   EpisodeSettings settings;
-  int threads;
-  std::mutex factory_mutex;
-  tbb::task_arena arena;
-  tbb::enumerable_thread_specific<std::unique_ptr<sim::EpisodeWorld>> worlds;
-
-  Impl(WorldFactory f, EpisodeSettings s, int t)
-      : factory(std::move(f)), settings(s), threads(t), arena(t > 0 ? t : tbb::task_arena::automatic) {}
-
-  sim::EpisodeWorld& world() {
-    auto& w = worlds.local();
-    if (!w) {
-      std::lock_guard<std::mutex> lock(factory_mutex);
-      w = factory();
-    }
-    return *w;
-  }
+  Impl(WorldFactory f, EpisodeSettings s, int t) : pool(std::move(f), t), settings(s) {}
 };
 
 LocalEvaluator::LocalEvaluator(WorldFactory factory, EpisodeSettings settings, int threads)
@@ -68,34 +33,23 @@ std::vector<std::vector<EpisodeSample>> LocalEvaluator::evaluate(const Evaluatio
   std::vector<std::uint64_t> hashes(batch.tasks.size());
   for (std::size_t t = 0; t < batch.tasks.size(); ++t) {
     out[t].resize(batch.tasks[t].episodes);
-    hashes[t] = genome_hash(batch.tasks[t].genome);
+    hashes[t] = sim::stable_hash(batch.tasks[t].genome);
     for (std::uint32_t k = 0; k < batch.tasks[t].episodes; ++k) jobs.push_back({t, k});
   }
-  std::atomic<bool> cancelled{false};
-  auto run_job = [&](const Job& job) {
-    if (cancelled.load(std::memory_order_relaxed)) return;
-    if (cancel && cancel()) {
-      cancelled.store(true);
-      return;
-    }
-    const EvaluationTask& task = batch.tasks[job.task];
-    sim::EpisodeOptions options;
-    options.max_ticks = impl_->settings.max_ticks;
-    options.seed = episode_seed(batch.run_seed, hashes[job.task], task.first_episode + job.k);
-    const sim::EpisodeResult r = sim::run_episode(task.tree, impl_->world(), options, impl_->settings.weights);
-    out[job.task][job.k] = EpisodeSample{r.cost, r.outcome, r.ticks, r.unmet_goals.empty() && r.outcome != sim::Outcome::Error};
-  };
-  if (impl_->threads == 1) {
-    // No pool for one thread: the same jobs in order on the caller's thread.
-    for (const Job& job : jobs) run_job(job);
-  } else {
-    impl_->arena.execute([&] {
-      tbb::parallel_for(tbb::blocked_range<std::size_t>(0, jobs.size(), 1), [&](const tbb::blocked_range<std::size_t>& r) {
-        for (std::size_t j = r.begin(); j != r.end(); ++j) run_job(jobs[j]);
-      });
-    });
-  }
-  if (cancelled.load()) return {};
+  const bool finished = impl_->pool.run(
+      jobs.size(),
+      [&](std::size_t j, sim::EpisodeWorld& world) {
+        const Job& job = jobs[j];
+        const EvaluationTask& task = batch.tasks[job.task];
+        sim::EpisodeOptions options;
+        options.max_ticks = impl_->settings.max_ticks;
+        options.seed = sim::episode_seed(batch.run_seed, hashes[job.task], task.first_episode + job.k);
+        const sim::EpisodeResult r = sim::run_episode(task.tree, world, options, impl_->settings.weights);
+        out[job.task][job.k] =
+            EpisodeSample{r.cost, r.outcome, r.ticks, r.unmet_goals.empty() && r.outcome != sim::Outcome::Error};
+      },
+      cancel);
+  if (!finished) return {};
   return out;
 }
 
