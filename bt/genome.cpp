@@ -1,5 +1,7 @@
 #include "bt/genome.hpp"
 
+#include <algorithm>
+
 #include <cctype>
 
 #include "bt/tree_parse.hpp"
@@ -11,28 +13,6 @@ bool is_name_char(char c) {
   return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-' || c == '.';
 }
 
-// "s", "f", "p", "p<digits>", "sm", "fm" followed by '(' open a control node.
-bool control_kind(std::string_view word, NodeKind& kind, std::int32_t& threshold) {
-  threshold = 0;
-  if (word == "s") { kind = NodeKind::Sequence; return true; }
-  if (word == "f") { kind = NodeKind::Fallback; return true; }
-  if (word == "sm") { kind = NodeKind::SequenceMemory; return true; }
-  if (word == "fm") { kind = NodeKind::FallbackMemory; return true; }
-  if (!word.empty() && word[0] == 'p') {
-    if (word.size() == 1) { kind = NodeKind::Parallel; return true; }
-    if (word.size() > 7) return false;
-    std::int32_t m = 0;
-    for (std::size_t k = 1; k < word.size(); ++k) {
-      if (!std::isdigit(static_cast<unsigned char>(word[k]))) return false;
-      m = m * 10 + (word[k] - '0');
-    }
-    if (word[1] == '0') return false;  // p0( / p01( are not tokens
-    kind = NodeKind::Parallel;
-    threshold = m;
-    return true;
-  }
-  return false;
-}
 
 }  // namespace
 
@@ -59,7 +39,7 @@ bool next_genome_token(std::string_view text, std::size_t& i, std::string& tok, 
   std::string word(text.substr(start, i - start));
   NodeKind kind;
   std::int32_t threshold;
-  if (i < n && text[i] == '(' && control_kind(word, kind, threshold)) {
+  if (i < n && text[i] == '(' && control_word(word, kind, threshold)) {
     tok = word + "(";
     ++i;
     return true;
@@ -142,7 +122,7 @@ GenomeParse parse_genome(std::string_view text, const Vocabulary& vocabulary) {
     if (tok.size() >= 2 && tok.back() == '(') {
       NodeKind kind;
       std::int32_t threshold;
-      if (control_kind(std::string_view(tok).substr(0, tok.size() - 1), kind, threshold)) {
+      if (control_word(std::string_view(tok).substr(0, tok.size() - 1), kind, threshold)) {
         // A control node's children sit one level deeper: it may not itself be at the limit.
         if (open.size() + 1 >= kMaxTreeDepth)
           return fail(t, "tree nested deeper than " + std::to_string(kMaxTreeDepth) + " levels");
@@ -187,6 +167,34 @@ std::string to_genome(const Tree& tree, const Vocabulary& vocabulary) {
   while (!ends.empty()) { out += ") "; ends.pop_back(); }
   if (!out.empty()) out.pop_back();
   return out;
+}
+
+bool control_word(std::string_view word, NodeKind& kind, std::int32_t& threshold) {
+  threshold = 0;
+  if (word == "s") { kind = NodeKind::Sequence; return true; }
+  if (word == "f") { kind = NodeKind::Fallback; return true; }
+  if (word == "sm") { kind = NodeKind::SequenceMemory; return true; }
+  if (word == "fm") { kind = NodeKind::FallbackMemory; return true; }
+  if (!word.empty() && word[0] == 'p') {
+    if (word.size() == 1) { kind = NodeKind::Parallel; return true; }
+    if (word.size() > 7) return false;
+    std::int32_t m = 0;
+    for (std::size_t k = 1; k < word.size(); ++k) {
+      if (!std::isdigit(static_cast<unsigned char>(word[k]))) return false;
+      m = m * 10 + (word[k] - '0');
+    }
+    if (word[1] == '0') return false;  // p0( / p01( are not tokens
+    kind = NodeKind::Parallel;
+    threshold = m;
+    return true;
+  }
+  return false;
+}
+
+bool is_reserved_genome_word(std::string_view name) {
+  if (is_control_word(name)) return true;
+  return name.size() >= 2 && name[0] == 'p' &&
+         std::all_of(name.begin() + 1, name.end(), [](char c) { return std::isdigit(static_cast<unsigned char>(c)) != 0; });
 }
 
 }  // namespace btforge::bt

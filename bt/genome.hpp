@@ -34,4 +34,17 @@ std::string to_genome(const Tree& tree, const Vocabulary& vocabulary);
 // Control-node token, e.g. "s(", "p2(".
 std::string control_token(const Node& node);
 
+// The one rule for control words (the token without its '('): "s", "f", "sm", "fm", "p" and
+// "pM" for M = 1..999999 without a leading zero. Sets the node's kind and threshold (0 for
+// "p"). The genome reader, the GA's control-node lists and the domain readers all use it.
+bool control_word(std::string_view word, NodeKind& kind, std::int32_t& threshold);
+inline bool is_control_word(std::string_view word) {
+  NodeKind kind;
+  std::int32_t threshold;
+  return control_word(word, kind, threshold);
+}
+// A name a domain may not give a predicate, action or object: a control word, or "p" and digits
+// ("p0", "p01": not control nodes, but a reader of the genome would take them for one).
+bool is_reserved_genome_word(std::string_view name);
+
 }  // namespace btforge::bt

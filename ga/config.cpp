@@ -3,6 +3,8 @@
 #include <cmath>
 
 #include "bt/genome.hpp"
+#include "model/yaml_location.hpp"
+#include "model/yaml_section.hpp"
 
 namespace btforge::ga {
 
@@ -38,29 +40,6 @@ void GaConfig::set_population(int p) {
   mutations = rest - crossovers;
 }
 
-namespace {
-
-bool valid_control_token(const std::string& t) {
-  if (t == "s" || t == "f" || t == "sm" || t == "fm" || t == "p") return true;
-  if (t.size() < 2 || t.size() > 7 || t[0] != 'p' || t[1] == '0') return false;
-  for (std::size_t i = 1; i < t.size(); ++i)
-    if (t[i] < '0' || t[i] > '9') return false;
-  return true;
-}
-
-model::SourceLoc loc_of(const YAML::Node& node, const std::string& file) {
-  model::SourceLoc loc;
-  loc.file = file;
-  const YAML::Mark m = node.Mark();
-  if (m.line >= 0) {
-    loc.line = m.line + 1;
-    loc.column = m.column + 1;
-  }
-  return loc;
-}
-
-}  // namespace
-
 std::vector<std::string> validate(const GaConfig& c) {
   std::vector<std::string> e;
   if (c.elites < 0 || c.crossovers < 0 || c.mutations < 0) e.push_back("elites, crossovers and mutations must be >= 0");
@@ -78,7 +57,7 @@ std::vector<std::string> validate(const GaConfig& c) {
   if (c.p_add + c.p_delete > 1.0 + 1e-12) e.push_back("p_add + p_delete must not exceed 1");
   if (c.control_nodes.empty()) e.push_back("control_nodes must list at least one control node");
   for (const auto& t : c.control_nodes)
-    if (!valid_control_token(t)) e.push_back("control node '" + t + "' is not one of s f p pM sm fm");
+    if (!bt::is_control_word(t)) e.push_back("control node '" + t + "' is not one of s f p pM sm fm");
   if (c.attempts < 1) e.push_back("attempts must be at least 1");
   if (c.episodes < 1) e.push_back("episodes must be at least 1");
   if (c.max_episodes < 0) e.push_back("max_episodes must be >= 0");
@@ -93,7 +72,7 @@ ConfigParse read_ga_config(const YAML::Node& ga, const std::string& file, GaConf
   out.config = base;
   if (!ga.IsDefined() || ga.IsNull()) return out;
   auto error = [&](const YAML::Node& at, std::string message) {
-    out.diagnostics.push_back({model::Severity::Error, loc_of(at, file), std::move(message)});
+    out.diagnostics.push_back({model::Severity::Error, model::location_of(at, file), std::move(message)});
   };
   if (!ga.IsMap()) {
     error(ga, "'ga' must be a mapping of hyper-parameters");
@@ -181,7 +160,7 @@ ConfigParse read_ga_config(const YAML::Node& ga, const std::string& file, GaConf
       for (const auto& item : v) {
         std::string t = item.IsScalar() ? item.Scalar() : std::string();
         if (!t.empty() && t.back() == '(') t.pop_back();
-        if (!valid_control_token(t)) {
+        if (!bt::is_control_word(t)) {
           error(item, "ga.control_nodes: '" + (item.IsScalar() ? item.Scalar() : std::string("?")) +
                           "' is not one of s f p pM sm fm");
           continue;
@@ -221,7 +200,9 @@ ConfigParse read_ga_config(const YAML::Node& ga, const std::string& file, GaConf
   return out;
 }
 
-ConfigParse read_ga_config(const model::Domain& domain) { return read_ga_config(domain.ga, domain.file); }
+ConfigParse read_ga_config(const model::Domain& domain) {
+  return read_ga_config(model::yaml_of(domain.ga), domain.file);
+}
 
 nlohmann::json to_json(const GaConfig& c) {
   return nlohmann::json{

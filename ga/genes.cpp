@@ -2,6 +2,8 @@
 
 #include <stdexcept>
 
+#include "bt/genome.hpp"
+
 namespace btforge::ga {
 namespace {
 
@@ -14,15 +16,10 @@ bool same_leaf(const bt::Node& a, const bt::Node& b) { return a.kind == b.kind &
 GeneSet GeneSet::from_vocabulary(const bt::Vocabulary& vocabulary, const std::vector<std::string>& control_tokens) {
   GeneSet g;
   for (const std::string& t : control_tokens) {
-    bt::Node n;
-    if (t == "s") n = bt::Node::control(bt::NodeKind::Sequence);
-    else if (t == "f") n = bt::Node::control(bt::NodeKind::Fallback);
-    else if (t == "sm") n = bt::Node::control(bt::NodeKind::SequenceMemory);
-    else if (t == "fm") n = bt::Node::control(bt::NodeKind::FallbackMemory);
-    else if (t == "p") n = bt::Node::control(bt::NodeKind::Parallel, 0);
-    else if (t.size() > 1 && t[0] == 'p') n = bt::Node::control(bt::NodeKind::Parallel, std::stoi(t.substr(1)));
-    else throw std::invalid_argument("unknown control node '" + t + "'");
-    g.controls.push_back(n);
+    bt::NodeKind kind;
+    std::int32_t threshold;
+    if (!bt::control_word(t, kind, threshold)) throw std::invalid_argument("unknown control node '" + t + "'");
+    g.controls.push_back(bt::Node::control(kind, threshold));
   }
   if (g.controls.empty()) throw std::invalid_argument("no control nodes");
   for (std::size_t i = 0; i < vocabulary.conditions().size(); ++i)
@@ -57,15 +54,6 @@ bt::Node GeneSet::other_leaf(const bt::Node& current, Rng& rng) const {
   for (;;) {
     bt::Node n = random_leaf(rng);
     if (!same_leaf(n, current)) return n;
-  }
-}
-
-void clamp_parallel_thresholds(bt::Tree& tree) {
-  auto& nodes = tree.mutable_nodes();
-  for (std::int32_t i = 0; i < static_cast<std::int32_t>(nodes.size()); ++i) {
-    if (nodes[i].kind != bt::NodeKind::Parallel || nodes[i].threshold == 0) continue;
-    const std::int32_t n = tree.child_count(i);
-    if (nodes[i].threshold > n) nodes[i].threshold = n;
   }
 }
 

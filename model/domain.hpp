@@ -3,15 +3,33 @@
 // says, with the location of every name for error messages. Grounding (model/grounding.hpp)
 // turns it into dense ids.
 #include <map>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
-#include <yaml-cpp/yaml.h>
-
 #include "model/diagnostic.hpp"
 
+namespace YAML {
+class Node;
+}
+
 namespace btforge::model {
+
+// A section of the domain file that another module owns (`physics:`, `ga:`), kept as parsed YAML
+// with its marks, so that module validates it with the same FILE:LINE:COL rules. Opaque here,
+// so that yaml-cpp is not in this header: the owner reads it through model/yaml_section.hpp.
+class Section {
+ public:
+  Section();
+  explicit Section(const YAML::Node& node);
+  // The file had the section and it is not null (`physics:` alone is absent).
+  bool present() const;
+
+ private:
+  friend const YAML::Node& yaml_of(const Section& section);
+  std::shared_ptr<const YAML::Node> node_;
+};
 
 using ObjectId = int;
 using TypeId = int;
@@ -109,9 +127,9 @@ struct Domain {
   std::vector<Atom> goal;
   Disturbances disturbances;
   CostWeights cost;
-  // Sections owned by other modules, kept as parsed YAML (with marks) for them to read:
-  YAML::Node physics;  // sim/physics
-  YAML::Node ga;       // ga/
+  // Sections owned by other modules:
+  Section physics;  // sim/physics
+  Section ga;       // ga/
 
   std::optional<ObjectId> find_object(const std::string& name) const;
   std::optional<TypeId> find_type(const std::string& name) const;
@@ -136,8 +154,5 @@ std::optional<std::string> read_source_file(const std::string& path, const std::
                                             std::vector<Diagnostic>& diagnostics);
 // Same, from text; `file` is only used in locations.
 LoadResult load_domain_text(const std::string& text, const std::string& file);
-
-// Names the genome syntax reserves (s, f, p, p<digits>, sm, fm): no predicate or action may use them.
-bool is_reserved_name(const std::string& name);
 
 }  // namespace btforge::model

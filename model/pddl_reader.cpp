@@ -7,6 +7,7 @@
 #include <set>
 #include <unordered_map>
 
+#include "bt/genome.hpp"
 #include "model/names.hpp"
 #include "model/pddl_lexer.hpp"
 
@@ -373,7 +374,7 @@ class PddlReader {
       }
       const SExpr& name = p.items[0];
       if (!check_name(name, "predicate")) continue;
-      if (is_reserved_name(name.atom)) {
+      if (bt::is_reserved_genome_word(name.atom)) {
         error(name.loc, "'" + name.atom + "' is reserved by the genome syntax (s, f, p, pN, sm, fm) " +
                             "and cannot name a predicate");
         continue;
@@ -620,7 +621,7 @@ class PddlReader {
       return;
     }
     const SExpr& name = s.items[1];
-    if (is_reserved_name(name.atom)) {
+    if (bt::is_reserved_genome_word(name.atom)) {
       error(name.loc, "'" + name.atom + "' is reserved by the genome syntax (s, f, p, pN, sm, fm) and " +
                           "cannot name an action");
       return;

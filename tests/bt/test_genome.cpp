@@ -152,5 +152,28 @@ TEST(Genome, ControlTokensAreCanonical) {
   EXPECT_EQ(control_token(Node::control(NodeKind::Parallel, 12)), "p12(");
 }
 
+// One rule for control words (issue 15): the reader, the GA's lists and the domain readers agree.
+TEST(GenomeControlWords, OneRuleForEveryReader) {
+  NodeKind kind;
+  std::int32_t m = -1;
+  ASSERT_TRUE(control_word("p", kind, m));
+  EXPECT_EQ(kind, NodeKind::Parallel);
+  EXPECT_EQ(m, 0);
+  ASSERT_TRUE(control_word("p12", kind, m));
+  EXPECT_EQ(m, 12);
+  ASSERT_TRUE(control_word("fm", kind, m));
+  EXPECT_EQ(kind, NodeKind::FallbackMemory);
+  for (const char* w : {"p0", "p01", "p1234567", "p2a", "S", "", "sf"}) EXPECT_FALSE(is_control_word(w)) << w;
+  // Reserved: every control word, and p-digits that are not control words but look like them.
+  for (const char* w : {"s", "f", "sm", "fm", "p", "p3", "p0", "p01", "p1234567"})
+    EXPECT_TRUE(is_reserved_genome_word(w)) << w;
+  for (const char* w : {"pick", "p2a", "place", "s1"}) EXPECT_FALSE(is_reserved_genome_word(w)) << w;
+  // The reader takes exactly the control words as control nodes.
+  const Vocabulary v = tower_vocabulary();
+  EXPECT_TRUE(parse_genome("p2( holding(red) pick(red,table) )", v).ok());
+  EXPECT_FALSE(parse_genome("p0( holding(red) pick(red,table) )", v).ok());
+}
+
+
 }  // namespace
 }  // namespace btforge::bt

@@ -3,7 +3,9 @@
 // shows the expected token at that column, so a wrong expectation cannot pass silently.
 #include <gtest/gtest.h>
 
+#include "bt/genome.hpp"
 #include "model/domain.hpp"
+#include "model/yaml_section.hpp"
 #include "tests/model/test_util.hpp"
 
 namespace btforge::model {
@@ -52,8 +54,8 @@ TEST(Loader, BaseDomainLoadsWithoutDiagnostics) {
 }
 
 TEST(Loader, ReservedNames) {
-  for (const char* n : {"s", "f", "p", "p2", "p10", "sm", "fm", "p0"}) EXPECT_TRUE(is_reserved_name(n)) << n;
-  for (const char* n : {"", "sp", "pick", "p2a", "fmx", "S", "place"}) EXPECT_FALSE(is_reserved_name(n)) << n;
+  for (const char* n : {"s", "f", "p", "p2", "p10", "sm", "fm", "p0"}) EXPECT_TRUE(bt::is_reserved_genome_word(n)) << n;
+  for (const char* n : {"", "sp", "pick", "p2a", "fmx", "S", "place"}) EXPECT_FALSE(bt::is_reserved_genome_word(n)) << n;
 }
 
 // ----- YAML and sections ----------------------------------------------------------------------
@@ -421,11 +423,11 @@ TEST(Loader, OptionalSectionsAreRead) {
   EXPECT_DOUBLE_EQ(r.domain->cost.per_node, 0.5);
   EXPECT_DOUBLE_EQ(r.domain->cost.timeout, 7.0);
   EXPECT_DOUBLE_EQ(r.domain->cost.per_millimetre, 1.0);
-  ASSERT_TRUE(r.domain->physics.IsMap());
-  EXPECT_EQ(r.domain->physics["brick"]["size"][2].as<double>(), 19.2);
-  EXPECT_EQ(r.domain->physics.Mark().line, 26);  // marks kept for the physics module's errors
-  ASSERT_TRUE(r.domain->ga.IsMap());
-  EXPECT_EQ(r.domain->ga["population"].as<int>(), 20);
+  ASSERT_TRUE(yaml_of(r.domain->physics).IsMap());
+  EXPECT_EQ(yaml_of(r.domain->physics)["brick"]["size"][2].as<double>(), 19.2);
+  EXPECT_EQ(yaml_of(r.domain->physics).Mark().line, 26);  // marks kept for the physics module's errors
+  ASSERT_TRUE(yaml_of(r.domain->ga).IsMap());
+  EXPECT_EQ(yaml_of(r.domain->ga)["population"].as<int>(), 20);
 }
 
 TEST(Loader, DurationIsRead) {
