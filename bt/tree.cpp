@@ -100,6 +100,19 @@ Tree Tree::make_leaf(Node leaf) {
   return t;
 }
 
+void Tree::clamp_parallel_thresholds() {
+  const auto n = static_cast<std::int32_t>(nodes_.size());
+  for (std::int32_t i = 0; i < n; ++i) {
+    if (nodes_[i].kind != NodeKind::Parallel || nodes_[i].threshold == 0) continue;
+    // Counted here, not with child_count(): after a raw edit (edit_nodes) the sizes may be
+    // wrong, and a size of 0 must not loop; structure_error() rejects such a tree afterwards.
+    std::int32_t children = 0;
+    const std::int32_t end = std::min(n, i + nodes_[i].size);
+    for (std::int32_t c = i + 1; c < end && nodes_[c].size > 0; c += nodes_[c].size) ++children;
+    if (nodes_[i].threshold > children) nodes_[i].threshold = children;
+  }
+}
+
 std::string Tree::structure_error() const {
   if (nodes_.empty()) return "empty tree";
   const auto n = static_cast<std::int32_t>(nodes_.size());
@@ -119,6 +132,7 @@ std::string Tree::structure_error() const {
     const std::int32_t end = i + node.size;
     while (c < end) {
       ++children;
+      if (nodes_[c].size < 1) return "node " + std::to_string(c) + ": subtree size out of range";
       if (c + nodes_[c].size > end) return at + "child overruns its parent";
       c += nodes_[c].size;
     }

@@ -50,7 +50,6 @@ class Tree {
   static Tree from_preorder(std::vector<Node> nodes, const std::vector<std::int32_t>& child_counts);
 
   const std::vector<Node>& nodes() const { return nodes_; }
-  std::vector<Node>& mutable_nodes() { return nodes_; }
   std::size_t size() const { return nodes_.size(); }
   bool empty() const { return nodes_.empty(); }
   const Node& operator[](std::size_t i) const { return nodes_[i]; }
@@ -76,6 +75,23 @@ class Tree {
   // Builds a control node over children.
   static Tree make_control(NodeKind kind, const std::vector<Tree>& children, std::int32_t threshold = 0);
   static Tree make_leaf(Node leaf);
+
+  // Edits the node array in place, for the GA's genome-token mutations (ga/mutation.cpp), which
+  // shift subtree ranges in ways no operation above expresses. Afterwards Parallel thresholds
+  // are clamped (clamp_parallel_thresholds) and the result must be consistent
+  // (structure_error()); when it is not, the tree is left as it was and false is returned.
+  template <class Edit>
+  bool edit_nodes(Edit&& edit) {
+    std::vector<Node> saved = nodes_;
+    edit(nodes_);
+    clamp_parallel_thresholds();
+    if (structure_error().empty()) return true;
+    nodes_ = std::move(saved);
+    return false;
+  }
+  // Lowers every Parallel threshold above its node's child count to that count (a removed
+  // child must not leave `p3(` with two children).
+  void clamp_parallel_thresholds();
 
   // Empty string when the structure is consistent (sizes add up, control nodes have at least
   // one child, leaves have ids, Parallel thresholds within 1..N); else the first problem found.

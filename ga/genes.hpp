@@ -31,8 +31,4 @@ struct GeneSet {
   bt::Node other_leaf(const bt::Node& current, Rng& rng) const;
 };
 
-// Parallel thresholds above the child count are clamped to it (a mutation that removes a child
-// must not leave `p3(` with two children).
-void clamp_parallel_thresholds(bt::Tree& tree);
-
 }  // namespace btforge::ga

@@ -29,7 +29,7 @@ std::int32_t child_position(const Tree& t, std::int32_t i, std::int32_t parent) 
 }
 
 bool finish(Tree& tree, const Tree& before) {
-  clamp_parallel_thresholds(tree);
+  tree.clamp_parallel_thresholds();
   if (!tree.structure_error().empty() || tree == before) {
     tree = before;
     return false;
@@ -94,10 +94,9 @@ bool add_control(Tree& tree, std::int32_t node, Node control) {
   if (node < 0 || node >= static_cast<std::int32_t>(tree.size()) || !bt::is_control(control.kind)) return false;
   const Tree before = tree;
   control.leaf = -1;
-  auto& nodes = tree.mutable_nodes();
   if (node == 0) {
-    control.size = static_cast<std::int32_t>(nodes.size()) + 1;
-    nodes.insert(nodes.begin(), control);
+    control.size = static_cast<std::int32_t>(tree.size()) + 1;
+    tree.edit_nodes([&](std::vector<Node>& nodes) { nodes.insert(nodes.begin(), control); });
     return finish(tree, before);
   }
   // The new node adopts `node` and its right siblings: in pre-order they already follow it, so
@@ -105,8 +104,10 @@ bool add_control(Tree& tree, std::int32_t node, Node control) {
   const std::int32_t parent = tree.parent(node);
   const std::vector<std::int32_t> up = ancestors(tree, node);
   control.size = end_of(tree, parent) - node + 1;
-  for (std::int32_t a : up) nodes[a].size += 1;
-  nodes.insert(nodes.begin() + node, control);
+  tree.edit_nodes([&](std::vector<Node>& nodes) {
+    for (std::int32_t a : up) nodes[a].size += 1;
+    nodes.insert(nodes.begin() + node, control);
+  });
   return finish(tree, before);
 }
 
@@ -117,7 +118,8 @@ bool add_up_node(Tree& tree, std::int32_t node) {
   const Tree before = tree;
   // The moved nodes stay where they are in pre-order; only the parent's range shrinks, so they
   // become the grandparent's children right after the parent.
-  tree.mutable_nodes()[parent].size -= end_of(tree, parent) - node;
+  const std::int32_t moved = end_of(tree, parent) - node;
+  tree.edit_nodes([&](std::vector<Node>& nodes) { nodes[parent].size -= moved; });
   return finish(tree, before);
 }
 
@@ -151,9 +153,10 @@ bool delete_control(Tree& tree, std::int32_t node) {
   }
   // The children stay in place in pre-order and become the parent's.
   const std::vector<std::int32_t> up = ancestors(tree, node);
-  auto& nodes = tree.mutable_nodes();
-  for (std::int32_t a : up) nodes[a].size -= 1;
-  nodes.erase(nodes.begin() + node);
+  tree.edit_nodes([&](std::vector<Node>& nodes) {
+    for (std::int32_t a : up) nodes[a].size -= 1;
+    nodes.erase(nodes.begin() + node);
+  });
   return finish(tree, before);
 }
 
@@ -163,7 +166,8 @@ bool delete_up_node(Tree& tree, std::int32_t control) {
   const std::int32_t parent = tree.parent(control);
   if (is_last_child(tree, control, parent)) return false;
   const Tree before = tree;
-  tree.mutable_nodes()[control].size += end_of(tree, parent) - end_of(tree, control);
+  const std::int32_t adopted = end_of(tree, parent) - end_of(tree, control);
+  tree.edit_nodes([&](std::vector<Node>& nodes) { nodes[control].size += adopted; });
   return finish(tree, before);
 }
 
@@ -174,7 +178,7 @@ bool switch_leaf(Tree& tree, std::int32_t node, Node leaf) {
   const Tree before = tree;
   leaf.size = 1;
   leaf.threshold = 0;
-  tree.mutable_nodes()[node] = leaf;
+  tree.edit_nodes([&](std::vector<Node>& nodes) { nodes[node] = leaf; });
   return finish(tree, before);
 }
 
@@ -183,9 +187,10 @@ bool switch_control_type(Tree& tree, std::int32_t node, Node control) {
       !bt::is_control(control.kind))
     return false;
   const Tree before = tree;
-  Node& n = tree.mutable_nodes()[node];
-  n.kind = control.kind;
-  n.threshold = control.kind == bt::NodeKind::Parallel ? control.threshold : 0;
+  tree.edit_nodes([&](std::vector<Node>& nodes) {
+    nodes[node].kind = control.kind;
+    nodes[node].threshold = control.kind == bt::NodeKind::Parallel ? control.threshold : 0;
+  });
   return finish(tree, before);
 }
 
@@ -214,7 +219,7 @@ bool switch_control_to_leaf(Tree& tree, std::int32_t node, Node leaf) {
   // The children follow the new leaf in pre-order and so become its siblings, in order.
   leaf.size = 1;
   leaf.threshold = 0;
-  tree.mutable_nodes()[node] = leaf;
+  tree.edit_nodes([&](std::vector<Node>& nodes) { nodes[node] = leaf; });
   return finish(tree, before);
 }
 

@@ -32,7 +32,7 @@ bt::Tree random_genome(const GeneSet& genes, const RandomGenomeSettings& setting
       if (child_counts[static_cast<std::size_t>(c)] == 0) valid = false;
     if (!valid) continue;
     bt::Tree tree = bt::Tree::from_preorder(std::move(nodes), child_counts);
-    clamp_parallel_thresholds(tree);
+    tree.clamp_parallel_thresholds();
     if (tree.structure_error().empty()) return tree;
   }
   throw std::runtime_error("random_genome: no valid genome within the attempt limit");

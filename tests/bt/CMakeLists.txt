@@ -8,6 +8,7 @@ add_executable(btforge_bt_tests
   test_trace.cpp
   test_format_limits.cpp
   test_negated_leaf.cpp
+  test_tree_edit.cpp
 )
 target_link_libraries(btforge_bt_tests PRIVATE btforge_bt GTest::gtest_main tinyxml2::tinyxml2)
 # Tests read files under tests/data.

@@ -5,6 +5,7 @@ add_executable(test_planner
   tree_shape_test.cpp
   replan_test.cpp
   search_test.cpp
+  ticker_test.cpp
 )
 target_link_libraries(test_planner PRIVATE btforge_planner GTest::gtest_main)
 target_compile_definitions(test_planner PRIVATE BTFORGE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
