@@ -34,11 +34,10 @@ struct PhysicsCheck {
 // Prints the section's errors (located) on stderr.
 PhysicsCheck check_physics(const LoadedDomain& loaded) {
   PhysicsCheck out;
-  const YAML::Node& section = loaded.domain.physics;
-  if (!section || section.IsNull()) return out;
+  if (!loaded.domain().physics.present()) return out;
   out.present = true;
 #ifdef BTFORGE_HAS_PHYSICS
-  auto parsed = sim::physics::parse_scene_config(loaded.domain);
+  auto parsed = sim::physics::parse_scene_config(loaded.domain());
   for (const auto& d : parsed.diagnostics) std::cerr << d.str() << '\n';
   if (!parsed.config) {
     out.valid = false;
@@ -85,7 +84,7 @@ CommandRun add_check_command(CLI::App& app) {
   return [opt]() {
     auto loaded = load_domain(opt->domain, opt->max_ground, opt->problem);
     if (!loaded) return kExitInvalid;
-    const model::Domain& d = loaded->domain;
+    const model::Domain& d = loaded->domain();
     const model::Grounded& g = loaded->grounded;
     const PhysicsCheck physics = check_physics(*loaded);
     if (!physics.valid) return kExitInvalid;

@@ -6,5 +6,8 @@ add_library(btforge_model
   pddl_reader.cpp
   yaml_writer.cpp
   grounding.cpp
+  literal_syntax.cpp
+  yaml_location.cpp
+  yaml_section.cpp
 )
 target_link_libraries(btforge_model PUBLIC btforge_bt yaml-cpp PRIVATE btforge_io)

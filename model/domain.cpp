@@ -1,7 +1,11 @@
 #include "model/domain.hpp"
 
+#include "bt/genome.hpp"
 #include "bt/vocabulary.hpp"
+#include "model/literal_syntax.hpp"
 #include "model/names.hpp"
+#include "model/yaml_location.hpp"
+#include "model/yaml_section.hpp"
 #include "io/input_file.hpp"
 
 #include <algorithm>
@@ -72,13 +76,6 @@ std::string Domain::atom_name(const Atom& atom) const {
   return out;
 }
 
-bool is_reserved_name(const std::string& name) {
-  if (name == "s" || name == "f" || name == "p" || name == "sm" || name == "fm") return true;
-  if (name.size() >= 2 && name[0] == 'p')
-    return std::all_of(name.begin() + 1, name.end(),
-                       [](char c) { return std::isdigit(static_cast<unsigned char>(c)) != 0; });
-  return false;
-}
 
 // ---------------------------------------------------------------------------------------------
 // Loader
@@ -131,35 +128,6 @@ std::string join(const std::vector<std::string>& parts, const std::string& sep) 
   return out;
 }
 
-// A piece of literal text with the position of its first character. `exact` when the text is
-// the scalar's source spelling (plain or single-line quoted without escapes), so the column of
-// any character inside it is known; otherwise every character maps to the scalar's start.
-struct Fragment {
-  std::string text;
-  int line = 0;
-  int column = 0;
-  bool exact = false;
-};
-
-struct LitToken {
-  enum Kind { Name, Open, Close, Comma, Bad } kind = Name;
-  std::string text;
-  SourceLoc loc;
-};
-
-// A literal as written: a head and argument names with their locations.
-struct ParsedLiteral {
-  // "x != y" and "x == y" (preconditions only) are constraints between two terms: head and
-  // args[0] hold them.
-  enum Kind { Atom, Equal, NotEqual } kind = Atom;
-  bool negated = false;  // "not on(a, b)"
-  std::string head;
-  SourceLoc head_loc;
-  std::vector<std::string> args;
-  std::vector<SourceLoc> arg_locs;
-  std::string text;  // as written, fragments joined with ", "
-};
-
 class Loader {
  public:
   Loader(const std::string& text, const std::string& file) : text_(text), file_(file) {}
@@ -193,12 +161,7 @@ class Loader {
   void warning(SourceLoc loc, std::string msg) {
     diags_.push_back(Diagnostic{Severity::Warning, std::move(loc), std::move(msg)});
   }
-  SourceLoc loc_of(const YAML::Node& n) const {
-    if (!n.IsDefined()) return SourceLoc{file_, 0, 0};
-    const YAML::Mark m = n.Mark();
-    if (m.line < 0) return SourceLoc{file_, 0, 0};
-    return SourceLoc{file_, m.line + 1, m.column + 1};
-  }
+  SourceLoc loc_of(const YAML::Node& n) const { return location_of(n, file_); }
   // Where a scalar's text starts, past an opening quote when the source shows one.
   Fragment fragment_of(const YAML::Node& n) const {
     Fragment f;
@@ -219,9 +182,7 @@ class Loader {
     }
     return f;
   }
-  SourceLoc loc_in(const Fragment& f, std::size_t offset) const {
-    return SourceLoc{file_, f.line, f.exact ? f.column + static_cast<int>(offset) : f.column};
-  }
+  SourceLoc loc_in(const Fragment& f, std::size_t offset) const { return location_in(f, offset, file_); }
 
   // ----- top level --------------------------------------------------------------------------
   void parse() {
@@ -307,8 +268,8 @@ class Loader {
     if (auto s = section("goal")) parse_ground_list(s->first, s->second, "goal", domain_.goal);
     if (auto s = section("disturbances")) parse_disturbances(s->first, s->second);
     if (auto s = section("cost")) parse_cost(s->first, s->second);
-    if (auto s = section("physics")) domain_.physics = s->second;
-    if (auto s = section("ga")) domain_.ga = s->second;
+    if (auto s = section("physics")) domain_.physics = Section(s->second);
+    if (auto s = section("ga")) domain_.ga = Section(s->second);
     warn_unused_predicates();
   }
 
@@ -517,7 +478,7 @@ class Loader {
       const std::string& name = k.Scalar();
       const SourceLoc loc = loc_of(k);
       if (!check_identifier(name, loc, "predicate")) continue;
-      if (is_reserved_name(name)) {
+      if (bt::is_reserved_genome_word(name)) {
         error(loc, "'" + name + "' is reserved by the genome syntax (s, f, p, pN, sm, fm) and " +
                        "cannot name a predicate");
         continue;
@@ -600,184 +561,8 @@ class Loader {
     return groups;
   }
 
-  std::vector<LitToken> tokenize(const std::vector<Fragment>& frags) {
-    std::vector<LitToken> toks;
-    for (std::size_t fi = 0; fi < frags.size(); ++fi) {
-      const Fragment& f = frags[fi];
-      if (fi > 0) toks.push_back(LitToken{LitToken::Comma, ",", loc_in(f, 0)});
-      std::size_t i = 0;
-      while (i < f.text.size()) {
-        const char c = f.text[i];
-        if (std::isspace(static_cast<unsigned char>(c))) {
-          ++i;
-          continue;
-        }
-        if (c == '(' || c == ')' || c == ',') {
-          toks.push_back(LitToken{c == '(' ? LitToken::Open
-                                  : c == ')' ? LitToken::Close
-                                             : LitToken::Comma,
-                                  std::string(1, c), loc_in(f, i)});
-          ++i;
-          continue;
-        }
-        if (std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-') {
-          const std::size_t start = i;
-          while (i < f.text.size() && (std::isalnum(static_cast<unsigned char>(f.text[i])) ||
-                                       f.text[i] == '_' || f.text[i] == '-'))
-            ++i;
-          toks.push_back(LitToken{LitToken::Name, f.text.substr(start, i - start), loc_in(f, start)});
-          continue;
-        }
-        toks.push_back(LitToken{LitToken::Bad, std::string(1, c), loc_in(f, i)});
-        ++i;
-      }
-    }
-    return toks;
-  }
-
-  // Syntax of one literal: NAME [ '(' [ NAME { ',' NAME } ] ')' ].
-  std::optional<ParsedLiteral> parse_literal(const std::vector<Fragment>& frags,
-                                             const std::string& what) {
-    ParsedLiteral lit;
-    for (std::size_t i = 0; i < frags.size(); ++i) lit.text += (i ? ", " : "") + frags[i].text;
-    std::vector<LitToken> toks = tokenize(frags);
-    const SourceLoc start = loc_in(frags.front(), 0);
-    if (!refuse_unsupported(toks, lit.text, what)) return std::nullopt;
-    // "not on(a, b)" / "!on(a, b)" (quoted): a negated literal.
-    if (toks.size() >= 2 && toks[1].kind == LitToken::Name &&
-        ((toks[0].kind == LitToken::Name && toks[0].text == "not") ||
-         (toks[0].kind == LitToken::Bad && toks[0].text == "!"))) {
-      lit.negated = true;
-      toks.erase(toks.begin());
-    }
-    // "x != y", "x == y": a constraint between two terms.
-    if (!lit.negated && toks.size() >= 3 && toks[0].kind == LitToken::Name &&
-        toks.back().kind == LitToken::Name) {
-      std::string op;
-      for (std::size_t k = 1; k + 1 < toks.size(); ++k) op += toks[k].kind == LitToken::Bad ? toks[k].text : " ";
-      if (op == "!=" || op == "==" || op == "=") {
-        lit.kind = op == "!=" ? ParsedLiteral::NotEqual : ParsedLiteral::Equal;
-        lit.head = toks[0].text;
-        lit.head_loc = toks[0].loc;
-        lit.args = {toks.back().text};
-        lit.arg_locs = {toks.back().loc};
-        return lit;
-      }
-    }
-    for (const auto& t : toks)
-      if (t.kind == LitToken::Bad) {
-        error(t.loc, "unexpected character '" + t.text + "' in literal '" + lit.text + "' of " +
-                         what);
-        return std::nullopt;
-      }
-    if (toks.empty()) {
-      error(start, "empty literal in " + what);
-      return std::nullopt;
-    }
-    std::size_t i = 0;
-    if (toks[0].kind != LitToken::Name) {
-      if (toks[0].kind == LitToken::Close)
-        error(toks[0].loc, "unbalanced parentheses in literal '" + lit.text + "': ')' without '('");
-      else
-        error(toks[0].loc, "literal '" + lit.text + "' of " + what +
-                               " must start with a predicate name");
-      return std::nullopt;
-    }
-    lit.head = toks[0].text;
-    lit.head_loc = toks[0].loc;
-    i = 1;
-    if (i < toks.size() && toks[i].kind == LitToken::Open) {
-      const SourceLoc open_loc = toks[i].loc;
-      ++i;
-      bool closed = false;
-      bool expect_name = true;
-      bool first = true;
-      while (i < toks.size()) {
-        const LitToken& t = toks[i];
-        if (t.kind == LitToken::Close) {
-          if (expect_name && !first) {
-            error(t.loc, "missing argument in literal '" + lit.text + "'");
-            return std::nullopt;
-          }
-          closed = true;
-          ++i;
-          break;
-        }
-        if (t.kind == LitToken::Open) {
-          error(t.loc, "nested parentheses in literal '" + lit.text +
-                           "': arguments must be object or parameter names");
-          return std::nullopt;
-        }
-        if (expect_name) {
-          if (t.kind != LitToken::Name) {
-            error(t.loc, "missing argument in literal '" + lit.text + "'");
-            return std::nullopt;
-          }
-          lit.args.push_back(t.text);
-          lit.arg_locs.push_back(t.loc);
-          expect_name = false;
-        } else {
-          if (t.kind != LitToken::Comma) {
-            error(t.loc, "expected ',' or ')' before '" + t.text + "' in literal '" + lit.text +
-                             "'");
-            return std::nullopt;
-          }
-          expect_name = true;
-        }
-        first = false;
-        ++i;
-      }
-      if (!closed) {
-        error(open_loc, "unbalanced parentheses in literal '" + lit.text + "': '(' is never closed");
-        return std::nullopt;
-      }
-    }
-    if (i < toks.size()) {
-      const LitToken& t = toks[i];
-      if (t.kind == LitToken::Close)
-        error(t.loc, "unbalanced parentheses in literal '" + lit.text + "': ')' without '('");
-      else if (t.kind == LitToken::Open)
-        error(t.loc, "unexpected '(' in literal '" + lit.text + "'");
-      else if (t.kind == LitToken::Comma && toks.size() > 1 && toks[1].kind != LitToken::Open)
-        error(t.loc, "unexpected ',' in literal '" + lit.text +
-                         "': write one literal per list entry, arguments inside parentheses");
-      else
-        error(t.loc, "unexpected '" + t.text + "' after literal '" + lit.text + "'");
-      return std::nullopt;
-    }
-    return lit;
-  }
-
-  // Conditions STRIPS cannot say, named: true when the literal has none of them.
-  bool refuse_unsupported(const std::vector<LitToken>& toks, const std::string& text,
-                          const std::string& what) {
-    const bool goal = what.find("'goal'") != std::string::npos;
-    int depth = 0;
-    for (std::size_t k = 0; k < toks.size(); ++k) {
-      const LitToken& t = toks[k];
-      depth += t.kind == LitToken::Open ? 1 : t.kind == LitToken::Close ? -1 : 0;
-      const bool word = t.kind == LitToken::Name && depth == 0;
-      if ((word && (t.text == "or" || t.text == "OR")) || (t.kind == LitToken::Bad && t.text == "|")) {
-        error(t.loc, std::string(goal ? "disjunctive goals are not supported"
-                                      : "disjunctive preconditions are not supported") +
-                         " ('" + text + "'): " + what + " is a conjunction; list each literal as an entry");
-        return false;
-      }
-      if (word && k == 0 && (t.text == "forall" || t.text == "exists")) {
-        error(t.loc, "quantified conditions ('" + t.text + "') are not supported in " + what);
-        return false;
-      }
-      if (word && k == 0 && t.text == "when") {
-        error(t.loc, "conditional effects ('when') are not supported in " + what);
-        return false;
-      }
-      if (t.kind == LitToken::Bad && (t.text == "<" || t.text == ">" || t.text == "+" || t.text == "*")) {
-        error(t.loc, "numeric conditions and effects (numeric fluents) are not supported ('" + text + "' in " +
-                         what + ")");
-        return false;
-      }
-    }
-    return true;
+  std::optional<ParsedLiteral> parse_literal(const std::vector<Fragment>& frags, const std::string& what) {
+    return model::parse_literal(frags, what, file_, diags_);
   }
 
   // The predicate a literal names, after checking it exists and the arity matches.
@@ -842,7 +627,7 @@ class Loader {
       const std::string& name = k.Scalar();
       const SourceLoc loc = loc_of(k);
       bool name_ok = check_identifier(name, loc, "action");
-      if (name_ok && is_reserved_name(name)) {
+      if (name_ok && bt::is_reserved_genome_word(name)) {
         error(loc, "'" + name + "' is reserved by the genome syntax (s, f, p, pN, sm, fm) and " +
                        "cannot name an action");
         name_ok = false;

@@ -169,8 +169,8 @@ namespace {
 // Builds a Grounded: the literal tables, then the actions (all bindings, or the reachable ones).
 class Grounder {
  public:
-  Grounder(const Domain& d, const GroundLimits& limits, GroundResult& result)
-      : d_(d), limits_(limits), result_(result) {}
+  Grounder(std::shared_ptr<const Domain> d, const GroundLimits& limits, GroundResult& result)
+      : owned_(std::move(d)), d_(*owned_), limits_(limits), result_(result) {}
 
   bool run() {
     if (const std::string why = inconsistency(d_); !why.empty())
@@ -288,7 +288,7 @@ class Grounder {
       return fail(d_.predicates[biggest].loc,
                   "grounding would create " + count_text(n_literals) +
                       " ground literals, more than the limit " + std::to_string(literal_cap));
-    g_.domain = &d_;
+    g_.domain = owned_;
     const std::size_t n_obj = d_.objects.size();
     g_.position_in_type.assign(d_.types.size(), std::vector<std::int32_t>(n_obj, -1));
     for (std::size_t t = 0; t < d_.types.size(); ++t) {
@@ -829,6 +829,7 @@ class Grounder {
     return applicable;
   }
 
+  std::shared_ptr<const Domain> owned_;
   const Domain& d_;
   const GroundLimits& limits_;
   GroundResult& result_;
@@ -857,11 +858,15 @@ class Grounder {
 
 }  // namespace
 
-GroundResult ground(const Domain& d, const GroundLimits& limits) {
+GroundResult ground(std::shared_ptr<const Domain> d, const GroundLimits& limits) {
   GroundResult result;
-  Grounder grounder(d, limits, result);
+  Grounder grounder(std::move(d), limits, result);
   if (grounder.run()) result.grounded = grounder.take();
   return result;
+}
+
+GroundResult ground(const Domain& d, const GroundLimits& limits) {
+  return ground(std::make_shared<const Domain>(d), limits);
 }
 
 }  // namespace btforge::model

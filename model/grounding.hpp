@@ -2,6 +2,8 @@
 // Grounding: every ground literal and action interned once as a dense id. The planner, the
 // worlds and the GA speak these ids; names appear only at the edges.
 #include <cstdint>
+#include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -38,8 +40,10 @@ struct GroundLimits {
   std::size_t keep_all_literals_up_to = 20'000;
 };
 
+// A grounded task. It shares ownership of its lifted domain, so a Grounded may be moved, copied
+// and kept anywhere without a Domain to keep in place beside it.
 struct Grounded {
-  const Domain* domain = nullptr;  // the lifted domain (must outlive this)
+  std::shared_ptr<const Domain> domain;  // the lifted domain it was grounded from
   // LiteralId -> atom. Every type-correct atom of every predicate, then, for each predicate a
   // precondition or goal uses negated, every negated atom ("!locked(d)", Atom::negated): a
   // negative precondition is a literal of its own that actions deleting the atom add, so the
@@ -75,7 +79,9 @@ struct GroundResult {
 };
 
 // Grounds every type-correct literal (and the negations the domain uses) and the actions
-// `limits` asks for (by default the reachable ones).
+// `limits` asks for (by default the reachable ones). The result shares `domain`.
+GroundResult ground(std::shared_ptr<const Domain> domain, const GroundLimits& limits = {});
+// Same, from a domain the result keeps a copy of.
 GroundResult ground(const Domain& domain, const GroundLimits& limits = {});
 
 }  // namespace btforge::model

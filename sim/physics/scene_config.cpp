@@ -107,7 +107,7 @@ SceneConfigResult parse_scene_config(const model::Domain& domain) {
   SceneConfigResult result;
   auto& diags = result.diagnostics;
   SectionReader r(domain, diags);
-  const YAML::Node& section = domain.physics;
+  const YAML::Node& section = model::yaml_of(domain.physics);
   if (!section || section.IsNull()) {
     diags.push_back({model::Severity::Error, {domain.file, 0, 0},
                      "the domain has no physics: section (needed by the physics world)"});

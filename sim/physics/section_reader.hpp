@@ -11,6 +11,8 @@
 
 #include "model/diagnostic.hpp"
 #include "model/domain.hpp"
+#include "model/yaml_location.hpp"
+#include "model/yaml_section.hpp"
 
 namespace btforge::sim::physics {
 
@@ -22,20 +24,7 @@ class SectionReader {
   SectionReader(const model::Domain& domain, std::vector<model::Diagnostic>& diagnostics)
       : domain_(domain), diagnostics_(diagnostics) {}
 
-  model::SourceLoc loc(const YAML::Node& node) const {
-    model::SourceLoc l;
-    l.file = domain_.file;
-    try {
-      const YAML::Mark mark = node.Mark();
-      if (mark.line >= 0) {
-        l.line = mark.line + 1;
-        l.column = mark.column + 1;
-      }
-    } catch (const std::exception&) {
-      // An invalid node has no mark: leave the location at the file.
-    }
-    return l;
-  }
+  model::SourceLoc loc(const YAML::Node& node) const { return model::location_of(node, domain_.file); }
 
   void error_at(model::SourceLoc loc, const std::string& message) {
     if (loc.file.empty()) loc.file = domain_.file;

@@ -8,6 +8,7 @@ add_executable(btforge_model_tests
   pddl_test.cpp
   reachability_test.cpp
   yaml_language_test.cpp
+  yaml_location_test.cpp
 )
 target_link_libraries(btforge_model_tests PRIVATE btforge_model btforge_bt GTest::gtest_main)
 target_compile_definitions(btforge_model_tests PRIVATE

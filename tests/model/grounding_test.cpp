@@ -4,6 +4,8 @@
 
 #include <chrono>
 #include <cstdio>
+#include <memory>
+#include <optional>
 #include <string>
 
 #include "model/grounding.hpp"
@@ -46,7 +48,25 @@ TEST_F(BaseGrounding, Counts) {
   EXPECT_EQ(g.literal_count(), 12u);
   // pick and place bind x (2 blocks) and s (3 supports) to distinct objects: 2 * 3 - 2 each.
   EXPECT_EQ(g.action_count(), 8u);
-  EXPECT_EQ(g.domain, &domain);
+  ASSERT_NE(g.domain, nullptr);  // the result owns a copy of the domain
+  EXPECT_EQ(g.domain->name, domain.name);
+  EXPECT_NE(g.domain.get(), &domain);
+}
+
+// A Grounded owns its lifted domain: it outlives the Domain it was grounded from, and a moved or
+// copied Grounded still names its domain (issue 15: no "keep the Domain from moving" wrappers).
+TEST(GroundedOwnership, AGroundedOutlivesTheDomainItCameFrom) {
+  std::optional<Grounded> kept;
+  {
+    const Domain d = load_ok(testing::base_text());
+    kept = std::move(*ground(d).grounded);
+  }
+  ASSERT_NE(kept->domain, nullptr);
+  EXPECT_FALSE(kept->domain->actions.empty());
+  const Grounded copy = *kept;
+  EXPECT_EQ(copy.domain, kept->domain);  // shared, not copied again
+  auto shared = std::make_shared<const Domain>(load_ok(testing::base_text()));
+  EXPECT_EQ(ground(shared).grounded->domain, shared);
 }
 
 TEST_F(BaseGrounding, LiteralIdsAreDenseInPredicateThenArgumentOrder) {

@@ -99,7 +99,8 @@ std::string random_domain(std::mt19937& rng) {
 }
 
 void check_consistent(const Domain& d, const Grounded& g) {
-  ASSERT_EQ(g.domain, &d);
+  ASSERT_NE(g.domain, nullptr);
+  ASSERT_EQ(g.domain->name, d.name);
   // Literal count is the sum over predicates of the product of slot type sizes, twice for a
   // predicate used negated (its table of negated literals).
   std::set<PredicateId> negated;
