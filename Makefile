@@ -4,13 +4,13 @@ JOBS ?= 2
 CMAKE_FLAGS ?=
 DEBIAN_PACKAGES = cmake g++ make libsimbody-dev libeigen3-dev libboost-graph-dev libyaml-cpp-dev \
   libgtest-dev libcli11-dev nlohmann-json3-dev libtbb-dev libbenchmark-dev libtinyxml2-dev \
-  graphviz gnuplot-nox libopenmpi-dev openmpi-bin libjs-three chromium
+  graphviz gnuplot-nox libopenmpi-dev openmpi-bin libjs-three chromium clang-format
 BTFORGE = $(BUILD)/cli/btforge
 # ccache, when the machine has it, makes a rebuild of unchanged sources (a second clone, the
 # sanitizer build after a branch switch) nearly free; without it the build is the same.
 LAUNCHER = $(if $(shell command -v ccache 2>/dev/null),-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
 
-.PHONY: deps build demo test bench clean fuzz test-sanitize
+.PHONY: deps build demo test bench clean fuzz test-sanitize format format-check
 
 # Installs only what is missing, so a machine that has everything never touches apt.
 deps:
@@ -38,8 +38,21 @@ demo: build
 # The whole suite (slow-labelled scenarios included), then the unit tests again under
 # AddressSanitizer + UndefinedBehaviorSanitizer.
 test: build
+	$(MAKE) format-check
 	cd $(BUILD) && ctest --output-on-failure -j$(JOBS)
 	$(MAKE) test-sanitize
+
+# Every C++ file tracked by git as .clang-format says (clang-format 14, Debian's). `make format`
+# rewrites them; `make format-check` lists the files that differ and fails.
+CXX_SOURCES = $(shell git ls-files '*.cpp' '*.hpp')
+format-check: deps
+	@clang-format --dry-run --Werror $(CXX_SOURCES) 2>/dev/null || \
+	  { clang-format --dry-run $(CXX_SOURCES) 2>&1 | grep -o '^[^:]*' | sort -u | sed 's/^/not formatted: /'; \
+	    echo "run 'make format' and commit the result"; exit 1; }
+	@echo "format-check: $(words $(CXX_SOURCES)) files as .clang-format says"
+
+format:
+	clang-format -i $(CXX_SOURCES)
 
 # Every benchmark program; figures and commands are recorded in bench/RESULTS.md.
 bench: build

@@ -34,7 +34,6 @@ struct Tower {
     auto g = model::ground(domain);
     if (!g.grounded) throw std::runtime_error("tower3.yaml does not ground");
     grounded = std::move(*g.grounded);
-    grounded.domain = &domain;
     auto parsed = bt::parse_genome(slurp(std::string(BTFORGE_SOURCE_DIR) + "/tests/data/tower3.solution.genome"),
                                    grounded.vocabulary);
     if (!parsed.ok()) throw std::runtime_error("tower3 solution genome does not parse");

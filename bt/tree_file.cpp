@@ -43,7 +43,12 @@ TreeFormat detect_tree_format(std::string_view content) {
 
 TreeParse load_tree_text(std::string_view content, const Vocabulary& vocabulary) {
   switch (detect_tree_format(content)) {
+#ifdef BTFORGE_LEAN
+    // The lean btforge (cli/full_binary.hpp) links no XML reader; it reads no trees either.
+    case TreeFormat::Xml: return TreeParse{{}, ParseError{0, 0, "BT.CPP XML is read by btforge-full"}};
+#else
     case TreeFormat::Xml: return parse_btcpp_xml(content, vocabulary);
+#endif
     case TreeFormat::Json: return parse_json_tree(content, vocabulary);
     default: break;
   }
@@ -71,7 +76,11 @@ std::string format_tree(const Tree& tree, const Vocabulary& vocabulary, TreeForm
     case TreeFormat::Genome: return to_genome(tree, vocabulary) + "\n";
     case TreeFormat::Json: return to_json_text(tree, vocabulary);
     case TreeFormat::Dot: return to_dot(tree, vocabulary);
+#ifdef BTFORGE_LEAN
+    case TreeFormat::Xml: return {};  // the lean front hands --format xml to btforge-full first
+#else
     case TreeFormat::Xml: return to_btcpp_xml(tree, vocabulary);
+#endif
   }
   return {};
 }

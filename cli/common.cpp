@@ -4,7 +4,6 @@
 
 #include <iostream>
 
-#include "bt/tree_file.hpp"
 #include "model/pddl_reader.hpp"
 #include "io/atomic_file.hpp"
 #include "io/input_file.hpp"
@@ -67,41 +66,18 @@ std::unique_ptr<LoadedDomain> load_domain(const std::string& path, std::size_t m
   for (const auto& d : loaded.diagnostics) std::cerr << d.str() << '\n';
   if (!loaded.domain) return nullptr;
   auto out = std::make_unique<LoadedDomain>();
-  out->domain = std::move(*loaded.domain);
+  auto domain = std::make_shared<const model::Domain>(std::move(*loaded.domain));
   for (const auto& d : loaded.diagnostics)
     if (d.severity == model::Severity::Warning) out->warnings.push_back(d);
   model::GroundLimits limits;
   limits.max_ground_actions = max_ground;
-  model::GroundResult grounded = model::ground(out->domain, limits);
+  model::GroundResult grounded = model::ground(std::move(domain), limits);
   for (const auto& d : grounded.diagnostics) std::cerr << d.str() << '\n';
   if (!grounded.grounded) return nullptr;
   for (const auto& d : grounded.diagnostics)
     if (d.severity == model::Severity::Warning) out->warnings.push_back(d);
   out->grounded = std::move(*grounded.grounded);
-  out->grounded.domain = &out->domain;
   return out;
-}
-
-std::optional<bt::Tree> read_tree(const LoadedDomain& loaded, const std::string& tree_file,
-                                  const std::string& genome_text) {
-  std::string text = genome_text;
-  std::string source = "--genome";
-  if (!tree_file.empty()) {
-    auto content = read_file(tree_file);
-    if (!content) return std::nullopt;
-    text = std::move(*content);
-    source = tree_file;
-  }
-  bt::TreeParse parsed = bt::load_tree_text(text, loaded.grounded.vocabulary);
-  if (!parsed.ok()) {
-    const bt::ParseError& e = *parsed.error;
-    std::cerr << source;
-    if (e.line > 0) std::cerr << ':' << e.line;
-    if (e.line > 0 && e.column > 0) std::cerr << ':' << e.column;
-    std::cerr << ": error: " << e.message << '\n';
-    return std::nullopt;
-  }
-  return parsed.tree;
 }
 
 }  // namespace btforge::cli

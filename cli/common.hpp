@@ -1,5 +1,5 @@
 #pragma once
-// What every subcommand needs: load and ground a domain, read a tree, check an output path (output
+// What every subcommand needs: load and ground a domain, read a file, check an output path (output
 // files are written with io::write_file_atomically).
 // Errors are printed here (the CLI is the only layer that prints) and turned into exit codes.
 #include <memory>
@@ -16,9 +16,9 @@
 namespace btforge::cli {
 
 struct LoadedDomain {
-  model::Domain domain;
-  model::Grounded grounded;  // points into `domain`: LoadedDomain never moves
+  model::Grounded grounded;  // owns its lifted domain
   std::vector<model::Diagnostic> warnings;
+  const model::Domain& domain() const { return *grounded.domain; }
 };
 
 // Loads, validates and grounds; prints every diagnostic to stderr. nullptr on error. `path` is a
@@ -29,11 +29,6 @@ std::unique_ptr<LoadedDomain> load_domain(const std::string& path, std::size_t m
 // Registers the positional DOMAIN [PROBLEM] of every command that reads a domain: a YAML file,
 // or a PDDL domain file followed by a PDDL problem file.
 void add_domain_arguments(CLI::App& sub, std::string& domain, std::string& problem);
-
-// Reads the tree from --tree FILE (genome text, BT.CPP XML or JSON) or --genome TEXT; prints
-// FILE:LINE:COL errors. nullopt on error.
-std::optional<bt::Tree> read_tree(const LoadedDomain& loaded, const std::string& tree_file,
-                                  const std::string& genome_text);
 
 // Reads a whole file (up to io::max_input_bytes) and marks it as an input of this run (no output
 // may overwrite it); nullopt (and "PATH: error: REASON" on stderr) when it cannot.

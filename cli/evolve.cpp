@@ -178,7 +178,7 @@ int evolve(const EvolveOptions& opt, MpiSession* mpi) {
   }
   auto loaded = load_domain(opt.domain, opt.max_ground, opt.problem);
   if (!loaded) return kExitInvalid;
-  const std::optional<ga::GaConfig> configured = ga_config_with_flags(loaded->domain, opt.ga, "btforge evolve");
+  const std::optional<ga::GaConfig> configured = ga_config_with_flags(loaded->domain(), opt.ga, "btforge evolve");
   if (!configured) return kExitInvalid;
   const ga::GaConfig& config = *configured;
 
@@ -203,7 +203,7 @@ int evolve(const EvolveOptions& opt, MpiSession* mpi) {
       }
       if (checkpoint && !resume_flags_agree(opt, *checkpoint)) return kExitInvalid;
     }
-    world = choose_world(opt, loaded->domain, checkpoint ? &*checkpoint : nullptr, !worker);
+    world = choose_world(opt, loaded->domain(), checkpoint ? &*checkpoint : nullptr, !worker);
     if (!world) return kExitInvalid;
     if (checkpoint) max_ticks = checkpoint->config.max_ticks;  // the run's tick limit is the checkpoint's
   }
@@ -226,13 +226,13 @@ int evolve(const EvolveOptions& opt, MpiSession* mpi) {
     mo.timeout_seconds = opt.mpi_timeout;
     mo.log = [](const std::string& line) { std::cerr << "btforge evolve: mpi: " << line << '\n'; };
     mpi->evaluator = std::make_unique<ga::mpi::MpiEvaluator>(MPI_COMM_WORLD, mo);
-    mpi->evaluator->set_settings(ga::EpisodeSettings{loaded->domain.cost, max_ticks});
+    mpi->evaluator->set_settings(ga::EpisodeSettings{loaded->domain().cost, max_ticks});
     problem.evaluator = mpi->evaluator.get();
   }
 #else
   (void)mpi;
 #endif
-  problem.weights = loaded->domain.cost;
+  problem.weights = loaded->domain().cost;
   problem.deterministic = world->name == "symbolic" && ga::is_deterministic(world->disturbances);
   const bool seeded = opt.resume.empty() ? config.from != ga::Seeding::Random || config.keep_baseline : true;
   if (seeded) {
@@ -304,7 +304,7 @@ int evolve(const EvolveOptions& opt, MpiSession* mpi) {
   if (opt.json) {
     std::cout << ga::summary_json(result).dump(2) << '\n';
   } else {
-    std::cout << loaded->domain.name << ": " << result.generations << " generation(s) of " << result.config.population()
+    std::cout << loaded->domain().name << ": " << result.generations << " generation(s) of " << result.config.population()
               << " in the " << world->name << " world, seed " << result.config.seed << ", from "
               << ga::to_string(result.config.from) << '\n';
     if (!result.best_genome.empty()) {

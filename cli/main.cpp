@@ -2,17 +2,23 @@
 #include <exception>
 #include <iostream>
 #include <map>
+#include <string_view>
 
 #include <CLI/CLI.hpp>
 
 #include "cli/commands.hpp"
 #include "cli/exit_codes.hpp"
 #include "cli/flag_checks.hpp"
+#include "cli/full_binary.hpp"
 #include "io/input_file.hpp"
 #include "io/interrupt.hpp"
 
 int main(int argc, char** argv) {
   using namespace btforge::cli;
+  remember_arguments(argc, argv);
+  // The lean front runs `plan` only; everything else is btforge-full's (cli/full_binary.hpp).
+  if constexpr (kLeanBinary)
+    if (argc < 2 || std::string_view(argv[1]) != "plan") return run_full_binary();
   // Ctrl-C and SIGTERM end every command with exit 130 (evolve stops at a consistent point
   // first); temporaries being written are removed (io/interrupt.hpp).
   btforge::io::install_interrupt_handlers();
@@ -26,13 +32,15 @@ int main(int argc, char** argv) {
     CommandRun run = register_command(app);
     commands[app.get_subcommands({})[before]] = std::move(run);
   };
-  add(add_check_command);
+  if constexpr (!kLeanBinary) add(add_check_command);
   add(add_plan_command);
-  add(add_run_command);
-  add(add_show_command);
-  add(add_evolve_command);
-  add(add_compare_command);
-  add(add_convert_command);
+  if constexpr (!kLeanBinary) {
+    add(add_run_command);
+    add(add_show_command);
+    add(add_evolve_command);
+    add(add_compare_command);
+    add(add_convert_command);
+  }
   // Every input file (domain, tree) is read up to this size (README "Files and safety").
   std::uint64_t max_input_mb = btforge::io::kDefaultMaxInputBytes >> 20;
   for (CLI::App* sub : app.get_subcommands({})) {

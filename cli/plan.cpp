@@ -12,6 +12,7 @@
 #include "cli/common.hpp"
 #include "cli/exit_codes.hpp"
 #include "cli/flag_checks.hpp"
+#include "cli/full_binary.hpp"
 #include "cli/planning.hpp"
 #include "cli/tree_output.hpp"
 
@@ -51,6 +52,8 @@ CommandRun add_plan_command(CLI::App& app) {
       ->capture_default_str()
       ->check(count_in(1, 1'000'000'000));
   return [opt]() {
+    // Nothing is read or written yet: a format the lean front does not write goes to btforge-full.
+    if (!tree_output_available(opt->format)) return run_full_binary();
     auto loaded = load_domain(opt->domain, opt->max_ground, opt->problem);
     if (!loaded) return kExitInvalid;
     planner::SolveOptions options;
@@ -66,7 +69,7 @@ CommandRun add_plan_command(CLI::App& app) {
     const bool solved = result.status == planner::Status::Solved;
 
     if (opt->json) {
-      nlohmann::json out = {{"domain", loaded->domain.name},
+      nlohmann::json out = {{"domain", loaded->domain().name},
                             {"status", planner::to_string(result.status)},
                             {"method", result.method},
                             {"plan_length", result.plan_length},
@@ -90,7 +93,7 @@ CommandRun add_plan_command(CLI::App& app) {
     if (!opt->output.empty() || !opt->json) {
       if (const int code = write_tree_output(result.tree, vocabulary, opt->format, opt->output); code != kExitOk)
         return code;
-      std::cerr << loaded->domain.name << ": planned (" << result.method << ") " << s.nodes << " nodes, depth " << s.depth << ", "
+      std::cerr << loaded->domain().name << ": planned (" << result.method << ") " << s.nodes << " nodes, depth " << s.depth << ", "
                 << s.expansions << " expansions, " << s.conflicts_resolved << " conflicts resolved in "
                 << std::fixed << std::setprecision(3) << s.planning_seconds * 1000.0 << " ms; executes "
                 << s.executed_actions << " actions from init\n";

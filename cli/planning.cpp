@@ -17,7 +17,7 @@ planner::Result plan_domain(const LoadedDomain& loaded, const planner::Limits& l
 planner::Result solve_domain(const LoadedDomain& loaded, const planner::SolveOptions& options) {
   planner::Result result = planner::solve(planner::Problem::from_grounded(loaded.grounded), options);
   if (result.status != planner::Status::Solved)
-    std::cerr << loaded.domain.file << ": error: no plan (" << planner::to_string(result.status)
+    std::cerr << loaded.domain().file << ": error: no plan (" << planner::to_string(result.status)
               << "): " << result.reason << '\n';
   return result;
 }

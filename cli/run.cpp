@@ -10,6 +10,7 @@
 #include "bt/trace.hpp"
 #include "cli/commands.hpp"
 #include "cli/common.hpp"
+#include "cli/tree_input.hpp"
 #include "cli/exit_codes.hpp"
 #include "cli/flag_checks.hpp"
 #include "cli/planning.hpp"
@@ -96,7 +97,7 @@ int run(const RunOptions& opt) {
     }
 
   const model::Disturbances disturbances =
-      effective_disturbances(loaded->domain, opt.world, {opt.drop, opt.knock, opt.action_failure});
+      effective_disturbances(loaded->domain(), opt.world, {opt.drop, opt.knock, opt.action_failure});
   const WorldFactory factory = world_factory(*loaded, opt.world, disturbances);
   if (!factory) return kExitInvalid;
   std::unique_ptr<sim::EpisodeWorld> world = factory();
@@ -137,10 +138,10 @@ int run(const RunOptions& opt) {
       replan.episode = episode;
       if (record) replan.on_tree = record->tree_observer();
       planner::ReplanStats stats;
-      r = planner::run_episode_with_replanning(*analysis, episode_tree, episode_world, replan, loaded->domain.cost, &stats);
+      r = planner::run_episode_with_replanning(*analysis, episode_tree, episode_world, replan, loaded->domain().cost, &stats);
       recovered += stats.failures_recovered;
     } else {
-      r = sim::run_episode(tree, episode_world, episode, loaded->domain.cost);
+      r = sim::run_episode(tree, episode_world, episode, loaded->domain().cost);
     }
     if (record) {
       if (std::string error = record->write(r, episode.seed); !error.empty()) {
@@ -172,7 +173,7 @@ int run(const RunOptions& opt) {
   const double n = static_cast<double>(opt.episodes);
 
   if (opt.json) {
-    nlohmann::json out = {{"domain", loaded->domain.name},
+    nlohmann::json out = {{"domain", loaded->domain().name},
                           {"world", opt.world},
                           {"seed", opt.seed},
                           {"nodes", tree.size()},
@@ -195,7 +196,7 @@ int run(const RunOptions& opt) {
     std::cout << out.dump(2) << '\n';
     return kExitOk;
   }
-  std::cout << loaded->domain.name << ": " << opt.episodes << " episode(s) of " << tree_source << " (" << tree.size()
+  std::cout << loaded->domain().name << ": " << opt.episodes << " episode(s) of " << tree_source << " (" << tree.size()
             << " nodes) in the " << opt.world << " world, seed " << opt.seed;
   if (disturbances.drop_probability > 0) std::cout << ", drop " << disturbances.drop_probability;
   if (disturbances.knock_probability > 0) std::cout << ", knock " << disturbances.knock_probability;

@@ -4,6 +4,7 @@
 
 #include "cli/commands.hpp"
 #include "cli/common.hpp"
+#include "cli/tree_input.hpp"
 #include "cli/exit_codes.hpp"
 #include "cli/flag_checks.hpp"
 #include "cli/tree_output.hpp"
@@ -59,7 +60,7 @@ CommandRun add_show_command(CLI::App& app) {
     std::vector<bt::Status> status;
     if (opt->episode) {
       const WorldFactory factory =
-          world_factory(*loaded, opt->world, effective_disturbances(loaded->domain, opt->world, {}));
+          world_factory(*loaded, opt->world, effective_disturbances(loaded->domain(), opt->world, {}));
       if (!factory) return kExitInvalid;
       const auto world = factory();
       status.assign(tree->size(), bt::Status::Idle);
@@ -70,12 +71,12 @@ CommandRun add_show_command(CLI::App& app) {
       episode.on_status_change = [&status](std::uint64_t, std::int32_t node, bt::Status, bt::Status now) {
         status[static_cast<std::size_t>(node)] = now;
       };
-      const sim::EpisodeResult r = sim::run_episode(*tree, *world, episode, loaded->domain.cost);
-      std::cerr << loaded->domain.name << ": episode seed " << opt->seed << ": " << sim::to_string(r.outcome)
+      const sim::EpisodeResult r = sim::run_episode(*tree, *world, episode, loaded->domain().cost);
+      std::cerr << loaded->domain().name << ": episode seed " << opt->seed << ": " << sim::to_string(r.outcome)
                 << " after " << r.ticks << " ticks" << (r.reason.empty() ? "" : ": " + r.reason) << '\n';
     }
     return write_tree_output(*tree, loaded->grounded.vocabulary, opt->format, opt->output, status, opt->depth,
-                             loaded->domain.name);
+                             loaded->domain().name);
   };
 }
 

@@ -14,6 +14,10 @@ namespace btforge::cli {
 // Every format name `--format` accepts.
 const std::vector<std::string>& tree_output_formats();
 
+// Whether this executable writes `format` (the lean btforge writes text, genome, json and dot
+// only: cli/full_binary.hpp); every name of tree_output_formats() otherwise.
+bool tree_output_available(const std::string& format);
+
 // Writes `tree` as `format` to `output` (stdout when empty or "-"; png needs -o). An output path
 // that must not be written (a directory, an input of the run: io::output_problem) is exit 2. `status` (one per
 // node, or empty) marks the text view and colours the pictures. Returns an exit code and prints

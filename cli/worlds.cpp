@@ -47,7 +47,7 @@ WorldFactory world_factory(const LoadedDomain& loaded, const std::string& name, 
   }
 #ifdef BTFORGE_HAS_PHYSICS
   if (name == "physics") {
-    auto config = sim::physics::parse_scene_config(loaded.domain);
+    auto config = sim::physics::parse_scene_config(loaded.domain());
     if (!config.config) {
       for (const auto& d : config.diagnostics) std::cerr << d.str() << '\n';
       return nullptr;

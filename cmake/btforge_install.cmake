@@ -98,8 +98,12 @@ install(TARGETS ${BTFORGE_LIBRARIES} EXPORT btforgeTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} COMPONENT btforge_dev
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
         RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+# The command; btforge-full, where built, sits beside btforge, which hands it most commands.
 if(TARGET btforge)
   install(TARGETS btforge RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+endif()
+if(TARGET btforge-full)
+  install(TARGETS btforge-full RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 endif()
 
 set(BTFORGE_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/btforge)

@@ -25,7 +25,7 @@ int main(int argc, char** argv) {
   const model::Domain& domain = *loaded.domain;
 
   // 2. Ground: every literal and action gets a dense id; the vocabulary names the tree's leaves.
-  //    `grounded` points into `domain`, so the domain must stay where it is while it is used.
+  //    `grounded` shares ownership of the domain, so it may be kept or moved on its own.
   model::GroundResult ground = model::ground(domain);
   for (const model::Diagnostic& d : ground.diagnostics) std::cerr << d.str() << '\n';
   if (!ground.grounded) return 2;

@@ -17,7 +17,7 @@ namespace btforge::fuzz {
 
 struct Tower3 {
   model::Domain domain;
-  model::Grounded grounded;  // points into `domain`: never moved after construction
+  model::Grounded grounded;  // owns a copy of `domain`
 };
 
 inline const Tower3& tower3() {
@@ -35,7 +35,6 @@ inline const Tower3& tower3() {
       std::abort();
     }
     t->grounded = std::move(*g.grounded);
-    t->grounded.domain = &t->domain;
     return t;
   }();
   return *loaded;

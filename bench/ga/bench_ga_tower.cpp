@@ -154,7 +154,6 @@ int main(int argc, char** argv) {
   auto grounded_result = model::ground(domain);
   if (!grounded_result.grounded) return 2;
   model::Grounded grounded = std::move(*grounded_result.grounded);
-  grounded.domain = &domain;
 
   bt::Tree seed;
   std::string seed_source;

@@ -152,7 +152,6 @@ int main(int argc, char** argv) {
   auto g = model::ground(domain);
   if (!g.grounded) return 2;
   model::Grounded grounded = std::move(*g.grounded);
-  grounded.domain = &domain;
   auto created = sim::physics::PhysicsWorld::create(grounded);
   for (const auto& d : created.diagnostics) std::fprintf(stderr, "%s\n", d.str().c_str());
   if (!created.world) return 2;

@@ -1,4 +1,5 @@
-add_executable(test_cli cli_test.cpp evolve_resume_test.cpp check_physics_test.cpp plan_search_test.cpp pddl_cli_test.cpp)
+add_executable(test_cli cli_test.cpp evolve_resume_test.cpp check_physics_test.cpp plan_search_test.cpp pddl_cli_test.cpp
+                        lean_front_test.cpp)
 target_link_libraries(test_cli PRIVATE GTest::gtest_main nlohmann_json::nlohmann_json)
 target_compile_definitions(test_cli PRIVATE BTFORGE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                             BTFORGE_BINARY="$<TARGET_FILE:btforge>")
@@ -15,9 +16,9 @@ target_compile_definitions(test_cli_bounds PRIVATE BTFORGE_SOURCE_DIR="${PROJECT
 add_dependencies(test_cli_bounds btforge)
 gtest_discover_tests(test_cli_bounds)
 
-# btforge compare: the report builders are compiled in (unit tests), the binary runs end to end.
-add_executable(test_cli_compare compare_test.cpp ${PROJECT_SOURCE_DIR}/cli/compare_report.cpp)
-target_link_libraries(test_cli_compare PRIVATE GTest::gtest_main nlohmann_json::nlohmann_json tinyxml2::tinyxml2)
+# btforge compare: the report builders through btforge_cli (unit tests), the binary end to end.
+add_executable(test_cli_compare compare_test.cpp)
+target_link_libraries(test_cli_compare PRIVATE btforge_cli GTest::gtest_main)
 target_compile_definitions(test_cli_compare PRIVATE BTFORGE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                                     BTFORGE_BINARY="$<TARGET_FILE:btforge>")
 add_dependencies(test_cli_compare btforge)

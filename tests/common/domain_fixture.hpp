@@ -37,7 +37,6 @@ struct LoadedTestDomain {
     auto g = model::ground(domain);
     if (!g.grounded) throw std::runtime_error(relative_path + " does not ground");
     grounded = std::move(*g.grounded);
-    grounded.domain = &domain;
   }
   LoadedTestDomain(const LoadedTestDomain&) = delete;
   LoadedTestDomain& operator=(const LoadedTestDomain&) = delete;

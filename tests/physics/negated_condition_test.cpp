@@ -20,7 +20,6 @@ TEST(PhysicsNegatedCondition, HoldsExactlyWhenItsAtomDoesNot) {
   ASSERT_TRUE(loaded.domain) << (loaded.diagnostics.empty() ? "" : loaded.diagnostics.front().str());
   auto g = model::ground(*loaded.domain);
   ASSERT_TRUE(g.grounded);
-  g.grounded->domain = &*loaded.domain;
   auto parsed = sim::physics::parse_scene_config(*loaded.domain);
   ASSERT_TRUE(parsed.config);
   auto created = sim::physics::PhysicsWorld::create(*g.grounded, *parsed.config);

@@ -174,7 +174,6 @@ TEST(SceneLayout, ABrickMayStartPressedOnTheOneBelowAndPickingPullsItsStudsApart
   ASSERT_TRUE(loaded.domain) << loaded.diagnostics.front().str();
   auto grounded = model::ground(*loaded.domain);
   ASSERT_TRUE(grounded.grounded);
-  grounded.grounded->domain = &*loaded.domain;
   const auto parsed = parse_scene_config(*loaded.domain);
   ASSERT_TRUE(parsed.config) << joined(errors(parsed));
   auto created = sim::physics::PhysicsWorld::create(*grounded.grounded, *parsed.config);
