@@ -46,8 +46,7 @@ void BM_TickTowerBuilt(benchmark::State& state) {
   static Tower tower;
   sim::SymbolicWorld world(tower.grounded);
   bt::Executor executor(tower.tree);
-  while (executor.tick(world) == bt::Status::Running) {
-  }
+  while (executor.tick(world) == bt::Status::Running) {}
   const std::uint64_t before = executor.visits();
   for (auto _ : state) benchmark::DoNotOptimize(executor.tick(world));
   state.counters["node_visits_per_s"] =

@@ -39,7 +39,8 @@ std::string to_dot(const Tree& tree, const Vocabulary& vocabulary, const std::ve
   // Level of every node (root 1), from the pre-order sizes.
   std::vector<int> level(tree.size(), 1);
   for (std::int32_t i = 0; i < n; ++i)
-    for (std::int32_t c = i + 1; c < i + tree[static_cast<std::size_t>(i)].size; c += tree[static_cast<std::size_t>(c)].size)
+    for (std::int32_t c = i + 1; c < i + tree[static_cast<std::size_t>(i)].size;
+         c += tree[static_cast<std::size_t>(c)].size)
       level[static_cast<std::size_t>(c)] = level[static_cast<std::size_t>(i)] + 1;
   const auto hidden = [&](std::int32_t i) { return max_depth > 0 && level[static_cast<std::size_t>(i)] > max_depth; };
   for (std::int32_t i = 0; i < n; ++i) {
@@ -47,10 +48,28 @@ std::string to_dot(const Tree& tree, const Vocabulary& vocabulary, const std::ve
     const Node& node = tree[static_cast<std::size_t>(i)];
     std::string label, shape, fill, extra;
     switch (node.kind) {
-      case NodeKind::Sequence: label = "→"; shape = "box"; fill = "orange"; break;
-      case NodeKind::SequenceMemory: label = "→*"; shape = "box"; fill = "orange"; extra = ", peripheries=2"; break;
-      case NodeKind::Fallback: label = "?"; shape = "octagon"; fill = "cyan"; break;
-      case NodeKind::FallbackMemory: label = "?*"; shape = "octagon"; fill = "cyan"; extra = ", peripheries=2"; break;
+      case NodeKind::Sequence:
+        label = "→";
+        shape = "box";
+        fill = "orange";
+        break;
+      case NodeKind::SequenceMemory:
+        label = "→*";
+        shape = "box";
+        fill = "orange";
+        extra = ", peripheries=2";
+        break;
+      case NodeKind::Fallback:
+        label = "?";
+        shape = "octagon";
+        fill = "cyan";
+        break;
+      case NodeKind::FallbackMemory:
+        label = "?*";
+        shape = "octagon";
+        fill = "cyan";
+        extra = ", peripheries=2";
+        break;
       case NodeKind::Parallel: {
         const std::int32_t children = tree.child_count(i);
         label = "⇉ " + std::to_string(node.threshold == 0 ? children : node.threshold) + "/" + std::to_string(children);
@@ -58,8 +77,17 @@ std::string to_dot(const Tree& tree, const Vocabulary& vocabulary, const std::ve
         fill = "gold";
         break;
       }
-      case NodeKind::Condition: label = vocabulary.name(node); shape = "ellipse"; fill = "lightgoldenrod1"; break;
-      case NodeKind::Action: label = vocabulary.name(node); shape = "box"; fill = "gray90"; extra = ", style=\"filled,rounded\""; break;
+      case NodeKind::Condition:
+        label = vocabulary.name(node);
+        shape = "ellipse";
+        fill = "lightgoldenrod1";
+        break;
+      case NodeKind::Action:
+        label = vocabulary.name(node);
+        shape = "box";
+        fill = "gray90";
+        extra = ", style=\"filled,rounded\"";
+        break;
     }
     if (node.size > 1 && max_depth > 0 && level[static_cast<std::size_t>(i)] == max_depth) {
       label += "\n(+" + std::to_string(node.size - 1) + " nodes)";
@@ -68,7 +96,8 @@ std::string to_dot(const Tree& tree, const Vocabulary& vocabulary, const std::ve
     if (static_cast<std::size_t>(i) < status.size())
       if (const char* colour = status_colour(status[static_cast<std::size_t>(i)]))
         extra += std::string(", color=") + colour + ", penwidth=3";
-    out += "  n" + std::to_string(i) + " [label=" + quoted(label) + ", shape=" + shape + ", fillcolor=" + fill + extra + "];\n";
+    out += "  n" + std::to_string(i) + " [label=" + quoted(label) + ", shape=" + shape + ", fillcolor=" + fill + extra +
+           "];\n";
   }
   for (std::int32_t i = 0; i < n; ++i) {
     const Node& node = tree[static_cast<std::size_t>(i)];

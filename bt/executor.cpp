@@ -69,9 +69,7 @@ Status Executor::tick_node(std::int32_t i, World& world) {
   const std::int32_t end = i + node.size;
   Status result = Status::Failure;
   switch (node.kind) {
-    case NodeKind::Condition:
-      result = world.evaluate(node.leaf) ? Status::Success : Status::Failure;
-      break;
+    case NodeKind::Condition: result = world.evaluate(node.leaf) ? Status::Success : Status::Failure; break;
     case NodeKind::Action:
       result = previous_[i] == Status::Running ? world.resume(node.leaf) : world.start(node.leaf);
       break;
@@ -112,9 +110,12 @@ Status Executor::tick_node(std::int32_t i, World& world) {
         failures += s == Status::Failure;
       }
       const std::int32_t m = node.threshold == 0 ? children : node.threshold;
-      if (successes >= m) result = Status::Success;
-      else if (failures > children - m) result = Status::Failure;
-      else result = Status::Running;
+      if (successes >= m)
+        result = Status::Success;
+      else if (failures > children - m)
+        result = Status::Failure;
+      else
+        result = Status::Running;
       if (result != Status::Running)
         for (std::int32_t c = i + 1; c < end; c += nodes[c].size) halt_subtree(c, world);
       break;

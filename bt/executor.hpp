@@ -37,9 +37,9 @@ class Executor {
   void halt_subtree(std::int32_t i, World& world);
 
   const Tree* tree_;
-  std::vector<Status> status_;       // this tick's status per node (Idle = not reached)
-  std::vector<Status> previous_;     // last tick's
-  std::vector<std::int32_t> memory_; // memory nodes: index of the child to resume from
+  std::vector<Status> status_;        // this tick's status per node (Idle = not reached)
+  std::vector<Status> previous_;      // last tick's
+  std::vector<std::int32_t> memory_;  // memory nodes: index of the child to resume from
   std::vector<std::int32_t> running_now_, running_before_;
   std::vector<std::uint64_t> halted_tick_;  // tick in which a Parallel halted the node
   std::uint64_t tick_number_ = 0;           // never reset, so stale halted_tick_ entries never match

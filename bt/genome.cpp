@@ -9,10 +9,7 @@
 namespace btforge::bt {
 namespace {
 
-bool is_name_char(char c) {
-  return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-' || c == '.';
-}
-
+bool is_name_char(char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-' || c == '.'; }
 
 }  // namespace
 
@@ -110,7 +107,8 @@ GenomeParse parse_genome(std::string_view text, const Vocabulary& vocabulary) {
     }
     if (tok == ")") {
       if (open.empty()) return fail(t, "')' without an open control node");
-      if (child_counts[open.back()] == 0) return fail(t, "control node '" + control_token(nodes[open.back()]) + "' has no children");
+      if (child_counts[open.back()] == 0)
+        return fail(t, "control node '" + control_token(nodes[open.back()]) + "' has no children");
       const Node& closing = nodes[open.back()];
       if (closing.kind == NodeKind::Parallel && closing.threshold > child_counts[open.back()])
         return fail(t, "'" + control_token(closing) + "' needs at least " + std::to_string(closing.threshold) +
@@ -153,7 +151,10 @@ std::string to_genome(const Tree& tree, const Vocabulary& vocabulary) {
   std::vector<std::int32_t> ends;
   const auto& nodes = tree.nodes();
   for (std::int32_t i = 0; i < static_cast<std::int32_t>(nodes.size()); ++i) {
-    while (!ends.empty() && ends.back() <= i) { out += ") "; ends.pop_back(); }
+    while (!ends.empty() && ends.back() <= i) {
+      out += ") ";
+      ends.pop_back();
+    }
     const Node& node = nodes[i];
     if (is_control(node.kind)) {
       out += control_token(node);
@@ -164,19 +165,37 @@ std::string to_genome(const Tree& tree, const Vocabulary& vocabulary) {
       out += ' ';
     }
   }
-  while (!ends.empty()) { out += ") "; ends.pop_back(); }
+  while (!ends.empty()) {
+    out += ") ";
+    ends.pop_back();
+  }
   if (!out.empty()) out.pop_back();
   return out;
 }
 
 bool control_word(std::string_view word, NodeKind& kind, std::int32_t& threshold) {
   threshold = 0;
-  if (word == "s") { kind = NodeKind::Sequence; return true; }
-  if (word == "f") { kind = NodeKind::Fallback; return true; }
-  if (word == "sm") { kind = NodeKind::SequenceMemory; return true; }
-  if (word == "fm") { kind = NodeKind::FallbackMemory; return true; }
+  if (word == "s") {
+    kind = NodeKind::Sequence;
+    return true;
+  }
+  if (word == "f") {
+    kind = NodeKind::Fallback;
+    return true;
+  }
+  if (word == "sm") {
+    kind = NodeKind::SequenceMemory;
+    return true;
+  }
+  if (word == "fm") {
+    kind = NodeKind::FallbackMemory;
+    return true;
+  }
   if (!word.empty() && word[0] == 'p') {
-    if (word.size() == 1) { kind = NodeKind::Parallel; return true; }
+    if (word.size() == 1) {
+      kind = NodeKind::Parallel;
+      return true;
+    }
     if (word.size() > 7) return false;
     std::int32_t m = 0;
     for (std::size_t k = 1; k < word.size(); ++k) {
@@ -193,8 +212,9 @@ bool control_word(std::string_view word, NodeKind& kind, std::int32_t& threshold
 
 bool is_reserved_genome_word(std::string_view name) {
   if (is_control_word(name)) return true;
-  return name.size() >= 2 && name[0] == 'p' &&
-         std::all_of(name.begin() + 1, name.end(), [](char c) { return std::isdigit(static_cast<unsigned char>(c)) != 0; });
+  return name.size() >= 2 && name[0] == 'p' && std::all_of(name.begin() + 1, name.end(), [](char c) {
+           return std::isdigit(static_cast<unsigned char>(c)) != 0;
+         });
 }
 
 }  // namespace btforge::bt

@@ -99,7 +99,8 @@ bool JsonReader::read_node(const json& value, const json*& children_out) {
     const std::string& key = it.key();
     const bool allowed = key == "type" || (is_leaf(*kind) ? key == "name" : key == "children") ||
                          (*kind == NodeKind::Parallel && key == "threshold");
-    if (!allowed) return fail("/" + shown_token(key, false), "unexpected key " + shown_token(key) + " in a " + type + " node");
+    if (!allowed)
+      return fail("/" + shown_token(key, false), "unexpected key " + shown_token(key) + " in a " + type + " node");
   }
 
   if (is_leaf(*kind)) {
@@ -108,7 +109,8 @@ bool JsonReader::read_node(const json& value, const json*& children_out) {
     if (!name_it->is_string()) return fail("/name", "\"name\" must be a string");
     const std::string name = name_it->get<std::string>();
     auto leaf = vocabulary_.find(name);
-    if (!leaf) return fail("/name", "unknown leaf " + shown_token(name) + " (not a ground condition or action of the domain)");
+    if (!leaf)
+      return fail("/name", "unknown leaf " + shown_token(name) + " (not a ground condition or action of the domain)");
     if (leaf->kind != *kind)
       return fail("/type", "'" + name + "' is " + (leaf->kind == NodeKind::Action ? "an action" : "a condition") +
                                ", not " + (*kind == NodeKind::Action ? "an action" : "a condition"));
@@ -126,8 +128,7 @@ bool JsonReader::read_node(const json& value, const json*& children_out) {
   if (*kind == NodeKind::Parallel) {
     auto threshold_it = value.find("threshold");
     if (threshold_it != value.end()) {
-      if (!threshold_it->is_number_integer())
-        return fail("/threshold", "\"threshold\" must be an integer");
+      if (!threshold_it->is_number_integer()) return fail("/threshold", "\"threshold\" must be an integer");
       const auto m = threshold_it->get<std::int64_t>();
       if (m < 1 || m > static_cast<std::int64_t>(children.size()))
         return fail("/threshold", "threshold " + std::to_string(m) + " not in 1.." + std::to_string(children.size()));

@@ -20,7 +20,8 @@ std::string to_text_view(const Tree& tree, const Vocabulary& vocabulary, const s
     while (!ends.empty() && ends.back() <= i) ends.pop_back();
     const Node& node = tree[static_cast<std::size_t>(i)];
     if (!status.empty()) {
-      out += status_mark(static_cast<std::size_t>(i) < status.size() ? status[static_cast<std::size_t>(i)] : Status::Idle);
+      out +=
+          status_mark(static_cast<std::size_t>(i) < status.size() ? status[static_cast<std::size_t>(i)] : Status::Idle);
       out += ' ';
     }
     out.append(2 * ends.size(), ' ');
@@ -31,8 +32,9 @@ std::string to_text_view(const Tree& tree, const Vocabulary& vocabulary, const s
       case NodeKind::FallbackMemory: out += "Fallback (memory)"; break;
       case NodeKind::Parallel: {
         const std::int32_t children = tree.child_count(i);
-        out += node.threshold == 0 ? "Parallel (all " + std::to_string(children) + ")"
-                                   : "Parallel (" + std::to_string(node.threshold) + " of " + std::to_string(children) + ")";
+        out += node.threshold == 0
+                   ? "Parallel (all " + std::to_string(children) + ")"
+                   : "Parallel (" + std::to_string(node.threshold) + " of " + std::to_string(children) + ")";
         break;
       }
       case NodeKind::Condition: out += "condition " + vocabulary.name(node); break;

@@ -98,7 +98,8 @@ std::string trace_problem(const std::string& path, const Tree& tree) {
            " nodes; this tree has " + std::to_string(tree.size()) + " (record it as .jsonl)";
   // A .btlog carries the tree as BT.CPP XML, which must read back.
   if (*format == TraceFormat::Btlog)
-    if (std::string p = write_problem(tree, TreeFormat::Xml); !p.empty()) return path + ": " + p + " (record it as .jsonl)";
+    if (std::string p = write_problem(tree, TreeFormat::Xml); !p.empty())
+      return path + ": " + p + " (record it as .jsonl)";
   return {};
 }
 

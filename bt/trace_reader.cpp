@@ -138,7 +138,8 @@ JsonlRead read_trace_jsonl(std::string_view text) {
       if (!j.contains(key)) return fail("no \"" + key + "\"");
     if (j.size() != keys.size())
       for (const auto& item : j.items())
-        if (std::find(keys.begin(), keys.end(), item.key()) == keys.end()) return fail("unknown key \"" + item.key() + "\"");
+        if (std::find(keys.begin(), keys.end(), item.key()) == keys.end())
+          return fail("unknown key \"" + item.key() + "\"");
     if (!j["tick"].is_number_unsigned()) return fail("\"tick\" is not a non-negative integer");
     if (!j["time"].is_number()) return fail("\"time\" is not a number");
     if (!j["node"].is_number_integer() || j["node"].get<std::int64_t>() < 0 || j["node"].get<std::int64_t>() > 0xFFFE)

@@ -13,9 +13,9 @@
 namespace btforge::bt {
 
 struct BtlogRecord {
-  std::uint64_t offset_us = 0;  // from the start time (48 bits in the file)
-  std::uint16_t uid = 0;        // the node's `_uid` in the XML
-  Status status = Status::Idle; // the status the node changed to
+  std::uint64_t offset_us = 0;   // from the start time (48 bits in the file)
+  std::uint16_t uid = 0;         // the node's `_uid` in the XML
+  Status status = Status::Idle;  // the status the node changed to
   bool operator==(const BtlogRecord& o) const { return offset_us == o.offset_us && uid == o.uid && status == o.status; }
 };
 
@@ -53,7 +53,7 @@ struct TraceLine {
 
 struct JsonlRead {
   std::vector<TraceLine> lines;
-  std::string error;        // "line N: ..." when not ok
+  std::string error;  // "line N: ..." when not ok
   bool ok() const { return error.empty(); }
 };
 

@@ -30,8 +30,8 @@ struct Node {
   // Parallel: the success threshold M; 0 means "all children" (the `p(` token).
   // Leaves: unused (0).
   std::int32_t threshold = 0;
-  LeafId leaf = -1;         // leaves only; -1 for control nodes
-  std::int32_t size = 1;    // nodes in this subtree, itself included
+  LeafId leaf = -1;       // leaves only; -1 for control nodes
+  std::int32_t size = 1;  // nodes in this subtree, itself included
 
   static Node control(NodeKind k, std::int32_t threshold = 0) { return Node{k, threshold, -1, 1}; }
   static Node condition(LeafId id) { return Node{NodeKind::Condition, 0, id, 1}; }

@@ -25,7 +25,7 @@ struct ParseError {
 };
 
 struct TreeParse {
-  Tree tree;                         // empty when error is set
+  Tree tree;  // empty when error is set
   std::optional<ParseError> error;
   bool ok() const { return !error.has_value(); }
 };

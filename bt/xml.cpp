@@ -22,15 +22,15 @@ namespace {
 //   exactly one child and an ID that is not a registered node, control nodes with >= 1 child,
 //   leaves without children; compact elements must not carry an ID attribute.
 constexpr const char* kReservedAttributes[] = {
-    "name", "ID", "_autoremap", "_description", "__shared_blackboard", "_skipIf", "_successIf",
-    "_failureIf", "_while", "_onSuccess", "_onFailure", "_onHalted", "_post",
+    "name",       "ID",     "_autoremap", "_description", "__shared_blackboard", "_skipIf", "_successIf",
+    "_failureIf", "_while", "_onSuccess", "_onFailure",   "_onHalted",           "_post",
 };
 
 // XML structure names and BT.CPP's generic tags: a leaf element with one of these names would
 // not be read as our leaf.
 constexpr const char* kStructureNames[] = {
-    "root", "Root", "BehaviorTree", "TreeNodesModel", "include", "Action", "Condition", "Control",
-    "Decorator", "SubTree", "input_port", "output_port", "inout_port",
+    "root",    "Root",      "BehaviorTree", "TreeNodesModel", "include",     "Action",     "Condition",
+    "Control", "Decorator", "SubTree",      "input_port",     "output_port", "inout_port",
 };
 
 bool is_ascii_alpha(char c) { return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z'); }
@@ -165,11 +165,16 @@ bool XmlReader::read(const tinyxml2::XMLElement* e, int depth) {
 
   std::optional<NodeKind> control;
   if (!required_leaf) {
-    if (type == "ReactiveSequence") control = NodeKind::Sequence;
-    else if (type == "ReactiveFallback") control = NodeKind::Fallback;
-    else if (type == "Sequence") control = NodeKind::SequenceMemory;
-    else if (type == "Fallback") control = NodeKind::FallbackMemory;
-    else if (type == "Parallel") control = NodeKind::Parallel;
+    if (type == "ReactiveSequence")
+      control = NodeKind::Sequence;
+    else if (type == "ReactiveFallback")
+      control = NodeKind::Fallback;
+    else if (type == "Sequence")
+      control = NodeKind::SequenceMemory;
+    else if (type == "Fallback")
+      control = NodeKind::FallbackMemory;
+    else if (type == "Parallel")
+      control = NodeKind::Parallel;
   }
   if (control) {
     if (child_element_count(e) == 0) return fail(e, "<" + type + "> must have 1 or more children");
@@ -214,8 +219,8 @@ bool XmlReader::read_parallel_thresholds(const tinyxml2::XMLElement* e, std::siz
                        " for " + std::to_string(n) + " children");
   if (fails != n - m + 1)
     return fail(e, "Parallel failure_count=" + std::to_string(failure) + " cannot be represented: btforge's Parallel(" +
-                       std::to_string(m) + ") of " + std::to_string(n) + " children fails when more than N-M fail, i.e. failure_count=" +
-                       std::to_string(n - m + 1));
+                       std::to_string(m) + ") of " + std::to_string(n) +
+                       " children fails when more than N-M fail, i.e. failure_count=" + std::to_string(n - m + 1));
   nodes[index].threshold = success == -1 ? 0 : static_cast<std::int32_t>(m);
   return true;
 }
@@ -244,7 +249,8 @@ bool XmlReader::read_leaf(const tinyxml2::XMLElement* e, const std::string& type
   }
   std::optional<Node> leaf = vocabulary_.find(ground);
   if (!leaf && model->ports.empty()) leaf = vocabulary_.find(ground + "()");
-  if (!leaf) return fail(e, "unknown leaf " + shown_token(ground) + " (not a ground condition or action of the domain)");
+  if (!leaf)
+    return fail(e, "unknown leaf " + shown_token(ground) + " (not a ground condition or action of the domain)");
   if (name) {
     const std::optional<Node> named = vocabulary_.find(name);
     if (!named || !(*named == *leaf))
@@ -252,8 +258,9 @@ bool XmlReader::read_leaf(const tinyxml2::XMLElement* e, const std::string& type
                          vocabulary_.name(*leaf) + "' (BT.CPP runs a node by its ID and ports)");
   }
   if (required && leaf->kind != *required)
-    return fail(e, "'" + vocabulary_.name(*leaf) + "' is " + (leaf->kind == NodeKind::Action ? "an action" : "a condition") +
-                       ", not " + (*required == NodeKind::Action ? "an action" : "a condition"));
+    return fail(e, "'" + vocabulary_.name(*leaf) + "' is " +
+                       (leaf->kind == NodeKind::Action ? "an action" : "a condition") + ", not " +
+                       (*required == NodeKind::Action ? "an action" : "a condition"));
   nodes.push_back(*leaf);
   child_counts.push_back(0);
   return true;
@@ -277,7 +284,8 @@ TreeParse parse_xml_impl(std::string_view xml, const Vocabulary& vocabulary) {
   if (const char* format = root->Attribute("BTCPP_format"); format && std::string_view(format) != "4")
     return fail_at(root->GetLineNum(), std::string("BTCPP_format=\"") + format + "\": only version 4 is supported");
   if (auto* model = root->FirstChildElement("TreeNodesModel"); model && model->NextSiblingElement("TreeNodesModel"))
-    return fail_at(model->NextSiblingElement("TreeNodesModel")->GetLineNum(), "only a single <TreeNodesModel> is supported");
+    return fail_at(model->NextSiblingElement("TreeNodesModel")->GetLineNum(),
+                   "only a single <TreeNodesModel> is supported");
 
   const tinyxml2::XMLElement* tree = nullptr;
   std::size_t tree_count = 0;
@@ -285,11 +293,13 @@ TreeParse parse_xml_impl(std::string_view xml, const Vocabulary& vocabulary) {
   if (const char* main = root->Attribute("main_tree_to_execute")) {
     for (auto* t = root->FirstChildElement("BehaviorTree"); t; t = t->NextSiblingElement("BehaviorTree"))
       if (const char* id = t->Attribute("ID"); id && std::string_view(id) == main) tree = t;
-    if (!tree) return fail_at(root->GetLineNum(), std::string("main_tree_to_execute=\"") + main + "\" names no <BehaviorTree>");
+    if (!tree)
+      return fail_at(root->GetLineNum(), std::string("main_tree_to_execute=\"") + main + "\" names no <BehaviorTree>");
   } else {
     if (tree_count != 1)
-      return fail_at(root->GetLineNum(), "without main_tree_to_execute the file must hold exactly one <BehaviorTree>, it holds " +
-                                             std::to_string(tree_count));
+      return fail_at(root->GetLineNum(),
+                     "without main_tree_to_execute the file must hold exactly one <BehaviorTree>, it holds " +
+                         std::to_string(tree_count));
     tree = root->FirstChildElement("BehaviorTree");
   }
   if (child_element_count(tree) != 1) return fail_at(tree->GetLineNum(), "<BehaviorTree> must have exactly 1 child");
@@ -340,14 +350,54 @@ bool is_valid_btcpp_port_name(std::string_view port) {
 const std::vector<std::string>& btcpp_builtin_node_ids() {
   // BehaviorTreeFactory's constructor (src/bt_factory.cpp) plus names of older/newer 4.x releases.
   static const std::vector<std::string> ids = {
-      "Fallback", "AsyncFallback", "Sequence", "AsyncSequence", "SequenceWithMemory", "SequenceStar",
-      "FallbackStar", "Parallel", "ParallelAll", "ParallelFirst", "ReactiveSequence", "ReactiveFallback",
-      "IfThenElse", "WhileDoElse", "Inverter", "RetryUntilSuccessful", "KeepRunningUntilFailure", "Repeat",
-      "Timeout", "Delay", "RunOnce", "ForceSuccess", "ForceFailure", "AlwaysSuccess", "AlwaysFailure",
-      "Script", "ScriptCondition", "SetBlackboard", "Sleep", "UnsetBlackboard", "SubTree", "Precondition",
-      "Switch2", "Switch3", "Switch4", "Switch5", "Switch6", "LoopInt", "LoopBool", "LoopDouble",
-      "LoopString", "WasEntryUpdated", "SkipUnlessUpdated", "WaitValueUpdate", "ManualSelector", "TryCatch",
-      "Finally", "EntryUpdated",
+      "Fallback",
+      "AsyncFallback",
+      "Sequence",
+      "AsyncSequence",
+      "SequenceWithMemory",
+      "SequenceStar",
+      "FallbackStar",
+      "Parallel",
+      "ParallelAll",
+      "ParallelFirst",
+      "ReactiveSequence",
+      "ReactiveFallback",
+      "IfThenElse",
+      "WhileDoElse",
+      "Inverter",
+      "RetryUntilSuccessful",
+      "KeepRunningUntilFailure",
+      "Repeat",
+      "Timeout",
+      "Delay",
+      "RunOnce",
+      "ForceSuccess",
+      "ForceFailure",
+      "AlwaysSuccess",
+      "AlwaysFailure",
+      "Script",
+      "ScriptCondition",
+      "SetBlackboard",
+      "Sleep",
+      "UnsetBlackboard",
+      "SubTree",
+      "Precondition",
+      "Switch2",
+      "Switch3",
+      "Switch4",
+      "Switch5",
+      "Switch6",
+      "LoopInt",
+      "LoopBool",
+      "LoopDouble",
+      "LoopString",
+      "WasEntryUpdated",
+      "SkipUnlessUpdated",
+      "WaitValueUpdate",
+      "ManualSelector",
+      "TryCatch",
+      "Finally",
+      "EntryUpdated",
   };
   return ids;
 }
@@ -400,7 +450,7 @@ std::string to_btcpp_xml(const Tree& tree, const Vocabulary& vocabulary, const X
   behavior_tree->SetAttribute("ID", options.tree_id.c_str());
   root->InsertEndChild(behavior_tree);
 
-  std::vector<const BtcppNames::Model*> used;  // in order of first use
+  std::vector<const BtcppNames::Model*> used;                        // in order of first use
   std::vector<std::pair<tinyxml2::XMLElement*, std::int32_t>> open;  // element, subtree end
   const auto& nodes = tree.nodes();
   for (std::int32_t i = 0; i < static_cast<std::int32_t>(nodes.size()); ++i) {

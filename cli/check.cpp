@@ -92,11 +92,16 @@ CommandRun add_check_command(CLI::App& app) {
     warnings.insert(warnings.end(), physics.warnings.begin(), physics.warnings.end());
     if (opt->json) {
       nlohmann::json out = {
-          {"domain", d.name},        {"file", opt->domain},
-          {"types", d.types.size()}, {"objects", d.objects.size()},
-          {"predicates", d.predicates.size()}, {"actions", d.actions.size()},
-          {"ground_literals", g.literal_count()}, {"ground_actions", g.action_count()},
-          {"warnings", nlohmann::json::array()}, {"valid", true},
+          {"domain", d.name},
+          {"file", opt->domain},
+          {"types", d.types.size()},
+          {"objects", d.objects.size()},
+          {"predicates", d.predicates.size()},
+          {"actions", d.actions.size()},
+          {"ground_literals", g.literal_count()},
+          {"ground_actions", g.action_count()},
+          {"warnings", nlohmann::json::array()},
+          {"valid", true},
       };
       for (const auto& w : warnings) out["warnings"].push_back(w.str());
 #ifdef BTFORGE_HAS_PHYSICS

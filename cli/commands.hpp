@@ -16,5 +16,4 @@ CommandRun add_evolve_command(CLI::App& app);
 CommandRun add_compare_command(CLI::App& app);
 CommandRun add_convert_command(CLI::App& app);
 
-
 }  // namespace btforge::cli

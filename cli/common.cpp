@@ -42,9 +42,9 @@ model::LoadResult read_domain_files(const std::string& path, const std::string& 
   const bool pddl = model::is_pddl_file(path);
   if (!problem.empty() && !pddl) {
     model::LoadResult r;
-    r.diagnostics.push_back({model::Severity::Error, model::SourceLoc{problem, 0, 0},
-                             "a problem file goes with a PDDL domain, but " + path +
-                                 " is a YAML domain, which has its own init and goal"});
+    r.diagnostics.push_back(
+        {model::Severity::Error, model::SourceLoc{problem, 0, 0},
+         "a problem file goes with a PDDL domain, but " + path + " is a YAML domain, which has its own init and goal"});
     return r;
   }
   if (pddl && problem.empty()) {
@@ -58,8 +58,7 @@ model::LoadResult read_domain_files(const std::string& path, const std::string& 
 
 }  // namespace
 
-std::unique_ptr<LoadedDomain> load_domain(const std::string& path, std::size_t max_ground,
-                                          const std::string& problem) {
+std::unique_ptr<LoadedDomain> load_domain(const std::string& path, std::size_t max_ground, const std::string& problem) {
   io::protect_input(path);  // no -o, --trace or --out may write over the domain
   if (!problem.empty()) io::protect_input(problem);
   model::LoadResult loaded = read_domain_files(path, problem);

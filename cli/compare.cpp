@@ -56,14 +56,17 @@ std::uint64_t ga_seed(std::uint64_t seed, int run) {
 }
 std::uint64_t evaluation_seed(std::uint64_t seed) { return sim::mix_seed(seed, sim::stable_hash("evaluation")); }
 
-std::string in_dir(const std::string& dir, const std::string& name) { return (std::filesystem::path(dir) / name).string(); }
+std::string in_dir(const std::string& dir, const std::string& name) {
+  return (std::filesystem::path(dir) / name).string();
+}
 
 // Runs every tree on episodes 0..N-1 of the evaluation seed (the same for every tree), in
 // parallel; each worker thread has a world of its own. Results are stored by index, so they do
 // not depend on the thread count.
-std::vector<std::vector<sim::EpisodeResult>> evaluate(const std::vector<const bt::Tree*>& trees, const WorldFactory& factory,
-                                                      std::uint64_t seed, int episodes, std::uint64_t max_ticks,
-                                                      const model::CostWeights& weights, int threads) {
+std::vector<std::vector<sim::EpisodeResult>> evaluate(const std::vector<const bt::Tree*>& trees,
+                                                      const WorldFactory& factory, std::uint64_t seed, int episodes,
+                                                      std::uint64_t max_ticks, const model::CostWeights& weights,
+                                                      int threads) {
   std::vector<std::vector<sim::EpisodeResult>> results(trees.size(), std::vector<sim::EpisodeResult>(episodes));
   ga::EpisodePool pool(factory, threads);
   pool.run(trees.size() * static_cast<std::size_t>(episodes), [&](std::size_t job, sim::EpisodeWorld& world) {
@@ -111,8 +114,8 @@ std::string draw_plots(const std::string& dir, compare::Comparison& c) {
     for (char ch : text) out += ch == '\'' ? std::string("''") : std::string(1, ch);
     return out + "'";
   };
-  const std::string prefix = "cd " + gp_quote(std::filesystem::absolute(dir).string()) + "\npng_file = " +
-                             gp_quote(png_tmp) + "\nsvg_file = " + gp_quote(svg_tmp) + "\n";
+  const std::string prefix = "cd " + gp_quote(std::filesystem::absolute(dir).string()) +
+                             "\npng_file = " + gp_quote(png_tmp) + "\nsvg_file = " + gp_quote(svg_tmp) + "\n";
   std::string error = run_with_input("gnuplot", "", prefix + script);
   std::error_code ec;
   if (error.empty()) {
@@ -188,8 +191,9 @@ int compare_command(const CompareOptions& opt) {
   c.planner_status = planner::to_string(planned.status);
   c.planner_reason = planned.reason;
   const bool solved = planned.status == planner::Status::Solved;
-  if (progress) std::cerr << "\r" << (solved ? "planned in " : "no plan after ") << std::fixed << std::setprecision(3)
-                          << c.planner_seconds << " s\n";
+  if (progress)
+    std::cerr << "\r" << (solved ? "planned in " : "no plan after ") << std::fixed << std::setprecision(3)
+              << c.planner_seconds << " s\n";
   std::vector<bt::Tree> trees;  // the trees to evaluate, parallel to c.results
   if (solved) {
     compare::MethodRun row;
@@ -238,8 +242,7 @@ int compare_command(const CompareOptions& opt) {
         case ga::EvolveStatus::Interrupted:
           std::cerr << "\nbtforge compare: interrupted in " << method << " run " << r << "; nothing written\n";
           return kExitRuntime;
-        case ga::EvolveStatus::Finished:
-          break;
+        case ga::EvolveStatus::Finished: break;
       }
       if (seeded || !solved) c.ga_config = ga::to_json(result.config);
       compare::MethodRun row;
@@ -296,7 +299,8 @@ int compare_command(const CompareOptions& opt) {
   if (c.action_failure_probability > 0) std::cout << ", action failure " << c.action_failure_probability;
   if (c.drop_probability > 0) std::cout << ", drop " << c.drop_probability;
   if (c.knock_probability > 0) std::cout << ", knock " << c.knock_probability;
-  std::cout << ", seed " << opt.seed << "\n\n" << compare::summary_table(c) << "\nwritten to " << opt.out
+  std::cout << ", seed " << opt.seed << "\n\n"
+            << compare::summary_table(c) << "\nwritten to " << opt.out
             << "/: report.md, comparison.csv, comparison.json";
   for (const auto& p : c.plots) std::cout << ", " << p;
   if (!c.plots.empty()) std::cout << ", " << compare::kScriptFile;
@@ -309,11 +313,14 @@ int compare_command(const CompareOptions& opt) {
 CommandRun add_compare_command(CLI::App& app) {
   auto opt = std::make_shared<CompareOptions>();
   CLI::App* sub = app.add_subcommand(
-      "compare", "Planner vs GA (seeded and unseeded): every final tree on the same disturbed episodes; table, CSV, JSON, plots");
+      "compare",
+      "Planner vs GA (seeded and unseeded): every final tree on the same disturbed episodes; table, CSV, JSON, plots");
   add_domain_arguments(*sub, opt->domain, opt->problem);
   sub->add_option("--out", opt->out, "Directory for report.md, comparison.csv/json, plots and their gnuplot script")
       ->required();
-  sub->add_option("--runs", opt->runs, "Runs (seeds) of each GA variant")->capture_default_str()->check(count_in(1, 1000));
+  sub->add_option("--runs", opt->runs, "Runs (seeds) of each GA variant")
+      ->capture_default_str()
+      ->check(count_in(1, 1000));
   sub->add_option("--generations", opt->ga.generations, "GA generations (default: the ga: section, else 200)")
       ->check(count_in(1, 10'000'000));
   sub->add_option("--population", opt->ga.population, "GA population P (default: the ga: section, else 16)")
@@ -331,7 +338,9 @@ CommandRun add_compare_command(CLI::App& app) {
   sub->add_option("--action-failure", opt->action_failure,
                   "Random action failure probability (default: the domain's; 0.1 when nothing else disturbs the world)")
       ->check(probability());
-  sub->add_option("--seed", opt->seed, "Seed of the GA runs and the evaluation episodes")->capture_default_str()->check(seed_value());
+  sub->add_option("--seed", opt->seed, "Seed of the GA runs and the evaluation episodes")
+      ->capture_default_str()
+      ->check(seed_value());
   sub->add_option("--threads", opt->ga.threads, "Threads for the GA and the evaluation (never changes the result)")
       ->check(count_in(1, 1024));
   sub->add_option("--max-ground", opt->max_ground, "Largest number of ground actions to allow")

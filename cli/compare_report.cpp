@@ -21,7 +21,9 @@ std::string fixed(double x, int decimals) {
 std::string formatted(const Figure& f, double x, int decimals) { return fixed(f.scale * x, decimals) + f.suffix; }
 std::string formatted(const Figure& f, double x) { return formatted(f, x, f.decimals); }
 
-nlohmann::json optional_json(const std::optional<double>& x) { return x ? nlohmann::json(*x) : nlohmann::json(nullptr); }
+nlohmann::json optional_json(const std::optional<double>& x) {
+  return x ? nlohmann::json(*x) : nlohmann::json(nullptr);
+}
 
 std::string csv_cell(const std::optional<double>& x) { return x ? number(*x) : std::string(); }
 
@@ -134,7 +136,8 @@ const std::vector<Figure>& summary_figures() {
       {"cost", "cost", 2, 2, 1.0, "", [](const MethodRun& r) -> std::optional<double> { return r.cost; }},
       {"success_rate", "success rate", 1, 1, 100.0, "%",
        [](const MethodRun& r) -> std::optional<double> { return r.success_rate(); }},
-      {"goal_rate", "goal rate", 1, 1, 100.0, "%", [](const MethodRun& r) -> std::optional<double> { return r.goal_rate(); }},
+      {"goal_rate", "goal rate", 1, 1, 100.0, "%",
+       [](const MethodRun& r) -> std::optional<double> { return r.goal_rate(); }},
       {"nodes", "nodes", 1, 0, 1.0, "",
        [](const MethodRun& r) -> std::optional<double> { return static_cast<double>(r.nodes); }},
       {"ticks_to_success", "ticks to success", 1, 1, 1.0, "", [](const MethodRun& r) { return r.ticks_to_success; }},
@@ -146,8 +149,9 @@ const std::vector<Figure>& summary_figures() {
 
 const std::vector<std::string>& csv_columns() {
   static const std::vector<std::string> columns = {
-      "method", "run", "seed", "nodes", "cost", "success_rate", "goal_rate", "ticks_to_success", "wall_seconds",
-      "episodes", "successes", "goals_reached", "ga_cost", "generations", "evaluations", "ga_episodes", "genome"};
+      "method",           "run",          "seed",     "nodes",     "cost",          "success_rate", "goal_rate",
+      "ticks_to_success", "wall_seconds", "episodes", "successes", "goals_reached", "ga_cost",      "generations",
+      "evaluations",      "ga_episodes",  "genome"};
   return columns;
 }
 
@@ -182,7 +186,8 @@ nlohmann::json comparison_json(const Comparison& c) {
         continue;
       }
       const Spread s = spread(values);
-      m[f.name] = {{"count", s.count}, {"median", s.median}, {"q1", s.q1}, {"q3", s.q3}, {"min", s.min}, {"max", s.max}};
+      m[f.name] = {{"count", s.count}, {"median", s.median}, {"q1", s.q1},
+                   {"q3", s.q3},       {"min", s.min},       {"max", s.max}};
     }
     summary[method] = std::move(m);
   }
@@ -209,7 +214,8 @@ nlohmann::json comparison_json(const Comparison& c) {
                           {"ga_episodes", ga ? nlohmann::json(r->ga_episodes) : nlohmann::json(nullptr)}};
       nlohmann::json history = nlohmann::json::array();
       for (const auto& g : r->history)
-        history.push_back({{"generation", g.generation}, {"episodes", g.episodes}, {"best", g.best}, {"median", g.median}});
+        history.push_back(
+            {{"generation", g.generation}, {"episodes", g.episodes}, {"best", g.best}, {"median", g.median}});
       j["history"] = std::move(history);
       results.push_back(std::move(j));
     }
@@ -266,9 +272,10 @@ std::string report_markdown(const Comparison& c) {
     out += "**The planner found no plan** (" + c.planner_status + "): " + c.planner_reason +
            ". Only the GA from random trees was run.\n\n";
 
-  out += "## Summary\n\nMedian over the runs of each method, with the inter-quartile range [q1–q3] "
-         "(the planner is deterministic and runs once).\n\n" +
-         summary_table(c);
+  out +=
+      "## Summary\n\nMedian over the runs of each method, with the inter-quartile range [q1–q3] "
+      "(the planner is deterministic and runs once).\n\n" +
+      summary_table(c);
 
   for (const char* method : kMethods) {
     const auto rows = rows_of(c, method);
@@ -316,14 +323,15 @@ std::string report_markdown(const Comparison& c) {
   out += "- **Evaluation**: every final tree and the planner's ran the same " + std::to_string(c.episodes) +
          " episodes, episode i seeded with sim::episode_seed(" + std::to_string(c.evaluation_seed) +
          ", i) (seeds the GA never used), at most " + std::to_string(c.max_ticks) + " ticks each.\n";
-  out += "- **Columns**: *cost* is the mean over the evaluation episodes of the domain's cost (mm of brick error "
-         "or 100 per unmet goal literal in the symbolic world, + 0.1 per node, + the cost: section's "
-         "penalties); *success rate* the share of episodes in which the tree returned Success; *goal rate* the "
-         "share that ended with every goal literal holding; *ticks to success* the mean ticks (0.1 s each) of "
-         "the successful episodes; *wall ms* the planning time or the GA run's time (evaluation not included). "
-         "*GA's own cost* is the cost the GA estimated for its final tree from its own episodes.\n";
-  out += "- **Files**: comparison.csv (one row per method and run), comparison.json (schema " + std::string(kSchema) +
-         ")";
+  out +=
+      "- **Columns**: *cost* is the mean over the evaluation episodes of the domain's cost (mm of brick error "
+      "or 100 per unmet goal literal in the symbolic world, + 0.1 per node, + the cost: section's "
+      "penalties); *success rate* the share of episodes in which the tree returned Success; *goal rate* the "
+      "share that ended with every goal literal holding; *ticks to success* the mean ticks (0.1 s each) of "
+      "the successful episodes; *wall ms* the planning time or the GA run's time (evaluation not included). "
+      "*GA's own cost* is the cost the GA estimated for its final tree from its own episodes.\n";
+  out +=
+      "- **Files**: comparison.csv (one row per method and run), comparison.json (schema " + std::string(kSchema) + ")";
   if (!c.plots.empty()) {
     out += ", ";
     for (std::size_t i = 0; i < c.plots.size(); ++i) out += (i ? ", " : "") + c.plots[i];
@@ -367,7 +375,8 @@ std::vector<CurvePoint> cost_curve(const Comparison& c, const std::string& metho
 }
 
 std::string curve_data(const std::vector<CurvePoint>& curve, const std::string& method) {
-  std::string out = "# " + method + ": best cost in the population against cumulative episodes, over runs\n"
+  std::string out = "# " + method +
+                    ": best cost in the population against cumulative episodes, over runs\n"
                     "# episodes median q1 q3 min max\n";
   auto line = [&](double x, const CurvePoint& p) {
     out += number(x) + " " + number(p.median) + " " + number(p.q1) + " " + number(p.q3) + " " + number(p.min) + " " +
@@ -413,7 +422,8 @@ std::string gnuplot_script(const Comparison& c) {
     blocks += "$final_" + std::string(s.method) + " << EOD\n" + number(spread(budgets).median) + " " +
               number(final_cost.median) + " " + number(final_cost.q1) + " " + number(final_cost.q3) + "\nEOD\n";
     plots.push_back("$final_" + std::string(s.method) + " using 1:2:3:4 with yerrorbars pt 7 ps 1.5 lw 2 lc rgb '" +
-                    s.colour + "' title " + gp_quoted(std::string(s.method) + ": final trees on the evaluation episodes"));
+                    s.colour + "' title " +
+                    gp_quoted(std::string(s.method) + ": final trees on the evaluation episodes"));
   }
   const auto planner = planner_cost(c);
   if (planner) {
@@ -426,23 +436,31 @@ std::string gnuplot_script(const Comparison& c) {
   // Seeded runs sit near the planner's cost, unseeded ones hundreds above it: a log axis shows both.
   const bool log_y = low > 0.0 && high / low > 20.0;
 
-  std::string out = "# btforge compare: " + c.domain + ", cost against cumulative episodes.\n"
-                    "# Redraw (or restyle, then redraw) in this directory: gnuplot " + std::string(kScriptFile) + "\n"
-                    "if (!exists(\"png_file\")) png_file = '" + std::string(kPlotBase) + ".png'\n"
-                    "if (!exists(\"svg_file\")) svg_file = '" + std::string(kPlotBase) + ".svg'\n";
+  std::string out = "# btforge compare: " + c.domain +
+                    ", cost against cumulative episodes.\n"
+                    "# Redraw (or restyle, then redraw) in this directory: gnuplot " +
+                    std::string(kScriptFile) +
+                    "\n"
+                    "if (!exists(\"png_file\")) png_file = '" +
+                    std::string(kPlotBase) +
+                    ".png'\n"
+                    "if (!exists(\"svg_file\")) svg_file = '" +
+                    std::string(kPlotBase) + ".svg'\n";
   if (planner) out += "planner_cost = " + number(*planner) + "\n";
   out += blocks;
-  out += "set title " + gp_quoted(c.domain + ", " + c.world + " world, " + disturbance_text(c) + ": median over " +
-                                  std::to_string(c.runs) + " runs") +
+  out += "set title " +
+         gp_quoted(c.domain + ", " + c.world + " world, " + disturbance_text(c) + ": median over " +
+                   std::to_string(c.runs) + " runs") +
          "\n"
          "set xlabel 'episodes run by the GA (cumulative)' offset 0,0.3\n"
          "set ylabel 'cost (lower is better)'\n";
   if (log_y) out += "set logscale y\n";
   // A little room right of the last generation for the final trees' error bars.
   if (right > 0.0) out += "set xrange [0:" + number(std::ceil(right * 1.04)) + "]\n";
-  out += "set grid\n"
-         "set key below box height 1.5\n"
-         "set style fill transparent solid 0.25 noborder\n";
+  out +=
+      "set grid\n"
+      "set key below box height 1.5\n"
+      "set style fill transparent solid 0.25 noborder\n";
   std::string plot = "plot ";
   if (plots.empty()) {
     plot += "NaN notitle";
@@ -452,7 +470,8 @@ std::string gnuplot_script(const Comparison& c) {
   plot += "\n";
   out += "\nset terminal pngcairo size 960,640 noenhanced font 'sans,10'\nset output png_file\n" + plot +
          "set output\n"
-         "\nset terminal svg size 960,640 dynamic noenhanced font 'sans,10' background rgb 'white'\nset output svg_file\n" +
+         "\nset terminal svg size 960,640 dynamic noenhanced font 'sans,10' background rgb 'white'\nset output "
+         "svg_file\n" +
          plot + "set output\n";
   return out;
 }

@@ -32,12 +32,12 @@ struct MethodRun {
   std::optional<std::uint64_t> seed;  // the GA run's seed; none for the planner
   std::string genome;
   std::size_t nodes = 0;
-  std::size_t episodes = 0;       // evaluation episodes
-  std::size_t successes = 0;      // the tree returned Success
-  std::size_t goals_reached = 0;  // every goal literal held at the end
-  double cost = 0.0;              // mean cost over the evaluation episodes
+  std::size_t episodes = 0;                // evaluation episodes
+  std::size_t successes = 0;               // the tree returned Success
+  std::size_t goals_reached = 0;           // every goal literal held at the end
+  double cost = 0.0;                       // mean cost over the evaluation episodes
   std::optional<double> ticks_to_success;  // mean ticks of the successful episodes
-  double wall_seconds = 0.0;      // planning time, or the GA run's wall time
+  double wall_seconds = 0.0;               // planning time, or the GA run's wall time
   // GA only.
   std::optional<double> ga_cost;  // the GA's own estimate of its best tree's cost
   int generations = 0;
@@ -45,8 +45,12 @@ struct MethodRun {
   std::uint64_t ga_episodes = 0;  // episodes the GA ran (its budget)
   std::vector<GenerationPoint> history;
 
-  double success_rate() const { return episodes ? static_cast<double>(successes) / static_cast<double>(episodes) : 0.0; }
-  double goal_rate() const { return episodes ? static_cast<double>(goals_reached) / static_cast<double>(episodes) : 0.0; }
+  double success_rate() const {
+    return episodes ? static_cast<double>(successes) / static_cast<double>(episodes) : 0.0;
+  }
+  double goal_rate() const {
+    return episodes ? static_cast<double>(goals_reached) / static_cast<double>(episodes) : 0.0;
+  }
 };
 
 struct Comparison {
@@ -59,7 +63,7 @@ struct Comparison {
   std::uint64_t max_ticks = 0;
   int population = 0, generations = 0, ga_episodes_per_evaluation = 0;
   std::string selection;
-  nlohmann::json ga_config;  // ga::to_json of the seeded run's configuration
+  nlohmann::json ga_config;    // ga::to_json of the seeded run's configuration
   std::string planner_status;  // "solved", "unreachable", "gave_up" (planner::to_string)
   std::string planner_reason;  // empty when solved
   double planner_seconds = 0.0;

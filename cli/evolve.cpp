@@ -77,8 +77,8 @@ bool flags_agree(const FlagCheck (&checks)[N], const std::string& file) {
 // A checkpoint that cannot be read is left to ga::resume to report.
 std::optional<ga::WorldChoice> choose_world(const EvolveOptions& opt, const model::Domain& domain,
                                             const ga::RunState* checkpoint, bool notes) {
-  const ga::WorldChoice from_flags{opt.world,
-                                   effective_disturbances(domain, opt.world, {opt.drop, opt.knock, opt.action_failure})};
+  const ga::WorldChoice from_flags{
+      opt.world, effective_disturbances(domain, opt.world, {opt.drop, opt.knock, opt.action_failure})};
   if (!checkpoint) return from_flags;
   const std::string file = (std::filesystem::path(opt.resume) / ga::kCheckpointFile).string();
   if (!checkpoint->world) {
@@ -139,10 +139,12 @@ bool resume_flags_agree(const EvolveOptions& opt, const ga::RunState& checkpoint
 // unless --force says to start over in it (then its old files go first, so that an interrupted
 // new run never mixes with the old one). Prints; false on refusal.
 bool claim_run_directory(const EvolveOptions& opt, const std::string& dir) {
-  const char* files[] = {ga::kCheckpointFile, ga::kJournalFile, "generations.csv", "best.genome", "best.xml", "summary.json"};
+  const char* files[] = {ga::kCheckpointFile, ga::kJournalFile, "generations.csv",
+                         "best.genome",       "best.xml",       "summary.json"};
   const std::filesystem::path d(dir);
   std::error_code ec;
-  const bool holds_run = std::filesystem::exists(d / ga::kCheckpointFile, ec) || std::filesystem::exists(d / ga::kJournalFile, ec);
+  const bool holds_run =
+      std::filesystem::exists(d / ga::kCheckpointFile, ec) || std::filesystem::exists(d / ga::kJournalFile, ec);
   if (holds_run && !opt.force) {
     std::cerr << "btforge evolve: error: " << dir << " holds a run already (" << ga::kCheckpointFile
               << "); continue it with --resume " << dir << ", or give --force to start over in it\n";
@@ -295,18 +297,17 @@ int evolve(const EvolveOptions& opt, MpiSession* mpi) {
         return interrupted_exit;
       }
       std::cerr << "btforge evolve: interrupted after generation " << result.generations - 1 << " ("
-                << result.generations << " complete)"
-                << (run_dir.empty() ? "" : "; resume with --resume " + run_dir) << '\n';
+                << result.generations << " complete)" << (run_dir.empty() ? "" : "; resume with --resume " + run_dir)
+                << '\n';
       break;
-    case ga::EvolveStatus::Finished:
-      break;
+    case ga::EvolveStatus::Finished: break;
   }
   if (opt.json) {
     std::cout << ga::summary_json(result).dump(2) << '\n';
   } else {
-    std::cout << loaded->domain().name << ": " << result.generations << " generation(s) of " << result.config.population()
-              << " in the " << world->name << " world, seed " << result.config.seed << ", from "
-              << ga::to_string(result.config.from) << '\n';
+    std::cout << loaded->domain().name << ": " << result.generations << " generation(s) of "
+              << result.config.population() << " in the " << world->name << " world, seed " << result.config.seed
+              << ", from " << ga::to_string(result.config.from) << '\n';
     if (!result.best_genome.empty()) {
       std::cout << std::fixed << std::setprecision(2) << "  best cost " << result.best_cost;
       if (result.planner_cost) std::cout << " (planner's tree: " << *result.planner_cost << ")";
@@ -354,7 +355,8 @@ int evolve(const EvolveOptions& opt) {
   if (!clean) {
     // A hung rank would keep MPI_Finalize waiting for ever: end the job, with this run's code.
     std::cout.flush();
-    std::cerr << "btforge evolve: mpi: a worker rank did not acknowledge the stop; ending the job with MPI_Abort" << std::endl;
+    std::cerr << "btforge evolve: mpi: a worker rank did not acknowledge the stop; ending the job with MPI_Abort"
+              << std::endl;
     MPI_Abort(MPI_COMM_WORLD, code);
   }
   MPI_Finalize();
@@ -368,15 +370,20 @@ CommandRun add_evolve_command(CLI::App& app) {
   auto opt = std::make_shared<EvolveOptions>();
   CLI::App* sub = app.add_subcommand("evolve", "Evolve trees with the genetic algorithm");
   add_domain_arguments(*sub, opt->domain, opt->problem);
-  sub->add_option("--from", opt->ga.from, "Initial population: planner, random or mixed (default: the ga: section, else planner)");
+  sub->add_option("--from", opt->ga.from,
+                  "Initial population: planner, random or mixed (default: the ga: section, else planner)");
   sub->add_option("--population", opt->ga.population, "Population size P (elites + crossovers + mutations)")
       ->check(count_in(2, 100000));
-  sub->add_option("--generations", opt->ga.generations, "Generations, the initial one included")->check(count_in(1, 10'000'000));
-  sub->add_option("--threads", opt->ga.threads, "Evaluation threads (never changes the result)")->check(count_in(1, 1024));
-  sub->add_option("--episodes", opt->ga.episodes, "Episodes per evaluation (disturbed worlds)")->check(count_in(1, 1'000'000));
+  sub->add_option("--generations", opt->ga.generations, "Generations, the initial one included")
+      ->check(count_in(1, 10'000'000));
+  sub->add_option("--threads", opt->ga.threads, "Evaluation threads (never changes the result)")
+      ->check(count_in(1, 1024));
+  sub->add_option("--episodes", opt->ga.episodes, "Episodes per evaluation (disturbed worlds)")
+      ->check(count_in(1, 1'000'000));
   auto* seed = sub->add_option("--seed", opt->seed, "Run seed")->check(seed_value());
   sub->add_option("--selection", opt->ga.selection, "tournament or elitist");
-  auto* keep_baseline = sub->add_flag("--keep-baseline", opt->keep_baseline, "Keep the planner's tree in every generation");
+  auto* keep_baseline =
+      sub->add_flag("--keep-baseline", opt->keep_baseline, "Keep the planner's tree in every generation");
   auto* world = sub->add_option("--world", opt->world, "symbolic or physics")->capture_default_str();
   sub->add_option("--drop", opt->drop, "Drop probability per carry (physics)")->check(probability());
   sub->add_option("--knock", opt->knock, "Knock-back probability per placed brick (physics)")->check(probability());
@@ -385,7 +392,8 @@ CommandRun add_evolve_command(CLI::App& app) {
                   "Directory for checkpoints, generations.csv, best.genome, best.xml, summary.json (locked while the "
                   "run lasts; one holding a run is refused without --resume or --force)");
   sub->add_flag("--force", opt->force, "Start a new run in an --out directory that holds one (its files are removed)");
-  sub->add_option("--resume", opt->resume, "Continue the run checkpointed in DIR (in its world, with its disturbances)");
+  sub->add_option("--resume", opt->resume,
+                  "Continue the run checkpointed in DIR (in its world, with its disturbances)");
   sub->add_option("--max-ground", opt->max_ground, "Largest number of ground actions to allow")
       ->capture_default_str()
       ->check(count_in(1, 1'000'000'000));

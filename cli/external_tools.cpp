@@ -21,7 +21,8 @@ std::string missing(const std::string& program) {
 
 std::string exit_problem(const std::string& program, int status) {
   if (status == -1 || !WIFEXITED(status) || WEXITSTATUS(status) != 0)
-    return "'" + program + "' failed (exit status " + std::to_string(WIFEXITED(status) ? WEXITSTATUS(status) : -1) + ")";
+    return "'" + program + "' failed (exit status " + std::to_string(WIFEXITED(status) ? WEXITSTATUS(status) : -1) +
+           ")";
   return {};
 }
 
@@ -30,8 +31,10 @@ std::string exit_problem(const std::string& program, int status) {
 std::string shell_quote(const std::string& word) {
   std::string out = "'";
   for (char c : word) {
-    if (c == '\'') out += "'\\''";
-    else out += c;
+    if (c == '\'')
+      out += "'\\''";
+    else
+      out += c;
   }
   return out + "'";
 }
@@ -101,15 +104,16 @@ std::string run_capturing(const std::string& program, const std::string& args, c
     }
     if (fds[0].revents) {
       const ssize_t n = ::read(from_child[0], buffer, sizeof buffer);
-      if (n > 0) output.append(buffer, static_cast<std::size_t>(n));
-      else if (n == 0 || errno != EINTR) open_out = false;
+      if (n > 0)
+        output.append(buffer, static_cast<std::size_t>(n));
+      else if (n == 0 || errno != EINTR)
+        open_out = false;
     }
   }
   if (in_fd >= 0) ::close(in_fd);
   ::close(from_child[0]);
   int status = 0;
-  while (::waitpid(child, &status, 0) < 0 && errno == EINTR) {
-  }
+  while (::waitpid(child, &status, 0) < 0 && errno == EINTR) {}
   return exit_problem(program, status);
 }
 

@@ -62,7 +62,8 @@ CLI::Validator positive_seconds() {
   return CLI::Validator(
       [](std::string& text) -> std::string {
         double v = 0;
-        if (!finite_number(text, v) || v <= 0.0) return "must be a positive number of seconds, not '" + shown(text) + "'";
+        if (!finite_number(text, v) || v <= 0.0)
+          return "must be a positive number of seconds, not '" + shown(text) + "'";
         return {};
       },
       "SECONDS > 0");
@@ -72,7 +73,8 @@ CLI::Validator seed_value() {
   return CLI::Validator(
       [](std::string& text) -> std::string {
         std::uint64_t v = 0;
-        if (!whole_number(text, v)) return "must be a whole number from 0 to 18446744073709551615, not '" + shown(text) + "'";
+        if (!whole_number(text, v))
+          return "must be a whole number from 0 to 18446744073709551615, not '" + shown(text) + "'";
         return {};
       },
       "UINT64");
@@ -82,7 +84,8 @@ std::string flag_failure_message(const CLI::App* app, const CLI::Error& e) {
   std::string what = e.what();
   if (const auto at = what.find(": must "); at != std::string::npos) what.erase(at, 1);
   std::string out = "btforge: error: " + what + "\n";
-  if (app && app->get_help_ptr() != nullptr) out += "Run with " + app->get_help_ptr()->get_name() + " for more information.\n";
+  if (app && app->get_help_ptr() != nullptr)
+    out += "Run with " + app->get_help_ptr()->get_name() + " for more information.\n";
   return out;
 }
 

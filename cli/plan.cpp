@@ -27,7 +27,8 @@ CommandRun add_plan_command(CLI::App& app) {
     planner::Limits limits;
   };
   auto opt = std::make_shared<Options>();
-  CLI::App* sub = app.add_subcommand("plan", "Plan a reactive tree for the domain's goal (PA-BT, then a complete search)");
+  CLI::App* sub =
+      app.add_subcommand("plan", "Plan a reactive tree for the domain's goal (PA-BT, then a complete search)");
   add_domain_arguments(*sub, opt->domain, opt->problem);
   sub->add_option("--format", opt->format, "Tree format: text, genome, json, dot, xml, png or svg")
       ->capture_default_str()
@@ -93,10 +94,10 @@ CommandRun add_plan_command(CLI::App& app) {
     if (!opt->output.empty() || !opt->json) {
       if (const int code = write_tree_output(result.tree, vocabulary, opt->format, opt->output); code != kExitOk)
         return code;
-      std::cerr << loaded->domain().name << ": planned (" << result.method << ") " << s.nodes << " nodes, depth " << s.depth << ", "
-                << s.expansions << " expansions, " << s.conflicts_resolved << " conflicts resolved in "
-                << std::fixed << std::setprecision(3) << s.planning_seconds * 1000.0 << " ms; executes "
-                << s.executed_actions << " actions from init\n";
+      std::cerr << loaded->domain().name << ": planned (" << result.method << ") " << s.nodes << " nodes, depth "
+                << s.depth << ", " << s.expansions << " expansions, " << s.conflicts_resolved
+                << " conflicts resolved in " << std::fixed << std::setprecision(3) << s.planning_seconds * 1000.0
+                << " ms; executes " << s.executed_actions << " actions from init\n";
     }
     return kExitOk;
   };

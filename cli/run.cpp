@@ -48,7 +48,8 @@ nlohmann::json episode_json(const sim::EpisodeResult& r, std::uint64_t seed) {
   if (!r.final_poses.empty()) {
     nlohmann::json poses = nlohmann::json::object();
     for (const auto& p : r.final_poses)
-      poses[p.name] = {{"x_mm", p.position[0] * 1000.0}, {"y_mm", p.position[1] * 1000.0},
+      poses[p.name] = {{"x_mm", p.position[0] * 1000.0},
+                       {"y_mm", p.position[1] * 1000.0},
                        {"z_mm", p.position[2] * 1000.0},
                        {"quaternion_wxyz", {p.orientation[0], p.orientation[1], p.orientation[2], p.orientation[3]}}};
     j["final_poses"] = std::move(poses);
@@ -138,7 +139,8 @@ int run(const RunOptions& opt) {
       replan.episode = episode;
       if (record) replan.on_tree = record->tree_observer();
       planner::ReplanStats stats;
-      r = planner::run_episode_with_replanning(*analysis, episode_tree, episode_world, replan, loaded->domain().cost, &stats);
+      r = planner::run_episode_with_replanning(*analysis, episode_tree, episode_world, replan, loaded->domain().cost,
+                                               &stats);
       recovered += stats.failures_recovered;
     } else {
       r = sim::run_episode(tree, episode_world, episode, loaded->domain().cost);
@@ -204,8 +206,8 @@ int run(const RunOptions& opt) {
     std::cout << ", action failure " << disturbances.action_failure_probability;
   std::cout << '\n'
             << std::fixed << std::setprecision(1) << "  success rate " << 100.0 * static_cast<double>(successes) / n
-            << "% (" << successes << '/' << opt.episodes << "), goal reached in " << goals_reached << ", mean ticks " << ticks / n << ", mean cost "
-            << std::setprecision(2) << cost / n << '\n'
+            << "% (" << successes << '/' << opt.episodes << "), goal reached in " << goals_reached << ", mean ticks "
+            << ticks / n << ", mean cost " << std::setprecision(2) << cost / n << '\n'
             << "  simulated " << std::setprecision(1) << sim_seconds << " s in " << std::setprecision(3) << wall
             << " s wall\n";
   if (opt.replan) std::cout << "  replanning recovered " << recovered << " failure(s)\n";
@@ -216,7 +218,8 @@ int run(const RunOptions& opt) {
     if (!r["unmet_goals"].empty()) std::cout << "; unmet goals " << r["unmet_goals"].dump();
     std::cout << '\n';
   }
-  if (unshown_failures > 0) std::cout << "  ... and " << unshown_failures << " more episode(s) that did not succeed (--json lists all)\n";
+  if (unshown_failures > 0)
+    std::cout << "  ... and " << unshown_failures << " more episode(s) that did not succeed (--json lists all)\n";
   return kExitOk;
 }
 
@@ -229,21 +232,28 @@ CommandRun add_run_command(CLI::App& app) {
   sub->add_option("--tree", opt->tree_file, "Tree file: genome text, BT.CPP XML or JSON");
   sub->add_option("--genome", opt->genome, "Tree as genome text");
   sub->add_option("--world", opt->world, "symbolic or physics")->capture_default_str();
-  sub->add_option("--episodes", opt->episodes, "Number of episodes")->capture_default_str()->check(count_in(1, 1'000'000'000));
-  sub->add_option("--seed", opt->seed, "Run seed; episode i uses a seed derived from it")->capture_default_str()->check(seed_value());
+  sub->add_option("--episodes", opt->episodes, "Number of episodes")
+      ->capture_default_str()
+      ->check(count_in(1, 1'000'000'000));
+  sub->add_option("--seed", opt->seed, "Run seed; episode i uses a seed derived from it")
+      ->capture_default_str()
+      ->check(seed_value());
   sub->add_option("--drop", opt->drop, "Probability that a carried brick is dropped, per carry (physics)")
       ->check(probability());
   sub->add_option("--knock", opt->knock, "Probability that a placed brick is knocked back to its start (physics)")
       ->check(probability());
   sub->add_option("--action-failure", opt->action_failure, "Probability that an action fails at random")
       ->check(probability());
-  sub->add_option("--max-ticks", opt->max_ticks, "Tick limit per episode")->capture_default_str()->check(count_in(1, 1'000'000'000));
+  sub->add_option("--max-ticks", opt->max_ticks, "Tick limit per episode")
+      ->capture_default_str()
+      ->check(count_in(1, 1'000'000'000));
   sub->add_option("--until", opt->until,
                   "status: an episode ends at the tree's first Success or Failure; goal: a failed tree is ticked "
                   "again until it succeeds or --max-ticks")
       ->capture_default_str()
       ->check(CLI::IsMember({"status", "goal"}));
-  sub->add_flag("--replan", opt->replan, "Let the planner expand conditions that fail at run time and the tree does not cover");
+  sub->add_flag("--replan", opt->replan,
+                "Let the planner expand conditions that fail at run time and the tree does not cover");
   sub->add_option("--trace", opt->trace, "Record the first episode: FILE.btlog (Groot2 replay) or FILE.jsonl");
   sub->add_option("--record", opt->record,
                   "Record the first episode as FILE.html: 3D scene (physics), tree and events tick by tick, one "

@@ -27,7 +27,8 @@ CommandRun add_show_command(CLI::App& app) {
   add_domain_arguments(*sub, opt->domain, opt->problem);
   sub->add_option("--tree", opt->tree_file, "Tree file: genome text, BT.CPP XML or JSON");
   sub->add_option("--genome", opt->genome, "Tree as genome text");
-  sub->add_option("--format", opt->format, "text, genome, json, dot, xml, png, svg or html (collapsible, searchable page)")
+  sub->add_option("--format", opt->format,
+                  "text, genome, json, dot, xml, png, svg or html (collapsible, searchable page)")
       ->capture_default_str()
       ->check(CLI::IsMember(tree_output_formats()));
   sub->add_option("-o,--output", opt->output, "Write to FILE instead of stdout (required for png)");
@@ -37,9 +38,13 @@ CommandRun add_show_command(CLI::App& app) {
       ->check(CLI::PositiveNumber);
   sub->add_flag("--episode", opt->episode,
                 "Run one episode first and mark every node with its status on the last tick (colours in pictures)");
-  sub->add_option("--seed", opt->seed, "With --episode: the episode's seed")->capture_default_str()->check(seed_value());
+  sub->add_option("--seed", opt->seed, "With --episode: the episode's seed")
+      ->capture_default_str()
+      ->check(seed_value());
   sub->add_option("--world", opt->world, "With --episode: symbolic or physics")->capture_default_str();
-  sub->add_option("--max-ticks", opt->max_ticks, "With --episode: tick limit")->capture_default_str()->check(count_in(1, 1'000'000'000));
+  sub->add_option("--max-ticks", opt->max_ticks, "With --episode: tick limit")
+      ->capture_default_str()
+      ->check(count_in(1, 1'000'000'000));
   sub->add_option("--max-ground", opt->max_ground, "Largest number of ground actions to allow")
       ->capture_default_str()
       ->check(count_in(1, 1'000'000'000));

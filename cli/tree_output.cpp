@@ -66,15 +66,15 @@ int write_tree_output(const bt::Tree& tree, const bt::Vocabulary& vocabulary, co
 #endif
     std::string problem;
     const auto text =
-        format == "text"   ? std::optional<std::string>(bt::to_text_view(tree, vocabulary, status))
-        : format == "dot"  ? std::optional<std::string>(bt::to_dot(tree, vocabulary, status, max_depth))
+        format == "text"  ? std::optional<std::string>(bt::to_text_view(tree, vocabulary, status))
+        : format == "dot" ? std::optional<std::string>(bt::to_dot(tree, vocabulary, status, max_depth))
 #ifndef BTFORGE_LEAN
-        : format == "html" ? std::optional<std::string>(viewer::tree_page(
-                                 tree, vocabulary,
-                                 (title.empty() ? "tree" : title) + " (" + std::to_string(tree.size()) + " nodes)",
-                                 max_depth > 0 ? max_depth : 4))
+        : format == "html"
+            ? std::optional<std::string>(viewer::tree_page(
+                  tree, vocabulary, (title.empty() ? "tree" : title) + " (" + std::to_string(tree.size()) + " nodes)",
+                  max_depth > 0 ? max_depth : 4))
 #endif
-                           : bt::format_tree(tree, vocabulary, format, &problem);
+            : bt::format_tree(tree, vocabulary, format, &problem);
     if (!problem.empty()) {
       std::cerr << "btforge: error: " << problem << '\n';
       return kExitInvalid;

@@ -30,7 +30,8 @@ model::Disturbances effective_disturbances(const model::Domain& domain, const st
   return d;
 }
 
-WorldFactory world_factory(const LoadedDomain& loaded, const std::string& name, const model::Disturbances& disturbances) {
+WorldFactory world_factory(const LoadedDomain& loaded, const std::string& name,
+                           const model::Disturbances& disturbances) {
   const model::Grounded* grounded = &loaded.grounded;
   if (name == "symbolic") {
     if (disturbances.drop_probability > 0.0 || disturbances.knock_probability > 0.0) {

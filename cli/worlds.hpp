@@ -30,6 +30,7 @@ using WorldFactory = ga::WorldFactory;  // ga/episode_pool.hpp
 // A factory for the named world with these disturbances, or nullptr after printing why (an
 // unknown name, a disturbance the world cannot apply, a physics: section error or an init
 // literal that does not hold in the scene). Each call of the factory builds an independent world.
-WorldFactory world_factory(const LoadedDomain& loaded, const std::string& name, const model::Disturbances& disturbances);
+WorldFactory world_factory(const LoadedDomain& loaded, const std::string& name,
+                           const model::Disturbances& disturbances);
 
 }  // namespace btforge::cli

@@ -37,8 +37,8 @@ int main(int argc, char** argv) {
     std::cerr << argv[1] << ": no plan: " << result.reason << '\n';
     return 1;
   }
-  std::cout << "planned by " << result.method << ": " << result.stats.nodes << " nodes, depth "
-            << result.stats.depth << "\n\n"
+  std::cout << "planned by " << result.method << ": " << result.stats.nodes << " nodes, depth " << result.stats.depth
+            << "\n\n"
             << bt::to_text_view(result.tree, grounded.vocabulary) << '\n';
 
   // 4. Export for BehaviorTree.CPP (v4 XML; register one node per leaf ID in your factory).

@@ -48,9 +48,7 @@ class ToyArm : public bt::World {
     return bt::Status::Success;
   }
 
-  void halt(bt::LeafId action) override {
-    std::cout << "  halt   " << g_.actions[action].name << '\n';
-  }
+  void halt(bt::LeafId action) override { std::cout << "  halt   " << g_.actions[action].name << '\n'; }
 
   void advance() override { ++tick_; }
   int ticks() const { return tick_; }

@@ -51,8 +51,8 @@ inline void require(bool condition, const char* what) {
 // Every export of an imported tree must work (text view, genome, JSON, DOT, XML): `btforge show`
 // writes any of them for any tree it read.
 inline void export_all_formats(const bt::Tree& tree, const bt::Vocabulary& vocabulary) {
-  for (auto format : {bt::TreeFormat::Text, bt::TreeFormat::Genome, bt::TreeFormat::Json, bt::TreeFormat::Dot,
-                      bt::TreeFormat::Xml})
+  for (auto format :
+       {bt::TreeFormat::Text, bt::TreeFormat::Genome, bt::TreeFormat::Json, bt::TreeFormat::Dot, bt::TreeFormat::Xml})
     require(!bt::format_tree(tree, vocabulary, format).empty(), "every export format writes something");
 }
 

@@ -52,9 +52,11 @@ std::uint64_t journal_hash_step(std::uint64_t previous, std::string_view line) {
 }
 
 nlohmann::json row_json(const GenerationStats& g) {
-  return nlohmann::json{{"generation", g.generation}, {"best", g.best}, {"median", g.median}, {"mean", g.mean},
-                        {"evaluations", g.evaluations}, {"cache_hits", g.cache_hits}, {"episodes", g.episodes},
-                        {"wall_seconds", g.wall_seconds}, {"best_genome", g.best_genome}};
+  return nlohmann::json{{"generation", g.generation},   {"best", g.best},
+                        {"median", g.median},           {"mean", g.mean},
+                        {"evaluations", g.evaluations}, {"cache_hits", g.cache_hits},
+                        {"episodes", g.episodes},       {"wall_seconds", g.wall_seconds},
+                        {"best_genome", g.best_genome}};
 }
 
 nlohmann::json world_json(const WorldChoice& w) {
@@ -108,8 +110,12 @@ nlohmann::json to_json(const RunState& s) {
         {"wall_seconds", s.counters.wall_seconds}}},
       {"baseline", s.baseline ? nlohmann::json(*s.baseline) : nlohmann::json(nullptr)},
       {"best", s.best},
-      {"journal", {{"file", kJournalFile}, {"bytes", s.journal_bytes}, {"rows", s.journaled_rows},
-                   {"cache_entries", s.cache.size()}, {"hash", hex64(s.journal_hash)}}},
+      {"journal",
+       {{"file", kJournalFile},
+        {"bytes", s.journal_bytes},
+        {"rows", s.journaled_rows},
+        {"cache_entries", s.cache.size()},
+        {"hash", hex64(s.journal_hash)}}},
   };
 }
 
@@ -229,7 +235,8 @@ std::string state_problem(const RunState& s) {
   if (s.best.empty()) return "no best genome";
   const auto& r = s.rng.state();
   if (r[0] == 0 && r[1] == 0 && r[2] == 0 && r[3] == 0) return "the random generator's state is all zero";
-  if (!(s.counters.wall_seconds >= 0.0) || !std::isfinite(s.counters.wall_seconds)) return "counters.wall_seconds is invalid";
+  if (!(s.counters.wall_seconds >= 0.0) || !std::isfinite(s.counters.wall_seconds))
+    return "counters.wall_seconds is invalid";
   if (s.world) {
     if (s.world->name != "symbolic" && s.world->name != "physics") return "unknown world '" + s.world->name + "'";
     for (double p : {s.world->disturbances.drop_probability, s.world->disturbances.knock_probability,
@@ -280,7 +287,8 @@ CheckpointLoad load_checkpoint(const std::string& dir) {
     // The cache is journaled: its size is checked once the journal is read.
     if (given.contains("journal") && given["journal"].contains("cache_entries")) {
       again["journal"]["cache_entries"] = given["journal"]["cache_entries"];
-      if (!given["journal"]["cache_entries"].is_number_unsigned()) return damaged(path, "field 'journal' does not hold a valid value");
+      if (!given["journal"]["cache_entries"].is_number_unsigned())
+        return damaged(path, "field 'journal' does not hold a valid value");
       cache_entries = given["journal"]["cache_entries"].get<std::uint64_t>();
     }
     if (!sealed) {

@@ -20,15 +20,30 @@ const char* to_string(Seeding s) {
 }
 
 bool parse_selection(const std::string& text, SelectionMethod& out) {
-  if (text == "tournament") { out = SelectionMethod::Tournament; return true; }
-  if (text == "elitist" || text == "elitism") { out = SelectionMethod::Elitist; return true; }
+  if (text == "tournament") {
+    out = SelectionMethod::Tournament;
+    return true;
+  }
+  if (text == "elitist" || text == "elitism") {
+    out = SelectionMethod::Elitist;
+    return true;
+  }
   return false;
 }
 
 bool parse_seeding(const std::string& text, Seeding& out) {
-  if (text == "planner") { out = Seeding::Planner; return true; }
-  if (text == "random") { out = Seeding::Random; return true; }
-  if (text == "mixed") { out = Seeding::Mixed; return true; }
+  if (text == "planner") {
+    out = Seeding::Planner;
+    return true;
+  }
+  if (text == "random") {
+    out = Seeding::Random;
+    return true;
+  }
+  if (text == "mixed") {
+    out = Seeding::Mixed;
+    return true;
+  }
   return false;
 }
 
@@ -168,7 +183,8 @@ ConfigParse read_ga_config(const YAML::Node& ga, const std::string& file, GaConf
         c.control_nodes.push_back(t);
       }
     } else if (key == "selection") {
-      if (!v.IsScalar() || !parse_selection(v.Scalar(), c.selection)) error(v, "ga.selection must be tournament or elitist");
+      if (!v.IsScalar() || !parse_selection(v.Scalar(), c.selection))
+        error(v, "ga.selection must be tournament or elitist");
     } else if (key == "from") {
       if (!v.IsScalar() || !parse_seeding(v.Scalar(), c.from)) error(v, "ga.from must be planner, random or mixed");
     } else if (key == "keep_baseline") {

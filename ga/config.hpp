@@ -26,23 +26,23 @@ struct GaConfig {
   int elites = 2;
   int crossovers = 6;
   int mutations = 8;
-  int generations = 200;       // generation 0 (the initial population) counts as one
-  int start_length = 5;        // genes (nodes, up-nodes not counted) of a random initial genome
-  int min_length = 2;          // offspring with fewer nodes are rejected (the thesis's min_length)
-  double p_add = 0.4;          // mutation adds a gene
-  double p_delete = 0.3;       // mutation deletes a gene; switch is the rest
-  double p_control = 0.5;      // a new gene is a control node rather than a leaf ("about 50-50")
-  double p_up_node = 0.1;      // an added or deleted gene is an up-node `)`
+  int generations = 200;   // generation 0 (the initial population) counts as one
+  int start_length = 5;    // genes (nodes, up-nodes not counted) of a random initial genome
+  int min_length = 2;      // offspring with fewer nodes are rejected (the thesis's min_length)
+  double p_add = 0.4;      // mutation adds a gene
+  double p_delete = 0.3;   // mutation deletes a gene; switch is the rest
+  double p_control = 0.5;  // a new gene is a control node rather than a leaf ("about 50-50")
+  double p_up_node = 0.1;  // an added or deleted gene is an up-node `)`
   std::vector<std::string> control_nodes = {"s", "f"};  // tokens without '(': s f p pM sm fm
   SelectionMethod selection = SelectionMethod::Tournament;
   Seeding from = Seeding::Planner;
-  bool keep_baseline = false;  // the planner's tree stays in every generation
+  bool keep_baseline = false;    // the planner's tree stays in every generation
   bool allow_identical = false;  // offspring may equal a member of the population
-  int attempts = 100;          // tries for an operator to produce a new, valid tree
-  int episodes = 1;            // K episodes per evaluation (disturbed worlds)
-  int max_episodes = 0;        // re-evaluations accumulate up to this many; 0 = 4 * K
+  int attempts = 100;            // tries for an operator to produce a new, valid tree
+  int episodes = 1;              // K episodes per evaluation (disturbed worlds)
+  int max_episodes = 0;          // re-evaluations accumulate up to this many; 0 = 4 * K
   std::uint64_t max_ticks = 1000;
-  int threads = 0;             // 0 = every hardware thread; never changes the result
+  int threads = 0;  // 0 = every hardware thread; never changes the result
   std::uint64_t seed = 1;
 
   int population() const { return elites + crossovers + mutations; }

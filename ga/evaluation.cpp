@@ -73,14 +73,18 @@ double CostStats::stddev() const {
 }
 
 bool CostStats::operator==(const CostStats& o) const {
-  return episodes == o.episodes && successes == o.successes && goals_reached == o.goals_reached && sum == o.sum && sum_squares == o.sum_squares &&
-         min == o.min && max == o.max;
+  return episodes == o.episodes && successes == o.successes && goals_reached == o.goals_reached && sum == o.sum &&
+         sum_squares == o.sum_squares && min == o.min && max == o.max;
 }
 
 nlohmann::json to_json(const CostStats& s) {
-  return nlohmann::json{{"episodes", s.episodes}, {"successes", s.successes},
-                        {"goals_reached", s.goals_reached}, {"sum", s.sum},
-                        {"sum_squares", s.sum_squares}, {"min", s.min}, {"max", s.max}};
+  return nlohmann::json{{"episodes", s.episodes},
+                        {"successes", s.successes},
+                        {"goals_reached", s.goals_reached},
+                        {"sum", s.sum},
+                        {"sum_squares", s.sum_squares},
+                        {"min", s.min},
+                        {"max", s.max}};
 }
 
 CostStats cost_stats_from_json(const nlohmann::json& j) {

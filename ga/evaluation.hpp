@@ -23,7 +23,6 @@
 
 namespace btforge::ga {
 
-
 // Hashes and seeds are sim/seed.hpp's: a genome's episode stream is keyed by
 // sim::stable_hash(canonical text), episode k of it seeded sim::episode_seed(run seed, hash, k).
 
@@ -88,10 +87,16 @@ struct CostStats {
   double max = -std::numeric_limits<double>::infinity();
 
   void add(const EpisodeSample& sample);
-  double mean() const { return episodes ? sum / static_cast<double>(episodes) : std::numeric_limits<double>::infinity(); }
+  double mean() const {
+    return episodes ? sum / static_cast<double>(episodes) : std::numeric_limits<double>::infinity();
+  }
   double stddev() const;
-  double success_rate() const { return episodes ? static_cast<double>(successes) / static_cast<double>(episodes) : 0.0; }
-  double goal_rate() const { return episodes ? static_cast<double>(goals_reached) / static_cast<double>(episodes) : 0.0; }
+  double success_rate() const {
+    return episodes ? static_cast<double>(successes) / static_cast<double>(episodes) : 0.0;
+  }
+  double goal_rate() const {
+    return episodes ? static_cast<double>(goals_reached) / static_cast<double>(episodes) : 0.0;
+  }
   bool operator==(const CostStats& o) const;
 };
 

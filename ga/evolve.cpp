@@ -90,8 +90,8 @@ class Engine {
     if (problem_.evaluator) {
       evaluator_ = problem_.evaluator;
     } else {
-      local_ = std::make_unique<LocalEvaluator>(problem_.make_world, EpisodeSettings{problem_.weights, s_.config.max_ticks},
-                                                s_.config.threads);
+      local_ = std::make_unique<LocalEvaluator>(
+          problem_.make_world, EpisodeSettings{problem_.weights, s_.config.max_ticks}, s_.config.threads);
       evaluator_ = local_.get();
     }
     mutation_.p_add = s_.config.p_add;
@@ -228,10 +228,16 @@ class Engine {
         // As the thesis's code: a pair with no acceptable crossover is mutated instead.
         if (offspring) {
           push(offspring->first);
-          if (++made < co) { push(offspring->second); ++made; }
+          if (++made < co) {
+            push(offspring->second);
+            ++made;
+          }
         } else {
           push_mutant(x);
-          if (++made < co) { push_mutant(y); ++made; }
+          if (++made < co) {
+            push_mutant(y);
+            ++made;
+          }
         }
       }
     }
@@ -439,7 +445,8 @@ EvolveResult run_engine(const Problem& problem, RunState& state, const RunOption
   }
   EvolveResult r = engine.result(status, message);
   if (!options.out_dir.empty() && status != EvolveStatus::InvalidInput && state.generation >= 0) {
-    if (std::string e = write_outputs(options.out_dir, r, *problem.vocabulary); !e.empty() && r.status != EvolveStatus::IoError) {
+    if (std::string e = write_outputs(options.out_dir, r, *problem.vocabulary);
+        !e.empty() && r.status != EvolveStatus::IoError) {
       r.status = EvolveStatus::IoError;
       r.message = e;
     }
@@ -498,8 +505,8 @@ EvolveResult resume(const Problem& problem, const std::string& dir, const RunOpt
   if (problem.world && state.world && *problem.world != *state.world) {
     EvolveResult r;
     r.status = EvolveStatus::InvalidInput;
-    r.message = dir + ": the checkpoint's run is in " + to_string(*state.world) + ", not in " +
-                to_string(*problem.world);
+    r.message =
+        dir + ": the checkpoint's run is in " + to_string(*state.world) + ", not in " + to_string(*problem.world);
     r.config = state.config;
     return r;
   }

@@ -229,8 +229,8 @@ enum class Op { Add, Delete, Switch };
 
 // Applies operation `op` at genome token `tok` with freshly drawn genes. Returns the kind tried,
 // or nullopt when nothing applies at that token.
-std::optional<MutationKind> apply_at(Tree& t, Op op, const Token& tok, const GeneSet& genes,
-                                     const MutationSettings& s, Rng& rng) {
+std::optional<MutationKind> apply_at(Tree& t, Op op, const Token& tok, const GeneSet& genes, const MutationSettings& s,
+                                     Rng& rng) {
   const std::int32_t i = tok.node;
   switch (op) {
     case Op::Add: {
@@ -336,7 +336,8 @@ std::optional<Tree> mutate_kind(const Tree& parent, MutationKind kind, const Gen
     bool applied = false;
     switch (kind) {
       case MutationKind::AddLeaf:
-        if (bt::is_control(t[i].kind)) applied = add_leaf(t, i, static_cast<std::int32_t>(rng.below(t.child_count(i) + 1)), genes.random_leaf(rng));
+        if (bt::is_control(t[i].kind))
+          applied = add_leaf(t, i, static_cast<std::int32_t>(rng.below(t.child_count(i) + 1)), genes.random_leaf(rng));
         break;
       case MutationKind::AddControl: applied = add_control(t, i, genes.random_control(rng)); break;
       case MutationKind::AddUpNode: applied = add_up_node(t, i); break;
@@ -352,8 +353,9 @@ std::optional<Tree> mutate_kind(const Tree& parent, MutationKind kind, const Gen
         break;
       case MutationKind::SwitchLeafToControl:
         if (bt::is_leaf(t[i].kind))
-          applied = switch_leaf_to_control(t, i, genes.random_control(rng),
-                                           t[i].kind == bt::NodeKind::Condition ? genes.random_action(rng) : genes.random_leaf(rng));
+          applied = switch_leaf_to_control(
+              t, i, genes.random_control(rng),
+              t[i].kind == bt::NodeKind::Condition ? genes.random_action(rng) : genes.random_leaf(rng));
         break;
       case MutationKind::SwitchControlToLeaf: applied = switch_control_to_leaf(t, i, genes.random_leaf(rng)); break;
     }

@@ -20,8 +20,8 @@ std::string generations_csv(const std::vector<GenerationStats>& history) {
   std::string out = "generation,best,median,mean,evaluations,cache_hits,episodes,wall_seconds\n";
   for (const auto& g : history) {
     out += std::to_string(g.generation) + "," + number(g.best) + "," + number(g.median) + "," + number(g.mean) + "," +
-           std::to_string(g.evaluations) + "," + std::to_string(g.cache_hits) + "," + std::to_string(g.episodes) +
-           "," + number(g.wall_seconds) + "\n";
+           std::to_string(g.evaluations) + "," + std::to_string(g.cache_hits) + "," + std::to_string(g.episodes) + "," +
+           number(g.wall_seconds) + "\n";
   }
   return out;
 }

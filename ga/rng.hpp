@@ -1,7 +1,7 @@
 #pragma once
-// The GA's one random generator, passed down explicitly (docs/ARCHITECTURE.md, "Randomness and reproducibility"). xoshiro256** rather than
-// std::mt19937_64 + <random> distributions: the distributions are implementation-defined, and a
-// checkpoint must restore the exact stream, so the state is four words we can write out.
+// The GA's one random generator, passed down explicitly (docs/ARCHITECTURE.md, "Randomness and reproducibility").
+// xoshiro256** rather than std::mt19937_64 + <random> distributions: the distributions are implementation-defined, and
+// a checkpoint must restore the exact stream, so the state is four words we can write out.
 #include <array>
 #include <cstdint>
 #include <vector>

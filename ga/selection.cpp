@@ -22,9 +22,12 @@ std::vector<std::size_t> one_bracket(const std::vector<double>& costs, std::size
     next.reserve(entries.size() / 2);
     for (std::size_t k = 0; k + 1 < entries.size(); k += 2) {
       const std::size_t a = entries[k], b = entries[k + 1];
-      if (a == kBye) next.push_back(b);
-      else if (b == kBye) next.push_back(a);
-      else next.push_back(costs[b] < costs[a] ? b : a);
+      if (a == kBye)
+        next.push_back(b);
+      else if (b == kBye)
+        next.push_back(a);
+      else
+        next.push_back(costs[b] < costs[a] ? b : a);
     }
     entries = std::move(next);
   }

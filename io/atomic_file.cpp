@@ -122,8 +122,10 @@ Target resolve(const std::string& path) {
   t.exists = true;
   t.st = lst;
   const char* shown = path.c_str();
-  if (S_ISDIR(lst.st_mode)) t.problem = std::string(shown) + " is a directory; give a file name";
-  else if (S_ISBLK(lst.st_mode)) t.problem = std::string(shown) + " is a block device; btforge does not write to block devices";
+  if (S_ISDIR(lst.st_mode))
+    t.problem = std::string(shown) + " is a directory; give a file name";
+  else if (S_ISBLK(lst.st_mode))
+    t.problem = std::string(shown) + " is a block device; btforge does not write to block devices";
   else if (const std::string* input = protected_input(lst))
     t.problem = std::string(shown) + (*input == path ? "" : " is " + *input + ", which") +
                 " is an input of this run; btforge does not write over its own inputs";

@@ -6,6 +6,7 @@ add_library(btforge_model
   pddl_reader.cpp
   yaml_writer.cpp
   grounding.cpp
+  state.cpp
   literal_syntax.cpp
   yaml_location.cpp
   yaml_section.cpp

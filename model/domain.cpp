@@ -76,7 +76,6 @@ std::string Domain::atom_name(const Atom& atom) const {
   return out;
 }
 
-
 // ---------------------------------------------------------------------------------------------
 // Loader
 // ---------------------------------------------------------------------------------------------
@@ -84,14 +83,13 @@ std::string Domain::atom_name(const Atom& atom) const {
 namespace {
 
 const std::vector<std::string>& known_sections() {
-  static const std::vector<std::string> names = {"domain",       "types", "predicates", "actions",
-                                                 "init",         "goal",  "disturbances", "cost",
-                                                 "physics",      "ga",    "distinct_parameters"};
+  static const std::vector<std::string> names = {"domain",  "types", "predicates",         "actions",
+                                                 "init",    "goal",  "disturbances",       "cost",
+                                                 "physics", "ga",    "distinct_parameters"};
   return names;
 }
 const std::vector<std::string>& required_sections() {
-  static const std::vector<std::string> names = {"domain", "types",  "predicates",
-                                                 "actions", "init", "goal"};
+  static const std::vector<std::string> names = {"domain", "types", "predicates", "actions", "init", "goal"};
   return names;
 }
 const std::vector<std::string>& action_keys() {
@@ -99,8 +97,7 @@ const std::vector<std::string>& action_keys() {
   return names;
 }
 const std::vector<std::string>& disturbance_keys() {
-  static const std::vector<std::string> names = {"drop_probability", "knock_probability",
-                                                 "action_failure_probability"};
+  static const std::vector<std::string> names = {"drop_probability", "knock_probability", "action_failure_probability"};
   return names;
 }
 const std::vector<std::string>& cost_keys() {
@@ -138,8 +135,7 @@ class Loader {
       parse();
     } catch (const YAML::Exception& e) {
       // Defensive: every yaml-cpp access above is guarded, but a throw must never escape.
-      error(SourceLoc{file_, e.mark.line >= 0 ? e.mark.line + 1 : 0,
-                      e.mark.column >= 0 ? e.mark.column + 1 : 0},
+      error(SourceLoc{file_, e.mark.line >= 0 ? e.mark.line + 1 : 0, e.mark.column >= 0 ? e.mark.column + 1 : 0},
             std::string("cannot read the domain: ") + e.msg);
     } catch (const std::exception& e) {
       error(SourceLoc{file_, 0, 0}, std::string("cannot read the domain: ") + e.what());
@@ -175,8 +171,8 @@ class Loader {
     const std::size_t len = f.text.size();
     if (pos + len <= text_.size() && text_.compare(pos, len, f.text) == 0) {
       f.exact = true;
-    } else if (pos < text_.size() && (text_[pos] == '"' || text_[pos] == '\'') &&
-               pos + 1 + len <= text_.size() && text_.compare(pos + 1, len, f.text) == 0) {
+    } else if (pos < text_.size() && (text_[pos] == '"' || text_[pos] == '\'') && pos + 1 + len <= text_.size() &&
+               text_.compare(pos + 1, len, f.text) == 0) {
       f.exact = true;
       f.column += 1;
     }
@@ -190,19 +186,16 @@ class Loader {
     try {
       root = YAML::Load(text_);
     } catch (const YAML::ParserException& e) {
-      error(SourceLoc{file_, e.mark.line >= 0 ? e.mark.line + 1 : 1,
-                      e.mark.column >= 0 ? e.mark.column + 1 : 1},
+      error(SourceLoc{file_, e.mark.line >= 0 ? e.mark.line + 1 : 1, e.mark.column >= 0 ? e.mark.column + 1 : 1},
             "YAML syntax error: " + e.msg);
       return;
     }
     if (root.IsNull() || !root.IsDefined()) {
-      error(SourceLoc{file_, 1, 1},
-            "empty domain file; expected the sections " + join(required_sections(), ", "));
+      error(SourceLoc{file_, 1, 1}, "empty domain file; expected the sections " + join(required_sections(), ", "));
       return;
     }
     if (!root.IsMap()) {
-      error(loc_of(root), "a domain file must be a map of sections (domain, types, ...), not " +
-                              kind_name(root));
+      error(loc_of(root), "a domain file must be a map of sections (domain, types, ...), not " + kind_name(root));
       return;
     }
     root_loc_ = loc_of(root);
@@ -223,8 +216,7 @@ class Loader {
       if (std::find(known.begin(), known.end(), name) == known.end()) {
         const std::string best = closest_name(name, known);
         if (best.empty()) {
-          error(loc_of(key), "unknown section '" + name + "' (known sections: " +
-                                 join(known, ", ") + ")");
+          error(loc_of(key), "unknown section '" + name + "' (known sections: " + join(known, ", ") + ")");
           continue;
         }
         error(loc_of(key), "unknown section '" + name + "'" + suggestion(best));
@@ -246,8 +238,8 @@ class Loader {
     // Without a usable types or predicates section every name that refers to them would be
     // "unknown": report the section once and keep quiet about the cascade.
     types_usable_ = section("types") && (section("types")->second.IsMap() || section("types")->second.IsNull());
-    predicates_usable_ = section("predicates") &&
-                         (section("predicates")->second.IsMap() || section("predicates")->second.IsNull());
+    predicates_usable_ =
+        section("predicates") && (section("predicates")->second.IsMap() || section("predicates")->second.IsNull());
     if (auto s = section("domain")) parse_name(s->first, s->second);
     if (auto s = section("types")) parse_types(s->first, s->second);
     build_membership();
@@ -302,8 +294,7 @@ class Loader {
   void parse_types(const YAML::Node& key, const YAML::Node& value) {
     if (value.IsNull()) return;
     if (!value.IsMap()) {
-      error(value_loc(key, value),
-            "'types' must be a map from type name to its objects, not " + kind_name(value));
+      error(value_loc(key, value), "'types' must be a map from type name to its objects, not " + kind_name(value));
       return;
     }
     std::vector<YAML::Node> bodies;
@@ -332,17 +323,15 @@ class Loader {
         continue;
       }
       if (!body.IsSequence()) {
-        error(loc_of(body), "type '" + tname +
-                                "' must list its objects and member types, e.g. [a, b], not " +
-                                kind_name(body));
+        error(loc_of(body),
+              "type '" + tname + "' must list its objects and member types, e.g. [a, b], not " + kind_name(body));
         continue;
       }
       std::unordered_set<std::string> seen;
       for (const auto& item : body) {
         if (!item.IsScalar()) {
           error(value_loc(body, item),
-                "an entry of type '" + tname + "' must be an object or type name, not " +
-                    kind_name(item));
+                "an entry of type '" + tname + "' must be an object or type name, not " + kind_name(item));
           continue;
         }
         const std::string& name = item.Scalar();
@@ -464,8 +453,7 @@ class Loader {
     if (value.IsNull()) return;
     if (!value.IsMap()) {
       error(value_loc(key, value),
-            "'predicates' must be a map from predicate name to its parameter types, not " +
-                kind_name(value));
+            "'predicates' must be a map from predicate name to its parameter types, not " + kind_name(value));
       return;
     }
     for (auto it = value.begin(); it != value.end(); ++it) {
@@ -479,8 +467,8 @@ class Loader {
       const SourceLoc loc = loc_of(k);
       if (!check_identifier(name, loc, "predicate")) continue;
       if (bt::is_reserved_genome_word(name)) {
-        error(loc, "'" + name + "' is reserved by the genome syntax (s, f, p, pN, sm, fm) and " +
-                       "cannot name a predicate");
+        error(loc,
+              "'" + name + "' is reserved by the genome syntax (s, f, p, pN, sm, fm) and " + "cannot name a predicate");
         continue;
       }
       if (predicate_ids_.count(name)) {
@@ -490,8 +478,7 @@ class Loader {
       Predicate p{name, {}, loc};
       if (!body.IsNull()) {
         if (!body.IsSequence()) {
-          error(loc_of(body), "predicate '" + name +
-                                  "' must list its parameter types, e.g. [block, support], not " +
+          error(loc_of(body), "predicate '" + name + "' must list its parameter types, e.g. [block, support], not " +
                                   kind_name(body));
         } else {
           for (const auto& t : body) p.params.push_back(resolve_type(t, body));
@@ -506,8 +493,8 @@ class Loader {
   void warn_unused_predicates() {
     for (std::size_t i = 0; i < domain_.predicates.size(); ++i)
       if (!predicate_used_[i])
-        warning(domain_.predicates[i].loc, "predicate '" + domain_.predicates[i].name +
-                                               "' is never used by any action, init or goal");
+        warning(domain_.predicates[i].loc,
+                "predicate '" + domain_.predicates[i].name + "' is never used by any action, init or goal");
   }
 
   // ----- literals ---------------------------------------------------------------------------
@@ -519,8 +506,7 @@ class Loader {
     std::vector<std::vector<Fragment>> groups;
     if (list.IsNull()) return groups;
     if (!list.IsSequence()) {
-      error(value_loc(key, list), what + " must be a list of literals, e.g. [on(a, b)], not " +
-                                      kind_name(list));
+      error(value_loc(key, list), what + " must be a list of literals, e.g. [on(a, b)], not " + kind_name(list));
       return groups;
     }
     const bool flow = list.Style() == YAML::EmitterStyle::Flow;
@@ -528,8 +514,8 @@ class Loader {
     bool open = false;
     for (const auto& item : list) {
       if (!item.IsScalar()) {
-        error(value_loc(list, item), "an entry of " + what + " must be a literal such as " +
-                                         "on(a, b), not " + kind_name(item));
+        error(value_loc(list, item),
+              "an entry of " + what + " must be a literal such as " + "on(a, b), not " + kind_name(item));
         open = false;
         depth = 0;
         continue;
@@ -537,8 +523,8 @@ class Loader {
       const std::string& tag = item.Tag();
       if (tag.size() > 1 && tag[0] == '!' && tag != "!!str") {
         // `- !locked(d)`: YAML takes a leading '!' for a tag, and the literal would vanish.
-        error(loc_of(item), "YAML reads '" + tag + "' as a tag, not a literal; write a negated " +
-                                "literal as 'not " + tag.substr(1) + "' (or quote it: \"" + tag + "\")");
+        error(loc_of(item), "YAML reads '" + tag + "' as a tag, not a literal; write a negated " + "literal as 'not " +
+                                tag.substr(1) + "' (or quote it: \"" + tag + "\")");
         open = false;
         depth = 0;
         continue;
@@ -575,8 +561,7 @@ class Loader {
       } else {
         std::vector<std::string> names;
         for (const auto& p : domain_.predicates) names.push_back(p.name);
-        error(lit.head_loc,
-              "unknown predicate '" + lit.head + "'" + suggestion(closest_name(lit.head, names)));
+        error(lit.head_loc, "unknown predicate '" + lit.head + "'" + suggestion(closest_name(lit.head, names)));
       }
       return std::nullopt;
     }
@@ -584,10 +569,8 @@ class Loader {
     predicate_used_[static_cast<std::size_t>(pid)] = 1;
     const Predicate& p = domain_.predicates[static_cast<std::size_t>(pid)];
     if (lit.args.size() != p.params.size()) {
-      const std::string msg = "wrong arity: '" + p.name + "' takes " +
-                              std::to_string(p.params.size()) + " argument" +
-                              (p.params.size() == 1 ? "" : "s") + ", got " +
-                              std::to_string(lit.args.size());
+      const std::string msg = "wrong arity: '" + p.name + "' takes " + std::to_string(p.params.size()) + " argument" +
+                              (p.params.size() == 1 ? "" : "s") + ", got " + std::to_string(lit.args.size());
       // Too many: the first extra argument is the offending token; too few: the name.
       if (lit.args.size() > p.params.size())
         error(lit.arg_locs[p.params.size()], msg);
@@ -613,8 +596,7 @@ class Loader {
     if (value.IsNull()) return;
     if (!value.IsMap()) {
       error(value_loc(key, value),
-            "'actions' must be a map from action name to its params, pre, add and del, not " +
-                kind_name(value));
+            "'actions' must be a map from action name to its params, pre, add and del, not " + kind_name(value));
       return;
     }
     std::unordered_set<std::string> seen;
@@ -628,13 +610,12 @@ class Loader {
       const SourceLoc loc = loc_of(k);
       bool name_ok = check_identifier(name, loc, "action");
       if (name_ok && bt::is_reserved_genome_word(name)) {
-        error(loc, "'" + name + "' is reserved by the genome syntax (s, f, p, pN, sm, fm) and " +
-                       "cannot name an action");
+        error(loc,
+              "'" + name + "' is reserved by the genome syntax (s, f, p, pN, sm, fm) and " + "cannot name an action");
         name_ok = false;
       }
       if (name_ok && predicate_ids_.count(name)) {
-        error(loc, "'" + name + "' names both a predicate and an action; leaf names must say " +
-                       "which they are");
+        error(loc, "'" + name + "' names both a predicate and an action; leaf names must say " + "which they are");
         name_ok = false;
       }
       if (name_ok && !seen.insert(name).second) {
@@ -648,8 +629,7 @@ class Loader {
     }
   }
 
-  ActionTemplate parse_action_body(const std::string& name, const YAML::Node& key,
-                                   const YAML::Node& body) {
+  ActionTemplate parse_action_body(const std::string& name, const YAML::Node& key, const YAML::Node& body) {
     ActionTemplate a;
     param_locs_.clear();
     if (body.IsNull()) {
@@ -657,17 +637,15 @@ class Loader {
       return a;
     }
     if (!body.IsMap()) {
-      error(loc_of(body), "action '" + name +
-                              "' must be a map with params, pre, add, del (and duration), not " +
-                              kind_name(body));
+      error(loc_of(body),
+            "action '" + name + "' must be a map with params, pre, add, del (and duration), not " + kind_name(body));
       return a;
     }
     std::map<std::string, std::pair<YAML::Node, YAML::Node>> parts;
     for (auto it = body.begin(); it != body.end(); ++it) {
       const YAML::Node k = it->first;
       if (!k.IsScalar()) {
-        error(loc_of(k), "a key of action '" + name + "' must be a plain name, not " +
-                             kind_name(k));
+        error(loc_of(k), "a key of action '" + name + "' must be a plain name, not " + kind_name(k));
         continue;
       }
       const std::string& part = k.Scalar();
@@ -675,8 +653,7 @@ class Loader {
       if (std::find(keys.begin(), keys.end(), part) == keys.end()) {
         const std::string best = closest_name(part, keys);
         error(loc_of(k), "unknown key '" + part + "' in action '" + name + "'" +
-                             (best.empty() ? " (expected params, pre, add, del, duration)"
-                                           : suggestion(best)));
+                             (best.empty() ? " (expected params, pre, add, del, duration)" : suggestion(best)));
         continue;
       }
       if (parts.count(part)) {
@@ -711,16 +688,14 @@ class Loader {
     }
     for (std::size_t i = 0; i < a.param_names.size(); ++i)
       if (!used[i])
-        warning(param_locs_[i], "parameter '" + a.param_names[i] + "' of action '" + name +
-                                    "' is never used");
+        warning(param_locs_[i], "parameter '" + a.param_names[i] + "' of action '" + name + "' is never used");
     if (auto p = parts.find("distinct"); p != parts.end()) {
       const YAML::Node& v = p->second.second;
       bool b = true;
       if (!parse_bool(v, b))
-        error(value_loc(p->second.first, v), "distinct of action '" + name +
-                                                 "' must be true (parameters bind different objects) or " +
-                                                 "false (they may coincide), not " +
-                                                 (v.IsScalar() ? "'" + v.Scalar() + "'" : kind_name(v)));
+        error(value_loc(p->second.first, v),
+              "distinct of action '" + name + "' must be true (parameters bind different objects) or " +
+                  "false (they may coincide), not " + (v.IsScalar() ? "'" + v.Scalar() + "'" : kind_name(v)));
       else
         a.distinct_params = b;
     } else {
@@ -730,9 +705,9 @@ class Loader {
       const YAML::Node& v = p->second.second;
       long ticks = 0;
       if (!parse_ticks(v, ticks)) {
-        error(value_loc(p->second.first, v),
-              "duration of action '" + name + "' must be a whole number of ticks >= 1, not " +
-                  (v.IsScalar() ? "'" + v.Scalar() + "'" : kind_name(v)));
+        error(value_loc(p->second.first, v), "duration of action '" + name +
+                                                 "' must be a whole number of ticks >= 1, not " +
+                                                 (v.IsScalar() ? "'" + v.Scalar() + "'" : kind_name(v)));
       } else {
         a.duration_ticks = static_cast<int>(ticks);
       }
@@ -743,9 +718,12 @@ class Loader {
   static bool parse_bool(const YAML::Node& v, bool& out) {
     if (!v.IsScalar()) return false;
     const std::string& s = v.Scalar();
-    if (s == "true") out = true;
-    else if (s == "false") out = false;
-    else return false;
+    if (s == "true")
+      out = true;
+    else if (s == "false")
+      out = false;
+    else
+      return false;
     return true;
   }
 
@@ -778,22 +756,19 @@ class Loader {
     if (!v.IsScalar()) return false;
     const std::string& s = v.Scalar();
     if (s.empty() || s.size() > 9) return false;
-    if (!std::all_of(s.begin(), s.end(),
-                     [](char c) { return std::isdigit(static_cast<unsigned char>(c)) != 0; }))
+    if (!std::all_of(s.begin(), s.end(), [](char c) { return std::isdigit(static_cast<unsigned char>(c)) != 0; }))
       return false;
     out = std::stol(s);
     return out >= 1;
   }
 
-  void parse_params(const std::string& action, const std::pair<YAML::Node, YAML::Node>& kv,
-                    ActionTemplate& a) {
+  void parse_params(const std::string& action, const std::pair<YAML::Node, YAML::Node>& kv, ActionTemplate& a) {
     param_locs_.clear();
     const YAML::Node& params = kv.second;
     if (params.IsNull()) return;
     if (!params.IsMap()) {
       error(loc_of(params), "params of action '" + action +
-                                "' must map parameter names to types, e.g. {x: block}, not " +
-                                kind_name(params));
+                                "' must map parameter names to types, e.g. {x: block}, not " + kind_name(params));
       return;
     }
     for (auto it = params.begin(); it != params.end(); ++it) {
@@ -817,10 +792,8 @@ class Loader {
     }
   }
 
-  std::optional<LiteralTemplate> resolve_template_literal(const ParsedLiteral& lit,
-                                                          const ActionTemplate& a,
-                                                          const std::string& action,
-                                                          std::vector<char>& used) {
+  std::optional<LiteralTemplate> resolve_template_literal(const ParsedLiteral& lit, const ActionTemplate& a,
+                                                          const std::string& action, std::vector<char>& used) {
     // A parameter named in a literal counts as used even when the literal has an error, so an
     // error does not also surface as an "unused parameter" warning.
     for (const auto& arg : lit.args) {
@@ -845,9 +818,8 @@ class Loader {
         used[index] = 1;
         const TypeId pt = a.param_types[index];
         if (pt >= 0 && slot >= 0 && !subtype(pt, slot)) {
-          error(loc, "type mismatch: parameter '" + arg + "' is a '" + type_name(pt) + "' but " +
-                         "argument " + std::to_string(i + 1) + " of '" + p.name +
-                         "' must be a '" + type_name(slot) + "'");
+          error(loc, "type mismatch: parameter '" + arg + "' is a '" + type_name(pt) + "' but " + "argument " +
+                         std::to_string(i + 1) + " of '" + p.name + "' must be a '" + type_name(slot) + "'");
           ok = false;
         }
         out.args.push_back(Term{true, static_cast<int>(index)});
@@ -856,8 +828,8 @@ class Loader {
       auto oi = object_ids_.find(arg);
       if (oi != object_ids_.end()) {
         if (slot >= 0 && !member(oi->second, slot)) {
-          error(loc, "type mismatch: object '" + arg + "' is not a '" + type_name(slot) +
-                         "' (argument " + std::to_string(i + 1) + " of '" + p.name + "')");
+          error(loc, "type mismatch: object '" + arg + "' is not a '" + type_name(slot) + "' (argument " +
+                         std::to_string(i + 1) + " of '" + p.name + "')");
           ok = false;
         }
         out.args.push_back(Term{false, oi->second});
@@ -866,8 +838,8 @@ class Loader {
       ok = false;
       if (!types_usable_) continue;
       if (type_ids_.count(arg)) {
-        error(loc, "'" + arg + "' is a type; declare a parameter of that type in params of " +
-                       "action '" + action + "'");
+        error(loc,
+              "'" + arg + "' is a type; declare a parameter of that type in params of " + "action '" + action + "'");
         continue;
       }
       std::vector<std::string> names = a.param_names;
@@ -892,8 +864,8 @@ class Loader {
         continue;
       }
       if (lit->negated && what == "init") {
-        error(loc_in(group.front(), 0), "'" + lit->text + "' in init: init lists the atoms that hold; " +
-                                            "every other atom is false already");
+        error(loc_in(group.front(), 0),
+              "'" + lit->text + "' in init: init lists the atoms that hold; " + "every other atom is false already");
         continue;
       }
       const auto pid = resolve_head(*lit);
@@ -915,17 +887,15 @@ class Loader {
             error(loc, what + " literal '" + lit->text + "' is not ground: '" + arg +
                            "' is a parameter name, not an object");
           else if (type_ids_.count(arg))
-            error(loc, what + " literal '" + lit->text + "' is not ground: '" + arg +
-                           "' is a type, not an object");
+            error(loc, what + " literal '" + lit->text + "' is not ground: '" + arg + "' is a type, not an object");
           else
-            error(loc, "unknown object '" + arg + "' in " + what +
-                           suggestion(closest_name(arg, object_names)));
+            error(loc, "unknown object '" + arg + "' in " + what + suggestion(closest_name(arg, object_names)));
           continue;
         }
         const TypeId slot = p.params[i];
         if (slot >= 0 && !member(oi->second, slot)) {
-          error(loc, "type mismatch: object '" + arg + "' is not a '" + type_name(slot) +
-                         "' (argument " + std::to_string(i + 1) + " of '" + p.name + "')");
+          error(loc, "type mismatch: object '" + arg + "' is not a '" + type_name(slot) + "' (argument " +
+                         std::to_string(i + 1) + " of '" + p.name + "')");
           ok = false;
           continue;
         }
@@ -955,8 +925,8 @@ class Loader {
                         const std::vector<std::string>& keys, bool probability, Assign assign) {
     if (value.IsNull()) return;
     if (!value.IsMap()) {
-      error(value_loc(key, value), "'" + section + "' must be a map of " + join(keys, ", ") +
-                                       ", not " + kind_name(value));
+      error(value_loc(key, value),
+            "'" + section + "' must be a map of " + join(keys, ", ") + ", not " + kind_name(value));
       return;
     }
     std::unordered_set<std::string> seen;
@@ -971,8 +941,7 @@ class Loader {
       if (std::find(keys.begin(), keys.end(), name) == keys.end()) {
         const std::string best = closest_name(name, keys);
         error(loc_of(k), "unknown key '" + name + "' in '" + section + "'" +
-                             (best.empty() ? " (expected " + join(keys, ", ") + ")"
-                                           : suggestion(best)));
+                             (best.empty() ? " (expected " + join(keys, ", ") + ")" : suggestion(best)));
         continue;
       }
       if (!seen.insert(name).second) {
@@ -999,23 +968,31 @@ class Loader {
 
   void parse_disturbances(const YAML::Node& key, const YAML::Node& value) {
     Disturbances& d = domain_.disturbances;
-    parse_number_map(key, value, "disturbances", disturbance_keys(), true,
-                     [&d](const std::string& k, double x) {
-                       if (k == "drop_probability") d.drop_probability = x;
-                       else if (k == "knock_probability") d.knock_probability = x;
-                       else d.action_failure_probability = x;
-                     });
+    parse_number_map(key, value, "disturbances", disturbance_keys(), true, [&d](const std::string& k, double x) {
+      if (k == "drop_probability")
+        d.drop_probability = x;
+      else if (k == "knock_probability")
+        d.knock_probability = x;
+      else
+        d.action_failure_probability = x;
+    });
   }
 
   void parse_cost(const YAML::Node& key, const YAML::Node& value) {
     CostWeights& c = domain_.cost;
     parse_number_map(key, value, "cost", cost_keys(), false, [&c](const std::string& k, double x) {
-      if (k == "per_millimetre") c.per_millimetre = x;
-      else if (k == "per_node") c.per_node = x;
-      else if (k == "per_unmet_goal") c.per_unmet_goal = x;
-      else if (k == "failure") c.failure = x;
-      else if (k == "timeout") c.timeout = x;
-      else c.per_tick = x;
+      if (k == "per_millimetre")
+        c.per_millimetre = x;
+      else if (k == "per_node")
+        c.per_node = x;
+      else if (k == "per_unmet_goal")
+        c.per_unmet_goal = x;
+      else if (k == "failure")
+        c.failure = x;
+      else if (k == "timeout")
+        c.timeout = x;
+      else
+        c.per_tick = x;
     });
   }
 
@@ -1041,9 +1018,7 @@ class Loader {
 
 }  // namespace
 
-LoadResult load_domain_text(const std::string& text, const std::string& file) {
-  return Loader(text, file).run();
-}
+LoadResult load_domain_text(const std::string& text, const std::string& file) { return Loader(text, file).run(); }
 
 std::optional<std::string> read_source_file(const std::string& path, const std::string& what,
                                             std::vector<Diagnostic>& diagnostics) {
@@ -1067,8 +1042,9 @@ LoadResult load_domain_file(const std::string& path) {
       const std::vector<YAML::Node> documents = YAML::LoadAll(text);
       if (documents.size() > 1) {
         const YAML::Mark m = documents[1].Mark();
-        r.diagnostics.push_back(Diagnostic{Severity::Error, SourceLoc{path, m.line >= 0 ? m.line + 1 : 0, m.column >= 0 ? m.column + 1 : 0},
-                                           "a domain file holds one YAML document; this is document 2"});
+        r.diagnostics.push_back(
+            Diagnostic{Severity::Error, SourceLoc{path, m.line >= 0 ? m.line + 1 : 0, m.column >= 0 ? m.column + 1 : 0},
+                       "a domain file holds one YAML document; this is document 2"});
         return r;
       }
     } catch (const YAML::Exception&) {

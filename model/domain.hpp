@@ -93,9 +93,7 @@ struct Atom {
   std::vector<ObjectId> args;
   SourceLoc loc;
   bool negated = false;  // goals only: the atom must not hold
-  bool operator==(const Atom& o) const {
-    return predicate == o.predicate && args == o.args && negated == o.negated;
-  }
+  bool operator==(const Atom& o) const { return predicate == o.predicate && args == o.args && negated == o.negated; }
 };
 
 struct Disturbances {
@@ -116,7 +114,7 @@ struct CostWeights {
 
 struct Domain {
   std::string name;
-  std::string file;  // path as given to the loader
+  std::string file;          // path as given to the loader
   std::string problem_file;  // PDDL: the problem file's path (init and goal come from it)
   std::string problem_name;  // PDDL: (problem NAME)
   std::vector<Object> objects;
@@ -141,8 +139,8 @@ struct Domain {
 };
 
 struct LoadResult {
-  std::optional<Domain> domain;        // set when there are no errors
-  std::vector<Diagnostic> diagnostics; // errors and warnings, in file order
+  std::optional<Domain> domain;         // set when there are no errors
+  std::vector<Diagnostic> diagnostics;  // errors and warnings, in file order
 };
 
 // Parses and validates a domain file. Never throws for bad input: every problem is a Diagnostic

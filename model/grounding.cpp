@@ -15,9 +15,7 @@ std::uint64_t mul_sat(std::uint64_t a, std::uint64_t b) {
   if (a > kSaturated / b) return kSaturated;
   return a * b;
 }
-std::uint64_t add_sat(std::uint64_t a, std::uint64_t b) {
-  return a > kSaturated - b ? kSaturated : a + b;
-}
+std::uint64_t add_sat(std::uint64_t a, std::uint64_t b) { return a > kSaturated - b ? kSaturated : a + b; }
 std::string count_text(std::uint64_t n) {
   return n == kSaturated ? std::string("more than 18446744073709551615") : std::to_string(n);
 }
@@ -106,8 +104,7 @@ std::string inconsistency(const Domain& d) {
       }
     for (const auto* list : {&a.pre, &a.add, &a.del})
       for (const auto& lt : *list) {
-        if (lt.predicate < 0 || lt.predicate >= n_pred)
-          return "action '" + a.name + "' uses an unknown predicate";
+        if (lt.predicate < 0 || lt.predicate >= n_pred) return "action '" + a.name + "' uses an unknown predicate";
         if (lt.args.size() != d.predicates[static_cast<std::size_t>(lt.predicate)].params.size())
           return "action '" + a.name + "' uses a predicate with the wrong arity";
         for (const auto& term : lt.args) {
@@ -141,9 +138,7 @@ constexpr ObjectId kUnbound = -1;
 }  // namespace
 
 LiteralId Grounded::find_literal(const Atom& atom) const {
-  if (!domain || atom.predicate < 0 ||
-      static_cast<std::size_t>(atom.predicate) >= first_literal_of.size())
-    return -1;
+  if (!domain || atom.predicate < 0 || static_cast<std::size_t>(atom.predicate) >= first_literal_of.size()) return -1;
   const Predicate& p = domain->predicates[static_cast<std::size_t>(atom.predicate)];
   if (atom.args.size() != p.params.size()) return -1;
   const LiteralId base = atom.negated ? first_negated_of[static_cast<std::size_t>(atom.predicate)]
@@ -153,10 +148,8 @@ LiteralId Grounded::find_literal(const Atom& atom) const {
   for (std::size_t i = 0; i < atom.args.size(); ++i) {
     const ObjectId o = atom.args[i];
     const auto& row = position_in_type[static_cast<std::size_t>(p.params[i])];
-    if (o < 0 || static_cast<std::size_t>(o) >= row.size() || row[static_cast<std::size_t>(o)] < 0)
-      return -1;
-    const auto size = static_cast<std::int64_t>(
-        domain->types[static_cast<std::size_t>(p.params[i])].objects.size());
+    if (o < 0 || static_cast<std::size_t>(o) >= row.size() || row[static_cast<std::size_t>(o)] < 0) return -1;
+    const auto size = static_cast<std::int64_t>(domain->types[static_cast<std::size_t>(p.params[i])].objects.size());
     id = id * size + row[static_cast<std::size_t>(o)];
   }
   const std::int64_t rid = base + id;
@@ -262,8 +255,8 @@ class Grounder {
     }
     if (n_actions > id_cap_)
       return fail(d_.actions[biggest].loc, "grounding would create " + count_text(n_actions) +
-                                               " ground actions, more than the limit " +
-                                               std::to_string(id_cap_) + " (--max-ground)");
+                                               " ground actions, more than the limit " + std::to_string(id_cap_) +
+                                               " (--max-ground)");
     return true;
   }
 
@@ -285,9 +278,9 @@ class Grounder {
     const std::uint64_t literal_cap = std::min<std::uint64_t>(
         limits_.max_ground_literals, static_cast<std::uint64_t>(std::numeric_limits<LiteralId>::max()));
     if (n_literals > literal_cap)
-      return fail(d_.predicates[biggest].loc,
-                  "grounding would create " + count_text(n_literals) +
-                      " ground literals, more than the limit " + std::to_string(literal_cap));
+      return fail(d_.predicates[biggest].loc, "grounding would create " + count_text(n_literals) +
+                                                  " ground literals, more than the limit " +
+                                                  std::to_string(literal_cap));
     g_.domain = owned_;
     const std::size_t n_obj = d_.objects.size();
     g_.position_in_type.assign(d_.types.size(), std::vector<std::int32_t>(n_obj, -1));
@@ -361,7 +354,8 @@ class Grounder {
           if (const LiteralId rid = g_.find_literal(atom); rid >= 0) keep[static_cast<std::size_t>(rid)] = 1;
       for (std::size_t rid = 0; rid < rid_count_; ++rid)
         if (keep[rid])
-          if (const LiteralId c = rid_complement(static_cast<LiteralId>(rid)); c >= 0) keep[static_cast<std::size_t>(c)] = 1;
+          if (const LiteralId c = rid_complement(static_cast<LiteralId>(rid)); c >= 0)
+            keep[static_cast<std::size_t>(c)] = 1;
       g_.radix_to_id.assign(rid_count_, -1);
     }
     const auto kept = static_cast<std::size_t>(std::count(keep.begin(), keep.end(), 1));
@@ -392,7 +386,9 @@ class Grounder {
       g_.literal_names.push_back(std::move(name));
       g_.literals.push_back(std::move(atom));
     }
-    auto id_of = [&](LiteralId rid) { return g_.radix_to_id.empty() ? rid : g_.radix_to_id[static_cast<std::size_t>(rid)]; };
+    auto id_of = [&](LiteralId rid) {
+      return g_.radix_to_id.empty() ? rid : g_.radix_to_id[static_cast<std::size_t>(rid)];
+    };
     g_.complement.assign(g_.literals.size(), -1);
     for (std::size_t id = 0; id < rid_of_id.size(); ++id)
       if (const LiteralId c = rid_complement(rid_of_id[id]); c >= 0) g_.complement[id] = id_of(c);
@@ -517,8 +513,8 @@ class Grounder {
         push_unique(ga.add, c);
     }
     if (g_.actions.size() >= id_cap_) {
-      fail(d_.actions[ai].loc, "grounding reached more than " + std::to_string(id_cap_) +
-                                   " ground actions, the limit (--max-ground)");
+      fail(d_.actions[ai].loc,
+           "grounding reached more than " + std::to_string(id_cap_) + " ground actions, the limit (--max-ground)");
       return;
     }
     ga.duration_ticks = d_.actions[ai].duration_ticks;
@@ -739,7 +735,8 @@ class Grounder {
       const ActionTemplate& t = d_.actions[static_cast<std::size_t>(ga.template_index)];
       ++per_template[static_cast<std::size_t>(ga.template_index)];
       std::vector<std::string> arg_names(ga.args.size());
-      for (std::size_t i = 0; i < ga.args.size(); ++i) arg_names[i] = d_.objects[static_cast<std::size_t>(ga.args[i])].name;
+      for (std::size_t i = 0; i < ga.args.size(); ++i)
+        arg_names[i] = d_.objects[static_cast<std::size_t>(ga.args[i])].name;
       ga.name = leaf_name(t.name, arg_names);
       g_.vocabulary.add_action(bt::LeafInfo{ga.name, t.name, std::move(arg_names), action_ports(t)});
       for (LiteralId l : ga.add) g_.achievers[static_cast<std::size_t>(l)].push_back(static_cast<ActionId>(a));
@@ -768,16 +765,16 @@ class Grounder {
       if (any_applicable[ai]) continue;
       const ActionTemplate& a = d_.actions[ai];
       if (per_template[ai] == 0 && !has_binding(ai)) {
-        result_.diagnostics.push_back(Diagnostic{
-            Severity::Warning, a.loc,
-            "action '" + a.name + "' has no grounding: its parameters cannot bind " +
-                (a.distinct_params ? "distinct " : "") + "objects of their types" +
-                (a.constraints.empty() ? "" : " that meet its (in)equalities")});
+        result_.diagnostics.push_back(Diagnostic{Severity::Warning, a.loc,
+                                                 "action '" + a.name +
+                                                     "' has no grounding: its parameters cannot bind " +
+                                                     (a.distinct_params ? "distinct " : "") + "objects of their types" +
+                                                     (a.constraints.empty() ? "" : " that meet its (in)equalities")});
         continue;
       }
-      result_.diagnostics.push_back(Diagnostic{
-          Severity::Warning, a.loc,
-          "action '" + a.name + "' can never apply: no grounding's preconditions are reachable from init"});
+      result_.diagnostics.push_back(
+          Diagnostic{Severity::Warning, a.loc,
+                     "action '" + a.name + "' can never apply: no grounding's preconditions are reachable from init"});
     }
   }
 
@@ -837,22 +834,22 @@ class Grounder {
   bool failed_ = false;
   bool stop_enumeration_ = false;
   std::vector<ObjectId> binding_probe_;  // has_binding's argument buffer
-  bool reachable_ = true;  // grounding by reachability (false: every binding, as written)
+  bool reachable_ = true;                // grounding by reachability (false: every binding, as written)
   static constexpr std::uint64_t kFullFallbackActions = 100'000;
   std::uint64_t id_cap_ = 0;
   std::vector<char> static_, negated_;  // per predicate
   std::vector<CompiledAction> compiled_;
   // Radix ids: every type-correct literal's place in the mixed-radix layout (find_literal).
   std::size_t rid_count_ = 0;
-  std::vector<LiteralId> block_size_;                              // per predicate
-  std::vector<std::pair<LiteralId, std::size_t>> block_starts_;    // (first radix id, block), sorted
-  std::vector<ObjectId> scratch_;                                  // decode's output
+  std::vector<LiteralId> block_size_;                            // per predicate
+  std::vector<std::pair<LiteralId, std::size_t>> block_starts_;  // (first radix id, block), sorted
+  std::vector<ObjectId> scratch_;                                // decode's output
   // Exploration state.
-  std::vector<std::int32_t> order_;                   // LiteralId -> when reached, -1
-  std::vector<LiteralId> queue_;                      // reached literals in order
-  std::vector<std::vector<LiteralId>> by_block_;      // table -> its reached literals
+  std::vector<std::int32_t> order_;               // LiteralId -> when reached, -1
+  std::vector<LiteralId> queue_;                  // reached literals in order
+  std::vector<std::vector<LiteralId>> by_block_;  // table -> its reached literals
   std::vector<std::size_t> block_arg_offset_;
-  std::vector<std::vector<LiteralId>> by_arg_;        // (table, position, object) -> literals
+  std::vector<std::vector<LiteralId>> by_arg_;                              // (table, position, object) -> literals
   std::vector<std::vector<std::pair<std::size_t, std::size_t>>> triggers_;  // table -> (action, pre)
 };
 

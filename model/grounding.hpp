@@ -16,11 +16,11 @@ using LiteralId = std::int32_t;  // == bt::LeafId of a Condition
 using ActionId = std::int32_t;   // == bt::LeafId of an Action
 
 struct GroundAction {
-  int template_index = 0;          // into Domain::actions
-  std::vector<ObjectId> args;      // one per template parameter
+  int template_index = 0;      // into Domain::actions
+  std::vector<ObjectId> args;  // one per template parameter
   std::vector<LiteralId> pre, add, del;
   int duration_ticks = 1;
-  std::string name;                // "place(green,red)"
+  std::string name;  // "place(green,red)"
 };
 
 struct GroundLimits {
@@ -54,13 +54,13 @@ struct Grounded {
   std::vector<LiteralId> init, goal;
   std::vector<std::vector<ActionId>> achievers;  // LiteralId -> actions that add it
   std::vector<std::vector<ActionId>> deleters;   // LiteralId -> actions that delete it
-  bt::Vocabulary vocabulary;       // conditions == literals, actions == actions, same ids
+  bt::Vocabulary vocabulary;                     // conditions == literals, actions == actions, same ids
   // Index tables behind find_literal, filled by ground(): literals are numbered predicate by
   // predicate in file order (negated tables after all positive ones), arguments in mixed radix
   // over the slot types' object lists (last argument fastest), leaving out those not kept.
-  std::vector<LiteralId> first_literal_of;                // PredicateId -> its first LiteralId
-  std::vector<LiteralId> first_negated_of;                // PredicateId -> first negated, or -1
-  std::vector<LiteralId> complement;                      // LiteralId -> its negation, or -1
+  std::vector<LiteralId> first_literal_of;  // PredicateId -> its first LiteralId
+  std::vector<LiteralId> first_negated_of;  // PredicateId -> first negated, or -1
+  std::vector<LiteralId> complement;        // LiteralId -> its negation, or -1
   // first_literal_of and first_negated_of give an atom's place in the mixed-radix layout of all
   // type-correct atoms (its radix id); this maps it to its LiteralId, -1 when the atom was not
   // kept (grounding by reachability keeps the reachable literals). Empty: the identity.

@@ -28,7 +28,7 @@ class LiteralParser {
           continue;
         }
         if (c == '(' || c == ')' || c == ',') {
-          toks.push_back(LitToken{c == '(' ? LitToken::Open
+          toks.push_back(LitToken{c == '('   ? LitToken::Open
                                   : c == ')' ? LitToken::Close
                                              : LitToken::Comma,
                                   std::string(1, c), loc_in(f, i)});
@@ -37,8 +37,8 @@ class LiteralParser {
         }
         if (std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-') {
           const std::size_t start = i;
-          while (i < f.text.size() && (std::isalnum(static_cast<unsigned char>(f.text[i])) ||
-                                       f.text[i] == '_' || f.text[i] == '-'))
+          while (i < f.text.size() &&
+                 (std::isalnum(static_cast<unsigned char>(f.text[i])) || f.text[i] == '_' || f.text[i] == '-'))
             ++i;
           toks.push_back(LitToken{LitToken::Name, f.text.substr(start, i - start), loc_in(f, start)});
           continue;
@@ -51,8 +51,7 @@ class LiteralParser {
   }
 
   // Syntax of one literal: NAME [ '(' [ NAME { ',' NAME } ] ')' ].
-  std::optional<ParsedLiteral> parse_literal(const std::vector<Fragment>& frags,
-                                             const std::string& what) {
+  std::optional<ParsedLiteral> parse_literal(const std::vector<Fragment>& frags, const std::string& what) {
     ParsedLiteral lit;
     for (std::size_t i = 0; i < frags.size(); ++i) lit.text += (i ? ", " : "") + frags[i].text;
     std::vector<LitToken> toks = tokenize(frags);
@@ -66,8 +65,7 @@ class LiteralParser {
       toks.erase(toks.begin());
     }
     // "x != y", "x == y": a constraint between two terms.
-    if (!lit.negated && toks.size() >= 3 && toks[0].kind == LitToken::Name &&
-        toks.back().kind == LitToken::Name) {
+    if (!lit.negated && toks.size() >= 3 && toks[0].kind == LitToken::Name && toks.back().kind == LitToken::Name) {
       std::string op;
       for (std::size_t k = 1; k + 1 < toks.size(); ++k) op += toks[k].kind == LitToken::Bad ? toks[k].text : " ";
       if (op == "!=" || op == "==" || op == "=") {
@@ -81,8 +79,7 @@ class LiteralParser {
     }
     for (const auto& t : toks)
       if (t.kind == LitToken::Bad) {
-        error(t.loc, "unexpected character '" + t.text + "' in literal '" + lit.text + "' of " +
-                         what);
+        error(t.loc, "unexpected character '" + t.text + "' in literal '" + lit.text + "' of " + what);
         return std::nullopt;
       }
     if (toks.empty()) {
@@ -94,8 +91,7 @@ class LiteralParser {
       if (toks[0].kind == LitToken::Close)
         error(toks[0].loc, "unbalanced parentheses in literal '" + lit.text + "': ')' without '('");
       else
-        error(toks[0].loc, "literal '" + lit.text + "' of " + what +
-                               " must start with a predicate name");
+        error(toks[0].loc, "literal '" + lit.text + "' of " + what + " must start with a predicate name");
       return std::nullopt;
     }
     lit.head = toks[0].text;
@@ -119,8 +115,7 @@ class LiteralParser {
           break;
         }
         if (t.kind == LitToken::Open) {
-          error(t.loc, "nested parentheses in literal '" + lit.text +
-                           "': arguments must be object or parameter names");
+          error(t.loc, "nested parentheses in literal '" + lit.text + "': arguments must be object or parameter names");
           return std::nullopt;
         }
         if (expect_name) {
@@ -133,8 +128,7 @@ class LiteralParser {
           expect_name = false;
         } else {
           if (t.kind != LitToken::Comma) {
-            error(t.loc, "expected ',' or ')' before '" + t.text + "' in literal '" + lit.text +
-                             "'");
+            error(t.loc, "expected ',' or ')' before '" + t.text + "' in literal '" + lit.text + "'");
             return std::nullopt;
           }
           expect_name = true;
@@ -164,8 +158,7 @@ class LiteralParser {
   }
 
   // Conditions STRIPS cannot say, named: true when the literal has none of them.
-  bool refuse_unsupported(const std::vector<LitToken>& toks, const std::string& text,
-                          const std::string& what) {
+  bool refuse_unsupported(const std::vector<LitToken>& toks, const std::string& text, const std::string& what) {
     const bool goal = what.find("'goal'") != std::string::npos;
     int depth = 0;
     for (std::size_t k = 0; k < toks.size(); ++k) {
@@ -187,8 +180,8 @@ class LiteralParser {
         return false;
       }
       if (t.kind == LitToken::Bad && (t.text == "<" || t.text == ">" || t.text == "+" || t.text == "*")) {
-        error(t.loc, "numeric conditions and effects (numeric fluents) are not supported ('" + text + "' in " +
-                         what + ")");
+        error(t.loc,
+              "numeric conditions and effects (numeric fluents) are not supported ('" + text + "' in " + what + ")");
         return false;
       }
     }
@@ -196,7 +189,9 @@ class LiteralParser {
   }
 
  private:
-  void error(SourceLoc loc, std::string msg) { diags_.push_back(Diagnostic{Severity::Error, std::move(loc), std::move(msg)}); }
+  void error(SourceLoc loc, std::string msg) {
+    diags_.push_back(Diagnostic{Severity::Error, std::move(loc), std::move(msg)});
+  }
   SourceLoc loc_in(const Fragment& f, std::size_t offset) const { return location_in(f, offset, file_); }
   const std::string& file_;
   std::vector<Diagnostic>& diags_;

@@ -21,7 +21,6 @@ struct Fragment {
   bool exact = false;
 };
 
-
 // A literal as written: a head and argument names with their locations.
 struct ParsedLiteral {
   // "x != y" and "x == y" (preconditions only) are constraints between two terms: head and

@@ -13,10 +13,8 @@ std::size_t edit_distance(const std::string& a, const std::string& b) {
   for (std::size_t i = 1; i <= a.size(); ++i)
     for (std::size_t j = 1; j <= b.size(); ++j) {
       const std::size_t cost = a[i - 1] == b[j - 1] ? 0 : 1;
-      std::size_t v = std::min({d[(i - 1) * w + j] + 1, d[i * w + j - 1] + 1,
-                                d[(i - 1) * w + j - 1] + cost});
-      if (i > 1 && j > 1 && a[i - 1] == b[j - 2] && a[i - 2] == b[j - 1])
-        v = std::min(v, d[(i - 2) * w + j - 2] + 1);
+      std::size_t v = std::min({d[(i - 1) * w + j] + 1, d[i * w + j - 1] + 1, d[(i - 1) * w + j - 1] + cost});
+      if (i > 1 && j > 1 && a[i - 1] == b[j - 2] && a[i - 2] == b[j - 1]) v = std::min(v, d[(i - 2) * w + j - 2] + 1);
       d[i * w + j] = v;
     }
   return d[a.size() * w + b.size()];
@@ -31,8 +29,7 @@ std::string closest_name(const std::string& word, const std::vector<std::string>
     const std::string& name = c;
     if (name == word) continue;
     // Edit distance is quadratic; skip names whose length alone rules them out.
-    const std::size_t len_diff = name.size() > word.size() ? name.size() - word.size()
-                                                           : word.size() - name.size();
+    const std::size_t len_diff = name.size() > word.size() ? name.size() - word.size() : word.size() - name.size();
     if (len_diff >= best_d) continue;
     const std::size_t d = edit_distance(word, name);
     if (d < best_d) {
@@ -51,9 +48,8 @@ bool is_identifier(const std::string& s) {
   if (s.empty()) return false;
   const auto first = static_cast<unsigned char>(s[0]);
   if (!std::isalpha(first) && s[0] != '_') return false;
-  return std::all_of(s.begin(), s.end(), [](char c) {
-    return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-';
-  });
+  return std::all_of(s.begin(), s.end(),
+                     [](char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-'; });
 }
 
 }  // namespace btforge::model

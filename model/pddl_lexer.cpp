@@ -4,8 +4,7 @@
 
 namespace btforge::model::pddl {
 
-bool parse_sexpr(const std::string& text, const std::string& file, SExpr& out,
-                 std::vector<Diagnostic>& diags) {
+bool parse_sexpr(const std::string& text, const std::string& file, SExpr& out, std::vector<Diagnostic>& diags) {
   auto error = [&](SourceLoc loc, std::string msg) {
     diags.push_back(Diagnostic{Severity::Error, std::move(loc), std::move(msg)});
     return false;
@@ -41,8 +40,7 @@ bool parse_sexpr(const std::string& text, const std::string& file, SExpr& out,
     }
     const SourceLoc loc{file, line, column};
     if (c == ')' && stack.empty()) return error(loc, "')' without a matching '('");
-    if (have_root && stack.empty())
-      return error(loc, "unexpected text after the closing ')' of the definition");
+    if (have_root && stack.empty()) return error(loc, "unexpected text after the closing ')' of the definition");
     if (c == '(') {
       if (static_cast<int>(stack.size()) >= kMaxNesting)
         return error(loc, "parentheses nested deeper than " + std::to_string(kMaxNesting) + " levels");
@@ -72,18 +70,16 @@ bool parse_sexpr(const std::string& text, const std::string& file, SExpr& out,
     SExpr atom;
     atom.loc = loc;
     // A '?' inside a name starts a variable: "(aircraft?a)" is (aircraft ?a), as IPC files write.
-    while (i < n && !std::isspace(static_cast<unsigned char>(text[i])) && text[i] != '(' &&
-           text[i] != ')' && text[i] != ';' && !(text[i] == '?' && !atom.atom.empty())) {
+    while (i < n && !std::isspace(static_cast<unsigned char>(text[i])) && text[i] != '(' && text[i] != ')' &&
+           text[i] != ';' && !(text[i] == '?' && !atom.atom.empty())) {
       atom.atom.push_back(static_cast<char>(std::tolower(static_cast<unsigned char>(text[i]))));
       ++i;
       ++column;
     }
-    if (stack.empty())
-      return error(loc, "expected '(' to start the definition, found '" + atom.atom + "'");
+    if (stack.empty()) return error(loc, "expected '(' to start the definition, found '" + atom.atom + "'");
     stack.back().items.push_back(std::move(atom));
   }
-  if (!stack.empty())
-    return error(stack.back().loc, "'(' is never closed: a ')' is missing at the end or inside it");
+  if (!stack.empty()) return error(stack.back().loc, "'(' is never closed: a ')' is missing at the end or inside it");
   if (!have_root) return error(SourceLoc{file, 1, 1}, "empty PDDL file: expected (define ...)");
   return true;
 }

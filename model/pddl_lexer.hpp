@@ -10,10 +10,10 @@ namespace btforge::model::pddl {
 
 struct SExpr {
   bool is_list = false;
-  std::string atom;            // a name, "?var", ":keyword" or "-" (lists: empty)
-  SourceLoc loc;               // of the atom, or of a list's '('
-  std::vector<SExpr> items;    // a list's elements
-  SourceLoc end;               // a list's ')'
+  std::string atom;          // a name, "?var", ":keyword" or "-" (lists: empty)
+  SourceLoc loc;             // of the atom, or of a list's '('
+  std::vector<SExpr> items;  // a list's elements
+  SourceLoc end;             // a list's ')'
 
   bool is_atom(const char* text) const { return !is_list && atom == text; }
   // A list whose first element is the atom `head`.
@@ -26,7 +26,6 @@ constexpr int kMaxNesting = 200;
 
 // The single top-level list of `text`; false (with an error in `diags`) when the text is not
 // exactly one balanced list.
-bool parse_sexpr(const std::string& text, const std::string& file, SExpr& out,
-                 std::vector<Diagnostic>& diags);
+bool parse_sexpr(const std::string& text, const std::string& file, SExpr& out, std::vector<Diagnostic>& diags);
 
 }  // namespace btforge::model::pddl

@@ -18,8 +18,7 @@ using pddl::SExpr;
 
 // Requirements btforge reads, and the ones it refuses with the feature's name.
 const std::set<std::string>& supported_requirements() {
-  static const std::set<std::string> r = {":strips", ":typing", ":negative-preconditions",
-                                          ":equality"};
+  static const std::set<std::string> r = {":strips", ":typing", ":negative-preconditions", ":equality"};
   return r;
 }
 const std::map<std::string, std::string>& unsupported_requirements() {
@@ -64,14 +63,13 @@ struct Typed {
 
 class PddlReader {
  public:
-  LoadResult run(const std::string& domain_text, const std::string& domain_file,
-                 const std::string& problem_text, const std::string& problem_file) {
+  LoadResult run(const std::string& domain_text, const std::string& domain_file, const std::string& problem_text,
+                 const std::string& problem_file) {
     domain_.file = domain_file;
     domain_.problem_file = problem_file;
     SExpr d, p;
     if (pddl::parse_sexpr(domain_text, domain_file, d, diags_)) read_domain(d);
-    if (!has_errors(diags_) && pddl::parse_sexpr(problem_text, problem_file, p, diags_))
-      read_problem(p);
+    if (!has_errors(diags_) && pddl::parse_sexpr(problem_text, problem_file, p, diags_)) read_problem(p);
     if (!has_errors(diags_)) finish_types();
     LoadResult result;
     if (!has_errors(diags_)) result.domain = std::move(domain_);
@@ -124,8 +122,7 @@ class PddlReader {
   }
 
   // ----- typed lists ------------------------------------------------------------------------
-  std::vector<Typed> typed_list(const SExpr& list, std::size_t from, const char* what,
-                                bool variables) {
+  std::vector<Typed> typed_list(const SExpr& list, std::size_t from, const char* what, bool variables) {
     std::vector<Typed> out;
     std::size_t pending = 0;  // entries of `out` still waiting for a type
     for (std::size_t i = from; i < list.items.size(); ++i) {
@@ -159,8 +156,7 @@ class PddlReader {
       std::string name = e.atom;
       if (variables) {
         if (name.size() < 2 || name[0] != '?') {
-          error(e.loc, "expected a variable (?name) in the " + std::string(what) + ", found '" +
-                           name + "'");
+          error(e.loc, "expected a variable (?name) in the " + std::string(what) + ", found '" + name + "'");
           continue;
         }
         name = name.substr(1);
@@ -255,16 +251,13 @@ class PddlReader {
     if (!members.empty())
       return std::all_of(members.begin(), members.end(), [&](TypeId m) { return subtype(m, super); });
     const auto& options = either_of_[static_cast<std::size_t>(super)];
-    if (!options.empty())
-      return std::any_of(options.begin(), options.end(), [&](TypeId o) { return subtype(sub, o); });
+    if (!options.empty()) return std::any_of(options.begin(), options.end(), [&](TypeId o) { return subtype(sub, o); });
     for (TypeId p : parents_[static_cast<std::size_t>(sub)])
       if (subtype(p, super)) return true;
     return false;
   }
 
-  std::string type_name(TypeId t) const {
-    return t >= 0 ? domain_.types[static_cast<std::size_t>(t)].name : "?";
-  }
+  std::string type_name(TypeId t) const { return t >= 0 ? domain_.types[static_cast<std::size_t>(t)].name : "?"; }
 
   // Objects get their types' (and the ancestors') memberships once every object is known.
   void finish_types() {
@@ -278,8 +271,8 @@ class PddlReader {
     for (const Typed& t : list) {
       if (object_ids_.count(t.name)) {
         const SourceLoc& first = domain_.objects[static_cast<std::size_t>(object_ids_[t.name])].loc;
-        error(t.loc, std::string(what) + " '" + t.name + "' is already declared at " + first.file +
-                         ":" + std::to_string(first.line) + ":" + std::to_string(first.column));
+        error(t.loc, std::string(what) + " '" + t.name + "' is already declared at " + first.file + ":" +
+                         std::to_string(first.line) + ":" + std::to_string(first.column));
         continue;
       }
       if (type_ids_.count(t.name)) {
@@ -305,8 +298,7 @@ class PddlReader {
       if (supported_requirements().count(r.atom)) continue;
       auto it = unsupported_requirements().find(r.atom);
       if (it != unsupported_requirements().end()) {
-        error(r.loc, r.atom == ":adl" ? unsupported_singular(it->second, r.atom)
-                                      : unsupported(it->second, r.atom));
+        error(r.loc, r.atom == ":adl" ? unsupported_singular(it->second, r.atom) : unsupported(it->second, r.atom));
         continue;
       }
       std::vector<std::string> known(supported_requirements().begin(), supported_requirements().end());
@@ -332,8 +324,8 @@ class PddlReader {
         error(s.items[0].loc, "duplicate section " + head);
         continue;
       }
-      const bool declares = head == ":requirements" || head == ":types" || head == ":constants" ||
-                            head == ":predicates";
+      const bool declares =
+          head == ":requirements" || head == ":types" || head == ":constants" || head == ":predicates";
       if (declares && seen_actions) {
         error(s.items[0].loc, head + " must come before the actions");
         continue;
@@ -359,8 +351,8 @@ class PddlReader {
       } else if (head == ":constraints") {
         error(s.items[0].loc, unsupported("state trajectory constraints", ":constraints"));
       } else {
-        error(s.items[0].loc, "unknown domain section " + head +
-                                  " (expected :requirements, :types, :constants, :predicates, :action)");
+        error(s.items[0].loc,
+              "unknown domain section " + head + " (expected :requirements, :types, :constants, :predicates, :action)");
       }
     }
   }
@@ -428,8 +420,8 @@ class PddlReader {
     if (it == object_ids_.end()) {
       std::vector<std::string> known;
       for (const auto& o : domain_.objects) known.push_back(o.name);
-      error(e.loc, std::string("unknown ") + (scope.action ? "constant" : "object") + " '" + e.atom +
-                       "'" + suggestion(closest_name(e.atom, known)));
+      error(e.loc, std::string("unknown ") + (scope.action ? "constant" : "object") + " '" + e.atom + "'" +
+                       suggestion(closest_name(e.atom, known)));
       return std::nullopt;
     }
     return Term{false, it->second};
@@ -471,8 +463,8 @@ class PddlReader {
       const TypeId have = term_type(*term, scope);
       if (!subtype(have, p.params[i])) {
         error(e.items[i + 1].loc, "type mismatch: '" + e.items[i + 1].atom + "' is a '" + type_name(have) +
-                                      "' but argument " + std::to_string(i + 1) + " of '" + p.name +
-                                      "' must be a '" + type_name(p.params[i]) + "'");
+                                      "' but argument " + std::to_string(i + 1) + " of '" + p.name + "' must be a '" +
+                                      type_name(p.params[i]) + "'");
         ok = false;
         continue;
       }
@@ -500,8 +492,8 @@ class PddlReader {
     } else if (head == "increase" || head == "decrease" || head == "assign" || head == "scale-up" ||
                head == "scale-down") {
       const bool cost = e.items.size() >= 2 && e.items[1].has_head("total-cost");
-      error(at, cost ? unsupported("action costs", ":action-costs")
-                     : unsupported("numeric fluents", ":numeric-fluents"));
+      error(at,
+            cost ? unsupported("action costs", ":action-costs") : unsupported("numeric fluents", ":numeric-fluents"));
     } else if (head == "preference") {
       error(at, unsupported("preferences", ":preferences"));
     } else if (head == "at" && e.items.size() == 3 && !e.items[1].is_list &&
@@ -543,11 +535,10 @@ class PddlReader {
   }
 
   // A conjunction of literals (preconditions and goals); `action` is null in the goal.
-  void read_condition(const SExpr& e, const Scope& scope, ActionTemplate* action,
-                      std::vector<LiteralTemplate>& out) {
+  void read_condition(const SExpr& e, const Scope& scope, ActionTemplate* action, std::vector<LiteralTemplate>& out) {
     if (!e.is_list) {
-      error(e.loc, std::string("expected a condition in parentheses in the ") + scope.where + ", found '" +
-                       e.atom + "'");
+      error(e.loc,
+            std::string("expected a condition in parentheses in the ") + scope.where + ", found '" + e.atom + "'");
       return;
     }
     if (e.items.empty()) return;  // "()": no condition
@@ -645,8 +636,7 @@ class PddlReader {
     for (std::size_t i = 2; i < s.items.size(); ++i) {
       const SExpr& k = s.items[i];
       if (k.is_list || k.atom.empty() || k.atom[0] != ':') {
-        error(k.loc, "expected :parameters, :precondition or :effect in action '" + a.name + "', found " +
-                         shown(k));
+        error(k.loc, "expected :parameters, :precondition or :effect in action '" + a.name + "', found " + shown(k));
         continue;
       }
       if (i + 1 >= s.items.size()) {
@@ -678,8 +668,8 @@ class PddlReader {
       } else if (k.atom == ":duration") {
         error(k.loc, unsupported("durative actions", ":durative-actions"));
       } else {
-        error(k.loc, "unknown key " + k.atom + " in action '" + a.name +
-                         "' (expected :parameters, :precondition, :effect)");
+        error(k.loc,
+              "unknown key " + k.atom + " in action '" + a.name + "' (expected :parameters, :precondition, :effect)");
       }
     }
     if (std::find(a.param_types.begin(), a.param_types.end(), -1) != a.param_types.end()) return;
@@ -795,7 +785,7 @@ class PddlReader {
   std::vector<std::vector<TypeId>> parents_;    // [TypeId] -> parent (at most one)
   std::vector<std::vector<TypeId>> either_of_;  // [TypeId] -> members of an either type
   std::unordered_map<std::string, ObjectId> object_ids_;
-  std::vector<TypeId> object_type_of_;          // [ObjectId] -> declared type
+  std::vector<TypeId> object_type_of_;  // [ObjectId] -> declared type
   std::unordered_map<std::string, PredicateId> predicate_ids_;
   std::set<std::string> action_names_;
 };

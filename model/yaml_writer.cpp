@@ -59,8 +59,8 @@ std::string to_yaml(const Domain& d, const std::string& header) {
   std::istringstream lines(header);
   for (std::string line; std::getline(lines, line);) out << "# " << line << '\n';
   out << "domain: " << name_text(d.name) << '\n';
-  const bool all_distinct = std::all_of(d.actions.begin(), d.actions.end(),
-                                        [](const ActionTemplate& a) { return a.distinct_params; });
+  const bool all_distinct =
+      std::all_of(d.actions.begin(), d.actions.end(), [](const ActionTemplate& a) { return a.distinct_params; });
   if (!all_distinct) out << "distinct_parameters: false\n";
   out << "types:\n";
   for (const Type& t : d.types) {

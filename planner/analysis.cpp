@@ -5,7 +5,8 @@
 namespace btforge::planner {
 namespace {
 
-std::vector<char> usable_actions(const model::Grounded& g, const Reachability& r, const Mutexes& m, std::size_t& count) {
+std::vector<char> usable_actions(const model::Grounded& g, const Reachability& r, const Mutexes& m,
+                                 std::size_t& count) {
   std::vector<char> usable(g.action_count(), 0);
   count = 0;
   for (std::size_t a = 0; a < g.action_count(); ++a) {
@@ -39,7 +40,8 @@ Analysis::Analysis(const Problem& problem)
     goal_relevant_[static_cast<std::size_t>(l)] = 1;
     for (model::ActionId a : g.achievers[static_cast<std::size_t>(l)])
       if (usable_[static_cast<std::size_t>(a)])
-        for (model::LiteralId p : g.actions[static_cast<std::size_t>(a)].pre) goal_relevant_[static_cast<std::size_t>(p)] = 1;
+        for (model::LiteralId p : g.actions[static_cast<std::size_t>(a)].pre)
+          goal_relevant_[static_cast<std::size_t>(p)] = 1;
   }
 }
 
@@ -94,7 +96,8 @@ const std::vector<model::ActionId>& Analysis::candidate_achievers(model::Literal
     if (usable(a)) by_pre.emplace_back(sorted(g.actions[static_cast<std::size_t>(a)].pre), a);
   std::sort(by_pre.begin(), by_pre.end());
   const auto del_subset = [&](model::ActionId a, model::ActionId b) {
-    auto da = sorted(g.actions[static_cast<std::size_t>(a)].del), db = sorted(g.actions[static_cast<std::size_t>(b)].del);
+    auto da = sorted(g.actions[static_cast<std::size_t>(a)].del),
+         db = sorted(g.actions[static_cast<std::size_t>(b)].del);
     return std::includes(db.begin(), db.end(), da.begin(), da.end());
   };
   auto& out = candidates_[ci];
@@ -114,7 +117,10 @@ const std::vector<model::ActionId>& Analysis::candidate_achievers(model::Literal
         for (; it != by_pre.end() && it->first == sub; ++it) {
           const model::ActionId a = it->second;
           if (a == b || (mask == full && a > b)) continue;
-          if (del_subset(a, b)) { dominated = true; break; }
+          if (del_subset(a, b)) {
+            dominated = true;
+            break;
+          }
         }
       }
     }

@@ -15,12 +15,16 @@ Cycles::Cycles(const model::Grounded& g, const std::vector<char>& usable) {
     const auto& act = g.actions[a];
     for (model::LiteralId c : act.add)
       for (model::LiteralId p : act.pre) {
-        if (p == c) self[static_cast<std::size_t>(c)] = 1;
-        else boost::add_edge(static_cast<std::size_t>(c), static_cast<std::size_t>(p), graph);
+        if (p == c)
+          self[static_cast<std::size_t>(c)] = 1;
+        else
+          boost::add_edge(static_cast<std::size_t>(c), static_cast<std::size_t>(p), graph);
       }
   }
   std::vector<int> comp(n, 0);
-  const int count = n == 0 ? 0 : boost::strong_components(graph, boost::make_iterator_property_map(comp.begin(), boost::get(boost::vertex_index, graph)));
+  const int count = n == 0 ? 0
+                           : boost::strong_components(graph, boost::make_iterator_property_map(
+                                                                 comp.begin(), boost::get(boost::vertex_index, graph)));
   component_.assign(comp.begin(), comp.end());
   std::vector<int> size(static_cast<std::size_t>(count), 0);
   for (int c : comp) ++size[static_cast<std::size_t>(c)];

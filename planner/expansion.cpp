@@ -48,7 +48,8 @@ PlanTree PlanTree::adopt(Tree tree) {
   for (std::size_t i = 0; i < n.size(); ++i) {
     if (!is_fallback(n[i].kind) || n[i].size < 3) continue;
     const auto end = static_cast<std::int32_t>(i) + n[i].size;
-    for (std::int32_t c = static_cast<std::int32_t>(i) + 1; c + n[static_cast<std::size_t>(c)].size < end; c += n[static_cast<std::size_t>(c)].size)
+    for (std::int32_t c = static_cast<std::int32_t>(i) + 1; c + n[static_cast<std::size_t>(c)].size < end;
+         c += n[static_cast<std::size_t>(c)].size)
       if (n[static_cast<std::size_t>(c)].kind == NodeKind::Condition) t.expanded[static_cast<std::size_t>(c)] = 1;
   }
   t.tree = std::move(tree);
@@ -68,7 +69,8 @@ std::int32_t PlanTree::child_at(std::int32_t i, std::int32_t position) const {
   return at;
 }
 
-void PlanTree::insert_child(std::int32_t parent, std::int32_t position, const Tree& sub, const std::vector<std::uint8_t>& flags) {
+void PlanTree::insert_child(std::int32_t parent, std::int32_t position, const Tree& sub,
+                            const std::vector<std::uint8_t>& flags) {
   const std::int32_t at = child_at(parent, position);
   tree.insert_child(parent, position, sub);
   expanded.insert(expanded.begin() + at, flags.begin(), flags.end());
@@ -183,7 +185,10 @@ bool Expander::guard_uncached(model::LiteralId p) const {
     if (!analysis_.usable(b)) continue;
     bool ok = true;
     for (model::LiteralId q : g_.actions[static_cast<std::size_t>(b)].pre)
-      if (neg_mark_[static_cast<std::size_t>(q)] == stamp_) { ok = false; break; }
+      if (neg_mark_[static_cast<std::size_t>(q)] == stamp_) {
+        ok = false;
+        break;
+      }
     if (ok) return false;
   }
   return true;
@@ -207,8 +212,10 @@ ExpandOutcome Expander::expand(PlanTree& t, std::int32_t node, const std::functi
 ExpandOutcome Expander::extend(PlanTree& t, std::int32_t fallback, const std::function<bool(model::LiteralId)>& holds,
                                std::size_t max_nodes) {
   const auto& n = t.tree.nodes();
-  if (fallback < 0 || static_cast<std::size_t>(fallback) + 1 >= n.size() || !is_fallback(n[static_cast<std::size_t>(fallback)].kind) ||
-      n[static_cast<std::size_t>(fallback) + 1].kind != NodeKind::Condition || t.expanded[static_cast<std::size_t>(fallback) + 1] > 1)
+  if (fallback < 0 || static_cast<std::size_t>(fallback) + 1 >= n.size() ||
+      !is_fallback(n[static_cast<std::size_t>(fallback)].kind) ||
+      n[static_cast<std::size_t>(fallback) + 1].kind != NodeKind::Condition ||
+      t.expanded[static_cast<std::size_t>(fallback) + 1] > 1)
     return ExpandOutcome::Dead;
   const ExpandOutcome out = expand_impl(t, fallback + 1, holds, max_nodes, fallback);
   if (out == ExpandOutcome::Dead) t.expanded[static_cast<std::size_t>(fallback) + 1] = 2;  // do not try again
@@ -223,7 +230,10 @@ ExpandOutcome Expander::expand_impl(PlanTree& t, std::int32_t node, const std::f
   std::size_t unusable = 0, cyclic = 0, blocked = 0;
   model::LiteralId cycle_pre = -1, block_pre = -1, blocker = -1;
   std::vector<model::LiteralId> triggers;
-  struct BlockedBy { model::ActionId action; model::LiteralId pre, by; };
+  struct BlockedBy {
+    model::ActionId action;
+    model::LiteralId pre, by;
+  };
   std::vector<BlockedBy> blocked_candidates;
   // Could it apply from here without changing what the tree has done: every precondition that
   // cannot be achieved here (a guard) holds now.
@@ -306,17 +316,26 @@ ExpandOutcome Expander::expand_impl(PlanTree& t, std::int32_t node, const std::f
   };
   std::vector<model::LiteralId> eb, ea;
   for (const Alternative& alt : alts_) {
-    if (always) { ++dominated; continue; }
+    if (always) {
+      ++dominated;
+      continue;
+    }
     effective(alt.action, eb);
     bool dom = false;
     for (model::LiteralId p : eb) {
       for (std::int32_t k : bucket_[static_cast<std::size_t>(p)]) {
         effective(kept[static_cast<std::size_t>(k)].action, ea);
-        if (std::includes(eb.begin(), eb.end(), ea.begin(), ea.end())) { dom = true; break; }
+        if (std::includes(eb.begin(), eb.end(), ea.begin(), ea.end())) {
+          dom = true;
+          break;
+        }
       }
       if (dom) break;
     }
-    if (dom) { ++dominated; continue; }
+    if (dom) {
+      ++dominated;
+      continue;
+    }
     if (eb.empty()) {
       always = true;
     } else {
@@ -333,18 +352,25 @@ ExpandOutcome Expander::expand_impl(PlanTree& t, std::int32_t node, const std::f
   // without undoing what a higher-priority part achieved (or what blocks an alternative).
   bool any_clean = false;
   for (const Alternative& x : kept)
-    if (x.conflict < 0 && viable_now(g_.actions[static_cast<std::size_t>(x.action)], -1)) { any_clean = true; break; }
+    if (x.conflict < 0 && viable_now(g_.actions[static_cast<std::size_t>(x.action)], -1)) {
+      any_clean = true;
+      break;
+    }
   if (extend >= 0) {
     // Keep only achievers the fallback does not have yet.
     std::vector<bt::LeafId> present;
     for (std::int32_t k : t.tree.children(extend)) {
       const std::int32_t act = t.tree[static_cast<std::size_t>(k)].kind == NodeKind::Action ? k
-                               : bt::is_control(t.tree[static_cast<std::size_t>(k)].kind) ? t.tree.children(k).back() : -1;
-      if (act >= 0 && t.tree[static_cast<std::size_t>(act)].kind == NodeKind::Action) present.push_back(t.tree[static_cast<std::size_t>(act)].leaf);
+                               : bt::is_control(t.tree[static_cast<std::size_t>(k)].kind)   ? t.tree.children(k).back()
+                                                                                            : -1;
+      if (act >= 0 && t.tree[static_cast<std::size_t>(act)].kind == NodeKind::Action)
+        present.push_back(t.tree[static_cast<std::size_t>(act)].leaf);
     }
-    kept.erase(std::remove_if(kept.begin(), kept.end(), [&](const Alternative& x) {
-                 return std::find(present.begin(), present.end(), x.action) != present.end();
-               }), kept.end());
+    kept.erase(std::remove_if(kept.begin(), kept.end(),
+                              [&](const Alternative& x) {
+                                return std::find(present.begin(), present.end(), x.action) != present.end();
+                              }),
+               kept.end());
     any_clean = true;  // no priority increase on a tree built elsewhere
   }
   if (!any_clean) {
@@ -357,17 +383,26 @@ ExpandOutcome Expander::expand_impl(PlanTree& t, std::int32_t node, const std::f
   }
   ++stats_.expansions;
   if (kept.empty()) {
-    const auto& name = [&](model::LiteralId l) -> const std::string& { return g_.literal_names[static_cast<std::size_t>(l)]; };
+    const auto& name = [&](model::LiteralId l) -> const std::string& {
+      return g_.literal_names[static_cast<std::size_t>(l)];
+    };
     std::string why;
-    if (g_.achievers[static_cast<std::size_t>(c)].empty()) why = "no action adds it";
-    else if (unusable == g_.achievers[static_cast<std::size_t>(c)].size()) why = "no action that adds it can ever apply";
-    else if (blocked > 0) why = "every achiever that could apply there needs " + name(block_pre) + ", which cannot hold while " + name(blocker) + " does (" + analysis_.mutexes().explain(block_pre, blocker, g_) + ")";
+    if (g_.achievers[static_cast<std::size_t>(c)].empty())
+      why = "no action adds it";
+    else if (unusable == g_.achievers[static_cast<std::size_t>(c)].size())
+      why = "no action that adds it can ever apply";
+    else if (blocked > 0)
+      why = "every achiever that could apply there needs " + name(block_pre) + ", which cannot hold while " +
+            name(blocker) + " does (" + analysis_.mutexes().explain(block_pre, blocker, g_) + ")";
     else if (cycle_pre >= 0)
       why = "every achiever needs " + name(cycle_pre) + ", which is itself being achieved above it" +
-            (analysis_.cycles().same_cycle(c, cycle_pre) ? " (an expansion cycle: both lie in one strong component of the literal/achiever graph)"
-                                                        : " (it does not hold there)");
-    else if (extend >= 0) why = "every achiever that can apply there is already an alternative";
-    else why = "no achiever can apply there";
+            (analysis_.cycles().same_cycle(c, cycle_pre)
+                 ? " (an expansion cycle: both lie in one strong component of the literal/achiever graph)"
+                 : " (it does not hold there)");
+    else if (extend >= 0)
+      why = "every achiever that can apply there is already an alternative";
+    else
+      why = "no achiever can apply there";
     dead_[c] = std::move(why);
     t.expanded[static_cast<std::size_t>(node)] = 1;
     return ExpandOutcome::Dead;
@@ -446,7 +481,8 @@ bool Expander::increase_priority(PlanTree& t, std::int32_t node, const std::vect
       const model::LiteralId ql = q.literal;
       const auto fine_after = [&](model::LiteralId h, model::LiteralId l) {  // h achieved after l is held
         return h < 0 || h == l ||
-               (!threats.breaks(h, l, nullptr, pass == 1) && !threats.blocked_while(h, l) && decided_.count({h, l}) == 0);
+               (!threats.breaks(h, l, nullptr, pass == 1) && !threats.blocked_while(h, l) &&
+                decided_.count({h, l}) == 0);
       };
       const std::int32_t branch = kids[static_cast<std::size_t>(m)];
       const model::LiteralId bl = lits[static_cast<std::size_t>(m)];
@@ -510,8 +546,8 @@ bool Expander::increase_priority(PlanTree& t, std::int32_t node, const std::vect
         bool ok = !guards.empty() && decided_.count({l, ql}) == 0 && compatible(bl);
         for (std::int32_t k = q.position; k < m && ok; ++k) {
           const model::LiteralId h = lits[static_cast<std::size_t>(k)];
-          ok = h < 0 || (compatible(h) && (pass == 1 || !threats.breaks(h, l, nullptr, true)) &&
-                         decided_.count({h, l}) == 0);
+          ok = h < 0 ||
+               (compatible(h) && (pass == 1 || !threats.breaks(h, l, nullptr, true)) && decided_.count({h, l}) == 0);
         }
         if (ok) {
           for (std::int32_t k = q.position; k < m; ++k)

@@ -42,7 +42,8 @@ struct PlanTree {
   // counts as expanded (the PPA's condition, a guarded requirement's guards).
   static PlanTree adopt(bt::Tree tree);
   void replace(std::int32_t i, const bt::Tree& sub, const std::vector<std::uint8_t>& flags);
-  void insert_child(std::int32_t parent, std::int32_t position, const bt::Tree& sub, const std::vector<std::uint8_t>& flags);
+  void insert_child(std::int32_t parent, std::int32_t position, const bt::Tree& sub,
+                    const std::vector<std::uint8_t>& flags);
   void erase(std::int32_t i);
   // Index of the position-th child of control node i.
   std::int32_t child_at(std::int32_t i, std::int32_t position) const;

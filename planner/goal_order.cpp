@@ -32,27 +32,34 @@ bool ThreatModel::blocked_while(model::LiteralId goal, model::LiteralId h) const
     any = true;
     bool blocked = false;
     for (model::LiteralId p : g_.actions[static_cast<std::size_t>(a)].pre)
-      if (mutexes_.mutex(p, h)) { blocked = true; break; }
+      if (mutexes_.mutex(p, h)) {
+        blocked = true;
+        break;
+      }
     if (!blocked) return false;
   }
   return any;
 }
 
 bool ThreatModel::all_achievers_break(model::LiteralId p, model::LiteralId h) const {
-  const std::uint64_t key = (static_cast<std::uint64_t>(static_cast<std::uint32_t>(p)) << 32) | static_cast<std::uint32_t>(h);
+  const std::uint64_t key =
+      (static_cast<std::uint64_t>(static_cast<std::uint32_t>(p)) << 32) | static_cast<std::uint32_t>(h);
   if (auto it = memo_.find(key); it != memo_.end()) return it->second;
   bool any = false, all = true;
   for (model::ActionId b : g_.achievers[static_cast<std::size_t>(p)]) {
     if (!usable_[static_cast<std::size_t>(b)]) continue;
     any = true;
-    if (!action_breaks(b, h)) { all = false; break; }
+    if (!action_breaks(b, h)) {
+      all = false;
+      break;
+    }
   }
   const bool out = any && all;
   memo_.emplace(key, out);
   return out;
 }
 
-bool ThreatModel::breaks(model::LiteralId goal, model::LiteralId h, const sim::State* now, bool direct_only) const {
+bool ThreatModel::breaks(model::LiteralId goal, model::LiteralId h, const model::State* now, bool direct_only) const {
   if (goal == h) return false;
   bool any = false;
   for (model::ActionId a : g_.achievers[static_cast<std::size_t>(goal)]) {
@@ -63,7 +70,10 @@ bool ThreatModel::breaks(model::LiteralId goal, model::LiteralId h, const sim::S
     bool via_pre = false;
     for (model::LiteralId p : g_.actions[static_cast<std::size_t>(a)].pre) {
       if (p == h || (now != nullptr && now->test(static_cast<std::size_t>(p)))) continue;
-      if (all_achievers_break(p, h)) { via_pre = true; break; }
+      if (all_achievers_break(p, h)) {
+        via_pre = true;
+        break;
+      }
     }
     if (!via_pre) return false;
   }
@@ -71,7 +81,7 @@ bool ThreatModel::breaks(model::LiteralId goal, model::LiteralId h, const sim::S
 }
 
 GoalOrder order_literals(const ThreatModel& threats, const std::vector<model::LiteralId>& literals,
-                         const sim::State* now) {
+                         const model::State* now) {
   GoalOrder out;
   const std::size_t n = literals.size();
   if (n <= 1) {
@@ -88,11 +98,15 @@ GoalOrder order_literals(const ThreatModel& threats, const std::vector<model::Li
       }
   // Cycles: inside a strong component keep only the edges that agree with the given order.
   std::vector<int> comp(n, 0);
-  boost::strong_components(graph, boost::make_iterator_property_map(comp.begin(), boost::get(boost::vertex_index, graph)));
+  boost::strong_components(graph,
+                           boost::make_iterator_property_map(comp.begin(), boost::get(boost::vertex_index, graph)));
   Graph dag(n);
   for (auto [e, end] = boost::edges(graph); e != end; ++e) {
     const std::size_t s = boost::source(*e, graph), t = boost::target(*e, graph);
-    if (comp[s] == comp[t] && s > t) { ++out.cycles_broken; continue; }
+    if (comp[s] == comp[t] && s > t) {
+      ++out.cycles_broken;
+      continue;
+    }
     boost::add_edge(s, t, dag);
   }
   // Boost's topological_sort (reverse DFS finish order) proves the graph acyclic; for the order

@@ -30,7 +30,8 @@ class ThreatModel {
   bool blocked_while(model::LiteralId g, model::LiteralId h) const;
   // `now` may be null (then every precondition counts as possibly false). With `direct_only`,
   // only the achievers themselves count (no look through their preconditions).
-  bool breaks(model::LiteralId g, model::LiteralId h, const sim::State* now = nullptr, bool direct_only = false) const;
+  bool breaks(model::LiteralId g, model::LiteralId h, const model::State* now = nullptr,
+              bool direct_only = false) const;
 
  private:
   bool all_achievers_break(model::LiteralId p, model::LiteralId h) const;
@@ -41,14 +42,14 @@ class ThreatModel {
 };
 
 struct GoalOrder {
-  std::vector<model::LiteralId> order;                              // achieve in this order
-  std::vector<std::pair<model::LiteralId, model::LiteralId>> edges; // (g, h): g breaks h
-  std::size_t cycles_broken = 0;                                    // edges dropped to break cycles
+  std::vector<model::LiteralId> order;                               // achieve in this order
+  std::vector<std::pair<model::LiteralId, model::LiteralId>> edges;  // (g, h): g breaks h
+  std::size_t cycles_broken = 0;                                     // edges dropped to break cycles
 };
 
 // Orders `literals` (given order = tie-break and cycle-break order). Uses Boost.Graph for the
 // strong components and the topological sort.
 GoalOrder order_literals(const ThreatModel& threats, const std::vector<model::LiteralId>& literals,
-                         const sim::State* now);
+                         const model::State* now);
 
 }  // namespace btforge::planner

@@ -15,15 +15,16 @@ constexpr std::size_t kMaxLandmarks = 4096;
 
 }  // namespace
 
-LandmarkGraph::LandmarkGraph(const model::Grounded& g, const std::vector<model::LiteralId>& goal, const std::uint64_t* init,
-                             const std::vector<char>& usable)
+LandmarkGraph::LandmarkGraph(const model::Grounded& g, const std::vector<model::LiteralId>& goal,
+                             const std::uint64_t* init, const std::vector<char>& usable)
     : g_(g), index_(g.literal_count(), -1) {
   const std::size_t n = g.literal_count();
   const auto use = [&](std::size_t a) { return usable.empty() || usable[a] != 0; };
   std::vector<std::vector<std::int32_t>> needed_by(n);
   for (std::size_t a = 0; a < g.action_count(); ++a)
     if (use(a))
-      for (model::LiteralId p : g.actions[a].pre) needed_by[static_cast<std::size_t>(p)].push_back(static_cast<std::int32_t>(a));
+      for (model::LiteralId p : g.actions[a].pre)
+        needed_by[static_cast<std::size_t>(p)].push_back(static_cast<std::int32_t>(a));
   const auto add = [&](model::LiteralId l) {
     auto& k = index_[static_cast<std::size_t>(l)];
     if (k < 0) {
@@ -95,7 +96,8 @@ LandmarkGraph::LandmarkGraph(const model::Grounded& g, const std::vector<model::
       if (p == l) continue;
       const std::size_t k = add(p);
       auto& ps = parents_[i];
-      if (std::find(ps.begin(), ps.end(), static_cast<std::int32_t>(k)) == ps.end()) ps.push_back(static_cast<std::int32_t>(k));
+      if (std::find(ps.begin(), ps.end(), static_cast<std::int32_t>(k)) == ps.end())
+        ps.push_back(static_cast<std::int32_t>(k));
     }
   }
   // Orderings into init-true landmarks would make them unreachable-looking: a landmark true in

@@ -43,8 +43,8 @@ class LandmarkGraph {
   int count(const std::uint64_t* accepted, const std::uint64_t* state) const;
   // The actions among `applicable` that make true a landmark that is needed next: not accepted
   // with every parent accepted, or accepted and required again.
-  void preferred(const std::uint64_t* accepted, const std::uint64_t* state, const std::vector<model::ActionId>& applicable,
-                 std::vector<model::ActionId>& out) const;
+  void preferred(const std::uint64_t* accepted, const std::uint64_t* state,
+                 const std::vector<model::ActionId>& applicable, std::vector<model::ActionId>& out) const;
 
  private:
   bool required_again(std::size_t i, const std::uint64_t* accepted, const std::uint64_t* state) const;

@@ -99,7 +99,10 @@ enum class Check { Invariant, Heavy, Unbalanced };
 Check check(const Invariant& inv, const Domain& d, std::vector<Invariant>& refine) {
   for (const ActionTemplate& act : d.actions) {
     // Every (add effect, part) pair puts a possibly new atom into one instance.
-    struct Added { const LiteralTemplate* atom; std::vector<Term> inst; };
+    struct Added {
+      const LiteralTemplate* atom;
+      std::vector<Term> inst;
+    };
     std::vector<Added> added;
     for (const LiteralTemplate& e : act.add) {
       if (contains(act.pre, e)) continue;  // already true before: the count does not change
@@ -125,7 +128,10 @@ Check check(const Invariant& inv, const Domain& d, std::vector<Invariant>& refin
           bool same = true;
           for (std::size_t j = 0; j < pd.param_positions.size() && same; ++j)
             same = same_term(del.args[static_cast<std::size_t>(pd.param_positions[j])], e.inst[j]);
-          if (same) { balanced = true; break; }
+          if (same) {
+            balanced = true;
+            break;
+          }
         }
         if (balanced) break;
       }
@@ -205,8 +211,9 @@ std::vector<Invariant> synthesize_invariants(const model::Domain& d, std::size_t
     if (c == Check::Invariant) {
       // A single part with every argument fixed says nothing ("at most one of p(x)").
       const auto& only = inv.parts[0];
-      const bool trivial = inv.parts.size() == 1 &&
-                           only.param_positions.size() == d.predicates[static_cast<std::size_t>(only.predicate)].params.size();
+      const bool trivial =
+          inv.parts.size() == 1 &&
+          only.param_positions.size() == d.predicates[static_cast<std::size_t>(only.predicate)].params.size();
       if (!trivial) found.push_back(std::move(inv));
       continue;
     }
@@ -220,7 +227,7 @@ std::vector<Invariant> synthesize_invariants(const model::Domain& d, std::size_t
   return found;
 }
 
-Mutexes::Mutexes(const model::Grounded& g, const sim::State& init) {
+Mutexes::Mutexes(const model::Grounded& g, const model::State& init) {
   const model::Domain& d = *g.domain;
   invariants_ = synthesize_invariants(d);
   const std::size_t n = g.literal_count();
@@ -258,7 +265,9 @@ Mutexes::Mutexes(const model::Grounded& g, const sim::State& init) {
   offsets_.assign(n + 1, 0);
   for (std::size_t l = 0; l < n; ++l) {
     auto& v = of[l];
-    v.erase(std::remove_if(v.begin(), v.end(), [&](std::int32_t grp) { return init_true[static_cast<std::size_t>(grp)] > 1; }), v.end());
+    v.erase(std::remove_if(v.begin(), v.end(),
+                           [&](std::int32_t grp) { return init_true[static_cast<std::size_t>(grp)] > 1; }),
+            v.end());
     std::sort(v.begin(), v.end());
     offsets_[l + 1] = offsets_[l] + static_cast<std::uint32_t>(v.size());
   }
@@ -270,7 +279,9 @@ std::string Mutexes::explain(model::LiteralId p, model::LiteralId q, const model
   if (p == q) return {};
   for (const std::int32_t* a = groups_begin(p); a != groups_end(p); ++a)
     for (const std::int32_t* b = groups_begin(q); b != groups_end(q); ++b)
-      if (*a == *b) return invariants_[static_cast<std::size_t>(group_invariant_[static_cast<std::size_t>(*a)])].describe(*g.domain);
+      if (*a == *b)
+        return invariants_[static_cast<std::size_t>(group_invariant_[static_cast<std::size_t>(*a)])].describe(
+            *g.domain);
   return {};
 }
 

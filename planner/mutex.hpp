@@ -23,7 +23,9 @@ struct InvariantPart {
   bool operator<(const InvariantPart& o) const {
     return predicate != o.predicate ? predicate < o.predicate : param_positions < o.param_positions;
   }
-  bool operator==(const InvariantPart& o) const { return predicate == o.predicate && param_positions == o.param_positions; }
+  bool operator==(const InvariantPart& o) const {
+    return predicate == o.predicate && param_positions == o.param_positions;
+  }
 };
 
 struct Invariant {
@@ -40,7 +42,7 @@ std::vector<Invariant> synthesize_invariants(const model::Domain& domain, std::s
 class Mutexes {
  public:
   Mutexes() = default;
-  Mutexes(const model::Grounded& grounded, const sim::State& init);
+  Mutexes(const model::Grounded& grounded, const model::State& init);
 
   // p != q and no state reachable from init has both.
   bool mutex(model::LiteralId p, model::LiteralId q) const {
@@ -51,13 +53,20 @@ class Mutexes {
     const std::int32_t* be = groups_.data() + offsets_[static_cast<std::size_t>(q) + 1];
     while (a != ae && b != be) {
       if (*a == *b) return true;
-      if (*a < *b) ++a; else ++b;
+      if (*a < *b)
+        ++a;
+      else
+        ++b;
     }
     return false;
   }
   // Groups ("at most one of these literals holds") a literal belongs to, sorted.
-  const std::int32_t* groups_begin(model::LiteralId l) const { return groups_.data() + offsets_[static_cast<std::size_t>(l)]; }
-  const std::int32_t* groups_end(model::LiteralId l) const { return groups_.data() + offsets_[static_cast<std::size_t>(l) + 1]; }
+  const std::int32_t* groups_begin(model::LiteralId l) const {
+    return groups_.data() + offsets_[static_cast<std::size_t>(l)];
+  }
+  const std::int32_t* groups_end(model::LiteralId l) const {
+    return groups_.data() + offsets_[static_cast<std::size_t>(l) + 1];
+  }
   std::size_t group_count() const { return group_invariant_.size(); }
   const std::vector<Invariant>& invariants() const { return invariants_; }
   // "at most one of on(a,*), holding(a) holds", for a reason text; empty when not mutex.
@@ -65,7 +74,7 @@ class Mutexes {
 
  private:
   std::vector<Invariant> invariants_;
-  std::vector<std::uint32_t> offsets_;   // literal -> range in groups_
+  std::vector<std::uint32_t> offsets_;  // literal -> range in groups_
   std::vector<std::int32_t> groups_;
   std::vector<std::int32_t> group_invariant_;
 };

@@ -33,7 +33,8 @@ void AlternatingOpenList::push(int queue, std::int64_t key, OpenEntry e) {
 int AlternatingOpenList::next_queue() const {
   int best = -1;
   for (std::size_t i = 0; i < subs_.size(); ++i)
-    if (subs_[i].count > 0 && (best < 0 || subs_[i].priority < subs_[static_cast<std::size_t>(best)].priority)) best = static_cast<int>(i);
+    if (subs_[i].count > 0 && (best < 0 || subs_[i].priority < subs_[static_cast<std::size_t>(best)].priority))
+      best = static_cast<int>(i);
   return best;
 }
 

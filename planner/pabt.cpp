@@ -24,7 +24,7 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-std::uint64_t state_hash(const sim::State& s, model::ActionId last, std::vector<std::uint64_t>& buf) {
+std::uint64_t state_hash(const model::State& s, model::ActionId last, std::vector<std::uint64_t>& buf) {
   buf.clear();
   boost::to_block_range(s, std::back_inserter(buf));
   std::uint64_t h = 0x9e3779b97f4a7c15ULL ^ static_cast<std::uint64_t>(last);
@@ -36,15 +36,17 @@ std::uint64_t state_hash(const sim::State& s, model::ActionId last, std::vector<
 }
 
 // The goal literal planning is stuck on: the first one in tree order that does not hold.
-model::LiteralId first_unmet_goal(const Problem& p, const sim::State& s, const bt::Tree& tree, const model::Grounded& g) {
+model::LiteralId first_unmet_goal(const Problem& p, const model::State& s, const bt::Tree& tree,
+                                  const model::Grounded& g) {
   // Top-level order of the tree (goals may have been reordered by priority increases).
   std::vector<std::int32_t> kids;
-  if (!tree.empty() && bt::is_control(tree[0].kind)) kids = tree.children(0);
-  else if (!tree.empty()) kids.push_back(0);
+  if (!tree.empty() && bt::is_control(tree[0].kind))
+    kids = tree.children(0);
+  else if (!tree.empty())
+    kids.push_back(0);
   for (std::int32_t k : kids) {
     const model::LiteralId l = guarded_literal(tree, g, k);
-    if (l >= 0 && !s.test(static_cast<std::size_t>(l)) &&
-        std::find(p.goal.begin(), p.goal.end(), l) != p.goal.end())
+    if (l >= 0 && !s.test(static_cast<std::size_t>(l)) && std::find(p.goal.begin(), p.goal.end(), l) != p.goal.end())
       return l;
   }
   for (model::LiteralId l : p.goal)
@@ -75,7 +77,9 @@ Result attempt(const Analysis& analysis, const Limits& limits, const std::vector
     result.stats.planning_seconds = std::chrono::duration<double>(Clock::now() - start).count();
     return result;
   };
-  const auto name = [&](model::LiteralId l) { return l < 0 ? std::string("the goal") : g.literal_names[static_cast<std::size_t>(l)]; };
+  const auto name = [&](model::LiteralId l) {
+    return l < 0 ? std::string("the goal") : g.literal_names[static_cast<std::size_t>(l)];
+  };
 
   {
     std::vector<bt::Tree> goals;
@@ -108,7 +112,8 @@ Result attempt(const Analysis& analysis, const Limits& limits, const std::vector
       if ((result.stats.ticks & 63) == 0 &&
           std::chrono::duration<double>(Clock::now() - start).count() > limits.max_seconds) {
         const model::LiteralId l = first_unmet_goal(problem, world.state(), t.tree, g);
-        return finish(Status::GaveUp, "time limit " + std::to_string(limits.max_seconds) + " s reached while achieving " + name(l), l);
+        return finish(Status::GaveUp,
+                      "time limit " + std::to_string(limits.max_seconds) + " s reached while achieving " + name(l), l);
       }
       const bt::Status st = executor.tick(world);
       ++result.stats.ticks;
@@ -135,15 +140,20 @@ Result attempt(const Analysis& analysis, const Limits& limits, const std::vector
               for (std::size_t k = log.size(); k-- > it->second + 1 && !resolved;) {
                 if (log[k].first < 0) continue;
                 for (model::LiteralId d : g.actions[static_cast<std::size_t>(log[k].second)].del)
-                  if (expander.resolve_conflict(t, log[k].first, d)) { resolved = true; break; }
+                  if (expander.resolve_conflict(t, log[k].first, d)) {
+                    resolved = true;
+                    break;
+                  }
               }
             }
             if (!resolved) {
               retryable = true;
               const model::LiteralId l = first_unmet_goal(problem, world.state(), t.tree, g);
-              return finish(Status::GaveUp, name(l) + ": the tree keeps undoing and redoing it (a state repeats after " +
-                            g.actions[static_cast<std::size_t>(done)].name +
-                            "); the conflict could not be resolved by a priority increase", l);
+              return finish(Status::GaveUp,
+                            name(l) + ": the tree keeps undoing and redoing it (a state repeats after " +
+                                g.actions[static_cast<std::size_t>(done)].name +
+                                "); the conflict could not be resolved by a priority increase",
+                            l);
             }
             ++changes;
             executor.reset();
@@ -156,7 +166,8 @@ Result attempt(const Analysis& analysis, const Limits& limits, const std::vector
       // Failure: the first failing condition that has not been expanded.
       std::int32_t node = -1;
       for (std::int32_t i : executor.visited())
-        if (executor.status(i) == bt::Status::Failure && t.tree[static_cast<std::size_t>(i)].kind == bt::NodeKind::Condition &&
+        if (executor.status(i) == bt::Status::Failure &&
+            t.tree[static_cast<std::size_t>(i)].kind == bt::NodeKind::Condition &&
             !t.expanded[static_cast<std::size_t>(i)]) {
           node = i;
           break;
@@ -178,13 +189,16 @@ Result attempt(const Analysis& analysis, const Limits& limits, const std::vector
       }
       if (result.stats.expansions + result.stats.conflicts_resolved >= limits.max_expansions) {
         const model::LiteralId l = first_unmet_goal(problem, world.state(), t.tree, g);
-        return finish(Status::GaveUp, "expansion limit " + std::to_string(limits.max_expansions) + " reached while achieving " + name(l), l);
+        return finish(
+            Status::GaveUp,
+            "expansion limit " + std::to_string(limits.max_expansions) + " reached while achieving " + name(l), l);
       }
       executor.reset();  // before the tree changes: it clears the statuses it set
       const ExpandOutcome outcome = expander.expand(t, node, holds, limits.max_nodes);
       if (outcome == ExpandOutcome::TooBig) {
         const model::LiteralId l = first_unmet_goal(problem, world.state(), t.tree, g);
-        return finish(Status::GaveUp, "node limit " + std::to_string(limits.max_nodes) + " reached while achieving " + name(l), l);
+        return finish(Status::GaveUp,
+                      "node limit " + std::to_string(limits.max_nodes) + " reached while achieving " + name(l), l);
       }
       if (outcome == ExpandOutcome::Dead) continue;  // only a flag changed: the tree acts the same
       ++changes;
@@ -194,7 +208,8 @@ Result attempt(const Analysis& analysis, const Limits& limits, const std::vector
     }
     if (!succeeded) {
       const model::LiteralId l = first_unmet_goal(problem, world.state(), t.tree, g);
-      return finish(Status::GaveUp, "tick limit " + std::to_string(limits.max_ticks) + " reached while achieving " + name(l), l);
+      return finish(Status::GaveUp,
+                    "tick limit " + std::to_string(limits.max_ticks) + " reached while achieving " + name(l), l);
     }
     if (changes == 0) {
       result.stats.executed_actions = world.executed().size();
@@ -203,8 +218,9 @@ Result attempt(const Analysis& analysis, const Limits& limits, const std::vector
     }
   }
   const model::LiteralId l = first_unmet_goal(problem, problem.init, t.tree, g);
-  return finish(Status::GaveUp, "round limit " + std::to_string(limits.max_rounds) +
-                " reached: every run from init still changed the tree", l);
+  return finish(
+      Status::GaveUp,
+      "round limit " + std::to_string(limits.max_rounds) + " reached: every run from init still changed the tree", l);
 }
 
 // The top-level goal order of a (partial) tree, goals it lacks appended in `fallback` order.
@@ -212,7 +228,8 @@ std::vector<model::LiteralId> top_level_goals(const bt::Tree& tree, const model:
                                               const std::vector<model::LiteralId>& fallback) {
   std::vector<model::LiteralId> out;
   const auto add = [&](model::LiteralId l) {
-    if (l >= 0 && std::find(p.goal.begin(), p.goal.end(), l) != p.goal.end() && std::find(out.begin(), out.end(), l) == out.end())
+    if (l >= 0 && std::find(p.goal.begin(), p.goal.end(), l) != p.goal.end() &&
+        std::find(out.begin(), out.end(), l) == out.end())
       out.push_back(l);
   };
   if (!tree.empty() && tree[0].kind == bt::NodeKind::Sequence)
@@ -260,7 +277,8 @@ Result plan(const Analysis& analysis, const Limits& limits) {
       for (std::size_t i = 0; i < rest.size(); ++i) {
         bool free = true;
         for (const auto& e : graph.edges)
-          if (e.second == rest[i] && std::find(rest.begin(), rest.end(), e.first) != rest.end() && e.first != rest[i]) free = false;
+          if (e.second == rest[i] && std::find(rest.begin(), rest.end(), e.first) != rest.end() && e.first != rest[i])
+            free = false;
         if (free) ready.push_back(i);
       }
       if (ready.empty()) ready.push_back(0);  // a cycle: take the earliest

@@ -6,13 +6,14 @@
 
 namespace btforge::planner {
 
-std::vector<model::ActionId> shorten_windows(const model::Grounded& g, const sim::State& init,
-                                             const std::vector<model::LiteralId>& goal, std::vector<model::ActionId> plan,
-                                             const ShortenLimits& limits, const std::vector<char>& usable) {
+std::vector<model::ActionId> shorten_windows(const model::Grounded& g, const model::State& init,
+                                             const std::vector<model::LiteralId>& goal,
+                                             std::vector<model::ActionId> plan, const ShortenLimits& limits,
+                                             const std::vector<char>& usable) {
   const double start = thread_cpu_seconds();
   Problem sub;
   sub.grounded = &g;
-  std::vector<sim::State> states;
+  std::vector<model::State> states;
   std::vector<std::vector<model::LiteralId>> regressed;
   bool changed = true;
   std::size_t i = 0;
@@ -22,7 +23,7 @@ std::vector<model::ActionId> shorten_windows(const model::Grounded& g, const sim
       states.assign(1, init);
       for (model::ActionId a : plan) {
         states.push_back(states.back());
-        sim::apply(g, a, states.back());
+        model::apply(g, a, states.back());
       }
       regressed = regress_plan(g, goal, plan);
       changed = false;

@@ -15,14 +15,15 @@
 namespace btforge::planner {
 
 struct ShortenLimits {
-  std::size_t window = 8;                // actions replaced at most at once
-  std::uint64_t states_per_window = 300; // each window's search
-  double max_seconds = 0.1;              // CPU seconds of the thread, all windows together
+  std::size_t window = 8;                 // actions replaced at most at once
+  std::uint64_t states_per_window = 300;  // each window's search
+  double max_seconds = 0.1;               // CPU seconds of the thread, all windows together
 };
 
 // `plan` must reach `goal` from `init`; the result does too and is never longer.
-std::vector<model::ActionId> shorten_windows(const model::Grounded& g, const sim::State& init,
-                                             const std::vector<model::LiteralId>& goal, std::vector<model::ActionId> plan,
-                                             const ShortenLimits& limits, const std::vector<char>& usable = {});
+std::vector<model::ActionId> shorten_windows(const model::Grounded& g, const model::State& init,
+                                             const std::vector<model::LiteralId>& goal,
+                                             std::vector<model::ActionId> plan, const ShortenLimits& limits,
+                                             const std::vector<char>& usable = {});
 
 }  // namespace btforge::planner

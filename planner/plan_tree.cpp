@@ -4,7 +4,8 @@
 
 namespace btforge::planner {
 
-std::vector<std::vector<model::LiteralId>> regress_plan(const model::Grounded& g, const std::vector<model::LiteralId>& goal,
+std::vector<std::vector<model::LiteralId>> regress_plan(const model::Grounded& g,
+                                                        const std::vector<model::LiteralId>& goal,
                                                         const std::vector<model::ActionId>& plan) {
   std::vector<std::vector<model::LiteralId>> r(plan.size() + 1);
   std::vector<model::LiteralId> cur = goal;

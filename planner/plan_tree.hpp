@@ -19,7 +19,8 @@
 namespace btforge::planner {
 
 // The regressed conditions R_0..R_n of `plan` for `goal` (sorted literal ids each).
-std::vector<std::vector<model::LiteralId>> regress_plan(const model::Grounded& g, const std::vector<model::LiteralId>& goal,
+std::vector<std::vector<model::LiteralId>> regress_plan(const model::Grounded& g,
+                                                        const std::vector<model::LiteralId>& goal,
                                                         const std::vector<model::ActionId>& plan);
 bt::Tree tree_from_plan(const model::Grounded& g, const std::vector<model::LiteralId>& goal,
                         const std::vector<model::ActionId>& plan);

@@ -10,14 +10,14 @@ namespace btforge::planner {
 
 struct Problem {
   const model::Grounded* grounded = nullptr;  // must outlive the planner and its results
-  sim::State init;                            // one bit per ground literal
+  model::State init;                          // one bit per ground literal
   std::vector<model::LiteralId> goal;         // in the order the domain file lists them
 
   // The domain's own init and goal.
   static Problem from_grounded(const model::Grounded& grounded) {
     Problem p;
     p.grounded = &grounded;
-    p.init = sim::initial_state(grounded);
+    p.init = model::initial_state(grounded);
     p.goal = grounded.goal;
     return p;
   }

@@ -4,7 +4,7 @@
 
 namespace btforge::planner {
 
-Reachability::Reachability(const model::Grounded& g, const sim::State& from) : grounded_(&g) {
+Reachability::Reachability(const model::Grounded& g, const model::State& from) : grounded_(&g) {
   const std::size_t nl = g.literal_count(), na = g.action_count();
   level_.assign(nl, -1);
   action_level_.assign(na, -1);
@@ -19,7 +19,8 @@ Reachability::Reachability(const model::Grounded& g, const sim::State& from) : g
   {
     std::vector<std::uint32_t> fill(offsets.begin(), offsets.end() - 1);
     for (std::size_t a = 0; a < na; ++a)
-      for (model::LiteralId p : g.actions[a].pre) consumers[fill[static_cast<std::size_t>(p)]++] = static_cast<model::ActionId>(a);
+      for (model::LiteralId p : g.actions[a].pre)
+        consumers[fill[static_cast<std::size_t>(p)]++] = static_cast<model::ActionId>(a);
   }
   // Layer by layer, so levels are h_max values.
   std::vector<model::LiteralId> layer, next;
@@ -56,7 +57,8 @@ std::string Reachability::explain(model::LiteralId l) const {
   const model::Grounded& g = *grounded_;
   const auto& first = g.achievers[static_cast<std::size_t>(l)];
   if (first.empty()) return "no action adds it";
-  std::string out = first.size() == 1 ? "" : "none of its " + std::to_string(first.size()) + " achievers can ever apply: ";
+  std::string out =
+      first.size() == 1 ? "" : "none of its " + std::to_string(first.size()) + " achievers can ever apply: ";
   std::vector<model::LiteralId> seen{l};
   model::LiteralId cur = l;
   // Follows the first achiever's first unreachable precondition a few steps down.
@@ -66,7 +68,10 @@ std::string Reachability::explain(model::LiteralId l) const {
     const model::ActionId a = ach.front();
     model::LiteralId missing = -1;
     for (model::LiteralId p : g.actions[static_cast<std::size_t>(a)].pre)
-      if (!reachable(p)) { missing = p; break; }
+      if (!reachable(p)) {
+        missing = p;
+        break;
+      }
     if (missing < 0) return out;  // cannot happen for an unreachable literal
     if (step > 0) out += ach.size() == 1 ? ", whose only achiever " : ", whose achiever ";
     out += g.actions[static_cast<std::size_t>(a)].name + " needs " + g.literal_names[static_cast<std::size_t>(missing)];

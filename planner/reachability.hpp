@@ -15,7 +15,7 @@ namespace btforge::planner {
 class Reachability {
  public:
   Reachability() = default;
-  Reachability(const model::Grounded& grounded, const sim::State& from);
+  Reachability(const model::Grounded& grounded, const model::State& from);
 
   bool reachable(model::LiteralId l) const { return level_[static_cast<std::size_t>(l)] >= 0; }
   bool applicable(model::ActionId a) const { return action_level_[static_cast<std::size_t>(a)] >= 0; }

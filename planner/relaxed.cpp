@@ -55,7 +55,8 @@ int RelaxedHeuristic::explore(const std::uint64_t* state, bool use_max) {
   };
   const auto fire = [&](std::int32_t k) {
     const int c = act_cost_[static_cast<std::size_t>(k)] + 1;
-    for (model::LiteralId q : g_.actions[static_cast<std::size_t>(actions_[static_cast<std::size_t>(k)])].add) push(q, c, k);
+    for (model::LiteralId q : g_.actions[static_cast<std::size_t>(actions_[static_cast<std::size_t>(k)])].add)
+      push(q, c, k);
   };
   for (std::size_t l = 0; l < g_.literal_count(); ++l)
     if (bit(state, static_cast<model::LiteralId>(l))) push(static_cast<model::LiteralId>(l), 0, -1);
@@ -202,8 +203,10 @@ int RelaxedHeuristic::lmcut(const std::uint64_t* state, std::uint64_t max_work) 
         bool crosses = false;
         for (model::LiteralId q : g_.actions[static_cast<std::size_t>(actions_[static_cast<std::size_t>(k)])].add) {
           const auto qs = static_cast<std::size_t>(q);
-          if (zone[qs]) crosses = true;
-          else if (!seen[qs]) seen[qs] = 1, todo.push_back(q);
+          if (zone[qs])
+            crosses = true;
+          else if (!seen[qs])
+            seen[qs] = 1, todo.push_back(q);
         }
         if (crosses) cut.push_back(k);
       }

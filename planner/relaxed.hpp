@@ -39,14 +39,14 @@ class RelaxedHeuristic {
 
   const model::Grounded& g_;
   std::vector<model::LiteralId> goal_;
-  std::vector<model::ActionId> actions_;                       // the usable ones
-  std::vector<std::vector<std::int32_t>> needed_by_;           // literal -> indices into actions_
-  std::vector<std::int32_t> no_pre_;                           // actions_ indices without preconditions
+  std::vector<model::ActionId> actions_;              // the usable ones
+  std::vector<std::vector<std::int32_t>> needed_by_;  // literal -> indices into actions_
+  std::vector<std::int32_t> no_pre_;                  // actions_ indices without preconditions
   std::vector<int> lit_cost_, act_cost_, unsat_;
-  std::vector<std::int32_t> supporter_;                        // literal -> actions_ index, -1
+  std::vector<std::int32_t> supporter_;  // literal -> actions_ index, -1
   std::vector<std::uint8_t> goal_mark_, plan_mark_;
   std::vector<std::pair<int, model::LiteralId>> heap_;
-  std::vector<std::vector<std::int32_t>> adders_;              // literal -> indices into actions_
+  std::vector<std::vector<std::int32_t>> adders_;  // literal -> indices into actions_
   std::vector<model::LiteralId> stack_;
 };
 

@@ -37,7 +37,7 @@ sim::EpisodeResult run_episode_with_replanning(const Analysis& analysis, bt::Tre
   std::unordered_map<std::uint64_t, std::size_t> seen;
   std::vector<std::pair<std::int32_t, model::ActionId>> log;
   std::vector<std::uint64_t> buf;
-  sim::State before;
+  model::State before;
   sim::EpisodeResult result;
   std::uint64_t visits = 0;
   bt::Status status = bt::Status::Running;
@@ -84,7 +84,7 @@ sim::EpisodeResult run_episode_with_replanning(const Analysis& analysis, bt::Tre
       const auto& now = executor.last_status();
       for (std::size_t i = 0; i < now.size() && !failed_at_random; ++i)
         failed_at_random = now[i] == bt::Status::Failure && t.tree[i].kind == bt::NodeKind::Action &&
-                           sim::applicable(g, t.tree[i].leaf, symbolic->state());
+                           model::applicable(g, t.tree[i].leaf, symbolic->state());
       if (failed_at_random) {
         seen.clear();
         log.clear();
@@ -113,12 +113,15 @@ sim::EpisodeResult run_episode_with_replanning(const Analysis& analysis, bt::Tre
           for (std::size_t k = log.size(); k-- > it->second + 1 && !resolved;) {
             if (log[k].first < 0) continue;
             for (model::LiteralId d : g.actions[static_cast<std::size_t>(log[k].second)].del)
-              if (expander.resolve_conflict(t, log[k].first, d)) { resolved = true; break; }
+              if (expander.resolve_conflict(t, log[k].first, d)) {
+                resolved = true;
+                break;
+              }
           }
           if (!resolved) {
             result.outcome = sim::Outcome::Failure;
-            result.reason = "livelock: the world state repeats after " + g.actions[static_cast<std::size_t>(done)].name +
-                            " and no priority increase resolves it";
+            result.reason = "livelock: the world state repeats after " +
+                            g.actions[static_cast<std::size_t>(done)].name + " and no priority increase resolves it";
             break;
           }
           executor.halt_all(world);
@@ -173,14 +176,16 @@ sim::EpisodeResult run_episode_with_replanning(const Analysis& analysis, bt::Tre
         }
     } else if (planning.expansions + planning.conflicts_resolved >= options.limits.max_expansions) {
       stop = "replanning expansion limit " + std::to_string(options.limits.max_expansions) + " reached";
-    } else if (std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() > options.limits.max_seconds) {
+    } else if (std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() >
+               options.limits.max_seconds) {
       stop = "replanning time limit reached";
     }
     if (stop.empty()) {
       const std::int32_t at = node;
       // Expand until the tree changes (a dead condition only changes a flag: look for the next).
       const ExpandOutcome out = expander.expand(t, at, holds, options.limits.max_nodes);
-      if (out == ExpandOutcome::TooBig) stop = "replanning node limit " + std::to_string(options.limits.max_nodes) + " reached";
+      if (out == ExpandOutcome::TooBig)
+        stop = "replanning node limit " + std::to_string(options.limits.max_nodes) + " reached";
       else {
         ++st.failures_recovered;
         if (out != ExpandOutcome::Dead) restart_tree();

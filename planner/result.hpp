@@ -17,17 +17,17 @@ enum class Status {
 const char* to_string(Status status);
 
 struct Statistics {
-  std::uint64_t expansions = 0;          // conditions expanded into a fallback of achievers
-  std::uint64_t conflicts_resolved = 0;  // subtrees moved to a higher priority
-  std::uint64_t alternatives_pruned = 0; // achievers left out (unreachable, never applicable here, dominated)
-  std::uint64_t ticks = 0;               // symbolic-world ticks spent planning, all rounds
-  std::uint64_t rounds = 0;              // runs from init (the last one verifies the tree)
-  std::uint64_t restarts = 0;            // fresh attempts with another goal order
-  std::uint64_t executed_actions = 0;    // actions the final tree executes from init
-  std::uint32_t searches = 0;            // complete or quality searches planner::solve ran (planner/solve.hpp)
+  std::uint64_t expansions = 0;           // conditions expanded into a fallback of achievers
+  std::uint64_t conflicts_resolved = 0;   // subtrees moved to a higher priority
+  std::uint64_t alternatives_pruned = 0;  // achievers left out (unreachable, never applicable here, dominated)
+  std::uint64_t ticks = 0;                // symbolic-world ticks spent planning, all rounds
+  std::uint64_t rounds = 0;               // runs from init (the last one verifies the tree)
+  std::uint64_t restarts = 0;             // fresh attempts with another goal order
+  std::uint64_t executed_actions = 0;     // actions the final tree executes from init
+  std::uint32_t searches = 0;             // complete or quality searches planner::solve ran (planner/solve.hpp)
   double planning_seconds = 0.0;
-  std::size_t nodes = 0;                 // tree size
-  std::int32_t depth = 0;                // tree depth (a single leaf: 1)
+  std::size_t nodes = 0;   // tree size
+  std::int32_t depth = 0;  // tree depth (a single leaf: 1)
 };
 
 struct Result {

@@ -70,7 +70,8 @@ bool bit(const std::uint64_t* s, model::LiteralId l) {
 
 // The parts both searches share: packed states, applicability, successors, plan extraction.
 struct Space {
-  Space(const Problem& p, const std::vector<char>& usable) : g(*p.grounded), goal(p.goal), table((g.literal_count() + 63) / 64) {
+  Space(const Problem& p, const std::vector<char>& usable)
+      : g(*p.grounded), goal(p.goal), table((g.literal_count() + 63) / 64) {
     // Successor generator: each action filed under its precondition with the fewest actions,
     // so a state only looks at the actions filed under the literals that hold in it.
     std::vector<std::size_t> uses(g.literal_count(), 0);
@@ -123,8 +124,10 @@ struct Space {
     const std::uint64_t* s = table.get(id);
     std::copy(s, s + table.words(), buf.begin());
     const auto& act = g.actions[static_cast<std::size_t>(a)];
-    for (model::LiteralId l : act.del) buf[static_cast<std::size_t>(l) >> 6] &= ~(std::uint64_t{1} << (static_cast<std::size_t>(l) & 63));
-    for (model::LiteralId l : act.add) buf[static_cast<std::size_t>(l) >> 6] |= std::uint64_t{1} << (static_cast<std::size_t>(l) & 63);
+    for (model::LiteralId l : act.del)
+      buf[static_cast<std::size_t>(l) >> 6] &= ~(std::uint64_t{1} << (static_cast<std::size_t>(l) & 63));
+    for (model::LiteralId l : act.add)
+      buf[static_cast<std::size_t>(l) >> 6] |= std::uint64_t{1} << (static_cast<std::size_t>(l) & 63);
   }
   // Stores buf; a new state gets `from` and `a` as its parent.
   std::pair<std::int32_t, bool> store(std::int32_t from, model::ActionId a) {
@@ -137,7 +140,8 @@ struct Space {
   }
   std::vector<model::ActionId> plan_to(std::int32_t id) const {
     std::vector<model::ActionId> plan;
-    for (; parent[static_cast<std::size_t>(id)] >= 0; id = parent[static_cast<std::size_t>(id)]) plan.push_back(via[static_cast<std::size_t>(id)]);
+    for (; parent[static_cast<std::size_t>(id)] >= 0; id = parent[static_cast<std::size_t>(id)])
+      plan.push_back(via[static_cast<std::size_t>(id)]);
     std::reverse(plan.begin(), plan.end());
     return plan;
   }
@@ -165,7 +169,8 @@ struct Budget {
   double cpu_start = thread_cpu_seconds();
   std::uint64_t polls = 0;
   double spent() const {
-    return limits.cpu_time ? thread_cpu_seconds() - cpu_start : std::chrono::duration<double>(Clock::now() - start).count();
+    return limits.cpu_time ? thread_cpu_seconds() - cpu_start
+                           : std::chrono::duration<double>(Clock::now() - start).count();
   }
   // Empty while within limits, else the limit's text.
   std::string exceeded(std::size_t stored) {
@@ -222,7 +227,8 @@ SearchResult greedy_search(const Problem& problem, const SearchLimits& limits, c
   // Lazy (deferred) evaluation: an entry is (parent, action), queued under the parent's values,
   // and the state it leads to is made and evaluated only when popped.
   const std::optional<LandmarkGraph> lm =
-      options.landmarks ? std::optional<LandmarkGraph>(std::in_place, sp.g, problem.goal, sp.table.get(0), usable) : std::nullopt;
+      options.landmarks ? std::optional<LandmarkGraph>(std::in_place, sp.g, problem.goal, sp.table.get(0), usable)
+                        : std::nullopt;
   const std::size_t lw = lm ? lm->words() : 0;
   std::vector<std::uint64_t> accepted(lw);  // state id -> its accepted landmarks, lw words each
   if (lm) lm->initial(sp.table.get(0), accepted.data());
@@ -268,14 +274,16 @@ SearchResult greedy_search(const Problem& problem, const SearchLimits& limits, c
       novel = &seen[static_cast<std::size_t>(value)];
       if (novel->empty()) novel->assign(sp.g.literal_count(), 0);
       for (std::size_t w = 0; w < sp.table.words(); ++w)
-        for (std::uint64_t bits = state[w]; bits != 0; bits &= bits - 1) (*novel)[w * 64 + static_cast<std::size_t>(__builtin_ctzll(bits))] = 1;
+        for (std::uint64_t bits = state[w]; bits != 0; bits &= bits - 1)
+          (*novel)[w * 64 + static_cast<std::size_t>(__builtin_ctzll(bits))] = 1;
     }
     for (model::ActionId a : successors) {
       const OpenEntry e{id, a};
       open.push(q_ff, value, e);
       if (novel) {
         bool fresh = false;
-        for (model::LiteralId q : sp.g.actions[static_cast<std::size_t>(a)].add) fresh = fresh || !(*novel)[static_cast<std::size_t>(q)];
+        for (model::LiteralId q : sp.g.actions[static_cast<std::size_t>(a)].add)
+          fresh = fresh || !(*novel)[static_cast<std::size_t>(q)];
         if (fresh) open.push(q_novel, value, e);
       }
       if (q_lm >= 0) open.push(q_lm, lm_value, e);
@@ -398,36 +406,38 @@ SearchResult weighted_astar_search(const Problem& problem, const SearchLimits& l
   return best_first(problem, limits, usable, weight, true, below);
 }
 
-bool plan_reaches_goal(const model::Grounded& g, const sim::State& init, const std::vector<model::LiteralId>& goal,
+bool plan_reaches_goal(const model::Grounded& g, const model::State& init, const std::vector<model::LiteralId>& goal,
                        const std::vector<model::ActionId>& plan) {
-  sim::State s = init;
+  model::State s = init;
   for (model::ActionId a : plan) {
-    if (!sim::applicable(g, a, s)) return false;
-    sim::apply(g, a, s);
+    if (!model::applicable(g, a, s)) return false;
+    model::apply(g, a, s);
   }
   for (model::LiteralId l : goal)
     if (!s.test(static_cast<std::size_t>(l))) return false;
   return true;
 }
 
-std::vector<model::ActionId> eliminate_redundant_actions(const model::Grounded& g, const sim::State& init,
+std::vector<model::ActionId> eliminate_redundant_actions(const model::Grounded& g, const model::State& init,
                                                          const std::vector<model::LiteralId>& goal,
                                                          std::vector<model::ActionId> plan) {
   std::vector<model::ActionId> trial;
   for (std::size_t i = 0; i < plan.size();) {
     // Drop plan[i], then every later action that no longer applies.
-    sim::State s = init;
-    for (std::size_t k = 0; k < i; ++k) sim::apply(g, plan[k], s);
+    model::State s = init;
+    for (std::size_t k = 0; k < i; ++k) model::apply(g, plan[k], s);
     trial.assign(plan.begin(), plan.begin() + static_cast<std::ptrdiff_t>(i));
     for (std::size_t k = i + 1; k < plan.size(); ++k) {
-      if (!sim::applicable(g, plan[k], s)) continue;
-      sim::apply(g, plan[k], s);
+      if (!model::applicable(g, plan[k], s)) continue;
+      model::apply(g, plan[k], s);
       trial.push_back(plan[k]);
     }
     bool reached = true;
     for (model::LiteralId l : goal) reached = reached && s.test(static_cast<std::size_t>(l));
-    if (reached) plan.swap(trial);  // plan[i] is now the next action: try it at the same index
-    else ++i;
+    if (reached)
+      plan.swap(trial);  // plan[i] is now the next action: try it at the same index
+    else
+      ++i;
   }
   return plan;
 }

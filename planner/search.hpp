@@ -3,9 +3,9 @@
 // (planner/solve.hpp) and its quality reference:
 // - greedy_search: lazy greedy best-first search as LAMA-first runs it, FF and the landmark
 //   count (planner/landmarks.hpp) alternating, each with a preferred-operator queue boosted
-//   after progress, and a type-based queue for plateaus (planner/open_list.hpp). Complete: every successor is queued, duplicates are
-//   dropped, and only relaxed dead ends (h = infinite, a proof) are pruned, so an exhausted open
-//   list proves the task unsolvable.
+//   after progress, and a type-based queue for plateaus (planner/open_list.hpp). Complete: every successor is queued,
+//   duplicates are dropped, and only relaxed dead ends (h = infinite, a proof) are pruned, so an exhausted open list
+//   proves the task unsolvable.
 // - astar_search: A* on h_max (admissible and consistent), so its plan is optimal; exhausting
 //   it also proves unsolvability. Used for lower bounds in the benchmark and as the second
 //   complete search.
@@ -36,12 +36,12 @@ enum class SearchOutcome {
 struct SearchResult {
   SearchOutcome outcome = SearchOutcome::GaveUp;
   std::vector<model::ActionId> plan;
-  std::string reason;             // "state limit 4000000" / "time limit 10 s" / proof text
-  std::uint64_t expanded = 0;     // states whose successors were generated
-  std::uint64_t evaluated = 0;    // heuristic evaluations
-  std::uint64_t stored = 0;       // distinct states seen
-  int initial_h = 0;              // the heuristic of init (h_max for A*: a lower bound)
-  int best_h = 0;                 // greedy search: the least FF value of an expanded state
+  std::string reason;           // "state limit 4000000" / "time limit 10 s" / proof text
+  std::uint64_t expanded = 0;   // states whose successors were generated
+  std::uint64_t evaluated = 0;  // heuristic evaluations
+  std::uint64_t stored = 0;     // distinct states seen
+  int initial_h = 0;            // the heuristic of init (h_max for A*: a lower bound)
+  int best_h = 0;               // greedy search: the least FF value of an expanded state
   double seconds = 0.0;
 };
 
@@ -74,9 +74,9 @@ SearchResult weighted_astar_search(const Problem& problem, const SearchLimits& l
 double thread_cpu_seconds();
 
 // Whether `plan` applies in order from `init` and ends in a state where every `goal` holds.
-bool plan_reaches_goal(const model::Grounded& g, const sim::State& init, const std::vector<model::LiteralId>& goal,
+bool plan_reaches_goal(const model::Grounded& g, const model::State& init, const std::vector<model::LiteralId>& goal,
                        const std::vector<model::ActionId>& plan);
-std::vector<model::ActionId> eliminate_redundant_actions(const model::Grounded& g, const sim::State& init,
+std::vector<model::ActionId> eliminate_redundant_actions(const model::Grounded& g, const model::State& init,
                                                          const std::vector<model::LiteralId>& goal,
                                                          std::vector<model::ActionId> plan);
 

@@ -32,7 +32,8 @@ Result from_plan(const Problem& p, const std::vector<model::ActionId>& plan, Res
   world.set_state(p.init);
   bt::Executor ex(base.tree);
   std::uint64_t budget = 16;
-  for (model::ActionId a : plan) budget += static_cast<std::uint64_t>(std::max(1, g.actions[static_cast<std::size_t>(a)].duration_ticks)) + 1;
+  for (model::ActionId a : plan)
+    budget += static_cast<std::uint64_t>(std::max(1, g.actions[static_cast<std::size_t>(a)].duration_ticks)) + 1;
   bt::Status st = bt::Status::Running;
   std::uint64_t ticks = 0;
   for (; ticks < budget && st == bt::Status::Running; ++ticks) st = ex.tick(world);
@@ -118,14 +119,15 @@ Result solve(const Analysis& analysis, const SolveOptions& options) {
   // every task, deterministic, and small next to PA-BT on big ones.
   SearchLimits quality;
   quality.max_seconds = std::min(remaining, options.search.max_seconds);
-  quality.max_states = std::clamp<std::uint64_t>(options.quality_work / std::max<std::size_t>(1, analysis.usable_count()),
-                                                  options.quality_min_states, options.quality_max_states);
+  quality.max_states =
+      std::clamp<std::uint64_t>(options.quality_work / std::max<std::size_t>(1, analysis.usable_count()),
+                                options.quality_min_states, options.quality_max_states);
   SearchLimits complete = options.search;
   complete.max_seconds = std::min(options.search.max_seconds, remaining);
   if (pabt_solved) {
     // PA-BT has a tree: the quality passes may take a few times its time, not more.
-    quality.max_seconds = std::min(quality.max_seconds,
-                                   std::max(options.quality_min_seconds, options.quality_time_factor * pabt_cpu));
+    quality.max_seconds =
+        std::min(quality.max_seconds, std::max(options.quality_min_seconds, options.quality_time_factor * pabt_cpu));
     quality.cpu_time = true;
     RelaxedHeuristic ff(g, p.goal, usable);
     std::vector<std::uint64_t> words((g.literal_count() + 63) / 64, 0);
@@ -141,18 +143,20 @@ Result solve(const Analysis& analysis, const SolveOptions& options) {
     lower_bound = static_cast<std::size_t>(hmax0);
     const std::uint64_t lmcut_work = static_cast<std::uint64_t>(options.lmcut_work_factor * pabt_cpu * 1e9) + 200'000;
     const int lmcut0 = ff.lmcut(words.data(), lmcut_work);
-    if (lmcut0 >= 0 && lmcut0 != RelaxedHeuristic::kInfinite && static_cast<double>(lmcut0) * options.quality_ratio >= executed)
+    if (lmcut0 >= 0 && lmcut0 != RelaxedHeuristic::kInfinite &&
+        static_cast<double>(lmcut0) * options.quality_ratio >= executed)
       return done(std::move(pabt));
-    if (lmcut0 >= 0 && lmcut0 != RelaxedHeuristic::kInfinite) lower_bound = std::max(lower_bound, static_cast<std::size_t>(lmcut0));
+    if (lmcut0 >= 0 && lmcut0 != RelaxedHeuristic::kInfinite)
+      lower_bound = std::max(lower_bound, static_cast<std::size_t>(lmcut0));
     // A PA-BT plan much longer than the FF estimate of init (a relaxed plan's length) is
     // likely poor: the passes get `suspicious_boost` times the budget.
     const int h0 = ff.ff(words.data());
-    if (h0 != RelaxedHeuristic::kInfinite &&
-        executed > options.suspicious_ratio * static_cast<double>(h0)) {
+    if (h0 != RelaxedHeuristic::kInfinite && executed > options.suspicious_ratio * static_cast<double>(h0)) {
       suspicious = true;
       boosted = quality;
       boosted.max_seconds = std::min(remaining, quality.max_seconds * options.suspicious_boost);
-      boosted.max_states = std::min<std::uint64_t>(options.search.max_states, quality.max_states * static_cast<std::uint64_t>(options.suspicious_boost));
+      boosted.max_states = std::min<std::uint64_t>(
+          options.search.max_states, quality.max_states * static_cast<std::uint64_t>(options.suspicious_boost));
     }
     complete = quality;
   }
@@ -184,7 +188,8 @@ Result solve(const Analysis& analysis, const SolveOptions& options) {
     // Blocksworld it moves FF by 2-13% in 30 ms and never gets there; logistics 23-40%).
     const bool found = s.outcome == SearchOutcome::Found;
     const double progress = s.initial_h > 0 && s.initial_h != RelaxedHeuristic::kInfinite
-                                ? 1.0 - static_cast<double>(s.best_h) / static_cast<double>(s.initial_h) : 0.0;
+                                ? 1.0 - static_cast<double>(s.best_h) / static_cast<double>(s.initial_h)
+                                : 0.0;
     suspicious = found || progress * options.suspicious_boost >= options.boost_margin;
     if (suspicious) {
       quality = boosted;
@@ -202,7 +207,8 @@ Result solve(const Analysis& analysis, const SolveOptions& options) {
     for (int weight : options.quality_weights) {
       std::size_t below = best.size();
       if (pabt_solved)
-        below = std::min(below, static_cast<std::size_t>(std::ceil(static_cast<double>(pabt.stats.executed_actions) / options.quality_ratio)));
+        below = std::min(below, static_cast<std::size_t>(std::ceil(static_cast<double>(pabt.stats.executed_actions) /
+                                                                   options.quality_ratio)));
       if (below <= lower_bound) break;  // nothing shorter exists
       const SearchLimits left = budget_left();
       if (left.max_seconds <= 0.0) break;
@@ -219,7 +225,8 @@ Result solve(const Analysis& analysis, const SolveOptions& options) {
   const auto shorten = [&](double cap) {
     ShortenLimits sl = options.shorten;
     sl.max_seconds = std::min(sl.max_seconds, cap);
-    if (best.size() > lower_bound && sl.max_seconds > 0.0) best = shorten_windows(g, p.init, p.goal, std::move(best), sl, usable);
+    if (best.size() > lower_bound && sl.max_seconds > 0.0)
+      best = shorten_windows(g, p.init, p.goal, std::move(best), sl, usable);
   };
   if (pabt_solved) {
     offer(executed_plan(p, pabt.tree), "pabt-plan");
@@ -239,8 +246,7 @@ Result solve(const Analysis& analysis, const SolveOptions& options) {
       base.status = Status::Unreachable;
       base.reason = "unsolvable (proved: " + s.reason + ")";
       return done(std::move(base));
-    case SearchOutcome::GaveUp:
-      break;
+    case SearchOutcome::GaveUp: break;
   }
   base.status = Status::GaveUp;
   base.reason = "gave up (limit: search " + s.reason + ", " + std::to_string(s.stored) + " states)" + before;

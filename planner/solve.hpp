@@ -37,11 +37,11 @@
 namespace btforge::planner {
 
 struct SolveOptions {
-  Limits limits;          // PA-BT's bounds; max_seconds bounds the whole solve
-  SearchLimits search;    // the fallback search's (its time is also capped by what remains)
-  bool use_pabt = true;   // false: search only (tests, the benchmark's quality reference)
-  bool use_search = true; // false: PA-BT only (its result as planner::plan gives it, reasons reworded)
-  GreedyOptions greedy;   // the complete search's configuration when PA-BT gave up
+  Limits limits;           // PA-BT's bounds; max_seconds bounds the whole solve
+  SearchLimits search;     // the fallback search's (its time is also capped by what remains)
+  bool use_pabt = true;    // false: search only (tests, the benchmark's quality reference)
+  bool use_search = true;  // false: PA-BT only (its result as planner::plan gives it, reasons reworded)
+  GreedyOptions greedy;    // the complete search's configuration when PA-BT gave up
   // The greedy quality pass: on a small budget the focused search (FF and its helpful actions
   // only) reaches a goal with fewer states; the landmark and exploration queues pay off on
   // the plateaus where PA-BT gave up.

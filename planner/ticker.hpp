@@ -32,7 +32,8 @@ class Ticker {
     running_now_.clear();
     const bt::Status root = tree_->empty() ? bt::Status::Failure : tick_node(0, world);
     for (std::int32_t r : running_before_)
-      if (status_[static_cast<std::size_t>(r)] == bt::Status::Idle) world.halt((*tree_)[static_cast<std::size_t>(r)].leaf);
+      if (status_[static_cast<std::size_t>(r)] == bt::Status::Idle)
+        world.halt((*tree_)[static_cast<std::size_t>(r)].leaf);
     world.advance();
     return root;
   }

@@ -36,8 +36,8 @@ struct EpisodeOptions {
 // Pose of a body at the end of an episode (physics world).
 struct BodyPose {
   std::string name;
-  double position[3] = {0.0, 0.0, 0.0};            // m
-  double orientation[4] = {1.0, 0.0, 0.0, 0.0};    // unit quaternion w, x, y, z
+  double position[3] = {0.0, 0.0, 0.0};          // m
+  double orientation[4] = {1.0, 0.0, 0.0, 0.0};  // unit quaternion w, x, y, z
 };
 
 struct EpisodeResult {
@@ -47,8 +47,8 @@ struct EpisodeResult {
   std::uint64_t node_visits = 0;
   std::vector<std::string> executed_actions;  // ground names, in order
   std::vector<std::string> unmet_goals;       // ground names
-  double goal_error_mm = 0.0;  // physics: brick position error against goal poses
-  std::string reason;          // why it failed / errored, when it did ("unrecoverable: ..." for a dead end)
+  double goal_error_mm = 0.0;                 // physics: brick position error against goal poses
+  std::string reason;               // why it failed / errored, when it did ("unrecoverable: ..." for a dead end)
   std::uint64_t tree_failures = 0;  // ticks in which the root returned Failure (Until::Goal goes on)
   double cost = 0.0;
   std::vector<BodyPose> final_poses;  // physics: every brick's pose at the end (empty elsewhere)

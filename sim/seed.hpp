@@ -27,9 +27,7 @@ constexpr std::uint64_t stable_hash(std::string_view text) {
 }
 
 // The seed of episode `index` of a run seeded with `run_seed` (run, compare, the benchmarks).
-constexpr std::uint64_t episode_seed(std::uint64_t run_seed, std::uint64_t index) {
-  return mix_seed(run_seed, index);
-}
+constexpr std::uint64_t episode_seed(std::uint64_t run_seed, std::uint64_t index) { return mix_seed(run_seed, index); }
 
 // The seed of episode `index` of one stream of a run: the GA gives every genome its own stream,
 // keyed by the stable_hash of its canonical text, so a genome meets the same episodes whichever

@@ -6,28 +6,10 @@
 
 namespace btforge::sim {
 
-State initial_state(const model::Grounded& grounded) {
-  State s(grounded.literal_count());
-  for (model::LiteralId l : grounded.init) s.set(static_cast<std::size_t>(l));
-  return s;
-}
-
-bool applicable(const model::Grounded& grounded, model::ActionId action, const State& state) {
-  for (model::LiteralId l : grounded.actions[action].pre)
-    if (!state.test(static_cast<std::size_t>(l))) return false;
-  return true;
-}
-
-void apply(const model::Grounded& grounded, model::ActionId action, State& state) {
-  const auto& a = grounded.actions[action];
-  for (model::LiteralId l : a.del) state.reset(static_cast<std::size_t>(l));
-  for (model::LiteralId l : a.add) state.set(static_cast<std::size_t>(l));
-}
-
 SymbolicWorld::SymbolicWorld(const model::Grounded& grounded) : grounded_(grounded) { reset(0); }
 
 void SymbolicWorld::reset(std::uint64_t seed) {
-  state_ = initial_state(grounded_);
+  state_ = model::initial_state(grounded_);
   running_.clear();
   executed_.clear();
   ticks_ = 0;
@@ -45,9 +27,8 @@ SymbolicWorld::Running* SymbolicWorld::find_running(model::ActionId action) {
 }
 
 bt::Status SymbolicWorld::start(bt::LeafId action) {
-  if (!applicable(grounded_, action, state_)) return bt::Status::Failure;
-  const bool fails = failure_probability_ > 0.0 &&
-                     unit_interval(rng_()) < failure_probability_;
+  if (!model::applicable(grounded_, action, state_)) return bt::Status::Failure;
+  const bool fails = failure_probability_ > 0.0 && unit_interval(rng_()) < failure_probability_;
   const int duration = std::max(1, grounded_.actions[action].duration_ticks);
   // The same ground action can sit at two places of a tree; a start there while the other one
   // is about to be halted restarts the one execution instead of running it twice.
@@ -81,7 +62,7 @@ void SymbolicWorld::advance() {
     if (r.done || --r.remaining > 0) continue;
     r.done = true;
     if (!r.failed) {
-      apply(grounded_, r.action, state_);
+      model::apply(grounded_, r.action, state_);
       executed_.push_back(r.action);
     }
   }

@@ -6,15 +6,14 @@
 #include <random>
 #include <vector>
 
-#include <boost/dynamic_bitset.hpp>
-
 #include "bt/world.hpp"
 #include "sim/episode.hpp"
 #include "model/grounding.hpp"
+#include "model/state.hpp"
 
 namespace btforge::sim {
 
-using State = boost::dynamic_bitset<std::uint64_t>;
+using model::State;  // model/state.hpp
 
 class SymbolicWorld : public EpisodeWorld {
  public:
@@ -59,11 +58,5 @@ class SymbolicWorld : public EpisodeWorld {
   double failure_probability_ = 0.0;
   std::mt19937_64 rng_;
 };
-
-// Whether the preconditions of `action` hold in `state`.
-bool applicable(const model::Grounded& grounded, model::ActionId action, const State& state);
-// The state after applying `action`'s del then add effects.
-void apply(const model::Grounded& grounded, model::ActionId action, State& state);
-State initial_state(const model::Grounded& grounded);
 
 }  // namespace btforge::sim

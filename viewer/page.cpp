@@ -51,8 +51,8 @@ nlohmann::json tree_json(const bt::Tree& tree, const bt::Vocabulary& vocabulary)
       const std::int32_t children = tree.child_count(static_cast<std::int32_t>(i));
       label = std::to_string(n.threshold == 0 ? children : n.threshold) + "/" + std::to_string(children);
     }
-    nodes.push_back({std::string(bt::json_type_name(n.kind)), bt::is_leaf(n.kind) ? vocabulary.name(n) : "", n.size,
-                     label});
+    nodes.push_back(
+        {std::string(bt::json_type_name(n.kind)), bt::is_leaf(n.kind) ? vocabulary.name(n) : "", n.size, label});
   }
   return nodes;
 }
@@ -84,13 +84,14 @@ std::string page(const std::string& title, const nlohmann::json& data, const Thr
   html += "</title>\n<meta name=\"generator\" content=\"btforge\">\n<style>\n";
   html += assets::kViewerCss;
   // Errors and warnings are collected from the first script on, for the page's self-check.
-  html += "</style>\n<script>\nwindow.btforgeErrors = [];\n"
-          "window.addEventListener('error', function (e) { window.btforgeErrors.push(String(e.message) + ' at ' + "
-          "(e.filename || '') + ':' + (e.lineno || 0)); });\n"
-          "(function () { ['error', 'warn'].forEach(function (level) { var original = console[level];\n"
-          "  console[level] = function () { window.btforgeErrors.push('console.' + level + ': ' + "
-          "Array.prototype.join.call(arguments, ' ')); original.apply(console, arguments); }; }); })();\n"
-          "</script>\n</head>\n<body>\n";
+  html +=
+      "</style>\n<script>\nwindow.btforgeErrors = [];\n"
+      "window.addEventListener('error', function (e) { window.btforgeErrors.push(String(e.message) + ' at ' + "
+      "(e.filename || '') + ':' + (e.lineno || 0)); });\n"
+      "(function () { ['error', 'warn'].forEach(function (level) { var original = console[level];\n"
+      "  console[level] = function () { window.btforgeErrors.push('console.' + level + ': ' + "
+      "Array.prototype.join.call(arguments, ' ')); original.apply(console, arguments); }; }); })();\n"
+      "</script>\n</head>\n<body>\n";
   html += R"html(<header><h1 id="title"></h1><span id="outcome" class="outcome"></span>
 <div id="player"><button id="prev" title="previous tick (left arrow)">&#9664;&#9664;</button><button id="play" title="play / pause (space)">&#9654;</button><button id="next" title="next tick (right arrow)">&#9654;&#9654;</button>
 <label>speed <select id="speed"><option value="0.25">0.25&times;</option><option value="0.5">0.5&times;</option><option value="1" selected>1&times;</option><option value="2">2&times;</option><option value="4">4&times;</option><option value="8">8&times;</option></select></label>
@@ -116,10 +117,11 @@ std::string page(const std::string& title, const nlohmann::json& data, const Thr
   html += assets::kViewerJs;
   html += "\n</script>\n";
   // When the viewer's script stopped on an error, the self-check still reports it.
-  html += "<script>\nif (/[#&]check/.test(location.hash) && !document.getElementById('btforge-check')) {\n"
-          "  var pre = document.createElement('pre'); pre.id = 'btforge-check';\n"
-          "  pre.textContent = JSON.stringify({errors: window.btforgeErrors.concat(['the viewer did not finish'])});\n"
-          "  document.body.appendChild(pre); }\n</script>\n</body>\n</html>\n";
+  html +=
+      "<script>\nif (/[#&]check/.test(location.hash) && !document.getElementById('btforge-check')) {\n"
+      "  var pre = document.createElement('pre'); pre.id = 'btforge-check';\n"
+      "  pre.textContent = JSON.stringify({errors: window.btforgeErrors.concat(['the viewer did not finish'])});\n"
+      "  document.body.appendChild(pre); }\n</script>\n</body>\n</html>\n";
   return html;
 }
 
@@ -130,8 +132,10 @@ std::string script_safe(std::string text) {
   out.reserve(text.size());
   // '<' occurs only inside JSON strings, where \u003c is the same character.
   for (char c : text) {
-    if (c == '<') out += "\\u003c";
-    else out += c;
+    if (c == '<')
+      out += "\\u003c";
+    else
+      out += c;
   }
   return out;
 }
@@ -170,7 +174,8 @@ nlohmann::json recording_json(const Recording& r) {
   j["ticks"] = r.ticks;
   j["tick_seconds"] = bt::kTickSeconds;
   nlohmann::json trees = nlohmann::json::array();
-  for (const TreeVersion& v : r.trees) trees.push_back({{"from_tick", v.from_tick}, {"nodes", tree_json(v.tree, *r.vocabulary)}});
+  for (const TreeVersion& v : r.trees)
+    trees.push_back({{"from_tick", v.from_tick}, {"nodes", tree_json(v.tree, *r.vocabulary)}});
   j["trees"] = std::move(trees);
   nlohmann::json changes = nlohmann::json::array();
   for (const StatusChange& c : r.changes) changes.push_back({c.tick, c.version, c.node, static_cast<int>(c.to)});
@@ -193,8 +198,10 @@ nlohmann::json recording_json(const Recording& r) {
   if (r.scene) {
     const SceneInfo& s = *r.scene;
     nlohmann::json spots = nlohmann::json::array();
-    for (const auto& spot : s.spots) spots.push_back({{"name", spot.name}, {"x", spot.x}, {"y", spot.y}, {"yaw", spot.yaw}});
-    j["scene"] = {{"brick_size", s.brick_size}, {"table_height", s.table_height}, {"bricks", s.bricks}, {"spots", spots}};
+    for (const auto& spot : s.spots)
+      spots.push_back({{"name", spot.name}, {"x", spot.x}, {"y", spot.y}, {"yaw", spot.yaw}});
+    j["scene"] = {
+        {"brick_size", s.brick_size}, {"table_height", s.table_height}, {"bricks", s.bricks}, {"spots", spots}};
     nlohmann::json initial_bricks = nlohmann::json::array();
     for (const Pose& p : r.initial.bricks) initial_bricks.push_back(pose_json(p));
     j["initial"] = {{"bricks", initial_bricks}, {"gripper", gripper_json(r.initial.gripper)}};

@@ -82,9 +82,9 @@ void EpisodeRecorder::observe_tree(std::uint64_t tick, const bt::Tree& tree) {
   if (!recording_.trees.empty() && recording_.trees.back().tree == tree) return;
   if (!recording_.trees.empty()) {
     const std::size_t before = recording_.trees.back().tree.size();
-    recording_.events.push_back({tick, Event::Kind::Replan,
-                                 "replan: the tree grew from " + std::to_string(before) + " to " +
-                                     std::to_string(tree.size()) + " nodes"});
+    recording_.events.push_back(
+        {tick, Event::Kind::Replan,
+         "replan: the tree grew from " + std::to_string(before) + " to " + std::to_string(tree.size()) + " nodes"});
   }
   recording_.trees.push_back(TreeVersion{tick, tree});
 }
@@ -172,13 +172,15 @@ void EpisodeRecorder::end_tick(bool tree_ticked) {
   const auto brick_name = [this](std::size_t i) { return recording_.scene->bricks[i]; };
   if (probe_->drops() > drops_) {
     const int held = before.gripper.grasped;
-    recording_.events.push_back(
-        {tick, Event::Kind::Drop, held >= 0 ? "drop: " + brick_name(static_cast<std::size_t>(held)) + " fell from the gripper"
-                                            : "drop: a brick fell from the gripper"});
+    recording_.events.push_back({tick, Event::Kind::Drop,
+                                 held >= 0
+                                     ? "drop: " + brick_name(static_cast<std::size_t>(held)) + " fell from the gripper"
+                                     : "drop: a brick fell from the gripper"});
   }
   if (probe_->knocks() > knocks_)
-    recording_.events.push_back({tick, Event::Kind::Knock,
-                                 "knock: " + brick_name(farthest_moved(before, frame)) + " was knocked back to its start"});
+    recording_.events.push_back(
+        {tick, Event::Kind::Knock,
+         "knock: " + brick_name(farthest_moved(before, frame)) + " was knocked back to its start"});
   drops_ = probe_->drops();
   knocks_ = probe_->knocks();
   recording_.frames.push_back(std::move(frame));

@@ -23,14 +23,14 @@ using Pose = std::array<double, 7>;
 
 struct GripperState {
   double position[3] = {0.0, 0.0, 0.0};  // m: the grasp point between the finger pads
-  double yaw = 0.0;                       // rad: wrist angle about the vertical
-  int grasped = -1;                       // brick index held, -1 when open
+  double yaw = 0.0;                      // rad: wrist angle about the vertical
+  int grasped = -1;                      // brick index held, -1 when open
 };
 
 // What a physics scene looks like, for the 3D view.
 struct SceneInfo {
   std::array<double, 3> brick_size{0.0, 0.0, 0.0};  // m
-  double table_height = 0.0;                         // m
+  double table_height = 0.0;                        // m
   struct Spot {
     std::string name;
     double x = 0.0, y = 0.0, yaw = 0.0;
@@ -70,13 +70,13 @@ struct Recording {
   std::string domain, world;  // world: "symbolic" or "physics"
   std::uint64_t seed = 0;
   std::string outcome, reason;
-  std::uint64_t ticks = 0;  // ticks recorded (frames.size() for physics)
+  std::uint64_t ticks = 0;                     // ticks recorded (frames.size() for physics)
   const bt::Vocabulary* vocabulary = nullptr;  // names the trees' leaves; must outlive the recording
 
   std::vector<TreeVersion> trees;
   std::vector<StatusChange> changes;
-  std::vector<std::string> literal_names;  // the literals recorded (all of the domain's, up to a limit)
-  std::vector<std::int32_t> goal;          // indices into literal_names
+  std::vector<std::string> literal_names;                // the literals recorded (all of the domain's, up to a limit)
+  std::vector<std::int32_t> goal;                        // indices into literal_names
   std::vector<std::vector<std::int32_t>> true_literals;  // per tick: indices that hold after it
   std::vector<std::int32_t> initial_true;                // before tick 0
   // Ticks in which the tree was not ticked (sim::SettlePause: the world settled after a drop);

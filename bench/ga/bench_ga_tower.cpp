@@ -185,10 +185,11 @@ int main(int argc, char** argv) {
   config.threads = threads;
   config.episodes = episodes;
 
-  std::printf("# GA on %s: population %d (%d elites, %d crossovers, %d mutations), %d generations, %d seeds, "
-              "%d thread(s), action failure %.2f, K = %d\n",
-              domain.name.c_str(), config.population(), config.elites, config.crossovers, config.mutations, generations,
-              runs, threads, failure, problem.deterministic ? 1 : episodes);
+  std::printf(
+      "# GA on %s: population %d (%d elites, %d crossovers, %d mutations), %d generations, %d seeds, "
+      "%d thread(s), action failure %.2f, K = %d\n",
+      domain.name.c_str(), config.population(), config.elites, config.crossovers, config.mutations, generations, runs,
+      threads, failure, problem.deterministic ? 1 : episodes);
   std::printf("seed tree: %s\n%s\n", seed_source.c_str(), bt::to_genome(seed, grounded.vocabulary).c_str());
 
   if (!rate_only && runs > 0) {
@@ -198,8 +199,10 @@ int main(int argc, char** argv) {
     int beat = 0;
     double slowest = 0, total = 0, cpu_total = 0;
     std::uint64_t evaluations = 0;
-    std::printf("\n## Seeded from the planner\n\n| seed | planner cost | best cost | beats planner | best nodes | "
-                "wall s | CPU s | evaluations | cache hits | episodes |\n|---:|---:|---:|:---:|---:|---:|---:|---:|---:|---:|\n");
+    std::printf(
+        "\n## Seeded from the planner\n\n| seed | planner cost | best cost | beats planner | best nodes | "
+        "wall s | CPU s | evaluations | cache hits | episodes "
+        "|\n|---:|---:|---:|:---:|---:|---:|---:|---:|---:|---:|\n");
     for (const auto& r : seeded) {
       const auto& x = r.result;
       const bool b = x.best_cost < *x.planner_cost - 1e-9;
@@ -208,28 +211,31 @@ int main(int argc, char** argv) {
       total += x.counters.wall_seconds;
       evaluations += x.counters.evaluations;
       cpu_total += r.cpu_seconds;
-      std::printf("| %llu | %.2f | %.2f | %s | %zu | %.3f | %.3f | %llu | %llu | %llu |\n", static_cast<unsigned long long>(r.seed),
-                  *x.planner_cost, x.best_cost, b ? "yes" : "no", x.best.size(), x.counters.wall_seconds, r.cpu_seconds,
-                  static_cast<unsigned long long>(x.counters.evaluations),
-                  static_cast<unsigned long long>(x.counters.cache_hits), static_cast<unsigned long long>(x.counters.episodes));
+      std::printf(
+          "| %llu | %.2f | %.2f | %s | %zu | %.3f | %.3f | %llu | %llu | %llu |\n",
+          static_cast<unsigned long long>(r.seed), *x.planner_cost, x.best_cost, b ? "yes" : "no", x.best.size(),
+          x.counters.wall_seconds, r.cpu_seconds, static_cast<unsigned long long>(x.counters.evaluations),
+          static_cast<unsigned long long>(x.counters.cache_hits), static_cast<unsigned long long>(x.counters.episodes));
     }
     if (!problem.deterministic) {
-      std::printf("\nValidation over 500 fresh episodes (a disturbed world's GA means come from few episodes):\n\n"
-                  "| seed | planner cost | planner goal rate | best cost | best goal rate | beats planner |\n"
-                  "|---:|---:|---:|---:|---:|:---:|\n");
+      std::printf(
+          "\nValidation over 500 fresh episodes (a disturbed world's GA means come from few episodes):\n\n"
+          "| seed | planner cost | planner goal rate | best cost | best goal rate | beats planner |\n"
+          "|---:|---:|---:|---:|---:|:---:|\n");
       int validated_beat = 0;
       for (const auto& r : seeded) {
         const auto [pc, pg] = validate(problem, seed, grounded.vocabulary, r.seed, 500, config.max_ticks);
         const auto [bc, bg] = validate(problem, r.result.best, grounded.vocabulary, r.seed, 500, config.max_ticks);
         validated_beat += bc < pc;
-        std::printf("| %llu | %.2f | %.3f | %.2f | %.3f | %s |\n", static_cast<unsigned long long>(r.seed), pc, pg, bc, bg,
-                    bc < pc ? "yes" : "no");
+        std::printf("| %llu | %.2f | %.3f | %.2f | %.3f | %s |\n", static_cast<unsigned long long>(r.seed), pc, pg, bc,
+                    bg, bc < pc ? "yes" : "no");
       }
       std::printf("\nvalidated: beats the planner in %d of %d seeds\n", validated_beat, runs);
     }
-    std::printf("\nbeats the planner in %d of %d seeds; wall per run: mean %.3f s, slowest %.3f s; CPU per run: mean "
-                "%.3f s; %.0f evaluations per CPU second end to end\n",
-                beat, runs, total / runs, slowest, cpu_total / runs, static_cast<double>(evaluations) / cpu_total);
+    std::printf(
+        "\nbeats the planner in %d of %d seeds; wall per run: mean %.3f s, slowest %.3f s; CPU per run: mean "
+        "%.3f s; %.0f evaluations per CPU second end to end\n",
+        beat, runs, total / runs, slowest, cpu_total / runs, static_cast<double>(evaluations) / cpu_total);
     {
       // The same run as seed 1, with a checkpoint and the output files after every generation.
       const std::string dir = (std::filesystem::temp_directory_path() / "bench_ga_tower_out").string();
@@ -243,11 +249,12 @@ int main(int argc, char** argv) {
       const ga::EvolveResult r = ga::evolve(problem, with_out, options);
       const double cpu = cpu_now() - c0;
       const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-      std::printf("seed 1 with --out (checkpoint + journal every generation, %zu cache entries, journal %.0f kB): "
-                  "wall %.3f s, CPU %.3f s, same best cost: %s\n",
-                  static_cast<std::size_t>(r.counters.evaluations),
-                  static_cast<double>(std::filesystem::file_size(dir + "/run.journal")) / 1024.0, wall, cpu,
-                  r.best_cost == seeded.front().result.best_cost ? "yes" : "NO");
+      std::printf(
+          "seed 1 with --out (checkpoint + journal every generation, %zu cache entries, journal %.0f kB): "
+          "wall %.3f s, CPU %.3f s, same best cost: %s\n",
+          static_cast<std::size_t>(r.counters.evaluations),
+          static_cast<double>(std::filesystem::file_size(dir + "/run.journal")) / 1024.0, wall, cpu,
+          r.best_cost == seeded.front().result.best_cost ? "yes" : "NO");
       std::filesystem::remove_all(dir);
     }
     const auto& best_run = *std::min_element(seeded.begin(), seeded.end(), [](const Run& a, const Run& b) {
@@ -261,8 +268,9 @@ int main(int argc, char** argv) {
     const auto unseeded = runs_of(problem, config, runs);
     int solved = 0;
     double u_total = 0;
-    std::printf("\n## Unseeded (random initial population)\n\n| seed | best cost | goal reached | best nodes | wall s | "
-                "evaluations |\n|---:|---:|:---:|---:|---:|---:|\n");
+    std::printf(
+        "\n## Unseeded (random initial population)\n\n| seed | best cost | goal reached | best nodes | wall s | "
+        "evaluations |\n|---:|---:|:---:|---:|---:|---:|\n");
     for (const auto& r : unseeded) {
       const auto& x = r.result;
       const bool ok = x.best_stats.episodes > 0 && x.best_stats.goals_reached == x.best_stats.episodes;
@@ -272,7 +280,8 @@ int main(int argc, char** argv) {
                   ok ? "yes" : "no", x.best.size(), x.counters.wall_seconds,
                   static_cast<unsigned long long>(x.counters.evaluations));
     }
-    std::printf("\nunseeded GA reaches the goal in %d of %d seeds; wall per run: mean %.3f s\n", solved, runs, u_total / runs);
+    std::printf("\nunseeded GA reaches the goal in %d of %d seeds; wall per run: mean %.3f s\n", solved, runs,
+                u_total / runs);
 
     print_curve("Seeded", seeded, generations);
     print_curve("Unseeded", unseeded, generations);
@@ -290,7 +299,8 @@ int main(int argc, char** argv) {
   std::printf("| threads | evaluations/s | CPU s per wall s | evaluations per CPU s |\n|---:|---:|---:|---:|\n");
   for (int t : {1, 2}) {
     const Rate r = evaluations_per_second(problem, seed, grounded.vocabulary, t, rate_genomes, config.max_ticks);
-    std::printf("| %d | %.0f | %.2f | %.0f |\n", t, r.per_wall_second, r.cpu_per_wall, r.per_wall_second / r.cpu_per_wall);
+    std::printf("| %d | %.0f | %.2f | %.0f |\n", t, r.per_wall_second, r.cpu_per_wall,
+                r.per_wall_second / r.cpu_per_wall);
   }
 
   return 0;

@@ -22,7 +22,8 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "usage: bench_grounding DOMAIN.pddl PROBLEM.pddl [DOMAIN PROBLEM ...]\n");
     return 2;
   }
-  std::printf("%-60s %9s %9s %10s %9s %12s\n", "problem", "read_ms", "ground_ms", "actions", "literals", "full_actions");
+  std::printf("%-60s %9s %9s %10s %9s %12s\n", "problem", "read_ms", "ground_ms", "actions", "literals",
+              "full_actions");
   for (int i = 1; i + 1 < argc; i += 2) {
     double read_ms = 1e18, ground_ms = 1e18;
     LoadResult loaded;

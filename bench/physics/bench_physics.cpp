@@ -10,8 +10,8 @@
 //                                     thesis's reactive tree (tower3 only) and the open-loop
 //                                     sequence of the planner's actions; --rows picks which
 // Reads domains/tower3.yaml and tests/data/tower3.solution.genome from the source tree (or
-// --domain / --genome; --genome none, the default with --domain, skips the thesis's tree). Every failed episode is listed
-// with its outcome and reason; "unrecoverable" counts the dead ends the world names
+// --domain / --genome; --genome none, the default with --domain, skips the thesis's tree). Every failed episode is
+// listed with its outcome and reason; "unrecoverable" counts the dead ends the world names
 // (sim::EpisodeWorld::dead_end) apart from the other failures.
 #include <algorithm>
 #include <chrono>
@@ -102,17 +102,17 @@ Totals run(const bt::Tree& tree, sim::physics::PhysicsWorld& world, const model:
     t.slowest_second_cpu = std::max(t.slowest_second_cpu, stats.slowest_second_cpu);
     t.slowest_tick_cpu = std::max(t.slowest_tick_cpu, stats.slowest_tick_cpu);
     if (verbose)
-      std::printf("  episode %3d: %-7s %5.1f s sim, drops %llu, steps %llu, realizations %llu, restarts %llu, retried "
-                  "%llu, slowest second %.3f s CPU, slowest tick %.3f%s%s\n",
-                  e, sim::to_string(r.outcome), r.sim_seconds, static_cast<unsigned long long>(stats.drops),
-                  static_cast<unsigned long long>(stats.steps), static_cast<unsigned long long>(stats.realizations),
-                  static_cast<unsigned long long>(stats.reinitialisations),
-                  static_cast<unsigned long long>(stats.retried_steps), stats.slowest_second_cpu, stats.slowest_tick_cpu,
-                  r.reason.empty() ? "" : ": ", r.reason.c_str());
+      std::printf(
+          "  episode %3d: %-7s %5.1f s sim, drops %llu, steps %llu, realizations %llu, restarts %llu, retried "
+          "%llu, slowest second %.3f s CPU, slowest tick %.3f%s%s\n",
+          e, sim::to_string(r.outcome), r.sim_seconds, static_cast<unsigned long long>(stats.drops),
+          static_cast<unsigned long long>(stats.steps), static_cast<unsigned long long>(stats.realizations),
+          static_cast<unsigned long long>(stats.reinitialisations),
+          static_cast<unsigned long long>(stats.retried_steps), stats.slowest_second_cpu, stats.slowest_tick_cpu,
+          r.reason.empty() ? "" : ": ", r.reason.c_str());
     if (verbose && only_episode >= 0) {
       for (const auto& a : r.executed_actions) std::printf("    executed %s\n", a.c_str());
-      for (const auto& p : r.final_poses)
-      {
+      for (const auto& p : r.final_poses) {
         const double* q = p.orientation;
         const double yaw = std::atan2(2 * (q[0] * q[3] + q[1] * q[2]), 1 - 2 * (q[2] * q[2] + q[3] * q[3]));
         std::printf("    %-6s at (%8.2f, %8.2f, %7.2f) mm, yaw %.1f deg\n", p.name.c_str(), 1000 * p.position[0],
@@ -128,8 +128,9 @@ Totals run(const bt::Tree& tree, sim::physics::PhysicsWorld& world, const model:
 int main(int argc, char** argv) {
   std::setvbuf(stdout, nullptr, _IOLBF, 0);  // progress reaches a log file as it happens
   if (argc < 2) {
-    std::fprintf(stderr, "usage: bench_physics rtf|reliability [--episodes N] [--drop P] [--seed S] [--verbose] "
-                         "[--replan] [--rows planner,replan,thesis,open]\n");
+    std::fprintf(stderr,
+                 "usage: bench_physics rtf|reliability [--episodes N] [--drop P] [--seed S] [--verbose] "
+                 "[--replan] [--rows planner,replan,thesis,open]\n");
     return 2;
   }
   const std::string mode = argv[1];
@@ -150,20 +151,26 @@ int main(int argc, char** argv) {
       }
       return argv[++i];
     };
-    if (a == "--episodes") episodes = std::atoi(next().c_str());
-    else if (a == "--drop") drop = std::atof(next().c_str());
-    else if (a == "--seed") seed = std::strtoull(next().c_str(), nullptr, 10);
+    if (a == "--episodes")
+      episodes = std::atoi(next().c_str());
+    else if (a == "--drop")
+      drop = std::atof(next().c_str());
+    else if (a == "--seed")
+      seed = std::strtoull(next().c_str(), nullptr, 10);
     else if (a == "--domain") {
       domain_path = next();
       domain_given = true;
     } else if (a == "--genome") {
       genome_path = next();
       genome_given = true;
-    }
-    else if (a == "--verbose") verbose = true;
-    else if (a == "--planner") use_planner = true;
-    else if (a == "--replan") rows = "planner,replan,thesis,open";
-    else if (a == "--rows") rows = next();
+    } else if (a == "--verbose")
+      verbose = true;
+    else if (a == "--planner")
+      use_planner = true;
+    else if (a == "--replan")
+      rows = "planner,replan,thesis,open";
+    else if (a == "--rows")
+      rows = next();
     else if (a == "--until") {
       const std::string u = next();
       if (u != "status" && u != "goal") {
@@ -171,8 +178,8 @@ int main(int argc, char** argv) {
         return 2;
       }
       until = u == "goal" ? sim::Until::Goal : sim::Until::Status;
-    }
-    else if (a == "--only") only_episode = std::atoi(next().c_str());
+    } else if (a == "--only")
+      only_episode = std::atoi(next().c_str());
     else {
       std::fprintf(stderr, "unknown option %s\n", a.c_str());
       return 2;
@@ -216,15 +223,16 @@ int main(int argc, char** argv) {
   if (mode == "rtf") {
     if (!thesis_tree) use_planner = true;
     const Totals t = run(use_planner ? planned.tree : reactive, world, domain, episodes, seed, verbose);
-    std::printf("%s, %s, drop probability %.2f, %d episodes: %d succeeded, %.1f s simulated in %.3f s "
-                "CPU (%.3f s wall): real-time factor %.1f per CPU second (%.1f per wall second); %.1f ms CPU per "
-                "episode; %llu drops, %.0f steps and %.0f realizations per simulated second, %llu restarts; slowest "
-                "simulated second %.3f s CPU, slowest tick %.3f s CPU\n",
-                name, use_planner ? "planner's tree" : "reactive tree", drop, t.episodes, t.successes, t.sim_seconds, t.cpu_seconds, t.wall_seconds, t.sim_seconds / t.cpu_seconds,
-                t.sim_seconds / t.wall_seconds, 1000.0 * t.cpu_seconds / t.episodes,
-                static_cast<unsigned long long>(t.drops),
-                static_cast<double>(t.steps) / t.sim_seconds, static_cast<double>(t.realizations) / t.sim_seconds,
-                static_cast<unsigned long long>(t.reinitialisations), t.slowest_second_cpu, t.slowest_tick_cpu);
+    std::printf(
+        "%s, %s, drop probability %.2f, %d episodes: %d succeeded, %.1f s simulated in %.3f s "
+        "CPU (%.3f s wall): real-time factor %.1f per CPU second (%.1f per wall second); %.1f ms CPU per "
+        "episode; %llu drops, %.0f steps and %.0f realizations per simulated second, %llu restarts; slowest "
+        "simulated second %.3f s CPU, slowest tick %.3f s CPU\n",
+        name, use_planner ? "planner's tree" : "reactive tree", drop, t.episodes, t.successes, t.sim_seconds,
+        t.cpu_seconds, t.wall_seconds, t.sim_seconds / t.cpu_seconds, t.sim_seconds / t.wall_seconds,
+        1000.0 * t.cpu_seconds / t.episodes, static_cast<unsigned long long>(t.drops),
+        static_cast<double>(t.steps) / t.sim_seconds, static_cast<double>(t.realizations) / t.sim_seconds,
+        static_cast<unsigned long long>(t.reinitialisations), t.slowest_second_cpu, t.slowest_tick_cpu);
     return 0;
   }
   if (mode == "reliability") {
@@ -238,15 +246,18 @@ int main(int argc, char** argv) {
     const bt::Tree open_loop = parse(open_loop_text);
     std::printf("%s, drop probability %.2f per carry, %d episodes (seed %llu), until %s:\n", name, drop, episodes,
                 static_cast<unsigned long long>(seed), until == sim::Until::Goal ? "goal" : "status");
-    const auto wanted = [&](const char* row) { return ("," + rows + ",").find(std::string(",") + row + ",") != std::string::npos; };
+    const auto wanted = [&](const char* row) {
+      return ("," + rows + ",").find(std::string(",") + row + ",") != std::string::npos;
+    };
     const planner::Analysis analysis(planner::Problem::from_grounded(grounded));
     const auto report = [&](const char* label, const bt::Tree& tree, const planner::Analysis* replan = nullptr) {
       if (verbose) std::printf("%s:\n", label);
       const Totals t = run(tree, world, domain, episodes, seed, verbose, replan);
-      std::printf("  %-16s %d/%d succeeded (%.0f%%), %d unrecoverable (named), %d numerical errors, %llu drops, RTF "
-                  "%.1f per CPU s\n",
-                  label, t.successes, t.episodes, 100.0 * t.successes / t.episodes, t.unrecoverable, t.errors,
-                  static_cast<unsigned long long>(t.drops), t.sim_seconds / t.cpu_seconds);
+      std::printf(
+          "  %-16s %d/%d succeeded (%.0f%%), %d unrecoverable (named), %d numerical errors, %llu drops, RTF "
+          "%.1f per CPU s\n",
+          label, t.successes, t.episodes, 100.0 * t.successes / t.episodes, t.unrecoverable, t.errors,
+          static_cast<unsigned long long>(t.drops), t.sim_seconds / t.cpu_seconds);
       for (const auto& f : t.failures) std::printf("    %s\n", f.c_str());
     };
     if (wanted("planner")) report("planner's tree:", planned.tree);

@@ -31,10 +31,7 @@ using namespace btforge;
 using bench::cpu_seconds;
 using bench::median;
 
-namespace {
-
-
-}  // namespace
+namespace {}  // namespace
 
 int main(int argc, char** argv) {
   int repeat = 3, instances = 20;
@@ -42,22 +39,29 @@ int main(int argc, char** argv) {
   bool pabt_only = false;
   std::vector<int> sizes{10, 20, 50};
   for (int i = 1; i < argc; ++i) {
-    if (!std::strcmp(argv[i], "--repeat") && i + 1 < argc) repeat = std::atoi(argv[++i]);
-    else if (!std::strcmp(argv[i], "--instances") && i + 1 < argc) instances = std::atoi(argv[++i]);
-    else if (!std::strcmp(argv[i], "--tall")) table_one_in = 12;
-    else if (!std::strcmp(argv[i], "--pabt")) pabt_only = true;
+    if (!std::strcmp(argv[i], "--repeat") && i + 1 < argc)
+      repeat = std::atoi(argv[++i]);
+    else if (!std::strcmp(argv[i], "--instances") && i + 1 < argc)
+      instances = std::atoi(argv[++i]);
+    else if (!std::strcmp(argv[i], "--tall"))
+      table_one_in = 12;
+    else if (!std::strcmp(argv[i], "--pabt"))
+      pabt_only = true;
     else if (!std::strcmp(argv[i], "--sizes") && i + 1 < argc) {
       sizes.clear();
       for (char* t = std::strtok(argv[++i], ","); t; t = std::strtok(nullptr, ",")) sizes.push_back(std::atoi(t));
     }
   }
-  std::printf("| blocks | instances solved | median plan CPU ms | max plan CPU ms | median wall ms | median nodes | median expansions | executed / 4N median | mean | max | executed / N median | trees not by PA-BT |\n");
+  std::printf(
+      "| blocks | instances solved | median plan CPU ms | max plan CPU ms | median wall ms | median nodes | median "
+      "expansions | executed / 4N median | mean | max | executed / N median | trees not by PA-BT |\n");
   std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|\n");
   for (int blocks : sizes) {
     std::vector<double> cpu, wall, nodes, exps, ratio, per_block;
     int solved = 0, not_pabt = 0;
     for (int seed = 0; seed < instances; ++seed) {
-      auto lr = model::load_domain_text(planner::testing::blocksworld_yaml(blocks, static_cast<std::uint64_t>(seed), table_one_in), "bw");
+      auto lr = model::load_domain_text(
+          planner::testing::blocksworld_yaml(blocks, static_cast<std::uint64_t>(seed), table_one_in), "bw");
       if (!lr.domain) return 1;
       auto domain = std::make_unique<model::Domain>(std::move(*lr.domain));
       auto gr = model::ground(*domain);
@@ -73,7 +77,8 @@ int main(int argc, char** argv) {
         best_wall = std::min(best_wall, std::chrono::duration<double>(std::chrono::steady_clock::now() - w0).count());
       }
       if (r.status != planner::Status::Solved) {
-        std::fprintf(stderr, "blocks %d seed %d: %s: %s\n", blocks, seed, planner::to_string(r.status), r.reason.c_str());
+        std::fprintf(stderr, "blocks %d seed %d: %s: %s\n", blocks, seed, planner::to_string(r.status),
+                     r.reason.c_str());
         continue;
       }
       ++solved;
@@ -88,9 +93,10 @@ int main(int argc, char** argv) {
     double mean = 0;
     for (double x : ratio) mean += x;
     mean /= ratio.empty() ? 1 : static_cast<double>(ratio.size());
-    std::printf("| %d | %d/%d | %.2f | %.2f | %.2f | %.0f | %.0f | %.2f | %.2f | %.2f | %.2f | %d |\n", blocks, solved, instances, median(cpu),
-                cpu.empty() ? 0.0 : *std::max_element(cpu.begin(), cpu.end()), median(wall), median(nodes), median(exps),
-                median(ratio), mean, ratio.empty() ? 0.0 : *std::max_element(ratio.begin(), ratio.end()), median(per_block), not_pabt);
+    std::printf("| %d | %d/%d | %.2f | %.2f | %.2f | %.0f | %.0f | %.2f | %.2f | %.2f | %.2f | %d |\n", blocks, solved,
+                instances, median(cpu), cpu.empty() ? 0.0 : *std::max_element(cpu.begin(), cpu.end()), median(wall),
+                median(nodes), median(exps), median(ratio), mean,
+                ratio.empty() ? 0.0 : *std::max_element(ratio.begin(), ratio.end()), median(per_block), not_pabt);
   }
   return 0;
 }

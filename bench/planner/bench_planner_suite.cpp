@@ -72,12 +72,18 @@ int main(int argc, char** argv) {
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     const bool more = i + 1 < argc;
-    if (a == "--per-domain" && more) per_domain = std::atoi(argv[++i]);
-    else if (a == "--astar-states" && more) astar.max_states = std::strtoull(argv[++i], nullptr, 10);
-    else if (a == "--astar-seconds" && more) astar.max_seconds = std::atof(argv[++i]);
-    else if (a == "--csv" && more) csv = argv[++i];
-    else if (a == "--cpu-limit") cpu_limit = true;
-    else if (a == "--write-dir" && more) write_dir = argv[++i];
+    if (a == "--per-domain" && more)
+      per_domain = std::atoi(argv[++i]);
+    else if (a == "--astar-states" && more)
+      astar.max_states = std::strtoull(argv[++i], nullptr, 10);
+    else if (a == "--astar-seconds" && more)
+      astar.max_seconds = std::atof(argv[++i]);
+    else if (a == "--csv" && more)
+      csv = argv[++i];
+    else if (a == "--cpu-limit")
+      cpu_limit = true;
+    else if (a == "--write-dir" && more)
+      write_dir = argv[++i];
     else if (a == "--domains" && more) {
       std::string s = argv[++i];
       for (std::size_t p = 0; p != std::string::npos;) {
@@ -86,7 +92,10 @@ int main(int argc, char** argv) {
         p = q == std::string::npos ? q : q + 1;
       }
     } else {
-      std::fprintf(stderr, "usage: %s [--per-domain K] [--domains a,b] [--astar-states N] [--astar-seconds S] [--csv FILE] [--write-dir DIR] [--cpu-limit]\n", argv[0]);
+      std::fprintf(stderr,
+                   "usage: %s [--per-domain K] [--domains a,b] [--astar-states N] [--astar-seconds S] [--csv FILE] "
+                   "[--write-dir DIR] [--cpu-limit]\n",
+                   argv[0]);
       return 2;
     }
   }
@@ -153,29 +162,36 @@ int main(int argc, char** argv) {
     if (std::getenv("BENCH_WASTAR")) {
       for (int w : {1, 2, 3}) {
         const planner::SearchResult ws = planner::weighted_astar_search(problem, astar, w);
-        std::fprintf(stderr, "  w%d: %s %zu states %llu %.3fs\n", w, ws.outcome == planner::SearchOutcome::Found ? "found" : "no", ws.plan.size(),
+        std::fprintf(stderr, "  w%d: %s %zu states %llu %.3fs\n", w,
+                     ws.outcome == planner::SearchOutcome::Found ? "found" : "no", ws.plan.size(),
                      (unsigned long long)ws.stored, ws.seconds);
       }
     }
     const planner::SearchResult as = planner::astar_search(problem, astar);
     r.hmax0 = as.initial_h;
     if (as.outcome == planner::SearchOutcome::Found) r.optimal = static_cast<long>(as.plan.size());
-    std::fprintf(stderr, "%-22s %-9s %-15s ground %.3fs plan %.3fs (wall %.3f) len %zu nodes %zu pabt %s/%zu greedy %ld opt %ld h %d%s%s\n",
-                 r.name.c_str(), r.status.c_str(), r.method.c_str(), r.ground_s, r.plan_s, r.plan_wall_s, r.executed, r.nodes,
-                 r.pabt_solved ? "ok" : "no", r.pabt_executed, r.greedy, r.optimal, r.hmax0, r.reason.empty() ? "" : " : ",
-                 r.reason.substr(0, 160).c_str());
+    std::fprintf(stderr,
+                 "%-22s %-9s %-15s ground %.3fs plan %.3fs (wall %.3f) len %zu nodes %zu pabt %s/%zu greedy %ld opt "
+                 "%ld h %d%s%s\n",
+                 r.name.c_str(), r.status.c_str(), r.method.c_str(), r.ground_s, r.plan_s, r.plan_wall_s, r.executed,
+                 r.nodes, r.pabt_solved ? "ok" : "no", r.pabt_executed, r.greedy, r.optimal, r.hmax0,
+                 r.reason.empty() ? "" : " : ", r.reason.substr(0, 160).c_str());
     rows.push_back(r);
   }
   if (!csv.empty()) {
     std::ofstream out(csv);
-    out << "domain,instance,size,literals,actions,status,method,ground_s,plan_s,plan_wall_s,executed,nodes,pabt_solved,pabt_executed,greedy,optimal,hmax_init\n";
+    out << "domain,instance,size,literals,actions,status,method,ground_s,plan_s,plan_wall_s,executed,nodes,pabt_solved,"
+           "pabt_executed,greedy,optimal,hmax_init\n";
     for (const Row& r : rows)
-      out << r.domain << ',' << r.name << ',' << r.size << ',' << r.literals << ',' << r.actions << ',' << r.status << ','
-          << r.method << ',' << r.ground_s << ',' << r.plan_s << ',' << r.plan_wall_s << ',' << r.executed << ',' << r.nodes << ','
-          << r.pabt_solved << ',' << r.pabt_executed << ',' << r.greedy << ',' << r.optimal << ',' << r.hmax0 << '\n';
+      out << r.domain << ',' << r.name << ',' << r.size << ',' << r.literals << ',' << r.actions << ',' << r.status
+          << ',' << r.method << ',' << r.ground_s << ',' << r.plan_s << ',' << r.plan_wall_s << ',' << r.executed << ','
+          << r.nodes << ',' << r.pabt_solved << ',' << r.pabt_executed << ',' << r.greedy << ',' << r.optimal << ','
+          << r.hmax0 << '\n';
   }
   // Per-domain table (markdown).
-  std::printf("| domain | sizes | solved | PA-BT alone | by search | ground ms median / max | plan ms median / max | length median | / optimal median, max (n) | / greedy median, max | nodes median |\n");
+  std::printf(
+      "| domain | sizes | solved | PA-BT alone | by search | ground ms median / max | plan ms median / max | length "
+      "median | / optimal median, max (n) | / greedy median, max | nodes median |\n");
   std::printf("|---|---|---|---|---|---|---|---|---|---|---|\n");
   std::vector<std::string> order;
   for (const Row& r : rows)
@@ -200,9 +216,11 @@ int main(int argc, char** argv) {
       if (r.optimal > 0) opt_ratio.push_back(static_cast<double>(r.executed) / static_cast<double>(r.optimal));
       if (r.greedy > 0) greedy_ratio.push_back(static_cast<double>(r.executed) / static_cast<double>(r.greedy));
     }
-    std::printf("| %s | %d-%d | %d/%d | %d | %d | %.1f / %.1f | %.1f / %.1f | %.0f | %.2f, %.2f (%zu) | %.2f, %.2f | %.0f |\n", d.c_str(),
-                minsize, maxsize, solved, n, pabt, search, median(ground), max_of(ground), median(plan), max_of(plan), median(len),
-                median(opt_ratio), max_of(opt_ratio), opt_ratio.size(), median(greedy_ratio), max_of(greedy_ratio), median(nodes));
+    std::printf(
+        "| %s | %d-%d | %d/%d | %d | %d | %.1f / %.1f | %.1f / %.1f | %.0f | %.2f, %.2f (%zu) | %.2f, %.2f | %.0f |\n",
+        d.c_str(), minsize, maxsize, solved, n, pabt, search, median(ground), max_of(ground), median(plan),
+        max_of(plan), median(len), median(opt_ratio), max_of(opt_ratio), opt_ratio.size(), median(greedy_ratio),
+        max_of(greedy_ratio), median(nodes));
   }
   return 0;
 }

@@ -73,14 +73,15 @@ void MpiEvaluator::lose(Worker& w, const std::string& why, std::deque<std::size_
   w.in_flight.clear();
   park(w);
   if (options_.log)
-    options_.log("rank " + std::to_string(w.rank) + " " + why + "; " + std::to_string(resent) + " unit(s) re-sent to the other " +
-                 std::to_string(live_workers()) + " worker rank(s)");
+    options_.log("rank " + std::to_string(w.rank) + " " + why + "; " + std::to_string(resent) +
+                 " unit(s) re-sent to the other " + std::to_string(live_workers()) + " worker rank(s)");
 }
 
 bool MpiEvaluator::send_unit(Worker& w, const std::string& text) {
   Send s;
   s.buffer = std::make_shared<std::string>(text);
-  const int rc = MPI_Isend(s.buffer->data(), static_cast<int>(s.buffer->size()), MPI_CHAR, w.rank, kWork, comm_, &s.request);
+  const int rc =
+      MPI_Isend(s.buffer->data(), static_cast<int>(s.buffer->size()), MPI_CHAR, w.rank, kWork, comm_, &s.request);
   if (rc != MPI_SUCCESS) return false;
   w.sends.push_back(std::move(s));
   return true;
@@ -98,7 +99,8 @@ void MpiEvaluator::reap_sends(Worker& w, std::deque<std::size_t>& queue) {
   }
 }
 
-std::vector<std::vector<EpisodeSample>> MpiEvaluator::evaluate(const EvaluationBatch& batch, const std::function<bool()>& cancel) {
+std::vector<std::vector<EpisodeSample>> MpiEvaluator::evaluate(const EvaluationBatch& batch,
+                                                               const std::function<bool()>& cancel) {
   failure_.clear();
   std::vector<Job> jobs;
   std::vector<std::vector<EpisodeSample>> out(batch.tasks.size());
@@ -107,8 +109,9 @@ std::vector<std::vector<EpisodeSample>> MpiEvaluator::evaluate(const EvaluationB
     for (std::uint32_t k = 0; k < batch.tasks[t].episodes; ++k) jobs.push_back({t, k});
   }
   const auto no_worker = [&] {
-    failure_ = workers_.empty() ? "no worker rank: run with mpirun -np K, K >= 2"
-                                : "no worker rank is left (lost: every one of the " + std::to_string(workers_.size()) + ")";
+    failure_ = workers_.empty()
+                   ? "no worker rank: run with mpirun -np K, K >= 2"
+                   : "no worker rank is left (lost: every one of the " + std::to_string(workers_.size()) + ")";
     return std::vector<std::vector<EpisodeSample>>{};
   };
   if (live_workers() == 0) return no_worker();
@@ -116,8 +119,8 @@ std::vector<std::vector<EpisodeSample>> MpiEvaluator::evaluate(const EvaluationB
   // At least four units per worker so a slow episode does not hold up the batch, at most
   // max_unit_jobs episodes each.
   const std::size_t live = static_cast<std::size_t>(live_workers());
-  const std::size_t chunk =
-      std::clamp<std::size_t>((jobs.size() + 4 * live - 1) / (4 * live), 1, std::max<std::uint32_t>(1, options_.max_unit_jobs));
+  const std::size_t chunk = std::clamp<std::size_t>((jobs.size() + 4 * live - 1) / (4 * live), 1,
+                                                    std::max<std::uint32_t>(1, options_.max_unit_jobs));
   units_.clear();
   const std::uint64_t first_id = next_unit_id_;
   std::deque<std::size_t> queue;
@@ -162,7 +165,8 @@ std::vector<std::vector<EpisodeSample>> MpiEvaluator::evaluate(const EvaluationB
       int bytes = 0;
       MPI_Get_count(&status, MPI_CHAR, &bytes);
       message.resize(static_cast<std::size_t>(std::max(bytes, 1)));
-      if (const int rc = MPI_Recv(message.data(), bytes, MPI_CHAR, status.MPI_SOURCE, status.MPI_TAG, comm_, MPI_STATUS_IGNORE);
+      if (const int rc =
+              MPI_Recv(message.data(), bytes, MPI_CHAR, status.MPI_SOURCE, status.MPI_TAG, comm_, MPI_STATUS_IGNORE);
           rc != MPI_SUCCESS) {
         failure_ = "MPI_Recv failed: " + mpi_error_text(rc);
         return {};
@@ -240,7 +244,9 @@ bool MpiEvaluator::shutdown() {
     int bytes = 0;
     MPI_Get_count(&status, MPI_CHAR, &bytes);
     message.resize(static_cast<std::size_t>(std::max(bytes, 1)));
-    if (MPI_Recv(message.data(), bytes, MPI_CHAR, status.MPI_SOURCE, status.MPI_TAG, comm_, MPI_STATUS_IGNORE) != MPI_SUCCESS) break;
+    if (MPI_Recv(message.data(), bytes, MPI_CHAR, status.MPI_SOURCE, status.MPI_TAG, comm_, MPI_STATUS_IGNORE) !=
+        MPI_SUCCESS)
+      break;
     // Results of a cancelled batch are dropped; a goodbye (or an error report) ends the wait.
     if ((status.MPI_TAG == kBye || status.MPI_TAG == kError) && status.MPI_SOURCE >= 1 &&
         static_cast<std::size_t>(status.MPI_SOURCE) <= workers_.size())

@@ -36,9 +36,9 @@ T get(const char*& p) {
 std::string encode_unit(std::uint64_t id, const EvaluationBatch& batch, const EpisodeSettings& s,
                         const std::vector<Job>& jobs, std::size_t first, std::size_t count) {
   const model::CostWeights& w = s.weights;
-  std::string out = "u " + std::to_string(id) + ' ' + std::to_string(batch.run_seed) + ' ' + std::to_string(s.max_ticks) +
-                    ' ' + hex(w.per_millimetre) + ' ' + hex(w.per_node) + ' ' + hex(w.per_unmet_goal) + ' ' +
-                    hex(w.failure) + ' ' + hex(w.timeout) + ' ' + hex(w.per_tick) + '\n';
+  std::string out = "u " + std::to_string(id) + ' ' + std::to_string(batch.run_seed) + ' ' +
+                    std::to_string(s.max_ticks) + ' ' + hex(w.per_millimetre) + ' ' + hex(w.per_node) + ' ' +
+                    hex(w.per_unmet_goal) + ' ' + hex(w.failure) + ' ' + hex(w.timeout) + ' ' + hex(w.per_tick) + '\n';
   std::size_t j = first;
   while (j < first + count) {
     std::size_t end = j;

@@ -17,7 +17,6 @@ WorkerFaults WorkerFaults::from_environment(int rank) {
   return f;
 }
 
-
 int run_worker(MPI_Comm comm, const bt::Vocabulary& vocabulary, WorldFactory factory, const WorkerFaults& faults) {
   MPI_Comm_set_errhandler(comm, MPI_ERRORS_RETURN);
   std::unique_ptr<LocalEvaluator> evaluator;
@@ -43,7 +42,8 @@ int run_worker(MPI_Comm comm, const bt::Vocabulary& vocabulary, WorldFactory fac
     if (status.MPI_TAG == kStop) return MPI_Send(nullptr, 0, MPI_CHAR, 0, kBye, comm) == MPI_SUCCESS ? 0 : 1;
     if (status.MPI_TAG != kWork) continue;
 
-    if (faults.exit_after_units >= 0 && units >= faults.exit_after_units) std::_Exit(3);  // a crash, as abrupt as it gets
+    if (faults.exit_after_units >= 0 && units >= faults.exit_after_units)
+      std::_Exit(3);  // a crash, as abrupt as it gets
     if (faults.silent_after_units >= 0 && units >= faults.silent_after_units) {
       ++units;
       continue;  // a hung rank: takes work, never answers

@@ -185,8 +185,8 @@ PairForce box_table_force(const Transform& X_GB, const SpatialVec& V_GB, const B
   return out;
 }
 
-void BoxContact::calcForce(const SimTK::State& state, SimTK::Vector_<SpatialVec>& body_forces,
-                           SimTK::Vector_<Vec3>&, SimTK::Vector&) const {
+void BoxContact::calcForce(const SimTK::State& state, SimTK::Vector_<SpatialVec>& body_forces, SimTK::Vector_<Vec3>&,
+                           SimTK::Vector&) const {
   const std::size_t n = boxes_.size();
   // A locked (sleeping) box ignores forces; a pair of two sleeping boxes needs no work.
   for (std::size_t i = 0; i < n; ++i) {

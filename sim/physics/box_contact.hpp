@@ -15,10 +15,10 @@ namespace btforge::sim::physics {
 
 struct BoxContactParams {
   SimTK::Vec3 half_size{0.0159, 0.0159, 0.0096};  // m
-  double table_z = 0.0;                            // m: the table is the half-space z < table_z
-  double stiffness = 1.0e4;                        // N/m per sample point
-  double damping = 2.3;                            // N s/m per sample point
-  double damping_depth = 1.0e-5;                   // m
+  double table_z = 0.0;                           // m: the table is the half-space z < table_z
+  double stiffness = 1.0e4;                       // N/m per sample point
+  double damping = 2.3;                           // N s/m per sample point
+  double damping_depth = 1.0e-5;                  // m
   double friction = 0.5;
   double transition_velocity = 0.01;  // m/s
   double edge_margin = 2.0e-4;        // m: a sample point's force fades out this far past a face edge

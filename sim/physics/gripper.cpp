@@ -105,14 +105,13 @@ void weld(const SimTK::State& state, const SimTK::MobilizedBody& A, const Transf
   const Vec3 rot_error = aa[0] * Vec3(aa[1], aa[2], aa[3]);
   const Vec3 torque = g.rot_stiffness * rot_error + g.rot_damping * (V_GA[0] - V_GB[0]);
   body_forces[B.getMobilizedBodyIndex()] += SpatialVec(torque, force);
-  body_forces[A.getMobilizedBodyIndex()] +=
-      SpatialVec(-torque - SimTK::cross(X_GB.p() - X_GA.p(), force), -force);
+  body_forces[A.getMobilizedBodyIndex()] += SpatialVec(-torque - SimTK::cross(X_GB.p() - X_GA.p(), force), -force);
 }
 
 }  // namespace
 
-void Attachments::calcForce(const SimTK::State& state, SimTK::Vector_<SpatialVec>& body_forces,
-                            SimTK::Vector_<Vec3>&, SimTK::Vector&) const {
+void Attachments::calcForce(const SimTK::State& state, SimTK::Vector_<SpatialVec>& body_forces, SimTK::Vector_<Vec3>&,
+                            SimTK::Vector&) const {
   const SceneControl& c = *control_;
   if (c.grasped >= 0) {
     const auto held = static_cast<std::size_t>(c.grasped);

@@ -40,8 +40,8 @@ struct Merge {
 // point's height, while the lift takes it from `from_z` to `to_z` (clear of the table and of
 // what it leant against). An upright brick is held upright from the start (angle 0).
 struct GraspTilt {
-  double angle = 0.0;          // rad: the brick's rotation from the wrist frame at the grasp
-  SimTK::Vec3 axis{0, 0, 1};   // its axis, in the wrist frame
+  double angle = 0.0;         // rad: the brick's rotation from the wrist frame at the grasp
+  SimTK::Vec3 axis{0, 0, 1};  // its axis, in the wrist frame
   double from_z = 0.0, to_z = 0.0;
   // The held brick's rotation in the wrist frame with the grasp point at height `z`, and how
   // fast that rotation turns (rad/s about `axis`) when the grasp point rises at `vz`.
@@ -51,26 +51,26 @@ struct GraspTilt {
 
 struct SceneControl {
   GripperPath path;
-  int grasped = -1;            // brick index held by the fingers, -1 = open
-  GraspTilt grasp_tilt;        // of the brick held
-  int pushed = -1;             // brick index press pushes down, -1 = none
-  double push_force = 0.0;     // N, reached smoothly over push_ramp seconds from push_start
+  int grasped = -1;         // brick index held by the fingers, -1 = open
+  GraspTilt grasp_tilt;     // of the brick held
+  int pushed = -1;          // brick index press pushes down, -1 = none
+  double push_force = 0.0;  // N, reached smoothly over push_ramp seconds from push_start
   double push_start = 0.0, push_ramp = 0.05;
-  std::vector<Merge> merges;   // per brick
+  std::vector<Merge> merges;  // per brick
 };
 
 struct GripperGains {
-  double mass = 0.3;           // carriage + wrist
-  double stiffness = 3000.0;   // N/m
-  double wrist_inertia = 1e-4; // kg m^2 about z
+  double mass = 0.3;            // carriage + wrist
+  double stiffness = 3000.0;    // N/m
+  double wrist_inertia = 1e-4;  // kg m^2 about z
   double gravity = 9.81;
   std::vector<double> brick_masses;  // per brick: added to the feed-forward while it is held
 };
 
 class GripperDrive : public SimTK::Force::Custom::Implementation {
  public:
-  GripperDrive(SimTK::MobilizedBody::Translation carriage, SimTK::MobilizedBody::Pin wrist,
-               const SceneControl* control, const GripperGains& gains)
+  GripperDrive(SimTK::MobilizedBody::Translation carriage, SimTK::MobilizedBody::Pin wrist, const SceneControl* control,
+               const GripperGains& gains)
       : carriage_(carriage), wrist_(wrist), control_(control), gains_(gains) {}
   void calcForce(const SimTK::State& state, SimTK::Vector_<SimTK::SpatialVec>& body_forces,
                  SimTK::Vector_<SimTK::Vec3>& particle_forces, SimTK::Vector& mobility_forces) const override;
@@ -85,10 +85,10 @@ class GripperDrive : public SimTK::Force::Custom::Implementation {
 };
 
 struct WeldGains {
-  double stiffness = 3.0e4;      // N/m
-  double damping = 0.0;          // N s/m
-  double rot_stiffness = 0.0;    // N m/rad
-  double rot_damping = 0.0;      // N m s/rad
+  double stiffness = 3.0e4;    // N/m
+  double damping = 0.0;        // N s/m
+  double rot_stiffness = 0.0;  // N m/rad
+  double rot_damping = 0.0;    // N m s/rad
   // 2 zeta sqrt(k m) for the translation, and the rotation against the brick's inertia about z.
   static WeldGains for_brick(double stiffness, double damping_ratio, double mass, const SimTK::Vec3& size);
 };
@@ -97,10 +97,13 @@ struct WeldGains {
 class Attachments : public SimTK::Force::Custom::Implementation {
  public:
   // grasp[i], merge[i]: the welds holding brick i (each brick its own gains).
-  Attachments(std::vector<SimTK::MobilizedBody> bricks, SimTK::MobilizedBody wrist,
-              SimTK::MobilizedBody carriage, const SceneControl* control, std::vector<WeldGains> grasp,
-              std::vector<WeldGains> merge)
-      : bricks_(std::move(bricks)), wrist_(wrist), carriage_(carriage), control_(control), grasp_(std::move(grasp)),
+  Attachments(std::vector<SimTK::MobilizedBody> bricks, SimTK::MobilizedBody wrist, SimTK::MobilizedBody carriage,
+              const SceneControl* control, std::vector<WeldGains> grasp, std::vector<WeldGains> merge)
+      : bricks_(std::move(bricks)),
+        wrist_(wrist),
+        carriage_(carriage),
+        control_(control),
+        grasp_(std::move(grasp)),
         merge_(std::move(merge)) {}
   void calcForce(const SimTK::State& state, SimTK::Vector_<SimTK::SpatialVec>& body_forces,
                  SimTK::Vector_<SimTK::Vec3>& particle_forces, SimTK::Vector& mobility_forces) const override;

@@ -25,19 +25,19 @@ using SimTK::Vec3;
 
 namespace {
 
-constexpr double kMaxBrickSpeed = 5.0;        // m/s: faster is a numerical failure
-constexpr double kMaxBrickSpin = 1000.0;      // rad/s
-constexpr double kWristTurnRate = 2.0;        // rad/s: average wrist turn rate of a motion
-constexpr double kSleepSpin = 0.2;            // rad/s
-constexpr double kSleepDrift = 1e-4;          // m moved in a tick by a brick that goes to sleep
-constexpr int kSleepTicks = 1;                // still at this many tick ends in a row
-constexpr double kSpeedSlack = 0.1;           // m/s: speed-gain slack before a step is redone
-constexpr double kSettledSpeed = 0.01;        // m/s: a free brick slower than this has settled
-constexpr double kSettledSpin = 0.5;          // rad/s
-constexpr double kRestSpeed = 0.01;           // m/s: the gripper is at rest when slower
-constexpr double kWristTolerance = 0.01;      // rad
+constexpr double kMaxBrickSpeed = 5.0;           // m/s: faster is a numerical failure
+constexpr double kMaxBrickSpin = 1000.0;         // rad/s
+constexpr double kWristTurnRate = 2.0;           // rad/s: average wrist turn rate of a motion
+constexpr double kSleepSpin = 0.2;               // rad/s
+constexpr double kSleepDrift = 1e-4;             // m moved in a tick by a brick that goes to sleep
+constexpr int kSleepTicks = 1;                   // still at this many tick ends in a row
+constexpr double kSpeedSlack = 0.1;              // m/s: speed-gain slack before a step is redone
+constexpr double kSettledSpeed = 0.01;           // m/s: a free brick slower than this has settled
+constexpr double kSettledSpin = 0.5;             // rad/s
+constexpr double kRestSpeed = 0.01;              // m/s: the gripper is at rest when slower
+constexpr double kWristTolerance = 0.01;         // rad
 constexpr std::uint64_t kCrawlCheckSteps = 200;  // integrator steps between two crawl checks (well under 0.1 s CPU)
-constexpr std::size_t kCrawlWindowTicks = 10;     // the crawl guard looks at the last simulated second
+constexpr std::size_t kCrawlWindowTicks = 10;    // the crawl guard looks at the last simulated second
 
 // Uniform in [0, 1) from 53 random bits: the same on every standard library.
 double uniform01(std::mt19937_64& rng) { return static_cast<double>(rng() >> 11) * 0x1.0p-53; }
@@ -271,10 +271,12 @@ struct PhysicsWorld::Impl final : public SkillHost {
     const auto& under = scene.brick(static_cast<std::size_t>(below));
     const Transform X_under = under.getBodyTransform(s);
     const Transform X_brick = b.getBodyTransform(s);
-    const double relative = std::remainder(Geometry::yaw_of(X_brick.R()) - Geometry::yaw_of(X_under.R()), SimTK::Pi / 2);
-    const double quarter_turns = std::round((Geometry::yaw_of(X_brick.R()) - Geometry::yaw_of(X_under.R()) - relative) /
-                                            (SimTK::Pi / 2));
-    const Transform X_rel(SimTK::Rotation(quarter_turns * SimTK::Pi / 2, SimTK::ZAxis), Vec3(0, 0, 0.5 * (scene.brick_height(below) + scene.brick_height(brick))));
+    const double relative =
+        std::remainder(Geometry::yaw_of(X_brick.R()) - Geometry::yaw_of(X_under.R()), SimTK::Pi / 2);
+    const double quarter_turns =
+        std::round((Geometry::yaw_of(X_brick.R()) - Geometry::yaw_of(X_under.R()) - relative) / (SimTK::Pi / 2));
+    const Transform X_rel(SimTK::Rotation(quarter_turns * SimTK::Pi / 2, SimTK::ZAxis),
+                          Vec3(0, 0, 0.5 * (scene.brick_height(below) + scene.brick_height(brick))));
     const SimTK::SpatialVec V_under = under.getBodyVelocity(s);
     // Read first, then write: after setQ the velocity cache of `s` is stale (docs/ARCHITECTURE.md, "Simbody facts").
     b.setQToFitTransform(s, X_under * X_rel);
@@ -401,7 +403,8 @@ struct PhysicsWorld::Impl final : public SkillHost {
       const Vec3 p = b.getBodyOriginLocation(st);
       const bool busy = static_cast<int>(i) == scene.control().grasped || static_cast<int>(i) == scene.control().pushed;
       const bool still = b.getBodyOriginVelocity(st).norm() < scene.config().integrator.sleep_speed &&
-                         b.getBodyAngularVelocity(st).norm() < kSleepSpin && (p - last_positions[i]).norm() < kSleepDrift;
+                         b.getBodyAngularVelocity(st).norm() < kSleepSpin &&
+                         (p - last_positions[i]).norm() < kSleepDrift;
       last_positions[i] = p;
       still_ticks[i] = !busy && still ? still_ticks[i] + 1 : 0;
       if (still_ticks[i] >= kSleepTicks) sleepers.push_back(static_cast<int>(i));
@@ -424,7 +427,8 @@ struct PhysicsWorld::Impl final : public SkillHost {
       const auto& b = scene.brick(i);
       const std::string& name = scene.config().bricks[i].name;
       const double v = b.getBodyOriginVelocity(st).norm();
-      if (v > kMaxBrickSpeed) return "numerical failure: brick " + name + " moves at " + fmt("%.3g", v) + " m/s (> 5)" + at;
+      if (v > kMaxBrickSpeed)
+        return "numerical failure: brick " + name + " moves at " + fmt("%.3g", v) + " m/s (> 5)" + at;
       const double w = b.getBodyAngularVelocity(st).norm();
       if (w > kMaxBrickSpin)
         return "numerical failure: brick " + name + " spins at " + fmt("%.3g", w) + " rad/s (> 1000)" + at;
@@ -516,8 +520,7 @@ struct PhysicsWorld::Impl final : public SkillHost {
   double free_brick_speed() const {
     double v = 0.0;
     for (std::size_t j = 0; j < scene.brick_count(); ++j)
-      if (free_awake(j))
-        v = std::max(v, scene.brick(j).getBodyOriginVelocity(state()).norm());
+      if (free_awake(j)) v = std::max(v, scene.brick(j).getBodyOriginVelocity(state()).norm());
     return v;
   }
 
@@ -564,8 +567,7 @@ struct PhysicsWorld::Impl final : public SkillHost {
   // the budget runs out first.
   bool step_to(double until) {
     const std::uint64_t budget = static_cast<std::uint64_t>(scene.config().integrator.max_steps_per_tick);
-    for (std::uint64_t used = total_steps() - tick_first_step; used < budget;
-         used = total_steps() - tick_first_step) {
+    for (std::uint64_t used = total_steps() - tick_first_step; used < budget; used = total_steps() - tick_first_step) {
       // In chunks, so a crawl is caught within a chunk of steps (the crawl guard below).
       if (integ->step_to(until, static_cast<int>(std::min<std::uint64_t>(budget - used, kCrawlCheckSteps))))
         return true;
@@ -615,8 +617,8 @@ struct PhysicsWorld::Impl final : public SkillHost {
              fmt("%.2f", second) + " s CPU (physics.integrator.max_cpu_seconds " + fmt("%g", in.max_cpu_seconds) + ")";
     else
       return false;
-    fault_ = "numerical failure: the integrator crawls: " + what + " at t = " +
-             fmt("%.3f", now()) + " s, " + std::to_string(total_steps() - tick_first_step) +
+    fault_ = "numerical failure: the integrator crawls: " + what + " at t = " + fmt("%.3f", now()) + " s, " +
+             std::to_string(total_steps() - tick_first_step) +
              " steps in this tick; a contact too stiff for the stepper (physics.contact.stiffness, "
              "physics.integrator.accuracy) or a held brick dragged through others (physics.gripper.carry_height)";
     return true;
@@ -757,7 +759,8 @@ struct PhysicsWorld::Impl final : public SkillHost {
     active.reset();
     frozen.reset();
     bool achieved = fault_.empty();
-    for (model::LiteralId l : grounded.actions[static_cast<std::size_t>(action)].add) achieved = achieved && evaluate(l);
+    for (model::LiteralId l : grounded.actions[static_cast<std::size_t>(action)].add)
+      achieved = achieved && evaluate(l);
     if (achieved) executed.push_back(action);
   }
 
@@ -776,7 +779,8 @@ struct PhysicsWorld::Impl final : public SkillHost {
     }
     std::vector<std::optional<Vec3>> goal(n);
     auto h = [&](std::size_t i) { return scene.brick_height(static_cast<int>(i)); };
-    std::function<std::optional<Vec3>(std::size_t, int)> resolve = [&](std::size_t i, int depth) -> std::optional<Vec3> {
+    std::function<std::optional<Vec3>(std::size_t, int)> resolve = [&](std::size_t i,
+                                                                       int depth) -> std::optional<Vec3> {
       if (goal[i]) return goal[i];
       if (depth > static_cast<int>(n)) return std::nullopt;  // a cycle in the goal: no pose
       if (support_place[i]) return Vec3(support_place[i]->x, support_place[i]->y, scene.table_z() + h(i) / 2);
@@ -810,7 +814,8 @@ struct PhysicsWorld::Impl final : public SkillHost {
     for (auto& m : scene.control().merges)
       if (m.below == brick) m.below = -1;
     scene.control().merges[i].below = -1;
-    const SimTK::Quaternion q(SimTK::Vec4(pose.orientation[0], pose.orientation[1], pose.orientation[2], pose.orientation[3]));
+    const SimTK::Quaternion q(
+        SimTK::Vec4(pose.orientation[0], pose.orientation[1], pose.orientation[2], pose.orientation[3]));
     b.setQToFitTransform(s, Transform(SimTK::Rotation(q), Vec3(pose.position[0], pose.position[1], pose.position[2])));
     b.setUToFitVelocity(s, SimTK::SpatialVec(Vec3(0), Vec3(0)));
     still_ticks[i] = 0;
@@ -844,7 +849,7 @@ struct PhysicsWorld::Impl final : public SkillHost {
   std::mt19937_64 rng;
   std::string fault_;
   std::string last_failure_;
-  std::string dead_end_;      // the first blocked skill failure (Skill::blocked)
+  std::string dead_end_;        // the first blocked skill failure (Skill::blocked)
   std::deque<double> tick_cpu;  // CPU seconds of the last ticks' advance(), newest last
   double tick_cpu_start = 0.0;  // CPU clock when this tick began
   std::optional<Active> active;
@@ -907,9 +912,10 @@ PhysicsWorld::Created PhysicsWorld::create(const model::Grounded& grounded, cons
   }
   for (std::size_t id = 0; id < grounded.literals.size(); ++id)
     if (!in_init[id] && world->evaluate(static_cast<bt::LeafId>(id)))
-      c.diagnostics.push_back({model::Severity::Warning, {file, 0, 0},
-                               "literal " + grounded.literal_names[id] +
-                                   " holds in the initial physics scene but is not in init"});
+      c.diagnostics.push_back(
+          {model::Severity::Warning,
+           {file, 0, 0},
+           "literal " + grounded.literal_names[id] + " holds in the initial physics scene but is not in init"});
   if (!model::has_errors(c.diagnostics)) c.world = std::move(world);
   return c;
 }

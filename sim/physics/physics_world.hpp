@@ -18,11 +18,11 @@
 namespace btforge::sim::physics {
 
 struct PhysicsStats {
-  std::uint64_t steps = 0;             // integrator steps
-  std::uint64_t realizations = 0;      // state realizations (the cost unit)
-  std::uint64_t reinitialisations = 0; // integrator restarts (grasp, release, sleep, wake, ...)
-  std::uint64_t kinematic_ticks = 0;   // intervals fast-forwarded without integrating
-  std::uint64_t retried_steps = 0;     // intervals redone in small steps after a suspect step
+  std::uint64_t steps = 0;              // integrator steps
+  std::uint64_t realizations = 0;       // state realizations (the cost unit)
+  std::uint64_t reinitialisations = 0;  // integrator restarts (grasp, release, sleep, wake, ...)
+  std::uint64_t kinematic_ticks = 0;    // intervals fast-forwarded without integrating
+  std::uint64_t retried_steps = 0;      // intervals redone in small steps after a suspect step
   std::uint64_t drops = 0, knocks = 0, random_failures = 0;
   // The most CPU seconds (this thread's) the integration of one simulated second took: what the
   // crawl guard (physics.integrator.max_cpu_seconds) compares with its limit.

@@ -13,13 +13,9 @@ double Geometry::yaw_of(const SimTK::Rotation& R) {
   return std::atan2(x[1], x[0]);
 }
 
-double Geometry::yaw_difference_mod90(double a, double b) {
-  return std::remainder(a - b, SimTK::Pi / 2);
-}
+double Geometry::yaw_difference_mod90(double a, double b) { return std::remainder(a - b, SimTK::Pi / 2); }
 
-double Geometry::tilt_of(const SimTK::Rotation& R) {
-  return std::acos(std::min(1.0, std::abs(R.col(2)[2])));
-}
+double Geometry::tilt_of(const SimTK::Rotation& R) { return std::acos(std::min(1.0, std::abs(R.col(2)[2]))); }
 
 bool Geometry::held(const PoseSnapshot& s, int brick) const { return s.grasped == brick; }
 
@@ -88,10 +84,10 @@ int Geometry::footprint_occupant(const PoseSnapshot& s, double x, double y, int 
     if (static_cast<int>(i) == except || held(s, static_cast<int>(i))) continue;
     const int k = static_cast<int>(i);
     const double h = config_.brick_height(k);
-    const double footprint = config_.footprint_radius(k) + (except >= 0 ? config_.footprint_radius(except) : config_.footprint_radius(k));
+    const double footprint =
+        config_.footprint_radius(k) + (except >= 0 ? config_.footprint_radius(except) : config_.footprint_radius(k));
     const Vec3& p = s.bricks[i].p();
-    if (p[2] < config_.table_height + 1.5 * h && std::hypot(p[0] - x, p[1] - y) < footprint)
-      return static_cast<int>(i);
+    if (p[2] < config_.table_height + 1.5 * h && std::hypot(p[0] - x, p[1] - y) < footprint) return static_cast<int>(i);
   }
   return -1;
 }

@@ -28,7 +28,8 @@ Scene::Scene(const SceneConfig& config) : config_(config), matter_(system_), for
     p.damping_depth = config_.contact.damping_depth;
     p.friction = config_.contact.friction;
     p.transition_velocity = config_.contact.transition_velocity;
-    grasp.push_back(WeldGains::for_brick(config_.gripper.grasp_stiffness, config_.gripper.grasp_damping_ratio, b.mass, size));
+    grasp.push_back(
+        WeldGains::for_brick(config_.gripper.grasp_stiffness, config_.gripper.grasp_damping_ratio, b.mass, size));
     gains.brick_masses.push_back(b.mass);
   }
   merge = grasp;
@@ -37,8 +38,8 @@ Scene::Scene(const SceneConfig& config) : config_(config), matter_(system_), for
   // wrist yaw has well-conditioned dynamics.
   const double wrist_mass = 0.05 * config_.gripper.mass;
   const double wrist_inertia = 1e-4;
-  SimTK::Body::Rigid carriage_body(SimTK::MassProperties(config_.gripper.mass - wrist_mass, Vec3(0),
-                                                         SimTK::UnitInertia(1e-3, 1e-3, 1e-3)));
+  SimTK::Body::Rigid carriage_body(
+      SimTK::MassProperties(config_.gripper.mass - wrist_mass, Vec3(0), SimTK::UnitInertia(1e-3, 1e-3, 1e-3)));
   SimTK::Body::Rigid wrist_body(
       SimTK::MassProperties(wrist_mass, Vec3(0), SimTK::Inertia(wrist_inertia, wrist_inertia, wrist_inertia)));
   carriage_ = SimTK::MobilizedBody::Translation(matter_.Ground(), Transform(), carriage_body, Transform());
@@ -53,7 +54,8 @@ Scene::Scene(const SceneConfig& config) : config_(config), matter_(system_), for
   gains.stiffness = config_.gripper.stiffness;
   gains.wrist_inertia = wrist_inertia;
   SimTK::Force::Custom(forces_, new GripperDrive(carriage_, wrist_, &control_, gains));
-  SimTK::Force::Custom(forces_, new Attachments(boxes, wrist_, carriage_, &control_, std::move(grasp), std::move(merge)));
+  SimTK::Force::Custom(forces_,
+                       new Attachments(boxes, wrist_, carriage_, &control_, std::move(grasp), std::move(merge)));
 
   control_.merges.assign(bricks_.size(), Merge{});
   // A brick that starts pressed: its studs merged with the brick below, centred at its yaw.

@@ -87,7 +87,6 @@ void read_size(SectionReader& r, const YAML::Node& node, const std::string& what
   out = {s[0], s[1], s[2]};
 }
 
-
 std::optional<GeometricTest> test_named(const std::string& name) {
   for (GeometricTest t : {GeometricTest::On, GeometricTest::Clear, GeometricTest::Holding, GeometricTest::HandEmpty,
                           GeometricTest::Pressed})
@@ -109,105 +108,106 @@ SceneConfigResult parse_scene_config(const model::Domain& domain) {
   SectionReader r(domain, diags);
   const YAML::Node& section = model::yaml_of(domain.physics);
   if (!section || section.IsNull()) {
-    diags.push_back({model::Severity::Error, {domain.file, 0, 0},
+    diags.push_back({model::Severity::Error,
+                     {domain.file, 0, 0},
                      "the domain has no physics: section (needed by the physics world)"});
     return result;
   }
   SceneConfig c;
   YAML::Node bricks_node, places_node, predicates_node, actions_node;
 
-  r.for_each(section, "physics", {"brick", "table", "contact", "gripper", "integrator", "tolerances", "bricks",
-                                  "places", "predicates", "actions"},
-             [&](const std::string& key, const YAML::Node&, const YAML::Node& value) {
-               if (key == "brick") {
-                 r.for_each(value, "physics.brick", {"size", "mass"},
-                            [&](const std::string& k, const YAML::Node&, const YAML::Node& v) {
-                              if (k == "mass") {
-                                r.number(v, "physics.brick.mass", c.brick_mass, 1e-4, 10.0);
-                              } else {
-                                read_size(r, v, "physics.brick.size", c.brick_size);
-                              }
-                            });
-               } else if (key == "table") {
-                 read_numbers(r, value, "physics.table", {{"height", {&c.table_height, -10.0, 10.0}}});
-               } else if (key == "contact") {
-                 auto& k = c.contact;
-                 read_numbers(r, value, "physics.contact",
-                              {{"stiffness", {&k.stiffness, 1.0, 1e9}},
-                               {"damping_ratio", {&k.damping_ratio, 0.0, 10.0}},
-                               {"friction", {&k.friction, 0.0, 5.0}},
-                               {"transition_velocity", {&k.transition_velocity, 1e-6, 1.0}},
-                               {"damping_depth", {&k.damping_depth, 1e-9, 1e-2}}});
-               } else if (key == "gripper") {
-                 auto& g = c.gripper;
-                 read_numbers(r, value, "physics.gripper",
-                              {{"mass", {&g.mass, 0.01, 100.0}},
-                               {"stiffness", {&g.stiffness, 1.0, 1e7}},
-                               {"speed", {&g.speed, 1e-3, 5.0}},
-                               {"min_motion_seconds", {&g.min_motion_seconds, 0.01, 100.0}},
-                               {"carry_height", {&g.carry_height, 0.0, 10.0}},
-                               {"approach_clearance", {&g.approach_clearance, 0.0, 1.0}},
-                               {"release_height", {&g.release_height, 0.0, 0.05}},
-                               {"grasp_stiffness", {&g.grasp_stiffness, 1.0, 1e9}},
-                               {"grasp_damping_ratio", {&g.grasp_damping_ratio, 0.0, 10.0}},
-                               {"press_force", {&g.press_force, 0.0, 1000.0}},
-                               {"press_hold", {&g.press_hold, 0.0, 10.0}},
-                               {"timeout", {&g.timeout, 0.1, 1000.0}}});
-               } else if (key == "integrator") {
-                 auto& in = c.integrator;
-                 r.for_each(value, "physics.integrator",
-                            {"method", "accuracy", "fixed_step", "fast_step", "fast_speed", "sleep_speed",
-                             "max_steps_per_tick", "max_cpu_seconds", "max_tick_cpu_seconds"},
-                            [&](const std::string& k, const YAML::Node&, const YAML::Node& v) {
-                              if (k == "method") {
-                                std::string m;
-                                if (!r.text(v, "physics.integrator.method", m)) return;
-                                if (m == "cpodes")
-                                  in.method = IntegratorMethod::CPodes;
-                                else if (m == "rkm")
-                                  in.method = IntegratorMethod::RungeKuttaMerson;
-                                else
-                                  r.error(v, "physics.integrator.method must be cpodes or rkm, got '" + m + "'");
-                              } else if (k == "accuracy") {
-                                r.number(v, "physics.integrator.accuracy", in.accuracy, 1e-8, 0.5);
-                              } else if (k == "fixed_step") {
-                                r.number(v, "physics.integrator.fixed_step", in.fixed_step, 0.0, 0.1);
-                              } else if (k == "fast_step") {
-                                r.number(v, "physics.integrator.fast_step", in.fast_step, 1e-5, 0.1);
-                              } else if (k == "fast_speed") {
-                                r.number(v, "physics.integrator.fast_speed", in.fast_speed, 0.0, 10.0);
-                              } else if (k == "sleep_speed") {
-                                r.number(v, "physics.integrator.sleep_speed", in.sleep_speed, 0.0, 1.0);
-                              } else if (k == "max_cpu_seconds") {
-                                r.number(v, "physics.integrator.max_cpu_seconds", in.max_cpu_seconds, 0.01, 1e6);
-                              } else if (k == "max_tick_cpu_seconds") {
-                                r.number(v, "physics.integrator.max_tick_cpu_seconds", in.max_tick_cpu_seconds, 0.01,
-                                         1e6);
-                              } else {
-                                r.whole_number(v, "physics.integrator.max_steps_per_tick", in.max_steps_per_tick, 10,
-                                               100000000);
-                              }
-                            });
-               } else if (key == "tolerances") {
-                 auto& t = c.tolerances;
-                 read_numbers(r, value, "physics.tolerances",
-                              {{"xy", {&t.xy, 1e-6, 0.1}},
-                               {"z", {&t.z, 1e-6, 0.1}},
-                               {"yaw_deg", {&t.yaw, 0.01, 45.0, kDegree}},
-                               {"tilt_deg", {&t.tilt, 0.01, 45.0, kDegree}},
-                               {"reach", {&t.reach, 1e-6, 0.1}},
-                               {"grasp", {&t.grasp, 1e-5, 0.1}},
-                               {"press_capture", {&t.press_capture, 1e-5, 0.1}}});
-               } else if (key == "bricks") {
-                 bricks_node = value;
-               } else if (key == "places") {
-                 places_node = value;
-               } else if (key == "predicates") {
-                 predicates_node = value;
-               } else {
-                 actions_node = value;
-               }
-             });
+  r.for_each(
+      section, "physics",
+      {"brick", "table", "contact", "gripper", "integrator", "tolerances", "bricks", "places", "predicates", "actions"},
+      [&](const std::string& key, const YAML::Node&, const YAML::Node& value) {
+        if (key == "brick") {
+          r.for_each(value, "physics.brick", {"size", "mass"},
+                     [&](const std::string& k, const YAML::Node&, const YAML::Node& v) {
+                       if (k == "mass") {
+                         r.number(v, "physics.brick.mass", c.brick_mass, 1e-4, 10.0);
+                       } else {
+                         read_size(r, v, "physics.brick.size", c.brick_size);
+                       }
+                     });
+        } else if (key == "table") {
+          read_numbers(r, value, "physics.table", {{"height", {&c.table_height, -10.0, 10.0}}});
+        } else if (key == "contact") {
+          auto& k = c.contact;
+          read_numbers(r, value, "physics.contact",
+                       {{"stiffness", {&k.stiffness, 1.0, 1e9}},
+                        {"damping_ratio", {&k.damping_ratio, 0.0, 10.0}},
+                        {"friction", {&k.friction, 0.0, 5.0}},
+                        {"transition_velocity", {&k.transition_velocity, 1e-6, 1.0}},
+                        {"damping_depth", {&k.damping_depth, 1e-9, 1e-2}}});
+        } else if (key == "gripper") {
+          auto& g = c.gripper;
+          read_numbers(r, value, "physics.gripper",
+                       {{"mass", {&g.mass, 0.01, 100.0}},
+                        {"stiffness", {&g.stiffness, 1.0, 1e7}},
+                        {"speed", {&g.speed, 1e-3, 5.0}},
+                        {"min_motion_seconds", {&g.min_motion_seconds, 0.01, 100.0}},
+                        {"carry_height", {&g.carry_height, 0.0, 10.0}},
+                        {"approach_clearance", {&g.approach_clearance, 0.0, 1.0}},
+                        {"release_height", {&g.release_height, 0.0, 0.05}},
+                        {"grasp_stiffness", {&g.grasp_stiffness, 1.0, 1e9}},
+                        {"grasp_damping_ratio", {&g.grasp_damping_ratio, 0.0, 10.0}},
+                        {"press_force", {&g.press_force, 0.0, 1000.0}},
+                        {"press_hold", {&g.press_hold, 0.0, 10.0}},
+                        {"timeout", {&g.timeout, 0.1, 1000.0}}});
+        } else if (key == "integrator") {
+          auto& in = c.integrator;
+          r.for_each(value, "physics.integrator",
+                     {"method", "accuracy", "fixed_step", "fast_step", "fast_speed", "sleep_speed",
+                      "max_steps_per_tick", "max_cpu_seconds", "max_tick_cpu_seconds"},
+                     [&](const std::string& k, const YAML::Node&, const YAML::Node& v) {
+                       if (k == "method") {
+                         std::string m;
+                         if (!r.text(v, "physics.integrator.method", m)) return;
+                         if (m == "cpodes")
+                           in.method = IntegratorMethod::CPodes;
+                         else if (m == "rkm")
+                           in.method = IntegratorMethod::RungeKuttaMerson;
+                         else
+                           r.error(v, "physics.integrator.method must be cpodes or rkm, got '" + m + "'");
+                       } else if (k == "accuracy") {
+                         r.number(v, "physics.integrator.accuracy", in.accuracy, 1e-8, 0.5);
+                       } else if (k == "fixed_step") {
+                         r.number(v, "physics.integrator.fixed_step", in.fixed_step, 0.0, 0.1);
+                       } else if (k == "fast_step") {
+                         r.number(v, "physics.integrator.fast_step", in.fast_step, 1e-5, 0.1);
+                       } else if (k == "fast_speed") {
+                         r.number(v, "physics.integrator.fast_speed", in.fast_speed, 0.0, 10.0);
+                       } else if (k == "sleep_speed") {
+                         r.number(v, "physics.integrator.sleep_speed", in.sleep_speed, 0.0, 1.0);
+                       } else if (k == "max_cpu_seconds") {
+                         r.number(v, "physics.integrator.max_cpu_seconds", in.max_cpu_seconds, 0.01, 1e6);
+                       } else if (k == "max_tick_cpu_seconds") {
+                         r.number(v, "physics.integrator.max_tick_cpu_seconds", in.max_tick_cpu_seconds, 0.01, 1e6);
+                       } else {
+                         r.whole_number(v, "physics.integrator.max_steps_per_tick", in.max_steps_per_tick, 10,
+                                        100000000);
+                       }
+                     });
+        } else if (key == "tolerances") {
+          auto& t = c.tolerances;
+          read_numbers(r, value, "physics.tolerances",
+                       {{"xy", {&t.xy, 1e-6, 0.1}},
+                        {"z", {&t.z, 1e-6, 0.1}},
+                        {"yaw_deg", {&t.yaw, 0.01, 45.0, kDegree}},
+                        {"tilt_deg", {&t.tilt, 0.01, 45.0, kDegree}},
+                        {"reach", {&t.reach, 1e-6, 0.1}},
+                        {"grasp", {&t.grasp, 1e-5, 0.1}},
+                        {"press_capture", {&t.press_capture, 1e-5, 0.1}}});
+        } else if (key == "bricks") {
+          bricks_node = value;
+        } else if (key == "places") {
+          places_node = value;
+        } else if (key == "predicates") {
+          predicates_node = value;
+        } else {
+          actions_node = value;
+        }
+      });
 
   // Objects: every brick and every place by name, each declared once.
   std::set<model::ObjectId> declared;
@@ -229,118 +229,125 @@ SceneConfigResult parse_scene_config(const model::Domain& domain) {
   if (!bricks_node) {
     r.error(section, "physics: needs a bricks: map (name: {start: [x, y, yaw_deg]})");
   } else {
-    r.for_each(bricks_node, "physics.bricks", {}, [&](const std::string& name, const YAML::Node& key, const YAML::Node& v) {
-      auto id = object_named(key, name);
-      if (!id) return;
-      BrickConfig b;
-      b.object = *id;
-      b.name = name;
-      b.size = c.brick_size;
-      b.mass = c.brick_mass;
-      b.loc = r.loc(key);
-      const std::string what = "physics.bricks." + name;
-      bool has_start = false, start_given = false;  // valid / present (an invalid one is reported)
-      std::optional<StartOn> on;
-      std::optional<YAML::Node> home;
-      r.for_each(v, what, {"start", "home", "size", "mass"},
-                 [&](const std::string& k, const YAML::Node&, const YAML::Node& f) {
-        std::vector<double> p;
-        if (k == "size") {
-          read_size(r, f, what + ".size", b.size);
-        } else if (k == "mass") {
-          r.number(f, what + ".mass", b.mass, 1e-4, 10.0);
-        } else if (k == "home") {
-          if (r.numbers(f, what + ".home", 3, p)) home = f;
-          if (home) b.x = p[0], b.y = p[1], b.yaw = p[2] * kDegree;
-        } else if (f.IsMap()) {
-          start_given = true;
-          bool on_given = false;
-          std::optional<YAML::Node> pressed;
-          r.for_each(f, what + ".start", {"on", "pressed"}, [&](const std::string& sk, const YAML::Node&, const YAML::Node& o) {
-            std::string text;
-            if (sk == "on") {
-              on_given = true;
-              if (r.text(o, what + ".start.on", text)) on = StartOn{text, o, std::nullopt};
-            } else if (!r.text(o, what + ".start.pressed", text) || (text != "true" && text != "false")) {
-              r.error(o, what + ".start.pressed must be true or false");
-            } else {
-              b.start_pressed = text == "true";
-              pressed = o;
-            }
-          });
-          if (on) on->pressed = pressed;
-          if (!on_given) r.error(f, what + ".start needs on: <brick or spot> (or give start: [x, y, yaw_deg])");
-          has_start = on.has_value();
-        } else if (start_given = true; r.numbers(f, what + ".start", 3, p)) {
-          b.x = p[0];
-          b.y = p[1];
-          b.yaw = p[2] * kDegree;
-          has_start = true;
-        }
-      });
-      if (!has_start) {
-        if (!start_given)
-          r.error(key, "brick '" + name + "' needs start: [x, y, yaw_deg] (on the table) or start: {on: <brick or spot>}");
-        return;
-      }
-      if (!on && home) {
-        r.error(*home, "brick '" + name + "' starts on the table: its start: is its table pose, home: is only for a "
-                      "brick that starts on another brick or on a spot");
-        return;
-      }
-      c.bricks.push_back(b);
-      start_on.push_back(on);
-      brick_keys.push_back(key);
-      home_nodes.push_back(home);
-    });
+    r.for_each(
+        bricks_node, "physics.bricks", {}, [&](const std::string& name, const YAML::Node& key, const YAML::Node& v) {
+          auto id = object_named(key, name);
+          if (!id) return;
+          BrickConfig b;
+          b.object = *id;
+          b.name = name;
+          b.size = c.brick_size;
+          b.mass = c.brick_mass;
+          b.loc = r.loc(key);
+          const std::string what = "physics.bricks." + name;
+          bool has_start = false, start_given = false;  // valid / present (an invalid one is reported)
+          std::optional<StartOn> on;
+          std::optional<YAML::Node> home;
+          r.for_each(v, what, {"start", "home", "size", "mass"},
+                     [&](const std::string& k, const YAML::Node&, const YAML::Node& f) {
+                       std::vector<double> p;
+                       if (k == "size") {
+                         read_size(r, f, what + ".size", b.size);
+                       } else if (k == "mass") {
+                         r.number(f, what + ".mass", b.mass, 1e-4, 10.0);
+                       } else if (k == "home") {
+                         if (r.numbers(f, what + ".home", 3, p)) home = f;
+                         if (home) b.x = p[0], b.y = p[1], b.yaw = p[2] * kDegree;
+                       } else if (f.IsMap()) {
+                         start_given = true;
+                         bool on_given = false;
+                         std::optional<YAML::Node> pressed;
+                         r.for_each(f, what + ".start", {"on", "pressed"},
+                                    [&](const std::string& sk, const YAML::Node&, const YAML::Node& o) {
+                                      std::string text;
+                                      if (sk == "on") {
+                                        on_given = true;
+                                        if (r.text(o, what + ".start.on", text)) on = StartOn{text, o, std::nullopt};
+                                      } else if (!r.text(o, what + ".start.pressed", text) ||
+                                                 (text != "true" && text != "false")) {
+                                        r.error(o, what + ".start.pressed must be true or false");
+                                      } else {
+                                        b.start_pressed = text == "true";
+                                        pressed = o;
+                                      }
+                                    });
+                         if (on) on->pressed = pressed;
+                         if (!on_given)
+                           r.error(f, what + ".start needs on: <brick or spot> (or give start: [x, y, yaw_deg])");
+                         has_start = on.has_value();
+                       } else if (start_given = true; r.numbers(f, what + ".start", 3, p)) {
+                         b.x = p[0];
+                         b.y = p[1];
+                         b.yaw = p[2] * kDegree;
+                         has_start = true;
+                       }
+                     });
+          if (!has_start) {
+            if (!start_given)
+              r.error(key, "brick '" + name +
+                               "' needs start: [x, y, yaw_deg] (on the table) or start: {on: <brick or spot>}");
+            return;
+          }
+          if (!on && home) {
+            r.error(*home, "brick '" + name +
+                               "' starts on the table: its start: is its table pose, home: is only for a "
+                               "brick that starts on another brick or on a spot");
+            return;
+          }
+          c.bricks.push_back(b);
+          start_on.push_back(on);
+          brick_keys.push_back(key);
+          home_nodes.push_back(home);
+        });
   }
   if (places_node) {
-    r.for_each(places_node, "physics.places", {}, [&](const std::string& name, const YAML::Node& key, const YAML::Node& v) {
-      auto id = object_named(key, name);
-      if (!id) return;
-      PlaceConfig p;
-      p.object = *id;
-      p.name = name;
-      bool has_kind = false, has_at = false;
-      r.for_each(v, "physics.places." + name, {"kind", "at", "tolerance", "yaw_tolerance_deg"},
-                 [&](const std::string& k, const YAML::Node&, const YAML::Node& f) {
-        if (k == "tolerance") {
-          r.number(f, "physics.places." + name + ".tolerance", p.tolerance, 1e-6, 0.1);
-        } else if (k == "yaw_tolerance_deg") {
-          if (r.number(f, "physics.places." + name + ".yaw_tolerance_deg", p.yaw_tolerance, 0.01, 45.0))
-            p.yaw_tolerance *= kDegree;
-        } else if (k == "kind") {
-          std::string kind;
-          if (!r.text(f, "physics.places." + name + ".kind", kind)) return;
-          if (kind == "table") {
-            p.kind = PlaceKind::Table;
-            has_kind = true;
-          } else if (kind == "spot") {
-            p.kind = PlaceKind::Spot;
-            has_kind = true;
-          } else {
-            r.error(f, "place kind must be table or spot, got '" + kind + "'");
+    r.for_each(
+        places_node, "physics.places", {}, [&](const std::string& name, const YAML::Node& key, const YAML::Node& v) {
+          auto id = object_named(key, name);
+          if (!id) return;
+          PlaceConfig p;
+          p.object = *id;
+          p.name = name;
+          bool has_kind = false, has_at = false;
+          r.for_each(v, "physics.places." + name, {"kind", "at", "tolerance", "yaw_tolerance_deg"},
+                     [&](const std::string& k, const YAML::Node&, const YAML::Node& f) {
+                       if (k == "tolerance") {
+                         r.number(f, "physics.places." + name + ".tolerance", p.tolerance, 1e-6, 0.1);
+                       } else if (k == "yaw_tolerance_deg") {
+                         if (r.number(f, "physics.places." + name + ".yaw_tolerance_deg", p.yaw_tolerance, 0.01, 45.0))
+                           p.yaw_tolerance *= kDegree;
+                       } else if (k == "kind") {
+                         std::string kind;
+                         if (!r.text(f, "physics.places." + name + ".kind", kind)) return;
+                         if (kind == "table") {
+                           p.kind = PlaceKind::Table;
+                           has_kind = true;
+                         } else if (kind == "spot") {
+                           p.kind = PlaceKind::Spot;
+                           has_kind = true;
+                         } else {
+                           r.error(f, "place kind must be table or spot, got '" + kind + "'");
+                         }
+                       } else {
+                         std::vector<double> at;
+                         if (r.numbers(f, "physics.places." + name + ".at", 3, at)) {
+                           p.x = at[0];
+                           p.y = at[1];
+                           p.yaw = at[2] * kDegree;
+                           has_at = true;
+                         }
+                       }
+                     });
+          if (!has_kind) {
+            r.error(key, "place '" + name + "' needs kind: table or kind: spot");
+            return;
           }
-        } else {
-          std::vector<double> at;
-          if (r.numbers(f, "physics.places." + name + ".at", 3, at)) {
-            p.x = at[0];
-            p.y = at[1];
-            p.yaw = at[2] * kDegree;
-            has_at = true;
+          if (p.kind == PlaceKind::Spot && !has_at) {
+            r.error(key, "spot '" + name + "' needs at: [x, y, yaw_deg]");
+            return;
           }
-        }
-      });
-      if (!has_kind) {
-        r.error(key, "place '" + name + "' needs kind: table or kind: spot");
-        return;
-      }
-      if (p.kind == PlaceKind::Spot && !has_at) {
-        r.error(key, "spot '" + name + "' needs at: [x, y, yaw_deg]");
-        return;
-      }
-      c.places.push_back(p);
-    });
+          c.places.push_back(p);
+        });
   }
 
   // Every object of the domain is a brick or a place: one error per missing object, naming it,
@@ -367,7 +374,7 @@ SceneConfigResult parse_scene_config(const model::Domain& domain) {
     }
     const bool as_place = near_place && !near_brick;
     const YAML::Node& where = as_place && places_node ? places_node : bricks_node ? bricks_node : section;
-    std::string hint = as_place ? "add it to physics.places ({kind: spot, at: [x, y, yaw_deg]} or {kind: table})"
+    std::string hint = as_place     ? "add it to physics.places ({kind: spot, at: [x, y, yaw_deg]} or {kind: table})"
                        : near_brick ? "add it to physics.bricks ({start: [x, y, yaw_deg]})"
                                     : "add it to physics.bricks or physics.places";
     const model::SourceLoc& l = object.loc;
@@ -391,47 +398,43 @@ SceneConfigResult parse_scene_config(const model::Domain& domain) {
   if (!predicates_node) {
     r.error(section, "physics: needs a predicates: map binding each predicate to a geometric test");
   } else {
-    r.for_each(predicates_node, "physics.predicates", {}, [&](const std::string& name, const YAML::Node& key, const YAML::Node& v) {
-      auto pid = domain.find_predicate(name);
-      if (!pid) {
-        r.error(key, "'" + name + "' is not a predicate of domain " + domain.name);
-        return;
-      }
-      std::string test_name;
-      if (!r.text(v, "physics.predicates." + name, test_name)) return;
-      auto test = test_named(test_name);
-      if (!test) {
-        r.error(v, "unknown geometric test '" + test_name + "' (expected on, clear, holding, hand_empty or pressed)");
-        return;
-      }
-      const auto& params = domain.predicates[static_cast<std::size_t>(*pid)].params;
-      const std::size_t arity = *test == GeometricTest::On ? 2 : *test == GeometricTest::HandEmpty ? 0 : 1;
-      if (params.size() != arity) {
-        r.error(v, "test " + test_name + " takes " + std::to_string(arity) + " argument(s) but predicate " + name +
-                       " has " + std::to_string(params.size()));
-        return;
-      }
-      bool types_ok = true;
-      switch (*test) {
-        case GeometricTest::On:
-          types_ok = all_of(params[0], true, false) && all_of(params[1], true, true);
-          break;
-        case GeometricTest::Clear:
-          types_ok = all_of(params[0], true, true);
-          break;
-        case GeometricTest::Holding:
-        case GeometricTest::Pressed:
-          types_ok = all_of(params[0], true, false);
-          break;
-        case GeometricTest::HandEmpty:
-          break;
-      }
-      if (!types_ok) {
-        r.error(v, "test " + test_name + " needs bricks (and, for supports, declared places) in predicate " + name);
-        return;
-      }
-      c.predicates.push_back({*pid, *test});
-    });
+    r.for_each(
+        predicates_node, "physics.predicates", {},
+        [&](const std::string& name, const YAML::Node& key, const YAML::Node& v) {
+          auto pid = domain.find_predicate(name);
+          if (!pid) {
+            r.error(key, "'" + name + "' is not a predicate of domain " + domain.name);
+            return;
+          }
+          std::string test_name;
+          if (!r.text(v, "physics.predicates." + name, test_name)) return;
+          auto test = test_named(test_name);
+          if (!test) {
+            r.error(v,
+                    "unknown geometric test '" + test_name + "' (expected on, clear, holding, hand_empty or pressed)");
+            return;
+          }
+          const auto& params = domain.predicates[static_cast<std::size_t>(*pid)].params;
+          const std::size_t arity = *test == GeometricTest::On ? 2 : *test == GeometricTest::HandEmpty ? 0 : 1;
+          if (params.size() != arity) {
+            r.error(v, "test " + test_name + " takes " + std::to_string(arity) + " argument(s) but predicate " + name +
+                           " has " + std::to_string(params.size()));
+            return;
+          }
+          bool types_ok = true;
+          switch (*test) {
+            case GeometricTest::On: types_ok = all_of(params[0], true, false) && all_of(params[1], true, true); break;
+            case GeometricTest::Clear: types_ok = all_of(params[0], true, true); break;
+            case GeometricTest::Holding:
+            case GeometricTest::Pressed: types_ok = all_of(params[0], true, false); break;
+            case GeometricTest::HandEmpty: break;
+          }
+          if (!types_ok) {
+            r.error(v, "test " + test_name + " needs bricks (and, for supports, declared places) in predicate " + name);
+            return;
+          }
+          c.predicates.push_back({*pid, *test});
+        });
     for (std::size_t p = 0; p < domain.predicates.size(); ++p)
       if (!c.predicate_binding(static_cast<model::PredicateId>(p)))
         r.error(predicates_node, "predicate " + domain.predicates[p].name + " has no geometric test");
@@ -440,72 +443,73 @@ SceneConfigResult parse_scene_config(const model::Domain& domain) {
   if (!actions_node) {
     r.error(section, "physics: needs an actions: map binding each action to a skill");
   } else {
-    r.for_each(actions_node, "physics.actions", {}, [&](const std::string& name, const YAML::Node& key, const YAML::Node& v) {
-      auto aid = domain.find_action(name);
-      if (!aid) {
-        r.error(key, "'" + name + "' is not an action of domain " + domain.name);
-        return;
-      }
-      const auto& tmpl = domain.actions[static_cast<std::size_t>(*aid)];
-      ActionBinding b;
-      b.template_index = *aid;
-      bool has_skill = false;
-      YAML::Node support_key;
-      auto param_named = [&](const YAML::Node& node, int& out) {
-        std::string pname;
-        if (!r.text(node, "parameter", pname)) return;
-        for (std::size_t i = 0; i < tmpl.param_names.size(); ++i)
-          if (tmpl.param_names[i] == pname) out = static_cast<int>(i);
-        if (out < 0) r.error(node, "'" + pname + "' is not a parameter of action " + name);
-      };
-      r.for_each(v, "physics.actions." + name, {"skill", "brick", "onto"},
-                 [&](const std::string& k, const YAML::Node& kn, const YAML::Node& f) {
-                   if (k == "skill") {
-                     std::string s;
-                     if (!r.text(f, "skill", s)) return;
-                     auto skill = skill_named(s);
-                     if (!skill) {
-                       r.error(f, "unknown skill '" + s + "' (expected pick, place or press)");
-                       return;
-                     }
-                     b.skill = *skill;
-                     has_skill = true;
-                   } else if (k == "brick") {
-                     param_named(f, b.brick_param);
-                   } else {
-                     support_key = kn;
-                     param_named(f, b.support_param);
-                   }
-                 });
-      if (!has_skill) {
-        r.error(key, "action " + name + " needs skill: pick, place or press");
-        return;
-      }
-      if (b.brick_param < 0) {
-        r.error(key, "action " + name + " needs brick: <parameter>");
-        return;
-      }
-      if (!all_of(tmpl.param_types[static_cast<std::size_t>(b.brick_param)], true, false)) {
-        r.error(key, "the brick parameter of action " + name + " must be of a type made of declared bricks");
-        return;
-      }
-      if (b.skill != SkillKind::Pick) {
-        if (b.support_param < 0) {
-          r.error(key, "action " + name + " needs onto: <parameter> for skill " + to_string(b.skill));
-          return;
-        }
-        const bool places_ok = b.skill == SkillKind::Place;
-        if (!all_of(tmpl.param_types[static_cast<std::size_t>(b.support_param)], true, places_ok)) {
-          r.error(support_key, std::string("the onto parameter of action ") + name + " must be of a type made of " +
-                                   (places_ok ? "declared bricks and places" : "declared bricks"));
-          return;
-        }
-      } else if (b.support_param >= 0) {
-        r.error(support_key, "skill pick takes no onto: parameter");
-        return;
-      }
-      c.actions.push_back(b);
-    });
+    r.for_each(
+        actions_node, "physics.actions", {}, [&](const std::string& name, const YAML::Node& key, const YAML::Node& v) {
+          auto aid = domain.find_action(name);
+          if (!aid) {
+            r.error(key, "'" + name + "' is not an action of domain " + domain.name);
+            return;
+          }
+          const auto& tmpl = domain.actions[static_cast<std::size_t>(*aid)];
+          ActionBinding b;
+          b.template_index = *aid;
+          bool has_skill = false;
+          YAML::Node support_key;
+          auto param_named = [&](const YAML::Node& node, int& out) {
+            std::string pname;
+            if (!r.text(node, "parameter", pname)) return;
+            for (std::size_t i = 0; i < tmpl.param_names.size(); ++i)
+              if (tmpl.param_names[i] == pname) out = static_cast<int>(i);
+            if (out < 0) r.error(node, "'" + pname + "' is not a parameter of action " + name);
+          };
+          r.for_each(v, "physics.actions." + name, {"skill", "brick", "onto"},
+                     [&](const std::string& k, const YAML::Node& kn, const YAML::Node& f) {
+                       if (k == "skill") {
+                         std::string s;
+                         if (!r.text(f, "skill", s)) return;
+                         auto skill = skill_named(s);
+                         if (!skill) {
+                           r.error(f, "unknown skill '" + s + "' (expected pick, place or press)");
+                           return;
+                         }
+                         b.skill = *skill;
+                         has_skill = true;
+                       } else if (k == "brick") {
+                         param_named(f, b.brick_param);
+                       } else {
+                         support_key = kn;
+                         param_named(f, b.support_param);
+                       }
+                     });
+          if (!has_skill) {
+            r.error(key, "action " + name + " needs skill: pick, place or press");
+            return;
+          }
+          if (b.brick_param < 0) {
+            r.error(key, "action " + name + " needs brick: <parameter>");
+            return;
+          }
+          if (!all_of(tmpl.param_types[static_cast<std::size_t>(b.brick_param)], true, false)) {
+            r.error(key, "the brick parameter of action " + name + " must be of a type made of declared bricks");
+            return;
+          }
+          if (b.skill != SkillKind::Pick) {
+            if (b.support_param < 0) {
+              r.error(key, "action " + name + " needs onto: <parameter> for skill " + to_string(b.skill));
+              return;
+            }
+            const bool places_ok = b.skill == SkillKind::Place;
+            if (!all_of(tmpl.param_types[static_cast<std::size_t>(b.support_param)], true, places_ok)) {
+              r.error(support_key, std::string("the onto parameter of action ") + name + " must be of a type made of " +
+                                       (places_ok ? "declared bricks and places" : "declared bricks"));
+              return;
+            }
+          } else if (b.support_param >= 0) {
+            r.error(support_key, "skill pick takes no onto: parameter");
+            return;
+          }
+          c.actions.push_back(b);
+        });
     for (std::size_t a = 0; a < domain.actions.size(); ++a)
       if (!c.action_binding(static_cast<int>(a)))
         r.error(actions_node, "action " + domain.actions[a].name + " has no skill");

@@ -24,10 +24,10 @@ struct BrickConfig {
   // into places), at its yaw; -1 and -1 = starts on the table at (x, y, yaw).
   int start_brick = -1;
   int start_place = -1;
-  bool start_pressed = false;  // `start: {on: BRICK, pressed: true}`: studs merged with it
+  bool start_pressed = false;                          // `start: {on: BRICK, pressed: true}`: studs merged with it
   std::array<double, 3> size{0.0318, 0.0318, 0.0192};  // m: footprint x, y and height
-  double mass = 0.006;                                  // kg
-  model::SourceLoc loc;                                 // its key in physics.bricks
+  double mass = 0.006;                                 // kg
+  model::SourceLoc loc;                                // its key in physics.bricks
 };
 
 // Where a brick starts (from SceneConfig::start_layout): its centre and yaw, and what it rests
@@ -80,13 +80,13 @@ struct ActionBinding {
 };
 
 struct Tolerances {
-  double xy = 1.0e-3;            // on(): horizontal offset from the support's centre / spot
-  double z = 1.0e-3;             // on(): height error of a resting brick
-  double yaw = 0.0349;           // on(): yaw error modulo 90 degrees (2 degrees)
-  double tilt = 0.0349;          // on(): a resting brick must be upright within this (2 degrees)
-  double reach = 0.5e-3;         // a skill's gripper motion is done within this of its reference
-  double grasp = 3.0e-3;         // holding(): the brick's centre within this of the grasp point
-  double press_capture = 4.0e-3; // press snaps a brick at most this far off its support
+  double xy = 1.0e-3;             // on(): horizontal offset from the support's centre / spot
+  double z = 1.0e-3;              // on(): height error of a resting brick
+  double yaw = 0.0349;            // on(): yaw error modulo 90 degrees (2 degrees)
+  double tilt = 0.0349;           // on(): a resting brick must be upright within this (2 degrees)
+  double reach = 0.5e-3;          // a skill's gripper motion is done within this of its reference
+  double grasp = 3.0e-3;          // holding(): the brick's centre within this of the grasp point
+  double press_capture = 4.0e-3;  // press snaps a brick at most this far off its support
 };
 
 struct ContactConfig {
@@ -98,10 +98,10 @@ struct ContactConfig {
 };
 
 struct GripperConfig {
-  double mass = 0.3;                 // kg: the driven carriage
-  double stiffness = 3000.0;         // N/m: PD gain; damping is critical
-  double speed = 0.25;               // m/s: average speed of a minimum-jerk motion
-  double min_motion_seconds = 0.2;   // no motion is shorter than this
+  double mass = 0.3;                // kg: the driven carriage
+  double stiffness = 3000.0;        // N/m: PD gain; damping is critical
+  double speed = 0.25;              // m/s: average speed of a minimum-jerk motion
+  double min_motion_seconds = 0.2;  // no motion is shorter than this
   // m above the table: grasp point height in transit. Unless the file gives it, derived from the
   // tallest stack in the start layout and the goal (see parse_scene_config).
   double carry_height = 0.10;
@@ -109,9 +109,9 @@ struct GripperConfig {
   double release_height = 0.5e-3;    // m: a placed brick is let go this high above its rest
   double grasp_stiffness = 3.0e4;    // N/m: the soft weld between fingers and brick
   double grasp_damping_ratio = 0.3;
-  double press_force = 3.0;          // N: press pushes until it reaches this
-  double press_hold = 0.03;          // s: and holds it this long before the studs merge
-  double timeout = 3.0;              // s a skill may take beyond its nominal duration
+  double press_force = 3.0;  // N: press pushes until it reaches this
+  double press_hold = 0.03;  // s: and holds it this long before the studs merge
+  double timeout = 3.0;      // s a skill may take beyond its nominal duration
 };
 
 enum class IntegratorMethod { CPodes, RungeKuttaMerson };
@@ -119,9 +119,9 @@ enum class IntegratorMethod { CPodes, RungeKuttaMerson };
 struct IntegratorConfig {
   IntegratorMethod method = IntegratorMethod::CPodes;
   double accuracy = 1.0e-3;
-  double fixed_step = 0.0;    // s: > 0 forces a fixed step (explicit methods only)
-  double fast_step = 2.0e-3;  // s: largest step while anything moves fast (no tunnelling)
-  double fast_speed = 0.05;   // m/s: a free brick faster than this counts as moving fast
+  double fixed_step = 0.0;      // s: > 0 forces a fixed step (explicit methods only)
+  double fast_step = 2.0e-3;    // s: largest step while anything moves fast (no tunnelling)
+  double fast_speed = 0.05;     // m/s: a free brick faster than this counts as moving fast
   double sleep_speed = 2.0e-3;  // m/s: a free brick slower than this for a tick goes to sleep
   // Integrator steps one 0.1 s tick may take; more ends the episode as a numerical failure
   // instead of crawling on (a contact too stiff for the stepper can need millions).
@@ -142,8 +142,8 @@ struct IntegratorConfig {
 struct SceneConfig {
   // physics.brick: the defaults of every brick's size and mass (BrickConfig has each one's own).
   std::array<double, 3> brick_size{0.0318, 0.0318, 0.0192};  // m: footprint x, y and height
-  double brick_mass = 0.006;                                  // kg
-  double table_height = 0.0;                                  // m: z of the table top
+  double brick_mass = 0.006;                                 // kg
+  double table_height = 0.0;                                 // m: z of the table top
   ContactConfig contact;
   GripperConfig gripper;
   IntegratorConfig integrator;
@@ -170,7 +170,7 @@ struct SceneConfig {
 };
 
 struct SceneConfigResult {
-  std::optional<SceneConfig> config;     // set when there are no errors
+  std::optional<SceneConfig> config;  // set when there are no errors
   std::vector<model::Diagnostic> diagnostics;
 };
 

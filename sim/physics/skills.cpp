@@ -9,9 +9,7 @@ namespace btforge::sim::physics {
 using bt::Status;
 using SimTK::Vec3;
 
-double nearest_equivalent_yaw(double yaw, double near) {
-  return near + std::remainder(yaw - near, SimTK::Pi / 2);
-}
+double nearest_equivalent_yaw(double yaw, double near) { return near + std::remainder(yaw - near, SimTK::Pi / 2); }
 
 Status Skill::start(SkillHost& host) {
   if (host.settling()) {
@@ -63,8 +61,8 @@ namespace {
 // start pose does not leave the other one nowhere to go. `near` itself is taken when no brick
 // covers it (a brick's own start pose may be a spot it starts on); with `strict` it must be
 // clear of the spots too, and every candidate keeps a corner's reach (any yaw) from other bricks.
-std::optional<Vec3> free_table_position(const Geometry& g, const PoseSnapshot& s, const SceneConfig& c, const Vec3& near,
-                                        int moving, bool strict) {
+std::optional<Vec3> free_table_position(const Geometry& g, const PoseSnapshot& s, const SceneConfig& c,
+                                        const Vec3& near, int moving, bool strict) {
   const double r = c.footprint_radius(moving);
   const double step = 3.0 * r;
   const auto clear_of_bricks = [&](double x, double y) {
@@ -114,9 +112,7 @@ class GripperSkill : public Skill {
     return Vec3(p[0], p[1], c.table_height + c.gripper.carry_height);
   }
   // Turns the wrist, from now on, to `yaw` under the footprint's symmetry, nearest where it is.
-  void aim(const SkillHost& host, double yaw) {
-    yaw_ = nearest_equivalent_yaw(yaw, host.wrist_yaw_reference());
-  }
+  void aim(const SkillHost& host, double yaw) { yaw_ = nearest_equivalent_yaw(yaw, host.wrist_yaw_reference()); }
   // Transit: starts the motion to carry height above `p`. From below carry height (a skill that
   // was halted on its way down or up) it rises straight up first: a diagonal path would drag the
   // hand, or the brick in it, through whatever stands in between.
@@ -126,8 +122,8 @@ class GripperSkill : public Skill {
     const Vec3 from = host.reference_end();
     const double turn = std::abs(yaw_ - host.wrist_yaw_reference());
     const double dx = transit_goal_[0] - from[0], dy = transit_goal_[1] - from[1];
-    rising_first_ = from[2] < transit_goal_[2] - host.config().tolerances.z &&
-                    std::hypot(dx, dy) > host.config().tolerances.xy;
+    rising_first_ =
+        from[2] < transit_goal_[2] - host.config().tolerances.z && std::hypot(dx, dy) > host.config().tolerances.xy;
     phase_ = Phase::Transit;
     if (!rising_first_) {
       begin_motion(host, transit_goal_, yaw_);
@@ -247,7 +243,8 @@ class GripperSkill : public Skill {
       const std::optional<Vec3> free = free_table_position(g, s, c, home_of(c, op.brick), op.brick, true);
       if (!free) return block("moving " + c.bricks[b].name + " aside: no free table room");
       op_started_ = true;
-      op_target_ = Vec3((*free)[0], (*free)[1], c.table_height + c.brick_height(op.brick) / 2 + c.gripper.release_height);
+      op_target_ =
+          Vec3((*free)[0], (*free)[1], c.table_height + c.brick_height(op.brick) / 2 + c.gripper.release_height);
       aim(host, host.wrist_yaw_reference());  // any yaw will do on the table: no turn
       transit_above(host, op_target_);
       return Status::Running;
@@ -343,8 +340,7 @@ class Pick : public GripperSkill {
         if (!host.motion_done()) return Status::Running;
         host.grasp(brick_);
         return hold_a_tick(host);  // while the fingers close
-      case Phase::Act:
-        return rise(host);
+      case Phase::Act: return rise(host);
       case Phase::Rise:
         if (!host.geometry().holding(s, brick_)) return fail("the brick was lost from the grasp");
         if (!host.motion_done()) return Status::Running;
@@ -414,10 +410,9 @@ class Place : public GripperSkill {
         if (!host.geometry().holding(s, brick_)) return fail("the brick was lost from the grasp");
         if (!host.motion_done()) return Status::Running;
         host.release();
-        host.placed(brick_);  // now: the tree moves on once on() holds, before the retreat
+        host.placed(brick_);       // now: the tree moves on once on() holds, before the retreat
         return hold_a_tick(host);  // let it settle
-      case Phase::Act:
-        return rise(host);
+      case Phase::Act: return rise(host);
       case Phase::Rise:
         if (!host.motion_done()) return Status::Running;
         return Status::Success;
@@ -451,7 +446,8 @@ class Press : public GripperSkill {
     const auto& b = s.bricks[static_cast<std::size_t>(below_)];
     const Vec3 d = a.p() - b.p();
     const double capture = c.tolerances.press_capture;
-    if (std::hypot(d[0], d[1]) > capture || std::abs(d[2] - 0.5 * (c.brick_height(brick_) + c.brick_height(below_))) > capture ||
+    if (std::hypot(d[0], d[1]) > capture ||
+        std::abs(d[2] - 0.5 * (c.brick_height(brick_) + c.brick_height(below_))) > capture ||
         Geometry::tilt_of(a.R()) > 0.1 || Geometry::tilt_of(b.R()) > 0.1)
       return fail("the brick does not rest on the one below closely enough to press");
     aim(host, Geometry::yaw_of(a.R()));

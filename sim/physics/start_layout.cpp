@@ -88,8 +88,8 @@ std::string where(const model::SourceLoc& l) {
 }  // namespace
 
 void resolve_start_layout(SectionReader& r, SceneConfig& c, const std::set<model::ObjectId>& declared,
-                          const std::vector<std::optional<StartOn>>& on,
-                          const std::vector<YAML::Node>& keys, const std::vector<std::optional<YAML::Node>>& homes) {
+                          const std::vector<std::optional<StartOn>>& on, const std::vector<YAML::Node>& keys,
+                          const std::vector<std::optional<YAML::Node>>& homes) {
   const std::size_t n = c.bricks.size();
   const model::Domain& domain = r.domain();
   bool has_table = false;
@@ -141,8 +141,8 @@ void resolve_start_layout(SectionReader& r, SceneConfig& c, const std::set<model
     const auto support = std::make_pair(b.start_brick, b.start_place);
     const auto [it, fresh] = first_on.emplace(support, i);
     if (!fresh) {
-      r.error(on[i]->node, "bricks '" + c.bricks[it->second].name + "' and '" + b.name + "' both start on '" +
-                               on[i]->support + "'");
+      r.error(on[i]->node,
+              "bricks '" + c.bricks[it->second].name + "' and '" + b.name + "' both start on '" + on[i]->support + "'");
       ok = false;
     }
     std::size_t at = i;
@@ -182,8 +182,9 @@ void resolve_start_layout(SectionReader& r, SceneConfig& c, const std::set<model
       const double home_apart = std::hypot(c.bricks[i].x - c.bricks[j].x, c.bricks[i].y - c.bricks[j].y);
       if (home_apart < reach - 1e-9)
         r.error(homes[j] ? *homes[j] : keys[j], "the table poses of bricks '" + c.bricks[i].name + "' and '" +
-                                                   c.bricks[j].name + "' overlap (" + mm(home_apart) + " apart, need " +
-                                                   mm(reach) + "): placing one on the table would find it occupied");
+                                                    c.bricks[j].name + "' overlap (" + mm(home_apart) +
+                                                    " apart, need " + mm(reach) +
+                                                    "): placing one on the table would find it occupied");
     }
   }
   // A table pose is on a spot or clear of it: a brick half on a spot is on neither, and place()
@@ -198,14 +199,12 @@ void resolve_start_layout(SectionReader& r, SceneConfig& c, const std::set<model
       const double tolerance = spot.tolerance > 0.0 ? spot.tolerance : c.tolerances.xy;
       const double clear = c.footprint_radius(static_cast<int>(i)) + largest;
       if (apart > tolerance && apart < clear - 1e-9)
-        r.error(homes[i] ? *homes[i] : keys[i],
-                "the table pose of brick '" + c.bricks[i].name + "' is " + mm(apart) + " from spot '" + spot.name +
-                    "': on it needs at most " + mm(tolerance) + ", clear of it at least " + mm(clear));
+        r.error(homes[i] ? *homes[i] : keys[i], "the table pose of brick '" + c.bricks[i].name + "' is " + mm(apart) +
+                                                    " from spot '" + spot.name + "': on it needs at most " +
+                                                    mm(tolerance) + ", clear of it at least " + mm(clear));
     }
   }
 }
-
-
 
 // Every init literal whose predicate is bound to a geometric test must hold in the start layout,
 // and every brick's support must be an on() literal of init: an error naming the literal and the
@@ -223,7 +222,8 @@ void check_init_against_layout(SectionReader& r, const SceneConfig& c) {
     const BrickConfig& b = c.bricks[i];
     const model::ObjectId s = support_of(i);
     std::string text = b.name + " starts ";
-    if (layout[i].on_brick >= 0 || (layout[i].on_place >= 0 && c.places[static_cast<std::size_t>(layout[i].on_place)].kind == PlaceKind::Spot))
+    if (layout[i].on_brick >= 0 ||
+        (layout[i].on_place >= 0 && c.places[static_cast<std::size_t>(layout[i].on_place)].kind == PlaceKind::Spot))
       text += "on " + domain.objects[static_cast<std::size_t>(s)].name;
     else
       text += "on the table at [" + number_text(b.x) + ", " + number_text(b.y) + "]";
@@ -252,16 +252,13 @@ void check_init_against_layout(SectionReader& r, const SceneConfig& c) {
           if (support_of(i) == atom.args[0]) r.error_at(atom.loc, head + starts(i));
         break;
       }
-      case GeometricTest::Holding:
-        r.error_at(atom.loc, head + "every brick starts out of the hand");
-        break;
+      case GeometricTest::Holding: r.error_at(atom.loc, head + "every brick starts out of the hand"); break;
       case GeometricTest::Pressed:
         if (x >= 0 && !c.bricks[static_cast<std::size_t>(x)].start_pressed)
           r.error_at(atom.loc, head + c.bricks[static_cast<std::size_t>(x)].name +
                                    " starts with its studs apart (start: {on: BRICK, pressed: true} merges them)");
         break;
-      case GeometricTest::HandEmpty:
-        break;
+      case GeometricTest::HandEmpty: break;
     }
   }
   // The other way: where each brick starts is an on() literal of init (reported above already
@@ -290,8 +287,8 @@ void check_init_against_layout(SectionReader& r, const SceneConfig& c) {
       atom.predicate = binding.predicate;
       atom.args = {c.bricks[i].object};
       if (std::find(domain.init.begin(), domain.init.end(), atom) == domain.init.end())
-        r.error_at(c.bricks[i].loc, "brick " + c.bricks[i].name + " starts pressed, but init has no " +
-                                        literal_name(domain, atom));
+        r.error_at(c.bricks[i].loc,
+                   "brick " + c.bricks[i].name + " starts pressed, but init has no " + literal_name(domain, atom));
     }
   }
 }
@@ -303,7 +300,7 @@ void check_init_against_layout(SectionReader& r, const SceneConfig& c) {
 void derive_carry_height(SectionReader& r, SceneConfig& c, const std::optional<YAML::Node>& given) {
   const model::Domain& domain = r.domain();
   const std::size_t n = c.bricks.size();
-  constexpr int kUnsaid = -2;  // the goal does not say where the brick goes
+  constexpr int kUnsaid = -2;               // the goal does not say where the brick goes
   std::vector<int> goal_below(n, kUnsaid);  // else the brick below it, -1 for a place
   for (const model::Atom& atom : domain.goal) {
     const PredicateBinding* binding = c.predicate_binding(atom.predicate);

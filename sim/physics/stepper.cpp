@@ -68,8 +68,8 @@ class AwakeCpodes final : public Stepper {
       flag = SimTK::CPodes::Success;
     }
     if (flag < 0 && flag != SimTK::CPodes::TooMuchWork)
-      throw std::runtime_error(std::string("CPodes step failed (") + cpodes_->getReturnFlagName(flag) + ") at t = " +
-                               std::to_string(reached));
+      throw std::runtime_error(std::string("CPodes step failed (") + cpodes_->getReturnFlagName(flag) +
+                               ") at t = " + std::to_string(reached));
     load(reached, y);
     system_.realize(work_, Stage::Acceleration);
     ++realizations_;
@@ -95,7 +95,8 @@ class AwakeCpodes final : public Stepper {
   };
 
   static void check(int flag, const char* what) {
-    if (flag < 0) throw std::runtime_error(std::string("CPodes ") + what + " failed (flag " + std::to_string(flag) + ")");
+    if (flag < 0)
+      throw std::runtime_error(std::string("CPodes ") + what + " failed (flag " + std::to_string(flag) + ")");
   }
 
   // The Y indices of the unlocked bodies' q and u, and where their quaternions start: a body

@@ -1,16 +1,16 @@
-add_executable(btforge_bt_tests
-  test_executor.cpp
-  test_genome.cpp
-  test_formats.cpp
-  test_xml_btcpp_rules.cpp
-  test_properties.cpp
-  test_deep_trees.cpp
-  test_trace.cpp
-  test_format_limits.cpp
-  test_negated_leaf.cpp
-  test_tree_edit.cpp
+add_executable(test_bt
+  executor_test.cpp
+  genome_test.cpp
+  formats_test.cpp
+  xml_btcpp_rules_test.cpp
+  properties_test.cpp
+  deep_trees_test.cpp
+  trace_test.cpp
+  format_limits_test.cpp
+  negated_leaf_test.cpp
+  tree_edit_test.cpp
 )
-target_link_libraries(btforge_bt_tests PRIVATE btforge_bt GTest::gtest_main tinyxml2::tinyxml2)
+target_link_libraries(test_bt PRIVATE btforge_bt GTest::gtest_main tinyxml2::tinyxml2)
 # Tests read files under tests/data.
-target_compile_definitions(btforge_bt_tests PRIVATE BTFORGE_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../..")
-gtest_discover_tests(btforge_bt_tests TEST_PREFIX "bt." DISCOVERY_TIMEOUT 60)
+target_compile_definitions(test_bt PRIVATE BTFORGE_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../..")
+gtest_discover_tests(test_bt TEST_PREFIX "bt." DISCOVERY_TIMEOUT 60)

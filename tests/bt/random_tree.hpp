@@ -14,10 +14,10 @@
 namespace btforge::bt::testing {
 
 struct RandomTreeLimits {
-  std::int32_t max_depth = 6;      // a single leaf has depth 1
-  std::int32_t max_children = 4;   // per control node
-  std::int32_t max_nodes = 60;     // soft cap: once reached, only leaves are added
-  double leaf_probability = 0.4;   // below the root, chance that a node is a leaf
+  std::int32_t max_depth = 6;     // a single leaf has depth 1
+  std::int32_t max_children = 4;  // per control node
+  std::int32_t max_nodes = 60;    // soft cap: once reached, only leaves are added
+  double leaf_probability = 0.4;  // below the root, chance that a node is a leaf
 };
 
 inline LeafInfo make_leaf_info(const std::string& head, const std::vector<std::string>& args,
@@ -87,7 +87,8 @@ inline Tree random_subtree(std::mt19937_64& rng, const Vocabulary& vocabulary, c
   std::uniform_int_distribution<std::int32_t> count_pick(1, std::max<std::int32_t>(1, limits.max_children));
   const std::int32_t count = count_pick(rng);
   std::vector<Tree> children;
-  for (std::int32_t c = 0; c < count; ++c) children.push_back(random_subtree(rng, vocabulary, limits, depth + 1, budget));
+  for (std::int32_t c = 0; c < count; ++c)
+    children.push_back(random_subtree(rng, vocabulary, limits, depth + 1, budget));
   std::int32_t threshold = 0;
   if (kind == NodeKind::Parallel) {
     std::uniform_int_distribution<std::int32_t> m_pick(0, count);  // 0: `p(`, all children

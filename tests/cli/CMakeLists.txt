@@ -7,14 +7,14 @@ add_dependencies(test_cli btforge)
 if(TARGET btforge_physics)
   target_compile_definitions(test_cli PRIVATE BTFORGE_HAS_PHYSICS=1)
 endif()
-gtest_discover_tests(test_cli)
+gtest_discover_tests(test_cli TEST_PREFIX "cli.")
 
 add_executable(test_cli_bounds bounds_test.cpp)
 target_link_libraries(test_cli_bounds PRIVATE GTest::gtest_main)
 target_compile_definitions(test_cli_bounds PRIVATE BTFORGE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                                    BTFORGE_BINARY="$<TARGET_FILE:btforge>")
 add_dependencies(test_cli_bounds btforge)
-gtest_discover_tests(test_cli_bounds)
+gtest_discover_tests(test_cli_bounds TEST_PREFIX "cli.")
 
 # btforge compare: the report builders through btforge_cli (unit tests), the binary end to end.
 add_executable(test_cli_compare compare_test.cpp)
@@ -22,7 +22,7 @@ target_link_libraries(test_cli_compare PRIVATE btforge_cli GTest::gtest_main)
 target_compile_definitions(test_cli_compare PRIVATE BTFORGE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                                     BTFORGE_BINARY="$<TARGET_FILE:btforge>")
 add_dependencies(test_cli_compare btforge)
-gtest_discover_tests(test_cli_compare)
+gtest_discover_tests(test_cli_compare TEST_PREFIX "cli.")
 
 # Safe files and honest runs (issue 12): output paths, run directories, signals, input caps.
 add_executable(test_cli_safety safety_test.cpp)
@@ -30,4 +30,4 @@ target_link_libraries(test_cli_safety PRIVATE GTest::gtest_main nlohmann_json::n
 target_compile_definitions(test_cli_safety PRIVATE BTFORGE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                                    BTFORGE_BINARY="$<TARGET_FILE:btforge>")
 add_dependencies(test_cli_safety btforge)
-gtest_discover_tests(test_cli_safety)
+gtest_discover_tests(test_cli_safety TEST_PREFIX "cli.")

@@ -23,7 +23,8 @@ std::string edited(const std::string& domain, const std::string& from, const std
   const auto at = text.find(from);
   if (at == std::string::npos) throw std::runtime_error("no " + from + " in " + domain);
   text.replace(at, from.size(), to);
-  const std::string path = ::testing::TempDir() + "edited_" + std::to_string(std::hash<std::string>{}(from + to)) + ".yaml";
+  const std::string path =
+      ::testing::TempDir() + "edited_" + std::to_string(std::hash<std::string>{}(from + to)) + ".yaml";
   std::ofstream(path) << text;
   return path;
 }
@@ -49,7 +50,8 @@ TEST(CliCheckPhysics, ShippedScenesAreValidWithTheirCarryHeight) {
 
 TEST(CliCheckPhysics, SpotMissingFromPlacesIsOneErrorNamingIt) {
   const std::string path =
-      edited("domains/reverse4.yaml", "    spot_b: {kind: spot, at: [0.06, 0.0, 0], tolerance: 0.005, yaw_tolerance_deg: 10}\n", "");
+      edited("domains/reverse4.yaml",
+             "    spot_b: {kind: spot, at: [0.06, 0.0, 0], tolerance: 0.005, yaw_tolerance_deg: 10}\n", "");
   const auto r = run_cli("check " + path);
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_EQ(error_lines(r.err), 1) << r.err;
@@ -64,7 +66,8 @@ TEST(CliCheckPhysics, CarryHeightBelowTheTallestStackIsAnError) {
   const auto r = run_cli("check " + path);
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_EQ(error_lines(r.err), 1) << r.err;
-  EXPECT_TRUE(std::regex_search(r.err, std::regex(R"(:\d+:\d+: error: physics\.gripper\.carry_height 0\.100 m is too low)")))
+  EXPECT_TRUE(
+      std::regex_search(r.err, std::regex(R"(:\d+:\d+: error: physics\.gripper\.carry_height 0\.100 m is too low)")))
       << r.err;
 }
 
@@ -81,7 +84,8 @@ TEST(CliCheckPhysics, BadPhysicsValueIsReportedByCheckNotOnlyByRun) {
   const std::string path = edited("domains/tower3.yaml", "mass: 0.006}", "mass: heavy}");
   const auto r = run_cli("check " + path);
   EXPECT_EQ(r.exit_code, 2);
-  EXPECT_TRUE(std::regex_search(r.err, std::regex(R"(:\d+:\d+: error: physics\.brick\.mass must be a number)"))) << r.err;
+  EXPECT_TRUE(std::regex_search(r.err, std::regex(R"(:\d+:\d+: error: physics\.brick\.mass must be a number)")))
+      << r.err;
 }
 
 #endif

@@ -56,10 +56,12 @@ TEST(CliUsage, UnknownSubcommandAndMissingArgumentsExitTwo) {
 }
 
 TEST(CliRun, TowerSolutionSucceedsInEveryEpisode) {
-  const auto r = run_cli("run domains/tower3.yaml --tree tests/data/tower3.solution.genome --episodes 5 --seed 3 --json");
+  const auto r =
+      run_cli("run domains/tower3.yaml --tree tests/data/tower3.solution.genome --episodes 5 --seed 3 --json");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto j = nlohmann::json::parse(r.out);
-  for (const char* key : {"episodes", "successes", "success_rate", "mean_ticks", "mean_cost", "sim_seconds", "wall_seconds"})
+  for (const char* key :
+       {"episodes", "successes", "success_rate", "mean_ticks", "mean_cost", "sim_seconds", "wall_seconds"})
     EXPECT_TRUE(j.contains(key)) << key;
   EXPECT_EQ(j["episodes"], 5);
   EXPECT_EQ(j["successes"], 5);
@@ -71,8 +73,9 @@ TEST(CliRun, TowerSolutionSucceedsInEveryEpisode) {
 }
 
 TEST(CliRun, RandomActionFailuresAreReproducibleFromTheSeed) {
-  const std::string cmd = "run domains/tower3.yaml --tree tests/data/tower3.solution.genome --episodes 20 "
-                          "--action-failure 0.3 --max-ticks 30 --json --seed ";
+  const std::string cmd =
+      "run domains/tower3.yaml --tree tests/data/tower3.solution.genome --episodes 20 "
+      "--action-failure 0.3 --max-ticks 30 --json --seed ";
   const auto a = nlohmann::json::parse(run_cli(cmd + "11").out);
   const auto b = nlohmann::json::parse(run_cli(cmd + "11").out);
   EXPECT_EQ(a["results"], b["results"]);
@@ -124,7 +127,9 @@ TEST(CliRun, UnclosedGenomeIsAnError) {
 }
 
 TEST(CliRun, AcceptsAtMostOneTreeSource) {
-  EXPECT_EQ(run_cli("run domains/tower3.yaml --genome 's( hand_empty )' --tree tests/data/tower3.solution.genome").exit_code, 2);
+  EXPECT_EQ(
+      run_cli("run domains/tower3.yaml --genome 's( hand_empty )' --tree tests/data/tower3.solution.genome").exit_code,
+      2);
 }
 
 TEST(CliRun, DropInTheSymbolicWorldIsRejected) {
@@ -134,7 +139,8 @@ TEST(CliRun, DropInTheSymbolicWorldIsRejected) {
 }
 
 TEST(CliRun, OutOfRangeProbabilityIsAUsageError) {
-  EXPECT_EQ(run_cli("run domains/tower3.yaml --tree tests/data/tower3.solution.genome --action-failure 1.5").exit_code, 2);
+  EXPECT_EQ(run_cli("run domains/tower3.yaml --tree tests/data/tower3.solution.genome --action-failure 1.5").exit_code,
+            2);
 }
 
 }  // namespace
@@ -150,8 +156,9 @@ TEST(CliShow, EveryTextFormatRoundTripsThroughTheTreeReader) {
   ASSERT_EQ(genome.exit_code, 0) << genome.err;
   for (const char* format : {"xml", "json"}) {
     const std::string path = ::testing::TempDir() + "tower3_tree." + format;
-    const auto written = run_cli(std::string("show domains/tower3.yaml --tree tests/data/tower3.solution.genome --format ") +
-                                 format + " -o " + path);
+    const auto written =
+        run_cli(std::string("show domains/tower3.yaml --tree tests/data/tower3.solution.genome --format ") + format +
+                " -o " + path);
     ASSERT_EQ(written.exit_code, 0) << written.err;
     const auto back = run_cli("show domains/tower3.yaml --tree " + path + " --format genome");
     ASSERT_EQ(back.exit_code, 0) << back.err;
@@ -250,7 +257,8 @@ TEST(CliPlan, BadDomainIsInvalidInputNotNoPlan) {
   const std::string path = ::testing::TempDir() + "bad_plan_domain.yaml";
   {
     std::ofstream out(path);
-    out << "domain: bad\ntypes:\n  block: [a]\npredicates:\n  clear: [block]\nactions: {}\ninit: [clear(z)]\ngoal: []\n";
+    out << "domain: bad\ntypes:\n  block: [a]\npredicates:\n  clear: [block]\nactions: {}\ninit: [clear(z)]\ngoal: "
+           "[]\n";
   }
   const auto r = run_cli("plan " + path);
   EXPECT_EQ(r.exit_code, 2);
@@ -336,7 +344,8 @@ TEST(CliEvolve, SeededRunBeatsOrMatchesThePlannerAndWritesItsFiles) {
   const auto r = run_cli("evolve domains/tower3.yaml --generations 30 --seed 4 --threads 2 --json --out " + dir);
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto j = nlohmann::json::parse(r.out);
-  for (const char* key : {"best_cost", "planner_cost", "generations", "evaluations", "cache_hits", "episodes", "wall_seconds"})
+  for (const char* key :
+       {"best_cost", "planner_cost", "generations", "evaluations", "cache_hits", "episodes", "wall_seconds"})
     EXPECT_TRUE(j.contains(key)) << key;
   EXPECT_LE(j["best_cost"].get<double>(), j["planner_cost"].get<double>());
   for (const char* file : {"generations.csv", "best.genome", "best.xml", "summary.json"})
@@ -346,7 +355,8 @@ TEST(CliEvolve, SeededRunBeatsOrMatchesThePlannerAndWritesItsFiles) {
   ASSERT_EQ(ran.exit_code, 0) << ran.err;
   EXPECT_EQ(nlohmann::json::parse(ran.out)["successes"], 1);
   // Same seed, other thread count: the same answer.
-  const auto one = nlohmann::json::parse(run_cli("evolve domains/tower3.yaml --generations 30 --seed 4 --threads 1 --json").out);
+  const auto one =
+      nlohmann::json::parse(run_cli("evolve domains/tower3.yaml --generations 30 --seed 4 --threads 1 --json").out);
   EXPECT_EQ(one["best_cost"], j["best_cost"]);
   EXPECT_EQ(one["evaluations"], j["evaluations"]);
 }

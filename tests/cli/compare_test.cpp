@@ -123,9 +123,9 @@ struct Column {
   const char* suffix;
 };
 // The report's figure columns after "method | runs" (summary) or "run | seed" (per-run tables).
-const Column kColumns[] = {{"cost", 2, 2, 1.0, ""},         {"success_rate", 1, 1, 100.0, "%"},
-                           {"goal_rate", 1, 1, 100.0, "%"},  {"nodes", 1, 0, 1.0, ""},
-                           {"ticks_to_success", 1, 1, 1.0, ""}, {"wall_seconds", 1, 1, 1000.0, ""}};
+const Column kColumns[] = {
+    {"cost", 2, 2, 1.0, ""},  {"success_rate", 1, 1, 100.0, "%"},  {"goal_rate", 1, 1, 100.0, "%"},
+    {"nodes", 1, 0, 1.0, ""}, {"ticks_to_success", 1, 1, 1.0, ""}, {"wall_seconds", 1, 1, 1000.0, ""}};
 
 // What the summary cell of a column must read, from the CSV's values.
 std::string expected_summary_cell(const std::vector<CsvRow>& rows, const Column& col) {
@@ -138,10 +138,10 @@ std::string expected_summary_cell(const std::vector<CsvRow>& rows, const Column&
   std::string cell = fmt(q7(values, 0.5), decimals) + suffix;
   if (values.size() > 1)
     cell += " [" + fmt(q7(values, 0.25), decimals) + suffix + "–" + fmt(q7(values, 0.75), decimals) + suffix + "]";
-  if (values.size() < rows.size()) cell += " (" + std::to_string(values.size()) + " of " + std::to_string(rows.size()) + ")";
+  if (values.size() < rows.size())
+    cell += " (" + std::to_string(values.size()) + " of " + std::to_string(rows.size()) + ")";
   return cell;
 }
-
 
 // ---- the pure functions ----
 
@@ -246,7 +246,7 @@ TEST(CompareReport, SummaryCellsAreMediansWithTheInterQuartileRange) {
   EXPECT_EQ(table[2][1], "2");
   EXPECT_EQ(table[2][2], "4.00 [3.50–4.50]");
   EXPECT_EQ(table[2][3], "25.0% [12.5%–37.5%]");  // successes 0 and 2 of 4
-  EXPECT_EQ(table[2][6], "11.0 (1 of 2)");         // only run 1 succeeded, after 11 ticks
+  EXPECT_EQ(table[2][6], "11.0 (1 of 2)");        // only run 1 succeeded, after 11 ticks
   const auto planner_table = markdown_table(compare::report_markdown(c), "## planner");
   ASSERT_EQ(planner_table.size(), 2u);
 }
@@ -286,8 +286,9 @@ const CompareRun& tower_run() {
   static const CompareRun run = [] {
     CompareRun r;
     r.dir = ::testing::TempDir() + "compare_tower3_" + std::to_string(::getpid());
-    r.result = run_cli("compare domains/tower3.yaml --runs 3 --generations 40 --episodes 30 --seed 7 --threads 2 --json --out " +
-                       r.dir);
+    r.result = run_cli(
+        "compare domains/tower3.yaml --runs 3 --generations 40 --episodes 30 --seed 7 --threads 2 --json --out " +
+        r.dir);
     return r;
   }();
   return run;
@@ -296,8 +297,8 @@ const CompareRun& tower_run() {
 TEST(CliCompare, WritesEveryFileAndExitsZero) {
   const auto& run = tower_run();
   ASSERT_EQ(run.result.exit_code, 0) << run.result.err;
-  for (const char* file : {"report.md", "comparison.csv", "comparison.json", "cost_vs_episodes.png", "cost_vs_episodes.svg",
-                           "cost_vs_episodes.gp", "curve_ga_seeded.dat", "curve_ga_random.dat"})
+  for (const char* file : {"report.md", "comparison.csv", "comparison.json", "cost_vs_episodes.png",
+                           "cost_vs_episodes.svg", "cost_vs_episodes.gp", "curve_ga_seeded.dat", "curve_ga_random.dat"})
     EXPECT_TRUE(std::filesystem::is_regular_file(run.dir + "/" + file)) << file;
   for (const auto& entry : std::filesystem::directory_iterator(run.dir))
     EXPECT_NE(entry.path().extension(), ".tmp") << "temporary file left behind: " << entry.path();
@@ -372,8 +373,8 @@ TEST(CliCompare, JsonHasTheDocumentedFields) {
   const auto j = nlohmann::json::parse(read_all(run.dir + "/comparison.json"));
   EXPECT_EQ(nlohmann::json::parse(run.result.out), j);  // --json prints the same document
   EXPECT_EQ(j["schema"], "btforge.compare/1");
-  for (const char* key : {"domain", "domain_file", "world", "disturbances", "seed", "evaluation_seed", "runs", "episodes",
-                          "max_ticks", "ga", "planner", "summary", "results", "plots"})
+  for (const char* key : {"domain", "domain_file", "world", "disturbances", "seed", "evaluation_seed", "runs",
+                          "episodes", "max_ticks", "ga", "planner", "summary", "results", "plots"})
     EXPECT_TRUE(j.contains(key)) << key;
   EXPECT_EQ(j["domain"], "tower3");
   EXPECT_EQ(j["runs"], 3);
@@ -391,9 +392,9 @@ TEST(CliCompare, JsonHasTheDocumentedFields) {
   ASSERT_EQ(j["results"].size(), 7u);
   std::set<std::uint64_t> seeds;
   for (const auto& r : j["results"]) {
-    for (const char* key : {"method", "run", "seed", "genome", "nodes", "episodes", "successes", "goals_reached", "cost",
-                            "success_rate", "goal_rate", "ticks_to_success", "wall_seconds", "ga_cost", "generations",
-                            "evaluations", "ga_episodes", "history"})
+    for (const char* key : {"method", "run", "seed", "genome", "nodes", "episodes", "successes", "goals_reached",
+                            "cost", "success_rate", "goal_rate", "ticks_to_success", "wall_seconds", "ga_cost",
+                            "generations", "evaluations", "ga_episodes", "history"})
       EXPECT_TRUE(r.contains(key)) << key;
     if (r["method"] == "planner") {
       EXPECT_TRUE(r["seed"].is_null());
@@ -418,7 +419,8 @@ TEST(CliCompare, SameSeedOtherThreadCountGivesTheSameFigures) {
   const auto& run = tower_run();
   ASSERT_EQ(run.result.exit_code, 0) << run.result.err;
   const std::string dir = run.dir + "_one_thread";
-  const auto again = run_cli("compare domains/tower3.yaml --runs 3 --generations 40 --episodes 30 --seed 7 --threads 1 --out " + dir);
+  const auto again =
+      run_cli("compare domains/tower3.yaml --runs 3 --generations 40 --episodes 30 --seed 7 --threads 1 --out " + dir);
   ASSERT_EQ(again.exit_code, 0) << again.err;
   EXPECT_NE(again.out.find("| ga_seeded | 3 |"), std::string::npos) << again.out;
   const auto a = parse_csv(read_all(run.dir + "/comparison.csv")), b = parse_csv(read_all(dir + "/comparison.csv"));

@@ -40,7 +40,8 @@ void expect_same_summary(const nlohmann::json& a, const nlohmann::json& b) {
 
 TEST(CliEvolveResume, KeepsTheDisturbancesWithoutRepeatingTheFlags) {
   const std::string parts = run_dir("resume_disturbed"), whole = run_dir("straight_disturbed");
-  const auto first = run_cli("evolve domains/tower3.yaml --generations 10 --seed 9 --action-failure 0.1 --out " + parts);
+  const auto first =
+      run_cli("evolve domains/tower3.yaml --generations 10 --seed 9 --action-failure 0.1 --out " + parts);
   ASSERT_EQ(first.exit_code, 0) << first.err;
   const auto cp = nlohmann::json::parse(testing::read_all(parts + "/checkpoint.json"));
   EXPECT_EQ(cp["world"]["name"], "symbolic");
@@ -57,7 +58,8 @@ TEST(CliEvolveResume, KeepsTheDisturbancesWithoutRepeatingTheFlags) {
   EXPECT_FALSE(b["deterministic"].get<bool>());
   EXPECT_EQ(csv_without_wall_time(parts + "/generations.csv"), csv_without_wall_time(whole + "/generations.csv"));
   // The domain has no disturbances: without the stored 0.1 the resumed run would differ.
-  const auto undisturbed = nlohmann::json::parse(run_cli("evolve domains/tower3.yaml --generations 25 --seed 9 --json").out);
+  const auto undisturbed =
+      nlohmann::json::parse(run_cli("evolve domains/tower3.yaml --generations 25 --seed 9 --json").out);
   EXPECT_NE(undisturbed["best_cost"], b["best_cost"]);
 
   // Repeating the stored values is fine.
@@ -70,12 +72,14 @@ TEST(CliEvolveResume, KeepsTheDisturbancesWithoutRepeatingTheFlags) {
 
 TEST(CliEvolveResume, AContradictingFlagExitsTwoNamingFlagStoredAndGivenValue) {
   const std::string dir = run_dir("resume_contradiction");
-  ASSERT_EQ(run_cli("evolve domains/tower3.yaml --generations 5 --seed 3 --action-failure 0.1 --out " + dir).exit_code, 0);
+  ASSERT_EQ(run_cli("evolve domains/tower3.yaml --generations 5 --seed 3 --action-failure 0.1 --out " + dir).exit_code,
+            0);
   const std::string before = testing::read_all(dir + "/checkpoint.json");
 
   const auto failure = run_cli("evolve domains/tower3.yaml --resume " + dir + " --action-failure 0.25");
   EXPECT_EQ(failure.exit_code, 2);
-  EXPECT_NE(failure.err.find("--action-failure 0.25 contradicts the run in " + dir + "/checkpoint.json, which has "
+  EXPECT_NE(failure.err.find("--action-failure 0.25 contradicts the run in " + dir +
+                             "/checkpoint.json, which has "
                              "--action-failure 0.1"),
             std::string::npos)
       << failure.err;

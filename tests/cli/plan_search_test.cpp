@@ -36,7 +36,8 @@ TEST(CliPlanSearch, ProvedUnsolvableAndGaveUpExitThree) {
 }
 
 TEST(CliPlanSearch, ReplanRecoversTheSearchTreeFromRandomActionFailures) {
-  const auto r = run_cli("run tests/planner/data/pabt_gives_up.yaml --episodes 10 --action-failure 0.3 --seed 3 --replan --json");
+  const auto r =
+      run_cli("run tests/planner/data/pabt_gives_up.yaml --episodes 10 --action-failure 0.3 --seed 3 --replan --json");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto j = nlohmann::json::parse(r.out);
   EXPECT_EQ(j["successes"], 10) << r.out;

@@ -25,9 +25,10 @@ inline std::string read_all(const std::string& path) {
 // Runs a shell command in the source tree (so domain paths are relative to it), stdin empty.
 inline CliResult run_shell(const std::string& command) {
   static int counter = 0;
-  const std::string base = ::testing::TempDir() + "btforge_cli_" + std::to_string(::getpid()) + "_" + std::to_string(counter++);
-  const std::string cmd = std::string("cd ") + BTFORGE_SOURCE_DIR + " && " + command + " >" + base + ".out 2>" + base +
-                          ".err </dev/null";
+  const std::string base =
+      ::testing::TempDir() + "btforge_cli_" + std::to_string(::getpid()) + "_" + std::to_string(counter++);
+  const std::string cmd =
+      std::string("cd ") + BTFORGE_SOURCE_DIR + " && " + command + " >" + base + ".out 2>" + base + ".err </dev/null";
   const int status = std::system(cmd.c_str());
   CliResult r;
   r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);

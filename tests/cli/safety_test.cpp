@@ -48,7 +48,7 @@ TEST(SafeOutput, AFifoIsWrittenThroughAndStaysAFifo) {
   const std::string dir = fresh_dir("fifo");
   ASSERT_EQ(::mkfifo((dir + "/pipe").c_str(), 0600), 0);
   const auto r = script("cat " + dir + "/pipe > " + dir + "/received & " + kBinary +
-                           " plan domains/tower3.yaml --format genome -o " + dir + "/pipe; code=$?; wait; exit $code");
+                        " plan domains/tower3.yaml --format genome -o " + dir + "/pipe; code=$?; wait; exit $code");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_TRUE(fs::is_fifo(dir + "/pipe"));
   const auto expected = run_cli("plan domains/tower3.yaml --format genome");
@@ -117,12 +117,14 @@ TEST(SafeRunDirectory, ASecondEvolveOnTheSameDirectoryIsRefusedWithTheHoldersPid
   fs::remove_all(dir);
   // The first run lasts until it is stopped; the second starts once the first holds the lock.
   const auto r = script(kBinary + " evolve domains/tower3.yaml --generations 10000000 --out " + dir +
-                           " >/dev/null 2>&1 & first=$!; for i in $(seq 100); do [ -s " + dir +
-                           "/run.lock ] && break; sleep 0.05; done; " + kBinary +
-                           " evolve domains/tower3.yaml --generations 5 --out " + dir + " --force; second=$?; echo pid=$first; "
-                           "kill -TERM $first; wait $first; echo first=$?; exit $second");
+                        " >/dev/null 2>&1 & first=$!; for i in $(seq 100); do [ -s " + dir +
+                        "/run.lock ] && break; sleep 0.05; done; " + kBinary +
+                        " evolve domains/tower3.yaml --generations 5 --out " + dir +
+                        " --force; second=$?; echo pid=$first; "
+                        "kill -TERM $first; wait $first; echo first=$?; exit $second");
   EXPECT_EQ(r.exit_code, 2) << r.err;
-  const std::string pid = r.out.substr(r.out.find("pid=") + 4, r.out.find('\n', r.out.find("pid=")) - r.out.find("pid=") - 4);
+  const std::string pid =
+      r.out.substr(r.out.find("pid=") + 4, r.out.find('\n', r.out.find("pid=")) - r.out.find("pid=") - 4);
   EXPECT_NE(r.err.find(dir + " is in use by another btforge process (pid " + pid + ")"), std::string::npos) << r.err;
   EXPECT_NE(r.out.find("first=130"), std::string::npos) << r.out;  // SIGTERM: exit 130
   fs::remove_all(dir);
@@ -163,7 +165,8 @@ TEST(SafeRunDirectory, EveryContradictingResumeFlagIsRefused) {
   }
   EXPECT_EQ(read_all(dir + "/checkpoint.json"), before);
   // The stored values repeated are fine.
-  EXPECT_EQ(run_cli("evolve domains/tower3.yaml --resume " + dir + " --seed 3 --population 12 --generations 5").exit_code, 0);
+  EXPECT_EQ(
+      run_cli("evolve domains/tower3.yaml --resume " + dir + " --seed 3 --population 12 --generations 5").exit_code, 0);
   fs::remove_all(dir);
 }
 
@@ -189,9 +192,10 @@ struct Stopped {
   std::string out, err;
 };
 Stopped stop_after(const std::string& args, const char* signal, double delay) {
-  const auto r = script(kBinary + " " + args + " & p=$!; sleep " + std::to_string(delay) +
-                           "; s=$(date +%s%N); kill -" + signal + " $p; wait $p; c=$?; e=$(date +%s%N); "
-                           "echo \"code=$c ns=$((e - s))\" >&2");
+  const auto r =
+      script(kBinary + " " + args + " & p=$!; sleep " + std::to_string(delay) + "; s=$(date +%s%N); kill -" + signal +
+             " $p; wait $p; c=$?; e=$(date +%s%N); "
+             "echo \"code=$c ns=$((e - s))\" >&2");
   Stopped s;
   const auto at = r.err.rfind("code=");
   s.exit_code = std::stoi(r.err.substr(at + 5));
@@ -216,7 +220,8 @@ TEST(SafeSignals, GenerationZeroOfALargePopulationStopsWithin1SecondAndClaimsNot
   const auto s = stop_after("evolve domains/tower3.yaml --population 100000 --generations 1 --out " + dir, "INT", 0.5);
   EXPECT_EQ(s.exit_code, 130);
   EXPECT_LT(s.seconds, 1.0);
-  EXPECT_NE(s.err.find("interrupted before generation 0 was complete; nothing was written"), std::string::npos) << s.err;
+  EXPECT_NE(s.err.find("interrupted before generation 0 was complete; nothing was written"), std::string::npos)
+      << s.err;
   EXPECT_EQ(s.out.find("best cost"), std::string::npos) << s.out;
   EXPECT_EQ(s.out.find("written to"), std::string::npos) << s.out;
   EXPECT_FALSE(fs::exists(dir + "/checkpoint.json"));
@@ -243,7 +248,8 @@ TEST(SafeInputs, EndlessAndHugeInputsStopAtTheCap) {
   EXPECT_NE(r.err.find("larger than the 1 MiB input limit"), std::string::npos) << r.err;
   r = run_cli("run domains/tower3.yaml --tree " + dir + "/parens.genome");
   EXPECT_EQ(r.exit_code, 2);
-  EXPECT_NE(r.err.find("parens.genome:1:1: error: genome token 1: unexpected character '('"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("parens.genome:1:1: error: genome token 1: unexpected character '('"), std::string::npos)
+      << r.err;
   fs::remove_all(dir);
 }
 
@@ -253,7 +259,8 @@ TEST(SafeInputs, DirectoriesMultipleDocumentsAndByteOrderMarks) {
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("is a directory, not a file"), std::string::npos) << r.err;
   EXPECT_EQ(r.err.find("empty domain file"), std::string::npos) << r.err;
-  std::ofstream(dir + "/two.yaml") << read_all(std::string(BTFORGE_SOURCE_DIR) + "/domains/tower3.yaml") << "\n---\ndomain: other\n";
+  std::ofstream(dir + "/two.yaml") << read_all(std::string(BTFORGE_SOURCE_DIR) + "/domains/tower3.yaml")
+                                   << "\n---\ndomain: other\n";
   r = run_cli("check " + dir + "/two.yaml");
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("holds one YAML document; this is document 2"), std::string::npos) << r.err;
@@ -310,7 +317,7 @@ Usage measure(const std::vector<std::string>& args) {
     ::_exit(127);
   }
   int status = 0;
-  rusage usage {};
+  rusage usage{};
   Usage out;
   if (::wait4(child, &status, 0, &usage) != child || !WIFEXITED(status) || WEXITSTATUS(status) != 0) return out;
   out.kib = usage.ru_maxrss;

@@ -119,7 +119,7 @@ TEST(Checkpoint, KilledWithSigkillAndResumedEqualsAnUninterruptedRun) {
   ASSERT_GE(child, 0);
   if (child == 0) {
     Problem slow = p;
-    slow.make_world = [] () -> std::unique_ptr<sim::EpisodeWorld> {
+    slow.make_world = []() -> std::unique_ptr<sim::EpisodeWorld> {
       auto w = std::make_unique<SlowWorld>(tower().grounded);
       w->set_action_failure_probability(0.2);
       return w;
@@ -233,8 +233,9 @@ TEST(Checkpoint, RecordsTheWorldAndRefusesToResumeInAnother) {
   EXPECT_EQ(cp.state->world->disturbances.drop_probability, 0.0);
   const EvolveResult other = resume(tower().problem(0.1), dir);
   EXPECT_EQ(other.status, EvolveStatus::InvalidInput);
-  EXPECT_NE(other.message.find("action failure 0.2, not in the symbolic world, drop 0.0, knock 0.0, action failure 0.1"),
-            std::string::npos)
+  EXPECT_NE(
+      other.message.find("action failure 0.2, not in the symbolic world, drop 0.0, knock 0.0, action failure 0.1"),
+      std::string::npos)
       << other.message;
   // A caller that does not describe its world is not checked.
   Problem undescribed = tower().problem(0.2);

@@ -61,8 +61,9 @@ TEST(CheckpointValidation, AFlippedByteThatKeepsTheJsonValidIsDamage) {
     (void)still_json;
   });
   std::ofstream(dir + "/checkpoint.json", std::ios::binary) << text;
-  EXPECT_NE(damage(dir).find("checkpoint damaged: " + dir + "/checkpoint.json: its content does not match its checksum"),
-            std::string::npos);
+  EXPECT_NE(
+      damage(dir).find("checkpoint damaged: " + dir + "/checkpoint.json: its content does not match its checksum"),
+      std::string::npos);
   std::filesystem::remove_all(dir);
 }
 
@@ -88,7 +89,8 @@ TEST(CheckpointValidation, SealedButWrongValuesAreRefused) {
       {"not in the cache", [](nlohmann::json& j) { j["population"][0] = "s( foo("; }, "was never evaluated"},
       {"not a genome", [](nlohmann::json& j) { j["best"] = "s( foo("; }, "'s( foo(' is not a genome"},
       {"negative generation", [](nlohmann::json& j) { j["generation"] = -5; }, "generation -5 is not in 0..3"},
-      {"huge generation", [](nlohmann::json& j) { j["generation"] = 1e30; }, "field 'generation' does not hold a valid value"},
+      {"huge generation", [](nlohmann::json& j) { j["generation"] = 1e30; },
+       "field 'generation' does not hold a valid value"},
       {"probability 7", [](nlohmann::json& j) { j["config"]["p_add"] = 7.0; }, "config: "},
       {"1000 elites", [](nlohmann::json& j) { j["config"]["elites"] = 1000; }, "checkpoint damaged"},
       {"negative count", [](nlohmann::json& j) { j["counters"]["episodes"] = -1; }, "field 'counters'"},

@@ -88,8 +88,7 @@ class SleepyWorld : public sim::SymbolicWorld {
   void reset(std::uint64_t seed) override {
     const int now = ++in_flight_;
     int seen = most_.load();
-    while (now > seen && !most_.compare_exchange_weak(seen, now)) {
-    }
+    while (now > seen && !most_.compare_exchange_weak(seen, now)) {}
     std::this_thread::sleep_for(std::chrono::milliseconds(3));
     --in_flight_;
     SymbolicWorld::reset(seed);
@@ -103,8 +102,9 @@ class SleepyWorld : public sim::SymbolicWorld {
 TEST(Evaluation, TwoThreadsRunEpisodesAtTheSameTime) {
   for (int threads : {1, 2}) {
     std::atomic<int> in_flight{0}, most{0};
-    LocalEvaluator ev([&]() -> std::unique_ptr<sim::EpisodeWorld> { return std::make_unique<SleepyWorld>(in_flight, most); },
-                      {tower().domain.cost, 50}, threads);
+    LocalEvaluator ev(
+        [&]() -> std::unique_ptr<sim::EpisodeWorld> { return std::make_unique<SleepyWorld>(in_flight, most); },
+        {tower().domain.cost, 50}, threads);
     ASSERT_EQ(ev.evaluate(some_batch(20, 2), {}).size(), 20u);
     EXPECT_EQ(most.load(), threads);
   }

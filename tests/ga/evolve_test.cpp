@@ -78,7 +78,9 @@ TEST(Evolve, SeededFromThePlannersTreeNeverReturnsWorse) {
 TEST(Evolve, NoGenomeIsEvaluatedTwiceInADeterministicWorld) {
   std::atomic<std::uint64_t> resets{0};
   Problem p = tower().problem();
-  p.make_world = [&]() -> std::unique_ptr<sim::EpisodeWorld> { return std::make_unique<CountingWorld>(tower().grounded, resets); };
+  p.make_world = [&]() -> std::unique_ptr<sim::EpisodeWorld> {
+    return std::make_unique<CountingWorld>(tower().grounded, resets);
+  };
   const std::string dir = temp_dir("cache");
   RunOptions options;
   options.out_dir = dir;
@@ -238,7 +240,8 @@ TEST(Evolve, ProgressAndOutputFiles) {
   EXPECT_EQ(xml.tree, r.best);
 
   const auto summary = nlohmann::json::parse(testing::slurp(dir + "/summary.json"));
-  for (const char* key : {"best_cost", "planner_cost", "generations", "evaluations", "cache_hits", "episodes", "wall_seconds"})
+  for (const char* key :
+       {"best_cost", "planner_cost", "generations", "evaluations", "cache_hits", "episodes", "wall_seconds"})
     EXPECT_TRUE(summary.contains(key)) << key;
   EXPECT_EQ(summary["best_cost"].get<double>(), r.best_cost);
   EXPECT_EQ(summary["planner_cost"].get<double>(), *r.planner_cost);

@@ -28,7 +28,8 @@ TEST_F(MutationTest, AddLeafInsertsAmongTheChildren) {
   expect_valid();
   EXPECT_EQ(text(), "s( f( on(red,target) holding(red) place(red,target) ) pick(red,table) press(green,red) )");
   ASSERT_TRUE(add_leaf(t, 0, 3, tower().leaf("hand_empty")));
-  EXPECT_EQ(text(), "s( f( on(red,target) holding(red) place(red,target) ) pick(red,table) press(green,red) hand_empty )");
+  EXPECT_EQ(text(),
+            "s( f( on(red,target) holding(red) place(red,target) ) pick(red,table) press(green,red) hand_empty )");
   EXPECT_FALSE(add_leaf(t, 2, 0, tower().leaf("hand_empty"))) << "a leaf has no children";
 }
 
@@ -181,7 +182,8 @@ TEST_F(MutationTest, MutateKindAppliesExactlyThatKind) {
     EXPECT_EQ(m->structure_error(), "") << to_string(kind);
     EXPECT_NE(*m, parent) << to_string(kind);
   }
-  const int delta_add = static_cast<int>(mutate_kind(t, MutationKind::AddLeaf, genes, rng)->size()) - static_cast<int>(t.size());
+  const int delta_add =
+      static_cast<int>(mutate_kind(t, MutationKind::AddLeaf, genes, rng)->size()) - static_cast<int>(t.size());
   EXPECT_EQ(delta_add, 1);
 }
 
@@ -217,7 +219,8 @@ TEST_F(MutationTest, ProbabilitiesChooseTheOperation) {
   for (int k = 0; k < 300; ++k) {
     const Mutant a = mutate(t, genes, only_add, rng);
     ASSERT_TRUE(a.ok);
-    EXPECT_TRUE(a.kind == MutationKind::AddLeaf || a.kind == MutationKind::AddControl || a.kind == MutationKind::AddUpNode);
+    EXPECT_TRUE(a.kind == MutationKind::AddLeaf || a.kind == MutationKind::AddControl ||
+                a.kind == MutationKind::AddUpNode);
     const Mutant d = mutate(t, genes, only_delete, rng);
     ASSERT_TRUE(d.ok);
     EXPECT_TRUE(d.kind == MutationKind::DeleteLeaf || d.kind == MutationKind::DeleteSoleLeafWithParent ||

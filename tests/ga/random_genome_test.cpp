@@ -31,7 +31,8 @@ TEST(RandomGenome, SameSeedSameGenome) {
   testing::Tower tower;
   const GeneSet genes = tower.genes();
   Rng a(99), b(99);
-  for (int k = 0; k < 50; ++k) EXPECT_EQ(random_genome(genes, {6, 0.5, 1000}, a), random_genome(genes, {6, 0.5, 1000}, b));
+  for (int k = 0; k < 50; ++k)
+    EXPECT_EQ(random_genome(genes, {6, 0.5, 1000}, a), random_genome(genes, {6, 0.5, 1000}, b));
 }
 
 TEST(RandomGenome, RejectsLengthOne) {

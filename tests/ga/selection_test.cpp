@@ -66,7 +66,8 @@ TEST(Selection, ElitistTakesTheCheapestInOrder) {
 TEST(Selection, SameSeedSameSelection) {
   Rng a(42), b(42);
   const auto costs = costs_0_to(16);
-  EXPECT_EQ(select_parents(SelectionMethod::Tournament, costs, 6, a), select_parents(SelectionMethod::Tournament, costs, 6, b));
+  EXPECT_EQ(select_parents(SelectionMethod::Tournament, costs, 6, a),
+            select_parents(SelectionMethod::Tournament, costs, 6, b));
 }
 
 }  // namespace

@@ -68,9 +68,9 @@ bool temporary_exists(const std::string& path) {
 
 struct KillStats {
   int rounds = 0;
-  int torn = 0;             // the file was not one complete version after a kill
-  int killed_mid_write = 0; // a temporary was left behind: the kill hit a write in progress
-  int advanced = 0;         // the file held a newer version than before the round
+  int torn = 0;              // the file was not one complete version after a kill
+  int killed_mid_write = 0;  // a temporary was left behind: the kill hit a write in progress
+  int advanced = 0;          // the file held a newer version than before the round
 };
 
 // Forks `rounds` writers that loop `write(path, version_content(v))` for v = next, next + 1,
@@ -128,8 +128,8 @@ TEST(AtomicFileKill, KilledWriterNeverLeavesATornFile) {
                                        [](const std::string& p, const std::string& c) {
                                          if (!io::write_file_atomically(p, c).empty()) ::_exit(3);
                                        });
-  std::cout << stats.rounds << " kills: " << stats.killed_mid_write << " inside a write, "
-            << stats.advanced << " after a newer version landed, " << stats.torn << " torn\n";
+  std::cout << stats.rounds << " kills: " << stats.killed_mid_write << " inside a write, " << stats.advanced
+            << " after a newer version landed, " << stats.torn << " torn\n";
   EXPECT_EQ(stats.rounds, 60);
   EXPECT_EQ(stats.torn, 0);
   // The test means something only if kills landed inside writes and writes also completed.
@@ -141,15 +141,15 @@ TEST(AtomicFileKill, KilledWriterNeverLeavesATornFile) {
 TEST(AtomicFileKill, TheHarnessCatchesATruncatingWriter) {
   const std::string path = ::testing::TempDir() + "btforge_naive_kill_" + std::to_string(::getpid());
   const auto write_time = one_write_time(path);
-  const KillStats stats = kill_writers(path, 60, 3 * write_time + std::chrono::microseconds(500),
-                                       [](const std::string& p, const std::string& c) {
-                                         // What the helper must not be: truncate, then write in pieces.
-                                         const int fd = ::open(p.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0666);
-                                         if (fd < 0) ::_exit(3);
-                                         for (std::size_t done = 0; done < c.size(); done += 65536)
-                                           if (::write(fd, c.data() + done, std::min<std::size_t>(65536, c.size() - done)) < 0) ::_exit(3);
-                                         ::close(fd);
-                                       });
+  const KillStats stats = kill_writers(
+      path, 60, 3 * write_time + std::chrono::microseconds(500), [](const std::string& p, const std::string& c) {
+        // What the helper must not be: truncate, then write in pieces.
+        const int fd = ::open(p.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0666);
+        if (fd < 0) ::_exit(3);
+        for (std::size_t done = 0; done < c.size(); done += 65536)
+          if (::write(fd, c.data() + done, std::min<std::size_t>(65536, c.size() - done)) < 0) ::_exit(3);
+        ::close(fd);
+      });
   std::cout << stats.rounds << " kills of the truncating writer: " << stats.torn << " torn\n";
   EXPECT_GT(stats.torn, 0);
   std::remove(path.c_str());

@@ -204,7 +204,8 @@ TEST(InputFile, ADirectoryAndAnEndlessDeviceAreErrors) {
   std::string content;
   EXPECT_EQ(io::read_input_file("/", content), "is a directory, not a file");
   io::set_max_input_bytes(1 << 20);
-  EXPECT_EQ(io::read_input_file("/dev/zero", content), "is larger than the 1 MiB input limit (raise it with --max-input-mb)");
+  EXPECT_EQ(io::read_input_file("/dev/zero", content),
+            "is larger than the 1 MiB input limit (raise it with --max-input-mb)");
   EXPECT_TRUE(content.empty());
   io::set_max_input_bytes(io::kDefaultMaxInputBytes);
   const std::string dir = fresh_dir("input_ok");

@@ -1,4 +1,4 @@
-add_executable(btforge_model_tests
+add_executable(test_model
   loader_test.cpp
   bad_corpus_test.cpp
   grounding_test.cpp
@@ -10,9 +10,9 @@ add_executable(btforge_model_tests
   yaml_language_test.cpp
   yaml_location_test.cpp
 )
-target_link_libraries(btforge_model_tests PRIVATE btforge_model btforge_bt GTest::gtest_main)
-target_compile_definitions(btforge_model_tests PRIVATE
+target_link_libraries(test_model PRIVATE btforge_model btforge_bt GTest::gtest_main)
+target_compile_definitions(test_model PRIVATE
   BTFORGE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   BTFORGE_MODEL_BAD_DIR="${CMAKE_CURRENT_SOURCE_DIR}/bad"
   BTFORGE_MODEL_BAD_PDDL_DIR="${CMAKE_CURRENT_SOURCE_DIR}/bad_pddl")
-gtest_discover_tests(btforge_model_tests TEST_PREFIX "model." DISCOVERY_TIMEOUT 60)
+gtest_discover_tests(test_model TEST_PREFIX "model." DISCOVERY_TIMEOUT 60)

@@ -19,7 +19,9 @@ namespace {
 
 using testing::Expected;
 
-std::vector<Expected> read_manifest() { return testing::read_manifest(std::string(BTFORGE_MODEL_BAD_DIR) + "/EXPECTED.tsv"); }
+std::vector<Expected> read_manifest() {
+  return testing::read_manifest(std::string(BTFORGE_MODEL_BAD_DIR) + "/EXPECTED.tsv");
+}
 
 std::set<std::string> yaml_files() {
   std::set<std::string> out;
@@ -59,9 +61,8 @@ TEST(BadCorpus, EachFileFailsWithItsExpectedError) {
       failed = !g.grounded.has_value();
     }
     EXPECT_TRUE(failed);
-    const auto it = std::find_if(diagnostics.begin(), diagnostics.end(), [&](const Diagnostic& d) {
-      return d.severity == Severity::Error;
-    });
+    const auto it = std::find_if(diagnostics.begin(), diagnostics.end(),
+                                 [&](const Diagnostic& d) { return d.severity == Severity::Error; });
     ASSERT_NE(it, diagnostics.end());
     std::string all;
     for (const auto& d : diagnostics) all += "\n  " + d.str();

@@ -50,8 +50,7 @@ TEST_P(ShippedDomain, LoadsGroundsAndItsSolutionReachesTheGoal) {
   EXPECT_EQ(g.action_count(), s.actions);
   EXPECT_FALSE(g.goal.empty());
 
-  const std::string genome =
-      read(std::string(BTFORGE_SOURCE_DIR) + "/tests/data/" + s.name + ".solution.genome");
+  const std::string genome = read(std::string(BTFORGE_SOURCE_DIR) + "/tests/data/" + s.name + ".solution.genome");
   ASSERT_FALSE(genome.empty());
   const bt::GenomeParse parsed = bt::parse_genome(genome, g.vocabulary);
   ASSERT_TRUE(parsed.ok()) << parsed.errors.front().message;

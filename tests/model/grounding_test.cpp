@@ -70,9 +70,9 @@ TEST(GroundedOwnership, AGroundedOutlivesTheDomainItCameFrom) {
 }
 
 TEST_F(BaseGrounding, LiteralIdsAreDenseInPredicateThenArgumentOrder) {
-  const std::vector<std::string> expected = {
-      "on(a,a)",  "on(a,b)",  "on(a,table)", "on(b,a)",    "on(b,b)",   "on(b,table)",
-      "clear(a)", "clear(b)", "clear(table)", "holding(a)", "holding(b)", "hand_empty"};
+  const std::vector<std::string> expected = {"on(a,a)",      "on(a,b)",     "on(a,table)", "on(b,a)",
+                                             "on(b,b)",      "on(b,table)", "clear(a)",    "clear(b)",
+                                             "clear(table)", "holding(a)",  "holding(b)",  "hand_empty"};
   EXPECT_EQ(g.literal_names, expected);
   for (std::size_t i = 0; i < g.literals.size(); ++i) {
     EXPECT_EQ(domain.atom_name(g.literals[i]), g.literal_names[i]);
@@ -93,9 +93,8 @@ TEST_F(BaseGrounding, FindLiteralRejectsWhatWasNotGrounded) {
 TEST_F(BaseGrounding, ActionsBindDistinctObjectsInParameterOrder) {
   std::vector<std::string> names;
   for (const auto& a : g.actions) names.push_back(a.name);
-  EXPECT_EQ(names, (std::vector<std::string>{"pick(a,b)", "pick(a,table)", "pick(b,a)", "pick(b,table)",
-                                             "place(a,b)", "place(a,table)", "place(b,a)",
-                                             "place(b,table)"}));
+  EXPECT_EQ(names, (std::vector<std::string>{"pick(a,b)", "pick(a,table)", "pick(b,a)", "pick(b,table)", "place(a,b)",
+                                             "place(a,table)", "place(b,a)", "place(b,table)"}));
   for (const auto& a : g.actions) {
     ASSERT_EQ(a.args.size(), 2u);
     EXPECT_NE(a.args[0], a.args[1]) << a.name;
@@ -128,8 +127,8 @@ TEST_F(BaseGrounding, AchieversAndDeleters) {
 }
 
 TEST_F(BaseGrounding, InitAndGoal) {
-  EXPECT_EQ(g.init, (std::vector<LiteralId>{lit("hand_empty"), lit("on(a,table)"), lit("on(b,a)"),
-                                            lit("clear(b)"), lit("clear(table)")}));
+  EXPECT_EQ(g.init, (std::vector<LiteralId>{lit("hand_empty"), lit("on(a,table)"), lit("on(b,a)"), lit("clear(b)"),
+                                            lit("clear(table)")}));
   EXPECT_EQ(g.goal, (std::vector<LiteralId>{lit("on(a,b)")}));
 }
 
@@ -205,8 +204,11 @@ TEST(Grounding, HugeDomainFailsFastWithoutOverflow) {
     params += (i ? ", v" : "v") + std::to_string(i) + ": thing";
     pre += (i ? ", q(v" : "q(v") + std::to_string(i) + ")";
   }
-  const std::string text = "domain: huge\ntypes:\n  thing: [" + objs + "]\npredicates:\n  q: [thing]\n"
-                           "actions:\n  a:\n    params: {" + params + "}\n    pre: [" + pre + "]\n"
+  const std::string text = "domain: huge\ntypes:\n  thing: [" + objs +
+                           "]\npredicates:\n  q: [thing]\n"
+                           "actions:\n  a:\n    params: {" +
+                           params + "}\n    pre: [" + pre +
+                           "]\n"
                            "    add: [q(v0)]\ninit: [q(o1)]\ngoal: [q(o2)]\n";
   const Domain d = load_ok(text);
   GroundLimits full;
@@ -216,7 +218,8 @@ TEST(Grounding, HugeDomainFailsFastWithoutOverflow) {
   double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   EXPECT_FALSE(r.grounded);
   ASSERT_EQ(r.diagnostics.size(), 1u);
-  EXPECT_NE(r.diagnostics[0].message.find("ground actions, more than the limit " + std::to_string(GroundLimits::kDefaultMaxGroundActions) + " (--max-ground)"),
+  EXPECT_NE(r.diagnostics[0].message.find("ground actions, more than the limit " +
+                                          std::to_string(GroundLimits::kDefaultMaxGroundActions) + " (--max-ground)"),
             std::string::npos)
       << r.diagnostics[0].message;
   EXPECT_LT(ms, 100.0);
@@ -233,15 +236,15 @@ TEST(Grounding, HugeDomainFailsFastWithoutOverflow) {
 TEST(Grounding, LiteralCountIsBoundedToo) {
   std::string objs;
   for (int i = 0; i < 400; ++i) objs += (i ? ", o" : "o") + std::to_string(i);
-  const std::string text = "domain: wide\ntypes:\n  t: [" + objs + "]\npredicates:\n  r: [t, t, t]\n"
+  const std::string text = "domain: wide\ntypes:\n  t: [" + objs +
+                           "]\npredicates:\n  r: [t, t, t]\n"
                            "actions:\n  a:\n    params: {x: t}\n    pre: [r(x, x, x)]\n    add: []\n"
                            "init: []\ngoal: [r(o1, o2, o3)]\n";
   const Domain d = load_ok(text);
   const GroundResult r = ground(d);  // 400^3 = 64 million literals
   EXPECT_FALSE(r.grounded);
   ASSERT_EQ(r.diagnostics.size(), 1u);
-  EXPECT_EQ(r.diagnostics[0].message,
-            "grounding would create 64000000 ground literals, more than the limit 10000000");
+  EXPECT_EQ(r.diagnostics[0].message, "grounding would create 64000000 ground literals, more than the limit 10000000");
 }
 
 TEST(Grounding, WarnsAboutActionsThatCanNeverApply) {
@@ -267,9 +270,10 @@ TEST(Grounding, ReachabilityFollowsChainsOfActions) {
 }
 
 TEST(Grounding, WarnsAboutActionsWithoutGroundings) {
-  const std::string text = testing::with_line(16, "    del: [hand_empty, on(x, s)]\n"
-                                                  "  swap:\n    params: {p1x: place, p2x: place}\n"
-                                                  "    pre: [clear(p1x), clear(p2x)]\n    add: [hand_empty]");
+  const std::string text = testing::with_line(16,
+                                              "    del: [hand_empty, on(x, s)]\n"
+                                              "  swap:\n    params: {p1x: place, p2x: place}\n"
+                                              "    pre: [clear(p1x), clear(p2x)]\n    add: [hand_empty]");
   const GroundResult r = ground(load_ok(text));
   ASSERT_TRUE(r.grounded);
   ASSERT_EQ(r.diagnostics.size(), 1u);
@@ -293,7 +297,8 @@ std::string blocksworld(int blocks) {
     objs += (i ? ", " : "") + b;
     init += ", ontable(" + b + "), clear(" + b + ")";
   }
-  return "domain: bw\ntypes:\n  block: [" + objs + "]\n"
+  return "domain: bw\ntypes:\n  block: [" + objs +
+         "]\n"
          "predicates: {on: [block, block], ontable: [block], clear: [block], holding: [block], hand_empty: []}\n"
          "actions:\n"
          "  pickup: {params: {x: block}, pre: [hand_empty, clear(x), ontable(x)], add: [holding(x)],"
@@ -304,7 +309,8 @@ std::string blocksworld(int blocks) {
          " add: [on(x, y), clear(x), hand_empty], del: [holding(x), clear(y)]}\n"
          "  unstack: {params: {x: block, y: block}, pre: [hand_empty, clear(x), on(x, y)],"
          " add: [holding(x), clear(y)], del: [hand_empty, clear(x), on(x, y)]}\n"
-         "init: [" + init + "]\ngoal: [on(b0, b1)]\n";
+         "init: [" +
+         init + "]\ngoal: [on(b0, b1)]\n";
 }
 
 TEST(Grounding, FiftyBlockBlocksworldGroundsEveryLiteralAndAction) {
@@ -313,7 +319,8 @@ TEST(Grounding, FiftyBlockBlocksworldGroundsEveryLiteralAndAction) {
   for (int run = 0; run < 5; ++run) {
     const auto t0 = std::chrono::steady_clock::now();
     const GroundResult r = ground(d);
-    best_ms = std::min(best_ms, std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+    best_ms =
+        std::min(best_ms, std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
     ASSERT_TRUE(r.grounded);
     EXPECT_EQ(r.grounded->literal_count(), 2500u + 3u * 50u + 1u);
     EXPECT_EQ(r.grounded->action_count(), 50u + 50u + 2u * 50u * 49u);

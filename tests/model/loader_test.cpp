@@ -55,7 +55,8 @@ TEST(Loader, BaseDomainLoadsWithoutDiagnostics) {
 
 TEST(Loader, ReservedNames) {
   for (const char* n : {"s", "f", "p", "p2", "p10", "sm", "fm", "p0"}) EXPECT_TRUE(bt::is_reserved_genome_word(n)) << n;
-  for (const char* n : {"", "sp", "pick", "p2a", "fmx", "S", "place"}) EXPECT_FALSE(bt::is_reserved_genome_word(n)) << n;
+  for (const char* n : {"", "sp", "pick", "p2a", "fmx", "S", "place"})
+    EXPECT_FALSE(bt::is_reserved_genome_word(n)) << n;
 }
 
 // ----- YAML and sections ----------------------------------------------------------------------
@@ -68,8 +69,7 @@ TEST(LoaderErrors, EmptyFile) {
   const LoadResult r = load_domain_text("", "d.yaml");
   ASSERT_FALSE(r.domain);
   ASSERT_EQ(r.diagnostics.size(), 1u);
-  EXPECT_EQ(r.diagnostics[0].str().rfind("d.yaml:1:1: error: empty domain file", 0), 0u)
-      << r.diagnostics[0].str();
+  EXPECT_EQ(r.diagnostics[0].str().rfind("d.yaml:1:1: error: empty domain file", 0), 0u) << r.diagnostics[0].str();
 }
 
 TEST(LoaderErrors, RootNotAMap) {
@@ -79,8 +79,7 @@ TEST(LoaderErrors, RootNotAMap) {
 TEST(LoaderErrors, MissingRequiredSection) {
   auto lines = testing::base_lines();
   lines.pop_back();  // no goal
-  EXPECT_TRUE(first_error_is(testing::join_lines(lines), 1, 1, "domain",
-                             "missing required section 'goal'"));
+  EXPECT_TRUE(first_error_is(testing::join_lines(lines), 1, 1, "domain", "missing required section 'goal'"));
 }
 
 TEST(LoaderErrors, MisspeltSectionSuggestsClosest) {
@@ -127,8 +126,8 @@ TEST(LoaderErrors, ScalarWhereMapExpectedInParams) {
 }
 
 TEST(LoaderErrors, ListItemThatIsAMap) {
-  EXPECT_TRUE(first_error_is(with_line(15, "    add: [holding(x), {clear: s}]"), 15, 23, "{",
-                             "must be a literal such as"));
+  EXPECT_TRUE(
+      first_error_is(with_line(15, "    add: [holding(x), {clear: s}]"), 15, 23, "{", "must be a literal such as"));
 }
 
 TEST(LoaderErrors, ActionBodyNotAMap) {
@@ -146,8 +145,8 @@ TEST(LoaderErrors, UnknownActionKeySuggests) {
 // ----- unknown names --------------------------------------------------------------------------
 
 TEST(LoaderErrors, UnknownPredicateInAction) {
-  EXPECT_TRUE(first_error_is(with_line(14, "    pre: [hand_empty, clearr(x), on(x, s)]"), 14, 23,
-                             "clearr", "unknown predicate 'clearr'; did you mean 'clear'?"));
+  EXPECT_TRUE(first_error_is(with_line(14, "    pre: [hand_empty, clearr(x), on(x, s)]"), 14, 23, "clearr",
+                             "unknown predicate 'clearr'; did you mean 'clear'?"));
 }
 
 TEST(LoaderErrors, ActionUsedAsPredicate) {
@@ -170,8 +169,8 @@ TEST(LoaderErrors, UnknownTypeInParams) {
 }
 
 TEST(LoaderErrors, UnknownObjectInInit) {
-  EXPECT_TRUE(first_error_is(with_line(22, "init: [hand_empty, on(a, tabel), on(b, a), clear(b), clear(table)]"),
-                             22, 26, "tabel", "unknown object 'tabel' in init; did you mean 'table'?"));
+  EXPECT_TRUE(first_error_is(with_line(22, "init: [hand_empty, on(a, tabel), on(b, a), clear(b), clear(table)]"), 22,
+                             26, "tabel", "unknown object 'tabel' in init; did you mean 'table'?"));
 }
 
 TEST(LoaderErrors, UnknownParameterInAction) {
@@ -180,8 +179,8 @@ TEST(LoaderErrors, UnknownParameterInAction) {
 }
 
 TEST(LoaderErrors, TypeUsedAsArgument) {
-  EXPECT_TRUE(first_error_is(with_line(15, "    add: [holding(block), clear(s)]"), 15, 19, "block",
-                             "'block' is a type"));
+  EXPECT_TRUE(
+      first_error_is(with_line(15, "    add: [holding(block), clear(s)]"), 15, 19, "block", "'block' is a type"));
 }
 
 // ----- arity and types ------------------------------------------------------------------------
@@ -197,14 +196,15 @@ TEST(LoaderErrors, TooManyArgumentsPointsAtTheFirstExtra) {
 }
 
 TEST(LoaderErrors, ArgumentsToANullaryPredicate) {
-  EXPECT_TRUE(first_error_is(with_line(22, "init: [hand_empty(a), on(a, table), on(b, a), clear(b), clear(table)]"),
-                             22, 19, "a", "'hand_empty' takes 0 arguments, got 1"));
+  EXPECT_TRUE(first_error_is(with_line(22, "init: [hand_empty(a), on(a, table), on(b, a), clear(b), clear(table)]"), 22,
+                             19, "a", "'hand_empty' takes 0 arguments, got 1"));
 }
 
 TEST(LoaderErrors, ParameterTypeMismatch) {
   // s is a support; holding wants a block.
-  EXPECT_TRUE(first_error_is(with_line(15, "    add: [holding(s), clear(s)]"), 15, 19, "s",
-                             "type mismatch: parameter 's' is a 'support' but argument 1 of 'holding' must be a 'block'"));
+  EXPECT_TRUE(
+      first_error_is(with_line(15, "    add: [holding(s), clear(s)]"), 15, 19, "s",
+                     "type mismatch: parameter 's' is a 'support' but argument 1 of 'holding' must be a 'block'"));
 }
 
 TEST(LoaderErrors, ObjectTypeMismatchInGoal) {
@@ -220,8 +220,8 @@ TEST(LoaderErrors, ConstantTypeMismatchInAction) {
 // ----- names ----------------------------------------------------------------------------------
 
 TEST(LoaderErrors, NameUsedForPredicateAndAction) {
-  EXPECT_TRUE(first_error_is(with_line(17, "  holding:"), 17, 3, "holding",
-                             "'holding' names both a predicate and an action"));
+  EXPECT_TRUE(
+      first_error_is(with_line(17, "  holding:"), 17, 3, "holding", "'holding' names both a predicate and an action"));
 }
 
 TEST(LoaderErrors, ReservedPredicateName) {
@@ -276,13 +276,11 @@ TEST(LoaderErrors, UnclosedParenthesisDoesNotSwallowTheNextLiteral) {
 }
 
 TEST(LoaderErrors, ExtraClosingParenthesis) {
-  EXPECT_TRUE(first_error_is(with_line(15, "    add: [holding(x)), clear(s)]"), 15, 21, ")",
-                             "')' without '('"));
+  EXPECT_TRUE(first_error_is(with_line(15, "    add: [holding(x)), clear(s)]"), 15, 21, ")", "')' without '('"));
 }
 
 TEST(LoaderErrors, NestedParentheses) {
-  EXPECT_TRUE(first_error_is(with_line(15, "    add: [holding(on(x)), clear(s)]"), 15, 21, "(",
-                             "nested parentheses"));
+  EXPECT_TRUE(first_error_is(with_line(15, "    add: [holding(on(x)), clear(s)]"), 15, 21, "(", "nested parentheses"));
 }
 
 TEST(LoaderErrors, UnexpectedCharacter) {
@@ -305,24 +303,23 @@ TEST(LoaderErrors, SingleQuotedLiteralColumnIsInsideTheQuotes) {
 }
 
 TEST(LoaderErrors, BlockListLiteralColumn) {
-  EXPECT_TRUE(first_error_is(with_line(23, "goal:\n  - on(a, b)\n  - on(b, qq)"), 25, 11, "qq",
-                             "unknown object 'qq'"));
+  EXPECT_TRUE(first_error_is(with_line(23, "goal:\n  - on(a, b)\n  - on(b, qq)"), 25, 11, "qq", "unknown object 'qq'"));
 }
 
 // ----- ground literals ------------------------------------------------------------------------
 
 TEST(LoaderErrors, InitLiteralNotGround) {
-  EXPECT_TRUE(first_error_is(with_line(22, "init: [hand_empty, on(x, table), on(b, a), clear(b), clear(table)]"),
-                             22, 23, "x", "init literal 'on(x, table)' is not ground: 'x' is a parameter name"));
+  EXPECT_TRUE(first_error_is(with_line(22, "init: [hand_empty, on(x, table), on(b, a), clear(b), clear(table)]"), 22,
+                             23, "x", "init literal 'on(x, table)' is not ground: 'x' is a parameter name"));
 }
 
 TEST(LoaderErrors, GoalLiteralNotGround) {
-  EXPECT_TRUE(first_error_is(with_line(23, "goal: [on(a, s)]"), 23, 14, "s",
-                             "goal literal 'on(a, s)' is not ground"));
+  EXPECT_TRUE(first_error_is(with_line(23, "goal: [on(a, s)]"), 23, 14, "s", "goal literal 'on(a, s)' is not ground"));
 }
 
 TEST(LoaderErrors, GoalLiteralWithATypeIsNotGround) {
-  EXPECT_TRUE(first_error_is(with_line(23, "goal: [on(block, b)]"), 23, 11, "block", "'block' is a type, not an object"));
+  EXPECT_TRUE(
+      first_error_is(with_line(23, "goal: [on(block, b)]"), 23, 11, "block", "'block' is a type, not an object"));
 }
 
 // ----- numbers --------------------------------------------------------------------------------
@@ -360,9 +357,9 @@ TEST(LoaderErrors, DurationNotAnInteger) {
 
 TEST(Loader, CollectsSeveralErrorsInFileOrder) {
   auto lines = testing::base_lines();
-  lines[6] = "  on: [block, suport]";                             // 7:15
-  lines[13] = "    pre: [hand_empty, clear(x), on(x, q)]";        // 14:39
-  lines[22] = "goal: [on(a, zz)]";                                // 23:14
+  lines[6] = "  on: [block, suport]";                       // 7:15
+  lines[13] = "    pre: [hand_empty, clear(x), on(x, q)]";  // 14:39
+  lines[22] = "goal: [on(a, zz)]";                          // 23:14
   const LoadResult r = load_domain_text(testing::join_lines(lines), "d.yaml");
   ASSERT_FALSE(r.domain);
   std::vector<std::pair<int, int>> at;
@@ -397,26 +394,24 @@ TEST(LoaderWarnings, UnusedPredicateWarnsAndLoads) {
 }
 
 TEST(LoaderWarnings, UnusedParameterWarns) {
-  const LoadResult r =
-      load_domain_text(with_line(18, "    params: {x: block, s: support, t: place}"), "d.yaml");
+  const LoadResult r = load_domain_text(with_line(18, "    params: {x: block, s: support, t: place}"), "d.yaml");
   ASSERT_TRUE(r.domain.has_value());
   ASSERT_EQ(r.diagnostics.size(), 1u);
   EXPECT_EQ(r.diagnostics[0].severity, Severity::Warning);
   EXPECT_EQ(r.diagnostics[0].loc.line, 18);
   EXPECT_EQ(r.diagnostics[0].loc.column, 36);
-  EXPECT_NE(r.diagnostics[0].message.find("parameter 't' of action 'place' is never used"),
-            std::string::npos);
+  EXPECT_NE(r.diagnostics[0].message.find("parameter 't' of action 'place' is never used"), std::string::npos);
 }
 
 // ----- optional sections ----------------------------------------------------------------------
 
 TEST(Loader, OptionalSectionsAreRead) {
-  const LoadResult r = load_domain_text(
-      with_extra("disturbances: {drop_probability: 0.25, action_failure_probability: 0}\n"
-                 "cost: {per_node: 0.5, timeout: 7}\n"
-                 "physics:\n  brick: {size: [31.8, 31.8, 19.2]}\n"
-                 "ga: {population: 20}\n"),
-      "d.yaml");
+  const LoadResult r =
+      load_domain_text(with_extra("disturbances: {drop_probability: 0.25, action_failure_probability: 0}\n"
+                                  "cost: {per_node: 0.5, timeout: 7}\n"
+                                  "physics:\n  brick: {size: [31.8, 31.8, 19.2]}\n"
+                                  "ga: {population: 20}\n"),
+                       "d.yaml");
   ASSERT_TRUE(r.domain.has_value()) << r.diagnostics.front().str();
   EXPECT_DOUBLE_EQ(r.domain->disturbances.drop_probability, 0.25);
   EXPECT_DOUBLE_EQ(r.domain->disturbances.knock_probability, 0.0);
@@ -438,8 +433,8 @@ TEST(Loader, DurationIsRead) {
 }
 
 TEST(Loader, UnionsFlattenInFileOrderWithoutDuplicates) {
-  const LoadResult r = load_domain_text(
-      with_line(5, "  support: [place, block]\n  thing: [support, a, block]"), "d.yaml");
+  const LoadResult r =
+      load_domain_text(with_line(5, "  support: [place, block]\n  thing: [support, a, block]"), "d.yaml");
   ASSERT_TRUE(r.domain.has_value()) << r.diagnostics.front().str();
   const Domain& d = *r.domain;
   auto names = [&](const char* type) {

@@ -179,7 +179,8 @@ TEST(Pddl, ConvertedYamlGroundsToTheSameTask) {
     const LoadResult y = load_domain_text(yaml, "converted.yaml");
     ASSERT_TRUE(y.domain.has_value()) << y.diagnostics.front().str() << "\n" << yaml;
     for (const auto& d : y.diagnostics) EXPECT_NE(d.severity, Severity::Error) << d.str();
-    for (bool reachable : {true, false}) expect_same_grounding(ground_ok(*p.domain, reachable), ground_ok(*y.domain, reachable));
+    for (bool reachable : {true, false})
+      expect_same_grounding(ground_ok(*p.domain, reachable), ground_ok(*y.domain, reachable));
   }
 }
 

@@ -87,8 +87,7 @@ std::string random_domain(std::mt19937& rng) {
     text += "  act" + std::to_string(a) + ":\n    params: {";
     for (int i = 0; i < n_params; ++i) {
       params.emplace_back("v" + std::to_string(i), pick(0, n_types - 1));
-      text += (i ? ", " : "") + params.back().first + ": " +
-              type_names[static_cast<std::size_t>(params.back().second)];
+      text += (i ? ", " : "") + params.back().first + ": " + type_names[static_cast<std::size_t>(params.back().second)];
     }
     text += "}\n    pre: " + literal_list(params, 0, 3) + "\n    add: " + literal_list(params, 0, 3) +
             "\n    del: " + literal_list(params, 0, 2) + "\n";

@@ -86,8 +86,10 @@ Domain random_domain(std::mt19937& rng) {
     bool ok = true;
     for (TypeId slot : d.predicates[static_cast<std::size_t>(atom.predicate)].params) {
       const auto& objs = d.types[static_cast<std::size_t>(slot)].objects;
-      if (objs.empty()) ok = false;
-      else atom.args.push_back(objs[static_cast<std::size_t>(pick(static_cast<int>(objs.size())))]);
+      if (objs.empty())
+        ok = false;
+      else
+        atom.args.push_back(objs[static_cast<std::size_t>(pick(static_cast<int>(objs.size())))]);
     }
     if (ok && std::find(d.init.begin(), d.init.end(), atom) == d.init.end()) d.init.push_back(atom);
   }
@@ -100,9 +102,7 @@ Domain random_domain(std::mt19937& rng) {
 struct Signature {
   std::string name;
   std::set<std::string> pre, add, del;
-  bool operator==(const Signature& o) const {
-    return name == o.name && pre == o.pre && add == o.add && del == o.del;
-  }
+  bool operator==(const Signature& o) const { return name == o.name && pre == o.pre && add == o.add && del == o.del; }
 };
 
 std::set<std::string> names(const Grounded& g, const std::vector<LiteralId>& ids) {
@@ -133,12 +133,14 @@ std::vector<Signature> pruned_full(const Domain& d, const Grounded& g, bool& goa
       for (LiteralId l : g.actions[a].add) reached[static_cast<std::size_t>(l)] = 1;
     }
   }
-  goal_reached = std::all_of(g.goal.begin(), g.goal.end(), [&](LiteralId l) { return reached[static_cast<std::size_t>(l)] != 0; });
+  goal_reached =
+      std::all_of(g.goal.begin(), g.goal.end(), [&](LiteralId l) { return reached[static_cast<std::size_t>(l)] != 0; });
   std::vector<Signature> out;
   for (std::size_t a = 0; a < g.action_count(); ++a) {
     if (!applied[a] && goal_reached) continue;
     if (!goal_reached) {  // ground() falls back to the full grounding, preconditions as written
-      out.push_back(Signature{g.actions[a].name, names(g, g.actions[a].pre), names(g, g.actions[a].add), names(g, g.actions[a].del)});
+      out.push_back(Signature{g.actions[a].name, names(g, g.actions[a].pre), names(g, g.actions[a].add),
+                              names(g, g.actions[a].del)});
       continue;
     }
     std::vector<LiteralId> pre;
@@ -182,7 +184,8 @@ void check_random_tasks(bool prune_literals) {
     std::vector<Signature> got;
     for (const auto& a : r.actions) got.push_back(Signature{a.name, names(r, a.pre), names(r, a.add), names(r, a.del)});
     ASSERT_EQ(got.size(), expected.size());
-    for (std::size_t i = 0; i < got.size(); ++i) EXPECT_TRUE(got[i] == expected[i]) << got[i].name << " vs " << expected[i].name;
+    for (std::size_t i = 0; i < got.size(); ++i)
+      EXPECT_TRUE(got[i] == expected[i]) << got[i].name << " vs " << expected[i].name;
     with_actions += !got.empty();
     pruned_something += got.size() < f.action_count();
   }

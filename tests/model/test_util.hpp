@@ -14,29 +14,29 @@ namespace btforge::model::testing {
 // 23 lines; tests replace one line and expect an error on it.
 inline const std::vector<std::string>& base_lines() {
   static const std::vector<std::string> lines = {
-      "domain: t",                                       // 1
-      "types:",                                          // 2
-      "  block: [a, b]",                                 // 3
-      "  place: [table]",                                // 4
-      "  support: [block, place]",                       // 5
-      "predicates:",                                     // 6
-      "  on: [block, support]",                          // 7
-      "  clear: [support]",                              // 8
-      "  holding: [block]",                              // 9
-      "  hand_empty: []",                                // 10
-      "actions:",                                        // 11
-      "  pick:",                                         // 12
-      "    params: {x: block, s: support}",              // 13
-      "    pre: [hand_empty, clear(x), on(x, s)]",       // 14
-      "    add: [holding(x), clear(s)]",                 // 15
-      "    del: [hand_empty, on(x, s)]",                 // 16
-      "  place:",                                        // 17
-      "    params: {x: block, s: support}",              // 18
-      "    pre: [holding(x), clear(s)]",                 // 19
-      "    add: [on(x, s), hand_empty]",                 // 20
-      "    del: [holding(x), clear(s)]",                 // 21
+      "domain: t",                                                           // 1
+      "types:",                                                              // 2
+      "  block: [a, b]",                                                     // 3
+      "  place: [table]",                                                    // 4
+      "  support: [block, place]",                                           // 5
+      "predicates:",                                                         // 6
+      "  on: [block, support]",                                              // 7
+      "  clear: [support]",                                                  // 8
+      "  holding: [block]",                                                  // 9
+      "  hand_empty: []",                                                    // 10
+      "actions:",                                                            // 11
+      "  pick:",                                                             // 12
+      "    params: {x: block, s: support}",                                  // 13
+      "    pre: [hand_empty, clear(x), on(x, s)]",                           // 14
+      "    add: [holding(x), clear(s)]",                                     // 15
+      "    del: [hand_empty, on(x, s)]",                                     // 16
+      "  place:",                                                            // 17
+      "    params: {x: block, s: support}",                                  // 18
+      "    pre: [holding(x), clear(s)]",                                     // 19
+      "    add: [on(x, s), hand_empty]",                                     // 20
+      "    del: [holding(x), clear(s)]",                                     // 21
       "init: [hand_empty, on(a, table), on(b, a), clear(b), clear(table)]",  // 22
-      "goal: [on(a, b)]",                                // 23
+      "goal: [on(a, b)]",                                                    // 23
   };
   return lines;
 }
@@ -75,16 +75,14 @@ inline const Diagnostic* first_error(const LoadResult& r) {
 
 // The load fails and its first error is at line:col, where the source shows `token`, with a
 // message containing `fragment`.
-inline ::testing::AssertionResult first_error_is(const std::string& text, int line, int col,
-                                                 const std::string& token,
+inline ::testing::AssertionResult first_error_is(const std::string& text, int line, int col, const std::string& token,
                                                  const std::string& fragment) {
   // Guards the expectation itself: the column must be where the token is written.
   const std::string src = line_of(text, line);
   if (col < 1 || static_cast<std::size_t>(col - 1) + token.size() > src.size() ||
       src.compare(static_cast<std::size_t>(col - 1), token.size(), token) != 0)
-    return ::testing::AssertionFailure()
-           << "test expectation is off: line " << line << " col " << col << " of the text is not '"
-           << token << "': " << src;
+    return ::testing::AssertionFailure() << "test expectation is off: line " << line << " col " << col
+                                         << " of the text is not '" << token << "': " << src;
   const LoadResult r = load_domain_text(text, "d.yaml");
   if (r.domain) return ::testing::AssertionFailure() << "the load succeeded";
   const Diagnostic* e = first_error(r);

@@ -39,13 +39,15 @@ TEST(YamlLanguage, NegatedPreconditionAndGoal) {
   const auto& place = d2.actions[1];
   ASSERT_EQ(place.pre.size(), 3u);
   EXPECT_TRUE(place.pre[2].negated);
-  const auto it = std::find_if(g2.actions.begin(), g2.actions.end(), [](const GroundAction& a) { return a.name == "place(a,b)"; });
+  const auto it =
+      std::find_if(g2.actions.begin(), g2.actions.end(), [](const GroundAction& a) { return a.name == "place(a,b)"; });
   ASSERT_NE(it, g2.actions.end());
-  const LiteralId neg = static_cast<LiteralId>(
-      std::find(g2.literal_names.begin(), g2.literal_names.end(), "!on(a,b)") - g2.literal_names.begin());
+  const LiteralId neg = static_cast<LiteralId>(std::find(g2.literal_names.begin(), g2.literal_names.end(), "!on(a,b)") -
+                                               g2.literal_names.begin());
   EXPECT_NE(std::find(it->pre.begin(), it->pre.end(), neg), it->pre.end());
   // pick(a, b) deletes on(a, b), so it adds its negation.
-  const auto pick = std::find_if(g2.actions.begin(), g2.actions.end(), [](const GroundAction& a) { return a.name == "pick(a,b)"; });
+  const auto pick =
+      std::find_if(g2.actions.begin(), g2.actions.end(), [](const GroundAction& a) { return a.name == "pick(a,b)"; });
   ASSERT_NE(pick, g2.actions.end());
   EXPECT_NE(std::find(pick->add.begin(), pick->add.end(), neg), pick->add.end());
 }
@@ -59,8 +61,8 @@ TEST(YamlLanguage, QuotedBangIsANegationAndATagIsNamed) {
 }
 
 TEST(YamlLanguage, NegationOutsidePreconditionsAndGoalsIsRefused) {
-  EXPECT_TRUE(first_error_is(with_line(20, "    add: [not on(x, s), hand_empty]"), 20, 11, "not on",
-                             "cannot be an effect"));
+  EXPECT_TRUE(
+      first_error_is(with_line(20, "    add: [not on(x, s), hand_empty]"), 20, 11, "not on", "cannot be an effect"));
   EXPECT_TRUE(first_error_is(with_line(22, "init: [hand_empty, not on(a, table)]"), 22, 20, "not on",
                              "init lists the atoms that hold"));
 }
@@ -75,15 +77,13 @@ TEST(YamlLanguage, DistinctParametersPerActionAndPerDomain) {
   g = ground_text(testing::base_text(), d);
   EXPECT_FALSE(has_action(g, "place(a,a)"));
   // Domain-wide, with x != s restoring the old meaning for place.
-  g = ground_text("distinct_parameters: false\n" +
-                      with_line(19, "    pre: [holding(x), clear(s), x != s]"),
-                  d);
+  g = ground_text("distinct_parameters: false\n" + with_line(19, "    pre: [holding(x), clear(s), x != s]"), d);
   EXPECT_FALSE(has_action(g, "place(a,a)"));
   EXPECT_TRUE(has_action(g, "place(a,b)"));
   ASSERT_EQ(d.actions[1].constraints.size(), 1u);
   EXPECT_FALSE(d.actions[1].constraints[0].equal);
-  EXPECT_TRUE(first_error_is(with_line(18, "    params: {x: block, s: support}\n    distinct: maybe"), 19, 15,
-                             "maybe", "distinct of action 'place' must be true"));
+  EXPECT_TRUE(first_error_is(with_line(18, "    params: {x: block, s: support}\n    distinct: maybe"), 19, 15, "maybe",
+                             "distinct of action 'place' must be true"));
 }
 
 TEST(YamlLanguage, FeaturesOutsideStripsAreNamed) {

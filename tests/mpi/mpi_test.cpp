@@ -64,19 +64,21 @@ TEST(MpiEvolve, TwoRanksAndOneRankMatchToo) {
 TEST(MpiEvolve, CheckpointOfAnMpiRunResumesToTheSameEnd) {
   const std::string dir = ::testing::TempDir() + "mpi_resume_" + std::to_string(::getpid());
   std::filesystem::remove_all(dir);
-  const std::string base = "evolve domains/tower3.yaml --population 20 --seed 8 --action-failure 0.2 --episodes 2 --json";
+  const std::string base =
+      "evolve domains/tower3.yaml --population 20 --seed 8 --action-failure 0.2 --episodes 2 --json";
   ASSERT_EQ(ranks(3, base + " --generations 6 --out " + dir).exit_code, 0);
   ASSERT_TRUE(std::filesystem::exists(dir + "/checkpoint.json"));
   // The world's disturbances come from the flags, not the checkpoint: give them again.
-  const Outcome resumed = ranks(3, "evolve domains/tower3.yaml --action-failure 0.2 --json --generations 12 --resume " + dir);
+  const Outcome resumed =
+      ranks(3, "evolve domains/tower3.yaml --action-failure 0.2 --json --generations 12 --resume " + dir);
   expect_same_run(single(base + " --generations 12"), resumed);
   std::filesystem::remove_all(dir);
 }
 
 TEST(MpiEvolve, ASilentWorkerIsReportedAndTheOtherFinishesTheSameRun) {
   const Outcome one = single(kDisturbed);
-  const Outcome many = ranks(3, kDisturbed + " --mpi-timeout 1",
-                         "-x BTFORGE_MPI_TEST_SILENT_RANK=2 -x BTFORGE_MPI_TEST_SILENT_AFTER=3");
+  const Outcome many =
+      ranks(3, kDisturbed + " --mpi-timeout 1", "-x BTFORGE_MPI_TEST_SILENT_RANK=2 -x BTFORGE_MPI_TEST_SILENT_AFTER=3");
   expect_same_run(one, many);
   EXPECT_NE(many.err.find("rank 2 did not answer within 1 s"), std::string::npos) << many.err;
   EXPECT_NE(many.err.find("re-sent"), std::string::npos) << many.err;
@@ -86,7 +88,7 @@ TEST(MpiEvolve, NoWorkerLeftStopsWithAClearErrorAndACheckpoint) {
   const std::string dir = ::testing::TempDir() + "mpi_lost_" + std::to_string(::getpid());
   std::filesystem::remove_all(dir);
   const Outcome r = ranks(2, kDisturbed + " --mpi-timeout 1 --out " + dir,
-                      "-x BTFORGE_MPI_TEST_SILENT_RANK=1 -x BTFORGE_MPI_TEST_SILENT_AFTER=20");
+                          "-x BTFORGE_MPI_TEST_SILENT_RANK=1 -x BTFORGE_MPI_TEST_SILENT_AFTER=20");
   EXPECT_EQ(r.exit_code, 1) << r.err;
   EXPECT_NE(r.err.find("error: no worker rank is left"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("resume with --resume " + dir), std::string::npos) << r.err;
@@ -100,7 +102,7 @@ TEST(MpiEvolve, NoWorkerLeftStopsWithAClearErrorAndACheckpoint) {
 TEST(MpiEvolve, ADeadWorkerUnderEnableRecoveryLeavesTheSameRun) {
   const Outcome one = single(kDisturbed);
   const Outcome many = ranks(3, kDisturbed + " --mpi-timeout 1",
-                         "--enable-recovery -x BTFORGE_MPI_TEST_SILENT_RANK=2 -x BTFORGE_MPI_TEST_EXIT_AFTER=3");
+                             "--enable-recovery -x BTFORGE_MPI_TEST_SILENT_RANK=2 -x BTFORGE_MPI_TEST_EXIT_AFTER=3");
   expect_same_run(one, many);
   EXPECT_NE(many.err.find("rank 2 did not answer"), std::string::npos) << many.err;
 }
@@ -108,7 +110,8 @@ TEST(MpiEvolve, ADeadWorkerUnderEnableRecoveryLeavesTheSameRun) {
 // Without --enable-recovery the same crash ends the job: documented, and checked so the README
 // stays true.
 TEST(MpiEvolve, ADeadWorkerWithoutRecoveryEndsTheJob) {
-  const Outcome many = ranks(3, kDisturbed + " --mpi-timeout 1", "-x BTFORGE_MPI_TEST_SILENT_RANK=2 -x BTFORGE_MPI_TEST_EXIT_AFTER=3");
+  const Outcome many =
+      ranks(3, kDisturbed + " --mpi-timeout 1", "-x BTFORGE_MPI_TEST_SILENT_RANK=2 -x BTFORGE_MPI_TEST_EXIT_AFTER=3");
   EXPECT_NE(many.exit_code, 0);
   EXPECT_NE(many.err.find("exited with non-zero status"), std::string::npos) << many.err;
 }

@@ -90,7 +90,8 @@ TEST(BoxContact, ASmallRelativeYawDoesNotLetABoxFallThrough) {
 
 TEST(BoxContact, SeparatedOrSideBySideBoxesDoNotTouch) {
   const Transform a(Vec3(0, 0, 0.0096));
-  EXPECT_EQ(sim::physics::box_box_force(a, kAtRest, Transform(Vec3(0, 0, 0.0096 + 0.0193)), kAtRest, params()).points, 0);
+  EXPECT_EQ(sim::physics::box_box_force(a, kAtRest, Transform(Vec3(0, 0, 0.0096 + 0.0193)), kAtRest, params()).points,
+            0);
   EXPECT_EQ(sim::physics::box_box_force(a, kAtRest, Transform(Vec3(0.0319, 0, 0.0096)), kAtRest, params()).points, 0);
   EXPECT_EQ(sim::physics::box_box_force(a, kAtRest, Transform(Vec3(0.2, 0, 0.0096)), kAtRest, params()).points, 0);
 }

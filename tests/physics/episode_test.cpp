@@ -13,7 +13,6 @@ namespace btforge::testing {
 namespace {
 
 struct EpisodeTest : Tower3PhysicsTest {
-
   static sim::EpisodeResult run(sim::physics::PhysicsWorld& world, const std::string& genome, std::uint64_t seed,
                                 std::uint64_t max_ticks = 1500) {
     sim::EpisodeOptions options;
@@ -106,7 +105,7 @@ TEST_F(EpisodeTest, SameSeedSameFinalPosesBitForBit) {
   const auto r1 = run(*a, tower_genome(), 1, 3000);
   const auto r2 = run(*a, tower_genome(), 1, 3000);  // same world, reset
   const auto r3 = run(*b, tower_genome(), 1, 3000);  // a fresh world
-  EXPECT_GE(a->stats().drops, 1u);  // the disturbances are part of what must repeat
+  EXPECT_GE(a->stats().drops, 1u);                   // the disturbances are part of what must repeat
   ASSERT_EQ(r1.final_poses.size(), r2.final_poses.size());
   for (const auto* other : {&r2, &r3}) {
     EXPECT_EQ(r1.ticks, other->ticks);

@@ -95,9 +95,9 @@ TEST_F(RecoveryTest, ABrickSetDownNineMillimetresOffOnAnotherIsPickedAndPlacedAg
   ASSERT_TRUE(world->set_brick_pose(on_top_of(*world, "green", "red", 0.009, 0.0)));
   settle(*world);
   ASSERT_GT(std::abs(pose_of(*world, "green").position[0] - pose_of(*world, "red").position[0]), 0.005);
-  EXPECT_FALSE(holds(*world, "on(green,red)"));  // the goal demands the aligned pose
+  EXPECT_FALSE(holds(*world, "on(green,red)"));   // the goal demands the aligned pose
   EXPECT_TRUE(holds(*world, "on(green,table)"));  // loose: pick(green, table) applies
-  EXPECT_TRUE(holds(*world, "clear(red)"));        // no brick aligned on red
+  EXPECT_TRUE(holds(*world, "clear(red)"));       // no brick aligned on red
   EXPECT_EQ(tick_until_done(planned(), *world), Status::Success) << world->last_failure() << world->fault();
   expect_tower_built(*world);
 }
@@ -170,7 +170,8 @@ TEST_F(RecoveryTest, ConditionsDoNotChangeWhileABrickIsMovedAside) {
     const int grasped = world->gripper_pose().grasped;
     held_blue = held_blue || grasped == tower->brick("blue");
     const sim::BodyPose green = pose_of(*world, "green"), red = pose_of(*world, "red");
-    const bool green_set_down = std::hypot(green.position[0] - red.position[0], green.position[1] - red.position[1]) > 0.02;
+    const bool green_set_down =
+        std::hypot(green.position[0] - red.position[0], green.position[1] - red.position[1]) > 0.02;
     if (grasped == tower->brick("blue") || (grasped < 0 && green_set_down)) {  // the sub-motion
       EXPECT_TRUE(holds(*world, "holding(green)")) << "tick " << t;
       EXPECT_FALSE(holds(*world, "hand_empty")) << "tick " << t;
@@ -258,8 +259,8 @@ TEST_F(RecoveryTest, ABrickLyingOnItsSideIsPickedTurnedUprightInTheLiftAndPlaced
   ASSERT_EQ(run_action(*world, tower->action("pick(red,table)")), Status::Success) << world->last_failure();
   EXPECT_TRUE(world->fault().empty()) << world->fault();
   const sim::BodyPose held = pose_of(*world, "red");
-  const SimTK::Rotation R(SimTK::Quaternion(SimTK::Vec4(held.orientation[0], held.orientation[1], held.orientation[2],
-                                                        held.orientation[3])));
+  const SimTK::Rotation R(SimTK::Quaternion(
+      SimTK::Vec4(held.orientation[0], held.orientation[1], held.orientation[2], held.orientation[3])));
   EXPECT_GT(std::abs(R.col(2)[2]), std::cos(2.0 * SimTK::Pi / 180)) << "held upright";
   EXPECT_EQ(tick_until_done(planned(), *world, 3000), Status::Success) << world->last_failure() << world->fault();
   expect_tower_built(*world);

@@ -119,9 +119,10 @@ INSTANTIATE_TEST_SUITE_P(
                    R"('y' is not a parameter of action place)"},
         BadSection{"PlaceWithoutOnto", replace(kValid, "{skill: place, brick: x, onto: s}", "{skill: place, brick: x}"),
                    R"(action place needs onto:)"},
-        BadSection{"StepBudgetNotWhole",
-                   replace(kValid, "  brick: {", "  integrator: {max_steps_per_tick: 2000.5}\n  brick: {"),
-                   R"(t\.yaml:\d+:\d+: error: physics.integrator.max_steps_per_tick must be a whole number, got 2000.5)"},
+        BadSection{
+            "StepBudgetNotWhole",
+            replace(kValid, "  brick: {", "  integrator: {max_steps_per_tick: 2000.5}\n  brick: {"),
+            R"(t\.yaml:\d+:\d+: error: physics.integrator.max_steps_per_tick must be a whole number, got 2000.5)"},
         BadSection{"StepBudgetTooSmall",
                    replace(kValid, "  brick: {", "  integrator: {max_steps_per_tick: 3}\n  brick: {"),
                    R"(physics.integrator.max_steps_per_tick must be in \[10, )"},

@@ -119,8 +119,9 @@ TEST(SceneLayout, CarryHeightCountsTheStartStackBelowAGoalBrick) {
   // Goal: blue on the already built tower (red on the target, green on red): a 3-brick stack,
   // though the goal names only on(blue, green).
   std::string t = slurp(source_path("domains/tower3.yaml"));
-  t = replace(t, "init: [hand_empty, on(red, table), on(green, table), on(blue, table),\n"
-                 "       clear(red), clear(green), clear(blue), clear(table), clear(target)]",
+  t = replace(t,
+              "init: [hand_empty, on(red, table), on(green, table), on(blue, table),\n"
+              "       clear(red), clear(green), clear(blue), clear(table), clear(target)]",
               "init: [hand_empty, on(red, target), on(green, red), on(blue, table), clear(blue), clear(green),\n"
               "       clear(table)]");
   t = replace(t, "goal: [on(red, target), on(green, red), on(blue, green), pressed(green), pressed(blue)]",
@@ -135,7 +136,8 @@ TEST(SceneLayout, CarryHeightCountsTheStartStackBelowAGoalBrick) {
 
 TEST(SceneLayout, GivenCarryHeightBelowTheTallestStackIsAnErrorAtIt) {
   // tower5 with tower3's carry_height: the 5-brick goal tower plus the carried brick is 0.115 m.
-  const std::string text = replace(slurp(source_path("domains/tower5.yaml")), "speed: 0.25,", "speed: 0.25, carry_height: 0.10,");
+  const std::string text =
+      replace(slurp(source_path("domains/tower5.yaml")), "speed: 0.25,", "speed: 0.25, carry_height: 0.10,");
   const auto e = errors(parse_text(text));
   ASSERT_EQ(e.size(), 1u) << joined(e);
   EXPECT_TRUE(std::regex_search(
@@ -146,8 +148,8 @@ TEST(SceneLayout, GivenCarryHeightBelowTheTallestStackIsAnErrorAtIt) {
 }
 
 TEST(SceneLayout, AMissingSpotIsOneErrorNamingIt) {
-  const std::string text =
-      replace(reverse4(), "    spot_b: {kind: spot, at: [0.06, 0.0, 0], tolerance: 0.005, yaw_tolerance_deg: 10}\n", "");
+  const std::string text = replace(
+      reverse4(), "    spot_b: {kind: spot, at: [0.06, 0.0, 0], tolerance: 0.005, yaw_tolerance_deg: 10}\n", "");
   const auto e = errors(parse_text(text));
   ASSERT_EQ(e.size(), 1u) << joined(e);
   EXPECT_TRUE(std::regex_search(e[0], std::regex(R"(^t\.yaml:\d+:\d+: error: object 'spot_b' \(declared at t\.yaml:7:)"
@@ -159,8 +161,9 @@ TEST(SceneLayout, AMissingSpotIsOneErrorNamingIt) {
 // tower3 built already, studs merged: red on the target, green pressed on red, blue on green.
 std::string built_tower3() {
   std::string t = slurp(source_path("domains/tower3.yaml"));
-  t = replace(t, "init: [hand_empty, on(red, table), on(green, table), on(blue, table),\n"
-                 "       clear(red), clear(green), clear(blue), clear(table), clear(target)]",
+  t = replace(t,
+              "init: [hand_empty, on(red, table), on(green, table), on(blue, table),\n"
+              "       clear(red), clear(green), clear(blue), clear(table), clear(target)]",
               "init: [hand_empty, on(red, target), on(green, red), on(blue, green), pressed(green),\n"
               "       clear(blue), clear(table)]");
   t = replace(t, "red:   {start: [0.05, -0.0866, 0]}", "red:   {start: {on: target}, home: [0.05, -0.0866, 0]}");
@@ -246,7 +249,8 @@ INSTANTIATE_TEST_SUITE_P(
                           "green: {start: [0.02, 0.0, 0]}"),
                   R"(^t\.yaml:\d+:5: error: the table pose of brick 'green' is 20\.0 mm from spot 'target': on it )"
                   R"(needs at most 5\.0 mm, clear of it at least 31\.8 mm)"},
-        BadLayout{"SizeOutOfRange", replace(reverse4(), "home: [0.06, -0.08, 0]}", "home: [0.06, -0.08, 0], size: [0.03, 0.03, 2]}"),
+        BadLayout{"SizeOutOfRange",
+                  replace(reverse4(), "home: [0.06, -0.08, 0]}", "home: [0.06, -0.08, 0], size: [0.03, 0.03, 2]}"),
                   R"(^t\.yaml:41:\d+: error: physics\.bricks\.yellow\.size must be between 0\.002 and 1 m per side)"},
         // Init and the start layout disagree: the literal, and where the brick starts.
         BadLayout{"InitOnThatDoesNotHold", replace(reverse4(), "on(green, red)", "on(green, table)"),
@@ -255,7 +259,8 @@ INSTANTIATE_TEST_SUITE_P(
         BadLayout{"InitClearThatDoesNotHold", replace(reverse4(), "clear(yellow)", "clear(yellow), clear(blue)"),
                   R"(^t\.yaml:26:\d+: error: init literal clear\(blue\) does not hold in the start layout: )"
                   R"(yellow starts on blue)"},
-        BadLayout{"InitPressed", replace(slurp(source_path("domains/tower3.yaml")), "clear(target)]", "clear(target), pressed(red)]"),
+        BadLayout{"InitPressed",
+                  replace(slurp(source_path("domains/tower3.yaml")), "clear(target)]", "clear(target), pressed(red)]"),
                   R"(error: init literal pressed\(red\) does not hold in the start layout: red starts with its )"
                   R"(studs apart)"},
         BadLayout{"StartsPressedWithoutInitLiteral", replace(built_tower3(), " pressed(green),", ""),

@@ -59,7 +59,8 @@ TEST_F(SkillsTest, APlaceStartedLowRisesStraightUpBeforeMovingAcross) {
     const double across = std::hypot(p.position[0] - start.position[0], p.position[1] - start.position[1]);
     const double to_target = std::hypot(p.position[0], p.position[1]);  // the spot is at the origin
     if (across > 0.002 && to_target > 0.002) {
-      EXPECT_GE(p.position[2], carry_z - 0.002) << "tick " << t << ": moved " << across << " m across at z " << p.position[2];
+      EXPECT_GE(p.position[2], carry_z - 0.002)
+          << "tick " << t << ": moved " << across << " m across at z " << p.position[2];
     } else {
       highest_before_moving = std::max(highest_before_moving, p.position[2]);
     }

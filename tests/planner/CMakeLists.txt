@@ -10,11 +10,11 @@ add_executable(test_planner
 )
 target_link_libraries(test_planner PRIVATE btforge_planner GTest::gtest_main)
 target_compile_definitions(test_planner PRIVATE BTFORGE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-gtest_discover_tests(test_planner)
+gtest_discover_tests(test_planner TEST_PREFIX "planner.")
 
 # Random Blocksworld, 4 to 50 blocks, many seeds: the big sizes are slow scenario tests.
 add_executable(test_planner_blocksworld blocksworld_test.cpp)
 target_link_libraries(test_planner_blocksworld PRIVATE btforge_planner GTest::gtest_main)
 target_compile_definitions(test_planner_blocksworld PRIVATE BTFORGE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-gtest_discover_tests(test_planner_blocksworld TEST_FILTER "-*Slow*")
-gtest_discover_tests(test_planner_blocksworld TEST_FILTER "*Slow*" TEST_SUFFIX ".slow" PROPERTIES LABELS slow)
+gtest_discover_tests(test_planner_blocksworld TEST_PREFIX "planner." TEST_FILTER "-*Slow*")
+gtest_discover_tests(test_planner_blocksworld TEST_PREFIX "planner." TEST_FILTER "*Slow*" TEST_SUFFIX ".slow" PROPERTIES LABELS slow)

@@ -115,8 +115,8 @@ TEST(GoalOrder, TowersBottomUp) {
   std::vector<model::LiteralId> goals = p.goal;
   std::reverse(goals.begin(), goals.end());
   const GoalOrder o = order_literals(a.threats(), goals, &p.init);
-  EXPECT_EQ(names(*l.grounded, o.order),
-            (std::vector<std::string>{"on(red,target)", "on(green,red)", "pressed(green)", "on(blue,green)", "pressed(blue)"}));
+  EXPECT_EQ(names(*l.grounded, o.order), (std::vector<std::string>{"on(red,target)", "on(green,red)", "pressed(green)",
+                                                                   "on(blue,green)", "pressed(blue)"}));
   EXPECT_EQ(o.cycles_broken, 0u);
 }
 
@@ -187,14 +187,15 @@ TEST(Analysis, DominatedAchieversAreLeftOut) {
   const auto& g = *l.grounded;
   // hand_empty: putdown(x) needs a subset of stack(x,y)'s preconditions and deletes less.
   std::vector<std::string> cands;
-  for (model::ActionId x : a.candidate_achievers(lit(g, "hand_empty"))) cands.push_back(g.actions[static_cast<std::size_t>(x)].name);
+  for (model::ActionId x : a.candidate_achievers(lit(g, "hand_empty")))
+    cands.push_back(g.actions[static_cast<std::size_t>(x)].name);
   std::sort(cands.begin(), cands.end());
   EXPECT_EQ(cands, (std::vector<std::string>{"putdown(a)", "putdown(b)", "putdown(c)", "putdown(d)"}));
   // stack(x,y) needs clear(y) before holding(x): getting y clear needs an empty hand.
   for (std::size_t i = 0; i < g.action_count(); ++i) {
     if (g.actions[i].name != "stack(a,b)") continue;
     EXPECT_EQ(names(g, a.precondition_order(static_cast<model::ActionId>(i))),
-                (std::vector<std::string>{"clear(b)", "holding(a)"}));
+              (std::vector<std::string>{"clear(b)", "holding(a)"}));
   }
 }
 

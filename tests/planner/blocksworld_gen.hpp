@@ -27,11 +27,13 @@ inline std::uint64_t bounded(std::mt19937_64& rng, std::uint64_t n) { return rng
 inline BlocksworldState random_blocksworld_state(int blocks, std::mt19937_64& rng, std::uint64_t table_one_in = 4) {
   std::vector<int> order(static_cast<std::size_t>(blocks));
   for (int i = 0; i < blocks; ++i) order[static_cast<std::size_t>(i)] = i;
-  for (int i = blocks - 1; i > 0; --i) std::swap(order[static_cast<std::size_t>(i)], order[bounded(rng, static_cast<std::uint64_t>(i) + 1)]);
+  for (int i = blocks - 1; i > 0; --i)
+    std::swap(order[static_cast<std::size_t>(i)], order[bounded(rng, static_cast<std::uint64_t>(i) + 1)]);
   BlocksworldState s;
   s.below.assign(static_cast<std::size_t>(blocks), -1);
   for (int k = 1; k < blocks; ++k)
-    if (bounded(rng, table_one_in) != 0) s.below[static_cast<std::size_t>(order[static_cast<std::size_t>(k)])] = order[static_cast<std::size_t>(k) - 1];
+    if (bounded(rng, table_one_in) != 0)
+      s.below[static_cast<std::size_t>(order[static_cast<std::size_t>(k)])] = order[static_cast<std::size_t>(k) - 1];
   return s;
 }
 

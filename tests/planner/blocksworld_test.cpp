@@ -20,8 +20,9 @@ void solve_all(int blocks, std::uint64_t seeds) {
     const Result r = plan(p);
     ASSERT_EQ(r.status, Status::Solved) << r.reason;
     std::size_t executed = 0;
-    sim::State final_state;
-    ASSERT_EQ(testing::tick_from_init(*l.grounded, r.tree, p.init, 100'000, &executed, &final_state), bt::Status::Success);
+    model::State final_state;
+    ASSERT_EQ(testing::tick_from_init(*l.grounded, r.tree, p.init, 100'000, &executed, &final_state),
+              bt::Status::Success);
     EXPECT_TRUE(testing::goal_holds(p, final_state));
     // Never worse than "everything to the table, then build" (4 actions per block).
     EXPECT_LE(executed, static_cast<std::size_t>(4 * blocks));
@@ -41,12 +42,15 @@ TEST(BlocksworldGenerator, DeterministicAndValid) {
     EXPECT_EQ(l.domain->actions.size(), 4u);
     EXPECT_FALSE(l.grounded->goal.empty());
     // Every block is somewhere: on the table or on exactly one block.
-    EXPECT_EQ(l.grounded->init.size() - 1 /* hand_empty */ - [&] {
-      std::size_t clear = 0;
-      for (auto i : l.grounded->init)
-        if (l.grounded->literal_names[static_cast<std::size_t>(i)].rfind("clear(", 0) == 0) ++clear;
-      return clear;
-    }(), static_cast<std::size_t>(blocks));
+    EXPECT_EQ(
+        l.grounded->init.size() - 1 /* hand_empty */ -
+            [&] {
+              std::size_t clear = 0;
+              for (auto i : l.grounded->init)
+                if (l.grounded->literal_names[static_cast<std::size_t>(i)].rfind("clear(", 0) == 0) ++clear;
+              return clear;
+            }(),
+        static_cast<std::size_t>(blocks));
   }
 }
 

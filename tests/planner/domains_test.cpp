@@ -27,7 +27,7 @@ Solved plan_and_run(const testing::Loaded& l) {
   EXPECT_EQ(s.result.status, Status::Solved) << s.result.reason;
   if (s.result.status != Status::Solved) return s;
   EXPECT_EQ(s.result.tree.structure_error(), "");
-  sim::State final_state;
+  model::State final_state;
   EXPECT_EQ(tick_from_init(*l.grounded, s.result.tree, p.init, 10'000, &s.executed, &final_state), bt::Status::Success);
   EXPECT_TRUE(goal_holds(p, final_state));
   // The statistics describe the tree and the verified run.

@@ -15,7 +15,7 @@
 namespace btforge::planner {
 namespace {
 
-std::vector<std::uint64_t> packed(const model::Grounded& g, const sim::State& s) {
+std::vector<std::uint64_t> packed(const model::Grounded& g, const model::State& s) {
   std::vector<std::uint64_t> w((g.literal_count() + 63) / 64, 0);
   for (std::size_t l = 0; l < s.size(); ++l)
     if (s.test(l)) w[l >> 6] |= std::uint64_t{1} << (l & 63);
@@ -64,13 +64,14 @@ TEST(Landmarks, AlternativeAchieversShareNoLandmark) {
 
 // key -> open -> inside, one way only: every step is a landmark, ordered.
 const std::string kChain = door_task(
-    "  drop_key: {pre: [key], del: [key]}\n  unlock: {pre: [key], add: [open]}\n  enter: {pre: [open], add: [inside]}\n");
+    "  drop_key: {pre: [key], del: [key]}\n  unlock: {pre: [key], add: [open]}\n  enter: {pre: [open], add: "
+    "[inside]}\n");
 
 TEST(Landmarks, CountFallsAsLandmarksAreReachedAndRisesWhenOneIsNeededAgain) {
   const auto l = testing::load_text(kChain);
   ASSERT_TRUE(l.ok()) << l.errors;
   const model::Grounded& g = *l.grounded;
-  sim::State s = l.problem().init;
+  model::State s = l.problem().init;
   auto w = packed(g, s);
   const LandmarkGraph lm(g, l.problem().goal, w.data());
   std::set<std::string> names;
@@ -84,7 +85,7 @@ TEST(Landmarks, CountFallsAsLandmarksAreReachedAndRisesWhenOneIsNeededAgain) {
   lm.initial(w.data(), acc.data());
   EXPECT_EQ(lm.count(acc.data(), w.data()), 3);
   const auto step = [&](const std::string& name) {
-    sim::apply(g, action_named(g, name), s);
+    model::apply(g, action_named(g, name), s);
     w = packed(g, s);
     lm.progress(acc.data(), w.data(), next.data());
     acc = next;
@@ -109,7 +110,7 @@ TEST(Landmarks, ALandmarkMadeTrueBeforeItsParentIsNotAccepted) {
   const auto w0 = packed(g, l.problem().init);
   const LandmarkGraph lm(g, l.problem().goal, w0.data());
   // A state where open holds although key was never reached (as a disturbance could make it).
-  sim::State s = l.problem().init;
+  model::State s = l.problem().init;
   s.set(static_cast<std::size_t>(literal_named(g, "open")));
   const auto w = packed(g, s);
   std::vector<std::uint64_t> acc(lm.words()), next(lm.words());

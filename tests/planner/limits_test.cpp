@@ -73,7 +73,8 @@ TEST(Unreachable, GoalsThatCannotHoldTogether) {
   ASSERT_TRUE(l.ok()) << l.errors;
   const Result r = plan(l.problem());
   EXPECT_EQ(r.status, Status::Unreachable);
-  EXPECT_EQ(r.reason.rfind("on(green,table): cannot hold together with on(green,red) (at most one of", 0), 0u) << r.reason;
+  EXPECT_EQ(r.reason.rfind("on(green,table): cannot hold together with on(green,red) (at most one of", 0), 0u)
+      << r.reason;
 }
 
 TEST(GaveUp, ExpansionLimit) {

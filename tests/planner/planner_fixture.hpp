@@ -46,9 +46,9 @@ inline Loaded load_text(const std::string& text, const std::string& file = "<tes
 
 // Ticks `tree` in the symbolic world from `init` until it returns Success or Failure or
 // max_ticks pass; returns the last status and fills executed actions.
-inline bt::Status tick_from_init(const model::Grounded& g, const bt::Tree& tree, const sim::State& init,
+inline bt::Status tick_from_init(const model::Grounded& g, const bt::Tree& tree, const model::State& init,
                                  std::uint64_t max_ticks, std::size_t* executed = nullptr,
-                                 sim::State* final_state = nullptr) {
+                                 model::State* final_state = nullptr) {
   sim::SymbolicWorld world(g);
   world.reset(0);
   world.set_state(init);
@@ -60,7 +60,7 @@ inline bt::Status tick_from_init(const model::Grounded& g, const bt::Tree& tree,
   return s;
 }
 
-inline bool goal_holds(const Problem& p, const sim::State& s) {
+inline bool goal_holds(const Problem& p, const model::State& s) {
   for (model::LiteralId l : p.goal)
     if (!s.test(static_cast<std::size_t>(l))) return false;
   return true;

@@ -59,7 +59,8 @@ inline std::string random_strips_yaml(std::uint64_t seed, bool solvable_by_walk,
       if (!init.count(p)) fresh.push_back(p);
     const std::vector<int>& from = fresh.empty() ? all : fresh;
     const int ng = 1 + pick(3);
-    for (int k = 0; k < ng && !from.empty(); ++k) goal.insert(from[static_cast<std::size_t>(pick(static_cast<int>(from.size())))]);
+    for (int k = 0; k < ng && !from.empty(); ++k)
+      goal.insert(from[static_cast<std::size_t>(pick(static_cast<int>(from.size())))]);
     if (goal.empty()) goal.insert(*init.begin());
   } else {
     const int ng = 1 + pick(3);
@@ -74,7 +75,8 @@ inline std::string random_strips_yaml(std::uint64_t seed, bool solvable_by_walk,
     }
     return t + "]";
   };
-  std::string y = "# Random STRIPS task, seed " + std::to_string(seed) + "\ndomain: random_" + std::to_string(seed) + "\ntypes:\n  thing: [token]\npredicates:\n";
+  std::string y = "# Random STRIPS task, seed " + std::to_string(seed) + "\ndomain: random_" + std::to_string(seed) +
+                  "\ntypes:\n  thing: [token]\npredicates:\n";
   for (int p = 0; p < props; ++p) y += "  q" + std::to_string(p) + ": []\n";
   y += "actions:\n";
   for (int i = 0; i < actions; ++i) {

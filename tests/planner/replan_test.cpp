@@ -27,8 +27,8 @@ model::LiteralId lit(const model::Grounded& g, const std::string& name) {
 
 // tower3 after red is on the target: green is put on blue, blue on the table, hand empty. The
 // hand-written solution only knows pick(green,table).
-sim::State disturbed(const model::Grounded& g) {
-  sim::State s(g.literal_count());
+model::State disturbed(const model::Grounded& g) {
+  model::State s(g.literal_count());
   for (const char* l : {"hand_empty", "on(red,target)", "on(blue,table)", "on(green,blue)", "clear(red)",
                         "clear(green)", "clear(table)"})
     s.set(static_cast<std::size_t>(lit(g, l)));
@@ -87,8 +87,9 @@ TEST(Replan, PlannedTreeUnderRepeatedDisturbances) {
   bt::Tree tree = planned.tree;
   const auto& g = *l.grounded;
   // Every 7 ticks the world jumps back to a scrambled tower: a on c on b.
-  sim::State scrambled(g.literal_count());
-  for (const char* x : {"hand_empty", "on(b,table1)", "on(c,b)", "on(a,c)", "clear(a)", "clear(table2)", "clear(table3)"})
+  model::State scrambled(g.literal_count());
+  for (const char* x :
+       {"hand_empty", "on(b,table1)", "on(c,b)", "on(a,c)", "clear(a)", "clear(table2)", "clear(table3)"})
     scrambled.set(static_cast<std::size_t>(lit(g, x)));
   ReplanOptions opt;
   opt.episode.max_ticks = 400;
@@ -112,7 +113,7 @@ TEST(Replan, ReportsWhenNothingIsLeftToExpand) {
   opt.episode.max_ticks = 100;
   opt.before_tick = [&](std::uint64_t tick, sim::EpisodeWorld& w) {
     if (tick == 0) {  // nothing is clear and the hand is full: stuck for good
-      sim::State s(g.literal_count());
+      model::State s(g.literal_count());
       for (const char* x : {"holding(red)", "on(green,target)", "on(blue,green)", "on(blue,table)"})
         s.set(static_cast<std::size_t>(lit(g, x)));
       static_cast<sim::SymbolicWorld&>(w).set_state(s);

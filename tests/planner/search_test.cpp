@@ -55,7 +55,7 @@ TEST(Solve, FallsBackToSearchWherePabtGivesUp) {
   EXPECT_GT(r.plan_length, 0u);
   EXPECT_EQ(r.tree.structure_error(), "");
   std::size_t executed = 0;
-  sim::State end;
+  model::State end;
   EXPECT_EQ(testing::tick_from_init(*l.grounded, r.tree, l.problem().init, 1000, &executed, &end), bt::Status::Success);
   EXPECT_TRUE(testing::goal_holds(l.problem(), end));
   EXPECT_EQ(executed, r.plan_length);
@@ -89,12 +89,12 @@ TEST(Solve, RegressionTreeResumesFromAnyStepOfThePlan) {
   const SearchResult s = greedy_search(l.problem(), {});
   ASSERT_EQ(s.outcome, SearchOutcome::Found);
   const bt::Tree tree = tree_from_plan(*l.grounded, l.problem().goal, s.plan);
-  sim::State state = l.problem().init;
+  model::State state = l.problem().init;
   for (std::size_t k = 0; k <= s.plan.size(); ++k) {
     std::size_t executed = 0;
     EXPECT_EQ(testing::tick_from_init(*l.grounded, tree, state, 1000, &executed), bt::Status::Success) << k;
     EXPECT_LE(executed, s.plan.size() - k) << k;
-    if (k < s.plan.size()) sim::apply(*l.grounded, s.plan[k], state);
+    if (k < s.plan.size()) model::apply(*l.grounded, s.plan[k], state);
   }
 }
 
@@ -148,8 +148,9 @@ TEST(SearchProperty, FallbackTreeReachesTheGoalOnRandomTasks) {
     const Result r = solve(l.problem(), o);
     ASSERT_EQ(r.status, Status::Solved) << "seed " << seed << ": " << r.reason << "\n" << yaml;
     std::size_t executed = 0;
-    sim::State end;
-    ASSERT_EQ(testing::tick_from_init(*l.grounded, r.tree, l.problem().init, 2000, &executed, &end), bt::Status::Success)
+    model::State end;
+    ASSERT_EQ(testing::tick_from_init(*l.grounded, r.tree, l.problem().init, 2000, &executed, &end),
+              bt::Status::Success)
         << "seed " << seed;
     EXPECT_TRUE(testing::goal_holds(l.problem(), end)) << "seed " << seed;
     EXPECT_EQ(executed, r.plan_length) << "seed " << seed;
@@ -199,7 +200,8 @@ TEST(SearchProperty, GreedyAndAStarAgreeOnSolvability) {
     // Weighted A* bounded by the optimum finds nothing shorter, and says so without claiming
     // the task unsolvable; bounded one above, it finds an optimal plan.
     if (a.outcome == SearchOutcome::Found) {
-      EXPECT_EQ(weighted_astar_search(l.problem(), {}, 1, {}, a.plan.size()).outcome, SearchOutcome::GaveUp) << "seed " << seed;
+      EXPECT_EQ(weighted_astar_search(l.problem(), {}, 1, {}, a.plan.size()).outcome, SearchOutcome::GaveUp)
+          << "seed " << seed;
       const SearchResult b = weighted_astar_search(l.problem(), {}, 2, {}, a.plan.size() + 1);
       ASSERT_EQ(b.outcome, SearchOutcome::Found) << "seed " << seed;
       EXPECT_EQ(b.plan.size(), a.plan.size()) << "seed " << seed;
@@ -231,9 +233,10 @@ TEST(Search, ActionEliminationDropsAUselessDetour) {
     return std::string();
   };
   for (std::size_t a = 0; a < g.action_count() && detour.empty(); ++a)
-    if (sim::applicable(g, static_cast<model::ActionId>(a), l.problem().init))
+    if (model::applicable(g, static_cast<model::ActionId>(a), l.problem().init))
       for (std::size_t b = 0; b < g.action_count(); ++b)
-        if (g.actions[b].name == inverse(g.actions[a].name)) detour = {static_cast<model::ActionId>(a), static_cast<model::ActionId>(b)};
+        if (g.actions[b].name == inverse(g.actions[a].name))
+          detour = {static_cast<model::ActionId>(a), static_cast<model::ActionId>(b)};
   ASSERT_EQ(detour.size(), 2u);
   std::vector<model::ActionId> longer = detour;
   longer.insert(longer.end(), s.plan.begin(), s.plan.end());
@@ -292,8 +295,9 @@ TEST(SolveSuite, SmallInstancesOfEveryDomainAreSolved) {
     ASSERT_TRUE(l.ok()) << inst.name << ": " << l.errors;
     const Result r = solve(l.problem());
     ASSERT_EQ(r.status, Status::Solved) << inst.name << ": " << r.reason;
-    sim::State end;
-    EXPECT_EQ(testing::tick_from_init(*l.grounded, r.tree, l.problem().init, 20000, nullptr, &end), bt::Status::Success) << inst.name;
+    model::State end;
+    EXPECT_EQ(testing::tick_from_init(*l.grounded, r.tree, l.problem().init, 20000, nullptr, &end), bt::Status::Success)
+        << inst.name;
     EXPECT_TRUE(testing::goal_holds(l.problem(), end)) << inst.name;
     domains.insert(inst.domain);
   }
@@ -371,12 +375,13 @@ TEST(ShortenWindows, KeepsPlansValidOnRandomTasks) {
     ASSERT_EQ(a.outcome, SearchOutcome::Found) << "seed " << seed;
     // A random applicable walk of three actions in front, then the plan from where it ends.
     std::vector<model::ActionId> walk;
-    sim::State at = l.problem().init;
+    model::State at = l.problem().init;
     for (int k = 0; k < 3; ++k)
-      for (std::size_t x = (seed * 7 + static_cast<std::uint64_t>(k)) % g.action_count(), n = 0; n < g.action_count(); ++n, x = (x + 1) % g.action_count())
-        if (sim::applicable(g, static_cast<model::ActionId>(x), at)) {
+      for (std::size_t x = (seed * 7 + static_cast<std::uint64_t>(k)) % g.action_count(), n = 0; n < g.action_count();
+           ++n, x = (x + 1) % g.action_count())
+        if (model::applicable(g, static_cast<model::ActionId>(x), at)) {
           walk.push_back(static_cast<model::ActionId>(x));
-          sim::apply(g, static_cast<model::ActionId>(x), at);
+          model::apply(g, static_cast<model::ActionId>(x), at);
           break;
         }
     Problem rest = l.problem();

@@ -44,7 +44,8 @@ class ScriptedWorld : public bt::World {
 bt::Tree random_planner_tree(std::mt19937_64& rng, const bt::Vocabulary& v) {
   bt::Tree t = bt::testing::random_tree(rng, v);
   std::vector<bt::NodeKind> kinds;
-  for (const bt::Node& n : t.nodes()) kinds.push_back(bt::is_control(n.kind) ? (rng() % 2 ? bt::NodeKind::Sequence : bt::NodeKind::Fallback) : n.kind);
+  for (const bt::Node& n : t.nodes())
+    kinds.push_back(bt::is_control(n.kind) ? (rng() % 2 ? bt::NodeKind::Sequence : bt::NodeKind::Fallback) : n.kind);
   EXPECT_TRUE(t.edit_nodes([&](std::vector<bt::Node>& nodes) {
     for (std::size_t i = 0; i < nodes.size(); ++i) {
       nodes[i].kind = kinds[i];

@@ -12,13 +12,14 @@ namespace {
 using testing::tower;
 
 TEST(Episode, HandWrittenTowerTreeSucceedsWithTheExpectedActions) {
-  const bt::Tree tree = tower().tree(testing::slurp(std::string(BTFORGE_SOURCE_DIR) + "/tests/data/tower3.solution.genome"));
+  const bt::Tree tree =
+      tower().tree(testing::slurp(std::string(BTFORGE_SOURCE_DIR) + "/tests/data/tower3.solution.genome"));
   sim::SymbolicWorld world(tower().grounded);
   const auto r = sim::run_episode(tree, world, {}, tower().domain.cost);
   EXPECT_EQ(r.outcome, sim::Outcome::Success) << r.reason;
   EXPECT_TRUE(r.unmet_goals.empty());
-  const std::vector<std::string> expected = {"pick(red,table)",  "place(red,target)", "pick(green,table)",
-                                             "place(green,red)", "press(green,red)",  "pick(blue,table)",
+  const std::vector<std::string> expected = {"pick(red,table)",   "place(red,target)", "pick(green,table)",
+                                             "place(green,red)",  "press(green,red)",  "pick(blue,table)",
                                              "place(blue,green)", "press(blue,green)"};
   EXPECT_EQ(r.executed_actions, expected);
   // One tick per action plus the final tick that finds every goal condition true.
@@ -39,7 +40,8 @@ TEST(Episode, TreeThatFailsReportsUnmetGoalsAndPenalties) {
   EXPECT_EQ(r.outcome, sim::Outcome::Failure);
   EXPECT_EQ(r.ticks, 3u);
   EXPECT_EQ(r.executed_actions, (std::vector<std::string>{"pick(red,table)", "place(red,target)"}));
-  EXPECT_EQ(r.unmet_goals, (std::vector<std::string>{"on(green,red)", "on(blue,green)", "pressed(green)", "pressed(blue)"}));
+  EXPECT_EQ(r.unmet_goals,
+            (std::vector<std::string>{"on(green,red)", "on(blue,green)", "pressed(green)", "pressed(blue)"}));
   EXPECT_NEAR(r.cost, 50 + 0.1 * 4 + w.per_unmet_goal * 4, 1e-9);
 }
 
@@ -66,7 +68,6 @@ TEST(Seed, EpisodeSeedsDifferAndAreStable) {
   EXPECT_EQ(sim::stable_hash("a"), 0xaf63dc4c8601ec8cULL);  // the published FNV-1a 64 test vector
   EXPECT_NE(sim::stable_hash("s( a )"), sim::stable_hash("s( b )"));
 }
-
 
 // A symbolic world that reports motion for its first `moving_ticks` advances, and counts how
 // often the tree looked at it.
@@ -133,7 +134,8 @@ using testing::tower;
 // `run --until goal`: a tree that fails is ticked again (as a robot ticking at 10 Hz does)
 // until it succeeds; `--until status` (the default) ends at the first Failure.
 TEST(EpisodeUntil, GoalKeepsTickingAFailedTreeUntilItSucceeds) {
-  const bt::Tree tree = tower().tree(testing::slurp(std::string(BTFORGE_SOURCE_DIR) + "/tests/data/tower3.solution.genome"));
+  const bt::Tree tree =
+      tower().tree(testing::slurp(std::string(BTFORGE_SOURCE_DIR) + "/tests/data/tower3.solution.genome"));
   sim::SymbolicWorld world(tower().grounded);
   world.set_action_failure_probability(0.3);
   std::uint64_t failing_seed = 0;

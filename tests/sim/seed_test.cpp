@@ -9,7 +9,7 @@ namespace btforge::sim {
 namespace {
 
 TEST(Seed, StableHashIsFnv1a) {
-  EXPECT_EQ(stable_hash(""), 0xcbf29ce484222325ULL);  // the offset basis: the documented hash
+  EXPECT_EQ(stable_hash(""), 0xcbf29ce484222325ULL);   // the offset basis: the documented hash
   EXPECT_EQ(stable_hash("a"), 0xaf63dc4c8601ec8cULL);  // FNV-1a 64 of "a"
   EXPECT_NE(stable_hash("s( a b )"), stable_hash("s( b a )"));
 }

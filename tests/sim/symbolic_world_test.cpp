@@ -115,14 +115,14 @@ TEST(SymbolicWorld, RandomFailuresAreReproducibleFromTheSeed) {
 }
 
 TEST(SymbolicWorld, ApplicableAndApplyAgreeWithTheWorld) {
-  sim::State s = sim::initial_state(tower().grounded);
+  model::State s = model::initial_state(tower().grounded);
   const auto pick = tower().action("pick(green,table)");
   const auto place = tower().action("place(green,red)");
-  EXPECT_TRUE(sim::applicable(tower().grounded, pick, s));
-  EXPECT_FALSE(sim::applicable(tower().grounded, place, s));
-  sim::apply(tower().grounded, pick, s);
-  EXPECT_TRUE(sim::applicable(tower().grounded, place, s));
-  sim::apply(tower().grounded, place, s);
+  EXPECT_TRUE(model::applicable(tower().grounded, pick, s));
+  EXPECT_FALSE(model::applicable(tower().grounded, place, s));
+  model::apply(tower().grounded, pick, s);
+  EXPECT_TRUE(model::applicable(tower().grounded, place, s));
+  model::apply(tower().grounded, place, s);
   EXPECT_TRUE(s.test(static_cast<std::size_t>(tower().literal("on(green,red)"))));
   EXPECT_FALSE(s.test(static_cast<std::size_t>(tower().literal("clear(red)"))));
 }

@@ -69,13 +69,14 @@ TEST(TraceEpisode, TowerEpisodeMakesTheExpectedTransitions) {
   // Tick 0: everything on the way to pick(red,table) starts; the two conditions fail.
   // Nodes: 0 s(, 1 f(, 2 on(red,target), 3 s(, 4 f(, 5 holding(red), 6 pick(red,table).
   ASSERT_EQ(node_of("pick(red,table)"), 6);
-  EXPECT_EQ(in_tick(all, 0), (std::vector<bt::Transition>{
-                                 {0, 0, I, R}, {0, 1, I, R}, {0, 2, I, F}, {0, 3, I, R}, {0, 4, I, R}, {0, 5, I, F},
-                                 {0, 6, I, R}}));
+  EXPECT_EQ(in_tick(all, 0),
+            (std::vector<bt::Transition>{
+                {0, 0, I, R}, {0, 1, I, R}, {0, 2, I, F}, {0, 3, I, R}, {0, 4, I, R}, {0, 5, I, F}, {0, 6, I, R}}));
   // Tick 1: the pick has completed, so holding(red) holds, the reactive fallback no longer reaches
   // pick (Running -> Idle, not Success) and place(red,target) starts.
   const std::int32_t place_red = node_of("place(red,target)");
-  EXPECT_EQ(in_tick(all, 1), (std::vector<bt::Transition>{{1, 4, R, S}, {1, 5, F, S}, {1, 6, R, I}, {1, place_red, I, R}}));
+  EXPECT_EQ(in_tick(all, 1),
+            (std::vector<bt::Transition>{{1, 4, R, S}, {1, 5, F, S}, {1, 6, R, I}, {1, place_red, I, R}}));
   // Tick 2: on(red,target) holds; its fallback succeeds at once and the green brick's pick starts.
   const auto tick2 = in_tick(all, 2);
   const auto has = [](const std::vector<bt::Transition>& ts, const bt::Transition& t) {

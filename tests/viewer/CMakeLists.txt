@@ -1,7 +1,7 @@
 add_executable(test_viewer recorder_test.cpp page_test.cpp)
 target_link_libraries(test_viewer PRIVATE btforge_viewer GTest::gtest_main)
 target_compile_definitions(test_viewer PRIVATE BTFORGE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-gtest_discover_tests(test_viewer)
+gtest_discover_tests(test_viewer TEST_PREFIX "viewer.")
 
 # Headless Chromium drives the pages (each start costs seconds): labelled slow, so the sanitizer
 # run leaves them out; `make test` runs them. They skip, saying why, when Chromium is missing.
@@ -12,7 +12,7 @@ target_compile_definitions(test_viewer_browser PRIVATE BTFORGE_SOURCE_DIR="${PRO
 if(TARGET btforge_physics)
   target_compile_definitions(test_viewer_browser PRIVATE BTFORGE_HAS_PHYSICS=1)
 endif()
-gtest_discover_tests(test_viewer_browser PROPERTIES LABELS slow TIMEOUT 600)
+gtest_discover_tests(test_viewer_browser TEST_PREFIX "viewer." PROPERTIES LABELS slow TIMEOUT 600)
 
 # The commands end to end: run --record, show --format html, show --depth.
 add_executable(test_viewer_cli record_cli_test.cpp)
@@ -23,4 +23,4 @@ add_dependencies(test_viewer_cli btforge)
 if(TARGET btforge_physics)
   target_compile_definitions(test_viewer_cli PRIVATE BTFORGE_HAS_PHYSICS=1)
 endif()
-gtest_discover_tests(test_viewer_cli)
+gtest_discover_tests(test_viewer_cli TEST_PREFIX "viewer.")

@@ -68,8 +68,8 @@ class Browser : public ::testing::Test {
                   std::string& err) {
     const std::string base = dir_ + "/chromium_" + std::to_string(runs_++);
     const std::string profile = base + "_profile";
-    const std::string command = "timeout 180 " + browser_ + " " + kChromiumFlags + " --user-data-dir=" + profile +
-                                " " + mode + " 'file://" + path + "#" + fragment + "' >" + base + ".out 2>" + base +
+    const std::string command = "timeout 180 " + browser_ + " " + kChromiumFlags + " --user-data-dir=" + profile + " " +
+                                mode + " 'file://" + path + "#" + fragment + "' >" + base + ".out 2>" + base +
                                 ".err </dev/null";
     const int status = std::system(command.c_str());
     out = slurp_or_empty(base + ".out");
@@ -93,8 +93,8 @@ class Browser : public ::testing::Test {
     }
     std::string text = out.substr(from + open.size(), out.find("</pre>", from) - from - open.size());
     // Undo the DOM serialiser's escapes (&amp; last).
-    for (const auto& [entity, c] : {std::pair<std::string, std::string>{"&lt;", "<"}, {"&gt;", ">"}, {"&quot;", "\""},
-                                    {"&amp;", "&"}})
+    for (const auto& [entity, c] :
+         {std::pair<std::string, std::string>{"&lt;", "<"}, {"&gt;", ">"}, {"&quot;", "\""}, {"&amp;", "&"}})
       for (std::size_t at = 0; (at = text.find(entity, at)) != std::string::npos; at += c.size())
         text.replace(at, entity.size(), c);
     nlohmann::json j = nlohmann::json::parse(text);
@@ -137,7 +137,8 @@ TEST_F(Browser, SymbolicPageJumpsToAnEventAndShowsTheExecutorsStatusesTheLiteral
   // Then an action that ran is clicked: the details name it and its running ticks.
   std::int32_t node = -1;
   for (const auto& c : rec.changes)
-    if (c.to == bt::Status::Running && tree[static_cast<std::size_t>(c.node)].kind == bt::NodeKind::Action) node = c.node;
+    if (c.to == bt::Status::Running && tree[static_cast<std::size_t>(c.node)].kind == bt::NodeKind::Action)
+      node = c.node;
   ASSERT_GE(node, 0);
   std::vector<std::uint64_t> running;
   for (std::uint64_t t = 0; t < rec.ticks; ++t)
@@ -161,8 +162,7 @@ TEST_F(Browser, SymbolicPageJumpsToAnEventAndShowsTheExecutorsStatusesTheLiteral
   });
 
   const std::string path = write_page("symbolic.html", viewer::episode_page(rec, nullptr));
-  const nlohmann::json shown =
-      check(path, 0, "&event=" + std::to_string(event) + "&select=" + std::to_string(node));
+  const nlohmann::json shown = check(path, 0, "&event=" + std::to_string(event) + "&select=" + std::to_string(node));
   ASSERT_TRUE(shown.contains("statuses"));
   EXPECT_EQ(shown["tick"], tick) << "the timeline row jumps to its tick";
   const std::string details = shown["details"];
@@ -267,7 +267,8 @@ TEST_F(Browser, PhysicsDropEpisodeDrawsTheRecordedPosesAndTheExecutorsStatuses) 
     double dot = 0.0;
     for (int k = 0; k < 4; ++k) dot += drawn["quaternion"][k].get<double>() * poses_then[b].orientation[k];
     EXPECT_NEAR(std::abs(dot), 1.0, 1e-4);
-    in_colour += drawn["on_canvas"].get<bool>() && dominant_channel(drawn["pixel"]) == dominant_channel(drawn["colour"]);
+    in_colour +=
+        drawn["on_canvas"].get<bool>() && dominant_channel(drawn["pixel"]) == dominant_channel(drawn["colour"]);
   }
   // The gripper may hide one brick's centre; the others are seen in their colours.
   EXPECT_GE(in_colour, static_cast<int>(poses_then.size()) - 1) << shown["bricks"].dump();
@@ -276,8 +277,8 @@ TEST_F(Browser, PhysicsDropEpisodeDrawsTheRecordedPosesAndTheExecutorsStatuses) 
   const std::string png = std::string(BTFORGE_TEST_OUTPUT_DIR) + "/viewer_drop_episode.png";
   std::remove(png.c_str());
   std::string out, err;
-  EXPECT_EQ(run_browser("--virtual-time-budget=4000 --screenshot=" + png, path, "tick=" + std::to_string(tick), out, err),
-            0)
+  EXPECT_EQ(
+      run_browser("--virtual-time-budget=4000 --screenshot=" + png, path, "tick=" + std::to_string(tick), out, err), 0)
       << err;
   const std::string bytes = slurp_or_empty(png);
   ASSERT_GT(bytes.size(), 20'000u) << "no screenshot at " << png;

@@ -44,8 +44,8 @@ viewer::Recording moving_recording(std::size_t bricks, std::uint64_t ticks, std:
     viewer::BodyFrame f;
     for (std::size_t b = 0; b < bricks; ++b) {
       const double a = 0.01 * t + 0.5 * static_cast<double>(b);
-      f.bricks.push_back({0.1 * std::cos(a), 0.1 * std::sin(a), 0.0096 + 0.001 * t, std::cos(a / 2), 0.0, 0.0,
-                          std::sin(a / 2)});
+      f.bricks.push_back(
+          {0.1 * std::cos(a), 0.1 * std::sin(a), 0.0096 + 0.001 * t, std::cos(a / 2), 0.0, 0.0, std::sin(a / 2)});
     }
     f.gripper.position[0] = 0.001 * t;
     f.gripper.position[2] = 0.1;
@@ -56,8 +56,8 @@ viewer::Recording moving_recording(std::size_t bricks, std::uint64_t ticks, std:
   for (std::uint64_t t = 0; t < ticks; ++t) {
     r.frames.push_back(frame_at(static_cast<double>(t)));
     for (std::int32_t n = 0; n < 20; ++n)
-      r.changes.push_back({t, 0, static_cast<std::int32_t>((t * 7 + static_cast<std::uint64_t>(n)) % nodes),
-                           bt::Status::Running});
+      r.changes.push_back(
+          {t, 0, static_cast<std::int32_t>((t * 7 + static_cast<std::uint64_t>(n)) % nodes), bt::Status::Running});
     r.true_literals.push_back({static_cast<std::int32_t>(t % 5)});
   }
   r.literal_names = {"a", "b", "c", "d", "e"};
@@ -67,7 +67,7 @@ viewer::Recording moving_recording(std::size_t bricks, std::uint64_t ticks, std:
 TEST(Page, AFramePosesOnlyTheBodiesThatMovedRoundedToAHundredthOfAMillimetre) {
   viewer::Recording r = moving_recording(3, 4, 5);
   r.frames[2].bricks[1] = r.frames[1].bricks[1];  // brick 1 still in tick 2
-  r.frames[3] = r.frames[2];                       // nothing moves in tick 3
+  r.frames[3] = r.frames[2];                      // nothing moves in tick 3
   const nlohmann::json j = viewer::recording_json(r);
   const auto& frames = j["frames"];
   ASSERT_EQ(frames.size(), 3u) << "tick 3 moved nothing and has no frame";

@@ -12,7 +12,9 @@ using testing::read_all;
 using testing::run_cli;
 using testing::run_shell;
 
-std::string temp(const std::string& name) { return ::testing::TempDir() + "btforge_record_" + std::to_string(::getpid()) + "_" + name; }
+std::string temp(const std::string& name) {
+  return ::testing::TempDir() + "btforge_record_" + std::to_string(::getpid()) + "_" + name;
+}
 
 nlohmann::json page_data(const std::string& html) {
   const std::string open = "<script type=\"application/json\" id=\"btforge-data\">";
@@ -54,8 +56,10 @@ TEST(RecordCli, RecordAndTraceTogetherWriteBoth) {
 
 TEST(RecordCli, ReplanningRecordsEveryTreeVersionAndAReplanEvent) {
   const std::string page = temp("replan.html");
-  const auto r = run_cli("run domains/tower3.yaml --genome 's( on(red,target) on(green,red) pressed(green) on(blue,green) "
-                         "pressed(blue) )' --replan --record " + page);
+  const auto r = run_cli(
+      "run domains/tower3.yaml --genome 's( on(red,target) on(green,red) pressed(green) on(blue,green) "
+      "pressed(blue) )' --replan --record " +
+      page);
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const nlohmann::json data = page_data(read_all(page));
   ASSERT_TRUE(data.is_object());
@@ -95,7 +99,8 @@ TEST(RecordCli, PhysicsRecordWithoutThreeJsStopsBeforeTheEpisodeAndSaysWhatToIns
 
 TEST(ShowCli, HtmlIsAStaticSearchableTreePage) {
   const std::string page = temp("tree.html");
-  const auto r = run_cli("show domains/tower3.yaml --tree tests/data/tower3.solution.genome --format html --depth 2 -o " + page);
+  const auto r =
+      run_cli("show domains/tower3.yaml --tree tests/data/tower3.solution.genome --format html --depth 2 -o " + page);
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const std::string html = read_all(page);
   const nlohmann::json data = page_data(html);
@@ -126,10 +131,12 @@ TEST(ShowCli, DepthLimitsThePictureAndCountsWhatItHides) {
   EXPECT_EQ(count(cut.out, "[label="), 6u) << cut.out;  // the root and its five fallbacks
   EXPECT_NE(cut.out.find("(+6 nodes)"), std::string::npos) << cut.out;
   const std::string svg = temp("cut.svg");
-  const auto drawn = run_cli("show domains/tower3.yaml --tree tests/data/tower3.solution.genome --format svg --depth 2 -o " + svg);
+  const auto drawn =
+      run_cli("show domains/tower3.yaml --tree tests/data/tower3.solution.genome --format svg --depth 2 -o " + svg);
   ASSERT_EQ(drawn.exit_code, 0) << drawn.err;
   EXPECT_NE(read_all(svg).find("<svg"), std::string::npos);
-  EXPECT_EQ(run_cli("show domains/tower3.yaml --tree tests/data/tower3.solution.genome --format dot --depth 0").exit_code, 2);
+  EXPECT_EQ(
+      run_cli("show domains/tower3.yaml --tree tests/data/tower3.solution.genome --format dot --depth 0").exit_code, 2);
 }
 
 }  // namespace

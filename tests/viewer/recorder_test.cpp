@@ -93,8 +93,8 @@ TEST(Recorder, GoalLiteralsBecomingTrueAreEvents) {
     // The event's tick is the first after which the literal holds.
     const std::string name = e.text.substr(5, e.text.find(" holds") - 5);
     became_true.push_back(name);
-    const auto id = static_cast<std::int32_t>(
-        std::find(rec.literal_names.begin(), rec.literal_names.end(), name) - rec.literal_names.begin());
+    const auto id = static_cast<std::int32_t>(std::find(rec.literal_names.begin(), rec.literal_names.end(), name) -
+                                              rec.literal_names.begin());
     const auto& now = rec.true_literals[e.tick];
     EXPECT_NE(std::find(now.begin(), now.end(), id), now.end()) << name;
     if (e.tick > 0) {
@@ -104,7 +104,8 @@ TEST(Recorder, GoalLiteralsBecomingTrueAreEvents) {
   }
   std::sort(became_true.begin(), became_true.end());
   std::vector<std::string> goal;
-  for (model::LiteralId g : tower().grounded.goal) goal.push_back(tower().grounded.literal_names[static_cast<std::size_t>(g)]);
+  for (model::LiteralId g : tower().grounded.goal)
+    goal.push_back(tower().grounded.literal_names[static_cast<std::size_t>(g)]);
   std::sort(goal.begin(), goal.end());
   EXPECT_EQ(became_true, goal);
 }
@@ -167,7 +168,8 @@ TEST(Recorder, DropsAndKnocksAreEventsNamingTheBrick) {
   ScriptedBodies bodies;
   bodies.frame.bricks.assign(3, viewer::Pose{0.0, 0.0, 0.0096, 1.0, 0.0, 0.0, 0.0});
   sim::SymbolicWorld world(testing::tower().grounded);
-  viewer::EpisodeRecorder recorder(testing::tower().grounded, world, "physics", std::make_unique<ScriptedProbe>(bodies));
+  viewer::EpisodeRecorder recorder(testing::tower().grounded, world, "physics",
+                                   std::make_unique<ScriptedProbe>(bodies));
   recorder.world().reset(1);
   bodies.frame.gripper.grasped = 1;  // green in the hand after tick 0
   recorder.world().advance();

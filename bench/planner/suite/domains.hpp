@@ -96,7 +96,8 @@ inline std::string miconic_yaml(int passengers, std::uint64_t seed) {
   using namespace detail;
   Rng rng(seed);
   const int floors = std::max(3, passengers);
-  std::string y = "domain: miconic\ntypes:\n  floor: [" + names("fl", floors) + "]\n  passenger: [" + names("pass", passengers) + "]\n";
+  std::string y = "domain: miconic\ntypes:\n  floor: [" + names("fl", floors) + "]\n  passenger: [" +
+                  names("pass", passengers) + "]\n";
   y += R"(predicates:
   origin: [passenger, floor]
   destin: [passenger, floor]
@@ -150,9 +151,10 @@ inline std::string logistics_yaml(int packages, std::uint64_t seed) {
     locs += std::string(c ? ", " : "") + "apt" + std::to_string(c + 1) + ", pos" + std::to_string(c + 1);
     airports += std::string(c ? ", " : "") + "apt" + std::to_string(c + 1);
   }
-  std::string y = "domain: logistics\ntypes:\n  package: [" + names("pkg", packages) + "]\n  truck: [" + names("trk", cities) +
-                  "]\n  airplane: [plane1, plane2]\n  vehicle: [truck, airplane]\n  location: [" + locs + "]\n  airport: [" +
-                  airports + "]\n  city: [" + names("city", cities) + "]\n  thing: [package, vehicle]\n";
+  std::string y =
+      "domain: logistics\ntypes:\n  package: [" + names("pkg", packages) + "]\n  truck: [" + names("trk", cities) +
+      "]\n  airplane: [plane1, plane2]\n  vehicle: [truck, airplane]\n  location: [" + locs + "]\n  airport: [" +
+      airports + "]\n  city: [" + names("city", cities) + "]\n  thing: [package, vehicle]\n";
   y += R"(predicates:
   in_city: [location, city]
   at: [thing, location]
@@ -290,8 +292,9 @@ inline std::string satellite_yaml(int images, std::uint64_t seed) {
   using namespace detail;
   Rng rng(seed);
   const int sats = 1 + images / 4, instruments = sats * 2, modes = 3, dirs = 3 + images;
-  std::string y = "domain: satellite\ntypes:\n  satellite: [" + names("sat", sats) + "]\n  instrument: [" + names("ins", instruments) +
-                  "]\n  mode: [" + names("mode", modes) + "]\n  direction: [" + names("dir", dirs) + "]\n";
+  std::string y = "domain: satellite\ntypes:\n  satellite: [" + names("sat", sats) + "]\n  instrument: [" +
+                  names("ins", instruments) + "]\n  mode: [" + names("mode", modes) + "]\n  direction: [" +
+                  names("dir", dirs) + "]\n";
   y += R"(predicates:
   on_board: [instrument, satellite]
   supports: [instrument, mode]
@@ -338,7 +341,8 @@ actions:
     init.add("supports(" + nm("ins", i) + ", " + nm("mode", (m + 1) % modes) + ")");
     init.add("calibration_target(" + nm("ins", i) + ", " + nm("dir", rng(dirs)) + ")");
   }
-  for (int k = 0; k < images; ++k) goal.add("have_image(" + nm("dir", 1 + k % (dirs - 1)) + ", " + nm("mode", rng(modes)) + ")");
+  for (int k = 0; k < images; ++k)
+    goal.add("have_image(" + nm("dir", 1 + k % (dirs - 1)) + ", " + nm("mode", rng(modes)) + ")");
   if (images > 2) goal.add("pointing(sat1, " + nm("dir", rng(dirs)) + ")");
   return task(y, init, goal);
 }
@@ -387,9 +391,9 @@ inline std::string zenotravel_yaml(int people, std::uint64_t seed) {
   using namespace detail;
   Rng rng(seed);
   const int cities = 3 + people / 3, planes = 1 + people / 4, levels = 4;
-  std::string y = "domain: zenotravel\ntypes:\n  aircraft: [" + names("craft", planes) + "]\n  person: [" + names("pers", people) +
-                  "]\n  city: [" + names("town", cities) + "]\n  flevel: [" + names("lev", levels, 0) +
-                  "]\n  locatable: [aircraft, person]\n";
+  std::string y = "domain: zenotravel\ntypes:\n  aircraft: [" + names("craft", planes) + "]\n  person: [" +
+                  names("pers", people) + "]\n  city: [" + names("town", cities) + "]\n  flevel: [" +
+                  names("lev", levels, 0) + "]\n  locatable: [aircraft, person]\n";
   y += R"(predicates:
   at: [locatable, city]
   in: [person, aircraft]
@@ -449,8 +453,8 @@ inline std::string depot_yaml(int crates, std::uint64_t seed) {
   for (int i = 0; i < depots; ++i) pl += std::string(i ? ", " : "") + nm("depot", i);
   for (int i = 0; i < distributors; ++i) pl += ", " + nm("distr", i);
   std::string y = "domain: depot\ntypes:\n  place: [" + pl + "]\n  truck: [" + names("trk", trucks) + "]\n  hoist: [" +
-                  names("hoist", places) + "]\n  pallet: [" + names("pallet", pallets) + "]\n  crate: [" + names("crate", crates) +
-                  "]\n  surface: [pallet, crate]\n  locatable: [truck, hoist, surface]\n";
+                  names("hoist", places) + "]\n  pallet: [" + names("pallet", pallets) + "]\n  crate: [" +
+                  names("crate", crates) + "]\n  surface: [pallet, crate]\n  locatable: [truck, hoist, surface]\n";
   y += R"(predicates:
   at: [locatable, place]
   on: [crate, surface]
@@ -533,8 +537,9 @@ inline std::string storage_yaml(int crates, std::uint64_t seed) {
   for (int r = 0; r < side; ++r)
     for (int c = 0; c < side; ++c) areas += std::string(r || c ? ", " : "") + cell(r, c);
   for (int k = 0; k < crates; ++k) areas += ", " + nm("cont", k);
-  std::string y = "domain: storage\ntypes:\n  hoist: [" + names("hoist", hoists) + "]\n  crate: [" + names("crate", crates) +
-                  "]\n  storearea: [" + areas + "]\n  transitarea: [loadarea]\n  area: [storearea, transitarea]\n  place: [depot1, container1]\n";
+  std::string y = "domain: storage\ntypes:\n  hoist: [" + names("hoist", hoists) + "]\n  crate: [" +
+                  names("crate", crates) + "]\n  storearea: [" + areas +
+                  "]\n  transitarea: [loadarea]\n  area: [storearea, transitarea]\n  place: [depot1, container1]\n";
   y += R"(predicates:
   clear: [storearea]
   in: [storearea, place]
@@ -612,8 +617,9 @@ inline std::string tpp_yaml(int units, std::uint64_t seed) {
   using namespace detail;
   Rng rng(seed);
   const int markets = 2 + units / 4, trucks = 1 + units / 8;
-  std::string y = "domain: tpp\ntypes:\n  unit: [" + names("unit", units) + "]\n  market: [" + names("market", markets) +
-                  "]\n  depot: [depot1]\n  place: [market, depot]\n  truck: [" + names("trk", trucks) + "]\n";
+  std::string y = "domain: tpp\ntypes:\n  unit: [" + names("unit", units) + "]\n  market: [" +
+                  names("market", markets) + "]\n  depot: [depot1]\n  place: [market, depot]\n  truck: [" +
+                  names("trk", trucks) + "]\n";
   y += R"(predicates:
   connected: [place, place]
   at: [truck, place]
@@ -736,7 +742,8 @@ actions:
   std::vector<std::string> deck;
   for (int s = 0; s < suits; ++s)
     for (int v = 0; v < values; ++v) deck.push_back(card(s, v));
-  for (int i = static_cast<int>(deck.size()) - 1; i > 0; --i) std::swap(deck[static_cast<std::size_t>(i)], deck[static_cast<std::size_t>(rng(i + 1))]);
+  for (int i = static_cast<int>(deck.size()) - 1; i > 0; --i)
+    std::swap(deck[static_cast<std::size_t>(i)], deck[static_cast<std::size_t>(rng(i + 1))]);
   std::vector<std::string> top;
   for (int c = 0; c < columns; ++c) top.push_back(nm("colbase", c));
   for (std::size_t i = 0; i < deck.size(); ++i) {

@@ -20,13 +20,16 @@ Tree genome(const std::string& text, const Vocabulary& v) {
   return p.tree;
 }
 
-bool contains(const std::string& haystack, const std::string& needle) { return haystack.find(needle) != std::string::npos; }
+bool contains(const std::string& haystack, const std::string& needle) {
+  return haystack.find(needle) != std::string::npos;
+}
 
 // ---------------------------------------------------------------------------------------- XML
 
 TEST(Xml, ExportsTheDesignedLayout) {
   const Vocabulary v = make_test_vocabulary();
-  const Tree t = genome("s( f( on(a,b) sm( holding(a) place(a,b) ) ) p2( hand_empty wait clear(c) ) fm( wait ) p( wait wait ) )", v);
+  const Tree t = genome(
+      "s( f( on(a,b) sm( holding(a) place(a,b) ) ) p2( hand_empty wait clear(c) ) fm( wait ) p( wait wait ) )", v);
   const std::string xml = to_btcpp_xml(t, v);
   EXPECT_TRUE(contains(xml, "<root BTCPP_format=\"4\" main_tree_to_execute=\"MainTree\">")) << xml;
   EXPECT_TRUE(contains(xml, "<BehaviorTree ID=\"MainTree\">"));
@@ -54,14 +57,14 @@ TEST(Xml, IdsAndPortsAvoidWhatBtcppReserves) {
   auto id_of = [&](const std::string& leaf) { return names.id(*v.find(leaf)); };
   auto ports_of = [&](const std::string& leaf) { return names.ports(*v.find(leaf)); };
   EXPECT_EQ(id_of("hand_empty"), "HandEmpty");
-  EXPECT_EQ(id_of("handEmpty"), "HandEmpty_2");       // CamelCases to the same ID
-  EXPECT_EQ(id_of("sequence(a)"), "Sequence_2");      // "Sequence" is BT.CPP's
+  EXPECT_EQ(id_of("handEmpty"), "HandEmpty_2");   // CamelCases to the same ID
+  EXPECT_EQ(id_of("sequence(a)"), "Sequence_2");  // "Sequence" is BT.CPP's
   EXPECT_EQ(ports_of("sequence(a)"), (std::vector<std::string>{"name_"}));
-  EXPECT_EQ(id_of("at.spot-1(a,b)"), "AtSpot1");      // '.' is forbidden
+  EXPECT_EQ(id_of("at.spot-1(a,b)"), "AtSpot1");  // '.' is forbidden
   EXPECT_EQ(ports_of("at.spot-1(a,b)"), (std::vector<std::string>{"p1st", "ID_"}));
   EXPECT_EQ(id_of("Pick(a)"), "Pick");
-  EXPECT_EQ(id_of("pick(a,b)"), "Pick_2");             // action vs condition with the same ID
-  EXPECT_EQ(id_of("on(a,b)"), id_of("on(c,table)"));   // one ID per head
+  EXPECT_EQ(id_of("pick(a,b)"), "Pick_2");            // action vs condition with the same ID
+  EXPECT_EQ(id_of("on(a,b)"), id_of("on(c,table)"));  // one ID per head
   EXPECT_EQ(ports_of("move_to(a,b)"), (std::vector<std::string>{"from", "from_"}));
   // The tree ID is taken too.
   const BtcppNames named(v, "On");
@@ -139,22 +142,28 @@ TEST(Xml, ImportErrorsCarryTheLine) {
       {"<tree/>", 1, "must be <root>"},
       {"<root BTCPP_format=\"3\"><BehaviorTree><Wait/></BehaviorTree></root>", 1, "only version 4"},
       {"<root>\n</root>", 1, "exactly one <BehaviorTree>"},
-      {"<root main_tree_to_execute=\"X\">\n<BehaviorTree ID=\"Y\"><Wait/></BehaviorTree></root>", 1, "names no <BehaviorTree>"},
+      {"<root main_tree_to_execute=\"X\">\n<BehaviorTree ID=\"Y\"><Wait/></BehaviorTree></root>", 1,
+       "names no <BehaviorTree>"},
       {"<root>\n<BehaviorTree>\n<Wait/><Wait/></BehaviorTree></root>", 2, "exactly 1 child"},
-      {"<root>\n<BehaviorTree>\n<ReactiveSequence>\n<Wait/>\n<Fly/>\n</ReactiveSequence></BehaviorTree></root>", 5, "unknown node <Fly>"},
+      {"<root>\n<BehaviorTree>\n<ReactiveSequence>\n<Wait/>\n<Fly/>\n</ReactiveSequence></BehaviorTree></root>", 5,
+       "unknown node <Fly>"},
       {"<root>\n<BehaviorTree>\n<Sequence/>\n</BehaviorTree></root>", 3, "1 or more children"},
       {"<root>\n<BehaviorTree>\n<Inverter><Wait/></Inverter></BehaviorTree></root>", 3, "no btforge equivalent"},
-      {"<root>\n<BehaviorTree>\n<Parallel success_count=\"2\" failure_count=\"1\">\n<Wait/><Wait/><Wait/></Parallel></BehaviorTree></root>", 3,
-       "failure_count=2"},
-      {"<root>\n<BehaviorTree>\n<Parallel success_count=\"4\">\n<Wait/><Wait/></Parallel></BehaviorTree></root>", 3, "not in 1..2"},
-      {"<root>\n<BehaviorTree>\n<Parallel success_count=\"two\"><Wait/></Parallel></BehaviorTree></root>", 3, "not an integer"},
+      {"<root>\n<BehaviorTree>\n<Parallel success_count=\"2\" "
+       "failure_count=\"1\">\n<Wait/><Wait/><Wait/></Parallel></BehaviorTree></root>",
+       3, "failure_count=2"},
+      {"<root>\n<BehaviorTree>\n<Parallel success_count=\"4\">\n<Wait/><Wait/></Parallel></BehaviorTree></root>", 3,
+       "not in 1..2"},
+      {"<root>\n<BehaviorTree>\n<Parallel success_count=\"two\"><Wait/></Parallel></BehaviorTree></root>", 3,
+       "not an integer"},
       {"<root>\n<BehaviorTree>\n<On x=\"a\"/></BehaviorTree></root>", 3, "misses the port 's'"},
       {"<root>\n<BehaviorTree>\n<On x=\"a\" s=\"a\"/></BehaviorTree></root>", 3, "unknown leaf 'on(a,a)'"},
       {"<root>\n<BehaviorTree>\n<Condition ID=\"Wait\"/></BehaviorTree></root>", 3, "is an action, not a condition"},
       {"<root>\n<BehaviorTree>\n<Action name=\"wait\"/></BehaviorTree></root>", 3, "must have the attribute ID"},
       {"<root>\n<BehaviorTree>\n<Wait ID=\"Wait\"/></BehaviorTree></root>", 3, "ID is not allowed"},
       {"<root>\n<BehaviorTree>\n<Wait><Wait/></Wait></BehaviorTree></root>", 3, "must not have children"},
-      {"<root><BehaviorTree><Wait/></BehaviorTree>\n<TreeNodesModel/>\n<TreeNodesModel/></root>", 3, "single <TreeNodesModel>"},
+      {"<root><BehaviorTree><Wait/></BehaviorTree>\n<TreeNodesModel/>\n<TreeNodesModel/></root>", 3,
+       "single <TreeNodesModel>"},
   };
   for (const Case& c : cases) {
     SCOPED_TRACE(c.xml);
@@ -255,7 +264,8 @@ TEST(Dot, ColoursNodesByStatus) {
   const std::string dot = to_dot(t, v, status);
   EXPECT_TRUE(contains(dot, "n0 [label=\"?\", shape=octagon, fillcolor=cyan, color=blue, penwidth=3]")) << dot;
   EXPECT_TRUE(contains(dot, "n1 [label=\"on(a,b)\", shape=ellipse, fillcolor=lightgoldenrod1, color=red, penwidth=3]"));
-  EXPECT_TRUE(contains(dot, "n2 [label=\"wait\", shape=box, fillcolor=gray90, style=\"filled,rounded\", color=blue, penwidth=3]"));
+  EXPECT_TRUE(contains(
+      dot, "n2 [label=\"wait\", shape=box, fillcolor=gray90, style=\"filled,rounded\", color=blue, penwidth=3]"));
   EXPECT_TRUE(contains(dot, "n3 [label=\"hand_empty\", shape=ellipse, fillcolor=lightgoldenrod1];"));
   const std::string success = to_dot(Tree::make_leaf(*v.find("wait")), v, {Status::Success});
   EXPECT_TRUE(contains(success, "color=green"));
@@ -332,7 +342,8 @@ TEST(TreeFile, FormatsByName) {
   EXPECT_TRUE(contains(*format_tree(t, v, "xml"), "BTCPP_format=\"4\""));
   EXPECT_TRUE(contains(*format_tree(t, v, "json"), "\"sequence\""));
   EXPECT_FALSE(format_tree(t, v, "png").has_value());
-  for (const char* name : {"text", "genome", "json", "dot", "xml"}) EXPECT_EQ(tree_format_name(*tree_format_from_name(name)), name);
+  for (const char* name : {"text", "genome", "json", "dot", "xml"})
+    EXPECT_EQ(tree_format_name(*tree_format_from_name(name)), name);
 }
 
 TEST(TreeFile, GenomeErrorsGetLineAndColumn) {

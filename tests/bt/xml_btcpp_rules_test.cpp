@@ -63,8 +63,10 @@ std::vector<std::string> btcpp_loader_violations(const std::string& xml) {
   if (!root->Attribute("BTCPP_format", "4")) problem(root, "BTCPP_format is not \"4\"");
 
   const auto* model = root->FirstChildElement("TreeNodesModel");
-  if (!model) problem(root, "no <TreeNodesModel>");
-  else if (model->NextSiblingElement("TreeNodesModel")) problem(model, "more than one <TreeNodesModel>");
+  if (!model)
+    problem(root, "no <TreeNodesModel>");
+  else if (model->NextSiblingElement("TreeNodesModel"))
+    problem(model, "more than one <TreeNodesModel>");
 
   std::map<std::string, DeclaredNode> declared;
   for (auto* m = model ? model->FirstChildElement() : nullptr; m; m = m->NextSiblingElement()) {
@@ -77,7 +79,8 @@ std::vector<std::string> btcpp_loader_violations(const std::string& xml) {
     }
     if (!is_valid_btcpp_id(id)) problem(m, std::string("ID '") + id + "' has a forbidden character or is reserved");
     const auto& builtins = btcpp_builtin_node_ids();
-    if (std::find(builtins.begin(), builtins.end(), id) != builtins.end()) problem(m, std::string("ID '") + id + "' is a BT.CPP built-in");
+    if (std::find(builtins.begin(), builtins.end(), id) != builtins.end())
+      problem(m, std::string("ID '") + id + "' is a BT.CPP built-in");
     if (declared.count(id)) problem(m, std::string("ID '") + id + "' declared twice");
     DeclaredNode& node = declared[id];
     node.type = type;
@@ -94,23 +97,27 @@ std::vector<std::string> btcpp_loader_violations(const std::string& xml) {
   }
 
   std::vector<const tinyxml2::XMLElement*> trees;
-  for (auto* t = root->FirstChildElement("BehaviorTree"); t; t = t->NextSiblingElement("BehaviorTree")) trees.push_back(t);
+  for (auto* t = root->FirstChildElement("BehaviorTree"); t; t = t->NextSiblingElement("BehaviorTree"))
+    trees.push_back(t);
   if (trees.size() != 1) problem(root, "expected exactly one <BehaviorTree>");
   const char* main = root->Attribute("main_tree_to_execute");
   if (!main) problem(root, "no main_tree_to_execute");
   for (const auto* t : trees) {
     const char* id = t->Attribute("ID");
-    if (!id) problem(t, "<BehaviorTree> without ID");
+    if (!id)
+      problem(t, "<BehaviorTree> without ID");
     else {
       if (main && std::string(id) != main) problem(t, "main_tree_to_execute does not name this tree");
       if (declared.count(id)) problem(t, "the tree ID is a registered node");
       const auto& builtins = btcpp_builtin_node_ids();
-      if (std::find(builtins.begin(), builtins.end(), id) != builtins.end()) problem(t, "the tree ID is a built-in node");
+      if (std::find(builtins.begin(), builtins.end(), id) != builtins.end())
+        problem(t, "the tree ID is a built-in node");
     }
     if (children_of(t) != 1) problem(t, "<BehaviorTree> must have exactly 1 child");
   }
 
-  static const std::set<std::string> controls = {"ReactiveSequence", "ReactiveFallback", "Sequence", "Fallback", "Parallel"};
+  static const std::set<std::string> controls = {"ReactiveSequence", "ReactiveFallback", "Sequence", "Fallback",
+                                                 "Parallel"};
   std::set<std::string> used_ids;
   std::function<void(const tinyxml2::XMLElement*)> check = [&](const tinyxml2::XMLElement* e) {
     const std::string name = e->Name();
@@ -121,7 +128,8 @@ std::vector<std::string> btcpp_loader_violations(const std::string& xml) {
         const std::size_t n = children_of(e);
         const long s = e->IntAttribute("success_count", 0);
         const long f = e->IntAttribute("failure_count", 0);
-        if (!e->Attribute("success_count") || !e->Attribute("failure_count")) problem(e, "Parallel without explicit thresholds");
+        if (!e->Attribute("success_count") || !e->Attribute("failure_count"))
+          problem(e, "Parallel without explicit thresholds");
         int parsed = 0;
         if (e->QueryIntAttribute("success_count", &parsed) != tinyxml2::XML_SUCCESS ||
             e->QueryIntAttribute("failure_count", &parsed) != tinyxml2::XML_SUCCESS)
@@ -172,18 +180,23 @@ TEST(XmlBtcppRules, TheCheckerCatchesBrokenFiles) {
   // The checker itself must fail on files BT.CPP rejects, or it proves nothing.
   const char* broken[] = {
       "<root BTCPP_format=\"4\"><BehaviorTree ID=\"T\"><Place name=\"p\" x=\"a\"/></BehaviorTree></root>",
-      "<root BTCPP_format=\"4\" main_tree_to_execute=\"T\"><BehaviorTree ID=\"T\"><Place ID=\"Place\" name=\"p\"/></BehaviorTree>"
+      "<root BTCPP_format=\"4\" main_tree_to_execute=\"T\"><BehaviorTree ID=\"T\"><Place ID=\"Place\" "
+      "name=\"p\"/></BehaviorTree>"
       "<TreeNodesModel><Action ID=\"Place\"/></TreeNodesModel></root>",
-      "<root BTCPP_format=\"4\" main_tree_to_execute=\"T\"><BehaviorTree ID=\"T\"><Place name=\"p\" name_=\"a\"/></BehaviorTree>"
+      "<root BTCPP_format=\"4\" main_tree_to_execute=\"T\"><BehaviorTree ID=\"T\"><Place name=\"p\" "
+      "name_=\"a\"/></BehaviorTree>"
       "<TreeNodesModel><Action ID=\"Place\"><input_port name=\"x\"/></Action></TreeNodesModel></root>",
-      "<root BTCPP_format=\"4\" main_tree_to_execute=\"T\"><BehaviorTree ID=\"T\"><Parallel success_count=\"3\" failure_count=\"1\">"
+      "<root BTCPP_format=\"4\" main_tree_to_execute=\"T\"><BehaviorTree ID=\"T\"><Parallel success_count=\"3\" "
+      "failure_count=\"1\">"
       "<Wait name=\"w\"/></Parallel></BehaviorTree><TreeNodesModel><Action ID=\"Wait\"/></TreeNodesModel></root>",
       "<root BTCPP_format=\"4\" main_tree_to_execute=\"T\"><BehaviorTree ID=\"T\"><Sequence/></BehaviorTree>"
       "<TreeNodesModel/></root>",
       "<root BTCPP_format=\"4\" main_tree_to_execute=\"T\"><BehaviorTree ID=\"T\"><A.b name=\"w\"/></BehaviorTree>"
       "<TreeNodesModel><Action ID=\"A.b\"/></TreeNodesModel></root>",
-      "<root BTCPP_format=\"4\" main_tree_to_execute=\"T\"><BehaviorTree ID=\"T\"><Wait name=\"w\" name2=\"x\"/></BehaviorTree>"
-      "<TreeNodesModel><Action ID=\"Wait\"><input_port name=\"name\"/><input_port name=\"name2\"/></Action></TreeNodesModel></root>",
+      "<root BTCPP_format=\"4\" main_tree_to_execute=\"T\"><BehaviorTree ID=\"T\"><Wait name=\"w\" "
+      "name2=\"x\"/></BehaviorTree>"
+      "<TreeNodesModel><Action ID=\"Wait\"><input_port name=\"name\"/><input_port "
+      "name=\"name2\"/></Action></TreeNodesModel></root>",
   };
   for (const char* xml : broken) EXPECT_FALSE(btcpp_loader_violations(xml).empty()) << xml;
   const char* good =

@@ -73,7 +73,7 @@ TEST(Trace, BtlogRoundTripsThroughTheReader) {
   const Vocabulary v = make_test_vocabulary();
   const Tree t = genome(kTree, v);
   // Tick 50000 is 5e9 us: past 32 bits, so the reader must take all 48.
-  const std::vector<Transition> transitions = {{0, 0, I, R}, {0, 1, I, R}, {0, 2, I, F}, {0, 3, I, R},
+  const std::vector<Transition> transitions = {{0, 0, I, R}, {0, 1, I, R}, {0, 2, I, F},    {0, 3, I, R},
                                                {1, 3, R, S}, {7, 4, I, F}, {50000, 0, R, I}};
   const std::int64_t start = 1700000000123456;
   const BtlogRead read = read_btlog(btlog_bytes(t, v, transitions, start));
@@ -124,13 +124,14 @@ TEST(Trace, BtlogReaderRejectsDamagedFiles) {
   bad = good;
   bad[22] = '\x7F';
   EXPECT_EQ(error_of(bad).rfind("byte 19: XML length", 0), 0u);
-  EXPECT_EQ(error_of(good.substr(0, 23 + xml_size + 3)), "byte " + std::to_string(23 + xml_size) +
-                                                           ": file ends inside the start time");
+  EXPECT_EQ(error_of(good.substr(0, 23 + xml_size + 3)),
+            "byte " + std::to_string(23 + xml_size) + ": file ends inside the start time");
   EXPECT_EQ(error_of(good.substr(0, good.size() - 1)),
             "byte " + std::to_string(records_at) + ": 8 trailing bytes after the last 9-byte record");
   bad = good;
   bad[records_at + 6] = 6;  // uid 6: the tree has 5 nodes
-  EXPECT_EQ(error_of(bad), "byte " + std::to_string(records_at + 6) + ": record names uid 6, which the XML does not have");
+  EXPECT_EQ(error_of(bad),
+            "byte " + std::to_string(records_at + 6) + ": record names uid 6, which the XML does not have");
   bad = good;
   bad[records_at + 8] = 4;
   EXPECT_EQ(error_of(bad), "byte " + std::to_string(records_at + 8) + ": status 4 is not 0..3");
@@ -149,9 +150,12 @@ TEST(Trace, JsonlLinesParseAndMatchTheBinaryRecords) {
                                                {0, 3, I, R}, {3, 3, R, I}, {3, 4, I, S}};
   const std::string text = trace_jsonl(t, v, transitions);
   const std::string first = text.substr(0, text.find('\n'));
-  EXPECT_EQ(first, R"j({"tick":0,"time":0.0,"node":0,"uid":1,"name":"s(","kind":"sequence","from":"idle","to":"running"})j");
-  EXPECT_NE(text.find(R"j({"tick":3,"time":0.3,"node":3,"uid":4,"name":"pick(a,table)","kind":"action","from":"running","to":"idle"})j"),
-            std::string::npos)
+  EXPECT_EQ(first,
+            R"j({"tick":0,"time":0.0,"node":0,"uid":1,"name":"s(","kind":"sequence","from":"idle","to":"running"})j");
+  EXPECT_NE(
+      text.find(
+          R"j({"tick":3,"time":0.3,"node":3,"uid":4,"name":"pick(a,table)","kind":"action","from":"running","to":"idle"})j"),
+      std::string::npos)
       << text;
 
   const JsonlRead lines = read_trace_jsonl(text);
@@ -174,17 +178,22 @@ TEST(Trace, JsonlLinesParseAndMatchTheBinaryRecords) {
 
 TEST(Trace, JsonlReaderNamesTheBadLine) {
   const auto error_of = [](const std::string& text) { return read_trace_jsonl(text).error; };
-  const std::string ok = R"j({"tick":1,"time":0.1,"node":2,"uid":3,"name":"x","kind":"action","from":"idle","to":"running"})j";
+  const std::string ok =
+      R"j({"tick":1,"time":0.1,"node":2,"uid":3,"name":"x","kind":"action","from":"idle","to":"running"})j";
   EXPECT_EQ(error_of(ok + "\n\n" + ok + "\n"), "");
   EXPECT_EQ(error_of(ok + "\n{"), "line 2: not JSON");
-  EXPECT_EQ(error_of(R"j({"tick":1,"time":0.1,"node":2,"uid":4,"name":"x","kind":"action","from":"idle","to":"running"})j"),
-            "line 1: \"uid\" 4 is not node + 1");
-  EXPECT_EQ(error_of(R"j({"tick":2,"time":0.1,"node":2,"uid":3,"name":"x","kind":"action","from":"idle","to":"running"})j"),
-            "line 1: \"time\" does not match tick 2");
-  EXPECT_EQ(error_of(R"j({"tick":1,"time":0.1,"node":2,"uid":3,"name":"x","kind":"action","from":"idle","to":"idle"})j"),
-            "line 1: \"from\" and \"to\" are the same status");
-  EXPECT_EQ(error_of(R"j({"tick":1,"time":0.1,"node":2,"uid":3,"name":"x","kind":"action","from":"idle","to":"done"})j"),
-            "line 1: \"from\"/\"to\" must be idle, running, success or failure");
+  EXPECT_EQ(
+      error_of(R"j({"tick":1,"time":0.1,"node":2,"uid":4,"name":"x","kind":"action","from":"idle","to":"running"})j"),
+      "line 1: \"uid\" 4 is not node + 1");
+  EXPECT_EQ(
+      error_of(R"j({"tick":2,"time":0.1,"node":2,"uid":3,"name":"x","kind":"action","from":"idle","to":"running"})j"),
+      "line 1: \"time\" does not match tick 2");
+  EXPECT_EQ(
+      error_of(R"j({"tick":1,"time":0.1,"node":2,"uid":3,"name":"x","kind":"action","from":"idle","to":"idle"})j"),
+      "line 1: \"from\" and \"to\" are the same status");
+  EXPECT_EQ(
+      error_of(R"j({"tick":1,"time":0.1,"node":2,"uid":3,"name":"x","kind":"action","from":"idle","to":"done"})j"),
+      "line 1: \"from\"/\"to\" must be idle, running, success or failure");
   EXPECT_EQ(error_of(R"j({"tick":1,"time":0.1,"node":2,"uid":3,"name":"x","kind":"action","from":"idle"})j"),
             "line 1: no \"to\"");
   EXPECT_EQ(error_of(ok.substr(0, ok.size() - 1) + R"j(,"extra":1})j"), "line 1: unknown key \"extra\"");
@@ -215,9 +224,9 @@ TEST(Trace, RecorderAsAnExecutorSinkStampsEachTick) {
   const Vocabulary v = make_test_vocabulary();
   const Tree t = genome(kTree, v);
   ScriptedWorld world;
-  world.condition[t[2].leaf] = false;                       // on(a,b)
-  world.script[t[3].leaf] = {R, R, S};                      // pick(a,table)
-  world.script[t[4].leaf] = {S};                            // place(a,b)
+  world.condition[t[2].leaf] = false;   // on(a,b)
+  world.script[t[3].leaf] = {R, R, S};  // pick(a,table)
+  world.script[t[4].leaf] = {S};        // place(a,b)
   TraceRecorder recorder(7);
   Executor executor(t);
   executor.on_status_change = recorder.executor_sink();
@@ -226,9 +235,15 @@ TEST(Trace, RecorderAsAnExecutorSinkStampsEachTick) {
     recorder.end_tick();
   }
   const std::vector<Transition> expected = {
-      {0, 0, I, R}, {0, 1, I, R}, {0, 2, I, F}, {0, 3, I, R},  // tick 0: pick starts
+      {0, 0, I, R},
+      {0, 1, I, R},
+      {0, 2, I, F},
+      {0, 3, I, R},  // tick 0: pick starts
       // tick 1: nothing changes (pick still running)
-      {2, 0, R, S}, {2, 1, R, S}, {2, 3, R, S}, {2, 4, I, S},  // tick 2: pick and place succeed
+      {2, 0, R, S},
+      {2, 1, R, S},
+      {2, 3, R, S},
+      {2, 4, I, S},  // tick 2: pick and place succeed
   };
   EXPECT_EQ(recorder.transitions(), expected);
   EXPECT_EQ(recorder.current_tick(), 3u);
@@ -264,8 +279,8 @@ TEST(Trace, WriteTraceFileChoosesTheFormatByExtension) {
   ASSERT_TRUE(from_file.ok()) << from_file.error;
   EXPECT_EQ(from_file.log->records.size(), 2u);
   EXPECT_EQ(slurp_binary(jsonl), trace_jsonl(t, v, recorder.transitions()));
-  EXPECT_EQ(write_trace_file(dir + "x.txt", t, v, recorder), "unknown trace extension in '" + dir +
-                                                                  "x.txt' (use .btlog or .jsonl)");
+  EXPECT_EQ(write_trace_file(dir + "x.txt", t, v, recorder),
+            "unknown trace extension in '" + dir + "x.txt' (use .btlog or .jsonl)");
   EXPECT_EQ(write_trace_file(dir + "no/such/dir/x.btlog", t, v, recorder).rfind("cannot open", 0), 0u);
   std::remove(btlog.c_str());
   std::remove(jsonl.c_str());

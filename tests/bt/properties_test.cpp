@@ -171,13 +171,46 @@ void expect_sane(const TreeParse& p, const Vocabulary& v) {
 TEST(Properties, GarbageNeverCrashesAnyParser) {
   const Vocabulary v = make_test_vocabulary();
   std::mt19937_64 rng(7);
-  const std::vector<std::string> genome_alphabet = {"s(", "f(", "p(", "p2(", "p0(", "sm(", "fm(", ")", " ", "(", "on(a,b)", "wait",
-                                                    "on(", ",", "x", "\n", "p99999999(", "hand_empty", "on(a,b"};
-  const std::vector<std::string> xml_alphabet = {"<root>", "</root>", "<BehaviorTree>", "</BehaviorTree>", "<Parallel success_count=\"2\">",
-                                                 "</Parallel>", "<Sequence>", "</Sequence>", "<Wait/>", "<On x=\"a\" s=\"b\"/>", "<",
-                                                 ">", "/", "\"", "<!--", "-->", "<?xml version=\"1.0\"?>", "&amp;", "&bogus;"};
-  const std::vector<std::string> json_alphabet = {"{", "}", "[", "]", ",", ":", "\"type\"", "\"children\"", "\"sequence\"",
-                                                  "\"action\"", "\"name\"", "\"wait\"", "\"threshold\"", "2", "-1", "1e999", "null", "\""};
+  const std::vector<std::string> genome_alphabet = {"s(", "f(", "p(",         "p2(",        "p0(",   "sm(", "fm(",
+                                                    ")",  " ",  "(",          "on(a,b)",    "wait",  "on(", ",",
+                                                    "x",  "\n", "p99999999(", "hand_empty", "on(a,b"};
+  const std::vector<std::string> xml_alphabet = {"<root>",
+                                                 "</root>",
+                                                 "<BehaviorTree>",
+                                                 "</BehaviorTree>",
+                                                 "<Parallel success_count=\"2\">",
+                                                 "</Parallel>",
+                                                 "<Sequence>",
+                                                 "</Sequence>",
+                                                 "<Wait/>",
+                                                 "<On x=\"a\" s=\"b\"/>",
+                                                 "<",
+                                                 ">",
+                                                 "/",
+                                                 "\"",
+                                                 "<!--",
+                                                 "-->",
+                                                 "<?xml version=\"1.0\"?>",
+                                                 "&amp;",
+                                                 "&bogus;"};
+  const std::vector<std::string> json_alphabet = {"{",
+                                                  "}",
+                                                  "[",
+                                                  "]",
+                                                  ",",
+                                                  ":",
+                                                  "\"type\"",
+                                                  "\"children\"",
+                                                  "\"sequence\"",
+                                                  "\"action\"",
+                                                  "\"name\"",
+                                                  "\"wait\"",
+                                                  "\"threshold\"",
+                                                  "2",
+                                                  "-1",
+                                                  "1e999",
+                                                  "null",
+                                                  "\""};
   std::size_t rejected_bytes = 0;
   for (int k = 0; k < 2000; ++k) {
     const std::string bytes = random_bytes(rng, 200);
@@ -238,7 +271,8 @@ TEST(Properties, ExecutorStaysConsistentOnRandomTrees) {
 
    private:
     Status pick() {
-      return std::array<Status, 3>{Status::Success, Status::Failure, Status::Running}[std::uniform_int_distribution<int>(0, 2)(rng_)];
+      return std::array<Status, 3>{Status::Success, Status::Failure,
+                                   Status::Running}[std::uniform_int_distribution<int>(0, 2)(rng_)];
     }
     Status record(LeafId id, Status s) {
       if (s == Status::Running) running_.insert(id);

@@ -55,7 +55,8 @@ TEST(Genome, ParsesTheDesignExample) {
 
 TEST(Genome, ParsesEveryControlToken) {
   const Vocabulary v = tower_vocabulary();
-  const GenomeParse p = parse_genome("sm( fm( pick(red,table) ) p( pressed(red) pressed(blue) ) p2( pressed(red) pressed(blue) ) )", v);
+  const GenomeParse p =
+      parse_genome("sm( fm( pick(red,table) ) p( pressed(red) pressed(blue) ) p2( pressed(red) pressed(blue) ) )", v);
   ASSERT_TRUE(p.ok()) << p.errors[0].message;
   EXPECT_EQ(p.tree[0].kind, NodeKind::SequenceMemory);
   EXPECT_EQ(p.tree[1].kind, NodeKind::FallbackMemory);
@@ -173,7 +174,6 @@ TEST(GenomeControlWords, OneRuleForEveryReader) {
   EXPECT_TRUE(parse_genome("p2( holding(red) pick(red,table) )", v).ok());
   EXPECT_FALSE(parse_genome("p0( holding(red) pick(red,table) )", v).ok());
 }
-
 
 }  // namespace
 }  // namespace btforge::bt

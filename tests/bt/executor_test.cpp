@@ -111,7 +111,8 @@ TEST(Executor, ParallelTickTableAllThresholds) {
   for (std::int32_t threshold : {0, 1, 2, 3}) {
     const int m = threshold == 0 ? n : threshold;
     for (int code = 0; code < 27; ++code) {
-      std::vector<Status> child = {std::array<Status, 3>{S, F, R}[code % 3], std::array<Status, 3>{S, F, R}[code / 3 % 3],
+      std::vector<Status> child = {std::array<Status, 3>{S, F, R}[code % 3],
+                                   std::array<Status, 3>{S, F, R}[code / 3 % 3],
                                    std::array<Status, 3>{S, F, R}[code / 9]};
       const int successes = static_cast<int>(std::count(child.begin(), child.end(), S));
       const int failures = static_cast<int>(std::count(child.begin(), child.end(), F));
@@ -133,7 +134,8 @@ TEST(Executor, ParallelTickTableAllThresholds) {
 }
 
 TEST(Executor, ConditionsAreEvaluatedNeverStarted) {
-  const Tree tree = Tree::make_control(NodeKind::Sequence, {Tree::make_leaf(Node::condition(0)), Tree::make_leaf(Node::condition(1))});
+  const Tree tree = Tree::make_control(NodeKind::Sequence,
+                                       {Tree::make_leaf(Node::condition(0)), Tree::make_leaf(Node::condition(1))});
   Executor ex(tree);
   ScriptedWorld w;
   w.condition = {{0, true}, {1, false}};
@@ -168,7 +170,8 @@ TEST(Executor, TickAdvancesTheWorldOncePerTick) {
 
 TEST(Executor, ActionNoLongerReachedIsHalted) {
   // s( c0 a0 ): a0 runs while c0 holds; once c0 fails a0 is halted, after the tick's ticking.
-  const Tree tree = Tree::make_control(NodeKind::Sequence, {Tree::make_leaf(Node::condition(0)), Tree::make_leaf(Node::action(0))});
+  const Tree tree =
+      Tree::make_control(NodeKind::Sequence, {Tree::make_leaf(Node::condition(0)), Tree::make_leaf(Node::action(0))});
   Executor ex(tree);
   ScriptedWorld w;
   w.condition[0] = true;
@@ -188,7 +191,8 @@ TEST(Executor, ActionNoLongerReachedIsHalted) {
 
 TEST(Executor, FallbackHaltsLowerPriorityActionWhenHigherOneSucceeds) {
   // f( c0 a0 ): the goal becomes true while a0 runs -> a0 halted.
-  const Tree tree = Tree::make_control(NodeKind::Fallback, {Tree::make_leaf(Node::condition(0)), Tree::make_leaf(Node::action(0))});
+  const Tree tree =
+      Tree::make_control(NodeKind::Fallback, {Tree::make_leaf(Node::condition(0)), Tree::make_leaf(Node::action(0))});
   Executor ex(tree);
   ScriptedWorld w;
   w.result[0] = R;
@@ -270,7 +274,8 @@ TEST(Executor, FallbackWithMemoryResumesFromRunningChild) {
 
 TEST(Executor, MemoryIsResetWhenTheMemoryNodeIsHalted) {
   // s( c0 sm( a0 a1 ) ): sm remembers a1; c0 fails -> sm not reached -> a1 halted, memory gone.
-  const Tree tree = Tree::make_control(NodeKind::Sequence, {Tree::make_leaf(Node::condition(0)), actions(NodeKind::SequenceMemory, 2)});
+  const Tree tree = Tree::make_control(NodeKind::Sequence,
+                                       {Tree::make_leaf(Node::condition(0)), actions(NodeKind::SequenceMemory, 2)});
   Executor ex(tree);
   ScriptedWorld w;
   w.condition[0] = true;
@@ -288,11 +293,12 @@ TEST(Executor, MemoryIsResetWhenTheMemoryNodeIsHalted) {
 
 TEST(Executor, MemoryIsResetWhenAParallelHaltsIt) {
   // p1( a0 sm( a1 a2 ) ): a0 runs, then succeeds while sm waits on a2 -> sm halted and reset.
-  const Tree tree = Tree::make_control(
-      NodeKind::Parallel,
-      {Tree::make_leaf(Node::action(0)),
-       Tree::make_control(NodeKind::SequenceMemory, {Tree::make_leaf(Node::action(1)), Tree::make_leaf(Node::action(2))})},
-      1);
+  const Tree tree =
+      Tree::make_control(NodeKind::Parallel,
+                         {Tree::make_leaf(Node::action(0)),
+                          Tree::make_control(NodeKind::SequenceMemory,
+                                             {Tree::make_leaf(Node::action(1)), Tree::make_leaf(Node::action(2))})},
+                         1);
   Executor ex(tree);
   ScriptedWorld w;
   w.script[0] = {R, S};
@@ -355,7 +361,8 @@ TEST(Executor, NestedParallelsHaltEachActionOnce) {
   // p1( a0 p1( a1 a2 ) ) with a0 and a2 running, a1 succeeding: the inner Parallel halts a2.
   std::vector<Tree> inner_children = {Tree::make_leaf(Node::action(1)), Tree::make_leaf(Node::action(2))};
   const Tree nested = Tree::make_control(
-      NodeKind::Parallel, {Tree::make_leaf(Node::action(0)), Tree::make_control(NodeKind::Parallel, inner_children, 1)}, 1);
+      NodeKind::Parallel, {Tree::make_leaf(Node::action(0)), Tree::make_control(NodeKind::Parallel, inner_children, 1)},
+      1);
   Executor ex(nested);
   ScriptedWorld w;
   w.result = {{0, R}, {1, S}, {2, R}};

@@ -55,8 +55,7 @@ TEST(DeepTrees, JsonFarTooDeepIsAnErrorNotACrash) {
   for (std::size_t controls : {2000u, 3000u, 100000u}) {
     const TreeParse parsed = parse_json_tree(nested_json(controls), v);
     ASSERT_FALSE(parsed.ok()) << controls;
-    EXPECT_NE(parsed.error->message.find("nested deeper than 1000 levels"), std::string::npos)
-        << parsed.error->message;
+    EXPECT_NE(parsed.error->message.find("nested deeper than 1000 levels"), std::string::npos) << parsed.error->message;
     EXPECT_TRUE(parsed.tree.empty());
   }
 }
