@@ -61,7 +61,9 @@ find_library(BTFORGE_YAML_CPP_ARCHIVE NAMES libyaml-cpp.a)
 find_library(BTFORGE_BOOST_GRAPH_ARCHIVE NAMES libboost_graph.a)
 if(BTFORGE_YAML_CPP_ARCHIVE AND BTFORGE_BOOST_GRAPH_ARCHIVE AND NOT BTFORGE_SANITIZE)
   set(_lean_system ${BTFORGE_YAML_CPP_ARCHIVE} ${BTFORGE_BOOST_GRAPH_ARCHIVE})
-  target_link_options(btforge PRIVATE -static)
+  # One loadable segment for code and data instead of page-aligned separate ones: fewer pages
+  # to fault in at start, about 10% of the front's start-up (bench/RESULTS.md, "Start-up").
+  target_link_options(btforge PRIVATE -static -Wl,-z,noseparate-code)
 else()
   set(_lean_system yaml-cpp Boost::graph)
 endif()
