@@ -54,6 +54,18 @@ Result from_plan(const Problem& p, const std::vector<model::ActionId>& plan, Res
   return base;
 }
 
+// Appends `fallback` as the last branch of r's tree (a Fallback at the root, as the plan's
+// regression tree is), and updates the tree statistics.
+void with_fallback(Result& r, const bt::Tree& fallback) {
+  if (fallback.empty() || r.tree.empty()) return;
+  if (r.tree[0].kind == bt::NodeKind::Fallback)
+    r.tree.insert_child(0, r.tree.child_count(0), fallback);
+  else
+    r.tree = bt::Tree::make_control(bt::NodeKind::Fallback, {r.tree, fallback});
+  r.stats.nodes = r.tree.size();
+  r.stats.depth = r.tree.depth();
+}
+
 // The actions `tree` executes ticked from init in the symbolic world.
 std::vector<model::ActionId> executed_plan(const Problem& p, const bt::Tree& tree) {
   sim::SymbolicWorld world(*p.grounded);
@@ -235,7 +247,13 @@ Result solve(const Analysis& analysis, const SolveOptions& options) {
     if (static_cast<double>(best.size()) * options.quality_ratio >= static_cast<double>(pabt.stats.executed_actions))
       return done(std::move(pabt));
     Result r = from_plan(p, best, std::move(base), best_method);
-    return done(r.status == Status::Solved ? std::move(r) : std::move(pabt));
+    if (r.status != Status::Solved) return done(std::move(pabt));
+    // The plan's regression tree covers the states along the shorter plan only; a disturbance
+    // that leaves them (a dropped brick on the table) would fail it. PA-BT's tree, as its last
+    // branch, covers the rest, so the tree is as reactive as PA-BT's and as short from init as
+    // the plan (its branches come first).
+    with_fallback(r, pabt.tree);
+    return done(std::move(r));
   }
   const std::string before = options.use_pabt ? "; PA-BT had stopped: " + pabt.reason : std::string();
   switch (s.outcome) {

@@ -284,6 +284,28 @@ TEST(SolveQuality, UsesTheSearchTreeWhenPabtsPlanIsMuchLonger) {
   SolveOptions keep;
   keep.quality_check = false;
   EXPECT_EQ(solve(l.problem(), keep).method, "pabt");
+  // PA-BT's tree is the last branch: the tree reaches the goal from every state PA-BT's own
+  // route passes through, most of them off the shorter plan (a disturbance lands there too).
+  const std::vector<std::int32_t> kids = r.tree.children(0);
+  ASSERT_FALSE(kids.empty());
+  EXPECT_EQ(r.tree.subtree(kids.back()), pabt.tree);
+  sim::SymbolicWorld route(*l.grounded);
+  route.reset(0);
+  bt::Executor ex(pabt.tree);
+  std::size_t seen = 0, off_plan = 0;
+  for (int t = 0; t < 5000 && ex.tick(route) == bt::Status::Running;) {
+    ++t;
+    if (route.executed().size() == seen) continue;
+    seen = route.executed().size();
+    model::State end;
+    ASSERT_EQ(testing::tick_from_init(*l.grounded, r.tree, route.state(), 5000, nullptr, &end), bt::Status::Success)
+        << "from the state after PA-BT's action " << seen;
+    // Off the plan: no branch before PA-BT's applies there (the regression tree alone fails).
+    bt::Tree plan_only = r.tree;
+    plan_only.erase_subtree(kids.back());
+    if (testing::tick_from_init(*l.grounded, plan_only, route.state(), 5000) != bt::Status::Success) ++off_plan;
+  }
+  EXPECT_GT(off_plan, 0u) << "the test needs states the plan's branches do not cover";
 }
 
 // The benchmark's generators (bench/planner/suite/domains.hpp) load, and their small instances
