@@ -48,7 +48,8 @@ TEST_P(MustSolve, PlannedTreeReachesTheGoalFromInit) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Domains, MustSolve,
-                         ::testing::Values("tower3", "sussman", "croissant", "blocking", "door", "blocksworld4"),
+                         ::testing::Values("tower3", "sussman", "croissant", "blocking", "door", "blocksworld4",
+                                           "split5"),
                          btforge::testing::ParamName());
 
 TEST(Tower3, BuildsBottomUpWithOneActionPerStep) {
