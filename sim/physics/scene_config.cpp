@@ -1,5 +1,6 @@
 #include "sim/physics/scene_config.hpp"
 
+#include "sim/physics/scene_sections.hpp"
 #include "sim/physics/section_reader.hpp"
 #include "sim/physics/start_layout.hpp"
 
@@ -58,35 +59,6 @@ const ActionBinding* SceneConfig::action_binding(int template_index) const {
 
 namespace {
 
-struct NumberField {
-  double* target;
-  double min, max;
-  double scale = 1.0;  // file unit -> SI (degrees -> radians)
-};
-
-void read_numbers(SectionReader& r, const YAML::Node& map, const std::string& what,
-                  const std::map<std::string, NumberField>& fields) {
-  std::set<std::string> allowed;
-  for (const auto& [name, field] : fields) allowed.insert(name);
-  r.for_each(map, what, allowed, [&](const std::string& name, const YAML::Node&, const YAML::Node& value) {
-    const NumberField& f = fields.at(name);
-    double v = 0.0;
-    if (r.number(value, what + "." + name, v, f.min, f.max)) *f.target = v * f.scale;
-  });
-}
-
-// A brick's size [x, y, z] in m, each side in (0.002, 1].
-void read_size(SectionReader& r, const YAML::Node& node, const std::string& what, std::array<double, 3>& out) {
-  std::vector<double> s;
-  if (!r.numbers(node, what, 3, s)) return;
-  for (double side : s)
-    if (side <= 0.002 || side > 1.0) {
-      r.error(node, what + " must be between 0.002 and 1 m per side");
-      return;
-    }
-  out = {s[0], s[1], s[2]};
-}
-
 std::optional<GeometricTest> test_named(const std::string& name) {
   for (GeometricTest t : {GeometricTest::On, GeometricTest::Clear, GeometricTest::Holding, GeometricTest::HandEmpty,
                           GeometricTest::Pressed})
@@ -121,83 +93,17 @@ SceneConfigResult parse_scene_config(const model::Domain& domain) {
       {"brick", "table", "contact", "gripper", "integrator", "tolerances", "bricks", "places", "predicates", "actions"},
       [&](const std::string& key, const YAML::Node&, const YAML::Node& value) {
         if (key == "brick") {
-          r.for_each(value, "physics.brick", {"size", "mass"},
-                     [&](const std::string& k, const YAML::Node&, const YAML::Node& v) {
-                       if (k == "mass") {
-                         r.number(v, "physics.brick.mass", c.brick_mass, 1e-4, 10.0);
-                       } else {
-                         read_size(r, v, "physics.brick.size", c.brick_size);
-                       }
-                     });
+          read_brick_section(r, value, c);
         } else if (key == "table") {
-          read_numbers(r, value, "physics.table", {{"height", {&c.table_height, -10.0, 10.0}}});
+          read_table_section(r, value, c);
         } else if (key == "contact") {
-          auto& k = c.contact;
-          read_numbers(r, value, "physics.contact",
-                       {{"stiffness", {&k.stiffness, 1.0, 1e9}},
-                        {"damping_ratio", {&k.damping_ratio, 0.0, 10.0}},
-                        {"friction", {&k.friction, 0.0, 5.0}},
-                        {"transition_velocity", {&k.transition_velocity, 1e-6, 1.0}},
-                        {"damping_depth", {&k.damping_depth, 1e-9, 1e-2}}});
+          read_contact_section(r, value, c);
         } else if (key == "gripper") {
-          auto& g = c.gripper;
-          read_numbers(r, value, "physics.gripper",
-                       {{"mass", {&g.mass, 0.01, 100.0}},
-                        {"stiffness", {&g.stiffness, 1.0, 1e7}},
-                        {"speed", {&g.speed, 1e-3, 5.0}},
-                        {"min_motion_seconds", {&g.min_motion_seconds, 0.01, 100.0}},
-                        {"carry_height", {&g.carry_height, 0.0, 10.0}},
-                        {"approach_clearance", {&g.approach_clearance, 0.0, 1.0}},
-                        {"release_height", {&g.release_height, 0.0, 0.05}},
-                        {"grasp_stiffness", {&g.grasp_stiffness, 1.0, 1e9}},
-                        {"grasp_damping_ratio", {&g.grasp_damping_ratio, 0.0, 10.0}},
-                        {"press_force", {&g.press_force, 0.0, 1000.0}},
-                        {"press_hold", {&g.press_hold, 0.0, 10.0}},
-                        {"timeout", {&g.timeout, 0.1, 1000.0}}});
+          read_gripper_section(r, value, c);
         } else if (key == "integrator") {
-          auto& in = c.integrator;
-          r.for_each(value, "physics.integrator",
-                     {"method", "accuracy", "fixed_step", "fast_step", "fast_speed", "sleep_speed",
-                      "max_steps_per_tick", "max_cpu_seconds", "max_tick_cpu_seconds"},
-                     [&](const std::string& k, const YAML::Node&, const YAML::Node& v) {
-                       if (k == "method") {
-                         std::string m;
-                         if (!r.text(v, "physics.integrator.method", m)) return;
-                         if (m == "cpodes")
-                           in.method = IntegratorMethod::CPodes;
-                         else if (m == "rkm")
-                           in.method = IntegratorMethod::RungeKuttaMerson;
-                         else
-                           r.error(v, "physics.integrator.method must be cpodes or rkm, got '" + m + "'");
-                       } else if (k == "accuracy") {
-                         r.number(v, "physics.integrator.accuracy", in.accuracy, 1e-8, 0.5);
-                       } else if (k == "fixed_step") {
-                         r.number(v, "physics.integrator.fixed_step", in.fixed_step, 0.0, 0.1);
-                       } else if (k == "fast_step") {
-                         r.number(v, "physics.integrator.fast_step", in.fast_step, 1e-5, 0.1);
-                       } else if (k == "fast_speed") {
-                         r.number(v, "physics.integrator.fast_speed", in.fast_speed, 0.0, 10.0);
-                       } else if (k == "sleep_speed") {
-                         r.number(v, "physics.integrator.sleep_speed", in.sleep_speed, 0.0, 1.0);
-                       } else if (k == "max_cpu_seconds") {
-                         r.number(v, "physics.integrator.max_cpu_seconds", in.max_cpu_seconds, 0.01, 1e6);
-                       } else if (k == "max_tick_cpu_seconds") {
-                         r.number(v, "physics.integrator.max_tick_cpu_seconds", in.max_tick_cpu_seconds, 0.01, 1e6);
-                       } else {
-                         r.whole_number(v, "physics.integrator.max_steps_per_tick", in.max_steps_per_tick, 10,
-                                        100000000);
-                       }
-                     });
+          read_integrator_section(r, value, c);
         } else if (key == "tolerances") {
-          auto& t = c.tolerances;
-          read_numbers(r, value, "physics.tolerances",
-                       {{"xy", {&t.xy, 1e-6, 0.1}},
-                        {"z", {&t.z, 1e-6, 0.1}},
-                        {"yaw_deg", {&t.yaw, 0.01, 45.0, kDegree}},
-                        {"tilt_deg", {&t.tilt, 0.01, 45.0, kDegree}},
-                        {"reach", {&t.reach, 1e-6, 0.1}},
-                        {"grasp", {&t.grasp, 1e-5, 0.1}},
-                        {"press_capture", {&t.press_capture, 1e-5, 0.1}}});
+          read_tolerances_section(r, value, c);
         } else if (key == "bricks") {
           bricks_node = value;
         } else if (key == "places") {
