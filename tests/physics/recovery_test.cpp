@@ -82,6 +82,14 @@ struct RecoveryTest : Tower3PhysicsTest {
       ASSERT_EQ(run_action(world, tower->action(a)), Status::Success) << a << ": " << world.last_failure();
     settle(world);
   }
+  // Red on the target, green in the hand, and blue set down loose on red 9 mm off-centre, where
+  // green must go: place(green, red) has to move blue aside first.
+  void green_held_over_loose_blue(sim::physics::PhysicsWorld& world) {
+    for (const char* a : {"pick(red,table)", "place(red,target)", "pick(green,table)"})
+      ASSERT_EQ(run_action(world, tower->action(a)), Status::Success) << a << ": " << world.last_failure();
+    ASSERT_TRUE(world.set_brick_pose(on_top_of(world, "blue", "red", 0.009, 0.0)));
+    settle(world);
+  }
   void expect_tower_built(sim::physics::PhysicsWorld& world) {
     for (model::LiteralId g : tower->grounded.goal)
       EXPECT_TRUE(world.evaluate(g)) << tower->grounded.literal_names[static_cast<std::size_t>(g)];
@@ -136,10 +144,7 @@ TEST_F(RecoveryTest, ALooseBrickOnTheTargetBrickIsMovedAsideAndThePlaceGoesOn) {
   // Blue lies loose on red where green must go. It is on(blue, table) wherever it lies, so the
   // place moves it to free table room (green set down and picked up again) and no atom changes.
   auto world = tower->world();
-  for (const char* a : {"pick(red,table)", "place(red,target)", "pick(green,table)"})
-    ASSERT_EQ(run_action(*world, tower->action(a)), Status::Success) << a << ": " << world->last_failure();
-  ASSERT_TRUE(world->set_brick_pose(on_top_of(*world, "blue", "red", 0.009, 0.0)));
-  settle(*world);
+  ASSERT_NO_FATAL_FAILURE(green_held_over_loose_blue(*world));
   ASSERT_TRUE(holds(*world, "on(blue,table)"));
   EXPECT_EQ(run_action(*world, tower->action("place(green,red)"), 600), Status::Success) << world->last_failure();
   EXPECT_TRUE(world->dead_end().empty()) << world->dead_end();
@@ -158,10 +163,7 @@ TEST_F(RecoveryTest, ConditionsDoNotChangeWhileABrickIsMovedAside) {
   // condition reads as when the sub-motion began (holding(green), not hand_empty), so the
   // reactive tree does not preempt the place.
   auto world = tower->world();
-  for (const char* a : {"pick(red,table)", "place(red,target)", "pick(green,table)"})
-    ASSERT_EQ(run_action(*world, tower->action(a)), Status::Success) << a << ": " << world->last_failure();
-  ASSERT_TRUE(world->set_brick_pose(on_top_of(*world, "blue", "red", 0.009, 0.0)));
-  settle(*world);
+  ASSERT_NO_FATAL_FAILURE(green_held_over_loose_blue(*world));
   const model::ActionId place = tower->action("place(green,red)");
   Status s = world->start(place);
   bool held_blue = false;
@@ -188,10 +190,7 @@ TEST_F(RecoveryTest, ARandomFailureWaitsForTheMoveAsideToEnd) {
   // takes effect once blue is aside and green is back in the hand, so the hand never fails
   // holding a brick no condition of the tree describes.
   auto world = tower->world();
-  for (const char* a : {"pick(red,table)", "place(red,target)", "pick(green,table)"})
-    ASSERT_EQ(run_action(*world, tower->action(a)), Status::Success) << a << ": " << world->last_failure();
-  ASSERT_TRUE(world->set_brick_pose(on_top_of(*world, "blue", "red", 0.009, 0.0)));
-  settle(*world);
+  ASSERT_NO_FATAL_FAILURE(green_held_over_loose_blue(*world));
   model::Disturbances d;
   d.action_failure_probability = 1.0;
   world->set_disturbances(d);
@@ -204,10 +203,7 @@ TEST_F(RecoveryTest, ARandomFailureWaitsForTheMoveAsideToEnd) {
 
 TEST_F(RecoveryTest, HaltingAMoveAsideLetsTheCarriedBrickGo) {
   auto world = tower->world();
-  for (const char* a : {"pick(red,table)", "place(red,target)", "pick(green,table)"})
-    ASSERT_EQ(run_action(*world, tower->action(a)), Status::Success) << a << ": " << world->last_failure();
-  ASSERT_TRUE(world->set_brick_pose(on_top_of(*world, "blue", "red", 0.009, 0.0)));
-  settle(*world);
+  ASSERT_NO_FATAL_FAILURE(green_held_over_loose_blue(*world));
   const model::ActionId place = tower->action("place(green,red)");
   Status s = world->start(place);
   for (int t = 0; t < 300 && s == Status::Running && world->gripper_pose().grasped != tower->brick("blue"); ++t) {
