@@ -25,7 +25,7 @@ add_library(btforge_cli STATIC
   convert.cpp
 )
 target_include_directories(btforge_cli PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(btforge_cli PUBLIC btforge_viewer btforge_ga btforge_planner btforge_sim btforge_model btforge_bt
+target_link_libraries(btforge_cli PUBLIC btforge_viewer btforge_ga btforge_replan btforge_planner btforge_sim btforge_model btforge_bt
                                          btforge_io CLI11::CLI11 nlohmann_json::nlohmann_json)
 if(TARGET btforge_physics)
   target_link_libraries(btforge_cli PUBLIC btforge_physics)
@@ -54,7 +54,7 @@ add_executable(btforge main.cpp plan.cpp planning.cpp common.cpp tree_output.cpp
 target_compile_definitions(btforge PRIVATE BTFORGE_LEAN=1)
 target_include_directories(btforge PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(btforge PRIVATE CLI11::CLI11 nlohmann_json::nlohmann_json)
-add_dependencies(btforge btforge-full btforge_planner btforge_sim btforge_model btforge_bt btforge_io)
+add_dependencies(btforge btforge-full btforge_planner btforge_model btforge_bt btforge_io)
 # Static archives of yaml-cpp and Boost.Graph where the system has them (Debian does); a fully
 # static executable then loads no shared library at all (bench/RESULTS.md, "Start-up").
 find_library(BTFORGE_YAML_CPP_ARCHIVE NAMES libyaml-cpp.a)
@@ -68,5 +68,5 @@ else()
   set(_lean_system yaml-cpp Boost::graph)
 endif()
 target_link_libraries(btforge PRIVATE
-  $<TARGET_FILE:btforge_planner> $<TARGET_FILE:btforge_sim> $<TARGET_FILE:btforge_model>
+  $<TARGET_FILE:btforge_planner> $<TARGET_FILE:btforge_model>
   $<TARGET_FILE:btforge_bt> $<TARGET_FILE:btforge_io> ${_lean_system} Threads::Threads)

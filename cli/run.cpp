@@ -16,7 +16,7 @@
 #include "cli/planning.hpp"
 #include "cli/worlds.hpp"
 #include "planner/analysis.hpp"
-#include "planner/replan.hpp"
+#include "replan/replan.hpp"
 #include "sim/episode.hpp"
 #include "sim/seed.hpp"
 #include "viewer/record.hpp"
@@ -135,12 +135,12 @@ int run(const RunOptions& opt) {
     sim::EpisodeResult r;
     if (opt.replan) {
       bt::Tree episode_tree = tree;  // every episode starts from the same tree
-      planner::ReplanOptions replan;
+      replan::ReplanOptions replan;
       replan.episode = episode;
       if (record) replan.on_tree = record->tree_observer();
-      planner::ReplanStats stats;
-      r = planner::run_episode_with_replanning(*analysis, episode_tree, episode_world, replan, loaded->domain().cost,
-                                               &stats);
+      replan::ReplanStats stats;
+      r = replan::run_episode_with_replanning(*analysis, episode_tree, episode_world, replan, loaded->domain().cost,
+                                              &stats);
       recovered += stats.failures_recovered;
     } else {
       r = sim::run_episode(tree, episode_world, episode, loaded->domain().cost);

@@ -7,6 +7,7 @@ add_library(btforge_model
   yaml_writer.cpp
   grounding.cpp
   state.cpp
+  strips_world.cpp
   literal_syntax.cpp
   yaml_location.cpp
   yaml_section.cpp

@@ -12,8 +12,7 @@ add_library(btforge_planner
   plan_tree.cpp
   reachability.cpp
   relaxed.cpp
-  replan.cpp
   search.cpp
   solve.cpp
 )
-target_link_libraries(btforge_planner PUBLIC btforge_sim btforge_model btforge_bt Boost::graph)
+target_link_libraries(btforge_planner PUBLIC btforge_model btforge_bt Boost::graph)

@@ -16,7 +16,7 @@
 
 #include "model/grounding.hpp"
 #include "planner/mutex.hpp"
-#include "sim/symbolic_world.hpp"
+#include "model/state.hpp"
 
 namespace btforge::planner {
 

@@ -7,7 +7,7 @@
 #include "bt/executor.hpp"
 #include "planner/expansion.hpp"
 #include "planner/ticker.hpp"
-#include "sim/symbolic_world.hpp"
+#include "model/strips_world.hpp"
 
 namespace btforge::planner {
 
@@ -89,7 +89,7 @@ Result attempt(const Analysis& analysis, const Limits& limits, const std::vector
   }
 
   Expander expander(analysis, result.stats);
-  sim::SymbolicWorld world(g);
+  model::StripsWorld world(g);
   Ticker executor(t.tree);
   // Livelock detection: state hash -> index into `log` (the actions completed since the tree
   // last changed, with the tree node that ran each).
@@ -100,7 +100,7 @@ Result attempt(const Analysis& analysis, const Limits& limits, const std::vector
 
   for (std::uint32_t round = 0; round < limits.max_rounds; ++round) {
     ++result.stats.rounds;
-    world.reset(0);
+    world.reset();
     world.set_state(problem.init);
     executor.reset();
     seen.clear();

@@ -4,7 +4,7 @@
 #include <vector>
 
 #include "model/grounding.hpp"
-#include "sim/symbolic_world.hpp"
+#include "model/state.hpp"
 
 namespace btforge::planner {
 

@@ -10,7 +10,7 @@
 #include "planner/landmarks.hpp"
 #include "planner/open_list.hpp"
 #include "planner/relaxed.hpp"
-#include "sim/symbolic_world.hpp"
+#include "model/state.hpp"
 
 namespace btforge::planner {
 

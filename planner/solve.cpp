@@ -9,7 +9,7 @@
 #include "planner/plan_improve.hpp"
 #include "planner/plan_tree.hpp"
 #include "planner/relaxed.hpp"
-#include "sim/symbolic_world.hpp"
+#include "model/strips_world.hpp"
 
 namespace btforge::planner {
 
@@ -27,8 +27,8 @@ Result from_plan(const Problem& p, const std::vector<model::ActionId>& plan, Res
   base.plan_length = plan.size();
   base.literal = -1;
   base.reason.clear();
-  sim::SymbolicWorld world(g);
-  world.reset(0);
+  model::StripsWorld world(g);
+  world.reset();
   world.set_state(p.init);
   bt::Executor ex(base.tree);
   std::uint64_t budget = 16;
@@ -68,8 +68,8 @@ void with_fallback(Result& r, const bt::Tree& fallback) {
 
 // The actions `tree` executes ticked from init in the symbolic world.
 std::vector<model::ActionId> executed_plan(const Problem& p, const bt::Tree& tree) {
-  sim::SymbolicWorld world(*p.grounded);
-  world.reset(0);
+  model::StripsWorld world(*p.grounded);
+  world.reset();
   world.set_state(p.init);
   bt::Executor ex(tree);
   bt::Status st = bt::Status::Running;

@@ -1,15 +1,15 @@
 #pragma once
-// The STRIPS world: the state is a bitset over ground literals. An action checks its
-// preconditions when it starts (Failure if they do not hold), runs for its duration, then applies
-// its delete and add effects. Deterministic unless disturbances are on.
+// The STRIPS world of episodes: model::StripsWorld's ticking rules (model/strips_world.hpp) plus
+// random action failures drawn from the episode's seed, and the episode report. Deterministic
+// unless disturbances are on.
 #include <cstdint>
 #include <random>
 #include <vector>
 
-#include "bt/world.hpp"
-#include "sim/episode.hpp"
 #include "model/grounding.hpp"
 #include "model/state.hpp"
+#include "model/strips_world.hpp"
+#include "sim/episode.hpp"
 
 namespace btforge::sim {
 
@@ -17,46 +17,41 @@ using model::State;  // model/state.hpp
 
 class SymbolicWorld : public EpisodeWorld {
  public:
-  explicit SymbolicWorld(const model::Grounded& grounded);
+  explicit SymbolicWorld(const model::Grounded& grounded) : strips_(grounded) {}
 
   // Back to the domain's init state; disturbances draw from a generator seeded with `seed`.
   void reset(std::uint64_t seed = 0) override;
   void report(EpisodeResult& result) const override;
-  void set_state(const State& state);
-  const State& state() const { return state_; }
+  void set_state(const State& state) { strips_.set_state(state); }
+  const State& state() const { return strips_.state(); }
   // Probability that a running action fails at random instead of completing.
-  void set_action_failure_probability(double p) { failure_probability_ = p; }
+  void set_action_failure_probability(double p) { strips_.failure_probability = p; }
 
-  bool evaluate(bt::LeafId condition) override;
-  bt::Status start(bt::LeafId action) override;
-  bt::Status resume(bt::LeafId action) override;
-  void halt(bt::LeafId action) override;
-  void advance() override;
+  bool evaluate(bt::LeafId condition) override { return strips_.holds(condition); }
+  bt::Status start(bt::LeafId action) override { return strips_.start(action); }
+  bt::Status resume(bt::LeafId action) override { return strips_.resume(action); }
+  void halt(bt::LeafId action) override { strips_.halt(action); }
+  void advance() override { strips_.advance(); }
 
-  bool holds(model::LiteralId literal) const { return state_.test(static_cast<std::size_t>(literal)); }
-  std::vector<model::LiteralId> unmet_goals() const;
-  bool goal_reached() const;
+  bool holds(model::LiteralId literal) const { return strips_.holds(literal); }
+  std::vector<model::LiteralId> unmet_goals() const { return strips_.unmet_goals(); }
+  bool goal_reached() const { return strips_.goal_reached(); }
   // Actions that completed (effects applied) since reset, in order.
-  const std::vector<model::ActionId>& executed() const { return executed_; }
-  std::uint64_t ticks() const { return ticks_; }
+  const std::vector<model::ActionId>& executed() const { return strips_.executed(); }
+  std::uint64_t ticks() const { return strips_.ticks(); }
 
  private:
-  struct Running {
-    model::ActionId action;
-    int remaining;
-    bool done;
-    bool failed;
-    bool started_this_tick;
-  };
-  Running* find_running(model::ActionId action);
+  // The STRIPS rules with a seeded failure draw per applicable start.
+  class Failing final : public model::StripsWorld {
+   public:
+    using model::StripsWorld::StripsWorld;
+    double failure_probability = 0.0;
+    std::mt19937_64 rng{0};  // as after reset(0)
 
-  const model::Grounded& grounded_;
-  State state_;
-  std::vector<Running> running_;
-  std::vector<model::ActionId> executed_;
-  std::uint64_t ticks_ = 0;
-  double failure_probability_ = 0.0;
-  std::mt19937_64 rng_;
+   private:
+    bool fails_on_start(model::ActionId) override;
+  };
+  Failing strips_;
 };
 
 }  // namespace btforge::sim

@@ -4,5 +4,5 @@
 # The root CMakeLists adds it with: add_subdirectory(bench/physics) (or from bench/CMakeLists.txt:
 # add_subdirectory(physics)), when BTFORGE_PHYSICS is on.
 add_executable(bench_physics bench_physics.cpp)
-target_link_libraries(bench_physics PRIVATE btforge_physics btforge_planner)
+target_link_libraries(bench_physics PRIVATE btforge_physics btforge_replan)
 target_compile_definitions(bench_physics PRIVATE BTFORGE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

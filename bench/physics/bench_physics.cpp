@@ -28,7 +28,7 @@
 #include "model/grounding.hpp"
 #include "planner/pabt.hpp"
 #include "planner/problem.hpp"
-#include "planner/replan.hpp"
+#include "replan/replan.hpp"
 #include "sim/episode.hpp"
 #include "sim/physics/physics_world.hpp"
 #include "sim/seed.hpp"
@@ -77,9 +77,9 @@ Totals run(const bt::Tree& tree, sim::physics::PhysicsWorld& world, const model:
     sim::EpisodeResult r;
     if (replan) {
       bt::Tree working = tree;
-      planner::ReplanOptions replan_options;
+      replan::ReplanOptions replan_options;
       replan_options.episode = options;
-      r = planner::run_episode_with_replanning(*replan, working, world, replan_options, domain.cost);
+      r = replan::run_episode_with_replanning(*replan, working, world, replan_options, domain.cost);
     } else {
       r = sim::run_episode(tree, world, options, domain.cost);
     }

@@ -17,7 +17,7 @@ add_executable(test_physics_scenarios
   step_budget_test.cpp
   recovery_test.cpp
 )
-target_link_libraries(test_physics_scenarios PRIVATE btforge_physics btforge_planner GTest::gtest_main)
+target_link_libraries(test_physics_scenarios PRIVATE btforge_physics btforge_replan GTest::gtest_main)
 target_compile_definitions(test_physics_scenarios PRIVATE BTFORGE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(test_physics_scenarios TEST_PREFIX physics.scenario. DISCOVERY_TIMEOUT 60
                      PROPERTIES LABELS slow)

@@ -11,7 +11,7 @@
 #include "bt/executor.hpp"
 #include "planner/pabt.hpp"
 #include "planner/problem.hpp"
-#include "planner/replan.hpp"
+#include "replan/replan.hpp"
 #include "tests/physics/physics_fixture.hpp"
 
 namespace btforge::testing {
@@ -324,15 +324,15 @@ TEST_F(RecoveryTest, ALooseBaseCarryingAnAlignedBrickIsRecoveredByReplanning) {
   EXPECT_EQ(tick_until_done(planned(), *world, 3000), Status::Failure);
 
   bt::Tree tree = planned();
-  planner::ReplanOptions options;
+  replan::ReplanOptions options;
   options.episode.seed = 1;
   options.episode.max_ticks = 3000;
   options.before_tick = [&](std::uint64_t tick, sim::EpisodeWorld& w) {
     if (tick == 0) disturb(w);
   };
-  planner::ReplanStats stats;
-  const auto r = planner::run_episode_with_replanning(planner::Problem::from_grounded(tower->grounded), tree, *world,
-                                                      options, tower->domain.cost, &stats);
+  replan::ReplanStats stats;
+  const auto r = replan::run_episode_with_replanning(planner::Problem::from_grounded(tower->grounded), tree, *world,
+                                                     options, tower->domain.cost, &stats);
   EXPECT_EQ(r.outcome, sim::Outcome::Success) << r.reason;
   EXPECT_GE(stats.expansions, 1u);
   expect_tower_built(*world);

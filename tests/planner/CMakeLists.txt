@@ -3,7 +3,6 @@ add_executable(test_planner
   analysis_test.cpp
   limits_test.cpp
   tree_shape_test.cpp
-  replan_test.cpp
   search_test.cpp
   heuristics_test.cpp
   ticker_test.cpp

@@ -76,8 +76,8 @@ TEST(Blocking, MovesTheBoxAwayFirst) {
   const Problem p = l.problem();
   const Result r = plan(p);
   ASSERT_EQ(r.status, Status::Solved) << r.reason;
-  sim::SymbolicWorld world(*l.grounded);
-  world.reset(0);
+  model::StripsWorld world(*l.grounded);
+  world.reset();
   bt::Executor ex(r.tree);
   bt::Status st = bt::Status::Running;
   for (int t = 0; t < 1000 && st == bt::Status::Running; ++t) st = ex.tick(world);
@@ -95,8 +95,8 @@ TEST(Door, OpensTheDoorBeforeMovingThrough) {
   const Problem p = l.problem();
   const Result r = plan(p);
   ASSERT_EQ(r.status, Status::Solved) << r.reason;
-  sim::SymbolicWorld world(*l.grounded);
-  world.reset(0);
+  model::StripsWorld world(*l.grounded);
+  world.reset();
   bt::Executor ex(r.tree);
   bt::Status st = bt::Status::Running;
   for (int t = 0; t < 1000 && st == bt::Status::Running; ++t) st = ex.tick(world);

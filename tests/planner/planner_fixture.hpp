@@ -10,8 +10,7 @@
 #include "model/domain.hpp"
 #include "model/grounding.hpp"
 #include "planner/pabt.hpp"
-#include "sim/episode.hpp"
-#include "sim/symbolic_world.hpp"
+#include "model/strips_world.hpp"
 
 namespace btforge::planner::testing {
 
@@ -49,8 +48,8 @@ inline Loaded load_text(const std::string& text, const std::string& file = "<tes
 inline bt::Status tick_from_init(const model::Grounded& g, const bt::Tree& tree, const model::State& init,
                                  std::uint64_t max_ticks, std::size_t* executed = nullptr,
                                  model::State* final_state = nullptr) {
-  sim::SymbolicWorld world(g);
-  world.reset(0);
+  model::StripsWorld world(g);
+  world.reset();
   world.set_state(init);
   bt::Executor ex(tree);
   bt::Status s = bt::Status::Running;

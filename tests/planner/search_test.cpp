@@ -5,7 +5,6 @@
 #include "planner/plan_improve.hpp"
 #include "planner/plan_tree.hpp"
 #include "planner/relaxed.hpp"
-#include "planner/replan.hpp"
 #include "planner/search.hpp"
 #include "planner/solve.hpp"
 #include "blocksworld_gen.hpp"
@@ -60,27 +59,6 @@ TEST(Solve, FallsBackToSearchWherePabtGivesUp) {
   EXPECT_TRUE(testing::goal_holds(l.problem(), end));
   EXPECT_EQ(executed, r.plan_length);
   EXPECT_EQ(r.stats.executed_actions, r.plan_length);
-}
-
-TEST(Solve, FallbackTreeRecoversFromRandomActionFailuresWithReplanning) {
-  const auto l = pabt_cannot();
-  ASSERT_TRUE(l.ok()) << l.errors;
-  const Result r = solve(l.problem());
-  ASSERT_EQ(r.status, Status::Solved) << r.reason;
-  int failed_actions = 0;
-  for (std::uint64_t seed = 0; seed < 20; ++seed) {
-    bt::Tree tree = r.tree;
-    sim::SymbolicWorld world(*l.grounded);
-    world.set_action_failure_probability(0.3);
-    ReplanOptions opt;
-    opt.episode.max_ticks = 2000;
-    opt.episode.seed = seed;
-    ReplanStats stats;
-    const sim::EpisodeResult e = run_episode_with_replanning(l.problem(), tree, world, opt, l.domain->cost, &stats);
-    EXPECT_EQ(e.outcome, sim::Outcome::Success) << "seed " << seed << ": " << e.reason;
-    failed_actions += static_cast<int>(stats.failures_recovered);
-  }
-  EXPECT_GT(failed_actions, 0);  // the failures did happen and were recovered from
 }
 
 TEST(Solve, RegressionTreeResumesFromAnyStepOfThePlan) {
@@ -289,8 +267,8 @@ TEST(SolveQuality, UsesTheSearchTreeWhenPabtsPlanIsMuchLonger) {
   const std::vector<std::int32_t> kids = r.tree.children(0);
   ASSERT_FALSE(kids.empty());
   EXPECT_EQ(r.tree.subtree(kids.back()), pabt.tree);
-  sim::SymbolicWorld route(*l.grounded);
-  route.reset(0);
+  model::StripsWorld route(*l.grounded);
+  route.reset();
   bt::Executor ex(pabt.tree);
   std::size_t seen = 0, off_plan = 0;
   for (int t = 0; t < 5000 && ex.tick(route) == bt::Status::Running;) {
@@ -357,8 +335,8 @@ namespace btforge::planner {
 namespace {
 
 std::vector<model::ActionId> executed_actions(const testing::Loaded& l, const bt::Tree& tree) {
-  sim::SymbolicWorld world(*l.grounded);
-  world.reset(0);
+  model::StripsWorld world(*l.grounded);
+  world.reset();
   world.set_state(l.problem().init);
   bt::Executor ex(tree);
   bt::Status st = bt::Status::Running;

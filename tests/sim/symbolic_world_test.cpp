@@ -157,5 +157,36 @@ TEST(SymbolicWorld, NegativePreconditionBlocksUntilTheAtomIsDeleted) {
   EXPECT_EQ(world.start(leaf("open-door(kitchen-door,hall,kitchen)")), bt::Status::Running);
 }
 
+// The failure hook of the STRIPS rules (model/strips_world.hpp) is asked once per start of an
+// applicable action and never for one whose preconditions fail, so the random draws of
+// SymbolicWorld follow the applicable starts only.
+class CountingFailures : public model::StripsWorld {
+ public:
+  using model::StripsWorld::StripsWorld;
+  int asked = 0;
+
+ private:
+  bool fails_on_start(model::ActionId) override { return ++asked == 2; }
+};
+
+TEST(StripsWorld, FailureHookIsAskedOncePerApplicableStart) {
+  CountingFailures world(tower().grounded);
+  EXPECT_EQ(world.start(tower().action("place(red,target)")), bt::Status::Failure);
+  EXPECT_EQ(world.asked, 0);
+  const auto pick = tower().action("pick(red,table)");
+  ASSERT_EQ(world.start(pick), bt::Status::Running);
+  EXPECT_EQ(world.asked, 1);
+  world.advance();
+  EXPECT_EQ(world.resume(pick), bt::Status::Success);
+  const auto place = tower().action("place(red,target)");
+  ASSERT_EQ(world.start(place), bt::Status::Running);  // the hook says this run fails
+  EXPECT_EQ(world.asked, 2);
+  const auto before = world.state();
+  world.advance();
+  EXPECT_EQ(world.resume(place), bt::Status::Failure);
+  EXPECT_EQ(world.state(), before);
+  EXPECT_EQ(world.executed(), std::vector<model::ActionId>{pick});
+}
+
 }  // namespace
 }  // namespace btforge

@@ -13,13 +13,13 @@
 #include "planner/problem.hpp"
 #include "sim/episode.hpp"
 
-namespace btforge::planner {
+namespace btforge::replan {
 
 struct ReplanOptions {
   sim::EpisodeOptions episode;  // max_ticks, seed (the world is reset with it)
   // Bounds on re-expansion during the episode (expansions, nodes, seconds; ticks come from
   // episode.max_ticks).
-  Limits limits;
+  planner::Limits limits;
   // Called before every tick with the tick index (0-based); may change the world. Tests and
   // scripted disturbances use it; may be empty.
   std::function<void(std::uint64_t tick, sim::EpisodeWorld& world)> before_tick;
@@ -37,12 +37,12 @@ struct ReplanStats {
 // Runs one episode of `tree` in `world` (reset with options.episode.seed), re-expanding on
 // failure. The result is filled as sim::run_episode fills it (cost from `weights`, with the
 // final tree's size); on a failure that cannot be expanded, reason names the condition.
-sim::EpisodeResult run_episode_with_replanning(const Analysis& analysis, bt::Tree& tree, sim::EpisodeWorld& world,
-                                               const ReplanOptions& options, const model::CostWeights& weights,
-                                               ReplanStats* stats = nullptr);
+sim::EpisodeResult run_episode_with_replanning(const planner::Analysis& analysis, bt::Tree& tree,
+                                               sim::EpisodeWorld& world, const ReplanOptions& options,
+                                               const model::CostWeights& weights, ReplanStats* stats = nullptr);
 // Same, analysing `problem` first.
-sim::EpisodeResult run_episode_with_replanning(const Problem& problem, bt::Tree& tree, sim::EpisodeWorld& world,
-                                               const ReplanOptions& options, const model::CostWeights& weights,
-                                               ReplanStats* stats = nullptr);
+sim::EpisodeResult run_episode_with_replanning(const planner::Problem& problem, bt::Tree& tree,
+                                               sim::EpisodeWorld& world, const ReplanOptions& options,
+                                               const model::CostWeights& weights, ReplanStats* stats = nullptr);
 
-}  // namespace btforge::planner
+}  // namespace btforge::replan

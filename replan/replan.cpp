@@ -1,4 +1,4 @@
-#include "planner/replan.hpp"
+#include "replan/replan.hpp"
 
 #include <chrono>
 #include <unordered_map>
@@ -8,18 +8,23 @@
 #include "bt/executor.hpp"
 #include "planner/expansion.hpp"
 
-namespace btforge::planner {
+namespace btforge::replan {
 
-sim::EpisodeResult run_episode_with_replanning(const Problem& problem, bt::Tree& tree, sim::EpisodeWorld& world,
-                                               const ReplanOptions& options, const model::CostWeights& weights,
-                                               ReplanStats* stats) {
-  const Analysis analysis(problem);
+using planner::Expander;
+using planner::ExpandOutcome;
+using planner::PlanTree;
+using planner::Statistics;
+
+sim::EpisodeResult run_episode_with_replanning(const planner::Problem& problem, bt::Tree& tree,
+                                               sim::EpisodeWorld& world, const ReplanOptions& options,
+                                               const model::CostWeights& weights, ReplanStats* stats) {
+  const planner::Analysis analysis(problem);
   return run_episode_with_replanning(analysis, tree, world, options, weights, stats);
 }
 
-sim::EpisodeResult run_episode_with_replanning(const Analysis& analysis, bt::Tree& tree, sim::EpisodeWorld& world,
-                                               const ReplanOptions& options, const model::CostWeights& weights,
-                                               ReplanStats* stats) {
+sim::EpisodeResult run_episode_with_replanning(const planner::Analysis& analysis, bt::Tree& tree,
+                                               sim::EpisodeWorld& world, const ReplanOptions& options,
+                                               const model::CostWeights& weights, ReplanStats* stats) {
   const auto start = std::chrono::steady_clock::now();
   const model::Grounded& g = analysis.grounded();
   PlanTree t = PlanTree::adopt(tree);
@@ -219,4 +224,4 @@ sim::EpisodeResult run_episode_with_replanning(const Analysis& analysis, bt::Tre
   return result;
 }
 
-}  // namespace btforge::planner
+}  // namespace btforge::replan

@@ -4,14 +4,19 @@
 
 #include "bt/genome.hpp"
 #include "planner/pabt.hpp"
-#include "planner/replan.hpp"
+#include "planner/solve.hpp"
 #include "planner_fixture.hpp"
+#include "random_strips_gen.hpp"
+#include "replan/replan.hpp"
+#include "sim/symbolic_world.hpp"
 
 #include <fstream>
 #include <sstream>
 
-namespace btforge::planner {
+namespace btforge::replan {
 namespace {
+
+using namespace btforge::planner;
 
 std::string read(const std::string& relative) {
   std::ifstream in(std::string(BTFORGE_SOURCE_DIR) + "/" + relative);
@@ -124,5 +129,27 @@ TEST(Replan, ReportsWhenNothingIsLeftToExpand) {
   EXPECT_FALSE(r.reason.empty());
 }
 
+// A task PA-BT gives up on: the search's tree, with replanning, recovers from random failures.
+TEST(Replan, SearchTreeRecoversFromRandomActionFailures) {
+  const auto l = testing::load_text(testing::random_strips_yaml(143, true, 20, 40));
+  ASSERT_TRUE(l.ok()) << l.errors;
+  const Result r = solve(l.problem());
+  ASSERT_EQ(r.status, Status::Solved) << r.reason;
+  int failed_actions = 0;
+  for (std::uint64_t seed = 0; seed < 20; ++seed) {
+    bt::Tree tree = r.tree;
+    sim::SymbolicWorld world(*l.grounded);
+    world.set_action_failure_probability(0.3);
+    ReplanOptions opt;
+    opt.episode.max_ticks = 2000;
+    opt.episode.seed = seed;
+    ReplanStats stats;
+    const sim::EpisodeResult e = run_episode_with_replanning(l.problem(), tree, world, opt, l.domain->cost, &stats);
+    EXPECT_EQ(e.outcome, sim::Outcome::Success) << "seed " << seed << ": " << e.reason;
+    failed_actions += static_cast<int>(stats.failures_recovered);
+  }
+  EXPECT_GT(failed_actions, 0);  // the failures did happen and were recovered from
+}
+
 }  // namespace
-}  // namespace btforge::planner
+}  // namespace btforge::replan
