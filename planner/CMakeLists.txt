@@ -5,6 +5,7 @@ add_library(btforge_planner
   expansion.cpp
   goal_order.cpp
   landmarks.cpp
+  livelock.cpp
   mutex.cpp
   open_list.cpp
   pabt.cpp

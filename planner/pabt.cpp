@@ -2,10 +2,10 @@
 
 #include <chrono>
 #include <random>
-#include <unordered_map>
 
 #include "bt/executor.hpp"
 #include "planner/expansion.hpp"
+#include "planner/livelock.hpp"
 #include "planner/ticker.hpp"
 #include "model/strips_world.hpp"
 
@@ -23,17 +23,6 @@ const char* to_string(Status status) {
 namespace {
 
 using Clock = std::chrono::steady_clock;
-
-std::uint64_t state_hash(const model::State& s, model::ActionId last, std::vector<std::uint64_t>& buf) {
-  buf.clear();
-  boost::to_block_range(s, std::back_inserter(buf));
-  std::uint64_t h = 0x9e3779b97f4a7c15ULL ^ static_cast<std::uint64_t>(last);
-  for (std::uint64_t b : buf) {
-    h ^= b + 0x9e3779b97f4a7c15ULL + (h << 6) + (h >> 2);
-    h *= 0xff51afd7ed558ccdULL;
-  }
-  return h;
-}
 
 // The goal literal planning is stuck on: the first one in tree order that does not hold.
 model::LiteralId first_unmet_goal(const Problem& p, const model::State& s, const bt::Tree& tree,
@@ -91,11 +80,7 @@ Result attempt(const Analysis& analysis, const Limits& limits, const std::vector
   Expander expander(analysis, result.stats);
   model::StripsWorld world(g);
   Ticker executor(t.tree);
-  // Livelock detection: state hash -> index into `log` (the actions completed since the tree
-  // last changed, with the tree node that ran each).
-  std::unordered_map<std::uint64_t, std::size_t> seen;
-  std::vector<std::pair<std::int32_t, model::ActionId>> log;
-  std::vector<std::uint64_t> buf;
+  LivelockWatch livelock;  // the actions completed since the tree last changed
   const auto holds = [&](model::LiteralId l) { return world.holds(l); };
 
   for (std::uint32_t round = 0; round < limits.max_rounds; ++round) {
@@ -103,8 +88,7 @@ Result attempt(const Analysis& analysis, const Limits& limits, const std::vector
     world.reset();
     world.set_state(problem.init);
     executor.reset();
-    seen.clear();
-    log.clear();
+    livelock.clear();
     std::uint64_t changes = 0;
     std::size_t executed = 0;
     bool succeeded = false;
@@ -128,23 +112,14 @@ Result attempt(const Analysis& analysis, const Limits& limits, const std::vector
           std::int32_t at = -1;
           for (std::int32_t r : executor.running())
             if (t.tree[static_cast<std::size_t>(r)].leaf == done) at = r;
-          log.emplace_back(at, done);
-          const auto [it, fresh] = seen.emplace(state_hash(world.state(), done, buf), log.size() - 1);
-          if (!fresh) {
+          if (livelock.repeats(at, done, world.state())) {
             // The same state after the same action with the same tree: it would repeat forever.
             // The paper's run-time conflict: an action in the loop undid a literal that a
             // higher-priority part of the tree had achieved; increase that action's priority.
             bool resolved = false;
             if (result.stats.expansions + result.stats.conflicts_resolved < limits.max_expansions) {
               executor.reset();
-              for (std::size_t k = log.size(); k-- > it->second + 1 && !resolved;) {
-                if (log[k].first < 0) continue;
-                for (model::LiteralId d : g.actions[static_cast<std::size_t>(log[k].second)].del)
-                  if (expander.resolve_conflict(t, log[k].first, d)) {
-                    resolved = true;
-                    break;
-                  }
-              }
+              resolved = livelock.resolve(expander, t, g);
             }
             if (!resolved) {
               retryable = true;
@@ -157,8 +132,7 @@ Result attempt(const Analysis& analysis, const Limits& limits, const std::vector
             }
             ++changes;
             executor.reset();
-            seen.clear();
-            log.clear();
+            livelock.clear();
           }
         }
         continue;
@@ -203,8 +177,7 @@ Result attempt(const Analysis& analysis, const Limits& limits, const std::vector
       if (outcome == ExpandOutcome::Dead) continue;  // only a flag changed: the tree acts the same
       ++changes;
       executor.reset();
-      seen.clear();
-      log.clear();
+      livelock.clear();
     }
     if (!succeeded) {
       const model::LiteralId l = first_unmet_goal(problem, world.state(), t.tree, g);

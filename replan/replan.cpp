@@ -1,12 +1,12 @@
 #include "replan/replan.hpp"
 
 #include <chrono>
-#include <unordered_map>
 
 #include "sim/symbolic_world.hpp"
 
 #include "bt/executor.hpp"
 #include "planner/expansion.hpp"
+#include "planner/livelock.hpp"
 
 namespace btforge::replan {
 
@@ -39,9 +39,7 @@ sim::EpisodeResult run_episode_with_replanning(const planner::Analysis& analysis
   bt::Executor executor(t.tree);
   auto* symbolic = dynamic_cast<sim::SymbolicWorld*>(&world);
   std::size_t executed = 0;
-  std::unordered_map<std::uint64_t, std::size_t> seen;
-  std::vector<std::pair<std::int32_t, model::ActionId>> log;
-  std::vector<std::uint64_t> buf;
+  planner::LivelockWatch livelock;
   model::State before;
   sim::EpisodeResult result;
   std::uint64_t visits = 0;
@@ -56,8 +54,7 @@ sim::EpisodeResult run_episode_with_replanning(const planner::Analysis& analysis
   const auto restart_tree = [&] {
     visits += executor.visits();
     executor.reset();
-    seen.clear();
-    log.clear();
+    livelock.clear();
   };
   while (result.ticks < options.episode.max_ticks) {
     if (options.on_tree) options.on_tree(result.ticks, t.tree);
@@ -66,8 +63,7 @@ sim::EpisodeResult run_episode_with_replanning(const planner::Analysis& analysis
       options.before_tick(result.ticks, world);
       // A disturbance is not the tree looping: forget the states seen so far.
       if (symbolic != nullptr && symbolic->state() != before) {
-        seen.clear();
-        log.clear();
+        livelock.clear();
       }
     }
     const bool paused = settle.pauses(world);
@@ -91,8 +87,7 @@ sim::EpisodeResult run_episode_with_replanning(const planner::Analysis& analysis
         failed_at_random = now[i] == bt::Status::Failure && t.tree[i].kind == bt::NodeKind::Action &&
                            model::applicable(g, t.tree[i].leaf, symbolic->state());
       if (failed_at_random) {
-        seen.clear();
-        log.clear();
+        livelock.clear();
       }
     }
     if (status != bt::Status::Failure) {
@@ -107,22 +102,8 @@ sim::EpisodeResult run_episode_with_replanning(const planner::Analysis& analysis
         for (std::size_t i = 0; i < now.size(); ++i)
           if (now[i] == bt::Status::Running && t.tree[i].kind == bt::NodeKind::Action && t.tree[i].leaf == done)
             at = static_cast<std::int32_t>(i);
-        log.emplace_back(at, done);
-        buf.clear();
-        boost::to_block_range(symbolic->state(), std::back_inserter(buf));
-        std::uint64_t h = 0x9e3779b97f4a7c15ULL ^ static_cast<std::uint64_t>(done);
-        for (std::uint64_t b : buf) h = (h ^ (b + 0x9e3779b97f4a7c15ULL + (h << 6) + (h >> 2))) * 0xff51afd7ed558ccdULL;
-        const auto [it, fresh] = seen.emplace(h, log.size() - 1);
-        if (!fresh) {
-          bool resolved = false;
-          for (std::size_t k = log.size(); k-- > it->second + 1 && !resolved;) {
-            if (log[k].first < 0) continue;
-            for (model::LiteralId d : g.actions[static_cast<std::size_t>(log[k].second)].del)
-              if (expander.resolve_conflict(t, log[k].first, d)) {
-                resolved = true;
-                break;
-              }
-          }
+        if (livelock.repeats(at, done, symbolic->state())) {
+          const bool resolved = livelock.resolve(expander, t, g);
           if (!resolved) {
             result.outcome = sim::Outcome::Failure;
             result.reason = "livelock: the world state repeats after " +
