@@ -1,6 +1,16 @@
 add_library(btforge_model
   diagnostic.cpp
   domain.cpp
+  yaml_reader/load.cpp
+  yaml_reader/reader.cpp
+  yaml_reader/sections.cpp
+  yaml_reader/shapes.cpp
+  yaml_reader/types.cpp
+  yaml_reader/predicates.cpp
+  yaml_reader/literals.cpp
+  yaml_reader/actions.cpp
+  yaml_reader/init_goal.cpp
+  yaml_reader/disturbances_cost.cpp
   names.cpp
   pddl_lexer.cpp
   pddl_reader.cpp

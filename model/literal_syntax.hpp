@@ -1,7 +1,7 @@
 #pragma once
 // The syntax of one literal as a YAML domain writes it: `on(x, s)`, `not on(x, s)`, `x != y`,
 // with the location of every name, and the conditions STRIPS cannot say (disjunctions,
-// quantifiers, conditional effects, numbers) refused by name. model/domain.cpp resolves what
+// quantifiers, conditional effects, numbers) refused by name. model/yaml_reader/ resolves what
 // this parses against the domain's predicates and parameters.
 #include <optional>
 #include <string>
