@@ -13,7 +13,13 @@ add_library(btforge_model
   yaml_reader/disturbances_cost.cpp
   names.cpp
   pddl_lexer.cpp
-  pddl_reader.cpp
+  pddl_reader/load.cpp
+  pddl_reader/lists.cpp
+  pddl_reader/features.cpp
+  pddl_reader/types.cpp
+  pddl_reader/domain_file.cpp
+  pddl_reader/conditions.cpp
+  pddl_reader/problem_file.cpp
   yaml_writer.cpp
   grounding.cpp
   state.cpp

@@ -1,6 +1,6 @@
 // Domain's own queries (model/domain.hpp) and read_source_file, through which both readers read
-// their files. The YAML reader is model/yaml_reader/ (entry points in load.cpp), the PDDL reader
-// model/pddl_reader.cpp.
+// their files. The readers are model/yaml_reader/ and model/pddl_reader/ (entry points in each
+// folder's load.cpp).
 #include "model/domain.hpp"
 
 #include <algorithm>

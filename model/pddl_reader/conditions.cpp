@@ -1,0 +1,198 @@
+// Conditions and effects of PDDL (model/pddl_reader/reader.hpp), in an action or the problem's
+// init and goal: terms (variables, constants, objects), atoms with arity and type checks,
+// (in)equalities as constraints, negation, conjunctions, and what STRIPS cannot say refused.
+#include "model/pddl_reader/reader.hpp"
+
+#include <algorithm>
+
+#include "model/names.hpp"
+#include "model/pddl_reader/features.hpp"
+
+namespace btforge::model::pddl_reader {
+
+std::optional<Term> Reader::resolve_term(const SExpr& e, const Scope& scope) {
+  if (e.is_list) {
+    if (scope.action == nullptr || e.items.empty())
+      error(e.loc, "expected an object name, found a list");
+    else
+      error(e.loc, unsupported("functions as arguments", ":object-fluents"));
+    return std::nullopt;
+  }
+  if (!e.atom.empty() && e.atom[0] == '?') {
+    if (scope.action == nullptr) {
+      error(e.loc, "variable '" + e.atom + "' in the " + scope.where +
+                       ": quantified goals (:existential-preconditions) are not supported");
+      return std::nullopt;
+    }
+    const auto& names = scope.action->param_names;
+    const std::string v = e.atom.substr(1);
+    auto it = std::find(names.begin(), names.end(), v);
+    if (it == names.end()) {
+      std::vector<std::string> known;
+      for (const auto& n : names) known.push_back("?" + n);
+      error(e.loc, "unknown variable '" + e.atom + "' in action '" + scope.action->name + "'" +
+                       suggestion(closest_name(e.atom, known)));
+      return std::nullopt;
+    }
+    return Term{true, static_cast<int>(it - names.begin())};
+  }
+  auto it = object_ids_.find(e.atom);
+  if (it == object_ids_.end()) {
+    std::vector<std::string> known;
+    for (const auto& o : domain_.objects) known.push_back(o.name);
+    error(e.loc, std::string("unknown ") + (scope.action ? "constant" : "object") + " '" + e.atom + "'" +
+                     suggestion(closest_name(e.atom, known)));
+    return std::nullopt;
+  }
+  return Term{false, it->second};
+}
+
+TypeId Reader::term_type(const Term& t, const Scope& scope) const {
+  if (t.is_param) return scope.action->param_types[static_cast<std::size_t>(t.index)];
+  return object_type_of_[static_cast<std::size_t>(t.index)];
+}
+
+// (pred t1 ... tn) as a literal template; nullopt after an error.
+std::optional<LiteralTemplate> Reader::read_atom(const SExpr& e, const Scope& scope) {
+  const SExpr& head = e.items[0];
+  auto it = predicate_ids_.find(head.atom);
+  if (it == predicate_ids_.end()) {
+    std::vector<std::string> known;
+    for (const auto& p : domain_.predicates) known.push_back(p.name);
+    error(head.loc, "unknown predicate '" + head.atom + "'" + suggestion(closest_name(head.atom, known)));
+    return std::nullopt;
+  }
+  const Predicate& p = domain_.predicates[static_cast<std::size_t>(it->second)];
+  const std::size_t n = e.items.size() - 1;
+  if (n != p.params.size()) {
+    error(n > p.params.size() ? e.items[p.params.size() + 1].loc : head.loc,
+          "wrong arity: '" + p.name + "' takes " + std::to_string(p.params.size()) + " argument" +
+              (p.params.size() == 1 ? "" : "s") + ", got " + std::to_string(n));
+    return std::nullopt;
+  }
+  LiteralTemplate lit;
+  lit.predicate = it->second;
+  lit.loc = head.loc;
+  bool ok = true;
+  for (std::size_t i = 0; i < n; ++i) {
+    const auto term = resolve_term(e.items[i + 1], scope);
+    if (!term) {
+      ok = false;
+      continue;
+    }
+    const TypeId have = term_type(*term, scope);
+    if (!subtype(have, p.params[i])) {
+      error(e.items[i + 1].loc, "type mismatch: '" + e.items[i + 1].atom + "' is a '" + type_name(have) +
+                                    "' but argument " + std::to_string(i + 1) + " of '" + p.name + "' must be a '" +
+                                    type_name(p.params[i]) + "'");
+      ok = false;
+      continue;
+    }
+    lit.args.push_back(*term);
+  }
+  if (!ok) return std::nullopt;
+  return lit;
+}
+
+// A term equality "(= a b)" as a constraint; only inside actions.
+void Reader::read_equality(const SExpr& e, bool equal, const Scope& scope, ActionTemplate* action) {
+  if (e.items.size() != 3) {
+    error(e.items[0].loc, "'=' takes two arguments, got " + std::to_string(e.items.size() - 1));
+    return;
+  }
+  if (e.items[1].is_list || e.items[2].is_list) {
+    error(e.items[0].loc, unsupported("numeric fluents", ":numeric-fluents"));
+    return;
+  }
+  if (action == nullptr) {
+    error(e.items[0].loc, std::string("equality in the ") + scope.where +
+                              " is not supported (it is only meaningful between action parameters)");
+    return;
+  }
+  const auto l = resolve_term(e.items[1], scope), r = resolve_term(e.items[2], scope);
+  if (!l || !r) return;
+  action->constraints.push_back(TermConstraint{*l, *r, equal, e.items[0].loc});
+}
+
+// The list inside (not LIST); null after an error.
+const SExpr* Reader::not_operand(const SExpr& e) {
+  if (e.items.size() != 2 || !e.items[1].is_list || e.items[1].items.empty()) {
+    error(e.items[0].loc, "'not' takes one literal, e.g. (not (locked ?d))");
+    return nullptr;
+  }
+  return &e.items[1];
+}
+
+// A conjunction of literals (preconditions and goals); `action` is null in the goal.
+void Reader::read_condition(const SExpr& e, const Scope& scope, ActionTemplate* action,
+                            std::vector<LiteralTemplate>& out) {
+  if (!e.is_list) {
+    error(e.loc, std::string("expected a condition in parentheses in the ") + scope.where + ", found '" + e.atom + "'");
+    return;
+  }
+  if (e.items.empty()) return;  // "()": no condition
+  const std::string head = e.head();
+  if (head.empty()) {
+    error(e.loc, std::string("expected a predicate or 'and' in the ") + scope.where);
+    return;
+  }
+  const bool goal = action == nullptr;
+  if (head == "and") {
+    for (std::size_t i = 1; i < e.items.size(); ++i) read_condition(e.items[i], scope, action, out);
+    return;
+  }
+  if (head == "not") {
+    const SExpr* negated = not_operand(e);
+    if (!negated) return;
+    const SExpr& inner = *negated;
+    const std::string ih = inner.head();
+    if (ih == "=") return read_equality(inner, false, scope, action);
+    if (ih == "and" || ih == "or" || ih == "not" || ih == "imply" || ih == "exists" || ih == "forall") {
+      error(inner.items[0].loc, goal ? unsupported("disjunctive goals", ":disjunctive-preconditions")
+                                     : unsupported("negated compound conditions", ":disjunctive-preconditions"));
+      return;
+    }
+    if (refuse_construct(inner, ih, false, goal)) return;
+    if (auto lit = read_atom(inner, scope)) {
+      lit->negated = true;
+      out.push_back(std::move(*lit));
+    }
+    return;
+  }
+  if (head == "=") return read_equality(e, true, scope, action);
+  if (refuse_construct(e, head, false, goal)) return;
+  if (auto lit = read_atom(e, scope)) out.push_back(std::move(*lit));
+}
+
+void Reader::read_effect(const SExpr& e, const Scope& scope, ActionTemplate& a) {
+  if (!e.is_list) {
+    error(e.loc, "expected an effect in parentheses, found '" + e.atom + "'");
+    return;
+  }
+  if (e.items.empty()) return;
+  const std::string head = e.head();
+  if (head.empty()) {
+    error(e.loc, "expected a predicate, 'not' or 'and' in the effect");
+    return;
+  }
+  if (head == "and") {
+    for (std::size_t i = 1; i < e.items.size(); ++i) read_effect(e.items[i], scope, a);
+    return;
+  }
+  if (head == "not") {
+    const SExpr* negated = not_operand(e);
+    if (!negated) return;
+    const SExpr& inner = *negated;
+    if (refuse_construct(inner, inner.head(), true, false)) return;
+    if (auto lit = read_atom(inner, scope)) a.del.push_back(std::move(*lit));
+    return;
+  }
+  if (head == "=") {
+    error(e.items[0].loc, unsupported("numeric fluents", ":numeric-fluents"));
+    return;
+  }
+  if (refuse_construct(e, head, true, false)) return;
+  if (auto lit = read_atom(e, scope)) a.add.push_back(std::move(*lit));
+}
+
+}  // namespace btforge::model::pddl_reader

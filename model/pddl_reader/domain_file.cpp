@@ -1,0 +1,163 @@
+// The domain file of PDDL (model/pddl_reader/reader.hpp): its sections in order (declarations
+// before actions), the refused sections, :predicates and each :action's name, keys and
+// :parameters; the action's condition and effect are read by conditions.cpp.
+#include "model/pddl_reader/reader.hpp"
+
+#include <algorithm>
+#include <set>
+
+#include "bt/genome.hpp"
+#include "model/pddl_reader/features.hpp"
+
+namespace btforge::model::pddl_reader {
+
+void Reader::read_domain(const SExpr& root) {
+  domain_.name = read_header(root, "domain");
+  if (domain_.name.empty()) return;
+  object_type_ = declare_type("object", root.loc);
+  bool seen_actions = false;
+  std::set<std::string> seen_sections;
+  for (std::size_t i = 2; i < root.items.size(); ++i) {
+    const SExpr& s = root.items[i];
+    const std::string head = s.head();
+    if (!s.is_list || head.empty() || head[0] != ':') {
+      error(s.loc, "expected a section such as (:predicates ...) or (:action ...), found " + shown(s));
+      continue;
+    }
+    if (head != ":action" && !seen_sections.insert(head).second) {
+      error(s.items[0].loc, "duplicate section " + head);
+      continue;
+    }
+    const bool declares = head == ":requirements" || head == ":types" || head == ":constants" || head == ":predicates";
+    if (declares && seen_actions) {
+      error(s.items[0].loc, head + " must come before the actions");
+      continue;
+    }
+    if (head == ":requirements") {
+      read_requirements(s);
+    } else if (head == ":types") {
+      read_types(s);
+    } else if (head == ":constants") {
+      declare_objects(typed_list(s, 1, ":constants", false), "constant");
+    } else if (head == ":predicates") {
+      read_predicates(s);
+    } else if (head == ":action") {
+      seen_actions = true;
+      read_action(s);
+    } else if (head == ":functions") {
+      error(s.items[0].loc, unsupported("numeric fluents", ":numeric-fluents"));
+    } else if (head == ":durative-action") {
+      seen_actions = true;
+      error(s.items[0].loc, unsupported("durative actions", ":durative-actions"));
+    } else if (head == ":derived") {
+      error(s.items[0].loc, unsupported("derived predicates", ":derived-predicates"));
+    } else if (head == ":constraints") {
+      error(s.items[0].loc, unsupported("state trajectory constraints", ":constraints"));
+    } else {
+      error(s.items[0].loc,
+            "unknown domain section " + head + " (expected :requirements, :types, :constants, :predicates, :action)");
+    }
+  }
+}
+
+void Reader::read_predicates(const SExpr& section) {
+  for (std::size_t i = 1; i < section.items.size(); ++i) {
+    const SExpr& p = section.items[i];
+    if (!p.is_list || p.items.empty() || p.items[0].is_list) {
+      error(p.loc, "expected a predicate such as (on ?x ?y), found " + shown(p));
+      continue;
+    }
+    const SExpr& name = p.items[0];
+    if (!check_name(name, "predicate")) continue;
+    if (bt::is_reserved_genome_word(name.atom)) {
+      error(name.loc, "'" + name.atom + "' is reserved by the genome syntax (s, f, p, pN, sm, fm) " +
+                          "and cannot name a predicate");
+      continue;
+    }
+    if (predicate_ids_.count(name.atom)) {
+      error(name.loc, "duplicate predicate '" + name.atom + "'");
+      continue;
+    }
+    Predicate pred{name.atom, {}, name.loc};
+    for (const Typed& v : typed_list(p, 1, "predicate's parameters", true))
+      pred.params.push_back(resolve_type(v.type, v.type_loc));
+    if (std::find(pred.params.begin(), pred.params.end(), -1) != pred.params.end()) continue;
+    predicate_ids_.emplace(name.atom, static_cast<PredicateId>(domain_.predicates.size()));
+    domain_.predicates.push_back(std::move(pred));
+  }
+}
+
+void Reader::read_action(const SExpr& s) {
+  if (s.items.size() < 2 || !check_name(s.items[1], "action")) {
+    if (s.items.size() < 2) error(s.loc, "(:action NAME ...) needs a name");
+    return;
+  }
+  const SExpr& name = s.items[1];
+  if (bt::is_reserved_genome_word(name.atom)) {
+    error(name.loc,
+          "'" + name.atom + "' is reserved by the genome syntax (s, f, p, pN, sm, fm) and " + "cannot name an action");
+    return;
+  }
+  if (predicate_ids_.count(name.atom)) {
+    error(name.loc, "'" + name.atom + "' names both a predicate and an action; btforge's leaf names " +
+                        "must say which they are");
+    return;
+  }
+  if (!action_names_.insert(name.atom).second) {
+    error(name.loc, "duplicate action '" + name.atom + "'");
+    return;
+  }
+  ActionTemplate a;
+  a.name = name.atom;
+  a.loc = name.loc;
+  a.distinct_params = false;  // PDDL: parameters may coincide unless (not (= ?x ?y))
+  const SExpr* pre = nullptr;
+  const SExpr* eff = nullptr;
+  std::set<std::string> keys;
+  for (std::size_t i = 2; i < s.items.size(); ++i) {
+    const SExpr& k = s.items[i];
+    if (k.is_list || k.atom.empty() || k.atom[0] != ':') {
+      error(k.loc, "expected :parameters, :precondition or :effect in action '" + a.name + "', found " + shown(k));
+      continue;
+    }
+    if (i + 1 >= s.items.size()) {
+      error(k.loc, k.atom + " of action '" + a.name + "' has no value");
+      break;
+    }
+    const SExpr& v = s.items[++i];
+    if (!keys.insert(k.atom).second) {
+      error(k.loc, "duplicate " + k.atom + " in action '" + a.name + "'");
+      continue;
+    }
+    if (k.atom == ":parameters") {
+      if (!v.is_list) {
+        error(v.loc, ":parameters must be a list such as (?x - block), found '" + v.atom + "'");
+        continue;
+      }
+      for (const Typed& p : typed_list(v, 0, "action's parameters", true)) {
+        if (std::find(a.param_names.begin(), a.param_names.end(), p.name) != a.param_names.end()) {
+          error(p.loc, "duplicate parameter '?" + p.name + "' in action '" + a.name + "'");
+          continue;
+        }
+        a.param_names.push_back(p.name);
+        a.param_types.push_back(resolve_type(p.type, p.type_loc));
+      }
+    } else if (k.atom == ":precondition") {
+      pre = &v;
+    } else if (k.atom == ":effect") {
+      eff = &v;
+    } else if (k.atom == ":duration") {
+      error(k.loc, unsupported("durative actions", ":durative-actions"));
+    } else {
+      error(k.loc,
+            "unknown key " + k.atom + " in action '" + a.name + "' (expected :parameters, :precondition, :effect)");
+    }
+  }
+  if (std::find(a.param_types.begin(), a.param_types.end(), -1) != a.param_types.end()) return;
+  const Scope scope{&a, "precondition"};
+  if (pre) read_condition(*pre, scope, &a, a.pre);
+  if (eff) read_effect(*eff, Scope{&a, "effect"}, a);
+  domain_.actions.push_back(std::move(a));
+}
+
+}  // namespace btforge::model::pddl_reader

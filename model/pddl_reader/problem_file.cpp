@@ -1,0 +1,109 @@
+// The problem file of PDDL (model/pddl_reader/reader.hpp): its sections, the :domain it names,
+// :objects, the ground atoms of :init and the goal (a condition without variables).
+#include "model/pddl_reader/reader.hpp"
+
+#include <algorithm>
+#include <set>
+
+#include "model/pddl_reader/features.hpp"
+
+namespace btforge::model::pddl_reader {
+
+void Reader::read_problem(const SExpr& root) {
+  domain_.problem_name = read_header(root, "problem");
+  if (domain_.problem_name.empty()) return;
+  std::set<std::string> seen;
+  const SExpr* init = nullptr;
+  const SExpr* goal = nullptr;
+  for (std::size_t i = 2; i < root.items.size(); ++i) {
+    const SExpr& s = root.items[i];
+    const std::string head = s.head();
+    if (!s.is_list || head.empty() || head[0] != ':') {
+      error(s.loc, "expected a section such as (:objects ...) or (:init ...), found " + shown(s));
+      continue;
+    }
+    if (!seen.insert(head).second) {
+      error(s.items[0].loc, "duplicate section " + head);
+      continue;
+    }
+    if (head == ":domain") {
+      if (s.items.size() != 2 || s.items[1].is_list)
+        error(s.loc, "expected (:domain NAME)");
+      else if (s.items[1].atom != domain_.name)
+        warning(s.items[1].loc,
+                "the problem is for domain '" + s.items[1].atom + "', the domain file defines '" + domain_.name + "'");
+    } else if (head == ":requirements") {
+      read_requirements(s);
+    } else if (head == ":objects") {
+      declare_objects(typed_list(s, 1, ":objects", false), "object");
+    } else if (head == ":init") {
+      init = &s;
+    } else if (head == ":goal") {
+      goal = &s;
+    } else if (head == ":metric") {
+      error(s.items[0].loc, unsupported("plan metrics (:metric) with action costs", ":action-costs"));
+    } else if (head == ":constraints") {
+      error(s.items[0].loc, unsupported("state trajectory constraints", ":constraints"));
+    } else {
+      error(s.items[0].loc, "unknown problem section " + head + " (expected :domain, :objects, :init, :goal)");
+    }
+  }
+  if (!seen.count(":domain")) error(root.loc, "the problem has no (:domain NAME)");
+  if (init) read_init(*init);
+  if (!goal) {
+    error(root.end, "the problem has no (:goal ...)");
+  } else if (goal->items.size() != 2) {
+    error(goal->loc, "(:goal ...) takes one condition, e.g. (:goal (and (on a b) (on b c)))");
+  } else {
+    std::vector<LiteralTemplate> lits;
+    read_condition(goal->items[1], Scope{nullptr, "goal"}, nullptr, lits);
+    for (const LiteralTemplate& l : lits) {
+      Atom atom = ground_atom(l);
+      if (std::find(domain_.goal.begin(), domain_.goal.end(), atom) != domain_.goal.end()) continue;
+      domain_.goal.push_back(std::move(atom));
+    }
+  }
+}
+
+Atom Reader::ground_atom(const LiteralTemplate& l) {
+  Atom atom;
+  atom.predicate = l.predicate;
+  atom.loc = l.loc;
+  atom.negated = l.negated;
+  for (const Term& t : l.args) atom.args.push_back(t.index);
+  return atom;
+}
+
+void Reader::read_init(const SExpr& s) {
+  const Scope scope{nullptr, "init"};
+  for (std::size_t i = 1; i < s.items.size(); ++i) {
+    const SExpr& e = s.items[i];
+    if (!e.is_list || e.items.empty() || e.head().empty()) {
+      error(e.loc, "expected a ground atom such as (on a b) in :init, found " + shown(e));
+      continue;
+    }
+    const std::string head = e.head();
+    if (head == "=") {
+      error(e.items[0].loc, unsupported("numeric fluents", ":numeric-fluents"));
+      continue;
+    }
+    if (head == "not") {
+      warning(e.items[0].loc, "(not ...) in :init says nothing: what :init does not list is false");
+      continue;
+    }
+    if (head == "and" || refuse_construct(e, head, true, false)) {
+      if (head == "and") error(e.items[0].loc, ":init lists atoms, without 'and'");
+      continue;
+    }
+    auto lit = read_atom(e, scope);
+    if (!lit) continue;
+    Atom atom = ground_atom(*lit);
+    if (std::find(domain_.init.begin(), domain_.init.end(), atom) != domain_.init.end()) {
+      warning(atom.loc, "the atom is listed twice in :init");
+      continue;
+    }
+    domain_.init.push_back(std::move(atom));
+  }
+}
+
+}  // namespace btforge::model::pddl_reader

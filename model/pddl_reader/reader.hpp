@@ -1,0 +1,103 @@
+#pragma once
+// Private to the PDDL reader (model/pddl_reader/): only its .cpp files include this.
+// Everyone else reads PDDL through load_pddl_files / load_pddl_text (model/pddl_reader.hpp,
+// defined in model/pddl_reader/load.cpp).
+//
+// The Reader is one pass over a domain file and then its problem file (s-expressions from
+// model/pddl_lexer.hpp): the tables of names read so far, the Domain being filled and the
+// diagnostics. Its member functions are defined in one file per part:
+//   load.cpp          run(): domain, then problem, then type memberships
+//   lists.cpp         diagnostics, names, the (define (KIND NAME) ...) header, typed lists
+//   features.cpp      :requirements and the refusal of constructs outside STRIPS
+//   types.cpp         types (hierarchy, either), subtyping, constants and objects
+//   domain_file.cpp   the domain's sections, predicates and actions
+//   conditions.cpp    atoms, (in)equalities, conditions (pre, goal) and effects
+//   problem_file.cpp  the problem's sections, :init and :goal
+#include <optional>
+#include <set>
+#include <string>
+#include <unordered_map>
+#include <vector>
+
+#include "model/domain.hpp"
+#include "model/pddl_lexer.hpp"
+
+namespace btforge::model::pddl_reader {
+
+using pddl::SExpr;
+
+// A name with the type it was declared with, from a typed list "a b - t c - (either u v)".
+struct Typed {
+  std::string name;
+  SourceLoc loc;
+  std::vector<std::string> type;  // empty: object; one name; or the members of an either
+  SourceLoc type_loc;
+};
+
+class Reader {
+ public:
+  // The Domain when neither file has an error, and every diagnostic. Never throws.
+  LoadResult run(const std::string& domain_text, const std::string& domain_file, const std::string& problem_text,
+                 const std::string& problem_file);
+
+ private:
+  // Where a term is read: an action's precondition or effect, or the problem's init or goal.
+  struct Scope {
+    const ActionTemplate* action = nullptr;  // null in the problem (no variables)
+    const char* where = "";                  // "precondition", "effect", "goal"
+  };
+
+  // ----- lists.cpp ----------------------------------------------------------------------------
+  void error(const SourceLoc& loc, std::string msg);
+  void warning(const SourceLoc& loc, std::string msg);
+  static std::string shown(const SExpr& e);
+  bool check_name(const SExpr& e, const char* what);
+  std::string read_header(const SExpr& root, const char* kind);
+  std::vector<Typed> typed_list(const SExpr& list, std::size_t from, const char* what, bool variables);
+
+  // ----- features.cpp -------------------------------------------------------------------------
+  void read_requirements(const SExpr& section);
+  bool refuse_construct(const SExpr& e, const std::string& head, bool effect, bool goal);
+
+  // ----- types.cpp ----------------------------------------------------------------------------
+  TypeId declare_type(const std::string& name, const SourceLoc& loc);
+  void read_types(const SExpr& section);
+  TypeId resolve_type(const std::vector<std::string>& names, const SourceLoc& loc);
+  bool subtype(TypeId sub, TypeId super) const;
+  std::string type_name(TypeId t) const;
+  void finish_types();
+  void declare_objects(const std::vector<Typed>& list, const char* what);
+
+  // ----- domain_file.cpp ----------------------------------------------------------------------
+  void read_domain(const SExpr& root);
+  void read_predicates(const SExpr& section);
+  void read_action(const SExpr& s);
+
+  // ----- conditions.cpp -----------------------------------------------------------------------
+  std::optional<Term> resolve_term(const SExpr& e, const Scope& scope);
+  TypeId term_type(const Term& t, const Scope& scope) const;
+  std::optional<LiteralTemplate> read_atom(const SExpr& e, const Scope& scope);
+  void read_equality(const SExpr& e, bool equal, const Scope& scope, ActionTemplate* action);
+  const SExpr* not_operand(const SExpr& e);
+  void read_condition(const SExpr& e, const Scope& scope, ActionTemplate* action, std::vector<LiteralTemplate>& out);
+  void read_effect(const SExpr& e, const Scope& scope, ActionTemplate& a);
+
+  // ----- problem_file.cpp ---------------------------------------------------------------------
+  void read_problem(const SExpr& root);
+  static Atom ground_atom(const LiteralTemplate& l);
+  void read_init(const SExpr& s);
+
+  Domain domain_;
+  std::vector<Diagnostic> diags_;
+  TypeId object_type_ = 0;
+  std::unordered_map<std::string, TypeId> type_ids_;
+  std::set<std::string> declared_types_;
+  std::vector<std::vector<TypeId>> parents_;    // [TypeId] -> parent (at most one)
+  std::vector<std::vector<TypeId>> either_of_;  // [TypeId] -> members of an either type
+  std::unordered_map<std::string, ObjectId> object_ids_;
+  std::vector<TypeId> object_type_of_;  // [ObjectId] -> declared type
+  std::unordered_map<std::string, PredicateId> predicate_ids_;
+  std::set<std::string> action_names_;
+};
+
+}  // namespace btforge::model::pddl_reader
