@@ -9,6 +9,7 @@ add_executable(test_model
   reachability_test.cpp
   yaml_language_test.cpp
   yaml_location_test.cpp
+  reader_folders_test.cpp
 )
 target_link_libraries(test_model PRIVATE btforge_model btforge_bt GTest::gtest_main)
 target_compile_definitions(test_model PRIVATE

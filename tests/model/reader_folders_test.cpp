@@ -1,0 +1,67 @@
+// The readers' internal headers (model/yaml_reader/*.hpp, model/pddl_reader/*.hpp) are private:
+// every other file reads a domain through model/domain.hpp or model/pddl_reader.hpp, so a
+// reader's Reader class can change without touching anyone else (docs/ARCHITECTURE.md, Readers).
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace btforge::model {
+namespace {
+
+namespace fs = std::filesystem;
+
+const char* const kPrivateFolders[] = {"model/yaml_reader/", "model/pddl_reader/"};
+
+// Every C++ file under `root` (build trees and hidden folders skipped) that includes a header of
+// a private folder it is not in, as "file: folder".
+std::vector<std::string> outside_includes(const fs::path& root) {
+  std::vector<std::string> out;
+  for (auto it = fs::recursive_directory_iterator(root); it != fs::recursive_directory_iterator(); ++it) {
+    const std::string name = it->path().filename().string();
+    if (it->is_directory()) {
+      if (name.rfind("build", 0) == 0 || name[0] == '.') it.disable_recursion_pending();
+      continue;
+    }
+    const std::string ext = it->path().extension().string();
+    if (ext != ".cpp" && ext != ".hpp") continue;
+    const std::string rel = fs::relative(it->path(), root).generic_string();
+    std::ifstream in(it->path());
+    std::stringstream text;
+    text << in.rdbuf();
+    for (const char* folder : kPrivateFolders) {
+      if (rel.rfind(folder, 0) == 0) continue;
+      if (text.str().find(std::string("#include \"") + folder) != std::string::npos) out.push_back(rel + ": " + folder);
+    }
+  }
+  return out;
+}
+
+TEST(ReaderFolders, PrivateHeadersAreIncludedOnlyInsideTheirFolder) {
+  const std::vector<std::string> offenders = outside_includes(BTFORGE_SOURCE_DIR);
+  for (const std::string& o : offenders) ADD_FAILURE() << o;
+  // The folders exist, so the scan looked at the right tree.
+  EXPECT_TRUE(fs::exists(fs::path(BTFORGE_SOURCE_DIR) / "model/yaml_reader/reader.hpp"));
+  EXPECT_TRUE(fs::exists(fs::path(BTFORGE_SOURCE_DIR) / "model/pddl_reader/reader.hpp"));
+}
+
+TEST(ReaderFolders, TheScanFindsAnIncludeFromOutside) {
+  const fs::path root = fs::temp_directory_path() /
+                        ("btforge_reader_folders_" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()));
+  fs::remove_all(root);
+  fs::create_directories(root / "model/yaml_reader");
+  fs::create_directories(root / "cli");
+  fs::create_directories(root / "build/model");
+  std::ofstream(root / "model/yaml_reader/types.cpp") << "#include \"model/yaml_reader/reader.hpp\"\n";
+  std::ofstream(root / "build/model/generated.cpp") << "#include \"model/pddl_reader/reader.hpp\"\n";
+  std::ofstream(root / "cli/check.cpp") << "#include \"model/domain.hpp\"\n#include \"model/pddl_reader/reader.hpp\"\n";
+  const std::vector<std::string> offenders = outside_includes(root);
+  fs::remove_all(root);
+  EXPECT_EQ(offenders, (std::vector<std::string>{"cli/check.cpp: model/pddl_reader/"}));
+}
+
+}  // namespace
+}  // namespace btforge::model
