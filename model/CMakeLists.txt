@@ -1,9 +1,25 @@
 add_library(btforge_model
   diagnostic.cpp
   domain.cpp
+  yaml_reader/load.cpp
+  yaml_reader/reader.cpp
+  yaml_reader/sections.cpp
+  yaml_reader/shapes.cpp
+  yaml_reader/types.cpp
+  yaml_reader/predicates.cpp
+  yaml_reader/literals.cpp
+  yaml_reader/actions.cpp
+  yaml_reader/init_goal.cpp
+  yaml_reader/disturbances_cost.cpp
   names.cpp
   pddl_lexer.cpp
-  pddl_reader.cpp
+  pddl_reader/load.cpp
+  pddl_reader/lists.cpp
+  pddl_reader/features.cpp
+  pddl_reader/types.cpp
+  pddl_reader/domain_file.cpp
+  pddl_reader/conditions.cpp
+  pddl_reader/problem_file.cpp
   yaml_writer.cpp
   grounding.cpp
   state.cpp
