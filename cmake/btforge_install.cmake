@@ -77,15 +77,20 @@ if(NOT BTFORGE_INSTALL)
   return()
 endif()
 
+# Folders whose headers are private to their own sources (the readers' Reader classes; the
+# rule is checked by tests/model/reader_folders_test.cpp): never installed.
+set(BTFORGE_PRIVATE_HEADER_DIRS model/yaml_reader model/pddl_reader)
+
 # Headers: every *.hpp of a folder that defines a library, without its sub-folders that have a
 # CMakeLists.txt of their own (those install with their own library, or not at all when not
-# built: sim/physics without Simbody, ga/mpi without MPI).
+# built: sim/physics without Simbody, ga/mpi without MPI) and without the private ones.
 foreach(dir IN LISTS BTFORGE_LIBRARY_DIRS)
   file(RELATIVE_PATH rel ${PROJECT_SOURCE_DIR} ${dir})
   set(excludes)
   file(GLOB children LIST_DIRECTORIES true ${dir}/*)
   foreach(child IN LISTS children)
-    if(IS_DIRECTORY ${child} AND EXISTS ${child}/CMakeLists.txt)
+    file(RELATIVE_PATH child_rel ${PROJECT_SOURCE_DIR} ${child})
+    if(IS_DIRECTORY ${child} AND (EXISTS ${child}/CMakeLists.txt OR child_rel IN_LIST BTFORGE_PRIVATE_HEADER_DIRS))
       get_filename_component(child_name ${child} NAME)
       list(APPEND excludes PATTERN ${child_name} EXCLUDE)
     endif()

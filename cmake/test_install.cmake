@@ -21,9 +21,15 @@ function(step name)
 endfunction()
 
 step("install" ${CMAKE_COMMAND} --install ${BTFORGE_BUILD_DIR} --prefix ${prefix})
-foreach(header bt/tree.hpp bt/world.hpp model/domain.hpp planner/solve.hpp)
+foreach(header bt/tree.hpp bt/world.hpp model/domain.hpp model/strips_world.hpp planner/solve.hpp replan/replan.hpp)
   if(NOT EXISTS ${prefix}/include/btforge/${header})
     message(FATAL_ERROR "install: ${prefix}/include/btforge/${header} is missing")
+  endif()
+endforeach()
+# The readers' private headers (cmake/btforge_install.cmake, BTFORGE_PRIVATE_HEADER_DIRS).
+foreach(private model/yaml_reader model/pddl_reader)
+  if(EXISTS ${prefix}/include/btforge/${private})
+    message(FATAL_ERROR "install: private headers installed under ${prefix}/include/btforge/${private}")
   endif()
 endforeach()
 
