@@ -12,6 +12,14 @@ add_library(btforge_physics
   predicates.cpp
   skills.cpp
   stepper.cpp
+  binding.cpp
+  goal_poses.cpp
+  crawl_guard.cpp
+  disturbances.cpp
+  integration.cpp
+  skill_host.cpp
+  sleeping.cpp
+  fast_forward.cpp
   physics_world.cpp
 )
 target_include_directories(btforge_physics SYSTEM PUBLIC ${Simbody_INCLUDE_DIR})

@@ -126,7 +126,7 @@ struct IntegratorConfig {
   // Integrator steps one 0.1 s tick may take; more ends the episode as a numerical failure
   // instead of crawling on (a contact too stiff for the stepper can need millions).
   int max_steps_per_tick = 20000;
-  // The crawl guard (sim/physics/physics_world.cpp, bench/RESULTS.md "The stall guard"), in CPU
+  // The crawl guard (sim/physics/crawl_guard.hpp, bench/RESULTS.md "The stall guard"), in CPU
   // seconds of the episode's thread. A 0.1 s tick whose integration takes more than
   // max_tick_cpu_seconds (a real-time factor below 0.1 for the tick) is a crawl: with 1, the
   // episode ends within 2 s of CPU time (of wall time while the thread has a core to itself).

@@ -7,6 +7,9 @@ add_executable(test_physics
   skills_test.cpp
   negated_condition_test.cpp
   stepper_test.cpp
+  binding_test.cpp
+  crawl_guard_test.cpp
+  disturbances_test.cpp
 )
 target_link_libraries(test_physics PRIVATE btforge_physics GTest::gtest_main)
 target_compile_definitions(test_physics PRIVATE BTFORGE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

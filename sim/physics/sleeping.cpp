@@ -1,0 +1,127 @@
+// Sleeping bricks: a brick still for a tick is locked in place (stepper.hpp integrates only the
+// unlocked bodies) and woken when something may move it: grasped, pushed, merged with, or
+// near a brick moving fast. Also the queries on the awake ones (settling, fast, their speed).
+// Called by the tick loop (physics_world.cpp), the skill host (skill_host.cpp) and the
+// integration (integration.cpp).
+#include <algorithm>
+
+#include "sim/physics/physics_world_impl.hpp"
+
+namespace btforge::sim::physics {
+
+using SimTK::State;
+using SimTK::Vec3;
+
+namespace {
+
+constexpr double kSleepSpin = 0.2;      // rad/s
+constexpr double kSleepDrift = 1e-4;    // m moved in a tick by a brick that goes to sleep
+constexpr int kSleepTicks = 1;          // still at this many tick ends in a row
+constexpr double kSettledSpeed = 0.01;  // m/s: a free brick slower than this has settled
+constexpr double kSettledSpin = 0.5;    // rad/s
+
+}  // namespace
+
+bool PhysicsWorld::Impl::asleep(std::size_t i) const { return scene.brick(i).isLocked(state()); }
+
+// Awake and not in the hand: moved by gravity and contact alone.
+bool PhysicsWorld::Impl::free_awake(std::size_t i) const {
+  return !asleep(i) && static_cast<int>(i) != scene.control().grasped;
+}
+
+// Unlocks a brick (and, when `touching`, every sleeping brick in contact with it, transitively,
+// and its merge partners always).
+void PhysicsWorld::Impl::wake(int brick, bool touching) {
+  std::vector<int> stack{brick};
+  State s = editable();
+  bool changed = false;
+  const double reach = 2.0 * scene.largest_half_diagonal() + 1e-3;
+  while (!stack.empty()) {
+    const int i = stack.back();
+    stack.pop_back();
+    const auto& b = scene.brick(static_cast<std::size_t>(i));
+    if (!b.isLocked(s)) {
+      if (i != brick) continue;
+    } else {
+      b.unlock(s);
+      changed = true;
+    }
+    still_ticks[static_cast<std::size_t>(i)] = 0;
+    const auto& merges = scene.control().merges;
+    for (std::size_t j = 0; j < scene.brick_count(); ++j) {
+      if (static_cast<int>(j) == i || !scene.brick(j).isLocked(s)) continue;
+      const bool merged = merges[j].below == i || merges[static_cast<std::size_t>(i)].below == static_cast<int>(j);
+      const bool near = touching && (scene.brick(j).getBodyOriginLocation(state()) -
+                                     scene.brick(static_cast<std::size_t>(i)).getBodyOriginLocation(state()))
+                                            .norm() < reach;
+      if (merged || near) stack.push_back(static_cast<int>(j));
+    }
+  }
+  if (changed) restart(s);
+}
+
+// Wakes sleeping bricks a fast free brick may hit before the next check.
+void PhysicsWorld::Impl::wake_near_fast_bricks(double horizon) {
+  const State& st = state();
+  const double reach = 2.0 * scene.largest_half_diagonal() + 5e-3;
+  for (std::size_t j = 0; j < scene.brick_count(); ++j) {
+    if (!free_awake(j)) continue;
+    const double speed = scene.brick(j).getBodyOriginVelocity(st).norm();
+    if (speed <= scene.config().integrator.fast_speed) continue;
+    for (std::size_t i = 0; i < scene.brick_count(); ++i) {
+      if (!asleep(i)) continue;
+      const double d = (scene.brick(i).getBodyOriginLocation(st) - scene.brick(j).getBodyOriginLocation(st)).norm();
+      if (d < reach + speed * horizon) wake(static_cast<int>(i), true);
+    }
+  }
+}
+
+bool PhysicsWorld::Impl::any_fast_free_brick() const {
+  const State& st = state();
+  for (std::size_t j = 0; j < scene.brick_count(); ++j) {
+    if (!free_awake(j)) continue;
+    if (scene.brick(j).getBodyOriginVelocity(st).norm() > scene.config().integrator.fast_speed) return true;
+  }
+  return false;
+}
+
+void PhysicsWorld::Impl::put_still_bricks_to_sleep() {
+  const State& st = state();
+  std::vector<int> sleepers;
+  for (std::size_t i = 0; i < scene.brick_count(); ++i) {
+    const auto& b = scene.brick(i);
+    if (b.isLocked(st)) continue;
+    const Vec3 p = b.getBodyOriginLocation(st);
+    const bool busy = static_cast<int>(i) == scene.control().grasped || static_cast<int>(i) == scene.control().pushed;
+    const bool still = b.getBodyOriginVelocity(st).norm() < scene.config().integrator.sleep_speed &&
+                       b.getBodyAngularVelocity(st).norm() < kSleepSpin && (p - last_positions[i]).norm() < kSleepDrift;
+    last_positions[i] = p;
+    still_ticks[i] = !busy && still ? still_ticks[i] + 1 : 0;
+    if (still_ticks[i] >= kSleepTicks) sleepers.push_back(static_cast<int>(i));
+  }
+  if (sleepers.empty()) return;
+  State s = editable();
+  for (int i : sleepers) scene.brick(static_cast<std::size_t>(i)).lock(s, SimTK::Motion::Position);
+  restart(s);
+}
+
+bool PhysicsWorld::Impl::settling() const {
+  const State& st = state();
+  for (std::size_t j = 0; j < scene.brick_count(); ++j) {
+    if (!free_awake(j)) continue;
+    if (scene.brick(j).getBodyOriginVelocity(st).norm() > kSettledSpeed ||
+        scene.brick(j).getBodyAngularVelocity(st).norm() > kSettledSpin)
+      return true;
+  }
+  return false;
+}
+
+// Largest speed of a free brick.
+double PhysicsWorld::Impl::free_brick_speed() const {
+  double v = 0.0;
+  for (std::size_t j = 0; j < scene.brick_count(); ++j)
+    if (free_awake(j)) v = std::max(v, scene.brick(j).getBodyOriginVelocity(state()).norm());
+  return v;
+}
+
+}  // namespace btforge::sim::physics
