@@ -42,8 +42,7 @@ void PhysicsWorld::Impl::reset(std::uint64_t seed) {
   active.reset();
   frozen.reset();
   executed.clear();
-  still_ticks.assign(scene.brick_count(), 0);
-  last_positions.assign(scene.brick_count(), Vec3(0));
+  stillness.reset(scene.brick_count());
   fast = false;
   dirty = false;
   restart(scene.initial_state());
@@ -195,7 +194,7 @@ bool PhysicsWorld::Impl::set_brick_pose(const BodyPose& pose) {
       SimTK::Vec4(pose.orientation[0], pose.orientation[1], pose.orientation[2], pose.orientation[3]));
   b.setQToFitTransform(s, Transform(SimTK::Rotation(q), Vec3(pose.position[0], pose.position[1], pose.position[2])));
   b.setUToFitVelocity(s, SimTK::SpatialVec(Vec3(0), Vec3(0)));
-  still_ticks[i] = 0;
+  stillness.restart(i);
   restart(s);
   return true;
 }

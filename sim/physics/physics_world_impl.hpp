@@ -9,7 +9,8 @@
 //   sleeping.cpp       which bricks sleep (locked, not integrated) and waking them
 //   fast_forward.cpp   moving the gripper without integrating while nothing else needs it
 //   disturbances.cpp   drops, knocks and random action failures (disturbances.hpp draws them)
-// and use the Simbody-free pieces binding.hpp, goal_poses.hpp, crawl_guard.hpp.
+// and use the pieces that stand alone: binding.hpp, goal_poses.hpp, crawl_guard.hpp,
+// disturbances.hpp (DisturbanceDraws), sleeping.hpp (StillnessTracker).
 #include <cstdint>
 #include <memory>
 #include <optional>
@@ -25,6 +26,7 @@
 #include "sim/physics/predicates.hpp"
 #include "sim/physics/scene.hpp"
 #include "sim/physics/skills.hpp"
+#include "sim/physics/sleeping.hpp"
 #include "sim/physics/stepper.hpp"
 
 namespace btforge::sim::physics {
@@ -128,8 +130,7 @@ struct PhysicsWorld::Impl final : public SkillHost {
   std::optional<Active> active;
   std::optional<PoseSnapshot> frozen;  // conditions see these poses (SkillHost::freeze_conditions)
   std::vector<model::ActionId> executed;
-  std::vector<int> still_ticks;             // sleeping.cpp: tick ends in a row each brick was still
-  std::vector<SimTK::Vec3> last_positions;  // sleeping.cpp: each brick's position at the last tick end
+  StillnessTracker stillness;  // sleeping.cpp
   PhysicsStats stats;
   mutable PhysicsStats stats_view;
   bool dirty = false;                 // a change the stepper must restart for, made since it last ran

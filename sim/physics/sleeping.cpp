@@ -1,11 +1,12 @@
-// Sleeping bricks: a brick still for a tick is locked in place (stepper.hpp integrates only the
-// unlocked bodies) and woken when something may move it: grasped, pushed, merged with, or
-// near a brick moving fast. Also the queries on the awake ones (settling, fast, their speed).
-// Called by the tick loop (physics_world.cpp), the skill host (skill_host.cpp) and the
-// integration (integration.cpp).
+// Sleeping bricks: a brick that kept still (sleeping.hpp StillnessTracker) is locked in place
+// (stepper.hpp integrates only the unlocked bodies) and woken when something may move it:
+// grasped, pushed, merged with, or near a brick moving fast. Also the queries on the awake ones
+// (settling, fast, their speed). Called by the tick loop (physics_world.cpp), the skill host
+// (skill_host.cpp) and the integration (integration.cpp).
 #include <algorithm>
 
 #include "sim/physics/physics_world_impl.hpp"
+#include "sim/physics/sleeping.hpp"
 
 namespace btforge::sim::physics {
 
@@ -14,9 +15,6 @@ using SimTK::Vec3;
 
 namespace {
 
-constexpr double kSleepSpin = 0.2;      // rad/s
-constexpr double kSleepDrift = 1e-4;    // m moved in a tick by a brick that goes to sleep
-constexpr int kSleepTicks = 1;          // still at this many tick ends in a row
 constexpr double kSettledSpeed = 0.01;  // m/s: a free brick slower than this has settled
 constexpr double kSettledSpin = 0.5;    // rad/s
 
@@ -46,7 +44,7 @@ void PhysicsWorld::Impl::wake(int brick, bool touching) {
       b.unlock(s);
       changed = true;
     }
-    still_ticks[static_cast<std::size_t>(i)] = 0;
+    stillness.restart(static_cast<std::size_t>(i));
     const auto& merges = scene.control().merges;
     for (std::size_t j = 0; j < scene.brick_count(); ++j) {
       if (static_cast<int>(j) == i || !scene.brick(j).isLocked(s)) continue;
@@ -91,13 +89,10 @@ void PhysicsWorld::Impl::put_still_bricks_to_sleep() {
   for (std::size_t i = 0; i < scene.brick_count(); ++i) {
     const auto& b = scene.brick(i);
     if (b.isLocked(st)) continue;
-    const Vec3 p = b.getBodyOriginLocation(st);
     const bool busy = static_cast<int>(i) == scene.control().grasped || static_cast<int>(i) == scene.control().pushed;
-    const bool still = b.getBodyOriginVelocity(st).norm() < scene.config().integrator.sleep_speed &&
-                       b.getBodyAngularVelocity(st).norm() < kSleepSpin && (p - last_positions[i]).norm() < kSleepDrift;
-    last_positions[i] = p;
-    still_ticks[i] = !busy && still ? still_ticks[i] + 1 : 0;
-    if (still_ticks[i] >= kSleepTicks) sleepers.push_back(static_cast<int>(i));
+    if (stillness.observe(i, b.getBodyOriginLocation(st), b.getBodyOriginVelocity(st).norm(),
+                          b.getBodyAngularVelocity(st).norm(), busy, scene.config().integrator.sleep_speed))
+      sleepers.push_back(static_cast<int>(i));
   }
   if (sleepers.empty()) return;
   State s = editable();
