@@ -3,9 +3,9 @@
 // too stiff for the stepper collapsing into tiny steps), measured in this thread's CPU time.
 // Two limits from physics.integrator (scene_config.hpp IntegratorConfig): max_tick_cpu_seconds
 // for one 0.1 s tick, max_cpu_seconds for the last simulated second (kWindowTicks ticks). The
-// physics world (physics_world.cpp) opens and closes each tick here and asks check() every
-// kCheckSteps integrator steps and at each tick's end. Simbody-free: the decision is a function
-// of the CPU times given, so tests feed it times.
+// physics world's tick loop (physics_world.cpp) opens and closes each tick here and asks check()
+// at its end; its stepping (integration.cpp) asks every kCheckSteps integrator steps.
+// Simbody-free: the decision is a function of the CPU times given, so tests feed it times.
 #include <cstddef>
 #include <cstdint>
 #include <deque>
