@@ -3,7 +3,7 @@
 //   Fallback(c, Sequence(pre(a1)..., a1), Sequence(pre(a2)..., a2), ...)
 // over its achievers, or, when every achiever would undo a condition that a higher-priority
 // part of the tree has achieved (a conflict), increase that part's priority instead. Shared by
-// offline planning (planner/pabt) and run-time re-expansion (planner/replan).
+// offline planning (planner/pabt.cpp) and run-time re-expansion (replan/replan.cpp).
 //
 // Which achievers: those that can apply where c sits. Each ancestor Sequence guarantees the
 // conditions to the left of the branch (the "protected" literals: when the node is ticked they
