@@ -50,8 +50,10 @@ class Analysis {
   Problem problem_;
   Reachability reachability_;
   Mutexes mutexes_;
-  std::vector<char> usable_;
+  // Before usable_: its initializer counts into usable_count_, which a later default
+  // initializer would reset to 0.
   std::size_t usable_count_ = 0;
+  std::vector<char> usable_;
   Cycles cycles_;
   ThreatModel threats_;
   std::vector<char> goal_relevant_;

@@ -17,13 +17,20 @@ namespace btforge::planner {
 struct ShortenLimits {
   std::size_t window = 8;                 // actions replaced at most at once
   std::uint64_t states_per_window = 300;  // each window's search
-  double max_seconds = 0.1;               // CPU seconds of the thread, all windows together
+  // All windows together: the searches' work (SearchResult::work), so that the result does not
+  // depend on the machine's load; and CPU seconds of the thread, a safety net far above it.
+  std::uint64_t max_work = 20'000'000;
+  double max_seconds = 2.0;
+};
+struct ShortenStats {
+  std::uint64_t work = 0;
+  bool time_limit = false;  // stopped by max_seconds
 };
 
 // `plan` must reach `goal` from `init`; the result does too and is never longer.
 std::vector<model::ActionId> shorten_windows(const model::Grounded& g, const model::State& init,
                                              const std::vector<model::LiteralId>& goal,
                                              std::vector<model::ActionId> plan, const ShortenLimits& limits,
-                                             const std::vector<char>& usable = {});
+                                             const std::vector<char>& usable = {}, ShortenStats* stats = nullptr);
 
 }  // namespace btforge::planner

@@ -46,7 +46,9 @@ int RelaxedHeuristic::explore(const std::uint64_t* state, bool use_max) {
     act_cost_[k] = 0;
   }
   heap_.clear();
+  work_ += actions_.size() + g_.literal_count();
   const auto push = [&](model::LiteralId l, int c, std::int32_t by) {
+    ++work_;
     if (c >= lit_cost_[static_cast<std::size_t>(l)]) return;
     lit_cost_[static_cast<std::size_t>(l)] = c;
     supporter_[static_cast<std::size_t>(l)] = by;
@@ -73,6 +75,7 @@ int RelaxedHeuristic::explore(const std::uint64_t* state, bool use_max) {
       goal_mark_[static_cast<std::size_t>(l)] = 2;
       --goals_left;
     }
+    work_ += needed_by_[static_cast<std::size_t>(l)].size();
     for (std::int32_t k : needed_by_[static_cast<std::size_t>(l)]) {
       int& ac = act_cost_[static_cast<std::size_t>(k)];
       ac = use_max ? std::max(ac, c) : ac + c;
@@ -99,6 +102,7 @@ int RelaxedHeuristic::ff(const std::uint64_t* state, std::vector<model::ActionId
   // Relaxed plan: the best supporters of the goal literals, backwards through their
   // preconditions; each action counted once.
   std::fill(plan_mark_.begin(), plan_mark_.end(), 0);
+  work_ += plan_mark_.size();
   stack_.assign(goal_.begin(), goal_.end());
   int h = 0;
   while (!stack_.empty()) {

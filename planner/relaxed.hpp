@@ -31,6 +31,12 @@ class RelaxedHeuristic {
   // actions' costs; `max_work` bounds the action visits of all rounds together: -1 when the
   // bound was hit (no value), kInfinite on a proved dead end.
   int lmcut(const std::uint64_t* state, std::uint64_t max_work = 50'000'000);
+  // The work of every ff and hmax call so far: per exploration, its actions and literals (the
+  // arrays it resets), the precondition edges it visits and the literal costs it offers; per
+  // relaxed plan, its actions again. Deterministic, and about
+  // proportional to the time they took: the quality passes' budget counts it
+  // (planner/solve.hpp).
+  std::uint64_t work() const { return work_; }
 
  private:
   // Dijkstra over literals; `use_max` picks max over preconditions instead of sum. Returns the
@@ -48,6 +54,7 @@ class RelaxedHeuristic {
   std::vector<std::pair<int, model::LiteralId>> heap_;
   std::vector<std::vector<std::int32_t>> adders_;  // literal -> indices into actions_
   std::vector<model::LiteralId> stack_;
+  std::uint64_t work_ = 0;
 };
 
 }  // namespace btforge::planner

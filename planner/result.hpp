@@ -25,6 +25,9 @@ struct Statistics {
   std::uint64_t restarts = 0;             // fresh attempts with another goal order
   std::uint64_t executed_actions = 0;     // actions the final tree executes from init
   std::uint32_t searches = 0;             // complete or quality searches planner::solve ran (planner/solve.hpp)
+  // Quality passes (and window shortening) that planner::solve stopped at their CPU-time safety
+  // net rather than their work budget: only then can the tree depend on the machine's load.
+  std::uint32_t time_limits = 0;
   double planning_seconds = 0.0;
   std::size_t nodes = 0;   // tree size
   std::int32_t depth = 0;  // tree depth (a single leaf: 1)

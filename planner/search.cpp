@@ -107,9 +107,11 @@ struct Space {
   // The actions applicable in s, in a fixed order (by key literal, then action id).
   void applicable_actions(const std::uint64_t* s, std::vector<model::ActionId>& out) const {
     out = no_pre;
+    work += table.words() + no_pre.size();
     for (std::size_t w = 0; w < table.words(); ++w)
       for (std::uint64_t bits = s[w]; bits != 0; bits &= bits - 1) {
         const std::size_t l = w * 64 + static_cast<std::size_t>(__builtin_ctzll(bits));
+        work += by_key[l].size();
         for (model::ActionId a : by_key[l])
           if (applicable(s, a)) out.push_back(a);
       }
@@ -154,6 +156,7 @@ struct Space {
   std::vector<std::uint64_t> buf;
   std::vector<std::int32_t> parent;
   std::vector<model::ActionId> via;
+  mutable std::uint64_t work = 0;  // actions looked at by applicable_actions, words scanned
 };
 
 std::string seconds_text(double s) {
@@ -173,12 +176,16 @@ struct Budget {
                            : std::chrono::duration<double>(Clock::now() - start).count();
   }
   // Empty while within limits, else the limit's text.
-  std::string exceeded(std::size_t stored) {
+  std::string exceeded(std::size_t stored, std::uint64_t work) {
     if (stored >= limits.max_states) return "state limit " + std::to_string(limits.max_states);
-    if ((++polls & 3) == 0 && spent() > limits.max_seconds)
+    if (work >= limits.max_work) return "work limit " + std::to_string(limits.max_work);
+    if ((++polls & 3) == 0 && spent() > limits.max_seconds) {
+      time_limit = true;
       return "time limit " + seconds_text(limits.max_seconds) + (limits.cpu_time ? " s CPU" : " s");
+    }
     return {};
   }
+  bool time_limit = false;
   double elapsed() const { return std::chrono::duration<double>(Clock::now() - start).count(); }
 };
 
@@ -191,9 +198,13 @@ struct SearchRun {
     result.outcome = outcome;
     result.reason = std::move(reason);
     result.stored = sp.table.size();
+    result.work = work();
+    result.time_limit = budget.time_limit;
     result.seconds = budget.elapsed();
     return result;
   }
+  std::uint64_t work() const { return h.work() + sp.work; }
+  std::string exceeded() { return budget.exceeded(sp.table.size(), work()); }
   Budget budget;
   Space sp;
   RelaxedHeuristic h;
@@ -215,7 +226,6 @@ SearchResult greedy_search(const Problem& problem, const SearchLimits& limits, c
 SearchResult greedy_search(const Problem& problem, const SearchLimits& limits, const GreedyOptions& options,
                            const std::vector<char>& usable) {
   SearchRun run(problem, limits, usable);
-  Budget& budget = run.budget;
   Space& sp = run.sp;
   RelaxedHeuristic& h = run.h;
   SearchResult& r = run.result;
@@ -302,7 +312,7 @@ SearchResult greedy_search(const Problem& problem, const SearchLimits& limits, c
   if (r.initial_h == RelaxedHeuristic::kInfinite)
     return finish(SearchOutcome::Unsolvable, "a goal literal is unreachable even ignoring delete effects");
   while (!open.empty()) {
-    if (std::string why = budget.exceeded(sp.table.size()); !why.empty()) return finish(SearchOutcome::GaveUp, why);
+    if (std::string why = run.exceeded(); !why.empty()) return finish(SearchOutcome::GaveUp, why);
     const OpenEntry e = open.pop();
     sp.successor(e.parent, e.action);
     const auto [id, fresh] = sp.store(e.parent, e.action);
@@ -331,7 +341,6 @@ namespace {
 SearchResult best_first(const Problem& problem, const SearchLimits& limits, const std::vector<char>& usable, int weight,
                         bool use_ff, std::size_t below = std::numeric_limits<std::size_t>::max()) {
   SearchRun run(problem, limits, usable);
-  Budget& budget = run.budget;
   Space& sp = run.sp;
   RelaxedHeuristic& h = run.h;
   SearchResult& r = run.result;
@@ -354,7 +363,7 @@ SearchResult best_first(const Problem& problem, const SearchLimits& limits, cons
     return finish(SearchOutcome::Unsolvable, "a goal literal is unreachable even ignoring delete effects");
   if ((h0 > 0 ? 1U : 0U) < below) open.push({weight * h0, h0, 0});
   while (!open.empty()) {
-    if (std::string why = budget.exceeded(sp.table.size()); !why.empty()) return finish(SearchOutcome::GaveUp, why);
+    if (std::string why = run.exceeded(); !why.empty()) return finish(SearchOutcome::GaveUp, why);
     const Entry e = open.top();
     open.pop();
     const auto i = static_cast<std::size_t>(e.id);

@@ -23,8 +23,10 @@ namespace btforge::planner {
 
 struct SearchLimits {
   std::uint64_t max_states = 4'000'000;  // distinct states stored
-  double max_seconds = 10.0;             // wall-clock time, or CPU time of the thread if cpu_time
-  bool cpu_time = false;                 // quality passes: a budget other processes do not eat
+  // Work (SearchResult::work): a budget that gives the same result on a busy or idle machine.
+  std::uint64_t max_work = std::numeric_limits<std::uint64_t>::max();
+  double max_seconds = 10.0;  // wall-clock time, or CPU time of the thread if cpu_time
+  bool cpu_time = false;      // a budget other processes do not eat (still load-dependent)
 };
 
 enum class SearchOutcome {
@@ -40,6 +42,10 @@ struct SearchResult {
   std::uint64_t expanded = 0;   // states whose successors were generated
   std::uint64_t evaluated = 0;  // heuristic evaluations
   std::uint64_t stored = 0;     // distinct states seen
+  // The heuristic's work (RelaxedHeuristic::work) plus the actions looked at for successors:
+  // deterministic, about proportional to the search's time.
+  std::uint64_t work = 0;
+  bool time_limit = false;  // stopped by max_seconds (the only load-dependent outcome)
   int initial_h = 0;            // the heuristic of init (h_max for A*: a lower bound)
   int best_h = 0;               // greedy search: the least FF value of an expanded state
   double seconds = 0.0;

@@ -98,11 +98,8 @@ Result solve(const Analysis& analysis, const SolveOptions& options) {
   };
 
   Result pabt;
-  double pabt_cpu = 0.0;
   if (options.use_pabt) {
-    const double c0 = thread_cpu_seconds();
     pabt = plan(analysis, options.limits);
-    pabt_cpu = thread_cpu_seconds() - c0;
     if (pabt.status == Status::Unreachable) {
       pabt.reason = "unsolvable (proved: " + pabt.reason + ")";
       return done(std::move(pabt));
@@ -126,20 +123,20 @@ Result solve(const Analysis& analysis, const SolveOptions& options) {
   std::vector<char> usable(g.action_count(), 0);
   for (std::size_t a = 0; a < usable.size(); ++a) usable[a] = analysis.usable(static_cast<model::ActionId>(a)) ? 1 : 0;
   const double remaining = std::max(0.05, options.limits.max_seconds - elapsed());
-  // The quality passes get a state budget inversely proportional to the number of actions
-  // (each stored state costs a scan of them and a relaxed exploration): about the same work on
-  // every task, deterministic, and small next to PA-BT on big ones.
   SearchLimits quality;
   quality.max_seconds = std::min(remaining, options.search.max_seconds);
-  quality.max_states =
-      std::clamp<std::uint64_t>(options.quality_work / std::max<std::size_t>(1, analysis.usable_count()),
-                                options.quality_min_states, options.quality_max_states);
+  quality.max_states = options.quality_max_states;
   SearchLimits complete = options.search;
   complete.max_seconds = std::min(options.search.max_seconds, remaining);
+  // PA-BT's own work, deterministic: ticks times tree size bounds the conditions it ticked.
+  const double pabt_units = static_cast<double>(pabt.stats.ticks) * static_cast<double>(pabt.stats.nodes);
   if (pabt_solved) {
-    // PA-BT has a tree: the quality passes may take a few times its time, not more.
-    quality.max_seconds =
-        std::min(quality.max_seconds, std::max(options.quality_min_seconds, options.quality_time_factor * pabt_cpu));
+    // PA-BT has a tree: the quality passes share a budget of work (SearchResult::work), never
+    // time, so that a task gives the same tree on an idle or a loaded machine. The CPU time
+    // limit is a safety net far above what the work takes; Statistics::time_limits counts it.
+    quality.max_work = std::max<std::uint64_t>(options.quality_pass_work,
+                                               static_cast<std::uint64_t>(options.quality_work_per_pabt * pabt_units));
+    quality.max_seconds = std::min(quality.max_seconds, options.quality_safety_seconds);
     quality.cpu_time = true;
     RelaxedHeuristic ff(g, p.goal, usable);
     std::vector<std::uint64_t> words((g.literal_count() + 63) / 64, 0);
@@ -153,7 +150,7 @@ Result solve(const Analysis& analysis, const SolveOptions& options) {
     if (hmax0 != RelaxedHeuristic::kInfinite && static_cast<double>(hmax0) * options.quality_ratio >= executed)
       return done(std::move(pabt));
     lower_bound = static_cast<std::size_t>(hmax0);
-    const std::uint64_t lmcut_work = static_cast<std::uint64_t>(options.lmcut_work_factor * pabt_cpu * 1e9) + 200'000;
+    const auto lmcut_work = static_cast<std::uint64_t>(options.lmcut_work_per_pabt * pabt_units) + 200'000;
     const int lmcut0 = ff.lmcut(words.data(), lmcut_work);
     if (lmcut0 >= 0 && lmcut0 != RelaxedHeuristic::kInfinite &&
         static_cast<double>(lmcut0) * options.quality_ratio >= executed)
@@ -166,7 +163,7 @@ Result solve(const Analysis& analysis, const SolveOptions& options) {
     if (h0 != RelaxedHeuristic::kInfinite && executed > options.suspicious_ratio * static_cast<double>(h0)) {
       suspicious = true;
       boosted = quality;
-      boosted.max_seconds = std::min(remaining, quality.max_seconds * options.suspicious_boost);
+      boosted.max_work = static_cast<std::uint64_t>(static_cast<double>(quality.max_work) * options.suspicious_boost);
       boosted.max_states = std::min<std::uint64_t>(
           options.search.max_states, quality.max_states * static_cast<std::uint64_t>(options.suspicious_boost));
     }
@@ -184,15 +181,26 @@ Result solve(const Analysis& analysis, const SolveOptions& options) {
       best_method = method;
     }
   };
-  // With PA-BT's tree in hand the passes share one CPU budget, quality.max_seconds in all.
+  // With PA-BT's tree in hand the passes share one budget: quality.max_work in all (and the
+  // safety net, quality.max_seconds of CPU time in all).
   const double passes_start = thread_cpu_seconds();
+  std::uint64_t work_spent = 0;
+  std::uint32_t time_limits = 0;
+  const auto account = [&](const SearchResult& r) {
+    work_spent += r.work;
+    if (r.time_limit && pabt_solved) ++time_limits;
+  };
   const auto budget_left = [&] {
     SearchLimits l = quality;
-    if (pabt_solved) l.max_seconds -= thread_cpu_seconds() - passes_start;
+    if (pabt_solved) {
+      l.max_seconds -= thread_cpu_seconds() - passes_start;
+      l.max_work = l.max_work > work_spent ? l.max_work - work_spent : 0;
+    }
     return l;
   };
   const GreedyOptions& greedy = pabt_solved ? options.quality_greedy : options.greedy;
   SearchResult s = greedy_search(p, complete, greedy, usable);
+  account(s);
   std::uint32_t searches = 1;
   if (suspicious) {
     // The boosted budget only where it can pay: the greedy pass found a plan in the normal one,
@@ -206,7 +214,8 @@ Result solve(const Analysis& analysis, const SolveOptions& options) {
     if (suspicious) {
       quality = boosted;
       if (!found) {
-        s = greedy_search(p, boosted, greedy, usable);
+        s = greedy_search(p, budget_left(), greedy, usable);
+        account(s);
         ++searches;
       }
     }
@@ -223,27 +232,35 @@ Result solve(const Analysis& analysis, const SolveOptions& options) {
                                                                    options.quality_ratio)));
       if (below <= lower_bound) break;  // nothing shorter exists
       const SearchLimits left = budget_left();
-      if (left.max_seconds <= 0.0) break;
+      if (left.max_seconds <= 0.0 || left.max_work == 0) break;
       const SearchResult w = weighted_astar_search(p, left, weight, usable, below);
+      account(w);
       ++searches;
       if (w.outcome == SearchOutcome::Found) offer(w.plan, "search-wastar-ff");
     }
   }
   Result base = pabt;
   base.partial_tree = bt::Tree();
-  pabt.stats.searches = searches;
   base.stats.searches = searches;
-  // Window shortening of the best plan, on a budget of its own (at most the passes' budget).
-  const auto shorten = [&](double cap) {
+  // Window shortening of the best plan, on a work budget of its own (at most the passes').
+  const auto shorten = [&](std::uint64_t cap) {
     ShortenLimits sl = options.shorten;
-    sl.max_seconds = std::min(sl.max_seconds, cap);
-    if (best.size() > lower_bound && sl.max_seconds > 0.0)
-      best = shorten_windows(g, p.init, p.goal, std::move(best), sl, usable);
+    sl.max_work = std::min(sl.max_work, cap);
+    ShortenStats ss;
+    if (best.size() > lower_bound && sl.max_work > 0)
+      best = shorten_windows(g, p.init, p.goal, std::move(best), sl, usable, &ss);
+    time_limits += ss.time_limit ? 1 : 0;
+  };
+  const auto stamp = [&](Result& r) {
+    r.stats.searches = searches;
+    r.stats.time_limits = time_limits;
   };
   if (pabt_solved) {
     offer(executed_plan(p, pabt.tree), "pabt-plan");
     // Where PA-BT's plan looks fine (Blocksworld) shortening never found anything in the suite.
-    if (suspicious) shorten(quality.max_seconds);
+    if (suspicious) shorten(quality.max_work);
+    stamp(pabt);
+    stamp(base);
     if (static_cast<double>(best.size()) * options.quality_ratio >= static_cast<double>(pabt.stats.executed_actions))
       return done(std::move(pabt));
     Result r = from_plan(p, best, std::move(base), best_method);
@@ -258,7 +275,8 @@ Result solve(const Analysis& analysis, const SolveOptions& options) {
   const std::string before = options.use_pabt ? "; PA-BT had stopped: " + pabt.reason : std::string();
   switch (s.outcome) {
     case SearchOutcome::Found:
-      shorten(options.shorten.max_seconds);
+      shorten(options.shorten.max_work);
+      stamp(base);
       return done(from_plan(p, best, std::move(base), best_method));
     case SearchOutcome::Unsolvable:
       base.status = Status::Unreachable;

@@ -7,11 +7,11 @@
 // times an admissible bound of init (h_max, then LM-cut; otherwise no plan could replace its
 // tree and nothing more runs), the greedy search (quality_greedy) and then
 // weighted A* on FF with falling weights (quality_weights), each bounded by the shortest plan so
-// far, look for shorter plans. They share one budget: states quality_work / usable actions per
-// search, clamped to [quality_min_states, quality_max_states], and CPU time
-// max(quality_min_seconds, quality_time_factor x PA-BT's) for all; ten times both when PA-BT's
-// plan is over suspicious_ratio x the FF estimate of init and the greedy pass shows it can use
-// them (boost_margin). With PA-BT's own executed actions they are
+// far, look for shorter plans. They share one budget of counted work (quality_pass_work, or more
+// when PA-BT itself worked harder), never time, so a task gets the same tree on an idle or a
+// loaded machine; ten times it when PA-BT's plan is over suspicious_ratio x the FF estimate of
+// init and the greedy pass shows it can use it (boost_margin). A CPU-time limit far above
+// (quality_safety_seconds) is only a safety net, counted in Statistics::time_limits. With PA-BT's own executed actions they are
 // candidates, each after removing redundant actions; the shortest is then shortened window by
 // window (planner/plan_improve.hpp) when PA-BT's plan was over suspicious_ratio x FF(init) or
 // PA-BT gave up. If the shortest candidate times
@@ -57,15 +57,20 @@ struct SolveOptions {
   ShortenLimits shorten;
   bool quality_check = true;
   double quality_ratio = 1.15;
-  // State budget of each quality pass: quality_work / usable actions, clamped to the bounds.
-  std::uint64_t quality_work = 4'000'000;
-  std::uint64_t quality_min_states = 200;
+  // Each quality pass stores at most quality_max_states states (memory).
   std::uint64_t quality_max_states = 20'000;
-  // And all passes together at most max(quality_min_seconds, quality_time_factor x PA-BT's time), in CPU
-  // seconds of the thread: on big tasks where PA-BT is fast the passes must not dominate (this
-  // makes the choice depend on the machine's speed there; the tree is correct either way).
-  double quality_min_seconds = 0.03;
-  double quality_time_factor = 1.0;
+  // All passes together: at most max(quality_pass_work, quality_work_per_pabt x PA-BT's ticks x
+  // its tree's nodes) of work (SearchResult::work: relaxed-heuristic and successor-generation
+  // steps, about 4-8 ns each on the 2026 bench machine, so 5 M is some 20-40 ms). Counted work,
+  // not time: the same task gives the same tree whatever the machine's load. On big tasks where
+  // PA-BT is fast the passes stay small next to it; where PA-BT works hard they may take about
+  // as long as it did.
+  std::uint64_t quality_pass_work = 5'000'000;
+  double quality_work_per_pabt = 0.125;
+  // A safety net only, far above what the work budget takes (at most a few tenths of a second
+  // in the suite): CPU seconds of the thread for all passes together. When it stops a pass,
+  // Statistics::time_limits says so (then the tree may depend on the machine's load).
+  double quality_safety_seconds = 3.0;
   // PA-BT's executed actions above suspicious_ratio x FF(init): both budgets x suspicious_boost.
   double suspicious_ratio = 1.75;
   double suspicious_boost = 10.0;
@@ -75,8 +80,8 @@ struct SolveOptions {
   double boost_margin = 1.5;
   // Before the passes: no plan is shorter than LM-cut of init, so when quality_ratio x LM-cut
   // reaches PA-BT's executed actions they are skipped. LM-cut's work (action visits) is capped
-  // at 200000 + lmcut_work_factor x PA-BT's CPU nanoseconds, small next to PA-BT itself.
-  double lmcut_work_factor = 0.05;
+  // at 200000 + lmcut_work_per_pabt x PA-BT's ticks x nodes, small next to PA-BT itself.
+  double lmcut_work_per_pabt = 0.05;
   // After the greedy search's plan: weighted A* on FF with these weights in turn, each pass
   // bounded by the best plan so far (and each with the quality budget).
   std::vector<int> quality_weights = {2, 1};

@@ -211,3 +211,21 @@ TEST(Cycles, HoldingAndClearingAreMutuallyDependent) {
 
 }  // namespace
 }  // namespace btforge::planner
+
+namespace btforge::planner {
+namespace {
+
+// usable_count() counts the usable actions (it once read 0: a default member initializer
+// declared after usable_ reset the count usable_'s initializer had made).
+TEST(Analysis, CountsTheUsableActions) {
+  const auto l = testing::load_file("domains/blocksworld4.yaml");
+  ASSERT_TRUE(l.ok()) << l.errors;
+  const Analysis a(l.problem());
+  std::size_t usable = 0;
+  for (std::size_t i = 0; i < l.grounded->action_count(); ++i) usable += a.usable(static_cast<model::ActionId>(i));
+  EXPECT_GT(usable, 0u);
+  EXPECT_EQ(a.usable_count(), usable);
+}
+
+}  // namespace
+}  // namespace btforge::planner

@@ -39,14 +39,21 @@ inline BlocksworldState random_blocksworld_state(int blocks, std::mt19937_64& rn
 
 inline std::string block_name(int i) { return "b" + std::to_string(i + 1); }
 
-// The YAML text of a random instance with `blocks` blocks (4..50 and beyond).
-inline std::string blocksworld_yaml(int blocks, std::uint64_t seed, std::uint64_t table_one_in = 4) {
+// The init and goal states of instance (blocks, seed); the goal's table entries mean "anywhere".
+inline std::pair<BlocksworldState, BlocksworldState> blocksworld_instance(int blocks, std::uint64_t seed,
+                                                                          std::uint64_t table_one_in = 4) {
   std::mt19937_64 rng(seed * 0x9e3779b97f4a7c15ULL + static_cast<std::uint64_t>(blocks));
-  const BlocksworldState init = random_blocksworld_state(blocks, rng, table_one_in);
+  BlocksworldState init = random_blocksworld_state(blocks, rng, table_one_in);
   BlocksworldState goal = random_blocksworld_state(blocks, rng, table_one_in);
   bool any = false;
   for (int b : goal.below) any = any || b >= 0;
   if (!any && blocks > 1) goal.below[0] = 1;  // at least one on(x,y) goal
+  return {std::move(init), std::move(goal)};
+}
+
+// The YAML text of a random instance with `blocks` blocks (4..50 and beyond).
+inline std::string blocksworld_yaml(int blocks, std::uint64_t seed, std::uint64_t table_one_in = 4) {
+  const auto [init, goal] = blocksworld_instance(blocks, seed, table_one_in);
   std::string y;
   y += "# Random Blocksworld, " + std::to_string(blocks) + " blocks, seed " + std::to_string(seed) + "\n";
   y += "domain: blocksworld_" + std::to_string(blocks) + "_" + std::to_string(seed) + "\n";

@@ -14,6 +14,7 @@
 #include "bench/planner/suite/domains.hpp"
 
 #include <set>
+#include <thread>
 
 namespace btforge::planner {
 namespace {
@@ -422,6 +423,69 @@ TEST(ShortenWindows, KeepsPlansValidOnRandomTasks) {
     shortened += after.size() < longer.size() ? 1 : 0;
   }
   EXPECT_GT(shortened, 20);
+}
+
+}  // namespace
+}  // namespace btforge::planner
+
+namespace btforge::planner {
+namespace {
+
+// The quality passes count work, not time (planner/solve.hpp): gripper with 12 balls, where the
+// boosted passes replace PA-BT's plan, gives the same tree with the default safety net, with
+// none at all, and while three other threads solve it at the same moment on the shared cores
+// (their CPU time per step grows; the work does not). Under the former CPU-time budget a run
+// at load 8 once gave gripper-22 71 actions instead of 65.
+TEST(SolveQuality, SameTreeWhateverTheMachineLoad) {
+  const auto l = testing::load_text(bench::gripper_yaml(12));
+  ASSERT_TRUE(l.ok()) << l.errors;
+  const Result r = solve(l.problem());
+  ASSERT_EQ(r.status, Status::Solved) << r.reason;
+  EXPECT_NE(r.method, "pabt");
+  EXPECT_EQ(r.stats.time_limits, 0u);
+  SolveOptions no_clock;
+  no_clock.quality_safety_seconds = 1e9;
+  no_clock.shorten.max_seconds = 1e9;
+  const Result unbounded = solve(l.problem(), no_clock);
+  EXPECT_EQ(unbounded.tree, r.tree);
+  EXPECT_EQ(unbounded.stats.executed_actions, r.stats.executed_actions);
+  std::vector<Result> loaded(3);
+  std::vector<std::thread> threads;
+  for (Result& out : loaded) threads.emplace_back([&] { out = solve(l.problem()); });
+  for (std::thread& t : threads) t.join();
+  for (const Result& x : loaded) {
+    EXPECT_EQ(x.tree, r.tree);
+    EXPECT_EQ(x.stats.time_limits, 0u);
+  }
+}
+
+// When the safety net does fire (here at once: a machine so loaded that no step fits), the
+// result says so, and the tree still reaches the goal.
+TEST(SolveQuality, NamesTheTimeSafetyNetWhenItFires) {
+  const auto l = testing::load_text(bench::gripper_yaml(12));
+  ASSERT_TRUE(l.ok()) << l.errors;
+  SolveOptions starved;
+  starved.quality_safety_seconds = 0.0;
+  const Result r = solve(l.problem(), starved);
+  ASSERT_EQ(r.status, Status::Solved) << r.reason;
+  EXPECT_GT(r.stats.time_limits, 0u);
+  EXPECT_EQ(testing::tick_from_init(*l.grounded, r.tree, l.problem().init, 20000), bt::Status::Success);
+}
+
+// SearchLimits::max_work stops a search at the same point every time, and says which limit.
+TEST(Search, WorkLimitIsDeterministic) {
+  const auto l = testing::load_text(bench::gripper_yaml(12));
+  ASSERT_TRUE(l.ok()) << l.errors;
+  SearchLimits limits;
+  limits.max_work = 300'000;
+  const SearchResult a = weighted_astar_search(l.problem(), limits, 1);
+  const SearchResult b = weighted_astar_search(l.problem(), limits, 1);
+  ASSERT_EQ(a.outcome, SearchOutcome::GaveUp);
+  EXPECT_EQ(a.reason, "work limit 300000");
+  EXPECT_FALSE(a.time_limit);
+  EXPECT_GE(a.work, limits.max_work);
+  EXPECT_EQ(a.stored, b.stored);
+  EXPECT_EQ(a.work, b.work);
 }
 
 }  // namespace
