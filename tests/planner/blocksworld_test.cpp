@@ -5,7 +5,10 @@
 
 #include "blocksworld_gen.hpp"
 #include "planner/pabt.hpp"
+#include "planner/search.hpp"
+#include "planner/solve.hpp"
 #include "planner_fixture.hpp"
+#include "bench/planner/blocksworld_reference.hpp"
 
 namespace btforge::planner {
 namespace {
@@ -62,6 +65,48 @@ TEST(Blocksworld, Medium12To20) {
 }
 TEST(BlocksworldSlow, Large25To50) {
   for (int blocks : {25, 30, 35, 40, 45, 50}) solve_all(blocks, 20);
+}
+
+// The benchmark's Blocksworld-specific reference (bench/planner/blocksworld_reference.hpp, the
+// optimum that bench/RESULTS.md compares plans with) agrees with A* on h_max, which is optimal,
+// on small random instances of both generators.
+TEST(BlocksworldReference, EqualsTheAStarOptimum) {
+  int compared = 0;
+  for (std::uint64_t table_one_in : {4, 12})
+    for (int blocks = 4; blocks <= 7; ++blocks)
+      for (std::uint64_t seed = 0; seed < 6; ++seed) {
+        SCOPED_TRACE("blocks " + std::to_string(blocks) + " seed " + std::to_string(seed));
+        const auto l = testing::load_text(testing::blocksworld_yaml(blocks, seed, table_one_in), "blocksworld.yaml");
+        ASSERT_TRUE(l.ok()) << l.errors;
+        const auto [init, goal] = testing::blocksworld_instance(blocks, seed, table_one_in);
+        const bench::BlocksworldReference ref = bench::blocksworld_reference(init, goal);
+        ASSERT_TRUE(ref.optimal);
+        SearchLimits limits;
+        limits.max_states = 2'000'000;
+        const SearchResult a = astar_search(l.problem(), limits);
+        if (a.outcome != SearchOutcome::Found) continue;
+        EXPECT_EQ(a.plan.size(), static_cast<std::size_t>(2 * ref.moves));
+        ++compared;
+      }
+  EXPECT_GT(compared, 40);
+}
+
+// Tall towers (bench_planner_blocksworld --tall), 40 blocks: planner::solve's tree executes at
+// most 1.25x the optimum from init on every seed (1.06x median, 1.21x max when measured; the
+// optimum itself is 3.15N median there, so issue 14's 3N is out of reach for any planner).
+TEST(BlocksworldSlow, TallTowersNearTheOptimum) {
+  for (std::uint64_t seed = 0; seed < 20; ++seed) {
+    SCOPED_TRACE("seed " + std::to_string(seed));
+    const auto l = testing::load_text(testing::blocksworld_yaml(40, seed, 12), "blocksworld.yaml");
+    ASSERT_TRUE(l.ok()) << l.errors;
+    const Result r = solve(l.problem());
+    ASSERT_EQ(r.status, Status::Solved) << r.reason;
+    const auto [init, goal] = testing::blocksworld_instance(40, seed, 12);
+    const bench::BlocksworldReference ref = bench::blocksworld_reference(init, goal);
+    ASSERT_TRUE(ref.optimal);
+    EXPECT_GE(r.stats.executed_actions, static_cast<std::size_t>(2 * ref.moves));
+    EXPECT_LE(static_cast<double>(r.stats.executed_actions), 1.25 * 2 * ref.moves);
+  }
 }
 
 }  // namespace
