@@ -46,8 +46,8 @@ struct SearchResult {
   // deterministic, about proportional to the search's time.
   std::uint64_t work = 0;
   bool time_limit = false;  // stopped by max_seconds (the only load-dependent outcome)
-  int initial_h = 0;            // the heuristic of init (h_max for A*: a lower bound)
-  int best_h = 0;               // greedy search: the least FF value of an expanded state
+  int initial_h = 0;        // the heuristic of init (h_max for A*: a lower bound)
+  int best_h = 0;           // greedy search: the least FF value of an expanded state
   double seconds = 0.0;
 };
 

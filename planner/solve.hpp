@@ -5,21 +5,21 @@
 //
 // Quality rule: when PA-BT solves the task and its executed actions are more than quality_ratio
 // times an admissible bound of init (h_max, then LM-cut; otherwise no plan could replace its
-// tree and nothing more runs), the greedy search (quality_greedy) and then
-// weighted A* on FF with falling weights (quality_weights), each bounded by the shortest plan so
-// far, look for shorter plans. They share one budget of counted work (quality_pass_work, or more
-// when PA-BT itself worked harder), never time, so a task gets the same tree on an idle or a
-// loaded machine; ten times it when PA-BT's plan is over suspicious_ratio x the FF estimate of
-// init and the greedy pass shows it can use it (boost_margin). A CPU-time limit far above
-// (quality_safety_seconds) is only a safety net, counted in Statistics::time_limits. With PA-BT's own executed actions they are
-// candidates, each after removing redundant actions; the shortest is then shortened window by
-// window (planner/plan_improve.hpp) when PA-BT's plan was over suspicious_ratio x FF(init) or
-// PA-BT gave up. If the shortest candidate times
-// quality_ratio is shorter than PA-BT's executed actions, its regression tree is used
-// (method "search-gbfs-ff", "search-wastar-ff" or "pabt-plan"). PA-BT's trees cover more
-// states (each condition has its own fallback of achievers), so they are kept unless the plan
-// is clearly shorter. When PA-BT gives up, the greedy search runs with the full limits and the
-// weighted A* passes may still shorten its plan.
+// tree and nothing more runs), the greedy search (quality_greedy) and then weighted A* on FF
+// with falling weights (quality_weights), each bounded by the shortest plan so far, look for
+// shorter plans. They share one budget of counted work (quality_pass_work, or more when PA-BT
+// itself worked harder), never time, so a task gets the same tree on an idle or a loaded
+// machine; ten times it when PA-BT's plan is over suspicious_ratio x the FF estimate of init and
+// the greedy pass shows it can use it (boost_margin). A CPU-time limit far above
+// (quality_safety_seconds) is only a safety net, counted in Statistics::time_limits. With
+// PA-BT's own executed actions they are candidates, each after removing redundant actions; the
+// shortest is then shortened window by window (planner/plan_improve.hpp) when PA-BT's plan was
+// over suspicious_ratio x FF(init) or PA-BT gave up. If the shortest candidate times
+// quality_ratio is shorter than PA-BT's executed actions, its regression tree is used (method
+// "search-gbfs-ff", "search-wastar-ff" or "pabt-plan"). PA-BT's trees cover more states (each
+// condition has its own fallback of achievers), so they are kept unless the plan is clearly
+// shorter. When PA-BT gives up, the greedy search runs with the full limits and the weighted A*
+// passes may still shorten its plan.
 //
 // Outcomes when there is no tree:
 // - Status::Unreachable, reason "unsolvable (proved: WHY)": PA-BT's analysis proved a goal

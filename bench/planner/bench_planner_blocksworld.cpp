@@ -193,8 +193,8 @@ int main(int argc, char** argv) {
     for (double x : ratio) mean += x;
     mean /= ratio.empty() ? 1 : static_cast<double>(ratio.size());
     std::printf("| %s | %d/%d | %.2f | %.2f | %.2f | %.0f | %.0f | %.2f | %.2f | %.2f | %.2f | %d |", label.c_str(),
-                solved, count, median(cpu), cpu.empty() ? 0.0 : *std::max_element(cpu.begin(), cpu.end()),
-                median(wall), median(nodes), median(exps), median(ratio), mean,
+                solved, count, median(cpu), cpu.empty() ? 0.0 : *std::max_element(cpu.begin(), cpu.end()), median(wall),
+                median(nodes), median(exps), median(ratio), mean,
                 ratio.empty() ? 0.0 : *std::max_element(ratio.begin(), ratio.end()), median(per_block), not_pabt);
     if (reference)
       std::printf(" %zu | %.2f | %.2f, %.2f |", over_opt.size(), median(opt_per_block), median(over_opt),

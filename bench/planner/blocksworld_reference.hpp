@@ -73,7 +73,8 @@ inline BlocksworldReference blocksworld_reference(const planner::testing::Blocks
       const auto f = finals(pos);
       std::vector<char> covered(static_cast<std::size_t>(n), 0);
       for (int x = 0; x < n; ++x)
-        if (pos[static_cast<std::size_t>(x)] >= 0) covered[static_cast<std::size_t>(pos[static_cast<std::size_t>(x)])] = 1;
+        if (pos[static_cast<std::size_t>(x)] >= 0)
+          covered[static_cast<std::size_t>(pos[static_cast<std::size_t>(x)])] = 1;
       for (int x = 0; x < n && !again; ++x) {
         if (f[static_cast<std::size_t>(x)] || covered[static_cast<std::size_t>(x)]) continue;
         const int y = gb[static_cast<std::size_t>(x)];
@@ -96,7 +97,9 @@ inline BlocksworldReference blocksworld_reference(const planner::testing::Blocks
   const auto worse = [](const Node& a, const Node& b) { return a.f != b.f ? a.f > b.f : a.g < b.g; };
   std::priority_queue<Node, std::vector<Node>, decltype(worse)> open(worse);
   std::unordered_map<std::string, int> best_g;
-  const auto key = [](const Pos& p) { return std::string(reinterpret_cast<const char*>(p.data()), p.size() * sizeof(int)); };
+  const auto key = [](const Pos& p) {
+    return std::string(reinterpret_cast<const char*>(p.data()), p.size() * sizeof(int));
+  };
   open.push({g0 + misplaced(start), g0, start});
   best_g[key(start)] = g0;
   out.lower_bound = g0 + misplaced(start);
@@ -115,9 +118,11 @@ inline BlocksworldReference blocksworld_reference(const planner::testing::Blocks
     const auto f = finals(node.pos);
     std::vector<char> covered(static_cast<std::size_t>(n), 0);
     for (int x = 0; x < n; ++x)
-      if (node.pos[static_cast<std::size_t>(x)] >= 0) covered[static_cast<std::size_t>(node.pos[static_cast<std::size_t>(x)])] = 1;
+      if (node.pos[static_cast<std::size_t>(x)] >= 0)
+        covered[static_cast<std::size_t>(node.pos[static_cast<std::size_t>(x)])] = 1;
     for (int x = 0; x < n; ++x) {
-      if (f[static_cast<std::size_t>(x)] || covered[static_cast<std::size_t>(x)] || node.pos[static_cast<std::size_t>(x)] < 0)
+      if (f[static_cast<std::size_t>(x)] || covered[static_cast<std::size_t>(x)] ||
+          node.pos[static_cast<std::size_t>(x)] < 0)
         continue;
       Pos next = node.pos;
       next[static_cast<std::size_t>(x)] = -1;
