@@ -134,8 +134,10 @@ Result solve(const Analysis& analysis, const SolveOptions& options) {
     // PA-BT has a tree: the quality passes share a budget of work (SearchResult::work), never
     // time, so that a task gives the same tree on an idle or a loaded machine. The CPU time
     // limit is a safety net far above what the work takes; Statistics::time_limits counts it.
-    quality.max_work = std::max<std::uint64_t>(options.quality_pass_work,
-                                               static_cast<std::uint64_t>(options.quality_work_per_pabt * pabt_units));
+    const auto per_usable = static_cast<std::uint64_t>(
+        options.quality_work_per_usable / static_cast<double>(std::max<std::size_t>(1, analysis.usable_count())));
+    quality.max_work = std::max(std::min(options.quality_pass_work, per_usable),
+                                static_cast<std::uint64_t>(options.quality_work_per_pabt * pabt_units));
     quality.max_seconds = std::min(quality.max_seconds, options.quality_safety_seconds);
     quality.cpu_time = true;
     RelaxedHeuristic ff(g, p.goal, usable);
