@@ -19,7 +19,7 @@ struct ShortenLimits {
   std::uint64_t states_per_window = 300;  // each window's search
   // All windows together: the searches' work (SearchResult::work), so that the result does not
   // depend on the machine's load; and CPU seconds of the thread, a safety net far above it.
-  std::uint64_t max_work = 20'000'000;
+  std::uint64_t max_work = 40'000'000;
   double max_seconds = 2.0;
 };
 struct ShortenStats {

@@ -46,12 +46,15 @@ int RelaxedHeuristic::explore(const std::uint64_t* state, bool use_max) {
     act_cost_[k] = 0;
   }
   heap_.clear();
-  work_ += actions_.size() + g_.literal_count();
+  // Heap steps cost about log2 of its size; the resets below are cheap sweeps.
+  const auto log2_size = [&] { return static_cast<std::uint64_t>(64 - __builtin_clzll(heap_.size() | 1)); };
+  work_ += (actions_.size() + g_.literal_count()) / 4;
   const auto push = [&](model::LiteralId l, int c, std::int32_t by) {
     ++work_;
     if (c >= lit_cost_[static_cast<std::size_t>(l)]) return;
     lit_cost_[static_cast<std::size_t>(l)] = c;
     supporter_[static_cast<std::size_t>(l)] = by;
+    work_ += log2_size();
     heap_.emplace_back(c, l);
     std::push_heap(heap_.begin(), heap_.end(), std::greater<>());
   };
@@ -67,6 +70,7 @@ int RelaxedHeuristic::explore(const std::uint64_t* state, bool use_max) {
   for (model::LiteralId l : goal_) goals_left += goal_mark_[static_cast<std::size_t>(l)] == 1 ? 1 : 0;
   // Settled goal literals are marked 2 until the end (a goal listed twice counts once).
   while (!heap_.empty() && goals_left > 0) {
+    work_ += 2 * log2_size();  // a pop sifts down: about twice a push's comparisons
     std::pop_heap(heap_.begin(), heap_.end(), std::greater<>());
     const auto [c, l] = heap_.back();
     heap_.pop_back();
@@ -102,7 +106,7 @@ int RelaxedHeuristic::ff(const std::uint64_t* state, std::vector<model::ActionId
   // Relaxed plan: the best supporters of the goal literals, backwards through their
   // preconditions; each action counted once.
   std::fill(plan_mark_.begin(), plan_mark_.end(), 0);
-  work_ += plan_mark_.size();
+  work_ += plan_mark_.size() / 4;
   stack_.assign(goal_.begin(), goal_.end());
   int h = 0;
   while (!stack_.empty()) {

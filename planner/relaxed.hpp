@@ -31,9 +31,10 @@ class RelaxedHeuristic {
   // actions' costs; `max_work` bounds the action visits of all rounds together: -1 when the
   // bound was hit (no value), kInfinite on a proved dead end.
   int lmcut(const std::uint64_t* state, std::uint64_t max_work = 50'000'000);
-  // The work of every ff and hmax call so far: per exploration, its actions and literals (the
-  // arrays it resets), the precondition edges it visits and the literal costs it offers; per
-  // relaxed plan, its actions again. Deterministic, and about
+  // The work of every ff and hmax call so far: per exploration, a quarter of its actions and
+  // literals (the arrays it sweeps), the precondition edges it visits, the literal costs it
+  // offers, and log2 of the heap's size per push (twice per pop); per relaxed plan, a quarter of
+  // its actions again. Deterministic, and about
   // proportional to the time they took: the quality passes' budget counts it
   // (planner/solve.hpp).
   std::uint64_t work() const { return work_; }

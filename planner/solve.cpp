@@ -134,10 +134,8 @@ Result solve(const Analysis& analysis, const SolveOptions& options) {
     // PA-BT has a tree: the quality passes share a budget of work (SearchResult::work), never
     // time, so that a task gives the same tree on an idle or a loaded machine. The CPU time
     // limit is a safety net far above what the work takes; Statistics::time_limits counts it.
-    const auto per_usable = static_cast<std::uint64_t>(
-        options.quality_work_per_usable / static_cast<double>(std::max<std::size_t>(1, analysis.usable_count())));
-    quality.max_work = std::max(std::min(options.quality_pass_work, per_usable),
-                                static_cast<std::uint64_t>(options.quality_work_per_pabt * pabt_units));
+    quality.max_work = std::max<std::uint64_t>(options.quality_pass_work,
+                                               static_cast<std::uint64_t>(options.quality_work_per_pabt * pabt_units));
     quality.max_seconds = std::min(quality.max_seconds, options.quality_safety_seconds);
     quality.cpu_time = true;
     RelaxedHeuristic ff(g, p.goal, usable);
@@ -188,21 +186,25 @@ Result solve(const Analysis& analysis, const SolveOptions& options) {
   const double passes_start = thread_cpu_seconds();
   std::uint64_t work_spent = 0;
   std::uint32_t time_limits = 0;
-  const auto account = [&](const SearchResult& r) {
+  const auto account = [&](const SearchResult& r, bool pass) {
     work_spent += r.work;
-    if (r.time_limit && pabt_solved) ++time_limits;
+    if (r.time_limit && pass) ++time_limits;
   };
   const auto budget_left = [&] {
     SearchLimits l = quality;
-    if (pabt_solved) {
-      l.max_seconds -= thread_cpu_seconds() - passes_start;
-      l.max_work = l.max_work > work_spent ? l.max_work - work_spent : 0;
-    }
+    if (pabt_solved) l.max_seconds -= thread_cpu_seconds() - passes_start;
+    l.max_work = l.max_work > work_spent ? l.max_work - work_spent : 0;
     return l;
   };
   const GreedyOptions& greedy = pabt_solved ? options.quality_greedy : options.greedy;
   SearchResult s = greedy_search(p, complete, greedy, usable);
-  account(s);
+  account(s, pabt_solved);
+  if (!pabt_solved) {
+    // The complete search's plan: the passes after it get the boosted budget of work, their own.
+    quality.max_work =
+        static_cast<std::uint64_t>(static_cast<double>(options.quality_pass_work) * options.suspicious_boost);
+    work_spent = 0;
+  }
   std::uint32_t searches = 1;
   if (suspicious) {
     // The boosted budget only where it can pay: the greedy pass found a plan in the normal one,
@@ -217,7 +219,7 @@ Result solve(const Analysis& analysis, const SolveOptions& options) {
       quality = boosted;
       if (!found) {
         s = greedy_search(p, budget_left(), greedy, usable);
-        account(s);
+        account(s, true);
         ++searches;
       }
     }
@@ -236,7 +238,7 @@ Result solve(const Analysis& analysis, const SolveOptions& options) {
       const SearchLimits left = budget_left();
       if (left.max_seconds <= 0.0 || left.max_work == 0) break;
       const SearchResult w = weighted_astar_search(p, left, weight, usable, below);
-      account(w);
+      account(w, true);
       ++searches;
       if (w.outcome == SearchOutcome::Found) offer(w.plan, "search-wastar-ff");
     }

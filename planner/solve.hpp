@@ -59,16 +59,13 @@ struct SolveOptions {
   double quality_ratio = 1.15;
   // Each quality pass stores at most quality_max_states states (memory).
   std::uint64_t quality_max_states = 20'000;
-  // All passes together: at most max(min(quality_pass_work, quality_work_per_usable / usable
-  // actions), quality_work_per_pabt x PA-BT's ticks x its tree's nodes) of work
-  // (SearchResult::work: relaxed-heuristic and successor-generation steps, 1.5-9 ns each on the
-  // bench machine depending on the task, so 8 M is some 12-70 ms). Counted work, not time: the
-  // same task gives the same tree whatever the machine's load. A big task gets less (a step
-  // there costs more, and PA-BT is fast next to it: Blocksworld of 50 blocks, 2-4 M); where
-  // PA-BT works hard the passes may take about as long as it did.
-  std::uint64_t quality_pass_work = 8'000'000;
-  double quality_work_per_usable = 1e10;
-  double quality_work_per_pabt = 0.125;
+  // All passes together: at most max(quality_pass_work, quality_work_per_pabt x PA-BT's ticks x
+  // its tree's nodes) of work (SearchResult::work: relaxed-heuristic and successor-generation
+  // steps, 1.3-3.6 ns each on the bench machine, so 12 M is some 15-45 ms). Counted work, not
+  // time: the same task gives the same tree whatever the machine's load. Where PA-BT works hard
+  // the passes may take about as long as it did.
+  std::uint64_t quality_pass_work = 12'000'000;
+  double quality_work_per_pabt = 0.25;
   // A safety net only, far above what the work budget takes (at most a few tenths of a second
   // in the suite): CPU seconds of the thread for all passes together. When it stops a pass,
   // Statistics::time_limits says so (then the tree may depend on the machine's load).
