@@ -12,7 +12,8 @@
 // the table with probability 1/12 instead of 1/4), closer to the IPC-2000 instances.
 // --reference adds the optimum of each instance from a Blocksworld-specific solver
 // (bench/planner/blocksworld_reference.hpp, never part of the planner): "optimum / N" and the
-// executed actions over the optimum, medians over the instances it proved optimal; --verbose
+// executed actions over the optimum, medians over the instances it proved optimal (the first
+// over all instances, the second over those solved); --verbose
 // prints each instance's figures to stderr. --pddl plans 4-operator Blocksworld problems read
 // from PDDL files instead (one row over all of them), e.g. the IPC-2000 instances.
 #include <time.h>
@@ -164,8 +165,15 @@ int main(int argc, char** argv) {
         best_cpu = std::min(best_cpu, cpu_seconds() - c0);
         best_wall = std::min(best_wall, std::chrono::duration<double>(std::chrono::steady_clock::now() - w0).count());
       }
+      bench::BlocksworldReference ref;
+      if (reference) {
+        ref = bench::blocksworld_reference(in.init, in.goal);
+        if (ref.optimal) opt_per_block.push_back(2.0 * ref.moves / blocks);
+      }
       if (r.status != planner::Status::Solved) {
-        std::fprintf(stderr, "%s: %s: %s\n", in.name.c_str(), planner::to_string(r.status), r.reason.c_str());
+        std::fprintf(stderr, "%s: %s: %s", in.name.c_str(), planner::to_string(r.status), r.reason.c_str());
+        if (reference) std::fprintf(stderr, " (optimum %d, %.2fN)", 2 * ref.moves, 2.0 * ref.moves / blocks);
+        std::fprintf(stderr, "\n");
         continue;
       }
       ++solved;
@@ -177,11 +185,7 @@ int main(int argc, char** argv) {
       per_block.push_back(static_cast<double>(r.stats.executed_actions) / blocks);
       not_pabt += r.method != "pabt";
       if (reference) {
-        const bench::BlocksworldReference ref = bench::blocksworld_reference(in.init, in.goal);
-        if (ref.optimal) {
-          opt_per_block.push_back(2.0 * ref.moves / blocks);
-          over_opt.push_back(static_cast<double>(r.stats.executed_actions) / (2.0 * ref.moves));
-        }
+        if (ref.optimal) over_opt.push_back(static_cast<double>(r.stats.executed_actions) / (2.0 * ref.moves));
         if (verbose)
           std::fprintf(stderr, "%s: %d blocks, executed %llu (%.2fN, %s), optimum %d (%.2fN)%s\n", in.name.c_str(),
                        blocks, static_cast<unsigned long long>(r.stats.executed_actions),
