@@ -19,7 +19,7 @@
 // "search-gbfs-ff", "search-wastar-ff" or "pabt-plan"). PA-BT's trees cover more states (each
 // condition has its own fallback of achievers), so they are kept unless the plan is clearly
 // shorter. When PA-BT gives up, the greedy search runs with the full limits and the weighted A*
-// passes may still shorten its plan.
+// passes may still shorten its plan (on the boosted work budget, their own).
 //
 // Outcomes when there is no tree:
 // - Status::Unreachable, reason "unsolvable (proved: WHY)": PA-BT's analysis proved a goal
