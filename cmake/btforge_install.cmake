@@ -79,7 +79,7 @@ endif()
 
 # Folders whose headers are private to their own sources (the readers' Reader classes; the
 # rule is checked by tests/model/reader_folders_test.cpp): never installed.
-set(BTFORGE_PRIVATE_HEADER_DIRS model/yaml_reader model/pddl_reader)
+set(BTFORGE_PRIVATE_HEADER_DIRS model/yaml_reader model/pddl_reader model/grounder)
 
 # Headers: every *.hpp of a folder that defines a library, without its sub-folders that have a
 # CMakeLists.txt of their own (those install with their own library, or not at all when not

@@ -27,7 +27,7 @@ foreach(header bt/tree.hpp bt/world.hpp model/domain.hpp model/strips_world.hpp 
   endif()
 endforeach()
 # The readers' private headers (cmake/btforge_install.cmake, BTFORGE_PRIVATE_HEADER_DIRS).
-foreach(private model/yaml_reader model/pddl_reader)
+foreach(private model/yaml_reader model/pddl_reader model/grounder)
   if(EXISTS ${prefix}/include/btforge/${private})
     message(FATAL_ERROR "install: private headers installed under ${prefix}/include/btforge/${private}")
   endif()

@@ -21,7 +21,21 @@ add_library(btforge_model
   pddl_reader/conditions.cpp
   pddl_reader/problem_file.cpp
   yaml_writer.cpp
-  grounding.cpp
+  grounder/ground.cpp
+  grounder/grounder.cpp
+  grounder/consistency.cpp
+  grounder/predicates.cpp
+  grounder/counts.cpp
+  grounder/layout.cpp
+  grounder/compile.cpp
+  grounder/bindings.cpp
+  grounder/emit.cpp
+  grounder/enumerate.cpp
+  grounder/explore.cpp
+  grounder/match.cpp
+  grounder/literals.cpp
+  grounder/tables.cpp
+  grounder/names.cpp
   state.cpp
   strips_world.cpp
   literal_syntax.cpp

@@ -1,8 +1,11 @@
-// The readers' internal headers (model/yaml_reader/*.hpp, model/pddl_reader/*.hpp) are private:
-// every other file reads a domain through model/domain.hpp or model/pddl_reader.hpp, so a
-// reader's Reader class can change without touching anyone else (docs/ARCHITECTURE.md, Readers).
+// The readers' internal headers (model/yaml_reader/*.hpp, model/pddl_reader/*.hpp) and the
+// grounder's (model/grounder/*.hpp) are private: every other file reads a domain through
+// model/domain.hpp or model/pddl_reader.hpp and grounds it through model/grounding.hpp, so a
+// Reader or the Grounder can change without touching anyone else (docs/ARCHITECTURE.md, Readers
+// and Grounding).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -14,7 +17,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-const char* const kPrivateFolders[] = {"model/yaml_reader/", "model/pddl_reader/"};
+const char* const kPrivateFolders[] = {"model/yaml_reader/", "model/pddl_reader/", "model/grounder/"};
 
 // Every C++ file under `root` (build trees and hidden folders skipped) that includes a header of
 // a private folder it is not in, as "file: folder".
@@ -46,6 +49,7 @@ TEST(ReaderFolders, PrivateHeadersAreIncludedOnlyInsideTheirFolder) {
   // The folders exist, so the scan looked at the right tree.
   EXPECT_TRUE(fs::exists(fs::path(BTFORGE_SOURCE_DIR) / "model/yaml_reader/reader.hpp"));
   EXPECT_TRUE(fs::exists(fs::path(BTFORGE_SOURCE_DIR) / "model/pddl_reader/reader.hpp"));
+  EXPECT_TRUE(fs::exists(fs::path(BTFORGE_SOURCE_DIR) / "model/grounder/grounder.hpp"));
 }
 
 TEST(ReaderFolders, TheScanFindsAnIncludeFromOutside) {
@@ -53,14 +57,20 @@ TEST(ReaderFolders, TheScanFindsAnIncludeFromOutside) {
                         ("btforge_reader_folders_" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()));
   fs::remove_all(root);
   fs::create_directories(root / "model/yaml_reader");
+  fs::create_directories(root / "model/grounder");
   fs::create_directories(root / "cli");
+  fs::create_directories(root / "planner");
   fs::create_directories(root / "build/model");
   std::ofstream(root / "model/yaml_reader/types.cpp") << "#include \"model/yaml_reader/reader.hpp\"\n";
   std::ofstream(root / "build/model/generated.cpp") << "#include \"model/pddl_reader/reader.hpp\"\n";
   std::ofstream(root / "cli/check.cpp") << "#include \"model/domain.hpp\"\n#include \"model/pddl_reader/reader.hpp\"\n";
-  const std::vector<std::string> offenders = outside_includes(root);
+  std::ofstream(root / "model/grounder/emit.cpp") << "#include \"model/grounder/grounder.hpp\"\n";
+  std::ofstream(root / "planner/search.cpp") << "#include \"model/grounder/for_each_binding.hpp\"\n";
+  std::vector<std::string> offenders = outside_includes(root);
   fs::remove_all(root);
-  EXPECT_EQ(offenders, (std::vector<std::string>{"cli/check.cpp: model/pddl_reader/"}));
+  std::sort(offenders.begin(), offenders.end());
+  EXPECT_EQ(offenders,
+            (std::vector<std::string>{"cli/check.cpp: model/pddl_reader/", "planner/search.cpp: model/grounder/"}));
 }
 
 }  // namespace

@@ -1,0 +1,24 @@
+// Which predicates are static (no action adds or deletes them; in reachable mode their
+// preconditions are compiled away) and which get a table of negated literals. Part of the
+// Grounder (model/grounder/grounder.hpp), called by run() only.
+#include "model/grounder/grounder.hpp"
+
+namespace btforge::model::grounder {
+
+// Static: no action adds or deletes the predicate. Negated: some precondition or goal says
+// "not", so the predicate gets a table of negated literals.
+void Grounder::find_static_and_negated() {
+  const std::size_t np = d_.predicates.size();
+  static_.assign(np, 1);
+  negated_.assign(np, 0);
+  for (const auto& a : d_.actions) {
+    for (const auto* list : {&a.add, &a.del})
+      for (const auto& lt : *list) static_[static_cast<std::size_t>(lt.predicate)] = 0;
+    for (const auto& lt : a.pre)
+      if (lt.negated) negated_[static_cast<std::size_t>(lt.predicate)] = 1;
+  }
+  for (const auto& atom : d_.goal)
+    if (atom.negated) negated_[static_cast<std::size_t>(atom.predicate)] = 1;
+}
+
+}  // namespace btforge::model::grounder
