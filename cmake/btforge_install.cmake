@@ -77,7 +77,7 @@ if(NOT BTFORGE_INSTALL)
   return()
 endif()
 
-# Folders whose headers are private to their own sources (the readers' Reader classes; the
+# Folders whose headers are private to their own sources (the readers' Reader and the Grounder; the
 # rule is checked by tests/model/reader_folders_test.cpp): never installed.
 set(BTFORGE_PRIVATE_HEADER_DIRS model/yaml_reader model/pddl_reader model/grounder)
 
