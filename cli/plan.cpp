@@ -81,6 +81,8 @@ CommandRun add_plan_command(CLI::App& app) {
                             {"conflicts_resolved", s.conflicts_resolved},
                             {"alternatives_pruned", s.alternatives_pruned},
                             {"rounds", s.rounds},
+                            {"searches", s.searches},
+                            {"time_limits", s.time_limits},
                             {"executed_actions", s.executed_actions}};
       if (solved) {
         out["genome"] = bt::to_genome(result.tree, vocabulary);

@@ -22,8 +22,12 @@ TEST(CliPlanSearch, TreeFromTheSearchWherePabtGivesUp) {
   EXPECT_EQ(j["method"], "search-gbfs-ff");
   EXPECT_GT(j["plan_length"].get<int>(), 0);
   EXPECT_EQ(j["executed_actions"], j["plan_length"]);
+  EXPECT_GE(j["searches"].get<int>(), 1);
+  EXPECT_EQ(j["time_limits"], 0);  // the search stopped on its own, not at the CPU-time safety net
   const auto d = nlohmann::json::parse(run_cli("plan domains/door.yaml --json").out);
   EXPECT_EQ(d["method"], "pabt");
+  // tower3: PA-BT's plan equals the lower bound, so no quality search runs.
+  EXPECT_EQ(nlohmann::json::parse(run_cli("plan domains/tower3.yaml --json").out)["searches"], 0);
 }
 
 TEST(CliPlanSearch, ProvedUnsolvableAndGaveUpExitThree) {
