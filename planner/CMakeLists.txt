@@ -1,5 +1,6 @@
 # PA-BT planner (issue 3)
 add_library(btforge_planner
+  agenda.cpp
   analysis.cpp
   cycles.cpp
   expansion.cpp

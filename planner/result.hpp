@@ -44,7 +44,9 @@ struct Result {
   bt::Tree partial_tree;          // when not Solved: the tree as it was when planning stopped (diagnosis)
   // What produced the tree (planner/solve.hpp): "pabt", or "search-gbfs-ff" for a plan found by
   // the complete search and turned into a tree by regression (planner/plan_tree.hpp).
-  std::string method = "pabt";  // also "search-wastar-ff", "pabt-plan" (PA-BT's executed actions as a regression tree)
+  // also "search-agenda-ff" (planner/agenda.hpp), "search-wastar-ff", "pabt-plan" (PA-BT's
+  // executed actions as a regression tree)
+  std::string method = "pabt";
   std::size_t plan_length = 0;  // search methods: the plan's actions (0 for pabt)
 };
 

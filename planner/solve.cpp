@@ -6,6 +6,8 @@
 
 #include "bt/executor.hpp"
 #include "planner/pabt.hpp"
+#include "planner/agenda.hpp"
+#include "planner/goal_order.hpp"
 #include "planner/plan_improve.hpp"
 #include "planner/plan_tree.hpp"
 #include "planner/relaxed.hpp"
@@ -197,8 +199,25 @@ Result solve(const Analysis& analysis, const SolveOptions& options) {
     return l;
   };
   const GreedyOptions& greedy = pabt_solved ? options.quality_greedy : options.greedy;
-  SearchResult s = greedy_search(p, complete, greedy, usable);
+  const double search_start = elapsed();
+  SearchLimits whole = complete;
+  if (!pabt_solved) whole.max_seconds = complete.max_seconds * (1.0 - options.agenda_share);
+  SearchResult s = greedy_search(p, whole, greedy, usable);
   account(s, pabt_solved);
+  const char* search_method = "search-gbfs-ff";
+  if (!pabt_solved && s.outcome == SearchOutcome::GaveUp && options.agenda_share > 0.0) {
+    // The whole task's search stopped at a limit: one search per goal, in PA-BT's goal order.
+    SearchLimits rest = complete;
+    rest.max_seconds = complete.max_seconds - (elapsed() - search_start);
+    const std::vector<model::LiteralId> order = order_literals(analysis.threats(), p.goal, &p.init).order;
+    SearchResult a = agenda_search(p, order, rest, greedy, usable);
+    if (a.outcome == SearchOutcome::Found) {
+      s = std::move(a);
+      search_method = "search-agenda-ff";
+    } else {
+      s.reason += "; by goal agenda: " + a.reason;
+    }
+  }
   if (!pabt_solved) {
     // The complete search's plan: the passes after it get the boosted budget of work, their own.
     quality.max_work =
@@ -225,7 +244,7 @@ Result solve(const Analysis& analysis, const SolveOptions& options) {
     }
   }
   if (s.outcome == SearchOutcome::Found) {
-    offer(s.plan, "search-gbfs-ff");
+    offer(s.plan, search_method);
     // Anytime improvement (LAMA's restarts): weighted A* with falling weights, each looking
     // only for plans shorter than the best so far and, when PA-BT has a tree, short enough to
     // replace it.

@@ -18,8 +18,10 @@
 // quality_ratio is shorter than PA-BT's executed actions, its regression tree is used (method
 // "search-gbfs-ff", "search-wastar-ff" or "pabt-plan"). PA-BT's trees cover more states (each
 // condition has its own fallback of achievers), so they are kept unless the plan is clearly
-// shorter. When PA-BT gives up, the greedy search runs with the full limits and the weighted A*
-// passes may still shorten its plan (on the boosted work budget, their own).
+// shorter. When PA-BT gives up, the greedy search runs with the full limits but for time, of which
+// agenda_share is kept for the goal agenda (planner/agenda.hpp, method "search-agenda-ff"), tried
+// when the greedy search stops at a limit; the weighted A* passes may still shorten the plan found
+// (on the boosted work budget, their own).
 //
 // Outcomes when there is no tree:
 // - Status::Unreachable, reason "unsolvable (proved: WHY)": PA-BT's analysis proved a goal
@@ -42,6 +44,9 @@ struct SolveOptions {
   bool use_pabt = true;    // false: search only (tests, the benchmark's quality reference)
   bool use_search = true;  // false: PA-BT only (its result as planner::plan gives it, reasons reworded)
   GreedyOptions greedy;    // the complete search's configuration when PA-BT gave up
+  // When PA-BT gave up: the share of the complete search's time kept for the goal agenda
+  // (planner/agenda.hpp), tried when the greedy search on the whole task stops at its limit.
+  double agenda_share = 0.3;
   // The greedy quality pass: on a small budget the focused search (FF and its helpful actions
   // only) reaches a goal with fewer states; the landmark and exploration queues pay off on
   // the plateaus where PA-BT gave up.

@@ -1,0 +1,86 @@
+// The goal agenda (planner/agenda.hpp): one greedy search per goal in PA-BT's order, with the
+// trap check that achieves a cut-off landmark first.
+#include "planner/agenda.hpp"
+
+#include <gtest/gtest.h>
+
+#include "planner/analysis.hpp"
+#include "planner/goal_order.hpp"
+#include "planner/solve.hpp"
+#include "blocksworld_gen.hpp"
+#include "planner_fixture.hpp"
+#include "random_strips_gen.hpp"
+
+namespace btforge::planner {
+namespace {
+
+// One goal tower b1 (bottom) .. bN (top) whose base b1 starts on bN, the block wanted on top:
+// building the tower bottom-up buries bN under it unless bN is freed first (the shape that
+// stalled the agenda without its trap check on IPC-2000 Blocksworld instance 94).
+std::string base_on_the_top_block(int n) {
+  std::string y = testing::blocksworld_yaml(n, 0);
+  y = y.substr(0, y.find("init: ["));
+  using testing::block_name;
+  y += "init: [hand_empty, on(" + block_name(0) + ", " + block_name(n - 1) + "), clear(" + block_name(0) + ")";
+  for (int i = 1; i < n; ++i)
+    y += ", ontable(" + block_name(i) + ")" + (i < n - 1 ? ", clear(" + block_name(i) + ")" : "");
+  y += "]\ngoal: [";
+  for (int i = 1; i < n; ++i)
+    y += std::string(i > 1 ? ", " : "") + "on(" + block_name(i) + ", " + block_name(i - 1) + ")";
+  return y + "]\n";
+}
+
+std::vector<model::LiteralId> pabt_order(const Analysis& a) {
+  return order_literals(a.threats(), a.problem().goal, &a.problem().init).order;
+}
+
+TEST(Agenda, AchievesACutOffLandmarkBeforeTheGoalThatCutsItOff) {
+  const auto l = testing::load_text(base_on_the_top_block(12));
+  ASSERT_TRUE(l.ok()) << l.errors;
+  const Analysis analysis(l.problem());
+  AgendaStats stats;
+  const SearchResult r = agenda_search(l.problem(), pabt_order(analysis), SearchLimits{}, GreedyOptions{}, {}, &stats);
+  ASSERT_EQ(r.outcome, SearchOutcome::Found) << r.reason;
+  EXPECT_TRUE(plan_reaches_goal(*l.grounded, l.problem().init, l.problem().goal, r.plan));
+  EXPECT_GE(stats.repairs, 1u);
+  // Freeing b12 first, then stacking 11 blocks: 2 + 2 x 11 actions, nothing taken down again.
+  EXPECT_LE(r.plan.size(), 26u);
+}
+
+// Where the greedy search on the whole task stops at its state limit, the agenda's searches,
+// each small, get through; solve() then says which method made the tree.
+TEST(Agenda, SolveUsesItWhereTheWholeSearchStopsAtItsLimit) {
+  const auto l = testing::load_text(base_on_the_top_block(30));
+  ASSERT_TRUE(l.ok()) << l.errors;
+  SolveOptions o;
+  o.use_pabt = false;
+  o.search.max_states = 300;
+  const SearchResult whole = greedy_search(l.problem(), o.search, o.greedy);
+  ASSERT_EQ(whole.outcome, SearchOutcome::GaveUp);
+  const Result r = solve(l.problem(), o);
+  ASSERT_EQ(r.status, Status::Solved) << r.reason;
+  EXPECT_EQ(r.method, "search-agenda-ff");
+  std::size_t executed = 0;
+  EXPECT_EQ(testing::tick_from_init(*l.grounded, r.tree, l.problem().init, 5000, &executed), bt::Status::Success);
+  EXPECT_EQ(executed, r.plan_length);
+}
+
+// On random tasks, whatever the agenda returns as a plan reaches the goal.
+TEST(Agenda, PlansOfRandomTasksReachTheGoal) {
+  int found = 0;
+  for (std::uint64_t seed = 0; seed < 150; ++seed) {
+    const auto l = testing::load_text(testing::random_strips_yaml(seed, seed % 2 == 0, 12, 20));
+    if (!l.ok()) continue;
+    const Analysis analysis(l.problem());
+    SearchLimits limits;
+    limits.max_states = 20'000;
+    const SearchResult r = agenda_search(l.problem(), pabt_order(analysis), limits, GreedyOptions{});
+    if (r.outcome != SearchOutcome::Found) continue;
+    ++found;
+    EXPECT_TRUE(plan_reaches_goal(*l.grounded, l.problem().init, l.problem().goal, r.plan)) << "seed " << seed;
+  }
+  EXPECT_GT(found, 30);
+}
+
+}  // namespace
+}  // namespace btforge::planner
