@@ -2,55 +2,28 @@
 
 #include <algorithm>
 #include <chrono>
-
 #include <iterator>
+#include <optional>
 
 #include "model/state.hpp"
 #include "planner/landmarks.hpp"
+#include "planner/reachability.hpp"
 
 namespace btforge::planner {
 namespace {
 
-// Literals reachable from `state` in the delete relaxation with the usable actions that delete
-// no literal of `keep`.
-std::vector<char> reachable_keeping(const model::Grounded& g, const model::State& state,
-                                    const std::vector<model::LiteralId>& keep, const std::vector<char>& usable) {
-  std::vector<char> kept(g.literal_count(), 0), reached(g.literal_count(), 0);
+// The usable actions that delete no literal of `keep`.
+std::vector<char> keeping(const model::Grounded& g, const std::vector<model::LiteralId>& keep,
+                          const std::vector<char>& usable) {
+  std::vector<char> kept(g.literal_count(), 0), allowed(g.action_count(), 0);
   for (model::LiteralId l : keep) kept[static_cast<std::size_t>(l)] = 1;
-  std::vector<char> allowed(g.action_count(), 0);
   for (std::size_t a = 0; a < g.action_count(); ++a) {
     if (!usable.empty() && !usable[a]) continue;
-    bool ok = true;
-    for (model::LiteralId d : g.actions[a].del) ok = ok && !kept[static_cast<std::size_t>(d)];
-    allowed[a] = ok ? 1 : 0;
+    const auto& del = g.actions[a].del;
+    allowed[a] =
+        std::none_of(del.begin(), del.end(), [&](model::LiteralId d) { return kept[static_cast<std::size_t>(d)]; });
   }
-  std::vector<int> unmet(g.action_count(), 0);
-  std::vector<model::LiteralId> todo;
-  for (std::size_t l = 0; l < g.literal_count(); ++l)
-    if (state.test(l)) {
-      reached[l] = 1;
-      todo.push_back(static_cast<model::LiteralId>(l));
-    }
-  // Each action fires once, when its last precondition is reached.
-  std::vector<std::vector<model::ActionId>> needed_by(g.literal_count());
-  for (std::size_t a = 0; a < g.action_count(); ++a) {
-    if (!allowed[a]) continue;
-    unmet[a] = static_cast<int>(g.actions[a].pre.size());
-    for (model::LiteralId q : g.actions[a].pre)
-      needed_by[static_cast<std::size_t>(q)].push_back(static_cast<model::ActionId>(a));
-    if (unmet[a] == 0)
-      for (model::LiteralId q : g.actions[a].add)
-        if (!reached[static_cast<std::size_t>(q)]) reached[static_cast<std::size_t>(q)] = 1, todo.push_back(q);
-  }
-  while (!todo.empty()) {
-    const model::LiteralId l = todo.back();
-    todo.pop_back();
-    for (model::ActionId a : needed_by[static_cast<std::size_t>(l)])
-      if (--unmet[static_cast<std::size_t>(a)] == 0)
-        for (model::LiteralId q : g.actions[static_cast<std::size_t>(a)].add)
-          if (!reached[static_cast<std::size_t>(q)]) reached[static_cast<std::size_t>(q)] = 1, todo.push_back(q);
-  }
-  return reached;
+  return allowed;
 }
 
 // The landmarks of `goal` from `state` (planner/landmarks.hpp: backchained greedy-necessary
@@ -84,11 +57,12 @@ SearchResult agenda_search(const Problem& p, const std::vector<model::LiteralId>
   std::vector<model::LiteralId> kept;
   // One greedy search from `state` for `goal`; false (out filled) when it fails.
   const auto search = [&](const std::vector<model::LiteralId>& goal, SearchResult& r) {
+    r = SearchResult{};
+    if (std::all_of(goal.begin(), goal.end(), [&](model::LiteralId l) { return state.test(l); })) return true;
     SearchLimits left = limits;
     left.max_seconds = limits.max_seconds - spent_seconds();
     left.max_work = limits.max_work > out.work ? limits.max_work - out.work : 0;
     if (left.max_seconds <= 0.0 || left.max_work == 0) {
-      r = SearchResult{};
       r.reason = left.max_work == 0 ? "work limit" : "time limit";
       r.time_limit = left.max_work != 0;
       return false;
@@ -121,18 +95,19 @@ SearchResult agenda_search(const Problem& p, const std::vector<model::LiteralId>
     // The trap check: a goal still to come that the kept goals (and this one) cut off.
     bool repaired = false;
     if (st.repairs < max_repairs) {
-      const std::vector<char> reach = reachable_keeping(g, after, goal, usable);
+      const Reachability reach(g, after, keeping(g, goal, usable));
+      std::optional<Reachability> now;  // from before this goal, keeping the goals kept before it
       for (std::size_t j = k + 1; j < order.size() && !repaired; ++j) {
-        if (reach[static_cast<std::size_t>(order[j])]) continue;
+        if (reach.reachable(order[j])) continue;
         // Its landmarks that the kept goals cut off and that can be reached now, keeping the goals
         // kept before this one: achieve the nearest such first, then this goal again.
-        const std::vector<char> now = reachable_keeping(g, state, kept, usable);
+        if (!now) now.emplace(g, state, keeping(g, kept, usable));
         const std::vector<model::LiteralId> marks = landmarks_of(g, order[j], after, usable);
         for (std::size_t m = marks.size(); m-- > 0 && !repaired;) {
-          const auto l = static_cast<std::size_t>(marks[m]);
-          if (reach[l] || !now[l] || state.test(l)) continue;
+          const model::LiteralId l = marks[m];
+          if (reach.reachable(l) || !now->reachable(l) || state.test(static_cast<std::size_t>(l))) continue;
           std::vector<model::LiteralId> first = kept;
-          first.push_back(marks[m]);
+          first.push_back(l);
           SearchResult f;
           if (!search(first, f)) break;
           for (model::ActionId a : f.plan) model::apply(g, a, state);

@@ -4,12 +4,15 @@
 
 namespace btforge::planner {
 
-Reachability::Reachability(const model::Grounded& g, const model::State& from) : grounded_(&g) {
+Reachability::Reachability(const model::Grounded& g, const model::State& from, const std::vector<char>& allowed)
+    : grounded_(&g) {
   const std::size_t nl = g.literal_count(), na = g.action_count();
   level_.assign(nl, -1);
   action_level_.assign(na, -1);
   std::vector<std::uint32_t> missing(na, 0);
-  for (std::size_t a = 0; a < na; ++a) missing[a] = static_cast<std::uint32_t>(g.actions[a].pre.size());
+  // A left-out action misses one more precondition than it has, so it never fires.
+  for (std::size_t a = 0; a < na; ++a)
+    missing[a] = static_cast<std::uint32_t>(g.actions[a].pre.size()) + (allowed.empty() || allowed[a] ? 0 : 1);
   // Consumers of each literal (actions that need it), built once.
   std::vector<std::uint32_t> offsets(nl + 1, 0);
   for (const auto& a : g.actions)

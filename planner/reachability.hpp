@@ -15,7 +15,9 @@ namespace btforge::planner {
 class Reachability {
  public:
   Reachability() = default;
-  Reachability(const model::Grounded& grounded, const model::State& from);
+  // `allowed`: the actions that may fire (empty: all); the goal agenda (planner/agenda.cpp) leaves
+  // out those that would undo a goal it keeps.
+  Reachability(const model::Grounded& grounded, const model::State& from, const std::vector<char>& allowed = {});
 
   bool reachable(model::LiteralId l) const { return level_[static_cast<std::size_t>(l)] >= 0; }
   bool applicable(model::ActionId a) const { return action_level_[static_cast<std::size_t>(a)] >= 0; }

@@ -106,6 +106,24 @@ goal: [made(a)]
   EXPECT_EQ(r.explain(lit(g, "made(a)")), "");
 }
 
+// With an allowed mask, a left-out action never fires: on tower3, without the actions that
+// delete hand_empty nothing can be held, so nothing moves.
+TEST(Reachability, LeftOutActionsNeverFire) {
+  const auto l = load_file("domains/tower3.yaml");
+  ASSERT_TRUE(l.ok()) << l.errors;
+  const auto& g = *l.grounded;
+  const model::LiteralId hand = lit(g, "hand_empty");
+  std::vector<char> allowed(g.action_count(), 1);
+  for (model::ActionId a : g.deleters[static_cast<std::size_t>(hand)]) allowed[static_cast<std::size_t>(a)] = 0;
+  const Reachability all(g, l.problem().init), kept(g, l.problem().init, allowed);
+  EXPECT_TRUE(all.reachable(lit(g, "holding(red)")));
+  EXPECT_TRUE(all.reachable(lit(g, "on(red,target)")));
+  EXPECT_FALSE(kept.reachable(lit(g, "holding(red)")));
+  EXPECT_FALSE(kept.reachable(lit(g, "on(red,target)")));
+  EXPECT_TRUE(kept.reachable(hand));
+  for (model::ActionId a : g.deleters[static_cast<std::size_t>(hand)]) EXPECT_FALSE(kept.applicable(a));
+}
+
 TEST(GoalOrder, TowersBottomUp) {
   const auto l = load_file("domains/tower3.yaml");
   ASSERT_TRUE(l.ok()) << l.errors;
