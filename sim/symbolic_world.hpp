@@ -4,6 +4,7 @@
 // unless disturbances are on.
 #include <cstdint>
 #include <random>
+#include <string>
 #include <vector>
 
 #include "model/grounding.hpp"
@@ -17,7 +18,9 @@ using model::State;  // model/state.hpp
 
 class SymbolicWorld : public EpisodeWorld {
  public:
-  explicit SymbolicWorld(const model::Grounded& grounded) : strips_(grounded) {}
+  explicit SymbolicWorld(const model::Grounded& grounded,
+                         model::EffectTiming timing = model::EffectTiming::AtCompletion)
+      : strips_(grounded, timing) {}
 
   // Back to the domain's init state; disturbances draw from a generator seeded with `seed`.
   void reset(std::uint64_t seed = 0) override;
@@ -26,6 +29,13 @@ class SymbolicWorld : public EpisodeWorld {
   const State& state() const { return strips_.state(); }
   // Probability that a running action fails at random instead of completing.
   void set_action_failure_probability(double p) { strips_.failure_probability = p; }
+  void set_effect_timing(model::EffectTiming timing) { strips_.set_effect_timing(timing); }
+  void set_timings(std::vector<model::ActionTiming> timings) { strips_.set_timings(std::move(timings)); }
+  const std::vector<model::ActionTiming>& timings() const { return strips_.timings(); }
+  // model::StripsWorld::quiet_ticks and skip: ticks an episode may jump over exactly.
+  std::uint64_t quiet_ticks() const { return strips_.quiet_ticks(); }
+  void skip(std::uint64_t ticks) { strips_.skip(ticks); }
+  std::string last_failure() const { return strips_.last_failure(); }
 
   bool evaluate(bt::LeafId condition) override { return strips_.holds(condition); }
   bt::Status start(bt::LeafId action) override { return strips_.start(action); }

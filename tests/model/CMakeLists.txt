@@ -1,5 +1,6 @@
 add_executable(test_model
   loader_test.cpp
+  strips_world_test.cpp
   bad_corpus_test.cpp
   grounding_test.cpp
   domains_test.cpp

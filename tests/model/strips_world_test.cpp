@@ -1,0 +1,269 @@
+// The action contract as model::StripsWorld implements it (model/strips_world.hpp, C1-C5 in
+// docs/ARCHITECTURE.md "The action contract, as the worlds implement it"), rule by rule, on
+// tower3, with the executor where a rule is about what a tick does.
+#include "model/strips_world.hpp"
+
+#include <gtest/gtest.h>
+
+#include "bt/executor.hpp"
+#include "tests/common/domain_fixture.hpp"
+
+namespace btforge {
+namespace {
+
+using bt::Status;
+using model::ActionTiming;
+using model::EffectTiming;
+using model::StripsWorld;
+
+const testing::LoadedTestDomain& tower() {
+  static const testing::LoadedTestDomain d("domains/tower3.yaml");
+  return d;
+}
+
+model::ActionId act(const char* name) { return tower().action(name); }
+model::LiteralId lit(const char* name) { return tower().literal(name); }
+
+// Every action takes `effects` then `duration` ticks.
+std::vector<ActionTiming> all(int effects, int duration) {
+  return std::vector<ActionTiming>(tower().grounded.actions.size(), ActionTiming{effects, duration});
+}
+
+TEST(StripsWorldContract, C1FailedStartChangesNothing) {
+  StripsWorld w(tower().grounded);
+  w.set_timings(all(3, 3));
+  const auto pick = act("pick(red,table)");
+  ASSERT_EQ(w.start(pick), Status::Running);
+  w.advance();
+  const auto before = w.state();
+  // place(red,target) needs holding(red): refused, and pick goes on as if nothing happened.
+  EXPECT_EQ(w.start(act("place(red,target)")), Status::Failure);
+  EXPECT_EQ(w.last_failure(), "place(red,target): precondition holding(red) does not hold");
+  EXPECT_EQ(w.state(), before);
+  EXPECT_EQ(w.resume(pick), Status::Running);
+  w.advance();
+  EXPECT_EQ(w.resume(pick), Status::Running);
+  w.advance();
+  EXPECT_TRUE(w.holds(lit("holding(red)")));
+  EXPECT_EQ(w.resume(pick), Status::Success);
+}
+
+TEST(StripsWorldContract, C2AStartDoesNotStopTheRunningAction) {
+  StripsWorld w(tower().grounded);
+  w.set_timings(all(2, 2));
+  const auto red = act("pick(red,table)"), green = act("pick(green,table)");
+  ASSERT_EQ(w.start(red), Status::Running);
+  w.advance();
+  // The tree reaches pick(green) and pick(red) both (a Parallel would): at advance the later
+  // start fails and the earlier goes on.
+  EXPECT_EQ(w.resume(red), Status::Running);
+  ASSERT_EQ(w.start(green), Status::Running);
+  w.advance();
+  EXPECT_TRUE(w.holds(lit("holding(red)")));
+  EXPECT_FALSE(w.holds(lit("holding(green)")));
+  EXPECT_EQ(w.resume(green), Status::Failure);
+  EXPECT_EQ(w.last_failure(), "pick(green,table): one agent: pick(red,table) is running");
+  EXPECT_EQ(w.resume(red), Status::Success);
+  EXPECT_EQ(w.executed(), std::vector<model::ActionId>{red});
+}
+
+TEST(StripsWorldContract, C2TheExecutorHaltsWhatTheTickDidNotReach) {
+  // pick grasps at its first advance and lifts for two more; the tree moves on to place as soon
+  // as holding(red) holds, and the executor halts pick (in its tail, so its effects stay) before
+  // advance: place runs alone and does not fail for one agent.
+  StripsWorld w(tower().grounded);
+  w.set_timings(all(1, 3));
+  const auto tree = tower().tree("f( s( hand_empty pick(red,table) ) s( holding(red) place(red,target) ) )");
+  bt::Executor ex(tree);
+  EXPECT_EQ(ex.tick(w), Status::Running);
+  EXPECT_TRUE(w.holds(lit("holding(red)")));
+  EXPECT_EQ(ex.tick(w), Status::Running);
+  EXPECT_TRUE(w.holds(lit("on(red,target)")));
+  EXPECT_EQ(w.executed(), (std::vector<model::ActionId>{act("pick(red,table)"), act("place(red,target)")}));
+}
+
+TEST(StripsWorldContract, C2RestartAtAnotherNodeSurvivesTheOtherNodesHalt) {
+  StripsWorld w(tower().grounded);
+  w.set_timings(all(3, 3));
+  const auto pick = act("pick(red,table)");
+  ASSERT_EQ(w.start(pick), Status::Running);
+  w.advance();
+  ASSERT_EQ(w.start(pick), Status::Running);  // the other node starts it again
+  w.halt(pick);                               // and the first node is halted at the tick's end
+  w.advance();
+  EXPECT_EQ(w.resume(pick), Status::Running);
+  w.advance();
+  EXPECT_EQ(w.resume(pick), Status::Running);
+  w.advance();
+  EXPECT_TRUE(w.holds(lit("holding(red)")));  // three ticks after the restart
+  EXPECT_EQ(w.resume(pick), Status::Success);
+}
+
+TEST(StripsWorldContract, C2AStartHaltedInItsOwnTickIsCancelled) {
+  StripsWorld w(tower().grounded);
+  w.set_timings(all(2, 2));
+  const auto pick = act("pick(red,table)");
+  ASSERT_EQ(w.start(pick), Status::Running);
+  w.halt(pick);  // a Parallel that finished in the same tick
+  w.advance();
+  w.advance();
+  EXPECT_FALSE(w.holds(lit("holding(red)")));
+  EXPECT_EQ(w.quiet_ticks(), 0u);
+}
+
+TEST(StripsWorldContract, C3AtCompletionEffectsAtTheCompletingAdvanceSuccessNextResume) {
+  StripsWorld w(tower().grounded, EffectTiming::AtCompletion);
+  w.set_timings(all(2, 2));
+  const auto pick = act("pick(red,table)");
+  ASSERT_EQ(w.start(pick), Status::Running);
+  w.advance();
+  EXPECT_FALSE(w.holds(lit("holding(red)")));
+  EXPECT_EQ(w.resume(pick), Status::Running);
+  w.advance();
+  EXPECT_TRUE(w.holds(lit("holding(red)")));
+  EXPECT_FALSE(w.holds(lit("hand_empty")));
+  EXPECT_EQ(w.executed().size(), 1u);
+  EXPECT_EQ(w.resume(pick), Status::Success);
+}
+
+TEST(StripsWorldContract, C3AtSuccessEffectsInsideTheResumeThatSucceeds) {
+  StripsWorld w(tower().grounded, EffectTiming::AtSuccess);
+  w.set_timings(all(2, 2));
+  const auto pick = act("pick(red,table)");
+  ASSERT_EQ(w.start(pick), Status::Running);
+  w.advance();
+  EXPECT_EQ(w.resume(pick), Status::Running);
+  w.advance();
+  EXPECT_FALSE(w.holds(lit("holding(red)")));
+  EXPECT_TRUE(w.executed().empty());
+  EXPECT_EQ(w.resume(pick), Status::Success);
+  EXPECT_TRUE(w.holds(lit("holding(red)")));
+  EXPECT_EQ(w.executed(), std::vector<model::ActionId>{pick});
+}
+
+TEST(StripsWorldContract, C3AtSuccessHaltedAfterCompletionLeavesNoEffect) {
+  // BT.CPP: a node halted while RUNNING never returned SUCCESS.
+  StripsWorld w(tower().grounded);
+  w.set_effect_timing(EffectTiming::AtSuccess);
+  w.set_timings(all(1, 1));
+  const auto pick = act("pick(red,table)");
+  ASSERT_EQ(w.start(pick), Status::Running);
+  w.advance();
+  w.halt(pick);
+  EXPECT_FALSE(w.holds(lit("holding(red)")));
+}
+
+TEST(StripsWorldContract, C3EffectsBeforeTheEndStayWhenHaltedInTheTail) {
+  // Timing {2, 4}: the effects at the second advance, Success after the fourth (a physics skill
+  // grasps, then lifts).
+  StripsWorld w(tower().grounded);
+  w.set_timings(all(2, 4));
+  const auto pick = act("pick(red,table)");
+  ASSERT_EQ(w.start(pick), Status::Running);
+  w.advance();
+  EXPECT_EQ(w.resume(pick), Status::Running);
+  w.advance();
+  EXPECT_TRUE(w.holds(lit("holding(red)")));
+  EXPECT_EQ(w.resume(pick), Status::Running);
+  w.advance();
+  w.halt(pick);
+  w.advance();
+  EXPECT_TRUE(w.holds(lit("holding(red)")));
+  EXPECT_EQ(w.executed(), std::vector<model::ActionId>{pick});
+}
+
+TEST(StripsWorldContract, C3DeclaredDurationIsTheDefaultTiming) {
+  model::Grounded slow = tower().grounded;
+  const auto pick = act("pick(red,table)");
+  slow.actions[static_cast<std::size_t>(pick)].duration_ticks = 3;
+  StripsWorld w(slow);
+  EXPECT_EQ(w.timings()[static_cast<std::size_t>(pick)].effects, 3);
+  EXPECT_EQ(w.timings()[static_cast<std::size_t>(pick)].duration, 3);
+  EXPECT_EQ(w.timings()[static_cast<std::size_t>(act("pick(green,table)"))].duration, 1);
+}
+
+TEST(StripsWorldContract, C4HaltBeforeCompletionCancels) {
+  StripsWorld w(tower().grounded);
+  w.set_timings(all(3, 3));
+  const auto pick = act("pick(red,table)");
+  const auto before = w.state();
+  ASSERT_EQ(w.start(pick), Status::Running);
+  w.advance();
+  EXPECT_EQ(w.resume(pick), Status::Running);
+  w.advance();
+  w.halt(pick);
+  w.advance();
+  w.advance();
+  EXPECT_EQ(w.state(), before);
+  EXPECT_TRUE(w.executed().empty());
+  w.halt(pick);  // not running: nothing
+  w.halt(act("pick(green,table)"));
+  EXPECT_EQ(w.state(), before);
+}
+
+TEST(StripsWorldContract, ReactiveBranchWaitsForTheEffects) {
+  // hand_empty holds until pick's effects, so the tree resumes pick until then and then succeeds.
+  StripsWorld w(tower().grounded);
+  w.set_timings(all(2, 2));
+  const auto tree = tower().tree("f( s( hand_empty pick(red,table) ) holding(red) )");
+  bt::Executor ex(tree);
+  EXPECT_EQ(ex.tick(w), Status::Running);
+  EXPECT_TRUE(w.holds(lit("hand_empty")));
+  EXPECT_EQ(ex.tick(w), Status::Running);
+  EXPECT_TRUE(w.holds(lit("holding(red)")));
+  EXPECT_EQ(ex.tick(w), Status::Success);
+}
+
+class AlwaysFails : public StripsWorld {
+ public:
+  using StripsWorld::StripsWorld;
+
+ private:
+  bool fails_on_start(model::ActionId) override { return true; }
+};
+
+TEST(StripsWorldContract, C5FailedRunReturnsFailureWithoutEffects) {
+  AlwaysFails w(tower().grounded);
+  w.set_timings(all(2, 4));
+  const auto pick = act("pick(red,table)");
+  const auto before = w.state();
+  ASSERT_EQ(w.start(pick), Status::Running);
+  w.advance();
+  EXPECT_EQ(w.resume(pick), Status::Running);
+  w.advance();
+  EXPECT_EQ(w.resume(pick), Status::Failure);
+  EXPECT_EQ(w.state(), before);
+  EXPECT_EQ(w.last_failure(), "pick(red,table): random action failure (disturbance)");
+}
+
+TEST(StripsWorldContract, QuietTicksSkipToTheNextEventExactly) {
+  const auto pick = act("pick(red,table)");
+  StripsWorld stepped(tower().grounded), skipped(tower().grounded);
+  stepped.set_timings(all(5, 8));
+  skipped.set_timings(all(5, 8));
+  ASSERT_EQ(stepped.start(pick), Status::Running);
+  ASSERT_EQ(skipped.start(pick), Status::Running);
+  stepped.advance();
+  skipped.advance();
+  EXPECT_EQ(skipped.quiet_ticks(), 3u);  // advances 2, 3, 4 change nothing; the 5th applies
+  skipped.skip(3);
+  for (int i = 0; i < 3; ++i) {
+    EXPECT_EQ(stepped.resume(pick), Status::Running);
+    stepped.advance();
+  }
+  EXPECT_EQ(skipped.ticks(), stepped.ticks());
+  EXPECT_EQ(skipped.quiet_ticks(), 0u);
+  for (StripsWorld* w : {&stepped, &skipped}) {
+    EXPECT_EQ(w->resume(pick), Status::Running);
+    w->advance();
+    EXPECT_TRUE(w->holds(lit("holding(red)")));
+  }
+  EXPECT_EQ(skipped.quiet_ticks(), 2u);  // to the 8th advance
+  skipped.skip(2);
+  skipped.advance();
+  EXPECT_EQ(skipped.resume(pick), Status::Success);
+  EXPECT_EQ(skipped.ticks(), 8u);
+}
+
+}  // namespace
+}  // namespace btforge
