@@ -29,6 +29,9 @@ void StripsWorld::reset() {
   executed_.clear();
   failed_ = Failed{};
   ticks_ = 0;
+  tick_changed_ = false;
+  tick_resumes_ = 0;
+  last_tick_quiet_ = false;
 }
 
 StripsWorld::Running* StripsWorld::find_running(ActionId action) {
@@ -54,12 +57,14 @@ bt::Status StripsWorld::start(bt::LeafId action) {
     restart = true;
   }
   running_.push_back(Running{action, 0, false, fate, restart, -1});
+  tick_changed_ = true;
   return bt::Status::Running;
 }
 
 bt::Status StripsWorld::resume(bt::LeafId action) {
   Running* r = find_running(action);
   if (r == nullptr) return start(action);
+  ++tick_resumes_;
   const ActionTiming& t = timings_[static_cast<std::size_t>(action)];
   bt::Status s = bt::Status::Running;
   if (r->fate == Fate::OneAgent) {
@@ -74,13 +79,17 @@ bt::Status StripsWorld::resume(bt::LeafId action) {
     if (!r->applied) complete(*r);  // EffectTiming::AtSuccess
     s = bt::Status::Success;
   }
-  if (s != bt::Status::Running) running_.erase(running_.begin() + (r - running_.data()));
+  if (s != bt::Status::Running) {
+    running_.erase(running_.begin() + (r - running_.data()));
+    tick_changed_ = true;
+  }
   return s;
 }
 
 void StripsWorld::halt(bt::LeafId action) {
   Running* r = find_running(action);
   if (r == nullptr) return;
+  tick_changed_ = true;
   if (r->absorbs_halt) {
     r->absorbs_halt = false;
     return;
@@ -111,20 +120,25 @@ void StripsWorld::fail_later_starts() {
 void StripsWorld::advance() {
   ++ticks_;
   if (running_.size() > 1) fail_later_starts();
+  bool event = false;
   for (auto& r : running_) {
     r.absorbs_halt = false;
     const ActionTiming& t = timings_[static_cast<std::size_t>(r.action)];
     if (r.fate == Fate::OneAgent || r.advances >= t.duration) continue;
     ++r.advances;
+    event = event || r.advances == t.effects || r.advances == t.duration;
     if (r.advances == t.effects && r.fate == Fate::Runs && effect_timing_ == EffectTiming::AtCompletion) {
       r.applied = true;
       complete(r);
     }
   }
+  last_tick_quiet_ = !tick_changed_ && !event && tick_resumes_ == 1 && running_.size() == 1;
+  tick_changed_ = false;
+  tick_resumes_ = 0;
 }
 
 std::uint64_t StripsWorld::quiet_ticks() const {
-  if (running_.size() != 1) return 0;
+  if (!last_tick_quiet_) return 0;
   const Running& r = running_.front();
   const ActionTiming& t = timings_[static_cast<std::size_t>(r.action)];
   if (r.fate == Fate::OneAgent) return 0;
@@ -137,6 +151,7 @@ void StripsWorld::skip(std::uint64_t ticks) {
   if (ticks == 0) return;
   ticks_ += ticks;
   running_.front().advances += static_cast<int>(ticks);
+  // The skipped ticks were like the last one: quiet_ticks() counts on from here.
 }
 
 std::string StripsWorld::last_failure() const {

@@ -58,10 +58,11 @@ class StripsWorld : public bt::World {
   void halt(bt::LeafId action) final;
   void advance() final;
 
-  // Ticks to come in which nothing can change however the tree is ticked, provided the tree
-  // only resumes the one running action: the ticks before that action's next event (its
-  // effects, its completion). 0 when no action or more than one runs. An episode whose tree
-  // ticked twice alike may skip() that many ticks: the result is the same.
+  // Ticks to come that repeat the tick that just ended, exactly: when that tick only resumed the
+  // one running action (Running) besides evaluating conditions and refused starts, and its
+  // advance() changed nothing, the tree does the same in the next ticks until that action's
+  // next event (its effects, its completion), whatever the tree. 0 otherwise. An episode may
+  // skip() them: its outcome, tick count and final state are the same.
   std::uint64_t quiet_ticks() const;
   // Advances `ticks` ticks at once (at most quiet_ticks()).
   void skip(std::uint64_t ticks);
@@ -111,6 +112,10 @@ class StripsWorld : public bt::World {
   std::vector<ActionId> executed_;
   Failed failed_;
   std::uint64_t ticks_ = 0;
+  // What the current tick did, for quiet_ticks().
+  bool tick_changed_ = false;
+  int tick_resumes_ = 0;
+  bool last_tick_quiet_ = false;
 };
 
 }  // namespace btforge::model

@@ -40,6 +40,8 @@ void PhysicsWorld::Impl::reset(std::uint64_t seed) {
   dead_end_.clear();
   crawl_guard.reset();
   active.reset();
+  pending.clear();
+  refused.clear();
   frozen.reset();
   executed.clear();
   stillness.reset(scene.brick_count());
@@ -53,6 +55,8 @@ void PhysicsWorld::Impl::reset(std::uint64_t seed) {
 // One 0.1 s tick, timed by the crawl guard; a brick turned upright in the lift stays so.
 void PhysicsWorld::Impl::advance() {
   if (!fault_.empty()) return;
+  if (active) active->absorbs_halt = false;
+  if (!pending.empty()) begin_pending();
   crawl_guard.begin_tick(thread_cpu_seconds());
   advance_tick();
   upright_done();
@@ -123,11 +127,26 @@ Status PhysicsWorld::Impl::finish(bt::LeafId action, Status s) {
   return s;
 }
 
+// C1: the grounded preconditions, on what the tree sees (frozen poses during a sub-motion).
+bool PhysicsWorld::Impl::preconditions_hold(bt::LeafId action) {
+  for (model::LiteralId l : grounded.actions[static_cast<std::size_t>(action)].pre)
+    if (!evaluate(l)) {
+      // A skill's own failure reason stays: it says more than the note of a refused start.
+      const bool note_only = last_failure_.empty() || last_failure_.find(": precondition ") != std::string::npos;
+      if (note_only)
+        last_failure_ = action_name(action) + ": precondition " + grounded.literal_names[static_cast<std::size_t>(l)] +
+                        " does not hold";
+      return false;
+    }
+  return true;
+}
+
+// The action contract (docs/ARCHITECTURE.md): a refused start changes nothing (C1); a passing
+// one never stops the running skill (C2: the executor halts it at the end of the tick if the
+// tick did not reach it) but waits until advance(), where it begins if the gripper is free.
 Status PhysicsWorld::Impl::start(bt::LeafId action) {
   if (!fault_.empty()) return Status::Failure;
-  // One gripper: a new skill preempts the running one (the executor halts that one after
-  // this tick; by then it is gone).
-  if (active) stop_active();
+  if (!preconditions_hold(action)) return Status::Failure;
   const BoundAction& b = bindings.actions[static_cast<std::size_t>(action)];
   std::unique_ptr<Skill> skill;
   switch (b.skill) {
@@ -136,21 +155,75 @@ Status PhysicsWorld::Impl::start(bt::LeafId action) {
     case SkillKind::Press: skill = make_press(b.brick, b.support_brick); break;
   }
   maybe_fail(*skill);
-  active = Active{action, std::move(skill)};
-  return finish(action, active->skill->start(*this));
+  refused.erase(std::remove(refused.begin(), refused.end(), action), refused.end());
+  // The same ground action started at another node restarts it: the halt of the node it ran
+  // at, at the end of this tick, must not cancel the new run.
+  bool restart = false;
+  if (active && active->action == action) {
+    stop_active();
+    restart = true;
+  }
+  for (auto it = pending.begin(); it != pending.end(); ++it)
+    if (it->action == action) {
+      restart = restart || it->absorbs_halt;
+      pending.erase(it);
+      break;
+    }
+  pending.push_back(Active{action, std::move(skill), restart});
+  return Status::Running;
+}
+
+// The first action started this tick begins when no skill runs any more; the rest fail.
+void PhysicsWorld::Impl::begin_pending() {
+  std::vector<Active> starting;
+  starting.swap(pending);
+  for (Active& p : starting) {
+    if (active) {
+      last_failure_ = action_name(p.action) + ": one agent: " + action_name(active->action) + " is running";
+      refused.push_back(p.action);
+      continue;
+    }
+    active = std::move(p);
+    const bt::LeafId action = active->action;
+    const Status s = active->skill->start(*this);
+    if (s == Status::Failure) {
+      finish(action, s);
+      refused.push_back(action);
+    }
+  }
 }
 
 Status PhysicsWorld::Impl::resume(bt::LeafId action) {
   if (!fault_.empty()) return Status::Failure;
+  if (auto it = std::find(refused.begin(), refused.end(), action); it != refused.end()) {
+    refused.erase(it);
+    return Status::Failure;
+  }
+  for (const Active& p : pending)
+    if (p.action == action) return Status::Running;
   if (!active || active->action != action) {
-    last_failure_ = action_name(action) + ": preempted by another skill";
+    last_failure_ = action_name(action) + ": not running (halted)";
     return Status::Failure;
   }
   return finish(action, active->skill->update(*this));
 }
 
 void PhysicsWorld::Impl::halt(bt::LeafId action) {
-  if (active && active->action == action) stop_active();
+  for (auto it = pending.begin(); it != pending.end(); ++it)
+    if (it->action == action) {
+      if (it->absorbs_halt)
+        it->absorbs_halt = false;
+      else
+        pending.erase(it);
+      return;
+    }
+  refused.erase(std::remove(refused.begin(), refused.end(), action), refused.end());
+  if (!active || active->action != action) return;
+  if (active->absorbs_halt) {
+    active->absorbs_halt = false;
+    return;
+  }
+  stop_active();
 }
 
 // Halts the running skill. A reactive tree moves on as soon as a skill's effects hold (pick is

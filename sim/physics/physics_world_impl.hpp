@@ -35,6 +35,8 @@ struct PhysicsWorld::Impl final : public SkillHost {
   struct Active {
     bt::LeafId action = -1;
     std::unique_ptr<Skill> skill;
+    // Restarted at another node this tick: the halt of the node it ran at does not cancel it.
+    bool absorbs_halt = false;
   };
 
   Impl(const model::Grounded& g, const SceneConfig& c);
@@ -49,6 +51,8 @@ struct PhysicsWorld::Impl final : public SkillHost {
   void halt(bt::LeafId action);
   bt::Status finish(bt::LeafId action, bt::Status s);
   void stop_active();
+  bool preconditions_hold(bt::LeafId action);
+  void begin_pending();
   std::string action_name(bt::LeafId action) const;
   std::vector<SimTK::Vec3> brick_positions() const;
   double goal_error_mm() const;
@@ -128,6 +132,10 @@ struct PhysicsWorld::Impl final : public SkillHost {
   std::string last_failure_;
   std::string dead_end_;  // the first blocked skill failure (Skill::blocked)
   std::optional<Active> active;
+  // Started this tick (the action contract's C2): the first begins moving at advance() if no
+  // skill is running then; the others, or all if one still runs, fail.
+  std::vector<Active> pending;
+  std::vector<bt::LeafId> refused;     // failed at advance: Failure at their next resume
   std::optional<PoseSnapshot> frozen;  // conditions see these poses (SkillHost::freeze_conditions)
   std::vector<model::ActionId> executed;
   StillnessTracker stillness;  // sleeping.cpp

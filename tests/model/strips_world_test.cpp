@@ -239,30 +239,85 @@ TEST(StripsWorldContract, C5FailedRunReturnsFailureWithoutEffects) {
 TEST(StripsWorldContract, QuietTicksSkipToTheNextEventExactly) {
   const auto pick = act("pick(red,table)");
   StripsWorld stepped(tower().grounded), skipped(tower().grounded);
-  stepped.set_timings(all(5, 8));
-  skipped.set_timings(all(5, 8));
-  ASSERT_EQ(stepped.start(pick), Status::Running);
-  ASSERT_EQ(skipped.start(pick), Status::Running);
-  stepped.advance();
-  skipped.advance();
-  EXPECT_EQ(skipped.quiet_ticks(), 3u);  // advances 2, 3, 4 change nothing; the 5th applies
-  skipped.skip(3);
-  for (int i = 0; i < 3; ++i) {
+  for (StripsWorld* w : {&stepped, &skipped}) {
+    w->set_timings(all(5, 8));
+    ASSERT_EQ(w->start(pick), Status::Running);
+    w->advance();
+  }
+  EXPECT_EQ(skipped.quiet_ticks(), 0u);  // the tick started pick: the next one differs
+  for (StripsWorld* w : {&stepped, &skipped}) {
+    EXPECT_EQ(w->resume(pick), Status::Running);
+    EXPECT_EQ(w->start(act("place(red,target)")), Status::Failure);  // refused: no change
+    w->advance();
+  }
+  EXPECT_EQ(skipped.quiet_ticks(), 2u);  // advances 3 and 4 change nothing; the 5th applies
+  skipped.skip(2);
+  for (int i = 0; i < 2; ++i) {
     EXPECT_EQ(stepped.resume(pick), Status::Running);
     stepped.advance();
   }
   EXPECT_EQ(skipped.ticks(), stepped.ticks());
-  EXPECT_EQ(skipped.quiet_ticks(), 0u);
   for (StripsWorld* w : {&stepped, &skipped}) {
     EXPECT_EQ(w->resume(pick), Status::Running);
     w->advance();
     EXPECT_TRUE(w->holds(lit("holding(red)")));
   }
-  EXPECT_EQ(skipped.quiet_ticks(), 2u);  // to the 8th advance
-  skipped.skip(2);
+  EXPECT_EQ(skipped.quiet_ticks(), 0u);  // the effects changed the state the tree saw
+  EXPECT_EQ(skipped.resume(pick), Status::Running);
   skipped.advance();
+  EXPECT_EQ(skipped.quiet_ticks(), 1u);  // to the 8th advance
+  skipped.skip(1);
+  EXPECT_EQ(skipped.resume(pick), Status::Running);
+  skipped.advance();
+  EXPECT_EQ(skipped.quiet_ticks(), 0u);
   EXPECT_EQ(skipped.resume(pick), Status::Success);
   EXPECT_EQ(skipped.ticks(), 8u);
+}
+
+TEST(StripsWorldContract, NoQuietTicksAfterAHaltOrTwoRuns) {
+  const auto red = act("pick(red,table)"), green = act("pick(green,table)");
+  StripsWorld w(tower().grounded);
+  w.set_timings(all(5, 8));
+  ASSERT_EQ(w.start(red), Status::Running);
+  w.advance();
+  w.halt(red);
+  ASSERT_EQ(w.start(green), Status::Running);
+  w.advance();
+  EXPECT_EQ(w.quiet_ticks(), 0u);
+  EXPECT_EQ(w.resume(green), Status::Running);
+  ASSERT_EQ(w.start(red), Status::Running);  // a Parallel: two runs, the later fails
+  w.advance();
+  EXPECT_EQ(w.quiet_ticks(), 0u);
+}
+
+// A whole tree ticked every tick and the same tree with the quiet ticks skipped end alike.
+TEST(StripsWorldContract, SkippingQuietTicksLeavesEpisodesUnchanged) {
+  const char* genomes[] = {
+      "s( f( holding(red) s( hand_empty pick(red,table) ) ) f( on(red,target) place(red,target) ) )",
+      "sm( pick(red,table) place(red,target) pick(green,table) place(green,red) press(green,red) )",
+      "f( s( on(red,target) on(green,red) ) s( pick(green,table) place(green,target) ) pick(red,table) )",
+      "p( pick(red,table) pick(green,table) )",
+  };
+  for (const char* genome : genomes) {
+    const auto tree = tower().tree(genome);
+    StripsWorld stepped(tower().grounded), skipped(tower().grounded);
+    stepped.set_timings(all(4, 7));
+    skipped.set_timings(all(4, 7));
+    bt::Executor a(tree), b(tree);
+    Status sa = Status::Running, sb = Status::Running;
+    std::uint64_t skips = 0;
+    while (stepped.ticks() < 60) sa = a.tick(stepped);
+    while (skipped.ticks() < 60) {
+      sb = b.tick(skipped);
+      const std::uint64_t q = std::min<std::uint64_t>(skipped.quiet_ticks(), 60 - skipped.ticks());
+      skipped.skip(q);
+      skips += q;
+    }
+    EXPECT_EQ(sa, sb) << genome;
+    EXPECT_EQ(stepped.state(), skipped.state()) << genome;
+    EXPECT_EQ(stepped.executed(), skipped.executed()) << genome;
+    if (std::string(genome).rfind("p(", 0) != 0) EXPECT_GT(skips, 0u) << genome;
+  }
 }
 
 }  // namespace

@@ -158,9 +158,10 @@ TEST_F(SkillsTest, AtRestWhileTheRobotPressesButNotWhileADroppedBrickFalls) {
 
 TEST_F(SkillsTest, SkillsFailWhenTheyCannotAct) {
   auto world = tower->world();
-  // Not holding green: place fails at once.
+  // Not holding green: place is refused at once, by its grounded preconditions (the action
+  // contract's C1, checked before the skill is made).
   EXPECT_EQ(world->start(tower->action("place(green,red)")), Status::Failure);
-  EXPECT_NE(world->last_failure().find("not holding"), std::string::npos) << world->last_failure();
+  EXPECT_NE(world->last_failure().find("precondition holding(green)"), std::string::npos) << world->last_failure();
   ASSERT_EQ(run_action(*world, tower->action("pick(green,table)")), Status::Success);
   // Hand full: pick fails.
   EXPECT_EQ(world->start(tower->action("pick(blue,table)")), Status::Failure);
@@ -169,7 +170,7 @@ TEST_F(SkillsTest, SkillsFailWhenTheyCannotAct) {
   EXPECT_EQ(world->start(tower->action("pick(red,table)")), Status::Failure);
   ASSERT_EQ(run_action(*world, tower->action("pick(blue,table)")), Status::Success);
   EXPECT_EQ(run_action(*world, tower->action("place(blue,red)")), Status::Failure);
-  EXPECT_NE(world->last_failure().find("occupied"), std::string::npos) << world->last_failure();
+  EXPECT_NE(world->last_failure().find("precondition clear(red)"), std::string::npos) << world->last_failure();
 }
 
 TEST_F(SkillsTest, HaltStopsTheGripperCleanly) {
