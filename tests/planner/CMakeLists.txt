@@ -8,6 +8,7 @@ add_executable(test_planner
   ticker_test.cpp
   livelock_test.cpp
   agenda_test.cpp
+  success_means_goal_test.cpp
 )
 target_link_libraries(test_planner PRIVATE btforge_planner GTest::gtest_main)
 target_compile_definitions(test_planner PRIVATE BTFORGE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
