@@ -319,6 +319,7 @@ TEST(GreedySearch, ExplorationQueuesSolveAStoragePlateauTheFfQueuesDoNot) {
   ASSERT_TRUE(l.ok()) << l.errors;
   SearchLimits limits;
   limits.max_states = 30'000;
+  limits.max_seconds = 1e9;  // the state limit decides, on an idle or a loaded machine
   const SearchResult full = greedy_search(l.problem(), limits, GreedyOptions{});
   ASSERT_EQ(full.outcome, SearchOutcome::Found) << full.reason;
   EXPECT_TRUE(plan_reaches_goal(*l.grounded, l.problem().init, l.problem().goal, full.plan));
