@@ -84,6 +84,8 @@ struct ActionTemplate {
   // may coincide, as in PDDL, unless a constraint says otherwise.
   bool distinct_params = true;
   int duration_ticks = 1;  // symbolic world: ticks from start to effects
+  // The file gave duration: (it then wins over the symbolic world's calibrated default).
+  bool duration_declared = false;
   SourceLoc loc;
 };
 

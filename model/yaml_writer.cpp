@@ -100,7 +100,7 @@ std::string to_yaml(const Domain& d, const std::string& header) {
     write_list(out, "      ", add);
     out << "    del:";
     write_list(out, "      ", del);
-    if (a.duration_ticks != 1) out << "    duration: " << a.duration_ticks << '\n';
+    if (a.duration_declared || a.duration_ticks != 1) out << "    duration: " << a.duration_ticks << '\n';
   }
   std::vector<std::string> init, goal;
   for (const Atom& atom : d.init) init.push_back(atom_text(d, atom));

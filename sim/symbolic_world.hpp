@@ -1,7 +1,7 @@
 #pragma once
 // The STRIPS world of episodes: model::StripsWorld's ticking rules (model/strips_world.hpp) plus
-// random action failures drawn from the episode's seed, and the episode report. Deterministic
-// unless disturbances are on.
+// random action failures drawn from the episode's seed, the calibrated default timings
+// (default_timings below), and the episode report. Deterministic unless disturbances are on.
 #include <cstdint>
 #include <random>
 #include <string>
@@ -16,11 +16,23 @@ namespace btforge::sim {
 
 using model::State;  // model/state.hpp
 
+// Ticks of a ground action in the symbolic world (the action contract's C3): a declared
+// `duration: d` is {d, d}; an action the domain's `physics:` section binds to a skill takes what
+// that skill takes in the physics world, its effects at the grasp, release or merge and its
+// Success after the lift or retreat (kPickTiming...; measured by `bench_conformance calibrate`,
+// docs/ARCHITECTURE.md "The action contract, as the worlds implement it"); any other, one tick.
+inline constexpr model::ActionTiming kPickTiming{9, 13};
+inline constexpr model::ActionTiming kPlaceTiming{9, 12};
+inline constexpr model::ActionTiming kPressTiming{7, 9};
+std::vector<model::ActionTiming> default_timings(const model::Grounded& grounded);
+
 class SymbolicWorld : public EpisodeWorld {
  public:
   explicit SymbolicWorld(const model::Grounded& grounded,
                          model::EffectTiming timing = model::EffectTiming::AtCompletion)
-      : strips_(grounded, timing) {}
+      : strips_(grounded, timing) {
+    strips_.set_timings(default_timings(grounded));
+  }
 
   // Back to the domain's init state; disturbances draw from a generator seeded with `seed`.
   void reset(std::uint64_t seed = 0) override;

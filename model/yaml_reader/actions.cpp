@@ -137,6 +137,7 @@ ActionTemplate Reader::parse_action_body(const std::string& name, const YAML::No
                                                (v.IsScalar() ? "'" + v.Scalar() + "'" : kind_name(v)));
     } else {
       a.duration_ticks = static_cast<int>(ticks);
+      a.duration_declared = true;
     }
   }
   return a;

@@ -22,15 +22,22 @@ TEST(Episode, HandWrittenTowerTreeSucceedsWithTheExpectedActions) {
                                              "place(green,red)",  "press(green,red)",  "pick(blue,table)",
                                              "place(blue,green)", "press(blue,green)"};
   EXPECT_EQ(r.executed_actions, expected);
-  // One tick per action plus the final tick that finds every goal condition true.
-  EXPECT_EQ(r.ticks, expected.size() + 1);
+  // Each action runs until its effects hold (sim::default_timings: the grasp, release or merge),
+  // when the reactive tree moves on and halts it in its lift or retreat; then the final tick
+  // that finds every goal condition true.
+  std::uint64_t ticks = 1;
+  for (const auto& a : expected)
+    ticks += static_cast<std::uint64_t>(world.timings()[static_cast<std::size_t>(tower().action(a))].effects);
+  EXPECT_EQ(r.ticks, ticks);
   EXPECT_DOUBLE_EQ(r.sim_seconds, static_cast<double>(r.ticks) * bt::kTickSeconds);
   // Thesis cost: no brick error in the symbolic world, 0.1 per node.
   EXPECT_NEAR(r.cost, 0.1 * static_cast<double>(tree.size()), 1e-9);
 }
 
-// A memoryless sequence of actions re-ticks pick on the third tick, whose preconditions no longer
-// hold: the reactive semantics, not a bug of the world.
+// A memoryless sequence of actions re-ticks pick once pick succeeded, whose preconditions no
+// longer hold: the reactive semantics, not a bug of the world. The Sequence fails and place,
+// started the tick before, is halted before its effects (it gets nothing for free), as in the
+// physics world.
 TEST(Episode, TreeThatFailsReportsUnmetGoalsAndPenalties) {
   const bt::Tree tree = tower().tree("s( pick(red,table) place(red,target) on(green,red) )");
   sim::SymbolicWorld world(tower().grounded);
@@ -38,11 +45,11 @@ TEST(Episode, TreeThatFailsReportsUnmetGoalsAndPenalties) {
   w.failure = 50;
   const auto r = sim::run_episode(tree, world, {}, w);
   EXPECT_EQ(r.outcome, sim::Outcome::Failure);
-  EXPECT_EQ(r.ticks, 3u);
-  EXPECT_EQ(r.executed_actions, (std::vector<std::string>{"pick(red,table)", "place(red,target)"}));
-  EXPECT_EQ(r.unmet_goals,
-            (std::vector<std::string>{"on(green,red)", "on(blue,green)", "pressed(green)", "pressed(blue)"}));
-  EXPECT_NEAR(r.cost, 50 + 0.1 * 4 + w.per_unmet_goal * 4, 1e-9);
+  EXPECT_EQ(r.ticks, static_cast<std::uint64_t>(sim::kPickTiming.duration) + 2);
+  EXPECT_EQ(r.executed_actions, (std::vector<std::string>{"pick(red,table)"}));
+  EXPECT_EQ(r.unmet_goals, (std::vector<std::string>{"on(red,target)", "on(green,red)", "on(blue,green)",
+                                                     "pressed(green)", "pressed(blue)"}));
+  EXPECT_NEAR(r.cost, 50 + 0.1 * 4 + w.per_unmet_goal * 5, 1e-9);
 }
 
 TEST(Episode, TimeoutWhenTheTickLimitIsHit) {

@@ -21,6 +21,7 @@ TEST(SymbolicWorld, ResetHoldsExactlyTheInitLiterals) {
 
 TEST(SymbolicWorld, ActionRunsOneTickThenAppliesDeleteAndAddEffects) {
   sim::SymbolicWorld world(tower().grounded);
+  testing::one_tick_actions(world);
   const auto pick = tower().action("pick(red,table)");
   EXPECT_EQ(world.start(pick), bt::Status::Running);
   // Effects only after the tick ends.
@@ -46,6 +47,7 @@ TEST(SymbolicWorld, ActionWhosePreconditionsFailReturnsFailureWithoutEffects) {
 
 TEST(SymbolicWorld, HaltedActionNeverAppliesItsEffects) {
   sim::SymbolicWorld world(tower().grounded);
+  testing::one_tick_actions(world);
   const auto pick = tower().action("pick(red,table)");
   EXPECT_EQ(world.start(pick), bt::Status::Running);
   world.advance();  // the start tick is over: a halt on a later tick takes effect
@@ -82,6 +84,7 @@ TEST(SymbolicWorld, DurationDelaysEffects) {
 
 TEST(SymbolicWorld, CertainActionFailureLeavesTheStateAlone) {
   sim::SymbolicWorld world(tower().grounded);
+  testing::one_tick_actions(world);
   world.set_action_failure_probability(1.0);
   world.reset(7);
   const auto before = world.state();
@@ -95,6 +98,7 @@ TEST(SymbolicWorld, CertainActionFailureLeavesTheStateAlone) {
 TEST(SymbolicWorld, RandomFailuresAreReproducibleFromTheSeed) {
   auto failures = [](std::uint64_t seed) {
     sim::SymbolicWorld world(tower().grounded);
+    testing::one_tick_actions(world);
     world.set_action_failure_probability(0.5);
     world.reset(seed);
     std::vector<bool> out;
@@ -112,6 +116,37 @@ TEST(SymbolicWorld, RandomFailuresAreReproducibleFromTheSeed) {
   const auto fails = std::count(f.begin(), f.end(), true);
   EXPECT_GT(fails, 10);
   EXPECT_LT(fails, 54);
+}
+
+TEST(SymbolicWorld, DefaultTimingsAreThePhysicsSkillsUnlessADurationIsDeclared) {
+  sim::SymbolicWorld world(tower().grounded);
+  const auto timing = [&](const char* action) {
+    return world.timings()[static_cast<std::size_t>(tower().action(action))];
+  };
+  EXPECT_EQ(timing("pick(red,table)").effects, sim::kPickTiming.effects);
+  EXPECT_EQ(timing("pick(red,table)").duration, sim::kPickTiming.duration);
+  EXPECT_EQ(timing("place(green,red)").duration, sim::kPlaceTiming.duration);
+  EXPECT_EQ(timing("press(blue,green)").effects, sim::kPressTiming.effects);
+  // A declared duration wins, even a declared 1.
+  std::string text = testing::slurp(testing::source_path("domains/tower3.yaml"));
+  const std::string pick_params = "params: {x: brick, s: support}\n";
+  text.insert(text.find(pick_params) + pick_params.size(), "    duration: 1\n");
+  auto loaded = model::load_domain_text(text, "tower3-declared.yaml");
+  ASSERT_TRUE(loaded.domain);
+  auto g = model::ground(*loaded.domain);
+  ASSERT_TRUE(g.grounded);
+  const auto& declared = sim::default_timings(*g.grounded);
+  const auto pick = g.grounded->vocabulary.find("pick(red,table)")->leaf;
+  const auto place = g.grounded->vocabulary.find("place(red,target)")->leaf;
+  EXPECT_EQ(declared[static_cast<std::size_t>(pick)].effects, 1);
+  EXPECT_EQ(declared[static_cast<std::size_t>(pick)].duration, 1);
+  EXPECT_EQ(declared[static_cast<std::size_t>(place)].duration, sim::kPlaceTiming.duration);
+  // A domain without a physics: section keeps one tick.
+  auto sussman = model::load_domain_file(testing::source_path("domains/sussman.yaml"));
+  ASSERT_TRUE(sussman.domain);
+  auto gs = model::ground(*sussman.domain);
+  ASSERT_TRUE(gs.grounded);
+  for (const auto& t : sim::default_timings(*gs.grounded)) EXPECT_EQ(t.duration, 1);
 }
 
 TEST(SymbolicWorld, ApplicableAndApplyAgreeWithTheWorld) {

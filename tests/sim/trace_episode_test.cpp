@@ -47,6 +47,7 @@ struct TracedEpisode {
 TracedEpisode traced_tower_episode() {
   TracedEpisode e;
   sim::SymbolicWorld world(tower().grounded);
+  testing::one_tick_actions(world);
   sim::EpisodeOptions options;
   options.on_status_change = e.recorder.episode_sink();
   e.result = sim::run_episode(solution(), world, options, tower().domain.cost);
@@ -158,6 +159,7 @@ TEST(TraceEpisode, BtlogOfTheEpisodeReplaysToTheSameStatuses) {
 
 TEST(TraceEpisode, TheSinkDoesNotChangeTheEpisode) {
   sim::SymbolicWorld world(tower().grounded);
+  testing::one_tick_actions(world);
   const sim::EpisodeResult plain = sim::run_episode(solution(), world, {}, tower().domain.cost);
   const TracedEpisode e = traced_tower_episode();
   EXPECT_EQ(e.result.ticks, plain.ticks);
@@ -170,6 +172,7 @@ TEST(TraceEpisode, TheSinkDoesNotChangeTheEpisode) {
 TEST(TraceEpisode, FailingEpisodeEndsWithRootFailure) {
   const bt::Tree tree = tower().tree("s( pick(red,table) place(red,target) on(green,red) )");
   sim::SymbolicWorld world(tower().grounded);
+  testing::one_tick_actions(world);
   bt::TraceRecorder recorder(0);
   sim::EpisodeOptions options;
   options.on_status_change = recorder.episode_sink();
