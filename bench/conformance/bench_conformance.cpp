@@ -12,7 +12,8 @@
 //       trees with Parallel and memory nodes), each run once in the symbolic world and once in
 //       the physics world without disturbances, through sim::run_episode. Reports agreement on
 //       "the goal holds at the end" over all trees and over those that reach it in either world,
-//       and lists every disagreement. --timing unit gives every action the one tick of before.
+//       and lists every disagreement. --timing unit gives every action the one tick of before (in
+//       the episodes and in the GA that evolves the trees).
 // An episode whose tree acts no more (a tick in which no action started, ran or was halted, twice
 // in a row, with nothing running and the scene at rest: every later tick is the same) ends there
 // as "stuck" (sim::EpisodeWorld::dead_end), so dead random trees cost nothing; that cannot change
@@ -210,7 +211,7 @@ struct Tree {
   bt::Tree tree;
 };
 
-std::vector<Tree> make_trees(const Scene& s, int n, std::uint64_t seed) {
+std::vector<Tree> make_trees(const Scene& s, int n, std::uint64_t seed, bool unit_timing) {
   std::vector<Tree> out;
   std::set<std::string> seen;
   const auto add = [&](const std::string& group, const bt::Tree& t) {
@@ -222,14 +223,21 @@ std::vector<Tree> make_trees(const Scene& s, int n, std::uint64_t seed) {
   const ga::GeneSet genes = ga::GeneSet::from_vocabulary(s.grounded.vocabulary, {"s", "f"});
   const ga::GeneSet all_genes = ga::GeneSet::from_vocabulary(s.grounded.vocabulary, {"s", "f", "p", "sm", "fm"});
   ga::Rng rng(seed);
-  // Evolved: short symbolic GA runs (the GA's own world and default timings), from the planner's
-  // tree and from random starts; every generation's best and the final best.
+  // Evolved: symbolic GA runs of the default 200 generations (the GA's own world and timings),
+  // from the planner's tree and from random starts; every generation's best, so the later,
+  // smaller trees the cost favours are among them.
   const int evolved_share = n / 5;
-  for (int run = 0; static_cast<int>(out.size()) < 1 + evolved_share && run < 40; ++run) {
+  for (int run = 0; static_cast<int>(out.size()) < 1 + evolved_share && run < 24; ++run) {
     ga::Problem problem = ga::symbolic_problem(s.grounded, s.domain);
+    if (unit_timing)  // as the GA evolved before the calibrated timings
+      problem.make_world = [&s]() -> std::unique_ptr<sim::EpisodeWorld> {
+        auto w = std::make_unique<sim::SymbolicWorld>(s.grounded);
+        w->set_timings(std::vector<model::ActionTiming>(s.grounded.actions.size()));
+        return w;
+      };
     problem.planner_tree = s.planner_tree;
     ga::GaConfig config;
-    config.generations = 30;
+    config.generations = 200;
     config.threads = 1;
     config.seed = seed + 101 * static_cast<std::uint64_t>(run);
     config.from = run % 2 == 0 ? ga::Seeding::Planner : ga::Seeding::Random;
@@ -291,7 +299,7 @@ int agree(std::vector<Scene>& scenes, int n, std::uint64_t seed, std::uint64_t m
           bool unit_timing, bool verbose) {
   int worst = 0;
   for (Scene& s : scenes) {
-    const std::vector<Tree> trees = make_trees(s, n, seed);
+    const std::vector<Tree> trees = make_trees(s, n, seed, unit_timing);
     sim::SymbolicWorld symbolic(s.grounded);
     if (unit_timing) symbolic.set_timings(std::vector<model::ActionTiming>(s.grounded.actions.size()));
     StuckEnds sym_world(symbolic), phys_world(*s.physics);
