@@ -40,6 +40,7 @@ struct CompareOptions {
   double drop = -1.0, knock = -1.0, action_failure = -1.0;
   std::size_t max_ground = model::GroundLimits::kDefaultMaxGroundActions;
   bool json = false;
+  PolicyFlags policy;  // of the evaluation episodes: --until (default goal), --replan
 };
 
 // When neither the domain nor a flag disturbs the world, every episode would be the same and
@@ -65,8 +66,9 @@ std::string in_dir(const std::string& dir, const std::string& name) {
 // not depend on the thread count.
 std::vector<std::vector<sim::EpisodeResult>> evaluate(const std::vector<const bt::Tree*>& trees,
                                                       const WorldFactory& factory, std::uint64_t seed, int episodes,
-                                                      std::uint64_t max_ticks, const model::CostWeights& weights,
-                                                      int threads) {
+                                                      std::uint64_t max_ticks, sim::Until until,
+                                                      const ga::EpisodeRunner& runner,
+                                                      const model::CostWeights& weights, int threads) {
   std::vector<std::vector<sim::EpisodeResult>> results(trees.size(), std::vector<sim::EpisodeResult>(episodes));
   ga::EpisodePool pool(factory, threads);
   pool.run(trees.size() * static_cast<std::size_t>(episodes), [&](std::size_t job, sim::EpisodeWorld& world) {
@@ -74,8 +76,10 @@ std::vector<std::vector<sim::EpisodeResult>> evaluate(const std::vector<const bt
     const std::size_t episode = job % static_cast<std::size_t>(episodes);
     sim::EpisodeOptions options;
     options.max_ticks = max_ticks;
+    options.until = until;
     options.seed = sim::episode_seed(seed, episode);
-    results[tree][episode] = sim::run_episode(*trees[tree], world, options, weights);
+    results[tree][episode] = runner ? runner(*trees[tree], world, options, weights)
+                                    : sim::run_episode(*trees[tree], world, options, weights);
   });
   return results;
 }
@@ -178,6 +182,9 @@ int compare_command(const CompareOptions& opt) {
   c.runs = opt.runs;
   c.episodes = opt.episodes;
   c.max_ticks = config.max_ticks;
+  const sim::Until until = until_of(opt.policy, sim::Until::Goal);
+  c.policy = policy_name(until, opt.policy.replan);
+  c.ga_policy = policy_name(config.until, false);
   c.population = config.population();
   c.generations = config.generations;
   c.ga_episodes_per_evaluation = config.episodes;
@@ -268,8 +275,8 @@ int compare_command(const CompareOptions& opt) {
     std::cerr << "evaluating " << trees.size() << " trees on " << opt.episodes << " episodes each..." << std::flush;
   std::vector<const bt::Tree*> tree_pointers;
   for (const auto& t : trees) tree_pointers.push_back(&t);
-  const auto episodes = evaluate(tree_pointers, factory, c.evaluation_seed, opt.episodes, config.max_ticks,
-                                 loaded->domain().cost, opt.ga.threads);
+  const auto episodes = evaluate(tree_pointers, factory, c.evaluation_seed, opt.episodes, config.max_ticks, until,
+                                 episode_runner(*loaded, opt.policy.replan), loaded->domain().cost, opt.ga.threads);
   for (std::size_t i = 0; i < c.results.size(); ++i) fill_figures(c.results[i], episodes[i]);
   if (progress) std::cerr << " done\n";
 
@@ -295,7 +302,7 @@ int compare_command(const CompareOptions& opt) {
   }
   std::cout << c.domain << ": planner vs GA, " << opt.runs << " run(s) of " << c.generations << " generations x "
             << c.population << ", every tree on the same " << opt.episodes << " episodes in the " << c.world
-            << " world";
+            << " world, " << c.policy << " (GA fitness " << c.ga_policy << ")";
   if (c.action_failure_probability > 0) std::cout << ", action failure " << c.action_failure_probability;
   if (c.drop_probability > 0) std::cout << ", drop " << c.drop_probability;
   if (c.knock_probability > 0) std::cout << ", knock " << c.knock_probability;
@@ -346,6 +353,9 @@ CommandRun add_compare_command(CLI::App& app) {
   sub->add_option("--max-ground", opt->max_ground, "Largest number of ground actions to allow")
       ->capture_default_str()
       ->check(count_in(1, 1'000'000'000));
+  add_policy_flags(*sub, opt->policy,
+                   "Default: goal, for the evaluation episodes; the GA's fitness episodes follow the ga: section's "
+                   "until (default status)");
   sub->add_flag("--json", opt->json, "Print comparison.json on stdout");
   return [opt]() { return compare_command(*opt); };
 }

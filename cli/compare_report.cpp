@@ -233,8 +233,10 @@ nlohmann::json comparison_json(const Comparison& c) {
           {"runs", c.runs},
           {"episodes", c.episodes},
           {"max_ticks", c.max_ticks},
+          {"policy", c.policy},
           {"ga",
-           {{"population", c.population},
+           {{"policy", c.ga_policy},
+            {"population", c.population},
             {"generations", c.generations},
             {"episodes_per_evaluation", c.ga_episodes_per_evaluation},
             {"selection", c.selection},
@@ -267,7 +269,7 @@ std::string report_markdown(const Comparison& c) {
   std::string out = "# btforge compare: " + c.domain + "\n\n";
   out += "`" + c.domain_file + "` in the " + c.world + " world, " + disturbance_text(c) + "; seed " +
          std::to_string(c.seed) + ". Every tree was evaluated on the same " + std::to_string(c.episodes) +
-         " episodes.\n\n";
+         " episodes, " + c.policy + " (the GA's fitness episodes: " + c.ga_policy + ").\n\n";
   if (!has_plan(c))
     out += "**The planner found no plan** (" + c.planner_status + "): " + c.planner_reason +
            ". Only the GA from random trees was run.\n\n";

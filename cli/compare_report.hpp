@@ -61,6 +61,8 @@ struct Comparison {
   int runs = 0;                       // R: runs of each GA variant
   int episodes = 0;                   // N: evaluation episodes per tree
   std::uint64_t max_ticks = 0;
+  // The episode policy of the evaluation and of the GA's fitness episodes (cli::policy_name).
+  std::string policy, ga_policy;
   int population = 0, generations = 0, ga_episodes_per_evaluation = 0;
   std::string selection;
   nlohmann::json ga_config;    // ga::to_json of the seeded run's configuration

@@ -37,6 +37,7 @@ struct EvolveOptions {
   double mpi_timeout = 120.0;
   double drop = -1.0, knock = -1.0, action_failure = -1.0;
   std::size_t max_ground = model::GroundLimits::kDefaultMaxGroundActions;
+  PolicyFlags policy;  // of the fitness episodes: --until (default: the ga: section's, else status), --replan
 };
 
 #ifdef BTFORGE_HAS_MPI
@@ -125,6 +126,8 @@ bool resume_flags_agree(const EvolveOptions& opt, const ga::RunState& checkpoint
       {"--episodes", opt.ga.episodes > 0 && opt.ga.episodes != c.episodes, std::to_string(c.episodes),
        std::to_string(opt.ga.episodes)},
       {"--keep-baseline", opt.keep_baseline_given && !c.keep_baseline, "off", "on"},
+      {"--until", !opt.policy.until.empty() && opt.policy.until != sim::to_string(c.until), sim::to_string(c.until),
+       opt.policy.until},
   };
   bool agree = flags_agree(checks, file);
   if (opt.ga.generations > 0 && opt.ga.generations < done) {
@@ -182,10 +185,17 @@ int evolve(const EvolveOptions& opt, MpiSession* mpi) {
   if (!loaded) return kExitInvalid;
   const std::optional<ga::GaConfig> configured = ga_config_with_flags(loaded->domain(), opt.ga, "btforge evolve");
   if (!configured) return kExitInvalid;
-  const ga::GaConfig& config = *configured;
+  ga::GaConfig config = *configured;
+  config.until = until_of(opt.policy, config.until);
+  if (opt.policy.replan && opt.mpi) {
+    std::cerr << "btforge evolve: error: --replan runs episodes on rank 0's threads only; it cannot be combined with "
+                 "--mpi\n";
+    return kExitInvalid;
+  }
 
   std::optional<ga::WorldChoice> world;
   [[maybe_unused]] std::uint64_t max_ticks = config.max_ticks;  // for the MPI workers' episodes
+  [[maybe_unused]] sim::Until until = config.until;
   {
     // Read here for the world and the tick limit; ga::resume reads it again for the rest.
     std::optional<ga::RunState> checkpoint;
@@ -208,6 +218,7 @@ int evolve(const EvolveOptions& opt, MpiSession* mpi) {
     world = choose_world(opt, loaded->domain(), checkpoint ? &*checkpoint : nullptr, !worker);
     if (!world) return kExitInvalid;
     if (checkpoint) max_ticks = checkpoint->config.max_ticks;  // the run's tick limit is the checkpoint's
+    if (checkpoint) until = checkpoint->config.until;
   }
   WorldFactory factory = world_factory(*loaded, world->name, world->disturbances);
   if (!factory) return kExitInvalid;
@@ -228,13 +239,14 @@ int evolve(const EvolveOptions& opt, MpiSession* mpi) {
     mo.timeout_seconds = opt.mpi_timeout;
     mo.log = [](const std::string& line) { std::cerr << "btforge evolve: mpi: " << line << '\n'; };
     mpi->evaluator = std::make_unique<ga::mpi::MpiEvaluator>(MPI_COMM_WORLD, mo);
-    mpi->evaluator->set_settings(ga::EpisodeSettings{loaded->domain().cost, max_ticks});
+    mpi->evaluator->set_settings(ga::EpisodeSettings{loaded->domain().cost, max_ticks, until, nullptr});
     problem.evaluator = mpi->evaluator.get();
   }
 #else
   (void)mpi;
 #endif
   problem.weights = loaded->domain().cost;
+  problem.run_episode = episode_runner(*loaded, opt.policy.replan);
   problem.deterministic = world->name == "symbolic" && ga::is_deterministic(world->disturbances);
   const bool seeded = opt.resume.empty() ? config.from != ga::Seeding::Random || config.keep_baseline : true;
   if (seeded) {
@@ -307,7 +319,8 @@ int evolve(const EvolveOptions& opt, MpiSession* mpi) {
   } else {
     std::cout << loaded->domain().name << ": " << result.generations << " generation(s) of "
               << result.config.population() << " in the " << world->name << " world, seed " << result.config.seed
-              << ", from " << ga::to_string(result.config.from) << '\n';
+              << ", from " << ga::to_string(result.config.from) << ", fitness episodes "
+              << policy_name(result.config.until, opt.policy.replan) << '\n';
     if (!result.best_genome.empty()) {
       std::cout << std::fixed << std::setprecision(2) << "  best cost " << result.best_cost;
       if (result.planner_cost) std::cout << " (planner's tree: " << *result.planner_cost << ")";
@@ -397,6 +410,8 @@ CommandRun add_evolve_command(CLI::App& app) {
   sub->add_option("--max-ground", opt->max_ground, "Largest number of ground actions to allow")
       ->capture_default_str()
       ->check(count_in(1, 1'000'000'000));
+  add_policy_flags(*sub, opt->policy,
+                   "Default: the ga: section's until, else status (a tree that ever fails pays for it)");
   sub->add_flag("--json", opt->json, "Print the summary as JSON on stdout");
   sub->add_flag("--mpi", opt->mpi, "Under mpirun: rank 0 runs the GA, the other ranks evaluate (same result)");
   sub->add_option("--mpi-timeout", opt->mpi_timeout, "With --mpi: seconds a worker may hold work without answering")

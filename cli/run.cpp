@@ -25,13 +25,14 @@ namespace btforge::cli {
 namespace {
 
 struct RunOptions {
-  std::string domain, problem, tree_file, genome, world = "symbolic", trace, record, until = "status";
-  std::size_t episodes = 1;
+  std::string domain, problem, tree_file, genome, world = "symbolic", trace, record;
+  PolicyFlags policy;  // --until (default goal), --replan
+  std::size_t episodes = 1, list_failures = 20;
   std::uint64_t seed = 1;
   double drop = -1.0, knock = -1.0, action_failure = -1.0;
   std::uint64_t max_ticks = 1000;
   std::size_t max_ground = model::GroundLimits::kDefaultMaxGroundActions;
-  bool json = false, replan = false;
+  bool json = false;
 };
 
 nlohmann::json episode_json(const sim::EpisodeResult& r, std::uint64_t seed) {
@@ -66,7 +67,9 @@ int run(const RunOptions& opt) {
     std::cerr << "btforge run: error: --trace wants FILE.btlog (Groot2) or FILE.jsonl\n";
     return kExitInvalid;
   }
-  if (!opt.trace.empty() && opt.replan) {
+  const bool replanning = opt.policy.replan;
+  const sim::Until until = until_of(opt.policy, sim::Until::Goal);
+  if (!opt.trace.empty() && replanning) {
     std::cerr << "btforge run: error: --trace records one fixed tree; it cannot be combined with --replan\n";
     return kExitInvalid;
   }
@@ -104,15 +107,14 @@ int run(const RunOptions& opt) {
   std::unique_ptr<sim::EpisodeWorld> world = factory();
 
   std::unique_ptr<planner::Analysis> analysis;
-  if (opt.replan) analysis = std::make_unique<planner::Analysis>(planner::Problem::from_grounded(loaded->grounded));
+  if (replanning) analysis = std::make_unique<planner::Analysis>(planner::Problem::from_grounded(loaded->grounded));
 
   const auto wall_start = std::chrono::steady_clock::now();
   sim::EpisodeOptions episode;
   episode.max_ticks = opt.max_ticks;
-  episode.until = opt.until == "goal" ? sim::Until::Goal : sim::Until::Status;
+  episode.until = until;
   bt::TraceRecorder recorder;
   nlohmann::json results = nlohmann::json::array();  // per episode: only with --json (memory grows with it)
-  constexpr std::size_t kShownFailures = 20;         // without --json: the first failures, then a count
   std::size_t unshown_failures = 0;
   std::size_t successes = 0, goals_reached = 0, recovered = 0;
   double ticks = 0, cost = 0, sim_seconds = 0;
@@ -133,7 +135,7 @@ int run(const RunOptions& opt) {
     }
     sim::EpisodeWorld& episode_world = record ? record->world() : *world;
     sim::EpisodeResult r;
-    if (opt.replan) {
+    if (replanning) {
       bt::Tree episode_tree = tree;  // every episode starts from the same tree
       replan::ReplanOptions replan;
       replan.episode = episode;
@@ -163,7 +165,7 @@ int run(const RunOptions& opt) {
     ticks += static_cast<double>(r.ticks);
     cost += r.cost;
     sim_seconds += r.sim_seconds;
-    if (opt.json || (r.outcome != sim::Outcome::Success && results.size() < kShownFailures))
+    if (opt.json || (r.outcome != sim::Outcome::Success && results.size() < opt.list_failures))
       results.push_back(episode_json(r, episode.seed));
     else if (r.outcome != sim::Outcome::Success)
       ++unshown_failures;
@@ -182,8 +184,9 @@ int run(const RunOptions& opt) {
                           {"drop_probability", disturbances.drop_probability},
                           {"knock_probability", disturbances.knock_probability},
                           {"action_failure_probability", disturbances.action_failure_probability},
-                          {"replan", opt.replan},
-                          {"until", opt.until},
+                          {"replan", replanning},
+                          {"until", sim::to_string(until)},
+                          {"policy", policy_name(until, replanning)},
                           {"episodes", opt.episodes},
                           {"successes", successes},
                           {"success_rate", static_cast<double>(successes) / n},
@@ -194,12 +197,12 @@ int run(const RunOptions& opt) {
                           {"sim_seconds", sim_seconds},
                           {"wall_seconds", wall},
                           {"results", results}};
-    if (opt.replan) out["failures_recovered"] = recovered;
+    if (replanning) out["failures_recovered"] = recovered;
     std::cout << out.dump(2) << '\n';
     return kExitOk;
   }
   std::cout << loaded->domain().name << ": " << opt.episodes << " episode(s) of " << tree_source << " (" << tree.size()
-            << " nodes) in the " << opt.world << " world, seed " << opt.seed;
+            << " nodes) in the " << opt.world << " world, " << policy_name(until, replanning) << ", seed " << opt.seed;
   if (disturbances.drop_probability > 0) std::cout << ", drop " << disturbances.drop_probability;
   if (disturbances.knock_probability > 0) std::cout << ", knock " << disturbances.knock_probability;
   if (disturbances.action_failure_probability > 0)
@@ -210,7 +213,7 @@ int run(const RunOptions& opt) {
             << ticks / n << ", mean cost " << std::setprecision(2) << cost / n << '\n'
             << "  simulated " << std::setprecision(1) << sim_seconds << " s in " << std::setprecision(3) << wall
             << " s wall\n";
-  if (opt.replan) std::cout << "  replanning recovered " << recovered << " failure(s)\n";
+  if (replanning) std::cout << "  replanning recovered " << recovered << " failure(s)\n";
   for (const auto& r : results) {
     if (r["outcome"] == "success") continue;
     std::cout << "  episode seed " << r["seed"].get<std::uint64_t>() << ": " << r["outcome"].get<std::string>()
@@ -247,13 +250,7 @@ CommandRun add_run_command(CLI::App& app) {
   sub->add_option("--max-ticks", opt->max_ticks, "Tick limit per episode")
       ->capture_default_str()
       ->check(count_in(1, 1'000'000'000));
-  sub->add_option("--until", opt->until,
-                  "status: an episode ends at the tree's first Success or Failure; goal: a failed tree is ticked "
-                  "again until it succeeds or --max-ticks")
-      ->capture_default_str()
-      ->check(CLI::IsMember({"status", "goal"}));
-  sub->add_flag("--replan", opt->replan,
-                "Let the planner expand conditions that fail at run time and the tree does not cover");
+  add_policy_flags(*sub, opt->policy, "Default: goal");
   sub->add_option("--trace", opt->trace, "Record the first episode: FILE.btlog (Groot2 replay) or FILE.jsonl");
   sub->add_option("--record", opt->record,
                   "Record the first episode as FILE.html: 3D scene (physics), tree and events tick by tick, one "
@@ -261,6 +258,10 @@ CommandRun add_run_command(CLI::App& app) {
   sub->add_option("--max-ground", opt->max_ground, "Largest number of ground actions to allow")
       ->capture_default_str()
       ->check(count_in(1, 1'000'000'000));
+  sub->add_option("--list-failures", opt->list_failures,
+                  "Without --json: list this many episodes that did not succeed, then count the rest")
+      ->capture_default_str()
+      ->check(count_in(0, 1'000'000'000));
   sub->add_flag("--json", opt->json, "Print the results as JSON on stdout");
   return [opt]() { return run(*opt); };
 }

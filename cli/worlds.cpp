@@ -1,6 +1,10 @@
 #include "cli/worlds.hpp"
 
 #include <iostream>
+#include <mutex>
+
+#include "planner/analysis.hpp"
+#include "replan/replan.hpp"
 
 #include "sim/symbolic_world.hpp"
 #ifdef BTFORGE_HAS_PHYSICS
@@ -8,6 +12,59 @@
 #endif
 
 namespace btforge::cli {
+
+void add_policy_flags(CLI::App& sub, PolicyFlags& flags, const std::string& default_note) {
+  sub.add_option("--until", flags.until,
+                 "When an episode ends: goal, when the tree succeeds (a failed tree is ticked again; it ends at "
+                 "once when nothing can change, as 'stuck'); status, at the tree's first Success or Failure (the "
+                 "thesis's rule). " +
+                     default_note)
+      ->check(CLI::IsMember({"status", "goal"}));
+  sub.add_flag("--replan", flags.replan,
+               "Let the planner expand conditions that fail at run time and the tree does not cover");
+}
+
+sim::Until until_of(const PolicyFlags& flags, sim::Until fallback) {
+  sim::Until until = fallback;
+  if (!flags.until.empty()) sim::parse_until(flags.until, until);
+  return until;
+}
+
+ga::EpisodeRunner episode_runner(const LoadedDomain& loaded, bool replan) {
+  if (!replan) return nullptr;
+  // planner::Analysis fills caches as it is asked, so each episode borrows one of its own.
+  struct Analyses {
+    const LoadedDomain* loaded;
+    std::mutex mutex;
+    std::vector<std::unique_ptr<planner::Analysis>> free;
+  };
+  auto pool = std::make_shared<Analyses>();
+  pool->loaded = &loaded;
+  return [pool](const bt::Tree& tree, sim::EpisodeWorld& world, const sim::EpisodeOptions& options,
+                const model::CostWeights& weights) {
+    std::unique_ptr<planner::Analysis> analysis;
+    {
+      const std::lock_guard<std::mutex> lock(pool->mutex);
+      if (!pool->free.empty()) {
+        analysis = std::move(pool->free.back());
+        pool->free.pop_back();
+      }
+    }
+    if (!analysis)
+      analysis = std::make_unique<planner::Analysis>(planner::Problem::from_grounded(pool->loaded->grounded));
+    bt::Tree episode_tree = tree;
+    replan::ReplanOptions replan;
+    replan.episode = options;
+    sim::EpisodeResult r = replan::run_episode_with_replanning(*analysis, episode_tree, world, replan, weights);
+    const std::lock_guard<std::mutex> lock(pool->mutex);
+    pool->free.push_back(std::move(analysis));
+    return r;
+  };
+}
+
+std::string policy_name(sim::Until until, bool replan) {
+  return std::string("until ") + sim::to_string(until) + (replan ? ", replanning" : "");
+}
 
 std::vector<std::string> world_names() {
 #ifdef BTFORGE_HAS_PHYSICS

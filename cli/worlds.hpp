@@ -7,6 +7,7 @@
 
 #include "cli/common.hpp"
 #include "ga/episode_pool.hpp"
+#include "ga/evaluation.hpp"
 #include "sim/episode.hpp"
 
 namespace btforge::cli {
@@ -26,6 +27,23 @@ model::Disturbances effective_disturbances(const model::Domain& domain, const st
 std::vector<std::string> world_names();
 
 using WorldFactory = ga::WorldFactory;  // ga/episode_pool.hpp
+
+// The episode policy (/work/CONTRACT.md C7) as run, evolve and compare take it: --until and
+// --replan, defined once so the three commands say the same.
+struct PolicyFlags {
+  std::string until;  // "goal" or "status"; empty: the command's default
+  bool replan = false;
+};
+// Adds --until and --replan; `default_note` ends the --until help ("default: goal").
+void add_policy_flags(CLI::App& sub, PolicyFlags& flags, const std::string& default_note);
+// --until as given, else `fallback`.
+sim::Until until_of(const PolicyFlags& flags, sim::Until fallback);
+// With `replan`, episodes through replan::run_episode_with_replanning on a copy of the tree (so
+// every episode starts from the same tree), callable from several threads at once; else empty
+// (sim::run_episode). `loaded` must outlive it.
+ga::EpisodeRunner episode_runner(const LoadedDomain& loaded, bool replan);
+// What reports print beside a figure: "until goal" or "until status, replanning".
+std::string policy_name(sim::Until until, bool replan);
 
 // A factory for the named world with these disturbances, or nullptr after printing why (an
 // unknown name, a disturbance the world cannot apply, a physics: section error or an init

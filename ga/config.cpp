@@ -199,6 +199,8 @@ ConfigParse read_ga_config(const YAML::Node& ga, const std::string& file, GaConf
       as_int(c.max_episodes, 0);
     } else if (key == "max_ticks") {
       as_u64(c.max_ticks, 1);
+    } else if (key == "until") {
+      if (!v.IsScalar() || !sim::parse_until(v.Scalar(), c.until)) error(v, "ga.until must be goal or status");
     } else if (key == "threads") {
       as_int(c.threads, 0);
     } else if (key == "seed") {
@@ -207,7 +209,7 @@ ConfigParse read_ga_config(const YAML::Node& ga, const std::string& file, GaConf
       error(kv.first, "unknown ga parameter '" + key +
                           "' (known: population elites crossovers mutations generations start_length min_length p_add "
                           "p_delete p_control p_up_node control_nodes selection from keep_baseline "
-                          "allow_identical attempts episodes max_episodes max_ticks threads seed)");
+                          "allow_identical attempts episodes max_episodes max_ticks until threads seed)");
     }
   }
   if (out.ok()) {
@@ -241,6 +243,7 @@ nlohmann::json to_json(const GaConfig& c) {
       {"episodes", c.episodes},
       {"max_episodes", c.max_episodes},
       {"max_ticks", c.max_ticks},
+      {"until", sim::to_string(c.until)},
       {"threads", c.threads},
       {"seed", c.seed},
   };
@@ -269,6 +272,8 @@ GaConfig config_from_json(const nlohmann::json& j) {
   c.episodes = j.at("episodes").get<int>();
   c.max_episodes = j.at("max_episodes").get<int>();
   c.max_ticks = j.at("max_ticks").get<std::uint64_t>();
+  if (j.contains("until") && !sim::parse_until(j.at("until").get<std::string>(), c.until))
+    throw nlohmann::json::other_error::create(501, "bad until", &j);
   c.threads = j.at("threads").get<int>();
   c.seed = j.at("seed").get<std::uint64_t>();
   return c;

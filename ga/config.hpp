@@ -10,6 +10,7 @@
 
 #include "model/diagnostic.hpp"
 #include "model/domain.hpp"
+#include "sim/episode.hpp"
 
 namespace btforge::ga {
 
@@ -42,6 +43,10 @@ struct GaConfig {
   int episodes = 1;              // K episodes per evaluation (disturbed worlds)
   int max_episodes = 0;          // re-evaluations accumulate up to this many; 0 = 4 * K
   std::uint64_t max_ticks = 1000;
+  // When an evaluation episode ends (`until:`, `--until`). The thesis's rule, Status, stays the
+  // GA's default: a tree that ever fails pays for it, which selects trees that cover the
+  // states a disturbance leaves, and a run resumes as it began (older checkpoints lack the key).
+  sim::Until until = sim::Until::Status;
   int threads = 0;  // 0 = every hardware thread; never changes the result
   std::uint64_t seed = 1;
 

@@ -43,8 +43,11 @@ std::vector<std::vector<EpisodeSample>> LocalEvaluator::evaluate(const Evaluatio
         const EvaluationTask& task = batch.tasks[job.task];
         sim::EpisodeOptions options;
         options.max_ticks = impl_->settings.max_ticks;
+        options.until = impl_->settings.until;
         options.seed = sim::episode_seed(batch.run_seed, hashes[job.task], task.first_episode + job.k);
-        const sim::EpisodeResult r = sim::run_episode(task.tree, world, options, impl_->settings.weights);
+        const EpisodeSettings& s = impl_->settings;
+        const sim::EpisodeResult r = s.run_episode ? s.run_episode(task.tree, world, options, s.weights)
+                                                   : sim::run_episode(task.tree, world, options, s.weights);
         out[job.task][job.k] =
             EpisodeSample{r.cost, r.outcome, r.ticks, r.unmet_goals.empty() && r.outcome != sim::Outcome::Error};
       },

@@ -46,9 +46,16 @@ struct EvaluationBatch {
   std::vector<EvaluationTask> tasks;
 };
 
+// Runs one episode as sim::run_episode does (replanning, `evolve --replan`); may be called
+// from several threads at once.
+using EpisodeRunner = std::function<sim::EpisodeResult(const bt::Tree&, sim::EpisodeWorld&, const sim::EpisodeOptions&,
+                                                       const model::CostWeights&)>;
+
 struct EpisodeSettings {
   model::CostWeights weights;
   std::uint64_t max_ticks = 1000;
+  sim::Until until = sim::Until::Status;
+  EpisodeRunner run_episode;  // empty: sim::run_episode (the only one MPI ranks use)
 };
 
 class Evaluator {

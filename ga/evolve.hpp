@@ -31,6 +31,8 @@ struct Problem {
   // What make_world builds, when the caller says: recorded in checkpoints so that a resume can
   // build the same world (the GA itself never reads it); resume refuses a different one.
   std::optional<WorldChoice> world;
+  // Optional: how the local evaluator runs an episode (replanning); empty: sim::run_episode.
+  EpisodeRunner run_episode;
 };
 
 // The symbolic world of a grounded domain with its disturbances (action failures), and whether

@@ -1,6 +1,7 @@
 #include "replan/replan.hpp"
 
 #include <chrono>
+#include <utility>
 
 #include "sim/symbolic_world.hpp"
 
@@ -37,13 +38,15 @@ sim::EpisodeResult run_episode_with_replanning(const planner::Analysis& analysis
 
   world.reset(options.episode.seed);
   bt::Executor executor(t.tree);
-  auto* symbolic = dynamic_cast<sim::SymbolicWorld*>(&world);
+  // Through world.symbolic(), not a cast: the viewer's recorder passes the world through.
+  const sim::SymbolicWorld* symbolic = world.symbolic();
   std::size_t executed = 0;
   planner::LivelockWatch livelock;
   model::State before;
   sim::EpisodeResult result;
   std::uint64_t visits = 0;
   bt::Status status = bt::Status::Running;
+  bt::Status root = bt::Status::Idle, previous_root = bt::Status::Idle;  // after the last two ticks
   sim::SettlePause settle(options.episode.settle_ticks);
   // As sim::run_episode reports them (traces, the viewer); indices are t.tree's at that tick.
   if (options.episode.on_status_change)
@@ -55,6 +58,7 @@ sim::EpisodeResult run_episode_with_replanning(const planner::Analysis& analysis
     visits += executor.visits();
     executor.reset();
     livelock.clear();
+    root = bt::Status::Idle;
   };
   while (result.ticks < options.episode.max_ticks) {
     if (options.on_tree) options.on_tree(result.ticks, t.tree);
@@ -67,10 +71,12 @@ sim::EpisodeResult run_episode_with_replanning(const planner::Analysis& analysis
       }
     }
     const bool paused = settle.pauses(world);
-    if (paused)
+    if (paused) {
       world.advance();
-    else
-      status = executor.tick(world);
+    } else {
+      previous_root = std::exchange(root, executor.tick(world));
+      status = root;
+    }
     ++result.ticks;
     if (std::string fault = world.fault(); !fault.empty()) {
       result.outcome = sim::Outcome::Error;
@@ -79,13 +85,20 @@ sim::EpisodeResult run_episode_with_replanning(const planner::Analysis& analysis
     }
     if (paused) continue;
     // An action that failed although its preconditions hold failed at random: like a
-    // disturbance, it is not the tree looping, and retrying it is the recovery.
+    // disturbance, it is not the tree looping, and retrying it is the recovery. Every world
+    // answers it (the physics world fails place and press so), the symbolic one from its state.
     bool failed_at_random = false;
-    if (symbolic != nullptr) {
+    if (symbolic != nullptr || status == bt::Status::Failure) {
+      const auto applies = [&](model::ActionId a) {
+        if (symbolic != nullptr) return model::applicable(g, a, symbolic->state());
+        for (model::LiteralId p : g.actions[static_cast<std::size_t>(a)].pre)
+          if (!world.evaluate(p)) return false;
+        return true;
+      };
       const auto& now = executor.last_status();
       for (std::size_t i = 0; i < now.size() && !failed_at_random; ++i)
-        failed_at_random = now[i] == bt::Status::Failure && t.tree[i].kind == bt::NodeKind::Action &&
-                           model::applicable(g, t.tree[i].leaf, symbolic->state());
+        failed_at_random =
+            now[i] == bt::Status::Failure && t.tree[i].kind == bt::NodeKind::Action && applies(t.tree[i].leaf);
       if (failed_at_random) {
         livelock.clear();
       }
@@ -116,6 +129,7 @@ sim::EpisodeResult run_episode_with_replanning(const planner::Analysis& analysis
       }
       continue;
     }
+    ++result.tree_failures;
     if (failed_at_random) {
       ++st.failures_recovered;  // the world is where the tree expects it: tick it again
       status = bt::Status::Running;
@@ -179,19 +193,26 @@ sim::EpisodeResult run_episode_with_replanning(const planner::Analysis& analysis
         continue;
       }
     }
+    // Nothing to expand. Under Until::Goal the tree is ticked again unless that cannot change
+    // anything (sim::stuck); a limit of replanning ends the episode either way.
+    const bool at_limit = stop.rfind("replanning ", 0) == 0;
+    if (!at_limit && options.episode.until == sim::Until::Goal && !sim::stuck(previous_root, root, world)) continue;
     result.outcome = sim::Outcome::Failure;
     result.reason = std::move(stop);
+    if (!at_limit && options.episode.until == sim::Until::Goal) result.reason += "; " + sim::stuck_reason();
     break;
   }
   if (result.reason.empty()) {
     if (status == bt::Status::Success) {
       result.outcome = sim::Outcome::Success;
-    } else if (status == bt::Status::Failure) {
+    } else if (status == bt::Status::Failure && options.episode.until == sim::Until::Status) {
       result.outcome = sim::Outcome::Failure;
       result.reason = "the tree returned failure";
     } else {
       result.outcome = sim::Outcome::Timeout;
       result.reason = "tick limit " + std::to_string(options.episode.max_ticks) + " reached";
+      if (result.tree_failures > 0)
+        result.reason += " (the tree failed in " + std::to_string(result.tree_failures) + " tick(s))";
     }
   }
   if (result.outcome != sim::Outcome::Error) executor.halt_all(world);

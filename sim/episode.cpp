@@ -1,5 +1,7 @@
 #include "sim/episode.hpp"
 
+#include <utility>
+
 namespace btforge::sim {
 
 const char* to_string(Outcome outcome) {
@@ -10,6 +12,22 @@ const char* to_string(Outcome outcome) {
     case Outcome::Error: return "error";
   }
   return "?";
+}
+
+const char* to_string(Until until) { return until == Until::Goal ? "goal" : "status"; }
+
+bool parse_until(const std::string& text, Until& until) {
+  if (text == "goal")
+    until = Until::Goal;
+  else if (text == "status")
+    until = Until::Status;
+  else
+    return false;
+  return true;
+}
+
+std::string stuck_reason() {
+  return "stuck: the tree failed with no action running in a world that cannot change on its own";
 }
 
 double episode_cost(const EpisodeResult& result, std::size_t tree_nodes, const model::CostWeights& w) {
@@ -31,14 +49,15 @@ EpisodeResult run_episode(const bt::Tree& tree, EpisodeWorld& world, const Episo
     executor.on_status_change = [&options, &result](std::int32_t node, bt::Status previous, bt::Status now) {
       options.on_status_change(result.ticks, node, previous, now);
     };
-  bt::Status status = bt::Status::Running;
+  bt::Status status = bt::Status::Idle;  // the root after the last tick of the tree
+  bt::Status before = bt::Status::Idle;  // and after the one before it
   SettlePause settle(options.settle_ticks);
   while (result.ticks < options.max_ticks) {
     bool ticked = false;
     if (settle.pauses(world)) {
       world.advance();
     } else {
-      status = executor.tick(world);
+      before = std::exchange(status, executor.tick(world));
       ticked = true;
     }
     ++result.ticks;
@@ -56,6 +75,11 @@ EpisodeResult run_episode(const bt::Tree& tree, EpisodeWorld& world, const Episo
     if (status == bt::Status::Failure && ticked) {
       ++result.tree_failures;
       if (options.until == Until::Status) break;
+      if (stuck(before, status, world)) {
+        result.outcome = Outcome::Failure;
+        result.reason = stuck_reason();
+        break;
+      }
     }
   }
   if (result.reason.empty()) {

@@ -14,15 +14,22 @@ namespace btforge::sim {
 enum class Outcome { Success, Failure, Timeout, Error };
 const char* to_string(Outcome outcome);
 
-// When an episode ends (`run --until`): at the first Success or Failure of the root (Status, the
-// thesis's rule), or only once the tree succeeds, ticking a failed tree again each tick as a
-// robot that ticks its tree at 10 Hz does (Goal). Both end at max_ticks (Timeout), a fault
-// (Error) or a dead end (Failure).
+// When an episode ends (`--until`, /work/CONTRACT.md C7): only once the tree succeeds, ticking a
+// failed tree again each tick as a robot that ticks its tree at 10 Hz does (Goal, the default),
+// or at the first Success or Failure of the root (Status, the thesis's rule). Both end at
+// max_ticks (Timeout), a fault (Error) or a dead end (Failure). Goal also ends at once, as a
+// Failure whose reason starts "stuck:", when ticking again cannot change anything: the root
+// failed in a tick that began and ended with no action running, in a world that is quiescent.
+// Such a tick reads the state and makes starts that fail (which change nothing), so every later
+// tick would repeat it; a dead tree costs one tick, as under Status.
 enum class Until { Status, Goal };
+const char* to_string(Until until);
+// "status" or "goal"; false for anything else.
+bool parse_until(const std::string& text, Until& until);
 
 struct EpisodeOptions {
   std::uint64_t max_ticks = 1000;
-  Until until = Until::Status;
+  Until until = Until::Goal;
   std::uint64_t seed = 0;
   // While something in the world moves on its own (EpisodeWorld::at_rest false: a dropped brick
   // falling and settling) the tree is not ticked, for at most this many ticks in a row: the
@@ -54,6 +61,8 @@ struct EpisodeResult {
   std::vector<BodyPose> final_poses;  // physics: every brick's pose at the end (empty elsewhere)
 };
 
+class SymbolicWorld;
+
 // A world an episode can run in: resettable from a seed, and able to report how far from the goal
 // it ended. Symbolic and physics worlds implement it.
 class EpisodeWorld : public bt::World {
@@ -71,7 +80,26 @@ class EpisodeWorld : public bt::World {
   virtual void report(EpisodeResult& result) const = 0;
   // False while something moves on its own (a dropped brick falling or settling).
   virtual bool at_rest() const { return true; }
+  // Asked when no action runs: true when nothing can then change unless the tree starts one
+  // (nothing moves, no disturbance is pending). The "stuck" end of Until::Goal asks it; a world
+  // that cannot tell says false, and a dead tree then runs to the tick limit.
+  virtual bool quiescent() const { return false; }
+  // The STRIPS world this is, or passes every call through to (the viewer's recorder); nullptr
+  // for other worlds. Replanning reads its state and executed actions (replan/replan.cpp), so a
+  // wrapper that hid it would change how an episode runs.
+  virtual const SymbolicWorld* symbolic() const { return nullptr; }
 };
+
+// The "stuck" test of Until::Goal for one tick. `before` is the root's status after the previous
+// tick of the tree (Idle before the first): Running there is the only way an action can still
+// run, because Running rises from a running action to the root unless a Parallel ends, and a
+// Parallel that ends halts its children. So a root Failure after a tick that followed no Running
+// root began and ended with nothing running.
+inline bool stuck(bt::Status before, bt::Status now, const EpisodeWorld& world) {
+  return now == bt::Status::Failure && before != bt::Status::Running && world.quiescent();
+}
+// The reason of an episode that ended stuck.
+std::string stuck_reason();
 
 // The waiting of EpisodeOptions::settle_ticks: pauses() says whether this tick should only
 // advance the world. Once the limit is spent the tree is ticked again until the world has been

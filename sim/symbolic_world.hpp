@@ -22,6 +22,9 @@ class SymbolicWorld : public EpisodeWorld {
   // Back to the domain's init state; disturbances draw from a generator seeded with `seed`.
   void reset(std::uint64_t seed = 0) override;
   void report(EpisodeResult& result) const override;
+  // Nothing changes here but through an action.
+  bool quiescent() const override { return true; }
+  const SymbolicWorld* symbolic() const override { return this; }
   void set_state(const State& state) { strips_.set_state(state); }
   const State& state() const { return strips_.state(); }
   // Probability that a running action fails at random instead of completing.

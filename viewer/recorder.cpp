@@ -15,7 +15,15 @@ class EpisodeRecorder::Wrapper : public sim::EpisodeWorld {
   }
   std::string fault() const override { return inner_.fault(); }
   void report(sim::EpisodeResult& result) const override { inner_.report(result); }
-  bool at_rest() const override { return inner_.at_rest(); }
+  bool at_rest() const override {
+    // Both episode loops ask this first in every tick (sim::SettlePause), so a leaf reached
+    // after it is the tree's tick, not replanning checking preconditions after the last one.
+    touched_ = false;
+    return inner_.at_rest();
+  }
+  bool quiescent() const override { return inner_.quiescent(); }
+  std::string dead_end() const override { return inner_.dead_end(); }
+  const sim::SymbolicWorld* symbolic() const override { return inner_.symbolic(); }
   bool evaluate(bt::LeafId condition) override {
     touched_ = true;
     return inner_.evaluate(condition);
@@ -37,7 +45,7 @@ class EpisodeRecorder::Wrapper : public sim::EpisodeWorld {
     if (status == bt::Status::Failure) recorder_.action_failed(action);
     return status;
   }
-  bool touched_ = false;
+  mutable bool touched_ = false;
   EpisodeRecorder& recorder_;
   sim::EpisodeWorld& inner_;
 };

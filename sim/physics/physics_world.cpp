@@ -276,6 +276,8 @@ bool PhysicsWorld::at_rest() const {
   return true;
 }
 
+bool PhysicsWorld::quiescent() const { return !impl_->active && !impl_->draws.drop_at() && at_rest(); }
+
 void PhysicsWorld::report(EpisodeResult& result) const {
   result.executed_actions.clear();
   for (model::ActionId a : impl_->executed) result.executed_actions.push_back(impl_->action_name(a));

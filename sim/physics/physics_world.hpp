@@ -54,6 +54,8 @@ class PhysicsWorld : public EpisodeWorld {
   void report(EpisodeResult& result) const override;
   // Every brick asleep (still), in the hand or being pressed.
   bool at_rest() const override;
+  // No skill runs, every brick is at rest and no drop is due.
+  bool quiescent() const override;
 
   bool evaluate(bt::LeafId condition) override;
   bt::Status start(bt::LeafId action) override;

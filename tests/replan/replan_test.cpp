@@ -151,5 +151,85 @@ TEST(Replan, SearchTreeRecoversFromRandomActionFailures) {
   EXPECT_GT(failed_actions, 0);  // the failures did happen and were recovered from
 }
 
+// The symbolic world seen as another world (the physics world is one): every call passes
+// through, but symbolic() is not told, so replanning knows only what evaluate() says.
+class Opaque : public sim::EpisodeWorld {
+ public:
+  explicit Opaque(sim::SymbolicWorld& inner) : inner_(inner) {}
+  void reset(std::uint64_t seed) override { inner_.reset(seed); }
+  void report(sim::EpisodeResult& result) const override { inner_.report(result); }
+  bool quiescent() const override { return inner_.quiescent(); }
+  bool evaluate(bt::LeafId c) override { return inner_.evaluate(c); }
+  bt::Status start(bt::LeafId a) override { return inner_.start(a); }
+  bt::Status resume(bt::LeafId a) override { return inner_.resume(a); }
+  void halt(bt::LeafId a) override { inner_.halt(a); }
+  void advance() override { inner_.advance(); }
+
+ private:
+  sim::SymbolicWorld& inner_;
+};
+
+// A random failure of place or press leaves the tree with nothing to expand (every achiever is
+// already there) while the action's preconditions still hold: replanning retries it in any
+// world, under either policy, and never gives up.
+TEST(Replan, ARandomFailureIsRetriedInEveryWorld) {
+  const auto l = testing::load_file("domains/tower3.yaml");
+  ASSERT_TRUE(l.ok()) << l.errors;
+  const Result planned = plan(l.problem());
+  ASSERT_EQ(planned.status, Status::Solved) << planned.reason;
+  const planner::Analysis analysis(l.problem());
+  for (const sim::Until until : {sim::Until::Status, sim::Until::Goal}) {
+    std::uint64_t recovered = 0;
+    for (std::uint64_t seed = 1; seed <= 40; ++seed) {
+      SCOPED_TRACE("seed " + std::to_string(seed) + ", until " + sim::to_string(until));
+      sim::SymbolicWorld inner(*l.grounded);
+      inner.set_action_failure_probability(0.3);
+      Opaque world(inner);
+      ReplanOptions opt;
+      opt.episode.seed = seed;
+      opt.episode.until = until;
+      ReplanStats stats;
+      bt::Tree tree = planned.tree;
+      const sim::EpisodeResult r = run_episode_with_replanning(analysis, tree, world, opt, l.domain->cost, &stats);
+      EXPECT_EQ(r.outcome, sim::Outcome::Success) << r.reason;
+      recovered += stats.failures_recovered;
+      // The same episode in the symbolic world itself.
+      sim::SymbolicWorld direct(*l.grounded);
+      direct.set_action_failure_probability(0.3);
+      bt::Tree again = planned.tree;
+      const sim::EpisodeResult d = run_episode_with_replanning(analysis, again, direct, opt, l.domain->cost);
+      EXPECT_EQ(d.outcome, r.outcome);
+      EXPECT_EQ(d.ticks, r.ticks);
+      EXPECT_EQ(d.executed_actions, r.executed_actions);
+    }
+    EXPECT_GT(recovered, 10u);
+  }
+}
+
+// Under Until::Goal a tree with nothing left to expand in a world that cannot change ends at
+// once, its reason naming both the condition and that it is stuck.
+TEST(Replan, GoalPolicyEndsAStuckTreeAtOnce) {
+  const auto l = testing::load_file("domains/tower3.yaml");
+  ASSERT_TRUE(l.ok()) << l.errors;
+  const auto& g = *l.grounded;
+  bt::Tree tree = bt::Tree::make_leaf(bt::Node::condition(lit(g, "on(red,target)")));
+  sim::SymbolicWorld world(g);
+  ReplanOptions opt;
+  opt.episode.max_ticks = 1000;
+  opt.episode.until = sim::Until::Goal;
+  opt.before_tick = [&](std::uint64_t tick, sim::EpisodeWorld& w) {
+    if (tick == 0) {
+      model::State s(g.literal_count());
+      for (const char* x : {"holding(red)", "on(green,target)", "on(blue,green)", "on(blue,table)"})
+        s.set(static_cast<std::size_t>(lit(g, x)));
+      static_cast<sim::SymbolicWorld&>(w).set_state(s);
+    }
+  };
+  const sim::EpisodeResult r = run_episode_with_replanning(l.problem(), tree, world, opt, l.domain->cost);
+  EXPECT_EQ(r.outcome, sim::Outcome::Failure);
+  EXPECT_LT(r.ticks, 50u);  // a few ticks of expansions, not the tick limit
+  EXPECT_NE(r.reason.find("stuck:"), std::string::npos) << r.reason;
+}
+
 }  // namespace
 }  // namespace btforge::replan

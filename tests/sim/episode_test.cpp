@@ -36,7 +36,9 @@ TEST(Episode, TreeThatFailsReportsUnmetGoalsAndPenalties) {
   sim::SymbolicWorld world(tower().grounded);
   model::CostWeights w;
   w.failure = 50;
-  const auto r = sim::run_episode(tree, world, {}, w);
+  sim::EpisodeOptions options;
+  options.until = sim::Until::Status;
+  const auto r = sim::run_episode(tree, world, options, w);
   EXPECT_EQ(r.outcome, sim::Outcome::Failure);
   EXPECT_EQ(r.ticks, 3u);
   EXPECT_EQ(r.executed_actions, (std::vector<std::string>{"pick(red,table)", "place(red,target)"}));
@@ -131,8 +133,8 @@ namespace {
 
 using testing::tower;
 
-// `run --until goal`: a tree that fails is ticked again (as a robot ticking at 10 Hz does)
-// until it succeeds; `--until status` (the default) ends at the first Failure.
+// `run --until goal` (the default): a tree that fails is ticked again (as a robot ticking at
+// 10 Hz does) until it succeeds; `--until status` ends at the first Failure.
 TEST(EpisodeUntil, GoalKeepsTickingAFailedTreeUntilItSucceeds) {
   const bt::Tree tree =
       tower().tree(testing::slurp(std::string(BTFORGE_SOURCE_DIR) + "/tests/data/tower3.solution.genome"));
@@ -143,6 +145,7 @@ TEST(EpisodeUntil, GoalKeepsTickingAFailedTreeUntilItSucceeds) {
   for (std::uint64_t seed = 0; seed < 50 && !found; ++seed) {
     sim::EpisodeOptions options;
     options.seed = seed;
+    options.until = sim::Until::Status;
     if (sim::run_episode(tree, world, options, tower().domain.cost).outcome == sim::Outcome::Failure) {
       failing_seed = seed;
       found = true;
@@ -158,9 +161,16 @@ TEST(EpisodeUntil, GoalKeepsTickingAFailedTreeUntilItSucceeds) {
   EXPECT_TRUE(r.unmet_goals.empty());
 }
 
+// A world where something might still happen on its own: the stuck end never applies.
+class Restless : public sim::SymbolicWorld {
+ public:
+  using sim::SymbolicWorld::SymbolicWorld;
+  bool quiescent() const override { return false; }
+};
+
 TEST(EpisodeUntil, GoalEndsAtTheTickLimitNamingTheFailedTicks) {
   const bt::Tree tree = tower().tree("s( on(green,red) )");  // fails every tick, never succeeds
-  sim::SymbolicWorld world(tower().grounded);
+  Restless world(tower().grounded);
   sim::EpisodeOptions options;
   options.max_ticks = 20;
   options.until = sim::Until::Goal;
@@ -169,10 +179,49 @@ TEST(EpisodeUntil, GoalEndsAtTheTickLimitNamingTheFailedTicks) {
   EXPECT_EQ(r.ticks, 20u);
   EXPECT_EQ(r.tree_failures, 20u);
   EXPECT_NE(r.reason.find("the tree failed in 20 tick(s)"), std::string::npos) << r.reason;
-  options.until = sim::Until::Status;  // the default ends at once
+  options.until = sim::Until::Status;
   const auto once = sim::run_episode(tree, world, options, tower().domain.cost);
   EXPECT_EQ(once.outcome, sim::Outcome::Failure);
   EXPECT_EQ(once.ticks, 1u);
+}
+
+TEST(EpisodeUntil, TheDefaultIsGoal) { EXPECT_EQ(sim::EpisodeOptions{}.until, sim::Until::Goal); }
+
+// A dead tree in the symbolic world (quiescent): the root fails in a tick that began with
+// nothing running, so every later tick would be the same; the episode ends there.
+TEST(EpisodeUntil, GoalEndsAtOnceWhenTheTreeIsStuck) {
+  sim::SymbolicWorld world(tower().grounded);
+  sim::EpisodeOptions options;
+  options.max_ticks = 1000;
+  const auto dead = sim::run_episode(tower().tree("s( on(green,red) )"), world, options, tower().domain.cost);
+  EXPECT_EQ(dead.outcome, sim::Outcome::Failure);
+  EXPECT_EQ(dead.ticks, 1u);
+  EXPECT_EQ(dead.reason.rfind("stuck:", 0), 0u) << dead.reason;
+  // The root fails right after place completes: the next tick (pick's start fails) is stuck.
+  const auto r = sim::run_episode(tower().tree("s( pick(red,table) place(red,target) on(green,red) )"), world, options,
+                                  tower().domain.cost);
+  EXPECT_EQ(r.outcome, sim::Outcome::Failure);
+  EXPECT_EQ(r.ticks, 4u);
+  EXPECT_EQ(r.tree_failures, 2u);
+  EXPECT_EQ(r.reason, sim::stuck_reason());
+}
+
+// A random failure ends the tick with nothing running, but the tick began with the action
+// running: not stuck, and the retry succeeds.
+TEST(EpisodeUntil, ARandomFailureIsNotStuck) {
+  const bt::Tree tree =
+      tower().tree(testing::slurp(std::string(BTFORGE_SOURCE_DIR) + "/tests/data/tower3.solution.genome"));
+  sim::SymbolicWorld world(tower().grounded);
+  world.set_action_failure_probability(0.3);
+  int retried = 0;
+  for (std::uint64_t seed = 0; seed < 20; ++seed) {
+    sim::EpisodeOptions options;
+    options.seed = seed;
+    const auto r = sim::run_episode(tree, world, options, tower().domain.cost);
+    EXPECT_EQ(r.outcome, sim::Outcome::Success) << "seed " << seed << ": " << r.reason;
+    retried += r.tree_failures > 0;
+  }
+  EXPECT_GT(retried, 0);
 }
 
 }  // namespace

@@ -172,6 +172,7 @@ TEST(TraceEpisode, FailingEpisodeEndsWithRootFailure) {
   sim::SymbolicWorld world(tower().grounded);
   bt::TraceRecorder recorder(0);
   sim::EpisodeOptions options;
+  options.until = sim::Until::Status;
   options.on_status_change = recorder.episode_sink();
   const auto r = sim::run_episode(tree, world, options, tower().domain.cost);
   ASSERT_EQ(r.outcome, sim::Outcome::Failure);
