@@ -55,7 +55,7 @@ struct EpisodeSettings {
   model::CostWeights weights;
   std::uint64_t max_ticks = 1000;
   sim::Until until = sim::Until::Status;
-  EpisodeRunner run_episode;  // empty: sim::run_episode (the only one MPI ranks use)
+  EpisodeRunner run_episode = nullptr;  // empty: sim::run_episode (the only one MPI ranks use)
 };
 
 class Evaluator {

@@ -75,7 +75,7 @@ TEST(CliRun, TowerSolutionSucceedsInEveryEpisode) {
 TEST(CliRun, RandomActionFailuresAreReproducibleFromTheSeed) {
   const std::string cmd =
       "run domains/tower3.yaml --tree tests/data/tower3.solution.genome --episodes 20 "
-      "--action-failure 0.3 --max-ticks 30 --json --seed ";
+      "--action-failure 0.3 --max-ticks 30 --until status --json --seed ";
   const auto a = nlohmann::json::parse(run_cli(cmd + "11").out);
   const auto b = nlohmann::json::parse(run_cli(cmd + "11").out);
   EXPECT_EQ(a["results"], b["results"]);
@@ -306,13 +306,50 @@ TEST(CliRun, TraceWritesAGroot2LogAndJsonLines) {
 
 TEST(CliRun, ReplanRecoversFromRandomActionFailures) {
   const std::string args = "run domains/tower3.yaml --episodes 20 --action-failure 0.2 --seed 5 --json";
-  const auto plain = nlohmann::json::parse(run_cli(args).out);
-  const auto r = run_cli(args + " --replan");
+  const auto plain = nlohmann::json::parse(run_cli(args + " --until status").out);
+  const auto r = run_cli(args + " --until status --replan");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto replanned = nlohmann::json::parse(r.out);
   EXPECT_TRUE(replanned["replan"].get<bool>());
   EXPECT_GE(replanned["successes"].get<int>(), plain["successes"].get<int>());
   EXPECT_LT(plain["successes"].get<int>(), 20);  // without replanning some episodes fail
+}
+
+// C7: the default policy ticks a failed tree again, so the planner's tree recovers from random
+// failures by itself; every output names the policy.
+TEST(CliRun, TheDefaultPolicyIsUntilGoalAndIsNamed) {
+  const std::string args = "run domains/tower3.yaml --episodes 20 --action-failure 0.2 --seed 5";
+  const auto j = nlohmann::json::parse(run_cli(args + " --json").out);
+  EXPECT_EQ(j["until"], "goal");
+  EXPECT_EQ(j["policy"], "until goal");
+  EXPECT_EQ(j["successes"].get<int>(), 20);
+  const auto status = nlohmann::json::parse(run_cli(args + " --json --until status --replan").out);
+  EXPECT_EQ(status["policy"], "until status, replanning");
+  const auto text = run_cli(args + " --until status --list-failures 0");
+  ASSERT_EQ(text.exit_code, 0) << text.err;
+  EXPECT_NE(text.out.find("symbolic world, until status, seed 5"), std::string::npos) << text.out;
+  EXPECT_EQ(text.out.find("episode seed"), std::string::npos) << "--list-failures 0 lists none";
+  EXPECT_NE(text.out.find("more episode(s) that did not succeed"), std::string::npos) << text.out;
+}
+
+// A dead tree costs one tick under the default policy, not the tick limit.
+TEST(CliRun, AStuckTreeEndsAtOnce) {
+  const auto j = nlohmann::json::parse(
+      run_cli("run domains/tower3.yaml --genome 's( on(green,red) )' --max-ticks 1000 --json").out);
+  EXPECT_EQ(j["results"][0]["outcome"], "failure");
+  EXPECT_EQ(j["results"][0]["ticks"], 1);
+  EXPECT_EQ(j["results"][0]["reason"].get<std::string>().rfind("stuck:", 0), 0u) << j["results"][0]["reason"];
+}
+
+TEST(CliEvolve, TheFitnessPolicyIsSelectableAndNamed) {
+  const std::string args = "evolve domains/tower3.yaml --generations 2 --population 4 --threads 1 --seed 1";
+  const auto plain = run_cli(args);
+  ASSERT_EQ(plain.exit_code, 0) << plain.err;
+  EXPECT_NE(plain.out.find("fitness episodes until status"), std::string::npos) << plain.out;
+  const auto goal = run_cli(args + " --until goal --replan --action-failure 0.2 --json");
+  ASSERT_EQ(goal.exit_code, 0) << goal.err;
+  EXPECT_EQ(nlohmann::json::parse(goal.out)["config"]["until"], "goal");
+  EXPECT_EQ(run_cli(args + " --until sometimes").exit_code, 2);
 }
 
 #ifdef BTFORGE_HAS_PHYSICS

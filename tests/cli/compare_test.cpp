@@ -304,6 +304,28 @@ TEST(CliCompare, WritesEveryFileAndExitsZero) {
     EXPECT_NE(entry.path().extension(), ".tmp") << "temporary file left behind: " << entry.path();
 }
 
+// C7: the evaluation's policy (default until goal) and the GA's fitness policy are named in the
+// JSON and in the report beside the figures.
+TEST(CliCompare, ThePolicyIsNamedInTheJsonAndTheReport) {
+  const auto& run = tower_run();
+  ASSERT_EQ(run.result.exit_code, 0) << run.result.err;
+  const auto j = nlohmann::json::parse(run.result.out);
+  EXPECT_EQ(j["policy"], "until goal");
+  EXPECT_EQ(j["ga"]["policy"], "until status");
+  EXPECT_NE(read_all(run.dir + "/report.md").find("episodes, until goal (the GA's fitness episodes: until status)"),
+            std::string::npos);
+}
+
+TEST(CliCompare, TakesUntilAndReplan) {
+  const std::string dir = ::testing::TempDir() + "compare_policy_" + std::to_string(::getpid());
+  const auto r = run_cli(
+      "compare domains/tower3.yaml --runs 1 --generations 2 --population 4 --episodes 5 --seed 3 "
+      "--threads 1 --until status --replan --json --out " +
+      dir);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(nlohmann::json::parse(r.out)["policy"], "until status, replanning");
+}
+
 TEST(CliCompare, ReportNumbersMatchTheCsv) {
   const auto& run = tower_run();
   ASSERT_EQ(run.result.exit_code, 0) << run.result.err;
