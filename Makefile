@@ -25,13 +25,15 @@ build: deps
 	cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=Release $(LAUNCHER) $(if $(CI),-DBTFORGE_WERROR=ON) $(CMAKE_FLAGS)
 	cmake --build $(BUILD) -j$(JOBS)
 
-# Plans the tower, runs it in the symbolic world with random action failures and in the physics
-# world with drops, and evolves a cheaper tree from the planner's.
+# Plans the tower, runs it in the symbolic world with random action failures (ticked until it
+# succeeds, then under the thesis's rule, which ends an episode at the tree's first failure: the
+# difference is the success-rate line) and in the physics world with drops, and evolves a
+# cheaper tree from the planner's.
 demo: build
 	$(BTFORGE) check domains/tower3.yaml
 	$(BTFORGE) plan domains/tower3.yaml --format text
 	$(BTFORGE) run domains/tower3.yaml --episodes 100 --action-failure 0.1 --seed 1
-	$(BTFORGE) run domains/tower3.yaml --episodes 100 --action-failure 0.1 --seed 1 --replan
+	$(BTFORGE) run domains/tower3.yaml --episodes 100 --action-failure 0.1 --seed 1 --until status --list-failures 0
 	$(BTFORGE) run domains/tower3.yaml --world physics --drop 0.2 --episodes 10 --seed 1
 	$(BTFORGE) evolve domains/tower3.yaml --generations 200 --seed 1
 

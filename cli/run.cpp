@@ -222,7 +222,8 @@ int run(const RunOptions& opt) {
     std::cout << '\n';
   }
   if (unshown_failures > 0)
-    std::cout << "  ... and " << unshown_failures << " more episode(s) that did not succeed (--json lists all)\n";
+    std::cout << "  " << (results.empty() ? "" : "... and ") << unshown_failures << (results.empty() ? "" : " more")
+              << " episode(s) that did not succeed (--json lists all)\n";
   return kExitOk;
 }
 
