@@ -113,20 +113,30 @@ TEST(Replan, ReportsWhenNothingIsLeftToExpand) {
   ASSERT_TRUE(l.ok()) << l.errors;
   const auto& g = *l.grounded;
   bt::Tree tree = bt::Tree::make_leaf(bt::Node::condition(lit(g, "on(red,target)")));
-  sim::SymbolicWorld world(g);
-  ReplanOptions opt;
-  opt.episode.max_ticks = 100;
-  opt.before_tick = [&](std::uint64_t tick, sim::EpisodeWorld& w) {
-    if (tick == 0) {  // nothing is clear and the hand is full: stuck for good
-      model::State s(g.literal_count());
-      for (const char* x : {"holding(red)", "on(green,target)", "on(blue,green)", "on(blue,table)"})
-        s.set(static_cast<std::size_t>(lit(g, x)));
-      static_cast<sim::SymbolicWorld&>(w).set_state(s);
+  for (const sim::Until until : {sim::Until::Status, sim::Until::Goal}) {
+    sim::SymbolicWorld world(g);
+    ReplanOptions opt;
+    opt.episode.max_ticks = 1000;
+    opt.episode.until = until;
+    opt.before_tick = [&](std::uint64_t tick, sim::EpisodeWorld& w) {
+      if (tick == 0) {  // nothing is clear and the hand is full: stuck for good
+        model::State s(g.literal_count());
+        for (const char* x : {"holding(red)", "on(green,target)", "on(blue,green)", "on(blue,table)"})
+          s.set(static_cast<std::size_t>(lit(g, x)));
+        static_cast<sim::SymbolicWorld&>(w).set_state(s);
+      }
+    };
+    bt::Tree episode_tree = tree;
+    const sim::EpisodeResult r = run_episode_with_replanning(l.problem(), episode_tree, world, opt, l.domain->cost);
+    EXPECT_EQ(r.outcome, sim::Outcome::Failure) << r.reason;
+    EXPECT_FALSE(r.reason.empty());
+    // Until::Goal ticks again only while that could change something: here it cannot, so the
+    // episode ends after a few ticks of expansions, not at the tick limit, and says so.
+    EXPECT_LT(r.ticks, 50u);
+    if (until == sim::Until::Goal) {
+      EXPECT_NE(r.reason.find("stuck:"), std::string::npos) << r.reason;
     }
-  };
-  const sim::EpisodeResult r = run_episode_with_replanning(l.problem(), tree, world, opt, l.domain->cost);
-  EXPECT_NE(r.outcome, sim::Outcome::Success);
-  EXPECT_FALSE(r.reason.empty());
+  }
 }
 
 // A task PA-BT gives up on: the search's tree, with replanning, recovers from random failures.
@@ -204,31 +214,6 @@ TEST(Replan, ARandomFailureIsRetriedInEveryWorld) {
     }
     EXPECT_GT(recovered, 10u);
   }
-}
-
-// Under Until::Goal a tree with nothing left to expand in a world that cannot change ends at
-// once, its reason naming both the condition and that it is stuck.
-TEST(Replan, GoalPolicyEndsAStuckTreeAtOnce) {
-  const auto l = testing::load_file("domains/tower3.yaml");
-  ASSERT_TRUE(l.ok()) << l.errors;
-  const auto& g = *l.grounded;
-  bt::Tree tree = bt::Tree::make_leaf(bt::Node::condition(lit(g, "on(red,target)")));
-  sim::SymbolicWorld world(g);
-  ReplanOptions opt;
-  opt.episode.max_ticks = 1000;
-  opt.episode.until = sim::Until::Goal;
-  opt.before_tick = [&](std::uint64_t tick, sim::EpisodeWorld& w) {
-    if (tick == 0) {
-      model::State s(g.literal_count());
-      for (const char* x : {"holding(red)", "on(green,target)", "on(blue,green)", "on(blue,table)"})
-        s.set(static_cast<std::size_t>(lit(g, x)));
-      static_cast<sim::SymbolicWorld&>(w).set_state(s);
-    }
-  };
-  const sim::EpisodeResult r = run_episode_with_replanning(l.problem(), tree, world, opt, l.domain->cost);
-  EXPECT_EQ(r.outcome, sim::Outcome::Failure);
-  EXPECT_LT(r.ticks, 50u);  // a few ticks of expansions, not the tick limit
-  EXPECT_NE(r.reason.find("stuck:"), std::string::npos) << r.reason;
 }
 
 }  // namespace
