@@ -14,8 +14,9 @@ namespace {
 
 struct EpisodeTest : Tower3PhysicsTest {
   static sim::EpisodeResult run(sim::physics::PhysicsWorld& world, const std::string& genome, std::uint64_t seed,
-                                std::uint64_t max_ticks = 1500) {
+                                std::uint64_t max_ticks = 1500, sim::Until until = sim::Until::Goal) {
     sim::EpisodeOptions options;
+    options.until = until;
     options.seed = seed;
     options.max_ticks = max_ticks;
     const bt::Tree tree = tower->tree(genome);
@@ -47,8 +48,9 @@ TEST_F(EpisodeTest, ReactiveTreeRecoversFromDrops) {
     EXPECT_GE(world->stats().drops, 1u) << "seed " << seed;
     EXPECT_EQ(r.outcome, sim::Outcome::Success) << "seed " << seed << ": " << r.reason;
     EXPECT_TRUE(r.unmet_goals.empty()) << "seed " << seed;
-    // The open-loop sequence of the same actions, with the same drops, cannot recover.
-    const auto open = run(*world, open_loop_tower_genome(), seed, 3000);
+    // The open-loop sequence of the same actions, with the same drops, cannot recover: its first
+    // failure is the drop (ticked again, until goal, it later meets a dead end instead).
+    const auto open = run(*world, open_loop_tower_genome(), seed, 3000, sim::Until::Status);
     EXPECT_EQ(open.outcome, sim::Outcome::Failure) << "seed " << seed;
     EXPECT_NE(open.reason.find("lost from the grasp"), std::string::npos) << open.reason;
   }
