@@ -332,12 +332,15 @@ TEST(SafeMemory, RunMemoryDoesNotGrowWithEpisodesWithoutJson) {
 #if defined(__SANITIZE_ADDRESS__)
   GTEST_SKIP() << "AddressSanitizer's quarantine keeps freed memory resident; the Release suite checks this";
 #endif
-  const long few = measure({"run", "domains/tower3.yaml", "--episodes", "3000", "--action-failure", "0.5"}).kib;
-  const long many = measure({"run", "domains/tower3.yaml", "--episodes", "300000", "--action-failure", "0.5"}).kib;
+  const long few =
+      measure({"run", "domains/tower3.yaml", "--episodes", "3000", "--action-failure", "0.5", "--until", "status"}).kib;
+  const long many =
+      measure({"run", "domains/tower3.yaml", "--episodes", "300000", "--action-failure", "0.5", "--until", "status"})
+          .kib;
   ASSERT_GT(few, 0);
   ASSERT_GT(many, 0);
   EXPECT_LT(many, few + 10 * 1024) << "KiB: " << few << " for 3000 episodes, " << many << " for 300000";
-  const auto r = run_cli("run domains/tower3.yaml --episodes 100 --action-failure 0.5");
+  const auto r = run_cli("run domains/tower3.yaml --episodes 100 --action-failure 0.5 --until status");
   EXPECT_NE(r.out.find("more episode(s) that did not succeed"), std::string::npos) << r.out;
 }
 
