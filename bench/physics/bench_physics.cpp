@@ -1,9 +1,10 @@
 // Physics scenario benchmark (one core):
-//   bench_physics rtf [--episodes N] [--drop P] [--seed S] [--planner]   real-time factor of
-//                                     episodes of the thesis's tree (--planner, or a --domain
-//                                     without --genome: the planner's tree), and the slowest
-//                                     simulated second (what the crawl guard measures)
-//   bench_physics reliability [--episodes N] [--drop P] [--seed S] [--until status|goal] [--replan]
+//   bench_physics rtf [--episodes N] [--drop P] [--knock P] [--seed S] [--planner]   real-time
+//                                     factor of episodes of the thesis's tree (--planner, or a
+//                                     --domain without --genome: the planner's tree), the slowest
+//                                     tick and simulated second in realizations (what the crawl
+//                                     guard counts), crawls, and how far dropped bricks came to rest
+//   bench_physics reliability [--episodes N] [--drop P] [--knock P] [--seed S] [--until status|goal] [--replan]
 //                             [--rows planner,replan,thesis,open]
 //                                     the planner's tree, with --replan also the planner's tree
 //                                     re-expanded at run time (`btforge run --replan`), the
@@ -54,11 +55,15 @@ struct Totals {
   std::vector<std::string> failures;  // "episode E: outcome: reason", one per episode that did not succeed
   double sim_seconds = 0.0, wall_seconds = 0.0, cpu_seconds = 0.0;
   std::uint64_t drops = 0, realizations = 0, steps = 0, reinitialisations = 0;
-  double slowest_second_cpu = 0.0;  // the most CPU seconds one simulated second took
-  double slowest_tick_cpu = 0.0;    // and one 0.1 s tick
+  std::uint64_t slowest_second = 0;  // the most realizations one simulated second took
+  std::uint64_t slowest_tick = 0;    // and one 0.1 s tick (what the crawl guard counts)
+  int crawls = 0;                    // episodes the crawl guard ended
+  int far_drops = 0;                 // episodes with a dropped brick at rest > kFarDrop from where it fell
+  double farthest_drop = 0.0;        // m
 };
 
-int only_episode = -1;  // --only E: run just episode E (for looking into one)
+constexpr double kFarDrop = 0.15;  // m: a dropped brick resting farther than this was thrown
+int only_episode = -1;             // --only E: run just episode E (for looking into one)
 sim::Until until = sim::Until::Status;
 
 // Runs `tree` in `world`; with `replan`, each episode re-expands a copy of it at run time as
@@ -99,16 +104,21 @@ Totals run(const bt::Tree& tree, sim::physics::PhysicsWorld& world, const model:
     t.realizations += stats.realizations;
     t.steps += stats.steps;
     t.reinitialisations += stats.reinitialisations;
-    t.slowest_second_cpu = std::max(t.slowest_second_cpu, stats.slowest_second_cpu);
-    t.slowest_tick_cpu = std::max(t.slowest_tick_cpu, stats.slowest_tick_cpu);
+    t.slowest_second = std::max(t.slowest_second, stats.slowest_second_realizations);
+    t.slowest_tick = std::max(t.slowest_tick, stats.slowest_tick_realizations);
+    t.crawls += r.reason.find("crawls") != std::string::npos;
+    t.far_drops += stats.farthest_drop_rest > kFarDrop;
+    t.farthest_drop = std::max(t.farthest_drop, stats.farthest_drop_rest);
     if (verbose)
       std::printf(
           "  episode %3d: %-7s %5.1f s sim, drops %llu, steps %llu, realizations %llu, restarts %llu, retried "
-          "%llu, slowest second %.3f s CPU, slowest tick %.3f%s%s\n",
+          "%llu, slowest second %llu realizations, slowest tick %llu, farthest drop rest %.3f m%s%s\n",
           e, sim::to_string(r.outcome), r.sim_seconds, static_cast<unsigned long long>(stats.drops),
           static_cast<unsigned long long>(stats.steps), static_cast<unsigned long long>(stats.realizations),
           static_cast<unsigned long long>(stats.reinitialisations),
-          static_cast<unsigned long long>(stats.retried_steps), stats.slowest_second_cpu, stats.slowest_tick_cpu,
+          static_cast<unsigned long long>(stats.retried_steps),
+          static_cast<unsigned long long>(stats.slowest_second_realizations),
+          static_cast<unsigned long long>(stats.slowest_tick_realizations), stats.farthest_drop_rest,
           r.reason.empty() ? "" : ": ", r.reason.c_str());
     if (verbose && only_episode >= 0) {
       for (const auto& a : r.executed_actions) std::printf("    executed %s\n", a.c_str());
@@ -136,6 +146,7 @@ int main(int argc, char** argv) {
   const std::string mode = argv[1];
   int episodes = mode == "rtf" ? 10 : 100;
   double drop = mode == "rtf" ? 0.0 : 0.2;
+  double knock = -1.0;  // < 0: the domain's
   std::uint64_t seed = 1;
   bool verbose = false, use_planner = false;
   std::string rows = "planner,thesis,open";
@@ -155,6 +166,8 @@ int main(int argc, char** argv) {
       episodes = std::atoi(next().c_str());
     else if (a == "--drop")
       drop = std::atof(next().c_str());
+    else if (a == "--knock")
+      knock = std::atof(next().c_str());
     else if (a == "--seed")
       seed = std::strtoull(next().c_str(), nullptr, 10);
     else if (a == "--domain") {
@@ -201,6 +214,7 @@ int main(int argc, char** argv) {
   auto& world = *created.world;
   model::Disturbances disturbances = domain.disturbances;
   disturbances.drop_probability = drop;
+  if (knock >= 0.0) disturbances.knock_probability = knock;
   world.set_disturbances(disturbances);
 
   auto parse = [&](const std::string& text) {
@@ -227,12 +241,14 @@ int main(int argc, char** argv) {
         "%s, %s, drop probability %.2f, %d episodes: %d succeeded, %.1f s simulated in %.3f s "
         "CPU (%.3f s wall): real-time factor %.1f per CPU second (%.1f per wall second); %.1f ms CPU per "
         "episode; %llu drops, %.0f steps and %.0f realizations per simulated second, %llu restarts; slowest "
-        "simulated second %.3f s CPU, slowest tick %.3f s CPU\n",
+        "simulated second %llu realizations, slowest tick %llu; %d crawls; farthest drop rest %.3f m (%d episodes "
+        "over %.2f m)\n",
         name, use_planner ? "planner's tree" : "reactive tree", drop, t.episodes, t.successes, t.sim_seconds,
         t.cpu_seconds, t.wall_seconds, t.sim_seconds / t.cpu_seconds, t.sim_seconds / t.wall_seconds,
         1000.0 * t.cpu_seconds / t.episodes, static_cast<unsigned long long>(t.drops),
         static_cast<double>(t.steps) / t.sim_seconds, static_cast<double>(t.realizations) / t.sim_seconds,
-        static_cast<unsigned long long>(t.reinitialisations), t.slowest_second_cpu, t.slowest_tick_cpu);
+        static_cast<unsigned long long>(t.reinitialisations), static_cast<unsigned long long>(t.slowest_second),
+        static_cast<unsigned long long>(t.slowest_tick), t.crawls, t.farthest_drop, t.far_drops, kFarDrop);
     return 0;
   }
   if (mode == "reliability") {
@@ -254,10 +270,12 @@ int main(int argc, char** argv) {
       if (verbose) std::printf("%s:\n", label);
       const Totals t = run(tree, world, domain, episodes, seed, verbose, replan);
       std::printf(
-          "  %-16s %d/%d succeeded (%.0f%%), %d unrecoverable (named), %d numerical errors, %llu drops, RTF "
-          "%.1f per CPU s\n",
-          label, t.successes, t.episodes, 100.0 * t.successes / t.episodes, t.unrecoverable, t.errors,
-          static_cast<unsigned long long>(t.drops), t.sim_seconds / t.cpu_seconds);
+          "  %-16s %d/%d succeeded (%.0f%%), %d unrecoverable (named), %d numerical errors (%d crawls), %llu "
+          "drops, %d episodes with a dropped brick at rest over %.2f m from where it fell (farthest %.3f m), "
+          "slowest tick %llu realizations, RTF %.1f per CPU s\n",
+          label, t.successes, t.episodes, 100.0 * t.successes / t.episodes, t.unrecoverable, t.errors, t.crawls,
+          static_cast<unsigned long long>(t.drops), t.far_drops, kFarDrop, t.farthest_drop,
+          static_cast<unsigned long long>(t.slowest_tick), t.sim_seconds / t.cpu_seconds);
       for (const auto& f : t.failures) std::printf("    %s\n", f.c_str());
     };
     if (wanted("planner")) report("planner's tree:", planned.tree);

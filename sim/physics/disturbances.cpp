@@ -2,6 +2,9 @@
 // makes a drop, knocks a placed brick back to its start, sets a skill's random failure.
 #include "sim/physics/disturbances.hpp"
 
+#include <algorithm>
+#include <cmath>
+
 #include <Simbody.h>
 
 #include "sim/physics/physics_world_impl.hpp"
@@ -62,8 +65,20 @@ void PhysicsWorld::Impl::maybe_fail(Skill& skill) {
 
 void PhysicsWorld::Impl::drop_if_due() {
   if (!draws.drop_due(now())) return;
-  if (scene.control().grasped >= 0) ++stats.drops;
+  if (const int held = scene.control().grasped; held >= 0) {
+    ++stats.drops;
+    dropped_at[static_cast<std::size_t>(held)] = brick_transform(static_cast<std::size_t>(held)).p();
+  }
   release();
+}
+
+void PhysicsWorld::Impl::note_drop_rests() {
+  for (std::size_t i = 0; i < dropped_at.size(); ++i) {
+    if (!dropped_at[i] || (!asleep(i) && static_cast<int>(i) != scene.control().grasped)) continue;
+    const SimTK::Vec3 d = brick_transform(i).p() - *dropped_at[i];
+    stats.farthest_drop_rest = std::max(stats.farthest_drop_rest, std::hypot(d[0], d[1]));
+    dropped_at[i].reset();
+  }
 }
 
 }  // namespace btforge::sim::physics

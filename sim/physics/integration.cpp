@@ -103,9 +103,8 @@ bool PhysicsWorld::Impl::step_to(double until) {
     // In chunks, so a crawl is caught within a chunk of steps.
     if (integ->step_to(until, static_cast<int>(std::min<std::uint64_t>(budget - used, CrawlGuard::kCheckSteps))))
       return true;
-    const double cpu = thread_cpu_seconds();
-    if (crawling(crawl_guard.tick_seconds(cpu), crawl_guard.window_seconds(cpu), crawl_guard.window_ticks()))
-      return false;
+    const std::uint64_t work = total_realizations();
+    if (crawling(crawl_guard.tick_work(work), crawl_guard.window_work(work), crawl_guard.window_ticks())) return false;
   }
   fault_ = "numerical failure: the integrator took " + std::to_string(budget) + " steps (physics.integrator." +
            "max_steps_per_tick) without finishing the tick at t = " + fmt("%.3f", now()) +
@@ -113,9 +112,8 @@ bool PhysicsWorld::Impl::step_to(double until) {
   return false;
 }
 
-bool PhysicsWorld::Impl::crawling(double tick, double second, std::size_t ticks) {
-  std::string f =
-      CrawlGuard::check(tick, second, ticks, scene.config().integrator, now(), total_steps() - tick_first_step);
+bool PhysicsWorld::Impl::crawling(std::uint64_t tick, std::uint64_t second, std::size_t ticks) {
+  std::string f = CrawlGuard::check(tick, second, ticks, scene.config().integrator, now());
   if (f.empty()) return false;
   fault_ = std::move(f);
   return true;

@@ -43,6 +43,7 @@ void PhysicsWorld::Impl::reset(std::uint64_t seed) {
   frozen.reset();
   executed.clear();
   stillness.reset(scene.brick_count());
+  dropped_at.assign(scene.brick_count(), std::nullopt);
   fast = false;
   dirty = false;
   restart(scene.initial_state());
@@ -50,15 +51,16 @@ void PhysicsWorld::Impl::reset(std::uint64_t seed) {
 }
 
 // ---- ticking ----
-// One 0.1 s tick, timed by the crawl guard; a brick turned upright in the lift stays so.
+// One 0.1 s tick, its work counted by the crawl guard; a brick turned upright in the lift stays so.
 void PhysicsWorld::Impl::advance() {
   if (!fault_.empty()) return;
-  crawl_guard.begin_tick(thread_cpu_seconds());
+  crawl_guard.begin_tick(total_realizations());
   advance_tick();
   upright_done();
-  const CrawlGuard::Closed c = crawl_guard.end_tick(thread_cpu_seconds());
-  stats.slowest_second_cpu = std::max(stats.slowest_second_cpu, c.second);
-  stats.slowest_tick_cpu = std::max(stats.slowest_tick_cpu, c.tick);
+  note_drop_rests();
+  const CrawlGuard::Closed c = crawl_guard.end_tick(total_realizations());
+  stats.slowest_second_realizations = std::max(stats.slowest_second_realizations, c.second);
+  stats.slowest_tick_realizations = std::max(stats.slowest_tick_realizations, c.tick);
   if (fault_.empty()) crawling(c.tick, c.second, c.ticks);
 }
 

@@ -24,11 +24,14 @@ struct PhysicsStats {
   std::uint64_t kinematic_ticks = 0;    // intervals fast-forwarded without integrating
   std::uint64_t retried_steps = 0;      // intervals redone in small steps after a suspect step
   std::uint64_t drops = 0, knocks = 0, random_failures = 0;
-  // The most CPU seconds (this thread's) the integration of one simulated second took: what the
-  // crawl guard (physics.integrator.max_cpu_seconds) compares with its limit.
-  double slowest_second_cpu = 0.0;
-  // The most CPU seconds one 0.1 s tick's integration took (physics.integrator.max_tick_cpu_seconds).
-  double slowest_tick_cpu = 0.0;
+  // The farthest a dropped brick came to rest (asleep, or grasped again) from where it was let
+  // go, horizontally (m).
+  double farthest_drop_rest = 0.0;
+  // The most state realizations the integration of one simulated second took: what the crawl
+  // guard (physics.integrator.max_second_realizations) compares with its limit.
+  std::uint64_t slowest_second_realizations = 0;
+  // The most one 0.1 s tick's integration took (physics.integrator.max_tick_realizations).
+  std::uint64_t slowest_tick_realizations = 0;
 };
 
 class PhysicsWorld : public EpisodeWorld {

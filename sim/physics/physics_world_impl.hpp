@@ -66,11 +66,13 @@ struct PhysicsWorld::Impl final : public SkillHost {
   // Copy of the current state for edits that restart the integrator.
   SimTK::State editable() const { return state(); }
   std::uint64_t total_steps() const { return stats.steps + integ->steps(); }
+  // The crawl guard's unit of work (crawl_guard.hpp).
+  std::uint64_t total_realizations() const { return stats.realizations + integ->realizations(); }
   void step_dynamics(double until);
   bool step_to(double until);
   std::string numerical_failure() const;
-  // Sets the fault when the crawl guard finds this tick or the last second too slow.
-  bool crawling(double tick, double second, std::size_t ticks);
+  // Sets the fault when the crawl guard finds this tick or the last second too costly.
+  bool crawling(std::uint64_t tick, std::uint64_t second, std::size_t ticks);
 
   // ---- skill_host.cpp: SkillHost ----
   double now() const override { return state().getTime(); }
@@ -99,6 +101,9 @@ struct PhysicsWorld::Impl final : public SkillHost {
   void maybe_fail(Skill& skill);
   // Lets the held brick go when its drop is due.
   void drop_if_due();
+  // At a tick's end: how far the dropped bricks that have come to rest since are from where
+  // they were let go (PhysicsStats::farthest_drop_rest).
+  void note_drop_rests();
 
   // ---- sleeping.cpp ----
   bool asleep(std::size_t i) const;
@@ -133,10 +138,11 @@ struct PhysicsWorld::Impl final : public SkillHost {
   StillnessTracker stillness;  // sleeping.cpp
   PhysicsStats stats;
   mutable PhysicsStats stats_view;
-  bool dirty = false;                 // a change the stepper must restart for, made since it last ran
-  bool fast = false;                  // a free brick moves fast: steps of at most fast_step
-  bool kinematic = false;             // fast_forward.cpp: kinematic_state is the current state
-  std::uint64_t tick_first_step = 0;  // total_steps() when this tick began
+  bool dirty = false;                                  // a change the stepper must restart for, made since it last ran
+  bool fast = false;                                   // a free brick moves fast: steps of at most fast_step
+  bool kinematic = false;                              // fast_forward.cpp: kinematic_state is the current state
+  std::uint64_t tick_first_step = 0;                   // total_steps() when this tick began
+  std::vector<std::optional<SimTK::Vec3>> dropped_at;  // per brick: where a drop let it go, until it rests
   SimTK::State kinematic_state;
 };
 

@@ -126,17 +126,13 @@ struct IntegratorConfig {
   // Integrator steps one 0.1 s tick may take; more ends the episode as a numerical failure
   // instead of crawling on (a contact too stiff for the stepper can need millions).
   int max_steps_per_tick = 20000;
-  // The crawl guard (sim/physics/crawl_guard.hpp, bench/RESULTS.md "The stall guard"), in CPU
-  // seconds of the episode's thread. A 0.1 s tick whose integration takes more than
-  // max_tick_cpu_seconds (a real-time factor below 0.1 for the tick) is a crawl: with 1, the
-  // episode ends within 2 s of CPU time (of wall time while the thread has a core to itself).
-  // The slowest tick of the benchmark scenes under drops took 0.22-0.85 s on a 2-core machine
-  // loaded four times over.
-  double max_tick_cpu_seconds = 1.0;
-  // So is a simulated second (the last 10 ticks) whose integration takes more than this (a
-  // real-time factor below 1/3 sustained): a pile-up after drops among 12 bricks cost up to 2.1
-  // CPU s in its second on that machine, spread over several ticks.
-  double max_cpu_seconds = 3.0;
+  // The crawl guard (sim/physics/crawl_guard.hpp), in state realizations (counted work, so the
+  // same decision on every machine at any load; bench/RESULTS.md "Counted work"). A 0.1 s tick
+  // whose integration takes more than max_tick_realizations is a crawl, and so is a simulated
+  // second (the last 10 ticks) that takes more than max_second_realizations. Healthy episodes
+  // of the shipped scenes with drops took at most 13,600 in a tick and 43,000 in a second.
+  int max_tick_realizations = 60000;
+  int max_second_realizations = 200000;
 };
 
 struct SceneConfig {

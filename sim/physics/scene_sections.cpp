@@ -88,37 +88,45 @@ void read_gripper_section(SectionReader& r, const YAML::Node& value, SceneConfig
 // physics.integrator: the method, accuracy, step caps and the crawl guard.
 void read_integrator_section(SectionReader& r, const YAML::Node& value, SceneConfig& c) {
   auto& in = c.integrator;
-  r.for_each(value, "physics.integrator",
-             {"method", "accuracy", "fixed_step", "fast_step", "fast_speed", "sleep_speed", "max_steps_per_tick",
-              "max_cpu_seconds", "max_tick_cpu_seconds"},
-             [&](const std::string& k, const YAML::Node&, const YAML::Node& v) {
-               if (k == "method") {
-                 std::string m;
-                 if (!r.text(v, "physics.integrator.method", m)) return;
-                 if (m == "cpodes")
-                   in.method = IntegratorMethod::CPodes;
-                 else if (m == "rkm")
-                   in.method = IntegratorMethod::RungeKuttaMerson;
-                 else
-                   r.error(v, "physics.integrator.method must be cpodes or rkm, got '" + m + "'");
-               } else if (k == "accuracy") {
-                 r.number(v, "physics.integrator.accuracy", in.accuracy, 1e-8, 0.5);
-               } else if (k == "fixed_step") {
-                 r.number(v, "physics.integrator.fixed_step", in.fixed_step, 0.0, 0.1);
-               } else if (k == "fast_step") {
-                 r.number(v, "physics.integrator.fast_step", in.fast_step, 1e-5, 0.1);
-               } else if (k == "fast_speed") {
-                 r.number(v, "physics.integrator.fast_speed", in.fast_speed, 0.0, 10.0);
-               } else if (k == "sleep_speed") {
-                 r.number(v, "physics.integrator.sleep_speed", in.sleep_speed, 0.0, 1.0);
-               } else if (k == "max_cpu_seconds") {
-                 r.number(v, "physics.integrator.max_cpu_seconds", in.max_cpu_seconds, 0.01, 1e6);
-               } else if (k == "max_tick_cpu_seconds") {
-                 r.number(v, "physics.integrator.max_tick_cpu_seconds", in.max_tick_cpu_seconds, 0.01, 1e6);
-               } else {
-                 r.whole_number(v, "physics.integrator.max_steps_per_tick", in.max_steps_per_tick, 10, 100000000);
-               }
-             });
+  r.for_each(
+      value, "physics.integrator",
+      {"method", "accuracy", "fixed_step", "fast_step", "fast_speed", "sleep_speed", "max_steps_per_tick",
+       "max_tick_realizations", "max_second_realizations", "max_cpu_seconds", "max_tick_cpu_seconds"},
+      [&](const std::string& k, const YAML::Node&, const YAML::Node& v) {
+        if (k == "method") {
+          std::string m;
+          if (!r.text(v, "physics.integrator.method", m)) return;
+          if (m == "cpodes")
+            in.method = IntegratorMethod::CPodes;
+          else if (m == "rkm")
+            in.method = IntegratorMethod::RungeKuttaMerson;
+          else
+            r.error(v, "physics.integrator.method must be cpodes or rkm, got '" + m + "'");
+        } else if (k == "accuracy") {
+          r.number(v, "physics.integrator.accuracy", in.accuracy, 1e-8, 0.5);
+        } else if (k == "fixed_step") {
+          r.number(v, "physics.integrator.fixed_step", in.fixed_step, 0.0, 0.1);
+        } else if (k == "fast_step") {
+          r.number(v, "physics.integrator.fast_step", in.fast_step, 1e-5, 0.1);
+        } else if (k == "fast_speed") {
+          r.number(v, "physics.integrator.fast_speed", in.fast_speed, 0.0, 10.0);
+        } else if (k == "sleep_speed") {
+          r.number(v, "physics.integrator.sleep_speed", in.sleep_speed, 0.0, 1.0);
+        } else if (k == "max_tick_realizations") {
+          r.whole_number(v, "physics.integrator.max_tick_realizations", in.max_tick_realizations, 100, 1000000000);
+        } else if (k == "max_second_realizations") {
+          r.whole_number(v, "physics.integrator.max_second_realizations", in.max_second_realizations, 100, 1000000000);
+        } else if (k == "max_cpu_seconds" || k == "max_tick_cpu_seconds") {
+          // The guard once measured CPU time, which made an episode's outcome depend on the
+          // machine's speed; old scene files still load.
+          r.warning(v, "physics.integrator." + k + " is no longer used: the crawl guard counts work (" +
+                           (k == "max_cpu_seconds" ? "physics.integrator.max_second_realizations"
+                                                   : "physics.integrator.max_tick_realizations") +
+                           ", state realizations), so it decides the same on every machine");
+        } else {
+          r.whole_number(v, "physics.integrator.max_steps_per_tick", in.max_steps_per_tick, 10, 100000000);
+        }
+      });
 }
 
 // physics.tolerances: what the predicates accept as aligned, held and pressed.

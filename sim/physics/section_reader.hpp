@@ -35,6 +35,10 @@ class SectionReader {
     diagnostics_.push_back({model::Severity::Error, loc(node), message});
   }
 
+  void warning(const YAML::Node& node, const std::string& message) {
+    diagnostics_.push_back({model::Severity::Warning, loc(node), message});
+  }
+
   // Calls `visit(key, value)` for each entry of a map node; entries whose key is not in
   // `allowed` (when non-empty) are reported as unknown.
   bool for_each(const YAML::Node& map, const std::string& what, const std::set<std::string>& allowed,

@@ -1,5 +1,5 @@
-// The crawl guard (sim/physics/crawl_guard.hpp) decides from CPU times alone: these tests give it
-// the times a tick's clock readings would.
+// The crawl guard (sim/physics/crawl_guard.hpp) decides from counted work alone: these tests give
+// it the realization counts a tick's counter readings would, and nothing else (no clock).
 #include <gtest/gtest.h>
 
 #include "sim/physics/crawl_guard.hpp"
@@ -11,72 +11,70 @@ using sim::physics::CrawlGuard;
 
 sim::physics::IntegratorConfig limits() {
   sim::physics::IntegratorConfig in;
-  in.max_tick_cpu_seconds = 1.0;
-  in.max_cpu_seconds = 3.0;
+  in.max_tick_realizations = 1000;
+  in.max_second_realizations = 3000;
   return in;
 }
 
-TEST(CrawlGuardTest, WithinBothLimitsIsNoFault) {
-  EXPECT_EQ(CrawlGuard::check(0.99, 2.99, 10, limits(), 1.0, 100), "");
-}
+TEST(CrawlGuardTest, WithinBothLimitsIsNoFault) { EXPECT_EQ(CrawlGuard::check(1000, 3000, 10, limits(), 1.0), ""); }
 
-TEST(CrawlGuardTest, ASlowTickIsAFaultNamingItsLimit) {
-  const std::string f = CrawlGuard::check(1.25, 1.25, 1, limits(), 0.4, 1234);
-  EXPECT_EQ(f.rfind("numerical failure: the integrator crawls: this 0.1 s tick took 1.25 s CPU "
-                    "(physics.integrator.max_tick_cpu_seconds 1) at t = 0.400 s, 1234 steps in this tick",
+TEST(CrawlGuardTest, ATickOverItsLimitIsAFaultNamingTheLimitAndTheSimulatedTime) {
+  const std::string f = CrawlGuard::check(1250, 1250, 1, limits(), 0.4);
+  EXPECT_EQ(f.rfind("numerical failure: the integrator crawls: this 0.1 s tick took more than 1000 state "
+                    "realizations (physics.integrator.max_tick_realizations) at t = 0.400 s",
                     0),
             0u)
       << f;
 }
 
-TEST(CrawlGuardTest, ASlowSecondOfFastTicksIsAFaultNamingTheSimulatedSpan) {
-  const std::string f = CrawlGuard::check(0.5, 3.5, 10, limits(), 2.0, 7);
-  EXPECT_NE(f.find("the last 1.0 s simulated took 3.50 s CPU (physics.integrator.max_cpu_seconds 3)"),
+TEST(CrawlGuardTest, ASecondOfCheapTicksOverItsLimitIsAFaultNamingTheSimulatedSpan) {
+  const std::string f = CrawlGuard::check(500, 3500, 10, limits(), 2.0);
+  EXPECT_NE(f.find("the last 1.0 s simulated took more than 3000 state realizations "
+                   "(physics.integrator.max_second_realizations)"),
             std::string::npos)
       << f;
   // The tick limit is named first when both are over.
-  EXPECT_NE(CrawlGuard::check(1.5, 3.5, 10, limits(), 2.0, 7).find("max_tick_cpu_seconds"), std::string::npos);
+  EXPECT_NE(CrawlGuard::check(1500, 3500, 10, limits(), 2.0).find("max_tick_realizations"), std::string::npos);
+}
+
+// The text names the limit, not the count reached: where in a tick the check fell does not show.
+TEST(CrawlGuardTest, TheReasonIsTheSameWhateverCountWentOverTheLimit) {
+  EXPECT_EQ(CrawlGuard::check(1001, 1001, 3, limits(), 0.7), CrawlGuard::check(987654, 987654, 3, limits(), 0.7));
+  EXPECT_EQ(CrawlGuard::check(10, 3001, 10, limits(), 0.7), CrawlGuard::check(999, 40000, 10, limits(), 0.7));
 }
 
 TEST(CrawlGuardTest, TheWindowHoldsTheLastSecondThisTickIncluded) {
   CrawlGuard g;
-  double cpu = 100.0;
-  // Twelve closed ticks of 0.1, 0.2, ..., 1.2 s CPU: the window keeps the last ten.
-  for (int k = 1; k <= 12; ++k) {
-    g.begin_tick(cpu);
-    cpu += 0.1 * k;
-    const CrawlGuard::Closed c = g.end_tick(cpu);
-    EXPECT_NEAR(c.tick, 0.1 * k, 1e-9);
+  std::uint64_t work = 100;
+  // Twelve closed ticks of 10, 20, ..., 120 realizations: the window keeps the last ten.
+  for (std::uint64_t k = 1; k <= 12; ++k) {
+    g.begin_tick(work);
+    work += 10 * k;
+    const CrawlGuard::Closed c = g.end_tick(work);
+    EXPECT_EQ(c.tick, 10 * k);
     EXPECT_EQ(c.ticks, std::min<std::size_t>(k, CrawlGuard::kWindowTicks));
     if (k == 12) {
-      EXPECT_NEAR(c.second, 0.3 + 0.4 + 0.5 + 0.6 + 0.7 + 0.8 + 0.9 + 1.0 + 1.1 + 1.2, 1e-9);
+      EXPECT_EQ(c.second, 30u + 40 + 50 + 60 + 70 + 80 + 90 + 100 + 110 + 120);
     }
   }
   // A tick under way counts with the nine before it.
-  g.begin_tick(cpu);
-  EXPECT_NEAR(g.tick_seconds(cpu + 0.25), 0.25, 1e-9);
+  g.begin_tick(work);
+  EXPECT_EQ(g.tick_work(work + 25), 25u);
   EXPECT_EQ(g.window_ticks(), CrawlGuard::kWindowTicks);
-  EXPECT_NEAR(g.window_seconds(cpu + 0.25), 0.25 + 0.4 + 0.5 + 0.6 + 0.7 + 0.8 + 0.9 + 1.0 + 1.1 + 1.2, 1e-9);
+  EXPECT_EQ(g.window_work(work + 25), 25u + 40 + 50 + 60 + 70 + 80 + 90 + 100 + 110 + 120);
 }
 
 TEST(CrawlGuardTest, AResetEpisodeStartsWithAnEmptyWindow) {
   CrawlGuard g;
-  g.begin_tick(0.0);
-  g.end_tick(2.0);
+  g.begin_tick(0);
+  g.end_tick(2000);
   g.reset();
-  g.begin_tick(5.0);
+  g.begin_tick(5000);
   EXPECT_EQ(g.window_ticks(), 1u);
-  EXPECT_DOUBLE_EQ(g.window_seconds(5.5), 0.5);
-  const CrawlGuard::Closed c = g.end_tick(5.5);
+  EXPECT_EQ(g.window_work(5500), 500u);
+  const CrawlGuard::Closed c = g.end_tick(5500);
   EXPECT_EQ(c.ticks, 1u);
-  EXPECT_DOUBLE_EQ(c.second, 0.5);
-}
-
-TEST(CrawlGuardTest, TheThreadClockAdvancesWithWork) {
-  const double t0 = sim::physics::thread_cpu_seconds();
-  volatile double x = 0.0;
-  for (int i = 0; i < 20000000 && sim::physics::thread_cpu_seconds() == t0; ++i) x = x + 1.0;
-  EXPECT_GT(sim::physics::thread_cpu_seconds(), t0);
+  EXPECT_EQ(c.second, 500u);
 }
 
 }  // namespace

@@ -126,9 +126,9 @@ INSTANTIATE_TEST_SUITE_P(
         BadSection{"StepBudgetTooSmall",
                    replace(kValid, "  brick: {", "  integrator: {max_steps_per_tick: 3}\n  brick: {"),
                    R"(physics.integrator.max_steps_per_tick must be in \[10, )"},
-        BadSection{"TickCpuBudgetTooSmall",
-                   replace(kValid, "  brick: {", "  integrator: {max_tick_cpu_seconds: 0}\n  brick: {"),
-                   R"(t\.yaml:\d+:\d+: error: physics.integrator.max_tick_cpu_seconds must be in \[0.01, )"},
+        BadSection{"TickWorkBudgetTooSmall",
+                   replace(kValid, "  brick: {", "  integrator: {max_tick_realizations: 0}\n  brick: {"),
+                   R"(t\.yaml:\d+:\d+: error: physics.integrator.max_tick_realizations must be in \[100, )"},
         BadSection{"NoTablePlace", replace(kValid, "    table:  {kind: table}\n", ""),
                    R"(t\.yaml:\d+:\d+: error: object 'table' \(declared at t\.yaml:\d+:\d+\) is neither a brick nor a )"
                    R"(place of the physics scene: add it to physics\.places)"}),
