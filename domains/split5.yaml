@@ -28,7 +28,7 @@ goal: [on(white, spot_b), on(red, white), on(blue, spot_c), on(green, blue), on(
 physics:
   brick: {size: [0.0318, 0.0318, 0.0192], mass: 0.006}
   table: {height: 0.0}
-  contact: {stiffness: 1.0e4, damping_ratio: 0.3, friction: 0.5, transition_velocity: 0.01, damping_depth: 1.0e-7}
+  contact: {stiffness: 1.0e4, damping_ratio: 2.0, friction: 0.5, transition_velocity: 0.01, damping_depth: 1.0e-7}
   gripper: {mass: 0.3, stiffness: 3000, speed: 0.25, release_height: 0.0}
   integrator: {method: cpodes, accuracy: 1.0e-3, fast_step: 0.002}
   tolerances: {xy: 0.001, z: 0.001, yaw_deg: 2, reach: 0.0005}

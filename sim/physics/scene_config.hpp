@@ -91,7 +91,7 @@ struct Tolerances {
 
 struct ContactConfig {
   double stiffness = 1.0e4;           // N/m per contact sample point
-  double damping_ratio = 0.3;         // per sample point, against a quarter of the brick mass
+  double damping_ratio = 2.0;         // per sample point, against a quarter of the brick mass
   double friction = 0.5;              // Coulomb coefficient
   double transition_velocity = 0.01;  // m/s: friction regularisation
   double damping_depth = 1.0e-5;      // m: damping ramps in over this depth

@@ -32,3 +32,9 @@ add_executable(test_physics_scene scene_episode_test.cpp)
 target_link_libraries(test_physics_scene PRIVATE btforge_physics btforge_planner GTest::gtest_main)
 target_compile_definitions(test_physics_scene PRIVATE BTFORGE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(test_physics_scene TEST_PREFIX physics.scene. DISCOVERY_TIMEOUT 60)
+
+# Bricks dropped on every carry come to rest near where they fell: several seconds, `slow`.
+add_executable(test_physics_drops drop_rest_test.cpp)
+target_link_libraries(test_physics_drops PRIVATE btforge_physics btforge_planner GTest::gtest_main)
+target_compile_definitions(test_physics_drops PRIVATE BTFORGE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(test_physics_drops TEST_PREFIX physics.drops. DISCOVERY_TIMEOUT 60 PROPERTIES LABELS slow)

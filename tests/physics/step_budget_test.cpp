@@ -20,7 +20,8 @@ sim::EpisodeResult run_tower(sim::physics::PhysicsWorld& world, const PhysicsDom
 
 TEST_F(StepBudgetTest, AStepperThatCrawlsEndsTheEpisodeAsAnErrorNamingTheBudget) {
   sim::physics::SceneConfig stiff = tower->config;
-  stiff.contact.stiffness = 1.0e7;  // 10^3 times the shipped contact: CPodes needs tiny steps
+  stiff.contact.stiffness = 1.0e7;    // 10^3 times the shipped contact: CPodes needs tiny steps
+  stiff.contact.damping_ratio = 0.3;  // underdamped, as the scenes were: the crawl this test needs
   stiff.integrator.max_steps_per_tick = 2000;
   stiff.integrator.max_second_realizations = 1000000000;  // the step budget, not the crawl guard, is under test
   stiff.integrator.max_tick_realizations = 1000000000;
@@ -49,6 +50,7 @@ TEST_F(StepBudgetTest, WithTheDefaultsACrawlEndsWithinTheWorkLimitNamingTheCause
   ASSERT_EQ(tower->config.integrator.max_steps_per_tick, defaults.max_steps_per_tick);
   sim::physics::SceneConfig stiff = tower->config;
   stiff.contact.stiffness = 1.0e7;
+  stiff.contact.damping_ratio = 0.3;  // underdamped, as the scenes were: the crawl this test needs
   auto world = tower->world(&stiff);
   const auto r = run_tower(*world, *tower);
   EXPECT_EQ(r.outcome, sim::Outcome::Error) << r.reason;
@@ -66,6 +68,7 @@ TEST_F(StepBudgetTest, WithTheDefaultsACrawlEndsWithinTheWorkLimitNamingTheCause
 TEST_F(StepBudgetTest, ACrawlEndsTheSameWayInEveryRun) {
   sim::physics::SceneConfig stiff = tower->config;
   stiff.contact.stiffness = 1.0e7;
+  stiff.contact.damping_ratio = 0.3;  // underdamped, as the scenes were: the crawl this test needs
   auto world = tower->world(&stiff);
   const auto first = run_tower(*world, *tower);
   const auto first_stats = world->stats();
@@ -82,6 +85,7 @@ TEST_F(StepBudgetTest, ACrawlEndsTheSameWayInEveryRun) {
 TEST_F(StepBudgetTest, ASimulatedSecondOverItsBudgetEndsTheEpisodeNamingTheKey) {
   sim::physics::SceneConfig stiff = tower->config;
   stiff.contact.stiffness = 1.0e7;
+  stiff.contact.damping_ratio = 0.3;                    // underdamped, as the scenes were: the crawl this test needs
   stiff.integrator.max_tick_realizations = 1000000000;  // the window, not the per-tick limit, is under test
   stiff.integrator.max_second_realizations = 5000;
   auto world = tower->world(&stiff);

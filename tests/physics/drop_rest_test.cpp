@@ -1,0 +1,59 @@
+// A dropped brick comes to rest near where it was let go. With the contact damped below
+// critical, tumbling bricks struck each other and the table again and again, and a corner
+// impact of a spinning brick pumped energy in (a 6 g brick dropped from 13 cm leapt to 2 m/s
+// and 180 rad/s and came to rest 0.64 m away: split5, bench seed 7, episode 1). These episodes
+// drop bricks on many carries and demand that each one rests within 0.15 m of its release.
+#include <gtest/gtest.h>
+
+#include "planner/pabt.hpp"
+#include "planner/problem.hpp"
+#include "sim/seed.hpp"
+#include "tests/physics/physics_fixture.hpp"
+
+namespace btforge::testing {
+namespace {
+
+struct DropCase {
+  const char* domain;
+  std::uint64_t run_seed;
+  int episodes;
+  double drop_probability;
+};
+
+void expect_drops_rest_near(const DropCase& c) {
+  PhysicsDomain d(c.domain);
+  const planner::Result plan = planner::plan(planner::Problem::from_grounded(d.grounded), planner::Limits{});
+  ASSERT_EQ(plan.status, planner::Status::Solved) << plan.reason;
+  auto world = d.world();
+  model::Disturbances disturbances = d.domain.disturbances;
+  disturbances.drop_probability = c.drop_probability;
+  world->set_disturbances(disturbances);
+  std::uint64_t drops = 0;
+  for (int e = 0; e < c.episodes; ++e) {
+    sim::EpisodeOptions options;
+    options.seed = sim::episode_seed(c.run_seed, static_cast<std::uint64_t>(e));
+    options.max_ticks = 3000;
+    const auto r = sim::run_episode(plan.tree, *world, options, d.domain.cost);
+    const auto& stats = world->stats();
+    drops += stats.drops;
+    EXPECT_EQ(r.reason.find("crawls"), std::string::npos) << c.domain << " episode " << e << ": " << r.reason;
+    EXPECT_LT(stats.farthest_drop_rest, 0.15) << c.domain << " episode " << e;
+  }
+  EXPECT_GT(drops, 0u) << c.domain;
+}
+
+// The episode that threw a brick 0.64 m, and a few more of the scene.
+TEST(DropRest, Split5DroppedBricksRestNearWhereTheyFell) { expect_drops_rest_near({"domains/split5.yaml", 7, 2, 0.2}); }
+
+// Half the carries drop their brick, many onto the tall tower, off which they tumble.
+TEST(DropRest, Tower5WithHalfTheCarriesDroppedRestsNear) {
+  expect_drops_rest_near({"domains/tower5.yaml", 11, 4, 0.5});
+}
+
+// Every carry drops its brick: onto the table, onto towers, onto each other.
+TEST(DropRest, Towers2x3WithEveryCarryDroppedRestsNear) {
+  expect_drops_rest_near({"domains/towers2x3.yaml", 13, 4, 1.0});
+}
+
+}  // namespace
+}  // namespace btforge::testing
