@@ -167,16 +167,25 @@ void resolve_start_layout(SectionReader& r, SceneConfig& c, const std::set<model
   // find its pose occupied).
   const std::vector<StartPose> layout = c.start_layout();
   for (std::size_t j = 0; j < n; ++j) {
-    for (std::size_t i = 0; i < j; ++i) {
+    bool overlapping = false;            // one error per brick: a stack written as coordinates is one mistake per brick
+    for (std::size_t i = j; i-- > 0;) {  // the nearest brick before it first: the one it was meant to stand on
       const double reach = c.footprint_radius(static_cast<int>(i)) + c.footprint_radius(static_cast<int>(j));
       const double apart = std::hypot(layout[i].x - layout[j].x, layout[i].y - layout[j].y);
       const double overlap_z = 0.5 * (c.bricks[i].size[2] + c.bricks[j].size[2]) - std::abs(layout[i].z - layout[j].z);
       if (apart < reach - 1e-9 && overlap_z > 1e-9) {
+        if (overlapping) continue;
+        overlapping = true;
+        std::string hint;
+        // Coordinates put every brick flat on the table: standing one on another is written by name.
+        if (!on[i] && !on[j])
+          hint = "; to stand '" + c.bricks[j].name + "' on '" + c.bricks[i].name + "', write " + c.bricks[j].name +
+                 ": {start: {on: " + c.bricks[i].name + "}, home: [x, y, yaw_deg]} (home: its table pose)";
         r.error(keys[j], "bricks '" + c.bricks[i].name + "' and '" + c.bricks[j].name +
                              "' overlap at the start (centres " + mm(apart) + " apart, footprints need " + mm(reach) +
-                             ")");
+                             ")" + hint);
         continue;
       }
+      if (overlapping) continue;
       const bool flat_i = !on[i], flat_j = !on[j];
       if (!has_table || (flat_i && flat_j)) continue;
       const double home_apart = std::hypot(c.bricks[i].x - c.bricks[j].x, c.bricks[i].y - c.bricks[j].y);

@@ -11,7 +11,7 @@ add_executable(test_physics
   crawl_guard_test.cpp
   disturbances_test.cpp
   sleeping_test.cpp
-  counted_work_test.cpp
+  old_scene_files_test.cpp
 )
 target_link_libraries(test_physics PRIVATE btforge_physics GTest::gtest_main)
 target_compile_definitions(test_physics PRIVATE BTFORGE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
