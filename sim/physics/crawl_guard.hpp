@@ -19,8 +19,8 @@ namespace btforge::sim::physics {
 
 class CrawlGuard {
  public:
-  static constexpr std::uint64_t kCheckSteps = 200;  // integrator steps between two checks
-  static constexpr std::size_t kWindowTicks = 10;    // the last simulated second
+  static constexpr std::uint64_t kCheckSteps = 50;  // integrator steps between two checks
+  static constexpr std::size_t kWindowTicks = 10;   // the last simulated second
 
   // Forgets the ticks of the last episode.
   void reset() { tick_work_.clear(); }

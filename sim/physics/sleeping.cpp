@@ -17,6 +17,9 @@ namespace {
 
 constexpr double kSettledSpeed = 0.01;  // m/s: a free brick slower than this has settled
 constexpr double kSettledSpin = 0.5;    // rad/s
+// m: a fast brick whose lowest point is no lower than this below a sleeping brick's top can
+// touch it only on its top face (a resting brick sinks microns; a tumbling one's corner dips)
+constexpr double kTopContact = 1e-3;
 
 }  // namespace
 
@@ -58,7 +61,12 @@ void PhysicsWorld::Impl::wake(int brick, bool touching) {
   if (changed) restart(s);
 }
 
-// Wakes sleeping bricks a fast free brick may hit before the next check.
+// Wakes sleeping bricks a fast free brick may hit before the next check, except those it can
+// only strike on their top face from above: a sleeping brick rests on its support, which takes
+// such a blow, so it stays locked (an obstacle that does not give) and the stack under it stays
+// asleep. Woken, a merged tower's bricks all wake with it and CPodes' Jacobian grows by 13
+// variables a brick: a drop onto a 4-brick tower cost 11,000 realizations in its tick. A brick
+// that tumbles off the top comes down beside the stack, and the next check wakes what it may hit.
 void PhysicsWorld::Impl::wake_near_fast_bricks(double horizon) {
   const State& st = state();
   const double reach = 2.0 * scene.largest_half_diagonal() + 5e-3;
@@ -66,10 +74,16 @@ void PhysicsWorld::Impl::wake_near_fast_bricks(double horizon) {
     if (!free_awake(j)) continue;
     const double speed = scene.brick(j).getBodyOriginVelocity(st).norm();
     if (speed <= scene.config().integrator.fast_speed) continue;
+    const Vec3 pj = scene.brick(j).getBodyOriginLocation(st);
+    const double bottom_j = pj[2] - box_half_extents(static_cast<int>(j), scene.brick(j).getBodyRotation(st))[2];
     for (std::size_t i = 0; i < scene.brick_count(); ++i) {
       if (!asleep(i)) continue;
-      const double d = (scene.brick(i).getBodyOriginLocation(st) - scene.brick(j).getBodyOriginLocation(st)).norm();
-      if (d < reach + speed * horizon) wake(static_cast<int>(i), true);
+      const Vec3 pi = scene.brick(i).getBodyOriginLocation(st);
+      const double d = (pi - pj).norm();
+      if (d >= reach + speed * horizon) continue;
+      const double top_i = pi[2] + box_half_extents(static_cast<int>(i), scene.brick(i).getBodyRotation(st))[2];
+      if (bottom_j > top_i - kTopContact) continue;
+      wake(static_cast<int>(i), true);
     }
   }
 }

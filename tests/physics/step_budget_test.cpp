@@ -20,7 +20,7 @@ sim::EpisodeResult run_tower(sim::physics::PhysicsWorld& world, const PhysicsDom
 
 TEST_F(StepBudgetTest, AStepperThatCrawlsEndsTheEpisodeAsAnErrorNamingTheBudget) {
   sim::physics::SceneConfig stiff = tower->config;
-  stiff.contact.stiffness = 1.0e7;    // 10^3 times the shipped contact: CPodes needs tiny steps
+  stiff.contact.stiffness = 1.0e8;    // 10^3 times the shipped contact: CPodes needs tiny steps
   stiff.contact.damping_ratio = 0.3;  // underdamped, as the scenes were: the crawl this test needs
   stiff.integrator.max_steps_per_tick = 2000;
   stiff.integrator.max_second_realizations = 1000000000;  // the step budget, not the crawl guard, is under test
@@ -41,34 +41,34 @@ TEST_F(StepBudgetTest, TheShippedSceneStaysWellInsideTheBudget) {
   EXPECT_EQ(r.outcome, sim::Outcome::Success) << r.reason;
 }
 
-// Nothing but the contact is changed: the default guard must end the crawl, naming the cause and
-// the key, after no more work than its limits allow (plus the check interval's steps).
-TEST_F(StepBudgetTest, WithTheDefaultsACrawlEndsWithinTheWorkLimitNamingTheCauseAndTheKey) {
-  const sim::physics::IntegratorConfig defaults;
-  ASSERT_EQ(tower->config.integrator.max_tick_realizations, defaults.max_tick_realizations);
-  ASSERT_EQ(tower->config.integrator.max_second_realizations, defaults.max_second_realizations);
-  ASSERT_EQ(tower->config.integrator.max_steps_per_tick, defaults.max_steps_per_tick);
+// A crawl ends at the per-tick work limit, naming the cause and the key, after no more work
+// than the limit allows (plus the check interval's steps). The shipped contact no longer
+// crawls at any stiffness tried (1e6-1e8, critically damped or not, the shipped scenes settle
+// or fail a skill first), so the limit is set below what the forced crawl needs.
+TEST_F(StepBudgetTest, ACrawlEndsAtTheTickWorkLimitNamingTheCauseAndTheKey) {
   sim::physics::SceneConfig stiff = tower->config;
-  stiff.contact.stiffness = 1.0e7;
+  stiff.contact.stiffness = 1.0e8;
   stiff.contact.damping_ratio = 0.3;  // underdamped, as the scenes were: the crawl this test needs
+  stiff.integrator.max_tick_realizations = 20000;
   auto world = tower->world(&stiff);
   const auto r = run_tower(*world, *tower);
   EXPECT_EQ(r.outcome, sim::Outcome::Error) << r.reason;
-  EXPECT_NE(r.reason.find("crawls"), std::string::npos) << r.reason;
-  EXPECT_NE(r.reason.find("physics.integrator.max_"), std::string::npos) << r.reason;
+  EXPECT_NE(r.reason.find("crawls: this 0.1 s tick took more than 20000 state realizations "
+                          "(physics.integrator.max_tick_realizations)"),
+            std::string::npos)
+      << r.reason;
   EXPECT_NE(r.reason.find("physics.contact.stiffness"), std::string::npos) << r.reason;  // the likely cause
   EXPECT_EQ(r.reason.find("CPU"), std::string::npos) << r.reason;
-  EXPECT_LE(world->stats().slowest_tick_realizations,
-            static_cast<std::uint64_t>(defaults.max_tick_realizations) + 200 * 40)
-      << r.reason;
+  EXPECT_LE(world->stats().slowest_tick_realizations, 30000u) << r.reason;  // checked every kCheckSteps steps
 }
 
 // The guard counts work, so the same crawling episode ends at the same tick with the same words
 // in every run, however busy the machine (a CPU-time guard stopped at a load-dependent step).
 TEST_F(StepBudgetTest, ACrawlEndsTheSameWayInEveryRun) {
   sim::physics::SceneConfig stiff = tower->config;
-  stiff.contact.stiffness = 1.0e7;
+  stiff.contact.stiffness = 1.0e8;
   stiff.contact.damping_ratio = 0.3;  // underdamped, as the scenes were: the crawl this test needs
+  stiff.integrator.max_tick_realizations = 20000;
   auto world = tower->world(&stiff);
   const auto first = run_tower(*world, *tower);
   const auto first_stats = world->stats();
@@ -84,7 +84,7 @@ TEST_F(StepBudgetTest, ACrawlEndsTheSameWayInEveryRun) {
 // up to more than max_second_realizations ends the episode too, naming that key.
 TEST_F(StepBudgetTest, ASimulatedSecondOverItsBudgetEndsTheEpisodeNamingTheKey) {
   sim::physics::SceneConfig stiff = tower->config;
-  stiff.contact.stiffness = 1.0e7;
+  stiff.contact.stiffness = 1.0e8;
   stiff.contact.damping_ratio = 0.3;                    // underdamped, as the scenes were: the crawl this test needs
   stiff.integrator.max_tick_realizations = 1000000000;  // the window, not the per-tick limit, is under test
   stiff.integrator.max_second_realizations = 5000;
