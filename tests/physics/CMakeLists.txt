@@ -12,6 +12,7 @@ add_executable(test_physics
   disturbances_test.cpp
   sleeping_test.cpp
   contract_test.cpp
+  old_scene_files_test.cpp
 )
 target_link_libraries(test_physics PRIVATE btforge_physics GTest::gtest_main)
 target_compile_definitions(test_physics PRIVATE BTFORGE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
@@ -32,3 +33,9 @@ add_executable(test_physics_scene scene_episode_test.cpp)
 target_link_libraries(test_physics_scene PRIVATE btforge_physics btforge_planner GTest::gtest_main)
 target_compile_definitions(test_physics_scene PRIVATE BTFORGE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(test_physics_scene TEST_PREFIX physics.scene. DISCOVERY_TIMEOUT 60)
+
+# Bricks dropped on every carry come to rest near where they fell: several seconds, `slow`.
+add_executable(test_physics_drops drop_rest_test.cpp)
+target_link_libraries(test_physics_drops PRIVATE btforge_physics btforge_planner GTest::gtest_main)
+target_compile_definitions(test_physics_drops PRIVATE BTFORGE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(test_physics_drops TEST_PREFIX physics.drops. DISCOVERY_TIMEOUT 60 PROPERTIES LABELS slow)
