@@ -22,6 +22,7 @@ add_library(btforge_cli STATIC
   evolve.cpp
   compare.cpp
   compare_report.cpp
+  text_escape.cpp
   convert.cpp
 )
 target_include_directories(btforge_cli PUBLIC ${PROJECT_SOURCE_DIR})

@@ -18,6 +18,7 @@
 #include "cli/external_tools.hpp"
 #include "cli/ga_flags.hpp"
 #include "cli/planning.hpp"
+#include "cli/text_escape.hpp"
 #include "cli/worlds.hpp"
 #include "ga/checkpoint.hpp"
 #include "ga/config.hpp"
@@ -95,44 +96,33 @@ void fill_figures(compare::MethodRun& row, const std::vector<sim::EpisodeResult>
   if (row.successes > 0) row.ticks_to_success = ticks / static_cast<double>(row.successes);
 }
 
-// Writes the data files and the script, then runs gnuplot on temporary picture names and
-// renames them, so a failed or killed gnuplot leaves no torn picture. Empty string on success.
+// Writes the data files and the script into DIR, then has gnuplot draw in a private directory
+// (io::PrivateDirectory: nothing planted in DIR can redirect what it writes) from copies of the
+// data files, and moves each picture into DIR by io's rules. The script names no path, so what
+// runs is what DIR's cost_vs_episodes.gp says. Empty string on success.
 std::string draw_plots(const std::string& dir, compare::Comparison& c) {
+  io::PrivateDirectory work;
+  if (std::string e = work.create(dir, compare::kPlotBase); !e.empty()) return e;
   for (const char* method : {"ga_seeded", "ga_random"}) {
     const auto curve = compare::cost_curve(c, method);
     if (curve.empty()) continue;
-    const std::string data_file = in_dir(dir, compare::curve_file(method));
-    if (std::string e = io::write_file_atomically(data_file, compare::curve_data(curve, method)); !e.empty()) return e;
+    const std::string data = compare::curve_data(curve, method);
+    for (const std::string& where : {dir, work.path()})
+      if (std::string e = io::write_file_atomically(in_dir(where, compare::curve_file(method)), data); !e.empty())
+        return e;
   }
   const std::string script = compare::gnuplot_script(c);
   if (std::string e = io::write_file_atomically(in_dir(dir, compare::kScriptFile), script); !e.empty()) return e;
-  const std::string png = std::string(compare::kPlotBase) + ".png", svg = std::string(compare::kPlotBase) + ".svg";
-  const std::string png_tmp = "." + png + ".tmp", svg_tmp = "." + svg + ".tmp";
-  // gnuplot strings in single quotes double a quote; `cd` makes the script's relative names work.
-  auto gp_quote = [](const std::string& text) {
-    std::string out = "'";
-    for (char ch : text) out += ch == '\'' ? std::string("''") : std::string(1, ch);
-    return out + "'";
-  };
-  const std::string prefix = "cd " + gp_quote(std::filesystem::absolute(dir).string()) +
-                             "\npng_file = " + gp_quote(png_tmp) + "\nsvg_file = " + gp_quote(svg_tmp) + "\n";
-  std::string error = run_with_input("gnuplot", "", prefix + script);
-  std::error_code ec;
-  if (error.empty()) {
-    for (const auto& [tmp, final_name] : {std::pair{png_tmp, png}, std::pair{svg_tmp, svg}}) {
-      std::filesystem::rename(in_dir(dir, tmp), in_dir(dir, final_name), ec);
-      if (ec) {
-        error = "cannot rename " + in_dir(dir, tmp) + ": " + ec.message();
-        break;
-      }
-    }
+  std::vector<std::string> drawn;
+  for (const char* ext : {".png", ".svg"}) drawn.push_back(work.file(std::string(compare::kPlotBase) + ext));
+  if (std::string e = run_with_input("gnuplot", "", script, work.path()); !e.empty()) return e;
+  std::vector<std::string> plots;
+  for (const std::string& from : drawn) {
+    const std::string name = std::filesystem::path(from).filename().string();
+    if (std::string e = io::move_into_place(from, in_dir(dir, name)); !e.empty()) return e;
+    plots.push_back(name);
   }
-  if (!error.empty()) {
-    std::filesystem::remove(in_dir(dir, png_tmp), ec);
-    std::filesystem::remove(in_dir(dir, svg_tmp), ec);
-    return error;
-  }
-  c.plots = {png, svg};
+  c.plots = std::move(plots);
   return {};
 }
 
@@ -293,14 +283,14 @@ int compare_command(const CompareOptions& opt) {
     std::cout << json.dump(2) << '\n';
     return exit_code;
   }
-  std::cout << c.domain << ": planner vs GA, " << opt.runs << " run(s) of " << c.generations << " generations x "
-            << c.population << ", every tree on the same " << opt.episodes << " episodes in the " << c.world
-            << " world";
+  std::cout << terminal_text(c.domain) << ": planner vs GA, " << opt.runs << " run(s) of " << c.generations
+            << " generations x " << c.population << ", every tree on the same " << opt.episodes << " episodes in the "
+            << c.world << " world";
   if (c.action_failure_probability > 0) std::cout << ", action failure " << c.action_failure_probability;
   if (c.drop_probability > 0) std::cout << ", drop " << c.drop_probability;
   if (c.knock_probability > 0) std::cout << ", knock " << c.knock_probability;
   std::cout << ", seed " << opt.seed << "\n\n"
-            << compare::summary_table(c) << "\nwritten to " << opt.out
+            << compare::summary_table(c) << "\nwritten to " << terminal_text(opt.out)
             << "/: report.md, comparison.csv, comparison.json";
   for (const auto& p : c.plots) std::cout << ", " << p;
   if (!c.plots.empty()) std::cout << ", " << compare::kScriptFile;

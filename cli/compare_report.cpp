@@ -1,5 +1,7 @@
 #include "cli/compare_report.hpp"
 
+#include "cli/text_escape.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -35,16 +37,6 @@ std::string csv_quoted(const std::string& text) {
     out += ch;
   }
   return out + "\"";
-}
-
-// gnuplot single-quoted strings take '' for a quote.
-std::string gp_quoted(const std::string& text) {
-  std::string out = "'";
-  for (char ch : text) {
-    if (ch == '\'') out += '\'';
-    out += ch;
-  }
-  return out + "'";
 }
 
 std::vector<double> values_of(const std::vector<const MethodRun*>& rows, const Figure& f) {
@@ -264,13 +256,13 @@ std::string summary_table(const Comparison& c) {
 
 std::string report_markdown(const Comparison& c) {
   const auto& figures = summary_figures();
-  std::string out = "# btforge compare: " + c.domain + "\n\n";
-  out += "`" + c.domain_file + "` in the " + c.world + " world, " + disturbance_text(c) + "; seed " +
-         std::to_string(c.seed) + ". Every tree was evaluated on the same " + std::to_string(c.episodes) +
+  std::string out = "# btforge compare: " + markdown_text(c.domain) + "\n\n";
+  out += markdown_text(c.domain_file) + " in the " + markdown_text(c.world) + " world, " + disturbance_text(c) +
+         "; seed " + std::to_string(c.seed) + ". Every tree was evaluated on the same " + std::to_string(c.episodes) +
          " episodes.\n\n";
   if (!has_plan(c))
-    out += "**The planner found no plan** (" + c.planner_status + "): " + c.planner_reason +
-           ". Only the GA from random trees was run.\n\n";
+    out += "**The planner found no plan** (" + markdown_text(c.planner_status) +
+           "): " + markdown_text(c.planner_reason) + ". Only the GA from random trees was run.\n\n";
 
   out +=
       "## Summary\n\nMedian over the runs of each method, with the inter-quartile range [q1–q3] "
@@ -313,7 +305,8 @@ std::string report_markdown(const Comparison& c) {
   if (has_plan(c))
     out += "- **planner**: PA-BT once (it is deterministic), " + fixed(1000.0 * c.planner_seconds, 1) + " ms.\n";
   else
-    out += "- **planner**: no plan (" + c.planner_status + "): " + c.planner_reason + ".\n";
+    out +=
+        "- **planner**: no plan (" + markdown_text(c.planner_status) + "): " + markdown_text(c.planner_reason) + ".\n";
   out += "- **ga_seeded** and **ga_random**: " + std::to_string(c.runs) + " runs each of the GA, population " +
          std::to_string(c.population) + ", " + std::to_string(c.generations) + " generations, " +
          std::to_string(c.ga_episodes_per_evaluation) + " episode(s) per evaluation, " + c.selection +
@@ -406,10 +399,11 @@ std::string gnuplot_script(const Comparison& c) {
       high = std::max(high, p.q3);
       right = std::max(right, p.episodes);
     }
-    const std::string file = gp_quoted(curve_file(s.method));
+    const std::string file = gnuplot_string(curve_file(s.method));
     plots.push_back(file + " using 1:3:4 with filledcurves lc rgb '" + s.colour + "' notitle");
-    plots.push_back(file + " using 1:2 with lines lw 2 lc rgb '" + s.colour + "' title " +
-                    gp_quoted(std::string(s.method) + ": " + method_label(s.method) + ", GA's estimate (median, IQR)"));
+    plots.push_back(
+        file + " using 1:2 with lines lw 2 lc rgb '" + s.colour + "' title " +
+        gnuplot_string(std::string(s.method) + ": " + method_label(s.method) + ", GA's estimate (median, IQR)"));
     // The final trees on the evaluation episodes, where the GA's budget ended.
     std::vector<double> costs, budgets;
     for (const MethodRun* r : rows_of(c, s.method)) {
@@ -423,7 +417,7 @@ std::string gnuplot_script(const Comparison& c) {
               number(final_cost.median) + " " + number(final_cost.q1) + " " + number(final_cost.q3) + "\nEOD\n";
     plots.push_back("$final_" + std::string(s.method) + " using 1:2:3:4 with yerrorbars pt 7 ps 1.5 lw 2 lc rgb '" +
                     s.colour + "' title " +
-                    gp_quoted(std::string(s.method) + ": final trees on the evaluation episodes"));
+                    gnuplot_string(std::string(s.method) + ": final trees on the evaluation episodes"));
   }
   const auto planner = planner_cost(c);
   if (planner) {
@@ -436,7 +430,7 @@ std::string gnuplot_script(const Comparison& c) {
   // Seeded runs sit near the planner's cost, unseeded ones hundreds above it: a log axis shows both.
   const bool log_y = low > 0.0 && high / low > 20.0;
 
-  std::string out = "# btforge compare: " + c.domain +
+  std::string out = "# btforge compare: " + gnuplot_string(c.domain) +
                     ", cost against cumulative episodes.\n"
                     "# Redraw (or restyle, then redraw) in this directory: gnuplot " +
                     std::string(kScriptFile) +
@@ -449,8 +443,8 @@ std::string gnuplot_script(const Comparison& c) {
   if (planner) out += "planner_cost = " + number(*planner) + "\n";
   out += blocks;
   out += "set title " +
-         gp_quoted(c.domain + ", " + c.world + " world, " + disturbance_text(c) + ": median over " +
-                   std::to_string(c.runs) + " runs") +
+         gnuplot_string(c.domain + ", " + c.world + " world, " + disturbance_text(c) + ": median over " +
+                        std::to_string(c.runs) + " runs") +
          "\n"
          "set xlabel 'episodes run by the GA (cumulative)' offset 0,0.3\n"
          "set ylabel 'cost (lower is better)'\n";

@@ -39,9 +39,11 @@ std::string shell_quote(const std::string& word) {
   return out + "'";
 }
 
-std::string run_with_input(const std::string& program, const std::string& args, const std::string& input) {
+std::string run_with_input(const std::string& program, const std::string& args, const std::string& input,
+                           const std::string& directory) {
   if (std::string e = missing(program); !e.empty()) return e;
-  const std::string command = shell_quote(program) + " " + args;
+  const std::string command =
+      (directory.empty() ? std::string() : "cd " + shell_quote(directory) + " && ") + shell_quote(program) + " " + args;
   FILE* pipe = ::popen(command.c_str(), "w");
   if (pipe == nullptr) return "cannot start '" + program + "'";
   const std::size_t written = std::fwrite(input.data(), 1, input.size(), pipe);

@@ -4,9 +4,11 @@
 
 namespace btforge::cli {
 
-// Runs `program` with `args` (already shell-quoted), writes `input` to its stdin and waits.
-// Returns an empty string on success, else what went wrong (missing program, non-zero exit).
-std::string run_with_input(const std::string& program, const std::string& args, const std::string& input);
+// Runs `program` with `args` (already shell-quoted), writes `input` to its stdin and waits; in
+// `directory` when one is given. Returns an empty string on success, else what went wrong
+// (missing program, non-zero exit).
+std::string run_with_input(const std::string& program, const std::string& args, const std::string& input,
+                           const std::string& directory = "");
 
 // The same, with the program's standard output captured into `output` (so that the caller writes
 // it with io::write_file_atomically: the program never opens the user's path itself).

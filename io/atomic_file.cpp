@@ -12,6 +12,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <filesystem>
 #include <mutex>
 #include <utility>
 #include <vector>
@@ -220,6 +221,50 @@ std::string write_file_atomically(const std::string& path, std::string_view cont
     }
   }
   return {};
+}
+
+std::string move_into_place(const std::string& from, const std::string& to) {
+  std::string content;
+  const int fd = ::open(from.c_str(), O_RDONLY | O_NOFOLLOW | O_NOCTTY | O_CLOEXEC);
+  std::string error;
+  if (fd < 0) {
+    error = system_error("cannot read " + from, errno);
+  } else {
+    char buffer[65536];
+    for (;;) {
+      const ssize_t n = ::read(fd, buffer, sizeof buffer);
+      if (n < 0 && errno == EINTR) continue;
+      if (n < 0) error = system_error("cannot read " + from, errno);
+      if (n <= 0) break;
+      content.append(buffer, static_cast<std::size_t>(n));
+    }
+    ::close(fd);
+  }
+  ::unlink(from.c_str());
+  if (!error.empty()) return error;
+  return write_file_atomically(to, content);
+}
+
+PrivateDirectory::~PrivateDirectory() {
+  if (path_.empty()) return;
+  std::error_code ec;
+  std::filesystem::remove_all(path_, ec);  // never follows a link inside
+  for (int slot : slots_) release_temporary(slot);
+}
+
+std::string PrivateDirectory::create(const std::string& parent, const std::string& base) {
+  std::string pattern = parent + "/." + base + ".tmp-XXXXXX";
+  if (::mkdtemp(pattern.data()) == nullptr)
+    return system_error("cannot create a temporary directory in " + parent, errno);
+  path_ = pattern;
+  slots_.push_back(detail::register_temporary_directory(path_.c_str()));
+  return {};
+}
+
+std::string PrivateDirectory::file(const std::string& name) {
+  std::string path = path_ + "/" + name;
+  slots_.push_back(detail::register_temporary(path.c_str()));
+  return path;
 }
 
 }  // namespace btforge::io

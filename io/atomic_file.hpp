@@ -13,6 +13,7 @@
 // written this way.
 #include <string>
 #include <string_view>
+#include <vector>
 
 namespace btforge::io {
 
@@ -48,5 +49,31 @@ std::string write_file_atomically(const std::string& path, std::string_view cont
 std::string create_temporary(const std::string& directory, const std::string& base, std::string& path, int& fd,
                              int& slot);
 void release_temporary(int slot);
+
+// Puts the file at `from` (a temporary of this process) at `to` by write_file_atomically's rules
+// (so a link at `to` is followed, a device written through, an input refused), then removes
+// `from`. Empty string on success, else the reason; `from` is removed either way.
+std::string move_into_place(const std::string& from, const std::string& to);
+
+// A directory only this process uses, for the files another program writes (gnuplot's
+// pictures): created in `parent` with an unpredictable name (".BASE.tmp-XXXXXX", mode 0700,
+// mkdtemp), so nothing planted there can redirect what is written in it. Removed with its files
+// when the object is destroyed, and on SIGINT/SIGTERM (the files named by file() first).
+class PrivateDirectory {
+ public:
+  PrivateDirectory() = default;
+  PrivateDirectory(const PrivateDirectory&) = delete;
+  PrivateDirectory& operator=(const PrivateDirectory&) = delete;
+  ~PrivateDirectory();
+  // Empty string on success, else "cannot create a temporary directory in PARENT: ...".
+  std::string create(const std::string& parent, const std::string& base);
+  const std::string& path() const { return path_; }
+  // The path of `name` in the directory, registered for removal on a signal.
+  std::string file(const std::string& name);
+
+ private:
+  std::string path_;
+  std::vector<int> slots_;
+};
 
 }  // namespace btforge::io

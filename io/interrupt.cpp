@@ -9,9 +9,10 @@
 namespace btforge::io {
 namespace {
 
-constexpr int kSlots = 8;
+constexpr int kSlots = 16;
 constexpr std::size_t kPathMax = 4096;
-// 0 free, 1 being filled, 2 holds a path the handler may unlink.
+// 0 free, 1 being filled, 2 holds a file the handler may unlink, 3 a directory it may rmdir
+// (after the files, which may be in it).
 std::atomic<int> g_slot_state[kSlots];
 char g_slot_path[kSlots][kPathMax];
 
@@ -44,21 +45,28 @@ void clear_stop_request() { g_stop = false; }
 void remove_pending_temporaries() {
   for (int i = 0; i < kSlots; ++i)
     if (g_slot_state[i].load() == 2) ::unlink(g_slot_path[i]);
+  for (int i = 0; i < kSlots; ++i)
+    if (g_slot_state[i].load() == 3) ::rmdir(g_slot_path[i]);
 }
 
 namespace detail {
 
-int register_temporary(const char* path) {
+namespace {
+int register_path(const char* path, int state) {
   if (std::strlen(path) >= kPathMax) return -1;
   for (int i = 0; i < kSlots; ++i) {
     int expected = 0;
     if (!g_slot_state[i].compare_exchange_strong(expected, 1)) continue;
     std::strcpy(g_slot_path[i], path);
-    g_slot_state[i] = 2;
+    g_slot_state[i] = state;
     return i;
   }
   return -1;
 }
+}  // namespace
+
+int register_temporary(const char* path) { return register_path(path, 2); }
+int register_temporary_directory(const char* path) { return register_path(path, 3); }
 
 void unregister_temporary(int slot) {
   if (slot >= 0) g_slot_state[slot] = 0;

@@ -19,8 +19,10 @@ void clear_stop_request();
 void remove_pending_temporaries();
 
 namespace detail {
-// A temporary in flight; -1 when the table (8 slots) is full, then it is not removed on a signal.
+// A temporary in flight; -1 when the table (16 slots) is full, then it is not removed on a signal.
 int register_temporary(const char* path);
+// An empty directory to remove on a signal, after every registered file.
+int register_temporary_directory(const char* path);
 void unregister_temporary(int slot);
 }  // namespace detail
 

@@ -3,12 +3,14 @@
 # could give it and asserts the exit code, a piece of the message, and that no file changed
 # except the outputs the case declares (a snapshot of the sandbox and of domains/ before and
 # after: type, mode, size and content hash of every entry).
-#   tests/hostile_inputs.sh BTFORGE_BINARY SOURCE_DIR
+#   tests/hostile_inputs.sh BTFORGE_BINARY SOURCE_DIR [NAME_PART]
+# With NAME_PART, only the cases whose name contains it run.
 # Registered with CTest (tests/CMakeLists.txt), so part of `make test`. Never touches a real
 # device: FIFOs are made in the sandbox.
 set -u
 BTFORGE=${1:?usage: hostile_inputs.sh BTFORGE_BINARY SOURCE_DIR}
 SRC=${2:?usage: hostile_inputs.sh BTFORGE_BINARY SOURCE_DIR}
+ONLY=${3:-}
 BOX=$(mktemp -d "${TMPDIR:-/tmp}/btforge_hostile.XXXXXX")
 trap 'rm -rf "$BOX"' EXIT
 cd "$SRC" || exit 1
@@ -23,11 +25,14 @@ snapshot() {
   done
 }
 
+selected() { case "$1" in *"$ONLY"*) return 0 ;; *) return 1 ;; esac; }
+
 # check NAME CODE MESSAGE OUTPUTS -- ARGS...: OUTPUTS is a space-separated list of paths the
 # case may create or change (prefix match), or "none".
 check() {
   local name=$1 code=$2 message=$3 outputs=$4
   shift 5
+  selected "$name" || return 0
   cases=$((cases + 1))
   local before after err got
   before=$(snapshot)
@@ -101,6 +106,26 @@ check "--drop nan" 2 "--drop must be a probability" none -- run "$D" --drop nan
 check "--seed -1" 2 "--seed must be a whole number" none -- run "$D" --seed -1
 check "--max-seconds -1" 2 "--max-seconds must be a positive number" none -- plan "$D" --max-seconds -1
 check "--mpi-timeout nan" 2 "--mpi-timeout must be a positive number" none -- evolve "$D" --mpi-timeout nan
+
+# Round 3 (compare, convert, run files). Each case failed on 9200cce.
+# 1: a domain name is a name; nothing from it reaches gnuplot, report.md or the terminal raw.
+sed 's/^domain: tower3$/domain: "gp\\n!touch PWNED\\n#"/' "$D" >"$BOX/gp-name.yaml"
+check "compare: a domain name with a newline and a gnuplot shell line" 2 "invalid domain name 'gp\\x0a!touch PWNED" none -- compare "$BOX/gp-name.yaml" --runs 1 --generations 2 --episodes 2 --out "$BOX/c1"
+sed 's/^domain: tower3$/domain: "\\e[2J<\/script>"/' "$D" >"$BOX/esc-name.yaml"
+check "check: a domain name with ESC and </script>" 2 "invalid domain name '\\x1b[2J</script>'" none -- check "$BOX/esc-name.yaml"
+# 2: gnuplot's pictures are drawn in a private directory and moved into place by io's rules, so a
+# link planted at the old fixed temporary name redirects nothing.
+mkdir "$BOX/c2"
+echo precious >"$BOX/victim"
+ln -s ../victim "$BOX/c2/.cost_vs_episodes.png.tmp"
+ln -s ../victim "$BOX/c2/.cost_vs_episodes.svg.tmp"
+check "compare: links planted at the pictures' temporary names" 0 "" "$BOX/c2/" -- compare "$D" --runs 1 --generations 2 --episodes 2 --out "$BOX/c2"
+if selected "compare: links planted"; then
+  for f in cost_vs_episodes.png cost_vs_episodes.svg; do
+    [ -f "$BOX/c2/$f" ] && [ ! -L "$BOX/c2/$f" ] || { echo "FAIL $f is not a regular file"; failures=$((failures + 1)); }
+  done
+  ls -A "$BOX/c2" | grep -q '^\.cost_vs_episodes\.tmp-' && { echo "FAIL compare left its private directory"; failures=$((failures + 1)); }
+fi
 
 echo "$((cases - failures))/$cases hostile-input cases passed"
 [ "$failures" = 0 ]

@@ -9,6 +9,7 @@
 #include <tuple>
 #include <unordered_set>
 
+#include "bt/tree_parse.hpp"
 #include "model/names.hpp"
 #include "model/yaml_reader/shapes.hpp"
 
@@ -126,6 +127,13 @@ const std::pair<YAML::Node, YAML::Node>* Reader::section(const std::string& name
 void Reader::parse_name(const YAML::Node& key, const YAML::Node& value) {
   if (!value.IsScalar() || value.Scalar().empty()) {
     error(value_loc(key, value), "'domain' must be the domain's name, not " + kind_name(value));
+    return;
+  }
+  // The name reaches report titles, plot scripts and terminals: it follows the rule every other
+  // name follows, and a refused one is echoed inert (bt::shown_token).
+  if (!is_identifier(value.Scalar())) {
+    error(loc_of(value), "invalid domain name " + bt::shown_token(value.Scalar()) +
+                             ": names are letters, digits, '_' and '-', starting with a letter or '_'");
     return;
   }
   domain_.name = value.Scalar();

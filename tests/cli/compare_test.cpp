@@ -275,6 +275,32 @@ TEST(CompareReport, GnuplotScriptDrawsBothVariantsThePlannerAndBothTerminals) {
   EXPECT_EQ(script.find("planner_cost"), std::string::npos);
 }
 
+// A name that reached the script raw ran `!touch PWNED` through gnuplot, and ESC bytes reached
+// report.md. The readers refuse such names; the writers escape whatever they are given anyway.
+TEST(CompareReport, HostileTextStaysInertInTheScriptAndTheReport) {
+  compare::Comparison c = sample_comparison();
+  c.domain = "gp\n!touch PWNED\n#'`id`\x1b[2J</script>";
+  c.domain_file = "a`b\n# heading <img src=x>.yaml";
+  c.planner_status = "gave_up";
+  c.planner_reason = "[link](http://x) \x1b]0;title\x07";
+  const std::string script = compare::gnuplot_script(c);
+  std::istringstream lines(script);
+  std::string line;
+  while (std::getline(lines, line)) {
+    EXPECT_NE(line.rfind("!", 0), 0u) << line;  // a shell command
+    if (line.find("PWNED") != std::string::npos)
+      EXPECT_NE(line.find("'gp\\x0a!touch PWNED"), std::string::npos) << line;  // inside a string
+    EXPECT_EQ(line.find('\x1b'), std::string::npos) << line;
+  }
+  EXPECT_NE(script.find("'gp\\x0a!touch PWNED\\x0a#''`id`\\x1b[2J</script>"), std::string::npos) << script;
+  const std::string report = compare::report_markdown(c);
+  for (const char* bad : {"\x1b", "\x07", "<img", "</script", "\n# heading", "[link]("})
+    EXPECT_EQ(report.find(bad), std::string::npos) << bad << "\n" << report;
+  EXPECT_NE(report.find("# btforge compare: gp\\\\x0a!touch PWNED"), std::string::npos) << report;
+  EXPECT_NE(report.find("a\\`b"), std::string::npos) << report;  // no code span opens
+  EXPECT_NE(report.find("&lt;img src=x&gt;"), std::string::npos) << report;
+}
+
 // ---- the command ----
 
 struct CompareRun {

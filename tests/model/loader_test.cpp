@@ -104,6 +104,16 @@ TEST(LoaderErrors, DomainNameMustBeScalar) {
   EXPECT_TRUE(first_error_is(with_line(1, "domain: [t]"), 1, 9, "[", "'domain' must be the domain's name"));
 }
 
+// The name goes into plot scripts, reports and terminals: a newline there ran shell commands
+// through gnuplot. It is a name like any other, and the refused value is echoed inert.
+TEST(LoaderErrors, DomainNameMustBeAName) {
+  EXPECT_TRUE(first_error_is(with_line(1, "domain: \"gp\\n!touch PWNED\\n#\""), 1, 9, "\"",
+                             "invalid domain name 'gp\\x0a!touch PWNED\\x0a#'"));
+  EXPECT_TRUE(first_error_is(with_line(1, "domain: \"a'b\""), 1, 9, "\"", "invalid domain name"));
+  EXPECT_TRUE(first_error_is(with_line(1, "domain: </script>"), 1, 9, "<", "invalid domain name"));
+  EXPECT_TRUE(first_error_is(with_line(1, "domain: \"\\e[2J\""), 1, 9, "\"", "invalid domain name '\\x1b[2J'"));
+}
+
 // ----- wrong node kinds -----------------------------------------------------------------------
 
 TEST(LoaderErrors, MapWhereListExpectedInInit) {
