@@ -1,6 +1,7 @@
 // btforge check DOMAIN: validate a domain; warnings for unused or unreachable parts. The
 // physics: section, when there is one, is checked as `run --world physics` would: its own
-// errors, the start layout against init, and the init literals on the built scene.
+// errors, the start layout against init, and the init literals on the built scene; the ga:
+// section as evolve reads it.
 #include <iomanip>
 #include <iostream>
 #include <memory>
@@ -11,6 +12,7 @@
 #include "cli/commands.hpp"
 #include "cli/common.hpp"
 #include "cli/exit_codes.hpp"
+#include "ga/config.hpp"
 #ifdef BTFORGE_HAS_PHYSICS
 #include "sim/physics/physics_world.hpp"
 #endif
@@ -87,7 +89,10 @@ CommandRun add_check_command(CLI::App& app) {
     const model::Domain& d = loaded->domain();
     const model::Grounded& g = loaded->grounded;
     const PhysicsCheck physics = check_physics(*loaded);
-    if (!physics.valid) return kExitInvalid;
+    // The ga: section as evolve and compare read it, so a domain check says is valid runs there.
+    const ga::ConfigParse ga_section = ga::read_ga_config(d);
+    for (const auto& diagnostic : ga_section.diagnostics) std::cerr << diagnostic.str() << '\n';
+    if (!physics.valid || !ga_section.ok()) return kExitInvalid;
     std::vector<model::Diagnostic> warnings = loaded->warnings;
     warnings.insert(warnings.end(), physics.warnings.begin(), physics.warnings.end());
     if (opt->json) {

@@ -175,7 +175,10 @@ int evolve(const EvolveOptions& opt, MpiSession* mpi) {
       std::cerr << "btforge evolve: error: " << e << '\n';
       return kExitInvalid;
     }
-    const bool new_run_dir = opt.resume.empty() || std::filesystem::path(opt.out) != std::filesystem::path(opt.resume);
+    // The same directory under another spelling (R/, ./R, a link to R) is the resumed run, which
+    // --force must not delete: compared as files, not as strings.
+    const bool new_run_dir =
+        opt.resume.empty() || (!opt.out.empty() && !std::filesystem::equivalent(opt.out, opt.resume, ec));
     if (!opt.out.empty() && new_run_dir && !claim_run_directory(opt, opt.out)) return kExitInvalid;
   }
   auto loaded = load_domain(opt.domain, opt.max_ground, opt.problem);
@@ -373,13 +376,13 @@ CommandRun add_evolve_command(CLI::App& app) {
   sub->add_option("--from", opt->ga.from,
                   "Initial population: planner, random or mixed (default: the ga: section, else planner)");
   sub->add_option("--population", opt->ga.population, "Population size P (elites + crossovers + mutations)")
-      ->check(count_in(2, 100000));
+      ->check(count_in(2, ga::kMaxPopulation));
   sub->add_option("--generations", opt->ga.generations, "Generations, the initial one included")
-      ->check(count_in(1, 10'000'000));
+      ->check(count_in(1, ga::kMaxGenerations));
   sub->add_option("--threads", opt->ga.threads, "Evaluation threads (never changes the result)")
-      ->check(count_in(1, 1024));
+      ->check(count_in(1, ga::kMaxThreads));
   sub->add_option("--episodes", opt->ga.episodes, "Episodes per evaluation (disturbed worlds)")
-      ->check(count_in(1, 1'000'000));
+      ->check(count_in(1, ga::kMaxEpisodes));
   auto* seed = sub->add_option("--seed", opt->seed, "Run seed")->check(seed_value());
   sub->add_option("--selection", opt->ga.selection, "tournament or elitist");
   auto* keep_baseline =

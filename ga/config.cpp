@@ -57,11 +57,18 @@ void GaConfig::set_population(int p) {
 
 std::vector<std::string> validate(const GaConfig& c) {
   std::vector<std::string> e;
+  const auto max = [](long long bound) { return std::to_string(bound); };
   if (c.elites < 0 || c.crossovers < 0 || c.mutations < 0) e.push_back("elites, crossovers and mutations must be >= 0");
-  if (c.population() < 2) e.push_back("population (elites + crossovers + mutations) must be at least 2");
+  const long long population = static_cast<long long>(c.elites) + c.crossovers + c.mutations;  // no int overflow
+  if (population < 2) e.push_back("population (elites + crossovers + mutations) must be at least 2");
+  if (population > kMaxPopulation)
+    e.push_back("population (elites + crossovers + mutations) must be at most " + max(kMaxPopulation));
   if (c.generations < 1) e.push_back("generations must be at least 1");
+  if (c.generations > kMaxGenerations) e.push_back("generations must be at most " + max(kMaxGenerations));
   if (c.min_length < 1) e.push_back("min_length must be at least 1");
   if (c.start_length < 2) e.push_back("start_length must be at least 2 (a control node and a child)");
+  if (c.min_length > kMaxGenomeLength || c.start_length > kMaxGenomeLength)
+    e.push_back("min_length and start_length must be at most " + max(kMaxGenomeLength));
   auto prob = [&](double p, const char* name) {
     if (!(p >= 0.0 && p <= 1.0)) e.push_back(std::string(name) + " must be within 0..1");
   };
@@ -73,12 +80,13 @@ std::vector<std::string> validate(const GaConfig& c) {
   if (c.control_nodes.empty()) e.push_back("control_nodes must list at least one control node");
   for (const auto& t : c.control_nodes)
     if (!bt::is_control_word(t)) e.push_back("control node '" + t + "' is not one of s f p pM sm fm");
-  if (c.attempts < 1) e.push_back("attempts must be at least 1");
-  if (c.episodes < 1) e.push_back("episodes must be at least 1");
-  if (c.max_episodes < 0) e.push_back("max_episodes must be >= 0");
+  if (c.attempts < 1 || c.attempts > kMaxAttempts) e.push_back("attempts must be from 1 to " + max(kMaxAttempts));
+  if (c.episodes < 1 || c.episodes > kMaxEpisodes) e.push_back("episodes must be from 1 to " + max(kMaxEpisodes));
+  if (c.max_episodes < 0 || c.max_episodes > 4 * kMaxEpisodes)
+    e.push_back("max_episodes must be from 0 to " + max(4 * kMaxEpisodes));
   if (c.max_episodes > 0 && c.max_episodes < c.episodes) e.push_back("max_episodes must be >= episodes");
-  if (c.max_ticks < 1) e.push_back("max_ticks must be at least 1");
-  if (c.threads < 0) e.push_back("threads must be >= 0");
+  if (c.max_ticks < 1 || c.max_ticks > kMaxTicks) e.push_back("max_ticks must be from 1 to " + max(kMaxTicks));
+  if (c.threads < 0 || c.threads > kMaxThreads) e.push_back("threads must be from 0 to " + max(kMaxThreads));
   return e;
 }
 
@@ -95,13 +103,20 @@ ConfigParse read_ga_config(const YAML::Node& ga, const std::string& file, GaConf
   }
   GaConfig& c = out.config;
   for (const auto& kv : ga) {
-    const std::string key = kv.first.as<std::string>();
+    if (!kv.first.IsScalar()) {
+      error(kv.first, "a ga: key is a parameter name, not a " + std::string(kv.first.IsSequence() ? "list"
+                                                                            : kv.first.IsMap()    ? "mapping"
+                                                                                                  : "null"));
+      continue;
+    }
+    const std::string key = kv.first.Scalar();
     const YAML::Node& v = kv.second;
-    auto as_int = [&](int& dst, long long lo) {
+    // The range in the message, so the fix is in it.
+    auto as_int = [&](int& dst, long long lo, long long hi) {
       try {
         const long long x = v.as<long long>();
-        if (x < lo || x > 1'000'000'000LL) {
-          error(v, "ga." + key + " must be an integer >= " + std::to_string(lo));
+        if (x < lo || x > hi) {
+          error(v, "ga." + key + " must be an integer from " + std::to_string(lo) + " to " + std::to_string(hi));
           return;
         }
         dst = static_cast<int>(x);
@@ -109,12 +124,12 @@ ConfigParse read_ga_config(const YAML::Node& ga, const std::string& file, GaConf
         error(v, "ga." + key + " must be an integer");
       }
     };
-    auto as_u64 = [&](std::uint64_t& dst, long long lo) {
+    auto as_u64 = [&](std::uint64_t& dst, unsigned long long lo, unsigned long long hi) {
       try {
         if (!v.IsScalar() || (!v.Scalar().empty() && v.Scalar()[0] == '-')) throw YAML::Exception(v.Mark(), "");
         const auto x = v.as<unsigned long long>();
-        if (x < static_cast<unsigned long long>(lo)) {
-          error(v, "ga." + key + " must be >= " + std::to_string(lo));
+        if (x < lo || x > hi) {
+          error(v, "ga." + key + " must be from " + std::to_string(lo) + " to " + std::to_string(hi));
           return;
         }
         dst = x;
@@ -144,20 +159,20 @@ ConfigParse read_ga_config(const YAML::Node& ga, const std::string& file, GaConf
     if (key == "population") {
       int p = 0;
       const auto before = out.diagnostics.size();
-      as_int(p, 2);
+      as_int(p, 2, kMaxPopulation);
       if (out.diagnostics.size() == before) c.set_population(p);
     } else if (key == "elites") {
-      as_int(c.elites, 0);
+      as_int(c.elites, 0, kMaxPopulation);
     } else if (key == "crossovers") {
-      as_int(c.crossovers, 0);
+      as_int(c.crossovers, 0, kMaxPopulation);
     } else if (key == "mutations") {
-      as_int(c.mutations, 0);
+      as_int(c.mutations, 0, kMaxPopulation);
     } else if (key == "generations") {
-      as_int(c.generations, 1);
+      as_int(c.generations, 1, kMaxGenerations);
     } else if (key == "start_length") {
-      as_int(c.start_length, 2);
+      as_int(c.start_length, 2, kMaxGenomeLength);
     } else if (key == "min_length") {
-      as_int(c.min_length, 1);
+      as_int(c.min_length, 1, kMaxGenomeLength);
     } else if (key == "p_add") {
       as_prob(c.p_add);
     } else if (key == "p_delete") {
@@ -192,17 +207,17 @@ ConfigParse read_ga_config(const YAML::Node& ga, const std::string& file, GaConf
     } else if (key == "allow_identical") {
       as_bool(c.allow_identical);
     } else if (key == "attempts") {
-      as_int(c.attempts, 1);
+      as_int(c.attempts, 1, kMaxAttempts);
     } else if (key == "episodes") {
-      as_int(c.episodes, 1);
+      as_int(c.episodes, 1, kMaxEpisodes);
     } else if (key == "max_episodes") {
-      as_int(c.max_episodes, 0);
+      as_int(c.max_episodes, 0, 4LL * kMaxEpisodes);
     } else if (key == "max_ticks") {
-      as_u64(c.max_ticks, 1);
+      as_u64(c.max_ticks, 1, kMaxTicks);
     } else if (key == "threads") {
-      as_int(c.threads, 0);
+      as_int(c.threads, 0, kMaxThreads);
     } else if (key == "seed") {
-      as_u64(c.seed, 0);
+      as_u64(c.seed, 0, ~0ull);
     } else {
       error(kv.first, "unknown ga parameter '" + key +
                           "' (known: population elites crossovers mutations generations start_length min_length p_add "

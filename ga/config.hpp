@@ -13,6 +13,16 @@
 
 namespace btforge::ga {
 
+// The bounds of every number the GA takes, whoever gives it: the flags (cli/), a domain's ga:
+// section and a checkpoint's config are held to the same ones (README "Files and safety").
+inline constexpr int kMaxPopulation = 100'000;
+inline constexpr int kMaxGenerations = 10'000'000;
+inline constexpr int kMaxEpisodes = 1'000'000;  // per evaluation
+inline constexpr int kMaxThreads = 1024;
+inline constexpr std::uint64_t kMaxTicks = 1'000'000'000;
+inline constexpr int kMaxGenomeLength = 100'000;  // start_length, min_length (nodes)
+inline constexpr int kMaxAttempts = 1'000'000;
+
 enum class SelectionMethod { Tournament, Elitist };
 enum class Seeding { Planner, Random, Mixed };
 
@@ -59,7 +69,8 @@ struct ConfigParse {
 };
 
 // Reads a `ga:` section over `base`. Unknown keys are errors (a typo must not silently become a
-// default). An undefined/null node returns `base` unchanged.
+// default), and so are numbers outside the bounds above, at the value's file:line:col. An undefined/null node returns
+// `base` unchanged.
 ConfigParse read_ga_config(const YAML::Node& ga, const std::string& file, GaConfig base = {});
 // The domain's `ga:` section over the defaults.
 ConfigParse read_ga_config(const model::Domain& domain);
