@@ -25,6 +25,8 @@
 #include "ga/episode_pool.hpp"
 #include "ga/evolve.hpp"
 #include "io/atomic_file.hpp"
+#include "io/interrupt.hpp"
+#include "io/run_lock.hpp"
 #include "model/yaml_section.hpp"
 #include "planner/result.hpp"
 #include "sim/episode.hpp"
@@ -63,21 +65,25 @@ std::string in_dir(const std::string& dir, const std::string& name) {
 
 // Runs every tree on episodes 0..N-1 of the evaluation seed (the same for every tree), in
 // parallel; each worker thread has a world of its own. Results are stored by index, so they do
-// not depend on the thread count.
+// not depend on the thread count. Empty when a signal stopped it.
 std::vector<std::vector<sim::EpisodeResult>> evaluate(const std::vector<const bt::Tree*>& trees,
                                                       const WorldFactory& factory, std::uint64_t seed, int episodes,
                                                       std::uint64_t max_ticks, const model::CostWeights& weights,
                                                       int threads) {
   std::vector<std::vector<sim::EpisodeResult>> results(trees.size(), std::vector<sim::EpisodeResult>(episodes));
   ga::EpisodePool pool(factory, threads);
-  pool.run(trees.size() * static_cast<std::size_t>(episodes), [&](std::size_t job, sim::EpisodeWorld& world) {
-    const std::size_t tree = job / static_cast<std::size_t>(episodes);
-    const std::size_t episode = job % static_cast<std::size_t>(episodes);
-    sim::EpisodeOptions options;
-    options.max_ticks = max_ticks;
-    options.seed = sim::episode_seed(seed, episode);
-    results[tree][episode] = sim::run_episode(*trees[tree], world, options, weights);
-  });
+  pool.run(
+      trees.size() * static_cast<std::size_t>(episodes),
+      [&](std::size_t job, sim::EpisodeWorld& world) {
+        const std::size_t tree = job / static_cast<std::size_t>(episodes);
+        const std::size_t episode = job % static_cast<std::size_t>(episodes);
+        sim::EpisodeOptions options;
+        options.max_ticks = max_ticks;
+        options.seed = sim::episode_seed(seed, episode);
+        results[tree][episode] = sim::run_episode(*trees[tree], world, options, weights);
+      },
+      [] { return ga::stop_requested(); });
+  if (ga::stop_requested()) return {};
   return results;
 }
 
@@ -148,11 +154,16 @@ int compare_command(const CompareOptions& opt) {
   if (!factory) return kExitInvalid;
 
   std::error_code ec;
-  std::filesystem::create_directories(opt.out, ec);
-  if (ec || !std::filesystem::is_directory(opt.out)) {
-    std::cerr << "btforge compare: error: cannot create the directory " << opt.out
-              << (ec ? ": " + ec.message() : std::string()) << '\n';
-    return kExitRuntime;
+  if (std::filesystem::exists(opt.out, ec) && !std::filesystem::is_directory(opt.out, ec)) {
+    std::cerr << "btforge compare: error: " << opt.out << " is not a directory\n";
+    return kExitInvalid;
+  }
+  // Locked for the whole run, as evolve's: a second compare on DIR is refused up front (exit 2)
+  // instead of both writing its files.
+  io::RunLock lock;
+  if (std::string e = lock.acquire(opt.out); !e.empty()) {
+    std::cerr << "btforge compare: error: " << e << '\n';
+    return lock.in_use() ? kExitInvalid : kExitRuntime;
   }
 
   const bool progress = stderr_is_terminal() && !opt.json;
@@ -231,7 +242,7 @@ int compare_command(const CompareOptions& opt) {
           return kExitRuntime;
         case ga::EvolveStatus::Interrupted:
           std::cerr << "\nbtforge compare: interrupted in " << method << " run " << r << "; nothing written\n";
-          return kExitRuntime;
+          return kExitInterrupted;
         case ga::EvolveStatus::Finished: break;
       }
       if (seeded || !solved) c.ga_config = ga::to_json(result.config);
@@ -260,6 +271,14 @@ int compare_command(const CompareOptions& opt) {
   for (const auto& t : trees) tree_pointers.push_back(&t);
   const auto episodes = evaluate(tree_pointers, factory, c.evaluation_seed, opt.episodes, config.max_ticks,
                                  loaded->domain().cost, opt.ga.threads);
+  // From here on a signal ends the process at once (io/interrupt.hpp): every file is written
+  // atomically, so none is left torn, and a half-written set is what an interrupted run may leave.
+  io::set_graceful_stop(false);
+  if (ga::stop_requested() || (!trees.empty() && episodes.empty())) {
+    std::cerr << (progress ? "\n" : "")
+              << "btforge compare: interrupted while evaluating the final trees; nothing written\n";
+    return kExitInterrupted;
+  }
   for (std::size_t i = 0; i < c.results.size(); ++i) fill_figures(c.results[i], episodes[i]);
   if (progress) std::cerr << " done\n";
 
@@ -312,9 +331,9 @@ CommandRun add_compare_command(CLI::App& app) {
       ->capture_default_str()
       ->check(count_in(1, 1000));
   sub->add_option("--generations", opt->ga.generations, "GA generations (default: the ga: section, else 200)")
-      ->check(count_in(1, 10'000'000));
+      ->check(count_in(1, ga::kMaxGenerations));
   sub->add_option("--population", opt->ga.population, "GA population P (default: the ga: section, else 16)")
-      ->check(count_in(2, 100000));
+      ->check(count_in(2, ga::kMaxPopulation));
   sub->add_option("--episodes", opt->episodes, "Evaluation episodes per final tree (the same seeds for every tree)")
       ->capture_default_str()
       ->check(count_in(1, 1000000));

@@ -21,13 +21,17 @@ CommandRun add_convert_command(CLI::App& app) {
   sub->add_option("problem", opt->problem, "PDDL problem file")->required();
   sub->add_option("-o,--output", opt->output, "Write the YAML to FILE instead of stdout");
   return [opt]() {
+    // -o may name neither input, under any name or link (README "Files and safety").
+    io::protect_input(opt->domain);
+    io::protect_input(opt->problem);
+    if (!opt->output.empty() && opt->output != "-" && !output_path_ok(opt->output)) return kExitInvalid;
     const model::LoadResult loaded = model::load_pddl_files(opt->domain, opt->problem);
     for (const auto& d : loaded.diagnostics) std::cerr << d.str() << '\n';
     if (!loaded.domain) return kExitInvalid;
     const std::string yaml = model::to_yaml(
         *loaded.domain, "Converted by btforge convert from " + opt->domain + " and " + opt->problem + ".\n" +
                             "PDDL semantics: parameters may bind the same object unless 'x != y' says otherwise.");
-    if (opt->output.empty()) {
+    if (opt->output.empty() || opt->output == "-") {
       std::cout << yaml;
       return kExitOk;
     }

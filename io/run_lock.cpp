@@ -27,6 +27,7 @@ std::string RunLock::acquire(const std::string& dir) {
     const ssize_t n = ::pread(fd, text, sizeof text - 1, 0);
     ::close(fd);
     if (error != EWOULDBLOCK) return "cannot lock " + path + ": " + std::strerror(error);
+    in_use_ = true;
     std::string pid = n > 0 ? std::string(text, static_cast<std::size_t>(n)) : "";
     while (!pid.empty() && (pid.back() == '\n' || pid.back() == ' ')) pid.pop_back();
     return dir + " is in use by another btforge process (pid " + (pid.empty() ? "unknown" : pid) +

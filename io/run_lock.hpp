@@ -18,9 +18,12 @@ class RunLock {
   // "DIR is in use by another btforge process (pid N); ..." or the system's error.
   std::string acquire(const std::string& dir);
   bool held() const { return fd_ >= 0; }
+  // Whether the last acquire failed because another process holds the lock (not a system error).
+  bool in_use() const { return in_use_; }
 
  private:
   int fd_ = -1;
+  bool in_use_ = false;
 };
 
 }  // namespace btforge::io
