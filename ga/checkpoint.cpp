@@ -6,12 +6,13 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
-#include <sstream>
+#include <limits>
 
 #include <fcntl.h>
 #include <unistd.h>
 
 #include "io/atomic_file.hpp"
+#include "io/input_file.hpp"
 #include "io/interrupt.hpp"
 #include "sim/seed.hpp"
 
@@ -33,7 +34,8 @@ std::string to_string(const WorldChoice& w) {
 namespace {
 
 constexpr const char* kFormat = "btforge-ga-checkpoint";
-// Version 2 added the checksum; version 1 files (no checksum) still load, without the check.
+// Version 2 added the checksum. Version 1 files (no checksum) are refused: anyone could turn a
+// run into one by deleting the checksum and then edit its journal unnoticed.
 constexpr int kVersion = 2;
 constexpr int kLegacyVersion = 1;
 constexpr const char* kChecksumKey = ",\"checksum\":\"";
@@ -49,6 +51,35 @@ std::string hex64(std::uint64_t h) {
 // hashes only what it appends.
 std::uint64_t journal_hash_step(std::uint64_t previous, std::string_view line) {
   return sim::stable_hash(hex64(previous) + std::string(line));
+}
+
+// JSON has no infinity (nlohmann writes null), yet a cost can overflow to it (sum_squares of
+// costs above 1e154, a cost: weight of 1e308): the journal holds such numbers as the strings
+// "inf", "-inf" and "nan" and reads them back, so the run can be resumed.
+void encode_non_finite(nlohmann::json& j) {
+  if (j.is_number_float() && !std::isfinite(j.get<double>())) {
+    const double x = j.get<double>();
+    j = std::isnan(x) ? "nan" : x > 0 ? "inf" : "-inf";
+  } else if (j.is_structured()) {
+    for (auto& item : j) encode_non_finite(item);
+  }
+}
+
+// The inverse, for every number field; genomes are text (a one-leaf genome may be "inf").
+void decode_non_finite(nlohmann::json& j) {
+  if (!j.is_object()) return;
+  for (auto it = j.begin(); it != j.end(); ++it) {
+    if (it.key() == "genome" || it.key() == "best_genome") continue;
+    nlohmann::json& v = it.value();
+    if (v.is_object()) {
+      decode_non_finite(v);
+    } else if (v.is_string()) {
+      const std::string t = v.get<std::string>();  // a copy: assigning to v frees the string
+      if (t == "inf") v = std::numeric_limits<double>::infinity();
+      if (t == "-inf") v = -std::numeric_limits<double>::infinity();
+      if (t == "nan") v = std::numeric_limits<double>::quiet_NaN();
+    }
+  }
 }
 
 nlohmann::json row_json(const GenerationStats& g) {
@@ -128,8 +159,12 @@ std::string checkpoint_file_text(const nlohmann::json& body) {
 
 RunState run_state_from_json(const nlohmann::json& j) {
   if (j.at("format").get<std::string>() != kFormat) throw std::runtime_error("not a btforge GA checkpoint");
-  if (!j.at("version").is_number_integer() ||
-      (j.at("version").get<int>() != kVersion && j.at("version").get<int>() != kLegacyVersion))
+  if (j.at("version") == kLegacyVersion)
+    throw std::runtime_error(
+        "checkpoint version 1 has no checksum, so its journal cannot be checked; btforge "
+        "resumes version " +
+        std::to_string(kVersion) + " only (start a new run)");
+  if (!j.at("version").is_number_integer() || j.at("version").get<int>() != kVersion)
     throw std::runtime_error("checkpoint version " + j.at("version").dump() + " is not " + std::to_string(kVersion));
   RunState s;
   s.config = config_from_json(j.at("config"));
@@ -197,7 +232,8 @@ std::string save_checkpoint(const std::string& dir, RunState& state, bool sync) 
   if (ec) return "cannot create directory " + dir + ": " + ec.message();
   std::string lines;
   std::uint64_t hash = state.journal_hash;
-  auto add_line = [&](const nlohmann::json& j) {
+  auto add_line = [&](nlohmann::json j) {
+    encode_non_finite(j);
     const std::string line = j.dump();
     hash = journal_hash_step(hash, line);
     lines += line;
@@ -251,25 +287,28 @@ std::string state_problem(const RunState& s) {
 CheckpointLoad load_checkpoint(const std::string& dir) {
   CheckpointLoad out;
   const std::string path = (std::filesystem::path(dir) / kCheckpointFile).string();
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
+  std::error_code ec;
+  if (!std::filesystem::exists(path, ec)) {
     out.error = "cannot read " + path + ": no checkpoint there";
     return out;
   }
-  std::stringstream buffer;
-  buffer << in.rdbuf();
-  const std::string text = buffer.str();
+  // Through the input cap: a checkpoint.json linked to /dev/zero is an error, not all memory.
+  std::string text;
+  if (std::string e = io::read_input_file(path, text); !e.empty()) {
+    out.error = path + ": " + e;
+    return out;
+  }
   auto damaged = [&](const std::string& file, const std::string& why) {
     out.error = "checkpoint damaged: " + file + ": " + why;
     return out;
   };
   RunState state;
-  bool sealed = false;
   std::uint64_t cache_entries = 0;
   try {
     const nlohmann::json j = nlohmann::json::parse(text);
-    sealed = j.is_object() && j.contains("version") && j.at("version") == kVersion;
-    if (sealed) {
+    const bool sealed = j.is_object() && j.contains("version") && j.at("version") == kVersion;
+    if (!sealed) state = run_state_from_json(j);  // throws: why this is not a checkpoint it resumes
+    {
       // The checksum is the last key, over the text before it: any changed byte shows.
       const std::size_t at = text.rfind(kChecksumKey);
       const std::size_t digits = at == std::string::npos ? 0 : at + std::strlen(kChecksumKey);
@@ -291,12 +330,6 @@ CheckpointLoad load_checkpoint(const std::string& dir) {
         return damaged(path, "field 'journal' does not hold a valid value");
       cache_entries = given["journal"]["cache_entries"].get<std::uint64_t>();
     }
-    if (!sealed) {
-      again["journal"].erase("hash");
-      given["journal"].erase("hash");
-      if (!j.contains("world")) again.erase("world");
-      if (given["version"] == kLegacyVersion) again["version"] = kLegacyVersion;
-    }
     // Compared as text: nlohmann's == takes -1 and 18446744073709551615 for the same number.
     if (again.dump() != given.dump()) {
       for (auto it = given.begin(); it != given.end(); ++it)
@@ -310,9 +343,18 @@ CheckpointLoad load_checkpoint(const std::string& dir) {
   }
   if (std::string why = state_problem(state); !why.empty()) return damaged(path, why);
   const std::string jpath = journal_path(dir);
-  std::ifstream journal(jpath, std::ios::binary);
+  // The size first: journal.bytes comes from the file, and memory is allocated only for bytes
+  // that are there (a journal.bytes of 2^46 must not end in std::bad_alloc).
+  const bool regular = std::filesystem::is_regular_file(jpath, ec);  // before opening: a FIFO would block
+  const auto journal_size = regular ? std::filesystem::file_size(jpath, ec) : 0;
+  std::ifstream journal;
+  if (regular) journal.open(jpath, std::ios::binary);
+  if (!regular || ec || !journal || journal_size < state.journal_bytes) {
+    out.error = jpath + ": shorter than the " + std::to_string(state.journal_bytes) + " bytes the checkpoint commits";
+    return out;
+  }
   std::string lines(static_cast<std::size_t>(state.journal_bytes), '\0');
-  if (!journal || !journal.read(lines.data(), static_cast<std::streamsize>(lines.size()))) {
+  if (!journal.read(lines.data(), static_cast<std::streamsize>(lines.size()))) {
     out.error = jpath + ": shorter than the " + std::to_string(state.journal_bytes) + " bytes the checkpoint commits";
     return out;
   }
@@ -326,7 +368,8 @@ CheckpointLoad load_checkpoint(const std::string& dir) {
       ++line_no;
       const std::string_view line(lines.data() + start, end - start);
       hash = journal_hash_step(hash, line);
-      const auto j = nlohmann::json::parse(line);
+      auto j = nlohmann::json::parse(line);
+      decode_non_finite(j);
       if (j.contains("cache")) {
         const auto& e = j.at("cache");
         state.cache.restore(e.at("genome").get<std::string>(), cost_stats_from_json(e));
@@ -339,15 +382,14 @@ CheckpointLoad load_checkpoint(const std::string& dir) {
     out.error = jpath + ":" + std::to_string(line_no) + ": not a valid journal line: " + e.what();
     return out;
   }
-  if (sealed && hash != state.journal_hash)
+  if (hash != state.journal_hash)
     return damaged(jpath, "its committed lines do not match the checkpoint's checksum (edited or corrupted)");
-  state.journal_hash = hash;  // a version 1 checkpoint has none: the next save continues from here
   if (state.history.size() != state.journaled_rows) {
     out.error = jpath + ": holds " + std::to_string(state.history.size()) + " generations, the checkpoint says " +
                 std::to_string(state.journaled_rows);
     return out;
   }
-  if (sealed && state.cache.size() != cache_entries)
+  if (state.cache.size() != cache_entries)
     return damaged(jpath, "holds " + std::to_string(state.cache.size()) + " cache entries, the checkpoint says " +
                               std::to_string(cache_entries));
   for (const std::string& g : state.population)

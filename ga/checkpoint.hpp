@@ -3,11 +3,12 @@
 // SIGKILL, resumes from its last complete generation. Two files in the run directory:
 //   run.journal      JSON Lines, append-only: a line per cache entry that changed and per
 //                    generation row. Only appended to, so a generation costs what it added, not
-//                    the whole cache again.
+//                    the whole cache again. A number that overflowed is the string "inf",
+//                    "-inf" or "nan" (JSON has none).
 //   checkpoint.json  the rest (config, world and disturbances, RNG state, population, counters)
 //                    and the journal's committed length; replaced atomically
-//                    (io::write_file_atomically). Checkpoints written before the world was
-//                    recorded have no "world" key and load with RunState::world empty.
+//                    (io::write_file_atomically). Version 1 files (before the checksum, and
+//                    before the world was recorded) are refused.
 // A kill between the journal append and the rename leaves journal bytes past the committed
 // length: loading ignores them and the next save truncates them. Plus the SIGINT/SIGTERM flag
 // the CLI installs and the GA loop polls.
@@ -43,7 +44,9 @@ struct CheckpointLoad {
   std::optional<RunState> state;
   std::string error;  // why it could not be loaded
 };
-// Checks the checksum (version 2; version 1 files have none), that every value reads back
+// Reads checkpoint.json through the input cap (io/input_file.hpp) and no more of the journal than
+// it holds. Checks the checksum (version 2; version 1 files, which have none, are refused, with
+// the reason), that every value reads back
 // exactly as btforge writes it, and what validate() and the GA need (a generation in range, a
 // population of config.population() evaluated genomes, ...); any failure is "checkpoint
 // damaged: FILE: why". That the genomes are genomes of the domain is ga::resume's check.

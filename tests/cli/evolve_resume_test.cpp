@@ -95,29 +95,22 @@ TEST(CliEvolveResume, AContradictingFlagExitsTwoNamingFlagStoredAndGivenValue) {
   std::filesystem::remove_all(dir);
 }
 
-TEST(CliEvolveResume, ACheckpointWithoutTheWorldResumesWithTheDomainsDisturbances) {
+// A checkpoint without a checksum (version 1) would let anyone edit the journal: refused, exit 2.
+TEST(CliEvolveResume, AVersionOneCheckpointIsRefused) {
   const std::string dir = run_dir("resume_old_checkpoint");
   ASSERT_EQ(run_cli("evolve domains/tower3.yaml --generations 10 --seed 9 --out " + dir).exit_code, 0);
-  // What a btforge from before the field wrote (version 1, before the checksum too).
   auto cp = nlohmann::json::parse(testing::read_all(dir + "/checkpoint.json"));
-  ASSERT_TRUE(cp.contains("world"));
   cp.erase("world");
   cp.erase("checksum");
   cp["journal"].erase("hash");
   cp["version"] = 1;
   std::ofstream(dir + "/checkpoint.json") << cp.dump();
+  const std::string journal = testing::read_all(dir + "/run.journal");
 
-  const auto resumed = run_cli("evolve domains/tower3.yaml --resume " + dir + " --generations 25 --json");
-  ASSERT_EQ(resumed.exit_code, 0) << resumed.err;
-  EXPECT_NE(resumed.err.find("does not record the world and its disturbances"), std::string::npos) << resumed.err;
-  EXPECT_NE(resumed.err.find("the symbolic world, drop 0.0, knock 0.0, action failure 0.0: the domain's disturbances"),
-            std::string::npos)
-      << resumed.err;
-  const auto straight = run_cli("evolve domains/tower3.yaml --generations 25 --seed 9 --json");
-  ASSERT_EQ(straight.exit_code, 0) << straight.err;
-  expect_same_summary(nlohmann::json::parse(resumed.out), nlohmann::json::parse(straight.out));
-  // From then on the run records the world it continued in.
-  EXPECT_EQ(nlohmann::json::parse(testing::read_all(dir + "/checkpoint.json"))["world"]["name"], "symbolic");
+  const auto resumed = run_cli("evolve domains/tower3.yaml --resume " + dir + " --generations 25");
+  EXPECT_EQ(resumed.exit_code, 2) << resumed.err;
+  EXPECT_NE(resumed.err.find("checkpoint version 1 has no checksum"), std::string::npos) << resumed.err;
+  EXPECT_EQ(testing::read_all(dir + "/run.journal"), journal) << "a refused resume must not touch the run";
   std::filesystem::remove_all(dir);
 }
 

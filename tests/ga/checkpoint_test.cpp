@@ -244,13 +244,13 @@ TEST(Checkpoint, RecordsTheWorldAndRefusesToResumeInAnother) {
   std::filesystem::remove_all(dir);
 }
 
-TEST(Checkpoint, WithoutAWorldStillResumesAndRecordsTheProblemsFromThenOn) {
+// Version 1 had no checksum: deleting a run's checksum and calling it version 1 made an edited
+// journal resume unnoticed. Such a file is refused, and says why.
+TEST(Checkpoint, AVersionOneCheckpointIsRefused) {
   const Problem p = tower().problem(0.2);
   const GaConfig c = disturbed_config(12);
-  const EvolveResult reference = evolve(p, c);
-  const std::string dir = temp_dir("no_world");
+  const std::string dir = temp_dir("version_one");
   ASSERT_EQ(stopped_after(5, p, c, dir).status, EvolveStatus::Interrupted);
-  // What a btforge from before the field wrote (version 1: no checksum either).
   auto j = nlohmann::json::parse(testing::slurp(dir + "/checkpoint.json"));
   j.erase("world");
   j.erase("checksum");
@@ -258,14 +258,9 @@ TEST(Checkpoint, WithoutAWorldStillResumesAndRecordsTheProblemsFromThenOn) {
   j["version"] = 1;
   ASSERT_EQ(io::write_file_atomically(dir + "/checkpoint.json", j.dump()), "");
   const auto old = load_checkpoint(dir);
-  ASSERT_TRUE(old.state) << old.error;
-  EXPECT_FALSE(old.state->world);
-  const EvolveResult resumed = resume(p, dir);
-  ASSERT_EQ(resumed.status, EvolveStatus::Finished) << resumed.message;
-  testing::expect_same_run(reference, resumed);
-  const auto now = load_checkpoint(dir);
-  ASSERT_TRUE(now.state && now.state->world);
-  EXPECT_TRUE(*now.state->world == *p.world);
+  EXPECT_FALSE(old.state);
+  EXPECT_NE(old.error.find("checkpoint version 1 has no checksum"), std::string::npos) << old.error;
+  EXPECT_EQ(resume(p, dir).status, EvolveStatus::InvalidInput);
   std::filesystem::remove_all(dir);
 }
 

@@ -4,6 +4,7 @@
 // population made --resume crash with SIGSEGV and the rest was accepted).
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <functional>
@@ -111,6 +112,38 @@ TEST(CheckpointValidation, AnUntouchedRunStillResumes) {
   ResumeOverrides more;
   more.generations = 6;
   EXPECT_EQ(resume(tower().problem(), dir, {}, more).status, EvolveStatus::Finished);
+  std::filesystem::remove_all(dir);
+}
+
+// Lengths and files are checked before memory is taken: a sealed journal.bytes of 2^46 ended in
+// std::bad_alloc, and so did a checkpoint.json linked to an endless device.
+TEST(CheckpointValidation, AHugeJournalLengthOrAnEndlessCheckpointIsAnError) {
+  const std::string dir = finished_run("huge_journal");
+  reseal(dir, [](nlohmann::json& j) { j["journal"]["bytes"] = std::uint64_t{1} << 46; });
+  EXPECT_NE(damage(dir).find("run.journal: shorter than the 70368744177664 bytes"), std::string::npos) << damage(dir);
+  std::filesystem::remove(dir + "/checkpoint.json");
+  std::filesystem::create_symlink("/dev/zero", dir + "/checkpoint.json");
+  EXPECT_NE(damage(dir).find("input limit"), std::string::npos) << damage(dir);
+  std::filesystem::remove_all(dir);
+}
+
+// Costs that overflow to infinity (sum_squares of costs above 1e154) were journalled as null, and
+// the run could not be resumed.
+TEST(CheckpointValidation, InfiniteCostsAreJournalledAndResumed) {
+  const std::string dir = temp_dir("infinite_costs");
+  Problem p = tower().problem();
+  p.weights.per_node = 1e200;  // a cost of ~1e201, its square infinite
+  RunOptions o;
+  o.out_dir = dir;
+  ASSERT_EQ(evolve(p, small_config(), o).status, EvolveStatus::Finished);
+  EXPECT_EQ(testing::slurp(dir + "/run.journal").find("null"), std::string::npos);
+  const auto loaded = load_checkpoint(dir);
+  ASSERT_TRUE(loaded.state) << loaded.error;
+  EXPECT_TRUE(std::isinf(loaded.state->cache.find(loaded.state->best)->sum_squares));
+  ResumeOverrides more;
+  more.generations = 6;
+  const EvolveResult resumed = resume(p, dir, {}, more);
+  EXPECT_EQ(resumed.status, EvolveStatus::Finished) << resumed.message;
   std::filesystem::remove_all(dir);
 }
 
