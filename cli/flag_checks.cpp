@@ -1,8 +1,8 @@
 #include "cli/flag_checks.hpp"
 
 #include <charconv>
+#include <cctype>
 #include <cmath>
-#include <cstdlib>
 #include <string>
 
 #include "bt/tree_parse.hpp"
@@ -22,11 +22,16 @@ bool whole_number(const std::string& text, std::uint64_t& value) {
   return ptr == end && ec == std::errc();
 }
 
+// Decimal notation only, as README "Files and safety" promises: strtod would also take leading
+// blanks, hexadecimal floats ("0x1p-1") and an underflow to 0 ("1e-400").
 bool finite_number(const std::string& text, double& value) {
-  if (text.empty()) return false;
-  char* end = nullptr;
-  value = std::strtod(text.c_str(), &end);
-  return end == text.c_str() + text.size() && std::isfinite(value);
+  const char* begin = text.data();
+  const char* end = begin + text.size();
+  if (begin != end && *begin == '+') ++begin;
+  if (begin == end || !(std::isdigit(static_cast<unsigned char>(*begin)) || *begin == '.' || *begin == '-'))
+    return false;
+  auto [ptr, ec] = std::from_chars(begin, end, value, std::chars_format::general);
+  return ptr == end && ec == std::errc() && std::isfinite(value);
 }
 
 }  // namespace

@@ -10,7 +10,7 @@ namespace btforge::cli {
 
 // A whole number in [lo, hi], digits only.
 CLI::Validator count_in(std::uint64_t lo, std::uint64_t hi);
-// A finite number in [0, 1].
+// A finite number in [0, 1], in decimal notation (no blanks, no hexadecimal, no underflow).
 CLI::Validator probability();
 // A finite number > 0 (seconds, a timeout).
 CLI::Validator positive_seconds();

@@ -91,6 +91,7 @@ int run(const RunOptions& opt) {
     tree_source = opt.tree_file.empty() ? "the --genome tree" : opt.tree_file;
   }
   if (!opt.trace.empty() && !output_path_ok(opt.trace)) return kExitInvalid;  // after the inputs are known
+  if (!opt.record.empty() && !output_path_ok(opt.record)) return kExitInvalid;
   if (!opt.trace.empty())
     if (std::string problem = bt::trace_problem(opt.trace, tree); !problem.empty()) {
       std::cerr << "btforge run: error: " << problem << '\n';

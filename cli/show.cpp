@@ -35,7 +35,7 @@ CommandRun add_show_command(CLI::App& app) {
   sub->add_option("--depth", opt->depth,
                   "dot/png/svg: draw only the first N levels (hidden subtrees are counted on their root); html: "
                   "show N levels, deeper subtrees collapsed (default 4)")
-      ->check(CLI::PositiveNumber);
+      ->check(count_in(1, 1000));
   sub->add_flag("--episode", opt->episode,
                 "Run one episode first and mark every node with its status on the last tick (colours in pictures)");
   sub->add_option("--seed", opt->seed, "With --episode: the episode's seed")
