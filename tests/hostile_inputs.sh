@@ -28,7 +28,8 @@ snapshot() {
 selected() { case "$1" in *"$ONLY"*) return 0 ;; *) return 1 ;; esac; }
 
 # check NAME CODE MESSAGE OUTPUTS -- ARGS...: OUTPUTS is a space-separated list of paths the
-# case may create or change (prefix match), or "none".
+# case may create or change (prefix match), or "none". With TERM_AFTER=SECONDS set, btforge gets
+# a SIGTERM that long after its start and must have ended 2 s later.
 check() {
   local name=$1 code=$2 message=$3 outputs=$4
   shift 5
@@ -36,8 +37,24 @@ check() {
   cases=$((cases + 1))
   local before after err got
   before=$(snapshot)
-  err=$(timeout 60 "$BTFORGE" "$@" 2>&1 >"$BOX/.stdout" </dev/null)
-  got=$?
+  if [ -n "${TERM_AFTER:-}" ]; then
+    "$BTFORGE" "$@" 2>"$BOX/.stderr" >"$BOX/.stdout" </dev/null &
+    local pid=$! waited=0
+    sleep "$TERM_AFTER"
+    kill -TERM "$pid" 2>/dev/null
+    while kill -0 "$pid" 2>/dev/null && [ "$waited" -lt 20 ]; do
+      sleep 0.1
+      waited=$((waited + 1))
+    done
+    kill -0 "$pid" 2>/dev/null && { echo "FAIL $name: still running 2 s after SIGTERM"; kill -KILL "$pid"; }
+    wait "$pid"
+    got=$?
+    err=$(cat "$BOX/.stderr")
+    rm -f "$BOX/.stderr"
+  else
+    err=$(timeout 60 "$BTFORGE" "$@" 2>&1 >"$BOX/.stdout" </dev/null)
+    got=$?
+  fi
   rm -f "$BOX/.stdout"
   after=$(snapshot)
   local changed
@@ -126,6 +143,54 @@ if selected "compare: links planted"; then
   done
   ls -A "$BOX/c2" | grep -q '^\.cost_vs_episodes\.tmp-' && { echo "FAIL compare left its private directory"; failures=$((failures + 1)); }
 fi
+# 5: convert writes over neither of its inputs, by name or through a link.
+cp domains/pddl/door-domain.pddl "$BOX/d.pddl"
+cp domains/pddl/door-problem.pddl "$BOX/p.pddl"
+ln -s p.pddl "$BOX/link-to-problem.yaml"
+check "convert -o its domain" 2 "is an input of this run" none -- convert "$BOX/d.pddl" "$BOX/p.pddl" -o "$BOX/d.pddl"
+check "convert -o a link to its problem" 2 "is an input of this run" none -- convert "$BOX/d.pddl" "$BOX/p.pddl" -o "$BOX/link-to-problem.yaml"
+check "convert -o a directory" 2 "is a directory" none -- convert "$BOX/d.pddl" "$BOX/p.pddl" -o "$BOX/dir"
+# 4: compare stops on SIGTERM while it evaluates (a million episodes per tree) and in its GA,
+# with exit 130 and nothing written but the directory.
+TERM_AFTER=3 check "compare: SIGTERM while evaluating" 130 "interrupted while evaluating" "$BOX/c4" -- compare "$D" --runs 1 --generations 1 --population 2 --episodes 1000000 --threads 1 --out "$BOX/c4"
+TERM_AFTER=3 check "compare: SIGTERM in the GA" 130 "interrupted in" "$BOX/c4" -- compare "$D" --runs 1 --generations 10000000 --population 2 --threads 1 --out "$BOX/c4"
+written=$(ls -A "$BOX/c4" 2>/dev/null | grep -vx run.lock)
+selected "compare: SIGTERM" && [ -n "$written" ] && { echo "FAIL an interrupted compare wrote files: $written"; failures=$((failures + 1)); }
+# 3: compare locks --out as evolve does; a second one on the directory is refused up front.
+mkdir -p "$BOX/c3"
+flock -n "$BOX/c3/run.lock" sleep 30 &
+holder=$!
+sleep 0.3
+check "compare: --out in use" 2 "is in use by another btforge process" "$BOX/c3/run.lock" -- compare "$D" --runs 1 --generations 2 --episodes 2 --out "$BOX/c3"
+kill "$holder" 2>/dev/null
+wait "$holder" 2>/dev/null
+# 10: --resume R --out R/ --force is the same directory: the run is continued, not deleted.
+"$BTFORGE" evolve "$D" --generations 3 --out "$BOX/r10" >/dev/null 2>&1
+check "evolve --resume R --out R/ --force" 0 "" "$BOX/r10/" -- evolve "$D" --resume "$BOX/r10" --out "$BOX/r10/" --force --generations 4
+if selected "evolve --resume R --out R/"; then
+  rows=$(($(wc -l <"$BOX/r10/generations.csv") - 1))
+  [ "$rows" = 4 ] || { echo "FAIL the resumed run has $rows generation rows, not 4"; failures=$((failures + 1)); }
+fi
+# 7: a ga: section's numbers have their flags' bounds (--population is at most 100000).
+{ cat "$D"; printf 'ga:\n  population: 100000000\n'; } >"$BOX/ga-population.yaml"
+check "evolve: ga: population 1e8" 2 "ga.population must be an integer from 2 to 100000" none -- evolve "$BOX/ga-population.yaml" --generations 2
+check "compare: ga: population 1e8" 2 "ga-population.yaml:$(($(wc -l <"$D") + 2)):15: error: ga.population must be" none -- compare "$BOX/ga-population.yaml" --out "$BOX/c7"
+# 9: check reads the ga: section as evolve does.
+{ cat "$D"; printf 'ga: {p_add: 7, bogus: 1}\n'; } >"$BOX/ga-bogus.yaml"
+{ cat "$D"; printf 'ga: {[a]: 1}\n'; } >"$BOX/ga-list-key.yaml"
+check "check: ga: p_add 7" 2 "ga.p_add must be a probability" none -- check "$BOX/ga-bogus.yaml"
+check "check: ga: an unknown key" 2 "unknown ga parameter 'bogus'" none -- check "$BOX/ga-bogus.yaml"
+check "check: ga: a list as key" 2 "ga-list-key.yaml:$(($(wc -l <"$D") + 1)):6: error: a ga: key is a parameter name, not a list" none -- check "$BOX/ga-list-key.yaml"
+check "evolve: ga: a list as key" 2 "a ga: key is a parameter name" none -- evolve "$BOX/ga-list-key.yaml" --generations 2
+# 12: --record onto a directory is refused before any episode runs.
+mkdir "$BOX/page.html"
+check "run --record a directory" 2 "page.html is a directory" none -- run "$D" --record "$BOX/page.html"
+# 13: numbers as text, decimal only: no blanks, no hexadecimal, no underflow to 0.
+check "show --depth ' 5'" 2 "--depth must be a whole number" none -- show "$D" --depth " 5"
+check "show --depth 0x10" 2 "--depth must be a whole number" none -- show "$D" --depth 0x10
+check "--action-failure 0x1p-1" 2 "--action-failure must be a probability" none -- run "$D" --action-failure 0x1p-1
+check "--action-failure ' 0.5'" 2 "--action-failure must be a probability" none -- run "$D" --action-failure " 0.5"
+check "--action-failure 1e-400" 2 "--action-failure must be a probability" none -- run "$D" --action-failure 1e-400
 
 echo "$((cases - failures))/$cases hostile-input cases passed"
 [ "$failures" = 0 ]
