@@ -5,6 +5,7 @@
 #include "cli/commands.hpp"
 #include "cli/common.hpp"
 #include "cli/exit_codes.hpp"
+#include "cli/text_escape.hpp"
 #include "io/atomic_file.hpp"
 #include "model/pddl_reader.hpp"
 #include "model/yaml_writer.hpp"
@@ -29,7 +30,8 @@ CommandRun add_convert_command(CLI::App& app) {
     for (const auto& d : loaded.diagnostics) std::cerr << d.str() << '\n';
     if (!loaded.domain) return kExitInvalid;
     const std::string yaml = model::to_yaml(
-        *loaded.domain, "Converted by btforge convert from " + opt->domain + " and " + opt->problem + ".\n" +
+        *loaded.domain, "Converted by btforge convert from " + terminal_text(opt->domain) + " and " +
+                            terminal_text(opt->problem) + ".\n" +  // a '\r' in a name would end the comment
                             "PDDL semantics: parameters may bind the same object unless 'x != y' says otherwise.");
     if (opt->output.empty() || opt->output == "-") {
       std::cout << yaml;

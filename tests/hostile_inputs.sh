@@ -106,7 +106,7 @@ check "evolve --out new" 0 "" "$BOX/run" -- evolve "$D" --generations 3 --out "$
 check "evolve --out over a run" 2 "holds a run already" "$BOX/run/run.lock" -- evolve "$D" --generations 3 --out "$BOX/run"
 check "--resume with another seed" 2 "--seed 5 contradicts the run" "$BOX/run/run.lock" -- evolve "$D" --resume "$BOX/run" --seed 5
 check "--resume fewer generations" 2 "is below the 3 generation(s)" "$BOX/run/run.lock" -- evolve "$D" --resume "$BOX/run" --generations 2
-sed -i 's/"wall_seconds":\([0-9]\)/"wall_seconds":9\1/' "$BOX/run/checkpoint.json"
+[ -f "$BOX/run/checkpoint.json" ] && sed -i 's/"wall_seconds":\([0-9]\)/"wall_seconds":9\1/' "$BOX/run/checkpoint.json"
 check "--resume an edited checkpoint" 2 "checkpoint damaged" "$BOX/run/run.lock" -- evolve "$D" --resume "$BOX/run"
 # 10: inputs
 check "domain /dev/zero" 2 "input limit" none -- check /dev/zero
@@ -150,6 +150,13 @@ ln -s p.pddl "$BOX/link-to-problem.yaml"
 check "convert -o its domain" 2 "is an input of this run" none -- convert "$BOX/d.pddl" "$BOX/p.pddl" -o "$BOX/d.pddl"
 check "convert -o a link to its problem" 2 "is an input of this run" none -- convert "$BOX/d.pddl" "$BOX/p.pddl" -o "$BOX/link-to-problem.yaml"
 check "convert -o a directory" 2 "is a directory" none -- convert "$BOX/d.pddl" "$BOX/p.pddl" -o "$BOX/dir"
+# The input names go into the YAML's header comment: a carriage return there would end it.
+cp "$BOX/d.pddl" "$BOX/cr"$'\r'"ga: {bogus: 1}"$'\r'".pddl"
+check "convert: a CR in an input's name" 0 "" "$BOX/cr.yaml" -- convert "$BOX/cr"$'\r'"ga: {bogus: 1}"$'\r'".pddl" "$BOX/p.pddl" -o "$BOX/cr.yaml"
+if selected "convert: a CR"; then
+  grep -q $'\r' "$BOX/cr.yaml" && { echo "FAIL a carriage return reached the converted YAML"; failures=$((failures + 1)); }
+  "$BTFORGE" check "$BOX/cr.yaml" >/dev/null 2>&1 || { echo "FAIL the converted YAML does not check"; failures=$((failures + 1)); }
+fi
 # 4: compare stops on SIGTERM while it evaluates (a million episodes per tree) and in its GA,
 # with exit 130 and nothing written but the directory.
 TERM_AFTER=3 check "compare: SIGTERM while evaluating" 130 "interrupted while evaluating" "$BOX/c4" -- compare "$D" --runs 1 --generations 1 --population 2 --episodes 1000000 --threads 1 --out "$BOX/c4"
