@@ -1,15 +1,10 @@
 #include "ga/checkpoint.hpp"
 
-#include <cerrno>
 #include <cmath>
-#include <csignal>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <limits>
-
-#include <fcntl.h>
-#include <unistd.h>
 
 #include "io/atomic_file.hpp"
 #include "io/input_file.hpp"
@@ -199,31 +194,6 @@ namespace {
 
 std::string journal_path(const std::string& dir) { return (std::filesystem::path(dir) / kJournalFile).string(); }
 
-// Appends `lines` at `offset` (dropping whatever lies beyond it). Empty string on success.
-std::string append_journal(const std::string& path, std::uint64_t offset, const std::string& lines, bool sync) {
-  const int fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_NOFOLLOW | O_CLOEXEC, 0644);
-  if (fd < 0) return "cannot open " + path + ": " + std::strerror(errno);
-  auto fail = [&](const char* what) {
-    const std::string reason = std::string("cannot ") + what + " " + path + ": " + std::strerror(errno);
-    ::close(fd);
-    return reason;
-  };
-  if (::ftruncate(fd, static_cast<off_t>(offset)) != 0) return fail("truncate");
-  if (::lseek(fd, static_cast<off_t>(offset), SEEK_SET) < 0) return fail("seek in");
-  std::size_t done = 0;
-  while (done < lines.size()) {
-    const ssize_t n = ::write(fd, lines.data() + done, lines.size() - done);
-    if (n < 0) {
-      if (errno == EINTR) continue;
-      return fail("write");
-    }
-    done += static_cast<std::size_t>(n);
-  }
-  if (sync && ::fsync(fd) != 0) return fail("flush");
-  if (::close(fd) != 0) return "cannot close " + path + ": " + std::strerror(errno);
-  return {};
-}
-
 }  // namespace
 
 std::string save_checkpoint(const std::string& dir, RunState& state, bool sync) {
@@ -246,7 +216,8 @@ std::string save_checkpoint(const std::string& dir, RunState& state, bool sync) 
   }
   for (std::size_t k = state.journaled_rows; k < state.history.size(); ++k)
     add_line(nlohmann::json{{"generation", row_json(state.history[k])}});
-  if (std::string e = append_journal(journal_path(dir), state.journal_bytes, lines, sync); !e.empty()) return e;
+  // Appended in place, cut to the committed length first (a killed save may have left more).
+  if (std::string e = io::write_at_offset(journal_path(dir), state.journal_bytes, lines, sync); !e.empty()) return e;
   state.journal_bytes += lines.size();
   state.journaled_rows = state.history.size();
   state.journal_hash = hash;

@@ -223,6 +223,29 @@ std::string write_file_atomically(const std::string& path, std::string_view cont
   return {};
 }
 
+std::string write_at_offset(const std::string& path, std::uint64_t offset, std::string_view content, bool sync) {
+  // O_NONBLOCK: a FIFO planted there fails to open instead of waiting for a reader.
+  const int fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_NOFOLLOW | O_NOCTTY | O_NONBLOCK | O_CLOEXEC, 0644);
+  if (fd < 0) return system_error("cannot open " + path + " for writing", errno);
+  auto fail = [&](const std::string& why) {
+    ::close(fd);
+    return why;
+  };
+  struct stat st {};
+  if (::fstat(fd, &st) != 0) return fail(system_error("cannot inspect " + path, errno));
+  // A hard link would make the cut reach another name (a planted link to the user's file).
+  if (!S_ISREG(st.st_mode) || st.st_nlink != 1)
+    return fail(path + " is not a regular file with one name; btforge appends only to its own files");
+  if (const std::string* input = protected_input(st))
+    return fail(path + " is " + *input + ", an input of this run; btforge does not write over its own inputs");
+  if (::ftruncate(fd, static_cast<off_t>(offset)) != 0) return fail(system_error("cannot truncate " + path, errno));
+  if (::lseek(fd, static_cast<off_t>(offset), SEEK_SET) < 0) return fail(system_error("cannot seek in " + path, errno));
+  if (!write_all(fd, content)) return fail(system_error("cannot write " + path, errno));
+  if (sync && ::fsync(fd) != 0) return fail(system_error("cannot flush " + path, errno));
+  if (::close(fd) != 0) return system_error("cannot close " + path, errno);
+  return {};
+}
+
 std::string move_into_place(const std::string& from, const std::string& to) {
   std::string content;
   const int fd = ::open(from.c_str(), O_RDONLY | O_NOFOLLOW | O_NOCTTY | O_CLOEXEC);

@@ -11,6 +11,7 @@
 //   a dangling link, an input
 // Every result file of btforge (trees, traces, GA outputs and checkpoints, compare reports) is
 // written this way.
+#include <cstdint>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -49,6 +50,12 @@ std::string write_file_atomically(const std::string& path, std::string_view cont
 std::string create_temporary(const std::string& directory, const std::string& base, std::string& path, int& fd,
                              int& slot);
 void release_temporary(int slot);
+
+// An append-only file (the GA's run.journal) cannot be replaced atomically: it is cut to
+// `offset` and `content` is written there, in place. Only a regular file with one link, never
+// through a symbolic link, never an input of this run; created (mode 0644 minus the umask) when
+// missing. `sync` fsyncs it. Empty string on success, else the reason naming `path`.
+std::string write_at_offset(const std::string& path, std::uint64_t offset, std::string_view content, bool sync);
 
 // Puts the file at `from` (a temporary of this process) at `to` by write_file_atomically's rules
 // (so a link at `to` is followed, a device written through, an input refused), then removes
