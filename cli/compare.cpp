@@ -63,14 +63,23 @@ std::string in_dir(const std::string& dir, const std::string& name) {
   return (std::filesystem::path(dir) / name).string();
 }
 
+// What the report needs of one evaluation episode. Kept instead of the sim::EpisodeResult (its
+// action names and poses): a million episodes per tree took gigabytes, and freeing them outlasted
+// the second a signal may take.
+struct EpisodeFigures {
+  double cost = 0.0;
+  std::uint64_t ticks = 0;
+  bool success = false, goal_reached = false;
+};
+
 // Runs every tree on episodes 0..N-1 of the evaluation seed (the same for every tree), in
 // parallel; each worker thread has a world of its own. Results are stored by index, so they do
 // not depend on the thread count. Empty when a signal stopped it.
-std::vector<std::vector<sim::EpisodeResult>> evaluate(const std::vector<const bt::Tree*>& trees,
-                                                      const WorldFactory& factory, std::uint64_t seed, int episodes,
-                                                      std::uint64_t max_ticks, const model::CostWeights& weights,
-                                                      int threads) {
-  std::vector<std::vector<sim::EpisodeResult>> results(trees.size(), std::vector<sim::EpisodeResult>(episodes));
+std::vector<std::vector<EpisodeFigures>> evaluate(const std::vector<const bt::Tree*>& trees,
+                                                  const WorldFactory& factory, std::uint64_t seed, int episodes,
+                                                  std::uint64_t max_ticks, const model::CostWeights& weights,
+                                                  int threads) {
+  std::vector<std::vector<EpisodeFigures>> results(trees.size(), std::vector<EpisodeFigures>(episodes));
   ga::EpisodePool pool(factory, threads);
   pool.run(
       trees.size() * static_cast<std::size_t>(episodes),
@@ -80,23 +89,25 @@ std::vector<std::vector<sim::EpisodeResult>> evaluate(const std::vector<const bt
         sim::EpisodeOptions options;
         options.max_ticks = max_ticks;
         options.seed = sim::episode_seed(seed, episode);
-        results[tree][episode] = sim::run_episode(*trees[tree], world, options, weights);
+        const sim::EpisodeResult e = sim::run_episode(*trees[tree], world, options, weights);
+        results[tree][episode] = {e.cost, e.ticks, e.outcome == sim::Outcome::Success,
+                                  e.unmet_goals.empty() && e.outcome != sim::Outcome::Error};
       },
       [] { return ga::stop_requested(); });
   if (ga::stop_requested()) return {};
   return results;
 }
 
-void fill_figures(compare::MethodRun& row, const std::vector<sim::EpisodeResult>& episodes) {
+void fill_figures(compare::MethodRun& row, const std::vector<EpisodeFigures>& episodes) {
   row.episodes = episodes.size();
   double cost = 0.0, ticks = 0.0;
   for (const auto& e : episodes) {
     cost += e.cost;
-    if (e.outcome == sim::Outcome::Success) {
+    if (e.success) {
       ++row.successes;
       ticks += static_cast<double>(e.ticks);
     }
-    row.goals_reached += e.unmet_goals.empty() && e.outcome != sim::Outcome::Error;
+    row.goals_reached += e.goal_reached;
   }
   row.cost = episodes.empty() ? 0.0 : cost / static_cast<double>(episodes.size());
   if (row.successes > 0) row.ticks_to_success = ticks / static_cast<double>(row.successes);
@@ -113,9 +124,9 @@ std::string draw_plots(const std::string& dir, compare::Comparison& c) {
     const auto curve = compare::cost_curve(c, method);
     if (curve.empty()) continue;
     const std::string data = compare::curve_data(curve, method);
-    for (const std::string& where : {dir, work.path()})
-      if (std::string e = io::write_file_atomically(in_dir(where, compare::curve_file(method)), data); !e.empty())
-        return e;
+    // The copy is named to the signal handler, so Ctrl-C leaves no directory behind.
+    for (const std::string& path : {in_dir(dir, compare::curve_file(method)), work.file(compare::curve_file(method))})
+      if (std::string e = io::write_file_atomically(path, data); !e.empty()) return e;
   }
   const std::string script = compare::gnuplot_script(c);
   if (std::string e = io::write_file_atomically(in_dir(dir, compare::kScriptFile), script); !e.empty()) return e;

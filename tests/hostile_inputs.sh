@@ -159,7 +159,7 @@ if selected "convert: a CR"; then
 fi
 # 4: compare stops on SIGTERM while it evaluates (a million episodes per tree) and in its GA,
 # with exit 130 and nothing written but the directory.
-TERM_AFTER=3 check "compare: SIGTERM while evaluating" 130 "interrupted while evaluating" "$BOX/c4" -- compare "$D" --runs 1 --generations 1 --population 2 --episodes 1000000 --threads 1 --out "$BOX/c4"
+TERM_AFTER=3 check "compare: SIGTERM while evaluating" 130 "nothing written" "$BOX/c4" -- compare "$D" --runs 1 --generations 1 --population 2 --episodes 1000000 --threads 1 --out "$BOX/c4"
 TERM_AFTER=3 check "compare: SIGTERM in the GA" 130 "interrupted in" "$BOX/c4" -- compare "$D" --runs 1 --generations 10000000 --population 2 --threads 1 --out "$BOX/c4"
 written=$(ls -A "$BOX/c4" 2>/dev/null | grep -vx run.lock)
 selected "compare: SIGTERM" && [ -n "$written" ] && { echo "FAIL an interrupted compare wrote files: $written"; failures=$((failures + 1)); }
