@@ -18,12 +18,15 @@
 #include "cli/external_tools.hpp"
 #include "cli/ga_flags.hpp"
 #include "cli/planning.hpp"
+#include "cli/text_escape.hpp"
 #include "cli/worlds.hpp"
 #include "ga/checkpoint.hpp"
 #include "ga/config.hpp"
 #include "ga/episode_pool.hpp"
 #include "ga/evolve.hpp"
 #include "io/atomic_file.hpp"
+#include "io/interrupt.hpp"
+#include "io/run_lock.hpp"
 #include "model/yaml_section.hpp"
 #include "planner/result.hpp"
 #include "sim/episode.hpp"
@@ -61,82 +64,86 @@ std::string in_dir(const std::string& dir, const std::string& name) {
   return (std::filesystem::path(dir) / name).string();
 }
 
+// What the report needs of one evaluation episode. Kept instead of the sim::EpisodeResult (its
+// action names and poses): a million episodes per tree took gigabytes, and freeing them outlasted
+// the second a signal may take.
+struct EpisodeFigures {
+  double cost = 0.0;
+  std::uint64_t ticks = 0;
+  bool success = false, goal_reached = false;
+};
+
 // Runs every tree on episodes 0..N-1 of the evaluation seed (the same for every tree), in
 // parallel; each worker thread has a world of its own. Results are stored by index, so they do
-// not depend on the thread count.
-std::vector<std::vector<sim::EpisodeResult>> evaluate(const std::vector<const bt::Tree*>& trees,
-                                                      const WorldFactory& factory, std::uint64_t seed, int episodes,
-                                                      std::uint64_t max_ticks, sim::Until until,
-                                                      const ga::EpisodeRunner& runner,
-                                                      const model::CostWeights& weights, int threads) {
-  std::vector<std::vector<sim::EpisodeResult>> results(trees.size(), std::vector<sim::EpisodeResult>(episodes));
+// not depend on the thread count. Empty when a signal stopped it.
+std::vector<std::vector<EpisodeFigures>> evaluate(const std::vector<const bt::Tree*>& trees,
+                                                  const WorldFactory& factory, std::uint64_t seed, int episodes,
+                                                  std::uint64_t max_ticks, sim::Until until,
+                                                  const ga::EpisodeRunner& runner, const model::CostWeights& weights,
+                                                  int threads) {
+  std::vector<std::vector<EpisodeFigures>> results(trees.size(), std::vector<EpisodeFigures>(episodes));
   ga::EpisodePool pool(factory, threads);
-  pool.run(trees.size() * static_cast<std::size_t>(episodes), [&](std::size_t job, sim::EpisodeWorld& world) {
-    const std::size_t tree = job / static_cast<std::size_t>(episodes);
-    const std::size_t episode = job % static_cast<std::size_t>(episodes);
-    sim::EpisodeOptions options;
-    options.max_ticks = max_ticks;
-    options.until = until;
-    options.seed = sim::episode_seed(seed, episode);
-    results[tree][episode] = runner ? runner(*trees[tree], world, options, weights)
-                                    : sim::run_episode(*trees[tree], world, options, weights);
-  });
+  pool.run(
+      trees.size() * static_cast<std::size_t>(episodes),
+      [&](std::size_t job, sim::EpisodeWorld& world) {
+        const std::size_t tree = job / static_cast<std::size_t>(episodes);
+        const std::size_t episode = job % static_cast<std::size_t>(episodes);
+        sim::EpisodeOptions options;
+        options.max_ticks = max_ticks;
+        options.until = until;
+        options.seed = sim::episode_seed(seed, episode);
+        const sim::EpisodeResult e = runner ? runner(*trees[tree], world, options, weights)
+                                            : sim::run_episode(*trees[tree], world, options, weights);
+        results[tree][episode] = {e.cost, e.ticks, e.outcome == sim::Outcome::Success,
+                                  e.unmet_goals.empty() && e.outcome != sim::Outcome::Error};
+      },
+      [] { return ga::stop_requested(); });
+  if (ga::stop_requested()) return {};
   return results;
 }
 
-void fill_figures(compare::MethodRun& row, const std::vector<sim::EpisodeResult>& episodes) {
+void fill_figures(compare::MethodRun& row, const std::vector<EpisodeFigures>& episodes) {
   row.episodes = episodes.size();
   double cost = 0.0, ticks = 0.0;
   for (const auto& e : episodes) {
     cost += e.cost;
-    if (e.outcome == sim::Outcome::Success) {
+    if (e.success) {
       ++row.successes;
       ticks += static_cast<double>(e.ticks);
     }
-    row.goals_reached += e.unmet_goals.empty() && e.outcome != sim::Outcome::Error;
+    row.goals_reached += e.goal_reached;
   }
   row.cost = episodes.empty() ? 0.0 : cost / static_cast<double>(episodes.size());
   if (row.successes > 0) row.ticks_to_success = ticks / static_cast<double>(row.successes);
 }
 
-// Writes the data files and the script, then runs gnuplot on temporary picture names and
-// renames them, so a failed or killed gnuplot leaves no torn picture. Empty string on success.
+// Writes the data files and the script into DIR, then has gnuplot draw in a private directory
+// (io::PrivateDirectory: nothing planted in DIR can redirect what it writes) from copies of the
+// data files, and moves each picture into DIR by io's rules. The script names no path, so what
+// runs is what DIR's cost_vs_episodes.gp says. Empty string on success.
 std::string draw_plots(const std::string& dir, compare::Comparison& c) {
+  io::PrivateDirectory work;
+  if (std::string e = work.create(dir, compare::kPlotBase); !e.empty()) return e;
   for (const char* method : {"ga_seeded", "ga_random"}) {
     const auto curve = compare::cost_curve(c, method);
     if (curve.empty()) continue;
-    const std::string data_file = in_dir(dir, compare::curve_file(method));
-    if (std::string e = io::write_file_atomically(data_file, compare::curve_data(curve, method)); !e.empty()) return e;
+    const std::string data = compare::curve_data(curve, method);
+    // The copy is named to the signal handler, so Ctrl-C leaves no directory behind.
+    for (const std::string& path : {in_dir(dir, compare::curve_file(method)), work.file(compare::curve_file(method))})
+      if (std::string e = io::write_file_atomically(path, data); !e.empty()) return e;
   }
   const std::string script = compare::gnuplot_script(c);
   if (std::string e = io::write_file_atomically(in_dir(dir, compare::kScriptFile), script); !e.empty()) return e;
-  const std::string png = std::string(compare::kPlotBase) + ".png", svg = std::string(compare::kPlotBase) + ".svg";
-  const std::string png_tmp = "." + png + ".tmp", svg_tmp = "." + svg + ".tmp";
-  // gnuplot strings in single quotes double a quote; `cd` makes the script's relative names work.
-  auto gp_quote = [](const std::string& text) {
-    std::string out = "'";
-    for (char ch : text) out += ch == '\'' ? std::string("''") : std::string(1, ch);
-    return out + "'";
-  };
-  const std::string prefix = "cd " + gp_quote(std::filesystem::absolute(dir).string()) +
-                             "\npng_file = " + gp_quote(png_tmp) + "\nsvg_file = " + gp_quote(svg_tmp) + "\n";
-  std::string error = run_with_input("gnuplot", "", prefix + script);
-  std::error_code ec;
-  if (error.empty()) {
-    for (const auto& [tmp, final_name] : {std::pair{png_tmp, png}, std::pair{svg_tmp, svg}}) {
-      std::filesystem::rename(in_dir(dir, tmp), in_dir(dir, final_name), ec);
-      if (ec) {
-        error = "cannot rename " + in_dir(dir, tmp) + ": " + ec.message();
-        break;
-      }
-    }
+  std::vector<std::string> drawn;
+  for (const char* ext : {".png", ".svg"}) drawn.push_back(work.file(std::string(compare::kPlotBase) + ext));
+  if (std::string e = run_with_input("gnuplot", "", script, work.path()); !e.empty()) return e;
+  std::vector<std::string> plots;
+  for (const std::string& from : drawn) {
+    const std::string name = std::filesystem::path(from).filename().string();
+    if (std::string e = io::move_into_place(from, in_dir(dir, name)); !e.empty()) return e;
+    plots.push_back(name);
   }
-  if (!error.empty()) {
-    std::filesystem::remove(in_dir(dir, png_tmp), ec);
-    std::filesystem::remove(in_dir(dir, svg_tmp), ec);
-    return error;
-  }
-  c.plots = {png, svg};
+  c.plots = std::move(plots);
   return {};
 }
 
@@ -162,11 +169,16 @@ int compare_command(const CompareOptions& opt) {
   if (!factory) return kExitInvalid;
 
   std::error_code ec;
-  std::filesystem::create_directories(opt.out, ec);
-  if (ec || !std::filesystem::is_directory(opt.out)) {
-    std::cerr << "btforge compare: error: cannot create the directory " << opt.out
-              << (ec ? ": " + ec.message() : std::string()) << '\n';
-    return kExitRuntime;
+  if (std::filesystem::exists(opt.out, ec) && !std::filesystem::is_directory(opt.out, ec)) {
+    std::cerr << "btforge compare: error: " << opt.out << " is not a directory\n";
+    return kExitInvalid;
+  }
+  // Locked for the whole run, as evolve's: a second compare on DIR is refused up front (exit 2)
+  // instead of both writing its files.
+  io::RunLock lock;
+  if (std::string e = lock.acquire(opt.out); !e.empty()) {
+    std::cerr << "btforge compare: error: " << e << '\n';
+    return lock.in_use() ? kExitInvalid : kExitRuntime;
   }
 
   const bool progress = stderr_is_terminal() && !opt.json;
@@ -248,7 +260,7 @@ int compare_command(const CompareOptions& opt) {
           return kExitRuntime;
         case ga::EvolveStatus::Interrupted:
           std::cerr << "\nbtforge compare: interrupted in " << method << " run " << r << "; nothing written\n";
-          return kExitRuntime;
+          return kExitInterrupted;
         case ga::EvolveStatus::Finished: break;
       }
       if (seeded || !solved) c.ga_config = ga::to_json(result.config);
@@ -277,6 +289,14 @@ int compare_command(const CompareOptions& opt) {
   for (const auto& t : trees) tree_pointers.push_back(&t);
   const auto episodes = evaluate(tree_pointers, factory, c.evaluation_seed, opt.episodes, config.max_ticks, until,
                                  episode_runner(*loaded, opt.policy.replan), loaded->domain().cost, opt.ga.threads);
+  // From here on a signal ends the process at once (io/interrupt.hpp): every file is written
+  // atomically, so none is left torn, and a half-written set is what an interrupted run may leave.
+  io::set_graceful_stop(false);
+  if (ga::stop_requested() || (!trees.empty() && episodes.empty())) {
+    std::cerr << (progress ? "\n" : "")
+              << "btforge compare: interrupted while evaluating the final trees; nothing written\n";
+    return kExitInterrupted;
+  }
   for (std::size_t i = 0; i < c.results.size(); ++i) fill_figures(c.results[i], episodes[i]);
   if (progress) std::cerr << " done\n";
 
@@ -300,14 +320,14 @@ int compare_command(const CompareOptions& opt) {
     std::cout << json.dump(2) << '\n';
     return exit_code;
   }
-  std::cout << c.domain << ": planner vs GA, " << opt.runs << " run(s) of " << c.generations << " generations x "
-            << c.population << ", every tree on the same " << opt.episodes << " episodes in the " << c.world
-            << " world, " << c.policy << " (GA fitness " << c.ga_policy << ")";
+  std::cout << terminal_text(c.domain) << ": planner vs GA, " << opt.runs << " run(s) of " << c.generations
+            << " generations x " << c.population << ", every tree on the same " << opt.episodes << " episodes in the "
+            << c.world << " world, " << c.policy << " (GA fitness " << c.ga_policy << ")";
   if (c.action_failure_probability > 0) std::cout << ", action failure " << c.action_failure_probability;
   if (c.drop_probability > 0) std::cout << ", drop " << c.drop_probability;
   if (c.knock_probability > 0) std::cout << ", knock " << c.knock_probability;
   std::cout << ", seed " << opt.seed << "\n\n"
-            << compare::summary_table(c) << "\nwritten to " << opt.out
+            << compare::summary_table(c) << "\nwritten to " << terminal_text(opt.out)
             << "/: report.md, comparison.csv, comparison.json";
   for (const auto& p : c.plots) std::cout << ", " << p;
   if (!c.plots.empty()) std::cout << ", " << compare::kScriptFile;
@@ -329,9 +349,9 @@ CommandRun add_compare_command(CLI::App& app) {
       ->capture_default_str()
       ->check(count_in(1, 1000));
   sub->add_option("--generations", opt->ga.generations, "GA generations (default: the ga: section, else 200)")
-      ->check(count_in(1, 10'000'000));
+      ->check(count_in(1, ga::kMaxGenerations));
   sub->add_option("--population", opt->ga.population, "GA population P (default: the ga: section, else 16)")
-      ->check(count_in(2, 100000));
+      ->check(count_in(2, ga::kMaxPopulation));
   sub->add_option("--episodes", opt->episodes, "Evaluation episodes per final tree (the same seeds for every tree)")
       ->capture_default_str()
       ->check(count_in(1, 1000000));

@@ -12,6 +12,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <filesystem>
 #include <mutex>
 #include <utility>
 #include <vector>
@@ -220,6 +221,73 @@ std::string write_file_atomically(const std::string& path, std::string_view cont
     }
   }
   return {};
+}
+
+std::string write_at_offset(const std::string& path, std::uint64_t offset, std::string_view content, bool sync) {
+  // O_NONBLOCK: a FIFO planted there fails to open instead of waiting for a reader.
+  const int fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_NOFOLLOW | O_NOCTTY | O_NONBLOCK | O_CLOEXEC, 0644);
+  if (fd < 0) return system_error("cannot open " + path + " for writing", errno);
+  auto fail = [&](const std::string& why) {
+    ::close(fd);
+    return why;
+  };
+  struct stat st {};
+  if (::fstat(fd, &st) != 0) return fail(system_error("cannot inspect " + path, errno));
+  // A hard link would make the cut reach another name (a planted link to the user's file).
+  if (!S_ISREG(st.st_mode) || st.st_nlink != 1)
+    return fail(path + " is not a regular file with one name; btforge appends only to its own files");
+  if (const std::string* input = protected_input(st))
+    return fail(path + " is " + *input + ", an input of this run; btforge does not write over its own inputs");
+  if (::ftruncate(fd, static_cast<off_t>(offset)) != 0) return fail(system_error("cannot truncate " + path, errno));
+  if (::lseek(fd, static_cast<off_t>(offset), SEEK_SET) < 0) return fail(system_error("cannot seek in " + path, errno));
+  if (!write_all(fd, content)) return fail(system_error("cannot write " + path, errno));
+  if (sync && ::fsync(fd) != 0) return fail(system_error("cannot flush " + path, errno));
+  if (::close(fd) != 0) return system_error("cannot close " + path, errno);
+  return {};
+}
+
+std::string move_into_place(const std::string& from, const std::string& to) {
+  std::string content;
+  const int fd = ::open(from.c_str(), O_RDONLY | O_NOFOLLOW | O_NOCTTY | O_CLOEXEC);
+  std::string error;
+  if (fd < 0) {
+    error = system_error("cannot read " + from, errno);
+  } else {
+    char buffer[65536];
+    for (;;) {
+      const ssize_t n = ::read(fd, buffer, sizeof buffer);
+      if (n < 0 && errno == EINTR) continue;
+      if (n < 0) error = system_error("cannot read " + from, errno);
+      if (n <= 0) break;
+      content.append(buffer, static_cast<std::size_t>(n));
+    }
+    ::close(fd);
+  }
+  ::unlink(from.c_str());
+  if (!error.empty()) return error;
+  return write_file_atomically(to, content);
+}
+
+PrivateDirectory::~PrivateDirectory() {
+  if (path_.empty()) return;
+  std::error_code ec;
+  std::filesystem::remove_all(path_, ec);  // never follows a link inside
+  for (int slot : slots_) release_temporary(slot);
+}
+
+std::string PrivateDirectory::create(const std::string& parent, const std::string& base) {
+  std::string pattern = parent + "/." + base + ".tmp-XXXXXX";
+  if (::mkdtemp(pattern.data()) == nullptr)
+    return system_error("cannot create a temporary directory in " + parent, errno);
+  path_ = pattern;
+  slots_.push_back(detail::register_temporary_directory(path_.c_str()));
+  return {};
+}
+
+std::string PrivateDirectory::file(const std::string& name) {
+  std::string path = path_ + "/" + name;
+  slots_.push_back(detail::register_temporary(path.c_str()));
+  return path;
 }
 
 }  // namespace btforge::io
