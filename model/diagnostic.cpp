@@ -3,7 +3,7 @@
 namespace btforge::model {
 
 std::string Diagnostic::str() const {
-  std::string out = loc.file;
+  std::string out = loc.file.str();
   if (loc.line > 0) {
     out += ':' + std::to_string(loc.line);
     if (loc.column > 0) out += ':' + std::to_string(loc.column);

@@ -21,11 +21,16 @@ struct SExpr {
   std::string head() const { return is_list && !items.empty() && !items[0].is_list ? items[0].atom : ""; }
 };
 
+// A token as a PDDL message quotes it: bt::shown_token's form (bt/tree_parse.hpp: quoted, cut,
+// control bytes as \xNN), with bytes that are not UTF-8 written as \xNN too, so a hostile file
+// cannot move the terminal's cursor, flood it or print raw binary.
+std::string shown(const std::string& token, bool quoted = true);
+
 // Lists nest at most this deep: deeper input is refused, so no reader recursion overflows.
 constexpr int kMaxNesting = 200;
 
 // The single top-level list of `text`; false (with an error in `diags`) when the text is not
-// exactly one balanced list.
-bool parse_sexpr(const std::string& text, const std::string& file, SExpr& out, std::vector<Diagnostic>& diags);
+// exactly one balanced list. Every location shares `file` (model/diagnostic.hpp, FileName).
+bool parse_sexpr(const std::string& text, const FileName& file, SExpr& out, std::vector<Diagnostic>& diags);
 
 }  // namespace btforge::model::pddl

@@ -5,11 +5,16 @@
 // durative actions, derived predicates, disjunctive or quantified conditions, action costs...)
 // is refused by name, with the file:line:col where it appears. PDDL semantics: parameters may
 // bind the same object unless `(not (= ?x ?y))` says otherwise.
+#include <cstddef>
 #include <string>
 
 #include "model/domain.hpp"
 
 namespace btforge::model {
+
+// The reader lists at most this many errors (and as many warnings), then one "... and K more"
+// line: a file of a million bad atoms gives a short report in bounded memory.
+constexpr std::size_t kMaxPddlDiagnostics = 100;
 
 LoadResult load_pddl_text(const std::string& domain_text, const std::string& domain_file,
                           const std::string& problem_text, const std::string& problem_file);

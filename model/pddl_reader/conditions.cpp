@@ -20,28 +20,32 @@ std::optional<Term> Reader::resolve_term(const SExpr& e, const Scope& scope) {
   }
   if (!e.atom.empty() && e.atom[0] == '?') {
     if (scope.action == nullptr) {
-      error(e.loc, "variable '" + e.atom + "' in the " + scope.where +
+      error(e.loc, "variable " + shown_name(e.atom) + " in the " + scope.where +
                        ": quantified goals (:existential-preconditions) are not supported");
       return std::nullopt;
     }
-    const auto& names = scope.action->param_names;
-    const std::string v = e.atom.substr(1);
-    auto it = std::find(names.begin(), names.end(), v);
-    if (it == names.end()) {
-      std::vector<std::string> known;
-      for (const auto& n : names) known.push_back("?" + n);
-      error(e.loc, "unknown variable '" + e.atom + "' in action '" + scope.action->name + "'" +
-                       suggestion(closest_name(e.atom, known)));
+    auto it = param_index_.find(e.atom.substr(1));
+    if (it == param_index_.end()) {
+      std::string hint;
+      if (hinting(e.atom)) {
+        std::vector<std::string> known;
+        for (const auto& n : scope.action->param_names) known.push_back("?" + n);
+        hint = suggestion(closest_name(e.atom, known));
+      }
+      error(e.loc, "unknown variable " + shown_name(e.atom) + " in action '" + scope.action->name + "'" + hint);
       return std::nullopt;
     }
-    return Term{true, static_cast<int>(it - names.begin())};
+    return Term{true, it->second};
   }
   auto it = object_ids_.find(e.atom);
   if (it == object_ids_.end()) {
-    std::vector<std::string> known;
-    for (const auto& o : domain_.objects) known.push_back(o.name);
-    error(e.loc, std::string("unknown ") + (scope.action ? "constant" : "object") + " '" + e.atom + "'" +
-                     suggestion(closest_name(e.atom, known)));
+    std::string hint;
+    if (hinting(e.atom)) {
+      std::vector<std::string> known;
+      for (const auto& o : domain_.objects) known.push_back(o.name);
+      hint = suggestion(closest_name(e.atom, known));
+    }
+    error(e.loc, std::string("unknown ") + (scope.action ? "constant " : "object ") + shown_name(e.atom) + hint);
     return std::nullopt;
   }
   return Term{false, it->second};
@@ -57,9 +61,13 @@ std::optional<LiteralTemplate> Reader::read_atom(const SExpr& e, const Scope& sc
   const SExpr& head = e.items[0];
   auto it = predicate_ids_.find(head.atom);
   if (it == predicate_ids_.end()) {
-    std::vector<std::string> known;
-    for (const auto& p : domain_.predicates) known.push_back(p.name);
-    error(head.loc, "unknown predicate '" + head.atom + "'" + suggestion(closest_name(head.atom, known)));
+    std::string hint;
+    if (hinting(head.atom)) {
+      std::vector<std::string> known;
+      for (const auto& p : domain_.predicates) known.push_back(p.name);
+      hint = suggestion(closest_name(head.atom, known));
+    }
+    error(head.loc, "unknown predicate " + shown(head) + hint);
     return std::nullopt;
   }
   const Predicate& p = domain_.predicates[static_cast<std::size_t>(it->second)];
@@ -82,7 +90,7 @@ std::optional<LiteralTemplate> Reader::read_atom(const SExpr& e, const Scope& sc
     }
     const TypeId have = term_type(*term, scope);
     if (!subtype(have, p.params[i])) {
-      error(e.items[i + 1].loc, "type mismatch: '" + e.items[i + 1].atom + "' is a '" + type_name(have) +
+      error(e.items[i + 1].loc, "type mismatch: " + shown(e.items[i + 1]) + " is a '" + type_name(have) +
                                     "' but argument " + std::to_string(i + 1) + " of '" + p.name + "' must be a '" +
                                     type_name(p.params[i]) + "'");
       ok = false;
@@ -127,7 +135,7 @@ const SExpr* Reader::not_operand(const SExpr& e) {
 void Reader::read_condition(const SExpr& e, const Scope& scope, ActionTemplate* action,
                             std::vector<LiteralTemplate>& out) {
   if (!e.is_list) {
-    error(e.loc, std::string("expected a condition in parentheses in the ") + scope.where + ", found '" + e.atom + "'");
+    error(e.loc, std::string("expected a condition in parentheses in the ") + scope.where + ", found " + shown(e));
     return;
   }
   if (e.items.empty()) return;  // "()": no condition
@@ -166,7 +174,7 @@ void Reader::read_condition(const SExpr& e, const Scope& scope, ActionTemplate* 
 
 void Reader::read_effect(const SExpr& e, const Scope& scope, ActionTemplate& a) {
   if (!e.is_list) {
-    error(e.loc, "expected an effect in parentheses, found '" + e.atom + "'");
+    error(e.loc, "expected an effect in parentheses, found " + shown(e));
     return;
   }
   if (e.items.empty()) return;

@@ -25,7 +25,7 @@ void Reader::read_domain(const SExpr& root) {
       continue;
     }
     if (head != ":action" && !seen_sections.insert(head).second) {
-      error(s.items[0].loc, "duplicate section " + head);
+      error(s.items[0].loc, "duplicate section " + pddl::shown(head, false));
       continue;
     }
     const bool declares = head == ":requirements" || head == ":types" || head == ":constants" || head == ":predicates";
@@ -54,8 +54,8 @@ void Reader::read_domain(const SExpr& root) {
     } else if (head == ":constraints") {
       error(s.items[0].loc, unsupported("state trajectory constraints", ":constraints"));
     } else {
-      error(s.items[0].loc,
-            "unknown domain section " + head + " (expected :requirements, :types, :constants, :predicates, :action)");
+      error(s.items[0].loc, "unknown domain section " + pddl::shown(head, false) +
+                                " (expected :requirements, :types, :constants, :predicates, :action)");
     }
   }
 }
@@ -108,6 +108,7 @@ void Reader::read_action(const SExpr& s) {
     return;
   }
   ActionTemplate a;
+  param_index_.clear();
   a.name = name.atom;
   a.loc = name.loc;
   a.distinct_params = false;  // PDDL: parameters may coincide unless (not (= ?x ?y))
@@ -121,22 +122,22 @@ void Reader::read_action(const SExpr& s) {
       continue;
     }
     if (i + 1 >= s.items.size()) {
-      error(k.loc, k.atom + " of action '" + a.name + "' has no value");
+      error(k.loc, pddl::shown(k.atom, false) + " of action '" + a.name + "' has no value");
       break;
     }
     const SExpr& v = s.items[++i];
     if (!keys.insert(k.atom).second) {
-      error(k.loc, "duplicate " + k.atom + " in action '" + a.name + "'");
+      error(k.loc, "duplicate " + pddl::shown(k.atom, false) + " in action '" + a.name + "'");
       continue;
     }
     if (k.atom == ":parameters") {
       if (!v.is_list) {
-        error(v.loc, ":parameters must be a list such as (?x - block), found '" + v.atom + "'");
+        error(v.loc, ":parameters must be a list such as (?x - block), found " + shown(v));
         continue;
       }
       for (const Typed& p : typed_list(v, 0, "action's parameters", true)) {
-        if (std::find(a.param_names.begin(), a.param_names.end(), p.name) != a.param_names.end()) {
-          error(p.loc, "duplicate parameter '?" + p.name + "' in action '" + a.name + "'");
+        if (!param_index_.emplace(p.name, static_cast<int>(a.param_names.size())).second) {
+          error(p.loc, "duplicate parameter " + shown_name("?" + p.name) + " in action '" + a.name + "'");
           continue;
         }
         a.param_names.push_back(p.name);
@@ -149,8 +150,8 @@ void Reader::read_action(const SExpr& s) {
     } else if (k.atom == ":duration") {
       error(k.loc, unsupported("durative actions", ":durative-actions"));
     } else {
-      error(k.loc,
-            "unknown key " + k.atom + " in action '" + a.name + "' (expected :parameters, :precondition, :effect)");
+      error(k.loc, "unknown key " + pddl::shown(k.atom, false) + " in action '" + a.name +
+                       "' (expected :parameters, :precondition, :effect)");
     }
   }
   if (std::find(a.param_types.begin(), a.param_types.end(), -1) != a.param_types.end()) return;

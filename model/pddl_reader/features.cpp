@@ -65,7 +65,7 @@ void Reader::read_requirements(const SExpr& section) {
     }
     std::vector<std::string> known(supported_requirements().begin(), supported_requirements().end());
     for (const auto& u : unsupported_requirements()) known.push_back(u.first);
-    error(r.loc, "unknown requirement '" + r.atom + "'" + suggestion(closest_name(r.atom, known)));
+    error(r.loc, "unknown requirement " + shown_name(r.atom) + suggestion(closest_name(r.atom, known)));
   }
 }
 

@@ -7,15 +7,35 @@
 
 namespace btforge::model::pddl_reader {
 
-void Reader::error(const SourceLoc& loc, std::string msg) {
-  diags_.push_back(Diagnostic{Severity::Error, loc, std::move(msg)});
+void Reader::error(const SourceLoc& loc, std::string msg) { report(Severity::Error, loc, std::move(msg)); }
+
+void Reader::warning(const SourceLoc& loc, std::string msg) { report(Severity::Warning, loc, std::move(msg)); }
+
+void Reader::report(Severity severity, const SourceLoc& loc, std::string msg) {
+  const bool is_error = severity == Severity::Error;
+  std::size_t& listed = is_error ? errors_listed_ : warnings_listed_;
+  if (listed >= kMaxPddlDiagnostics) {
+    if (errors_left_out_ + warnings_left_out_ == 0) left_out_at_ = SourceLoc{loc.file, 0, 0};
+    ++(is_error ? errors_left_out_ : warnings_left_out_);
+    return;
+  }
+  ++listed;
+  diags_.push_back(Diagnostic{severity, loc, std::move(msg)});
 }
 
-void Reader::warning(const SourceLoc& loc, std::string msg) {
-  diags_.push_back(Diagnostic{Severity::Warning, loc, std::move(msg)});
+void Reader::finish_diagnostics() {
+  auto more = [&](std::size_t k, Severity severity, const char* what) {
+    if (k == 0) return;
+    diags_.push_back(
+        Diagnostic{severity, left_out_at_, "... and " + std::to_string(k) + " more " + what + (k == 1 ? "" : "s")});
+  };
+  more(errors_left_out_, Severity::Error, "error");
+  more(warnings_left_out_, Severity::Warning, "warning");
 }
 
-std::string Reader::shown(const SExpr& e) { return e.is_list ? "a list" : "'" + e.atom + "'"; }
+std::string Reader::shown(const SExpr& e) { return e.is_list ? "a list" : shown_name(e.atom); }
+
+std::string Reader::shown_name(const std::string& name) { return pddl::shown(name); }
 
 bool Reader::check_name(const SExpr& e, const char* what) {
   if (e.is_list) {
@@ -23,8 +43,8 @@ bool Reader::check_name(const SExpr& e, const char* what) {
     return false;
   }
   if (!is_identifier(e.atom)) {
-    error(e.loc, std::string("invalid ") + what + " name '" + e.atom +
-                     "': names are letters, digits, '_' and '-', starting with a letter");
+    error(e.loc, std::string("invalid ") + what + " name " + shown_name(e.atom) +
+                     ": names are letters, digits, '_' and '-', starting with a letter");
     return false;
   }
   return true;
@@ -85,12 +105,12 @@ std::vector<Typed> Reader::typed_list(const SExpr& list, std::size_t from, const
     std::string name = e.atom;
     if (variables) {
       if (name.size() < 2 || name[0] != '?') {
-        error(e.loc, "expected a variable (?name) in the " + std::string(what) + ", found '" + name + "'");
+        error(e.loc, "expected a variable (?name) in the " + std::string(what) + ", found " + shown_name(name));
         continue;
       }
       name = name.substr(1);
       if (!is_identifier(name)) {
-        error(e.loc, "invalid variable name '" + e.atom + "'");
+        error(e.loc, "invalid variable name " + shown_name(e.atom));
         continue;
       }
     } else if (!check_name(e, what)) {

@@ -23,15 +23,15 @@ void Reader::read_problem(const SExpr& root) {
       continue;
     }
     if (!seen.insert(head).second) {
-      error(s.items[0].loc, "duplicate section " + head);
+      error(s.items[0].loc, "duplicate section " + pddl::shown(head, false));
       continue;
     }
     if (head == ":domain") {
       if (s.items.size() != 2 || s.items[1].is_list)
         error(s.loc, "expected (:domain NAME)");
       else if (s.items[1].atom != domain_.name)
-        warning(s.items[1].loc,
-                "the problem is for domain '" + s.items[1].atom + "', the domain file defines '" + domain_.name + "'");
+        warning(s.items[1].loc, "the problem is for domain " + shown_name(s.items[1].atom) +
+                                    ", the domain file defines '" + domain_.name + "'");
     } else if (head == ":requirements") {
       read_requirements(s);
     } else if (head == ":objects") {
@@ -45,7 +45,8 @@ void Reader::read_problem(const SExpr& root) {
     } else if (head == ":constraints") {
       error(s.items[0].loc, unsupported("state trajectory constraints", ":constraints"));
     } else {
-      error(s.items[0].loc, "unknown problem section " + head + " (expected :domain, :objects, :init, :goal)");
+      error(s.items[0].loc,
+            "unknown problem section " + pddl::shown(head, false) + " (expected :domain, :objects, :init, :goal)");
     }
   }
   if (!seen.count(":domain")) error(root.loc, "the problem has no (:domain NAME)");
@@ -59,7 +60,7 @@ void Reader::read_problem(const SExpr& root) {
     read_condition(goal->items[1], Scope{nullptr, "goal"}, nullptr, lits);
     for (const LiteralTemplate& l : lits) {
       Atom atom = ground_atom(l);
-      if (std::find(domain_.goal.begin(), domain_.goal.end(), atom) != domain_.goal.end()) continue;
+      if (!goal_seen_.insert(atom_key(atom)).second) continue;
       domain_.goal.push_back(std::move(atom));
     }
   }
@@ -72,6 +73,12 @@ Atom Reader::ground_atom(const LiteralTemplate& l) {
   atom.negated = l.negated;
   for (const Term& t : l.args) atom.args.push_back(t.index);
   return atom;
+}
+
+std::vector<int> Reader::atom_key(const Atom& a) {
+  std::vector<int> key{a.predicate, a.negated ? 1 : 0};
+  key.insert(key.end(), a.args.begin(), a.args.end());
+  return key;
 }
 
 void Reader::read_init(const SExpr& s) {
@@ -98,7 +105,7 @@ void Reader::read_init(const SExpr& s) {
     auto lit = read_atom(e, scope);
     if (!lit) continue;
     Atom atom = ground_atom(*lit);
-    if (std::find(domain_.init.begin(), domain_.init.end(), atom) != domain_.init.end()) {
+    if (!init_seen_.insert(atom_key(atom)).second) {
       warning(atom.loc, "the atom is listed twice in :init");
       continue;
     }

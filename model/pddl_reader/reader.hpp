@@ -13,14 +13,17 @@
 //   domain_file.cpp   the domain's sections, predicates and actions
 //   conditions.cpp    atoms, (in)equalities, conditions (pre, goal) and effects
 //   problem_file.cpp  the problem's sections, :init and :goal
+#include <cstdint>
 #include <optional>
 #include <set>
 #include <string>
 #include <unordered_map>
+#include <unordered_set>
 #include <vector>
 
 #include "model/domain.hpp"
 #include "model/pddl_lexer.hpp"
+#include "model/pddl_reader.hpp"
 
 namespace btforge::model::pddl_reader {
 
@@ -32,6 +35,14 @@ struct Typed {
   SourceLoc loc;
   std::vector<std::string> type;  // empty: object; one name; or the members of an either
   SourceLoc type_loc;
+};
+
+struct IntsHash {
+  std::size_t operator()(const std::vector<int>& v) const {
+    std::size_t h = v.size();
+    for (int x : v) h ^= static_cast<std::size_t>(x) + 0x9e3779b97f4a7c15ULL + (h << 6) + (h >> 2);
+    return h;
+  }
 };
 
 class Reader {
@@ -50,7 +61,17 @@ class Reader {
   // ----- lists.cpp ----------------------------------------------------------------------------
   void error(const SourceLoc& loc, std::string msg);
   void warning(const SourceLoc& loc, std::string msg);
+  void report(Severity severity, const SourceLoc& loc, std::string msg);
+  // Whether another error would still be listed: work that only improves a message (a "did
+  // you mean") is skipped once the list is full, so a file of bad names stays linear.
+  bool reporting() const { return errors_listed_ < kMaxPddlDiagnostics; }
+  // Whether to look for a "did you mean" for `word`: not once the list is full, and not for a
+  // word too long to be a typo (the edit distance is quadratic in the length).
+  bool hinting(const std::string& word) const { return reporting() && word.size() <= 80; }
+  // The "... and K more" lines for what the bounded list left out.
+  void finish_diagnostics();
   static std::string shown(const SExpr& e);
+  static std::string shown_name(const std::string& name);
   bool check_name(const SExpr& e, const char* what);
   std::string read_header(const SExpr& root, const char* kind);
   std::vector<Typed> typed_list(const SExpr& list, std::size_t from, const char* what, bool variables);
@@ -63,7 +84,11 @@ class Reader {
   TypeId declare_type(const std::string& name, const SourceLoc& loc);
   void read_types(const SExpr& section);
   TypeId resolve_type(const std::vector<std::string>& names, const SourceLoc& loc);
+  void break_type_cycles();
+  void index_types();
+  bool descends(TypeId sub, TypeId super) const;
   bool subtype(TypeId sub, TypeId super) const;
+  std::vector<TypeId> ancestors(TypeId t) const;
   std::string type_name(TypeId t) const;
   void finish_types();
   void declare_objects(const std::vector<Typed>& list, const char* what);
@@ -85,19 +110,30 @@ class Reader {
   // ----- problem_file.cpp ---------------------------------------------------------------------
   void read_problem(const SExpr& root);
   static Atom ground_atom(const LiteralTemplate& l);
+  static std::vector<int> atom_key(const Atom& a);
   void read_init(const SExpr& s);
 
   Domain domain_;
   std::vector<Diagnostic> diags_;
   TypeId object_type_ = 0;
   std::unordered_map<std::string, TypeId> type_ids_;
-  std::set<std::string> declared_types_;
-  std::vector<std::vector<TypeId>> parents_;    // [TypeId] -> parent (at most one)
+  std::vector<std::vector<TypeId>> parents_;    // [TypeId] -> parents (a type declared twice has two)
   std::vector<std::vector<TypeId>> either_of_;  // [TypeId] -> members of an either type
+  // index_types(): pre/post order on the forest of first parents, and the nearest type at or
+  // above each on it that has a second parent (-1: none).
+  std::vector<int> pre_, post_;
+  std::vector<TypeId> next_multi_;
   std::unordered_map<std::string, ObjectId> object_ids_;
   std::vector<TypeId> object_type_of_;  // [ObjectId] -> declared type
   std::unordered_map<std::string, PredicateId> predicate_ids_;
   std::set<std::string> action_names_;
+  std::unordered_map<std::string, int> param_index_;  // the action being read: ?name -> index
+  std::unordered_set<std::uint64_t> parent_edges_;    // (type << 32 | parent) already declared
+  // Atoms already in :init and the goal, as (predicate, negated, args...), for the duplicate check.
+  std::unordered_set<std::vector<int>, IntsHash> init_seen_, goal_seen_;
+  std::size_t errors_listed_ = 0, warnings_listed_ = 0;
+  std::size_t errors_left_out_ = 0, warnings_left_out_ = 0;
+  SourceLoc left_out_at_;  // the file of the first diagnostic left out
 };
 
 }  // namespace btforge::model::pddl_reader

@@ -6,6 +6,7 @@ add_executable(test_model
   property_test.cpp
   pddl_bad_corpus_test.cpp
   pddl_test.cpp
+  pddl_scale_test.cpp
   reachability_test.cpp
   yaml_language_test.cpp
   yaml_location_test.cpp
