@@ -186,3 +186,80 @@ TEST(Pddl, ConvertedYamlGroundsToTheSameTask) {
 
 }  // namespace
 }  // namespace btforge::model
+
+namespace btforge::model {
+namespace {
+
+// IPC storage declares `area - object` and then `area - surface`; Fast Downward's translator
+// gives the type both parents, so an area is a surface.
+TEST(Pddl, ATypeDeclaredTwiceGetsBothParents) {
+  const std::string domain = R"((define (domain storage-like) (:requirements :strips :typing)
+    (:types hoist surface place area - object
+            container depot - place
+            storearea transitarea - area
+            area crate - surface)
+    (:predicates (clear ?s - storearea) (on ?c - crate ?s - surface) (in ?x - (either storearea crate) ?p - place)
+                 (done ?h - hoist))
+    (:action drop :parameters (?h - hoist ?c - crate ?a - storearea ?p - place)
+      :precondition (and (clear ?a) (in ?a ?p)) :effect (and (on ?c ?a) (not (clear ?a)) (done ?h)))))";
+  const std::string problem = R"((define (problem p) (:domain storage-like)
+    (:objects h - hoist c - crate sa - storearea d - depot)
+    (:init (clear sa) (in sa d))
+    (:goal (on c sa))))";
+  const Domain d = load_pair(domain, problem);
+  auto members = [&](const std::string& type) {
+    std::vector<std::string> out;
+    for (ObjectId o : d.types[static_cast<std::size_t>(*d.find_type(type))].objects)
+      out.push_back(d.objects[static_cast<std::size_t>(o)].name);
+    return out;
+  };
+  EXPECT_EQ(members("surface"), (std::vector<std::string>{"c", "sa"}));
+  EXPECT_EQ(members("area"), (std::vector<std::string>{"sa"}));
+  EXPECT_EQ(members("place"), (std::vector<std::string>{"d"}));
+  EXPECT_EQ(members("object").size(), 4u);
+  const Grounded g = ground_ok(d);
+  EXPECT_TRUE(has_action(g, "drop(h,c,sa,d)"));
+  EXPECT_GE(literal(g, "on(c,sa)"), 0);
+  const LoadResult y = load_domain_text(to_yaml(d, "converted"), "converted.yaml");
+  ASSERT_TRUE(y.domain.has_value()) << y.diagnostics.front().str() << "\n" << to_yaml(d, "converted");
+  expect_same_grounding(g, ground_ok(*y.domain));
+}
+
+TEST(Pddl, ATypeWithTwoParentsInAChainAndEitherTypes) {
+  // b has parents a and c; d is below b; an (either a x) parameter takes objects of d.
+  const std::string domain = R"((define (domain dag) (:requirements :strips :typing)
+    (:types a c x - object b - a b - c d - b)
+    (:predicates (pa ?v - a) (pc ?v - c) (px ?v - (either c x)) (done))
+    (:action go :parameters (?v - d) :precondition (and (pa ?v) (pc ?v) (px ?v)) :effect (done))))";
+  const std::string problem = R"((define (problem p) (:domain dag) (:objects o - d y - x)
+    (:init (pa o) (pc o) (px o) (px y)) (:goal (done))))";
+  const Domain d = load_pair(domain, problem);
+  const Grounded g = ground_ok(d);
+  EXPECT_TRUE(has_action(g, "go(o)"));
+  // A type that is not above another is refused as an argument.
+  const LoadResult bad = load_pddl_text(domain, "d.pddl", R"((define (problem p) (:domain dag)
+    (:objects y - x) (:init (pa y)) (:goal (done))))",
+                                        "p.pddl");
+  ASSERT_FALSE(bad.domain);
+  EXPECT_NE(bad.diagnostics.front().message.find("type mismatch: 'y' is a 'x'"), std::string::npos)
+      << bad.diagnostics.front().str();
+}
+
+// IPC tidybot's problem declares an object `cart` of type `cart`, which Fast Downward accepts.
+TEST(Pddl, AnObjectMayBeNamedLikeItsType) {
+  const std::string domain = R"((define (domain carts) (:requirements :strips :typing)
+    (:types cart robot)
+    (:predicates (holding ?r - robot ?c - cart) (free ?r - robot))
+    (:action grasp :parameters (?r - robot ?c - cart)
+      :precondition (free ?r) :effect (and (holding ?r ?c) (not (free ?r))))))";
+  const std::string problem = R"((define (problem p) (:domain carts)
+    (:objects cart - cart robot - robot)
+    (:init (free robot))
+    (:goal (holding robot cart))))";
+  const Domain d = load_pair(domain, problem);
+  const Grounded g = ground_ok(d);
+  EXPECT_TRUE(has_action(g, "grasp(robot,cart)"));
+}
+
+}  // namespace
+}  // namespace btforge::model
