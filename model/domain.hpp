@@ -74,6 +74,15 @@ struct TermConstraint {
   SourceLoc loc;
 };
 
+// What an action costs (PDDL :action-costs, `(increase (total-cost) X)`; YAML `cost:`): a
+// constant, or a static numeric function of the action's terms whose values :init gives
+// (Domain::functions). Used only when Domain::action_costs is set; otherwise every action costs 1.
+struct CostTemplate {
+  int constant = 1;
+  int function = -1;  // into Domain::functions; -1: the constant
+  std::vector<Term> args;
+};
+
 struct ActionTemplate {
   std::string name;
   std::vector<std::string> param_names;
@@ -85,6 +94,7 @@ struct ActionTemplate {
   bool distinct_params = true;
   int duration_ticks = 1;  // symbolic world: ticks from start to effects
   SourceLoc loc;
+  CostTemplate cost;
 };
 
 // A ground atom: predicate applied to objects.
@@ -94,6 +104,19 @@ struct Atom {
   SourceLoc loc;
   bool negated = false;  // goals only: the atom must not hold
   bool operator==(const Atom& o) const { return predicate == o.predicate && args == o.args && negated == o.negated; }
+};
+
+// A static numeric function (PDDL :functions, e.g. (road-length ?a ?b - location)); its values
+// are ground in FunctionValue, from the problem's :init. `total-cost` itself is not one.
+struct Function {
+  std::string name;
+  std::vector<TypeId> params;
+  SourceLoc loc;
+};
+struct FunctionValue {
+  int function = 0;
+  std::vector<ObjectId> args;
+  int value = 0;
 };
 
 struct Disturbances {
@@ -125,6 +148,11 @@ struct Domain {
   std::vector<Atom> goal;
   Disturbances disturbances;
   CostWeights cost;
+  // Plans minimise the sum of action costs (PDDL `(:metric minimize (total-cost))`, or a YAML
+  // action with `cost:`); false: every action costs 1.
+  bool action_costs = false;
+  std::vector<Function> functions;
+  std::vector<FunctionValue> function_values;
   // Sections owned by other modules:
   Section physics;  // sim/physics
   Section ga;       // ga/

@@ -20,6 +20,7 @@ struct GroundAction {
   std::vector<ObjectId> args;  // one per template parameter
   std::vector<LiteralId> pre, add, del;
   int duration_ticks = 1;
+  int cost = 1;      // Domain::action_costs: the action's cost; otherwise 1
   std::string name;  // "place(green,red)"
 };
 

@@ -41,6 +41,16 @@ std::string inconsistency(const Domain& d) {
         if (!term->is_param && (term->index < 0 || term->index >= n_obj))
           return "action '" + a.name + "' constrains an unknown object";
       }
+    if (a.cost.function >= static_cast<int>(d.functions.size()) || a.cost.constant < 0)
+      return "action '" + a.name + "' has an unknown cost function or a negative cost";
+    if (a.cost.function >= 0) {
+      if (a.cost.args.size() != d.functions[static_cast<std::size_t>(a.cost.function)].params.size())
+        return "action '" + a.name + "' uses a cost function with the wrong arity";
+      for (const auto& term : a.cost.args)
+        if ((term.is_param && (term.index < 0 || term.index >= static_cast<int>(a.param_names.size()))) ||
+            (!term.is_param && (term.index < 0 || term.index >= n_obj)))
+          return "action '" + a.name + "' has a cost with an unknown parameter or object";
+    }
     for (const auto* list : {&a.pre, &a.add, &a.del})
       for (const auto& lt : *list) {
         if (lt.predicate < 0 || lt.predicate >= n_pred) return "action '" + a.name + "' uses an unknown predicate";
@@ -53,6 +63,13 @@ std::string inconsistency(const Domain& d) {
             return "action '" + a.name + "' uses an unknown object";
         }
       }
+  }
+  for (const auto& v : d.function_values) {
+    if (v.function < 0 || v.function >= static_cast<int>(d.functions.size()) || v.value < 0 ||
+        v.args.size() != d.functions[static_cast<std::size_t>(v.function)].params.size())
+      return "a function value has an unknown function, the wrong arity or a negative value";
+    for (ObjectId o : v.args)
+      if (o < 0 || o >= n_obj) return "a function value names an unknown object";
   }
   return {};
 }

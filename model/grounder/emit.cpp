@@ -15,6 +15,8 @@ void Grounder::emit(std::size_t ai, const std::vector<ObjectId>& args) {
   if (failed_) return;
   const CompiledAction& ca = compiled_[ai];
   GroundAction ga;
+  ga.cost = cost_of(ai, args);
+  if (ga.cost < 0) return;
   ga.template_index = static_cast<int>(ai);
   ga.args = args;
   auto push_unique = [](std::vector<LiteralId>& v, LiteralId l) {
@@ -57,6 +59,16 @@ void Grounder::emit(std::size_t ai, const std::vector<ObjectId>& args) {
   if (reachable_)
     for (LiteralId l : ga.add) reach(l);
   g_.actions.push_back(std::move(ga));
+}
+
+int Grounder::cost_of(std::size_t ai, const std::vector<ObjectId>& args) {
+  if (!d_.action_costs) return 1;
+  const CostTemplate& c = d_.actions[ai].cost;
+  if (c.function < 0) return c.constant;
+  cost_key_.assign(1, c.function);
+  for (const Term& t : c.args) cost_key_.push_back(value(t, args));
+  auto it = function_values_.find(cost_key_);
+  return it == function_values_.end() ? -1 : it->second;
 }
 
 }  // namespace btforge::model::grounder

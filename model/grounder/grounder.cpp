@@ -14,6 +14,11 @@ bool Grounder::run() {
     return fail(SourceLoc{d_.file, 0, 0}, "inconsistent domain: " + why);
   id_cap_ = std::min<std::uint64_t>(limits_.max_ground_actions,
                                     static_cast<std::uint64_t>(std::numeric_limits<LiteralId>::max()));
+  for (const auto& v : d_.function_values) {
+    std::vector<int> key{v.function};
+    key.insert(key.end(), v.args.begin(), v.args.end());
+    function_values_.emplace(std::move(key), v.value);
+  }
   find_static_and_negated();
   if (!limits_.reachable_only && !check_full_action_count()) return false;
   if (!build_layout()) return false;

@@ -24,6 +24,7 @@
 #include <memory>
 #include <string>
 #include <utility>
+#include <unordered_map>
 #include <vector>
 
 #include "model/grounding.hpp"
@@ -103,6 +104,9 @@ class Grounder {
 
   // ----- emit.cpp -----------------------------------------------------------------------------
   void emit(std::size_t ai, const std::vector<ObjectId>& args);
+  // The action's cost under Domain::action_costs (1 without); -1 when it names a function value
+  // :init does not give (the action is then never applicable, as in PDDL).
+  int cost_of(std::size_t ai, const std::vector<ObjectId>& args);
 
   // ----- for_each_binding.hpp, enumerate.cpp --------------------------------------------------
   template <class Visit>  // defined in for_each_binding.hpp
@@ -141,6 +145,16 @@ class Grounder {
   static constexpr std::uint64_t kFullFallbackActions = 100'000;
   std::uint64_t id_cap_ = 0;
   std::vector<char> static_, negated_;  // per predicate
+  // Static function values (Domain::function_values) as (function, args...) -> value.
+  struct KeyHash {
+    std::size_t operator()(const std::vector<int>& v) const {
+      std::size_t h = v.size();
+      for (int x : v) h ^= static_cast<std::size_t>(x) + 0x9e3779b97f4a7c15ULL + (h << 6) + (h >> 2);
+      return h;
+    }
+  };
+  std::unordered_map<std::vector<int>, int, KeyHash> function_values_;
+  std::vector<int> cost_key_;  // emit's buffer
   std::vector<CompiledAction> compiled_;
   // Radix ids: every type-correct literal's place in the mixed-radix layout (find_literal).
   std::size_t rid_count_ = 0;

@@ -4,6 +4,7 @@
 #include "model/pddl_reader/reader.hpp"
 
 #include <algorithm>
+#include <cctype>
 
 #include "model/names.hpp"
 #include "model/pddl_reader/features.hpp"
@@ -199,8 +200,89 @@ void Reader::read_effect(const SExpr& e, const Scope& scope, ActionTemplate& a) 
     error(e.items[0].loc, unsupported("numeric fluents", ":numeric-fluents"));
     return;
   }
+  if (head == "increase" && e.items.size() >= 2 && e.items[1].has_head("total-cost")) return read_cost(e, scope, a);
   if (refuse_construct(e, head, true, false)) return;
   if (auto lit = read_atom(e, scope)) a.add.push_back(std::move(*lit));
+}
+
+// A non-negative integer written in the file ("5", "5.0"); nullopt otherwise.
+std::optional<int> Reader::read_amount(const SExpr& e) {
+  if (e.is_list || e.atom.empty()) return std::nullopt;
+  std::size_t i = 0;
+  long long v = 0;
+  for (; i < e.atom.size() && std::isdigit(static_cast<unsigned char>(e.atom[i])); ++i) {
+    v = v * 10 + (e.atom[i] - '0');
+    if (v > 1'000'000'000) return std::nullopt;
+  }
+  if (i == 0) return std::nullopt;
+  if (i < e.atom.size() && e.atom[i] == '.') {
+    for (++i; i < e.atom.size() && e.atom[i] == '0';) ++i;
+  }
+  if (i != e.atom.size()) return std::nullopt;
+  return static_cast<int>(v);
+}
+
+// "(increase (total-cost) X)", X a constant or a static function of the action's terms.
+void Reader::read_cost(const SExpr& e, const Scope& scope, ActionTemplate& a) {
+  if (!total_cost_declared_) {
+    error(e.items[1].loc, "(total-cost) is not declared: add (:functions (total-cost) - number) to the domain");
+    return;
+  }
+  if (e.items.size() != 3 || e.items[1].items.size() != 1) {
+    error(e.items[0].loc, "expected (increase (total-cost) AMOUNT)");
+    return;
+  }
+  if (cost_read_) {
+    error(e.items[0].loc, "action '" + a.name + "' increases (total-cost) twice");
+    return;
+  }
+  cost_read_ = true;
+  const SExpr& x = e.items[2];
+  if (!x.is_list) {
+    const auto amount = read_amount(x);
+    if (!amount) {
+      error(x.loc,
+            "an action cost is a non-negative integer or a function such as (distance ?a ?b), found " + shown(x));
+      return;
+    }
+    a.cost.constant = *amount;
+    return;
+  }
+  const auto f = function_term(x, scope);
+  if (!f) return;
+  a.cost.function = f->first;
+  a.cost.args = f->second;
+}
+
+// "(f t1 ... tn)" of a declared static function: its id and terms; nullopt after an error.
+std::optional<std::pair<int, std::vector<Term>>> Reader::function_term(const SExpr& x, const Scope& scope) {
+  const std::string head = x.head();
+  auto it = function_ids_.find(head);
+  if (head.empty() || it == function_ids_.end()) {
+    error(x.loc, "unknown function " + (head.empty() ? std::string("(a list)") : shown_name(head)) +
+                     " (functions are declared in :functions)");
+    return std::nullopt;
+  }
+  const Function& fn = domain_.functions[static_cast<std::size_t>(it->second)];
+  if (x.items.size() - 1 != fn.params.size()) {
+    error(x.loc, "wrong arity: function '" + fn.name + "' takes " + std::to_string(fn.params.size()) + " argument" +
+                     (fn.params.size() == 1 ? "" : "s") + ", got " + std::to_string(x.items.size() - 1));
+    return std::nullopt;
+  }
+  std::vector<Term> args;
+  for (std::size_t i = 1; i < x.items.size(); ++i) {
+    const auto term = resolve_term(x.items[i], scope);
+    if (!term) return std::nullopt;
+    const TypeId have = term_type(*term, scope);
+    if (!subtype(have, fn.params[i - 1])) {
+      error(x.items[i].loc, "type mismatch: " + shown(x.items[i]) + " is a '" + type_name(have) + "' but argument " +
+                                std::to_string(i) + " of function '" + fn.name + "' must be a '" +
+                                type_name(fn.params[i - 1]) + "'");
+      return std::nullopt;
+    }
+    args.push_back(*term);
+  }
+  return std::make_pair(it->second, std::move(args));
 }
 
 }  // namespace btforge::model::pddl_reader

@@ -28,7 +28,8 @@ void Reader::read_domain(const SExpr& root) {
       error(s.items[0].loc, "duplicate section " + pddl::shown(head, false));
       continue;
     }
-    const bool declares = head == ":requirements" || head == ":types" || head == ":constants" || head == ":predicates";
+    const bool declares = head == ":requirements" || head == ":types" || head == ":constants" ||
+                          head == ":predicates" || head == ":functions";
     if (declares && seen_actions) {
       error(s.items[0].loc, head + " must come before the actions");
       continue;
@@ -45,7 +46,7 @@ void Reader::read_domain(const SExpr& root) {
       seen_actions = true;
       read_action(s);
     } else if (head == ":functions") {
-      error(s.items[0].loc, unsupported("numeric fluents", ":numeric-fluents"));
+      read_functions(s);
     } else if (head == ":durative-action") {
       seen_actions = true;
       error(s.items[0].loc, unsupported("durative actions", ":durative-actions"));
@@ -84,6 +85,43 @@ void Reader::read_predicates(const SExpr& section) {
     if (std::find(pred.params.begin(), pred.params.end(), -1) != pred.params.end()) continue;
     predicate_ids_.emplace(name.atom, static_cast<PredicateId>(domain_.predicates.size()));
     domain_.predicates.push_back(std::move(pred));
+  }
+}
+
+// "(:functions (total-cost) - number (road-length ?a ?b - location) - number)": total-cost and
+// the static functions action costs may name; numbers only.
+void Reader::read_functions(const SExpr& section) {
+  for (std::size_t i = 1; i < section.items.size(); ++i) {
+    const SExpr& f = section.items[i];
+    if (f.is_atom("-")) {
+      if (i + 1 >= section.items.size()) {
+        error(f.loc, "'-' without a type after it in :functions");
+      } else if (!section.items[++i].is_atom("number")) {
+        error(section.items[i].loc, unsupported("functions of objects", ":object-fluents"));
+      }
+      continue;
+    }
+    if (!f.is_list || f.items.empty() || f.items[0].is_list) {
+      error(f.loc, "expected a function such as (total-cost) or (distance ?a ?b), found " + shown(f));
+      continue;
+    }
+    const SExpr& name = f.items[0];
+    if (!check_name(name, "function")) continue;
+    if (function_ids_.count(name.atom) || (name.atom == "total-cost" && total_cost_declared_)) {
+      error(name.loc, "duplicate function " + shown_name(name.atom));
+      continue;
+    }
+    Function fn{name.atom, {}, name.loc};
+    for (const Typed& v : typed_list(f, 1, "function's parameters", true))
+      fn.params.push_back(resolve_type(v.type, v.type_loc));
+    if (std::find(fn.params.begin(), fn.params.end(), -1) != fn.params.end()) continue;
+    if (name.atom == "total-cost") {
+      if (!fn.params.empty()) error(name.loc, "(total-cost) takes no arguments");
+      total_cost_declared_ = true;
+      continue;
+    }
+    function_ids_.emplace(name.atom, static_cast<int>(domain_.functions.size()));
+    domain_.functions.push_back(std::move(fn));
   }
 }
 
@@ -157,7 +195,10 @@ void Reader::read_action(const SExpr& s) {
   if (std::find(a.param_types.begin(), a.param_types.end(), -1) != a.param_types.end()) return;
   const Scope scope{&a, "precondition"};
   if (pre) read_condition(*pre, scope, &a, a.pre);
+  cost_read_ = false;
   if (eff) read_effect(*eff, Scope{&a, "effect"}, a);
+  // With (total-cost) declared, an action that does not increase it costs nothing (PDDL 3.1).
+  if (total_cost_declared_ && !cost_read_) a.cost.constant = 0;
   domain_.actions.push_back(std::move(a));
 }
 

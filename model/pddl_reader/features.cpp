@@ -14,7 +14,8 @@ namespace btforge::model::pddl_reader {
 
 // Requirements btforge reads, and the ones it refuses with the feature's name.
 const std::set<std::string>& supported_requirements() {
-  static const std::set<std::string> r = {":strips", ":typing", ":negative-preconditions", ":equality"};
+  static const std::set<std::string> r = {":strips", ":typing", ":negative-preconditions", ":equality",
+                                          ":action-costs"};
   return r;
 }
 const std::map<std::string, std::string>& unsupported_requirements() {
@@ -32,7 +33,6 @@ const std::map<std::string, std::string>& unsupported_requirements() {
       {":universal-preconditions", "universal preconditions"},
       {":quantified-preconditions", "quantified preconditions"},
       {":adl", "ADL"},
-      {":action-costs", "action costs"},
       {":timed-initial-literals", "timed initial literals"},
       {":preferences", "preferences"},
       {":constraints", "state trajectory constraints"},
@@ -42,12 +42,12 @@ const std::map<std::string, std::string>& unsupported_requirements() {
 
 std::string unsupported(const std::string& feature, const std::string& requirement) {
   return feature + " (" + requirement + ") are not supported; btforge reads STRIPS with :typing, " +
-         ":negative-preconditions and :equality";
+         ":negative-preconditions, :equality and :action-costs";
 }
 
 std::string unsupported_singular(const std::string& feature, const std::string& requirement) {
   return feature + " (" + requirement + ") is not supported; btforge reads STRIPS with :typing, " +
-         ":negative-preconditions and :equality";
+         ":negative-preconditions, :equality and :action-costs";
 }
 
 void Reader::read_requirements(const SExpr& section) {
@@ -87,7 +87,8 @@ bool Reader::refuse_construct(const SExpr& e, const std::string& head, bool effe
   } else if (head == "increase" || head == "decrease" || head == "assign" || head == "scale-up" ||
              head == "scale-down") {
     const bool cost = e.items.size() >= 2 && e.items[1].has_head("total-cost");
-    error(at, cost ? unsupported("action costs", ":action-costs") : unsupported("numeric fluents", ":numeric-fluents"));
+    error(at, cost ? "(total-cost) may only be increased, and only in an action's effect (:action-costs)"
+                   : unsupported("numeric fluents", ":numeric-fluents"));
   } else if (head == "preference") {
     error(at, unsupported("preferences", ":preferences"));
   } else if (head == "at" && e.items.size() == 3 && !e.items[1].is_list &&

@@ -41,7 +41,7 @@ void Reader::read_problem(const SExpr& root) {
     } else if (head == ":goal") {
       goal = &s;
     } else if (head == ":metric") {
-      error(s.items[0].loc, unsupported("plan metrics (:metric) with action costs", ":action-costs"));
+      read_metric(s);
     } else if (head == ":constraints") {
       error(s.items[0].loc, unsupported("state trajectory constraints", ":constraints"));
     } else {
@@ -81,6 +81,54 @@ std::vector<int> Reader::atom_key(const Atom& a) {
   return key;
 }
 
+// "(:metric minimize (total-cost))": plans minimise the sum of action costs.
+void Reader::read_metric(const SExpr& s) {
+  if (s.items.size() != 3 || !s.items[1].is_atom("minimize") || !s.items[2].has_head("total-cost") ||
+      s.items[2].items.size() != 1) {
+    error(s.items[0].loc, unsupported("plan metrics other than (minimize (total-cost))", ":numeric-fluents"));
+    return;
+  }
+  if (!total_cost_declared_) {
+    error(s.items[2].loc, "(total-cost) is not declared: add (:functions (total-cost) - number) to the domain");
+    return;
+  }
+  domain_.action_costs = true;
+}
+
+// "(= (distance a b) 7)" in :init: a static function's value; "(= (total-cost) 0)" starts the sum.
+void Reader::read_function_value(const SExpr& e) {
+  if (e.items.size() != 3 || !e.items[1].is_list) {
+    error(e.items[0].loc, unsupported("numeric fluents", ":numeric-fluents"));
+    return;
+  }
+  const auto amount = read_amount(e.items[2]);
+  if (e.items[1].has_head("total-cost") && e.items[1].items.size() == 1) {
+    if (!total_cost_declared_)
+      error(e.items[1].loc, "(total-cost) is not declared: add (:functions (total-cost) - number) to the domain");
+    else if (!amount || *amount != 0)
+      error(e.items[2].loc, "(total-cost) starts at 0 in :init, found " + shown(e.items[2]));
+    return;
+  }
+  const auto f = function_term(e.items[1], Scope{nullptr, "init"});
+  if (!f) return;
+  if (!amount) {
+    error(e.items[2].loc, "a function's value in :init is a non-negative integer, found " + shown(e.items[2]));
+    return;
+  }
+  FunctionValue v{f->first, {}, *amount};
+  std::vector<int> key{f->first};
+  for (const Term& t : f->second) {
+    v.args.push_back(t.index);
+    key.push_back(t.index);
+  }
+  if (!value_seen_.insert(key).second) {
+    error(e.items[1].loc,
+          "the value of " + shown_name(e.items[1].head()) + " for these objects is given twice in :init");
+    return;
+  }
+  domain_.function_values.push_back(std::move(v));
+}
+
 void Reader::read_init(const SExpr& s) {
   const Scope scope{nullptr, "init"};
   for (std::size_t i = 1; i < s.items.size(); ++i) {
@@ -91,7 +139,7 @@ void Reader::read_init(const SExpr& s) {
     }
     const std::string head = e.head();
     if (head == "=") {
-      error(e.items[0].loc, unsupported("numeric fluents", ":numeric-fluents"));
+      read_function_value(e);
       continue;
     }
     if (head == "not") {

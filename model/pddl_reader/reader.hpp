@@ -96,6 +96,7 @@ class Reader {
   // ----- domain_file.cpp ----------------------------------------------------------------------
   void read_domain(const SExpr& root);
   void read_predicates(const SExpr& section);
+  void read_functions(const SExpr& section);
   void read_action(const SExpr& s);
 
   // ----- conditions.cpp -----------------------------------------------------------------------
@@ -106,12 +107,17 @@ class Reader {
   const SExpr* not_operand(const SExpr& e);
   void read_condition(const SExpr& e, const Scope& scope, ActionTemplate* action, std::vector<LiteralTemplate>& out);
   void read_effect(const SExpr& e, const Scope& scope, ActionTemplate& a);
+  static std::optional<int> read_amount(const SExpr& e);
+  void read_cost(const SExpr& e, const Scope& scope, ActionTemplate& a);
+  std::optional<std::pair<int, std::vector<Term>>> function_term(const SExpr& x, const Scope& scope);
 
   // ----- problem_file.cpp ---------------------------------------------------------------------
   void read_problem(const SExpr& root);
   static Atom ground_atom(const LiteralTemplate& l);
   static std::vector<int> atom_key(const Atom& a);
   void read_init(const SExpr& s);
+  void read_metric(const SExpr& s);
+  void read_function_value(const SExpr& e);
 
   Domain domain_;
   std::vector<Diagnostic> diags_;
@@ -130,7 +136,10 @@ class Reader {
   std::unordered_map<std::string, int> param_index_;  // the action being read: ?name -> index
   std::unordered_set<std::uint64_t> parent_edges_;    // (type << 32 | parent) already declared
   // Atoms already in :init and the goal, as (predicate, negated, args...), for the duplicate check.
-  std::unordered_set<std::vector<int>, IntsHash> init_seen_, goal_seen_;
+  std::unordered_set<std::vector<int>, IntsHash> init_seen_, goal_seen_, value_seen_;
+  std::unordered_map<std::string, int> function_ids_;  // static functions (not total-cost)
+  bool total_cost_declared_ = false;
+  bool cost_read_ = false;  // the action being read has its (increase (total-cost) ...)
   std::size_t errors_listed_ = 0, warnings_listed_ = 0;
   std::size_t errors_left_out_ = 0, warnings_left_out_ = 0;
   SourceLoc left_out_at_;  // the file of the first diagnostic left out

@@ -139,6 +139,18 @@ ActionTemplate Reader::parse_action_body(const std::string& name, const YAML::No
       a.duration_ticks = static_cast<int>(ticks);
     }
   }
+  if (auto p = parts.find("cost"); p != parts.end()) {
+    // A cost makes plans minimise the sum of costs; actions without one cost 1.
+    const YAML::Node& v = p->second.second;
+    long cost = 0;
+    if (!parse_ticks(v, cost) && !(v.IsScalar() && v.Scalar() == "0")) {
+      error(value_loc(p->second.first, v), "cost of action '" + name + "' must be a whole number >= 0, not " +
+                                               (v.IsScalar() ? "'" + v.Scalar() + "'" : kind_name(v)));
+    } else {
+      a.cost.constant = static_cast<int>(cost);
+      domain_.action_costs = true;
+    }
+  }
   return a;
 }
 

@@ -263,3 +263,120 @@ TEST(Pddl, AnObjectMayBeNamedLikeItsType) {
 
 }  // namespace
 }  // namespace btforge::model
+
+namespace btforge::model {
+namespace {
+
+const char* kCostDomain = R"((define (domain roads) (:requirements :strips :typing :action-costs)
+  (:types place)
+  (:predicates (at ?p - place) (road ?a ?b - place) (visited ?p - place))
+  (:functions (total-cost) - number (road-length ?a ?b - place) - number)
+  (:action drive :parameters (?a ?b - place)
+    :precondition (and (at ?a) (road ?a ?b))
+    :effect (and (not (at ?a)) (at ?b) (increase (total-cost) (road-length ?a ?b))))
+  (:action visit :parameters (?p - place)
+    :precondition (at ?p) :effect (and (visited ?p) (increase (total-cost) 2)))
+  (:action wave :parameters (?p - place) :precondition (at ?p) :effect (visited ?p))))";
+
+std::string cost_problem(bool metric) {
+  return std::string(R"((define (problem r) (:domain roads) (:objects a b c - place)
+    (:init (at a) (road a b) (road b c) (road a c) (= (total-cost) 0) (= (road-length a b) 3) (= (road-length b c) 4))
+    (:goal (visited c)))") +
+         (metric ? "(:metric minimize (total-cost))" : "") + ")";
+}
+
+int cost_of(const Grounded& g, const std::string& name) {
+  const GroundAction* a = action(g, name);
+  return a ? a->cost : -1;
+}
+
+// :action-costs: a constant increase, a static function of the parameters from :init, an action
+// without an increase (cost 0), and a road whose length :init does not give (never applicable).
+TEST(PddlCosts, ConstantAndFunctionCostsUnderTheMetric) {
+  const Domain d = load_pair(kCostDomain, cost_problem(true));
+  EXPECT_TRUE(d.action_costs);
+  ASSERT_EQ(d.functions.size(), 1u);
+  EXPECT_EQ(d.function_values.size(), 2u);
+  const Grounded g = ground_ok(d);
+  EXPECT_EQ(cost_of(g, "drive(a,b)"), 3);
+  EXPECT_EQ(cost_of(g, "drive(b,c)"), 4);
+  EXPECT_EQ(cost_of(g, "visit(c)"), 2);
+  EXPECT_EQ(cost_of(g, "wave(c)"), 0);
+  EXPECT_FALSE(has_action(g, "drive(a,c)"));  // (road-length a c) is undefined
+}
+
+// Without a metric every action costs 1, as Fast Downward reads it.
+TEST(PddlCosts, WithoutAMetricEveryActionCostsOne) {
+  const Domain d = load_pair(kCostDomain, cost_problem(false));
+  EXPECT_FALSE(d.action_costs);
+  const Grounded g = ground_ok(d);
+  EXPECT_EQ(cost_of(g, "drive(a,b)"), 1);
+  EXPECT_EQ(cost_of(g, "wave(c)"), 1);
+  EXPECT_TRUE(has_action(g, "drive(a,c)"));
+}
+
+std::string first_error(const std::string& domain, const std::string& problem) {
+  const LoadResult r = load_pddl_text(domain, "d.pddl", problem, "p.pddl");
+  EXPECT_FALSE(r.domain);
+  for (const auto& d : r.diagnostics)
+    if (d.severity == Severity::Error) return d.message;
+  return "";
+}
+
+TEST(PddlCosts, NumericFluentsBeyondTotalCostStayRefusedByName) {
+  std::string dom = kCostDomain;
+  // A function in a precondition, a fluent other than total-cost increased, another metric.
+  std::string d1 = dom;
+  d1.replace(d1.find(":precondition (at ?p) :effect (and (visited ?p)"), 21,
+             ":precondition (and (at ?p) (> (road-length ?p ?p) 1))");
+  EXPECT_NE(first_error(d1, cost_problem(true)).find("numeric fluents (:numeric-fluents) are not supported"),
+            std::string::npos);
+  std::string d2 = dom;
+  d2.replace(d2.find("(increase (total-cost) 2)"), 25, "(increase (road-length ?p ?p) 2)");
+  EXPECT_NE(first_error(d2, cost_problem(true)).find("numeric fluents (:numeric-fluents) are not supported"),
+            std::string::npos);
+  std::string p = cost_problem(false);
+  p.insert(p.size() - 1, "(:metric maximize (total-cost))");
+  EXPECT_NE(first_error(dom, p).find("plan metrics other than (minimize (total-cost))"), std::string::npos);
+  std::string d3 = dom;
+  d3.replace(d3.find("(increase (total-cost) 2)"), 25, "(increase (total-cost) -2)");
+  EXPECT_NE(first_error(d3, cost_problem(true)).find("an action cost is a non-negative integer"), std::string::npos);
+}
+
+TEST(YamlCosts, CostPerActionMakesPlansMinimiseCost) {
+  const std::string yaml = R"(domain: c
+types:
+  place: [a, b]
+predicates:
+  at: [place]
+actions:
+  walk:
+    params: {x: place, y: place}
+    pre: [at(x)]
+    add: [at(y)]
+    del: [at(x)]
+    cost: 5
+  jump:
+    params: {x: place, y: place}
+    pre: [at(x)]
+    add: [at(y)]
+    del: [at(x)]
+init: [at(a)]
+goal: [at(b)]
+)";
+  const LoadResult r = load_domain_text(yaml, "c.yaml");
+  ASSERT_TRUE(r.domain) << (r.diagnostics.empty() ? "" : r.diagnostics.front().str());
+  EXPECT_TRUE(r.domain->action_costs);
+  const Grounded g = ground_ok(*r.domain);
+  EXPECT_EQ(cost_of(g, "walk(a,b)"), 5);
+  EXPECT_EQ(cost_of(g, "jump(a,b)"), 1);
+  std::string bad = yaml;
+  bad.replace(bad.find("cost: 5"), 7, "cost: -5");
+  const LoadResult b = load_domain_text(bad, "c.yaml");
+  ASSERT_FALSE(b.domain);
+  EXPECT_NE(b.diagnostics.front().message.find("cost of action 'walk' must be a whole number >= 0"), std::string::npos)
+      << b.diagnostics.front().str();
+}
+
+}  // namespace
+}  // namespace btforge::model

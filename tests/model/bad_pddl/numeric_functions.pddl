@@ -5,10 +5,10 @@
   (:types block)
   (:predicates (on ?x ?y - block) (ontable ?x - block) (clear ?x - block) (holding ?x - block)
                (handempty))
-  (:functions (total-cost))
+  (:functions (total-cost) - number (fuel ?x - block) - number)
   (:action pickup
     :parameters (?x - block)
-    :precondition (and (clear ?x) (ontable ?x) (handempty))
+    :precondition (and (clear ?x) (ontable ?x) (handempty) (> (fuel ?x) 0))
     :effect (and (holding ?x) (not (clear ?x)) (not (ontable ?x)) (not (handempty))))
   (:action stack
     :parameters (?x ?y - block)
