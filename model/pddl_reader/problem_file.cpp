@@ -23,15 +23,15 @@ void Reader::read_problem(const SExpr& root) {
       continue;
     }
     if (!seen.insert(head).second) {
-      error(s.items[0].loc, "duplicate section " + head);
+      error(s.items[0].loc, "duplicate section " + pddl::shown(head, false));
       continue;
     }
     if (head == ":domain") {
       if (s.items.size() != 2 || s.items[1].is_list)
         error(s.loc, "expected (:domain NAME)");
       else if (s.items[1].atom != domain_.name)
-        warning(s.items[1].loc,
-                "the problem is for domain '" + s.items[1].atom + "', the domain file defines '" + domain_.name + "'");
+        warning(s.items[1].loc, "the problem is for domain " + shown_name(s.items[1].atom) +
+                                    ", the domain file defines '" + domain_.name + "'");
     } else if (head == ":requirements") {
       read_requirements(s);
     } else if (head == ":objects") {
@@ -41,11 +41,12 @@ void Reader::read_problem(const SExpr& root) {
     } else if (head == ":goal") {
       goal = &s;
     } else if (head == ":metric") {
-      error(s.items[0].loc, unsupported("plan metrics (:metric) with action costs", ":action-costs"));
+      read_metric(s);
     } else if (head == ":constraints") {
       error(s.items[0].loc, unsupported("state trajectory constraints", ":constraints"));
     } else {
-      error(s.items[0].loc, "unknown problem section " + head + " (expected :domain, :objects, :init, :goal)");
+      error(s.items[0].loc,
+            "unknown problem section " + pddl::shown(head, false) + " (expected :domain, :objects, :init, :goal)");
     }
   }
   if (!seen.count(":domain")) error(root.loc, "the problem has no (:domain NAME)");
@@ -59,7 +60,7 @@ void Reader::read_problem(const SExpr& root) {
     read_condition(goal->items[1], Scope{nullptr, "goal"}, nullptr, lits);
     for (const LiteralTemplate& l : lits) {
       Atom atom = ground_atom(l);
-      if (std::find(domain_.goal.begin(), domain_.goal.end(), atom) != domain_.goal.end()) continue;
+      if (!goal_seen_.insert(atom_key(atom)).second) continue;
       domain_.goal.push_back(std::move(atom));
     }
   }
@@ -74,6 +75,60 @@ Atom Reader::ground_atom(const LiteralTemplate& l) {
   return atom;
 }
 
+std::vector<int> Reader::atom_key(const Atom& a) {
+  std::vector<int> key{a.predicate, a.negated ? 1 : 0};
+  key.insert(key.end(), a.args.begin(), a.args.end());
+  return key;
+}
+
+// "(:metric minimize (total-cost))": plans minimise the sum of action costs.
+void Reader::read_metric(const SExpr& s) {
+  if (s.items.size() != 3 || !s.items[1].is_atom("minimize") || !s.items[2].has_head("total-cost") ||
+      s.items[2].items.size() != 1) {
+    error(s.items[0].loc, unsupported("plan metrics other than (minimize (total-cost))", ":numeric-fluents"));
+    return;
+  }
+  if (!total_cost_declared_) {
+    error(s.items[2].loc, "(total-cost) is not declared: add (:functions (total-cost) - number) to the domain");
+    return;
+  }
+  domain_.action_costs = true;
+}
+
+// "(= (distance a b) 7)" in :init: a static function's value; "(= (total-cost) 0)" starts the sum.
+void Reader::read_function_value(const SExpr& e) {
+  if (e.items.size() != 3 || !e.items[1].is_list) {
+    error(e.items[0].loc, unsupported("numeric fluents", ":numeric-fluents"));
+    return;
+  }
+  const auto amount = read_amount(e.items[2]);
+  if (e.items[1].has_head("total-cost") && e.items[1].items.size() == 1) {
+    if (!total_cost_declared_)
+      error(e.items[1].loc, "(total-cost) is not declared: add (:functions (total-cost) - number) to the domain");
+    else if (!amount || *amount != 0)
+      error(e.items[2].loc, "(total-cost) starts at 0 in :init, found " + shown(e.items[2]));
+    return;
+  }
+  const auto f = function_term(e.items[1], Scope{nullptr, "init"});
+  if (!f) return;
+  if (!amount) {
+    error(e.items[2].loc, "a function's value in :init is a non-negative integer, found " + shown(e.items[2]));
+    return;
+  }
+  FunctionValue v{f->first, {}, *amount};
+  std::vector<int> key{f->first};
+  for (const Term& t : f->second) {
+    v.args.push_back(t.index);
+    key.push_back(t.index);
+  }
+  if (!value_seen_.insert(key).second) {
+    error(e.items[1].loc,
+          "the value of " + shown_name(e.items[1].head()) + " for these objects is given twice in :init");
+    return;
+  }
+  domain_.function_values.push_back(std::move(v));
+}
+
 void Reader::read_init(const SExpr& s) {
   const Scope scope{nullptr, "init"};
   for (std::size_t i = 1; i < s.items.size(); ++i) {
@@ -84,7 +139,7 @@ void Reader::read_init(const SExpr& s) {
     }
     const std::string head = e.head();
     if (head == "=") {
-      error(e.items[0].loc, unsupported("numeric fluents", ":numeric-fluents"));
+      read_function_value(e);
       continue;
     }
     if (head == "not") {
@@ -98,7 +153,7 @@ void Reader::read_init(const SExpr& s) {
     auto lit = read_atom(e, scope);
     if (!lit) continue;
     Atom atom = ground_atom(*lit);
-    if (std::find(domain_.init.begin(), domain_.init.end(), atom) != domain_.init.end()) {
+    if (!init_seen_.insert(atom_key(atom)).second) {
       warning(atom.loc, "the atom is listed twice in :init");
       continue;
     }
