@@ -186,6 +186,7 @@ int evolve(const EvolveOptions& opt, MpiSession* mpi) {
 
   std::optional<ga::WorldChoice> world;
   [[maybe_unused]] std::uint64_t max_ticks = config.max_ticks;  // for the MPI workers' episodes
+  [[maybe_unused]] double distance_weight = config.distance_weight;
   {
     // Read here for the world and the tick limit; ga::resume reads it again for the rest.
     std::optional<ga::RunState> checkpoint;
@@ -207,7 +208,10 @@ int evolve(const EvolveOptions& opt, MpiSession* mpi) {
     }
     world = choose_world(opt, loaded->domain(), checkpoint ? &*checkpoint : nullptr, !worker);
     if (!world) return kExitInvalid;
-    if (checkpoint) max_ticks = checkpoint->config.max_ticks;  // the run's tick limit is the checkpoint's
+    if (checkpoint) {  // the run's tick limit and distance weight are the checkpoint's
+      max_ticks = checkpoint->config.max_ticks;
+      distance_weight = checkpoint->config.distance_weight;
+    }
   }
   WorldFactory factory = world_factory(*loaded, world->name, world->disturbances);
   if (!factory) return kExitInvalid;
@@ -215,11 +219,12 @@ int evolve(const EvolveOptions& opt, MpiSession* mpi) {
   ga::Problem problem;
   problem.vocabulary = &loaded->grounded.vocabulary;
   problem.make_world = factory;
+  problem.distance = ga::relaxed_plan_distance(loaded->grounded);
   problem.world = world;
 #ifdef BTFORGE_HAS_MPI
   if (mpi && mpi->rank > 0)  // a worker: evaluates what rank 0 sends until it says stop
     return ga::mpi::run_worker(MPI_COMM_WORLD, loaded->grounded.vocabulary, factory,
-                               ga::mpi::WorkerFaults::from_environment(mpi->rank)) == 0
+                               ga::mpi::WorkerFaults::from_environment(mpi->rank), problem.distance) == 0
                ? kExitOk
                : kExitRuntime;
   if (mpi && mpi->size == 1) std::cerr << "btforge evolve: --mpi with one rank: evaluating on rank 0 alone\n";
@@ -228,7 +233,7 @@ int evolve(const EvolveOptions& opt, MpiSession* mpi) {
     mo.timeout_seconds = opt.mpi_timeout;
     mo.log = [](const std::string& line) { std::cerr << "btforge evolve: mpi: " << line << '\n'; };
     mpi->evaluator = std::make_unique<ga::mpi::MpiEvaluator>(MPI_COMM_WORLD, mo);
-    mpi->evaluator->set_settings(ga::EpisodeSettings{loaded->domain().cost, max_ticks});
+    mpi->evaluator->set_settings(ga::EpisodeSettings{loaded->domain().cost, max_ticks, distance_weight});
     problem.evaluator = mpi->evaluator.get();
   }
 #else

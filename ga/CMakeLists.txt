@@ -8,12 +8,13 @@ add_library(btforge_ga
   crossover.cpp
   selection.cpp
   episode_pool.cpp
+  distance.cpp
   evaluation.cpp
   checkpoint.cpp
   evolve.cpp
   output.cpp
 )
-target_link_libraries(btforge_ga PUBLIC btforge_sim btforge_model btforge_bt TBB::tbb nlohmann_json::nlohmann_json
+target_link_libraries(btforge_ga PUBLIC btforge_sim btforge_planner btforge_model btforge_bt TBB::tbb nlohmann_json::nlohmann_json
                                  PRIVATE btforge_io)
 if(BTFORGE_MPI)
   add_subdirectory(mpi)

@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <unordered_set>
 
 #include <fcntl.h>
 #include <unistd.h>
@@ -20,6 +21,13 @@ namespace btforge::ga {
 double RunState::cost_of(const std::string& genome) const {
   const CostStats* s = cache.find(genome);
   return s ? s->mean() : std::numeric_limits<double>::infinity();
+}
+
+void RunState::prune_cache() {
+  if (config.cache_generations <= 0) return;
+  const std::unordered_set<std::string> keep(population.begin(), population.end());
+  cache.prune(static_cast<std::int64_t>(generation) - config.cache_generations + 1,
+              [&](const std::string& g) { return keep.count(g) || g == best || (baseline && g == *baseline); });
 }
 
 std::string to_string(const WorldChoice& w) {
@@ -284,6 +292,10 @@ CheckpointLoad load_checkpoint(const std::string& dir) {
     nlohmann::json again = to_json(state);
     nlohmann::json given = j;
     given.erase("checksum");
+    // Keys added since: a checkpoint without them resumes as it ran (config_from_json).
+    for (const char* key : {"distance_weight", "cache_generations"})
+      if (given.contains("config") && given["config"].is_object() && !given["config"].contains(key))
+        again["config"].erase(key);
     // The cache is journaled: its size is checked once the journal is read.
     if (given.contains("journal") && given["journal"].contains("cache_entries")) {
       again["journal"]["cache_entries"] = given["journal"]["cache_entries"];
@@ -347,6 +359,7 @@ CheckpointLoad load_checkpoint(const std::string& dir) {
                 std::to_string(state.journaled_rows);
     return out;
   }
+  state.prune_cache();  // the journal holds every entry ever made; the run kept these
   if (sealed && state.cache.size() != cache_entries)
     return damaged(jpath, "holds " + std::to_string(state.cache.size()) + " cache entries, the checkpoint says " +
                               std::to_string(cache_entries));

@@ -74,10 +74,12 @@ std::vector<std::string> validate(const GaConfig& c) {
   for (const auto& t : c.control_nodes)
     if (!bt::is_control_word(t)) e.push_back("control node '" + t + "' is not one of s f p pM sm fm");
   if (c.attempts < 1) e.push_back("attempts must be at least 1");
+  if (c.cache_generations < 0) e.push_back("cache_generations must be >= 0");
   if (c.episodes < 1) e.push_back("episodes must be at least 1");
   if (c.max_episodes < 0) e.push_back("max_episodes must be >= 0");
   if (c.max_episodes > 0 && c.max_episodes < c.episodes) e.push_back("max_episodes must be >= episodes");
   if (c.max_ticks < 1) e.push_back("max_ticks must be at least 1");
+  if (!(c.distance_weight >= 0.0 && std::isfinite(c.distance_weight))) e.push_back("distance_weight must be >= 0");
   if (c.threads < 0) e.push_back("threads must be >= 0");
   return e;
 }
@@ -127,6 +129,18 @@ ConfigParse read_ga_config(const YAML::Node& ga, const std::string& file, GaConf
         const double x = v.as<double>();
         if (!(x >= 0.0 && x <= 1.0)) {
           error(v, "ga." + key + " must be a probability within 0..1");
+          return;
+        }
+        dst = x;
+      } catch (const YAML::Exception&) {
+        error(v, "ga." + key + " must be a number");
+      }
+    };
+    auto as_nonnegative = [&](double& dst) {
+      try {
+        const double x = v.as<double>();
+        if (!(x >= 0.0 && std::isfinite(x))) {
+          error(v, "ga." + key + " must be a number >= 0");
           return;
         }
         dst = x;
@@ -199,6 +213,10 @@ ConfigParse read_ga_config(const YAML::Node& ga, const std::string& file, GaConf
       as_int(c.max_episodes, 0);
     } else if (key == "max_ticks") {
       as_u64(c.max_ticks, 1);
+    } else if (key == "cache_generations") {
+      as_int(c.cache_generations, 0);
+    } else if (key == "distance_weight") {
+      as_nonnegative(c.distance_weight);
     } else if (key == "threads") {
       as_int(c.threads, 0);
     } else if (key == "seed") {
@@ -207,7 +225,8 @@ ConfigParse read_ga_config(const YAML::Node& ga, const std::string& file, GaConf
       error(kv.first, "unknown ga parameter '" + key +
                           "' (known: population elites crossovers mutations generations start_length min_length p_add "
                           "p_delete p_control p_up_node control_nodes selection from keep_baseline "
-                          "allow_identical attempts episodes max_episodes max_ticks threads seed)");
+                          "allow_identical attempts episodes max_episodes max_ticks distance_weight cache_generations "
+                          "threads seed)");
     }
   }
   if (out.ok()) {
@@ -241,6 +260,8 @@ nlohmann::json to_json(const GaConfig& c) {
       {"episodes", c.episodes},
       {"max_episodes", c.max_episodes},
       {"max_ticks", c.max_ticks},
+      {"distance_weight", c.distance_weight},
+      {"cache_generations", c.cache_generations},
       {"threads", c.threads},
       {"seed", c.seed},
   };
@@ -269,6 +290,10 @@ GaConfig config_from_json(const nlohmann::json& j) {
   c.episodes = j.at("episodes").get<int>();
   c.max_episodes = j.at("max_episodes").get<int>();
   c.max_ticks = j.at("max_ticks").get<std::uint64_t>();
+  // Checkpoints made before the distance term had none: they resume without it.
+  c.distance_weight = j.contains("distance_weight") ? j.at("distance_weight").get<double>() : 0.0;
+  // Likewise, checkpoints made before the cache had a bound keep every entry.
+  c.cache_generations = j.contains("cache_generations") ? j.at("cache_generations").get<int>() : 0;
   c.threads = j.at("threads").get<int>();
   c.seed = j.at("seed").get<std::uint64_t>();
   return c;

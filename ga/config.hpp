@@ -42,6 +42,14 @@ struct GaConfig {
   int episodes = 1;              // K episodes per evaluation (disturbed worlds)
   int max_episodes = 0;          // re-evaluations accumulate up to this many; 0 = 4 * K
   std::uint64_t max_ticks = 1000;
+  // Cost per action of a relaxed plan from an episode's final state to the goal (ga/distance.hpp):
+  // the gradient a random population needs. 0 whenever the goal holds, so it never changes the
+  // cost of a tree that reaches the goal.
+  double distance_weight = 10.0;
+  // The evaluation cache keeps what the last cache_generations generations evaluated, besides
+  // the population, the best and the planner's tree (ga/evaluation.hpp, prune); 0: everything.
+  // An evicted genome met again is evaluated again: in a deterministic world to the same cost.
+  int cache_generations = 50;
   int threads = 0;  // 0 = every hardware thread; never changes the result
   std::uint64_t seed = 1;
 

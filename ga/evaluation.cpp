@@ -3,6 +3,9 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <mutex>
+
+#include <tbb/enumerable_thread_specific.h>
 
 #include "sim/seed.hpp"
 
@@ -13,11 +16,26 @@ namespace btforge::ga {
 struct LocalEvaluator::Impl {
   EpisodePool pool;
   EpisodeSettings settings;
-  Impl(WorldFactory f, EpisodeSettings s, int t) : pool(std::move(f), t), settings(s) {}
+  DistanceFactory make_distance;
+  std::mutex distance_mutex;
+  tbb::enumerable_thread_specific<std::unique_ptr<GoalDistance>> distances;
+  Impl(WorldFactory f, EpisodeSettings s, int t, DistanceFactory d)
+      : pool(std::move(f), t), settings(s), make_distance(std::move(d)) {}
+
+  // The calling thread's measure; null when there is none or its weight is 0.
+  GoalDistance* distance() {
+    if (!make_distance || settings.distance_weight == 0.0) return nullptr;
+    auto& d = distances.local();
+    if (!d) {
+      std::lock_guard<std::mutex> lock(distance_mutex);
+      d = make_distance();
+    }
+    return d.get();
+  }
 };
 
-LocalEvaluator::LocalEvaluator(WorldFactory factory, EpisodeSettings settings, int threads)
-    : impl_(std::make_unique<Impl>(std::move(factory), settings, threads)) {}
+LocalEvaluator::LocalEvaluator(WorldFactory factory, EpisodeSettings settings, int threads, DistanceFactory distance)
+    : impl_(std::make_unique<Impl>(std::move(factory), settings, threads, std::move(distance))) {}
 
 LocalEvaluator::~LocalEvaluator() = default;
 
@@ -45,8 +63,14 @@ std::vector<std::vector<EpisodeSample>> LocalEvaluator::evaluate(const Evaluatio
         options.max_ticks = impl_->settings.max_ticks;
         options.seed = sim::episode_seed(batch.run_seed, hashes[job.task], task.first_episode + job.k);
         const sim::EpisodeResult r = sim::run_episode(task.tree, world, options, impl_->settings.weights);
+        double cost = r.cost;
+        if (GoalDistance* measure = impl_->distance()) {
+          const Distance d = (*measure)(world, r);
+          cost += impl_->settings.weights.per_unmet_goal * d.out_of_order_goals +
+                  impl_->settings.distance_weight * d.relaxed_plan;
+        }
         out[job.task][job.k] =
-            EpisodeSample{r.cost, r.outcome, r.ticks, r.unmet_goals.empty() && r.outcome != sim::Outcome::Error};
+            EpisodeSample{cost, r.outcome, r.ticks, r.unmet_goals.empty() && r.outcome != sim::Outcome::Error};
       },
       cancel);
   if (!finished) return {};
@@ -74,17 +98,13 @@ double CostStats::stddev() const {
 
 bool CostStats::operator==(const CostStats& o) const {
   return episodes == o.episodes && successes == o.successes && goals_reached == o.goals_reached && sum == o.sum &&
-         sum_squares == o.sum_squares && min == o.min && max == o.max;
+         sum_squares == o.sum_squares && min == o.min && max == o.max && generation == o.generation;
 }
 
 nlohmann::json to_json(const CostStats& s) {
-  return nlohmann::json{{"episodes", s.episodes},
-                        {"successes", s.successes},
-                        {"goals_reached", s.goals_reached},
-                        {"sum", s.sum},
-                        {"sum_squares", s.sum_squares},
-                        {"min", s.min},
-                        {"max", s.max}};
+  return nlohmann::json{{"episodes", s.episodes}, {"successes", s.successes},     {"goals_reached", s.goals_reached},
+                        {"sum", s.sum},           {"sum_squares", s.sum_squares}, {"min", s.min},
+                        {"max", s.max},           {"generation", s.generation}};
 }
 
 CostStats cost_stats_from_json(const nlohmann::json& j) {
@@ -96,6 +116,8 @@ CostStats cost_stats_from_json(const nlohmann::json& j) {
   s.sum_squares = j.at("sum_squares").get<double>();
   s.min = j.at("min").get<double>();
   s.max = j.at("max").get<double>();
+  // Journals written before the cache had a bound have none (their runs never prune).
+  if (j.contains("generation")) s.generation = j.at("generation").get<std::int64_t>();
   return s;
 }
 

@@ -18,6 +18,7 @@
 
 #include "bt/tree.hpp"
 #include "model/domain.hpp"
+#include "ga/distance.hpp"
 #include "ga/episode_pool.hpp"
 #include "sim/episode.hpp"
 
@@ -49,6 +50,9 @@ struct EvaluationBatch {
 struct EpisodeSettings {
   model::CostWeights weights;
   std::uint64_t max_ticks = 1000;
+  // Times the evaluator's GoalDistance of each episode, added to the episode's cost
+  // (GaConfig::distance_weight).
+  double distance_weight = 0.0;
 };
 
 class Evaluator {
@@ -62,10 +66,11 @@ class Evaluator {
 };
 
 // Runs the batch's episodes in parallel on at most `threads` oneTBB workers (0 = all), each with
-// its own world from the factory (kept for later batches).
+// its own world from the factory (kept for later batches) and, when `distance` is given, its own
+// goal distance measure (ga/distance.hpp).
 class LocalEvaluator : public Evaluator {
  public:
-  LocalEvaluator(WorldFactory factory, EpisodeSettings settings, int threads);
+  LocalEvaluator(WorldFactory factory, EpisodeSettings settings, int threads, DistanceFactory distance = {});
   ~LocalEvaluator() override;
   std::vector<std::vector<EpisodeSample>> evaluate(const EvaluationBatch& batch,
                                                    const std::function<bool()>& cancel) override;
@@ -85,6 +90,8 @@ struct CostStats {
   double sum_squares = 0.0;
   double min = std::numeric_limits<double>::infinity();
   double max = -std::numeric_limits<double>::infinity();
+  // The generation whose evaluation last added episodes (EvaluationCache::prune's age).
+  std::int64_t generation = 0;
 
   void add(const EpisodeSample& sample);
   double mean() const {
@@ -115,6 +122,21 @@ class EvaluationCache {
   void restore(const std::string& genome, const CostStats& stats) { entries_[genome] = stats; }
   std::size_t size() const { return entries_.size(); }
   bool operator==(const EvaluationCache& o) const { return entries_ == o.entries_; }
+
+  // The bound on memory: drops every entry last changed before `oldest_generation` whose genome
+  // `keep` does not hold. A function of the entries alone, so a resumed run that replays its
+  // journal and prunes alike holds the same entries as one never interrupted.
+  template <typename Keep>
+  void prune(std::int64_t oldest_generation, const Keep& keep) {
+    for (auto it = entries_.begin(); it != entries_.end();) {
+      if (it->second.generation < oldest_generation && !keep(it->first)) {
+        changed_.erase(it->first);
+        it = entries_.erase(it);
+      } else {
+        ++it;
+      }
+    }
+  }
 
   // Genomes whose entries changed since the last call, sorted; clears the list.
   std::vector<std::string> take_changes();

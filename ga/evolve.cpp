@@ -42,6 +42,7 @@ Problem symbolic_problem(const model::Grounded& grounded, const model::Domain& d
     return w;
   };
   p.weights = domain.cost;
+  p.distance = relaxed_plan_distance(grounded);
   // The symbolic world only knows random action failures; drops and knocks are physics.
   p.deterministic = failure == 0.0;
   p.world = WorldChoice{"symbolic", model::Disturbances{0.0, 0.0, failure}};
@@ -91,7 +92,8 @@ class Engine {
       evaluator_ = problem_.evaluator;
     } else {
       local_ = std::make_unique<LocalEvaluator>(
-          problem_.make_world, EpisodeSettings{problem_.weights, s_.config.max_ticks}, s_.config.threads);
+          problem_.make_world, EpisodeSettings{problem_.weights, s_.config.max_ticks, s_.config.distance_weight},
+          s_.config.threads, problem_.distance);
       evaluator_ = local_.get();
     }
     mutation_.p_add = s_.config.p_add;
@@ -292,6 +294,7 @@ class Engine {
       for (std::size_t t = 0; t < batch.tasks.size(); ++t) {
         CostStats& entry = s_.cache.entry(batch.tasks[t].genome);
         for (const EpisodeSample& sample : results[t]) entry.add(sample);
+        entry.generation = s_.generation + 1;  // the generation being evaluated
         s_.counters.episodes += results[t].size();
         ++s_.counters.evaluations;
       }
@@ -328,6 +331,16 @@ class Engine {
 
   bool stop_now() const { return options_.stop && options_.stop(); }
 
+  // Memory does not grow with generations: the cache keeps its bound (RunState::prune_cache) and
+  // parsed trees are kept for the population only (any other is parsed again from its genome).
+  void forget_old() {
+    s_.prune_cache();
+    if (trees_.size() > 4 * s_.population.size()) {
+      const std::unordered_set<std::string> keep(s_.population.begin(), s_.population.end());
+      for (auto it = trees_.begin(); it != trees_.end();) it = keep.count(it->first) ? std::next(it) : trees_.erase(it);
+    }
+  }
+
   // Runs generations until config.generations are done. Empty status text = finished.
   EvolveStatus run(std::string& message) {
     if (s_.generation < 0) {
@@ -339,6 +352,7 @@ class Engine {
       if (!evaluate(s_.population, std::vector<bool>(s_.population.size(), true))) return EvolveStatus::Interrupted;
       s_.generation = 0;
       record_generation();
+      forget_old();
       if (EvolveStatus st = after_generation(message); st != EvolveStatus::Finished) return st;
     }
     while (s_.generation + 1 < s_.config.generations) {
@@ -362,6 +376,7 @@ class Engine {
       s_.population = std::move(next);
       ++s_.generation;
       record_generation();
+      forget_old();
       if (EvolveStatus st = after_generation(message); st != EvolveStatus::Finished) return st;
     }
     return EvolveStatus::Finished;

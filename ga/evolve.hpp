@@ -26,6 +26,9 @@ struct Problem {
   bool deterministic = true;
   // The planner's tree: the seed for --from planner|mixed and the baseline of --keep-baseline.
   std::optional<bt::Tree> planner_tree;
+  // How far an episode ended from the goal (ga/distance.hpp), weighted by
+  // GaConfig::distance_weight; empty: no distance term.
+  DistanceFactory distance;
   // Optional: evaluate through this instead of a LocalEvaluator over make_world (e.g. MPI).
   Evaluator* evaluator = nullptr;
   // What make_world builds, when the caller says: recorded in checkpoints so that a resume can

@@ -70,6 +70,8 @@ struct RunState {
   std::uint64_t journal_hash = kJournalHashStart;  // over the committed lines (checkpoint.json holds it)
 
   double cost_of(const std::string& genome) const;
+  // Applies config.cache_generations after `generation` completed (no-op when 0).
+  void prune_cache();
 };
 
 }  // namespace btforge::ga

@@ -130,7 +130,9 @@ int main(int argc, char** argv) {
   std::string out_dir;
   int runs = 10, generations = 200, population = 16, threads = 1, episodes = 1, rate_genomes = 4000;
   double failure = 0.0;
-  bool rate_only = false;
+  bool rate_only = false, scratch_only = false;
+  double distance_weight = ga::GaConfig{}.distance_weight;
+  int start_length = ga::GaConfig{}.start_length;
   app.add_option("--domain", domain_path);
   app.add_option("--runs", runs);
   app.add_option("--generations", generations);
@@ -142,6 +144,9 @@ int main(int argc, char** argv) {
   app.add_option("--rate-genomes", rate_genomes);
   app.add_option("--out", out_dir, "write each run's generations.csv here");
   app.add_flag("--rate-only", rate_only, "only the evaluation throughput");
+  app.add_flag("--scratch-only", scratch_only, "only the unseeded runs (and the throughput)");
+  app.add_option("--distance-weight", distance_weight, "GaConfig::distance_weight (0: the thesis's cost alone)");
+  app.add_option("--start-length", start_length, "genes of a random initial genome");
   CLI11_PARSE(app, argc, argv);
 
   auto loaded = model::load_domain_file(domain_path);
@@ -184,6 +189,8 @@ int main(int argc, char** argv) {
   config.generations = generations;
   config.threads = threads;
   config.episodes = episodes;
+  config.distance_weight = distance_weight;
+  config.start_length = start_length;
 
   std::printf(
       "# GA on %s: population %d (%d elites, %d crossovers, %d mutations), %d generations, %d seeds, "
@@ -192,10 +199,11 @@ int main(int argc, char** argv) {
       threads, failure, problem.deterministic ? 1 : episodes);
   std::printf("seed tree: %s\n%s\n", seed_source.c_str(), bt::to_genome(seed, grounded.vocabulary).c_str());
 
-  if (!rate_only && runs > 0) {
+  std::vector<Run> seeded;
+  if (!rate_only && !scratch_only && runs > 0) {
     // Seeded.
     config.from = ga::Seeding::Planner;
-    const auto seeded = runs_of(problem, config, runs);
+    seeded = runs_of(problem, config, runs);
     int beat = 0;
     double slowest = 0, total = 0, cpu_total = 0;
     std::uint64_t evaluations = 0;
@@ -262,7 +270,8 @@ int main(int argc, char** argv) {
     });
     std::printf("cheapest tree (seed %llu, cost %.2f): %s\n", static_cast<unsigned long long>(best_run.seed),
                 best_run.result.best_cost, best_run.result.best_genome.c_str());
-
+  }
+  if (!rate_only && runs > 0) {
     // Unseeded.
     config.from = ga::Seeding::Random;
     const auto unseeded = runs_of(problem, config, runs);
@@ -282,8 +291,10 @@ int main(int argc, char** argv) {
     }
     std::printf("\nunseeded GA reaches the goal in %d of %d seeds; wall per run: mean %.3f s\n", solved, runs,
                 u_total / runs);
+    for (const auto& r : unseeded)
+      std::printf("seed %llu best: %s\n", static_cast<unsigned long long>(r.seed), r.result.best_genome.c_str());
 
-    print_curve("Seeded", seeded, generations);
+    if (!seeded.empty()) print_curve("Seeded", seeded, generations);
     print_curve("Unseeded", unseeded, generations);
 
     if (!out_dir.empty()) {

@@ -113,8 +113,10 @@ struct WorkerFaults {
 };
 
 // The loop of a rank > 0: evaluates units from rank 0 until told to stop. `vocabulary` parses
-// the genome text; `factory` builds this rank's world (once, lazily). Returns 0 after a stop,
-// 1 when rank 0 sent something unreadable or communication failed.
-int run_worker(MPI_Comm comm, const bt::Vocabulary& vocabulary, WorldFactory factory, const WorkerFaults& faults = {});
+// the genome text; `factory` builds this rank's world (once, lazily), `distance` its goal
+// distance measure (as rank 0's Problem::distance). Returns 0 after a stop, 1 when rank 0 sent
+// something unreadable or communication failed.
+int run_worker(MPI_Comm comm, const bt::Vocabulary& vocabulary, WorldFactory factory, const WorkerFaults& faults = {},
+               DistanceFactory distance = {});
 
 }  // namespace btforge::ga::mpi

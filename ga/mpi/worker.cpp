@@ -17,7 +17,8 @@ WorkerFaults WorkerFaults::from_environment(int rank) {
   return f;
 }
 
-int run_worker(MPI_Comm comm, const bt::Vocabulary& vocabulary, WorldFactory factory, const WorkerFaults& faults) {
+int run_worker(MPI_Comm comm, const bt::Vocabulary& vocabulary, WorldFactory factory, const WorkerFaults& faults,
+               DistanceFactory distance) {
   MPI_Comm_set_errhandler(comm, MPI_ERRORS_RETURN);
   std::unique_ptr<LocalEvaluator> evaluator;
   EpisodeSettings current;
@@ -57,7 +58,7 @@ int run_worker(MPI_Comm comm, const bt::Vocabulary& vocabulary, WorldFactory fac
     }
     if (!evaluator || !same_settings(settings, current)) {
       // One thread: one rank per core is how the work spreads.
-      evaluator = std::make_unique<LocalEvaluator>(factory, settings, 1);
+      evaluator = std::make_unique<LocalEvaluator>(factory, settings, 1, distance);
       current = settings;
     }
     const auto results = evaluator->evaluate(batch, {});

@@ -5,6 +5,7 @@ add_executable(test_ga
   random_genome_test.cpp
   config_test.cpp
   evaluation_test.cpp
+  distance_test.cpp
   evolve_test.cpp
   checkpoint_test.cpp
   checkpoint_validation_test.cpp

@@ -54,6 +54,27 @@ EvolveResult stopped_after(int generations, const Problem& p, const GaConfig& c,
   return evolve(p, c, o);
 }
 
+TEST(Checkpoint, ABoundedCacheResumesAsAnUninterruptedRun) {
+  // Entries evicted before the stop are in the journal: loading must evict them again.
+  const Problem p = tower().problem(0.2);
+  GaConfig c = disturbed_config(30);
+  c.cache_generations = 3;
+  const std::string whole = temp_dir("bwhole"), parts = temp_dir("bparts");
+  RunOptions o1;
+  o1.out_dir = whole;
+  const EvolveResult reference = evolve(p, c, o1);
+  ASSERT_EQ(reference.status, EvolveStatus::Finished) << reference.message;
+  ASSERT_EQ(stopped_after(12, p, c, parts).status, EvolveStatus::Interrupted);
+  const EvolveResult resumed = resume(p, parts);
+  ASSERT_EQ(resumed.status, EvolveStatus::Finished) << resumed.message;
+  testing::expect_same_run(reference, resumed);
+  const auto a = load_checkpoint(whole), b = load_checkpoint(parts);
+  ASSERT_TRUE(a.state && b.state) << a.error << b.error;
+  EXPECT_TRUE(a.state->cache == b.state->cache);
+  // Bounded: at most the last 3 generations' offspring plus the population, best and baseline.
+  EXPECT_LE(a.state->cache.size(), static_cast<std::size_t>(4 * c.population() + 2));
+}
+
 TEST(Checkpoint, StopAndResumeEqualsAnUninterruptedRun) {
   const Problem p = tower().problem(0.2);
   const GaConfig c = disturbed_config(30);

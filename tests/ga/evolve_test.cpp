@@ -75,6 +75,20 @@ TEST(Evolve, SeededFromThePlannersTreeNeverReturnsWorse) {
   }
 }
 
+TEST(Evolve, ABoundedCacheGivesTheSameRunInADeterministicWorld) {
+  // Evicted genomes met again are evaluated again, to the same cost: only the counters differ.
+  GaConfig bounded = small(5, 80), unbounded = small(5, 80);
+  bounded.cache_generations = 2;
+  unbounded.cache_generations = 0;
+  const EvolveResult a = evolve(tower().problem(), bounded), b = evolve(tower().problem(), unbounded);
+  ASSERT_EQ(a.status, EvolveStatus::Finished) << a.message;
+  EXPECT_EQ(a.best_genome, b.best_genome);
+  EXPECT_EQ(a.best_cost, b.best_cost);
+  ASSERT_EQ(a.history.size(), b.history.size());
+  for (std::size_t g = 0; g < a.history.size(); ++g) EXPECT_EQ(a.history[g].best_genome, b.history[g].best_genome);
+  EXPECT_GT(a.counters.evaluations, b.counters.evaluations);
+}
+
 TEST(Evolve, NoGenomeIsEvaluatedTwiceInADeterministicWorld) {
   std::atomic<std::uint64_t> resets{0};
   Problem p = tower().problem();
@@ -84,7 +98,9 @@ TEST(Evolve, NoGenomeIsEvaluatedTwiceInADeterministicWorld) {
   const std::string dir = temp_dir("cache");
   RunOptions options;
   options.out_dir = dir;
-  const EvolveResult r = evolve(p, small(3, 60), options);
+  GaConfig c = small(3, 60);
+  c.cache_generations = 0;  // no bound: every genome stays known
+  const EvolveResult r = evolve(p, c, options);
   ASSERT_EQ(r.status, EvolveStatus::Finished) << r.message;
   const auto checkpoint = load_checkpoint(dir);
   ASSERT_TRUE(checkpoint.state) << checkpoint.error;

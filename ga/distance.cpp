@@ -1,0 +1,66 @@
+#include "ga/distance.hpp"
+
+#include <vector>
+
+#include "model/state.hpp"
+#include "planner/analysis.hpp"
+#include "planner/relaxed.hpp"
+#include "sim/symbolic_world.hpp"
+
+namespace btforge::ga {
+
+namespace {
+
+class RelaxedPlanDistance final : public GoalDistance {
+ public:
+  RelaxedPlanDistance(const model::Grounded& grounded, std::shared_ptr<const std::vector<model::LiteralId>> order)
+      : grounded_(grounded), order_(std::move(order)) {
+    for (model::LiteralId g : *order_) next_.emplace_back(grounded, std::vector<model::LiteralId>{g});
+  }
+
+  Distance operator()(const sim::EpisodeWorld& world, const sim::EpisodeResult& result) override {
+    Distance d;
+    if (result.unmet_goals.empty()) return d;
+    const auto* symbolic = dynamic_cast<const sim::SymbolicWorld*>(&world);
+    if (!symbolic) return d;
+    const model::State& state = symbolic->state();
+    std::size_t next = order_->size();
+    for (std::size_t i = 0; i < order_->size(); ++i) {
+      const bool holds = state.test(static_cast<std::size_t>((*order_)[i]));
+      if (!holds && next == order_->size()) next = i;
+      if (holds && next < i) d.out_of_order_goals += 1.0;
+    }
+    words_.assign(state.num_blocks(), 0);
+    boost::to_block_range(state, words_.begin());
+    const int h = next_[next].ff(words_.data());
+    d.relaxed_plan = static_cast<double>(h == planner::RelaxedHeuristic::kInfinite ? grounded_.actions.size() : h);
+    return d;
+  }
+
+ private:
+  const model::Grounded& grounded_;
+  std::shared_ptr<const std::vector<model::LiteralId>> order_;
+  // One per goal literal, in the goal order: the relaxed plan to that literal alone. FF's plans
+  // for the whole goal from h_add's supporters are noisy (9 actions at init, 14 while holding the
+  // first brick of the tower); to the next goal of the order they fall with every plan step.
+  std::vector<planner::RelaxedHeuristic> next_;
+  std::vector<std::uint64_t> words_;
+};
+
+}  // namespace
+
+DistanceFactory relaxed_plan_distance(const model::Grounded& grounded) {
+  // The goal order is the planner's analysis of the whole task: made once, shared by the threads.
+  std::shared_ptr<const std::vector<model::LiteralId>> order;
+  {
+    const planner::Analysis analysis(planner::Problem::from_grounded(grounded));
+    const model::State init = model::initial_state(grounded);
+    order = std::make_shared<const std::vector<model::LiteralId>>(
+        planner::order_literals(analysis.threats(), grounded.goal, &init).order);
+  }
+  return [&grounded, order]() -> std::unique_ptr<GoalDistance> {
+    return std::make_unique<RelaxedPlanDistance>(grounded, order);
+  };
+}
+
+}  // namespace btforge::ga

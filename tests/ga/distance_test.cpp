@@ -1,0 +1,93 @@
+#include <gtest/gtest.h>
+
+#include "ga/distance.hpp"
+#include "ga/evaluation.hpp"
+#include "ga_fixture.hpp"
+#include "model/state.hpp"
+#include "sim/symbolic_world.hpp"
+
+namespace btforge::ga {
+namespace {
+
+using testing::tower;
+
+// Condition leaves are literal ids, action leaves action ids (bt/vocabulary.hpp).
+bt::LeafId leaf(const std::string& name) {
+  const auto node = tower().grounded.vocabulary.find(name);
+  if (!node) throw std::runtime_error("no leaf " + name);
+  return node->leaf;
+}
+
+// The measure of a world put in `state`, as the evaluator asks it after an episode.
+Distance distance_of(const model::State& state) {
+  sim::SymbolicWorld world(tower().grounded);
+  world.set_state(state);
+  sim::EpisodeResult result;
+  world.report(result);
+  return (*relaxed_plan_distance(tower().grounded)())(world, result);
+}
+
+// The GA's distance part of the cost with the default weights: 100 per goal literal unmet or out
+// of order, 10 per relaxed-plan action.
+double weighted(const model::State& state) {
+  sim::SymbolicWorld world(tower().grounded);
+  world.set_state(state);
+  const Distance d = distance_of(state);
+  return 100.0 * (static_cast<double>(world.unmet_goals().size()) + d.out_of_order_goals) + 10.0 * d.relaxed_plan;
+}
+
+TEST(Distance, FallsWithEveryStepOfThePlanAndIsZeroAtTheGoal) {
+  const model::Grounded& g = tower().grounded;
+  model::State s = model::initial_state(g);
+  EXPECT_EQ(distance_of(s).relaxed_plan, 2.0);  // pick red, place it on the target
+  double last = weighted(s);
+  for (const char* step : {"pick(red,table)", "place(red,target)", "pick(green,table)", "place(green,red)",
+                           "press(green,red)", "pick(blue,table)", "place(blue,green)", "press(blue,green)"}) {
+    const model::ActionId a = leaf(step);
+    ASSERT_TRUE(model::applicable(g, a, s)) << step;
+    model::apply(g, a, s);
+    EXPECT_EQ(distance_of(s).out_of_order_goals, 0.0) << step;
+    EXPECT_LT(weighted(s), last) << step;
+    last = weighted(s);
+  }
+  EXPECT_EQ(last, 0.0);
+}
+
+TEST(Distance, AGoalStackedBeforeTheOneBelowItIsOutOfOrder) {
+  // Green on red while red is still on the table: on(green,red) holds, on(red,target) does not.
+  model::State s = model::initial_state(tower().grounded);
+  s.reset(static_cast<std::size_t>(leaf("on(green,table)")));
+  s.reset(static_cast<std::size_t>(leaf("clear(red)")));
+  s.set(static_cast<std::size_t>(leaf("on(green,red)")));
+  EXPECT_EQ(distance_of(s).out_of_order_goals, 1.0);
+}
+
+TEST(Distance, ARandomTreeThatPicksTheFirstBrickCostsLessThanOneThatDoesNothing) {
+  // Under the thesis's cost alone both leave five goal literals unmet: the same cost but for
+  // one node. The distance term is the gradient between them.
+  const bt::Tree nothing = tower().tree("s( hand_empty holding(red) )");
+  const bt::Tree picks = tower().tree("s( hand_empty pick(red,table) )");
+  EvaluationBatch batch;
+  batch.tasks.push_back({tower().text(nothing), nothing, 0, 1});
+  batch.tasks.push_back({tower().text(picks), picks, 0, 1});
+  const WorldFactory worlds = [] { return std::make_unique<sim::SymbolicWorld>(tower().grounded); };
+  LocalEvaluator with(worlds, {tower().domain.cost, 1000, 10.0}, 1, relaxed_plan_distance(tower().grounded));
+  const auto samples = with.evaluate(batch, {});
+  EXPECT_NEAR(samples.at(0).at(0).cost - samples.at(1).at(0).cost, 10.0, 1e-9);  // one relaxed step
+  // Weight 0 is the thesis's cost.
+  LocalEvaluator without(worlds, {tower().domain.cost, 1000, 0.0}, 1, relaxed_plan_distance(tower().grounded));
+  const auto plain = without.evaluate(batch, {});
+  EXPECT_NEAR(plain.at(0).at(0).cost, plain.at(1).at(0).cost, 1e-9);
+}
+
+TEST(Distance, TheSolutionCostsItsNodesOnly) {
+  const bt::Tree t = tower().solution();
+  EvaluationBatch batch;
+  batch.tasks.push_back({tower().text(t), t, 0, 1});
+  LocalEvaluator evaluator([] { return std::make_unique<sim::SymbolicWorld>(tower().grounded); },
+                           {tower().domain.cost, 1000, 10.0}, 1, relaxed_plan_distance(tower().grounded));
+  EXPECT_NEAR(evaluator.evaluate(batch, {}).at(0).at(0).cost, 0.1 * static_cast<double>(t.size()), 1e-9);
+}
+
+}  // namespace
+}  // namespace btforge::ga
