@@ -3,6 +3,7 @@
 #include <iomanip>
 #include <iostream>
 #include <memory>
+#include <sstream>
 
 #include <nlohmann/json.hpp>
 
@@ -314,8 +315,18 @@ int evolve(const EvolveOptions& opt, MpiSession* mpi) {
               << result.config.population() << " in the " << world->name << " world, seed " << result.config.seed
               << ", from " << ga::to_string(result.config.from) << '\n';
     if (!result.best_genome.empty()) {
-      std::cout << std::fixed << std::setprecision(2) << "  best cost " << result.best_cost;
-      if (result.planner_cost) std::cout << " (planner's tree: " << *result.planner_cost << ")";
+      // A cost alone hides a tree that never reaches the goal: the rates go beside it.
+      const auto rates = [](const ga::CostStats& s) {
+        std::ostringstream out;
+        out << std::fixed << std::setprecision(2) << "goal rate " << s.goal_rate() << ", success rate "
+            << s.success_rate() << " over " << s.episodes << " episode(s)";
+        return out.str();
+      };
+      std::cout << std::fixed << std::setprecision(2) << "  best cost " << result.best_cost << " ("
+                << rates(result.best_stats) << ")";
+      if (result.planner_cost)
+        std::cout << "; planner's tree: " << *result.planner_cost << " ("
+                  << (result.planner_stats ? rates(*result.planner_stats) : std::string("no rates")) << ")";
       std::cout << ", " << result.best.size() << " nodes\n";
     }
     std::cout << "  " << result.counters.evaluations << " evaluations, " << result.counters.cache_hits

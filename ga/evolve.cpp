@@ -408,7 +408,10 @@ class Engine {
     std::string best = s_.best;
     if (s_.baseline) {
       r.planner_genome = s_.baseline;
-      if (const CostStats* st = s_.cache.find(*s_.baseline)) r.planner_cost = st->mean();
+      if (const CostStats* st = s_.cache.find(*s_.baseline)) {
+        r.planner_cost = st->mean();
+        r.planner_stats = *st;
+      }
       // Never worse than the seed: with estimates that moved, fall back to it.
       if (!best.empty() && s_.cost_of(*s_.baseline) < s_.cost_of(best)) best = *s_.baseline;
     }

@@ -67,7 +67,8 @@ struct EvolveResult {
   std::string best_genome;
   CostStats best_stats;
   double best_cost = 0.0;
-  std::optional<double> planner_cost;  // when seeded
+  std::optional<double> planner_cost;      // when seeded
+  std::optional<CostStats> planner_stats;  // when seeded: its goal and success rates beside the cost
   std::optional<std::string> planner_genome;
   int generations = 0;  // completed, generation 0 included
   RunCounters counters;

@@ -133,6 +133,8 @@ int main(int argc, char** argv) {
   bool rate_only = false, scratch_only = false;
   double distance_weight = ga::GaConfig{}.distance_weight;
   int start_length = ga::GaConfig{}.start_length;
+  double p_control = ga::GaConfig{}.p_control, p_add = ga::GaConfig{}.p_add, p_delete = ga::GaConfig{}.p_delete;
+  std::string selection = "tournament";
   app.add_option("--domain", domain_path);
   app.add_option("--runs", runs);
   app.add_option("--generations", generations);
@@ -147,6 +149,10 @@ int main(int argc, char** argv) {
   app.add_flag("--scratch-only", scratch_only, "only the unseeded runs (and the throughput)");
   app.add_option("--distance-weight", distance_weight, "GaConfig::distance_weight (0: the thesis's cost alone)");
   app.add_option("--start-length", start_length, "genes of a random initial genome");
+  app.add_option("--p-control", p_control, "GaConfig::p_control");
+  app.add_option("--p-add", p_add, "GaConfig::p_add");
+  app.add_option("--p-delete", p_delete, "GaConfig::p_delete");
+  app.add_option("--selection", selection, "tournament or elitist");
   CLI11_PARSE(app, argc, argv);
 
   auto loaded = model::load_domain_file(domain_path);
@@ -191,6 +197,13 @@ int main(int argc, char** argv) {
   config.episodes = episodes;
   config.distance_weight = distance_weight;
   config.start_length = start_length;
+  config.p_control = p_control;
+  config.p_add = p_add;
+  config.p_delete = p_delete;
+  if (!ga::parse_selection(selection, config.selection)) {
+    std::cerr << "--selection: tournament or elitist\n";
+    return 2;
+  }
 
   std::printf(
       "# GA on %s: population %d (%d elites, %d crossovers, %d mutations), %d generations, %d seeds, "
