@@ -3,6 +3,7 @@
 #include <iomanip>
 #include <iostream>
 #include <memory>
+#include <sstream>
 
 #include <nlohmann/json.hpp>
 
@@ -199,6 +200,7 @@ int evolve(const EvolveOptions& opt, MpiSession* mpi) {
   std::optional<ga::WorldChoice> world;
   [[maybe_unused]] std::uint64_t max_ticks = config.max_ticks;  // for the MPI workers' episodes
   [[maybe_unused]] sim::Until until = config.until;
+  [[maybe_unused]] double distance_weight = config.distance_weight;
   {
     // Read here for the world and the tick limit; ga::resume reads it again for the rest.
     std::optional<ga::RunState> checkpoint;
@@ -220,8 +222,11 @@ int evolve(const EvolveOptions& opt, MpiSession* mpi) {
     }
     world = choose_world(opt, loaded->domain(), checkpoint ? &*checkpoint : nullptr, !worker);
     if (!world) return kExitInvalid;
-    if (checkpoint) max_ticks = checkpoint->config.max_ticks;  // the run's tick limit is the checkpoint's
-    if (checkpoint) until = checkpoint->config.until;
+    if (checkpoint) {  // the run's tick limit, policy and distance weight are the checkpoint's
+      max_ticks = checkpoint->config.max_ticks;
+      until = checkpoint->config.until;
+      distance_weight = checkpoint->config.distance_weight;
+    }
   }
   WorldFactory factory = world_factory(*loaded, world->name, world->disturbances);
   if (!factory) return kExitInvalid;
@@ -229,11 +234,12 @@ int evolve(const EvolveOptions& opt, MpiSession* mpi) {
   ga::Problem problem;
   problem.vocabulary = &loaded->grounded.vocabulary;
   problem.make_world = factory;
+  problem.distance = ga::relaxed_plan_distance(loaded->grounded);
   problem.world = world;
 #ifdef BTFORGE_HAS_MPI
   if (mpi && mpi->rank > 0)  // a worker: evaluates what rank 0 sends until it says stop
     return ga::mpi::run_worker(MPI_COMM_WORLD, loaded->grounded.vocabulary, factory,
-                               ga::mpi::WorkerFaults::from_environment(mpi->rank)) == 0
+                               ga::mpi::WorkerFaults::from_environment(mpi->rank), problem.distance) == 0
                ? kExitOk
                : kExitRuntime;
   if (mpi && mpi->size == 1) std::cerr << "btforge evolve: --mpi with one rank: evaluating on rank 0 alone\n";
@@ -242,7 +248,7 @@ int evolve(const EvolveOptions& opt, MpiSession* mpi) {
     mo.timeout_seconds = opt.mpi_timeout;
     mo.log = [](const std::string& line) { std::cerr << "btforge evolve: mpi: " << line << '\n'; };
     mpi->evaluator = std::make_unique<ga::mpi::MpiEvaluator>(MPI_COMM_WORLD, mo);
-    mpi->evaluator->set_settings(ga::EpisodeSettings{loaded->domain().cost, max_ticks, until, nullptr});
+    mpi->evaluator->set_settings(ga::EpisodeSettings{loaded->domain().cost, max_ticks, until, nullptr, distance_weight});
     problem.evaluator = mpi->evaluator.get();
   }
 #else
@@ -325,8 +331,18 @@ int evolve(const EvolveOptions& opt, MpiSession* mpi) {
               << ", from " << ga::to_string(result.config.from) << ", fitness episodes "
               << policy_name(result.config.until, opt.policy.replan) << '\n';
     if (!result.best_genome.empty()) {
-      std::cout << std::fixed << std::setprecision(2) << "  best cost " << result.best_cost;
-      if (result.planner_cost) std::cout << " (planner's tree: " << *result.planner_cost << ")";
+      // A cost alone hides a tree that never reaches the goal: the rates go beside it.
+      const auto rates = [](const ga::CostStats& s) {
+        std::ostringstream out;
+        out << std::fixed << std::setprecision(2) << "goal rate " << s.goal_rate() << ", success rate "
+            << s.success_rate() << " over " << s.episodes << " episode(s)";
+        return out.str();
+      };
+      std::cout << std::fixed << std::setprecision(2) << "  best cost " << result.best_cost << " ("
+                << rates(result.best_stats) << ")";
+      if (result.planner_cost)
+        std::cout << "; planner's tree: " << *result.planner_cost << " ("
+                  << (result.planner_stats ? rates(*result.planner_stats) : std::string("no rates")) << ")";
       std::cout << ", " << result.best.size() << " nodes\n";
     }
     std::cout << "  " << result.counters.evaluations << " evaluations, " << result.counters.cache_hits

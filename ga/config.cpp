@@ -81,11 +81,13 @@ std::vector<std::string> validate(const GaConfig& c) {
   for (const auto& t : c.control_nodes)
     if (!bt::is_control_word(t)) e.push_back("control node '" + t + "' is not one of s f p pM sm fm");
   if (c.attempts < 1 || c.attempts > kMaxAttempts) e.push_back("attempts must be from 1 to " + max(kMaxAttempts));
+  if (c.cache_generations < 0) e.push_back("cache_generations must be >= 0");
   if (c.episodes < 1 || c.episodes > kMaxEpisodes) e.push_back("episodes must be from 1 to " + max(kMaxEpisodes));
   if (c.max_episodes < 0 || c.max_episodes > 4 * kMaxEpisodes)
     e.push_back("max_episodes must be from 0 to " + max(4 * kMaxEpisodes));
   if (c.max_episodes > 0 && c.max_episodes < c.episodes) e.push_back("max_episodes must be >= episodes");
   if (c.max_ticks < 1 || c.max_ticks > kMaxTicks) e.push_back("max_ticks must be from 1 to " + max(kMaxTicks));
+  if (!(c.distance_weight >= 0.0 && std::isfinite(c.distance_weight))) e.push_back("distance_weight must be >= 0");
   if (c.threads < 0 || c.threads > kMaxThreads) e.push_back("threads must be from 0 to " + max(kMaxThreads));
   return e;
 }
@@ -142,6 +144,18 @@ ConfigParse read_ga_config(const YAML::Node& ga, const std::string& file, GaConf
         const double x = v.as<double>();
         if (!(x >= 0.0 && x <= 1.0)) {
           error(v, "ga." + key + " must be a probability within 0..1");
+          return;
+        }
+        dst = x;
+      } catch (const YAML::Exception&) {
+        error(v, "ga." + key + " must be a number");
+      }
+    };
+    auto as_nonnegative = [&](double& dst) {
+      try {
+        const double x = v.as<double>();
+        if (!(x >= 0.0 && std::isfinite(x))) {
+          error(v, "ga." + key + " must be a number >= 0");
           return;
         }
         dst = x;
@@ -216,6 +230,10 @@ ConfigParse read_ga_config(const YAML::Node& ga, const std::string& file, GaConf
       as_u64(c.max_ticks, 1, kMaxTicks);
     } else if (key == "until") {
       if (!v.IsScalar() || !sim::parse_until(v.Scalar(), c.until)) error(v, "ga.until must be goal or status");
+    } else if (key == "cache_generations") {
+      as_int(c.cache_generations, 0, 1'000'000);
+    } else if (key == "distance_weight") {
+      as_nonnegative(c.distance_weight);
     } else if (key == "threads") {
       as_int(c.threads, 0, kMaxThreads);
     } else if (key == "seed") {
@@ -224,7 +242,8 @@ ConfigParse read_ga_config(const YAML::Node& ga, const std::string& file, GaConf
       error(kv.first, "unknown ga parameter '" + key +
                           "' (known: population elites crossovers mutations generations start_length min_length p_add "
                           "p_delete p_control p_up_node control_nodes selection from keep_baseline "
-                          "allow_identical attempts episodes max_episodes max_ticks until threads seed)");
+                          "allow_identical attempts episodes max_episodes max_ticks until distance_weight "
+                          "cache_generations threads seed)");
     }
   }
   if (out.ok()) {
@@ -259,6 +278,8 @@ nlohmann::json to_json(const GaConfig& c) {
       {"max_episodes", c.max_episodes},
       {"max_ticks", c.max_ticks},
       {"until", sim::to_string(c.until)},
+      {"distance_weight", c.distance_weight},
+      {"cache_generations", c.cache_generations},
       {"threads", c.threads},
       {"seed", c.seed},
   };
@@ -289,6 +310,10 @@ GaConfig config_from_json(const nlohmann::json& j) {
   c.max_ticks = j.at("max_ticks").get<std::uint64_t>();
   if (j.contains("until") && !sim::parse_until(j.at("until").get<std::string>(), c.until))
     throw nlohmann::json::other_error::create(501, "bad until", &j);
+  // Checkpoints made before the distance term had none: they resume without it.
+  c.distance_weight = j.contains("distance_weight") ? j.at("distance_weight").get<double>() : 0.0;
+  // Likewise, checkpoints made before the cache had a bound keep every entry.
+  c.cache_generations = j.contains("cache_generations") ? j.at("cache_generations").get<int>() : 0;
   c.threads = j.at("threads").get<int>();
   c.seed = j.at("seed").get<std::uint64_t>();
   return c;

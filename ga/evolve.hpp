@@ -26,6 +26,9 @@ struct Problem {
   bool deterministic = true;
   // The planner's tree: the seed for --from planner|mixed and the baseline of --keep-baseline.
   std::optional<bt::Tree> planner_tree;
+  // How far an episode ended from the goal (ga/distance.hpp), weighted by
+  // GaConfig::distance_weight; empty: no distance term.
+  DistanceFactory distance;
   // Optional: evaluate through this instead of a LocalEvaluator over make_world (e.g. MPI).
   Evaluator* evaluator = nullptr;
   // What make_world builds, when the caller says: recorded in checkpoints so that a resume can
@@ -66,7 +69,8 @@ struct EvolveResult {
   std::string best_genome;
   CostStats best_stats;
   double best_cost = 0.0;
-  std::optional<double> planner_cost;  // when seeded
+  std::optional<double> planner_cost;      // when seeded
+  std::optional<CostStats> planner_stats;  // when seeded: its goal and success rates beside the cost
   std::optional<std::string> planner_genome;
   int generations = 0;  // completed, generation 0 included
   RunCounters counters;

@@ -14,7 +14,7 @@ namespace btforge::sim {
 enum class Outcome { Success, Failure, Timeout, Error };
 const char* to_string(Outcome outcome);
 
-// When an episode ends (`--until`, /work/CONTRACT.md C7): only once the tree succeeds, ticking a
+// When an episode ends (`--until`, docs/ARCHITECTURE.md "The action contract", rule 7): only once the tree succeeds, ticking a
 // failed tree again each tick as a robot that ticks its tree at 10 Hz does (Goal, the default),
 // or at the first Success or Failure of the root (Status, the thesis's rule). Both end at
 // max_ticks (Timeout), a fault (Error) or a dead end (Failure). Goal also ends at once, as a
