@@ -1,29 +1,29 @@
 #pragma once
 // Errors and warnings with a source location: what the CLI prints as FILE:LINE:COL: error: MSG.
-#include <memory>
 #include <ostream>
 #include <string>
 #include <vector>
 
 namespace btforge::model {
 
-// A file's path as locations hold it: shared, so copying a location (a reader keeps one per
-// token and per atom) copies a pointer, not the name. Reads as the std::string it holds.
+// A file's path as locations hold it: interned, so copying a location (a reader keeps one per
+// token and per atom) copies a pointer, not the name. Reads as the std::string it holds. Each
+// distinct path is stored once for the life of the process (programs read a handful of files).
 class FileName {
  public:
   FileName() = default;
-  FileName(std::string path)  // NOLINT(google-explicit-constructor): a path is a file name
-      : path_(path.empty() ? nullptr : std::make_shared<const std::string>(std::move(path))) {}
+  FileName(const std::string& path)  // NOLINT(google-explicit-constructor): a path is a file name
+      : path_(path.empty() ? nullptr : intern(path)) {}
   FileName(const char* path) : FileName(std::string(path)) {}  // NOLINT(google-explicit-constructor)
   const std::string& str() const { return path_ ? *path_ : empty_name(); }
   operator const std::string&() const { return str(); }  // NOLINT(google-explicit-constructor)
-  bool empty() const { return !path_; }
+  bool empty() const { return path_ == nullptr; }
   std::size_t size() const { return str().size(); }
   const char* c_str() const { return str().c_str(); }
-  // Whether both name one shared copy (what a reader's locations in one file do).
+  // Whether both point at one stored copy of the name.
   bool shares(const FileName& o) const { return path_ == o.path_; }
 
-  friend bool operator==(const FileName& a, const FileName& b) { return a.str() == b.str(); }
+  friend bool operator==(const FileName& a, const FileName& b) { return a.path_ == b.path_; }
   friend bool operator==(const FileName& a, const std::string& b) { return a.str() == b; }
   friend bool operator==(const std::string& a, const FileName& b) { return a == b.str(); }
   friend bool operator==(const FileName& a, const char* b) { return a.str() == b; }
@@ -39,11 +39,9 @@ class FileName {
   friend std::ostream& operator<<(std::ostream& os, const FileName& f) { return os << f.str(); }
 
  private:
-  static const std::string& empty_name() {
-    static const std::string empty;
-    return empty;
-  }
-  std::shared_ptr<const std::string> path_;
+  static const std::string* intern(const std::string& path);  // model/diagnostic.cpp
+  static const std::string& empty_name();
+  const std::string* path_ = nullptr;
 };
 
 struct SourceLoc {

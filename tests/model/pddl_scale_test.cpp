@@ -44,7 +44,8 @@ TEST(PddlScale, TwoHundredThousandInitAtomsAndTheirDuplicatesAreCountedOnce) {
   EXPECT_EQ(count(r, Severity::Warning), kMaxPddlDiagnostics + 1);
   EXPECT_NE(r.diagnostics.back().message.find("... and 900 more warnings"), std::string::npos)
       << r.diagnostics.back().message;
-  // Every atom's location points at one shared copy of the file name.
+  // Every atom's location points at one stored copy of the file name: a location holds a pointer.
+  static_assert(sizeof(FileName) == sizeof(void*), "a location copies a pointer, not the name");
   EXPECT_EQ(r.domain->init.front().loc.file, "a-problem-file-with-a-long-name.pddl");
   EXPECT_TRUE(r.domain->init.front().loc.file.shares(r.domain->init.back().loc.file));
 }
