@@ -10,8 +10,14 @@ namespace btforge::planner {
 struct Limits {
   std::uint64_t max_expansions = 100'000;  // conditions expanded (and priority increases)
   std::uint64_t max_ticks = 1'000'000;     // ticks of the symbolic world, all rounds together
-  double max_seconds = 10.0;               // wall-clock time
-  std::size_t max_nodes = 2'000'000;       // size of the tree
+  // Counted work (Statistics::work: tree nodes ticked plus the tree's size at each expansion),
+  // PA-BT's real budget: it stops at the same point on an idle or a loaded machine. About
+  // 1.5-4 ns a unit on the bench machine, so the default is some 1-3 s.
+  std::uint64_t max_work = 600'000'000;
+  // Wall-clock time: a safety net far above what max_work takes. When it stops PA-BT,
+  // Statistics::time_limits says so (only then can the result depend on the machine's load).
+  double max_seconds = 10.0;
+  std::size_t max_nodes = 2'000'000;  // size of the tree
   // Planning acts in the symbolic world from init until the tree succeeds; the tree is solved
   // once a whole run from init succeeds without changing it. Each run is one round.
   std::uint32_t max_rounds = 64;

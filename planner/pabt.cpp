@@ -93,14 +93,21 @@ Result attempt(const Analysis& analysis, const Limits& limits, const std::vector
     std::size_t executed = 0;
     bool succeeded = false;
     while (result.stats.ticks < limits.max_ticks) {
+      if (result.stats.work >= limits.max_work) {
+        const model::LiteralId l = first_unmet_goal(problem, world.state(), t.tree, g);
+        return finish(Status::GaveUp,
+                      "work limit " + std::to_string(limits.max_work) + " reached while achieving " + name(l), l);
+      }
       if ((result.stats.ticks & 63) == 0 &&
           std::chrono::duration<double>(Clock::now() - start).count() > limits.max_seconds) {
+        ++result.stats.time_limits;
         const model::LiteralId l = first_unmet_goal(problem, world.state(), t.tree, g);
         return finish(Status::GaveUp,
                       "time limit " + std::to_string(limits.max_seconds) + " s reached while achieving " + name(l), l);
       }
       const bt::Status st = executor.tick(world);
       ++result.stats.ticks;
+      result.stats.work += executor.visited().size() + 1;
       if (st == bt::Status::Success) {
         succeeded = true;
         break;
@@ -119,6 +126,7 @@ Result attempt(const Analysis& analysis, const Limits& limits, const std::vector
             bool resolved = false;
             if (result.stats.expansions + result.stats.conflicts_resolved < limits.max_expansions) {
               executor.reset();
+              result.stats.work += t.tree.size();
               resolved = livelock.resolve(expander, t, g);
             }
             if (!resolved) {
@@ -168,6 +176,7 @@ Result attempt(const Analysis& analysis, const Limits& limits, const std::vector
             "expansion limit " + std::to_string(limits.max_expansions) + " reached while achieving " + name(l), l);
       }
       executor.reset();  // before the tree changes: it clears the statuses it set
+      result.stats.work += t.tree.size();
       const ExpandOutcome outcome = expander.expand(t, node, holds, limits.max_nodes);
       if (outcome == ExpandOutcome::TooBig) {
         const model::LiteralId l = first_unmet_goal(problem, world.state(), t.tree, g);

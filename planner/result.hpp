@@ -24,9 +24,11 @@ struct Statistics {
   std::uint64_t rounds = 0;               // runs from init (the last one verifies the tree)
   std::uint64_t restarts = 0;             // fresh attempts with another goal order
   std::uint64_t executed_actions = 0;     // actions the final tree executes from init
+  std::uint64_t work = 0;                 // PA-BT's counted work (Limits::max_work)
+  std::uint64_t search_work = 0;          // the searches' counted work (SearchResult::work), all together
   std::uint32_t searches = 0;             // complete or quality searches planner::solve ran (planner/solve.hpp)
-  // Quality passes (and window shortening) that planner::solve stopped at their CPU-time safety
-  // net rather than their work budget: only then can the tree depend on the machine's load.
+  // PA-BT, searches, quality passes and window shortening that stopped at their time safety net
+  // rather than their work budget: only then can the result depend on the machine's load.
   std::uint32_t time_limits = 0;
   double planning_seconds = 0.0;
   std::size_t nodes = 0;   // tree size

@@ -339,19 +339,22 @@ namespace {
 // `below`: only plans shorter than it are wanted; longer paths are pruned, and exhausting the
 // space then proves nothing about solvability.
 SearchResult best_first(const Problem& problem, const SearchLimits& limits, const std::vector<char>& usable, int weight,
-                        bool use_ff, std::size_t below = std::numeric_limits<std::size_t>::max()) {
+                        bool use_ff, std::size_t below = std::numeric_limits<std::size_t>::max(), bool costs = false) {
+  costs = costs && has_action_costs(*problem.grounded);
   SearchRun run(problem, limits, usable);
   Space& sp = run.sp;
   RelaxedHeuristic& h = run.h;
   SearchResult& r = run.result;
   const auto finish = [&](SearchOutcome o, std::string reason) { return run.finish(o, std::move(reason)); };
   struct Entry {
-    int f, h;
+    std::int64_t f;  // costs may sum past an int
+    int h;
     std::int32_t id;
     bool operator>(const Entry& o) const { return f != o.f ? f > o.f : h != o.h ? h > o.h : id < o.id; }
   };
   std::priority_queue<Entry, std::vector<Entry>, std::greater<>> open;
-  std::vector<int> g_of{0}, h_of;
+  std::vector<std::int64_t> g_of{0};
+  std::vector<int> h_of;
   std::vector<std::uint8_t> closed{0};
   std::vector<model::ActionId> successors;
   const auto heuristic = [&](const std::uint64_t* state) { return use_ff ? h.ff(state) : h.hmax(state); };
@@ -361,13 +364,13 @@ SearchResult best_first(const Problem& problem, const SearchLimits& limits, cons
   h_of.push_back(h0);
   if (h0 == RelaxedHeuristic::kInfinite)
     return finish(SearchOutcome::Unsolvable, "a goal literal is unreachable even ignoring delete effects");
-  if ((h0 > 0 ? 1U : 0U) < below) open.push({weight * h0, h0, 0});
+  if ((h0 > 0 ? 1U : 0U) < below) open.push({static_cast<std::int64_t>(weight) * h0, h0, 0});
   while (!open.empty()) {
     if (std::string why = run.exceeded(); !why.empty()) return finish(SearchOutcome::GaveUp, why);
     const Entry e = open.top();
     open.pop();
     const auto i = static_cast<std::size_t>(e.id);
-    if (closed[i] || e.f != g_of[i] + weight * h_of[i]) continue;
+    if (closed[i] || e.f != g_of[i] + static_cast<std::int64_t>(weight) * h_of[i]) continue;
     closed[i] = 1;
     if (sp.is_goal(sp.table.get(e.id))) {
       r.plan = sp.plan_to(e.id);
@@ -379,7 +382,7 @@ SearchResult best_first(const Problem& problem, const SearchLimits& limits, cons
       sp.successor(e.id, a);
       const auto [id, fresh] = sp.store(e.id, a);
       const auto j = static_cast<std::size_t>(id);
-      const int gn = g_of[i] + 1;
+      const std::int64_t gn = g_of[i] + (costs ? problem.grounded->actions[static_cast<std::size_t>(a)].cost : 1);
       if (fresh) {
         g_of.push_back(gn);
         closed.push_back(0);
@@ -393,9 +396,10 @@ SearchResult best_first(const Problem& problem, const SearchLimits& limits, cons
       } else {
         continue;
       }
-      // A non-goal state (h > 0) needs one more action at least.
-      if (static_cast<std::size_t>(gn) + (h_of[j] > 0 ? 1 : 0) >= below) continue;
-      if (h_of[j] != RelaxedHeuristic::kInfinite) open.push({gn + weight * h_of[j], h_of[j], id});
+      // A non-goal state (h > 0) needs one more action at least (which may cost nothing).
+      if (static_cast<std::size_t>(gn) + (h_of[j] > 0 && !costs ? 1 : 0) >= below) continue;
+      if (h_of[j] != RelaxedHeuristic::kInfinite)
+        open.push({gn + static_cast<std::int64_t>(weight) * h_of[j], h_of[j], id});
     }
   }
   if (below != std::numeric_limits<std::size_t>::max())
@@ -411,8 +415,16 @@ SearchResult astar_search(const Problem& problem, const SearchLimits& limits, co
 }
 
 SearchResult weighted_astar_search(const Problem& problem, const SearchLimits& limits, int weight,
-                                   const std::vector<char>& usable, std::size_t below) {
-  return best_first(problem, limits, usable, weight, true, below);
+                                   const std::vector<char>& usable, std::size_t below, bool costs) {
+  return best_first(problem, limits, usable, weight, true, below, costs);
+}
+
+bool has_action_costs(const model::Grounded& g) { return g.domain && g.domain->action_costs; }
+
+std::uint64_t plan_cost(const model::Grounded& g, const std::vector<model::ActionId>& plan) {
+  std::uint64_t sum = 0;
+  for (model::ActionId a : plan) sum += static_cast<std::uint64_t>(g.actions[static_cast<std::size_t>(a)].cost);
+  return sum;
 }
 
 bool plan_reaches_goal(const model::Grounded& g, const model::State& init, const std::vector<model::LiteralId>& goal,

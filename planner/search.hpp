@@ -72,9 +72,16 @@ SearchResult astar_search(const Problem& problem, const SearchLimits& limits, co
 // Eager weighted A* on FF, f = g + weight * h_FF: not optimal, but its plans are usually shorter
 // than greedy search's (the quality pass of planner/solve). `below`: only plans shorter than it
 // are looked for (paths that cannot beat it are pruned; exhausting them gives GaveUp).
+// With `costs` (and a task with action costs, has_action_costs) g is the plan's cost and `below`
+// a cost: the search minimises cost, FF still guiding it in steps.
 SearchResult weighted_astar_search(const Problem& problem, const SearchLimits& limits, int weight,
                                    const std::vector<char>& usable = {},
-                                   std::size_t below = std::numeric_limits<std::size_t>::max());
+                                   std::size_t below = std::numeric_limits<std::size_t>::max(), bool costs = false);
+
+// Whether plans are to minimise action costs (model::Domain::action_costs).
+bool has_action_costs(const model::Grounded& g);
+// The sum of the plan's action costs (each 1 without action costs).
+std::uint64_t plan_cost(const model::Grounded& g, const std::vector<model::ActionId>& plan);
 
 // CPU seconds of the calling thread (SearchLimits::cpu_time).
 double thread_cpu_seconds();

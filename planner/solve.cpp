@@ -68,6 +68,8 @@ void with_fallback(Result& r, const bt::Tree& fallback) {
   r.stats.depth = r.tree.depth();
 }
 
+}  // namespace
+
 // The actions `tree` executes ticked from init in the symbolic world.
 std::vector<model::ActionId> executed_plan(const Problem& p, const bt::Tree& tree) {
   model::StripsWorld world(*p.grounded);
@@ -78,8 +80,6 @@ std::vector<model::ActionId> executed_plan(const Problem& p, const bt::Tree& tre
   for (std::uint64_t t = 0; t < 1'000'000 && st == bt::Status::Running; ++t) st = ex.tick(world);
   return world.executed();
 }
-
-}  // namespace
 
 Result solve(const Problem& problem, const SolveOptions& options) {
   const auto start = Clock::now();
@@ -118,18 +118,31 @@ Result solve(const Analysis& analysis, const SolveOptions& options) {
     return done(std::move(pabt));
   }
   const bool pabt_solved = options.use_pabt && pabt.status == Status::Solved;
+  // With action costs the candidates compete on cost, weighted A* minimises it, and the bounds
+  // on length (h_max, LM-cut, FF) say nothing about it.
+  const bool costs = has_action_costs(g);
+  const auto measure = [&](const std::vector<model::ActionId>& plan) -> std::uint64_t {
+    return costs ? plan_cost(g, plan) : plan.size();
+  };
+  const std::vector<model::ActionId> pabt_plan =
+      pabt_solved ? executed_plan(p, pabt.tree) : std::vector<model::ActionId>{};
+  const auto pabt_measure = static_cast<double>(measure(pabt_plan));
   std::size_t lower_bound = 0;  // no plan is shorter (h_max or LM-cut of init, when computed)
   bool suspicious = false;      // PA-BT's plan is much longer than FF(init)
   SearchLimits boosted;         // the passes' budget when suspicious and the greedy pass makes headway
 
   std::vector<char> usable(g.action_count(), 0);
   for (std::size_t a = 0; a < usable.size(); ++a) usable[a] = analysis.usable(static_cast<model::ActionId>(a)) ? 1 : 0;
-  const double remaining = std::max(0.05, options.limits.max_seconds - elapsed());
+  // Time is only the safety net: what remains of the solve's, but never less than the search's
+  // share of it, so that a PA-BT stopped by its own net leaves the search its time.
+  const double remaining =
+      std::max({0.05, options.limits.max_seconds - elapsed(), options.search_time_share * options.limits.max_seconds});
   SearchLimits quality;
   quality.max_seconds = std::min(remaining, options.search.max_seconds);
   quality.max_states = options.quality_max_states;
   SearchLimits complete = options.search;
   complete.max_seconds = std::min(options.search.max_seconds, remaining);
+  complete.max_work = std::min(complete.max_work, options.search_work);
   // PA-BT's own work, deterministic: ticks times tree size bounds the conditions it ticked.
   const double pabt_units = static_cast<double>(pabt.stats.ticks) * static_cast<double>(pabt.stats.nodes);
   if (pabt_solved) {
@@ -148,17 +161,19 @@ Result solve(const Analysis& analysis, const SolveOptions& options) {
     // PA-BT's, and no plan is shorter than an admissible bound: when the bound rules that out,
     // the passes cannot help (on small tasks PA-BT's plans are often optimal).
     const double executed = static_cast<double>(pabt.stats.executed_actions);
-    const int hmax0 = ff.hmax(words.data());
-    if (hmax0 != RelaxedHeuristic::kInfinite && static_cast<double>(hmax0) * options.quality_ratio >= executed)
-      return done(std::move(pabt));
-    lower_bound = static_cast<std::size_t>(hmax0);
-    const auto lmcut_work = static_cast<std::uint64_t>(options.lmcut_work_per_pabt * pabt_units) + 200'000;
-    const int lmcut0 = ff.lmcut(words.data(), lmcut_work);
-    if (lmcut0 >= 0 && lmcut0 != RelaxedHeuristic::kInfinite &&
-        static_cast<double>(lmcut0) * options.quality_ratio >= executed)
-      return done(std::move(pabt));
-    if (lmcut0 >= 0 && lmcut0 != RelaxedHeuristic::kInfinite)
-      lower_bound = std::max(lower_bound, static_cast<std::size_t>(lmcut0));
+    if (!costs) {
+      const int hmax0 = ff.hmax(words.data());
+      if (hmax0 != RelaxedHeuristic::kInfinite && static_cast<double>(hmax0) * options.quality_ratio >= executed)
+        return done(std::move(pabt));
+      lower_bound = static_cast<std::size_t>(hmax0);
+      const auto lmcut_work = static_cast<std::uint64_t>(options.lmcut_work_per_pabt * pabt_units) + 200'000;
+      const int lmcut0 = ff.lmcut(words.data(), lmcut_work);
+      if (lmcut0 >= 0 && lmcut0 != RelaxedHeuristic::kInfinite &&
+          static_cast<double>(lmcut0) * options.quality_ratio >= executed)
+        return done(std::move(pabt));
+      if (lmcut0 >= 0 && lmcut0 != RelaxedHeuristic::kInfinite)
+        lower_bound = std::max(lower_bound, static_cast<std::size_t>(lmcut0));
+    }
     // A PA-BT plan much longer than the FF estimate of init (a relaxed plan's length) is
     // likely poor: the passes get `suspicious_boost` times the budget.
     const int h0 = ff.ff(words.data());
@@ -178,7 +193,7 @@ Result solve(const Analysis& analysis, const SolveOptions& options) {
   std::string best_method;
   const auto offer = [&](const std::vector<model::ActionId>& plan, const char* method) {
     std::vector<model::ActionId> shorter = eliminate_redundant_actions(g, p.init, p.goal, plan);
-    if (best_method.empty() || shorter.size() < best.size()) {
+    if (best_method.empty() || measure(shorter) < measure(best)) {
       best = std::move(shorter);
       best_method = method;
     }
@@ -188,9 +203,11 @@ Result solve(const Analysis& analysis, const SolveOptions& options) {
   const double passes_start = thread_cpu_seconds();
   std::uint64_t work_spent = 0;
   std::uint32_t time_limits = 0;
-  const auto account = [&](const SearchResult& r, bool pass) {
+  std::uint64_t search_work = 0;  // every search's, for Statistics::search_work
+  const auto account = [&](const SearchResult& r) {
     work_spent += r.work;
-    if (r.time_limit && pass) ++time_limits;
+    search_work += r.work;
+    if (r.time_limit) ++time_limits;
   };
   const auto budget_left = [&] {
     SearchLimits l = quality;
@@ -201,16 +218,21 @@ Result solve(const Analysis& analysis, const SolveOptions& options) {
   const GreedyOptions& greedy = pabt_solved ? options.quality_greedy : options.greedy;
   const double search_start = elapsed();
   SearchLimits whole = complete;
-  if (!pabt_solved) whole.max_seconds = complete.max_seconds * (1.0 - options.agenda_share);
+  if (!pabt_solved) {
+    // The agenda's share is kept in work; time stays the safety net of both.
+    whole.max_work = static_cast<std::uint64_t>(static_cast<double>(complete.max_work) * (1.0 - options.agenda_share));
+  }
   SearchResult s = greedy_search(p, whole, greedy, usable);
-  account(s, pabt_solved);
+  account(s);
   const char* search_method = "search-gbfs-ff";
   if (!pabt_solved && s.outcome == SearchOutcome::GaveUp && options.agenda_share > 0.0) {
     // The whole task's search stopped at a limit: one search per goal, in PA-BT's goal order.
     SearchLimits rest = complete;
     rest.max_seconds = complete.max_seconds - (elapsed() - search_start);
+    rest.max_work = complete.max_work > s.work ? complete.max_work - s.work : 0;
     const std::vector<model::LiteralId> order = order_literals(analysis.threats(), p.goal, &p.init).order;
     SearchResult a = agenda_search(p, order, rest, greedy, usable);
+    account(a);
     if (a.outcome == SearchOutcome::Found) {
       s = std::move(a);
       search_method = "search-agenda-ff";
@@ -238,7 +260,7 @@ Result solve(const Analysis& analysis, const SolveOptions& options) {
       quality = boosted;
       if (!found) {
         s = greedy_search(p, budget_left(), greedy, usable);
-        account(s, true);
+        account(s);
         ++searches;
       }
     }
@@ -249,15 +271,14 @@ Result solve(const Analysis& analysis, const SolveOptions& options) {
     // only for plans shorter than the best so far and, when PA-BT has a tree, short enough to
     // replace it.
     for (int weight : options.quality_weights) {
-      std::size_t below = best.size();
+      auto below = static_cast<std::size_t>(measure(best));
       if (pabt_solved)
-        below = std::min(below, static_cast<std::size_t>(std::ceil(static_cast<double>(pabt.stats.executed_actions) /
-                                                                   options.quality_ratio)));
+        below = std::min(below, static_cast<std::size_t>(std::ceil(pabt_measure / options.quality_ratio)));
       if (below <= lower_bound) break;  // nothing shorter exists
       const SearchLimits left = budget_left();
       if (left.max_seconds <= 0.0 || left.max_work == 0) break;
-      const SearchResult w = weighted_astar_search(p, left, weight, usable, below);
-      account(w, true);
+      const SearchResult w = weighted_astar_search(p, left, weight, usable, below, costs);
+      account(w);
       ++searches;
       if (w.outcome == SearchOutcome::Found) offer(w.plan, "search-wastar-ff");
     }
@@ -270,22 +291,26 @@ Result solve(const Analysis& analysis, const SolveOptions& options) {
     ShortenLimits sl = options.shorten;
     sl.max_work = std::min(sl.max_work, cap);
     ShortenStats ss;
-    if (best.size() > lower_bound && sl.max_work > 0)
-      best = shorten_windows(g, p.init, p.goal, std::move(best), sl, usable, &ss);
+    if (best.size() > lower_bound && sl.max_work > 0) {
+      // Windows get shorter, not always cheaper: with costs the cheaper plan is kept.
+      std::vector<model::ActionId> shorter = shorten_windows(g, p.init, p.goal, best, sl, usable, &ss);
+      if (measure(shorter) <= measure(best)) best = std::move(shorter);
+    }
     time_limits += ss.time_limit ? 1 : 0;
   };
+  const std::uint32_t pabt_time_limits = pabt.stats.time_limits;
   const auto stamp = [&](Result& r) {
     r.stats.searches = searches;
-    r.stats.time_limits = time_limits;
+    r.stats.time_limits = pabt_time_limits + time_limits;
+    r.stats.search_work = search_work;
   };
   if (pabt_solved) {
-    offer(executed_plan(p, pabt.tree), "pabt-plan");
+    offer(pabt_plan, "pabt-plan");
     // Where PA-BT's plan looks fine (Blocksworld) shortening never found anything in the suite.
     if (suspicious) shorten(quality.max_work);
     stamp(pabt);
     stamp(base);
-    if (static_cast<double>(best.size()) * options.quality_ratio >= static_cast<double>(pabt.stats.executed_actions))
-      return done(std::move(pabt));
+    if (static_cast<double>(measure(best)) * options.quality_ratio >= pabt_measure) return done(std::move(pabt));
     Result r = from_plan(p, best, std::move(base), best_method);
     if (r.status != Status::Solved) return done(std::move(pabt));
     // The plan's regression tree covers the states along the shorter plan only; a disturbance
@@ -302,11 +327,13 @@ Result solve(const Analysis& analysis, const SolveOptions& options) {
       stamp(base);
       return done(from_plan(p, best, std::move(base), best_method));
     case SearchOutcome::Unsolvable:
+      stamp(base);
       base.status = Status::Unreachable;
       base.reason = "unsolvable (proved: " + s.reason + ")";
       return done(std::move(base));
     case SearchOutcome::GaveUp: break;
   }
+  stamp(base);
   base.status = Status::GaveUp;
   base.reason = "gave up (limit: search " + s.reason + ", " + std::to_string(s.stored) + " states)" + before;
   base.partial_tree = pabt.partial_tree;

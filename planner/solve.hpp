@@ -39,12 +39,21 @@
 namespace btforge::planner {
 
 struct SolveOptions {
-  Limits limits;           // PA-BT's bounds; max_seconds bounds the whole solve
-  SearchLimits search;     // the fallback search's (its time is also capped by what remains)
+  // PA-BT's bounds (its budget is max_work); max_seconds is the whole solve's wall-clock safety
+  // net, except that the complete search always keeps search_time_share of it.
+  Limits limits;
+  SearchLimits search;  // the fallback search's: max_states, and max_seconds as its safety net
+  // The complete search's budget of counted work (SearchResult::work) when PA-BT gave up, all of
+  // it, whatever PA-BT spent: some 3-9 s on the bench machine. Counted, so the same task gives
+  // the same tree on an idle or a loaded machine.
+  std::uint64_t search_work = 2'500'000'000;
+  // The complete search's time safety net is what remains of limits.max_seconds, but never less
+  // than this share of it: a PA-BT that ran into its own net does not starve the search.
+  double search_time_share = 0.5;
   bool use_pabt = true;    // false: search only (tests, the benchmark's quality reference)
   bool use_search = true;  // false: PA-BT only (its result as planner::plan gives it, reasons reworded)
   GreedyOptions greedy;    // the complete search's configuration when PA-BT gave up
-  // When PA-BT gave up: the share of the complete search's time kept for the goal agenda
+  // When PA-BT gave up: the share of the complete search's work kept for the goal agenda
   // (planner/agenda.hpp), tried when the greedy search on the whole task stops at its limit.
   double agenda_share = 0.3;
   // The greedy quality pass: on a small budget the focused search (FF and its helpful actions
@@ -92,6 +101,9 @@ struct SolveOptions {
 };
 
 Result solve(const Problem& problem, const SolveOptions& options = {});
+// The actions `tree` executes ticked from the problem's init in the symbolic world (at most a
+// million ticks): the plan a tree stands for, whose cost planner::plan_cost gives.
+std::vector<model::ActionId> executed_plan(const Problem& p, const bt::Tree& tree);
 Result solve(const Analysis& analysis, const SolveOptions& options = {});
 
 }  // namespace btforge::planner

@@ -109,6 +109,28 @@ TEST(GaveUp, TimeLimit) {
   const Result r = plan(l.problem(), lim);
   EXPECT_EQ(r.status, Status::GaveUp);
   EXPECT_EQ(r.reason.rfind("time limit", 0), 0u) << r.reason;
+  EXPECT_EQ(r.stats.time_limits, 1u);  // the safety net fired: the result may depend on the load
+}
+
+// PA-BT's budget is counted work: it stops at the same point every time, and says so.
+TEST(GaveUp, WorkLimitIsDeterministic) {
+  const auto l = load_file("domains/tower3.yaml");
+  ASSERT_TRUE(l.ok()) << l.errors;
+  const Result full = plan(l.problem());
+  ASSERT_EQ(full.status, Status::Solved) << full.reason;
+  EXPECT_GT(full.stats.work, full.stats.ticks);
+  EXPECT_EQ(full.stats.time_limits, 0u);
+  Limits lim;
+  lim.max_work = full.stats.work / 2;
+  const Result a = plan(l.problem(), lim);
+  const Result b = plan(l.problem(), lim);
+  EXPECT_EQ(a.status, Status::GaveUp);
+  EXPECT_EQ(a.reason.rfind("work limit " + std::to_string(lim.max_work) + " reached while achieving ", 0), 0u)
+      << a.reason;
+  EXPECT_GE(a.stats.work, lim.max_work);
+  EXPECT_EQ(a.stats.work, b.stats.work);
+  EXPECT_EQ(a.stats.ticks, b.stats.ticks);
+  EXPECT_EQ(a.partial_tree, b.partial_tree);
 }
 
 TEST(GaveUp, NodeLimit) {

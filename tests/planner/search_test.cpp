@@ -2,6 +2,7 @@
 // PA-BT gives up on, proofs of unsolvability, and property tests on seeded random tasks.
 #include <gtest/gtest.h>
 
+#include "planner/pabt.hpp"
 #include "planner/plan_improve.hpp"
 #include "planner/plan_tree.hpp"
 #include "planner/relaxed.hpp"
@@ -12,6 +13,7 @@
 #include "random_strips_gen.hpp"
 #include "bench/planner/suite/domains.hpp"
 
+#include <limits>
 #include <set>
 #include <thread>
 
@@ -464,6 +466,106 @@ TEST(Search, WorkLimitIsDeterministic) {
   EXPECT_GE(a.work, limits.max_work);
   EXPECT_EQ(a.stored, b.stored);
   EXPECT_EQ(a.work, b.work);
+}
+
+}  // namespace
+}  // namespace btforge::planner
+
+namespace btforge::planner {
+namespace {
+
+// PA-BT's budget is counted work too, and when it gives up the complete search gets its own
+// budget of work whatever PA-BT spent: gripper with 12 balls, PA-BT stopped by work half-way,
+// gives the same tree (the search's) with the default time safety nets, with none at all, and
+// while three other threads solve it at the same moment on the shared cores.
+TEST(SolveWork, SameTreeWhenPabtGivesUpWhateverTheMachineLoad) {
+  const auto l = testing::load_text(bench::gripper_yaml(12));
+  ASSERT_TRUE(l.ok()) << l.errors;
+  SolveOptions options;
+  options.limits.max_work = plan(l.problem()).stats.work / 2;
+  const Result stopped = plan(l.problem(), options.limits);
+  ASSERT_EQ(stopped.status, Status::GaveUp);
+  EXPECT_EQ(stopped.reason.rfind("work limit", 0), 0u) << stopped.reason;
+  const Result r = solve(l.problem(), options);
+  ASSERT_EQ(r.status, Status::Solved) << r.reason;
+  EXPECT_EQ(r.method.rfind("search-", 0), 0u) << r.method;
+  EXPECT_EQ(r.stats.time_limits, 0u);
+  EXPECT_GE(r.stats.work, options.limits.max_work);  // PA-BT's, stopped by its work budget
+  EXPECT_GT(r.stats.search_work, 0u);
+  SolveOptions no_clock = options;
+  no_clock.limits.max_seconds = 1e9;
+  no_clock.search.max_seconds = 1e9;
+  no_clock.quality_safety_seconds = 1e9;
+  no_clock.shorten.max_seconds = 1e9;
+  const Result unbounded = solve(l.problem(), no_clock);
+  EXPECT_EQ(unbounded.tree, r.tree);
+  EXPECT_EQ(unbounded.stats.work, r.stats.work);
+  EXPECT_EQ(unbounded.stats.search_work, r.stats.search_work);
+  std::vector<Result> loaded(3);
+  std::vector<std::thread> threads;
+  for (Result& out : loaded) threads.emplace_back([&] { out = solve(l.problem(), options); });
+  for (std::thread& t : threads) t.join();
+  for (const Result& x : loaded) {
+    EXPECT_EQ(x.tree, r.tree);
+    EXPECT_EQ(x.stats.time_limits, 0u);
+  }
+}
+
+}  // namespace
+}  // namespace btforge::planner
+
+namespace btforge::planner {
+namespace {
+
+// Flying is one action and costs 10; walking through c is two and costs 2. With unit costs the
+// planner flies; with action costs it walks (the quality passes compare costs, and weighted A*
+// minimises cost), whatever PA-BT's own tree does.
+std::string detour_yaml(bool costs) {
+  return std::string(R"(domain: detour
+types:
+  place: [a, b, c]
+predicates:
+  at: [place]
+  road: [place, place]
+  air: [place, place]
+actions:
+  fly:
+    params: {x: place, y: place}
+    pre: [at(x), air(x, y)]
+    add: [at(y)]
+    del: [at(x)]
+)") + (costs ? "    cost: 10\n" : "") +
+         R"(  walk:
+    params: {x: place, y: place}
+    pre: [at(x), road(x, y)]
+    add: [at(y)]
+    del: [at(x)]
+)" + (costs ? "    cost: 1\n" : "") +
+         R"(init: [at(a), air(a, b), road(a, c), road(c, b)]
+goal: [at(b)]
+)";
+}
+
+TEST(SolveCosts, ThePlanMinimisesCostWhenTheTaskHasCosts) {
+  const auto unit = testing::load_text(detour_yaml(false));
+  ASSERT_TRUE(unit.ok()) << unit.errors;
+  const Result u = solve(unit.problem());
+  ASSERT_EQ(u.status, Status::Solved) << u.reason;
+  const auto unit_plan = executed_plan(unit.problem(), u.tree);
+  EXPECT_EQ(unit_plan.size(), 1u);
+  EXPECT_EQ(plan_cost(*unit.grounded, unit_plan), 1u);
+
+  const auto costly = testing::load_text(detour_yaml(true));
+  ASSERT_TRUE(costly.ok()) << costly.errors;
+  ASSERT_TRUE(has_action_costs(*costly.grounded));
+  const Result c = solve(costly.problem());
+  ASSERT_EQ(c.status, Status::Solved) << c.reason;
+  const auto cheap = executed_plan(costly.problem(), c.tree);
+  EXPECT_EQ(cheap.size(), 2u);
+  EXPECT_EQ(plan_cost(*costly.grounded, cheap), 2u);
+  // Weighted A* on its own minimises cost where asked, length where not.
+  EXPECT_EQ(plan_cost(*costly.grounded, weighted_astar_search(costly.problem(), {}, 1, {}, SIZE_MAX, true).plan), 2u);
+  EXPECT_EQ(weighted_astar_search(costly.problem(), {}, 1).plan.size(), 1u);
 }
 
 }  // namespace
