@@ -15,8 +15,29 @@
 #include "cli/full_binary.hpp"
 #include "cli/planning.hpp"
 #include "cli/tree_output.hpp"
+#include "io/atomic_file.hpp"
+#include "planner/search.hpp"
 
 namespace btforge::cli {
+
+namespace {
+
+// The plan text to stdout, or to FILE by the same safe replacement as every tree format.
+int write_plan_output(const std::string& content, const std::string& output) {
+  if (output.empty() || output == "-") {
+    std::cout.write(content.data(), static_cast<std::streamsize>(content.size()));
+    std::cout.flush();
+    return std::cout ? kExitOk : kExitRuntime;
+  }
+  if (!output_path_ok(output)) return kExitInvalid;
+  if (std::string error = io::write_file_atomically(output, content); !error.empty()) {
+    std::cerr << "btforge: error: " << error << '\n';
+    return kExitRuntime;
+  }
+  return kExitOk;
+}
+
+}  // namespace
 
 CommandRun add_plan_command(CLI::App& app) {
   struct Options {
@@ -32,13 +53,19 @@ CommandRun add_plan_command(CLI::App& app) {
   add_domain_arguments(*sub, opt->domain, opt->problem);
   sub->add_option("--format", opt->format, "Tree format: text, genome, json, dot, xml, png or svg")
       ->capture_default_str()
-      ->check(CLI::IsMember(tree_output_formats()));
+      ->check(CLI::IsMember([] {
+        auto formats = tree_output_formats();
+        formats.push_back("plan");  // the executed actions, IPC-style
+        return formats;
+      }()));
   sub->add_option("-o,--output", opt->output, "Write the tree to FILE instead of stdout");
   sub->add_flag("--json", opt->json, "Print statistics and the tree as JSON on stdout");
   sub->add_option("--max-expansions", opt->limits.max_expansions, "Planner bound: condition expansions")
       ->capture_default_str()
       ->check(count_in(1, 1'000'000'000));
-  sub->add_option("--max-seconds", opt->limits.max_seconds, "Planner bound: wall-clock seconds")
+  sub->add_option("--max-seconds", opt->limits.max_seconds,
+                  "Planner safety net: wall-clock seconds (the budgets are counted work; --json's time_limits "
+                  "counts the nets that fired)")
       ->capture_default_str()
       ->check(positive_seconds());
   sub->add_option("--method", opt->method,
@@ -54,7 +81,8 @@ CommandRun add_plan_command(CLI::App& app) {
       ->check(count_in(1, 1'000'000'000));
   return [opt]() {
     // Nothing is read or written yet: a format the lean front does not write goes to btforge-full.
-    if (!tree_output_available(opt->format)) return run_full_binary();
+    const bool plan_format = opt->format == "plan";
+    if (!plan_format && !tree_output_available(opt->format)) return run_full_binary();
     auto loaded = load_domain(opt->domain, opt->max_ground, opt->problem);
     if (!loaded) return kExitInvalid;
     planner::SolveOptions options;
@@ -68,6 +96,11 @@ CommandRun add_plan_command(CLI::App& app) {
     const planner::Statistics& s = result.stats;
     const bt::Vocabulary& vocabulary = loaded->grounded.vocabulary;
     const bool solved = result.status == planner::Status::Solved;
+    // The plan the tree stands for: the actions it executes from init, and their cost.
+    const planner::Problem problem = planner::Problem::from_grounded(loaded->grounded);
+    const std::vector<model::ActionId> executed =
+        solved ? planner::executed_plan(problem, result.tree) : std::vector<model::ActionId>{};
+    const std::uint64_t cost = planner::plan_cost(loaded->grounded, executed);
 
     if (opt->json) {
       nlohmann::json out = {{"domain", loaded->domain().name},
@@ -83,7 +116,11 @@ CommandRun add_plan_command(CLI::App& app) {
                             {"rounds", s.rounds},
                             {"searches", s.searches},
                             {"time_limits", s.time_limits},
-                            {"executed_actions", s.executed_actions}};
+                            {"work", s.work},
+                            {"search_work", s.search_work},
+                            {"executed_actions", s.executed_actions},
+                            {"action_costs", planner::has_action_costs(loaded->grounded)}};
+      if (solved) out["plan_cost"] = cost;
       if (solved) {
         out["genome"] = bt::to_genome(result.tree, vocabulary);
         out["tree"] = bt::to_json(result.tree, vocabulary);
@@ -94,12 +131,17 @@ CommandRun add_plan_command(CLI::App& app) {
     }
     if (!solved) return kExitNoPlan;
     if (!opt->output.empty() || !opt->json) {
-      if (const int code = write_tree_output(result.tree, vocabulary, opt->format, opt->output); code != kExitOk)
+      if (plan_format) {
+        if (const int code = write_plan_output(ipc_plan_text(loaded->grounded, executed), opt->output); code != kExitOk)
+          return code;
+      } else if (const int code = write_tree_output(result.tree, vocabulary, opt->format, opt->output);
+                 code != kExitOk) {
         return code;
+      }
       std::cerr << loaded->domain().name << ": planned (" << result.method << ") " << s.nodes << " nodes, depth "
                 << s.depth << ", " << s.expansions << " expansions, " << s.conflicts_resolved
                 << " conflicts resolved in " << std::fixed << std::setprecision(3) << s.planning_seconds * 1000.0
-                << " ms; executes " << s.executed_actions << " actions from init\n";
+                << " ms; executes " << s.executed_actions << " actions from init, cost " << cost << '\n';
     }
     return kExitOk;
   };

@@ -22,4 +22,17 @@ planner::Result solve_domain(const LoadedDomain& loaded, const planner::SolveOpt
   return result;
 }
 
+std::string ipc_plan_text(const model::Grounded& g, const std::vector<model::ActionId>& plan) {
+  std::string out;
+  for (model::ActionId a : plan) {
+    const model::GroundAction& ga = g.actions[static_cast<std::size_t>(a)];
+    out += '(' + g.domain->actions[static_cast<std::size_t>(ga.template_index)].name;
+    for (model::ObjectId o : ga.args) out += ' ' + g.domain->objects[static_cast<std::size_t>(o)].name;
+    out += ")\n";
+  }
+  out += "; cost = " + std::to_string(planner::plan_cost(g, plan)) +
+         (planner::has_action_costs(g) ? " (general cost)\n" : " (unit cost)\n");
+  return out;
+}
+
 }  // namespace btforge::cli

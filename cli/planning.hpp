@@ -15,4 +15,8 @@ namespace btforge::cli {
 planner::Result plan_domain(const LoadedDomain& loaded, const planner::Limits& limits);
 planner::Result solve_domain(const LoadedDomain& loaded, const planner::SolveOptions& options);
 
+// A plan as IPC planners write one (Fast Downward's sas_plan): "(pick a b)" per action, then
+// "; cost = N (unit cost)" or "(general cost)" when the task has action costs.
+std::string ipc_plan_text(const model::Grounded& g, const std::vector<model::ActionId>& plan);
+
 }  // namespace btforge::cli

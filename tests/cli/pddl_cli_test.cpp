@@ -5,6 +5,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <fstream>
 #include <string>
 
 #include "tests/cli/run_cli.hpp"
@@ -69,6 +70,45 @@ TEST(CliPddl, MismatchedFilesAreRefusedByName) {
                 "when_effect.pddl:15:19: error: conditional effects (:conditional-effects) are not supported"),
             std::string::npos)
       << unsupported.err;
+}
+
+}  // namespace
+}  // namespace btforge::testing
+
+namespace btforge::testing {
+namespace {
+
+// :action-costs end to end: `plan` reports the plan's cost beside its length, and
+// `--format plan` writes the executed actions IPC-style with their cost.
+TEST(CliPddl, ActionCostsArePlannedAndThePlanIsWrittenIpcStyle) {
+  const std::string dir = ::testing::TempDir();
+  const std::string domain = dir + "detour-domain.pddl", problem = dir + "detour-problem.pddl";
+  {
+    std::ofstream(domain) << R"((define (domain detour) (:requirements :strips :typing :action-costs)
+  (:types place)
+  (:predicates (at ?p - place) (road ?a ?b - place) (air ?a ?b - place))
+  (:functions (total-cost) - number (length ?a ?b - place) - number)
+  (:action fly :parameters (?x ?y - place) :precondition (and (at ?x) (air ?x ?y))
+    :effect (and (not (at ?x)) (at ?y) (increase (total-cost) 10)))
+  (:action walk :parameters (?x ?y - place) :precondition (and (at ?x) (road ?x ?y))
+    :effect (and (not (at ?x)) (at ?y) (increase (total-cost) (length ?x ?y)))))
+)";
+    std::ofstream(problem) << R"((define (problem p) (:domain detour) (:objects a b c - place)
+  (:init (at a) (air a b) (road a c) (road c b) (= (length a c) 1) (= (length c b) 2) (= (total-cost) 0))
+  (:goal (at b)) (:metric minimize (total-cost)))
+)";
+  }
+  const auto planned = run_cli("plan " + domain + " " + problem + " --json");
+  ASSERT_EQ(planned.exit_code, 0) << planned.err;
+  const auto j = nlohmann::json::parse(planned.out);
+  EXPECT_EQ(j["executed_actions"], 2);
+  EXPECT_EQ(j["plan_cost"], 3);
+  EXPECT_EQ(j["action_costs"], true);
+  EXPECT_EQ(j["time_limits"], 0);
+  const auto plan = run_cli("plan " + domain + " " + problem + " --format plan");
+  ASSERT_EQ(plan.exit_code, 0) << plan.err;
+  EXPECT_EQ(plan.out, "(walk a c)\n(walk c b)\n; cost = 3 (general cost)\n");
+  EXPECT_NE(plan.err.find("executes 2 actions from init, cost 3"), std::string::npos) << plan.err;
 }
 
 }  // namespace
