@@ -64,7 +64,7 @@ CommandRun add_plan_command(CLI::App& app) {
       ->capture_default_str()
       ->check(count_in(1, 1'000'000'000));
   sub->add_option("--max-seconds", opt->limits.max_seconds,
-                  "Planner safety net: wall-clock seconds (the budgets are counted work; --json's time_limits "
+                  "Planner safety net: CPU seconds (the budgets are counted work; --json's time_limits "
                   "counts the nets that fired)")
       ->capture_default_str()
       ->check(positive_seconds());

@@ -14,8 +14,8 @@ struct Limits {
   // PA-BT's real budget: it stops at the same point on an idle or a loaded machine. About
   // 1.5-4 ns a unit on the bench machine, so the default is some 1-3 s.
   std::uint64_t max_work = 600'000'000;
-  // Wall-clock time: a safety net far above what max_work takes. When it stops PA-BT,
-  // Statistics::time_limits says so (only then can the result depend on the machine's load).
+  // CPU seconds of the planning thread: a safety net far above what max_work takes. When it
+  // stops PA-BT, Statistics::time_limits says so (only then can the result depend on the load).
   double max_seconds = 10.0;
   std::size_t max_nodes = 2'000'000;  // size of the tree
   // Planning acts in the symbolic world from init until the tree succeeds; the tree is solved

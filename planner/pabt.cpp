@@ -1,5 +1,7 @@
 #include "planner/pabt.hpp"
 
+#include "planner/search.hpp"
+
 #include <chrono>
 #include <random>
 
@@ -46,7 +48,7 @@ model::LiteralId first_unmet_goal(const Problem& p, const model::State& s, const
 // One planning attempt from a given top-level goal order. `retryable` is set when it stopped on
 // a dead end or a livelock (not on a bound): another goal order may get through.
 Result attempt(const Analysis& analysis, const Limits& limits, const std::vector<model::LiteralId>& goal_order,
-               Clock::time_point start, const Statistics& carried, bool& retryable) {
+               Clock::time_point start, double cpu_start, const Statistics& carried, bool& retryable) {
   const Problem& problem = analysis.problem();
   const model::Grounded& g = analysis.grounded();
   Result result;
@@ -98,8 +100,8 @@ Result attempt(const Analysis& analysis, const Limits& limits, const std::vector
         return finish(Status::GaveUp,
                       "work limit " + std::to_string(limits.max_work) + " reached while achieving " + name(l), l);
       }
-      if ((result.stats.ticks & 63) == 0 &&
-          std::chrono::duration<double>(Clock::now() - start).count() > limits.max_seconds) {
+      // The safety net counts the thread's CPU time: other processes on the machine do not eat it.
+      if ((result.stats.ticks & 63) == 0 && thread_cpu_seconds() - cpu_start > limits.max_seconds) {
         ++result.stats.time_limits;
         const model::LiteralId l = first_unmet_goal(problem, world.state(), t.tree, g);
         return finish(Status::GaveUp,
@@ -232,6 +234,7 @@ Result plan(const Problem& problem, const Limits& limits) {
 
 Result plan(const Analysis& analysis, const Limits& limits) {
   const auto start = Clock::now();
+  const double cpu_start = thread_cpu_seconds();
   const Problem& problem = analysis.problem();
   const model::Grounded& g = analysis.grounded();
   Result result;
@@ -280,7 +283,7 @@ Result plan(const Analysis& analysis, const Limits& limits) {
   Statistics stats;
   for (std::uint32_t restart = 0; restart <= limits.max_restarts; ++restart) {
     bool retryable = false;
-    result = attempt(analysis, limits, order, start, stats, retryable);
+    result = attempt(analysis, limits, order, start, cpu_start, stats, retryable);
     result.stats.restarts = restart;
     if (result.status == Status::Solved || !retryable) return result;
     stats = result.stats;

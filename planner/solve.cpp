@@ -91,6 +91,8 @@ Result solve(const Problem& problem, const SolveOptions& options) {
 
 Result solve(const Analysis& analysis, const SolveOptions& options) {
   const auto start = Clock::now();
+  const double cpu_start = thread_cpu_seconds();
+  const auto cpu_spent = [&] { return thread_cpu_seconds() - cpu_start; };
   const auto elapsed = [&] { return std::chrono::duration<double>(Clock::now() - start).count(); };
   const Problem& p = analysis.problem();
   const model::Grounded& g = analysis.grounded();
@@ -135,13 +137,14 @@ Result solve(const Analysis& analysis, const SolveOptions& options) {
   for (std::size_t a = 0; a < usable.size(); ++a) usable[a] = analysis.usable(static_cast<model::ActionId>(a)) ? 1 : 0;
   // Time is only the safety net: what remains of the solve's, but never less than the search's
   // share of it, so that a PA-BT stopped by its own net leaves the search its time.
-  const double remaining =
-      std::max({0.05, options.limits.max_seconds - elapsed(), options.search_time_share * options.limits.max_seconds});
+  const double remaining = std::max(
+      {0.05, options.limits.max_seconds - cpu_spent(), options.search_time_share * options.limits.max_seconds});
   SearchLimits quality;
   quality.max_seconds = std::min(remaining, options.search.max_seconds);
   quality.max_states = options.quality_max_states;
   SearchLimits complete = options.search;
   complete.max_seconds = std::min(options.search.max_seconds, remaining);
+  complete.cpu_time = true;
   complete.max_work = std::min(complete.max_work, options.search_work);
   // PA-BT's own work, deterministic: ticks times tree size bounds the conditions it ticked.
   const double pabt_units = static_cast<double>(pabt.stats.ticks) * static_cast<double>(pabt.stats.nodes);
@@ -216,7 +219,7 @@ Result solve(const Analysis& analysis, const SolveOptions& options) {
     return l;
   };
   const GreedyOptions& greedy = pabt_solved ? options.quality_greedy : options.greedy;
-  const double search_start = elapsed();
+  const double search_start = cpu_spent();
   SearchLimits whole = complete;
   if (!pabt_solved) {
     // The agenda's share is kept in work; time stays the safety net of both.
@@ -228,7 +231,7 @@ Result solve(const Analysis& analysis, const SolveOptions& options) {
   if (!pabt_solved && s.outcome == SearchOutcome::GaveUp && options.agenda_share > 0.0) {
     // The whole task's search stopped at a limit: one search per goal, in PA-BT's goal order.
     SearchLimits rest = complete;
-    rest.max_seconds = complete.max_seconds - (elapsed() - search_start);
+    rest.max_seconds = complete.max_seconds - (cpu_spent() - search_start);
     rest.max_work = complete.max_work > s.work ? complete.max_work - s.work : 0;
     const std::vector<model::LiteralId> order = order_literals(analysis.threats(), p.goal, &p.init).order;
     SearchResult a = agenda_search(p, order, rest, greedy, usable);

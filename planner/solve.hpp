@@ -39,8 +39,8 @@
 namespace btforge::planner {
 
 struct SolveOptions {
-  // PA-BT's bounds (its budget is max_work); max_seconds is the whole solve's wall-clock safety
-  // net, except that the complete search always keeps search_time_share of it.
+  // PA-BT's bounds (its budget is max_work); max_seconds is the whole solve's safety net in CPU
+  // seconds of the thread, except that the complete search always keeps search_time_share of it.
   Limits limits;
   SearchLimits search;  // the fallback search's: max_states, and max_seconds as its safety net
   // The complete search's budget of counted work (SearchResult::work) when PA-BT gave up, all of
