@@ -1,5 +1,7 @@
 #include "planner/pabt.hpp"
 
+#include "planner/search.hpp"
+
 #include <chrono>
 #include <random>
 
@@ -46,7 +48,7 @@ model::LiteralId first_unmet_goal(const Problem& p, const model::State& s, const
 // One planning attempt from a given top-level goal order. `retryable` is set when it stopped on
 // a dead end or a livelock (not on a bound): another goal order may get through.
 Result attempt(const Analysis& analysis, const Limits& limits, const std::vector<model::LiteralId>& goal_order,
-               Clock::time_point start, const Statistics& carried, bool& retryable) {
+               Clock::time_point start, double cpu_start, const Statistics& carried, bool& retryable) {
   const Problem& problem = analysis.problem();
   const model::Grounded& g = analysis.grounded();
   Result result;
@@ -93,14 +95,21 @@ Result attempt(const Analysis& analysis, const Limits& limits, const std::vector
     std::size_t executed = 0;
     bool succeeded = false;
     while (result.stats.ticks < limits.max_ticks) {
-      if ((result.stats.ticks & 63) == 0 &&
-          std::chrono::duration<double>(Clock::now() - start).count() > limits.max_seconds) {
+      if (result.stats.work >= limits.max_work) {
+        const model::LiteralId l = first_unmet_goal(problem, world.state(), t.tree, g);
+        return finish(Status::GaveUp,
+                      "work limit " + std::to_string(limits.max_work) + " reached while achieving " + name(l), l);
+      }
+      // The safety net counts the thread's CPU time: other processes on the machine do not eat it.
+      if ((result.stats.ticks & 63) == 0 && thread_cpu_seconds() - cpu_start > limits.max_seconds) {
+        ++result.stats.time_limits;
         const model::LiteralId l = first_unmet_goal(problem, world.state(), t.tree, g);
         return finish(Status::GaveUp,
                       "time limit " + std::to_string(limits.max_seconds) + " s reached while achieving " + name(l), l);
       }
       const bt::Status st = executor.tick(world);
       ++result.stats.ticks;
+      result.stats.work += executor.visited().size() + 1;
       if (st == bt::Status::Success) {
         succeeded = true;
         break;
@@ -119,6 +128,7 @@ Result attempt(const Analysis& analysis, const Limits& limits, const std::vector
             bool resolved = false;
             if (result.stats.expansions + result.stats.conflicts_resolved < limits.max_expansions) {
               executor.reset();
+              result.stats.work += t.tree.size();
               resolved = livelock.resolve(expander, t, g);
             }
             if (!resolved) {
@@ -168,6 +178,7 @@ Result attempt(const Analysis& analysis, const Limits& limits, const std::vector
             "expansion limit " + std::to_string(limits.max_expansions) + " reached while achieving " + name(l), l);
       }
       executor.reset();  // before the tree changes: it clears the statuses it set
+      result.stats.work += t.tree.size();
       const ExpandOutcome outcome = expander.expand(t, node, holds, limits.max_nodes);
       if (outcome == ExpandOutcome::TooBig) {
         const model::LiteralId l = first_unmet_goal(problem, world.state(), t.tree, g);
@@ -223,6 +234,7 @@ Result plan(const Problem& problem, const Limits& limits) {
 
 Result plan(const Analysis& analysis, const Limits& limits) {
   const auto start = Clock::now();
+  const double cpu_start = thread_cpu_seconds();
   const Problem& problem = analysis.problem();
   const model::Grounded& g = analysis.grounded();
   Result result;
@@ -271,7 +283,7 @@ Result plan(const Analysis& analysis, const Limits& limits) {
   Statistics stats;
   for (std::uint32_t restart = 0; restart <= limits.max_restarts; ++restart) {
     bool retryable = false;
-    result = attempt(analysis, limits, order, start, stats, retryable);
+    result = attempt(analysis, limits, order, start, cpu_start, stats, retryable);
     result.stats.restarts = restart;
     if (result.status == Status::Solved || !retryable) return result;
     stats = result.stats;
