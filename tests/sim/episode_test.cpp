@@ -204,11 +204,12 @@ TEST(EpisodeUntil, GoalEndsAtOnceWhenTheTreeIsStuck) {
   EXPECT_EQ(dead.outcome, sim::Outcome::Failure);
   EXPECT_EQ(dead.ticks, 1u);
   EXPECT_EQ(dead.reason.rfind("stuck:", 0), 0u) << dead.reason;
-  // The root fails right after place completes: the next tick (pick's start fails) is stuck.
+  // Once pick succeeded, the next tick refuses pick's start and the root fails, halting place
+  // (started the tick before, so not stuck yet); the tick after that is stuck.
   const auto r = sim::run_episode(tower().tree("s( pick(red,table) place(red,target) on(green,red) )"), world, options,
                                   tower().domain.cost);
   EXPECT_EQ(r.outcome, sim::Outcome::Failure);
-  EXPECT_EQ(r.ticks, 4u);
+  EXPECT_EQ(r.ticks, static_cast<std::uint64_t>(sim::kPickTiming.duration) + 3);
   EXPECT_EQ(r.tree_failures, 2u);
   EXPECT_EQ(r.reason, sim::stuck_reason());
 }
