@@ -377,7 +377,7 @@ CheckpointLoad load_checkpoint(const std::string& dir) {
     return out;
   }
   state.prune_cache();  // the journal holds every entry ever made; the run kept these
-  if (sealed && state.cache.size() != cache_entries)
+  if (state.cache.size() != cache_entries)
     return damaged(jpath, "holds " + std::to_string(state.cache.size()) + " cache entries, the checkpoint says " +
                               std::to_string(cache_entries));
   for (const std::string& g : state.population)
