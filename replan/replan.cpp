@@ -191,7 +191,8 @@ sim::EpisodeResult run_episode_with_replanning(const planner::Analysis& analysis
       result.reason = "the tree returned failure";
     } else {
       result.outcome = sim::Outcome::Timeout;
-      result.reason = "tick limit " + std::to_string(options.episode.max_ticks) + " reached";
+      result.reason =
+          "tick limit " + std::to_string(options.episode.max_ticks) + " reached (raise it with --max-ticks)";
     }
   }
   if (result.outcome != sim::Outcome::Error) executor.halt_all(world);

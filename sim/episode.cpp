@@ -66,7 +66,7 @@ EpisodeResult run_episode(const bt::Tree& tree, EpisodeWorld& world, const Episo
       result.reason = "the tree returned failure";
     } else {
       result.outcome = Outcome::Timeout;
-      result.reason = "tick limit " + std::to_string(options.max_ticks) + " reached";
+      result.reason = "tick limit " + std::to_string(options.max_ticks) + " reached (raise it with --max-ticks)";
       if (result.tree_failures > 0)
         result.reason += " (the tree failed in " + std::to_string(result.tree_failures) + " tick(s))";
     }

@@ -21,6 +21,7 @@ add_executable(test_physics_scenarios
   episode_test.cpp
   step_budget_test.cpp
   recovery_test.cpp
+  tick_limit_test.cpp
 )
 target_link_libraries(test_physics_scenarios PRIVATE btforge_physics btforge_replan GTest::gtest_main)
 target_compile_definitions(test_physics_scenarios PRIVATE BTFORGE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
