@@ -5,6 +5,8 @@
 // sleeping.cpp, disturbances.cpp).
 #include <algorithm>
 #include <exception>
+#include <utility>
+#include <vector>
 
 #include "sim/physics/number_text.hpp"
 #include "sim/physics/physics_world_impl.hpp"
@@ -92,7 +94,38 @@ void PhysicsWorld::Impl::step_dynamics(double until) {
     }
     if (ok) return;
   }
-  // Still failing: the caller reports the numerical failure, if there is one.
+  // Still failing. A blow-up is the caller's to report; otherwise the energy a contact switch
+  // pumped in is taken out again: a brick faster (or spinning faster) than gravity could have
+  // made it since t0 is slowed to that (a safety net: it kept a 6 g brick from being thrown
+  // across the table by a pile-up among 12 bricks).
+  if (numerical_failure().empty()) remove_gained_speed(t0, saved_y);
+}
+
+// A brick's speed measure: its centre's speed plus its rim's speed from spinning.
+double PhysicsWorld::Impl::brick_speed(std::size_t i, const State& st) const {
+  const auto& b = scene.brick(i);
+  return b.getBodyOriginVelocity(st).norm() +
+         b.getBodyAngularVelocity(st).norm() * scene.half_size(static_cast<int>(i)).norm();
+}
+
+void PhysicsWorld::Impl::remove_gained_speed(double t0, const SimTK::Vector& y0) {
+  State before = state();
+  before.updTime() = t0;
+  before.updY() = y0;
+  scene.system().realize(before, SimTK::Stage::Velocity);
+  // Read every velocity first, then write: after a write the velocity cache is stale.
+  std::vector<std::pair<std::size_t, SimTK::SpatialVec>> slowed;
+  for (std::size_t i = 0; i < scene.brick_count(); ++i) {
+    if (!free_awake(i)) continue;
+    const double allowed = brick_speed(i, before) + 9.81 * (now() - t0) + kSpeedSlack;
+    const double speed = brick_speed(i, state());
+    if (speed > allowed) slowed.emplace_back(i, (allowed / speed) * scene.brick(i).getBodyVelocity(state()));
+  }
+  if (slowed.empty()) return;
+  State s = state();
+  for (const auto& [i, V] : slowed) scene.brick(i).setUToFitVelocity(s, V);
+  ++stats.slowed_bricks;
+  restart(s);
 }
 
 // Steps to `until` within what is left of this tick's step budget; false (and a fault) when

@@ -69,6 +69,9 @@ struct PhysicsWorld::Impl final : public SkillHost {
   // The crawl guard's unit of work (crawl_guard.hpp).
   std::uint64_t total_realizations() const { return stats.realizations + integ->realizations(); }
   void step_dynamics(double until);
+  double brick_speed(std::size_t i, const SimTK::State& st) const;
+  // Slows every free brick that is faster than gravity could have made it since (t0, y0).
+  void remove_gained_speed(double t0, const SimTK::Vector& y0);
   bool step_to(double until);
   std::string numerical_failure() const;
   // Sets the fault when the crawl guard finds this tick or the last second too costly.
