@@ -130,9 +130,11 @@ struct IntegratorConfig {
   // same decision on every machine at any load; bench/RESULTS.md "Counted work"). A 0.1 s tick
   // whose integration takes more than max_tick_realizations is a crawl, and so is a simulated
   // second (the last 10 ticks) that takes more than max_second_realizations. Healthy episodes
-  // of the shipped scenes with drops took at most 13,600 in a tick and 43,000 in a second.
-  int max_tick_realizations = 60000;
-  int max_second_realizations = 200000;
+  // of the shipped scenes with drops and knocks took at most 39,000 in a tick (a pile-up among
+  // 12 bricks; the 3- to 6-brick scenes 13,000); 120,000 realizations are about 3 CPU s on this
+  // project's machines.
+  int max_tick_realizations = 120000;
+  int max_second_realizations = 400000;
 };
 
 struct SceneConfig {
