@@ -26,8 +26,10 @@ struct GaConfig {
   int elites = 2;
   int crossovers = 6;
   int mutations = 8;
-  int generations = 200;   // generation 0 (the initial population) counts as one
-  int start_length = 5;    // genes (nodes, up-nodes not counted) of a random initial genome
+  int generations = 200;  // generation 0 (the initial population) counts as one
+  // Genes (nodes, up-nodes not counted) of a random initial genome. The thesis used 5; from
+  // scratch on tower3 (P100 x 500) 10 reaches the goal in 8 of 10 seeds, 5 in 1 (bench/ga).
+  int start_length = 10;
   int min_length = 2;      // offspring with fewer nodes are rejected (the thesis's min_length)
   double p_add = 0.4;      // mutation adds a gene
   double p_delete = 0.3;   // mutation deletes a gene; switch is the rest

@@ -2,7 +2,8 @@
 // How far an episode's final world is from the goal, beyond the unmet goal literals of the
 // thesis's cost: the gradient that lets evolution from random trees make progress
 // (docs/ARCHITECTURE.md, "GA: a cost with a gradient"). Both parts are 0 whenever the goal holds,
-// so a tree that reaches the goal costs exactly the thesis's cost.
+// so a tree that reaches the goal costs exactly the thesis's cost. (The evaluator also leaves the
+// per-node weight out for a tree that does not reach the goal: see ga/evaluation.cpp.)
 #include <functional>
 #include <memory>
 

@@ -68,6 +68,10 @@ std::vector<std::vector<EpisodeSample>> LocalEvaluator::evaluate(const Evaluatio
           const Distance d = (*measure)(world, r);
           cost += impl_->settings.weights.per_unmet_goal * d.out_of_order_goals +
                   impl_->settings.distance_weight * d.relaxed_plan;
+          // Parsimony among trees that reach the goal only: a node that does not change where an
+          // episode ends (a guard, a Fallback round a Sequence) is a free, neutral step on the way
+          // to the next goal, not a loss. Trees that reach the goal still pay per node.
+          if (!r.unmet_goals.empty()) cost -= impl_->settings.weights.per_node * static_cast<double>(task.tree.size());
         }
         out[job.task][job.k] =
             EpisodeSample{cost, r.outcome, r.ticks, r.unmet_goals.empty() && r.outcome != sim::Outcome::Error};
