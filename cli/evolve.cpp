@@ -328,6 +328,20 @@ int evolve(const EvolveOptions& opt, MpiSession* mpi) {
         std::cout << "; planner's tree: " << *result.planner_cost << " ("
                   << (result.planner_stats ? rates(*result.planner_stats) : std::string("no rates")) << ")";
       std::cout << ", " << result.best.size() << " nodes\n";
+      if (!result.deterministic)
+        std::cout << "  " << result.config.episodes << " episode(s) per evaluation (--episodes), up to "
+                  << result.config.episode_cap() << " per tree\n";
+      if (result.held_out_best) {
+        std::cout << "  held out (" << ga::kHeldOutEpisodes << " fresh episodes, the same for both): best cost "
+                  << result.held_out_best->mean() << " (" << rates(*result.held_out_best) << ")";
+        if (result.held_out_planner)
+          std::cout << "; planner's tree " << result.held_out_planner->mean() << " (" << rates(*result.held_out_planner)
+                    << ")";
+        std::cout << '\n';
+        // A lower cost bought with a lower goal rate is no win over the planner.
+        if (result.held_out_planner && result.held_out_best->goal_rate() < result.held_out_planner->goal_rate())
+          std::cout << "  the planner's tree reaches the goal more often on held-out episodes: no better tree found\n";
+      }
     }
     std::cout << "  " << result.counters.evaluations << " evaluations, " << result.counters.cache_hits
               << " cache hits, " << result.counters.episodes << " episodes, " << std::fixed << std::setprecision(2)

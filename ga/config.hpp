@@ -41,8 +41,10 @@ struct GaConfig {
   bool keep_baseline = false;    // the planner's tree stays in every generation
   bool allow_identical = false;  // offspring may equal a member of the population
   int attempts = 100;            // tries for an operator to produce a new, valid tree
-  int episodes = 1;              // K episodes per evaluation (disturbed worlds)
-  int max_episodes = 0;          // re-evaluations accumulate up to this many; 0 = 4 * K
+  // K episodes per evaluation in a disturbed world (a deterministic one runs 1): with one, a tree
+  // that failed its one draw and a tree that was lucky once rank as if that were their rate.
+  int episodes = 10;
+  int max_episodes = 0;  // re-evaluations accumulate up to this many; 0 = 4 * K
   std::uint64_t max_ticks = 1000;
   // Cost per action of a relaxed plan from an episode's final state to the goal (ga/distance.hpp):
   // the gradient a random population needs. 0 whenever the goal holds, so it never changes the

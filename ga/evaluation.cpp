@@ -51,7 +51,7 @@ std::vector<std::vector<EpisodeSample>> LocalEvaluator::evaluate(const Evaluatio
   std::vector<std::uint64_t> hashes(batch.tasks.size());
   for (std::size_t t = 0; t < batch.tasks.size(); ++t) {
     out[t].resize(batch.tasks[t].episodes);
-    hashes[t] = sim::stable_hash(batch.tasks[t].genome);
+    hashes[t] = batch.common_draws ? 0 : sim::stable_hash(batch.tasks[t].genome);
     for (std::uint32_t k = 0; k < batch.tasks[t].episodes; ++k) jobs.push_back({t, k});
   }
   const bool finished = impl_->pool.run(

@@ -44,6 +44,9 @@ struct EvaluationTask {
 
 struct EvaluationBatch {
   std::uint64_t run_seed = 0;
+  // Every task draws the same episodes (seeded as if its genome hash were 0): a fair comparison
+  // of a few trees, as in the held-out re-evaluation.
+  bool common_draws = false;
   std::vector<EvaluationTask> tasks;
 };
 

@@ -424,6 +424,30 @@ class Engine {
     return r;
   }
 
+  // The held-out re-evaluation of a disturbed run's best and planner's tree: one stream of episode
+  // seeds for both (EvaluationTask genomes keyed alike), derived from the run seed only.
+  void held_out(EvolveResult& r) {
+    if (s_.deterministic || r.best_genome.empty()) return;
+    EvaluationBatch batch;
+    batch.run_seed = sim::mix_seed(s_.config.seed, sim::stable_hash("held-out episodes"));
+    batch.common_draws = true;
+    batch.tasks.push_back({r.best_genome, r.best, 0, kHeldOutEpisodes});
+    if (r.planner_genome) {
+      bt::Tree planner;
+      if (tree_of(*r.planner_genome, planner).empty())
+        batch.tasks.push_back({*r.planner_genome, planner, 0, kHeldOutEpisodes});
+    }
+    const auto results = evaluator_->evaluate(batch, {});
+    if (results.size() != batch.tasks.size()) return;
+    auto stats = [](const std::vector<EpisodeSample>& samples) {
+      CostStats s;
+      for (const EpisodeSample& e : samples) s.add(e);
+      return s;
+    };
+    r.held_out_best = stats(results[0]);
+    if (results.size() > 1) r.held_out_planner = stats(results[1]);
+  }
+
   // The final checkpoint, fsync'ed. Empty on success.
   std::string final_save() {
     if (options_.out_dir.empty() || s_.generation < 0) return {};
@@ -462,6 +486,7 @@ EvolveResult run_engine(const Problem& problem, RunState& state, const RunOption
     }
   }
   EvolveResult r = engine.result(status, message);
+  if (status == EvolveStatus::Finished) engine.held_out(r);
   if (!options.out_dir.empty() && status != EvolveStatus::InvalidInput && state.generation >= 0) {
     if (std::string e = write_outputs(options.out_dir, r, *problem.vocabulary);
         !e.empty() && r.status != EvolveStatus::IoError) {

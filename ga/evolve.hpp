@@ -60,6 +60,10 @@ struct RunOptions {
 enum class EvolveStatus { Finished, Interrupted, InvalidInput, IoError };
 const char* to_string(EvolveStatus status);
 
+// Episodes on which a disturbed run's final best tree and the planner's tree are evaluated again
+// at the end, with seeds the run never used (EvolveResult::held_out_best).
+inline constexpr std::uint32_t kHeldOutEpisodes = 200;
+
 struct EvolveResult {
   EvolveStatus status = EvolveStatus::InvalidInput;
   std::string message;  // the reason when not Finished
@@ -70,6 +74,9 @@ struct EvolveResult {
   std::optional<double> planner_cost;      // when seeded
   std::optional<CostStats> planner_stats;  // when seeded: its goal and success rates beside the cost
   std::optional<std::string> planner_genome;
+  // A disturbed run's best and planner's tree over kHeldOutEpisodes fresh episodes (the same draws
+  // for both): the run's own means come from few episodes and favour the lucky (selection bias).
+  std::optional<CostStats> held_out_best, held_out_planner;
   int generations = 0;  // completed, generation 0 included
   RunCounters counters;
   std::vector<GenerationStats> history;

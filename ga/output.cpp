@@ -26,6 +26,12 @@ std::string generations_csv(const std::vector<GenerationStats>& history) {
   return out;
 }
 
+namespace {
+nlohmann::json held_out(const CostStats& s) {
+  return {{"cost", s.mean()}, {"goal_rate", s.goal_rate()}, {"success_rate", s.success_rate()}};
+}
+}  // namespace
+
 nlohmann::json summary_json(const EvolveResult& r) {
   nlohmann::json j{
       {"status", to_string(r.status)},
@@ -42,6 +48,9 @@ nlohmann::json summary_json(const EvolveResult& r) {
       {"planner_goal_rate", r.planner_stats ? nlohmann::json(r.planner_stats->goal_rate()) : nlohmann::json(nullptr)},
       {"planner_success_rate",
        r.planner_stats ? nlohmann::json(r.planner_stats->success_rate()) : nlohmann::json(nullptr)},
+      {"held_out_episodes", r.held_out_best ? nlohmann::json(kHeldOutEpisodes) : nlohmann::json(nullptr)},
+      {"held_out_best", r.held_out_best ? held_out(*r.held_out_best) : nlohmann::json(nullptr)},
+      {"held_out_planner", r.held_out_planner ? held_out(*r.held_out_planner) : nlohmann::json(nullptr)},
       {"generations", r.generations},
       {"evaluations", r.counters.evaluations},
       {"cache_hits", r.counters.cache_hits},

@@ -39,7 +39,7 @@ std::string encode_unit(std::uint64_t id, const EvaluationBatch& batch, const Ep
   std::string out = "u " + std::to_string(id) + ' ' + std::to_string(batch.run_seed) + ' ' +
                     std::to_string(s.max_ticks) + ' ' + hex(w.per_millimetre) + ' ' + hex(w.per_node) + ' ' +
                     hex(w.per_unmet_goal) + ' ' + hex(w.failure) + ' ' + hex(w.timeout) + ' ' + hex(w.per_tick) + ' ' +
-                    hex(s.distance_weight) + '\n';
+                    hex(s.distance_weight) + ' ' + (batch.common_draws ? "1" : "0") + '\n';
   std::size_t j = first;
   while (j < first + count) {
     std::size_t end = j;
@@ -59,7 +59,8 @@ std::string decode_unit(const std::string& text, const bt::Vocabulary& vocabular
   {
     std::istringstream head(line);
     std::string w[7];
-    head >> word >> id >> batch.run_seed >> settings.max_ticks >> w[0] >> w[1] >> w[2] >> w[3] >> w[4] >> w[5] >> w[6];
+    head >> word >> id >> batch.run_seed >> settings.max_ticks >> w[0] >> w[1] >> w[2] >> w[3] >> w[4] >> w[5] >>
+        w[6] >> batch.common_draws;
     if (!head || word != "u") return "bad unit header '" + line + "'";
     model::CostWeights& c = settings.weights;
     double* fields[6] = {&c.per_millimetre, &c.per_node, &c.per_unmet_goal, &c.failure, &c.timeout, &c.per_tick};

@@ -19,9 +19,9 @@ struct Job {
   std::uint32_t k;
 };
 
-// Jobs [first, first + count) of `jobs` as a unit: "u ID SEED MAX_TICKS W1..W6 D\n" (cost weights
-// and the distance weight in hexadecimal floating point, exact both ways) then one "FIRST_EPISODE COUNT GENOME\n" per
-// run of jobs of the same genome.
+// Jobs [first, first + count) of `jobs` as a unit: "u ID SEED MAX_TICKS W1..W6 D C\n" (cost weights
+// and the distance weight in hexadecimal floating point, C 1 for common draws, exact both ways) then one "FIRST_EPISODE
+// COUNT GENOME\n" per run of jobs of the same genome.
 std::string encode_unit(std::uint64_t id, const EvaluationBatch& batch, const EpisodeSettings& settings,
                         const std::vector<Job>& jobs, std::size_t first, std::size_t count);
 // The unit back, its genomes parsed with `vocabulary`. "" on success, else what is wrong.

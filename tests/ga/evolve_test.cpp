@@ -269,3 +269,27 @@ TEST(Evolve, ProgressAndOutputFiles) {
 
 }  // namespace
 }  // namespace btforge::ga
+
+namespace btforge::ga {
+namespace {
+
+TEST(Evolve, ADisturbedRunReEvaluatesTheBestAndThePlannersTreeOnHeldOutEpisodes) {
+  GaConfig c = small(4, 6);
+  c.episodes = 2;
+  const EvolveResult one = evolve(testing::tower().problem(0.2), c);
+  ASSERT_EQ(one.status, EvolveStatus::Finished) << one.message;
+  ASSERT_TRUE(one.held_out_best && one.held_out_planner);
+  EXPECT_EQ(one.held_out_best->episodes, kHeldOutEpisodes);
+  EXPECT_EQ(one.held_out_planner->episodes, kHeldOutEpisodes);
+  // The same draws for both: the planner's tree re-evaluated as the best is the same figure.
+  if (one.best_genome == *one.planner_genome) EXPECT_TRUE(*one.held_out_best == *one.held_out_planner);
+  c.threads = 2;
+  const EvolveResult two = evolve(testing::tower().problem(0.2), c);
+  EXPECT_TRUE(*one.held_out_best == *two.held_out_best);
+  EXPECT_TRUE(*one.held_out_planner == *two.held_out_planner);
+  // A clean run has nothing to hold out.
+  EXPECT_FALSE(evolve(testing::tower().problem(), small(4, 3)).held_out_best);
+}
+
+}  // namespace
+}  // namespace btforge::ga

@@ -15,6 +15,7 @@ TEST(MpiWire, AUnitReadsBackAsItWasSent) {
   const bt::Vocabulary& v = tower().vocabulary();
   EvaluationBatch batch;
   batch.run_seed = 0xfeedULL;
+  batch.common_draws = true;
   const std::string a = bt::to_genome(tower().solution(), v);
   const std::string b = "s( pick(red,table) place(red,target) )";
   batch.tasks.push_back({a, bt::parse_genome(a, v).tree, 5, 3});
@@ -33,6 +34,7 @@ TEST(MpiWire, AUnitReadsBackAsItWasSent) {
   ASSERT_EQ(decode_unit(text, v, id, back, got), "");
   EXPECT_EQ(id, 77u);
   EXPECT_EQ(back.run_seed, batch.run_seed);
+  EXPECT_TRUE(back.common_draws);
   EXPECT_TRUE(same_settings(got, settings));
   EXPECT_EQ(got.weights.per_millimetre, 1.0 / 3.0);
   EXPECT_EQ(got.distance_weight, 0.7);
@@ -52,9 +54,10 @@ TEST(MpiWire, BadUnitsAreNamed) {
   EpisodeSettings s;
   EXPECT_EQ(decode_unit("", v, id, batch, s), "empty unit");
   EXPECT_NE(decode_unit("x 1 2 3\n", v, id, batch, s).find("bad unit header"), std::string::npos);
-  EXPECT_NE(decode_unit("u 1 2 3 0x1p+0 0x1p+0 0x1p+0 0x1p+0 0x1p+0 0x1p+0 0x0p+0\n0 1 s( nosuch )\n", v, id, batch, s)
-                .find("genome"),
-            std::string::npos);
+  EXPECT_NE(
+      decode_unit("u 1 2 3 0x1p+0 0x1p+0 0x1p+0 0x1p+0 0x1p+0 0x1p+0 0x0p+0 0\n0 1 s( nosuch )\n", v, id, batch, s)
+          .find("genome"),
+      std::string::npos);
 }
 
 TEST(MpiWire, ResultsReadBackExactlyAndOnlyWhole) {
