@@ -412,6 +412,8 @@ CommandRun add_evolve_command(CLI::App& app) {
       ->check(count_in(1, 1'000'000));
   auto* seed = sub->add_option("--seed", opt->seed, "Run seed")->check(seed_value());
   sub->add_option("--selection", opt->ga.selection, "tournament or elitist");
+  sub->add_option("--objective", opt->ga.objective,
+                  "cost (the mean cost) or robust (the goal rate first, then the cost; for disturbed worlds)");
   auto* keep_baseline =
       sub->add_flag("--keep-baseline", opt->keep_baseline, "Keep the planner's tree in every generation");
   auto* world = sub->add_option("--world", opt->world, "symbolic or physics")->capture_default_str();

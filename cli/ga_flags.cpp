@@ -20,6 +20,10 @@ std::optional<ga::GaConfig> ga_config_with_flags(const model::Domain& domain, co
     std::cerr << command << ": error: --from wants planner, random or mixed, not '" << flags.from << "'\n";
     return std::nullopt;
   }
+  if (!flags.objective.empty() && !ga::parse_objective(flags.objective, config.objective)) {
+    std::cerr << command << ": error: --objective wants cost or robust, not '" << flags.objective << "'\n";
+    return std::nullopt;
+  }
   if (!flags.selection.empty() && !ga::parse_selection(flags.selection, config.selection)) {
     std::cerr << command << ": error: --selection wants tournament or elitist, not '" << flags.selection << "'\n";
     return std::nullopt;

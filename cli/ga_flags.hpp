@@ -15,6 +15,7 @@ struct GaFlags {
   std::optional<std::uint64_t> seed;
   std::optional<bool> keep_baseline;
   std::string from, selection;  // --from planner|random|mixed, --selection tournament|elitist
+  std::string objective;        // --objective cost|robust
 };
 
 // The domain's ga: section with the flags over it, range-checked. Prints the section's

@@ -23,6 +23,13 @@ double RunState::cost_of(const std::string& genome) const {
   return s ? s->mean() : std::numeric_limits<double>::infinity();
 }
 
+double RunState::fitness_of(const std::string& genome) const {
+  const CostStats* s = cache.find(genome);
+  if (!s) return std::numeric_limits<double>::infinity();
+  if (config.objective == Objective::Cost) return s->mean();
+  return 1e12 * (1.0 - s->goal_rate()) + s->mean();
+}
+
 void RunState::prune_cache() {
   if (config.cache_generations <= 0) return;
   const std::unordered_set<std::string> keep(population.begin(), population.end());
@@ -293,7 +300,7 @@ CheckpointLoad load_checkpoint(const std::string& dir) {
     nlohmann::json given = j;
     given.erase("checksum");
     // Keys added since: a checkpoint without them resumes as it ran (config_from_json).
-    for (const char* key : {"distance_weight", "cache_generations"})
+    for (const char* key : {"distance_weight", "cache_generations", "objective"})
       if (given.contains("config") && given["config"].is_object() && !given["config"].contains(key))
         again["config"].erase(key);
     // The cache is journaled: its size is checked once the journal is read.

@@ -19,6 +19,20 @@ const char* to_string(Seeding s) {
   return "?";
 }
 
+const char* to_string(Objective o) { return o == Objective::Cost ? "cost" : "robust"; }
+
+bool parse_objective(const std::string& text, Objective& out) {
+  if (text == "cost") {
+    out = Objective::Cost;
+    return true;
+  }
+  if (text == "robust") {
+    out = Objective::Robust;
+    return true;
+  }
+  return false;
+}
+
 bool parse_selection(const std::string& text, SelectionMethod& out) {
   if (text == "tournament") {
     out = SelectionMethod::Tournament;
@@ -201,6 +215,8 @@ ConfigParse read_ga_config(const YAML::Node& ga, const std::string& file, GaConf
         error(v, "ga.selection must be tournament or elitist");
     } else if (key == "from") {
       if (!v.IsScalar() || !parse_seeding(v.Scalar(), c.from)) error(v, "ga.from must be planner, random or mixed");
+    } else if (key == "objective") {
+      if (!v.IsScalar() || !parse_objective(v.Scalar(), c.objective)) error(v, "ga.objective must be cost or robust");
     } else if (key == "keep_baseline") {
       as_bool(c.keep_baseline);
     } else if (key == "allow_identical") {
@@ -224,7 +240,7 @@ ConfigParse read_ga_config(const YAML::Node& ga, const std::string& file, GaConf
     } else {
       error(kv.first, "unknown ga parameter '" + key +
                           "' (known: population elites crossovers mutations generations start_length min_length p_add "
-                          "p_delete p_control p_up_node control_nodes selection from keep_baseline "
+                          "p_delete p_control p_up_node control_nodes selection from objective keep_baseline "
                           "allow_identical attempts episodes max_episodes max_ticks distance_weight cache_generations "
                           "threads seed)");
     }
@@ -254,6 +270,7 @@ nlohmann::json to_json(const GaConfig& c) {
       {"control_nodes", c.control_nodes},
       {"selection", to_string(c.selection)},
       {"from", to_string(c.from)},
+      {"objective", to_string(c.objective)},
       {"keep_baseline", c.keep_baseline},
       {"allow_identical", c.allow_identical},
       {"attempts", c.attempts},
@@ -284,6 +301,8 @@ GaConfig config_from_json(const nlohmann::json& j) {
     throw nlohmann::json::other_error::create(501, "bad selection", &j);
   if (!parse_seeding(j.at("from").get<std::string>(), c.from))
     throw nlohmann::json::other_error::create(501, "bad from", &j);
+  if (j.contains("objective") && !parse_objective(j.at("objective").get<std::string>(), c.objective))
+    throw nlohmann::json::other_error::create(501, "bad objective", &j);
   c.keep_baseline = j.at("keep_baseline").get<bool>();
   c.allow_identical = j.at("allow_identical").get<bool>();
   c.attempts = j.at("attempts").get<int>();

@@ -15,9 +15,14 @@ namespace btforge::ga {
 
 enum class SelectionMethod { Tournament, Elitist };
 enum class Seeding { Planner, Random, Mixed };
+// What selection minimises: the mean cost (the thesis), or robustness: the goal rate first (the
+// tree that reaches the goal in most episodes), then the mean cost (fewest nodes among equals).
+enum class Objective { Cost, Robust };
 
 const char* to_string(SelectionMethod m);
 const char* to_string(Seeding s);
+const char* to_string(Objective o);
+bool parse_objective(const std::string& text, Objective& out);
 bool parse_selection(const std::string& text, SelectionMethod& out);
 bool parse_seeding(const std::string& text, Seeding& out);
 
@@ -38,6 +43,7 @@ struct GaConfig {
   std::vector<std::string> control_nodes = {"s", "f"};  // tokens without '(': s f p pM sm fm
   SelectionMethod selection = SelectionMethod::Tournament;
   Seeding from = Seeding::Planner;
+  Objective objective = Objective::Cost;
   bool keep_baseline = false;    // the planner's tree stays in every generation
   bool allow_identical = false;  // offspring may equal a member of the population
   int attempts = 100;            // tries for an operator to produce a new, valid tree

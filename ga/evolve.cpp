@@ -190,7 +190,7 @@ class Engine {
   std::vector<std::string> breed() {
     const GaConfig& c = s_.config;
     std::vector<double> costs;
-    for (const auto& g : s_.population) costs.push_back(s_.cost_of(g));
+    for (const auto& g : s_.population) costs.push_back(s_.fitness_of(g));
     std::vector<bt::Tree> parents(s_.population.size());
     for (std::size_t i = 0; i < parents.size(); ++i) tree_of(s_.population[i], parents[i]);
 
@@ -308,11 +308,11 @@ class Engine {
     std::size_t best_i = 0;
     for (std::size_t i = 0; i < s_.population.size(); ++i) {
       costs.push_back(s_.cost_of(s_.population[i]));
-      if (costs[i] < costs[best_i]) best_i = i;
+      if (s_.fitness_of(s_.population[i]) < s_.fitness_of(s_.population[best_i])) best_i = i;
     }
     const std::string& champion = s_.population[best_i];
     // Best so far, by the current estimates (in a disturbed world they move as episodes add up).
-    if (s_.best.empty() || s_.cost_of(champion) < s_.cost_of(s_.best)) s_.best = champion;
+    if (s_.best.empty() || s_.fitness_of(champion) < s_.fitness_of(s_.best)) s_.best = champion;
     s_.counters.wall_seconds = wall_base_ + std::chrono::duration<double>(Clock::now() - started_).count();
     GenerationStats row;
     row.generation = s_.generation;
@@ -413,7 +413,7 @@ class Engine {
         r.planner_stats = *st;
       }
       // Never worse than the seed: with estimates that moved, fall back to it.
-      if (!best.empty() && s_.cost_of(*s_.baseline) < s_.cost_of(best)) best = *s_.baseline;
+      if (!best.empty() && s_.fitness_of(*s_.baseline) < s_.fitness_of(best)) best = *s_.baseline;
     }
     if (!best.empty()) {
       r.best_genome = best;

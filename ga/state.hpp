@@ -70,6 +70,9 @@ struct RunState {
   std::uint64_t journal_hash = kJournalHashStart;  // over the committed lines (checkpoint.json holds it)
 
   double cost_of(const std::string& genome) const;
+  // What selection and the best minimise (config.objective): the mean cost, or with Robust the
+  // goal rate first (each missed share of episodes outweighs any cost), then the mean cost.
+  double fitness_of(const std::string& genome) const;
   // Applies config.cache_generations after `generation` completed (no-op when 0).
   void prune_cache();
 };

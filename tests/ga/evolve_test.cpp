@@ -293,3 +293,37 @@ TEST(Evolve, ADisturbedRunReEvaluatesTheBestAndThePlannersTreeOnHeldOutEpisodes)
 
 }  // namespace
 }  // namespace btforge::ga
+
+namespace btforge::ga {
+namespace {
+
+TEST(Evolve, TheRobustObjectiveRanksTheGoalRateBeforeTheCost) {
+  RunState s;
+  CostStats cheap_but_fragile, dear_but_robust;
+  cheap_but_fragile.add({5.0, sim::Outcome::Success, 10, true});
+  cheap_but_fragile.add({85.0, sim::Outcome::Failure, 10, false});
+  dear_but_robust.add({50.0, sim::Outcome::Success, 10, true});
+  dear_but_robust.add({50.0, sim::Outcome::Success, 10, true});
+  s.cache.restore("a", cheap_but_fragile);
+  s.cache.restore("b", dear_but_robust);
+  EXPECT_LT(s.fitness_of("a"), s.fitness_of("b"));  // by the mean cost: 45 against 50
+  s.config.objective = Objective::Robust;
+  EXPECT_LT(s.fitness_of("b"), s.fitness_of("a"));
+  EXPECT_EQ(s.cost_of("b"), 50.0);  // what is reported stays the cost
+}
+
+TEST(Evolve, ARobustRunIsReproducibleAndReportsItsObjective) {
+  GaConfig c = small(2, 5);
+  c.episodes = 2;
+  c.objective = Objective::Robust;
+  const EvolveResult a = evolve(testing::tower().problem(0.2), c);
+  c.threads = 2;
+  const EvolveResult b = evolve(testing::tower().problem(0.2), c);
+  ASSERT_EQ(a.status, EvolveStatus::Finished) << a.message;
+  EXPECT_EQ(a.best_genome, b.best_genome);
+  EXPECT_EQ(to_json(a.config).at("objective"), "robust");
+  EXPECT_EQ(config_from_json(to_json(a.config)).objective, Objective::Robust);
+}
+
+}  // namespace
+}  // namespace btforge::ga
