@@ -26,9 +26,14 @@ inline constexpr int kMaxAttempts = 1'000'000;
 
 enum class SelectionMethod { Tournament, Elitist };
 enum class Seeding { Planner, Random, Mixed };
+// What selection minimises: the mean cost (the thesis), or robustness: the goal rate first (the
+// tree that reaches the goal in most episodes), then the mean cost (fewest nodes among equals).
+enum class Objective { Cost, Robust };
 
 const char* to_string(SelectionMethod m);
 const char* to_string(Seeding s);
+const char* to_string(Objective o);
+bool parse_objective(const std::string& text, Objective& out);
 bool parse_selection(const std::string& text, SelectionMethod& out);
 bool parse_seeding(const std::string& text, Seeding& out);
 
@@ -37,8 +42,10 @@ struct GaConfig {
   int elites = 2;
   int crossovers = 6;
   int mutations = 8;
-  int generations = 200;   // generation 0 (the initial population) counts as one
-  int start_length = 5;    // genes (nodes, up-nodes not counted) of a random initial genome
+  int generations = 200;  // generation 0 (the initial population) counts as one
+  // Genes (nodes, up-nodes not counted) of a random initial genome. The thesis used 5; from
+  // scratch on tower3 (P100 x 500) 10 reaches the goal in 8 of 10 seeds, 5 in 1 (bench/ga).
+  int start_length = 10;
   int min_length = 2;      // offspring with fewer nodes are rejected (the thesis's min_length)
   double p_add = 0.4;      // mutation adds a gene
   double p_delete = 0.3;   // mutation deletes a gene; switch is the rest
@@ -47,11 +54,14 @@ struct GaConfig {
   std::vector<std::string> control_nodes = {"s", "f"};  // tokens without '(': s f p pM sm fm
   SelectionMethod selection = SelectionMethod::Tournament;
   Seeding from = Seeding::Planner;
+  Objective objective = Objective::Cost;
   bool keep_baseline = false;    // the planner's tree stays in every generation
   bool allow_identical = false;  // offspring may equal a member of the population
   int attempts = 100;            // tries for an operator to produce a new, valid tree
-  int episodes = 1;              // K episodes per evaluation (disturbed worlds)
-  int max_episodes = 0;          // re-evaluations accumulate up to this many; 0 = 4 * K
+  // K episodes per evaluation in a disturbed world (a deterministic one runs 1): with one, a tree
+  // that failed its one draw and a tree that was lucky once rank as if that were their rate.
+  int episodes = 10;
+  int max_episodes = 0;  // re-evaluations accumulate up to this many; 0 = 4 * K
   std::uint64_t max_ticks = 1000;
   // When an evaluation episode ends (`until:`, `--until`). The thesis's rule, Status, stays the
   // GA's default: a tree that ever fails pays for it, which selects trees that cover the

@@ -51,7 +51,7 @@ std::vector<std::vector<EpisodeSample>> LocalEvaluator::evaluate(const Evaluatio
   std::vector<std::uint64_t> hashes(batch.tasks.size());
   for (std::size_t t = 0; t < batch.tasks.size(); ++t) {
     out[t].resize(batch.tasks[t].episodes);
-    hashes[t] = sim::stable_hash(batch.tasks[t].genome);
+    hashes[t] = batch.common_draws ? 0 : sim::stable_hash(batch.tasks[t].genome);
     for (std::uint32_t k = 0; k < batch.tasks[t].episodes; ++k) jobs.push_back({t, k});
   }
   const bool finished = impl_->pool.run(
@@ -70,6 +70,10 @@ std::vector<std::vector<EpisodeSample>> LocalEvaluator::evaluate(const Evaluatio
         if (GoalDistance* measure = impl_->distance()) {
           const Distance d = (*measure)(world, r);
           cost += s.weights.per_unmet_goal * d.out_of_order_goals + s.distance_weight * d.relaxed_plan;
+          // Parsimony among trees that reach the goal only: a node that does not change where an
+          // episode ends (a guard, a Fallback round a Sequence) is a free, neutral step on the way
+          // to the next goal, not a loss. Trees that reach the goal still pay per node.
+          if (!r.unmet_goals.empty()) cost -= s.weights.per_node * static_cast<double>(task.tree.size());
         }
         out[job.task][job.k] =
             EpisodeSample{cost, r.outcome, r.ticks, r.unmet_goals.empty() && r.outcome != sim::Outcome::Error};

@@ -192,7 +192,7 @@ class Engine {
   std::vector<std::string> breed() {
     const GaConfig& c = s_.config;
     std::vector<double> costs;
-    for (const auto& g : s_.population) costs.push_back(s_.cost_of(g));
+    for (const auto& g : s_.population) costs.push_back(s_.fitness_of(g));
     std::vector<bt::Tree> parents(s_.population.size());
     for (std::size_t i = 0; i < parents.size(); ++i) tree_of(s_.population[i], parents[i]);
 
@@ -310,11 +310,11 @@ class Engine {
     std::size_t best_i = 0;
     for (std::size_t i = 0; i < s_.population.size(); ++i) {
       costs.push_back(s_.cost_of(s_.population[i]));
-      if (costs[i] < costs[best_i]) best_i = i;
+      if (s_.fitness_of(s_.population[i]) < s_.fitness_of(s_.population[best_i])) best_i = i;
     }
     const std::string& champion = s_.population[best_i];
     // Best so far, by the current estimates (in a disturbed world they move as episodes add up).
-    if (s_.best.empty() || s_.cost_of(champion) < s_.cost_of(s_.best)) s_.best = champion;
+    if (s_.best.empty() || s_.fitness_of(champion) < s_.fitness_of(s_.best)) s_.best = champion;
     s_.counters.wall_seconds = wall_base_ + std::chrono::duration<double>(Clock::now() - started_).count();
     GenerationStats row;
     row.generation = s_.generation;
@@ -415,7 +415,7 @@ class Engine {
         r.planner_stats = *st;
       }
       // Never worse than the seed: with estimates that moved, fall back to it.
-      if (!best.empty() && s_.cost_of(*s_.baseline) < s_.cost_of(best)) best = *s_.baseline;
+      if (!best.empty() && s_.fitness_of(*s_.baseline) < s_.fitness_of(best)) best = *s_.baseline;
     }
     if (!best.empty()) {
       r.best_genome = best;
@@ -424,6 +424,30 @@ class Engine {
       r.best_cost = r.best_stats.mean();
     }
     return r;
+  }
+
+  // The held-out re-evaluation of a disturbed run's best and planner's tree: one stream of episode
+  // seeds for both (EvaluationTask genomes keyed alike), derived from the run seed only.
+  void held_out(EvolveResult& r) {
+    if (s_.deterministic || r.best_genome.empty()) return;
+    EvaluationBatch batch;
+    batch.run_seed = sim::mix_seed(s_.config.seed, sim::stable_hash("held-out episodes"));
+    batch.common_draws = true;
+    batch.tasks.push_back({r.best_genome, r.best, 0, kHeldOutEpisodes});
+    if (r.planner_genome) {
+      bt::Tree planner;
+      if (tree_of(*r.planner_genome, planner).empty())
+        batch.tasks.push_back({*r.planner_genome, planner, 0, kHeldOutEpisodes});
+    }
+    const auto results = evaluator_->evaluate(batch, {});
+    if (results.size() != batch.tasks.size()) return;
+    auto stats = [](const std::vector<EpisodeSample>& samples) {
+      CostStats s;
+      for (const EpisodeSample& e : samples) s.add(e);
+      return s;
+    };
+    r.held_out_best = stats(results[0]);
+    if (results.size() > 1) r.held_out_planner = stats(results[1]);
   }
 
   // The final checkpoint, fsync'ed. Empty on success.
@@ -464,6 +488,7 @@ EvolveResult run_engine(const Problem& problem, RunState& state, const RunOption
     }
   }
   EvolveResult r = engine.result(status, message);
+  if (status == EvolveStatus::Finished) engine.held_out(r);
   if (!options.out_dir.empty() && status != EvolveStatus::InvalidInput && state.generation >= 0) {
     if (std::string e = write_outputs(options.out_dir, r, *problem.vocabulary);
         !e.empty() && r.status != EvolveStatus::IoError) {

@@ -269,3 +269,61 @@ TEST(Evolve, ProgressAndOutputFiles) {
 
 }  // namespace
 }  // namespace btforge::ga
+
+namespace btforge::ga {
+namespace {
+
+TEST(Evolve, ADisturbedRunReEvaluatesTheBestAndThePlannersTreeOnHeldOutEpisodes) {
+  GaConfig c = small(4, 6);
+  c.episodes = 2;
+  const EvolveResult one = evolve(testing::tower().problem(0.2), c);
+  ASSERT_EQ(one.status, EvolveStatus::Finished) << one.message;
+  ASSERT_TRUE(one.held_out_best && one.held_out_planner);
+  EXPECT_EQ(one.held_out_best->episodes, kHeldOutEpisodes);
+  EXPECT_EQ(one.held_out_planner->episodes, kHeldOutEpisodes);
+  // The same draws for both: the planner's tree re-evaluated as the best is the same figure.
+  if (one.best_genome == *one.planner_genome) EXPECT_TRUE(*one.held_out_best == *one.held_out_planner);
+  c.threads = 2;
+  const EvolveResult two = evolve(testing::tower().problem(0.2), c);
+  EXPECT_TRUE(*one.held_out_best == *two.held_out_best);
+  EXPECT_TRUE(*one.held_out_planner == *two.held_out_planner);
+  // A clean run has nothing to hold out.
+  EXPECT_FALSE(evolve(testing::tower().problem(), small(4, 3)).held_out_best);
+}
+
+}  // namespace
+}  // namespace btforge::ga
+
+namespace btforge::ga {
+namespace {
+
+TEST(Evolve, TheRobustObjectiveRanksTheGoalRateBeforeTheCost) {
+  RunState s;
+  CostStats cheap_but_fragile, dear_but_robust;
+  cheap_but_fragile.add({5.0, sim::Outcome::Success, 10, true});
+  cheap_but_fragile.add({85.0, sim::Outcome::Failure, 10, false});
+  dear_but_robust.add({50.0, sim::Outcome::Success, 10, true});
+  dear_but_robust.add({50.0, sim::Outcome::Success, 10, true});
+  s.cache.restore("a", cheap_but_fragile);
+  s.cache.restore("b", dear_but_robust);
+  EXPECT_LT(s.fitness_of("a"), s.fitness_of("b"));  // by the mean cost: 45 against 50
+  s.config.objective = Objective::Robust;
+  EXPECT_LT(s.fitness_of("b"), s.fitness_of("a"));
+  EXPECT_EQ(s.cost_of("b"), 50.0);  // what is reported stays the cost
+}
+
+TEST(Evolve, ARobustRunIsReproducibleAndReportsItsObjective) {
+  GaConfig c = small(2, 5);
+  c.episodes = 2;
+  c.objective = Objective::Robust;
+  const EvolveResult a = evolve(testing::tower().problem(0.2), c);
+  c.threads = 2;
+  const EvolveResult b = evolve(testing::tower().problem(0.2), c);
+  ASSERT_EQ(a.status, EvolveStatus::Finished) << a.message;
+  EXPECT_EQ(a.best_genome, b.best_genome);
+  EXPECT_EQ(to_json(a.config).at("objective"), "robust");
+  EXPECT_EQ(config_from_json(to_json(a.config)).objective, Objective::Robust);
+}
+
+}  // namespace
+}  // namespace btforge::ga
