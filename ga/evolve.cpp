@@ -265,6 +265,13 @@ class Engine {
     const std::uint64_t cap = s_.deterministic ? 1 : static_cast<std::uint64_t>(c.episode_cap());
     EvaluationBatch batch;
     batch.run_seed = c.seed;
+    if (!s_.deterministic) {
+      // Every tree evaluated in a generation meets the same episodes, the generation's own: a
+      // ranking by luck of the draw needs one tree to have met easier episodes than another.
+      // Re-evaluations in later generations add fresh draws.
+      batch.common_draws = true;
+      batch.run_seed = sim::mix_seed(c.seed, static_cast<std::uint64_t>(s_.generation + 1));
+    }
     std::unordered_set<std::string> requested;
     std::uint64_t hits = 0;
     for (std::size_t i = 0; i < genomes.size(); ++i) {
@@ -283,7 +290,7 @@ class Engine {
       EvaluationTask task;
       task.genome = g;
       if (tree_of(g, task.tree).size()) continue;  // cannot happen: every genome came from a tree
-      task.first_episode = have;
+      task.first_episode = batch.common_draws ? 0 : have;
       task.episodes = static_cast<std::uint32_t>(need);
       batch.tasks.push_back(std::move(task));
       requested.insert(g);

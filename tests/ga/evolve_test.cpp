@@ -3,6 +3,8 @@
 #include <atomic>
 #include <filesystem>
 #include <fstream>
+#include <mutex>
+#include <set>
 
 #include "bt/xml.hpp"
 #include "ga/checkpoint.hpp"
@@ -323,6 +325,50 @@ TEST(Evolve, ARobustRunIsReproducibleAndReportsItsObjective) {
   EXPECT_EQ(a.best_genome, b.best_genome);
   EXPECT_EQ(to_json(a.config).at("objective"), "robust");
   EXPECT_EQ(config_from_json(to_json(a.config)).objective, Objective::Robust);
+}
+
+}  // namespace
+}  // namespace btforge::ga
+
+namespace btforge::ga {
+namespace {
+
+// Records the seed of every episode it is reset for.
+class SeedRecorder : public sim::SymbolicWorld {
+ public:
+  SeedRecorder(const model::Grounded& g, std::mutex& m, std::set<std::uint64_t>& seeds)
+      : SymbolicWorld(g), m_(m), seeds_(seeds) {
+    set_action_failure_probability(0.2);
+  }
+  void reset(std::uint64_t seed) override {
+    {
+      std::lock_guard<std::mutex> lock(m_);
+      seeds_.insert(seed);
+    }
+    SymbolicWorld::reset(seed);
+  }
+
+ private:
+  std::mutex& m_;
+  std::set<std::uint64_t>& seeds_;
+};
+
+TEST(Evolve, EveryTreeOfAGenerationMeetsTheSameEpisodesAndTheNextGenerationFreshOnes) {
+  std::mutex m;
+  std::set<std::uint64_t> seeds;
+  Problem p = testing::tower().problem(0.2);
+  p.make_world = [&]() -> std::unique_ptr<sim::EpisodeWorld> {
+    return std::make_unique<SeedRecorder>(testing::tower().grounded, m, seeds);
+  };
+  GaConfig c = small(3, 1);  // generation 0 only: 16 trees
+  c.episodes = 2;
+  ASSERT_EQ(evolve(p, c).status, EvolveStatus::Finished);
+  // Two episode seeds for 16 trees in generation 0, and 200 held-out ones.
+  EXPECT_EQ(seeds.size(), 2u + kHeldOutEpisodes);
+  seeds.clear();
+  c.generations = 2;
+  ASSERT_EQ(evolve(p, c).status, EvolveStatus::Finished);
+  EXPECT_EQ(seeds.size(), 4u + kHeldOutEpisodes);  // generation 1 drew two fresh ones
 }
 
 }  // namespace
