@@ -84,7 +84,8 @@ std::pair<double, double> validate(const ga::Problem& problem, const bt::Tree& t
   ga::EvaluationBatch batch;
   batch.run_seed = 1'000'000 + seed;
   batch.tasks.push_back({bt::to_genome(tree, vocabulary), tree, 0, episodes});
-  ga::LocalEvaluator evaluator(problem.make_world, {problem.weights, max_ticks}, 1);
+  ga::LocalEvaluator evaluator(problem.make_world, {problem.weights, max_ticks, ga::GaConfig{}.distance_weight}, 1,
+                               problem.distance);
   ga::CostStats stats;
   const auto samples = evaluator.evaluate(batch, {});
   for (const auto& sample : samples.at(0)) stats.add(sample);
@@ -107,7 +108,9 @@ Rate evaluations_per_second(const ga::Problem& problem, const bt::Tree& seed, co
     const ga::Mutant m = ga::mutate(seed, genes, {}, rng);
     batch.tasks.push_back({bt::to_genome(m.tree, vocabulary), m.tree, 0, 1});
   }
-  ga::LocalEvaluator evaluator(problem.make_world, {problem.weights, max_ticks}, threads);
+  // With the GA's distance term, as evolve evaluates.
+  ga::LocalEvaluator evaluator(problem.make_world, {problem.weights, max_ticks, ga::GaConfig{}.distance_weight},
+                               threads, problem.distance);
   evaluator.evaluate(batch, {});  // warm-up: worlds built, pages touched
   Rate best;
   for (int rep = 0; rep < 5; ++rep) {
