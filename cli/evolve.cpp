@@ -248,7 +248,8 @@ int evolve(const EvolveOptions& opt, MpiSession* mpi) {
     mo.timeout_seconds = opt.mpi_timeout;
     mo.log = [](const std::string& line) { std::cerr << "btforge evolve: mpi: " << line << '\n'; };
     mpi->evaluator = std::make_unique<ga::mpi::MpiEvaluator>(MPI_COMM_WORLD, mo);
-    mpi->evaluator->set_settings(ga::EpisodeSettings{loaded->domain().cost, max_ticks, until, nullptr, distance_weight});
+    mpi->evaluator->set_settings(
+        ga::EpisodeSettings{loaded->domain().cost, max_ticks, until, nullptr, distance_weight});
     problem.evaluator = mpi->evaluator.get();
   }
 #else

@@ -28,7 +28,8 @@ std::vector<std::string> world_names();
 
 using WorldFactory = ga::WorldFactory;  // ga/episode_pool.hpp
 
-// The episode policy (docs/ARCHITECTURE.md "The action contract", rule 7) as run, evolve and compare take it: --until and
+// The episode policy (docs/ARCHITECTURE.md "The action contract", rule 7) as run, evolve and compare take it: --until
+// and
 // --replan, defined once so the three commands say the same.
 struct PolicyFlags {
   std::string until;  // "goal" or "status"; empty: the command's default

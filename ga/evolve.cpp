@@ -91,11 +91,10 @@ class Engine {
     if (problem_.evaluator) {
       evaluator_ = problem_.evaluator;
     } else {
-      local_ = std::make_unique<LocalEvaluator>(
-          problem_.make_world,
-          EpisodeSettings{problem_.weights, s_.config.max_ticks, s_.config.until, problem_.run_episode,
-                          s_.config.distance_weight},
-          s_.config.threads, problem_.distance);
+      local_ = std::make_unique<LocalEvaluator>(problem_.make_world,
+                                                EpisodeSettings{problem_.weights, s_.config.max_ticks, s_.config.until,
+                                                                problem_.run_episode, s_.config.distance_weight},
+                                                s_.config.threads, problem_.distance);
       evaluator_ = local_.get();
     }
     mutation_.p_add = s_.config.p_add;

@@ -14,12 +14,11 @@ namespace btforge::sim {
 enum class Outcome { Success, Failure, Timeout, Error };
 const char* to_string(Outcome outcome);
 
-// When an episode ends (`--until`, docs/ARCHITECTURE.md "The action contract", rule 7): only once the tree succeeds, ticking a
-// failed tree again each tick as a robot that ticks its tree at 10 Hz does (Goal, the default),
-// or at the first Success or Failure of the root (Status, the thesis's rule). Both end at
-// max_ticks (Timeout), a fault (Error) or a dead end (Failure). Goal also ends at once, as a
-// Failure whose reason starts "stuck:", when ticking again cannot change anything: the root
-// failed in a tick that began and ended with no action running, in a world that is quiescent.
+// When an episode ends (`--until`, docs/ARCHITECTURE.md "The action contract", rule 7): only once the tree succeeds,
+// ticking a failed tree again each tick as a robot that ticks its tree at 10 Hz does (Goal, the default), or at the
+// first Success or Failure of the root (Status, the thesis's rule). Both end at max_ticks (Timeout), a fault (Error) or
+// a dead end (Failure). Goal also ends at once, as a Failure whose reason starts "stuck:", when ticking again cannot
+// change anything: the root failed in a tick that began and ended with no action running, in a world that is quiescent.
 // Such a tick reads the state and makes starts that fail (which change nothing), so every later
 // tick would repeat it; a dead tree costs one tick, as under Status.
 enum class Until { Status, Goal };

@@ -84,8 +84,9 @@ std::pair<double, double> validate(const ga::Problem& problem, const bt::Tree& t
   ga::EvaluationBatch batch;
   batch.run_seed = 1'000'000 + seed;
   batch.tasks.push_back({bt::to_genome(tree, vocabulary), tree, 0, episodes});
-  ga::LocalEvaluator evaluator(problem.make_world, {problem.weights, max_ticks, ga::GaConfig{}.distance_weight}, 1,
-                               problem.distance);
+  ga::LocalEvaluator evaluator(
+      problem.make_world, {problem.weights, max_ticks, sim::Until::Status, nullptr, ga::GaConfig{}.distance_weight}, 1,
+      problem.distance);
   ga::CostStats stats;
   const auto samples = evaluator.evaluate(batch, {});
   for (const auto& sample : samples.at(0)) stats.add(sample);
@@ -109,8 +110,9 @@ Rate evaluations_per_second(const ga::Problem& problem, const bt::Tree& seed, co
     batch.tasks.push_back({bt::to_genome(m.tree, vocabulary), m.tree, 0, 1});
   }
   // With the GA's distance term, as evolve evaluates.
-  ga::LocalEvaluator evaluator(problem.make_world, {problem.weights, max_ticks, ga::GaConfig{}.distance_weight},
-                               threads, problem.distance);
+  ga::LocalEvaluator evaluator(
+      problem.make_world, {problem.weights, max_ticks, sim::Until::Status, nullptr, ga::GaConfig{}.distance_weight},
+      threads, problem.distance);
   evaluator.evaluate(batch, {});  // warm-up: worlds built, pages touched
   Rate best;
   for (int rep = 0; rep < 5; ++rep) {

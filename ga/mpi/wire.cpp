@@ -59,8 +59,8 @@ std::string decode_unit(const std::string& text, const bt::Vocabulary& vocabular
   {
     std::istringstream head(line);
     std::string w[7], until;
-    head >> word >> id >> batch.run_seed >> settings.max_ticks >> until >> w[0] >> w[1] >> w[2] >> w[3] >> w[4] >> w[5] >>
-        w[6] >> batch.common_draws;
+    head >> word >> id >> batch.run_seed >> settings.max_ticks >> until >> w[0] >> w[1] >> w[2] >> w[3] >> w[4] >>
+        w[5] >> w[6] >> batch.common_draws;
     if (!head || word != "u" || !sim::parse_until(until, settings.until)) return "bad unit header '" + line + "'";
     model::CostWeights& c = settings.weights;
     double* fields[6] = {&c.per_millimetre, &c.per_node, &c.per_unmet_goal, &c.failure, &c.timeout, &c.per_tick};
@@ -123,9 +123,8 @@ bool decode_results(const char* data, std::size_t bytes, std::size_t expected, s
 bool same_settings(const EpisodeSettings& a, const EpisodeSettings& b) {
   const model::CostWeights &x = a.weights, &y = b.weights;
   return a.max_ticks == b.max_ticks && a.until == b.until && a.distance_weight == b.distance_weight &&
-         x.per_millimetre == y.per_millimetre &&
-         x.per_node == y.per_node && x.per_unmet_goal == y.per_unmet_goal && x.failure == y.failure &&
-         x.timeout == y.timeout && x.per_tick == y.per_tick;
+         x.per_millimetre == y.per_millimetre && x.per_node == y.per_node && x.per_unmet_goal == y.per_unmet_goal &&
+         x.failure == y.failure && x.timeout == y.timeout && x.per_tick == y.per_tick;
 }
 
 }  // namespace btforge::ga::mpi

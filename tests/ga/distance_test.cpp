@@ -71,11 +71,13 @@ TEST(Distance, ARandomTreeThatPicksTheFirstBrickCostsLessThanOneThatDoesNothing)
   batch.tasks.push_back({tower().text(nothing), nothing, 0, 1});
   batch.tasks.push_back({tower().text(picks), picks, 0, 1});
   const WorldFactory worlds = [] { return std::make_unique<sim::SymbolicWorld>(tower().grounded); };
-  LocalEvaluator with(worlds, {tower().domain.cost, 1000, sim::Until::Status, nullptr, 10.0}, 1, relaxed_plan_distance(tower().grounded));
+  LocalEvaluator with(worlds, {tower().domain.cost, 1000, sim::Until::Status, nullptr, 10.0}, 1,
+                      relaxed_plan_distance(tower().grounded));
   const auto samples = with.evaluate(batch, {});
   EXPECT_NEAR(samples.at(0).at(0).cost - samples.at(1).at(0).cost, 10.0, 1e-9);  // one relaxed step
   // Weight 0 is the thesis's cost.
-  LocalEvaluator without(worlds, {tower().domain.cost, 1000, sim::Until::Status, nullptr, 0.0}, 1, relaxed_plan_distance(tower().grounded));
+  LocalEvaluator without(worlds, {tower().domain.cost, 1000, sim::Until::Status, nullptr, 0.0}, 1,
+                         relaxed_plan_distance(tower().grounded));
   const auto plain = without.evaluate(batch, {});
   EXPECT_NEAR(plain.at(0).at(0).cost, plain.at(1).at(0).cost, 1e-9);
 }
@@ -85,7 +87,8 @@ TEST(Distance, TheSolutionCostsItsNodesOnly) {
   EvaluationBatch batch;
   batch.tasks.push_back({tower().text(t), t, 0, 1});
   LocalEvaluator evaluator([] { return std::make_unique<sim::SymbolicWorld>(tower().grounded); },
-                           {tower().domain.cost, 1000, sim::Until::Status, nullptr, 10.0}, 1, relaxed_plan_distance(tower().grounded));
+                           {tower().domain.cost, 1000, sim::Until::Status, nullptr, 10.0}, 1,
+                           relaxed_plan_distance(tower().grounded));
   EXPECT_NEAR(evaluator.evaluate(batch, {}).at(0).at(0).cost, 0.1 * static_cast<double>(t.size()), 1e-9);
 }
 

@@ -284,7 +284,9 @@ TEST(Evolve, ADisturbedRunReEvaluatesTheBestAndThePlannersTreeOnHeldOutEpisodes)
   EXPECT_EQ(one.held_out_best->episodes, kHeldOutEpisodes);
   EXPECT_EQ(one.held_out_planner->episodes, kHeldOutEpisodes);
   // The same draws for both: the planner's tree re-evaluated as the best is the same figure.
-  if (one.best_genome == *one.planner_genome) EXPECT_TRUE(*one.held_out_best == *one.held_out_planner);
+  if (one.best_genome == *one.planner_genome) {
+    EXPECT_TRUE(*one.held_out_best == *one.held_out_planner);
+  }
   c.threads = 2;
   const EvolveResult two = evolve(testing::tower().problem(0.2), c);
   EXPECT_TRUE(*one.held_out_best == *two.held_out_best);

@@ -56,10 +56,10 @@ TEST(MpiWire, BadUnitsAreNamed) {
   EpisodeSettings s;
   EXPECT_EQ(decode_unit("", v, id, batch, s), "empty unit");
   EXPECT_NE(decode_unit("x 1 2 3\n", v, id, batch, s).find("bad unit header"), std::string::npos);
-  EXPECT_NE(
-      decode_unit("u 1 2 3 status 0x1p+0 0x1p+0 0x1p+0 0x1p+0 0x1p+0 0x1p+0 0x0p+0 0\n0 1 s( nosuch )\n", v, id, batch, s)
-          .find("genome"),
-      std::string::npos);
+  EXPECT_NE(decode_unit("u 1 2 3 status 0x1p+0 0x1p+0 0x1p+0 0x1p+0 0x1p+0 0x1p+0 0x0p+0 0\n0 1 s( nosuch )\n", v, id,
+                        batch, s)
+                .find("genome"),
+            std::string::npos);
 }
 
 TEST(MpiWire, ResultsReadBackExactlyAndOnlyWhole) {
