@@ -132,7 +132,10 @@ TEST(CheckpointValidation, AHugeJournalLengthOrAnEndlessCheckpointIsAnError) {
 TEST(CheckpointValidation, InfiniteCostsAreJournalledAndResumed) {
   const std::string dir = temp_dir("infinite_costs");
   Problem p = tower().problem();
-  p.weights.per_node = 1e200;  // a cost of ~1e201, its square infinite
+  // Every cost ~1e200 or more, its square infinite: per node for a tree that reaches the goal,
+  // per unmet goal literal for one that does not (ga/evaluation.cpp counts nodes only then).
+  p.weights.per_node = 1e200;
+  p.weights.per_unmet_goal = 1e200;
   RunOptions o;
   o.out_dir = dir;
   ASSERT_EQ(evolve(p, small_config(), o).status, EvolveStatus::Finished);

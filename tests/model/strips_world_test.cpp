@@ -316,7 +316,9 @@ TEST(StripsWorldContract, SkippingQuietTicksLeavesEpisodesUnchanged) {
     EXPECT_EQ(sa, sb) << genome;
     EXPECT_EQ(stepped.state(), skipped.state()) << genome;
     EXPECT_EQ(stepped.executed(), skipped.executed()) << genome;
-    if (std::string(genome).rfind("p(", 0) != 0) EXPECT_GT(skips, 0u) << genome;
+    if (std::string(genome).rfind("p(", 0) != 0) {
+      EXPECT_GT(skips, 0u) << genome;
+    }
   }
 }
 
