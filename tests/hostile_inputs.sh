@@ -153,6 +153,28 @@ check "convert -o a directory" 2 "is a directory" none -- convert "$BOX/d.pddl" 
 # The input names go into the YAML's header comment: a carriage return there would end it.
 cp "$BOX/d.pddl" "$BOX/cr"$'\r'"ga: {bogus: 1}"$'\r'".pddl"
 check "convert: a CR in an input's name" 0 "" "$BOX/cr.yaml" -- convert "$BOX/cr"$'\r'"ga: {bogus: 1}"$'\r'".pddl" "$BOX/p.pddl" -o "$BOX/cr.yaml"
+
+# The PDDL reader on big and hostile problems: 100k bad atoms give a bounded error list, not
+# 100k lines; a 4.6 MB :init of 200k atoms over 100k objects is read (it took over 120 s when
+# the duplicate check was linear; the case's 60 s timeout is only a hang guard); a token with an
+# ESC sequence is shown escaped, never raw.
+# door_problem N OBJECTS FORMAT > FILE: the door problem with N more atoms printf(FORMAT, i, i) in
+# :init, and objects c1..cN when OBJECTS is 1 (awk prints them piece by piece: no huge argument).
+door_problem() {
+  awk -v n="$1" -v objs="$2" -v fmt="$3" '
+    objs && index($0, "cup - item") { sub(/cup - item/, "cup"); printf "%s", $0; for (i = 1; i <= n; i++) printf " c%d", i; print " - item"; next }
+    index($0, "(hand-free))") { sub(/\(hand-free\)\)/, "(hand-free)"); printf "%s", $0; for (i = 1; i <= n; i++) printf " " fmt, i, i; print ")"; next }
+    { print }' domains/pddl/door-problem.pddl
+}
+door_problem 100000 0 "(no-such-predicate c%d)" >"$BOX/bad-atoms.pddl"
+check "check: 100k bad PDDL atoms give a bounded error list" 2 "... and 99900 more errors" none -- \
+  check domains/pddl/door-domain.pddl "$BOX/bad-atoms.pddl"
+door_problem 100000 1 "(item-in c%d hall) (carrying c%d)" >"$BOX/many-atoms.pddl"
+check "check: a PDDL :init of 200k atoms is read" 0 "" none -- \
+  check domains/pddl/door-domain.pddl "$BOX/many-atoms.pddl"
+door_problem 1 0 "(no"$'\e'"[2Jsuch)" >"$BOX/esc-token.pddl"
+check "check: an ESC in a PDDL token is shown escaped" 2 "'no\\x1b[2jsuch'" none -- \
+  check domains/pddl/door-domain.pddl "$BOX/esc-token.pddl"
 if selected "convert: a CR"; then
   grep -q $'\r' "$BOX/cr.yaml" && { echo "FAIL a carriage return reached the converted YAML"; failures=$((failures + 1)); }
   "$BTFORGE" check "$BOX/cr.yaml" >/dev/null 2>&1 || { echo "FAIL the converted YAML does not check"; failures=$((failures + 1)); }
