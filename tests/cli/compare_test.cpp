@@ -288,8 +288,9 @@ TEST(CompareReport, HostileTextStaysInertInTheScriptAndTheReport) {
   std::string line;
   while (std::getline(lines, line)) {
     EXPECT_NE(line.rfind("!", 0), 0u) << line;  // a shell command
-    if (line.find("PWNED") != std::string::npos)
+    if (line.find("PWNED") != std::string::npos) {
       EXPECT_NE(line.find("'gp\\x0a!touch PWNED"), std::string::npos) << line;  // inside a string
+    }
     EXPECT_EQ(line.find('\x1b'), std::string::npos) << line;
   }
   EXPECT_NE(script.find("'gp\\x0a!touch PWNED\\x0a#''`id`\\x1b[2J</script>"), std::string::npos) << script;
