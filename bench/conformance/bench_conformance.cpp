@@ -20,13 +20,14 @@
 // whether the goal holds at the end.
 #include <algorithm>
 #include <cstdio>
-#include <cstdlib>
 #include <ctime>
 #include <map>
 #include <memory>
 #include <set>
 #include <string>
 #include <vector>
+
+#include <CLI/CLI.hpp>
 
 #include "bt/genome.hpp"
 #include "ga/config.hpp"
@@ -354,44 +355,27 @@ int agree(std::vector<Scene>& scenes, int n, std::uint64_t seed, std::uint64_t m
 }  // namespace
 
 int main(int argc, char** argv) {
-  if (argc < 2) {
-    std::fprintf(stderr, "usage: bench_conformance calibrate|agree [options]\n");
-    return 2;
-  }
-  const std::string mode = argv[1];
+  CLI::App app{"The symbolic world against the physics world, tree by tree (bench/RESULTS.md, \"Conformance\")"};
+  app.require_subcommand(1);
   std::vector<std::string> paths;
   int trees = 500;
   std::uint64_t seed = 1, max_ticks = 1000;
-  sim::Until until = sim::Until::Goal;
-  bool unit = false, verbose = false;
-  for (int i = 2; i < argc; ++i) {
-    const std::string a = argv[i];
-    auto next = [&]() -> std::string {
-      if (i + 1 >= argc) {
-        std::fprintf(stderr, "%s needs a value\n", a.c_str());
-        std::exit(2);
-      }
-      return argv[++i];
-    };
-    if (a == "--domain")
-      paths.push_back(next());
-    else if (a == "--trees")
-      trees = std::atoi(next().c_str());
-    else if (a == "--seed")
-      seed = std::strtoull(next().c_str(), nullptr, 10);
-    else if (a == "--max-ticks")
-      max_ticks = std::strtoull(next().c_str(), nullptr, 10);
-    else if (a == "--until")
-      until = next() == "status" ? sim::Until::Status : sim::Until::Goal;
-    else if (a == "--timing")
-      unit = next() == "unit";
-    else if (a == "--verbose")
-      verbose = true;
-    else {
-      std::fprintf(stderr, "unknown option %s\n", a.c_str());
-      return 2;
-    }
-  }
+  std::string until_name = "goal", timing = "calibrated";
+  bool verbose = false;
+  CLI::App* calibrate_cmd = app.add_subcommand("calibrate", "skill ticks to effects and to Success in physics");
+  CLI::App* agree_cmd = app.add_subcommand("agree", "goal reached or not, in both worlds, for many trees");
+  for (CLI::App* c : {calibrate_cmd, agree_cmd})
+    c->add_option("--domain", paths, "scene files (default: tower3, tower5, towers2x3)")->check(CLI::ExistingFile);
+  agree_cmd->add_option("--trees", trees, "distinct trees per scene")->check(CLI::Range(1, 1'000'000));
+  agree_cmd->add_option("--seed", seed, "seed of the GA runs, mutants and random trees");
+  agree_cmd->add_option("--max-ticks", max_ticks, "tick limit of an episode")->check(CLI::Range(1, 10'000'000));
+  agree_cmd->add_option("--until", until_name, "episode policy")->check(CLI::IsMember({"goal", "status"}));
+  agree_cmd->add_option("--timing", timing, "symbolic action timings: calibrated, or unit (one tick, the rule before)")
+      ->check(CLI::IsMember({"calibrated", "unit"}));
+  agree_cmd->add_flag("--verbose", verbose, "print every tree");
+  CLI11_PARSE(app, argc, argv);
+  const sim::Until until = until_name == "status" ? sim::Until::Status : sim::Until::Goal;
+  const bool unit = timing == "unit";
   if (paths.empty())
     for (const char* d : {"tower3", "tower5", "towers2x3"})
       paths.push_back(std::string(BTFORGE_SOURCE_DIR) + "/domains/" + d + ".yaml");
@@ -400,8 +384,6 @@ int main(int argc, char** argv) {
     scenes[i].path = paths[i];
     if (!load(scenes[i])) return 2;
   }
-  if (mode == "calibrate") return calibrate(scenes);
-  if (mode == "agree") return agree(scenes, trees, seed, max_ticks, until, unit, verbose);
-  std::fprintf(stderr, "unknown mode %s\n", mode.c_str());
-  return 2;
+  if (calibrate_cmd->parsed()) return calibrate(scenes);
+  return agree(scenes, trees, seed, max_ticks, until, unit, verbose);
 }
