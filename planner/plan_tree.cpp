@@ -65,10 +65,13 @@ class Builder {
     const std::size_t steps = hi - lo;
     if (steps == 0) return seq(conditions(lo));
     if (steps <= chain_capacity(budget) || budget < 4) return chain(lo, hi);
-    // Left part as large as its depth allows (no guard at this level), the rest on the right.
+    // The right part a plain chain as long as its depth allows (its guard here costs its R_j
+    // once, and a chain adds nothing more), longer only when the left part would not fit.
     const auto& cap = capacities();
-    const std::size_t left = std::max<std::size_t>(1, std::min(steps - 1, cap[static_cast<std::size_t>(budget - 2)]));
-    const std::size_t p = lo + left;
+    const std::size_t left_cap = cap[static_cast<std::size_t>(budget - 2)];
+    std::size_t right = std::max(chain_capacity(budget - 1), steps > left_cap ? steps - left_cap : 0);
+    right = std::max<std::size_t>(1, std::min(right, steps - 1));
+    const std::size_t p = hi - right;
     // Sequence( Fallback(R_hi, R_{hi-1}, ..., R_p, Achieve(lo, p)), Achieve(p, hi) ): the guard
     // sends a state already in [p, hi] straight to the right part, and the left part's Success
     // (R_p holds) continues into it within the tick.

@@ -161,7 +161,7 @@ TEST(PlanTree, LongPlansStayShallowAndReachTheGoal) {
   ASSERT_EQ(plan.size(), static_cast<std::size_t>(n));
   const bt::Tree tree = tree_from_plan(g, g.goal, plan);
   EXPECT_LE(static_cast<std::size_t>(tree.depth()), kPlanTreeMaxDepth);
-  EXPECT_LT(tree.size(), static_cast<std::size_t>(20 * n));
+  EXPECT_LT(tree.size(), static_cast<std::size_t>(6 * n));  // 1,543 nodes: a flat Fallback would have some 900
   for (EffectTiming timing : {EffectTiming::AtCompletion, EffectTiming::AtSuccess}) {
     std::string problem;
     EXPECT_TRUE(run_checked(g, tree, model::initial_state(g), timing, 4 * n, problem)) << problem;
