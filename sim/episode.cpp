@@ -52,15 +52,25 @@ EpisodeResult run_episode(const bt::Tree& tree, EpisodeWorld& world, const Episo
   bt::Status status = bt::Status::Idle;  // the root after the last tick of the tree
   bt::Status before = bt::Status::Idle;  // and after the one before it
   SettlePause settle(options.settle_ticks);
+  std::uint64_t skipped_visits = 0;  // the visits the skipped ticks would have made
   while (result.ticks < options.max_ticks) {
     bool ticked = false;
+    std::uint64_t tick_visits = 0;
     if (settle.pauses(world)) {
       world.advance();
     } else {
+      const std::uint64_t visits_before = executor.visits();
       before = std::exchange(status, executor.tick(world));
+      tick_visits = executor.visits() - visits_before;
       ticked = true;
     }
     ++result.ticks;
+    // Ticks that would repeat this one exactly (same visits, no status change to trace).
+    if (ticked && status == bt::Status::Running && result.ticks < options.max_ticks) {
+      const std::uint64_t skipped = world.skip_quiet_ticks(options.max_ticks - result.ticks);
+      result.ticks += skipped;
+      skipped_visits += skipped * tick_visits;
+    }
     if (std::string fault = world.fault(); !fault.empty()) {
       result.outcome = Outcome::Error;
       result.reason = std::move(fault);
@@ -96,7 +106,7 @@ EpisodeResult run_episode(const bt::Tree& tree, EpisodeWorld& world, const Episo
     }
   }
   if (result.outcome != Outcome::Error) executor.halt_all(world);
-  result.node_visits = executor.visits();
+  result.node_visits = executor.visits() + skipped_visits;
   result.sim_seconds = static_cast<double>(result.ticks) * bt::kTickSeconds;
   world.report(result);
   result.cost = episode_cost(result, tree.size(), weights);

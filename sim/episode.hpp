@@ -87,6 +87,13 @@ class EpisodeWorld : public bt::World {
   // for other worlds. Replanning reads its state and executed actions (replan/replan.cpp), so a
   // wrapper that hid it would change how an episode runs.
   virtual const SymbolicWorld* symbolic() const { return nullptr; }
+  // Jumps over at most `most` coming ticks that would repeat the tick that just ended exactly
+  // (the tree resumes the one running action and nothing changes) and says how many; 0 where the
+  // world cannot tell. run_episode then counts them as ticked: same outcome, ticks and cost.
+  virtual std::uint64_t skip_quiet_ticks(std::uint64_t most) {
+    (void)most;
+    return 0;
+  }
 };
 
 // The "stuck" test of Until::Goal for one tick. `before` is the root's status after the previous

@@ -2,6 +2,7 @@
 // The STRIPS world of episodes: model::StripsWorld's ticking rules (model/strips_world.hpp) plus
 // random action failures drawn from the episode's seed, the calibrated default timings
 // (default_timings below), and the episode report. Deterministic unless disturbances are on.
+#include <algorithm>
 #include <cstdint>
 #include <random>
 #include <string>
@@ -50,6 +51,11 @@ class SymbolicWorld : public EpisodeWorld {
   // model::StripsWorld::quiet_ticks and skip: ticks an episode may jump over exactly.
   std::uint64_t quiet_ticks() const { return strips_.quiet_ticks(); }
   void skip(std::uint64_t ticks) { strips_.skip(ticks); }
+  std::uint64_t skip_quiet_ticks(std::uint64_t most) override {
+    const std::uint64_t n = std::min(most, strips_.quiet_ticks());
+    strips_.skip(n);
+    return n;
+  }
   std::string last_failure() const { return strips_.last_failure(); }
 
   bool evaluate(bt::LeafId condition) override { return strips_.holds(condition); }

@@ -234,3 +234,65 @@ TEST(EpisodeUntil, ARandomFailureIsNotStuck) {
 
 }  // namespace
 }  // namespace btforge
+
+namespace btforge {
+namespace {
+
+// The symbolic world with its exact skip-ahead turned off, counting the ticks it really steps.
+class SteppedWorld : public sim::SymbolicWorld {
+ public:
+  using sim::SymbolicWorld::SymbolicWorld;
+  std::uint64_t skip_quiet_ticks(std::uint64_t) override { return 0; }
+};
+class CountingWorld : public sim::SymbolicWorld {
+ public:
+  using sim::SymbolicWorld::SymbolicWorld;
+  void advance() override {
+    ++advances;
+    sim::SymbolicWorld::advance();
+  }
+  std::uint64_t advances = 0;
+};
+
+// run_episode jumps over the ticks in which the tree only resumes the running action: the same
+// outcome, ticks, cost, actions, reason and node visits as ticking each of them, and fewer ticks
+// actually stepped.
+TEST(Episode, SkippedQuietTicksChangeNothing) {
+  const std::vector<std::string> genomes = {
+      testing::slurp(std::string(BTFORGE_SOURCE_DIR) + "/tests/data/tower3.solution.genome"),
+      "s( pick(red,table) place(red,target) )",
+      "f( s( hand_empty pick(red,table) ) s( holding(red) place(red,target) ) )",
+      "p( pick(red,table) pick(green,table) )",
+      "sm( pick(red,table) place(red,target) pick(green,table) place(green,red) )",
+      "f( on(red,target) s( f( holding(red) pick(red,table) ) place(red,target) ) )"};
+  std::uint64_t stepped_total = 0, ticks_total = 0;
+  for (const auto& genome : genomes)
+    for (sim::Until until : {sim::Until::Goal, sim::Until::Status})
+      for (std::uint64_t seed = 1; seed <= 10; ++seed) {
+        const bt::Tree tree = tower().tree(genome);
+        sim::EpisodeOptions o;
+        o.until = until;
+        o.seed = sim::episode_seed(seed, 0);
+        o.max_ticks = 400;
+        SteppedWorld a(tower().grounded);
+        CountingWorld b(tower().grounded);
+        a.set_action_failure_probability(0.2);
+        b.set_action_failure_probability(0.2);
+        const auto ra = sim::run_episode(tree, a, o, tower().domain.cost);
+        const auto rb = sim::run_episode(tree, b, o, tower().domain.cost);
+        const std::string at = genome + " seed " + std::to_string(seed);
+        EXPECT_EQ(ra.outcome, rb.outcome) << at;
+        EXPECT_EQ(ra.ticks, rb.ticks) << at;
+        EXPECT_EQ(ra.cost, rb.cost) << at;
+        EXPECT_EQ(ra.executed_actions, rb.executed_actions) << at;
+        EXPECT_EQ(ra.reason, rb.reason) << at;
+        EXPECT_EQ(ra.node_visits, rb.node_visits) << at;
+        EXPECT_EQ(ra.tree_failures, rb.tree_failures) << at;
+        stepped_total += b.advances;
+        ticks_total += rb.ticks;
+      }
+  EXPECT_LT(stepped_total, ticks_total);  // without the skip-ahead every tick is stepped
+}
+
+}  // namespace
+}  // namespace btforge
