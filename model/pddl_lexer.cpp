@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cstring>
 
 #include "bt/tree_parse.hpp"
 
@@ -50,83 +51,164 @@ std::string shown(const std::string& token, bool quoted) {
   return out;
 }
 
-bool parse_sexpr(const std::string& text, const FileName& file, SExpr& out, std::vector<Diagnostic>& diags) {
+namespace detail {
+
+SourceLoc TreeData::loc_at(std::uint32_t pos) const {
+  // Lines count the '\n' before `pos`, columns its bytes after the last one (a byte order mark
+  // does not count), as the lexer counted them when it kept a line and a column per token.
+  const auto nl = std::lower_bound(newlines.begin(), newlines.end(), pos);
+  const std::uint32_t line_start = nl == newlines.begin() ? start : *(nl - 1) + 1;
+  return SourceLoc{file, static_cast<int>(nl - newlines.begin()) + 1, static_cast<int>(pos - line_start) + 1};
+}
+
+}  // namespace detail
+
+namespace {
+
+bool is_space(char c) { return std::isspace(static_cast<unsigned char>(c)) != 0; }
+
+// The end of the atom that starts at text[i]. A '?' inside a name starts a variable:
+// "(aircraft?a)" is (aircraft ?a), as IPC files write.
+std::size_t atom_end(const char* text, std::size_t i, std::size_t n) {
+  const std::size_t from = i;
+  while (i < n && !is_space(text[i]) && text[i] != '(' && text[i] != ')' && text[i] != ';' &&
+         !(text[i] == '?' && i > from))
+    ++i;
+  return i;
+}
+
+// Past the spaces and comments at text[i]; each '\n' passed goes to `newline`.
+template <class Newline>
+std::size_t skip_blank(const char* text, std::size_t i, std::size_t n, Newline&& newline) {
+  while (i < n) {
+    if (text[i] == ';') {
+      while (i < n && text[i] != '\n') ++i;
+    } else if (is_space(text[i])) {
+      if (text[i] == '\n') newline(i);
+      ++i;
+    } else {
+      break;
+    }
+  }
+  return i;
+}
+
+}  // namespace
+
+// Two passes over the text: the first checks the balance and counts each list's elements, so the
+// second can lay every list's elements side by side in one array sized once.
+bool parse_sexpr(const std::string& text, const FileName& file, Tree& out, std::vector<Diagnostic>& diags) {
+  out.data_.reset();
+  auto data = std::make_unique<detail::TreeData>();
+  detail::TreeData& t = *data;
+  t.file = file;
+  const std::size_t n = text.size();
   auto error = [&](SourceLoc loc, std::string msg) {
     diags.push_back(Diagnostic{Severity::Error, std::move(loc), std::move(msg)});
     return false;
   };
-  int line = 1, column = 1;
-  std::size_t i = 0;
-  const std::size_t n = text.size();
+  // Offsets are 31 bits (the top bit of a node's position marks a list).
+  if (n >= detail::kListBit)
+    return error(SourceLoc{file, 0, 0}, "the file is too large for the PDDL reader (at most 2 GiB)");
   // Skips a UTF-8 byte order mark: editors on Windows write one.
-  if (text.compare(0, 3, "\xEF\xBB\xBF") == 0) i = 3;
-  std::vector<SExpr> stack;  // open lists, innermost last
+  std::size_t i = text.compare(0, 3, "\xEF\xBB\xBF") == 0 ? 3 : 0;
+  const std::size_t begin = i;
+  t.start = static_cast<std::uint32_t>(begin);
+  t.text = text.data();
+  for (std::size_t k = begin; k < n; ++k)
+    if (std::tolower(static_cast<unsigned char>(text[k])) != static_cast<unsigned char>(text[k])) {
+      t.lowered = text;
+      for (std::size_t j = k; j < n; ++j)
+        t.lowered[j] = static_cast<char>(std::tolower(static_cast<unsigned char>(t.lowered[j])));
+      t.text = t.lowered.data();
+      break;
+    }
+  const char* s = t.text;
+  // Upper bounds (a '(' or '\n' in a comment counts too), so neither table grows by doubling.
+  t.lists.reserve(static_cast<std::size_t>(std::count(s + begin, s + n, '(')));
+  t.newlines.reserve(static_cast<std::size_t>(std::count(s + begin, s + n, '\n')));
+  const auto at = [&](std::size_t pos) { return t.loc_at(static_cast<std::uint32_t>(pos)); };
+  const auto note_newline = [&](std::size_t k) { t.newlines.push_back(static_cast<std::uint32_t>(k)); };
+
+  // Pass 1: balance, nesting, one definition; each list's element count and ')'.
+  // Indices in t.lists of the open lists, innermost last; an open list's `end` holds its '(' until
+  // its ')' is met, for the error about a '(' never closed.
+  std::vector<std::uint32_t> opened;
+  std::size_t node_count = 2;  // the tree's address and the root
   bool have_root = false;
-  auto advance = [&](char c) {
-    if (c == '\n') {
-      ++line;
-      column = 1;
-    } else {
-      ++column;
-    }
-  };
-  while (i < n) {
-    const char c = text[i];
-    if (std::isspace(static_cast<unsigned char>(c))) {
-      advance(c);
-      ++i;
-      continue;
-    }
-    if (c == ';') {
-      while (i < n && text[i] != '\n') {
-        ++i;
-        ++column;
-      }
-      continue;
-    }
-    const SourceLoc loc{file, line, column};
-    if (c == ')' && stack.empty()) return error(loc, "')' without a matching '('");
-    if (have_root && stack.empty()) return error(loc, "unexpected text after the closing ')' of the definition");
+  while ((i = skip_blank(s, i, n, note_newline)) < n) {
+    const char c = s[i];
+    if (c == ')' && opened.empty()) return error(at(i), "')' without a matching '('");
+    if (have_root && opened.empty()) return error(at(i), "unexpected text after the closing ')' of the definition");
     if (c == '(') {
-      if (static_cast<int>(stack.size()) >= kMaxNesting)
-        return error(loc, "parentheses nested deeper than " + std::to_string(kMaxNesting) + " levels");
-      SExpr list;
-      list.is_list = true;
-      list.loc = loc;
-      stack.push_back(std::move(list));
-      advance(c);
+      if (static_cast<int>(opened.size()) >= kMaxNesting)
+        return error(at(i), "parentheses nested deeper than " + std::to_string(kMaxNesting) + " levels");
+      if (!opened.empty()) ++t.lists[opened.back()].count;
+      opened.push_back(static_cast<std::uint32_t>(t.lists.size()));
+      t.lists.push_back(detail::ListSpan{0, 0, static_cast<std::uint32_t>(i)});
       ++i;
       continue;
     }
     if (c == ')') {
-      if (stack.empty()) return error(loc, "')' without a matching '('");
-      SExpr done = std::move(stack.back());
-      stack.pop_back();
-      done.end = loc;
-      advance(c);
+      t.lists[opened.back()].end = static_cast<std::uint32_t>(i);
+      opened.pop_back();
+      have_root = opened.empty();
       ++i;
-      if (stack.empty()) {
-        out = std::move(done);
-        have_root = true;
-      } else {
-        stack.back().items.push_back(std::move(done));
-      }
       continue;
     }
-    SExpr atom;
-    atom.loc = loc;
-    // A '?' inside a name starts a variable: "(aircraft?a)" is (aircraft ?a), as IPC files write.
-    while (i < n && !std::isspace(static_cast<unsigned char>(text[i])) && text[i] != '(' && text[i] != ')' &&
-           text[i] != ';' && !(text[i] == '?' && !atom.atom.empty())) {
-      atom.atom.push_back(static_cast<char>(std::tolower(static_cast<unsigned char>(text[i]))));
-      ++i;
-      ++column;
-    }
-    if (stack.empty()) return error(loc, "expected '(' to start the definition, found " + shown(atom.atom));
-    stack.back().items.push_back(std::move(atom));
+    const std::size_t e = atom_end(s, i, n);
+    if (opened.empty())
+      return error(at(i), "expected '(' to start the definition, found " + shown(std::string(s + i, e - i)));
+    ++t.lists[opened.back()].count;
+    i = e;
   }
-  if (!stack.empty()) return error(stack.back().loc, "'(' is never closed: a ')' is missing at the end or inside it");
+  if (!opened.empty())
+    return error(at(t.lists[opened.back()].end), "'(' is never closed: a ')' is missing at the end or inside it");
   if (!have_root) return error(SourceLoc{file, 1, 1}, "empty PDDL file: expected (define ...)");
+  for (const detail::ListSpan& l : t.lists) node_count += l.count;
+  if (node_count >= detail::kListBit)
+    return error(SourceLoc{file, 0, 0}, "the file is too large for the PDDL reader (at most 2 GiB)");
+
+  // Pass 2: the nodes. A list's elements take the next free block when its '(' is met.
+  t.nodes.reset(new SExpr[node_count]);
+  const detail::TreeData* address = &t;
+  std::memcpy(&t.nodes[0].node_.pos, &address, sizeof address);
+  auto set = [&](std::size_t index, std::uint32_t pos, std::uint32_t arg) {
+    t.nodes[index].node_ = detail::Node{static_cast<std::uint32_t>(index), pos, arg};
+  };
+  struct Open {
+    std::uint32_t list;
+    std::size_t next;  // the node index of its next element
+  };
+  std::vector<Open> stack;
+  std::size_t free = 2;
+  std::uint32_t lists_seen = 0;
+  i = begin;
+  // Pass 1 found one balanced definition: the loop ends at its ')'.
+  for (;;) {
+    i = skip_blank(s, i, n, [](std::size_t) {});
+    const char c = s[i];
+    if (c == ')') {
+      stack.pop_back();
+      ++i;
+      if (stack.empty()) break;
+      continue;
+    }
+    const std::size_t index = stack.empty() ? 1 : stack.back().next++;
+    if (c == '(') {
+      const std::uint32_t id = lists_seen++;
+      t.lists[id].first = static_cast<std::uint32_t>(free);
+      set(index, static_cast<std::uint32_t>(i) | detail::kListBit, id);
+      stack.push_back(Open{id, free});
+      free += t.lists[id].count;
+      ++i;
+      continue;
+    }
+    const std::size_t e = atom_end(s, i, n);
+    set(index, static_cast<std::uint32_t>(i), static_cast<std::uint32_t>(e - i));
+    i = e;
+  }
+  out.data_ = std::move(data);
   return true;
 }
 

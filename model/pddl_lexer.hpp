@@ -1,24 +1,205 @@
 #pragma once
 // PDDL's surface syntax: s-expressions with the position of every token. Names are lowercased
 // (PDDL is case-insensitive); ';' starts a comment that runs to the end of the line.
+//
+// A parsed file is a pddl::Tree: one array of 12-byte nodes (SExpr), a list's elements side by
+// side in it, atoms as offsets into the (lowercased) text and positions as byte offsets, turned
+// into line and column only when a location is asked for. A file of 7 M one-letter atoms so
+// costs about 6 times its size, not 60 (bench/planner/pddl_reader_scale.sh).
+#include <cstdint>
+#include <cstring>
+#include <memory>
+#include <ostream>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "model/diagnostic.hpp"
 
 namespace btforge::model::pddl {
 
-struct SExpr {
-  bool is_list = false;
-  std::string atom;          // a name, "?var", ":keyword" or "-" (lists: empty)
-  SourceLoc loc;             // of the atom, or of a list's '('
-  std::vector<SExpr> items;  // a list's elements
-  SourceLoc end;             // a list's ')'
+class SExpr;
+class Tree;
 
-  bool is_atom(const char* text) const { return !is_list && atom == text; }
+namespace detail {
+
+// What every node stores; the fields of SExpr below are views of it.
+struct Node {
+  std::uint32_t self;  // index in the tree's node array; node 0 holds the tree's address
+  std::uint32_t pos;   // byte offset of the atom or the '(' in the text; top bit: a list
+  std::uint32_t arg;   // an atom's length, a list's index in Tree::lists
+};
+constexpr std::uint32_t kListBit = 0x80000000u;
+
+struct TreeData;
+const TreeData& tree_of(const Node& n);
+std::string_view atom_text(const Node& n);
+std::size_t list_size(const Node& n);
+const SExpr* list_begin(const Node& n);
+SourceLoc node_loc(const Node& n);
+SourceLoc node_end(const Node& n);
+
+// An atom's text: reads as the std::string it used to be (compare, concatenate, convert).
+struct AtomField {
+  Node node;
+  std::string_view view() const { return atom_text(node); }
+  operator std::string_view() const { return view(); }          // NOLINT(google-explicit-constructor)
+  operator std::string() const { return std::string(view()); }  // NOLINT(google-explicit-constructor)
+  std::string str() const { return std::string(view()); }
+  bool empty() const { return view().empty(); }
+  std::size_t size() const { return view().size(); }
+  std::size_t length() const { return view().size(); }
+  const char* data() const { return view().data(); }
+  // As std::string's: [size()] reads '\0'.
+  char operator[](std::size_t i) const { return i < size() ? view()[i] : '\0'; }
+  char front() const { return (*this)[0]; }
+  char back() const { return empty() ? '\0' : view().back(); }
+  std::string substr(std::size_t from, std::size_t n = std::string::npos) const {
+    return std::string(view().substr(from, n));
+  }
+  std::size_t find(char c, std::size_t from = 0) const { return view().find(c, from); }
+  std::size_t find(std::string_view s, std::size_t from = 0) const { return view().find(s, from); }
+  int compare(std::string_view s) const { return view().compare(s); }
+};
+
+inline bool operator==(const AtomField& a, std::string_view b) { return a.view() == b; }
+inline bool operator==(const AtomField& a, const std::string& b) { return a.view() == b; }
+inline bool operator==(const AtomField& a, const char* b) { return a.view() == b; }
+inline bool operator==(std::string_view a, const AtomField& b) { return b == a; }
+inline bool operator==(const std::string& a, const AtomField& b) { return b == a; }
+inline bool operator==(const char* a, const AtomField& b) { return b == a; }
+inline bool operator==(const AtomField& a, const AtomField& b) { return a.view() == b.view(); }
+template <class T>
+bool operator!=(const AtomField& a, const T& b) {
+  return !(a == b);
+}
+inline bool operator!=(const std::string& a, const AtomField& b) { return !(b == a); }
+inline bool operator!=(const char* a, const AtomField& b) { return !(b == a); }
+inline bool operator!=(std::string_view a, const AtomField& b) { return !(b == a); }
+inline bool operator<(const AtomField& a, const AtomField& b) { return a.view() < b.view(); }
+inline std::string operator+(const AtomField& a, const std::string& b) { return a.str() + b; }
+inline std::string operator+(const AtomField& a, const char* b) { return a.str() + b; }
+inline std::string operator+(const AtomField& a, char b) { return a.str() + b; }
+inline std::string operator+(const std::string& a, const AtomField& b) { return a + b.str(); }
+inline std::string operator+(std::string&& a, const AtomField& b) { return std::move(a.append(b.view())); }
+inline std::string operator+(const char* a, const AtomField& b) { return a + b.str(); }
+inline std::string operator+(char a, const AtomField& b) { return a + b.str(); }
+inline std::ostream& operator<<(std::ostream& os, const AtomField& a) { return os << a.view(); }
+
+// A list's elements: indexable, sized and iterable as the std::vector<SExpr> they used to be.
+struct ItemsField {
+  Node node;
+  std::size_t size() const { return list_size(node); }
+  bool empty() const { return size() == 0; }
+  const SExpr* begin() const { return list_begin(node); }
+  const SExpr* end() const;
+  const SExpr& operator[](std::size_t i) const;
+  const SExpr& front() const { return (*this)[0]; }
+  const SExpr& back() const { return (*this)[size() - 1]; }
+};
+
+// A location, computed when read (a line table search): converts to SourceLoc.
+struct LocField {
+  Node node;
+  SourceLoc get() const { return node_loc(node); }
+  operator SourceLoc() const { return get(); }  // NOLINT(google-explicit-constructor)
+};
+struct EndField {
+  Node node;
+  SourceLoc get() const { return node_end(node); }
+  operator SourceLoc() const { return get(); }  // NOLINT(google-explicit-constructor)
+};
+
+struct IsListField {
+  Node node;
+  operator bool() const { return (node.pos & kListBit) != 0; }  // NOLINT(google-explicit-constructor)
+};
+
+}  // namespace detail
+
+// One node of a Tree; lives only in its tree's array (not copyable: a copy would lose its tree).
+// Its fields read as the members of the old value type: `e.is_list`, `e.atom == "x"`,
+// `e.items[i]`, `e.items.size()`, `for (const SExpr& x : e.items)`, `error(e.loc, ...)`.
+class SExpr {
+ public:
+  union {
+    detail::Node node_;
+    detail::IsListField is_list;
+    detail::AtomField atom;    // a name, "?var", ":keyword" or "-" (lists: empty)
+    detail::LocField loc;      // of the atom, or of a list's '('
+    detail::ItemsField items;  // a list's elements (atoms: none)
+    detail::EndField end;      // a list's ')' (atoms: the atom's position)
+  };
+
+  SExpr(const SExpr&) = delete;
+  SExpr& operator=(const SExpr&) = delete;
+
+  bool is_atom(std::string_view text) const { return !is_list && atom.view() == text; }
   // A list whose first element is the atom `head`.
-  bool has_head(const char* head) const { return is_list && !items.empty() && items[0].is_atom(head); }
-  std::string head() const { return is_list && !items.empty() && !items[0].is_list ? items[0].atom : ""; }
+  bool has_head(std::string_view head) const { return is_list && !items.empty() && items[0].is_atom(head); }
+  std::string head() const { return is_list && !items.empty() && !items[0].is_list ? items[0].atom.str() : ""; }
+
+ private:
+  friend bool parse_sexpr(const std::string& text, const FileName& file, Tree& out, std::vector<Diagnostic>& diags);
+  SExpr() : node_{0, 0, 0} {}
+};
+static_assert(sizeof(SExpr) == 12, "a node is three 32-bit words");
+
+namespace detail {
+
+struct ListSpan {
+  std::uint32_t first;  // index of the first element in the node array
+  std::uint32_t count;
+  std::uint32_t end;  // byte offset of the ')'
+};
+
+struct TreeData {
+  const char* text = nullptr;  // the lowercased text: the caller's when it had no capital
+  std::string lowered;         // else this copy
+  FileName file;
+  std::uint32_t start = 0;              // where line 1 starts (after a byte order mark)
+  std::vector<std::uint32_t> newlines;  // offsets of every '\n' before the end of the definition
+  std::vector<ListSpan> lists;          // [list index], in the order their '(' appear
+  std::unique_ptr<SExpr[]> nodes;       // [0]: holds this TreeData's address; [1]: the root
+  SourceLoc loc_at(std::uint32_t pos) const;
+};
+
+inline const TreeData& tree_of(const Node& n) {
+  const SExpr* base = reinterpret_cast<const SExpr*>(&n) - n.self;
+  const TreeData* data = nullptr;
+  std::memcpy(&data, &base->node_.pos, sizeof data);
+  return *data;
+}
+inline std::string_view atom_text(const Node& n) {
+  if (n.pos & kListBit) return {};
+  return {tree_of(n).text + n.pos, n.arg};
+}
+inline const SExpr* ItemsField::end() const { return list_begin(node) + size(); }
+inline const SExpr& ItemsField::operator[](std::size_t i) const { return list_begin(node)[i]; }
+inline std::size_t list_size(const Node& n) { return n.pos & kListBit ? tree_of(n).lists[n.arg].count : 0; }
+inline const SExpr* list_begin(const Node& n) {
+  if (!(n.pos & kListBit)) return nullptr;
+  const TreeData& t = tree_of(n);
+  return t.nodes.get() + t.lists[n.arg].first;
+}
+inline SourceLoc node_loc(const Node& n) { return tree_of(n).loc_at(n.pos & ~kListBit); }
+inline SourceLoc node_end(const Node& n) {
+  const TreeData& t = tree_of(n);
+  return t.loc_at(n.pos & kListBit ? t.lists[n.arg].end : n.pos);
+}
+
+}  // namespace detail
+
+// A parsed file: owns its nodes (and the lowercased copy of a text with capitals). It reads the
+// caller's text in place otherwise, so that text must outlive the tree.
+class Tree {
+ public:
+  bool empty() const { return !data_; }
+  const SExpr& root() const { return data_->nodes[1]; }
+
+ private:
+  friend bool parse_sexpr(const std::string& text, const FileName& file, Tree& out, std::vector<Diagnostic>& diags);
+  std::unique_ptr<detail::TreeData> data_;
 };
 
 // A token as a PDDL message quotes it: bt::shown_token's form (bt/tree_parse.hpp: quoted, cut,
@@ -31,6 +212,7 @@ constexpr int kMaxNesting = 200;
 
 // The single top-level list of `text`; false (with an error in `diags`) when the text is not
 // exactly one balanced list. Every location shares `file` (model/diagnostic.hpp, FileName).
-bool parse_sexpr(const std::string& text, const FileName& file, SExpr& out, std::vector<Diagnostic>& diags);
+// `out` may point into `text` (see Tree).
+bool parse_sexpr(const std::string& text, const FileName& file, Tree& out, std::vector<Diagnostic>& diags);
 
 }  // namespace btforge::model::pddl

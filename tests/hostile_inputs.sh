@@ -172,6 +172,22 @@ check "check: 100k bad PDDL atoms give a bounded error list" 2 "... and 99900 mo
 door_problem 100000 1 "(item-in c%d hall) (carrying c%d)" >"$BOX/many-atoms.pddl"
 check "check: a PDDL :init of 200k atoms is read" 0 "" none -- \
   check domains/pddl/door-domain.pddl "$BOX/many-atoms.pddl"
+# A 14 MiB problem of 7.3 M one-letter atoms is read in a small multiple of its size: under a
+# 256 MiB address-space limit it gives its bounded error list (the tree of s-expressions once took
+# 826 MB and ended in std::bad_alloc). Skipped where the binary cannot start under the limit
+# (a sanitizer build reserves terabytes of address space).
+printf '#!/bin/sh\nulimit -v 262144 || exit 99\nexec "%s" "$@"\n' "$BTFORGE" >"$BOX/limited-btforge"
+chmod +x "$BOX/limited-btforge"
+printf '(define (domain d) (:requirements :strips) (:predicates (q)) (:action a :parameters () :precondition (q) :effect (q)))' >"$BOX/q-domain.pddl"
+{
+  printf '(define (problem p) (:domain d) (:objects o) (:init'
+  yes ' a' | head -n 7300000 | tr -d '\n'
+  printf ') (:goal (q)))'
+} >"$BOX/many-letters.pddl"
+if "$BOX/limited-btforge" --version >/dev/null 2>&1; then
+  BTFORGE="$BOX/limited-btforge" check "check: a 14 MiB PDDL :init of 7.3 M atoms under a 256 MiB limit" 2 \
+    "... and 7299900 more errors" none -- check "$BOX/q-domain.pddl" "$BOX/many-letters.pddl"
+fi
 door_problem 1 0 "(no"$'\e'"[2Jsuch)" >"$BOX/esc-token.pddl"
 check "check: an ESC in a PDDL token is shown escaped" 2 "'no\\x1b[2jsuch'" none -- \
   check domains/pddl/door-domain.pddl "$BOX/esc-token.pddl"

@@ -12,3 +12,8 @@ target_compile_definitions(bench_planner_blocksworld PRIVATE BTFORGE_SOURCE_DIR=
 add_executable(bench_planner_suite bench_planner_suite.cpp)
 target_link_libraries(bench_planner_suite PRIVATE btforge_planner)
 target_include_directories(bench_planner_suite PRIVATE ${PROJECT_SOURCE_DIR})
+
+# The PDDL reader's time and peak memory on one pair of files (bench/planner/pddl_reader_scale.sh).
+add_executable(bench_pddl_read bench_pddl_read.cpp)
+target_link_libraries(bench_pddl_read PRIVATE btforge_model)
+target_include_directories(bench_pddl_read PRIVATE ${PROJECT_SOURCE_DIR})

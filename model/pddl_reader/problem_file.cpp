@@ -3,11 +3,72 @@
 #include "model/pddl_reader/reader.hpp"
 
 #include <algorithm>
+#include <cstdint>
 #include <set>
 
 #include "model/pddl_reader/features.hpp"
 
 namespace btforge::model::pddl_reader {
+
+namespace {
+
+// The atoms of :init by their index in it, open-addressed: 4 to 8 bytes per atom where a set of
+// key vectors took about 90 (a hash node and a vector each), so a large :init costs its atoms.
+class InitIndex {
+ public:
+  explicit InitIndex(const std::vector<Atom>& atoms) : atoms_(atoms) {}
+
+  // Whether atoms_[index] is new; if so it is remembered.
+  bool insert(std::uint32_t index) {
+    if (2 * (used_ + 1) > slots_.size()) grow();
+    if (!place(index)) return false;
+    ++used_;
+    return true;
+  }
+
+ private:
+  static std::size_t hash(const Atom& a) {
+    std::size_t h = static_cast<std::size_t>(a.predicate) * 0x9e3779b97f4a7c15ULL + (a.negated ? 1 : 0);
+    for (const ObjectId x : a.args) h = (h ^ static_cast<std::size_t>(x)) * 0x100000001b3ULL + (h >> 29);
+    return h ^ (h >> 32);
+  }
+  // Slots hold index + 1 (0: empty).
+  bool place(std::uint32_t index) {
+    const std::size_t mask = slots_.size() - 1;
+    const Atom& a = atoms_[index];
+    for (std::size_t k = hash(a) & mask;; k = (k + 1) & mask) {
+      if (slots_[k] == 0) {
+        slots_[k] = index + 1;
+        return true;
+      }
+      if (atoms_[slots_[k] - 1] == a) return false;
+    }
+  }
+  void grow() {
+    std::vector<std::uint32_t> old(std::max<std::size_t>(16, 2 * slots_.size()), 0);
+    old.swap(slots_);
+    for (const std::uint32_t v : old)
+      if (v != 0) place(v - 1);
+  }
+
+  const std::vector<Atom>& atoms_;
+  std::vector<std::uint32_t> slots_;
+  std::size_t used_ = 0;
+};
+
+// How many names a typed list "a b - t c" declares (its entries that are not '-' or a type).
+std::size_t typed_names(const SExpr& list, std::size_t from) {
+  std::size_t n = 0;
+  for (std::size_t i = from; i < list.items.size(); ++i) {
+    if (list.items[i].is_atom("-"))
+      ++i;
+    else
+      ++n;
+  }
+  return n;
+}
+
+}  // namespace
 
 void Reader::read_problem(const SExpr& root) {
   domain_.problem_name = read_header(root, "problem");
@@ -35,6 +96,11 @@ void Reader::read_problem(const SExpr& root) {
     } else if (head == ":requirements") {
       read_requirements(s);
     } else if (head == ":objects") {
+      // Sized once: a problem of 200k objects would otherwise hold its table twice while it grows.
+      const std::size_t more = typed_names(s, 1);
+      domain_.objects.reserve(domain_.objects.size() + more);
+      object_type_of_.reserve(object_type_of_.size() + more);
+      object_ids_.reserve(object_ids_.size() + more);
       declare_objects(typed_list(s, 1, ":objects", false), "object");
     } else if (head == ":init") {
       init = &s;
@@ -71,6 +137,7 @@ Atom Reader::ground_atom(const LiteralTemplate& l) {
   atom.predicate = l.predicate;
   atom.loc = l.loc;
   atom.negated = l.negated;
+  atom.args.reserve(l.args.size());
   for (const Term& t : l.args) atom.args.push_back(t.index);
   return atom;
 }
@@ -131,6 +198,10 @@ void Reader::read_function_value(const SExpr& e) {
 
 void Reader::read_init(const SExpr& s) {
   const Scope scope{nullptr, "init"};
+  std::size_t lists = 0;
+  for (const SExpr& e : s.items) lists += e.is_list ? 1 : 0;
+  domain_.init.reserve(domain_.init.size() + lists);
+  InitIndex seen(domain_.init);
   for (std::size_t i = 1; i < s.items.size(); ++i) {
     const SExpr& e = s.items[i];
     if (!e.is_list || e.items.empty() || e.head().empty()) {
@@ -152,12 +223,11 @@ void Reader::read_init(const SExpr& s) {
     }
     auto lit = read_atom(e, scope);
     if (!lit) continue;
-    Atom atom = ground_atom(*lit);
-    if (!init_seen_.insert(atom_key(atom)).second) {
-      warning(atom.loc, "the atom is listed twice in :init");
-      continue;
+    domain_.init.push_back(ground_atom(*lit));
+    if (!seen.insert(static_cast<std::uint32_t>(domain_.init.size() - 1))) {
+      warning(domain_.init.back().loc, "the atom is listed twice in :init");
+      domain_.init.pop_back();
     }
-    domain_.init.push_back(std::move(atom));
   }
 }
 

@@ -135,8 +135,9 @@ class Reader {
   std::set<std::string> action_names_;
   std::unordered_map<std::string, int> param_index_;  // the action being read: ?name -> index
   std::unordered_set<std::uint64_t> parent_edges_;    // (type << 32 | parent) already declared
-  // Atoms already in :init and the goal, as (predicate, negated, args...), for the duplicate check.
-  std::unordered_set<std::vector<int>, IntsHash> init_seen_, goal_seen_, value_seen_;
+  // Atoms already in the goal and function values in :init, as (predicate, negated, args...) and
+  // (function, args...), for the duplicate check (:init's atoms: problem_file.cpp, InitIndex).
+  std::unordered_set<std::vector<int>, IntsHash> goal_seen_, value_seen_;
   std::unordered_map<std::string, int> function_ids_;  // static functions (not total-cost)
   bool total_cost_declared_ = false;
   bool cost_read_ = false;  // the action being read has its (increase (total-cost) ...)

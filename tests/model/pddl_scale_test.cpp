@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <string>
 
+#include "model/pddl_lexer.hpp"
 #include "model/pddl_reader.hpp"
 
 namespace btforge::model {
@@ -100,6 +101,64 @@ TEST(PddlScale, AFileOfManyBadAtomsGivesABoundedListThatCountsThem) {
   EXPECT_EQ(r.diagnostics.back().message, "... and " + std::to_string(n - kMaxPddlDiagnostics) + " more errors");
   EXPECT_EQ(r.diagnostics.back().str().rfind("a-problem-file-with-a-long-name.pddl: error: ", 0), 0u);
   EXPECT_TRUE(r.diagnostics.front().loc.file.shares(r.diagnostics[50].loc.file));
+}
+
+// The s-expression tree is one array of 12-byte nodes, a list's elements side by side in it, so a
+// file of one-letter atoms costs a small multiple of its size (bench/planner/pddl_reader_scale.sh).
+TEST(PddlScale, ATreeIsOneArrayOfSmallNodesWithEachListsElementsSideBySide) {
+  static_assert(sizeof(pddl::SExpr) == 12, "a node is three 32-bit words");
+  const std::string text = "(define (Problem P) (:init (at a b) (at c d) x))";
+  pddl::Tree tree;
+  std::vector<Diagnostic> diags;
+  ASSERT_TRUE(pddl::parse_sexpr(text, "p.pddl", tree, diags));
+  const pddl::SExpr& root = tree.root();
+  ASSERT_EQ(root.items.size(), 3u);
+  EXPECT_EQ(&root.items[1], &root.items[0] + 1);
+  const pddl::SExpr& init = root.items[2];
+  ASSERT_EQ(init.items.size(), 4u);
+  EXPECT_EQ(init.items.end() - init.items.begin(), 4);
+  EXPECT_EQ(&init.items[3], &init.items[0] + 3);
+  EXPECT_EQ(init.items[2].items[1].atom, "c");
+  EXPECT_EQ(root.items[1].items[1].atom, "p");  // lowercased
+  EXPECT_TRUE(init.items[3].items.empty());
+  EXPECT_EQ(init.items[1].atom.size(), 0u);  // a list's atom is empty, as it was
+}
+
+// Lines and columns are computed from byte offsets when asked for: the same numbers the lexer
+// gave when it counted them per token (a byte order mark and a '\r' as before, a tab one column).
+TEST(PddlScale, LocationsComputedOnDemandCountAsTheLexerDid) {
+  const std::string text = "\xEF\xBB\xBF(define ; (comment\r\n\t(DOMAIN d?x) \n\n  (:a\n b)\n)";
+  pddl::Tree tree;
+  std::vector<Diagnostic> diags;
+  ASSERT_TRUE(pddl::parse_sexpr(text, "d.pddl", tree, diags));
+  const pddl::SExpr& root = tree.root();
+  auto at = [](const SourceLoc& l) { return std::to_string(l.line) + ":" + std::to_string(l.column); };
+  EXPECT_EQ(at(root.loc), "1:1");  // the byte order mark is not a column
+  EXPECT_EQ(at(root.items[0].loc), "1:2");
+  const pddl::SExpr& header = root.items[1];
+  EXPECT_EQ(at(header.loc), "2:2");
+  ASSERT_EQ(header.items.size(), 3u);  // "d?x" is d ?x
+  EXPECT_EQ(header.items[2].atom, "?x");
+  EXPECT_EQ(at(header.items[2].loc), "2:11");
+  EXPECT_EQ(at(header.end), "2:13");
+  EXPECT_EQ(at(root.items[2].items[1].loc), "5:2");
+  EXPECT_EQ(at(root.items[2].end), "5:3");
+  EXPECT_EQ(at(root.end), "6:1");
+  EXPECT_TRUE(static_cast<SourceLoc>(root.loc).file.shares(FileName("d.pddl")));
+
+  // The errors of the lexer itself keep their places.
+  auto first_error = [](const std::string& t) {
+    pddl::Tree tr;
+    std::vector<Diagnostic> d;
+    EXPECT_FALSE(pddl::parse_sexpr(t, "x.pddl", tr, d));
+    return d.empty() ? std::string() : d.front().str();
+  };
+  EXPECT_EQ(first_error("(a\n  (b\n"),
+            "x.pddl:2:3: error: '(' is never closed: a ')' is missing at the end or inside it");
+  EXPECT_EQ(first_error("(a)\r\n  ; c\n x"),
+            "x.pddl:3:2: error: unexpected text after the closing ')' of the definition");
+  EXPECT_EQ(first_error("\n\n Hello (a)"), "x.pddl:3:2: error: expected '(' to start the definition, found 'hello'");
+  EXPECT_EQ(first_error(" ; only\n"), "x.pddl:1:1: error: empty PDDL file: expected (define ...)");
 }
 
 // The first error of the problem `(:goal (pp o TOKEN))` against kPairDomain's one object.
