@@ -196,6 +196,8 @@ class Tree {
  public:
   bool empty() const { return !data_; }
   const SExpr& root() const { return data_->nodes[1]; }
+  // The root, where the reader used to hold it as an SExpr value: read_domain(tree) reads it.
+  operator const SExpr&() const { return root(); }  // NOLINT(google-explicit-constructor)
 
  private:
   friend bool parse_sexpr(const std::string& text, const FileName& file, Tree& out, std::vector<Diagnostic>& diags);

@@ -1,10 +1,14 @@
 #!/bin/sh
 # The PDDL reader on large generated files (the inputs of tests/model/pddl_scale_test.cpp, at the
 # sizes of the hostile-input report): 202,500 :init atoms, a chain of 40,000 types, and a 14 MiB
-# problem of 7.3 M bad atoms. Prints wall time and peak memory of `btforge check` for each.
-# Usage: bench/planner/pddl_reader_scale.sh [BTFORGE] (default build/cli/btforge)
+# problem of 7.3 M bad atoms; then 200k (at objI locJ) atoms of a logistics-like problem, one a
+# line. Prints wall time and peak memory of `btforge check` for each (grounding included), then
+# of the reader alone (bench_pddl_read: peak against the problem file's size).
+# Usage: bench/planner/pddl_reader_scale.sh [BTFORGE [BENCH_PDDL_READ]]
+#   (defaults build/cli/btforge, build/bench/planner/bench_pddl_read)
 set -eu
 BTFORGE=${1:-build/cli/btforge}
+READ=${2:-build/bench/planner/bench_pddl_read}
 DIR=$(mktemp -d)
 trap 'rm -rf "$DIR"' EXIT
 python3 - "$DIR" <<'PY'
@@ -25,9 +29,25 @@ open(d + "/chain-d.pddl", "w").write(
 open(d + "/chain-p.pddl", "w").write(
     "(define (problem p) (:domain d) (:objects o - t%d) (:init (top o)) (:goal (q)))" % (m - 1))
 open(d + "/many.pddl", "w").write("(define (problem p) (:domain d) (:objects o) (:init" + " a" * 7300000 + ") (:goal (q)))")
+open(d + "/at-d.pddl", "w").write(
+    "(define (domain logi) (:requirements :strips :typing) (:types obj loc) (:predicates (at ?o - obj ?l - loc) (done))"
+    " (:action finish :parameters (?o - obj ?l - loc) :precondition (and (at ?o ?l) (done)) :effect (done)))")
+with open(d + "/at-p.pddl", "w") as f:
+    f.write("(define (problem p) (:domain logi)\n (:objects\n")
+    f.writelines("  %s - obj\n" % " ".join("obj%d" % j for j in range(i, i + 10)) for i in range(0, 2000, 10))
+    f.writelines("  %s - loc\n" % " ".join("loc%d" % j for j in range(i, i + 10)) for i in range(0, 100, 10))
+    f.write(" )\n (:init\n")
+    f.writelines("  (at obj%d loc%d)\n" % (i, j) for i in range(2000) for j in range(100))
+    f.write(" )\n (:goal (done)))\n")
 PY
 for pair in "d.pddl init.pddl" "chain-d.pddl chain-p.pddl" "d.pddl many.pddl"; do
   set -- $pair
   /usr/bin/time -f "$1 $2: %e s, %M KB peak" "$BTFORGE" check "$DIR/$1" "$DIR/$2" >/dev/null 2>"$DIR/err" || true
   tail -n 2 "$DIR/err"
 done
+if [ -x "$READ" ]; then
+  for pair in "d.pddl init.pddl" "d.pddl many.pddl" "at-d.pddl at-p.pddl"; do
+    set -- $pair
+    "$READ" "$DIR/$1" "$DIR/$2" | sed "s|$DIR/||g"
+  done
+fi
