@@ -19,6 +19,8 @@ LoadResult Reader::run(const std::string& domain_text, const std::string& domain
   // One shared name per file: every location of its tokens and atoms points at it.
   if (pddl::parse_sexpr(domain_text, FileName(domain_file), d, diags_)) read_domain(d);
   if (!has_errors(diags_) && pddl::parse_sexpr(problem_text, FileName(problem_file), p, diags_)) read_problem(p);
+  p = pddl::Tree();  // :init's atoms are built once its s-expressions are freed
+  build_init();
   if (!has_errors(diags_)) finish_types();
   finish_diagnostics();
   LoadResult result;

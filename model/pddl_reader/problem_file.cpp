@@ -12,13 +12,13 @@ namespace btforge::model::pddl_reader {
 
 namespace {
 
-// The atoms of :init by their index in it, open-addressed: 4 to 8 bytes per atom where a set of
-// key vectors took about 90 (a hash node and a vector each), so a large :init costs its atoms.
+// The atoms of InitAtoms by their index in it, open-addressed: 4 to 8 bytes per atom where a set
+// of key vectors took about 90 (a hash node and a vector each).
 class InitIndex {
  public:
-  explicit InitIndex(const std::vector<Atom>& atoms) : atoms_(atoms) {}
+  explicit InitIndex(const InitAtoms& atoms) : atoms_(atoms) {}
 
-  // Whether atoms_[index] is new; if so it is remembered.
+  // Whether atom `index` is new; if so it is remembered.
   bool insert(std::uint32_t index) {
     if (2 * (used_ + 1) > slots_.size()) grow();
     if (!place(index)) return false;
@@ -27,21 +27,28 @@ class InitIndex {
   }
 
  private:
-  static std::size_t hash(const Atom& a) {
-    std::size_t h = static_cast<std::size_t>(a.predicate) * 0x9e3779b97f4a7c15ULL + (a.negated ? 1 : 0);
-    for (const ObjectId x : a.args) h = (h ^ static_cast<std::size_t>(x)) * 0x100000001b3ULL + (h >> 29);
-    return h ^ (h >> 32);
+  std::pair<const int*, const int*> key(std::uint32_t i) const {
+    const int* flat = atoms_.flat.data();
+    const std::size_t end = i + 1 < atoms_.start.size() ? atoms_.start[i + 1] : atoms_.flat.size();
+    return {flat + atoms_.start[i], flat + end};
+  }
+  std::size_t hash(std::uint32_t i) const {
+    const auto [from, to] = key(i);
+    std::size_t h = 0x9e3779b97f4a7c15ULL;
+    for (const int* x = from; x != to; ++x) h = (h ^ static_cast<std::uint32_t>(*x)) * 0x100000001b3ULL;
+    return h ^ (h >> 29);
   }
   // Slots hold index + 1 (0: empty).
   bool place(std::uint32_t index) {
     const std::size_t mask = slots_.size() - 1;
-    const Atom& a = atoms_[index];
-    for (std::size_t k = hash(a) & mask;; k = (k + 1) & mask) {
+    const auto [from, to] = key(index);
+    for (std::size_t k = hash(index) & mask;; k = (k + 1) & mask) {
       if (slots_[k] == 0) {
         slots_[k] = index + 1;
         return true;
       }
-      if (atoms_[slots_[k] - 1] == a) return false;
+      const auto [f2, t2] = key(slots_[k] - 1);
+      if (std::equal(from, to, f2, t2)) return false;
     }
   }
   void grow() {
@@ -51,7 +58,7 @@ class InitIndex {
       if (v != 0) place(v - 1);
   }
 
-  const std::vector<Atom>& atoms_;
+  const InitAtoms& atoms_;
   std::vector<std::uint32_t> slots_;
   std::size_t used_ = 0;
 };
@@ -198,10 +205,18 @@ void Reader::read_function_value(const SExpr& e) {
 
 void Reader::read_init(const SExpr& s) {
   const Scope scope{nullptr, "init"};
-  std::size_t lists = 0;
-  for (const SExpr& e : s.items) lists += e.is_list ? 1 : 0;
-  domain_.init.reserve(domain_.init.size() + lists);
-  InitIndex seen(domain_.init);
+  // Sized once from the list: each atom (P a b) takes its predicate, its sign and its arguments.
+  std::size_t lists = 0, ints = 0;
+  for (const SExpr& e : s.items)
+    if (e.is_list) {
+      ++lists;
+      ints += e.items.size() + 1;
+    }
+  InitAtoms& read = init_read_;
+  read.flat.reserve(ints);
+  read.start.reserve(lists);
+  read.loc.reserve(lists);
+  InitIndex seen(read);
   for (std::size_t i = 1; i < s.items.size(); ++i) {
     const SExpr& e = s.items[i];
     if (!e.is_list || e.items.empty() || e.head().empty()) {
@@ -223,11 +238,33 @@ void Reader::read_init(const SExpr& s) {
     }
     auto lit = read_atom(e, scope);
     if (!lit) continue;
-    domain_.init.push_back(ground_atom(*lit));
-    if (!seen.insert(static_cast<std::uint32_t>(domain_.init.size() - 1))) {
-      warning(domain_.init.back().loc, "the atom is listed twice in :init");
-      domain_.init.pop_back();
+    read.start.push_back(static_cast<std::uint32_t>(read.flat.size()));
+    read.flat.push_back(lit->predicate);
+    read.flat.push_back(lit->negated ? 1 : 0);
+    for (const Term& t : lit->args) read.flat.push_back(t.index);
+    if (!seen.insert(static_cast<std::uint32_t>(read.start.size() - 1))) {
+      warning(lit->loc, "the atom is listed twice in :init");
+      read.flat.resize(read.start.back());
+      read.start.pop_back();
+      continue;
     }
+    read.loc.push_back(lit->loc);
+  }
+}
+
+void Reader::build_init() {
+  InitAtoms read = std::move(init_read_);
+  init_read_ = InitAtoms{};
+  domain_.init.reserve(domain_.init.size() + read.start.size());
+  for (std::size_t i = 0; i < read.start.size(); ++i) {
+    const std::size_t from = read.start[i], to = i + 1 < read.start.size() ? read.start[i + 1] : read.flat.size();
+    Atom atom;
+    atom.predicate = read.flat[from];
+    atom.negated = read.flat[from + 1] != 0;
+    atom.args.assign(read.flat.begin() + static_cast<std::ptrdiff_t>(from + 2),
+                     read.flat.begin() + static_cast<std::ptrdiff_t>(to));
+    atom.loc = read.loc[i];
+    domain_.init.push_back(std::move(atom));
   }
 }
 

@@ -37,6 +37,15 @@ struct Typed {
   SourceLoc type_loc;
 };
 
+// :init's atoms as read_init reads them, before build_init makes them Atoms (once the problem's
+// s-expressions are freed, so the two never take memory at once): (predicate, negated, args...)
+// one after another, where each starts, and its location.
+struct InitAtoms {
+  std::vector<int> flat;
+  std::vector<std::uint32_t> start;
+  std::vector<SourceLoc> loc;
+};
+
 struct IntsHash {
   std::size_t operator()(const std::vector<int>& v) const {
     std::size_t h = v.size();
@@ -116,6 +125,7 @@ class Reader {
   static Atom ground_atom(const LiteralTemplate& l);
   static std::vector<int> atom_key(const Atom& a);
   void read_init(const SExpr& s);
+  void build_init();  // init_read_ -> domain_.init
   void read_metric(const SExpr& s);
   void read_function_value(const SExpr& e);
 
@@ -138,6 +148,7 @@ class Reader {
   // Atoms already in the goal and function values in :init, as (predicate, negated, args...) and
   // (function, args...), for the duplicate check (:init's atoms: problem_file.cpp, InitIndex).
   std::unordered_set<std::vector<int>, IntsHash> goal_seen_, value_seen_;
+  InitAtoms init_read_;
   std::unordered_map<std::string, int> function_ids_;  // static functions (not total-cost)
   bool total_cost_declared_ = false;
   bool cost_read_ = false;  // the action being read has its (increase (total-cost) ...)
