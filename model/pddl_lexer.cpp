@@ -1,7 +1,6 @@
 #include "model/pddl_lexer.hpp"
 
 #include <algorithm>
-#include <cctype>
 #include <cstring>
 
 #include "bt/tree_parse.hpp"
@@ -65,7 +64,10 @@ SourceLoc TreeData::loc_at(std::uint32_t pos) const {
 
 namespace {
 
-bool is_space(char c) { return std::isspace(static_cast<unsigned char>(c)) != 0; }
+// std::isspace and std::tolower of the "C" locale (btforge never sets another), inlined: the
+// lexer asks them once per byte.
+bool is_space(char c) { return c == ' ' || (c >= '\t' && c <= '\r'); }
+char lower(char c) { return c >= 'A' && c <= 'Z' ? static_cast<char>(c - 'A' + 'a') : c; }
 
 // The end of the atom that starts at text[i]. A '?' inside a name starts a variable:
 // "(aircraft?a)" is (aircraft ?a), as IPC files write.
@@ -116,10 +118,9 @@ bool parse_sexpr(const std::string& text, const FileName& file, Tree& out, std::
   t.start = static_cast<std::uint32_t>(begin);
   t.text = text.data();
   for (std::size_t k = begin; k < n; ++k)
-    if (std::tolower(static_cast<unsigned char>(text[k])) != static_cast<unsigned char>(text[k])) {
+    if (lower(text[k]) != text[k]) {
       t.lowered = text;
-      for (std::size_t j = k; j < n; ++j)
-        t.lowered[j] = static_cast<char>(std::tolower(static_cast<unsigned char>(t.lowered[j])));
+      for (std::size_t j = k; j < n; ++j) t.lowered[j] = lower(t.lowered[j]);
       t.text = t.lowered.data();
       break;
     }

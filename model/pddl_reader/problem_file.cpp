@@ -220,7 +220,8 @@ void Reader::read_init(const SExpr& s) {
   for (std::size_t i = 1; i < s.items.size(); ++i) {
     const SExpr& e = s.items[i];
     if (!e.is_list || e.items.empty() || e.head().empty()) {
-      error(e.loc, "expected a ground atom such as (on a b) in :init, found " + shown(e));
+      // Only counted once the list is full: no message built for each of millions of bad entries.
+      error(e.loc, reporting() ? "expected a ground atom such as (on a b) in :init, found " + shown(e) : "");
       continue;
     }
     const std::string head = e.head();
