@@ -29,6 +29,10 @@ CommandRun add_convert_command(CLI::App& app) {
     const model::LoadResult loaded = model::load_pddl_files(opt->domain, opt->problem);
     for (const auto& d : loaded.diagnostics) std::cerr << d.str() << '\n';
     if (!loaded.domain) return kExitInvalid;
+    if (const std::string why = model::yaml_unwritable(*loaded.domain); !why.empty()) {
+      std::cerr << "btforge convert: error: " << why << '\n';
+      return kExitInvalid;
+    }
     const std::string yaml = model::to_yaml(
         *loaded.domain, "Converted by btforge convert from " + terminal_text(opt->domain) + " and " +
                             terminal_text(opt->problem) + ".\n" +  // a '\r' in a name would end the comment

@@ -24,14 +24,23 @@ planner::Result solve_domain(const LoadedDomain& loaded, const planner::SolveOpt
 
 std::string ipc_plan_text(const model::Grounded& g, const std::vector<model::ActionId>& plan) {
   std::string out;
+  std::uint64_t auxiliary = 0;
   for (model::ActionId a : plan) {
     const model::GroundAction& ga = g.actions[static_cast<std::size_t>(a)];
-    out += '(' + g.domain->actions[static_cast<std::size_t>(ga.template_index)].name;
-    for (model::ObjectId o : ga.args) out += ' ' + g.domain->objects[static_cast<std::size_t>(o)].name;
+    // The reader's own actions (an ADL goal's) are no step of the user's plan; hidden
+    // parameters (an exists of the precondition) are not the action's.
+    const model::ActionTemplate& t = g.domain->actions[static_cast<std::size_t>(ga.template_index)];
+    if (t.auxiliary) {
+      ++auxiliary;
+      continue;
+    }
+    out += '(' + t.name;
+    for (std::size_t i = 0; i < t.shown_count(); ++i)
+      out += ' ' + g.domain->objects[static_cast<std::size_t>(ga.args[i])].name;
     out += ")\n";
   }
-  out += "; cost = " + std::to_string(planner::plan_cost(g, plan)) +
-         (planner::has_action_costs(g) ? " (general cost)\n" : " (unit cost)\n");
+  const std::uint64_t cost = planner::plan_cost(g, plan) - (planner::has_action_costs(g) ? 0 : auxiliary);
+  out += "; cost = " + std::to_string(cost) + (planner::has_action_costs(g) ? " (general cost)\n" : " (unit cost)\n");
   return out;
 }
 

@@ -20,6 +20,7 @@ add_library(btforge_model
   pddl_reader/domain_file.cpp
   pddl_reader/conditions.cpp
   pddl_reader/problem_file.cpp
+  pddl_reader/formulas.cpp
   yaml_writer.cpp
   grounder/ground.cpp
   grounder/grounder.cpp
@@ -30,6 +31,7 @@ add_library(btforge_model
   grounder/compile.cpp
   grounder/bindings.cpp
   grounder/emit.cpp
+  grounder/conditional.cpp
   grounder/enumerate.cpp
   grounder/explore.cpp
   grounder/match.cpp

@@ -83,6 +83,17 @@ struct CostTemplate {
   std::vector<Term> args;
 };
 
+// An effect that happens only when its condition holds in the state the action starts in (PDDL
+// `when`, a `forall` effect expanded over its objects; YAML `when:`): the condition is a
+// conjunction of literals and (in)equalities over the action's terms. The grounder compiles it
+// away (docs/ARCHITECTURE.md, "ADL"), so no ground action has one.
+struct ConditionalEffect {
+  std::vector<LiteralTemplate> condition;   // negated: the atom must not hold
+  std::vector<TermConstraint> constraints;  // decided per binding: false drops the effect
+  std::vector<LiteralTemplate> add, del;
+  SourceLoc loc;
+};
+
 struct ActionTemplate {
   std::string name;
   std::vector<std::string> param_names;
@@ -97,6 +108,16 @@ struct ActionTemplate {
   bool duration_declared = false;
   SourceLoc loc;
   CostTemplate cost;
+  std::vector<ConditionalEffect> conditional;
+  // Parameters a plan shows (`(move a b)`); the ones after them are hidden, bound by an `exists`
+  // of the precondition. -1: all of them.
+  int shown_params = -1;
+  // Added by the reader for a goal that is no conjunction of literals: it adds the goal atom
+  // and is no step of the user's plan (`plan --format plan` leaves it out; it costs 0).
+  bool auxiliary = false;
+  std::size_t shown_count() const {
+    return shown_params < 0 ? param_names.size() : static_cast<std::size_t>(shown_params);
+  }
 };
 
 // A ground atom: predicate applied to objects.

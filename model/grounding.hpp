@@ -39,6 +39,10 @@ struct GroundLimits {
   // exploration reached (and init's, the goal's and their negations) become conditions. Smaller
   // tasks keep every type-correct literal, so trees (and the GA) may name any of them.
   std::size_t keep_all_literals_up_to = 20'000;
+  // A ground action with conditional effects becomes one plain action per combination of its
+  // conditions that matters (preconditions partitioning the states); more than this many for
+  // one ground action is refused with an error naming it, never cut silently.
+  std::size_t max_effect_variants = 256;
 };
 
 // A grounded task. It shares ownership of its lifted domain, so a Grounded may be moved, copied

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <set>
 #include <sstream>
 
 namespace btforge::model {
@@ -53,6 +54,19 @@ void write_list(std::ostringstream& out, const std::string& indent, const std::v
 }
 
 }  // namespace
+
+std::string yaml_unwritable(const Domain& d) {
+  std::set<std::string> names;
+  for (const ActionTemplate& a : d.actions) {
+    const std::string what = a.auxiliary                    ? "a goal that is no conjunction of literals"
+                             : !a.conditional.empty()       ? "conditional effects (action '" + a.name + "')"
+                             : a.shown_params >= 0          ? "existential preconditions (action '" + a.name + "')"
+                             : !names.insert(a.name).second ? "disjunctive preconditions (action '" + a.name + "')"
+                                                            : "";
+    if (!what.empty()) return "the YAML writer does not write " + what + " yet";
+  }
+  return {};
+}
 
 std::string to_yaml(const Domain& d, const std::string& header) {
   std::ostringstream out;

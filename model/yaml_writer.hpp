@@ -7,6 +7,10 @@
 
 namespace btforge::model {
 
+// Why to_yaml cannot write `domain` (empty: it can): YAML has no conditional effects, hidden
+// parameters, several actions of one name (a disjunctive precondition's) or a goal action yet.
+std::string yaml_unwritable(const Domain& domain);
+
 // `header` becomes comment lines at the top.
 std::string to_yaml(const Domain& domain, const std::string& header = "");
 

@@ -33,6 +33,13 @@ void Grounder::compile_actions() {
     for (const auto& lt : a.pre) compiled_[ai].pre.push_back(compile(lt));
     for (const auto& lt : a.add) compiled_[ai].add.push_back(compile(lt));
     for (const auto& lt : a.del) compiled_[ai].del.push_back(compile(lt));
+    for (const auto& ce : a.conditional) {
+      CompiledEffect c;
+      for (const auto& lt : ce.condition) c.condition.push_back(compile(lt));
+      for (const auto& lt : ce.add) c.add.push_back(compile(lt));
+      for (const auto& lt : ce.del) c.del.push_back(compile(lt));
+      compiled_[ai].conditional.push_back(std::move(c));
+    }
   }
 }
 

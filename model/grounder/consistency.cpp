@@ -3,6 +3,8 @@
 // produce one.
 #include "model/grounder/grounder.hpp"
 
+#include <vector>
+
 namespace btforge::model::grounder {
 
 // Why a Domain cannot be grounded (ids out of range): the loader never produces one, but a
@@ -51,7 +53,18 @@ std::string inconsistency(const Domain& d) {
             (!term.is_param && (term.index < 0 || term.index >= n_obj)))
           return "action '" + a.name + "' has a cost with an unknown parameter or object";
     }
-    for (const auto* list : {&a.pre, &a.add, &a.del})
+    std::vector<const std::vector<LiteralTemplate>*> lists = {&a.pre, &a.add, &a.del};
+    for (const auto& ce : a.conditional) {
+      lists.insert(lists.end(), {&ce.condition, &ce.add, &ce.del});
+      for (const auto& c : ce.constraints)
+        for (const Term* term : {&c.left, &c.right})
+          if ((term->is_param && (term->index < 0 || term->index >= static_cast<int>(a.param_names.size()))) ||
+              (!term->is_param && (term->index < 0 || term->index >= n_obj)))
+            return "action '" + a.name + "' has a conditional effect with an unknown parameter or object";
+    }
+    if (a.shown_params > static_cast<int>(a.param_names.size()))
+      return "action '" + a.name + "' shows more parameters than it has";
+    for (const auto* list : lists)
       for (const auto& lt : *list) {
         if (lt.predicate < 0 || lt.predicate >= n_pred) return "action '" + a.name + "' uses an unknown predicate";
         if (lt.args.size() != d.predicates[static_cast<std::size_t>(lt.predicate)].params.size())

@@ -38,6 +38,17 @@ void Grounder::emit(std::size_t ai, const std::vector<ObjectId>& args) {
     if (l < 0) return;
     push_unique(ga.del, l);
   }
+  if (!ca.conditional.empty()) {
+    split_conditional(ai, args, ga);
+    return;
+  }
+  record(ai, std::move(ga));
+}
+
+void Grounder::record(std::size_t ai, GroundAction ga) {
+  auto push_unique = [](std::vector<LiteralId>& v, LiteralId l) {
+    if (std::find(v.begin(), v.end(), l) == v.end()) v.push_back(l);
+  };
   // Negated literals follow their atoms: adding an atom deletes its negation, deleting one
   // (that the action does not also add) adds it.
   const std::size_t n_add = ga.add.size();
@@ -63,6 +74,7 @@ void Grounder::emit(std::size_t ai, const std::vector<ObjectId>& args) {
 
 int Grounder::cost_of(std::size_t ai, const std::vector<ObjectId>& args) {
   if (!d_.action_costs) return 1;
+  if (d_.actions[ai].auxiliary) return 0;
   const CostTemplate& c = d_.actions[ai].cost;
   if (c.function < 0) return c.constant;
   cost_key_.assign(1, c.function);

@@ -70,7 +70,8 @@ void Grounder::explore() {
     const auto& types = d_.actions[static_cast<std::size_t>(a.template_index)].param_types;
     return g_.position_in_type[static_cast<std::size_t>(types[i])][static_cast<std::size_t>(a.args[i])];
   };
-  std::sort(perm.begin(), perm.end(), [&](std::size_t x, std::size_t y) {
+  // Stable: the variants of one binding (conditional.cpp) keep their order.
+  std::stable_sort(perm.begin(), perm.end(), [&](std::size_t x, std::size_t y) {
     const GroundAction& a = g_.actions[x];
     const GroundAction& b = g_.actions[y];
     if (a.template_index != b.template_index) return a.template_index < b.template_index;

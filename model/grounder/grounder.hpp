@@ -13,6 +13,7 @@
 //   compile.cpp       action templates compiled to radix-id arithmetic; a template's literal
 //   bindings.cpp      whether a partial binding meets the distinct and (in)equality constraints
 //   emit.cpp          the ground action of a complete binding
+//   conditional.cpp   a ground action's conditional effects compiled into variants
 //   enumerate.cpp     every binding of every action; whether an action has any binding
 //   explore.cpp       the reachable bindings: the lifted delete relaxation from init
 //   match.cpp         matching preconditions against reached literals (explore.cpp's inner loop)
@@ -42,8 +43,13 @@ struct CompiledLiteral {
   std::vector<Term> args;
 };
 
+struct CompiledEffect {
+  std::vector<CompiledLiteral> condition, add, del;
+};
+
 struct CompiledAction {
   std::vector<CompiledLiteral> pre, add, del;
+  std::vector<CompiledEffect> conditional;  // ActionTemplate::conditional, same order
 };
 
 constexpr ObjectId kUnbound = -1;
@@ -104,6 +110,13 @@ class Grounder {
 
   // ----- emit.cpp -----------------------------------------------------------------------------
   void emit(std::size_t ai, const std::vector<ObjectId>& args);
+  // The ground action's effects completed (negated literals following their atoms), the limit
+  // checked, and the action recorded (and its adds reached when exploring).
+  void record(std::size_t ai, GroundAction ga);
+  // The ground action `ga` split by the conditional effects that hold under `args`
+  // (docs/ARCHITECTURE.md, "ADL"); false after an error.
+  bool split_conditional(std::size_t ai, const std::vector<ObjectId>& args, GroundAction& ga);
+  bool in_init(LiteralId rid);
   // The action's cost under Domain::action_costs (1 without); -1 when it names a function value
   // :init does not give (the action is then never applicable, as in PDDL).
   int cost_of(std::size_t ai, const std::vector<ObjectId>& args);
@@ -156,6 +169,7 @@ class Grounder {
   std::unordered_map<std::vector<int>, int, KeyHash> function_values_;
   std::vector<int> cost_key_;  // emit's buffer
   std::vector<CompiledAction> compiled_;
+  std::vector<char> in_init_;  // radix id -> listed in init (conditional effects' static conditions)
   // Radix ids: every type-correct literal's place in the mixed-radix layout (find_literal).
   std::size_t rid_count_ = 0;
   std::vector<LiteralId> block_size_;                            // per predicate

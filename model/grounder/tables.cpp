@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <string>
+#include <unordered_set>
 
 namespace btforge::model::grounder {
 
@@ -14,6 +15,8 @@ void Grounder::finish() {
   g_.achievers.assign(nl, {});
   g_.deleters.assign(nl, {});
   std::vector<std::size_t> per_template(d_.actions.size(), 0);
+  std::unordered_set<std::string> taken;
+  taken.reserve(g_.actions.size());
   for (std::size_t a = 0; a < g_.actions.size(); ++a) {
     GroundAction& ga = g_.actions[a];
     const ActionTemplate& t = d_.actions[static_cast<std::size_t>(ga.template_index)];
@@ -21,8 +24,16 @@ void Grounder::finish() {
     std::vector<std::string> arg_names(ga.args.size());
     for (std::size_t i = 0; i < ga.args.size(); ++i)
       arg_names[i] = d_.objects[static_cast<std::size_t>(ga.args[i])].name;
-    ga.name = leaf_name(t.name, arg_names);
-    g_.vocabulary.add_action(bt::LeafInfo{ga.name, t.name, std::move(arg_names), action_ports(t)});
+    // The variants of one action (its disjuncts, its conditional effects' cases: docs/
+    // ARCHITECTURE.md, "ADL") print alike in plans, but a tree names each leaf, so the second
+    // and later get the head NAME.2, NAME.3, ... and every tree reads back to its own actions.
+    std::string head = t.name;
+    ga.name = leaf_name(head, arg_names);
+    for (int k = 2; !taken.insert(ga.name).second; ++k) {
+      head = t.name + "." + std::to_string(k);
+      ga.name = leaf_name(head, arg_names);
+    }
+    g_.vocabulary.add_action(bt::LeafInfo{ga.name, head, std::move(arg_names), action_ports(t)});
     for (LiteralId l : ga.add) g_.achievers[static_cast<std::size_t>(l)].push_back(static_cast<ActionId>(a));
     for (LiteralId l : ga.del) g_.deleters[static_cast<std::size_t>(l)].push_back(static_cast<ActionId>(a));
   }
@@ -45,8 +56,15 @@ void Grounder::finish() {
   std::vector<char> any_applicable(d_.actions.size(), 0);
   for (std::size_t a = 0; a < g_.actions.size(); ++a)
     if (applicable[a]) any_applicable[static_cast<std::size_t>(g_.actions[a].template_index)] = 1;
+  // One warning per action name: the variants of a disjunctive precondition share it, and one
+  // that never applies is no news while another does.
+  std::unordered_set<std::string> named;
   for (std::size_t ai = 0; ai < d_.actions.size(); ++ai) {
-    if (any_applicable[ai]) continue;
+    if (any_applicable[ai]) named.insert(d_.actions[ai].name);
+  }
+  std::unordered_set<std::string> warned;
+  for (std::size_t ai = 0; ai < d_.actions.size(); ++ai) {
+    if (any_applicable[ai] || named.count(d_.actions[ai].name) || !warned.insert(d_.actions[ai].name).second) continue;
     const ActionTemplate& a = d_.actions[ai];
     if (per_template[ai] == 0 && !has_binding(ai)) {
       result_.diagnostics.push_back(Diagnostic{Severity::Warning, a.loc,

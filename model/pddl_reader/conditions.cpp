@@ -33,7 +33,10 @@ std::optional<Term> Reader::resolve_term(const SExpr& e, const Scope& scope) {
         for (const auto& n : scope.action->param_names) known.push_back("?" + n);
         hint = suggestion(closest_name(e.atom, known));
       }
-      error(e.loc, "unknown variable " + shown_name(e.atom) + " in action '" + scope.action->name + "'" + hint);
+      error(e.loc, "unknown variable " + shown_name(e.atom) +
+                       (scope.action == &goal_scope_ ? std::string(" in the goal")
+                                                     : " in action '" + scope.action->name + "'") +
+                       hint);
       return std::nullopt;
     }
     return Term{true, it->second};
@@ -53,7 +56,11 @@ std::optional<Term> Reader::resolve_term(const SExpr& e, const Scope& scope) {
 }
 
 TypeId Reader::term_type(const Term& t, const Scope& scope) const {
-  if (t.is_param) return scope.action->param_types[static_cast<std::size_t>(t.index)];
+  if (t.is_param) {
+    const auto i = static_cast<std::size_t>(t.index);
+    // Beyond the parameters: a quantified variable of an ADL condition or effect (formulas.cpp).
+    return i < scope.action->param_types.size() ? scope.action->param_types[i] : var_types_[i];
+  }
   return object_type_of_[static_cast<std::size_t>(t.index)];
 }
 

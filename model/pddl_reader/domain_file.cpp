@@ -194,9 +194,26 @@ void Reader::read_action(const SExpr& s) {
   }
   if (std::find(a.param_types.begin(), a.param_types.end(), -1) != a.param_types.end()) return;
   const Scope scope{&a, "precondition"};
-  if (pre) read_condition(*pre, scope, &a, a.pre);
+  const bool adl_pre = pre && needs_formula(*pre), adl_eff = eff && effect_needs_formula(*eff);
+  PendingAction pending;
+  var_types_ = a.param_types;
+  var_names_ = a.param_names;
+  if (pre && adl_pre)
+    pending.pre = read_formula(*pre, scope);
+  else if (pre)
+    read_condition(*pre, scope, &a, a.pre);
   cost_read_ = false;
-  if (eff) read_effect(*eff, Scope{&a, "effect"}, a);
+  if (eff && adl_eff)
+    read_adl_effect(*eff, Scope{&a, "effect"}, a, pending, -1);
+  else if (eff)
+    read_effect(*eff, Scope{&a, "effect"}, a);
+  if ((adl_pre && pending.pre) || (adl_eff && !adl_pre)) {
+    // Quantifiers range over the problem's objects too: compiled after the problem (formulas.cpp).
+    pending.index = domain_.actions.size();
+    pending.var_types = std::move(var_types_);
+    pending.var_names = std::move(var_names_);
+    pending_.push_back(std::move(pending));
+  }
   // With (total-cost) declared, an action that does not increase it costs nothing (PDDL 3.1).
   if (total_cost_declared_ && !cost_read_) a.cost.constant = 0;
   domain_.actions.push_back(std::move(a));

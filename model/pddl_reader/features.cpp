@@ -1,7 +1,8 @@
 // What the PDDL reader (model/pddl_reader/reader.hpp) accepts beyond the s-expressions: the
 // :requirements section, and the refusal by name, with its location, of a construct outside
-// STRIPS (disjunction, quantifiers, conditional effects, numbers, costs, preferences, timed
-// literals) wherever a condition or effect holds one.
+// STRIPS and ADL (numbers, preferences, timed literals; in a plain STRIPS condition also
+// disjunction, quantifiers and conditional effects, which formulas.cpp reads) wherever a
+// condition or effect holds one.
 #include "model/pddl_reader/features.hpp"
 
 #include <cctype>
@@ -14,13 +15,21 @@ namespace btforge::model::pddl_reader {
 
 // Requirements btforge reads, and the ones it refuses with the feature's name.
 const std::set<std::string>& supported_requirements() {
-  static const std::set<std::string> r = {":strips", ":typing", ":negative-preconditions", ":equality",
-                                          ":action-costs"};
+  static const std::set<std::string> r = {":strips",
+                                          ":typing",
+                                          ":negative-preconditions",
+                                          ":equality",
+                                          ":action-costs",
+                                          ":adl",
+                                          ":conditional-effects",
+                                          ":disjunctive-preconditions",
+                                          ":existential-preconditions",
+                                          ":universal-preconditions",
+                                          ":quantified-preconditions"};
   return r;
 }
 const std::map<std::string, std::string>& unsupported_requirements() {
   static const std::map<std::string, std::string> r = {
-      {":conditional-effects", "conditional effects"},
       {":numeric-fluents", "numeric fluents"},
       {":fluents", "numeric fluents"},
       {":object-fluents", "object fluents"},
@@ -28,11 +37,6 @@ const std::map<std::string, std::string>& unsupported_requirements() {
       {":duration-inequalities", "durative actions"},
       {":continuous-effects", "continuous effects"},
       {":derived-predicates", "derived predicates"},
-      {":disjunctive-preconditions", "disjunctive preconditions"},
-      {":existential-preconditions", "existential preconditions"},
-      {":universal-preconditions", "universal preconditions"},
-      {":quantified-preconditions", "quantified preconditions"},
-      {":adl", "ADL"},
       {":timed-initial-literals", "timed initial literals"},
       {":preferences", "preferences"},
       {":constraints", "state trajectory constraints"},
@@ -41,13 +45,13 @@ const std::map<std::string, std::string>& unsupported_requirements() {
 }
 
 std::string unsupported(const std::string& feature, const std::string& requirement) {
-  return feature + " (" + requirement + ") are not supported; btforge reads STRIPS with :typing, " +
-         ":negative-preconditions, :equality and :action-costs";
+  return feature + " (" + requirement + ") are not supported; btforge reads STRIPS and ADL with " +
+         ":typing, :negative-preconditions, :equality and :action-costs";
 }
 
 std::string unsupported_singular(const std::string& feature, const std::string& requirement) {
-  return feature + " (" + requirement + ") is not supported; btforge reads STRIPS with :typing, " +
-         ":negative-preconditions, :equality and :action-costs";
+  return feature + " (" + requirement + ") is not supported; btforge reads STRIPS and ADL with " +
+         ":typing, :negative-preconditions, :equality and :action-costs";
 }
 
 void Reader::read_requirements(const SExpr& section) {

@@ -20,6 +20,7 @@ LoadResult Reader::run(const std::string& domain_text, const std::string& domain
   if (pddl::parse_sexpr(domain_text, FileName(domain_file), d, diags_)) read_domain(d);
   if (!has_errors(diags_) && pddl::parse_sexpr(problem_text, FileName(problem_file), p, diags_)) read_problem(p);
   if (!has_errors(diags_)) finish_types();
+  if (!has_errors(diags_)) compile_adl();
   finish_diagnostics();
   LoadResult result;
   if (!has_errors(diags_)) result.domain = std::move(domain_);

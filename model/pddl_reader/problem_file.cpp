@@ -55,6 +55,14 @@ void Reader::read_problem(const SExpr& root) {
     error(root.end, "the problem has no (:goal ...)");
   } else if (goal->items.size() != 2) {
     error(goal->loc, "(:goal ...) takes one condition, e.g. (:goal (and (on a b) (on b c)))");
+  } else if (needs_formula(goal->items[1])) {
+    // Compiled once the type memberships are known (formulas.cpp, compile_goal).
+    param_index_.clear();
+    var_types_.clear();
+    var_names_.clear();
+    goal_scope_.name = "goal";
+    if (auto f = read_formula(goal->items[1], Scope{&goal_scope_, "goal"}))
+      pending_goal_ = PendingAction{0, std::move(*f), {}, var_types_, var_names_};
   } else {
     std::vector<LiteralTemplate> lits;
     read_condition(goal->items[1], Scope{nullptr, "goal"}, nullptr, lits);

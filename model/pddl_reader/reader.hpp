@@ -13,6 +13,8 @@
 //   domain_file.cpp   the domain's sections, predicates and actions
 //   conditions.cpp    atoms, (in)equalities, conditions (pre, goal) and effects
 //   problem_file.cpp  the problem's sections, :init and :goal
+//   formulas.cpp      ADL: conditions as formulas, quantified and conditional effects, and
+//                     their compilation (normal form, one action per disjunct, the goal action)
 #include <cstdint>
 #include <optional>
 #include <set>
@@ -23,6 +25,7 @@
 
 #include "model/domain.hpp"
 #include "model/pddl_lexer.hpp"
+#include "model/pddl_reader/formulas.hpp"
 #include "model/pddl_reader.hpp"
 
 namespace btforge::model::pddl_reader {
@@ -65,6 +68,7 @@ class Reader {
   // Whether another error would still be listed: work that only improves a message (a "did
   // you mean") is skipped once the list is full, so a file of bad names stays linear.
   bool reporting() const { return errors_listed_ < kMaxPddlDiagnostics; }
+  bool failed() const { return errors_listed_ > 0; }
   // Whether to look for a "did you mean" for `word`: not once the list is full, and not for a
   // word too long to be a typo (the edit distance is quadratic in the length).
   bool hinting(const std::string& word) const { return reporting() && word.size() <= 80; }
@@ -111,6 +115,22 @@ class Reader {
   void read_cost(const SExpr& e, const Scope& scope, ActionTemplate& a);
   std::optional<std::pair<int, std::vector<Term>>> function_term(const SExpr& x, const Scope& scope);
 
+  // ----- formulas.cpp -------------------------------------------------------------------------
+  static bool needs_formula(const SExpr& e);
+  static bool effect_needs_formula(const SExpr& e);
+  std::optional<Formula> read_formula(const SExpr& e, const Scope& scope);
+  bool declare_variables(const SExpr& list, const char* what, std::vector<int>& ids,
+                         std::vector<std::pair<std::string, std::optional<int>>>& shadowed);
+  void restore_variables(const std::vector<std::pair<std::string, std::optional<int>>>& shadowed);
+  void read_adl_effect(const SExpr& e, const Scope& scope, ActionTemplate& a, PendingAction& pending, int part);
+  Formula expand(const Formula& f, bool positive, bool hidden, std::vector<Term>& subst);
+  std::vector<Conjunct> normal_form(const Formula& f, const SourceLoc& loc, const std::string& what);
+  Term substituted(const Term& t, const std::vector<Term>& subst) const;
+  void compile_adl();
+  void compile_action(const PendingAction& p, ActionTemplate a, std::vector<ActionTemplate>& out);
+  void compile_goal();
+  void add_disjunct(const Conjunct& c, std::size_t shown, ActionTemplate& a) const;
+
   // ----- problem_file.cpp ---------------------------------------------------------------------
   void read_problem(const SExpr& root);
   static Atom ground_atom(const LiteralTemplate& l);
@@ -140,6 +160,14 @@ class Reader {
   std::unordered_map<std::string, int> function_ids_;  // static functions (not total-cost)
   bool total_cost_declared_ = false;
   bool cost_read_ = false;  // the action being read has its (increase (total-cost) ...)
+  // ADL: the variables of the action (or goal) being read, parameters first, then every
+  // quantified variable and every hidden parameter an `exists` gives, by id (Term::index).
+  std::vector<TypeId> var_types_;
+  std::vector<std::string> var_names_;
+  std::vector<PendingAction> pending_;         // actions compiled once the objects are known
+  std::optional<PendingAction> pending_goal_;  // a goal that is no conjunction of literals
+  ActionTemplate goal_scope_;                  // the goal's variables live here (no parameters)
+  std::size_t expanded_ = 0;                   // formula nodes built by expand(), bounded
   std::size_t errors_listed_ = 0, warnings_listed_ = 0;
   std::size_t errors_left_out_ = 0, warnings_left_out_ = 0;
   SourceLoc left_out_at_;  // the file of the first diagnostic left out

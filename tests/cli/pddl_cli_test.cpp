@@ -63,11 +63,9 @@ TEST(CliPddl, MismatchedFilesAreRefusedByName) {
   const auto yaml_with_problem = run_cli("plan domains/door.yaml domains/pddl/door-problem.pddl");
   EXPECT_EQ(yaml_with_problem.exit_code, 2);
   EXPECT_NE(yaml_with_problem.err.find("is a YAML domain"), std::string::npos) << yaml_with_problem.err;
-  const auto unsupported =
-      run_cli("check tests/model/bad_pddl/when_effect.pddl tests/model/bad_pddl/good-problem.pddl");
+  const auto unsupported = run_cli("check tests/model/bad_pddl/derived.pddl tests/model/bad_pddl/good-problem.pddl");
   EXPECT_EQ(unsupported.exit_code, 2);
-  EXPECT_NE(unsupported.err.find(
-                "when_effect.pddl:15:19: error: conditional effects (:conditional-effects) are not supported"),
+  EXPECT_NE(unsupported.err.find("derived.pddl:8:4: error: derived predicates (:derived-predicates) are not supported"),
             std::string::npos)
       << unsupported.err;
 }

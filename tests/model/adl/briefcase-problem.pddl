@@ -1,0 +1,6 @@
+(define (problem bc3)
+  (:domain briefcase)
+  (:objects home office shop - location dict paper pen - portable)
+  (:init (is-at home) (at dict home) (at paper home) (at pen office))
+  (:goal (and (at dict office) (at paper shop) (at pen home) (forall (?x - portable) (not (in ?x)))
+              (is-at home))))

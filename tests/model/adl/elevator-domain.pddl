@@ -1,0 +1,17 @@
+; A miconic-like elevator: stopping at a floor boards the waiting and lets the riders out
+; (conditional effects), moving is one action with a disjunctive precondition.
+(define (domain elevator)
+  (:requirements :adl :typing)
+  (:types passenger floor)
+  (:predicates (origin ?p - passenger ?f - floor) (destin ?p - passenger ?f - floor)
+               (above ?f1 ?f2 - floor) (boarded ?p - passenger) (served ?p - passenger) (lift-at ?f - floor))
+  (:action stop
+    :parameters (?f - floor)
+    :precondition (lift-at ?f)
+    :effect (forall (?p - passenger)
+              (and (when (and (boarded ?p) (destin ?p ?f)) (and (not (boarded ?p)) (served ?p)))
+                   (when (and (origin ?p ?f) (not (served ?p))) (boarded ?p)))))
+  (:action move
+    :parameters (?f1 ?f2 - floor)
+    :precondition (and (lift-at ?f1) (or (above ?f1 ?f2) (above ?f2 ?f1)))
+    :effect (and (lift-at ?f2) (not (lift-at ?f1)))))

@@ -1,0 +1,5 @@
+(define (problem two)
+  (:domain bw)
+  (:objects a b - block)
+  (:init (ontable a) (ontable b) (clear a) (clear b) (handempty))
+  (:goal (on a b)))

@@ -1,0 +1,68 @@
+// ADL end to end: invented ADL tasks (tests/model/adl/) are loaded, grounded and planned by
+// btforge's planner, and the plan, printed as `plan --format plan` prints it, is replayed by the
+// independent PDDL interpreter of tests/model/pddl_semantics.hpp to the goal.
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include "model/grounding.hpp"
+#include "model/pddl_reader.hpp"
+#include "planner/solve.hpp"
+#include "tests/model/pddl_semantics.hpp"
+
+namespace btforge::model {
+namespace {
+
+std::string slurp(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// Plans the task and replays the plan's shown actions in the interpreter; the plan's length.
+std::size_t plan_and_validate(const std::string& name) {
+  const std::string dir = std::string(BTFORGE_SOURCE_DIR) + "/tests/model/adl/";
+  const std::string domain = slurp(dir + name + "-domain.pddl"), problem = slurp(dir + name + "-problem.pddl");
+  const LoadResult loaded = load_pddl_text(domain, name + "-domain.pddl", problem, name + "-problem.pddl");
+  EXPECT_TRUE(loaded.domain) << (loaded.diagnostics.empty() ? "" : loaded.diagnostics[0].str());
+  if (!loaded.domain) return 0;
+  GroundResult gr = ground(*loaded.domain);
+  EXPECT_TRUE(gr.grounded);
+  if (!gr.grounded) return 0;
+  const Grounded& g = *gr.grounded;
+  const planner::Problem p = planner::Problem::from_grounded(g);
+  const planner::Result r = planner::solve(p);
+  EXPECT_EQ(r.status, planner::Status::Solved) << r.reason;
+  if (r.status != planner::Status::Solved) return 0;
+  const std::vector<ActionId> plan = planner::executed_plan(p, r.tree);
+  const test::PddlSemantics sem(domain, problem);
+  test::PddlSemantics::State s = sem.init();
+  std::size_t steps = 0;
+  for (ActionId id : plan) {
+    const GroundAction& ga = g.actions[static_cast<std::size_t>(id)];
+    const ActionTemplate& t = loaded.domain->actions[static_cast<std::size_t>(ga.template_index)];
+    if (t.auxiliary) continue;
+    std::vector<std::string> args;
+    for (std::size_t i = 0; i < t.shown_count(); ++i)
+      args.push_back(loaded.domain->objects[static_cast<std::size_t>(ga.args[i])].name);
+    const auto* a = sem.find(t.name);
+    EXPECT_NE(a, nullptr) << t.name;
+    if (!a) return 0;
+    test::PddlSemantics::State next;
+    EXPECT_TRUE(sem.apply(*a, args, s, next)) << "step " << steps << ": " << ga.name << " does not apply";
+    s = next;
+    ++steps;
+  }
+  EXPECT_TRUE(sem.goal_holds(s)) << name << ": the plan does not reach the goal";
+  return steps;
+}
+
+TEST(AdlPlan, BriefcaseWithForallWhen) { EXPECT_GT(plan_and_validate("briefcase"), 4u); }
+TEST(AdlPlan, ElevatorWithConditionalBoarding) { EXPECT_GT(plan_and_validate("elevator"), 5u); }
+TEST(AdlPlan, KeysWithExistsPreconditionsAndGoal) { EXPECT_GT(plan_and_validate("keys"), 2u); }
+
+}  // namespace
+}  // namespace btforge::model

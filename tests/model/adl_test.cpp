@@ -1,0 +1,467 @@
+// ADL in PDDL (docs/ARCHITECTURE.md, "ADL"): random small tasks whose compiled ground actions
+// must behave, in random states, exactly as PDDL's semantics says (tests/model/pddl_semantics.hpp
+// evaluates the text directly), and one test per construct and per refusal.
+#include <gtest/gtest.h>
+
+#include <random>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "model/grounding.hpp"
+#include "model/pddl_reader.hpp"
+#include "model/state.hpp"
+#include "tests/model/pddl_semantics.hpp"
+
+namespace btforge::model {
+namespace {
+
+using test::PddlSemantics;
+
+// Random formulas over types obj > {t1, t2}, constants a b (t1) c (t2), problem object d (t2).
+class Generator {
+ public:
+  explicit Generator(unsigned seed) : rng_(seed) {}
+
+  int pick(int n) { return std::uniform_int_distribution<int>(0, n - 1)(rng_); }
+
+  using Vars = std::vector<std::pair<std::string, std::string>>;  // (?v, type)
+
+  std::string arg(const std::string& need, const Vars& vars) {
+    std::vector<std::string> c;
+    for (const auto& [v, t] : vars)
+      if (need == "obj" || t == need) c.push_back(v);
+    if (need == "obj" || need == "t1") c.insert(c.end(), {"a", "b"});
+    if (need == "obj") c.push_back("c");
+    return c[static_cast<std::size_t>(pick(static_cast<int>(c.size())))];
+  }
+
+  std::string atom(const Vars& vars, bool effect) {
+    const int k = pick(4);
+    if (effect) touched_.insert(k);
+    if (k == 0) return "(pp " + arg("obj", vars) + ")";
+    if (k == 1) return "(qq " + arg("t1", vars) + ")";
+    if (k == 2) return "(rr " + arg("obj", vars) + " " + arg("obj", vars) + ")";
+    return "(ss)";
+  }
+
+  std::string quantified(const char* q, int depth, Vars vars) {
+    static const char* types[] = {"obj", "t1", "t2"};
+    const std::string v = "?v" + std::to_string(next_var_++);
+    const std::string t = types[pick(3)];
+    vars.push_back({v, t});
+    return std::string("(") + q + " (" + v + " - " + t + ") " + formula(depth - 1, vars) + ")";
+  }
+
+  std::string formula(int depth, const Vars& vars) {
+    const int k = depth <= 0 ? pick(3) : pick(10);
+    switch (k) {
+      case 0:
+      case 1: return atom(vars, false);
+      case 2:
+        return vars.empty() ? "(not " + atom(vars, false) + ")"
+                            : "(= " + arg("obj", vars) + " " + arg("obj", vars) + ")";
+      case 3: return "(not " + formula(depth - 1, vars) + ")";
+      case 4:
+      case 5: {
+        std::string out = k == 4 ? "(and" : "(or";
+        for (int i = 0, n = 2 + pick(2); i < n; ++i) out += " " + formula(depth - 1, vars);
+        return out + ")";
+      }
+      case 6: return "(imply " + formula(depth - 1, vars) + " " + formula(depth - 1, vars) + ")";
+      case 7: return quantified("forall", depth, vars);
+      default: return quantified("exists", depth, vars);
+    }
+  }
+
+  std::string literal(const Vars& vars) {
+    const std::string a = atom(vars, true);
+    return pick(2) ? a : "(not " + a + ")";
+  }
+
+  std::string effect(int depth, const Vars& vars) {
+    std::string out = "(and";
+    for (int i = 0, n = 1 + pick(3); i < n; ++i) {
+      const int k = depth <= 0 ? 0 : pick(4);
+      if (k <= 1) {
+        out += " " + literal(vars);
+      } else if (k == 2) {
+        out += " (when " + formula(1, vars) + " (and " + literal(vars) + " " + literal(vars) + "))";
+      } else {
+        static const char* types[] = {"obj", "t1", "t2"};
+        Vars inner = vars;
+        const std::string v = "?v" + std::to_string(next_var_++);
+        inner.push_back({v, types[pick(3)]});
+        out += " (forall (" + v + " - " + inner.back().second + ") " + effect(depth - 1, inner) + ")";
+      }
+    }
+    return out + ")";
+  }
+
+  std::string domain() {
+    const Vars act = {{"?x", "obj"}, {"?y", "t1"}}, act2 = {{"?z", "t2"}};
+    const std::string pre1 = formula(3, act), eff1 = effect(2, act);
+    const std::string pre2 = formula(2, act2), eff2 = effect(2, act2);
+    return "(define (domain rnd) (:requirements :adl :typing :equality)\n"
+           " (:types t1 t2 - obj)\n (:constants a b - t1 c - t2)\n"
+           " (:predicates (pp ?x - obj) (qq ?x - t1) (rr ?x ?y - obj) (ss))\n"
+           " (:action act :parameters (?x - obj ?y - t1)\n  :precondition " +
+           pre1 + "\n  :effect " + eff1 +
+           ")\n"
+           " (:action act2 :parameters (?z - t2)\n  :precondition " +
+           pre2 + "\n  :effect " + eff2 + "))\n";
+  }
+
+  std::string problem() {
+    std::string init;
+    for (const auto& atom : all_atoms())
+      if (pick(2)) init += " (" + atom + ")";
+    return "(define (problem rp) (:domain rnd) (:objects d - t2)\n (:init" + init + ")\n (:goal " + formula(2, {}) +
+           "))\n";
+  }
+
+  // Every ground atom, as the semantics names it ("rr a d").
+  static std::vector<std::string> all_atoms() {
+    const std::vector<std::string> obj = {"a", "b", "c", "d"}, t1 = {"a", "b"};
+    std::vector<std::string> out;
+    for (const auto& x : obj) out.push_back("pp " + x);
+    for (const auto& x : t1) out.push_back("qq " + x);
+    for (const auto& x : obj)
+      for (const auto& y : obj) out.push_back("rr " + x + " " + y);
+    out.push_back("ss");
+    return out;
+  }
+
+  std::mt19937 rng_;
+
+ private:
+  int next_var_ = 0;
+  std::set<int> touched_;
+};
+
+std::string atom_text(const Domain& d, const Atom& a) {
+  std::string out = d.predicates[static_cast<std::size_t>(a.predicate)].name;
+  for (ObjectId o : a.args) out += " " + d.objects[static_cast<std::size_t>(o)].name;
+  return out;
+}
+
+State to_state(const Grounded& g, const PddlSemantics::State& s) {
+  State st(g.literal_count());
+  for (std::size_t l = 0; l < g.literals.size(); ++l) {
+    const bool in = s.count(atom_text(*g.domain, g.literals[l])) > 0;
+    if (in != g.literals[l].negated) st.set(l);
+  }
+  return st;
+}
+
+PddlSemantics::State from_state(const Grounded& g, const State& st) {
+  PddlSemantics::State s;
+  for (std::size_t l = 0; l < g.literals.size(); ++l) {
+    const Atom& a = g.literals[l];
+    if (g.domain->predicates[static_cast<std::size_t>(a.predicate)].name.rfind("goal-reached", 0) == 0) continue;
+    if (!a.negated && st.test(l)) s.insert(atom_text(*g.domain, a));
+  }
+  return s;
+}
+
+// Negated literals stay the complements of their atoms.
+bool complements_agree(const Grounded& g, const State& st) {
+  for (std::size_t l = 0; l < g.literals.size(); ++l)
+    if (g.complement[l] >= 0 && st.test(l) == st.test(static_cast<std::size_t>(g.complement[l]))) return false;
+  return true;
+}
+
+using Transition = std::pair<std::string, PddlSemantics::State>;  // "act a b", successor
+
+TEST(AdlProperty, CompiledActionsMatchPddlSemanticsInRandomStates) {
+  int tasks = 0, states = 0, transitions = 0, conditional = 0;
+  for (unsigned seed = 1; seed <= 150; ++seed) {
+    Generator gen(seed);
+    const std::string domain = gen.domain(), problem = gen.problem();
+    SCOPED_TRACE("seed " + std::to_string(seed) + "\n" + domain + problem);
+    const LoadResult loaded = load_pddl_text(domain, "d.pddl", problem, "p.pddl");
+    ASSERT_TRUE(loaded.domain) << (loaded.diagnostics.empty() ? "" : loaded.diagnostics[0].message);
+    GroundLimits limits;
+    limits.reachable_only = false;
+    limits.max_effect_variants = 1 << 16;
+    const GroundResult gr = ground(*loaded.domain, limits);
+    ASSERT_TRUE(gr.grounded) << (gr.diagnostics.empty() ? "" : gr.diagnostics[0].message);
+    const Grounded& g = *gr.grounded;
+    const PddlSemantics sem(domain, problem);
+    ++tasks;
+    for (const auto& a : loaded.domain->actions) conditional += !a.conditional.empty();
+    // States in which a predicate no effect changes differs from init are unreachable, and the
+    // compilation may decide conditions on it from init: keep those at their init values.
+    std::set<std::string> fluent;
+    for (const auto& a : loaded.domain->actions) {
+      std::vector<const std::vector<LiteralTemplate>*> lists = {&a.add, &a.del};
+      for (const auto& ce : a.conditional) lists.insert(lists.end(), {&ce.add, &ce.del});
+      for (const auto* list : lists)
+        for (const auto& l : *list)
+          fluent.insert(loaded.domain->predicates[static_cast<std::size_t>(l.predicate)].name);
+    }
+    for (int k = 0; k < 40; ++k) {
+      PddlSemantics::State s;
+      for (const std::string& atom : Generator::all_atoms())
+        if (fluent.count(atom.substr(0, atom.find(' '))) ? gen.pick(2) == 1 : sem.init().count(atom) > 0)
+          s.insert(atom);
+      std::set<Transition> expected, got;
+      for (const auto& a : sem.actions())
+        sem.bindings(a, [&](const std::vector<std::string>& args) {
+          PddlSemantics::State next;
+          if (!sem.apply(a, args, s, next)) return;
+          std::string key = a.name;
+          for (const auto& x : args) key += " " + x;
+          expected.insert({key, next});
+        });
+      const State st = to_state(g, s);
+      bool goal_by_action = false;
+      for (ActionId id = 0; id < static_cast<ActionId>(g.action_count()); ++id) {
+        if (!applicable(g, id, st)) continue;
+        const GroundAction& ga = g.actions[static_cast<std::size_t>(id)];
+        const ActionTemplate& t = loaded.domain->actions[static_cast<std::size_t>(ga.template_index)];
+        if (t.auxiliary) {
+          goal_by_action = true;
+          continue;
+        }
+        State next = st;
+        apply(g, id, next);
+        ASSERT_TRUE(complements_agree(g, next)) << ga.name;
+        std::string key = t.name;
+        for (std::size_t i = 0; i < t.shown_count(); ++i)
+          key += " " + loaded.domain->objects[static_cast<std::size_t>(ga.args[i])].name;
+        got.insert({key, from_state(g, next)});
+      }
+      ASSERT_EQ(expected, got) << "state #" << k;
+      bool goal = true;
+      for (LiteralId l : g.goal) goal = goal && st.test(static_cast<std::size_t>(l));
+      const bool via_action = loaded.domain->actions.back().auxiliary;
+      ASSERT_EQ(sem.goal_holds(s), via_action ? goal_by_action : goal) << "goal, state #" << k;
+      ++states;
+      transitions += static_cast<int>(expected.size());
+    }
+  }
+  EXPECT_EQ(tasks, 150);
+  // The generator must exercise what it is for: conditional effects, and states where actions apply.
+  EXPECT_GT(conditional, 60);
+  EXPECT_GT(transitions, states);
+}
+
+// ----- constructs ---------------------------------------------------------------------------
+
+const char* kProblem =
+    "(define (problem p) (:domain d) (:objects r1 r2 - room)\n"
+    "(:init (at a r1) (at b r1) (robot r1) (in c))\n(:goal (at a r2)))\n";
+
+std::string domain_with(const std::string& action, const std::string& extra_pred = "") {
+  return "(define (domain d) (:requirements :adl)\n"
+         "(:types ball room)\n(:constants a b c - ball)\n"
+         "(:predicates (at ?b - ball ?r - room) (robot ?r - room) (in ?b - ball) (heavy ?b - ball)" +
+         extra_pred +
+         ")\n"
+         "(:action " +
+         action + ")\n";
+}
+
+LoadResult load(const std::string& domain, const std::string& problem = kProblem) {
+  return load_pddl_text(domain, "d.pddl", problem, "p.pddl");
+}
+
+std::string first_error(const LoadResult& r) {
+  for (const auto& d : r.diagnostics)
+    if (d.severity == Severity::Error)
+      return std::to_string(d.loc.line) + ":" + std::to_string(d.loc.column) + ": " + d.message;
+  return "";
+}
+
+TEST(Adl, ForallWhenBecomesOneConditionalEffectPerObject) {
+  const auto r = load(domain_with(
+      "move :parameters (?f ?t - room) :precondition (robot ?f)\n"
+      ":effect (and (robot ?t) (not (robot ?f)) (forall (?b - ball) (when (in ?b) (and (at ?b ?t) (not (at ?b "
+      "?f)))))))"));
+  ASSERT_TRUE(r.domain) << first_error(r);
+  ASSERT_EQ(r.domain->actions.size(), 1u);
+  EXPECT_EQ(r.domain->actions[0].conditional.size(), 3u);  // a, b, c
+  EXPECT_FALSE(r.domain->actions[0].conditional[0].condition[0].args[0].is_param);
+}
+
+TEST(Adl, StaticConditionDecidedFromInitAndImpliedConditionDropped) {
+  // in(c) is static (true only for c): the ball loop leaves one unconditional effect; robot(?f)
+  // in a condition is implied by the precondition.
+  const auto r = load(domain_with(
+      "move :parameters (?f ?t - room) :precondition (robot ?f)\n"
+      ":effect (and (robot ?t) (not (robot ?f)) (forall (?b - ball) (when (and (in ?b) (robot ?f)) (at ?b ?t)))))"));
+  ASSERT_TRUE(r.domain) << first_error(r);
+  const GroundResult g = ground(*r.domain);
+  ASSERT_TRUE(g.grounded);
+  for (const auto& ga : g.grounded->actions) EXPECT_EQ(ga.name.find('.'), std::string::npos) << ga.name;
+  EXPECT_EQ(g.grounded->action_count(), 4u);  // (r1 r1) (r1 r2) (r2 r1) (r2 r2), no variants
+}
+
+TEST(Adl, FluentConditionSplitsIntoVariantsWithUniqueLeafNames) {
+  const auto r =
+      load(domain_with("move :parameters (?f ?t - room) :precondition (robot ?f)\n"
+                       ":effect (and (robot ?t) (not (robot ?f)) (when (at a ?f) (at a ?t))))"));
+  ASSERT_TRUE(r.domain) << first_error(r);
+  const GroundResult g = ground(*r.domain);
+  ASSERT_TRUE(g.grounded);
+  std::set<std::string> names;
+  for (const auto& ga : g.grounded->actions) names.insert(ga.name);
+  EXPECT_EQ(names.size(), g.grounded->action_count());
+  EXPECT_TRUE(names.count("move(r1,r2)"));
+  EXPECT_TRUE(names.count("move.2(r1,r2)"));
+}
+
+TEST(Adl, TooManyVariantsIsRefusedNamingTheAction) {
+  std::string objects;
+  for (int i = 0; i < 6; ++i) objects += " o" + std::to_string(i);
+  const std::string problem = "(define (problem p) (:domain d) (:objects" + objects +
+                              " - ball r1 - room) (:init (robot r1)) (:goal (robot r1)))";
+  const auto r = load(domain_with("flip :parameters (?r - room) :effect (forall (?b - ball) (when (in ?b) (not (in "
+                                  "?b)))))",
+                                  ""),
+                      problem);
+  ASSERT_TRUE(r.domain) << first_error(r);
+  // in is fluent here (flip deletes it): 9 balls (a, b, c and o0-o5) are 9 independent
+  // conditions, 512 variants.
+  GroundLimits limits;
+  const GroundResult g = ground(*r.domain, limits);
+  ASSERT_FALSE(g.grounded);
+  ASSERT_FALSE(g.diagnostics.empty());
+  EXPECT_NE(g.diagnostics[0].message.find("'flip(r1)'"), std::string::npos) << g.diagnostics[0].message;
+  EXPECT_NE(g.diagnostics[0].message.find("more than 256 variants"), std::string::npos);
+  limits.max_effect_variants = 512;
+  EXPECT_TRUE(ground(*r.domain, limits).grounded);
+}
+
+TEST(Adl, ExistsBecomesHiddenParameters) {
+  const auto r =
+      load(domain_with("go :parameters (?t - room) :precondition (exists (?b - ball) (at ?b ?t))\n"
+                       ":effect (robot ?t))"));
+  ASSERT_TRUE(r.domain) << first_error(r);
+  const ActionTemplate& a = r.domain->actions[0];
+  EXPECT_EQ(a.param_names.size(), 2u);
+  EXPECT_EQ(a.shown_params, 1);
+  EXPECT_EQ(a.shown_count(), 1u);
+}
+
+TEST(Adl, DisjunctionGivesOneTemplatePerDisjunctSharingTheName) {
+  const auto r =
+      load(domain_with("go :parameters (?t - room) :precondition (or (robot ?t) (imply (in a) (in "
+                       "b)))\n:effect (robot ?t))"));
+  ASSERT_TRUE(r.domain) << first_error(r);
+  ASSERT_EQ(r.domain->actions.size(), 3u);  // robot(t) | !in(a) | in(b)
+  for (const auto& a : r.domain->actions) EXPECT_EQ(a.name, "go");
+  EXPECT_TRUE(r.domain->actions[1].pre[0].negated);
+}
+
+TEST(Adl, NegatedForallIsAnExistsOfTheNegation) {
+  const auto r =
+      load(domain_with("go :parameters (?t - room) :precondition (not (forall (?b - ball) (in ?b)))\n"
+                       ":effect (robot ?t))"));
+  ASSERT_TRUE(r.domain) << first_error(r);
+  ASSERT_EQ(r.domain->actions.size(), 1u);
+  ASSERT_EQ(r.domain->actions[0].pre.size(), 1u);
+  EXPECT_TRUE(r.domain->actions[0].pre[0].negated);
+  EXPECT_EQ(r.domain->actions[0].shown_params, 1);
+}
+
+TEST(Adl, EqualityInADisjunctIsAConstraint) {
+  const auto r =
+      load(domain_with("go :parameters (?f ?t - room) :precondition (or (= ?f ?t) (robot ?f))\n"
+                       ":effect (robot ?t))"));
+  ASSERT_TRUE(r.domain) << first_error(r);
+  ASSERT_EQ(r.domain->actions.size(), 2u);
+  ASSERT_EQ(r.domain->actions[0].constraints.size(), 1u);
+  EXPECT_TRUE(r.domain->actions[0].constraints[0].equal);
+}
+
+TEST(Adl, GoalWithExistsGetsAnAuxiliaryAction) {
+  const std::string problem =
+      "(define (problem p) (:domain d) (:objects r1 r2 - room)\n"
+      "(:init (at a r1)) (:goal (exists (?b - ball) (at ?b r2))))";
+  const auto r = load(domain_with("go :parameters (?t - room) :effect (robot ?t))"), problem);
+  ASSERT_TRUE(r.domain) << first_error(r);
+  const ActionTemplate& aux = r.domain->actions.back();
+  EXPECT_TRUE(aux.auxiliary);
+  EXPECT_EQ(aux.shown_count(), 0u);
+  ASSERT_EQ(r.domain->goal.size(), 1u);
+  EXPECT_EQ(r.domain->predicates[static_cast<std::size_t>(r.domain->goal[0].predicate)].name, "goal-reached");
+}
+
+TEST(Adl, ForallGoalIsAPlainConjunction) {
+  const std::string problem =
+      "(define (problem p) (:domain d) (:objects r1 r2 - room)\n"
+      "(:init (at a r1)) (:goal (forall (?b - ball) (at ?b r2))))";
+  const auto r = load(domain_with("go :parameters (?t - room) :effect (robot ?t))"), problem);
+  ASSERT_TRUE(r.domain) << first_error(r);
+  EXPECT_EQ(r.domain->goal.size(), 3u);  // a, b, c
+  EXPECT_FALSE(r.domain->actions.back().auxiliary);
+}
+
+TEST(Adl, ErrorsInsideFormulasNameTheirToken) {
+  // Line 4 is the action's line: "(:action go :parameters ..."
+  auto r =
+      load(domain_with("go :parameters (?t - room) :precondition (forall (?b - ball) (att ?b ?t))\n"
+                       ":effect (robot ?t))"));
+  EXPECT_EQ(first_error(r).substr(0, 5), "5:72:") << first_error(r);
+  EXPECT_NE(first_error(r).find("unknown predicate 'att'"), std::string::npos);
+  r =
+      load(domain_with("go :parameters (?t - room) :precondition (exists (?b - bal) (at ?b ?t))\n"
+                       ":effect (robot ?t))"));
+  EXPECT_NE(first_error(r).find("unknown type 'bal'"), std::string::npos) << first_error(r);
+  r = load(domain_with("go :parameters (?t - room) :precondition (imply (robot ?t))\n:effect (robot ?t))"));
+  EXPECT_EQ(first_error(r), "5:52: 'imply' takes two conditions, e.g. (imply (locked ?d) (have-key))");
+  r = load(domain_with("go :parameters (?t - room) :precondition (or (robot ?t) (robot ?b))\n:effect (robot ?t))"));
+  EXPECT_NE(first_error(r).find("unknown variable '?b' in action 'go'"), std::string::npos) << first_error(r);
+  r = load(domain_with("go :parameters (?t - room)\n:effect (forall (?b - ball) (when (in ?x) (robot ?t))))"));
+  EXPECT_EQ(first_error(r).substr(0, 5), "6:39:") << first_error(r);
+  // The quantified variable is out of scope after its forall.
+  r =
+      load(domain_with("go :parameters (?t - room) :precondition (and (exists (?b - ball) (in ?b)) (in ?b))\n"
+                       ":effect (robot ?t))"));
+  EXPECT_NE(first_error(r).find("unknown variable '?b'"), std::string::npos) << first_error(r);
+}
+
+TEST(Adl, RequirementsAcceptedAndTheRestStillRefusedByName) {
+  for (const char* req : {":adl", ":conditional-effects", ":quantified-preconditions", ":universal-preconditions",
+                          ":existential-preconditions", ":disjunctive-preconditions"}) {
+    std::string d = domain_with("go :parameters (?t - room) :effect (robot ?t))");
+    d.replace(d.find(":adl"), 4, req);
+    EXPECT_TRUE(load(d).domain) << req;
+  }
+  std::string d = domain_with("go :parameters (?t - room) :effect (robot ?t))");
+  d.replace(d.find(":adl"), 4, ":derived-predicates");
+  EXPECT_NE(first_error(load(d)).find("derived predicates (:derived-predicates) are not supported"), std::string::npos);
+  d = domain_with("go :parameters (?t - room) :effect (robot ?t))");
+  d.replace(d.find(":adl"), 4, ":durative-actions");
+  EXPECT_NE(first_error(load(d)).find("durative actions"), std::string::npos);
+  d = domain_with("go :parameters (?t - room) :effect (forall (?b - ball) (increase (fuel) 1)))");
+  EXPECT_NE(first_error(load(d)).find("numeric fluents"), std::string::npos) << first_error(load(d));
+}
+
+TEST(Adl, UnsatisfiablePreconditionDropsTheActionWithAWarning) {
+  const auto r =
+      load(domain_with("go :parameters (?t - room) :precondition (and (robot ?t) (not (robot ?t)) (or "
+                       "(in a)))\n:effect (robot ?t))"));
+  ASSERT_TRUE(r.domain) << first_error(r);
+  EXPECT_TRUE(r.domain->actions.empty());
+  ASSERT_FALSE(r.diagnostics.empty());
+  EXPECT_NE(r.diagnostics[0].message.find("can never apply"), std::string::npos);
+}
+
+// The files the reader used to refuse as outside STRIPS load and ground now.
+TEST(Adl, FormerRefusalsLoad) {
+  const std::string dir = std::string(BTFORGE_SOURCE_DIR) + "/tests/model/adl/";
+  for (const char* f : {"adl", "conditional_effects", "disjunctive_pre", "exists_pre", "forall_pre", "when_effect"}) {
+    const auto r = load_pddl_files(dir + f + ".pddl", dir + "good-problem.pddl");
+    ASSERT_TRUE(r.domain) << f << ": " << first_error(r);
+    EXPECT_TRUE(ground(*r.domain).grounded) << f;
+  }
+  const auto r = load_pddl_files(dir + "good-domain.pddl", dir + "problem_disjunctive_goal.pddl");
+  ASSERT_TRUE(r.domain) << first_error(r);
+  EXPECT_TRUE(r.domain->actions.back().auxiliary);
+}
+
+}  // namespace
+}  // namespace btforge::model
