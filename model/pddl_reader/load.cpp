@@ -22,6 +22,7 @@ LoadResult Reader::run(const std::string& domain_text, const std::string& domain
   p = pddl::Tree();  // :init's atoms are built once its s-expressions are freed
   build_init();
   if (!has_errors(diags_)) finish_types();
+  if (!has_errors(diags_)) compile_adl();
   finish_diagnostics();
   LoadResult result;
   if (!has_errors(diags_)) result.domain = std::move(domain_);
