@@ -58,7 +58,7 @@ find_package(Threads REQUIRED)
 if(BTFORGE_PHYSICS)
   find_package(Simbody REQUIRED)
 endif()
-# GA evaluation over MPI (issue 8): on by default when Open MPI is found.
+# GA evaluation over MPI: on by default when Open MPI is found.
 set(MPI_DETERMINE_LIBRARY_VERSION TRUE)  # fills MPI_CXX_LIBRARY_VERSION_STRING
 find_package(MPI QUIET COMPONENTS CXX)
 if(MPI_CXX_FOUND AND MPI_CXX_LIBRARY_VERSION_STRING MATCHES "Open MPI")

@@ -1,6 +1,9 @@
 # Google Benchmark programs for hot paths; scenario benchmarks live in their own folders.
+if(NOT TARGET btforge_test_support)
+  add_subdirectory(${PROJECT_SOURCE_DIR}/tests/support ${PROJECT_BINARY_DIR}/tests/support)
+endif()
 add_executable(bench_bt bench_bt.cpp)
-target_link_libraries(bench_bt PRIVATE btforge_sim btforge_model btforge_bt benchmark::benchmark)
+target_link_libraries(bench_bt PRIVATE btforge_sim btforge_model btforge_bt btforge_test_support benchmark::benchmark)
 target_compile_definitions(bench_bt PRIVATE BTFORGE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 foreach(scenario planner physics ga mpi grounding conformance)

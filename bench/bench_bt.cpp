@@ -1,4 +1,5 @@
-// Ticking throughput of the tower tree in the symbolic world: the hot path of GA evaluation.
+// Ticking throughput of the tower tree in the symbolic world: the hot path of GA evaluation; and
+// the speed checks that are no unit test's business (tests assert no wall-clock time).
 #include <benchmark/benchmark.h>
 
 #include <fstream>
@@ -7,10 +8,12 @@
 
 #include "bt/executor.hpp"
 #include "bt/genome.hpp"
+#include "bt/tree_file.hpp"
 #include "model/domain.hpp"
 #include "model/grounding.hpp"
 #include "sim/episode.hpp"
 #include "sim/symbolic_world.hpp"
+#include "tests/support/blocksworld_yaml.hpp"
 
 namespace {
 
@@ -70,6 +73,25 @@ void BM_TowerEpisode(benchmark::State& state) {
   state.counters["ticks_per_s"] = benchmark::Counter(static_cast<double>(ticks), benchmark::Counter::kIsRate);
 }
 BENCHMARK(BM_TowerEpisode);
+
+// Grounding the 50-block Blocksworld: 2,651 literals and 5,000 actions
+// (tests/model/grounding_test.cpp checks the counts).
+void BM_GroundBlocksworld50(benchmark::State& state) {
+  auto loaded = model::load_domain_text(model::testing::blocksworld_yaml(50), "bw50.yaml");
+  if (!loaded.domain) throw std::runtime_error("the 50-block Blocksworld does not load");
+  const model::Domain domain = std::move(*loaded.domain);
+  for (auto _ : state) benchmark::DoNotOptimize(model::ground(domain).grounded);
+}
+BENCHMARK(BM_GroundBlocksworld50)->Unit(benchmark::kMillisecond);
+
+// A 10 MiB genome of '(' is refused at its first token, in about the time of a short one
+// (tests/bt/format_limits_test.cpp checks the message).
+void BM_GenomeErrorOnHugeInput(benchmark::State& state) {
+  static Tower tower;
+  const std::string parens(10u << 20, '(');
+  for (auto _ : state) benchmark::DoNotOptimize(bt::load_tree_text(parens, tower.grounded.vocabulary));
+}
+BENCHMARK(BM_GenomeErrorOnHugeInput)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 

@@ -1,3 +1,5 @@
+# Code shared by tests and benchmarks (bench/CMakeLists.txt adds it when the tests are off).
+add_subdirectory(support)
 # One folder per module; each adds its own GoogleTest executables. Physics and MPI tests exist
 # only in builds that have those worlds (the sanitizer build has neither physics nor MPI).
 foreach(module io bt model sim planner replan physics ga viewer cli mpi)
@@ -12,7 +14,13 @@ foreach(module io bt model sim planner replan physics ga viewer cli mpi)
   endif()
 endforeach()
 
-# Hostile inputs end to end (issue 12): exit codes, messages, and no file changed outside a run's
+# Hostile inputs end to end: exit codes, messages, and no file changed outside a run's
 # outputs.
 add_test(NAME hostile_inputs COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/hostile_inputs.sh $<TARGET_FILE:btforge>
                                      ${PROJECT_SOURCE_DIR})
+
+# The dependency rule of docs/ARCHITECTURE.md over every C++ file (modules, tests, benchmarks), and
+# its self-test: a wrong-way include planted in a temporary copy must fail the check.
+add_test(NAME dependency_rule COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/dependency_rule.sh ${PROJECT_SOURCE_DIR})
+add_test(NAME dependency_rule.self_test COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/dependency_rule.sh --self-test
+                                                ${PROJECT_SOURCE_DIR})

@@ -1,14 +1,14 @@
-# Planner benchmarks (issue 3): Google Benchmark hot paths and the Blocksworld scenario table.
+# Planner benchmarks: Google Benchmark hot paths and the Blocksworld scenario table.
 add_executable(bench_planner bench_planner.cpp)
-target_link_libraries(bench_planner PRIVATE btforge_planner benchmark::benchmark)
+target_link_libraries(bench_planner PRIVATE btforge_planner btforge_test_support benchmark::benchmark)
 target_compile_definitions(bench_planner PRIVATE BTFORGE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 add_executable(bench_planner_blocksworld bench_planner_blocksworld.cpp)
-target_link_libraries(bench_planner_blocksworld PRIVATE btforge_planner)
+target_link_libraries(bench_planner_blocksworld PRIVATE btforge_planner btforge_test_support)
 target_include_directories(bench_planner_blocksworld PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(bench_planner_blocksworld PRIVATE BTFORGE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
-# The STRIPS suite (issue 14): solved, time, plan length, tree size per domain.
+# The STRIPS suite: solved, time, plan length, tree size per domain.
 add_executable(bench_planner_suite bench_planner_suite.cpp)
-target_link_libraries(bench_planner_suite PRIVATE btforge_planner)
+target_link_libraries(bench_planner_suite PRIVATE btforge_planner btforge_test_support)
 target_include_directories(bench_planner_suite PRIVATE ${PROJECT_SOURCE_DIR})

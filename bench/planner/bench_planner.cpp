@@ -9,7 +9,7 @@
 #include "model/domain.hpp"
 #include "model/grounding.hpp"
 #include "planner/pabt.hpp"
-#include "tests/planner/blocksworld_gen.hpp"
+#include "tests/support/blocksworld_gen.hpp"
 
 namespace {
 

@@ -1,5 +1,5 @@
 // Scenario benchmark: planning time and executed actions for random Blocksworld (issue 3).
-// For each size, 20 instances (seeds 0..19, tests/planner/blocksworld_gen.hpp); each instance is
+// For each size, 20 instances (seeds 0..19, tests/support/blocksworld_gen.hpp); each instance is
 // planned `--repeat` times and its fastest CPU time kept (other processes share the machine);
 // the table gives the median over instances, and the executed actions of the planned tree run
 // from init against 4N ("everything to the table, then build").
@@ -11,7 +11,7 @@
 // --pabt times planner::plan alone. --tall draws states with a few tall towers (a block goes on
 // the table with probability 1/12 instead of 1/4), closer to the IPC-2000 instances.
 // --reference adds the optimum of each instance from a Blocksworld-specific solver
-// (bench/planner/blocksworld_reference.hpp, never part of the planner): "optimum / N" and the
+// (tests/support/blocksworld_reference.hpp, never part of the planner): "optimum / N" and the
 // executed actions over the optimum, medians over the instances it proved optimal (the first
 // over all instances, the second over those solved); --verbose
 // prints each instance's figures to stderr. --pddl plans 4-operator Blocksworld problems read
@@ -36,8 +36,8 @@
 #include "planner/pabt.hpp"
 #include "planner/solve.hpp"
 #include "bench/planner/bench_util.hpp"
-#include "bench/planner/blocksworld_reference.hpp"
-#include "tests/planner/blocksworld_gen.hpp"
+#include "tests/support/blocksworld_reference.hpp"
+#include "tests/support/blocksworld_gen.hpp"
 
 using namespace btforge;
 using bench::cpu_seconds;

@@ -1,4 +1,4 @@
-// The planning benchmark over the STRIPS suite (bench/planner/suite/domains.hpp): per domain,
+// The planning benchmark over the STRIPS suite (tests/support/strips_suite.hpp): per domain,
 // instances solved, grounding and planning time, plan length (the executed actions of the
 // planned tree ticked from init), tree size and which method produced the tree; plan length
 // against the optimum where A* on h_max finds it within its bound, and against the greedy
@@ -25,7 +25,7 @@
 #include <string>
 #include <vector>
 
-#include "bench/planner/suite/domains.hpp"
+#include "tests/support/strips_suite.hpp"
 #include "model/domain.hpp"
 #include "model/grounding.hpp"
 #include "planner/pabt.hpp"

@@ -5,7 +5,6 @@
 // cut and escaped. Each failed on 4074738.
 #include <gtest/gtest.h>
 
-#include <chrono>
 #include <string>
 
 #include "bt/genome.hpp"
@@ -101,12 +100,11 @@ TEST(FormatLimits, AnXmlLeafIsWhatItsIdAndPortsSay) {
 TEST(FormatLimits, GenomeErrorsStopAtTheFirstBadTokenOfAHugeInput) {
   const Vocabulary v = vocabulary();
   const std::string parens(10u << 20, '(');
-  const auto start = std::chrono::steady_clock::now();
+  // That it stops there, not after tokenising the rest, is bench_bt's to time
+  // (BM_GenomeErrorOnHugeInput).
   const TreeParse p = load_tree_text(parens, v);
-  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   ASSERT_FALSE(p.ok());
   EXPECT_NE(p.error->message.find("genome token 1: unexpected character '('"), std::string::npos) << p.error->message;
-  EXPECT_LT(seconds, 0.5) << "the whole input was tokenised before the error";
 }
 
 TEST(FormatLimits, AnEchoedTokenIsCutAndEscaped) {

@@ -5,7 +5,6 @@
 
 #include <sys/resource.h>
 
-#include <chrono>
 #include <fstream>
 #include <iostream>
 #include <string>
@@ -43,9 +42,7 @@ TEST(CliBounds, DefaultLimitStopsTwentyMillionReachableGroundActionsWithBoundedM
   // 4500 * 4499 = 20,245,500 reachable ground actions: twenty times the default limit. Grounding
   // them all would take gigabytes (each GroundAction holds a name and three literal lists).
   const std::string path = write_domain("twenty_million", 4500, 2);
-  const auto start = std::chrono::steady_clock::now();
   const auto r = run_cli("check " + path);
-  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   EXPECT_EQ(r.exit_code, 2) << r.out << r.err;
   // The error names the action template's location and the limit.
   EXPECT_NE(r.err.find(path + ":8:3: error: grounding reached more than 1000000 ground actions, the limit "
@@ -53,7 +50,7 @@ TEST(CliBounds, DefaultLimitStopsTwentyMillionReachableGroundActionsWithBoundedM
             std::string::npos)
       << r.err;
   EXPECT_EQ(r.out, "");
-  std::cout << "peak RSS of btforge check: " << children_peak_rss_mib() << " MiB in " << seconds << " s\n";
+  std::cout << "peak RSS of btforge check: " << children_peak_rss_mib() << " MiB\n";
   EXPECT_LT(children_peak_rss_mib(), 1000) << "grounding must stop at the limit, not build the whole task";
 }
 

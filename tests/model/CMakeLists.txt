@@ -13,7 +13,7 @@ add_executable(test_model
   yaml_location_test.cpp
   reader_folders_test.cpp
 )
-target_link_libraries(test_model PRIVATE btforge_model btforge_bt GTest::gtest_main)
+target_link_libraries(test_model PRIVATE btforge_model btforge_bt btforge_test_support GTest::gtest_main)
 target_compile_definitions(test_model PRIVATE
   BTFORGE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   BTFORGE_MODEL_BAD_DIR="${CMAKE_CURRENT_SOURCE_DIR}/bad"

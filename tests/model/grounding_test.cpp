@@ -2,7 +2,6 @@
 // --max-ground bound and the never-applicable warnings.
 #include <gtest/gtest.h>
 
-#include <chrono>
 #include <cstdio>
 #include <memory>
 #include <optional>
@@ -10,6 +9,7 @@
 
 #include "model/grounding.hpp"
 #include "tests/model/test_util.hpp"
+#include "tests/support/blocksworld_yaml.hpp"
 
 namespace btforge::model {
 namespace {
@@ -196,7 +196,9 @@ TEST(Grounding, ReachableGroundingStopsAtTheLimit) {
 }
 
 TEST(Grounding, HugeDomainFailsFastWithoutOverflow) {
-  // 12 parameters over 1000 objects: 10^36 bindings, far past 64 bits.
+  // 12 parameters over 1000 objects: 10^36 bindings, far past 64 bits. The limit can only be
+  // reported from the counted bindings (an enumeration would not end, and this test with it), and
+  // the count must not wrap below the limit.
   std::string objs;
   for (int i = 0; i < 1000; ++i) objs += (i ? ", o" : "o") + std::to_string(i);
   std::string params, pre;
@@ -213,24 +215,18 @@ TEST(Grounding, HugeDomainFailsFastWithoutOverflow) {
   const Domain d = load_ok(text);
   GroundLimits full;
   full.reachable_only = false;
-  auto t0 = std::chrono::steady_clock::now();
   const GroundResult r = ground(d, full);
-  double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   EXPECT_FALSE(r.grounded);
   ASSERT_EQ(r.diagnostics.size(), 1u);
   EXPECT_NE(r.diagnostics[0].message.find("ground actions, more than the limit " +
                                           std::to_string(GroundLimits::kDefaultMaxGroundActions) + " (--max-ground)"),
             std::string::npos)
       << r.diagnostics[0].message;
-  EXPECT_LT(ms, 100.0);
   // By reachability only q(o1) holds, so every parameter must be o1, which distinct parameters
   // forbid: no action, found without enumerating the bindings.
-  t0 = std::chrono::steady_clock::now();
   const GroundResult reach = ground(d);
-  ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   ASSERT_TRUE(reach.grounded);
   EXPECT_EQ(reach.grounded->action_count(), 0u);
-  EXPECT_LT(ms, 100.0);
 }
 
 TEST(Grounding, LiteralCountIsBoundedToo) {
@@ -290,45 +286,14 @@ TEST(Grounding, HandBuiltInconsistentDomainIsAnErrorNotACrash) {
   EXPECT_NE(r.diagnostics[0].message.find("inconsistent domain"), std::string::npos);
 }
 
-std::string blocksworld(int blocks) {
-  std::string objs, init = "hand_empty";
-  for (int i = 0; i < blocks; ++i) {
-    const std::string b = "b" + std::to_string(i);
-    objs += (i ? ", " : "") + b;
-    init += ", ontable(" + b + "), clear(" + b + ")";
-  }
-  return "domain: bw\ntypes:\n  block: [" + objs +
-         "]\n"
-         "predicates: {on: [block, block], ontable: [block], clear: [block], holding: [block], hand_empty: []}\n"
-         "actions:\n"
-         "  pickup: {params: {x: block}, pre: [hand_empty, clear(x), ontable(x)], add: [holding(x)],"
-         " del: [hand_empty, clear(x), ontable(x)]}\n"
-         "  putdown: {params: {x: block}, pre: [holding(x)], add: [ontable(x), clear(x), hand_empty],"
-         " del: [holding(x)]}\n"
-         "  stack: {params: {x: block, y: block}, pre: [holding(x), clear(y)],"
-         " add: [on(x, y), clear(x), hand_empty], del: [holding(x), clear(y)]}\n"
-         "  unstack: {params: {x: block, y: block}, pre: [hand_empty, clear(x), on(x, y)],"
-         " add: [holding(x), clear(y)], del: [hand_empty, clear(x), on(x, y)]}\n"
-         "init: [" +
-         init + "]\ngoal: [on(b0, b1)]\n";
-}
-
 TEST(Grounding, FiftyBlockBlocksworldGroundsEveryLiteralAndAction) {
-  const Domain d = load_ok(blocksworld(50));
-  double best_ms = 1e9;
-  for (int run = 0; run < 5; ++run) {
-    const auto t0 = std::chrono::steady_clock::now();
-    const GroundResult r = ground(d);
-    best_ms =
-        std::min(best_ms, std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
-    ASSERT_TRUE(r.grounded);
-    EXPECT_EQ(r.grounded->literal_count(), 2500u + 3u * 50u + 1u);
-    EXPECT_EQ(r.grounded->action_count(), 50u + 50u + 2u * 50u * 49u);
-    EXPECT_TRUE(r.diagnostics.empty());
-  }
-  RecordProperty("ground_ms", std::to_string(best_ms));
-  std::printf("[ timing   ] grounding 50-block Blocksworld: best of 5 = %.3f ms\n", best_ms);
-  // The speed target is checked by bench/planner (a timed assertion here failed under load).
+  // Its speed is measured by bench_bt (BM_GroundBlocksworld50), not here.
+  const Domain d = load_ok(testing::blocksworld_yaml(50));
+  const GroundResult r = ground(d);
+  ASSERT_TRUE(r.grounded);
+  EXPECT_EQ(r.grounded->literal_count(), 2500u + 3u * 50u + 1u);
+  EXPECT_EQ(r.grounded->action_count(), 50u + 50u + 2u * 50u * 49u);
+  EXPECT_TRUE(r.diagnostics.empty());
 }
 
 }  // namespace

@@ -7,7 +7,7 @@
 #include "planner/analysis.hpp"
 #include "planner/goal_order.hpp"
 #include "planner/solve.hpp"
-#include "blocksworld_gen.hpp"
+#include "tests/support/blocksworld_gen.hpp"
 #include "planner_fixture.hpp"
 #include "random_strips_gen.hpp"
 

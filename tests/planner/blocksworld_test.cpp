@@ -3,12 +3,12 @@
 // `slow`).
 #include <gtest/gtest.h>
 
-#include "blocksworld_gen.hpp"
+#include "tests/support/blocksworld_gen.hpp"
 #include "planner/pabt.hpp"
 #include "planner/search.hpp"
 #include "planner/solve.hpp"
 #include "planner_fixture.hpp"
-#include "bench/planner/blocksworld_reference.hpp"
+#include "tests/support/blocksworld_reference.hpp"
 
 namespace btforge::planner {
 namespace {
@@ -67,7 +67,7 @@ TEST(BlocksworldSlow, Large25To50) {
   for (int blocks : {25, 30, 35, 40, 45, 50}) solve_all(blocks, 20);
 }
 
-// The benchmark's Blocksworld-specific reference (bench/planner/blocksworld_reference.hpp, the
+// The benchmark's Blocksworld-specific reference (tests/support/blocksworld_reference.hpp, the
 // optimum that bench/RESULTS.md compares plans with) agrees with A* on h_max, which is optimal,
 // on small random instances of both generators.
 TEST(BlocksworldReference, EqualsTheAStarOptimum) {

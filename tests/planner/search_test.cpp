@@ -8,10 +8,10 @@
 #include "planner/relaxed.hpp"
 #include "planner/search.hpp"
 #include "planner/solve.hpp"
-#include "blocksworld_gen.hpp"
+#include "tests/support/blocksworld_gen.hpp"
 #include "planner_fixture.hpp"
 #include "random_strips_gen.hpp"
-#include "bench/planner/suite/domains.hpp"
+#include "tests/support/strips_suite.hpp"
 
 #include <limits>
 #include <set>
@@ -289,7 +289,7 @@ TEST(SolveQuality, UsesTheSearchTreeWhenPabtsPlanIsMuchLonger) {
   EXPECT_GT(off_plan, 0u) << "the test needs states the plan's branches do not cover";
 }
 
-// The benchmark's generators (bench/planner/suite/domains.hpp) load, and their small instances
+// The benchmark's generators (tests/support/strips_suite.hpp) load, and their small instances
 // are solved by a tree that reaches the goal from init.
 TEST(SolveSuite, SmallInstancesOfEveryDomainAreSolved) {
   std::set<std::string> domains;
@@ -313,7 +313,7 @@ TEST(SolveSuite, SmallInstancesOfEveryDomainAreSolved) {
 namespace btforge::planner {
 namespace {
 
-// Storage with 8 crates (bench/planner/suite/domains.hpp): the FF ordering alone wanders on the
+// Storage with 8 crates (tests/support/strips_suite.hpp): the FF ordering alone wanders on the
 // plateau of crates dropped by the entrance; the landmark, type-based and novelty queues get
 // the greedy search out of it with far fewer states.
 TEST(GreedySearch, ExplorationQueuesSolveAStoragePlateauTheFfQueuesDoNot) {

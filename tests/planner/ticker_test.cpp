@@ -3,6 +3,7 @@
 // the same order, return the same root status and leave the same node statuses, tick by tick.
 #include "planner/ticker.hpp"
 
+#include <cstdint>
 #include <random>
 #include <string>
 #include <vector>
@@ -10,7 +11,6 @@
 #include <gtest/gtest.h>
 
 #include "bt/executor.hpp"
-#include "sim/seed.hpp"
 #include "tests/bt/random_tree.hpp"
 
 namespace btforge::planner {
@@ -31,7 +31,9 @@ class ScriptedWorld : public bt::World {
  private:
   std::uint64_t draw(const char* what, bt::LeafId leaf) {
     log.push_back(std::string(what) + ' ' + std::to_string(leaf));
-    return sim::mix64(sim::mix_seed(seed_, log.size()) ^ static_cast<std::uint64_t>(leaf));
+    // std::mt19937_64 is fully specified, so the script is the same on every standard library.
+    std::mt19937_64 hash(seed_ ^ (static_cast<std::uint64_t>(log.size()) << 20) ^ static_cast<std::uint64_t>(leaf));
+    return hash();
   }
   static bt::Status status(std::uint64_t r) {
     return r % 3 == 0 ? bt::Status::Success : r % 3 == 1 ? bt::Status::Failure : bt::Status::Running;

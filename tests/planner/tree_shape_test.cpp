@@ -5,7 +5,7 @@
 
 #include <set>
 
-#include "blocksworld_gen.hpp"
+#include "tests/support/blocksworld_gen.hpp"
 #include "planner/analysis.hpp"
 #include "planner/expansion.hpp"
 #include "planner/pabt.hpp"

@@ -5,8 +5,8 @@
 #include "bt/genome.hpp"
 #include "planner/pabt.hpp"
 #include "planner/solve.hpp"
-#include "planner_fixture.hpp"
-#include "random_strips_gen.hpp"
+#include "tests/planner/planner_fixture.hpp"
+#include "tests/planner/random_strips_gen.hpp"
 #include "replan/replan.hpp"
 #include "sim/symbolic_world.hpp"
 

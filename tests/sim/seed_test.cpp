@@ -14,16 +14,27 @@ TEST(Seed, StableHashIsFnv1a) {
   EXPECT_NE(stable_hash("s( a b )"), stable_hash("s( b a )"));
 }
 
+// Recorded values: every seeded figure (episodes, GA runs, checkpoints, bench/RESULTS.md) depends
+// on these functions, so a change to any of them must fail here, not pass by restating it.
+TEST(Seed, MixAndEpisodeSeedsKeepTheirRecordedValues) {
+  EXPECT_EQ(mix64(0), 0xe220a8397b1dcdafULL);  // SplitMix64's first output from state 0
+  EXPECT_EQ(mix64(1), 0x910a2dec89025cc1ULL);
+  EXPECT_EQ(mix_seed(1, 2), 0xe06dd043328bd285ULL);
+  EXPECT_EQ(episode_seed(1, 0), 0x08b4fda8c892b50eULL);
+  EXPECT_EQ(episode_seed(1, 1), 0xe9fd6049d65af21eULL);
+  EXPECT_EQ(episode_seed(7, 5, 3), 0xd9d728aebcf0529eULL);
+  const std::uint64_t h = stable_hash("s( a b )");
+  EXPECT_EQ(h, 0x2ae57e07c92b9d10ULL);
+  EXPECT_EQ(episode_seed(1, h, 0), 0x042e12c95400933dULL);
+}
+
 TEST(Seed, EpisodeSeedsDependOnRunStreamAndIndex) {
   const std::uint64_t h = stable_hash("s( a b )");
-  EXPECT_EQ(episode_seed(1, h, 0), episode_seed(1, h, 0));
   EXPECT_NE(episode_seed(1, h, 0), episode_seed(1, h, 1));
   EXPECT_NE(episode_seed(1, h, 0), episode_seed(2, h, 0));
   EXPECT_NE(episode_seed(1, h, 0), episode_seed(1, h + 1, 0));
   EXPECT_NE(episode_seed(1, 0), episode_seed(1, 1));
   EXPECT_NE(episode_seed(1, 0), episode_seed(2, 0));
-  // The GA's per-genome formula (its checkpoints and figures depend on it): pinned.
-  EXPECT_EQ(episode_seed(7, 5, 3), mix64(mix64(mix64(7) ^ 5) + 3));
 }
 
 TEST(Seed, UnitIntervalStaysBelowOneAndCoversTheRange) {

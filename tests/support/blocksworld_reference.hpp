@@ -1,5 +1,5 @@
 #pragma once
-// A Blocksworld-specific optimal solver, for the benchmark only (it knows what a block is; the
+// A Blocksworld-specific optimal solver, for the benchmark and its test only (it knows what a block is; the
 // planner must not): the reference that says how short a plan of a bench instance can be.
 //
 // Moves, not actions: in the 4-operator domain every move is a pick-up/unstack and a
@@ -15,7 +15,7 @@
 #include <unordered_map>
 #include <vector>
 
-#include "tests/planner/blocksworld_gen.hpp"
+#include "tests/support/blocksworld_gen.hpp"
 
 namespace btforge::bench {
 

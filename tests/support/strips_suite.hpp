@@ -1,5 +1,6 @@
 #pragma once
-// The planning benchmark's instances (bench/planner/bench_planner_suite.cpp): seeded generators
+// The planning benchmark's instances (bench/planner/bench_planner_suite.cpp, also loaded by
+// tests/planner/search_test.cpp): seeded generators
 // of STRIPS versions of IPC domains, written as btforge YAML. The domains follow the IPC
 // formulations (action names, predicates, what a goal asks for) with these changes, because YAML
 // parameters bind distinct objects and there are no numeric fluents: zenotravel's fuel and
@@ -13,7 +14,7 @@
 #include <string>
 #include <vector>
 
-#include "tests/planner/blocksworld_gen.hpp"
+#include "tests/support/blocksworld_gen.hpp"
 
 namespace btforge::bench {
 
