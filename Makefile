@@ -10,7 +10,7 @@ BTFORGE = $(BUILD)/cli/btforge
 # sanitizer build after a branch switch) nearly free; without it the build is the same.
 LAUNCHER = $(if $(shell command -v ccache 2>/dev/null),-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
 
-.PHONY: deps build demo test bench clean fuzz test-sanitize format format-check
+.PHONY: deps configure build demo test bench clean fuzz test-sanitize format format-check
 
 # Installs only what is missing, so a machine that has everything never touches apt.
 deps:
@@ -21,15 +21,20 @@ deps:
 	  $$SUDO apt-get update -q && DEBIAN_FRONTEND=noninteractive $$SUDO apt-get install -y -q $$missing; \
 	fi
 
-build: deps
+configure: deps
 	cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=Release $(LAUNCHER) $(if $(CI),-DBTFORGE_WERROR=ON) $(CMAKE_FLAGS)
+
+# Everything: libraries, both executables, tests, benchmarks, examples' install test.
+build: configure
 	cmake --build $(BUILD) -j$(JOBS)
 
 # Plans the tower, runs it in the symbolic world with random action failures (ticked until it
 # succeeds, then under the thesis's rule, which ends an episode at the tree's first failure: the
 # difference is the success-rate line) and in the physics world with drops, and evolves a
-# cheaper tree from the planner's.
-demo: build
+# cheaper tree from the planner's. It builds only the target `btforge` (the lean front and the
+# btforge-full it hands over to, with the libraries they link): no test, no benchmark.
+demo: configure
+	cmake --build $(BUILD) -j$(JOBS) --target btforge
 	$(BTFORGE) check domains/tower3.yaml
 	$(BTFORGE) plan domains/tower3.yaml --format text
 	$(BTFORGE) run domains/tower3.yaml --episodes 100 --action-failure 0.1 --seed 1
@@ -67,7 +72,7 @@ bench: build
 	  $(BUILD)/bench/physics/bench_physics rtf --episodes 50 --drop 0.2 && \
 	  $(BUILD)/bench/physics/bench_physics reliability --episodes 100; fi
 
-# The unit tests under AddressSanitizer + UndefinedBehaviorSanitizer (issue 7), without the
+# The unit tests under AddressSanitizer + UndefinedBehaviorSanitizer, without the
 # physics world, MPI and the slow-labelled scenarios, at -O1 for speed. Any report fails its test:
 # UBSan does not recover (-fno-sanitize-recover, see CMakeLists.txt) and LeakSanitizer is on.
 SANITIZE_BUILD ?= build-asan
@@ -78,7 +83,7 @@ test-sanitize: deps
 	cd $(SANITIZE_BUILD) && ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:strict_string_checks=1 \
 	  UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 ctest --output-on-failure -j$(JOBS) -LE slow
 
-# libFuzzer (issue 7): clang++-14, every library instrumented for coverage and sanitized, each
+# libFuzzer: clang++-14, every library instrumented for coverage and sanitized, each
 # target run for FUZZ_SECONDS (one process, one job) from its seed corpus in
 # tests/fuzz_corpus/<target>/ with the dictionary fuzz/<target>.dict (new inputs go
 # to build-fuzz/corpus/, crash/leak/timeout inputs to build-fuzz/artifacts/). Exits non-zero when
