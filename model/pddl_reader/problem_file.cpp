@@ -27,15 +27,16 @@ class InitIndex {
   }
 
  private:
-  std::pair<const int*, const int*> key(std::uint32_t i) const {
-    const int* flat = atoms_.flat.data();
+  using Iter = std::deque<int>::const_iterator;
+  std::pair<Iter, Iter> key(std::uint32_t i) const {
     const std::size_t end = i + 1 < atoms_.start.size() ? atoms_.start[i + 1] : atoms_.flat.size();
-    return {flat + atoms_.start[i], flat + end};
+    return {atoms_.flat.begin() + static_cast<std::ptrdiff_t>(atoms_.start[i]),
+            atoms_.flat.begin() + static_cast<std::ptrdiff_t>(end)};
   }
   std::size_t hash(std::uint32_t i) const {
     const auto [from, to] = key(i);
     std::size_t h = 0x9e3779b97f4a7c15ULL;
-    for (const int* x = from; x != to; ++x) h = (h ^ static_cast<std::uint32_t>(*x)) * 0x100000001b3ULL;
+    for (Iter x = from; x != to; ++x) h = (h ^ static_cast<std::uint32_t>(*x)) * 0x100000001b3ULL;
     return h ^ (h >> 29);
   }
   // Slots hold index + 1 (0: empty).
@@ -205,17 +206,10 @@ void Reader::read_function_value(const SExpr& e) {
 
 void Reader::read_init(const SExpr& s) {
   const Scope scope{nullptr, "init"};
-  // Sized once from the list: each atom (P a b) takes its predicate, its sign and its arguments.
-  std::size_t lists = 0, ints = 0;
-  for (const SExpr& e : s.items)
-    if (e.is_list) {
-      ++lists;
-      ints += e.items.size() + 1;
-    }
+  std::size_t lists = 0;
+  for (const SExpr& e : s.items) lists += e.is_list ? 1 : 0;
   InitAtoms& read = init_read_;
-  read.flat.reserve(ints);
   read.start.reserve(lists);
-  read.loc.reserve(lists);
   InitIndex seen(read);
   for (std::size_t i = 1; i < s.items.size(); ++i) {
     const SExpr& e = s.items[i];
@@ -256,15 +250,17 @@ void Reader::read_init(const SExpr& s) {
 void Reader::build_init() {
   InitAtoms read = std::move(init_read_);
   init_read_ = InitAtoms{};
-  domain_.init.reserve(domain_.init.size() + read.start.size());
-  for (std::size_t i = 0; i < read.start.size(); ++i) {
-    const std::size_t from = read.start[i], to = i + 1 < read.start.size() ? read.start[i + 1] : read.flat.size();
+  const std::size_t n = read.start.size();
+  domain_.init.reserve(domain_.init.size() + n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::size_t length = i + 1 < n ? read.start[i + 1] - read.start[i] : read.flat.size();
     Atom atom;
-    atom.predicate = read.flat[from];
-    atom.negated = read.flat[from + 1] != 0;
-    atom.args.assign(read.flat.begin() + static_cast<std::ptrdiff_t>(from + 2),
-                     read.flat.begin() + static_cast<std::ptrdiff_t>(to));
-    atom.loc = read.loc[i];
+    atom.predicate = read.flat[0];
+    atom.negated = read.flat[1] != 0;
+    atom.args.assign(read.flat.begin() + 2, read.flat.begin() + static_cast<std::ptrdiff_t>(length));
+    atom.loc = read.loc.front();
+    read.flat.erase(read.flat.begin(), read.flat.begin() + static_cast<std::ptrdiff_t>(length));
+    read.loc.pop_front();
     domain_.init.push_back(std::move(atom));
   }
 }

@@ -14,6 +14,7 @@
 //   conditions.cpp    atoms, (in)equalities, conditions (pre, goal) and effects
 //   problem_file.cpp  the problem's sections, :init and :goal
 #include <cstdint>
+#include <deque>
 #include <optional>
 #include <set>
 #include <string>
@@ -39,11 +40,12 @@ struct Typed {
 
 // :init's atoms as read_init reads them, before build_init makes them Atoms (once the problem's
 // s-expressions are freed, so the two never take memory at once): (predicate, negated, args...)
-// one after another, where each starts, and its location.
+// one after another, where each starts, and its location. In deques, so build_init frees each
+// block as it is used up and the Atoms reuse it.
 struct InitAtoms {
-  std::vector<int> flat;
+  std::deque<int> flat;
   std::vector<std::uint32_t> start;
-  std::vector<SourceLoc> loc;
+  std::deque<SourceLoc> loc;
 };
 
 struct IntsHash {
