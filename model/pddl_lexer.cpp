@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cstring>
+#include <new>
 
 #include "bt/tree_parse.hpp"
 
@@ -58,6 +59,11 @@ SourceLoc TreeData::loc_at(std::uint32_t pos) const {
   const auto nl = std::lower_bound(newlines.begin(), newlines.end(), pos);
   const std::uint32_t line_start = nl == newlines.begin() ? start : *(nl - 1) + 1;
   return SourceLoc{file, static_cast<int>(nl - newlines.begin()) + 1, static_cast<int>(pos - line_start) + 1};
+}
+
+TreeData::~TreeData() {
+  // SExpr is trivially destructible: the storage goes back as it came.
+  if (slots) ::operator delete (static_cast<void*>(slots), std::align_val_t{kWindowBytes});
 }
 
 }  // namespace detail
@@ -135,7 +141,7 @@ bool parse_sexpr(const std::string& text, const FileName& file, Tree& out, std::
   // Indices in t.lists of the open lists, innermost last; an open list's `end` holds its '(' until
   // its ')' is met, for the error about a '(' never closed.
   std::vector<std::uint32_t> opened;
-  std::size_t node_count = 2;  // the tree's address and the root
+  std::size_t node_count = 1;  // the root
   bool have_root = false;
   while ((i = skip_blank(s, i, n, note_newline)) < n) {
     const char c = s[i];
@@ -171,18 +177,25 @@ bool parse_sexpr(const std::string& text, const FileName& file, Tree& out, std::
     return error(SourceLoc{file, 0, 0}, "the file is too large for the PDDL reader (at most 2 GiB)");
 
   // Pass 2: the nodes. A list's elements take the next free block when its '(' is met.
-  t.nodes.reset(new SExpr[node_count]);
+  t.slot_count = detail::slot_of(node_count - 1) + 1;
+  const std::size_t bytes =
+      (t.slot_count * sizeof(SExpr) + detail::kWindowBytes - 1) / detail::kWindowBytes * detail::kWindowBytes;
+  t.slots = static_cast<SExpr*>(::operator new (bytes, std::align_val_t{detail::kWindowBytes}));
   const detail::TreeData* address = &t;
-  std::memcpy(&t.nodes[0].node_.pos, &address, sizeof address);
+  for (std::size_t w = 0; w < t.slot_count; w += detail::kWindow) {
+    new (&t.slots[w]) SExpr();
+    std::memcpy(static_cast<void*>(&t.slots[w]), &address, sizeof address);
+  }
   auto set = [&](std::size_t index, std::uint32_t pos, std::uint32_t arg) {
-    t.nodes[index].node_ = detail::Node{static_cast<std::uint32_t>(index), pos, arg};
+    SExpr* node = new (&t.slots[detail::slot_of(index)]) SExpr();
+    node->node_ = detail::Node{pos, arg};
   };
   struct Open {
     std::uint32_t list;
     std::size_t next;  // the node index of its next element
   };
   std::vector<Open> stack;
-  std::size_t free = 2;
+  std::size_t free = 1;
   std::uint32_t lists_seen = 0;
   i = begin;
   // Pass 1 found one balanced definition: the loop ends at its ')'.
@@ -195,7 +208,7 @@ bool parse_sexpr(const std::string& text, const FileName& file, Tree& out, std::
       if (stack.empty()) break;
       continue;
     }
-    const std::size_t index = stack.empty() ? 1 : stack.back().next++;
+    const std::size_t index = stack.empty() ? 0 : stack.back().next++;
     if (c == '(') {
       const std::uint32_t id = lists_seen++;
       t.lists[id].first = static_cast<std::uint32_t>(free);

@@ -2,12 +2,13 @@
 // PDDL's surface syntax: s-expressions with the position of every token. Names are lowercased
 // (PDDL is case-insensitive); ';' starts a comment that runs to the end of the line.
 //
-// A parsed file is a pddl::Tree: one array of 12-byte nodes (SExpr), a list's elements side by
+// A parsed file is a pddl::Tree: one array of 8-byte nodes (SExpr), a list's elements side by
 // side in it, atoms as offsets into the (lowercased) text and positions as byte offsets, turned
 // into line and column only when a location is asked for. A file of 7 M one-letter atoms so
-// costs about 6 times its size, not 60 (bench/planner/pddl_reader_scale.sh).
+// costs about 5 times its size, not 57 (bench/planner/pddl_reader_scale.sh).
 #include <cstdint>
 #include <cstring>
+#include <iterator>
 #include <memory>
 #include <ostream>
 #include <string>
@@ -25,17 +26,23 @@ namespace detail {
 
 // What every node stores; the fields of SExpr below are views of it.
 struct Node {
-  std::uint32_t self;  // index in the tree's node array; node 0 holds the tree's address
-  std::uint32_t pos;   // byte offset of the atom or the '(' in the text; top bit: a list
-  std::uint32_t arg;   // an atom's length, a list's index in Tree::lists
+  std::uint32_t pos;  // byte offset of the atom or the '(' in the text; top bit: a list
+  std::uint32_t arg;  // an atom's length, a list's index in TreeData::lists
 };
 constexpr std::uint32_t kListBit = 0x80000000u;
+
+// The node array is aligned to windows of kWindow slots, and the first slot of each holds the
+// tree's address: a node finds its tree by rounding its own address down, so it stores no index
+// or pointer. Node i (0: the root) sits in slot i + i / (kWindow - 1) + 1.
+constexpr std::size_t kWindow = std::size_t{1} << 16;
+constexpr std::size_t kWindowBytes = kWindow * sizeof(Node);
+inline std::size_t slot_of(std::size_t i) { return i + i / (kWindow - 1) + 1; }
 
 struct TreeData;
 const TreeData& tree_of(const Node& n);
 std::string_view atom_text(const Node& n);
 std::size_t list_size(const Node& n);
-const SExpr* list_begin(const Node& n);
+const SExpr& list_item(const Node& n, std::size_t i);
 SourceLoc node_loc(const Node& n);
 SourceLoc node_end(const Node& n);
 
@@ -88,12 +95,41 @@ inline std::ostream& operator<<(std::ostream& os, const AtomField& a) { return o
 
 // A list's elements: indexable, sized and iterable as the std::vector<SExpr> they used to be.
 struct ItemsField {
+  class Iterator {
+   public:
+    using iterator_category = std::random_access_iterator_tag;
+    using value_type = SExpr;
+    using difference_type = std::ptrdiff_t;
+    using pointer = const SExpr*;
+    using reference = const SExpr&;
+    Iterator(const Node* list, std::size_t i) : list_(list), i_(i) {}
+    const SExpr& operator*() const { return list_item(*list_, i_); }
+    const SExpr* operator->() const { return &**this; }
+    const SExpr& operator[](difference_type k) const { return list_item(*list_, i_ + static_cast<std::size_t>(k)); }
+    Iterator& operator++() { return ++i_, *this; }
+    Iterator operator++(int) { return Iterator(list_, i_++); }
+    Iterator& operator--() { return --i_, *this; }
+    Iterator& operator+=(difference_type k) { return i_ += static_cast<std::size_t>(k), *this; }
+    Iterator operator+(difference_type k) const { return Iterator(list_, i_ + static_cast<std::size_t>(k)); }
+    Iterator operator-(difference_type k) const { return Iterator(list_, i_ - static_cast<std::size_t>(k)); }
+    difference_type operator-(const Iterator& o) const {
+      return static_cast<difference_type>(i_) - static_cast<difference_type>(o.i_);
+    }
+    bool operator==(const Iterator& o) const { return i_ == o.i_; }
+    bool operator!=(const Iterator& o) const { return i_ != o.i_; }
+    bool operator<(const Iterator& o) const { return i_ < o.i_; }
+
+   private:
+    const Node* list_;
+    std::size_t i_;
+  };
+
   Node node;
   std::size_t size() const { return list_size(node); }
   bool empty() const { return size() == 0; }
-  const SExpr* begin() const { return list_begin(node); }
-  const SExpr* end() const;
-  const SExpr& operator[](std::size_t i) const;
+  Iterator begin() const { return Iterator(&node, 0); }
+  Iterator end() const { return Iterator(&node, size()); }
+  const SExpr& operator[](std::size_t i) const { return list_item(node, i); }
   const SExpr& front() const { return (*this)[0]; }
   const SExpr& back() const { return (*this)[size() - 1]; }
 };
@@ -141,14 +177,14 @@ class SExpr {
 
  private:
   friend bool parse_sexpr(const std::string& text, const FileName& file, Tree& out, std::vector<Diagnostic>& diags);
-  SExpr() : node_{0, 0, 0} {}
+  SExpr() : node_{0, 0} {}
 };
-static_assert(sizeof(SExpr) == 12, "a node is three 32-bit words");
+static_assert(sizeof(SExpr) == 8, "a node is two 32-bit words");
 
 namespace detail {
 
 struct ListSpan {
-  std::uint32_t first;  // index of the first element in the node array
+  std::uint32_t first;  // node index of the first element
   std::uint32_t count;
   std::uint32_t end;  // byte offset of the ')'
 };
@@ -160,27 +196,30 @@ struct TreeData {
   std::uint32_t start = 0;              // where line 1 starts (after a byte order mark)
   std::vector<std::uint32_t> newlines;  // offsets of every '\n' before the end of the definition
   std::vector<ListSpan> lists;          // [list index], in the order their '(' appear
-  std::unique_ptr<SExpr[]> nodes;       // [0]: holds this TreeData's address; [1]: the root
+  SExpr* slots = nullptr;               // kWindowBytes-aligned; see kWindow
+  std::size_t slot_count = 0;
   SourceLoc loc_at(std::uint32_t pos) const;
+  const SExpr& node(std::size_t i) const { return slots[slot_of(i)]; }
+  TreeData() = default;
+  TreeData(const TreeData&) = delete;
+  TreeData& operator=(const TreeData&) = delete;
+  ~TreeData();
 };
 
 inline const TreeData& tree_of(const Node& n) {
-  const SExpr* base = reinterpret_cast<const SExpr*>(&n) - n.self;
+  const auto window = reinterpret_cast<std::uintptr_t>(&n) & ~(std::uintptr_t{kWindowBytes} - 1);
   const TreeData* data = nullptr;
-  std::memcpy(&data, &base->node_.pos, sizeof data);
+  std::memcpy(&data, reinterpret_cast<const void*>(window), sizeof data);
   return *data;
 }
 inline std::string_view atom_text(const Node& n) {
   if (n.pos & kListBit) return {};
   return {tree_of(n).text + n.pos, n.arg};
 }
-inline const SExpr* ItemsField::end() const { return list_begin(node) + size(); }
-inline const SExpr& ItemsField::operator[](std::size_t i) const { return list_begin(node)[i]; }
 inline std::size_t list_size(const Node& n) { return n.pos & kListBit ? tree_of(n).lists[n.arg].count : 0; }
-inline const SExpr* list_begin(const Node& n) {
-  if (!(n.pos & kListBit)) return nullptr;
+inline const SExpr& list_item(const Node& n, std::size_t i) {
   const TreeData& t = tree_of(n);
-  return t.nodes.get() + t.lists[n.arg].first;
+  return t.node(t.lists[n.arg].first + i);
 }
 inline SourceLoc node_loc(const Node& n) { return tree_of(n).loc_at(n.pos & ~kListBit); }
 inline SourceLoc node_end(const Node& n) {
@@ -195,7 +234,7 @@ inline SourceLoc node_end(const Node& n) {
 class Tree {
  public:
   bool empty() const { return !data_; }
-  const SExpr& root() const { return data_->nodes[1]; }
+  const SExpr& root() const { return data_->node(0); }
   // The root, where the reader used to hold it as an SExpr value: read_domain(tree) reads it.
   operator const SExpr&() const { return root(); }  // NOLINT(google-explicit-constructor)
 

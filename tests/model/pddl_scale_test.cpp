@@ -103,10 +103,10 @@ TEST(PddlScale, AFileOfManyBadAtomsGivesABoundedListThatCountsThem) {
   EXPECT_TRUE(r.diagnostics.front().loc.file.shares(r.diagnostics[50].loc.file));
 }
 
-// The s-expression tree is one array of 12-byte nodes, a list's elements side by side in it, so a
+// The s-expression tree is one array of 8-byte nodes, a list's elements side by side in it, so a
 // file of one-letter atoms costs a small multiple of its size (bench/planner/pddl_reader_scale.sh).
 TEST(PddlScale, ATreeIsOneArrayOfSmallNodesWithEachListsElementsSideBySide) {
-  static_assert(sizeof(pddl::SExpr) == 12, "a node is three 32-bit words");
+  static_assert(sizeof(pddl::SExpr) == 8, "a node is two 32-bit words");
   const std::string text = "(define (Problem P) (:init (at a b) (at c d) x))";
   pddl::Tree tree;
   std::vector<Diagnostic> diags;
@@ -122,6 +122,28 @@ TEST(PddlScale, ATreeIsOneArrayOfSmallNodesWithEachListsElementsSideBySide) {
   EXPECT_EQ(root.items[1].items[1].atom, "p");  // lowercased
   EXPECT_TRUE(init.items[3].items.empty());
   EXPECT_EQ(init.items[1].atom.size(), 0u);  // a list's atom is empty, as it was
+
+  // Past the first windows of the array (detail::kWindow nodes each): every element still in
+  // its place, in lists long and short.
+  std::string big = "(define (flat";
+  const int n = 150000;
+  for (int i = 0; i < n; ++i) big += " a" + std::to_string(i);
+  big += ")";
+  for (int i = 0; i < n; ++i) big += " (x b" + std::to_string(i) + ")";
+  big += ")";
+  ASSERT_TRUE(pddl::parse_sexpr(big, "big.pddl", tree, diags));
+  const pddl::SExpr& flat = tree.root().items[1];
+  ASSERT_EQ(flat.items.size(), static_cast<std::size_t>(n + 1));
+  int wrong = 0, seen = 0;
+  for (int i = 0; i < n; ++i) wrong += flat.items[static_cast<std::size_t>(i) + 1].atom != "a" + std::to_string(i);
+  for (const pddl::SExpr& e : tree.root().items) {
+    if (!e.has_head("x")) continue;
+    wrong += e.items.size() != 2 || e.items[1].atom != "b" + std::to_string(seen);
+    ++seen;
+  }
+  EXPECT_EQ(wrong, 0);
+  EXPECT_EQ(seen, n);
+  EXPECT_EQ(static_cast<SourceLoc>(tree.root().end).column, static_cast<int>(big.size()));
 }
 
 // Lines and columns are computed from byte offsets when asked for: the same numbers the lexer
