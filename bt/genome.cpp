@@ -135,7 +135,11 @@ GenomeParse parse_genome(std::string_view text, const Vocabulary& vocabulary) {
     }
     if (tok.size() == 1 && !is_name_char(tok[0])) return fail(t, "unexpected character " + shown_token(tok));
     auto leaf = vocabulary.find(tok);
-    if (!leaf) return fail(t, "unknown leaf " + shown_token(tok) + " (not a ground condition or action of the domain)");
+    if (!leaf) {
+      fail(t, "unknown leaf " + shown_token(tok) + " (not a ground condition or action of the domain)");
+      out.errors.back().unknown_leaf = tok;
+      return out;
+    }
     nodes.push_back(*leaf);
     child_counts.push_back(0);
   }

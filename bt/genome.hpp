@@ -16,6 +16,7 @@ struct GenomeError {
   std::size_t token = 0;   // 0-based token index
   std::size_t offset = 0;  // 0-based character offset in the text
   std::string message;
+  std::string unknown_leaf = {};  // as ParseError::unknown_leaf
 };
 
 struct GenomeParse {

@@ -45,6 +45,7 @@ class JsonReader {
   std::vector<Node> nodes;
   std::vector<std::int32_t> child_counts;
   std::string error;
+  std::string unknown_leaf;  // the leaf name of an "unknown leaf" error
 
  private:
   struct Frame {
@@ -109,8 +110,10 @@ bool JsonReader::read_node(const json& value, const json*& children_out) {
     if (!name_it->is_string()) return fail("/name", "\"name\" must be a string");
     const std::string name = name_it->get<std::string>();
     auto leaf = vocabulary_.find(name);
-    if (!leaf)
+    if (!leaf) {
+      unknown_leaf = name;
       return fail("/name", "unknown leaf " + shown_token(name) + " (not a ground condition or action of the domain)");
+    }
     if (leaf->kind != *kind)
       return fail("/type", "'" + name + "' is " + (leaf->kind == NodeKind::Action ? "an action" : "a condition") +
                                ", not " + (*kind == NodeKind::Action ? "an action" : "a condition"));
@@ -170,7 +173,7 @@ TreeParse tree_from_json(const json& document, const Vocabulary& vocabulary) {
   try {
     JsonReader reader(vocabulary);
     if (!reader.read(document)) {
-      out.error = ParseError{0, 0, reader.error};
+      out.error = ParseError{0, 0, reader.error, reader.unknown_leaf};
       return out;
     }
     out.tree = Tree::from_preorder(std::move(reader.nodes), reader.child_counts);

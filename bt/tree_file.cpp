@@ -41,7 +41,31 @@ TreeFormat detect_tree_format(std::string_view content) {
   return TreeFormat::Genome;
 }
 
+namespace {
+
+// What btforge writes for people only: Graphviz DOT and the text view. Read as genome text they
+// would fail on their first word ("unknown leaf 'digraph'"), which says nothing useful.
+const char* unreadable_format(std::string_view content) {
+  if (content.substr(0, 3) == "\xEF\xBB\xBF") content.remove_prefix(3);
+  const std::size_t start = content.find_first_not_of(" \t\r\n");
+  if (start == std::string_view::npos) return nullptr;
+  content.remove_prefix(start);
+  const std::string_view word = content.substr(0, content.find_first_of(" \t\r\n{"));
+  if (word == "digraph" || word == "strict" || word == "graph") return "Graphviz DOT";
+  if (word == "Sequence" || word == "Fallback" || word == "Parallel") return "btforge's text view";
+  return nullptr;
+}
+
+}  // namespace
+
 TreeParse load_tree_text(std::string_view content, const Vocabulary& vocabulary) {
+  if (const char* format = unreadable_format(content))
+    return TreeParse{{},
+                     ParseError{0, 0,
+                                std::string("this is ") + format +
+                                    ", which btforge writes for pictures and reading but cannot read back; give the "
+                                    "tree as genome text, BT.CPP XML or JSON (plan and show write them with --format "
+                                    "genome, xml or json)"}};
   switch (detect_tree_format(content)) {
 #ifdef BTFORGE_LEAN
     // The lean btforge (cli/full_binary.hpp) links no XML reader; it reads no trees either.
@@ -63,6 +87,7 @@ TreeParse load_tree_text(std::string_view content, const Vocabulary& vocabulary)
     }
     const GenomeError& e = genome.errors.front();
     out.error = error_at_offset(content, e.offset, "genome token " + std::to_string(e.token + 1) + ": " + e.message);
+    out.error->unknown_leaf = e.unknown_leaf;
   } catch (const std::exception& e) {
     out.tree = Tree{};
     out.error = ParseError{0, 0, std::string("cannot read the genome: ") + e.what()};

@@ -22,6 +22,9 @@ struct ParseError {
   std::size_t line = 0;    // 1-based; 0 when the format gives no line
   std::size_t column = 0;  // 1-based; 0 when the format gives no column
   std::string message;
+  // When the error is a leaf name the vocabulary lacks: that name, for a "did you mean" hint
+  // (cli/tree_input.cpp; the hint is model's, which bt cannot link).
+  std::string unknown_leaf = {};
 };
 
 struct TreeParse {

@@ -249,8 +249,11 @@ bool XmlReader::read_leaf(const tinyxml2::XMLElement* e, const std::string& type
   }
   std::optional<Node> leaf = vocabulary_.find(ground);
   if (!leaf && model->ports.empty()) leaf = vocabulary_.find(ground + "()");
-  if (!leaf)
-    return fail(e, "unknown leaf " + shown_token(ground) + " (not a ground condition or action of the domain)");
+  if (!leaf) {
+    fail(e, "unknown leaf " + shown_token(ground) + " (not a ground condition or action of the domain)");
+    error->unknown_leaf = ground;
+    return false;
+  }
   if (name) {
     const std::optional<Node> named = vocabulary_.find(name);
     if (!named || !(*named == *leaf))

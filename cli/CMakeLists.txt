@@ -22,6 +22,7 @@ add_library(btforge_cli STATIC
   evolve.cpp
   compare.cpp
   compare_report.cpp
+  progress.cpp
   text_escape.cpp
   convert.cpp
 )

@@ -1,11 +1,13 @@
 // btforge compare DOMAIN --out DIR: the planner, the planner-seeded GA and the GA from random
 // trees, each final tree evaluated on the same disturbed episodes; a report, CSV, JSON and plots.
+#include <atomic>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <iomanip>
 #include <iostream>
 #include <memory>
+#include <sstream>
 
 #include <nlohmann/json.hpp>
 
@@ -18,6 +20,7 @@
 #include "cli/external_tools.hpp"
 #include "cli/ga_flags.hpp"
 #include "cli/planning.hpp"
+#include "cli/progress.hpp"
 #include "cli/text_escape.hpp"
 #include "cli/worlds.hpp"
 #include "ga/checkpoint.hpp"
@@ -42,7 +45,7 @@ struct CompareOptions {
   std::uint64_t seed = 1;
   double drop = -1.0, knock = -1.0, action_failure = -1.0;
   std::size_t max_ground = model::GroundLimits::kDefaultMaxGroundActions;
-  bool json = false;
+  bool json = false, quiet = false;
   PolicyFlags policy;  // of the evaluation episodes: --until (default goal), --replan
 };
 
@@ -80,9 +83,10 @@ std::vector<std::vector<EpisodeFigures>> evaluate(const std::vector<const bt::Tr
                                                   const WorldFactory& factory, std::uint64_t seed, int episodes,
                                                   std::uint64_t max_ticks, sim::Until until,
                                                   const ga::EpisodeRunner& runner, const model::CostWeights& weights,
-                                                  int threads) {
+                                                  int threads, ProgressReporter& progress) {
   std::vector<std::vector<EpisodeFigures>> results(trees.size(), std::vector<EpisodeFigures>(episodes));
   ga::EpisodePool pool(factory, threads);
+  std::atomic<std::uint64_t> done{0};
   pool.run(
       trees.size() * static_cast<std::size_t>(episodes),
       [&](std::size_t job, sim::EpisodeWorld& world) {
@@ -96,6 +100,7 @@ std::vector<std::vector<EpisodeFigures>> evaluate(const std::vector<const bt::Tr
                                             : sim::run_episode(*trees[tree], world, options, weights);
         results[tree][episode] = {e.cost, e.ticks, e.outcome == sim::Outcome::Success,
                                   e.unmet_goals.empty() && e.outcome != sim::Outcome::Error};
+        progress.update(++done);
       },
       [] { return ga::stop_requested(); });
   if (ga::stop_requested()) return {};
@@ -181,7 +186,7 @@ int compare_command(const CompareOptions& opt) {
     return lock.in_use() ? kExitInvalid : kExitRuntime;
   }
 
-  const bool progress = stderr_is_terminal() && !opt.json;
+  const ProgressStyle style = progress_style(opt.quiet);
   compare::Comparison c;
   c.domain = loaded->domain().name;
   c.domain_file = opt.domain;
@@ -203,16 +208,12 @@ int compare_command(const CompareOptions& opt) {
   c.selection = ga::to_string(config.selection);
 
   // The planner: deterministic, so once.
-  if (progress) std::cerr << "planning..." << std::flush;
   const auto plan_start = std::chrono::steady_clock::now();
   const planner::Result planned = plan_domain(*loaded, {});
   c.planner_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - plan_start).count();
   c.planner_status = planner::to_string(planned.status);
   c.planner_reason = planned.reason;
   const bool solved = planned.status == planner::Status::Solved;
-  if (progress)
-    std::cerr << "\r" << (solved ? "planned in " : "no plan after ") << std::fixed << std::setprecision(3)
-              << c.planner_seconds << " s\n";
   std::vector<bt::Tree> trees;  // the trees to evaluate, parallel to c.results
   if (solved) {
     compare::MethodRun row;
@@ -232,6 +233,11 @@ int compare_command(const CompareOptions& opt) {
   problem.weights = loaded->domain().cost;
   problem.deterministic = ga::is_deterministic(disturbances) && opt.world == "symbolic";
   const int variants = solved ? 2 : 1;
+  // One line over every generation of every GA run; the time left assumes later runs take as
+  // long as the earlier ones.
+  ProgressReporter ga_progress(std::cerr, style, "compare: GA generation",
+                               static_cast<std::uint64_t>(opt.runs) * static_cast<std::uint64_t>(variants) *
+                                   static_cast<std::uint64_t>(config.generations));
   for (int r = 0; r < opt.runs; ++r) {
     for (const char* method : {"ga_seeded", "ga_random"}) {
       const bool seeded = std::string(method) == "ga_seeded";
@@ -243,23 +249,27 @@ int compare_command(const CompareOptions& opt) {
       ga::RunOptions run;
       run.stop = [] { return ga::stop_requested(); };
       const int done = r * variants + (seeded || !solved ? 0 : 1);
-      const int total = opt.runs * variants, generations = run_config.generations;
-      if (progress)
-        run.progress = [=](const ga::GenerationStats& g) {
-          std::cerr << "\r[" << done + 1 << '/' << total << "] " << method << " run " << r << ": generation "
-                    << g.generation + 1 << '/' << generations << "  best " << std::fixed << std::setprecision(2)
-                    << g.best << "  " << std::setprecision(1) << g.wall_seconds << " s   " << std::flush;
-        };
+      const std::uint64_t before = static_cast<std::uint64_t>(done) * static_cast<std::uint64_t>(config.generations);
+      run.progress = [&, before, method, r](const ga::GenerationStats& g) {
+        ga_progress.update(before + static_cast<std::uint64_t>(g.generation) + 1, [&] {
+          std::ostringstream detail;
+          detail << method << " run " << r << ", best " << std::fixed << std::setprecision(2) << g.best;
+          return detail.str();
+        });
+      };
       ga::EvolveResult result = ga::evolve(problem, run_config, run);
       switch (result.status) {
         case ga::EvolveStatus::InvalidInput:
-          std::cerr << "\nbtforge compare: error: " << result.message << '\n';
+          ga_progress.finish();
+          std::cerr << "btforge compare: error: " << result.message << '\n';
           return kExitInvalid;
         case ga::EvolveStatus::IoError:
-          std::cerr << "\nbtforge compare: error: " << result.message << '\n';
+          ga_progress.finish();
+          std::cerr << "btforge compare: error: " << result.message << '\n';
           return kExitRuntime;
         case ga::EvolveStatus::Interrupted:
-          std::cerr << "\nbtforge compare: interrupted in " << method << " run " << r << "; nothing written\n";
+          ga_progress.finish();
+          std::cerr << "btforge compare: interrupted in " << method << " run " << r << "; nothing written\n";
           return kExitInterrupted;
         case ga::EvolveStatus::Finished: break;
       }
@@ -280,25 +290,25 @@ int compare_command(const CompareOptions& opt) {
       trees.push_back(std::move(result.best));
     }
   }
-  if (progress) std::cerr << '\n';
+  ga_progress.finish();
 
   // Every final tree on the same evaluation episodes.
-  if (progress)
-    std::cerr << "evaluating " << trees.size() << " trees on " << opt.episodes << " episodes each..." << std::flush;
+  ProgressReporter evaluation_progress(std::cerr, style, "compare: evaluation episode",
+                                       trees.size() * static_cast<std::uint64_t>(opt.episodes));
   std::vector<const bt::Tree*> tree_pointers;
   for (const auto& t : trees) tree_pointers.push_back(&t);
-  const auto episodes = evaluate(tree_pointers, factory, c.evaluation_seed, opt.episodes, config.max_ticks, until,
-                                 episode_runner(*loaded, opt.policy.replan), loaded->domain().cost, opt.ga.threads);
+  const auto episodes =
+      evaluate(tree_pointers, factory, c.evaluation_seed, opt.episodes, config.max_ticks, until,
+               episode_runner(*loaded, opt.policy.replan), loaded->domain().cost, opt.ga.threads, evaluation_progress);
+  evaluation_progress.finish();
   // From here on a signal ends the process at once (io/interrupt.hpp): every file is written
   // atomically, so none is left torn, and a half-written set is what an interrupted run may leave.
   io::set_graceful_stop(false);
   if (ga::stop_requested() || (!trees.empty() && episodes.empty())) {
-    std::cerr << (progress ? "\n" : "")
-              << "btforge compare: interrupted while evaluating the final trees; nothing written\n";
+    std::cerr << "btforge compare: interrupted while evaluating the final trees; nothing written\n";
     return kExitInterrupted;
   }
   for (std::size_t i = 0; i < c.results.size(); ++i) fill_figures(c.results[i], episodes[i]);
-  if (progress) std::cerr << " done\n";
 
   int exit_code = solved ? kExitOk : kExitNoPlan;
   if (std::string error = draw_plots(opt.out, c); !error.empty()) {
@@ -377,6 +387,7 @@ CommandRun add_compare_command(CLI::App& app) {
                    "Default: goal, for the evaluation episodes; the GA's fitness episodes follow the ga: section's "
                    "until (default status)");
   sub->add_flag("--json", opt->json, "Print comparison.json on stdout");
+  add_quiet_flag(*sub, opt->quiet);
   return [opt]() { return compare_command(*opt); };
 }
 

@@ -13,6 +13,7 @@
 #include "cli/flag_checks.hpp"
 #include "cli/ga_flags.hpp"
 #include "cli/planning.hpp"
+#include "cli/progress.hpp"
 #include "cli/worlds.hpp"
 #include "ga/checkpoint.hpp"
 #include "ga/config.hpp"
@@ -34,7 +35,7 @@ struct EvolveOptions {
   std::uint64_t seed = 0;      // --seed as parsed; into ga.seed when given
   bool keep_baseline = false;  // --keep-baseline as parsed; into ga.keep_baseline when given
   bool world_given = false, seed_given = false, keep_baseline_given = false, json = false, mpi = false;
-  bool force = false;
+  bool force = false, quiet = false;
   double mpi_timeout = 120.0;
   double drop = -1.0, knock = -1.0, action_failure = -1.0;
   std::size_t max_ground = model::GroundLimits::kDefaultMaxGroundActions;
@@ -201,6 +202,7 @@ int evolve(const EvolveOptions& opt, MpiSession* mpi) {
   [[maybe_unused]] std::uint64_t max_ticks = config.max_ticks;  // for the MPI workers' episodes
   [[maybe_unused]] sim::Until until = config.until;
   [[maybe_unused]] double distance_weight = config.distance_weight;
+  int generations_done = 0, generations_total = config.generations;  // for the progress line
   {
     // Read here for the world and the tick limit; ga::resume reads it again for the rest.
     std::optional<ga::RunState> checkpoint;
@@ -226,6 +228,8 @@ int evolve(const EvolveOptions& opt, MpiSession* mpi) {
       max_ticks = checkpoint->config.max_ticks;
       until = checkpoint->config.until;
       distance_weight = checkpoint->config.distance_weight;
+      generations_done = checkpoint->generation + 1;
+      generations_total = opt.ga.generations > 0 ? opt.ga.generations : checkpoint->config.generations;
     }
   }
   WorldFactory factory = world_factory(*loaded, world->name, world->disturbances);
@@ -272,15 +276,17 @@ int evolve(const EvolveOptions& opt, MpiSession* mpi) {
   ga::RunOptions run;
   run.out_dir = opt.out;
   run.stop = [] { return ga::stop_requested(); };
-  const bool progress = stderr_is_terminal() && !opt.json;
-  const int total = config.generations;
-  if (progress)
-    run.progress = [total](const ga::GenerationStats& g) {
-      std::cerr << "\rgeneration " << g.generation + 1 << '/' << total << "  best " << std::fixed
-                << std::setprecision(2) << g.best << "  median " << g.median << "  evaluations " << g.evaluations
-                << "  cache hits " << g.cache_hits << "  " << std::setprecision(1) << g.wall_seconds << " s   "
-                << std::flush;
-    };
+  ProgressReporter progress(std::cerr, progress_style(opt.quiet), "evolve: generation",
+                            static_cast<std::uint64_t>(generations_total),
+                            static_cast<std::uint64_t>(generations_done));
+  run.progress = [&progress](const ga::GenerationStats& g) {
+    progress.update(static_cast<std::uint64_t>(g.generation) + 1, [&g] {
+      std::ostringstream detail;
+      detail << std::fixed << std::setprecision(2) << "best " << g.best << ", median " << g.median << ", "
+             << g.evaluations << " evaluations, " << g.cache_hits << " cache hits";
+      return detail.str();
+    });
+  };
   ga::EvolveResult result;
   if (opt.resume.empty()) {
     result = ga::evolve(problem, config, run);
@@ -290,7 +296,7 @@ int evolve(const EvolveOptions& opt, MpiSession* mpi) {
     if (opt.ga.generations > 0) overrides.generations = opt.ga.generations;
     result = ga::resume(problem, opt.resume, run, overrides);
   }
-  if (progress) std::cerr << '\n';
+  progress.finish();
   // An MPI job that lost its workers stops like an interrupted run (checkpoint written), but it
   // is a runtime failure (exit 1), not the user's Ctrl-C (130).
   bool evaluator_failed = false;
@@ -418,7 +424,8 @@ CommandRun add_evolve_command(CLI::App& app) {
   CLI::App* sub = app.add_subcommand("evolve", "Evolve trees with the genetic algorithm");
   add_domain_arguments(*sub, opt->domain, opt->problem);
   sub->add_option("--from", opt->ga.from,
-                  "Initial population: planner, random or mixed (default: the ga: section, else planner)");
+                  "Initial population: planner, random or mixed (default: the ga: section, else planner)")
+      ->transform(one_of({"planner", "random", "mixed"}));
   sub->add_option("--population", opt->ga.population, "Population size P (elites + crossovers + mutations)")
       ->check(count_in(2, ga::kMaxPopulation));
   sub->add_option("--generations", opt->ga.generations, "Generations, the initial one included")
@@ -428,9 +435,11 @@ CommandRun add_evolve_command(CLI::App& app) {
   sub->add_option("--episodes", opt->ga.episodes, "Episodes per evaluation (disturbed worlds)")
       ->check(count_in(1, ga::kMaxEpisodes));
   auto* seed = sub->add_option("--seed", opt->seed, "Run seed")->check(seed_value());
-  sub->add_option("--selection", opt->ga.selection, "tournament or elitist");
+  sub->add_option("--selection", opt->ga.selection, "tournament or elitist")
+      ->transform(one_of({"tournament", "elitist"}));
   sub->add_option("--objective", opt->ga.objective,
-                  "cost (the mean cost) or robust (the goal rate first, then the cost; for disturbed worlds)");
+                  "cost (the mean cost) or robust (the goal rate first, then the cost; for disturbed worlds)")
+      ->transform(one_of({"cost", "robust"}));
   auto* keep_baseline =
       sub->add_flag("--keep-baseline", opt->keep_baseline, "Keep the planner's tree in every generation");
   auto* world = sub->add_option("--world", opt->world, "symbolic or physics")->capture_default_str();
@@ -449,6 +458,7 @@ CommandRun add_evolve_command(CLI::App& app) {
   add_policy_flags(*sub, opt->policy,
                    "Default: the ga: section's until, else status (a tree that ever fails pays for it)");
   sub->add_flag("--json", opt->json, "Print the summary as JSON on stdout");
+  add_quiet_flag(*sub, opt->quiet);
   sub->add_flag("--mpi", opt->mpi, "Under mpirun: rank 0 runs the GA, the other ranks evaluate (same result)");
   sub->add_option("--mpi-timeout", opt->mpi_timeout, "With --mpi: seconds a worker may hold work without answering")
       ->check(positive_seconds())

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "bt/tree_parse.hpp"
+#include "model/names.hpp"
 
 namespace btforge::cli {
 namespace {
@@ -34,7 +35,60 @@ bool finite_number(const std::string& text, double& value) {
   return ptr == end && ec == std::errc() && std::isfinite(value);
 }
 
+std::string joined(const std::vector<std::string>& values, const char* separator) {
+  std::string out;
+  for (const auto& v : values) out += (out.empty() ? "" : separator) + v;
+  return out;
+}
+
+std::string lower_case(std::string text) {
+  for (char& c : text) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return text;
+}
+
+// Every long and short name of the options of `app` and of the subcommands it parsed.
+void option_names(const CLI::App& app, std::vector<std::string>& names) {
+  for (const CLI::Option* o : app.get_options()) {
+    for (const auto& l : o->get_lnames()) names.push_back("--" + l);
+    for (const auto& s : o->get_snames()) names.push_back("-" + s);
+  }
+  for (const CLI::App* sub : app.get_subcommands()) option_names(*sub, names);
+}
+
+// The arguments nobody took, of `app` and of the subcommands it parsed.
+void unknown_options(const CLI::App& app, std::vector<std::string>& out) {
+  for (const std::string& a : app.remaining(false))
+    if (a.size() > 1 && a[0] == '-') out.push_back(a.substr(0, a.find('=')));
+  for (const CLI::App* sub : app.get_subcommands()) unknown_options(*sub, out);
+}
+
 }  // namespace
+
+CLI::Validator one_of(std::vector<std::string> values) {
+  const std::string description = "{" + joined(values, ",") + "}";
+  return CLI::Validator(
+      [values](std::string& text) -> std::string {
+        const std::string lower = lower_case(text);
+        for (const auto& v : values)
+          if (lower_case(v) == lower) {
+            text = v;
+            return {};
+          }
+        return "must be one of " + joined(values, ", ") + ", not '" + shown(text) + "'" +
+               model::suggestion(model::closest_name(lower, values));
+      },
+      description);
+}
+
+std::string unknown_command_message(const CLI::App& app, const std::string& word) {
+  std::vector<std::string> names;
+  for (const CLI::App* sub : app.get_subcommands({})) {
+    if (sub->get_name() == word) return {};
+    names.push_back(sub->get_name());
+  }
+  return "btforge: error: unknown command '" + shown(word) + "'" + model::suggestion(model::closest_name(word, names)) +
+         " (commands: " + joined(names, ", ") + "; btforge --help lists them)\n";
+}
 
 CLI::Validator count_in(std::uint64_t lo, std::uint64_t hi) {
   return CLI::Validator(
@@ -87,6 +141,16 @@ CLI::Validator seed_value() {
 
 std::string flag_failure_message(const CLI::App* app, const CLI::Error& e) {
   std::string what = e.what();
+  if (app && dynamic_cast<const CLI::ExtrasError*>(&e) != nullptr) {
+    std::vector<std::string> unknown, names;
+    unknown_options(*app, unknown);
+    option_names(*app, names);
+    for (const auto& u : unknown)
+      if (std::string best = model::closest_name(u, names); !best.empty()) {
+        what = "unknown option " + shown(u) + model::suggestion(best);
+        break;
+      }
+  }
   if (const auto at = what.find(": must "); at != std::string::npos) what.erase(at, 1);
   std::string out = "btforge: error: " + what + "\n";
   if (app && app->get_help_ptr() != nullptr)

@@ -3,6 +3,8 @@
 // "-1", "nan" or "inf" never reach an integer or a probability. Messages are short sentences
 // that main.cpp prints as "btforge: error: --episodes must be at least 1" (exit 2).
 #include <cstdint>
+#include <string>
+#include <vector>
 
 #include <CLI/CLI.hpp>
 
@@ -17,7 +19,16 @@ CLI::Validator positive_seconds();
 // Any 64-bit unsigned whole number (a seed).
 CLI::Validator seed_value();
 
-// "--episodes: must be at least 1" -> "--episodes must be at least 1", for App::failure_message.
+// One of `values`, in any case ("PNG" is png): the value is rewritten to its spelling in
+// `values`; anything else is refused with the list and the closest value.
+CLI::Validator one_of(std::vector<std::string> values);
+
+// "unknown command 'pln'; did you mean 'plan'? ..." when `word` (the first argument, not an
+// option) names no subcommand of `app`; "" when it names one.
+std::string unknown_command_message(const CLI::App& app, const std::string& word);
+
+// "--episodes: must be at least 1" -> "--episodes must be at least 1", for App::failure_message;
+// an option no command has gets the closest one of the command given ("--fromat": --format).
 std::string flag_failure_message(const CLI::App* app, const CLI::Error& e);
 
 }  // namespace btforge::cli

@@ -50,6 +50,12 @@ int main(int argc, char** argv) {
         ->check(count_in(1, 1u << 20));
   }
 
+  // A misspelt command would otherwise read as "A subcommand is required".
+  if (argc >= 2 && argv[1][0] != '-')
+    if (const std::string unknown = unknown_command_message(app, argv[1]); !unknown.empty()) {
+      std::cerr << unknown;
+      return kExitInvalid;
+    }
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

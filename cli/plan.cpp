@@ -53,7 +53,7 @@ CommandRun add_plan_command(CLI::App& app) {
   add_domain_arguments(*sub, opt->domain, opt->problem);
   sub->add_option("--format", opt->format, "Tree format: text, genome, json, dot, xml, png or svg")
       ->capture_default_str()
-      ->check(CLI::IsMember([] {
+      ->transform(one_of([] {
         auto formats = tree_output_formats();
         formats.push_back("plan");  // the executed actions, IPC-style
         return formats;
@@ -72,7 +72,7 @@ CommandRun add_plan_command(CLI::App& app) {
                   "auto: PA-BT, the search's tree when PA-BT gives up or plans much longer; pabt: PA-BT only; "
                   "search: the complete search only")
       ->capture_default_str()
-      ->check(CLI::IsMember({"auto", "pabt", "search"}));
+      ->transform(one_of({"auto", "pabt", "search"}));
   sub->add_option("--max-states", opt->max_states, "Search bound: distinct states stored")
       ->capture_default_str()
       ->check(count_in(1, 1'000'000'000));

@@ -1,5 +1,6 @@
 // btforge run DOMAIN [--tree FILE|--genome TEXT]: execute a tree (the planner's when none is
 // given) for N episodes and report success rate, ticks and cost.
+#include <algorithm>
 #include <chrono>
 #include <iomanip>
 #include <iostream>
@@ -14,7 +15,9 @@
 #include "cli/exit_codes.hpp"
 #include "cli/flag_checks.hpp"
 #include "cli/planning.hpp"
+#include "cli/progress.hpp"
 #include "cli/worlds.hpp"
+#include "io/interrupt.hpp"
 #include "planner/analysis.hpp"
 #include "replan/replan.hpp"
 #include "sim/episode.hpp"
@@ -32,7 +35,7 @@ struct RunOptions {
   double drop = -1.0, knock = -1.0, action_failure = -1.0;
   std::uint64_t max_ticks = 1000;
   std::size_t max_ground = model::GroundLimits::kDefaultMaxGroundActions;
-  bool json = false;
+  bool json = false, quiet = false;
 };
 
 nlohmann::json episode_json(const sim::EpisodeResult& r, std::uint64_t seed) {
@@ -119,8 +122,13 @@ int run(const RunOptions& opt) {
   std::size_t unshown_failures = 0;
   std::size_t successes = 0, goals_reached = 0, recovered = 0;
   double ticks = 0, cost = 0, sim_seconds = 0;
-  const bool progress = !opt.json && stderr_is_terminal() && (opt.episodes > 1 || opt.world == "physics");
-  for (std::size_t i = 0; i < opt.episodes; ++i) {
+  ProgressReporter progress(std::cerr, progress_style(opt.quiet), "run: episode", opt.episodes);
+  // The first Ctrl-C ends the run after the episode in progress, and the summary covers the
+  // episodes done; a second one exits at once (io/interrupt.hpp).
+  io::set_graceful_stop(true);
+  std::size_t done = 0;
+  for (; done < opt.episodes && !io::stop_requested(); ++done) {
+    const std::size_t i = done;
     episode.seed = sim::episode_seed(opt.seed, i);
     const bool tracing = i == 0 && !opt.trace.empty();
     episode.on_status_change = tracing ? recorder.episode_sink() : nullptr;
@@ -170,12 +178,19 @@ int run(const RunOptions& opt) {
       results.push_back(episode_json(r, episode.seed));
     else if (r.outcome != sim::Outcome::Success)
       ++unshown_failures;
-    if (progress)
-      std::cerr << "\repisode " << i + 1 << '/' << opt.episodes << ": " << successes << " succeeded" << std::flush;
+    progress.update(i + 1, [&] { return std::to_string(successes) + " succeeded"; });
   }
-  if (progress) std::cerr << '\n';
+  progress.finish();
+  // From here on a signal ends the process at once: the summary is all that is left to write.
+  io::set_graceful_stop(false);
+  const bool interrupted = done < opt.episodes;
+  if (interrupted)
+    std::cerr << "btforge run: interrupted after " << done << " of " << opt.episodes
+              << " episode(s); the summary covers those\n";
+  const int exit_code = interrupted ? io::kExitInterrupted : kExitOk;
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
-  const double n = static_cast<double>(opt.episodes);
+  // Rates of no episodes are 0, not NaN (which JSON cannot hold).
+  const double n = std::max<double>(1.0, static_cast<double>(done));
 
   if (opt.json) {
     nlohmann::json out = {{"domain", loaded->domain().name},
@@ -188,7 +203,9 @@ int run(const RunOptions& opt) {
                           {"replan", replanning},
                           {"until", sim::to_string(until)},
                           {"policy", policy_name(until, replanning)},
-                          {"episodes", opt.episodes},
+                          {"episodes", done},
+                          {"episodes_requested", opt.episodes},
+                          {"interrupted", interrupted},
                           {"successes", successes},
                           {"success_rate", static_cast<double>(successes) / n},
                           {"goals_reached", goals_reached},
@@ -200,17 +217,19 @@ int run(const RunOptions& opt) {
                           {"results", results}};
     if (replanning) out["failures_recovered"] = recovered;
     std::cout << out.dump(2) << '\n';
-    return kExitOk;
+    return exit_code;
   }
-  std::cout << loaded->domain().name << ": " << opt.episodes << " episode(s) of " << tree_source << " (" << tree.size()
-            << " nodes) in the " << opt.world << " world, " << policy_name(until, replanning) << ", seed " << opt.seed;
+  std::cout << loaded->domain().name << ": " << done << " episode(s)"
+            << (interrupted ? " (interrupted; " + std::to_string(opt.episodes) + " asked for)" : "") << " of "
+            << tree_source << " (" << tree.size() << " nodes) in the " << opt.world << " world, "
+            << policy_name(until, replanning) << ", seed " << opt.seed;
   if (disturbances.drop_probability > 0) std::cout << ", drop " << disturbances.drop_probability;
   if (disturbances.knock_probability > 0) std::cout << ", knock " << disturbances.knock_probability;
   if (disturbances.action_failure_probability > 0)
     std::cout << ", action failure " << disturbances.action_failure_probability;
   std::cout << '\n'
             << std::fixed << std::setprecision(1) << "  success rate " << 100.0 * static_cast<double>(successes) / n
-            << "% (" << successes << '/' << opt.episodes << "), goal reached in " << goals_reached << ", mean ticks "
+            << "% (" << successes << '/' << done << "), goal reached in " << goals_reached << ", mean ticks "
             << ticks / n << ", mean cost " << std::setprecision(2) << cost / n << '\n'
             << "  simulated " << std::setprecision(1) << sim_seconds << " s in " << std::setprecision(3) << wall
             << " s wall\n";
@@ -225,7 +244,7 @@ int run(const RunOptions& opt) {
   if (unshown_failures > 0)
     std::cout << "  " << (results.empty() ? "" : "... and ") << unshown_failures << (results.empty() ? "" : " more")
               << " episode(s) that did not succeed (--json lists all)\n";
-  return kExitOk;
+  return exit_code;
 }
 
 }  // namespace
@@ -265,6 +284,7 @@ CommandRun add_run_command(CLI::App& app) {
       ->capture_default_str()
       ->check(count_in(0, 1'000'000'000));
   sub->add_flag("--json", opt->json, "Print the results as JSON on stdout");
+  add_quiet_flag(*sub, opt->quiet);
   return [opt]() { return run(*opt); };
 }
 

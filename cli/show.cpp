@@ -30,7 +30,7 @@ CommandRun add_show_command(CLI::App& app) {
   sub->add_option("--format", opt->format,
                   "text, genome, json, dot, xml, png, svg or html (collapsible, searchable page)")
       ->capture_default_str()
-      ->check(CLI::IsMember(tree_output_formats()));
+      ->transform(one_of(tree_output_formats()));
   sub->add_option("-o,--output", opt->output, "Write to FILE instead of stdout (required for png)");
   sub->add_option("--depth", opt->depth,
                   "dot/png/svg: draw only the first N levels (hidden subtrees are counted on their root); html: "

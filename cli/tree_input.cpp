@@ -3,8 +3,21 @@
 #include <iostream>
 
 #include "bt/tree_file.hpp"
+#include "model/names.hpp"
 
 namespace btforge::cli {
+namespace {
+
+// The ground leaf closest to a misspelt one, as a domain file's names get it (model/names.hpp).
+std::string leaf_suggestion(const std::string& leaf, const bt::Vocabulary& vocabulary) {
+  if (leaf.empty()) return {};
+  std::vector<std::string> names;
+  for (const auto* leaves : {&vocabulary.conditions(), &vocabulary.actions()})
+    for (const bt::LeafInfo& info : *leaves) names.push_back(info.name);
+  return model::suggestion(model::closest_name(leaf, names));
+}
+
+}  // namespace
 
 std::optional<bt::Tree> read_tree(const LoadedDomain& loaded, const std::string& tree_file,
                                   const std::string& genome_text) {
@@ -22,7 +35,7 @@ std::optional<bt::Tree> read_tree(const LoadedDomain& loaded, const std::string&
     std::cerr << source;
     if (e.line > 0) std::cerr << ':' << e.line;
     if (e.line > 0 && e.column > 0) std::cerr << ':' << e.column;
-    std::cerr << ": error: " << e.message << '\n';
+    std::cerr << ": error: " << e.message << leaf_suggestion(e.unknown_leaf, loaded.grounded.vocabulary) << '\n';
     return std::nullopt;
   }
   return parsed.tree;

@@ -3,6 +3,7 @@
 #include <iostream>
 #include <mutex>
 
+#include "cli/flag_checks.hpp"
 #include "planner/analysis.hpp"
 #include "replan/replan.hpp"
 
@@ -19,7 +20,7 @@ void add_policy_flags(CLI::App& sub, PolicyFlags& flags, const std::string& defa
                  "once when nothing can change, as 'stuck'); status, at the tree's first Success or Failure (the "
                  "thesis's rule). " +
                      default_note)
-      ->check(CLI::IsMember({"status", "goal"}));
+      ->transform(one_of({"status", "goal"}));
   sub.add_flag("--replan", flags.replan,
                "Let the planner expand conditions that fail at run time and the tree does not cover");
 }

@@ -31,3 +31,26 @@ target_compile_definitions(test_cli_safety PRIVATE BTFORGE_SOURCE_DIR="${PROJECT
                                                    BTFORGE_BINARY="$<TARGET_FILE:btforge>")
 add_dependencies(test_cli_safety btforge)
 gtest_discover_tests(test_cli_safety TEST_PREFIX "cli.")
+
+# The progress line of long commands, on an injected clock.
+add_executable(test_cli_progress progress_test.cpp)
+target_link_libraries(test_cli_progress PRIVATE btforge_cli GTest::gtest_main)
+gtest_discover_tests(test_cli_progress TEST_PREFIX "cli.")
+
+# Everyday use end to end: Ctrl-C, progress, suggestions, pictures of big trees, small edges.
+add_executable(test_cli_everyday everyday_test.cpp)
+target_link_libraries(test_cli_everyday PRIVATE GTest::gtest_main nlohmann_json::nlohmann_json)
+target_include_directories(test_cli_everyday PRIVATE ${PROJECT_SOURCE_DIR})
+target_compile_definitions(test_cli_everyday PRIVATE BTFORGE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                                                     BTFORGE_BINARY="$<TARGET_FILE:btforge>")
+add_dependencies(test_cli_everyday btforge)
+gtest_discover_tests(test_cli_everyday TEST_PREFIX "cli.")
+
+# A long run's progress lines, waited for: several seconds, `slow`.
+add_executable(test_cli_progress_run progress_run_test.cpp)
+target_link_libraries(test_cli_progress_run PRIVATE GTest::gtest_main nlohmann_json::nlohmann_json)
+target_include_directories(test_cli_progress_run PRIVATE ${PROJECT_SOURCE_DIR})
+target_compile_definitions(test_cli_progress_run PRIVATE BTFORGE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                                                         BTFORGE_BINARY="$<TARGET_FILE:btforge>")
+add_dependencies(test_cli_progress_run btforge)
+gtest_discover_tests(test_cli_progress_run TEST_PREFIX "cli." PROPERTIES LABELS slow)

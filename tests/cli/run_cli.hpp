@@ -4,6 +4,7 @@
 #include <unistd.h>
 
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
@@ -37,6 +38,14 @@ inline CliResult run_shell(const std::string& command) {
   std::remove((base + ".out").c_str());
   std::remove((base + ".err").c_str());
   return r;
+}
+
+// An empty directory of its own for a test, under the test temporary directory.
+inline std::string fresh_test_dir(const std::string& name) {
+  const std::string dir = ::testing::TempDir() + "btforge_cli_" + name + "_" + std::to_string(::getpid());
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  return dir;
 }
 
 // `args` is appended to the binary path as shell words (quote them yourself when needed).

@@ -1,0 +1,136 @@
+// Everyday use of the command line: progress, Ctrl-C, suggestions, readable pictures, small edges.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "tests/cli/run_cli.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+using btforge::testing::read_all;
+using btforge::testing::run_cli;
+using btforge::testing::run_shell;
+
+const std::string kBinary = BTFORGE_BINARY;
+
+std::string fresh_dir(const std::string& name) { return btforge::testing::fresh_test_dir("everyday_" + name); }
+
+// Starts `args` in the background with stderr to DIR/err, waits (up to a minute) until `ready`
+// (a shell test) holds, sends SIGINT and prints the exit code last on stdout as "code=N".
+btforge::testing::CliResult interrupt_when(const std::string& args, const std::string& dir, const std::string& ready) {
+  return run_shell(kBinary + " " + args + " >" + dir + "/out 2>" + dir + "/err & p=$!; i=0; until " + ready +
+                   " || [ $i -ge 1200 ]; do sleep 0.05; i=$((i+1)); done; kill -INT $p; wait $p; echo code=$?");
+}
+
+// ----- Ctrl-C keeps what was done -----------------------------------------------------------------
+
+TEST(EverydayInterrupt, CtrlCInRunPrintsAndWritesTheSummaryOfTheEpisodesDone) {
+  const std::string dir = fresh_dir("interrupt");
+  // The trace file appears when episode 1 is done: from then on the loop runs.
+  auto r = interrupt_when("run domains/tower3.yaml --episodes 1000000000 --json --trace " + dir + "/t.jsonl", dir,
+                          "[ -e " + dir + "/t.jsonl ]");
+  EXPECT_NE(r.out.find("code=130"), std::string::npos) << r.out;
+  const nlohmann::json j = nlohmann::json::parse(read_all(dir + "/out"));
+  EXPECT_TRUE(j.at("interrupted").get<bool>());
+  const auto done = j.at("episodes").get<std::uint64_t>();
+  EXPECT_GE(done, 1u);
+  EXPECT_LT(done, 1000000000u);
+  EXPECT_EQ(j.at("episodes_requested").get<std::uint64_t>(), 1000000000u);
+  EXPECT_EQ(j.at("results").size(), done);  // every episode done, and only those
+  EXPECT_EQ(j.at("successes").get<std::uint64_t>(), done);
+  EXPECT_DOUBLE_EQ(j.at("success_rate").get<double>(), 1.0);
+  EXPECT_NE(read_all(dir + "/err").find("btforge run: interrupted after " + std::to_string(done) + " of 1000000000"),
+            std::string::npos);
+
+  fs::remove(dir + "/t.jsonl");
+  r = interrupt_when("run domains/tower3.yaml --episodes 1000000000 --trace " + dir + "/t.jsonl", dir,
+                     "[ -e " + dir + "/t.jsonl ]");
+  EXPECT_NE(r.out.find("code=130"), std::string::npos) << r.out;
+  const std::string text = read_all(dir + "/out");
+  EXPECT_NE(text.find(" episode(s) (interrupted; 1000000000 asked for) of the planner's tree"), std::string::npos)
+      << text;
+  EXPECT_NE(text.find("success rate 100.0%"), std::string::npos) << text;
+  fs::remove_all(dir);
+}
+
+// ----- the command line suggests ------------------------------------------------------------------
+
+TEST(EverydaySuggestions, MisspeltOptionsCommandsAndValuesGetTheClosestName) {
+  auto r = run_cli("plan domains/tower3.yaml --fromat dot");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("btforge: error: unknown option --fromat; did you mean '--format'?"), std::string::npos)
+      << r.err;
+  r = run_cli("run domains/tower3.yaml --episdoes 3");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("did you mean '--episodes'?"), std::string::npos) << r.err;
+  r = run_cli("pln domains/tower3.yaml");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("btforge: error: unknown command 'pln'; did you mean 'plan'?"), std::string::npos) << r.err;
+  EXPECT_EQ(r.err.find("A subcommand is required"), std::string::npos) << r.err;
+  r = run_cli("plan domains/tower3.yaml --format pgn");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("--format must be one of text, genome, json, dot, xml, png, svg, html, plan, not 'pgn'; did "
+                       "you mean 'png'?"),
+            std::string::npos)
+      << r.err;
+}
+
+TEST(EverydaySuggestions, EnumValuesAreReadInAnyCase) {
+  const std::string dir = fresh_dir("case");
+  auto r = run_cli("plan domains/tower3.yaml --format GENOME -o " + dir + "/t.genome");
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(read_all(dir + "/t.genome"), run_cli("plan domains/tower3.yaml --format genome").out);
+  r = run_cli("run domains/tower3.yaml --until Goal --tree " + dir + "/t.genome");
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("until goal"), std::string::npos) << r.out;
+  r = run_cli("plan domains/tower3.yaml --format PNG -o " + dir + "/t.png");
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(read_all(dir + "/t.png").substr(1, 3), "PNG");
+  fs::remove_all(dir);
+}
+
+TEST(EverydaySuggestions, AnUnknownLeafInATreeFileGetsTheClosestGroundLeaf) {
+  const std::string dir = fresh_dir("leaf");
+  for (const char* format : {"genome", "json", "xml"}) {
+    const std::string file = dir + "/t." + format;
+    ASSERT_EQ(run_cli("plan domains/tower3.yaml --format " + std::string(format) + " -o " + file).exit_code, 0);
+    std::string text = read_all(file);
+    // BT.CPP XML names a leaf by its ID and ports: misspell a port value there.
+    const std::string right = std::string(format) == "xml" ? "\"red\"" : "on(red,target)";
+    const std::string wrong = std::string(format) == "xml" ? "\"rde\"" : "on(red,trget)";
+    for (auto at = text.find(right); at != std::string::npos; at = text.find(right, at))
+      text.replace(at, right.size(), wrong);
+    std::ofstream(file) << text;
+    const auto r = run_cli("run domains/tower3.yaml --tree " + file);
+    EXPECT_EQ(r.exit_code, 2) << format;
+    const std::string leaf = std::string(format) == "xml" ? "'on(rde,target)'" : "'on(red,trget)'";
+    EXPECT_NE(r.err.find("unknown leaf " + leaf +
+                         " (not a ground condition or action of the domain); did you mean 'on(red,target)'?"),
+              std::string::npos)
+        << format << ": " << r.err;
+  }
+  fs::remove_all(dir);
+}
+
+TEST(EverydaySuggestions, ADotFileOrTextViewGivenAsATreeSaysItCannotBeReadBack) {
+  const std::string dir = fresh_dir("dot");
+  for (const char* format : {"dot", "text"}) {
+    const std::string file = dir + "/t." + format;
+    ASSERT_EQ(run_cli("plan domains/tower3.yaml --format " + std::string(format) + " -o " + file).exit_code, 0);
+    const auto r = run_cli("run domains/tower3.yaml --tree " + file);
+    EXPECT_EQ(r.exit_code, 2) << format;
+    EXPECT_NE(r.err.find("cannot read back; give the tree as genome text, BT.CPP XML or JSON"), std::string::npos)
+        << format << ": " << r.err;
+    EXPECT_EQ(r.err.find("unknown leaf"), std::string::npos) << r.err;
+  }
+  const auto r = run_cli("show domains/tower3.yaml --format genome --tree " + dir + "/t.dot");
+  EXPECT_NE(r.err.find("this is Graphviz DOT"), std::string::npos) << r.err;
+  fs::remove_all(dir);
+}
+
+}  // namespace
