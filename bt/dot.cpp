@@ -29,10 +29,12 @@ const char* status_colour(Status s) {
 
 }  // namespace
 
-std::string to_dot(const Tree& tree, const Vocabulary& vocabulary, const std::vector<Status>& status, int max_depth) {
+std::string to_dot(const Tree& tree, const Vocabulary& vocabulary, const std::vector<Status>& status, int max_depth,
+                   bool left_to_right) {
   std::string out;
   out += "digraph behavior_tree {\n";
-  out += "  graph [ordering=\"out\", fontname=\"Helvetica\"];\n";
+  out +=
+      std::string("  graph [ordering=\"out\", fontname=\"Helvetica\"") + (left_to_right ? ", rankdir=LR" : "") + "];\n";
   out += "  node [fontname=\"Helvetica\", fontsize=11, style=filled];\n";
   out += "  edge [arrowhead=none];\n";
   const auto n = static_cast<std::int32_t>(tree.size());

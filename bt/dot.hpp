@@ -16,7 +16,8 @@ namespace btforge::bt {
 // colour: success green, failure red, running blue, idle unchanged. Empty: no status colours.
 // `max_depth` > 0 draws the first max_depth levels only (the root is level 1): a control node on
 // the last level whose children are hidden is dashed and says how many nodes it hides.
+// `left_to_right` lays levels out as columns (rankdir LR), for trees far wider than deep.
 std::string to_dot(const Tree& tree, const Vocabulary& vocabulary, const std::vector<Status>& status = {},
-                   int max_depth = 0);
+                   int max_depth = 0, bool left_to_right = false);
 
 }  // namespace btforge::bt

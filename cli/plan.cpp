@@ -44,6 +44,7 @@ CommandRun add_plan_command(CLI::App& app) {
     std::string domain, problem, format = "text", output, method = "auto";
     std::uint64_t max_states = planner::SearchLimits{}.max_states;
     bool json = false;
+    int depth = 0;
     std::size_t max_ground = model::GroundLimits::kDefaultMaxGroundActions;
     planner::Limits limits;
   };
@@ -59,6 +60,7 @@ CommandRun add_plan_command(CLI::App& app) {
         return formats;
       }()));
   sub->add_option("-o,--output", opt->output, "Write the tree to FILE instead of stdout");
+  add_depth_option(*sub, opt->depth);
   sub->add_flag("--json", opt->json, "Print statistics and the tree as JSON on stdout");
   sub->add_option("--max-expansions", opt->limits.max_expansions, "Planner bound: condition expansions")
       ->capture_default_str()
@@ -134,7 +136,8 @@ CommandRun add_plan_command(CLI::App& app) {
       if (plan_format) {
         if (const int code = write_plan_output(ipc_plan_text(loaded->grounded, executed), opt->output); code != kExitOk)
           return code;
-      } else if (const int code = write_tree_output(result.tree, vocabulary, opt->format, opt->output);
+      } else if (const int code = write_tree_output(result.tree, vocabulary, opt->format, opt->output, {}, opt->depth,
+                                                    loaded->domain().name);
                  code != kExitOk) {
         return code;
       }

@@ -32,10 +32,7 @@ CommandRun add_show_command(CLI::App& app) {
       ->capture_default_str()
       ->transform(one_of(tree_output_formats()));
   sub->add_option("-o,--output", opt->output, "Write to FILE instead of stdout (required for png)");
-  sub->add_option("--depth", opt->depth,
-                  "dot/png/svg: draw only the first N levels (hidden subtrees are counted on their root); html: "
-                  "show N levels, deeper subtrees collapsed (default 4)")
-      ->check(count_in(1, 1000));
+  add_depth_option(*sub, opt->depth);
   sub->add_flag("--episode", opt->episode,
                 "Run one episode first and mark every node with its status on the last tick (colours in pictures)");
   sub->add_option("--seed", opt->seed, "With --episode: the episode's seed")

@@ -133,4 +133,51 @@ TEST(EverydaySuggestions, ADotFileOrTextViewGivenAsATreeSaysItCannotBeReadBack) 
   fs::remove_all(dir);
 }
 
+// ----- pictures of big trees are readable ----------------------------------------------------------
+
+// Width and height of a PNG, from its IHDR chunk.
+std::pair<std::uint32_t, std::uint32_t> png_size(const std::string& png) {
+  const auto be32 = [&](std::size_t at) {
+    std::uint32_t v = 0;
+    for (std::size_t k = 0; k < 4; ++k) v = v << 8 | static_cast<unsigned char>(png.at(at + k));
+    return v;
+  };
+  return {be32(16), be32(20)};
+}
+
+TEST(EverydayPictures, APictureOfABigTreeIsBoundedAndSaysWhatItHides) {
+  if (std::system("command -v dot >/dev/null 2>&1") != 0) GTEST_SKIP() << "Graphviz dot is not installed";
+  const std::string dir = fresh_dir("pictures");
+  // mixed16's tree has 1105 nodes (a 32767 px wide picture, scaled down by Graphviz, when every
+  // level was drawn top down); croissant's is 23 levels deep.
+  for (const char* domain : {"mixed16", "croissant", "towers4x3"}) {
+    const std::string png = dir + "/" + domain + ".png";
+    const auto r = run_cli("plan domains/" + std::string(domain) + ".yaml --format png -o " + png);
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    const auto [width, height] = png_size(read_all(png));
+    EXPECT_LE(width, 5000u) << domain;
+    EXPECT_LE(height, 5000u) << domain;
+    EXPECT_NE(r.err.find("btforge: note: the picture shows the first "), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("--depth N draws more"), std::string::npos) << r.err;
+  }
+  // A small tree is drawn whole, as before, without a note.
+  const auto r = run_cli("plan domains/tower3.yaml --format png -o " + dir + "/tower3.png");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(r.err.find("note:"), std::string::npos) << r.err;
+  fs::remove_all(dir);
+}
+
+TEST(EverydayPictures, PlanTakesDepthAsShowDoes) {
+  const auto r = run_cli("plan domains/mixed16.yaml --format dot --depth 2");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  std::size_t nodes = 0;
+  for (auto at = r.out.find("[label="); at != std::string::npos; at = r.out.find("[label=", at + 1)) ++nodes;
+  EXPECT_GE(nodes, 2u);
+  EXPECT_LE(nodes, 40u);
+  EXPECT_NE(r.out.find(" nodes)\""), std::string::npos) << "no collapsed subtree counts what it hides";
+  // The dot text of a big tree stays whole unless --depth says otherwise: it is data, not a picture.
+  const auto whole = run_cli("plan domains/mixed16.yaml --format dot");
+  EXPECT_EQ(whole.out.find(" nodes)\""), std::string::npos);
+}
+
 }  // namespace
