@@ -28,6 +28,18 @@ bool output_path_ok(const std::string& path) {
   return true;
 }
 
+std::string task_label(const model::Domain& domain) {
+  return domain.problem_name.empty() ? domain.name : domain.name + "/" + domain.problem_name;
+}
+
+bool run_directory_ok(const std::string& command, const std::string& dir) {
+  if (dir != "-") return true;
+  std::cerr << "btforge " << command << ": error: --out - would be a directory named '-': " << command
+            << " writes a directory of files, not a stream; give a directory (--json prints the summary on "
+               "stdout), or ./- for a directory of that name\n";
+  return false;
+}
+
 bool stderr_is_terminal() { return ::isatty(STDERR_FILENO) == 1; }
 
 void add_domain_arguments(CLI::App& sub, std::string& domain, std::string& problem) {

@@ -38,6 +38,14 @@ std::optional<std::string> read_file(const std::string& path);
 // caller exits 2). Check before the work, so a long run does not fail at its end.
 bool output_path_ok(const std::string& path);
 
+// How the commands name a task: the domain's name, and for PDDL the problem's after it
+// ("logistics/two-cities"), since one domain file serves many problems.
+std::string task_label(const model::Domain& domain);
+
+// Whether DIR may be the --out run directory of `command` (evolve, compare); prints why not
+// (the caller exits 2). "-" is refused: a directory of files has no place on standard output.
+bool run_directory_ok(const std::string& command, const std::string& dir);
+
 // True when stderr is a terminal (progress lines go there only then).
 bool stderr_is_terminal();
 

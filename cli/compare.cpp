@@ -153,6 +153,7 @@ std::string draw_plots(const std::string& dir, compare::Comparison& c) {
 }
 
 int compare_command(const CompareOptions& opt) {
+  if (!run_directory_ok("compare", opt.out)) return kExitInvalid;
   auto loaded = load_domain(opt.domain, opt.max_ground, opt.problem);
   if (!loaded) return kExitInvalid;
   model::Disturbances disturbances =
@@ -188,7 +189,7 @@ int compare_command(const CompareOptions& opt) {
 
   const ProgressStyle style = progress_style(opt.quiet);
   compare::Comparison c;
-  c.domain = loaded->domain().name;
+  c.domain = task_label(loaded->domain());
   c.domain_file = opt.domain;
   c.world = opt.world;
   c.drop_probability = disturbances.drop_probability;

@@ -169,6 +169,7 @@ int evolve(const EvolveOptions& opt, MpiSession* mpi) {
   // The directory this process writes: --out, else the resumed run's. Locked for the whole run
   // (a second btforge on it is refused with this one's pid); workers of --mpi write nothing.
   const std::string run_dir = opt.out.empty() ? opt.resume : opt.out;
+  if (!worker && !opt.out.empty() && !run_directory_ok("evolve", opt.out)) return kExitInvalid;
   io::RunLock lock;
   if (!worker && !run_dir.empty()) {
     std::error_code ec;
@@ -333,7 +334,7 @@ int evolve(const EvolveOptions& opt, MpiSession* mpi) {
   if (opt.json) {
     std::cout << ga::summary_json(result).dump(2) << '\n';
   } else {
-    std::cout << loaded->domain().name << ": " << result.generations << " generation(s) of "
+    std::cout << task_label(loaded->domain()) << ": " << result.generations << " generation(s) of "
               << result.config.population() << " in the " << world->name << " world, seed " << result.config.seed
               << ", from " << ga::to_string(result.config.from) << ", fitness episodes "
               << policy_name(result.config.until, opt.policy.replan) << '\n';

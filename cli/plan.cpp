@@ -122,6 +122,7 @@ CommandRun add_plan_command(CLI::App& app) {
                             {"search_work", s.search_work},
                             {"executed_actions", s.executed_actions},
                             {"action_costs", planner::has_action_costs(loaded->grounded)}};
+      if (!loaded->domain().problem_name.empty()) out["problem"] = loaded->domain().problem_name;
       if (solved) out["plan_cost"] = cost;
       if (solved) {
         out["genome"] = bt::to_genome(result.tree, vocabulary);
@@ -137,11 +138,11 @@ CommandRun add_plan_command(CLI::App& app) {
         if (const int code = write_plan_output(ipc_plan_text(loaded->grounded, executed), opt->output); code != kExitOk)
           return code;
       } else if (const int code = write_tree_output(result.tree, vocabulary, opt->format, opt->output, {}, opt->depth,
-                                                    loaded->domain().name);
+                                                    task_label(loaded->domain()));
                  code != kExitOk) {
         return code;
       }
-      std::cerr << loaded->domain().name << ": planned (" << result.method << ") " << s.nodes << " nodes, depth "
+      std::cerr << task_label(loaded->domain()) << ": planned (" << result.method << ") " << s.nodes << " nodes, depth "
                 << s.depth << ", " << s.expansions << " expansions, " << s.conflicts_resolved
                 << " conflicts resolved in " << std::fixed << std::setprecision(3) << s.planning_seconds * 1000.0
                 << " ms; executes " << s.executed_actions << " actions from init, cost " << cost << '\n';

@@ -2,6 +2,7 @@
 
 #include <iostream>
 
+#include "cli/text_escape.hpp"
 #include "planner/solve.hpp"
 #include "planner/problem.hpp"
 
@@ -18,7 +19,7 @@ planner::Result solve_domain(const LoadedDomain& loaded, const planner::SolveOpt
   planner::Result result = planner::solve(planner::Problem::from_grounded(loaded.grounded), options);
   if (result.status != planner::Status::Solved)
     std::cerr << loaded.domain().file << ": error: no plan (" << planner::to_string(result.status)
-              << "): " << result.reason << '\n';
+              << "): " << cut_text(result.reason, 400, "plan --json gives the whole reason") << '\n';
   return result;
 }
 

@@ -15,6 +15,7 @@
 #include "cli/exit_codes.hpp"
 #include "cli/flag_checks.hpp"
 #include "cli/planning.hpp"
+#include "cli/text_escape.hpp"
 #include "cli/progress.hpp"
 #include "cli/worlds.hpp"
 #include "io/interrupt.hpp"
@@ -37,6 +38,9 @@ struct RunOptions {
   std::size_t max_ground = model::GroundLimits::kDefaultMaxGroundActions;
   bool json = false, quiet = false;
 };
+
+// What a failure line of the text summary shows of an episode.
+constexpr std::size_t kShownReasonBytes = 200, kShownUnmetGoals = 4;
 
 nlohmann::json episode_json(const sim::EpisodeResult& r, std::uint64_t seed) {
   nlohmann::json j = {{"seed", seed},
@@ -216,10 +220,11 @@ int run(const RunOptions& opt) {
                           {"wall_seconds", wall},
                           {"results", results}};
     if (replanning) out["failures_recovered"] = recovered;
+    if (!loaded->domain().problem_name.empty()) out["problem"] = loaded->domain().problem_name;
     std::cout << out.dump(2) << '\n';
     return exit_code;
   }
-  std::cout << loaded->domain().name << ": " << done << " episode(s)"
+  std::cout << task_label(loaded->domain()) << ": " << done << " episode(s)"
             << (interrupted ? " (interrupted; " + std::to_string(opt.episodes) + " asked for)" : "") << " of "
             << tree_source << " (" << tree.size() << " nodes) in the " << opt.world << " world, "
             << policy_name(until, replanning) << ", seed " << opt.seed;
@@ -234,11 +239,20 @@ int run(const RunOptions& opt) {
             << "  simulated " << std::setprecision(1) << sim_seconds << " s in " << std::setprecision(3) << wall
             << " s wall\n";
   if (replanning) std::cout << "  replanning recovered " << recovered << " failure(s)\n";
+  // One short line per episode: a reason or a goal list of a big task can run to thousands of
+  // characters, which --json keeps whole.
   for (const auto& r : results) {
     if (r["outcome"] == "success") continue;
     std::cout << "  episode seed " << r["seed"].get<std::uint64_t>() << ": " << r["outcome"].get<std::string>()
-              << " after " << r["ticks"].get<std::uint64_t>() << " ticks: " << r["reason"].get<std::string>();
-    if (!r["unmet_goals"].empty()) std::cout << "; unmet goals " << r["unmet_goals"].dump();
+              << " after " << r["ticks"].get<std::uint64_t>()
+              << " ticks: " << cut_text(r["reason"].get<std::string>(), kShownReasonBytes, "--json has all of it");
+    if (const auto& unmet = r["unmet_goals"]; !unmet.empty()) {
+      nlohmann::json shown = nlohmann::json::array();
+      for (std::size_t k = 0; k < unmet.size() && k < kShownUnmetGoals; ++k) shown.push_back(unmet[k]);
+      std::cout << "; unmet goals " << shown.dump();
+      if (unmet.size() > kShownUnmetGoals)
+        std::cout << " and " << unmet.size() - kShownUnmetGoals << " more (--json lists all)";
+    }
     std::cout << '\n';
   }
   if (unshown_failures > 0)

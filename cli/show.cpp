@@ -74,11 +74,11 @@ CommandRun add_show_command(CLI::App& app) {
         status[static_cast<std::size_t>(node)] = now;
       };
       const sim::EpisodeResult r = sim::run_episode(*tree, *world, episode, loaded->domain().cost);
-      std::cerr << loaded->domain().name << ": episode seed " << opt->seed << ": " << sim::to_string(r.outcome)
+      std::cerr << task_label(loaded->domain()) << ": episode seed " << opt->seed << ": " << sim::to_string(r.outcome)
                 << " after " << r.ticks << " ticks" << (r.reason.empty() ? "" : ": " + r.reason) << '\n';
     }
     return write_tree_output(*tree, loaded->grounded.vocabulary, opt->format, opt->output, status, opt->depth,
-                             loaded->domain().name);
+                             task_label(loaded->domain()));
   };
 }
 

@@ -14,6 +14,14 @@ void hex_byte(std::string& out, unsigned char u) {
 
 }  // namespace
 
+std::string cut_text(std::string_view text, std::size_t max_bytes, std::string_view where_full) {
+  if (text.size() <= max_bytes) return std::string(text);
+  std::size_t end = max_bytes;
+  while (end > 0 && (static_cast<unsigned char>(text[end]) & 0xc0) == 0x80) --end;  // not inside a character
+  return std::string(text.substr(0, end)) + "... (" + std::to_string(text.size() - end) + " more characters; " +
+         std::string(where_full) + ")";
+}
+
 std::string terminal_text(std::string_view text) {
   std::string out;
   out.reserve(text.size());

@@ -12,6 +12,11 @@ namespace btforge::cli {
 // terminals obey as ESC sequences) written as \xNN; nothing is cut.
 std::string terminal_text(std::string_view text);
 
+// For one line of a terminal: `text` when it has at most `max_bytes` bytes, else its start (cut
+// between UTF-8 characters) and "... (N more characters; WHERE_FULL)", WHERE_FULL saying where
+// the whole text is (e.g. "--json has all of it").
+std::string cut_text(std::string_view text, std::size_t max_bytes, std::string_view where_full);
+
 // For markdown (report.md): terminal_text, then markdown's and HTML's active characters made
 // literal (backslash escapes; '<', '>' and '&' as entities). No newline survives, so a name
 // can start no heading or list; it can open no link, code span, emphasis, table cell or element.

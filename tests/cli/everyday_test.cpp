@@ -180,4 +180,53 @@ TEST(EverydayPictures, PlanTakesDepthAsShowDoes) {
   EXPECT_EQ(whole.out.find(" nodes)\""), std::string::npos);
 }
 
+// ----- small ones ----------------------------------------------------------------------------------
+
+TEST(EverydaySmall, OutDashIsRefusedNotMadeADirectory) {
+  const std::string dir = fresh_dir("dash");
+  for (const char* command : {"compare", "evolve"}) {
+    const auto r = run_shell("cd " + dir + " && " + kBinary + " " + command + " " + BTFORGE_SOURCE_DIR +
+                             "/domains/tower3.yaml --generations 2 --out -");
+    EXPECT_EQ(r.exit_code, 2) << command << ": " << r.err;
+    EXPECT_NE(r.err.find("--out - would be a directory named '-'"), std::string::npos) << r.err;
+    EXPECT_FALSE(fs::exists(dir + "/-")) << command;
+  }
+  fs::remove_all(dir);
+}
+
+TEST(EverydaySmall, PddlTasksAreLabelledByDomainAndProblem) {
+  const std::string task = "domains/pddl/logistics-domain.pddl domains/pddl/logistics-problem.pddl";
+  auto r = run_cli("plan " + task);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(r.err.rfind("logistics/two-cities: planned", 0), 0u) << r.err;
+  r = run_cli("run " + task + " --episodes 2");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(r.out.rfind("logistics/two-cities: 2 episode(s)", 0), 0u) << r.out;
+  r = run_cli("run " + task + " --json");
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j.at("domain"), "logistics");
+  EXPECT_EQ(j.at("problem"), "two-cities");
+  // A YAML domain is its own task: the name alone.
+  r = run_cli("plan domains/tower3.yaml");
+  EXPECT_EQ(r.err.rfind("tower3: planned", 0), 0u) << r.err;
+}
+
+TEST(EverydaySmall, FailureLinesAreCutAndJsonKeepsTheWholeText) {
+  const std::string args = "run domains/mixed16.yaml --action-failure 0.3 --episodes 5 --until status";
+  const auto r = run_cli(args);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  std::size_t failures = 0, start = 0;
+  for (std::size_t end = r.out.find('\n'); end != std::string::npos; start = end + 1, end = r.out.find('\n', start)) {
+    const std::string line = r.out.substr(start, end - start);
+    EXPECT_LE(line.size(), 300u) << line;
+    failures += line.find("unmet goals") != std::string::npos;
+  }
+  ASSERT_GT(failures, 0u) << r.out;
+  EXPECT_NE(r.out.find(" more (--json lists all)"), std::string::npos) << r.out;
+  const nlohmann::json j = nlohmann::json::parse(run_cli(args + " --json").out);
+  std::size_t longest = 0;
+  for (const auto& e : j.at("results")) longest = std::max(longest, e.at("unmet_goals").size());
+  EXPECT_GT(longest, 4u);  // the whole list, not the four the line shows
+}
+
 }  // namespace
