@@ -59,7 +59,8 @@ std::string ProgressReporter::line(std::uint64_t done, const std::string& detail
   if (!detail.empty()) text += ", " + detail;
   const double elapsed = now - start_;
   text += "; " + duration_text(elapsed) + " elapsed";
-  if (done > done_before_ && done < total_ && elapsed > 0.0) {
+  // A rate from less than a second of work is mostly noise (the first unit's start-up).
+  if (done > done_before_ && done < total_ && elapsed >= 1.0) {
     const double rate = static_cast<double>(done - done_before_) / elapsed;
     text += ", about " + duration_text(static_cast<double>(total_ - done) / rate) + " left";
   }

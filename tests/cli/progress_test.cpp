@@ -73,6 +73,15 @@ TEST(Progress, AResumedRunEstimatesFromItsOwnRate) {
   EXPECT_EQ(out.str(), "evolve: generation 60/100 (60%); 10 s elapsed, about 40 s left\n");
 }
 
+TEST(Progress, NoTimeLeftFromLessThanASecondOfWork) {
+  FakeClock t;
+  std::ostringstream out;
+  const ProgressReporter p(out, lines(5.0), "compare: evaluation episode", 100000, 0, t.clock());
+  EXPECT_EQ(p.line(1, "", t.now + 0.001), "compare: evaluation episode 1/100000 (0%); 0 s elapsed");
+  EXPECT_EQ(p.line(1000, "", t.now + 1.0),
+            "compare: evaluation episode 1000/100000 (1%); 1 s elapsed, about 1 min 39 s left");
+}
+
 TEST(Progress, QuietWritesNothingAndNeverReadsTheClock) {
   int reads = 0;
   std::ostringstream out;
