@@ -73,7 +73,9 @@ void ProgressReporter::update(std::uint64_t done, const std::function<std::strin
   if (!lock.owns_lock()) return;  // another thread is writing the line: this count is soon stale
   const double now = clock_();
   const double interval = style_.terminal ? style_.redraw_seconds : style_.line_seconds;
-  if (now - last_ < interval && !(style_.terminal && !drawn_)) return;
+  // On a terminal the first and the last count are drawn at once: the line left on screen says
+  // how far the work went.
+  if (now - last_ < interval && !(style_.terminal && (!drawn_ || done == total_))) return;
   last_ = now;
   const std::string text = line(done, detail ? detail() : std::string(), now);
   if (style_.terminal) {

@@ -56,12 +56,14 @@ TEST(Progress, ATerminalLineIsRedrawnInPlaceAndEndedOnce) {
     p.update(1);  // too soon
     t.now += 0.5;
     p.update(2);
+    p.update(10);  // the last count, however soon
     p.finish();
     p.finish();
   }
   EXPECT_EQ(out.str(),
             "\revolve: generation 0/10 (0%); 0 s elapsed\x1b[K"
-            "\revolve: generation 2/10 (20%); 1 s elapsed, about 4 s left\x1b[K\n");
+            "\revolve: generation 2/10 (20%); 1 s elapsed, about 4 s left\x1b[K"
+            "\revolve: generation 10/10 (100%); 1 s elapsed\x1b[K\n");
 }
 
 TEST(Progress, AResumedRunEstimatesFromItsOwnRate) {
