@@ -44,6 +44,7 @@ CommandRun add_plan_command(CLI::App& app) {
     std::string domain, problem, format = "text", output, method = "auto";
     std::uint64_t max_states = planner::SearchLimits{}.max_states;
     bool json = false;
+    int depth = 0;
     std::size_t max_ground = model::GroundLimits::kDefaultMaxGroundActions;
     planner::Limits limits;
   };
@@ -53,12 +54,13 @@ CommandRun add_plan_command(CLI::App& app) {
   add_domain_arguments(*sub, opt->domain, opt->problem);
   sub->add_option("--format", opt->format, "Tree format: text, genome, json, dot, xml, png or svg")
       ->capture_default_str()
-      ->check(CLI::IsMember([] {
+      ->transform(one_of([] {
         auto formats = tree_output_formats();
         formats.push_back("plan");  // the executed actions, IPC-style
         return formats;
       }()));
   sub->add_option("-o,--output", opt->output, "Write the tree to FILE instead of stdout");
+  add_depth_option(*sub, opt->depth);
   sub->add_flag("--json", opt->json, "Print statistics and the tree as JSON on stdout");
   sub->add_option("--max-expansions", opt->limits.max_expansions, "Planner bound: condition expansions")
       ->capture_default_str()
@@ -72,7 +74,7 @@ CommandRun add_plan_command(CLI::App& app) {
                   "auto: PA-BT, the search's tree when PA-BT gives up or plans much longer; pabt: PA-BT only; "
                   "search: the complete search only")
       ->capture_default_str()
-      ->check(CLI::IsMember({"auto", "pabt", "search"}));
+      ->transform(one_of({"auto", "pabt", "search"}));
   sub->add_option("--max-states", opt->max_states, "Search bound: distinct states stored")
       ->capture_default_str()
       ->check(count_in(1, 1'000'000'000));
@@ -120,6 +122,7 @@ CommandRun add_plan_command(CLI::App& app) {
                             {"search_work", s.search_work},
                             {"executed_actions", s.executed_actions},
                             {"action_costs", planner::has_action_costs(loaded->grounded)}};
+      if (!loaded->domain().problem_name.empty()) out["problem"] = loaded->domain().problem_name;
       if (solved) out["plan_cost"] = cost;
       if (solved) {
         out["genome"] = bt::to_genome(result.tree, vocabulary);
@@ -134,11 +137,12 @@ CommandRun add_plan_command(CLI::App& app) {
       if (plan_format) {
         if (const int code = write_plan_output(ipc_plan_text(loaded->grounded, executed), opt->output); code != kExitOk)
           return code;
-      } else if (const int code = write_tree_output(result.tree, vocabulary, opt->format, opt->output);
+      } else if (const int code = write_tree_output(result.tree, vocabulary, opt->format, opt->output, {}, opt->depth,
+                                                    task_label(loaded->domain()));
                  code != kExitOk) {
         return code;
       }
-      std::cerr << loaded->domain().name << ": planned (" << result.method << ") " << s.nodes << " nodes, depth "
+      std::cerr << task_label(loaded->domain()) << ": planned (" << result.method << ") " << s.nodes << " nodes, depth "
                 << s.depth << ", " << s.expansions << " expansions, " << s.conflicts_resolved
                 << " conflicts resolved in " << std::fixed << std::setprecision(3) << s.planning_seconds * 1000.0
                 << " ms; executes " << s.executed_actions << " actions from init, cost " << cost << '\n';

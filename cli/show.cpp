@@ -30,12 +30,9 @@ CommandRun add_show_command(CLI::App& app) {
   sub->add_option("--format", opt->format,
                   "text, genome, json, dot, xml, png, svg or html (collapsible, searchable page)")
       ->capture_default_str()
-      ->check(CLI::IsMember(tree_output_formats()));
+      ->transform(one_of(tree_output_formats()));
   sub->add_option("-o,--output", opt->output, "Write to FILE instead of stdout (required for png)");
-  sub->add_option("--depth", opt->depth,
-                  "dot/png/svg: draw only the first N levels (hidden subtrees are counted on their root); html: "
-                  "show N levels, deeper subtrees collapsed (default 4)")
-      ->check(count_in(1, 1000));
+  add_depth_option(*sub, opt->depth);
   sub->add_flag("--episode", opt->episode,
                 "Run one episode first and mark every node with its status on the last tick (colours in pictures)");
   sub->add_option("--seed", opt->seed, "With --episode: the episode's seed")
@@ -77,11 +74,11 @@ CommandRun add_show_command(CLI::App& app) {
         status[static_cast<std::size_t>(node)] = now;
       };
       const sim::EpisodeResult r = sim::run_episode(*tree, *world, episode, loaded->domain().cost);
-      std::cerr << loaded->domain().name << ": episode seed " << opt->seed << ": " << sim::to_string(r.outcome)
+      std::cerr << task_label(loaded->domain()) << ": episode seed " << opt->seed << ": " << sim::to_string(r.outcome)
                 << " after " << r.ticks << " ticks" << (r.reason.empty() ? "" : ": " + r.reason) << '\n';
     }
     return write_tree_output(*tree, loaded->grounded.vocabulary, opt->format, opt->output, status, opt->depth,
-                             loaded->domain().name);
+                             task_label(loaded->domain()));
   };
 }
 
