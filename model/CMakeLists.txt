@@ -9,6 +9,7 @@ add_library(btforge_model
   yaml_reader/predicates.cpp
   yaml_reader/literals.cpp
   yaml_reader/actions.cpp
+  yaml_reader/effects.cpp
   yaml_reader/init_goal.cpp
   yaml_reader/disturbances_cost.cpp
   names.cpp

@@ -7,6 +7,7 @@
 // stay ActionTemplate::conditional for the grounder (model/grounder/conditional.cpp); a goal
 // that is no conjunction of literals becomes an auxiliary action that adds a fresh goal atom.
 #include <algorithm>
+#include <cstdint>
 #include <utility>
 
 #include "model/pddl_reader/features.hpp"
@@ -22,6 +23,7 @@ using Kind = Formula::Kind;
 constexpr std::size_t kMaxExpanded = 2'000'000;   // formula nodes built by the expansion
 constexpr std::size_t kMaxDisjuncts = 4096;       // per condition's normal form
 constexpr std::size_t kMaxConditional = 200'000;  // conditional effects per action
+constexpr std::uint64_t kMaxInstances = 20'000;   // parameter assignments of compile_action's fallback
 
 bool is_connective(const std::string& h) {
   return h == "and" || h == "or" || h == "not" || h == "imply" || h == "forall" || h == "exists";
@@ -327,7 +329,18 @@ Formula Reader::expand(const Formula& f, bool positive, bool hidden, std::vector
     case Kind::False: return constant((f.kind == Kind::True) == positive);
     case Kind::Atom: {
       Formula g = f;
-      for (Term& t : g.atom.args) t = substituted(t, subst);
+      bool ground = true;
+      for (Term& t : g.atom.args) {
+        t = substituted(t, subst);
+        ground = ground && !t.is_param;
+      }
+      // A ground atom no action changes is decided by init: what keeps a forall over a
+      // static relation from a disjunction per object.
+      if (ground && !static_pred_.empty() && static_pred_[static_cast<std::size_t>(g.atom.predicate)]) {
+        std::vector<int> key{g.atom.predicate, 0};
+        for (const Term& t : g.atom.args) key.push_back(t.index);
+        return constant((init_seen_.count(key) > 0) == positive);
+      }
       g.atom.negated = !positive;
       return g;
     }
@@ -407,7 +420,8 @@ Formula Reader::expand(const Formula& f, bool positive, bool hidden, std::vector
 
 // The disjunctive normal form of an expanded formula (expand()): its satisfiable disjuncts, or an
 // error naming `what` when there are more than kMaxDisjuncts.
-std::vector<Conjunct> Reader::normal_form(const Formula& f, const SourceLoc& loc, const std::string& what) {
+std::vector<Conjunct> Reader::normal_form(const Formula& f, const SourceLoc& loc, const std::string& what,
+                                          bool* overflow) {
   bool too_many = false;
   auto dnf = [&](auto&& self, const Formula& g) -> std::vector<Conjunct> {
     if (too_many) return {};
@@ -448,6 +462,10 @@ std::vector<Conjunct> Reader::normal_form(const Formula& f, const SourceLoc& loc
     }
   };
   std::vector<Conjunct> out = dnf(dnf, f);
+  if (too_many && overflow) {
+    *overflow = true;
+    return {};
+  }
   if (too_many) {
     error(loc, what + " has more than " + std::to_string(kMaxDisjuncts) +
                    " disjuncts in disjunctive normal form; btforge compiles each into an action of its own");
@@ -485,6 +503,14 @@ void Reader::add_disjunct(const Conjunct& c, std::size_t shown, ActionTemplate& 
 }
 
 void Reader::compile_adl() {
+  static_pred_.assign(domain_.predicates.size(), 1);
+  for (const ActionTemplate& a : domain_.actions)
+    for (const auto* list : {&a.add, &a.del})
+      for (const LiteralTemplate& l : *list) static_pred_[static_cast<std::size_t>(l.predicate)] = 0;
+  for (const PendingAction& p : pending_)
+    for (const EffectPart& part : p.parts)
+      for (const auto* list : {&part.add, &part.del})
+        for (const LiteralTemplate& l : *list) static_pred_[static_cast<std::size_t>(l.predicate)] = 0;
   if (!pending_.empty()) {
     std::vector<ActionTemplate> actions;
     std::size_t next = 0;
@@ -502,9 +528,73 @@ void Reader::compile_adl() {
   if (pending_goal_) compile_goal();
 }
 
+// The action compiled; when a normal form overflows, once per assignment of the parameters that
+// static atoms of its conditions name (fixed by equality constraints), so init decides those
+// atoms and the disjunctions they guard collapse (Fast Downward would compile such universal
+// conditions into axioms, which btforge does not have).
 void Reader::compile_action(const PendingAction& p, ActionTemplate a, std::vector<ActionTemplate>& out) {
   var_types_ = p.var_types;
   var_names_ = p.var_names;
+  const std::size_t n = a.param_names.size();
+  bool overflow = false;
+  std::vector<ActionTemplate> got;
+  compile_instance(p, a, std::vector<Term>(var_types_.size(), Term{true, -1}), got, &overflow);
+  if (!overflow) {
+    for (ActionTemplate& v : got) out.push_back(std::move(v));
+    return;
+  }
+  std::vector<char> fixed(n, 0);
+  auto mark = [&](auto&& self, const Formula& f) -> void {
+    if (f.kind == Kind::Atom && static_pred_[static_cast<std::size_t>(f.atom.predicate)])
+      for (const Term& t : f.atom.args)
+        if (t.is_param && static_cast<std::size_t>(t.index) < n) fixed[static_cast<std::size_t>(t.index)] = 1;
+    for (const Formula& k : f.kids) self(self, k);
+  };
+  if (p.pre) mark(mark, *p.pre);
+  for (const EffectPart& part : p.parts)
+    for (const Formula& c : part.conditions) mark(mark, c);
+  std::vector<std::size_t> params;
+  std::uint64_t count = 1;
+  for (std::size_t i = 0; i < n; ++i)
+    if (fixed[i]) {
+      params.push_back(i);
+      count *= std::max<std::size_t>(1, domain_.types[static_cast<std::size_t>(a.param_types[i])].objects.size());
+      count = std::min<std::uint64_t>(count, 1u << 30);
+    }
+  if (params.empty() || count > kMaxInstances) {
+    compile_instance(p, a, std::vector<Term>(var_types_.size(), Term{true, -1}), out, nullptr);
+    return;
+  }
+  std::vector<std::size_t> at(params.size(), 0);
+  for (const std::size_t i : params)
+    if (domain_.types[static_cast<std::size_t>(a.param_types[i])].objects.empty()) return;
+  for (bool more = true; more && !failed();) {
+    std::vector<Term> subst(var_types_.size(), Term{true, -1});
+    std::vector<TermConstraint> pins;
+    for (std::size_t k = 0; k < params.size(); ++k) {
+      const ObjectId o = domain_.types[static_cast<std::size_t>(a.param_types[params[k]])].objects[at[k]];
+      subst[params[k]] = Term{false, o};
+      pins.push_back(TermConstraint{Term{true, static_cast<int>(params[k])}, Term{false, o}, true, a.loc});
+    }
+    got.clear();
+    compile_instance(p, a, subst, got, nullptr);
+    for (ActionTemplate& v : got) {
+      v.constraints.insert(v.constraints.end(), pins.begin(), pins.end());
+      out.push_back(std::move(v));
+    }
+    more = false;
+    for (std::size_t k = params.size(); k-- > 0;) {
+      if (++at[k] < domain_.types[static_cast<std::size_t>(a.param_types[params[k]])].objects.size()) {
+        more = true;
+        break;
+      }
+      at[k] = 0;
+    }
+  }
+}
+
+void Reader::compile_instance(const PendingAction& p, ActionTemplate a, const std::vector<Term>& fixed,
+                              std::vector<ActionTemplate>& out, bool* overflow) {
   const std::size_t n = a.param_names.size();
   std::vector<Term> subst;
   // Effects: every object assignment of a part's forall variables, its condition's disjuncts.
@@ -514,7 +604,8 @@ void Reader::compile_action(const PendingAction& p, ActionTemplate a, std::vecto
     for (int v : part.vars)
       empty = empty || domain_.types[static_cast<std::size_t>(var_types_[static_cast<std::size_t>(v)])].objects.empty();
     if (empty || (part.add.empty() && part.del.empty())) continue;
-    subst.assign(var_types_.size(), Term{true, -1});
+    subst = fixed;
+    subst.resize(var_types_.size(), Term{true, -1});
     for (bool more = true; more && !failed();) {
       for (std::size_t i = 0; i < part.vars.size(); ++i)
         subst[static_cast<std::size_t>(part.vars[i])] = Term{
@@ -529,7 +620,7 @@ void Reader::compile_action(const PendingAction& p, ActionTemplate a, std::vecto
           for (Term& t : l.args) t = substituted(t, subst);
         return o;
       };
-      for (Conjunct& c : normal_form(condition, part.loc, "a condition of action '" + a.name + "'")) {
+      for (Conjunct& c : normal_form(condition, part.loc, "a condition of action '" + a.name + "'", overflow)) {
         if (c.literals.empty() && c.constraints.empty()) {
           for (LiteralTemplate& l : lits(part.add)) a.add.push_back(std::move(l));
           for (LiteralTemplate& l : lits(part.del)) a.del.push_back(std::move(l));
@@ -559,9 +650,12 @@ void Reader::compile_action(const PendingAction& p, ActionTemplate a, std::vecto
     out.push_back(std::move(a));
     return;
   }
-  subst.assign(var_types_.size(), Term{true, -1});
+  subst = fixed;
+  subst.resize(var_types_.size(), Term{true, -1});
   const Formula pre = expand(*p.pre, true, true, subst);
-  const std::vector<Conjunct> disjuncts = normal_form(pre, a.loc, "the precondition of action '" + a.name + "'");
+  const std::vector<Conjunct> disjuncts =
+      normal_form(pre, a.loc, "the precondition of action '" + a.name + "'", overflow);
+  if (overflow && *overflow) return;
   if (disjuncts.empty()) {
     if (!failed()) warning(a.loc, "action '" + a.name + "' can never apply: its precondition is unsatisfiable");
     return;

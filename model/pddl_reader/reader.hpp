@@ -124,10 +124,14 @@ class Reader {
   void restore_variables(const std::vector<std::pair<std::string, std::optional<int>>>& shadowed);
   void read_adl_effect(const SExpr& e, const Scope& scope, ActionTemplate& a, PendingAction& pending, int part);
   Formula expand(const Formula& f, bool positive, bool hidden, std::vector<Term>& subst);
-  std::vector<Conjunct> normal_form(const Formula& f, const SourceLoc& loc, const std::string& what);
+  // `overflow` set: too many disjuncts set it instead of an error.
+  std::vector<Conjunct> normal_form(const Formula& f, const SourceLoc& loc, const std::string& what,
+                                    bool* overflow = nullptr);
   Term substituted(const Term& t, const std::vector<Term>& subst) const;
   void compile_adl();
   void compile_action(const PendingAction& p, ActionTemplate a, std::vector<ActionTemplate>& out);
+  void compile_instance(const PendingAction& p, ActionTemplate a, const std::vector<Term>& fixed,
+                        std::vector<ActionTemplate>& out, bool* overflow);
   void compile_goal();
   void add_disjunct(const Conjunct& c, std::size_t shown, ActionTemplate& a) const;
 
@@ -168,6 +172,7 @@ class Reader {
   std::optional<PendingAction> pending_goal_;  // a goal that is no conjunction of literals
   ActionTemplate goal_scope_;                  // the goal's variables live here (no parameters)
   std::size_t expanded_ = 0;                   // formula nodes built by expand(), bounded
+  std::vector<char> static_pred_;              // [PredicateId] -> no effect changes it (compile_adl)
   std::size_t errors_listed_ = 0, warnings_listed_ = 0;
   std::size_t errors_left_out_ = 0, warnings_left_out_ = 0;
   SourceLoc left_out_at_;  // the file of the first diagnostic left out

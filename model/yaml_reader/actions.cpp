@@ -113,6 +113,7 @@ ActionTemplate Reader::parse_action_body(const std::string& name, const YAML::No
       if (tmpl) out.push_back(std::move(*tmpl));
     }
   }
+  if (auto p = parts.find("when"); p != parts.end()) parse_when(name, p->second, a, used);
   for (std::size_t i = 0; i < a.param_names.size(); ++i)
     if (!used[i])
       warning(param_locs_[i], "parameter '" + a.param_names[i] + "' of action '" + name + "' is never used");

@@ -91,6 +91,10 @@ class Reader {
   std::optional<LiteralTemplate> resolve_template_literal(const ParsedLiteral& lit, const ActionTemplate& a,
                                                           const std::string& action, std::vector<char>& used);
 
+  // ----- effects.cpp --------------------------------------------------------------------------
+  void parse_when(const std::string& name, const std::pair<YAML::Node, YAML::Node>& kv, ActionTemplate& a,
+                  std::vector<char>& used);
+
   // ----- init_goal.cpp ------------------------------------------------------------------------
   void parse_ground_list(const YAML::Node& key, const YAML::Node& value, const std::string& what,
                          std::vector<Atom>& out);

@@ -19,7 +19,7 @@ const std::vector<std::string>& required_sections() {
   return names;
 }
 const std::vector<std::string>& action_keys() {
-  static const std::vector<std::string> names = {"params", "pre", "add", "del", "duration", "distinct", "cost"};
+  static const std::vector<std::string> names = {"params", "pre", "add", "del", "when", "duration", "distinct", "cost"};
   return names;
 }
 const std::vector<std::string>& disturbance_keys() {
