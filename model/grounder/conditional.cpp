@@ -90,6 +90,15 @@ bool Grounder::split_conditional(std::size_t ai, const std::vector<ObjectId>& ar
         const LiteralId l = literal_of(c, args);
         if (l >= 0) (list == &ce.add ? g.add : g.del).push_back(l);
       }
+    // "when l, delete l" (or "when not l, add l") changes nothing where the condition fails:
+    // unconditional, it needs no variant (schedule's surface and temperature resets).
+    if (g.condition.size() == 1) {
+      const Test& c = g.condition[0];
+      const bool only = g.add.size() + g.del.size() == 1;
+      if (only && ((c.second && g.del.size() == 1 && g.del[0] == c.first) ||
+                   (!c.second && g.add.size() == 1 && g.add[0] == c.first)))
+        g.condition.clear();
+    }
     if (g.condition.empty()) {
       for (LiteralId l : g.add) push_unique(ga.add, l);
       for (LiteralId l : g.del) push_unique(ga.del, l);

@@ -331,3 +331,63 @@ TEST(Adl, FormerRefusalsLoad) {
 
 }  // namespace
 }  // namespace btforge::model
+
+namespace btforge::model {
+namespace {
+
+TEST(Adl, WhenLiteralDeleteLiteralNeedsNoVariant) {
+  const auto r = load_pddl_text(
+      "(define (domain d) (:requirements :adl) (:types ball)\n"
+      "(:predicates (hot ?b - ball) (done))\n"
+      "(:action cool :parameters () :effect (and (done) (forall (?b - ball) (when (hot ?b) (not (hot ?b)))))))",
+      "d.pddl", "(define (problem p) (:domain d) (:objects a b c d e f g h i - ball) (:init (hot a)) (:goal (done)))",
+      "p.pddl");
+  ASSERT_TRUE(r.domain);
+  const GroundResult g = ground(*r.domain);
+  ASSERT_TRUE(g.grounded);
+  EXPECT_EQ(g.grounded->action_count(), 1u);
+}
+
+TEST(Adl, YamlWhenWithForallIsConditionalPerObject) {
+  const std::string yaml =
+      "domain: bc\n"
+      "types:\n  room: [home, office]\n  thing: [pen, dict]\n"
+      "predicates:\n  at: [thing, room]\n  in: [thing]\n  case_at: [room]\n"
+      "actions:\n"
+      "  move:\n"
+      "    params: {f: room, t: room}\n"
+      "    pre: [case_at(f)]\n"
+      "    add: [case_at(t)]\n"
+      "    del: [case_at(f)]\n"
+      "    when:\n"
+      "      - forall: {x: thing}\n"
+      "        if: [in(x)]\n"
+      "        add: [at(x, t)]\n"
+      "        del: [at(x, f)]\n"
+      "  put_in:\n"
+      "    params: {x: thing, r: room}\n"
+      "    pre: [at(x, r), case_at(r), '!in(x)']\n"
+      "    add: [in(x)]\n"
+      "init: [case_at(home), at(pen, home), at(dict, home)]\n"
+      "goal: [at(pen, office)]\n";
+  const LoadResult r = load_domain_text(yaml, "bc.yaml");
+  ASSERT_TRUE(r.domain) << (r.diagnostics.empty() ? "" : r.diagnostics[0].str());
+  ASSERT_EQ(r.domain->actions[0].conditional.size(), 2u);
+  EXPECT_FALSE(r.domain->actions[0].conditional[1].add[0].args[0].is_param);
+  const GroundResult g = ground(*r.domain);
+  ASSERT_TRUE(g.grounded);
+  // move(home,office): in(pen) x in(dict): 4 variants.
+  int variants = 0;
+  for (const auto& a : g.grounded->actions)
+    variants += a.args.size() == 2 && a.template_index == 0 && a.args[0] != a.args[1];
+  EXPECT_EQ(variants, 8);
+  std::string misspelt = yaml;
+  misspelt.replace(misspelt.find("        if:"), 11, "        iff:");
+  const auto bad = load_domain_text(misspelt, "bc.yaml");
+  ASSERT_FALSE(bad.domain);
+  EXPECT_NE(bad.diagnostics[0].message.find("unknown key 'iff'"), std::string::npos) << bad.diagnostics[0].message;
+  EXPECT_EQ(bad.diagnostics[0].loc.line, 17);
+}
+
+}  // namespace
+}  // namespace btforge::model
