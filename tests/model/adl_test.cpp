@@ -316,6 +316,174 @@ TEST(Adl, OverflowingNormalFormIsSplitOnParametersOfStaticAtoms) {
   EXPECT_TRUE(ground(*r.domain).grounded);
 }
 
+TEST(Adl, StaticConditionDecidedFromInitAndImpliedConditionDropped) {
+  // in(c) is static (true only for c): the ball loop leaves one unconditional effect; robot(?f)
+  // in a condition is implied by the precondition.
+  const auto r = load(domain_with(
+      "move :parameters (?f ?t - room) :precondition (robot ?f)\n"
+      ":effect (and (robot ?t) (not (robot ?f)) (forall (?b - ball) (when (and (in ?b) (robot ?f)) (at ?b ?t)))))"));
+  ASSERT_TRUE(r.domain) << first_error(r);
+  const GroundResult g = ground(*r.domain);
+  ASSERT_TRUE(g.grounded);
+  for (const auto& ga : g.grounded->actions) EXPECT_EQ(ga.name.find('.'), std::string::npos) << ga.name;
+  EXPECT_EQ(g.grounded->action_count(), 4u);  // (r1 r1) (r1 r2) (r2 r1) (r2 r2), no variants
+}
+
+TEST(Adl, FluentConditionSplitsIntoVariantsWithUniqueLeafNames) {
+  const auto r =
+      load(domain_with("move :parameters (?f ?t - room) :precondition (robot ?f)\n"
+                       ":effect (and (robot ?t) (not (robot ?f)) (when (at a ?f) (at a ?t))))"));
+  ASSERT_TRUE(r.domain) << first_error(r);
+  const GroundResult g = ground(*r.domain);
+  ASSERT_TRUE(g.grounded);
+  std::set<std::string> names;
+  for (const auto& ga : g.grounded->actions) names.insert(ga.name);
+  EXPECT_EQ(names.size(), g.grounded->action_count());
+  EXPECT_TRUE(names.count("move(r1,r2)"));
+  EXPECT_TRUE(names.count("move.2(r1,r2)"));
+}
+
+TEST(Adl, TooManyVariantsIsRefusedNamingTheAction) {
+  std::string objects;
+  for (int i = 0; i < 6; ++i) objects += " o" + std::to_string(i);
+  const std::string problem = "(define (problem p) (:domain d) (:objects" + objects +
+                              " - ball r1 - room) (:init (robot r1)) (:goal (robot r1)))";
+  const auto r =
+      load(domain_with("flip :parameters (?r - room) :effect (forall (?b - ball) (when (in ?b) (and (heavy ?b) "
+                       "(not (in ?b))))))",
+                       ""),
+           problem);
+  ASSERT_TRUE(r.domain) << first_error(r);
+  // in is fluent here (flip deletes it; with heavy added the effect is no no-op where the
+  // condition fails): 9 balls (a, b, c and o0-o5) are 9 independent
+  // conditions, 512 variants.
+  GroundLimits limits;
+  const GroundResult g = ground(*r.domain, limits);
+  ASSERT_FALSE(g.grounded);
+  ASSERT_FALSE(g.diagnostics.empty());
+  EXPECT_NE(g.diagnostics[0].message.find("'flip(r1)'"), std::string::npos) << g.diagnostics[0].message;
+  EXPECT_NE(g.diagnostics[0].message.find("more than 256 variants"), std::string::npos);
+  limits.max_effect_variants = 512;
+  EXPECT_TRUE(ground(*r.domain, limits).grounded);
+}
+
+TEST(Adl, ExistsBecomesHiddenParameters) {
+  const auto r =
+      load(domain_with("go :parameters (?t - room) :precondition (exists (?b - ball) (at ?b ?t))\n"
+                       ":effect (robot ?t))"));
+  ASSERT_TRUE(r.domain) << first_error(r);
+  const ActionTemplate& a = r.domain->actions[0];
+  EXPECT_EQ(a.param_names.size(), 2u);
+  EXPECT_EQ(a.shown_params, 1);
+  EXPECT_EQ(a.shown_count(), 1u);
+}
+
+TEST(Adl, DisjunctionGivesOneTemplatePerDisjunctSharingTheName) {
+  const auto r =
+      load(domain_with("go :parameters (?t - room) :precondition (or (robot ?t) (imply (in a) (in "
+                       "b)))\n:effect (and (robot ?t) (not (in c))))"));
+  ASSERT_TRUE(r.domain) << first_error(r);
+  // in is fluent (go deletes in(c)), so init decides nothing: robot(t) | !in(a) | in(b).
+  ASSERT_EQ(r.domain->actions.size(), 3u);
+  for (const auto& a : r.domain->actions) EXPECT_EQ(a.name, "go");
+  EXPECT_TRUE(r.domain->actions[1].pre[0].negated);
+}
+
+TEST(Adl, NegatedForallIsAnExistsOfTheNegation) {
+  const auto r =
+      load(domain_with("go :parameters (?t - room) :precondition (not (forall (?b - ball) (in ?b)))\n"
+                       ":effect (robot ?t))"));
+  ASSERT_TRUE(r.domain) << first_error(r);
+  ASSERT_EQ(r.domain->actions.size(), 1u);
+  ASSERT_EQ(r.domain->actions[0].pre.size(), 1u);
+  EXPECT_TRUE(r.domain->actions[0].pre[0].negated);
+  EXPECT_EQ(r.domain->actions[0].shown_params, 1);
+}
+
+TEST(Adl, EqualityInADisjunctIsAConstraint) {
+  const auto r =
+      load(domain_with("go :parameters (?f ?t - room) :precondition (or (= ?f ?t) (robot ?f))\n"
+                       ":effect (robot ?t))"));
+  ASSERT_TRUE(r.domain) << first_error(r);
+  ASSERT_EQ(r.domain->actions.size(), 2u);
+  ASSERT_EQ(r.domain->actions[0].constraints.size(), 1u);
+  EXPECT_TRUE(r.domain->actions[0].constraints[0].equal);
+}
+
+TEST(Adl, GoalWithExistsGetsAnAuxiliaryAction) {
+  const std::string problem =
+      "(define (problem p) (:domain d) (:objects r1 r2 - room)\n"
+      "(:init (at a r1)) (:goal (exists (?b - ball) (at ?b r2))))";
+  const auto r = load(domain_with("go :parameters (?t - room) :effect (robot ?t))"), problem);
+  ASSERT_TRUE(r.domain) << first_error(r);
+  const ActionTemplate& aux = r.domain->actions.back();
+  EXPECT_TRUE(aux.auxiliary);
+  EXPECT_EQ(aux.shown_count(), 0u);
+  ASSERT_EQ(r.domain->goal.size(), 1u);
+  EXPECT_EQ(r.domain->predicates[static_cast<std::size_t>(r.domain->goal[0].predicate)].name, "goal-reached");
+}
+
+TEST(Adl, ForallGoalIsAPlainConjunction) {
+  const std::string problem =
+      "(define (problem p) (:domain d) (:objects r1 r2 - room)\n"
+      "(:init (at a r1)) (:goal (forall (?b - ball) (at ?b r2))))";
+  const auto r = load(domain_with("go :parameters (?t - room ?b - ball) :effect (at ?b ?t))"), problem);
+  ASSERT_TRUE(r.domain) << first_error(r);
+  EXPECT_EQ(r.domain->goal.size(), 3u);  // a, b, c
+  EXPECT_FALSE(r.domain->actions.back().auxiliary);
+}
+
+TEST(Adl, ErrorsInsideFormulasNameTheirToken) {
+  // Line 4 is the action's line: "(:action go :parameters ..."
+  auto r =
+      load(domain_with("go :parameters (?t - room) :precondition (forall (?b - ball) (att ?b ?t))\n"
+                       ":effect (robot ?t))"));
+  EXPECT_EQ(first_error(r).substr(0, 5), "5:72:") << first_error(r);
+  EXPECT_NE(first_error(r).find("unknown predicate 'att'"), std::string::npos);
+  r =
+      load(domain_with("go :parameters (?t - room) :precondition (exists (?b - bal) (at ?b ?t))\n"
+                       ":effect (robot ?t))"));
+  EXPECT_NE(first_error(r).find("unknown type 'bal'"), std::string::npos) << first_error(r);
+  r = load(domain_with("go :parameters (?t - room) :precondition (imply (robot ?t))\n:effect (robot ?t))"));
+  EXPECT_EQ(first_error(r), "5:52: 'imply' takes two conditions, e.g. (imply (locked ?d) (have-key))");
+  r = load(domain_with("go :parameters (?t - room) :precondition (or (robot ?t) (robot ?b))\n:effect (robot ?t))"));
+  EXPECT_NE(first_error(r).find("unknown variable '?b' in action 'go'"), std::string::npos) << first_error(r);
+  r = load(domain_with("go :parameters (?t - room)\n:effect (forall (?b - ball) (when (in ?x) (robot ?t))))"));
+  EXPECT_EQ(first_error(r).substr(0, 5), "6:39:") << first_error(r);
+  // The quantified variable is out of scope after its forall.
+  r =
+      load(domain_with("go :parameters (?t - room) :precondition (and (exists (?b - ball) (in ?b)) (in ?b))\n"
+                       ":effect (robot ?t))"));
+  EXPECT_NE(first_error(r).find("unknown variable '?b'"), std::string::npos) << first_error(r);
+}
+
+TEST(Adl, RequirementsAcceptedAndTheRestStillRefusedByName) {
+  for (const char* req : {":adl", ":conditional-effects", ":quantified-preconditions", ":universal-preconditions",
+                          ":existential-preconditions", ":disjunctive-preconditions"}) {
+    std::string d = domain_with("go :parameters (?t - room) :effect (robot ?t))");
+    d.replace(d.find(":adl"), 4, req);
+    EXPECT_TRUE(load(d).domain) << req;
+  }
+  std::string d = domain_with("go :parameters (?t - room) :effect (robot ?t))");
+  d.replace(d.find(":adl"), 4, ":derived-predicates");
+  EXPECT_NE(first_error(load(d)).find("derived predicates (:derived-predicates) are not supported"), std::string::npos);
+  d = domain_with("go :parameters (?t - room) :effect (robot ?t))");
+  d.replace(d.find(":adl"), 4, ":durative-actions");
+  EXPECT_NE(first_error(load(d)).find("durative actions"), std::string::npos);
+  d = domain_with("go :parameters (?t - room) :effect (forall (?b - ball) (increase (fuel) 1)))");
+  EXPECT_NE(first_error(load(d)).find("numeric fluents"), std::string::npos) << first_error(load(d));
+}
+
+TEST(Adl, UnsatisfiablePreconditionDropsTheActionWithAWarning) {
+  const auto r =
+      load(domain_with("go :parameters (?t - room) :precondition (and (robot ?t) (not (robot ?t)) (or "
+                       "(in a)))\n:effect (robot ?t))"));
+  ASSERT_TRUE(r.domain) << first_error(r);
+  EXPECT_TRUE(r.domain->actions.empty());
+  ASSERT_FALSE(r.diagnostics.empty());
+  EXPECT_NE(r.diagnostics[0].message.find("can never apply"), std::string::npos);
+}
+
 // The files the reader used to refuse as outside STRIPS load and ground now.
 TEST(Adl, FormerRefusalsLoad) {
   const std::string dir = std::string(BTFORGE_SOURCE_DIR) + "/tests/model/adl/";
