@@ -109,5 +109,14 @@ TEST(CliPddl, ActionCostsArePlannedAndThePlanIsWrittenIpcStyle) {
   EXPECT_NE(plan.err.find("executes 2 actions from init, cost 3"), std::string::npos) << plan.err;
 }
 
+// An ADL plan prints the user's actions only: no goal action, no hidden exists parameters.
+TEST(CliPddl, AdlPlanFormatShowsTheUsersActions) {
+  const auto planned = run_cli("plan tests/model/adl/keys-domain.pddl tests/model/adl/keys-problem.pddl --format plan");
+  ASSERT_EQ(planned.exit_code, 0) << planned.err;
+  EXPECT_EQ(planned.out.find("reach-goal"), std::string::npos) << planned.out;
+  EXPECT_NE(planned.out.find("(unlock d2)\n"), std::string::npos) << planned.out;
+  EXPECT_NE(planned.out.find("; cost = 5 (unit cost)"), std::string::npos) << planned.out;
+}
+
 }  // namespace
 }  // namespace btforge::testing
