@@ -559,3 +559,37 @@ TEST(Adl, YamlWhenWithForallIsConditionalPerObject) {
 
 }  // namespace
 }  // namespace btforge::model
+
+namespace btforge::model {
+namespace {
+
+// With literal pruning, a condition the exploration never reaches (heavy) stays a precondition
+// of its variant, since its negation is reached and literals are kept with their complements
+// (model/grounder/literals.cpp): exactly one variant of a ground action applies.
+TEST(Adl, PrunedLiteralsKeepTheVariantsExclusive) {
+  const auto r = load_pddl_text(
+      "(define (domain d) (:requirements :adl) (:types ball room)\n"
+      "(:predicates (robot ?r - room) (heavy ?b - ball) (at ?b - ball ?r - room))\n"
+      "(:action move :parameters (?f ?t - room) :precondition (robot ?f)\n"
+      " :effect (and (robot ?t) (not (robot ?f)) (forall (?b - ball) (when (heavy ?b) (at ?b ?t)))))\n"
+      "(:action lighten :parameters (?b - ball) :effect (not (heavy ?b))))",
+      "d.pddl",
+      "(define (problem p) (:domain d) (:objects a b - ball r1 r2 - room) (:init (robot r1)) (:goal (robot r2)))",
+      "p.pddl");
+  ASSERT_TRUE(r.domain);
+  GroundLimits limits;
+  limits.keep_all_literals_up_to = 0;
+  const GroundResult g = ground(*r.domain, limits);
+  ASSERT_TRUE(g.grounded);
+  const State init = initial_state(*g.grounded);
+  std::set<std::vector<ObjectId>> seen;
+  for (ActionId a = 0; a < static_cast<ActionId>(g.grounded->action_count()); ++a) {
+    const GroundAction& ga = g.grounded->actions[static_cast<std::size_t>(a)];
+    if (ga.template_index != 0 || !applicable(*g.grounded, a, init)) continue;
+    EXPECT_TRUE(seen.insert(ga.args).second) << ga.name;
+  }
+  EXPECT_EQ(seen.size(), 2u);  // move(r1,r1), move(r1,r2)
+}
+
+}  // namespace
+}  // namespace btforge::model
