@@ -13,9 +13,10 @@ ObjectId Grounder::value(const Term& t, const std::vector<ObjectId>& args) {
 // (in)equalities); unbound parameters are not judged yet.
 bool Grounder::consistent(std::size_t ai, const std::vector<ObjectId>& args) const {
   const ActionTemplate& a = d_.actions[ai];
+  // Hidden parameters (an exists) may bind any object, also one a shown parameter binds.
   if (a.distinct_params)
-    for (std::size_t i = 0; i < args.size(); ++i)
-      for (std::size_t j = i + 1; j < args.size(); ++j)
+    for (std::size_t i = 0, n = a.shown_count(); i < n; ++i)
+      for (std::size_t j = i + 1; j < n; ++j)
         if (args[i] >= 0 && args[i] == args[j]) return false;
   for (const TermConstraint& c : a.constraints) {
     const ObjectId l = value(c.left, args), r = value(c.right, args);

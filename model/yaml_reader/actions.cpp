@@ -91,12 +91,26 @@ ActionTemplate Reader::parse_action_body(const std::string& name, const YAML::No
   }
   if (auto p = parts.find("params"); p != parts.end()) parse_params(name, p->second, a);
   std::vector<char> used(a.param_names.size(), 0);
+  std::vector<YAML::Node> quantified;
   for (const char* part : {"pre", "add", "del"}) {
     auto p = parts.find(part);
     if (p == parts.end()) continue;
     auto& out = part[0] == 'p' ? a.pre : part[0] == 'a' ? a.add : a.del;
     const std::string what = std::string("'") + part + "' of action '" + name + "'";
-    for (const auto& group : literal_groups(p->second.first, p->second.second, what)) {
+    // Quantified conditions (maps in pre) are read after the literals (effects.cpp).
+    YAML::Node list = p->second.second;
+    if (part[0] == 'p' && list.IsSequence()) {
+      YAML::Node plain(YAML::NodeType::Sequence);
+      plain.SetStyle(list.Style());
+      for (const YAML::Node& item : list) {
+        if (item.IsMap())
+          quantified.push_back(item);
+        else
+          plain.push_back(item);
+      }
+      if (!quantified.empty()) list = plain;
+    }
+    for (const auto& group : literal_groups(p->second.first, list, what)) {
       auto lit = parse_literal(group, what);
       if (!lit) continue;
       if (part[0] != 'p' && (lit->negated || lit->kind != ParsedLiteral::Atom)) {
@@ -113,8 +127,10 @@ ActionTemplate Reader::parse_action_body(const std::string& name, const YAML::No
       if (tmpl) out.push_back(std::move(*tmpl));
     }
   }
+  // After the plain literals, so those never see a quantified variable.
+  for (const YAML::Node& q : quantified) parse_quantified(name, q, a, used);
   if (auto p = parts.find("when"); p != parts.end()) parse_when(name, p->second, a, used);
-  for (std::size_t i = 0; i < a.param_names.size(); ++i)
+  for (std::size_t i = 0; i < std::min(a.param_names.size(), param_locs_.size()); ++i)
     if (!used[i])
       warning(param_locs_[i], "parameter '" + a.param_names[i] + "' of action '" + name + "' is never used");
   if (auto p = parts.find("distinct"); p != parts.end()) {

@@ -94,6 +94,12 @@ class Reader {
   // ----- effects.cpp --------------------------------------------------------------------------
   void parse_when(const std::string& name, const std::pair<YAML::Node, YAML::Node>& kv, ActionTemplate& a,
                   std::vector<char>& used);
+  void parse_quantified(const std::string& name, const YAML::Node& entry, ActionTemplate& a, std::vector<char>& used);
+  // Quantified variables appended to `a`'s parameters while their literals are read.
+  bool declare_variables(const std::string& name, const YAML::Node& vars, ActionTemplate& a);
+  bool read_literals(const std::string& name, const YAML::Node& key, const YAML::Node& list, const std::string& what,
+                     bool atoms_only, ActionTemplate& a, std::vector<char>& used, std::vector<LiteralTemplate>& lits,
+                     std::vector<TermConstraint>& constraints);
 
   // ----- init_goal.cpp ------------------------------------------------------------------------
   void parse_ground_list(const YAML::Node& key, const YAML::Node& value, const std::string& what,

@@ -593,3 +593,51 @@ TEST(Adl, PrunedLiteralsKeepTheVariantsExclusive) {
 
 }  // namespace
 }  // namespace btforge::model
+
+namespace btforge::model {
+namespace {
+
+TEST(Adl, YamlQuantifiedPreconditions) {
+  const std::string yaml =
+      "domain: keys\n"
+      "types:\n  door: [d1, d2]\n  key: [k1, k2]\n"
+      "predicates:\n  holding: [key]\n  fits: [key, door]\n  open: [door]\n  closed_all: []\n"
+      "actions:\n"
+      "  unlock:\n"
+      "    params: {d: door}\n"
+      "    pre: [{exists: {k: key}, pre: [holding(k), fits(k, d)]}]\n"
+      "    add: [open(d)]\n"
+      "  pick:\n"
+      "    params: {k: key}\n"
+      "    pre: ['!holding(k)', {forall: {e: door}, pre: ['!open(e)']}]\n"
+      "    add: [holding(k)]\n"
+      "init: [fits(k1, d1), fits(k2, d2)]\n"
+      "goal: [open(d1), open(d2)]\n";
+  const LoadResult r = load_domain_text(yaml, "keys.yaml");
+  ASSERT_TRUE(r.domain) << (r.diagnostics.empty() ? "" : r.diagnostics[0].str());
+  const ActionTemplate& unlock = r.domain->actions[0];
+  EXPECT_EQ(unlock.param_names.size(), 2u);
+  EXPECT_EQ(unlock.shown_count(), 1u);
+  EXPECT_EQ(r.domain->actions[1].pre.size(), 3u);  // !holding(k), !open(d1), !open(d2)
+  const GroundResult g = ground(*r.domain);
+  ASSERT_TRUE(g.grounded);
+  // unlock(d1) binds k1 (fits), pick(k) needs every door closed.
+  const State init = initial_state(*g.grounded);
+  int applicable_now = 0;
+  for (ActionId a = 0; a < static_cast<ActionId>(g.grounded->action_count()); ++a)
+    applicable_now += applicable(*g.grounded, a, init);
+  EXPECT_EQ(applicable_now, 2);  // pick(k1), pick(k2)
+  const auto bad =
+      load_domain_text(yaml.substr(0, yaml.find("    pre: [{exists")) +
+                           "    pre: [{exists: {k: key}}]\n    add: [open(d)]\n" + "init: []\ngoal: [open(d1)]\n",
+                       "keys.yaml");
+  ASSERT_FALSE(bad.domain);
+  bool found = false;
+  for (const auto& d : bad.diagnostics)
+    found = found || (d.severity == Severity::Error &&
+                      d.message.find("is {forall: {b: ball}, pre: [...]}") != std::string::npos && d.loc.line == 13);
+  EXPECT_TRUE(found) << bad.diagnostics.back().str();
+}
+
+}  // namespace
+}  // namespace btforge::model
