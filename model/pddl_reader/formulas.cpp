@@ -339,7 +339,7 @@ Formula Reader::expand(const Formula& f, bool positive, bool hidden, std::vector
       if (ground && !static_pred_.empty() && static_pred_[static_cast<std::size_t>(g.atom.predicate)]) {
         std::vector<int> key{g.atom.predicate, 0};
         for (const Term& t : g.atom.args) key.push_back(t.index);
-        return constant((init_seen_.count(key) > 0) == positive);
+        return constant((static_init_.count(key) > 0) == positive);
       }
       g.atom.negated = !positive;
       return g;
@@ -511,6 +511,14 @@ void Reader::compile_adl() {
     for (const EffectPart& part : p.parts)
       for (const auto* list : {&part.add, &part.del})
         for (const LiteralTemplate& l : *list) static_pred_[static_cast<std::size_t>(l.predicate)] = 0;
+  // Init's atoms of the static predicates, which expand() decides.
+  if (!pending_.empty() || pending_goal_)
+    for (const Atom& atom : domain_.init)
+      if (static_pred_[static_cast<std::size_t>(atom.predicate)]) {
+        std::vector<int> key{atom.predicate, 0};
+        key.insert(key.end(), atom.args.begin(), atom.args.end());
+        static_init_.insert(std::move(key));
+      }
   if (!pending_.empty()) {
     std::vector<ActionTemplate> actions;
     std::size_t next = 0;

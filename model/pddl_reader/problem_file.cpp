@@ -3,11 +3,80 @@
 #include "model/pddl_reader/reader.hpp"
 
 #include <algorithm>
+#include <cstdint>
 #include <set>
 
 #include "model/pddl_reader/features.hpp"
 
 namespace btforge::model::pddl_reader {
+
+namespace {
+
+// The atoms of InitAtoms by their index in it, open-addressed: 4 to 8 bytes per atom where a set
+// of key vectors took about 90 (a hash node and a vector each).
+class InitIndex {
+ public:
+  explicit InitIndex(const InitAtoms& atoms) : atoms_(atoms) {}
+
+  // Whether atom `index` is new; if so it is remembered.
+  bool insert(std::uint32_t index) {
+    if (2 * (used_ + 1) > slots_.size()) grow();
+    if (!place(index)) return false;
+    ++used_;
+    return true;
+  }
+
+ private:
+  using Iter = std::deque<int>::const_iterator;
+  std::pair<Iter, Iter> key(std::uint32_t i) const {
+    const std::size_t end = i + 1 < atoms_.start.size() ? atoms_.start[i + 1] : atoms_.flat.size();
+    return {atoms_.flat.begin() + static_cast<std::ptrdiff_t>(atoms_.start[i]),
+            atoms_.flat.begin() + static_cast<std::ptrdiff_t>(end)};
+  }
+  std::size_t hash(std::uint32_t i) const {
+    const auto [from, to] = key(i);
+    std::size_t h = 0x9e3779b97f4a7c15ULL;
+    for (Iter x = from; x != to; ++x) h = (h ^ static_cast<std::uint32_t>(*x)) * 0x100000001b3ULL;
+    return h ^ (h >> 29);
+  }
+  // Slots hold index + 1 (0: empty).
+  bool place(std::uint32_t index) {
+    const std::size_t mask = slots_.size() - 1;
+    const auto [from, to] = key(index);
+    for (std::size_t k = hash(index) & mask;; k = (k + 1) & mask) {
+      if (slots_[k] == 0) {
+        slots_[k] = index + 1;
+        return true;
+      }
+      const auto [f2, t2] = key(slots_[k] - 1);
+      if (std::equal(from, to, f2, t2)) return false;
+    }
+  }
+  void grow() {
+    std::vector<std::uint32_t> old(std::max<std::size_t>(16, 2 * slots_.size()), 0);
+    old.swap(slots_);
+    for (const std::uint32_t v : old)
+      if (v != 0) place(v - 1);
+  }
+
+  const InitAtoms& atoms_;
+  std::vector<std::uint32_t> slots_;
+  std::size_t used_ = 0;
+};
+
+// How many names a typed list "a b - t c" declares (its entries that are not '-' or a type).
+std::size_t typed_names(const SExpr& list, std::size_t from) {
+  std::size_t n = 0;
+  for (std::size_t i = from; i < list.items.size(); ++i) {
+    if (list.items[i].is_atom("-"))
+      ++i;
+    else
+      ++n;
+  }
+  return n;
+}
+
+}  // namespace
 
 void Reader::read_problem(const SExpr& root) {
   domain_.problem_name = read_header(root, "problem");
@@ -35,6 +104,11 @@ void Reader::read_problem(const SExpr& root) {
     } else if (head == ":requirements") {
       read_requirements(s);
     } else if (head == ":objects") {
+      // Sized once: a problem of 200k objects would otherwise hold its table twice while it grows.
+      const std::size_t more = typed_names(s, 1);
+      domain_.objects.reserve(domain_.objects.size() + more);
+      object_type_of_.reserve(object_type_of_.size() + more);
+      object_ids_.reserve(object_ids_.size() + more);
       declare_objects(typed_list(s, 1, ":objects", false), "object");
     } else if (head == ":init") {
       init = &s;
@@ -79,6 +153,7 @@ Atom Reader::ground_atom(const LiteralTemplate& l) {
   atom.predicate = l.predicate;
   atom.loc = l.loc;
   atom.negated = l.negated;
+  atom.args.reserve(l.args.size());
   for (const Term& t : l.args) atom.args.push_back(t.index);
   return atom;
 }
@@ -139,10 +214,16 @@ void Reader::read_function_value(const SExpr& e) {
 
 void Reader::read_init(const SExpr& s) {
   const Scope scope{nullptr, "init"};
+  std::size_t lists = 0;
+  for (const SExpr& e : s.items) lists += e.is_list ? 1 : 0;
+  InitAtoms& read = init_read_;
+  read.start.reserve(lists);
+  InitIndex seen(read);
   for (std::size_t i = 1; i < s.items.size(); ++i) {
     const SExpr& e = s.items[i];
     if (!e.is_list || e.items.empty() || e.head().empty()) {
-      error(e.loc, "expected a ground atom such as (on a b) in :init, found " + shown(e));
+      // Only counted once the list is full: no message built for each of millions of bad entries.
+      error(e.loc, reporting() ? "expected a ground atom such as (on a b) in :init, found " + shown(e) : "");
       continue;
     }
     const std::string head = e.head();
@@ -160,11 +241,34 @@ void Reader::read_init(const SExpr& s) {
     }
     auto lit = read_atom(e, scope);
     if (!lit) continue;
-    Atom atom = ground_atom(*lit);
-    if (!init_seen_.insert(atom_key(atom)).second) {
-      warning(atom.loc, "the atom is listed twice in :init");
+    read.start.push_back(static_cast<std::uint32_t>(read.flat.size()));
+    read.flat.push_back(lit->predicate);
+    read.flat.push_back(lit->negated ? 1 : 0);
+    for (const Term& t : lit->args) read.flat.push_back(t.index);
+    if (!seen.insert(static_cast<std::uint32_t>(read.start.size() - 1))) {
+      warning(lit->loc, "the atom is listed twice in :init");
+      read.flat.resize(read.start.back());
+      read.start.pop_back();
       continue;
     }
+    read.loc.push_back(lit->loc);
+  }
+}
+
+void Reader::build_init() {
+  InitAtoms read = std::move(init_read_);
+  init_read_ = InitAtoms{};
+  const std::size_t n = read.start.size();
+  domain_.init.reserve(domain_.init.size() + n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::size_t length = i + 1 < n ? read.start[i + 1] - read.start[i] : read.flat.size();
+    Atom atom;
+    atom.predicate = read.flat[0];
+    atom.negated = read.flat[1] != 0;
+    atom.args.assign(read.flat.begin() + 2, read.flat.begin() + static_cast<std::ptrdiff_t>(length));
+    atom.loc = read.loc.front();
+    read.flat.erase(read.flat.begin(), read.flat.begin() + static_cast<std::ptrdiff_t>(length));
+    read.loc.pop_front();
     domain_.init.push_back(std::move(atom));
   }
 }

@@ -16,6 +16,7 @@
 //   formulas.cpp      ADL: conditions as formulas, quantified and conditional effects, and
 //                     their compilation (normal form, one action per disjunct, the goal action)
 #include <cstdint>
+#include <deque>
 #include <optional>
 #include <set>
 #include <string>
@@ -38,6 +39,16 @@ struct Typed {
   SourceLoc loc;
   std::vector<std::string> type;  // empty: object; one name; or the members of an either
   SourceLoc type_loc;
+};
+
+// :init's atoms as read_init reads them, before build_init makes them Atoms (once the problem's
+// s-expressions are freed, so the two never take memory at once): (predicate, negated, args...)
+// one after another, where each starts, and its location. In deques, so build_init frees each
+// block as it is used up and the Atoms reuse it.
+struct InitAtoms {
+  std::deque<int> flat;
+  std::vector<std::uint32_t> start;
+  std::deque<SourceLoc> loc;
 };
 
 struct IntsHash {
@@ -140,6 +151,7 @@ class Reader {
   static Atom ground_atom(const LiteralTemplate& l);
   static std::vector<int> atom_key(const Atom& a);
   void read_init(const SExpr& s);
+  void build_init();  // init_read_ -> domain_.init
   void read_metric(const SExpr& s);
   void read_function_value(const SExpr& e);
 
@@ -159,8 +171,10 @@ class Reader {
   std::set<std::string> action_names_;
   std::unordered_map<std::string, int> param_index_;  // the action being read: ?name -> index
   std::unordered_set<std::uint64_t> parent_edges_;    // (type << 32 | parent) already declared
-  // Atoms already in :init and the goal, as (predicate, negated, args...), for the duplicate check.
-  std::unordered_set<std::vector<int>, IntsHash> init_seen_, goal_seen_, value_seen_;
+  // Atoms already in the goal and function values in :init, as (predicate, negated, args...) and
+  // (function, args...), for the duplicate check (:init's atoms: problem_file.cpp, InitIndex).
+  std::unordered_set<std::vector<int>, IntsHash> goal_seen_, value_seen_;
+  InitAtoms init_read_;
   std::unordered_map<std::string, int> function_ids_;  // static functions (not total-cost)
   bool total_cost_declared_ = false;
   bool cost_read_ = false;  // the action being read has its (increase (total-cost) ...)
@@ -168,11 +182,12 @@ class Reader {
   // quantified variable and every hidden parameter an `exists` gives, by id (Term::index).
   std::vector<TypeId> var_types_;
   std::vector<std::string> var_names_;
-  std::vector<PendingAction> pending_;         // actions compiled once the objects are known
-  std::optional<PendingAction> pending_goal_;  // a goal that is no conjunction of literals
-  ActionTemplate goal_scope_;                  // the goal's variables live here (no parameters)
-  std::size_t expanded_ = 0;                   // formula nodes built by expand(), bounded
-  std::vector<char> static_pred_;              // [PredicateId] -> no effect changes it (compile_adl)
+  std::vector<PendingAction> pending_;                          // actions compiled once the objects are known
+  std::optional<PendingAction> pending_goal_;                   // a goal that is no conjunction of literals
+  ActionTemplate goal_scope_;                                   // the goal's variables live here (no parameters)
+  std::size_t expanded_ = 0;                                    // formula nodes built by expand(), bounded
+  std::vector<char> static_pred_;                               // [PredicateId] -> no effect changes it (compile_adl)
+  std::unordered_set<std::vector<int>, IntsHash> static_init_;  // (predicate, 0, args...) in init
   std::size_t errors_listed_ = 0, warnings_listed_ = 0;
   std::size_t errors_left_out_ = 0, warnings_left_out_ = 0;
   SourceLoc left_out_at_;  // the file of the first diagnostic left out

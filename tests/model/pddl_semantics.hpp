@@ -30,8 +30,8 @@ class PddlSemantics {
     if (!model::pddl::parse_sexpr(domain, model::FileName("d.pddl"), d_, diags) ||
         !model::pddl::parse_sexpr(problem, model::FileName("p.pddl"), p_, diags))
       throw std::runtime_error("unparsable");
-    for (std::size_t i = 2; i < d_.items.size(); ++i) {
-      const SExpr& s = d_.items[i];
+    for (std::size_t i = 2; i < d_.root().items.size(); ++i) {
+      const SExpr& s = d_.root().items[i];
       const std::string h = s.head();
       if (h == ":types") {
         for (auto& [name, parent] : typed(s, 1)) parent_[name] = parent;
@@ -49,8 +49,8 @@ class PddlSemantics {
         actions_.push_back(a);
       }
     }
-    for (std::size_t i = 2; i < p_.items.size(); ++i) {
-      const SExpr& s = p_.items[i];
+    for (std::size_t i = 2; i < p_.root().items.size(); ++i) {
+      const SExpr& s = p_.root().items[i];
       const std::string h = s.head();
       if (h == ":objects") {
         for (auto& [name, type] : typed(s, 1)) declare(name, type);
@@ -185,7 +185,7 @@ class PddlSemantics {
     }
   }
 
-  SExpr d_, p_;
+  model::pddl::Tree d_, p_;  // own the nodes that Action::pre and eff point into
   std::map<std::string, std::string> parent_;
   std::map<std::string, std::vector<std::string>> objects_;
   std::vector<Action> actions_;
