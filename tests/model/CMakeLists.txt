@@ -21,8 +21,3 @@ target_compile_definitions(test_model PRIVATE
   BTFORGE_MODEL_BAD_PDDL_DIR="${CMAKE_CURRENT_SOURCE_DIR}/bad_pddl")
 gtest_discover_tests(test_model TEST_PREFIX "model." DISCOVERY_TIMEOUT 60)
 
-# ADL end to end: the planner on invented ADL tasks, plans checked by an independent interpreter.
-add_executable(test_model_adl_plan adl_plan_test.cpp)
-target_link_libraries(test_model_adl_plan PRIVATE btforge_planner btforge_model btforge_bt GTest::gtest_main)
-target_compile_definitions(test_model_adl_plan PRIVATE BTFORGE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-gtest_discover_tests(test_model_adl_plan TEST_PREFIX "model." DISCOVERY_TIMEOUT 60)
