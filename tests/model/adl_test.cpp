@@ -278,11 +278,42 @@ TEST(Adl, ForallWhenBecomesOneConditionalEffectPerObject) {
   const auto r = load(domain_with(
       "move :parameters (?f ?t - room) :precondition (robot ?f)\n"
       ":effect (and (robot ?t) (not (robot ?f)) (forall (?b - ball) (when (in ?b) (and (at ?b ?t) (not (at ?b "
-      "?f)))))))"));
+      "?f)))))))\n(:action drop :parameters (?b - ball) :effect (not (in ?b)))"));
   ASSERT_TRUE(r.domain) << first_error(r);
-  ASSERT_EQ(r.domain->actions.size(), 1u);
+  ASSERT_EQ(r.domain->actions.size(), 2u);
   EXPECT_EQ(r.domain->actions[0].conditional.size(), 3u);  // a, b, c
   EXPECT_FALSE(r.domain->actions[0].conditional[0].condition[0].args[0].is_param);
+}
+
+TEST(Adl, StaticGroundConditionsAreDecidedWhileReading) {
+  // in is static (only c): the loop leaves one unconditional effect, at(c, ?t).
+  const auto r =
+      load(domain_with("move :parameters (?f ?t - room) :precondition (robot ?f)\n"
+                       ":effect (and (robot ?t) (not (robot ?f)) (forall (?b - ball) (when (in ?b) (at ?b ?t)))))"));
+  ASSERT_TRUE(r.domain) << first_error(r);
+  EXPECT_TRUE(r.domain->actions[0].conditional.empty());
+  EXPECT_EQ(r.domain->actions[0].add.size(), 2u);
+}
+
+TEST(Adl, OverflowingNormalFormIsSplitOnParametersOfStaticAtoms) {
+  // Lifted, the forall is a conjunction of 13 disjunctions (balls a, b, c, o0-o9): 2^13
+  // disjuncts, over the cap. near is static, so one template per room ?f lets init decide it.
+  std::string objects;
+  for (int i = 0; i < 10; ++i) objects += " o" + std::to_string(i);
+  const std::string problem = "(define (problem p) (:domain d) (:objects" + objects +
+                              " - ball r1 r2 - room) (:init (robot r1) (near o1 r1) (near o2 r2) (near o3 r2))"
+                              " (:goal (robot r2)))";
+  const auto r = load(domain_with("go :parameters (?f ?t - room)\n"
+                                  ":precondition (and (robot ?f) (forall (?b - ball) (imply (near ?b ?f) (at ?b ?t))))"
+                                  "\n:effect (and (robot ?t) (not (robot ?f)) (at a ?t)))",
+                                  " (near ?b - ball ?r - room)"),
+                      problem);
+  ASSERT_TRUE(r.domain) << first_error(r);
+  ASSERT_EQ(r.domain->actions.size(), 2u) << (r.diagnostics.empty() ? "" : r.diagnostics[0].message);
+  EXPECT_EQ(r.domain->actions[0].pre.size(), 2u);  // robot(?f), at(o1, ?t)
+  EXPECT_EQ(r.domain->actions[1].pre.size(), 3u);  // robot(?f), at(o2, ?t), at(o3, ?t)
+  ASSERT_EQ(r.domain->actions[0].constraints.size(), 1u);
+  EXPECT_TRUE(ground(*r.domain).grounded);
 }
 
 TEST(Adl, StaticConditionDecidedFromInitAndImpliedConditionDropped) {
@@ -317,12 +348,14 @@ TEST(Adl, TooManyVariantsIsRefusedNamingTheAction) {
   for (int i = 0; i < 6; ++i) objects += " o" + std::to_string(i);
   const std::string problem = "(define (problem p) (:domain d) (:objects" + objects +
                               " - ball r1 - room) (:init (robot r1)) (:goal (robot r1)))";
-  const auto r = load(domain_with("flip :parameters (?r - room) :effect (forall (?b - ball) (when (in ?b) (not (in "
-                                  "?b)))))",
-                                  ""),
-                      problem);
+  const auto r =
+      load(domain_with("flip :parameters (?r - room) :effect (forall (?b - ball) (when (in ?b) (and (heavy ?b) "
+                       "(not (in ?b))))))",
+                       ""),
+           problem);
   ASSERT_TRUE(r.domain) << first_error(r);
-  // in is fluent here (flip deletes it): 9 balls (a, b, c and o0-o5) are 9 independent
+  // in is fluent here (flip deletes it; with heavy added the effect is no no-op where the
+  // condition fails): 9 balls (a, b, c and o0-o5) are 9 independent
   // conditions, 512 variants.
   GroundLimits limits;
   const GroundResult g = ground(*r.domain, limits);
@@ -348,9 +381,10 @@ TEST(Adl, ExistsBecomesHiddenParameters) {
 TEST(Adl, DisjunctionGivesOneTemplatePerDisjunctSharingTheName) {
   const auto r =
       load(domain_with("go :parameters (?t - room) :precondition (or (robot ?t) (imply (in a) (in "
-                       "b)))\n:effect (robot ?t))"));
+                       "b)))\n:effect (and (robot ?t) (not (in c))))"));
   ASSERT_TRUE(r.domain) << first_error(r);
-  ASSERT_EQ(r.domain->actions.size(), 3u);  // robot(t) | !in(a) | in(b)
+  // in is fluent (go deletes in(c)), so init decides nothing: robot(t) | !in(a) | in(b).
+  ASSERT_EQ(r.domain->actions.size(), 3u);
   for (const auto& a : r.domain->actions) EXPECT_EQ(a.name, "go");
   EXPECT_TRUE(r.domain->actions[1].pre[0].negated);
 }
@@ -393,7 +427,7 @@ TEST(Adl, ForallGoalIsAPlainConjunction) {
   const std::string problem =
       "(define (problem p) (:domain d) (:objects r1 r2 - room)\n"
       "(:init (at a r1)) (:goal (forall (?b - ball) (at ?b r2))))";
-  const auto r = load(domain_with("go :parameters (?t - room) :effect (robot ?t))"), problem);
+  const auto r = load(domain_with("go :parameters (?t - room ?b - ball) :effect (at ?b ?t))"), problem);
   ASSERT_TRUE(r.domain) << first_error(r);
   EXPECT_EQ(r.domain->goal.size(), 3u);  // a, b, c
   EXPECT_FALSE(r.domain->actions.back().auxiliary);
@@ -461,6 +495,148 @@ TEST(Adl, FormerRefusalsLoad) {
   const auto r = load_pddl_files(dir + "good-domain.pddl", dir + "problem_disjunctive_goal.pddl");
   ASSERT_TRUE(r.domain) << first_error(r);
   EXPECT_TRUE(r.domain->actions.back().auxiliary);
+}
+
+}  // namespace
+}  // namespace btforge::model
+
+namespace btforge::model {
+namespace {
+
+TEST(Adl, WhenLiteralDeleteLiteralNeedsNoVariant) {
+  const auto r = load_pddl_text(
+      "(define (domain d) (:requirements :adl) (:types ball)\n"
+      "(:predicates (hot ?b - ball) (done))\n"
+      "(:action cool :parameters () :effect (and (done) (forall (?b - ball) (when (hot ?b) (not (hot ?b)))))))",
+      "d.pddl", "(define (problem p) (:domain d) (:objects a b c d e f g h i - ball) (:init (hot a)) (:goal (done)))",
+      "p.pddl");
+  ASSERT_TRUE(r.domain);
+  const GroundResult g = ground(*r.domain);
+  ASSERT_TRUE(g.grounded);
+  EXPECT_EQ(g.grounded->action_count(), 1u);
+}
+
+TEST(Adl, YamlWhenWithForallIsConditionalPerObject) {
+  const std::string yaml =
+      "domain: bc\n"
+      "types:\n  room: [home, office]\n  thing: [pen, dict]\n"
+      "predicates:\n  at: [thing, room]\n  in: [thing]\n  case_at: [room]\n"
+      "actions:\n"
+      "  move:\n"
+      "    params: {f: room, t: room}\n"
+      "    pre: [case_at(f)]\n"
+      "    add: [case_at(t)]\n"
+      "    del: [case_at(f)]\n"
+      "    when:\n"
+      "      - forall: {x: thing}\n"
+      "        if: [in(x)]\n"
+      "        add: [at(x, t)]\n"
+      "        del: [at(x, f)]\n"
+      "  put_in:\n"
+      "    params: {x: thing, r: room}\n"
+      "    pre: [at(x, r), case_at(r), '!in(x)']\n"
+      "    add: [in(x)]\n"
+      "init: [case_at(home), at(pen, home), at(dict, home)]\n"
+      "goal: [at(pen, office)]\n";
+  const LoadResult r = load_domain_text(yaml, "bc.yaml");
+  ASSERT_TRUE(r.domain) << (r.diagnostics.empty() ? "" : r.diagnostics[0].str());
+  ASSERT_EQ(r.domain->actions[0].conditional.size(), 2u);
+  EXPECT_FALSE(r.domain->actions[0].conditional[1].add[0].args[0].is_param);
+  const GroundResult g = ground(*r.domain);
+  ASSERT_TRUE(g.grounded);
+  // move(home,office): in(pen) x in(dict): 4 variants.
+  int variants = 0;
+  for (const auto& a : g.grounded->actions)
+    variants += a.args.size() == 2 && a.template_index == 0 && a.args[0] != a.args[1];
+  EXPECT_EQ(variants, 8);
+  std::string misspelt = yaml;
+  misspelt.replace(misspelt.find("        if:"), 11, "        iff:");
+  const auto bad = load_domain_text(misspelt, "bc.yaml");
+  ASSERT_FALSE(bad.domain);
+  EXPECT_NE(bad.diagnostics[0].message.find("unknown key 'iff'"), std::string::npos) << bad.diagnostics[0].message;
+  EXPECT_EQ(bad.diagnostics[0].loc.line, 17);
+}
+
+}  // namespace
+}  // namespace btforge::model
+
+namespace btforge::model {
+namespace {
+
+// With literal pruning, a condition the exploration never reaches (heavy) stays a precondition
+// of its variant, since its negation is reached and literals are kept with their complements
+// (model/grounder/literals.cpp): exactly one variant of a ground action applies.
+TEST(Adl, PrunedLiteralsKeepTheVariantsExclusive) {
+  const auto r = load_pddl_text(
+      "(define (domain d) (:requirements :adl) (:types ball room)\n"
+      "(:predicates (robot ?r - room) (heavy ?b - ball) (at ?b - ball ?r - room))\n"
+      "(:action move :parameters (?f ?t - room) :precondition (robot ?f)\n"
+      " :effect (and (robot ?t) (not (robot ?f)) (forall (?b - ball) (when (heavy ?b) (at ?b ?t)))))\n"
+      "(:action lighten :parameters (?b - ball) :effect (not (heavy ?b))))",
+      "d.pddl",
+      "(define (problem p) (:domain d) (:objects a b - ball r1 r2 - room) (:init (robot r1)) (:goal (robot r2)))",
+      "p.pddl");
+  ASSERT_TRUE(r.domain);
+  GroundLimits limits;
+  limits.keep_all_literals_up_to = 0;
+  const GroundResult g = ground(*r.domain, limits);
+  ASSERT_TRUE(g.grounded);
+  const State init = initial_state(*g.grounded);
+  std::set<std::vector<ObjectId>> seen;
+  for (ActionId a = 0; a < static_cast<ActionId>(g.grounded->action_count()); ++a) {
+    const GroundAction& ga = g.grounded->actions[static_cast<std::size_t>(a)];
+    if (ga.template_index != 0 || !applicable(*g.grounded, a, init)) continue;
+    EXPECT_TRUE(seen.insert(ga.args).second) << ga.name;
+  }
+  EXPECT_EQ(seen.size(), 2u);  // move(r1,r1), move(r1,r2)
+}
+
+}  // namespace
+}  // namespace btforge::model
+
+namespace btforge::model {
+namespace {
+
+TEST(Adl, YamlQuantifiedPreconditions) {
+  const std::string yaml =
+      "domain: keys\n"
+      "types:\n  door: [d1, d2]\n  key: [k1, k2]\n"
+      "predicates:\n  holding: [key]\n  fits: [key, door]\n  open: [door]\n  closed_all: []\n"
+      "actions:\n"
+      "  unlock:\n"
+      "    params: {d: door}\n"
+      "    pre: [{exists: {k: key}, pre: [holding(k), fits(k, d)]}]\n"
+      "    add: [open(d)]\n"
+      "  pick:\n"
+      "    params: {k: key}\n"
+      "    pre: ['!holding(k)', {forall: {e: door}, pre: ['!open(e)']}]\n"
+      "    add: [holding(k)]\n"
+      "init: [fits(k1, d1), fits(k2, d2)]\n"
+      "goal: [open(d1), open(d2)]\n";
+  const LoadResult r = load_domain_text(yaml, "keys.yaml");
+  ASSERT_TRUE(r.domain) << (r.diagnostics.empty() ? "" : r.diagnostics[0].str());
+  const ActionTemplate& unlock = r.domain->actions[0];
+  EXPECT_EQ(unlock.param_names.size(), 2u);
+  EXPECT_EQ(unlock.shown_count(), 1u);
+  EXPECT_EQ(r.domain->actions[1].pre.size(), 3u);  // !holding(k), !open(d1), !open(d2)
+  const GroundResult g = ground(*r.domain);
+  ASSERT_TRUE(g.grounded);
+  // unlock(d1) binds k1 (fits), pick(k) needs every door closed.
+  const State init = initial_state(*g.grounded);
+  int applicable_now = 0;
+  for (ActionId a = 0; a < static_cast<ActionId>(g.grounded->action_count()); ++a)
+    applicable_now += applicable(*g.grounded, a, init);
+  EXPECT_EQ(applicable_now, 2);  // pick(k1), pick(k2)
+  const auto bad =
+      load_domain_text(yaml.substr(0, yaml.find("    pre: [{exists")) +
+                           "    pre: [{exists: {k: key}}]\n    add: [open(d)]\n" + "init: []\ngoal: [open(d1)]\n",
+                       "keys.yaml");
+  ASSERT_FALSE(bad.domain);
+  bool found = false;
+  for (const auto& d : bad.diagnostics)
+    found = found || (d.severity == Severity::Error &&
+                      d.message.find("is {forall: {b: ball}, pre: [...]}") != std::string::npos && d.loc.line == 13);
+  EXPECT_TRUE(found) << bad.diagnostics.back().str();
 }
 
 }  // namespace
