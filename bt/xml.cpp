@@ -110,6 +110,20 @@ std::size_t child_element_count(const tinyxml2::XMLElement* e) {
   return n;
 }
 
+// tinyxml2 gives lines only: the column is where "<TAG" first starts on that line (0 when it
+// does not, e.g. a tag split over lines).
+std::size_t tag_column(std::string_view xml, std::size_t line, std::string_view tag) {
+  std::size_t start = 0;
+  for (std::size_t l = 1; l < line && start != std::string_view::npos; ++l) {
+    start = xml.find('\n', start);
+    if (start != std::string_view::npos) ++start;
+  }
+  if (start == std::string_view::npos) return 0;
+  const std::size_t end = std::min(xml.find('\n', start), xml.size());
+  const std::size_t at = xml.substr(start, end - start).find("<" + std::string(tag));
+  return at == std::string_view::npos ? 0 : at + 1;
+}
+
 class XmlReader {
  public:
   XmlReader(const Vocabulary& vocabulary, const BtcppNames& names, std::string_view xml)
@@ -126,19 +140,7 @@ class XmlReader {
     error = ParseError{line, column_of(line, e->Name()), std::move(message)};
     return false;
   }
-  // tinyxml2 gives lines only: the column is where "<TAG" first starts on that line (0 when it
-  // does not, e.g. a tag split over lines).
-  std::size_t column_of(std::size_t line, const char* tag) const {
-    std::size_t start = 0;
-    for (std::size_t l = 1; l < line && start != std::string_view::npos; ++l) {
-      start = xml_.find('\n', start);
-      if (start != std::string_view::npos) ++start;
-    }
-    if (start == std::string_view::npos) return 0;
-    const std::size_t end = std::min(xml_.find('\n', start), xml_.size());
-    const std::size_t at = xml_.substr(start, end - start).find("<" + std::string(tag));
-    return at == std::string_view::npos ? 0 : at + 1;
-  }
+  std::size_t column_of(std::size_t line, const char* tag) const { return tag_column(xml_, line, tag); }
   bool read_parallel_thresholds(const tinyxml2::XMLElement* e, std::size_t index);
   bool read_leaf(const tinyxml2::XMLElement* e, const std::string& type, std::optional<NodeKind> required);
 
@@ -272,12 +274,41 @@ TreeParse fail_at(int line, std::string message) {
   return out;
 }
 
+// tinyxml2's ErrorStr() is "Error=XML_ERROR_... ErrorID=N (0xN) Line number=L: DETAIL", written
+// for its developers; a user editing a tree by hand wants the element and what is wrong with it.
+TreeParse xml_syntax_error(const tinyxml2::XMLDocument& doc, std::string_view xml) {
+  const int line = doc.ErrorLineNum();
+  const char* raw = doc.ErrorStr();
+  std::string detail = raw ? raw : "";
+  if (const std::size_t colon = detail.find(": "); colon != std::string::npos) {
+    detail.erase(0, colon + 2);
+  } else {
+    detail.clear();
+  }
+  std::string element;
+  if (const std::string key = "XMLElement name="; detail.rfind(key, 0) == 0) element = detail.substr(key.size());
+  std::string what;
+  switch (doc.ErrorID()) {
+    case tinyxml2::XML_ERROR_MISMATCHED_ELEMENT:
+      what = element.empty()
+                 ? "an element is closed by another element's end tag"
+                 : "<" + element + "> is closed by another element's end tag: '/>' or '</" + element + ">' is missing";
+      break;
+    case tinyxml2::XML_ERROR_PARSING_ELEMENT:
+      what = element.empty() ? "an element is not closed" : "<" + element + "> is not closed or not well formed";
+      break;
+    case tinyxml2::XML_ERROR_PARSING_ATTRIBUTE: what = "an attribute is not well formed (name=\"value\")"; break;
+    case tinyxml2::XML_ERROR_EMPTY_DOCUMENT: what = "the document is empty"; break;
+    default: what = detail.empty() ? std::string(doc.ErrorName()) : detail; break;
+  }
+  TreeParse out = fail_at(line, "XML syntax: " + what);
+  if (!element.empty() && line > 0) out.error->column = tag_column(xml, static_cast<std::size_t>(line), element);
+  return out;
+}
+
 TreeParse parse_xml_impl(std::string_view xml, const Vocabulary& vocabulary) {
   tinyxml2::XMLDocument doc;
-  if (doc.Parse(xml.data(), xml.size()) != tinyxml2::XML_SUCCESS) {
-    const char* text = doc.ErrorStr();
-    return fail_at(doc.ErrorLineNum(), std::string("XML syntax: ") + (text ? text : "parse error"));
-  }
+  if (doc.Parse(xml.data(), xml.size()) != tinyxml2::XML_SUCCESS) return xml_syntax_error(doc, xml);
   const tinyxml2::XMLElement* root = doc.RootElement();
   if (!root) return fail_at(0, "no root element");
   if (std::string_view(root->Name()) != "root") return fail_at(root->GetLineNum(), "the root element must be <root>");

@@ -175,6 +175,22 @@ TEST(Xml, ImportErrorsCarryTheLine) {
   }
 }
 
+// A hand-edited file that leaves an element open gets tinyxml2's error in plain words, at the
+// element's line and column, not its internal error code.
+TEST(Xml, SyntaxErrorsNameTheElementAndColumn) {
+  const Vocabulary v = make_test_vocabulary();
+  const char* xml =
+      "<root BTCPP_format=\"4\">\n  <BehaviorTree ID=\"Main\">\n    <Sequence>\n"
+      "      <Wait>\n    </Sequence>\n  </BehaviorTree>\n</root>";
+  const TreeParse p = parse_btcpp_xml(xml, v);
+  ASSERT_FALSE(p.ok());
+  EXPECT_EQ(p.error->line, 4u);
+  EXPECT_EQ(p.error->column, 7u);
+  EXPECT_TRUE(contains(p.error->message, "<Wait>")) << p.error->message;
+  EXPECT_FALSE(contains(p.error->message, "ErrorID")) << p.error->message;
+  EXPECT_FALSE(contains(p.error->message, "XML_ERROR")) << p.error->message;
+}
+
 // --------------------------------------------------------------------------------------- JSON
 
 TEST(Json, ExportsTheDocumentedSchema) {
