@@ -41,7 +41,14 @@ LeafId Vocabulary::add_action(LeafInfo info) {
 }
 
 std::optional<Node> Vocabulary::find(std::string_view name) const {
-  auto it = by_name_.find(canonical_leaf_name(name));
+  std::string key = canonical_leaf_name(name);
+  auto it = by_name_.find(key);
+  // A nullary literal is named without parentheses, but domains accept `hand_empty()` too, so a
+  // tree written by hand may say it that way.
+  if (it == by_name_.end() && key.size() > 2 && key.compare(key.size() - 2, 2, "()") == 0) {
+    key.resize(key.size() - 2);
+    it = by_name_.find(key);
+  }
   if (it == by_name_.end()) return std::nullopt;
   return it->second;
 }

@@ -88,6 +88,16 @@ TEST(Genome, WhitespaceInsideLeafNamesIsIgnored) {
   EXPECT_EQ(to_genome(b.tree, v), "s( on(green,red) )");
 }
 
+// Domains write a nullary literal either way (`hand_empty` or `hand_empty()` in YAML, as BT.CPP
+// XML's compact form has no ports): a tree written by hand may too.
+TEST(Genome, ANullaryLeafMayCarryEmptyParentheses) {
+  const Vocabulary v = testing::make_test_vocabulary();
+  const GenomeParse p = parse_genome("s( hand_empty() pick(a,b) hand_empty ( ) )", v);
+  ASSERT_TRUE(p.ok()) << p.errors[0].message;
+  EXPECT_EQ(to_genome(p.tree, v), "s( hand_empty pick(a,b) hand_empty )");
+  EXPECT_FALSE(parse_genome("s( pick() )", v).ok());
+}
+
 TEST(Genome, TokensKeepLeafParenthesesAndOffsets) {
   std::vector<std::size_t> offsets;
   const auto tokens = genome_tokens("s( on(a, b)  p2( x ) )", &offsets);
