@@ -135,7 +135,7 @@ GenomeParse parse_genome(std::string_view text, const Vocabulary& vocabulary) {
     }
     if (tok.size() == 1 && !is_name_char(tok[0])) return fail(t, "unexpected character " + shown_token(tok));
     auto leaf = vocabulary.find(tok);
-    if (!leaf) return fail(t, "unknown leaf " + shown_token(tok) + " (not a ground condition or action of the domain)");
+    if (!leaf) return fail(t, unknown_leaf_message(tok, vocabulary));
     nodes.push_back(*leaf);
     child_counts.push_back(0);
   }

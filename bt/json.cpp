@@ -109,8 +109,7 @@ bool JsonReader::read_node(const json& value, const json*& children_out) {
     if (!name_it->is_string()) return fail("/name", "\"name\" must be a string");
     const std::string name = name_it->get<std::string>();
     auto leaf = vocabulary_.find(name);
-    if (!leaf)
-      return fail("/name", "unknown leaf " + shown_token(name) + " (not a ground condition or action of the domain)");
+    if (!leaf) return fail("/name", unknown_leaf_message(name, vocabulary_));
     if (leaf->kind != *kind)
       return fail("/type", "'" + name + "' is " + (leaf->kind == NodeKind::Action ? "an action" : "a condition") +
                                ", not " + (*kind == NodeKind::Action ? "an action" : "a condition"));

@@ -2,6 +2,8 @@
 
 #include <cctype>
 
+#include "bt/tree_parse.hpp"
+
 namespace btforge::bt {
 
 std::string canonical_leaf_name(std::string_view name) {
@@ -16,6 +18,21 @@ std::string negated_leaf_name(std::string_view positive) {
   std::string out(1, kNegationPrefix);
   out += positive;
   return out;
+}
+
+std::string unknown_leaf_message(std::string_view name, const Vocabulary& vocabulary) {
+  const std::string canonical = canonical_leaf_name(name);
+  if (canonical.size() > 1 && canonical[0] == kNegationPrefix) {
+    const std::string positive = canonical.substr(1);
+    if (const auto leaf = vocabulary.find(positive); leaf && leaf->kind == NodeKind::Condition) {
+      // Negated conditions are grounded only for predicates that some precondition or goal
+      // negates (planner/ and the worlds evaluate nothing else), so this one has none.
+      const std::string head = positive.substr(0, positive.find('('));
+      return "unknown leaf " + shown_token(name) + ": the domain never negates " + shown_token(head) +
+             ", so it has no negated condition of it (the positive " + shown_token(positive) + " exists)";
+    }
+  }
+  return "unknown leaf " + shown_token(name) + " (not a ground condition or action of the domain)";
 }
 
 void Vocabulary::reserve(std::size_t conditions, std::size_t actions) {

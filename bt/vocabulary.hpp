@@ -49,6 +49,10 @@ constexpr char kNegationPrefix = '!';
 // "!locked(door)" for "locked(door)".
 std::string negated_leaf_name(std::string_view positive);
 
+// "unknown leaf 'NAME' (...)": what the tree readers say of a name the vocabulary lacks, with the
+// reason when NAME negates a condition the vocabulary has only positively.
+std::string unknown_leaf_message(std::string_view name, const Vocabulary& vocabulary);
+
 // Removes all whitespace: the canonical spelling of a ground name.
 std::string canonical_leaf_name(std::string_view name);
 

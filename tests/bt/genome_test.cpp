@@ -98,6 +98,20 @@ TEST(Genome, ANullaryLeafMayCarryEmptyParentheses) {
   EXPECT_FALSE(parse_genome("s( pick() )", v).ok());
 }
 
+// Only predicates a domain negates have negated conditions: a hand-written "!on(a,b)" in a domain
+// that never negates `on` should say so, not only that the leaf is unknown.
+TEST(Genome, AnUnknownNegationSaysTheDomainNeverNegatesIt) {
+  const Vocabulary v = testing::make_test_vocabulary();
+  const GenomeParse p = parse_genome("s( !on(a,b) pick(a,b) )", v);
+  ASSERT_FALSE(p.ok());
+  const std::string& m = p.errors[0].message;
+  EXPECT_NE(m.find("'!on(a,b)'"), std::string::npos) << m;
+  EXPECT_NE(m.find("never negates 'on'"), std::string::npos) << m;
+  const GenomeParse q = parse_genome("s( !on(a,zz) )", v);
+  ASSERT_FALSE(q.ok());
+  EXPECT_EQ(q.errors[0].message.find("never negates"), std::string::npos) << q.errors[0].message;
+}
+
 TEST(Genome, TokensKeepLeafParenthesesAndOffsets) {
   std::vector<std::size_t> offsets;
   const auto tokens = genome_tokens("s( on(a, b)  p2( x ) )", &offsets);
