@@ -112,7 +112,7 @@ bool JsonReader::read_node(const json& value, const json*& children_out) {
     auto leaf = vocabulary_.find(name);
     if (!leaf) {
       unknown_leaf = name;
-      return fail("/name", "unknown leaf " + shown_token(name) + " (not a ground condition or action of the domain)");
+      return fail("/name", unknown_leaf_message(name, vocabulary_));
     }
     if (leaf->kind != *kind)
       return fail("/type", "'" + name + "' is " + (leaf->kind == NodeKind::Action ? "an action" : "a condition") +

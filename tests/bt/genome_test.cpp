@@ -88,6 +88,30 @@ TEST(Genome, WhitespaceInsideLeafNamesIsIgnored) {
   EXPECT_EQ(to_genome(b.tree, v), "s( on(green,red) )");
 }
 
+// Domains write a nullary literal either way (`hand_empty` or `hand_empty()` in YAML, as BT.CPP
+// XML's compact form has no ports): a tree written by hand may too.
+TEST(Genome, ANullaryLeafMayCarryEmptyParentheses) {
+  const Vocabulary v = testing::make_test_vocabulary();
+  const GenomeParse p = parse_genome("s( hand_empty() pick(a,b) hand_empty ( ) )", v);
+  ASSERT_TRUE(p.ok()) << p.errors[0].message;
+  EXPECT_EQ(to_genome(p.tree, v), "s( hand_empty pick(a,b) hand_empty )");
+  EXPECT_FALSE(parse_genome("s( pick() )", v).ok());
+}
+
+// Only predicates a domain negates have negated conditions: a hand-written "!on(a,b)" in a domain
+// that never negates `on` should say so, not only that the leaf is unknown.
+TEST(Genome, AnUnknownNegationSaysTheDomainNeverNegatesIt) {
+  const Vocabulary v = testing::make_test_vocabulary();
+  const GenomeParse p = parse_genome("s( !on(a,b) pick(a,b) )", v);
+  ASSERT_FALSE(p.ok());
+  const std::string& m = p.errors[0].message;
+  EXPECT_NE(m.find("'!on(a,b)'"), std::string::npos) << m;
+  EXPECT_NE(m.find("never negates 'on'"), std::string::npos) << m;
+  const GenomeParse q = parse_genome("s( !on(a,zz) )", v);
+  ASSERT_FALSE(q.ok());
+  EXPECT_EQ(q.errors[0].message.find("never negates"), std::string::npos) << q.errors[0].message;
+}
+
 TEST(Genome, TokensKeepLeafParenthesesAndOffsets) {
   std::vector<std::size_t> offsets;
   const auto tokens = genome_tokens("s( on(a, b)  p2( x ) )", &offsets);
