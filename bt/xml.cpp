@@ -252,7 +252,7 @@ bool XmlReader::read_leaf(const tinyxml2::XMLElement* e, const std::string& type
   std::optional<Node> leaf = vocabulary_.find(ground);
   if (!leaf && model->ports.empty()) leaf = vocabulary_.find(ground + "()");
   if (!leaf) {
-    fail(e, "unknown leaf " + shown_token(ground) + " (not a ground condition or action of the domain)");
+    fail(e, unknown_leaf_message(ground, vocabulary_));
     error->unknown_leaf = ground;
     return false;
   }
