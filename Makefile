@@ -91,7 +91,7 @@ test-sanitize: deps
 FUZZ_BUILD ?= build-fuzz
 FUZZ_SECONDS ?= 60
 FUZZ_TIMEOUT ?= 10
-FUZZ_TARGETS = fuzz_domain fuzz_genome fuzz_xml fuzz_json
+FUZZ_TARGETS = fuzz_domain fuzz_genome fuzz_xml fuzz_json fuzz_pddl fuzz_trace fuzz_checkpoint
 fuzz:
 	cmake -S . -B $(FUZZ_BUILD) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++-14 \
 	  -DCMAKE_CXX_FLAGS="-fsanitize=fuzzer-no-link,address,undefined" -DBTFORGE_SANITIZE=ON -DBTFORGE_FUZZ=ON \

@@ -5,9 +5,9 @@
 #include <cstdint>
 #include <string>
 
+#include "fuzz/grounding_checks.hpp"
+#include "fuzz/require.hpp"
 #include "model/domain.hpp"
-#include "model/grounding.hpp"
-#include "fuzz/tower3.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   using namespace btforge;
@@ -21,28 +21,6 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   fuzz::require(loaded.domain.has_value() != has_error, "a domain is returned exactly when there is no error");
   if (!loaded.domain) return 0;
 
-  model::GroundLimits limits;
-  limits.max_ground_actions = 2000;
-  model::GroundResult g = model::ground(*loaded.domain, limits);
-  if (!g.grounded) {
-    fuzz::require(!g.diagnostics.empty(), "a refused grounding says why");
-    return 0;
-  }
-  const model::Grounded& grounded = *g.grounded;
-  fuzz::require(grounded.action_count() <= limits.max_ground_actions, "ground actions within the limit");
-  fuzz::require(grounded.literal_names.size() == grounded.literal_count(), "one name per literal");
-  fuzz::require(grounded.vocabulary.conditions().size() == grounded.literal_count(), "conditions == literals");
-  fuzz::require(grounded.vocabulary.actions().size() == grounded.action_count(), "vocabulary actions == actions");
-  for (std::size_t l = 0; l < grounded.literal_count(); ++l)
-    fuzz::require(grounded.find_literal(grounded.literals[l]) == static_cast<model::LiteralId>(l),
-                  "find_literal inverts the literal table");
-  auto in_range = [&](model::LiteralId id) {
-    return id >= 0 && static_cast<std::size_t>(id) < grounded.literal_count();
-  };
-  for (const auto& a : grounded.actions)
-    for (const auto* list : {&a.pre, &a.add, &a.del})
-      for (model::LiteralId id : *list) fuzz::require(in_range(id), "action literal ids in range");
-  for (model::LiteralId id : grounded.init) fuzz::require(in_range(id), "init ids in range");
-  for (model::LiteralId id : grounded.goal) fuzz::require(in_range(id), "goal ids in range");
+  (void)fuzz::ground_and_check(*loaded.domain, fuzz::small_ground_limits());
   return 0;
 }

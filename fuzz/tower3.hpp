@@ -10,6 +10,7 @@
 #include <string_view>
 
 #include "bt/tree_file.hpp"
+#include "fuzz/require.hpp"
 #include "model/domain.hpp"
 #include "model/grounding.hpp"
 
@@ -38,14 +39,6 @@ inline const Tower3& tower3() {
     return t;
   }();
   return *loaded;
-}
-
-// A broken invariant is a finding: abort so libFuzzer saves the input.
-inline void require(bool condition, const char* what) {
-  if (!condition) {
-    std::fprintf(stderr, "fuzz: invariant broken: %s\n", what);
-    std::abort();
-  }
 }
 
 // Every export of an imported tree must work (text view, genome, JSON, DOT, XML): `btforge show`

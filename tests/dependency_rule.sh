@@ -30,7 +30,7 @@ ga:               sim planner model bt io
 ga/mpi:           ga sim planner model bt io
 viewer:           sim/physics sim model bt io
 cli:              viewer ga ga/mpi replan planner sim/physics sim model bt io
-fuzz:             model bt io
+fuzz:             ga sim planner model bt io
 examples:         cli viewer ga ga/mpi replan planner sim/physics sim model bt io
 tests/support:
 tests/common:     model bt io
