@@ -352,8 +352,15 @@ CheckpointLoad load_checkpoint(const std::string& dir) {
     out.error = jpath + ": shorter than the " + std::to_string(state.journal_bytes) + " bytes the checkpoint commits";
     return out;
   }
-  std::size_t line_no = 0;
+  // The hash before any value is read: an edited line is damage, and its values (1e99 where a
+  // count goes) never reach a conversion unless the file was resealed.
   std::uint64_t hash = kJournalHashStart;
+  for (std::size_t start = 0, end; start < lines.size() && (end = lines.find('\n', start)) != std::string::npos;
+       start = end + 1)
+    hash = journal_hash_step(hash, std::string_view(lines.data() + start, end - start));
+  if (hash != state.journal_hash)
+    return damaged(jpath, "its committed lines do not match the checkpoint's checksum (edited or corrupted)");
+  std::size_t line_no = 0;
   try {
     std::size_t start = 0;
     while (start < lines.size()) {
@@ -361,7 +368,6 @@ CheckpointLoad load_checkpoint(const std::string& dir) {
       if (end == std::string::npos) throw std::runtime_error("unterminated last line");
       ++line_no;
       const std::string_view line(lines.data() + start, end - start);
-      hash = journal_hash_step(hash, line);
       auto j = nlohmann::json::parse(line);
       decode_non_finite(j);
       if (j.contains("cache")) {
@@ -376,8 +382,6 @@ CheckpointLoad load_checkpoint(const std::string& dir) {
     out.error = jpath + ":" + std::to_string(line_no) + ": not a valid journal line: " + e.what();
     return out;
   }
-  if (hash != state.journal_hash)
-    return damaged(jpath, "its committed lines do not match the checkpoint's checksum (edited or corrupted)");
   if (state.history.size() != state.journaled_rows) {
     out.error = jpath + ": holds " + std::to_string(state.history.size()) + " generations, the checkpoint says " +
                 std::to_string(state.journaled_rows);

@@ -78,6 +78,24 @@ TEST(CheckpointValidation, AnEditedJournalLineIsDamage) {
   std::filesystem::remove_all(dir);
 }
 
+// The journal's hash is checked before its values are read (tests/fuzz_corpus, fuzz_checkpoint
+// found it): an edit that breaks a line's JSON, or puts 1e99 where a count goes (a float to
+// integer conversion out of range, undefined behaviour), is damage, not a journal line read.
+TEST(CheckpointValidation, AnEditedJournalIsDamageBeforeItsValuesAreRead) {
+  for (const char* edit : {"\"episodes\":1e99,", "\"episodes\":[,"}) {
+    const std::string dir = finished_run("journal_values");
+    std::string text = testing::slurp(dir + "/run.journal");
+    const std::size_t at = text.find("\"episodes\":");
+    ASSERT_NE(at, std::string::npos);
+    text.replace(at, text.find(',', at) + 1 - at, edit);
+    std::ofstream(dir + "/run.journal", std::ios::binary) << text;
+    const std::string message = damage(dir);
+    EXPECT_NE(message.find("run.journal: its committed lines do not match"), std::string::npos)
+        << edit << ": " << message;
+    std::filesystem::remove_all(dir);
+  }
+}
+
 TEST(CheckpointValidation, SealedButWrongValuesAreRefused) {
   struct Case {
     const char* what;
