@@ -1,5 +1,6 @@
 #include "ga/checkpoint.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <filesystem>
@@ -249,6 +250,21 @@ namespace {
 
 // The semantic checks a parsed checkpoint must pass: what the flags and the GA would refuse, and
 // what would crash or silently change the run. Empty when fine.
+// Whether `given` holds an integer wherever `shape` (what btforge writes) does: nlohmann casts a
+// float such as 6e19 or 1e99 to an integer type, undefined behaviour out of range (found by
+// fuzz/fuzz_checkpoint.cpp), so a sealed file's float where a count goes must not reach get<>().
+bool integers_where_integers_go(const nlohmann::json& given, const nlohmann::json& shape) {
+  if (shape.is_number_integer()) return !given.is_number_float();
+  if (shape.is_object() && given.is_object()) {
+    for (auto it = given.begin(); it != given.end(); ++it)
+      if (shape.contains(it.key()) && !integers_where_integers_go(it.value(), shape.at(it.key()))) return false;
+  } else if (shape.is_array() && given.is_array() && !shape.empty()) {
+    for (std::size_t k = 0; k < given.size(); ++k)
+      if (!integers_where_integers_go(given[k], shape[std::min(k, shape.size() - 1)])) return false;
+  }
+  return true;
+}
+
 std::string state_problem(const RunState& s) {
   if (const auto problems = validate(s.config); !problems.empty()) return "config: " + problems.front();
   if (s.generation < 0 || s.generation >= s.config.generations)
@@ -306,6 +322,16 @@ CheckpointLoad load_checkpoint(const std::string& dir) {
         return damaged(path, "no checksum at its end");
       if (text.substr(digits, 16) != hex64(sim::stable_hash(text.substr(0, at) + "}")))
         return damaged(path, "its content does not match its checksum (edited or corrupted)");
+    }
+    {
+      RunState shape;  // optional parts present, so that their numbers have a shape too
+      shape.world = WorldChoice{};
+      shape.baseline = "";
+      const nlohmann::json shape_json = to_json(shape);
+      if (j.is_object())
+        for (auto it = j.begin(); it != j.end(); ++it)
+          if (shape_json.contains(it.key()) && !integers_where_integers_go(it.value(), shape_json.at(it.key())))
+            return damaged(path, "field '" + it.key() + "' does not hold a valid value");
     }
     state = run_state_from_json(j);
     // Every value must be what btforge writes, read back exactly: a float where a count goes, a
@@ -370,6 +396,9 @@ CheckpointLoad load_checkpoint(const std::string& dir) {
       const std::string_view line(lines.data() + start, end - start);
       auto j = nlohmann::json::parse(line);
       decode_non_finite(j);
+      static const nlohmann::json line_shape{{"cache", to_json(CostStats{})},
+                                             {"generation", row_json(GenerationStats{})}};
+      if (!integers_where_integers_go(j, line_shape)) throw std::runtime_error("a count that is not an integer");
       if (j.contains("cache")) {
         const auto& e = j.at("cache");
         state.cache.restore(e.at("genome").get<std::string>(), cost_stats_from_json(e));

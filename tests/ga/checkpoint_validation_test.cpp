@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <functional>
@@ -13,6 +14,7 @@
 #include "ga/evolve.hpp"
 #include "ga_fixture.hpp"
 #include "io/atomic_file.hpp"
+#include "sim/seed.hpp"
 
 namespace btforge::ga {
 namespace {
@@ -94,6 +96,38 @@ TEST(CheckpointValidation, AnEditedJournalIsDamageBeforeItsValuesAreRead) {
         << edit << ": " << message;
     std::filesystem::remove_all(dir);
   }
+}
+
+// A float where a count goes, in a resealed file: nlohmann's cast of 1e99 or 6e19 to an integer
+// is undefined behaviour (fuzz/fuzz_checkpoint.cpp under UBSan), and a journal count of 1e99 or
+// 2.5 was read as some integer and the run resumed.
+TEST(CheckpointValidation, SealedFloatsWhereCountsGoAreRefused) {
+  for (const char* count : {"1e99", "2.5"}) {
+    const std::string dir = finished_run("journal_float");
+    std::string text = testing::slurp(dir + "/run.journal");
+    const std::size_t at = text.find("\"episodes\":") + 11;
+    text.replace(at, text.find(',', at) - at, count);
+    std::ofstream(dir + "/run.journal", std::ios::binary) << text;
+    std::uint64_t hash = kJournalHashStart;
+    for (std::size_t start = 0, end; (end = text.find('\n', start)) != std::string::npos; start = end + 1) {
+      char hex[17];
+      std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(hash));
+      hash = sim::stable_hash(std::string(hex) + text.substr(start, end - start));
+    }
+    char hex[17];
+    std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(hash));
+    reseal(dir, [&](nlohmann::json& j) {
+      j["journal"]["bytes"] = text.size();
+      j["journal"]["hash"] = hex;
+    });
+    const std::string message = damage(dir);
+    EXPECT_NE(message.find("a count that is not an integer"), std::string::npos) << count << ": " << message;
+    std::filesystem::remove_all(dir);
+  }
+  const std::string dir = finished_run("sealed_float");
+  reseal(dir, [](nlohmann::json& j) { j["vocabulary_hash"] = 6.0e19; });
+  EXPECT_NE(damage(dir).find("field 'vocabulary_hash' does not hold a valid value"), std::string::npos);
+  std::filesystem::remove_all(dir);
 }
 
 TEST(CheckpointValidation, SealedButWrongValuesAreRefused) {
