@@ -1,5 +1,6 @@
 #include "ga/checkpoint.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <filesystem>
@@ -249,6 +250,21 @@ namespace {
 
 // The semantic checks a parsed checkpoint must pass: what the flags and the GA would refuse, and
 // what would crash or silently change the run. Empty when fine.
+// Whether `given` holds an integer wherever `shape` (what btforge writes) does: nlohmann casts a
+// float such as 6e19 or 1e99 to an integer type, undefined behaviour out of range (found by
+// fuzz/fuzz_checkpoint.cpp), so a sealed file's float where a count goes must not reach get<>().
+bool integers_where_integers_go(const nlohmann::json& given, const nlohmann::json& shape) {
+  if (shape.is_number_integer()) return !given.is_number_float();
+  if (shape.is_object() && given.is_object()) {
+    for (auto it = given.begin(); it != given.end(); ++it)
+      if (shape.contains(it.key()) && !integers_where_integers_go(it.value(), shape.at(it.key()))) return false;
+  } else if (shape.is_array() && given.is_array() && !shape.empty()) {
+    for (std::size_t k = 0; k < given.size(); ++k)
+      if (!integers_where_integers_go(given[k], shape[std::min(k, shape.size() - 1)])) return false;
+  }
+  return true;
+}
+
 std::string state_problem(const RunState& s) {
   if (const auto problems = validate(s.config); !problems.empty()) return "config: " + problems.front();
   if (s.generation < 0 || s.generation >= s.config.generations)
@@ -307,6 +323,16 @@ CheckpointLoad load_checkpoint(const std::string& dir) {
       if (text.substr(digits, 16) != hex64(sim::stable_hash(text.substr(0, at) + "}")))
         return damaged(path, "its content does not match its checksum (edited or corrupted)");
     }
+    {
+      RunState shape;  // optional parts present, so that their numbers have a shape too
+      shape.world = WorldChoice{};
+      shape.baseline = "";
+      const nlohmann::json shape_json = to_json(shape);
+      if (j.is_object())
+        for (auto it = j.begin(); it != j.end(); ++it)
+          if (shape_json.contains(it.key()) && !integers_where_integers_go(it.value(), shape_json.at(it.key())))
+            return damaged(path, "field '" + it.key() + "' does not hold a valid value");
+    }
     state = run_state_from_json(j);
     // Every value must be what btforge writes, read back exactly: a float where a count goes, a
     // negative count, an unknown name or a missing key all differ in the round trip.
@@ -352,8 +378,15 @@ CheckpointLoad load_checkpoint(const std::string& dir) {
     out.error = jpath + ": shorter than the " + std::to_string(state.journal_bytes) + " bytes the checkpoint commits";
     return out;
   }
-  std::size_t line_no = 0;
+  // The hash before any value is read: an edited line is damage, and its values (1e99 where a
+  // count goes) never reach a conversion unless the file was resealed.
   std::uint64_t hash = kJournalHashStart;
+  for (std::size_t start = 0, end; start < lines.size() && (end = lines.find('\n', start)) != std::string::npos;
+       start = end + 1)
+    hash = journal_hash_step(hash, std::string_view(lines.data() + start, end - start));
+  if (hash != state.journal_hash)
+    return damaged(jpath, "its committed lines do not match the checkpoint's checksum (edited or corrupted)");
+  std::size_t line_no = 0;
   try {
     std::size_t start = 0;
     while (start < lines.size()) {
@@ -361,9 +394,11 @@ CheckpointLoad load_checkpoint(const std::string& dir) {
       if (end == std::string::npos) throw std::runtime_error("unterminated last line");
       ++line_no;
       const std::string_view line(lines.data() + start, end - start);
-      hash = journal_hash_step(hash, line);
       auto j = nlohmann::json::parse(line);
       decode_non_finite(j);
+      static const nlohmann::json line_shape{{"cache", to_json(CostStats{})},
+                                             {"generation", row_json(GenerationStats{})}};
+      if (!integers_where_integers_go(j, line_shape)) throw std::runtime_error("a count that is not an integer");
       if (j.contains("cache")) {
         const auto& e = j.at("cache");
         state.cache.restore(e.at("genome").get<std::string>(), cost_stats_from_json(e));
@@ -376,8 +411,6 @@ CheckpointLoad load_checkpoint(const std::string& dir) {
     out.error = jpath + ":" + std::to_string(line_no) + ": not a valid journal line: " + e.what();
     return out;
   }
-  if (hash != state.journal_hash)
-    return damaged(jpath, "its committed lines do not match the checkpoint's checksum (edited or corrupted)");
   if (state.history.size() != state.journaled_rows) {
     out.error = jpath + ": holds " + std::to_string(state.history.size()) + " generations, the checkpoint says " +
                 std::to_string(state.journaled_rows);
