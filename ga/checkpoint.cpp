@@ -23,11 +23,32 @@ double RunState::cost_of(const std::string& genome) const {
   return s ? s->mean() : std::numeric_limits<double>::infinity();
 }
 
+namespace {
+
+// Nodes of a canonical genome: its tokens except the up-nodes.
+std::size_t genome_nodes(const std::string& genome) {
+  std::size_t nodes = 0;
+  bool in_token = false;
+  for (std::size_t i = 0; i < genome.size(); ++i) {
+    const bool space = genome[i] == ' ';
+    if (!space && !in_token && genome[i] != ')') ++nodes;
+    in_token = !space;
+  }
+  return nodes;
+}
+
+}  // namespace
+
 double RunState::fitness_of(const std::string& genome) const {
   const CostStats* s = cache.find(genome);
   if (!s) return std::numeric_limits<double>::infinity();
-  if (config.objective == Objective::Cost) return s->mean();
-  return 1e12 * (1.0 - s->goal_rate()) + s->mean();
+  // Below the goal the cost counts no nodes (ga/evaluation.cpp); a small weight here keeps
+  // neutral growth from bloating the trees without making it lose every tournament.
+  const double bloat = config.parsimony > 0.0 && s->goals_reached < s->episodes
+                           ? config.parsimony * static_cast<double>(genome_nodes(genome))
+                           : 0.0;
+  if (config.objective == Objective::Cost) return s->mean() + bloat;
+  return 1e12 * (1.0 - s->goal_rate()) + s->mean() + bloat;
 }
 
 void RunState::prune_cache() {

@@ -90,6 +90,10 @@ std::vector<std::string> validate(const GaConfig& c) {
   prob(c.p_delete, "p_delete");
   prob(c.p_control, "p_control");
   prob(c.p_up_node, "p_up_node");
+  prob(c.p_guarded, "p_guarded");
+  prob(c.p_subtree, "p_subtree");
+  prob(c.p_front, "p_front");
+  if (c.p_guarded + c.p_subtree > 1.0) e.push_back("p_guarded + p_subtree must be at most 1");
   if (c.p_add + c.p_delete > 1.0 + 1e-12) e.push_back("p_add + p_delete must not exceed 1");
   if (c.control_nodes.empty()) e.push_back("control_nodes must list at least one control node");
   for (const auto& t : c.control_nodes)
@@ -209,6 +213,16 @@ ConfigParse read_ga_config(const YAML::Node& ga, const std::string& file, GaConf
       as_prob(c.p_control);
     } else if (key == "p_up_node") {
       as_prob(c.p_up_node);
+    } else if (key == "p_guarded") {
+      as_prob(c.p_guarded);
+    } else if (key == "p_subtree") {
+      as_prob(c.p_subtree);
+    } else if (key == "p_front") {
+      as_prob(c.p_front);
+    } else if (key == "parsimony") {
+      as_nonnegative(c.parsimony);
+    } else if (key == "switch_same_kind") {
+      as_bool(c.switch_same_kind);
     } else if (key == "control_nodes") {
       if (!v.IsSequence() || v.size() == 0) {
         error(v, "ga.control_nodes must be a non-empty list such as [s, f]");
@@ -257,7 +271,8 @@ ConfigParse read_ga_config(const YAML::Node& ga, const std::string& file, GaConf
     } else {
       error(kv.first, "unknown ga parameter '" + key +
                           "' (known: population elites crossovers mutations generations start_length min_length p_add "
-                          "p_delete p_control p_up_node control_nodes selection from objective keep_baseline "
+                          "p_delete p_control p_up_node p_guarded p_subtree p_front switch_same_kind parsimony "
+                          "control_nodes selection from objective keep_baseline "
                           "allow_identical attempts episodes max_episodes max_ticks until distance_weight "
                           "cache_generations threads seed)");
     }
@@ -266,6 +281,13 @@ ConfigParse read_ga_config(const YAML::Node& ga, const std::string& file, GaConf
     for (const std::string& m : validate(c)) error(ga, "ga: " + m);
   }
   return out;
+}
+
+GaConfig scratch_operators(GaConfig base) {
+  base.p_guarded = 0.9;
+  base.p_front = 0.9;
+  base.parsimony = 0.01;
+  return base;
 }
 
 ConfigParse read_ga_config(const model::Domain& domain) {
@@ -284,6 +306,11 @@ nlohmann::json to_json(const GaConfig& c) {
       {"p_delete", c.p_delete},
       {"p_control", c.p_control},
       {"p_up_node", c.p_up_node},
+      {"p_guarded", c.p_guarded},
+      {"p_subtree", c.p_subtree},
+      {"p_front", c.p_front},
+      {"switch_same_kind", c.switch_same_kind},
+      {"parsimony", c.parsimony},
       {"control_nodes", c.control_nodes},
       {"selection", to_string(c.selection)},
       {"from", to_string(c.from)},
@@ -314,6 +341,12 @@ GaConfig config_from_json(const nlohmann::json& j) {
   c.p_delete = j.at("p_delete").get<double>();
   c.p_control = j.at("p_control").get<double>();
   c.p_up_node = j.at("p_up_node").get<double>();
+  // Checkpoints made before these operators ran without them.
+  if (j.contains("p_guarded")) c.p_guarded = j.at("p_guarded").get<double>();
+  if (j.contains("p_subtree")) c.p_subtree = j.at("p_subtree").get<double>();
+  if (j.contains("p_front")) c.p_front = j.at("p_front").get<double>();
+  if (j.contains("switch_same_kind")) c.switch_same_kind = j.at("switch_same_kind").get<bool>();
+  if (j.contains("parsimony")) c.parsimony = j.at("parsimony").get<double>();
   c.control_nodes = j.at("control_nodes").get<std::vector<std::string>>();
   if (!parse_selection(j.at("selection").get<std::string>(), c.selection))
     throw nlohmann::json::other_error::create(501, "bad selection", &j);

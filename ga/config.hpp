@@ -51,6 +51,15 @@ struct GaConfig {
   double p_delete = 0.3;   // mutation deletes a gene; switch is the rest
   double p_control = 0.5;  // a new gene is a control node rather than a leaf ("about 50-50")
   double p_up_node = 0.1;  // an added or deleted gene is an up-node `)`
+  // Mutations one step up in the grammar (ga/mutation.hpp), drawn before add / delete / switch:
+  // a guarded action control(c a) inserted anywhere, a subtree replaced by a random one. 0: the
+  // thesis's operators alone.
+  double p_guarded = 0.0;
+  double p_subtree = 0.0;
+  double p_front = 0.0;           // a guarded action becomes the root's first child
+  bool switch_same_kind = false;  // a switched leaf keeps its kind
+  // Selection only (RunState::fitness_of): this much per node of a tree that misses the goal.
+  double parsimony = 0.0;
   std::vector<std::string> control_nodes = {"s", "f"};  // tokens without '(': s f p pM sm fm
   SelectionMethod selection = SelectionMethod::Tournament;
   Seeding from = Seeding::Planner;
@@ -84,6 +93,14 @@ struct GaConfig {
   // the remainder mutations.
   void set_population(int p);
 };
+
+// The operators a random start needs under the action contract (bench/RESULTS.md, "GA from
+// scratch"): nearly every mutation inserts a guarded action control(c a), mostly as the root's
+// first child, and selection prefers the smaller of two trees that miss the goal alike. The
+// thesis's one-gene steps reach a guarded action only through two or three neutral steps in a
+// row, which a population of 100 rarely takes within 200 generations (tower3: 0 of 10). The
+// seeded defaults stay the thesis's: a planner's tree gets cheaper by deletions.
+GaConfig scratch_operators(GaConfig base);
 
 struct ConfigParse {
   GaConfig config;

@@ -101,6 +101,10 @@ class Engine {
     mutation_.p_delete = s_.config.p_delete;
     mutation_.p_control = s_.config.p_control;
     mutation_.p_up_node = s_.config.p_up_node;
+    mutation_.p_guarded = s_.config.p_guarded;
+    mutation_.p_subtree = s_.config.p_subtree;
+    mutation_.p_front = s_.config.p_front;
+    mutation_.switch_same_kind = s_.config.switch_same_kind;
     mutation_.attempts = s_.config.attempts;
     return {};
   }

@@ -37,6 +37,11 @@ bt::Node GeneSet::random_leaf(Rng& rng) const {
 
 bt::Node GeneSet::random_action(Rng& rng) const { return actions[static_cast<std::size_t>(rng.below(actions.size()))]; }
 
+bt::Node GeneSet::random_condition(Rng& rng) const {
+  if (conditions.empty()) return random_leaf(rng);
+  return conditions[static_cast<std::size_t>(rng.below(conditions.size()))];
+}
+
 bt::Node GeneSet::random_control(Rng& rng) const {
   return controls[static_cast<std::size_t>(rng.below(controls.size()))];
 }
@@ -53,6 +58,15 @@ bt::Node GeneSet::other_leaf(const bt::Node& current, Rng& rng) const {
   if (leaf_count() < 2) return current;
   for (;;) {
     bt::Node n = random_leaf(rng);
+    if (!same_leaf(n, current)) return n;
+  }
+}
+
+bt::Node GeneSet::other_leaf_of_kind(const bt::Node& current, Rng& rng) const {
+  const std::vector<bt::Node>& pool = current.kind == bt::NodeKind::Condition ? conditions : actions;
+  if (pool.size() < 2) return current;
+  for (;;) {
+    const bt::Node& n = pool[static_cast<std::size_t>(rng.below(pool.size()))];
     if (!same_leaf(n, current)) return n;
   }
 }

@@ -23,12 +23,17 @@ struct GeneSet {
   // Uniform over all leaves (conditions and actions together), as the thesis draws them.
   bt::Node random_leaf(Rng& rng) const;
   bt::Node random_action(Rng& rng) const;
+  // A condition leaf; a random leaf when the vocabulary has no conditions.
+  bt::Node random_condition(Rng& rng) const;
   bt::Node random_control(Rng& rng) const;
   // A control template other than `current` (same kind and threshold counts as the same);
   // `current` itself when there is no other.
   bt::Node other_control(const bt::Node& current, Rng& rng) const;
   // A leaf other than `current`; `current` when the vocabulary has one leaf.
   bt::Node other_leaf(const bt::Node& current, Rng& rng) const;
+  // A leaf of the same kind (condition or action) other than `current`; `current` when there is
+  // none.
+  bt::Node other_leaf_of_kind(const bt::Node& current, Rng& rng) const;
 };
 
 }  // namespace btforge::ga

@@ -1,6 +1,9 @@
 #include "ga/mutation.hpp"
 
+#include <algorithm>
 #include <vector>
+
+#include "ga/random_genome.hpp"
 
 namespace btforge::ga {
 namespace {
@@ -76,6 +79,8 @@ const char* to_string(MutationKind kind) {
     case MutationKind::SwitchControlType: return "switch_control_type";
     case MutationKind::SwitchLeafToControl: return "switch_leaf_to_control";
     case MutationKind::SwitchControlToLeaf: return "switch_control_to_leaf";
+    case MutationKind::InsertGuardedAction: return "insert_guarded_action";
+    case MutationKind::ReplaceSubtree: return "replace_subtree";
   }
   return "?";
 }
@@ -223,9 +228,60 @@ bool switch_control_to_leaf(Tree& tree, std::int32_t node, Node leaf) {
   return finish(tree, before);
 }
 
+bool insert_guarded_action(Tree& tree, std::int32_t parent, std::int32_t position, Node control, Node condition,
+                           Node action) {
+  if (parent < 0 || parent >= static_cast<std::int32_t>(tree.size()) || !bt::is_control(tree[parent].kind) ||
+      !bt::is_control(control.kind) || !bt::is_leaf(condition.kind) || action.kind != bt::NodeKind::Action)
+    return false;
+  if (position < 0 || position > tree.child_count(parent)) return false;
+  const Tree before = tree;
+  tree.insert_child(
+      parent, position,
+      Tree::make_control(control.kind, {Tree::make_leaf(condition), Tree::make_leaf(action)}, control.threshold));
+  return finish(tree, before);
+}
+
+bool replace_subtree(Tree& tree, std::int32_t node, const Tree& replacement) {
+  if (node <= 0 || node >= static_cast<std::int32_t>(tree.size()) || replacement.empty()) return false;
+  const Tree before = tree;
+  tree.replace_subtree(node, replacement);
+  return finish(tree, before);
+}
+
 namespace {
 
 enum class Op { Add, Delete, Switch };
+
+std::vector<std::int32_t> control_nodes_of(const Tree& t) {
+  std::vector<std::int32_t> out;
+  for (std::int32_t i = 0; i < static_cast<std::int32_t>(t.size()); ++i)
+    if (bt::is_control(t[i].kind)) out.push_back(i);
+  return out;
+}
+
+bool guarded_at_random(Tree& t, const GeneSet& genes, double p_front, Rng& rng) {
+  const std::vector<std::int32_t> controls = control_nodes_of(t);
+  if (controls.empty()) return false;
+  const bool front = p_front > 0.0 && rng.chance(p_front);
+  const std::int32_t parent = front ? 0 : controls[static_cast<std::size_t>(rng.below(controls.size()))];
+  const auto position =
+      front ? 0 : static_cast<std::int32_t>(rng.below(static_cast<std::uint64_t>(t.child_count(parent)) + 1));
+  const Node control = genes.random_control(rng);
+  const Node condition = genes.random_condition(rng);
+  return insert_guarded_action(t, parent, position, control, condition, genes.random_action(rng));
+}
+
+Tree random_subtree(const GeneSet& genes, int max_length, Rng& rng) {
+  const int length = 1 + static_cast<int>(rng.below(static_cast<std::uint64_t>(std::max(1, max_length))));
+  if (length == 1) return Tree::make_leaf(genes.random_leaf(rng));
+  return random_genome(genes, {length, 0.5, 1000}, rng);
+}
+
+bool subtree_at_random(Tree& t, const GeneSet& genes, int max_length, Rng& rng) {
+  if (t.size() < 2) return false;
+  const auto node = static_cast<std::int32_t>(1 + rng.below(t.size() - 1));
+  return replace_subtree(t, node, random_subtree(genes, max_length, rng));
+}
 
 // Applies operation `op` at genome token `tok` with freshly drawn genes. Returns the kind tried,
 // or nullopt when nothing applies at that token.
@@ -295,7 +351,8 @@ std::optional<MutationKind> apply_at(Tree& t, Op op, const Token& tok, const Gen
         if (!switch_leaf_to_control(t, i, genes.random_control(rng), extra)) return std::nullopt;
         return MutationKind::SwitchLeafToControl;
       }
-      if (!switch_leaf(t, i, genes.other_leaf(t[i], rng))) return std::nullopt;
+      const Node other = s.switch_same_kind ? genes.other_leaf_of_kind(t[i], rng) : genes.other_leaf(t[i], rng);
+      if (!switch_leaf(t, i, other)) return std::nullopt;
       return MutationKind::SwitchLeaf;
     }
   }
@@ -310,12 +367,22 @@ Mutant mutate(const Tree& parent, const GeneSet& genes, const MutationSettings& 
   out.tree = parent;
   if (parent.empty()) return out;
   const std::vector<Token> tokens = tokens_of(parent);
+  const double p_grammar = settings.p_guarded + settings.p_subtree;
   for (int attempt = 0; attempt < settings.attempts; ++attempt) {
-    const double r = rng.uniform();
-    const Op op = r < settings.p_delete ? Op::Delete : (r < settings.p_delete + settings.p_add ? Op::Add : Op::Switch);
-    const Token tok = tokens[static_cast<std::size_t>(rng.below(tokens.size()))];
     Tree candidate = parent;
-    const auto kind = apply_at(candidate, op, tok, genes, settings, rng);
+    std::optional<MutationKind> kind;
+    const double g = p_grammar > 0.0 ? rng.uniform() : 1.0;
+    if (g < settings.p_guarded) {
+      if (guarded_at_random(candidate, genes, settings.p_front, rng)) kind = MutationKind::InsertGuardedAction;
+    } else if (g < p_grammar) {
+      if (subtree_at_random(candidate, genes, settings.subtree_length, rng)) kind = MutationKind::ReplaceSubtree;
+    } else {
+      const double r = rng.uniform();
+      const Op op =
+          r < settings.p_delete ? Op::Delete : (r < settings.p_delete + settings.p_add ? Op::Add : Op::Switch);
+      const Token tok = tokens[static_cast<std::size_t>(rng.below(tokens.size()))];
+      kind = apply_at(candidate, op, tok, genes, settings, rng);
+    }
     if (!kind) continue;
     if (accept && !accept(candidate)) continue;
     out.tree = std::move(candidate);
@@ -358,6 +425,13 @@ std::optional<Tree> mutate_kind(const Tree& parent, MutationKind kind, const Gen
               t[i].kind == bt::NodeKind::Condition ? genes.random_action(rng) : genes.random_leaf(rng));
         break;
       case MutationKind::SwitchControlToLeaf: applied = switch_control_to_leaf(t, i, genes.random_leaf(rng)); break;
+      case MutationKind::InsertGuardedAction:
+        if (bt::is_control(t[i].kind))
+          applied =
+              insert_guarded_action(t, i, static_cast<std::int32_t>(rng.below(t.child_count(i) + 1)),
+                                    genes.random_control(rng), genes.random_condition(rng), genes.random_action(rng));
+        break;
+      case MutationKind::ReplaceSubtree: applied = replace_subtree(t, i, random_subtree(genes, 4, rng)); break;
     }
     if (applied) return t;
   }

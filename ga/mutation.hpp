@@ -27,8 +27,12 @@ enum class MutationKind {
   SwitchControlType,         // a control node becomes another kind (always for the root)
   SwitchLeafToControl,       // a leaf becomes a control node over itself and a new leaf
   SwitchControlToLeaf,       // a control node becomes a leaf; its children move to its parent
+  // One step up in the grammar (MutationSettings::p_guarded, p_subtree): a whole sub-behaviour
+  // at once, where the thesis's one-gene steps need two or three neutral steps in a row.
+  InsertGuardedAction,  // control(c a): a random condition and a random action, anywhere
+  ReplaceSubtree,       // a subtree (not the root) becomes a small random one
 };
-constexpr int kMutationKinds = 11;
+constexpr int kMutationKinds = 13;
 const char* to_string(MutationKind kind);
 
 // Each returns true when it applied (the tree changed and is valid), false when the kind does not
@@ -54,12 +58,30 @@ bool switch_control_type(bt::Tree& tree, std::int32_t node, bt::Node control);
 bool switch_leaf_to_control(bt::Tree& tree, std::int32_t node, bt::Node control, bt::Node new_leaf);
 // Not the root.
 bool switch_control_to_leaf(bt::Tree& tree, std::int32_t node, bt::Node leaf);
+// control(condition action) as child `position` of control node `parent`. Nothing of the action's
+// declared preconditions or effects is used: the pair is drawn from the genes alone.
+bool insert_guarded_action(bt::Tree& tree, std::int32_t parent, std::int32_t position, bt::Node control,
+                           bt::Node condition, bt::Node action);
+// Not the root.
+bool replace_subtree(bt::Tree& tree, std::int32_t node, const bt::Tree& replacement);
 
 struct MutationSettings {
   double p_add = 0.4;
   double p_delete = 0.3;
   double p_control = 0.5;  // a new gene is a control node (else a leaf)
   double p_up_node = 0.1;  // an added/deleted gene is an up-node
+  // Drawn before the thesis's add / delete / switch (which share the rest): a guarded action
+  // inserted, a subtree replaced by a random one of 1 to subtree_length nodes. Both 0 draw
+  // nothing, so a run with them off is the thesis's, draw for draw.
+  double p_guarded = 0.0;
+  double p_subtree = 0.0;
+  int subtree_length = 4;
+  // A guarded action becomes the root's first child with this probability (else a child of a
+  // random control node at a random position): a Fallback root tries it before everything else,
+  // so that is where a new behaviour takes over from the one that ended the episode.
+  double p_front = 0.0;
+  // A switched leaf keeps its kind (a condition stays a condition, an action an action).
+  bool switch_same_kind = false;
   int attempts = 100;
 };
 

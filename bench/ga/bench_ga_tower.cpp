@@ -140,6 +140,9 @@ int main(int argc, char** argv) {
   int start_length = ga::GaConfig{}.start_length;
   double p_control = ga::GaConfig{}.p_control, p_add = ga::GaConfig{}.p_add, p_delete = ga::GaConfig{}.p_delete;
   std::string selection = "tournament";
+  double p_guarded = ga::GaConfig{}.p_guarded, p_subtree = ga::GaConfig{}.p_subtree;
+  bool same_kind = ga::GaConfig{}.switch_same_kind;
+  double parsimony = ga::GaConfig{}.parsimony, p_front = ga::GaConfig{}.p_front;
   app.add_option("--domain", domain_path);
   app.add_option("--runs", runs);
   app.add_option("--generations", generations);
@@ -158,6 +161,14 @@ int main(int argc, char** argv) {
   app.add_option("--p-add", p_add, "GaConfig::p_add");
   app.add_option("--p-delete", p_delete, "GaConfig::p_delete");
   app.add_option("--selection", selection, "tournament or elitist");
+  app.add_option("--p-guarded", p_guarded, "GaConfig::p_guarded");
+  app.add_option("--p-subtree", p_subtree, "GaConfig::p_subtree");
+  app.add_flag("--same-kind", same_kind, "GaConfig::switch_same_kind");
+  app.add_option("--parsimony", parsimony, "GaConfig::parsimony");
+  app.add_option("--p-front", p_front, "GaConfig::p_front");
+  int crossovers = -1;
+  app.add_option("--crossovers", crossovers,
+                 "crossover offspring per generation (the rest of P after the elites mutates)");
   CLI11_PARSE(app, argc, argv);
 
   auto loaded = model::load_domain_file(domain_path);
@@ -197,6 +208,10 @@ int main(int argc, char** argv) {
   problem.planner_tree = seed;
   ga::GaConfig config;
   config.set_population(population);
+  if (crossovers >= 0) {
+    config.mutations += config.crossovers - crossovers;
+    config.crossovers = crossovers;
+  }
   config.generations = generations;
   config.threads = threads;
   config.episodes = episodes;
@@ -205,6 +220,11 @@ int main(int argc, char** argv) {
   config.p_control = p_control;
   config.p_add = p_add;
   config.p_delete = p_delete;
+  config.p_guarded = p_guarded;
+  config.p_subtree = p_subtree;
+  config.switch_same_kind = same_kind;
+  config.parsimony = parsimony;
+  config.p_front = p_front;
   if (!ga::parse_selection(selection, config.selection)) {
     std::cerr << "--selection: tournament or elitist\n";
     return 2;

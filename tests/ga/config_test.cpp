@@ -30,6 +30,11 @@ TEST(GaConfig, ReadsEveryKey) {
   p_delete: 0.25
   p_control: 0.4
   p_up_node: 0.2
+  p_guarded: 0.3
+  p_subtree: 0.1
+  p_front: 0.6
+  switch_same_kind: true
+  parsimony: 0.01
   control_nodes: [s, f, p2, "sm("]
   selection: elitist
   from: mixed
@@ -49,6 +54,11 @@ TEST(GaConfig, ReadsEveryKey) {
   EXPECT_EQ(c.start_length, 7);
   EXPECT_EQ(c.min_length, 3);
   EXPECT_DOUBLE_EQ(c.p_delete, 0.25);
+  EXPECT_DOUBLE_EQ(c.p_guarded, 0.3);
+  EXPECT_DOUBLE_EQ(c.p_subtree, 0.1);
+  EXPECT_DOUBLE_EQ(c.p_front, 0.6);
+  EXPECT_TRUE(c.switch_same_kind);
+  EXPECT_DOUBLE_EQ(c.parsimony, 0.01);
   EXPECT_EQ(c.control_nodes, (std::vector<std::string>{"s", "f", "p2", "sm"}));
   EXPECT_EQ(c.selection, SelectionMethod::Elitist);
   EXPECT_EQ(c.from, Seeding::Mixed);
@@ -59,6 +69,27 @@ TEST(GaConfig, ReadsEveryKey) {
   // JSON round trip (checkpoints store the configuration).
   const GaConfig back = config_from_json(to_json(c));
   EXPECT_EQ(to_json(back), to_json(c));
+}
+
+TEST(GaConfig, GrammarOperatorsShareOneProbability) {
+  GaConfig c;
+  c.p_guarded = 0.7;
+  c.p_subtree = 0.4;
+  EXPECT_FALSE(validate(c).empty()) << "p_guarded + p_subtree above 1 leaves nothing to draw";
+  c.p_subtree = 0.3;
+  EXPECT_TRUE(validate(c).empty());
+}
+
+TEST(GaConfig, CheckpointsWithoutTheGrammarOperatorsRunWithout) {
+  GaConfig c;
+  c.p_guarded = 0.8;
+  c.parsimony = 0.01;
+  nlohmann::json j = to_json(c);
+  for (const char* key : {"p_guarded", "p_subtree", "p_front", "switch_same_kind", "parsimony"}) j.erase(key);
+  const GaConfig back = config_from_json(j);
+  EXPECT_EQ(back.p_guarded, 0.0);
+  EXPECT_EQ(back.parsimony, 0.0);
+  EXPECT_FALSE(back.switch_same_kind);
 }
 
 TEST(GaConfig, PopulationSplitsTheThesisWay) {

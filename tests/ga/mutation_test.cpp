@@ -170,6 +170,69 @@ TEST_F(MutationTest, DeletingAChildClampsAParallelThreshold) {
   EXPECT_EQ(text(), "s( p1( place(red,target) ) pick(red,table) )");
 }
 
+TEST_F(MutationTest, InsertGuardedActionPutsThePairWhereAsked) {
+  ASSERT_TRUE(insert_guarded_action(t, 0, 0, Node::control(NodeKind::Sequence), tower().leaf("pressed(green)"),
+                                    tower().leaf("pick(blue,table)")));
+  expect_valid();
+  EXPECT_EQ(text(),
+            "s( s( pressed(green) pick(blue,table) ) f( on(red,target) place(red,target) ) pick(red,table) "
+            "press(green,red) )");
+  EXPECT_FALSE(insert_guarded_action(t, 3, 0, Node::control(NodeKind::Sequence), tower().leaf("hand_empty"),
+                                     tower().leaf("pick(red,table)")))
+      << "a leaf has no children";
+  EXPECT_FALSE(insert_guarded_action(t, 0, 0, Node::control(NodeKind::Sequence), tower().leaf("hand_empty"),
+                                     tower().leaf("hand_empty")))
+      << "the second child is an action";
+}
+
+TEST_F(MutationTest, ReplaceSubtreeSplicesAnyTreeButNotAtTheRoot) {
+  ASSERT_TRUE(replace_subtree(t, 1, tower().tree("f( holding(red) place(red,target) )")));
+  expect_valid();
+  EXPECT_EQ(text(), "s( f( holding(red) place(red,target) ) pick(red,table) press(green,red) )");
+  ASSERT_TRUE(replace_subtree(t, 1, bt::Tree::make_leaf(tower().leaf("hand_empty"))));
+  EXPECT_EQ(text(), "s( hand_empty pick(red,table) press(green,red) )");
+  EXPECT_FALSE(replace_subtree(t, 0, tower().tree("f( holding(red) )")));
+}
+
+TEST_F(MutationTest, SameKindSwitchKeepsConditionsAndActions) {
+  Rng rng(5);
+  const GeneSet genes = tower().genes();
+  MutationSettings only_switch;
+  only_switch.p_add = 0.0;
+  only_switch.p_delete = 0.0;
+  only_switch.p_control = 0.0;
+  only_switch.switch_same_kind = true;
+  const bt::Tree two = tower().tree("f( on(red,target) pick(red,table) )");
+  int leaf_switches = 0;
+  for (int k = 0; k < 300; ++k) {
+    const Mutant m = mutate(two, genes, only_switch, rng);
+    ASSERT_TRUE(m.ok);
+    if (m.kind != MutationKind::SwitchLeaf) continue;
+    ++leaf_switches;
+    EXPECT_EQ(m.tree[1].kind, NodeKind::Condition) << tower().text(m.tree);
+    EXPECT_EQ(m.tree[2].kind, NodeKind::Action) << tower().text(m.tree);
+  }
+  EXPECT_GT(leaf_switches, 100);
+}
+
+TEST_F(MutationTest, FrontPutsTheGuardedActionFirst) {
+  Rng rng(8);
+  const GeneSet genes = tower().genes();
+  MutationSettings s;
+  s.p_guarded = 1.0;
+  s.p_front = 1.0;
+  const bt::Tree flat = tower().tree("f( place(red,target) pick(red,table) )");
+  for (int k = 0; k < 100; ++k) {
+    const Mutant m = mutate(flat, genes, s, rng);
+    ASSERT_TRUE(m.ok);
+    ASSERT_EQ(m.kind, MutationKind::InsertGuardedAction);
+    ASSERT_EQ(m.tree.size(), 6u);
+    EXPECT_TRUE(bt::is_control(m.tree[1].kind)) << tower().text(m.tree);
+    EXPECT_EQ(m.tree[2].kind, NodeKind::Condition) << tower().text(m.tree);
+    EXPECT_EQ(m.tree[3].kind, NodeKind::Action) << tower().text(m.tree);
+  }
+}
+
 TEST_F(MutationTest, MutateKindAppliesExactlyThatKind) {
   Rng rng(3);
   const GeneSet genes = tower().genes();
@@ -192,9 +255,13 @@ TEST_F(MutationTest, ThousandsOfMutationsAreValidAndNew) {
   const GeneSet genes = tower().genes({"s", "f", "p", "p2", "sm", "fm"});
   std::map<MutationKind, int> seen;
   bt::Tree current = tower().solution();
+  MutationSettings settings;
+  settings.p_guarded = 0.1;
+  settings.p_subtree = 0.1;
+  settings.p_front = 0.5;
   for (int k = 0; k < 20000; ++k) {
     if (k % 200 == 0) current = random_genome(genes, {2 + static_cast<int>(rng.below(15)), 0.5, 1000}, rng);
-    const Mutant m = mutate(current, genes, MutationSettings{}, rng);
+    const Mutant m = mutate(current, genes, settings, rng);
     ASSERT_TRUE(m.ok);
     ASSERT_EQ(m.tree.structure_error(), "") << tower().text(current) << " --" << to_string(m.kind) << "--> ?";
     ASSERT_NE(m.tree, current);
