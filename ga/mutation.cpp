@@ -259,6 +259,19 @@ std::vector<std::int32_t> control_nodes_of(const Tree& t) {
   return out;
 }
 
+// The pair's control alternates with its parent's, as behaviour trees nest them: under a
+// Fallback a Sequence s(c a) (a runs only where c holds), under a Sequence a Fallback f(c a) (a
+// runs until c holds). A pair of the parent's own kind would merge into it (s(x s(c a)) is
+// s(x c a)), so drawing it would waste half of the draws. Random when the genes have no other.
+Node alternate_control(const Node& parent, const GeneSet& genes, Rng& rng) {
+  const bt::NodeKind want = parent.kind == bt::NodeKind::Fallback || parent.kind == bt::NodeKind::FallbackMemory
+                                ? bt::NodeKind::Sequence
+                                : bt::NodeKind::Fallback;
+  for (const Node& c : genes.controls)
+    if (c.kind == want) return c;
+  return genes.random_control(rng);
+}
+
 bool guarded_at_random(Tree& t, const GeneSet& genes, double p_front, Rng& rng) {
   const std::vector<std::int32_t> controls = control_nodes_of(t);
   if (controls.empty()) return false;
@@ -266,7 +279,7 @@ bool guarded_at_random(Tree& t, const GeneSet& genes, double p_front, Rng& rng) 
   const std::int32_t parent = front ? 0 : controls[static_cast<std::size_t>(rng.below(controls.size()))];
   const auto position =
       front ? 0 : static_cast<std::int32_t>(rng.below(static_cast<std::uint64_t>(t.child_count(parent)) + 1));
-  const Node control = genes.random_control(rng);
+  const Node control = alternate_control(t[parent], genes, rng);
   const Node condition = genes.random_condition(rng);
   return insert_guarded_action(t, parent, position, control, condition, genes.random_action(rng));
 }

@@ -6,6 +6,7 @@
 //
 //   bench_ga_table [--domain domains/tower3.yaml] [--runs 10] [--generations 200]
 //                  [--physics-runs 2 --physics-generations 10 --physics-population 16]
+//                  [--physics-from scratch|seeded|both]
 //                  [--transfer] [--out DIR]
 //
 // Prints Markdown (bench/RESULTS.md, "GA: the thesis's experiment table"). With --out, DIR gets
@@ -158,12 +159,15 @@ int main(int argc, char** argv) {
   int runs = 10, generations = 200;
   int physics_runs = 2, physics_generations = 10, physics_population = 16;
   bool transfer = false;
+  std::string physics_from = "both";
   app.add_option("--domain", domain_path);
   app.add_option("--runs", runs, "seeds per symbolic row (1..N)");
   app.add_option("--generations", generations);
   app.add_option("--physics-runs", physics_runs, "seeds of the physics rows (0: none)");
   app.add_option("--physics-generations", physics_generations);
   app.add_option("--physics-population", physics_population);
+  app.add_option("--physics-from", physics_from, "scratch, seeded or both: the physics rows to run")
+      ->check(CLI::IsMember({"scratch", "seeded", "both"}));
   app.add_flag("--transfer", transfer, "run every symbolic scratch winner once in clean physics");
   app.add_option("--out", out_dir, "curves.csv, curves.gp and curves.png here");
   CLI11_PARSE(app, argc, argv);
@@ -218,7 +222,8 @@ int main(int argc, char** argv) {
   if (physics_runs > 0) {
     const Row row{"P" + std::to_string(physics_population), physics_population, false};
     for (bool from_scratch : {true, false})
-      outcomes.push_back(run_row(physics, row, from_scratch, physics_generations, physics_runs, "physics"));
+      if (physics_from == "both" || (physics_from == "scratch") == from_scratch)
+        outcomes.push_back(run_row(physics, row, from_scratch, physics_generations, physics_runs, "physics"));
   }
 
   std::printf(

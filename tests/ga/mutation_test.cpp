@@ -233,6 +233,23 @@ TEST_F(MutationTest, FrontPutsTheGuardedActionFirst) {
   }
 }
 
+TEST_F(MutationTest, GuardedActionAlternatesWithItsParent) {
+  Rng rng(12);
+  const GeneSet genes = tower().genes();
+  MutationSettings s;
+  s.p_guarded = 1.0;
+  s.p_front = 1.0;
+  for (const char* root : {"f( place(red,target) pick(red,table) )", "s( place(red,target) pick(red,table) )"}) {
+    const bt::Tree parent = tower().tree(root);
+    const NodeKind want = parent[0].kind == NodeKind::Fallback ? NodeKind::Sequence : NodeKind::Fallback;
+    for (int k = 0; k < 50; ++k) {
+      const Mutant m = mutate(parent, genes, s, rng);
+      ASSERT_TRUE(m.ok);
+      EXPECT_EQ(m.tree[1].kind, want) << tower().text(m.tree);
+    }
+  }
+}
+
 TEST_F(MutationTest, MutateKindAppliesExactlyThatKind) {
   Rng rng(3);
   const GeneSet genes = tower().genes();
