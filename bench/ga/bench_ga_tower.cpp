@@ -4,6 +4,7 @@
 //
 //   bench_ga_tower [--domain domains/tower3.yaml] [--runs 10] [--generations 200] [--population 16]
 //                  [--threads 1] [--seed-tree FILE] [--failure P --episodes K] [--out DIR]
+//                  [--thesis-operators] [--p-guarded P --p-front P --parsimony W --crossovers N]
 //
 // Prints a Markdown report on stdout (bench/RESULTS.md, "GA", is made from it).
 #include <algorithm>
@@ -167,6 +168,9 @@ int main(int argc, char** argv) {
   app.add_option("--parsimony", parsimony, "GaConfig::parsimony");
   app.add_option("--p-front", p_front, "GaConfig::p_front");
   int crossovers = -1;
+  bool thesis_operators = false;
+  app.add_flag("--thesis-operators", thesis_operators,
+               "unseeded runs with the thesis's operators alone (default: ga::scratch_operators)");
   app.add_option("--crossovers", crossovers,
                  "crossover offspring per generation (the rest of P after the elites mutates)");
   CLI11_PARSE(app, argc, argv);
@@ -310,9 +314,16 @@ int main(int argc, char** argv) {
                 best_run.result.best_cost, best_run.result.best_genome.c_str());
   }
   if (!rate_only && runs > 0) {
-    // Unseeded.
-    config.from = ga::Seeding::Random;
-    const auto unseeded = runs_of(problem, config, runs);
+    // Unseeded: with the scratch operators (ga::scratch_operators), unless told otherwise.
+    ga::GaConfig from_scratch = thesis_operators ? config : ga::scratch_operators(config);
+    if (app.count("--p-guarded")) from_scratch.p_guarded = p_guarded;
+    if (app.count("--p-front")) from_scratch.p_front = p_front;
+    if (app.count("--parsimony")) from_scratch.parsimony = parsimony;
+    from_scratch.from = ga::Seeding::Random;
+    std::printf("\nunseeded operators: p_guarded %.2f, p_front %.2f, p_subtree %.2f, parsimony %.3f%s\n",
+                from_scratch.p_guarded, from_scratch.p_front, from_scratch.p_subtree, from_scratch.parsimony,
+                from_scratch.switch_same_kind ? ", same-kind switch" : "");
+    const auto unseeded = runs_of(problem, from_scratch, runs);
     int solved = 0;
     double u_total = 0;
     std::printf(
