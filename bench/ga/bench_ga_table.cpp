@@ -104,6 +104,10 @@ Outcome run_row(const ga::Problem& problem, const Row& row, bool scratch, int ge
       continue;
     }
     const bool goal = r.best_stats.episodes > 0 && r.best_stats.goals_reached == r.best_stats.episodes;
+    // One line per run on stderr: a long physics row shows how far it got.
+    std::fprintf(stderr, "%s %s seed %d: best cost %.2f, goal %s, %llu evaluations, CPU %.1f s\n", world.c_str(),
+                 o.label.c_str(), k, r.best_cost, goal ? "yes" : "no",
+                 static_cast<unsigned long long>(r.counters.evaluations), cpu_now() - c0);
     o.solved += goal;
     if (goal) o.winners.push_back(r.best);
     costs.push_back(r.best_cost);
@@ -126,7 +130,12 @@ void write_plot(const std::string& dir, const std::vector<Outcome>& rows) {
   {
     std::ofstream csv(dir + "/curves.csv");
     csv << "generation";
-    for (const auto& r : rows) csv << "," << quoted(r.world + ": " + r.label);
+    // gnuplot splits a header at every separator, quoted or not: no commas in the titles.
+    for (const auto& r : rows) {
+      std::string title = r.world + ": " + r.label;
+      std::replace(title.begin(), title.end(), ',', ' ');
+      csv << "," << quoted(title);
+    }
     csv << "\n";
     for (std::size_t g = 0; g < longest; ++g) {
       csv << g;
