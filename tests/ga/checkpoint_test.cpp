@@ -103,6 +103,28 @@ TEST(Checkpoint, StopAndResumeEqualsAnUninterruptedRun) {
   std::filesystem::remove_all(parts);
 }
 
+TEST(Checkpoint, AScratchRunResumesAsAnUninterruptedOneOnAnyThreadCount) {
+  // The grammar operators and the parsimony of selection are part of the checkpointed config.
+  const Problem p = tower().problem();
+  GaConfig c = scratch_operators({});
+  c.from = Seeding::Random;
+  c.set_population(20);
+  c.generations = 25;
+  c.threads = 1;
+  c.seed = 5;
+  const EvolveResult reference = evolve(p, c);
+  ASSERT_EQ(reference.status, EvolveStatus::Finished) << reference.message;
+  const std::string parts = temp_dir("scratch_parts");
+  const EvolveResult first = stopped_after(9, p, c, parts);
+  ASSERT_EQ(first.status, EvolveStatus::Interrupted);
+  ResumeOverrides threads2;
+  threads2.threads = 2;
+  const EvolveResult resumed = resume(p, parts, {}, threads2);
+  ASSERT_EQ(resumed.status, EvolveStatus::Finished) << resumed.message;
+  testing::expect_same_run(reference, resumed);
+  std::filesystem::remove_all(parts);
+}
+
 TEST(Checkpoint, CancelledMidGenerationResumesFromTheLastCompleteOne) {
   const Problem p = tower().problem(0.2);
   const GaConfig c = disturbed_config(20);

@@ -169,6 +169,23 @@ TEST(Evolve, SameSeedSameRunOtherSeedOtherRun) {
   EXPECT_NE(a.history.back().mean, d.history.back().mean);
 }
 
+TEST(Evolve, TheScratchOperatorsBuildTheTowerFromRandomTrees) {
+  // Under the action contract the thesis's operators alone reach tower3's goal from random trees
+  // in 0 of 10 runs at this budget (bench/RESULTS.md, "GA from scratch"); seed 1 with the
+  // scratch operators reaches it.
+  Problem p = tower().problem();
+  p.planner_tree.reset();
+  GaConfig c = scratch_operators({});
+  c.from = Seeding::Random;
+  c.set_population(100);
+  c.generations = 200;
+  c.threads = 1;
+  c.seed = 1;
+  const EvolveResult r = evolve(p, c);
+  ASSERT_EQ(r.status, EvolveStatus::Finished) << r.message;
+  EXPECT_EQ(r.best_stats.goals_reached, r.best_stats.episodes) << r.best_genome;
+}
+
 TEST(Evolve, RandomSeedingNeedsNoPlanner) {
   Problem p = tower().problem();
   p.planner_tree.reset();
