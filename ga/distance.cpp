@@ -18,12 +18,23 @@ class RelaxedPlanDistance final : public GoalDistance {
     for (model::LiteralId g : *order_) next_.emplace_back(grounded, std::vector<model::LiteralId>{g});
   }
 
-  Distance operator()(const sim::EpisodeWorld& world, const sim::EpisodeResult& result) override {
+  Distance operator()(sim::EpisodeWorld& world, const sim::EpisodeResult& result) override {
     Distance d;
     if (result.unmet_goals.empty()) return d;
-    const auto* symbolic = dynamic_cast<const sim::SymbolicWorld*>(&world);
-    if (!symbolic) return d;
-    const model::State& state = symbolic->state();
+    const sim::SymbolicWorld* symbolic = world.symbolic();
+    if (!symbolic && result.outcome == sim::Outcome::Error) {
+      // A faulted world's conditions mean nothing; it must not look closer than one that acted.
+      d.relaxed_plan = static_cast<double>(grounded_.actions.size());
+      return d;
+    }
+    if (!symbolic) {
+      observed_.resize(grounded_.literals.size());
+      observed_.reset();
+      // Condition leaves are literal ids (bt/vocabulary.hpp).
+      for (std::size_t i = 0; i < grounded_.literals.size(); ++i)
+        if (world.evaluate(static_cast<bt::LeafId>(i))) observed_.set(i);
+    }
+    const model::State& state = symbolic ? symbolic->state() : observed_;
     std::size_t next = order_->size();
     for (std::size_t i = 0; i < order_->size(); ++i) {
       const bool holds = state.test(static_cast<std::size_t>((*order_)[i]));
@@ -45,6 +56,7 @@ class RelaxedPlanDistance final : public GoalDistance {
   // first brick of the tower); to the next goal of the order they fall with every plan step.
   std::vector<planner::RelaxedHeuristic> next_;
   std::vector<std::uint64_t> words_;
+  model::State observed_;  // the final state of a world without a symbolic one
 };
 
 }  // namespace

@@ -25,19 +25,22 @@ struct Distance {
 class GoalDistance {
  public:
   virtual ~GoalDistance() = default;
-  // Called once per episode, after sim::run_episode, on the thread that ran it.
-  virtual Distance operator()(const sim::EpisodeWorld& world, const sim::EpisodeResult& result) = 0;
+  // Called once per episode, after sim::run_episode, on the thread that ran it (which may ask
+  // the world's conditions).
+  virtual Distance operator()(sim::EpisodeWorld& world, const sim::EpisodeResult& result) = 0;
 };
 
 // Builds one measure per evaluation thread (measures keep scratch space and are not shared).
 using DistanceFactory = std::function<std::unique_ptr<GoalDistance>()>;
 
-// In the symbolic world (sim::SymbolicWorld), a goal agenda's progress: the goal literals out of
-// PA-BT's goal order (planner/goal_order.hpp, from init) and the number of actions of FF's
-// relaxed plan (planner/relaxed.hpp) from the final state to the first unmet goal literal of that
-// order (the number of ground actions for a literal the relaxation proves unreachable). In any other world nothing: the
-// physics world's cost already measures the bricks' pose error (EpisodeResult::goal_error_mm). `grounded` must outlive
-// the factory and its measures.
+// A goal agenda's progress: the goal literals out of PA-BT's goal order (planner/goal_order.hpp,
+// from init) and the number of actions of FF's relaxed plan (planner/relaxed.hpp) from the final
+// state to the first unmet goal literal of that order (the number of ground actions for a literal
+// the relaxation proves unreachable). The final state is the symbolic world's own
+// (EpisodeWorld::symbolic), or in any other world what its conditions say (the physics world's
+// geometric tests, which agree with the symbolic world by the action contract): the bricks' pose
+// error alone does not see a brick picked up or pressed. An episode that ended in a fault is
+// measured as far as the relaxation can be. `grounded` must outlive the factory and its measures.
 DistanceFactory relaxed_plan_distance(const model::Grounded& grounded);
 
 }  // namespace btforge::ga

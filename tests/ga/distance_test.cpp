@@ -36,6 +36,32 @@ double weighted(const model::State& state) {
   return 100.0 * (static_cast<double>(world.unmet_goals().size()) + d.out_of_order_goals) + 10.0 * d.relaxed_plan;
 }
 
+// A world that keeps its state to itself, as the physics world does: the measure asks its
+// conditions.
+class OpaqueWorld : public sim::SymbolicWorld {
+ public:
+  using SymbolicWorld::SymbolicWorld;
+  const SymbolicWorld* symbolic() const override { return nullptr; }
+};
+
+TEST(Distance, AWorldWithoutASymbolicStateIsMeasuredByItsConditions) {
+  model::State s = model::initial_state(tower().grounded);
+  for (const char* step : {"", "pick(red,table)", "place(red,target)", "pick(green,table)"}) {
+    if (*step) model::apply(tower().grounded, leaf(step), s);
+    OpaqueWorld world(tower().grounded);
+    world.set_state(s);
+    sim::EpisodeResult result;
+    world.report(result);
+    const Distance opaque = (*relaxed_plan_distance(tower().grounded)())(world, result);
+    EXPECT_EQ(opaque.relaxed_plan, distance_of(s).relaxed_plan) << step;
+    EXPECT_EQ(opaque.out_of_order_goals, distance_of(s).out_of_order_goals) << step;
+    result.outcome = sim::Outcome::Error;
+    EXPECT_EQ((*relaxed_plan_distance(tower().grounded)())(world, result).relaxed_plan,
+              static_cast<double>(tower().grounded.actions.size()))
+        << "a fault is as far as it gets";
+  }
+}
+
 TEST(Distance, FallsWithEveryStepOfThePlanAndIsZeroAtTheGoal) {
   const model::Grounded& g = tower().grounded;
   model::State s = model::initial_state(g);
