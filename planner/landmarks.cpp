@@ -102,6 +102,16 @@ LandmarkGraph::LandmarkGraph(const model::Grounded& g, const std::vector<model::
   }
   // Orderings into init-true landmarks would make them unreachable-looking: a landmark true in
   // init is accepted at once, so it keeps no parents (backchaining gave it none).
+  weight_.assign(facts_.size(), 1);
+  for (std::size_t i = 0; i < facts_.size(); ++i) {
+    int least = -1;
+    for (model::ActionId a : g.achievers[static_cast<std::size_t>(facts_[i])])
+      if (use(static_cast<std::size_t>(a))) {
+        const int c = std::clamp(g.actions[static_cast<std::size_t>(a)].cost, 0, 1 << 18);
+        least = least < 0 ? c : std::min(least, c);
+      }
+    if (least >= 0) weight_[i] = least + 1;
+  }
   children_.resize(facts_.size());
   for (std::size_t i = 0; i < facts_.size(); ++i)
     for (std::int32_t p : parents_[i]) children_[static_cast<std::size_t>(p)].push_back(static_cast<std::int32_t>(i));
@@ -132,9 +142,10 @@ bool LandmarkGraph::required_again(std::size_t i, const std::uint64_t* accepted,
 }
 
 int LandmarkGraph::count(const std::uint64_t* accepted, const std::uint64_t* state) const {
+  // Landmarks stop a little past kMaxLandmarks, each weight at most 2^18 + 1: no overflow.
   int h = 0;
   for (std::size_t i = 0; i < facts_.size(); ++i)
-    if (!bit(accepted, i) || required_again(i, accepted, state)) ++h;
+    if (!bit(accepted, i) || required_again(i, accepted, state)) h += costed_ ? weight_[i] : 1;
   return h;
 }
 

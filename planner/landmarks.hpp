@@ -39,7 +39,9 @@ class LandmarkGraph {
   void initial(const std::uint64_t* state, std::uint64_t* accepted) const;
   // The accepted set of `state`, reached from a state whose accepted set is `from`.
   void progress(const std::uint64_t* from, const std::uint64_t* state, std::uint64_t* accepted) const;
-  // LAMA's landmark count of `state` with accepted set `accepted`.
+  // LAMA's landmark count of `state` with accepted set `accepted`: each landmark counts 1, or
+  // with use_action_costs the least cost + 1 of its achievers (LAMA's landmark sum, plusone).
+  void use_action_costs(bool on) { costed_ = on; }
   int count(const std::uint64_t* accepted, const std::uint64_t* state) const;
   // The actions among `applicable` that make true a landmark that is needed next: not accepted
   // with every parent accepted, or accepted and required again.
@@ -55,6 +57,8 @@ class LandmarkGraph {
   std::vector<std::vector<std::int32_t>> parents_, children_;
   std::vector<std::uint8_t> goal_;
   std::vector<std::int32_t> index_;  // literal -> landmark, -1
+  std::vector<int> weight_;          // landmark -> least cost + 1 of its usable achievers
+  bool costed_ = false;
 };
 
 }  // namespace btforge::planner

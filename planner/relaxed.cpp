@@ -9,7 +9,23 @@ namespace {
 bool bit(const std::uint64_t* s, model::LiteralId l) {
   return (s[static_cast<std::size_t>(l) >> 6] >> (static_cast<std::size_t>(l) & 63)) & 1U;
 }
+// Sums of action costs (IPC costs reach 10^5 and more) stop short of kInfinite, which means a
+// dead end.
+int saturated_add(int a, int b) {
+  constexpr int kCap = RelaxedHeuristic::kInfinite - 1;
+  return a >= kCap - b ? kCap : a + b;
+}
 }  // namespace
+
+void RelaxedHeuristic::use_action_costs(bool on) {
+  costed_ = on;
+  if (!on || !step_cost_.empty()) return;
+  step_cost_.resize(actions_.size());
+  for (std::size_t k = 0; k < actions_.size(); ++k) {
+    const int c = g_.actions[static_cast<std::size_t>(actions_[k])].cost;
+    step_cost_[k] = std::clamp(c, 0, kInfinite / 2) + 1;
+  }
+}
 
 RelaxedHeuristic::RelaxedHeuristic(const model::Grounded& grounded, std::vector<model::LiteralId> goal,
                                    const std::vector<char>& usable)
@@ -59,7 +75,9 @@ int RelaxedHeuristic::explore(const std::uint64_t* state, bool use_max) {
     std::push_heap(heap_.begin(), heap_.end(), std::greater<>());
   };
   const auto fire = [&](std::int32_t k) {
-    const int c = act_cost_[static_cast<std::size_t>(k)] + 1;
+    const int c = use_max
+                      ? act_cost_[static_cast<std::size_t>(k)] + 1
+                      : saturated_add(act_cost_[static_cast<std::size_t>(k)], step_cost(static_cast<std::size_t>(k)));
     for (model::LiteralId q : g_.actions[static_cast<std::size_t>(actions_[static_cast<std::size_t>(k)])].add)
       push(q, c, k);
   };
@@ -82,7 +100,7 @@ int RelaxedHeuristic::explore(const std::uint64_t* state, bool use_max) {
     work_ += needed_by_[static_cast<std::size_t>(l)].size();
     for (std::int32_t k : needed_by_[static_cast<std::size_t>(l)]) {
       int& ac = act_cost_[static_cast<std::size_t>(k)];
-      ac = use_max ? std::max(ac, c) : ac + c;
+      ac = use_max ? std::max(ac, c) : saturated_add(ac, c);
       if (--unsat_[static_cast<std::size_t>(k)] == 0) fire(k);
     }
   }
@@ -93,7 +111,7 @@ int RelaxedHeuristic::explore(const std::uint64_t* state, bool use_max) {
     const int c = lit_cost_[static_cast<std::size_t>(l)];
     if (c == kInfinite) total = kInfinite;
     if (total == kInfinite) continue;
-    total = use_max ? std::max(total, c) : total + c;
+    total = use_max ? std::max(total, c) : saturated_add(total, c);
   }
   return total;
 }
@@ -109,13 +127,15 @@ int RelaxedHeuristic::ff(const std::uint64_t* state, std::vector<model::ActionId
   work_ += plan_mark_.size() / 4;
   stack_.assign(goal_.begin(), goal_.end());
   int h = 0;
+  plan_actions_ = 0;
   while (!stack_.empty()) {
     const model::LiteralId l = stack_.back();
     stack_.pop_back();
     const std::int32_t k = supporter_[static_cast<std::size_t>(l)];
     if (k < 0 || plan_mark_[static_cast<std::size_t>(k)]) continue;  // holds now, or counted
     plan_mark_[static_cast<std::size_t>(k)] = 1;
-    ++h;
+    h = saturated_add(h, step_cost(static_cast<std::size_t>(k)));
+    ++plan_actions_;
     const auto& a = g_.actions[static_cast<std::size_t>(actions_[static_cast<std::size_t>(k)])];
     bool applicable = true;
     for (model::LiteralId p : a.pre) {

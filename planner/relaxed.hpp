@@ -1,7 +1,8 @@
 #pragma once
 // Delete-relaxation heuristics for the complete search (planner/search): h_add with an FF-style
 // relaxed plan (Hoffmann and Nebel 2001) and its helpful actions, and the admissible h_max
-// (Bonet and Geffner 2001). Unit action costs. States are packed bit words, one bit per ground
+// (Bonet and Geffner 2001). Unit action costs, or for FF each action's cost + 1
+// (use_action_costs: LAMA's plusone, so zero-cost actions still count). States are packed bit words, one bit per ground
 // literal (planner/search.hpp's PackedState layout).
 #include <cstdint>
 #include <limits>
@@ -23,6 +24,12 @@ class RelaxedHeuristic {
   // kInfinite when some goal literal is unreachable even ignoring deletes (a proved dead end).
   // When `helpful` is given, fills it with the relaxed plan's actions applicable in `state`.
   int ff(const std::uint64_t* state, std::vector<model::ActionId>* helpful = nullptr);
+  // With `on` (and a task with costs), h_add and ff weigh each action by its cost + 1, so the
+  // relaxed plan and its helpful actions favour cheap actions; ff is then the relaxed plan's
+  // cost, saturated below kInfinite. hmax and lmcut stay in steps (admissible on length).
+  void use_action_costs(bool on);
+  // The number of actions in the relaxed plan of the last ff call (its value without costs).
+  int plan_actions() const { return plan_actions_; }
   // The cost of the most expensive goal literal with max-propagation: never more than the
   // length of the shortest plan (admissible), kInfinite on a proved dead end.
   int hmax(const std::uint64_t* state);
@@ -43,6 +50,7 @@ class RelaxedHeuristic {
   // Dijkstra over literals; `use_max` picks max over preconditions instead of sum. Returns the
   // goal cost (sum or max), kInfinite when a goal literal is not reached.
   int explore(const std::uint64_t* state, bool use_max);
+  int step_cost(std::size_t k) const { return costed_ ? step_cost_[k] : 1; }
 
   const model::Grounded& g_;
   std::vector<model::LiteralId> goal_;
@@ -56,6 +64,9 @@ class RelaxedHeuristic {
   std::vector<std::vector<std::int32_t>> adders_;  // literal -> indices into actions_
   std::vector<model::LiteralId> stack_;
   std::uint64_t work_ = 0;
+  std::vector<int> step_cost_;  // actions_ index -> cost + 1, when costed_
+  bool costed_ = false;
+  int plan_actions_ = 0;
 };
 
 }  // namespace btforge::planner

@@ -236,9 +236,12 @@ SearchResult greedy_search(const Problem& problem, const SearchLimits& limits, c
   };
   // Lazy (deferred) evaluation: an entry is (parent, action), queued under the parent's values,
   // and the state it leads to is made and evaluated only when popped.
-  const std::optional<LandmarkGraph> lm =
+  std::optional<LandmarkGraph> lm =
       options.landmarks ? std::optional<LandmarkGraph>(std::in_place, sp.g, problem.goal, sp.table.get(0), usable)
                         : std::nullopt;
+  const bool costed = options.costs && has_action_costs(sp.g);
+  h.use_action_costs(costed);
+  if (lm && costed) lm->use_action_costs(true);
   const std::size_t lw = lm ? lm->words() : 0;
   std::vector<std::uint64_t> accepted(lw);  // state id -> its accepted landmarks, lw words each
   if (lm) lm->initial(sp.table.get(0), accepted.data());
@@ -277,11 +280,14 @@ SearchResult greedy_search(const Problem& problem, const SearchLimits& limits, c
       for (model::ActionId a : helpful) is_preferred[static_cast<std::size_t>(a)] = 1;
       for (model::ActionId a : lm_helpful) is_preferred[static_cast<std::size_t>(a)] = 1;
     }
-    const std::int64_t type = (static_cast<std::int64_t>(value) << 32) | depth[static_cast<std::size_t>(id)];
+    // Keyed by the relaxed plan's length, which is FF's value without costs: with costs the
+    // values spread over a range too wide for a bucket (or a literal table) each.
+    const int steps = costed ? h.plan_actions() : value;
+    const std::int64_t type = (static_cast<std::int64_t>(steps) << 32) | depth[static_cast<std::size_t>(id)];
     std::vector<std::uint8_t>* novel = nullptr;
     if (q_novel >= 0) {
-      if (seen.size() <= static_cast<std::size_t>(value)) seen.resize(static_cast<std::size_t>(value) + 1);
-      novel = &seen[static_cast<std::size_t>(value)];
+      if (seen.size() <= static_cast<std::size_t>(steps)) seen.resize(static_cast<std::size_t>(steps) + 1);
+      novel = &seen[static_cast<std::size_t>(steps)];
       if (novel->empty()) novel->assign(sp.g.literal_count(), 0);
       for (std::size_t w = 0; w < sp.table.words(); ++w)
         for (std::uint64_t bits = state[w]; bits != 0; bits &= bits - 1)
@@ -357,6 +363,7 @@ SearchResult best_first(const Problem& problem, const SearchLimits& limits, cons
   std::vector<int> h_of;
   std::vector<std::uint8_t> closed{0};
   std::vector<model::ActionId> successors;
+  h.use_action_costs(costs && use_ff);
   const auto heuristic = [&](const std::uint64_t* state) { return use_ff ? h.ff(state) : h.hmax(state); };
   const int h0 = heuristic(sp.table.get(0));
   ++r.evaluated;

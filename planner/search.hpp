@@ -60,6 +60,12 @@ struct GreedyOptions {
   bool type_based = true;  // a type-based queue on (h_FF, depth) (planner/open_list.hpp)
   bool novelty = true;     // a queue of successors that make a literal true first at their FF value
   int boost = 1000;        // preferred queues' head start after a heuristic improves
+  // Where the task has action costs (has_action_costs): FF and the landmark count weigh each
+  // action by its cost + 1 (LAMA's plusone), so the plan found is cheap, not just short. Off by
+  // default, as in LAMA-first: cost-aware greedy search solves fewer tasks in a budget
+  // (transport, elevators), so planner/solve runs it as a quality pass after the unit one.
+  // The type-based and novelty queues keep the relaxed plan's length as their key.
+  bool costs = false;
   std::uint64_t seed = 0;  // the type-based queue's random choices
 };
 
@@ -73,7 +79,7 @@ SearchResult astar_search(const Problem& problem, const SearchLimits& limits, co
 // than greedy search's (the quality pass of planner/solve). `below`: only plans shorter than it
 // are looked for (paths that cannot beat it are pruned; exhausting them gives GaveUp).
 // With `costs` (and a task with action costs, has_action_costs) g is the plan's cost and `below`
-// a cost: the search minimises cost, FF still guiding it in steps.
+// a cost: the search minimises cost, FF counting cost + 1 per action.
 SearchResult weighted_astar_search(const Problem& problem, const SearchLimits& limits, int weight,
                                    const std::vector<char>& usable = {},
                                    std::size_t below = std::numeric_limits<std::size_t>::max(), bool costs = false);

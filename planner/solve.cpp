@@ -270,6 +270,18 @@ Result solve(const Analysis& analysis, const SolveOptions& options) {
   }
   if (s.outcome == SearchOutcome::Found) {
     offer(s.plan, search_method);
+    if (costs && !greedy.costs) {
+      // The unit search's plan is short; the cost-aware one, on what budget is left, is
+      // often cheaper (woodworking, parcprinter, barman) and gives weighted A* a lower bound.
+      GreedyOptions costed = greedy;
+      costed.costs = true;
+      SearchLimits half = budget_left();  // the other half is weighted A*'s
+      half.max_work /= 2;
+      const SearchResult c = greedy_search(p, half, costed, usable);
+      account(c);
+      ++searches;
+      if (c.outcome == SearchOutcome::Found) offer(c.plan, "search-gbfs-ff-costs");
+    }
     // Anytime improvement (LAMA's restarts): weighted A* with falling weights, each looking
     // only for plans shorter than the best so far and, when PA-BT has a tree, short enough to
     // replace it.

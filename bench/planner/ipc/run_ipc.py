@@ -40,8 +40,8 @@ STRIPS230 = [("gripper", 20), ("logistics00", 24), ("miconic", 20), ("depot", 15
 COSTS = ["elevators-sat08-strips", "parcprinter-08-strips", "woodworking-sat08-strips",
          "scanalyzer-08-strips", "sokoban-sat08-strips", "transport-sat08-strips",
          "pegsol-08-strips", "openstacks-sat08-strips", "barman-sat11-strips",
-         "floortile-sat11-strips", "nomystery-sat11-strips", "parking-sat11-strips",
-         "tidybot-sat11-strips", "visitall-sat11-strips"]
+         "floortile-sat11-strips", "nomystery-sat11-strips", "parking-sat11-strips"
+         ]
 
 
 def natural_key(name):

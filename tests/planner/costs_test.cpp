@@ -1,0 +1,106 @@
+// Action costs in the complete search (planner/search, planner/relaxed, planner/landmarks):
+// with GreedyOptions::costs the greedy search's heuristics count cost + 1 per action where the
+// task has action costs, as LAMA's do, so its plan is the cheap one, not the short one; weighted
+// A* counts costs in g and h.
+#include <gtest/gtest.h>
+
+#include "planner/relaxed.hpp"
+#include "planner/search.hpp"
+#include "planner/solve.hpp"
+#include "planner_fixture.hpp"
+
+namespace btforge::planner {
+namespace {
+
+// Two roads from s to t: the express one is 2 moves of cost 10, the country one 4 moves of cost
+// 1. Only at(t) is a landmark, so at s the choice is FF's alone (its helpful action).
+std::string roads_yaml(bool costs) {
+  const std::string express = costs ? "    cost: 10\n" : "";
+  const std::string country = costs ? "    cost: 1\n" : "";
+  return R"(domain: roads
+types:
+  place: [s, e1, c1, c2, c3, t]
+predicates:
+  at: [place]
+  express: [place, place]
+  country: [place, place]
+actions:
+  drive:
+    params: {x: place, y: place}
+    pre: [at(x), express(x, y)]
+    add: [at(y)]
+    del: [at(x)]
+)" + express +
+         R"(  walk:
+    params: {x: place, y: place}
+    pre: [at(x), country(x, y)]
+    add: [at(y)]
+    del: [at(x)]
+)" + country +
+         R"(init: [at(s), express(s, e1), express(e1, t), country(s, c1), country(c1, c2), country(c2, c3),
+  country(c3, t)]
+goal: [at(t)]
+)";
+}
+
+std::vector<std::uint64_t> packed_init(const Problem& p) {
+  std::vector<std::uint64_t> w((p.grounded->literal_count() + 63) / 64, 0);
+  for (std::size_t l = 0; l < p.init.size(); ++l)
+    if (p.init.test(l)) w[l >> 6] |= std::uint64_t{1} << (l & 63);
+  return w;
+}
+
+TEST(SearchCosts, GreedySearchFindsTheCheaperLongerPlan) {
+  const auto l = testing::load_text(roads_yaml(true));
+  ASSERT_TRUE(l.ok()) << l.errors;
+  ASSERT_TRUE(has_action_costs(*l.grounded));
+  GreedyOptions costed;
+  costed.costs = true;
+  const SearchResult r = greedy_search(l.problem(), {}, costed);
+  ASSERT_EQ(r.outcome, SearchOutcome::Found) << r.reason;
+  EXPECT_EQ(r.plan.size(), 4u);
+  EXPECT_EQ(plan_cost(*l.grounded, r.plan), 4u);
+
+  // Without costs in the heuristics (the default, LAMA-first's) the same search takes the
+  // short, dear road: the task tells the two apart.
+  const SearchResult u = greedy_search(l.problem(), {}, GreedyOptions{});
+  ASSERT_EQ(u.outcome, SearchOutcome::Found) << u.reason;
+  EXPECT_EQ(u.plan.size(), 2u);
+  EXPECT_EQ(plan_cost(*l.grounded, u.plan), 20u);
+}
+
+TEST(SearchCosts, UnitTasksSearchAsBefore) {
+  const auto l = testing::load_text(roads_yaml(false));
+  ASSERT_TRUE(l.ok()) << l.errors;
+  ASSERT_FALSE(has_action_costs(*l.grounded));
+  GreedyOptions costed;
+  costed.costs = true;
+  const SearchResult r = greedy_search(l.problem(), {}, costed);
+  ASSERT_EQ(r.outcome, SearchOutcome::Found) << r.reason;
+  EXPECT_EQ(r.plan.size(), 2u);
+}
+
+TEST(SearchCosts, CostAwareFfCountsCostPlusOne) {
+  const auto l = testing::load_text(roads_yaml(true));
+  ASSERT_TRUE(l.ok()) << l.errors;
+  const Problem p = l.problem();
+  const auto init = packed_init(p);
+  RelaxedHeuristic h(*l.grounded, p.goal);
+  EXPECT_EQ(h.ff(init.data()), 2);  // unit: the express road's two moves
+  h.use_action_costs(true);
+  EXPECT_EQ(h.ff(init.data()), 8);  // four country moves at 1 + 1
+  EXPECT_EQ(h.plan_actions(), 4);
+  EXPECT_EQ(h.hmax(init.data()), 2);  // the admissible bounds stay in steps
+}
+
+TEST(SearchCosts, SolveReturnsTheCheaperLongerPlan) {
+  const auto l = testing::load_text(roads_yaml(true));
+  ASSERT_TRUE(l.ok()) << l.errors;
+  const Result r = solve(l.problem());
+  ASSERT_EQ(r.status, Status::Solved) << r.reason;
+  const auto plan = executed_plan(l.problem(), r.tree);
+  EXPECT_EQ(plan_cost(*l.grounded, plan), 4u);
+}
+
+}  // namespace
+}  // namespace btforge::planner
