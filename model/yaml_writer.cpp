@@ -115,6 +115,11 @@ std::string to_yaml(const Domain& d, const std::string& header) {
     out << "    del:";
     write_list(out, "      ", del);
     if (a.duration_declared || a.duration_ticks != 1) out << "    duration: " << a.duration_ticks << '\n';
+    // Every action's cost, 1 included: one `cost:` is what tells the reader the task has costs.
+    if (d.action_costs && a.cost.function < 0) out << "    cost: " << a.cost.constant << '\n';
+    if (d.action_costs && a.cost.function >= 0)
+      out << "    # cost: " << d.functions[static_cast<std::size_t>(a.cost.function)].name
+          << " of its terms, which YAML cannot say (a constant only); here it costs 1\n";
   }
   std::vector<std::string> init, goal;
   for (const Atom& atom : d.init) init.push_back(atom_text(d, atom));

@@ -4,6 +4,8 @@
 // A* counts costs in g and h.
 #include <gtest/gtest.h>
 
+#include "model/pddl_reader.hpp"
+#include "model/yaml_writer.hpp"
 #include "planner/relaxed.hpp"
 #include "planner/search.hpp"
 #include "planner/solve.hpp"
@@ -100,6 +102,46 @@ TEST(SearchCosts, SolveReturnsTheCheaperLongerPlan) {
   ASSERT_EQ(r.status, Status::Solved) << r.reason;
   const auto plan = executed_plan(l.problem(), r.tree);
   EXPECT_EQ(plan_cost(*l.grounded, plan), 4u);
+}
+
+// `convert` (model/yaml_writer) keeps constant action costs: the YAML it writes grounds to the
+// same actions at the same costs, and still asks plans to minimise them.
+TEST(ConvertCosts, YamlKeepsConstantActionCosts) {
+  const char* domain = R"((define (domain roads)
+  (:requirements :strips :typing :action-costs)
+  (:types place)
+  (:predicates (at ?p - place) (express ?a ?b - place) (country ?a ?b - place))
+  (:functions (total-cost) - number)
+  (:action drive :parameters (?x ?y - place)
+    :precondition (and (at ?x) (express ?x ?y))
+    :effect (and (at ?y) (not (at ?x)) (increase (total-cost) 10)))
+  (:action walk :parameters (?x ?y - place)
+    :precondition (and (at ?x) (country ?x ?y))
+    :effect (and (at ?y) (not (at ?x)) (increase (total-cost) 1))))
+)";
+  const char* problem = R"((define (problem p) (:domain roads)
+  (:objects s e1 c1 t - place)
+  (:init (at s) (express s e1) (express e1 t) (country s c1) (country c1 t))
+  (:goal (at t))
+  (:metric minimize (total-cost)))
+)";
+  const auto pddl = testing::from_load(model::load_pddl_text(domain, "d.pddl", problem, "p.pddl"));
+  ASSERT_TRUE(pddl.ok()) << pddl.errors;
+  ASSERT_TRUE(has_action_costs(*pddl.grounded));
+  const std::string yaml = model::to_yaml(*pddl.domain, "converted");
+  EXPECT_NE(yaml.find("cost: 10"), std::string::npos) << yaml;
+  const auto back = testing::load_text(yaml, "converted.yaml");
+  ASSERT_TRUE(back.ok()) << back.errors << yaml;
+  ASSERT_TRUE(has_action_costs(*back.grounded));
+  ASSERT_EQ(back.grounded->action_count(), pddl.grounded->action_count());
+  for (std::size_t a = 0; a < pddl.grounded->action_count(); ++a) {
+    EXPECT_EQ(back.grounded->actions[a].cost, pddl.grounded->actions[a].cost) << a;
+    EXPECT_EQ(back.grounded->actions[a].pre, pddl.grounded->actions[a].pre) << a;
+  }
+  // The cheaper plan (walk twice, cost 2) from either file.
+  const Result r = solve(back.problem());
+  ASSERT_EQ(r.status, Status::Solved) << r.reason;
+  EXPECT_EQ(plan_cost(*back.grounded, executed_plan(back.problem(), r.tree)), 2u);
 }
 
 }  // namespace
