@@ -126,6 +126,18 @@ def run_fd(args, domain, problem, work):
     return row
 
 
+def parse_cell(text):
+    if text in ("", None):
+        return None
+    if text in ("True", "False"):
+        return text == "True"
+    try:
+        number = float(text)
+    except ValueError:
+        return text
+    return int(number) if number.is_integer() and "." not in text else number
+
+
 def median(values):
     values = [v for v in values if v is not None]
     return statistics.median(values) if values else None
@@ -195,7 +207,7 @@ def instances(args):
 def main():
     ap = argparse.ArgumentParser(description=__doc__,
                                  formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("--btforge", required=True)
+    ap.add_argument("--btforge")
     ap.add_argument("--root", default="/work/ipc", help="the extracted benchmarks")
     ap.add_argument("--suite", choices=["strips230", "costs", "first", "domains"],
                     default="domains")
@@ -207,7 +219,21 @@ def main():
     ap.add_argument("--csv", help="write one row per instance here")
     ap.add_argument("--extra", action="append", default=[],
                     help="an extra argument for btforge plan (repeatable)")
+    ap.add_argument("--table", nargs="+", metavar="CSV",
+                    help="only print the table of earlier runs' CSV files (a later file's row "
+                         "replaces an earlier one of the same instance)")
     args = ap.parse_args()
+    if args.table:
+        merged = {}
+        for path in args.table:
+            with open(path) as f:
+                for r in csv.DictReader(f):
+                    merged[(r["domain"], r["problem"])] = {k: parse_cell(v) for k, v in r.items()}
+        rows = list(merged.values())
+        print(table(rows, any("fd_cpu" in r and r["fd_cpu"] is not None for r in rows)))
+        return 0
+    if not args.btforge:
+        ap.error("--btforge is required")
     if args.suite == "domains" and not args.domains:
         ap.error("--domains is required with --suite domains")
 

@@ -23,7 +23,8 @@ class PddlError(Exception):
 
 def tokenize(text):
     text = re.sub(r";[^\n]*", " ", text)
-    return re.findall(r"\(|\)|[^\s()]+", text.lower())
+    # A variable starts a token of its own: zenotravel writes (aircraft?a).
+    return re.findall(r"\(|\)|\?[^\s()?]*|[^\s()?]+", text.lower())
 
 
 def parse_sexp(text):
