@@ -48,7 +48,7 @@ tests/cli:        cli viewer ga ga/mpi replan planner sim/physics sim model bt i
 bench:            sim model bt io tests/support
 bench/planner:    planner model bt io tests/support
 bench/grounding:  model bt io tests/support
-bench/ga:         ga sim planner model bt io tests/support
+bench/ga:         ga sim/physics sim planner model bt io tests/support
 bench/physics:    sim/physics replan planner sim model bt io tests/support
 bench/conformance: sim/physics ga sim planner model bt io tests/support
 EOF
