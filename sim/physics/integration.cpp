@@ -4,6 +4,7 @@
 // the tick loop (physics_world.cpp) and from every edit of the scene (skill_host.cpp,
 // sleeping.cpp, disturbances.cpp).
 #include <algorithm>
+#include <cmath>
 #include <exception>
 #include <utility>
 #include <vector>
@@ -17,9 +18,9 @@ using SimTK::State;
 
 namespace {
 
-constexpr double kMaxBrickSpeed = 5.0;    // m/s: faster is a numerical failure
-constexpr double kMaxBrickSpin = 1000.0;  // rad/s
-constexpr double kSpeedSlack = 0.1;       // m/s: speed-gain slack before a step is redone
+constexpr double kMaxBrickSpeed = 5.0;         // m/s: faster is a numerical failure
+constexpr double kMaxBrickSpin = 1000.0;       // rad/s
+constexpr double kEnergySlackHeight = 1.0e-3;  // m: energy gain, as a fall of the free bricks, before a step is redone
 
 }  // namespace
 
@@ -60,25 +61,31 @@ std::string PhysicsWorld::Impl::numerical_failure() const {
   return {};
 }
 
-// Integrates to `until`. Where contacts switch on and off the penalty force is not smooth, and
-// a large implicit step across such a switch can pump energy in (a brick let go at rest
-// leaps up). Only gravity speeds up a free brick here, so a brick that gained more speed than
-// gravity can give is a failed step: redo the interval from its start in fast_step chunks.
+// Integrates to `until`. Where contacts switch on and off the penalty force is not smooth (the
+// face of least overlap changes, and the force with it, when a brick tips over an edge), and
+// such a switch can pump energy in: a brick let go at rest leaps up, a brick tipping over a
+// tower's edge at 3 cm/s flew off at 1 m/s and 100 rad/s. Contact only dissipates, so free
+// bricks that gained mechanical energy (kinetic, spin included, plus gravitational) over an
+// interval mark a failed step: redo the interval from its start in fast_step chunks.
 void PhysicsWorld::Impl::step_dynamics(double until) {
   const double t0 = now();
-  const double v0 = free_brick_speed();
+  const double e0 = free_brick_energy(state());
   // Time and Y suffice to redo the interval (locks and SceneControl do not change in it); a
   // whole State copy costs as much as several realizations and this runs every 2 ms chunk.
   const SimTK::Vector saved_y = state().getY();
   bool suspicious = false;
   try {
     if (!step_to(until)) return;
-    suspicious = !numerical_failure().empty() || free_brick_speed() - v0 > 9.81 * (until - t0) + kSpeedSlack;
+    suspicious = !numerical_failure().empty() || free_brick_energy(state()) > e0 + energy_slack();
   } catch (const std::exception&) {
     suspicious = true;  // retried below; a second exception ends the episode
   }
   if (!suspicious) return;
-  // Redo in fast_step chunks; if that is still suspect, once more in chunks a quarter as long.
+  // Redo in fast_step chunks, and after a blow-up once more in chunks a quarter as long (a
+  // stiff contact needs them). A chunk that still gains energy is a contact switch the stepper
+  // cannot resolve (smaller chunks did not help, and tripled the cost): its gain is taken out,
+  // each brick with more energy than at the chunk's start slowed to that (a safety net: it kept
+  // a 6 g brick from being thrown across the table by a pile-up among 12 bricks).
   for (const double chunk : {scene.config().integrator.fast_step, scene.config().integrator.fast_step / 4}) {
     ++stats.retried_steps;
     State s = state();
@@ -88,38 +95,62 @@ void PhysicsWorld::Impl::step_dynamics(double until) {
     bool ok = true;
     while (ok && now() < until - 1e-12) {
       const double t = now();
-      const double v = free_brick_speed();
+      const double e = free_brick_energy(state());
+      const SimTK::Vector y = state().getY();
       if (!step_to(std::min(until, t + chunk))) return;
-      ok = numerical_failure().empty() && free_brick_speed() - v <= 9.81 * (now() - t) + kSpeedSlack;
+      ok = numerical_failure().empty();
+      if (ok && free_brick_energy(state()) > e + energy_slack()) remove_gained_energy(t, y);
     }
     if (ok) return;
   }
-  // Still failing. A blow-up is the caller's to report; otherwise the energy a contact switch
-  // pumped in is taken out again: a brick faster (or spinning faster) than gravity could have
-  // made it since t0 is slowed to that (a safety net: it kept a 6 g brick from being thrown
-  // across the table by a pile-up among 12 bricks).
-  if (numerical_failure().empty()) remove_gained_speed(t0, saved_y);
+  // Still blowing up: the caller reports it.
 }
 
-// A brick's speed measure: its centre's speed plus its rim's speed from spinning.
-double PhysicsWorld::Impl::brick_speed(std::size_t i, const State& st) const {
+// Kinetic energy (translation and spin) plus m g z of brick i.
+double PhysicsWorld::Impl::brick_energy(std::size_t i, const State& st) const {
   const auto& b = scene.brick(i);
-  return b.getBodyOriginVelocity(st).norm() +
-         b.getBodyAngularVelocity(st).norm() * scene.half_size(static_cast<int>(i)).norm();
+  const double m = scene.config().bricks[i].mass;
+  const SimTK::Vec3 h = scene.half_size(static_cast<int>(i));
+  const SimTK::Vec3 w = ~b.getBodyRotation(st) * b.getBodyAngularVelocity(st);  // in the brick's axes
+  const double spin = m / 3.0 *
+                      ((h[1] * h[1] + h[2] * h[2]) * w[0] * w[0] + (h[0] * h[0] + h[2] * h[2]) * w[1] * w[1] +
+                       (h[0] * h[0] + h[1] * h[1]) * w[2] * w[2]);
+  return 0.5 * m * b.getBodyOriginVelocity(st).normSqr() + 0.5 * spin + m * 9.81 * b.getBodyOriginLocation(st)[2];
 }
 
-void PhysicsWorld::Impl::remove_gained_speed(double t0, const SimTK::Vector& y0) {
+// Of the free bricks (awake, neither held nor pushed: the gripper does work on those).
+double PhysicsWorld::Impl::free_brick_energy(const State& st) const {
+  double e = 0.0;
+  for (std::size_t i = 0; i < scene.brick_count(); ++i)
+    if (free_awake(i) && static_cast<int>(i) != scene.control().pushed) e += brick_energy(i, st);
+  return e;
+}
+
+// What an interval may seem to gain: the energy the penalty springs held at its start and give
+// back (a millimetre's fall of every free brick), so resting and landing bricks never count.
+double PhysicsWorld::Impl::energy_slack() const {
+  double m = 0.0;
+  for (std::size_t i = 0; i < scene.brick_count(); ++i)
+    if (free_awake(i)) m += scene.config().bricks[i].mass;
+  return m * 9.81 * kEnergySlackHeight;
+}
+
+void PhysicsWorld::Impl::remove_gained_energy(double t0, const SimTK::Vector& y0) {
   State before = state();
   before.updTime() = t0;
   before.updY() = y0;
   scene.system().realize(before, SimTK::Stage::Velocity);
   // Read every velocity first, then write: after a write the velocity cache is stale.
   std::vector<std::pair<std::size_t, SimTK::SpatialVec>> slowed;
+  const double slack_per_kg = 9.81 * kEnergySlackHeight;
   for (std::size_t i = 0; i < scene.brick_count(); ++i) {
-    if (!free_awake(i)) continue;
-    const double allowed = brick_speed(i, before) + 9.81 * (now() - t0) + kSpeedSlack;
-    const double speed = brick_speed(i, state());
-    if (speed > allowed) slowed.emplace_back(i, (allowed / speed) * scene.brick(i).getBodyVelocity(state()));
+    if (!free_awake(i) || static_cast<int>(i) == scene.control().pushed) continue;
+    const double m = scene.config().bricks[i].mass;
+    const double potential = m * 9.81 * scene.brick(i).getBodyOriginLocation(state())[2];
+    const double kinetic = brick_energy(i, state()) - potential;
+    const double allowed = std::max(0.0, brick_energy(i, before) + m * slack_per_kg - potential);
+    if (kinetic > allowed)
+      slowed.emplace_back(i, std::sqrt(allowed / kinetic) * scene.brick(i).getBodyVelocity(state()));
   }
   if (slowed.empty()) return;
   State s = state();

@@ -73,9 +73,11 @@ struct PhysicsWorld::Impl final : public SkillHost {
   // The crawl guard's unit of work (crawl_guard.hpp).
   std::uint64_t total_realizations() const { return stats.realizations + integ->realizations(); }
   void step_dynamics(double until);
-  double brick_speed(std::size_t i, const SimTK::State& st) const;
-  // Slows every free brick that is faster than gravity could have made it since (t0, y0).
-  void remove_gained_speed(double t0, const SimTK::Vector& y0);
+  double brick_energy(std::size_t i, const SimTK::State& st) const;
+  double free_brick_energy(const SimTK::State& st) const;
+  double energy_slack() const;
+  // Slows every free brick that has more mechanical energy than it had at (t0, y0).
+  void remove_gained_energy(double t0, const SimTK::Vector& y0);
   bool step_to(double until);
   std::string numerical_failure() const;
   // Sets the fault when the crawl guard finds this tick or the last second too costly.
@@ -118,7 +120,6 @@ struct PhysicsWorld::Impl final : public SkillHost {
   void wake(int brick, bool touching);
   void wake_near_fast_bricks(double horizon);
   bool any_fast_free_brick() const;
-  double free_brick_speed() const;
   void put_still_bricks_to_sleep();
 
   // ---- fast_forward.cpp ----

@@ -125,12 +125,4 @@ bool PhysicsWorld::Impl::settling() const {
   return false;
 }
 
-// Largest speed of a free brick.
-double PhysicsWorld::Impl::free_brick_speed() const {
-  double v = 0.0;
-  for (std::size_t j = 0; j < scene.brick_count(); ++j)
-    if (free_awake(j)) v = std::max(v, scene.brick(j).getBodyOriginVelocity(state()).norm());
-  return v;
-}
-
 }  // namespace btforge::sim::physics

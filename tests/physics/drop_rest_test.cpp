@@ -55,5 +55,12 @@ TEST(DropRest, Towers2x3WithEveryCarryDroppedRestsNear) {
   expect_drops_rest_near({"domains/towers2x3.yaml", 13, 4, 1.0});
 }
 
+// A 1.5 g brick dropped onto a tower came to rest on its top, tipped over the edge at 3 cm/s,
+// and the switch of the contact face there threw it off at 1 m/s and 100 rad/s, 0.23 m away
+// (bench seed 7, episode 0): an interval that gains energy is redone, its gain taken out.
+TEST(DropRest, Mixed16ABrickTippingOverATowerEdgeIsNotThrown) {
+  expect_drops_rest_near({"domains/mixed16.yaml", 7, 1, 0.2});
+}
+
 }  // namespace
 }  // namespace btforge::testing
