@@ -19,6 +19,7 @@
 #include "replan/replan.hpp"
 #include "sim/episode.hpp"
 #include "sim/seed.hpp"
+#include "sim/symbolic_world.hpp"
 #include "viewer/record.hpp"
 
 namespace btforge::cli {
@@ -30,7 +31,7 @@ struct RunOptions {
   std::size_t episodes = 1, list_failures = 20;
   std::uint64_t seed = 1;
   double drop = -1.0, knock = -1.0, action_failure = -1.0;
-  std::uint64_t max_ticks = 1000;
+  std::uint64_t max_ticks = 0;  // 0: sim::task_max_ticks of the tree
   std::size_t max_ground = model::GroundLimits::kDefaultMaxGroundActions;
   bool json = false;
 };
@@ -112,7 +113,7 @@ int run(const RunOptions& opt) {
 
   const auto wall_start = std::chrono::steady_clock::now();
   sim::EpisodeOptions episode;
-  episode.max_ticks = opt.max_ticks;
+  episode.max_ticks = opt.max_ticks > 0 ? opt.max_ticks : sim::task_max_ticks(tree, loaded->grounded);
   episode.until = until;
   bt::TraceRecorder recorder;
   nlohmann::json results = nlohmann::json::array();  // per episode: only with --json (memory grows with it)
@@ -249,8 +250,9 @@ CommandRun add_run_command(CLI::App& app) {
       ->check(probability());
   sub->add_option("--action-failure", opt->action_failure, "Probability that an action fails at random")
       ->check(probability());
-  sub->add_option("--max-ticks", opt->max_ticks, "Tick limit per episode")
-      ->capture_default_str()
+  sub->add_option("--max-ticks", opt->max_ticks,
+                  "Tick limit per episode (default: 3x the ticks the tree takes to the goal in the undisturbed "
+                  "symbolic world, at least 1000)")
       ->check(count_in(1, 1'000'000'000));
   add_policy_flags(*sub, opt->policy, "Default: goal");
   sub->add_option("--trace", opt->trace, "Record the first episode: FILE.btlog (Groot2 replay) or FILE.jsonl");

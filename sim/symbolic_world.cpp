@@ -80,4 +80,13 @@ void SymbolicWorld::report(EpisodeResult& result) const {
   result.goal_error_mm = 0.0;
 }
 
+std::uint64_t task_max_ticks(const bt::Tree& tree, const model::Grounded& grounded) {
+  SymbolicWorld world(grounded);
+  EpisodeOptions options;
+  options.max_ticks = 100 * kMinMaxTicks;  // quiet ticks are skipped: a long plan costs its actions
+  const EpisodeResult r = run_episode(tree, world, options, model::CostWeights{});
+  if (r.outcome != Outcome::Success) return kMinMaxTicks;
+  return std::max(kMinMaxTicks, kBudgetMargin * r.ticks);
+}
+
 }  // namespace btforge::sim
