@@ -251,8 +251,9 @@ CommandRun add_run_command(CLI::App& app) {
   sub->add_option("--action-failure", opt->action_failure, "Probability that an action fails at random")
       ->check(probability());
   sub->add_option("--max-ticks", opt->max_ticks,
-                  "Tick limit per episode (default: 3x the ticks the tree takes to the goal in the undisturbed "
-                  "symbolic world, at least 1000)")
+                  "Tick limit per episode (default: " + std::to_string(sim::kBudgetMargin) +
+                      "x the ticks the tree takes to the goal in the undisturbed symbolic world, at least " +
+                      std::to_string(sim::kMinMaxTicks) + ")")
       ->check(count_in(1, 1'000'000'000));
   add_policy_flags(*sub, opt->policy, "Default: goal");
   sub->add_option("--trace", opt->trace, "Record the first episode: FILE.btlog (Groot2 replay) or FILE.jsonl");

@@ -223,9 +223,9 @@ TEST(StripsWorld, FailureHookIsAskedOncePerApplicableStart) {
   EXPECT_EQ(world.executed(), std::vector<model::ActionId>{pick});
 }
 
-// The default tick budget follows the task: three times the ticks to the goal in the undisturbed
-// symbolic world, but never under the flat limit it replaced.
-TEST(TaskMaxTicks, ThreeTimesTheSymbolicTicksToTheGoalAndNeverBelowTheFlatLimit) {
+// The default tick budget follows the task: a multiple of the ticks to the goal in the
+// undisturbed symbolic world, but never under the flat limit it replaced.
+TEST(TaskMaxTicks, AMultipleOfTheSymbolicTicksToTheGoalAndNeverBelowTheFlatLimit) {
   const bt::Tree tree =
       tower().tree(testing::slurp(std::string(BTFORGE_SOURCE_DIR) + "/tests/data/tower3.solution.genome"));
   EXPECT_EQ(sim::task_max_ticks(tree, tower().grounded), sim::kMinMaxTicks);  // 9 actions, about 100 ticks
@@ -239,7 +239,7 @@ TEST(TaskMaxTicks, ThreeTimesTheSymbolicTicksToTheGoalAndNeverBelowTheFlatLimit)
   unlimited.max_ticks = 100000;
   const sim::EpisodeResult full = sim::run_episode(tree, world, unlimited, model::CostWeights{});
   ASSERT_EQ(full.outcome, sim::Outcome::Success);
-  EXPECT_EQ(sim::task_max_ticks(tree, slow), 3 * full.ticks);
+  EXPECT_EQ(sim::task_max_ticks(tree, slow), sim::kBudgetMargin * full.ticks);
   // A tree that never reaches the goal gets the flat limit.
   EXPECT_EQ(sim::task_max_ticks(tower().tree("s( place(red,target) )"), tower().grounded), sim::kMinMaxTicks);
 }
