@@ -55,6 +55,7 @@ struct Totals {
   std::vector<std::string> failures;  // "episode E: outcome: reason", one per episode that did not succeed
   double sim_seconds = 0.0, wall_seconds = 0.0, cpu_seconds = 0.0;
   std::uint64_t drops = 0, realizations = 0, steps = 0, reinitialisations = 0;
+  std::uint64_t slowed = 0;          // intervals whose energy gain the world took out (PhysicsStats::slowed_bricks)
   std::uint64_t slowest_second = 0;  // the most realizations one simulated second took
   std::uint64_t slowest_tick = 0;    // and one 0.1 s tick (what the crawl guard counts)
   int crawls = 0;                    // episodes the crawl guard ended
@@ -104,6 +105,7 @@ Totals run(const bt::Tree& tree, sim::physics::PhysicsWorld& world, const model:
     t.realizations += stats.realizations;
     t.steps += stats.steps;
     t.reinitialisations += stats.reinitialisations;
+    t.slowed += stats.slowed_bricks;
     t.slowest_second = std::max(t.slowest_second, stats.slowest_second_realizations);
     t.slowest_tick = std::max(t.slowest_tick, stats.slowest_tick_realizations);
     t.crawls += r.reason.find("crawls") != std::string::npos;
@@ -272,10 +274,11 @@ int main(int argc, char** argv) {
       std::printf(
           "  %-16s %d/%d succeeded (%.0f%%), %d unrecoverable (named), %d numerical errors (%d crawls), %llu "
           "drops, %d episodes with a dropped brick at rest over %.2f m from where it fell (farthest %.3f m), "
-          "slowest tick %llu realizations, RTF %.1f per CPU s\n",
+          "slowest tick %llu realizations, %llu energy gains taken out, RTF %.1f per CPU s\n",
           label, t.successes, t.episodes, 100.0 * t.successes / t.episodes, t.unrecoverable, t.errors, t.crawls,
           static_cast<unsigned long long>(t.drops), t.far_drops, kFarDrop, t.farthest_drop,
-          static_cast<unsigned long long>(t.slowest_tick), t.sim_seconds / t.cpu_seconds);
+          static_cast<unsigned long long>(t.slowest_tick), static_cast<unsigned long long>(t.slowed),
+          t.sim_seconds / t.cpu_seconds);
       for (const auto& f : t.failures) std::printf("    %s\n", f.c_str());
     };
     if (wanted("planner")) report("planner's tree:", planned.tree);
