@@ -55,12 +55,14 @@ struct Totals {
   std::vector<std::string> failures;  // "episode E: outcome: reason", one per episode that did not succeed
   double sim_seconds = 0.0, wall_seconds = 0.0, cpu_seconds = 0.0;
   std::uint64_t drops = 0, realizations = 0, steps = 0, reinitialisations = 0;
-  std::uint64_t slowed = 0;          // intervals whose energy gain the world took out (PhysicsStats::slowed_bricks)
-  std::uint64_t slowest_second = 0;  // the most realizations one simulated second took
-  std::uint64_t slowest_tick = 0;    // and one 0.1 s tick (what the crawl guard counts)
-  int crawls = 0;                    // episodes the crawl guard ended
-  int far_drops = 0;                 // episodes with a dropped brick at rest > kFarDrop from where it fell
-  double farthest_drop = 0.0;        // m
+  std::uint64_t slowed = 0;            // intervals whose energy gain the world took out (PhysicsStats::slowed_bricks)
+  std::uint64_t slowest_second = 0;    // the most realizations one simulated second took
+  std::uint64_t slowest_tick = 0;      // and one 0.1 s tick (what the crawl guard counts)
+  int crawls = 0;                      // episodes the crawl guard ended
+  int far_drops = 0;                   // episodes with a dropped brick at rest > kFarDrop from where it fell
+  int far_landings = 0;                // ... > kFarDrop from where it landed
+  double farthest_drop = 0.0;          // m
+  double farthest_from_landing = 0.0;  // m: the same from where the brick first struck something
 };
 
 constexpr double kFarDrop = 0.15;  // m: a dropped brick resting farther than this was thrown
@@ -110,18 +112,21 @@ Totals run(const bt::Tree& tree, sim::physics::PhysicsWorld& world, const model:
     t.slowest_tick = std::max(t.slowest_tick, stats.slowest_tick_realizations);
     t.crawls += r.reason.find("crawls") != std::string::npos;
     t.far_drops += stats.farthest_drop_rest > kFarDrop;
+    t.far_landings += stats.farthest_landing_rest > kFarDrop;
     t.farthest_drop = std::max(t.farthest_drop, stats.farthest_drop_rest);
+    t.farthest_from_landing = std::max(t.farthest_from_landing, stats.farthest_landing_rest);
     if (verbose)
       std::printf(
           "  episode %3d: %-7s %5.1f s sim, drops %llu, steps %llu, realizations %llu, restarts %llu, retried "
-          "%llu, slowest second %llu realizations, slowest tick %llu, farthest drop rest %.3f m%s%s\n",
+          "%llu, slowest second %llu realizations, slowest tick %llu, farthest drop rest %.3f m (%.3f m from its "
+          "landing)%s%s\n",
           e, sim::to_string(r.outcome), r.sim_seconds, static_cast<unsigned long long>(stats.drops),
           static_cast<unsigned long long>(stats.steps), static_cast<unsigned long long>(stats.realizations),
           static_cast<unsigned long long>(stats.reinitialisations),
           static_cast<unsigned long long>(stats.retried_steps),
           static_cast<unsigned long long>(stats.slowest_second_realizations),
           static_cast<unsigned long long>(stats.slowest_tick_realizations), stats.farthest_drop_rest,
-          r.reason.empty() ? "" : ": ", r.reason.c_str());
+          stats.farthest_landing_rest, r.reason.empty() ? "" : ": ", r.reason.c_str());
     if (verbose && only_episode >= 0) {
       for (const auto& a : r.executed_actions) std::printf("    executed %s\n", a.c_str());
       for (const auto& p : r.final_poses) {
@@ -273,12 +278,13 @@ int main(int argc, char** argv) {
       const Totals t = run(tree, world, domain, episodes, seed, verbose, replan);
       std::printf(
           "  %-16s %d/%d succeeded (%.0f%%), %d unrecoverable (named), %d numerical errors (%d crawls), %llu "
-          "drops, %d episodes with a dropped brick at rest over %.2f m from where it fell (farthest %.3f m), "
+          "drops, %d episodes with a dropped brick at rest over %.2f m from where it was let go (farthest %.3f m; "
+          "%d from where it landed, farthest %.3f m), "
           "slowest tick %llu realizations, %llu energy gains taken out, RTF %.1f per CPU s\n",
           label, t.successes, t.episodes, 100.0 * t.successes / t.episodes, t.unrecoverable, t.errors, t.crawls,
-          static_cast<unsigned long long>(t.drops), t.far_drops, kFarDrop, t.farthest_drop,
-          static_cast<unsigned long long>(t.slowest_tick), static_cast<unsigned long long>(t.slowed),
-          t.sim_seconds / t.cpu_seconds);
+          static_cast<unsigned long long>(t.drops), t.far_drops, kFarDrop, t.farthest_drop, t.far_landings,
+          t.farthest_from_landing, static_cast<unsigned long long>(t.slowest_tick),
+          static_cast<unsigned long long>(t.slowed), t.sim_seconds / t.cpu_seconds);
       for (const auto& f : t.failures) std::printf("    %s\n", f.c_str());
     };
     if (wanted("planner")) report("planner's tree:", planned.tree);

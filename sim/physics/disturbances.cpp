@@ -11,6 +11,8 @@
 
 namespace btforge::sim::physics {
 
+using SimTK::Vec3;
+
 void DisturbanceDraws::reset(std::uint64_t seed) {
   rng_.seed(seed);
   drop_at_.reset();
@@ -67,17 +69,32 @@ void PhysicsWorld::Impl::drop_if_due() {
   if (!draws.drop_due(now())) return;
   if (const int held = scene.control().grasped; held >= 0) {
     ++stats.drops;
-    dropped_at[static_cast<std::size_t>(held)] = brick_transform(static_cast<std::size_t>(held)).p();
+    const auto i = static_cast<std::size_t>(held);
+    dropped[i] = DroppedBrick{brick_transform(i).p(), now(), scene.brick(i).getBodyOriginVelocity(state()), {}};
   }
   release();
 }
 
+void PhysicsWorld::Impl::note_drop_landings() {
+  constexpr double kLeftFreeFall = 0.05;  // m/s off the free-fall velocity
+  for (std::size_t i = 0; i < dropped.size(); ++i) {
+    if (!dropped[i] || dropped[i]->landed || !free_awake(i)) continue;
+    const DroppedBrick& d = *dropped[i];
+    const Vec3 falling = d.velocity + Vec3(0, 0, -9.81 * (now() - d.time));
+    if ((scene.brick(i).getBodyOriginVelocity(state()) - falling).norm() > kLeftFreeFall)
+      dropped[i]->landed = brick_transform(i).p();
+  }
+}
+
 void PhysicsWorld::Impl::note_drop_rests() {
-  for (std::size_t i = 0; i < dropped_at.size(); ++i) {
-    if (!dropped_at[i] || (!asleep(i) && static_cast<int>(i) != scene.control().grasped)) continue;
-    const SimTK::Vec3 d = brick_transform(i).p() - *dropped_at[i];
+  for (std::size_t i = 0; i < dropped.size(); ++i) {
+    if (!dropped[i] || (!asleep(i) && static_cast<int>(i) != scene.control().grasped)) continue;
+    const Vec3 p = brick_transform(i).p();
+    const Vec3 d = p - dropped[i]->released;
+    const Vec3 l = p - dropped[i]->landed.value_or(dropped[i]->released);
     stats.farthest_drop_rest = std::max(stats.farthest_drop_rest, std::hypot(d[0], d[1]));
-    dropped_at[i].reset();
+    stats.farthest_landing_rest = std::max(stats.farthest_landing_rest, std::hypot(l[0], l[1]));
+    dropped[i].reset();
   }
 }
 

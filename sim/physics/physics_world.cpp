@@ -45,7 +45,7 @@ void PhysicsWorld::Impl::reset(std::uint64_t seed) {
   frozen.reset();
   executed.clear();
   stillness.reset(scene.brick_count());
-  dropped_at.assign(scene.brick_count(), std::nullopt);
+  dropped.assign(scene.brick_count(), std::nullopt);
   fast = false;
   dirty = false;
   restart(scene.initial_state());
@@ -94,6 +94,7 @@ void PhysicsWorld::Impl::advance_tick() {
         fault_ = f;
         return;
       }
+      note_drop_landings();
       drop_if_due();
       fast = any_fast_free_brick();
       if (fast) wake_near_fast_bricks(2.0 * cfg.integrator.fast_step);

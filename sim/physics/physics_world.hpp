@@ -28,6 +28,9 @@ struct PhysicsStats {
   // The farthest a dropped brick came to rest (asleep, or grasped again) from where it was let
   // go, horizontally (m).
   double farthest_drop_rest = 0.0;
+  // And from where it first struck something (the table, a brick): the travel after the landing,
+  // without the flight the carry's speed gave it (m).
+  double farthest_landing_rest = 0.0;
   // The most state realizations the integration of one simulated second took: what the crawl
   // guard (physics.integrator.max_second_realizations) compares with its limit.
   std::uint64_t slowest_second_realizations = 0;

@@ -113,6 +113,8 @@ struct PhysicsWorld::Impl final : public SkillHost {
   // At a tick's end: how far the dropped bricks that have come to rest since are from where
   // they were let go (PhysicsStats::farthest_drop_rest).
   void note_drop_rests();
+  // After each interval: a dropped brick whose velocity left free fall has landed.
+  void note_drop_landings();
 
   // ---- sleeping.cpp ----
   bool asleep(std::size_t i) const;
@@ -150,11 +152,17 @@ struct PhysicsWorld::Impl final : public SkillHost {
   StillnessTracker stillness;  // sleeping.cpp
   PhysicsStats stats;
   mutable PhysicsStats stats_view;
-  bool dirty = false;                                  // a change the stepper must restart for, made since it last ran
-  bool fast = false;                                   // a free brick moves fast: steps of at most fast_step
-  bool kinematic = false;                              // fast_forward.cpp: kinematic_state is the current state
-  std::uint64_t tick_first_step = 0;                   // total_steps() when this tick began
-  std::vector<std::optional<SimTK::Vec3>> dropped_at;  // per brick: where a drop let it go, until it rests
+  bool dirty = false;                 // a change the stepper must restart for, made since it last ran
+  bool fast = false;                  // a free brick moves fast: steps of at most fast_step
+  bool kinematic = false;             // fast_forward.cpp: kinematic_state is the current state
+  std::uint64_t tick_first_step = 0;  // total_steps() when this tick began
+  struct DroppedBrick {
+    SimTK::Vec3 released{0};            // where the drop let it go
+    double time = 0.0;                  // when
+    SimTK::Vec3 velocity{0};            // its velocity then (the carry's)
+    std::optional<SimTK::Vec3> landed;  // where it first struck something
+  };
+  std::vector<std::optional<DroppedBrick>> dropped;  // per brick, from the drop until it rests
   SimTK::State kinematic_state;
 };
 

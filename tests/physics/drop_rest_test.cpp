@@ -38,6 +38,9 @@ void expect_drops_rest_near(const DropCase& c) {
     drops += stats.drops;
     EXPECT_EQ(r.reason.find("crawls"), std::string::npos) << c.domain << " episode " << e << ": " << r.reason;
     EXPECT_LT(stats.farthest_drop_rest, 0.15) << c.domain << " episode " << e;
+    // From where it struck something it travels no farther than from its release, give or take
+    // the brick's own size (it may land beside where it tumbles back to).
+    EXPECT_LE(stats.farthest_landing_rest, stats.farthest_drop_rest + 0.04) << c.domain << " episode " << e;
   }
   EXPECT_GT(drops, 0u) << c.domain;
 }
