@@ -38,6 +38,9 @@ void expect_drops_rest_near(const DropCase& c) {
     drops += stats.drops;
     EXPECT_EQ(r.reason.find("crawls"), std::string::npos) << c.domain << " episode " << e << ": " << r.reason;
     EXPECT_LT(stats.farthest_drop_rest, 0.15) << c.domain << " episode " << e;
+    // From where it struck something it travels no farther than from its release, give or take
+    // the brick's own size (it may land beside where it tumbles back to).
+    EXPECT_LE(stats.farthest_landing_rest, stats.farthest_drop_rest + 0.04) << c.domain << " episode " << e;
   }
   EXPECT_GT(drops, 0u) << c.domain;
 }
@@ -53,6 +56,13 @@ TEST(DropRest, Tower5WithHalfTheCarriesDroppedRestsNear) {
 // Every carry drops its brick: onto the table, onto towers, onto each other.
 TEST(DropRest, Towers2x3WithEveryCarryDroppedRestsNear) {
   expect_drops_rest_near({"domains/towers2x3.yaml", 13, 4, 1.0});
+}
+
+// A 1.5 g brick dropped onto a tower came to rest on its top, tipped over the edge at 3 cm/s,
+// and the switch of the contact face there threw it off at 1 m/s and 100 rad/s, 0.23 m away
+// (bench seed 7, episode 0): an interval that gains energy is redone, its gain taken out.
+TEST(DropRest, Mixed16ABrickTippingOverATowerEdgeIsNotThrown) {
+  expect_drops_rest_near({"domains/mixed16.yaml", 7, 1, 0.2});
 }
 
 }  // namespace
