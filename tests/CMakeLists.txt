@@ -24,3 +24,6 @@ add_test(NAME hostile_inputs COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/hostile_inputs.
 add_test(NAME dependency_rule COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/dependency_rule.sh ${PROJECT_SOURCE_DIR})
 add_test(NAME dependency_rule.self_test COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/dependency_rule.sh --self-test
                                                 ${PROJECT_SOURCE_DIR})
+
+# docs/commands.md quotes every command's --help: the quotes must be what the binary prints.
+add_test(NAME docs_help COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/docs_help.sh $<TARGET_FILE:btforge>)
