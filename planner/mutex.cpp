@@ -95,20 +95,50 @@ void refinements(const Invariant& inv, const LiteralTemplate& d, const std::vect
 
 enum class Check { Invariant, Heavy, Unbalanced };
 
+// True in the state the action starts in: a positive literal of the precondition, or of the
+// condition of the conditional effect `ce` (null: an unconditional effect). A negated one says
+// the atom is false, never that it is true.
+bool known_true(const LiteralTemplate& l, const ActionTemplate& act, const model::ConditionalEffect* ce) {
+  auto has = [&](const std::vector<LiteralTemplate>& list) {
+    return std::any_of(list.begin(), list.end(),
+                       [&](const LiteralTemplate& x) { return !x.negated && same_atom(x, l); });
+  };
+  return has(act.pre) || (ce && has(ce->condition));
+}
+
+// Whether some add of the action (unconditional, or of any conditional effect, which may fire
+// with it) may put `del`'s atom back: adds win over deletes, so that delete balances nothing.
+bool may_be_readded(const LiteralTemplate& del, const ActionTemplate& act, const Domain& d) {
+  if (contains(act.add, del)) return true;
+  for (const auto& ce : act.conditional)
+    for (const LiteralTemplate& a : ce.add)
+      if (!surely_distinct(a, del, act, d)) return true;
+  return false;
+}
+
 // Checks one candidate against every action; on Unbalanced fills the refinements to try.
+// Conditional effects (ActionTemplate::conditional) count as effects that may fire: each of
+// their adds must be balanced by a delete that surely happens with it (unconditional or of the
+// same effect) of an atom surely true, and no two adds that may fire together may land in one
+// instance (the variants the grounder makes of drop-all add at(b1,r) and at(b2,r) at once).
 Check check(const Invariant& inv, const Domain& d, std::vector<Invariant>& refine) {
   for (const ActionTemplate& act : d.actions) {
     // Every (add effect, part) pair puts a possibly new atom into one instance.
     struct Added {
       const LiteralTemplate* atom;
       std::vector<Term> inst;
+      const model::ConditionalEffect* effect;  // null: unconditional
     };
     std::vector<Added> added;
-    for (const LiteralTemplate& e : act.add) {
-      if (contains(act.pre, e)) continue;  // already true before: the count does not change
-      for (const InvariantPart& pe : inv.parts)
-        if (pe.predicate == e.predicate) added.push_back(Added{&e, instance_terms(e, pe)});
-    }
+    auto collect = [&](const std::vector<LiteralTemplate>& adds, const model::ConditionalEffect* ce) {
+      for (const LiteralTemplate& e : adds) {
+        if (known_true(e, act, ce)) continue;  // already true before: the count does not change
+        for (const InvariantPart& pe : inv.parts)
+          if (pe.predicate == e.predicate) added.push_back(Added{&e, instance_terms(e, pe), ce});
+      }
+    };
+    collect(act.add, nullptr);
+    for (const auto& ce : act.conditional) collect(ce.add, &ce);
     // Too heavy: two distinct new atoms that may land in one instance.
     for (std::size_t i = 0; i < added.size(); ++i)
       for (std::size_t j = i + 1; j < added.size(); ++j) {
@@ -120,14 +150,19 @@ Check check(const Invariant& inv, const Domain& d, std::vector<Invariant>& refin
       }
     // Balanced: each new atom's instance loses a true atom.
     for (const Added& e : added) {
+      std::vector<const LiteralTemplate*> dels;
+      for (const LiteralTemplate& del : act.del) dels.push_back(&del);
+      if (e.effect)
+        for (const LiteralTemplate& del : e.effect->del) dels.push_back(&del);
       bool balanced = false;
-      for (const LiteralTemplate& del : act.del) {
-        if (!contains(act.pre, del) || contains(act.add, del) || !surely_distinct(del, *e.atom, act, d)) continue;
+      for (const LiteralTemplate* del : dels) {
+        if (!known_true(*del, act, e.effect) || may_be_readded(*del, act, d) || !surely_distinct(*del, *e.atom, act, d))
+          continue;
         for (const InvariantPart& pd : inv.parts) {
-          if (pd.predicate != del.predicate) continue;
+          if (pd.predicate != del->predicate) continue;
           bool same = true;
           for (std::size_t j = 0; j < pd.param_positions.size() && same; ++j)
-            same = same_term(del.args[static_cast<std::size_t>(pd.param_positions[j])], e.inst[j]);
+            same = same_term(del->args[static_cast<std::size_t>(pd.param_positions[j])], e.inst[j]);
           if (same) {
             balanced = true;
             break;
@@ -136,9 +171,9 @@ Check check(const Invariant& inv, const Domain& d, std::vector<Invariant>& refin
         if (balanced) break;
       }
       if (balanced) continue;
-      for (const LiteralTemplate& del : act.del) {
-        if (!contains(act.pre, del) || contains(act.add, del)) continue;
-        refinements(inv, del, e.inst, refine);
+      for (const LiteralTemplate* del : dels) {
+        if (!known_true(*del, act, e.effect) || may_be_readded(*del, act, d)) continue;
+        refinements(inv, *del, e.inst, refine);
       }
       return Check::Unbalanced;
     }
@@ -186,6 +221,10 @@ std::vector<Invariant> synthesize_invariants(const model::Domain& d, std::size_t
   for (const auto& a : d.actions) {
     for (const auto& l : a.add) fluent[static_cast<std::size_t>(l.predicate)] = 1;
     for (const auto& l : a.del) fluent[static_cast<std::size_t>(l.predicate)] = 1;
+    for (const auto& ce : a.conditional) {
+      for (const auto& l : ce.add) fluent[static_cast<std::size_t>(l.predicate)] = 1;
+      for (const auto& l : ce.del) fluent[static_cast<std::size_t>(l.predicate)] = 1;
+    }
   }
   for (std::size_t p = 0; p < d.predicates.size(); ++p) {
     if (!fluent[p]) continue;
@@ -240,6 +279,8 @@ Mutexes::Mutexes(const model::Grounded& g, const model::State& init) {
     index.clear();
     for (std::size_t l = 0; l < n; ++l) {
       const model::Atom& atom = g.literals[l];
+      // "!at(b,r)" is no atom of the group: the invariant bounds the true atoms only.
+      if (atom.negated) continue;
       for (const InvariantPart& part_ref : inv.parts) {
         if (part_ref.predicate != atom.predicate) continue;
         const InvariantPart* part = &part_ref;

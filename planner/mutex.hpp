@@ -8,6 +8,7 @@
 // mutex needs no such limit); it is an invariant when every action that adds one of its atoms also deletes a true
 // atom of the same instance and never adds two. Instances with more than one atom true in the
 // initial state are dropped (balance keeps the count from growing, not from being 3 at start).
+// Conditional effects count as effects that may fire together (mutex.cpp, check).
 #include <cstdint>
 #include <string>
 #include <vector>

@@ -9,6 +9,7 @@ add_executable(test_planner
   livelock_test.cpp
   agenda_test.cpp
   success_means_goal_test.cpp
+  invariant_property_test.cpp
 )
 target_link_libraries(test_planner PRIVATE btforge_planner btforge_test_support GTest::gtest_main)
 target_compile_definitions(test_planner PRIVATE BTFORGE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
