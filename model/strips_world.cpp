@@ -167,15 +167,8 @@ std::string StripsWorld::last_failure() const {
   return {};
 }
 
-std::vector<LiteralId> StripsWorld::unmet_goals() const {
-  std::vector<LiteralId> out;
-  for (LiteralId g : grounded_.goal)
-    if (!holds(g)) out.push_back(g);
-  return out;
-}
+std::vector<LiteralId> StripsWorld::unmet_goals() const { return unmet_goal_literals(grounded_, state_); }
 
-bool StripsWorld::goal_reached() const {
-  return std::all_of(grounded_.goal.begin(), grounded_.goal.end(), [&](LiteralId g) { return holds(g); });
-}
+bool StripsWorld::goal_reached() const { return goal_holds(grounded_, state_); }
 
 }  // namespace btforge::model

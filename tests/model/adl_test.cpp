@@ -11,6 +11,7 @@
 #include "model/grounding.hpp"
 #include "model/pddl_reader.hpp"
 #include "model/state.hpp"
+#include "model/strips_world.hpp"
 #include "tests/model/pddl_semantics.hpp"
 
 namespace btforge::model {
@@ -637,6 +638,46 @@ TEST(Adl, YamlQuantifiedPreconditions) {
     found = found || (d.severity == Severity::Error &&
                       d.message.find("is {forall: {b: ball}, pre: [...]}") != std::string::npos && d.loc.line == 13);
   EXPECT_TRUE(found) << bad.diagnostics.back().str();
+}
+
+}  // namespace
+}  // namespace btforge::model
+
+namespace btforge::model {
+namespace {
+
+// A goal compiled through reach-goal holds once its formula does, before any reach-goal runs:
+// a tree that reaches the real goal must count as reaching it.
+TEST(AdlGoal, CompiledGoalHoldsWhenItsFormulaHoldsWithoutGoalReached) {
+  const std::string dir = std::string(BTFORGE_SOURCE_DIR) + "/tests/model/adl/";
+  const LoadResult loaded = load_pddl_files(dir + "rooms-domain.pddl", dir + "rooms-p1.pddl");
+  ASSERT_TRUE(loaded.domain);
+  const GroundResult gr = ground(*loaded.domain);
+  ASSERT_TRUE(gr.grounded);
+  const Grounded& g = *gr.grounded;
+  ASSERT_EQ(g.goal.size(), 1u);
+  ASSERT_EQ(g.literal_names[static_cast<std::size_t>(g.goal[0])], "goal-reached");
+  State s = initial_state(g);
+  EXPECT_FALSE(goal_holds(g, s));
+  const std::vector<LiteralId> unmet = unmet_goal_literals(g, s);
+  ASSERT_FALSE(unmet.empty());
+  for (LiteralId l : unmet) EXPECT_NE(g.literal_names[static_cast<std::size_t>(l)], "goal-reached");
+  for (const std::string& step : {"go.3(r1,r2)", "take(k1,r2)", "go(r2,r3)", "take(k2,r3)"}) {
+    ActionId id = -1;
+    for (ActionId a = 0; a < static_cast<ActionId>(g.action_count()); ++a)
+      if (g.actions[static_cast<std::size_t>(a)].name == step) id = a;
+    ASSERT_GE(id, 0) << step;
+    ASSERT_TRUE(applicable(g, id, s)) << step;
+    apply(g, id, s);
+  }
+  EXPECT_FALSE(s.test(static_cast<std::size_t>(g.goal[0])));
+  EXPECT_TRUE(goal_holds(g, s));
+  EXPECT_TRUE(unmet_goal_literals(g, s).empty());
+  StripsWorld world(g);
+  world.reset();
+  world.set_state(s);
+  EXPECT_TRUE(world.goal_reached());
+  EXPECT_TRUE(world.unmet_goals().empty());
 }
 
 }  // namespace

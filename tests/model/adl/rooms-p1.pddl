@@ -1,0 +1,7 @@
+(define (problem r1) (:domain rooms)
+  (:objects r1 r2 r3 r4 - room k1 k2 - key)
+  (:init (in r1) (door r1 r2) (door r2 r1) (door r2 r3) (door r3 r2) (door r3 r4) (door r4 r3)
+         (locked r4) (keyat k1 r2) (opens k1 r4) (keyat k2 r3) (visited r1))
+  (:goal (and (exists (?r - room) (and (in ?r) (visited ?r) (not (= ?r r1))))
+              (or (not (alarm)) (has k2))
+              (forall (?k - key) (imply (opens ?k r4) (has ?k))))))
