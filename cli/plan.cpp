@@ -102,13 +102,18 @@ CommandRun add_plan_command(CLI::App& app) {
     const planner::Problem problem = planner::Problem::from_grounded(loaded->grounded);
     const std::vector<model::ActionId> executed =
         solved ? planner::executed_plan(problem, result.tree) : std::vector<model::ActionId>{};
-    const std::uint64_t cost = planner::plan_cost(loaded->grounded, executed);
+    const std::vector<model::ActionId> steps = cli::user_steps(loaded->grounded, executed);
+    const std::uint64_t cost = planner::plan_cost(loaded->grounded, steps);
+    // The planner's lengths count reach-goal; the user's plan has no such step.
+    const std::size_t auxiliary = executed.size() - steps.size();
+    const std::size_t plan_length = result.plan_length >= auxiliary ? result.plan_length - auxiliary : 0;
+    const std::size_t executed_count = s.executed_actions >= auxiliary ? s.executed_actions - auxiliary : 0;
 
     if (opt->json) {
       nlohmann::json out = {{"domain", loaded->domain().name},
                             {"status", planner::to_string(result.status)},
                             {"method", result.method},
-                            {"plan_length", result.plan_length},
+                            {"plan_length", plan_length},
                             {"nodes", s.nodes},
                             {"depth", s.depth},
                             {"planning_seconds", s.planning_seconds},
@@ -120,7 +125,7 @@ CommandRun add_plan_command(CLI::App& app) {
                             {"time_limits", s.time_limits},
                             {"work", s.work},
                             {"search_work", s.search_work},
-                            {"executed_actions", s.executed_actions},
+                            {"executed_actions", executed_count},
                             {"action_costs", planner::has_action_costs(loaded->grounded)}};
       if (!loaded->domain().problem_name.empty()) out["problem"] = loaded->domain().problem_name;
       if (solved) out["plan_cost"] = cost;
@@ -145,7 +150,7 @@ CommandRun add_plan_command(CLI::App& app) {
       std::cerr << task_label(loaded->domain()) << ": planned (" << result.method << ") " << s.nodes << " nodes, depth "
                 << s.depth << ", " << s.expansions << " expansions, " << s.conflicts_resolved
                 << " conflicts resolved in " << std::fixed << std::setprecision(3) << s.planning_seconds * 1000.0
-                << " ms; executes " << s.executed_actions << " actions from init, cost " << cost << '\n';
+                << " ms; executes " << executed_count << " actions from init, cost " << cost << '\n';
     }
     return kExitOk;
   };

@@ -23,24 +23,27 @@ planner::Result solve_domain(const LoadedDomain& loaded, const planner::SolveOpt
   return result;
 }
 
+std::vector<model::ActionId> user_steps(const model::Grounded& g, const std::vector<model::ActionId>& plan) {
+  std::vector<model::ActionId> out;
+  for (model::ActionId a : plan)
+    if (!g.domain->actions[static_cast<std::size_t>(g.actions[static_cast<std::size_t>(a)].template_index)].auxiliary)
+      out.push_back(a);
+  return out;
+}
+
 std::string ipc_plan_text(const model::Grounded& g, const std::vector<model::ActionId>& plan) {
   std::string out;
-  std::uint64_t auxiliary = 0;
-  for (model::ActionId a : plan) {
+  const std::vector<model::ActionId> steps = user_steps(g, plan);
+  for (model::ActionId a : steps) {
     const model::GroundAction& ga = g.actions[static_cast<std::size_t>(a)];
-    // The reader's own actions (an ADL goal's) are no step of the user's plan; hidden
-    // parameters (an exists of the precondition) are not the action's.
+    // Hidden parameters (an exists of the precondition) are not the action's.
     const model::ActionTemplate& t = g.domain->actions[static_cast<std::size_t>(ga.template_index)];
-    if (t.auxiliary) {
-      ++auxiliary;
-      continue;
-    }
     out += '(' + t.name;
     for (std::size_t i = 0; i < t.shown_count(); ++i)
       out += ' ' + g.domain->objects[static_cast<std::size_t>(ga.args[i])].name;
     out += ")\n";
   }
-  const std::uint64_t cost = planner::plan_cost(g, plan) - (planner::has_action_costs(g) ? 0 : auxiliary);
+  const std::uint64_t cost = planner::plan_cost(g, steps);
   out += "; cost = " + std::to_string(cost) + (planner::has_action_costs(g) ? " (general cost)\n" : " (unit cost)\n");
   return out;
 }

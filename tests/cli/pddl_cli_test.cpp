@@ -120,3 +120,28 @@ TEST(CliPddl, AdlPlanFormatShowsTheUsersActions) {
 
 }  // namespace
 }  // namespace btforge::testing
+
+namespace btforge::testing {
+namespace {
+
+// reach-goal (a compiled ADL goal's auxiliary action) is no step of the user's plan: the
+// reported length and cost agree with `--format plan`'s, and a tree reaching the goal's
+// formula reaches the goal.
+TEST(CliPddl, AuxiliaryGoalActionIsLeftOutOfLengthAndCost) {
+  const std::string rooms = "tests/model/adl/rooms-domain.pddl tests/model/adl/rooms-p1.pddl";
+  const auto planned = run_cli("plan " + rooms + " --method search --json");
+  ASSERT_EQ(planned.exit_code, 0) << planned.err;
+  const auto j = nlohmann::json::parse(planned.out);
+  EXPECT_EQ(j["plan_cost"], 4);
+  EXPECT_EQ(j["plan_length"], 4);
+  EXPECT_EQ(j["executed_actions"], 4);
+  const auto text = run_cli("plan " + rooms + " --format plan");
+  ASSERT_EQ(text.exit_code, 0) << text.err;
+  EXPECT_NE(text.out.find("; cost = 4"), std::string::npos) << text.out;
+  const auto ran = run_cli("run " + rooms + " --genome 'sm( go.3(r1,r2) take(k1,r2) go(r2,r3) take(k2,r3) )' --json");
+  ASSERT_EQ(ran.exit_code, 0) << ran.err;
+  EXPECT_EQ(nlohmann::json::parse(ran.out)["goal_rate"], 1.0) << ran.out;
+}
+
+}  // namespace
+}  // namespace btforge::testing
