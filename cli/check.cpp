@@ -75,6 +75,7 @@ CommandRun add_check_command(CLI::App& app) {
     std::string domain, problem;
     bool json = false;
     std::size_t max_ground = model::GroundLimits::kDefaultMaxGroundActions;
+    std::size_t max_variants = model::GroundLimits{}.max_effect_variants;
   };
   auto opt = std::make_shared<Options>();
   CLI::App* sub = app.add_subcommand("check", "Validate a domain file");
@@ -83,8 +84,12 @@ CommandRun add_check_command(CLI::App& app) {
   sub->add_option("--max-ground", opt->max_ground, "Largest number of ground actions to allow")
       ->capture_default_str()
       ->check(count_in(1, 1'000'000'000));
+  sub->add_option("--max-variants", opt->max_variants,
+                  "Largest number of variants one ground action's conditional effects may compile into")
+      ->capture_default_str()
+      ->check(count_in(1, 1'000'000));
   return [opt]() {
-    auto loaded = load_domain(opt->domain, opt->max_ground, opt->problem);
+    auto loaded = load_domain(opt->domain, opt->max_ground, opt->problem, opt->max_variants);
     if (!loaded) return kExitInvalid;
     const model::Domain& d = loaded->domain();
     const model::Grounded& g = loaded->grounded;

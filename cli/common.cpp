@@ -70,7 +70,8 @@ model::LoadResult read_domain_files(const std::string& path, const std::string& 
 
 }  // namespace
 
-std::unique_ptr<LoadedDomain> load_domain(const std::string& path, std::size_t max_ground, const std::string& problem) {
+std::unique_ptr<LoadedDomain> load_domain(const std::string& path, std::size_t max_ground, const std::string& problem,
+                                          std::size_t max_variants) {
   io::protect_input(path);  // no -o, --trace or --out may write over the domain
   if (!problem.empty()) io::protect_input(problem);
   model::LoadResult loaded = read_domain_files(path, problem);
@@ -82,6 +83,7 @@ std::unique_ptr<LoadedDomain> load_domain(const std::string& path, std::size_t m
     if (d.severity == model::Severity::Warning) out->warnings.push_back(d);
   model::GroundLimits limits;
   limits.max_ground_actions = max_ground;
+  limits.max_effect_variants = max_variants;
   model::GroundResult grounded = model::ground(std::move(domain), limits);
   for (const auto& d : grounded.diagnostics) std::cerr << d.str() << '\n';
   if (!grounded.grounded) return nullptr;

@@ -23,8 +23,9 @@ struct LoadedDomain {
 
 // Loads, validates and grounds; prints every diagnostic to stderr. nullptr on error. `path` is a
 // YAML domain, or a PDDL domain when `problem` names its PDDL problem file.
+// max_variants: GroundLimits::max_effect_variants, the --max-variants flag.
 std::unique_ptr<LoadedDomain> load_domain(const std::string& path, std::size_t max_ground,
-                                          const std::string& problem = "");
+                                          const std::string& problem = "", std::size_t max_variants = 256);
 
 // Registers the positional DOMAIN [PROBLEM] of every command that reads a domain: a YAML file,
 // or a PDDL domain file followed by a PDDL problem file.

@@ -45,6 +45,7 @@ struct CompareOptions {
   std::uint64_t seed = 1;
   double drop = -1.0, knock = -1.0, action_failure = -1.0;
   std::size_t max_ground = model::GroundLimits::kDefaultMaxGroundActions;
+  std::size_t max_variants = model::GroundLimits{}.max_effect_variants;
   bool json = false, quiet = false;
   PolicyFlags policy;  // of the evaluation episodes: --until (default goal), --replan
 };
@@ -154,7 +155,7 @@ std::string draw_plots(const std::string& dir, compare::Comparison& c) {
 
 int compare_command(const CompareOptions& opt) {
   if (!run_directory_ok("compare", opt.out)) return kExitInvalid;
-  auto loaded = load_domain(opt.domain, opt.max_ground, opt.problem);
+  auto loaded = load_domain(opt.domain, opt.max_ground, opt.problem, opt.max_variants);
   if (!loaded) return kExitInvalid;
   model::Disturbances disturbances =
       effective_disturbances(loaded->domain(), opt.world, {opt.drop, opt.knock, opt.action_failure});
@@ -384,6 +385,10 @@ CommandRun add_compare_command(CLI::App& app) {
   sub->add_option("--max-ground", opt->max_ground, "Largest number of ground actions to allow")
       ->capture_default_str()
       ->check(count_in(1, 1'000'000'000));
+  sub->add_option("--max-variants", opt->max_variants,
+                  "Largest number of variants one ground action's conditional effects may compile into")
+      ->capture_default_str()
+      ->check(count_in(1, 1'000'000));
   add_policy_flags(*sub, opt->policy,
                    "Default: goal, for the evaluation episodes; the GA's fitness episodes follow the ga: section's "
                    "until (default status)");

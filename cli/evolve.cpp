@@ -39,6 +39,7 @@ struct EvolveOptions {
   double mpi_timeout = 120.0;
   double drop = -1.0, knock = -1.0, action_failure = -1.0;
   std::size_t max_ground = model::GroundLimits::kDefaultMaxGroundActions;
+  std::size_t max_variants = model::GroundLimits{}.max_effect_variants;
   PolicyFlags policy;  // of the fitness episodes: --until (default: the ga: section's, else status), --replan
 };
 
@@ -187,7 +188,7 @@ int evolve(const EvolveOptions& opt, MpiSession* mpi) {
         opt.resume.empty() || (!opt.out.empty() && !std::filesystem::equivalent(opt.out, opt.resume, ec));
     if (!opt.out.empty() && new_run_dir && !claim_run_directory(opt, opt.out)) return kExitInvalid;
   }
-  auto loaded = load_domain(opt.domain, opt.max_ground, opt.problem);
+  auto loaded = load_domain(opt.domain, opt.max_ground, opt.problem, opt.max_variants);
   if (!loaded) return kExitInvalid;
   const std::optional<ga::GaConfig> configured = ga_config_with_flags(loaded->domain(), opt.ga, "btforge evolve");
   if (!configured) return kExitInvalid;
@@ -456,6 +457,10 @@ CommandRun add_evolve_command(CLI::App& app) {
   sub->add_option("--max-ground", opt->max_ground, "Largest number of ground actions to allow")
       ->capture_default_str()
       ->check(count_in(1, 1'000'000'000));
+  sub->add_option("--max-variants", opt->max_variants,
+                  "Largest number of variants one ground action's conditional effects may compile into")
+      ->capture_default_str()
+      ->check(count_in(1, 1'000'000));
   add_policy_flags(*sub, opt->policy,
                    "Default: the ga: section's until, else status (a tree that ever fails pays for it)");
   sub->add_flag("--json", opt->json, "Print the summary as JSON on stdout");

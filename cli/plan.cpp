@@ -46,6 +46,7 @@ CommandRun add_plan_command(CLI::App& app) {
     bool json = false;
     int depth = 0;
     std::size_t max_ground = model::GroundLimits::kDefaultMaxGroundActions;
+    std::size_t max_variants = model::GroundLimits{}.max_effect_variants;
     planner::Limits limits;
   };
   auto opt = std::make_shared<Options>();
@@ -81,11 +82,15 @@ CommandRun add_plan_command(CLI::App& app) {
   sub->add_option("--max-ground", opt->max_ground, "Largest number of ground actions to allow")
       ->capture_default_str()
       ->check(count_in(1, 1'000'000'000));
+  sub->add_option("--max-variants", opt->max_variants,
+                  "Largest number of variants one ground action's conditional effects may compile into")
+      ->capture_default_str()
+      ->check(count_in(1, 1'000'000));
   return [opt]() {
     // Nothing is read or written yet: a format the lean front does not write goes to btforge-full.
     const bool plan_format = opt->format == "plan";
     if (!plan_format && !tree_output_available(opt->format)) return run_full_binary();
-    auto loaded = load_domain(opt->domain, opt->max_ground, opt->problem);
+    auto loaded = load_domain(opt->domain, opt->max_ground, opt->problem, opt->max_variants);
     if (!loaded) return kExitInvalid;
     planner::SolveOptions options;
     options.limits = opt->limits;

@@ -36,6 +36,7 @@ struct RunOptions {
   double drop = -1.0, knock = -1.0, action_failure = -1.0;
   std::uint64_t max_ticks = 1000;
   std::size_t max_ground = model::GroundLimits::kDefaultMaxGroundActions;
+  std::size_t max_variants = model::GroundLimits{}.max_effect_variants;
   bool json = false, quiet = false;
 };
 
@@ -84,7 +85,7 @@ int run(const RunOptions& opt) {
     std::cerr << "btforge run: error: --record wants FILE.html (the episode viewer page)\n";
     return kExitInvalid;
   }
-  auto loaded = load_domain(opt.domain, opt.max_ground, opt.problem);
+  auto loaded = load_domain(opt.domain, opt.max_ground, opt.problem, opt.max_variants);
   if (!loaded) return kExitInvalid;
 
   bt::Tree tree;
@@ -293,6 +294,10 @@ CommandRun add_run_command(CLI::App& app) {
   sub->add_option("--max-ground", opt->max_ground, "Largest number of ground actions to allow")
       ->capture_default_str()
       ->check(count_in(1, 1'000'000'000));
+  sub->add_option("--max-variants", opt->max_variants,
+                  "Largest number of variants one ground action's conditional effects may compile into")
+      ->capture_default_str()
+      ->check(count_in(1, 1'000'000));
   sub->add_option("--list-failures", opt->list_failures,
                   "Without --json: list this many episodes that did not succeed, then count the rest")
       ->capture_default_str()

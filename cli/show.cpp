@@ -17,6 +17,7 @@ CommandRun add_show_command(CLI::App& app) {
   struct Options {
     std::string domain, problem, tree_file, genome, format = "text", output;
     std::size_t max_ground = model::GroundLimits::kDefaultMaxGroundActions;
+    std::size_t max_variants = model::GroundLimits{}.max_effect_variants;
     int depth = 0;
     bool episode = false;
     std::uint64_t seed = 1, max_ticks = 1000;
@@ -45,6 +46,10 @@ CommandRun add_show_command(CLI::App& app) {
   sub->add_option("--max-ground", opt->max_ground, "Largest number of ground actions to allow")
       ->capture_default_str()
       ->check(count_in(1, 1'000'000'000));
+  sub->add_option("--max-variants", opt->max_variants,
+                  "Largest number of variants one ground action's conditional effects may compile into")
+      ->capture_default_str()
+      ->check(count_in(1, 1'000'000));
   return [opt]() {
     if (opt->tree_file.empty() == opt->genome.empty()) {
       std::cerr << "btforge show: error: give exactly one of --tree FILE or --genome TEXT\n";
@@ -55,7 +60,7 @@ CommandRun add_show_command(CLI::App& app) {
                    "--record FILE.html\n";
       return kExitInvalid;
     }
-    auto loaded = load_domain(opt->domain, opt->max_ground, opt->problem);
+    auto loaded = load_domain(opt->domain, opt->max_ground, opt->problem, opt->max_variants);
     if (!loaded) return kExitInvalid;
     auto tree = read_tree(*loaded, opt->tree_file, opt->genome);
     if (!tree) return kExitInvalid;

@@ -144,7 +144,7 @@ bool Grounder::split_conditional(std::size_t ai, const std::vector<ObjectId>& ar
     return fail(t.loc, "ground action '" + leaf_name(t.name, names) + "' has " + std::to_string(effects.size()) +
                            " conditional effects whose conditions need more than " +
                            std::to_string(limits_.max_effect_variants) +
-                           " variants (GroundLimits::max_effect_variants); btforge compiles each combination of "
+                           " variants (--max-variants raises the cap); btforge compiles each combination of "
                            "conditions into an action of its own");
   }
   for (Variant& v : leaves) {

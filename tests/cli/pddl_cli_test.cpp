@@ -145,3 +145,20 @@ TEST(CliPddl, AuxiliaryGoalActionIsLeftOutOfLengthAndCost) {
 
 }  // namespace
 }  // namespace btforge::testing
+
+namespace btforge::testing {
+namespace {
+
+// The cap on the variants one ground action's conditional effects compile into has a flag,
+// and the refusal names it.
+TEST(CliPddl, MaxVariantsFlagSetsTheCapAndTheRefusalNamesIt) {
+  const std::string rooms = "tests/model/adl/rooms-domain.pddl tests/model/adl/rooms-p1.pddl";
+  const auto capped = run_cli("check " + rooms + " --max-variants 1");
+  EXPECT_NE(capped.exit_code, 0);
+  EXPECT_NE(capped.err.find("--max-variants"), std::string::npos) << capped.err;
+  const auto ok = run_cli("check " + rooms + " --max-variants 3");
+  EXPECT_EQ(ok.exit_code, 0) << ok.err;
+}
+
+}  // namespace
+}  // namespace btforge::testing
