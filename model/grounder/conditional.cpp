@@ -90,20 +90,33 @@ bool Grounder::split_conditional(std::size_t ai, const std::vector<ObjectId>& ar
         const LiteralId l = literal_of(c, args);
         if (l >= 0) (list == &ce.add ? g.add : g.del).push_back(l);
       }
-    // "when l, delete l" (or "when not l, add l") changes nothing where the condition fails:
-    // unconditional, it needs no variant (schedule's surface and temperature resets).
+    // "when l, delete l" changes nothing where the condition fails: unconditional, it needs no
+    // variant (schedule's surface and temperature resets); an add of l elsewhere still wins, as
+    // in PDDL. "when not l, add l" only once no effect may delete l (below): an unconditional
+    // add would undo that delete where l held (a toggle).
     if (g.condition.size() == 1) {
       const Test& c = g.condition[0];
-      const bool only = g.add.size() + g.del.size() == 1;
-      if (only && ((c.second && g.del.size() == 1 && g.del[0] == c.first) ||
-                   (!c.second && g.add.size() == 1 && g.add[0] == c.first)))
-        g.condition.clear();
+      if (c.second && g.add.empty() && g.del.size() == 1 && g.del[0] == c.first) g.condition.clear();
     }
     if (g.condition.empty()) {
       for (LiteralId l : g.add) push_unique(ga.add, l);
       for (LiteralId l : g.del) push_unique(ga.del, l);
     } else {
       effects.push_back(std::move(g));
+    }
+  }
+  for (std::size_t k = 0; k < effects.size();) {
+    const GroundEffect& g = effects[k];
+    const bool adds_own = g.condition.size() == 1 && !g.condition[0].second && g.del.empty() && g.add.size() == 1 &&
+                          g.add[0] == g.condition[0].first;
+    bool deleted = adds_own && std::find(ga.del.begin(), ga.del.end(), g.add[0]) != ga.del.end();
+    for (std::size_t j = 0; j < effects.size() && adds_own && !deleted; ++j)
+      deleted = std::find(effects[j].del.begin(), effects[j].del.end(), g.add[0]) != effects[j].del.end();
+    if (adds_own && !deleted) {
+      push_unique(ga.add, g.add[0]);
+      effects.erase(effects.begin() + static_cast<std::ptrdiff_t>(k));
+    } else {
+      ++k;
     }
   }
   // Branch on the first undecided literal of the next effect: a variant where it fails (the

@@ -682,3 +682,36 @@ TEST(AdlGoal, CompiledGoalHoldsWhenItsFormulaHoldsWithoutGoalReached) {
 
 }  // namespace
 }  // namespace btforge::model
+
+namespace btforge::model {
+namespace {
+
+// A toggle ("when l, delete l" beside "when not l, add l") flips l: the add may not become
+// unconditional while another effect deletes l, or it undoes that delete.
+TEST(AdlToggle, WhenNotLAddLStaysConditionalBesideADeleteOfL) {
+  const std::string domain =
+      "(define (domain switches) (:requirements :adl) (:types sw) (:predicates (on ?s - sw))\n"
+      " (:action toggle-all :parameters ()\n"
+      "  :effect (forall (?s - sw) (and (when (on ?s) (not (on ?s))) (when (not (on ?s)) (on ?s))))))\n";
+  const std::string problem =
+      "(define (problem t) (:domain switches) (:objects s1 s2 - sw) (:init (on s1))\n"
+      " (:goal (and (not (on s1)) (on s2))))\n";
+  const LoadResult loaded = load_pddl_text(domain, "d.pddl", problem, "p.pddl");
+  ASSERT_TRUE(loaded.domain);
+  const GroundResult gr = ground(*loaded.domain);
+  ASSERT_TRUE(gr.grounded);
+  const Grounded& g = *gr.grounded;
+  State s = initial_state(g);
+  int applied = 0;
+  for (ActionId a = 0; a < static_cast<ActionId>(g.action_count()); ++a)
+    if (applicable(g, a, s)) {
+      State next = s;
+      apply(g, a, next);
+      EXPECT_TRUE(goal_holds(g, next)) << g.actions[static_cast<std::size_t>(a)].name;
+      ++applied;
+    }
+  EXPECT_EQ(applied, 1);
+}
+
+}  // namespace
+}  // namespace btforge::model
