@@ -4,7 +4,10 @@
 domain: mixed16
 types:
   brick: [long1, square1, tall1, small1, long2, square2, tall2, small2, long3, square3, tall3, small3, long4, square4, tall4, small4]
-  place: [table, spot_1, spot_2, spot_3, spot_4]
+  table_top: [table]          # the table holds any number of bricks (clear(table) always holds)
+  spot: [spot_1, spot_2, spot_3, spot_4]
+  place: [table_top, spot]
+  stackable: [brick, spot]    # what place puts a brick on: it deletes clear(s)
   support: [brick, place]
 predicates:
   on: [brick, support]
@@ -19,10 +22,15 @@ actions:
     add: [holding(x), clear(s)]
     del: [hand_empty, on(x, s), pressed(x)]
   place:
-    params: {x: brick, s: support}
+    params: {x: brick, s: stackable}
     pre: [holding(x), clear(s)]
     add: [on(x, s), hand_empty]
     del: [holding(x), clear(s)]
+  place_on_table:               # deletes nothing of the table, as in the physics world
+    params: {x: brick, t: table_top}
+    pre: [holding(x)]
+    add: [on(x, t), hand_empty]
+    del: [holding(x)]
   press:
     params: {x: brick, s: brick}
     pre: [hand_empty, clear(x), on(x, s)]
@@ -77,4 +85,5 @@ physics:
   actions:
     pick:  {skill: pick, brick: x}
     place: {skill: place, brick: x, onto: s}
+    place_on_table: {skill: place, brick: x, onto: t}
     press: {skill: press, brick: x, onto: s}

@@ -4,7 +4,10 @@
 domain: reverse4
 types:
   brick: [red, green, blue, yellow]
-  place: [table, spot_a, spot_b]
+  table_top: [table]          # the table holds any number of bricks (clear(table) always holds)
+  spot: [spot_a, spot_b]
+  place: [table_top, spot]
+  stackable: [brick, spot]    # what place puts a brick on: it deletes clear(s)
   support: [brick, place]
 predicates:
   on: [brick, support]
@@ -18,10 +21,15 @@ actions:
     add: [holding(x), clear(s)]
     del: [hand_empty, on(x, s)]
   place:
-    params: {x: brick, s: support}
+    params: {x: brick, s: stackable}
     pre: [holding(x), clear(s)]
     add: [on(x, s), hand_empty]
     del: [holding(x), clear(s)]
+  place_on_table:               # deletes nothing of the table, as in the physics world
+    params: {x: brick, t: table_top}
+    pre: [holding(x)]
+    add: [on(x, t), hand_empty]
+    del: [holding(x)]
 init: [hand_empty, on(red, spot_a), on(green, red), on(blue, green), on(yellow, blue),
        clear(yellow), clear(table), clear(spot_b)]
 goal: [on(yellow, spot_b), on(blue, yellow), on(green, blue), on(red, green)]
@@ -34,7 +42,7 @@ physics:
   gripper: {mass: 0.3, stiffness: 3000, speed: 0.25, release_height: 0.0}   # carry_height derived
   integrator: {method: cpodes, accuracy: 1.0e-3, fast_step: 0.002}
   tolerances: {xy: 0.001, z: 0.001, yaw_deg: 2, reach: 0.0005}
-  bricks:                       # home: where place(x, table) (and a knock) puts a stacked brick
+  bricks:                       # home: where place_on_table(x, table) (and a knock) puts a stacked brick
     red:    {start: {on: spot_a}, home: [-0.06, -0.08, 0]}
     green:  {start: {on: red},    home: [-0.02, -0.08, 0]}
     blue:   {start: {on: green},  home: [0.02, -0.08, 0]}
@@ -47,3 +55,4 @@ physics:
   actions:
     pick:  {skill: pick, brick: x}
     place: {skill: place, brick: x, onto: s}
+    place_on_table: {skill: place, brick: x, onto: t}

@@ -4,7 +4,10 @@
 domain: split5
 types:
   brick: [yellow, red, white, blue, green]
-  place: [table, spot_a, spot_b, spot_c]
+  table_top: [table]          # the table holds any number of bricks (clear(table) always holds)
+  spot: [spot_a, spot_b, spot_c]
+  place: [table_top, spot]
+  stackable: [brick, spot]    # what place puts a brick on: it deletes clear(s)
   support: [brick, place]
 predicates:
   on: [brick, support]
@@ -18,10 +21,15 @@ actions:
     add: [holding(x), clear(s)]
     del: [hand_empty, on(x, s)]
   place:
-    params: {x: brick, s: support}
+    params: {x: brick, s: stackable}
     pre: [holding(x), clear(s)]
     add: [on(x, s), hand_empty]
     del: [holding(x), clear(s)]
+  place_on_table:               # deletes nothing of the table, as in the physics world
+    params: {x: brick, t: table_top}
+    pre: [holding(x)]
+    add: [on(x, t), hand_empty]
+    del: [holding(x)]
 init: [hand_empty, on(yellow, spot_a), on(red, yellow), on(white, red), on(blue, white), on(green, blue),
        clear(green), clear(table), clear(spot_b), clear(spot_c)]
 goal: [on(white, spot_b), on(red, white), on(blue, spot_c), on(green, blue), on(yellow, spot_a)]
@@ -47,3 +55,4 @@ physics:
   actions:
     pick:  {skill: pick, brick: x}
     place: {skill: place, brick: x, onto: s}
+    place_on_table: {skill: place, brick: x, onto: t}

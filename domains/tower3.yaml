@@ -3,7 +3,10 @@
 domain: tower3
 types:
   brick: [red, green, blue]
-  place: [table, target]     # table: anywhere on the table; target: the spot the tower stands on
+  table_top: [table]          # the table holds any number of bricks (clear(table) always holds)
+  spot: [target]
+  place: [table_top, spot]
+  stackable: [brick, spot]    # what place puts a brick on: it deletes clear(s)
   support: [brick, place]
 predicates:
   on: [brick, support]
@@ -18,10 +21,15 @@ actions:
     add: [holding(x), clear(s)]
     del: [hand_empty, on(x, s), pressed(x)]
   place:
-    params: {x: brick, s: support}
+    params: {x: brick, s: stackable}
     pre: [holding(x), clear(s)]
     add: [on(x, s), hand_empty]
     del: [holding(x), clear(s)]
+  place_on_table:               # deletes nothing of the table, as in the physics world
+    params: {x: brick, t: table_top}
+    pre: [holding(x)]
+    add: [on(x, t), hand_empty]
+    del: [holding(x)]
   press:
     params: {x: brick, s: brick}
     pre: [hand_empty, clear(x), on(x, s)]
@@ -45,11 +53,12 @@ physics:
     green: {start: [0.10, 0.0, 0]}
     blue:  {start: [0.05, 0.0866, 0]}
   places:
-    table:  {kind: table}                  # place(x, table) puts x back at its start pose
+    table:  {kind: table}                  # place_on_table(x, table) puts x back at its start pose
     # The tower's footprint: a tower knocked a little still stands on it (bricks on bricks: 1 mm).
     target: {kind: spot, at: [0.0, 0.0, 0], tolerance: 0.005, yaw_tolerance_deg: 10}
   predicates: {on: on, clear: clear, holding: holding, hand_empty: hand_empty, pressed: pressed}
   actions:
     pick:  {skill: pick, brick: x}
     place: {skill: place, brick: x, onto: s}
+    place_on_table: {skill: place, brick: x, onto: t}
     press: {skill: press, brick: x, onto: s}

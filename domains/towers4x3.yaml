@@ -3,7 +3,10 @@
 domain: towers4x3
 types:
   brick: [r1, g1, b1, r2, g2, b2, r3, g3, b3, r4, g4, b4]
-  place: [table, spot_1, spot_2, spot_3, spot_4]
+  table_top: [table]          # the table holds any number of bricks (clear(table) always holds)
+  spot: [spot_1, spot_2, spot_3, spot_4]
+  place: [table_top, spot]
+  stackable: [brick, spot]    # what place puts a brick on: it deletes clear(s)
   support: [brick, place]
 predicates:
   on: [brick, support]
@@ -18,10 +21,15 @@ actions:
     add: [holding(x), clear(s)]
     del: [hand_empty, on(x, s), pressed(x)]
   place:
-    params: {x: brick, s: support}
+    params: {x: brick, s: stackable}
     pre: [holding(x), clear(s)]
     add: [on(x, s), hand_empty]
     del: [holding(x), clear(s)]
+  place_on_table:               # deletes nothing of the table, as in the physics world
+    params: {x: brick, t: table_top}
+    pre: [holding(x)]
+    add: [on(x, t), hand_empty]
+    del: [holding(x)]
   press:
     params: {x: brick, s: brick}
     pre: [hand_empty, clear(x), on(x, s)]
@@ -67,4 +75,5 @@ physics:
   actions:
     pick:  {skill: pick, brick: x}
     place: {skill: place, brick: x, onto: s}
+    place_on_table: {skill: place, brick: x, onto: t}
     press: {skill: press, brick: x, onto: s}

@@ -4,6 +4,7 @@
 # (layout mismatch); cmake/btforge_install.cmake adds -UNDEBUG to this target and its users.
 add_library(btforge_physics
   scene_config.cpp
+  world_agreement.cpp
   scene_sections.cpp
   start_layout.cpp
   box_contact.cpp

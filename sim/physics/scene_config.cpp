@@ -3,6 +3,7 @@
 #include "sim/physics/scene_sections.hpp"
 #include "sim/physics/section_reader.hpp"
 #include "sim/physics/start_layout.hpp"
+#include "sim/physics/world_agreement.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -421,6 +422,7 @@ SceneConfigResult parse_scene_config(const model::Domain& domain) {
         r.error(actions_node, "action " + domain.actions[a].name + " has no skill");
   }
   if (!model::has_errors(diags)) {
+    check_effects_against_physics(r, c, domain);
     check_init_against_layout(r, c);
     std::optional<YAML::Node> carry;
     if (const YAML::Node g = section["gripper"]; g && g.IsMap() && g["carry_height"]) carry = g["carry_height"];

@@ -67,7 +67,7 @@ TEST_F(BindingTest, ActionsNameTheSkillTheBrickAndTheTarget) {
   EXPECT_EQ(pick.brick, red);
   EXPECT_EQ(pick.support_brick, -1);
   EXPECT_EQ(pick.place, nullptr);  // tower3's pick binds no support (no onto:)
-  const auto& put_back = action("place(red,table)");
+  const auto& put_back = action("place_on_table(red,table)");
   EXPECT_EQ(put_back.support_brick, -1);
   ASSERT_NE(put_back.place, nullptr);
   EXPECT_EQ(put_back.place->kind, PlaceKind::Table);

@@ -1,6 +1,7 @@
 // The physics: section: tower3's values, and located errors for bad sections.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <regex>
 
 #include "tests/common/param_name.hpp"
@@ -45,6 +46,7 @@ const char* kValid = R"(physics:
   actions:
     pick:  {skill: pick, brick: x}
     place: {skill: place, brick: x, onto: s}
+    place_on_table: {skill: place, brick: x, onto: t}
     press: {skill: press, brick: x, onto: s}
 )";
 
@@ -133,6 +135,43 @@ INSTANTIATE_TEST_SUITE_P(
                    R"(t\.yaml:\d+:\d+: error: object 'table' \(declared at t\.yaml:\d+:\d+\) is neither a brick nor a )"
                    R"(place of the physics scene: add it to physics\.places)"}),
     ParamName());
+
+// The encoding the shipped scenes had: place(x, s) over every support deletes clear(table),
+// which always holds in physics, so symbolically the table would hold one brick.
+TEST(SceneConfig, DeletingClearOfTheTableIsAnErrorAtTheDeleteWithTheFix) {
+  std::string text =
+      replace(tower_with_physics(kValid), "params: {x: brick, s: stackable}", "params: {x: brick, s: support}");
+  const auto r = parse_text(text);
+  EXPECT_FALSE(r.config);
+  // The place action's del list, and clear(s) in it.
+  const std::string del = "    del: [holding(x), clear(s)]\n  place_on_table:";
+  const auto at = text.find(del);
+  ASSERT_NE(at, std::string::npos);
+  const auto line = 1 + std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(at), '\n');
+  const auto column = 1 + del.find("clear(s)");
+  const std::string where = "t.yaml:" + std::to_string(line) + ":" + std::to_string(column) + ": error: ";
+  const std::string error = first_error(r);
+  EXPECT_EQ(error.rfind(where, 0), 0u) << error;
+  EXPECT_NE(error.find("action place deletes clear(s), but s can be table (a place of kind table) and clear(table) "
+                       "always holds in the physics world"),
+            std::string::npos)
+      << error;
+  EXPECT_NE(error.find("give place a support type without table"), std::string::npos) << error;
+  EXPECT_NE(error.find("place_on_table"), std::string::npos) << error;
+}
+
+TEST(SceneConfig, DeletingClearOfTheTableByNameIsAnErrorToo) {
+  std::string text =
+      replace(tower_with_physics(kValid), "    del: [holding(x)]\n", "    del: [holding(x), clear(t)]\n");
+  text = replace(text, "    del: []\n", "    del: [clear(table)]\n");  // press
+  const auto r = parse_text(text);
+  EXPECT_FALSE(r.config);
+  std::string all;
+  for (const auto& d : r.diagnostics) all += d.str() + "\n";
+  EXPECT_NE(all.find("action place_on_table deletes clear(t), but t can be table"), std::string::npos) << all;
+  EXPECT_NE(all.find("action press deletes clear(table), but table is a place of kind table"), std::string::npos)
+      << all;
+}
 
 TEST(SceneConfig, InitLiteralThatDoesNotHoldIsAnErrorNamingIt) {
   // Green starts on the target spot, but init says on(green, table) and clear(target).

@@ -5,6 +5,8 @@
 
 #include "planner/pabt.hpp"
 #include "planner/problem.hpp"
+#include "planner/solve.hpp"
+#include "sim/symbolic_world.hpp"
 #include "tests/physics/physics_fixture.hpp"
 
 namespace btforge::testing {
@@ -56,6 +58,27 @@ TEST(SceneEpisode, SixteenBricksOfMixedSizesAreBuiltIntoFourTowers) {
     EXPECT_NEAR(pose(r, "tall" + k).position[2], 0.0576, 5e-4) << t;
     EXPECT_NEAR(pose(r, "small" + k).position[2], 0.0864, 5e-4) << t;
   }
+}
+
+// The table holds every brick at once: with place_on_table deleting nothing of the table, the
+// symbolic world agrees with the physics one, where clear(table) always holds. Under the old
+// encoding (place deleting clear(table)) the planner proved this task unsolvable.
+TEST(SceneEpisode, EveryBrickOnTheTableEndsTheSameInBothWorlds) {
+  PhysicsDomain scene("tests/data/unstack_all.yaml");
+  const planner::Result plan = planner::solve(planner::Problem::from_grounded(scene.grounded));
+  ASSERT_EQ(plan.status, planner::Status::Solved) << plan.reason;
+  sim::EpisodeOptions options;
+  options.seed = 1;
+  options.max_ticks = 2000;
+  sim::SymbolicWorld symbolic(scene.grounded);
+  const auto s = sim::run_episode(plan.tree, symbolic, options, scene.domain.cost);
+  auto world = scene.world();
+  const auto p = sim::run_episode(plan.tree, *world, options, scene.domain.cost);
+  EXPECT_EQ(s.outcome, sim::Outcome::Success) << s.reason;
+  EXPECT_EQ(p.outcome, s.outcome) << p.reason;
+  EXPECT_TRUE(p.unmet_goals.empty());
+  EXPECT_EQ(p.executed_actions, s.executed_actions);
+  EXPECT_EQ(s.executed_actions.size(), 8u);  // four picks, four places on the table: no detour
 }
 
 // The scenes the physics benchmarks run: the planner's tree builds each without disturbances.

@@ -64,7 +64,10 @@ TEST(SceneLayout, StackedStartIsResolvedBottomUp) {
 }
 
 TEST(SceneLayout, WithoutATablePlaceAStackedBrickNeedsNoHome) {
-  std::string t = replace(reverse4(), "place: [table, spot_a, spot_b]", "place: [spot_a, spot_b]");
+  std::string t = std::regex_replace(reverse4(), std::regex(R"(  table_top: \[table\][^\n]*\n)"), "");
+  t = replace(t, "place: [table_top, spot]", "place: [spot]");
+  t = std::regex_replace(t, std::regex(R"(\n  place_on_table:[^\n]*(\n    [^\n]*)*)"), "");
+  t = replace(t, "    place_on_table: {skill: place, brick: x, onto: t}\n", "");
   t = replace(t, " clear(table),", "");
   t = replace(t, "    table:  {kind: table}\n", "");
   t = std::regex_replace(t, std::regex(R"(,\s+home: \[[^\]]*\])"), "");
@@ -152,7 +155,7 @@ TEST(SceneLayout, AMissingSpotIsOneErrorNamingIt) {
       reverse4(), "    spot_b: {kind: spot, at: [0.06, 0.0, 0], tolerance: 0.005, yaw_tolerance_deg: 10}\n", "");
   const auto e = errors(parse_text(text));
   ASSERT_EQ(e.size(), 1u) << joined(e);
-  EXPECT_TRUE(std::regex_search(e[0], std::regex(R"(^t\.yaml:\d+:\d+: error: object 'spot_b' \(declared at t\.yaml:7:)"
+  EXPECT_TRUE(std::regex_search(e[0], std::regex(R"(^t\.yaml:\d+:\d+: error: object 'spot_b' \(declared at t\.yaml:8:)"
                                                  R"(\d+\) is neither a brick nor a place of the physics scene: add it )"
                                                  R"(to physics\.places)")))
       << e[0];
@@ -188,7 +191,7 @@ TEST(SceneLayout, ABrickMayStartPressedOnTheOneBelowAndPickingPullsItsStudsApart
   EXPECT_FALSE(world.evaluate(leaf("pressed(blue)")));
   // Unstack: blue off, then green, whose studs come apart as it is picked.
   ASSERT_EQ(run_action(world, leaf("pick(blue,green)")), bt::Status::Success) << world.last_failure();
-  ASSERT_EQ(run_action(world, leaf("place(blue,table)")), bt::Status::Success) << world.last_failure();
+  ASSERT_EQ(run_action(world, leaf("place_on_table(blue,table)")), bt::Status::Success) << world.last_failure();
   ASSERT_EQ(run_action(world, leaf("pick(green,red)")), bt::Status::Success) << world.last_failure();
   EXPECT_FALSE(world.evaluate(leaf("pressed(green)")));
   EXPECT_TRUE(world.evaluate(leaf("holding(green)")));
@@ -217,33 +220,33 @@ INSTANTIATE_TEST_SUITE_P(
     Cases, SceneLayoutErrors,
     ::testing::Values(
         BadLayout{"UnknownSupport", replace(reverse4(), "{on: red}", "{on: purple}"),
-                  R"(^t\.yaml:39:\d+: error: brick 'green' starts on 'purple', which is neither a brick in )"
+                  R"(^t\.yaml:47:\d+: error: brick 'green' starts on 'purple', which is neither a brick in )"
                   R"(physics\.bricks nor a spot in physics\.places)"},
         // The brick with the bad start is not reported again as the unknown support of the next.
         BadLayout{"SupportNotAName", replace(reverse4(), "{on: green}", "{on: [green]}"),
-                  R"(^t\.yaml:40:\d+: error: physics\.bricks\.blue\.start\.on must be a name$)"},
+                  R"(^t\.yaml:48:\d+: error: physics\.bricks\.blue\.start\.on must be a name$)"},
         BadLayout{"StartMapWithoutOn", replace(reverse4(), "{on: green}", "{}"),
-                  R"(^t\.yaml:40:\d+: error: physics\.bricks\.blue\.start needs on: <brick or spot>)"},
+                  R"(^t\.yaml:48:\d+: error: physics\.bricks\.blue\.start needs on: <brick or spot>)"},
         BadLayout{"OnTheTablePlace", replace(reverse4(), "{on: red}", "{on: table}"),
-                  R"(^t\.yaml:39:\d+: error: brick 'green' starts on the table place 'table': give its table pose )"
+                  R"(^t\.yaml:47:\d+: error: brick 'green' starts on the table place 'table': give its table pose )"
                   R"(as start: \[x, y, yaw_deg\] instead)"},
         BadLayout{"StackedWithoutHome", replace(reverse4(), kGreen, "    green:  {start: {on: red}}"),
-                  R"(^t\.yaml:39:5: error: brick 'green' starts on 'red': give it home: \[x, y, yaw_deg\])"},
+                  R"(^t\.yaml:47:5: error: brick 'green' starts on 'red': give it home: \[x, y, yaw_deg\])"},
         BadLayout{"HomeForAFlatBrick",
                   replace(slurp(source_path("domains/tower3.yaml")), "green: {start: [0.10, 0.0, 0]}",
                           "green: {start: [0.10, 0.0, 0], home: [0.2, 0, 0]}"),
                   R"(^t\.yaml:\d+:\d+: error: brick 'green' starts on the table: its start: is its table pose)"},
         BadLayout{"TwoOnOneBrick", replace(reverse4(), "{on: blue}", "{on: green}"),
-                  R"(^t\.yaml:41:\d+: error: bricks 'blue' and 'yellow' both start on 'green')"},
+                  R"(^t\.yaml:49:\d+: error: bricks 'blue' and 'yellow' both start on 'green')"},
         BadLayout{"Cycle", replace(reverse4(), "{on: spot_a}", "{on: yellow}"),
-                  R"(^t\.yaml:38:\d+: error: the start layout has a cycle: red on yellow on blue on green on red)"},
+                  R"(^t\.yaml:46:\d+: error: the start layout has a cycle: red on yellow on blue on green on red)"},
         BadLayout{"OverlappingFlatStarts",
                   replace(slurp(source_path("domains/tower3.yaml")), "green: {start: [0.10, 0.0, 0]}",
                           "green: {start: [0.06, -0.07, 0]}"),
                   R"(^t\.yaml:\d+:5: error: bricks 'red' and 'green' overlap at the start \(centres 19\.4 mm )"
                   R"(apart, footprints need 31\.8 mm\))"},
         BadLayout{"OverlappingHomes", replace(reverse4(), "home: [0.02, -0.08, 0]", "home: [-0.01, -0.08, 0]"),
-                  R"(^t\.yaml:40:\d+: error: the table poses of bricks 'green' and 'blue' overlap \(10\.0 mm apart)"},
+                  R"(^t\.yaml:48:\d+: error: the table poses of bricks 'green' and 'blue' overlap \(10\.0 mm apart)"},
         BadLayout{"HalfOnASpot",
                   replace(slurp(source_path("domains/tower3.yaml")), "green: {start: [0.10, 0.0, 0]}",
                           "green: {start: [0.02, 0.0, 0]}"),
@@ -251,13 +254,13 @@ INSTANTIATE_TEST_SUITE_P(
                   R"(needs at most 5\.0 mm, clear of it at least 31\.8 mm)"},
         BadLayout{"SizeOutOfRange",
                   replace(reverse4(), "home: [0.06, -0.08, 0]}", "home: [0.06, -0.08, 0], size: [0.03, 0.03, 2]}"),
-                  R"(^t\.yaml:41:\d+: error: physics\.bricks\.yellow\.size must be between 0\.002 and 1 m per side)"},
+                  R"(^t\.yaml:49:\d+: error: physics\.bricks\.yellow\.size must be between 0\.002 and 1 m per side)"},
         // Init and the start layout disagree: the literal, and where the brick starts.
         BadLayout{"InitOnThatDoesNotHold", replace(reverse4(), "on(green, red)", "on(green, table)"),
-                  R"(^t\.yaml:25:\d+: error: init literal on\(green,table\) does not hold in the start layout: )"
-                  R"(green starts on red \(physics\.bricks\.green at t\.yaml:39:5\))"},
+                  R"(^t\.yaml:33:\d+: error: init literal on\(green,table\) does not hold in the start layout: )"
+                  R"(green starts on red \(physics\.bricks\.green at t\.yaml:47:5\))"},
         BadLayout{"InitClearThatDoesNotHold", replace(reverse4(), "clear(yellow)", "clear(yellow), clear(blue)"),
-                  R"(^t\.yaml:26:\d+: error: init literal clear\(blue\) does not hold in the start layout: )"
+                  R"(^t\.yaml:34:\d+: error: init literal clear\(blue\) does not hold in the start layout: )"
                   R"(yellow starts on blue)"},
         BadLayout{"InitPressed",
                   replace(slurp(source_path("domains/tower3.yaml")), "clear(target)]", "clear(target), pressed(red)]"),
@@ -269,7 +272,7 @@ INSTANTIATE_TEST_SUITE_P(
                   R"(^t\.yaml:\d+:\d+: error: brick 'red' starts on 'target', not on a brick: only a brick on a )"
                   R"(brick can start pressed)"},
         BadLayout{"StartWithoutInitLiteral", replace(reverse4(), "on(yellow, blue),", ""),
-                  R"(^t\.yaml:41:5: error: brick yellow starts on blue \(physics\.bricks\.yellow at t\.yaml:41:5\), )"
+                  R"(^t\.yaml:49:5: error: brick yellow starts on blue \(physics\.bricks\.yellow at t\.yaml:49:5\), )"
                   R"(but init has no on\(yellow,blue\))"}),
     [](const ::testing::TestParamInfo<BadLayout>& info) { return std::string(info.param.name); });
 

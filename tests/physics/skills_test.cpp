@@ -248,7 +248,7 @@ TEST_F(SkillsTest, ABrickAcrossTheTargetIsNotOnItAndIsMovedAsideForAnother) {
   const auto& green = pose(world->brick_poses(), "green");
   EXPECT_GT(std::hypot(green.position[0], green.position[1]), 0.04);
   ASSERT_EQ(run_action(*world, tower->action("pick(red,target)")), Status::Success) << world->last_failure();
-  ASSERT_EQ(run_action(*world, tower->action("place(red,table)")), Status::Success) << world->last_failure();
+  ASSERT_EQ(run_action(*world, tower->action("place_on_table(red,table)")), Status::Success) << world->last_failure();
   ASSERT_EQ(run_action(*world, tower->action("pick(green,table)")), Status::Success) << world->last_failure();
   ASSERT_EQ(run_action(*world, tower->action("place(green,target)")), Status::Success) << world->last_failure();
   EXPECT_TRUE(world->evaluate(tower->literal("on(green,target)")));
