@@ -68,7 +68,8 @@ TEST_P(ShippedDomain, LoadsGroundsAndItsSolutionReachesTheGoal) {
 INSTANTIATE_TEST_SUITE_P(
     Domains, ShippedDomain,
     ::testing::Values(
-        // tower3: 3x4 on, 5 clear, 3 holding, hand_empty, 3 pressed; pick/place 3x4 each, press 3x2.
+        // tower3: 3x4 on, 5 clear, 3 holding, hand_empty, 3 pressed; pick 3x4, place 3x3 (onto bricks and
+        // the spot), place_on_table 3, press 3x2.
         Shipped{"tower3", 27, 30, 8},
         // blocksworld4: 16 on + 4x3 + hand_empty; 4 + 4 + 12 + 12.
         Shipped{"blocksworld4", 29, 32, 6},
