@@ -71,11 +71,24 @@ TEST(CliCheckPhysics, CarryHeightBelowTheTallestStackIsAnError) {
       << r.err;
 }
 
+// A scene copied from the old shipped encoding: place over every support deletes clear(table).
+TEST(CliCheckPhysics, DeletingClearOfTheTableIsAnErrorWithTheFix) {
+  const std::string path =
+      edited("domains/reverse4.yaml", "params: {x: brick, s: stackable}", "params: {x: brick, s: support}");
+  const auto r = run_cli("check " + path);
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_TRUE(
+      std::regex_search(r.err, std::regex(R"(:\d+:\d+: error: action place deletes clear\(s\), but s can be )"
+                                          R"(table \(a place of kind table\) and clear\(table\) always holds)")))
+      << r.err;
+  EXPECT_NE(r.err.find("place_on_table"), std::string::npos) << r.err;
+}
+
 TEST(CliCheckPhysics, InitThatTheStartLayoutContradictsIsAnError) {
   const std::string path = edited("domains/reverse4.yaml", "on(green, red)", "on(green, table)");
   const auto r = run_cli("check " + path);
   EXPECT_EQ(r.exit_code, 2);
-  EXPECT_TRUE(std::regex_search(r.err, std::regex(R"(:25:\d+: error: init literal on\(green,table\) does not hold in )"
+  EXPECT_TRUE(std::regex_search(r.err, std::regex(R"(:33:\d+: error: init literal on\(green,table\) does not hold in )"
                                                   R"(the start layout: green starts on red)")))
       << r.err;
 }

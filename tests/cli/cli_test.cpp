@@ -26,7 +26,7 @@ TEST(CliCheck, JsonSummaryCountsTheGrounding) {
   EXPECT_EQ(j["domain"], "tower3");
   EXPECT_EQ(j["valid"], true);
   EXPECT_EQ(j["predicates"], 5);
-  EXPECT_EQ(j["actions"], 3);
+  EXPECT_EQ(j["actions"], 4);  // pick, place, place_on_table, press
   EXPECT_GT(j["ground_actions"].get<int>(), 0);
 }
 
