@@ -59,7 +59,46 @@ Key key_of(const Invariant& inv) {
     row.insert(row.end(), p.param_positions.begin(), p.param_positions.end());
     k.push_back(std::move(row));
   }
+  for (std::size_t j = 0; j < inv.excluded.size(); ++j) {
+    std::vector<int> row{-1, static_cast<int>(j)};
+    row.insert(row.end(), inv.excluded[j].begin(), inv.excluded[j].end());
+    k.push_back(std::move(row));
+  }
   return k;
+}
+
+const std::vector<model::ObjectId>& objects_of(const Term& t, const ActionTemplate& act, const Domain& d) {
+  return d.types[static_cast<std::size_t>(act.param_types[static_cast<std::size_t>(t.index)])].objects;
+}
+
+// The term at instance position j can only name objects the invariant does not cover.
+bool excluded_term(const Invariant& inv, std::size_t j, const Term& t, const ActionTemplate& act, const Domain& d) {
+  if (j >= inv.excluded.size() || inv.excluded[j].empty()) return false;
+  const auto& ex = inv.excluded[j];
+  if (!t.is_param) return std::binary_search(ex.begin(), ex.end(), t.index);
+  const auto& objs = objects_of(t, act, d);
+  return !objs.empty() && std::all_of(objs.begin(), objs.end(),
+                                      [&](model::ObjectId o) { return std::binary_search(ex.begin(), ex.end(), o); });
+}
+
+// The invariant without the instances an unbalanced add may land in, at one position whose
+// term ranges over a type: sound, as instances are counted apart.
+void exclusions(const Invariant& inv, const std::vector<Term>& inst, const ActionTemplate& act, const Domain& d,
+                std::vector<Invariant>& out) {
+  for (std::size_t j = 0; j < inst.size(); ++j) {
+    if (j < inv.excluded.size() && !inv.excluded[j].empty()) continue;
+    std::vector<model::ObjectId> objs;
+    if (inst[j].is_param)
+      objs = objects_of(inst[j], act, d);
+    else
+      objs.push_back(inst[j].index);
+    if (objs.empty() || objs.size() * 2 > d.objects.size()) continue;  // it would cover little
+    Invariant next = inv;
+    next.excluded.resize(static_cast<std::size_t>(inv.arity));
+    std::sort(objs.begin(), objs.end());
+    next.excluded[j] = std::move(objs);
+    out.push_back(std::move(next));
+  }
 }
 
 // All ways to add predicate `d`'s atom as a part whose parameter positions hold `terms`.
@@ -106,8 +145,13 @@ Check check(const Invariant& inv, const Domain& d, std::vector<Invariant>& refin
     std::vector<Added> added;
     for (const LiteralTemplate& e : act.add) {
       if (contains(act.pre, e)) continue;  // already true before: the count does not change
-      for (const InvariantPart& pe : inv.parts)
-        if (pe.predicate == e.predicate) added.push_back(Added{&e, instance_terms(e, pe)});
+      for (const InvariantPart& pe : inv.parts) {
+        if (pe.predicate != e.predicate) continue;
+        std::vector<Term> inst = instance_terms(e, pe);
+        bool outside = false;
+        for (std::size_t j = 0; j < inst.size() && !outside; ++j) outside = excluded_term(inv, j, inst[j], act, d);
+        if (!outside) added.push_back(Added{&e, std::move(inst)});
+      }
     }
     // Too heavy: two distinct new atoms that may land in one instance.
     for (std::size_t i = 0; i < added.size(); ++i)
@@ -140,6 +184,7 @@ Check check(const Invariant& inv, const Domain& d, std::vector<Invariant>& refin
         if (!contains(act.pre, del) || contains(act.add, del)) continue;
         refinements(inv, del, e.inst, refine);
       }
+      exclusions(inv, e.inst, act, d, refine);
       return Check::Unbalanced;
     }
   }
@@ -245,8 +290,11 @@ Mutexes::Mutexes(const model::Grounded& g, const model::State& init) {
         const InvariantPart* part = &part_ref;
         std::uint64_t key = 0;
         bool ok = true;
-        for (int pos : part->param_positions) {
-          const auto o = static_cast<std::uint64_t>(atom.args[static_cast<std::size_t>(pos)]);
+        for (std::size_t j = 0; j < part->param_positions.size(); ++j) {
+          const model::ObjectId arg = atom.args[static_cast<std::size_t>(part->param_positions[j])];
+          if (j < inv.excluded.size() && std::binary_search(inv.excluded[j].begin(), inv.excluded[j].end(), arg))
+            ok = false;
+          const auto o = static_cast<std::uint64_t>(arg);
           ok = ok && o < 0xffff;
           key = (key << 16) | (o + 1);
         }

@@ -33,6 +33,9 @@ struct Invariant {
   // Sorted. A predicate may appear in several parts (bridges(*,y,*) and bridges(*,*,y): a
   // bridge rests on two bricks).
   std::vector<InvariantPart> parts;
+  // Per parameter (empty: none): objects whose instances the invariant does not cover, e.g. a
+  // table that holds any number of bricks while every brick or spot holds one.
+  std::vector<std::vector<model::ObjectId>> excluded;
   std::string describe(const model::Domain& domain) const;  // "at most one of on(x,*), holding(x)"
 };
 

@@ -68,6 +68,10 @@ TEST(Mutexes, InstancesCrowdedAtStartAreDropped) {
   const auto& g = *l.grounded;
   EXPECT_FALSE(m.mutex(lit(g, "on(red,table)"), lit(g, "on(green,table)")));
   EXPECT_TRUE(m.mutex(lit(g, "on(red,green)"), lit(g, "on(blue,green)")));
+  // place_on_table adds on(x,table) without deleting clear(table): the invariant leaves the
+  // table's instance out instead of being lost for every support.
+  EXPECT_TRUE(m.mutex(lit(g, "on(red,target)"), lit(g, "clear(target)")));
+  EXPECT_FALSE(m.mutex(lit(g, "on(red,table)"), lit(g, "clear(table)")));
 }
 
 TEST(Reachability, LevelsAndReasons) {
