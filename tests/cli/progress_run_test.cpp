@@ -23,10 +23,12 @@ TEST(EverydayProgress, ALongRunWritesProgressLinesToAStderrThatIsNoTerminal) {
   const std::string dir = btforge::testing::fresh_test_dir("progress");
   const std::string quiet = dir + "/quiet";
   std::filesystem::create_directories(quiet);
+  // An absolute path: run_shell's `cd SOURCE &&` goes into the first background job only.
+  const std::string domain = std::string(BTFORGE_SOURCE_DIR) + "/domains/tower3.yaml";
   const auto r =
-      run_shell(kBinary + " run domains/tower3.yaml --episodes 1000000000 --quiet >" + quiet + "/out 2>" + quiet +
-                "/err & q=$!; " + kBinary + " run domains/tower3.yaml --episodes 1000000000 --json >" + dir +
-                "/out 2>" + dir + "/err & p=$!; i=0; until grep -q 'left' " + dir +
+      run_shell(kBinary + " run " + domain + " --episodes 1000000000 --quiet >" + quiet + "/out 2>" + quiet +
+                "/err & q=$!; " + kBinary + " run " + domain + " --episodes 1000000000 --json >" + dir + "/out 2>" +
+                dir + "/err & p=$!; i=0; until grep -q 'left' " + dir +
                 "/err || [ $i -ge 1200 ]; do sleep 0.05; i=$((i+1)); done; kill -INT $p $q; wait $p; c=$?; wait $q; "
                 "echo \"code=$c quiet=$?\"");
   EXPECT_NE(r.out.find("code=130"), std::string::npos) << r.out;
