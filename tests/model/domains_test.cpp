@@ -65,17 +65,16 @@ TEST_P(ShippedDomain, LoadsGroundsAndItsSolutionReachesTheGoal) {
   EXPECT_EQ(world.completed, s.min_actions_executed);
 }
 
-INSTANTIATE_TEST_SUITE_P(
-    Domains, ShippedDomain,
-    ::testing::Values(
-        // tower3: 3x4 on, 5 clear, 3 holding, hand_empty, 3 pressed; pick 3x4, place 3x3 (onto bricks and
-        // the spot), place_on_table 3, press 3x2.
-        Shipped{"tower3", 27, 30, 8},
-        // blocksworld4: 16 on + 4x3 + hand_empty; 4 + 4 + 12 + 12.
-        Shipped{"blocksworld4", 29, 32, 6},
-        // door: open_door and close_door 2 each, move 2, grab 2, drop 2.
-        Shipped{"door", 12, 10, 5}),
-    btforge::testing::ParamName());
+INSTANTIATE_TEST_SUITE_P(Domains, ShippedDomain,
+                         ::testing::Values(
+                             // tower3: 3x4 on, 5 clear, 3 holding, hand_empty, 3 pressed; pick 3x4, place 3x3 (onto
+                             // bricks and the spot), place_on_table 3, press 3x2.
+                             Shipped{"tower3", 27, 30, 8},
+                             // blocksworld4: 16 on + 4x3 + hand_empty; 4 + 4 + 12 + 12.
+                             Shipped{"blocksworld4", 29, 32, 6},
+                             // door: open_door and close_door 2 each, move 2, grab 2, drop 2.
+                             Shipped{"door", 12, 10, 5}),
+                         btforge::testing::ParamName());
 
 }  // namespace
 }  // namespace btforge::model
