@@ -662,7 +662,7 @@ TEST(AdlGoal, CompiledGoalHoldsWhenItsFormulaHoldsWithoutGoalReached) {
   const std::vector<LiteralId> unmet = unmet_goal_literals(g, s);
   ASSERT_FALSE(unmet.empty());
   for (LiteralId l : unmet) EXPECT_NE(g.literal_names[static_cast<std::size_t>(l)], "goal-reached");
-  for (const std::string& step : {"go.3(r1,r2)", "take(k1,r2)", "go(r2,r3)", "take(k2,r3)"}) {
+  for (const char* step : {"go.3(r1,r2)", "take(k1,r2)", "go(r2,r3)", "take(k2,r3)"}) {
     ActionId id = -1;
     for (ActionId a = 0; a < static_cast<ActionId>(g.action_count()); ++a)
       if (g.actions[static_cast<std::size_t>(a)].name == step) id = a;
