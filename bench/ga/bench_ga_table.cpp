@@ -121,7 +121,7 @@ Outcome run_row(const ga::Problem& problem, const Row& row, bool scratch, int ge
   return o;
 }
 
-std::string quoted(const std::string& s) { return "\"" + s + "\""; }
+std::string csv_quoted(const std::string& s) { return "\"" + s + "\""; }
 
 void write_plot(const std::string& dir, const std::vector<Outcome>& rows) {
   std::filesystem::create_directories(dir);
@@ -134,7 +134,7 @@ void write_plot(const std::string& dir, const std::vector<Outcome>& rows) {
     for (const auto& r : rows) {
       std::string title = r.world + ": " + r.label;
       std::replace(title.begin(), title.end(), ',', ' ');
-      csv << "," << quoted(title);
+      csv << "," << csv_quoted(title);
     }
     csv << "\n";
     for (std::size_t g = 0; g < longest; ++g) {
