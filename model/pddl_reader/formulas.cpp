@@ -167,10 +167,10 @@ std::optional<Formula> Reader::read_formula(const SExpr& e, const Scope& scope) 
   }
   const SourceLoc& at = e.items[0].loc;
   f.loc = at;
-  if (head == "and" || head == "or") {
-    f.kind = head == "and" ? Kind::And : Kind::Or;
+  // Reads every operand (so each bad one is reported) and keeps f only when all were read.
+  auto with_operands = [&](std::size_t count) -> std::optional<Formula> {
     bool ok = true;
-    for (std::size_t i = 1; i < e.items.size(); ++i) {
+    for (std::size_t i = 1; i <= count; ++i) {
       auto k = read_formula(e.items[i], scope);
       if (k)
         f.kids.push_back(std::move(*k));
@@ -179,6 +179,10 @@ std::optional<Formula> Reader::read_formula(const SExpr& e, const Scope& scope) 
     }
     if (!ok) return std::nullopt;
     return f;
+  };
+  if (head == "and" || head == "or") {
+    f.kind = head == "and" ? Kind::And : Kind::Or;
+    return with_operands(e.items.size() - 1);
   }
   if (head == "not" || head == "imply") {
     const std::size_t n = head == "not" ? 1 : 2;
@@ -188,16 +192,7 @@ std::optional<Formula> Reader::read_formula(const SExpr& e, const Scope& scope) 
       return std::nullopt;
     }
     f.kind = head == "not" ? Kind::Not : Kind::Imply;
-    bool ok = true;
-    for (std::size_t i = 1; i <= n; ++i) {
-      auto k = read_formula(e.items[i], scope);
-      if (k)
-        f.kids.push_back(std::move(*k));
-      else
-        ok = false;
-    }
-    if (!ok) return std::nullopt;
-    return f;
+    return with_operands(n);
   }
   if (head == "forall" || head == "exists") {
     if (e.items.size() != 3) {
