@@ -1,4 +1,4 @@
-cmake_minimum_required(VERSION 3.16)
+cmake_minimum_required(VERSION 3.23)  # FILE_SET HEADERS (cmake/btforge_headers.cmake)
 # Before project(): whether whoever configures gave release flags of their own (see below).
 if(DEFINED CACHE{CMAKE_CXX_FLAGS_RELEASE})
   set(BTFORGE_RELEASE_FLAGS_GIVEN TRUE)
@@ -72,17 +72,11 @@ if(BTFORGE_MPI)
 endif()
 
 # No global include of the source root: every module library carries it as a usage requirement
-# (cmake/btforge_install.cmake), so consumers of the installed package and of the build tree
-# write the same #include "bt/tree.hpp".
-
-add_subdirectory(io)
-add_subdirectory(bt)
-add_subdirectory(model)
-add_subdirectory(sim)
-add_subdirectory(planner)
-add_subdirectory(replan)
-add_subdirectory(ga)
-add_subdirectory(viewer)
+# (cmake/btforge_install.cmake), so code in this tree and consumers of the installed package write
+# the same #include <btforge/planner/solve.hpp>. A module lists the headers it installs
+# (btforge_public_headers, cmake/btforge_headers.cmake); the rest are its own.
+include(cmake/btforge_headers.cmake)
+add_subdirectory(btforge)
 add_subdirectory(cli)
 # tests/, bench/ and fuzz/ include their own helpers and some compile cli/ sources without
 # linking a module library: the source root for those folders only, never a usage requirement.

@@ -6,13 +6,13 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "bt/executor.hpp"
-#include "bt/genome.hpp"
-#include "bt/tree_file.hpp"
-#include "model/domain.hpp"
-#include "model/grounding.hpp"
-#include "sim/episode.hpp"
-#include "sim/symbolic_world.hpp"
+#include "btforge/bt/executor.hpp"
+#include "btforge/bt/genome.hpp"
+#include "btforge/bt/tree_file.hpp"
+#include "btforge/model/domain.hpp"
+#include "btforge/model/grounding.hpp"
+#include "btforge/sim/episode.hpp"
+#include "btforge/sim/symbolic_world.hpp"
 #include "tests/support/blocksworld_yaml.hpp"
 
 namespace {

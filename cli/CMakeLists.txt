@@ -49,10 +49,10 @@ target_link_libraries(btforge-full PRIVATE btforge_cli)
 
 # The lean front compiles its few sources itself (BTFORGE_LEAN: no XML, png, svg or html code
 # paths) and links the module archives by file, so none of their other dependencies (TBB,
-# tinyxml2, Simbody, MPI) comes along. bt/tree_file.cpp is compiled here too: the archive's copy
+# tinyxml2, Simbody, MPI) comes along. btforge/bt/tree_file.cpp is compiled here too: the archive's copy
 # would pull in the XML reader.
 add_executable(btforge main.cpp plan.cpp planning.cpp common.cpp tree_output.cpp flag_checks.cpp full_binary.cpp text_escape.cpp
-                       ${PROJECT_SOURCE_DIR}/bt/tree_file.cpp)
+                       ${PROJECT_SOURCE_DIR}/btforge/bt/tree_file.cpp)
 target_compile_definitions(btforge PRIVATE BTFORGE_LEAN=1)
 target_include_directories(btforge PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(btforge PRIVATE CLI11::CLI11 nlohmann_json::nlohmann_json)

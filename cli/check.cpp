@@ -12,9 +12,9 @@
 #include "cli/commands.hpp"
 #include "cli/common.hpp"
 #include "cli/exit_codes.hpp"
-#include "ga/config.hpp"
+#include "btforge/ga/config.hpp"
 #ifdef BTFORGE_HAS_PHYSICS
-#include "sim/physics/physics_world.hpp"
+#include "btforge/sim/physics/physics_world.hpp"
 #endif
 #include "cli/flag_checks.hpp"
 

@@ -4,9 +4,9 @@
 
 #include <iostream>
 
-#include "model/pddl_reader.hpp"
-#include "io/atomic_file.hpp"
-#include "io/input_file.hpp"
+#include "btforge/model/pddl_reader.hpp"
+#include "btforge/io/atomic_file.hpp"
+#include "btforge/io/input_file.hpp"
 
 namespace btforge::cli {
 

@@ -9,9 +9,9 @@
 
 #include <CLI/CLI.hpp>
 
-#include "bt/tree.hpp"
-#include "model/domain.hpp"
-#include "model/grounding.hpp"
+#include "btforge/bt/tree.hpp"
+#include "btforge/model/domain.hpp"
+#include "btforge/model/grounding.hpp"
 
 namespace btforge::cli {
 

@@ -11,7 +11,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "bt/genome.hpp"
+#include "btforge/bt/genome.hpp"
 #include "cli/commands.hpp"
 #include "cli/common.hpp"
 #include "cli/compare_report.hpp"
@@ -23,17 +23,17 @@
 #include "cli/progress.hpp"
 #include "cli/text_escape.hpp"
 #include "cli/worlds.hpp"
-#include "ga/checkpoint.hpp"
-#include "ga/config.hpp"
-#include "ga/episode_pool.hpp"
-#include "ga/evolve.hpp"
-#include "io/atomic_file.hpp"
-#include "io/interrupt.hpp"
-#include "io/run_lock.hpp"
-#include "model/yaml_section.hpp"
-#include "planner/result.hpp"
-#include "sim/episode.hpp"
-#include "sim/seed.hpp"
+#include "btforge/ga/checkpoint.hpp"
+#include "btforge/ga/config.hpp"
+#include "btforge/ga/episode_pool.hpp"
+#include "btforge/ga/evolve.hpp"
+#include "btforge/io/atomic_file.hpp"
+#include "btforge/io/interrupt.hpp"
+#include "btforge/io/run_lock.hpp"
+#include "btforge/model/yaml_section.hpp"
+#include "btforge/planner/result.hpp"
+#include "btforge/sim/episode.hpp"
+#include "btforge/sim/seed.hpp"
 
 namespace btforge::cli {
 namespace {
@@ -303,7 +303,7 @@ int compare_command(const CompareOptions& opt) {
       evaluate(tree_pointers, factory, c.evaluation_seed, opt.episodes, config.max_ticks, until,
                episode_runner(*loaded, opt.policy.replan), loaded->domain().cost, opt.ga.threads, evaluation_progress);
   evaluation_progress.finish();
-  // From here on a signal ends the process at once (io/interrupt.hpp): every file is written
+  // From here on a signal ends the process at once (btforge/io/interrupt.hpp): every file is written
   // atomically, so none is left torn, and a half-written set is what an interrupted run may leave.
   io::set_graceful_stop(false);
   if (ga::stop_requested() || (!trees.empty() && episodes.empty())) {

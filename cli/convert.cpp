@@ -6,9 +6,9 @@
 #include "cli/common.hpp"
 #include "cli/exit_codes.hpp"
 #include "cli/text_escape.hpp"
-#include "io/atomic_file.hpp"
-#include "model/pddl_reader.hpp"
-#include "model/yaml_writer.hpp"
+#include "btforge/io/atomic_file.hpp"
+#include "btforge/model/pddl_reader.hpp"
+#include "btforge/model/yaml_writer.hpp"
 
 namespace btforge::cli {
 

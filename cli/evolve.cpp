@@ -15,15 +15,15 @@
 #include "cli/planning.hpp"
 #include "cli/progress.hpp"
 #include "cli/worlds.hpp"
-#include "ga/checkpoint.hpp"
-#include "ga/config.hpp"
-#include "ga/evolve.hpp"
-#include "ga/output.hpp"
-#include "io/run_lock.hpp"
+#include "btforge/ga/checkpoint.hpp"
+#include "btforge/ga/config.hpp"
+#include "btforge/ga/evolve.hpp"
+#include "btforge/ga/output.hpp"
+#include "btforge/io/run_lock.hpp"
 #ifdef BTFORGE_HAS_MPI
 #include <mpi.h>
 
-#include "ga/mpi/mpi_evaluator.hpp"
+#include "btforge/ga/mpi/mpi_evaluator.hpp"
 #endif
 
 namespace btforge::cli {

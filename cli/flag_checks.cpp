@@ -5,8 +5,8 @@
 #include <cmath>
 #include <string>
 
-#include "bt/tree_parse.hpp"
-#include "model/names.hpp"
+#include "btforge/bt/tree_parse.hpp"
+#include "btforge/model/names.hpp"
 
 namespace btforge::cli {
 namespace {

@@ -4,8 +4,8 @@
 #include <optional>
 #include <string>
 
-#include "ga/config.hpp"
-#include "model/domain.hpp"
+#include "btforge/ga/config.hpp"
+#include "btforge/model/domain.hpp"
 
 namespace btforge::cli {
 

@@ -10,8 +10,8 @@
 #include "cli/exit_codes.hpp"
 #include "cli/flag_checks.hpp"
 #include "cli/full_binary.hpp"
-#include "io/input_file.hpp"
-#include "io/interrupt.hpp"
+#include "btforge/io/input_file.hpp"
+#include "btforge/io/interrupt.hpp"
 
 int main(int argc, char** argv) {
   using namespace btforge::cli;
@@ -20,7 +20,7 @@ int main(int argc, char** argv) {
   if constexpr (kLeanBinary)
     if (argc < 2 || std::string_view(argv[1]) != "plan") return run_full_binary();
   // Ctrl-C and SIGTERM end every command with exit 130 (evolve stops at a consistent point
-  // first); temporaries being written are removed (io/interrupt.hpp).
+  // first); temporaries being written are removed (btforge/io/interrupt.hpp).
   btforge::io::install_interrupt_handlers();
   CLI::App app{"btforge: behavior trees for robot tasks, planned (PA-BT) and evolved (GA)"};
   app.require_subcommand(1);

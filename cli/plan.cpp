@@ -1,13 +1,13 @@
 // btforge plan DOMAIN: build a reactive tree with PA-BT, or from a complete search's plan when
-// PA-BT gives up (planner/solve.hpp).
+// PA-BT gives up (btforge/planner/solve.hpp).
 #include <iomanip>
 #include <iostream>
 #include <memory>
 
 #include <nlohmann/json.hpp>
 
-#include "bt/json.hpp"
-#include "bt/genome.hpp"
+#include "btforge/bt/json.hpp"
+#include "btforge/bt/genome.hpp"
 #include "cli/commands.hpp"
 #include "cli/common.hpp"
 #include "cli/exit_codes.hpp"
@@ -15,8 +15,8 @@
 #include "cli/full_binary.hpp"
 #include "cli/planning.hpp"
 #include "cli/tree_output.hpp"
-#include "io/atomic_file.hpp"
-#include "planner/search.hpp"
+#include "btforge/io/atomic_file.hpp"
+#include "btforge/planner/search/search.hpp"
 
 namespace btforge::cli {
 

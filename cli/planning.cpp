@@ -3,8 +3,8 @@
 #include <iostream>
 
 #include "cli/text_escape.hpp"
-#include "planner/solve.hpp"
-#include "planner/problem.hpp"
+#include "btforge/planner/solve.hpp"
+#include "btforge/planner/problem.hpp"
 
 namespace btforge::cli {
 

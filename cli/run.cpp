@@ -8,7 +8,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "bt/trace.hpp"
+#include "btforge/bt/trace.hpp"
 #include "cli/commands.hpp"
 #include "cli/common.hpp"
 #include "cli/tree_input.hpp"
@@ -18,13 +18,13 @@
 #include "cli/text_escape.hpp"
 #include "cli/progress.hpp"
 #include "cli/worlds.hpp"
-#include "io/interrupt.hpp"
-#include "planner/analysis.hpp"
-#include "replan/replan.hpp"
-#include "sim/episode.hpp"
-#include "sim/seed.hpp"
-#include "sim/symbolic_world.hpp"
-#include "viewer/record.hpp"
+#include "btforge/io/interrupt.hpp"
+#include "btforge/planner/analysis/analysis.hpp"
+#include "btforge/replan/replan.hpp"
+#include "btforge/sim/episode.hpp"
+#include "btforge/sim/seed.hpp"
+#include "btforge/sim/symbolic_world.hpp"
+#include "btforge/viewer/record.hpp"
 
 namespace btforge::cli {
 namespace {
@@ -130,7 +130,7 @@ int run(const RunOptions& opt) {
   double ticks = 0, cost = 0, sim_seconds = 0;
   ProgressReporter progress(std::cerr, progress_style(opt.quiet), "run: episode", opt.episodes);
   // The first Ctrl-C ends the run after the episode in progress, and the summary covers the
-  // episodes done; a second one exits at once (io/interrupt.hpp).
+  // episodes done; a second one exits at once (btforge/io/interrupt.hpp).
   io::set_graceful_stop(true);
   std::size_t done = 0;
   for (; done < opt.episodes && !io::stop_requested(); ++done) {
@@ -138,7 +138,7 @@ int run(const RunOptions& opt) {
     episode.seed = sim::episode_seed(opt.seed, i);
     const bool tracing = i == 0 && !opt.trace.empty();
     episode.on_status_change = tracing ? recorder.episode_sink() : nullptr;
-    // The first episode runs in the viewer's pass-through recording world (viewer/record.hpp).
+    // The first episode runs in the viewer's pass-through recording world (btforge/viewer/record.hpp).
     std::unique_ptr<viewer::RecordSession> record;
     if (i == 0 && !opt.record.empty()) {
       record = viewer::RecordSession::open(opt.record, loaded->grounded, *world, opt.world);

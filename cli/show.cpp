@@ -9,7 +9,7 @@
 #include "cli/flag_checks.hpp"
 #include "cli/tree_output.hpp"
 #include "cli/worlds.hpp"
-#include "sim/episode.hpp"
+#include "btforge/sim/episode.hpp"
 
 namespace btforge::cli {
 

@@ -2,13 +2,13 @@
 
 #include <iostream>
 
-#include "bt/tree_file.hpp"
-#include "model/names.hpp"
+#include "btforge/bt/tree_file.hpp"
+#include "btforge/model/names.hpp"
 
 namespace btforge::cli {
 namespace {
 
-// The ground leaf closest to a misspelt one, as a domain file's names get it (model/names.hpp).
+// The ground leaf closest to a misspelt one, as a domain file's names get it (btforge/model/names.hpp).
 std::string leaf_suggestion(const std::string& leaf, const bt::Vocabulary& vocabulary) {
   if (leaf.empty()) return {};
   std::vector<std::string> names;

@@ -5,7 +5,7 @@
 #include <optional>
 #include <string>
 
-#include "bt/tree.hpp"
+#include "btforge/bt/tree.hpp"
 #include "cli/common.hpp"
 
 namespace btforge::cli {

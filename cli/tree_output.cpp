@@ -6,18 +6,18 @@
 #include <cstdio>
 #include <iostream>
 
-#include "bt/dot.hpp"
-#include "bt/text_view.hpp"
-#include "bt/tree_file.hpp"
+#include "btforge/bt/dot.hpp"
+#include "btforge/bt/text_view.hpp"
+#include "btforge/bt/tree_file.hpp"
 #include "cli/common.hpp"
 #include "cli/exit_codes.hpp"
 #include "cli/flag_checks.hpp"
 #ifndef BTFORGE_LEAN
 #include "cli/external_tools.hpp"
 #endif
-#include "io/atomic_file.hpp"
+#include "btforge/io/atomic_file.hpp"
 #ifndef BTFORGE_LEAN
-#include "viewer/page.hpp"
+#include "btforge/viewer/page.hpp"
 #endif
 
 namespace btforge::cli {

@@ -1,15 +1,15 @@
 #pragma once
-// Writes a tree in a named format to a file or stdout: the text formats of bt/tree_file.hpp, and
-// png/svg pictures through Graphviz, and html (viewer/page.hpp: collapsible, searchable). Shared by
+// Writes a tree in a named format to a file or stdout: the text formats of btforge/bt/tree_file.hpp, and
+// png/svg pictures through Graphviz, and html (btforge/viewer/page.hpp: collapsible, searchable). Shared by
 // `plan` and `show`.
 #include <string>
 #include <vector>
 
 #include <CLI/CLI.hpp>
 
-#include "bt/status.hpp"
-#include "bt/tree.hpp"
-#include "bt/vocabulary.hpp"
+#include "btforge/bt/status.hpp"
+#include "btforge/bt/tree.hpp"
+#include "btforge/bt/vocabulary.hpp"
 
 namespace btforge::cli {
 

@@ -4,12 +4,12 @@
 #include <mutex>
 
 #include "cli/flag_checks.hpp"
-#include "planner/analysis.hpp"
-#include "replan/replan.hpp"
+#include "btforge/planner/analysis/analysis.hpp"
+#include "btforge/replan/replan.hpp"
 
-#include "sim/symbolic_world.hpp"
+#include "btforge/sim/symbolic_world.hpp"
 #ifdef BTFORGE_HAS_PHYSICS
-#include "sim/physics/physics_world.hpp"
+#include "btforge/sim/physics/physics_world.hpp"
 #endif
 
 namespace btforge::cli {

@@ -6,9 +6,9 @@
 #include <vector>
 
 #include "cli/common.hpp"
-#include "ga/episode_pool.hpp"
-#include "ga/evaluation.hpp"
-#include "sim/episode.hpp"
+#include "btforge/ga/episode_pool.hpp"
+#include "btforge/ga/evaluation.hpp"
+#include "btforge/sim/episode.hpp"
 
 namespace btforge::cli {
 
@@ -26,7 +26,7 @@ model::Disturbances effective_disturbances(const model::Domain& domain, const st
 // "symbolic" always; "physics" when built with Simbody.
 std::vector<std::string> world_names();
 
-using WorldFactory = ga::WorldFactory;  // ga/episode_pool.hpp
+using WorldFactory = ga::WorldFactory;  // btforge/ga/episode_pool.hpp
 
 // The episode policy (docs/ARCHITECTURE.md "The action contract", rule 7) as run, evolve and compare take it: --until
 // and

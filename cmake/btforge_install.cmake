@@ -1,9 +1,9 @@
-# btforge as a library (issue 15): usage requirements, btforge:: aliases, install rules and the
+# btforge as a library: usage requirements, btforge:: aliases, install rules and the
 # btforge CMake package. Central so that module CMakeLists.txt files only say what they build:
 # every btforge_* library under a module folder is found here, whichever module adds it.
 #
 #   btforge_<name>  ->  btforge::<name> (build-tree alias and exported name)
-#   headers         ->  <prefix>/include/btforge/<module>/...   (#include "bt/tree.hpp")
+#   public headers  ->  <prefix>/include/btforge/<module>/...   (#include <btforge/bt/tree.hpp>)
 #   libraries       ->  <prefix>/lib
 #   package         ->  <prefix>/lib/cmake/btforge/btforgeConfig.cmake (+ version, targets)
 include(GNUInstallDirs)
@@ -46,10 +46,10 @@ list(REMOVE_DUPLICATES BTFORGE_LIBRARY_DIRS)
 
 foreach(lib IN LISTS BTFORGE_LIBRARIES)
   string(REGEX REPLACE "^btforge_" "" name ${lib})
-  # The source root in the build tree, include/btforge once installed: the same #include lines.
+  # The source root in the build tree, include/ once installed: the same #include lines.
   target_include_directories(${lib} PUBLIC
     $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
-    $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/btforge>)
+    $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
   set_target_properties(${lib} PROPERTIES EXPORT_NAME ${name})
   add_library(btforge::${name} ALIAS ${lib})
 endforeach()
@@ -77,30 +77,10 @@ if(NOT BTFORGE_INSTALL)
   return()
 endif()
 
-# Folders whose headers are private to their own sources (the readers' Reader and the Grounder; the
-# rule is checked by tests/model/reader_folders_test.cpp): never installed.
-set(BTFORGE_PRIVATE_HEADER_DIRS model/yaml_reader model/pddl_reader model/grounder)
-
-# Headers: every *.hpp of a folder that defines a library, without its sub-folders that have a
-# CMakeLists.txt of their own (those install with their own library, or not at all when not
-# built: sim/physics without Simbody, ga/mpi without MPI) and without the private ones.
-foreach(dir IN LISTS BTFORGE_LIBRARY_DIRS)
-  file(RELATIVE_PATH rel ${PROJECT_SOURCE_DIR} ${dir})
-  set(excludes)
-  file(GLOB children LIST_DIRECTORIES true ${dir}/*)
-  foreach(child IN LISTS children)
-    file(RELATIVE_PATH child_rel ${PROJECT_SOURCE_DIR} ${child})
-    if(IS_DIRECTORY ${child} AND (EXISTS ${child}/CMakeLists.txt OR child_rel IN_LIST BTFORGE_PRIVATE_HEADER_DIRS))
-      get_filename_component(child_name ${child} NAME)
-      list(APPEND excludes PATTERN ${child_name} EXCLUDE)
-    endif()
-  endforeach()
-  install(DIRECTORY ${dir}/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/btforge/${rel}
-          COMPONENT btforge_dev FILES_MATCHING PATTERN "*.hpp" ${excludes})
-endforeach()
-
+# Headers: each library's public FILE_SET (btforge_public_headers), never a whole folder.
 install(TARGETS ${BTFORGE_LIBRARIES} EXPORT btforgeTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} COMPONENT btforge_dev
+        FILE_SET HEADERS DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} COMPONENT btforge_dev
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
         RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 # The command; btforge-full, where built, sits beside btforge, which hands it most commands.

@@ -21,21 +21,33 @@ function(step name)
 endfunction()
 
 step("install" ${CMAKE_COMMAND} --install ${BTFORGE_BUILD_DIR} --prefix ${prefix})
-foreach(header bt/tree.hpp bt/world.hpp model/domain.hpp model/strips_world.hpp planner/solve.hpp replan/replan.hpp)
+# Only the public headers are installed: a few the examples need must be there, internals must not
+# (the planner's expansion and ticker, the readers' folders, the physics world's Simbody side), and
+# no installed header includes Simbody.
+foreach(header btforge/bt/tree.hpp btforge/bt/world.hpp btforge/model/domain.hpp btforge/model/strips_world.hpp btforge/planner/solve.hpp
+               btforge/replan/replan.hpp)
   if(NOT EXISTS ${prefix}/include/btforge/${header})
     message(FATAL_ERROR "install: ${prefix}/include/btforge/${header} is missing")
   endif()
 endforeach()
-# The readers' private headers (cmake/btforge_install.cmake, BTFORGE_PRIVATE_HEADER_DIRS).
-foreach(private model/yaml_reader model/pddl_reader model/grounder)
-  if(EXISTS ${prefix}/include/btforge/${private})
-    message(FATAL_ERROR "install: private headers installed under ${prefix}/include/btforge/${private}")
+foreach(internal btforge/model/yaml_reader btforge/model/pddl_reader btforge/model/grounder btforge/planner/pabt/expansion.hpp
+                 btforge/planner/pabt/ticker.hpp btforge/sim/physics/physics_world_impl.hpp btforge/sim/physics/stepper.hpp)
+  if(EXISTS ${prefix}/include/btforge/${internal})
+    message(FATAL_ERROR "install: internal ${prefix}/include/btforge/${internal} was installed")
+  endif()
+endforeach()
+file(GLOB_RECURSE installed_headers ${prefix}/include/*.hpp)
+foreach(header IN LISTS installed_headers)
+  file(STRINGS ${header} simbody REGEX "#include <(Simbody|SimTK)")
+  if(simbody)
+    message(FATAL_ERROR "install: ${header} includes Simbody: ${simbody}")
   endif()
 endforeach()
 
 # Release with CMake's own flags (-O3 -DNDEBUG): what a consumer typically builds with.
 set(configure ${CMAKE_COMMAND} -S ${BTFORGE_SOURCE_DIR}/examples -B ${examples_build}
-    -DCMAKE_BUILD_TYPE=Release -DCMAKE_PREFIX_PATH=${prefix} -DCMAKE_CXX_COMPILER=${BTFORGE_CXX_COMPILER})
+    -DCMAKE_BUILD_TYPE=Release -DCMAKE_PREFIX_PATH=${prefix} -DCMAKE_CXX_COMPILER=${BTFORGE_CXX_COMPILER}
+    -DBTFORGE_EVERY_HEADER=ON)
 if(BTFORGE_LAUNCHER)
   list(APPEND configure -DCMAKE_CXX_COMPILER_LAUNCHER=${BTFORGE_LAUNCHER})
 endif()

@@ -1,6 +1,6 @@
 # Five bricks start as one tower on spot_a and are split: white and red onto spot_b, blue and
 # green onto spot_c, yellow stays on spot_a (the base must not move). A task PA-BT solves with
-# 12 actions and the search with 10; the tree keeps PA-BT's as its fallback (planner/solve.cpp).
+# 12 actions and the search with 10; the tree keeps PA-BT's as its fallback (btforge/planner/solve.cpp).
 domain: split5
 types:
   brick: [yellow, red, white, blue, green]

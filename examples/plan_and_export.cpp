@@ -5,11 +5,11 @@
 #include <fstream>
 #include <iostream>
 
-#include "bt/text_view.hpp"
-#include "bt/xml.hpp"
-#include "model/domain.hpp"
-#include "model/grounding.hpp"
-#include "planner/solve.hpp"
+#include <btforge/bt/text_view.hpp>
+#include <btforge/bt/xml.hpp>
+#include <btforge/model/domain.hpp>
+#include <btforge/model/grounding.hpp>
+#include <btforge/planner/solve.hpp>
 
 using namespace btforge;
 

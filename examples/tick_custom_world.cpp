@@ -7,18 +7,18 @@
 #include <iostream>
 #include <set>
 
-#include "bt/executor.hpp"
-#include "bt/world.hpp"
-#include "model/domain.hpp"
-#include "model/grounding.hpp"
-#include "planner/solve.hpp"
+#include <btforge/bt/executor.hpp>
+#include <btforge/bt/world.hpp>
+#include <btforge/model/domain.hpp>
+#include <btforge/model/grounding.hpp>
+#include <btforge/planner/solve.hpp>
 
 using namespace btforge;
 
 namespace {
 
 // Conditions are ground literals and actions are ground actions, with the grounding's ids
-// (model/grounding.hpp), so the world can use the domain's own pre/add/del lists.
+// (btforge/model/grounding.hpp), so the world can use the domain's own pre/add/del lists.
 class ToyArm : public bt::World {
  public:
   explicit ToyArm(const model::Grounded& grounded) : g_(grounded), facts_(grounded.init.begin(), grounded.init.end()) {}

@@ -1,4 +1,4 @@
-// libFuzzer target: GA run files (ga/checkpoint.hpp), the input cut into checkpoint.json and
+// libFuzzer target: GA run files (btforge/ga/checkpoint.hpp), the input cut into checkpoint.json and
 // run.journal (fuzz/split.hpp) and written to a directory of this process. load_checkpoint never
 // throws; it loads a state or says why not ("checkpoint damaged: FILE: why" and the like). Each
 // input is loaded twice: as given (the checksums must catch most changes) and resealed, its
@@ -21,9 +21,9 @@
 
 #include "fuzz/split.hpp"
 #include "fuzz/require.hpp"
-#include "ga/checkpoint.hpp"
-#include "ga/state.hpp"
-#include "sim/seed.hpp"
+#include "btforge/ga/checkpoint.hpp"
+#include "btforge/ga/state.hpp"
+#include "btforge/sim/seed.hpp"
 
 namespace {
 
@@ -61,7 +61,7 @@ std::string hex64(std::uint64_t h) {
   return out;
 }
 
-// ga/checkpoint.cpp's journal hash: every committed line folded into the previous value.
+// btforge/ga/checkpoint.cpp's journal hash: every committed line folded into the previous value.
 std::uint64_t journal_hash(const std::string& journal) {
   std::uint64_t hash = ga::kJournalHashStart;
   std::size_t start = 0;

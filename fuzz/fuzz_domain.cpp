@@ -7,7 +7,7 @@
 
 #include "fuzz/grounding_checks.hpp"
 #include "fuzz/require.hpp"
-#include "model/domain.hpp"
+#include "btforge/model/domain.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   using namespace btforge;

@@ -4,7 +4,7 @@
 #include <cstdint>
 #include <string_view>
 
-#include "bt/genome.hpp"
+#include "btforge/bt/genome.hpp"
 #include "fuzz/tower3.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {

@@ -1,4 +1,4 @@
-// libFuzzer target: the PDDL reader (model/pddl_reader.hpp), the input cut into a domain and a
+// libFuzzer target: the PDDL reader (btforge/model/pddl_reader.hpp), the input cut into a domain and a
 // problem text (fuzz/split.hpp). The reader never throws; it returns a domain exactly when it
 // reports no error and every error carries a location or a message; a returned domain has only
 // valid names and in-range ids, grounds (under a small limit) or is refused with a reason, and,
@@ -14,11 +14,11 @@
 #include "fuzz/split.hpp"
 #include "fuzz/grounding_checks.hpp"
 #include "fuzz/require.hpp"
-#include "model/domain.hpp"
-#include "model/grounding.hpp"
-#include "model/names.hpp"
-#include "model/pddl_reader.hpp"
-#include "model/yaml_writer.hpp"
+#include "btforge/model/domain.hpp"
+#include "btforge/model/grounding.hpp"
+#include "btforge/model/names.hpp"
+#include "btforge/model/pddl_reader.hpp"
+#include "btforge/model/yaml_writer.hpp"
 
 namespace {
 

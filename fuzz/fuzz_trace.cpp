@@ -1,4 +1,4 @@
-// libFuzzer target: the trace readers (bt/trace_reader.hpp), both on every input: the .btlog
+// libFuzzer target: the trace readers (btforge/bt/trace_reader.hpp), both on every input: the .btlog
 // (FileLogger2) reader and the JSON Lines reader. Neither throws; a refusal names where it is
 // ("byte N: ..." within the input, "line N: ..." of a line the input has) and returns nothing; an
 // accepted file is what the header promises (distinct uids, records of known uids and statuses)
@@ -11,9 +11,9 @@
 
 #include <nlohmann/json.hpp>
 
-#include "bt/status.hpp"
-#include "bt/trace.hpp"
-#include "bt/trace_reader.hpp"
+#include "btforge/bt/status.hpp"
+#include "btforge/bt/trace.hpp"
+#include "btforge/bt/trace_reader.hpp"
 #include "fuzz/require.hpp"
 
 namespace {

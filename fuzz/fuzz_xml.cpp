@@ -5,7 +5,7 @@
 #include <string>
 #include <string_view>
 
-#include "bt/xml.hpp"
+#include "btforge/bt/xml.hpp"
 #include "fuzz/tower3.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {

@@ -5,8 +5,8 @@
 #include <optional>
 
 #include "fuzz/require.hpp"
-#include "model/domain.hpp"
-#include "model/grounding.hpp"
+#include "btforge/model/domain.hpp"
+#include "btforge/model/grounding.hpp"
 
 namespace btforge::fuzz {
 

@@ -9,10 +9,10 @@
 #include <string>
 #include <string_view>
 
-#include "bt/tree_file.hpp"
+#include "btforge/bt/tree_file.hpp"
 #include "fuzz/require.hpp"
-#include "model/domain.hpp"
-#include "model/grounding.hpp"
+#include "btforge/model/domain.hpp"
+#include "btforge/model/grounding.hpp"
 
 namespace btforge::fuzz {
 

@@ -11,46 +11,46 @@
 #   tests/dependency_rule.sh --self-test [ROOT]  plant a wrong-way include in a temporary copy of
 #                                                each kind of folder and expect the check to fail
 #
-# A file belongs to the longest folder of the table that holds it (model/grounder/x.cpp is in
-# model, sim/physics/x.cpp in sim/physics). A file in no folder of the table, or an include that
+# A file belongs to the longest folder of the table that holds it (btforge/model/grounder/x.cpp is in
+# model, btforge/sim/physics/x.cpp in btforge/sim/physics). A file in no folder of the table, or an include that
 # resolves to one, fails the check, so a new folder has to be given its place here first.
 set -uo pipefail
 
 # folder: folders it may include besides itself (written out in full, not transitively).
 # This table is the rule; docs/ARCHITECTURE.md "The dependency rule" quotes it.
 read -r -d '' TABLE <<'EOF'
-io:
-bt:               io
-model:            bt io
-sim:              model bt io
-sim/physics:      sim model bt io
-planner:          model bt io
-replan:           planner sim model bt io
-ga:               sim planner model bt io
-ga/mpi:           ga sim planner model bt io
-viewer:           sim/physics sim model bt io
-cli:              viewer ga ga/mpi replan planner sim/physics sim model bt io
-fuzz:             ga sim planner model bt io
-examples:         cli viewer ga ga/mpi replan planner sim/physics sim model bt io
-tests/support:
-tests/common:     model bt io
-tests/io:         io tests/support
-tests/bt:         bt io tests/support
-tests/model:      model bt io tests/bt tests/common tests/support
-tests/sim:        sim model bt io tests/bt tests/model tests/common tests/support
-tests/planner:    planner model bt io tests/bt tests/model tests/common tests/support
-tests/replan:     replan planner sim model bt io tests/planner tests/sim tests/common tests/support
-tests/physics:    sim/physics replan planner sim model bt io tests/common tests/support
-tests/ga:         ga sim planner model bt io tests/common tests/support
-tests/mpi:        ga/mpi ga sim planner model bt io tests/ga tests/cli tests/common tests/support
-tests/viewer:     viewer sim/physics sim model bt io tests/cli tests/common tests/support
-tests/cli:        cli viewer ga ga/mpi replan planner sim/physics sim model bt io tests/common tests/support
-bench:            sim model bt io tests/support
-bench/planner:    planner model bt io tests/support
-bench/grounding:  model bt io tests/support
-bench/ga:         ga sim/physics sim planner model bt io tests/support
-bench/physics:    sim/physics replan planner sim model bt io tests/support
-bench/conformance: sim/physics ga sim planner model bt io tests/support
+btforge/io:                
+btforge/bt:                btforge/io
+btforge/model:             btforge/bt btforge/io
+btforge/sim:               btforge/model btforge/bt btforge/io
+btforge/sim/physics:       btforge/sim btforge/model btforge/bt btforge/io
+btforge/planner:           btforge/model btforge/bt btforge/io
+btforge/replan:            btforge/planner btforge/sim btforge/model btforge/bt btforge/io
+btforge/ga:                btforge/sim btforge/planner btforge/model btforge/bt btforge/io
+btforge/ga/mpi:            btforge/ga btforge/sim btforge/planner btforge/model btforge/bt btforge/io
+btforge/viewer:            btforge/sim/physics btforge/sim btforge/model btforge/bt btforge/io
+cli:                       btforge/viewer btforge/ga btforge/ga/mpi btforge/replan btforge/planner btforge/sim/physics btforge/sim btforge/model btforge/bt btforge/io
+fuzz:                      btforge/ga btforge/sim btforge/planner btforge/model btforge/bt btforge/io
+examples:                  cli btforge/viewer btforge/ga btforge/ga/mpi btforge/replan btforge/planner btforge/sim/physics btforge/sim btforge/model btforge/bt btforge/io
+tests/support:             
+tests/common:              btforge/model btforge/bt btforge/io
+tests/io:                  btforge/io tests/support
+tests/bt:                  btforge/bt btforge/io tests/support
+tests/model:               btforge/model btforge/bt btforge/io tests/bt tests/common tests/support
+tests/sim:                 btforge/sim btforge/model btforge/bt btforge/io tests/bt tests/model tests/common tests/support
+tests/planner:             btforge/planner btforge/model btforge/bt btforge/io tests/bt tests/model tests/common tests/support
+tests/replan:              btforge/replan btforge/planner btforge/sim btforge/model btforge/bt btforge/io tests/planner tests/sim tests/common tests/support
+tests/physics:             btforge/sim/physics btforge/replan btforge/planner btforge/sim btforge/model btforge/bt btforge/io tests/common tests/support
+tests/ga:                  btforge/ga btforge/sim btforge/planner btforge/model btforge/bt btforge/io tests/common tests/support
+tests/mpi:                 btforge/ga/mpi btforge/ga btforge/sim btforge/planner btforge/model btforge/bt btforge/io tests/ga tests/cli tests/common tests/support
+tests/viewer:              btforge/viewer btforge/sim/physics btforge/sim btforge/model btforge/bt btforge/io tests/cli tests/common tests/support
+tests/cli:                 cli btforge/viewer btforge/ga btforge/ga/mpi btforge/replan btforge/planner btforge/sim/physics btforge/sim btforge/model btforge/bt btforge/io tests/common tests/support
+bench:                     btforge/sim btforge/model btforge/bt btforge/io tests/support
+bench/planner:             btforge/planner btforge/model btforge/bt btforge/io tests/support
+bench/grounding:           btforge/model btforge/bt btforge/io tests/support
+bench/ga:                  btforge/ga btforge/sim/physics btforge/sim btforge/planner btforge/model btforge/bt btforge/io tests/support
+bench/physics:             btforge/sim/physics btforge/replan btforge/planner btforge/sim btforge/model btforge/bt btforge/io tests/support
+bench/conformance:         btforge/sim/physics btforge/ga btforge/sim btforge/planner btforge/model btforge/bt btforge/io tests/support
 EOF
 # tests/cli, tests/mpi and tests/viewer run the built commands as processes (tests/cli/run_cli.hpp):
 # what they include of cli/ is its headers' declarations, and the command's whole stack is theirs.
@@ -178,8 +178,10 @@ self_test() {
   fi
   # folder that gets the include : folder it includes from. The files are picked in the copy (the
   # first .cpp of the one, the first .hpp of the other), so renames do not break the self-test.
-  for plant in bt:sim model:planner planner:sim sim:ga io:bt model/grounder:cli sim/physics:viewer \
-               planner:sim/physics ga:cli tests/planner:sim tests/bt:model tests/sim:tests/ga \
+  for plant in btforge/bt:btforge/sim btforge/model:btforge/planner btforge/planner:btforge/sim \
+               btforge/sim:btforge/ga btforge/io:btforge/bt btforge/model/grounder:cli \
+               btforge/sim/physics:btforge/viewer btforge/planner/search:btforge/sim/physics \
+               btforge/ga:cli tests/planner:btforge/sim tests/bt:btforge/model tests/sim:tests/ga \
                bench/planner:tests/planner tests/planner:bench/planner; do
     file=$(cd "$tmp" && find "${plant%%:*}" -maxdepth 1 -name '*.cpp' 2>/dev/null | sort | head -n 1)
     inc=$(cd "$tmp" && find "${plant#*:}" -maxdepth 1 -name '*.hpp' 2>/dev/null | sort | head -n 1)
@@ -205,7 +207,7 @@ self_test() {
     mv "$tmp/$file.orig" "$tmp/$file"
   done
   # A file in a folder the table does not know (a new module must be given its place first).
-  mkdir -p "$tmp/newmodule" && printf '#include "bt/tree.hpp"\n' >"$tmp/newmodule/x.cpp"
+  mkdir -p "$tmp/newmodule" && printf '#include "btforge/bt/tree.hpp"\n' >"$tmp/newmodule/x.cpp"
   if check "$tmp" >/dev/null; then
     echo "self-test: a file in a folder missing from the table passed the check"
     status=1

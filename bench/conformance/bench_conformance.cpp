@@ -29,19 +29,19 @@
 
 #include <CLI/CLI.hpp>
 
-#include "bt/genome.hpp"
-#include "ga/config.hpp"
-#include "ga/evolve.hpp"
-#include "ga/genes.hpp"
-#include "ga/mutation.hpp"
-#include "ga/random_genome.hpp"
-#include "ga/rng.hpp"
-#include "model/domain.hpp"
-#include "model/grounding.hpp"
-#include "planner/solve.hpp"
-#include "sim/episode.hpp"
-#include "sim/physics/physics_world.hpp"
-#include "sim/symbolic_world.hpp"
+#include "btforge/bt/genome.hpp"
+#include "btforge/ga/config.hpp"
+#include "btforge/ga/evolve.hpp"
+#include "btforge/ga/genes.hpp"
+#include "btforge/ga/mutation.hpp"
+#include "btforge/ga/random_genome.hpp"
+#include "btforge/ga/rng.hpp"
+#include "btforge/model/domain.hpp"
+#include "btforge/model/grounding.hpp"
+#include "btforge/planner/solve.hpp"
+#include "btforge/sim/episode.hpp"
+#include "btforge/sim/physics/physics_world.hpp"
+#include "btforge/sim/symbolic_world.hpp"
 
 using namespace btforge;
 

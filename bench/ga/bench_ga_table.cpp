@@ -26,13 +26,13 @@
 
 #include <CLI/CLI.hpp>
 
-#include "bt/genome.hpp"
-#include "ga/config.hpp"
-#include "ga/evolve.hpp"
-#include "model/domain.hpp"
-#include "model/grounding.hpp"
-#include "planner/pabt.hpp"
-#include "sim/physics/physics_world.hpp"
+#include "btforge/bt/genome.hpp"
+#include "btforge/ga/config.hpp"
+#include "btforge/ga/evolve.hpp"
+#include "btforge/model/domain.hpp"
+#include "btforge/model/grounding.hpp"
+#include "btforge/planner/pabt/pabt.hpp"
+#include "btforge/sim/physics/physics_world.hpp"
 
 using namespace btforge;
 

@@ -19,14 +19,14 @@
 
 #include <CLI/CLI.hpp>
 
-#include "bt/genome.hpp"
-#include "ga/evaluation.hpp"
-#include "ga/evolve.hpp"
-#include "ga/mutation.hpp"
-#include "ga/output.hpp"
-#include "model/domain.hpp"
-#include "model/grounding.hpp"
-#include "planner/pabt.hpp"
+#include "btforge/bt/genome.hpp"
+#include "btforge/ga/evaluation.hpp"
+#include "btforge/ga/evolve.hpp"
+#include "btforge/ga/mutation.hpp"
+#include "btforge/ga/output.hpp"
+#include "btforge/model/domain.hpp"
+#include "btforge/model/grounding.hpp"
+#include "btforge/planner/pabt/pabt.hpp"
 
 using namespace btforge;
 

@@ -5,8 +5,8 @@
 #include <cstdio>
 #include <string>
 
-#include "model/grounding.hpp"
-#include "model/pddl_reader.hpp"
+#include "btforge/model/grounding.hpp"
+#include "btforge/model/pddl_reader.hpp"
 
 namespace {
 

@@ -24,16 +24,16 @@
 #include <sstream>
 #include <string>
 
-#include "bt/genome.hpp"
-#include "model/domain.hpp"
-#include "model/grounding.hpp"
-#include "planner/pabt.hpp"
-#include "planner/problem.hpp"
-#include "replan/replan.hpp"
-#include "sim/episode.hpp"
-#include "sim/physics/physics_world.hpp"
-#include "sim/seed.hpp"
-#include "sim/symbolic_world.hpp"
+#include "btforge/bt/genome.hpp"
+#include "btforge/model/domain.hpp"
+#include "btforge/model/grounding.hpp"
+#include "btforge/planner/pabt/pabt.hpp"
+#include "btforge/planner/problem.hpp"
+#include "btforge/replan/replan.hpp"
+#include "btforge/sim/episode.hpp"
+#include "btforge/sim/physics/physics_world.hpp"
+#include "btforge/sim/seed.hpp"
+#include "btforge/sim/symbolic_world.hpp"
 
 using namespace btforge;
 

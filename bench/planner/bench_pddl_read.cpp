@@ -7,7 +7,7 @@
 #include <cstdio>
 #include <fstream>
 
-#include "model/pddl_reader.hpp"
+#include "btforge/model/pddl_reader.hpp"
 
 namespace {
 

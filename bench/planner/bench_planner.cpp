@@ -6,9 +6,9 @@
 #include <string>
 #include <vector>
 
-#include "model/domain.hpp"
-#include "model/grounding.hpp"
-#include "planner/pabt.hpp"
+#include "btforge/model/domain.hpp"
+#include "btforge/model/grounding.hpp"
+#include "btforge/planner/pabt/pabt.hpp"
 #include "tests/support/blocksworld_gen.hpp"
 
 namespace {

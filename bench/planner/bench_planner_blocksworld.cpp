@@ -30,11 +30,11 @@
 #include <string>
 #include <vector>
 
-#include "model/domain.hpp"
-#include "model/grounding.hpp"
-#include "model/pddl_reader.hpp"
-#include "planner/pabt.hpp"
-#include "planner/solve.hpp"
+#include "btforge/model/domain.hpp"
+#include "btforge/model/grounding.hpp"
+#include "btforge/model/pddl_reader.hpp"
+#include "btforge/planner/pabt/pabt.hpp"
+#include "btforge/planner/solve.hpp"
 #include "bench/planner/bench_util.hpp"
 #include "tests/support/blocksworld_reference.hpp"
 #include "tests/support/blocksworld_gen.hpp"

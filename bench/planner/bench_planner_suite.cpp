@@ -26,11 +26,11 @@
 #include <vector>
 
 #include "tests/support/strips_suite.hpp"
-#include "model/domain.hpp"
-#include "model/grounding.hpp"
-#include "planner/pabt.hpp"
-#include "planner/search.hpp"
-#include "planner/solve.hpp"
+#include "btforge/model/domain.hpp"
+#include "btforge/model/grounding.hpp"
+#include "btforge/planner/pabt/pabt.hpp"
+#include "btforge/planner/search/search.hpp"
+#include "btforge/planner/solve.hpp"
 #include "bench/planner/bench_util.hpp"
 
 using namespace btforge;

@@ -5,11 +5,11 @@
 
 #include <string>
 
-#include "bt/executor.hpp"
-#include "bt/genome.hpp"
-#include "bt/json.hpp"
-#include "bt/tree_file.hpp"
-#include "bt/xml.hpp"
+#include "btforge/bt/executor.hpp"
+#include "btforge/bt/genome.hpp"
+#include "btforge/bt/json.hpp"
+#include "btforge/bt/tree_file.hpp"
+#include "btforge/bt/xml.hpp"
 #include "tests/bt/random_tree.hpp"
 
 namespace btforge::bt {

@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "bt/executor.hpp"
+#include "btforge/bt/executor.hpp"
 
 namespace btforge::bt {
 namespace {

@@ -7,10 +7,10 @@
 
 #include <string>
 
-#include "bt/genome.hpp"
-#include "bt/trace.hpp"
-#include "bt/tree_file.hpp"
-#include "bt/xml.hpp"
+#include "btforge/bt/genome.hpp"
+#include "btforge/bt/trace.hpp"
+#include "btforge/bt/tree_file.hpp"
+#include "btforge/bt/xml.hpp"
 #include "tests/bt/random_tree.hpp"
 
 namespace btforge::bt {

@@ -1,12 +1,12 @@
 // XML, JSON, DOT, text view and tree_file: exact output on small trees and import errors.
 #include <gtest/gtest.h>
 
-#include "bt/dot.hpp"
-#include "bt/genome.hpp"
-#include "bt/json.hpp"
-#include "bt/text_view.hpp"
-#include "bt/tree_file.hpp"
-#include "bt/xml.hpp"
+#include "btforge/bt/dot.hpp"
+#include "btforge/bt/genome.hpp"
+#include "btforge/bt/json.hpp"
+#include "btforge/bt/text_view.hpp"
+#include "btforge/bt/tree_file.hpp"
+#include "btforge/bt/xml.hpp"
 #include "tests/bt/random_tree.hpp"
 
 namespace btforge::bt {

@@ -4,7 +4,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "bt/genome.hpp"
+#include "btforge/bt/genome.hpp"
 #include "tests/bt/random_tree.hpp"
 
 namespace btforge::bt {

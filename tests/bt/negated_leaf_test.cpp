@@ -1,13 +1,13 @@
-// A negated condition ("!locked(d)", bt/vocabulary.hpp kNegationPrefix) round-trips through
+// A negated condition ("!locked(d)", btforge/bt/vocabulary.hpp kNegationPrefix) round-trips through
 // genome text, JSON and BT.CPP XML, where its element ID is Not<Positive>.
 #include <gtest/gtest.h>
 
 #include <string>
 
-#include "bt/genome.hpp"
-#include "bt/json.hpp"
-#include "bt/vocabulary.hpp"
-#include "bt/xml.hpp"
+#include "btforge/bt/genome.hpp"
+#include "btforge/bt/json.hpp"
+#include "btforge/bt/vocabulary.hpp"
+#include "btforge/bt/xml.hpp"
 
 namespace btforge::bt {
 namespace {

@@ -8,8 +8,8 @@
 #include <string>
 #include <vector>
 
-#include "bt/tree.hpp"
-#include "bt/vocabulary.hpp"
+#include "btforge/bt/tree.hpp"
+#include "btforge/bt/vocabulary.hpp"
 
 namespace btforge::bt::testing {
 

@@ -10,11 +10,11 @@
 #include <string>
 #include <vector>
 
-#include "bt/executor.hpp"
-#include "bt/genome.hpp"
-#include "bt/trace.hpp"
-#include "bt/trace_reader.hpp"
-#include "bt/xml.hpp"
+#include "btforge/bt/executor.hpp"
+#include "btforge/bt/genome.hpp"
+#include "btforge/bt/trace.hpp"
+#include "btforge/bt/trace_reader.hpp"
+#include "btforge/bt/xml.hpp"
 #include "tests/bt/random_tree.hpp"
 
 namespace btforge::bt {

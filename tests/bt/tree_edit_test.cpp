@@ -2,7 +2,7 @@
 // leaves an inconsistent tree.
 #include <gtest/gtest.h>
 
-#include "bt/tree.hpp"
+#include "btforge/bt/tree.hpp"
 
 namespace btforge::bt {
 namespace {

@@ -29,7 +29,7 @@
 #include <set>
 #include <string>
 
-#include "bt/xml.hpp"
+#include "btforge/bt/xml.hpp"
 #include "tests/bt/random_tree.hpp"
 
 namespace btforge::bt {

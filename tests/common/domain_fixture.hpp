@@ -7,9 +7,9 @@
 #include <stdexcept>
 #include <string>
 
-#include "bt/genome.hpp"
-#include "model/domain.hpp"
-#include "model/grounding.hpp"
+#include "btforge/bt/genome.hpp"
+#include "btforge/model/domain.hpp"
+#include "btforge/model/grounding.hpp"
 
 namespace btforge::testing {
 

@@ -11,12 +11,12 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
-#include "ga/checkpoint.hpp"
-#include "ga/evolve.hpp"
+#include "btforge/ga/checkpoint.hpp"
+#include "btforge/ga/evolve.hpp"
 #include "ga_fixture.hpp"
-#include "io/atomic_file.hpp"
+#include "btforge/io/atomic_file.hpp"
 #include "run_compare.hpp"
-#include "sim/symbolic_world.hpp"
+#include "btforge/sim/symbolic_world.hpp"
 
 namespace btforge::ga {
 namespace {

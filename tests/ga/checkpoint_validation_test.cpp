@@ -10,11 +10,11 @@
 #include <fstream>
 #include <functional>
 
-#include "ga/checkpoint.hpp"
-#include "ga/evolve.hpp"
+#include "btforge/ga/checkpoint.hpp"
+#include "btforge/ga/evolve.hpp"
 #include "ga_fixture.hpp"
-#include "io/atomic_file.hpp"
-#include "sim/seed.hpp"
+#include "btforge/io/atomic_file.hpp"
+#include "btforge/sim/seed.hpp"
 
 namespace btforge::ga {
 namespace {
@@ -185,7 +185,7 @@ TEST(CheckpointValidation, InfiniteCostsAreJournalledAndResumed) {
   const std::string dir = temp_dir("infinite_costs");
   Problem p = tower().problem();
   // Every cost ~1e200 or more, its square infinite: per node for a tree that reaches the goal,
-  // per unmet goal literal for one that does not (ga/evaluation.cpp counts nodes only then).
+  // per unmet goal literal for one that does not (btforge/ga/evaluation.cpp counts nodes only then).
   p.weights.per_node = 1e200;
   p.weights.per_unmet_goal = 1e200;
   RunOptions o;

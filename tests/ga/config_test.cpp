@@ -1,6 +1,6 @@
 #include <gtest/gtest.h>
 
-#include "ga/config.hpp"
+#include "btforge/ga/config.hpp"
 #include "ga_fixture.hpp"
 
 namespace btforge::ga {

@@ -1,7 +1,7 @@
 #include <gtest/gtest.h>
 
-#include "ga/crossover.hpp"
-#include "ga/random_genome.hpp"
+#include "btforge/ga/crossover.hpp"
+#include "btforge/ga/random_genome.hpp"
 #include "ga_fixture.hpp"
 
 namespace btforge::ga {

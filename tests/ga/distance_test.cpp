@@ -1,17 +1,17 @@
 #include <gtest/gtest.h>
 
-#include "ga/distance.hpp"
-#include "ga/evaluation.hpp"
+#include "btforge/ga/distance.hpp"
+#include "btforge/ga/evaluation.hpp"
 #include "ga_fixture.hpp"
-#include "model/state.hpp"
-#include "sim/symbolic_world.hpp"
+#include "btforge/model/state.hpp"
+#include "btforge/sim/symbolic_world.hpp"
 
 namespace btforge::ga {
 namespace {
 
 using testing::tower;
 
-// Condition leaves are literal ids, action leaves action ids (bt/vocabulary.hpp).
+// Condition leaves are literal ids, action leaves action ids (btforge/bt/vocabulary.hpp).
 bt::LeafId leaf(const std::string& name) {
   const auto node = tower().grounded.vocabulary.find(name);
   if (!node) throw std::runtime_error("no leaf " + name);

@@ -4,10 +4,10 @@
 #include <chrono>
 #include <thread>
 
-#include "ga/evaluation.hpp"
-#include "ga/random_genome.hpp"
+#include "btforge/ga/evaluation.hpp"
+#include "btforge/ga/random_genome.hpp"
 #include "ga_fixture.hpp"
-#include "sim/symbolic_world.hpp"
+#include "btforge/sim/symbolic_world.hpp"
 
 namespace btforge::ga {
 namespace {

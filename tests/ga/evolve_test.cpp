@@ -6,14 +6,14 @@
 #include <mutex>
 #include <set>
 
-#include "bt/xml.hpp"
-#include "ga/checkpoint.hpp"
-#include "ga/evolve.hpp"
-#include "ga/output.hpp"
+#include "btforge/bt/xml.hpp"
+#include "btforge/ga/checkpoint.hpp"
+#include "btforge/ga/evolve.hpp"
+#include "btforge/ga/output.hpp"
 #include "ga_fixture.hpp"
-#include "planner/pabt.hpp"
+#include "btforge/planner/pabt/pabt.hpp"
 #include "run_compare.hpp"
-#include "sim/symbolic_world.hpp"
+#include "btforge/sim/symbolic_world.hpp"
 
 namespace btforge::ga {
 namespace {

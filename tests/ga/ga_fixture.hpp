@@ -9,11 +9,11 @@
 
 #include <unistd.h>
 
-#include "bt/genome.hpp"
-#include "ga/evolve.hpp"
-#include "ga/genes.hpp"
-#include "model/domain.hpp"
-#include "model/grounding.hpp"
+#include "btforge/bt/genome.hpp"
+#include "btforge/ga/evolve.hpp"
+#include "btforge/ga/genes.hpp"
+#include "btforge/model/domain.hpp"
+#include "btforge/model/grounding.hpp"
 #include "tests/common/domain_fixture.hpp"
 
 namespace btforge::ga::testing {

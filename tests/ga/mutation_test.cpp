@@ -3,8 +3,8 @@
 
 #include <map>
 
-#include "ga/mutation.hpp"
-#include "ga/random_genome.hpp"
+#include "btforge/ga/mutation.hpp"
+#include "btforge/ga/random_genome.hpp"
 #include "ga_fixture.hpp"
 
 namespace btforge::ga {

@@ -2,7 +2,7 @@
 
 #include <set>
 
-#include "ga/random_genome.hpp"
+#include "btforge/ga/random_genome.hpp"
 #include "ga_fixture.hpp"
 
 namespace btforge::ga {

@@ -1,7 +1,7 @@
 #pragma once
 #include <gtest/gtest.h>
 
-#include "ga/evolve.hpp"
+#include "btforge/ga/evolve.hpp"
 
 namespace btforge::ga::testing {
 

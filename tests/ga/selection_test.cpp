@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <set>
 
-#include "ga/selection.hpp"
+#include "btforge/ga/selection.hpp"
 
 namespace btforge::ga {
 namespace {

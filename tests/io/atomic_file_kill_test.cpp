@@ -21,7 +21,7 @@
 #include <string>
 #include <thread>
 
-#include "io/atomic_file.hpp"
+#include "btforge/io/atomic_file.hpp"
 
 namespace btforge {
 namespace {

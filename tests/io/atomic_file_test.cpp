@@ -15,7 +15,7 @@
 #include <thread>
 #include <vector>
 
-#include "io/atomic_file.hpp"
+#include "btforge/io/atomic_file.hpp"
 #include "tests/io/io_test_files.hpp"
 
 namespace btforge {

@@ -22,8 +22,8 @@
 #include <thread>
 #include <vector>
 
-#include "io/atomic_file.hpp"
-#include "io/input_file.hpp"
+#include "btforge/io/atomic_file.hpp"
+#include "btforge/io/input_file.hpp"
 #include "tests/io/io_test_files.hpp"
 
 namespace btforge {

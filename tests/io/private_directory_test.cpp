@@ -13,8 +13,8 @@
 #include <fstream>
 #include <string>
 
-#include "io/atomic_file.hpp"
-#include "io/interrupt.hpp"
+#include "btforge/io/atomic_file.hpp"
+#include "btforge/io/interrupt.hpp"
 #include "tests/io/io_test_files.hpp"
 
 namespace btforge {

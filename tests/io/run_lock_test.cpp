@@ -8,7 +8,7 @@
 #include <filesystem>
 #include <string>
 
-#include "io/run_lock.hpp"
+#include "btforge/io/run_lock.hpp"
 
 namespace btforge {
 namespace {

@@ -1,5 +1,5 @@
 // io::write_at_offset, the one in-place writer (the GA's append-only run.journal): it cuts and
-// appends a regular file of its own and nothing else. Its predecessor in ga/checkpoint.cpp
+// appends a regular file of its own and nothing else. Its predecessor in btforge/ga/checkpoint.cpp
 // refused only a symbolic link: through a hard link or onto an input it cut the other file.
 #include <gtest/gtest.h>
 
@@ -10,7 +10,7 @@
 #include <fstream>
 #include <string>
 
-#include "io/atomic_file.hpp"
+#include "btforge/io/atomic_file.hpp"
 #include "tests/io/io_test_files.hpp"
 
 namespace btforge {

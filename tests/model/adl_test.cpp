@@ -8,10 +8,10 @@
 #include <string>
 #include <vector>
 
-#include "model/grounding.hpp"
-#include "model/pddl_reader.hpp"
-#include "model/state.hpp"
-#include "model/strips_world.hpp"
+#include "btforge/model/grounding.hpp"
+#include "btforge/model/pddl_reader.hpp"
+#include "btforge/model/state.hpp"
+#include "btforge/model/strips_world.hpp"
 #include "tests/model/pddl_semantics.hpp"
 
 namespace btforge::model {
@@ -566,7 +566,7 @@ namespace {
 
 // With literal pruning, a condition the exploration never reaches (heavy) stays a precondition
 // of its variant, since its negation is reached and literals are kept with their complements
-// (model/grounder/literals.cpp): exactly one variant of a ground action applies.
+// (btforge/model/grounder/literals.cpp): exactly one variant of a ground action applies.
 TEST(Adl, PrunedLiteralsKeepTheVariantsExclusive) {
   const auto r = load_pddl_text(
       "(define (domain d) (:requirements :adl) (:types ball room)\n"

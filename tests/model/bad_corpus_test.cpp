@@ -10,9 +10,9 @@
 #include <string>
 #include <vector>
 
-#include "model/domain.hpp"
+#include "btforge/model/domain.hpp"
 #include "tests/model/corpus_manifest.hpp"
-#include "model/grounding.hpp"
+#include "btforge/model/grounding.hpp"
 
 namespace btforge::model {
 namespace {

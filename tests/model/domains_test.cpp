@@ -7,9 +7,9 @@
 #include <sstream>
 #include <string>
 
-#include "bt/executor.hpp"
-#include "bt/genome.hpp"
-#include "model/grounding.hpp"
+#include "btforge/bt/executor.hpp"
+#include "btforge/bt/genome.hpp"
+#include "btforge/model/grounding.hpp"
 #include "tests/common/param_name.hpp"
 #include "tests/model/strips_world.hpp"
 

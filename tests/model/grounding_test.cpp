@@ -7,7 +7,7 @@
 #include <optional>
 #include <string>
 
-#include "model/grounding.hpp"
+#include "btforge/model/grounding.hpp"
 #include "tests/model/test_util.hpp"
 #include "tests/support/blocksworld_yaml.hpp"
 

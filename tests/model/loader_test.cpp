@@ -3,9 +3,9 @@
 // shows the expected token at that column, so a wrong expectation cannot pass silently.
 #include <gtest/gtest.h>
 
-#include "bt/genome.hpp"
-#include "model/domain.hpp"
-#include "model/yaml_section.hpp"
+#include "btforge/bt/genome.hpp"
+#include "btforge/model/domain.hpp"
+#include "btforge/model/yaml_section.hpp"
 #include "tests/model/test_util.hpp"
 
 namespace btforge::model {

@@ -12,7 +12,7 @@
 #include <string>
 #include <vector>
 
-#include "model/pddl_reader.hpp"
+#include "btforge/model/pddl_reader.hpp"
 #include "tests/model/corpus_manifest.hpp"
 
 namespace btforge::model {

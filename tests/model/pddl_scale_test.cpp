@@ -7,8 +7,8 @@
 #include <algorithm>
 #include <string>
 
-#include "model/pddl_lexer.hpp"
-#include "model/pddl_reader.hpp"
+#include "btforge/model/pddl_lexer.hpp"
+#include "btforge/model/pddl_reader.hpp"
 
 namespace btforge::model {
 namespace {

@@ -1,14 +1,14 @@
 #pragma once
 // A direct interpreter of PDDL's semantics for the ADL tests: it reads the s-expressions itself
 // and evaluates conditions and effects on a set of ground atoms, sharing nothing with btforge's
-// compilation (model/pddl_reader/formulas.cpp, model/grounder/conditional.cpp) but the lexer.
+// compilation (btforge/model/pddl_reader/formulas.cpp, btforge/model/grounder/conditional.cpp) but the lexer.
 #include <map>
 #include <set>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
-#include "model/pddl_lexer.hpp"
+#include "btforge/model/pddl_lexer.hpp"
 
 namespace btforge::test {
 

@@ -5,9 +5,9 @@
 #include <algorithm>
 #include <string>
 
-#include "model/grounding.hpp"
-#include "model/pddl_reader.hpp"
-#include "model/yaml_writer.hpp"
+#include "btforge/model/grounding.hpp"
+#include "btforge/model/pddl_reader.hpp"
+#include "btforge/model/yaml_writer.hpp"
 
 namespace btforge::model {
 namespace {

@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "model/grounding.hpp"
+#include "btforge/model/grounding.hpp"
 #include "tests/model/test_util.hpp"
 
 namespace btforge::model {

@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "model/grounding.hpp"
+#include "btforge/model/grounding.hpp"
 
 namespace btforge::model {
 namespace {

@@ -1,6 +1,6 @@
-// The readers' internal headers (model/yaml_reader/*.hpp, model/pddl_reader/*.hpp) and the
-// grounder's (model/grounder/*.hpp) are private: every other file reads a domain through
-// model/domain.hpp or model/pddl_reader.hpp and grounds it through model/grounding.hpp, so a
+// The readers' internal headers (btforge/model/yaml_reader/*.hpp, btforge/model/pddl_reader/*.hpp) and the
+// grounder's (btforge/model/grounder/*.hpp) are private: every other file reads a domain through
+// btforge/model/domain.hpp or btforge/model/pddl_reader.hpp and grounds it through btforge/model/grounding.hpp, so a
 // Reader or the Grounder can change without touching anyone else (docs/ARCHITECTURE.md, Readers
 // and Grounding).
 #include <gtest/gtest.h>
@@ -17,7 +17,8 @@ namespace {
 
 namespace fs = std::filesystem;
 
-const char* const kPrivateFolders[] = {"model/yaml_reader/", "model/pddl_reader/", "model/grounder/"};
+const char* const kPrivateFolders[] = {"btforge/model/yaml_reader/", "btforge/model/pddl_reader/",
+                                       "btforge/model/grounder/"};
 
 // Every C++ file under `root` (build trees and hidden folders skipped) that includes a header of
 // a private folder it is not in, as "file: folder".
@@ -47,30 +48,32 @@ TEST(ReaderFolders, PrivateHeadersAreIncludedOnlyInsideTheirFolder) {
   const std::vector<std::string> offenders = outside_includes(BTFORGE_SOURCE_DIR);
   for (const std::string& o : offenders) ADD_FAILURE() << o;
   // The folders exist, so the scan looked at the right tree.
-  EXPECT_TRUE(fs::exists(fs::path(BTFORGE_SOURCE_DIR) / "model/yaml_reader/reader.hpp"));
-  EXPECT_TRUE(fs::exists(fs::path(BTFORGE_SOURCE_DIR) / "model/pddl_reader/reader.hpp"));
-  EXPECT_TRUE(fs::exists(fs::path(BTFORGE_SOURCE_DIR) / "model/grounder/grounder.hpp"));
+  EXPECT_TRUE(fs::exists(fs::path(BTFORGE_SOURCE_DIR) / "btforge/model/yaml_reader/reader.hpp"));
+  EXPECT_TRUE(fs::exists(fs::path(BTFORGE_SOURCE_DIR) / "btforge/model/pddl_reader/reader.hpp"));
+  EXPECT_TRUE(fs::exists(fs::path(BTFORGE_SOURCE_DIR) / "btforge/model/grounder/grounder.hpp"));
 }
 
 TEST(ReaderFolders, TheScanFindsAnIncludeFromOutside) {
   const fs::path root = fs::temp_directory_path() /
                         ("btforge_reader_folders_" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()));
   fs::remove_all(root);
-  fs::create_directories(root / "model/yaml_reader");
-  fs::create_directories(root / "model/grounder");
+  fs::create_directories(root / "btforge/model/yaml_reader");
+  fs::create_directories(root / "btforge/model/grounder");
   fs::create_directories(root / "cli");
-  fs::create_directories(root / "planner");
+  fs::create_directories(root / "btforge/planner/search");
   fs::create_directories(root / "build/model");
-  std::ofstream(root / "model/yaml_reader/types.cpp") << "#include \"model/yaml_reader/reader.hpp\"\n";
-  std::ofstream(root / "build/model/generated.cpp") << "#include \"model/pddl_reader/reader.hpp\"\n";
-  std::ofstream(root / "cli/check.cpp") << "#include \"model/domain.hpp\"\n#include \"model/pddl_reader/reader.hpp\"\n";
-  std::ofstream(root / "model/grounder/emit.cpp") << "#include \"model/grounder/grounder.hpp\"\n";
-  std::ofstream(root / "planner/search.cpp") << "#include \"model/grounder/for_each_binding.hpp\"\n";
+  std::ofstream(root / "btforge/model/yaml_reader/types.cpp") << "#include \"btforge/model/yaml_reader/reader.hpp\"\n";
+  std::ofstream(root / "build/model/generated.cpp") << "#include \"btforge/model/pddl_reader/reader.hpp\"\n";
+  std::ofstream(root / "cli/check.cpp")
+      << "#include \"btforge/model/domain.hpp\"\n#include \"btforge/model/pddl_reader/reader.hpp\"\n";
+  std::ofstream(root / "btforge/model/grounder/emit.cpp") << "#include \"btforge/model/grounder/grounder.hpp\"\n";
+  std::ofstream(root / "btforge/planner/search/search.cpp")
+      << "#include \"btforge/model/grounder/for_each_binding.hpp\"\n";
   std::vector<std::string> offenders = outside_includes(root);
   fs::remove_all(root);
   std::sort(offenders.begin(), offenders.end());
-  EXPECT_EQ(offenders,
-            (std::vector<std::string>{"cli/check.cpp: model/pddl_reader/", "planner/search.cpp: model/grounder/"}));
+  EXPECT_EQ(offenders, (std::vector<std::string>{"btforge/planner/search/search.cpp: btforge/model/grounder/",
+                                                 "cli/check.cpp: btforge/model/pddl_reader/"}));
 }
 
 }  // namespace

@@ -5,8 +5,8 @@
 #include <map>
 #include <vector>
 
-#include "bt/world.hpp"
-#include "model/grounding.hpp"
+#include "btforge/bt/world.hpp"
+#include "btforge/model/grounding.hpp"
 
 namespace btforge::model::testing {
 

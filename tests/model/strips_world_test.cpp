@@ -1,11 +1,11 @@
-// The action contract as model::StripsWorld implements it (model/strips_world.hpp, C1-C5 in
+// The action contract as model::StripsWorld implements it (btforge/model/strips_world.hpp, C1-C5 in
 // docs/ARCHITECTURE.md "The action contract, as the worlds implement it"), rule by rule, on
 // tower3, with the executor where a rule is about what a tick does.
-#include "model/strips_world.hpp"
+#include "btforge/model/strips_world.hpp"
 
 #include <gtest/gtest.h>
 
-#include "bt/executor.hpp"
+#include "btforge/bt/executor.hpp"
 #include "tests/common/domain_fixture.hpp"
 
 namespace btforge {

@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "model/domain.hpp"
+#include "btforge/model/domain.hpp"
 
 namespace btforge::model::testing {
 

@@ -5,7 +5,7 @@
 #include <algorithm>
 #include <string>
 
-#include "model/grounding.hpp"
+#include "btforge/model/grounding.hpp"
 #include "tests/model/test_util.hpp"
 
 namespace btforge::model {

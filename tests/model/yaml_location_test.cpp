@@ -1,5 +1,5 @@
 // model::location_of: the one place yaml-cpp marks become FILE:LINE:COL.
-#include "model/yaml_location.hpp"
+#include "btforge/model/yaml_location.hpp"
 
 #include <gtest/gtest.h>
 

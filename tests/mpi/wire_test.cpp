@@ -1,9 +1,9 @@
-// The MPI evaluator's messages (ga/mpi/wire.hpp) against each other, without mpirun.
-#include "ga/mpi/wire.hpp"
+// The MPI evaluator's messages (btforge/ga/mpi/wire.hpp) against each other, without mpirun.
+#include "btforge/ga/mpi/wire.hpp"
 
 #include <gtest/gtest.h>
 
-#include "bt/genome.hpp"
+#include "btforge/bt/genome.hpp"
 #include "tests/ga/ga_fixture.hpp"
 
 namespace btforge::ga::mpi {
@@ -26,7 +26,7 @@ TEST(MpiWire, AUnitReadsBackAsItWasSent) {
   settings.until = sim::Until::Goal;  // not the default: must survive too
   settings.weights.per_node = 0.1;    // not exact in binary: must survive as hexadecimal text
   settings.weights.per_millimetre = 1.0 / 3.0;
-  settings.distance_weight = 0.7;  // the GA's distance term (ga/distance.hpp) goes to the workers too
+  settings.distance_weight = 0.7;  // the GA's distance term (btforge/ga/distance.hpp) goes to the workers too
   // Jobs 1..4: the second and third episode of a, then both of b.
   const std::string text = encode_unit(77, batch, settings, jobs, 1, 4);
   std::uint64_t id = 0;

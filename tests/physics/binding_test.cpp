@@ -1,9 +1,9 @@
-// The binding of tower3's symbols to its scene (sim/physics/binding.hpp) and the goal poses its
-// goal's on() literals imply (sim/physics/goal_poses.hpp), without a Simbody world.
+// The binding of tower3's symbols to its scene (btforge/sim/physics/binding.hpp) and the goal poses its
+// goal's on() literals imply (btforge/sim/physics/goal_poses.hpp), without a Simbody world.
 #include <gtest/gtest.h>
 
-#include "sim/physics/binding.hpp"
-#include "sim/physics/goal_poses.hpp"
+#include "btforge/sim/physics/binding.hpp"
+#include "btforge/sim/physics/goal_poses.hpp"
 #include "tests/physics/physics_fixture.hpp"
 
 namespace btforge::testing {

@@ -1,9 +1,9 @@
-// The custom box-box / box-table penalty contact (sim/physics/box_contact.hpp).
+// The custom box-box / box-table penalty contact (btforge/sim/physics/box_contact.hpp).
 #include <cmath>
 
 #include <gtest/gtest.h>
 
-#include "sim/physics/box_contact.hpp"
+#include "btforge/sim/physics/box_contact.hpp"
 
 namespace btforge::testing {
 namespace {

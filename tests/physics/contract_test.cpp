@@ -1,11 +1,11 @@
-// The action contract in the physics world (sim/physics/physics_world.cpp; docs/ARCHITECTURE.md
+// The action contract in the physics world (btforge/sim/physics/physics_world.cpp; docs/ARCHITECTURE.md
 // "The action contract, as the worlds implement it"): a refused start changes nothing (C1), a
 // start while a skill runs waits for advance() and begins only if the executor halted the
 // other (C2), a restart at another node survives the other node's halt, and a halt stops the
 // skill where it is (C4).
 #include <gtest/gtest.h>
 
-#include "bt/executor.hpp"
+#include "btforge/bt/executor.hpp"
 #include "tests/physics/physics_fixture.hpp"
 
 namespace btforge {

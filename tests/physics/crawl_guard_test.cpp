@@ -1,8 +1,8 @@
-// The crawl guard (sim/physics/crawl_guard.hpp) decides from counted work alone: these tests give
+// The crawl guard (btforge/sim/physics/crawl_guard.hpp) decides from counted work alone: these tests give
 // it the realization counts a tick's counter readings would, and nothing else (no clock).
 #include <gtest/gtest.h>
 
-#include "sim/physics/crawl_guard.hpp"
+#include "btforge/sim/physics/crawl_guard.hpp"
 
 namespace btforge::testing {
 namespace {

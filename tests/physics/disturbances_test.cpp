@@ -1,10 +1,10 @@
-// The disturbance draws (sim/physics/disturbances.hpp): one generator per episode, drawn only for
+// The disturbance draws (btforge/sim/physics/disturbances.hpp): one generator per episode, drawn only for
 // the disturbances that are on, so an episode's seed fixes every drop, knock and failure.
 #include <gtest/gtest.h>
 
 #include <vector>
 
-#include "sim/physics/disturbances.hpp"
+#include "btforge/sim/physics/disturbances.hpp"
 
 namespace btforge::testing {
 namespace {

@@ -5,9 +5,9 @@
 // drop bricks on many carries and demand that each one rests within 0.15 m of its release.
 #include <gtest/gtest.h>
 
-#include "planner/pabt.hpp"
-#include "planner/problem.hpp"
-#include "sim/seed.hpp"
+#include "btforge/planner/pabt/pabt.hpp"
+#include "btforge/planner/problem.hpp"
+#include "btforge/sim/seed.hpp"
 #include "tests/physics/physics_fixture.hpp"
 
 namespace btforge::testing {

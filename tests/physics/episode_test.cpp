@@ -4,9 +4,9 @@
 
 #include <cstring>
 
-#include "planner/pabt.hpp"
-#include "planner/problem.hpp"
-#include "sim/seed.hpp"
+#include "btforge/planner/pabt/pabt.hpp"
+#include "btforge/planner/problem.hpp"
+#include "btforge/sim/seed.hpp"
 #include "tests/physics/physics_fixture.hpp"
 
 namespace btforge::testing {

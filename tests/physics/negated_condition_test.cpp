@@ -4,7 +4,7 @@
 
 #include <string>
 
-#include "model/grounding.hpp"
+#include "btforge/model/grounding.hpp"
 #include "tests/physics/physics_fixture.hpp"
 
 namespace btforge::testing {

@@ -6,9 +6,9 @@
 #include <stdexcept>
 #include <string>
 
-#include "sim/episode.hpp"
-#include "sim/physics/physics_world.hpp"
-#include "sim/physics/scene_config.hpp"
+#include "btforge/sim/episode.hpp"
+#include "btforge/sim/physics/physics_world.hpp"
+#include "btforge/sim/physics/scene_config.hpp"
 #include "tests/common/domain_fixture.hpp"
 
 namespace btforge::testing {

@@ -8,10 +8,10 @@
 
 #include <Simbody.h>
 
-#include "bt/executor.hpp"
-#include "planner/pabt.hpp"
-#include "planner/problem.hpp"
-#include "replan/replan.hpp"
+#include "btforge/bt/executor.hpp"
+#include "btforge/planner/pabt/pabt.hpp"
+#include "btforge/planner/problem.hpp"
+#include "btforge/replan/replan.hpp"
 #include "tests/physics/physics_fixture.hpp"
 
 namespace btforge::testing {

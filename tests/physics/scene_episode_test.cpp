@@ -3,10 +3,10 @@
 // scenes of domains/ the benchmarks use.
 #include <gtest/gtest.h>
 
-#include "planner/pabt.hpp"
-#include "planner/problem.hpp"
-#include "planner/solve.hpp"
-#include "sim/symbolic_world.hpp"
+#include "btforge/planner/pabt/pabt.hpp"
+#include "btforge/planner/problem.hpp"
+#include "btforge/planner/solve.hpp"
+#include "btforge/sim/symbolic_world.hpp"
 #include "tests/physics/physics_fixture.hpp"
 
 namespace btforge::testing {

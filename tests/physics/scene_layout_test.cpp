@@ -1,4 +1,4 @@
-// Scenes for real tasks (sim/physics/scene_config.hpp): stacked starts, per-brick sizes and
+// Scenes for real tasks (btforge/sim/physics/scene_config.hpp): stacked starts, per-brick sizes and
 // masses, the start layout checked against init, the derived carry height, and one located error
 // per problem. Simbody-free except where a world is built.
 #include <gtest/gtest.h>

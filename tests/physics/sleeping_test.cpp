@@ -1,8 +1,8 @@
-// When an awake brick may go to sleep (sim/physics/sleeping.hpp), from the speeds and positions
+// When an awake brick may go to sleep (btforge/sim/physics/sleeping.hpp), from the speeds and positions
 // the world observes at tick ends.
 #include <gtest/gtest.h>
 
-#include "sim/physics/sleeping.hpp"
+#include "btforge/sim/physics/sleeping.hpp"
 
 namespace btforge::testing {
 namespace {

@@ -1,11 +1,11 @@
-// The physics world's stepper (sim/physics/stepper.hpp): CPodes integrates the awake bodies only,
+// The physics world's stepper (btforge/sim/physics/stepper.hpp): CPodes integrates the awake bodies only,
 // and a sleeping (locked) brick stays exactly where it was locked.
 #include <gtest/gtest.h>
 
 #include <Simbody.h>
 
-#include "sim/physics/scene.hpp"
-#include "sim/physics/stepper.hpp"
+#include "btforge/sim/physics/scene.hpp"
+#include "btforge/sim/physics/stepper.hpp"
 #include "tests/physics/physics_fixture.hpp"
 
 namespace btforge::testing {

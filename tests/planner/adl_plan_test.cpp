@@ -7,9 +7,9 @@
 #include <sstream>
 #include <string>
 
-#include "model/grounding.hpp"
-#include "model/pddl_reader.hpp"
-#include "planner/solve.hpp"
+#include "btforge/model/grounding.hpp"
+#include "btforge/model/pddl_reader.hpp"
+#include "btforge/planner/solve.hpp"
 #include "tests/model/pddl_semantics.hpp"
 
 namespace btforge::model {

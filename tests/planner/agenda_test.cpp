@@ -1,12 +1,12 @@
-// The goal agenda (planner/agenda.hpp): one greedy search per goal in PA-BT's order, with the
+// The goal agenda (btforge/planner/search/agenda.hpp): one greedy search per goal in PA-BT's order, with the
 // trap check that achieves a cut-off landmark first.
-#include "planner/agenda.hpp"
+#include "btforge/planner/search/agenda.hpp"
 
 #include <gtest/gtest.h>
 
-#include "planner/analysis.hpp"
-#include "planner/goal_order.hpp"
-#include "planner/solve.hpp"
+#include "btforge/planner/analysis/analysis.hpp"
+#include "btforge/planner/analysis/goal_order.hpp"
+#include "btforge/planner/solve.hpp"
 #include "tests/support/blocksworld_gen.hpp"
 #include "planner_fixture.hpp"
 #include "random_strips_gen.hpp"

@@ -4,8 +4,8 @@
 
 #include <algorithm>
 
-#include "planner/analysis.hpp"
-#include "planner/pabt.hpp"
+#include "btforge/planner/analysis/analysis.hpp"
+#include "btforge/planner/pabt/pabt.hpp"
 #include "planner_fixture.hpp"
 
 namespace btforge::planner {
@@ -104,7 +104,7 @@ goal: [made(a)]
   EXPECT_EQ(r.level(lit(g, "made(a)")), 1);
   EXPECT_FALSE(r.reachable(lit(g, "made(b)")));
   EXPECT_EQ(r.explain(lit(g, "glued(a)")), "no action adds it");
-  // Grounding by reachability (model/grounding.hpp) leaves out make(b) and unlock(b), which can
+  // Grounding by reachability (btforge/model/grounding.hpp) leaves out make(b) and unlock(b), which can
   // never apply; an unreachable *goal* still gets the whole chain (limits_test, Unreachable).
   EXPECT_EQ(r.explain(lit(g, "made(b)")), "no action adds it");
   EXPECT_EQ(r.explain(lit(g, "made(a)")), "");

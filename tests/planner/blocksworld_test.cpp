@@ -4,9 +4,9 @@
 #include <gtest/gtest.h>
 
 #include "tests/support/blocksworld_gen.hpp"
-#include "planner/pabt.hpp"
-#include "planner/search.hpp"
-#include "planner/solve.hpp"
+#include "btforge/planner/pabt/pabt.hpp"
+#include "btforge/planner/search/search.hpp"
+#include "btforge/planner/solve.hpp"
 #include "planner_fixture.hpp"
 #include "tests/support/blocksworld_reference.hpp"
 

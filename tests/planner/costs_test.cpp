@@ -1,14 +1,14 @@
-// Action costs in the complete search (planner/search, planner/relaxed, planner/landmarks):
-// with GreedyOptions::costs the greedy search's heuristics count cost + 1 per action where the
-// task has action costs, as LAMA's do, so its plan is the cheap one, not the short one; weighted
-// A* counts costs in g and h.
+// Action costs in the complete search (btforge/planner/search/search, btforge/planner/heuristics/relaxed,
+// btforge/planner/heuristics/landmarks): with GreedyOptions::costs the greedy search's heuristics count cost + 1 per
+// action where the task has action costs, as LAMA's do, so its plan is the cheap one, not the short one; weighted A*
+// counts costs in g and h.
 #include <gtest/gtest.h>
 
-#include "model/pddl_reader.hpp"
-#include "model/yaml_writer.hpp"
-#include "planner/relaxed.hpp"
-#include "planner/search.hpp"
-#include "planner/solve.hpp"
+#include "btforge/model/pddl_reader.hpp"
+#include "btforge/model/yaml_writer.hpp"
+#include "btforge/planner/heuristics/relaxed.hpp"
+#include "btforge/planner/search/search.hpp"
+#include "btforge/planner/solve.hpp"
 #include "planner_fixture.hpp"
 
 namespace btforge::planner {
@@ -104,7 +104,7 @@ TEST(SearchCosts, SolveReturnsTheCheaperLongerPlan) {
   EXPECT_EQ(plan_cost(*l.grounded, plan), 4u);
 }
 
-// `convert` (model/yaml_writer) keeps constant action costs: the YAML it writes grounds to the
+// `convert` (btforge/model/yaml_writer) keeps constant action costs: the YAML it writes grounds to the
 // same actions at the same costs, and still asks plans to minimise them.
 TEST(ConvertCosts, YamlKeepsConstantActionCosts) {
   const char* domain = R"((define (domain roads)

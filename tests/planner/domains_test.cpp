@@ -4,7 +4,7 @@
 
 #include <algorithm>
 
-#include "planner/pabt.hpp"
+#include "btforge/planner/pabt/pabt.hpp"
 #include "planner_fixture.hpp"
 #include "tests/common/param_name.hpp"
 

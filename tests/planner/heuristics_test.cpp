@@ -1,14 +1,15 @@
-// The search's parts (planner/landmarks, planner/open_list, planner/relaxed's LM-cut): each
-// against values worked out by hand, and the bounds against optimal plans on random tasks.
+// The search's parts (btforge/planner/heuristics/landmarks, btforge/planner/search/open_list,
+// btforge/planner/heuristics/relaxed's LM-cut): each against values worked out by hand, and the bounds against optimal
+// plans on random tasks.
 #include <gtest/gtest.h>
 
 #include <set>
 #include <string>
 
-#include "planner/landmarks.hpp"
-#include "planner/open_list.hpp"
-#include "planner/relaxed.hpp"
-#include "planner/search.hpp"
+#include "btforge/planner/heuristics/landmarks.hpp"
+#include "btforge/planner/search/open_list.hpp"
+#include "btforge/planner/heuristics/relaxed.hpp"
+#include "btforge/planner/search/search.hpp"
 #include "planner_fixture.hpp"
 #include "random_strips_gen.hpp"
 
@@ -76,7 +77,7 @@ TEST(Landmarks, CountFallsAsLandmarksAreReachedAndRisesWhenOneIsNeededAgain) {
   const LandmarkGraph lm(g, l.problem().goal, w.data());
   std::set<std::string> names;
   for (std::size_t i = 0; i < lm.size(); ++i) names.insert(g.literal_names[static_cast<std::size_t>(lm.fact(i))]);
-  // start never changes: grounding compiles it away (model/grounding.hpp).
+  // start never changes: grounding compiles it away (btforge/model/grounding.hpp).
   EXPECT_EQ(names, (std::set<std::string>{"inside", "open", "key"}));
   const std::int32_t open = lm.index_of(literal_named(g, "open"));
   const std::int32_t key = lm.index_of(literal_named(g, "key"));

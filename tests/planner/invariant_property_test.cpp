@@ -9,10 +9,10 @@
 #include <string>
 #include <vector>
 
-#include "model/grounding.hpp"
-#include "model/pddl_reader.hpp"
-#include "model/state.hpp"
-#include "planner/mutex.hpp"
+#include "btforge/model/grounding.hpp"
+#include "btforge/model/pddl_reader.hpp"
+#include "btforge/model/state.hpp"
+#include "btforge/planner/analysis/mutex.hpp"
 
 namespace btforge::planner {
 namespace {

@@ -2,7 +2,7 @@
 // Status::GaveUp and a reason naming the goal literal and the bound.
 #include <gtest/gtest.h>
 
-#include "planner/pabt.hpp"
+#include "btforge/planner/pabt/pabt.hpp"
 #include "planner_fixture.hpp"
 
 namespace btforge::planner {

@@ -1,6 +1,6 @@
-// LivelockWatch (planner/livelock.hpp): a loop is the same state after the same action since
+// LivelockWatch (btforge/planner/pabt/livelock.hpp): a loop is the same state after the same action since
 // the last clear(); anything else is progress.
-#include "planner/livelock.hpp"
+#include "btforge/planner/pabt/livelock.hpp"
 
 #include <gtest/gtest.h>
 

@@ -5,12 +5,12 @@
 #include <memory>
 #include <string>
 
-#include "bt/executor.hpp"
-#include "bt/genome.hpp"
-#include "model/domain.hpp"
-#include "model/grounding.hpp"
-#include "planner/pabt.hpp"
-#include "model/strips_world.hpp"
+#include "btforge/bt/executor.hpp"
+#include "btforge/bt/genome.hpp"
+#include "btforge/model/domain.hpp"
+#include "btforge/model/grounding.hpp"
+#include "btforge/planner/pabt/pabt.hpp"
+#include "btforge/model/strips_world.hpp"
 
 namespace btforge::planner::testing {
 

@@ -1,13 +1,13 @@
-// The complete fallback (planner/search, planner/plan_tree, planner/solve): a tree for tasks
-// PA-BT gives up on, proofs of unsolvability, and property tests on seeded random tasks.
+// The complete fallback (btforge/planner/search/search, btforge/planner/search/plan_tree, btforge/planner/solve): a
+// tree for tasks PA-BT gives up on, proofs of unsolvability, and property tests on seeded random tasks.
 #include <gtest/gtest.h>
 
-#include "planner/pabt.hpp"
-#include "planner/plan_improve.hpp"
-#include "planner/plan_tree.hpp"
-#include "planner/relaxed.hpp"
-#include "planner/search.hpp"
-#include "planner/solve.hpp"
+#include "btforge/planner/pabt/pabt.hpp"
+#include "btforge/planner/search/plan_improve.hpp"
+#include "btforge/planner/search/plan_tree.hpp"
+#include "btforge/planner/heuristics/relaxed.hpp"
+#include "btforge/planner/search/search.hpp"
+#include "btforge/planner/solve.hpp"
 #include "tests/support/blocksworld_gen.hpp"
 #include "planner_fixture.hpp"
 #include "random_strips_gen.hpp"
@@ -148,7 +148,7 @@ TEST(SearchProperty, FallbackTreeReachesTheGoalOnRandomTasks) {
   }
 }
 
-// The greedy search's configurations (planner/search.hpp GreedyOptions): every one is complete.
+// The greedy search's configurations (btforge/planner/search/search.hpp GreedyOptions): every one is complete.
 std::vector<GreedyOptions> greedy_variants() {
   std::vector<GreedyOptions> v(5);
   v[1].landmarks = false;
@@ -247,7 +247,7 @@ TEST(Search, HmaxIsAdmissibleAndFfInformativeOnBlocksworld) {
 namespace btforge::planner {
 namespace {
 
-// The quality rule (planner/solve.hpp): on visitall PA-BT walks back and forth; the search's
+// The quality rule (btforge/planner/solve.hpp): on visitall PA-BT walks back and forth; the search's
 // plan is much shorter and its tree is used.
 TEST(SolveQuality, UsesTheSearchTreeWhenPabtsPlanIsMuchLonger) {
   const auto l = testing::load_text(bench::visitall_yaml(4, 2));
@@ -412,7 +412,7 @@ TEST(ShortenWindows, KeepsPlansValidOnRandomTasks) {
 namespace btforge::planner {
 namespace {
 
-// The quality passes count work, not time (planner/solve.hpp): gripper with 12 balls, where the
+// The quality passes count work, not time (btforge/planner/solve.hpp): gripper with 12 balls, where the
 // boosted passes replace PA-BT's plan, gives the same tree with the default safety net, with
 // none at all, and while three other threads solve it at the same moment on the shared cores
 // (their CPU time per step grows; the work does not). Under the former CPU-time budget a run

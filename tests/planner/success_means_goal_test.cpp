@@ -8,12 +8,12 @@
 #include <string>
 #include <vector>
 
-#include "bt/executor.hpp"
-#include "bt/xml.hpp"
-#include "model/pddl_reader.hpp"
-#include "model/strips_world.hpp"
-#include "planner/plan_tree.hpp"
-#include "planner/solve.hpp"
+#include "btforge/bt/executor.hpp"
+#include "btforge/bt/xml.hpp"
+#include "btforge/model/pddl_reader.hpp"
+#include "btforge/model/strips_world.hpp"
+#include "btforge/planner/search/plan_tree.hpp"
+#include "btforge/planner/solve.hpp"
 #include "planner_fixture.hpp"
 #include "random_strips_gen.hpp"
 

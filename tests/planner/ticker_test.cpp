@@ -1,7 +1,7 @@
-// planner::Ticker (planner/ticker.hpp) is a faster bt::Executor for the planner's own trees: on
+// planner::Ticker (btforge/planner/pabt/ticker.hpp) is a faster bt::Executor for the planner's own trees: on
 // random Sequence/Fallback trees against a scripted world, the two make the same world calls in
 // the same order, return the same root status and leave the same node statuses, tick by tick.
-#include "planner/ticker.hpp"
+#include "btforge/planner/pabt/ticker.hpp"
 
 #include <cstdint>
 #include <random>
@@ -10,7 +10,7 @@
 
 #include <gtest/gtest.h>
 
-#include "bt/executor.hpp"
+#include "btforge/bt/executor.hpp"
 #include "tests/bt/random_tree.hpp"
 
 namespace btforge::planner {

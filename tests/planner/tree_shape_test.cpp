@@ -6,9 +6,9 @@
 #include <set>
 
 #include "tests/support/blocksworld_gen.hpp"
-#include "planner/analysis.hpp"
-#include "planner/expansion.hpp"
-#include "planner/pabt.hpp"
+#include "btforge/planner/analysis/analysis.hpp"
+#include "btforge/planner/pabt/expansion.hpp"
+#include "btforge/planner/pabt/pabt.hpp"
 #include "planner_fixture.hpp"
 #include "tests/common/param_name.hpp"
 

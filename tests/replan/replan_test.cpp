@@ -2,13 +2,13 @@
 // episode recovers by expanding the failing condition in place.
 #include <gtest/gtest.h>
 
-#include "bt/genome.hpp"
-#include "planner/pabt.hpp"
-#include "planner/solve.hpp"
+#include "btforge/bt/genome.hpp"
+#include "btforge/planner/pabt/pabt.hpp"
+#include "btforge/planner/solve.hpp"
 #include "tests/planner/planner_fixture.hpp"
 #include "tests/planner/random_strips_gen.hpp"
-#include "replan/replan.hpp"
-#include "sim/symbolic_world.hpp"
+#include "btforge/replan/replan.hpp"
+#include "btforge/sim/symbolic_world.hpp"
 
 #include <fstream>
 #include <sstream>

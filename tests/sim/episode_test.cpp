@@ -1,9 +1,9 @@
-#include "sim/episode.hpp"
+#include "btforge/sim/episode.hpp"
 
 #include <gtest/gtest.h>
 
-#include "sim/seed.hpp"
-#include "sim/symbolic_world.hpp"
+#include "btforge/sim/seed.hpp"
+#include "btforge/sim/symbolic_world.hpp"
 #include "tests/sim/sim_fixture.hpp"
 
 namespace btforge {

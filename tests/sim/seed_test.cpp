@@ -1,5 +1,5 @@
-// sim/seed.hpp: the one place seeds, hashes and unit-interval draws are made.
-#include "sim/seed.hpp"
+// btforge/sim/seed.hpp: the one place seeds, hashes and unit-interval draws are made.
+#include "btforge/sim/seed.hpp"
 
 #include <random>
 

@@ -1,6 +1,6 @@
 #pragma once
 // tower3 for the symbolic-world tests: loaded once per test program and shared (they only read it).
-#include "sim/symbolic_world.hpp"
+#include "btforge/sim/symbolic_world.hpp"
 #include "tests/common/domain_fixture.hpp"
 
 namespace btforge::testing {

@@ -1,8 +1,8 @@
-#include "sim/symbolic_world.hpp"
+#include "btforge/sim/symbolic_world.hpp"
 
 #include <gtest/gtest.h>
 
-#include "model/pddl_reader.hpp"
+#include "btforge/model/pddl_reader.hpp"
 #include "tests/sim/sim_fixture.hpp"
 
 namespace btforge {
@@ -192,7 +192,7 @@ TEST(SymbolicWorld, NegativePreconditionBlocksUntilTheAtomIsDeleted) {
   EXPECT_EQ(world.start(leaf("open-door(kitchen-door,hall,kitchen)")), bt::Status::Running);
 }
 
-// The failure hook of the STRIPS rules (model/strips_world.hpp) is asked once per start of an
+// The failure hook of the STRIPS rules (btforge/model/strips_world.hpp) is asked once per start of an
 // applicable action and never for one whose preconditions fail, so the random draws of
 // SymbolicWorld follow the applicable starts only.
 class CountingFailures : public model::StripsWorld {

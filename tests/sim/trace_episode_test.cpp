@@ -8,10 +8,10 @@
 #include <string>
 #include <vector>
 
-#include "bt/trace.hpp"
-#include "bt/trace_reader.hpp"
-#include "sim/episode.hpp"
-#include "sim/symbolic_world.hpp"
+#include "btforge/bt/trace.hpp"
+#include "btforge/bt/trace_reader.hpp"
+#include "btforge/sim/episode.hpp"
+#include "btforge/sim/symbolic_world.hpp"
 #include "tests/sim/sim_fixture.hpp"
 
 namespace btforge {

@@ -1,5 +1,5 @@
 // The episode page in a real browser: headless Chromium opens the file at a tick (#tick=K&check),
-// the page writes what it shows into <pre id="btforge-check"> (viewer/page/viewer.js), and
+// the page writes what it shows into <pre id="btforge-check"> (btforge/viewer/page/viewer.js), and
 // --dump-dom hands the DOM back. Checked against btforge's own executor and world, run again
 // without the recorder: node statuses at that tick, the bricks' drawn poses, no console errors
 // or warnings, and (physics) that WebGL drew each brick in its colour. A screenshot of the drop
@@ -14,12 +14,12 @@
 #include <iostream>
 #include <sstream>
 
-#include "io/atomic_file.hpp"
-#include "sim/symbolic_world.hpp"
+#include "btforge/io/atomic_file.hpp"
+#include "btforge/sim/symbolic_world.hpp"
 #include "tests/viewer/viewer_fixture.hpp"
-#include "viewer/page.hpp"
+#include "btforge/viewer/page.hpp"
 #ifdef BTFORGE_HAS_PHYSICS
-#include "sim/physics/physics_world.hpp"
+#include "btforge/sim/physics/physics_world.hpp"
 #endif
 
 namespace btforge {

@@ -1,13 +1,13 @@
-// The page (viewer/page.hpp): its data, its size bound, its safety inside <script>, three.js.
+// The page (btforge/viewer/page.hpp): its data, its size bound, its safety inside <script>, three.js.
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
 
-#include "sim/symbolic_world.hpp"
+#include "btforge/sim/symbolic_world.hpp"
 #include "tests/viewer/viewer_fixture.hpp"
-#include "viewer/page.hpp"
+#include "btforge/viewer/page.hpp"
 
 namespace btforge {
 namespace {

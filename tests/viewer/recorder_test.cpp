@@ -1,9 +1,9 @@
-// The recorder (viewer/recorder.hpp) against the executor and the world themselves.
+// The recorder (btforge/viewer/recorder.hpp) against the executor and the world themselves.
 #include <gtest/gtest.h>
 
 #include <algorithm>
 
-#include "sim/symbolic_world.hpp"
+#include "btforge/sim/symbolic_world.hpp"
 #include "tests/viewer/viewer_fixture.hpp"
 
 namespace btforge {

@@ -6,10 +6,10 @@
 #include <string>
 #include <vector>
 
-#include "bt/executor.hpp"
-#include "sim/episode.hpp"
+#include "btforge/bt/executor.hpp"
+#include "btforge/sim/episode.hpp"
 #include "tests/common/domain_fixture.hpp"
-#include "viewer/recorder.hpp"
+#include "btforge/viewer/recorder.hpp"
 
 namespace btforge::testing {
 

@@ -1,0 +1,108 @@
+#pragma once
+// The generation loop (docs/ARCHITECTURE.md, "Data flow": GA), shaped like the planner: a Problem (what to evolve
+// trees for), options (where to checkpoint, when to stop, whom to tell), and a Result. It never
+// prints; progress goes to a callback.
+#include <cstdint>
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "btforge/bt/tree.hpp"
+#include "btforge/bt/vocabulary.hpp"
+#include "btforge/ga/config.hpp"
+#include "btforge/ga/evaluation.hpp"
+#include "btforge/ga/state.hpp"
+#include "btforge/model/domain.hpp"
+#include "btforge/model/grounding.hpp"
+
+namespace btforge::ga {
+
+struct Problem {
+  const bt::Vocabulary* vocabulary = nullptr;  // leaves of the genomes (grounded.vocabulary)
+  WorldFactory make_world;                     // for the local evaluator
+  model::CostWeights weights;
+  // No disturbances: one episode per genome and never re-run (K and max_episodes are ignored).
+  bool deterministic = true;
+  // The planner's tree: the seed for --from planner|mixed and the baseline of --keep-baseline.
+  std::optional<bt::Tree> planner_tree;
+  // How far an episode ended from the goal (btforge/ga/distance.hpp), weighted by
+  // GaConfig::distance_weight; empty: no distance term.
+  DistanceFactory distance;
+  // Optional: evaluate through this instead of a LocalEvaluator over make_world (e.g. MPI).
+  Evaluator* evaluator = nullptr;
+  // What make_world builds, when the caller says: recorded in checkpoints so that a resume can
+  // build the same world (the GA itself never reads it); resume refuses a different one.
+  std::optional<WorldChoice> world;
+  // Optional: how the local evaluator runs an episode (replanning); empty: sim::run_episode.
+  EpisodeRunner run_episode;
+};
+
+// The symbolic world of a grounded domain with its disturbances (action failures), and whether
+// they make it non-deterministic. `grounded` must outlive the problem.
+Problem symbolic_problem(const model::Grounded& grounded, const model::Domain& domain);
+bool is_deterministic(const model::Disturbances& disturbances);
+
+struct RunOptions {
+  // When set: DIR/checkpoint.json after every generation, and at the end (also when interrupted)
+  // generations.csv, best.genome, best.xml and summary.json (btforge/ga/output.hpp).
+  std::string out_dir;
+  // Polled between generations and before every episode, from the evaluation threads too, so
+  // it must be thread-safe (ga::stop_requested is). true: the run ends Interrupted at the last
+  // complete generation.
+  std::function<bool()> stop;
+  // Called after every completed generation, generation 0 included.
+  std::function<void(const GenerationStats&)> progress;
+  // Checkpoints are fsync'ed at most this often (and always at the end): a fsync costs about
+  // 10 ms here, more than a symbolic generation. A killed process loses nothing either way; a
+  // crashed machine loses at most this many seconds.
+  double sync_seconds = 5.0;
+};
+
+enum class EvolveStatus { Finished, Interrupted, InvalidInput, IoError };
+const char* to_string(EvolveStatus status);
+
+// Episodes on which a disturbed run's final best tree and the planner's tree are evaluated again
+// at the end, with seeds the run never used (EvolveResult::held_out_best).
+inline constexpr std::uint32_t kHeldOutEpisodes = 200;
+
+struct EvolveResult {
+  EvolveStatus status = EvolveStatus::InvalidInput;
+  std::string message;  // the reason when not Finished
+  bt::Tree best;
+  std::string best_genome;
+  CostStats best_stats;
+  double best_cost = 0.0;
+  std::optional<double> planner_cost;      // when seeded
+  std::optional<CostStats> planner_stats;  // when seeded: its goal and success rates beside the cost
+  std::optional<std::string> planner_genome;
+  // A disturbed run's best and planner's tree over kHeldOutEpisodes fresh episodes (the same draws
+  // for both): the run's own means come from few episodes and favour the lucky (selection bias).
+  std::optional<CostStats> held_out_best, held_out_planner;
+  int generations = 0;  // completed, generation 0 included
+  RunCounters counters;
+  std::vector<GenerationStats> history;
+  GaConfig config;
+  bool deterministic = true;
+};
+
+// A fresh run.
+EvolveResult evolve(const Problem& problem, const GaConfig& config, const RunOptions& options = {});
+
+struct ResumeOverrides {
+  std::optional<int> threads;      // never changes the result
+  std::optional<int> generations;  // run longer (or stop earlier) than first asked
+};
+// Continues the run checkpointed in `dir` (its configuration, RNG, population and cache); output
+// goes to options.out_dir, or to `dir` when that is empty. A run resumed after any interruption
+// ends exactly as one that was never interrupted (wall time aside), provided problem.make_world
+// builds the checkpoint's world (RunState::world, read it with load_checkpoint first): a
+// problem.world other than the checkpoint's is InvalidInput; a checkpoint without one takes
+// problem.world from then on.
+EvolveResult resume(const Problem& problem, const std::string& dir, const RunOptions& options = {},
+                    const ResumeOverrides& overrides = {});
+
+// Hash of the vocabulary's leaf names (a checkpoint records it).
+std::uint64_t vocabulary_hash(const bt::Vocabulary& vocabulary);
+
+}  // namespace btforge::ga

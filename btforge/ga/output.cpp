@@ -1,0 +1,108 @@
+#include "btforge/ga/output.hpp"
+
+#include <filesystem>
+
+#include "btforge/bt/tree_file.hpp"
+#include "btforge/bt/xml.hpp"
+#include "btforge/io/atomic_file.hpp"
+
+namespace btforge::ga {
+namespace {
+
+// nlohmann writes the shortest round-trip representation of a double.
+std::string number(double x) { return nlohmann::json(x).dump(); }
+
+std::string in_dir(const std::string& dir, const char* name) { return (std::filesystem::path(dir) / name).string(); }
+
+}  // namespace
+
+std::string generations_csv(const std::vector<GenerationStats>& history) {
+  std::string out = "generation,best,median,mean,evaluations,cache_hits,episodes,wall_seconds\n";
+  for (const auto& g : history) {
+    out += std::to_string(g.generation) + "," + number(g.best) + "," + number(g.median) + "," + number(g.mean) + "," +
+           std::to_string(g.evaluations) + "," + std::to_string(g.cache_hits) + "," + std::to_string(g.episodes) + "," +
+           number(g.wall_seconds) + "\n";
+  }
+  return out;
+}
+
+namespace {
+nlohmann::json held_out(const CostStats& s) {
+  return {{"cost", s.mean()}, {"goal_rate", s.goal_rate()}, {"success_rate", s.success_rate()}};
+}
+}  // namespace
+
+nlohmann::json summary_json(const EvolveResult& r) {
+  nlohmann::json j{
+      {"status", to_string(r.status)},
+      {"best_cost", r.best_cost},
+      {"best_genome", r.best_genome},
+      {"best_nodes", r.best.size()},
+      {"best_episodes", r.best_stats.episodes},
+      {"best_success_rate", r.best_stats.success_rate()},
+      {"best_goal_rate", r.best_stats.goal_rate()},
+      {"best_cost_stddev", r.best_stats.stddev()},
+      {"planner_cost", r.planner_cost ? nlohmann::json(*r.planner_cost) : nlohmann::json(nullptr)},
+      {"planner_genome", r.planner_genome ? nlohmann::json(*r.planner_genome) : nlohmann::json(nullptr)},
+      {"planner_episodes", r.planner_stats ? nlohmann::json(r.planner_stats->episodes) : nlohmann::json(nullptr)},
+      {"planner_goal_rate", r.planner_stats ? nlohmann::json(r.planner_stats->goal_rate()) : nlohmann::json(nullptr)},
+      {"planner_success_rate",
+       r.planner_stats ? nlohmann::json(r.planner_stats->success_rate()) : nlohmann::json(nullptr)},
+      {"held_out_episodes", r.held_out_best ? nlohmann::json(kHeldOutEpisodes) : nlohmann::json(nullptr)},
+      {"held_out_best", r.held_out_best ? held_out(*r.held_out_best) : nlohmann::json(nullptr)},
+      {"held_out_planner", r.held_out_planner ? held_out(*r.held_out_planner) : nlohmann::json(nullptr)},
+      {"generations", r.generations},
+      {"evaluations", r.counters.evaluations},
+      {"cache_hits", r.counters.cache_hits},
+      {"episodes", r.counters.episodes},
+      {"wall_seconds", r.counters.wall_seconds},
+      {"deterministic", r.deterministic},
+      {"config", to_json(r.config)},
+  };
+  if (r.best_genome.empty()) {
+    // Nothing was evaluated (interrupted before generation 0 was complete): no best to report.
+    for (const char* key : {"best_cost", "best_genome", "best_nodes", "best_episodes", "best_success_rate",
+                            "best_goal_rate", "best_cost_stddev"})
+      j[key] = nullptr;
+  }
+  if (!r.message.empty()) j["message"] = r.message;
+  return j;
+}
+
+std::string write_generations_csv(const std::string& path, const std::vector<GenerationStats>& history) {
+  return io::write_file_atomically(path, generations_csv(history));
+}
+
+std::string write_best_genome(const std::string& path, const EvolveResult& result) {
+  return io::write_file_atomically(path, result.best_genome + "\n");
+}
+
+std::string write_best_xml(const std::string& path, const EvolveResult& result, const bt::Vocabulary& vocabulary) {
+  if (result.best.empty()) return "no best tree to write to " + path;
+  // Refused rather than written unreadable (best.genome holds the tree either way).
+  if (std::string p = bt::write_problem(result.best, bt::TreeFormat::Xml); !p.empty()) return path + ": " + p;
+  return io::write_file_atomically(path, bt::to_btcpp_xml(result.best, vocabulary));
+}
+
+std::string write_summary_json(const std::string& path, const EvolveResult& result) {
+  return io::write_file_atomically(path, summary_json(result).dump(2) + "\n");
+}
+
+std::string write_outputs(const std::string& dir, const EvolveResult& result, const bt::Vocabulary& vocabulary) {
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  if (ec) return "cannot create directory " + dir + ": " + ec.message();
+  if (std::string e = write_generations_csv(in_dir(dir, "generations.csv"), result.history); !e.empty()) return e;
+  if (!result.best.empty()) {
+    if (std::string e = write_best_genome(in_dir(dir, "best.genome"), result); !e.empty()) return e;
+    // A tree deeper than XML reads back has best.genome only (no stale best.xml either).
+    if (bt::write_problem(result.best, bt::TreeFormat::Xml).empty()) {
+      if (std::string e = write_best_xml(in_dir(dir, "best.xml"), result, vocabulary); !e.empty()) return e;
+    } else {
+      std::filesystem::remove(in_dir(dir, "best.xml"), ec);
+    }
+  }
+  return write_summary_json(in_dir(dir, "summary.json"), result);
+}
+
+}  // namespace btforge::ga

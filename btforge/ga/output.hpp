@@ -1,0 +1,33 @@
+#pragma once
+// The files of a GA run in --out DIR: generations.csv, best.genome, best.xml, summary.json.
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "btforge/bt/vocabulary.hpp"
+#include "btforge/ga/evolve.hpp"
+#include "btforge/ga/state.hpp"
+
+namespace btforge::ga {
+
+// Header "generation,best,median,mean,evaluations,cache_hits,episodes,wall_seconds", one row per
+// generation; counters and wall seconds are cumulative since the start of the run; costs are
+// written with the shortest text that reads back to the same double.
+std::string generations_csv(const std::vector<GenerationStats>& history);
+
+// {status, best_cost, best_genome, best_nodes, best_episodes, best_success_rate (tree returned Success),
+//  best_goal_rate (every goal literal held at the end), best_cost_stddev,
+//  planner_cost (when seeded), planner_genome, generations, evaluations, cache_hits, episodes,
+//  wall_seconds, deterministic, config}. The CLI's `--json` prints this.
+nlohmann::json summary_json(const EvolveResult& result);
+
+// Each writes atomically; empty string on success, else the reason.
+std::string write_generations_csv(const std::string& path, const std::vector<GenerationStats>& history);
+std::string write_best_genome(const std::string& path, const EvolveResult& result);
+std::string write_best_xml(const std::string& path, const EvolveResult& result, const bt::Vocabulary& vocabulary);
+std::string write_summary_json(const std::string& path, const EvolveResult& result);
+// All four into `dir` (created if needed).
+std::string write_outputs(const std::string& dir, const EvolveResult& result, const bt::Vocabulary& vocabulary);
+
+}  // namespace btforge::ga

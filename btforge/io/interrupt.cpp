@@ -1,0 +1,76 @@
+#include "btforge/io/interrupt.hpp"
+
+#include <unistd.h>
+
+#include <atomic>
+#include <csignal>
+#include <cstring>
+
+namespace btforge::io {
+namespace {
+
+constexpr int kSlots = 16;
+constexpr std::size_t kPathMax = 4096;
+// 0 free, 1 being filled, 2 holds a file the handler may unlink, 3 a directory it may rmdir
+// (after the files, which may be in it).
+std::atomic<int> g_slot_state[kSlots];
+char g_slot_path[kSlots][kPathMax];
+
+std::atomic<bool> g_graceful{false};
+std::atomic<bool> g_stop{false};
+std::atomic<bool> g_installed{false};
+
+extern "C" void on_interrupt(int) {
+  if (g_graceful.load() && !g_stop.exchange(true)) return;  // the loops see it and stop cleanly
+  remove_pending_temporaries();
+  ::_exit(kExitInterrupted);
+}
+
+}  // namespace
+
+void install_interrupt_handlers() {
+  if (g_installed.exchange(true)) return;
+  struct sigaction sa;
+  std::memset(&sa, 0, sizeof sa);
+  sa.sa_handler = on_interrupt;
+  sigemptyset(&sa.sa_mask);
+  ::sigaction(SIGINT, &sa, nullptr);
+  ::sigaction(SIGTERM, &sa, nullptr);
+}
+
+void set_graceful_stop(bool on) { g_graceful = on; }
+bool stop_requested() { return g_stop.load(std::memory_order_relaxed); }
+void clear_stop_request() { g_stop = false; }
+
+void remove_pending_temporaries() {
+  for (int i = 0; i < kSlots; ++i)
+    if (g_slot_state[i].load() == 2) ::unlink(g_slot_path[i]);
+  for (int i = 0; i < kSlots; ++i)
+    if (g_slot_state[i].load() == 3) ::rmdir(g_slot_path[i]);
+}
+
+namespace detail {
+
+namespace {
+int register_path(const char* path, int state) {
+  if (std::strlen(path) >= kPathMax) return -1;
+  for (int i = 0; i < kSlots; ++i) {
+    int expected = 0;
+    if (!g_slot_state[i].compare_exchange_strong(expected, 1)) continue;
+    std::strcpy(g_slot_path[i], path);
+    g_slot_state[i] = state;
+    return i;
+  }
+  return -1;
+}
+}  // namespace
+
+int register_temporary(const char* path) { return register_path(path, 2); }
+int register_temporary_directory(const char* path) { return register_path(path, 3); }
+
+void unregister_temporary(int slot) {
+  if (slot >= 0) g_slot_state[slot] = 0;
+}
+
+}  // namespace detail
+}  // namespace btforge::io

@@ -1,0 +1,60 @@
+add_library(btforge_model
+  diagnostic.cpp
+  domain.cpp
+  yaml_reader/load.cpp
+  yaml_reader/reader.cpp
+  yaml_reader/sections.cpp
+  yaml_reader/shapes.cpp
+  yaml_reader/types.cpp
+  yaml_reader/predicates.cpp
+  yaml_reader/literals.cpp
+  yaml_reader/actions.cpp
+  yaml_reader/effects.cpp
+  yaml_reader/init_goal.cpp
+  yaml_reader/disturbances_cost.cpp
+  names.cpp
+  pddl_lexer.cpp
+  pddl_reader/load.cpp
+  pddl_reader/lists.cpp
+  pddl_reader/features.cpp
+  pddl_reader/types.cpp
+  pddl_reader/domain_file.cpp
+  pddl_reader/conditions.cpp
+  pddl_reader/problem_file.cpp
+  pddl_reader/formulas.cpp
+  yaml_writer.cpp
+  grounder/ground.cpp
+  grounder/grounder.cpp
+  grounder/consistency.cpp
+  grounder/predicates.cpp
+  grounder/counts.cpp
+  grounder/layout.cpp
+  grounder/compile.cpp
+  grounder/bindings.cpp
+  grounder/emit.cpp
+  grounder/conditional.cpp
+  grounder/enumerate.cpp
+  grounder/explore.cpp
+  grounder/match.cpp
+  grounder/literals.cpp
+  grounder/tables.cpp
+  grounder/names.cpp
+  state.cpp
+  strips_world.cpp
+  literal_syntax.cpp
+  yaml_location.cpp
+  yaml_section.cpp
+)
+target_link_libraries(btforge_model PUBLIC btforge_bt yaml-cpp PRIVATE btforge_io)
+
+# The headers a consumer includes (cmake/btforge_headers.cmake); the others here are internal.
+btforge_public_headers(btforge_model
+  diagnostic.hpp
+  domain.hpp
+  grounding.hpp
+  names.hpp
+  pddl_reader.hpp
+  state.hpp
+  strips_world.hpp
+  yaml_writer.hpp
+)

@@ -1,0 +1,115 @@
+// The reachable bindings of the Grounder (btforge/model/grounder/grounder.hpp): the lifted delete
+// relaxation explored from init, the way Fast Downward's translator grounds. Literals are
+// reached in order; a binding is found when its latest-reached precondition is processed: that
+// precondition is matched against the literal, the others against literals reached no later
+// (earlier-listed ones strictly earlier, so each binding is found once), choosing at each step
+// the precondition with the most arguments already bound and the shortest list of candidates
+// (match.cpp). explore() and goal_reached() are called by run(); reach() also by emit.cpp.
+#include "btforge/model/grounder/grounder.hpp"
+
+#include <algorithm>
+
+#include "btforge/model/grounder/for_each_binding.hpp"
+
+namespace btforge::model::grounder {
+
+void Grounder::reach(LiteralId l) {
+  auto& order = order_[static_cast<std::size_t>(l)];
+  if (order >= 0) return;
+  order = static_cast<std::int32_t>(queue_.size());
+  queue_.push_back(l);
+  const std::size_t block = rid_block(l);
+  decode(l, block, scratch_);
+  by_block_[block].push_back(l);
+  for (std::size_t i = 0; i < scratch_.size(); ++i) by_arg_[arg_slot(block, i, scratch_[i])].push_back(l);
+}
+
+std::size_t Grounder::arg_slot(std::size_t block, std::size_t position, ObjectId o) const {
+  return block_arg_offset_[block] + position * d_.objects.size() + static_cast<std::size_t>(o);
+}
+
+void Grounder::explore() {
+  const std::size_t np = d_.predicates.size();
+  const std::size_t n_obj = d_.objects.size();
+  order_.assign(rid_count_, -1);
+  by_block_.assign(2 * np, {});
+  block_arg_offset_.assign(2 * np, 0);
+  std::size_t slots = 0;
+  for (std::size_t b = 0; b < 2 * np; ++b) {
+    block_arg_offset_[b] = slots;
+    slots += d_.predicates[b % np].params.size() * n_obj;
+  }
+  by_arg_.assign(slots, {});
+  triggers_.assign(2 * np, {});
+  for (std::size_t ai = 0; ai < d_.actions.size(); ++ai)
+    for (std::size_t k = 0; k < compiled_[ai].pre.size(); ++k) triggers_[compiled_[ai].pre[k].block].push_back({ai, k});
+
+  for (LiteralId l : initial_literals()) reach(l);
+  for (std::size_t ai = 0; ai < d_.actions.size() && !failed_; ++ai)
+    if (compiled_[ai].pre.empty()) {
+      std::vector<ObjectId> args(d_.actions[ai].param_types.size(), kUnbound);
+      for_each_binding(ai, args, 0, [&](const std::vector<ObjectId>& b) { emit(ai, b); });
+    }
+  for (std::size_t head = 0; head < queue_.size() && !failed_; ++head) {
+    const LiteralId t = queue_[head];
+    const std::size_t block = rid_block(t);
+    for (std::size_t i = 0; i < triggers_[block].size() && !failed_; ++i) {
+      const auto [ai, k] = triggers_[block][i];
+      std::vector<ObjectId> args(d_.actions[ai].param_types.size(), kUnbound);
+      std::vector<char> matched(compiled_[ai].pre.size(), 0);
+      if (!match(ai, compiled_[ai].pre[k], t, args)) continue;
+      matched[k] = 1;
+      extend(ai, k, static_cast<std::int32_t>(head), args, matched);
+    }
+  }
+  // Bindings were found in reach order; the full grounder's order (template, then parameter
+  // positions, last fastest) keeps ids independent of how exploration went.
+  std::vector<std::size_t> perm(g_.actions.size());
+  for (std::size_t i = 0; i < perm.size(); ++i) perm[i] = i;
+  auto key = [&](const GroundAction& a, std::size_t i) {
+    const auto& types = d_.actions[static_cast<std::size_t>(a.template_index)].param_types;
+    return g_.position_in_type[static_cast<std::size_t>(types[i])][static_cast<std::size_t>(a.args[i])];
+  };
+  // Stable: the variants of one binding (conditional.cpp) keep their order.
+  std::stable_sort(perm.begin(), perm.end(), [&](std::size_t x, std::size_t y) {
+    const GroundAction& a = g_.actions[x];
+    const GroundAction& b = g_.actions[y];
+    if (a.template_index != b.template_index) return a.template_index < b.template_index;
+    for (std::size_t i = 0; i < a.args.size(); ++i)
+      if (key(a, i) != key(b, i)) return key(a, i) < key(b, i);
+    return false;
+  });
+  std::vector<GroundAction> sorted;
+  sorted.reserve(perm.size());
+  for (std::size_t i : perm) sorted.push_back(std::move(g_.actions[i]));
+  g_.actions = std::move(sorted);
+}
+
+std::vector<LiteralId> Grounder::initial_literals() const {
+  std::vector<LiteralId> out;
+  std::vector<char> in_init(rid_count_, 0);
+  for (const Atom& atom : d_.init) {
+    const LiteralId l = g_.find_literal(atom);  // a radix id: nothing is materialized yet
+    if (l >= 0 && !in_init[static_cast<std::size_t>(l)]) {
+      in_init[static_cast<std::size_t>(l)] = 1;
+      out.push_back(l);
+    }
+  }
+  // Closed world: the negation of every atom init does not list holds.
+  for (std::size_t p = 0; p < d_.predicates.size(); ++p) {
+    if (!negated_[p]) continue;
+    for (LiteralId i = 0; i < block_size_[p]; ++i)
+      if (!in_init[static_cast<std::size_t>(g_.first_literal_of[p] + i)]) out.push_back(g_.first_negated_of[p] + i);
+  }
+  return out;
+}
+
+bool Grounder::goal_reached() const {
+  for (const Atom& atom : d_.goal) {
+    const LiteralId rid = g_.find_literal(atom);  // a radix id: nothing is materialized yet
+    if (rid < 0 || order_[static_cast<std::size_t>(rid)] < 0) return false;
+  }
+  return true;
+}
+
+}  // namespace btforge::model::grounder

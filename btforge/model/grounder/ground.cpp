@@ -1,0 +1,45 @@
+// The grounding entry points declared in btforge/model/grounding.hpp: ground() (both overloads), which
+// runs one grounder::Grounder (btforge/model/grounder/grounder.hpp) over the Domain, and
+// Grounded::find_literal, an atom's LiteralId through the mixed-radix tables. Anyone may call
+// these.
+#include "btforge/model/grounding.hpp"
+
+#include <memory>
+#include <utility>
+
+#include "btforge/model/grounder/grounder.hpp"
+
+namespace btforge::model {
+
+LiteralId Grounded::find_literal(const Atom& atom) const {
+  if (!domain || atom.predicate < 0 || static_cast<std::size_t>(atom.predicate) >= first_literal_of.size()) return -1;
+  const Predicate& p = domain->predicates[static_cast<std::size_t>(atom.predicate)];
+  if (atom.args.size() != p.params.size()) return -1;
+  const LiteralId base = atom.negated ? first_negated_of[static_cast<std::size_t>(atom.predicate)]
+                                      : first_literal_of[static_cast<std::size_t>(atom.predicate)];
+  if (base < 0) return -1;
+  std::int64_t id = 0;
+  for (std::size_t i = 0; i < atom.args.size(); ++i) {
+    const ObjectId o = atom.args[i];
+    const auto& row = position_in_type[static_cast<std::size_t>(p.params[i])];
+    if (o < 0 || static_cast<std::size_t>(o) >= row.size() || row[static_cast<std::size_t>(o)] < 0) return -1;
+    const auto size = static_cast<std::int64_t>(domain->types[static_cast<std::size_t>(p.params[i])].objects.size());
+    id = id * size + row[static_cast<std::size_t>(o)];
+  }
+  const std::int64_t rid = base + id;
+  if (radix_to_id.empty()) return static_cast<LiteralId>(rid);
+  return rid < static_cast<std::int64_t>(radix_to_id.size()) ? radix_to_id[static_cast<std::size_t>(rid)] : -1;
+}
+
+GroundResult ground(std::shared_ptr<const Domain> d, const GroundLimits& limits) {
+  GroundResult result;
+  grounder::Grounder g(std::move(d), limits, result);
+  if (g.run()) result.grounded = g.take();
+  return result;
+}
+
+GroundResult ground(const Domain& d, const GroundLimits& limits) {
+  return ground(std::make_shared<const Domain>(d), limits);
+}
+
+}  // namespace btforge::model

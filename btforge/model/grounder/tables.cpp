@@ -1,0 +1,115 @@
+// The final tables of the Grounder (btforge/model/grounder/grounder.hpp): ground action names and the
+// action vocabulary, achievers, deleters, init and goal in LiteralIds, and the warnings for an
+// action that has no grounding or can never apply (delete relaxation over the ground actions).
+// Called by run() only, after literals.cpp.
+#include "btforge/model/grounder/grounder.hpp"
+
+#include <algorithm>
+#include <string>
+#include <unordered_set>
+
+namespace btforge::model::grounder {
+
+void Grounder::finish() {
+  const std::size_t nl = g_.literals.size();
+  g_.achievers.assign(nl, {});
+  g_.deleters.assign(nl, {});
+  std::vector<std::size_t> per_template(d_.actions.size(), 0);
+  std::unordered_set<std::string> taken;
+  taken.reserve(g_.actions.size());
+  for (std::size_t a = 0; a < g_.actions.size(); ++a) {
+    GroundAction& ga = g_.actions[a];
+    const ActionTemplate& t = d_.actions[static_cast<std::size_t>(ga.template_index)];
+    ++per_template[static_cast<std::size_t>(ga.template_index)];
+    std::vector<std::string> arg_names(ga.args.size());
+    for (std::size_t i = 0; i < ga.args.size(); ++i)
+      arg_names[i] = d_.objects[static_cast<std::size_t>(ga.args[i])].name;
+    // The variants of one action (its disjuncts, its conditional effects' cases: docs/
+    // ARCHITECTURE.md, "ADL") print alike in plans, but a tree names each leaf, so the second
+    // and later get the head NAME.2, NAME.3, ... and every tree reads back to its own actions.
+    std::string head = t.name;
+    ga.name = leaf_name(head, arg_names);
+    for (int k = 2; !taken.insert(ga.name).second; ++k) {
+      head = t.name + "." + std::to_string(k);
+      ga.name = leaf_name(head, arg_names);
+    }
+    g_.vocabulary.add_action(bt::LeafInfo{ga.name, head, std::move(arg_names), action_ports(t)});
+    for (LiteralId l : ga.add) g_.achievers[static_cast<std::size_t>(l)].push_back(static_cast<ActionId>(a));
+    for (LiteralId l : ga.del) g_.deleters[static_cast<std::size_t>(l)].push_back(static_cast<ActionId>(a));
+  }
+  std::vector<char> in_init(nl, 0);
+  for (const Atom& atom : d_.init) {
+    const LiteralId l = g_.find_literal(atom);
+    if (l >= 0 && !in_init[static_cast<std::size_t>(l)]) {
+      in_init[static_cast<std::size_t>(l)] = 1;
+      g_.init.push_back(l);
+    }
+  }
+  for (std::size_t l = 0; l < nl; ++l)
+    if (g_.literals[l].negated && !in_init[static_cast<std::size_t>(g_.complement[l])])
+      g_.init.push_back(static_cast<LiteralId>(l));
+  for (const Atom& atom : d_.goal) {
+    const LiteralId l = g_.find_literal(atom);
+    if (l >= 0 && std::find(g_.goal.begin(), g_.goal.end(), l) == g_.goal.end()) g_.goal.push_back(l);
+  }
+  const std::vector<char> applicable = relaxed_applicable();
+  std::vector<char> any_applicable(d_.actions.size(), 0);
+  for (std::size_t a = 0; a < g_.actions.size(); ++a)
+    if (applicable[a]) any_applicable[static_cast<std::size_t>(g_.actions[a].template_index)] = 1;
+  // One warning per action name: the variants of a disjunctive precondition share it, and one
+  // that never applies is no news while another does.
+  std::unordered_set<std::string> named;
+  for (std::size_t ai = 0; ai < d_.actions.size(); ++ai) {
+    if (any_applicable[ai]) named.insert(d_.actions[ai].name);
+  }
+  std::unordered_set<std::string> warned;
+  for (std::size_t ai = 0; ai < d_.actions.size(); ++ai) {
+    if (any_applicable[ai] || named.count(d_.actions[ai].name) || !warned.insert(d_.actions[ai].name).second) continue;
+    const ActionTemplate& a = d_.actions[ai];
+    if (per_template[ai] == 0 && !has_binding(ai)) {
+      result_.diagnostics.push_back(Diagnostic{Severity::Warning, a.loc,
+                                               "action '" + a.name + "' has no grounding: its parameters cannot bind " +
+                                                   (a.distinct_params ? "distinct " : "") + "objects of their types" +
+                                                   (a.constraints.empty() ? "" : " that meet its (in)equalities")});
+      continue;
+    }
+    result_.diagnostics.push_back(
+        Diagnostic{Severity::Warning, a.loc,
+                   "action '" + a.name + "' can never apply: no grounding's preconditions are reachable from init"});
+  }
+}
+
+// Delete relaxation over the ground actions from init: which can ever apply.
+std::vector<char> Grounder::relaxed_applicable() const {
+  const std::size_t nl = g_.literals.size(), na = g_.actions.size();
+  std::vector<char> reached(nl, 0), applicable(na, 0);
+  std::vector<std::vector<ActionId>> consumers(nl);
+  std::vector<std::size_t> missing(na, 0);
+  std::vector<LiteralId> queue;
+  for (std::size_t a = 0; a < na; ++a) {
+    missing[a] = g_.actions[a].pre.size();
+    for (LiteralId l : g_.actions[a].pre) consumers[static_cast<std::size_t>(l)].push_back(static_cast<ActionId>(a));
+  }
+  auto reach_literal = [&](LiteralId l) {
+    if (!reached[static_cast<std::size_t>(l)]) {
+      reached[static_cast<std::size_t>(l)] = 1;
+      queue.push_back(l);
+    }
+  };
+  auto reach_action = [&](std::size_t a) {
+    applicable[a] = 1;
+    for (LiteralId l : g_.actions[a].add) reach_literal(l);
+  };
+  for (LiteralId l : g_.init) reach_literal(l);
+  for (std::size_t a = 0; a < na; ++a)
+    if (missing[a] == 0) reach_action(a);
+  while (!queue.empty()) {
+    const LiteralId l = queue.back();
+    queue.pop_back();
+    for (ActionId a : consumers[static_cast<std::size_t>(l)])
+      if (--missing[static_cast<std::size_t>(a)] == 0) reach_action(static_cast<std::size_t>(a));
+  }
+  return applicable;
+}
+
+}  // namespace btforge::model::grounder

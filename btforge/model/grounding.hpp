@@ -1,0 +1,92 @@
+#pragma once
+// Grounding: every ground literal and action interned once as a dense id. The planner, the
+// worlds and the GA speak these ids; names appear only at the edges.
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "btforge/bt/vocabulary.hpp"
+#include "btforge/model/domain.hpp"
+
+namespace btforge::model {
+
+using LiteralId = std::int32_t;  // == bt::LeafId of a Condition
+using ActionId = std::int32_t;   // == bt::LeafId of an Action
+
+struct GroundAction {
+  int template_index = 0;      // into Domain::actions
+  std::vector<ObjectId> args;  // one per template parameter
+  std::vector<LiteralId> pre, add, del;
+  int duration_ticks = 1;
+  int cost = 1;      // Domain::action_costs: the action's cost; otherwise 1
+  std::string name;  // "place(green,red)"
+};
+
+struct GroundLimits {
+  // Reachable grounding only knows the count once it has built that many actions (about 360
+  // bytes each), so the default keeps a refused task near 400 MB; --max-ground raises it.
+  static constexpr std::size_t kDefaultMaxGroundActions = 1'000'000;
+  std::size_t max_ground_actions = kDefaultMaxGroundActions;
+  std::size_t max_ground_literals = 10'000'000;
+  // True (the default): only the actions reachable from init in the delete relaxation, found by
+  // exploring the lifted task the way Fast Downward's translator does, with preconditions on
+  // static predicates (never added or deleted) compiled away. False: every type-correct binding
+  // that meets the parameter constraints, preconditions as written (what tests compare with).
+  bool reachable_only = true;
+  // Reachable mode on a task with more type-correct literals than this: only the literals
+  // exploration reached (and init's, the goal's and their negations) become conditions. Smaller
+  // tasks keep every type-correct literal, so trees (and the GA) may name any of them.
+  std::size_t keep_all_literals_up_to = 20'000;
+  // A ground action with conditional effects becomes one plain action per combination of its
+  // conditions that matters (preconditions partitioning the states); more than this many for
+  // one ground action is refused with an error naming it, never cut silently.
+  std::size_t max_effect_variants = 256;
+};
+
+// A grounded task. It shares ownership of its lifted domain, so a Grounded may be moved, copied
+// and kept anywhere without a Domain to keep in place beside it.
+struct Grounded {
+  std::shared_ptr<const Domain> domain;  // the lifted domain it was grounded from
+  // LiteralId -> atom. Every type-correct atom of every predicate, then, for each predicate a
+  // precondition or goal uses negated, every negated atom ("!locked(d)", Atom::negated): a
+  // negative precondition is a literal of its own that actions deleting the atom add, so the
+  // planner and the worlds need nothing new for it.
+  std::vector<Atom> literals;
+  std::vector<std::string> literal_names;
+  std::vector<GroundAction> actions;
+  std::vector<LiteralId> init, goal;
+  std::vector<std::vector<ActionId>> achievers;  // LiteralId -> actions that add it
+  std::vector<std::vector<ActionId>> deleters;   // LiteralId -> actions that delete it
+  bt::Vocabulary vocabulary;                     // conditions == literals, actions == actions, same ids
+  // Index tables behind find_literal, filled by ground(): literals are numbered predicate by
+  // predicate in file order (negated tables after all positive ones), arguments in mixed radix
+  // over the slot types' object lists (last argument fastest), leaving out those not kept.
+  std::vector<LiteralId> first_literal_of;  // PredicateId -> its first LiteralId
+  std::vector<LiteralId> first_negated_of;  // PredicateId -> first negated, or -1
+  std::vector<LiteralId> complement;        // LiteralId -> its negation, or -1
+  // first_literal_of and first_negated_of give an atom's place in the mixed-radix layout of all
+  // type-correct atoms (its radix id); this maps it to its LiteralId, -1 when the atom was not
+  // kept (grounding by reachability keeps the reachable literals). Empty: the identity.
+  std::vector<LiteralId> radix_to_id;
+  std::vector<std::vector<std::int32_t>> position_in_type;  // [TypeId][ObjectId] -> index, -1
+
+  std::size_t literal_count() const { return literals.size(); }
+  std::size_t action_count() const { return actions.size(); }
+  // -1 when the atom was not grounded.
+  LiteralId find_literal(const Atom& atom) const;
+};
+
+struct GroundResult {
+  std::optional<Grounded> grounded;
+  std::vector<Diagnostic> diagnostics;  // errors (limit exceeded) and warnings (never applicable)
+};
+
+// Grounds every type-correct literal (and the negations the domain uses) and the actions
+// `limits` asks for (by default the reachable ones). The result shares `domain`.
+GroundResult ground(std::shared_ptr<const Domain> domain, const GroundLimits& limits = {});
+// Same, from a domain the result keeps a copy of.
+GroundResult ground(const Domain& domain, const GroundLimits& limits = {});
+
+}  // namespace btforge::model

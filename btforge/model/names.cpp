@@ -1,0 +1,55 @@
+#include "btforge/model/names.hpp"
+
+#include <algorithm>
+#include <cctype>
+
+namespace btforge::model {
+
+std::size_t edit_distance(const std::string& a, const std::string& b) {
+  const std::size_t w = b.size() + 1;
+  std::vector<std::size_t> d((a.size() + 1) * w);
+  for (std::size_t i = 0; i <= a.size(); ++i) d[i * w] = i;
+  for (std::size_t j = 0; j <= b.size(); ++j) d[j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i)
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      const std::size_t cost = a[i - 1] == b[j - 1] ? 0 : 1;
+      std::size_t v = std::min({d[(i - 1) * w + j] + 1, d[i * w + j - 1] + 1, d[(i - 1) * w + j - 1] + cost});
+      if (i > 1 && j > 1 && a[i - 1] == b[j - 2] && a[i - 2] == b[j - 1]) v = std::min(v, d[(i - 2) * w + j - 2] + 1);
+      d[i * w + j] = v;
+    }
+  return d[a.size() * w + b.size()];
+}
+
+std::string closest_name(const std::string& word, const std::vector<std::string>& candidates) {
+  std::string best;
+  // One- and two-letter names are all within a typo of each other: a hint would be noise.
+  if (word.size() < 3) return best;
+  std::size_t best_d = std::max<std::size_t>(1, std::min<std::size_t>(3, word.size() / 3)) + 1;
+  for (const auto& c : candidates) {
+    const std::string& name = c;
+    if (name == word) continue;
+    // Edit distance is quadratic; skip names whose length alone rules them out.
+    const std::size_t len_diff = name.size() > word.size() ? name.size() - word.size() : word.size() - name.size();
+    if (len_diff >= best_d) continue;
+    const std::size_t d = edit_distance(word, name);
+    if (d < best_d) {
+      best_d = d;
+      best = name;
+    }
+  }
+  return best;
+}
+
+std::string suggestion(const std::string& best) {
+  return best.empty() ? std::string() : "; did you mean '" + best + "'?";
+}
+
+bool is_identifier(const std::string& s) {
+  if (s.empty()) return false;
+  const auto first = static_cast<unsigned char>(s[0]);
+  if (!std::isalpha(first) && s[0] != '_') return false;
+  return std::all_of(s.begin(), s.end(),
+                     [](char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-'; });
+}
+
+}  // namespace btforge::model

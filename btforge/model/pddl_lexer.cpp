@@ -1,0 +1,229 @@
+#include "btforge/model/pddl_lexer.hpp"
+
+#include <algorithm>
+#include <cstring>
+#include <new>
+
+#include "btforge/bt/tree_parse.hpp"
+
+namespace btforge::model::pddl {
+
+namespace {
+
+// Length of the valid UTF-8 sequence starting at s[i] (0 when none starts there).
+std::size_t utf8_length(const std::string& s, std::size_t i) {
+  const auto b = [&](std::size_t k) { return static_cast<unsigned char>(s[k]); };
+  const unsigned char c = b(i);
+  std::size_t n = c < 0x80 ? 1 : (c >> 5) == 6 ? 2 : (c >> 4) == 14 ? 3 : (c >> 3) == 30 ? 4 : 0;
+  if (n == 0 || i + n > s.size()) return 0;
+  for (std::size_t k = 1; k < n; ++k)
+    if ((b(i + k) >> 6) != 2) return 0;
+  // Overlong forms and surrogates are not UTF-8 either.
+  if (n == 2 && c < 0xc2) return 0;
+  if (n == 3 && ((c == 0xe0 && b(i + 1) < 0xa0) || (c == 0xed && b(i + 1) >= 0xa0))) return 0;
+  if (n == 4 && ((c == 0xf0 && b(i + 1) < 0x90) || c > 0xf4 || (c == 0xf4 && b(i + 1) >= 0x90))) return 0;
+  return n;
+}
+
+}  // namespace
+
+std::string shown(const std::string& token, bool quoted) {
+  static const char kHex[] = "0123456789abcdef";
+  // Cut here, at a character boundary, so shown_token never splits a UTF-8 sequence or an escape.
+  std::string clean;
+  std::size_t i = 0;
+  while (i < token.size()) {
+    const std::size_t n = utf8_length(token, i);
+    if (clean.size() + (n == 0 ? 4 : n) > bt::kMaxShownToken) break;
+    if (n == 0) {
+      const auto u = static_cast<unsigned char>(token[i]);
+      clean += "\\x";
+      clean += kHex[u >> 4];
+      clean += kHex[u & 15];
+      ++i;
+    } else {
+      clean.append(token, i, n);
+      i += n;
+    }
+  }
+  std::string out = bt::shown_token(clean, quoted);
+  if (i < token.size()) out.insert(out.size() - (quoted ? 1 : 0), "...");
+  return out;
+}
+
+namespace detail {
+
+SourceLoc TreeData::loc_at(std::uint32_t pos) const {
+  // Lines count the '\n' before `pos`, columns its bytes after the last one (a byte order mark
+  // does not count), as the lexer counted them when it kept a line and a column per token.
+  const auto nl = std::lower_bound(newlines.begin(), newlines.end(), pos);
+  const std::uint32_t line_start = nl == newlines.begin() ? start : *(nl - 1) + 1;
+  return SourceLoc{file, static_cast<int>(nl - newlines.begin()) + 1, static_cast<int>(pos - line_start) + 1};
+}
+
+TreeData::~TreeData() {
+  // SExpr is trivially destructible: the storage goes back as it came.
+  if (slots) ::operator delete (static_cast<void*>(slots), std::align_val_t{kWindowBytes});
+}
+
+}  // namespace detail
+
+namespace {
+
+// std::isspace and std::tolower of the "C" locale (btforge never sets another), inlined: the
+// lexer asks them once per byte.
+bool is_space(char c) { return c == ' ' || (c >= '\t' && c <= '\r'); }
+char lower(char c) { return c >= 'A' && c <= 'Z' ? static_cast<char>(c - 'A' + 'a') : c; }
+
+// The end of the atom that starts at text[i]. A '?' inside a name starts a variable:
+// "(aircraft?a)" is (aircraft ?a), as IPC files write.
+std::size_t atom_end(const char* text, std::size_t i, std::size_t n) {
+  const std::size_t from = i;
+  while (i < n && !is_space(text[i]) && text[i] != '(' && text[i] != ')' && text[i] != ';' &&
+         !(text[i] == '?' && i > from))
+    ++i;
+  return i;
+}
+
+// Past the spaces and comments at text[i]; each '\n' passed goes to `newline`.
+template <class Newline>
+std::size_t skip_blank(const char* text, std::size_t i, std::size_t n, Newline&& newline) {
+  while (i < n) {
+    if (text[i] == ';') {
+      while (i < n && text[i] != '\n') ++i;
+    } else if (is_space(text[i])) {
+      if (text[i] == '\n') newline(i);
+      ++i;
+    } else {
+      break;
+    }
+  }
+  return i;
+}
+
+}  // namespace
+
+// Two passes over the text: the first checks the balance and counts each list's elements, so the
+// second can lay every list's elements side by side in one array sized once.
+bool parse_sexpr(const std::string& text, const FileName& file, Tree& out, std::vector<Diagnostic>& diags) {
+  out.data_.reset();
+  auto data = std::make_unique<detail::TreeData>();
+  detail::TreeData& t = *data;
+  t.file = file;
+  const std::size_t n = text.size();
+  auto error = [&](SourceLoc loc, std::string msg) {
+    diags.push_back(Diagnostic{Severity::Error, std::move(loc), std::move(msg)});
+    return false;
+  };
+  // Offsets are 31 bits (the top bit of a node's position marks a list).
+  if (n >= detail::kListBit)
+    return error(SourceLoc{file, 0, 0}, "the file is too large for the PDDL reader (at most 2 GiB)");
+  // Skips a UTF-8 byte order mark: editors on Windows write one.
+  std::size_t i = text.compare(0, 3, "\xEF\xBB\xBF") == 0 ? 3 : 0;
+  const std::size_t begin = i;
+  t.start = static_cast<std::uint32_t>(begin);
+  t.text = text.data();
+  for (std::size_t k = begin; k < n; ++k)
+    if (lower(text[k]) != text[k]) {
+      t.lowered = text;
+      for (std::size_t j = k; j < n; ++j) t.lowered[j] = lower(t.lowered[j]);
+      t.text = t.lowered.data();
+      break;
+    }
+  const char* s = t.text;
+  // Upper bounds (a '(' or '\n' in a comment counts too), so neither table grows by doubling.
+  t.lists.reserve(static_cast<std::size_t>(std::count(s + begin, s + n, '(')));
+  t.newlines.reserve(static_cast<std::size_t>(std::count(s + begin, s + n, '\n')));
+  const auto at = [&](std::size_t pos) { return t.loc_at(static_cast<std::uint32_t>(pos)); };
+  const auto note_newline = [&](std::size_t k) { t.newlines.push_back(static_cast<std::uint32_t>(k)); };
+
+  // Pass 1: balance, nesting, one definition; each list's element count and ')'.
+  // Indices in t.lists of the open lists, innermost last; an open list's `end` holds its '(' until
+  // its ')' is met, for the error about a '(' never closed.
+  std::vector<std::uint32_t> opened;
+  std::size_t node_count = 1;  // the root
+  bool have_root = false;
+  while ((i = skip_blank(s, i, n, note_newline)) < n) {
+    const char c = s[i];
+    if (c == ')' && opened.empty()) return error(at(i), "')' without a matching '('");
+    if (have_root && opened.empty()) return error(at(i), "unexpected text after the closing ')' of the definition");
+    if (c == '(') {
+      if (static_cast<int>(opened.size()) >= kMaxNesting)
+        return error(at(i), "parentheses nested deeper than " + std::to_string(kMaxNesting) + " levels");
+      if (!opened.empty()) ++t.lists[opened.back()].count;
+      opened.push_back(static_cast<std::uint32_t>(t.lists.size()));
+      t.lists.push_back(detail::ListSpan{0, 0, static_cast<std::uint32_t>(i)});
+      ++i;
+      continue;
+    }
+    if (c == ')') {
+      t.lists[opened.back()].end = static_cast<std::uint32_t>(i);
+      opened.pop_back();
+      have_root = opened.empty();
+      ++i;
+      continue;
+    }
+    const std::size_t e = atom_end(s, i, n);
+    if (opened.empty())
+      return error(at(i), "expected '(' to start the definition, found " + shown(std::string(s + i, e - i)));
+    ++t.lists[opened.back()].count;
+    i = e;
+  }
+  if (!opened.empty())
+    return error(at(t.lists[opened.back()].end), "'(' is never closed: a ')' is missing at the end or inside it");
+  if (!have_root) return error(SourceLoc{file, 1, 1}, "empty PDDL file: expected (define ...)");
+  for (const detail::ListSpan& l : t.lists) node_count += l.count;
+  if (node_count >= detail::kListBit)
+    return error(SourceLoc{file, 0, 0}, "the file is too large for the PDDL reader (at most 2 GiB)");
+
+  // Pass 2: the nodes. A list's elements take the next free block when its '(' is met.
+  t.slot_count = detail::slot_of(node_count - 1) + 1;
+  const std::size_t bytes =
+      (t.slot_count * sizeof(SExpr) + detail::kWindowBytes - 1) / detail::kWindowBytes * detail::kWindowBytes;
+  t.slots = static_cast<SExpr*>(::operator new (bytes, std::align_val_t{detail::kWindowBytes}));
+  const detail::TreeData* address = &t;
+  for (std::size_t w = 0; w < t.slot_count; w += detail::kWindow) {
+    new (&t.slots[w]) SExpr();
+    std::memcpy(static_cast<void*>(&t.slots[w]), &address, sizeof address);
+  }
+  auto set = [&](std::size_t index, std::uint32_t pos, std::uint32_t arg) {
+    SExpr* node = new (&t.slots[detail::slot_of(index)]) SExpr();
+    node->node_ = detail::Node{pos, arg};
+  };
+  struct Open {
+    std::uint32_t list;
+    std::size_t next;  // the node index of its next element
+  };
+  std::vector<Open> stack;
+  std::size_t free = 1;
+  std::uint32_t lists_seen = 0;
+  i = begin;
+  // Pass 1 found one balanced definition: the loop ends at its ')'.
+  for (;;) {
+    i = skip_blank(s, i, n, [](std::size_t) {});
+    const char c = s[i];
+    if (c == ')') {
+      stack.pop_back();
+      ++i;
+      if (stack.empty()) break;
+      continue;
+    }
+    const std::size_t index = stack.empty() ? 0 : stack.back().next++;
+    if (c == '(') {
+      const std::uint32_t id = lists_seen++;
+      t.lists[id].first = static_cast<std::uint32_t>(free);
+      set(index, static_cast<std::uint32_t>(i) | detail::kListBit, id);
+      stack.push_back(Open{id, free});
+      free += t.lists[id].count;
+      ++i;
+      continue;
+    }
+    const std::size_t e = atom_end(s, i, n);
+    set(index, static_cast<std::uint32_t>(i), static_cast<std::uint32_t>(e - i));
+    i = e;
+  }
+  out.data_ = std::move(data);
+  return true;
+}
+
+}  // namespace btforge::model::pddl

@@ -1,0 +1,107 @@
+// What the PDDL reader (btforge/model/pddl_reader/reader.hpp) accepts beyond the s-expressions: the
+// :requirements section, and the refusal by name, with its location, of a construct outside
+// STRIPS and ADL (numbers, preferences, timed literals; in a plain STRIPS condition also
+// disjunction, quantifiers and conditional effects, which formulas.cpp reads) wherever a
+// condition or effect holds one.
+#include "btforge/model/pddl_reader/features.hpp"
+
+#include <cctype>
+#include <vector>
+
+#include "btforge/model/names.hpp"
+#include "btforge/model/pddl_reader/reader.hpp"
+
+namespace btforge::model::pddl_reader {
+
+// Requirements btforge reads, and the ones it refuses with the feature's name.
+const std::set<std::string>& supported_requirements() {
+  static const std::set<std::string> r = {":strips",
+                                          ":typing",
+                                          ":negative-preconditions",
+                                          ":equality",
+                                          ":action-costs",
+                                          ":adl",
+                                          ":conditional-effects",
+                                          ":disjunctive-preconditions",
+                                          ":existential-preconditions",
+                                          ":universal-preconditions",
+                                          ":quantified-preconditions"};
+  return r;
+}
+const std::map<std::string, std::string>& unsupported_requirements() {
+  static const std::map<std::string, std::string> r = {
+      {":numeric-fluents", "numeric fluents"},
+      {":fluents", "numeric fluents"},
+      {":object-fluents", "object fluents"},
+      {":durative-actions", "durative actions"},
+      {":duration-inequalities", "durative actions"},
+      {":continuous-effects", "continuous effects"},
+      {":derived-predicates", "derived predicates"},
+      {":timed-initial-literals", "timed initial literals"},
+      {":preferences", "preferences"},
+      {":constraints", "state trajectory constraints"},
+  };
+  return r;
+}
+
+std::string unsupported(const std::string& feature, const std::string& requirement) {
+  return feature + " (" + requirement + ") are not supported; btforge reads STRIPS and ADL with " +
+         ":typing, :negative-preconditions, :equality and :action-costs";
+}
+
+std::string unsupported_singular(const std::string& feature, const std::string& requirement) {
+  return feature + " (" + requirement + ") is not supported; btforge reads STRIPS and ADL with " +
+         ":typing, :negative-preconditions, :equality and :action-costs";
+}
+
+void Reader::read_requirements(const SExpr& section) {
+  for (std::size_t i = 1; i < section.items.size(); ++i) {
+    const SExpr& r = section.items[i];
+    if (r.is_list) {
+      error(r.loc, "expected a requirement such as :strips, found a list");
+      continue;
+    }
+    if (supported_requirements().count(r.atom)) continue;
+    auto it = unsupported_requirements().find(r.atom);
+    if (it != unsupported_requirements().end()) {
+      error(r.loc, r.atom == ":adl" ? unsupported_singular(it->second, r.atom) : unsupported(it->second, r.atom));
+      continue;
+    }
+    std::vector<std::string> known(supported_requirements().begin(), supported_requirements().end());
+    for (const auto& u : unsupported_requirements()) known.push_back(u.first);
+    error(r.loc, "unknown requirement " + shown_name(r.atom) + suggestion(closest_name(r.atom, known)));
+  }
+}
+
+// Refuses a construct outside STRIPS by name; true when `e` was one.
+bool Reader::refuse_construct(const SExpr& e, const std::string& head, bool effect, bool goal) {
+  const SourceLoc& at = e.items[0].loc;
+  if (head == "or" || head == "imply") {
+    error(at, goal ? unsupported("disjunctive goals", ":disjunctive-preconditions")
+                   : unsupported("disjunctive preconditions", ":disjunctive-preconditions"));
+  } else if (head == "exists") {
+    error(at, unsupported("existential preconditions", ":existential-preconditions"));
+  } else if (head == "forall") {
+    error(at, effect ? unsupported("universally quantified effects", ":conditional-effects")
+                     : unsupported("universal preconditions", ":universal-preconditions"));
+  } else if (head == "when") {
+    error(at, unsupported("conditional effects", ":conditional-effects"));
+  } else if (head == "<" || head == ">" || head == "<=" || head == ">=") {
+    error(at, unsupported("numeric fluents", ":numeric-fluents"));
+  } else if (head == "increase" || head == "decrease" || head == "assign" || head == "scale-up" ||
+             head == "scale-down") {
+    const bool cost = e.items.size() >= 2 && e.items[1].has_head("total-cost");
+    error(at, cost ? "(total-cost) may only be increased, and only in an action's effect (:action-costs)"
+                   : unsupported("numeric fluents", ":numeric-fluents"));
+  } else if (head == "preference") {
+    error(at, unsupported("preferences", ":preferences"));
+  } else if (head == "at" && e.items.size() == 3 && !e.items[1].is_list &&
+             std::isdigit(static_cast<unsigned char>(e.items[1].atom[0])) && !predicate_ids_.count("at")) {
+    error(at, unsupported("timed initial literals", ":timed-initial-literals"));
+  } else {
+    return false;
+  }
+  return true;
+}
+
+}  // namespace btforge::model::pddl_reader

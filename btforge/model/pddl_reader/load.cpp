@@ -1,0 +1,78 @@
+// The PDDL entry points declared in btforge/model/pddl_reader.hpp (load_pddl_files, load_pddl_text,
+// is_pddl_file), and the order one pddl_reader::Reader (btforge/model/pddl_reader/reader.hpp) reads a
+// domain and a problem in. Anyone may call the entry points.
+#include "btforge/model/pddl_reader.hpp"
+
+#include <algorithm>
+#include <cctype>
+#include <fstream>
+
+#include "btforge/model/pddl_reader/reader.hpp"
+
+namespace btforge::model::pddl_reader {
+
+LoadResult Reader::run(const std::string& domain_text, const std::string& domain_file, const std::string& problem_text,
+                       const std::string& problem_file) {
+  domain_.file = domain_file;
+  domain_.problem_file = problem_file;
+  pddl::Tree d, p;
+  // One shared name per file: every location of its tokens and atoms points at it.
+  if (pddl::parse_sexpr(domain_text, FileName(domain_file), d, diags_)) read_domain(d);
+  if (!has_errors(diags_) && pddl::parse_sexpr(problem_text, FileName(problem_file), p, diags_)) read_problem(p);
+  p = pddl::Tree();  // :init's atoms are built once its s-expressions are freed
+  build_init();
+  if (!has_errors(diags_)) finish_types();
+  if (!has_errors(diags_)) compile_adl();
+  finish_diagnostics();
+  LoadResult result;
+  if (!has_errors(diags_)) result.domain = std::move(domain_);
+  result.diagnostics = std::move(diags_);
+  return result;
+}
+
+}  // namespace btforge::model::pddl_reader
+
+namespace btforge::model {
+
+LoadResult load_pddl_text(const std::string& domain_text, const std::string& domain_file,
+                          const std::string& problem_text, const std::string& problem_file) {
+  return pddl_reader::Reader().run(domain_text, domain_file, problem_text, problem_file);
+}
+
+LoadResult load_pddl_files(const std::string& domain_path, const std::string& problem_path) {
+  LoadResult r;
+  const auto domain_text = read_source_file(domain_path, "domain", r.diagnostics);
+  const auto problem_text = read_source_file(problem_path, "problem", r.diagnostics);
+  if (!domain_text || !problem_text) return r;
+  return load_pddl_text(*domain_text, domain_path, *problem_text, problem_path);
+}
+
+bool is_pddl_file(const std::string& path) {
+  const std::string ext = ".pddl";
+  if (path.size() >= ext.size()) {
+    std::string tail = path.substr(path.size() - ext.size());
+    std::transform(tail.begin(), tail.end(), tail.begin(),
+                   [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+    if (tail == ext) return true;
+  }
+  // Character by character and bounded: a getline on /dev/zero or a huge one-line file would read
+  // for ever before the capped reader could refuse it.
+  std::ifstream in(path, std::ios::binary);
+  bool in_comment = false;
+  char c = 0;
+  for (int seen = 0; seen < 65536 && in.get(c); ++seen) {
+    if (in_comment) {
+      in_comment = c != '\n';
+      continue;
+    }
+    if (c == ';') {
+      in_comment = true;
+      continue;
+    }
+    if (std::isspace(static_cast<unsigned char>(c))) continue;
+    return c == '(';
+  }
+  return false;
+}
+
+}  // namespace btforge::model

@@ -1,0 +1,59 @@
+#include "btforge/model/state.hpp"
+
+namespace btforge::model {
+
+State initial_state(const Grounded& grounded) {
+  State s(grounded.literal_count());
+  for (LiteralId l : grounded.init) s.set(static_cast<std::size_t>(l));
+  return s;
+}
+
+bool applicable(const Grounded& grounded, ActionId action, const State& state) {
+  for (LiteralId l : grounded.actions[action].pre)
+    if (!state.test(static_cast<std::size_t>(l))) return false;
+  return true;
+}
+
+void apply(const Grounded& grounded, ActionId action, State& state) {
+  const auto& a = grounded.actions[action];
+  for (LiteralId l : a.del) state.reset(static_cast<std::size_t>(l));
+  for (LiteralId l : a.add) state.set(static_cast<std::size_t>(l));
+}
+
+namespace {
+
+bool auxiliary(const Grounded& g, ActionId a) {
+  return g.domain->actions[static_cast<std::size_t>(g.actions[static_cast<std::size_t>(a)].template_index)].auxiliary;
+}
+
+}  // namespace
+
+bool goal_holds(const Grounded& grounded, const State& state) {
+  bool all = true;
+  for (LiteralId l : grounded.goal) all = all && state.test(static_cast<std::size_t>(l));
+  if (all) return true;
+  for (ActionId a = 0; a < static_cast<ActionId>(grounded.action_count()); ++a)
+    if (auxiliary(grounded, a) && applicable(grounded, a, state)) return true;
+  return false;
+}
+
+std::vector<LiteralId> unmet_goal_literals(const Grounded& grounded, const State& state) {
+  std::vector<LiteralId> out;
+  for (LiteralId l : grounded.goal)
+    if (!state.test(static_cast<std::size_t>(l))) out.push_back(l);
+  if (out.empty()) return out;
+  bool compiled = false;
+  std::vector<LiteralId> best;
+  for (ActionId a = 0; a < static_cast<ActionId>(grounded.action_count()); ++a) {
+    if (!auxiliary(grounded, a)) continue;
+    std::vector<LiteralId> missing;
+    for (LiteralId l : grounded.actions[static_cast<std::size_t>(a)].pre)
+      if (!state.test(static_cast<std::size_t>(l))) missing.push_back(l);
+    if (missing.empty()) return {};
+    if (!compiled || missing.size() < best.size()) best = std::move(missing);
+    compiled = true;
+  }
+  return compiled ? best : out;
+}
+
+}  // namespace btforge::model

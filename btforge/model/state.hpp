@@ -1,0 +1,31 @@
+#pragma once
+// The STRIPS state of a grounded task and its operations: a bitset over ground literals, whether
+// an action applies, applying it, the initial state. The planner, the worlds and the GA all work
+// on it (docs/ARCHITECTURE.md, "Data flow").
+#include <cstdint>
+#include <vector>
+
+#include <boost/dynamic_bitset.hpp>
+
+#include "btforge/model/grounding.hpp"
+
+namespace btforge::model {
+
+using State = boost::dynamic_bitset<std::uint64_t>;
+
+// Whether the preconditions of `action` hold in `state`.
+bool applicable(const Grounded& grounded, ActionId action, const State& state);
+// The state after applying `action`'s del then add effects.
+void apply(const Grounded& grounded, ActionId action, State& state);
+State initial_state(const Grounded& grounded);
+
+// Whether the task's goal formula holds in `state`: every goal literal holds, or, for a goal
+// compiled through an auxiliary action (docs/ARCHITECTURE.md, "ADL": reach-goal adds
+// goal-reached), the precondition of some reach-goal variant holds. The one goal test of
+// every world, episode and distance.
+bool goal_holds(const Grounded& grounded, const State& state);
+// What keeps the goal from holding (empty when it holds): the unmet goal literals; for a
+// compiled goal, the unmet precondition literals of the reach-goal variant with fewest.
+std::vector<LiteralId> unmet_goal_literals(const Grounded& grounded, const State& state);
+
+}  // namespace btforge::model

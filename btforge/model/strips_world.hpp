@@ -1,0 +1,121 @@
+#pragma once
+// The STRIPS semantics of ticking a tree: a bt::World over a grounded task's state, following the
+// action contract (docs/ARCHITECTURE.md, "The action contract, as the worlds implement it"):
+//   C1 start checks the preconditions; a failed start returns Failure and changes nothing.
+//   C2 one agent: a start while another action runs does not stop it (the executor halts what
+//      the tick did not reach); if two are still running at advance(), the later one fails.
+//   C3 an action's effects become true after its timing's `effects` ticks (EffectTiming::
+//      AtCompletion: at that advance(); AtSuccess: in the resume that returns Success), and it
+//      returns Success once `duration` ticks have passed.
+//   C4 a halt before the effects cancels the action without effect; later, it changes nothing.
+//   C5 a run that fails (fails_on_start, one agent) returns Failure, without effects.
+// Deterministic. The planner ticks its trees in it (btforge/planner/pabt/pabt.cpp, btforge/planner/solve.cpp);
+// sim::SymbolicWorld (btforge/sim/symbolic_world.hpp) wraps it with random action failures, calibrated
+// timings and episodes, so both tick by the same rules.
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "btforge/bt/world.hpp"
+#include "btforge/model/grounding.hpp"
+#include "btforge/model/state.hpp"
+
+namespace btforge::model {
+
+// When a completed action's effects become visible to the tree.
+//   AtCompletion: at the end of the tick it completes in (advance), so the tree sees them the
+//                 next tick, when the action returns Success (a robot: the brick is placed, the
+//                 skill reports on the next tick). btforge's canonical timing.
+//   AtSuccess:    inside the resume that returns Success (BehaviorTree.CPP: effects are in the
+//                 world when the node returns SUCCESS).
+enum class EffectTiming { AtCompletion, AtSuccess };
+
+// An action's life in ticks, counted in advance() calls from the one that ends its start tick:
+// its effects apply at advance number `effects`, it returns Success at the first resume after
+// advance number `duration` (1 <= effects <= duration). A declared `duration: d` is {d, d}.
+struct ActionTiming {
+  int effects = 1;
+  int duration = 1;
+};
+
+class StripsWorld : public bt::World {
+ public:
+  explicit StripsWorld(const Grounded& grounded, EffectTiming timing = EffectTiming::AtCompletion);
+
+  // Back to the task's init state, nothing running, nothing executed, tick 0.
+  void reset();
+  void set_state(const State& state) { state_ = state; }
+  const State& state() const { return state_; }
+  void set_effect_timing(EffectTiming timing) { effect_timing_ = timing; }
+  EffectTiming effect_timing() const { return effect_timing_; }
+  // One timing per ground action (default: each action's duration_ticks, at least 1, for both).
+  void set_timings(std::vector<ActionTiming> timings);
+  const std::vector<ActionTiming>& timings() const { return timings_; }
+
+  bool evaluate(bt::LeafId condition) final { return holds(condition); }
+  bt::Status start(bt::LeafId action) final;
+  bt::Status resume(bt::LeafId action) final;
+  void halt(bt::LeafId action) final;
+  void advance() final;
+
+  // Ticks to come that repeat the tick that just ended, exactly: when that tick only resumed the
+  // one running action (Running) besides evaluating conditions and refused starts, and its
+  // advance() changed nothing, the tree does the same in the next ticks until that action's
+  // next event (its effects, its completion), whatever the tree. 0 otherwise. An episode may
+  // skip() them: its outcome, tick count and final state are the same.
+  std::uint64_t quiet_ticks() const;
+  // Advances `ticks` ticks at once (at most quiet_ticks()).
+  void skip(std::uint64_t ticks);
+
+  bool holds(LiteralId literal) const { return state_.test(static_cast<std::size_t>(literal)); }
+  std::vector<LiteralId> unmet_goals() const;
+  bool goal_reached() const;
+  // Actions whose effects were applied since reset, in order.
+  const std::vector<ActionId>& executed() const { return executed_; }
+  // Why the last action that failed did ("" when none did since reset): "precondition <literal>"
+  // for a start refused by C1, "one agent: <A> is running" (C2), "action failure" (C5).
+  std::string last_failure() const;
+  std::uint64_t ticks() const { return ticks_; }
+  const Grounded& grounded() const { return grounded_; }
+
+ protected:
+  // Asked once per start of an applicable action: true makes this run end in Failure, without
+  // effects, when its effects would have applied. Never asked for an action whose preconditions
+  // fail, so a world that draws random numbers here draws one per applicable start, in tick order.
+  virtual bool fails_on_start(ActionId) { return false; }
+
+ private:
+  enum class Fate : std::uint8_t { Runs, FailsAtRandom, OneAgent };
+  // The last failure, named only when asked (the GA's trees fail many starts).
+  struct Failed {
+    enum class Kind : std::uint8_t { None, Precondition, OneAgent, Random } kind = Kind::None;
+    ActionId action = -1;
+    std::int32_t detail = -1;  // the literal that did not hold, or the action that runs
+  };
+  struct Running {
+    ActionId action;
+    int advances;  // advance() calls since the start
+    bool applied;  // its effects are in the state
+    Fate fate;
+    bool absorbs_halt;  // restarted this tick: the halt of the node it ran at does not cancel it
+    ActionId blocker;   // Fate::OneAgent: the action that was running
+  };
+  Running* find_running(ActionId action);
+  void complete(const Running& r);
+  void fail_later_starts();
+
+  const Grounded& grounded_;
+  EffectTiming effect_timing_;
+  std::vector<ActionTiming> timings_;
+  State state_;
+  std::vector<Running> running_;  // in the order they started
+  std::vector<ActionId> executed_;
+  Failed failed_;
+  std::uint64_t ticks_ = 0;
+  // What the current tick did, for quiet_ticks().
+  bool tick_changed_ = false;
+  int tick_resumes_ = 0;
+  bool last_tick_quiet_ = false;
+};
+
+}  // namespace btforge::model

@@ -1,0 +1,224 @@
+// Conditional effects and quantified conditions of a YAML action (btforge/model/yaml_reader/reader.hpp;
+// docs/ARCHITECTURE.md, "ADL"). Beside pre, add and del, the key `when:`
+//   when:
+//     - forall: {b: ball}     # optional: the effect for every object of the types
+//       if: [in(b)]           # literals (negation, x != y allowed) in the state the action starts in
+//       add: [at(b, t)]
+//       del: [at(b, f)]
+// becomes ActionTemplate::conditional, one per object assignment of its forall variables (the
+// grounder compiles them away). In pre, an entry `{forall: {b: ball}, pre: [...]}` is the
+// conjunction over the objects, and `{exists: {k: key}, pre: [...]}` gives the action hidden
+// parameters (ActionTemplate::shown_params), bound to any objects, also equal to the others.
+#include <algorithm>
+#include <functional>
+
+#include "btforge/model/names.hpp"
+#include "btforge/model/yaml_reader/reader.hpp"
+#include "btforge/model/yaml_reader/shapes.hpp"
+
+namespace btforge::model::yaml_reader {
+
+namespace {
+
+// Calls `visit` with every assignment of objects to variables of `types` (last fastest).
+void each_assignment(const Domain& d, const std::vector<TypeId>& types,
+                     const std::function<void(const std::vector<ObjectId>&)>& visit) {
+  for (TypeId t : types)
+    if (d.types[static_cast<std::size_t>(t)].objects.empty()) return;
+  std::vector<std::size_t> at(types.size(), 0);
+  std::vector<ObjectId> objects(types.size());
+  for (bool more = true; more;) {
+    for (std::size_t i = 0; i < types.size(); ++i)
+      objects[i] = d.types[static_cast<std::size_t>(types[i])].objects[at[i]];
+    visit(objects);
+    more = false;
+    for (std::size_t i = types.size(); i-- > 0;) {
+      if (++at[i] < d.types[static_cast<std::size_t>(types[i])].objects.size()) {
+        more = true;
+        break;
+      }
+      at[i] = 0;
+    }
+  }
+}
+
+Term bound(Term t, std::size_t n, const std::vector<ObjectId>& objects) {
+  if (!t.is_param || static_cast<std::size_t>(t.index) < n) return t;
+  return Term{false, objects[static_cast<std::size_t>(t.index) - n]};
+}
+
+}  // namespace
+
+bool Reader::declare_variables(const std::string& name, const YAML::Node& vars, ActionTemplate& a) {
+  if (!vars || vars.IsNull()) return true;
+  if (!vars.IsMap()) {
+    error(loc_of(vars),
+          "the variables of action '" + name + "' must map names to types, e.g. {b: ball}, not " + kind_name(vars));
+    return false;
+  }
+  bool ok = true;
+  for (auto it = vars.begin(); it != vars.end(); ++it) {
+    const std::string v = it->first.IsScalar() ? it->first.Scalar() : "";
+    if (!check_identifier(v, loc_of(it->first), "variable")) {
+      ok = false;
+      continue;
+    }
+    if (std::find(a.param_names.begin(), a.param_names.end(), v) != a.param_names.end()) {
+      error(loc_of(it->first), "variable '" + v + "' of action '" + name + "' is declared twice");
+      ok = false;
+      continue;
+    }
+    const TypeId t = resolve_type(it->second, it->first);
+    ok = ok && t >= 0;
+    a.param_names.push_back(v);
+    a.param_types.push_back(t);
+  }
+  return ok;
+}
+
+bool Reader::read_literals(const std::string& name, const YAML::Node& key, const YAML::Node& list,
+                           const std::string& what, bool atoms_only, ActionTemplate& a, std::vector<char>& used,
+                           std::vector<LiteralTemplate>& lits, std::vector<TermConstraint>& constraints) {
+  bool ok = true;
+  used.resize(a.param_names.size(), 0);
+  for (const auto& group : literal_groups(key, list, what)) {
+    auto lit = parse_literal(group, what);
+    if (!lit) {
+      ok = false;
+      continue;
+    }
+    if (atoms_only && (lit->negated || lit->kind != ParsedLiteral::Atom)) {
+      error(lit->head_loc, "'" + lit->text + "' cannot be an effect: " + what + " lists atoms");
+      ok = false;
+      continue;
+    }
+    if (lit->kind != ParsedLiteral::Atom) {
+      if (auto c = resolve_constraint(*lit, a, name, used))
+        constraints.push_back(*c);
+      else
+        ok = false;
+      continue;
+    }
+    if (auto tmpl = resolve_template_literal(*lit, a, name, used))
+      lits.push_back(std::move(*tmpl));
+    else
+      ok = false;
+  }
+  return ok;
+}
+
+void Reader::parse_when(const std::string& name, const std::pair<YAML::Node, YAML::Node>& kv, ActionTemplate& a,
+                        std::vector<char>& used) {
+  const YAML::Node& list = kv.second;
+  if (list.IsNull()) return;
+  if (!list.IsSequence()) {
+    error(value_loc(kv.first, list), "when of action '" + name +
+                                         "' must be a list of conditional effects such as "
+                                         "{if: [in(b)], add: [at(b, t)]}, not " +
+                                         kind_name(list));
+    return;
+  }
+  static const std::vector<std::string> keys = {"forall", "if", "add", "del"};
+  for (const YAML::Node& entry : list) {
+    if (!entry.IsMap()) {
+      error(loc_of(entry), "a conditional effect of action '" + name +
+                               "' must be a map with if, add, del (and forall), not " + kind_name(entry));
+      continue;
+    }
+    const std::size_t n = a.param_names.size();
+    std::vector<std::pair<YAML::Node, YAML::Node>> parts(keys.size());
+    bool ok = true;
+    for (auto it = entry.begin(); it != entry.end(); ++it) {
+      const std::string k = it->first.IsScalar() ? it->first.Scalar() : "";
+      const auto at = std::find(keys.begin(), keys.end(), k);
+      if (at == keys.end()) {
+        error(loc_of(it->first), "unknown key '" + k + "' in a conditional effect of action '" + name + "'" +
+                                     suggestion(closest_name(k, keys)));
+        ok = false;
+        continue;
+      }
+      parts[static_cast<std::size_t>(at - keys.begin())] = {it->first, it->second};
+    }
+    // The forall variables are parameters while the entry's literals are read.
+    ok = declare_variables(name, parts[0].second, a) && ok;
+    ConditionalEffect ce;
+    ce.loc = loc_of(entry);
+    std::vector<TermConstraint> unused;
+    for (std::size_t part = 1; part < keys.size(); ++part)
+      if (parts[part].first)
+        ok = read_literals(name, parts[part].first, parts[part].second,
+                           "'" + keys[part] + "' of a conditional effect of action '" + name + "'", part > 1, a, used,
+                           part == 1   ? ce.condition
+                           : part == 2 ? ce.add
+                                       : ce.del,
+                           part == 1 ? ce.constraints : unused) &&
+             ok;
+    const std::vector<TypeId> types(a.param_types.begin() + static_cast<std::ptrdiff_t>(n), a.param_types.end());
+    a.param_names.resize(n);
+    a.param_types.resize(n);
+    used.resize(n);
+    if (!ok) continue;
+    each_assignment(domain_, types, [&](const std::vector<ObjectId>& objects) {
+      ConditionalEffect e = ce;
+      for (auto* lits : {&e.condition, &e.add, &e.del})
+        for (LiteralTemplate& l : *lits)
+          for (Term& t : l.args) t = bound(t, n, objects);
+      for (TermConstraint& c : e.constraints) {
+        c.left = bound(c.left, n, objects);
+        c.right = bound(c.right, n, objects);
+      }
+      a.conditional.push_back(std::move(e));
+    });
+  }
+}
+
+void Reader::parse_quantified(const std::string& name, const YAML::Node& entry, ActionTemplate& a,
+                              std::vector<char>& used) {
+  const bool universal = static_cast<bool>(entry["forall"]);
+  if (universal == static_cast<bool>(entry["exists"]) || !entry["pre"] || entry.size() != 2) {
+    error(loc_of(entry), "a quantified condition of action '" + name +
+                             "' is {forall: {b: ball}, pre: [...]} or {exists: {b: ball}, pre: [...]}");
+    return;
+  }
+  const std::size_t n = a.param_names.size();
+  bool ok = declare_variables(name, entry[universal ? "forall" : "exists"], a);
+  std::vector<LiteralTemplate> lits;
+  std::vector<TermConstraint> constraints;
+  YAML::Node key;
+  for (auto it = entry.begin(); it != entry.end(); ++it)
+    if (it->first.IsScalar() && it->first.Scalar() == "pre") key = it->first;
+  ok = read_literals(name, key, entry["pre"], "'pre' of a quantified condition of action '" + name + "'", false, a,
+                     used, lits, constraints) &&
+       ok;
+  if (!universal) {
+    // Hidden parameters: the shown ones stay first (a plan prints those only).
+    if (!ok) {
+      a.param_names.resize(n);
+      a.param_types.resize(n);
+      used.resize(n);
+      return;
+    }
+    if (a.shown_params < 0) a.shown_params = static_cast<int>(n);
+    a.pre.insert(a.pre.end(), lits.begin(), lits.end());
+    a.constraints.insert(a.constraints.end(), constraints.begin(), constraints.end());
+    return;
+  }
+  const std::vector<TypeId> types(a.param_types.begin() + static_cast<std::ptrdiff_t>(n), a.param_types.end());
+  a.param_names.resize(n);
+  a.param_types.resize(n);
+  used.resize(n);
+  if (!ok) return;
+  each_assignment(domain_, types, [&](const std::vector<ObjectId>& objects) {
+    for (LiteralTemplate l : lits) {
+      for (Term& t : l.args) t = bound(t, n, objects);
+      a.pre.push_back(std::move(l));
+    }
+    for (TermConstraint c : constraints) {
+      c.left = bound(c.left, n, objects);
+      c.right = bound(c.right, n, objects);
+      a.constraints.push_back(c);
+    }
+  });
+}
+
+}  // namespace btforge::model::yaml_reader

@@ -1,0 +1,69 @@
+// `init:` and `goal:` of a YAML domain (btforge/model/yaml_reader/reader.hpp): ground atoms over the
+// declared objects, type-checked; negation only in the goal, duplicates warned about.
+#include "btforge/model/yaml_reader/reader.hpp"
+
+#include <algorithm>
+
+#include "btforge/model/names.hpp"
+
+namespace btforge::model::yaml_reader {
+
+void Reader::parse_ground_list(const YAML::Node& key, const YAML::Node& value, const std::string& what,
+                               std::vector<Atom>& out) {
+  std::vector<std::string> object_names;
+  for (const auto& o : domain_.objects) object_names.push_back(o.name);
+  for (const auto& group : literal_groups(key, value, "'" + what + "'")) {
+    auto lit = parse_literal(group, "'" + what + "'");
+    if (!lit) continue;
+    if (lit->kind != ParsedLiteral::Atom) {
+      error(lit->head_loc, "'" + lit->text + "' compares objects; (in)equalities belong in an action's pre");
+      continue;
+    }
+    if (lit->negated && what == "init") {
+      error(loc_in(group.front(), 0),
+            "'" + lit->text + "' in init: init lists the atoms that hold; " + "every other atom is false already");
+      continue;
+    }
+    const auto pid = resolve_head(*lit);
+    if (!pid) continue;
+    const Predicate& p = domain_.predicates[static_cast<std::size_t>(*pid)];
+    Atom atom;
+    atom.predicate = *pid;
+    atom.loc = lit->head_loc;
+    atom.negated = lit->negated;
+    bool ok = true;
+    for (std::size_t i = 0; i < lit->args.size(); ++i) {
+      const std::string& arg = lit->args[i];
+      const SourceLoc& loc = lit->arg_locs[i];
+      auto oi = object_ids_.find(arg);
+      if (oi == object_ids_.end()) {
+        ok = false;
+        if (!types_usable_) continue;
+        if (all_param_names_.count(arg))
+          error(loc,
+                what + " literal '" + lit->text + "' is not ground: '" + arg + "' is a parameter name, not an object");
+        else if (type_ids_.count(arg))
+          error(loc, what + " literal '" + lit->text + "' is not ground: '" + arg + "' is a type, not an object");
+        else
+          error(loc, "unknown object '" + arg + "' in " + what + suggestion(closest_name(arg, object_names)));
+        continue;
+      }
+      const TypeId slot = p.params[i];
+      if (slot >= 0 && !member(oi->second, slot)) {
+        error(loc, "type mismatch: object '" + arg + "' is not a '" + type_name(slot) + "' (argument " +
+                       std::to_string(i + 1) + " of '" + p.name + "')");
+        ok = false;
+        continue;
+      }
+      atom.args.push_back(oi->second);
+    }
+    if (!ok) continue;
+    if (std::find(out.begin(), out.end(), atom) != out.end()) {
+      warning(atom.loc, "'" + lit->text + "' is listed twice in " + what);
+      continue;
+    }
+    out.push_back(std::move(atom));
+  }
+}
+
+}  // namespace btforge::model::yaml_reader

@@ -1,0 +1,134 @@
+#include "btforge/model/yaml_writer.hpp"
+
+#include <algorithm>
+#include <cctype>
+#include <set>
+#include <sstream>
+
+namespace btforge::model {
+namespace {
+
+// Plain words YAML reads as something other than a string (null, booleans): quoted.
+std::string name_text(const std::string& name) {
+  std::string lower(name);
+  std::transform(lower.begin(), lower.end(), lower.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  static const char* const special[] = {"null", "true", "false", "yes", "no", "on", "off", "y", "n", "~"};
+  for (const char* s : special)
+    if (lower == s) return "\"" + name + "\"";
+  return name;
+}
+
+std::string term_text(const Domain& d, const ActionTemplate& a, const Term& t) {
+  return t.is_param ? a.param_names[static_cast<std::size_t>(t.index)]
+                    : d.objects[static_cast<std::size_t>(t.index)].name;
+}
+
+std::string literal_text(const Domain& d, const ActionTemplate& a, const LiteralTemplate& l) {
+  std::string out = l.negated ? "not " : "";
+  out += d.predicates[static_cast<std::size_t>(l.predicate)].name;
+  if (l.args.empty()) return out;
+  out += '(';
+  for (std::size_t i = 0; i < l.args.size(); ++i) out += (i ? ", " : "") + term_text(d, a, l.args[i]);
+  return out + ')';
+}
+
+std::string atom_text(const Domain& d, const Atom& atom) {
+  std::string out = atom.negated ? "not " : "";
+  out += d.predicates[static_cast<std::size_t>(atom.predicate)].name;
+  if (atom.args.empty()) return out;
+  out += '(';
+  for (std::size_t i = 0; i < atom.args.size(); ++i)
+    out += (i ? ", " : "") + d.objects[static_cast<std::size_t>(atom.args[i])].name;
+  return out + ')';
+}
+
+// A block list, one literal per line (long inits stay readable and diffable).
+void write_list(std::ostringstream& out, const std::string& indent, const std::vector<std::string>& items) {
+  if (items.empty()) {
+    out << " []\n";
+    return;
+  }
+  out << '\n';
+  for (const std::string& item : items) out << indent << "- " << item << '\n';
+}
+
+}  // namespace
+
+std::string yaml_unwritable(const Domain& d) {
+  std::set<std::string> names;
+  for (const ActionTemplate& a : d.actions) {
+    const std::string what = a.auxiliary                    ? "a goal that is no conjunction of literals"
+                             : !a.conditional.empty()       ? "conditional effects (action '" + a.name + "')"
+                             : a.shown_params >= 0          ? "existential preconditions (action '" + a.name + "')"
+                             : !names.insert(a.name).second ? "disjunctive preconditions (action '" + a.name + "')"
+                                                            : "";
+    if (!what.empty()) return "the YAML writer does not write " + what + " yet";
+  }
+  return {};
+}
+
+std::string to_yaml(const Domain& d, const std::string& header) {
+  std::ostringstream out;
+  std::istringstream lines(header);
+  for (std::string line; std::getline(lines, line);) out << "# " << line << '\n';
+  out << "domain: " << name_text(d.name) << '\n';
+  const bool all_distinct =
+      std::all_of(d.actions.begin(), d.actions.end(), [](const ActionTemplate& a) { return a.distinct_params; });
+  if (!all_distinct) out << "distinct_parameters: false\n";
+  out << "types:\n";
+  for (const Type& t : d.types) {
+    out << "  " << name_text(t.name) << ": [";
+    for (std::size_t i = 0; i < t.objects.size(); ++i)
+      out << (i ? ", " : "") << name_text(d.objects[static_cast<std::size_t>(t.objects[i])].name);
+    out << "]\n";
+  }
+  out << "predicates:\n";
+  for (const Predicate& p : d.predicates) {
+    out << "  " << name_text(p.name) << ": [";
+    for (std::size_t i = 0; i < p.params.size(); ++i)
+      out << (i ? ", " : "") << name_text(d.types[static_cast<std::size_t>(p.params[i])].name);
+    out << "]\n";
+  }
+  out << "actions:\n";
+  for (const ActionTemplate& a : d.actions) {
+    out << "  " << name_text(a.name) << ":\n";
+    if (!a.param_names.empty()) {
+      out << "    params: {";
+      for (std::size_t i = 0; i < a.param_names.size(); ++i)
+        out << (i ? ", " : "") << name_text(a.param_names[i]) << ": "
+            << name_text(d.types[static_cast<std::size_t>(a.param_types[i])].name);
+      out << "}\n";
+    }
+    if (!all_distinct && a.distinct_params) out << "    distinct: true\n";
+    std::vector<std::string> pre;
+    for (const auto& l : a.pre) pre.push_back(literal_text(d, a, l));
+    for (const auto& c : a.constraints)
+      pre.push_back(term_text(d, a, c.left) + (c.equal ? " == " : " != ") + term_text(d, a, c.right));
+    std::vector<std::string> add, del;
+    for (const auto& l : a.add) add.push_back(literal_text(d, a, l));
+    for (const auto& l : a.del) del.push_back(literal_text(d, a, l));
+    out << "    pre:";
+    write_list(out, "      ", pre);
+    out << "    add:";
+    write_list(out, "      ", add);
+    out << "    del:";
+    write_list(out, "      ", del);
+    if (a.duration_declared || a.duration_ticks != 1) out << "    duration: " << a.duration_ticks << '\n';
+    // Every action's cost, 1 included: one `cost:` is what tells the reader the task has costs.
+    if (d.action_costs && a.cost.function < 0) out << "    cost: " << a.cost.constant << '\n';
+    if (d.action_costs && a.cost.function >= 0)
+      out << "    # cost: " << d.functions[static_cast<std::size_t>(a.cost.function)].name
+          << " of its terms, which YAML cannot say (a constant only); here it costs 1\n";
+  }
+  std::vector<std::string> init, goal;
+  for (const Atom& atom : d.init) init.push_back(atom_text(d, atom));
+  for (const Atom& atom : d.goal) goal.push_back(atom_text(d, atom));
+  out << "init:";
+  write_list(out, "  ", init);
+  out << "goal:";
+  write_list(out, "  ", goal);
+  return out.str();
+}
+
+}  // namespace btforge::model

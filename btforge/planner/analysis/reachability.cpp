@@ -1,0 +1,88 @@
+#include "btforge/planner/analysis/reachability.hpp"
+
+#include <algorithm>
+
+namespace btforge::planner {
+
+Reachability::Reachability(const model::Grounded& g, const model::State& from, const std::vector<char>& allowed)
+    : grounded_(&g) {
+  const std::size_t nl = g.literal_count(), na = g.action_count();
+  level_.assign(nl, -1);
+  action_level_.assign(na, -1);
+  std::vector<std::uint32_t> missing(na, 0);
+  // A left-out action misses one more precondition than it has, so it never fires.
+  for (std::size_t a = 0; a < na; ++a)
+    missing[a] = static_cast<std::uint32_t>(g.actions[a].pre.size()) + (allowed.empty() || allowed[a] ? 0 : 1);
+  // Consumers of each literal (actions that need it), built once.
+  std::vector<std::uint32_t> offsets(nl + 1, 0);
+  for (const auto& a : g.actions)
+    for (model::LiteralId p : a.pre) ++offsets[static_cast<std::size_t>(p) + 1];
+  for (std::size_t l = 0; l < nl; ++l) offsets[l + 1] += offsets[l];
+  std::vector<model::ActionId> consumers(offsets[nl]);
+  {
+    std::vector<std::uint32_t> fill(offsets.begin(), offsets.end() - 1);
+    for (std::size_t a = 0; a < na; ++a)
+      for (model::LiteralId p : g.actions[a].pre)
+        consumers[fill[static_cast<std::size_t>(p)]++] = static_cast<model::ActionId>(a);
+  }
+  // Layer by layer, so levels are h_max values.
+  std::vector<model::LiteralId> layer, next;
+  for (std::size_t l = 0; l < nl; ++l)
+    if (from.test(l)) {
+      level_[l] = 0;
+      layer.push_back(static_cast<model::LiteralId>(l));
+    }
+  std::vector<model::ActionId> fired;
+  for (std::size_t a = 0; a < na; ++a)
+    if (missing[a] == 0) fired.push_back(static_cast<model::ActionId>(a));
+  std::int32_t depth = 0;
+  while (!layer.empty() || !fired.empty()) {
+    for (model::LiteralId l : layer)
+      for (std::uint32_t k = offsets[static_cast<std::size_t>(l)]; k < offsets[static_cast<std::size_t>(l) + 1]; ++k)
+        if (--missing[static_cast<std::size_t>(consumers[k])] == 0) fired.push_back(consumers[k]);
+    next.clear();
+    for (model::ActionId a : fired) {
+      action_level_[static_cast<std::size_t>(a)] = depth;
+      for (model::LiteralId e : g.actions[static_cast<std::size_t>(a)].add)
+        if (level_[static_cast<std::size_t>(e)] < 0) {
+          level_[static_cast<std::size_t>(e)] = depth + 1;
+          next.push_back(e);
+        }
+    }
+    fired.clear();
+    layer.swap(next);
+    ++depth;
+  }
+}
+
+std::string Reachability::explain(model::LiteralId l) const {
+  if (grounded_ == nullptr || reachable(l)) return {};
+  const model::Grounded& g = *grounded_;
+  const auto& first = g.achievers[static_cast<std::size_t>(l)];
+  if (first.empty()) return "no action adds it";
+  std::string out =
+      first.size() == 1 ? "" : "none of its " + std::to_string(first.size()) + " achievers can ever apply: ";
+  std::vector<model::LiteralId> seen{l};
+  model::LiteralId cur = l;
+  // Follows the first achiever's first unreachable precondition a few steps down.
+  for (int step = 0; step < 4; ++step) {
+    const auto& ach = g.achievers[static_cast<std::size_t>(cur)];
+    if (ach.empty()) return out + ", which no action adds";
+    const model::ActionId a = ach.front();
+    model::LiteralId missing = -1;
+    for (model::LiteralId p : g.actions[static_cast<std::size_t>(a)].pre)
+      if (!reachable(p)) {
+        missing = p;
+        break;
+      }
+    if (missing < 0) return out;  // cannot happen for an unreachable literal
+    if (step > 0) out += ach.size() == 1 ? ", whose only achiever " : ", whose achiever ";
+    out += g.actions[static_cast<std::size_t>(a)].name + " needs " + g.literal_names[static_cast<std::size_t>(missing)];
+    if (std::find(seen.begin(), seen.end(), missing) != seen.end()) return out + " (a cycle)";
+    seen.push_back(missing);
+    cur = missing;
+  }
+  return out + ", ...";
+}
+
+}  // namespace btforge::planner

@@ -1,0 +1,64 @@
+#pragma once
+// Fact landmarks and the landmark-count heuristic of LAMA (Richter and Westphal 2010), for the
+// complete search (btforge/planner/search/search.hpp). A landmark is a literal every plan makes true at some
+// point (the goal literals, and what every possible first achiever of a landmark needs).
+// They are found by backchaining (Hoffmann, Porteous and Sebastia 2004): for landmark L, the
+// possible first achievers are the achievers of L applicable in the delete relaxation from init
+// without any action that adds L; a precondition they all share is a landmark P, ordered
+// greedy-necessarily before L (P holds whenever L is first made true).
+//
+// The count is path-dependent: a state carries the set of accepted landmarks, those reached on
+// the way to it (true in a state whose predecessor had accepted all their parents). Its value is
+// the landmarks not accepted plus the accepted ones required again (false now, and a goal or a
+// greedy-necessary parent of one not yet accepted). Not admissible; states are packed bit words,
+// one bit per ground literal (btforge/planner/search/search.hpp's layout).
+#include <cstdint>
+#include <vector>
+
+#include "btforge/model/grounding.hpp"
+
+namespace btforge::planner {
+
+class LandmarkGraph {
+ public:
+  // `usable`: actions the relaxation may use (empty: all). `init`: packed state.
+  LandmarkGraph(const model::Grounded& g, const std::vector<model::LiteralId>& goal, const std::uint64_t* init,
+                const std::vector<char>& usable = {});
+
+  std::size_t size() const { return facts_.size(); }
+  model::LiteralId fact(std::size_t i) const { return facts_[i]; }
+  // Landmarks that must hold when landmark i is first made true (indices).
+  const std::vector<std::int32_t>& parents(std::size_t i) const { return parents_[i]; }
+  bool is_goal(std::size_t i) const { return goal_[i] != 0; }
+  // The index of the landmark on literal l, -1 when l is none.
+  std::int32_t index_of(model::LiteralId l) const { return index_[static_cast<std::size_t>(l)]; }
+
+  // 64-bit words of an accepted set.
+  std::size_t words() const { return (facts_.size() + 63) / 64; }
+  // The accepted set of the initial state: the landmarks true in it without parents.
+  void initial(const std::uint64_t* state, std::uint64_t* accepted) const;
+  // The accepted set of `state`, reached from a state whose accepted set is `from`.
+  void progress(const std::uint64_t* from, const std::uint64_t* state, std::uint64_t* accepted) const;
+  // LAMA's landmark count of `state` with accepted set `accepted`: each landmark counts 1, or
+  // with use_action_costs the least cost + 1 of its achievers (LAMA's landmark sum, plusone).
+  void use_action_costs(bool on) { costed_ = on; }
+  int count(const std::uint64_t* accepted, const std::uint64_t* state) const;
+  // The actions among `applicable` that make true a landmark that is needed next: not accepted
+  // with every parent accepted, or accepted and required again.
+  void preferred(const std::uint64_t* accepted, const std::uint64_t* state,
+                 const std::vector<model::ActionId>& applicable, std::vector<model::ActionId>& out) const;
+
+ private:
+  bool required_again(std::size_t i, const std::uint64_t* accepted, const std::uint64_t* state) const;
+  bool wanted(std::size_t i, const std::uint64_t* accepted, const std::uint64_t* state) const;
+
+  const model::Grounded& g_;
+  std::vector<model::LiteralId> facts_;
+  std::vector<std::vector<std::int32_t>> parents_, children_;
+  std::vector<std::uint8_t> goal_;
+  std::vector<std::int32_t> index_;  // literal -> landmark, -1
+  std::vector<int> weight_;          // landmark -> least cost + 1 of its usable achievers
+  bool costed_ = false;
+};
+
+}  // namespace btforge::planner

@@ -1,0 +1,252 @@
+#include "btforge/planner/heuristics/relaxed.hpp"
+
+#include <algorithm>
+#include <functional>
+
+namespace btforge::planner {
+
+namespace {
+bool bit(const std::uint64_t* s, model::LiteralId l) {
+  return (s[static_cast<std::size_t>(l) >> 6] >> (static_cast<std::size_t>(l) & 63)) & 1U;
+}
+// Sums of action costs (IPC costs reach 10^5 and more) stop short of kInfinite, which means a
+// dead end.
+int saturated_add(int a, int b) {
+  constexpr int kCap = RelaxedHeuristic::kInfinite - 1;
+  return a >= kCap - b ? kCap : a + b;
+}
+}  // namespace
+
+void RelaxedHeuristic::use_action_costs(bool on) {
+  costed_ = on;
+  if (!on || !step_cost_.empty()) return;
+  step_cost_.resize(actions_.size());
+  for (std::size_t k = 0; k < actions_.size(); ++k) {
+    const int c = g_.actions[static_cast<std::size_t>(actions_[k])].cost;
+    step_cost_[k] = std::clamp(c, 0, kInfinite / 2) + 1;
+  }
+}
+
+RelaxedHeuristic::RelaxedHeuristic(const model::Grounded& grounded, std::vector<model::LiteralId> goal,
+                                   const std::vector<char>& usable)
+    : g_(grounded), goal_(std::move(goal)) {
+  std::sort(goal_.begin(), goal_.end());
+  goal_.erase(std::unique(goal_.begin(), goal_.end()), goal_.end());
+  const std::size_t n = g_.literal_count();
+  needed_by_.resize(n);
+  for (std::size_t a = 0; a < g_.action_count(); ++a) {
+    if (!usable.empty() && !usable[a]) continue;
+    const auto k = static_cast<std::int32_t>(actions_.size());
+    actions_.push_back(static_cast<model::ActionId>(a));
+    if (g_.actions[a].pre.empty()) no_pre_.push_back(k);
+    for (model::LiteralId p : g_.actions[a].pre) needed_by_[static_cast<std::size_t>(p)].push_back(k);
+  }
+  adders_.resize(n);
+  for (std::size_t k = 0; k < actions_.size(); ++k)
+    for (model::LiteralId q : g_.actions[static_cast<std::size_t>(actions_[k])].add)
+      adders_[static_cast<std::size_t>(q)].push_back(static_cast<std::int32_t>(k));
+  lit_cost_.assign(n, kInfinite);
+  supporter_.assign(n, -1);
+  goal_mark_.assign(n, 0);
+  plan_mark_.assign(actions_.size(), 0);
+  act_cost_.assign(actions_.size(), 0);
+  unsat_.assign(actions_.size(), 0);
+  for (model::LiteralId l : goal_) goal_mark_[static_cast<std::size_t>(l)] = 1;
+}
+
+int RelaxedHeuristic::explore(const std::uint64_t* state, bool use_max) {
+  std::fill(lit_cost_.begin(), lit_cost_.end(), kInfinite);
+  std::fill(supporter_.begin(), supporter_.end(), -1);
+  for (std::size_t k = 0; k < actions_.size(); ++k) {
+    unsat_[k] = static_cast<int>(g_.actions[static_cast<std::size_t>(actions_[k])].pre.size());
+    act_cost_[k] = 0;
+  }
+  heap_.clear();
+  // Heap steps cost about log2 of its size; the resets below are cheap sweeps.
+  const auto log2_size = [&] { return static_cast<std::uint64_t>(64 - __builtin_clzll(heap_.size() | 1)); };
+  work_ += (actions_.size() + g_.literal_count()) / 4;
+  const auto push = [&](model::LiteralId l, int c, std::int32_t by) {
+    ++work_;
+    if (c >= lit_cost_[static_cast<std::size_t>(l)]) return;
+    lit_cost_[static_cast<std::size_t>(l)] = c;
+    supporter_[static_cast<std::size_t>(l)] = by;
+    work_ += log2_size();
+    heap_.emplace_back(c, l);
+    std::push_heap(heap_.begin(), heap_.end(), std::greater<>());
+  };
+  const auto fire = [&](std::int32_t k) {
+    const int c = use_max
+                      ? act_cost_[static_cast<std::size_t>(k)] + 1
+                      : saturated_add(act_cost_[static_cast<std::size_t>(k)], step_cost(static_cast<std::size_t>(k)));
+    for (model::LiteralId q : g_.actions[static_cast<std::size_t>(actions_[static_cast<std::size_t>(k)])].add)
+      push(q, c, k);
+  };
+  for (std::size_t l = 0; l < g_.literal_count(); ++l)
+    if (bit(state, static_cast<model::LiteralId>(l))) push(static_cast<model::LiteralId>(l), 0, -1);
+  for (std::int32_t k : no_pre_) fire(k);
+  std::size_t goals_left = 0;
+  for (model::LiteralId l : goal_) goals_left += goal_mark_[static_cast<std::size_t>(l)] == 1 ? 1 : 0;
+  // Settled goal literals are marked 2 until the end (a goal listed twice counts once).
+  while (!heap_.empty() && goals_left > 0) {
+    work_ += 2 * log2_size();  // a pop sifts down: about twice a push's comparisons
+    std::pop_heap(heap_.begin(), heap_.end(), std::greater<>());
+    const auto [c, l] = heap_.back();
+    heap_.pop_back();
+    if (c > lit_cost_[static_cast<std::size_t>(l)]) continue;  // stale entry
+    if (goal_mark_[static_cast<std::size_t>(l)] == 1) {
+      goal_mark_[static_cast<std::size_t>(l)] = 2;
+      --goals_left;
+    }
+    work_ += needed_by_[static_cast<std::size_t>(l)].size();
+    for (std::int32_t k : needed_by_[static_cast<std::size_t>(l)]) {
+      int& ac = act_cost_[static_cast<std::size_t>(k)];
+      ac = use_max ? std::max(ac, c) : saturated_add(ac, c);
+      if (--unsat_[static_cast<std::size_t>(k)] == 0) fire(k);
+    }
+  }
+  int total = 0;
+  for (model::LiteralId l : goal_) {
+    auto& m = goal_mark_[static_cast<std::size_t>(l)];
+    if (m == 2) m = 1;
+    const int c = lit_cost_[static_cast<std::size_t>(l)];
+    if (c == kInfinite) total = kInfinite;
+    if (total == kInfinite) continue;
+    total = use_max ? std::max(total, c) : saturated_add(total, c);
+  }
+  return total;
+}
+
+int RelaxedHeuristic::hmax(const std::uint64_t* state) { return explore(state, true); }
+
+int RelaxedHeuristic::ff(const std::uint64_t* state, std::vector<model::ActionId>* helpful) {
+  if (helpful) helpful->clear();
+  if (explore(state, false) == kInfinite) return kInfinite;
+  // Relaxed plan: the best supporters of the goal literals, backwards through their
+  // preconditions; each action counted once.
+  std::fill(plan_mark_.begin(), plan_mark_.end(), 0);
+  work_ += plan_mark_.size() / 4;
+  stack_.assign(goal_.begin(), goal_.end());
+  int h = 0;
+  plan_actions_ = 0;
+  while (!stack_.empty()) {
+    const model::LiteralId l = stack_.back();
+    stack_.pop_back();
+    const std::int32_t k = supporter_[static_cast<std::size_t>(l)];
+    if (k < 0 || plan_mark_[static_cast<std::size_t>(k)]) continue;  // holds now, or counted
+    plan_mark_[static_cast<std::size_t>(k)] = 1;
+    h = saturated_add(h, step_cost(static_cast<std::size_t>(k)));
+    ++plan_actions_;
+    const auto& a = g_.actions[static_cast<std::size_t>(actions_[static_cast<std::size_t>(k)])];
+    bool applicable = true;
+    for (model::LiteralId p : a.pre) {
+      if (supporter_[static_cast<std::size_t>(p)] >= 0) applicable = false;
+      stack_.push_back(p);
+    }
+    if (helpful && applicable) helpful->push_back(actions_[static_cast<std::size_t>(k)]);
+  }
+  return h;
+}
+
+int RelaxedHeuristic::lmcut(const std::uint64_t* state, std::uint64_t max_work) {
+  const std::size_t n = g_.literal_count(), m = actions_.size();
+  const auto kInit = static_cast<std::int32_t>(n);  // kInit: the state's facts and empty preconditions
+  std::vector<int> cost(m, 1), hm(n + 1), pre_max(m);
+  std::vector<std::int32_t> pcf(m);  // precondition choice: the costliest precondition (h_max)
+  std::vector<std::uint8_t> zone(n, 0), seen(n + 1, 0);
+  std::vector<std::int32_t> goal_pcf(1), todo, cut;
+  std::vector<std::vector<std::int32_t>> by_pcf(n + 1);
+  std::uint64_t work = 0;
+  int total = 0;
+  for (;;) {
+    // h_max with the current costs, remembering each action's costliest precondition.
+    std::fill(hm.begin(), hm.end(), kInfinite);
+    hm[static_cast<std::size_t>(kInit)] = 0;
+    for (std::size_t k = 0; k < m; ++k) {
+      unsat_[k] = static_cast<int>(g_.actions[static_cast<std::size_t>(actions_[k])].pre.size());
+      pre_max[k] = 0;
+      pcf[k] = kInit;
+    }
+    heap_.clear();
+    const auto push = [&](model::LiteralId l, int c) {
+      if (c >= hm[static_cast<std::size_t>(l)]) return;
+      hm[static_cast<std::size_t>(l)] = c;
+      heap_.emplace_back(c, l);
+      std::push_heap(heap_.begin(), heap_.end(), std::greater<>());
+    };
+    const auto fire = [&](std::size_t k) {
+      for (model::LiteralId q : g_.actions[static_cast<std::size_t>(actions_[k])].add) push(q, pre_max[k] + cost[k]);
+    };
+    for (std::size_t l = 0; l < n; ++l)
+      if (bit(state, static_cast<model::LiteralId>(l))) push(static_cast<model::LiteralId>(l), 0);
+    for (std::int32_t k : no_pre_) fire(static_cast<std::size_t>(k));
+    while (!heap_.empty()) {
+      std::pop_heap(heap_.begin(), heap_.end(), std::greater<>());
+      const auto [c, l] = heap_.back();
+      heap_.pop_back();
+      if (c > hm[static_cast<std::size_t>(l)]) continue;
+      for (std::int32_t k : needed_by_[static_cast<std::size_t>(l)]) {
+        const auto ks = static_cast<std::size_t>(k);
+        if (c >= pre_max[ks]) pre_max[ks] = c, pcf[ks] = l;
+        if (--unsat_[ks] == 0) fire(ks);
+      }
+    }
+    work += m + n;
+    int goal_cost = 0;
+    goal_pcf[0] = kInit;
+    for (model::LiteralId l : goal_) {
+      const int c = hm[static_cast<std::size_t>(l)];
+      if (c == kInfinite) return kInfinite;
+      if (c >= goal_cost) goal_cost = c, goal_pcf[0] = l;
+    }
+    if (goal_cost == 0) return total;
+    if (work > max_work) return -1;
+    // The goal zone: facts from which a zero-cost path of the justification graph reaches the goal.
+    std::fill(zone.begin(), zone.end(), 0);
+    todo.assign(1, goal_pcf[0]);
+    zone[static_cast<std::size_t>(goal_pcf[0])] = 1;
+    while (!todo.empty()) {
+      const auto q = static_cast<std::size_t>(todo.back());
+      todo.pop_back();
+      for (std::int32_t k : adders_[q]) {
+        const auto ks = static_cast<std::size_t>(k);
+        if (unsat_[ks] != 0 || cost[ks] != 0 || pcf[ks] == kInit) continue;
+        const auto p = static_cast<std::size_t>(pcf[ks]);
+        if (!zone[p]) zone[p] = 1, todo.push_back(pcf[ks]);
+      }
+    }
+    // Forward from the state without entering the zone; actions crossing into it are the cut.
+    for (auto& v : by_pcf) v.clear();
+    for (std::size_t k = 0; k < m; ++k)
+      if (unsat_[k] == 0) by_pcf[static_cast<std::size_t>(pcf[k])].push_back(static_cast<std::int32_t>(k));
+    std::fill(seen.begin(), seen.end(), 0);
+    todo.assign(1, kInit);
+    seen[static_cast<std::size_t>(kInit)] = 1;
+    for (std::size_t l = 0; l < n; ++l)
+      if (bit(state, static_cast<model::LiteralId>(l))) seen[l] = 1, todo.push_back(static_cast<std::int32_t>(l));
+    cut.clear();
+    while (!todo.empty()) {
+      const auto f = static_cast<std::size_t>(todo.back());
+      todo.pop_back();
+      for (std::int32_t k : by_pcf[f]) {
+        bool crosses = false;
+        for (model::LiteralId q : g_.actions[static_cast<std::size_t>(actions_[static_cast<std::size_t>(k)])].add) {
+          const auto qs = static_cast<std::size_t>(q);
+          if (zone[qs])
+            crosses = true;
+          else if (!seen[qs])
+            seen[qs] = 1, todo.push_back(q);
+        }
+        if (crosses) cut.push_back(k);
+      }
+    }
+    std::sort(cut.begin(), cut.end());
+    cut.erase(std::unique(cut.begin(), cut.end()), cut.end());
+    int least = kInfinite;
+    for (std::int32_t k : cut) least = std::min(least, cost[static_cast<std::size_t>(k)]);
+    if (cut.empty() || least <= 0) return total;  // cannot happen with h_max > 0; stay admissible
+    total += least;
+    for (std::int32_t k : cut) cost[static_cast<std::size_t>(k)] -= least;
+  }
+}
+
+}  // namespace btforge::planner

@@ -1,0 +1,72 @@
+#pragma once
+// Delete-relaxation heuristics for the complete search (btforge/planner/search/search): h_add with an FF-style
+// relaxed plan (Hoffmann and Nebel 2001) and its helpful actions, and the admissible h_max
+// (Bonet and Geffner 2001). Unit action costs, or for FF each action's cost + 1
+// (use_action_costs: LAMA's plusone, so zero-cost actions still count). States are packed bit words, one bit per ground
+// literal (btforge/planner/search/search.hpp's PackedState layout).
+#include <cstdint>
+#include <limits>
+#include <vector>
+
+#include "btforge/model/grounding.hpp"
+
+namespace btforge::planner {
+
+class RelaxedHeuristic {
+ public:
+  static constexpr int kInfinite = std::numeric_limits<int>::max();
+
+  // `usable`: actions the relaxation may use (empty: all); `goal` the literals to reach.
+  RelaxedHeuristic(const model::Grounded& grounded, std::vector<model::LiteralId> goal,
+                   const std::vector<char>& usable = {});
+
+  // The number of distinct actions in a relaxed plan extracted from h_add's best supporters;
+  // kInfinite when some goal literal is unreachable even ignoring deletes (a proved dead end).
+  // When `helpful` is given, fills it with the relaxed plan's actions applicable in `state`.
+  int ff(const std::uint64_t* state, std::vector<model::ActionId>* helpful = nullptr);
+  // With `on` (and a task with costs), h_add and ff weigh each action by its cost + 1, so the
+  // relaxed plan and its helpful actions favour cheap actions; ff is then the relaxed plan's
+  // cost, saturated below kInfinite. hmax and lmcut stay in steps (admissible on length).
+  void use_action_costs(bool on);
+  // The number of actions in the relaxed plan of the last ff call (its value without costs).
+  int plan_actions() const { return plan_actions_; }
+  // The cost of the most expensive goal literal with max-propagation: never more than the
+  // length of the shortest plan (admissible), kInfinite on a proved dead end.
+  int hmax(const std::uint64_t* state);
+  // LM-cut (Helmert and Domshlak 2009): admissible and at least h_max, usually much closer to
+  // the optimum. Each round finds a cut of the justification graph of h_max and lowers its
+  // actions' costs; `max_work` bounds the action visits of all rounds together: -1 when the
+  // bound was hit (no value), kInfinite on a proved dead end.
+  int lmcut(const std::uint64_t* state, std::uint64_t max_work = 50'000'000);
+  // The work of every ff and hmax call so far: per exploration, a quarter of its actions and
+  // literals (the arrays it sweeps), the precondition edges it visits, the literal costs it
+  // offers, and log2 of the heap's size per push (twice per pop); per relaxed plan, a quarter of
+  // its actions again. Deterministic, and about
+  // proportional to the time they took: the quality passes' budget counts it
+  // (btforge/planner/solve.hpp).
+  std::uint64_t work() const { return work_; }
+
+ private:
+  // Dijkstra over literals; `use_max` picks max over preconditions instead of sum. Returns the
+  // goal cost (sum or max), kInfinite when a goal literal is not reached.
+  int explore(const std::uint64_t* state, bool use_max);
+  int step_cost(std::size_t k) const { return costed_ ? step_cost_[k] : 1; }
+
+  const model::Grounded& g_;
+  std::vector<model::LiteralId> goal_;
+  std::vector<model::ActionId> actions_;              // the usable ones
+  std::vector<std::vector<std::int32_t>> needed_by_;  // literal -> indices into actions_
+  std::vector<std::int32_t> no_pre_;                  // actions_ indices without preconditions
+  std::vector<int> lit_cost_, act_cost_, unsat_;
+  std::vector<std::int32_t> supporter_;  // literal -> actions_ index, -1
+  std::vector<std::uint8_t> goal_mark_, plan_mark_;
+  std::vector<std::pair<int, model::LiteralId>> heap_;
+  std::vector<std::vector<std::int32_t>> adders_;  // literal -> indices into actions_
+  std::vector<model::LiteralId> stack_;
+  std::uint64_t work_ = 0;
+  std::vector<int> step_cost_;  // actions_ index -> cost + 1, when costed_
+  bool costed_ = false;
+  int plan_actions_ = 0;
+};
+
+}  // namespace btforge::planner

@@ -1,0 +1,571 @@
+#include "btforge/planner/pabt/expansion.hpp"
+
+#include <algorithm>
+
+namespace btforge::planner {
+namespace {
+
+using bt::Node;
+using bt::NodeKind;
+using bt::Tree;
+
+bool is_sequence(NodeKind k) { return k == NodeKind::Sequence || k == NodeKind::SequenceMemory; }
+bool is_fallback(NodeKind k) { return k == NodeKind::Fallback || k == NodeKind::FallbackMemory; }
+
+bool adds(const model::Grounded& g, bt::LeafId action, model::LiteralId l) {
+  const auto& add = g.actions[static_cast<std::size_t>(action)].add;
+  return std::find(add.begin(), add.end(), l) != add.end();
+}
+
+}  // namespace
+
+model::LiteralId guarded_literal(const Tree& t, const model::Grounded& g, std::int32_t i) {
+  const auto& n = t.nodes();
+  if (n[i].kind == NodeKind::Condition) return n[i].leaf;
+  if (!is_fallback(n[i].kind) || n[i].size < 3 || n[i + 1].kind != NodeKind::Condition) return -1;
+  const model::LiteralId c = n[i + 1].leaf;
+  const std::int32_t end = i + n[i].size;
+  for (std::int32_t a = i + 2; a < end; a += n[a].size) {
+    if (n[a].kind == NodeKind::Action) {
+      if (!adds(g, n[a].leaf, c)) return -1;
+      continue;
+    }
+    if (!is_sequence(n[a].kind)) return -1;
+    std::int32_t last = a + 1;
+    for (std::int32_t k = a + 1; k < a + n[a].size; k += n[k].size) last = k;
+    if (n[last].kind != NodeKind::Action || !adds(g, n[last].leaf, c)) return -1;
+  }
+  return c;
+}
+
+// ---------------------------------------------------------------------------------------------
+PlanTree PlanTree::adopt(Tree tree) {
+  PlanTree t;
+  t.expanded.assign(tree.size(), 0);
+  const auto& n = tree.nodes();
+  // In a Fallback every condition but the last child is a check that a later child stands in
+  // for: the PPA's own condition, a guarded requirement's guards.
+  for (std::size_t i = 0; i < n.size(); ++i) {
+    if (!is_fallback(n[i].kind) || n[i].size < 3) continue;
+    const auto end = static_cast<std::int32_t>(i) + n[i].size;
+    for (std::int32_t c = static_cast<std::int32_t>(i) + 1; c + n[static_cast<std::size_t>(c)].size < end;
+         c += n[static_cast<std::size_t>(c)].size)
+      if (n[static_cast<std::size_t>(c)].kind == NodeKind::Condition) t.expanded[static_cast<std::size_t>(c)] = 1;
+  }
+  t.tree = std::move(tree);
+  return t;
+}
+
+void PlanTree::replace(std::int32_t i, const Tree& sub, const std::vector<std::uint8_t>& flags) {
+  const std::int32_t old = tree[static_cast<std::size_t>(i)].size;
+  tree.replace_subtree(i, sub);
+  expanded.erase(expanded.begin() + i, expanded.begin() + i + old);
+  expanded.insert(expanded.begin() + i, flags.begin(), flags.end());
+}
+
+std::int32_t PlanTree::child_at(std::int32_t i, std::int32_t position) const {
+  std::int32_t at = i + 1;
+  for (std::int32_t c = 0; c < position; ++c) at += tree[static_cast<std::size_t>(at)].size;
+  return at;
+}
+
+void PlanTree::insert_child(std::int32_t parent, std::int32_t position, const Tree& sub,
+                            const std::vector<std::uint8_t>& flags) {
+  const std::int32_t at = child_at(parent, position);
+  tree.insert_child(parent, position, sub);
+  expanded.insert(expanded.begin() + at, flags.begin(), flags.end());
+}
+
+void PlanTree::erase(std::int32_t i) {
+  const std::int32_t size = tree[static_cast<std::size_t>(i)].size;
+  tree.erase_subtree(i);
+  expanded.erase(expanded.begin() + i, expanded.begin() + i + size);
+}
+
+// ---------------------------------------------------------------------------------------------
+Expander::Expander(const Analysis& analysis, Statistics& stats)
+    : analysis_(analysis), g_(analysis.grounded()), stats_(stats) {
+  const std::size_t n = g_.literal_count();
+  pos_mark_.assign(n, 0);
+  soft_mark_.assign(n, 0);
+  guard_stamp_.assign(n, 0);
+  guard_value_.assign(n, 0);
+  neg_mark_.assign(n, 0);
+  group_mark_.assign(analysis.mutexes().group_count(), 0);
+  group_owner_.assign(analysis.mutexes().group_count(), -1);
+  bucket_.resize(n);
+}
+
+std::string Expander::dead_reason(model::LiteralId l) const {
+  auto it = dead_.find(l);
+  return it == dead_.end() ? std::string() : it->second;
+}
+
+void Expander::compute_context(const Tree& t, std::int32_t node) {
+  ++stamp_;
+  path_.clear();
+  path_pos_.clear();
+  positive_.clear();
+  negative_.clear();
+  const auto& n = t.nodes();
+  const Mutexes& m = analysis_.mutexes();
+  std::int32_t p = 0;
+  while (p != node) {
+    const NodeKind kind = n[p].kind;
+    std::int32_t c = p + 1, pos = 0;
+    while (!(c <= node && node < c + n[c].size)) {
+      const model::LiteralId l = guarded_literal(t, g_, c);
+      if (l >= 0 && is_sequence(kind)) {
+        positive_.push_back(Protected{l, p, pos, c, static_cast<std::int32_t>(path_.size())});
+        pos_mark_[static_cast<std::size_t>(l)] = stamp_;
+        for (const std::int32_t* grp = m.groups_begin(l); grp != m.groups_end(l); ++grp) {
+          group_mark_[static_cast<std::size_t>(*grp)] = stamp_;
+          group_owner_[static_cast<std::size_t>(*grp)] = l;
+        }
+      } else if (l < 0 && is_sequence(kind) && is_fallback(n[c].kind)) {
+        // A guarded requirement (Fallback(L1, ..., Lj, l), see increase_priority): l holds here
+        // unless a guard does, so undoing l counts as a conflict (ordered last), softly.
+        std::int32_t last = c + 1;
+        bool conditions = true;
+        for (std::int32_t k = c + 1; k < c + n[c].size; k += n[k].size) {
+          last = k;
+          if (k + n[k].size < c + n[c].size) conditions = conditions && n[k].kind == NodeKind::Condition;
+        }
+        const model::LiteralId req = conditions && last != c + 1 ? guarded_literal(t, g_, last) : -1;
+        if (req >= 0) soft_mark_[static_cast<std::size_t>(req)] = stamp_;
+      } else if (l >= 0 && is_fallback(kind)) {
+        negative_.push_back(l);
+        neg_mark_[static_cast<std::size_t>(l)] = stamp_;
+      }
+      c += n[c].size;
+      ++pos;
+    }
+    path_.push_back(p);
+    path_pos_.push_back(pos);
+    p = c;
+  }
+  if (n[node].kind != NodeKind::Condition) return;
+  const model::LiteralId self = n[node].leaf;
+  negative_.push_back(self);
+  neg_mark_[static_cast<std::size_t>(self)] = stamp_;
+}
+
+bool Expander::resolve_conflict(PlanTree& t, std::int32_t action_node, model::LiteralId undone) {
+  if (action_node < 0 || static_cast<std::size_t>(action_node) >= t.tree.size() ||
+      t.tree[static_cast<std::size_t>(action_node)].kind != NodeKind::Action)
+    return false;
+  compute_context(t.tree, action_node);
+  if (pos_mark_[static_cast<std::size_t>(undone)] != stamp_) return false;
+  return increase_priority(t, action_node, {undone});
+}
+
+bool Expander::blocked_by(model::LiteralId p, model::LiteralId* by) const {
+  const Mutexes& m = analysis_.mutexes();
+  for (const std::int32_t* grp = m.groups_begin(p); grp != m.groups_end(p); ++grp) {
+    const auto gi = static_cast<std::size_t>(*grp);
+    if (group_mark_[gi] == stamp_ && group_owner_[gi] != p) {
+      *by = group_owner_[gi];
+      return true;
+    }
+  }
+  return false;
+}
+
+// No achiever of p can apply here: p is a guard, checked but never expanded usefully.
+bool Expander::is_guard(model::LiteralId p) const {
+  const auto i = static_cast<std::size_t>(p);
+  if (guard_stamp_[i] == stamp_) return guard_value_[i] != 0;
+  guard_stamp_[i] = stamp_;
+  guard_value_[i] = guard_uncached(p) ? 1 : 0;
+  return guard_value_[i] != 0;
+}
+
+bool Expander::guard_uncached(model::LiteralId p) const {
+  for (model::ActionId b : g_.achievers[static_cast<std::size_t>(p)]) {
+    if (!analysis_.usable(b)) continue;
+    bool ok = true;
+    for (model::LiteralId q : g_.actions[static_cast<std::size_t>(b)].pre)
+      if (neg_mark_[static_cast<std::size_t>(q)] == stamp_) {
+        ok = false;
+        break;
+      }
+    if (ok) return false;
+  }
+  return true;
+}
+
+void Expander::collapse(PlanTree& t, std::int32_t i) {
+  if (bt::is_leaf(t.tree[static_cast<std::size_t>(i)].kind)) {
+    if (t.tree[static_cast<std::size_t>(i)].kind == NodeKind::Condition) t.expanded[static_cast<std::size_t>(i)] = 0;
+    return;
+  }
+  const model::LiteralId l = guarded_literal(t.tree, g_, i);
+  if (l < 0) return;
+  t.replace(i, Tree::make_leaf(Node::condition(l)), {0});
+}
+
+ExpandOutcome Expander::expand(PlanTree& t, std::int32_t node, const std::function<bool(model::LiteralId)>& holds,
+                               std::size_t max_nodes) {
+  return expand_impl(t, node, holds, max_nodes, -1);
+}
+
+ExpandOutcome Expander::extend(PlanTree& t, std::int32_t fallback, const std::function<bool(model::LiteralId)>& holds,
+                               std::size_t max_nodes) {
+  const auto& n = t.tree.nodes();
+  if (fallback < 0 || static_cast<std::size_t>(fallback) + 1 >= n.size() ||
+      !is_fallback(n[static_cast<std::size_t>(fallback)].kind) ||
+      n[static_cast<std::size_t>(fallback) + 1].kind != NodeKind::Condition ||
+      t.expanded[static_cast<std::size_t>(fallback) + 1] > 1)
+    return ExpandOutcome::Dead;
+  const ExpandOutcome out = expand_impl(t, fallback + 1, holds, max_nodes, fallback);
+  if (out == ExpandOutcome::Dead) t.expanded[static_cast<std::size_t>(fallback) + 1] = 2;  // do not try again
+  return out;
+}
+
+ExpandOutcome Expander::expand_impl(PlanTree& t, std::int32_t node, const std::function<bool(model::LiteralId)>& holds,
+                                    std::size_t max_nodes, std::int32_t extend) {
+  const model::LiteralId c = t.tree[static_cast<std::size_t>(node)].leaf;
+  compute_context(t.tree, node);
+  alts_.clear();
+  std::size_t unusable = 0, cyclic = 0, blocked = 0;
+  model::LiteralId cycle_pre = -1, block_pre = -1, blocker = -1;
+  std::vector<model::LiteralId> triggers;
+  struct BlockedBy {
+    model::ActionId action;
+    model::LiteralId pre, by;
+  };
+  std::vector<BlockedBy> blocked_candidates;
+  // Could it apply from here without changing what the tree has done: every precondition that
+  // cannot be achieved here (a guard) holds now.
+  const auto viable_now = [&](const model::GroundAction& act, model::LiteralId except) {
+    for (model::LiteralId p : act.pre)
+      if (p != except && pos_mark_[static_cast<std::size_t>(p)] != stamp_ && !holds(p) && is_guard(p)) return false;
+    return true;
+  };
+  const auto& all = g_.achievers[static_cast<std::size_t>(c)];
+  const auto& candidates = analysis_.candidate_achievers(c);
+  std::size_t statically_dominated = 0;
+  for (model::ActionId a : all) statically_dominated += analysis_.usable(a) ? 1 : 0;
+  unusable = all.size() - statically_dominated;
+  statically_dominated -= candidates.size();
+  for (model::ActionId a : candidates) {
+    const auto& act = g_.actions[static_cast<std::size_t>(a)];
+    bool skip = false;
+    for (model::LiteralId p : act.pre)
+      if (neg_mark_[static_cast<std::size_t>(p)] == stamp_) {
+        ++cyclic;
+        cycle_pre = p;
+        skip = true;
+        break;
+      }
+    if (skip) continue;
+    for (model::LiteralId p : act.pre) {
+      model::LiteralId by = -1;
+      if (pos_mark_[static_cast<std::size_t>(p)] != stamp_ && blocked_by(p, &by)) {
+        ++blocked;
+        block_pre = p;
+        blocker = by;
+        skip = true;
+        // A literal that the tree achieves blocks it (a goal, a fallback's literal, or a sibling
+        // precondition that can be achieved): a candidate for a priority increase. A guard does
+        // not: it is how things are (on(x,s) for pick(x,s)), not something the tree did.
+        for (const Protected& pr : positive_) {
+          if (pr.literal != by) continue;
+          const bool goal = pr.level == 0;
+          const bool achieved = !bt::is_leaf(t.tree[static_cast<std::size_t>(pr.child)].kind);
+          const bool sibling = pr.level + 1 == static_cast<std::int32_t>(path_.size()) && !is_guard(by);
+          if (goal || achieved || sibling) blocked_candidates.push_back({a, p, by});
+        }
+        break;
+      }
+    }
+    if (skip) continue;
+    model::LiteralId conflict = -1;
+    for (model::LiteralId d : act.del)
+      if ((pos_mark_[static_cast<std::size_t>(d)] == stamp_ || soft_mark_[static_cast<std::size_t>(d)] == stamp_) &&
+          std::find(act.add.begin(), act.add.end(), d) == act.add.end()) {
+        conflict = d;
+        break;
+      }
+    std::int32_t unmet = 0;
+    for (model::LiteralId p : act.pre)
+      if (pos_mark_[static_cast<std::size_t>(p)] != stamp_ && !holds(p)) ++unmet;
+    std::int32_t harm = 0;
+    for (model::LiteralId d : act.del) harm += analysis_.goal_relevant(d) ? 1 : 0;
+    alts_.push_back(Alternative{a, conflict, unmet, harm, static_cast<std::int32_t>(act.pre.size())});
+  }
+  std::sort(alts_.begin(), alts_.end(), [](const Alternative& x, const Alternative& y) {
+    if ((x.conflict >= 0) != (y.conflict >= 0)) return x.conflict < 0;
+    if (x.unmet != y.unmet) return x.unmet < y.unmet;
+    if (x.harm != y.harm) return x.harm < y.harm;
+    if (x.pre != y.pre) return x.pre < y.pre;
+    return x.action < y.action;
+  });
+
+  // Dominance: a kept alternative whose (not already guaranteed) preconditions are a subset of
+  // a later one's always runs first, so the later one's action can never start.
+  std::vector<Alternative> kept;
+  bool always = false;  // a kept alternative needs nothing beyond the context
+  std::size_t dominated = 0;
+  touched_.clear();
+  auto effective = [&](model::ActionId a, std::vector<model::LiteralId>& out) {
+    out.clear();
+    for (model::LiteralId p : g_.actions[static_cast<std::size_t>(a)].pre)
+      if (pos_mark_[static_cast<std::size_t>(p)] != stamp_) out.push_back(p);
+    std::sort(out.begin(), out.end());
+  };
+  std::vector<model::LiteralId> eb, ea;
+  for (const Alternative& alt : alts_) {
+    if (always) {
+      ++dominated;
+      continue;
+    }
+    effective(alt.action, eb);
+    bool dom = false;
+    for (model::LiteralId p : eb) {
+      for (std::int32_t k : bucket_[static_cast<std::size_t>(p)]) {
+        effective(kept[static_cast<std::size_t>(k)].action, ea);
+        if (std::includes(eb.begin(), eb.end(), ea.begin(), ea.end())) {
+          dom = true;
+          break;
+        }
+      }
+      if (dom) break;
+    }
+    if (dom) {
+      ++dominated;
+      continue;
+    }
+    if (eb.empty()) {
+      always = true;
+    } else {
+      auto& b = bucket_[static_cast<std::size_t>(eb.front())];
+      if (b.empty()) touched_.push_back(eb.front());
+      b.push_back(static_cast<std::int32_t>(kept.size()));
+    }
+    kept.push_back(alt);
+  }
+  for (model::LiteralId l : touched_) bucket_[static_cast<std::size_t>(l)].clear();
+  stats_.alternatives_pruned += unusable + cyclic + blocked + dominated + statically_dominated;
+
+  // A conflict when no alternative that undoes nothing could apply now: the tree cannot go on
+  // without undoing what a higher-priority part achieved (or what blocks an alternative).
+  bool any_clean = false;
+  for (const Alternative& x : kept)
+    if (x.conflict < 0 && viable_now(g_.actions[static_cast<std::size_t>(x.action)], -1)) {
+      any_clean = true;
+      break;
+    }
+  if (extend >= 0) {
+    // Keep only achievers the fallback does not have yet.
+    std::vector<bt::LeafId> present;
+    for (std::int32_t k : t.tree.children(extend)) {
+      const std::int32_t act = t.tree[static_cast<std::size_t>(k)].kind == NodeKind::Action ? k
+                               : bt::is_control(t.tree[static_cast<std::size_t>(k)].kind)   ? t.tree.children(k).back()
+                                                                                            : -1;
+      if (act >= 0 && t.tree[static_cast<std::size_t>(act)].kind == NodeKind::Action)
+        present.push_back(t.tree[static_cast<std::size_t>(act)].leaf);
+    }
+    kept.erase(std::remove_if(kept.begin(), kept.end(),
+                              [&](const Alternative& x) {
+                                return std::find(present.begin(), present.end(), x.action) != present.end();
+                              }),
+               kept.end());
+    any_clean = true;  // no priority increase on a tree built elsewhere
+  }
+  if (!any_clean) {
+    for (const BlockedBy& b : blocked_candidates)
+      if (viable_now(g_.actions[static_cast<std::size_t>(b.action)], b.pre)) triggers.push_back(b.by);
+    for (const Alternative& alt : kept) triggers.push_back(alt.conflict);
+    std::sort(triggers.begin(), triggers.end());
+    triggers.erase(std::unique(triggers.begin(), triggers.end()), triggers.end());
+    if (!triggers.empty() && increase_priority(t, node, triggers)) return ExpandOutcome::Moved;
+  }
+  ++stats_.expansions;
+  if (kept.empty()) {
+    const auto& name = [&](model::LiteralId l) -> const std::string& {
+      return g_.literal_names[static_cast<std::size_t>(l)];
+    };
+    std::string why;
+    if (g_.achievers[static_cast<std::size_t>(c)].empty())
+      why = "no action adds it";
+    else if (unusable == g_.achievers[static_cast<std::size_t>(c)].size())
+      why = "no action that adds it can ever apply";
+    else if (blocked > 0)
+      why = "every achiever that could apply there needs " + name(block_pre) + ", which cannot hold while " +
+            name(blocker) + " does (" + analysis_.mutexes().explain(block_pre, blocker, g_) + ")";
+    else if (cycle_pre >= 0)
+      why = "every achiever needs " + name(cycle_pre) + ", which is itself being achieved above it" +
+            (analysis_.cycles().same_cycle(c, cycle_pre)
+                 ? " (an expansion cycle: both lie in one strong component of the literal/achiever graph)"
+                 : " (it does not hold there)");
+    else if (extend >= 0)
+      why = "every achiever that can apply there is already an alternative";
+    else
+      why = "no achiever can apply there";
+    dead_[c] = std::move(why);
+    t.expanded[static_cast<std::size_t>(node)] = 1;
+    return ExpandOutcome::Dead;
+  }
+
+  // Build Fallback(c, Sequence(pre..., a), ...).
+  std::vector<Tree> children;
+  children.reserve(kept.size() + 1);
+  children.push_back(Tree::make_leaf(Node::condition(c)));
+  std::vector<model::LiteralId> pre, guards, rest;
+  for (const Alternative& alt : kept) {
+    guards.clear();
+    rest.clear();
+    for (model::LiteralId p : analysis_.precondition_order(alt.action)) {
+      if (pos_mark_[static_cast<std::size_t>(p)] == stamp_) continue;  // guaranteed here
+      (is_guard(p) ? guards : rest).push_back(p);
+    }
+    if (guards.empty() && rest.empty()) {
+      children.push_back(Tree::make_leaf(Node::action(alt.action)));
+      continue;
+    }
+    std::vector<Tree> seq;
+    for (model::LiteralId p : guards) seq.push_back(Tree::make_leaf(Node::condition(p)));
+    for (model::LiteralId p : rest) seq.push_back(Tree::make_leaf(Node::condition(p)));
+    seq.push_back(Tree::make_leaf(Node::action(alt.action)));
+    children.push_back(Tree::make_control(NodeKind::Sequence, seq));
+  }
+  if (extend >= 0) {
+    std::size_t added = 0;
+    for (std::size_t k = 1; k < children.size(); ++k) added += children[k].size();
+    if (t.tree.size() + added > max_nodes) return ExpandOutcome::TooBig;
+    for (std::size_t k = 1; k < children.size(); ++k)
+      t.insert_child(extend, t.tree.child_count(extend), children[k], std::vector<std::uint8_t>(children[k].size(), 0));
+    return ExpandOutcome::Expanded;
+  }
+  Tree sub = Tree::make_control(NodeKind::Fallback, children);
+  if (t.tree.size() + sub.size() - 1 > max_nodes) return ExpandOutcome::TooBig;
+  std::vector<std::uint8_t> flags(sub.size(), 0);
+  flags[1] = 1;
+  t.replace(node, sub, flags);
+  return ExpandOutcome::Expanded;
+}
+
+// The paper's IncreasePriority, generalised. The branch of q's Sequence that needs to undo the
+// protected literal q (the branch being expanded) gets a higher priority than q, in the first
+// of these forms that is valid:
+//  1. the whole branch moves before q (the paper's move);
+//  2. q moves after the branch (the same priority change, when something between q and the
+//     branch must stay before the branch);
+//  3. a condition l inside the branch is required before q, guarded by the literals above it
+//     on the path: Fallback(L1, ..., Lj, l) -- "unless the branch's goal (or a subgoal on the
+//     way) holds already, l first". For the Sussman anomaly: f( on(a,b) holding(a) clear(a) )
+//     goes before on(b,c), so c leaves a before b is stacked on it. The guard makes the
+//     requirement vacuous once the branch's goal holds, so later goals may break l.
+// Valid: nothing that ends up after the moved part (and before the branch's goal) breaks it or
+// is blocked while it holds (ThreatModel), and no earlier move is undone (decided_). Moves 1
+// and 2 change contexts, so the expansions they touch are collapsed and re-expanded.
+bool Expander::increase_priority(PlanTree& t, std::int32_t node, const std::vector<model::LiteralId>& triggers) {
+  const ThreatModel& threats = analysis_.threats();
+  // Innermost owner first: the smallest change.
+  std::vector<Protected> qs;
+  for (const Protected& pr : positive_)
+    if (std::find(triggers.begin(), triggers.end(), pr.literal) != triggers.end()) qs.push_back(pr);
+  std::sort(qs.begin(), qs.end(), [](const Protected& a, const Protected& b) { return a.level > b.level; });
+  // Two passes: first a move that nothing after it can break even through a precondition
+  // (strict); failing that, one that nothing after it breaks directly. The current order is a
+  // dead end either way, and decided_ keeps a relaxed move from being undone (no oscillation).
+  for (int pass = 0; pass < 2; ++pass)
+    for (const Protected& q : qs) {
+      const std::int32_t s = q.owner;
+      const auto lvl = static_cast<std::size_t>(q.level);
+      const std::int32_t m = path_pos_[lvl];  // position of the branch in the owner
+      std::vector<std::int32_t> kids = t.tree.children(s);
+      std::vector<model::LiteralId> lits;
+      for (std::int32_t k : kids) lits.push_back(guarded_literal(t.tree, g_, k));
+      const model::LiteralId ql = q.literal;
+      const auto fine_after = [&](model::LiteralId h, model::LiteralId l) {  // h achieved after l is held
+        return h < 0 || h == l ||
+               (!threats.breaks(h, l, nullptr, pass == 1) && !threats.blocked_while(h, l) &&
+                decided_.count({h, l}) == 0);
+      };
+      const std::int32_t branch = kids[static_cast<std::size_t>(m)];
+      const model::LiteralId bl = lits[static_cast<std::size_t>(m)];
+      // 1. The whole branch before q.
+      if (bl >= 0) {
+        bool ok = true;
+        for (std::int32_t k = q.position; k < m && ok; ++k) ok = fine_after(lits[static_cast<std::size_t>(k)], bl);
+        if (ok) {
+          for (std::int32_t k = q.position; k < m; ++k)
+            if (lits[static_cast<std::size_t>(k)] >= 0) decided_.insert({bl, lits[static_cast<std::size_t>(k)]});
+          t.erase(branch);
+          t.insert_child(s, q.position, Tree::make_leaf(Node::condition(bl)), {0});
+          for (std::int32_t k = q.position + 1; k <= m; ++k) collapse(t, t.child_at(s, k));
+          ++stats_.conflicts_resolved;
+          return true;
+        }
+        // 2. q after the branch.
+        bool later = true;
+        for (std::int32_t k = q.position + 1; k <= m && later; ++k) {
+          const model::LiteralId h = lits[static_cast<std::size_t>(k)];
+          later = h < 0 || (!threats.breaks(ql, h, nullptr, pass == 1) && !threats.blocked_while(ql, h) &&
+                            decided_.count({ql, h}) == 0);
+        }
+        if (later) {
+          for (std::int32_t k = q.position + 1; k <= m; ++k)
+            if (lits[static_cast<std::size_t>(k)] >= 0) decided_.insert({lits[static_cast<std::size_t>(k)], ql});
+          t.erase(q.child);
+          t.insert_child(s, m, Tree::make_leaf(Node::condition(ql)), {0});
+          for (std::int32_t k = q.position; k < m; ++k) collapse(t, t.child_at(s, k));
+          ++stats_.conflicts_resolved;
+          return true;
+        }
+      }
+      // 3. A guarded requirement from inside the branch, top-down.
+      std::vector<std::int32_t> cands;
+      for (std::size_t k = lvl + 2; k < path_.size(); ++k) cands.push_back(path_[k]);
+      cands.push_back(node);
+      std::vector<model::LiteralId> guards;
+      if (bl >= 0) guards.push_back(bl);
+      for (std::int32_t x : cands) {
+        const model::LiteralId l = guarded_literal(t.tree, g_, x);
+        if (l < 0) continue;
+        if (std::find(guards.begin(), guards.end(), l) != guards.end()) continue;
+        // While the requirement is active (no guard holds) l holds, so whatever is achieved
+        // before the branch's goal -- the literals between q and the branch, and the branch's
+        // own literal -- needs an achiever whose preconditions are compatible with l, or are
+        // guards (holding(x) guards clear(x): holding x ends the requirement).
+        const auto compatible = [&](model::LiteralId h) {
+          if (h < 0) return true;
+          for (model::ActionId a : analysis_.candidate_achievers(h)) {
+            bool fine = true;
+            for (model::LiteralId p : g_.actions[static_cast<std::size_t>(a)].pre)
+              if (analysis_.mutexes().mutex(p, l) && std::find(guards.begin(), guards.end(), p) == guards.end()) {
+                fine = false;
+                break;
+              }
+            if (fine) return true;
+          }
+          return false;
+        };
+        bool ok = !guards.empty() && decided_.count({l, ql}) == 0 && compatible(bl);
+        for (std::int32_t k = q.position; k < m && ok; ++k) {
+          const model::LiteralId h = lits[static_cast<std::size_t>(k)];
+          ok = h < 0 ||
+               (compatible(h) && (pass == 1 || !threats.breaks(h, l, nullptr, true)) && decided_.count({h, l}) == 0);
+        }
+        if (ok) {
+          for (std::int32_t k = q.position; k < m; ++k)
+            if (lits[static_cast<std::size_t>(k)] >= 0) decided_.insert({l, lits[static_cast<std::size_t>(k)]});
+          std::vector<Tree> alts;
+          for (model::LiteralId gl : guards) alts.push_back(Tree::make_leaf(Node::condition(gl)));
+          alts.push_back(Tree::make_leaf(Node::condition(l)));
+          std::vector<std::uint8_t> flags(alts.size() + 1, 1);
+          flags[0] = 0;
+          flags.back() = 0;
+          t.insert_child(s, q.position, Tree::make_control(NodeKind::Fallback, alts), flags);
+          ++stats_.conflicts_resolved;
+          return true;
+        }
+        guards.push_back(l);
+      }
+    }
+  return false;
+}
+
+}  // namespace btforge::planner

@@ -1,0 +1,127 @@
+#pragma once
+// One PA-BT step on a tree: expand a failing condition c into
+//   Fallback(c, Sequence(pre(a1)..., a1), Sequence(pre(a2)..., a2), ...)
+// over its achievers, or, when every achiever would undo a condition that a higher-priority
+// part of the tree has achieved (a conflict), increase that part's priority instead. Shared by
+// offline planning (btforge/planner/pabt/pabt.cpp) and run-time re-expansion (btforge/replan/replan.cpp).
+//
+// Which achievers: those that can apply where c sits. Each ancestor Sequence guarantees the
+// conditions to the left of the branch (the "protected" literals: when the node is ticked they
+// hold) and each ancestor Fallback that the first child failed (c itself too). An achiever is
+// left out when it is unusable (relaxed-unreachable, or self-mutex preconditions), needs a
+// literal that is false here (an expansion cycle), needs a literal mutex with a protected one,
+// or is dominated: an earlier alternative needs a subset of its preconditions, so it always
+// runs first. Preconditions already guaranteed here are not repeated.
+//
+// Order: alternatives that undo no protected literal first; then fewer preconditions unmet now
+// (most likely to apply), fewer deleted goal-relevant literals (Analysis::goal_relevant),
+// fewer preconditions, action id. Inside an alternative the
+// preconditions that cannot be achieved here come first (guards such as on(x,s) for
+// pick(x,s)), then the action's precondition order (Analysis::precondition_order).
+#include <cstdint>
+#include <functional>
+#include <set>
+#include <string>
+#include <unordered_map>
+#include <utility>
+#include <vector>
+
+#include "btforge/bt/tree.hpp"
+#include "btforge/planner/analysis/analysis.hpp"
+#include "btforge/planner/result.hpp"
+
+namespace btforge::planner {
+
+// A tree plus, per node, whether the condition there was expanded (or found to have no usable
+// achiever there): such conditions are not expanded again.
+struct PlanTree {
+  bt::Tree tree;
+  std::vector<std::uint8_t> expanded;
+
+  // Flags for a tree built elsewhere: a condition followed by further children of a Fallback
+  // counts as expanded (the PPA's condition, a guarded requirement's guards).
+  static PlanTree adopt(bt::Tree tree);
+  void replace(std::int32_t i, const bt::Tree& sub, const std::vector<std::uint8_t>& flags);
+  void insert_child(std::int32_t parent, std::int32_t position, const bt::Tree& sub,
+                    const std::vector<std::uint8_t>& flags);
+  void erase(std::int32_t i);
+  // Index of the position-th child of control node i.
+  std::int32_t child_at(std::int32_t i, std::int32_t position) const;
+};
+
+// The literal a node stands for in its parent: a condition, or a Fallback(c, ...) whose
+// alternatives all end in an action that adds c (so its Success means c holds). -1 otherwise.
+model::LiteralId guarded_literal(const bt::Tree& tree, const model::Grounded& grounded, std::int32_t node);
+
+enum class ExpandOutcome {
+  Expanded,  // the condition became a fallback over its achievers
+  Dead,      // no achiever can apply there; the condition is marked expanded
+  Moved,     // a conflict: a subtree was moved to a higher priority instead
+  TooBig,    // the expansion would exceed the node limit
+};
+
+class Expander {
+ public:
+  Expander(const Analysis& analysis, Statistics& stats);
+
+  // Expands condition node `node` of `t`. `holds(l)` says whether literal l holds now.
+  ExpandOutcome expand(PlanTree& t, std::int32_t node, const std::function<bool(model::LiteralId)>& holds,
+                       std::size_t max_nodes);
+
+  // For trees built elsewhere (run-time replanning of a hand-written or evolved tree): the
+  // fallback at `fallback` guards a condition but lacks achievers that apply where it sits;
+  // appends them as further alternatives. Dead when there is nothing to add (then not again).
+  ExpandOutcome extend(PlanTree& t, std::int32_t fallback, const std::function<bool(model::LiteralId)>& holds,
+                       std::size_t max_nodes);
+
+  // A conflict seen while acting: the action at `action_node` deleted `undone`. When `undone` is
+  // protected there (a higher-priority part achieved it), increases the priority of the
+  // action's branch as expand() does; true when the tree changed.
+  bool resolve_conflict(PlanTree& t, std::int32_t action_node, model::LiteralId undone);
+
+  // Why the condition could not be expanded the last time it was found dead (empty if never).
+  std::string dead_reason(model::LiteralId l) const;
+
+ private:
+  struct Protected {
+    model::LiteralId literal;
+    std::int32_t owner;     // the Sequence
+    std::int32_t position;  // child position in the owner
+    std::int32_t child;     // node index of that child
+    std::int32_t level;     // index of the owner in path_
+  };
+  struct Alternative {
+    model::ActionId action;
+    model::LiteralId conflict;  // a protected literal it deletes, or -1
+    std::int32_t unmet;
+    std::int32_t harm;  // goal-relevant literals it deletes
+    std::int32_t pre;
+  };
+  ExpandOutcome expand_impl(PlanTree& t, std::int32_t node, const std::function<bool(model::LiteralId)>& holds,
+                            std::size_t max_nodes, std::int32_t extend);
+  void compute_context(const bt::Tree& tree, std::int32_t node);
+  bool blocked_by(model::LiteralId p, model::LiteralId* by) const;
+  bool is_guard(model::LiteralId p) const;  // memoised per expansion
+  bool guard_uncached(model::LiteralId p) const;
+  bool increase_priority(PlanTree& t, std::int32_t node, const std::vector<model::LiteralId>& triggers);
+  void collapse(PlanTree& t, std::int32_t i);
+
+  const Analysis& analysis_;
+  const model::Grounded& g_;
+  Statistics& stats_;
+  std::uint32_t stamp_ = 0;
+  std::vector<std::uint32_t> pos_mark_, soft_mark_, neg_mark_, group_mark_;
+  std::vector<model::LiteralId> group_owner_;
+  mutable std::vector<std::uint32_t> guard_stamp_;
+  mutable std::vector<std::uint8_t> guard_value_;
+  std::vector<std::int32_t> path_, path_pos_;
+  std::vector<Protected> positive_;
+  std::vector<model::LiteralId> negative_;
+  std::vector<Alternative> alts_;
+  std::vector<std::vector<std::int32_t>> bucket_;  // dominance index: literal -> kept alternatives
+  std::vector<model::LiteralId> touched_;
+  std::set<std::pair<model::LiteralId, model::LiteralId>> decided_;  // (a, b): a was moved before b
+  std::unordered_map<model::LiteralId, std::string> dead_;
+};
+
+}  // namespace btforge::planner

@@ -1,0 +1,308 @@
+#include "btforge/planner/pabt/pabt.hpp"
+
+#include "btforge/planner/search/search.hpp"
+
+#include <chrono>
+#include <random>
+
+#include "btforge/bt/executor.hpp"
+#include "btforge/planner/pabt/expansion.hpp"
+#include "btforge/planner/pabt/livelock.hpp"
+#include "btforge/planner/pabt/ticker.hpp"
+#include "btforge/model/strips_world.hpp"
+
+namespace btforge::planner {
+
+const char* to_string(Status status) {
+  switch (status) {
+    case Status::Solved: return "solved";
+    case Status::Unreachable: return "unreachable";
+    case Status::GaveUp: return "gave_up";
+  }
+  return "?";
+}
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+// The goal literal planning is stuck on: the first one in tree order that does not hold.
+model::LiteralId first_unmet_goal(const Problem& p, const model::State& s, const bt::Tree& tree,
+                                  const model::Grounded& g) {
+  // Top-level order of the tree (goals may have been reordered by priority increases).
+  std::vector<std::int32_t> kids;
+  if (!tree.empty() && bt::is_control(tree[0].kind))
+    kids = tree.children(0);
+  else if (!tree.empty())
+    kids.push_back(0);
+  for (std::int32_t k : kids) {
+    const model::LiteralId l = guarded_literal(tree, g, k);
+    if (l >= 0 && !s.test(static_cast<std::size_t>(l)) && std::find(p.goal.begin(), p.goal.end(), l) != p.goal.end())
+      return l;
+  }
+  for (model::LiteralId l : p.goal)
+    if (!s.test(static_cast<std::size_t>(l))) return l;
+  return p.goal.empty() ? -1 : p.goal.front();
+}
+
+// One planning attempt from a given top-level goal order. `retryable` is set when it stopped on
+// a dead end or a livelock (not on a bound): another goal order may get through.
+Result attempt(const Analysis& analysis, const Limits& limits, const std::vector<model::LiteralId>& goal_order,
+               Clock::time_point start, double cpu_start, const Statistics& carried, bool& retryable) {
+  const Problem& problem = analysis.problem();
+  const model::Grounded& g = analysis.grounded();
+  Result result;
+  result.stats = carried;
+  retryable = false;
+  PlanTree t;
+  auto finish = [&](Status status, std::string reason, model::LiteralId literal) {
+    result.status = status;
+    result.reason = std::move(reason);
+    result.literal = literal;
+    if (status != Status::Solved) {
+      result.partial_tree = t.tree;
+      result.tree = bt::Tree();
+    }
+    result.stats.nodes = result.tree.size();
+    result.stats.depth = result.tree.depth();
+    result.stats.planning_seconds = std::chrono::duration<double>(Clock::now() - start).count();
+    return result;
+  };
+  const auto name = [&](model::LiteralId l) {
+    return l < 0 ? std::string("the goal") : g.literal_names[static_cast<std::size_t>(l)];
+  };
+
+  {
+    std::vector<bt::Tree> goals;
+    for (model::LiteralId l : goal_order) goals.push_back(bt::Tree::make_leaf(bt::Node::condition(l)));
+    t.tree = goals.size() == 1 ? goals.front() : bt::Tree::make_control(bt::NodeKind::Sequence, goals);
+    t.expanded.assign(t.tree.size(), 0);
+  }
+
+  Expander expander(analysis, result.stats);
+  model::StripsWorld world(g);
+  Ticker executor(t.tree);
+  LivelockWatch livelock;  // the actions completed since the tree last changed
+  const auto holds = [&](model::LiteralId l) { return world.holds(l); };
+
+  for (std::uint32_t round = 0; round < limits.max_rounds; ++round) {
+    ++result.stats.rounds;
+    world.reset();
+    world.set_state(problem.init);
+    executor.reset();
+    livelock.clear();
+    std::uint64_t changes = 0;
+    std::size_t executed = 0;
+    bool succeeded = false;
+    while (result.stats.ticks < limits.max_ticks) {
+      if (result.stats.work >= limits.max_work) {
+        const model::LiteralId l = first_unmet_goal(problem, world.state(), t.tree, g);
+        return finish(Status::GaveUp,
+                      "work limit " + std::to_string(limits.max_work) + " reached while achieving " + name(l), l);
+      }
+      // The safety net counts the thread's CPU time: other processes on the machine do not eat it.
+      if ((result.stats.ticks & 63) == 0 && thread_cpu_seconds() - cpu_start > limits.max_seconds) {
+        ++result.stats.time_limits;
+        const model::LiteralId l = first_unmet_goal(problem, world.state(), t.tree, g);
+        return finish(Status::GaveUp,
+                      "time limit " + std::to_string(limits.max_seconds) + " s reached while achieving " + name(l), l);
+      }
+      const bt::Status st = executor.tick(world);
+      ++result.stats.ticks;
+      result.stats.work += executor.visited().size() + 1;
+      if (st == bt::Status::Success) {
+        succeeded = true;
+        break;
+      }
+      if (st == bt::Status::Running) {
+        if (world.executed().size() != executed) {
+          executed = world.executed().size();
+          const model::ActionId done = world.executed().back();
+          std::int32_t at = -1;
+          for (std::int32_t r : executor.running())
+            if (t.tree[static_cast<std::size_t>(r)].leaf == done) at = r;
+          if (livelock.repeats(at, done, world.state())) {
+            // The same state after the same action with the same tree: it would repeat forever.
+            // The paper's run-time conflict: an action in the loop undid a literal that a
+            // higher-priority part of the tree had achieved; increase that action's priority.
+            bool resolved = false;
+            if (result.stats.expansions + result.stats.conflicts_resolved < limits.max_expansions) {
+              executor.reset();
+              result.stats.work += t.tree.size();
+              resolved = livelock.resolve(expander, t, g);
+            }
+            if (!resolved) {
+              retryable = true;
+              const model::LiteralId l = first_unmet_goal(problem, world.state(), t.tree, g);
+              return finish(Status::GaveUp,
+                            name(l) + ": the tree keeps undoing and redoing it (a state repeats after " +
+                                g.actions[static_cast<std::size_t>(done)].name +
+                                "); the conflict could not be resolved by a priority increase",
+                            l);
+            }
+            ++changes;
+            executor.reset();
+            livelock.clear();
+          }
+        }
+        continue;
+      }
+      // Failure: the first failing condition that has not been expanded.
+      std::int32_t node = -1;
+      for (std::int32_t i : executor.visited())
+        if (executor.status(i) == bt::Status::Failure &&
+            t.tree[static_cast<std::size_t>(i)].kind == bt::NodeKind::Condition &&
+            !t.expanded[static_cast<std::size_t>(i)]) {
+          node = i;
+          break;
+        }
+      if (node < 0) {
+        // Every failing condition was expanded: name the goal and the dead end below it.
+        retryable = true;
+        const model::LiteralId l = first_unmet_goal(problem, world.state(), t.tree, g);
+        std::string why = name(l) + ": no way found";
+        for (std::int32_t i : executor.visited()) {
+          const auto& n = t.tree[static_cast<std::size_t>(i)];
+          if (executor.status(i) != bt::Status::Failure || n.kind != bt::NodeKind::Condition) continue;
+          const std::string dead = expander.dead_reason(n.leaf);
+          if (dead.empty()) continue;
+          why += " (" + g.literal_names[static_cast<std::size_t>(n.leaf)] + ": " + dead + ")";
+          break;
+        }
+        return finish(Status::GaveUp, why, l);
+      }
+      if (result.stats.expansions + result.stats.conflicts_resolved >= limits.max_expansions) {
+        const model::LiteralId l = first_unmet_goal(problem, world.state(), t.tree, g);
+        return finish(
+            Status::GaveUp,
+            "expansion limit " + std::to_string(limits.max_expansions) + " reached while achieving " + name(l), l);
+      }
+      executor.reset();  // before the tree changes: it clears the statuses it set
+      result.stats.work += t.tree.size();
+      const ExpandOutcome outcome = expander.expand(t, node, holds, limits.max_nodes);
+      if (outcome == ExpandOutcome::TooBig) {
+        const model::LiteralId l = first_unmet_goal(problem, world.state(), t.tree, g);
+        return finish(Status::GaveUp,
+                      "node limit " + std::to_string(limits.max_nodes) + " reached while achieving " + name(l), l);
+      }
+      if (outcome == ExpandOutcome::Dead) continue;  // only a flag changed: the tree acts the same
+      ++changes;
+      executor.reset();
+      livelock.clear();
+    }
+    if (!succeeded) {
+      const model::LiteralId l = first_unmet_goal(problem, world.state(), t.tree, g);
+      return finish(Status::GaveUp,
+                    "tick limit " + std::to_string(limits.max_ticks) + " reached while achieving " + name(l), l);
+    }
+    if (changes == 0) {
+      result.stats.executed_actions = world.executed().size();
+      result.tree = std::move(t.tree);
+      return finish(Status::Solved, {}, -1);
+    }
+  }
+  const model::LiteralId l = first_unmet_goal(problem, problem.init, t.tree, g);
+  return finish(
+      Status::GaveUp,
+      "round limit " + std::to_string(limits.max_rounds) + " reached: every run from init still changed the tree", l);
+}
+
+// The top-level goal order of a (partial) tree, goals it lacks appended in `fallback` order.
+std::vector<model::LiteralId> top_level_goals(const bt::Tree& tree, const model::Grounded& g, const Problem& p,
+                                              const std::vector<model::LiteralId>& fallback) {
+  std::vector<model::LiteralId> out;
+  const auto add = [&](model::LiteralId l) {
+    if (l >= 0 && std::find(p.goal.begin(), p.goal.end(), l) != p.goal.end() &&
+        std::find(out.begin(), out.end(), l) == out.end())
+      out.push_back(l);
+  };
+  if (!tree.empty() && tree[0].kind == bt::NodeKind::Sequence)
+    for (std::int32_t k : tree.children(0)) add(guarded_literal(tree, g, k));
+  for (model::LiteralId l : fallback) add(l);
+  return out;
+}
+
+}  // namespace
+
+Result plan(const Problem& problem, const Limits& limits) {
+  const auto start = Clock::now();
+  Analysis analysis(problem);
+  Result r = plan(analysis, limits);
+  r.stats.planning_seconds = std::chrono::duration<double>(Clock::now() - start).count();
+  return r;
+}
+
+Result plan(const Analysis& analysis, const Limits& limits) {
+  const auto start = Clock::now();
+  const double cpu_start = thread_cpu_seconds();
+  const Problem& problem = analysis.problem();
+  const model::Grounded& g = analysis.grounded();
+  Result result;
+  const auto stop = [&](Status status, std::string reason, model::LiteralId literal) {
+    result.status = status;
+    result.reason = std::move(reason);
+    result.literal = literal;
+    result.stats.planning_seconds = std::chrono::duration<double>(Clock::now() - start).count();
+    return result;
+  };
+  if (problem.goal.empty()) return stop(Status::GaveUp, "the goal is empty: there is nothing to plan", -1);
+  model::LiteralId bad = -1;
+  if (std::string why = analysis.unreachable_goal(&bad); !why.empty()) return stop(Status::Unreachable, why, bad);
+
+  // The goals, ordered so that achieving one does not break an earlier one.
+  const GoalOrder graph = order_literals(analysis.threats(), problem.goal, &problem.init);
+  const std::vector<model::LiteralId>& first = graph.order;
+  // Another topological order of the threat graph, ties broken by a generator seeded with the
+  // restart number (deterministic).
+  const auto shuffled = [&](std::uint32_t seed) {
+    std::mt19937_64 rng(0x5eedULL + seed);
+    std::vector<model::LiteralId> rest = first, out;
+    for (std::size_t guard = 0; !rest.empty() && guard < first.size(); ++guard) {
+      std::vector<std::size_t> ready;
+      for (std::size_t i = 0; i < rest.size(); ++i) {
+        bool free = true;
+        for (const auto& e : graph.edges)
+          if (e.second == rest[i] && std::find(rest.begin(), rest.end(), e.first) != rest.end() && e.first != rest[i])
+            free = false;
+        if (free) ready.push_back(i);
+      }
+      if (ready.empty()) ready.push_back(0);  // a cycle: take the earliest
+      const std::size_t pick = ready[static_cast<std::size_t>(rng() % ready.size())];
+      out.push_back(rest[pick]);
+      rest.erase(rest.begin() + static_cast<std::ptrdiff_t>(pick));
+    }
+    out.insert(out.end(), rest.begin(), rest.end());
+    return out;
+  };
+  // PA-BT's priority increases are local and the orders they decide may form a cycle (three
+  // goals each of which has to undo the next one in some state); then the attempt ends in a dead
+  // end or a livelock. A new attempt starts from the order the last one had reached, with the
+  // goal it was stuck on moved first (goal agenda learning, bounded by max_restarts).
+  std::vector<std::vector<model::LiteralId>> tried{first};
+  std::vector<model::LiteralId> order = first;
+  Statistics stats;
+  for (std::uint32_t restart = 0; restart <= limits.max_restarts; ++restart) {
+    bool retryable = false;
+    result = attempt(analysis, limits, order, start, cpu_start, stats, retryable);
+    result.stats.restarts = restart;
+    if (result.status == Status::Solved || !retryable) return result;
+    stats = result.stats;
+    std::vector<model::LiteralId> next = top_level_goals(result.partial_tree, g, problem, order);
+    const auto move_first = [&](std::vector<model::LiteralId> v) {
+      auto it = std::find(v.begin(), v.end(), result.literal);
+      if (it != v.end()) std::rotate(v.begin(), it, it + 1);
+      return v;
+    };
+    next = move_first(next);
+    if (std::find(tried.begin(), tried.end(), next) != tried.end()) next = move_first(order);
+    for (std::uint32_t k = 0; k < 8 && std::find(tried.begin(), tried.end(), next) != tried.end(); ++k)
+      next = shuffled(restart * 8 + k);
+    if (std::find(tried.begin(), tried.end(), next) != tried.end()) break;
+    tried.push_back(next);
+    order = std::move(next);
+  }
+  result.reason += " (after " + std::to_string(result.stats.restarts) + " restarts with other goal orders)";
+  return result;
+}
+
+}  // namespace btforge::planner

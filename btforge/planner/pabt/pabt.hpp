@@ -1,0 +1,27 @@
+#pragma once
+// PA-BT (Colledanchise, Almeida and Ögren, ICRA 2019; "Behavior Trees in Robotics and AI",
+// ch. 7), planning offline by acting in the symbolic world (docs/ARCHITECTURE.md, "Data flow": Planner):
+//
+//   tree = Sequence(goal literals, ordered by btforge/planner/analysis/goal_order)
+//   repeat (bounded by Limits):
+//     tick the tree in the symbolic world
+//     Success -> if this whole run from init changed nothing, done; else run again from init
+//     Failure -> expand the first failing condition not yet expanded (btforge/planner/pabt/expansion):
+//                a fallback over its achievers, or a priority increase on a conflict
+//
+// Before searching, relaxed reachability and goal mutexes prove unreachable goals; a state
+// that repeats between two tree changes (the world and the tree are deterministic, so it would
+// repeat forever) ends planning with the literal that keeps being undone.
+#include "btforge/planner/analysis/analysis.hpp"
+#include "btforge/planner/limits.hpp"
+#include "btforge/planner/problem.hpp"
+#include "btforge/planner/result.hpp"
+
+namespace btforge::planner {
+
+// Plans `problem` within `limits`. Never throws for a well-formed problem; never prints.
+Result plan(const Problem& problem, const Limits& limits = {});
+// Same, reusing an analysis of the problem (btforge/planner/analysis/analysis.hpp).
+Result plan(const Analysis& analysis, const Limits& limits = {});
+
+}  // namespace btforge::planner

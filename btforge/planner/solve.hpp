@@ -1,0 +1,109 @@
+#pragma once
+// The planner for any STRIPS task: PA-BT first (btforge/planner/pabt/pabt.hpp), then, when it gives up, the
+// complete search (btforge/planner/search/search.hpp) whose plan becomes a reactive tree by regression
+// (btforge/planner/search/plan_tree.hpp). Result::method names which produced the tree.
+//
+// Quality rule: when PA-BT solves the task and its executed actions are more than quality_ratio
+// times an admissible bound of init (h_max, then LM-cut; otherwise no plan could replace its
+// tree and nothing more runs), the greedy search (quality_greedy) and then weighted A* on FF
+// with falling weights (quality_weights), each bounded by the shortest plan so far, look for
+// shorter plans. They share one budget of counted work (quality_pass_work, or more when PA-BT
+// itself worked harder), never time, so a task gets the same tree on an idle or a loaded
+// machine; ten times it when PA-BT's plan is over suspicious_ratio x the FF estimate of init and
+// the greedy pass shows it can use it (boost_margin). A CPU-time limit far above
+// (quality_safety_seconds) is only a safety net, counted in Statistics::time_limits. With
+// PA-BT's own executed actions they are candidates, each after removing redundant actions; the
+// shortest is then shortened window by window (btforge/planner/search/plan_improve.hpp) when PA-BT's plan was
+// over suspicious_ratio x FF(init) or PA-BT gave up. If the shortest candidate times
+// quality_ratio is shorter than PA-BT's executed actions, its regression tree is used (method
+// "search-gbfs-ff", "search-wastar-ff" or "pabt-plan"). PA-BT's trees cover more states (each
+// condition has its own fallback of achievers), so they are kept unless the plan is clearly
+// shorter. When PA-BT gives up, the greedy search runs with the full limits but for time, of which
+// agenda_share is kept for the goal agenda (btforge/planner/search/agenda.hpp, method "search-agenda-ff"), tried
+// when the greedy search stops at a limit; the weighted A* passes may still shorten the plan found
+// (on the boosted work budget, their own).
+//
+// Outcomes when there is no tree:
+// - Status::Unreachable, reason "unsolvable (proved: WHY)": PA-BT's analysis proved a goal
+//   unreachable, or the search exhausted every reachable state;
+// - Status::GaveUp, reason "gave up (limit WHICH): ..." with what PA-BT and the search hit.
+#include <vector>
+
+#include "btforge/planner/analysis/analysis.hpp"
+#include "btforge/planner/limits.hpp"
+#include "btforge/planner/search/plan_improve.hpp"
+#include "btforge/planner/problem.hpp"
+#include "btforge/planner/result.hpp"
+#include "btforge/planner/search/search.hpp"
+
+namespace btforge::planner {
+
+struct SolveOptions {
+  // PA-BT's bounds (its budget is max_work); max_seconds is the whole solve's safety net in CPU
+  // seconds of the thread, except that the complete search always keeps search_time_share of it.
+  Limits limits;
+  SearchLimits search;  // the fallback search's: max_states, and max_seconds as its safety net
+  // The complete search's budget of counted work (SearchResult::work) when PA-BT gave up, all of
+  // it, whatever PA-BT spent: some 3-9 s on the bench machine. Counted, so the same task gives
+  // the same tree on an idle or a loaded machine.
+  std::uint64_t search_work = 2'500'000'000;
+  // The complete search's time safety net is what remains of limits.max_seconds, but never less
+  // than this share of it: a PA-BT that ran into its own net does not starve the search.
+  double search_time_share = 0.5;
+  bool use_pabt = true;    // false: search only (tests, the benchmark's quality reference)
+  bool use_search = true;  // false: PA-BT only (its result as planner::plan gives it, reasons reworded)
+  GreedyOptions greedy;    // the complete search's configuration when PA-BT gave up
+  // When PA-BT gave up: the share of the complete search's work kept for the goal agenda
+  // (btforge/planner/search/agenda.hpp), tried when the greedy search on the whole task stops at its limit.
+  double agenda_share = 0.3;
+  // The greedy quality pass: on a small budget the focused search (FF and its helpful actions
+  // only) reaches a goal with fewer states; the landmark and exploration queues pay off on
+  // the plateaus where PA-BT gave up.
+  GreedyOptions quality_greedy = [] {
+    GreedyOptions o;
+    o.type_based = false;
+    o.novelty = false;
+    o.landmarks = false;
+    return o;
+  }();
+  // Window shortening (btforge/planner/search/plan_improve.hpp) of the chosen plan; when PA-BT solved the
+  // task its time is also capped by the passes' budget.
+  ShortenLimits shorten;
+  bool quality_check = true;
+  double quality_ratio = 1.15;
+  // Each quality pass stores at most quality_max_states states (memory).
+  std::uint64_t quality_max_states = 20'000;
+  // All passes together: at most max(quality_pass_work, quality_work_per_pabt x PA-BT's ticks x
+  // its tree's nodes) of work (SearchResult::work: relaxed-heuristic and successor-generation
+  // steps, 1.3-3.6 ns each on the bench machine, so 12 M is some 15-45 ms). Counted work, not
+  // time: the same task gives the same tree whatever the machine's load. Where PA-BT works hard
+  // the passes may take about as long as it did.
+  std::uint64_t quality_pass_work = 12'000'000;
+  double quality_work_per_pabt = 0.25;
+  // A safety net only, far above what the work budget takes (at most a few tenths of a second
+  // in the suite): CPU seconds of the thread for all passes together. When it stops a pass,
+  // Statistics::time_limits says so (then the tree may depend on the machine's load).
+  double quality_safety_seconds = 3.0;
+  // PA-BT's executed actions above suspicious_ratio x FF(init): both budgets x suspicious_boost.
+  double suspicious_ratio = 1.75;
+  double suspicious_boost = 10.0;
+  // ... but only when the greedy pass found a plan within the normal budget, or its progress
+  // there (1 - best FF / FF(init)) times suspicious_boost reaches boost_margin; then it runs
+  // again with the boosted budget.
+  double boost_margin = 1.5;
+  // Before the passes: no plan is shorter than LM-cut of init, so when quality_ratio x LM-cut
+  // reaches PA-BT's executed actions they are skipped. LM-cut's work (action visits) is capped
+  // at 200000 + lmcut_work_per_pabt x PA-BT's ticks x nodes, small next to PA-BT itself.
+  double lmcut_work_per_pabt = 0.05;
+  // After the greedy search's plan: weighted A* on FF with these weights in turn, each pass
+  // bounded by the best plan so far (and each with the quality budget).
+  std::vector<int> quality_weights = {2, 1};
+};
+
+Result solve(const Problem& problem, const SolveOptions& options = {});
+// The actions `tree` executes ticked from the problem's init in the symbolic world (at most a
+// million ticks): the plan a tree stands for, whose cost planner::plan_cost gives.
+std::vector<model::ActionId> executed_plan(const Problem& p, const bt::Tree& tree);
+Result solve(const Analysis& analysis, const SolveOptions& options = {});
+
+}  // namespace btforge::planner

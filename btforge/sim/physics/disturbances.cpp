@@ -1,0 +1,101 @@
+// DisturbanceDraws (disturbances.hpp), and what the physics world does with a draw: schedules or
+// makes a drop, knocks a placed brick back to its start, sets a skill's random failure.
+#include "btforge/sim/physics/disturbances.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include <Simbody.h>
+
+#include "btforge/sim/physics/physics_world_impl.hpp"
+
+namespace btforge::sim::physics {
+
+using SimTK::Vec3;
+
+void DisturbanceDraws::reset(std::uint64_t seed) {
+  rng_.seed(seed);
+  drop_at_.reset();
+}
+
+void DisturbanceDraws::carry_started(double now, double seconds) {
+  drop_at_.reset();
+  if (probabilities.drop_probability <= 0.0) return;
+  const double draw = uniform01();
+  const double when = uniform01();
+  if (draw < probabilities.drop_probability) drop_at_ = now + when * seconds;
+}
+
+bool DisturbanceDraws::knock() {
+  if (probabilities.knock_probability <= 0.0) return false;
+  return uniform01() < probabilities.knock_probability;
+}
+
+std::optional<double> DisturbanceDraws::action_failure() {
+  if (probabilities.action_failure_probability <= 0.0) return std::nullopt;
+  const double draw = uniform01();
+  const double when = uniform01();
+  if (draw < probabilities.action_failure_probability) return when;
+  return std::nullopt;
+}
+
+void PhysicsWorld::Impl::carry_started(double seconds) { draws.carry_started(now(), seconds); }
+
+void PhysicsWorld::Impl::placed(int brick) {
+  if (!draws.knock()) return;
+  const auto& start = scene.config().bricks[static_cast<std::size_t>(brick)];
+  if (geometry_.footprint_occupied(snapshot(), start.x, start.y, brick)) return;  // nowhere to go
+  if (geometry_.rests_on_top(snapshot(), brick) >= 0) return;
+  SimTK::State s = editable();
+  const auto& b = scene.brick(static_cast<std::size_t>(brick));
+  b.unlock(s);
+  scene.control().merges[static_cast<std::size_t>(brick)].below = -1;
+  b.setQToFitTransform(s, scene.resting_on_table(brick, start.x, start.y, start.yaw));
+  b.setUToFitVelocity(s, SimTK::SpatialVec(SimTK::Vec3(0), SimTK::Vec3(0)));
+  scene.system().realize(s, SimTK::Stage::Position);
+  b.lock(s, SimTK::Motion::Position);
+  ++stats.knocks;
+  restart(s);
+}
+
+void PhysicsWorld::Impl::maybe_fail(Skill& skill) {
+  const std::optional<double> when = draws.action_failure();
+  if (!when) return;
+  skill.fail_at(now() + *when * skill.nominal_seconds(*this));
+  ++stats.random_failures;
+}
+
+void PhysicsWorld::Impl::drop_if_due() {
+  if (!draws.drop_due(now())) return;
+  if (const int held = scene.control().grasped; held >= 0) {
+    ++stats.drops;
+    const auto i = static_cast<std::size_t>(held);
+    dropped[i] = DroppedBrick{brick_transform(i).p(), now(), scene.brick(i).getBodyOriginVelocity(state()), {}};
+  }
+  release();
+}
+
+void PhysicsWorld::Impl::note_drop_landings() {
+  constexpr double kLeftFreeFall = 0.05;  // m/s off the free-fall velocity
+  for (std::size_t i = 0; i < dropped.size(); ++i) {
+    if (!dropped[i] || dropped[i]->landed || !free_awake(i)) continue;
+    const DroppedBrick& d = *dropped[i];
+    const Vec3 falling = d.velocity + Vec3(0, 0, -9.81 * (now() - d.time));
+    if ((scene.brick(i).getBodyOriginVelocity(state()) - falling).norm() > kLeftFreeFall)
+      dropped[i]->landed = brick_transform(i).p();
+  }
+}
+
+void PhysicsWorld::Impl::note_drop_rests() {
+  for (std::size_t i = 0; i < dropped.size(); ++i) {
+    if (!dropped[i] || (!asleep(i) && static_cast<int>(i) != scene.control().grasped)) continue;
+    const Vec3 p = brick_transform(i).p();
+    const Vec3 d = p - dropped[i]->released;
+    const Vec3 l = p - dropped[i]->landed.value_or(dropped[i]->released);
+    stats.farthest_drop_rest = std::max(stats.farthest_drop_rest, std::hypot(d[0], d[1]));
+    stats.farthest_landing_rest = std::max(stats.farthest_landing_rest, std::hypot(l[0], l[1]));
+    dropped[i].reset();
+  }
+}
+
+}  // namespace btforge::sim::physics

@@ -1,0 +1,37 @@
+#pragma once
+// The start layout of the physics: section (btforge/sim/physics/scene_config.hpp): stacked starts
+// resolved and checked, the layout checked against init, and the derived carry height.
+#include <optional>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "btforge/sim/physics/scene_config.hpp"
+#include "btforge/sim/physics/section_reader.hpp"
+
+namespace btforge::sim::physics {
+
+// A stacked start names its support, resolved once every brick and place is known.
+struct StartOn {
+  std::string support;
+  YAML::Node node;
+  std::optional<YAML::Node> pressed;  // `pressed: true`
+};
+
+// Resolves the bricks' `start: {on: NAME}` and checks the start layout: supports exist, no cycle,
+// one brick per support, no two bricks overlap, a table pose (home:) for every stacked brick when
+// the domain has a table place, and table poses on a spot or clear of it. `declared`: the objects
+// named in physics.bricks or physics.places (also those whose entry had an error); on, keys and
+// homes are per brick of c.bricks.
+void resolve_start_layout(SectionReader& r, SceneConfig& c, const std::set<model::ObjectId>& declared,
+                          const std::vector<std::optional<StartOn>>& on, const std::vector<YAML::Node>& keys,
+                          const std::vector<std::optional<YAML::Node>>& homes);
+
+// Every init literal whose predicate is bound to a geometric test must hold in the start layout,
+// and every brick's support (and pressed start) must be a literal of init.
+void check_init_against_layout(SectionReader& r, const SceneConfig& c);
+
+// Sets c.gripper.carry_height unless `given`; a given one below the tallest stack is an error.
+void derive_carry_height(SectionReader& r, SceneConfig& c, const std::optional<YAML::Node>& given);
+
+}  // namespace btforge::sim::physics

@@ -1,0 +1,100 @@
+#pragma once
+// The STRIPS world of episodes: model::StripsWorld's ticking rules (btforge/model/strips_world.hpp) plus
+// random action failures drawn from the episode's seed, the calibrated default timings
+// (default_timings below), and the episode report. Deterministic unless disturbances are on.
+#include <algorithm>
+#include <cstdint>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "btforge/model/grounding.hpp"
+#include "btforge/model/state.hpp"
+#include "btforge/model/strips_world.hpp"
+#include "btforge/sim/episode.hpp"
+
+namespace btforge::sim {
+
+using model::State;  // btforge/model/state.hpp
+
+// Ticks of a ground action in the symbolic world (the action contract's C3): a declared
+// `duration: d` is {d, d}; an action the domain's `physics:` section binds to a skill takes what
+// that skill takes in the physics world, its effects at the grasp, release or merge and its
+// Success after the lift or retreat (kPickTiming...; measured by `bench_conformance calibrate`,
+// docs/ARCHITECTURE.md "The action contract, as the worlds implement it"); any other, one tick.
+inline constexpr model::ActionTiming kPickTiming{9, 13};
+inline constexpr model::ActionTiming kPlaceTiming{9, 12};
+inline constexpr model::ActionTiming kPressTiming{7, 9};
+std::vector<model::ActionTiming> default_timings(const model::Grounded& grounded);
+
+class SymbolicWorld : public EpisodeWorld {
+ public:
+  explicit SymbolicWorld(const model::Grounded& grounded,
+                         model::EffectTiming timing = model::EffectTiming::AtCompletion)
+      : strips_(grounded, timing) {
+    strips_.set_timings(default_timings(grounded));
+  }
+
+  // Back to the domain's init state; disturbances draw from a generator seeded with `seed`.
+  void reset(std::uint64_t seed = 0) override;
+  void report(EpisodeResult& result) const override;
+  // Nothing changes here but through an action.
+  bool quiescent() const override { return true; }
+  const SymbolicWorld* symbolic() const override { return this; }
+  void set_state(const State& state) { strips_.set_state(state); }
+  const State& state() const { return strips_.state(); }
+  // Probability that a running action fails at random instead of completing.
+  void set_action_failure_probability(double p) { strips_.failure_probability = p; }
+  void set_effect_timing(model::EffectTiming timing) { strips_.set_effect_timing(timing); }
+  void set_timings(std::vector<model::ActionTiming> timings) { strips_.set_timings(std::move(timings)); }
+  const std::vector<model::ActionTiming>& timings() const { return strips_.timings(); }
+  // model::StripsWorld::quiet_ticks and skip: ticks an episode may jump over exactly.
+  std::uint64_t quiet_ticks() const { return strips_.quiet_ticks(); }
+  void skip(std::uint64_t ticks) { strips_.skip(ticks); }
+  std::uint64_t skip_quiet_ticks(std::uint64_t most) override {
+    const std::uint64_t n = std::min(most, strips_.quiet_ticks());
+    strips_.skip(n);
+    return n;
+  }
+  std::string last_failure() const { return strips_.last_failure(); }
+
+  bool evaluate(bt::LeafId condition) override { return strips_.holds(condition); }
+  bt::Status start(bt::LeafId action) override { return strips_.start(action); }
+  bt::Status resume(bt::LeafId action) override { return strips_.resume(action); }
+  void halt(bt::LeafId action) override { strips_.halt(action); }
+  void advance() override { strips_.advance(); }
+
+  bool holds(model::LiteralId literal) const { return strips_.holds(literal); }
+  std::vector<model::LiteralId> unmet_goals() const { return strips_.unmet_goals(); }
+  bool goal_reached() const { return strips_.goal_reached(); }
+  // Actions that completed (effects applied) since reset, in order.
+  const std::vector<model::ActionId>& executed() const { return strips_.executed(); }
+  std::uint64_t ticks() const { return strips_.ticks(); }
+
+ private:
+  // The STRIPS rules with a seeded failure draw per applicable start.
+  class Failing final : public model::StripsWorld {
+   public:
+    using model::StripsWorld::StripsWorld;
+    double failure_probability = 0.0;
+    std::mt19937_64 rng{0};  // as after reset(0)
+
+   private:
+    bool fails_on_start(model::ActionId) override;
+  };
+  Failing strips_;
+};
+
+// The tick budget of an episode of `tree` when none is given (`--max-ticks`): kBudgetMargin
+// times the ticks it takes to the goal in the undisturbed symbolic world, that is the plan's
+// length in the skills' calibrated durations (default_timings); never less than kMinMaxTicks,
+// the flat limit it replaces, nor when the tree does not reach the goal there. The margin: the
+// calibration is tower3's, and a scene with tall towers carries higher and longer (mixed16's
+// 44 actions take 373 ticks here and 680-790 in physics without drops), and every drop or knock
+// repeats a carry (with drops 0.2 and knocks 0.3, episodes of up to 1,189 ticks, which a flat
+// 1000 timed out).
+inline constexpr std::uint64_t kMinMaxTicks = 1000;
+inline constexpr std::uint64_t kBudgetMargin = 5;
+std::uint64_t task_max_ticks(const bt::Tree& tree, const model::Grounded& grounded);
+
+}  // namespace btforge::sim
