@@ -17,20 +17,22 @@ add_executable(tick_custom_world tick_custom_world.cpp)
 target_link_libraries(tick_custom_world PRIVATE btforge::planner)
 
 # Each installed header compiled alone, as a consumer's first #include of it would be
-# (cmake/test_install.cmake turns this on): a public header that needs an uninstalled one fails.
+# (cmake/test_install.cmake turns this on): a public header that needs an uninstalled one fails,
+# and the program links every exported library, so a broken link interface fails too.
 option(BTFORGE_EVERY_HEADER "Compile every installed btforge header on its own" OFF)
 if(BTFORGE_EVERY_HEADER)
   get_target_property(include_dirs btforge::bt INTERFACE_INCLUDE_DIRECTORIES)
   list(GET include_dirs 0 include_dir)
   file(GLOB_RECURSE headers RELATIVE ${include_dir} ${include_dir}/btforge/*.hpp)
-  set(sources)
+  set(sources ${CMAKE_CURRENT_BINARY_DIR}/every_header_sources/main.cpp)
+  file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/every_header_sources/main.cpp "int main() { return 0; }\n")
   foreach(header IN LISTS headers)
     string(MAKE_C_IDENTIFIER ${header} name)
-    set(source ${CMAKE_CURRENT_BINARY_DIR}/every_header/${name}.cpp)
+    set(source ${CMAKE_CURRENT_BINARY_DIR}/every_header_sources/${name}.cpp)
     file(WRITE ${source} "#include <${header}>\n")
     list(APPEND sources ${source})
   endforeach()
-  add_library(every_header STATIC ${sources})
+  add_executable(every_header ${sources})
   target_link_libraries(every_header PRIVATE btforge::planner btforge::replan btforge::ga btforge::viewer)
   foreach(optional physics ga_mpi)
     if(TARGET btforge::${optional})
