@@ -1,4 +1,4 @@
-# The README's two commands (demo, test) plus deps, build, bench, fuzz.
+# The two commands a newcomer runs (demo, test; README.md "Quick start") plus deps, build, bench, fuzz.
 BUILD ?= build
 JOBS ?= 2
 CMAKE_FLAGS ?=

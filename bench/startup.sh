@@ -1,5 +1,5 @@
 #!/bin/sh
-# Start-up cost of the btforge command as a whole process (issue 15): the lean front `btforge`
+# Start-up cost of the btforge command as a whole process: the lean front `btforge`
 # and btforge-full beside it (cli/full_binary.hpp). CPU time (task-clock,
 # user + system) per run, mean over RUNS runs, from `perf stat -r`. Compared with an empty C++
 # program and with empty programs that only link Simbody or Open MPI (what the command pays for

@@ -109,7 +109,7 @@ std::string summary_table(const Comparison& c);
 // comparison.csv: header, then one row per method x run (columns in csv_columns()).
 std::string comparison_csv(const Comparison& c);
 const std::vector<std::string>& csv_columns();
-// comparison.json (schema "btforge.compare/1", README "Compare planner and GA").
+// comparison.json (schema "btforge.compare/1", docs/file-formats.md "compare --out DIR").
 nlohmann::json comparison_json(const Comparison& c);
 
 // The GA variant's cost curve against cumulative episodes: each run's best cost is a step

@@ -22,7 +22,7 @@ CommandRun add_convert_command(CLI::App& app) {
   sub->add_option("problem", opt->problem, "PDDL problem file")->required();
   sub->add_option("-o,--output", opt->output, "Write the YAML to FILE instead of stdout");
   return [opt]() {
-    // -o may name neither input, under any name or link (README "Files and safety").
+    // -o may name neither input, under any name or link (docs/commands.md "Files and safety").
     io::protect_input(opt->domain);
     io::protect_input(opt->problem);
     if (!opt->output.empty() && opt->output != "-" && !output_path_ok(opt->output)) return kExitInvalid;

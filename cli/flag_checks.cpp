@@ -23,7 +23,7 @@ bool whole_number(const std::string& text, std::uint64_t& value) {
   return ptr == end && ec == std::errc();
 }
 
-// Decimal notation only, as README "Files and safety" promises: strtod would also take leading
+// Decimal notation only, as docs/commands.md "Files and safety" promises: strtod would also take leading
 // blanks, hexadecimal floats ("0x1p-1") and an underflow to 0 ("1e-400").
 bool finite_number(const std::string& text, double& value) {
   const char* begin = text.data();

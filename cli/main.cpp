@@ -41,7 +41,7 @@ int main(int argc, char** argv) {
     add(add_compare_command);
     add(add_convert_command);
   }
-  // Every input file (domain, tree) is read up to this size (README "Files and safety").
+  // Every input file (domain, tree) is read up to this size (docs/commands.md "Files and safety").
   std::uint64_t max_input_mb = btforge::io::kDefaultMaxInputBytes >> 20;
   for (CLI::App* sub : app.get_subcommands({})) {
     sub->failure_message(flag_failure_message);

@@ -1,4 +1,4 @@
-# A project of its own that uses an installed btforge only (README, "Use btforge from C++"):
+# A project of its own that uses an installed btforge only (docs/user-guide.md, "Use btforge from C++"):
 #   cmake --install build --prefix /opt/btforge
 #   cmake -S examples -B build-examples -DCMAKE_PREFIX_PATH=/opt/btforge
 #   cmake --build build-examples

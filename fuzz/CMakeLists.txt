@@ -1,4 +1,4 @@
-# libFuzzer targets (issue 7): `make fuzz` configures build-fuzz with clang++-14 and runs them.
+# libFuzzer targets: `make fuzz` configures build-fuzz with clang++-14 and runs them.
 # The whole build is compiled with -fsanitize=fuzzer-no-link (CMAKE_CXX_FLAGS, set by the
 # Makefile) so the libraries carry coverage instrumentation; only these targets link libFuzzer.
 if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")

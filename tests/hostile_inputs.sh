@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Hostile inputs (issue 12): every case runs btforge on something a careless or hostile user
+# Hostile inputs: every case runs btforge on something a careless or hostile user
 # could give it and asserts the exit code, a piece of the message, and that no file changed
 # except the outputs the case declares (a snapshot of the sandbox and of domains/ before and
 # after: type, mode, size and content hash of every entry).
@@ -124,14 +124,14 @@ check "--seed -1" 2 "--seed must be a whole number" none -- run "$D" --seed -1
 check "--max-seconds -1" 2 "--max-seconds must be a positive number" none -- plan "$D" --max-seconds -1
 check "--mpi-timeout nan" 2 "--mpi-timeout must be a positive number" none -- evolve "$D" --mpi-timeout nan
 
-# Round 3 (compare, convert, run files). Each case failed on 9200cce.
+# compare, convert and run files.
 # 1: a domain name is a name; nothing from it reaches gnuplot, report.md or the terminal raw.
 sed 's/^domain: tower3$/domain: "gp\\n!touch PWNED\\n#"/' "$D" >"$BOX/gp-name.yaml"
 check "compare: a domain name with a newline and a gnuplot shell line" 2 "invalid domain name 'gp\\x0a!touch PWNED" none -- compare "$BOX/gp-name.yaml" --runs 1 --generations 2 --episodes 2 --out "$BOX/c1"
 sed 's/^domain: tower3$/domain: "\\e[2J<\/script>"/' "$D" >"$BOX/esc-name.yaml"
 check "check: a domain name with ESC and </script>" 2 "invalid domain name '\\x1b[2J</script>'" none -- check "$BOX/esc-name.yaml"
 # 2: gnuplot's pictures are drawn in a private directory and moved into place by io's rules, so a
-# link planted at the old fixed temporary name redirects nothing.
+# link planted at a fixed temporary name (DIR/.cost_vs_episodes.png.tmp) redirects nothing.
 mkdir "$BOX/c2"
 echo precious >"$BOX/victim"
 ln -s ../victim "$BOX/c2/.cost_vs_episodes.png.tmp"
@@ -173,8 +173,8 @@ door_problem 100000 1 "(item-in c%d hall) (carrying c%d)" >"$BOX/many-atoms.pddl
 check "check: a PDDL :init of 200k atoms is read" 0 "" none -- \
   check domains/pddl/door-domain.pddl "$BOX/many-atoms.pddl"
 # A 14 MiB problem of 7.3 M one-letter atoms is read in a small multiple of its size: under a
-# 256 MiB address-space limit it gives its bounded error list (the tree of s-expressions once took
-# 826 MB and ended in std::bad_alloc). Skipped where the binary cannot start under the limit
+# 256 MiB address-space limit it gives its bounded error list (a tree of s-expressions with a node object per atom
+# would take 826 MB and end in std::bad_alloc). Skipped where the binary cannot start under the limit
 # (a sanitizer build reserves terabytes of address space).
 printf '#!/bin/sh\nulimit -v 262144 || exit 99\nexec "%s" "$@"\n' "$BTFORGE" >"$BOX/limited-btforge"
 chmod +x "$BOX/limited-btforge"

@@ -1,4 +1,4 @@
-# MPI scenario benchmark (issue 8): `cmake --build BUILD --target bench_mpi` runs the script.
+# MPI scenario benchmark: `cmake --build BUILD --target bench_mpi` runs the script.
 if(BTFORGE_MPI AND BTFORGE_PHYSICS)
   add_custom_target(bench_mpi
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/bench_mpi.sh $<TARGET_FILE:btforge>

@@ -1,5 +1,5 @@
 #!/bin/sh
-# Evaluations per second against the number of MPI ranks K in the physics world (issue 8).
+# Evaluations per second against the number of MPI ranks K in the physics world.
 # K=1 is the plain single-process run (--threads 1); K>=2 is rank 0 running the GA and K-1
 # worker ranks evaluating. Every run uses the same seed and must end with the same best cost.
 # Usage: bench/mpi/bench_mpi.sh [BTFORGE] [extra evolve flags...]   (from the repository root)

@@ -1,4 +1,4 @@
-// Scenario benchmark: planning time and executed actions for random Blocksworld (issue 3).
+// Scenario benchmark: planning time and executed actions for random Blocksworld.
 // For each size, 20 instances (seeds 0..19, tests/support/blocksworld_gen.hpp); each instance is
 // planned `--repeat` times and its fastest CPU time kept (other processes share the machine);
 // the table gives the median over instances, and the executed actions of the planned tree run

@@ -6,8 +6,8 @@
 // Timestamps are simulated time, tick k (0-based) at k * kTickSeconds after the start time, so
 // a trace of a deterministic episode is the same file every run once the start time is fixed.
 //
-// The .btlog layout, as BT.CPP 4 writes it (src/loggers/bt_file_logger_v2.cpp, FileLogger2's
-// constructor and writerLoop(), checked at commit a1291695cbf0f28bf866577374089e93b570a56d):
+// The .btlog layout, as BT.CPP 4's FileLogger2 writes it (its constructor and writerLoop() in
+// src/loggers/bt_file_logger_v2.cpp) and Groot2 reads it:
 //   18 bytes  "BTCPP4-FileLogger2" (streamed with <<, no terminating NUL)
 //    1 byte   protocol, uint8 1 (streamed as a char, so the byte 0x01, not the digit '1')
 //    4 bytes  int32 length N of the XML, little-endian (flatbuffers::WriteScalar)
@@ -22,8 +22,8 @@
 // BT.CPP fills a record with memcpy from host integers, i.e. little-endian on the x86/ARM hosts
 // Groot2 runs on; we write little-endian explicitly, whatever the host. BT.CPP also logs
 // transitions to Idle (enableTransitionToIdle(true)); so do we (the executor reports them).
-// An older FileLogger2 (commit 03980cca) wrote neither magic nor protocol byte and 8-byte
-// records; we write the layout above, the one of the newer sources.
+// Only this layout is written and read: files without the magic and the protocol byte, with
+// 8-byte records, are another format (btforge/bt/trace_reader.hpp refuses them by the magic).
 #include <chrono>
 #include <cstdint>
 #include <functional>

@@ -15,7 +15,7 @@ namespace btforge::bt {
 constexpr std::size_t kMaxTreeDepth = 1000;
 // BT.CPP XML nests the tree in <root><BehaviorTree>, and tinyxml2 refuses documents nested
 // deeper than TINYXML2_MAX_ELEMENT_DEPTH (100 in Debian's 9.0): the XML reader and writer both
-// stop here, so every XML file btforge writes reads back (tests/bt/test_format_limits.cpp).
+// stop here, so every XML file btforge writes reads back (tests/bt/format_limits_test.cpp).
 constexpr std::size_t kMaxXmlTreeDepth = 97;
 
 struct ParseError {

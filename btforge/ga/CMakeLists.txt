@@ -1,4 +1,4 @@
-# Genetic algorithm over behavior trees (issue 5).
+# Genetic algorithm over behavior trees (docs/ARCHITECTURE.md "GA" sections).
 add_library(btforge_ga
   rng.cpp
   config.cpp

@@ -15,7 +15,7 @@
 namespace btforge::ga {
 
 // The bounds of every number the GA takes, whoever gives it: the flags (cli/), a domain's ga:
-// section and a checkpoint's config are held to the same ones (README "Files and safety").
+// section and a checkpoint's config are held to the same ones (docs/commands.md "Files and safety").
 inline constexpr int kMaxPopulation = 100'000;
 inline constexpr int kMaxGenerations = 10'000'000;
 inline constexpr int kMaxEpisodes = 1'000'000;  // per evaluation

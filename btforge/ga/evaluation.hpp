@@ -1,9 +1,8 @@
 #pragma once
 // Fitness evaluation behind an interface: the GA (and its cache) asks an Evaluator to run
-// episodes for a batch of genomes; the local one runs them on oneTBB threads, an MPI one (issue 8)
-// can send the same batch to other ranks. Each episode's seed derives from the run seed, the
-// canonical genome text and the episode index only, so results do not depend on which thread or
-// rank ran it.
+// episodes for a batch of genomes; the local one runs them on oneTBB threads, an MPI one
+// (btforge/ga/mpi/mpi_evaluator.hpp) can send the same batch to other ranks. Each episode's seed derives from the run
+// seed, the canonical genome text and the episode index only, so results do not depend on which thread or rank ran it.
 #include <cstdint>
 #include <functional>
 #include <limits>

@@ -1,5 +1,5 @@
 #pragma once
-// Writing a result file safely. What is at the path decides how (README "Files and safety"):
+// Writing a result file safely. What is at the path decides how (docs/commands.md "Files and safety"):
 //   nothing, or a regular file   atomic replacement: a process killed at any moment (even with
 //                                SIGKILL) leaves either the previous complete file or the new
 //                                complete one, never a torn one; an existing file keeps its

@@ -46,7 +46,8 @@ const SExpr& list_item(const Node& n, std::size_t i);
 SourceLoc node_loc(const Node& n);
 SourceLoc node_end(const Node& n);
 
-// An atom's text: reads as the std::string it used to be (compare, concatenate, convert).
+// An atom's text: reads as a std::string does (compare, concatenate, convert), so the readers
+// need not know it is an offset into the file's text.
 struct AtomField {
   Node node;
   std::string_view view() const { return atom_text(node); }
@@ -93,7 +94,8 @@ inline std::string operator+(const char* a, const AtomField& b) { return a + b.s
 inline std::string operator+(char a, const AtomField& b) { return a + b.str(); }
 inline std::ostream& operator<<(std::ostream& os, const AtomField& a) { return os << a.view(); }
 
-// A list's elements: indexable, sized and iterable as the std::vector<SExpr> they used to be.
+// A list's elements: indexable, sized and iterable as a std::vector<SExpr> is, though they lie
+// side by side in the tree's one node array.
 struct ItemsField {
   class Iterator {
    public:
@@ -235,7 +237,7 @@ class Tree {
  public:
   bool empty() const { return !data_; }
   const SExpr& root() const { return data_->node(0); }
-  // The root, where the reader used to hold it as an SExpr value: read_domain(tree) reads it.
+  // The root wherever an SExpr is expected: read_domain(tree) reads it.
   operator const SExpr&() const { return root(); }  // NOLINT(google-explicit-constructor)
 
  private:

@@ -1,6 +1,6 @@
 #pragma once
 // The YAML of a model::Section (btforge/model/domain.hpp), for the module that owns the section:
-// btforge/sim/physics reads `physics:`, ga/ reads `ga:`.
+// btforge/sim/physics reads `physics:`, btforge/ga reads `ga:`.
 #include <yaml-cpp/yaml.h>
 
 #include "btforge/model/domain.hpp"

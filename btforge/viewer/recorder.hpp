@@ -22,7 +22,7 @@
 
 namespace btforge::viewer {
 
-// Reads the bodies of a world that has them (the physics world, see btforge/viewer/physics_probe.hpp).
+// Reads the bodies of a world that has them (the physics world, see btforge/viewer/physics_probe.cpp).
 class BodyProbe {
  public:
   virtual ~BodyProbe() = default;

@@ -1,5 +1,5 @@
-// Regression tests for fuzz/fuzz_json: a JSON tree nested ~2000 levels deep overflowed the stack
-// of the recursive JSON reader under ASan. Every importer now refuses trees deeper than
+// Deep trees (found by fuzz/fuzz_json): a recursive reader would overflow the stack on a JSON tree
+// nested ~2000 levels deep, so every importer refuses trees deeper than
 // kMaxTreeDepth with an error, and a tree at the limit imports, exports in every format and ticks.
 #include <gtest/gtest.h>
 

@@ -338,8 +338,8 @@ TEST(Executor, ParallelFailsWhenMoreThanNMinusMFail) {
 }
 
 TEST(Executor, HaltedByParallelIsReportedAsRunningToIdle) {
-  // Bug fix: the Parallel's halt used to overwrite the previous status, so traces never saw the
-  // halted action leave Running.
+  // The halt must not overwrite the status the action had, or traces would never see the halted
+  // action leave Running.
   const Tree tree = actions(NodeKind::Parallel, 2, 1);
   Executor ex(tree);
   ScriptedWorld w;

@@ -1,8 +1,8 @@
-// What btforge writes must read back (issue 12, items 14-17): XML is written only as deep as
+// What btforge writes must read back: XML is written only as deep as
 // tinyxml2 reads it, every format refuses what its reader would refuse, a .btlog refuses trees
 // whose node ids would wrap, an XML leaf is the leaf its ID and ports say (a contradicting name
 // is an error with line and column), and genome errors stop at the first bad token and echo it
-// cut and escaped. Each failed on 4074738.
+// cut and escaped.
 #include <gtest/gtest.h>
 
 #include <string>

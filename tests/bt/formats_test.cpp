@@ -106,9 +106,9 @@ TEST(Xml, NodeUidsArePreorderFromOne) {
 TEST(Xml, ImportsHandWrittenBtcppFiles) {
   const Vocabulary v = make_test_vocabulary();
   // Explicit forms, no names (ID + ports), BT.CPP's Parallel defaults, a second tree. The ID and
-  // the ports decide which leaf an element is; a name must agree with them (issue 12: a name
-  // that names another leaf, or none such as "renamed in Groot", is an error,
-  // tests/bt/test_format_limits.cpp).
+  // the ports decide which leaf an element is; a name must agree with them (a name that
+  // names another leaf, or none such as "renamed in Groot", is an error,
+  // tests/bt/format_limits_test.cpp).
   const char* xml = R"XML(<?xml version="1.0"?>
 <root BTCPP_format="4" main_tree_to_execute="Main">
   <BehaviorTree ID="Other"><AlwaysSuccess/></BehaviorTree>

@@ -177,7 +177,7 @@ TEST(Genome, ControlTokensAreCanonical) {
   EXPECT_EQ(control_token(Node::control(NodeKind::Parallel, 12)), "p12(");
 }
 
-// One rule for control words (issue 15): the reader, the GA's lists and the domain readers agree.
+// One rule for control words: the reader, the GA's lists and the domain readers agree.
 TEST(GenomeControlWords, OneRuleForEveryReader) {
   NodeKind kind;
   std::int32_t m = -1;

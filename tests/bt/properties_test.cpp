@@ -75,7 +75,7 @@ TEST(Properties, TreeXmlTreeIsIdentity) {
 
 TEST(Properties, XmlWithoutNamesImportsThroughIdsAndPorts) {
   // Without names the ID and the ports alone give the same tree. (A name is no free label: one
-  // that is not the leaf's ground name is an error since issue 12, tests/bt/test_format_limits.cpp.)
+  // that is not the leaf's ground name is an error, tests/bt/format_limits_test.cpp.)
   const Vocabulary v = make_test_vocabulary();
   std::mt19937_64 rng(4);
   for (int k = 0; k < 500; ++k) {

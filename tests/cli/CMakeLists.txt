@@ -24,7 +24,7 @@ target_compile_definitions(test_cli_compare PRIVATE BTFORGE_SOURCE_DIR="${PROJEC
 add_dependencies(test_cli_compare btforge)
 gtest_discover_tests(test_cli_compare TEST_PREFIX "cli.")
 
-# Safe files and honest runs (issue 12): output paths, run directories, signals, input caps.
+# Safe files and honest runs: output paths, run directories, signals, input caps.
 add_executable(test_cli_safety safety_test.cpp)
 target_link_libraries(test_cli_safety PRIVATE GTest::gtest_main nlohmann_json::nlohmann_json)
 target_compile_definitions(test_cli_safety PRIVATE BTFORGE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

@@ -1,4 +1,4 @@
-// Resource bounds (issue 7): a domain whose reachable grounding exceeds --max-ground (default
+// Resource bounds: a domain whose reachable grounding exceeds --max-ground (default
 // model::GroundLimits::kDefaultMaxGroundActions) stops with a clear file:line:col error while its
 // memory is still bounded by the limit, and --max-ground sets the limit.
 #include <gtest/gtest.h>

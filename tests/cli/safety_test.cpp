@@ -1,8 +1,7 @@
-// Safe files and honest runs, end to end through the binary (issue 12). Every test here failed
-// on 4074738: -o replaced FIFOs (and devices, as root) with regular files and wrote over the
-// domain, evolve let two runs share a directory and overwrote finished runs, --resume ignored
-// contradicting flags, inputs were read whole however large, NaN and 1e23 passed the range
-// checks, and an interrupted run claimed results it did not have.
+// Safe files and honest runs, end to end through the binary: -o writes FIFOs and devices through
+// and never over the domain, two evolve runs cannot share a directory nor overwrite a finished
+// run, --resume refuses contradicting flags, inputs are read only up to a cap, NaN and 1e23 fail
+// the range checks, and an interrupted run claims only the results it has.
 #include <gtest/gtest.h>
 
 #include <sys/resource.h>
@@ -321,7 +320,7 @@ Usage measure(const std::vector<std::string>& args) {
 }
 
 TEST(SafeMemory, RunMemoryDoesNotGrowWithEpisodesWithoutJson) {
-  // On 4074738 every episode's JSON was kept (1M episodes: 1.9 GB) even without --json; now
+  // Without --json no episode's JSON is kept (keeping them all, 1M episodes took 1.9 GB):
   // 300,000 episodes take what 3,000 take (14 MB here).
 #if defined(__SANITIZE_ADDRESS__)
   GTEST_SKIP() << "AddressSanitizer's quarantine keeps freed memory resident; the Release suite checks this";
@@ -339,9 +338,9 @@ TEST(SafeMemory, RunMemoryDoesNotGrowWithEpisodesWithoutJson) {
 }
 
 TEST(SafeFlags, GenerationZeroOfTwelveThousandFromThePlannerCompletes) {
-  // On 4074738 P = 12000 from the planner spent 26-55 s in generation 0 (the seed's distinct
-  // mutants exhausted, then 10 P fruitless tries of 100 mutations each); now about 1 s of CPU.
-  // That figure is bench_ga_tower's (--population 12000 --generations 1 --runs 1); here, that
+  // P = 12000 from the planner exhausts the seed's distinct mutants, so generation 0 must fill the
+  // population without 10 P fruitless tries of 100 mutations each (about 1 s of CPU; that figure is
+  // bench_ga_tower's (--population 12000 --generations 1 --runs 1); here, that
   // generation 0 of such a population completes and fills it.
   const auto r = run_cli("evolve domains/tower3.yaml --population 12000 --generations 1 --json");
   ASSERT_EQ(r.exit_code, 0) << r.err;

@@ -1,7 +1,7 @@
-// A checkpoint is validated as strictly as the flags and the domain (issue 12, item 6): any edit
-// of checkpoint.json or of the committed journal is "checkpoint damaged", and values that parse
-// but are wrong are refused even in a correctly sealed file, never crashing (on 4074738 an empty
-// population made --resume crash with SIGSEGV and the rest was accepted).
+// A checkpoint is validated as strictly as the flags and the domain: any edit of checkpoint.json
+// or of the committed journal is "checkpoint damaged", and values that parse but are wrong (an
+// empty population among them, on which --resume would crash) are refused even in a correctly
+// sealed file, never crashing.
 #include <gtest/gtest.h>
 
 #include <cmath>

@@ -1,4 +1,4 @@
-// Result files are written atomically (issue 7): a writer killed at any moment leaves the
+// Result files are written atomically: a writer killed at any moment leaves the
 // previous complete file or the new complete one, never a torn one. A child process rewrites a
 // large file in a loop with io::write_file_atomically and is SIGKILLed at random moments; after
 // every kill the file must be one whole version. The same harness run against a plain truncating

@@ -1,9 +1,9 @@
-// What io::write_file_atomically does with what already is at the path (issue 12, items 1-3):
+// What io::write_file_atomically does with what already is at the path:
 // devices and FIFOs are written through and stay what they are, symbolic links are followed,
 // directories, block devices and the run's own inputs are refused, the temporary is created
-// exclusively with an unpredictable name and removed on failure, permission bits are kept.
-// Each of these failed on 4074738, whose rename replaced a FIFO (or /dev/null, as root) with a
-// regular file and whose predictable NAME.tmp.PID.N followed a planted symbolic link.
+// exclusively with an unpredictable name and removed on failure, permission bits are kept. A
+// plain rename would replace a FIFO (or /dev/null, as root) with a regular file, and a
+// predictable NAME.tmp.PID.N would follow a planted symbolic link.
 #include <gtest/gtest.h>
 
 #include <sys/resource.h>
@@ -51,7 +51,7 @@ TEST(OutputPaths, AFifoIsWrittenThroughAndStaysAFifo) {
 
 TEST(OutputPaths, ACharacterDeviceIsWrittenThroughNotReplaced) {
   // /dev/full is a character device whose writes fail with ENOSPC: written through, the error
-  // is the device's, and the device is still a device (on 4074738 the rename replaced it).
+  // is the device's, and the device is still a device (a rename would replace it).
   struct stat before {};
   ASSERT_EQ(::stat("/dev/full", &before), 0);
   ASSERT_TRUE(S_ISCHR(before.st_mode));
@@ -113,8 +113,8 @@ TEST(OutputPaths, ADanglingLinkIsRefused) {
 }
 
 TEST(OutputPaths, APlantedLinkAtTheOldTemporaryNameIsNotFollowed) {
-  // On 4074738 the temporary was NAME.tmp.PID.0, opened with O_CREAT|O_TRUNC: a link planted
-  // there made btforge truncate and overwrite the link's target.
+  // A temporary at a predictable name (NAME.tmp.PID.0) opened with O_CREAT|O_TRUNC would let a
+  // link planted there make btforge truncate and overwrite the link's target.
   const std::string dir = fresh_dir("planted");
   std::ofstream(dir + "/victim") << "precious";
   for (int k = 0; k < 4; ++k)

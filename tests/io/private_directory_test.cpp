@@ -1,7 +1,7 @@
 // io::PrivateDirectory and io::move_into_place: what another program (gnuplot) writes is written
 // where nobody else can plant anything, then put in place by write_file_atomically's rules.
-// Before them, compare let gnuplot write DIR/.cost_vs_episodes.png.tmp, a fixed name that a
-// planted symbolic link redirected onto any file the user could write.
+// Without them gnuplot would write a fixed name such as DIR/.cost_vs_episodes.png.tmp, which a
+// planted symbolic link could redirect onto any file the user can write.
 #include <gtest/gtest.h>
 
 #include <sys/stat.h>
@@ -64,7 +64,7 @@ TEST(MoveIntoPlace, FollowsTheOutputRulesAndRemovesTheSource) {
   write(dir + "/victim", "precious");
   fs::create_symlink(dir + "/victim", dir + "/link.png");
   write(dir + "/from", "new picture");
-  // A link at the target is followed (README "Files and safety"): the link stays a link.
+  // A link at the target is followed (docs/commands.md "Files and safety"): the link stays a link.
   EXPECT_EQ(io::move_into_place(dir + "/from", dir + "/link.png"), "");
   EXPECT_TRUE(fs::is_symlink(dir + "/link.png"));
   EXPECT_EQ(read_whole(dir + "/victim"), "new picture");

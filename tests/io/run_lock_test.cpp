@@ -1,4 +1,4 @@
-// io::RunLock (issue 12, item 4): a second holder of one run directory is refused with the first
+// io::RunLock: a second holder of one run directory is refused with the first
 // holder's PID, in another process as in this one; the lock goes with its holder.
 #include <gtest/gtest.h>
 

@@ -485,7 +485,8 @@ TEST(Adl, UnsatisfiablePreconditionDropsTheActionWithAWarning) {
   EXPECT_NE(r.diagnostics[0].message.find("can never apply"), std::string::npos);
 }
 
-// The files the reader used to refuse as outside STRIPS load and ground now.
+// ADL files beyond STRIPS (conditional effects, quantifiers, disjunctions, a disjunctive goal)
+// load and ground.
 TEST(Adl, FormerRefusalsLoad) {
   const std::string dir = std::string(BTFORGE_SOURCE_DIR) + "/tests/model/adl/";
   for (const char* f : {"adl", "conditional_effects", "disjunctive_pre", "exists_pre", "forall_pre", "when_effect"}) {

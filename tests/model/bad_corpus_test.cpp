@@ -1,4 +1,4 @@
-// The malformed-domain corpus (issue 7): every file under tests/model/bad/ has one line in
+// The malformed-domain corpus: every file under tests/model/bad/ has one line in
 // EXPECTED.tsv (file, line, column, message fragment) and must fail to load with that error.
 #include <gtest/gtest.h>
 

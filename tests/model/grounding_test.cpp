@@ -54,7 +54,7 @@ TEST_F(BaseGrounding, Counts) {
 }
 
 // A Grounded owns its lifted domain: it outlives the Domain it was grounded from, and a moved or
-// copied Grounded still names its domain (issue 15: no "keep the Domain from moving" wrappers).
+// copied Grounded still names its domain, so no caller has to keep the Domain from moving.
 TEST(GroundedOwnership, AGroundedOutlivesTheDomainItCameFrom) {
   std::optional<Grounded> kept;
   {

@@ -121,7 +121,7 @@ TEST(PddlScale, ATreeIsOneArrayOfSmallNodesWithEachListsElementsSideBySide) {
   EXPECT_EQ(init.items[2].items[1].atom, "c");
   EXPECT_EQ(root.items[1].items[1].atom, "p");  // lowercased
   EXPECT_TRUE(init.items[3].items.empty());
-  EXPECT_EQ(init.items[1].atom.size(), 0u);  // a list's atom is empty, as it was
+  EXPECT_EQ(init.items[1].atom.size(), 0u);  // a list's atom is empty
 
   // Past the first windows of the array (detail::kWindow nodes each): every element still in
   // its place, in lists long and short.

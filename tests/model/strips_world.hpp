@@ -1,6 +1,6 @@
 #pragma once
 // A minimal STRIPS world over a Grounded domain, for checking the shipped solution trees
-// without depending on sim/: an action checks its preconditions when it starts, runs for its
+// without depending on btforge/sim/: an action checks its preconditions when it starts, runs for its
 // duration in ticks, then applies del and add effects.
 #include <map>
 #include <vector>

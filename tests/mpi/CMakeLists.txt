@@ -1,4 +1,4 @@
-# btforge evolve --mpi under mpirun against the single-process run (issue 8). Only with BTFORGE_MPI.
+# btforge evolve --mpi under mpirun against the single-process run. Only with BTFORGE_MPI.
 if(BTFORGE_MPI)
   # The messages alone, without mpirun.
   add_executable(test_mpi_wire wire_test.cpp)

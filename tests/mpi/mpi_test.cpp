@@ -1,5 +1,5 @@
 // btforge evolve --mpi under mpirun: the same result as one process with the same seed, also
-// when a worker hangs or dies (issue 8).
+// when a worker hangs or dies.
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -107,8 +107,8 @@ TEST(MpiEvolve, ADeadWorkerUnderEnableRecoveryLeavesTheSameRun) {
   EXPECT_NE(many.err.find("rank 2 did not answer"), std::string::npos) << many.err;
 }
 
-// Without --enable-recovery the same crash ends the job: documented, and checked so the README
-// stays true.
+// Without --enable-recovery the same crash ends the job: documented (docs/user-guide.md
+// "Running on a cluster"), and checked so the guide stays true.
 TEST(MpiEvolve, ADeadWorkerWithoutRecoveryEndsTheJob) {
   const Outcome many =
       ranks(3, kDisturbed + " --mpi-timeout 1", "-x BTFORGE_MPI_TEST_SILENT_RANK=2 -x BTFORGE_MPI_TEST_EXIT_AFTER=3");

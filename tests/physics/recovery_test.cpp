@@ -1,4 +1,4 @@
-// Every drop is recoverable (README "Physics predicates"): a brick that comes to rest misaligned
+// Every drop is recoverable (docs/file-formats.md "Physics predicates"): a brick that comes to rest misaligned
 // or rotated on another brick is on(x, table) -- loose -- so the
 // planner's tree picks it from where it lies and places it again, and a misaligned brick in the
 // goal position is never counted done. CTest label `slow`.

@@ -233,7 +233,7 @@ TEST_F(SkillsTest, ABrickAcrossTheTargetIsNotOnItAndIsMovedAsideForAnother) {
   // Green lies 17 mm off the target's centre (the spot's tolerance is 5 mm), as a brick dropped
   // near the tower does: clear(target) holds as in the symbolic model (nothing is on it), but
   // another brick does not fit there, so place(red, target) first moves green to free table room
-  // (README "Physics predicates"); green itself can be put on the spot too.
+  // (docs/file-formats.md "Physics predicates"); green itself can be put on the spot too.
   sim::physics::SceneConfig across = tower->config;
   across.bricks[static_cast<std::size_t>(tower->brick("green"))].x = 0.017;
   across.bricks[static_cast<std::size_t>(tower->brick("green"))].y = 0.0;

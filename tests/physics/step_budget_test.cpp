@@ -42,8 +42,8 @@ TEST_F(StepBudgetTest, TheShippedSceneStaysWellInsideTheBudget) {
 }
 
 // A crawl ends at the per-tick work limit, naming the cause and the key, after no more work
-// than the limit allows (plus the check interval's steps). The shipped contact no longer
-// crawls at any stiffness tried (1e6-1e8, critically damped or not, the shipped scenes settle
+// than the limit allows (plus the check interval's steps). The shipped contact does not
+// crawl at any stiffness tried (1e6-1e8, critically damped or not, the shipped scenes settle
 // or fail a skill first), so the limit is set below what the forced crawl needs.
 TEST_F(StepBudgetTest, ACrawlEndsAtTheTickWorkLimitNamingTheCauseAndTheKey) {
   sim::physics::SceneConfig stiff = tower->config;

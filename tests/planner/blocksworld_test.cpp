@@ -93,7 +93,7 @@ TEST(BlocksworldReference, EqualsTheAStarOptimum) {
 
 // Tall towers (bench_planner_blocksworld --tall), 40 blocks: planner::solve's tree executes at
 // most 1.25x the optimum from init on every seed (1.06x median, 1.21x max when measured; the
-// optimum itself is 3.15N median there, so issue 14's 3N is out of reach for any planner).
+// optimum itself is 3.15N median there, so a 3N target is out of reach for any planner).
 TEST(BlocksworldSlow, TallTowersNearTheOptimum) {
   for (std::uint64_t seed = 0; seed < 20; ++seed) {
     SCOPED_TRACE("seed " + std::to_string(seed));

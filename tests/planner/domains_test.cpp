@@ -1,4 +1,4 @@
-// Every must-solve domain (issue 3): planned, then the planned tree ticked by bt::Executor in the
+// Every must-solve domain: planned, then the planned tree ticked by bt::Executor in the
 // symbolic world from init until Success, with every goal literal holding at the end.
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-// Trees stay small (issue 3): no control node with a single child, no duplicate subtrees, and
+// Trees stay small: no control node with a single child, no duplicate subtrees, and
 // no alternative that can never apply. Checked on every must-solve domain and on random
 // Blocksworld instances.
 #include <gtest/gtest.h>

@@ -1,4 +1,4 @@
-# GA evaluation over MPI (issue 8): only built with -DBTFORGE_MPI=ON. wire.cpp is the messages
+# GA evaluation over MPI: only built with -DBTFORGE_MPI=ON. wire.cpp is the messages
 # (no MPI calls, tested without mpirun), mpi_evaluator.cpp rank 0's scheduler, worker.cpp the
 # other ranks' loop.
 add_library(btforge_ga_mpi wire.cpp mpi_evaluator.cpp worker.cpp)

@@ -1,5 +1,5 @@
 #pragma once
-// Fitness evaluation over MPI (issue 8). Rank 0 runs the GA and hands each batch to an
+// Fitness evaluation over MPI. Rank 0 runs the GA and hands each batch to an
 // MpiEvaluator, which cuts it into units of consecutive (genome, episode) jobs, sends units as
 // genome text to the worker ranks (at most two in flight per worker, the next one to whoever
 // answers first) and gathers the cost samples back in task order. The workers run
@@ -11,7 +11,7 @@
 // or whose communication fails, is reported through `log`, never sent work again, and its units
 // go back to the queue for the others. With no worker left, evaluate() returns early (the GA
 // then stops at its last complete generation, checkpointed) and failure() says why. What Open
-// MPI 4.1 itself lets survive is described in README.md ("Running on a cluster").
+// MPI 4.1 itself lets survive is described in docs/user-guide.md ("Running on a cluster").
 //
 // Messages are genome text out and raw doubles/integers back: ranks must share the
 // architecture (a homogeneous cluster).

@@ -30,7 +30,7 @@ class Geometry {
 
   bool held(const PoseSnapshot& s, int brick) const;
 
-  // What the predicates mean in physics (README "Physics predicates"). Every brick that is not
+  // What the predicates mean in physics (docs/file-formats.md "Physics predicates"). Every brick that is not
   // held is on exactly one support, so a brick at rest is always somewhere a pick applies:
   //   on(x, b)      x rests on brick b *aligned*: centre within tolerances.xy of b's top centre,
   //                 at one brick height, yaw within tolerances.yaw (mod 90), both upright. The

@@ -160,7 +160,7 @@ class GripperSkill : public Skill {
     return Status::Running;
   }
 
-  // ---- moving a loose brick out of the way (README "Physics predicates") ----
+  // ---- moving a loose brick out of the way (docs/file-formats.md "Physics predicates") ----
   // `obstacle` lies loose where this skill must act (on the brick to pick, on the target);
   // `own` is the brick this skill carries (place) or -1. Moves the topmost loose brick of what
   // lies there to free table room, `own` set down first and picked up again, then starts the

@@ -7,7 +7,7 @@
 //   place(b, s): transit above s, descend, release, retreat
 //   press(b, s): transit above b, descend onto it, push, merge studs (snap to s's grid), retreat
 // A loose brick in the way of pick (lying on b) or place (lying on s or across the spot) is moved
-// to free table room first, as a sub-motion of the skill (README "Physics predicates": it is
+// to free table room first, as a sub-motion of the skill (docs/file-formats.md "Physics predicates": it is
 // on(z, table) before and after); place first sets its own brick down and picks it up again.
 #include <memory>
 #include <optional>
