@@ -26,14 +26,14 @@ step("install" ${CMAKE_COMMAND} --install ${BTFORGE_BUILD_DIR} --prefix ${prefix
 # no installed header includes Simbody.
 foreach(header btforge/bt/tree.hpp btforge/bt/world.hpp btforge/model/domain.hpp btforge/model/strips_world.hpp btforge/planner/solve.hpp
                btforge/replan/replan.hpp)
-  if(NOT EXISTS ${prefix}/include/btforge/${header})
-    message(FATAL_ERROR "install: ${prefix}/include/btforge/${header} is missing")
+  if(NOT EXISTS ${prefix}/include/${header})
+    message(FATAL_ERROR "install: ${prefix}/include/${header} is missing")
   endif()
 endforeach()
 foreach(internal btforge/model/yaml_reader btforge/model/pddl_reader btforge/model/grounder btforge/planner/pabt/expansion.hpp
                  btforge/planner/pabt/ticker.hpp btforge/sim/physics/physics_world_impl.hpp btforge/sim/physics/stepper.hpp)
-  if(EXISTS ${prefix}/include/btforge/${internal})
-    message(FATAL_ERROR "install: internal ${prefix}/include/btforge/${internal} was installed")
+  if(EXISTS ${prefix}/include/${internal})
+    message(FATAL_ERROR "install: internal ${prefix}/include/${internal} was installed")
   endif()
 endforeach()
 file(GLOB_RECURSE installed_headers ${prefix}/include/*.hpp)
