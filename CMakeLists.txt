@@ -24,7 +24,8 @@ endif()
 # Debian's Simbody is built with asserts on, and client code compiled with NDEBUG segfaults in
 # realizeTopology() (layout mismatch). The physics target and everything that includes its
 # headers are compiled with -UNDEBUG whatever the flags (cmake/btforge_install.cmake). Our own
-# default stays -O2 without NDEBUG for every module, so asserts and figures are as they were;
+# default stays -O2 without NDEBUG for every module, so asserts stay live everywhere and the
+# figures of bench/RESULTS.md stay comparable;
 # set once on the first configure, so -DCMAKE_CXX_FLAGS_RELEASE=... is honoured.
 if(BTFORGE_TOP_LEVEL AND NOT BTFORGE_RELEASE_FLAGS_GIVEN)
   set(CMAKE_CXX_FLAGS_RELEASE "-O2" CACHE STRING "" FORCE)

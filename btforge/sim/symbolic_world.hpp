@@ -88,11 +88,11 @@ class SymbolicWorld : public EpisodeWorld {
 // The tick budget of an episode of `tree` when none is given (`--max-ticks`): kBudgetMargin
 // times the ticks it takes to the goal in the undisturbed symbolic world, that is the plan's
 // length in the skills' calibrated durations (default_timings); never less than kMinMaxTicks,
-// the flat limit it replaces, nor when the tree does not reach the goal there. The margin: the
+// and kMinMaxTicks when the tree does not reach the goal there. The margin: the
 // calibration is tower3's, and a scene with tall towers carries higher and longer (mixed16's
 // 44 actions take 373 ticks here and 680-790 in physics without drops), and every drop or knock
 // repeats a carry (with drops 0.2 and knocks 0.3, episodes of up to 1,189 ticks, which a flat
-// 1000 timed out).
+// 1000 would time out).
 inline constexpr std::uint64_t kMinMaxTicks = 1000;
 inline constexpr std::uint64_t kBudgetMargin = 5;
 std::uint64_t task_max_ticks(const bt::Tree& tree, const model::Grounded& grounded);
