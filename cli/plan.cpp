@@ -53,7 +53,9 @@ CommandRun add_plan_command(CLI::App& app) {
   CLI::App* sub =
       app.add_subcommand("plan", "Plan a reactive tree for the domain's goal (PA-BT, then a complete search)");
   add_domain_arguments(*sub, opt->domain, opt->problem);
-  sub->add_option("--format", opt->format, "Tree format: text, genome, json, dot, xml, png or svg")
+  sub->add_option("--format", opt->format,
+                  "text, genome, json, dot, xml, png, svg, html (collapsible, searchable page) or plan (the "
+                  "executed actions, IPC-style, with their cost)")
       ->capture_default_str()
       ->transform(one_of([] {
         auto formats = tree_output_formats();
