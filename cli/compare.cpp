@@ -1,6 +1,5 @@
 // btforge compare DOMAIN --out DIR: the planner, the planner-seeded GA and the GA from random
 // trees, each final tree evaluated on the same disturbed episodes; a report, CSV, JSON and plots.
-#include <atomic>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -25,7 +24,6 @@
 #include "cli/worlds.hpp"
 #include "btforge/ga/checkpoint.hpp"
 #include "btforge/ga/config.hpp"
-#include "btforge/ga/episode_pool.hpp"
 #include "btforge/ga/evolve.hpp"
 #include "btforge/io/atomic_file.hpp"
 #include "btforge/io/interrupt.hpp"
@@ -33,6 +31,7 @@
 #include "btforge/model/yaml_section.hpp"
 #include "btforge/planner/result.hpp"
 #include "btforge/sim/episode.hpp"
+#include "btforge/sim/episode_batch.hpp"
 #include "btforge/sim/seed.hpp"
 
 namespace btforge::cli {
@@ -78,33 +77,26 @@ struct EpisodeFigures {
 };
 
 // Runs every tree on episodes 0..N-1 of the evaluation seed (the same for every tree), in
-// parallel; each worker thread has a world of its own. Results are stored by index, so they do
-// not depend on the thread count. Empty when a signal stopped it.
+// parallel; each worker thread has a world of its own, kept from tree to tree. Empty when a
+// signal stopped it.
 std::vector<std::vector<EpisodeFigures>> evaluate(const std::vector<const bt::Tree*>& trees,
-                                                  const WorldFactory& factory, std::uint64_t seed, int episodes,
-                                                  std::uint64_t max_ticks, sim::Until until,
-                                                  const ga::EpisodeRunner& runner, const model::CostWeights& weights,
+                                                  const WorldFactory& factory, const sim::BatchSettings& batch,
                                                   int threads, ProgressReporter& progress) {
-  std::vector<std::vector<EpisodeFigures>> results(trees.size(), std::vector<EpisodeFigures>(episodes));
-  ga::EpisodePool pool(factory, threads);
-  std::atomic<std::uint64_t> done{0};
-  pool.run(
-      trees.size() * static_cast<std::size_t>(episodes),
-      [&](std::size_t job, sim::EpisodeWorld& world) {
-        const std::size_t tree = job / static_cast<std::size_t>(episodes);
-        const std::size_t episode = job % static_cast<std::size_t>(episodes);
-        sim::EpisodeOptions options;
-        options.max_ticks = max_ticks;
-        options.until = until;
-        options.seed = sim::episode_seed(seed, episode);
-        const sim::EpisodeResult e = runner ? runner(*trees[tree], world, options, weights)
-                                            : sim::run_episode(*trees[tree], world, options, weights);
-        results[tree][episode] = {e.cost, e.ticks, e.outcome == sim::Outcome::Success,
-                                  e.unmet_goals.empty() && e.outcome != sim::Outcome::Error};
-        progress.update(++done);
-      },
-      [] { return ga::stop_requested(); });
-  if (ga::stop_requested()) return {};
+  std::vector<std::vector<EpisodeFigures>> results(trees.size());
+  sim::EpisodePool pool(factory, threads);
+  sim::BatchCallbacks callbacks;
+  callbacks.stop = [] { return ga::stop_requested(); };
+  for (std::size_t tree = 0; tree < trees.size(); ++tree) {
+    std::vector<EpisodeFigures>& figures = results[tree];
+    figures.reserve(batch.episodes);
+    callbacks.on_result = [&figures](std::size_t, std::uint64_t, const sim::EpisodeResult& e) {
+      figures.push_back({e.cost, e.ticks, e.outcome == sim::Outcome::Success,
+                         e.unmet_goals.empty() && e.outcome != sim::Outcome::Error});
+    };
+    const std::uint64_t before = tree * batch.episodes;
+    callbacks.progress = [&progress, before](std::size_t done, std::size_t) { progress.update(before + done); };
+    if (sim::run_batch(*trees[tree], pool, batch, callbacks).summary.interrupted) return {};
+  }
   return results;
 }
 
@@ -299,9 +291,15 @@ int compare_command(const CompareOptions& opt) {
                                        trees.size() * static_cast<std::uint64_t>(opt.episodes));
   std::vector<const bt::Tree*> tree_pointers;
   for (const auto& t : trees) tree_pointers.push_back(&t);
-  const auto episodes =
-      evaluate(tree_pointers, factory, c.evaluation_seed, opt.episodes, config.max_ticks, until,
-               episode_runner(*loaded, opt.policy.replan), loaded->domain().cost, opt.ga.threads, evaluation_progress);
+  sim::BatchSettings batch;
+  batch.seed = c.evaluation_seed;
+  batch.episodes = static_cast<std::size_t>(opt.episodes);
+  batch.episode.max_ticks = config.max_ticks;
+  batch.episode.until = until;
+  batch.episode.weights = loaded->domain().cost;
+  batch.episode.run_episode = episode_runner(*loaded, opt.policy.replan);
+  batch.keep_results = false;
+  const auto episodes = evaluate(tree_pointers, factory, batch, opt.ga.threads, evaluation_progress);
   evaluation_progress.finish();
   // From here on a signal ends the process at once (btforge/io/interrupt.hpp): every file is written
   // atomically, so none is left torn, and a half-written set is what an interrupted run may leave.

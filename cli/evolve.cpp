@@ -254,8 +254,12 @@ int evolve(const EvolveOptions& opt, MpiSession* mpi) {
     mo.timeout_seconds = opt.mpi_timeout;
     mo.log = [](const std::string& line) { std::cerr << "btforge evolve: mpi: " << line << '\n'; };
     mpi->evaluator = std::make_unique<ga::mpi::MpiEvaluator>(MPI_COMM_WORLD, mo);
-    mpi->evaluator->set_settings(
-        ga::EpisodeSettings{loaded->domain().cost, max_ticks, until, nullptr, distance_weight});
+    ga::EpisodeSettings settings;
+    settings.weights = loaded->domain().cost;
+    settings.max_ticks = max_ticks;
+    settings.until = until;
+    settings.distance_weight = distance_weight;
+    mpi->evaluator->set_settings(settings);
     problem.evaluator = mpi->evaluator.get();
   }
 #else

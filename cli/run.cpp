@@ -1,10 +1,10 @@
 // btforge run DOMAIN [--tree FILE|--genome TEXT]: execute a tree (the planner's when none is
 // given) for N episodes and report success rate, ticks and cost.
-#include <algorithm>
 #include <chrono>
 #include <iomanip>
 #include <iostream>
 #include <memory>
+#include <variant>
 
 #include <nlohmann/json.hpp>
 
@@ -19,10 +19,8 @@
 #include "cli/progress.hpp"
 #include "cli/worlds.hpp"
 #include "btforge/io/interrupt.hpp"
-#include "btforge/planner/analysis/analysis.hpp"
-#include "btforge/replan/replan.hpp"
 #include "btforge/sim/episode.hpp"
-#include "btforge/sim/seed.hpp"
+#include "btforge/sim/episode_batch.hpp"
 #include "btforge/sim/symbolic_world.hpp"
 #include "btforge/viewer/record.hpp"
 
@@ -67,200 +65,245 @@ nlohmann::json episode_json(const sim::EpisodeResult& r, std::uint64_t seed) {
   return j;
 }
 
-int run(const RunOptions& opt) {
-  if (!opt.tree_file.empty() && !opt.genome.empty()) {
-    std::cerr << "btforge run: error: give at most one of --tree FILE or --genome TEXT\n";
-    return kExitInvalid;
-  }
-  if (!opt.trace.empty() && !bt::trace_format_for_path(opt.trace)) {
-    std::cerr << "btforge run: error: --trace wants FILE.btlog (Groot2) or FILE.jsonl\n";
-    return kExitInvalid;
-  }
-  const bool replanning = opt.policy.replan;
-  const sim::Until until = until_of(opt.policy, sim::Until::Goal);
-  if (!opt.trace.empty() && replanning) {
-    std::cerr << "btforge run: error: --trace records one fixed tree; it cannot be combined with --replan\n";
-    return kExitInvalid;
-  }
-  if (!opt.record.empty() && !viewer::is_record_path(opt.record)) {
-    std::cerr << "btforge run: error: --record wants FILE.html (the episode viewer page)\n";
-    return kExitInvalid;
-  }
-  auto loaded = load_domain(opt.domain, opt.max_ground, opt.problem, opt.max_variants);
-  if (!loaded) return kExitInvalid;
+// The flags that contradict each other or name a file of the wrong kind; false after saying why.
+bool flags_ok(const RunOptions& opt) {
+  const char* error = nullptr;
+  if (!opt.tree_file.empty() && !opt.genome.empty())
+    error = "give at most one of --tree FILE or --genome TEXT";
+  else if (!opt.trace.empty() && !bt::trace_format_for_path(opt.trace))
+    error = "--trace wants FILE.btlog (Groot2) or FILE.jsonl";
+  else if (!opt.trace.empty() && opt.policy.replan)
+    error = "--trace records one fixed tree; it cannot be combined with --replan";
+  else if (!opt.record.empty() && !viewer::is_record_path(opt.record))
+    error = "--record wants FILE.html (the episode viewer page)";
+  if (error != nullptr) std::cerr << "btforge run: error: " << error << '\n';
+  return error == nullptr;
+}
 
+struct RunTree {
   bt::Tree tree;
-  std::string tree_source;
+  std::string source;  // how the summary names it
+};
+
+// The tree of --tree or --genome, else the planner's; an exit code when there is none.
+std::variant<RunTree, int> choose_tree(const RunOptions& opt, const LoadedDomain& loaded) {
   if (opt.tree_file.empty() && opt.genome.empty()) {
-    const planner::Result planned = plan_domain(*loaded, {});
+    const planner::Result planned = plan_domain(loaded, {});
     if (planned.status != planner::Status::Solved) return kExitNoPlan;
-    tree = planned.tree;
-    tree_source = "the planner's tree";
-  } else {
-    auto read = read_tree(*loaded, opt.tree_file, opt.genome);
-    if (!read) return kExitInvalid;
-    tree = std::move(*read);
-    tree_source = opt.tree_file.empty() ? "the --genome tree" : opt.tree_file;
+    return RunTree{planned.tree, "the planner's tree"};
   }
-  if (!opt.trace.empty() && !output_path_ok(opt.trace)) return kExitInvalid;  // after the inputs are known
-  if (!opt.record.empty() && !output_path_ok(opt.record)) return kExitInvalid;
+  auto read = read_tree(loaded, opt.tree_file, opt.genome);
+  if (!read) return kExitInvalid;
+  return RunTree{std::move(*read), opt.tree_file.empty() ? "the --genome tree" : opt.tree_file};
+}
+
+// The --trace and --record files can be written, and the trace format can hold the tree.
+bool outputs_ok(const RunOptions& opt, const bt::Tree& tree) {
+  if (!opt.trace.empty() && !output_path_ok(opt.trace)) return false;
+  if (!opt.record.empty() && !output_path_ok(opt.record)) return false;
   if (!opt.trace.empty())
     if (std::string problem = bt::trace_problem(opt.trace, tree); !problem.empty()) {
       std::cerr << "btforge run: error: " << problem << '\n';
-      return kExitInvalid;
+      return false;
     }
+  return true;
+}
 
-  const model::Disturbances disturbances =
-      effective_disturbances(loaded->domain(), opt.world, {opt.drop, opt.knock, opt.action_failure});
-  const WorldFactory factory = world_factory(*loaded, opt.world, disturbances);
-  if (!factory) return kExitInvalid;
-  std::unique_ptr<sim::EpisodeWorld> world = factory();
+// --trace and --record: the first episode, through the trace recorder's status sink and the
+// viewer's pass-through recording world (btforge/viewer/record.hpp).
+class FirstEpisodeRecording : public sim::EpisodeObserver {
+ public:
+  FirstEpisodeRecording(const RunOptions& opt, const model::Grounded& grounded, const bt::Tree& tree)
+      : opt_(opt), grounded_(grounded), tree_(tree) {}
+  bool active() const { return !opt_.trace.empty() || !opt_.record.empty(); }
+  bool observes(std::size_t episode) const override { return episode == 0 && active(); }
 
-  std::unique_ptr<planner::Analysis> analysis;
-  if (replanning) analysis = std::make_unique<planner::Analysis>(planner::Problem::from_grounded(loaded->grounded));
+  std::string before(std::size_t, sim::EpisodeWorld*& world, sim::EpisodeOptions& options) override {
+    if (!opt_.trace.empty()) options.on_status_change = trace_.episode_sink();
+    if (opt_.record.empty()) return {};
+    record_ = viewer::RecordSession::open(opt_.record, grounded_, *world, opt_.world);
+    if (!record_->error().empty()) return record_->error();
+    record_->attach(options, tree_);
+    options.on_tree = record_->tree_observer();  // the tree as replanning changes it
+    world = &record_->world();
+    return {};
+  }
 
-  const auto wall_start = std::chrono::steady_clock::now();
-  sim::EpisodeOptions episode;
-  episode.max_ticks = opt.max_ticks > 0 ? opt.max_ticks : sim::task_max_ticks(tree, loaded->grounded);
-  episode.until = until;
-  bt::TraceRecorder recorder;
-  nlohmann::json results = nlohmann::json::array();  // per episode: only with --json (memory grows with it)
+  std::string after(std::size_t, const sim::EpisodeResult& result, std::uint64_t seed) override {
+    if (record_)
+      if (std::string error = record_->write(result, seed); !error.empty()) return error;
+    if (!opt_.trace.empty()) return bt::write_trace_file(opt_.trace, tree_, grounded_.vocabulary, trace_);
+    return {};
+  }
+
+ private:
+  const RunOptions& opt_;
+  const model::Grounded& grounded_;
+  const bt::Tree& tree_;
+  bt::TraceRecorder trace_;
+  std::unique_ptr<viewer::RecordSession> record_;
+};
+
+// The episodes the summary shows: every one with --json (memory grows with it), else the first
+// --list-failures that did not succeed, and a count of the rest.
+struct ShownEpisodes {
+  bool all = false;
+  std::size_t most_failures = 0;
+  nlohmann::json results = nlohmann::json::array();
   std::size_t unshown_failures = 0;
-  std::size_t successes = 0, goals_reached = 0, recovered = 0;
-  double ticks = 0, cost = 0, sim_seconds = 0;
-  ProgressReporter progress(std::cerr, progress_style(opt.quiet), "run: episode", opt.episodes);
-  // The first Ctrl-C ends the run after the episode in progress, and the summary covers the
-  // episodes done; a second one exits at once (btforge/io/interrupt.hpp).
-  io::set_graceful_stop(true);
-  std::size_t done = 0;
-  for (; done < opt.episodes && !io::stop_requested(); ++done) {
-    const std::size_t i = done;
-    episode.seed = sim::episode_seed(opt.seed, i);
-    const bool tracing = i == 0 && !opt.trace.empty();
-    episode.on_status_change = tracing ? recorder.episode_sink() : nullptr;
-    // The first episode runs in the viewer's pass-through recording world (btforge/viewer/record.hpp).
-    std::unique_ptr<viewer::RecordSession> record;
-    if (i == 0 && !opt.record.empty()) {
-      record = viewer::RecordSession::open(opt.record, loaded->grounded, *world, opt.world);
-      if (!record->error().empty()) {
-        std::cerr << "btforge run: error: " << record->error() << '\n';
-        return kExitRuntime;
-      }
-      record->attach(episode, tree);
-    }
-    sim::EpisodeWorld& episode_world = record ? record->world() : *world;
-    sim::EpisodeResult r;
-    if (replanning) {
-      bt::Tree episode_tree = tree;  // every episode starts from the same tree
-      replan::ReplanOptions replan;
-      replan.episode = episode;
-      if (record) replan.on_tree = record->tree_observer();
-      replan::ReplanStats stats;
-      r = replan::run_episode_with_replanning(*analysis, episode_tree, episode_world, replan, loaded->domain().cost,
-                                              &stats);
-      recovered += stats.failures_recovered;
-    } else {
-      r = sim::run_episode(tree, episode_world, episode, loaded->domain().cost);
-    }
-    if (record) {
-      if (std::string error = record->write(r, episode.seed); !error.empty()) {
-        std::cerr << "btforge run: error: " << error << '\n';
-        return kExitRuntime;
-      }
-    }
-    if (tracing) {
-      if (std::string error = bt::write_trace_file(opt.trace, tree, loaded->grounded.vocabulary, recorder);
-          !error.empty()) {
-        std::cerr << "btforge run: error: " << error << '\n';
-        return kExitRuntime;
-      }
-    }
-    successes += r.outcome == sim::Outcome::Success;
-    goals_reached += r.unmet_goals.empty() && r.outcome != sim::Outcome::Error;
-    ticks += static_cast<double>(r.ticks);
-    cost += r.cost;
-    sim_seconds += r.sim_seconds;
-    if (opt.json || (r.outcome != sim::Outcome::Success && results.size() < opt.list_failures))
-      results.push_back(episode_json(r, episode.seed));
-    else if (r.outcome != sim::Outcome::Success)
-      ++unshown_failures;
-    progress.update(i + 1, [&] { return std::to_string(successes) + " succeeded"; });
-  }
-  progress.finish();
-  // From here on a signal ends the process at once: the summary is all that is left to write.
-  io::set_graceful_stop(false);
-  const bool interrupted = done < opt.episodes;
-  if (interrupted)
-    std::cerr << "btforge run: interrupted after " << done << " of " << opt.episodes
-              << " episode(s); the summary covers those\n";
-  const int exit_code = interrupted ? io::kExitInterrupted : kExitOk;
-  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
-  // Rates of no episodes are 0, not NaN (which JSON cannot hold).
-  const double n = std::max<double>(1.0, static_cast<double>(done));
 
-  if (opt.json) {
-    nlohmann::json out = {{"domain", loaded->domain().name},
-                          {"world", opt.world},
-                          {"seed", opt.seed},
-                          {"nodes", tree.size()},
-                          {"drop_probability", disturbances.drop_probability},
-                          {"knock_probability", disturbances.knock_probability},
-                          {"action_failure_probability", disturbances.action_failure_probability},
-                          {"replan", replanning},
-                          {"until", sim::to_string(until)},
-                          {"policy", policy_name(until, replanning)},
-                          {"episodes", done},
-                          {"episodes_requested", opt.episodes},
-                          {"interrupted", interrupted},
-                          {"successes", successes},
-                          {"success_rate", static_cast<double>(successes) / n},
-                          {"goals_reached", goals_reached},
-                          {"goal_rate", static_cast<double>(goals_reached) / n},
-                          {"mean_ticks", ticks / n},
-                          {"mean_cost", cost / n},
-                          {"sim_seconds", sim_seconds},
-                          {"wall_seconds", wall},
-                          {"results", results}};
-    if (replanning) out["failures_recovered"] = recovered;
-    if (!loaded->domain().problem_name.empty()) out["problem"] = loaded->domain().problem_name;
-    std::cout << out.dump(2) << '\n';
-    return exit_code;
+  void add(std::uint64_t seed, const sim::EpisodeResult& r) {
+    const bool failed = r.outcome != sim::Outcome::Success;
+    if (all || (failed && results.size() < most_failures))
+      results.push_back(episode_json(r, seed));
+    else if (failed)
+      ++unshown_failures;
   }
-  std::cout << task_label(loaded->domain()) << ": " << done << " episode(s)"
-            << (interrupted ? " (interrupted; " + std::to_string(opt.episodes) + " asked for)" : "") << " of "
-            << tree_source << " (" << tree.size() << " nodes) in the " << opt.world << " world, "
-            << policy_name(until, replanning) << ", seed " << opt.seed;
-  if (disturbances.drop_probability > 0) std::cout << ", drop " << disturbances.drop_probability;
-  if (disturbances.knock_probability > 0) std::cout << ", knock " << disturbances.knock_probability;
-  if (disturbances.action_failure_probability > 0)
-    std::cout << ", action failure " << disturbances.action_failure_probability;
-  std::cout << '\n'
-            << std::fixed << std::setprecision(1) << "  success rate " << 100.0 * static_cast<double>(successes) / n
-            << "% (" << successes << '/' << done << "), goal reached in " << goals_reached << ", mean ticks "
-            << ticks / n << ", mean cost " << std::setprecision(2) << cost / n << '\n'
-            << "  simulated " << std::setprecision(1) << sim_seconds << " s in " << std::setprecision(3) << wall
-            << " s wall\n";
-  if (replanning) std::cout << "  replanning recovered " << recovered << " failure(s)\n";
-  // One short line per episode: a reason or a goal list of a big task can run to thousands of
-  // characters, which --json keeps whole.
-  for (const auto& r : results) {
+};
+
+// What the summary says besides the figures.
+struct RunReport {
+  const RunOptions& opt;
+  const model::Domain& domain;
+  const RunTree& tree;
+  const model::Disturbances& disturbances;
+  sim::Until until;
+  const sim::EpisodeSummary& summary;
+  const ShownEpisodes& shown;
+  double wall_seconds;
+};
+
+void print_json(const RunReport& r) {
+  const sim::EpisodeSummary& s = r.summary;
+  const bool replanning = r.opt.policy.replan;
+  nlohmann::json out = {{"domain", r.domain.name},
+                        {"world", r.opt.world},
+                        {"seed", r.opt.seed},
+                        {"nodes", r.tree.tree.size()},
+                        {"drop_probability", r.disturbances.drop_probability},
+                        {"knock_probability", r.disturbances.knock_probability},
+                        {"action_failure_probability", r.disturbances.action_failure_probability},
+                        {"replan", replanning},
+                        {"until", sim::to_string(r.until)},
+                        {"policy", policy_name(r.until, replanning)},
+                        {"episodes", s.episodes},
+                        {"episodes_requested", s.requested},
+                        {"interrupted", s.interrupted},
+                        {"successes", s.successes},
+                        {"success_rate", s.success_rate()},
+                        {"goals_reached", s.goals_reached},
+                        {"goal_rate", s.goal_rate()},
+                        {"mean_ticks", s.mean_ticks()},
+                        {"mean_cost", s.mean_cost()},
+                        {"sim_seconds", s.sim_seconds},
+                        {"wall_seconds", r.wall_seconds},
+                        {"results", r.shown.results}};
+  if (replanning) out["failures_recovered"] = s.failures_recovered;
+  if (!r.domain.problem_name.empty()) out["problem"] = r.domain.problem_name;
+  std::cout << out.dump(2) << '\n';
+}
+
+// One short line per episode: a reason or a goal list of a big task can run to thousands of
+// characters, which --json keeps whole.
+void print_failure_lines(const ShownEpisodes& shown) {
+  for (const auto& r : shown.results) {
     if (r["outcome"] == "success") continue;
     std::cout << "  episode seed " << r["seed"].get<std::uint64_t>() << ": " << r["outcome"].get<std::string>()
               << " after " << r["ticks"].get<std::uint64_t>()
               << " ticks: " << cut_text(r["reason"].get<std::string>(), kShownReasonBytes, "--json has all of it");
     if (const auto& unmet = r["unmet_goals"]; !unmet.empty()) {
-      nlohmann::json shown = nlohmann::json::array();
-      for (std::size_t k = 0; k < unmet.size() && k < kShownUnmetGoals; ++k) shown.push_back(unmet[k]);
-      std::cout << "; unmet goals " << shown.dump();
+      nlohmann::json listed = nlohmann::json::array();
+      for (std::size_t k = 0; k < unmet.size() && k < kShownUnmetGoals; ++k) listed.push_back(unmet[k]);
+      std::cout << "; unmet goals " << listed.dump();
       if (unmet.size() > kShownUnmetGoals)
         std::cout << " and " << unmet.size() - kShownUnmetGoals << " more (--json lists all)";
     }
     std::cout << '\n';
   }
-  if (unshown_failures > 0)
-    std::cout << "  " << (results.empty() ? "" : "... and ") << unshown_failures << (results.empty() ? "" : " more")
-              << " episode(s) that did not succeed (--json lists all)\n";
-  return exit_code;
+  if (shown.unshown_failures > 0)
+    std::cout << "  " << (shown.results.empty() ? "" : "... and ") << shown.unshown_failures
+              << (shown.results.empty() ? "" : " more") << " episode(s) that did not succeed (--json lists all)\n";
+}
+
+void print_text(const RunReport& r) {
+  const sim::EpisodeSummary& s = r.summary;
+  const bool replanning = r.opt.policy.replan;
+  std::cout << task_label(r.domain) << ": " << s.episodes << " episode(s)"
+            << (s.interrupted ? " (interrupted; " + std::to_string(s.requested) + " asked for)" : "") << " of "
+            << r.tree.source << " (" << r.tree.tree.size() << " nodes) in the " << r.opt.world << " world, "
+            << policy_name(r.until, replanning) << ", seed " << r.opt.seed;
+  if (r.disturbances.drop_probability > 0) std::cout << ", drop " << r.disturbances.drop_probability;
+  if (r.disturbances.knock_probability > 0) std::cout << ", knock " << r.disturbances.knock_probability;
+  if (r.disturbances.action_failure_probability > 0)
+    std::cout << ", action failure " << r.disturbances.action_failure_probability;
+  std::cout << '\n'
+            << std::fixed << std::setprecision(1) << "  success rate " << 100.0 * s.success_rate() << "% ("
+            << s.successes << '/' << s.episodes << "), goal reached in " << s.goals_reached << ", mean ticks "
+            << s.mean_ticks() << ", mean cost " << std::setprecision(2) << s.mean_cost() << '\n'
+            << "  simulated " << std::setprecision(1) << s.sim_seconds << " s in " << std::setprecision(3)
+            << r.wall_seconds << " s wall\n";
+  if (replanning) std::cout << "  replanning recovered " << s.failures_recovered << " failure(s)\n";
+  print_failure_lines(r.shown);
+}
+
+int run(const RunOptions& opt) {
+  if (!flags_ok(opt)) return kExitInvalid;
+  auto loaded = load_domain(opt.domain, opt.max_ground, opt.problem, opt.max_variants);
+  if (!loaded) return kExitInvalid;
+  std::variant<RunTree, int> chosen = choose_tree(opt, *loaded);
+  if (const int* exit_code = std::get_if<int>(&chosen)) return *exit_code;
+  const RunTree& tree = std::get<RunTree>(chosen);
+  if (!outputs_ok(opt, tree.tree)) return kExitInvalid;  // after the inputs are known
+
+  const model::Disturbances disturbances =
+      effective_disturbances(loaded->domain(), opt.world, {opt.drop, opt.knock, opt.action_failure});
+  const WorldFactory factory = world_factory(*loaded, opt.world, disturbances);
+  if (!factory) return kExitInvalid;
+  sim::EpisodePool pool(factory, 1);
+
+  const auto wall_start = std::chrono::steady_clock::now();
+  const sim::Until until = until_of(opt.policy, sim::Until::Goal);
+  sim::BatchSettings batch;
+  batch.seed = opt.seed;
+  batch.episodes = opt.episodes;
+  batch.episode.max_ticks = opt.max_ticks > 0 ? opt.max_ticks : sim::task_max_ticks(tree.tree, loaded->grounded);
+  batch.episode.until = until;
+  batch.episode.weights = loaded->domain().cost;
+  batch.episode.run_episode = episode_runner(*loaded, opt.policy.replan);
+  batch.keep_results = false;
+  FirstEpisodeRecording recording(opt, loaded->grounded, tree.tree);
+  if (recording.active()) batch.observer = &recording;
+
+  ShownEpisodes shown{opt.json, opt.list_failures};
+  ProgressReporter progress(std::cerr, progress_style(opt.quiet), "run: episode", opt.episodes);
+  sim::BatchCallbacks callbacks;
+  callbacks.on_result = [&](std::size_t, std::uint64_t seed, const sim::EpisodeResult& r) { shown.add(seed, r); };
+  callbacks.progress = [&](std::size_t done, std::size_t successes) {
+    progress.update(done, [&] { return std::to_string(successes) + " succeeded"; });
+  };
+  // The first Ctrl-C ends the run after the episode in progress, and the summary covers the
+  // episodes done; a second one exits at once (btforge/io/interrupt.hpp).
+  callbacks.stop = [] { return io::stop_requested(); };
+  io::set_graceful_stop(true);
+  const sim::BatchResult result = sim::run_batch(tree.tree, pool, batch, callbacks);
+  progress.finish();
+  if (!result.error.empty()) {
+    std::cerr << "btforge run: error: " << result.error << '\n';
+    return kExitRuntime;
+  }
+  // From here on a signal ends the process at once: the summary is all that is left to write.
+  io::set_graceful_stop(false);
+  const sim::EpisodeSummary& summary = result.summary;
+  if (summary.interrupted)
+    std::cerr << "btforge run: interrupted after " << summary.episodes << " of " << summary.requested
+              << " episode(s); the summary covers those\n";
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  const RunReport report{opt, loaded->domain(), tree, disturbances, until, summary, shown, wall};
+  if (opt.json)
+    print_json(report);
+  else
+    print_text(report);
+  return summary.interrupted ? io::kExitInterrupted : kExitOk;
 }
 
 }  // namespace

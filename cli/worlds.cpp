@@ -1,10 +1,8 @@
 #include "cli/worlds.hpp"
 
 #include <iostream>
-#include <mutex>
 
 #include "cli/flag_checks.hpp"
-#include "btforge/planner/analysis/analysis.hpp"
 #include "btforge/replan/replan.hpp"
 
 #include "btforge/sim/symbolic_world.hpp"
@@ -31,36 +29,8 @@ sim::Until until_of(const PolicyFlags& flags, sim::Until fallback) {
   return until;
 }
 
-ga::EpisodeRunner episode_runner(const LoadedDomain& loaded, bool replan) {
-  if (!replan) return nullptr;
-  // planner::Analysis fills caches as it is asked, so each episode borrows one of its own.
-  struct Analyses {
-    const LoadedDomain* loaded;
-    std::mutex mutex;
-    std::vector<std::unique_ptr<planner::Analysis>> free;
-  };
-  auto pool = std::make_shared<Analyses>();
-  pool->loaded = &loaded;
-  return [pool](const bt::Tree& tree, sim::EpisodeWorld& world, const sim::EpisodeOptions& options,
-                const model::CostWeights& weights) {
-    std::unique_ptr<planner::Analysis> analysis;
-    {
-      const std::lock_guard<std::mutex> lock(pool->mutex);
-      if (!pool->free.empty()) {
-        analysis = std::move(pool->free.back());
-        pool->free.pop_back();
-      }
-    }
-    if (!analysis)
-      analysis = std::make_unique<planner::Analysis>(planner::Problem::from_grounded(pool->loaded->grounded));
-    bt::Tree episode_tree = tree;
-    replan::ReplanOptions replan;
-    replan.episode = options;
-    sim::EpisodeResult r = replan::run_episode_with_replanning(*analysis, episode_tree, world, replan, weights);
-    const std::lock_guard<std::mutex> lock(pool->mutex);
-    pool->free.push_back(std::move(analysis));
-    return r;
-  };
+sim::EpisodeRunner episode_runner(const LoadedDomain& loaded, bool replan) {
+  return replan ? replan::episode_runner(loaded.grounded) : nullptr;
 }
 
 std::string policy_name(sim::Until until, bool replan) {

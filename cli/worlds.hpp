@@ -6,9 +6,9 @@
 #include <vector>
 
 #include "cli/common.hpp"
-#include "btforge/ga/episode_pool.hpp"
-#include "btforge/ga/evaluation.hpp"
 #include "btforge/sim/episode.hpp"
+#include "btforge/sim/episode_batch.hpp"
+#include "btforge/sim/episode_pool.hpp"
 
 namespace btforge::cli {
 
@@ -26,7 +26,7 @@ model::Disturbances effective_disturbances(const model::Domain& domain, const st
 // "symbolic" always; "physics" when built with Simbody.
 std::vector<std::string> world_names();
 
-using WorldFactory = ga::WorldFactory;  // btforge/ga/episode_pool.hpp
+using WorldFactory = sim::WorldFactory;  // btforge/sim/episode_pool.hpp
 
 // The episode policy (docs/ARCHITECTURE.md "The action contract", rule 7) as run, evolve and compare take it: --until
 // and
@@ -39,10 +39,8 @@ struct PolicyFlags {
 void add_policy_flags(CLI::App& sub, PolicyFlags& flags, const std::string& default_note);
 // --until as given, else `fallback`.
 sim::Until until_of(const PolicyFlags& flags, sim::Until fallback);
-// With `replan`, episodes through replan::run_episode_with_replanning on a copy of the tree (so
-// every episode starts from the same tree), callable from several threads at once; else empty
-// (sim::run_episode). `loaded` must outlive it.
-ga::EpisodeRunner episode_runner(const LoadedDomain& loaded, bool replan);
+// With `replan`, replan::episode_runner; else empty (sim::run_episode). `loaded` must outlive it.
+sim::EpisodeRunner episode_runner(const LoadedDomain& loaded, bool replan);
 // What reports print beside a figure: "until goal" or "until status, replanning".
 std::string policy_name(sim::Until until, bool replan);
 

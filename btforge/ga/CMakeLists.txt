@@ -7,7 +7,6 @@ add_library(btforge_ga
   mutation.cpp
   crossover.cpp
   selection.cpp
-  episode_pool.cpp
   distance.cpp
   evaluation.cpp
   checkpoint.cpp
@@ -26,7 +25,6 @@ btforge_public_headers(btforge_ga
   config.hpp
   crossover.hpp
   distance.hpp
-  episode_pool.hpp
   evaluation.hpp
   evolve.hpp
   genes.hpp

@@ -14,7 +14,7 @@ namespace btforge::ga {
 // ---- LocalEvaluator
 
 struct LocalEvaluator::Impl {
-  EpisodePool pool;
+  sim::EpisodePool pool;
   EpisodeSettings settings;
   DistanceFactory make_distance;
   std::mutex distance_mutex;
@@ -59,13 +59,10 @@ std::vector<std::vector<EpisodeSample>> LocalEvaluator::evaluate(const Evaluatio
       [&](std::size_t j, sim::EpisodeWorld& world) {
         const Job& job = jobs[j];
         const EvaluationTask& task = batch.tasks[job.task];
-        sim::EpisodeOptions options;
-        options.max_ticks = impl_->settings.max_ticks;
-        options.until = impl_->settings.until;
-        options.seed = sim::episode_seed(batch.run_seed, hashes[job.task], task.first_episode + job.k);
         const EpisodeSettings& s = impl_->settings;
-        const sim::EpisodeResult r = s.run_episode ? s.run_episode(task.tree, world, options, s.weights)
-                                                   : sim::run_episode(task.tree, world, options, s.weights);
+        const sim::EpisodeResult r =
+            s.run(task.tree, world,
+                  s.options(sim::episode_seed(batch.run_seed, hashes[job.task], task.first_episode + job.k)));
         double cost = r.cost;
         if (GoalDistance* measure = impl_->distance()) {
           const Distance d = (*measure)(world, r);

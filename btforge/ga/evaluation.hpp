@@ -12,6 +12,7 @@
 #include <string_view>
 #include <unordered_map>
 #include <unordered_set>
+#include <utility>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -19,8 +20,9 @@
 #include "btforge/bt/tree.hpp"
 #include "btforge/model/domain.hpp"
 #include "btforge/ga/distance.hpp"
-#include "btforge/ga/episode_pool.hpp"
 #include "btforge/sim/episode.hpp"
+#include "btforge/sim/episode_batch.hpp"
+#include "btforge/sim/episode_pool.hpp"
 
 namespace btforge::ga {
 
@@ -50,16 +52,22 @@ struct EvaluationBatch {
   std::vector<EvaluationTask> tasks;
 };
 
-// Runs one episode as sim::run_episode does (replanning, `evolve --replan`); may be called
-// from several threads at once.
-using EpisodeRunner = std::function<sim::EpisodeResult(const bt::Tree&, sim::EpisodeWorld&, const sim::EpisodeOptions&,
-                                                       const model::CostWeights&)>;
+using sim::EpisodeRunner;  // btforge/sim/episode_batch.hpp
+using sim::WorldFactory;   // btforge/sim/episode_pool.hpp
 
-struct EpisodeSettings {
-  model::CostWeights weights;
-  std::uint64_t max_ticks = 1000;
-  sim::Until until = sim::Until::Status;
-  EpisodeRunner run_episode = nullptr;  // empty: sim::run_episode (the only one MPI ranks use)
+// The fitness episodes' settings: sim's, with the thesis's Until::Status unless the ga: section
+// says otherwise. Only sim::run_episode runs on MPI ranks (run_episode is not sent).
+struct EpisodeSettings : sim::EpisodeSettings {
+  EpisodeSettings() { until = sim::Until::Status; }
+  // The positional form the benchmarks and older tests use; new code sets the fields by name.
+  EpisodeSettings(const model::CostWeights& cost, std::uint64_t ticks, sim::Until policy = sim::Until::Status,
+                  EpisodeRunner runner = nullptr, double distance = 0.0)
+      : distance_weight(distance) {
+    weights = cost;
+    max_ticks = ticks;
+    until = policy;
+    run_episode = std::move(runner);
+  }
   // Times the evaluator's GoalDistance of each episode, added to the episode's cost
   // (GaConfig::distance_weight).
   double distance_weight = 0.0;

@@ -91,10 +91,13 @@ class Engine {
     if (problem_.evaluator) {
       evaluator_ = problem_.evaluator;
     } else {
-      local_ = std::make_unique<LocalEvaluator>(problem_.make_world,
-                                                EpisodeSettings{problem_.weights, s_.config.max_ticks, s_.config.until,
-                                                                problem_.run_episode, s_.config.distance_weight},
-                                                s_.config.threads, problem_.distance);
+      EpisodeSettings settings;
+      settings.weights = problem_.weights;
+      settings.max_ticks = s_.config.max_ticks;
+      settings.until = s_.config.until;
+      settings.run_episode = problem_.run_episode;
+      settings.distance_weight = s_.config.distance_weight;
+      local_ = std::make_unique<LocalEvaluator>(problem_.make_world, settings, s_.config.threads, problem_.distance);
       evaluator_ = local_.get();
     }
     mutation_.p_add = s_.config.p_add;

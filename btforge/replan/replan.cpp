@@ -1,7 +1,10 @@
 #include "btforge/replan/replan.hpp"
 
 #include <chrono>
+#include <memory>
+#include <mutex>
 #include <utility>
+#include <vector>
 
 #include "btforge/sim/symbolic_world.hpp"
 
@@ -15,6 +18,35 @@ using planner::Expander;
 using planner::ExpandOutcome;
 using planner::PlanTree;
 using planner::Statistics;
+
+sim::EpisodeRunner episode_runner(const model::Grounded& grounded) {
+  struct Analyses {
+    const model::Grounded* grounded;
+    std::mutex mutex;
+    std::vector<std::unique_ptr<planner::Analysis>> free;
+  };
+  auto pool = std::make_shared<Analyses>();
+  pool->grounded = &grounded;
+  return [pool](const bt::Tree& tree, sim::EpisodeWorld& world, const sim::EpisodeOptions& options,
+                const model::CostWeights& weights) {
+    std::unique_ptr<planner::Analysis> analysis;
+    {
+      const std::lock_guard<std::mutex> lock(pool->mutex);
+      if (!pool->free.empty()) {
+        analysis = std::move(pool->free.back());
+        pool->free.pop_back();
+      }
+    }
+    if (!analysis) analysis = std::make_unique<planner::Analysis>(planner::Problem::from_grounded(*pool->grounded));
+    bt::Tree episode_tree = tree;
+    ReplanOptions replan;
+    replan.episode = options;
+    sim::EpisodeResult r = run_episode_with_replanning(*analysis, episode_tree, world, replan, weights);
+    const std::lock_guard<std::mutex> lock(pool->mutex);
+    pool->free.push_back(std::move(analysis));
+    return r;
+  };
+}
 
 sim::EpisodeResult run_episode_with_replanning(const planner::Problem& problem, bt::Tree& tree,
                                                sim::EpisodeWorld& world, const ReplanOptions& options,
@@ -61,7 +93,7 @@ sim::EpisodeResult run_episode_with_replanning(const planner::Analysis& analysis
     root = bt::Status::Idle;
   };
   while (result.ticks < options.episode.max_ticks) {
-    if (options.on_tree) options.on_tree(result.ticks, t.tree);
+    if (options.episode.on_tree) options.episode.on_tree(result.ticks, t.tree);
     if (options.before_tick) {
       if (symbolic != nullptr) before = symbolic->state();
       options.before_tick(result.ticks, world);
@@ -217,6 +249,7 @@ sim::EpisodeResult run_episode_with_replanning(const planner::Analysis& analysis
     }
   }
   if (result.outcome != sim::Outcome::Error) executor.halt_all(world);
+  result.failures_recovered = st.failures_recovered;
   st.expansions = planning.expansions;
   st.conflicts_resolved = planning.conflicts_resolved;  // (run-time ones are counted there too)
   result.node_visits = visits + executor.visits();

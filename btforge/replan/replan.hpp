@@ -12,20 +12,20 @@
 #include "btforge/planner/limits.hpp"
 #include "btforge/planner/problem.hpp"
 #include "btforge/sim/episode.hpp"
+#include "btforge/sim/episode_batch.hpp"
 
 namespace btforge::replan {
 
 struct ReplanOptions {
-  sim::EpisodeOptions episode;  // max_ticks, seed (the world is reset with it)
+  // max_ticks, seed (the world is reset with it); on_tree sees the working copy, which expansion
+  // changes, before every tick.
+  sim::EpisodeOptions episode;
   // Bounds on re-expansion during the episode (expansions, nodes, seconds; ticks come from
   // episode.max_ticks).
   planner::Limits limits;
   // Called before every tick with the tick index (0-based); may change the world. Tests and
   // scripted disturbances use it; may be empty.
   std::function<void(std::uint64_t tick, sim::EpisodeWorld& world)> before_tick;
-  // Called before every tick with the tree about to be ticked (the episode's working copy, which
-  // expansion changes); the viewer's recorder uses it. May be empty.
-  std::function<void(std::uint64_t tick, const bt::Tree& tree)> on_tree;
 };
 
 struct ReplanStats {
@@ -40,6 +40,11 @@ struct ReplanStats {
 sim::EpisodeResult run_episode_with_replanning(const planner::Analysis& analysis, bt::Tree& tree,
                                                sim::EpisodeWorld& world, const ReplanOptions& options,
                                                const model::CostWeights& weights, ReplanStats* stats = nullptr);
+// Episodes with replanning for a batch (sim::BatchSettings, the GA's evaluator): each runs
+// run_episode_with_replanning on a copy of the tree (every episode starts from the same tree)
+// with a planner::Analysis of its own, kept for later episodes (its caches are not thread-safe),
+// so it may be called from several threads at once. `grounded` must outlive it.
+sim::EpisodeRunner episode_runner(const model::Grounded& grounded);
 // Same, analysing `problem` first.
 sim::EpisodeResult run_episode_with_replanning(const planner::Problem& problem, bt::Tree& tree,
                                                sim::EpisodeWorld& world, const ReplanOptions& options,

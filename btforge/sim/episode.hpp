@@ -37,6 +37,10 @@ struct EpisodeOptions {
   // Called for every node whose status changes, with the 0-based tick it changed in (traces:
   // bt::TraceRecorder::episode_sink()). Left empty, the executor skips its change scan.
   std::function<void(std::uint64_t tick, std::int32_t node, bt::Status previous, bt::Status now)> on_status_change;
+  // Called before every tick with the tree about to be ticked by an episode whose tree changes as
+  // it runs (replanning's working copy, btforge/replan/replan.hpp); the viewer's recorder follows
+  // it. run_episode never calls it: its tree is fixed. May be empty.
+  std::function<void(std::uint64_t tick, const bt::Tree& tree)> on_tree;
 };
 
 // Pose of a body at the end of an episode (physics world).
@@ -54,8 +58,9 @@ struct EpisodeResult {
   std::vector<std::string> executed_actions;  // ground names, in order
   std::vector<std::string> unmet_goals;       // ground names
   double goal_error_mm = 0.0;                 // physics: brick position error against goal poses
-  std::string reason;               // why it failed / errored, when it did ("unrecoverable: ..." for a dead end)
-  std::uint64_t tree_failures = 0;  // ticks in which the root returned Failure (Until::Goal goes on)
+  std::string reason;                    // why it failed / errored, when it did ("unrecoverable: ..." for a dead end)
+  std::uint64_t tree_failures = 0;       // ticks in which the root returned Failure (Until::Goal goes on)
+  std::uint64_t failures_recovered = 0;  // replanning: times the tree failed and the episode went on
   double cost = 0.0;
   std::vector<BodyPose> final_poses;  // physics: every brick's pose at the end (empty elsewhere)
 };

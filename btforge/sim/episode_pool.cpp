@@ -1,4 +1,4 @@
-#include "btforge/ga/episode_pool.hpp"
+#include "btforge/sim/episode_pool.hpp"
 
 #include <atomic>
 #include <mutex>
@@ -8,18 +8,18 @@
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
 
-namespace btforge::ga {
+namespace btforge::sim {
 
 struct EpisodePool::Impl {
   WorldFactory factory;
   int threads;
   std::mutex factory_mutex;
   tbb::task_arena arena;
-  tbb::enumerable_thread_specific<std::unique_ptr<sim::EpisodeWorld>> worlds;
+  tbb::enumerable_thread_specific<std::unique_ptr<EpisodeWorld>> worlds;
 
   Impl(WorldFactory f, int t) : factory(std::move(f)), threads(t), arena(t > 0 ? t : tbb::task_arena::automatic) {}
 
-  sim::EpisodeWorld& world() {
+  EpisodeWorld& world() {
     auto& w = worlds.local();
     if (!w) {
       std::lock_guard<std::mutex> lock(factory_mutex);
@@ -34,7 +34,9 @@ EpisodePool::EpisodePool(WorldFactory factory, int threads)
 
 EpisodePool::~EpisodePool() = default;
 
-bool EpisodePool::run(std::size_t jobs, const std::function<void(std::size_t, sim::EpisodeWorld&)>& job,
+int EpisodePool::concurrency() const { return impl_->threads == 1 ? 1 : impl_->arena.max_concurrency(); }
+
+bool EpisodePool::run(std::size_t jobs, const std::function<void(std::size_t, EpisodeWorld&)>& job,
                       const std::function<bool()>& cancel) {
   std::atomic<bool> cancelled{false};
   auto one = [&](std::size_t i) {
@@ -57,4 +59,4 @@ bool EpisodePool::run(std::size_t jobs, const std::function<void(std::size_t, si
   return !cancelled.load();
 }
 
-}  // namespace btforge::ga
+}  // namespace btforge::sim
