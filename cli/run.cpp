@@ -246,6 +246,20 @@ void print_text(const RunReport& r) {
   print_failure_lines(r.shown);
 }
 
+// The episodes as the flags ask for them.
+sim::BatchSettings batch_settings(const RunOptions& opt, const LoadedDomain& loaded, const bt::Tree& tree,
+                                  sim::Until until) {
+  sim::BatchSettings batch;
+  batch.seed = opt.seed;
+  batch.episodes = opt.episodes;
+  batch.episode.max_ticks = opt.max_ticks > 0 ? opt.max_ticks : sim::task_max_ticks(tree, loaded.grounded);
+  batch.episode.until = until;
+  batch.episode.weights = loaded.domain().cost;
+  batch.episode.run_episode = episode_runner(loaded, opt.policy.replan);
+  batch.keep_results = false;
+  return batch;
+}
+
 int run(const RunOptions& opt) {
   if (!flags_ok(opt)) return kExitInvalid;
   auto loaded = load_domain(opt.domain, opt.max_ground, opt.problem, opt.max_variants);
@@ -263,14 +277,7 @@ int run(const RunOptions& opt) {
 
   const auto wall_start = std::chrono::steady_clock::now();
   const sim::Until until = until_of(opt.policy, sim::Until::Goal);
-  sim::BatchSettings batch;
-  batch.seed = opt.seed;
-  batch.episodes = opt.episodes;
-  batch.episode.max_ticks = opt.max_ticks > 0 ? opt.max_ticks : sim::task_max_ticks(tree.tree, loaded->grounded);
-  batch.episode.until = until;
-  batch.episode.weights = loaded->domain().cost;
-  batch.episode.run_episode = episode_runner(*loaded, opt.policy.replan);
-  batch.keep_results = false;
+  sim::BatchSettings batch = batch_settings(opt, *loaded, tree.tree, until);
   FirstEpisodeRecording recording(opt, loaded->grounded, tree.tree);
   if (recording.active()) batch.observer = &recording;
 

@@ -3,7 +3,7 @@
 // command's part to a few calls:
 //   auto record = viewer::RecordSession::open(path, grounded, world, "physics");  // error()?
 //   record->attach(options, tree);            // status sink, first tree
-//   run the episode in record->world()        // replanning: ReplanOptions::on_tree = tree_observer()
+//   run the episode in record->world()        // replanning: EpisodeOptions::on_tree = tree_observer()
 //   record->write(result, seed);              // "" or why the file could not be written
 #include <cstdint>
 #include <functional>
@@ -31,7 +31,7 @@ class RecordSession {
   // Chains the recorder's status sink in front of options.on_status_change and notes the tree.
   void attach(sim::EpisodeOptions& options, const bt::Tree& tree);
   sim::EpisodeWorld& world() { return recorder_.world(); }
-  // For planner::ReplanOptions::on_tree: observes the tree before each tick.
+  // For sim::EpisodeOptions::on_tree: observes the tree before each tick.
   std::function<void(std::uint64_t, const bt::Tree&)> tree_observer();
   // Writes the page atomically; "" on success, else the reason.
   std::string write(const sim::EpisodeResult& result, std::uint64_t seed);

@@ -3,7 +3,7 @@
 // in world(), a pass-through wrapper round the real world that samples it after every advance()
 // (once per tick, paused or not) and notes every action that fails. Node statuses come through
 // status_sink() (sim::EpisodeOptions::on_status_change); with replanning, observe_tree() before
-// every tick notices the tree changing (planner::ReplanOptions::on_tree).
+// every tick notices the tree changing (sim::EpisodeOptions::on_tree).
 //
 //   viewer::EpisodeRecorder recorder(grounded, *world, "physics");
 //   options.on_status_change = recorder.status_sink();
