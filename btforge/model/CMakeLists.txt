@@ -26,19 +26,12 @@ add_library(btforge_model
   grounder/ground.cpp
   grounder/grounder.cpp
   grounder/consistency.cpp
-  grounder/predicates.cpp
-  grounder/counts.cpp
   grounder/layout.cpp
-  grounder/compile.cpp
-  grounder/bindings.cpp
-  grounder/emit.cpp
+  grounder/actions.cpp
   grounder/conditional.cpp
-  grounder/enumerate.cpp
+  grounder/bindings.cpp
   grounder/explore.cpp
-  grounder/match.cpp
-  grounder/literals.cpp
   grounder/tables.cpp
-  grounder/names.cpp
   state.cpp
   strips_world.cpp
   literal_syntax.cpp

@@ -566,7 +566,7 @@ namespace {
 
 // With literal pruning, a condition the exploration never reaches (heavy) stays a precondition
 // of its variant, since its negation is reached and literals are kept with their complements
-// (btforge/model/grounder/literals.cpp): exactly one variant of a ground action applies.
+// (btforge/model/grounder/tables.cpp): exactly one variant of a ground action applies.
 TEST(Adl, PrunedLiteralsKeepTheVariantsExclusive) {
   const auto r = load_pddl_text(
       "(define (domain d) (:requirements :adl) (:types ball room)\n"

@@ -66,7 +66,7 @@ TEST(ReaderFolders, TheScanFindsAnIncludeFromOutside) {
   std::ofstream(root / "build/model/generated.cpp") << "#include \"btforge/model/pddl_reader/reader.hpp\"\n";
   std::ofstream(root / "cli/check.cpp")
       << "#include \"btforge/model/domain.hpp\"\n#include \"btforge/model/pddl_reader/reader.hpp\"\n";
-  std::ofstream(root / "btforge/model/grounder/emit.cpp") << "#include \"btforge/model/grounder/grounder.hpp\"\n";
+  std::ofstream(root / "btforge/model/grounder/actions.cpp") << "#include \"btforge/model/grounder/grounder.hpp\"\n";
   std::ofstream(root / "btforge/planner/search/search.cpp")
       << "#include \"btforge/model/grounder/for_each_binding.hpp\"\n";
   std::vector<std::string> offenders = outside_includes(root);

@@ -1,9 +1,15 @@
-// Binding checks of the Grounder (btforge/model/grounder/grounder.hpp): whether a partial binding meets
-// an action's distinct-parameter rule and (in)equalities, and whether an object is of a type.
-// Called while enumerating (for_each_binding.hpp) and matching (match.cpp).
+// Bindings of the Grounder (btforge/model/grounder/grounder.hpp): whether a partial binding meets an
+// action's distinct-parameter rule and (in)equalities, whether an object is of a type, every
+// binding of every action (grounding without reachability, and reachable mode's fallback for
+// an unreachable goal) and whether an action has any binding at all (tables.cpp's warning).
+// The walk itself, a template, is for_each_binding.hpp. enumerate_all() is called by run().
 #include "btforge/model/grounder/grounder.hpp"
 
+#include "btforge/model/grounder/for_each_binding.hpp"
+
 namespace btforge::model::grounder {
+
+// ----- binding checks ----------------------------------------------------------------------------
 
 ObjectId Grounder::value(const Term& t, const std::vector<ObjectId>& args) {
   return t.is_param ? args[static_cast<std::size_t>(t.index)] : t.index;
@@ -28,6 +34,30 @@ bool Grounder::consistent(std::size_t ai, const std::vector<ObjectId>& args) con
 
 bool Grounder::of_type(ObjectId o, TypeId t) const {
   return g_.position_in_type[static_cast<std::size_t>(t)][static_cast<std::size_t>(o)] >= 0;
+}
+
+// ----- every binding -----------------------------------------------------------------------------
+
+void Grounder::enumerate_all() {
+  for (std::size_t ai = 0; ai < d_.actions.size(); ++ai) {
+    std::vector<ObjectId> args(d_.actions[ai].param_types.size(), kUnbound);
+    for_each_binding(ai, args, 0, [&](const std::vector<ObjectId>& b) { emit(ai, b); });
+  }
+}
+
+bool Grounder::has_binding(std::size_t ai) {
+  // A member buffer, not a local: GCC 12 at -O2 reports a false -Wfree-nonheap-object on the
+  // local vector's destructor once for_each_binding is inlined here.
+  std::vector<ObjectId>& args = binding_probe_;
+  args.assign(d_.actions[ai].param_types.size(), kUnbound);
+  bool found = false;
+  stop_enumeration_ = false;
+  for_each_binding(ai, args, 0, [&](const std::vector<ObjectId>&) {
+    found = true;
+    stop_enumeration_ = true;
+  });
+  stop_enumeration_ = false;
+  return found;
 }
 
 }  // namespace btforge::model::grounder

@@ -3,7 +3,7 @@
 // conditions the precondition implies dropped, effects it contradicts dropped); the remaining
 // state-dependent ones split the action into plain variants whose preconditions partition the
 // states the action applies in. Part of the Grounder (btforge/model/grounder/grounder.hpp), called by
-// emit.cpp only.
+// actions.cpp only.
 #include <algorithm>
 #include <string>
 #include <utility>

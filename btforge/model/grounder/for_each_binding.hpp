@@ -1,8 +1,8 @@
 #pragma once
 // Private to the grounder (btforge/model/grounder/grounder.hpp): Grounder::for_each_binding, a template
 // over what is done with each binding, so it is defined here for the files that walk
-// bindings: enumerate.cpp (every binding), explore.cpp (actions without preconditions) and
-// match.cpp (the parameters left open once every precondition is matched).
+// bindings: bindings.cpp (every binding) and explore.cpp (actions without preconditions, and
+// the parameters left open once every precondition is matched).
 #include "btforge/model/grounder/grounder.hpp"
 
 namespace btforge::model::grounder {

@@ -7,20 +7,20 @@
 // defined in one file per part, in the order run() calls them:
 //   grounder.cpp      run(): the order of the parts, the reachable mode's full fallback; fail
 //   consistency.cpp   why a hand-built Domain cannot be grounded (ids out of range)
-//   predicates.cpp    which predicates are static, which need a table of negated literals
-//   counts.cpp        saturating counts, the full grounding's action count and its limit
-//   layout.cpp        the mixed-radix literal layout: radix ids, their tables, decoding, negation
-//   compile.cpp       action templates compiled to radix-id arithmetic; a template's literal
-//   bindings.cpp      whether a partial binding meets the distinct and (in)equality constraints
-//   emit.cpp          the ground action of a complete binding
+//   layout.cpp        the literal tables' shape: static and negated predicates, saturating counts
+//                     and the full grounding's limit, the mixed-radix layout (radix ids, their
+//                     tables, decoding, negation)
+//   actions.cpp       action templates compiled to radix-id arithmetic; the ground action of a
+//                     complete binding, its cost, recorded under the action limit
 //   conditional.cpp   a ground action's conditional effects compiled into variants
-//   enumerate.cpp     every binding of every action; whether an action has any binding
-//   explore.cpp       the reachable bindings: the lifted delete relaxation from init
-//   match.cpp         matching preconditions against reached literals (explore.cpp's inner loop)
-//   literals.cpp      the literal table materialized from radix ids, actions renumbered
-//   tables.cpp        names, achievers, deleters, init, goal and the never-applicable warnings
-// The ground names and port names of leaves are free functions in names.cpp; for_each_binding,
-// a template, is defined in for_each_binding.hpp.
+//   bindings.cpp      whether a partial binding meets the distinct and (in)equality constraints;
+//                     every binding of every action; whether an action has any binding
+//   explore.cpp       the reachable bindings: the lifted delete relaxation from init and its
+//                     precondition matching against reached literals
+//   tables.cpp        the literal table materialized from radix ids, actions renumbered; names,
+//                     achievers, deleters, init, goal and the never-applicable warnings; the
+//                     ground and port names of leaves (free functions)
+// for_each_binding, a template, is defined in for_each_binding.hpp.
 #include <cstdint>
 #include <memory>
 #include <string>
@@ -57,12 +57,12 @@ constexpr ObjectId kUnbound = -1;
 // ----- consistency.cpp ----------------------------------------------------------------------
 std::string inconsistency(const Domain& d);
 
-// ----- counts.cpp ---------------------------------------------------------------------------
+// ----- layout.cpp ---------------------------------------------------------------------------
 std::uint64_t mul_sat(std::uint64_t a, std::uint64_t b);
 std::uint64_t add_sat(std::uint64_t a, std::uint64_t b);
 std::string count_text(std::uint64_t n);
 
-// ----- names.cpp ----------------------------------------------------------------------------
+// ----- tables.cpp ---------------------------------------------------------------------------
 std::string leaf_name(const std::string& head, const std::vector<std::string>& args);
 std::vector<std::string> predicate_ports(const Domain& d, const Predicate& p);
 std::vector<std::string> action_ports(const ActionTemplate& a);
@@ -84,44 +84,38 @@ class Grounder {
   bool fail(SourceLoc loc, std::string msg);
   std::uint64_t type_size(TypeId t) const;
 
-  // ----- predicates.cpp -----------------------------------------------------------------------
+  // ----- layout.cpp ---------------------------------------------------------------------------
   void find_static_and_negated();
-
-  // ----- counts.cpp ---------------------------------------------------------------------------
   std::uint64_t full_action_count() const;
   bool check_full_action_count();
-
-  // ----- layout.cpp ---------------------------------------------------------------------------
   bool build_layout();
   std::size_t rid_block(LiteralId rid) const;
   LiteralId block_base(std::size_t block) const;
   void decode(LiteralId rid, std::size_t block, std::vector<ObjectId>& args) const;
   LiteralId rid_complement(LiteralId rid) const;
 
-  // ----- compile.cpp --------------------------------------------------------------------------
+  // ----- actions.cpp --------------------------------------------------------------------------
   CompiledLiteral compile(const LiteralTemplate& lt) const;
   void compile_actions();
   static LiteralId literal_of(const CompiledLiteral& c, const std::vector<ObjectId>& args);
-
-  // ----- bindings.cpp -------------------------------------------------------------------------
-  static ObjectId value(const Term& t, const std::vector<ObjectId>& args);
-  bool consistent(std::size_t ai, const std::vector<ObjectId>& args) const;
-  bool of_type(ObjectId o, TypeId t) const;
-
-  // ----- emit.cpp -----------------------------------------------------------------------------
   void emit(std::size_t ai, const std::vector<ObjectId>& args);
   // The ground action's effects completed (negated literals following their atoms), the limit
   // checked, and the action recorded (and its adds reached when exploring).
   void record(std::size_t ai, GroundAction ga);
-  // The ground action `ga` split by the conditional effects that hold under `args`
-  // (docs/ARCHITECTURE.md, "ADL"); false after an error.
-  bool split_conditional(std::size_t ai, const std::vector<ObjectId>& args, GroundAction& ga);
-  bool in_init(LiteralId rid);
   // The action's cost under Domain::action_costs (1 without); -1 when it names a function value
   // :init does not give (the action is then never applicable, as in PDDL).
   int cost_of(std::size_t ai, const std::vector<ObjectId>& args);
 
-  // ----- for_each_binding.hpp, enumerate.cpp --------------------------------------------------
+  // ----- conditional.cpp ----------------------------------------------------------------------
+  // The ground action `ga` split by the conditional effects that hold under `args`
+  // (docs/ARCHITECTURE.md, "ADL"); false after an error.
+  bool split_conditional(std::size_t ai, const std::vector<ObjectId>& args, GroundAction& ga);
+  bool in_init(LiteralId rid);
+
+  // ----- bindings.cpp, for_each_binding.hpp ---------------------------------------------------
+  static ObjectId value(const Term& t, const std::vector<ObjectId>& args);
+  bool consistent(std::size_t ai, const std::vector<ObjectId>& args) const;
+  bool of_type(ObjectId o, TypeId t) const;
   template <class Visit>  // defined in for_each_binding.hpp
   void for_each_binding(std::size_t ai, std::vector<ObjectId>& args, std::size_t depth, Visit&& visit);
   void enumerate_all();
@@ -133,16 +127,12 @@ class Grounder {
   void explore();
   std::vector<LiteralId> initial_literals() const;
   bool goal_reached() const;
-
-  // ----- match.cpp ----------------------------------------------------------------------------
   bool match(std::size_t ai, const CompiledLiteral& c, LiteralId l, std::vector<ObjectId>& args);
   void extend(std::size_t ai, std::size_t trigger, std::int32_t latest, std::vector<ObjectId>& args,
               std::vector<char>& matched);
 
-  // ----- literals.cpp -------------------------------------------------------------------------
-  void materialize();
-
   // ----- tables.cpp ---------------------------------------------------------------------------
+  void materialize();
   void finish();
   std::vector<char> relaxed_applicable() const;
 

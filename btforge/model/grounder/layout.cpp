@@ -1,7 +1,11 @@
-// The mixed-radix literal layout (btforge/model/grounder/grounder.hpp): every type-correct atom gets a
-// radix id, positive tables predicate by predicate, then the negated ones; the table a radix id
-// lies in, its objects and its negation. build_layout() is called by run(); the others by every
-// part that speaks radix ids (compile, emit, explore, match, literals).
+// The shape of the literal tables (btforge/model/grounder/grounder.hpp), decided before any action is
+// grounded: which predicates are static (no action adds or deletes them; in reachable mode their
+// preconditions are compiled away) and which get a table of negated literals; counts that
+// saturate instead of overflowing, with the full grounding's action count checked against
+// GroundLimits::max_ground_actions; then the mixed-radix layout: every type-correct atom gets a
+// radix id, positive tables predicate by predicate, then the negated ones, and a radix id's
+// table, objects and negation. find_static_and_negated(), check_full_action_count() and
+// build_layout() are called by run(); the radix-id helpers by every part that speaks radix ids.
 #include "btforge/model/grounder/grounder.hpp"
 
 #include <algorithm>
@@ -9,6 +13,84 @@
 #include <limits>
 
 namespace btforge::model::grounder {
+
+// ----- static and negated predicates -------------------------------------------------------------
+
+// Static: no action adds or deletes the predicate. Negated: some precondition or goal says
+// "not", or a conditional effect tests it, so the predicate gets a table of negated literals.
+void Grounder::find_static_and_negated() {
+  const std::size_t np = d_.predicates.size();
+  static_.assign(np, 1);
+  negated_.assign(np, 0);
+  for (const auto& a : d_.actions) {
+    for (const auto* list : {&a.add, &a.del})
+      for (const auto& lt : *list) static_[static_cast<std::size_t>(lt.predicate)] = 0;
+    for (const auto& lt : a.pre)
+      if (lt.negated) negated_[static_cast<std::size_t>(lt.predicate)] = 1;
+    for (const auto& ce : a.conditional)
+      for (const auto* list : {&ce.add, &ce.del})
+        for (const auto& lt : *list) static_[static_cast<std::size_t>(lt.predicate)] = 0;
+  }
+  // A conditional effect's condition splits its action into variants that require the literal
+  // or its negation (conditional.cpp), so a fluent condition needs the negated table either way.
+  for (const auto& a : d_.actions)
+    for (const auto& ce : a.conditional)
+      for (const auto& lt : ce.condition)
+        if (lt.negated || !static_[static_cast<std::size_t>(lt.predicate)])
+          negated_[static_cast<std::size_t>(lt.predicate)] = 1;
+  for (const auto& atom : d_.goal)
+    if (atom.negated) negated_[static_cast<std::size_t>(atom.predicate)] = 1;
+}
+
+// ----- saturating counts and the full grounding's limit ------------------------------------------
+
+namespace {
+
+constexpr std::uint64_t kSaturated = std::numeric_limits<std::uint64_t>::max();
+
+}  // namespace
+
+std::uint64_t mul_sat(std::uint64_t a, std::uint64_t b) {
+  if (a == 0 || b == 0) return 0;
+  if (a > kSaturated / b) return kSaturated;
+  return a * b;
+}
+std::uint64_t add_sat(std::uint64_t a, std::uint64_t b) { return a > kSaturated - b ? kSaturated : a + b; }
+std::string count_text(std::uint64_t n) {
+  return n == kSaturated ? std::string("more than 18446744073709551615") : std::to_string(n);
+}
+
+std::uint64_t Grounder::full_action_count() const {
+  std::uint64_t n = 0;
+  for (const auto& a : d_.actions) {
+    std::uint64_t c = 1;
+    for (TypeId t : a.param_types) c = mul_sat(c, type_size(t));
+    n = add_sat(n, c);
+  }
+  return n;
+}
+
+bool Grounder::check_full_action_count() {
+  std::uint64_t n_actions = 0;
+  std::size_t biggest = 0;
+  std::uint64_t biggest_count = 0;
+  for (std::size_t a = 0; a < d_.actions.size(); ++a) {
+    std::uint64_t c = 1;
+    for (TypeId t : d_.actions[a].param_types) c = mul_sat(c, type_size(t));
+    n_actions = add_sat(n_actions, c);
+    if (c > biggest_count) {
+      biggest_count = c;
+      biggest = a;
+    }
+  }
+  if (n_actions > id_cap_)
+    return fail(d_.actions[biggest].loc, "grounding would create " + count_text(n_actions) +
+                                             " ground actions, more than the limit " + std::to_string(id_cap_) +
+                                             " (--max-ground)");
+  return true;
+}
+
+// ----- the mixed-radix layout --------------------------------------------------------------------
 
 bool Grounder::build_layout() {
   const std::size_t np = d_.predicates.size();
