@@ -3,6 +3,9 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
+#include <string>
+#include <utility>
 
 #include "btforge/bt/executor.hpp"
 #include "btforge/planner/pabt/pabt.hpp"
@@ -68,6 +71,322 @@ void with_fallback(Result& r, const bt::Tree& fallback) {
   r.stats.depth = r.tree.depth();
 }
 
+// The solve's clocks: Statistics::planning_seconds on the wall clock, the safety nets in CPU
+// seconds of the planning thread.
+struct Clocks {
+  Clock::time_point start = Clock::now();
+  double cpu_start = thread_cpu_seconds();
+  double cpu_spent() const { return thread_cpu_seconds() - cpu_start; }
+  double elapsed() const { return std::chrono::duration<double>(Clock::now() - start).count(); }
+};
+
+// What every stage after PA-BT reads: the task, the actions the searches may apply, and the
+// measure plans compete on (with action costs their cost, since weighted A* minimises it and
+// the bounds on length, h_max, LM-cut and FF, say nothing about it; otherwise their length).
+struct Task {
+  const Analysis& analysis;
+  const Problem& p;
+  const model::Grounded& g;
+  bool costs;
+  std::vector<char> usable;
+
+  explicit Task(const Analysis& a)
+      : analysis(a), p(a.problem()), g(a.grounded()), costs(has_action_costs(g)), usable(g.action_count(), 0) {
+    for (std::size_t i = 0; i < usable.size(); ++i) usable[i] = a.usable(static_cast<model::ActionId>(i)) ? 1 : 0;
+  }
+  std::uint64_t measure(const std::vector<model::ActionId>& plan) const {
+    return costs ? plan_cost(g, plan) : plan.size();
+  }
+};
+
+// Stage 1, PA-BT: its result, final when it proved the task unsolvable, the goal is empty, or
+// nothing may run after it (no quality check, no search).
+struct PabtStage {
+  Result result;
+  bool final = false;
+};
+
+PabtStage try_pabt(const Analysis& analysis, const SolveOptions& options) {
+  PabtStage out;
+  Result& pabt = out.result;
+  const bool empty_goal = analysis.problem().goal.empty();
+  if (!options.use_pabt) {
+    if (empty_goal) {
+      pabt.status = Status::GaveUp;
+      pabt.reason = "the goal is empty: there is nothing to plan";
+      out.final = true;
+    }
+    return out;
+  }
+  pabt = plan(analysis, options.limits);
+  if (pabt.status == Status::Unreachable) {
+    pabt.reason = "unsolvable (proved: " + pabt.reason + ")";
+    out.final = true;
+  } else if (empty_goal || (pabt.status == Status::Solved && !options.quality_check)) {
+    out.final = true;
+  } else if (!options.use_search) {
+    if (pabt.status != Status::Solved) pabt.reason = "gave up (limit or dead end of PA-BT): " + pabt.reason;
+    out.final = true;
+  }
+  return out;
+}
+
+// The searches' budgets, and what stage 2 learnt of PA-BT's plan.
+struct Budgets {
+  SearchLimits quality;         // every quality pass together
+  SearchLimits complete;        // the first search (and the goal agenda after it)
+  SearchLimits boosted;         // the passes' budget when suspicious and the greedy pass makes headway
+  bool suspicious = false;      // PA-BT's plan is much longer than FF(init)
+  std::size_t lower_bound = 0;  // no plan is shorter (h_max or LM-cut of init, when computed)
+};
+
+// Time is only the safety net: what remains of the solve's, but never less than the search's
+// share of it, so that a PA-BT stopped by its own net leaves the search its time.
+Budgets search_budgets(const SolveOptions& options, double cpu_spent) {
+  const double remaining =
+      std::max({0.05, options.limits.max_seconds - cpu_spent, options.search_time_share * options.limits.max_seconds});
+  Budgets b;
+  b.quality.max_seconds = std::min(remaining, options.search.max_seconds);
+  b.quality.max_states = options.quality_max_states;
+  b.complete = options.search;
+  b.complete.max_seconds = std::min(options.search.max_seconds, remaining);
+  b.complete.cpu_time = true;
+  b.complete.max_work = std::min(b.complete.max_work, options.search_work);
+  return b;
+}
+
+// Stage 2, analyse PA-BT's plan: the quality passes share a budget of work
+// (SearchResult::work), never time, so that a task gives the same tree on an idle or a loaded
+// machine; the CPU time limit is a safety net far above what the work takes
+// (Statistics::time_limits counts it). False when the passes cannot help: a candidate
+// replaces PA-BT's tree only when quality_ratio times its length is below PA-BT's, and no plan
+// is shorter than an admissible bound of init (on small tasks PA-BT's plans are often optimal).
+bool passes_can_help(const Task& t, const SolveOptions& options, const Result& pabt, double pabt_units, Budgets& b) {
+  b.quality.max_work = std::max<std::uint64_t>(options.quality_pass_work,
+                                               static_cast<std::uint64_t>(options.quality_work_per_pabt * pabt_units));
+  b.quality.max_seconds = std::min(b.quality.max_seconds, options.quality_safety_seconds);
+  b.quality.cpu_time = true;
+  RelaxedHeuristic ff(t.g, t.p.goal, t.usable);
+  std::vector<std::uint64_t> words((t.g.literal_count() + 63) / 64, 0);
+  for (std::size_t l = 0; l < t.p.init.size(); ++l)
+    if (t.p.init.test(l)) words[l >> 6] |= std::uint64_t{1} << (l & 63);
+  const double executed = static_cast<double>(pabt.stats.executed_actions);
+  if (!t.costs) {
+    const int hmax0 = ff.hmax(words.data());
+    if (hmax0 != RelaxedHeuristic::kInfinite && static_cast<double>(hmax0) * options.quality_ratio >= executed)
+      return false;
+    b.lower_bound = static_cast<std::size_t>(hmax0);
+    const auto lmcut_work = static_cast<std::uint64_t>(options.lmcut_work_per_pabt * pabt_units) + 200'000;
+    const int lmcut0 = ff.lmcut(words.data(), lmcut_work);
+    if (lmcut0 >= 0 && lmcut0 != RelaxedHeuristic::kInfinite &&
+        static_cast<double>(lmcut0) * options.quality_ratio >= executed)
+      return false;
+    if (lmcut0 >= 0 && lmcut0 != RelaxedHeuristic::kInfinite)
+      b.lower_bound = std::max(b.lower_bound, static_cast<std::size_t>(lmcut0));
+  }
+  // A PA-BT plan much longer than the FF estimate of init (a relaxed plan's length) is
+  // likely poor: the passes get `suspicious_boost` times the budget.
+  const int h0 = ff.ff(words.data());
+  if (h0 != RelaxedHeuristic::kInfinite && executed > options.suspicious_ratio * static_cast<double>(h0)) {
+    b.suspicious = true;
+    b.boosted = b.quality;
+    b.boosted.max_work = static_cast<std::uint64_t>(static_cast<double>(b.quality.max_work) * options.suspicious_boost);
+    b.boosted.max_states = std::min<std::uint64_t>(
+        options.search.max_states, b.quality.max_states * static_cast<std::uint64_t>(options.suspicious_boost));
+  }
+  b.complete = b.quality;
+  return true;
+}
+
+// Candidate plans, shortest (cheapest) wins: the searches' and PA-BT's own executed actions,
+// each after removing redundant actions.
+struct Candidates {
+  const Task& t;
+  std::vector<model::ActionId> best;
+  std::string method;
+
+  void offer(const std::vector<model::ActionId>& plan, const char* m) {
+    std::vector<model::ActionId> shorter = eliminate_redundant_actions(t.g, t.p.init, t.p.goal, plan);
+    if (method.empty() || t.measure(shorter) < t.measure(best)) {
+      best = std::move(shorter);
+      method = m;
+    }
+  }
+};
+
+// The passes' one budget (quality.max_work in all, and with PA-BT's tree in hand the safety
+// net, quality.max_seconds of CPU time in all) and what every search spent.
+struct Passes {
+  SearchLimits quality;
+  bool timed = false;  // the safety net counts from `start` (PA-BT has a tree)
+  double start = thread_cpu_seconds();
+  std::uint64_t work_spent = 0;
+  std::uint64_t search_work = 0;  // every search's, for Statistics::search_work
+  std::uint32_t time_limits = 0;
+  std::uint32_t searches = 0;
+
+  void account(const SearchResult& r) {
+    work_spent += r.work;
+    search_work += r.work;
+    if (r.time_limit) ++time_limits;
+  }
+  SearchLimits left() const {
+    SearchLimits l = quality;
+    if (timed) l.max_seconds -= thread_cpu_seconds() - start;
+    l.max_work = l.max_work > work_spent ? l.max_work - work_spent : 0;
+    return l;
+  }
+};
+
+// Stage 3, the search: greedy best-first on the whole task; when PA-BT gave up and that search
+// stops at a limit, one search per goal in PA-BT's goal order (the agenda keeps its share of
+// the work; time stays the safety net of both).
+struct FirstSearch {
+  SearchResult s;
+  const char* method = "search-gbfs-ff";
+};
+
+FirstSearch first_search(const Task& t, const SolveOptions& options, const GreedyOptions& greedy, bool pabt_solved,
+                         const SearchLimits& complete, const Clocks& clocks, Passes& passes) {
+  const double search_start = clocks.cpu_spent();
+  SearchLimits whole = complete;
+  if (!pabt_solved)
+    whole.max_work = static_cast<std::uint64_t>(static_cast<double>(complete.max_work) * (1.0 - options.agenda_share));
+  FirstSearch out;
+  SearchResult& s = out.s;
+  s = greedy_search(t.p, whole, greedy, t.usable);
+  passes.account(s);
+  if (!pabt_solved && s.outcome == SearchOutcome::GaveUp && options.agenda_share > 0.0) {
+    SearchLimits rest = complete;
+    rest.max_seconds = complete.max_seconds - (clocks.cpu_spent() - search_start);
+    rest.max_work = complete.max_work > s.work ? complete.max_work - s.work : 0;
+    const std::vector<model::LiteralId> order = order_literals(t.analysis.threats(), t.p.goal, &t.p.init).order;
+    SearchResult a = agenda_search(t.p, order, rest, greedy, t.usable);
+    passes.account(a);
+    if (a.outcome == SearchOutcome::Found) {
+      s = std::move(a);
+      out.method = "search-agenda-ff";
+    } else {
+      s.reason += "; by goal agenda: " + a.reason;
+    }
+  }
+  passes.searches = 1;
+  return out;
+}
+
+// The boosted budget only where it can pay: the greedy pass found a plan in the normal one, or
+// its FF progress there, scaled by the boost, projects a plan with room to spare (on tall
+// Blocksworld it moves FF by 2-13% in 30 ms and never gets there; logistics 23-40%). Then the
+// passes get it, and a greedy pass that found nothing runs again on it.
+void boost_if_promising(const Task& t, const SolveOptions& options, const GreedyOptions& greedy, Budgets& b,
+                        FirstSearch& search, Passes& passes) {
+  const SearchResult& s = search.s;
+  const bool found = s.outcome == SearchOutcome::Found;
+  const double progress = s.initial_h > 0 && s.initial_h != RelaxedHeuristic::kInfinite
+                              ? 1.0 - static_cast<double>(s.best_h) / static_cast<double>(s.initial_h)
+                              : 0.0;
+  b.suspicious = found || progress * options.suspicious_boost >= options.boost_margin;
+  if (!b.suspicious) return;
+  passes.quality = b.boosted;
+  if (found) return;
+  search.s = greedy_search(t.p, passes.left(), greedy, t.usable);
+  passes.account(search.s);
+  ++passes.searches;
+}
+
+// Stage 4, improve the search's plan: with action costs the cost-aware greedy search on half
+// of what budget is left, then anytime weighted A* (LAMA's restarts) with falling weights, each
+// looking only for plans shorter than the best so far and below `replaces` (when PA-BT has a
+// tree, what is short enough to replace it).
+void improve(const Task& t, const SolveOptions& options, const GreedyOptions& greedy, const FirstSearch& search,
+             std::size_t replaces, std::size_t lower_bound, Passes& passes, Candidates& c) {
+  c.offer(search.s.plan, search.method);
+  if (t.costs && !greedy.costs) {
+    // The unit search's plan is short; the cost-aware one is often cheaper (woodworking,
+    // parcprinter, barman) and gives weighted A* a lower bound.
+    GreedyOptions costed = greedy;
+    costed.costs = true;
+    SearchLimits half = passes.left();  // the other half is weighted A*'s
+    half.max_work /= 2;
+    const SearchResult r = greedy_search(t.p, half, costed, t.usable);
+    passes.account(r);
+    ++passes.searches;
+    if (r.outcome == SearchOutcome::Found) c.offer(r.plan, "search-gbfs-ff-costs");
+  }
+  for (int weight : options.quality_weights) {
+    const auto below = std::min(static_cast<std::size_t>(t.measure(c.best)), replaces);
+    if (below <= lower_bound) break;  // nothing shorter exists
+    const SearchLimits left = passes.left();
+    if (left.max_seconds <= 0.0 || left.max_work == 0) break;
+    const SearchResult w = weighted_astar_search(t.p, left, weight, t.usable, below, t.costs);
+    passes.account(w);
+    ++passes.searches;
+    if (w.outcome == SearchOutcome::Found) c.offer(w.plan, "search-wastar-ff");
+  }
+}
+
+// Window shortening of the best plan, on a work budget of its own (at most `cap`). Windows get
+// shorter, not always cheaper: with costs the cheaper plan is kept.
+void shorten(const Task& t, const ShortenLimits& limits, std::uint64_t cap, std::size_t lower_bound, Candidates& c,
+             Passes& passes) {
+  ShortenLimits sl = limits;
+  sl.max_work = std::min(sl.max_work, cap);
+  ShortenStats ss;
+  if (c.best.size() > lower_bound && sl.max_work > 0) {
+    std::vector<model::ActionId> shorter = shorten_windows(t.g, t.p.init, t.p.goal, c.best, sl, t.usable, &ss);
+    if (t.measure(shorter) <= t.measure(c.best)) c.best = std::move(shorter);
+  }
+  passes.time_limits += ss.time_limit ? 1 : 0;
+}
+
+// The statistics every search adds to a result.
+void stamp(Result& r, const Passes& passes, std::uint32_t pabt_time_limits) {
+  r.stats.searches = passes.searches;
+  r.stats.time_limits = pabt_time_limits + passes.time_limits;
+  r.stats.search_work = passes.search_work;
+}
+
+// Stage 5 with PA-BT's tree: the best candidate's tree when quality_ratio times its measure is
+// below PA-BT's plan's, PA-BT's tree otherwise. The plan's regression tree covers the states
+// along the shorter plan only; a disturbance that leaves them (a dropped brick on the table)
+// would fail it. PA-BT's tree, as its last branch, covers the rest, so the tree is as reactive
+// as PA-BT's and as short from init as the plan (its branches come first).
+Result choose_tree(const Task& t, const SolveOptions& options, Result pabt, double pabt_measure, const Candidates& c,
+                   const Passes& passes) {
+  Result base = pabt;
+  base.partial_tree = bt::Tree();
+  const std::uint32_t pabt_time_limits = pabt.stats.time_limits;
+  stamp(pabt, passes, pabt_time_limits);
+  stamp(base, passes, pabt_time_limits);
+  if (static_cast<double>(t.measure(c.best)) * options.quality_ratio >= pabt_measure) return pabt;
+  Result r = from_plan(t.p, c.best, std::move(base), c.method);
+  if (r.status != Status::Solved) return pabt;
+  with_fallback(r, pabt.tree);
+  return r;
+}
+
+// Stage 5 without it: the search's tree, or why there is none (with PA-BT's reason and partial
+// tree when it ran).
+Result report_search(const Task& t, const SolveOptions& options, const Result& pabt, const SearchResult& s,
+                     const Candidates& c, const Passes& passes) {
+  Result base = pabt;
+  base.partial_tree = bt::Tree();
+  stamp(base, passes, pabt.stats.time_limits);
+  switch (s.outcome) {
+    case SearchOutcome::Found: return from_plan(t.p, c.best, std::move(base), c.method);
+    case SearchOutcome::Unsolvable:
+      base.status = Status::Unreachable;
+      base.reason = "unsolvable (proved: " + s.reason + ")";
+      return base;
+    case SearchOutcome::GaveUp: break;
+  }
+  const std::string before = options.use_pabt ? "; PA-BT had stopped: " + pabt.reason : std::string();
+  base.status = Status::GaveUp;
+  base.reason = "gave up (limit: search " + s.reason + ", " + std::to_string(s.stored) + " states)" + before;
+  base.partial_tree = pabt.partial_tree;
+  return base;
+}
+
 }  // namespace
 
 // The actions `tree` executes ticked from init in the symbolic world.
@@ -90,269 +409,51 @@ Result solve(const Problem& problem, const SolveOptions& options) {
 }
 
 Result solve(const Analysis& analysis, const SolveOptions& options) {
-  const auto start = Clock::now();
-  const double cpu_start = thread_cpu_seconds();
-  const auto cpu_spent = [&] { return thread_cpu_seconds() - cpu_start; };
-  const auto elapsed = [&] { return std::chrono::duration<double>(Clock::now() - start).count(); };
-  const Problem& p = analysis.problem();
-  const model::Grounded& g = analysis.grounded();
+  const Clocks clocks;
   const auto done = [&](Result r) {
-    r.stats.planning_seconds = elapsed();
+    r.stats.planning_seconds = clocks.elapsed();
     return r;
   };
-
-  Result pabt;
-  if (options.use_pabt) {
-    pabt = plan(analysis, options.limits);
-    if (pabt.status == Status::Unreachable) {
-      pabt.reason = "unsolvable (proved: " + pabt.reason + ")";
-      return done(std::move(pabt));
-    }
-    if (p.goal.empty()) return done(std::move(pabt));
-    if (pabt.status == Status::Solved && !options.quality_check) return done(std::move(pabt));
-    if (!options.use_search) {
-      if (pabt.status != Status::Solved) pabt.reason = "gave up (limit or dead end of PA-BT): " + pabt.reason;
-      return done(std::move(pabt));
-    }
-  } else if (p.goal.empty()) {
-    pabt.status = Status::GaveUp;
-    pabt.reason = "the goal is empty: there is nothing to plan";
-    return done(std::move(pabt));
-  }
+  PabtStage stage = try_pabt(analysis, options);
+  if (stage.final) return done(std::move(stage.result));
+  Result& pabt = stage.result;
   const bool pabt_solved = options.use_pabt && pabt.status == Status::Solved;
-  // With action costs the candidates compete on cost, weighted A* minimises it, and the bounds
-  // on length (h_max, LM-cut, FF) say nothing about it.
-  const bool costs = has_action_costs(g);
-  const auto measure = [&](const std::vector<model::ActionId>& plan) -> std::uint64_t {
-    return costs ? plan_cost(g, plan) : plan.size();
-  };
+  const Task t(analysis);
   const std::vector<model::ActionId> pabt_plan =
-      pabt_solved ? executed_plan(p, pabt.tree) : std::vector<model::ActionId>{};
-  const auto pabt_measure = static_cast<double>(measure(pabt_plan));
-  std::size_t lower_bound = 0;  // no plan is shorter (h_max or LM-cut of init, when computed)
-  bool suspicious = false;      // PA-BT's plan is much longer than FF(init)
-  SearchLimits boosted;         // the passes' budget when suspicious and the greedy pass makes headway
-
-  std::vector<char> usable(g.action_count(), 0);
-  for (std::size_t a = 0; a < usable.size(); ++a) usable[a] = analysis.usable(static_cast<model::ActionId>(a)) ? 1 : 0;
-  // Time is only the safety net: what remains of the solve's, but never less than the search's
-  // share of it, so that a PA-BT stopped by its own net leaves the search its time.
-  const double remaining = std::max(
-      {0.05, options.limits.max_seconds - cpu_spent(), options.search_time_share * options.limits.max_seconds});
-  SearchLimits quality;
-  quality.max_seconds = std::min(remaining, options.search.max_seconds);
-  quality.max_states = options.quality_max_states;
-  SearchLimits complete = options.search;
-  complete.max_seconds = std::min(options.search.max_seconds, remaining);
-  complete.cpu_time = true;
-  complete.max_work = std::min(complete.max_work, options.search_work);
+      pabt_solved ? executed_plan(t.p, pabt.tree) : std::vector<model::ActionId>{};
+  const auto pabt_measure = static_cast<double>(t.measure(pabt_plan));
+  Budgets b = search_budgets(options, clocks.cpu_spent());
   // PA-BT's own work, deterministic: ticks times tree size bounds the conditions it ticked.
   const double pabt_units = static_cast<double>(pabt.stats.ticks) * static_cast<double>(pabt.stats.nodes);
-  if (pabt_solved) {
-    // PA-BT has a tree: the quality passes share a budget of work (SearchResult::work), never
-    // time, so that a task gives the same tree on an idle or a loaded machine. The CPU time
-    // limit is a safety net far above what the work takes; Statistics::time_limits counts it.
-    quality.max_work = std::max<std::uint64_t>(options.quality_pass_work,
-                                               static_cast<std::uint64_t>(options.quality_work_per_pabt * pabt_units));
-    quality.max_seconds = std::min(quality.max_seconds, options.quality_safety_seconds);
-    quality.cpu_time = true;
-    RelaxedHeuristic ff(g, p.goal, usable);
-    std::vector<std::uint64_t> words((g.literal_count() + 63) / 64, 0);
-    for (std::size_t l = 0; l < p.init.size(); ++l)
-      if (p.init.test(l)) words[l >> 6] |= std::uint64_t{1} << (l & 63);
-    // A candidate replaces PA-BT's tree only when quality_ratio times its length is below
-    // PA-BT's, and no plan is shorter than an admissible bound: when the bound rules that out,
-    // the passes cannot help (on small tasks PA-BT's plans are often optimal).
-    const double executed = static_cast<double>(pabt.stats.executed_actions);
-    if (!costs) {
-      const int hmax0 = ff.hmax(words.data());
-      if (hmax0 != RelaxedHeuristic::kInfinite && static_cast<double>(hmax0) * options.quality_ratio >= executed)
-        return done(std::move(pabt));
-      lower_bound = static_cast<std::size_t>(hmax0);
-      const auto lmcut_work = static_cast<std::uint64_t>(options.lmcut_work_per_pabt * pabt_units) + 200'000;
-      const int lmcut0 = ff.lmcut(words.data(), lmcut_work);
-      if (lmcut0 >= 0 && lmcut0 != RelaxedHeuristic::kInfinite &&
-          static_cast<double>(lmcut0) * options.quality_ratio >= executed)
-        return done(std::move(pabt));
-      if (lmcut0 >= 0 && lmcut0 != RelaxedHeuristic::kInfinite)
-        lower_bound = std::max(lower_bound, static_cast<std::size_t>(lmcut0));
-    }
-    // A PA-BT plan much longer than the FF estimate of init (a relaxed plan's length) is
-    // likely poor: the passes get `suspicious_boost` times the budget.
-    const int h0 = ff.ff(words.data());
-    if (h0 != RelaxedHeuristic::kInfinite && executed > options.suspicious_ratio * static_cast<double>(h0)) {
-      suspicious = true;
-      boosted = quality;
-      boosted.max_work = static_cast<std::uint64_t>(static_cast<double>(quality.max_work) * options.suspicious_boost);
-      boosted.max_states = std::min<std::uint64_t>(
-          options.search.max_states, quality.max_states * static_cast<std::uint64_t>(options.suspicious_boost));
-    }
-    complete = quality;
-  }
+  if (pabt_solved && !passes_can_help(t, options, pabt, pabt_units, b)) return done(std::move(pabt));
 
-  // Candidate plans, shortest wins: the greedy search's, weighted A*'s, and PA-BT's own
-  // executed actions; each after removing redundant actions.
-  std::vector<model::ActionId> best;
-  std::string best_method;
-  const auto offer = [&](const std::vector<model::ActionId>& plan, const char* method) {
-    std::vector<model::ActionId> shorter = eliminate_redundant_actions(g, p.init, p.goal, plan);
-    if (best_method.empty() || measure(shorter) < measure(best)) {
-      best = std::move(shorter);
-      best_method = method;
-    }
-  };
-  // With PA-BT's tree in hand the passes share one budget: quality.max_work in all (and the
-  // safety net, quality.max_seconds of CPU time in all).
-  const double passes_start = thread_cpu_seconds();
-  std::uint64_t work_spent = 0;
-  std::uint32_t time_limits = 0;
-  std::uint64_t search_work = 0;  // every search's, for Statistics::search_work
-  const auto account = [&](const SearchResult& r) {
-    work_spent += r.work;
-    search_work += r.work;
-    if (r.time_limit) ++time_limits;
-  };
-  const auto budget_left = [&] {
-    SearchLimits l = quality;
-    if (pabt_solved) l.max_seconds -= thread_cpu_seconds() - passes_start;
-    l.max_work = l.max_work > work_spent ? l.max_work - work_spent : 0;
-    return l;
-  };
+  Candidates c{t, {}, {}};
+  Passes passes;
+  passes.quality = b.quality;
+  passes.timed = pabt_solved;
   const GreedyOptions& greedy = pabt_solved ? options.quality_greedy : options.greedy;
-  const double search_start = cpu_spent();
-  SearchLimits whole = complete;
-  if (!pabt_solved) {
-    // The agenda's share is kept in work; time stays the safety net of both.
-    whole.max_work = static_cast<std::uint64_t>(static_cast<double>(complete.max_work) * (1.0 - options.agenda_share));
-  }
-  SearchResult s = greedy_search(p, whole, greedy, usable);
-  account(s);
-  const char* search_method = "search-gbfs-ff";
-  if (!pabt_solved && s.outcome == SearchOutcome::GaveUp && options.agenda_share > 0.0) {
-    // The whole task's search stopped at a limit: one search per goal, in PA-BT's goal order.
-    SearchLimits rest = complete;
-    rest.max_seconds = complete.max_seconds - (cpu_spent() - search_start);
-    rest.max_work = complete.max_work > s.work ? complete.max_work - s.work : 0;
-    const std::vector<model::LiteralId> order = order_literals(analysis.threats(), p.goal, &p.init).order;
-    SearchResult a = agenda_search(p, order, rest, greedy, usable);
-    account(a);
-    if (a.outcome == SearchOutcome::Found) {
-      s = std::move(a);
-      search_method = "search-agenda-ff";
-    } else {
-      s.reason += "; by goal agenda: " + a.reason;
-    }
-  }
+  FirstSearch search = first_search(t, options, greedy, pabt_solved, b.complete, clocks, passes);
   if (!pabt_solved) {
     // The complete search's plan: the passes after it get the boosted budget of work, their own.
-    quality.max_work =
+    passes.quality.max_work =
         static_cast<std::uint64_t>(static_cast<double>(options.quality_pass_work) * options.suspicious_boost);
-    work_spent = 0;
+    passes.work_spent = 0;
   }
-  std::uint32_t searches = 1;
-  if (suspicious) {
-    // The boosted budget only where it can pay: the greedy pass found a plan in the normal one,
-    // or its FF progress there, scaled by the boost, projects a plan with room to spare (on tall
-    // Blocksworld it moves FF by 2-13% in 30 ms and never gets there; logistics 23-40%).
-    const bool found = s.outcome == SearchOutcome::Found;
-    const double progress = s.initial_h > 0 && s.initial_h != RelaxedHeuristic::kInfinite
-                                ? 1.0 - static_cast<double>(s.best_h) / static_cast<double>(s.initial_h)
-                                : 0.0;
-    suspicious = found || progress * options.suspicious_boost >= options.boost_margin;
-    if (suspicious) {
-      quality = boosted;
-      if (!found) {
-        s = greedy_search(p, budget_left(), greedy, usable);
-        account(s);
-        ++searches;
-      }
-    }
+  if (b.suspicious) boost_if_promising(t, options, greedy, b, search, passes);
+  if (search.s.outcome == SearchOutcome::Found) {
+    const std::size_t replaces = pabt_solved ? static_cast<std::size_t>(std::ceil(pabt_measure / options.quality_ratio))
+                                             : std::numeric_limits<std::size_t>::max();
+    improve(t, options, greedy, search, replaces, b.lower_bound, passes, c);
   }
-  if (s.outcome == SearchOutcome::Found) {
-    offer(s.plan, search_method);
-    if (costs && !greedy.costs) {
-      // The unit search's plan is short; the cost-aware one, on what budget is left, is
-      // often cheaper (woodworking, parcprinter, barman) and gives weighted A* a lower bound.
-      GreedyOptions costed = greedy;
-      costed.costs = true;
-      SearchLimits half = budget_left();  // the other half is weighted A*'s
-      half.max_work /= 2;
-      const SearchResult c = greedy_search(p, half, costed, usable);
-      account(c);
-      ++searches;
-      if (c.outcome == SearchOutcome::Found) offer(c.plan, "search-gbfs-ff-costs");
-    }
-    // Anytime improvement (LAMA's restarts): weighted A* with falling weights, each looking
-    // only for plans shorter than the best so far and, when PA-BT has a tree, short enough to
-    // replace it.
-    for (int weight : options.quality_weights) {
-      auto below = static_cast<std::size_t>(measure(best));
-      if (pabt_solved)
-        below = std::min(below, static_cast<std::size_t>(std::ceil(pabt_measure / options.quality_ratio)));
-      if (below <= lower_bound) break;  // nothing shorter exists
-      const SearchLimits left = budget_left();
-      if (left.max_seconds <= 0.0 || left.max_work == 0) break;
-      const SearchResult w = weighted_astar_search(p, left, weight, usable, below, costs);
-      account(w);
-      ++searches;
-      if (w.outcome == SearchOutcome::Found) offer(w.plan, "search-wastar-ff");
-    }
-  }
-  Result base = pabt;
-  base.partial_tree = bt::Tree();
-  base.stats.searches = searches;
-  // Window shortening of the best plan, on a work budget of its own (at most the passes').
-  const auto shorten = [&](std::uint64_t cap) {
-    ShortenLimits sl = options.shorten;
-    sl.max_work = std::min(sl.max_work, cap);
-    ShortenStats ss;
-    if (best.size() > lower_bound && sl.max_work > 0) {
-      // Windows get shorter, not always cheaper: with costs the cheaper plan is kept.
-      std::vector<model::ActionId> shorter = shorten_windows(g, p.init, p.goal, best, sl, usable, &ss);
-      if (measure(shorter) <= measure(best)) best = std::move(shorter);
-    }
-    time_limits += ss.time_limit ? 1 : 0;
-  };
-  const std::uint32_t pabt_time_limits = pabt.stats.time_limits;
-  const auto stamp = [&](Result& r) {
-    r.stats.searches = searches;
-    r.stats.time_limits = pabt_time_limits + time_limits;
-    r.stats.search_work = search_work;
-  };
   if (pabt_solved) {
-    offer(pabt_plan, "pabt-plan");
+    c.offer(pabt_plan, "pabt-plan");
     // Where PA-BT's plan looks fine (Blocksworld) shortening never found anything in the suite.
-    if (suspicious) shorten(quality.max_work);
-    stamp(pabt);
-    stamp(base);
-    if (static_cast<double>(measure(best)) * options.quality_ratio >= pabt_measure) return done(std::move(pabt));
-    Result r = from_plan(p, best, std::move(base), best_method);
-    if (r.status != Status::Solved) return done(std::move(pabt));
-    // The plan's regression tree covers the states along the shorter plan only; a disturbance
-    // that leaves them (a dropped brick on the table) would fail it. PA-BT's tree, as its last
-    // branch, covers the rest, so the tree is as reactive as PA-BT's and as short from init as
-    // the plan (its branches come first).
-    with_fallback(r, pabt.tree);
-    return done(std::move(r));
+    if (b.suspicious) shorten(t, options.shorten, passes.quality.max_work, b.lower_bound, c, passes);
+    return done(choose_tree(t, options, std::move(pabt), pabt_measure, c, passes));
   }
-  const std::string before = options.use_pabt ? "; PA-BT had stopped: " + pabt.reason : std::string();
-  switch (s.outcome) {
-    case SearchOutcome::Found:
-      shorten(options.shorten.max_work);
-      stamp(base);
-      return done(from_plan(p, best, std::move(base), best_method));
-    case SearchOutcome::Unsolvable:
-      stamp(base);
-      base.status = Status::Unreachable;
-      base.reason = "unsolvable (proved: " + s.reason + ")";
-      return done(std::move(base));
-    case SearchOutcome::GaveUp: break;
-  }
-  stamp(base);
-  base.status = Status::GaveUp;
-  base.reason = "gave up (limit: search " + s.reason + ", " + std::to_string(s.stored) + " states)" + before;
-  base.partial_tree = pabt.partial_tree;
-  return done(std::move(base));
+  if (search.s.outcome == SearchOutcome::Found)
+    shorten(t, options.shorten, options.shorten.max_work, b.lower_bound, c, passes);
+  return done(report_search(t, options, pabt, search.s, c, passes));
 }
 
 }  // namespace btforge::planner

@@ -23,6 +23,11 @@
 // when the greedy search stops at a limit; the weighted A* passes may still shorten the plan found
 // (on the boosted work budget, their own).
 //
+// solve.cpp runs this in named stages, each a function of what it needs: try_pabt, then
+// search_budgets and (with PA-BT's tree) passes_can_help, first_search (greedy, then the goal
+// agenda), boost_if_promising, improve (cost-aware greedy, weighted A*), shorten, and
+// choose_tree (PA-BT solved) or report_search.
+//
 // Outcomes when there is no tree:
 // - Status::Unreachable, reason "unsolvable (proved: WHY)": PA-BT's analysis proved a goal
 //   unreachable, or the search exhausted every reachable state;
