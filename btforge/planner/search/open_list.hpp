@@ -7,6 +7,8 @@
 // times in a row. A type-based sub-queue (Xie, Müller, Holte and Imai 2014) files entries in
 // buckets by a type key and pops a uniformly random entry of a uniformly random bucket: it
 // explores plateaus the heuristic ordering never leaves. Seeded, so a search is reproducible.
+// Which sub-queues a greedy search has is the table open_lists() in
+// btforge/planner/search/search.cpp builds from its GreedyOptions.
 #include <cstdint>
 #include <queue>
 #include <random>

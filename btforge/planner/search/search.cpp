@@ -6,6 +6,7 @@
 #include <limits>
 #include <optional>
 #include <queue>
+#include <vector>
 
 #include "btforge/planner/heuristics/landmarks.hpp"
 #include "btforge/planner/search/open_list.hpp"
@@ -211,6 +212,36 @@ struct SearchRun {
   SearchResult result;
 };
 
+// The greedy search's sub-queues (btforge/planner/search/open_list.hpp): what each is keyed by
+// and which successors it takes. Every successor goes to each queue that takes it, under that
+// queue's key of its parent.
+enum class QueueKey { FF, Landmarks, Type };  // h_FF; the landmark count; (relaxed plan length, depth)
+enum class QueueTakes { All, Preferred, Novel };
+struct QueueSpec {
+  QueueKey key;
+  QueueTakes takes;
+};
+
+// The queues a configuration asks for, in the order the open list breaks ties between equal
+// counters (so in this order a search pops them).
+std::vector<QueueSpec> open_lists(const GreedyOptions& o) {
+  const struct {
+    QueueSpec queue;
+    bool wanted;
+  } table[] = {
+      {{QueueKey::FF, QueueTakes::All}, true},
+      {{QueueKey::FF, QueueTakes::Preferred}, o.preferred},
+      {{QueueKey::Landmarks, QueueTakes::All}, o.landmarks},
+      {{QueueKey::Landmarks, QueueTakes::Preferred}, o.landmarks && o.preferred},
+      {{QueueKey::Type, QueueTakes::All}, o.type_based},
+      {{QueueKey::FF, QueueTakes::Novel}, o.novelty},
+  };
+  std::vector<QueueSpec> out;
+  for (const auto& row : table)
+    if (row.wanted) out.push_back(row.queue);
+  return out;
+}
+
 }  // namespace
 
 double thread_cpu_seconds() {
@@ -246,13 +277,14 @@ SearchResult greedy_search(const Problem& problem, const SearchLimits& limits, c
   std::vector<std::uint64_t> accepted(lw);  // state id -> its accepted landmarks, lw words each
   if (lm) lm->initial(sp.table.get(0), accepted.data());
   std::vector<std::int32_t> depth{0};
+  const std::vector<QueueSpec> queues = open_lists(options);
   AlternatingOpenList open(options.seed);
-  const int q_ff = open.add_queue(false);
-  const int q_ff_pref = options.preferred ? open.add_queue(true) : -1;
-  const int q_lm = lm ? open.add_queue(false) : -1;
-  const int q_lm_pref = lm && options.preferred ? open.add_queue(true) : -1;
-  const int q_type = options.type_based ? open.add_type_queue() : -1;
-  const int q_novel = options.novelty ? open.add_queue(false) : -1;
+  std::vector<int> queue_ids;
+  for (const QueueSpec& q : queues)
+    queue_ids.push_back(q.key == QueueKey::Type ? open.add_type_queue()
+                                                : open.add_queue(q.takes == QueueTakes::Preferred));
+  const bool novelty =
+      std::any_of(queues.begin(), queues.end(), [](const QueueSpec& q) { return q.takes == QueueTakes::Novel; });
   // Width-1 novelty per FF value (the idea of best-first width search, Lipovetzky and Geffner
   // 2017): seen[h] marks the literals true in some expanded state with FF value h; a successor
   // whose action adds a literal unseen at its parent's value goes to the novelty queue too.
@@ -285,7 +317,7 @@ SearchResult greedy_search(const Problem& problem, const SearchLimits& limits, c
     const int steps = costed ? h.plan_actions() : value;
     const std::int64_t type = (static_cast<std::int64_t>(steps) << 32) | depth[static_cast<std::size_t>(id)];
     std::vector<std::uint8_t>* novel = nullptr;
-    if (q_novel >= 0) {
+    if (novelty) {
       if (seen.size() <= static_cast<std::size_t>(steps)) seen.resize(static_cast<std::size_t>(steps) + 1);
       novel = &seen[static_cast<std::size_t>(steps)];
       if (novel->empty()) novel->assign(sp.g.literal_count(), 0);
@@ -293,20 +325,18 @@ SearchResult greedy_search(const Problem& problem, const SearchLimits& limits, c
         for (std::uint64_t bits = state[w]; bits != 0; bits &= bits - 1)
           (*novel)[w * 64 + static_cast<std::size_t>(__builtin_ctzll(bits))] = 1;
     }
+    const std::int64_t key_of[] = {value, lm_value, type};  // by QueueKey
     for (model::ActionId a : successors) {
       const OpenEntry e{id, a};
-      open.push(q_ff, value, e);
-      if (novel) {
-        bool fresh = false;
+      const bool preferred = is_preferred[static_cast<std::size_t>(a)] != 0;
+      bool fresh = false;
+      if (novel)
         for (model::LiteralId q : sp.g.actions[static_cast<std::size_t>(a)].add)
           fresh = fresh || !(*novel)[static_cast<std::size_t>(q)];
-        if (fresh) open.push(q_novel, value, e);
-      }
-      if (q_lm >= 0) open.push(q_lm, lm_value, e);
-      if (q_type >= 0) open.push(q_type, type, e);
-      if (is_preferred[static_cast<std::size_t>(a)]) {
-        if (q_ff_pref >= 0) open.push(q_ff_pref, value, e);
-        if (q_lm_pref >= 0) open.push(q_lm_pref, lm_value, e);
+      for (std::size_t k = 0; k < queues.size(); ++k) {
+        const QueueSpec& q = queues[k];
+        if ((q.takes == QueueTakes::Preferred && !preferred) || (q.takes == QueueTakes::Novel && !fresh)) continue;
+        open.push(queue_ids[k], key_of[static_cast<std::size_t>(q.key)], e);
       }
     }
     for (model::ActionId a : helpful) is_preferred[static_cast<std::size_t>(a)] = 0;
