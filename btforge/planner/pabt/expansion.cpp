@@ -222,39 +222,53 @@ ExpandOutcome Expander::extend(PlanTree& t, std::int32_t fallback, const std::fu
   return out;
 }
 
-ExpandOutcome Expander::expand_impl(PlanTree& t, std::int32_t node, const std::function<bool(model::LiteralId)>& holds,
-                                    std::size_t max_nodes, std::int32_t extend) {
+ExpandOutcome Expander::expand_impl(PlanTree& t, std::int32_t node, const Holds& holds, std::size_t max_nodes,
+                                    std::int32_t extend) {
   const model::LiteralId c = t.tree[static_cast<std::size_t>(node)].leaf;
   compute_context(t.tree, node);
+  Pruned why;
+  gather_alternatives(t.tree, c, holds, why);
+  std::vector<Alternative> kept = drop_dominated(why);
+  stats_.alternatives_pruned += why.unusable + why.cyclic + why.blocked + why.dominated + why.statically_dominated;
+  // A conflict when no alternative that undoes nothing could apply now: the tree cannot go on
+  // without undoing what a higher-priority part achieved (or what blocks an alternative).
+  bool conflict = !any_clean(kept, holds);
+  if (extend >= 0) {
+    drop_present(t.tree, extend, kept);
+    conflict = false;  // no priority increase on a tree built elsewhere
+  }
+  if (conflict && raise_priority(t, node, kept, why, holds)) return ExpandOutcome::Moved;
+  ++stats_.expansions;
+  if (kept.empty()) {
+    dead_[c] = why_dead(c, why, extend >= 0);
+    t.expanded[static_cast<std::size_t>(node)] = 1;
+    return ExpandOutcome::Dead;
+  }
+  return insert_branches(t, node, extend, branches(c, kept), max_nodes);
+}
+
+// Could it apply from here without changing what the tree has done: every precondition that
+// cannot be achieved here (a guard) holds now.
+bool Expander::viable_now(const model::GroundAction& act, model::LiteralId except, const Holds& holds) const {
+  for (model::LiteralId p : act.pre)
+    if (p != except && pos_mark_[static_cast<std::size_t>(p)] != stamp_ && !holds(p) && is_guard(p)) return false;
+  return true;
+}
+
+void Expander::gather_alternatives(const Tree& tree, model::LiteralId c, const Holds& holds, Pruned& why) {
   alts_.clear();
-  std::size_t unusable = 0, cyclic = 0, blocked = 0;
-  model::LiteralId cycle_pre = -1, block_pre = -1, blocker = -1;
-  std::vector<model::LiteralId> triggers;
-  struct BlockedBy {
-    model::ActionId action;
-    model::LiteralId pre, by;
-  };
-  std::vector<BlockedBy> blocked_candidates;
-  // Could it apply from here without changing what the tree has done: every precondition that
-  // cannot be achieved here (a guard) holds now.
-  const auto viable_now = [&](const model::GroundAction& act, model::LiteralId except) {
-    for (model::LiteralId p : act.pre)
-      if (p != except && pos_mark_[static_cast<std::size_t>(p)] != stamp_ && !holds(p) && is_guard(p)) return false;
-    return true;
-  };
   const auto& all = g_.achievers[static_cast<std::size_t>(c)];
   const auto& candidates = analysis_.candidate_achievers(c);
-  std::size_t statically_dominated = 0;
-  for (model::ActionId a : all) statically_dominated += analysis_.usable(a) ? 1 : 0;
-  unusable = all.size() - statically_dominated;
-  statically_dominated -= candidates.size();
+  for (model::ActionId a : all) why.statically_dominated += analysis_.usable(a) ? 1 : 0;
+  why.unusable = all.size() - why.statically_dominated;
+  why.statically_dominated -= candidates.size();
   for (model::ActionId a : candidates) {
     const auto& act = g_.actions[static_cast<std::size_t>(a)];
     bool skip = false;
     for (model::LiteralId p : act.pre)
       if (neg_mark_[static_cast<std::size_t>(p)] == stamp_) {
-        ++cyclic;
-        cycle_pre = p;
+        ++why.cyclic;
+        why.cycle_pre = p;
         skip = true;
         break;
       }
@@ -262,9 +276,9 @@ ExpandOutcome Expander::expand_impl(PlanTree& t, std::int32_t node, const std::f
     for (model::LiteralId p : act.pre) {
       model::LiteralId by = -1;
       if (pos_mark_[static_cast<std::size_t>(p)] != stamp_ && blocked_by(p, &by)) {
-        ++blocked;
-        block_pre = p;
-        blocker = by;
+        ++why.blocked;
+        why.block_pre = p;
+        why.blocker = by;
         skip = true;
         // A literal that the tree achieves blocks it (a goal, a fallback's literal, or a sibling
         // precondition that can be achieved): a candidate for a priority increase. A guard does
@@ -272,9 +286,9 @@ ExpandOutcome Expander::expand_impl(PlanTree& t, std::int32_t node, const std::f
         for (const Protected& pr : positive_) {
           if (pr.literal != by) continue;
           const bool goal = pr.level == 0;
-          const bool achieved = !bt::is_leaf(t.tree[static_cast<std::size_t>(pr.child)].kind);
+          const bool achieved = !bt::is_leaf(tree[static_cast<std::size_t>(pr.child)].kind);
           const bool sibling = pr.level + 1 == static_cast<std::int32_t>(path_.size()) && !is_guard(by);
-          if (goal || achieved || sibling) blocked_candidates.push_back({a, p, by});
+          if (goal || achieved || sibling) why.blocked_candidates.push_back({a, p, by});
         }
         break;
       }
@@ -301,12 +315,13 @@ ExpandOutcome Expander::expand_impl(PlanTree& t, std::int32_t node, const std::f
     if (x.pre != y.pre) return x.pre < y.pre;
     return x.action < y.action;
   });
+}
 
-  // Dominance: a kept alternative whose (not already guaranteed) preconditions are a subset of
-  // a later one's always runs first, so the later one's action can never start.
+// Dominance: a kept alternative whose (not already guaranteed) preconditions are a subset of
+// a later one's always runs first, so the later one's action can never start.
+std::vector<Expander::Alternative> Expander::drop_dominated(Pruned& why) {
   std::vector<Alternative> kept;
   bool always = false;  // a kept alternative needs nothing beyond the context
-  std::size_t dominated = 0;
   touched_.clear();
   auto effective = [&](model::ActionId a, std::vector<model::LiteralId>& out) {
     out.clear();
@@ -317,7 +332,7 @@ ExpandOutcome Expander::expand_impl(PlanTree& t, std::int32_t node, const std::f
   std::vector<model::LiteralId> eb, ea;
   for (const Alternative& alt : alts_) {
     if (always) {
-      ++dominated;
+      ++why.dominated;
       continue;
     }
     effective(alt.action, eb);
@@ -333,7 +348,7 @@ ExpandOutcome Expander::expand_impl(PlanTree& t, std::int32_t node, const std::f
       if (dom) break;
     }
     if (dom) {
-      ++dominated;
+      ++why.dominated;
       continue;
     }
     if (eb.empty()) {
@@ -346,73 +361,69 @@ ExpandOutcome Expander::expand_impl(PlanTree& t, std::int32_t node, const std::f
     kept.push_back(alt);
   }
   for (model::LiteralId l : touched_) bucket_[static_cast<std::size_t>(l)].clear();
-  stats_.alternatives_pruned += unusable + cyclic + blocked + dominated + statically_dominated;
+  return kept;
+}
 
-  // A conflict when no alternative that undoes nothing could apply now: the tree cannot go on
-  // without undoing what a higher-priority part achieved (or what blocks an alternative).
-  bool any_clean = false;
+bool Expander::any_clean(const std::vector<Alternative>& kept, const Holds& holds) const {
   for (const Alternative& x : kept)
-    if (x.conflict < 0 && viable_now(g_.actions[static_cast<std::size_t>(x.action)], -1)) {
-      any_clean = true;
-      break;
-    }
-  if (extend >= 0) {
-    // Keep only achievers the fallback does not have yet.
-    std::vector<bt::LeafId> present;
-    for (std::int32_t k : t.tree.children(extend)) {
-      const std::int32_t act = t.tree[static_cast<std::size_t>(k)].kind == NodeKind::Action ? k
-                               : bt::is_control(t.tree[static_cast<std::size_t>(k)].kind)   ? t.tree.children(k).back()
-                                                                                            : -1;
-      if (act >= 0 && t.tree[static_cast<std::size_t>(act)].kind == NodeKind::Action)
-        present.push_back(t.tree[static_cast<std::size_t>(act)].leaf);
-    }
-    kept.erase(std::remove_if(kept.begin(), kept.end(),
-                              [&](const Alternative& x) {
-                                return std::find(present.begin(), present.end(), x.action) != present.end();
-                              }),
-               kept.end());
-    any_clean = true;  // no priority increase on a tree built elsewhere
-  }
-  if (!any_clean) {
-    for (const BlockedBy& b : blocked_candidates)
-      if (viable_now(g_.actions[static_cast<std::size_t>(b.action)], b.pre)) triggers.push_back(b.by);
-    for (const Alternative& alt : kept) triggers.push_back(alt.conflict);
-    std::sort(triggers.begin(), triggers.end());
-    triggers.erase(std::unique(triggers.begin(), triggers.end()), triggers.end());
-    if (!triggers.empty() && increase_priority(t, node, triggers)) return ExpandOutcome::Moved;
-  }
-  ++stats_.expansions;
-  if (kept.empty()) {
-    const auto& name = [&](model::LiteralId l) -> const std::string& {
-      return g_.literal_names[static_cast<std::size_t>(l)];
-    };
-    std::string why;
-    if (g_.achievers[static_cast<std::size_t>(c)].empty())
-      why = "no action adds it";
-    else if (unusable == g_.achievers[static_cast<std::size_t>(c)].size())
-      why = "no action that adds it can ever apply";
-    else if (blocked > 0)
-      why = "every achiever that could apply there needs " + name(block_pre) + ", which cannot hold while " +
-            name(blocker) + " does (" + analysis_.mutexes().explain(block_pre, blocker, g_) + ")";
-    else if (cycle_pre >= 0)
-      why = "every achiever needs " + name(cycle_pre) + ", which is itself being achieved above it" +
-            (analysis_.cycles().same_cycle(c, cycle_pre)
-                 ? " (an expansion cycle: both lie in one strong component of the literal/achiever graph)"
-                 : " (it does not hold there)");
-    else if (extend >= 0)
-      why = "every achiever that can apply there is already an alternative";
-    else
-      why = "no achiever can apply there";
-    dead_[c] = std::move(why);
-    t.expanded[static_cast<std::size_t>(node)] = 1;
-    return ExpandOutcome::Dead;
-  }
+    if (x.conflict < 0 && viable_now(g_.actions[static_cast<std::size_t>(x.action)], -1, holds)) return true;
+  return false;
+}
 
-  // Build Fallback(c, Sequence(pre..., a), ...).
+// Keeps only achievers the fallback at `fallback` does not have yet.
+void Expander::drop_present(const Tree& tree, std::int32_t fallback, std::vector<Alternative>& kept) const {
+  std::vector<bt::LeafId> present;
+  for (std::int32_t k : tree.children(fallback)) {
+    const std::int32_t act = tree[static_cast<std::size_t>(k)].kind == NodeKind::Action ? k
+                             : bt::is_control(tree[static_cast<std::size_t>(k)].kind)   ? tree.children(k).back()
+                                                                                        : -1;
+    if (act >= 0 && tree[static_cast<std::size_t>(act)].kind == NodeKind::Action)
+      present.push_back(tree[static_cast<std::size_t>(act)].leaf);
+  }
+  kept.erase(std::remove_if(kept.begin(), kept.end(),
+                            [&](const Alternative& x) {
+                              return std::find(present.begin(), present.end(), x.action) != present.end();
+                            }),
+             kept.end());
+}
+
+// The conflict's triggers: what blocks a candidate that could then apply, and what each kept
+// alternative undoes; true when a priority increase over them changed the tree.
+bool Expander::raise_priority(PlanTree& t, std::int32_t node, const std::vector<Alternative>& kept, const Pruned& why,
+                              const Holds& holds) {
+  std::vector<model::LiteralId> triggers;
+  for (const Pruned::BlockedBy& b : why.blocked_candidates)
+    if (viable_now(g_.actions[static_cast<std::size_t>(b.action)], b.pre, holds)) triggers.push_back(b.by);
+  for (const Alternative& alt : kept) triggers.push_back(alt.conflict);
+  std::sort(triggers.begin(), triggers.end());
+  triggers.erase(std::unique(triggers.begin(), triggers.end()), triggers.end());
+  return !triggers.empty() && increase_priority(t, node, triggers);
+}
+
+std::string Expander::why_dead(model::LiteralId c, const Pruned& why, bool extending) const {
+  const auto& name = [&](model::LiteralId l) -> const std::string& {
+    return g_.literal_names[static_cast<std::size_t>(l)];
+  };
+  if (g_.achievers[static_cast<std::size_t>(c)].empty()) return "no action adds it";
+  if (why.unusable == g_.achievers[static_cast<std::size_t>(c)].size()) return "no action that adds it can ever apply";
+  if (why.blocked > 0)
+    return "every achiever that could apply there needs " + name(why.block_pre) + ", which cannot hold while " +
+           name(why.blocker) + " does (" + analysis_.mutexes().explain(why.block_pre, why.blocker, g_) + ")";
+  if (why.cycle_pre >= 0)
+    return "every achiever needs " + name(why.cycle_pre) + ", which is itself being achieved above it" +
+           (analysis_.cycles().same_cycle(c, why.cycle_pre)
+                ? " (an expansion cycle: both lie in one strong component of the literal/achiever graph)"
+                : " (it does not hold there)");
+  if (extending) return "every achiever that can apply there is already an alternative";
+  return "no achiever can apply there";
+}
+
+// The children of Fallback(c, Sequence(pre..., a), ...): c, then one branch per alternative.
+std::vector<Tree> Expander::branches(model::LiteralId c, const std::vector<Alternative>& kept) const {
   std::vector<Tree> children;
   children.reserve(kept.size() + 1);
   children.push_back(Tree::make_leaf(Node::condition(c)));
-  std::vector<model::LiteralId> pre, guards, rest;
+  std::vector<model::LiteralId> guards, rest;
   for (const Alternative& alt : kept) {
     guards.clear();
     rest.clear();
@@ -430,6 +441,13 @@ ExpandOutcome Expander::expand_impl(PlanTree& t, std::int32_t node, const std::f
     seq.push_back(Tree::make_leaf(Node::action(alt.action)));
     children.push_back(Tree::make_control(NodeKind::Sequence, seq));
   }
+  return children;
+}
+
+// The condition at `node` replaced by the fallback, or (extending the fallback at `extend`)
+// the branches appended to it; TooBig beyond max_nodes.
+ExpandOutcome Expander::insert_branches(PlanTree& t, std::int32_t node, std::int32_t extend,
+                                        const std::vector<Tree>& children, std::size_t max_nodes) {
   if (extend >= 0) {
     std::size_t added = 0;
     for (std::size_t k = 1; k < children.size(); ++k) added += children[k].size();

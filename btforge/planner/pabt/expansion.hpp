@@ -97,8 +97,34 @@ class Expander {
     std::int32_t harm;  // goal-relevant literals it deletes
     std::int32_t pre;
   };
-  ExpandOutcome expand_impl(PlanTree& t, std::int32_t node, const std::function<bool(model::LiteralId)>& holds,
-                            std::size_t max_nodes, std::int32_t extend);
+  // Why achievers were left out: the statistics and dead_reason's wording.
+  struct Pruned {
+    std::size_t unusable = 0, statically_dominated = 0, cyclic = 0, blocked = 0, dominated = 0;
+    model::LiteralId cycle_pre = -1, block_pre = -1, blocker = -1;
+    // Candidates blocked by a literal the tree achieves: what a priority increase could free.
+    struct BlockedBy {
+      model::ActionId action;
+      model::LiteralId pre, by;
+    };
+    std::vector<BlockedBy> blocked_candidates;
+  };
+  using Holds = std::function<bool(model::LiteralId)>;
+  // expand() and extend(); `extend` is the fallback to add to, or -1. Its phases, in order:
+  // the candidate achievers that can apply here, ordered (alts_); the dominated ones dropped;
+  // a conflict resolved by a priority increase; a dead end explained; the branches inserted.
+  ExpandOutcome expand_impl(PlanTree& t, std::int32_t node, const Holds& holds, std::size_t max_nodes,
+                            std::int32_t extend);
+  void gather_alternatives(const bt::Tree& tree, model::LiteralId c, const Holds& holds, Pruned& why);
+  std::vector<Alternative> drop_dominated(Pruned& why);
+  bool viable_now(const model::GroundAction& act, model::LiteralId except, const Holds& holds) const;
+  bool any_clean(const std::vector<Alternative>& kept, const Holds& holds) const;
+  void drop_present(const bt::Tree& tree, std::int32_t fallback, std::vector<Alternative>& kept) const;
+  bool raise_priority(PlanTree& t, std::int32_t node, const std::vector<Alternative>& kept, const Pruned& why,
+                      const Holds& holds);
+  std::string why_dead(model::LiteralId c, const Pruned& why, bool extending) const;
+  std::vector<bt::Tree> branches(model::LiteralId c, const std::vector<Alternative>& kept) const;
+  ExpandOutcome insert_branches(PlanTree& t, std::int32_t node, std::int32_t extend,
+                                const std::vector<bt::Tree>& children, std::size_t max_nodes);
   void compute_context(const bt::Tree& tree, std::int32_t node);
   bool blocked_by(model::LiteralId p, model::LiteralId* by) const;
   bool is_guard(model::LiteralId p) const;  // memoised per expansion
