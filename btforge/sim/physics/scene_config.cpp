@@ -73,6 +73,359 @@ std::optional<SkillKind> skill_named(const std::string& name) {
   return std::nullopt;
 }
 
+// The objects the bricks: and places: maps declare, each once.
+class Declared {
+ public:
+  Declared(SectionReader& r, const model::Domain& domain) : r_(r), domain_(domain) {}
+  std::optional<model::ObjectId> object_named(const YAML::Node& key, const std::string& name) {
+    auto id = domain_.find_object(name);
+    if (!id) {
+      r_.error(key, "'" + name + "' is not an object of domain " + domain_.name);
+      return std::nullopt;
+    }
+    if (!ids_.insert(*id).second) {
+      r_.error(key, "'" + name + "' is declared twice in the physics section");
+      return std::nullopt;
+    }
+    return id;
+  }
+  const std::set<model::ObjectId>& ids() const { return ids_; }
+
+ private:
+  SectionReader& r_;
+  const model::Domain& domain_;
+  std::set<model::ObjectId> ids_;
+};
+
+// What the bricks: map leaves for resolve_start_layout, one entry per brick of c.bricks.
+struct BrickStarts {
+  std::vector<std::optional<StartOn>> on;
+  std::vector<YAML::Node> keys;
+  std::vector<std::optional<YAML::Node>> homes;
+};
+
+// A brick's start: {on: NAME, pressed: BOOL}; `on` when given and valid.
+void read_start_map(SectionReader& r, const YAML::Node& f, const std::string& what, BrickConfig& b,
+                    std::optional<StartOn>& on) {
+  bool on_given = false;
+  std::optional<YAML::Node> pressed;
+  r.for_each(f, what + ".start", {"on", "pressed"}, [&](const std::string& sk, const YAML::Node&, const YAML::Node& o) {
+    std::string text;
+    if (sk == "on") {
+      on_given = true;
+      if (r.text(o, what + ".start.on", text)) on = StartOn{text, o, std::nullopt};
+    } else if (!r.text(o, what + ".start.pressed", text) || (text != "true" && text != "false")) {
+      r.error(o, what + ".start.pressed must be true or false");
+    } else {
+      b.start_pressed = text == "true";
+      pressed = o;
+    }
+  });
+  if (on) on->pressed = pressed;
+  if (!on_given) r.error(f, what + ".start needs on: <brick or spot> (or give start: [x, y, yaw_deg])");
+}
+
+// One entry of physics.bricks, added to c.bricks (and `starts`) when valid.
+void read_brick(SectionReader& r, const std::string& name, const YAML::Node& key, const YAML::Node& v,
+                model::ObjectId id, SceneConfig& c, BrickStarts& starts) {
+  BrickConfig b;
+  b.object = id;
+  b.name = name;
+  b.size = c.brick_size;
+  b.mass = c.brick_mass;
+  b.loc = r.loc(key);
+  const std::string what = "physics.bricks." + name;
+  bool has_start = false, start_given = false;  // valid / present (an invalid one is reported)
+  std::optional<StartOn> on;
+  std::optional<YAML::Node> home;
+  r.for_each(v, what, {"start", "home", "size", "mass"},
+             [&](const std::string& k, const YAML::Node&, const YAML::Node& f) {
+               std::vector<double> p;
+               if (k == "size") {
+                 read_size(r, f, what + ".size", b.size);
+               } else if (k == "mass") {
+                 r.number(f, what + ".mass", b.mass, 1e-4, 10.0);
+               } else if (k == "home") {
+                 if (r.numbers(f, what + ".home", 3, p)) home = f;
+                 if (home) b.x = p[0], b.y = p[1], b.yaw = p[2] * kDegree;
+               } else if (f.IsMap()) {
+                 start_given = true;
+                 read_start_map(r, f, what, b, on);
+                 has_start = on.has_value();
+               } else if (start_given = true; r.numbers(f, what + ".start", 3, p)) {
+                 b.x = p[0];
+                 b.y = p[1];
+                 b.yaw = p[2] * kDegree;
+                 has_start = true;
+               }
+             });
+  if (!has_start) {
+    if (!start_given)
+      r.error(key, "brick '" + name + "' needs start: [x, y, yaw_deg] (on the table) or start: {on: <brick or spot>}");
+    return;
+  }
+  if (!on && home) {
+    r.error(*home, "brick '" + name +
+                       "' starts on the table: its start: is its table pose, home: is only for a "
+                       "brick that starts on another brick or on a spot");
+    return;
+  }
+  c.bricks.push_back(b);
+  starts.on.push_back(on);
+  starts.keys.push_back(key);
+  starts.homes.push_back(home);
+}
+
+void read_bricks_section(SectionReader& r, const YAML::Node& section, const YAML::Node& bricks, Declared& declared,
+                         SceneConfig& c, BrickStarts& starts) {
+  if (!bricks) {
+    r.error(section, "physics: needs a bricks: map (name: {start: [x, y, yaw_deg]})");
+    return;
+  }
+  r.for_each(bricks, "physics.bricks", {}, [&](const std::string& name, const YAML::Node& key, const YAML::Node& v) {
+    if (auto id = declared.object_named(key, name)) read_brick(r, name, key, v, *id, c, starts);
+  });
+}
+
+// One entry of physics.places, added to c.places when valid.
+void read_place(SectionReader& r, const std::string& name, const YAML::Node& key, const YAML::Node& v,
+                model::ObjectId id, SceneConfig& c) {
+  PlaceConfig p;
+  p.object = id;
+  p.name = name;
+  bool has_kind = false, has_at = false;
+  r.for_each(v, "physics.places." + name, {"kind", "at", "tolerance", "yaw_tolerance_deg"},
+             [&](const std::string& k, const YAML::Node&, const YAML::Node& f) {
+               if (k == "tolerance") {
+                 r.number(f, "physics.places." + name + ".tolerance", p.tolerance, 1e-6, 0.1);
+               } else if (k == "yaw_tolerance_deg") {
+                 if (r.number(f, "physics.places." + name + ".yaw_tolerance_deg", p.yaw_tolerance, 0.01, 45.0))
+                   p.yaw_tolerance *= kDegree;
+               } else if (k == "kind") {
+                 std::string kind;
+                 if (!r.text(f, "physics.places." + name + ".kind", kind)) return;
+                 if (kind == "table") {
+                   p.kind = PlaceKind::Table;
+                   has_kind = true;
+                 } else if (kind == "spot") {
+                   p.kind = PlaceKind::Spot;
+                   has_kind = true;
+                 } else {
+                   r.error(f, "place kind must be table or spot, got '" + kind + "'");
+                 }
+               } else {
+                 std::vector<double> at;
+                 if (r.numbers(f, "physics.places." + name + ".at", 3, at)) {
+                   p.x = at[0];
+                   p.y = at[1];
+                   p.yaw = at[2] * kDegree;
+                   has_at = true;
+                 }
+               }
+             });
+  if (!has_kind) {
+    r.error(key, "place '" + name + "' needs kind: table or kind: spot");
+    return;
+  }
+  if (p.kind == PlaceKind::Spot && !has_at) {
+    r.error(key, "spot '" + name + "' needs at: [x, y, yaw_deg]");
+    return;
+  }
+  c.places.push_back(p);
+}
+
+void read_places_section(SectionReader& r, const YAML::Node& places, Declared& declared, SceneConfig& c) {
+  if (!places) return;
+  r.for_each(places, "physics.places", {}, [&](const std::string& name, const YAML::Node& key, const YAML::Node& v) {
+    if (auto id = declared.object_named(key, name)) read_place(r, name, key, v, *id, c);
+  });
+}
+
+// Every object of the domain is a brick or a place: one error per missing object, naming it,
+// rather than one per predicate and action whose types hold it.
+void report_undeclared_objects(SectionReader& r, const model::Domain& domain, const Declared& declared,
+                               const SceneConfig& c, const YAML::Node& section, const YAML::Node& bricks,
+                               const YAML::Node& places) {
+  for (std::size_t o = 0; o < domain.objects.size(); ++o) {
+    if (declared.ids().count(static_cast<model::ObjectId>(o))) continue;
+    const model::Object& object = domain.objects[o];
+    // Which map it belongs in: the one holding the objects of the smallest type it shares.
+    bool near_brick = false, near_place = false;
+    std::size_t smallest = domain.objects.size() + 1;
+    for (const auto& type : domain.types) {
+      if (type.objects.size() >= smallest ||
+          std::find(type.objects.begin(), type.objects.end(), static_cast<model::ObjectId>(o)) == type.objects.end())
+        continue;
+      bool brick = false, place = false;
+      for (model::ObjectId other : type.objects) {
+        brick = brick || c.brick_index(other) >= 0;
+        place = place || c.place_index(other) >= 0;
+      }
+      if (!brick && !place) continue;
+      smallest = type.objects.size();
+      near_brick = brick;
+      near_place = place;
+    }
+    const bool as_place = near_place && !near_brick;
+    const YAML::Node& where = as_place && places ? places : bricks ? bricks : section;
+    std::string hint = as_place     ? "add it to physics.places ({kind: spot, at: [x, y, yaw_deg]} or {kind: table})"
+                       : near_brick ? "add it to physics.bricks ({start: [x, y, yaw_deg]})"
+                                    : "add it to physics.bricks or physics.places";
+    const model::SourceLoc& l = object.loc;
+    r.error(where, "object '" + object.name + "' (declared at " + l.file + ":" + std::to_string(l.line) + ":" +
+                       std::to_string(l.column) + ") is neither a brick nor a place of the physics scene: " + hint);
+  }
+}
+
+// Whether every declared object of `type` is a brick (with `bricks`) or a place (with
+// `places`). An undeclared object, or one whose entry had errors, was reported before, once,
+// by name.
+bool type_made_of(const model::Domain& domain, const SceneConfig& c, model::TypeId type, bool bricks, bool places) {
+  for (model::ObjectId o : domain.types[static_cast<std::size_t>(type)].objects) {
+    if (c.brick_index(o) < 0 && c.place_index(o) < 0) continue;
+    const bool is_brick = c.brick_index(o) >= 0, is_place = c.place_index(o) >= 0;
+    if (!((bricks && is_brick) || (places && is_place))) return false;
+  }
+  return true;
+}
+
+// One entry of physics.predicates, added to c.predicates when valid.
+void read_predicate(SectionReader& r, const model::Domain& domain, const std::string& name, const YAML::Node& key,
+                    const YAML::Node& v, SceneConfig& c) {
+  auto pid = domain.find_predicate(name);
+  if (!pid) {
+    r.error(key, "'" + name + "' is not a predicate of domain " + domain.name);
+    return;
+  }
+  std::string test_name;
+  if (!r.text(v, "physics.predicates." + name, test_name)) return;
+  auto test = test_named(test_name);
+  if (!test) {
+    r.error(v, "unknown geometric test '" + test_name + "' (expected on, clear, holding, hand_empty or pressed)");
+    return;
+  }
+  const auto& params = domain.predicates[static_cast<std::size_t>(*pid)].params;
+  const std::size_t arity = *test == GeometricTest::On ? 2 : *test == GeometricTest::HandEmpty ? 0 : 1;
+  if (params.size() != arity) {
+    r.error(v, "test " + test_name + " takes " + std::to_string(arity) + " argument(s) but predicate " + name +
+                   " has " + std::to_string(params.size()));
+    return;
+  }
+  const auto all_of = [&](model::TypeId type, bool bricks, bool places) {
+    return type_made_of(domain, c, type, bricks, places);
+  };
+  bool types_ok = true;
+  switch (*test) {
+    case GeometricTest::On: types_ok = all_of(params[0], true, false) && all_of(params[1], true, true); break;
+    case GeometricTest::Clear: types_ok = all_of(params[0], true, true); break;
+    case GeometricTest::Holding:
+    case GeometricTest::Pressed: types_ok = all_of(params[0], true, false); break;
+    case GeometricTest::HandEmpty: break;
+  }
+  if (!types_ok) {
+    r.error(v, "test " + test_name + " needs bricks (and, for supports, declared places) in predicate " + name);
+    return;
+  }
+  c.predicates.push_back({*pid, *test});
+}
+
+void read_predicates_section(SectionReader& r, const model::Domain& domain, const YAML::Node& section,
+                             const YAML::Node& predicates, SceneConfig& c) {
+  if (!predicates) {
+    r.error(section, "physics: needs a predicates: map binding each predicate to a geometric test");
+    return;
+  }
+  r.for_each(predicates, "physics.predicates", {},
+             [&](const std::string& name, const YAML::Node& key, const YAML::Node& v) {
+               read_predicate(r, domain, name, key, v, c);
+             });
+  for (std::size_t p = 0; p < domain.predicates.size(); ++p)
+    if (!c.predicate_binding(static_cast<model::PredicateId>(p)))
+      r.error(predicates, "predicate " + domain.predicates[p].name + " has no geometric test");
+}
+
+// One entry of physics.actions, added to c.actions when valid.
+void read_action(SectionReader& r, const model::Domain& domain, const std::string& name, const YAML::Node& key,
+                 const YAML::Node& v, SceneConfig& c) {
+  auto aid = domain.find_action(name);
+  if (!aid) {
+    r.error(key, "'" + name + "' is not an action of domain " + domain.name);
+    return;
+  }
+  const auto& tmpl = domain.actions[static_cast<std::size_t>(*aid)];
+  ActionBinding b;
+  b.template_index = *aid;
+  bool has_skill = false;
+  YAML::Node support_key;
+  auto param_named = [&](const YAML::Node& node, int& out) {
+    std::string pname;
+    if (!r.text(node, "parameter", pname)) return;
+    for (std::size_t i = 0; i < tmpl.param_names.size(); ++i)
+      if (tmpl.param_names[i] == pname) out = static_cast<int>(i);
+    if (out < 0) r.error(node, "'" + pname + "' is not a parameter of action " + name);
+  };
+  r.for_each(v, "physics.actions." + name, {"skill", "brick", "onto"},
+             [&](const std::string& k, const YAML::Node& kn, const YAML::Node& f) {
+               if (k == "skill") {
+                 std::string s;
+                 if (!r.text(f, "skill", s)) return;
+                 auto skill = skill_named(s);
+                 if (!skill) {
+                   r.error(f, "unknown skill '" + s + "' (expected pick, place or press)");
+                   return;
+                 }
+                 b.skill = *skill;
+                 has_skill = true;
+               } else if (k == "brick") {
+                 param_named(f, b.brick_param);
+               } else {
+                 support_key = kn;
+                 param_named(f, b.support_param);
+               }
+             });
+  if (!has_skill) {
+    r.error(key, "action " + name + " needs skill: pick, place or press");
+    return;
+  }
+  if (b.brick_param < 0) {
+    r.error(key, "action " + name + " needs brick: <parameter>");
+    return;
+  }
+  if (!type_made_of(domain, c, tmpl.param_types[static_cast<std::size_t>(b.brick_param)], true, false)) {
+    r.error(key, "the brick parameter of action " + name + " must be of a type made of declared bricks");
+    return;
+  }
+  if (b.skill != SkillKind::Pick) {
+    if (b.support_param < 0) {
+      r.error(key, "action " + name + " needs onto: <parameter> for skill " + to_string(b.skill));
+      return;
+    }
+    const bool places_ok = b.skill == SkillKind::Place;
+    if (!type_made_of(domain, c, tmpl.param_types[static_cast<std::size_t>(b.support_param)], true, places_ok)) {
+      r.error(support_key, std::string("the onto parameter of action ") + name + " must be of a type made of " +
+                               (places_ok ? "declared bricks and places" : "declared bricks"));
+      return;
+    }
+  } else if (b.support_param >= 0) {
+    r.error(support_key, "skill pick takes no onto: parameter");
+    return;
+  }
+  c.actions.push_back(b);
+}
+
+void read_actions_section(SectionReader& r, const model::Domain& domain, const YAML::Node& section,
+                          const YAML::Node& actions, SceneConfig& c) {
+  if (!actions) {
+    r.error(section, "physics: needs an actions: map binding each action to a skill");
+    return;
+  }
+  r.for_each(actions, "physics.actions", {}, [&](const std::string& name, const YAML::Node& key, const YAML::Node& v) {
+    read_action(r, domain, name, key, v, c);
+  });
+  for (std::size_t a = 0; a < domain.actions.size(); ++a)
+    if (!c.action_binding(static_cast<int>(a))) r.error(actions, "action " + domain.actions[a].name + " has no skill");
+}
+
 }  // namespace
 
 SceneConfigResult parse_scene_config(const model::Domain& domain) {
@@ -116,311 +469,16 @@ SceneConfigResult parse_scene_config(const model::Domain& domain) {
         }
       });
 
-  // Objects: every brick and every place by name, each declared once.
-  std::set<model::ObjectId> declared;
-  auto object_named = [&](const YAML::Node& key, const std::string& name) -> std::optional<model::ObjectId> {
-    auto id = domain.find_object(name);
-    if (!id) {
-      r.error(key, "'" + name + "' is not an object of domain " + domain.name);
-      return std::nullopt;
-    }
-    if (!declared.insert(*id).second) {
-      r.error(key, "'" + name + "' is declared twice in the physics section");
-      return std::nullopt;
-    }
-    return id;
-  };
-  std::vector<std::optional<StartOn>> start_on;
-  std::vector<YAML::Node> brick_keys;
-  std::vector<std::optional<YAML::Node>> home_nodes;
-  if (!bricks_node) {
-    r.error(section, "physics: needs a bricks: map (name: {start: [x, y, yaw_deg]})");
-  } else {
-    r.for_each(
-        bricks_node, "physics.bricks", {}, [&](const std::string& name, const YAML::Node& key, const YAML::Node& v) {
-          auto id = object_named(key, name);
-          if (!id) return;
-          BrickConfig b;
-          b.object = *id;
-          b.name = name;
-          b.size = c.brick_size;
-          b.mass = c.brick_mass;
-          b.loc = r.loc(key);
-          const std::string what = "physics.bricks." + name;
-          bool has_start = false, start_given = false;  // valid / present (an invalid one is reported)
-          std::optional<StartOn> on;
-          std::optional<YAML::Node> home;
-          r.for_each(v, what, {"start", "home", "size", "mass"},
-                     [&](const std::string& k, const YAML::Node&, const YAML::Node& f) {
-                       std::vector<double> p;
-                       if (k == "size") {
-                         read_size(r, f, what + ".size", b.size);
-                       } else if (k == "mass") {
-                         r.number(f, what + ".mass", b.mass, 1e-4, 10.0);
-                       } else if (k == "home") {
-                         if (r.numbers(f, what + ".home", 3, p)) home = f;
-                         if (home) b.x = p[0], b.y = p[1], b.yaw = p[2] * kDegree;
-                       } else if (f.IsMap()) {
-                         start_given = true;
-                         bool on_given = false;
-                         std::optional<YAML::Node> pressed;
-                         r.for_each(f, what + ".start", {"on", "pressed"},
-                                    [&](const std::string& sk, const YAML::Node&, const YAML::Node& o) {
-                                      std::string text;
-                                      if (sk == "on") {
-                                        on_given = true;
-                                        if (r.text(o, what + ".start.on", text)) on = StartOn{text, o, std::nullopt};
-                                      } else if (!r.text(o, what + ".start.pressed", text) ||
-                                                 (text != "true" && text != "false")) {
-                                        r.error(o, what + ".start.pressed must be true or false");
-                                      } else {
-                                        b.start_pressed = text == "true";
-                                        pressed = o;
-                                      }
-                                    });
-                         if (on) on->pressed = pressed;
-                         if (!on_given)
-                           r.error(f, what + ".start needs on: <brick or spot> (or give start: [x, y, yaw_deg])");
-                         has_start = on.has_value();
-                       } else if (start_given = true; r.numbers(f, what + ".start", 3, p)) {
-                         b.x = p[0];
-                         b.y = p[1];
-                         b.yaw = p[2] * kDegree;
-                         has_start = true;
-                       }
-                     });
-          if (!has_start) {
-            if (!start_given)
-              r.error(key, "brick '" + name +
-                               "' needs start: [x, y, yaw_deg] (on the table) or start: {on: <brick or spot>}");
-            return;
-          }
-          if (!on && home) {
-            r.error(*home, "brick '" + name +
-                               "' starts on the table: its start: is its table pose, home: is only for a "
-                               "brick that starts on another brick or on a spot");
-            return;
-          }
-          c.bricks.push_back(b);
-          start_on.push_back(on);
-          brick_keys.push_back(key);
-          home_nodes.push_back(home);
-        });
-  }
-  if (places_node) {
-    r.for_each(
-        places_node, "physics.places", {}, [&](const std::string& name, const YAML::Node& key, const YAML::Node& v) {
-          auto id = object_named(key, name);
-          if (!id) return;
-          PlaceConfig p;
-          p.object = *id;
-          p.name = name;
-          bool has_kind = false, has_at = false;
-          r.for_each(v, "physics.places." + name, {"kind", "at", "tolerance", "yaw_tolerance_deg"},
-                     [&](const std::string& k, const YAML::Node&, const YAML::Node& f) {
-                       if (k == "tolerance") {
-                         r.number(f, "physics.places." + name + ".tolerance", p.tolerance, 1e-6, 0.1);
-                       } else if (k == "yaw_tolerance_deg") {
-                         if (r.number(f, "physics.places." + name + ".yaw_tolerance_deg", p.yaw_tolerance, 0.01, 45.0))
-                           p.yaw_tolerance *= kDegree;
-                       } else if (k == "kind") {
-                         std::string kind;
-                         if (!r.text(f, "physics.places." + name + ".kind", kind)) return;
-                         if (kind == "table") {
-                           p.kind = PlaceKind::Table;
-                           has_kind = true;
-                         } else if (kind == "spot") {
-                           p.kind = PlaceKind::Spot;
-                           has_kind = true;
-                         } else {
-                           r.error(f, "place kind must be table or spot, got '" + kind + "'");
-                         }
-                       } else {
-                         std::vector<double> at;
-                         if (r.numbers(f, "physics.places." + name + ".at", 3, at)) {
-                           p.x = at[0];
-                           p.y = at[1];
-                           p.yaw = at[2] * kDegree;
-                           has_at = true;
-                         }
-                       }
-                     });
-          if (!has_kind) {
-            r.error(key, "place '" + name + "' needs kind: table or kind: spot");
-            return;
-          }
-          if (p.kind == PlaceKind::Spot && !has_at) {
-            r.error(key, "spot '" + name + "' needs at: [x, y, yaw_deg]");
-            return;
-          }
-          c.places.push_back(p);
-        });
-  }
-
-  // Every object of the domain is a brick or a place: one error per missing object, naming it,
-  // rather than one per predicate and action whose types hold it.
-  for (std::size_t o = 0; o < domain.objects.size(); ++o) {
-    if (declared.count(static_cast<model::ObjectId>(o))) continue;
-    const model::Object& object = domain.objects[o];
-    // Which map it belongs in: the one holding the objects of the smallest type it shares.
-    bool near_brick = false, near_place = false;
-    std::size_t smallest = domain.objects.size() + 1;
-    for (const auto& type : domain.types) {
-      if (type.objects.size() >= smallest ||
-          std::find(type.objects.begin(), type.objects.end(), static_cast<model::ObjectId>(o)) == type.objects.end())
-        continue;
-      bool brick = false, place = false;
-      for (model::ObjectId other : type.objects) {
-        brick = brick || c.brick_index(other) >= 0;
-        place = place || c.place_index(other) >= 0;
-      }
-      if (!brick && !place) continue;
-      smallest = type.objects.size();
-      near_brick = brick;
-      near_place = place;
-    }
-    const bool as_place = near_place && !near_brick;
-    const YAML::Node& where = as_place && places_node ? places_node : bricks_node ? bricks_node : section;
-    std::string hint = as_place     ? "add it to physics.places ({kind: spot, at: [x, y, yaw_deg]} or {kind: table})"
-                       : near_brick ? "add it to physics.bricks ({start: [x, y, yaw_deg]})"
-                                    : "add it to physics.bricks or physics.places";
-    const model::SourceLoc& l = object.loc;
-    r.error(where, "object '" + object.name + "' (declared at " + l.file + ":" + std::to_string(l.line) + ":" +
-                       std::to_string(l.column) + ") is neither a brick nor a place of the physics scene: " + hint);
-  }
-
-  resolve_start_layout(r, c, declared, start_on, brick_keys, home_nodes);
-
-  // What kind of objects a type holds: all bricks, all places, or a mix.
-  auto all_of = [&](model::TypeId type, bool bricks, bool places) {
-    for (model::ObjectId o : domain.types[static_cast<std::size_t>(type)].objects) {
-      // An undeclared object, or one whose entry had errors, was reported above, once, by name.
-      if (c.brick_index(o) < 0 && c.place_index(o) < 0) continue;
-      const bool is_brick = c.brick_index(o) >= 0, is_place = c.place_index(o) >= 0;
-      if (!((bricks && is_brick) || (places && is_place))) return false;
-    }
-    return true;
-  };
-
-  if (!predicates_node) {
-    r.error(section, "physics: needs a predicates: map binding each predicate to a geometric test");
-  } else {
-    r.for_each(
-        predicates_node, "physics.predicates", {},
-        [&](const std::string& name, const YAML::Node& key, const YAML::Node& v) {
-          auto pid = domain.find_predicate(name);
-          if (!pid) {
-            r.error(key, "'" + name + "' is not a predicate of domain " + domain.name);
-            return;
-          }
-          std::string test_name;
-          if (!r.text(v, "physics.predicates." + name, test_name)) return;
-          auto test = test_named(test_name);
-          if (!test) {
-            r.error(v,
-                    "unknown geometric test '" + test_name + "' (expected on, clear, holding, hand_empty or pressed)");
-            return;
-          }
-          const auto& params = domain.predicates[static_cast<std::size_t>(*pid)].params;
-          const std::size_t arity = *test == GeometricTest::On ? 2 : *test == GeometricTest::HandEmpty ? 0 : 1;
-          if (params.size() != arity) {
-            r.error(v, "test " + test_name + " takes " + std::to_string(arity) + " argument(s) but predicate " + name +
-                           " has " + std::to_string(params.size()));
-            return;
-          }
-          bool types_ok = true;
-          switch (*test) {
-            case GeometricTest::On: types_ok = all_of(params[0], true, false) && all_of(params[1], true, true); break;
-            case GeometricTest::Clear: types_ok = all_of(params[0], true, true); break;
-            case GeometricTest::Holding:
-            case GeometricTest::Pressed: types_ok = all_of(params[0], true, false); break;
-            case GeometricTest::HandEmpty: break;
-          }
-          if (!types_ok) {
-            r.error(v, "test " + test_name + " needs bricks (and, for supports, declared places) in predicate " + name);
-            return;
-          }
-          c.predicates.push_back({*pid, *test});
-        });
-    for (std::size_t p = 0; p < domain.predicates.size(); ++p)
-      if (!c.predicate_binding(static_cast<model::PredicateId>(p)))
-        r.error(predicates_node, "predicate " + domain.predicates[p].name + " has no geometric test");
-  }
-
-  if (!actions_node) {
-    r.error(section, "physics: needs an actions: map binding each action to a skill");
-  } else {
-    r.for_each(
-        actions_node, "physics.actions", {}, [&](const std::string& name, const YAML::Node& key, const YAML::Node& v) {
-          auto aid = domain.find_action(name);
-          if (!aid) {
-            r.error(key, "'" + name + "' is not an action of domain " + domain.name);
-            return;
-          }
-          const auto& tmpl = domain.actions[static_cast<std::size_t>(*aid)];
-          ActionBinding b;
-          b.template_index = *aid;
-          bool has_skill = false;
-          YAML::Node support_key;
-          auto param_named = [&](const YAML::Node& node, int& out) {
-            std::string pname;
-            if (!r.text(node, "parameter", pname)) return;
-            for (std::size_t i = 0; i < tmpl.param_names.size(); ++i)
-              if (tmpl.param_names[i] == pname) out = static_cast<int>(i);
-            if (out < 0) r.error(node, "'" + pname + "' is not a parameter of action " + name);
-          };
-          r.for_each(v, "physics.actions." + name, {"skill", "brick", "onto"},
-                     [&](const std::string& k, const YAML::Node& kn, const YAML::Node& f) {
-                       if (k == "skill") {
-                         std::string s;
-                         if (!r.text(f, "skill", s)) return;
-                         auto skill = skill_named(s);
-                         if (!skill) {
-                           r.error(f, "unknown skill '" + s + "' (expected pick, place or press)");
-                           return;
-                         }
-                         b.skill = *skill;
-                         has_skill = true;
-                       } else if (k == "brick") {
-                         param_named(f, b.brick_param);
-                       } else {
-                         support_key = kn;
-                         param_named(f, b.support_param);
-                       }
-                     });
-          if (!has_skill) {
-            r.error(key, "action " + name + " needs skill: pick, place or press");
-            return;
-          }
-          if (b.brick_param < 0) {
-            r.error(key, "action " + name + " needs brick: <parameter>");
-            return;
-          }
-          if (!all_of(tmpl.param_types[static_cast<std::size_t>(b.brick_param)], true, false)) {
-            r.error(key, "the brick parameter of action " + name + " must be of a type made of declared bricks");
-            return;
-          }
-          if (b.skill != SkillKind::Pick) {
-            if (b.support_param < 0) {
-              r.error(key, "action " + name + " needs onto: <parameter> for skill " + to_string(b.skill));
-              return;
-            }
-            const bool places_ok = b.skill == SkillKind::Place;
-            if (!all_of(tmpl.param_types[static_cast<std::size_t>(b.support_param)], true, places_ok)) {
-              r.error(support_key, std::string("the onto parameter of action ") + name + " must be of a type made of " +
-                                       (places_ok ? "declared bricks and places" : "declared bricks"));
-              return;
-            }
-          } else if (b.support_param >= 0) {
-            r.error(support_key, "skill pick takes no onto: parameter");
-            return;
-          }
-          c.actions.push_back(b);
-        });
-    for (std::size_t a = 0; a < domain.actions.size(); ++a)
-      if (!c.action_binding(static_cast<int>(a)))
-        r.error(actions_node, "action " + domain.actions[a].name + " has no skill");
-  }
+  // The maps of objects after the scalar sections (a brick's defaults come from brick:), then
+  // the bindings, which check types against the declared objects.
+  Declared declared(r, domain);
+  BrickStarts starts;
+  read_bricks_section(r, section, bricks_node, declared, c, starts);
+  read_places_section(r, places_node, declared, c);
+  report_undeclared_objects(r, domain, declared, c, section, bricks_node, places_node);
+  resolve_start_layout(r, c, declared.ids(), starts.on, starts.keys, starts.homes);
+  read_predicates_section(r, domain, section, predicates_node, c);
+  read_actions_section(r, domain, section, actions_node, c);
   if (!model::has_errors(diags)) {
     check_effects_against_physics(r, c, domain);
     check_init_against_layout(r, c);
