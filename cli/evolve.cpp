@@ -204,6 +204,7 @@ int evolve(const EvolveOptions& opt, MpiSession* mpi) {
   [[maybe_unused]] std::uint64_t max_ticks = config.max_ticks;  // for the MPI workers' episodes
   [[maybe_unused]] sim::Until until = config.until;
   [[maybe_unused]] double distance_weight = config.distance_weight;
+  [[maybe_unused]] double pose_weight = config.pose_weight;
   int generations_done = 0, generations_total = config.generations;  // for the progress line
   {
     // Read here for the world and the tick limit; ga::resume reads it again for the rest.
@@ -230,6 +231,7 @@ int evolve(const EvolveOptions& opt, MpiSession* mpi) {
       max_ticks = checkpoint->config.max_ticks;
       until = checkpoint->config.until;
       distance_weight = checkpoint->config.distance_weight;
+      pose_weight = checkpoint->config.pose_weight;
       generations_done = checkpoint->generation + 1;
       generations_total = opt.ga.generations > 0 ? opt.ga.generations : checkpoint->config.generations;
     }
@@ -255,7 +257,7 @@ int evolve(const EvolveOptions& opt, MpiSession* mpi) {
     mo.log = [](const std::string& line) { std::cerr << "btforge evolve: mpi: " << line << '\n'; };
     mpi->evaluator = std::make_unique<ga::mpi::MpiEvaluator>(MPI_COMM_WORLD, mo);
     mpi->evaluator->set_settings(
-        ga::EpisodeSettings{loaded->domain().cost, max_ticks, until, nullptr, distance_weight});
+        ga::EpisodeSettings{loaded->domain().cost, max_ticks, until, nullptr, distance_weight, pose_weight});
     problem.evaluator = mpi->evaluator.get();
   }
 #else

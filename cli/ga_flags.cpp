@@ -20,12 +20,10 @@ std::optional<ga::GaConfig> ga_config_with_flags(const model::Domain& domain, co
     std::cerr << command << ": error: --from wants planner, random or mixed, not '" << flags.from << "'\n";
     return std::nullopt;
   }
-  // A random start needs the grammar operators (btforge/ga/config.hpp, scratch_operators): with the
-  // thesis's one-gene steps alone tower3 reaches its goal in 0 of 10 seeds. A ga: section that
-  // sets any of them is the user's choice and is kept.
-  if (config.from == ga::Seeding::Random && config.p_guarded == 0.0 && config.p_front == 0.0 &&
-      config.parsimony == 0.0 && config.p_subtree == 0.0)
-    config = ga::scratch_operators(config);
+  // A random start needs the grammar operators (btforge/ga/config.hpp, scratch_operators): with
+  // the thesis's one-gene steps alone tower3 reaches its goal in 0 of 10 seeds. A ga: section
+  // that gives any of their keys, even at 0, is the user's choice and is kept.
+  config = ga::with_start_operators(parsed, config);
   if (!flags.objective.empty() && !ga::parse_objective(flags.objective, config.objective)) {
     std::cerr << command << ": error: --objective wants cost or robust, not '" << flags.objective << "'\n";
     return std::nullopt;

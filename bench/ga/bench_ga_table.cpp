@@ -105,9 +105,9 @@ Outcome run_row(const ga::Problem& problem, const Row& row, bool scratch, int ge
     }
     const bool goal = r.best_stats.episodes > 0 && r.best_stats.goals_reached == r.best_stats.episodes;
     // One line per run on stderr: a long physics row shows how far it got.
-    std::fprintf(stderr, "%s %s seed %d: best cost %.2f, goal %s, %llu evaluations, CPU %.1f s\n", world.c_str(),
+    std::fprintf(stderr, "%s %s seed %d: best cost %.2f, goal %s, %llu evaluations, CPU %.1f s: %s\n", world.c_str(),
                  o.label.c_str(), k, r.best_cost, goal ? "yes" : "no",
-                 static_cast<unsigned long long>(r.counters.evaluations), cpu_now() - c0);
+                 static_cast<unsigned long long>(r.counters.evaluations), cpu_now() - c0, r.best_genome.c_str());
     o.solved += goal;
     if (goal) o.winners.push_back(r.best);
     costs.push_back(r.best_cost);

@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -57,6 +58,10 @@ std::vector<Run> runs_of(const ga::Problem& problem, ga::GaConfig config, int ru
     config.seed = static_cast<std::uint64_t>(k);
     const double c0 = cpu_now();
     ga::EvolveResult r = ga::evolve(problem, config);
+    if (r.status != ga::EvolveStatus::Finished) {
+      std::cerr << "seed " << config.seed << ": " << r.message << "\n";
+      std::exit(1);
+    }
     out.push_back({config.seed, std::move(r), cpu_now() - c0});
   }
   return out;
@@ -144,6 +149,7 @@ int main(int argc, char** argv) {
   double p_guarded = ga::GaConfig{}.p_guarded, p_subtree = ga::GaConfig{}.p_subtree;
   bool same_kind = ga::GaConfig{}.switch_same_kind;
   double parsimony = ga::GaConfig{}.parsimony, p_front = ga::GaConfig{}.p_front;
+  double p_prune = ga::GaConfig{}.p_prune;
   app.add_option("--domain", domain_path);
   app.add_option("--runs", runs);
   app.add_option("--generations", generations);
@@ -167,6 +173,7 @@ int main(int argc, char** argv) {
   app.add_flag("--same-kind", same_kind, "GaConfig::switch_same_kind");
   app.add_option("--parsimony", parsimony, "GaConfig::parsimony");
   app.add_option("--p-front", p_front, "GaConfig::p_front");
+  app.add_option("--p-prune", p_prune, "GaConfig::p_prune (seeded and unseeded runs)");
   int crossovers = -1;
   bool thesis_operators = false;
   app.add_flag("--thesis-operators", thesis_operators,
@@ -229,6 +236,7 @@ int main(int argc, char** argv) {
   config.switch_same_kind = same_kind;
   config.parsimony = parsimony;
   config.p_front = p_front;
+  config.p_prune = p_prune;
   if (!ga::parse_selection(selection, config.selection)) {
     std::cerr << "--selection: tournament or elitist\n";
     return 2;
@@ -319,6 +327,8 @@ int main(int argc, char** argv) {
     if (app.count("--p-guarded")) from_scratch.p_guarded = p_guarded;
     if (app.count("--p-front")) from_scratch.p_front = p_front;
     if (app.count("--parsimony")) from_scratch.parsimony = parsimony;
+    // The grammar operators' probabilities share one draw: what p_guarded leaves.
+    from_scratch.p_prune = std::min(p_prune, 1.0 - from_scratch.p_guarded - from_scratch.p_subtree);
     from_scratch.from = ga::Seeding::Random;
     std::printf("\nunseeded operators: p_guarded %.2f, p_front %.2f, p_subtree %.2f, parsimony %.3f%s\n",
                 from_scratch.p_guarded, from_scratch.p_front, from_scratch.p_subtree, from_scratch.parsimony,

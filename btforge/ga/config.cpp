@@ -93,7 +93,9 @@ std::vector<std::string> validate(const GaConfig& c) {
   prob(c.p_guarded, "p_guarded");
   prob(c.p_subtree, "p_subtree");
   prob(c.p_front, "p_front");
-  if (c.p_guarded + c.p_subtree > 1.0) e.push_back("p_guarded + p_subtree must be at most 1");
+  prob(c.p_prune, "p_prune");
+  if (c.p_guarded + c.p_subtree + c.p_prune > 1.0 + 1e-12)
+    e.push_back("p_guarded + p_subtree + p_prune must be at most 1");
   if (c.p_add + c.p_delete > 1.0 + 1e-12) e.push_back("p_add + p_delete must not exceed 1");
   if (c.control_nodes.empty()) e.push_back("control_nodes must list at least one control node");
   for (const auto& t : c.control_nodes)
@@ -106,6 +108,7 @@ std::vector<std::string> validate(const GaConfig& c) {
   if (c.max_episodes > 0 && c.max_episodes < c.episodes) e.push_back("max_episodes must be >= episodes");
   if (c.max_ticks < 1 || c.max_ticks > kMaxTicks) e.push_back("max_ticks must be from 1 to " + max(kMaxTicks));
   if (!(c.distance_weight >= 0.0 && std::isfinite(c.distance_weight))) e.push_back("distance_weight must be >= 0");
+  prob(c.pose_weight, "pose_weight");
   if (c.threads < 0 || c.threads > kMaxThreads) e.push_back("threads must be from 0 to " + max(kMaxThreads));
   return e;
 }
@@ -131,6 +134,7 @@ ConfigParse read_ga_config(const YAML::Node& ga, const std::string& file, GaConf
     }
     const std::string key = kv.first.Scalar();
     const YAML::Node& v = kv.second;
+    out.given.insert(key);
     // The range in the message, so the fix is in it.
     auto as_int = [&](int& dst, long long lo, long long hi) {
       try {
@@ -219,6 +223,8 @@ ConfigParse read_ga_config(const YAML::Node& ga, const std::string& file, GaConf
       as_prob(c.p_subtree);
     } else if (key == "p_front") {
       as_prob(c.p_front);
+    } else if (key == "p_prune") {
+      as_prob(c.p_prune);
     } else if (key == "parsimony") {
       as_nonnegative(c.parsimony);
     } else if (key == "switch_same_kind") {
@@ -264,6 +270,8 @@ ConfigParse read_ga_config(const YAML::Node& ga, const std::string& file, GaConf
       as_int(c.cache_generations, 0, 1'000'000);
     } else if (key == "distance_weight") {
       as_nonnegative(c.distance_weight);
+    } else if (key == "pose_weight") {
+      as_prob(c.pose_weight);
     } else if (key == "threads") {
       as_int(c.threads, 0, kMaxThreads);
     } else if (key == "seed") {
@@ -271,9 +279,9 @@ ConfigParse read_ga_config(const YAML::Node& ga, const std::string& file, GaConf
     } else {
       error(kv.first, "unknown ga parameter '" + key +
                           "' (known: population elites crossovers mutations generations start_length min_length p_add "
-                          "p_delete p_control p_up_node p_guarded p_subtree p_front switch_same_kind parsimony "
+                          "p_delete p_control p_up_node p_guarded p_subtree p_prune p_front switch_same_kind parsimony "
                           "control_nodes selection from objective keep_baseline "
-                          "allow_identical attempts episodes max_episodes max_ticks until distance_weight "
+                          "allow_identical attempts episodes max_episodes max_ticks until distance_weight pose_weight "
                           "cache_generations threads seed)");
     }
   }
@@ -288,6 +296,17 @@ GaConfig scratch_operators(GaConfig base) {
   base.p_front = 0.9;
   base.parsimony = 0.01;
   return base;
+}
+
+bool chose_operators(const ConfigParse& parsed) {
+  for (const char* key : {"p_guarded", "p_subtree", "p_prune", "p_front", "switch_same_kind", "parsimony"})
+    if (parsed.given.count(key)) return true;
+  return false;
+}
+
+GaConfig with_start_operators(const ConfigParse& parsed, GaConfig config) {
+  if (config.from == Seeding::Random && !chose_operators(parsed)) return scratch_operators(config);
+  return config;
 }
 
 ConfigParse read_ga_config(const model::Domain& domain) {
@@ -309,6 +328,7 @@ nlohmann::json to_json(const GaConfig& c) {
       {"p_guarded", c.p_guarded},
       {"p_subtree", c.p_subtree},
       {"p_front", c.p_front},
+      {"p_prune", c.p_prune},
       {"switch_same_kind", c.switch_same_kind},
       {"parsimony", c.parsimony},
       {"control_nodes", c.control_nodes},
@@ -323,6 +343,7 @@ nlohmann::json to_json(const GaConfig& c) {
       {"max_ticks", c.max_ticks},
       {"until", sim::to_string(c.until)},
       {"distance_weight", c.distance_weight},
+      {"pose_weight", c.pose_weight},
       {"cache_generations", c.cache_generations},
       {"threads", c.threads},
       {"seed", c.seed},
@@ -345,6 +366,7 @@ GaConfig config_from_json(const nlohmann::json& j) {
   if (j.contains("p_guarded")) c.p_guarded = j.at("p_guarded").get<double>();
   if (j.contains("p_subtree")) c.p_subtree = j.at("p_subtree").get<double>();
   if (j.contains("p_front")) c.p_front = j.at("p_front").get<double>();
+  if (j.contains("p_prune")) c.p_prune = j.at("p_prune").get<double>();
   if (j.contains("switch_same_kind")) c.switch_same_kind = j.at("switch_same_kind").get<bool>();
   if (j.contains("parsimony")) c.parsimony = j.at("parsimony").get<double>();
   c.control_nodes = j.at("control_nodes").get<std::vector<std::string>>();
@@ -364,6 +386,8 @@ GaConfig config_from_json(const nlohmann::json& j) {
     throw nlohmann::json::other_error::create(501, "bad until", &j);
   // Checkpoints made before the distance term had none: they resume without it.
   c.distance_weight = j.contains("distance_weight") ? j.at("distance_weight").get<double>() : 0.0;
+  // And before the pose error's share below the goal: the full weight.
+  c.pose_weight = j.contains("pose_weight") ? j.at("pose_weight").get<double>() : 1.0;
   // Likewise, checkpoints made before the cache had a bound keep every entry.
   c.cache_generations = j.contains("cache_generations") ? j.at("cache_generations").get<int>() : 0;
   c.threads = j.at("threads").get<int>();

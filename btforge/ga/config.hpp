@@ -2,6 +2,7 @@
 // Every hyper-parameter of the GA, with the thesis's defaults, read from a domain's `ga:` section
 // (command-line flags override it in cli/). Population P = elites + crossovers + mutations.
 #include <cstdint>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -56,6 +57,8 @@ struct GaConfig {
   // thesis's operators alone.
   double p_guarded = 0.0;
   double p_subtree = 0.0;
+  // A subtree deleted or hoisted into its parent's place, drawn after those two.
+  double p_prune = 0.0;
   double p_front = 0.0;           // a guarded action becomes the root's first child
   bool switch_same_kind = false;  // a switched leaf keeps its kind
   // Selection only (RunState::fitness_of): this much per node of a tree that misses the goal.
@@ -80,6 +83,13 @@ struct GaConfig {
   // the gradient a random population needs. 0 whenever the goal holds, so it never changes the
   // cost of a tree that reaches the goal.
   double distance_weight = 10.0;
+  // Below the goal, the bricks' pose error (physics) counts at this share of the cost's
+  // per-millimetre weight: a step of the plan may move a brick away from its goal pose (a pick
+  // lifts it to the carry height, +21 mm on tower3), and at the full weight that outweighs the
+  // relaxed-plan action the step gains, so selection discards it (docs/ARCHITECTURE.md, "GA: a
+  // cost with a gradient"). 1: the pose error as the episode's cost has it. A tree that reaches
+  // the goal pays the full weight.
+  double pose_weight = 0.05;
   // The evaluation cache keeps what the last cache_generations generations evaluated, besides
   // the population, the best and the planner's tree (btforge/ga/evaluation.hpp, prune); 0: everything.
   // An evicted genome met again is evaluated again: in a deterministic world to the same cost.
@@ -105,8 +115,18 @@ GaConfig scratch_operators(GaConfig base);
 struct ConfigParse {
   GaConfig config;
   std::vector<model::Diagnostic> diagnostics;  // errors name file:line:col
+  // The keys the section gave, whatever their values: a value equal to the default is still the
+  // user's choice (a section that turns an operator off on purpose).
+  std::set<std::string> given;
   bool ok() const { return !model::has_errors(diagnostics); }
 };
+
+// True when the section gave any key of the grammar operators or of parsimony (the keys
+// scratch_operators sets and their kin), at any value.
+bool chose_operators(const ConfigParse& parsed);
+// `config` (the section's, with the flags over it) for a run that starts as `config.from` says:
+// a random start gets scratch_operators unless the section chose its operators itself.
+GaConfig with_start_operators(const ConfigParse& parsed, GaConfig config);
 
 // Reads a `ga:` section over `base`. Unknown keys are errors (a typo must not silently become a
 // default), and so are numbers outside the bounds above, at the value's file:line:col. An undefined/null node returns

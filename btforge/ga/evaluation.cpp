@@ -73,7 +73,11 @@ std::vector<std::vector<EpisodeSample>> LocalEvaluator::evaluate(const Evaluatio
           // Parsimony among trees that reach the goal only: a node that does not change where an
           // episode ends (a guard, a Fallback round a Sequence) is a free, neutral step on the way
           // to the next goal, not a loss. Trees that reach the goal still pay per node.
-          if (!r.unmet_goals.empty()) cost -= s.weights.per_node * static_cast<double>(task.tree.size());
+          // Below the goal the plan's progress leads and the pose error only breaks its ties: a
+          // step of the plan may carry a brick away from its goal pose first.
+          if (!r.unmet_goals.empty())
+            cost -= s.weights.per_node * static_cast<double>(task.tree.size()) +
+                    (1.0 - s.pose_weight) * s.weights.per_millimetre * r.goal_error_mm;
         }
         out[job.task][job.k] =
             EpisodeSample{cost, r.outcome, r.ticks, r.unmet_goals.empty() && r.outcome != sim::Outcome::Error};

@@ -63,6 +63,9 @@ struct EpisodeSettings {
   // Times the evaluator's GoalDistance of each episode, added to the episode's cost
   // (GaConfig::distance_weight).
   double distance_weight = 0.0;
+  // With a distance measure: the share of the pose error's weight an episode that misses the
+  // goal pays (GaConfig::pose_weight).
+  double pose_weight = 1.0;
 };
 
 class Evaluator {

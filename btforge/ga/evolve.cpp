@@ -91,10 +91,11 @@ class Engine {
     if (problem_.evaluator) {
       evaluator_ = problem_.evaluator;
     } else {
-      local_ = std::make_unique<LocalEvaluator>(problem_.make_world,
-                                                EpisodeSettings{problem_.weights, s_.config.max_ticks, s_.config.until,
-                                                                problem_.run_episode, s_.config.distance_weight},
-                                                s_.config.threads, problem_.distance);
+      local_ = std::make_unique<LocalEvaluator>(
+          problem_.make_world,
+          EpisodeSettings{problem_.weights, s_.config.max_ticks, s_.config.until, problem_.run_episode,
+                          s_.config.distance_weight, s_.config.pose_weight},
+          s_.config.threads, problem_.distance);
       evaluator_ = local_.get();
     }
     mutation_.p_add = s_.config.p_add;
@@ -104,6 +105,7 @@ class Engine {
     mutation_.p_guarded = s_.config.p_guarded;
     mutation_.p_subtree = s_.config.p_subtree;
     mutation_.p_front = s_.config.p_front;
+    mutation_.p_prune = s_.config.p_prune;
     mutation_.switch_same_kind = s_.config.switch_same_kind;
     mutation_.attempts = s_.config.attempts;
     return {};

@@ -81,6 +81,8 @@ const char* to_string(MutationKind kind) {
     case MutationKind::SwitchControlToLeaf: return "switch_control_to_leaf";
     case MutationKind::InsertGuardedAction: return "insert_guarded_action";
     case MutationKind::ReplaceSubtree: return "replace_subtree";
+    case MutationKind::DeleteSubtree: return "delete_subtree";
+    case MutationKind::HoistSubtree: return "hoist_subtree";
   }
   return "?";
 }
@@ -248,6 +250,27 @@ bool replace_subtree(Tree& tree, std::int32_t node, const Tree& replacement) {
   return finish(tree, before);
 }
 
+bool delete_subtree(Tree& tree, std::int32_t node) {
+  if (node <= 0 || node >= static_cast<std::int32_t>(tree.size())) return false;
+  if (tree.child_count(tree.parent(node)) < 2) return false;
+  const Tree before = tree;
+  tree.erase_subtree(node);
+  return finish(tree, before);
+}
+
+bool hoist_subtree(Tree& tree, std::int32_t node) {
+  if (node <= 0 || node >= static_cast<std::int32_t>(tree.size())) return false;
+  const std::int32_t parent = tree.parent(node);
+  if (parent == 0 && !bt::is_control(tree[node].kind)) return false;
+  const Tree before = tree;
+  Tree moved = tree.subtree(node);
+  if (parent == 0)
+    tree = std::move(moved);
+  else
+    tree.replace_subtree(parent, moved);
+  return finish(tree, before);
+}
+
 namespace {
 
 enum class Op { Add, Delete, Switch };
@@ -294,6 +317,17 @@ bool subtree_at_random(Tree& t, const GeneSet& genes, int max_length, Rng& rng) 
   if (t.size() < 2) return false;
   const auto node = static_cast<std::int32_t>(1 + rng.below(t.size() - 1));
   return replace_subtree(t, node, random_subtree(genes, max_length, rng));
+}
+
+std::optional<MutationKind> prune_at_random(Tree& t, Rng& rng) {
+  if (t.size() < 2) return std::nullopt;
+  const auto node = static_cast<std::int32_t>(1 + rng.below(t.size() - 1));
+  if (rng.chance(0.5)) {
+    if (!delete_subtree(t, node)) return std::nullopt;
+    return MutationKind::DeleteSubtree;
+  }
+  if (!hoist_subtree(t, node)) return std::nullopt;
+  return MutationKind::HoistSubtree;
 }
 
 // Applies operation `op` at genome token `tok` with freshly drawn genes. Returns the kind tried,
@@ -380,15 +414,17 @@ Mutant mutate(const Tree& parent, const GeneSet& genes, const MutationSettings& 
   out.tree = parent;
   if (parent.empty()) return out;
   const std::vector<Token> tokens = tokens_of(parent);
-  const double p_grammar = settings.p_guarded + settings.p_subtree;
+  const double p_grammar = settings.p_guarded + settings.p_subtree + settings.p_prune;
   for (int attempt = 0; attempt < settings.attempts; ++attempt) {
     Tree candidate = parent;
     std::optional<MutationKind> kind;
     const double g = p_grammar > 0.0 ? rng.uniform() : 1.0;
     if (g < settings.p_guarded) {
       if (guarded_at_random(candidate, genes, settings.p_front, rng)) kind = MutationKind::InsertGuardedAction;
-    } else if (g < p_grammar) {
+    } else if (g < settings.p_guarded + settings.p_subtree) {
       if (subtree_at_random(candidate, genes, settings.subtree_length, rng)) kind = MutationKind::ReplaceSubtree;
+    } else if (g < p_grammar) {
+      kind = prune_at_random(candidate, rng);
     } else {
       const double r = rng.uniform();
       const Op op =
@@ -445,6 +481,8 @@ std::optional<Tree> mutate_kind(const Tree& parent, MutationKind kind, const Gen
                                     genes.random_control(rng), genes.random_condition(rng), genes.random_action(rng));
         break;
       case MutationKind::ReplaceSubtree: applied = replace_subtree(t, i, random_subtree(genes, 4, rng)); break;
+      case MutationKind::DeleteSubtree: applied = delete_subtree(t, i); break;
+      case MutationKind::HoistSubtree: applied = hoist_subtree(t, i); break;
     }
     if (applied) return t;
   }

@@ -31,8 +31,12 @@ enum class MutationKind {
   // at once, where the thesis's one-gene steps need two or three neutral steps in a row.
   InsertGuardedAction,  // control(c a): a random condition and a random action, anywhere
   ReplaceSubtree,       // a subtree (not the root) becomes a small random one
+  // Whole subtrees at once (MutationSettings::p_prune): what a one-gene delete takes several
+  // steps for, each of which must keep the goal.
+  DeleteSubtree,  // a subtree goes whole (not the root; its parent keeps a child)
+  HoistSubtree,   // a subtree takes its parent's place; the parent's other children go
 };
-constexpr int kMutationKinds = 13;
+constexpr int kMutationKinds = 15;
 const char* to_string(MutationKind kind);
 
 // Each returns true when it applied (the tree changed and is valid), false when the kind does not
@@ -64,6 +68,10 @@ bool insert_guarded_action(bt::Tree& tree, std::int32_t parent, std::int32_t pos
                            bt::Node condition, bt::Node action);
 // Not the root.
 bool replace_subtree(bt::Tree& tree, std::int32_t node, const bt::Tree& replacement);
+// Not the root; the parent must keep another child.
+bool delete_subtree(bt::Tree& tree, std::int32_t node);
+// Not the root; a leaf never becomes the root.
+bool hoist_subtree(bt::Tree& tree, std::int32_t node);
 
 struct MutationSettings {
   double p_add = 0.4;
@@ -76,6 +84,10 @@ struct MutationSettings {
   double p_guarded = 0.0;
   double p_subtree = 0.0;
   int subtree_length = 4;
+  // Drawn after those two: a subtree deleted or hoisted into its parent's place, half and half.
+  // A planner's tree gets smaller by whole redundant branches (an alternative that never runs,
+  // a guard the contract makes needless), each one step that keeps the goal.
+  double p_prune = 0.0;
   // A guarded action becomes the root's first child with this probability (else a child of a
   // random control node at a random position): a Fallback root tries it before everything else,
   // so that is where a new behaviour takes over from the one that ended the episode.

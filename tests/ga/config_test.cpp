@@ -125,6 +125,37 @@ TEST(GaConfig, ErrorsNameLineAndColumn) {
   EXPECT_NE(p.diagnostics.front().message.find("p_add + p_delete"), std::string::npos);
 }
 
+TEST(GaConfig, ARandomStartGetsTheScratchOperatorsUnlessTheSectionChoseSome) {
+  const GaConfig scratch = scratch_operators({});
+  // Nothing said about the operators: a random start gets the scratch ones, a seeded one not.
+  auto p = parse("ga:\n  from: random\n  generations: 5\n");
+  ASSERT_TRUE(p.ok());
+  EXPECT_FALSE(chose_operators(p));
+  GaConfig c = with_start_operators(p, p.config);
+  EXPECT_DOUBLE_EQ(c.p_guarded, scratch.p_guarded);
+  EXPECT_DOUBLE_EQ(c.parsimony, scratch.parsimony);
+  EXPECT_EQ(c.generations, 5);
+  p = parse("ga:\n  from: planner\n");
+  EXPECT_DOUBLE_EQ(with_start_operators(p, p.config).p_guarded, 0.0);
+  // Set to zero on purpose: the section's choice, kept, whichever key it is.
+  for (const char* key : {"p_guarded", "p_front", "p_subtree", "parsimony"}) {
+    p = parse(std::string("ga:\n  from: random\n  ") + key + ": 0\n");
+    ASSERT_TRUE(p.ok()) << key;
+    EXPECT_TRUE(chose_operators(p)) << key;
+    c = with_start_operators(p, p.config);
+    EXPECT_DOUBLE_EQ(c.p_guarded, 0.0) << key;
+    EXPECT_DOUBLE_EQ(c.p_front, 0.0) << key;
+    EXPECT_DOUBLE_EQ(c.parsimony, 0.0) << key;
+  }
+  p = parse("ga:\n  from: random\n  switch_same_kind: false\n");
+  EXPECT_DOUBLE_EQ(with_start_operators(p, p.config).p_guarded, 0.0);
+  // A flag's random start over a section that says nothing of the operators.
+  p = parse("ga:\n  generations: 5\n");
+  GaConfig flagged = p.config;
+  flagged.from = Seeding::Random;
+  EXPECT_DOUBLE_EQ(with_start_operators(p, flagged).p_guarded, scratch.p_guarded);
+}
+
 TEST(GaConfig, MissingSectionKeepsTheBase) {
   GaConfig base;
   base.generations = 3;

@@ -118,5 +118,38 @@ TEST(Distance, TheSolutionCostsItsNodesOnly) {
   EXPECT_NEAR(evaluator.evaluate(batch, {}).at(0).at(0).cost, 0.1 * static_cast<double>(t.size()), 1e-9);
 }
 
+// A world whose bricks end 200 mm from their goal poses, whatever the tree did: the physics
+// world's pose error, in a test that cannot build one.
+class PosedWorld : public OpaqueWorld {
+ public:
+  using OpaqueWorld::OpaqueWorld;
+  void report(sim::EpisodeResult& result) const override {
+    OpaqueWorld::report(result);
+    result.goal_error_mm = 200.0;
+  }
+};
+
+TEST(Distance, BelowTheGoalThePoseErrorCountsAtItsShare) {
+  EvaluationBatch batch;
+  const bt::Tree partial = tower().tree("f( place(red,target) pick(red,table) )");
+  const bt::Tree solution = tower().solution();
+  batch.tasks.push_back({tower().text(partial), partial, 0, 1});
+  batch.tasks.push_back({tower().text(solution), solution, 0, 1});
+  const auto cost_with = [&](double pose_weight) {
+    LocalEvaluator evaluator([] { return std::make_unique<PosedWorld>(tower().grounded); },
+                             {tower().domain.cost, 1000, sim::Until::Status, nullptr, 10.0, pose_weight}, 1,
+                             relaxed_plan_distance(tower().grounded));
+    const auto r = evaluator.evaluate(batch, {});
+    return std::make_pair(r.at(0).at(0).cost, r.at(1).at(0).cost);
+  };
+  const auto [partial_full, solution_full] = cost_with(1.0);
+  const auto [partial_share, solution_share] = cost_with(0.05);
+  EXPECT_NEAR(partial_full - partial_share, 0.95 * 200.0, 1e-9);
+  // The tree that reaches the goal pays the cost's own weight: the planner's tree stays the one
+  // to beat.
+  EXPECT_NEAR(solution_share, 200.0 + 0.1 * static_cast<double>(solution.size()), 1e-9);
+  EXPECT_EQ(solution_full, solution_share);
+}
+
 }  // namespace
 }  // namespace btforge::ga

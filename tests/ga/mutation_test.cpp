@@ -250,6 +250,26 @@ TEST_F(MutationTest, GuardedActionAlternatesWithItsParent) {
   }
 }
 
+TEST_F(MutationTest, DeleteSubtreeTakesAWholeBranchAndHoistTakesItsParentsPlace) {
+  const bt::Tree parent = tower().tree("s( f( on(red,target) s( hand_empty pick(red,table) ) ) place(red,target) )");
+  bt::Tree t = parent;
+  ASSERT_TRUE(delete_subtree(t, 1));
+  EXPECT_EQ(tower().text(t), "s( place(red,target) )");
+  t = parent;
+  EXPECT_FALSE(delete_subtree(t, 0)) << "never the root";
+  t = tower().tree("s( f( on(red,target) ) pick(red,table) )");
+  EXPECT_FALSE(delete_subtree(t, 2)) << "a control node keeps a child";
+  t = parent;
+  ASSERT_TRUE(hoist_subtree(t, 3));  // s( hand_empty pick ) takes the place of f( on s(...) )
+  EXPECT_EQ(tower().text(t), "s( s( hand_empty pick(red,table) ) place(red,target) )");
+  t = parent;
+  ASSERT_TRUE(hoist_subtree(t, 1));  // a child of the root becomes the root
+  EXPECT_EQ(tower().text(t), "f( on(red,target) s( hand_empty pick(red,table) ) )");
+  t = parent;
+  EXPECT_FALSE(hoist_subtree(t, 6)) << "a leaf never becomes the root";
+  EXPECT_EQ(t, parent);
+}
+
 TEST_F(MutationTest, MutateKindAppliesExactlyThatKind) {
   Rng rng(3);
   const GeneSet genes = tower().genes();
@@ -276,6 +296,7 @@ TEST_F(MutationTest, ThousandsOfMutationsAreValidAndNew) {
   settings.p_guarded = 0.1;
   settings.p_subtree = 0.1;
   settings.p_front = 0.5;
+  settings.p_prune = 0.1;
   for (int k = 0; k < 20000; ++k) {
     if (k % 200 == 0) current = random_genome(genes, {2 + static_cast<int>(rng.below(15)), 0.5, 1000}, rng);
     const Mutant m = mutate(current, genes, settings, rng);

@@ -27,6 +27,7 @@ TEST(MpiWire, AUnitReadsBackAsItWasSent) {
   settings.weights.per_node = 0.1;    // not exact in binary: must survive as hexadecimal text
   settings.weights.per_millimetre = 1.0 / 3.0;
   settings.distance_weight = 0.7;  // the GA's distance term (btforge/ga/distance.hpp) goes to the workers too
+  settings.pose_weight = 0.3;
   // Jobs 1..4: the second and third episode of a, then both of b.
   const std::string text = encode_unit(77, batch, settings, jobs, 1, 4);
   std::uint64_t id = 0;
@@ -40,6 +41,7 @@ TEST(MpiWire, AUnitReadsBackAsItWasSent) {
   EXPECT_EQ(got.until, sim::Until::Goal);
   EXPECT_EQ(got.weights.per_millimetre, 1.0 / 3.0);
   EXPECT_EQ(got.distance_weight, 0.7);
+  EXPECT_EQ(got.pose_weight, 0.3);
   ASSERT_EQ(back.tasks.size(), 2u);
   EXPECT_EQ(back.tasks[0].genome, a);
   EXPECT_EQ(back.tasks[0].first_episode, 6u);  // first_episode 5 + job k 1
@@ -56,8 +58,8 @@ TEST(MpiWire, BadUnitsAreNamed) {
   EpisodeSettings s;
   EXPECT_EQ(decode_unit("", v, id, batch, s), "empty unit");
   EXPECT_NE(decode_unit("x 1 2 3\n", v, id, batch, s).find("bad unit header"), std::string::npos);
-  EXPECT_NE(decode_unit("u 1 2 3 status 0x1p+0 0x1p+0 0x1p+0 0x1p+0 0x1p+0 0x1p+0 0x0p+0 0\n0 1 s( nosuch )\n", v, id,
-                        batch, s)
+  EXPECT_NE(decode_unit("u 1 2 3 status 0x1p+0 0x1p+0 0x1p+0 0x1p+0 0x1p+0 0x1p+0 0x0p+0 0x1p+0 0\n0 1 s( nosuch )\n",
+                        v, id, batch, s)
                 .find("genome"),
             std::string::npos);
 }

@@ -39,7 +39,8 @@ std::string encode_unit(std::uint64_t id, const EvaluationBatch& batch, const Ep
   std::string out = "u " + std::to_string(id) + ' ' + std::to_string(batch.run_seed) + ' ' +
                     std::to_string(s.max_ticks) + ' ' + sim::to_string(s.until) + ' ' + hex(w.per_millimetre) + ' ' +
                     hex(w.per_node) + ' ' + hex(w.per_unmet_goal) + ' ' + hex(w.failure) + ' ' + hex(w.timeout) + ' ' +
-                    hex(w.per_tick) + ' ' + hex(s.distance_weight) + ' ' + (batch.common_draws ? "1" : "0") + '\n';
+                    hex(w.per_tick) + ' ' + hex(s.distance_weight) + ' ' + hex(s.pose_weight) + ' ' +
+                    (batch.common_draws ? "1" : "0") + '\n';
   std::size_t j = first;
   while (j < first + count) {
     std::size_t end = j;
@@ -58,14 +59,15 @@ std::string decode_unit(const std::string& text, const bt::Vocabulary& vocabular
   if (!std::getline(in, line)) return "empty unit";
   {
     std::istringstream head(line);
-    std::string w[7], until;
+    std::string w[8], until;
     head >> word >> id >> batch.run_seed >> settings.max_ticks >> until >> w[0] >> w[1] >> w[2] >> w[3] >> w[4] >>
-        w[5] >> w[6] >> batch.common_draws;
+        w[5] >> w[6] >> w[7] >> batch.common_draws;
     if (!head || word != "u" || !sim::parse_until(until, settings.until)) return "bad unit header '" + line + "'";
     model::CostWeights& c = settings.weights;
     double* fields[6] = {&c.per_millimetre, &c.per_node, &c.per_unmet_goal, &c.failure, &c.timeout, &c.per_tick};
     for (int i = 0; i < 6; ++i) *fields[i] = std::strtod(w[i].c_str(), nullptr);
     settings.distance_weight = std::strtod(w[6].c_str(), nullptr);
+    settings.pose_weight = std::strtod(w[7].c_str(), nullptr);
   }
   while (std::getline(in, line)) {
     if (line.empty()) continue;
@@ -123,8 +125,9 @@ bool decode_results(const char* data, std::size_t bytes, std::size_t expected, s
 bool same_settings(const EpisodeSettings& a, const EpisodeSettings& b) {
   const model::CostWeights &x = a.weights, &y = b.weights;
   return a.max_ticks == b.max_ticks && a.until == b.until && a.distance_weight == b.distance_weight &&
-         x.per_millimetre == y.per_millimetre && x.per_node == y.per_node && x.per_unmet_goal == y.per_unmet_goal &&
-         x.failure == y.failure && x.timeout == y.timeout && x.per_tick == y.per_tick;
+         a.pose_weight == b.pose_weight && x.per_millimetre == y.per_millimetre && x.per_node == y.per_node &&
+         x.per_unmet_goal == y.per_unmet_goal && x.failure == y.failure && x.timeout == y.timeout &&
+         x.per_tick == y.per_tick;
 }
 
 }  // namespace btforge::ga::mpi
