@@ -327,8 +327,7 @@ int main(int argc, char** argv) {
     if (app.count("--p-guarded")) from_scratch.p_guarded = p_guarded;
     if (app.count("--p-front")) from_scratch.p_front = p_front;
     if (app.count("--parsimony")) from_scratch.parsimony = parsimony;
-    // The grammar operators' probabilities share one draw: what p_guarded leaves.
-    from_scratch.p_prune = std::min(p_prune, 1.0 - from_scratch.p_guarded - from_scratch.p_subtree);
+    if (app.count("--p-prune")) from_scratch.p_prune = p_prune;
     from_scratch.from = ga::Seeding::Random;
     std::printf("\nunseeded operators: p_guarded %.2f, p_front %.2f, p_subtree %.2f, parsimony %.3f%s\n",
                 from_scratch.p_guarded, from_scratch.p_front, from_scratch.p_subtree, from_scratch.parsimony,

@@ -94,8 +94,7 @@ std::vector<std::string> validate(const GaConfig& c) {
   prob(c.p_subtree, "p_subtree");
   prob(c.p_front, "p_front");
   prob(c.p_prune, "p_prune");
-  if (c.p_guarded + c.p_subtree + c.p_prune > 1.0 + 1e-12)
-    e.push_back("p_guarded + p_subtree + p_prune must be at most 1");
+  if (c.p_guarded + c.p_subtree > 1.0) e.push_back("p_guarded + p_subtree must be at most 1");
   if (c.p_add + c.p_delete > 1.0 + 1e-12) e.push_back("p_add + p_delete must not exceed 1");
   if (c.control_nodes.empty()) e.push_back("control_nodes must list at least one control node");
   for (const auto& t : c.control_nodes)
@@ -295,6 +294,9 @@ GaConfig scratch_operators(GaConfig base) {
   base.p_guarded = 0.9;
   base.p_front = 0.9;
   base.parsimony = 0.01;
+  // Nearly every draw is a guarded insertion; the few left stay the thesis's one-gene steps, as
+  // measured (bench/RESULTS.md).
+  base.p_prune = 0.0;
   return base;
 }
 
@@ -366,7 +368,8 @@ GaConfig config_from_json(const nlohmann::json& j) {
   if (j.contains("p_guarded")) c.p_guarded = j.at("p_guarded").get<double>();
   if (j.contains("p_subtree")) c.p_subtree = j.at("p_subtree").get<double>();
   if (j.contains("p_front")) c.p_front = j.at("p_front").get<double>();
-  if (j.contains("p_prune")) c.p_prune = j.at("p_prune").get<double>();
+  // Checkpoints made before the pruning mutations ran without them.
+  c.p_prune = j.contains("p_prune") ? j.at("p_prune").get<double>() : 0.0;
   if (j.contains("switch_same_kind")) c.switch_same_kind = j.at("switch_same_kind").get<bool>();
   if (j.contains("parsimony")) c.parsimony = j.at("parsimony").get<double>();
   c.control_nodes = j.at("control_nodes").get<std::vector<std::string>>();

@@ -414,7 +414,8 @@ Mutant mutate(const Tree& parent, const GeneSet& genes, const MutationSettings& 
   out.tree = parent;
   if (parent.empty()) return out;
   const std::vector<Token> tokens = tokens_of(parent);
-  const double p_grammar = settings.p_guarded + settings.p_subtree + settings.p_prune;
+  // p_prune takes at most what the other two leave.
+  const double p_grammar = std::min(1.0, settings.p_guarded + settings.p_subtree + settings.p_prune);
   for (int attempt = 0; attempt < settings.attempts; ++attempt) {
     Tree candidate = parent;
     std::optional<MutationKind> kind;

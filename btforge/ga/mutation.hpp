@@ -84,7 +84,8 @@ struct MutationSettings {
   double p_guarded = 0.0;
   double p_subtree = 0.0;
   int subtree_length = 4;
-  // Drawn after those two: a subtree deleted or hoisted into its parent's place, half and half.
+  // Drawn after those two (taking at most what they leave): a subtree deleted or hoisted into its
+  // parent's place, half and half.
   // A planner's tree gets smaller by whole redundant branches (an alternative that never runs,
   // a guard the contract makes needless), each one step that keeps the goal.
   double p_prune = 0.0;

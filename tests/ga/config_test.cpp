@@ -156,6 +156,21 @@ TEST(GaConfig, ARandomStartGetsTheScratchOperatorsUnlessTheSectionChoseSome) {
   EXPECT_DOUBLE_EQ(with_start_operators(p, flagged).p_guarded, scratch.p_guarded);
 }
 
+TEST(GaConfig, PruningTakesWhatTheGrammarOperatorsLeave) {
+  // A section that asks for nearly every draw to be a guarded insertion stays valid with the
+  // default p_prune, which then gets the rest.
+  const auto p = parse("ga:\n  p_guarded: 0.9\n");
+  ASSERT_TRUE(p.ok()) << p.diagnostics.front().str();
+  EXPECT_DOUBLE_EQ(p.config.p_prune, GaConfig{}.p_prune);
+  EXPECT_DOUBLE_EQ(scratch_operators({}).p_prune, 0.0);
+  // A checkpoint written before the key ran without pruning and resumes so.
+  nlohmann::json j = to_json(GaConfig{});
+  j.erase("p_prune");
+  EXPECT_DOUBLE_EQ(config_from_json(j).p_prune, 0.0);
+  j.erase("pose_weight");
+  EXPECT_DOUBLE_EQ(config_from_json(j).pose_weight, 1.0);
+}
+
 TEST(GaConfig, MissingSectionKeepsTheBase) {
   GaConfig base;
   base.generations = 3;
