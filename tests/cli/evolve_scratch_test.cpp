@@ -40,17 +40,30 @@ TEST(CliEvolveScratch, APlannerStartKeepsTheThesisOperators) {
   EXPECT_DOUBLE_EQ(c["parsimony"].get<double>(), 0.0);
 }
 
-TEST(CliEvolveScratch, TheDomainsOwnOperatorsWin) {
-  const std::string dir = fresh_test_dir("scratch_own");
+// tower3 with `ga_section` appended, evolved from random: the run's config.
+nlohmann::json random_start_with(const std::string& ga_section, const std::string& name) {
+  const std::string dir = fresh_test_dir(name);
   std::filesystem::create_directories(dir);
-  const std::string domain = dir + "/tower3_own.yaml";
+  const std::string domain = dir + "/tower3_" + name + ".yaml";
   {
     std::ofstream f(domain);
-    f << read_all(std::string(BTFORGE_SOURCE_DIR) + "/domains/tower3.yaml") << "\nga:\n  p_guarded: 0.2\n";
+    f << read_all(std::string(BTFORGE_SOURCE_DIR) + "/domains/tower3.yaml") << "\nga:\n" << ga_section;
   }
-  const nlohmann::json c = evolve_config(domain, "random", "scratch_own_run");
+  return evolve_config(domain, "random", name + "_run");
+}
+
+TEST(CliEvolveScratch, TheDomainsOwnOperatorsWin) {
+  const nlohmann::json c = random_start_with("  p_guarded: 0.2\n", "scratch_own");
   EXPECT_DOUBLE_EQ(c["p_guarded"].get<double>(), 0.2);
   EXPECT_DOUBLE_EQ(c["p_front"].get<double>(), 0.0);
+}
+
+TEST(CliEvolveScratch, OperatorsTheSectionTurnsOffStayOff) {
+  // Decided from the keys the section gives, not from their values: zero on purpose is a choice.
+  const nlohmann::json c = random_start_with("  p_guarded: 0\n", "scratch_off");
+  EXPECT_DOUBLE_EQ(c["p_guarded"].get<double>(), 0.0);
+  EXPECT_DOUBLE_EQ(c["p_front"].get<double>(), 0.0);
+  EXPECT_DOUBLE_EQ(c["parsimony"].get<double>(), 0.0);
 }
 
 }  // namespace
