@@ -97,6 +97,7 @@ class Engine {
       settings.until = s_.config.until;
       settings.run_episode = problem_.run_episode;
       settings.distance_weight = s_.config.distance_weight;
+      settings.pose_weight = s_.config.pose_weight;
       local_ = std::make_unique<LocalEvaluator>(problem_.make_world, settings, s_.config.threads, problem_.distance);
       evaluator_ = local_.get();
     }
@@ -107,6 +108,7 @@ class Engine {
     mutation_.p_guarded = s_.config.p_guarded;
     mutation_.p_subtree = s_.config.p_subtree;
     mutation_.p_front = s_.config.p_front;
+    mutation_.p_prune = s_.config.p_prune;
     mutation_.switch_same_kind = s_.config.switch_same_kind;
     mutation_.attempts = s_.config.attempts;
     return {};
