@@ -22,6 +22,7 @@ add_library(btforge_model
   pddl_reader/conditions.cpp
   pddl_reader/problem_file.cpp
   pddl_reader/formulas.cpp
+  pddl_reader/derived.cpp
   yaml_writer.cpp
   grounder/ground.cpp
   grounder/grounder.cpp
@@ -39,7 +40,9 @@ add_library(btforge_model
   grounder/literals.cpp
   grounder/tables.cpp
   grounder/names.cpp
+  grounder/axioms.cpp
   state.cpp
+  axioms.cpp
   strips_world.cpp
   literal_syntax.cpp
   yaml_location.cpp
@@ -49,6 +52,7 @@ target_link_libraries(btforge_model PUBLIC btforge_bt yaml-cpp PRIVATE btforge_i
 
 # The headers a consumer includes (cmake/btforge_headers.cmake); the others here are internal.
 btforge_public_headers(btforge_model
+  axioms.hpp
   diagnostic.hpp
   domain.hpp
   grounding.hpp

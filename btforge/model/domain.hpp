@@ -50,6 +50,10 @@ struct Predicate {
   std::string name;
   std::vector<TypeId> params;
   SourceLoc loc;
+  // PDDL :derived: holds by its rules (ActionTemplate::axiom) only, never by an effect or :init;
+  // `stratum` orders the rules' evaluation (negation only of lower strata).
+  bool derived = false;
+  int stratum = 0;
 };
 
 // An argument of a literal inside an action template: a parameter (index into the action's
@@ -115,6 +119,10 @@ struct ActionTemplate {
   // Added by the reader for a goal that is no conjunction of literals: it adds the goal atom
   // and is no step of the user's plan (`plan --format plan` leaves it out; it costs 0).
   bool auxiliary = false;
+  // A rule of a derived predicate (PDDL :derived, one disjunct of its condition): `pre` is the
+  // body, `add` the head alone. The grounder grounds it as an action and moves the ground rules
+  // to Grounded::axioms (docs/ARCHITECTURE.md, "Derived predicates"); it is no action.
+  bool axiom = false;
   std::size_t shown_count() const {
     return shown_params < 0 ? param_names.size() : static_cast<std::size_t>(shown_params);
   }

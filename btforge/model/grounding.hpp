@@ -24,6 +24,25 @@ struct GroundAction {
   std::string name;  // "place(green,red)"
 };
 
+// A ground rule of a derived predicate: `head` holds when every body literal does (a negated
+// literal as "!p"), in the least fixpoint of its stratum (btforge/model/axioms.hpp).
+struct GroundAxiom {
+  LiteralId head = -1;
+  std::vector<LiteralId> body;
+  int stratum = 0;
+};
+
+// evaluate_axioms' index over Grounded::axioms, built by index_axioms (btforge/model/axioms.hpp).
+struct AxiomTables {
+  std::vector<std::uint32_t> stratum_begin;      // rules of stratum k: [k], [k + 1]; empty: no derived literal
+  std::vector<std::int32_t> inner_count;         // per rule: its first body literals, derived in its stratum
+  std::vector<std::uint32_t> watch_begin;        // LiteralId -> its range of watch
+  std::vector<std::int32_t> watch;               // rules with the literal among their inner ones
+  std::vector<LiteralId> derived;                // every derived atom's literal
+  std::vector<std::uint32_t> negated_begin;      // per stratum: its range of negated, negated_atom
+  std::vector<LiteralId> negated, negated_atom;  // a negated derived literal, its atom (-1: none)
+};
+
 struct GroundLimits {
   // Reachable grounding only knows the count once it has built that many actions (about 360
   // bytes each), so the default keeps a refused task near 400 MB; --max-ground raises it.
@@ -56,6 +75,10 @@ struct Grounded {
   std::vector<Atom> literals;
   std::vector<std::string> literal_names;
   std::vector<GroundAction> actions;
+  // Derived predicates: their ground rules, by stratum. A state's derived literals (and their
+  // negations) are a function of its basic ones, kept so by model::apply (btforge/model/axioms.hpp).
+  std::vector<GroundAxiom> axioms;
+  AxiomTables axiom_tables;
   std::vector<LiteralId> init, goal;
   std::vector<std::vector<ActionId>> achievers;  // LiteralId -> actions that add it
   std::vector<std::vector<ActionId>> deleters;   // LiteralId -> actions that delete it

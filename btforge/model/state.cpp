@@ -1,10 +1,13 @@
 #include "btforge/model/state.hpp"
 
+#include "btforge/model/axioms.hpp"
+
 namespace btforge::model {
 
 State initial_state(const Grounded& grounded) {
   State s(grounded.literal_count());
   for (LiteralId l : grounded.init) s.set(static_cast<std::size_t>(l));
+  evaluate_axioms(grounded, s);
   return s;
 }
 
@@ -18,6 +21,7 @@ void apply(const Grounded& grounded, ActionId action, State& state) {
   const auto& a = grounded.actions[action];
   for (LiteralId l : a.del) state.reset(static_cast<std::size_t>(l));
   for (LiteralId l : a.add) state.set(static_cast<std::size_t>(l));
+  evaluate_axioms(grounded, state);
 }
 
 namespace {

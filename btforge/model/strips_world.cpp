@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cassert>
 
+#include "btforge/model/axioms.hpp"
+
 namespace btforge::model {
 
 StripsWorld::StripsWorld(const Grounded& grounded, EffectTiming timing) : grounded_(grounded), effect_timing_(timing) {
@@ -21,6 +23,11 @@ void StripsWorld::set_timings(std::vector<ActionTiming> timings) {
     t.duration = std::max(t.effects, t.duration);
   }
   timings_ = std::move(timings);
+}
+
+void StripsWorld::set_state(const State& state) {
+  state_ = state;
+  evaluate_axioms(grounded_, state_);
 }
 
 void StripsWorld::reset() {

@@ -44,7 +44,8 @@ class StripsWorld : public bt::World {
 
   // Back to the task's init state, nothing running, nothing executed, tick 0.
   void reset();
-  void set_state(const State& state) { state_ = state; }
+  // Its derived literals are recomputed from its basic ones (btforge/model/axioms.hpp).
+  void set_state(const State& state);
   const State& state() const { return state_; }
   void set_effect_timing(EffectTiming timing) { effect_timing_ = timing; }
   EffectTiming effect_timing() const { return effect_timing_; }

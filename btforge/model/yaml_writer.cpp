@@ -58,7 +58,8 @@ void write_list(std::ostringstream& out, const std::string& indent, const std::v
 std::string yaml_unwritable(const Domain& d) {
   std::set<std::string> names;
   for (const ActionTemplate& a : d.actions) {
-    const std::string what = a.auxiliary                    ? "a goal that is no conjunction of literals"
+    const std::string what = a.axiom                        ? "derived predicates ('" + a.name + "')"
+                             : a.auxiliary                  ? "a goal that is no conjunction of literals"
                              : !a.conditional.empty()       ? "conditional effects (action '" + a.name + "')"
                              : a.shown_params >= 0          ? "existential preconditions (action '" + a.name + "')"
                              : !names.insert(a.name).second ? "disjunctive preconditions (action '" + a.name + "')"

@@ -17,6 +17,7 @@ add_library(btforge_planner
   search/open_list.cpp
   search/plan_improve.cpp
   search/plan_tree.cpp
+  search/derived_regression.cpp
   search/search.cpp
 )
 target_link_libraries(btforge_planner PUBLIC btforge_model btforge_bt Boost::graph)

@@ -11,6 +11,7 @@
 #include "btforge/planner/search/plan_improve.hpp"
 #include "btforge/planner/search/plan_tree.hpp"
 #include "btforge/planner/heuristics/relaxed.hpp"
+#include "btforge/model/axioms.hpp"
 #include "btforge/model/strips_world.hpp"
 
 namespace btforge::planner {
@@ -23,26 +24,42 @@ using Clock = std::chrono::steady_clock;
 // from init it must reach Success. Fills the tree statistics.
 Result from_plan(const Problem& p, const std::vector<model::ActionId>& plan, Result base, const std::string& method) {
   const model::Grounded& g = *p.grounded;
-  base.tree = tree_from_plan(g, p.goal, plan);
+  base.tree = tree_from_plan(g, p.goal, plan, &p.init);
   base.partial_tree = bt::Tree();
   base.method = method;
   base.plan_length = plan.size();
   base.literal = -1;
   base.reason.clear();
-  model::StripsWorld world(g);
-  world.reset();
-  world.set_state(p.init);
-  bt::Executor ex(base.tree);
   std::uint64_t budget = 16;
   for (model::ActionId a : plan)
     budget += static_cast<std::uint64_t>(std::max(1, g.actions[static_cast<std::size_t>(a)].duration_ticks)) + 1;
-  bt::Status st = bt::Status::Running;
-  std::uint64_t ticks = 0;
-  for (; ticks < budget && st == bt::Status::Running; ++ticks) st = ex.tick(world);
-  base.stats.ticks += ticks;
-  base.stats.executed_actions = world.executed().size();
-  base.stats.nodes = base.tree.size();
-  base.stats.depth = base.tree.depth();
+  const auto check = [&] {
+    model::StripsWorld world(g);
+    world.reset();
+    world.set_state(p.init);
+    bt::Executor ex(base.tree);
+    bt::Status st = bt::Status::Running;
+    std::uint64_t ticks = 0;
+    for (; ticks < budget && st == bt::Status::Running; ++ticks) st = ex.tick(world);
+    base.stats.ticks += ticks;
+    base.stats.executed_actions = world.executed().size();
+    base.stats.nodes = base.tree.size();
+    base.stats.depth = base.tree.depth();
+    return st;
+  };
+  bt::Status st = check();
+  if (st != bt::Status::Success && model::has_derived(g) && !plan.empty()) {
+    // The derived regression holds along the plan's states but need not be sufficient off them
+    // (derived_regression.cpp): then the plan itself, as a Sequence with memory before the goal
+    // test, which executes it step by step and succeeds only at the goal.
+    std::vector<bt::Tree> steps, root;
+    for (model::ActionId a : plan) steps.push_back(bt::Tree::make_leaf(bt::Node::action(a)));
+    root.push_back(bt::Tree::make_control(bt::NodeKind::SequenceMemory, steps));
+    for (model::LiteralId l : p.goal) root.push_back(bt::Tree::make_leaf(bt::Node::condition(l)));
+    base.tree = bt::Tree::make_control(bt::NodeKind::Sequence, root);
+    base.method = method + "-sequence";
+    st = check();
+  }
   if (st != bt::Status::Success) {
     // A bug, not a property of the task: say so rather than hand out a tree that fails.
     base.status = Status::GaveUp;
@@ -102,7 +119,15 @@ Result solve(const Analysis& analysis, const SolveOptions& options) {
   };
 
   Result pabt;
-  if (options.use_pabt) {
+  // PA-BT expands a condition into the actions that add it; no action adds a derived atom (its
+  // rules do), so a task with derived predicates goes to the complete search.
+  const bool derived = model::has_derived(g);
+  if (derived && options.use_pabt) {
+    pabt.status = Status::GaveUp;
+    pabt.reason = "PA-BT does not expand derived predicates; the complete search plans this task";
+    if (!options.use_search) return done(std::move(pabt));
+  }
+  if (options.use_pabt && !derived) {
     pabt = plan(analysis, options.limits);
     if (pabt.status == Status::Unreachable) {
       pabt.reason = "unsolvable (proved: " + pabt.reason + ")";
@@ -306,7 +331,8 @@ Result solve(const Analysis& analysis, const SolveOptions& options) {
     ShortenLimits sl = options.shorten;
     sl.max_work = std::min(sl.max_work, cap);
     ShortenStats ss;
-    if (best.size() > lower_bound && sl.max_work > 0) {
+    // Windows end at a regressed condition, which says nothing sound about a derived atom.
+    if (best.size() > lower_bound && sl.max_work > 0 && !derived) {
       // Windows get shorter, not always cheaper: with costs the cheaper plan is kept.
       std::vector<model::ActionId> shorter = shorten_windows(g, p.init, p.goal, best, sl, usable, &ss);
       if (measure(shorter) <= measure(best)) best = std::move(shorter);
@@ -337,10 +363,13 @@ Result solve(const Analysis& analysis, const SolveOptions& options) {
   }
   const std::string before = options.use_pabt ? "; PA-BT had stopped: " + pabt.reason : std::string();
   switch (s.outcome) {
-    case SearchOutcome::Found:
+    case SearchOutcome::Found: {
       shorten(options.shorten.max_work);
       stamp(base);
-      return done(from_plan(p, best, std::move(base), best_method));
+      Result r = from_plan(p, best, std::move(base), best_method);
+      if (derived && r.status == Status::Solved) r.reason = pabt.reason;
+      return done(std::move(r));
+    }
     case SearchOutcome::Unsolvable:
       stamp(base);
       base.status = Status::Unreachable;

@@ -65,8 +65,7 @@ TEST(CliPddl, MismatchedFilesAreRefusedByName) {
   EXPECT_NE(yaml_with_problem.err.find("is a YAML domain"), std::string::npos) << yaml_with_problem.err;
   const auto unsupported = run_cli("check tests/model/bad_pddl/derived.pddl tests/model/bad_pddl/good-problem.pddl");
   EXPECT_EQ(unsupported.exit_code, 2);
-  EXPECT_NE(unsupported.err.find("derived.pddl:8:4: error: derived predicates (:derived-predicates) are not supported"),
-            std::string::npos)
+  EXPECT_NE(unsupported.err.find("derived.pddl:8:14: error: unknown predicate 'above' in :derived"), std::string::npos)
       << unsupported.err;
 }
 

@@ -13,6 +13,7 @@ add_executable(test_model
   yaml_location_test.cpp
   reader_folders_test.cpp
   adl_test.cpp
+  derived_test.cpp
 )
 target_link_libraries(test_model PRIVATE btforge_model btforge_bt btforge_test_support GTest::gtest_main)
 target_compile_definitions(test_model PRIVATE

@@ -460,15 +460,12 @@ TEST(Adl, ErrorsInsideFormulasNameTheirToken) {
 
 TEST(Adl, RequirementsAcceptedAndTheRestStillRefusedByName) {
   for (const char* req : {":adl", ":conditional-effects", ":quantified-preconditions", ":universal-preconditions",
-                          ":existential-preconditions", ":disjunctive-preconditions"}) {
+                          ":existential-preconditions", ":disjunctive-preconditions", ":derived-predicates"}) {
     std::string d = domain_with("go :parameters (?t - room) :effect (robot ?t))");
     d.replace(d.find(":adl"), 4, req);
     EXPECT_TRUE(load(d).domain) << req;
   }
   std::string d = domain_with("go :parameters (?t - room) :effect (robot ?t))");
-  d.replace(d.find(":adl"), 4, ":derived-predicates");
-  EXPECT_NE(first_error(load(d)).find("derived predicates (:derived-predicates) are not supported"), std::string::npos);
-  d = domain_with("go :parameters (?t - room) :effect (robot ?t))");
   d.replace(d.find(":adl"), 4, ":durative-actions");
   EXPECT_NE(first_error(load(d)).find("durative actions"), std::string::npos);
   d = domain_with("go :parameters (?t - room) :effect (forall (?b - ball) (increase (fuel) 1)))");

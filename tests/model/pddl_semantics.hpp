@@ -2,6 +2,7 @@
 // A direct interpreter of PDDL's semantics for the ADL tests: it reads the s-expressions itself
 // and evaluates conditions and effects on a set of ground atoms, sharing nothing with btforge's
 // compilation (btforge/model/pddl_reader/formulas.cpp, btforge/model/grounder/conditional.cpp) but the lexer.
+#include <algorithm>
 #include <map>
 #include <set>
 #include <stdexcept>
@@ -47,8 +48,12 @@ class PddlSemantics {
           if (key == ":effect") a.eff = &s.items[k + 1];
         }
         actions_.push_back(a);
+      } else if (h == ":derived") {
+        rules_.push_back({&s.items[1], &s.items[2], 0});
+        derived_.insert(s.items[1].head());
       }
     }
+    stratify();
     for (std::size_t i = 2; i < p_.root().items.size(); ++i) {
       const SExpr& s = p_.root().items[i];
       const std::string h = s.head();
@@ -61,6 +66,33 @@ class PddlSemantics {
         goal_ = &s.items[1];
       }
     }
+    init_ = closed(init_);
+  }
+
+  // `basic` (its derived atoms ignored) with every derived atom its rules give.
+  State closed(const State& basic) const {
+    State s;
+    for (const std::string& atom : basic)
+      if (!derived_.count(atom.substr(0, atom.find(' ')))) s.insert(atom);
+    int top = 0;
+    for (const Rule& r : rules_) top = std::max(top, r.stratum);
+    for (int k = 0; k <= top; ++k)
+      for (bool more = true; more;) {
+        more = false;
+        for (const Rule& r : rules_) {
+          if (r.stratum != k) continue;
+          const auto vars = typed(*r.head, 1);
+          each(vars, 0, {}, [&](const Env& e) {
+            std::string atom = r.head->head();
+            for (const auto& v : vars) atom += " " + e.at(v.first);
+            if (!s.count(atom) && holds(*r.body, e, s)) {
+              s.insert(atom);
+              more = true;
+            }
+          });
+        }
+      }
+    return s;
   }
 
   const State& init() const { return init_; }
@@ -115,6 +147,7 @@ class PddlSemantics {
     out = s;
     for (const auto& x : del) out.erase(x);
     for (const auto& x : add) out.insert(x);
+    if (!rules_.empty()) out = closed(out);
     return true;
   }
 
@@ -129,6 +162,48 @@ class PddlSemantics {
   }
 
  private:
+  struct Rule {
+    const SExpr* head;
+    const SExpr* body;
+    int stratum;
+  };
+  // The derived predicates `f` uses, each with whether it sits under a negation (an odd number
+  // of nots and imply antecedents).
+  void uses(const SExpr& f, bool negative, std::vector<std::pair<std::string, bool>>& out) const {
+    if (!f.is_list || f.items.empty()) return;
+    const std::string h = f.head();
+    if (h == "not") return uses(f.items[1], !negative, out);
+    if (h == "imply") {
+      uses(f.items[1], !negative, out);
+      return uses(f.items[2], negative, out);
+    }
+    if (h == "forall" || h == "exists") return uses(f.items[2], negative, out);
+    if (h == "and" || h == "or") {
+      for (std::size_t i = 1; i < f.items.size(); ++i) uses(f.items[i], negative, out);
+      return;
+    }
+    if (derived_.count(h)) out.push_back({h, negative});
+  }
+  void stratify() {
+    std::map<std::string, int> level;
+    for (bool changed = true; changed;) {
+      changed = false;
+      for (const Rule& r : rules_) {
+        std::vector<std::pair<std::string, bool>> used;
+        uses(*r.body, false, used);
+        int& mine = level[r.head->head()];
+        for (const auto& [q, negative] : used) {
+          const int need = level[q] + (negative ? 1 : 0);
+          if (mine < need) {
+            mine = need;
+            changed = true;
+          }
+        }
+        if (mine > static_cast<int>(rules_.size())) throw std::runtime_error("not stratifiable");
+      }
+    }
+    for (Rule& r : rules_) r.stratum = level[r.head->head()];
+  }
   std::vector<std::pair<std::string, std::string>> typed(const SExpr& list, std::size_t from) const {
     std::vector<std::pair<std::string, std::string>> out;
     std::size_t pending = out.size();
@@ -189,6 +264,8 @@ class PddlSemantics {
   std::map<std::string, std::string> parent_;
   std::map<std::string, std::vector<std::string>> objects_;
   std::vector<Action> actions_;
+  std::vector<Rule> rules_;
+  std::set<std::string> derived_;
   State init_;
   const SExpr* goal_ = nullptr;
 };

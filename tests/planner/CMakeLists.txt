@@ -23,8 +23,9 @@ target_compile_definitions(test_planner_blocksworld PRIVATE BTFORGE_SOURCE_DIR="
 gtest_discover_tests(test_planner_blocksworld TEST_PREFIX "planner." TEST_FILTER "-*Slow*")
 gtest_discover_tests(test_planner_blocksworld TEST_PREFIX "planner." TEST_FILTER "*Slow*" TEST_SUFFIX ".slow" PROPERTIES LABELS slow)
 
-# ADL end to end: the planner on invented ADL tasks, plans checked by an independent interpreter.
-add_executable(test_planner_adl adl_plan_test.cpp)
+# ADL and derived predicates end to end: the planner on invented tasks, plans checked by an
+# independent interpreter.
+add_executable(test_planner_adl adl_plan_test.cpp derived_plan_test.cpp)
 target_link_libraries(test_planner_adl PRIVATE btforge_planner btforge_model btforge_bt GTest::gtest_main)
 target_compile_definitions(test_planner_adl PRIVATE BTFORGE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(test_planner_adl TEST_PREFIX "planner." DISCOVERY_TIMEOUT 60)

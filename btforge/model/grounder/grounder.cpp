@@ -39,6 +39,7 @@ bool Grounder::run() {
   }
   if (failed_) return false;
   materialize();
+  split_axioms(d_, g_);
   finish();
   return true;
 }

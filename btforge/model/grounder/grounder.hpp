@@ -18,6 +18,7 @@
 //   explore.cpp       the reachable bindings: the lifted delete relaxation from init
 //   match.cpp         matching preconditions against reached literals (explore.cpp's inner loop)
 //   literals.cpp      the literal table materialized from radix ids, actions renumbered
+//   axioms.cpp        the ground rules of derived predicates taken out of the actions
 //   tables.cpp        names, achievers, deleters, init, goal and the never-applicable warnings
 // The ground names and port names of leaves are free functions in names.cpp; for_each_binding,
 // a template, is defined in for_each_binding.hpp.
@@ -61,6 +62,10 @@ std::string inconsistency(const Domain& d);
 std::uint64_t mul_sat(std::uint64_t a, std::uint64_t b);
 std::uint64_t add_sat(std::uint64_t a, std::uint64_t b);
 std::string count_text(std::uint64_t n);
+
+// ----- axioms.cpp --------------------------------------------------------------------------
+// The ground rules of derived predicates out of g.actions into g.axioms (before finish()).
+void split_axioms(const Domain& d, Grounded& g);
 
 // ----- names.cpp ----------------------------------------------------------------------------
 std::string leaf_name(const std::string& head, const std::vector<std::string>& args);

@@ -64,7 +64,9 @@ void Grounder::finish() {
   }
   std::unordered_set<std::string> warned;
   for (std::size_t ai = 0; ai < d_.actions.size(); ++ai) {
-    if (any_applicable[ai] || named.count(d_.actions[ai].name) || !warned.insert(d_.actions[ai].name).second) continue;
+    if (d_.actions[ai].axiom || any_applicable[ai] || named.count(d_.actions[ai].name) ||
+        !warned.insert(d_.actions[ai].name).second)
+      continue;
     const ActionTemplate& a = d_.actions[ai];
     if (per_template[ai] == 0 && !has_binding(ai)) {
       result_.diagnostics.push_back(Diagnostic{Severity::Warning, a.loc,
@@ -100,14 +102,25 @@ std::vector<char> Grounder::relaxed_applicable() const {
     applicable[a] = 1;
     for (LiteralId l : g_.actions[a].add) reach_literal(l);
   };
+  // The rules of derived predicates (axioms.cpp) reach their heads; their negations hold at first.
+  std::vector<std::vector<std::size_t>> rules_of(nl);
+  std::vector<std::size_t> rule_missing(g_.axioms.size());
+  for (std::size_t x = 0; x < g_.axioms.size(); ++x) {
+    rule_missing[x] = g_.axioms[x].body.size();
+    for (LiteralId l : g_.axioms[x].body) rules_of[static_cast<std::size_t>(l)].push_back(x);
+  }
   for (LiteralId l : g_.init) reach_literal(l);
   for (std::size_t a = 0; a < na; ++a)
     if (missing[a] == 0) reach_action(a);
+  for (std::size_t x = 0; x < g_.axioms.size(); ++x)
+    if (rule_missing[x] == 0) reach_literal(g_.axioms[x].head);
   while (!queue.empty()) {
     const LiteralId l = queue.back();
     queue.pop_back();
     for (ActionId a : consumers[static_cast<std::size_t>(l)])
       if (--missing[static_cast<std::size_t>(a)] == 0) reach_action(static_cast<std::size_t>(a));
+    for (std::size_t x : rules_of[static_cast<std::size_t>(l)])
+      if (--rule_missing[x] == 0) reach_literal(g_.axioms[x].head);
   }
   return applicable;
 }

@@ -35,6 +35,7 @@ std::optional<Term> Reader::resolve_term(const SExpr& e, const Scope& scope) {
       }
       error(e.loc, "unknown variable " + shown_name(e.atom) +
                        (scope.action == &goal_scope_ ? std::string(" in the goal")
+                        : scope.action->axiom        ? " in derived predicate '" + scope.action->name + "'"
                                                      : " in action '" + scope.action->name + "'") +
                        hint);
       return std::nullopt;

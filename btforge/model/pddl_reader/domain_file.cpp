@@ -24,7 +24,7 @@ void Reader::read_domain(const SExpr& root) {
       error(s.loc, "expected a section such as (:predicates ...) or (:action ...), found " + shown(s));
       continue;
     }
-    if (head != ":action" && !seen_sections.insert(head).second) {
+    if (head != ":action" && head != ":derived" && !seen_sections.insert(head).second) {
       error(s.items[0].loc, "duplicate section " + pddl::shown(head, false));
       continue;
     }
@@ -51,7 +51,7 @@ void Reader::read_domain(const SExpr& root) {
       seen_actions = true;
       error(s.items[0].loc, unsupported("durative actions", ":durative-actions"));
     } else if (head == ":derived") {
-      error(s.items[0].loc, unsupported("derived predicates", ":derived-predicates"));
+      read_derived(s);
     } else if (head == ":constraints") {
       error(s.items[0].loc, unsupported("state trajectory constraints", ":constraints"));
     } else {

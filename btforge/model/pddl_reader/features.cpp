@@ -25,7 +25,8 @@ const std::set<std::string>& supported_requirements() {
                                           ":disjunctive-preconditions",
                                           ":existential-preconditions",
                                           ":universal-preconditions",
-                                          ":quantified-preconditions"};
+                                          ":quantified-preconditions",
+                                          ":derived-predicates"};
   return r;
 }
 const std::map<std::string, std::string>& unsupported_requirements() {
@@ -36,7 +37,6 @@ const std::map<std::string, std::string>& unsupported_requirements() {
       {":durative-actions", "durative actions"},
       {":duration-inequalities", "durative actions"},
       {":continuous-effects", "continuous effects"},
-      {":derived-predicates", "derived predicates"},
       {":timed-initial-literals", "timed initial literals"},
       {":preferences", "preferences"},
       {":constraints", "state trajectory constraints"},

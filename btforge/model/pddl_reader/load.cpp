@@ -17,12 +17,17 @@ LoadResult Reader::run(const std::string& domain_text, const std::string& domain
   domain_.problem_file = problem_file;
   pddl::Tree d, p;
   // One shared name per file: every location of its tokens and atoms points at it.
-  if (pddl::parse_sexpr(domain_text, FileName(domain_file), d, diags_)) read_domain(d);
+  if (pddl::parse_sexpr(domain_text, FileName(domain_file), d, diags_)) {
+    read_domain(d);
+    check_derived_uses();
+  }
   if (!has_errors(diags_) && pddl::parse_sexpr(problem_text, FileName(problem_file), p, diags_)) read_problem(p);
   p = pddl::Tree();  // :init's atoms are built once its s-expressions are freed
   build_init();
+  check_derived_init();
   if (!has_errors(diags_)) finish_types();
   if (!has_errors(diags_)) compile_adl();
+  if (!has_errors(diags_)) stratify();
   finish_diagnostics();
   LoadResult result;
   if (!has_errors(diags_)) result.domain = std::move(domain_);

@@ -13,6 +13,8 @@
 //   domain_file.cpp   the domain's sections, predicates and actions
 //   conditions.cpp    atoms, (in)equalities, conditions (pre, goal) and effects
 //   problem_file.cpp  the problem's sections, :init and :goal
+//   derived.cpp       :derived rules as axiom templates, where derived predicates may not
+//                     appear, and the strata
 //   formulas.cpp      ADL: conditions as formulas, quantified and conditional effects, and
 //                     their compilation (normal form, one action per disjunct, the goal action)
 #include <cstdint>
@@ -113,6 +115,12 @@ class Reader {
   void read_predicates(const SExpr& section);
   void read_functions(const SExpr& section);
   void read_action(const SExpr& s);
+
+  // ----- derived.cpp --------------------------------------------------------------------------
+  void read_derived(const SExpr& s);
+  void check_derived_uses();
+  void check_derived_init();
+  void stratify();
 
   // ----- conditions.cpp -----------------------------------------------------------------------
   std::optional<Term> resolve_term(const SExpr& e, const Scope& scope);

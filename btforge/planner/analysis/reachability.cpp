@@ -7,33 +7,40 @@ namespace btforge::planner {
 Reachability::Reachability(const model::Grounded& g, const model::State& from, const std::vector<char>& allowed)
     : grounded_(&g) {
   const std::size_t nl = g.literal_count(), na = g.action_count();
+  // Derived predicates: the ground rules fire like actions after them (ids na and up, in the
+  // same layer: a rule takes no step), and a negated derived literal is reached at once.
+  const std::size_t nt = na + g.axioms.size();
+  const auto pre_of = [&](std::size_t a) -> const std::vector<model::LiteralId>& {
+    return a < na ? g.actions[a].pre : g.axioms[a - na].body;
+  };
   level_.assign(nl, -1);
   action_level_.assign(na, -1);
-  std::vector<std::uint32_t> missing(na, 0);
+  std::vector<std::uint32_t> missing(nt, 0);
   // A left-out action misses one more precondition than it has, so it never fires.
-  for (std::size_t a = 0; a < na; ++a)
-    missing[a] = static_cast<std::uint32_t>(g.actions[a].pre.size()) + (allowed.empty() || allowed[a] ? 0 : 1);
+  for (std::size_t a = 0; a < nt; ++a)
+    missing[a] = static_cast<std::uint32_t>(pre_of(a).size()) + (a >= na || allowed.empty() || allowed[a] ? 0 : 1);
   // Consumers of each literal (actions that need it), built once.
   std::vector<std::uint32_t> offsets(nl + 1, 0);
-  for (const auto& a : g.actions)
-    for (model::LiteralId p : a.pre) ++offsets[static_cast<std::size_t>(p) + 1];
+  for (std::size_t a = 0; a < nt; ++a)
+    for (model::LiteralId p : pre_of(a)) ++offsets[static_cast<std::size_t>(p) + 1];
   for (std::size_t l = 0; l < nl; ++l) offsets[l + 1] += offsets[l];
   std::vector<model::ActionId> consumers(offsets[nl]);
   {
     std::vector<std::uint32_t> fill(offsets.begin(), offsets.end() - 1);
-    for (std::size_t a = 0; a < na; ++a)
-      for (model::LiteralId p : g.actions[a].pre)
+    for (std::size_t a = 0; a < nt; ++a)
+      for (model::LiteralId p : pre_of(a))
         consumers[fill[static_cast<std::size_t>(p)]++] = static_cast<model::ActionId>(a);
   }
   // Layer by layer, so levels are h_max values.
   std::vector<model::LiteralId> layer, next;
   for (std::size_t l = 0; l < nl; ++l)
-    if (from.test(l)) {
+    if (from.test(l) ||
+        (g.literals[l].negated && g.domain->predicates[static_cast<std::size_t>(g.literals[l].predicate)].derived)) {
       level_[l] = 0;
       layer.push_back(static_cast<model::LiteralId>(l));
     }
   std::vector<model::ActionId> fired;
-  for (std::size_t a = 0; a < na; ++a)
+  for (std::size_t a = 0; a < nt; ++a)
     if (missing[a] == 0) fired.push_back(static_cast<model::ActionId>(a));
   std::int32_t depth = 0;
   while (!layer.empty() || !fired.empty()) {
@@ -41,9 +48,19 @@ Reachability::Reachability(const model::Grounded& g, const model::State& from, c
       for (std::uint32_t k = offsets[static_cast<std::size_t>(l)]; k < offsets[static_cast<std::size_t>(l) + 1]; ++k)
         if (--missing[static_cast<std::size_t>(consumers[k])] == 0) fired.push_back(consumers[k]);
     next.clear();
-    for (model::ActionId a : fired) {
-      action_level_[static_cast<std::size_t>(a)] = depth;
-      for (model::LiteralId e : g.actions[static_cast<std::size_t>(a)].add)
+    for (std::size_t i = 0; i < fired.size(); ++i) {
+      const auto a = static_cast<std::size_t>(fired[i]);
+      if (a >= na) {
+        // A rule's head holds in the layer its body does; its consumers may fire there too.
+        const model::LiteralId e = g.axioms[a - na].head;
+        if (level_[static_cast<std::size_t>(e)] >= 0) continue;
+        level_[static_cast<std::size_t>(e)] = depth;
+        for (std::uint32_t k = offsets[static_cast<std::size_t>(e)]; k < offsets[static_cast<std::size_t>(e) + 1]; ++k)
+          if (--missing[static_cast<std::size_t>(consumers[k])] == 0) fired.push_back(consumers[k]);
+        continue;
+      }
+      action_level_[a] = depth;
+      for (model::LiteralId e : g.actions[a].add)
         if (level_[static_cast<std::size_t>(e)] < 0) {
           level_[static_cast<std::size_t>(e)] = depth + 1;
           next.push_back(e);

@@ -41,30 +41,42 @@ RelaxedHeuristic::RelaxedHeuristic(const model::Grounded& grounded, std::vector<
     if (g_.actions[a].pre.empty()) no_pre_.push_back(k);
     for (model::LiteralId p : g_.actions[a].pre) needed_by_[static_cast<std::size_t>(p)].push_back(k);
   }
+  // Derived predicates: each ground rule is one more relaxed action, of cost 0, after the
+  // actions; a negated derived literal counts as reached at once (an optimistic relaxation).
+  real_ = actions_.size();
+  for (std::size_t x = 0; x < g_.axioms.size(); ++x) {
+    const auto k = static_cast<std::int32_t>(real_ + x);
+    axiom_add_.push_back({g_.axioms[x].head});
+    if (g_.axioms[x].body.empty()) no_pre_.push_back(k);
+    for (model::LiteralId p : g_.axioms[x].body) needed_by_[static_cast<std::size_t>(p)].push_back(k);
+  }
+  count_ = real_ + g_.axioms.size();
+  for (std::size_t l = 0; l < n; ++l)
+    if (g_.literals[l].negated && g_.domain->predicates[static_cast<std::size_t>(g_.literals[l].predicate)].derived)
+      always_.push_back(static_cast<model::LiteralId>(l));
   adders_.resize(n);
-  for (std::size_t k = 0; k < actions_.size(); ++k)
-    for (model::LiteralId q : g_.actions[static_cast<std::size_t>(actions_[k])].add)
-      adders_[static_cast<std::size_t>(q)].push_back(static_cast<std::int32_t>(k));
+  for (std::size_t k = 0; k < count_; ++k)
+    for (model::LiteralId q : add_of(k)) adders_[static_cast<std::size_t>(q)].push_back(static_cast<std::int32_t>(k));
   lit_cost_.assign(n, kInfinite);
   supporter_.assign(n, -1);
   goal_mark_.assign(n, 0);
-  plan_mark_.assign(actions_.size(), 0);
-  act_cost_.assign(actions_.size(), 0);
-  unsat_.assign(actions_.size(), 0);
+  plan_mark_.assign(count_, 0);
+  act_cost_.assign(count_, 0);
+  unsat_.assign(count_, 0);
   for (model::LiteralId l : goal_) goal_mark_[static_cast<std::size_t>(l)] = 1;
 }
 
 int RelaxedHeuristic::explore(const std::uint64_t* state, bool use_max) {
   std::fill(lit_cost_.begin(), lit_cost_.end(), kInfinite);
   std::fill(supporter_.begin(), supporter_.end(), -1);
-  for (std::size_t k = 0; k < actions_.size(); ++k) {
-    unsat_[k] = static_cast<int>(g_.actions[static_cast<std::size_t>(actions_[k])].pre.size());
+  for (std::size_t k = 0; k < count_; ++k) {
+    unsat_[k] = static_cast<int>(pre_of(k).size());
     act_cost_[k] = 0;
   }
   heap_.clear();
   // Heap steps cost about log2 of its size; the resets below are cheap sweeps.
   const auto log2_size = [&] { return static_cast<std::uint64_t>(64 - __builtin_clzll(heap_.size() | 1)); };
-  work_ += (actions_.size() + g_.literal_count()) / 4;
+  work_ += (count_ + g_.literal_count()) / 4;
   const auto push = [&](model::LiteralId l, int c, std::int32_t by) {
     ++work_;
     if (c >= lit_cost_[static_cast<std::size_t>(l)]) return;
@@ -75,14 +87,13 @@ int RelaxedHeuristic::explore(const std::uint64_t* state, bool use_max) {
     std::push_heap(heap_.begin(), heap_.end(), std::greater<>());
   };
   const auto fire = [&](std::int32_t k) {
-    const int c = use_max
-                      ? act_cost_[static_cast<std::size_t>(k)] + 1
-                      : saturated_add(act_cost_[static_cast<std::size_t>(k)], step_cost(static_cast<std::size_t>(k)));
-    for (model::LiteralId q : g_.actions[static_cast<std::size_t>(actions_[static_cast<std::size_t>(k)])].add)
-      push(q, c, k);
+    const auto ks = static_cast<std::size_t>(k);
+    const int c = use_max ? act_cost_[ks] + (ks < real_ ? 1 : 0) : saturated_add(act_cost_[ks], step_cost(ks));
+    for (model::LiteralId q : add_of(ks)) push(q, c, k);
   };
   for (std::size_t l = 0; l < g_.literal_count(); ++l)
     if (bit(state, static_cast<model::LiteralId>(l))) push(static_cast<model::LiteralId>(l), 0, -1);
+  for (model::LiteralId l : always_) push(l, 0, -1);
   for (std::int32_t k : no_pre_) fire(k);
   std::size_t goals_left = 0;
   for (model::LiteralId l : goal_) goals_left += goal_mark_[static_cast<std::size_t>(l)] == 1 ? 1 : 0;
@@ -133,24 +144,25 @@ int RelaxedHeuristic::ff(const std::uint64_t* state, std::vector<model::ActionId
     stack_.pop_back();
     const std::int32_t k = supporter_[static_cast<std::size_t>(l)];
     if (k < 0 || plan_mark_[static_cast<std::size_t>(k)]) continue;  // holds now, or counted
-    plan_mark_[static_cast<std::size_t>(k)] = 1;
-    h = saturated_add(h, step_cost(static_cast<std::size_t>(k)));
-    ++plan_actions_;
-    const auto& a = g_.actions[static_cast<std::size_t>(actions_[static_cast<std::size_t>(k)])];
+    const auto ks = static_cast<std::size_t>(k);
+    plan_mark_[ks] = 1;
+    h = saturated_add(h, step_cost(ks));
+    plan_actions_ += ks < real_ ? 1 : 0;
     bool applicable = true;
-    for (model::LiteralId p : a.pre) {
+    for (model::LiteralId p : pre_of(ks)) {
       if (supporter_[static_cast<std::size_t>(p)] >= 0) applicable = false;
       stack_.push_back(p);
     }
-    if (helpful && applicable) helpful->push_back(actions_[static_cast<std::size_t>(k)]);
+    if (helpful && applicable && ks < real_) helpful->push_back(actions_[ks]);
   }
   return h;
 }
 
 int RelaxedHeuristic::lmcut(const std::uint64_t* state, std::uint64_t max_work) {
-  const std::size_t n = g_.literal_count(), m = actions_.size();
+  const std::size_t n = g_.literal_count(), m = count_;
   const auto kInit = static_cast<std::int32_t>(n);  // kInit: the state's facts and empty preconditions
   std::vector<int> cost(m, 1), hm(n + 1), pre_max(m);
+  std::fill(cost.begin() + static_cast<std::ptrdiff_t>(real_), cost.end(), 0);  // the rules are free
   std::vector<std::int32_t> pcf(m);  // precondition choice: the costliest precondition (h_max)
   std::vector<std::uint8_t> zone(n, 0), seen(n + 1, 0);
   std::vector<std::int32_t> goal_pcf(1), todo, cut;
@@ -162,7 +174,7 @@ int RelaxedHeuristic::lmcut(const std::uint64_t* state, std::uint64_t max_work) 
     std::fill(hm.begin(), hm.end(), kInfinite);
     hm[static_cast<std::size_t>(kInit)] = 0;
     for (std::size_t k = 0; k < m; ++k) {
-      unsat_[k] = static_cast<int>(g_.actions[static_cast<std::size_t>(actions_[k])].pre.size());
+      unsat_[k] = static_cast<int>(pre_of(k).size());
       pre_max[k] = 0;
       pcf[k] = kInit;
     }
@@ -174,10 +186,11 @@ int RelaxedHeuristic::lmcut(const std::uint64_t* state, std::uint64_t max_work) 
       std::push_heap(heap_.begin(), heap_.end(), std::greater<>());
     };
     const auto fire = [&](std::size_t k) {
-      for (model::LiteralId q : g_.actions[static_cast<std::size_t>(actions_[k])].add) push(q, pre_max[k] + cost[k]);
+      for (model::LiteralId q : add_of(k)) push(q, pre_max[k] + cost[k]);
     };
     for (std::size_t l = 0; l < n; ++l)
       if (bit(state, static_cast<model::LiteralId>(l))) push(static_cast<model::LiteralId>(l), 0);
+    for (model::LiteralId l : always_) push(l, 0);
     for (std::int32_t k : no_pre_) fire(static_cast<std::size_t>(k));
     while (!heap_.empty()) {
       std::pop_heap(heap_.begin(), heap_.end(), std::greater<>());
@@ -223,13 +236,15 @@ int RelaxedHeuristic::lmcut(const std::uint64_t* state, std::uint64_t max_work) 
     seen[static_cast<std::size_t>(kInit)] = 1;
     for (std::size_t l = 0; l < n; ++l)
       if (bit(state, static_cast<model::LiteralId>(l))) seen[l] = 1, todo.push_back(static_cast<std::int32_t>(l));
+    for (model::LiteralId l : always_)
+      if (!seen[static_cast<std::size_t>(l)]) seen[static_cast<std::size_t>(l)] = 1, todo.push_back(l);
     cut.clear();
     while (!todo.empty()) {
       const auto f = static_cast<std::size_t>(todo.back());
       todo.pop_back();
       for (std::int32_t k : by_pcf[f]) {
         bool crosses = false;
-        for (model::LiteralId q : g_.actions[static_cast<std::size_t>(actions_[static_cast<std::size_t>(k)])].add) {
+        for (model::LiteralId q : add_of(static_cast<std::size_t>(k))) {
           const auto qs = static_cast<std::size_t>(q);
           if (zone[qs])
             crosses = true;

@@ -50,13 +50,23 @@ class RelaxedHeuristic {
   // Dijkstra over literals; `use_max` picks max over preconditions instead of sum. Returns the
   // goal cost (sum or max), kInfinite when a goal literal is not reached.
   int explore(const std::uint64_t* state, bool use_max);
-  int step_cost(std::size_t k) const { return costed_ ? step_cost_[k] : 1; }
+  int step_cost(std::size_t k) const { return k >= real_ ? 0 : costed_ ? step_cost_[k] : 1; }
+  // Relaxed action k: a usable action (k < real_), then the ground rules of derived predicates.
+  const std::vector<model::LiteralId>& pre_of(std::size_t k) const {
+    return k < real_ ? g_.actions[static_cast<std::size_t>(actions_[k])].pre : g_.axioms[k - real_].body;
+  }
+  const std::vector<model::LiteralId>& add_of(std::size_t k) const {
+    return k < real_ ? g_.actions[static_cast<std::size_t>(actions_[k])].add : axiom_add_[k - real_];
+  }
 
   const model::Grounded& g_;
   std::vector<model::LiteralId> goal_;
-  std::vector<model::ActionId> actions_;              // the usable ones
-  std::vector<std::vector<std::int32_t>> needed_by_;  // literal -> indices into actions_
-  std::vector<std::int32_t> no_pre_;                  // actions_ indices without preconditions
+  std::vector<model::ActionId> actions_;                  // the usable ones
+  std::size_t real_ = 0, count_ = 0;                      // actions_.size(); plus the ground rules
+  std::vector<std::vector<model::LiteralId>> axiom_add_;  // per ground rule: its head
+  std::vector<model::LiteralId> always_;                  // negated derived literals
+  std::vector<std::vector<std::int32_t>> needed_by_;      // literal -> indices into actions_
+  std::vector<std::int32_t> no_pre_;                      // actions_ indices without preconditions
   std::vector<int> lit_cost_, act_cost_, unsat_;
   std::vector<std::int32_t> supporter_;  // literal -> actions_ index, -1
   std::vector<std::uint8_t> goal_mark_, plan_mark_;

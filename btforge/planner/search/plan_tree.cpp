@@ -3,11 +3,20 @@
 #include <algorithm>
 #include <array>
 
+#include "btforge/model/axioms.hpp"
+
 namespace btforge::planner {
 
 std::vector<std::vector<model::LiteralId>> regress_plan(const model::Grounded& g,
                                                         const std::vector<model::LiteralId>& goal,
                                                         const std::vector<model::ActionId>& plan) {
+  return regress_plan_with(g, goal, plan, [](std::size_t, const std::vector<model::LiteralId>& r) { return r; });
+}
+
+std::vector<std::vector<model::LiteralId>> regress_plan_with(const model::Grounded& g,
+                                                             const std::vector<model::LiteralId>& goal,
+                                                             const std::vector<model::ActionId>& plan,
+                                                             const RegressionExpand& expand) {
   std::vector<std::vector<model::LiteralId>> r(plan.size() + 1);
   std::vector<model::LiteralId> cur = goal;
   std::sort(cur.begin(), cur.end());
@@ -16,7 +25,7 @@ std::vector<std::vector<model::LiteralId>> regress_plan(const model::Grounded& g
   for (std::size_t i = plan.size(); i-- > 0;) {
     const auto& a = g.actions[static_cast<std::size_t>(plan[i])];
     std::vector<model::LiteralId> prev;
-    for (model::LiteralId l : cur)
+    for (model::LiteralId l : expand(i, cur))
       if (std::find(a.add.begin(), a.add.end(), l) == a.add.end()) prev.push_back(l);
     prev.insert(prev.end(), a.pre.begin(), a.pre.end());
     std::sort(prev.begin(), prev.end());
@@ -112,8 +121,10 @@ class Builder {
 }  // namespace
 
 bt::Tree tree_from_plan(const model::Grounded& g, const std::vector<model::LiteralId>& goal,
-                        const std::vector<model::ActionId>& plan) {
-  const auto r = regress_plan(g, goal, plan);
+                        const std::vector<model::ActionId>& plan, const model::State* init) {
+  const auto r = !model::has_derived(g) ? regress_plan(g, goal, plan)
+                 : init != nullptr      ? regress_plan_derived(g, *init, goal, plan)
+                                        : regress_plan_derived(g, model::initial_state(g), goal, plan);
   // A step whose R_j is empty always applies, so nothing before it is ever needed.
   std::size_t lo = 0;
   for (std::size_t j = 0; j < r.size(); ++j)

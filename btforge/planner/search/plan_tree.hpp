@@ -22,8 +22,11 @@
 #include <cstddef>
 #include <vector>
 
+#include <functional>
+
 #include "btforge/bt/tree.hpp"
 #include "btforge/model/grounding.hpp"
+#include "btforge/model/state.hpp"
 
 namespace btforge::planner {
 
@@ -35,7 +38,21 @@ constexpr std::size_t kPlanTreeMaxDepth = 64;
 std::vector<std::vector<model::LiteralId>> regress_plan(const model::Grounded& g,
                                                         const std::vector<model::LiteralId>& goal,
                                                         const std::vector<model::ActionId>& plan);
+// regress_plan with each R_{i+1} passed through expand(i, R_{i+1}) before step i regresses it.
+using RegressionExpand =
+    std::function<std::vector<model::LiteralId>(std::size_t, const std::vector<model::LiteralId>&)>;
+std::vector<std::vector<model::LiteralId>> regress_plan_with(const model::Grounded& g,
+                                                             const std::vector<model::LiteralId>& goal,
+                                                             const std::vector<model::ActionId>& plan,
+                                                             const RegressionExpand& expand);
+// With derived predicates (btforge/model/axioms.hpp) the regression follows the plan's states
+// from `init` (derived_regression.cpp): a derived literal a step makes true is replaced by what
+// derives it after the step, so each R_i holds in the plan's state before step i.
+std::vector<std::vector<model::LiteralId>> regress_plan_derived(const model::Grounded& g, const model::State& init,
+                                                                const std::vector<model::LiteralId>& goal,
+                                                                const std::vector<model::ActionId>& plan);
+// `init`: where the plan starts (null: the task's init), used on tasks with derived predicates.
 bt::Tree tree_from_plan(const model::Grounded& g, const std::vector<model::LiteralId>& goal,
-                        const std::vector<model::ActionId>& plan);
+                        const std::vector<model::ActionId>& plan, const model::State* init = nullptr);
 
 }  // namespace btforge::planner

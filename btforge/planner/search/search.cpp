@@ -10,6 +10,7 @@
 #include "btforge/planner/heuristics/landmarks.hpp"
 #include "btforge/planner/search/open_list.hpp"
 #include "btforge/planner/heuristics/relaxed.hpp"
+#include "btforge/model/axioms.hpp"
 #include "btforge/model/state.hpp"
 
 namespace btforge::planner {
@@ -130,6 +131,8 @@ struct Space {
       buf[static_cast<std::size_t>(l) >> 6] &= ~(std::uint64_t{1} << (static_cast<std::size_t>(l) & 63));
     for (model::LiteralId l : act.add)
       buf[static_cast<std::size_t>(l) >> 6] |= std::uint64_t{1} << (static_cast<std::size_t>(l) & 63);
+    model::PackedBits bits{buf.data()};
+    model::evaluate_axioms(g, bits);
   }
   // Stores buf; a new state gets `from` and `a` as its parent.
   std::pair<std::int32_t, bool> store(std::int32_t from, model::ActionId a) {

@@ -1,0 +1,5 @@
+(define (problem reach-4)
+  (:domain reach)
+  (:objects n1 n2 n3 n4 n5 - node)
+  (:init (start n1) (edge n1 n2) (edge n2 n3) (edge n3 n4) (edge n1 n5) (edge n5 n4))
+  (:goal (and (reachable n4) (sealed n3))))
