@@ -56,6 +56,21 @@ TEST(CliPddl, ConvertedYamlPlansTheSameTree) {
   }
 }
 
+TEST(CliPddl, PlanWritesAValidPlanForADerivedPredicateGoal) {
+  // reachable(n4) is a transitive closure and seal(n3) needs the derived cut-off(n3)
+  // (tests/model/derived/): n3 is sealed first, then n4 is reached through n5.
+  const auto planned =
+      run_cli("plan tests/model/derived/reach-domain.pddl tests/model/derived/reach-problem.pddl --format plan");
+  ASSERT_EQ(planned.exit_code, 0) << planned.err;
+  EXPECT_EQ(planned.out, "(seal n3)\n(open-edge n1 n5)\n(open-edge n5 n4)\n; cost = 3 (unit cost)\n");
+  const auto json = run_cli("plan tests/model/derived/reach-domain.pddl tests/model/derived/reach-problem.pddl --json");
+  ASSERT_EQ(json.exit_code, 0) << json.err;
+  const auto j = nlohmann::json::parse(json.out);
+  EXPECT_EQ(j["status"], "solved");
+  // The tree tests derived atoms in its conditions.
+  EXPECT_NE(j["genome"].get<std::string>().find("reachable(n5)"), std::string::npos) << j["genome"];
+}
+
 TEST(CliPddl, MismatchedFilesAreRefusedByName) {
   const auto alone = run_cli("plan domains/pddl/door-domain.pddl");
   EXPECT_EQ(alone.exit_code, 2);

@@ -1,7 +1,8 @@
 #!/usr/bin/env python3
 """An independent plan validator for PDDL: STRIPS, typing, negative and
 equality preconditions, ADL conditions (or, imply, forall, exists), universal
-and conditional effects, and action costs ((increase (total-cost) N) with N a
+and conditional effects, derived predicates (:derived, stratified, as the least
+fixpoint after every step), and action costs ((increase (total-cost) N) with N a
 number or a function of the action's terms from :init).
 
 It reads the original domain and problem files itself and shares nothing with
@@ -96,8 +97,8 @@ class Task:
                                       fields.get(":effect", []))
             elif key == ":derived":
                 self.derived.append(sec)
-        if self.derived:
-            raise PddlError("derived predicates are not supported by this validator")
+        self.derived_names = {sec[1][0] for sec in self.derived}
+        self.strata = self.stratify()
         self.init = set()
         self.fluents = {}
         self.goal = ["and"]
@@ -120,6 +121,66 @@ class Task:
         # Costs count only where the problem asks to minimise them, as planners do.
         self.costed = bool(self.metric) and self.metric[0] == "minimize"
         self._supertypes = {}
+
+    def stratify(self):
+        """Derived predicate -> stratum: at least each derived predicate its rule uses, one more
+        under a negation (an odd number of nots and imply antecedents)."""
+        def uses(f, negative, out):
+            if not isinstance(f, list) or not f:
+                return
+            op = f[0]
+            if op == "not":
+                uses(f[1], not negative, out)
+            elif op == "imply":
+                uses(f[1], not negative, out)
+                uses(f[2], negative, out)
+            elif op in ("forall", "exists"):
+                uses(f[2], negative, out)
+            elif op in ("and", "or"):
+                for g in f[1:]:
+                    uses(g, negative, out)
+            elif op in self.derived_names:
+                out.append((op, negative))
+        level = {name: 0 for name in self.derived_names}
+        changed = True
+        while changed:
+            changed = False
+            for sec in self.derived:
+                used = []
+                uses(sec[2], False, used)
+                head = sec[1][0]
+                for q, negative in used:
+                    need = level[q] + (1 if negative else 0)
+                    if level[head] < need:
+                        level[head] = need
+                        changed = True
+                if level[head] > len(self.derived):
+                    raise PddlError("derived predicates are not stratifiable")
+        return level
+
+    def closure(self, state):
+        """`state`'s basic atoms with every derived atom of the rules' least fixpoint, stratum
+        by stratum."""
+        if not self.derived:
+            return state
+        out = {a for a in state if a[0] not in self.derived_names}
+        for k in sorted(set(self.strata.values())):
+            rules = [sec for sec in self.derived if self.strata[sec[1][0]] == k]
+            changed = True
+            while changed:
+                changed = False
+                for sec in rules:
+                    head = sec[1]
+                    variables = typed_list(head[1:])
+                    bindings = [{}]
+                    for var, types in variables:
+                        bindings = [dict(b, **{var: o}) for b in bindings for o in self.objects_of(types)]
+                    for b in bindings:
+                        atom = tuple([head[0]] + [subst(v, b) for v, _ in variables])
+                        if atom not in out and holds(self, sec[2], out, b):
+                            out.add(atom)
+                            changed = True
+        return out
 
     def supertypes(self, typ):
         if typ not in self._supertypes:
@@ -233,7 +294,7 @@ def validate(domain_text, problem_text, plan_text):
     try:
         task = Task(domain_text, problem_text)
         steps = read_plan(plan_text)
-        state = set(task.init)
+        state = task.closure(set(task.init))
         total = 0.0
         for i, step in enumerate(steps, 1):
             name, args = step[0], step[1:]
@@ -251,7 +312,7 @@ def validate(domain_text, problem_text, plan_text):
                 return False, "step %d: precondition of (%s) fails" % (i, " ".join(step)), len(steps), None
             adds, dels = set(), set()
             cost = collect(task, eff, state, binding, adds, dels, 0.0)
-            state = (state - dels) | adds
+            state = task.closure((state - dels) | adds)
             total += cost if task.costed else 1.0
         if not holds(task, task.goal, state, {}):
             return False, "goal does not hold after %d steps" % len(steps), len(steps), None
