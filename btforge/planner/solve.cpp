@@ -14,6 +14,7 @@
 #include "btforge/planner/search/plan_improve.hpp"
 #include "btforge/planner/search/plan_tree.hpp"
 #include "btforge/planner/heuristics/relaxed.hpp"
+#include "btforge/model/axioms.hpp"
 #include "btforge/model/strips_world.hpp"
 
 namespace btforge::planner {
@@ -26,26 +27,42 @@ using Clock = std::chrono::steady_clock;
 // from init it must reach Success. Fills the tree statistics.
 Result from_plan(const Problem& p, const std::vector<model::ActionId>& plan, Result base, const std::string& method) {
   const model::Grounded& g = *p.grounded;
-  base.tree = tree_from_plan(g, p.goal, plan);
+  base.tree = tree_from_plan(g, p.goal, plan, &p.init);
   base.partial_tree = bt::Tree();
   base.method = method;
   base.plan_length = plan.size();
   base.literal = -1;
   base.reason.clear();
-  model::StripsWorld world(g);
-  world.reset();
-  world.set_state(p.init);
-  bt::Executor ex(base.tree);
   std::uint64_t budget = 16;
   for (model::ActionId a : plan)
     budget += static_cast<std::uint64_t>(std::max(1, g.actions[static_cast<std::size_t>(a)].duration_ticks)) + 1;
-  bt::Status st = bt::Status::Running;
-  std::uint64_t ticks = 0;
-  for (; ticks < budget && st == bt::Status::Running; ++ticks) st = ex.tick(world);
-  base.stats.ticks += ticks;
-  base.stats.executed_actions = world.executed().size();
-  base.stats.nodes = base.tree.size();
-  base.stats.depth = base.tree.depth();
+  const auto check = [&] {
+    model::StripsWorld world(g);
+    world.reset();
+    world.set_state(p.init);
+    bt::Executor ex(base.tree);
+    bt::Status st = bt::Status::Running;
+    std::uint64_t ticks = 0;
+    for (; ticks < budget && st == bt::Status::Running; ++ticks) st = ex.tick(world);
+    base.stats.ticks += ticks;
+    base.stats.executed_actions = world.executed().size();
+    base.stats.nodes = base.tree.size();
+    base.stats.depth = base.tree.depth();
+    return st;
+  };
+  bt::Status st = check();
+  if (st != bt::Status::Success && model::has_derived(g) && !plan.empty()) {
+    // The derived regression holds along the plan's states but need not be sufficient off them
+    // (derived_regression.cpp): then the plan itself, as a Sequence with memory before the goal
+    // test, which executes it step by step and succeeds only at the goal.
+    std::vector<bt::Tree> steps, root;
+    for (model::ActionId a : plan) steps.push_back(bt::Tree::make_leaf(bt::Node::action(a)));
+    root.push_back(bt::Tree::make_control(bt::NodeKind::SequenceMemory, steps));
+    for (model::LiteralId l : p.goal) root.push_back(bt::Tree::make_leaf(bt::Node::condition(l)));
+    base.tree = bt::Tree::make_control(bt::NodeKind::Sequence, root);
+    base.method = method + "-sequence";
+    st = check();
+  }
   if (st != bt::Status::Success) {
     // A bug, not a property of the task: say so rather than hand out a tree that fails.
     base.status = Status::GaveUp;
@@ -110,6 +127,14 @@ PabtStage try_pabt(const Analysis& analysis, const SolveOptions& options) {
   PabtStage out;
   Result& pabt = out.result;
   const bool empty_goal = analysis.problem().goal.empty();
+  // PA-BT expands a condition into the actions that add it; no action adds a derived atom (its
+  // rules do), so a task with derived predicates goes to the complete search.
+  if (options.use_pabt && model::has_derived(analysis.grounded())) {
+    pabt.status = Status::GaveUp;
+    pabt.reason = "PA-BT does not expand derived predicates; the complete search plans this task";
+    out.final = !options.use_search;
+    return out;
+  }
   if (!options.use_pabt) {
     if (empty_goal) {
       pabt.status = Status::GaveUp;
@@ -332,7 +357,8 @@ void shorten(const Task& t, const ShortenLimits& limits, std::uint64_t cap, std:
   ShortenLimits sl = limits;
   sl.max_work = std::min(sl.max_work, cap);
   ShortenStats ss;
-  if (c.best.size() > lower_bound && sl.max_work > 0) {
+  // Windows end at a regressed condition, which says nothing sound about a derived atom.
+  if (c.best.size() > lower_bound && sl.max_work > 0 && !model::has_derived(t.g)) {
     std::vector<model::ActionId> shorter = shorten_windows(t.g, t.p.init, t.p.goal, c.best, sl, t.usable, &ss);
     if (t.measure(shorter) <= t.measure(c.best)) c.best = std::move(shorter);
   }
@@ -373,7 +399,11 @@ Result report_search(const Task& t, const SolveOptions& options, const Result& p
   base.partial_tree = bt::Tree();
   stamp(base, passes, pabt.stats.time_limits);
   switch (s.outcome) {
-    case SearchOutcome::Found: return from_plan(t.p, c.best, std::move(base), c.method);
+    case SearchOutcome::Found: {
+      Result r = from_plan(t.p, c.best, std::move(base), c.method);
+      if (model::has_derived(t.g) && r.status == Status::Solved) r.reason = pabt.reason;
+      return r;
+    }
     case SearchOutcome::Unsolvable:
       base.status = Status::Unreachable;
       base.reason = "unsolvable (proved: " + s.reason + ")";

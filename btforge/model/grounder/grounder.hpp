@@ -17,6 +17,7 @@
 //                     every binding of every action; whether an action has any binding
 //   explore.cpp       the reachable bindings: the lifted delete relaxation from init and its
 //                     precondition matching against reached literals
+//   axioms.cpp        the ground rules of derived predicates taken out of the actions
 //   tables.cpp        the literal table materialized from radix ids, actions renumbered; names,
 //                     achievers, deleters, init, goal and the never-applicable warnings; the
 //                     ground and port names of leaves (free functions)
@@ -61,6 +62,10 @@ std::string inconsistency(const Domain& d);
 std::uint64_t mul_sat(std::uint64_t a, std::uint64_t b);
 std::uint64_t add_sat(std::uint64_t a, std::uint64_t b);
 std::string count_text(std::uint64_t n);
+
+// ----- axioms.cpp --------------------------------------------------------------------------
+// The ground rules of derived predicates out of g.actions into g.axioms (before finish()).
+void split_axioms(const Domain& d, Grounded& g);
 
 // ----- tables.cpp ---------------------------------------------------------------------------
 std::string leaf_name(const std::string& head, const std::vector<std::string>& args);
