@@ -57,9 +57,10 @@ Result from_plan(const Problem& p, const std::vector<model::ActionId>& plan, Res
 }
 
 // Appends `fallback` as the last branch of r's tree (a Fallback at the root, as the plan's
-// regression tree is), and updates the tree statistics.
+// regression tree is), and updates the tree statistics. A fallback too deep to read back (PA-BT's
+// tree on visitall is 1,631 levels deep) is left out: the plan's tree alone is the one shipped.
 void with_fallback(Result& r, const bt::Tree& fallback) {
-  if (fallback.empty() || r.tree.empty()) return;
+  if (fallback.empty() || r.tree.empty() || !fits_as_last_branch(fallback)) return;
   if (r.tree[0].kind == bt::NodeKind::Fallback)
     r.tree.insert_child(0, r.tree.child_count(0), fallback);
   else

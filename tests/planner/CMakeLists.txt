@@ -9,6 +9,7 @@ add_executable(test_planner
   livelock_test.cpp
   agenda_test.cpp
   success_means_goal_test.cpp
+  plan_tree_test.cpp
   costs_test.cpp
   invariant_property_test.cpp
 )

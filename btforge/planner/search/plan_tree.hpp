@@ -10,15 +10,24 @@
 // when the goal holds, also when effects appear at the moment an action returns Success (as
 // BehaviorTree.CPP users run it, where tickWhileRunning() stops at the first Success): the
 // action of step i sits right after the subtree that makes R_i hold, so its Success continues
-// into step i+1 within the tick instead of ending the tree. The shape is a chain
+// into step i+1 within the tick instead of ending the tree.
 //
-//   A(i+1) = Fallback( Sequence(R_{i+1}), Sequence(A(i), a_i) ),  A(0) = Sequence(R_0)
+// Achieve(x, y) (Success once R_y holds, else the latest step of [x, y) whose R holds) is
 //
-// (each R_i appears once, as in a flat Fallback over the steps), and a plan too long for a chain
-// within kPlanTreeMaxDepth is split: A(lo, hi) = Sequence( Fallback(R_hi, ..., R_p, A(lo, p)),
-// A(p, hi) ), where the guard sends a state already in [p, hi] to the right part. The depth then
-// grows with the logarithm of the plan's length; each split repeats the right part's R_j once.
-// Conditions inside a Sequence are in literal-id order.
+//   a chain, for at most 8 steps:  A(i+1) = Fallback( R_{i+1}, Sequence(A(i), a_i) ), A(x) = R_x
+//   else, cut at m:                Sequence( Fallback(Holds(m..y), Achieve(x, m)), Achieve(m, y) )
+//
+// where the guard Holds(m..y) (some R_j, m <= j <= y, holds) sends a state already in the right
+// part straight to it, and is itself halved the same way. A range is halved, except that a
+// longer chain of last steps whose R_j share little (a counter's single `at(c_i)`) is cut off
+// as the right part; when such cuts, each a level deeper, would pass kPlanTreeMaxDepth, every
+// range is halved. The conditions common to every R_j
+// of a range are tested once, in front of that range's subtree, and left out below it: they
+// hold there, since a step's action never deletes a literal of a later R_j that it does not add.
+// So a literal that stays in the R_j over a long run of steps (a goal reached early) is tested
+// at a few places per level, not once per step: the tree has O(n log n) nodes where the R_j
+// copied per step would have n |G| (visitall's 2,190 steps over 900 cells: 1.4 M nodes), and
+// its depth grows with log n.
 #include <cstddef>
 #include <vector>
 
@@ -27,7 +36,7 @@
 
 namespace btforge::planner {
 
-// Plan trees stay this deep at most, so they export as BehaviorTree.CPP XML (btforge/bt/tree_parse.hpp's
+// Plan trees stay this deep at most, so they export as BehaviorTree.CPP XML (bt/tree_parse.hpp's
 // kMaxXmlTreeDepth) with room for the PA-BT tree solve() may append as a last branch.
 constexpr std::size_t kPlanTreeMaxDepth = 64;
 
@@ -37,5 +46,9 @@ std::vector<std::vector<model::LiteralId>> regress_plan(const model::Grounded& g
                                                         const std::vector<model::ActionId>& plan);
 bt::Tree tree_from_plan(const model::Grounded& g, const std::vector<model::LiteralId>& goal,
                         const std::vector<model::ActionId>& plan);
+
+// Whether `fallback` may become the last branch of a plan tree: the result must still read back
+// from every format btforge writes (BehaviorTree.CPP XML is the shallowest, kMaxXmlTreeDepth).
+bool fits_as_last_branch(const bt::Tree& fallback);
 
 }  // namespace btforge::planner
