@@ -261,6 +261,24 @@ TEST(Pddl, AnObjectMayBeNamedLikeItsType) {
   EXPECT_TRUE(has_action(g, "grasp(robot,cart)"));
 }
 
+// As Fast Downward reads them: floortile's action `up` beside its predicate `up`, rubiks-cube's
+// action `f` (a genome control word). Their leaves are numbered from NAME.1, so a tree names the
+// condition and the action apart and the genome reads `f.1(a)` as a leaf; plans print `(f a)`.
+TEST(Pddl, AnActionMayBeNamedLikeAPredicateOrAGenomeControlWord) {
+  const std::string domain = R"((define (domain tiles) (:requirements :strips)
+    (:predicates (up ?a ?b) (at ?a) (turned ?a))
+    (:action up :parameters (?a ?b) :precondition (and (at ?a) (up ?a ?b)) :effect (and (at ?b) (not (at ?a))))
+    (:action f :parameters (?a) :precondition (at ?a) :effect (turned ?a))))";
+  const std::string problem = R"((define (problem p) (:domain tiles) (:objects x y)
+    (:init (at x) (up x y)) (:goal (and (at y) (turned y)))))";
+  const Domain d = load_pair(domain, problem);
+  const Grounded g = ground_ok(d);
+  EXPECT_GE(literal(g, "up(x,y)"), 0);
+  EXPECT_TRUE(has_action(g, "up.1(x,y)"));
+  EXPECT_TRUE(has_action(g, "f.1(y)"));
+  EXPECT_FALSE(has_action(g, "f(y)"));
+}
+
 }  // namespace
 }  // namespace btforge::model
 

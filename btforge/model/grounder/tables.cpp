@@ -8,6 +8,8 @@
 #include <string>
 #include <unordered_set>
 
+#include "btforge/bt/genome.hpp"
+
 namespace btforge::model::grounder {
 
 void Grounder::finish() {
@@ -17,6 +19,10 @@ void Grounder::finish() {
   std::vector<std::size_t> per_template(d_.actions.size(), 0);
   std::unordered_set<std::string> taken;
   taken.reserve(g_.actions.size());
+  std::unordered_set<std::string> numbered_names;
+  for (const auto& p : d_.predicates) numbered_names.insert(p.name);
+  for (const ActionTemplate& t : d_.actions)
+    if (bt::is_reserved_genome_word(t.name)) numbered_names.insert(t.name);
   for (std::size_t a = 0; a < g_.actions.size(); ++a) {
     GroundAction& ga = g_.actions[a];
     const ActionTemplate& t = d_.actions[static_cast<std::size_t>(ga.template_index)];
@@ -27,7 +33,10 @@ void Grounder::finish() {
     // The variants of one action (its disjuncts, its conditional effects' cases: docs/
     // ARCHITECTURE.md, "ADL") print alike in plans, but a tree names each leaf, so the second
     // and later get the head NAME.2, NAME.3, ... and every tree reads back to its own actions.
-    std::string head = t.name;
+    // An action named like a predicate (floortile's `up`) or a genome control word
+    // (rubiks-cube's `f`) would give leaves no reader tells apart from the condition or the
+    // control node: its leaves are NAME.1, NAME.2, ... from the first.
+    std::string head = numbered_names.count(t.name) ? t.name + ".1" : t.name;
     ga.name = leaf_name(head, arg_names);
     for (int k = 2; !taken.insert(ga.name).second; ++k) {
       head = t.name + "." + std::to_string(k);

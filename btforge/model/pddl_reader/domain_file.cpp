@@ -130,17 +130,9 @@ void Reader::read_action(const SExpr& s) {
     if (s.items.size() < 2) error(s.loc, "(:action NAME ...) needs a name");
     return;
   }
+  // An action named like a predicate or a genome control word is read as Fast Downward reads it;
+  // its leaves get names of their own (btforge/model/grounder/tables.cpp).
   const SExpr& name = s.items[1];
-  if (bt::is_reserved_genome_word(name.atom)) {
-    error(name.loc,
-          "'" + name.atom + "' is reserved by the genome syntax (s, f, p, pN, sm, fm) and " + "cannot name an action");
-    return;
-  }
-  if (predicate_ids_.count(name.atom)) {
-    error(name.loc, "'" + name.atom + "' names both a predicate and an action; btforge's leaf names " +
-                        "must say which they are");
-    return;
-  }
   if (!action_names_.insert(name.atom).second) {
     error(name.loc, "duplicate action '" + name.atom + "'");
     return;
