@@ -245,6 +245,25 @@ TEST(Pddl, ATypeWithTwoParentsInAChainAndEitherTypes) {
       << bad.diagnostics.front().str();
 }
 
+// Fast Downward does not check a predicate's argument types: `(at ?v - (either car bike))` read
+// with a parameter `?v - vehicle`, the parent of both, takes in every vehicle, so `go` grounds for
+// the plain vehicle too. A type under none of the either's members is still refused, where it is.
+TEST(Pddl, AnEitherArgumentUsedWithAParentOfItsMembersTakesThatParentIn) {
+  const std::string domain = R"((define (domain misc) (:requirements :strips :typing)
+    (:types vehicle place - object car bike - vehicle)
+    (:predicates (at ?v - (either car bike) ?p - place) (road ?a ?b - place))
+    (:action go :parameters (?v - vehicle ?a ?b - place)
+      :precondition (and (at ?v ?a) (road ?a ?b)) :effect (and (not (at ?v ?a)) (at ?v ?b)))))";
+  const std::string problem = R"((define (problem m) (:domain misc)
+    (:objects c1 - car v1 - vehicle shop home - place)
+    (:init (at c1 shop) (at v1 shop) (road shop home)) (:goal (and (at c1 home) (at v1 home)))))";
+  const Domain d = load_pair(domain, problem);
+  const Grounded g = ground_ok(d);
+  EXPECT_TRUE(has_action(g, "go(c1,shop,home)"));
+  EXPECT_TRUE(has_action(g, "go(v1,shop,home)"));
+  EXPECT_GE(literal(g, "at(v1,home)"), 0);
+}
+
 // IPC tidybot's problem declares an object `cart` of type `cart`, which Fast Downward accepts.
 TEST(Pddl, AnObjectMayBeNamedLikeItsType) {
   const std::string domain = R"((define (domain carts) (:requirements :strips :typing)

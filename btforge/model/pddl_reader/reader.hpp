@@ -102,7 +102,7 @@ class Reader {
   void break_type_cycles();
   void index_types();
   bool descends(TypeId sub, TypeId super) const;
-  bool subtype(TypeId sub, TypeId super) const;
+  bool subtype(TypeId sub, TypeId super);
   std::vector<TypeId> ancestors(TypeId t) const;
   std::string type_name(TypeId t) const;
   void finish_types();

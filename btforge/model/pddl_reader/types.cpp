@@ -186,14 +186,20 @@ bool Reader::descends(TypeId sub, TypeId super) const {
   return false;
 }
 
-// Whether every object of type `sub` is also of type `super`.
-bool Reader::subtype(TypeId sub, TypeId super) const {
+// Whether every object of type `sub` is also of type `super`, an argument type of a predicate or
+// function. An either type `super` used with a parent of one of its members takes that parent in
+// (its objects join at finish_types()): Fast Downward does not check argument types at all, and
+// `(at ?v - (either car bike))` read with `?v - vehicle` is such a domain's way of saying so.
+bool Reader::subtype(TypeId sub, TypeId super) {
   if (sub < 0 || super < 0 || sub == super || super == object_type_) return true;
   const auto& members = either_of_[static_cast<std::size_t>(sub)];
   if (!members.empty()) return std::all_of(members.begin(), members.end(), [&](TypeId m) { return subtype(m, super); });
-  const auto& options = either_of_[static_cast<std::size_t>(super)];
-  if (!options.empty()) return std::any_of(options.begin(), options.end(), [&](TypeId o) { return subtype(sub, o); });
-  return descends(sub, super);
+  auto& options = either_of_[static_cast<std::size_t>(super)];
+  if (options.empty()) return descends(sub, super);
+  if (std::any_of(options.begin(), options.end(), [&](TypeId o) { return subtype(sub, o); })) return true;
+  if (std::none_of(options.begin(), options.end(), [&](TypeId o) { return descends(o, sub); })) return false;
+  options.push_back(sub);
+  return true;
 }
 
 std::string Reader::type_name(TypeId t) const { return t >= 0 ? domain_.types[static_cast<std::size_t>(t)].name : "?"; }
