@@ -264,6 +264,19 @@ TEST(Pddl, AnEitherArgumentUsedWithAParentOfItsMembersTakesThatParentIn) {
   EXPECT_GE(literal(g, "at(v1,home)"), 0);
 }
 
+// `(:types a - b)` with b never declared: Fast Downward's translator takes b as a type below
+// object (set_supertypes in its pddl_parser), and so does btforge; an `a` is a `b`.
+TEST(Pddl, AnUndeclaredParentTypeIsATypeBelowObject) {
+  const std::string domain = R"((define (domain u) (:requirements :strips :typing) (:types a - b)
+    (:predicates (q ?x - b) (r ?x - object))
+    (:action go :parameters (?x - a) :precondition (and (q ?x) (r ?x)) :effect (not (q ?x)))))";
+  const std::string problem = R"((define (problem up) (:domain u) (:objects x - a)
+    (:init (q x) (r x)) (:goal (not (q x)))))";
+  const Domain d = load_pair(domain, problem);
+  const Grounded g = ground_ok(d);
+  EXPECT_TRUE(has_action(g, "go(x)"));
+}
+
 // IPC tidybot's problem declares an object `cart` of type `cart`, which Fast Downward accepts.
 TEST(Pddl, AnObjectMayBeNamedLikeItsType) {
   const std::string domain = R"((define (domain carts) (:requirements :strips :typing)
