@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cassert>
+#include <string>
+#include <unordered_set>
 
 namespace btforge::model {
 
@@ -40,10 +42,40 @@ StripsWorld::Running* StripsWorld::find_running(ActionId action) {
   return nullptr;
 }
 
+ActionId StripsWorld::applicable_variant(ActionId action) {
+  if (!variants_built_) {
+    variants_built_ = true;
+    const Domain& d = *grounded_.domain;
+    // Variants come from conditional effects (one template) and from disjunctions (templates
+    // of one name); a STRIPS task has neither and needs no table.
+    std::unordered_set<std::string> names;
+    bool any = false;
+    for (const ActionTemplate& t : d.actions) any = any || !t.conditional.empty() || !names.insert(t.name).second;
+    std::unordered_map<std::string, ActionId> first;
+    for (std::size_t a = 0; any && a < grounded_.actions.size(); ++a) {
+      const GroundAction& ga = grounded_.actions[a];
+      const ActionTemplate& t = d.actions[static_cast<std::size_t>(ga.template_index)];
+      std::string key = t.name;
+      for (std::size_t i = 0; i < std::min(t.shown_count(), ga.args.size()); ++i)
+        key += " " + std::to_string(ga.args[i]);
+      const auto [it, fresh] = first.emplace(key, static_cast<ActionId>(a));
+      if (!fresh) variants_[it->second].push_back(static_cast<ActionId>(a));
+    }
+  }
+  const auto it = variants_.find(action);
+  if (it == variants_.end()) return -1;
+  for (ActionId v : it->second)
+    if (applicable(grounded_, v, state_)) return v;
+  return -1;
+}
+
 bt::Status StripsWorld::start(bt::LeafId action) {
   // C1: a refused start touches nothing but the note of why.
+  ActionId variant = action;
   for (LiteralId l : grounded_.actions[static_cast<std::size_t>(action)].pre)
     if (!holds(l)) {
+      variant = applicable_variant(action);
+      if (variant >= 0) break;
       failed_ = Failed{Failed::Kind::Precondition, action, l};
       return bt::Status::Failure;
     }
@@ -56,7 +88,7 @@ bt::Status StripsWorld::start(bt::LeafId action) {
     running_.erase(running_.begin() + (r - running_.data()));
     restart = true;
   }
-  running_.push_back(Running{action, 0, false, fate, restart, -1});
+  running_.push_back(Running{action, 0, false, fate, restart, -1, variant});
   tick_changed_ = true;
   return bt::Status::Running;
 }
@@ -99,8 +131,8 @@ void StripsWorld::halt(bt::LeafId action) {
 }
 
 void StripsWorld::complete(const Running& r) {
-  apply(grounded_, r.action, state_);
-  executed_.push_back(r.action);
+  apply(grounded_, r.variant, state_);
+  executed_.push_back(r.variant);
 }
 
 // C2: of the runs still in progress, the first started goes on and the others fail.

@@ -14,6 +14,7 @@
 // timings and episodes, so both tick by the same rules.
 #include <cstdint>
 #include <string>
+#include <unordered_map>
 #include <vector>
 
 #include "btforge/bt/world.hpp"
@@ -99,8 +100,12 @@ class StripsWorld : public bt::World {
     Fate fate;
     bool absorbs_halt;  // restarted this tick: the halt of the node it ran at does not cancel it
     ActionId blocker;   // Fate::OneAgent: the action that was running
+    ActionId variant;   // the ground action whose effects apply: `action`, or its variant
   };
   Running* find_running(ActionId action);
+  // The variant of `action`'s ADL action that applies in the state, for a leaf that names the
+  // action itself (its first variant): -1 when none does or `action` names no such group.
+  ActionId applicable_variant(ActionId action);
   void complete(const Running& r);
   void fail_later_starts();
 
@@ -109,6 +114,10 @@ class StripsWorld : public bt::World {
   std::vector<ActionTiming> timings_;
   State state_;
   std::vector<Running> running_;  // in the order they started
+  // First variant -> its later variants (same action name and shown arguments); built at the
+  // first refused start of a task with variants.
+  std::unordered_map<ActionId, std::vector<ActionId>> variants_;
+  bool variants_built_ = false;
   std::vector<ActionId> executed_;
   Failed failed_;
   std::uint64_t ticks_ = 0;

@@ -5,7 +5,13 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <string>
+#include <vector>
+
 #include "btforge/bt/executor.hpp"
+#include "btforge/model/grounding.hpp"
+#include "btforge/model/pddl_reader.hpp"
 #include "tests/common/domain_fixture.hpp"
 
 namespace btforge {
@@ -320,6 +326,59 @@ TEST(StripsWorldContract, SkippingQuietTicksLeavesEpisodesUnchanged) {
       EXPECT_GT(skips, 0u) << genome;
     }
   }
+}
+
+}  // namespace
+}  // namespace btforge
+
+namespace btforge {
+namespace {
+
+// An ADL action is several ground variants (docs/ARCHITECTURE.md, "ADL: compiled inside
+// model/"); a leaf that names the action (its first variant, the bare name) runs whichever
+// variant applies when it starts, as the PDDL action would. A leaf naming a later variant
+// (`toggle.2`) still means that variant only.
+TEST(StripsWorldVariants, TheActionsNameRunsTheVariantThatApplies) {
+  model::LoadResult lr = model::load_pddl_text(R"((define (domain lamp) (:requirements :adl)
+      (:predicates (on ?x) (seen ?x))
+      (:action toggle :parameters (?x) :precondition (seen ?x)
+        :effect (and (when (on ?x) (not (on ?x))) (when (not (on ?x)) (on ?x))))))",
+                                               "d.pddl",
+                                               R"((define (problem p) (:domain lamp) (:objects l)
+      (:init (seen l)) (:goal (on l))))",
+                                               "p.pddl");
+  ASSERT_TRUE(lr.domain);
+  model::GroundResult gr = model::ground(*lr.domain);
+  ASSERT_TRUE(gr.grounded);
+  const model::Grounded& g = *gr.grounded;
+  const auto id = [](const std::vector<std::string>& names, const std::string& name) {
+    const auto it = std::find(names.begin(), names.end(), name);
+    return it == names.end() ? -1 : static_cast<std::int32_t>(it - names.begin());
+  };
+  std::vector<std::string> action_names;
+  for (const auto& a : g.actions) action_names.push_back(a.name);
+  const model::ActionId first = id(action_names, "toggle(l)");
+  const model::ActionId second = id(action_names, "toggle.2(l)");
+  ASSERT_GE(first, 0);
+  ASSERT_GE(second, 0);
+  ASSERT_GE(id(g.literal_names, "on(l)"), 0);
+  const auto on = static_cast<std::size_t>(id(g.literal_names, "on(l)"));
+  for (bool lit : {false, true}) {
+    StripsWorld w(g);
+    model::State s = w.state();
+    s.set(on, lit);
+    if (g.complement[on] >= 0) s.set(static_cast<std::size_t>(g.complement[on]), !lit);
+    w.set_state(s);
+    ASSERT_EQ(w.start(first), Status::Running) << "on(l) " << lit;
+    w.advance();
+    EXPECT_EQ(w.resume(first), Status::Success);
+    EXPECT_EQ(w.state().test(on), !lit) << "on(l) was " << lit;
+  }
+  // The later variant keeps its own precondition: in the state where the first applies, it fails.
+  StripsWorld w(g);
+  const bool first_applies = model::applicable(g, first, w.state());
+  EXPECT_EQ(w.start(second) == Status::Running, model::applicable(g, second, w.state()));
+  EXPECT_NE(first_applies, model::applicable(g, second, w.state()));
 }
 
 }  // namespace
