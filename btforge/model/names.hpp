@@ -2,7 +2,9 @@
 // Names in domain files, shared by the YAML and PDDL readers: what a name may look like and the
 // "did you mean" hint for a misspelt one.
 #include <cstddef>
+#include <functional>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace btforge::model {
@@ -19,5 +21,10 @@ std::string suggestion(const std::string& best);
 
 // Letters, digits, '_' and '-', starting with a letter or '_'.
 bool is_identifier(const std::string& s);
+
+// Names for the atom and the auxiliary action a goal beyond a conjunction compiles to
+// ("goal-reached", "reach-goal", numbered from 2 while `taken` says a predicate or action has
+// the name), so they never meet the domain's own.
+std::pair<std::string, std::string> fresh_goal_names(const std::function<bool(const std::string&)>& taken);
 
 }  // namespace btforge::model

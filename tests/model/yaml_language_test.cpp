@@ -6,6 +6,7 @@
 #include <string>
 
 #include "btforge/model/grounding.hpp"
+#include "btforge/model/state.hpp"
 #include "tests/model/test_util.hpp"
 
 namespace btforge::model {
@@ -50,6 +51,28 @@ TEST(YamlLanguage, NegatedPreconditionAndGoal) {
       std::find_if(g2.actions.begin(), g2.actions.end(), [](const GroundAction& a) { return a.name == "pick(a,b)"; });
   ASSERT_NE(pick, g2.actions.end());
   EXPECT_NE(std::find(pick->add.begin(), pick->add.end(), neg), pick->add.end());
+}
+
+// `goal: {or: [...]}`: alternatives, each a list of literals, compiled as a PDDL `or` goal is
+// (one auxiliary reach-goal action per alternative adds the one goal atom); the goal test holds
+// where some alternative does.
+TEST(YamlLanguage, DisjunctiveGoal) {
+  Domain d;
+  const Grounded g = ground_text(with_line(23, "goal: {or: [[on(a, b)], [holding(a), not on(b, a)]]}"), d);
+  ASSERT_EQ(d.goal.size(), 1u);
+  EXPECT_EQ(std::count_if(d.actions.begin(), d.actions.end(), [](const ActionTemplate& a) { return a.auxiliary; }), 2);
+  const auto lit = [&](const std::string& name) {
+    return static_cast<std::size_t>(std::find(g.literal_names.begin(), g.literal_names.end(), name) -
+                                    g.literal_names.begin());
+  };
+  ASSERT_LT(lit("on(a,b)"), g.literal_names.size());
+  State s = initial_state(g);
+  EXPECT_FALSE(goal_holds(g, s));
+  s.set(lit("on(a,b)"));
+  EXPECT_TRUE(goal_holds(g, s));
+  const LoadResult bad = load_domain_text(with_line(23, "goal: {or: hand_empty}"), "d.yaml");
+  EXPECT_FALSE(bad.domain);
+  EXPECT_TRUE(first_error_is(with_line(23, "goal: {or: hand_empty}"), 23, 8, "or", "alternatives"));
 }
 
 TEST(YamlLanguage, QuotedBangIsANegationAndATagIsNamed) {

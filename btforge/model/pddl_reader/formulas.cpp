@@ -11,6 +11,7 @@
 #include <utility>
 
 #include "btforge/model/pddl_reader/features.hpp"
+#include "btforge/model/names.hpp"
 #include "btforge/model/pddl_reader/reader.hpp"
 
 namespace btforge::model::pddl_reader {
@@ -696,11 +697,8 @@ void Reader::compile_goal() {
     }
   }
   // Fresh names: the goal atom and its action must not meet the domain's.
-  std::string pred = "goal-reached", act = "reach-goal";
-  for (int k = 2; predicate_ids_.count(pred) || action_names_.count(pred); ++k)
-    pred = "goal-reached-" + std::to_string(k);
-  for (int k = 2; predicate_ids_.count(act) || action_names_.count(act) || act == pred; ++k)
-    act = "reach-goal-" + std::to_string(k);
+  const auto [pred, act] = fresh_goal_names(
+      [&](const std::string& name) { return predicate_ids_.count(name) > 0 || action_names_.count(name) > 0; });
   const auto pid = static_cast<PredicateId>(domain_.predicates.size());
   domain_.predicates.push_back(Predicate{pred, {}, loc});
   predicate_ids_.emplace(pred, pid);

@@ -1,5 +1,6 @@
 // `init:` and `goal:` of a YAML domain (btforge/model/yaml_reader/reader.hpp): ground atoms over the
-// declared objects, type-checked; negation only in the goal, duplicates warned about.
+// declared objects, type-checked; negation only in the goal, duplicates warned about; a goal of
+// alternatives (`{or: [[...], [...]]}`) compiled to auxiliary actions.
 #include "btforge/model/yaml_reader/reader.hpp"
 
 #include <algorithm>
@@ -64,6 +65,55 @@ void Reader::parse_ground_list(const YAML::Node& key, const YAML::Node& value, c
     }
     out.push_back(std::move(atom));
   }
+}
+
+// `goal: {or: [[on(a, b)], [on(b, a), not clear(a)]]}`: some alternative, each a list of
+// literals, must hold. Compiled as the PDDL reader compiles an `or` goal
+// (btforge/model/pddl_reader/formulas.cpp, compile_goal): one auxiliary action per alternative,
+// its literals the precondition, adds a fresh 0-ary atom that becomes the goal.
+void Reader::parse_goal(const YAML::Node& key, const YAML::Node& value) {
+  if (!value.IsMap() || value.size() != 1 || !value.begin()->first.IsScalar() ||
+      value.begin()->first.Scalar() != "or") {
+    parse_ground_list(key, value, "goal", domain_.goal);
+    return;
+  }
+  const YAML::Node or_key = value.begin()->first, alternatives = value.begin()->second;
+  const SourceLoc loc = loc_of(or_key);
+  if (!alternatives.IsSequence() || alternatives.size() == 0) {
+    error(loc,
+          "'or' in goal takes a list of alternatives, each a list of literals, e.g. "
+          "{or: [[on(a, b)], [on(b, a)]]}");
+    return;
+  }
+  const auto [pred, act] = fresh_goal_names(
+      [&](const std::string& name) { return predicate_ids_.count(name) > 0 || action_names_.count(name) > 0; });
+  const auto pid = static_cast<PredicateId>(domain_.predicates.size());
+  std::vector<ActionTemplate> reach;
+  for (const YAML::Node& alternative : alternatives) {
+    std::vector<Atom> atoms;
+    parse_ground_list(or_key, alternative, "goal", atoms);
+    ActionTemplate a;
+    a.name = act;
+    a.loc = loc_of(alternative);
+    a.distinct_params = false;
+    a.auxiliary = true;
+    a.cost.constant = 0;
+    for (const Atom& atom : atoms) {
+      LiteralTemplate l{atom.predicate, {}, atom.loc, atom.negated};
+      for (ObjectId o : atom.args) l.args.push_back(Term{false, o});
+      a.pre.push_back(std::move(l));
+    }
+    a.add.push_back(LiteralTemplate{pid, {}, loc, false});
+    reach.push_back(std::move(a));
+  }
+  domain_.predicates.push_back(Predicate{pred, {}, loc});
+  predicate_ids_.emplace(pred, pid);
+  action_names_.insert(act);
+  for (ActionTemplate& a : reach) domain_.actions.push_back(std::move(a));
+  Atom atom;
+  atom.predicate = pid;
+  atom.loc = loc;
+  domain_.goal.push_back(std::move(atom));
 }
 
 }  // namespace btforge::model::yaml_reader

@@ -102,6 +102,7 @@ class Reader {
                      std::vector<TermConstraint>& constraints);
 
   // ----- init_goal.cpp ------------------------------------------------------------------------
+  void parse_goal(const YAML::Node& key, const YAML::Node& value);
   void parse_ground_list(const YAML::Node& key, const YAML::Node& value, const std::string& what,
                          std::vector<Atom>& out);
 

@@ -111,7 +111,7 @@ void Reader::parse() {
   if (auto s = section("actions")) collect_action_names(s->second);
   if (auto s = section("actions")) parse_actions(s->first, s->second);
   if (auto s = section("init")) parse_ground_list(s->first, s->second, "init", domain_.init);
-  if (auto s = section("goal")) parse_ground_list(s->first, s->second, "goal", domain_.goal);
+  if (auto s = section("goal")) parse_goal(s->first, s->second);
   if (auto s = section("disturbances")) parse_disturbances(s->first, s->second);
   if (auto s = section("cost")) parse_cost(s->first, s->second);
   if (auto s = section("physics")) domain_.physics = Section(s->second);
