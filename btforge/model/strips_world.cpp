@@ -5,6 +5,8 @@
 #include <string>
 #include <unordered_set>
 
+#include "btforge/model/axioms.hpp"
+
 namespace btforge::model {
 
 StripsWorld::StripsWorld(const Grounded& grounded, EffectTiming timing) : grounded_(grounded), effect_timing_(timing) {
@@ -23,6 +25,11 @@ void StripsWorld::set_timings(std::vector<ActionTiming> timings) {
     t.duration = std::max(t.effects, t.duration);
   }
   timings_ = std::move(timings);
+}
+
+void StripsWorld::set_state(const State& state) {
+  state_ = state;
+  evaluate_axioms(grounded_, state_);
 }
 
 void StripsWorld::reset() {

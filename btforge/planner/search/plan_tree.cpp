@@ -6,11 +6,20 @@
 
 #include "btforge/bt/tree_parse.hpp"
 
+#include "btforge/model/axioms.hpp"
+
 namespace btforge::planner {
 
 std::vector<std::vector<model::LiteralId>> regress_plan(const model::Grounded& g,
                                                         const std::vector<model::LiteralId>& goal,
                                                         const std::vector<model::ActionId>& plan) {
+  return regress_plan_with(g, goal, plan, [](std::size_t, const std::vector<model::LiteralId>& r) { return r; });
+}
+
+std::vector<std::vector<model::LiteralId>> regress_plan_with(const model::Grounded& g,
+                                                             const std::vector<model::LiteralId>& goal,
+                                                             const std::vector<model::ActionId>& plan,
+                                                             const RegressionExpand& expand) {
   std::vector<std::vector<model::LiteralId>> r(plan.size() + 1);
   std::vector<model::LiteralId> cur = goal;
   std::sort(cur.begin(), cur.end());
@@ -19,7 +28,7 @@ std::vector<std::vector<model::LiteralId>> regress_plan(const model::Grounded& g
   for (std::size_t i = plan.size(); i-- > 0;) {
     const auto& a = g.actions[static_cast<std::size_t>(plan[i])];
     std::vector<model::LiteralId> prev;
-    for (model::LiteralId l : cur)
+    for (model::LiteralId l : expand(i, cur))
       if (std::find(a.add.begin(), a.add.end(), l) == a.add.end()) prev.push_back(l);
     prev.insert(prev.end(), a.pre.begin(), a.pre.end());
     std::sort(prev.begin(), prev.end());
@@ -57,7 +66,10 @@ void append(std::vector<bt::Tree>& out, bt::Tree t, bt::NodeKind kind) {
 
 class Builder {
  public:
-  Builder(const std::vector<std::vector<model::LiteralId>>& r, const std::vector<model::ActionId>& plan)
+  // `retest`: literals tested again wherever an R_j needs them (derived ones, which a step can
+  // make false without deleting them).
+  Builder(const std::vector<std::vector<model::LiteralId>>& r, const std::vector<model::ActionId>& plan,
+          const std::vector<model::LiteralId>& retest)
       : r_(r), plan_(plan), run_end_(r.size()) {
     model::LiteralId top = -1;
     for (const auto& set : r)
@@ -74,6 +86,12 @@ class Builder {
         end_of[l] = run_end_[j][k];
       }
     }
+    std::vector<char> again(tested_.size(), 0);
+    for (model::LiteralId l : retest)
+      if (static_cast<std::size_t>(l) < again.size()) again[static_cast<std::size_t>(l)] = 1;
+    for (std::size_t j = 0; j < r.size(); ++j)
+      for (std::size_t k = 0; k < r[j].size(); ++k)
+        if (again[static_cast<std::size_t>(r[j][k])]) run_end_[j][k] = j;
   }
 
   // The children of a Sequence that behaves as Achieve(x, y): Success once R_y holds;
@@ -232,15 +250,20 @@ class Builder {
 }  // namespace
 
 bt::Tree tree_from_plan(const model::Grounded& g, const std::vector<model::LiteralId>& goal,
-                        const std::vector<model::ActionId>& plan) {
-  const auto r = regress_plan(g, goal, plan);
+                        const std::vector<model::ActionId>& plan, const model::State* init) {
+  const auto r = !model::has_derived(g) ? regress_plan(g, goal, plan)
+                 : init != nullptr      ? regress_plan_derived(g, *init, goal, plan)
+                                        : regress_plan_derived(g, model::initial_state(g), goal, plan);
   // A step whose R_j is empty always applies, so nothing before it is ever needed.
   std::size_t lo = 0;
   for (std::size_t j = 0; j < r.size(); ++j)
     if (r[j].empty()) lo = j;
   // An empty goal is an empty Sequence (Success); an empty plan checks the goal.
   if (r[lo].empty() && lo == plan.size()) return bt::Tree::make_control(bt::NodeKind::Sequence, {});
-  Builder builder(r, plan);
+  std::vector<model::LiteralId> retest = g.axiom_tables.derived;
+  for (model::LiteralId l : g.axiom_tables.negated)
+    if (l >= 0) retest.push_back(l);
+  Builder builder(r, plan, retest);
   std::vector<bt::Tree> kids;
   builder.achieve(lo, plan.size(), kMaxBudget, kids);
   bt::Tree tree = seq(std::move(kids));
