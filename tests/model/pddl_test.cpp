@@ -245,6 +245,38 @@ TEST(Pddl, ATypeWithTwoParentsInAChainAndEitherTypes) {
       << bad.diagnostics.front().str();
 }
 
+// Fast Downward does not check a predicate's argument types: `(at ?v - (either car bike))` read
+// with a parameter `?v - vehicle`, the parent of both, takes in every vehicle, so `go` grounds for
+// the plain vehicle too. A type under none of the either's members is still refused, where it is.
+TEST(Pddl, AnEitherArgumentUsedWithAParentOfItsMembersTakesThatParentIn) {
+  const std::string domain = R"((define (domain misc) (:requirements :strips :typing)
+    (:types vehicle place - object car bike - vehicle)
+    (:predicates (at ?v - (either car bike) ?p - place) (road ?a ?b - place))
+    (:action go :parameters (?v - vehicle ?a ?b - place)
+      :precondition (and (at ?v ?a) (road ?a ?b)) :effect (and (not (at ?v ?a)) (at ?v ?b)))))";
+  const std::string problem = R"((define (problem m) (:domain misc)
+    (:objects c1 - car v1 - vehicle shop home - place)
+    (:init (at c1 shop) (at v1 shop) (road shop home)) (:goal (and (at c1 home) (at v1 home)))))";
+  const Domain d = load_pair(domain, problem);
+  const Grounded g = ground_ok(d);
+  EXPECT_TRUE(has_action(g, "go(c1,shop,home)"));
+  EXPECT_TRUE(has_action(g, "go(v1,shop,home)"));
+  EXPECT_GE(literal(g, "at(v1,home)"), 0);
+}
+
+// `(:types a - b)` with b never declared: Fast Downward's translator takes b as a type below
+// object (set_supertypes in its pddl_parser), and so does btforge; an `a` is a `b`.
+TEST(Pddl, AnUndeclaredParentTypeIsATypeBelowObject) {
+  const std::string domain = R"((define (domain u) (:requirements :strips :typing) (:types a - b)
+    (:predicates (q ?x - b) (r ?x - object))
+    (:action go :parameters (?x - a) :precondition (and (q ?x) (r ?x)) :effect (not (q ?x)))))";
+  const std::string problem = R"((define (problem up) (:domain u) (:objects x - a)
+    (:init (q x) (r x)) (:goal (not (q x)))))";
+  const Domain d = load_pair(domain, problem);
+  const Grounded g = ground_ok(d);
+  EXPECT_TRUE(has_action(g, "go(x)"));
+}
+
 // IPC tidybot's problem declares an object `cart` of type `cart`, which Fast Downward accepts.
 TEST(Pddl, AnObjectMayBeNamedLikeItsType) {
   const std::string domain = R"((define (domain carts) (:requirements :strips :typing)
@@ -259,6 +291,24 @@ TEST(Pddl, AnObjectMayBeNamedLikeItsType) {
   const Domain d = load_pair(domain, problem);
   const Grounded g = ground_ok(d);
   EXPECT_TRUE(has_action(g, "grasp(robot,cart)"));
+}
+
+// As Fast Downward reads them: floortile's action `up` beside its predicate `up`, rubiks-cube's
+// action `f` (a genome control word). Their leaves are numbered from NAME.1, so a tree names the
+// condition and the action apart and the genome reads `f.1(a)` as a leaf; plans print `(f a)`.
+TEST(Pddl, AnActionMayBeNamedLikeAPredicateOrAGenomeControlWord) {
+  const std::string domain = R"((define (domain tiles) (:requirements :strips)
+    (:predicates (up ?a ?b) (at ?a) (turned ?a))
+    (:action up :parameters (?a ?b) :precondition (and (at ?a) (up ?a ?b)) :effect (and (at ?b) (not (at ?a))))
+    (:action f :parameters (?a) :precondition (at ?a) :effect (turned ?a))))";
+  const std::string problem = R"((define (problem p) (:domain tiles) (:objects x y)
+    (:init (at x) (up x y)) (:goal (and (at y) (turned y)))))";
+  const Domain d = load_pair(domain, problem);
+  const Grounded g = ground_ok(d);
+  EXPECT_GE(literal(g, "up(x,y)"), 0);
+  EXPECT_TRUE(has_action(g, "up.1(x,y)"));
+  EXPECT_TRUE(has_action(g, "f.1(y)"));
+  EXPECT_FALSE(has_action(g, "f(y)"));
 }
 
 }  // namespace
