@@ -123,6 +123,35 @@ TEST(CliPddl, ActionCostsArePlannedAndThePlanIsWrittenIpcStyle) {
   EXPECT_NE(plan.err.find("executes 2 actions from init, cost 3"), std::string::npos) << plan.err;
 }
 
+// PDDL keeps predicates and actions apart (floortile's `up`, spider's `collect-card`): the
+// action's tree leaves are numbered, NAME.1, so a genome tells them from the condition, and its
+// plan keeps the file's name, so a validator replays it on the original domain.
+TEST(CliPddl, AnActionNamedLikeAPredicatePlansUnderTheFilesName) {
+  const std::string dir = ::testing::TempDir();
+  const std::string domain = dir + "clash-domain.pddl", problem = dir + "clash-problem.pddl";
+  {
+    std::ofstream(domain) << R"((define (domain clash) (:requirements :strips)
+  (:predicates (at ?p) (link ?a ?b) (left ?p))
+  (:action left :parameters (?x ?y) :precondition (and (at ?x) (link ?x ?y))
+    :effect (and (not (at ?x)) (at ?y) (left ?x))))
+)";
+    std::ofstream(problem) << R"((define (problem p) (:domain clash) (:objects a b)
+  (:init (at a) (link a b)) (:goal (left a)))
+)";
+  }
+  const auto plan = run_cli("plan " + domain + " " + problem + " --format plan");
+  ASSERT_EQ(plan.exit_code, 0) << plan.err;
+  EXPECT_EQ(plan.out, "(left a b)\n; cost = 1 (unit cost)\n");
+  const auto tree = run_cli("plan " + domain + " " + problem + " --format genome");
+  ASSERT_EQ(tree.exit_code, 0) << tree.err;
+  EXPECT_NE(tree.out.find("left.1(a,b)"), std::string::npos) << tree.out;
+  const std::string genome = dir + "clash.genome";
+  std::ofstream(genome) << tree.out;
+  const auto ran = run_cli("run " + domain + " " + problem + " --tree " + genome + " --episodes 3");
+  EXPECT_EQ(ran.exit_code, 0) << ran.err;
+  EXPECT_NE(ran.out.find("100.0%"), std::string::npos) << ran.out;
+}
+
 // An ADL plan prints the user's actions only: no goal action, no hidden exists parameters.
 TEST(CliPddl, AdlPlanFormatShowsTheUsersActions) {
   const auto planned = run_cli("plan tests/model/adl/keys-domain.pddl tests/model/adl/keys-problem.pddl --format plan");
