@@ -656,11 +656,16 @@ void Reader::compile_instance(const PendingAction& p, ActionTemplate a, const st
   subst = fixed;
   subst.resize(var_types_.size(), Term{true, -1});
   const Formula pre = expand(*p.pre, true, true, subst);
-  const std::vector<Conjunct> disjuncts =
-      normal_form(pre, a.loc, "the precondition of action '" + a.name + "'", overflow);
+  const std::vector<Conjunct> disjuncts = normal_form(
+      pre, a.loc,
+      a.axiom ? "the condition of derived predicate '" + a.name + "'" : "the precondition of action '" + a.name + "'",
+      overflow);
   if (overflow && *overflow) return;
   if (disjuncts.empty()) {
-    if (!failed()) warning(a.loc, "action '" + a.name + "' can never apply: its precondition is unsatisfiable");
+    if (!failed())
+      warning(a.loc, a.axiom
+                         ? "a rule of derived predicate '" + a.name + "' never holds: its condition is unsatisfiable"
+                         : "action '" + a.name + "' can never apply: its precondition is unsatisfiable");
     return;
   }
   for (const Conjunct& c : disjuncts) {
