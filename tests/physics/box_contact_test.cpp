@@ -1,4 +1,5 @@
 // The custom box-box / box-table penalty contact (btforge/sim/physics/box_contact.hpp).
+#include <algorithm>
 #include <cmath>
 
 #include <gtest/gtest.h>
@@ -115,6 +116,42 @@ TEST(BoxContact, DampingResistsApproachOnly) {
   EXPECT_GT(approaching, still);
   EXPECT_LT(leaving, still);
   EXPECT_GE(leaving, 0.0);  // never pulls
+}
+
+TEST(BoxContact, ASquareTiltedAcrossALongBricksEdgeFeelsNoJumpWhereTheFacesOverlapsCross) {
+  // A square brick resting tilted across a long brick's edge (mixed16, bench seed 43, episode
+  // 24, t = 9.2 s, a state CPodes tried): the long's top and the square's bottom overlap by 5.7
+  // mm each, because the long's edge runs on below the square's bottom plane beyond the
+  // square's footprint. Turning the square a few hundredths of a degree swaps which overlap is
+  // the least; with that face alone as the reference the force jumped from 22.6 N to 0.02 N
+  // there, and the stepper crawled (121,287 realizations in a tick).
+  BoxContactParams p = params();
+  const Vec3 long_half(0.0318, 0.0159, 0.0096), square_half(0.0159, 0.0159, 0.0096);
+  const Transform long_brick(
+      Rotation(Mat33(0.999999935074, -0.000360081421036, -1.38929465894e-05, 0.000360080741901, 0.999999933978,
+                     -4.88550716423e-05, 1.39105374757e-05, 4.88500658879e-05, 0.99999999871),
+               true),
+      Vec3(-0.100011285563, -0.100029531951, 0.0095982191706));
+  const Rotation square_tilt(Mat33(0.983423432281, -0.0200202078557, -0.180215271599, -0.0202395576323, 0.975555106579,
+                                   -0.218820918411, 0.180190768761, 0.218841096015, 0.958978551141),
+                             true);
+  const Vec3 square_centre(-0.112224586403, -0.10671410883, 0.0290123984056);
+  for (int axis = 0; axis < 3; ++axis) {
+    double largest = 0.0, largest_step = 0.0;
+    Vec3 before(NaN);
+    for (int i = -40; i <= 40; ++i) {
+      const Transform square(Rotation(i * 0.0025 * Pi / 180, CoordinateAxis(axis)) * square_tilt, square_centre);
+      const auto f = sim::physics::box_box_force(long_brick, kAtRest, long_half, square, kAtRest, square_half, p);
+      ASSERT_GT(f.points, 0);
+      const Vec3 on_square = f.on_b[1];
+      EXPECT_NEAR((f.on_a[1] + on_square).norm(), 0.0, 1e-9);
+      largest = std::max(largest, on_square.norm());
+      if (i > -40) largest_step = std::max(largest_step, (on_square - before).norm());
+      before = on_square;
+    }
+    // Turning 0.0025 degrees changes the force by well under a percent of itself.
+    EXPECT_LT(largest_step, 0.01 * largest) << "about axis " << axis;
+  }
 }
 
 }  // namespace

@@ -65,5 +65,30 @@ TEST(DropRest, Mixed16ABrickTippingOverATowerEdgeIsNotThrown) {
   expect_drops_rest_near({"domains/mixed16.yaml", 7, 1, 0.2});
 }
 
+// A `square` brick dropped onto a `long` one came to rest tilted across its edge, where the two
+// boxes' top and bottom overlaps tie; the contact took either face alone, its force jumped a
+// thousandfold between them, and the crawl guard ended the episode at t = 9.29 s after 121,287
+// realizations in one tick (bench seed 43, episode 24, drop 0.2, knock 0.3). The work is
+// counted, so the bound is the same on every machine.
+TEST(DropRest, Mixed16ASquareTiltedAcrossALongBricksEdgeDoesNotCrawl) {
+  PhysicsDomain d("domains/mixed16.yaml");
+  const planner::Result plan = planner::plan(planner::Problem::from_grounded(d.grounded), planner::Limits{});
+  ASSERT_EQ(plan.status, planner::Status::Solved) << plan.reason;
+  auto world = d.world();
+  model::Disturbances disturbances = d.domain.disturbances;
+  disturbances.drop_probability = 0.2;
+  disturbances.knock_probability = 0.3;
+  world->set_disturbances(disturbances);
+  sim::EpisodeOptions options;
+  options.seed = sim::episode_seed(43, 24);
+  options.max_ticks = 3000;
+  options.until = sim::Until::Goal;
+  const auto r = sim::run_episode(plan.tree, *world, options, d.domain.cost);
+  EXPECT_EQ(r.outcome, sim::Outcome::Success) << r.reason;
+  EXPECT_GT(world->stats().drops, 0u);
+  // The slowest healthy tick seen in any scene took 39,123 realizations.
+  EXPECT_LT(world->stats().slowest_tick_realizations, 40000u);
+}
+
 }  // namespace
 }  // namespace btforge::testing

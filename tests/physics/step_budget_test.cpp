@@ -44,16 +44,17 @@ TEST_F(StepBudgetTest, TheShippedSceneStaysWellInsideTheBudget) {
 // A crawl ends at the per-tick work limit, naming the cause and the key, after no more work
 // than the limit allows (plus the check interval's steps). The shipped contact no longer
 // crawls at any stiffness tried (1e6-1e8, critically damped or not, the shipped scenes settle
-// or fail a skill first), so the limit is set below what the forced crawl needs.
+// or fail a skill first), so the limit is set below what the forced crawl needs (at 20,000, with
+// the contact's faces blended, this one blew up first: a brick at 6.24 m/s at t = 5.8 s).
 TEST_F(StepBudgetTest, ACrawlEndsAtTheTickWorkLimitNamingTheCauseAndTheKey) {
   sim::physics::SceneConfig stiff = tower->config;
   stiff.contact.stiffness = 1.0e8;
   stiff.contact.damping_ratio = 0.3;  // underdamped, as the scenes were: the crawl this test needs
-  stiff.integrator.max_tick_realizations = 20000;
+  stiff.integrator.max_tick_realizations = 10000;
   auto world = tower->world(&stiff);
   const auto r = run_tower(*world, *tower);
   EXPECT_EQ(r.outcome, sim::Outcome::Error) << r.reason;
-  EXPECT_NE(r.reason.find("crawls: this 0.1 s tick took more than 20000 state realizations "
+  EXPECT_NE(r.reason.find("crawls: this 0.1 s tick took more than 10000 state realizations "
                           "(physics.integrator.max_tick_realizations)"),
             std::string::npos)
       << r.reason;

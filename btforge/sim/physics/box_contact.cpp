@@ -115,9 +115,9 @@ PairForce box_box_force(const Transform& X_GA, const SpatialVec& V_GA, const Vec
 
   const SimTK::Rotation& RA = X_GA.R();
   const SimTK::Rotation& RB = X_GB.R();
-  // Separating-axis test over the six face normals; the axis of least overlap of each box.
-  double overlap_a = SimTK::Infinity, overlap_b = SimTK::Infinity;
-  int axis_a = 0, axis_b = 0;
+  // Separating-axis overlaps along the six face normals, A's three and then B's.
+  double overlap[6];
+  double least = SimTK::Infinity;
   for (int k = 0; k < 6; ++k) {
     const Vec3 n = k < 3 ? Vec3(RA.col(k)) : Vec3(RB.col(k - 3));
     double rA = 0.0, rB = 0.0;
@@ -125,28 +125,30 @@ PairForce box_box_force(const Transform& X_GA, const SpatialVec& V_GA, const Vec
       rA += ha[i] * std::abs(SimTK::dot(Vec3(RA.col(i)), n));
       rB += hb[i] * std::abs(SimTK::dot(Vec3(RB.col(i)), n));
     }
-    const double overlap = rA + rB - std::abs(SimTK::dot(d, n));
-    if (overlap <= 0.0) return out;  // separated along this axis
-    if (k < 3 && overlap < overlap_a) {
-      overlap_a = overlap;
-      axis_a = k;
-    } else if (k >= 3 && overlap < overlap_b) {
-      overlap_b = overlap;
-      axis_b = k - 3;
-    }
+    overlap[k] = rA + rB - std::abs(SimTK::dot(d, n));
+    if (overlap[k] <= 0.0) return out;  // separated along this axis
+    least = std::min(least, overlap[k]);
   }
-  // B's face normal must beat A's clearly to be the reference: parallel faces (a stack) tie,
-  // and flipping between them would move the sample points discontinuously (chatter).
-  const bool ref_is_a = overlap_a <= overlap_b + 1e-7;
-  const double overlap = std::min(overlap_a, overlap_b);
-  // When the two contact faces are parallel (a stack), sample both faces against each other at
-  // half weight, so the force does not depend on which box is the reference.
-  const bool parallel = std::abs(SimTK::dot(Vec3(RA.col(axis_a)), Vec3(RB.col(axis_b)))) > 0.999;
-  const double weight = parallel ? 0.5 : 1.0;
-  if (ref_is_a || parallel)
-    out.points += sample_face(X_GA, V_GA, ha, axis_a, X_GB, V_GB, hb, overlap, weight, p, out.on_a, out.on_b);
-  if (!ref_is_a || parallel)
-    out.points += sample_face(X_GB, V_GB, hb, axis_b, X_GA, V_GA, ha, overlap, weight, p, out.on_b, out.on_a);
+  // Each face whose overlap is within face_band of the least is a reference, weighted by how
+  // near the least it is, so the force is continuous where two overlaps cross. Taking the one
+  // face of least overlap made the force jump there: a square brick resting tilted across a long
+  // one's edge has both boxes' top and bottom overlaps tied at millimetres (the long's edge runs
+  // on below the square's bottom plane beyond its footprint), and the two faces' forces differed
+  // a thousandfold, so the stepper crawled. Parallel faces (a stack) tie exactly and share the
+  // force half and half, as they did.
+  double weight[6], total = 0.0;
+  for (int k = 0; k < 6; ++k) {
+    weight[k] = std::max(0.0, 1.0 - (overlap[k] - least) / p.face_band);
+    total += weight[k];
+  }
+  for (int k = 0; k < 6; ++k) {
+    if (weight[k] <= 0.0) continue;
+    const double w = weight[k] / total;
+    if (k < 3)
+      out.points += sample_face(X_GA, V_GA, ha, k, X_GB, V_GB, hb, overlap[k], w, p, out.on_a, out.on_b);
+    else
+      out.points += sample_face(X_GB, V_GB, hb, k - 3, X_GA, V_GA, ha, overlap[k], w, p, out.on_b, out.on_a);
+  }
   return out;
 }
 

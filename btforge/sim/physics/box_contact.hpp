@@ -2,8 +2,8 @@
 // Box-box and box-table penalty contact with friction, as a Simbody Force::Custom. Simbody 3.7
 // has no Brick-Brick contact tracker (such pairs are skipped silently), so this is our own; the
 // scheme is the one measured to work in docs/ARCHITECTURE.md, "Simbody facts": the contact normal is the face normal
-// of least separating-axis overlap; a 3x3 grid on the other box's facing face is tested against
-// that face's plane (corner-only sampling lets a box at a small relative yaw fall through), each
+// of least separating-axis overlap (blended with the faces of nearly as little); a 3x3 grid on the other box's facing
+// face is tested against that face's plane (corner-only sampling lets a box at a small relative yaw fall through), each
 // point fading out over edge_margin past the face's edge so that the force is continuous; depth
 // is clamped to the overlap; fn = k d + b min(1, d/d0) ddot, clamped at >= 0; regularised
 // Coulomb friction -mu fn vt / sqrt(vt^2 + vtr^2).
@@ -22,6 +22,7 @@ struct BoxContactParams {
   double friction = 0.5;
   double transition_velocity = 0.01;  // m/s
   double edge_margin = 2.0e-4;        // m: a sample point's force fades out this far past a face edge
+  double face_band = 1.0e-4;          // m: faces whose overlap is within this of the least share the force
 };
 
 // Forces on the body origins (which are the box centres) of two touching boxes, expressed in
