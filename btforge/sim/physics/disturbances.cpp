@@ -92,7 +92,14 @@ void PhysicsWorld::Impl::note_drop_rests() {
     const Vec3 p = brick_transform(i).p();
     const Vec3 d = p - dropped[i]->released;
     const Vec3 l = p - dropped[i]->landed.value_or(dropped[i]->released);
-    stats.farthest_drop_rest = std::max(stats.farthest_drop_rest, std::hypot(d[0], d[1]));
+    const DroppedBrick& drop = *dropped[i];
+    if (std::hypot(d[0], d[1]) > stats.farthest_drop_rest) {
+      const Vec3 flight = drop.landed.value_or(p) - drop.released;
+      stats.farthest_drop_rest = std::hypot(d[0], d[1]);
+      stats.farthest_drop_flight = std::hypot(flight[0], flight[1]);
+      stats.farthest_drop_speed = std::hypot(drop.velocity[0], drop.velocity[1]);
+      stats.farthest_drop_height = drop.released[2] - scene.table_z();
+    }
     stats.farthest_landing_rest = std::max(stats.farthest_landing_rest, std::hypot(l[0], l[1]));
     dropped[i].reset();
   }

@@ -31,6 +31,12 @@ struct PhysicsStats {
   // And from where it first struck something (the table, a brick): the travel after the landing,
   // without the flight the carry's speed gave it (m).
   double farthest_landing_rest = 0.0;
+  // Of the drop that came to rest farthest from its release: how far it flew before it struck
+  // something (m, horizontally), its horizontal speed when let go (m/s, the carry's) and its
+  // centre's height above the table then (m). Where a far drop's travel comes from.
+  double farthest_drop_flight = 0.0;
+  double farthest_drop_speed = 0.0;
+  double farthest_drop_height = 0.0;
   // The most state realizations the integration of one simulated second took: what the crawl
   // guard (physics.integrator.max_second_realizations) compares with its limit.
   std::uint64_t slowest_second_realizations = 0;
