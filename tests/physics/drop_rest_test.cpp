@@ -45,6 +45,33 @@ void expect_drops_rest_near(const DropCase& c) {
   EXPECT_GT(drops, 0u) << c.domain;
 }
 
+// One episode of the bench's reliability run (`bench_physics reliability --drop 0.2 --knock 0.3
+// --seed S --until goal`, episode E) of the planner's tree in mixed16: its outcome and the world's
+// stats after it.
+struct BenchEpisode {
+  sim::EpisodeResult result;
+  sim::physics::PhysicsStats stats;
+};
+
+BenchEpisode mixed16_bench_episode(std::uint64_t run_seed, std::uint64_t episode) {
+  PhysicsDomain d("domains/mixed16.yaml");
+  const planner::Result plan = planner::plan(planner::Problem::from_grounded(d.grounded), planner::Limits{});
+  EXPECT_EQ(plan.status, planner::Status::Solved) << plan.reason;
+  auto world = d.world();
+  model::Disturbances disturbances = d.domain.disturbances;
+  disturbances.drop_probability = 0.2;
+  disturbances.knock_probability = 0.3;
+  world->set_disturbances(disturbances);
+  sim::EpisodeOptions options;
+  options.seed = sim::episode_seed(run_seed, episode);
+  options.max_ticks = 3000;
+  options.until = sim::Until::Goal;
+  BenchEpisode out;
+  out.result = sim::run_episode(plan.tree, *world, options, d.domain.cost);
+  out.stats = world->stats();
+  return out;
+}
+
 // The episode that threw a brick 0.64 m, and a few more of the scene.
 TEST(DropRest, Split5DroppedBricksRestNearWhereTheyFell) { expect_drops_rest_near({"domains/split5.yaml", 7, 2, 0.2}); }
 
@@ -71,23 +98,21 @@ TEST(DropRest, Mixed16ABrickTippingOverATowerEdgeIsNotThrown) {
 // realizations in one tick (bench seed 43, episode 24, drop 0.2, knock 0.3). The work is
 // counted, so the bound is the same on every machine.
 TEST(DropRest, Mixed16ASquareTiltedAcrossALongBricksEdgeDoesNotCrawl) {
-  PhysicsDomain d("domains/mixed16.yaml");
-  const planner::Result plan = planner::plan(planner::Problem::from_grounded(d.grounded), planner::Limits{});
-  ASSERT_EQ(plan.status, planner::Status::Solved) << plan.reason;
-  auto world = d.world();
-  model::Disturbances disturbances = d.domain.disturbances;
-  disturbances.drop_probability = 0.2;
-  disturbances.knock_probability = 0.3;
-  world->set_disturbances(disturbances);
-  sim::EpisodeOptions options;
-  options.seed = sim::episode_seed(43, 24);
-  options.max_ticks = 3000;
-  options.until = sim::Until::Goal;
-  const auto r = sim::run_episode(plan.tree, *world, options, d.domain.cost);
-  EXPECT_EQ(r.outcome, sim::Outcome::Success) << r.reason;
-  EXPECT_GT(world->stats().drops, 0u);
+  const BenchEpisode e = mixed16_bench_episode(43, 24);
+  EXPECT_EQ(e.result.outcome, sim::Outcome::Success) << e.result.reason;
+  EXPECT_GT(e.stats.drops, 0u);
   // The slowest healthy tick seen in any scene took 39,123 realizations.
-  EXPECT_LT(world->stats().slowest_tick_realizations, 40000u);
+  EXPECT_LT(e.stats.slowest_tick_realizations, 40000u);
+}
+
+// A 1.5 g `small` brick dropped onto a tower struck its corner spinning at 39 rad/s and leapt
+// off at 0.7 m/s with more energy than it had, 0.18 m from where it landed (bench seed 101,
+// episode 21): the energy check's slack was a millimetre's fall of every awake brick, the
+// woken tower's 30 g included, and hid the light brick's gain.
+TEST(DropRest, Mixed16ALightBricksGainIsNotHiddenByTheHeavyBricksAwake) {
+  const BenchEpisode e = mixed16_bench_episode(101, 21);
+  EXPECT_EQ(e.result.outcome, sim::Outcome::Success) << e.result.reason;
+  EXPECT_LT(e.stats.farthest_landing_rest, 0.15);
 }
 
 }  // namespace
