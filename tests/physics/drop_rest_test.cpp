@@ -107,8 +107,8 @@ TEST(DropRest, Mixed16ASquareTiltedAcrossALongBricksEdgeDoesNotCrawl) {
 
 // A 1.5 g `small` brick dropped onto a tower struck its corner spinning at 39 rad/s and leapt
 // off at 0.7 m/s with more energy than it had, 0.18 m from where it landed (bench seed 101,
-// episode 21): the energy check's slack was a millimetre's fall of every awake brick, the
-// woken tower's 30 g included, and hid the light brick's gain.
+// episode 21): the energy check's slack was a millimetre's fall of every awake brick, and the
+// heavier ones' share hid the light brick's gain.
 TEST(DropRest, Mixed16ALightBricksGainIsNotHiddenByTheHeavyBricksAwake) {
   const BenchEpisode e = mixed16_bench_episode(101, 21);
   EXPECT_EQ(e.result.outcome, sim::Outcome::Success) << e.result.reason;

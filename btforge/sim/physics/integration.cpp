@@ -128,9 +128,9 @@ double PhysicsWorld::Impl::free_brick_energy(const State& st) const {
 
 // What an interval may seem to gain: the energy the penalty springs held at its start and give
 // back, a millimetre's fall of the lightest free brick, so resting and landing bricks never
-// count. It was a millimetre's fall of every free brick: with a tower's three heavy bricks
-// awake, a 1.5 g brick that struck a tower's corner spinning leapt from 0.4 to 0.7 m/s, a gain
-// of 0.17 J/kg (mixed16, bench seed 101, episode 21), and the whole tower's slack hid it.
+// count. It was a millimetre's fall of every free brick: a 1.5 g brick that struck a tower's
+// corner spinning leapt from 0.4 to 0.7 m/s, a gain of 0.17 J/kg (mixed16, bench seed 101,
+// episode 21), and the heavier awake bricks' share of the slack hid it.
 double PhysicsWorld::Impl::energy_slack() const {
   double m = 0.0;
   for (std::size_t i = 0; i < scene.brick_count(); ++i)
