@@ -45,6 +45,33 @@ void expect_drops_rest_near(const DropCase& c) {
   EXPECT_GT(drops, 0u) << c.domain;
 }
 
+// One episode of the bench's reliability run (`bench_physics reliability --drop 0.2 --knock 0.3
+// --seed S --until goal`, episode E) of the planner's tree in mixed16: its outcome and the world's
+// stats after it.
+struct BenchEpisode {
+  sim::EpisodeResult result;
+  sim::physics::PhysicsStats stats;
+};
+
+BenchEpisode mixed16_bench_episode(std::uint64_t run_seed, std::uint64_t episode) {
+  PhysicsDomain d("domains/mixed16.yaml");
+  const planner::Result plan = planner::plan(planner::Problem::from_grounded(d.grounded), planner::Limits{});
+  EXPECT_EQ(plan.status, planner::Status::Solved) << plan.reason;
+  auto world = d.world();
+  model::Disturbances disturbances = d.domain.disturbances;
+  disturbances.drop_probability = 0.2;
+  disturbances.knock_probability = 0.3;
+  world->set_disturbances(disturbances);
+  sim::EpisodeOptions options;
+  options.seed = sim::episode_seed(run_seed, episode);
+  options.max_ticks = 3000;
+  options.until = sim::Until::Goal;
+  BenchEpisode out;
+  out.result = sim::run_episode(plan.tree, *world, options, d.domain.cost);
+  out.stats = world->stats();
+  return out;
+}
+
 // The episode that threw a brick 0.64 m, and a few more of the scene.
 TEST(DropRest, Split5DroppedBricksRestNearWhereTheyFell) { expect_drops_rest_near({"domains/split5.yaml", 7, 2, 0.2}); }
 
@@ -63,6 +90,29 @@ TEST(DropRest, Towers2x3WithEveryCarryDroppedRestsNear) {
 // (bench seed 7, episode 0): an interval that gains energy is redone, its gain taken out.
 TEST(DropRest, Mixed16ABrickTippingOverATowerEdgeIsNotThrown) {
   expect_drops_rest_near({"domains/mixed16.yaml", 7, 1, 0.2});
+}
+
+// A `square` brick dropped onto a `long` one came to rest tilted across its edge, where the two
+// boxes' top and bottom overlaps tie; the contact took either face alone, its force jumped a
+// thousandfold between them, and the crawl guard ended the episode at t = 9.29 s after 121,287
+// realizations in one tick (bench seed 43, episode 24, drop 0.2, knock 0.3). The work is
+// counted, so the bound is the same on every machine.
+TEST(DropRest, Mixed16ASquareTiltedAcrossALongBricksEdgeDoesNotCrawl) {
+  const BenchEpisode e = mixed16_bench_episode(43, 24);
+  EXPECT_EQ(e.result.outcome, sim::Outcome::Success) << e.result.reason;
+  EXPECT_GT(e.stats.drops, 0u);
+  // The slowest healthy tick seen in any scene took 39,123 realizations.
+  EXPECT_LT(e.stats.slowest_tick_realizations, 40000u);
+}
+
+// A 1.5 g `small` brick dropped onto a tower struck its corner spinning at 39 rad/s and leapt
+// off at 0.7 m/s with more energy than it had, 0.18 m from where it landed (bench seed 101,
+// episode 21): the energy check's slack was a millimetre's fall of every awake brick, and the
+// heavier ones' share hid the light brick's gain.
+TEST(DropRest, Mixed16ALightBricksGainIsNotHiddenByTheHeavyBricksAwake) {
+  const BenchEpisode e = mixed16_bench_episode(101, 21);
+  EXPECT_EQ(e.result.outcome, sim::Outcome::Success) << e.result.reason;
+  EXPECT_LT(e.stats.farthest_landing_rest, 0.15);
 }
 
 }  // namespace
