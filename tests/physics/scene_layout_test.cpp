@@ -5,6 +5,7 @@
 
 #include <regex>
 
+#include "btforge/sim/physics/start_layout.hpp"
 #include "tests/physics/physics_fixture.hpp"
 
 namespace btforge::testing {
@@ -197,6 +198,30 @@ TEST(SceneLayout, ABrickMayStartPressedOnTheOneBelowAndPickingPullsItsStudsApart
   EXPECT_TRUE(world.evaluate(leaf("holding(green)")));
 }
 
+// Side by side, touching along a side, or turned clear of each other: no overlap.
+TEST(SceneLayout, BricksThatOnlyTouchOrClearWhenTurnedAreApart) {
+  const std::string tower3 = slurp(source_path("domains/tower3.yaml"));
+  for (const char* green : {"green: {start: [0.0818, -0.0866, 0]}", "green: {start: [0.0818, -0.0548, 0]}",
+                            "green: {start: [0.05, -0.0416, 45]}"}) {
+    const auto r = parse_text(replace(tower3, "green: {start: [0.10, 0.0, 0]}", green));
+    EXPECT_TRUE(r.config) << green << "\n" << joined(errors(r));
+  }
+}
+
+TEST(SceneLayout, FootprintOverlapIsExactForTurnedRectangles) {
+  using sim::physics::Footprint;
+  using sim::physics::footprint_overlap;
+  const double quarter = 3.14159265358979323846 / 4;
+  EXPECT_NEAR(footprint_overlap(Footprint{0, 0, 0.01, 0.01, 0}, Footprint{0.015, 0.018, 0.01, 0.01, 0}), 0.002, 1e-12);
+  EXPECT_LT(footprint_overlap(Footprint{0, 0, 0.01, 0.01, 0}, Footprint{0.021, 0, 0.01, 0.01, 0}), 0.0);
+  // A 4 x 1 plank turned a quarter of a turn over a square beside it.
+  EXPECT_GT(footprint_overlap(Footprint{0, 0, 0.02, 0.005, 2 * quarter}, Footprint{0, 0.022, 0.005, 0.005, 0}), 0.0);
+  EXPECT_LT(footprint_overlap(Footprint{0, 0, 0.02, 0.005, 0}, Footprint{0, 0.022, 0.005, 0.005, 0}), 0.0);
+  // Diamonds (turned squares) whose corners point at each other.
+  EXPECT_LT(footprint_overlap(Footprint{0, 0, 0.01, 0.01, quarter}, Footprint{0.0285, 0, 0.01, 0.01, quarter}), 0.0);
+  EXPECT_GT(footprint_overlap(Footprint{0, 0, 0.01, 0.01, quarter}, Footprint{0.028, 0, 0.01, 0.01, quarter}), 0.0);
+}
+
 struct BadLayout {
   const char* name;
   std::string text;
@@ -244,7 +269,35 @@ INSTANTIATE_TEST_SUITE_P(
                   replace(slurp(source_path("domains/tower3.yaml")), "green: {start: [0.10, 0.0, 0]}",
                           "green: {start: [0.06, -0.07, 0]}"),
                   R"(^t\.yaml:\d+:5: error: bricks 'red' and 'green' overlap at the start \(centres 19\.4 mm )"
-                  R"(apart, footprints need 31\.8 mm\))"},
+                  R"(apart, footprints overlap by 15\.2 mm\))"},
+        // Squares overlapping at a corner: their centres are farther apart than the inscribed
+        // circles reach, so only an exact footprint test sees it.
+        BadLayout{"OverlappingAtACorner",
+                  replace(slurp(source_path("domains/tower3.yaml")), "green: {start: [0.10, 0.0, 0]}",
+                          "green: {start: [0.075, -0.06, 0]}"),
+                  R"(^t\.yaml:\d+:5: error: bricks 'red' and 'green' overlap at the start \(centres 36\.5 mm )"
+                  R"(apart, footprints overlap by 5\.2 mm\))"},
+        // Turned 45 degrees, 33 mm apart: the corners reach 22.5 mm each.
+        BadLayout{"OverlappingWhenTurned",
+                  replace(replace(slurp(source_path("domains/tower3.yaml")), "green: {start: [0.10, 0.0, 0]}",
+                                  "green: {start: [0.05, -0.0536, 45]}"),
+                          "red:   {start: [0.05, -0.0866, 0]}", "red:   {start: [0.05, -0.0866, 45]}"),
+                  R"(^t\.yaml:\d+:5: error: bricks 'red' and 'green' overlap at the start \(centres 33\.0 mm )"
+                  R"(apart, footprints overlap by 8\.5 mm\))"},
+        BadLayout{"OverlappingHomesAtACorner",
+                  replace(reverse4(), "home: [-0.02, -0.08, 0]", "home: [-0.035, -0.055, 0]"),
+                  R"(^t\.yaml:47:\d+: error: the table poses of bricks 'red' and 'green' overlap \(35\.4 mm apart, )"
+                  R"(footprints overlap by 6\.8 mm\))"},
+        BadLayout{
+            "SpotsAtOnePose",
+            replace(reverse4(), "spot_b: {kind: spot, at: [0.06, 0.0, 0]", "spot_b: {kind: spot, at: [-0.06, 0.0, 0]"),
+            R"(^t\.yaml:53:5: error: spots 'spot_a' and 'spot_b' coincide \(centres 0\.0 mm apart, )"
+            R"(tolerance 5\.0 mm\): a brick on one is on both)"},
+        BadLayout{
+            "OverlappingSpots",
+            replace(reverse4(), "spot_b: {kind: spot, at: [0.06, 0.0, 0]", "spot_b: {kind: spot, at: [-0.04, 0.0, 0]"),
+            R"(^t\.yaml:53:5: error: spots 'spot_a' and 'spot_b' overlap \(centres 20\.0 mm apart\): bricks )"
+            R"('red' on both would overlap by 11\.8 mm)"},
         BadLayout{"OverlappingHomes", replace(reverse4(), "home: [0.02, -0.08, 0]", "home: [-0.01, -0.08, 0]"),
                   R"(^t\.yaml:48:\d+: error: the table poses of bricks 'green' and 'blue' overlap \(10\.0 mm apart)"},
         BadLayout{"HalfOnASpot",

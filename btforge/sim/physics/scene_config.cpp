@@ -253,6 +253,8 @@ SceneConfigResult parse_scene_config(const model::Domain& domain) {
             r.error(key, "spot '" + name + "' needs at: [x, y, yaw_deg]");
             return;
           }
+          for (std::size_t k = 0; k < c.places.size() && p.kind == PlaceKind::Spot; ++k)
+            if (c.places[k].kind == PlaceKind::Spot) check_spots_apart(r, c, c.places[k], p, key);
           c.places.push_back(p);
         });
   }

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <functional>
+#include <limits>
 #include <map>
 
 namespace btforge::sim::physics {
@@ -60,6 +61,24 @@ double SceneConfig::tallest_start_stack() const {
   return top;
 }
 
+double footprint_overlap(const Footprint& a, const Footprint& b) {
+  const double ca = std::cos(a.yaw), sa = std::sin(a.yaw), cb = std::cos(b.yaw), sb = std::sin(b.yaw);
+  const double axes[4][2] = {{ca, sa}, {-sa, ca}, {cb, sb}, {-sb, cb}};
+  const double dx = b.x - a.x, dy = b.y - a.y;
+  double depth = std::numeric_limits<double>::infinity();
+  for (const auto& n : axes) {
+    const double ra = a.half_x * std::abs(ca * n[0] + sa * n[1]) + a.half_y * std::abs(-sa * n[0] + ca * n[1]);
+    const double rb = b.half_x * std::abs(cb * n[0] + sb * n[1]) + b.half_y * std::abs(-sb * n[0] + cb * n[1]);
+    depth = std::min(depth, ra + rb - std::abs(dx * n[0] + dy * n[1]));
+  }
+  return depth;
+}
+
+Footprint footprint_of(const SceneConfig& c, int brick, double x, double y, double yaw) {
+  const auto& size = c.bricks[static_cast<std::size_t>(brick)].size;
+  return Footprint{x, y, 0.5 * size[0], 0.5 * size[1], yaw};
+}
+
 namespace {
 
 std::string number_text(double v) {
@@ -86,6 +105,28 @@ std::string where(const model::SourceLoc& l) {
 }
 
 }  // namespace
+
+void check_spots_apart(SectionReader& r, const SceneConfig& c, const PlaceConfig& earlier, const PlaceConfig& later,
+                       const YAML::Node& key) {
+  const double apart = std::hypot(earlier.x - later.x, earlier.y - later.y);
+  const double tolerance = std::max(earlier.tolerance > 0.0 ? earlier.tolerance : c.tolerances.xy,
+                                    later.tolerance > 0.0 ? later.tolerance : c.tolerances.xy);
+  const std::string both = "spots '" + earlier.name + "' and '" + later.name + "' ";
+  if (apart <= tolerance) {
+    r.error(key, both + "coincide (centres " + mm(apart) + " apart, tolerance " + mm(tolerance) +
+                     "): a brick on one is on both");
+    return;
+  }
+  if (c.bricks.empty()) return;
+  int smallest = 0;
+  for (int i = 1; i < static_cast<int>(c.bricks.size()); ++i)
+    if (c.footprint_radius(i) < c.footprint_radius(smallest)) smallest = i;
+  const double depth = footprint_overlap(footprint_of(c, smallest, earlier.x, earlier.y, earlier.yaw),
+                                         footprint_of(c, smallest, later.x, later.y, later.yaw));
+  if (depth > 1e-9)
+    r.error(key, both + "overlap (centres " + mm(apart) + " apart): bricks '" +
+                     c.bricks[static_cast<std::size_t>(smallest)].name + "' on both would overlap by " + mm(depth));
+}
 
 void resolve_start_layout(SectionReader& r, SceneConfig& c, const std::set<model::ObjectId>& declared,
                           const std::vector<std::optional<StartOn>>& on, const std::vector<YAML::Node>& keys,
@@ -169,10 +210,12 @@ void resolve_start_layout(SectionReader& r, SceneConfig& c, const std::set<model
   for (std::size_t j = 0; j < n; ++j) {
     bool overlapping = false;            // one error per brick: a stack written as coordinates is one mistake per brick
     for (std::size_t i = j; i-- > 0;) {  // the nearest brick before it first: the one it was meant to stand on
-      const double reach = c.footprint_radius(static_cast<int>(i)) + c.footprint_radius(static_cast<int>(j));
+      const int bi = static_cast<int>(i), bj = static_cast<int>(j);
       const double apart = std::hypot(layout[i].x - layout[j].x, layout[i].y - layout[j].y);
+      const double depth = footprint_overlap(footprint_of(c, bi, layout[i].x, layout[i].y, layout[i].yaw),
+                                             footprint_of(c, bj, layout[j].x, layout[j].y, layout[j].yaw));
       const double overlap_z = 0.5 * (c.bricks[i].size[2] + c.bricks[j].size[2]) - std::abs(layout[i].z - layout[j].z);
-      if (apart < reach - 1e-9 && overlap_z > 1e-9) {
+      if (depth > 1e-9 && overlap_z > 1e-9) {
         if (overlapping) continue;
         overlapping = true;
         std::string hint;
@@ -181,18 +224,21 @@ void resolve_start_layout(SectionReader& r, SceneConfig& c, const std::set<model
           hint = "; to stand '" + c.bricks[j].name + "' on '" + c.bricks[i].name + "', write " + c.bricks[j].name +
                  ": {start: {on: " + c.bricks[i].name + "}, home: [x, y, yaw_deg]} (home: its table pose)";
         r.error(keys[j], "bricks '" + c.bricks[i].name + "' and '" + c.bricks[j].name +
-                             "' overlap at the start (centres " + mm(apart) + " apart, footprints need " + mm(reach) +
-                             ")" + hint);
+                             "' overlap at the start (centres " + mm(apart) + " apart, footprints overlap by " +
+                             mm(depth) + ")" + hint);
         continue;
       }
       if (overlapping) continue;
       const bool flat_i = !on[i], flat_j = !on[j];
       if (!has_table || (flat_i && flat_j)) continue;
-      const double home_apart = std::hypot(c.bricks[i].x - c.bricks[j].x, c.bricks[i].y - c.bricks[j].y);
-      if (home_apart < reach - 1e-9)
+      const BrickConfig &hi = c.bricks[i], &hj = c.bricks[j];
+      const double home_apart = std::hypot(hi.x - hj.x, hi.y - hj.y);
+      const double home_depth =
+          footprint_overlap(footprint_of(c, bi, hi.x, hi.y, hi.yaw), footprint_of(c, bj, hj.x, hj.y, hj.yaw));
+      if (home_depth > 1e-9)
         r.error(homes[j] ? *homes[j] : keys[j], "the table poses of bricks '" + c.bricks[i].name + "' and '" +
                                                     c.bricks[j].name + "' overlap (" + mm(home_apart) +
-                                                    " apart, need " + mm(reach) +
+                                                    " apart, footprints overlap by " + mm(home_depth) +
                                                     "): placing one on the table would find it occupied");
     }
   }

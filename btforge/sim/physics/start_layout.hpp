@@ -11,6 +11,22 @@
 
 namespace btforge::sim::physics {
 
+// A brick's footprint on the table: an oriented rectangle (centre, half sides, yaw in rad).
+struct Footprint {
+  double x = 0.0, y = 0.0, half_x = 0.0, half_y = 0.0, yaw = 0.0;
+};
+// How deep two footprints overlap (m): the least overlap of their projections over the four
+// separating axes (each rectangle's sides), so exact for any sizes and yaws; <= 0 when they are
+// apart or only touch.
+double footprint_overlap(const Footprint& a, const Footprint& b);
+// Brick i of c at (x, y, yaw).
+Footprint footprint_of(const SceneConfig& c, int brick, double x, double y, double yaw);
+
+// Two spots must be apart: a brick on one must not be on the other too (they coincide), and the
+// smallest bricks of c, one on each, must not overlap. An error at `key` (the later spot's) otherwise.
+void check_spots_apart(SectionReader& r, const SceneConfig& c, const PlaceConfig& earlier, const PlaceConfig& later,
+                       const YAML::Node& key);
+
 // A stacked start names its support, resolved once every brick and place is known.
 struct StartOn {
   std::string support;
