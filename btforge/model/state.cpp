@@ -20,20 +20,16 @@ void apply(const Grounded& grounded, ActionId action, State& state) {
   for (LiteralId l : a.add) state.set(static_cast<std::size_t>(l));
 }
 
-namespace {
-
-bool auxiliary(const Grounded& g, ActionId a) {
+bool is_auxiliary(const Grounded& g, ActionId a) {
   return g.domain->actions[static_cast<std::size_t>(g.actions[static_cast<std::size_t>(a)].template_index)].auxiliary;
 }
-
-}  // namespace
 
 bool goal_holds(const Grounded& grounded, const State& state) {
   bool all = true;
   for (LiteralId l : grounded.goal) all = all && state.test(static_cast<std::size_t>(l));
   if (all) return true;
   for (ActionId a = 0; a < static_cast<ActionId>(grounded.action_count()); ++a)
-    if (auxiliary(grounded, a) && applicable(grounded, a, state)) return true;
+    if (is_auxiliary(grounded, a) && applicable(grounded, a, state)) return true;
   return false;
 }
 
@@ -45,7 +41,7 @@ std::vector<LiteralId> unmet_goal_literals(const Grounded& grounded, const State
   bool compiled = false;
   std::vector<LiteralId> best;
   for (ActionId a = 0; a < static_cast<ActionId>(grounded.action_count()); ++a) {
-    if (!auxiliary(grounded, a)) continue;
+    if (!is_auxiliary(grounded, a)) continue;
     std::vector<LiteralId> missing;
     for (LiteralId l : grounded.actions[static_cast<std::size_t>(a)].pre)
       if (!state.test(static_cast<std::size_t>(l))) missing.push_back(l);

@@ -24,6 +24,9 @@ State initial_state(const Grounded& grounded);
 // goal-reached), the precondition of some reach-goal variant holds. The one goal test of
 // every world, episode and distance.
 bool goal_holds(const Grounded& grounded, const State& state);
+// An action the reader added as bookkeeping (ActionTemplate::auxiliary: a compiled goal's
+// reach-goal), no robot action: no disturbance touches it and it costs nothing.
+bool is_auxiliary(const Grounded& grounded, ActionId action);
 // What keeps the goal from holding (empty when it holds): the unmet goal literals; for a
 // compiled goal, the unmet precondition literals of the reach-goal variant with fewest.
 std::vector<LiteralId> unmet_goal_literals(const Grounded& grounded, const State& state);

@@ -246,3 +246,45 @@ TEST(TaskMaxTicks, AMultipleOfTheSymbolicTicksToTheGoalAndNeverBelowTheFlatLimit
 
 }  // namespace
 }  // namespace btforge
+
+namespace btforge {
+namespace {
+
+bt::Status run_to_end(sim::SymbolicWorld& world, model::ActionId action) {
+  bt::Status s = world.start(action);
+  for (int i = 0; i < 20 && s == bt::Status::Running; ++i) {
+    world.advance();
+    s = world.resume(action);
+  }
+  return s;
+}
+
+// A goal that is no conjunction is reached through an auxiliary action (reach-goal): bookkeeping,
+// not a robot action, so no disturbance may fail it, while the robot's actions still fail.
+TEST(SymbolicWorld, AuxiliaryActionsNeverFailAtRandom) {
+  const auto loaded = model::load_pddl_text(
+      "(define (domain d) (:requirements :adl) (:predicates (ready) (done))\n"
+      " (:action a :parameters () :precondition (ready) :effect (and (done) (not (ready)))))\n",
+      "d.pddl", "(define (problem t) (:domain d) (:init (ready)) (:goal (or (ready) (done))))\n", "t.pddl");
+  ASSERT_TRUE(loaded.domain) << loaded.diagnostics.front().str();
+  const auto ground = model::ground(*loaded.domain);
+  ASSERT_TRUE(ground.grounded);
+  const model::Grounded& g = *ground.grounded;
+  model::ActionId aux = -1, robot = -1;
+  const model::State init = model::initial_state(g);
+  for (model::ActionId a = 0; a < static_cast<model::ActionId>(g.action_count()); ++a)
+    if (model::applicable(g, a, init)) (model::is_auxiliary(g, a) ? aux : robot) = a;  // reach-goal via ready
+  ASSERT_GE(aux, 0);
+  ASSERT_GE(robot, 0);
+  sim::SymbolicWorld world(g);
+  world.set_action_failure_probability(1.0);
+  for (std::uint64_t seed = 0; seed < 20; ++seed) {
+    world.reset(seed);
+    EXPECT_EQ(run_to_end(world, aux), bt::Status::Success) << "seed " << seed << ": " << world.last_failure();
+    world.reset(seed);
+    EXPECT_EQ(run_to_end(world, robot), bt::Status::Failure);
+  }
+}
+
+}  // namespace
+}  // namespace btforge
