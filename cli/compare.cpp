@@ -168,9 +168,15 @@ int compare_command(const CompareOptions& opt) {
     flags.episodes = kDisturbedGaEpisodes;
   // Each variant is what its name says, whatever the ga: section asks for.
   flags.keep_baseline = false;
+  // Each arm's settings as evolve --from planner|random builds them from the same flags.
+  flags.from = "planner";
   const std::optional<ga::GaConfig> configured = ga_config_with_flags(loaded->domain(), flags, "btforge compare");
   if (!configured) return kExitInvalid;
   const ga::GaConfig& config = *configured;
+  flags.from = "random";
+  const std::optional<ga::GaConfig> random_config =
+      ga_config_with_flags(loaded->domain(), flags, "btforge compare", false);
+  if (!random_config) return kExitInvalid;
 
   const WorldFactory factory = world_factory(*loaded, opt.world, disturbances);
   if (!factory) return kExitInvalid;
@@ -229,11 +235,8 @@ int compare_command(const CompareOptions& opt) {
 
   // The GA: R runs of each variant; run r of both has the same seed (paired).
   ga::install_stop_signal_handlers();
-  ga::Problem problem;
-  problem.vocabulary = &loaded->grounded.vocabulary;
-  problem.make_world = factory;
-  problem.weights = loaded->domain().cost;
-  problem.deterministic = ga::is_deterministic(disturbances) && opt.world == "symbolic";
+  // evolve's GA exactly (ga::make_problem); its episodes do not replan, as c.ga_policy says.
+  ga::Problem problem = ga::make_problem(loaded->grounded, loaded->domain(), factory, {opt.world, disturbances});
   const int variants = solved ? 2 : 1;
   // One line over every generation of every GA run; the time left assumes later runs take as
   // long as the earlier ones.
@@ -244,9 +247,8 @@ int compare_command(const CompareOptions& opt) {
     for (const char* method : {"ga_seeded", "ga_random"}) {
       const bool seeded = std::string(method) == "ga_seeded";
       if (seeded && !solved) continue;
-      ga::GaConfig run_config = config;
+      ga::GaConfig run_config = seeded ? config : *random_config;
       run_config.seed = ga_seed(opt.seed, r);
-      run_config.from = seeded ? ga::Seeding::Planner : ga::Seeding::Random;
       problem.planner_tree = seeded ? std::optional<bt::Tree>(planned.tree) : std::nullopt;
       ga::RunOptions run;
       run.stop = [] { return ga::stop_requested(); };

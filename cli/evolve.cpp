@@ -237,11 +237,8 @@ int evolve(const EvolveOptions& opt, MpiSession* mpi) {
   WorldFactory factory = world_factory(*loaded, world->name, world->disturbances);
   if (!factory) return kExitInvalid;
 
-  ga::Problem problem;
-  problem.vocabulary = &loaded->grounded.vocabulary;
-  problem.make_world = factory;
-  problem.distance = ga::relaxed_plan_distance(loaded->grounded);
-  problem.world = world;
+  ga::Problem problem =
+      ga::make_problem(loaded->grounded, loaded->domain(), factory, *world, episode_runner(*loaded, opt.policy.replan));
 #ifdef BTFORGE_HAS_MPI
   if (mpi && mpi->rank > 0)  // a worker: evaluates what rank 0 sends until it says stop
     return ga::mpi::run_worker(MPI_COMM_WORLD, loaded->grounded.vocabulary, factory,
@@ -261,9 +258,6 @@ int evolve(const EvolveOptions& opt, MpiSession* mpi) {
 #else
   (void)mpi;
 #endif
-  problem.weights = loaded->domain().cost;
-  problem.run_episode = episode_runner(*loaded, opt.policy.replan);
-  problem.deterministic = world->name == "symbolic" && ga::is_deterministic(world->disturbances);
   const bool seeded = opt.resume.empty() ? config.from != ga::Seeding::Random || config.keep_baseline : true;
   if (seeded) {
     planner::Result planned = plan_domain(*loaded, {});

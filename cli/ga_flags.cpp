@@ -5,9 +5,10 @@
 namespace btforge::cli {
 
 std::optional<ga::GaConfig> ga_config_with_flags(const model::Domain& domain, const GaFlags& flags,
-                                                 const std::string& command) {
+                                                 const std::string& command, bool section_diagnostics) {
   ga::ConfigParse parsed = ga::read_ga_config(domain);
-  for (const auto& d : parsed.diagnostics) std::cerr << d.str() << '\n';
+  if (section_diagnostics)
+    for (const auto& d : parsed.diagnostics) std::cerr << d.str() << '\n';
   if (!parsed.ok()) return std::nullopt;
   ga::GaConfig config = parsed.config;
   if (flags.population > 0) config.set_population(flags.population);

@@ -20,8 +20,9 @@ struct GaFlags {
 
 // The domain's ga: section with the flags over it, range-checked. Prints the section's
 // diagnostics and every flag error (as "<command>: error: ...") to stderr; nullopt when any is an
-// error (exit code 2).
+// error (exit code 2). `section_diagnostics` false: the section's are not printed (a second
+// call over the same domain, as compare makes for its second arm).
 std::optional<ga::GaConfig> ga_config_with_flags(const model::Domain& domain, const GaFlags& flags,
-                                                 const std::string& command);
+                                                 const std::string& command, bool section_diagnostics = true);
 
 }  // namespace btforge::cli

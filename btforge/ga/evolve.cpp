@@ -32,21 +32,30 @@ bool is_deterministic(const model::Disturbances& d) {
   return d.drop_probability == 0.0 && d.knock_probability == 0.0 && d.action_failure_probability == 0.0;
 }
 
-Problem symbolic_problem(const model::Grounded& grounded, const model::Domain& domain) {
+Problem make_problem(const model::Grounded& grounded, const model::Domain& domain, WorldFactory make_world,
+                     const WorldChoice& world, EpisodeRunner run_episode) {
   Problem p;
   p.vocabulary = &grounded.vocabulary;
-  const double failure = domain.disturbances.action_failure_probability;
-  p.make_world = [&grounded, failure]() -> std::unique_ptr<sim::EpisodeWorld> {
-    auto w = std::make_unique<sim::SymbolicWorld>(grounded);
-    w->set_action_failure_probability(failure);
-    return w;
-  };
+  p.make_world = std::move(make_world);
   p.weights = domain.cost;
   p.distance = relaxed_plan_distance(grounded);
-  // The symbolic world only knows random action failures; drops and knocks are physics.
-  p.deterministic = failure == 0.0;
-  p.world = WorldChoice{"symbolic", model::Disturbances{0.0, 0.0, failure}};
+  p.deterministic = world.name == "symbolic" && is_deterministic(world.disturbances);
+  p.world = world;
+  p.run_episode = std::move(run_episode);
   return p;
+}
+
+Problem symbolic_problem(const model::Grounded& grounded, const model::Domain& domain) {
+  const double failure = domain.disturbances.action_failure_probability;
+  // The symbolic world only knows random action failures; drops and knocks are physics.
+  return make_problem(
+      grounded, domain,
+      [&grounded, failure]() -> std::unique_ptr<sim::EpisodeWorld> {
+        auto w = std::make_unique<sim::SymbolicWorld>(grounded);
+        w->set_action_failure_probability(failure);
+        return w;
+      },
+      WorldChoice{"symbolic", model::Disturbances{0.0, 0.0, failure}});
 }
 
 std::uint64_t vocabulary_hash(const bt::Vocabulary& v) {

@@ -38,6 +38,15 @@ struct Problem {
   EpisodeRunner run_episode;
 };
 
+// The one way a command builds the GA's problem for a grounded domain, so that evolve and compare
+// run the same GA: the world factory and what it builds, the domain's cost weights, the
+// goal-distance term (relaxed_plan_distance, weighted by GaConfig::distance_weight), whether the
+// world is deterministic (symbolic and undisturbed), and how an episode runs (empty:
+// sim::run_episode). `grounded` must outlive the problem. The caller adds the planner's tree and
+// an evaluator of its own (MPI).
+Problem make_problem(const model::Grounded& grounded, const model::Domain& domain, WorldFactory make_world,
+                     const WorldChoice& world, EpisodeRunner run_episode = {});
+
 // The symbolic world of a grounded domain with its disturbances (action failures), and whether
 // they make it non-deterministic. `grounded` must outlive the problem.
 Problem symbolic_problem(const model::Grounded& grounded, const model::Domain& domain);

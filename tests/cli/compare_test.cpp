@@ -530,4 +530,30 @@ TEST(CliCompare, MissingGnuplotExitsOneButKeepsTheTables) {
 }
 
 }  // namespace
+// compare's GA arms are evolve --from planner|random with the same seed and settings: the same
+// problem (goal-distance term included) and the same operators, so the same best tree.
+TEST(CliCompare, EachGaArmIsEvolveWithTheSameSeedAndSettings) {
+  const std::string settings = "--generations 8 --population 8 --action-failure 0.1 --threads 1 ";
+  const std::string dir = ::testing::TempDir() + "compare_as_evolve_" + std::to_string(::getpid());
+  const auto compared = run_cli("compare domains/tower3.yaml --runs 1 --episodes 5 --seed 11 --ga-episodes 3 " +
+                                settings + "-q --json --out " + dir);
+  ASSERT_EQ(compared.exit_code, 0) << compared.err;
+  const auto j = nlohmann::json::parse(compared.out);
+  int arms = 0;
+  for (const auto& row : j["results"]) {
+    const std::string method = row["method"];
+    if (method == "planner") continue;
+    ++arms;
+    const std::string from = method == "ga_seeded" ? "planner" : "random";
+    const auto evolved = run_cli("evolve domains/tower3.yaml --from " + from + " --episodes 3 " + settings + "--seed " +
+                                 std::to_string(row["seed"].get<std::uint64_t>()) + " -q --json");
+    ASSERT_EQ(evolved.exit_code, 0) << evolved.err;
+    const auto e = nlohmann::json::parse(evolved.out);
+    EXPECT_EQ(e["best_genome"], row["genome"]) << method;
+    EXPECT_DOUBLE_EQ(e["best_cost"].get<double>(), row["ga_cost"].get<double>()) << method;
+    EXPECT_EQ(e["evaluations"], row["evaluations"]) << method;
+  }
+  EXPECT_EQ(arms, 2);
+}
+
 }  // namespace btforge
