@@ -50,6 +50,7 @@ nlohmann::json episode_json(const sim::EpisodeResult& r, std::uint64_t seed) {
                       {"ticks", r.ticks},
                       {"sim_seconds", r.sim_seconds},
                       {"cost", r.cost},
+                      {"action_cost", r.action_cost},
                       {"goal_error_mm", r.goal_error_mm},
                       {"unmet_goals", r.unmet_goals},
                       {"executed_actions", r.executed_actions},
@@ -218,6 +219,7 @@ int run(const RunOptions& opt) {
                           {"goal_rate", static_cast<double>(goals_reached) / n},
                           {"mean_ticks", ticks / n},
                           {"mean_cost", cost / n},
+                          {"cost_terms", sim::cost_terms(loaded->domain())},
                           {"sim_seconds", sim_seconds},
                           {"wall_seconds", wall},
                           {"results", results}};
@@ -237,8 +239,10 @@ int run(const RunOptions& opt) {
   std::cout << '\n'
             << std::fixed << std::setprecision(1) << "  success rate " << 100.0 * static_cast<double>(successes) / n
             << "% (" << successes << '/' << done << "), goal reached in " << goals_reached << ", mean ticks "
-            << ticks / n << ", mean cost " << std::setprecision(2) << cost / n << '\n'
-            << "  simulated " << std::setprecision(1) << sim_seconds << " s in " << std::setprecision(3) << wall
+            << ticks / n << ", mean cost " << std::setprecision(2) << cost / n << '\n';
+  // A costed task's cost is mostly its actions' (the plan's metric): say what it adds up.
+  if (loaded->domain().action_costs) std::cout << "  cost: " << sim::cost_terms(loaded->domain()) << '\n';
+  std::cout << "  simulated " << std::setprecision(1) << sim_seconds << " s in " << std::setprecision(3) << wall
             << " s wall\n";
   if (replanning) std::cout << "  replanning recovered " << recovered << " failure(s)\n";
   // One short line per episode: a reason or a goal list of a big task can run to thousands of

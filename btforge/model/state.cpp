@@ -24,6 +24,14 @@ bool is_auxiliary(const Grounded& g, ActionId a) {
   return g.domain->actions[static_cast<std::size_t>(g.actions[static_cast<std::size_t>(a)].template_index)].auxiliary;
 }
 
+double executed_cost(const Grounded& grounded, const std::vector<ActionId>& executed) {
+  if (!grounded.domain->action_costs) return 0.0;
+  double cost = 0.0;
+  for (ActionId a : executed)
+    if (!is_auxiliary(grounded, a)) cost += grounded.actions[static_cast<std::size_t>(a)].cost;
+  return cost;
+}
+
 bool goal_holds(const Grounded& grounded, const State& state) {
   bool all = true;
   for (LiteralId l : grounded.goal) all = all && state.test(static_cast<std::size_t>(l));

@@ -27,6 +27,10 @@ bool goal_holds(const Grounded& grounded, const State& state);
 // An action the reader added as bookkeeping (ActionTemplate::auxiliary: a compiled goal's
 // reach-goal), no robot action: no disturbance touches it and it costs nothing.
 bool is_auxiliary(const Grounded& grounded, ActionId action);
+// What these executed actions cost by the task's metric (GroundAction::cost, auxiliary ones 0)
+// when the domain declares action costs (Domain::action_costs); 0 for a unit-cost domain, whose
+// episode cost has no action term.
+double executed_cost(const Grounded& grounded, const std::vector<ActionId>& executed);
 // What keeps the goal from holding (empty when it holds): the unmet goal literals; for a
 // compiled goal, the unmet precondition literals of the reach-goal variant with fewest.
 std::vector<LiteralId> unmet_goal_literals(const Grounded& grounded, const State& state);

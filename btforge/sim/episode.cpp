@@ -1,5 +1,6 @@
 #include "btforge/sim/episode.hpp"
 
+#include <sstream>
 #include <utility>
 
 namespace btforge::sim {
@@ -33,10 +34,30 @@ std::string stuck_reason() {
 double episode_cost(const EpisodeResult& result, std::size_t tree_nodes, const model::CostWeights& w) {
   double cost = w.per_millimetre * result.goal_error_mm + w.per_node * static_cast<double>(tree_nodes) +
                 w.per_unmet_goal * static_cast<double>(result.unmet_goals.size()) +
-                w.per_tick * static_cast<double>(result.ticks);
+                w.per_tick * static_cast<double>(result.ticks) + result.action_cost;
   if (result.outcome == Outcome::Failure || result.outcome == Outcome::Error) cost += w.failure;
   if (result.outcome == Outcome::Timeout) cost += w.timeout;
   return cost;
+}
+
+std::string cost_terms(const model::Domain& domain) {
+  const model::CostWeights& w = domain.cost;
+  std::vector<std::string> terms;
+  auto number = [](double v) {
+    std::ostringstream s;
+    s << v;
+    return s.str();
+  };
+  if (domain.action_costs) terms.push_back("action costs");
+  if (w.per_node != 0.0) terms.push_back(number(w.per_node) + " per node");
+  if (w.per_unmet_goal != 0.0) terms.push_back(number(w.per_unmet_goal) + " per unmet goal literal");
+  if (w.per_millimetre != 0.0) terms.push_back(number(w.per_millimetre) + " per mm of brick error (physics)");
+  if (w.per_tick != 0.0) terms.push_back(number(w.per_tick) + " per tick");
+  if (w.failure != 0.0) terms.push_back(number(w.failure) + " per failure");
+  if (w.timeout != 0.0) terms.push_back(number(w.timeout) + " per timeout");
+  std::string out;
+  for (const auto& t : terms) out += (out.empty() ? "" : " + ") + t;
+  return out.empty() ? "0" : out;
 }
 
 EpisodeResult run_episode(const bt::Tree& tree, EpisodeWorld& world, const EpisodeOptions& options,

@@ -54,6 +54,8 @@ struct EpisodeResult {
   std::vector<std::string> executed_actions;  // ground names, in order
   std::vector<std::string> unmet_goals;       // ground names
   double goal_error_mm = 0.0;                 // physics: brick position error against goal poses
+  // The executed actions' declared costs (model::executed_cost): 0 unless the domain declares them.
+  double action_cost = 0.0;
   std::string reason;               // why it failed / errored, when it did ("unrecoverable: ..." for a dead end)
   std::uint64_t tree_failures = 0;  // ticks in which the root returned Failure (Until::Goal goes on)
   double cost = 0.0;
@@ -134,7 +136,12 @@ class SettlePause {
 EpisodeResult run_episode(const bt::Tree& tree, EpisodeWorld& world, const EpisodeOptions& options,
                           const model::CostWeights& weights);
 
-// The thesis's cost: mm of brick error + per-node weight, plus the optional penalties.
+// The thesis's cost: mm of brick error + per-node weight, plus the optional penalties, plus the
+// executed actions' declared costs where the domain declares them (the task's own metric, so a
+// tree that reaches the goal by dearer actions costs more, as its plan does).
 double episode_cost(const EpisodeResult& result, std::size_t tree_nodes, const model::CostWeights& w);
+// What episode_cost adds up for this domain, for reports: "action costs + 0.1 per node + 100 per
+// unmet goal literal + 1 per mm of brick error" (terms of weight 0 left out).
+std::string cost_terms(const model::Domain& domain);
 
 }  // namespace btforge::sim

@@ -75,6 +75,7 @@ void SymbolicWorld::report(EpisodeResult& result) const {
   const model::Grounded& g = strips_.grounded();
   result.executed_actions.clear();
   for (model::ActionId a : strips_.executed()) result.executed_actions.push_back(g.actions[a].name);
+  result.action_cost = model::executed_cost(g, strips_.executed());
   result.unmet_goals.clear();
   for (model::LiteralId g_lit : strips_.unmet_goals()) result.unmet_goals.push_back(g.literal_names[g_lit]);
   result.goal_error_mm = 0.0;

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include "btforge/bt/tree_parse.hpp"
+#include "btforge/model/pddl_reader.hpp"
 #include "btforge/sim/seed.hpp"
 #include "btforge/sim/symbolic_world.hpp"
 #include "tests/sim/sim_fixture.hpp"
@@ -292,6 +294,73 @@ TEST(Episode, SkippedQuietTicksChangeNothing) {
         ticks_total += rb.ticks;
       }
   EXPECT_LT(stepped_total, ticks_total);  // without the skip-ahead every tick is stepped
+}
+
+}  // namespace
+}  // namespace btforge
+
+namespace btforge {
+namespace {
+
+// Where the task declares action costs (PDDL :action-costs, from a number or a function; YAML
+// cost:), the episode cost counts the executed actions' costs: a tree reaching the goal by a
+// dear action costs more than one reaching it by a cheap one, as their plans do.
+struct CostedEpisode {
+  double action_cost, cost;
+};
+CostedEpisode costed_episode(const std::string& domain, const std::string& problem, const std::string& file,
+                             const std::string& genome) {
+  const auto loaded = problem.empty() ? model::load_domain_text(domain, file)
+                                      : model::load_pddl_text(domain, "d.pddl", problem, "p.pddl");
+  if (!loaded.domain) throw std::runtime_error(loaded.diagnostics.front().str());
+  const auto ground = model::ground(*loaded.domain);
+  if (!ground.grounded) throw std::runtime_error("does not ground");
+  const auto parsed = bt::parse_genome(genome, ground.grounded->vocabulary);
+  if (!parsed.ok()) throw std::runtime_error(parsed.errors.front().message);
+  sim::SymbolicWorld world(*ground.grounded);
+  const auto r = sim::run_episode(parsed.tree, world, {}, loaded.domain->cost);
+  EXPECT_EQ(r.outcome, sim::Outcome::Success) << genome << ": " << r.reason;
+  return {r.action_cost, r.cost};
+}
+
+TEST(Episode, CostCountsTheExecutedActionsDeclaredCosts) {
+  const std::string domain =
+      "(define (domain roads) (:requirements :typing :action-costs) (:types city truck)\n"
+      " (:predicates (road ?a - city ?b - city) (at ?t - truck ?c - city) (visited ?c - city))\n"
+      " (:functions (total-cost) - number (dist ?a - city ?b - city) - number)\n"
+      " (:action drive :parameters (?t - truck ?a - city ?b - city) :precondition (and (at ?t ?a) (road ?a ?b))\n"
+      "  :effect (and (not (at ?t ?a)) (at ?t ?b) (visited ?b) (increase (total-cost) (dist ?a ?b))))\n"
+      " (:action teleport :parameters (?t - truck ?a - city ?b - city) :precondition (at ?t ?a)\n"
+      "  :effect (and (not (at ?t ?a)) (at ?t ?b) (visited ?b) (increase (total-cost) 50))))\n";
+  const std::string problem =
+      "(define (problem p) (:domain roads) (:objects x y - city tr - truck)\n"
+      " (:init (at tr x) (road x y) (= (dist x y) 3) (= (total-cost) 0)) (:goal (visited y))\n"
+      " (:metric minimize (total-cost)))\n";
+  const auto drive = costed_episode(domain, problem, "", "f( visited(y) drive(tr,x,y) )");
+  EXPECT_DOUBLE_EQ(drive.action_cost, 3.0);
+  EXPECT_NEAR(drive.cost, 3.0 + 0.1 * 3, 1e-9);
+  const auto teleport = costed_episode(domain, problem, "", "f( visited(y) teleport(tr,x,y) )");
+  EXPECT_DOUBLE_EQ(teleport.action_cost, 50.0);
+  EXPECT_NEAR(teleport.cost, 50.0 + 0.1 * 3, 1e-9);
+
+  const std::string yaml =
+      "domain: d\ntypes:\n  spot: [a, b]\npredicates:\n  at: [spot]\n"
+      "actions:\n  go:\n    params: {from: spot, to: spot}\n    pre: [at(from)]\n    add: [at(to)]\n"
+      "    del: [at(from)]\n    cost: 7\n"
+      "init: [at(a)]\ngoal: [at(b)]\n";
+  const auto go = costed_episode(yaml, "", "d.yaml", "f( at(b) go(a,b) )");
+  EXPECT_DOUBLE_EQ(go.action_cost, 7.0);
+  EXPECT_NEAR(go.cost, 7.0 + 0.1 * 3, 1e-9);
+}
+
+// A unit-cost task has no action term: its figures stay the thesis's.
+TEST(Episode, UnitCostTaskHasNoActionTerm) {
+  const bt::Tree tree =
+      tower().tree(testing::slurp(std::string(BTFORGE_SOURCE_DIR) + "/tests/data/tower3.solution.genome"));
+  sim::SymbolicWorld world(tower().grounded);
+  const auto r = sim::run_episode(tree, world, {}, tower().domain.cost);
+  EXPECT_EQ(r.action_cost, 0.0);
+  EXPECT_NEAR(r.cost, 0.1 * static_cast<double>(tree.size()), 1e-9);
 }
 
 }  // namespace

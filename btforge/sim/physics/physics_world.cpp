@@ -12,6 +12,7 @@
 
 #include <Simbody.h>
 
+#include "btforge/model/state.hpp"
 #include "btforge/sim/physics/goal_poses.hpp"
 #include "btforge/sim/physics/physics_world_impl.hpp"
 
@@ -359,6 +360,7 @@ bool PhysicsWorld::quiescent() const {
 void PhysicsWorld::report(EpisodeResult& result) const {
   result.executed_actions.clear();
   for (model::ActionId a : impl_->executed) result.executed_actions.push_back(impl_->action_name(a));
+  result.action_cost = model::executed_cost(impl_->grounded, impl_->executed);
   result.unmet_goals.clear();
   for (model::LiteralId g : impl_->grounded.goal)
     if (!impl_->evaluate(g)) result.unmet_goals.push_back(impl_->grounded.literal_names[static_cast<std::size_t>(g)]);
