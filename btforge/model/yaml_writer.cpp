@@ -53,6 +53,12 @@ void write_list(std::ostringstream& out, const std::string& indent, const std::v
   for (const std::string& item : items) out << indent << "- " << item << '\n';
 }
 
+// "FILE:LINE:COL: " of a declaration, or nothing when it has no place.
+std::string where(const SourceLoc& l) {
+  if (l.file.empty()) return {};
+  return l.file + ":" + std::to_string(l.line) + ":" + std::to_string(l.column) + ": ";
+}
+
 }  // namespace
 
 std::string yaml_unwritable(const Domain& d) {
@@ -64,7 +70,19 @@ std::string yaml_unwritable(const Domain& d) {
                              : !names.insert(a.name).second ? "disjunctive preconditions (action '" + a.name + "')"
                                                             : "";
     if (!what.empty()) return "the YAML writer does not write " + what + " yet";
+    // YAML's cost: is a number: writing 1 (or any one value) would plan another task.
+    if (d.action_costs && a.cost.function >= 0)
+      return where(a.loc) + "action '" + a.name + "' costs " +
+             d.functions[static_cast<std::size_t>(a.cost.function)].name +
+             " of its terms, which YAML cannot say (its cost: is a constant): no YAML would plan the same task";
   }
+  // One name for an object and a type: YAML's types: section would read the object as the type.
+  std::set<std::string> type_names;
+  for (const Type& t : d.types) type_names.insert(t.name);
+  for (const Object& o : d.objects)
+    if (type_names.count(o.name))
+      return where(o.loc) + "object '" + o.name + "' has the name of a type, which YAML cannot tell apart (its " +
+             "types: section lists objects by name): rename one of them to convert";
   return {};
 }
 
@@ -116,10 +134,8 @@ std::string to_yaml(const Domain& d, const std::string& header) {
     write_list(out, "      ", del);
     if (a.duration_declared || a.duration_ticks != 1) out << "    duration: " << a.duration_ticks << '\n';
     // Every action's cost, 1 included: one `cost:` is what tells the reader the task has costs.
+    // (A cost from a function is refused by yaml_unwritable.)
     if (d.action_costs && a.cost.function < 0) out << "    cost: " << a.cost.constant << '\n';
-    if (d.action_costs && a.cost.function >= 0)
-      out << "    # cost: " << d.functions[static_cast<std::size_t>(a.cost.function)].name
-          << " of its terms, which YAML cannot say (a constant only); here it costs 1\n";
   }
   std::vector<std::string> init, goal;
   for (const Atom& atom : d.init) init.push_back(atom_text(d, atom));

@@ -380,3 +380,41 @@ goal: [at(b)]
 
 }  // namespace
 }  // namespace btforge::model
+
+namespace btforge::model {
+namespace {
+
+// What YAML cannot say is refused by name at its declaration, never written as another task: an
+// action cost from a function (YAML's cost: is a constant) and an object named like a type.
+TEST(Pddl, ConvertRefusesFunctionCostsAndObjectsNamedLikeTypes) {
+  const LoadResult costed = load_pddl_text(
+      "(define (domain roads) (:requirements :typing :action-costs) (:types city)\n"
+      " (:predicates (at ?c - city)) (:functions (total-cost) - number (dist ?a ?b - city) - number)\n"
+      " (:action drive :parameters (?a ?b - city) :precondition (at ?a)\n"
+      "  :effect (and (not (at ?a)) (at ?b) (increase (total-cost) (dist ?a ?b)))))\n",
+      "d.pddl",
+      "(define (problem p) (:domain roads) (:objects x y - city)\n"
+      " (:init (at x) (= (dist x y) 3) (= (dist y x) 3) (= (dist x x) 0) (= (dist y y) 0) (= (total-cost) 0))\n"
+      " (:goal (at y)) (:metric minimize (total-cost)))\n",
+      "p.pddl");
+  ASSERT_TRUE(costed.domain.has_value()) << costed.diagnostics.front().str();
+  const std::string cost_why = yaml_unwritable(*costed.domain);
+  EXPECT_EQ(cost_why.rfind("d.pddl:3:", 0), 0u) << cost_why;
+  EXPECT_NE(cost_why.find("action 'drive' costs dist"), std::string::npos) << cost_why;
+
+  const LoadResult named = load_pddl_text(
+      "(define (domain depots) (:requirements :typing) (:types depot - place)\n"
+      " (:predicates (at ?p - place)) (:action go :parameters (?a ?b - place) :precondition (at ?a)\n"
+      "  :effect (and (not (at ?a)) (at ?b))))\n",
+      "d.pddl",
+      "(define (problem p) (:domain depots) (:objects depot - depot home - place)\n (:init (at home)) (:goal (at "
+      "depot)))\n",
+      "p.pddl");
+  ASSERT_TRUE(named.domain.has_value()) << named.diagnostics.front().str();
+  const std::string name_why = yaml_unwritable(*named.domain);
+  EXPECT_EQ(name_why.rfind("p.pddl:1:", 0), 0u) << name_why;
+  EXPECT_NE(name_why.find("object 'depot' has the name of a type"), std::string::npos) << name_why;
+}
+
+}  // namespace
+}  // namespace btforge::model
