@@ -13,6 +13,7 @@
 #include "cli/common.hpp"
 #include "cli/exit_codes.hpp"
 #include "btforge/ga/config.hpp"
+#include "btforge/model/state.hpp"
 #ifdef BTFORGE_HAS_PHYSICS
 #include "btforge/sim/physics/physics_world.hpp"
 #endif
@@ -68,6 +69,25 @@ std::string metres(double v) {
 }
 #endif
 
+// A goal literal that init lacks and no ground action adds can never hold: "valid" alone would
+// hide that the task has no plan. One warning per literal, at its place in the goal.
+std::vector<model::Diagnostic> unreachable_goal_literals(const model::Domain& d, const model::Grounded& g) {
+  std::vector<model::Diagnostic> out;
+  const model::State init = model::initial_state(g);
+  for (const model::Atom& atom : d.goal) {
+    if (atom.negated) continue;  // (init holds no negated literal to test)
+    const model::LiteralId l = g.find_literal(atom);
+    if (l >= 0 && (init.test(static_cast<std::size_t>(l)) || !g.achievers[static_cast<std::size_t>(l)].empty()))
+      continue;
+    std::string name = d.predicates[static_cast<std::size_t>(atom.predicate)].name + "(";
+    for (std::size_t i = 0; i < atom.args.size(); ++i)
+      name += (i ? "," : "") + d.objects[static_cast<std::size_t>(atom.args[i])].name;
+    out.push_back({model::Severity::Warning, atom.loc,
+                   "goal literal " + name + ") does not hold in init and no action adds it: the goal is unreachable"});
+  }
+  return out;
+}
+
 }  // namespace
 
 CommandRun add_check_command(CLI::App& app) {
@@ -100,6 +120,10 @@ CommandRun add_check_command(CLI::App& app) {
     if (!physics.valid || !ga_section.ok()) return kExitInvalid;
     std::vector<model::Diagnostic> warnings = loaded->warnings;
     warnings.insert(warnings.end(), physics.warnings.begin(), physics.warnings.end());
+    for (auto& w : unreachable_goal_literals(d, g)) {
+      std::cerr << w.str() << '\n';
+      warnings.push_back(std::move(w));
+    }
     if (opt->json) {
       nlohmann::json out = {
           {"domain", d.name},

@@ -19,6 +19,22 @@ TEST(CliCheck, ValidDomainExitsZeroWithASummary) {
   EXPECT_NE(r.out.find("domain 'tower3' is valid"), std::string::npos) << r.out;
 }
 
+// A goal literal that init lacks and no action adds: check still loads it, but warns at the goal.
+TEST(CliCheck, WarnsAtAGoalLiteralNoActionAdds) {
+  const std::string dir = testing::fresh_test_dir("unreachable_goal");
+  std::ofstream(dir + "/d.yaml") << "domain: d\ntypes:\n  spot: [a, b]\npredicates:\n  at: [spot]\n  lit: [spot]\n"
+                                    "actions:\n  go:\n    params: {from: spot, to: spot}\n    pre: [at(from)]\n"
+                                    "    add: [at(to)]\n    del: [at(from)]\n"
+                                    "init: [at(a)]\ngoal: [at(b), lit(b)]\n";
+  const auto r = run_cli("check " + dir + "/d.yaml");
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.err.find("d.yaml:14:15: warning: goal literal lit(b) does not hold in init and no action adds it"),
+            std::string::npos)
+      << r.err;
+  EXPECT_EQ(r.err.find("goal literal at(b)"), std::string::npos) << r.err;
+  EXPECT_NE(r.out.find("1 warning(s)"), std::string::npos) << r.out;
+}
+
 TEST(CliCheck, JsonSummaryCountsTheGrounding) {
   const auto r = run_cli("check domains/tower3.yaml --json");
   ASSERT_EQ(r.exit_code, 0) << r.err;
