@@ -18,6 +18,41 @@ const std::string& FileName::empty_name() {
   return empty;
 }
 
+namespace {
+
+// Length of the valid UTF-8 sequence at text[i], 0 if none starts there.
+std::size_t utf8_length(const std::string& text, std::size_t i) {
+  const auto u = static_cast<unsigned char>(text[i]);
+  const std::size_t n = u >= 0xf0 && u <= 0xf4 ? 4 : u >= 0xe0 && u < 0xf0 ? 3 : u >= 0xc2 && u < 0xe0 ? 2 : 0;
+  if (n == 0 || i + n > text.size()) return 0;
+  for (std::size_t k = 1; k < n; ++k)
+    if ((static_cast<unsigned char>(text[i + k]) & 0xc0) != 0x80) return 0;
+  return n;
+}
+
+// Control bytes (but line breaks) and bytes of no valid UTF-8 character as \xNN
+// (docs/commands.md): a message may quote a raw byte of the input, such as half a character.
+std::string inert(const std::string& text) {
+  static const char kHex[] = "0123456789abcdef";
+  std::string out;
+  for (std::size_t i = 0; i < text.size();) {
+    const auto u = static_cast<unsigned char>(text[i]);
+    const std::size_t n = u >= 0x80 ? utf8_length(text, i) : 1;
+    if ((u < 0x20 && u != '\n') || u == 0x7f || n == 0) {
+      out += "\\x";
+      out += kHex[u >> 4];
+      out += kHex[u & 15];
+      ++i;
+    } else {
+      out.append(text, i, n);
+      i += n;
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
 std::string Diagnostic::str() const {
   std::string out = loc.file.str();
   if (loc.line > 0) {
@@ -26,7 +61,7 @@ std::string Diagnostic::str() const {
   }
   if (!out.empty()) out += ": ";
   out += severity == Severity::Error ? "error: " : "warning: ";
-  out += message;
+  out += inert(message);
   return out;
 }
 

@@ -65,6 +65,18 @@ TEST(LoaderErrors, YamlSyntax) {
   EXPECT_TRUE(first_error_is(with_line(9, "  holding: block: x"), 9, 17, ":", "YAML syntax error"));
 }
 
+// A message that quotes a raw byte of the input shows it as \xNN (docs/commands.md): a control
+// byte, or the first byte of a character the message cut in half; whole characters stay.
+TEST(LoaderErrors, RawBytesInMessagesAreEscaped) {
+  const Diagnostic d{Severity::Error, {}, std::string("bad \x16 and '\xc3' but caf\xc3\xa9\nnext")};
+  EXPECT_EQ(d.str(), "error: bad \\x16 and '\\xc3' but caf\xc3\xa9\nnext");
+  const LoadResult r = load_domain_text(std::string("domain: \"a\\\x16\"\n"), "d.yaml");
+  ASSERT_FALSE(r.diagnostics.empty());
+  const std::string shown = r.diagnostics[0].str();
+  EXPECT_EQ(shown.find('\x16'), std::string::npos) << shown;
+  EXPECT_NE(shown.find("\\x16"), std::string::npos) << shown;
+}
+
 TEST(LoaderErrors, EmptyFile) {
   const LoadResult r = load_domain_text("", "d.yaml");
   ASSERT_FALSE(r.domain);
