@@ -48,6 +48,7 @@ nlohmann::json episode_json(const sim::EpisodeResult& r, std::uint64_t seed) {
                       {"ticks", r.ticks},
                       {"sim_seconds", r.sim_seconds},
                       {"cost", r.cost},
+                      {"action_cost", r.action_cost},
                       {"goal_error_mm", r.goal_error_mm},
                       {"unmet_goals", r.unmet_goals},
                       {"executed_actions", r.executed_actions},
@@ -195,6 +196,7 @@ void print_json(const RunReport& r) {
                         {"goal_rate", s.goal_rate()},
                         {"mean_ticks", s.mean_ticks()},
                         {"mean_cost", s.mean_cost()},
+                        {"cost_terms", sim::cost_terms(r.domain)},
                         {"sim_seconds", s.sim_seconds},
                         {"wall_seconds", r.wall_seconds},
                         {"results", r.shown.results}};
@@ -239,8 +241,10 @@ void print_text(const RunReport& r) {
   std::cout << '\n'
             << std::fixed << std::setprecision(1) << "  success rate " << 100.0 * s.success_rate() << "% ("
             << s.successes << '/' << s.episodes << "), goal reached in " << s.goals_reached << ", mean ticks "
-            << s.mean_ticks() << ", mean cost " << std::setprecision(2) << s.mean_cost() << '\n'
-            << "  simulated " << std::setprecision(1) << s.sim_seconds << " s in " << std::setprecision(3)
+            << s.mean_ticks() << ", mean cost " << std::setprecision(2) << s.mean_cost() << '\n';
+  // A costed task's cost is mostly its actions' (the plan's metric): say what it adds up.
+  if (r.domain.action_costs) std::cout << "  cost: " << sim::cost_terms(r.domain) << '\n';
+  std::cout << "  simulated " << std::setprecision(1) << s.sim_seconds << " s in " << std::setprecision(3)
             << r.wall_seconds << " s wall\n";
   if (replanning) std::cout << "  replanning recovered " << s.failures_recovered << " failure(s)\n";
   print_failure_lines(r.shown);
