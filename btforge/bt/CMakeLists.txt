@@ -19,6 +19,7 @@ btforge_public_headers(btforge_bt
   dot.hpp
   executor.hpp
   genome.hpp
+  ids.hpp
   json.hpp
   status.hpp
   text_view.hpp

@@ -7,6 +7,8 @@
 #include <string_view>
 #include <vector>
 
+#include "btforge/bt/ids.hpp"
+
 namespace btforge::bt {
 
 enum class NodeKind : std::uint8_t {
@@ -53,6 +55,8 @@ class Tree {
   std::size_t size() const { return nodes_.size(); }
   bool empty() const { return nodes_.empty(); }
   const Node& operator[](std::size_t i) const { return nodes_[i]; }
+  // Node i as the int32 positions children() and parent() give (checked not negative).
+  const Node& node(std::int32_t i) const { return nodes_[to_index(i)]; }
 
   // Children of node i, in order (indices into nodes()).
   std::vector<std::int32_t> children(std::int32_t i) const;

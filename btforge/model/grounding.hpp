@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "btforge/bt/ids.hpp"
 #include "btforge/bt/vocabulary.hpp"
 #include "btforge/model/domain.hpp"
 
@@ -97,6 +98,12 @@ struct Grounded {
 
   std::size_t literal_count() const { return literals.size(); }
   std::size_t action_count() const { return actions.size(); }
+  // The tables above read by id (btforge/bt/ids.hpp: checked not negative in Debug builds).
+  const GroundAction& action(ActionId a) const { return actions[bt::to_index(a)]; }
+  const Atom& literal(LiteralId l) const { return literals[bt::to_index(l)]; }
+  const std::string& literal_name(LiteralId l) const { return literal_names[bt::to_index(l)]; }
+  const std::vector<ActionId>& achievers_of(LiteralId l) const { return achievers[bt::to_index(l)]; }
+  const std::vector<ActionId>& deleters_of(LiteralId l) const { return deleters[bt::to_index(l)]; }
   // -1 when the atom was not grounded.
   LiteralId find_literal(const Atom& atom) const;
 };
