@@ -28,8 +28,8 @@ Analysis::Analysis(const Problem& problem)
       reachability_(*problem.grounded, problem.init),
       mutexes_(*problem.grounded, problem.init),
       usable_(usable_actions(*problem.grounded, reachability_, mutexes_, usable_count_)),
-      cycles_(*problem.grounded, usable_),
-      threats_(*problem.grounded, mutexes_, usable_),
+      cycles_(*problem.grounded, usable_.vector()),
+      threats_(*problem.grounded, mutexes_, usable_.vector()),
       candidates_(problem.grounded->literal_count()),
       candidates_done_(problem.grounded->literal_count(), 0),
       pre_order_(problem.grounded->action_count()),
@@ -37,23 +37,21 @@ Analysis::Analysis(const Problem& problem)
   const model::Grounded& g = *problem.grounded;
   goal_relevant_.assign(g.literal_count(), 0);
   for (model::LiteralId l : problem.goal) {
-    goal_relevant_[static_cast<std::size_t>(l)] = 1;
-    for (model::ActionId a : g.achievers[static_cast<std::size_t>(l)])
-      if (usable_[static_cast<std::size_t>(a)])
-        for (model::LiteralId p : g.actions[static_cast<std::size_t>(a)].pre)
-          goal_relevant_[static_cast<std::size_t>(p)] = 1;
+    goal_relevant_[l] = 1;
+    for (model::ActionId a : g.achievers_of(l))
+      if (usable_[a])
+        for (model::LiteralId p : g.action(a).pre) goal_relevant_[p] = 1;
   }
 }
 
 const std::vector<model::LiteralId>& Analysis::precondition_order(model::ActionId a) const {
-  const auto i = static_cast<std::size_t>(a);
-  if (!pre_order_done_[i]) {
-    const auto& pre = grounded().actions[i].pre;
+  if (!pre_order_done_[a]) {
+    const auto& pre = grounded().action(a).pre;
     // A handful of literals: Kahn's algorithm on the pairwise threats, the given order breaking
     // ties and cycles (order_literals does the same with Boost.Graph, for the goals).
     const std::size_t n = pre.size();
     if (n <= 1 || n > 16) {
-      pre_order_[i] = n <= 1 ? pre : order_literals(threats_, pre, nullptr).order;
+      pre_order_[a] = n <= 1 ? pre : order_literals(threats_, pre, nullptr).order;
     } else {
       std::uint32_t before[16] = {};  // bit j of before[k]: pre[j] must come before pre[k]
       for (std::size_t j = 0; j < n; ++j)
@@ -64,7 +62,7 @@ const std::vector<model::LiteralId>& Analysis::precondition_order(model::ActionI
         for (std::size_t k = j + 1; k < n; ++k)
           if ((before[k] >> j & 1u) && (before[j] >> k & 1u)) before[j] &= ~(1u << k);
       std::uint32_t placed = 0;
-      auto& out = pre_order_[i];
+      auto& out = pre_order_[a];
       for (std::size_t step = 0; step < n; ++step) {
         std::size_t pick = n;
         for (std::size_t k = 0; k < n && pick == n; ++k)
@@ -76,15 +74,14 @@ const std::vector<model::LiteralId>& Analysis::precondition_order(model::ActionI
         out.push_back(pre[pick]);
       }
     }
-    pre_order_done_[i] = 1;
+    pre_order_done_[a] = 1;
   }
-  return pre_order_[i];
+  return pre_order_[a];
 }
 
 const std::vector<model::ActionId>& Analysis::candidate_achievers(model::LiteralId c) const {
-  const auto ci = static_cast<std::size_t>(c);
-  if (candidates_done_[ci]) return candidates_[ci];
-  candidates_done_[ci] = 1;
+  if (candidates_done_[c]) return candidates_[c];
+  candidates_done_[c] = 1;
   const model::Grounded& g = grounded();
   auto sorted = [](std::vector<model::LiteralId> v) {
     std::sort(v.begin(), v.end());
@@ -92,18 +89,17 @@ const std::vector<model::ActionId>& Analysis::candidate_achievers(model::Literal
   };
   // Achievers by their (sorted) precondition set, for subset lookups.
   std::vector<std::pair<std::vector<model::LiteralId>, model::ActionId>> by_pre;
-  for (model::ActionId a : g.achievers[ci])
-    if (usable(a)) by_pre.emplace_back(sorted(g.actions[static_cast<std::size_t>(a)].pre), a);
+  for (model::ActionId a : g.achievers_of(c))
+    if (usable(a)) by_pre.emplace_back(sorted(g.action(a).pre), a);
   std::sort(by_pre.begin(), by_pre.end());
   const auto del_subset = [&](model::ActionId a, model::ActionId b) {
-    auto da = sorted(g.actions[static_cast<std::size_t>(a)].del),
-         db = sorted(g.actions[static_cast<std::size_t>(b)].del);
+    auto da = sorted(g.action(a).del), db = sorted(g.action(b).del);
     return std::includes(db.begin(), db.end(), da.begin(), da.end());
   };
-  auto& out = candidates_[ci];
-  for (model::ActionId b : g.achievers[ci]) {
+  auto& out = candidates_[c];
+  for (model::ActionId b : g.achievers_of(c)) {
     if (!usable(b)) continue;
-    const std::vector<model::LiteralId> pb = sorted(g.actions[static_cast<std::size_t>(b)].pre);
+    const std::vector<model::LiteralId> pb = sorted(g.action(b).pre);
     bool dominated = false;
     if (pb.size() <= 10) {
       const std::uint32_t full = (1u << pb.size()) - 1;
@@ -134,15 +130,15 @@ std::string Analysis::unreachable_goal(model::LiteralId* literal) const {
   for (model::LiteralId l : problem_.goal) {
     if (reachability_.reachable(l)) continue;
     if (literal) *literal = l;
-    return g.literal_names[static_cast<std::size_t>(l)] + ": " + reachability_.explain(l);
+    return g.literal_name(l) + ": " + reachability_.explain(l);
   }
   for (std::size_t i = 0; i < problem_.goal.size(); ++i)
     for (std::size_t j = i + 1; j < problem_.goal.size(); ++j) {
       const model::LiteralId a = problem_.goal[i], b = problem_.goal[j];
       if (!mutexes_.mutex(a, b)) continue;
       if (literal) *literal = b;
-      return g.literal_names[static_cast<std::size_t>(b)] + ": cannot hold together with " +
-             g.literal_names[static_cast<std::size_t>(a)] + " (" + mutexes_.explain(a, b, g) + ")";
+      return g.literal_name(b) + ": cannot hold together with " + g.literal_name(a) + " (" + mutexes_.explain(a, b, g) +
+             ")";
     }
   return {};
 }

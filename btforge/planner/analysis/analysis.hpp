@@ -4,6 +4,7 @@
 // action's preconditions. Computed once per problem, shared by planning and run-time replanning.
 #include <vector>
 
+#include "btforge/bt/ids.hpp"
 #include "btforge/planner/analysis/cycles.hpp"
 #include "btforge/planner/analysis/goal_order.hpp"
 #include "btforge/planner/analysis/mutex.hpp"
@@ -25,7 +26,7 @@ class Analysis {
   const Cycles& cycles() const { return cycles_; }
   const ThreatModel& threats() const { return threats_; }
   // Reachable from init and its preconditions are not mutex with each other.
-  bool usable(model::ActionId a) const { return usable_[static_cast<std::size_t>(a)] != 0; }
+  bool usable(model::ActionId a) const { return usable_[a] != 0; }
   std::size_t usable_count() const { return usable_count_; }
   // The preconditions of `a` ordered so that achieving an earlier one does not break a later
   // one (clear(y) before holding(x) for stack(x,y)); computed on first use.
@@ -40,7 +41,7 @@ class Analysis {
 
   // Goal literals and the preconditions of their usable achievers: deleting one of them is
   // likely to cost work later (the expander's last tie-break).
-  bool goal_relevant(model::LiteralId l) const { return goal_relevant_[static_cast<std::size_t>(l)] != 0; }
+  bool goal_relevant(model::LiteralId l) const { return goal_relevant_[l] != 0; }
 
   // Why the goal can never be reached from init, naming the literal; empty when no proof.
   // Sets *literal to the goal literal concerned.
@@ -53,14 +54,14 @@ class Analysis {
   // Before usable_: its initializer counts into usable_count_, which a later default
   // initializer would reset to 0.
   std::size_t usable_count_ = 0;
-  std::vector<char> usable_;
+  bt::IdVector<char, model::ActionId> usable_;
   Cycles cycles_;
   ThreatModel threats_;
-  std::vector<char> goal_relevant_;
-  mutable std::vector<std::vector<model::ActionId>> candidates_;
-  mutable std::vector<char> candidates_done_;
-  mutable std::vector<std::vector<model::LiteralId>> pre_order_;
-  mutable std::vector<char> pre_order_done_;
+  bt::IdVector<char, model::LiteralId> goal_relevant_;
+  mutable bt::IdVector<std::vector<model::ActionId>, model::LiteralId> candidates_;
+  mutable bt::IdVector<char, model::LiteralId> candidates_done_;
+  mutable bt::IdVector<std::vector<model::LiteralId>, model::ActionId> pre_order_;
+  mutable bt::IdVector<char, model::ActionId> pre_order_done_;
 };
 
 }  // namespace btforge::planner

@@ -9,28 +9,28 @@ Cycles::Cycles(const model::Grounded& g, const std::vector<char>& usable) {
   using Graph = boost::adjacency_list<boost::vecS, boost::vecS, boost::directedS>;
   const std::size_t n = g.literal_count();
   Graph graph(n);
-  std::vector<char> self(n, 0);
+  bt::IdVector<char, model::LiteralId> self(n, 0);
   for (std::size_t a = 0; a < g.action_count(); ++a) {
     if (!usable[a]) continue;
     const auto& act = g.actions[a];
     for (model::LiteralId c : act.add)
       for (model::LiteralId p : act.pre) {
         if (p == c)
-          self[static_cast<std::size_t>(c)] = 1;
+          self[c] = 1;
         else
-          boost::add_edge(static_cast<std::size_t>(c), static_cast<std::size_t>(p), graph);
+          boost::add_edge(bt::to_index(c), bt::to_index(p), graph);
       }
   }
   std::vector<int> comp(n, 0);
   const int count = n == 0 ? 0
                            : boost::strong_components(graph, boost::make_iterator_property_map(
                                                                  comp.begin(), boost::get(boost::vertex_index, graph)));
-  component_.assign(comp.begin(), comp.end());
-  std::vector<int> size(static_cast<std::size_t>(count), 0);
-  for (int c : comp) ++size[static_cast<std::size_t>(c)];
-  cyclic_.assign(static_cast<std::size_t>(count), 0);
+  component_.vector().assign(comp.begin(), comp.end());
+  bt::IdVector<int, std::int32_t> size(bt::to_index(count), 0);  // by component
+  for (int c : comp) ++size[c];
+  cyclic_.assign(bt::to_index(count), 0);
   for (std::size_t l = 0; l < n; ++l)
-    if (size[static_cast<std::size_t>(comp[l])] > 1 || self[l]) cyclic_[static_cast<std::size_t>(comp[l])] = 1;
+    if (size[comp[l]] > 1 || self[l]) cyclic_[comp[l]] = 1;
 }
 
 }  // namespace btforge::planner

@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "btforge/bt/ids.hpp"
 #include "btforge/model/grounding.hpp"
 
 namespace btforge::planner {
@@ -17,15 +18,15 @@ class Cycles {
   // `usable[a]` != 0 for actions the planner may use (others add no edges).
   Cycles(const model::Grounded& grounded, const std::vector<char>& usable);
 
-  std::int32_t component(model::LiteralId l) const { return component_[static_cast<std::size_t>(l)]; }
+  std::int32_t component(model::LiteralId l) const { return component_[l]; }
   // Whether l can come back as its own subgoal.
-  bool on_cycle(model::LiteralId l) const { return cyclic_[static_cast<std::size_t>(component(l))] != 0; }
+  bool on_cycle(model::LiteralId l) const { return cyclic_[component(l)] != 0; }
   bool same_cycle(model::LiteralId a, model::LiteralId b) const { return component(a) == component(b) && on_cycle(a); }
   std::size_t component_count() const { return cyclic_.size(); }
 
  private:
-  std::vector<std::int32_t> component_;
-  std::vector<char> cyclic_;
+  bt::IdVector<std::int32_t, model::LiteralId> component_;
+  bt::IdVector<char, std::int32_t> cyclic_;  // by component
 };
 
 }  // namespace btforge::planner

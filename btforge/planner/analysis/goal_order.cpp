@@ -14,7 +14,7 @@ ThreatModel::ThreatModel(const model::Grounded& g, const Mutexes& m, const std::
     : g_(g), mutexes_(m), usable_(usable) {}
 
 bool ThreatModel::action_breaks(model::ActionId a, model::LiteralId h) const {
-  const auto& act = g_.actions[static_cast<std::size_t>(a)];
+  const auto& act = g_.action(a);
   if (std::find(act.add.begin(), act.add.end(), h) != act.add.end()) return false;
   if (std::find(act.del.begin(), act.del.end(), h) != act.del.end()) return true;
   for (model::LiteralId e : act.add)
@@ -27,11 +27,11 @@ bool ThreatModel::action_breaks(model::ActionId a, model::LiteralId h) const {
 
 bool ThreatModel::blocked_while(model::LiteralId goal, model::LiteralId h) const {
   bool any = false;
-  for (model::ActionId a : g_.achievers[static_cast<std::size_t>(goal)]) {
-    if (!usable_[static_cast<std::size_t>(a)]) continue;
+  for (model::ActionId a : g_.achievers_of(goal)) {
+    if (!usable_[a]) continue;
     any = true;
     bool blocked = false;
-    for (model::LiteralId p : g_.actions[static_cast<std::size_t>(a)].pre)
+    for (model::LiteralId p : g_.action(a).pre)
       if (mutexes_.mutex(p, h)) {
         blocked = true;
         break;
@@ -46,8 +46,8 @@ bool ThreatModel::all_achievers_break(model::LiteralId p, model::LiteralId h) co
       (static_cast<std::uint64_t>(static_cast<std::uint32_t>(p)) << 32) | static_cast<std::uint32_t>(h);
   if (auto it = memo_.find(key); it != memo_.end()) return it->second;
   bool any = false, all = true;
-  for (model::ActionId b : g_.achievers[static_cast<std::size_t>(p)]) {
-    if (!usable_[static_cast<std::size_t>(b)]) continue;
+  for (model::ActionId b : g_.achievers_of(p)) {
+    if (!usable_[b]) continue;
     any = true;
     if (!action_breaks(b, h)) {
       all = false;
@@ -62,14 +62,14 @@ bool ThreatModel::all_achievers_break(model::LiteralId p, model::LiteralId h) co
 bool ThreatModel::breaks(model::LiteralId goal, model::LiteralId h, const model::State* now, bool direct_only) const {
   if (goal == h) return false;
   bool any = false;
-  for (model::ActionId a : g_.achievers[static_cast<std::size_t>(goal)]) {
-    if (!usable_[static_cast<std::size_t>(a)]) continue;
+  for (model::ActionId a : g_.achievers_of(goal)) {
+    if (!usable_[a]) continue;
     any = true;
     if (action_breaks(a, h)) continue;
     if (direct_only) return false;
     bool via_pre = false;
-    for (model::LiteralId p : g_.actions[static_cast<std::size_t>(a)].pre) {
-      if (p == h || (now != nullptr && now->test(static_cast<std::size_t>(p)))) continue;
+    for (model::LiteralId p : g_.action(a).pre) {
+      if (p == h || (now != nullptr && now->test(bt::to_index(p)))) continue;
       if (all_achievers_break(p, h)) {
         via_pre = true;
         break;

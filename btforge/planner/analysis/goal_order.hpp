@@ -14,6 +14,7 @@
 #include <unordered_map>
 #include <vector>
 
+#include "btforge/bt/ids.hpp"
 #include "btforge/model/grounding.hpp"
 #include "btforge/planner/analysis/mutex.hpp"
 #include "btforge/model/state.hpp"
@@ -37,7 +38,7 @@ class ThreatModel {
   bool all_achievers_break(model::LiteralId p, model::LiteralId h) const;
   const model::Grounded& g_;
   const Mutexes& mutexes_;
-  const std::vector<char>& usable_;
+  bt::IdSpan<char, model::ActionId> usable_;
   mutable std::unordered_map<std::uint64_t, bool> memo_;
 };
 

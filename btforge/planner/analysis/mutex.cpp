@@ -262,13 +262,13 @@ std::vector<Invariant> synthesize_invariants(const model::Domain& d, std::size_t
   };
   // Only predicates some action changes can take part: a static predicate's instances are
   // never constrained by balance.
-  std::vector<char> fluent(d.predicates.size(), 0);
+  bt::IdVector<char, model::PredicateId> fluent(d.predicates.size(), 0);
   for (const auto& a : d.actions) {
-    for (const auto& l : a.add) fluent[static_cast<std::size_t>(l.predicate)] = 1;
-    for (const auto& l : a.del) fluent[static_cast<std::size_t>(l.predicate)] = 1;
+    for (const auto& l : a.add) fluent[l.predicate] = 1;
+    for (const auto& l : a.del) fluent[l.predicate] = 1;
     for (const auto& ce : a.conditional) {
-      for (const auto& l : ce.add) fluent[static_cast<std::size_t>(l.predicate)] = 1;
-      for (const auto& l : ce.del) fluent[static_cast<std::size_t>(l.predicate)] = 1;
+      for (const auto& l : ce.add) fluent[l.predicate] = 1;
+      for (const auto& l : ce.del) fluent[l.predicate] = 1;
     }
   }
   for (std::size_t p = 0; p < d.predicates.size(); ++p) {
@@ -304,7 +304,7 @@ std::vector<Invariant> synthesize_invariants(const model::Domain& d, std::size_t
     if (c == Check::Unbalanced)
       for (auto& r : refine) {
         bool fl = true;
-        for (const auto& part : r.parts) fl = fl && fluent[static_cast<std::size_t>(part.predicate)];
+        for (const auto& part : r.parts) fl = fl && fluent[part.predicate];
         if (fl) push(std::move(r));
       }
   }
@@ -316,7 +316,7 @@ Mutexes::Mutexes(const model::Grounded& g, const model::State& init) {
   invariants_ = synthesize_invariants(d);
   const std::size_t n = g.literal_count();
   std::vector<std::vector<std::int32_t>> of(n);
-  std::vector<int> init_true;
+  bt::IdVector<int, std::int32_t> init_true;  // by group
   std::unordered_map<std::uint64_t, std::int32_t> index;
   for (std::size_t iv = 0; iv < invariants_.size(); ++iv) {
     const Invariant& inv = invariants_[iv];
@@ -347,16 +347,14 @@ Mutexes::Mutexes(const model::Grounded& g, const model::State& init) {
         }
         if (std::find(of[l].begin(), of[l].end(), it->second) != of[l].end()) continue;
         of[l].push_back(it->second);
-        if (init.test(l)) ++init_true[static_cast<std::size_t>(it->second)];
+        if (init.test(l)) ++init_true[it->second];
       }
     }
   }
   offsets_.assign(n + 1, 0);
   for (std::size_t l = 0; l < n; ++l) {
     auto& v = of[l];
-    v.erase(std::remove_if(v.begin(), v.end(),
-                           [&](std::int32_t grp) { return init_true[static_cast<std::size_t>(grp)] > 1; }),
-            v.end());
+    v.erase(std::remove_if(v.begin(), v.end(), [&](std::int32_t grp) { return init_true[grp] > 1; }), v.end());
     std::sort(v.begin(), v.end());
     offsets_[l + 1] = offsets_[l] + static_cast<std::uint32_t>(v.size());
   }
@@ -368,9 +366,7 @@ std::string Mutexes::explain(model::LiteralId p, model::LiteralId q, const model
   if (p == q) return {};
   for (const std::int32_t* a = groups_begin(p); a != groups_end(p); ++a)
     for (const std::int32_t* b = groups_begin(q); b != groups_end(q); ++b)
-      if (*a == *b)
-        return invariants_[static_cast<std::size_t>(group_invariant_[static_cast<std::size_t>(*a)])].describe(
-            *g.domain);
+      if (*a == *b) return invariants_[bt::to_index(group_invariant_[*a])].describe(*g.domain);
   return {};
 }
 

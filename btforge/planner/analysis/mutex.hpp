@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "btforge/bt/ids.hpp"
 #include "btforge/model/grounding.hpp"
 #include "btforge/model/state.hpp"
 
@@ -51,10 +52,10 @@ class Mutexes {
   // p != q and no state reachable from init has both.
   bool mutex(model::LiteralId p, model::LiteralId q) const {
     if (p == q) return false;
-    const std::int32_t* a = groups_.data() + offsets_[static_cast<std::size_t>(p)];
-    const std::int32_t* ae = groups_.data() + offsets_[static_cast<std::size_t>(p) + 1];
-    const std::int32_t* b = groups_.data() + offsets_[static_cast<std::size_t>(q)];
-    const std::int32_t* be = groups_.data() + offsets_[static_cast<std::size_t>(q) + 1];
+    const std::int32_t* a = groups_.data() + offsets_[p];
+    const std::int32_t* ae = groups_.data() + offsets_[p + 1];
+    const std::int32_t* b = groups_.data() + offsets_[q];
+    const std::int32_t* be = groups_.data() + offsets_[q + 1];
     while (a != ae && b != be) {
       if (*a == *b) return true;
       if (*a < *b)
@@ -65,12 +66,8 @@ class Mutexes {
     return false;
   }
   // Groups ("at most one of these literals holds") a literal belongs to, sorted.
-  const std::int32_t* groups_begin(model::LiteralId l) const {
-    return groups_.data() + offsets_[static_cast<std::size_t>(l)];
-  }
-  const std::int32_t* groups_end(model::LiteralId l) const {
-    return groups_.data() + offsets_[static_cast<std::size_t>(l) + 1];
-  }
+  const std::int32_t* groups_begin(model::LiteralId l) const { return groups_.data() + offsets_[l]; }
+  const std::int32_t* groups_end(model::LiteralId l) const { return groups_.data() + offsets_[l + 1]; }
   std::size_t group_count() const { return group_invariant_.size(); }
   const std::vector<Invariant>& invariants() const { return invariants_; }
   // "at most one of on(a,*), holding(a) holds", for a reason text; empty when not mutex.
@@ -78,9 +75,9 @@ class Mutexes {
 
  private:
   std::vector<Invariant> invariants_;
-  std::vector<std::uint32_t> offsets_;  // literal -> range in groups_
+  bt::IdVector<std::uint32_t, model::LiteralId> offsets_;  // literal -> range in groups_
   std::vector<std::int32_t> groups_;
-  std::vector<std::int32_t> group_invariant_;
+  bt::IdVector<std::int32_t, std::int32_t> group_invariant_;  // group -> index into invariants_
 };
 
 }  // namespace btforge::planner

@@ -53,16 +53,16 @@ Reachability::Reachability(const model::Grounded& g, const model::State& from, c
       if (a >= na) {
         // A rule's head holds in the layer its body does; its consumers may fire there too.
         const model::LiteralId e = g.axioms[a - na].head;
-        if (level_[static_cast<std::size_t>(e)] >= 0) continue;
-        level_[static_cast<std::size_t>(e)] = depth;
+        if (level_[e] >= 0) continue;
+        level_[e] = depth;
         for (std::uint32_t k = offsets[static_cast<std::size_t>(e)]; k < offsets[static_cast<std::size_t>(e) + 1]; ++k)
           if (--missing[static_cast<std::size_t>(consumers[k])] == 0) fired.push_back(consumers[k]);
         continue;
       }
       action_level_[a] = depth;
       for (model::LiteralId e : g.actions[a].add)
-        if (level_[static_cast<std::size_t>(e)] < 0) {
-          level_[static_cast<std::size_t>(e)] = depth + 1;
+        if (level_[e] < 0) {
+          level_[e] = depth + 1;
           next.push_back(e);
         }
     }
@@ -75,7 +75,7 @@ Reachability::Reachability(const model::Grounded& g, const model::State& from, c
 std::string Reachability::explain(model::LiteralId l) const {
   if (grounded_ == nullptr || reachable(l)) return {};
   const model::Grounded& g = *grounded_;
-  const auto& first = g.achievers[static_cast<std::size_t>(l)];
+  const auto& first = g.achievers_of(l);
   if (first.empty()) return "no action adds it";
   std::string out =
       first.size() == 1 ? "" : "none of its " + std::to_string(first.size()) + " achievers can ever apply: ";
@@ -83,18 +83,18 @@ std::string Reachability::explain(model::LiteralId l) const {
   model::LiteralId cur = l;
   // Follows the first achiever's first unreachable precondition a few steps down.
   for (int step = 0; step < 4; ++step) {
-    const auto& ach = g.achievers[static_cast<std::size_t>(cur)];
+    const auto& ach = g.achievers_of(cur);
     if (ach.empty()) return out + ", which no action adds";
     const model::ActionId a = ach.front();
     model::LiteralId missing = -1;
-    for (model::LiteralId p : g.actions[static_cast<std::size_t>(a)].pre)
+    for (model::LiteralId p : g.action(a).pre)
       if (!reachable(p)) {
         missing = p;
         break;
       }
     if (missing < 0) return out;  // cannot happen for an unreachable literal
     if (step > 0) out += ach.size() == 1 ? ", whose only achiever " : ", whose achiever ";
-    out += g.actions[static_cast<std::size_t>(a)].name + " needs " + g.literal_names[static_cast<std::size_t>(missing)];
+    out += g.action(a).name + " needs " + g.literal_name(missing);
     if (std::find(seen.begin(), seen.end(), missing) != seen.end()) return out + " (a cycle)";
     seen.push_back(missing);
     cur = missing;

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "btforge/bt/ids.hpp"
 #include "btforge/model/grounding.hpp"
 #include "btforge/model/state.hpp"
 
@@ -19,11 +20,11 @@ class Reachability {
   // out those that would undo a goal it keeps.
   Reachability(const model::Grounded& grounded, const model::State& from, const std::vector<char>& allowed = {});
 
-  bool reachable(model::LiteralId l) const { return level_[static_cast<std::size_t>(l)] >= 0; }
-  bool applicable(model::ActionId a) const { return action_level_[static_cast<std::size_t>(a)] >= 0; }
+  bool reachable(model::LiteralId l) const { return level_[l] >= 0; }
+  bool applicable(model::ActionId a) const { return action_level_[a] >= 0; }
   // h_max layer: 0 for literals that hold in `from`, -1 for unreachable ones.
-  std::int32_t level(model::LiteralId l) const { return level_[static_cast<std::size_t>(l)]; }
-  std::int32_t action_level(model::ActionId a) const { return action_level_[static_cast<std::size_t>(a)]; }
+  std::int32_t level(model::LiteralId l) const { return level_[l]; }
+  std::int32_t action_level(model::ActionId a) const { return action_level_[a]; }
 
   // Why an unreachable literal can never hold, e.g. "no action adds it" or
   // "stack(a,b) needs holding(a), which no action adds" (follows the first missing
@@ -32,8 +33,8 @@ class Reachability {
 
  private:
   const model::Grounded* grounded_ = nullptr;
-  std::vector<std::int32_t> level_;
-  std::vector<std::int32_t> action_level_;
+  bt::IdVector<std::int32_t, model::LiteralId> level_;
+  bt::IdVector<std::int32_t, model::ActionId> action_level_;
 };
 
 }  // namespace btforge::planner

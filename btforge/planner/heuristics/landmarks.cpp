@@ -19,27 +19,26 @@ LandmarkGraph::LandmarkGraph(const model::Grounded& g, const std::vector<model::
                              const std::uint64_t* init, const std::vector<char>& usable)
     : g_(g), index_(g.literal_count(), -1) {
   const std::size_t n = g.literal_count();
-  const auto use = [&](std::size_t a) { return usable.empty() || usable[a] != 0; };
-  std::vector<std::vector<std::int32_t>> needed_by(n);
+  const auto use = [&](model::ActionId a) { return usable.empty() || usable[bt::to_index(a)] != 0; };
+  bt::IdVector<std::vector<model::ActionId>, model::LiteralId> needed_by(n);
   for (std::size_t a = 0; a < g.action_count(); ++a)
     if (use(a))
-      for (model::LiteralId p : g.actions[a].pre)
-        needed_by[static_cast<std::size_t>(p)].push_back(static_cast<std::int32_t>(a));
+      for (model::LiteralId p : g.actions[a].pre) needed_by[p].push_back(static_cast<model::ActionId>(a));
   const auto add = [&](model::LiteralId l) {
-    auto& k = index_[static_cast<std::size_t>(l)];
+    auto& k = index_[l];
     if (k < 0) {
       k = static_cast<std::int32_t>(facts_.size());
       facts_.push_back(l);
       parents_.emplace_back();
       goal_.push_back(0);
     }
-    return static_cast<std::size_t>(k);
+    return bt::to_index(k);
   };
   for (model::LiteralId l : goal) goal_[add(l)] = 1;
 
   // Relaxed reachability from init with the achievers of `without` left out.
-  std::vector<std::uint8_t> reached(n);
-  std::vector<int> unsat(g.action_count());
+  bt::IdVector<std::uint8_t, model::LiteralId> reached(n);
+  bt::IdVector<int, model::ActionId> unsat(g.action_count());
   std::vector<model::LiteralId> queue;
   const auto explore = [&](model::LiteralId without) {
     std::fill(reached.begin(), reached.end(), 0);
@@ -49,12 +48,12 @@ LandmarkGraph::LandmarkGraph(const model::Grounded& g, const std::vector<model::
         reached[l] = 1;
         queue.push_back(static_cast<model::LiteralId>(l));
       }
-    const auto fire = [&](std::size_t a) {
-      const auto& add = g.actions[a].add;
+    const auto fire = [&](model::ActionId a) {
+      const auto& add = g.action(a).add;
       if (std::find(add.begin(), add.end(), without) != add.end()) return;
       for (model::LiteralId q : add)
-        if (!reached[static_cast<std::size_t>(q)]) {
-          reached[static_cast<std::size_t>(q)] = 1;
+        if (!reached[q]) {
+          reached[q] = 1;
           queue.push_back(q);
         }
     };
@@ -63,22 +62,22 @@ LandmarkGraph::LandmarkGraph(const model::Grounded& g, const std::vector<model::
       if (use(a) && unsat[a] == 0) fire(a);
     }
     for (std::size_t head = 0; head < queue.size(); ++head)
-      for (std::int32_t a : needed_by[static_cast<std::size_t>(queue[head])])
-        if (--unsat[static_cast<std::size_t>(a)] == 0) fire(static_cast<std::size_t>(a));
+      for (model::ActionId a : needed_by[queue[head]])
+        if (--unsat[a] == 0) fire(a);
   };
 
   std::vector<model::LiteralId> shared;
   for (std::size_t i = 0; i < facts_.size() && facts_.size() < kMaxLandmarks; ++i) {
     const model::LiteralId l = facts_[i];
-    if (bit(init, static_cast<std::size_t>(l))) continue;  // holds from the start: nothing before it
+    if (bit(init, bt::to_index(l))) continue;  // holds from the start: nothing before it
     explore(l);
     bool first = true;
     shared.clear();
-    for (model::ActionId a : g.achievers[static_cast<std::size_t>(l)]) {
-      const auto& act = g.actions[static_cast<std::size_t>(a)];
-      if (!use(static_cast<std::size_t>(a))) continue;
+    for (model::ActionId a : g.achievers_of(l)) {
+      const auto& act = g.action(a);
+      if (!use(a)) continue;
       bool possible = true;
-      for (model::LiteralId p : act.pre) possible = possible && reached[static_cast<std::size_t>(p)];
+      for (model::LiteralId p : act.pre) possible = possible && reached[p];
       if (!possible) continue;
       std::vector<model::LiteralId> pre = act.pre;
       std::sort(pre.begin(), pre.end());
@@ -105,39 +104,39 @@ LandmarkGraph::LandmarkGraph(const model::Grounded& g, const std::vector<model::
   weight_.assign(facts_.size(), 1);
   for (std::size_t i = 0; i < facts_.size(); ++i) {
     int least = -1;
-    for (model::ActionId a : g.achievers[static_cast<std::size_t>(facts_[i])])
-      if (use(static_cast<std::size_t>(a))) {
-        const int c = std::clamp(g.actions[static_cast<std::size_t>(a)].cost, 0, 1 << 18);
+    for (model::ActionId a : g.achievers_of(facts_[i]))
+      if (use(a)) {
+        const int c = std::clamp(g.action(a).cost, 0, 1 << 18);
         least = least < 0 ? c : std::min(least, c);
       }
     if (least >= 0) weight_[i] = least + 1;
   }
   children_.resize(facts_.size());
   for (std::size_t i = 0; i < facts_.size(); ++i)
-    for (std::int32_t p : parents_[i]) children_[static_cast<std::size_t>(p)].push_back(static_cast<std::int32_t>(i));
+    for (std::int32_t p : parents_[i]) children_[bt::to_index(p)].push_back(static_cast<std::int32_t>(i));
 }
 
 void LandmarkGraph::initial(const std::uint64_t* state, std::uint64_t* accepted) const {
   std::fill(accepted, accepted + words(), 0);
   for (std::size_t i = 0; i < facts_.size(); ++i)
-    if (parents_[i].empty() && bit(state, static_cast<std::size_t>(facts_[i]))) set_bit(accepted, i);
+    if (parents_[i].empty() && bit(state, bt::to_index(facts_[i]))) set_bit(accepted, i);
 }
 
 void LandmarkGraph::progress(const std::uint64_t* from, const std::uint64_t* state, std::uint64_t* accepted) const {
   std::copy(from, from + words(), accepted);
   for (std::size_t i = 0; i < facts_.size(); ++i) {
-    if (bit(from, i) || !bit(state, static_cast<std::size_t>(facts_[i]))) continue;
+    if (bit(from, i) || !bit(state, bt::to_index(facts_[i]))) continue;
     bool ready = true;
-    for (std::int32_t p : parents_[i]) ready = ready && bit(from, static_cast<std::size_t>(p));
+    for (std::int32_t p : parents_[i]) ready = ready && bit(from, bt::to_index(p));
     if (ready) set_bit(accepted, i);
   }
 }
 
 bool LandmarkGraph::required_again(std::size_t i, const std::uint64_t* accepted, const std::uint64_t* state) const {
-  if (!bit(accepted, i) || bit(state, static_cast<std::size_t>(facts_[i]))) return false;
+  if (!bit(accepted, i) || bit(state, bt::to_index(facts_[i]))) return false;
   if (goal_[i]) return true;
   for (std::int32_t c : children_[i])
-    if (!bit(accepted, static_cast<std::size_t>(c))) return true;
+    if (!bit(accepted, bt::to_index(c))) return true;
   return false;
 }
 
@@ -152,7 +151,7 @@ int LandmarkGraph::count(const std::uint64_t* accepted, const std::uint64_t* sta
 bool LandmarkGraph::wanted(std::size_t i, const std::uint64_t* accepted, const std::uint64_t* state) const {
   if (bit(accepted, i)) return required_again(i, accepted, state);
   for (std::int32_t p : parents_[i])
-    if (!bit(accepted, static_cast<std::size_t>(p))) return false;
+    if (!bit(accepted, bt::to_index(p))) return false;
   return true;
 }
 
@@ -160,9 +159,9 @@ void LandmarkGraph::preferred(const std::uint64_t* accepted, const std::uint64_t
                               const std::vector<model::ActionId>& applicable, std::vector<model::ActionId>& out) const {
   out.clear();
   for (model::ActionId a : applicable)
-    for (model::LiteralId q : g_.actions[static_cast<std::size_t>(a)].add) {
-      const std::int32_t k = index_[static_cast<std::size_t>(q)];
-      if (k >= 0 && !bit(state, static_cast<std::size_t>(q)) && wanted(static_cast<std::size_t>(k), accepted, state)) {
+    for (model::LiteralId q : g_.action(a).add) {
+      const std::int32_t k = index_[q];
+      if (k >= 0 && !bit(state, bt::to_index(q)) && wanted(bt::to_index(k), accepted, state)) {
         out.push_back(a);
         break;
       }

@@ -15,6 +15,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "btforge/bt/ids.hpp"
 #include "btforge/model/grounding.hpp"
 
 namespace btforge::planner {
@@ -31,7 +32,7 @@ class LandmarkGraph {
   const std::vector<std::int32_t>& parents(std::size_t i) const { return parents_[i]; }
   bool is_goal(std::size_t i) const { return goal_[i] != 0; }
   // The index of the landmark on literal l, -1 when l is none.
-  std::int32_t index_of(model::LiteralId l) const { return index_[static_cast<std::size_t>(l)]; }
+  std::int32_t index_of(model::LiteralId l) const { return index_[l]; }
 
   // 64-bit words of an accepted set.
   std::size_t words() const { return (facts_.size() + 63) / 64; }
@@ -56,8 +57,8 @@ class LandmarkGraph {
   std::vector<model::LiteralId> facts_;
   std::vector<std::vector<std::int32_t>> parents_, children_;
   std::vector<std::uint8_t> goal_;
-  std::vector<std::int32_t> index_;  // literal -> landmark, -1
-  std::vector<int> weight_;          // landmark -> least cost + 1 of its usable achievers
+  bt::IdVector<std::int32_t, model::LiteralId> index_;  // literal -> landmark, -1
+  std::vector<int> weight_;                             // landmark -> least cost + 1 of its usable achievers
   bool costed_ = false;
 };
 

@@ -26,7 +26,7 @@ bool LivelockWatch::repeats(std::int32_t node, model::ActionId done, const model
 bool LivelockWatch::resolve(Expander& expander, PlanTree& t, const model::Grounded& g) const {
   for (std::size_t k = log_.size(); k-- > loop_start_ + 1;) {
     if (log_[k].first < 0) continue;
-    for (model::LiteralId d : g.actions[static_cast<std::size_t>(log_[k].second)].del)
+    for (model::LiteralId d : g.action(log_[k].second).del)
       if (expander.resolve_conflict(t, log_[k].first, d)) return true;
   }
   return false;

@@ -37,11 +37,10 @@ model::LiteralId first_unmet_goal(const Problem& p, const model::State& s, const
     kids.push_back(0);
   for (std::int32_t k : kids) {
     const model::LiteralId l = guarded_literal(tree, g, k);
-    if (l >= 0 && !s.test(static_cast<std::size_t>(l)) && std::find(p.goal.begin(), p.goal.end(), l) != p.goal.end())
-      return l;
+    if (l >= 0 && !s.test(bt::to_index(l)) && std::find(p.goal.begin(), p.goal.end(), l) != p.goal.end()) return l;
   }
   for (model::LiteralId l : p.goal)
-    if (!s.test(static_cast<std::size_t>(l))) return l;
+    if (!s.test(bt::to_index(l))) return l;
   return p.goal.empty() ? -1 : p.goal.front();
 }
 
@@ -68,9 +67,7 @@ Result attempt(const Analysis& analysis, const Limits& limits, const std::vector
     result.stats.planning_seconds = std::chrono::duration<double>(Clock::now() - start).count();
     return result;
   };
-  const auto name = [&](model::LiteralId l) {
-    return l < 0 ? std::string("the goal") : g.literal_names[static_cast<std::size_t>(l)];
-  };
+  const auto name = [&](model::LiteralId l) { return l < 0 ? std::string("the goal") : g.literal_name(l); };
 
   {
     std::vector<bt::Tree> goals;
@@ -120,7 +117,7 @@ Result attempt(const Analysis& analysis, const Limits& limits, const std::vector
           const model::ActionId done = world.executed().back();
           std::int32_t at = -1;
           for (std::int32_t r : executor.running())
-            if (t.tree[static_cast<std::size_t>(r)].leaf == done) at = r;
+            if (t.tree.node(r).leaf == done) at = r;
           if (livelock.repeats(at, done, world.state())) {
             // The same state after the same action with the same tree: it would repeat forever.
             // The paper's run-time conflict: an action in the loop undid a literal that a
@@ -136,8 +133,7 @@ Result attempt(const Analysis& analysis, const Limits& limits, const std::vector
               const model::LiteralId l = first_unmet_goal(problem, world.state(), t.tree, g);
               return finish(Status::GaveUp,
                             name(l) + ": the tree keeps undoing and redoing it (a state repeats after " +
-                                g.actions[static_cast<std::size_t>(done)].name +
-                                "); the conflict could not be resolved by a priority increase",
+                                g.action(done).name + "); the conflict could not be resolved by a priority increase",
                             l);
             }
             ++changes;
@@ -150,9 +146,8 @@ Result attempt(const Analysis& analysis, const Limits& limits, const std::vector
       // Failure: the first failing condition that has not been expanded.
       std::int32_t node = -1;
       for (std::int32_t i : executor.visited())
-        if (executor.status(i) == bt::Status::Failure &&
-            t.tree[static_cast<std::size_t>(i)].kind == bt::NodeKind::Condition &&
-            !t.expanded[static_cast<std::size_t>(i)]) {
+        if (executor.status(i) == bt::Status::Failure && t.tree.node(i).kind == bt::NodeKind::Condition &&
+            !t.expanded[bt::to_index(i)]) {
           node = i;
           break;
         }
@@ -162,11 +157,11 @@ Result attempt(const Analysis& analysis, const Limits& limits, const std::vector
         const model::LiteralId l = first_unmet_goal(problem, world.state(), t.tree, g);
         std::string why = name(l) + ": no way found";
         for (std::int32_t i : executor.visited()) {
-          const auto& n = t.tree[static_cast<std::size_t>(i)];
+          const auto& n = t.tree.node(i);
           if (executor.status(i) != bt::Status::Failure || n.kind != bt::NodeKind::Condition) continue;
           const std::string dead = expander.dead_reason(n.leaf);
           if (dead.empty()) continue;
-          why += " (" + g.literal_names[static_cast<std::size_t>(n.leaf)] + ": " + dead + ")";
+          why += " (" + g.literal_name(n.leaf) + ": " + dead + ")";
           break;
         }
         return finish(Status::GaveUp, why, l);

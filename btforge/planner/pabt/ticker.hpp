@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "btforge/bt/ids.hpp"
 #include "btforge/bt/status.hpp"
 #include "btforge/bt/tree.hpp"
 #include "btforge/bt/world.hpp"
@@ -32,15 +33,14 @@ class Ticker {
     running_now_.clear();
     const bt::Status root = tree_->empty() ? bt::Status::Failure : tick_node(0, world);
     for (std::int32_t r : running_before_)
-      if (status_[static_cast<std::size_t>(r)] == bt::Status::Idle)
-        world.halt((*tree_)[static_cast<std::size_t>(r)].leaf);
+      if (status_[r] == bt::Status::Idle) world.halt(tree_->node(r).leaf);
     world.advance();
     return root;
   }
 
   // Nodes the last tick visited, in tick (pre-)order, and their statuses.
   const std::vector<std::int32_t>& visited() const { return visited_; }
-  bt::Status status(std::int32_t i) const { return status_[static_cast<std::size_t>(i)]; }
+  bt::Status status(std::int32_t i) const { return status_[i]; }
   // Action nodes that returned Running on the last tick.
   const std::vector<std::int32_t>& running() const { return running_now_; }
 
@@ -54,7 +54,7 @@ class Ticker {
 
  private:
   void clear_visited() {
-    for (std::int32_t i : visited_) status_[static_cast<std::size_t>(i)] = bt::Status::Idle;
+    for (std::int32_t i : visited_) status_[i] = bt::Status::Idle;
     visited_.clear();
   }
   bool was_running(std::int32_t i) const {
@@ -63,8 +63,7 @@ class Ticker {
     return false;
   }
   bt::Status tick_node(std::int32_t i, bt::World& world) {
-    const auto& nodes = tree_->nodes();
-    const bt::Node& node = nodes[static_cast<std::size_t>(i)];
+    const bt::Node& node = tree_->node(i);
     visited_.push_back(i);
     bt::Status result = bt::Status::Failure;
     const std::int32_t end = i + node.size;
@@ -78,13 +77,13 @@ class Ticker {
         break;
       case bt::NodeKind::Sequence:
         result = bt::Status::Success;
-        for (std::int32_t c = i + 1; c < end; c += nodes[static_cast<std::size_t>(c)].size) {
+        for (std::int32_t c = i + 1; c < end; c += tree_->node(c).size) {
           result = tick_node(c, world);
           if (result != bt::Status::Success) break;
         }
         break;
       case bt::NodeKind::Fallback:
-        for (std::int32_t c = i + 1; c < end; c += nodes[static_cast<std::size_t>(c)].size) {
+        for (std::int32_t c = i + 1; c < end; c += tree_->node(c).size) {
           result = tick_node(c, world);
           if (result != bt::Status::Failure) break;
         }
@@ -93,12 +92,12 @@ class Ticker {
         result = bt::Status::Failure;
         break;
     }
-    status_[static_cast<std::size_t>(i)] = result;
+    status_[i] = result;
     return result;
   }
 
   const bt::Tree* tree_;
-  std::vector<bt::Status> status_;
+  bt::IdVector<bt::Status, std::int32_t> status_;  // by node
   std::vector<std::int32_t> visited_;
   std::vector<std::int32_t> running_before_, running_now_;
 };

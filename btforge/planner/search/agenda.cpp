@@ -15,13 +15,13 @@ namespace {
 // The usable actions that delete no literal of `keep`.
 std::vector<char> keeping(const model::Grounded& g, const std::vector<model::LiteralId>& keep,
                           const std::vector<char>& usable) {
-  std::vector<char> kept(g.literal_count(), 0), allowed(g.action_count(), 0);
-  for (model::LiteralId l : keep) kept[static_cast<std::size_t>(l)] = 1;
+  bt::IdVector<char, model::LiteralId> kept(g.literal_count(), 0);
+  std::vector<char> allowed(g.action_count(), 0);
+  for (model::LiteralId l : keep) kept[l] = 1;
   for (std::size_t a = 0; a < g.action_count(); ++a) {
     if (!usable.empty() && !usable[a]) continue;
     const auto& del = g.actions[a].del;
-    allowed[a] =
-        std::none_of(del.begin(), del.end(), [&](model::LiteralId d) { return kept[static_cast<std::size_t>(d)]; });
+    allowed[a] = std::none_of(del.begin(), del.end(), [&](model::LiteralId d) { return kept[d]; });
   }
   return allowed;
 }
@@ -105,7 +105,7 @@ SearchResult agenda_search(const Problem& p, const std::vector<model::LiteralId>
         const std::vector<model::LiteralId> marks = landmarks_of(g, order[j], after, usable);
         for (std::size_t m = marks.size(); m-- > 0 && !repaired;) {
           const model::LiteralId l = marks[m];
-          if (reach.reachable(l) || !now->reachable(l) || state.test(static_cast<std::size_t>(l))) continue;
+          if (reach.reachable(l) || !now->reachable(l) || state.test(bt::to_index(l))) continue;
           std::vector<model::LiteralId> first = kept;
           first.push_back(l);
           SearchResult f;
