@@ -26,8 +26,7 @@ planner::Result solve_domain(const LoadedDomain& loaded, const planner::SolveOpt
 std::vector<model::ActionId> user_steps(const model::Grounded& g, const std::vector<model::ActionId>& plan) {
   std::vector<model::ActionId> out;
   for (model::ActionId a : plan)
-    if (!g.domain->actions[static_cast<std::size_t>(g.actions[static_cast<std::size_t>(a)].template_index)].auxiliary)
-      out.push_back(a);
+    if (!g.domain->actions[static_cast<std::size_t>(g.action(a).template_index)].auxiliary) out.push_back(a);
   return out;
 }
 
@@ -35,7 +34,7 @@ std::string ipc_plan_text(const model::Grounded& g, const std::vector<model::Act
   std::string out;
   const std::vector<model::ActionId> steps = user_steps(g, plan);
   for (model::ActionId a : steps) {
-    const model::GroundAction& ga = g.actions[static_cast<std::size_t>(a)];
+    const model::GroundAction& ga = g.action(a);
     // Hidden parameters (an exists of the precondition) are not the action's.
     const model::ActionTemplate& t = g.domain->actions[static_cast<std::size_t>(ga.template_index)];
     out += '(' + t.name;

@@ -76,7 +76,7 @@ CommandRun add_show_command(CLI::App& app) {
       episode.max_ticks = opt->max_ticks;
       // Transitions include those back to Idle, so the last one per node is its final status.
       episode.on_status_change = [&status](std::uint64_t, std::int32_t node, bt::Status, bt::Status now) {
-        status[static_cast<std::size_t>(node)] = now;
+        status[bt::to_index(node)] = now;
       };
       const sim::EpisodeResult r = sim::run_episode(*tree, *world, episode, loaded->domain().cost);
       std::cerr << task_label(loaded->domain()) << ": episode seed " << opt->seed << ": " << sim::to_string(r.outcome)

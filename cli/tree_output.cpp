@@ -29,18 +29,16 @@ const std::vector<std::string>& tree_output_formats() {
 
 PictureLayout picture_layout(const bt::Tree& tree, const bt::Vocabulary& vocabulary) {
   const auto n = static_cast<std::int32_t>(tree.size());
-  std::vector<int> level(tree.size(), 1);
+  bt::IdVector<int, std::int32_t> level(tree.size(), 1);
   for (std::int32_t i = 0; i < n; ++i)
-    for (std::int32_t c = i + 1; c < i + tree[static_cast<std::size_t>(i)].size;
-         c += tree[static_cast<std::size_t>(c)].size)
-      level[static_cast<std::size_t>(c)] = level[static_cast<std::size_t>(i)] + 1;
+    for (std::int32_t c = i + 1; c < i + tree.node(i).size; c += tree.node(c).size) level[c] = level[i] + 1;
   const int depth = tree.empty() ? 0 : *std::max_element(level.begin(), level.end());
   // Graphviz's sizes of a node drawn on the last level shown (`collapsed`: it says "(+N nodes)"),
   // in pixels of a 96 dpi png, fitted to the shipped domains' trees: a node is about 4 px a
   // letter plus 110 wide (an octagon 50 more) with the gap to its neighbour, and 72 high (a
   // collapsed one two lines, 90) with its gap.
   const auto width = [&](std::int32_t i, bool collapsed) {
-    const bt::Node& node = tree[static_cast<std::size_t>(i)];
+    const bt::Node& node = tree.node(i);
     std::size_t letters = bt::is_leaf(node.kind) ? vocabulary.name(node).size() : 3;
     if (collapsed) letters = std::max(letters, std::to_string(node.size - 1).size() + 9);
     const bool octagon = node.kind == bt::NodeKind::Fallback || node.kind == bt::NodeKind::FallbackMemory;
@@ -51,9 +49,9 @@ PictureLayout picture_layout(const bt::Tree& tree, const bt::Vocabulary& vocabul
   const auto fits = [&](int shown, bool left_to_right) {
     std::vector<double> across(static_cast<std::size_t>(shown) + 1, 0.0), widest = across, high = across;
     for (std::int32_t i = 0; i < n; ++i) {
-      const auto l = static_cast<std::size_t>(level[static_cast<std::size_t>(i)]);
+      const auto l = bt::to_index(level[i]);
       if (l > static_cast<std::size_t>(shown)) continue;
-      const bool collapsed = static_cast<int>(l) == shown && tree[static_cast<std::size_t>(i)].size > 1;
+      const bool collapsed = static_cast<int>(l) == shown && tree.node(i).size > 1;
       across[l] += width(i, collapsed);
       widest[l] = std::max(widest[l], width(i, collapsed));
       high[l] += collapsed ? 90.0 : 72.0;

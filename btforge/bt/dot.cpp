@@ -39,15 +39,14 @@ std::string to_dot(const Tree& tree, const Vocabulary& vocabulary, const std::ve
   out += "  edge [arrowhead=none];\n";
   const auto n = static_cast<std::int32_t>(tree.size());
   // Level of every node (root 1), from the pre-order sizes.
-  std::vector<int> level(tree.size(), 1);
+  IdVector<int, std::int32_t> level(tree.size(), 1);
   for (std::int32_t i = 0; i < n; ++i)
-    for (std::int32_t c = i + 1; c < i + tree[static_cast<std::size_t>(i)].size;
-         c += tree[static_cast<std::size_t>(c)].size)
-      level[static_cast<std::size_t>(c)] = level[static_cast<std::size_t>(i)] + 1;
-  const auto hidden = [&](std::int32_t i) { return max_depth > 0 && level[static_cast<std::size_t>(i)] > max_depth; };
+    for (std::int32_t c = i + 1; c < i + tree.node(i).size; c += tree.node(c).size) level[c] = level[i] + 1;
+  const IdSpan<Status, std::int32_t> status_of(status);
+  const auto hidden = [&](std::int32_t i) { return max_depth > 0 && level[i] > max_depth; };
   for (std::int32_t i = 0; i < n; ++i) {
     if (hidden(i)) continue;
-    const Node& node = tree[static_cast<std::size_t>(i)];
+    const Node& node = tree.node(i);
     std::string label, shape, fill, extra;
     switch (node.kind) {
       case NodeKind::Sequence:
@@ -91,20 +90,19 @@ std::string to_dot(const Tree& tree, const Vocabulary& vocabulary, const std::ve
         extra = ", style=\"filled,rounded\"";
         break;
     }
-    if (node.size > 1 && max_depth > 0 && level[static_cast<std::size_t>(i)] == max_depth) {
+    if (node.size > 1 && max_depth > 0 && level[i] == max_depth) {
       label += "\n(+" + std::to_string(node.size - 1) + " nodes)";
       extra += ", style=\"filled,dashed\"";
     }
-    if (static_cast<std::size_t>(i) < status.size())
-      if (const char* colour = status_colour(status[static_cast<std::size_t>(i)]))
-        extra += std::string(", color=") + colour + ", penwidth=3";
+    if (status_of.contains(i))
+      if (const char* colour = status_colour(status_of[i])) extra += std::string(", color=") + colour + ", penwidth=3";
     out += "  n" + std::to_string(i) + " [label=" + quoted(label) + ", shape=" + shape + ", fillcolor=" + fill + extra +
            "];\n";
   }
   for (std::int32_t i = 0; i < n; ++i) {
-    const Node& node = tree[static_cast<std::size_t>(i)];
+    const Node& node = tree.node(i);
     const std::int32_t end = i + node.size;
-    for (std::int32_t c = i + 1; c < end; c += tree[static_cast<std::size_t>(c)].size)
+    for (std::int32_t c = i + 1; c < end; c += tree.node(c).size)
       if (!hidden(c)) out += "  n" + std::to_string(i) + " -> n" + std::to_string(c) + ";\n";
   }
   out += "}\n";

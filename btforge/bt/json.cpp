@@ -19,7 +19,7 @@ std::optional<NodeKind> kind_from_type(std::string_view type) {
 }
 
 json node_to_json(const Tree& tree, const Vocabulary& vocabulary, std::int32_t i) {
-  const Node& node = tree[static_cast<std::size_t>(i)];
+  const Node& node = tree.node(i);
   json out = json::object();
   out["type"] = std::string(json_type_name(node.kind));
   if (is_leaf(node.kind)) {
@@ -29,8 +29,7 @@ json node_to_json(const Tree& tree, const Vocabulary& vocabulary, std::int32_t i
   if (node.kind == NodeKind::Parallel && node.threshold != 0) out["threshold"] = node.threshold;
   json children = json::array();
   const std::int32_t end = i + node.size;
-  for (std::int32_t c = i + 1; c < end; c += tree[static_cast<std::size_t>(c)].size)
-    children.push_back(node_to_json(tree, vocabulary, c));
+  for (std::int32_t c = i + 1; c < end; c += tree.node(c).size) children.push_back(node_to_json(tree, vocabulary, c));
   out["children"] = std::move(children);
   return out;
 }

@@ -15,13 +15,13 @@ std::string_view status_mark(Status s) {
 std::string to_text_view(const Tree& tree, const Vocabulary& vocabulary, const std::vector<Status>& status) {
   std::string out;
   std::vector<std::int32_t> ends;  // subtree ends of the open ancestors
+  const IdSpan<Status, std::int32_t> status_of(status);
   const auto n = static_cast<std::int32_t>(tree.size());
   for (std::int32_t i = 0; i < n; ++i) {
     while (!ends.empty() && ends.back() <= i) ends.pop_back();
-    const Node& node = tree[static_cast<std::size_t>(i)];
+    const Node& node = tree.node(i);
     if (!status.empty()) {
-      out +=
-          status_mark(static_cast<std::size_t>(i) < status.size() ? status[static_cast<std::size_t>(i)] : Status::Idle);
+      out += status_mark(status_of.contains(i) ? status_of[i] : Status::Idle);
       out += ' ';
     }
     out.append(2 * ends.size(), ' ');

@@ -68,7 +68,7 @@ std::string btlog_bytes(const Tree& tree, const Vocabulary& vocabulary, const st
 std::string trace_jsonl(const Tree& tree, const Vocabulary& vocabulary, const std::vector<Transition>& transitions) {
   std::string out;
   for (const Transition& t : transitions) {
-    const Node& node = tree[static_cast<std::size_t>(t.node)];
+    const Node& node = tree.node(t.node);
     nlohmann::ordered_json line;
     line["tick"] = t.tick;
     line["time"] = static_cast<double>(tick_offset_microseconds(t.tick)) / 1e6;

@@ -123,7 +123,7 @@ sim::EpisodeResult run_episode_with_replanning(const planner::Analysis& analysis
     if (symbolic != nullptr || status == bt::Status::Failure) {
       const auto applies = [&](model::ActionId a) {
         if (symbolic != nullptr) return model::applicable(g, a, symbolic->state());
-        for (model::LiteralId p : g.actions[static_cast<std::size_t>(a)].pre)
+        for (model::LiteralId p : g.action(a).pre)
           if (!world.evaluate(p)) return false;
         return true;
       };
@@ -151,8 +151,8 @@ sim::EpisodeResult run_episode_with_replanning(const planner::Analysis& analysis
           const bool resolved = livelock.resolve(expander, t, g);
           if (!resolved) {
             result.outcome = sim::Outcome::Failure;
-            result.reason = "livelock: the world state repeats after " +
-                            g.actions[static_cast<std::size_t>(done)].name + " and no priority increase resolves it";
+            result.reason = "livelock: the world state repeats after " + g.action(done).name +
+                            " and no priority increase resolves it";
             break;
           }
           executor.halt_all(world);
@@ -202,7 +202,7 @@ sim::EpisodeResult run_episode_with_replanning(const planner::Analysis& analysis
         if (last[i] == bt::Status::Failure && t.tree[i].kind == bt::NodeKind::Condition) {
           const std::string dead = expander.dead_reason(t.tree[i].leaf);
           if (!dead.empty()) {
-            stop += " (" + g.literal_names[static_cast<std::size_t>(t.tree[i].leaf)] + ": " + dead + ")";
+            stop += " (" + g.literal_name(t.tree[i].leaf) + ": " + dead + ")";
             break;
           }
         }

@@ -66,7 +66,7 @@ EpisodeRecorder::EpisodeRecorder(const model::Grounded& grounded, sim::EpisodeWo
   }
   for (std::size_t i = 0; i < recorded_literals_.size(); ++i) {
     const bt::LeafId l = recorded_literals_[i];
-    recording_.literal_names.push_back(grounded.literal_names[static_cast<std::size_t>(l)]);
+    recording_.literal_names.push_back(grounded.literal_name(l));
     for (model::LiteralId g : grounded.goal)
       if (g == l) recording_.goal.push_back(static_cast<std::int32_t>(i));
   }
@@ -134,7 +134,7 @@ void EpisodeRecorder::sample_initial() {
 }
 
 void EpisodeRecorder::action_failed(bt::LeafId action) {
-  const std::string& name = grounded_.actions[static_cast<std::size_t>(action)].name;
+  const std::string& name = grounded_.action(action).name;
   std::string text = name + " failed";
   if (probe_) {
     // The physics world names the skill's reason as "place(green,red): target occupied".
@@ -170,7 +170,7 @@ void EpisodeRecorder::end_tick(bool tree_ticked) {
     for (std::int32_t t : now) holds = holds || t == recording_.goal[g];
     if (holds == goal_holds_[g]) continue;
     goal_holds_[g] = holds;
-    const std::string& name = recording_.literal_names[static_cast<std::size_t>(recording_.goal[g])];
+    const std::string& name = recording_.literal_names[bt::to_index(recording_.goal[g])];
     recording_.events.push_back({tick, holds ? Event::Kind::GoalTrue : Event::Kind::GoalFalse,
                                  "goal " + name + (holds ? " holds" : " no longer holds")});
   }
@@ -181,9 +181,8 @@ void EpisodeRecorder::end_tick(bool tree_ticked) {
   if (probe_->drops() > drops_) {
     const int held = before.gripper.grasped;
     recording_.events.push_back({tick, Event::Kind::Drop,
-                                 held >= 0
-                                     ? "drop: " + brick_name(static_cast<std::size_t>(held)) + " fell from the gripper"
-                                     : "drop: a brick fell from the gripper"});
+                                 held >= 0 ? "drop: " + brick_name(bt::to_index(held)) + " fell from the gripper"
+                                           : "drop: a brick fell from the gripper"});
   }
   if (probe_->knocks() > knocks_)
     recording_.events.push_back(

@@ -28,8 +28,7 @@ std::vector<bt::Status> Recording::statuses_at(std::uint64_t tick) const {
   for (const StatusChange& c : changes) {
     if (c.tick > tick) break;
     if (static_cast<std::size_t>(c.version) != version) continue;
-    if (c.node >= 0 && static_cast<std::size_t>(c.node) < status.size())
-      status[static_cast<std::size_t>(c.node)] = c.to;
+    if (bt::IdSpan<bt::Status, std::int32_t>(status).contains(c.node)) status[bt::to_index(c.node)] = c.to;
   }
   return status;
 }
