@@ -60,8 +60,8 @@ struct EpisodeSettings : sim::EpisodeSettings {
   EpisodeSettings() { until = sim::Until::Status; }
   // The positional form the benchmarks and older tests use; new code sets the fields by name.
   EpisodeSettings(const model::CostWeights& cost, std::uint64_t ticks, sim::Until policy = sim::Until::Status,
-                  EpisodeRunner runner = nullptr, double distance = 0.0)
-      : distance_weight(distance) {
+                  EpisodeRunner runner = nullptr, double distance = 0.0, double pose = 1.0)
+      : distance_weight(distance), pose_weight(pose) {
     weights = cost;
     max_ticks = ticks;
     until = policy;
