@@ -19,7 +19,7 @@ TEST(CliCheck, ValidDomainExitsZeroWithASummary) {
   EXPECT_NE(r.out.find("domain 'tower3' is valid"), std::string::npos) << r.out;
 }
 
-// A goal literal that init lacks and no action adds: check still loads it, but warns at the goal.
+// A goal literal that can never hold: check still loads the task, but warns at the goal.
 TEST(CliCheck, WarnsAtAGoalLiteralNoActionAdds) {
   const std::string dir = testing::fresh_test_dir("unreachable_goal");
   std::ofstream(dir + "/d.yaml") << "domain: d\ntypes:\n  spot: [a, b]\npredicates:\n  at: [spot]\n  lit: [spot]\n"
@@ -28,11 +28,30 @@ TEST(CliCheck, WarnsAtAGoalLiteralNoActionAdds) {
                                     "init: [at(a)]\ngoal: [at(b), lit(b)]\n";
   const auto r = run_cli("check " + dir + "/d.yaml");
   EXPECT_EQ(r.exit_code, 0) << r.err;
-  EXPECT_NE(r.err.find("d.yaml:14:15: warning: goal literal lit(b) does not hold in init and no action adds it"),
+  EXPECT_NE(r.err.find("d.yaml:14:15: warning: goal literal lit(b) can never hold (no action adds it)"),
             std::string::npos)
       << r.err;
   EXPECT_EQ(r.err.find("goal literal at(b)"), std::string::npos) << r.err;
   EXPECT_NE(r.out.find("1 warning(s)"), std::string::npos) << r.out;
+}
+
+// A derived goal atom is made true by its rules, not by an action: no warning when its rules can
+// fire, a warning when they never can.
+TEST(CliCheck, ADerivedGoalAtomIsReachableThroughItsRules) {
+  const auto r = run_cli("check tests/model/derived/reach-domain.pddl tests/model/derived/reach-problem.pddl");
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(r.err.find("goal literal"), std::string::npos) << r.err;
+  const std::string dir = testing::fresh_test_dir("underivable_goal");
+  std::ofstream(dir + "/d.pddl") << "(define (domain d) (:requirements :strips :derived-predicates)\n"
+                                    "  (:predicates (on ?x) (lit ?x) (never ?x))\n"
+                                    "  (:derived (lit ?x) (and (on ?x) (never ?x)))\n"
+                                    "  (:action switch :parameters (?x) :precondition (lit ?x) :effect (on ?x)))\n";
+  std::ofstream(dir + "/p.pddl") << "(define (problem p) (:domain d) (:objects a) (:init)\n  (:goal (lit a)))\n";
+  const auto u = run_cli("check " + dir + "/d.pddl " + dir + "/p.pddl");
+  EXPECT_EQ(u.exit_code, 0) << u.err;
+  EXPECT_NE(u.err.find("p.pddl:2:11: warning: goal literal lit(a) can never hold (its rules need what never holds)"),
+            std::string::npos)
+      << u.err;
 }
 
 TEST(CliCheck, JsonSummaryCountsTheGrounding) {
