@@ -107,6 +107,7 @@ void Reader::parse_goal(const YAML::Node& key, const YAML::Node& value) {
     reach.push_back(std::move(a));
   }
   domain_.predicates.push_back(Predicate{pred, {}, loc});
+  predicate_used_.push_back(1);  // the reader's own atom: used by the goal, never warned about
   predicate_ids_.emplace(pred, pid);
   action_names_.insert(act);
   for (ActionTemplate& a : reach) domain_.actions.push_back(std::move(a));
