@@ -13,6 +13,7 @@
 #include "btforge/model/state.hpp"
 #include "btforge/model/strips_world.hpp"
 #include "tests/model/pddl_semantics.hpp"
+#include "tests/model/successors.hpp"
 
 namespace btforge::model {
 namespace {
@@ -172,8 +173,6 @@ bool complements_agree(const Grounded& g, const State& st) {
   return true;
 }
 
-using Transition = std::pair<std::string, PddlSemantics::State>;  // "act a b", successor
-
 TEST(AdlProperty, CompiledActionsMatchPddlSemanticsInRandomStates) {
   int tasks = 0, states = 0, transitions = 0, conditional = 0;
   for (unsigned seed = 1; seed <= 150; ++seed) {
@@ -206,33 +205,16 @@ TEST(AdlProperty, CompiledActionsMatchPddlSemanticsInRandomStates) {
       for (const std::string& atom : Generator::all_atoms())
         if (fluent.count(atom.substr(0, atom.find(' '))) ? gen.pick(2) == 1 : sem.init().count(atom) > 0)
           s.insert(atom);
-      std::set<Transition> expected, got;
-      for (const auto& a : sem.actions())
-        sem.bindings(a, [&](const std::vector<std::string>& args) {
-          PddlSemantics::State next;
-          if (!sem.apply(a, args, s, next)) return;
-          std::string key = a.name;
-          for (const auto& x : args) key += " " + x;
-          expected.insert({key, next});
-        });
+      const std::set<Transition> expected = interpreter_successors(sem, s);
       const State st = to_state(g, s);
       bool goal_by_action = false;
-      for (ActionId id = 0; id < static_cast<ActionId>(g.action_count()); ++id) {
-        if (!applicable(g, id, st)) continue;
-        const GroundAction& ga = g.actions[static_cast<std::size_t>(id)];
-        const ActionTemplate& t = loaded.domain->actions[static_cast<std::size_t>(ga.template_index)];
-        if (t.auxiliary) {
-          goal_by_action = true;
-          continue;
-        }
-        State next = st;
-        apply(g, id, next);
-        ASSERT_TRUE(complements_agree(g, next)) << ga.name;
-        std::string key = t.name;
-        for (std::size_t i = 0; i < t.shown_count(); ++i)
-          key += " " + loaded.domain->objects[static_cast<std::size_t>(ga.args[i])].name;
-        got.insert({key, from_state(g, next)});
-      }
+      const std::set<Transition> got = btforge_successors(
+          g, st,
+          [&](const State& next) {
+            EXPECT_TRUE(complements_agree(g, next));
+            return from_state(g, next);
+          },
+          &goal_by_action);
       ASSERT_EQ(expected, got) << "state #" << k;
       bool goal = true;
       for (LiteralId l : g.goal) goal = goal && st.test(static_cast<std::size_t>(l));

@@ -17,6 +17,7 @@
 #include "btforge/model/state.hpp"
 #include "btforge/model/strips_world.hpp"
 #include "tests/model/pddl_semantics.hpp"
+#include "tests/model/successors.hpp"
 
 namespace btforge::model {
 namespace {
@@ -340,31 +341,10 @@ TEST(DerivedProperty, GroundRulesAndActionsMatchPddlSemanticsInRandomStates) {
         if (g.complement[l] >= 0) {
           ASSERT_NE(st.test(l), st.test(static_cast<std::size_t>(g.complement[l]))) << g.literal_names[l];
         }
-      std::set<std::pair<std::string, std::set<std::string>>> expected, got;
-      for (const auto& a : sem.actions())
-        sem.bindings(a, [&](const std::vector<std::string>& args) {
-          test::PddlSemantics::State next;
-          if (!sem.apply(a, args, s, next)) return;
-          std::string key = a.name;
-          for (const auto& x : args) key += " " + x;
-          expected.insert({key, next});
-        });
+      const std::set<Transition> expected = interpreter_successors(sem, s);
       bool goal_by_action = false;
-      for (ActionId id = 0; id < static_cast<ActionId>(g.action_count()); ++id) {
-        if (!applicable(g, id, st)) continue;
-        const GroundAction& ga = g.actions[static_cast<std::size_t>(id)];
-        const ActionTemplate& t = loaded.domain->actions[static_cast<std::size_t>(ga.template_index)];
-        if (t.auxiliary) {
-          goal_by_action = true;
-          continue;
-        }
-        State next = st;
-        apply(g, id, next);
-        std::string key = t.name;
-        for (std::size_t i = 0; i < t.shown_count(); ++i)
-          key += " " + loaded.domain->objects[static_cast<std::size_t>(ga.args[i])].name;
-        got.insert({key, atoms_of(g, next)});
-      }
+      const std::set<Transition> got = btforge_successors(
+          g, st, [&](const State& next) { return atoms_of(g, next); }, &goal_by_action);
       ASSERT_EQ(expected, got) << "state #" << k;
       bool goal = true;
       for (LiteralId l : g.goal) goal = goal && st.test(static_cast<std::size_t>(l));
