@@ -17,7 +17,7 @@
 #include "btforge/model/state.hpp"
 #include "btforge/model/strips_world.hpp"
 #include "tests/model/pddl_semantics.hpp"
-#include "tests/model/successors.hpp"
+#include "tests/model/against_interpreter.hpp"
 
 namespace btforge::model {
 namespace {

@@ -10,6 +10,7 @@
 #include "btforge/model/grounding.hpp"
 #include "btforge/model/pddl_reader.hpp"
 #include "btforge/planner/solve.hpp"
+#include "tests/model/against_interpreter.hpp"
 #include "tests/model/pddl_semantics.hpp"
 
 namespace btforge::model {
@@ -39,24 +40,10 @@ std::size_t plan_and_validate(const std::string& name) {
   if (r.status != planner::Status::Solved) return 0;
   const std::vector<ActionId> plan = planner::executed_plan(p, r.tree);
   const test::PddlSemantics sem(domain, problem);
-  test::PddlSemantics::State s = sem.init();
   std::size_t steps = 0;
-  for (ActionId id : plan) {
-    const GroundAction& ga = g.actions[static_cast<std::size_t>(id)];
-    const ActionTemplate& t = loaded.domain->actions[static_cast<std::size_t>(ga.template_index)];
-    if (t.auxiliary) continue;
-    std::vector<std::string> args;
-    for (std::size_t i = 0; i < t.shown_count(); ++i)
-      args.push_back(loaded.domain->objects[static_cast<std::size_t>(ga.args[i])].name);
-    const auto* a = sem.find(t.name);
-    EXPECT_NE(a, nullptr) << t.name;
-    if (!a) return 0;
-    test::PddlSemantics::State next;
-    EXPECT_TRUE(sem.apply(*a, args, s, next)) << "step " << steps << ": " << ga.name << " does not apply";
-    s = next;
-    ++steps;
-  }
-  EXPECT_TRUE(sem.goal_holds(s)) << name << ": the plan does not reach the goal";
+  const auto s = replay_in_interpreter(sem, g, plan, &steps);
+  if (!s) return 0;
+  EXPECT_TRUE(sem.goal_holds(*s)) << name << ": the plan does not reach the goal";
   return steps;
 }
 

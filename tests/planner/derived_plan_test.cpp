@@ -13,6 +13,7 @@
 #include "btforge/model/strips_world.hpp"
 #include "btforge/planner/heuristics/relaxed.hpp"
 #include "btforge/planner/solve.hpp"
+#include "tests/model/against_interpreter.hpp"
 #include "tests/model/pddl_semantics.hpp"
 
 namespace btforge::model {
@@ -47,23 +48,9 @@ Planned plan_and_validate(const std::string& name) {
   if (out.result.status != planner::Status::Solved) return out;
   const std::vector<ActionId> plan = planner::executed_plan(p, out.result.tree);
   const test::PddlSemantics sem(domain, problem);
-  test::PddlSemantics::State s = sem.init();
-  for (ActionId id : plan) {
-    const GroundAction& ga = g.actions[static_cast<std::size_t>(id)];
-    const ActionTemplate& t = loaded.domain->actions[static_cast<std::size_t>(ga.template_index)];
-    if (t.auxiliary) continue;
-    std::vector<std::string> args;
-    for (std::size_t i = 0; i < t.shown_count(); ++i)
-      args.push_back(loaded.domain->objects[static_cast<std::size_t>(ga.args[i])].name);
-    const auto* a = sem.find(t.name);
-    EXPECT_NE(a, nullptr) << t.name;
-    if (!a) return out;
-    test::PddlSemantics::State next;
-    EXPECT_TRUE(sem.apply(*a, args, s, next)) << "step " << out.steps << ": " << ga.name << " does not apply";
-    s = next;
-    ++out.steps;
-  }
-  EXPECT_TRUE(sem.goal_holds(s)) << name << ": the plan does not reach the goal";
+  const auto s = replay_in_interpreter(sem, g, plan, &out.steps);
+  if (!s) return out;
+  EXPECT_TRUE(sem.goal_holds(*s)) << name << ": the plan does not reach the goal";
   return out;
 }
 

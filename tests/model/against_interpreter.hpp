@@ -1,13 +1,17 @@
 #pragma once
-// One step from a state, computed twice and keyed alike ("move a b" -> the successor's atoms): by
-// the independent interpreter (tests/model/pddl_semantics.hpp) and by btforge's ground actions.
-// The ADL and the derived-predicate property tests compare the two sets.
+// btforge's ground task held against the independent interpreter (tests/model/pddl_semantics.hpp):
+// one step from a state, computed by both and keyed alike ("move a b" -> the successor's atoms),
+// which the ADL and derived-predicate property tests compare; and a btforge plan replayed in the
+// interpreter, which the planner's ADL and derived-predicate tests check reaches the goal.
 #include <cstddef>
 #include <functional>
+#include <optional>
 #include <set>
 #include <string>
 #include <utility>
 #include <vector>
+
+#include <gtest/gtest.h>
 
 #include "btforge/model/grounding.hpp"
 #include "btforge/model/state.hpp"
@@ -55,6 +59,33 @@ inline std::set<Transition> btforge_successors(const Grounded& g, const State& s
     out.insert({key, atoms(next)});
   }
   return out;
+}
+
+// Replays the plan's task actions (auxiliary ones skipped) in the interpreter, each by its name and
+// shown arguments, and expects every one to apply. The state reached, counting the steps into
+// `*steps`; nothing when the interpreter has no action of a step's name.
+inline std::optional<test::PddlSemantics::State> replay_in_interpreter(const test::PddlSemantics& sem,
+                                                                       const Grounded& g,
+                                                                       const std::vector<ActionId>& plan,
+                                                                       std::size_t* steps) {
+  test::PddlSemantics::State s = sem.init();
+  *steps = 0;
+  for (ActionId id : plan) {
+    const GroundAction& ga = g.action(id);
+    const ActionTemplate& t = g.domain->actions[static_cast<std::size_t>(ga.template_index)];
+    if (t.auxiliary) continue;
+    std::vector<std::string> args;
+    for (std::size_t i = 0; i < t.shown_count(); ++i)
+      args.push_back(g.domain->objects[static_cast<std::size_t>(ga.args[i])].name);
+    const auto* a = sem.find(t.name);
+    EXPECT_NE(a, nullptr) << t.name;
+    if (!a) return std::nullopt;
+    test::PddlSemantics::State next;
+    EXPECT_TRUE(sem.apply(*a, args, s, next)) << "step " << *steps << ": " << ga.name << " does not apply";
+    s = next;
+    ++*steps;
+  }
+  return s;
 }
 
 }  // namespace btforge::model
