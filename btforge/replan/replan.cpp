@@ -80,6 +80,13 @@ sim::EpisodeResult run_episode_with_replanning(const planner::Analysis& analysis
   bt::Status status = bt::Status::Running;
   bt::Status root = bt::Status::Idle, previous_root = bt::Status::Idle;  // after the last two ticks
   sim::SettlePause settle(options.episode.settle_ticks);
+  const auto applies = [&](model::ActionId a) {
+    if (symbolic != nullptr) return model::applicable(g, a, symbolic->state());
+    for (model::LiteralId p : g.action(a).pre)
+      if (!world.evaluate(p)) return false;
+    return true;
+  };
+  std::vector<std::size_t> running_applicable;  // tree nodes, see the loop
   // As sim::run_episode reports them (traces, the viewer); indices are t.tree's at that tick.
   if (options.episode.on_status_change)
     executor.on_status_change = [&](std::int32_t node, bt::Status from, bt::Status to) {
@@ -103,6 +110,16 @@ sim::EpisodeResult run_episode_with_replanning(const planner::Analysis& analysis
       }
     }
     const bool paused = settle.pauses(world);
+    // The running actions whose preconditions hold now, before the tick: one that fails in this
+    // tick failed at random, even when a later node of the same tick (the Fallback moving on)
+    // changes the state so that its preconditions no longer hold at the tick's end.
+    running_applicable.clear();
+    if (!paused) {
+      const auto& was = executor.last_status();
+      for (std::size_t i = 0; i < was.size(); ++i)
+        if (was[i] == bt::Status::Running && t.tree[i].kind == bt::NodeKind::Action && applies(t.tree[i].leaf))
+          running_applicable.push_back(i);
+    }
     if (paused) {
       world.advance();
     } else {
@@ -121,13 +138,9 @@ sim::EpisodeResult run_episode_with_replanning(const planner::Analysis& analysis
     // answers it (the physics world fails place and press so), the symbolic one from its state.
     bool failed_at_random = false;
     if (symbolic != nullptr || status == bt::Status::Failure) {
-      const auto applies = [&](model::ActionId a) {
-        if (symbolic != nullptr) return model::applicable(g, a, symbolic->state());
-        for (model::LiteralId p : g.action(a).pre)
-          if (!world.evaluate(p)) return false;
-        return true;
-      };
       const auto& now = executor.last_status();
+      for (const std::size_t i : running_applicable)
+        failed_at_random = failed_at_random || now[i] == bt::Status::Failure;
       for (std::size_t i = 0; i < now.size() && !failed_at_random; ++i)
         failed_at_random =
             now[i] == bt::Status::Failure && t.tree[i].kind == bt::NodeKind::Action && applies(t.tree[i].leaf);

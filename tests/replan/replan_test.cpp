@@ -216,5 +216,89 @@ TEST(Replan, ARandomFailureIsRetriedInEveryWorld) {
   }
 }
 
+// A lab robot: tubes are spun with the lid closed and carried with it open. When spin fails at
+// random, the tree's Fallback moves on in the same tick and opens the lid, so by the end of that
+// tick spin's precondition no longer holds; the failure was still a disturbance, not the tree
+// looping, and the close_lid that follows repeats an earlier state. Replanning must treat it as
+// the plain tree does: wherever the plain tree reaches the goal, so does replanning.
+constexpr const char* kLab = R"(domain: lab
+types:
+  tube: [t1, t2, t3]
+  station: [rack, centrifuge, fridge]
+predicates:
+  at: [tube, station]
+  holding: [tube]
+  gripper_free: []
+  lid_open: []
+  spun: [tube]
+  chilled: [tube]
+actions:
+  grab:
+    params: {x: tube, s: station}
+    pre: [gripper_free, at(x, s), lid_open]
+    add: [holding(x)]
+    del: [gripper_free, at(x, s)]
+  put:
+    params: {x: tube, s: station}
+    pre: [holding(x), lid_open]
+    add: [at(x, s), gripper_free]
+    del: [holding(x)]
+  close_lid:
+    params: {}
+    pre: [lid_open, gripper_free]
+    del: [lid_open]
+  open_lid:
+    params: {}
+    pre: [not lid_open]
+    add: [lid_open]
+  spin:
+    params: {x: tube}
+    pre: [at(x, centrifuge), not lid_open]
+    add: [spun(x)]
+    duration: 5
+  chill:
+    params: {x: tube}
+    pre: [at(x, fridge), spun(x)]
+    add: [chilled(x)]
+    duration: 3
+init: [gripper_free, lid_open, at(t1, rack), at(t2, rack), at(t3, rack)]
+goal: [chilled(t1), chilled(t2), at(t3, centrifuge), spun(t3), at(t1, fridge), at(t2, fridge)]
+)";
+
+TEST(Replan, NeverWorseThanThePlainTreeUnderRandomFailures) {
+  const auto l = testing::load_text(kLab);
+  ASSERT_TRUE(l.ok()) << l.errors;
+  const Result planned = solve(l.problem());  // as `btforge run` plans it
+  ASSERT_EQ(planned.status, Status::Solved) << planned.reason;
+  const planner::Analysis analysis(l.problem());
+  int plain_successes = 0, random_failures = 0;
+  for (std::uint64_t seed = 1; seed <= 60; ++seed) {
+    SCOPED_TRACE("seed " + std::to_string(seed));
+    sim::EpisodeOptions episode;
+    episode.seed = seed;
+    sim::SymbolicWorld plain_world(*l.grounded);
+    plain_world.set_action_failure_probability(0.2);
+    const sim::EpisodeResult plain = sim::run_episode(planned.tree, plain_world, episode, l.domain->cost);
+    if (plain.outcome != sim::Outcome::Success) continue;
+    ++plain_successes;
+    for (const bool opaque : {false, true}) {
+      SCOPED_TRACE(opaque ? "world seen from outside" : "symbolic world");
+      sim::SymbolicWorld inner(*l.grounded);
+      inner.set_action_failure_probability(0.2);
+      Opaque wrapped(inner);
+      sim::EpisodeWorld& world = opaque ? static_cast<sim::EpisodeWorld&>(wrapped) : inner;
+      ReplanOptions opt;
+      opt.episode = episode;
+      ReplanStats stats;
+      bt::Tree tree = planned.tree;
+      const sim::EpisodeResult r = run_episode_with_replanning(analysis, tree, world, opt, l.domain->cost, &stats);
+      EXPECT_EQ(r.outcome, sim::Outcome::Success) << r.reason;
+      if (!opaque) random_failures += static_cast<int>(stats.failures_recovered);
+    }
+  }
+  EXPECT_GT(plain_successes, 40);
+  EXPECT_GT(random_failures, 10);  // the failures did happen
+}
+
 }  // namespace
 }  // namespace btforge::replan
