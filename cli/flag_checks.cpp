@@ -64,6 +64,14 @@ void unknown_options(const CLI::App& app, std::vector<std::string>& out) {
 
 }  // namespace
 
+CLI::Validator non_empty() {
+  return CLI::Validator(
+      [](std::string& text) {
+        return text.empty() ? std::string("must not be empty (an unset variable?)") : std::string();
+      },
+      "", "non-empty");
+}
+
 CLI::Validator one_of(std::vector<std::string> values) {
   const std::string description = "{" + joined(values, ",") + "}";
   return CLI::Validator(

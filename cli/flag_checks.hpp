@@ -19,6 +19,10 @@ CLI::Validator positive_seconds();
 // Any 64-bit unsigned whole number (a seed).
 CLI::Validator seed_value();
 
+// Not the empty string: `--tree "$UNSET"` must not read as "no --tree" (the planner's tree, a
+// run saved nowhere). main.cpp adds it to every option that takes a value.
+CLI::Validator non_empty();
+
 // One of `values`, in any case ("PNG" is png): the value is rewritten to its spelling in
 // `values`; anything else is refused with the list and the closest value.
 CLI::Validator one_of(std::vector<std::string> values);

@@ -48,6 +48,8 @@ int main(int argc, char** argv) {
     sub->add_option("--max-input-mb", max_input_mb, "Largest input file (domain, tree) to read, in MiB")
         ->capture_default_str()
         ->check(count_in(1, 1u << 20));
+    for (CLI::Option* o : sub->get_options())
+      if (o->get_type_size_max() > 0) o->check(non_empty());
   }
 
   // A misspelt command would otherwise read as "A subcommand is required".

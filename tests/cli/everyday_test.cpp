@@ -80,6 +80,22 @@ TEST(EverydaySuggestions, MisspeltOptionsCommandsAndValuesGetTheClosestName) {
       << r.err;
 }
 
+// `--tree "$T"` with T unset: an empty value is an error at every option that takes one, never
+// "option not given" (the planner's tree run, a run saved nowhere, a resume that starts afresh).
+TEST(EverydaySuggestions, AnEmptyValueIsRefusedAtEveryOption) {
+  const std::string dir = fresh_dir("empty_values");
+  for (const char* args :
+       {"run domains/tower3.yaml --tree ''", "run domains/tower3.yaml --genome ''",
+        "run domains/tower3.yaml --record ''", "run domains/tower3.yaml --trace ''", "plan domains/tower3.yaml -o ''",
+        "show domains/tower3.yaml --genome ''", "evolve domains/tower3.yaml --generations 2 --out ''",
+        "evolve domains/tower3.yaml --generations 2 --resume ''", "compare domains/tower3.yaml --out ''", "check ''"}) {
+    SCOPED_TRACE(args);
+    const auto r = run_cli(args);
+    EXPECT_EQ(r.exit_code, 2) << r.err;
+    EXPECT_NE(r.err.find("must not be empty"), std::string::npos) << r.err;
+  }
+}
+
 TEST(EverydaySuggestions, EnumValuesAreReadInAnyCase) {
   const std::string dir = fresh_dir("case");
   auto r = run_cli("plan domains/tower3.yaml --format GENOME -o " + dir + "/t.genome");
