@@ -50,22 +50,27 @@ void add_domain_arguments(CLI::App& sub, std::string& domain, std::string& probl
 namespace {
 
 // Reads a YAML domain, or a PDDL domain with its problem; a mismatched pair is refused by name.
+// The domain file is read once (a pipe or a FIFO cannot be read again), then judged.
 model::LoadResult read_domain_files(const std::string& path, const std::string& problem) {
-  const bool pddl = model::is_pddl_file(path);
+  model::LoadResult r;
+  const std::optional<std::string> text = model::read_source_file(path, "domain", r.diagnostics);
+  if (!text) return r;
+  const bool pddl = model::is_pddl_text(path, *text);
   if (!problem.empty() && !pddl) {
-    model::LoadResult r;
     r.diagnostics.push_back(
         {model::Severity::Error, model::SourceLoc{problem, 0, 0},
          "a problem file goes with a PDDL domain, but " + path + " is a YAML domain, which has its own init and goal"});
     return r;
   }
   if (pddl && problem.empty()) {
-    model::LoadResult r;
     r.diagnostics.push_back({model::Severity::Error, model::SourceLoc{path, 0, 0},
                              "a PDDL domain needs its problem file after it: DOMAIN.pddl PROBLEM.pddl"});
     return r;
   }
-  return pddl ? model::load_pddl_files(path, problem) : model::load_domain_file(path);
+  if (!pddl) return model::load_domain_text(*text, path);
+  const std::optional<std::string> problem_text = model::read_source_file(problem, "problem", r.diagnostics);
+  if (!problem_text) return r;
+  return model::load_pddl_text(*text, path, *problem_text, problem);
 }
 
 }  // namespace

@@ -22,5 +22,8 @@ LoadResult load_pddl_files(const std::string& domain_path, const std::string& pr
 
 // Whether a file is PDDL rather than YAML: a ".pddl" name, or text whose first token is '('.
 bool is_pddl_file(const std::string& path);
+// The same judged on the text already read from `path`: a domain is read once, since a pipe
+// (`<(cat d.yaml)`, /dev/stdin) or a FIFO cannot be read a second time.
+bool is_pddl_text(const std::string& path, const std::string& text);
 
 }  // namespace btforge::model

@@ -267,6 +267,25 @@ TEST(SafeInputs, DirectoriesMultipleDocumentsAndByteOrderMarks) {
   fs::remove_all(dir);
 }
 
+// A domain given as a pipe or a FIFO is read once: judging YAML against PDDL must not consume
+// it ("empty domain file"), and a FIFO opened a second time would wait for ever for a writer.
+TEST(SafeInputs, ADomainFromAPipeOrAFifoIsReadOnce) {
+  const std::string bin = BTFORGE_BINARY;
+  auto r = run_shell("sh -c 'cat domains/tower3.yaml | " + bin + " check /dev/stdin'");
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("domain 'tower3' is valid"), std::string::npos) << r.out << r.err;
+  const std::string pddl = "domains/pddl/";
+  r = run_shell("sh -c 'cat " + pddl + "door-domain.pddl | " + bin + " check /dev/stdin " + pddl +
+                "door-problem.pddl'");
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  const std::string dir = fresh_dir("fifo_domain");
+  ASSERT_EQ(::mkfifo((dir + "/d.yaml").c_str(), 0600), 0);
+  r = run_shell("(cat domains/tower3.yaml > " + dir + "/d.yaml &) ; timeout 20 " + bin + " check " + dir + "/d.yaml");
+  EXPECT_EQ(r.exit_code, 0) << r.err;  // 124 when the second open waited for a writer
+  EXPECT_NE(r.out.find("is valid"), std::string::npos) << r.out << r.err;
+  fs::remove_all(dir);
+}
+
 TEST(SafeFlags, RangeErrorsAreShortAndExit2) {
   const std::pair<const char*, const char*> cases[] = {
       {"run domains/tower3.yaml --episodes 1e23", "--episodes must be a whole number, not '1e23'"},

@@ -52,32 +52,62 @@ LoadResult load_pddl_files(const std::string& domain_path, const std::string& pr
   return load_pddl_text(*domain_text, domain_path, *problem_text, problem_path);
 }
 
-bool is_pddl_file(const std::string& path) {
+namespace {
+
+bool has_pddl_extension(const std::string& path) {
   const std::string ext = ".pddl";
-  if (path.size() >= ext.size()) {
-    std::string tail = path.substr(path.size() - ext.size());
-    std::transform(tail.begin(), tail.end(), tail.begin(),
-                   [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-    if (tail == ext) return true;
-  }
-  // Character by character and bounded: a getline on /dev/zero or a huge one-line file would read
-  // for ever before the capped reader could refuse it.
-  std::ifstream in(path, std::ios::binary);
-  bool in_comment = false;
-  char c = 0;
-  for (int seen = 0; seen < 65536 && in.get(c); ++seen) {
-    if (in_comment) {
-      in_comment = c != '\n';
-      continue;
+  if (path.size() < ext.size()) return false;
+  std::string tail = path.substr(path.size() - ext.size());
+  std::transform(tail.begin(), tail.end(), tail.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return tail == ext;
+}
+
+// The first token of the text's first 64 KiB, comments skipped, is '('. Fed character by
+// character, so a file is read only as far as needed: a getline on /dev/zero or a huge one-line
+// file would read for ever before the capped reader could refuse it.
+class FirstTokenIsParen {
+ public:
+  // False once the answer is known (answer()).
+  bool feed(char c) {
+    if (++seen_ > 65536) return false;
+    if (in_comment_) {
+      in_comment_ = c != '\n';
+      return true;
     }
     if (c == ';') {
-      in_comment = true;
-      continue;
+      in_comment_ = true;
+      return true;
     }
-    if (std::isspace(static_cast<unsigned char>(c))) continue;
-    return c == '(';
+    if (std::isspace(static_cast<unsigned char>(c))) return true;
+    paren_ = c == '(';
+    return false;
   }
-  return false;
+  bool answer() const { return paren_; }
+
+ private:
+  int seen_ = 0;
+  bool in_comment_ = false;
+  bool paren_ = false;
+};
+
+}  // namespace
+
+bool is_pddl_file(const std::string& path) {
+  if (has_pddl_extension(path)) return true;
+  std::ifstream in(path, std::ios::binary);
+  FirstTokenIsParen first;
+  char c = 0;
+  while (in.get(c) && first.feed(c)) {}
+  return first.answer();
+}
+
+bool is_pddl_text(const std::string& path, const std::string& text) {
+  if (has_pddl_extension(path)) return true;
+  FirstTokenIsParen first;
+  for (const char c : text)
+    if (!first.feed(c)) break;
+  return first.answer();
 }
 
 }  // namespace btforge::model
