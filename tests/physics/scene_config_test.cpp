@@ -1,6 +1,8 @@
 // The physics: section: tower3's values, and located errors for bad sections.
 #include <gtest/gtest.h>
 
+#include <array>
+
 #include <algorithm>
 #include <regex>
 
@@ -135,6 +137,43 @@ INSTANTIATE_TEST_SUITE_P(
                    R"(t\.yaml:\d+:\d+: error: object 'table' \(declared at t\.yaml:\d+:\d+\) is neither a brick nor a )"
                    R"(place of the physics scene: add it to physics\.places)"}),
     ParamName());
+
+// A wrong key inside a binding is reported once, at the key: the binding is not then also "has
+// no skill" (or "no geometric test") at the map's first line.
+TEST(SceneConfig, AnErrorInsideABindingIsReportedOnceAtItsKey) {
+  for (const auto& [from, to, expected] : std::vector<std::array<std::string, 3>>{
+           {"{skill: place, brick: x, onto: s}", "{skill: place, brick: x, ontoo: s}", "unknown key 'ontoo'"},
+           {"pressed: pressed}", "pressed: squashed}", "unknown geometric test 'squashed'"}}) {
+    SCOPED_TRACE(to);
+    const auto r = parse_text(tower_with_physics(replace(kValid, from, to)));
+    EXPECT_FALSE(r.config);
+    std::size_t errors = 0;
+    std::string all;
+    for (const auto& d : r.diagnostics) {
+      errors += d.severity == model::Severity::Error;
+      all += d.str() + "\n";
+    }
+    EXPECT_EQ(errors, 1u) << all;
+    EXPECT_NE(all.find(expected), std::string::npos) << all;
+    EXPECT_EQ(all.find("has no"), std::string::npos) << all;
+  }
+}
+
+// A section that leaves out its maps gets one error per missing map, at the section, not "must
+// be a map" without a location nor one "neither a brick nor a place" per object.
+TEST(SceneConfig, MissingMapsAreNamedAtTheSection) {
+  const auto r = parse_text(tower_with_physics("physics:\n  bindings: {on: on}\n"));
+  EXPECT_FALSE(r.config);
+  std::string all;
+  for (const auto& d : r.diagnostics) {
+    all += d.str() + "\n";
+    EXPECT_GT(d.loc.line, 0) << d.str();
+  }
+  EXPECT_NE(all.find("physics: needs a bricks: map"), std::string::npos) << all;
+  EXPECT_NE(all.find("physics: needs an actions: map"), std::string::npos) << all;
+  EXPECT_EQ(all.find("neither a brick nor a place"), std::string::npos) << all;
+  EXPECT_EQ(all.find("must be a map"), std::string::npos) << all;
+}
 
 // The encoding the shipped scenes had: place(x, s) over every support deletes clear(table),
 // which always holds in physics, so symbolically the table would hold one brick.

@@ -337,13 +337,19 @@ void read_predicates_section(SectionReader& r, const model::Domain& domain, cons
     r.error(section, "physics: needs a predicates: map binding each predicate to a geometric test");
     return;
   }
+  // An entry that names the predicate but has an error is reported there once; "has no
+  // geometric test" is only for a predicate the map does not name at all.
+  std::vector<std::string> named;
   r.for_each(predicates, "physics.predicates", {},
              [&](const std::string& name, const YAML::Node& key, const YAML::Node& v) {
+               named.push_back(name);
                read_predicate(r, domain, name, key, v, c);
              });
   for (std::size_t p = 0; p < domain.predicates.size(); ++p)
-    if (!c.predicate_binding(static_cast<model::PredicateId>(p)))
-      r.error(predicates, "predicate " + domain.predicates[p].name + " has no geometric test");
+    if (!c.predicate_binding(static_cast<model::PredicateId>(p)) &&
+        std::find(named.begin(), named.end(), domain.predicates[p].name) == named.end())
+      r.error(predicates, "predicate " + domain.predicates[p].name + " has no geometric test (add " +
+                              domain.predicates[p].name + ": on, clear, holding, hand_empty or pressed to this map)");
 }
 
 // One entry of physics.actions, added to c.actions when valid.
@@ -366,6 +372,7 @@ void read_action(SectionReader& r, const model::Domain& domain, const std::strin
       if (tmpl.param_names[i] == pname) out = static_cast<int>(i);
     if (out < 0) r.error(node, "'" + pname + "' is not a parameter of action " + name);
   };
+  const std::size_t diagnostics_before = r.diagnostic_count();
   r.for_each(v, "physics.actions." + name, {"skill", "brick", "onto"},
              [&](const std::string& k, const YAML::Node& kn, const YAML::Node& f) {
                if (k == "skill") {
@@ -385,6 +392,7 @@ void read_action(SectionReader& r, const model::Domain& domain, const std::strin
                  param_named(f, b.support_param);
                }
              });
+  if (r.diagnostic_count() != diagnostics_before) return;  // what is missing follows from that error
   if (!has_skill) {
     r.error(key, "action " + name + " needs skill: pick, place or press");
     return;
@@ -421,11 +429,16 @@ void read_actions_section(SectionReader& r, const model::Domain& domain, const Y
     r.error(section, "physics: needs an actions: map binding each action to a skill");
     return;
   }
+  std::vector<std::string> named;  // as for predicates: an entry with an error is reported once
   r.for_each(actions, "physics.actions", {}, [&](const std::string& name, const YAML::Node& key, const YAML::Node& v) {
+    named.push_back(name);
     read_action(r, domain, name, key, v, c);
   });
   for (std::size_t a = 0; a < domain.actions.size(); ++a)
-    if (!c.action_binding(static_cast<int>(a))) r.error(actions, "action " + domain.actions[a].name + " has no skill");
+    if (!c.action_binding(static_cast<int>(a)) &&
+        std::find(named.begin(), named.end(), domain.actions[a].name) == named.end())
+      r.error(actions, "action " + domain.actions[a].name + " has no skill (add " + domain.actions[a].name +
+                           ": {skill: pick, place or press, brick: PARAM, onto: PARAM} to this map)");
 }
 
 }  // namespace
@@ -443,6 +456,7 @@ SceneConfigResult parse_scene_config(const model::Domain& domain) {
   }
   SceneConfig c;
   YAML::Node bricks_node, places_node, predicates_node, actions_node;
+  std::set<std::string> given;
 
   r.for_each(
       section, "physics",
@@ -462,14 +476,25 @@ SceneConfigResult parse_scene_config(const model::Domain& domain) {
           read_tolerances_section(r, value, c);
         } else if (key == "bricks") {
           bricks_node = value;
+          given.insert(key);
         } else if (key == "places") {
           places_node = value;
+          given.insert(key);
         } else if (key == "predicates") {
           predicates_node = value;
+          given.insert(key);
         } else {
           actions_node = value;
+          given.insert(key);
         }
       });
+  // A map not written is missing, which the readers below say at the section; a default node
+  // would read as a null map given without a location, and every object would follow as "neither
+  // a brick nor a place".
+  const std::pair<const char*, YAML::Node*> maps[] = {
+      {"bricks", &bricks_node}, {"places", &places_node}, {"predicates", &predicates_node}, {"actions", &actions_node}};
+  for (const auto& [name, node] : maps)
+    if (!given.count(name)) *node = YAML::Node(YAML::NodeType::Undefined);
 
   // The maps of objects after the scalar sections (a brick's defaults come from brick:), then
   // the bindings, which check types against the declared objects.
@@ -477,7 +502,7 @@ SceneConfigResult parse_scene_config(const model::Domain& domain) {
   BrickStarts starts;
   read_bricks_section(r, section, bricks_node, declared, c, starts);
   read_places_section(r, places_node, declared, c);
-  report_undeclared_objects(r, domain, declared, c, section, bricks_node, places_node);
+  if (given.count("bricks")) report_undeclared_objects(r, domain, declared, c, section, bricks_node, places_node);
   resolve_start_layout(r, c, declared.ids(), starts.on, starts.keys, starts.homes);
   read_predicates_section(r, domain, section, predicates_node, c);
   read_actions_section(r, domain, section, actions_node, c);

@@ -35,6 +35,10 @@ class SectionReader {
     diagnostics_.push_back({model::Severity::Error, loc(node), message});
   }
 
+  // Diagnostics so far: a reader compares two counts to skip the follow-ups of an entry that
+  // already has an error.
+  std::size_t diagnostic_count() const { return diagnostics_.size(); }
+
   void warning(const YAML::Node& node, const std::string& message) {
     diagnostics_.push_back({model::Severity::Warning, loc(node), message});
   }
