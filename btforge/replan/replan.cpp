@@ -100,6 +100,11 @@ sim::EpisodeResult run_episode_with_replanning(const planner::Analysis& analysis
     root = bt::Status::Idle;
   };
   while (result.ticks < options.episode.max_ticks) {
+    if (options.episode.stop && options.episode.stop()) {
+      result.interrupted = true;
+      result.reason = "interrupted";
+      break;
+    }
     if (options.episode.on_tree) options.episode.on_tree(result.ticks, t.tree);
     if (options.before_tick) {
       if (symbolic != nullptr) before = symbolic->state();

@@ -75,6 +75,11 @@ EpisodeResult run_episode(const bt::Tree& tree, EpisodeWorld& world, const Episo
   SettlePause settle(options.settle_ticks);
   std::uint64_t skipped_visits = 0;  // the visits the skipped ticks would have made
   while (result.ticks < options.max_ticks) {
+    if (options.stop && options.stop()) {
+      result.interrupted = true;
+      result.reason = "interrupted";
+      break;
+    }
     bool ticked = false;
     std::uint64_t tick_visits = 0;
     if (settle.pauses(world)) {

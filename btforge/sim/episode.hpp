@@ -41,6 +41,9 @@ struct EpisodeOptions {
   // it runs (replanning's working copy, btforge/replan/replan.hpp); the viewer's recorder follows
   // it. run_episode never calls it: its tree is fixed. May be empty.
   std::function<void(std::uint64_t tick, const bt::Tree& tree)> on_tree;
+  // Polled before every tick (Ctrl-C: a physics episode can run for many seconds); true ends the
+  // episode at once with EpisodeResult::interrupted set, and it counts as no episode. May be empty.
+  std::function<bool()> stop;
 };
 
 // Pose of a body at the end of an episode (physics world).
@@ -52,6 +55,7 @@ struct BodyPose {
 
 struct EpisodeResult {
   Outcome outcome = Outcome::Failure;
+  bool interrupted = false;  // EpisodeOptions::stop ended it before its end: not a result
   std::uint64_t ticks = 0;
   double sim_seconds = 0.0;
   std::uint64_t node_visits = 0;

@@ -62,12 +62,15 @@ BatchResult run_batch(const bt::Tree& tree, EpisodePool& pool, const BatchSettin
           const std::size_t i = first + j;
           const std::uint64_t seed = episode_seed(settings.seed, i);
           EpisodeOptions options = settings.episode.options(seed);
+          // Within the episode too: a stop waits for no physics episode to end.
+          if (callbacks.stop) options.stop = [&] { return failed.load() || callbacks.stop(); };
           EpisodeWorld* world = &pool_world;
           const bool observed = settings.observer != nullptr && settings.observer->observes(i);
           if (observed)
             if (std::string error = settings.observer->before(i, world, options); !error.empty())
               return fail(std::move(error));
           EpisodeResult r = settings.episode.run(tree, *world, options);
+          if (r.interrupted) return;  // no result: the batch ends before this episode
           if (observed)
             if (std::string error = settings.observer->after(i, r, seed); !error.empty()) return fail(std::move(error));
           const std::size_t succeeded = successes += r.outcome == Outcome::Success;

@@ -164,6 +164,19 @@ TEST(EpisodeBatch, AStopEndsTheBatchWithThePartialSummaryMarked) {
   }
 }
 
+// Ctrl-C during a long episode (a physics one runs for seconds) stops it at its next tick: the
+// stop is polled inside the episode, the cut episode is no result, and the summary covers none.
+TEST(EpisodeBatch, AStopEndsTheRunningEpisodeAtItsNextTick) {
+  std::atomic<int> polls{0};
+  sim::BatchCallbacks c;
+  c.stop = [&] { return ++polls > 3; };  // the batch's poll, then the first episode's ticks
+  const sim::BatchResult r = run(1, settings(), c);
+  EXPECT_TRUE(r.summary.interrupted);
+  EXPECT_EQ(r.summary.episodes, 0u);
+  EXPECT_TRUE(r.results.empty());
+  EXPECT_LE(polls.load(), 6);  // no episode ran on to its end before the stop was seen
+}
+
 TEST(EpisodeBatch, NoEpisodesHaveRatesOfZero) {
   std::atomic<bool> interrupt{true};
   sim::BatchCallbacks c;
