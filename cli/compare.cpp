@@ -45,7 +45,7 @@ struct CompareOptions {
   double drop = -1.0, knock = -1.0, action_failure = -1.0;
   std::size_t max_ground = model::GroundLimits::kDefaultMaxGroundActions;
   std::size_t max_variants = model::GroundLimits{}.max_effect_variants;
-  bool json = false, quiet = false;
+  bool json = false, quiet = false, force = false;
   PolicyFlags policy;  // of the evaluation episodes: --until (default goal), --replan
 };
 
@@ -178,6 +178,17 @@ int compare_command(const CompareOptions& opt) {
     std::cerr << "btforge compare: error: " << opt.out << " is not a directory\n";
     return kExitInvalid;
   }
+  // An earlier comparison's files (or a user's own of the same names) are not replaced silently.
+  if (!opt.force)
+    for (const std::string name : {std::string("report.md"), std::string("comparison.csv"),
+                                   std::string("comparison.json"), std::string(compare::kScriptFile),
+                                   std::string(compare::kPlotBase) + ".png", std::string(compare::kPlotBase) + ".svg"})
+      if (std::filesystem::exists(in_dir(opt.out, name), ec)) {
+        std::cerr << "btforge compare: error: " << terminal_text(in_dir(opt.out, name))
+                  << " exists; give --force to replace the comparison in " << terminal_text(opt.out)
+                  << ", or another --out\n";
+        return kExitInvalid;
+      }
   // Locked for the whole run, as evolve's: a second compare on DIR is refused up front (exit 2)
   // instead of both writing its files.
   io::RunLock lock;
@@ -393,6 +404,7 @@ CommandRun add_compare_command(CLI::App& app) {
                    "Default: goal, for the evaluation episodes; the GA's fitness episodes follow the ga: section's "
                    "until (default status)");
   sub->add_flag("--json", opt->json, "Print comparison.json on stdout");
+  sub->add_flag("--force", opt->force, "Replace the files of an earlier comparison in the --out directory");
   add_quiet_flag(*sub, opt->quiet);
   return [opt]() { return compare_command(*opt); };
 }

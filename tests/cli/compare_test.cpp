@@ -515,6 +515,25 @@ TEST(CliCompare, NoPlanExitsThreeAfterComparingTheUnseededGa) {
   EXPECT_EQ(read_all(dir + "/cost_vs_episodes.gp").find("planner_cost"), std::string::npos);
 }
 
+// A directory that holds a comparison's files (or the user's own report.md) is not written over
+// without --force.
+TEST(CliCompare, AnEarlierReportIsReplacedOnlyWithForce) {
+  const std::string dir = ::testing::TempDir() + "compare_force_" + std::to_string(::getpid());
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  std::ofstream(dir + "/report.md") << "important\n";
+  const std::string args =
+      "compare domains/tower3.yaml --runs 1 --generations 2 --population 4 --episodes 3 --out " + dir;
+  auto r = run_cli(args);
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_NE(r.err.find("report.md exists; give --force"), std::string::npos) << r.err;
+  EXPECT_EQ(read_all(dir + "/report.md"), "important\n");
+  r = run_cli(args + " --force");
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(read_all(dir + "/report.md"), "important\n");
+  std::filesystem::remove_all(dir);
+}
+
 TEST(CliCompare, MissingGnuplotExitsOneButKeepsTheTables) {
   const std::string dir = ::testing::TempDir() + "compare_no_gnuplot_" + std::to_string(::getpid());
   const std::string saved = std::getenv("PATH") ? std::getenv("PATH") : "";
