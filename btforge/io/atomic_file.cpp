@@ -183,6 +183,10 @@ std::string write_file_atomically(const std::string& path, std::string_view cont
     return write_through(target.path, content);
   if (target.exists && S_ISSOCK(target.st.st_mode)) return write_to_socket(target.path, content);
   if (target.exists && !S_ISREG(target.st.st_mode)) return path + " is not a regular file, a device or a FIFO";
+  // The rename would replace a file the user may not write (its directory is what rename needs):
+  // refused as `>` would refuse it. access() answers for the real user, root included.
+  if (target.exists && ::access(target.path.c_str(), W_OK) != 0)
+    return "cannot open " + path + " for writing: " + std::strerror(errno);
 
   const std::string directory = directory_of(target.path);
   std::string tmp;

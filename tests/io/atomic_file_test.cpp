@@ -3,6 +3,7 @@
 // and the system's reason.
 #include <gtest/gtest.h>
 
+#include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -47,6 +48,36 @@ TEST(AtomicFile, ReplacesAnExistingFile) {
   EXPECT_EQ(read_whole(path), "two");
   ASSERT_EQ(io::write_file_atomically(path, "three", io::Durability::Process), "");
   EXPECT_EQ(read_whole(path), "three");
+  fs::remove_all(dir);
+}
+
+// A file the user may not write is not replaced although its directory allows the rename, as
+// `>` would refuse it. Run as an unprivileged user (root may write anything): under root the
+// writer runs in a child that drops to nobody.
+TEST(AtomicFile, AFileTheUserMayNotWriteIsLeftAlone) {
+  const std::string dir = fresh_dir("read_only");
+  fs::permissions(dir, fs::perms::all);  // anyone may create and rename in it
+  const std::string path = dir + "/ro.xml";
+  std::ofstream(path) << "precious\n";
+  fs::permissions(path, fs::perms::owner_read | fs::perms::group_read | fs::perms::others_read);
+  const auto attempt = [&] { return io::write_file_atomically(path, "new"); };
+  if (::geteuid() == 0) {
+    const pid_t child = ::fork();
+    ASSERT_GE(child, 0);
+    if (child == 0) {
+      if (::setgid(65534) != 0 || ::setuid(65534) != 0) ::_exit(3);
+      const std::string e = attempt();
+      ::_exit(e.find("Permission denied") != std::string::npos ? 0 : e.empty() ? 1 : 2);
+    }
+    int status = 0;
+    ::waitpid(child, &status, 0);
+    ASSERT_TRUE(WIFEXITED(status));
+    EXPECT_EQ(WEXITSTATUS(status), 0) << "1: replaced, 2: another error, 3: could not drop to nobody";
+  } else {
+    EXPECT_NE(attempt().find("cannot open " + path + " for writing: Permission denied"), std::string::npos);
+  }
+  EXPECT_EQ(read_whole(path), "precious\n");
+  EXPECT_EQ(entries(dir).size(), 1u);  // no temporary left
   fs::remove_all(dir);
 }
 
