@@ -46,6 +46,7 @@ target_link_libraries(btforge_model PUBLIC btforge_bt yaml-cpp PRIVATE btforge_i
 # The headers a consumer includes (cmake/btforge_headers.cmake); the others here are internal.
 btforge_public_headers(btforge_model
   axioms.hpp
+  effects.hpp
   diagnostic.hpp
   domain.hpp
   grounding.hpp

@@ -16,10 +16,21 @@ namespace btforge::model {
 using LiteralId = std::int32_t;  // == bt::LeafId of a Condition
 using ActionId = std::int32_t;   // == bt::LeafId of an Action
 
+// A conditional effect kept as such (docs/ARCHITECTURE.md, "Conditional effects kept native"):
+// where every condition literal holds in the state the action applies in, add and del join the
+// action's own (deletes before adds). add and del are completed like the action's: an added atom
+// deletes its negation, a deleted one adds it.
+struct GroundEffect {
+  std::vector<LiteralId> condition, add, del;
+};
+
 struct GroundAction {
   int template_index = 0;      // into Domain::actions
   std::vector<ObjectId> args;  // one per template parameter
   std::vector<LiteralId> pre, add, del;
+  // Empty unless the grounder kept this action's conditional effects instead of splitting it
+  // into variants (GroundLimits::max_effect_variants); model::apply_effects applies them.
+  std::vector<GroundEffect> conditional;
   int duration_ticks = 1;
   int cost = 1;      // Domain::action_costs: the action's cost; otherwise 1
   std::string name;  // "place(green,red)"
@@ -60,8 +71,9 @@ struct GroundLimits {
   // tasks keep every type-correct literal, so trees (and the GA) may name any of them.
   std::size_t keep_all_literals_up_to = 20'000;
   // A ground action with conditional effects becomes one plain action per combination of its
-  // conditions that matters (preconditions partitioning the states); more than this many for
-  // one ground action is refused with an error naming it, never cut silently.
+  // conditions that matters (preconditions partitioning the states); when that would take more
+  // than this many for one ground action, the action keeps its conditional effects instead
+  // (GroundAction::conditional). 0: always keep them.
   std::size_t max_effect_variants = 256;
 };
 

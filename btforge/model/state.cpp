@@ -1,6 +1,9 @@
 #include "btforge/model/state.hpp"
 
+#include <algorithm>
+
 #include "btforge/model/axioms.hpp"
+#include "btforge/model/effects.hpp"
 
 namespace btforge::model {
 
@@ -19,9 +22,54 @@ bool applicable(const Grounded& grounded, ActionId action, const State& state) {
 
 void apply(const Grounded& grounded, ActionId action, State& state) {
   const auto& a = grounded.actions[action];
+  if (!a.conditional.empty()) {
+    const State before = state;
+    apply_effects(grounded, a, before, state);
+    evaluate_axioms(grounded, state);
+    return;
+  }
   for (LiteralId l : a.del) state.reset(static_cast<std::size_t>(l));
   for (LiteralId l : a.add) state.set(static_cast<std::size_t>(l));
   evaluate_axioms(grounded, state);
+}
+
+bool has_conditional(const Grounded& g) {
+  return std::any_of(g.actions.begin(), g.actions.end(), [](const GroundAction& a) { return !a.conditional.empty(); });
+}
+
+GroundAction as_fired(const Grounded& grounded, ActionId action, const State& before) {
+  const GroundAction& a = grounded.action(action);
+  GroundAction out = a;
+  out.conditional.clear();
+  if (a.conditional.empty()) return out;
+  auto push_unique = [](std::vector<LiteralId>& list, LiteralId l) {
+    if (std::find(list.begin(), list.end(), l) == list.end()) list.push_back(l);
+  };
+  State after = before;
+  apply_effects(grounded, a, before, after);
+  for (const GroundEffect& e : a.conditional) {
+    LiteralId failing = -1;
+    for (LiteralId l : e.condition)
+      if (!before.test(static_cast<std::size_t>(l))) {
+        failing = l;
+        break;
+      }
+    if (failing < 0) {
+      for (LiteralId l : e.condition) push_unique(out.pre, l);
+      for (LiteralId l : e.add) push_unique(out.add, l);
+      for (LiteralId l : e.del) push_unique(out.del, l);
+    } else if (const LiteralId c = grounded.complement[static_cast<std::size_t>(failing)]; c >= 0) {
+      push_unique(out.pre, c);
+    }
+  }
+  // Only what holds after the action is its add (an atom one effect deletes and another adds).
+  out.add.erase(std::remove_if(out.add.begin(), out.add.end(),
+                               [&](LiteralId l) { return !after.test(static_cast<std::size_t>(l)); }),
+                out.add.end());
+  out.del.erase(std::remove_if(out.del.begin(), out.del.end(),
+                               [&](LiteralId l) { return after.test(static_cast<std::size_t>(l)); }),
+                out.del.end());
+  return out;
 }
 
 bool is_auxiliary(const Grounded& g, ActionId a) {

@@ -18,6 +18,12 @@ bool applicable(const Grounded& grounded, ActionId action, const State& state);
 // The state after applying `action`'s del then add effects.
 void apply(const Grounded& grounded, ActionId action, State& state);
 State initial_state(const Grounded& grounded);
+// The plain action `action` is in `before` (docs/ARCHITECTURE.md, "Conditional effects kept
+// native"): its precondition plus, per conditional effect, what decides it there (its condition
+// where it fires; else the complement of one failing condition literal), its effects plus those
+// that fire there. Wherever the returned precondition holds, the action has exactly these
+// effects, so regression along a plan may use it. The action itself when it has none.
+GroundAction as_fired(const Grounded& grounded, ActionId action, const State& before);
 
 // Whether the task's goal formula holds in `state`: every goal literal holds, or, for a goal
 // compiled through an auxiliary action (docs/ARCHITECTURE.md, "ADL": reach-goal adds

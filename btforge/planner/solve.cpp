@@ -15,6 +15,7 @@
 #include "btforge/planner/search/plan_tree.hpp"
 #include "btforge/planner/heuristics/relaxed.hpp"
 #include "btforge/model/axioms.hpp"
+#include "btforge/model/effects.hpp"
 #include "btforge/model/strips_world.hpp"
 
 namespace btforge::planner {
@@ -51,7 +52,7 @@ Result from_plan(const Problem& p, const std::vector<model::ActionId>& plan, Res
     return st;
   };
   bt::Status st = check();
-  if (st != bt::Status::Success && model::has_derived(g) && !plan.empty()) {
+  if (st != bt::Status::Success && (model::has_derived(g) || model::has_conditional(g)) && !plan.empty()) {
     // The derived regression holds along the plan's states but need not be sufficient off them
     // (derived_regression.cpp): then the plan itself, as a Sequence with memory before the goal
     // test, which executes it step by step and succeeds only at the goal.
@@ -133,6 +134,14 @@ PabtStage try_pabt(const Analysis& analysis, const SolveOptions& options) {
   if (options.use_pabt && model::has_derived(analysis.grounded())) {
     pabt.status = Status::GaveUp;
     pabt.reason = "PA-BT does not expand derived predicates; the complete search plans this task";
+    out.final = !options.use_search;
+    return out;
+  }
+  // Conditional effects kept native (docs/ARCHITECTURE.md): PA-BT's achievers are actions with
+  // their preconditions, so the complete search plans such a task.
+  if (options.use_pabt && model::has_conditional(analysis.grounded())) {
+    pabt.status = Status::GaveUp;
+    pabt.reason = "PA-BT does not expand conditional effects kept as such; the complete search plans this task";
     out.final = !options.use_search;
     return out;
   }
@@ -359,7 +368,7 @@ void shorten(const Task& t, const ShortenLimits& limits, std::uint64_t cap, std:
   sl.max_work = std::min(sl.max_work, cap);
   ShortenStats ss;
   // Windows end at a regressed condition, which says nothing sound about a derived atom.
-  if (c.best.size() > lower_bound && sl.max_work > 0 && !model::has_derived(t.g)) {
+  if (c.best.size() > lower_bound && sl.max_work > 0 && !model::has_derived(t.g) && !model::has_conditional(t.g)) {
     std::vector<model::ActionId> shorter = shorten_windows(t.g, t.p.init, t.p.goal, c.best, sl, t.usable, &ss);
     if (t.measure(shorter) <= t.measure(c.best)) c.best = std::move(shorter);
   }
@@ -402,7 +411,8 @@ Result report_search(const Task& t, const SolveOptions& options, const Result& p
   switch (s.outcome) {
     case SearchOutcome::Found: {
       Result r = from_plan(t.p, c.best, std::move(base), c.method);
-      if (model::has_derived(t.g) && r.status == Status::Solved) r.reason = pabt.reason;
+      if ((model::has_derived(t.g) || model::has_conditional(t.g)) && r.status == Status::Solved)
+        r.reason = pabt.reason;
       return r;
     }
     case SearchOutcome::Unsolvable:

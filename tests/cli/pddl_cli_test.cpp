@@ -192,15 +192,15 @@ TEST(CliPddl, AuxiliaryGoalActionIsLeftOutOfLengthAndCost) {
 namespace btforge::testing {
 namespace {
 
-// The cap on the variants one ground action's conditional effects compile into has a flag,
-// and the refusal names it.
-TEST(CliPddl, MaxVariantsFlagSetsTheCapAndTheRefusalNamesIt) {
+// The cap on the variants one ground action's conditional effects compile into has a flag;
+// past it the action keeps its conditional effects (fewer ground actions), never a refusal.
+TEST(CliPddl, MaxVariantsFlagSetsTheCapPastWhichEffectsStayNative) {
   const std::string rooms = "tests/model/adl/rooms-domain.pddl tests/model/adl/rooms-p1.pddl";
   const auto capped = run_cli("check " + rooms + " --max-variants 1");
-  EXPECT_NE(capped.exit_code, 0);
-  EXPECT_NE(capped.err.find("--max-variants"), std::string::npos) << capped.err;
-  const auto ok = run_cli("check " + rooms + " --max-variants 3");
-  EXPECT_EQ(ok.exit_code, 0) << ok.err;
+  EXPECT_EQ(capped.exit_code, 0) << capped.err;
+  const auto split = run_cli("check " + rooms + " --max-variants 3");
+  EXPECT_EQ(split.exit_code, 0) << split.err;
+  EXPECT_NE(capped.out, split.out);  // "N ground actions": fewer when kept native
 }
 
 }  // namespace

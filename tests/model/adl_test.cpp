@@ -173,22 +173,28 @@ bool complements_agree(const Grounded& g, const State& st) {
   return true;
 }
 
-TEST(AdlProperty, CompiledActionsMatchPddlSemanticsInRandomStates) {
-  int tasks = 0, states = 0, transitions = 0, conditional = 0;
+// `max_variants` as GroundLimits::max_effect_variants: large, every action is split into
+// variants; 0, every conditional effect stays native (model::apply_effects); a few, both kinds
+// in one task. Returns the ground actions with native conditional effects seen.
+int check_against_interpreter(std::size_t max_variants) {
+  int tasks = 0, states = 0, transitions = 0, conditional = 0, native = 0;
   for (unsigned seed = 1; seed <= 150; ++seed) {
     Generator gen(seed);
     const std::string domain = gen.domain(), problem = gen.problem();
     SCOPED_TRACE("seed " + std::to_string(seed) + "\n" + domain + problem);
     const LoadResult loaded = load_pddl_text(domain, "d.pddl", problem, "p.pddl");
-    ASSERT_TRUE(loaded.domain) << (loaded.diagnostics.empty() ? "" : loaded.diagnostics[0].message);
+    EXPECT_TRUE(loaded.domain) << (loaded.diagnostics.empty() ? "" : loaded.diagnostics[0].message);
+    if (!loaded.domain) return -1;
     GroundLimits limits;
     limits.reachable_only = false;
-    limits.max_effect_variants = 1 << 16;
+    limits.max_effect_variants = max_variants;
     const GroundResult gr = ground(*loaded.domain, limits);
-    ASSERT_TRUE(gr.grounded) << (gr.diagnostics.empty() ? "" : gr.diagnostics[0].message);
+    EXPECT_TRUE(gr.grounded) << (gr.diagnostics.empty() ? "" : gr.diagnostics[0].message);
+    if (!gr.grounded) return -1;
     const Grounded& g = *gr.grounded;
     const PddlSemantics sem(domain, problem);
     ++tasks;
+    for (const GroundAction& a : g.actions) native += !a.conditional.empty();
     for (const auto& a : loaded.domain->actions) conditional += !a.conditional.empty();
     // States in which a predicate no effect changes differs from init are unreachable, and the
     // compilation may decide conditions on it from init: keep those at their init values.
@@ -215,11 +221,12 @@ TEST(AdlProperty, CompiledActionsMatchPddlSemanticsInRandomStates) {
             return from_state(g, next);
           },
           &goal_by_action);
-      ASSERT_EQ(expected, got) << "state #" << k;
+      EXPECT_EQ(expected, got) << "state #" << k;
+      if (expected != got) return -1;
       bool goal = true;
       for (LiteralId l : g.goal) goal = goal && st.test(static_cast<std::size_t>(l));
       const bool via_action = loaded.domain->actions.back().auxiliary;
-      ASSERT_EQ(sem.goal_holds(s), via_action ? goal_by_action : goal) << "goal, state #" << k;
+      EXPECT_EQ(sem.goal_holds(s), via_action ? goal_by_action : goal) << "goal, state #" << k;
       ++states;
       transitions += static_cast<int>(expected.size());
     }
@@ -228,7 +235,19 @@ TEST(AdlProperty, CompiledActionsMatchPddlSemanticsInRandomStates) {
   // The generator must exercise what it is for: conditional effects, and states where actions apply.
   EXPECT_GT(conditional, 60);
   EXPECT_GT(transitions, states);
+  return native;
 }
+
+TEST(AdlProperty, CompiledActionsMatchPddlSemanticsInRandomStates) { EXPECT_EQ(check_against_interpreter(1 << 16), 0); }
+
+// Conditional effects kept native (docs/ARCHITECTURE.md, "Conditional effects kept native"):
+// conditions on the state before, deletes before adds, negations following their atoms.
+TEST(AdlProperty, NativeConditionalEffectsMatchPddlSemanticsInRandomStates) {
+  EXPECT_GT(check_against_interpreter(0), 100);
+}
+
+// A cap of 2: actions with one undecided condition split, the others stay native, in one task.
+TEST(AdlProperty, VariantsAndNativeEffectsMixedMatchPddlSemantics) { EXPECT_GT(check_against_interpreter(2), 20); }
 
 // ----- constructs ---------------------------------------------------------------------------
 
@@ -326,7 +345,7 @@ TEST(Adl, FluentConditionSplitsIntoVariantsWithUniqueLeafNames) {
   EXPECT_TRUE(names.count("move.2(r1,r2)"));
 }
 
-TEST(Adl, TooManyVariantsIsRefusedNamingTheAction) {
+TEST(Adl, PastTheVariantCapConditionalEffectsStayNative) {
   std::string objects;
   for (int i = 0; i < 6; ++i) objects += " o" + std::to_string(i);
   const std::string problem = "(define (problem p) (:domain d) (:objects" + objects +
@@ -342,12 +361,19 @@ TEST(Adl, TooManyVariantsIsRefusedNamingTheAction) {
   // conditions, 512 variants.
   GroundLimits limits;
   const GroundResult g = ground(*r.domain, limits);
-  ASSERT_FALSE(g.grounded);
-  ASSERT_FALSE(g.diagnostics.empty());
-  EXPECT_NE(g.diagnostics[0].message.find("'flip(r1)'"), std::string::npos) << g.diagnostics[0].message;
-  EXPECT_NE(g.diagnostics[0].message.find("more than 256 variants"), std::string::npos);
+  ASSERT_TRUE(g.grounded) << (g.diagnostics.empty() ? "" : g.diagnostics[0].message);
+  // Past the cap, flip(r1) is one action that keeps its 9 conditional effects.
+  std::size_t flips = 0;
+  for (const GroundAction& a : g.grounded->actions)
+    if (a.name == "flip(r1)") {
+      ++flips;
+      EXPECT_EQ(a.conditional.size(), 9u);
+    }
+  EXPECT_EQ(flips, 1u);
   limits.max_effect_variants = 512;
-  EXPECT_TRUE(ground(*r.domain, limits).grounded);
+  const GroundResult split = ground(*r.domain, limits);
+  ASSERT_TRUE(split.grounded);
+  for (const GroundAction& a : split.grounded->actions) EXPECT_TRUE(a.conditional.empty()) << a.name;
 }
 
 TEST(Adl, ExistsBecomesHiddenParameters) {

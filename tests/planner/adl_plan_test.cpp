@@ -24,13 +24,16 @@ std::string slurp(const std::string& path) {
 }
 
 // Plans the task and replays the plan's shown actions in the interpreter; the plan's length.
-std::size_t plan_and_validate(const std::string& name) {
+// `max_variants` as GroundLimits::max_effect_variants (0: every conditional effect native).
+std::size_t plan_and_validate(const std::string& name, std::size_t max_variants = GroundLimits{}.max_effect_variants) {
   const std::string dir = std::string(BTFORGE_SOURCE_DIR) + "/tests/model/adl/";
   const std::string domain = slurp(dir + name + "-domain.pddl"), problem = slurp(dir + name + "-problem.pddl");
   const LoadResult loaded = load_pddl_text(domain, name + "-domain.pddl", problem, name + "-problem.pddl");
   EXPECT_TRUE(loaded.domain) << (loaded.diagnostics.empty() ? "" : loaded.diagnostics[0].str());
   if (!loaded.domain) return 0;
-  GroundResult gr = ground(*loaded.domain);
+  GroundLimits limits;
+  limits.max_effect_variants = max_variants;
+  GroundResult gr = ground(*loaded.domain, limits);
   EXPECT_TRUE(gr.grounded);
   if (!gr.grounded) return 0;
   const Grounded& g = *gr.grounded;
@@ -50,6 +53,12 @@ std::size_t plan_and_validate(const std::string& name) {
 TEST(AdlPlan, BriefcaseWithForallWhen) { EXPECT_GT(plan_and_validate("briefcase"), 4u); }
 TEST(AdlPlan, ElevatorWithConditionalBoarding) { EXPECT_GT(plan_and_validate("elevator"), 5u); }
 TEST(AdlPlan, KeysWithExistsPreconditionsAndGoal) { EXPECT_GT(plan_and_validate("keys"), 2u); }
+
+// Conditional effects kept native (docs/ARCHITECTURE.md): the search plans with them, the tree
+// regressed through the effects that fire along the plan executes to the goal in the symbolic
+// world, and the interpreter agrees.
+TEST(AdlPlan, BriefcaseWithNativeConditionalEffects) { EXPECT_GT(plan_and_validate("briefcase", 0), 4u); }
+TEST(AdlPlan, ElevatorWithNativeConditionalEffects) { EXPECT_GT(plan_and_validate("elevator", 0), 5u); }
 
 }  // namespace
 }  // namespace btforge::model

@@ -50,6 +50,30 @@ const std::string kKeyDoor = door_task(
     "  unlock: {pre: [key], add: [open]}\n  enter: {pre: [open], add: [inside]}\n"
     "  fetch_ladder: {pre: [key], add: [ladder]}\n  climb: {pre: [ladder], add: [inside]}\n");
 
+// The goal is added only by push's conditional effect (if key), kept native: the relaxation
+// reaches it through the effect (push's precondition plus key), FF counts push once, and push is
+// not helpful from init, where its effect's condition fails.
+TEST(RelaxedHeuristic, NativeConditionalEffectIsAnAchieverUnderItsCondition) {
+  const std::string text = door_task("  push: {pre: [start], when: [{if: [key], add: [inside]}]}\n");
+  const model::LoadResult lr = model::load_domain_text(text, "<test>");
+  ASSERT_TRUE(lr.domain);
+  model::GroundLimits limits;
+  limits.max_effect_variants = 0;
+  const model::GroundResult gr = model::ground(*lr.domain, limits);
+  ASSERT_TRUE(gr.grounded);
+  const model::Grounded& g = *gr.grounded;
+  const model::ActionId push = action_named(g, "push"), take = action_named(g, "take_key");
+  ASSERT_EQ(g.action(push).conditional.size(), 1u);
+  const Problem p = Problem::from_grounded(g);
+  const auto init = packed(g, p.init);
+  RelaxedHeuristic h(g, p.goal);
+  std::vector<model::ActionId> helpful;
+  EXPECT_EQ(h.ff(init.data(), &helpful), 2);
+  EXPECT_EQ(helpful, std::vector<model::ActionId>{take});
+  EXPECT_EQ(h.hmax(init.data()), 2);
+  EXPECT_EQ(h.lmcut(init.data()), 2);
+}
+
 TEST(Landmarks, AlternativeAchieversShareNoLandmark) {
   const auto l = testing::load_text(kKeyDoor);
   ASSERT_TRUE(l.ok()) << l.errors;

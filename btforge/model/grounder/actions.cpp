@@ -103,30 +103,37 @@ void Grounder::emit(std::size_t ai, const std::vector<ObjectId>& args) {
   record(ai, std::move(ga));
 }
 
-void Grounder::record(std::size_t ai, GroundAction ga) {
+void Grounder::complete(std::vector<LiteralId>& add, std::vector<LiteralId>& del) const {
   auto push_unique = [](std::vector<LiteralId>& v, LiteralId l) {
     if (std::find(v.begin(), v.end(), l) == v.end()) v.push_back(l);
   };
   // Negated literals follow their atoms: adding an atom deletes its negation, deleting one
-  // (that the action does not also add) adds it.
-  const std::size_t n_add = ga.add.size();
+  // (that the effect does not also add) adds it.
+  const std::size_t n_add = add.size();
   for (std::size_t i = 0; i < n_add; ++i)
-    if (const LiteralId c = rid_complement(ga.add[i]); c >= 0) push_unique(ga.del, c);
-  for (LiteralId l : std::vector<LiteralId>(ga.del)) {
+    if (const LiteralId c = rid_complement(add[i]); c >= 0) push_unique(del, c);
+  for (LiteralId l : std::vector<LiteralId>(del)) {
     const LiteralId c = rid_complement(l);
     if (c < 0 || rid_block(l) >= d_.predicates.size()) continue;
-    if (std::find(ga.add.begin(), ga.add.begin() + static_cast<std::ptrdiff_t>(n_add), l) ==
-        ga.add.begin() + static_cast<std::ptrdiff_t>(n_add))
-      push_unique(ga.add, c);
+    if (std::find(add.begin(), add.begin() + static_cast<std::ptrdiff_t>(n_add), l) ==
+        add.begin() + static_cast<std::ptrdiff_t>(n_add))
+      push_unique(add, c);
   }
+}
+
+void Grounder::record(std::size_t ai, GroundAction ga) {
+  complete(ga.add, ga.del);
   if (g_.actions.size() >= id_cap_) {
     fail(d_.actions[ai].loc,
          "grounding reached more than " + std::to_string(id_cap_) + " ground actions, the limit (--max-ground)");
     return;
   }
   ga.duration_ticks = d_.actions[ai].duration_ticks;
-  if (reachable_)
+  if (reachable_) {
     for (LiteralId l : ga.add) reach(l);
+    for (const GroundEffect& e : ga.conditional)
+      for (LiteralId l : e.add) reach(l);
+  }
   g_.actions.push_back(std::move(ga));
 }
 

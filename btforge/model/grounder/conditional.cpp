@@ -17,11 +17,6 @@ namespace {
 // An atom (a radix id of a positive table) and the truth value a variant requires of it.
 using Test = std::pair<LiteralId, bool>;
 
-struct GroundEffect {
-  std::vector<Test> condition;
-  std::vector<LiteralId> add, del;
-};
-
 // A variant under construction: what it requires beyond the action's precondition and the
 // effects that fire under it.
 struct Variant {
@@ -59,13 +54,13 @@ bool Grounder::split_conditional(std::size_t ai, const std::vector<ObjectId>& ar
   std::vector<Test> known;  // what the precondition already requires
   for (LiteralId l : ga.pre)
     if (rid_block(l) < np || rid_complement(l) >= 0) known.push_back(test_of(l));
-  std::vector<GroundEffect> effects;
+  std::vector<TestedEffect> effects;
   for (std::size_t k = 0; k < ca.conditional.size(); ++k) {
     const CompiledEffect& ce = ca.conditional[k];
     bool fires = true;
     for (const TermConstraint& c : t.conditional[k].constraints)
       if ((value(c.left, args) == value(c.right, args)) != c.equal) fires = false;
-    GroundEffect g;
+    TestedEffect g;
     for (std::size_t i = 0; i < ce.condition.size() && fires; ++i) {
       const LiteralId l = literal_of(ce.condition[i], args);
       if (l < 0) {
@@ -106,7 +101,7 @@ bool Grounder::split_conditional(std::size_t ai, const std::vector<ObjectId>& ar
     }
   }
   for (std::size_t k = 0; k < effects.size();) {
-    const GroundEffect& g = effects[k];
+    const TestedEffect& g = effects[k];
     const bool adds_own = g.condition.size() == 1 && !g.condition[0].second && g.del.empty() && g.add.size() == 1 &&
                           g.add[0] == g.condition[0].first;
     bool deleted = adds_own && std::find(ga.del.begin(), ga.del.end(), g.add[0]) != ga.del.end();
@@ -135,7 +130,7 @@ bool Grounder::split_conditional(std::size_t ai, const std::vector<ObjectId>& ar
       leaves.push_back(std::move(v));
       return;
     }
-    const GroundEffect& e = effects[k];
+    const TestedEffect& e = effects[k];
     for (const Test& test : e.condition) {
       const int have = lookup(v.tests, test.first);
       if (have == static_cast<int>(test.second)) continue;
@@ -151,15 +146,7 @@ bool Grounder::split_conditional(std::size_t ai, const std::vector<ObjectId>& ar
     self(self, k + 1, std::move(v));
   };
   walk(walk, 0, Variant{});
-  if (too_many) {
-    std::vector<std::string> names;
-    for (ObjectId o : args) names.push_back(d_.objects[static_cast<std::size_t>(o)].name);
-    return fail(t.loc, "ground action '" + leaf_name(t.name, names) + "' has " + std::to_string(effects.size()) +
-                           " conditional effects whose conditions need more than " +
-                           std::to_string(limits_.max_effect_variants) +
-                           " variants (--max-variants raises the cap); btforge compiles each combination of "
-                           "conditions into an action of its own");
-  }
+  if (too_many) return keep_native(ai, effects, ga);
   for (Variant& v : leaves) {
     GroundAction out = ga;
     for (const Test& test : v.tests) push_unique(out.pre, test.second ? test.first : rid_complement(test.first));
@@ -169,6 +156,35 @@ bool Grounder::split_conditional(std::size_t ai, const std::vector<ObjectId>& ar
     if (failed_) return false;
   }
   return true;
+}
+
+// Too many variants: the action keeps its state-dependent effects (docs/ARCHITECTURE.md,
+// "Conditional effects kept native"), each condition a literal (a false atom as its negated
+// literal, which every tested predicate has) and its effects completed as record() completes
+// the action's.
+bool Grounder::keep_native(std::size_t ai, const std::vector<TestedEffect>& effects, GroundAction& ga) {
+  auto push_unique = [](std::vector<LiteralId>& list, LiteralId l) {
+    if (std::find(list.begin(), list.end(), l) == list.end()) list.push_back(l);
+  };
+  for (const TestedEffect& t : effects) {
+    GroundEffect e;
+    bool ok = true;
+    for (const auto& [atom, value] : t.condition) {
+      const LiteralId l = value ? atom : rid_complement(atom);
+      if (l < 0) ok = false;
+      push_unique(e.condition, l);
+    }
+    if (!ok) {
+      return fail(d_.actions[ai].loc, "internal: a conditional effect of '" + d_.actions[ai].name +
+                                          "' tests an atom with no negated literal");
+    }
+    for (LiteralId l : t.add) push_unique(e.add, l);
+    for (LiteralId l : t.del) push_unique(e.del, l);
+    complete(e.add, e.del);
+    ga.conditional.push_back(std::move(e));
+  }
+  record(ai, std::move(ga));
+  return !failed_;
 }
 
 }  // namespace btforge::model::grounder

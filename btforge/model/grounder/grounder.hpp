@@ -48,6 +48,13 @@ struct CompiledEffect {
   std::vector<CompiledLiteral> condition, add, del;
 };
 
+// A ground conditional effect before it is split or kept: (radix id of an atom, the value its
+// condition requires), and the radix ids it adds and deletes.
+struct TestedEffect {
+  std::vector<std::pair<LiteralId, bool>> condition;
+  std::vector<LiteralId> add, del;
+};
+
 struct CompiledAction {
   std::vector<CompiledLiteral> pre, add, del;
   std::vector<CompiledEffect> conditional;  // ActionTemplate::conditional, same order
@@ -107,6 +114,8 @@ class Grounder {
   // The ground action's effects completed (negated literals following their atoms), the limit
   // checked, and the action recorded (and its adds reached when exploring).
   void record(std::size_t ai, GroundAction ga);
+  // add and del completed with negated literals (radix ids), as an action's or an effect's.
+  void complete(std::vector<LiteralId>& add, std::vector<LiteralId>& del) const;
   // The action's cost under Domain::action_costs (1 without); -1 when it names a function value
   // :init does not give (the action is then never applicable, as in PDDL).
   int cost_of(std::size_t ai, const std::vector<ObjectId>& args);
@@ -116,6 +125,7 @@ class Grounder {
   // (docs/ARCHITECTURE.md, "ADL"); false after an error.
   bool split_conditional(std::size_t ai, const std::vector<ObjectId>& args, GroundAction& ga);
   bool in_init(LiteralId rid);
+  bool keep_native(std::size_t ai, const std::vector<TestedEffect>& effects, GroundAction& ga);
 
   // ----- bindings.cpp, for_each_binding.hpp ---------------------------------------------------
   static ObjectId value(const Term& t, const std::vector<ObjectId>& args);

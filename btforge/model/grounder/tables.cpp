@@ -71,14 +71,28 @@ void Grounder::materialize() {
   for (std::size_t id = 0; id < rid_of_id.size(); ++id)
     if (const LiteralId c = rid_complement(rid_of_id[id]); c >= 0) g_.complement[id] = id_of(c);
   // Actions speak radix ids until now; a deleted atom that is no literal never holds.
-  for (GroundAction& a : g_.actions)
-    for (auto* list : {&a.pre, &a.add, &a.del}) {
-      std::vector<LiteralId> out;
-      out.reserve(list->size());
-      for (LiteralId rid : *list)
-        if (const LiteralId id = id_of(rid); id >= 0) out.push_back(id);
-      *list = std::move(out);
+  const auto renumber = [&](std::vector<LiteralId>& list) {
+    std::vector<LiteralId> out;
+    out.reserve(list.size());
+    for (LiteralId rid : list)
+      if (const LiteralId id = id_of(rid); id >= 0) out.push_back(id);
+    list = std::move(out);
+  };
+  for (GroundAction& a : g_.actions) {
+    for (auto* list : {&a.pre, &a.add, &a.del}) renumber(*list);
+    // A condition on an atom not kept: the atom never holds, so its negation always does and
+    // the atom itself never (the effect never fires).
+    std::vector<GroundEffect> kept_effects;
+    for (GroundEffect& e : a.conditional) {
+      bool fires = true;
+      for (LiteralId rid : e.condition)
+        if (id_of(rid) < 0 && rid_block(rid) < d_.predicates.size()) fires = false;
+      if (!fires) continue;
+      for (auto* list : {&e.condition, &e.add, &e.del}) renumber(*list);
+      kept_effects.push_back(std::move(e));
     }
+    a.conditional = std::move(kept_effects);
+  }
 }
 
 // ----- actions, achievers, init, goal and warnings -----------------------------------------------
@@ -116,6 +130,15 @@ void Grounder::finish() {
     g_.vocabulary.add_action(bt::LeafInfo{ga.name, head, std::move(arg_names), action_ports(t)});
     for (LiteralId l : ga.add) g_.achievers[static_cast<std::size_t>(l)].push_back(static_cast<ActionId>(a));
     for (LiteralId l : ga.del) g_.deleters[static_cast<std::size_t>(l)].push_back(static_cast<ActionId>(a));
+    // An action that may add (delete) a literal under a condition is among its achievers
+    // (deleters), once.
+    const auto file = [&](std::vector<ActionId>& to) {
+      if (to.empty() || to.back() != static_cast<ActionId>(a)) to.push_back(static_cast<ActionId>(a));
+    };
+    for (const GroundEffect& e : ga.conditional) {
+      for (LiteralId l : e.add) file(g_.achievers[static_cast<std::size_t>(l)]);
+      for (LiteralId l : e.del) file(g_.deleters[static_cast<std::size_t>(l)]);
+    }
   }
   std::vector<char> in_init(nl, 0);
   for (const Atom& atom : d_.init) {
@@ -181,6 +204,8 @@ std::vector<char> Grounder::relaxed_applicable() const {
   auto reach_action = [&](std::size_t a) {
     applicable[a] = 1;
     for (LiteralId l : g_.actions[a].add) reach_literal(l);
+    for (const GroundEffect& e : g_.actions[a].conditional)  // conditions not checked: an over-approximation
+      for (LiteralId l : e.add) reach_literal(l);
   };
   // The rules of derived predicates (axioms.cpp) reach their heads; their negations hold at first.
   std::vector<std::vector<std::size_t>> rules_of(nl);

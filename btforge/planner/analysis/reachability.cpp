@@ -60,11 +60,16 @@ Reachability::Reachability(const model::Grounded& g, const model::State& from, c
         continue;
       }
       action_level_[a] = depth;
-      for (model::LiteralId e : g.actions[a].add)
-        if (level_[e] < 0) {
-          level_[e] = depth + 1;
-          next.push_back(e);
-        }
+      const auto reach = [&](const std::vector<model::LiteralId>& add) {
+        for (model::LiteralId e : add)
+          if (level_[e] < 0) {
+            level_[e] = depth + 1;
+            next.push_back(e);
+          }
+      };
+      reach(g.actions[a].add);
+      // Conditional effects with the action, conditions unchecked: reached early, never late.
+      for (const model::GroundEffect& ce : g.actions[a].conditional) reach(ce.add);
     }
     fired.clear();
     layer.swap(next);

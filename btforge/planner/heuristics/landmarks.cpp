@@ -48,14 +48,20 @@ LandmarkGraph::LandmarkGraph(const model::Grounded& g, const std::vector<model::
         reached[l] = 1;
         queue.push_back(static_cast<model::LiteralId>(l));
       }
-    const auto fire = [&](model::ActionId a) {
-      const auto& add = g.action(a).add;
-      if (std::find(add.begin(), add.end(), without) != add.end()) return;
+    const auto reach_all = [&](const std::vector<model::LiteralId>& add) {
+      if (std::find(add.begin(), add.end(), without) != add.end()) return false;
       for (model::LiteralId q : add)
         if (!reached[q]) {
           reached[q] = 1;
           queue.push_back(q);
         }
+      return true;
+    };
+    // A conditional effect reaches its adds with the action, its condition unchecked: more
+    // reached, fewer landmarks, all of them still landmarks.
+    const auto fire = [&](model::ActionId a) {
+      if (!reach_all(g.action(a).add)) return;
+      for (const model::GroundEffect& e : g.action(a).conditional) reach_all(e.add);
     };
     for (std::size_t a = 0; a < g.action_count(); ++a) {
       unsat[a] = static_cast<int>(g.actions[a].pre.size());
@@ -158,14 +164,22 @@ bool LandmarkGraph::wanted(std::size_t i, const std::uint64_t* accepted, const s
 void LandmarkGraph::preferred(const std::uint64_t* accepted, const std::uint64_t* state,
                               const std::vector<model::ActionId>& applicable, std::vector<model::ActionId>& out) const {
   out.clear();
-  for (model::ActionId a : applicable)
-    for (model::LiteralId q : g_.action(a).add) {
+  const auto wanted_add = [&](const std::vector<model::LiteralId>& add) {
+    for (model::LiteralId q : add) {
       const std::int32_t k = index_[q];
-      if (k >= 0 && !bit(state, bt::to_index(q)) && wanted(bt::to_index(k), accepted, state)) {
-        out.push_back(a);
-        break;
-      }
+      if (k >= 0 && !bit(state, bt::to_index(q)) && wanted(bt::to_index(k), accepted, state)) return true;
     }
+    return false;
+  };
+  for (model::ActionId a : applicable) {
+    bool want = wanted_add(g_.action(a).add);
+    for (const model::GroundEffect& e : g_.action(a).conditional) {
+      bool fires = true;
+      for (model::LiteralId c : e.condition) fires = fires && bit(state, bt::to_index(c));
+      want = want || (fires && wanted_add(e.add));
+    }
+    if (want) out.push_back(a);
+  }
 }
 
 }  // namespace btforge::planner

@@ -50,7 +50,23 @@ RelaxedHeuristic::RelaxedHeuristic(const model::Grounded& grounded, std::vector<
     if (g_.axioms[x].body.empty()) no_pre_.push_back(k);
     for (model::LiteralId p : g_.axioms[x].body) needed_by_[static_cast<std::size_t>(p)].push_back(k);
   }
-  count_ = real_ + g_.axioms.size();
+  rules_end_ = real_ + g_.axioms.size();
+  for (std::size_t k = 0; k < real_; ++k) {
+    const model::GroundAction& act = g_.actions[static_cast<std::size_t>(actions_[k])];
+    for (const model::GroundEffect& e : act.conditional) {
+      if (e.add.empty()) continue;  // deletes only: nothing to reach
+      std::vector<model::LiteralId> pre = act.pre;
+      for (model::LiteralId c : e.condition)
+        if (std::find(pre.begin(), pre.end(), c) == pre.end()) pre.push_back(c);
+      const auto j = static_cast<std::int32_t>(rules_end_ + effect_pre_.size());
+      if (pre.empty()) no_pre_.push_back(j);
+      for (model::LiteralId p : pre) needed_by_[static_cast<std::size_t>(p)].push_back(j);
+      effect_pre_.push_back(std::move(pre));
+      effect_add_.push_back(&e.add);
+      effect_owner_.push_back(static_cast<std::int32_t>(k));
+    }
+  }
+  count_ = rules_end_ + effect_pre_.size();
   for (std::size_t l = 0; l < n; ++l)
     if (g_.literals[l].negated && g_.domain->predicates[static_cast<std::size_t>(g_.literals[l].predicate)].derived)
       always_.push_back(static_cast<model::LiteralId>(l));
@@ -88,7 +104,7 @@ int RelaxedHeuristic::explore(const std::uint64_t* state, bool use_max) {
   };
   const auto fire = [&](std::int32_t k) {
     const auto ks = static_cast<std::size_t>(k);
-    const int c = use_max ? act_cost_[ks] + (ks < real_ ? 1 : 0) : saturated_add(act_cost_[ks], step_cost(ks));
+    const int c = use_max ? act_cost_[ks] + (is_rule(ks) ? 0 : 1) : saturated_add(act_cost_[ks], step_cost(ks));
     for (model::LiteralId q : add_of(ks)) push(q, c, k);
   };
   for (std::size_t l = 0; l < g_.literal_count(); ++l)
@@ -147,13 +163,19 @@ int RelaxedHeuristic::ff(const std::uint64_t* state, std::vector<model::ActionId
     const auto ks = static_cast<std::size_t>(k);
     plan_mark_[ks] = 1;
     h = saturated_add(h, step_cost(ks));
-    plan_actions_ += ks < real_ ? 1 : 0;
+    const std::int32_t o = owner(ks);
+    plan_actions_ += o >= 0 ? 1 : 0;
     bool applicable = true;
     for (model::LiteralId p : pre_of(ks)) {
       if (supporter_[static_cast<std::size_t>(p)] >= 0) applicable = false;
       stack_.push_back(p);
     }
-    if (helpful && applicable && ks < real_) helpful->push_back(actions_[ks]);
+    if (helpful && applicable && o >= 0) {
+      const model::ActionId a = actions_[static_cast<std::size_t>(o)];
+      // An action and its effects may all be in the plan: listed once.
+      if (effect_pre_.empty() || std::find(helpful->begin(), helpful->end(), a) == helpful->end())
+        helpful->push_back(a);
+    }
   }
   return h;
 }
@@ -162,7 +184,8 @@ int RelaxedHeuristic::lmcut(const std::uint64_t* state, std::uint64_t max_work) 
   const std::size_t n = g_.literal_count(), m = count_;
   const auto kInit = static_cast<std::int32_t>(n);  // kInit: the state's facts and empty preconditions
   std::vector<int> cost(m, 1), hm(n + 1), pre_max(m);
-  std::fill(cost.begin() + static_cast<std::ptrdiff_t>(real_), cost.end(), 0);  // the rules are free
+  std::fill(cost.begin() + static_cast<std::ptrdiff_t>(real_), cost.begin() + static_cast<std::ptrdiff_t>(rules_end_),
+            0);                      // the rules are free
   std::vector<std::int32_t> pcf(m);  // precondition choice: the costliest precondition (h_max)
   std::vector<std::uint8_t> zone(n, 0), seen(n + 1, 0);
   std::vector<std::int32_t> goal_pcf(1), todo, cut;

@@ -50,19 +50,37 @@ class RelaxedHeuristic {
   // Dijkstra over literals; `use_max` picks max over preconditions instead of sum. Returns the
   // goal cost (sum or max), kInfinite when a goal literal is not reached.
   int explore(const std::uint64_t* state, bool use_max);
-  int step_cost(std::size_t k) const { return k >= real_ ? 0 : costed_ ? step_cost_[k] : 1; }
-  // Relaxed action k: a usable action (k < real_), then the ground rules of derived predicates.
+  // Relaxed action k: a usable action (k < real_), then the ground rules of derived predicates
+  // (k < rules_end_), then each conditional effect of a usable action on its own (as Fast
+  // Downward's h_add and h_FF): the action's precondition plus the effect's condition, its adds,
+  // the action's cost; in a relaxed plan it stands for its action.
+  bool is_rule(std::size_t k) const { return k >= real_ && k < rules_end_; }
+  // The actions_ index k stands for, -1 for a rule.
+  std::int32_t owner(std::size_t k) const {
+    return k < real_ ? static_cast<std::int32_t>(k) : k < rules_end_ ? -1 : effect_owner_[k - rules_end_];
+  }
+  int step_cost(std::size_t k) const {
+    const std::int32_t o = owner(k);
+    return o < 0 ? 0 : costed_ ? step_cost_[static_cast<std::size_t>(o)] : 1;
+  }
   const std::vector<model::LiteralId>& pre_of(std::size_t k) const {
-    return k < real_ ? g_.actions[static_cast<std::size_t>(actions_[k])].pre : g_.axioms[k - real_].body;
+    return k < real_        ? g_.actions[static_cast<std::size_t>(actions_[k])].pre
+           : k < rules_end_ ? g_.axioms[k - real_].body
+                            : effect_pre_[k - rules_end_];
   }
   const std::vector<model::LiteralId>& add_of(std::size_t k) const {
-    return k < real_ ? g_.actions[static_cast<std::size_t>(actions_[k])].add : axiom_add_[k - real_];
+    return k < real_        ? g_.actions[static_cast<std::size_t>(actions_[k])].add
+           : k < rules_end_ ? axiom_add_[k - real_]
+                            : *effect_add_[k - rules_end_];
   }
 
   const model::Grounded& g_;
   std::vector<model::LiteralId> goal_;
-  std::vector<model::ActionId> actions_;                  // the usable ones
-  std::size_t real_ = 0, count_ = 0;                      // actions_.size(); plus the ground rules
+  std::vector<model::ActionId> actions_;                   // the usable ones
+  std::size_t real_ = 0, rules_end_ = 0, count_ = 0;       // actions_.size(); plus the rules; plus the effects
+  std::vector<std::vector<model::LiteralId>> effect_pre_;  // per conditional effect: action pre + condition
+  std::vector<const std::vector<model::LiteralId>*> effect_add_;
+  std::vector<std::int32_t> effect_owner_;                // per conditional effect: its action's actions_ index
   std::vector<std::vector<model::LiteralId>> axiom_add_;  // per ground rule: its head
   std::vector<model::LiteralId> always_;                  // negated derived literals
   std::vector<std::vector<std::int32_t>> needed_by_;      // literal -> indices into actions_

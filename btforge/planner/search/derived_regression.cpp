@@ -123,9 +123,12 @@ std::vector<std::vector<model::LiteralId>> regress_plan_derived(const model::Gro
     model::apply(g, a, states.back());
   }
   Expander expander(g);
-  return regress_plan_with(g, goal, plan, [&](std::size_t i, const std::vector<model::LiteralId>& r) {
-    return expander.expand(r, states[i], states[i + 1]);
-  });
+  return regress_plan_with(
+      g, goal, plan,
+      [&](std::size_t i, const std::vector<model::LiteralId>& r) {
+        return expander.expand(r, states[i], states[i + 1]);
+      },
+      &states);
 }
 
 }  // namespace btforge::planner

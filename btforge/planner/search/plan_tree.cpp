@@ -7,6 +7,7 @@
 #include "btforge/bt/tree_parse.hpp"
 
 #include "btforge/model/axioms.hpp"
+#include "btforge/model/effects.hpp"
 
 namespace btforge::planner {
 
@@ -19,14 +20,22 @@ std::vector<std::vector<model::LiteralId>> regress_plan(const model::Grounded& g
 std::vector<std::vector<model::LiteralId>> regress_plan_with(const model::Grounded& g,
                                                              const std::vector<model::LiteralId>& goal,
                                                              const std::vector<model::ActionId>& plan,
-                                                             const RegressionExpand& expand) {
+                                                             const RegressionExpand& expand,
+                                                             const std::vector<model::State>* states) {
   std::vector<std::vector<model::LiteralId>> r(plan.size() + 1);
   std::vector<model::LiteralId> cur = goal;
   std::sort(cur.begin(), cur.end());
   cur.erase(std::unique(cur.begin(), cur.end()), cur.end());
   r[plan.size()] = cur;
+  model::GroundAction fired;
   for (std::size_t i = plan.size(); i-- > 0;) {
-    const auto& a = g.actions[static_cast<std::size_t>(plan[i])];
+    const model::GroundAction* act = &g.actions[static_cast<std::size_t>(plan[i])];
+    // Conditional effects kept native: the action as it is in the plan's state.
+    if (!act->conditional.empty() && states != nullptr) {
+      fired = model::as_fired(g, plan[i], (*states)[i]);
+      act = &fired;
+    }
+    const model::GroundAction& a = *act;
     std::vector<model::LiteralId> prev;
     for (model::LiteralId l : expand(i, cur))
       if (std::find(a.add.begin(), a.add.end(), l) == a.add.end()) prev.push_back(l);
@@ -251,9 +260,9 @@ class Builder {
 
 bt::Tree tree_from_plan(const model::Grounded& g, const std::vector<model::LiteralId>& goal,
                         const std::vector<model::ActionId>& plan, const model::State* init) {
-  const auto r = !model::has_derived(g) ? regress_plan(g, goal, plan)
-                 : init != nullptr      ? regress_plan_derived(g, *init, goal, plan)
-                                        : regress_plan_derived(g, model::initial_state(g), goal, plan);
+  const auto r = !model::has_derived(g) && !model::has_conditional(g) ? regress_plan(g, goal, plan)
+                 : init != nullptr                                    ? regress_plan_derived(g, *init, goal, plan)
+                                   : regress_plan_derived(g, model::initial_state(g), goal, plan);
   // A step whose R_j is empty always applies, so nothing before it is ever needed.
   std::size_t lo = 0;
   for (std::size_t j = 0; j < r.size(); ++j)

@@ -48,12 +48,15 @@ std::vector<std::vector<model::LiteralId>> regress_plan(const model::Grounded& g
                                                         const std::vector<model::LiteralId>& goal,
                                                         const std::vector<model::ActionId>& plan);
 // regress_plan with each R_{i+1} passed through expand(i, R_{i+1}) before step i regresses it.
+// Given the plan's states (states[i] before step i), a step with conditional effects kept native
+// regresses as the plain action it is there (model::as_fired).
 using RegressionExpand =
     std::function<std::vector<model::LiteralId>(std::size_t, const std::vector<model::LiteralId>&)>;
 std::vector<std::vector<model::LiteralId>> regress_plan_with(const model::Grounded& g,
                                                              const std::vector<model::LiteralId>& goal,
                                                              const std::vector<model::ActionId>& plan,
-                                                             const RegressionExpand& expand);
+                                                             const RegressionExpand& expand,
+                                                             const std::vector<model::State>* states = nullptr);
 // With derived predicates (btforge/model/axioms.hpp) the regression follows the plan's states
 // from `init` (derived_regression.cpp): a derived literal a step makes true is replaced by what
 // derives it after the step, so each R_i holds in the plan's state before step i.

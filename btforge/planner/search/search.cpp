@@ -12,6 +12,7 @@
 #include "btforge/planner/search/open_list.hpp"
 #include "btforge/planner/heuristics/relaxed.hpp"
 #include "btforge/model/axioms.hpp"
+#include "btforge/model/effects.hpp"
 #include "btforge/model/state.hpp"
 
 namespace btforge::planner {
@@ -128,11 +129,16 @@ struct Space {
     const std::uint64_t* s = table.get(id);
     std::copy(s, s + table.words(), buf.begin());
     const auto& act = g.actions[static_cast<std::size_t>(a)];
+    model::PackedBits bits{buf.data()};
+    if (!act.conditional.empty()) {
+      model::apply_effects(g, act, model::ConstPackedBits{s}, bits);
+      model::evaluate_axioms(g, bits);
+      return;
+    }
     for (model::LiteralId l : act.del)
       buf[static_cast<std::size_t>(l) >> 6] &= ~(std::uint64_t{1} << (static_cast<std::size_t>(l) & 63));
     for (model::LiteralId l : act.add)
       buf[static_cast<std::size_t>(l) >> 6] |= std::uint64_t{1} << (static_cast<std::size_t>(l) & 63);
-    model::PackedBits bits{buf.data()};
     model::evaluate_axioms(g, bits);
   }
   // Stores buf; a new state gets `from` and `a` as its parent.
