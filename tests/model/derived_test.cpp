@@ -165,6 +165,41 @@ TEST(Derived, StatesHoldTheLeastFixpointAfterEveryChange) {
   EXPECT_FALSE(goal_holds(g, s));  // n3 was not sealed while cut off
 }
 
+// A rule whose exists variable a static atom names under a forall (optical-telegraphs' blocked):
+// with the variable as a hidden parameter the forall over 14 transitions is 2^14 disjuncts; as
+// the disjunction over the states, init decides trans and each state is one conjunct.
+TEST(Derived, ExistsNamedByStaticAtomsUnderForallCollapsesByInit) {
+  std::string transitions, trans;
+  for (int i = 1; i <= 14; ++i) {
+    transitions += " t" + std::to_string(i);
+    trans += " (trans s1 t" + std::to_string(i) + ")";
+  }
+  const std::string domain =
+      "(define (domain tel) (:requirements :adl :derived-predicates) (:types proc st tr)\n"
+      "(:predicates (at ?p - proc ?s - st) (trans ?s - st ?t - tr) (bt ?p - proc ?t - tr) (blocked ?p - proc))\n"
+      "(:derived (blocked ?p - proc) (exists (?s - st) (and (at ?p ?s)\n"
+      "  (forall (?t - tr) (or (not (trans ?s ?t)) (bt ?p ?t))))))\n"
+      "(:action move :parameters (?p - proc ?a ?b - st) :precondition (at ?p ?a)\n"
+      "  :effect (and (not (at ?p ?a)) (at ?p ?b)))\n"
+      "(:action block :parameters (?p - proc ?t - tr) :precondition (not (bt ?p ?t)) :effect (bt ?p ?t)))\n";
+  const std::string problem = "(define (problem p) (:domain tel) (:objects p1 - proc s1 s2 - st" + transitions +
+                              " - tr)\n(:init (at p1 s1)" + trans + " (trans s2 t1))\n(:goal (blocked p1)))\n";
+  const LoadResult r = load_pair(domain, problem);
+  ASSERT_TRUE(r.domain) << first_error(r);
+  const GroundResult gr = ground(*r.domain);
+  ASSERT_TRUE(gr.grounded);
+  const Grounded& g = *gr.grounded;
+  const auto blocked = static_cast<std::size_t>(literal(g, "blocked(p1)"));
+  State s = initial_state(g);
+  EXPECT_FALSE(s.test(blocked));
+  apply(g, action(g, "block(p1,t1)"), s);
+  EXPECT_FALSE(s.test(blocked));  // in s1 every transition must be blocked
+  apply(g, action(g, "move(p1,s1,s2)"), s);
+  EXPECT_TRUE(s.test(blocked));  // s2 has only t1
+  apply(g, action(g, "move(p1,s2,s1)"), s);
+  EXPECT_FALSE(s.test(blocked));
+}
+
 TEST(Derived, WorldsEvaluateDerivedConditionsAndRecomputeOnSetState) {
   const Grounded g = ground_pair("reach-domain.pddl", "reach-problem.pddl");
   StripsWorld w(g);

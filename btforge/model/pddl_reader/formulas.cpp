@@ -565,8 +565,23 @@ void Reader::compile_action(const PendingAction& p, ActionTemplate a, std::vecto
       count *= std::max<std::size_t>(1, domain_.types[static_cast<std::size_t>(a.param_types[i])].objects.size());
       count = std::min<std::uint64_t>(count, 1u << 30);
     }
+  // Still too many disjuncts for one instance: its exists variables (which static atoms may name
+  // too: optical-telegraphs' `blocked` picks a state and a process type) become disjunctions
+  // over the objects, so init decides those atoms as well.
+  const auto compile_one = [&](const std::vector<Term>& subst, std::vector<ActionTemplate>& into) {
+    bool again = false;
+    std::vector<ActionTemplate> first;
+    compile_instance(p, a, subst, first, &again);
+    if (!again) {
+      for (ActionTemplate& v : first) into.push_back(std::move(v));
+      return;
+    }
+    exists_as_or_ = true;
+    compile_instance(p, a, subst, into, nullptr);
+    exists_as_or_ = false;
+  };
   if (params.empty() || count > kMaxInstances) {
-    compile_instance(p, a, std::vector<Term>(var_types_.size(), Term{true, -1}), out, nullptr);
+    compile_one(std::vector<Term>(var_types_.size(), Term{true, -1}), out);
     return;
   }
   std::vector<std::size_t> at(params.size(), 0);
@@ -581,7 +596,7 @@ void Reader::compile_action(const PendingAction& p, ActionTemplate a, std::vecto
       pins.push_back(TermConstraint{Term{true, static_cast<int>(params[k])}, Term{false, o}, true, a.loc});
     }
     got.clear();
-    compile_instance(p, a, subst, got, nullptr);
+    compile_one(subst, got);
     for (ActionTemplate& v : got) {
       v.constraints.insert(v.constraints.end(), pins.begin(), pins.end());
       out.push_back(std::move(v));
@@ -656,7 +671,7 @@ void Reader::compile_instance(const PendingAction& p, ActionTemplate a, const st
   }
   subst = fixed;
   subst.resize(var_types_.size(), Term{true, -1});
-  const Formula pre = expand(*p.pre, true, true, subst);
+  const Formula pre = expand(*p.pre, true, !exists_as_or_, subst);
   const std::vector<Conjunct> disjuncts = normal_form(
       pre, a.loc,
       a.axiom ? "the condition of derived predicate '" + a.name + "'" : "the precondition of action '" + a.name + "'",

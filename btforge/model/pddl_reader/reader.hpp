@@ -190,10 +190,13 @@ class Reader {
   // quantified variable and every hidden parameter an `exists` gives, by id (Term::index).
   std::vector<TypeId> var_types_;
   std::vector<std::string> var_names_;
-  std::vector<PendingAction> pending_;                          // actions compiled once the objects are known
-  std::optional<PendingAction> pending_goal_;                   // a goal that is no conjunction of literals
-  ActionTemplate goal_scope_;                                   // the goal's variables live here (no parameters)
-  std::size_t expanded_ = 0;                                    // formula nodes built by expand(), bounded
+  std::vector<PendingAction> pending_;         // actions compiled once the objects are known
+  std::optional<PendingAction> pending_goal_;  // a goal that is no conjunction of literals
+  ActionTemplate goal_scope_;                  // the goal's variables live here (no parameters)
+  std::size_t expanded_ = 0;                   // formula nodes built by expand(), bounded
+  // compile_action's last resort: a precondition's exists as the disjunction over the objects
+  // (not hidden parameters), so init decides the static atoms that name its variables.
+  bool exists_as_or_ = false;
   std::vector<char> static_pred_;                               // [PredicateId] -> no effect changes it (compile_adl)
   std::unordered_set<std::vector<int>, IntsHash> static_init_;  // (predicate, 0, args...) in init
   std::size_t errors_listed_ = 0, warnings_listed_ = 0;
