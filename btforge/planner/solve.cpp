@@ -282,21 +282,63 @@ FirstSearch first_search(const Task& t, const SolveOptions& options, const Greed
   SearchResult& s = out.s;
   s = greedy_search(t.p, whole, greedy, t.usable);
   passes.account(s);
-  if (!pabt_solved && s.outcome == SearchOutcome::GaveUp && options.agenda_share > 0.0) {
-    SearchLimits rest = complete;
-    rest.max_seconds = complete.max_seconds - (clocks.cpu_spent() - search_start);
-    rest.max_work = complete.max_work > s.work ? complete.max_work - s.work : 0;
+  passes.searches = 1;
+  if (pabt_solved || s.outcome != SearchOutcome::GaveUp) return out;
+  std::uint64_t spent = s.work;
+  const auto rest = [&](double share) {
+    SearchLimits l = complete;
+    l.max_seconds = complete.max_seconds - (clocks.cpu_spent() - search_start);
+    l.max_work = complete.max_work > spent ? complete.max_work - spent : 0;
+    if (share < 1.0) l.max_work = std::min(l.max_work, static_cast<std::uint64_t>(share * complete.max_work));
+    return l;
+  };
+  if (options.unpreferred_share > 0.0 && greedy.preferred) {
+    // Preferred operators can lead the search into a region of low FF values it must exhaust
+    // before looking elsewhere (mystery prob10 and prob19: FF 5 after 7 steps, then thousands of
+    // states without progress); the same search without them, which takes successors in the
+    // heuristic's order only, reaches the goal in a few hundred states there.
+    GreedyOptions plain = greedy;
+    plain.preferred = false;
+    SearchResult u = greedy_search(t.p, rest(options.unpreferred_share), plain, t.usable);
+    passes.account(u);
+    ++passes.searches;
+    spent += u.work;
+    if (u.outcome != SearchOutcome::GaveUp) {
+      out.method = "search-gbfs-ff-unpreferred";
+      s = std::move(u);
+      return out;
+    }
+    s.reason += "; without preferred operators: " + u.reason;
+  }
+  if (options.agenda_share > 0.0) {
     const std::vector<model::LiteralId> order = order_literals(t.analysis.threats(), t.p.goal, &t.p.init).order;
-    SearchResult a = agenda_search(t.p, order, rest, greedy, t.usable);
+    SearchResult a = agenda_search(t.p, order, rest(1.0), greedy, t.usable);
     passes.account(a);
     if (a.outcome == SearchOutcome::Found) {
       s = std::move(a);
       out.method = "search-agenda-ff";
-    } else {
-      s.reason += "; by goal agenda: " + a.reason;
+      return out;
     }
+    s.reason += "; by goal agenda: " + a.reason;
   }
-  passes.searches = 1;
+  if (options.exhaustive_work > 0) {
+    // The heuristic searches spend most of their work per state on the relaxation; a blind one
+    // spends it on successors only, so it exhausts a reachable space many times larger (mystery
+    // prob12: no relaxed dead end at init, yet no plan). Its own budget: it runs only where
+    // everything else gave up.
+    SearchLimits blind = complete;
+    blind.max_seconds = complete.max_seconds - (clocks.cpu_spent() - search_start);
+    blind.max_work = options.exhaustive_work;
+    SearchResult e = exhaustive_search(t.p, blind, t.usable);
+    passes.account(e);
+    ++passes.searches;
+    if (e.outcome != SearchOutcome::GaveUp) {
+      s = std::move(e);
+      out.method = "search-bfs";
+      return out;
+    }
+    s.reason += "; breadth first: " + e.reason;
+  }
   return out;
 }
 

@@ -61,6 +61,14 @@ struct SolveOptions {
   // When PA-BT gave up: the share of the complete search's work kept for the goal agenda
   // (btforge/planner/search/agenda.hpp), tried when the greedy search on the whole task stops at its limit.
   double agenda_share = 0.3;
+  // Of that share, at most this much of the complete search's work goes first to the same greedy
+  // search without preferred operators (method "search-gbfs-ff-unpreferred"), which escapes the
+  // low-FF regions preferred operators lead into (mystery).
+  double unpreferred_share = 0.1;
+  // When the greedy searches and the agenda all stop at a limit: a blind breadth-first search
+  // (exhaustive_search, method "search-bfs") on this much work of its own, which proves a task
+  // unsolvable whose reachable states it can all visit; 0: none.
+  std::uint64_t exhaustive_work = 1'500'000'000;
   // The greedy quality pass: on a small budget the focused search (FF and its helpful actions
   // only) reaches a goal with fewer states; the landmark and exploration queues pay off on
   // the plateaus where PA-BT gave up.

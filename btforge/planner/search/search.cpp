@@ -70,10 +70,14 @@ bool bit(const std::uint64_t* s, model::LiteralId l) {
   return (s[static_cast<std::size_t>(l) >> 6] >> (static_cast<std::size_t>(l) & 63)) & 1U;
 }
 
-// The parts both searches share: packed states, applicability, successors, plan extraction.
+// The parts the searches share: packed states, applicability, successors, plan extraction.
+// A state is stored over the literals some usable action adds or deletes only, when they are at
+// most half of all (mystery grounds 4,500 literals of which some 100 change): the others keep
+// their value from init, so a stored state is a fraction of the full layout. state() gives the
+// full layout the heuristics and the successor generator read, so the search is the same.
 struct Space {
   Space(const Problem& p, const std::vector<char>& usable)
-      : g(*p.grounded), goal(p.goal), table((g.literal_count() + 63) / 64) {
+      : g(*p.grounded), goal(p.goal), full_words((g.literal_count() + 63) / 64), table(stored_words(p, usable)) {
     // Successor generator: each action filed under its precondition with the fewest actions,
     // so a state only looks at the actions filed under the literals that hold in it.
     std::vector<std::size_t> uses(g.literal_count(), 0);
@@ -93,13 +97,65 @@ struct Space {
         if (uses[static_cast<std::size_t>(l)] < uses[static_cast<std::size_t>(key)]) key = l;
       by_key[static_cast<std::size_t>(key)].push_back(static_cast<model::ActionId>(a));
     }
-    std::vector<std::uint64_t> init(table.words(), 0);
+    std::vector<std::uint64_t> init(full_words, 0);
     for (std::size_t l = 0; l < p.init.size(); ++l)
       if (p.init.test(l)) init[l >> 6] |= std::uint64_t{1} << (l & 63);
     buf = init;
-    table.insert(init.data());
-    parent.push_back(-1);
-    via.push_back(-1);
+    view.assign(full_words, 0);
+    if (table.words() < full_words) {
+      // Literals no usable action changes keep init's value: `fixed` holds the true ones.
+      const std::vector<char> changes = changed_literals(g, usable);
+      fixed.assign(full_words, 0);
+      slot.assign(g.literal_count(), -1);
+      for (std::size_t l = 0; l < g.literal_count(); ++l) {
+        if (changes[l]) {
+          slot[l] = static_cast<std::int32_t>(literal_of.size());
+          literal_of.push_back(static_cast<model::LiteralId>(l));
+        } else if (bit(init.data(), static_cast<model::LiteralId>(l))) {
+          fixed[l >> 6] |= std::uint64_t{1} << (l & 63);
+        }
+      }
+      packed.assign(table.words(), 0);
+    }
+    store(-1, -1);
+  }
+  // Per literal: whether some usable action adds or deletes it.
+  static std::vector<char> changed_literals(const model::Grounded& g, const std::vector<char>& usable) {
+    std::vector<char> changes(g.literal_count(), 0);
+    for (std::size_t a = 0; a < g.action_count(); ++a) {
+      if (!usable.empty() && !usable[a]) continue;
+      for (model::LiteralId l : g.actions[a].add) changes[static_cast<std::size_t>(l)] = 1;
+      for (model::LiteralId l : g.actions[a].del) changes[static_cast<std::size_t>(l)] = 1;
+    }
+    return changes;
+  }
+  // Words per stored state: the literals usable actions change, when that at least halves the
+  // full layout, or all.
+  static std::size_t stored_words(const Problem& p, const std::vector<char>& usable) {
+    const model::Grounded& g = *p.grounded;
+    const std::size_t all = (g.literal_count() + 63) / 64;
+    if (model::has_derived(g)) return all;  // the rules may change any derived literal
+    const std::vector<char> changes = changed_literals(g, usable);
+    const auto n = static_cast<std::size_t>(std::count(changes.begin(), changes.end(), 1));
+    const std::size_t words = std::max<std::size_t>(1, (n + 63) / 64);
+    return words * 2 <= all ? words : all;
+  }
+  bool compact() const { return table.words() < full_words; }
+  // Unpacks stored state `id` into `out` (full_words words).
+  void unpack(std::int32_t id, std::uint64_t* out) const {
+    const std::uint64_t* s = table.get(id);
+    std::copy(fixed.begin(), fixed.end(), out);
+    for (std::size_t w = 0; w < table.words(); ++w)
+      for (std::uint64_t bits = s[w]; bits != 0; bits &= bits - 1) {
+        const auto l = static_cast<std::size_t>(literal_of[w * 64 + static_cast<std::size_t>(__builtin_ctzll(bits))]);
+        out[l >> 6] |= std::uint64_t{1} << (l & 63);
+      }
+  }
+  // The full layout of stored state `id`; valid until the next call.
+  const std::uint64_t* state(std::int32_t id) {
+    if (!compact()) return table.get(id);
+    unpack(id, view.data());
+    return view.data();
   }
   bool is_goal(const std::uint64_t* s) const {
     for (model::LiteralId l : goal)
@@ -109,8 +165,8 @@ struct Space {
   // The actions applicable in s, in a fixed order (by key literal, then action id).
   void applicable_actions(const std::uint64_t* s, std::vector<model::ActionId>& out) const {
     out = no_pre;
-    work += table.words() + no_pre.size();
-    for (std::size_t w = 0; w < table.words(); ++w)
+    work += full_words + no_pre.size();
+    for (std::size_t w = 0; w < full_words; ++w)
       for (std::uint64_t bits = s[w]; bits != 0; bits &= bits - 1) {
         const std::size_t l = w * 64 + static_cast<std::size_t>(__builtin_ctzll(bits));
         work += by_key[l].size();
@@ -125,8 +181,12 @@ struct Space {
   }
   // Writes the successor of state `id` by `a` into buf.
   void successor(std::int32_t id, model::ActionId a) {
-    const std::uint64_t* s = table.get(id);
-    std::copy(s, s + table.words(), buf.begin());
+    if (compact()) {
+      unpack(id, buf.data());
+    } else {
+      const std::uint64_t* s = table.get(id);
+      std::copy(s, s + table.words(), buf.begin());
+    }
     const auto& act = g.actions[static_cast<std::size_t>(a)];
     for (model::LiteralId l : act.del)
       buf[static_cast<std::size_t>(l) >> 6] &= ~(std::uint64_t{1} << (static_cast<std::size_t>(l) & 63));
@@ -137,7 +197,17 @@ struct Space {
   }
   // Stores buf; a new state gets `from` and `a` as its parent.
   std::pair<std::int32_t, bool> store(std::int32_t from, model::ActionId a) {
-    const auto r = table.insert(buf.data());
+    const std::uint64_t* s = buf.data();
+    if (compact()) {
+      std::fill(packed.begin(), packed.end(), 0);
+      for (std::size_t w = 0; w < full_words; ++w)
+        for (std::uint64_t bits = buf[w] & ~fixed[w]; bits != 0; bits &= bits - 1) {
+          const auto k = static_cast<std::size_t>(slot[w * 64 + static_cast<std::size_t>(__builtin_ctzll(bits))]);
+          packed[k >> 6] |= std::uint64_t{1} << (k & 63);
+        }
+      s = packed.data();
+    }
+    const auto r = table.insert(s);
     if (r.second) {
       parent.push_back(from);
       via.push_back(a);
@@ -154,10 +224,16 @@ struct Space {
 
   const model::Grounded& g;
   std::vector<model::LiteralId> goal;
+  std::size_t full_words;
   std::vector<std::vector<model::ActionId>> by_key;  // literal -> actions filed under it
   std::vector<model::ActionId> no_pre;
   StateTable table;
-  std::vector<std::uint64_t> buf;
+  std::vector<std::uint64_t> buf, view;
+  // Compact storage (empty otherwise): stored bit -> literal, literal -> stored bit (-1: fixed),
+  // the fixed literals true in every state, a packing buffer.
+  std::vector<model::LiteralId> literal_of;
+  std::vector<std::int32_t> slot;
+  std::vector<std::uint64_t> fixed, packed;
   std::vector<std::int32_t> parent;
   std::vector<model::ActionId> via;
   mutable std::uint64_t work = 0;  // actions looked at by applicable_actions, words scanned
@@ -271,14 +347,14 @@ SearchResult greedy_search(const Problem& problem, const SearchLimits& limits, c
   // Lazy (deferred) evaluation: an entry is (parent, action), queued under the parent's values,
   // and the state it leads to is made and evaluated only when popped.
   std::optional<LandmarkGraph> lm =
-      options.landmarks ? std::optional<LandmarkGraph>(std::in_place, sp.g, problem.goal, sp.table.get(0), usable)
+      options.landmarks ? std::optional<LandmarkGraph>(std::in_place, sp.g, problem.goal, sp.state(0), usable)
                         : std::nullopt;
   const bool costed = options.costs && has_action_costs(sp.g);
   h.use_action_costs(costed);
   if (lm && costed) lm->use_action_costs(true);
   const std::size_t lw = lm ? lm->words() : 0;
   std::vector<std::uint64_t> accepted(lw);  // state id -> its accepted landmarks, lw words each
-  if (lm) lm->initial(sp.table.get(0), accepted.data());
+  if (lm) lm->initial(sp.state(0), accepted.data());
   std::vector<std::int32_t> depth{0};
   const std::vector<QueueSpec> queues = open_lists(options);
   AlternatingOpenList open(options.seed);
@@ -297,7 +373,7 @@ SearchResult greedy_search(const Problem& problem, const SearchLimits& limits, c
 
   // Evaluates state `id` and queues its successors; nothing when it is a relaxed dead end.
   const auto expand = [&](std::int32_t id) {
-    const std::uint64_t* state = sp.table.get(id);
+    const std::uint64_t* state = sp.state(id);
     const int value = h.ff(state, options.preferred ? &helpful : nullptr);
     ++r.evaluated;
     if (id == 0) r.initial_h = value;
@@ -324,7 +400,7 @@ SearchResult greedy_search(const Problem& problem, const SearchLimits& limits, c
       if (seen.size() <= static_cast<std::size_t>(steps)) seen.resize(static_cast<std::size_t>(steps) + 1);
       novel = &seen[static_cast<std::size_t>(steps)];
       if (novel->empty()) novel->assign(sp.g.literal_count(), 0);
-      for (std::size_t w = 0; w < sp.table.words(); ++w)
+      for (std::size_t w = 0; w < sp.full_words; ++w)
         for (std::uint64_t bits = state[w]; bits != 0; bits &= bits - 1)
           (*novel)[w * 64 + static_cast<std::size_t>(__builtin_ctzll(bits))] = 1;
     }
@@ -346,7 +422,7 @@ SearchResult greedy_search(const Problem& problem, const SearchLimits& limits, c
     for (model::ActionId a : lm_helpful) is_preferred[static_cast<std::size_t>(a)] = 0;
   };
 
-  if (sp.is_goal(sp.table.get(0))) return finish(SearchOutcome::Found, {});
+  if (sp.is_goal(sp.state(0))) return finish(SearchOutcome::Found, {});
   expand(0);
   if (r.initial_h == RelaxedHeuristic::kInfinite)
     return finish(SearchOutcome::Unsolvable, "a goal literal is unreachable even ignoring delete effects");
@@ -359,10 +435,10 @@ SearchResult greedy_search(const Problem& problem, const SearchLimits& limits, c
     depth.push_back(depth[static_cast<std::size_t>(e.parent)] + 1);
     if (lm) {
       accepted.resize(accepted.size() + lw);
-      lm->progress(accepted.data() + static_cast<std::size_t>(e.parent) * lw, sp.table.get(id),
+      lm->progress(accepted.data() + static_cast<std::size_t>(e.parent) * lw, sp.state(id),
                    accepted.data() + static_cast<std::size_t>(id) * lw);
     }
-    if (sp.is_goal(sp.table.get(id))) {
+    if (sp.is_goal(sp.state(id))) {
       r.plan = sp.plan_to(id);
       return finish(SearchOutcome::Found, {});
     }
@@ -398,7 +474,7 @@ SearchResult best_first(const Problem& problem, const SearchLimits& limits, cons
   std::vector<model::ActionId> successors;
   h.use_action_costs(costs && use_ff);
   const auto heuristic = [&](const std::uint64_t* state) { return use_ff ? h.ff(state) : h.hmax(state); };
-  const int h0 = heuristic(sp.table.get(0));
+  const int h0 = heuristic(sp.state(0));
   ++r.evaluated;
   r.initial_h = h0;
   h_of.push_back(h0);
@@ -412,12 +488,12 @@ SearchResult best_first(const Problem& problem, const SearchLimits& limits, cons
     const auto i = static_cast<std::size_t>(e.id);
     if (closed[i] || e.f != g_of[i] + static_cast<std::int64_t>(weight) * h_of[i]) continue;
     closed[i] = 1;
-    if (sp.is_goal(sp.table.get(e.id))) {
+    if (sp.is_goal(sp.state(e.id))) {
       r.plan = sp.plan_to(e.id);
       return finish(SearchOutcome::Found, {});
     }
     ++r.expanded;
-    sp.applicable_actions(sp.table.get(e.id), successors);
+    sp.applicable_actions(sp.state(e.id), successors);
     for (model::ActionId a : successors) {
       sp.successor(e.id, a);
       const auto [id, fresh] = sp.store(e.id, a);
@@ -426,7 +502,7 @@ SearchResult best_first(const Problem& problem, const SearchLimits& limits, cons
       if (fresh) {
         g_of.push_back(gn);
         closed.push_back(0);
-        h_of.push_back(heuristic(sp.table.get(id)));
+        h_of.push_back(heuristic(sp.state(id)));
         ++r.evaluated;
       } else if (gn < g_of[j]) {
         g_of[j] = gn;
@@ -449,6 +525,32 @@ SearchResult best_first(const Problem& problem, const SearchLimits& limits, cons
 }
 
 }  // namespace
+
+SearchResult exhaustive_search(const Problem& problem, const SearchLimits& limits, const std::vector<char>& usable) {
+  SearchRun run(problem, limits, usable);
+  Space& sp = run.sp;
+  SearchResult& r = run.result;
+  std::vector<model::ActionId> successors;
+  if (sp.is_goal(sp.state(0))) return run.finish(SearchOutcome::Found, {});
+  // Breadth first: state ids are given in the order states are first seen, so the next state to
+  // expand is the next id, and the goal is tested when a state is made (the plan is shortest).
+  for (std::int32_t id = 0; static_cast<std::size_t>(id) < sp.table.size(); ++id) {
+    if (std::string why = run.exceeded(); !why.empty()) return run.finish(SearchOutcome::GaveUp, why);
+    ++r.expanded;
+    sp.applicable_actions(sp.state(id), successors);
+    for (model::ActionId a : successors) {
+      sp.successor(id, a);
+      sp.work += sp.table.words() + 1;  // packing and hashing the successor
+      const auto [child, fresh] = sp.store(id, a);
+      if (fresh && sp.is_goal(sp.buf.data())) {
+        r.plan = sp.plan_to(child);
+        return run.finish(SearchOutcome::Found, {});
+      }
+    }
+  }
+  return run.finish(SearchOutcome::Unsolvable,
+                    "breadth-first search exhausted all " + std::to_string(sp.table.size()) + " reachable states");
+}
 
 SearchResult astar_search(const Problem& problem, const SearchLimits& limits, const std::vector<char>& usable) {
   return best_first(problem, limits, usable, 1, false);

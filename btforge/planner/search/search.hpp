@@ -75,6 +75,11 @@ SearchResult greedy_search(const Problem& problem, const SearchLimits& limits, c
 SearchResult greedy_search(const Problem& problem, const SearchLimits& limits, const GreedyOptions& options,
                            const std::vector<char>& usable = {});
 SearchResult astar_search(const Problem& problem, const SearchLimits& limits, const std::vector<char>& usable = {});
+// Blind breadth-first search with duplicate detection: no heuristic, so a state costs only its
+// successors, and exhausting the reachable states proves unsolvability where the relaxation sees
+// no dead end (mystery prob12: a goal every relaxed plan reaches). Its plan is shortest.
+SearchResult exhaustive_search(const Problem& problem, const SearchLimits& limits,
+                               const std::vector<char>& usable = {});
 // Eager weighted A* on FF, f = g + weight * h_FF: not optimal, but its plans are usually shorter
 // than greedy search's (the quality pass of btforge/planner/solve). `below`: only plans shorter than it
 // are looked for (paths that cannot beat it are pruned; exhausting them gives GaveUp).

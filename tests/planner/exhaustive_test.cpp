@@ -1,0 +1,193 @@
+// The complete search's last resorts (btforge/planner/search/search.hpp, btforge/planner/solve.cpp): the
+// greedy search without preferred operators where they lead into a region of low FF values that
+// is a dead end the relaxation cannot see, and the blind breadth-first search that proves a task
+// unsolvable whose reachable states it can visit. Budgets are counted work, so these tests do not
+// depend on the machine.
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "btforge/planner/search/search.hpp"
+#include "btforge/planner/solve.hpp"
+#include "planner_fixture.hpp"
+#include "random_strips_gen.hpp"
+
+namespace btforge::planner {
+namespace {
+
+std::string lamps(int n) {
+  std::string t;
+  for (int i = 0; i < n; ++i) t += (i ? ", l" : "l") + std::to_string(i);
+  return t;
+}
+
+// Two routes of three actions to g; FF's relaxed plan of init takes the second (make_u, trap,
+// finish_trap), whose first step make_u is the helpful action. But make_u deletes the first
+// route's start and trap deletes u, so after make_u the goal is out of reach while every relaxed
+// plan still needs just two actions: with n lamps, 2^n states of FF 2 that only a search that
+// visits them all learns are dead. The lamps change nothing else.
+std::string trap_task(int n) {
+  return "domain: trap\ntypes:\n  lamp: [" + lamps(n) +
+         "]\n"
+         "predicates:\n  s0: []\n  s1: []\n  s2: []\n  k: []\n  u: []\n  t: []\n  g: []\n  lit: [lamp]\n"
+         "actions:\n"
+         "  make_u: {pre: [k], add: [u], del: [s0]}\n"
+         "  trap: {pre: [k], add: [t], del: [k, u, s0]}\n"
+         "  finish_trap: {pre: [t, u], add: [g]}\n"
+         "  step1: {pre: [s0], add: [s1]}\n"
+         "  step2: {pre: [s1], add: [s2]}\n"
+         "  finish_good: {pre: [s2], add: [g]}\n"
+         "  switch_on: {params: {x: lamp}, pre: [], add: [lit(x)]}\n"
+         "  switch_off: {params: {x: lamp}, pre: [lit(x)], del: [lit(x)]}\n"
+         "init: [k, s0]\ngoal: [g]\n";
+}
+
+// n pigeons, n - 1 holes, and n lamps: every relaxed plan houses all pigeons, no real one can;
+// the reachable states (placements times lamps) are finite and few.
+std::string pigeonhole_with_lamps(int n) {
+  std::string pigeons, holes, init, goal;
+  for (int i = 0; i < n; ++i) {
+    pigeons += (i ? ", p" : "p") + std::to_string(i);
+    init += (i ? ", outside(p" : "outside(p") + std::to_string(i) + ")";
+    goal += (i ? ", housed(p" : "housed(p") + std::to_string(i) + ")";
+  }
+  for (int i = 0; i + 1 < n; ++i) {
+    holes += (i ? ", h" : "h") + std::to_string(i);
+    init += ", free(h" + std::to_string(i) + ")";
+  }
+  return "domain: pigeonhole_lamps\ntypes:\n  pigeon: [" + pigeons + "]\n  hole: [" + holes + "]\n  lamp: [" +
+         lamps(n) +
+         "]\n"
+         "predicates:\n  free: [hole]\n  outside: [pigeon]\n  housed: [pigeon]\n  lit: [lamp]\n"
+         "actions:\n"
+         "  house:\n    params: {x: pigeon, h: hole}\n    pre: [outside(x), free(h)]\n"
+         "    add: [housed(x)]\n    del: [outside(x), free(h)]\n"
+         "  switch_on: {params: {x: lamp}, pre: [], add: [lit(x)]}\n"
+         "  switch_off: {params: {x: lamp}, pre: [lit(x)], del: [lit(x)]}\n"
+         "init: [" +
+         init + "]\ngoal: [" + goal + "]\n";
+}
+
+// FF's own queues only, so that the test shows the preferred operators' effect alone.
+GreedyOptions ff_queues(bool preferred) {
+  GreedyOptions o;
+  o.landmarks = false;
+  o.type_based = false;
+  o.novelty = false;
+  o.preferred = preferred;
+  return o;
+}
+
+TEST(TrapTask, PreferredOperatorsLeadIntoTheDeadRegionAndThePlainSearchEscapesIt) {
+  const auto l = testing::load_text(trap_task(12));
+  ASSERT_TRUE(l.ok()) << l.errors;
+  SearchLimits limits;
+  limits.max_work = 1'000'000;
+  const SearchResult preferred = greedy_search(l.problem(), limits, ff_queues(true));
+  EXPECT_EQ(preferred.outcome, SearchOutcome::GaveUp) << preferred.stored;
+  EXPECT_GT(preferred.stored, 4096u);  // in the dead region
+  const SearchResult plain = greedy_search(l.problem(), limits, ff_queues(false));
+  ASSERT_EQ(plain.outcome, SearchOutcome::Found);
+  EXPECT_EQ(plain.plan.size(), 3u);
+  EXPECT_LT(plain.stored, 100u);
+}
+
+TEST(TrapTask, SolveTriesTheSearchWithoutPreferredOperatorsWhenTheFirstGivesUp) {
+  const auto l = testing::load_text(trap_task(12));
+  ASSERT_TRUE(l.ok()) << l.errors;
+  SolveOptions o;
+  o.use_pabt = false;
+  o.greedy = ff_queues(true);
+  o.search_work = 1'400'000;  // 70% for the first search: it gives up
+  o.exhaustive_work = 0;      // (breadth first would find the 3 actions too)
+  const Result r = solve(l.problem(), o);
+  ASSERT_EQ(r.status, Status::Solved) << r.reason;
+  EXPECT_EQ(r.method, "search-gbfs-ff-unpreferred");
+  EXPECT_EQ(r.plan_length, 3u);
+  o.unpreferred_share = 0.0;
+  const Result without = solve(l.problem(), o);
+  EXPECT_EQ(without.status, Status::GaveUp) << without.reason;
+}
+
+TEST(ExhaustiveSearch, ProvesUnsolvableOnWorkTheHeuristicSearchRunsOutOf) {
+  const auto l = testing::load_text(pigeonhole_with_lamps(5));
+  ASSERT_TRUE(l.ok()) << l.errors;
+  SearchLimits limits;
+  limits.max_work = 500'000;
+  // Every relaxed plan houses all five pigeons: no state is a relaxed dead end until four are.
+  const SearchResult greedy = greedy_search(l.problem(), limits);
+  EXPECT_EQ(greedy.outcome, SearchOutcome::GaveUp) << greedy.reason;
+  const SearchResult bfs = exhaustive_search(l.problem(), limits);
+  ASSERT_EQ(bfs.outcome, SearchOutcome::Unsolvable) << bfs.reason;
+  // A state is which pigeons are housed and which holes are taken, as many of each: the sum of
+  // C(5, k) C(4, k) for k = 0..4 is 126; times 2^5 lamp states.
+  const std::uint64_t placements = 1 + 5 * 4 + 10 * 6 + 10 * 4 + 5 * 1;
+  EXPECT_EQ(bfs.stored, placements * 32);
+  EXPECT_LT(bfs.work, limits.max_work);
+}
+
+TEST(ExhaustiveSearch, SolveProvesUnsolvableWhereTheHeuristicSearchesGiveUp) {
+  const auto l = testing::load_text(pigeonhole_with_lamps(5));
+  ASSERT_TRUE(l.ok()) << l.errors;
+  SolveOptions o;
+  o.search_work = 500'000;
+  o.exhaustive_work = 500'000;
+  const Result r = solve(l.problem(), o);
+  EXPECT_EQ(r.status, Status::Unreachable) << r.reason;
+  EXPECT_NE(r.reason.find("unsolvable (proved: breadth-first search exhausted all"), std::string::npos) << r.reason;
+  EXPECT_TRUE(r.tree.empty());
+  o.exhaustive_work = 0;
+  EXPECT_EQ(solve(l.problem(), o).status, Status::GaveUp);
+}
+
+TEST(ExhaustiveSearch, FindsShortestPlansOnRandomTasks) {
+  int solved = 0;
+  for (std::uint64_t seed = 0; seed < 60; ++seed) {
+    const auto l = testing::load_text(testing::random_strips_yaml(seed, true, 12, 24));
+    ASSERT_TRUE(l.ok()) << l.errors;
+    const SearchResult bfs = exhaustive_search(l.problem(), {});
+    const SearchResult astar = astar_search(l.problem(), {});
+    ASSERT_EQ(bfs.outcome, astar.outcome) << seed;
+    if (bfs.outcome != SearchOutcome::Found) continue;
+    ++solved;
+    EXPECT_TRUE(plan_reaches_goal(*l.grounded, l.problem().init, l.problem().goal, bfs.plan)) << seed;
+    EXPECT_EQ(bfs.plan.size(), astar.plan.size()) << seed;
+  }
+  EXPECT_EQ(solved, 60);
+}
+
+// 12 lamps and a two-place predicate of which actions change only the diagonal: 144 literals,
+// 12 that change, so states are stored compactly. Every one of the 2^12 lamp states is one
+// stored state, and every search plans the two switches.
+TEST(ExhaustiveSearch, CompactStatesKeepEveryStateApart) {
+  const std::string text = "domain: diagonal\ntypes:\n  lamp: [" + lamps(12) +
+                           "]\npredicates:\n  lit: [lamp, lamp]\nactions:\n"
+                           "  switch_on: {params: {x: lamp}, pre: [], add: [lit(x, x)]}\n"
+                           "  switch_off: {params: {x: lamp}, pre: [lit(x, x)], del: [lit(x, x)]}\n"
+                           "init: [lit(l0, l1)]\ngoal: [lit(l3, l3), lit(l11, l11), lit(l0, l1)]\n";
+  const auto l = testing::load_text(text);
+  ASSERT_TRUE(l.ok()) << l.errors;
+  ASSERT_GE(l.grounded->literal_count(), 128u) << "not a compact layout";
+  for (const SearchResult& r :
+       {greedy_search(l.problem(), {}), astar_search(l.problem(), {}), exhaustive_search(l.problem(), {})}) {
+    ASSERT_EQ(r.outcome, SearchOutcome::Found);
+    EXPECT_EQ(r.plan.size(), 2u);
+    EXPECT_TRUE(plan_reaches_goal(*l.grounded, l.problem().init, l.problem().goal, r.plan));
+  }
+  // A goal no action adds and init lacks: the search visits every reachable state.
+  auto unreachable = l.problem();
+  std::vector<char> added(l.grounded->literal_count(), 0);
+  for (const auto& a : l.grounded->actions)
+    for (model::LiteralId q : a.add) added[static_cast<std::size_t>(q)] = 1;
+  unreachable.goal.clear();
+  for (std::size_t q = 0; q < added.size() && unreachable.goal.empty(); ++q)
+    if (!added[q] && !unreachable.init.test(q)) unreachable.goal = {static_cast<model::LiteralId>(q)};
+  ASSERT_EQ(unreachable.goal.size(), 1u);
+  SearchLimits limits;
+  const SearchResult all = exhaustive_search(unreachable, limits);
+  EXPECT_EQ(all.outcome, SearchOutcome::Unsolvable);
+  EXPECT_EQ(all.stored, 4096u);
+}
+
+}  // namespace
+}  // namespace btforge::planner
