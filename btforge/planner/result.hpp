@@ -46,8 +46,9 @@ struct Result {
   bt::Tree partial_tree;          // when not Solved: the tree as it was when planning stopped (diagnosis)
   // What produced the tree (btforge/planner/solve.hpp): "pabt", or "search-gbfs-ff" for a plan found by
   // the complete search and turned into a tree by regression (btforge/planner/search/plan_tree.hpp).
-  // also "search-agenda-ff" (btforge/planner/search/agenda.hpp), "search-wastar-ff", "pabt-plan" (PA-BT's
-  // executed actions as a regression tree)
+  // also "search-gbfs-ff-unpreferred" (the greedy search without preferred operators),
+  // "search-agenda-ff" (btforge/planner/search/agenda.hpp), "search-bfs" (the blind breadth-first search),
+  // "search-wastar-ff", "pabt-plan" (PA-BT's executed actions as a regression tree)
   std::string method = "pabt";
   std::size_t plan_length = 0;  // search methods: the plan's actions (0 for pabt)
 };

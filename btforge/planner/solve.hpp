@@ -18,15 +18,18 @@
 // quality_ratio is shorter than PA-BT's executed actions, its regression tree is used (method
 // "search-gbfs-ff", "search-wastar-ff" or "pabt-plan"). PA-BT's trees cover more states (each
 // condition has its own fallback of achievers), so they are kept unless the plan is clearly
-// shorter. When PA-BT gives up, the greedy search runs with the full limits but for time, of which
-// agenda_share is kept for the goal agenda (btforge/planner/search/agenda.hpp, method "search-agenda-ff"), tried
-// when the greedy search stops at a limit; the weighted A* passes may still shorten the plan found
-// (on the boosted work budget, their own).
+// shorter. When PA-BT gives up, the greedy search runs with the full limits but for time, of
+// which agenda_share is kept; when the greedy search stops at a limit, the same search without
+// preferred operators gets unpreferred_share of it (method "search-gbfs-ff-unpreferred"), the
+// goal agenda (btforge/planner/search/agenda.hpp, method "search-agenda-ff") the rest, and when both stop
+// too, a blind breadth-first search on exhaustive_work of its own (method "search-bfs") finds a
+// shortest plan or proves the task unsolvable where every reachable state fits its budget; the
+// weighted A* passes may still shorten the plan found (on the boosted work budget, their own).
 //
 // solve.cpp runs this in named stages, each a function of what it needs: try_pabt, then
-// search_budgets and (with PA-BT's tree) passes_can_help, first_search (greedy, then the goal
-// agenda), boost_if_promising, improve (cost-aware greedy, weighted A*), shorten, and
-// choose_tree (PA-BT solved) or report_search.
+// search_budgets and (with PA-BT's tree) passes_can_help, first_search (greedy, then the same
+// without preferred operators, the goal agenda and breadth first), boost_if_promising, improve
+// (cost-aware greedy, weighted A*), shorten, and choose_tree (PA-BT solved) or report_search.
 //
 // Outcomes when there is no tree:
 // - Status::Unreachable, reason "unsolvable (proved: WHY)": PA-BT's analysis proved a goal

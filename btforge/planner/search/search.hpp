@@ -10,6 +10,12 @@
 //   it also proves unsolvability. Used for lower bounds in the benchmark and as the second
 //   complete search.
 // - weighted_astar_search: the same with f = g + w * h_FF, for shorter plans than greedy's.
+// - exhaustive_search: blind breadth-first search, the last resort of btforge/planner/solve: a proof of
+//   unsolvability where the relaxation sees no dead end, or a shortest plan, where every reachable
+//   state fits the budget.
+// States are stored over the literals usable actions change (the rest keep init's value), so a
+// task that grounds many literals no action touches (mystery: 4,500, some 100 change) stores
+// each state in a few words.
 // - eliminate_redundant_actions: greedy action elimination (Nakhost and Müller 2010): drop an
 //   action and every later one that no longer applies whenever the goal still holds at the end.
 #include <cstdint>
