@@ -5,6 +5,8 @@
 #include <set>
 #include <sstream>
 
+#include "btforge/bt/genome.hpp"
+
 namespace btforge::model {
 namespace {
 
@@ -77,6 +79,16 @@ std::string yaml_unwritable(const Domain& d) {
              d.functions[static_cast<std::size_t>(a.cost.function)].name +
              " of its terms, which YAML cannot say (its cost: is a constant): no YAML would plan the same task";
   }
+  // YAML refuses these names (its literals are genome-like text); PDDL reads them (conditions
+  // NAME.0, actions NAME.1: btforge/model/grounder/tables.cpp).
+  for (const Predicate& p : d.predicates)
+    if (bt::is_reserved_genome_word(p.name))
+      return where(p.loc) + "predicate '" + p.name +
+             "' is named like a genome control word, which YAML refuses: " + "rename it to convert";
+  for (const ActionTemplate& a : d.actions)
+    if (bt::is_reserved_genome_word(a.name))
+      return where(a.loc) + "action '" + a.name +
+             "' is named like a genome control word, which YAML refuses: " + "rename it to convert";
   // One name for an object and a type: YAML's types: section would read the object as the type.
   std::set<std::string> type_names;
   for (const Type& t : d.types) type_names.insert(t.name);

@@ -152,6 +152,37 @@ TEST(CliPddl, AnActionNamedLikeAPredicatePlansUnderTheFilesName) {
   EXPECT_NE(ran.out.find("100.0%"), std::string::npos) << ran.out;
 }
 
+// A predicate and an action named `p` (legal PDDL): the plan prints the file's names, so a
+// validator replays it; the tree's conditions are p.0(...), and every tree format reads back.
+TEST(CliPddl, APredicateNamedLikeAGenomeControlWordPlansAndReadsBack) {
+  const std::string dir = ::testing::TempDir();
+  const std::string domain = dir + "p-domain.pddl", problem = dir + "p-problem.pddl";
+  {
+    std::ofstream(domain) << R"((define (domain pd) (:requirements :strips)
+  (:predicates (p ?x) (s ?x ?y) (f))
+  (:action p :parameters (?x ?y) :precondition (and (p ?x) (s ?x ?y) (f))
+    :effect (and (not (p ?x)) (p ?y))))
+)";
+    std::ofstream(problem) << R"((define (problem x) (:domain pd) (:objects a b c)
+  (:init (p a) (s a b) (s b c) (f)) (:goal (p c)))
+)";
+  }
+  const auto plan = run_cli("plan " + domain + " " + problem + " --format plan");
+  ASSERT_EQ(plan.exit_code, 0) << plan.err;
+  EXPECT_EQ(plan.out, "(p a b)\n(p b c)\n; cost = 2 (unit cost)\n");
+  for (const char* format : {"genome", "xml", "json"}) {
+    const std::string file = dir + "p-tree." + format;
+    const auto tree = run_cli("plan " + domain + " " + problem + " --format " + format + " -o " + file);
+    ASSERT_EQ(tree.exit_code, 0) << format << ": " << tree.err;
+    const auto ran = run_cli("run " + domain + " " + problem + " --tree " + file + " --episodes 2");
+    EXPECT_EQ(ran.exit_code, 0) << format << ": " << ran.err;
+    EXPECT_NE(ran.out.find("100.0%"), std::string::npos) << format << ": " << ran.out;
+  }
+  const auto genome = run_cli("plan " + domain + " " + problem + " --format genome");
+  EXPECT_NE(genome.out.find("p.0(c)"), std::string::npos) << genome.out;
+  EXPECT_NE(genome.out.find("p.1(b,c)"), std::string::npos) << genome.out;
+}
+
 // An ADL plan prints the user's actions only: no goal action, no hidden exists parameters.
 TEST(CliPddl, AdlPlanFormatShowsTheUsersActions) {
   const auto planned = run_cli("plan tests/model/adl/keys-domain.pddl tests/model/adl/keys-problem.pddl --format plan");

@@ -311,6 +311,24 @@ TEST(Pddl, AnActionMayBeNamedLikeAPredicateOrAGenomeControlWord) {
   EXPECT_FALSE(has_action(g, "f(y)"));
 }
 
+// Small PDDL tasks name predicates `p`, `s` or `p2`: they are read, and their conditions are
+// NAME.0(...), so a genome does not take them for control nodes and no action leaf shares the name.
+TEST(Pddl, APredicateMayBeNamedLikeAGenomeControlWord) {
+  const std::string domain = R"((define (domain d) (:requirements :strips)
+    (:predicates (p ?a) (s) (p2 ?a ?b))
+    (:action p :parameters (?a) :precondition (s) :effect (and (p ?a) (not (s))))))";
+  const std::string problem = R"((define (problem x) (:domain d) (:objects a b)
+    (:init (s) (p2 a b)) (:goal (p a))))";
+  const Domain d = load_pair(domain, problem);
+  ASSERT_EQ(d.predicates.size(), 3U);
+  EXPECT_EQ(d.predicates[0].name, "p");
+  const Grounded g = ground_ok(d);
+  EXPECT_GE(literal(g, "p.0(a)"), 0);
+  EXPECT_GE(literal(g, "s.0"), 0);
+  EXPECT_GE(literal(g, "p2.0(a,b)"), 0);
+  EXPECT_TRUE(has_action(g, "p.1(a)"));
+}
+
 }  // namespace
 }  // namespace btforge::model
 
@@ -464,6 +482,19 @@ TEST(Pddl, ConvertRefusesFunctionCostsAndObjectsNamedLikeTypes) {
   const std::string name_why = yaml_unwritable(*named.domain);
   EXPECT_EQ(name_why.rfind("p.pddl:1:", 0), 0u) << name_why;
   EXPECT_NE(name_why.find("object 'depot' has the name of a type"), std::string::npos) << name_why;
+}
+
+// YAML refuses a predicate or action named `p` (genome syntax); PDDL reads them, so convert
+// names the one YAML cannot take.
+TEST(Pddl, ConvertRefusesNamesYamlReserves) {
+  const LoadResult r = load_pddl_text(
+      "(define (domain d) (:requirements :strips)\n (:predicates (q) (p ?x))\n"
+      " (:action a :parameters (?x) :precondition (q) :effect (p ?x)))\n",
+      "d.pddl", "(define (problem x) (:domain d) (:objects o) (:init (q)) (:goal (p o)))\n", "p.pddl");
+  ASSERT_TRUE(r.domain.has_value()) << r.diagnostics.front().str();
+  const std::string why = yaml_unwritable(*r.domain);
+  EXPECT_EQ(why.rfind("d.pddl:2:20:", 0), 0u) << why;
+  EXPECT_NE(why.find("predicate 'p' is named like a genome control word"), std::string::npos) << why;
 }
 
 }  // namespace

@@ -56,7 +56,12 @@ void Grounder::materialize() {
     atom.args = args;
     std::vector<std::string> arg_names(args.size());
     for (std::size_t i = 0; i < args.size(); ++i) arg_names[i] = d_.objects[static_cast<std::size_t>(args[i])].name;
-    const std::string head = atom.negated ? bt::negated_leaf_name(d_.predicates[p].name) : d_.predicates[p].name;
+    // A PDDL predicate named like a genome control word (`p`, `s`, `f`, `sm`, `fm`, `pN`) would
+    // read back as a control node: its conditions are NAME.0(...), a name no action leaf takes
+    // (those are numbered from NAME.1) and no PDDL name can be.
+    const std::string& pname = d_.predicates[p].name;
+    const std::string positive = bt::is_reserved_genome_word(pname) ? pname + ".0" : pname;
+    const std::string head = atom.negated ? bt::negated_leaf_name(positive) : positive;
     std::string name = leaf_name(head, arg_names);
     if (!g_.radix_to_id.empty()) g_.radix_to_id[rid] = static_cast<LiteralId>(g_.literals.size());
     rid_of_id.push_back(static_cast<LiteralId>(rid));

@@ -6,7 +6,6 @@
 #include <algorithm>
 #include <set>
 
-#include "btforge/bt/genome.hpp"
 #include "btforge/model/pddl_reader/features.hpp"
 
 namespace btforge::model::pddl_reader {
@@ -70,11 +69,6 @@ void Reader::read_predicates(const SExpr& section) {
     }
     const SExpr& name = p.items[0];
     if (!check_name(name, "predicate")) continue;
-    if (bt::is_reserved_genome_word(name.atom)) {
-      error(name.loc, "'" + name.atom + "' is reserved by the genome syntax (s, f, p, pN, sm, fm) " +
-                          "and cannot name a predicate");
-      continue;
-    }
     if (predicate_ids_.count(name.atom)) {
       error(name.loc, "duplicate predicate '" + name.atom + "'");
       continue;
