@@ -99,8 +99,9 @@ void Reader::read_problem(const SExpr& root) {
       if (s.items.size() != 2 || s.items[1].is_list)
         error(s.loc, "expected (:domain NAME)");
       else if (s.items[1].atom != domain_.name)
-        warning(s.items[1].loc, "the problem is for domain " + shown_name(s.items[1].atom) +
-                                    ", the domain file defines '" + domain_.name + "'");
+        // An error, as in Fast Downward: the pair is most likely the wrong two files.
+        error(s.items[1].loc, "the problem is for domain " + shown_name(s.items[1].atom) +
+                                  ", the domain file defines '" + domain_.name + "'");
     } else if (head == ":requirements") {
       read_requirements(s);
     } else if (head == ":objects") {
