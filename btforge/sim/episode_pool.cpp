@@ -1,10 +1,12 @@
 #include "btforge/sim/episode_pool.hpp"
 
+#include <algorithm>
 #include <atomic>
 #include <mutex>
 
 #include <tbb/blocked_range.h>
 #include <tbb/enumerable_thread_specific.h>
+#include <tbb/info.h>
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
 
@@ -17,7 +19,12 @@ struct EpisodePool::Impl {
   tbb::task_arena arena;
   tbb::enumerable_thread_specific<std::unique_ptr<EpisodeWorld>> worlds;
 
-  Impl(WorldFactory f, int t) : factory(std::move(f)), threads(t), arena(t > 0 ? t : tbb::task_arena::automatic) {}
+  // Capped at the machine's threads: oneTBB would print a warning for the workers it cannot give
+  // (the result never depends on the count).
+  Impl(WorldFactory f, int t)
+      : factory(std::move(f)),
+        threads(t > 0 ? std::min(t, tbb::info::default_concurrency()) : t),
+        arena(threads > 0 ? threads : tbb::task_arena::automatic) {}
 
   EpisodeWorld& world() {
     auto& w = worlds.local();

@@ -3,8 +3,10 @@
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <fstream>
 #include <sstream>
+#include <thread>
 
 #include "tests/cli/run_cli.hpp"
 
@@ -88,6 +90,16 @@ TEST(CliUsage, UnknownSubcommandAndMissingArgumentsExitTwo) {
   EXPECT_EQ(run_cli("run").exit_code, 2);
   EXPECT_EQ(run_cli("").exit_code, 2);
   EXPECT_EQ(run_cli("--help").exit_code, 0);
+}
+
+// More threads than the machine has: the pool takes what there is, and oneTBB has nothing to warn
+// about (its warning went to stderr even under -q).
+TEST(CliEvolve, MoreThreadsThanCoresPrintNoTbbWarning) {
+  const unsigned cores = std::max(1U, std::thread::hardware_concurrency());
+  const auto r = run_cli("evolve domains/tower3.yaml --generations 1 --population 4 --episodes 2 -q --threads " +
+                         std::to_string(cores + 2));
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(r.err.find("TBB"), std::string::npos) << r.err;
 }
 
 TEST(CliRun, TowerSolutionSucceedsInEveryEpisode) {
