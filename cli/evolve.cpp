@@ -171,6 +171,11 @@ int evolve(const EvolveOptions& opt, MpiSession* mpi) {
   // (a second btforge on it is refused with this one's pid); workers of --mpi write nothing.
   const std::string run_dir = opt.out.empty() ? opt.resume : opt.out;
   if (!worker && !opt.out.empty() && !run_directory_ok("evolve", opt.out)) return kExitInvalid;
+  // The domain and the ga: section first: a refused task leaves no directory and no lock behind.
+  auto loaded = load_domain(opt.domain, opt.max_ground, opt.problem, opt.max_variants);
+  if (!loaded) return kExitInvalid;
+  const std::optional<ga::GaConfig> configured = ga_config_with_flags(loaded->domain(), opt.ga, "btforge evolve");
+  if (!configured) return kExitInvalid;
   io::RunLock lock;
   if (!worker && !run_dir.empty()) {
     std::error_code ec;
@@ -188,10 +193,6 @@ int evolve(const EvolveOptions& opt, MpiSession* mpi) {
         opt.resume.empty() || (!opt.out.empty() && !std::filesystem::equivalent(opt.out, opt.resume, ec));
     if (!opt.out.empty() && new_run_dir && !claim_run_directory(opt, opt.out)) return kExitInvalid;
   }
-  auto loaded = load_domain(opt.domain, opt.max_ground, opt.problem, opt.max_variants);
-  if (!loaded) return kExitInvalid;
-  const std::optional<ga::GaConfig> configured = ga_config_with_flags(loaded->domain(), opt.ga, "btforge evolve");
-  if (!configured) return kExitInvalid;
   ga::GaConfig config = *configured;
   config.until = until_of(opt.policy, config.until);
   if (opt.policy.replan && opt.mpi) {

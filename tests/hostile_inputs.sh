@@ -220,6 +220,10 @@ fi
 { cat "$D"; printf 'ga:\n  population: 100000000\n'; } >"$BOX/ga-population.yaml"
 check "evolve: ga: population 1e8" 2 "ga.population must be an integer from 2 to 100000" none -- evolve "$BOX/ga-population.yaml" --generations 2
 check "compare: ga: population 1e8" 2 "ga-population.yaml:$(($(wc -l <"$D") + 2)):15: error: ga.population must be" none -- compare "$BOX/ga-population.yaml" --out "$BOX/c7"
+# A refused domain or ga: section leaves no run directory (and no run.lock) behind.
+{ cat "$D"; printf 'bogus_section: 1\n'; } >"$BOX/bad-section.yaml"
+check "evolve --out with a bad domain" 2 "bogus_section" none -- evolve "$BOX/bad-section.yaml" --generations 2 --out "$BOX/bad-run"
+check "evolve --out with a bad ga: section" 2 "ga.population must be" none -- evolve "$BOX/ga-population.yaml" --generations 2 --out "$BOX/bad-run"
 # 9: check reads the ga: section as evolve does.
 { cat "$D"; printf 'ga: {p_add: 7, bogus: 1}\n'; } >"$BOX/ga-bogus.yaml"
 { cat "$D"; printf 'ga: {[a]: 1}\n'; } >"$BOX/ga-list-key.yaml"
