@@ -1,4 +1,5 @@
-// btforge show DOMAIN --tree FILE|--genome TEXT --format FORMAT [-o FILE]: convert or draw a tree.
+// btforge show DOMAIN [--tree FILE|--genome TEXT] --format FORMAT [-o FILE]: convert or draw a tree
+// (the planner's when neither is given).
 #include <iostream>
 #include <memory>
 
@@ -7,6 +8,7 @@
 #include "cli/tree_input.hpp"
 #include "cli/exit_codes.hpp"
 #include "cli/flag_checks.hpp"
+#include "cli/planning.hpp"
 #include "cli/tree_output.hpp"
 #include "cli/worlds.hpp"
 #include "btforge/sim/episode.hpp"
@@ -26,7 +28,7 @@ CommandRun add_show_command(CLI::App& app) {
   auto opt = std::make_shared<Options>();
   CLI::App* sub = app.add_subcommand("show", "Print a tree in another format, or draw it");
   add_domain_arguments(*sub, opt->domain, opt->problem);
-  sub->add_option("--tree", opt->tree_file, "Tree file: genome text, BT.CPP XML or JSON");
+  sub->add_option("--tree", opt->tree_file, "Tree file: genome text, BT.CPP XML or JSON (default: the planner's tree)");
   sub->add_option("--genome", opt->genome, "Tree as genome text");
   sub->add_option("--format", opt->format,
                   "text, genome, json, dot, xml, png, svg or html (collapsible, searchable page)")
@@ -51,8 +53,8 @@ CommandRun add_show_command(CLI::App& app) {
       ->capture_default_str()
       ->check(count_in(1, 1'000'000));
   return [opt]() {
-    if (opt->tree_file.empty() == opt->genome.empty()) {
-      std::cerr << "btforge show: error: give exactly one of --tree FILE or --genome TEXT\n";
+    if (!opt->tree_file.empty() && !opt->genome.empty()) {
+      std::cerr << "btforge show: error: give at most one of --tree FILE or --genome TEXT\n";
       return kExitInvalid;
     }
     if (opt->episode && opt->format == "html") {
@@ -62,8 +64,16 @@ CommandRun add_show_command(CLI::App& app) {
     }
     auto loaded = load_domain(opt->domain, opt->max_ground, opt->problem, opt->max_variants);
     if (!loaded) return kExitInvalid;
-    auto tree = read_tree(*loaded, opt->tree_file, opt->genome);
-    if (!tree) return kExitInvalid;
+    // Neither given: the planner's tree, as `run` takes it.
+    std::optional<bt::Tree> tree;
+    if (opt->tree_file.empty() && opt->genome.empty()) {
+      planner::Result planned = plan_domain(*loaded, {});
+      if (planned.status != planner::Status::Solved) return kExitNoPlan;
+      tree = std::move(planned.tree);
+    } else {
+      tree = read_tree(*loaded, opt->tree_file, opt->genome);
+      if (!tree) return kExitInvalid;
+    }
     std::vector<bt::Status> status;
     if (opt->episode) {
       const WorldFactory factory =

@@ -215,6 +215,18 @@ TEST(CliShow, EveryTextFormatRoundTripsThroughTheTreeReader) {
   }
 }
 
+// Without --tree or --genome, show takes the planner's tree, as run does.
+TEST(CliShow, WithoutATreeShowsThePlannersTree) {
+  const auto planned = run_cli("plan domains/tower3.yaml --format genome");
+  ASSERT_EQ(planned.exit_code, 0) << planned.err;
+  const auto shown = run_cli("show domains/tower3.yaml --format genome");
+  ASSERT_EQ(shown.exit_code, 0) << shown.err;
+  EXPECT_EQ(shown.out, planned.out);
+  const auto both = run_cli("show domains/tower3.yaml --tree x.genome --genome 's( hand_empty )'");
+  EXPECT_EQ(both.exit_code, 2);
+  EXPECT_NE(both.err.find("at most one of --tree FILE or --genome TEXT"), std::string::npos) << both.err;
+}
+
 TEST(CliShow, TextViewAndDot) {
   const auto text = run_cli("show domains/tower3.yaml --genome 's( f( holding(red) pick(red,table) ) )'");
   ASSERT_EQ(text.exit_code, 0) << text.err;
