@@ -12,9 +12,8 @@
 #include "cli/commands.hpp"
 #include "cli/common.hpp"
 #include "cli/exit_codes.hpp"
+#include "cli/planning.hpp"
 #include "btforge/ga/config.hpp"
-#include "btforge/model/state.hpp"
-#include "btforge/planner/analysis/reachability.hpp"
 #ifdef BTFORGE_HAS_PHYSICS
 #include "btforge/sim/physics/physics_world.hpp"
 #endif
@@ -69,29 +68,6 @@ std::string metres(double v) {
   return s.str();
 }
 #endif
-
-// A goal literal that can never hold, even ignoring delete effects (no action adds it, or what
-// adds it, or the rules that derive it, need what never holds): "valid" alone would hide that the
-// task has no plan. One warning per literal, at its place in the goal.
-std::vector<model::Diagnostic> unreachable_goal_literals(const model::Domain& d, const model::Grounded& g) {
-  std::vector<model::Diagnostic> out;
-  const planner::Reachability reach(g, model::initial_state(g));
-  for (const model::Atom& atom : d.goal) {
-    if (atom.negated) continue;  // (init holds no negated literal to test)
-    const model::LiteralId l = g.find_literal(atom);
-    if (l >= 0 && reach.reachable(l)) continue;
-    const bool derived = d.predicates[static_cast<std::size_t>(atom.predicate)].derived;
-    const std::string why = derived  ? (l >= 0 ? "its rules need what never holds" : "no rule derives it")
-                            : l >= 0 ? reach.explain(l)
-                                     : "no action adds it";
-    std::string name = d.predicates[static_cast<std::size_t>(atom.predicate)].name + "(";
-    for (std::size_t i = 0; i < atom.args.size(); ++i)
-      name += (i ? "," : "") + d.objects[static_cast<std::size_t>(atom.args[i])].name;
-    out.push_back({model::Severity::Warning, atom.loc,
-                   "goal literal " + name + ") can never hold (" + why + "): the goal is unreachable"});
-  }
-  return out;
-}
 
 }  // namespace
 

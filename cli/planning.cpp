@@ -3,10 +3,34 @@
 #include <iostream>
 
 #include "cli/text_escape.hpp"
+#include "btforge/model/state.hpp"
+#include "btforge/planner/analysis/reachability.hpp"
 #include "btforge/planner/solve.hpp"
 #include "btforge/planner/problem.hpp"
 
 namespace btforge::cli {
+
+// "valid" alone would hide that the task has no plan: one warning per literal, at its place in
+// the goal.
+std::vector<model::Diagnostic> unreachable_goal_literals(const model::Domain& d, const model::Grounded& g) {
+  std::vector<model::Diagnostic> out;
+  const planner::Reachability reach(g, model::initial_state(g));
+  for (const model::Atom& atom : d.goal) {
+    if (atom.negated) continue;  // (init holds no negated literal to test)
+    const model::LiteralId l = g.find_literal(atom);
+    if (l >= 0 && reach.reachable(l)) continue;
+    const bool derived = d.predicates[static_cast<std::size_t>(atom.predicate)].derived;
+    const std::string why = derived  ? (l >= 0 ? "its rules need what never holds" : "no rule derives it")
+                            : l >= 0 ? reach.explain(l)
+                                     : "no action adds it";
+    std::string name = d.predicates[static_cast<std::size_t>(atom.predicate)].name + "(";
+    for (std::size_t i = 0; i < atom.args.size(); ++i)
+      name += (i ? "," : "") + d.objects[static_cast<std::size_t>(atom.args[i])].name;
+    out.push_back({model::Severity::Warning, atom.loc,
+                   "goal literal " + name + ") can never hold (" + why + "): the goal is unreachable"});
+  }
+  return out;
+}
 
 planner::Result plan_domain(const LoadedDomain& loaded, const planner::Limits& limits) {
   planner::SolveOptions options;
@@ -17,9 +41,19 @@ planner::Result plan_domain(const LoadedDomain& loaded, const planner::Limits& l
 
 planner::Result solve_domain(const LoadedDomain& loaded, const planner::SolveOptions& options) {
   planner::Result result = planner::solve(planner::Problem::from_grounded(loaded.grounded), options);
-  if (result.status != planner::Status::Solved)
-    std::cerr << loaded.domain().file << ": error: no plan (" << planner::to_string(result.status)
-              << "): " << cut_text(result.reason, 400, "plan --json gives the whole reason") << '\n';
+  if (result.status != planner::Status::Solved) {
+    // At the goal literal that can never hold when there is one, else at the file the goal is
+    // written in (a PDDL task's problem file).
+    const model::Domain& d = loaded.domain();
+    model::SourceLoc where{d.problem_file.empty() ? d.file : d.problem_file};
+    if (result.status == planner::Status::Unreachable)
+      if (const auto unreachable = unreachable_goal_literals(d, loaded.grounded); !unreachable.empty())
+        where = unreachable.front().loc;
+    const model::Diagnostic error{model::Severity::Error, where,
+                                  "no plan (" + std::string(planner::to_string(result.status)) +
+                                      "): " + cut_text(result.reason, 400, "plan --json gives the whole reason")};
+    std::cerr << error.str() << '\n';
+  }
   return result;
 }
 

@@ -9,8 +9,13 @@
 
 namespace btforge::cli {
 
-// Plans the domain's goal from its init. Prints "FILE: error: no plan: REASON" on stderr when
-// the planner finds none; the caller exits with kExitNoPlan then.
+// Warnings at the goal literals that can never hold, even ignoring delete effects (no action adds
+// it, or what adds it, or the rules that derive it, need what never holds): `check` prints them,
+// and a plan refused as unreachable is reported at the first.
+std::vector<model::Diagnostic> unreachable_goal_literals(const model::Domain& d, const model::Grounded& g);
+
+// Plans the domain's goal from its init. Prints "FILE[:LINE:COL]: error: no plan: REASON" on
+// stderr when the planner finds none; the caller exits with kExitNoPlan then.
 // PA-BT first, the complete search when it gives up (btforge/planner/solve.hpp).
 planner::Result plan_domain(const LoadedDomain& loaded, const planner::Limits& limits);
 planner::Result solve_domain(const LoadedDomain& loaded, const planner::SolveOptions& options);

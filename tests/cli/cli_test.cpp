@@ -35,6 +35,10 @@ TEST(CliCheck, WarnsAtAGoalLiteralNoActionAdds) {
       << r.err;
   EXPECT_EQ(r.err.find("goal literal at(b)"), std::string::npos) << r.err;
   EXPECT_NE(r.out.find("1 warning(s)"), std::string::npos) << r.out;
+  // plan's proof is reported at the same literal.
+  const auto planned = run_cli("plan " + dir + "/d.yaml");
+  EXPECT_EQ(planned.exit_code, 3) << planned.err;
+  EXPECT_NE(planned.err.find("d.yaml:14:15: error: no plan (unreachable)"), std::string::npos) << planned.err;
 }
 
 // A derived goal atom is made true by its rules, not by an action: no warning when its rules can

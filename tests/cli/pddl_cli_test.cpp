@@ -183,6 +183,29 @@ TEST(CliPddl, APredicateNamedLikeAGenomeControlWordPlansAndReadsBack) {
   EXPECT_NE(genome.out.find("p.1(b,c)"), std::string::npos) << genome.out;
 }
 
+// A PDDL task without a plan is reported in its problem file, where the goal is: at the literal
+// that can never hold, else at the file.
+TEST(CliPddl, NoPlanIsReportedInTheProblemFile) {
+  const std::string dir = ::testing::TempDir();
+  const std::string domain = dir + "np-domain.pddl", never = dir + "np-never.pddl", both = dir + "np-both.pddl";
+  {
+    std::ofstream(domain) << R"((define (domain np) (:requirements :strips)
+  (:predicates (at ?p) (lit ?p) (link ?a ?b))
+  (:action go :parameters (?a ?b) :precondition (and (at ?a) (link ?a ?b)) :effect (and (not (at ?a)) (at ?b))))
+)";
+    std::ofstream(never) << "(define (problem x) (:domain np) (:objects a b)\n"
+                            "  (:init (at a) (link a b)) (:goal (and (at b) (lit b))))\n";
+    std::ofstream(both) << "(define (problem y) (:domain np) (:objects a b)\n"
+                           "  (:init (at a) (link a b) (link b a)) (:goal (and (at a) (at b))))\n";
+  }
+  const auto unreachable = run_cli("plan " + domain + " " + never);
+  EXPECT_EQ(unreachable.exit_code, 3) << unreachable.err;
+  EXPECT_EQ(unreachable.err.rfind(never + ":2:49: error: no plan (unreachable)", 0), 0U) << unreachable.err;
+  const auto exhausted = run_cli("plan " + domain + " " + both);
+  EXPECT_EQ(exhausted.exit_code, 3) << exhausted.err;
+  EXPECT_EQ(exhausted.err.rfind(both + ": error: no plan", 0), 0U) << exhausted.err;
+}
+
 // An ADL plan prints the user's actions only: no goal action, no hidden exists parameters.
 TEST(CliPddl, AdlPlanFormatShowsTheUsersActions) {
   const auto planned = run_cli("plan tests/model/adl/keys-domain.pddl tests/model/adl/keys-problem.pddl --format plan");
