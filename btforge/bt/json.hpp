@@ -9,9 +9,9 @@
 //   leaf      := {"type": "condition" | "action", "name": "on(a,b)"}   a ground name
 //
 // The document is the root node. No other keys are allowed; a leaf's type must agree with the
-// vocabulary (predicate and action names are disjoint). Import errors are values: a JSON syntax
-// error gives line and column, a schema error names the node by its JSON pointer
-// ("/children/1/type").
+// vocabulary (predicate and action names are disjoint). Import errors are values: from text
+// (parse_json_tree) every error gives the line and column of the offending value; from a parsed
+// document (tree_from_json) a schema error names the node by its JSON pointer ("/children/1/type").
 #include <string>
 #include <string_view>
 

@@ -66,8 +66,13 @@ TEST(DeepTrees, JsonErrorPointerNamesTheDeepNode) {
   text.replace(text.find("hand_empty"), 10, "no_such");
   const TreeParse parsed = parse_json_tree(text, v);
   ASSERT_FALSE(parsed.ok());
-  EXPECT_EQ(parsed.error->message.rfind("/children/0/children/0/name: unknown leaf 'no_such'", 0), 0u)
-      << parsed.error->message;
+  EXPECT_EQ(parsed.error->message.rfind("unknown leaf 'no_such'", 0), 0u) << parsed.error->message;
+  EXPECT_EQ(parsed.error->line, 1U);
+  EXPECT_EQ(parsed.error->column, text.find("\"no_such\"") + 1);
+  const TreeParse document = tree_from_json(nlohmann::json::parse(text), v);
+  ASSERT_FALSE(document.ok());
+  EXPECT_EQ(document.error->message.rfind("/children/0/children/0/name: unknown leaf 'no_such'", 0), 0u)
+      << document.error->message;
 }
 
 TEST(DeepTrees, GenomeFarTooDeepIsAnError) {

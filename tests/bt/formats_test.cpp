@@ -213,35 +213,43 @@ TEST(Json, ExportsTheDocumentedSchema) {
   EXPECT_EQ(back.tree, t);
 }
 
+// From text every error points at its line and column (a schema error at the offending value, or
+// at the key when the key is wrong); from a parsed document a schema error names its JSON pointer.
 TEST(Json, ImportErrorsNameThePlace) {
   const Vocabulary v = make_test_vocabulary();
   struct Case {
     const char* json;
     std::size_t line, column;
+    const char* pointer;  // nullptr for a syntax error (no document)
     const char* message_part;
   };
   const Case cases[] = {
-      {"{\"type\": \"sequence\",\n \"children\": [ }", 2, 16, "JSON syntax"},
-      {"[]", 0, 0, "/: a node must be an object"},
-      {"{}", 0, 0, "missing \"type\""},
-      {"{\"type\": 3}", 0, 0, "/type: \"type\" must be a string"},
-      {"{\"type\": \"loop\"}", 0, 0, "unknown type 'loop'"},
-      {"{\"type\": \"sequence\"}", 0, 0, "needs \"children\""},
-      {"{\"type\": \"sequence\", \"children\": []}", 0, 0, "at least one child"},
-      {"{\"type\": \"sequence\", \"children\": {}}", 0, 0, "must be an array"},
-      {"{\"type\": \"sequence\", \"children\": [{\"type\": \"action\", \"name\": \"fly\"}]}", 0, 0,
-       "/children/0/name: unknown leaf 'fly'"},
-      {"{\"type\": \"sequence\", \"children\": [{\"type\": \"condition\", \"name\": \"wait\"}]}", 0, 0,
-       "/children/0/type: 'wait' is an action, not a condition"},
-      {"{\"type\": \"action\"}", 0, 0, "needs a \"name\""},
-      {"{\"type\": \"action\", \"name\": 1}", 0, 0, "\"name\" must be a string"},
-      {"{\"type\": \"action\", \"name\": \"wait\", \"children\": []}", 0, 0, "/children: unexpected key"},
-      {"{\"type\": \"sequence\", \"threshold\": 1, \"children\": [{\"type\": \"action\", \"name\": \"wait\"}]}", 0, 0,
-       "unexpected key 'threshold'"},
-      {"{\"type\": \"parallel\", \"threshold\": 2, \"children\": [{\"type\": \"action\", \"name\": \"wait\"}]}", 0, 0,
-       "/threshold: threshold 2 not in 1..1"},
-      {"{\"type\": \"parallel\", \"threshold\": 1.5, \"children\": [{\"type\": \"action\", \"name\": \"wait\"}]}", 0, 0,
-       "must be an integer"},
+      {"{\"type\": \"sequence\",\n \"children\": [ }", 2, 16, nullptr, "JSON syntax"},
+      {"[]", 1, 1, "/", "a node must be an object"},
+      {"{}", 1, 1, "/", "missing \"type\""},
+      {"{\"type\": 3}", 1, 10, "/type", "\"type\" must be a string"},
+      {"{\"type\": \"loop\"}", 1, 10, "/type", "unknown type 'loop'"},
+      {"{\"type\": \"sequence\"}", 1, 1, "/", "needs \"children\""},
+      {"{\"type\": \"sequence\", \"children\": []}", 1, 34, "/children", "at least one child"},
+      {"{\"type\": \"sequence\", \"children\": {}}", 1, 34, "/children", "must be an array"},
+      {"{\"type\": \"sequence\", \"children\": [{\"type\": \"action\", \"name\": \"fly\"}]}", 1, 62, "/children/0/name",
+       "unknown leaf 'fly'"},
+      {"{\"type\": \"sequence\", \"children\": [{\"type\": \"condition\", \"name\": \"wait\"}]}", 1, 44,
+       "/children/0/type", "'wait' is an action, not a condition"},
+      {"{\"type\": \"action\"}", 1, 1, "/", "needs a \"name\""},
+      {"{\"type\": \"action\", \"name\": 1}", 1, 28, "/name", "\"name\" must be a string"},
+      {"{\"type\": \"action\", \"name\": \"wait\", \"children\": []}", 1, 36, "/children", "unexpected key"},
+      {"{\"type\": \"sequence\", \"threshold\": 1, \"children\": [{\"type\": \"action\", \"name\": \"wait\"}]}", 1, 22,
+       "/threshold", "unexpected key 'threshold'"},
+      {"{\"type\": \"parallel\", \"threshold\": 2, \"children\": [{\"type\": \"action\", \"name\": \"wait\"}]}", 1, 35,
+       "/threshold", "threshold 2 not in 1..1"},
+      {"{\"type\": \"parallel\", \"threshold\": 1.5, \"children\": [{\"type\": \"action\", \"name\": \"wait\"}]}", 1,
+       35, "/threshold", "must be an integer"},
+      // Spread over lines, a repeated key (the last one counts, as the parser keeps it) and an
+      // escaped key name.
+      {"{\"type\": \"sequence\",\n \"children\": [\n  {\"type\": \"action\", \"name\": \"wait\"},\n"
+       "  {\"type\": \"action\", \"name\": \"wait\", \"\\u006eame\": \"fly\"}]}",
+       4, 51, "/children/1/name", "unknown leaf 'fly'"},
   };
   for (const Case& c : cases) {
     SCOPED_TRACE(c.json);
@@ -250,6 +258,12 @@ TEST(Json, ImportErrorsNameThePlace) {
     EXPECT_EQ(p.error->line, c.line) << p.error->message;
     EXPECT_EQ(p.error->column, c.column) << p.error->message;
     EXPECT_TRUE(contains(p.error->message, c.message_part)) << p.error->message;
+    if (c.pointer == nullptr) continue;
+    const TreeParse d = tree_from_json(nlohmann::json::parse(c.json), v);
+    ASSERT_FALSE(d.ok());
+    EXPECT_EQ(d.error->line, 0U);
+    EXPECT_TRUE(contains(d.error->message, std::string(c.pointer) + ": ")) << d.error->message;
+    EXPECT_TRUE(contains(d.error->message, c.message_part)) << d.error->message;
   }
 }
 
