@@ -3,8 +3,10 @@
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <fstream>
 #include <sstream>
+#include <thread>
 
 #include "tests/cli/run_cli.hpp"
 
@@ -33,6 +35,10 @@ TEST(CliCheck, WarnsAtAGoalLiteralNoActionAdds) {
       << r.err;
   EXPECT_EQ(r.err.find("goal literal at(b)"), std::string::npos) << r.err;
   EXPECT_NE(r.out.find("1 warning(s)"), std::string::npos) << r.out;
+  // plan's proof is reported at the same literal.
+  const auto planned = run_cli("plan " + dir + "/d.yaml");
+  EXPECT_EQ(planned.exit_code, 3) << planned.err;
+  EXPECT_NE(planned.err.find("d.yaml:14:15: error: no plan (unreachable)"), std::string::npos) << planned.err;
 }
 
 // A derived goal atom is made true by its rules, not by an action: no warning when its rules can
@@ -88,6 +94,16 @@ TEST(CliUsage, UnknownSubcommandAndMissingArgumentsExitTwo) {
   EXPECT_EQ(run_cli("run").exit_code, 2);
   EXPECT_EQ(run_cli("").exit_code, 2);
   EXPECT_EQ(run_cli("--help").exit_code, 0);
+}
+
+// More threads than the machine has: the pool takes what there is, and oneTBB has nothing to warn
+// about (its warning went to stderr even under -q).
+TEST(CliEvolve, MoreThreadsThanCoresPrintNoTbbWarning) {
+  const unsigned cores = std::max(1U, std::thread::hardware_concurrency());
+  const auto r = run_cli("evolve domains/tower3.yaml --generations 1 --population 4 --episodes 2 -q --threads " +
+                         std::to_string(cores + 2));
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(r.err.find("TBB"), std::string::npos) << r.err;
 }
 
 TEST(CliRun, TowerSolutionSucceedsInEveryEpisode) {
@@ -201,6 +217,18 @@ TEST(CliShow, EveryTextFormatRoundTripsThroughTheTreeReader) {
     ASSERT_EQ(back.exit_code, 0) << back.err;
     EXPECT_EQ(back.out, genome.out) << format;
   }
+}
+
+// Without --tree or --genome, show takes the planner's tree, as run does.
+TEST(CliShow, WithoutATreeShowsThePlannersTree) {
+  const auto planned = run_cli("plan domains/tower3.yaml --format genome");
+  ASSERT_EQ(planned.exit_code, 0) << planned.err;
+  const auto shown = run_cli("show domains/tower3.yaml --format genome");
+  ASSERT_EQ(shown.exit_code, 0) << shown.err;
+  EXPECT_EQ(shown.out, planned.out);
+  const auto both = run_cli("show domains/tower3.yaml --tree x.genome --genome 's( hand_empty )'");
+  EXPECT_EQ(both.exit_code, 2);
+  EXPECT_NE(both.err.find("at most one of --tree FILE or --genome TEXT"), std::string::npos) << both.err;
 }
 
 TEST(CliShow, TextViewAndDot) {
