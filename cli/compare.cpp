@@ -269,7 +269,11 @@ int compare_command(const CompareOptions& opt) {
           return kExitInterrupted;
         case ga::EvolveStatus::Finished: break;
       }
-      if (seeded || !solved) c.ga_config = ga::to_json(result.config);
+      if (seeded || !solved) {
+        c.ga_config = ga::to_json(result.config);
+        // Each run's own seed is in its row; the configuration holds the seed they derive from.
+        c.ga_config["seed"] = opt.seed;
+      }
       compare::MethodRun row;
       row.method = method;
       row.run = r;
@@ -277,7 +281,7 @@ int compare_command(const CompareOptions& opt) {
       row.genome = result.best_genome;
       row.nodes = result.best.size();
       row.wall_seconds = result.counters.wall_seconds;
-      row.ga_cost = result.best_cost;
+      row.ga_fitness = result.best_cost;
       row.generations = result.generations;
       row.evaluations = result.counters.evaluations;
       row.ga_episodes = result.counters.episodes;

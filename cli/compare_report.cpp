@@ -142,7 +142,7 @@ const std::vector<Figure>& summary_figures() {
 const std::vector<std::string>& csv_columns() {
   static const std::vector<std::string> columns = {
       "method",           "run",          "seed",     "nodes",     "cost",          "success_rate", "goal_rate",
-      "ticks_to_success", "wall_seconds", "episodes", "successes", "goals_reached", "ga_cost",      "generations",
+      "ticks_to_success", "wall_seconds", "episodes", "successes", "goals_reached", "ga_fitness",   "generations",
       "evaluations",      "ga_episodes",  "genome"};
   return columns;
 }
@@ -158,7 +158,7 @@ std::string comparison_csv(const Comparison& c) {
              std::to_string(r->nodes) + "," + number(r->cost) + "," + number(r->success_rate()) + "," +
              number(r->goal_rate()) + "," + csv_cell(r->ticks_to_success) + "," + number(r->wall_seconds) + "," +
              std::to_string(r->episodes) + "," + std::to_string(r->successes) + "," + std::to_string(r->goals_reached) +
-             "," + csv_cell(r->ga_cost) + "," + (ga ? std::to_string(r->generations) : "") + "," +
+             "," + csv_cell(r->ga_fitness) + "," + (ga ? std::to_string(r->generations) : "") + "," +
              (ga ? std::to_string(r->evaluations) : "") + "," + (ga ? std::to_string(r->ga_episodes) : "") + "," +
              csv_quoted(r->genome) + "\n";
     }
@@ -200,7 +200,7 @@ nlohmann::json comparison_json(const Comparison& c) {
                           {"goal_rate", r->goal_rate()},
                           {"ticks_to_success", optional_json(r->ticks_to_success)},
                           {"wall_seconds", r->wall_seconds},
-                          {"ga_cost", optional_json(r->ga_cost)},
+                          {"ga_fitness", optional_json(r->ga_fitness)},
                           {"generations", ga ? nlohmann::json(r->generations) : nlohmann::json(nullptr)},
                           {"evaluations", ga ? nlohmann::json(r->evaluations) : nlohmann::json(nullptr)},
                           {"ga_episodes", ga ? nlohmann::json(r->ga_episodes) : nlohmann::json(nullptr)}};
@@ -277,7 +277,7 @@ std::string report_markdown(const Comparison& c) {
     const bool ga = std::string(method) != "planner";
     out += std::string("\n## ") + method + ": " + method_label(method) + "\n\n| run | seed |";
     for (const Figure& f : figures) out += std::string(" ") + f.title + " |";
-    if (ga) out += " GA's own cost | generations | evaluations | GA episodes |";
+    if (ga) out += " GA's fitness | generations | evaluations | GA episodes |";
     out += "\n|---:|---:|";
     for (std::size_t i = 0; i < figures.size() + (ga ? 4 : 0); ++i) out += "---:|";
     out += '\n';
@@ -285,7 +285,7 @@ std::string report_markdown(const Comparison& c) {
       out += "| " + std::to_string(r->run) + " | " + (r->seed ? std::to_string(*r->seed) : "–") + " |";
       for (const Figure& f : figures) out += " " + row_cell(*r, f) + " |";
       if (ga)
-        out += " " + (r->ga_cost ? fixed(*r->ga_cost, 2) : "–") + " | " + std::to_string(r->generations) + " | " +
+        out += " " + (r->ga_fitness ? fixed(*r->ga_fitness, 2) : "–") + " | " + std::to_string(r->generations) + " | " +
                std::to_string(r->evaluations) + " | " + std::to_string(r->ga_episodes) + " |";
       out += '\n';
     }
@@ -294,7 +294,8 @@ std::string report_markdown(const Comparison& c) {
   if (!c.plots.empty()) {
     out += "\n## Cost against episodes\n\n![cost against cumulative episodes](" + std::string(kPlotBase) +
            ".png)\n\nEach GA variant's line is the median over its " + std::to_string(c.runs) +
-           " runs of the best cost in the population, as the GA estimated it from its own episodes, against the "
+           " runs of the best fitness in the population (the GA's figure: the cost plus its own terms, see Columns), "
+           "as the GA estimated it from its own episodes, against the "
            "episodes the run had spent; the band is the inter-quartile range. The point with error bars at the "
            "end is the same runs' final trees on the evaluation episodes (median and IQR): in a disturbed world "
            "the GA's estimate of its best tree is optimistic (it kept the tree that was lucky), the point is not. ";
@@ -324,7 +325,9 @@ std::string report_markdown(const Comparison& c) {
       "penalties); *success rate* the share of episodes in which the tree returned Success; *goal rate* the "
       "share that ended with every goal literal holding; *ticks to success* the mean ticks (0.1 s each) of "
       "the successful episodes; *wall ms* the planning time or the GA run's time (evaluation not included). "
-      "*GA's own cost* is the cost the GA estimated for its final tree from its own episodes.\n";
+      "*GA's fitness* is what the GA ranked its final tree by, from its own episodes: the episode's cost plus "
+      "the GA's terms (the goal agenda's distance below the goal, one unmet goal literal's cost for a goal "
+      "reached without the root's Success), so it is not the *cost* column's figure.\n";
   out +=
       "- **Files**: comparison.csv (one row per method and run), comparison.json (schema " + std::string(kSchema) + ")";
   if (!c.plots.empty()) {
@@ -405,7 +408,7 @@ std::string gnuplot_script(const Comparison& c) {
     plots.push_back(file + " using 1:3:4 with filledcurves lc rgb '" + s.colour + "' notitle");
     plots.push_back(
         file + " using 1:2 with lines lw 2 lc rgb '" + s.colour + "' title " +
-        gnuplot_string(std::string(s.method) + ": " + method_label(s.method) + ", GA's estimate (median, IQR)"));
+        gnuplot_string(std::string(s.method) + ": " + method_label(s.method) + ", GA's fitness (median, IQR)"));
     // The final trees on the evaluation episodes, where the GA's budget ended.
     std::vector<double> costs, budgets;
     for (const MethodRun* r : rows_of(c, s.method)) {

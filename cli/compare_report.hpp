@@ -14,7 +14,7 @@
 
 namespace btforge::cli::compare {
 
-inline constexpr const char* kSchema = "btforge.compare/1";
+inline constexpr const char* kSchema = "btforge.compare/2";
 inline constexpr const char* kMethods[] = {"planner", "ga_seeded", "ga_random"};
 
 // One row of the GA's per-generation log (ga::GenerationStats), cumulative episodes included.
@@ -39,7 +39,8 @@ struct MethodRun {
   std::optional<double> ticks_to_success;  // mean ticks of the successful episodes
   double wall_seconds = 0.0;               // planning time, or the GA run's wall time
   // GA only.
-  std::optional<double> ga_cost;  // the GA's own estimate of its best tree's cost
+  std::optional<double>
+      ga_fitness;  // the GA's fitness of its best tree (its figure: the cost plus its own terms), from its own episodes
   int generations = 0;
   std::uint64_t evaluations = 0;
   std::uint64_t ga_episodes = 0;  // episodes the GA ran (its budget)
@@ -109,7 +110,7 @@ std::string summary_table(const Comparison& c);
 // comparison.csv: header, then one row per method x run (columns in csv_columns()).
 std::string comparison_csv(const Comparison& c);
 const std::vector<std::string>& csv_columns();
-// comparison.json (schema "btforge.compare/1", docs/file-formats.md "compare --out DIR").
+// comparison.json (schema "btforge.compare/2", docs/file-formats.md "compare --out DIR").
 nlohmann::json comparison_json(const Comparison& c);
 
 // The GA variant's cost curve against cumulative episodes: each run's best cost is a step

@@ -20,6 +20,7 @@
 #include "btforge/ga/evolve.hpp"
 #include "btforge/ga/output.hpp"
 #include "btforge/io/run_lock.hpp"
+#include "btforge/sim/episode.hpp"
 #ifdef BTFORGE_HAS_MPI
 #include <mpi.h>
 
@@ -159,6 +160,74 @@ bool claim_run_directory(const EvolveOptions& opt, const std::string& dir) {
   if (holds_run)
     for (const char* f : files) std::filesystem::remove(d / f, ec);
   return true;
+}
+
+// The run's figures: the GA's fitness of the best and the planner's tree (what it ranked by),
+// then both on the same fresh episodes with the costs `btforge run` prints for them (the flags
+// that reproduce them given), and whether the best is better than the planner's tree. "Better"
+// is said only when it reaches the goal and succeeds at least as often and costs less there.
+void print_figures(const ga::EvolveResult& result, const ga::WorldChoice& world, const model::Domain& domain,
+                   bool replan) {
+  // A cost alone hides a tree that never reaches the goal: the rates go beside it.
+  const auto rates = [](const ga::CostStats& s) {
+    std::ostringstream out;
+    out << std::fixed << std::setprecision(2) << "goal rate " << s.goal_rate() << ", success rate " << s.success_rate()
+        << " over " << s.episodes << " episode(s)";
+    return out.str();
+  };
+  const ga::GaConfig& c = result.config;
+  std::cout << std::fixed << std::setprecision(2) << "  best fitness " << result.best_cost << " ("
+            << rates(result.best_stats) << "), " << result.best.size() << " nodes";
+  if (result.planner_cost)
+    std::cout << "; planner's tree: fitness " << *result.planner_cost << " ("
+              << (result.planner_stats ? rates(*result.planner_stats) : std::string("no rates")) << "), "
+              << result.planner_nodes << " nodes";
+  std::cout << '\n';
+  const auto number = [](double x) {
+    std::ostringstream out;
+    out << x;
+    return out.str();
+  };
+  std::cout << "  fitness: the cost `btforge run` prints";
+  if (c.distance_weight != 0.0) {
+    std::cout << ", below the goal + the goal agenda's distance (" << number(c.distance_weight)
+              << " per relaxed action to the next goal)";
+    if (world.name != "symbolic" && c.pose_weight != 1.0)
+      std::cout << " with the brick error at " << number(c.pose_weight) << " of its weight";
+  }
+  std::cout << ", + " << number(domain.cost.per_unmet_goal) << " for a goal reached without the root's Success\n";
+  if (!result.deterministic)
+    std::cout << "  " << c.episodes << " episode(s) per evaluation (--episodes), up to " << c.episode_cap()
+              << " per tree\n";
+  if (!result.held_out_best) return;
+  const ga::CostStats& best = *result.held_out_best;
+  std::ostringstream flags;
+  flags << "--world " << world.name << " --seed " << result.held_out_seed << " --episodes " << best.episodes
+        << " --until " << sim::to_string(c.until) << " --max-ticks " << c.max_ticks;
+  const model::Disturbances& d = world.disturbances;
+  if (d.action_failure_probability > 0) flags << " --action-failure " << d.action_failure_probability;
+  if (d.drop_probability > 0) flags << " --drop " << d.drop_probability;
+  if (d.knock_probability > 0) flags << " --knock " << d.knock_probability;
+  if (replan) flags << " --replan";
+  std::cout << "  " << (result.deterministic ? "its episode" : "held out") << " (cost as `btforge run " << flags.str()
+            << "` prints it"
+            << (result.deterministic ? "; the world is deterministic" : ": fresh episodes, the same for both")
+            << "): best tree " << best.mean() << " (" << rates(best) << ")";
+  if (result.held_out_planner)
+    std::cout << "; planner's tree " << result.held_out_planner->mean() << " (" << rates(*result.held_out_planner)
+              << ")";
+  std::cout << '\n';
+  if (const std::optional<bool> beats = result.beats_planner()) {
+    const ga::CostStats& planner = *result.held_out_planner;
+    if (*beats)
+      std::cout << "  better than the planner's tree: as often at the goal and successful or more, and cheaper\n";
+    else if (best.goal_rate() < planner.goal_rate())
+      std::cout << "  no tree better than the planner's found: the planner's tree reaches the goal more often\n";
+    else if (best.success_rate() < planner.success_rate())
+      std::cout << "  no tree better than the planner's found: the planner's tree succeeds more often\n";
+    else
+      std::cout << "  no tree better than the planner's found: it costs no more than the best\n";
+  }
 }
 
 int evolve(const EvolveOptions& opt, MpiSession* mpi) {
@@ -340,35 +409,7 @@ int evolve(const EvolveOptions& opt, MpiSession* mpi) {
               << result.config.population() << " in the " << world->name << " world, seed " << result.config.seed
               << ", from " << ga::to_string(result.config.from) << ", fitness episodes "
               << policy_name(result.config.until, opt.policy.replan) << '\n';
-    if (!result.best_genome.empty()) {
-      // A cost alone hides a tree that never reaches the goal: the rates go beside it.
-      const auto rates = [](const ga::CostStats& s) {
-        std::ostringstream out;
-        out << std::fixed << std::setprecision(2) << "goal rate " << s.goal_rate() << ", success rate "
-            << s.success_rate() << " over " << s.episodes << " episode(s)";
-        return out.str();
-      };
-      std::cout << std::fixed << std::setprecision(2) << "  best cost " << result.best_cost << " ("
-                << rates(result.best_stats) << ")";
-      if (result.planner_cost)
-        std::cout << "; planner's tree: " << *result.planner_cost << " ("
-                  << (result.planner_stats ? rates(*result.planner_stats) : std::string("no rates")) << ")";
-      std::cout << ", " << result.best.size() << " nodes\n";
-      if (!result.deterministic)
-        std::cout << "  " << result.config.episodes << " episode(s) per evaluation (--episodes), up to "
-                  << result.config.episode_cap() << " per tree\n";
-      if (result.held_out_best) {
-        std::cout << "  held out (" << ga::kHeldOutEpisodes << " fresh episodes, the same for both): best cost "
-                  << result.held_out_best->mean() << " (" << rates(*result.held_out_best) << ")";
-        if (result.held_out_planner)
-          std::cout << "; planner's tree " << result.held_out_planner->mean() << " (" << rates(*result.held_out_planner)
-                    << ")";
-        std::cout << '\n';
-        // A lower cost bought with a lower goal rate is no win over the planner.
-        if (result.held_out_planner && result.held_out_best->goal_rate() < result.held_out_planner->goal_rate())
-          std::cout << "  the planner's tree reaches the goal more often on held-out episodes: no better tree found\n";
-      }
-    }
+    if (!result.best_genome.empty()) print_figures(result, *world, loaded->domain(), opt.policy.replan);
     std::cout << "  " << result.counters.evaluations << " evaluations, " << result.counters.cache_hits
               << " cache hits, " << result.counters.episodes << " episodes, " << std::fixed << std::setprecision(2)
               << result.counters.wall_seconds << " s wall\n";

@@ -13,6 +13,13 @@ namespace btforge::ga {
 
 // ---- LocalEvaluator
 
+double at_goal_without_success(const sim::EpisodeResult& r, bool goal_reached, const model::CostWeights& w) {
+  if (!goal_reached || r.outcome == sim::Outcome::Success) return 0.0;
+  // What the domain's cost section charged for the outcome already counts towards it.
+  const double charged = r.outcome == sim::Outcome::Timeout ? w.timeout : w.failure;
+  return std::max(0.0, w.per_unmet_goal - charged);
+}
+
 struct LocalEvaluator::Impl {
   sim::EpisodePool pool;
   EpisodeSettings settings;
@@ -60,10 +67,13 @@ std::vector<std::vector<EpisodeSample>> LocalEvaluator::evaluate(const Evaluatio
         const Job& job = jobs[j];
         const EvaluationTask& task = batch.tasks[job.task];
         const EpisodeSettings& s = impl_->settings;
-        const sim::EpisodeResult r =
-            s.run(task.tree, world,
-                  s.options(sim::episode_seed(batch.run_seed, hashes[job.task], task.first_episode + job.k)));
-        double cost = r.cost;
+        const std::uint64_t k = task.first_episode + job.k;
+        const sim::EpisodeResult r = s.run(
+            task.tree, world,
+            s.options(batch.common_draws && batch.run_seeds ? sim::episode_seed(batch.run_seed, k)
+                                                            : sim::episode_seed(batch.run_seed, hashes[job.task], k)));
+        const bool goal_reached = r.unmet_goals.empty() && r.outcome != sim::Outcome::Error;
+        double cost = r.cost + at_goal_without_success(r, goal_reached, s.weights);
         if (GoalDistance* measure = impl_->distance()) {
           const Distance d = (*measure)(world, r);
           cost += s.weights.per_unmet_goal * d.out_of_order_goals + s.distance_weight * d.relaxed_plan;
@@ -76,8 +86,7 @@ std::vector<std::vector<EpisodeSample>> LocalEvaluator::evaluate(const Evaluatio
             cost -= s.weights.per_node * static_cast<double>(task.tree.size()) +
                     (1.0 - s.pose_weight) * s.weights.per_millimetre * r.goal_error_mm;
         }
-        out[job.task][job.k] =
-            EpisodeSample{cost, r.outcome, r.ticks, r.unmet_goals.empty() && r.outcome != sim::Outcome::Error};
+        out[job.task][job.k] = EpisodeSample{cost, r.outcome, r.ticks, goal_reached, r.cost};
       },
       cancel);
   if (!finished) return {};

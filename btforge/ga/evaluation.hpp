@@ -29,11 +29,20 @@ namespace btforge::ga {
 // sim::stable_hash(canonical text), episode k of it seeded sim::episode_seed(run seed, hash, k).
 
 struct EpisodeSample {
+  // The GA's fitness of the episode: run_cost plus the GA's terms (goal distance, a goal reached
+  // without the root's Success; docs/ARCHITECTURE.md "GA: a tree that fails at the goal").
   double cost = 0.0;
   sim::Outcome outcome = sim::Outcome::Failure;
   std::uint64_t ticks = 0;
   bool goal_reached = false;  // no unmet goal literal at the end (the tree may still have failed)
+  double run_cost = 0.0;      // the episode's cost as `btforge run` reports it (sim::episode_cost)
 };
+
+// What the fitness adds to an episode that ends with every goal literal holding without the
+// root's Success (Failure, or Timeout ticking on): a robot's executive sees that tree fail, so it
+// costs what one unmet goal literal costs, less what the domain's failure or timeout weight
+// charged already. 0 for every other episode.
+double at_goal_without_success(const sim::EpisodeResult& result, bool goal_reached, const model::CostWeights& weights);
 
 // Episodes [first_episode, first_episode + episodes) of one genome.
 struct EvaluationTask {
@@ -48,6 +57,9 @@ struct EvaluationBatch {
   // Every task draws the same episodes (seeded as if its genome hash were 0): a fair comparison
   // of a few trees, as in the held-out re-evaluation.
   bool common_draws = false;
+  // With common_draws: episode k is seeded sim::episode_seed(run_seed, k), as `btforge run --seed
+  // run_seed` seeds its episode k, so the figures can be checked with that command.
+  bool run_seeds = false;
   std::vector<EvaluationTask> tasks;
 };
 

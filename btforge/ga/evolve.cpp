@@ -58,6 +58,12 @@ Problem symbolic_problem(const model::Grounded& grounded, const model::Domain& d
       WorldChoice{"symbolic", model::Disturbances{0.0, 0.0, failure}});
 }
 
+std::optional<bool> EvolveResult::beats_planner() const {
+  if (!held_out_best || !held_out_planner) return std::nullopt;
+  const CostStats &b = *held_out_best, &p = *held_out_planner;
+  return b.goal_rate() >= p.goal_rate() && b.success_rate() >= p.success_rate() && b.mean() < p.mean();
+}
+
 std::uint64_t vocabulary_hash(const bt::Vocabulary& v) {
   std::string all;
   for (const auto& c : v.conditions()) all += "c:" + c.name + ";";
@@ -434,6 +440,8 @@ class Engine {
     std::string best = s_.best;
     if (s_.baseline) {
       r.planner_genome = s_.baseline;
+      bt::Tree planner;
+      if (tree_of(*s_.baseline, planner).empty()) r.planner_nodes = planner.size();
       if (const CostStats* st = s_.cache.find(*s_.baseline)) {
         r.planner_cost = st->mean();
         r.planner_stats = *st;
@@ -450,26 +458,33 @@ class Engine {
     return r;
   }
 
-  // The held-out re-evaluation of a disturbed run's best and planner's tree: one stream of episode
-  // seeds for both (EvaluationTask genomes keyed alike), derived from the run seed only.
+  // The final figures of the run's best and the planner's tree: kHeldOutEpisodes episodes the run
+  // never used in a disturbed world (1 in a deterministic one, where every episode is the same),
+  // the same draws for both, seeded as `btforge run --seed held_out_seed` seeds its episodes, and
+  // their costs as that command reports them (without the GA's terms).
   void held_out(EvolveResult& r) {
-    if (s_.deterministic || r.best_genome.empty()) return;
+    if (r.best_genome.empty()) return;
+    const std::uint32_t episodes = s_.deterministic ? 1 : kHeldOutEpisodes;
     EvaluationBatch batch;
     batch.run_seed = sim::mix_seed(s_.config.seed, sim::stable_hash("held-out episodes"));
     batch.common_draws = true;
-    batch.tasks.push_back({r.best_genome, r.best, 0, kHeldOutEpisodes});
+    batch.run_seeds = true;
+    batch.tasks.push_back({r.best_genome, r.best, 0, episodes});
     if (r.planner_genome) {
       bt::Tree planner;
-      if (tree_of(*r.planner_genome, planner).empty())
-        batch.tasks.push_back({*r.planner_genome, planner, 0, kHeldOutEpisodes});
+      if (tree_of(*r.planner_genome, planner).empty()) batch.tasks.push_back({*r.planner_genome, planner, 0, episodes});
     }
     const auto results = evaluator_->evaluate(batch, {});
     if (results.size() != batch.tasks.size()) return;
     auto stats = [](const std::vector<EpisodeSample>& samples) {
       CostStats s;
-      for (const EpisodeSample& e : samples) s.add(e);
+      for (EpisodeSample e : samples) {
+        e.cost = e.run_cost;
+        s.add(e);
+      }
       return s;
     };
+    r.held_out_seed = batch.run_seed;
     r.held_out_best = stats(results[0]);
     if (results.size() > 1) r.held_out_planner = stats(results[1]);
   }

@@ -72,7 +72,8 @@ enum class EvolveStatus { Finished, Interrupted, InvalidInput, IoError };
 const char* to_string(EvolveStatus status);
 
 // Episodes on which a disturbed run's final best tree and the planner's tree are evaluated again
-// at the end, with seeds the run never used (EvolveResult::held_out_best).
+// at the end, with seeds the run never used (EvolveResult::held_out_best); a deterministic run
+// evaluates them once.
 inline constexpr std::uint32_t kHeldOutEpisodes = 200;
 
 struct EvolveResult {
@@ -85,9 +86,18 @@ struct EvolveResult {
   std::optional<double> planner_cost;      // when seeded
   std::optional<CostStats> planner_stats;  // when seeded: its goal and success rates beside the cost
   std::optional<std::string> planner_genome;
-  // A disturbed run's best and planner's tree over kHeldOutEpisodes fresh episodes (the same draws
-  // for both): the run's own means come from few episodes and favour the lucky (selection bias).
+  std::size_t planner_nodes = 0;  // when seeded
+  // The run's best and the planner's tree on the same fresh episodes (kHeldOutEpisodes in a
+  // disturbed world, 1 in a deterministic one), with their costs as `btforge run --seed
+  // held_out_seed --until <config.until> --max-ticks <config.max_ticks>` prints them: without the
+  // GA's terms. The run's own means (best_stats) are its fitness, from few episodes, and favour
+  // the lucky (selection bias).
   std::optional<CostStats> held_out_best, held_out_planner;
+  std::uint64_t held_out_seed = 0;
+  // Whether the best tree is better than the planner's: held out, it reaches the goal and
+  // succeeds at least as often and costs less. nullopt without a planner's tree or held-out
+  // figures. Nothing prints "better than the planner" otherwise.
+  std::optional<bool> beats_planner() const;
   int generations = 0;  // completed, generation 0 included
   RunCounters counters;
   std::vector<GenerationStats> history;

@@ -28,13 +28,22 @@ std::string generations_csv(const std::vector<GenerationStats>& history) {
 
 namespace {
 nlohmann::json held_out(const CostStats& s) {
-  return {{"cost", s.mean()}, {"goal_rate", s.goal_rate()}, {"success_rate", s.success_rate()}};
+  return {
+      {"cost", s.mean()}, {"goal_rate", s.goal_rate()}, {"success_rate", s.success_rate()}, {"episodes", s.episodes}};
+}
+template <typename T>
+nlohmann::json or_null(const std::optional<T>& x) {
+  return x ? nlohmann::json(*x) : nlohmann::json(nullptr);
 }
 }  // namespace
 
 nlohmann::json summary_json(const EvolveResult& r) {
   nlohmann::json j{
       {"status", to_string(r.status)},
+      // The GA's figure (its fitness: the cost plus its own terms); best_cost and planner_cost
+      // are the same numbers under their older names. The costs `btforge run` prints are in
+      // held_out_best and held_out_planner.
+      {"best_fitness", r.best_cost},
       {"best_cost", r.best_cost},
       {"best_genome", r.best_genome},
       {"best_nodes", r.best.size()},
@@ -42,15 +51,19 @@ nlohmann::json summary_json(const EvolveResult& r) {
       {"best_success_rate", r.best_stats.success_rate()},
       {"best_goal_rate", r.best_stats.goal_rate()},
       {"best_cost_stddev", r.best_stats.stddev()},
-      {"planner_cost", r.planner_cost ? nlohmann::json(*r.planner_cost) : nlohmann::json(nullptr)},
+      {"planner_fitness", or_null(r.planner_cost)},
+      {"planner_cost", or_null(r.planner_cost)},
+      {"planner_nodes", r.planner_genome ? nlohmann::json(r.planner_nodes) : nlohmann::json(nullptr)},
       {"planner_genome", r.planner_genome ? nlohmann::json(*r.planner_genome) : nlohmann::json(nullptr)},
       {"planner_episodes", r.planner_stats ? nlohmann::json(r.planner_stats->episodes) : nlohmann::json(nullptr)},
       {"planner_goal_rate", r.planner_stats ? nlohmann::json(r.planner_stats->goal_rate()) : nlohmann::json(nullptr)},
       {"planner_success_rate",
        r.planner_stats ? nlohmann::json(r.planner_stats->success_rate()) : nlohmann::json(nullptr)},
-      {"held_out_episodes", r.held_out_best ? nlohmann::json(kHeldOutEpisodes) : nlohmann::json(nullptr)},
+      {"held_out_episodes", r.held_out_best ? nlohmann::json(r.held_out_best->episodes) : nlohmann::json(nullptr)},
+      {"held_out_seed", r.held_out_best ? nlohmann::json(r.held_out_seed) : nlohmann::json(nullptr)},
       {"held_out_best", r.held_out_best ? held_out(*r.held_out_best) : nlohmann::json(nullptr)},
       {"held_out_planner", r.held_out_planner ? held_out(*r.held_out_planner) : nlohmann::json(nullptr)},
+      {"beats_planner", or_null(r.beats_planner())},
       {"generations", r.generations},
       {"evaluations", r.counters.evaluations},
       {"cache_hits", r.counters.cache_hits},
@@ -61,8 +74,8 @@ nlohmann::json summary_json(const EvolveResult& r) {
   };
   if (r.best_genome.empty()) {
     // Nothing was evaluated (interrupted before generation 0 was complete): no best to report.
-    for (const char* key : {"best_cost", "best_genome", "best_nodes", "best_episodes", "best_success_rate",
-                            "best_goal_rate", "best_cost_stddev"})
+    for (const char* key : {"best_fitness", "best_cost", "best_genome", "best_nodes", "best_episodes",
+                            "best_success_rate", "best_goal_rate", "best_cost_stddev"})
       j[key] = nullptr;
   }
   if (!r.message.empty()) j["message"] = r.message;

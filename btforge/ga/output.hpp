@@ -16,10 +16,13 @@ namespace btforge::ga {
 // written with the shortest text that reads back to the same double.
 std::string generations_csv(const std::vector<GenerationStats>& history);
 
-// {status, best_cost, best_genome, best_nodes, best_episodes, best_success_rate (tree returned Success),
-//  best_goal_rate (every goal literal held at the end), best_cost_stddev,
-//  planner_cost (when seeded), planner_genome, generations, evaluations, cache_hits, episodes,
-//  wall_seconds, deterministic, config}. The CLI's `--json` prints this.
+// {status, best_fitness (= best_cost, its older name: the GA's figure, the cost plus the GA's
+//  terms), best_genome, best_nodes, best_episodes, best_success_rate (tree returned Success),
+//  best_goal_rate (every goal literal held at the end), best_cost_stddev, planner_fitness
+//  (= planner_cost; when seeded), planner_genome, planner_nodes, held_out_episodes, held_out_seed,
+//  held_out_best and held_out_planner ({cost as `btforge run` prints it, goal_rate, success_rate,
+//  episodes}), beats_planner, generations, evaluations, cache_hits, episodes, wall_seconds,
+//  deterministic, config}. The CLI's `--json` prints this.
 nlohmann::json summary_json(const EvolveResult& result);
 
 // Each writes atomically; empty string on success, else the reason.

@@ -435,6 +435,41 @@ TEST(CliEvolve, SeededRunBeatsOrMatchesThePlannerAndWritesItsFiles) {
   EXPECT_EQ(one["evaluations"], j["evaluations"]);
 }
 
+// Under action failures the GA's figure is its fitness; the held-out figures are `run`'s for the
+// same episodes (the flags it prints), and "better than the planner's tree" only comes with
+// held-out goal and success rates at least the planner's.
+TEST(CliEvolve, HeldOutFiguresAreWhatRunPrintsAndAWinNeedsThePlannersRates) {
+  const std::string dir = ::testing::TempDir() + "evolve_held_out_" + std::to_string(::getpid());
+  const std::string flags = "--generations 40 --seed 3 --action-failure 0.1 -q";
+  const auto text = run_cli("evolve domains/tower3.yaml " + flags + " --force --out " + dir);
+  ASSERT_EQ(text.exit_code, 0) << text.err;
+  EXPECT_NE(text.out.find("best fitness "), std::string::npos) << text.out;
+  EXPECT_NE(text.out.find("nodes; planner's tree: fitness "), std::string::npos) << text.out;
+  const auto j = nlohmann::json::parse(testing::read_all(dir + "/summary.json"));
+  EXPECT_EQ(j["best_fitness"], j["best_cost"]);
+  EXPECT_EQ(j["planner_nodes"], 64);
+  const auto& best = j["held_out_best"];
+  const auto& planner = j["held_out_planner"];
+  const bool beats = j["beats_planner"].get<bool>();
+  EXPECT_EQ(beats, best["goal_rate"] >= planner["goal_rate"] && best["success_rate"] >= planner["success_rate"] &&
+                       best["cost"] < planner["cost"]);
+  EXPECT_EQ(text.out.find("better than the planner's tree") != std::string::npos, beats) << text.out;
+  EXPECT_EQ(text.out.find("no tree better than the planner's found") != std::string::npos, !beats) << text.out;
+  const std::string episodes = " --seed " + std::to_string(j["held_out_seed"].get<std::uint64_t>()) +
+                               " --episodes 200 --until status --max-ticks 1000 --action-failure 0.1 --json";
+  EXPECT_NE(text.out.find("btforge run --world symbolic" + episodes.substr(0, episodes.size() - 7)), std::string::npos)
+      << text.out;
+  for (const auto& [tree, figures] :
+       {std::pair<std::string, nlohmann::json>{" --tree " + dir + "/best.genome", best}, {"", planner}}) {
+    const auto ran = run_cli("run domains/tower3.yaml" + tree + episodes);
+    ASSERT_EQ(ran.exit_code, 0) << ran.err;
+    const auto r = nlohmann::json::parse(ran.out);
+    EXPECT_DOUBLE_EQ(r["mean_cost"].get<double>(), figures["cost"].get<double>()) << tree;
+    EXPECT_EQ(r["successes"].get<double>() / 200.0, figures["success_rate"].get<double>()) << tree;
+  }
+  std::filesystem::remove_all(dir);
+}
+
 TEST(CliEvolve, ResumeContinuesToTheSameResult) {
   const std::string dir = ::testing::TempDir() + "evolve_resume_" + std::to_string(::getpid());
   ASSERT_EQ(run_cli("evolve domains/tower3.yaml --generations 10 --seed 9 --out " + dir).exit_code, 0);

@@ -172,7 +172,7 @@ compare::MethodRun ga_run(const char* method, int run, double cost, std::vector<
   r.cost = cost;
   if (r.successes) r.ticks_to_success = 10.0 + run;
   r.wall_seconds = 0.5;
-  r.ga_cost = cost - 1.0;
+  r.ga_fitness = cost - 1.0;
   r.generations = static_cast<int>(history.size());
   r.evaluations = 40;
   r.ga_episodes = history.empty() ? 0 : history.back().episodes;
@@ -257,7 +257,7 @@ TEST(CompareReport, CsvQuotesGenomesAndHasOneRowPerMethodAndRun) {
   EXPECT_EQ(rows[0].at("method"), "planner");
   EXPECT_EQ(rows[0].at("seed"), "");
   EXPECT_EQ(rows[0].at("genome"), "s( on(a,b) )");
-  EXPECT_EQ(rows[0].at("ga_cost"), "");
+  EXPECT_EQ(rows[0].at("ga_fitness"), "");
   EXPECT_EQ(rows[1].at("seed"), "100");
   EXPECT_EQ(std::stod(rows[4].at("cost")), 500.0);
   EXPECT_EQ(rows[1].at("ticks_to_success"), "");  // run 0 never succeeded
@@ -421,7 +421,7 @@ TEST(CliCompare, JsonHasTheDocumentedFields) {
   ASSERT_EQ(run.result.exit_code, 0) << run.result.err;
   const auto j = nlohmann::json::parse(read_all(run.dir + "/comparison.json"));
   EXPECT_EQ(nlohmann::json::parse(run.result.out), j);  // --json prints the same document
-  EXPECT_EQ(j["schema"], "btforge.compare/1");
+  EXPECT_EQ(j["schema"], "btforge.compare/2");
   for (const char* key : {"domain", "domain_file", "world", "disturbances", "seed", "evaluation_seed", "runs",
                           "episodes", "max_ticks", "ga", "planner", "summary", "results", "plots"})
     EXPECT_TRUE(j.contains(key)) << key;
@@ -442,7 +442,7 @@ TEST(CliCompare, JsonHasTheDocumentedFields) {
   std::set<std::uint64_t> seeds;
   for (const auto& r : j["results"]) {
     for (const char* key : {"method", "run", "seed", "genome", "nodes", "episodes", "successes", "goals_reached",
-                            "cost", "success_rate", "goal_rate", "ticks_to_success", "wall_seconds", "ga_cost",
+                            "cost", "success_rate", "goal_rate", "ticks_to_success", "wall_seconds", "ga_fitness",
                             "generations", "evaluations", "ga_episodes", "history"})
       EXPECT_TRUE(r.contains(key)) << key;
     if (r["method"] == "planner") {
@@ -475,7 +475,7 @@ TEST(CliCompare, SameSeedOtherThreadCountGivesTheSameFigures) {
   const auto a = parse_csv(read_all(run.dir + "/comparison.csv")), b = parse_csv(read_all(dir + "/comparison.csv"));
   ASSERT_EQ(a.size(), b.size());
   for (std::size_t i = 0; i < a.size(); ++i)
-    for (const char* column : {"method", "seed", "nodes", "cost", "successes", "goals_reached", "ga_cost", "genome"})
+    for (const char* column : {"method", "seed", "nodes", "cost", "successes", "goals_reached", "ga_fitness", "genome"})
       EXPECT_EQ(a[i].at(column), b[i].at(column)) << i << " " << column;
 }
 
@@ -550,10 +550,12 @@ TEST(CliCompare, EachGaArmIsEvolveWithTheSameSeedAndSettings) {
     ASSERT_EQ(evolved.exit_code, 0) << evolved.err;
     const auto e = nlohmann::json::parse(evolved.out);
     EXPECT_EQ(e["best_genome"], row["genome"]) << method;
-    EXPECT_DOUBLE_EQ(e["best_cost"].get<double>(), row["ga_cost"].get<double>()) << method;
+    EXPECT_DOUBLE_EQ(e["best_cost"].get<double>(), row["ga_fitness"].get<double>()) << method;
     EXPECT_EQ(e["evaluations"], row["evaluations"]) << method;
   }
   EXPECT_EQ(arms, 2);
+  // The configuration holds the seed every run's seed derives from, not the last run's.
+  EXPECT_EQ(j["ga"]["config"]["seed"], 11);
 }
 
 }  // namespace btforge

@@ -218,7 +218,7 @@ TEST(SafeSignals, GenerationZeroOfALargePopulationStopsOnASignalAndClaimsNothing
   EXPECT_EQ(s.exit_code, 130);
   EXPECT_NE(s.err.find("interrupted before generation 0 was complete; nothing was written"), std::string::npos)
       << s.err;
-  EXPECT_EQ(s.out.find("best cost"), std::string::npos) << s.out;
+  EXPECT_EQ(s.out.find("best fitness"), std::string::npos) << s.out;
   EXPECT_EQ(s.out.find("written to"), std::string::npos) << s.out;
   EXPECT_FALSE(fs::exists(dir + "/checkpoint.json"));
   fs::remove_all(dir);

@@ -7,6 +7,7 @@
 #include "btforge/ga/evaluation.hpp"
 #include "btforge/ga/random_genome.hpp"
 #include "ga_fixture.hpp"
+#include "btforge/sim/seed.hpp"
 #include "btforge/sim/symbolic_world.hpp"
 
 namespace btforge::ga {
@@ -67,6 +68,67 @@ TEST(Evaluation, SolutionCostsItsNodesInTheCleanWorld) {
   EXPECT_EQ(r[0][0].outcome, sim::Outcome::Success);
   EXPECT_TRUE(r[0][0].goal_reached);
   EXPECT_DOUBLE_EQ(r[0][0].cost, 0.1 * static_cast<double>(tower().solution().size()));
+}
+
+// The planner's tree with a condition after it that is false at the goal: it builds the tower,
+// then the root returns Failure, which a robot's executive sees as the tree failing.
+bt::Tree fails_at_the_goal() {
+  const std::string planner = tower().text(tower().solution());
+  return tower().tree("s( " + planner + " on(red,green) )");
+}
+
+TEST(Evaluation, ATreeThatFailsAtTheGoalCostsAnUnmetGoalLiteralMoreThanOneThatSucceeds) {
+  EvaluationBatch batch;
+  batch.tasks.push_back({tower().text(tower().solution()), tower().solution(), 0, 1});
+  const bt::Tree failing = fails_at_the_goal();
+  batch.tasks.push_back({tower().text(failing), failing, 0, 1});
+  LocalEvaluator ev(flaky_worlds(0.0), {tower().domain.cost, 1000}, 1);
+  const auto r = ev.evaluate(batch, {});
+  ASSERT_EQ(r.size(), 2u);
+  EXPECT_EQ(r[1][0].outcome, sim::Outcome::Failure);
+  EXPECT_TRUE(r[1][0].goal_reached);
+  // What `btforge run` reports is the thesis's cost, one node more than the planner's tree ...
+  EXPECT_DOUBLE_EQ(r[1][0].run_cost, r[0][0].run_cost + 0.1 * 2);
+  EXPECT_DOUBLE_EQ(r[0][0].cost, r[0][0].run_cost);
+  // ... and the fitness adds what one unmet goal literal costs: the tree ranks below the planner's.
+  EXPECT_DOUBLE_EQ(r[1][0].cost, r[1][0].run_cost + tower().domain.cost.per_unmet_goal);
+  EXPECT_GT(r[1][0].cost, r[0][0].cost + 99.0);
+}
+
+TEST(Evaluation, AFailureWeightTheDomainSetCountsTowardsTheFailureAtTheGoal) {
+  sim::EpisodeResult r;
+  r.outcome = sim::Outcome::Failure;
+  model::CostWeights w;
+  EXPECT_EQ(at_goal_without_success(r, true, w), w.per_unmet_goal);
+  EXPECT_EQ(at_goal_without_success(r, false, w), 0.0);  // an unmet literal pays already
+  w.failure = 30.0;
+  EXPECT_EQ(at_goal_without_success(r, true, w), w.per_unmet_goal - 30.0);
+  w.failure = 300.0;
+  EXPECT_EQ(at_goal_without_success(r, true, w), 0.0);
+  r.outcome = sim::Outcome::Timeout;
+  EXPECT_EQ(at_goal_without_success(r, true, w), w.per_unmet_goal);
+  r.outcome = sim::Outcome::Success;
+  EXPECT_EQ(at_goal_without_success(r, true, w), 0.0);
+}
+
+TEST(Evaluation, RunSeedsDrawEpisodeKAsTheRunCommandDoes) {
+  const bt::Tree t = tower().solution();
+  EvaluationBatch batch;
+  batch.run_seed = 23;
+  batch.common_draws = true;
+  batch.run_seeds = true;
+  batch.tasks.push_back({tower().text(t), t, 0, 8});
+  const EpisodeSettings settings{tower().domain.cost, 1000};
+  LocalEvaluator ev(flaky_worlds(0.3), settings, 1);
+  const auto r = ev.evaluate(batch, {});
+  ASSERT_EQ(r.size(), 1u);
+  for (std::uint32_t k = 0; k < 8; ++k) {
+    sim::SymbolicWorld world(tower().grounded);
+    world.set_action_failure_probability(0.3);
+    const sim::EpisodeResult e = settings.run(t, world, settings.options(sim::episode_seed(23, k)));
+    EXPECT_EQ(r[0][k].run_cost, e.cost) << k;
+    EXPECT_EQ(r[0][k].ticks, e.ticks) << k;
+  }
 }
 
 TEST(Evaluation, OneWorldPerThreadKeptAcrossBatches) {

@@ -106,7 +106,9 @@ TEST(Evolve, NoGenomeIsEvaluatedTwiceInADeterministicWorld) {
   ASSERT_EQ(r.status, EvolveStatus::Finished) << r.message;
   const auto checkpoint = load_checkpoint(dir);
   ASSERT_TRUE(checkpoint.state) << checkpoint.error;
-  EXPECT_EQ(r.counters.episodes, resets.load());
+  // Plus the final episode of the best and of the planner's tree (their costs as `run` prints them),
+  // which are not the run's evaluations.
+  EXPECT_EQ(r.counters.episodes + 2, resets.load());
   EXPECT_EQ(r.counters.evaluations, r.counters.episodes);
   EXPECT_EQ(r.counters.evaluations, checkpoint.state->cache.size()) << "one evaluation per distinct genome";
   EXPECT_GT(r.counters.cache_hits, 0u) << "offspring that had been seen before";
@@ -308,8 +310,34 @@ TEST(Evolve, ADisturbedRunReEvaluatesTheBestAndThePlannersTreeOnHeldOutEpisodes)
   const EvolveResult two = evolve(testing::tower().problem(0.2), c);
   EXPECT_TRUE(*one.held_out_best == *two.held_out_best);
   EXPECT_TRUE(*one.held_out_planner == *two.held_out_planner);
-  // A clean run has nothing to hold out.
-  EXPECT_FALSE(evolve(testing::tower().problem(), small(4, 3)).held_out_best);
+  // A clean run's episodes are all alike: one, with the cost `btforge run` prints (no GA terms).
+  const EvolveResult clean = evolve(testing::tower().problem(), small(4, 3));
+  ASSERT_TRUE(clean.held_out_best && clean.held_out_planner);
+  EXPECT_EQ(clean.held_out_best->episodes, 1u);
+  EXPECT_DOUBLE_EQ(clean.held_out_planner->mean(), 0.1 * static_cast<double>(testing::tower().solution().size()));
+  EXPECT_EQ(clean.planner_nodes, testing::tower().solution().size());
+}
+
+CostStats figures(int episodes, int goals, int successes, double cost) {
+  CostStats s;
+  for (int k = 0; k < episodes; ++k)
+    s.add({cost, k < successes ? sim::Outcome::Success : sim::Outcome::Failure, 10, k < goals, cost});
+  return s;
+}
+
+TEST(Evolve, BetterThanThePlannerNeedsItsGoalAndSuccessRatesHeldOutAndALowerCost) {
+  EvolveResult r;
+  EXPECT_FALSE(r.beats_planner());
+  r.held_out_best = figures(10, 10, 10, 2.0);
+  EXPECT_FALSE(r.beats_planner());  // no planner's tree
+  r.held_out_planner = figures(10, 10, 10, 6.0);
+  EXPECT_TRUE(*r.beats_planner());
+  r.held_out_best = figures(10, 10, 0, 2.0);  // reaches the goal, then fails: cheap, yet no win
+  EXPECT_FALSE(*r.beats_planner());
+  r.held_out_best = figures(10, 9, 10, 2.0);  // succeeds as often, reaches the goal less often
+  EXPECT_FALSE(*r.beats_planner());
+  r.held_out_best = figures(10, 10, 10, 6.0);  // the same figures: not better
+  EXPECT_FALSE(*r.beats_planner());
 }
 
 }  // namespace

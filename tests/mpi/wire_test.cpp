@@ -37,6 +37,7 @@ TEST(MpiWire, AUnitReadsBackAsItWasSent) {
   EXPECT_EQ(id, 77u);
   EXPECT_EQ(back.run_seed, batch.run_seed);
   EXPECT_TRUE(back.common_draws);
+  EXPECT_FALSE(back.run_seeds);
   EXPECT_TRUE(same_settings(got, settings));
   EXPECT_EQ(got.until, sim::Until::Goal);
   EXPECT_EQ(got.weights.per_millimetre, 1.0 / 3.0);
@@ -64,9 +65,25 @@ TEST(MpiWire, BadUnitsAreNamed) {
             std::string::npos);
 }
 
+TEST(MpiWire, TheHeldOutEpisodesSeedsAsTheRunCommandReadBack) {
+  const bt::Vocabulary& v = tower().vocabulary();
+  EvaluationBatch batch;
+  batch.common_draws = true;
+  batch.run_seeds = true;
+  const std::string a = bt::to_genome(tower().solution(), v);
+  batch.tasks.push_back({a, bt::parse_genome(a, v).tree, 0, 1});
+  const std::vector<Job> jobs = {{0, 0}};
+  std::uint64_t id = 0;
+  EvaluationBatch back;
+  EpisodeSettings got;
+  ASSERT_EQ(decode_unit(encode_unit(1, batch, EpisodeSettings{}, jobs, 0, 1), v, id, back, got), "");
+  EXPECT_TRUE(back.common_draws);
+  EXPECT_TRUE(back.run_seeds);
+}
+
 TEST(MpiWire, ResultsReadBackExactlyAndOnlyWhole) {
   std::vector<std::vector<EpisodeSample>> results(2);
-  results[0].push_back({12.5, sim::Outcome::Success, 321, true});
+  results[0].push_back({12.5, sim::Outcome::Success, 321, true, 2.5});
   results[1].push_back({0.1, sim::Outcome::Timeout, 3000, false});
   results[1].push_back({7.0, sim::Outcome::Error, 5, false});
   const std::string reply = encode_results(9, results);
@@ -77,6 +94,7 @@ TEST(MpiWire, ResultsReadBackExactlyAndOnlyWhole) {
   ASSERT_TRUE(decode_results(reply.data(), reply.size(), 3, samples));
   ASSERT_EQ(samples.size(), 3u);
   EXPECT_EQ(samples[0].cost, 12.5);
+  EXPECT_EQ(samples[0].run_cost, 2.5);
   EXPECT_EQ(samples[0].outcome, sim::Outcome::Success);
   EXPECT_TRUE(samples[0].goal_reached);
   EXPECT_EQ(samples[1].cost, 0.1);

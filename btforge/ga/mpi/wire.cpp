@@ -11,7 +11,7 @@ namespace btforge::ga::mpi {
 namespace {
 
 constexpr std::size_t kHeaderBytes = 2 * sizeof(std::uint64_t);
-constexpr std::size_t kSampleBytes = sizeof(double) + 2 * sizeof(std::uint32_t) + sizeof(std::uint64_t);
+constexpr std::size_t kSampleBytes = 2 * sizeof(double) + 2 * sizeof(std::uint32_t) + sizeof(std::uint64_t);
 
 std::string hex(double x) {
   char text[64];
@@ -40,7 +40,10 @@ std::string encode_unit(std::uint64_t id, const EvaluationBatch& batch, const Ep
                     std::to_string(s.max_ticks) + ' ' + sim::to_string(s.until) + ' ' + hex(w.per_millimetre) + ' ' +
                     hex(w.per_node) + ' ' + hex(w.per_unmet_goal) + ' ' + hex(w.failure) + ' ' + hex(w.timeout) + ' ' +
                     hex(w.per_tick) + ' ' + hex(s.distance_weight) + ' ' + hex(s.pose_weight) + ' ' +
-                    (batch.common_draws ? "1" : "0") + '\n';
+                    (!batch.common_draws ? "0"
+                     : batch.run_seeds   ? "2"
+                                         : "1") +
+                    '\n';
   std::size_t j = first;
   while (j < first + count) {
     std::size_t end = j;
@@ -60,9 +63,13 @@ std::string decode_unit(const std::string& text, const bt::Vocabulary& vocabular
   {
     std::istringstream head(line);
     std::string w[8], until;
+    int draws = 0;  // 0: a stream per genome, 1: common draws, 2: common draws seeded as `btforge run` seeds
     head >> word >> id >> batch.run_seed >> settings.max_ticks >> until >> w[0] >> w[1] >> w[2] >> w[3] >> w[4] >>
-        w[5] >> w[6] >> w[7] >> batch.common_draws;
-    if (!head || word != "u" || !sim::parse_until(until, settings.until)) return "bad unit header '" + line + "'";
+        w[5] >> w[6] >> w[7] >> draws;
+    batch.common_draws = draws != 0;
+    batch.run_seeds = draws == 2;
+    if (!head || draws < 0 || draws > 2 || word != "u" || !sim::parse_until(until, settings.until))
+      return "bad unit header '" + line + "'";
     model::CostWeights& c = settings.weights;
     double* fields[6] = {&c.per_millimetre, &c.per_node, &c.per_unmet_goal, &c.failure, &c.timeout, &c.per_tick};
     for (int i = 0; i < 6; ++i) *fields[i] = std::strtod(w[i].c_str(), nullptr);
@@ -95,6 +102,7 @@ std::string encode_results(std::uint64_t id, const std::vector<std::vector<Episo
   for (const auto& r : results)
     for (const EpisodeSample& s : r) {
       put<double>(reply, s.cost);
+      put<double>(reply, s.run_cost);
       put<std::uint32_t>(reply, static_cast<std::uint32_t>(s.outcome));
       put<std::uint32_t>(reply, s.goal_reached ? 1 : 0);
       put<std::uint64_t>(reply, s.ticks);
@@ -115,6 +123,7 @@ bool decode_results(const char* data, std::size_t bytes, std::size_t expected, s
   samples.resize(expected);
   for (EpisodeSample& s : samples) {
     s.cost = get<double>(p);
+    s.run_cost = get<double>(p);
     s.outcome = static_cast<sim::Outcome>(get<std::uint32_t>(p));
     s.goal_reached = get<std::uint32_t>(p) != 0;
     s.ticks = get<std::uint64_t>(p);
