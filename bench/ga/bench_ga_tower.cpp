@@ -150,6 +150,7 @@ int main(int argc, char** argv) {
   bool same_kind = ga::GaConfig{}.switch_same_kind;
   double parsimony = ga::GaConfig{}.parsimony, p_front = ga::GaConfig{}.p_front;
   double p_prune = ga::GaConfig{}.p_prune;
+  bool prune_flattens = ga::GaConfig{}.prune_flattens;
   app.add_option("--domain", domain_path);
   app.add_option("--runs", runs);
   app.add_option("--generations", generations);
@@ -174,6 +175,7 @@ int main(int argc, char** argv) {
   app.add_option("--parsimony", parsimony, "GaConfig::parsimony");
   app.add_option("--p-front", p_front, "GaConfig::p_front");
   app.add_option("--p-prune", p_prune, "GaConfig::p_prune (seeded and unseeded runs)");
+  app.add_option("--prune-flattens", prune_flattens, "GaConfig::prune_flattens (1 or 0)");
   int crossovers = -1;
   bool thesis_operators = false;
   app.add_flag("--thesis-operators", thesis_operators,
@@ -237,6 +239,7 @@ int main(int argc, char** argv) {
   config.parsimony = parsimony;
   config.p_front = p_front;
   config.p_prune = p_prune;
+  config.prune_flattens = prune_flattens;
   if (!ga::parse_selection(selection, config.selection)) {
     std::cerr << "--selection: tournament or elitist\n";
     return 2;

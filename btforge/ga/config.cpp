@@ -228,6 +228,8 @@ ConfigParse read_ga_config(const YAML::Node& ga, const std::string& file, GaConf
       as_nonnegative(c.parsimony);
     } else if (key == "switch_same_kind") {
       as_bool(c.switch_same_kind);
+    } else if (key == "prune_flattens") {
+      as_bool(c.prune_flattens);
     } else if (key == "control_nodes") {
       if (!v.IsSequence() || v.size() == 0) {
         error(v, "ga.control_nodes must be a non-empty list such as [s, f]");
@@ -276,12 +278,14 @@ ConfigParse read_ga_config(const YAML::Node& ga, const std::string& file, GaConf
     } else if (key == "seed") {
       as_u64(c.seed, 0, ~0ull);
     } else {
-      error(kv.first, "unknown ga parameter '" + key +
-                          "' (known: population elites crossovers mutations generations start_length min_length p_add "
-                          "p_delete p_control p_up_node p_guarded p_subtree p_prune p_front switch_same_kind parsimony "
-                          "control_nodes selection from objective keep_baseline "
-                          "allow_identical attempts episodes max_episodes max_ticks until distance_weight pose_weight "
-                          "cache_generations threads seed)");
+      error(kv.first,
+            "unknown ga parameter '" + key +
+                "' (known: population elites crossovers mutations generations start_length min_length p_add "
+                "p_delete p_control p_up_node p_guarded p_subtree p_prune prune_flattens p_front switch_same_kind "
+                "parsimony "
+                "control_nodes selection from objective keep_baseline "
+                "allow_identical attempts episodes max_episodes max_ticks until distance_weight pose_weight "
+                "cache_generations threads seed)");
     }
   }
   if (out.ok()) {
@@ -301,7 +305,8 @@ GaConfig scratch_operators(GaConfig base) {
 }
 
 bool chose_operators(const ConfigParse& parsed) {
-  for (const char* key : {"p_guarded", "p_subtree", "p_prune", "p_front", "switch_same_kind", "parsimony"})
+  for (const char* key :
+       {"p_guarded", "p_subtree", "p_prune", "prune_flattens", "p_front", "switch_same_kind", "parsimony"})
     if (parsed.given.count(key)) return true;
   return false;
 }
@@ -331,6 +336,7 @@ nlohmann::json to_json(const GaConfig& c) {
       {"p_subtree", c.p_subtree},
       {"p_front", c.p_front},
       {"p_prune", c.p_prune},
+      {"prune_flattens", c.prune_flattens},
       {"switch_same_kind", c.switch_same_kind},
       {"parsimony", c.parsimony},
       {"control_nodes", c.control_nodes},
@@ -370,6 +376,7 @@ GaConfig config_from_json(const nlohmann::json& j) {
   if (j.contains("p_front")) c.p_front = j.at("p_front").get<double>();
   // Checkpoints made before the pruning mutations ran without them.
   c.p_prune = j.contains("p_prune") ? j.at("p_prune").get<double>() : 0.0;
+  c.prune_flattens = j.contains("prune_flattens") && j.at("prune_flattens").get<bool>();
   if (j.contains("switch_same_kind")) c.switch_same_kind = j.at("switch_same_kind").get<bool>();
   if (j.contains("parsimony")) c.parsimony = j.at("parsimony").get<double>();
   c.control_nodes = j.at("control_nodes").get<std::vector<std::string>>();

@@ -59,8 +59,13 @@ struct GaConfig {
   double p_subtree = 0.0;
   // A subtree deleted or hoisted into its parent's place, drawn after those two and taking at most
   // what they leave. The planner's tree gets smaller by whole branches (tower3 P16 x 200, 10
-  // seeds: median best cost 2.90 with 0, 2.60 with 0.3; bench/RESULTS.md).
-  double p_prune = 0.3;
+  // seeds: median best cost 2.90 with 0, 2.60 with 0.3, 2.55 with 0.5 and prune_flattens;
+  // bench/RESULTS.md).
+  double p_prune = 0.5;
+  // A third of those draws merge a Sequence under a Sequence (a Fallback under a Fallback) into
+  // its parent instead: the same episodes with a node less (bench/RESULTS.md, "A tree that fails
+  // at the goal").
+  bool prune_flattens = true;
   double p_front = 0.0;           // a guarded action becomes the root's first child
   bool switch_same_kind = false;  // a switched leaf keeps its kind
   // Selection only (RunState::fitness_of): this much per node of a tree that misses the goal.

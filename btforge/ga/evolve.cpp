@@ -124,6 +124,7 @@ class Engine {
     mutation_.p_subtree = s_.config.p_subtree;
     mutation_.p_front = s_.config.p_front;
     mutation_.p_prune = s_.config.p_prune;
+    mutation_.prune_flattens = s_.config.prune_flattens;
     mutation_.switch_same_kind = s_.config.switch_same_kind;
     mutation_.attempts = s_.config.attempts;
     return {};

@@ -319,8 +319,27 @@ bool subtree_at_random(Tree& t, const GeneSet& genes, int max_length, Rng& rng) 
   return replace_subtree(t, node, random_subtree(genes, max_length, rng));
 }
 
-std::optional<MutationKind> prune_at_random(Tree& t, Rng& rng) {
+// A Sequence directly under a Sequence, or a Fallback under a Fallback, ticks its children as
+// the parent would tick them in its place, so merging it into the parent (DeleteControl) keeps
+// every episode and saves a node. Nodes with memory or a threshold keep their own state: not
+// these.
+std::vector<std::int32_t> nested_same_kind(const Tree& t) {
+  std::vector<std::int32_t> out;
+  for (std::int32_t i = 1; i < static_cast<std::int32_t>(t.size()); ++i) {
+    const bt::NodeKind k = t[i].kind;
+    if ((k == bt::NodeKind::Sequence || k == bt::NodeKind::Fallback) && t[t.parent(i)].kind == k) out.push_back(i);
+  }
+  return out;
+}
+
+std::optional<MutationKind> prune_at_random(Tree& t, Rng& rng, bool flatten) {
   if (t.size() < 2) return std::nullopt;
+  if (flatten && rng.chance(1.0 / 3.0)) {
+    const std::vector<std::int32_t> nested = nested_same_kind(t);
+    if (nested.empty() || !delete_control(t, nested[static_cast<std::size_t>(rng.below(nested.size()))]))
+      return std::nullopt;
+    return MutationKind::DeleteControl;
+  }
   const auto node = static_cast<std::int32_t>(1 + rng.below(t.size() - 1));
   if (rng.chance(0.5)) {
     if (!delete_subtree(t, node)) return std::nullopt;
@@ -425,7 +444,7 @@ Mutant mutate(const Tree& parent, const GeneSet& genes, const MutationSettings& 
     } else if (g < settings.p_guarded + settings.p_subtree) {
       if (subtree_at_random(candidate, genes, settings.subtree_length, rng)) kind = MutationKind::ReplaceSubtree;
     } else if (g < p_grammar) {
-      kind = prune_at_random(candidate, rng);
+      kind = prune_at_random(candidate, rng, settings.prune_flattens);
     } else {
       const double r = rng.uniform();
       const Op op =

@@ -89,6 +89,9 @@ struct MutationSettings {
   // A planner's tree gets smaller by whole redundant branches (an alternative that never runs,
   // a guard the contract makes needless), each one step that keeps the goal.
   double p_prune = 0.0;
+  // A third of the p_prune draws merge a Sequence under a Sequence (a Fallback under a Fallback)
+  // into its parent: the same episodes with a node less.
+  bool prune_flattens = false;
   // A guarded action becomes the root's first child with this probability (else a child of a
   // random control node at a random position): a Fallback root tries it before everything else,
   // so that is where a new behaviour takes over from the one that ended the episode.

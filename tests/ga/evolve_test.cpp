@@ -168,7 +168,11 @@ TEST(Evolve, SameSeedSameRunOtherSeedOtherRun) {
   testing::expect_same_run(a, b);
   c.seed = 9;
   const EvolveResult d = evolve(p, c);
-  EXPECT_NE(a.history.back().mean, d.history.back().mean);
+  // Two random starts that both stay at the same cost still differ in their trees.
+  std::vector<std::string> bests_a, bests_d;
+  for (const auto& g : a.history) bests_a.push_back(g.best_genome);
+  for (const auto& g : d.history) bests_d.push_back(g.best_genome);
+  EXPECT_NE(bests_a, bests_d);
 }
 
 TEST(Evolve, TheScratchOperatorsBuildTheTowerFromRandomTrees) {

@@ -312,6 +312,32 @@ TEST_F(MutationTest, ThousandsOfMutationsAreValidAndNew) {
     EXPECT_GT(seen[static_cast<MutationKind>(k)], 0) << to_string(static_cast<MutationKind>(k)) << " never drawn";
 }
 
+TEST_F(MutationTest, AFlatteningPruneMergesANestedSameKindControlIntoItsParent) {
+  Rng rng(3);
+  const GeneSet genes = tower().genes();
+  MutationSettings settings;
+  settings.p_prune = 1.0;
+  settings.prune_flattens = true;
+  const bt::Tree nested =
+      tower().tree("s( f( on(red,target) f( place(red,target) pick(red,table) ) ) pressed(green) )");
+  const bt::Tree merged = tower().tree("s( f( on(red,target) place(red,target) pick(red,table) ) pressed(green) )");
+  int merges = 0;
+  for (int k = 0; k < 300; ++k) {
+    const Mutant m = mutate(nested, genes, settings, rng);
+    ASSERT_TRUE(m.ok);
+    if (m.kind != MutationKind::DeleteControl) continue;
+    EXPECT_EQ(m.tree, merged) << tower().text(m.tree);
+    ++merges;
+  }
+  EXPECT_GT(merges, 60);  // a third of the draws
+  EXPECT_LT(merges, 140);
+  // A Fallback under a Sequence ticks otherwise than in its parent's place: never merged.
+  const bt::Tree alternating = tower().tree("s( f( on(red,target) place(red,target) ) pressed(green) )");
+  for (int k = 0; k < 100; ++k) EXPECT_NE(mutate(alternating, genes, settings, rng).kind, MutationKind::DeleteControl);
+  settings.prune_flattens = false;
+  for (int k = 0; k < 100; ++k) EXPECT_NE(mutate(nested, genes, settings, rng).kind, MutationKind::DeleteControl);
+}
+
 TEST_F(MutationTest, ProbabilitiesChooseTheOperation) {
   Rng rng(2);
   const GeneSet genes = tower().genes();
