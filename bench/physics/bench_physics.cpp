@@ -118,12 +118,13 @@ Totals run(const bt::Tree& tree, sim::physics::PhysicsWorld& world, const model:
     if (verbose)
       std::printf(
           "  episode %3d: %-7s %5.1f s sim, drops %llu, steps %llu, realizations %llu, restarts %llu, retried "
-          "%llu, slowest second %llu realizations, slowest tick %llu, farthest drop rest %.3f m (%.3f m from its "
+          "%llu, unsolved %llu, slowest second %llu realizations, slowest tick %llu, farthest drop rest %.3f m (%.3f m "
+          "from its "
           "landing; that drop flew %.3f m, let go at %.3f m/s with its centre %.3f m up)%s%s\n",
           e, sim::to_string(r.outcome), r.sim_seconds, static_cast<unsigned long long>(stats.drops),
           static_cast<unsigned long long>(stats.steps), static_cast<unsigned long long>(stats.realizations),
           static_cast<unsigned long long>(stats.reinitialisations),
-          static_cast<unsigned long long>(stats.retried_steps),
+          static_cast<unsigned long long>(stats.retried_steps), static_cast<unsigned long long>(stats.unsolved_steps),
           static_cast<unsigned long long>(stats.slowest_second_realizations),
           static_cast<unsigned long long>(stats.slowest_tick_realizations), stats.farthest_drop_rest,
           stats.farthest_landing_rest, stats.farthest_drop_flight, stats.farthest_drop_speed,

@@ -115,5 +115,18 @@ TEST(DropRest, Mixed16ALightBricksGainIsNotHiddenByTheHeavyBricksAwake) {
   EXPECT_LT(e.stats.farthest_landing_rest, 0.15);
 }
 
+// `tall1`, dropped at the top of its lift, fell 0.135 m straight back onto its start and sank
+// through the table at its falling speed, 1.62 m/s, while the table pushed up with 400-1,000 N,
+// until the world called it a blow-up ("brick tall1 moves at 7.13 m/s", bench seed 103, episode
+// 68): CPodes had accepted steps whose Newton iteration, on a Jacobian taken at the instant of
+// touch, had not converged. The stepper now redoes such a step (stepper.cpp).
+TEST(DropRest, Mixed16ABrickDroppedOntoTheTableDoesNotSinkThroughIt) {
+  const BenchEpisode e = mixed16_bench_episode(103, 68);
+  EXPECT_EQ(e.result.outcome, sim::Outcome::Success) << e.result.reason;
+  EXPECT_GT(e.stats.drops, 0u);
+  EXPECT_GT(e.stats.unsolved_steps, 0u);
+  EXPECT_LT(e.stats.farthest_landing_rest, 0.15);
+}
+
 }  // namespace
 }  // namespace btforge::testing

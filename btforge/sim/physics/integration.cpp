@@ -28,6 +28,7 @@ void PhysicsWorld::Impl::restart(const State& s) {
   if (integ_initialised) {
     stats.steps += integ->steps();
     stats.realizations += integ->realizations();
+    stats.unsolved_steps += integ->redone_calls();
     ++stats.reinitialisations;
   }
   // The forces read SceneControl, which lives outside the State: recompute them.

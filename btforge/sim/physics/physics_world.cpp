@@ -415,6 +415,7 @@ const PhysicsStats& PhysicsWorld::stats() const {
   v = impl_->stats;
   v.steps = impl_->total_steps();
   v.realizations += impl_->integ->realizations();
+  v.unsolved_steps += impl_->integ->redone_calls();
   return v;
 }
 double PhysicsWorld::goal_error_mm() const { return impl_->goal_error_mm(); }

@@ -24,6 +24,9 @@ struct PhysicsStats {
   std::uint64_t kinematic_ticks = 0;    // intervals fast-forwarded without integrating
   std::uint64_t retried_steps = 0;      // intervals redone in small steps after a suspect step
   std::uint64_t slowed_bricks = 0;      // intervals still suspect after that, their gained speed removed
+  // Stepper calls redone because CPodes' accepted solution did not satisfy the equations of
+  // motion where it ended (stepper.cpp: a Newton iteration on a stale Jacobian).
+  std::uint64_t unsolved_steps = 0;
   std::uint64_t drops = 0, knocks = 0, random_failures = 0;
   // The farthest a dropped brick came to rest (asleep, or grasped again) from where it was let
   // go, horizontally (m).

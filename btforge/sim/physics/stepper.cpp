@@ -1,5 +1,6 @@
 #include "btforge/sim/physics/stepper.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -36,45 +37,39 @@ class AwakeCpodes final : public Stepper {
     select_awake_variables();
     normalise_quaternions(work_.updQ());
     prescribe_and_realize(system_, work_);
-    const Vector y0 = gather(work_.getY());
-    const Vector yp0 = gather(work_.getYDot());
-    cpodes_ = std::make_unique<SimTK::CPodes>(SimTK::CPodes::ExplicitODE, SimTK::CPodes::BDF, SimTK::CPodes::Newton);
-    cpodes_->setErrFile(nullptr);  // nothing below cli/ prints; failures come back as flags
-    Real abs_tol = config_.accuracy / 10;
-    check(cpodes_->init(ode_, work_.getTime(), y0, yp0, SimTK::CPodes::ScalarScalar, config_.accuracy, &abs_tol),
-          "init");
-    check(cpodes_->lapackDense(static_cast<int>(index_.size())), "lapackDense");
-    check(cpodes_->setNonlinConvCoef(0.01), "setNonlinConvCoef");
-    check(cpodes_->projDefine(), "projDefine");
+    start_cpodes();
     steps_ = 0;
     realizations_ = 1;
+    redone_ = 0;
   }
 
+  // A call whose steps CPodes accepted but whose solution does not satisfy the ODE (the
+  // derivative of CPodes' interpolating polynomial against the derivatives realized at the
+  // point it reached) is redone once from the call's start with a fresh CPodes. CPodes keeps
+  // its Jacobian for up to 20 steps and judges a Newton iteration by the convergence rate
+  // carried over from earlier steps: after a Jacobian taken at the instant a falling brick
+  // touched the table (where the depth-ramped damping makes the force's slope in depth tens of
+  // times the spring's), one Newton iteration changed the velocity by a few percent of what the
+  // contact demanded and passed the test, so the brick sank through the table at its falling
+  // speed while the table pushed up with hundreds of newtons (docs/ARCHITECTURE.md, "Simbody facts").
   bool step_to(double until, int max_steps) override {
     const double t = work_.getTime();
     if (until <= t) return true;
-    cpodes_->setStopTime(until);
-    cpodes_->setMaxNumSteps(max_steps);
-    int before = 0, after = 0;
-    cpodes_->getNumSteps(&before);
-    Real reached = t;
-    Vector y(static_cast<int>(index_.size())), yp(static_cast<int>(index_.size()));
-    int flag = cpodes_->step(until, &reached, y, yp, SimTK::CPodes::NormalTstop);
-    cpodes_->getNumSteps(&after);
-    steps_ += static_cast<std::uint64_t>(after - before);
-    if (flag == SimTK::CPodes::TooClose) {  // an interval too short to step: nothing changes in it
-      reached = until;
-      y = gather(work_.getY());
-      flag = SimTK::CPodes::Success;
+    const Vector y0 = gather(work_.getY());
+    int stepped = 0;
+    bool done = advance(until, max_steps, stepped);
+    if (stepped > 0 && inconsistency() > kMaxInconsistency) {
+      ++redone_;
+      load(t, y0);
+      prescribe_and_realize(system_, work_);
+      ++realizations_;
+      start_cpodes();
+      done = advance(until, max_steps, stepped);
     }
-    if (flag < 0 && flag != SimTK::CPodes::TooMuchWork)
-      throw std::runtime_error(std::string("CPodes step failed (") + cpodes_->getReturnFlagName(flag) +
-                               ") at t = " + std::to_string(reached));
-    load(reached, y);
-    system_.realize(work_, Stage::Acceleration);
-    ++realizations_;
-    return flag != SimTK::CPodes::TooMuchWork && reached >= until - 1e-12;
+    return done;
   }
+
+  std::uint64_t redone_calls() const override { return redone_; }
 
   const State& state() const override { return work_; }
   std::uint64_t steps() const override { return steps_; }
@@ -93,6 +88,65 @@ class AwakeCpodes final : public Stepper {
     }
     AwakeCpodes& owner;
   };
+
+  // CPodes from the state in work_ (realized through Acceleration).
+  void start_cpodes() {
+    const Vector y0 = gather(work_.getY());
+    const Vector yp0 = gather(work_.getYDot());
+    cpodes_ = std::make_unique<SimTK::CPodes>(SimTK::CPodes::ExplicitODE, SimTK::CPodes::BDF, SimTK::CPodes::Newton);
+    cpodes_->setErrFile(nullptr);  // nothing below cli/ prints; failures come back as flags
+    Real abs_tol = config_.accuracy / 10;
+    check(cpodes_->init(ode_, work_.getTime(), y0, yp0, SimTK::CPodes::ScalarScalar, config_.accuracy, &abs_tol),
+          "init");
+    check(cpodes_->lapackDense(static_cast<int>(index_.size())), "lapackDense");
+    check(cpodes_->setNonlinConvCoef(0.01), "setNonlinConvCoef");
+    check(cpodes_->projDefine(), "projDefine");
+  }
+
+  // One CPodes call towards `until`; `stepped`: the internal steps it took.
+  bool advance(double until, int max_steps, int& stepped) {
+    const double t = work_.getTime();
+    cpodes_->setStopTime(until);
+    cpodes_->setMaxNumSteps(max_steps);
+    int before = 0, after = 0;
+    cpodes_->getNumSteps(&before);
+    Real reached = t;
+    Vector y(static_cast<int>(index_.size())), yp(static_cast<int>(index_.size()));
+    int flag = cpodes_->step(until, &reached, y, yp, SimTK::CPodes::NormalTstop);
+    cpodes_->getNumSteps(&after);
+    stepped = after - before;
+    steps_ += static_cast<std::uint64_t>(stepped);
+    if (flag == SimTK::CPodes::TooClose) {  // an interval too short to step: nothing changes in it
+      reached = until;
+      y = gather(work_.getY());
+      flag = SimTK::CPodes::Success;
+    }
+    if (flag < 0 && flag != SimTK::CPodes::TooMuchWork)
+      throw std::runtime_error(std::string("CPodes step failed (") + cpodes_->getReturnFlagName(flag) +
+                               ") at t = " + std::to_string(reached));
+    load(reached, y);
+    system_.realize(work_, Stage::Acceleration);
+    ++realizations_;
+    return flag != SimTK::CPodes::TooMuchWork && reached >= until - 1e-12;
+  }
+
+  // How far the last step's solution is from satisfying the ODE where it ended: the largest
+  // difference between CPodes' derivative there and the realized one, times the step, in units
+  // of the error tolerance of each variable. Steps CPodes solved hold it under a few hundred
+  // (the Newton iteration stops within a fraction of the tolerance, and the stiff contact
+  // multiplies that by h times the Jacobian); the sinking brick above had 1e4-2e5.
+  double inconsistency() const {
+    const int n = static_cast<int>(index_.size());
+    Vector dky(n), weights(n);
+    Real h = 0;
+    if (cpodes_->getDky(work_.getTime(), 1, dky) < 0 || cpodes_->getLastStep(&h) < 0 ||
+        cpodes_->getErrWeights(weights) < 0)
+      return 0.0;
+    const Vector& full = work_.getYDot();
+    double worst = 0.0;
+    for (int k = 0; k < n; ++k) worst = std::max(worst, std::abs(dky[k] - full[index_[k]]) * h * weights[k]);
+    return worst;
+  }
 
   static void check(int flag, const char* what) {
     if (flag < 0)
@@ -171,6 +225,8 @@ class AwakeCpodes final : public Stepper {
   std::vector<int> quaternion_q_;        // in the State's Q
   std::uint64_t steps_ = 0;
   mutable std::uint64_t realizations_ = 0;
+  std::uint64_t redone_ = 0;
+  static constexpr double kMaxInconsistency = 1000.0;
 };
 
 // Simbody's own integrator (explicit methods) on the whole state.

@@ -34,6 +34,8 @@ class Stepper {
   virtual std::uint64_t realizations() const = 0;
   // State variables integrated since the last initialize() (the size of CPodes' Jacobian).
   virtual std::size_t variables() const = 0;
+  // Since the last initialize(): calls redone because the solution did not satisfy the ODE.
+  virtual std::uint64_t redone_calls() const { return 0; }
 };
 
 // CPodes on the awake variables for IntegratorMethod::CPodes, Simbody's integrator otherwise.
