@@ -1,7 +1,10 @@
 // Skill tests on the tower3 scene: pick, place, press, and the predicates they make true.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+
+#include "btforge/sim/physics/gripper.hpp"
 
 #include "tests/physics/physics_fixture.hpp"
 
@@ -270,6 +273,56 @@ TEST_F(SkillsTest, DropDisturbanceLetsTheCarriedBrickFall) {
   EXPECT_FALSE(world->evaluate(tower->literal("holding(blue)")));
   // It fell: it is on the table again (somewhere), not in the air.
   EXPECT_LT(pose(world->brick_poses(), "blue").position[2], 0.5 * 0.0192 + 0.003);
+}
+
+// A brick let go keeps the hand's velocity, and dropped at the minimum-jerk peak of a carry
+// (1.875 x 0.25 m/s) from carry height it flew and tumbled 0.16-0.22 m: the carry across at
+// carry height cruises at 1.2 x the average speed instead, in the same time.
+TEST_F(SkillsTest, ABrickIsCarriedAcrossAtNoMoreThanItsCruiseSpeed) {
+  auto world = tower->world();
+  ASSERT_EQ(run_action(*world, tower->action("pick(blue,table)")), Status::Success) << world->last_failure();
+  const auto place = tower->action("place(blue,target)");
+  Status s = world->start(place);
+  world->advance();
+  sim::BodyPose last = pose(world->brick_poses(), "blue");
+  double fastest = 0.0;  // m/s, the horizontal speed over a tick
+  for (int t = 0; t < 200 && s == Status::Running; ++t) {
+    s = world->resume(place);
+    world->advance();
+    const sim::BodyPose p = pose(world->brick_poses(), "blue");
+    fastest = std::max(fastest, std::hypot(p.position[0] - last.position[0], p.position[1] - last.position[1]) / 0.1);
+    last = p;
+  }
+  EXPECT_EQ(s, Status::Success) << world->last_failure();
+  EXPECT_GT(fastest, 0.2);
+  EXPECT_LE(fastest, 1.2 * tower->config.gripper.speed + 1e-3);
+}
+
+// The cruise profile: from rest to rest in the duration, its speed held at 1 / (1 - ramp) of the
+// average between the ramps, and its velocity the derivative of its position throughout.
+TEST(GripperPathTest, ACruiseReachesItsTargetInTheDurationAndHoldsItsSpeed) {
+  sim::physics::GripperPath path;
+  path.from = SimTK::Vec3(0.1, 0.0, 0.1);
+  path.to = SimTK::Vec3(-0.2, 0.4, 0.1);
+  path.t0 = 1.0;
+  path.duration = 2.0;
+  path.ramp = 1.0 / 6.0;
+  const double average = (path.to - path.from).norm() / path.duration;
+  EXPECT_LT(path.at(1.0).v.norm(), 1e-12);
+  EXPECT_NEAR((path.at(3.0 - 1e-9).p - path.to).norm(), 0.0, 1e-9);
+  EXPECT_NEAR(path.at(2.0).v.norm(), 1.2 * average, 1e-12);
+  EXPECT_NEAR((path.at(2.0).p - (path.from + path.to) / 2).norm(), 0.0, 1e-12);
+  double fastest = 0.0;
+  for (int k = 1; k < 2000; ++k) {
+    const double t = 1.0 + 2.0 * k / 2000;
+    const auto r = path.at(t);
+    fastest = std::max(fastest, r.v.norm());
+    const SimTK::Vec3 dp = (path.at(t + 1e-6).p - path.at(t - 1e-6).p) / 2e-6;
+    const SimTK::Vec3 dv = (path.at(t + 1e-6).v - path.at(t - 1e-6).v) / 2e-6;
+    EXPECT_NEAR((dp - r.v).norm(), 0.0, 1e-6) << t;
+    EXPECT_NEAR((dv - r.a).norm(), 0.0, 1e-4) << t;
+  }
+  EXPECT_LE(fastest, 1.2 * average + 1e-12);
 }
 
 }  // namespace

@@ -17,11 +17,36 @@ GripperPath::Reference GripperPath::at(double t) const {
     return r;
   }
   const double tau = std::max(0.0, (t - t0) / duration);
-  // Minimum jerk: s = 10 tau^3 - 15 tau^4 + 6 tau^5.
-  const double tau2 = tau * tau, tau3 = tau2 * tau;
-  const double s = tau3 * (10.0 - 15.0 * tau + 6.0 * tau2);
-  const double ds = 30.0 * tau2 * (1.0 - 2.0 * tau + tau2) / duration;
-  const double dds = 60.0 * tau * (1.0 - 3.0 * tau + 2.0 * tau2) / (duration * duration);
+  double s = 0.0, ds = 0.0, dds = 0.0;
+  if (ramp > 0.0 && ramp < 0.5) {
+    // Cruise: the speed rises along a smoothstep (10 x^3 - 15 x^4 + 6 x^5) over the first
+    // `ramp`, holds, and falls symmetrically; v = 1 / (1 - ramp) keeps the duration.
+    const double v = 1.0 / (1.0 - ramp);
+    const bool falling = tau > 1.0 - ramp;
+    const double u = falling ? 1.0 - tau : tau;
+    if (u < ramp) {
+      const double x = u / ramp, x2 = x * x, x3 = x2 * x;
+      const double shape = x3 * (10.0 - 15.0 * x + 6.0 * x2);  // speed / v
+      const double slope = 30.0 * x2 * (1.0 - 2.0 * x + x2);   // d shape / dx
+      const double area = x2 * x2 * (2.5 - 3.0 * x + x2);      // integral of shape over [0, x]
+      s = v * ramp * area;
+      ds = v * shape / duration;
+      dds = v * slope / (ramp * duration * duration);
+    } else {
+      s = v * (0.5 * ramp + (u - ramp));
+      ds = v / duration;
+    }
+    if (falling) {
+      s = 1.0 - s;
+      dds = -dds;
+    }
+  } else {
+    // Minimum jerk: s = 10 tau^3 - 15 tau^4 + 6 tau^5.
+    const double tau2 = tau * tau, tau3 = tau2 * tau;
+    s = tau3 * (10.0 - 15.0 * tau + 6.0 * tau2);
+    ds = 30.0 * tau2 * (1.0 - 2.0 * tau + tau2) / duration;
+    dds = 60.0 * tau * (1.0 - 3.0 * tau + 2.0 * tau2) / (duration * duration);
+  }
   const Vec3 dp = to - from;
   const double dyaw = yaw_to - yaw_from;
   r.p = from + s * dp;

@@ -15,11 +15,16 @@
 
 namespace btforge::sim::physics {
 
-// A minimum-jerk motion of the grasp point and the wrist yaw from `from` to `to`, starting at t0.
+// A motion of the grasp point and the wrist yaw from `from` to `to`, starting at t0: minimum
+// jerk (peak speed 1.875 times the average), or with `ramp` > 0 a cruise at constant speed
+// between two smooth ramps each `ramp` of the duration long (peak 1 / (1 - ramp) times the
+// average, the same duration). A brick let go keeps the hand's velocity, and from carry height
+// a 0.47 m/s minimum-jerk peak carried dropped bricks 0.16-0.22 m (bench/RESULTS.md).
 struct GripperPath {
   SimTK::Vec3 from{0}, to{0};
   double yaw_from = 0.0, yaw_to = 0.0;
   double t0 = 0.0, duration = 0.0;
+  double ramp = 0.0;
 
   struct Reference {
     SimTK::Vec3 p{0}, v{0}, a{0};

@@ -18,6 +18,7 @@ namespace {
 constexpr double kWristTurnRate = 2.0;    // rad/s: average wrist turn rate of a motion
 constexpr double kRestSpeed = 0.01;       // m/s: the gripper is at rest when slower
 constexpr double kWristTolerance = 0.01;  // rad
+constexpr double kCarryRamp = 1.0 / 6.0;  // of a carry's duration to reach its cruise speed, and to stop
 
 }  // namespace
 
@@ -60,6 +61,13 @@ double PhysicsWorld::Impl::move_to(const Vec3& target, double yaw) {
   path.yaw_to = yaw;
   path.t0 = now();
   path.duration = motion_duration(path.from, target, yaw - ref.yaw);
+  // A brick carried across at carry height travels at a constant 1.2 times the average speed
+  // instead of peaking at 1.875 times it, in the same time: let go there, it keeps the hand's
+  // velocity (gripper.hpp GripperPath).
+  const double carry_z = scene.table_z() + scene.config().gripper.carry_height;
+  const double tol = scene.config().tolerances.z;
+  const bool across = std::abs(path.from[2] - carry_z) <= tol && std::abs(target[2] - carry_z) <= tol;
+  path.ramp = scene.control().grasped >= 0 && across ? kCarryRamp : 0.0;
   return path.duration;
 }
 
