@@ -125,8 +125,22 @@ struct Space {
     std::vector<char> changes(g.literal_count(), 0);
     for (std::size_t a = 0; a < g.action_count(); ++a) {
       if (!usable.empty() && !usable[a]) continue;
-      for (model::LiteralId l : g.actions[a].add) changes[static_cast<std::size_t>(l)] = 1;
-      for (model::LiteralId l : g.actions[a].del) changes[static_cast<std::size_t>(l)] = 1;
+      const model::GroundAction& act = g.actions[a];
+      for (model::LiteralId l : act.add) changes[static_cast<std::size_t>(l)] = 1;
+      for (model::LiteralId l : act.del) changes[static_cast<std::size_t>(l)] = 1;
+      if (act.conditional.empty()) continue;
+      // model::apply_effects also sets the negation of every atom such an action touches.
+      const auto touch = [&](model::LiteralId l) {
+        changes[static_cast<std::size_t>(l)] = 1;
+        if (const model::LiteralId c = g.complement[static_cast<std::size_t>(l)]; c >= 0)
+          changes[static_cast<std::size_t>(c)] = 1;
+      };
+      for (model::LiteralId l : act.add) touch(l);
+      for (model::LiteralId l : act.del) touch(l);
+      for (const model::GroundEffect& e : act.conditional) {
+        for (model::LiteralId l : e.add) touch(l);
+        for (model::LiteralId l : e.del) touch(l);
+      }
     }
     return changes;
   }
@@ -191,7 +205,8 @@ struct Space {
     const auto& act = g.actions[static_cast<std::size_t>(a)];
     model::PackedBits bits{buf.data()};
     if (!act.conditional.empty()) {
-      model::apply_effects(g, act, model::ConstPackedBits{s}, bits);
+      // Conditions are read before any effect is written, so buf is both the state before and after.
+      model::apply_effects(g, act, model::ConstPackedBits{buf.data()}, bits);
       model::evaluate_axioms(g, bits);
       return;
     }
