@@ -403,6 +403,12 @@ int evolve(const EvolveOptions& opt, MpiSession* mpi) {
       break;
     case ga::EvolveStatus::Finished: break;
   }
+  // A stop during the held-out episodes (the GA itself had finished): the results are written
+  // without those figures, and the exit says it was interrupted.
+  const bool held_out_cut = result.status == ga::EvolveStatus::Finished && ga::stop_requested();
+  if (held_out_cut)
+    std::cerr << "btforge evolve: interrupted during the held-out episodes; the run's results are written without "
+                 "the held-out figures\n";
   if (opt.json) {
     std::cout << ga::summary_json(result).dump(2) << '\n';
   } else {
@@ -419,7 +425,7 @@ int evolve(const EvolveOptions& opt, MpiSession* mpi) {
       std::cout << "  written to " << run_dir << "/ (checkpoint.json, run.journal, generations.csv, "
                 << (result.best_genome.empty() ? "" : "best.genome, best.xml, ") << "summary.json)\n";
   }
-  return interrupted ? interrupted_exit : kExitOk;
+  return interrupted || held_out_cut ? interrupted_exit : kExitOk;
 }
 
 // Without --mpi, exactly the single-process command.

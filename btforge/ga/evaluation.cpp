@@ -1,5 +1,7 @@
 #include "btforge/ga/evaluation.hpp"
 
+#include <atomic>
+
 #include <algorithm>
 #include <cmath>
 #include <map>
@@ -61,6 +63,7 @@ std::vector<std::vector<EpisodeSample>> LocalEvaluator::evaluate(const Evaluatio
     hashes[t] = batch.common_draws ? 0 : sim::stable_hash(batch.tasks[t].genome);
     for (std::uint32_t k = 0; k < batch.tasks[t].episodes; ++k) jobs.push_back({t, k});
   }
+  std::atomic<bool> cut{false};  // an episode the cancel ended part-way: the batch has no result
   const bool finished = impl_->pool.run(
       jobs.size(),
       [&](std::size_t j, sim::EpisodeWorld& world) {
@@ -68,10 +71,17 @@ std::vector<std::vector<EpisodeSample>> LocalEvaluator::evaluate(const Evaluatio
         const EvaluationTask& task = batch.tasks[job.task];
         const EpisodeSettings& s = impl_->settings;
         const std::uint64_t k = task.first_episode + job.k;
-        const sim::EpisodeResult r = s.run(
-            task.tree, world,
+        sim::EpisodeOptions options =
             s.options(batch.common_draws && batch.run_seeds ? sim::episode_seed(batch.run_seed, k)
-                                                            : sim::episode_seed(batch.run_seed, hashes[job.task], k)));
+                                                            : sim::episode_seed(batch.run_seed, hashes[job.task], k));
+        // A physics episode runs for seconds: Ctrl-C must not wait for it. A symbolic one is over
+        // in microseconds, and the GA's hot loop does not poll per tick.
+        if (cancel && world.symbolic() == nullptr) options.stop = cancel;
+        const sim::EpisodeResult r = s.run(task.tree, world, options);
+        if (r.interrupted) {
+          cut = true;
+          return;
+        }
         const bool goal_reached = r.unmet_goals.empty() && r.outcome != sim::Outcome::Error;
         double cost = r.cost + at_goal_without_success(r, goal_reached, s.weights);
         if (GoalDistance* measure = impl_->distance()) {
@@ -89,7 +99,7 @@ std::vector<std::vector<EpisodeSample>> LocalEvaluator::evaluate(const Evaluatio
         out[job.task][job.k] = EpisodeSample{cost, r.outcome, r.ticks, goal_reached, r.cost};
       },
       cancel);
-  if (!finished) return {};
+  if (!finished || cut) return {};
   return out;
 }
 

@@ -475,7 +475,9 @@ class Engine {
       bt::Tree planner;
       if (tree_of(*r.planner_genome, planner).empty()) batch.tasks.push_back({*r.planner_genome, planner, 0, episodes});
     }
-    const auto results = evaluator_->evaluate(batch, {});
+    // Ctrl-C here (2 x 200 physics episodes take minutes) skips the held-out figures: the run's
+    // results are still written, without them.
+    const auto results = evaluator_->evaluate(batch, options_.stop);
     if (results.size() != batch.tasks.size()) return;
     auto stats = [](const std::vector<EpisodeSample>& samples) {
       CostStats s;

@@ -150,7 +150,8 @@ TEST(EpisodeBatch, AStopEndsTheBatchWithThePartialSummaryMarked) {
     const sim::BatchResult r = run(threads, settings(), c);
     EXPECT_TRUE(r.summary.interrupted) << threads;
     EXPECT_EQ(r.summary.requested, kEpisodes);
-    EXPECT_GE(r.summary.episodes, threads == 1 ? 7u : 1u) << threads;
+    // With two threads the stop may cut episode 0 itself (the other thread did the 7), and a
+    // cut episode is no result: the prefix may be empty then.
     EXPECT_LT(r.summary.episodes, kEpisodes) << threads;
     if (threads == 1) {
       EXPECT_EQ(r.summary.episodes, 7u);
