@@ -506,8 +506,9 @@ CommandRun add_evolve_command(CLI::App& app) {
   sub->add_option("--max-ground", opt->max_ground, "Largest number of ground actions to allow")
       ->capture_default_str()
       ->check(count_in(1, 1'000'000'000));
-  sub->add_option("--max-variants", opt->max_variants,
-                  "Largest number of variants one ground action's conditional effects may compile into")
+  sub->add_option(
+         "--max-variants", opt->max_variants,
+         "Most variants one ground action's conditional effects compile into; past it they stay native (one leaf)")
       ->capture_default_str()
       ->check(count_in(1, 1'000'000));
   add_policy_flags(*sub, opt->policy,
