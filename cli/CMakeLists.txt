@@ -25,6 +25,7 @@ add_library(btforge_cli STATIC
   progress.cpp
   text_escape.cpp
   convert.cpp
+  json_errors.cpp
 )
 target_include_directories(btforge_cli PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(btforge_cli PUBLIC btforge_viewer btforge_ga btforge_replan btforge_planner btforge_sim btforge_model btforge_bt
@@ -52,6 +53,7 @@ target_link_libraries(btforge-full PRIVATE btforge_cli)
 # tinyxml2, Simbody, MPI) comes along. btforge/bt/tree_file.cpp is compiled here too: the archive's copy
 # would pull in the XML reader.
 add_executable(btforge main.cpp plan.cpp planning.cpp common.cpp tree_output.cpp flag_checks.cpp full_binary.cpp text_escape.cpp
+                       json_errors.cpp
                        ${PROJECT_SOURCE_DIR}/btforge/bt/tree_file.cpp)
 target_compile_definitions(btforge PRIVATE BTFORGE_LEAN=1)
 target_include_directories(btforge PRIVATE ${PROJECT_SOURCE_DIR})

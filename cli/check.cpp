@@ -12,6 +12,7 @@
 #include "cli/commands.hpp"
 #include "cli/common.hpp"
 #include "cli/exit_codes.hpp"
+#include "cli/json_errors.hpp"
 #include "btforge/ga/config.hpp"
 #include "btforge/model/state.hpp"
 #include "btforge/planner/analysis/reachability.hpp"
@@ -142,7 +143,7 @@ CommandRun add_check_command(CLI::App& app) {
           {"warnings", nlohmann::json::array()},
           {"valid", true},
       };
-      for (const auto& w : warnings) out["warnings"].push_back(w.str());
+      for (const auto& w : warnings) out["warnings"].push_back(diagnostic_json(w));
 #ifdef BTFORGE_HAS_PHYSICS
       if (physics.config)
         out["physics"] = {{"bricks", physics.config->bricks.size()},

@@ -30,6 +30,13 @@ CommandRun add_convert_command(CLI::App& app) {
     for (const auto& d : loaded.diagnostics) std::cerr << d.str() << '\n';
     if (!loaded.domain) return kExitInvalid;
     if (const std::string why = model::yaml_unwritable(*loaded.domain); !why.empty()) {
+      // "FILE:LINE:COL: what" reads as the located error it is.
+      for (const std::string& file : {opt->domain, opt->problem})
+        if (why.rfind(file + ":", 0) == 0)
+          if (const std::size_t at = why.find(": ", file.size()); at != std::string::npos) {
+            std::cerr << why.substr(0, at) << ": error: " << why.substr(at + 2) << '\n';
+            return kExitInvalid;
+          }
       std::cerr << "btforge convert: error: " << why << '\n';
       return kExitInvalid;
     }

@@ -10,15 +10,14 @@
 #include "cli/exit_codes.hpp"
 #include "cli/flag_checks.hpp"
 #include "cli/full_binary.hpp"
+#include "cli/json_errors.hpp"
 #include "btforge/io/input_file.hpp"
 #include "btforge/io/interrupt.hpp"
 
-int main(int argc, char** argv) {
+namespace {
+
+int run_command(int argc, char** argv) {
   using namespace btforge::cli;
-  remember_arguments(argc, argv);
-  // The lean front runs `plan` only; everything else is btforge-full's (cli/full_binary.hpp).
-  if constexpr (kLeanBinary)
-    if (argc < 2 || std::string_view(argv[1]) != "plan") return run_full_binary();
   // Ctrl-C and SIGTERM end every command with exit 130 (evolve stops at a consistent point
   // first); temporaries being written are removed (btforge/io/interrupt.hpp).
   btforge::io::install_interrupt_handlers();
@@ -73,4 +72,18 @@ int main(int argc, char** argv) {
     return kExitRuntime;
   }
   return kExitInvalid;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  using namespace btforge::cli;
+  remember_arguments(argc, argv);
+  // The lean front runs `plan` only; everything else is btforge-full's (cli/full_binary.hpp).
+  if constexpr (kLeanBinary)
+    if (argc < 2 || std::string_view(argv[1]) != "plan") return run_full_binary();
+  JsonErrorReport report(argc >= 2 ? argv[1] : "", wants_json(argc, argv));
+  const int code = run_command(argc, argv);
+  report.finish(code);
+  return code;
 }

@@ -136,6 +136,14 @@ GenomeParse parse_genome(std::string_view text, const Vocabulary& vocabulary) {
     if (tok.size() == 1 && !is_name_char(tok[0])) return fail(t, "unexpected character " + shown_token(tok));
     auto leaf = vocabulary.find(tok);
     if (!leaf) {
+      // "p0( x )" reads as a leaf p0(x), since p0 is no control word; the user meant a Parallel.
+      if (const std::size_t paren = tok.find('(');
+          paren != std::string::npos && paren >= 2 && tok[0] == 'p' && tok[1] == '0' &&
+          std::all_of(tok.begin() + 1, tok.begin() + static_cast<std::ptrdiff_t>(paren),
+                      [](char c) { return std::isdigit(static_cast<unsigned char>(c)); }))
+        return fail(t, "'" + tok.substr(0, paren + 1) +
+                           "' is no control node: a Parallel pM( needs M >= 1 (it succeeds when M children succeed; "
+                           "p( when all do)");
       fail(t, unknown_leaf_message(tok, vocabulary));
       out.errors.back().unknown_leaf = tok;
       return out;

@@ -277,6 +277,70 @@ TreeParse fail_at(int line, std::string message) {
   return out;
 }
 
+// An element whose end tag never comes (a truncated file): the innermost one still open at the
+// end of the text, with its line and column. tinyxml2 reports this as a bare XML_ERROR_PARSING.
+struct OpenElement {
+  std::string name;
+  std::size_t line = 0, column = 0;
+};
+std::optional<OpenElement> unclosed_element(std::string_view xml) {
+  std::vector<OpenElement> open;
+  std::size_t line = 1, line_start = 0;
+  auto skip_to = [&](std::size_t from, std::string_view end) {
+    const std::size_t at = xml.find(end, from);
+    return at == std::string_view::npos ? xml.size() : at + end.size();
+  };
+  for (std::size_t i = 0; i < xml.size();) {
+    if (xml[i] == '\n') {
+      ++line;
+      line_start = ++i;
+      continue;
+    }
+    if (xml[i] != '<') {
+      ++i;
+      continue;
+    }
+    const std::size_t tag_line = line, tag_column = i - line_start + 1;
+    std::size_t end;
+    if (xml.substr(i, 4) == "<!--") {
+      end = skip_to(i, "-->");
+    } else if (xml.substr(i, 9) == "<![CDATA[") {
+      end = skip_to(i, "]]>");
+    } else if (xml.substr(i, 2) == "<?" || xml.substr(i, 2) == "<!") {
+      end = skip_to(i, ">");
+    } else {
+      const bool closing = xml.substr(i, 2) == "</";
+      std::size_t n = i + (closing ? 2 : 1);
+      const std::size_t name_start = n;
+      while (n < xml.size() && !std::isspace(static_cast<unsigned char>(xml[n])) && xml[n] != '>' && xml[n] != '/') ++n;
+      const std::string name(xml.substr(name_start, n - name_start));
+      char quote = 0;
+      while (n < xml.size() && (quote || xml[n] != '>')) {
+        if (quote && xml[n] == quote)
+          quote = 0;
+        else if (!quote && (xml[n] == '"' || xml[n] == '\''))
+          quote = xml[n];
+        ++n;
+      }
+      if (n >= xml.size()) return OpenElement{name, tag_line, tag_column};  // the tag itself is cut
+      end = n + 1;
+      if (closing) {
+        if (!open.empty() && open.back().name == name) open.pop_back();
+      } else if (xml[n - 1] != '/') {
+        open.push_back({name, tag_line, tag_column});
+      }
+    }
+    for (std::size_t k = i; k < end && k < xml.size(); ++k)
+      if (xml[k] == '\n') {
+        ++line;
+        line_start = k + 1;
+      }
+    i = end;
+  }
+  if (open.empty()) return std::nullopt;
+  return open.back();
+}
+
 // tinyxml2's ErrorStr() is "Error=XML_ERROR_... ErrorID=N (0xN) Line number=L: DETAIL", written
 // for its developers; a user editing a tree by hand wants the element and what is wrong with it.
 TreeParse xml_syntax_error(const tinyxml2::XMLDocument& doc, std::string_view xml) {
@@ -302,6 +366,16 @@ TreeParse xml_syntax_error(const tinyxml2::XMLDocument& doc, std::string_view xm
       break;
     case tinyxml2::XML_ERROR_PARSING_ATTRIBUTE: what = "an attribute is not well formed (name=\"value\")"; break;
     case tinyxml2::XML_ERROR_EMPTY_DOCUMENT: what = "the document is empty"; break;
+    case tinyxml2::XML_ERROR_PARSING:
+      if (const std::optional<OpenElement> open = unclosed_element(xml)) {
+        TreeParse out = fail_at(static_cast<int>(open->line), "XML syntax: the file ends inside <" + open->name +
+                                                                  ">: its end tag </" + open->name +
+                                                                  "> (or '/>') is missing; is the file cut short?");
+        out.error->column = open->column;
+        return out;
+      }
+      what = detail.empty() ? "the document is not well formed" : detail;
+      break;
     default: what = detail.empty() ? std::string(doc.ErrorName()) : detail; break;
   }
   TreeParse out = fail_at(line, "XML syntax: " + what);

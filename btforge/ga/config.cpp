@@ -157,7 +157,7 @@ ConfigParse read_ga_config(const YAML::Node& ga, const std::string& file, GaConf
         }
         dst = x;
       } catch (const YAML::Exception&) {
-        error(v, "ga." + key + " must be a non-negative integer");
+        error(v, "ga." + key + " must be an integer from " + std::to_string(lo) + " to " + std::to_string(hi));
       }
     };
     auto as_prob = [&](double& dst) {

@@ -1,6 +1,7 @@
 add_library(btforge_model
   diagnostic.cpp
   domain.cpp
+  goal_checks.cpp
   yaml_reader/load.cpp
   yaml_reader/reader.cpp
   yaml_reader/sections.cpp
@@ -47,6 +48,7 @@ target_link_libraries(btforge_model PUBLIC btforge_bt yaml-cpp PRIVATE btforge_i
 btforge_public_headers(btforge_model
   axioms.hpp
   diagnostic.hpp
+  diagnostic_list.hpp
   domain.hpp
   grounding.hpp
   names.hpp

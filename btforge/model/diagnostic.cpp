@@ -3,6 +3,8 @@
 #include <mutex>
 #include <unordered_set>
 
+#include "btforge/model/diagnostic_list.hpp"
+
 namespace btforge::model {
 
 const std::string* FileName::intern(const std::string& path) {
@@ -69,6 +71,29 @@ bool has_errors(const std::vector<Diagnostic>& diagnostics) {
   for (const auto& d : diagnostics)
     if (d.severity == Severity::Error) return true;
   return false;
+}
+
+void cap_diagnostics(std::vector<Diagnostic>& diagnostics, const FileName& file) {
+  std::size_t errors = 0, warnings = 0, errors_left_out = 0, warnings_left_out = 0;
+  std::vector<Diagnostic> kept;
+  for (Diagnostic& d : diagnostics) {
+    const bool error = d.severity == Severity::Error;
+    std::size_t& listed = error ? errors : warnings;
+    if (listed >= kMaxDiagnostics) {
+      ++(error ? errors_left_out : warnings_left_out);
+      continue;
+    }
+    ++listed;
+    kept.push_back(std::move(d));
+  }
+  auto more = [&](std::size_t k, Severity severity, const char* what) {
+    if (k > 0)
+      kept.push_back(
+          {severity, SourceLoc{file, 0, 0}, "... and " + std::to_string(k) + " more " + what + (k == 1 ? "" : "s")});
+  };
+  more(errors_left_out, Severity::Error, "error");
+  more(warnings_left_out, Severity::Warning, "warning");
+  diagnostics = std::move(kept);
 }
 
 }  // namespace btforge::model

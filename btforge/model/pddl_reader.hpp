@@ -8,13 +8,15 @@
 #include <cstddef>
 #include <string>
 
+#include "btforge/model/diagnostic_list.hpp"
 #include "btforge/model/domain.hpp"
 
 namespace btforge::model {
 
 // The reader lists at most this many errors (and as many warnings), then one "... and K more"
-// line: a file of a million bad atoms gives a short report in bounded memory.
-constexpr std::size_t kMaxPddlDiagnostics = 100;
+// line, as the YAML reader does: a file of a million bad atoms gives a short report in bounded
+// memory (the PDDL reader stops storing at the cap rather than cutting the list afterwards).
+constexpr std::size_t kMaxPddlDiagnostics = kMaxDiagnostics;
 
 LoadResult load_pddl_text(const std::string& domain_text, const std::string& domain_file,
                           const std::string& problem_text, const std::string& problem_file);

@@ -70,7 +70,7 @@ std::string yaml_unwritable(const Domain& d) {
                              : a.shown_params >= 0          ? "existential preconditions (action '" + a.name + "')"
                              : !names.insert(a.name).second ? "disjunctive preconditions (action '" + a.name + "')"
                                                             : "";
-    if (!what.empty()) return "the YAML writer does not write " + what + " yet";
+    if (!what.empty()) return where(a.loc) + "the YAML writer does not write " + what + " yet";
     // YAML's cost: is a number: writing 1 (or any one value) would plan another task.
     if (d.action_costs && a.cost.function >= 0)
       return where(a.loc) + "action '" + a.name + "' costs " +

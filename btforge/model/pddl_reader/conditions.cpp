@@ -213,14 +213,19 @@ void Reader::read_effect(const SExpr& e, const Scope& scope, ActionTemplate& a) 
   if (auto lit = read_atom(e, scope)) a.add.push_back(std::move(*lit));
 }
 
-// A non-negative integer written in the file ("5", "5.0"); nullopt otherwise.
+namespace {
+// Amounts (costs, function values) are summed over plans of many steps in 64 bits.
+constexpr long long kMaxAmount = 1'000'000'000;
+}  // namespace
+
+// A non-negative integer written in the file ("5", "5.0"), at most kMaxAmount; nullopt otherwise.
 std::optional<int> Reader::read_amount(const SExpr& e) {
   if (e.is_list || e.atom.empty()) return std::nullopt;
   std::size_t i = 0;
   long long v = 0;
   for (; i < e.atom.size() && std::isdigit(static_cast<unsigned char>(e.atom[i])); ++i) {
     v = v * 10 + (e.atom[i] - '0');
-    if (v > 1'000'000'000) return std::nullopt;
+    if (v > kMaxAmount) return std::nullopt;
   }
   if (i == 0) return std::nullopt;
   if (i < e.atom.size() && e.atom[i] == '.') {
@@ -228,6 +233,14 @@ std::optional<int> Reader::read_amount(const SExpr& e) {
   }
   if (i != e.atom.size()) return std::nullopt;
   return static_cast<int>(v);
+}
+
+std::string Reader::amount_rule(const SExpr& e) {
+  const std::string_view text = e.is_list ? std::string_view() : e.atom.view();
+  const bool digits = !text.empty() && std::isdigit(static_cast<unsigned char>(text[0])) &&
+                      std::all_of(text.begin(), text.end(),
+                                  [](char c) { return std::isdigit(static_cast<unsigned char>(c)) || c == '.'; });
+  return digits ? "an integer from 0 to " + std::to_string(kMaxAmount) : "a non-negative integer";
 }
 
 // "(increase (total-cost) X)", X a constant or a static function of the action's terms.
@@ -250,7 +263,7 @@ void Reader::read_cost(const SExpr& e, const Scope& scope, ActionTemplate& a) {
     const auto amount = read_amount(x);
     if (!amount) {
       error(x.loc,
-            "an action cost is a non-negative integer or a function such as (distance ?a ?b), found " + shown(x));
+            "an action cost is " + amount_rule(x) + " or a function such as (distance ?a ?b), found " + shown(x));
       return;
     }
     a.cost.constant = *amount;

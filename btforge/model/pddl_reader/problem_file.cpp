@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <set>
 
+#include "btforge/model/goal_checks.hpp"
 #include "btforge/model/pddl_reader/features.hpp"
 
 namespace btforge::model::pddl_reader {
@@ -145,6 +146,10 @@ void Reader::read_problem(const SExpr& root) {
       if (!goal_seen_.insert(atom_key(atom)).second) continue;
       domain_.goal.push_back(std::move(atom));
     }
+    const SExpr& condition = goal->items[1];
+    if (condition.is_list && condition.items.size() == 1 && condition.has_head("and"))
+      error(condition.loc, empty_goal_message());
+    for (const Diagnostic& d : contradictory_goal_literals(domain_)) error(d.loc, d.message);
   }
 }
 
@@ -195,7 +200,7 @@ void Reader::read_function_value(const SExpr& e) {
   const auto f = function_term(e.items[1], Scope{nullptr, "init"});
   if (!f) return;
   if (!amount) {
-    error(e.items[2].loc, "a function's value in :init is a non-negative integer, found " + shown(e.items[2]));
+    error(e.items[2].loc, "a function's value in :init is " + amount_rule(e.items[2]) + ", found " + shown(e.items[2]));
     return;
   }
   FunctionValue v{f->first, {}, *amount};

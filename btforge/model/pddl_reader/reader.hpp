@@ -131,6 +131,8 @@ class Reader {
   void read_condition(const SExpr& e, const Scope& scope, ActionTemplate* action, std::vector<LiteralTemplate>& out);
   void read_effect(const SExpr& e, const Scope& scope, ActionTemplate& a);
   static std::optional<int> read_amount(const SExpr& e);
+  // What read_amount refuses in `e`, for the message: "a non-negative integer" or the cap.
+  static std::string amount_rule(const SExpr& e);
   void read_cost(const SExpr& e, const Scope& scope, ActionTemplate& a);
   std::optional<std::pair<int, std::vector<Term>>> function_term(const SExpr& x, const Scope& scope);
 

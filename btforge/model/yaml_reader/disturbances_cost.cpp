@@ -10,6 +10,10 @@
 
 namespace btforge::model::yaml_reader {
 
+namespace {
+constexpr double kMaxCostWeight = 1e6;
+}  // namespace
+
 template <class Assign>
 void Reader::parse_number_map(const YAML::Node& key, const YAML::Node& value, const std::string& section,
                               const std::vector<std::string>& keys, bool probability, Assign assign) {
@@ -50,6 +54,12 @@ void Reader::parse_number_map(const YAML::Node& key, const YAML::Node& value, co
     }
     if (!probability && x < 0.0) {
       error(loc_of(v), name + " is a cost weight and must not be negative, not " + shown);
+      continue;
+    }
+    // A weight beyond kMaxCostWeight would make an episode's cost overflow to inf (reported
+    // as null in --json) long before it says anything a smaller weight could not.
+    if (!probability && !(x <= kMaxCostWeight)) {
+      error(loc_of(v), name + " is a cost weight and must lie in [0, 1e6], not " + shown);
       continue;
     }
     assign(name, x);

@@ -3,6 +3,8 @@
 // alternatives (`{or: [[...], [...]]}`) compiled to auxiliary actions.
 #include "btforge/model/yaml_reader/reader.hpp"
 
+#include "btforge/model/goal_checks.hpp"
+
 #include <algorithm>
 
 #include "btforge/model/names.hpp"
@@ -72,6 +74,10 @@ void Reader::parse_ground_list(const YAML::Node& key, const YAML::Node& value, c
 // (btforge/model/pddl_reader/formulas.cpp, compile_goal): one auxiliary action per alternative,
 // its literals the precondition, adds a fresh 0-ary atom that becomes the goal.
 void Reader::parse_goal(const YAML::Node& key, const YAML::Node& value) {
+  if (value.IsNull() || ((value.IsSequence() || value.IsMap()) && value.size() == 0)) {
+    error(value_loc(key, value), empty_goal_message());
+    return;
+  }
   if (!value.IsMap() || value.size() != 1 || !value.begin()->first.IsScalar() ||
       value.begin()->first.Scalar() != "or") {
     parse_ground_list(key, value, "goal", domain_.goal);

@@ -6,14 +6,44 @@
 
 #include <algorithm>
 #include <exception>
+#include <optional>
 #include <tuple>
 #include <unordered_set>
 
 #include "btforge/bt/tree_parse.hpp"
+#include "btforge/model/diagnostic_list.hpp"
+#include "btforge/model/goal_checks.hpp"
 #include "btforge/model/names.hpp"
 #include "btforge/model/yaml_reader/shapes.hpp"
 
 namespace btforge::model::yaml_reader {
+
+namespace {
+
+// The first tab among a line's leading blanks, outside a comment line.
+std::optional<SourceLoc> indentation_tab(const std::string& text, const std::string& file) {
+  int line = 1;
+  for (std::size_t start = 0; start < text.size();) {
+    std::size_t i = start;
+    while (i < text.size() && (text[i] == ' ' || text[i] == '\t')) {
+      if (text[i] == '\t') {
+        const std::size_t rest = text.find_first_not_of(" \t", i);
+        const bool blank_or_comment =
+            rest == std::string::npos || text[rest] == '\n' || text[rest] == '\r' || text[rest] == '#';
+        if (!blank_or_comment) return SourceLoc{file, line, static_cast<int>(i - start) + 1};
+        break;
+      }
+      ++i;
+    }
+    const std::size_t end = text.find('\n', start);
+    if (end == std::string::npos) break;
+    start = end + 1;
+    ++line;
+  }
+  return std::nullopt;
+}
+
+}  // namespace
 
 LoadResult Reader::run() {
   domain_.file = file_;
@@ -29,6 +59,7 @@ LoadResult Reader::run() {
   std::stable_sort(diags_.begin(), diags_.end(), [](const Diagnostic& a, const Diagnostic& b) {
     return std::tie(a.loc.line, a.loc.column) < std::tie(b.loc.line, b.loc.column);
   });
+  cap_diagnostics(diags_, file_);
   LoadResult result;
   if (!has_errors(diags_)) result.domain = std::move(domain_);
   result.diagnostics = std::move(diags_);
@@ -40,8 +71,20 @@ void Reader::parse() {
   try {
     root = YAML::Load(text_);
   } catch (const YAML::ParserException& e) {
-    error(SourceLoc{file_, e.mark.line >= 0 ? e.mark.line + 1 : 1, e.mark.column >= 0 ? e.mark.column + 1 : 1},
-          "YAML syntax error: " + e.msg);
+    const int line = e.mark.line >= 0 ? e.mark.line + 1 : 1;
+    // yaml-cpp's depth guard (yaml-cpp/depthguard.h) throws with the message "bad file".
+    if (e.msg == YAML::ErrorMsg::BAD_FILE) {
+      error(SourceLoc{file_, line, e.mark.column >= 0 ? e.mark.column + 1 : 1},
+            "YAML syntax error: lists and maps nested too deeply for the YAML reader (a domain nests a few levels)");
+      return;
+    }
+    // yaml-cpp reports a tab in an indentation as whatever it makes of the line ("illegal map
+    // value"); the tab is the cause, so it is named at its place.
+    if (const std::optional<SourceLoc> tab = indentation_tab(text_, file_); tab && tab->line <= line) {
+      error(*tab, "YAML syntax error: a tab in the indentation (YAML indents with spaces only)");
+      return;
+    }
+    error(SourceLoc{file_, line, e.mark.column >= 0 ? e.mark.column + 1 : 1}, "YAML syntax error: " + e.msg);
     return;
   }
   if (root.IsNull() || !root.IsDefined()) {
@@ -58,6 +101,25 @@ void Reader::parse() {
   std::unordered_set<std::string> present;
   for (auto it = root.begin(); it != root.end(); ++it)
     if (it->first.IsScalar()) present.insert(it->first.Scalar());
+  // A map none of whose keys is a section, or near one, is some other file (a config, a status
+  // file): a few "unknown section" errors say so, one per remaining line would not.
+  const auto& known = known_sections();
+  const bool foreign = std::none_of(present.begin(), present.end(), [&](const std::string& k) {
+    return std::find(known.begin(), known.end(), k) != known.end() || !closest_name(k, known).empty();
+  });
+  constexpr std::size_t kForeignKeysListed = 5;
+  if (foreign && root.size() > kForeignKeysListed) {
+    auto it = root.begin();
+    for (std::size_t listed = 0; listed < kForeignKeysListed; ++it, ++listed)
+      error(loc_of(it->first), it->first.IsScalar()
+                                   ? "unknown section '" + it->first.Scalar() + "'"
+                                   : "a section name must be a plain name, not " + kind_name(it->first));
+    error(loc_of(it->first), "not a btforge domain? none of its " + std::to_string(root.size()) +
+                                 " top-level keys is a section; the other " +
+                                 std::to_string(root.size() - kForeignKeysListed) +
+                                 " are not listed (a domain has the sections " + join(known, ", ") + ")");
+    return;
+  }
 
   for (auto it = root.begin(); it != root.end(); ++it) {
     const YAML::Node key = it->first;
@@ -66,7 +128,6 @@ void Reader::parse() {
       continue;
     }
     std::string name = key.Scalar();
-    const auto& known = known_sections();
     if (std::find(known.begin(), known.end(), name) == known.end()) {
       const std::string best = closest_name(name, known);
       if (best.empty()) {
@@ -112,6 +173,7 @@ void Reader::parse() {
   if (auto s = section("actions")) parse_actions(s->first, s->second);
   if (auto s = section("init")) parse_ground_list(s->first, s->second, "init", domain_.init);
   if (auto s = section("goal")) parse_goal(s->first, s->second);
+  for (Diagnostic& d : contradictory_goal_literals(domain_)) diags_.push_back(std::move(d));
   if (auto s = section("disturbances")) parse_disturbances(s->first, s->second);
   if (auto s = section("cost")) parse_cost(s->first, s->second);
   if (auto s = section("physics")) domain_.physics = Section(s->second);

@@ -1,0 +1,18 @@
+#pragma once
+// Checks of a read goal both readers make (btforge/model/yaml_reader/, btforge/model/pddl_reader/).
+#include <string>
+#include <vector>
+
+#include "btforge/model/domain.hpp"
+
+namespace btforge::model {
+
+// One error per goal literal whose negation the goal also asks for ("clean(cup)" and "not
+// clean(cup)"), at the later of the two: no state satisfies such a goal, which the planner
+// would otherwise only find by exhausting the reachable states.
+std::vector<Diagnostic> contradictory_goal_literals(const Domain& domain);
+
+// The message for an empty goal, the same from both readers.
+std::string empty_goal_message();
+
+}  // namespace btforge::model

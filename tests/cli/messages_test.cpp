@@ -1,0 +1,135 @@
+// Messages a new user met that said too little or the wrong thing: each names what is wrong at
+// its FILE:LINE:COL, and says the rule (a range, a cap, a missing child).
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <fstream>
+#include <string>
+
+#include "tests/cli/run_cli.hpp"
+
+namespace btforge {
+namespace {
+
+using testing::run_cli;
+
+// A small valid domain, with `extra` appended (a section or a replaced goal).
+std::string write_domain(const std::string& name, const std::string& goal, const std::string& extra = "") {
+  const std::string dir = testing::fresh_test_dir(name);
+  const std::string path = dir + "/d.yaml";
+  std::ofstream(path) << "domain: d\ntypes:\n  item: [cup]\npredicates:\n  clean: [item]\n"
+                         "actions:\n  wash: {params: {i: item}, add: [clean(i)]}\n"
+                         "  soil: {params: {i: item}, del: [clean(i)]}\n"
+                         "init: []\ngoal: "
+                      << goal << "\n"
+                      << extra;
+  return path;
+}
+
+TEST(CliMessages, ANonDomainFileStopsEarlyWithAHint) {
+  const std::string dir = testing::fresh_test_dir("not_a_domain");
+  std::ofstream out(dir + "/status.yaml");
+  for (int i = 0; i < 60; ++i) out << "Key" << i << ": value\n";
+  out.close();
+  const auto r = run_cli("check " + dir + "/status.yaml");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("not a btforge domain?"), std::string::npos) << r.err;
+  EXPECT_LT(std::count(r.err.begin(), r.err.end(), '\n'), 10) << r.err;
+}
+
+TEST(CliMessages, AYamlTabIndentationIsNamedAtTheTab) {
+  const std::string dir = testing::fresh_test_dir("tabs");
+  std::ofstream(dir + "/d.yaml") << "domain: tabs\ntypes:\n\titem: [cup]\npredicates:\n  clean: [item]\n";
+  const auto r = run_cli("check " + dir + "/d.yaml");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("d.yaml:3:1: error: YAML syntax error: a tab in the indentation"), std::string::npos) << r.err;
+}
+
+TEST(CliMessages, DeepYamlSaysItIsNestedTooDeeply) {
+  const std::string dir = testing::fresh_test_dir("deep_yaml");
+  std::ofstream(dir + "/d.yaml") << "domain: deep\ntypes:\n  item: " << std::string(100000, '[') << "\n";
+  const auto r = run_cli("check " + dir + "/d.yaml");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("nested too deeply"), std::string::npos) << r.err;
+  EXPECT_EQ(r.err.find("bad file"), std::string::npos) << r.err;
+}
+
+TEST(CliMessages, ATruncatedXmlTreeNamesTheUnclosedElement) {
+  const std::string dir = testing::fresh_test_dir("xml_trunc");
+  std::ofstream(dir + "/t.xml") << "<root BTCPP_format=\"4\">\n  <BehaviorTree ID=\"M\">\n    <Sequence>\n"
+                                   "      <Condition ID=\"clean\" i=\"cup\"/>\n";
+  const auto r = run_cli("run domains/tower3.yaml --tree " + dir + "/t.xml");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("t.xml:3:5: error: XML syntax: the file ends inside <Sequence>"), std::string::npos) << r.err;
+  EXPECT_EQ(r.err.find("XML_ERROR"), std::string::npos) << r.err;
+}
+
+TEST(CliMessages, RangesSayTheRange) {
+  const auto seed = run_cli("check " + write_domain("ga_seed", "[clean(cup)]", "ga: {seed: 18446744073709551616}\n"));
+  EXPECT_EQ(seed.exit_code, 2);
+  EXPECT_NE(seed.err.find("ga.seed must be an integer from 0 to 18446744073709551615"), std::string::npos) << seed.err;
+
+  const auto weight = run_cli("check " + write_domain("cost_weight", "[clean(cup)]", "cost: {per_node: 1e308}\n"));
+  EXPECT_EQ(weight.exit_code, 2);
+  EXPECT_NE(weight.err.find("d.yaml:11:18: error: per_node is a cost weight and must lie in [0, 1e6], not '1e308'"),
+            std::string::npos)
+      << weight.err;
+
+  const std::string dir = testing::fresh_test_dir("pddl_cap");
+  std::ofstream(dir + "/d.pddl")
+      << "(define (domain d) (:requirements :action-costs)\n (:predicates (p))\n"
+         " (:functions (total-cost) - number)\n"
+         " (:action a :parameters () :effect (and (p) (increase (total-cost) 2147483647))))\n";
+  std::ofstream(dir + "/p.pddl") << "(define (problem q) (:domain d) (:init (= (total-cost) 0)) (:goal (p))\n"
+                                    " (:metric minimize (total-cost)))\n";
+  const auto cost = run_cli("check " + dir + "/d.pddl " + dir + "/p.pddl");
+  EXPECT_EQ(cost.exit_code, 2);
+  EXPECT_NE(cost.err.find("an action cost is an integer from 0 to 1000000000"), std::string::npos) << cost.err;
+}
+
+TEST(CliMessages, P0IsAParallelWithoutAThreshold) {
+  const auto r = run_cli("run domains/tower3.yaml --genome 'p0( hand_empty )'");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("'p0(' is no control node: a Parallel pM( needs M >= 1"), std::string::npos) << r.err;
+  EXPECT_EQ(r.err.find("unknown leaf"), std::string::npos) << r.err;
+}
+
+TEST(CliMessages, ConvertRefusalsNameTheActionsPlace) {
+  const std::string dir = testing::fresh_test_dir("convert_when");
+  std::ofstream(dir + "/d.pddl") << "(define (domain d) (:requirements :conditional-effects)\n (:predicates (ok) (q))\n"
+                                    " (:action a :parameters () :effect (when (ok) (q)))\n"
+                                    " (:action b :parameters () :effect (not (ok))))\n";
+  std::ofstream(dir + "/p.pddl") << "(define (problem q) (:domain d) (:init (ok)) (:goal (q)))\n";
+  const auto r = run_cli("convert " + dir + "/d.pddl " + dir + "/p.pddl");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find(dir + "/d.pddl:3:"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find(": error: the YAML writer does not write conditional effects (action 'a')"), std::string::npos)
+      << r.err;
+}
+
+// An empty goal is an error of the file, so check and plan agree (both exit 2 at the goal).
+TEST(CliMessages, AnEmptyGoalIsAnErrorForCheckAndPlan) {
+  const std::string path = write_domain("empty_goal", "[]");
+  for (const std::string command : {"check", "plan"}) {
+    const auto r = run_cli(command + " " + path);
+    EXPECT_EQ(r.exit_code, 2) << command << ": " << r.err;
+    EXPECT_NE(r.err.find("d.yaml:10:7: error: the goal is empty"), std::string::npos) << command << ": " << r.err;
+  }
+  const std::string dir = testing::fresh_test_dir("empty_goal_pddl");
+  std::ofstream(dir + "/d.pddl") << "(define (domain d) (:predicates (ok)) (:action a :parameters () :effect (ok)))\n";
+  std::ofstream(dir + "/p.pddl") << "(define (problem q) (:domain d) (:init) (:goal (and)))\n";
+  const auto p = run_cli("check " + dir + "/d.pddl " + dir + "/p.pddl");
+  EXPECT_EQ(p.exit_code, 2);
+  EXPECT_NE(p.err.find("p.pddl:1:48: error: the goal is empty"), std::string::npos) << p.err;
+}
+
+TEST(CliMessages, AGoalWithALiteralAndItsNegationIsAnError) {
+  const auto r = run_cli("check " + write_domain("contradiction", "[clean(cup), not clean(cup)]"));
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("d.yaml:10:24: error: the goal asks for not clean(cup) and for clean(cup) at 10:8"),
+            std::string::npos)
+      << r.err;
+}
+
+}  // namespace
+}  // namespace btforge
