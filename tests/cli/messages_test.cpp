@@ -37,6 +37,21 @@ TEST(CliMessages, ANonDomainFileStopsEarlyWithAHint) {
   EXPECT_LT(std::count(r.err.begin(), r.err.end(), '\n'), 10) << r.err;
 }
 
+// A domain with many errors lists as many as a PDDL file does, then how many more.
+TEST(CliMessages, TheYamlErrorListIsCappedAsThePddlOneIs) {
+  std::string init = "[";
+  for (int i = 0; i < 150; ++i) init += (i ? ", clean(x" : "clean(x") + std::to_string(i) + ")";
+  const std::string path = testing::fresh_test_dir("many_errors") + "/d.yaml";
+  std::ofstream(path) << "domain: d\ntypes:\n  item: [cup]\npredicates:\n  clean: [item]\n"
+                         "actions:\n  wash: {params: {i: item}, add: [clean(i)]}\n"
+                         "init: "
+                      << init << "]\ngoal: [clean(cup)]\n";
+  const auto r = run_cli("check " + path);
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 101) << r.err.substr(0, 400);
+  EXPECT_NE(r.err.find("error: ... and 50 more errors"), std::string::npos) << r.err.substr(r.err.size() - 400);
+}
+
 TEST(CliMessages, AYamlTabIndentationIsNamedAtTheTab) {
   const std::string dir = testing::fresh_test_dir("tabs");
   std::ofstream(dir + "/d.yaml") << "domain: tabs\ntypes:\n\titem: [cup]\npredicates:\n  clean: [item]\n";
