@@ -2,6 +2,7 @@
 
 #include <cctype>
 #include <iostream>
+#include <mutex>
 #include <streambuf>
 #include <string_view>
 #include <vector>
@@ -22,18 +23,22 @@ class RecordingBuf : public std::streambuf {
  public:
   explicit RecordingBuf(std::streambuf* target) : target_(target) {}
   std::vector<std::string> lines() const {
+    const std::lock_guard<std::mutex> lock(mutex_);
     std::vector<std::string> out = lines_;
     if (!current_.empty() && out.size() < kMaxRecordedLines) out.push_back(current_);
     return out;
   }
 
  protected:
+  // Progress lines may come from worker threads (cli/progress.hpp): the record is guarded.
   int overflow(int c) override {
     if (c == traits_type::eof()) return traits_type::not_eof(c);
+    const std::lock_guard<std::mutex> lock(mutex_);
     take(static_cast<char>(c));
     return target_->sputc(static_cast<char>(c));
   }
   std::streamsize xsputn(const char* s, std::streamsize n) override {
+    const std::lock_guard<std::mutex> lock(mutex_);
     for (std::streamsize i = 0; i < n; ++i) take(s[i]);
     return target_->sputn(s, n);
   }
@@ -51,6 +56,7 @@ class RecordingBuf : public std::streambuf {
     }
   }
   std::streambuf* target_;
+  mutable std::mutex mutex_;
   std::vector<std::string> lines_;
   std::string current_;
 };
