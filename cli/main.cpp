@@ -82,7 +82,7 @@ int main(int argc, char** argv) {
   // The lean front runs `plan` only; everything else is btforge-full's (cli/full_binary.hpp).
   if constexpr (kLeanBinary)
     if (argc < 2 || std::string_view(argv[1]) != "plan") return run_full_binary();
-  JsonErrorReport report(argc >= 2 ? argv[1] : "", wants_json(argc, argv));
+  JsonErrorReport report(argc >= 2 && argv[1][0] != '-' ? argv[1] : "", wants_json(argc, argv));
   const int code = run_command(argc, argv);
   report.finish(code);
   return code;
