@@ -1,6 +1,7 @@
 add_library(btforge_model
   diagnostic.cpp
   domain.cpp
+  goal_checks.cpp
   yaml_reader/load.cpp
   yaml_reader/reader.cpp
   yaml_reader/sections.cpp
@@ -48,6 +49,7 @@ btforge_public_headers(btforge_model
   axioms.hpp
   effects.hpp
   diagnostic.hpp
+  diagnostic_list.hpp
   domain.hpp
   grounding.hpp
   names.hpp
