@@ -20,25 +20,33 @@ const std::string& FileName::empty_name() {
 
 namespace {
 
-// Length of the valid UTF-8 sequence at text[i], 0 if none starts there.
-std::size_t utf8_length(const std::string& text, std::size_t i) {
-  const auto u = static_cast<unsigned char>(text[i]);
-  const std::size_t n = u >= 0xf0 && u <= 0xf4 ? 4 : u >= 0xe0 && u < 0xf0 ? 3 : u >= 0xc2 && u < 0xe0 ? 2 : 0;
-  if (n == 0 || i + n > text.size()) return 0;
+// Length of the valid UTF-8 sequence starting at s[i] (0 when none starts there).
+std::size_t utf8_length(std::string_view s, std::size_t i) {
+  const auto b = [&](std::size_t k) { return static_cast<unsigned char>(s[k]); };
+  const unsigned char c = b(i);
+  std::size_t n = c < 0x80 ? 1 : (c >> 5) == 6 ? 2 : (c >> 4) == 14 ? 3 : (c >> 3) == 30 ? 4 : 0;
+  if (n == 0 || i + n > s.size()) return 0;
   for (std::size_t k = 1; k < n; ++k)
-    if ((static_cast<unsigned char>(text[i + k]) & 0xc0) != 0x80) return 0;
+    if ((b(i + k) >> 6) != 2) return 0;
+  // Overlong forms and surrogates are not UTF-8 either.
+  if (n == 2 && c < 0xc2) return 0;
+  if (n == 3 && ((c == 0xe0 && b(i + 1) < 0xa0) || (c == 0xed && b(i + 1) >= 0xa0))) return 0;
+  if (n == 4 && ((c == 0xf0 && b(i + 1) < 0x90) || c > 0xf4 || (c == 0xf4 && b(i + 1) >= 0x90))) return 0;
   return n;
 }
 
-// Control bytes (but line breaks) and bytes of no valid UTF-8 character as \xNN
-// (docs/commands.md): a message may quote a raw byte of the input, such as half a character.
-std::string inert(const std::string& text) {
+}  // namespace
+
+std::size_t escape_bytes(std::string_view text, bool controls, std::size_t max_bytes, std::string& out) {
   static const char kHex[] = "0123456789abcdef";
-  std::string out;
-  for (std::size_t i = 0; i < text.size();) {
+  const std::size_t start = out.size();
+  std::size_t i = 0;
+  while (i < text.size()) {
     const auto u = static_cast<unsigned char>(text[i]);
-    const std::size_t n = u >= 0x80 ? utf8_length(text, i) : 1;
-    if ((u < 0x20 && u != '\n') || u == 0x7f || n == 0) {
+    const std::size_t n = utf8_length(text, i);
+    const bool hex = n == 0 || (controls && ((u < 0x20 && u != '\n') || u == 0x7f));
+    if (out.size() - start + (hex ? 4 : n) > max_bytes) break;
+    if (hex) {
       out += "\\x";
       out += kHex[u >> 4];
       out += kHex[u & 15];
@@ -48,10 +56,8 @@ std::string inert(const std::string& text) {
       i += n;
     }
   }
-  return out;
+  return i;
 }
-
-}  // namespace
 
 std::string Diagnostic::str() const {
   std::string out = loc.file.str();
@@ -61,7 +67,7 @@ std::string Diagnostic::str() const {
   }
   if (!out.empty()) out += ": ";
   out += severity == Severity::Error ? "error: " : "warning: ";
-  out += inert(message);
+  escape_bytes(message, true, std::string::npos, out);
   return out;
 }
 

@@ -2,6 +2,7 @@
 // Errors and warnings with a source location: what the CLI prints as FILE:LINE:COL: error: MSG.
 #include <ostream>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace btforge::model {
@@ -61,5 +62,12 @@ struct Diagnostic {
 };
 
 bool has_errors(const std::vector<Diagnostic>& diagnostics);
+
+// Appends `text` to `out` with bytes of no valid UTF-8 character (half a character, an overlong
+// form) as \xNN, and with `controls` control bytes too (but line breaks): a message may quote a
+// raw byte of the input (docs/commands.md). Stops before what would take `out` past `max_bytes`
+// more bytes, never inside a character or an escape; returns how many bytes of `text` it took.
+// The one place for both Diagnostic::str and the PDDL lexer's tokens.
+std::size_t escape_bytes(std::string_view text, bool controls, std::size_t max_bytes, std::string& out);
 
 }  // namespace btforge::model

@@ -8,46 +8,12 @@
 
 namespace btforge::model::pddl {
 
-namespace {
-
-// Length of the valid UTF-8 sequence starting at s[i] (0 when none starts there).
-std::size_t utf8_length(const std::string& s, std::size_t i) {
-  const auto b = [&](std::size_t k) { return static_cast<unsigned char>(s[k]); };
-  const unsigned char c = b(i);
-  std::size_t n = c < 0x80 ? 1 : (c >> 5) == 6 ? 2 : (c >> 4) == 14 ? 3 : (c >> 3) == 30 ? 4 : 0;
-  if (n == 0 || i + n > s.size()) return 0;
-  for (std::size_t k = 1; k < n; ++k)
-    if ((b(i + k) >> 6) != 2) return 0;
-  // Overlong forms and surrogates are not UTF-8 either.
-  if (n == 2 && c < 0xc2) return 0;
-  if (n == 3 && ((c == 0xe0 && b(i + 1) < 0xa0) || (c == 0xed && b(i + 1) >= 0xa0))) return 0;
-  if (n == 4 && ((c == 0xf0 && b(i + 1) < 0x90) || c > 0xf4 || (c == 0xf4 && b(i + 1) >= 0x90))) return 0;
-  return n;
-}
-
-}  // namespace
-
 std::string shown(const std::string& token, bool quoted) {
-  static const char kHex[] = "0123456789abcdef";
   // Cut here, at a character boundary, so shown_token never splits a UTF-8 sequence or an escape.
   std::string clean;
-  std::size_t i = 0;
-  while (i < token.size()) {
-    const std::size_t n = utf8_length(token, i);
-    if (clean.size() + (n == 0 ? 4 : n) > bt::kMaxShownToken) break;
-    if (n == 0) {
-      const auto u = static_cast<unsigned char>(token[i]);
-      clean += "\\x";
-      clean += kHex[u >> 4];
-      clean += kHex[u & 15];
-      ++i;
-    } else {
-      clean.append(token, i, n);
-      i += n;
-    }
-  }
+  const std::size_t taken = escape_bytes(token, false, bt::kMaxShownToken, clean);
   std::string out = bt::shown_token(clean, quoted);
-  if (i < token.size()) out.insert(out.size() - (quoted ? 1 : 0), "...");
+  if (taken < token.size()) out.insert(out.size() - (quoted ? 1 : 0), "...");
   return out;
 }
 
