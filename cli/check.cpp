@@ -5,6 +5,7 @@
 #include <iomanip>
 #include <iostream>
 #include <memory>
+#include <set>
 #include <sstream>
 
 #include <nlohmann/json.hpp>
@@ -69,6 +70,74 @@ std::string metres(double v) {
 }
 #endif
 
+std::string template_literal(const model::Domain& d, const model::ActionTemplate& a, const model::LiteralTemplate& l) {
+  std::string out = (l.negated ? "not " : "") + d.predicates[static_cast<std::size_t>(l.predicate)].name;
+  if (l.args.empty()) return out;
+  for (std::size_t i = 0; i < l.args.size(); ++i) {
+    const model::Term& t = l.args[i];
+    out += (i ? "," : "(") + (t.is_param ? a.param_names[static_cast<std::size_t>(t.index)]
+                                         : d.objects[static_cast<std::size_t>(t.index)].name);
+  }
+  return out + ")";
+}
+
+bool same_literal(const model::LiteralTemplate& x, const model::LiteralTemplate& y) {
+  if (x.predicate != y.predicate || x.negated != y.negated || x.args.size() != y.args.size()) return false;
+  for (std::size_t i = 0; i < x.args.size(); ++i)
+    if (x.args[i].is_param != y.args[i].is_param || x.args[i].index != y.args[i].index) return false;
+  return true;
+}
+
+std::string at(const model::SourceLoc& l) {
+  return l.line > 0 ? " (also at " + std::to_string(l.line) + ":" + std::to_string(l.column) + ")" : "";
+}
+
+// What is legal but almost surely a slip: an action that adds and deletes one literal (the add
+// wins, so the delete does nothing) and a precondition written twice. Once per action name (ADL
+// variants repeat their action's lists).
+std::vector<model::Diagnostic> suspicious_actions(const model::Domain& d) {
+  std::vector<model::Diagnostic> out;
+  std::set<std::string> seen;
+  for (const model::ActionTemplate& a : d.actions) {
+    if (a.auxiliary || a.axiom || !seen.insert(a.name).second) continue;
+    for (std::size_t i = 0; i < a.pre.size(); ++i)
+      for (std::size_t j = 0; j < i; ++j)
+        if (same_literal(a.pre[i], a.pre[j])) {
+          out.push_back({model::Severity::Warning, a.pre[i].loc,
+                         "action '" + a.name + "' has the precondition " + template_literal(d, a, a.pre[i]) + " twice" +
+                             at(a.pre[j].loc)});
+          break;
+        }
+    for (const model::LiteralTemplate& del : a.del)
+      for (const model::LiteralTemplate& add : a.add)
+        if (same_literal(add, del)) {
+          out.push_back({model::Severity::Warning, del.loc,
+                         "action '" + a.name + "' adds and deletes " + template_literal(d, a, del) +
+                             ": the add wins, so the delete does nothing" + at(add.loc)});
+          break;
+        }
+  }
+  return out;
+}
+
+// What the user wrote: actions by name (an ADL action compiles into variants, a goal beyond a
+// conjunction into an auxiliary action, a derived predicate's rules into templates) and
+// predicates but the compiled goal atom.
+struct WrittenCounts {
+  std::size_t actions = 0, predicates = 0;
+};
+WrittenCounts written_counts(const model::Domain& d) {
+  std::set<std::string> names;
+  std::set<model::PredicateId> goal_atoms;
+  for (const model::ActionTemplate& a : d.actions) {
+    if (a.auxiliary)
+      for (const model::LiteralTemplate& l : a.add) goal_atoms.insert(l.predicate);
+    else if (!a.axiom)
+      names.insert(a.name);
+  }
+  return {names.size(), d.predicates.size() - goal_atoms.size()};
+}
+
 }  // namespace
 
 CommandRun add_check_command(CLI::App& app) {
@@ -101,18 +170,23 @@ CommandRun add_check_command(CLI::App& app) {
     if (!physics.valid || !ga_section.ok()) return kExitInvalid;
     std::vector<model::Diagnostic> warnings = loaded->warnings;
     warnings.insert(warnings.end(), physics.warnings.begin(), physics.warnings.end());
-    for (auto& w : unreachable_goal_literals(d, g)) {
+    std::vector<model::Diagnostic> found = suspicious_actions(d);
+    for (auto& w : unreachable_goal_literals(d, g)) found.push_back(std::move(w));
+    for (auto& w : found) {
       std::cerr << w.str() << '\n';
       warnings.push_back(std::move(w));
     }
+    const WrittenCounts written = written_counts(d);
     if (opt->json) {
       nlohmann::json out = {
           {"domain", d.name},
           {"file", opt->domain},
           {"types", d.types.size()},
           {"objects", d.objects.size()},
-          {"predicates", d.predicates.size()},
-          {"actions", d.actions.size()},
+          {"predicates", written.predicates},
+          {"actions", written.actions},
+          {"compiled_predicates", d.predicates.size()},
+          {"compiled_action_templates", d.actions.size()},
           {"ground_literals", g.literal_count()},
           {"ground_actions", g.action_count()},
           {"warnings", nlohmann::json::array()},
@@ -127,9 +201,14 @@ CommandRun add_check_command(CLI::App& app) {
 #endif
       std::cout << out.dump(2) << '\n';
     } else {
+      // The compiled counts only where they differ from what the file says.
+      std::string compiled;
+      if (written.predicates != d.predicates.size() || written.actions != d.actions.size())
+        compiled = " (compiled: " + std::to_string(d.predicates.size()) + " predicates, " +
+                   std::to_string(d.actions.size()) + " action templates)";
       std::cout << opt->domain << ": domain '" << d.name << "' is valid: " << d.types.size() << " types, "
-                << d.objects.size() << " objects, " << d.predicates.size() << " predicates, " << d.actions.size()
-                << " action templates; " << g.literal_count() << " ground literals, " << g.action_count()
+                << d.objects.size() << " objects, " << written.predicates << " predicates, " << written.actions
+                << " actions" << compiled << "; " << g.literal_count() << " ground literals, " << g.action_count()
                 << " ground actions; " << warnings.size() << " warning(s)\n";
 #ifdef BTFORGE_HAS_PHYSICS
       if (physics.config)

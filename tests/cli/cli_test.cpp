@@ -41,6 +41,40 @@ TEST(CliCheck, WarnsAtAGoalLiteralNoActionAdds) {
   EXPECT_NE(planned.err.find("d.yaml:14:15: error: no plan (unreachable)"), std::string::npos) << planned.err;
 }
 
+// Legal but almost surely slips: an action that adds and deletes one literal, a precondition
+// written twice. check warns at the second place and names the first.
+TEST(CliCheck, WarnsAtAnAddedAndDeletedLiteralAndATwiceWrittenPrecondition) {
+  const std::string dir = testing::fresh_test_dir("suspicious_actions");
+  std::ofstream(dir + "/d.yaml") << "domain: d\ntypes:\n  spot: [a, b]\npredicates:\n  at: [spot]\n"
+                                    "actions:\n  go:\n    params: {from: spot, to: spot}\n"
+                                    "    pre: [at(from), at(from)]\n"
+                                    "    add: [at(to)]\n    del: [at(to)]\n"
+                                    "init: [at(a)]\ngoal: [at(b)]\n";
+  const auto r = run_cli("check " + dir + "/d.yaml");
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.err.find("d.yaml:9:21: warning: action 'go' has the precondition at(from) twice (also at 9:11)"),
+            std::string::npos)
+      << r.err;
+  EXPECT_NE(r.err.find("d.yaml:11:11: warning: action 'go' adds and deletes at(to): the add wins, so the delete "
+                       "does nothing (also at 10:11)"),
+            std::string::npos)
+      << r.err;
+  EXPECT_NE(r.out.find("2 warning(s)"), std::string::npos) << r.out;
+}
+
+// The summary counts what the file says: an ADL action is one action however many variants it
+// compiles into, and the compiled goal atom is no predicate of the user's.
+TEST(CliCheck, SummaryCountsTheFilesActionsAndPredicates) {
+  const auto r = run_cli("check tests/model/adl/keys-domain.pddl tests/model/adl/keys-problem.pddl --json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["actions"], 3);
+  EXPECT_EQ(j["predicates"], 8);
+  EXPECT_GT(j["compiled_action_templates"].get<int>(), 3);
+  const auto text = run_cli("check tests/model/adl/keys-domain.pddl tests/model/adl/keys-problem.pddl");
+  EXPECT_NE(text.out.find("8 predicates, 3 actions (compiled: "), std::string::npos) << text.out;
+}
+
 // A derived goal atom is made true by its rules, not by an action: no warning when its rules can
 // fire, a warning when they never can.
 TEST(CliCheck, ADerivedGoalAtomIsReachableThroughItsRules) {

@@ -250,6 +250,17 @@ TEST(LoaderErrors, ReservedPredicateName) {
   EXPECT_TRUE(first_error_is(with_line(10, "  p2: []"), 10, 3, "p2", "reserved by the genome syntax"));
 }
 
+// The reserved name is the one error: its uses are read as the predicate, not reported again as
+// "unknown predicate" at every literal.
+TEST(LoaderErrors, ReservedPredicateNameIsReportedOnce) {
+  std::string text = base_text();
+  for (std::size_t at = text.find("hand_empty"); at != std::string::npos; at = text.find("hand_empty", at))
+    text.replace(at, 10, "p2");
+  const LoadResult r = load_domain_text(text, "d.yaml");
+  ASSERT_EQ(r.diagnostics.size(), 1U) << r.diagnostics.back().str();
+  EXPECT_NE(r.diagnostics[0].message.find("reserved by the genome syntax"), std::string::npos);
+}
+
 TEST(LoaderErrors, ReservedActionName) {
   EXPECT_TRUE(first_error_is(with_line(17, "  sm:"), 17, 3, "sm", "reserved by the genome syntax"));
 }

@@ -26,11 +26,10 @@ void Reader::parse_predicates(const YAML::Node& key, const YAML::Node& value) {
     const std::string& name = k.Scalar();
     const SourceLoc loc = loc_of(k);
     if (!check_identifier(name, loc, "predicate")) continue;
-    if (bt::is_reserved_genome_word(name)) {
+    // Declared all the same (the load fails anyway), so its uses raise no "unknown predicate".
+    if (bt::is_reserved_genome_word(name))
       error(loc,
             "'" + name + "' is reserved by the genome syntax (s, f, p, pN, sm, fm) and " + "cannot name a predicate");
-      continue;
-    }
     if (predicate_ids_.count(name)) {
       error(loc, "duplicate predicate '" + name + "'");
       continue;
