@@ -282,7 +282,10 @@ json to_json(const Tree& tree, const Vocabulary& vocabulary) {
 }
 
 std::string to_json_text(const Tree& tree, const Vocabulary& vocabulary) {
-  return to_json(tree, vocabulary).dump(2) + "\n";
+  const json document = to_json(tree, vocabulary);
+  std::string text = document.dump(2);
+  if (text.size() > kMaxIndentedTreeBytes) text = document.dump();
+  return text + "\n";
 }
 
 TreeParse tree_from_json(const json& document, const Vocabulary& vocabulary) {

@@ -117,7 +117,8 @@ std::string write_problem(const Tree& tree, TreeFormat format) {
   if (depth <= limit) return {};
   return "the tree is " + std::to_string(depth) + " levels deep; " + std::string(tree_format_name(format)) +
          " is read back only up to " + std::to_string(limit) + " levels" +
-         (format == TreeFormat::Xml ? " (tinyxml2's nesting limit): write it as genome or json" : "");
+         (format == TreeFormat::Xml ? " (tinyxml2's nesting limit): write it with --format genome or --format json"
+                                    : "");
 }
 
 std::optional<std::string> format_tree(const Tree& tree, const Vocabulary& vocabulary, std::string_view format,

@@ -17,6 +17,11 @@ constexpr std::size_t kMaxTreeDepth = 1000;
 // deeper than TINYXML2_MAX_ELEMENT_DEPTH (100 in Debian's 9.0): the XML reader and writer both
 // stop here, so every XML file btforge writes reads back (tests/bt/format_limits_test.cpp).
 constexpr std::size_t kMaxXmlTreeDepth = 97;
+// JSON and XML are indented by depth, so a deep tree's text grows with depth times nodes (the
+// planner's tree of IPC driverlog p20, 46,176 nodes 192 levels deep, was 37 MB of JSON, past the
+// 16 MiB that `run --tree` reads by default: btforge/io/input_file.hpp). Past this size they are
+// written without indentation, which their readers take alike.
+constexpr std::size_t kMaxIndentedTreeBytes = 4u << 20;
 
 struct ParseError {
   std::size_t line = 0;    // 1-based; 0 when the format gives no line

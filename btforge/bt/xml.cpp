@@ -534,7 +534,10 @@ std::string to_btcpp_xml(const Tree& tree, const Vocabulary& vocabulary, const X
 
   tinyxml2::XMLPrinter printer;
   doc.Print(&printer);
-  return std::string(printer.CStr());
+  if (static_cast<std::size_t>(printer.CStrSize()) <= kMaxIndentedTreeBytes) return std::string(printer.CStr());
+  tinyxml2::XMLPrinter compact(nullptr, true);
+  doc.Print(&compact);
+  return std::string(compact.CStr()) + "\n";
 }
 
 TreeParse parse_btcpp_xml(std::string_view xml, const Vocabulary& vocabulary) {

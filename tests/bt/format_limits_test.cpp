@@ -57,6 +57,29 @@ TEST(FormatLimits, XmlAtItsLimitReadsBackAndOneDeeperIsRefusedByTheWriter) {
   EXPECT_TRUE(format_tree(deeper, v, "json"));
 }
 
+// A deep tree with many nodes (like the planner's tree of IPC driverlog p20, 46,176 nodes 192
+// levels deep) is written small enough for `run --tree` to read at its default 16 MiB input limit:
+// indentation by depth would make it tens of MB.
+TEST(FormatLimits, DeepWideTreesAreWrittenWithinTheInputLimit) {
+  const Vocabulary v = vocabulary();
+  const std::size_t depth = 95, leaves = 40000;
+  std::string g;
+  for (std::size_t i = 1; i < depth; ++i) g += "s( ";
+  for (std::size_t i = 0; i < leaves; ++i) g += "hand_empty ";
+  for (std::size_t i = 1; i < depth; ++i) g += ") ";
+  const GenomeParse tree = parse_genome(g, v);
+  ASSERT_TRUE(tree.ok());
+  for (const char* format : {"json", "xml", "genome"}) {
+    SCOPED_TRACE(format);
+    const auto text = format_tree(tree.tree, v, format);
+    ASSERT_TRUE(text);
+    EXPECT_LE(text->size(), std::size_t{16} << 20);
+    const TreeParse back = load_tree_text(*text, v);
+    ASSERT_TRUE(back.ok()) << back.error->message;
+    EXPECT_EQ(back.tree, tree.tree);
+  }
+}
+
 TEST(FormatLimits, ABtlogRefusesTreesWhoseNodeIdsWouldWrap) {
   const Vocabulary v = vocabulary();
   std::string g = "s(";
