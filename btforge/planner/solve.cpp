@@ -280,7 +280,10 @@ FirstSearch first_search(const Task& t, const SolveOptions& options, const Greed
     whole.max_work = static_cast<std::uint64_t>(static_cast<double>(complete.max_work) * (1.0 - options.agenda_share));
   FirstSearch out;
   SearchResult& s = out.s;
-  s = greedy_search(t.p, whole, greedy, t.usable);
+  GreedyOptions first = greedy;
+  if (!pabt_solved && options.unpreferred_share > 0.0)
+    first.stall_work = static_cast<std::uint64_t>(options.stall_share * static_cast<double>(complete.max_work));
+  s = greedy_search(t.p, whole, first, t.usable);
   passes.account(s);
   passes.searches = 1;
   if (pabt_solved || s.outcome != SearchOutcome::GaveUp) return out;

@@ -109,6 +109,28 @@ TEST(TrapTask, SolveTriesTheSearchWithoutPreferredOperatorsWhenTheFirstGivesUp) 
   EXPECT_EQ(without.status, Status::GaveUp) << without.reason;
 }
 
+TEST(TrapTask, AStalledSearchGivesUpEarlyAndLeavesItsBudget) {
+  const auto l = testing::load_text(trap_task(12));
+  ASSERT_TRUE(l.ok()) << l.errors;
+  GreedyOptions o = ff_queues(true);
+  const SearchResult patient = greedy_search(l.problem(), {}, o);
+  ASSERT_EQ(patient.outcome, SearchOutcome::Found);  // after the whole dead region
+  o.stall_work = 100'000;
+  const SearchResult stalled = greedy_search(l.problem(), {}, o);
+  EXPECT_EQ(stalled.outcome, SearchOutcome::GaveUp);
+  EXPECT_EQ(stalled.reason, "no progress in 100000 work");
+  EXPECT_LT(stalled.work, patient.work / 4);
+  // solve: the first search stalls on a fifth of 4 M work, the plain search solves the task.
+  SolveOptions so;
+  so.use_pabt = false;
+  so.greedy = ff_queues(true);
+  so.search_work = 4'000'000;
+  so.stall_share = 0.2;
+  const Result r = solve(l.problem(), so);
+  ASSERT_EQ(r.status, Status::Solved) << r.reason;
+  EXPECT_EQ(r.method, "search-gbfs-ff-unpreferred");
+}
+
 TEST(ExhaustiveSearch, ProvesUnsolvableOnWorkTheHeuristicSearchRunsOutOf) {
   const auto l = testing::load_text(pigeonhole_with_lamps(5));
   ASSERT_TRUE(l.ok()) << l.errors;

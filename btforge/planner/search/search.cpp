@@ -340,6 +340,7 @@ SearchResult greedy_search(const Problem& problem, const SearchLimits& limits, c
   RelaxedHeuristic& h = run.h;
   SearchResult& r = run.result;
   int best_ff = RelaxedHeuristic::kInfinite, best_lm = RelaxedHeuristic::kInfinite;
+  std::uint64_t progress_work = 0;  // the work when the last new best value was found
   const auto finish = [&](SearchOutcome o, std::string reason) {
     r.best_h = o == SearchOutcome::Found ? 0 : best_ff;
     return run.finish(o, std::move(reason));
@@ -384,6 +385,7 @@ SearchResult greedy_search(const Problem& problem, const SearchLimits& limits, c
     if (value < best_ff) best_ff = value, progress = true;
     if (lm && lm_value < best_lm) best_lm = lm_value, progress = true;
     if (progress && options.boost > 0) open.boost(options.boost);
+    if (progress) progress_work = run.work();
     ++r.expanded;
     sp.applicable_actions(state, successors);
     if (options.preferred) {
@@ -428,6 +430,8 @@ SearchResult greedy_search(const Problem& problem, const SearchLimits& limits, c
     return finish(SearchOutcome::Unsolvable, "a goal literal is unreachable even ignoring delete effects");
   while (!open.empty()) {
     if (std::string why = run.exceeded(); !why.empty()) return finish(SearchOutcome::GaveUp, why);
+    if (options.stall_work > 0 && run.work() - progress_work > options.stall_work)
+      return finish(SearchOutcome::GaveUp, "no progress in " + std::to_string(options.stall_work) + " work");
     const OpenEntry e = open.pop();
     sp.successor(e.parent, e.action);
     const auto [id, fresh] = sp.store(e.parent, e.action);

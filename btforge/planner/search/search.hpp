@@ -73,6 +73,10 @@ struct GreedyOptions {
   // The type-based and novelty queues keep the relaxed plan's length as their key.
   bool costs = false;
   std::uint64_t seed = 0;  // the type-based queue's random choices
+  // When more than this much work (SearchResult::work) passes without a new best FF or landmark
+  // value, the search gives up ("no progress"), so that another search can have the budget; 0:
+  // never.
+  std::uint64_t stall_work = 0;
 };
 
 // `usable` (optional, per action): actions the search may apply; the others are provably
