@@ -75,7 +75,7 @@ struct SolveOptions {
   // When the greedy searches and the agenda all stop at a limit: a blind breadth-first search
   // (exhaustive_search, method "search-bfs") on this much work of its own, which proves a task
   // unsolvable whose reachable states it can all visit; 0: none.
-  std::uint64_t exhaustive_work = 1'500'000'000;
+  std::uint64_t exhaustive_work = 2'000'000'000;
   // The greedy quality pass: on a small budget the focused search (FF and its helpful actions
   // only) reaches a goal with fewer states; the landmark and exploration queues pay off on
   // the plateaus where PA-BT gave up.

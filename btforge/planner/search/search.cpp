@@ -544,7 +544,10 @@ SearchResult exhaustive_search(const Problem& problem, const SearchLimits& limit
     sp.applicable_actions(sp.state(id), successors);
     for (model::ActionId a : successors) {
       sp.successor(id, a);
-      sp.work += sp.table.words() + 1;  // packing and hashing the successor
+      // Making the successor (the full layout, its effects), packing and hashing it: without a
+      // heuristic these are most of a state's time.
+      const auto& act = sp.g.actions[static_cast<std::size_t>(a)];
+      sp.work += sp.full_words + act.add.size() + act.del.size() + 2 * sp.table.words();
       const auto [child, fresh] = sp.store(id, a);
       if (fresh && sp.is_goal(sp.buf.data())) {
         r.plan = sp.plan_to(child);
