@@ -71,7 +71,7 @@ struct SolveOptions {
   // ... and the first greedy search stops when this share of the complete search's work passes
   // without a new best heuristic value (GreedyOptions::stall_work), leaving the rest to them:
   // mystery prob10 finds its last new FF value after 4 M work and would spend 1.75 G more.
-  double stall_share = 0.2;
+  double stall_share = 0.35;
   // When the greedy searches and the agenda all stop at a limit: a blind breadth-first search
   // (exhaustive_search, method "search-bfs") on this much work of its own, which proves a task
   // unsolvable whose reachable states it can all visit; 0: none.
