@@ -149,6 +149,7 @@ int main(int argc, char** argv) {
   double p_guarded = ga::GaConfig{}.p_guarded, p_subtree = ga::GaConfig{}.p_subtree;
   bool same_kind = ga::GaConfig{}.switch_same_kind;
   double parsimony = ga::GaConfig{}.parsimony, p_front = ga::GaConfig{}.p_front;
+  double p_observed = 0.0;
   double p_prune = ga::GaConfig{}.p_prune;
   bool prune_flattens = ga::GaConfig{}.prune_flattens;
   app.add_option("--domain", domain_path);
@@ -174,6 +175,7 @@ int main(int argc, char** argv) {
   app.add_flag("--same-kind", same_kind, "GaConfig::switch_same_kind");
   app.add_option("--parsimony", parsimony, "GaConfig::parsimony");
   app.add_option("--p-front", p_front, "GaConfig::p_front");
+  app.add_option("--p-observed", p_observed, "GaConfig::p_observed (unseeded runs)");
   app.add_option("--p-prune", p_prune, "GaConfig::p_prune (seeded and unseeded runs)");
   app.add_option("--prune-flattens", prune_flattens, "GaConfig::prune_flattens (1 or 0)");
   int crossovers = -1;
@@ -329,6 +331,7 @@ int main(int argc, char** argv) {
     ga::GaConfig from_scratch = thesis_operators ? config : ga::scratch_operators(config);
     if (app.count("--p-guarded")) from_scratch.p_guarded = p_guarded;
     if (app.count("--p-front")) from_scratch.p_front = p_front;
+    if (app.count("--p-observed")) from_scratch.p_observed = p_observed;
     if (app.count("--parsimony")) from_scratch.parsimony = parsimony;
     if (app.count("--p-prune")) from_scratch.p_prune = p_prune;
     from_scratch.from = ga::Seeding::Random;

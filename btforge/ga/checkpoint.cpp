@@ -361,8 +361,8 @@ CheckpointLoad load_checkpoint(const std::string& dir) {
     nlohmann::json given = j;
     given.erase("checksum");
     // Keys added since: a checkpoint without them resumes as it ran (config_from_json).
-    for (const char* key :
-         {"distance_weight", "cache_generations", "objective", "pose_weight", "p_prune", "prune_flattens"})
+    for (const char* key : {"distance_weight", "cache_generations", "objective", "pose_weight", "p_prune",
+                            "prune_flattens", "p_observed"})
       if (given.contains("config") && given["config"].is_object() && !given["config"].contains(key))
         again["config"].erase(key);
     // The cache is journaled: its size is checked once the journal is read.

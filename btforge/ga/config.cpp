@@ -93,6 +93,7 @@ std::vector<std::string> validate(const GaConfig& c) {
   prob(c.p_guarded, "p_guarded");
   prob(c.p_subtree, "p_subtree");
   prob(c.p_front, "p_front");
+  prob(c.p_observed, "p_observed");
   prob(c.p_prune, "p_prune");
   if (c.p_guarded + c.p_subtree > 1.0) e.push_back("p_guarded + p_subtree must be at most 1");
   if (c.p_add + c.p_delete > 1.0 + 1e-12) e.push_back("p_add + p_delete must not exceed 1");
@@ -222,6 +223,8 @@ ConfigParse read_ga_config(const YAML::Node& ga, const std::string& file, GaConf
       as_prob(c.p_subtree);
     } else if (key == "p_front") {
       as_prob(c.p_front);
+    } else if (key == "p_observed") {
+      as_prob(c.p_observed);
     } else if (key == "p_prune") {
       as_prob(c.p_prune);
     } else if (key == "parsimony") {
@@ -278,14 +281,14 @@ ConfigParse read_ga_config(const YAML::Node& ga, const std::string& file, GaConf
     } else if (key == "seed") {
       as_u64(c.seed, 0, ~0ull);
     } else {
-      error(kv.first,
-            "unknown ga parameter '" + key +
-                "' (known: population elites crossovers mutations generations start_length min_length p_add "
-                "p_delete p_control p_up_node p_guarded p_subtree p_prune prune_flattens p_front switch_same_kind "
-                "parsimony "
-                "control_nodes selection from objective keep_baseline "
-                "allow_identical attempts episodes max_episodes max_ticks until distance_weight pose_weight "
-                "cache_generations threads seed)");
+      error(kv.first, "unknown ga parameter '" + key +
+                          "' (known: population elites crossovers mutations generations start_length min_length p_add "
+                          "p_delete p_control p_up_node p_guarded p_subtree p_prune prune_flattens p_front p_observed "
+                          "switch_same_kind "
+                          "parsimony "
+                          "control_nodes selection from objective keep_baseline "
+                          "allow_identical attempts episodes max_episodes max_ticks until distance_weight pose_weight "
+                          "cache_generations threads seed)");
     }
   }
   if (out.ok()) {
@@ -297,6 +300,9 @@ ConfigParse read_ga_config(const YAML::Node& ga, const std::string& file, GaConf
 GaConfig scratch_operators(GaConfig base) {
   base.p_guarded = 0.9;
   base.p_front = 0.9;
+  // Half the guards are conditions the parent's episode made true: tower3 P32 x 200 from scratch
+  // 11 -> 20 of 20 seeds (bench/RESULTS.md).
+  base.p_observed = 0.5;
   base.parsimony = 0.01;
   // Nearly every draw is a guarded insertion; the few left stay the thesis's one-gene steps, as
   // measured (bench/RESULTS.md).
@@ -305,8 +311,8 @@ GaConfig scratch_operators(GaConfig base) {
 }
 
 bool chose_operators(const ConfigParse& parsed) {
-  for (const char* key :
-       {"p_guarded", "p_subtree", "p_prune", "prune_flattens", "p_front", "switch_same_kind", "parsimony"})
+  for (const char* key : {"p_guarded", "p_subtree", "p_prune", "prune_flattens", "p_front", "p_observed",
+                          "switch_same_kind", "parsimony"})
     if (parsed.given.count(key)) return true;
   return false;
 }
@@ -335,6 +341,7 @@ nlohmann::json to_json(const GaConfig& c) {
       {"p_guarded", c.p_guarded},
       {"p_subtree", c.p_subtree},
       {"p_front", c.p_front},
+      {"p_observed", c.p_observed},
       {"p_prune", c.p_prune},
       {"prune_flattens", c.prune_flattens},
       {"switch_same_kind", c.switch_same_kind},
@@ -374,6 +381,7 @@ GaConfig config_from_json(const nlohmann::json& j) {
   if (j.contains("p_guarded")) c.p_guarded = j.at("p_guarded").get<double>();
   if (j.contains("p_subtree")) c.p_subtree = j.at("p_subtree").get<double>();
   if (j.contains("p_front")) c.p_front = j.at("p_front").get<double>();
+  c.p_observed = j.contains("p_observed") ? j.at("p_observed").get<double>() : 0.0;
   // Checkpoints made before the pruning mutations ran without them.
   c.p_prune = j.contains("p_prune") ? j.at("p_prune").get<double>() : 0.0;
   c.prune_flattens = j.contains("prune_flattens") && j.at("prune_flattens").get<bool>();

@@ -67,6 +67,7 @@ struct GaConfig {
   // at the goal").
   bool prune_flattens = true;
   double p_front = 0.0;           // a guarded action becomes the root's first child
+  double p_observed = 0.0;        // its guard is a condition the parent's episode made true
   bool switch_same_kind = false;  // a switched leaf keeps its kind
   // Selection only (RunState::fitness_of): this much per node of a tree that misses the goal.
   double parsimony = 0.0;

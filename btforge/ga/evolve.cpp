@@ -42,6 +42,9 @@ Problem make_problem(const model::Grounded& grounded, const model::Domain& domai
   p.deterministic = world.name == "symbolic" && is_deterministic(world.disturbances);
   p.world = world;
   p.run_episode = std::move(run_episode);
+  p.make_observer = [&grounded]() -> std::unique_ptr<sim::EpisodeWorld> {
+    return std::make_unique<sim::SymbolicWorld>(grounded);
+  };
   return p;
 }
 
@@ -124,6 +127,13 @@ class Engine {
     mutation_.p_subtree = s_.config.p_subtree;
     mutation_.p_front = s_.config.p_front;
     mutation_.p_prune = s_.config.p_prune;
+    mutation_.p_observed = s_.config.p_observed;
+    if (s_.config.p_observed > 0.0 && problem_.make_observer) {
+      observer_ = problem_.make_observer();
+      observer_->reset(0);
+      for (const bt::Node& c : genes_.conditions) at_start_.push_back(observer_->evaluate(c.leaf));
+      mutation_.made_true = [this](const bt::Tree& t) { return made_true(t); };
+    }
     mutation_.prune_flattens = s_.config.prune_flattens;
     mutation_.switch_same_kind = s_.config.switch_same_kind;
     mutation_.attempts = s_.config.attempts;
@@ -131,6 +141,22 @@ class Engine {
   }
 
   std::string genome_of(const bt::Tree& t) { return bt::to_genome(t, *problem_.vocabulary); }
+
+  // The conditions false at the start and true at the end of the tree's clean symbolic episode (a
+  // function of the tree alone, so the same on any thread count or rank layout).
+  std::vector<bt::Node> made_true(const bt::Tree& t) {
+    const std::string g = genome_of(t);
+    if (auto it = made_true_.find(g); it != made_true_.end()) return it->second;
+    sim::EpisodeOptions o;
+    o.max_ticks = s_.config.max_ticks;
+    o.until = s_.config.until;
+    sim::run_episode(t, *observer_, o, problem_.weights);
+    std::vector<bt::Node> out;
+    for (std::size_t i = 0; i < genes_.conditions.size(); ++i)
+      if (!at_start_[i] && observer_->evaluate(genes_.conditions[i].leaf)) out.push_back(genes_.conditions[i]);
+    if (made_true_.size() > 4096) made_true_.clear();
+    return made_true_.emplace(g, std::move(out)).first->second;
+  }
 
   // Empty string on success.
   std::string tree_of(const std::string& genome, bt::Tree& out) {
@@ -508,6 +534,9 @@ class Engine {
   std::unique_ptr<LocalEvaluator> local_;
   Evaluator* evaluator_ = nullptr;
   std::unordered_map<std::string, bt::Tree> trees_;
+  std::unique_ptr<sim::EpisodeWorld> observer_;
+  std::vector<bool> at_start_;
+  std::unordered_map<std::string, std::vector<bt::Node>> made_true_;
 };
 
 EvolveResult run_engine(const Problem& problem, RunState& state, const RunOptions& options) {

@@ -36,6 +36,10 @@ struct Problem {
   std::optional<WorldChoice> world;
   // Optional: how the local evaluator runs an episode (replanning); empty: sim::run_episode.
   EpisodeRunner run_episode;
+  // The clean symbolic world of the domain, for GaConfig::p_observed (which conditions a parent's
+  // episode made true; by the action contract the same as in physics). Empty: p_observed draws
+  // random conditions.
+  WorldFactory make_observer;
 };
 
 // The one way a command builds the GA's problem for a grounded domain, so that evolve and compare

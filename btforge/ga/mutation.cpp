@@ -295,15 +295,19 @@ Node alternate_control(const Node& parent, const GeneSet& genes, Rng& rng) {
   return genes.random_control(rng);
 }
 
-bool guarded_at_random(Tree& t, const GeneSet& genes, double p_front, Rng& rng) {
+bool guarded_at_random(Tree& t, const GeneSet& genes, const MutationSettings& s, Rng& rng) {
   const std::vector<std::int32_t> controls = control_nodes_of(t);
   if (controls.empty()) return false;
-  const bool front = p_front > 0.0 && rng.chance(p_front);
+  const bool front = s.p_front > 0.0 && rng.chance(s.p_front);
   const std::int32_t parent = front ? 0 : controls[static_cast<std::size_t>(rng.below(controls.size()))];
   const auto position =
       front ? 0 : static_cast<std::int32_t>(rng.below(static_cast<std::uint64_t>(t.child_count(parent)) + 1));
   const Node control = alternate_control(t[parent], genes, rng);
-  const Node condition = genes.random_condition(rng);
+  Node condition;
+  std::vector<Node> observed;
+  if (s.p_observed > 0.0 && s.made_true && rng.chance(s.p_observed)) observed = s.made_true(t);
+  condition =
+      observed.empty() ? genes.random_condition(rng) : observed[static_cast<std::size_t>(rng.below(observed.size()))];
   return insert_guarded_action(t, parent, position, control, condition, genes.random_action(rng));
 }
 
@@ -440,7 +444,7 @@ Mutant mutate(const Tree& parent, const GeneSet& genes, const MutationSettings& 
     std::optional<MutationKind> kind;
     const double g = p_grammar > 0.0 ? rng.uniform() : 1.0;
     if (g < settings.p_guarded) {
-      if (guarded_at_random(candidate, genes, settings.p_front, rng)) kind = MutationKind::InsertGuardedAction;
+      if (guarded_at_random(candidate, genes, settings, rng)) kind = MutationKind::InsertGuardedAction;
     } else if (g < settings.p_guarded + settings.p_subtree) {
       if (subtree_at_random(candidate, genes, settings.subtree_length, rng)) kind = MutationKind::ReplaceSubtree;
     } else if (g < p_grammar) {

@@ -96,6 +96,11 @@ struct MutationSettings {
   // random control node at a random position): a Fallback root tries it before everything else,
   // so that is where a new behaviour takes over from the one that ended the episode.
   double p_front = 0.0;
+  // With this probability a guarded action's condition is one that the parent tree's episode made
+  // true (false at the start, true at the end: `made_true`), when there is one: the next step's
+  // guard is often what the steps before it achieved. Reads the world's conditions only.
+  double p_observed = 0.0;
+  std::function<std::vector<bt::Node>(const bt::Tree&)> made_true;
   // A switched leaf keeps its kind (a condition stays a condition, an action an action).
   bool switch_same_kind = false;
   int attempts = 100;

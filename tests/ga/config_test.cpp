@@ -169,6 +169,15 @@ TEST(GaConfig, PruningTakesWhatTheGrammarOperatorsLeave) {
   EXPECT_DOUBLE_EQ(config_from_json(j).p_prune, 0.0);
   j.erase("pose_weight");
   EXPECT_DOUBLE_EQ(config_from_json(j).pose_weight, 1.0);
+  // Likewise for the merging prune and the observed guards.
+  j = to_json(scratch_operators({}));
+  EXPECT_TRUE(config_from_json(j).prune_flattens);
+  EXPECT_DOUBLE_EQ(config_from_json(j).p_observed, 0.5);
+  j.erase("prune_flattens");
+  j.erase("p_observed");
+  EXPECT_FALSE(config_from_json(j).prune_flattens);
+  EXPECT_DOUBLE_EQ(config_from_json(j).p_observed, 0.0);
+  EXPECT_DOUBLE_EQ(GaConfig{}.p_observed, 0.0);  // seeded runs keep the thesis's guards
 }
 
 TEST(GaConfig, MissingSectionKeepsTheBase) {

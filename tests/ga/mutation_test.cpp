@@ -233,6 +233,34 @@ TEST_F(MutationTest, FrontPutsTheGuardedActionFirst) {
   }
 }
 
+TEST_F(MutationTest, AnObservedGuardIsAConditionTheParentsEpisodeMadeTrue) {
+  Rng rng(9);
+  const GeneSet genes = tower().genes();
+  MutationSettings s;
+  s.p_guarded = 1.0;
+  s.p_front = 1.0;
+  s.p_observed = 1.0;
+  const bt::Tree flat = tower().tree("f( place(red,target) pick(red,table) )");
+  const bt::Node made = tower().tree("on(red,target)")[0];
+  int asked = 0;
+  s.made_true = [&](const bt::Tree& parent) {
+    EXPECT_EQ(parent, flat);
+    ++asked;
+    return std::vector<bt::Node>{made};
+  };
+  for (int k = 0; k < 50; ++k) {
+    const Mutant m = mutate(flat, genes, s, rng);
+    ASSERT_EQ(m.kind, MutationKind::InsertGuardedAction);
+    EXPECT_EQ(m.tree[2], made) << tower().text(m.tree);
+  }
+  EXPECT_EQ(asked, 50);
+  // Nothing made true: a random condition, as without the setting.
+  s.made_true = [](const bt::Tree&) { return std::vector<bt::Node>{}; };
+  int others = 0;
+  for (int k = 0; k < 50; ++k) others += mutate(flat, genes, s, rng).tree[2] != made;
+  EXPECT_GT(others, 40);
+}
+
 TEST_F(MutationTest, GuardedActionAlternatesWithItsParent) {
   Rng rng(12);
   const GeneSet genes = tower().genes();
