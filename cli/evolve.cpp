@@ -117,6 +117,8 @@ bool resume_flags_agree(const EvolveOptions& opt, const ga::RunState& checkpoint
   const std::string file = (std::filesystem::path(opt.resume) / ga::kCheckpointFile).string();
   ga::Seeding from = c.from;
   ga::SelectionMethod selection = c.selection;
+  ga::Objective objective = c.objective;
+  const bool objective_ok = opt.ga.objective.empty() || ga::parse_objective(opt.ga.objective, objective);
   const bool from_ok = opt.ga.from.empty() || ga::parse_seeding(opt.ga.from, from);
   const bool selection_ok = opt.ga.selection.empty() || ga::parse_selection(opt.ga.selection, selection);
   const int done = checkpoint.generation + 1;
@@ -130,6 +132,9 @@ bool resume_flags_agree(const EvolveOptions& opt, const ga::RunState& checkpoint
       {"--episodes", opt.ga.episodes > 0 && opt.ga.episodes != c.episodes, std::to_string(c.episodes),
        std::to_string(opt.ga.episodes)},
       {"--keep-baseline", opt.keep_baseline_given && !c.keep_baseline, "off", "on"},
+      {"--objective", !opt.ga.objective.empty() && (!objective_ok || objective != c.objective),
+       ga::to_string(c.objective), opt.ga.objective},
+      {"--replan", opt.policy.replan && !c.replan, "off", "on"},
       {"--until", !opt.policy.until.empty() && opt.policy.until != sim::to_string(c.until), sim::to_string(c.until),
        opt.policy.until},
   };
@@ -264,6 +269,7 @@ int evolve(const EvolveOptions& opt, MpiSession* mpi) {
   }
   ga::GaConfig config = *configured;
   config.until = until_of(opt.policy, config.until);
+  config.replan = opt.policy.replan;
   if (opt.policy.replan && opt.mpi) {
     std::cerr << "btforge evolve: error: --replan runs episodes on rank 0's threads only; it cannot be combined with "
                  "--mpi\n";
@@ -275,6 +281,7 @@ int evolve(const EvolveOptions& opt, MpiSession* mpi) {
   [[maybe_unused]] sim::Until until = config.until;
   [[maybe_unused]] double distance_weight = config.distance_weight;
   [[maybe_unused]] double pose_weight = config.pose_weight;
+  bool replan = config.replan;
   int generations_done = 0, generations_total = config.generations;  // for the progress line
   {
     // Read here for the world and the tick limit; ga::resume reads it again for the rest.
@@ -302,6 +309,7 @@ int evolve(const EvolveOptions& opt, MpiSession* mpi) {
       until = checkpoint->config.until;
       distance_weight = checkpoint->config.distance_weight;
       pose_weight = checkpoint->config.pose_weight;
+      replan = checkpoint->config.replan;
       generations_done = checkpoint->generation + 1;
       generations_total = opt.ga.generations > 0 ? opt.ga.generations : checkpoint->config.generations;
     }
@@ -310,7 +318,7 @@ int evolve(const EvolveOptions& opt, MpiSession* mpi) {
   if (!factory) return kExitInvalid;
 
   ga::Problem problem =
-      ga::make_problem(loaded->grounded, loaded->domain(), factory, *world, episode_runner(*loaded, opt.policy.replan));
+      ga::make_problem(loaded->grounded, loaded->domain(), factory, *world, episode_runner(*loaded, replan));
 #ifdef BTFORGE_HAS_MPI
   if (mpi && mpi->rank > 0)  // a worker: evaluates what rank 0 sends until it says stop
     return ga::mpi::run_worker(MPI_COMM_WORLD, loaded->grounded.vocabulary, factory,
@@ -415,8 +423,8 @@ int evolve(const EvolveOptions& opt, MpiSession* mpi) {
     std::cout << task_label(loaded->domain()) << ": " << result.generations << " generation(s) of "
               << result.config.population() << " in the " << world->name << " world, seed " << result.config.seed
               << ", from " << ga::to_string(result.config.from) << ", fitness episodes "
-              << policy_name(result.config.until, opt.policy.replan) << '\n';
-    if (!result.best_genome.empty()) print_figures(result, *world, loaded->domain(), opt.policy.replan);
+              << policy_name(result.config.until, replan) << '\n';
+    if (!result.best_genome.empty()) print_figures(result, *world, loaded->domain(), replan);
     std::cout << "  " << result.counters.evaluations << " evaluations, " << result.counters.cache_hits
               << " cache hits, " << result.counters.episodes << " episodes, " << std::fixed << std::setprecision(2)
               << result.counters.wall_seconds << " s wall\n";

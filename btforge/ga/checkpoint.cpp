@@ -166,6 +166,7 @@ nlohmann::json to_json(const RunState& s) {
       {"config", to_json(s.config)},
       {"deterministic", s.deterministic},
       {"vocabulary_hash", s.vocabulary_hash},
+      {"task_hash", s.task_hash},
       {"world", s.world ? world_json(*s.world) : nlohmann::json(nullptr)},
       {"generation", s.generation},
       {"rng", {r[0], r[1], r[2], r[3]}},
@@ -206,6 +207,7 @@ RunState run_state_from_json(const nlohmann::json& j) {
   s.config = config_from_json(j.at("config"));
   s.deterministic = j.at("deterministic").get<bool>();
   s.vocabulary_hash = j.at("vocabulary_hash").get<std::uint64_t>();
+  s.task_hash = j.contains("task_hash") ? j.at("task_hash").get<std::uint64_t>() : 0;
   // Absent in checkpoints written before the world was recorded: they still load.
   if (j.contains("world") && !j.at("world").is_null()) s.world = world_from_json(j.at("world"));
   s.generation = j.at("generation").get<int>();
@@ -362,9 +364,10 @@ CheckpointLoad load_checkpoint(const std::string& dir) {
     given.erase("checksum");
     // Keys added since: a checkpoint without them resumes as it ran (config_from_json).
     for (const char* key : {"distance_weight", "cache_generations", "objective", "pose_weight", "p_prune",
-                            "prune_flattens", "p_observed"})
+                            "prune_flattens", "p_observed", "replan"})
       if (given.contains("config") && given["config"].is_object() && !given["config"].contains(key))
         again["config"].erase(key);
+    if (!given.contains("task_hash")) again.erase("task_hash");
     // The cache is journaled: its size is checked once the journal is read.
     if (given.contains("journal") && given["journal"].contains("cache_entries")) {
       again["journal"]["cache_entries"] = given["journal"]["cache_entries"];

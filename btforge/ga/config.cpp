@@ -351,6 +351,7 @@ nlohmann::json to_json(const GaConfig& c) {
       {"from", to_string(c.from)},
       {"objective", to_string(c.objective)},
       {"keep_baseline", c.keep_baseline},
+      {"replan", c.replan},
       {"allow_identical", c.allow_identical},
       {"attempts", c.attempts},
       {"episodes", c.episodes},
@@ -395,6 +396,8 @@ GaConfig config_from_json(const nlohmann::json& j) {
   if (j.contains("objective") && !parse_objective(j.at("objective").get<std::string>(), c.objective))
     throw nlohmann::json::other_error::create(501, "bad objective", &j);
   c.keep_baseline = j.at("keep_baseline").get<bool>();
+  // Checkpoints made before the field was kept: their runs did not replan, or could not say.
+  c.replan = j.contains("replan") && j.at("replan").get<bool>();
   c.allow_identical = j.at("allow_identical").get<bool>();
   c.attempts = j.at("attempts").get<int>();
   c.episodes = j.at("episodes").get<int>();

@@ -75,7 +75,10 @@ struct GaConfig {
   SelectionMethod selection = SelectionMethod::Tournament;
   Seeding from = Seeding::Planner;
   Objective objective = Objective::Cost;
-  bool keep_baseline = false;    // the planner's tree stays in every generation
+  bool keep_baseline = false;  // the planner's tree stays in every generation
+  // The fitness episodes replan (`evolve --replan`): kept with the run, so a resume evaluates as
+  // the run did.
+  bool replan = false;
   bool allow_identical = false;  // offspring may equal a member of the population
   int attempts = 100;            // tries for an operator to produce a new, valid tree
   // K episodes per evaluation in a disturbed world (a deterministic one runs 1): with one, a tree

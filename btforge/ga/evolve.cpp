@@ -36,6 +36,7 @@ Problem make_problem(const model::Grounded& grounded, const model::Domain& domai
                      const WorldChoice& world, EpisodeRunner run_episode) {
   Problem p;
   p.vocabulary = &grounded.vocabulary;
+  p.task_hash = task_hash(grounded);
   p.make_world = std::move(make_world);
   p.weights = domain.cost;
   p.distance = relaxed_plan_distance(grounded);
@@ -71,6 +72,33 @@ std::uint64_t vocabulary_hash(const bt::Vocabulary& v) {
   std::string all;
   for (const auto& c : v.conditions()) all += "c:" + c.name + ";";
   for (const auto& a : v.actions()) all += "a:" + a.name + ";";
+  return sim::stable_hash(all);
+}
+
+std::uint64_t task_hash(const model::Grounded& g) {
+  std::string all;
+  // Sorted: the same sets written in another order are the same task.
+  const auto names = [&](const char* what, const std::vector<model::LiteralId>& literals) {
+    std::vector<std::string> sorted;
+    for (model::LiteralId l : literals) sorted.push_back(g.literal_names[static_cast<std::size_t>(l)]);
+    std::sort(sorted.begin(), sorted.end());
+    all += what;
+    for (const std::string& name : sorted) all += name + ",";
+    all += ";";
+  };
+  names("init:", g.init);
+  names("goal:", g.goal);
+  for (const model::GroundAction& a : g.actions) {
+    all += "action:" + a.name + ":" + std::to_string(a.cost) + ";";
+    names("pre:", a.pre);
+    names("add:", a.add);
+    names("del:", a.del);
+    for (const model::GroundEffect& e : a.conditional) {
+      names("when:", e.condition);
+      names("add:", e.add);
+      names("del:", e.del);
+    }
+  }
   return sim::stable_hash(all);
 }
 
@@ -579,6 +607,7 @@ EvolveResult evolve(const Problem& problem, const GaConfig& config, const RunOpt
   state.world = problem.world;
   state.rng.reseed(config.seed);
   if (problem.vocabulary) state.vocabulary_hash = vocabulary_hash(*problem.vocabulary);
+  state.task_hash = problem.task_hash;
   return run_engine(problem, state, options);
 }
 
@@ -596,6 +625,15 @@ EvolveResult resume(const Problem& problem, const std::string& dir, const RunOpt
     EvolveResult r;
     r.status = EvolveStatus::InvalidInput;
     r.message = dir + ": the checkpoint was made for a domain with other leaves";
+    r.config = state.config;
+    return r;
+  }
+  if (state.task_hash != 0 && problem.task_hash != 0 && state.task_hash != problem.task_hash) {
+    EvolveResult r;
+    r.status = EvolveStatus::InvalidInput;
+    r.message = dir +
+                ": the checkpoint was made for another task (the same leaves, but another init, goal, "
+                "action or cost): start a new run for the edited domain";
     r.config = state.config;
     return r;
   }

@@ -20,7 +20,9 @@ namespace btforge::ga {
 
 struct Problem {
   const bt::Vocabulary* vocabulary = nullptr;  // leaves of the genomes (grounded.vocabulary)
-  WorldFactory make_world;                     // for the local evaluator
+  // The grounded task (task_hash below); 0 when unknown, and then a resume does not check it.
+  std::uint64_t task_hash = 0;
+  WorldFactory make_world;  // for the local evaluator
   model::CostWeights weights;
   // No disturbances: one episode per genome and never re-run (K and max_episodes are ignored).
   bool deterministic = true;
@@ -127,5 +129,9 @@ EvolveResult resume(const Problem& problem, const std::string& dir, const RunOpt
 
 // Hash of the vocabulary's leaf names (a checkpoint records it).
 std::uint64_t vocabulary_hash(const bt::Vocabulary& vocabulary);
+// The task a run evolves for: init, goal, and every ground action's preconditions, effects and
+// cost, by name. Same leaves but another goal (an edited domain) is another task, and a resume on
+// it would continue a run whose fitness meant something else.
+std::uint64_t task_hash(const model::Grounded& grounded);
 
 }  // namespace btforge::ga

@@ -54,6 +54,7 @@ struct RunState {
   GaConfig config;
   bool deterministic = true;
   std::uint64_t vocabulary_hash = 0;  // the domain's leaves; a resume on another domain is refused
+  std::uint64_t task_hash = 0;        // ga::task_hash; 0 in checkpoints older than the field
   std::optional<WorldChoice> world;   // Problem::world; nullopt in checkpoints older than the field
   int generation = -1;                // last completed generation
   Rng rng;

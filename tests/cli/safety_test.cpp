@@ -154,6 +154,8 @@ TEST(SafeRunDirectory, EveryContradictingResumeFlagIsRefused) {
       {"--selection elitist", "--selection elitist contradicts"},
       {"--episodes 3", "--episodes 3 contradicts"},
       {"--keep-baseline", "--keep-baseline on contradicts"},
+      {"--objective robust", "--objective robust contradicts"},
+      {"--replan", "--replan on contradicts"},
       {"--generations 2", "--generations 2 is below the 4 generation(s)"},
   };
   for (const auto& [flag, message] : cases) {

@@ -247,6 +247,30 @@ TEST(Checkpoint, ATornJournalTailIsIgnoredAndOverwritten) {
   std::filesystem::remove_all(dir);
 }
 
+// The same leaves but another goal (the user edited the domain between two sessions) is another
+// task: a resume would mix fitness values that meant two things.
+TEST(Checkpoint, RefusesTheSameLeavesWithAnotherGoal) {
+  const std::string dir = temp_dir("edited_goal");
+  RunOptions o;
+  o.out_dir = dir;
+  ASSERT_EQ(evolve(tower().problem(), disturbed_config(3), o).status, EvolveStatus::Finished);
+  std::string text = testing::slurp(std::string(BTFORGE_SOURCE_DIR) + "/domains/tower3.yaml");
+  const std::string goal = ", pressed(green), pressed(blue)]";
+  ASSERT_NE(text.find(goal), std::string::npos);
+  text.replace(text.find(goal), goal.size(), ", pressed(green)]");
+  auto loaded = model::load_domain_text(text, "edited.yaml");
+  ASSERT_TRUE(loaded.domain);
+  auto grounded = model::ground(*loaded.domain);
+  ASSERT_TRUE(grounded.grounded);
+  const Problem edited = symbolic_problem(*grounded.grounded, *loaded.domain);
+  ASSERT_EQ(vocabulary_hash(*edited.vocabulary), vocabulary_hash(tower().grounded.vocabulary));  // same leaves
+  const EvolveResult r = resume(edited, dir);
+  EXPECT_EQ(r.status, EvolveStatus::InvalidInput);
+  EXPECT_NE(r.message.find("another task"), std::string::npos) << r.message;
+  EXPECT_EQ(resume(tower().problem(), dir).status, EvolveStatus::Finished);  // the run's own task resumes
+  std::filesystem::remove_all(dir);
+}
+
 TEST(Checkpoint, RefusesAnotherDomainOrGarbage) {
   const std::string dir = temp_dir("other");
   RunOptions o;
