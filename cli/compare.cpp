@@ -180,9 +180,9 @@ int compare_command(const CompareOptions& opt) {
   }
   // An earlier comparison's files (or a user's own of the same names) are not replaced silently.
   if (!opt.force)
-    for (const std::string name : {std::string("report.md"), std::string("comparison.csv"),
-                                   std::string("comparison.json"), std::string(compare::kScriptFile),
-                                   std::string(compare::kPlotBase) + ".png", std::string(compare::kPlotBase) + ".svg"})
+    for (const std::string& name : {std::string("report.md"), std::string("comparison.csv"),
+                                    std::string("comparison.json"), std::string(compare::kScriptFile),
+                                    std::string(compare::kPlotBase) + ".png", std::string(compare::kPlotBase) + ".svg"})
       if (std::filesystem::exists(in_dir(opt.out, name), ec)) {
         std::cerr << "btforge compare: error: " << terminal_text(in_dir(opt.out, name))
                   << " exists; give --force to replace the comparison in " << terminal_text(opt.out)
