@@ -455,8 +455,11 @@ SceneConfigResult parse_scene_config(const model::Domain& domain) {
     return result;
   }
   SceneConfig c;
-  YAML::Node bricks_node, places_node, predicates_node, actions_node;
-  std::set<std::string> given;
+  // Undefined until the section names them: a map not written is missing, which the readers
+  // below say at the section (a default node would read as a null map given without a location,
+  // and every object would follow as "neither a brick nor a place").
+  YAML::Node bricks_node(YAML::NodeType::Undefined), places_node(YAML::NodeType::Undefined),
+      predicates_node(YAML::NodeType::Undefined), actions_node(YAML::NodeType::Undefined);
 
   r.for_each(
       section, "physics",
@@ -476,25 +479,14 @@ SceneConfigResult parse_scene_config(const model::Domain& domain) {
           read_tolerances_section(r, value, c);
         } else if (key == "bricks") {
           bricks_node = value;
-          given.insert(key);
         } else if (key == "places") {
           places_node = value;
-          given.insert(key);
         } else if (key == "predicates") {
           predicates_node = value;
-          given.insert(key);
         } else {
           actions_node = value;
-          given.insert(key);
         }
       });
-  // A map not written is missing, which the readers below say at the section; a default node
-  // would read as a null map given without a location, and every object would follow as "neither
-  // a brick nor a place".
-  const std::pair<const char*, YAML::Node*> maps[] = {
-      {"bricks", &bricks_node}, {"places", &places_node}, {"predicates", &predicates_node}, {"actions", &actions_node}};
-  for (const auto& [name, node] : maps)
-    if (!given.count(name)) *node = YAML::Node(YAML::NodeType::Undefined);
 
   // The maps of objects after the scalar sections (a brick's defaults come from brick:), then
   // the bindings, which check types against the declared objects.
@@ -502,7 +494,7 @@ SceneConfigResult parse_scene_config(const model::Domain& domain) {
   BrickStarts starts;
   read_bricks_section(r, section, bricks_node, declared, c, starts);
   read_places_section(r, places_node, declared, c);
-  if (given.count("bricks")) report_undeclared_objects(r, domain, declared, c, section, bricks_node, places_node);
+  if (bricks_node.IsDefined()) report_undeclared_objects(r, domain, declared, c, section, bricks_node, places_node);
   resolve_start_layout(r, c, declared.ids(), starts.on, starts.keys, starts.homes);
   read_predicates_section(r, domain, section, predicates_node, c);
   read_actions_section(r, domain, section, actions_node, c);
