@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <string_view>
 #include <unordered_map>
 #include <unordered_set>
 
@@ -76,30 +77,38 @@ std::uint64_t vocabulary_hash(const bt::Vocabulary& v) {
 }
 
 std::uint64_t task_hash(const model::Grounded& g) {
-  std::string all;
+  // One part at a time, folded: a task of a million ground actions needs no string of all of it.
+  std::uint64_t h = 0;
+  std::string part;
   // Sorted: the same sets written in another order are the same task.
-  const auto names = [&](const char* what, const std::vector<model::LiteralId>& literals) {
-    std::vector<std::string> sorted;
-    for (model::LiteralId l : literals) sorted.push_back(g.literal_names[static_cast<std::size_t>(l)]);
+  const auto add = [&](const char* what, const std::vector<model::LiteralId>& literals) {
+    std::vector<std::string_view> sorted;
+    for (model::LiteralId l : literals) sorted.push_back(g.literal_name(l));
     std::sort(sorted.begin(), sorted.end());
-    all += what;
-    for (const std::string& name : sorted) all += name + ",";
-    all += ";";
+    part += what;
+    for (std::string_view name : sorted) (part += name) += ',';
+    part += ';';
   };
-  names("init:", g.init);
-  names("goal:", g.goal);
+  const auto fold = [&] {
+    h = sim::mix_seed(h, sim::stable_hash(part));
+    part.clear();
+  };
+  add("init:", g.init);
+  add("goal:", g.goal);
+  fold();
   for (const model::GroundAction& a : g.actions) {
-    all += "action:" + a.name + ":" + std::to_string(a.cost) + ";";
-    names("pre:", a.pre);
-    names("add:", a.add);
-    names("del:", a.del);
+    part += "action:" + a.name + ":" + std::to_string(a.cost) + ";";
+    add("pre:", a.pre);
+    add("add:", a.add);
+    add("del:", a.del);
     for (const model::GroundEffect& e : a.conditional) {
-      names("when:", e.condition);
-      names("add:", e.add);
-      names("del:", e.del);
+      add("when:", e.condition);
+      add("add:", e.add);
+      add("del:", e.del);
     }
+    fold();
   }
-  return sim::stable_hash(all);
+  return h;
 }
 
 namespace {
