@@ -413,7 +413,8 @@ int evolve(const EvolveOptions& opt, MpiSession* mpi) {
   }
   // A stop during the held-out episodes (the GA itself had finished): the results are written
   // without those figures, and the exit says it was interrupted.
-  const bool held_out_cut = result.status == ga::EvolveStatus::Finished && ga::stop_requested();
+  const bool held_out_cut = result.status == ga::EvolveStatus::Finished && ga::stop_requested() &&
+                            !result.best_genome.empty() && !result.held_out_best;
   if (held_out_cut)
     std::cerr << "btforge evolve: interrupted during the held-out episodes; the run's results are written without "
                  "the held-out figures\n";
