@@ -180,8 +180,8 @@ int compare_command(const CompareOptions& opt) {
   }
   // An earlier comparison's files (or a user's own of the same names) are not replaced silently.
   if (!opt.force)
-    for (const std::string& name : {std::string("report.md"), std::string("comparison.csv"),
-                                    std::string("comparison.json"), std::string(compare::kScriptFile),
+    for (const std::string& name : {std::string(compare::kReportFile), std::string(compare::kCsvFile),
+                                    std::string(compare::kJsonFile), std::string(compare::kScriptFile),
                                     std::string(compare::kPlotBase) + ".png", std::string(compare::kPlotBase) + ".svg"})
       if (std::filesystem::exists(in_dir(opt.out, name), ec)) {
         std::cerr << "btforge compare: error: " << terminal_text(in_dir(opt.out, name))
@@ -334,9 +334,9 @@ int compare_command(const CompareOptions& opt) {
   }
   const std::string report = compare::report_markdown(c);
   const nlohmann::json json = compare::comparison_json(c);
-  for (const auto& [name, text] : {std::pair<std::string, std::string>{"report.md", report},
-                                   {"comparison.csv", compare::comparison_csv(c)},
-                                   {"comparison.json", json.dump(2) + "\n"}}) {
+  for (const auto& [name, text] : {std::pair<std::string, std::string>{compare::kReportFile, report},
+                                   {compare::kCsvFile, compare::comparison_csv(c)},
+                                   {compare::kJsonFile, json.dump(2) + "\n"}}) {
     if (std::string e = io::write_file_atomically(in_dir(opt.out, name), text); !e.empty()) {
       std::cerr << "btforge compare: error: " << e << '\n';
       return kExitRuntime;

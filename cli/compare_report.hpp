@@ -128,6 +128,9 @@ std::vector<CurvePoint> cost_curve(const Comparison& c, const std::string& metho
 std::string curve_data(const std::vector<CurvePoint>& curve, const std::string& method);
 
 // Names of the files in DIR.
+inline constexpr const char* kReportFile = "report.md";
+inline constexpr const char* kCsvFile = "comparison.csv";
+inline constexpr const char* kJsonFile = "comparison.json";
 inline constexpr const char* kPlotBase = "cost_vs_episodes";
 std::string curve_file(const std::string& method);  // "curve_ga_seeded.dat"
 inline constexpr const char* kScriptFile = "cost_vs_episodes.gp";
