@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "btforge/bt/ids.hpp"
 #include "btforge/model/diagnostic.hpp"
 
 namespace YAML {
@@ -187,6 +188,12 @@ struct Domain {
   // Sections owned by other modules:
   Section physics;  // btforge/sim/physics
   Section ga;       // ga/
+
+  // The tables above read by id (btforge/bt/ids.hpp: checked not negative in Debug builds).
+  const Object& object(ObjectId o) const { return objects[bt::to_index(o)]; }
+  const Type& type(TypeId t) const { return types[bt::to_index(t)]; }
+  const Predicate& predicate(PredicateId p) const { return predicates[bt::to_index(p)]; }
+  const ActionTemplate& action(int template_index) const { return actions[bt::to_index(template_index)]; }
 
   std::optional<ObjectId> find_object(const std::string& name) const;
   std::optional<TypeId> find_type(const std::string& name) const;

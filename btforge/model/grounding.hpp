@@ -116,6 +116,7 @@ struct Grounded {
   const std::string& literal_name(LiteralId l) const { return literal_names[bt::to_index(l)]; }
   const std::vector<ActionId>& achievers_of(LiteralId l) const { return achievers[bt::to_index(l)]; }
   const std::vector<ActionId>& deleters_of(LiteralId l) const { return deleters[bt::to_index(l)]; }
+  LiteralId complement_of(LiteralId l) const { return complement[bt::to_index(l)]; }  // -1: none
   // -1 when the atom was not grounded.
   LiteralId find_literal(const Atom& atom) const;
 };
