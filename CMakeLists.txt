@@ -41,6 +41,8 @@ option(BTFORGE_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSaniti
 option(BTFORGE_FUZZ "Build the libFuzzer targets in fuzz/ (clang only)" OFF)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
+# Tables indexed by ids check every id in Debug builds, the sanitizer suite's (btforge/bt/ids.hpp).
+add_compile_definitions($<$<CONFIG:Debug>:BTFORGE_CHECKED_IDS>)
 if(BTFORGE_WERROR)
   add_compile_options(-Werror)
 endif()

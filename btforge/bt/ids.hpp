@@ -3,10 +3,13 @@
 // without a complement), tables are contiguous, so every read used to be
 // `v[static_cast<std::size_t>(id)]`: noise that hid which kind of id indexed which table, and a
 // negative id turned into a huge index without a word. IdVector and IdSpan take the id itself,
-// name the id kind in their type, and assert that it is not negative (Release builds compile the
-// check away, so hot loops pay nothing). The Id parameter is a plain alias today (LiteralId ==
-// ActionId == LeafId == std::int32_t, see btforge/model/grounding.hpp); should the ids become
-// distinct types, only to_index below needs to learn them.
+// name the id kind in their type, and check that it is not negative and in range when
+// BTFORGE_CHECKED_IDS is defined: the Debug configuration defines it (the sanitizer build of
+// `make test` is Debug, so the whole suite runs checked), the -O2 Release build does not, so the
+// planner's inner loops pay nothing (our Release keeps assert() live, CMakeLists.txt says why).
+// The Id parameter is a plain alias today (LiteralId == ActionId == LeafId == std::int32_t, see
+// btforge/model/grounding.hpp); should the ids become distinct types, only to_index below needs
+// to learn them.
 #include <cassert>
 #include <cstddef>
 #include <cstdint>
@@ -15,13 +18,19 @@
 #include <utility>
 #include <vector>
 
+#if defined(BTFORGE_CHECKED_IDS)
+#define BTFORGE_ID_CHECK(condition, what) assert((condition) && what)
+#else
+#define BTFORGE_ID_CHECK(condition, what) static_cast<void>(0)
+#endif
+
 namespace btforge::bt {
 
 // The table index of a dense id, checked for the -1 of "none" (and any other negative id).
 template <class Id>
 constexpr std::size_t to_index(Id id) noexcept {
   static_assert(std::is_integral_v<Id> && std::is_signed_v<Id>, "ids are signed integers");
-  assert(id >= 0 && "a negative id (\"none\") used as a table index");
+  BTFORGE_ID_CHECK(id >= 0, "a negative id (\"none\") used as a table index");
   return static_cast<std::size_t>(id);
 }
 
@@ -36,7 +45,7 @@ class IdSpan {
   IdSpan(const std::vector<T>&&) = delete;
 
   const T& operator[](Id id) const {
-    assert(to_index(id) < size_ && "id past the end of its table");
+    BTFORGE_ID_CHECK(to_index(id) < size_, "id past the end of its table");
     return data_[to_index(id)];
   }
   // True when `id` names an entry (not negative, not past the end): for ids read from a file.
@@ -67,11 +76,11 @@ class IdVector {
   IdVector(std::initializer_list<T> init) : v_(init) {}
 
   decltype(auto) operator[](Id id) {
-    assert(to_index(id) < v_.size() && "id past the end of its table");
+    BTFORGE_ID_CHECK(to_index(id) < v_.size(), "id past the end of its table");
     return v_[to_index(id)];
   }
   decltype(auto) operator[](Id id) const {
-    assert(to_index(id) < v_.size() && "id past the end of its table");
+    BTFORGE_ID_CHECK(to_index(id) < v_.size(), "id past the end of its table");
     return v_[to_index(id)];
   }
   bool contains(Id id) const { return id >= 0 && static_cast<std::size_t>(id) < v_.size(); }

@@ -11,8 +11,8 @@ add_executable(test_bt
   tree_edit_test.cpp
   ids_test.cpp
 )
-# The id tables' checks are asserts; this file keeps them in Release builds too.
-set_source_files_properties(ids_test.cpp PROPERTIES COMPILE_OPTIONS "-UNDEBUG")
+# The id tables' checks (BTFORGE_CHECKED_IDS, btforge/bt/ids.hpp) stay on here in every build.
+set_source_files_properties(ids_test.cpp PROPERTIES COMPILE_OPTIONS "-UNDEBUG;-DBTFORGE_CHECKED_IDS")
 target_link_libraries(test_bt PRIVATE btforge_bt GTest::gtest_main tinyxml2::tinyxml2)
 # Tests read files under tests/data.
 target_compile_definitions(test_bt PRIVATE BTFORGE_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../..")

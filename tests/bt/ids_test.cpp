@@ -1,5 +1,5 @@
 // IdVector / IdSpan (btforge/bt/ids.hpp): tables indexed by the id itself. This file is built
-// with assertions on (tests/bt/CMakeLists.txt), so the negative-id checks run in Release too;
+// with the id checks on (tests/bt/CMakeLists.txt), so the negative-id checks run in Release too;
 // it instantiates the templates only over types of its own, so no other object file holds a
 // copy built without them.
 #include "btforge/bt/ids.hpp"
