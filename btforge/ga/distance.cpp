@@ -2,6 +2,8 @@
 
 #include <vector>
 
+#include "btforge/bt/ids.hpp"
+
 #include "btforge/model/state.hpp"
 #include "btforge/planner/analysis/analysis.hpp"
 #include "btforge/planner/heuristics/relaxed.hpp"
@@ -37,7 +39,7 @@ class RelaxedPlanDistance final : public GoalDistance {
     const model::State& state = symbolic ? symbolic->state() : observed_;
     std::size_t next = order_->size();
     for (std::size_t i = 0; i < order_->size(); ++i) {
-      const bool holds = state.test(static_cast<std::size_t>((*order_)[i]));
+      const bool holds = state.test(bt::to_index((*order_)[i]));
       if (!holds && next == order_->size()) next = i;
       if (holds && next < i) d.out_of_order_goals += 1.0;
     }

@@ -31,27 +31,25 @@ GeneSet GeneSet::from_vocabulary(const bt::Vocabulary& vocabulary, const std::ve
 }
 
 bt::Node GeneSet::random_leaf(Rng& rng) const {
-  const std::size_t k = static_cast<std::size_t>(rng.below(leaf_count()));
+  const std::size_t k = rng.index_below(leaf_count());
   return k < conditions.size() ? conditions[k] : actions[k - conditions.size()];
 }
 
-bt::Node GeneSet::random_action(Rng& rng) const { return actions[static_cast<std::size_t>(rng.below(actions.size()))]; }
+bt::Node GeneSet::random_action(Rng& rng) const { return rng.pick(actions); }
 
 bt::Node GeneSet::random_condition(Rng& rng) const {
   if (conditions.empty()) return random_leaf(rng);
-  return conditions[static_cast<std::size_t>(rng.below(conditions.size()))];
+  return rng.pick(conditions);
 }
 
-bt::Node GeneSet::random_control(Rng& rng) const {
-  return controls[static_cast<std::size_t>(rng.below(controls.size()))];
-}
+bt::Node GeneSet::random_control(Rng& rng) const { return rng.pick(controls); }
 
 bt::Node GeneSet::other_control(const bt::Node& current, Rng& rng) const {
   std::vector<const bt::Node*> others;
   for (const auto& c : controls)
     if (!same_control(c, current)) others.push_back(&c);
   if (others.empty()) return current;
-  return *others[static_cast<std::size_t>(rng.below(others.size()))];
+  return *rng.pick(others);
 }
 
 bt::Node GeneSet::other_leaf(const bt::Node& current, Rng& rng) const {
@@ -66,7 +64,7 @@ bt::Node GeneSet::other_leaf_of_kind(const bt::Node& current, Rng& rng) const {
   const std::vector<bt::Node>& pool = current.kind == bt::NodeKind::Condition ? conditions : actions;
   if (pool.size() < 2) return current;
   for (;;) {
-    const bt::Node& n = pool[static_cast<std::size_t>(rng.below(pool.size()))];
+    const bt::Node& n = rng.pick(pool);
     if (!same_leaf(n, current)) return n;
   }
 }

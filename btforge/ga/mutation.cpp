@@ -1,6 +1,7 @@
 #include "btforge/ga/mutation.hpp"
 
 #include <algorithm>
+#include <numeric>
 #include <vector>
 
 #include "btforge/ga/random_genome.hpp"
@@ -299,15 +300,14 @@ bool guarded_at_random(Tree& t, const GeneSet& genes, const MutationSettings& s,
   const std::vector<std::int32_t> controls = control_nodes_of(t);
   if (controls.empty()) return false;
   const bool front = s.p_front > 0.0 && rng.chance(s.p_front);
-  const std::int32_t parent = front ? 0 : controls[static_cast<std::size_t>(rng.below(controls.size()))];
+  const std::int32_t parent = front ? 0 : rng.pick(controls);
   const auto position =
       front ? 0 : static_cast<std::int32_t>(rng.below(static_cast<std::uint64_t>(t.child_count(parent)) + 1));
   const Node control = alternate_control(t[parent], genes, rng);
   Node condition;
   std::vector<Node> observed;
   if (s.p_observed > 0.0 && s.made_true && rng.chance(s.p_observed)) observed = s.made_true(t);
-  condition =
-      observed.empty() ? genes.random_condition(rng) : observed[static_cast<std::size_t>(rng.below(observed.size()))];
+  condition = observed.empty() ? genes.random_condition(rng) : rng.pick(observed);
   return insert_guarded_action(t, parent, position, control, condition, genes.random_action(rng));
 }
 
@@ -340,8 +340,7 @@ std::optional<MutationKind> prune_at_random(Tree& t, Rng& rng, bool flatten) {
   if (t.size() < 2) return std::nullopt;
   if (flatten && rng.chance(1.0 / 3.0)) {
     const std::vector<std::int32_t> nested = nested_same_kind(t);
-    if (nested.empty() || !delete_control(t, nested[static_cast<std::size_t>(rng.below(nested.size()))]))
-      return std::nullopt;
+    if (nested.empty() || !delete_control(t, rng.pick(nested))) return std::nullopt;
     return MutationKind::DeleteControl;
   }
   const auto node = static_cast<std::int32_t>(1 + rng.below(t.size() - 1));
@@ -453,7 +452,7 @@ Mutant mutate(const Tree& parent, const GeneSet& genes, const MutationSettings& 
       const double r = rng.uniform();
       const Op op =
           r < settings.p_delete ? Op::Delete : (r < settings.p_delete + settings.p_add ? Op::Add : Op::Switch);
-      const Token tok = tokens[static_cast<std::size_t>(rng.below(tokens.size()))];
+      const Token tok = rng.pick(tokens);
       kind = apply_at(candidate, op, tok, genes, settings, rng);
     }
     if (!kind) continue;
@@ -467,9 +466,8 @@ Mutant mutate(const Tree& parent, const GeneSet& genes, const MutationSettings& 
 }
 
 std::optional<Tree> mutate_kind(const Tree& parent, MutationKind kind, const GeneSet& genes, Rng& rng) {
-  const auto n = static_cast<std::int32_t>(parent.size());
-  std::vector<std::int32_t> order(static_cast<std::size_t>(n));
-  for (std::int32_t i = 0; i < n; ++i) order[static_cast<std::size_t>(i)] = i;
+  std::vector<std::int32_t> order(parent.size());
+  std::iota(order.begin(), order.end(), 0);
   rng.shuffle(order);
   for (std::int32_t i : order) {
     Tree t = parent;

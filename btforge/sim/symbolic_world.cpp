@@ -4,6 +4,7 @@
 #include <map>
 #include <string>
 
+#include "btforge/bt/ids.hpp"
 #include "btforge/model/yaml_section.hpp"
 #include "btforge/sim/seed.hpp"
 
@@ -38,9 +39,8 @@ std::vector<model::ActionTiming> default_timings(const model::Grounded& grounded
   for (const model::GroundAction& a : grounded.actions) {
     const int d = std::max(1, a.duration_ticks);
     const model::ActionTemplate* t =
-        grounded.domain && a.template_index >= 0 &&
-                static_cast<std::size_t>(a.template_index) < grounded.domain->actions.size()
-            ? &grounded.domain->actions[static_cast<std::size_t>(a.template_index)]
+        grounded.domain && bt::IdSpan<model::ActionTemplate, int>(grounded.domain->actions).contains(a.template_index)
+            ? &grounded.domain->action(a.template_index)
             : nullptr;
     // A duration given in the file, or set on the grounded action, wins.
     if ((t && t->duration_declared) || a.duration_ticks != 1 || !t) {

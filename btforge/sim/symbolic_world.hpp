@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "btforge/bt/ids.hpp"
 #include "btforge/model/grounding.hpp"
 #include "btforge/model/state.hpp"
 #include "btforge/model/strips_world.hpp"
@@ -48,6 +49,7 @@ class SymbolicWorld : public EpisodeWorld {
   void set_effect_timing(model::EffectTiming timing) { strips_.set_effect_timing(timing); }
   void set_timings(std::vector<model::ActionTiming> timings) { strips_.set_timings(std::move(timings)); }
   const std::vector<model::ActionTiming>& timings() const { return strips_.timings(); }
+  const model::ActionTiming& timing(model::ActionId a) const { return strips_.timings()[bt::to_index(a)]; }
   // model::StripsWorld::quiet_ticks and skip: ticks an episode may jump over exactly.
   std::uint64_t quiet_ticks() const { return strips_.quiet_ticks(); }
   void skip(std::uint64_t ticks) { strips_.skip(ticks); }

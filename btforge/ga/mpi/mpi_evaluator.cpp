@@ -6,6 +6,7 @@
 #include <sstream>
 #include <thread>
 
+#include "btforge/bt/ids.hpp"
 #include "btforge/ga/mpi/wire.hpp"
 
 namespace btforge::ga::mpi {
@@ -20,6 +21,12 @@ std::string mpi_error_text(int code) {
   int length = 0;
   if (MPI_Error_string(code, text, &length) != MPI_SUCCESS) return "MPI error " + std::to_string(code);
   return std::string(text, static_cast<std::size_t>(length));
+}
+
+// The position in workers_ of an MPI rank (worker w is rank w + 1, rank 0 is this one), or -1 for
+// a rank that is not one of the workers.
+int worker_of_rank(int rank, std::size_t workers) {
+  return rank >= 1 && static_cast<std::size_t>(rank) <= workers ? rank - 1 : -1;
 }
 
 }  // namespace
@@ -171,9 +178,8 @@ std::vector<std::vector<EpisodeSample>> MpiEvaluator::evaluate(const EvaluationB
         failure_ = "MPI_Recv failed: " + mpi_error_text(rc);
         return {};
       }
-      Worker* w = status.MPI_SOURCE >= 1 && static_cast<std::size_t>(status.MPI_SOURCE) <= workers_.size()
-                      ? &workers_[static_cast<std::size_t>(status.MPI_SOURCE - 1)]
-                      : nullptr;
+      const int from = worker_of_rank(status.MPI_SOURCE, workers_.size());
+      Worker* w = from >= 0 ? &workers_[bt::to_index(from)] : nullptr;
       std::uint64_t id = 0;
       if (w && status.MPI_TAG == kResult && decode_result_id(message.data(), static_cast<std::size_t>(bytes), id)) {
         if (id >= first_id && id < first_id + units_.size()) {
@@ -248,9 +254,8 @@ bool MpiEvaluator::shutdown() {
         MPI_SUCCESS)
       break;
     // Results of a cancelled batch are dropped; a goodbye (or an error report) ends the wait.
-    if ((status.MPI_TAG == kBye || status.MPI_TAG == kError) && status.MPI_SOURCE >= 1 &&
-        static_cast<std::size_t>(status.MPI_SOURCE) <= workers_.size())
-      waiting[static_cast<std::size_t>(status.MPI_SOURCE - 1)] = false;
+    const int from = worker_of_rank(status.MPI_SOURCE, workers_.size());
+    if ((status.MPI_TAG == kBye || status.MPI_TAG == kError) && from >= 0) waiting[bt::to_index(from)] = false;
   }
   for (MPI_Request& r : stops) {
     int done = 0;
