@@ -72,12 +72,11 @@ std::string metres(double v) {
 #endif
 
 std::string template_literal(const model::Domain& d, const model::ActionTemplate& a, const model::LiteralTemplate& l) {
-  std::string out = (l.negated ? "not " : "") + d.predicates[static_cast<std::size_t>(l.predicate)].name;
+  std::string out = (l.negated ? "not " : "") + d.predicate(l.predicate).name;
   if (l.args.empty()) return out;
   for (std::size_t i = 0; i < l.args.size(); ++i) {
     const model::Term& t = l.args[i];
-    out += (i ? "," : "(") + (t.is_param ? a.param_names[static_cast<std::size_t>(t.index)]
-                                         : d.objects[static_cast<std::size_t>(t.index)].name);
+    out += (i ? "," : "(") + (t.is_param ? a.param_names[bt::to_index(t.index)] : d.object(t.index).name);
   }
   return out + ")";
 }

@@ -19,13 +19,12 @@ std::vector<model::Diagnostic> unreachable_goal_literals(const model::Domain& d,
     if (atom.negated) continue;  // (init holds no negated literal to test)
     const model::LiteralId l = g.find_literal(atom);
     if (l >= 0 && reach.reachable(l)) continue;
-    const bool derived = d.predicates[static_cast<std::size_t>(atom.predicate)].derived;
+    const bool derived = d.predicate(atom.predicate).derived;
     const std::string why = derived  ? (l >= 0 ? "its rules need what never holds" : "no rule derives it")
                             : l >= 0 ? reach.explain(l)
                                      : "no action adds it";
-    std::string name = d.predicates[static_cast<std::size_t>(atom.predicate)].name + "(";
-    for (std::size_t i = 0; i < atom.args.size(); ++i)
-      name += (i ? "," : "") + d.objects[static_cast<std::size_t>(atom.args[i])].name;
+    std::string name = d.predicate(atom.predicate).name + "(";
+    for (std::size_t i = 0; i < atom.args.size(); ++i) name += (i ? "," : "") + d.object(atom.args[i]).name;
     out.push_back({model::Severity::Warning, atom.loc,
                    "goal literal " + name + ") can never hold (" + why + "): the goal is unreachable"});
   }
@@ -60,7 +59,7 @@ planner::Result solve_domain(const LoadedDomain& loaded, const planner::SolveOpt
 std::vector<model::ActionId> user_steps(const model::Grounded& g, const std::vector<model::ActionId>& plan) {
   std::vector<model::ActionId> out;
   for (model::ActionId a : plan)
-    if (!g.domain->actions[static_cast<std::size_t>(g.action(a).template_index)].auxiliary) out.push_back(a);
+    if (!g.domain->action(g.action(a).template_index).auxiliary) out.push_back(a);
   return out;
 }
 
@@ -70,10 +69,9 @@ std::string ipc_plan_text(const model::Grounded& g, const std::vector<model::Act
   for (model::ActionId a : steps) {
     const model::GroundAction& ga = g.action(a);
     // Hidden parameters (an exists of the precondition) are not the action's.
-    const model::ActionTemplate& t = g.domain->actions[static_cast<std::size_t>(ga.template_index)];
+    const model::ActionTemplate& t = g.domain->action(ga.template_index);
     out += '(' + t.name;
-    for (std::size_t i = 0; i < t.shown_count(); ++i)
-      out += ' ' + g.domain->objects[static_cast<std::size_t>(ga.args[i])].name;
+    for (std::size_t i = 0; i < t.shown_count(); ++i) out += ' ' + g.domain->object(ga.args[i]).name;
     out += ")\n";
   }
   const std::uint64_t cost = planner::plan_cost(g, steps);

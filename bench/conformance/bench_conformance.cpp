@@ -133,8 +133,7 @@ bool load(Scene& s) {
 }
 
 std::string skill_of(const Scene& s, model::ActionId a) {
-  return s.domain.actions[static_cast<std::size_t>(s.grounded.actions[static_cast<std::size_t>(a)].template_index)]
-      .name;
+  return s.domain.action(s.grounded.action(a).template_index).name;
 }
 
 // ---- calibrate ----
@@ -151,7 +150,7 @@ int calibrate(std::vector<Scene>& scenes) {
     for (const std::string& name : plan.executed_actions) {
       const auto node = s.grounded.vocabulary.find(name);
       const model::ActionId a = node->leaf;
-      const model::GroundAction& ga = s.grounded.actions[static_cast<std::size_t>(a)];
+      const model::GroundAction& ga = s.grounded.action(a);
       std::map<model::LiteralId, int> add_at, del_at;
       bt::Status st = w.start(a);
       int k = 0;
@@ -173,12 +172,12 @@ int calibrate(std::vector<Scene>& scenes) {
       for (model::LiteralId l : ga.del) {
         const int t = del_at.count(l) ? del_at[l] : -1;
         last_del = std::max(last_del, t);
-        detail += " -" + s.grounded.literal_names[static_cast<std::size_t>(l)] + "@" + std::to_string(t);
+        detail += " -" + s.grounded.literal_name(l) + "@" + std::to_string(t);
       }
       for (model::LiteralId l : ga.add) {
         const int t = add_at.count(l) ? add_at[l] : -1;
         last_add = std::max(last_add, t);
-        detail += " +" + s.grounded.literal_names[static_cast<std::size_t>(l)] + "@" + std::to_string(t);
+        detail += " +" + s.grounded.literal_name(l) + "@" + std::to_string(t);
       }
       std::printf("  %-22s %9d %9d %9d %s\n", name.c_str(), last_del, last_add, k, detail.c_str());
       const std::string skill = skill_of(s, a);

@@ -74,7 +74,7 @@ void print_curve(const char* title, const std::vector<Run>& runs, int generation
     if (g < 0 || g >= generations) continue;
     double lo = 1e300, hi = -1e300, sum = 0;
     for (const auto& r : runs) {
-      const double b = r.result.history[static_cast<std::size_t>(g)].best;
+      const double b = r.result.history[bt::to_index(g)].best;
       lo = std::min(lo, b);
       hi = std::max(hi, b);
       sum += b;
