@@ -8,10 +8,13 @@
 // (where a tower's bottom block ends up does not matter). Deterministic for a seed on every
 // platform: it uses std::mt19937_64's raw output, not the library's distributions.
 #include <cstdint>
+#include <numeric>
 #include <random>
 #include <string>
 #include <utility>
 #include <vector>
+
+#include "btforge/bt/ids.hpp"
 
 namespace btforge::planner::testing {
 
@@ -25,15 +28,13 @@ inline std::uint64_t bounded(std::mt19937_64& rng, std::uint64_t n) { return rng
 // A block goes on the table with probability 1/table_one_in (4: towers of about four blocks;
 // 12: a few tall towers, closer to the IPC-2000 instances' uniformly random states).
 inline BlocksworldState random_blocksworld_state(int blocks, std::mt19937_64& rng, std::uint64_t table_one_in = 4) {
-  std::vector<int> order(static_cast<std::size_t>(blocks));
-  for (int i = 0; i < blocks; ++i) order[static_cast<std::size_t>(i)] = i;
-  for (int i = blocks - 1; i > 0; --i)
-    std::swap(order[static_cast<std::size_t>(i)], order[bounded(rng, static_cast<std::uint64_t>(i) + 1)]);
+  std::vector<int> order(static_cast<std::size_t>(blocks));  // order[k]: the block at position k
+  std::iota(order.begin(), order.end(), 0);
+  for (std::size_t i = order.size(); i-- > 1;) std::swap(order[i], order[bounded(rng, i + 1)]);
   BlocksworldState s;
-  s.below.assign(static_cast<std::size_t>(blocks), -1);
-  for (int k = 1; k < blocks; ++k)
-    if (bounded(rng, table_one_in) != 0)
-      s.below[static_cast<std::size_t>(order[static_cast<std::size_t>(k)])] = order[static_cast<std::size_t>(k) - 1];
+  s.below.assign(order.size(), -1);
+  for (std::size_t k = 1; k < order.size(); ++k)
+    if (bounded(rng, table_one_in) != 0) s.below[bt::to_index(order[k])] = order[k - 1];
   return s;
 }
 
@@ -88,19 +89,19 @@ actions:
     add: [holding(x), clear(y)]
     del: [hand_empty, clear(x), on(x, y)]
 )";
-  std::vector<char> covered(static_cast<std::size_t>(blocks), 0);
+  bt::IdVector<char, int> covered(init.below.size(), 0);
   for (int b : init.below)
-    if (b >= 0) covered[static_cast<std::size_t>(b)] = 1;
+    if (b >= 0) covered[b] = 1;
   y += "init: [hand_empty";
   for (int i = 0; i < blocks; ++i) {
-    const int b = init.below[static_cast<std::size_t>(i)];
+    const int b = bt::IdSpan<int, int>(init.below)[i];
     y += b < 0 ? ", ontable(" + block_name(i) + ")" : ", on(" + block_name(i) + ", " + block_name(b) + ")";
-    if (!covered[static_cast<std::size_t>(i)]) y += ", clear(" + block_name(i) + ")";
+    if (!covered[i]) y += ", clear(" + block_name(i) + ")";
   }
   y += "]\ngoal: [";
   bool first = true;
   for (int i = 0; i < blocks; ++i) {
-    const int b = goal.below[static_cast<std::size_t>(i)];
+    const int b = bt::IdSpan<int, int>(goal.below)[i];
     if (b < 0) continue;
     y += (first ? "" : ", ") + std::string("on(") + block_name(i) + ", " + block_name(b) + ")";
     first = false;

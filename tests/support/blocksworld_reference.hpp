@@ -15,9 +15,14 @@
 #include <unordered_map>
 #include <vector>
 
+#include "btforge/bt/ids.hpp"
 #include "tests/support/blocksworld_gen.hpp"
 
 namespace btforge::bench {
+
+// A table by block number.
+template <class T>
+using Blocks = bt::IdVector<T, int>;
 
 struct BlocksworldReference {
   int moves = -1;            // optimal moves when `optimal`, else the best found
@@ -31,28 +36,28 @@ inline BlocksworldReference blocksworld_reference(const planner::testing::Blocks
                                                   std::uint64_t max_states = 2'000'000) {
   const int n = static_cast<int>(init.below.size());
   // gb[x]: the block x must stand on, or -2 when the goal does not say (IPC-2000's goals).
-  std::vector<int> gb(static_cast<std::size_t>(n), -2), wanted_on(static_cast<std::size_t>(n), -1);
+  Blocks<int> gb(init.below.size(), -2), wanted_on(init.below.size(), -1);
   for (int x = 0; x < n; ++x) {
-    const int y = goal.below[static_cast<std::size_t>(x)];
+    const int y = bt::IdSpan<int, int>(goal.below)[x];
     if (y >= 0) {
-      gb[static_cast<std::size_t>(x)] = y;
-      wanted_on[static_cast<std::size_t>(y)] = x;
+      gb[x] = y;
+      wanted_on[y] = x;
     }
   }
-  using Pos = std::vector<int>;  // pos[x]: the block below x, -1 for the table
+  using Pos = Blocks<int>;  // pos[x]: the block below x, -1 for the table
   const auto finals = [&](const Pos& pos) {
-    std::vector<signed char> f(static_cast<std::size_t>(n), -1);
+    Blocks<signed char> f(init.below.size(), -1);
     std::function<bool(int)> fin = [&](int x) -> bool {
-      auto& v = f[static_cast<std::size_t>(x)];
+      auto& v = f[x];
       if (v >= 0) return v != 0;
-      const int below = pos[static_cast<std::size_t>(x)];
+      const int below = pos[x];
       bool ok;
       if (below < 0)
-        ok = gb[static_cast<std::size_t>(x)] == -2;
-      else if (gb[static_cast<std::size_t>(x)] == below)
+        ok = gb[x] == -2;
+      else if (gb[x] == below)
         ok = fin(below);
       else
-        ok = gb[static_cast<std::size_t>(x)] == -2 && wanted_on[static_cast<std::size_t>(below)] < 0 && fin(below);
+        ok = gb[x] == -2 && wanted_on[below] < 0 && fin(below);
       v = ok ? 1 : 0;
       return ok;
     };
@@ -62,7 +67,7 @@ inline BlocksworldReference blocksworld_reference(const planner::testing::Blocks
   const auto misplaced = [&](const Pos& pos) {
     const auto f = finals(pos);
     int m = 0;
-    for (int x = 0; x < n; ++x) m += f[static_cast<std::size_t>(x)] == 0;
+    for (int x = 0; x < n; ++x) m += f[x] == 0;
     return m;
   };
   // Every possible move to a final position, until none is left; returns the moves made.
@@ -71,15 +76,14 @@ inline BlocksworldReference blocksworld_reference(const planner::testing::Blocks
     for (bool again = true; again;) {
       again = false;
       const auto f = finals(pos);
-      std::vector<char> covered(static_cast<std::size_t>(n), 0);
+      Blocks<char> covered(init.below.size(), 0);
       for (int x = 0; x < n; ++x)
-        if (pos[static_cast<std::size_t>(x)] >= 0)
-          covered[static_cast<std::size_t>(pos[static_cast<std::size_t>(x)])] = 1;
+        if (pos[x] >= 0) covered[pos[x]] = 1;
       for (int x = 0; x < n && !again; ++x) {
-        if (f[static_cast<std::size_t>(x)] || covered[static_cast<std::size_t>(x)]) continue;
-        const int y = gb[static_cast<std::size_t>(x)];
-        if (y == -2 || (f[static_cast<std::size_t>(y)] && !covered[static_cast<std::size_t>(y)])) {
-          pos[static_cast<std::size_t>(x)] = y == -2 ? -1 : y;
+        if (f[x] || covered[x]) continue;
+        const int y = gb[x];
+        if (y == -2 || (f[y] && !covered[y])) {
+          pos[x] = y == -2 ? -1 : y;
           ++moves;
           again = true;
         }
@@ -88,7 +92,7 @@ inline BlocksworldReference blocksworld_reference(const planner::testing::Blocks
     return moves;
   };
   BlocksworldReference out;
-  Pos start = init.below;
+  Pos start(init.below);
   const int g0 = close(start);
   struct Node {
     int f, g;
@@ -98,7 +102,7 @@ inline BlocksworldReference blocksworld_reference(const planner::testing::Blocks
   std::priority_queue<Node, std::vector<Node>, decltype(worse)> open(worse);
   std::unordered_map<std::string, int> best_g;
   const auto key = [](const Pos& p) {
-    return std::string(reinterpret_cast<const char*>(p.data()), p.size() * sizeof(int));
+    return std::string(reinterpret_cast<const char*>(p.vector().data()), p.size() * sizeof(int));
   };
   open.push({g0 + misplaced(start), g0, start});
   best_g[key(start)] = g0;
@@ -116,16 +120,13 @@ inline BlocksworldReference blocksworld_reference(const planner::testing::Blocks
     if (++out.states > max_states) break;
     // Deadlock: one clear misplaced block off the table goes to the table.
     const auto f = finals(node.pos);
-    std::vector<char> covered(static_cast<std::size_t>(n), 0);
+    Blocks<char> covered(init.below.size(), 0);
     for (int x = 0; x < n; ++x)
-      if (node.pos[static_cast<std::size_t>(x)] >= 0)
-        covered[static_cast<std::size_t>(node.pos[static_cast<std::size_t>(x)])] = 1;
+      if (node.pos[x] >= 0) covered[node.pos[x]] = 1;
     for (int x = 0; x < n; ++x) {
-      if (f[static_cast<std::size_t>(x)] || covered[static_cast<std::size_t>(x)] ||
-          node.pos[static_cast<std::size_t>(x)] < 0)
-        continue;
+      if (f[x] || covered[x] || node.pos[x] < 0) continue;
       Pos next = node.pos;
-      next[static_cast<std::size_t>(x)] = -1;
+      next[x] = -1;
       const int g = node.g + 1 + close(next);
       auto [it, fresh] = best_g.emplace(key(next), g);
       if (!fresh && it->second <= g) continue;

@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "btforge/bt/ids.hpp"
 #include "tests/support/blocksworld_gen.hpp"
 
 namespace btforge::bench {
@@ -37,6 +38,8 @@ struct Rng {
   std::mt19937_64 g;
   explicit Rng(std::uint64_t seed) : g(seed * 0x9e3779b97f4a7c15ULL + 12345) {}
   int operator()(int n) { return static_cast<int>(g() % static_cast<std::uint64_t>(n)); }
+  // The same draw as a position in a table of n > 0 entries.
+  std::size_t index_below(std::size_t n) { return g() % n; }
 };
 // Joins atoms into a YAML flow list.
 struct Atoms {
@@ -498,27 +501,27 @@ actions:
   }
   for (int t = 0; t < trucks; ++t) init.add("at(" + nm("trk", t) + ", " + place(rng(places)) + ")");
   // Stacks: each pallet's top surface; crates go on a random pallet's stack.
-  std::vector<std::string> top(static_cast<std::size_t>(pallets));
-  std::vector<int> where(static_cast<std::size_t>(pallets));
+  bt::IdVector<std::string, int> top(static_cast<std::size_t>(pallets));  // by pallet
+  bt::IdVector<int, int> where(static_cast<std::size_t>(pallets));
   for (int p = 0; p < pallets; ++p) {
-    top[static_cast<std::size_t>(p)] = nm("pallet", p);
-    where[static_cast<std::size_t>(p)] = p < places ? p : rng(places);
-    init.add("at(" + nm("pallet", p) + ", " + place(where[static_cast<std::size_t>(p)]) + ")");
+    top[p] = nm("pallet", p);
+    where[p] = p < places ? p : rng(places);
+    init.add("at(" + nm("pallet", p) + ", " + place(where[p]) + ")");
   }
   for (int c = 0; c < crates; ++c) {
     const int p = rng(pallets);
-    init.add("on(" + nm("crate", c) + ", " + top[static_cast<std::size_t>(p)] + ")");
-    init.add("at(" + nm("crate", c) + ", " + place(where[static_cast<std::size_t>(p)]) + ")");
-    top[static_cast<std::size_t>(p)] = nm("crate", c);
+    init.add("on(" + nm("crate", c) + ", " + top[p] + ")");
+    init.add("at(" + nm("crate", c) + ", " + place(where[p]) + ")");
+    top[p] = nm("crate", c);
   }
   for (const auto& t : top) init.add("clear(" + t + ")");
   // Goal: a random re-stacking of about two thirds of the crates.
-  std::vector<std::string> gtop(static_cast<std::size_t>(pallets));
-  for (int p = 0; p < pallets; ++p) gtop[static_cast<std::size_t>(p)] = nm("pallet", p);
+  bt::IdVector<std::string, int> gtop(static_cast<std::size_t>(pallets));
+  for (int p = 0; p < pallets; ++p) gtop[p] = nm("pallet", p);
   for (int c = 0; c < crates; ++c) {
     const int p = rng(pallets);
-    if (rng(3) != 0) goal.add("on(" + nm("crate", c) + ", " + gtop[static_cast<std::size_t>(p)] + ")");
-    gtop[static_cast<std::size_t>(p)] = nm("crate", c);
+    if (rng(3) != 0) goal.add("on(" + nm("crate", c) + ", " + gtop[p] + ")");
+    gtop[p] = nm("crate", c);
   }
   if (goal.v.empty()) goal.add("on(" + nm("crate", crates - 1) + ", pallet1)");
   return task(y, init, goal);
@@ -743,8 +746,7 @@ actions:
   std::vector<std::string> deck;
   for (int s = 0; s < suits; ++s)
     for (int v = 0; v < values; ++v) deck.push_back(card(s, v));
-  for (int i = static_cast<int>(deck.size()) - 1; i > 0; --i)
-    std::swap(deck[static_cast<std::size_t>(i)], deck[static_cast<std::size_t>(rng(i + 1))]);
+  for (std::size_t i = deck.size(); i-- > 1;) std::swap(deck[i], deck[rng.index_below(i + 1)]);
   std::vector<std::string> top;
   for (int c = 0; c < columns; ++c) top.push_back(nm("colbase", c));
   for (std::size_t i = 0; i < deck.size(); ++i) {
