@@ -32,16 +32,17 @@ btforge/viewer:            btforge/sim/physics btforge/sim btforge/model btforge
 cli:                       btforge/viewer btforge/ga btforge/ga/mpi btforge/replan btforge/planner btforge/sim/physics btforge/sim btforge/model btforge/bt btforge/io
 fuzz:                      btforge/ga btforge/sim btforge/planner btforge/model btforge/bt btforge/io
 examples:                  cli btforge/viewer btforge/ga btforge/ga/mpi btforge/replan btforge/planner btforge/sim/physics btforge/sim btforge/model btforge/bt btforge/io
-tests/support:             
+tests/support:             btforge/bt
+tests/sim_support:         btforge/sim btforge/model btforge/bt btforge/io
 tests/common:              btforge/model btforge/bt btforge/io
 tests/io:                  btforge/io tests/support
 tests/bt:                  btforge/bt btforge/io tests/support
 tests/model:               btforge/model btforge/bt btforge/io tests/bt tests/common tests/support
 tests/sim:                 btforge/sim btforge/model btforge/bt btforge/io tests/bt tests/model tests/common tests/support
 tests/planner:             btforge/planner btforge/model btforge/bt btforge/io tests/bt tests/model tests/common tests/support
-tests/replan:              btforge/replan btforge/planner btforge/sim btforge/model btforge/bt btforge/io tests/planner tests/sim tests/common tests/support
+tests/replan:              btforge/replan btforge/planner btforge/sim btforge/model btforge/bt btforge/io tests/planner tests/sim tests/sim_support tests/common tests/support
 tests/physics:             btforge/sim/physics btforge/replan btforge/planner btforge/sim btforge/model btforge/bt btforge/io tests/common tests/support
-tests/ga:                  btforge/ga btforge/sim btforge/planner btforge/model btforge/bt btforge/io tests/common tests/support
+tests/ga:                  btforge/ga btforge/sim btforge/planner btforge/model btforge/bt btforge/io tests/sim_support tests/common tests/support
 tests/mpi:                 btforge/ga/mpi btforge/ga btforge/sim btforge/planner btforge/model btforge/bt btforge/io tests/ga tests/cli tests/common tests/support
 tests/viewer:              btforge/viewer btforge/sim/physics btforge/sim btforge/model btforge/bt btforge/io tests/cli tests/common tests/support
 tests/cli:                 cli btforge/viewer btforge/ga btforge/ga/mpi btforge/replan btforge/planner btforge/sim/physics btforge/sim btforge/model btforge/bt btforge/io tests/common tests/support

@@ -82,9 +82,9 @@ TEST(Distance, FallsWithEveryStepOfThePlanAndIsZeroAtTheGoal) {
 TEST(Distance, AGoalStackedBeforeTheOneBelowItIsOutOfOrder) {
   // Green on red while red is still on the table: on(green,red) holds, on(red,target) does not.
   model::State s = model::initial_state(tower().grounded);
-  s.reset(static_cast<std::size_t>(leaf("on(green,table)")));
-  s.reset(static_cast<std::size_t>(leaf("clear(red)")));
-  s.set(static_cast<std::size_t>(leaf("on(green,red)")));
+  s.reset(bt::to_index(leaf("on(green,table)")));
+  s.reset(bt::to_index(leaf("clear(red)")));
+  s.set(bt::to_index(leaf("on(green,red)")));
   EXPECT_EQ(distance_of(s).out_of_order_goals, 1.0);
 }
 

@@ -9,10 +9,12 @@
 #include "ga_fixture.hpp"
 #include "btforge/sim/seed.hpp"
 #include "btforge/sim/symbolic_world.hpp"
+#include "tests/sim_support/opaque_world.hpp"
 
 namespace btforge::ga {
 namespace {
 
+using btforge::sim::testing::OpaqueWorld;
 using testing::tower;
 
 WorldFactory flaky_worlds(double failure, std::atomic<int>* made = nullptr) {
@@ -37,28 +39,13 @@ EvaluationBatch some_batch(int genomes, std::uint32_t episodes) {
   return batch;
 }
 
-// The symbolic world seen from outside, as the physics world is seen: symbolic() is not told.
-class OpaqueWorld : public sim::EpisodeWorld {
- public:
-  OpaqueWorld() : inner_(tower().grounded) {}
-  void reset(std::uint64_t seed) override { inner_.reset(seed); }
-  void report(sim::EpisodeResult& result) const override { inner_.report(result); }
-  bool evaluate(bt::LeafId c) override { return inner_.evaluate(c); }
-  bt::Status start(bt::LeafId a) override { return inner_.start(a); }
-  bt::Status resume(bt::LeafId a) override { return inner_.resume(a); }
-  void halt(bt::LeafId a) override { inner_.halt(a); }
-  void advance() override { inner_.advance(); }
-
- private:
-  sim::SymbolicWorld inner_;
-};
-
 // A cancel (Ctrl-C) during an episode of a world that is not the symbolic one (physics episodes
 // take seconds; evolve's held-out ones minutes) ends it at its next tick, and the batch has no
 // result rather than one built on a cut episode.
 TEST(Evaluation, ACancelEndsAnEpisodeOfAnotherWorldAtItsNextTick) {
-  LocalEvaluator evaluator([]() -> std::unique_ptr<sim::EpisodeWorld> { return std::make_unique<OpaqueWorld>(); },
-                           {tower().domain.cost, 400}, 1);
+  LocalEvaluator evaluator(
+      []() -> std::unique_ptr<sim::EpisodeWorld> { return std::make_unique<OpaqueWorld>(tower().grounded); },
+      {tower().domain.cost, 400}, 1);
   EvaluationBatch batch;
   batch.run_seed = 3;
   batch.tasks.push_back({tower().text(tower().solution()), tower().solution(), 0, 1});

@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <fstream>
 #include <mutex>
+#include <numeric>
 #include <set>
 
 #include "btforge/bt/xml.hpp"
@@ -265,8 +266,9 @@ TEST(Evolve, ProgressAndOutputFiles) {
   options.progress = [&](const GenerationStats& g) { seen.push_back(g.generation); };
   const EvolveResult r = evolve(tower().problem(), small(6, 12), options);
   ASSERT_EQ(r.status, EvolveStatus::Finished) << r.message;
-  ASSERT_EQ(seen.size(), 12u);
-  for (int g = 0; g < 12; ++g) EXPECT_EQ(seen[static_cast<std::size_t>(g)], g);
+  std::vector<int> generations(12);
+  std::iota(generations.begin(), generations.end(), 0);
+  EXPECT_EQ(seen, generations);
 
   const std::string csv = testing::slurp(dir + "/generations.csv");
   EXPECT_EQ(csv.substr(0, csv.find('\n')), "generation,best,median,mean,evaluations,cache_hits,episodes,wall_seconds");

@@ -9,6 +9,7 @@
 #include "tests/planner/random_strips_gen.hpp"
 #include "btforge/replan/replan.hpp"
 #include "btforge/sim/symbolic_world.hpp"
+#include "tests/sim_support/opaque_world.hpp"
 
 #include <fstream>
 #include <sstream>
@@ -17,6 +18,7 @@ namespace btforge::replan {
 namespace {
 
 using namespace btforge::planner;
+using btforge::sim::testing::OpaqueWorld;
 
 std::string read(const std::string& relative) {
   std::ifstream in(std::string(BTFORGE_SOURCE_DIR) + "/" + relative);
@@ -36,7 +38,7 @@ model::State disturbed(const model::Grounded& g) {
   model::State s(g.literal_count());
   for (const char* l : {"hand_empty", "on(red,target)", "on(blue,table)", "on(green,blue)", "clear(red)",
                         "clear(green)", "clear(table)"})
-    s.set(static_cast<std::size_t>(lit(g, l)));
+    s.set(bt::to_index(lit(g, l)));
   return s;
 }
 
@@ -95,7 +97,7 @@ TEST(Replan, PlannedTreeUnderRepeatedDisturbances) {
   model::State scrambled(g.literal_count());
   for (const char* x :
        {"hand_empty", "on(b,table1)", "on(c,b)", "on(a,c)", "clear(a)", "clear(table2)", "clear(table3)"})
-    scrambled.set(static_cast<std::size_t>(lit(g, x)));
+    scrambled.set(bt::to_index(lit(g, x)));
   ReplanOptions opt;
   opt.episode.max_ticks = 400;
   opt.before_tick = [&](std::uint64_t tick, sim::EpisodeWorld& w) {
@@ -122,7 +124,7 @@ TEST(Replan, ReportsWhenNothingIsLeftToExpand) {
       if (tick == 0) {  // nothing is clear and the hand is full: stuck for good
         model::State s(g.literal_count());
         for (const char* x : {"holding(red)", "on(green,target)", "on(blue,green)", "on(blue,table)"})
-          s.set(static_cast<std::size_t>(lit(g, x)));
+          s.set(bt::to_index(lit(g, x)));
         static_cast<sim::SymbolicWorld&>(w).set_state(s);
       }
     };
@@ -161,24 +163,6 @@ TEST(Replan, SearchTreeRecoversFromRandomActionFailures) {
   EXPECT_GT(failed_actions, 0);  // the failures did happen and were recovered from
 }
 
-// The symbolic world seen as another world (the physics world is one): every call passes
-// through, but symbolic() is not told, so replanning knows only what evaluate() says.
-class Opaque : public sim::EpisodeWorld {
- public:
-  explicit Opaque(sim::SymbolicWorld& inner) : inner_(inner) {}
-  void reset(std::uint64_t seed) override { inner_.reset(seed); }
-  void report(sim::EpisodeResult& result) const override { inner_.report(result); }
-  bool quiescent() const override { return inner_.quiescent(); }
-  bool evaluate(bt::LeafId c) override { return inner_.evaluate(c); }
-  bt::Status start(bt::LeafId a) override { return inner_.start(a); }
-  bt::Status resume(bt::LeafId a) override { return inner_.resume(a); }
-  void halt(bt::LeafId a) override { inner_.halt(a); }
-  void advance() override { inner_.advance(); }
-
- private:
-  sim::SymbolicWorld& inner_;
-};
-
 // A random failure of place or press leaves the tree with nothing to expand (every achiever is
 // already there) while the action's preconditions still hold: replanning retries it in any
 // world, under either policy, and never gives up.
@@ -194,7 +178,7 @@ TEST(Replan, ARandomFailureIsRetriedInEveryWorld) {
       SCOPED_TRACE("seed " + std::to_string(seed) + ", until " + sim::to_string(until));
       sim::SymbolicWorld inner(*l.grounded);
       inner.set_action_failure_probability(0.3);
-      Opaque world(inner);
+      OpaqueWorld world(inner);
       ReplanOptions opt;
       opt.episode.seed = seed;
       opt.episode.until = until;
@@ -285,7 +269,7 @@ TEST(Replan, NeverWorseThanThePlainTreeUnderRandomFailures) {
       SCOPED_TRACE(opaque ? "world seen from outside" : "symbolic world");
       sim::SymbolicWorld inner(*l.grounded);
       inner.set_action_failure_probability(0.2);
-      Opaque wrapped(inner);
+      OpaqueWorld wrapped(inner);
       sim::EpisodeWorld& world = opaque ? static_cast<sim::EpisodeWorld&>(wrapped) : inner;
       ReplanOptions opt;
       opt.episode = episode;

@@ -28,8 +28,7 @@ TEST(Episode, HandWrittenTowerTreeSucceedsWithTheExpectedActions) {
   // when the reactive tree moves on and halts it in its lift or retreat; then the final tick
   // that finds every goal condition true.
   std::uint64_t ticks = 1;
-  for (const auto& a : expected)
-    ticks += static_cast<std::uint64_t>(world.timings()[static_cast<std::size_t>(tower().action(a))].effects);
+  for (const auto& a : expected) ticks += static_cast<std::uint64_t>(world.timing(tower().action(a)).effects);
   EXPECT_EQ(r.ticks, ticks);
   EXPECT_DOUBLE_EQ(r.sim_seconds, static_cast<double>(r.ticks) * bt::kTickSeconds);
   // Thesis cost: no brick error in the symbolic world, 0.1 per node.

@@ -120,9 +120,7 @@ TEST(SymbolicWorld, RandomFailuresAreReproducibleFromTheSeed) {
 
 TEST(SymbolicWorld, DefaultTimingsAreThePhysicsSkillsUnlessADurationIsDeclared) {
   sim::SymbolicWorld world(tower().grounded);
-  const auto timing = [&](const char* action) {
-    return world.timings()[static_cast<std::size_t>(tower().action(action))];
-  };
+  const auto timing = [&](const char* action) { return world.timing(tower().action(action)); };
   EXPECT_EQ(timing("pick(red,table)").effects, sim::kPickTiming.effects);
   EXPECT_EQ(timing("pick(red,table)").duration, sim::kPickTiming.duration);
   EXPECT_EQ(timing("place(green,red)").duration, sim::kPlaceTiming.duration);
@@ -135,12 +133,13 @@ TEST(SymbolicWorld, DefaultTimingsAreThePhysicsSkillsUnlessADurationIsDeclared) 
   ASSERT_TRUE(loaded.domain);
   auto g = model::ground(*loaded.domain);
   ASSERT_TRUE(g.grounded);
-  const auto& declared = sim::default_timings(*g.grounded);
+  const auto& declared_timings = sim::default_timings(*g.grounded);
+  const bt::IdSpan<model::ActionTiming, model::ActionId> declared(declared_timings);
   const auto pick = g.grounded->vocabulary.find("pick(red,table)")->leaf;
   const auto place = g.grounded->vocabulary.find("place(red,target)")->leaf;
-  EXPECT_EQ(declared[static_cast<std::size_t>(pick)].effects, 1);
-  EXPECT_EQ(declared[static_cast<std::size_t>(pick)].duration, 1);
-  EXPECT_EQ(declared[static_cast<std::size_t>(place)].duration, sim::kPlaceTiming.duration);
+  EXPECT_EQ(declared[pick].effects, 1);
+  EXPECT_EQ(declared[pick].duration, 1);
+  EXPECT_EQ(declared[place].duration, sim::kPlaceTiming.duration);
   // A domain without a physics: section keeps one tick.
   auto sussman = model::load_domain_file(testing::source_path("domains/sussman.yaml"));
   ASSERT_TRUE(sussman.domain);
@@ -158,8 +157,8 @@ TEST(SymbolicWorld, ApplicableAndApplyAgreeWithTheWorld) {
   model::apply(tower().grounded, pick, s);
   EXPECT_TRUE(model::applicable(tower().grounded, place, s));
   model::apply(tower().grounded, place, s);
-  EXPECT_TRUE(s.test(static_cast<std::size_t>(tower().literal("on(green,red)"))));
-  EXPECT_FALSE(s.test(static_cast<std::size_t>(tower().literal("clear(red)"))));
+  EXPECT_TRUE(s.test(bt::to_index(tower().literal("on(green,red)"))));
+  EXPECT_FALSE(s.test(bt::to_index(tower().literal("clear(red)"))));
 }
 
 }  // namespace

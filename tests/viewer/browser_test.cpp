@@ -137,12 +137,11 @@ TEST_F(Browser, SymbolicPageJumpsToAnEventAndShowsTheExecutorsStatusesTheLiteral
   // Then an action that ran is clicked: the details name it and its running ticks.
   std::int32_t node = -1;
   for (const auto& c : rec.changes)
-    if (c.to == bt::Status::Running && tree[static_cast<std::size_t>(c.node)].kind == bt::NodeKind::Action)
-      node = c.node;
+    if (c.to == bt::Status::Running && tree.node(c.node).kind == bt::NodeKind::Action) node = c.node;
   ASSERT_GE(node, 0);
   std::vector<std::uint64_t> running;
   for (std::uint64_t t = 0; t < rec.ticks; ++t)
-    if (rec.statuses_at(t)[static_cast<std::size_t>(node)] == bt::Status::Running) running.push_back(t);
+    if (rec.statuses_at(t)[bt::to_index(node)] == bt::Status::Running) running.push_back(t);
   std::string ranges;
   for (std::size_t i = 0; i < running.size();) {
     std::size_t j = i;
@@ -166,8 +165,7 @@ TEST_F(Browser, SymbolicPageJumpsToAnEventAndShowsTheExecutorsStatusesTheLiteral
   ASSERT_TRUE(shown.contains("statuses"));
   EXPECT_EQ(shown["tick"], tick) << "the timeline row jumps to its tick";
   const std::string details = shown["details"];
-  EXPECT_NE(details.find(tower().grounded.vocabulary.name(tree[static_cast<std::size_t>(node)])), std::string::npos)
-      << details;
+  EXPECT_NE(details.find(tower().grounded.vocabulary.name(tree.node(node))), std::string::npos) << details;
   EXPECT_NE(details.find("running in ticks: " + ranges), std::string::npos) << details;
   EXPECT_EQ(shown["statuses"].get<std::vector<std::string>>(), status_names(ref[tick].status));
   EXPECT_EQ(shown["literals_true"].get<std::vector<std::string>>(), literals_then);
@@ -183,19 +181,19 @@ TEST_F(Browser, StaticTreePageCollapsesBelowItsDepthAndSearchOpensEveryMatch) {
   EXPECT_EQ(shown["nodes"], tree.size());
   // Expected: two levels shown, so every control node from level 2 on (depth 1, the root at 0)
   // collapsed, except the ancestors of a match.
-  std::vector<int> depth(tree.size(), 0);
-  std::vector<bool> opened(tree.size(), false);
+  bt::IdVector<int, std::int32_t> depth(tree.size(), 0);
+  bt::IdVector<bool, std::int32_t> opened(tree.size(), false);
   std::size_t picks = 0;
   for (std::int32_t i = 0; i < static_cast<std::int32_t>(tree.size()); ++i) {
-    for (std::int32_t c : tree.children(i)) depth[static_cast<std::size_t>(c)] = depth[static_cast<std::size_t>(i)] + 1;
-    const bt::Node& n = tree[static_cast<std::size_t>(i)];
+    for (std::int32_t c : tree.children(i)) depth[c] = depth[i] + 1;
+    const bt::Node& n = tree.node(i);
     if (n.kind != bt::NodeKind::Action || tower().grounded.vocabulary.name(n).rfind("pick(", 0) != 0) continue;
     ++picks;
-    for (std::int32_t p = tree.parent(i); p >= 0; p = tree.parent(p)) opened[static_cast<std::size_t>(p)] = true;
+    for (std::int32_t p = tree.parent(i); p >= 0; p = tree.parent(p)) opened[p] = true;
   }
   std::size_t collapsed = 0;
-  for (std::size_t i = 0; i < tree.size(); ++i)
-    collapsed += bt::is_control(tree[i].kind) && depth[i] >= 1 && !opened[i];
+  for (std::int32_t i = 0; i < static_cast<std::int32_t>(tree.size()); ++i)
+    collapsed += bt::is_control(tree.node(i).kind) && depth[i] >= 1 && !opened[i];
   ASSERT_GT(picks, 0u);
   EXPECT_EQ(shown["matches"], picks);
   EXPECT_EQ(shown["hidden_matches"], 0) << "search opens the subtrees its matches are in";

@@ -68,8 +68,7 @@ TEST(Recorder, EveryFailedActionIsAnEventAtItsTick) {
     // An action node turning Failure in tick t is the world's start/resume failing in t.
     std::vector<std::uint64_t> failed_nodes, events;
     for (const auto& c : rec.changes)
-      if (c.to == bt::Status::Failure && tree[static_cast<std::size_t>(c.node)].kind == bt::NodeKind::Action)
-        failed_nodes.push_back(c.tick);
+      if (c.to == bt::Status::Failure && tree.node(c.node).kind == bt::NodeKind::Action) failed_nodes.push_back(c.tick);
     for (const auto& e : rec.events)
       if (e.kind == viewer::Event::Kind::ActionFailure) {
         events.push_back(e.tick);
@@ -104,8 +103,7 @@ TEST(Recorder, GoalLiteralsBecomingTrueAreEvents) {
   }
   std::sort(became_true.begin(), became_true.end());
   std::vector<std::string> goal;
-  for (model::LiteralId g : tower().grounded.goal)
-    goal.push_back(tower().grounded.literal_names[static_cast<std::size_t>(g)]);
+  for (model::LiteralId g : tower().grounded.goal) goal.push_back(tower().grounded.literal_name(g));
   std::sort(goal.begin(), goal.end());
   EXPECT_EQ(became_true, goal);
 }
