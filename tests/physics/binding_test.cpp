@@ -15,12 +15,8 @@ using sim::physics::SkillKind;
 
 struct BindingTest : Tower3PhysicsTest {
   sim::physics::Bindings b = sim::physics::bind(tower->grounded, tower->config);
-  const sim::physics::BoundLiteral& literal(const std::string& name) const {
-    return b.literals[static_cast<std::size_t>(tower->literal(name))];
-  }
-  const sim::physics::BoundAction& action(const std::string& name) const {
-    return b.actions[static_cast<std::size_t>(tower->action(name))];
-  }
+  const sim::physics::BoundLiteral& literal(const std::string& name) const { return b.literals[tower->literal(name)]; }
+  const sim::physics::BoundAction& action(const std::string& name) const { return b.actions[tower->action(name)]; }
   int red = tower->brick("red"), green = tower->brick("green"), blue = tower->brick("blue");
 };
 
@@ -85,32 +81,33 @@ TEST_F(BindingTest, ActionsNameTheSkillTheBrickAndTheTarget) {
 TEST_F(BindingTest, TheGoalStacksTheTowerOnTheTargetSpot) {
   const double h = tower->config.brick_height(red);
   std::vector<SimTK::Vec3> positions(3, SimTK::Vec3(0.3, 0.3, 0.01));
+  auto position = [&](int brick) -> SimTK::Vec3& { return positions[bt::to_index(brick)]; };
   const auto goal = sim::physics::goal_positions(b.literals, tower->grounded.goal, tower->config, positions);
   ASSERT_EQ(goal.size(), 3u);
-  for (int brick : {red, green, blue}) ASSERT_TRUE(goal[static_cast<std::size_t>(brick)]) << brick;
-  auto at = [&](int brick) { return *goal[static_cast<std::size_t>(brick)]; };
+  for (int brick : {red, green, blue}) ASSERT_TRUE(goal[brick]) << brick;
+  auto at = [&](int brick) { return *goal[brick]; };
   const double z0 = tower->config.table_height + h / 2;
   EXPECT_NEAR((at(red) - SimTK::Vec3(0, 0, z0)).norm(), 0.0, 1e-12);
   EXPECT_NEAR((at(green) - SimTK::Vec3(0, 0, z0 + h)).norm(), 0.0, 1e-12);
   EXPECT_NEAR((at(blue) - SimTK::Vec3(0, 0, z0 + 2 * h)).norm(), 0.0, 1e-12);
 
   // At the goal but blue 2 mm off in x and red 1 mm low: 3 mm of error.
-  for (int brick : {red, green, blue}) positions[static_cast<std::size_t>(brick)] = at(brick);
-  positions[static_cast<std::size_t>(blue)][0] += 0.002;
-  positions[static_cast<std::size_t>(red)][2] -= 0.001;
+  for (int brick : {red, green, blue}) position(brick) = at(brick);
+  position(blue)[0] += 0.002;
+  position(red)[2] -= 0.001;
   EXPECT_NEAR(sim::physics::goal_error_mm(b.literals, tower->grounded.goal, tower->config, positions), 3.0, 1e-9);
 }
 
 TEST_F(BindingTest, ASupportWithoutAGoalPoseCountsWhereItIs) {
   const double h = tower->config.brick_height(red);
   std::vector<SimTK::Vec3> at(3);
-  at[static_cast<std::size_t>(red)] = SimTK::Vec3(0.1, 0.2, 0.05);
+  at[bt::to_index(red)] = SimTK::Vec3(0.1, 0.2, 0.05);
   const std::vector<model::LiteralId> goal_literals = {tower->literal("on(green,red)")};
   const auto goal = sim::physics::goal_positions(b.literals, goal_literals, tower->config, at);
-  EXPECT_FALSE(goal[static_cast<std::size_t>(red)]);
-  EXPECT_FALSE(goal[static_cast<std::size_t>(blue)]);
-  ASSERT_TRUE(goal[static_cast<std::size_t>(green)]);
-  EXPECT_NEAR((*goal[static_cast<std::size_t>(green)] - SimTK::Vec3(0.1, 0.2, 0.05 + h)).norm(), 0.0, 1e-12);
+  EXPECT_FALSE(goal[red]);
+  EXPECT_FALSE(goal[blue]);
+  ASSERT_TRUE(goal[green]);
+  EXPECT_NEAR((*goal[green] - SimTK::Vec3(0.1, 0.2, 0.05 + h)).norm(), 0.0, 1e-12);
 }
 
 }  // namespace

@@ -89,8 +89,8 @@ TEST_F(PlannersTreeTest, PicksABrickThatLiesAcrossTheTargetAndPutsItThere) {
   // Red starts 17 mm off the target's centre, as a brick dropped near it lands: not on the
   // target, and the target counts as clear, so the tree picks red up and places it.
   sim::physics::SceneConfig across = tower->config;
-  across.bricks[static_cast<std::size_t>(tower->brick("red"))].x = 0.0;
-  across.bricks[static_cast<std::size_t>(tower->brick("red"))].y = -0.017;
+  across.brick(tower->brick("red")).x = 0.0;
+  across.brick(tower->brick("red")).y = -0.017;
   auto world = tower->world(&across);
   const auto r = run_planned(*world, 1);
   EXPECT_EQ(r.outcome, sim::Outcome::Success) << r.reason;

@@ -91,8 +91,7 @@ struct RecoveryTest : Tower3PhysicsTest {
     settle(world);
   }
   void expect_tower_built(sim::physics::PhysicsWorld& world) {
-    for (model::LiteralId g : tower->grounded.goal)
-      EXPECT_TRUE(world.evaluate(g)) << tower->grounded.literal_names[static_cast<std::size_t>(g)];
+    for (model::LiteralId g : tower->grounded.goal) EXPECT_TRUE(world.evaluate(g)) << tower->grounded.literal_name(g);
     EXPECT_LT(world.goal_error_mm(), 3.0);
   }
 };

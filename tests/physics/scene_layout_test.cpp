@@ -57,7 +57,7 @@ TEST(SceneLayout, StackedStartIsResolvedBottomUp) {
     EXPECT_NEAR(layout[i].z, (0.5 + static_cast<double>(i)) * h, 1e-12) << c.bricks[i].name;
     EXPECT_EQ(layout[i].on_brick, i == 0 ? -1 : static_cast<int>(i) - 1) << c.bricks[i].name;
   }
-  EXPECT_EQ(c.places[static_cast<std::size_t>(layout[0].on_place)].name, "spot_a");
+  EXPECT_EQ(c.place(layout[0].on_place).name, "spot_a");
   // home: is the stacked brick's table pose.
   EXPECT_DOUBLE_EQ(c.bricks[3].x, 0.06);
   EXPECT_DOUBLE_EQ(c.bricks[3].y, -0.08);

@@ -238,8 +238,8 @@ TEST_F(SkillsTest, ABrickAcrossTheTargetIsNotOnItAndIsMovedAsideForAnother) {
   // another brick does not fit there, so place(red, target) first moves green to free table room
   // (docs/file-formats.md "Physics predicates"); green itself can be put on the spot too.
   sim::physics::SceneConfig across = tower->config;
-  across.bricks[static_cast<std::size_t>(tower->brick("green"))].x = 0.017;
-  across.bricks[static_cast<std::size_t>(tower->brick("green"))].y = 0.0;
+  across.brick(tower->brick("green")).x = 0.017;
+  across.brick(tower->brick("green")).y = 0.0;
   auto world = tower->world(&across);
   EXPECT_TRUE(world->evaluate(tower->literal("clear(target)")));
   EXPECT_FALSE(world->evaluate(tower->literal("on(green,target)")));

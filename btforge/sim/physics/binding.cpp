@@ -5,8 +5,8 @@ namespace btforge::sim::physics {
 Bindings bind(const model::Grounded& grounded, const SceneConfig& cfg) {
   Bindings out;
   out.literals.resize(grounded.literals.size());
-  for (std::size_t i = 0; i < grounded.literals.size(); ++i) {
-    const model::Atom& atom = grounded.literals[i];
+  for (model::LiteralId l = 0; l < static_cast<model::LiteralId>(grounded.literals.size()); ++l) {
+    const model::Atom& atom = grounded.literal(l);
     BoundLiteral b;
     b.negated = atom.negated;
     const PredicateBinding* pb = cfg.predicate_binding(atom.predicate);
@@ -16,28 +16,28 @@ Bindings bind(const model::Grounded& grounded, const SceneConfig& cfg) {
       b.other_brick = b.brick;
       b.brick = -1;
       const int p = atom.args.empty() ? -1 : cfg.place_index(atom.args[0]);
-      if (p >= 0) b.place = &cfg.places[static_cast<std::size_t>(p)];
+      if (p >= 0) b.place = &cfg.place(p);
     }
     if (b.test == GeometricTest::On && atom.args.size() == 2) {
       b.other_brick = cfg.brick_index(atom.args[1]);
       const int p = cfg.place_index(atom.args[1]);
-      if (p >= 0) b.place = &cfg.places[static_cast<std::size_t>(p)];
+      if (p >= 0) b.place = &cfg.place(p);
     }
-    out.literals[i] = b;
+    out.literals[l] = b;
   }
   out.actions.resize(grounded.actions.size());
-  for (std::size_t i = 0; i < grounded.actions.size(); ++i) {
-    const model::GroundAction& a = grounded.actions[i];
+  for (model::ActionId i = 0; i < static_cast<model::ActionId>(grounded.actions.size()); ++i) {
+    const model::GroundAction& a = grounded.action(i);
     BoundAction b;
     const ActionBinding* ab = cfg.action_binding(a.template_index);
     if (!ab) continue;
     b.skill = ab->skill;
-    b.brick = cfg.brick_index(a.args[static_cast<std::size_t>(ab->brick_param)]);
+    b.brick = cfg.brick_index(a.args[bt::to_index(ab->brick_param)]);
     if (ab->support_param >= 0) {
-      const model::ObjectId s = a.args[static_cast<std::size_t>(ab->support_param)];
+      const model::ObjectId s = a.args[bt::to_index(ab->support_param)];
       b.support_brick = cfg.brick_index(s);
       const int p = cfg.place_index(s);
-      if (p >= 0) b.place = &cfg.places[static_cast<std::size_t>(p)];
+      if (p >= 0) b.place = &cfg.place(p);
     }
     out.actions[i] = b;
   }

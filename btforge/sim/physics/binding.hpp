@@ -28,8 +28,8 @@ struct BoundAction {
 };
 
 struct Bindings {
-  std::vector<BoundLiteral> literals;  // indexed by model::LiteralId
-  std::vector<BoundAction> actions;    // indexed by model::ActionId
+  bt::IdVector<BoundLiteral, model::LiteralId> literals;
+  bt::IdVector<BoundAction, model::ActionId> actions;
 };
 
 // Places are pointed into `config`, which must outlive the result.

@@ -43,13 +43,13 @@ void PhysicsWorld::Impl::carry_started(double seconds) { draws.carry_started(now
 
 void PhysicsWorld::Impl::placed(int brick) {
   if (!draws.knock()) return;
-  const auto& start = scene.config().bricks[static_cast<std::size_t>(brick)];
+  const auto& start = scene.config().brick(brick);
   if (geometry_.footprint_occupied(snapshot(), start.x, start.y, brick)) return;  // nowhere to go
   if (geometry_.rests_on_top(snapshot(), brick) >= 0) return;
   SimTK::State s = editable();
-  const auto& b = scene.brick(static_cast<std::size_t>(brick));
+  const auto& b = scene.brick(bt::to_index(brick));
   b.unlock(s);
-  scene.control().merges[static_cast<std::size_t>(brick)].below = -1;
+  scene.control().merges[brick].below = -1;
   b.setQToFitTransform(s, scene.resting_on_table(brick, start.x, start.y, start.yaw));
   b.setUToFitVelocity(s, SimTK::SpatialVec(SimTK::Vec3(0), SimTK::Vec3(0)));
   scene.system().realize(s, SimTK::Stage::Position);
@@ -69,7 +69,7 @@ void PhysicsWorld::Impl::drop_if_due() {
   if (!draws.drop_due(now())) return;
   if (const int held = scene.control().grasped; held >= 0) {
     ++stats.drops;
-    const auto i = static_cast<std::size_t>(held);
+    const std::size_t i = bt::to_index(held);
     dropped[i] = DroppedBrick{brick_transform(i).p(), now(), scene.brick(i).getBodyOriginVelocity(state()), {}};
   }
   release();

@@ -56,7 +56,7 @@ bool PhysicsWorld::Impl::kinematic_eligible(double until) const {
   for (std::size_t i = 0; i < scene.brick_count(); ++i)
     if (static_cast<int>(i) != c.grasped && !asleep(i)) return false;
   if (c.grasped < 0) return true;
-  if (asleep(static_cast<std::size_t>(c.grasped))) return false;
+  if (asleep(bt::to_index(c.grasped))) return false;
   // The whole interval of the held brick's path must be clear (sampled finely enough for
   // the gripper's speed: 5 mm apart at 0.25 m/s average).
   const double t0 = now();
@@ -80,7 +80,7 @@ void PhysicsWorld::Impl::kinematic_advance(double until) {
   scene.wrist().setQ(s, r.yaw);
   scene.wrist().setU(s, r.yaw_rate);
   if (c.grasped >= 0) {
-    const auto& b = scene.brick(static_cast<std::size_t>(c.grasped));
+    const auto& b = scene.brick(bt::to_index(c.grasped));
     const SimTK::Rotation R_wrist(r.yaw, SimTK::ZAxis);
     const GraspTilt& tilt = c.grasp_tilt;
     const Vec3 w = Vec3(0, 0, r.yaw_rate) + R_wrist * (tilt.axis * tilt.turn_rate(r.p[2], r.v[2]));

@@ -83,8 +83,7 @@ double GraspTilt::turn_rate(double z, double vz) const {
 void GripperDrive::calcForce(const SimTK::State& state, SimTK::Vector_<SpatialVec>&, SimTK::Vector_<Vec3>&,
                              SimTK::Vector& mobility_forces) const {
   const GripperPath::Reference ref = control_->path.at(state.getTime());
-  const double mass =
-      gains_.mass + (control_->grasped >= 0 ? gains_.brick_masses[static_cast<std::size_t>(control_->grasped)] : 0.0);
+  const double mass = gains_.mass + (control_->grasped >= 0 ? gains_.brick_masses[control_->grasped] : 0.0);
   const double kp = gains_.stiffness;
   const double kd = 2.0 * std::sqrt(kp * gains_.mass);
   const Vec3& q = carriage_.getQ(state);
@@ -139,14 +138,15 @@ void Attachments::calcForce(const SimTK::State& state, SimTK::Vector_<SpatialVec
                             SimTK::Vector&) const {
   const SceneControl& c = *control_;
   if (c.grasped >= 0) {
-    const auto held = static_cast<std::size_t>(c.grasped);
+    const BrickIndex held = c.grasped;
     const double z = wrist_.getBodyOriginLocation(state)[2];
     weld(state, wrist_, Transform(c.grasp_tilt.offset(z), Vec3(0)), bricks_[held], grasp_[held], body_forces);
   }
-  for (std::size_t i = 0; i < c.merges.size(); ++i) {
+  const auto bricks = static_cast<BrickIndex>(c.merges.size());
+  for (BrickIndex i = 0; i < bricks; ++i) {
     const Merge& m = c.merges[i];
     if (m.below < 0) continue;
-    const auto& below = bricks_[static_cast<std::size_t>(m.below)];
+    const auto& below = bricks_[m.below];
     const auto& brick = bricks_[i];
     if (below.isLocked(state) && brick.isLocked(state)) continue;
     weld(state, below, m.X_below_brick, brick, merge_[i], body_forces);
@@ -155,7 +155,7 @@ void Attachments::calcForce(const SimTK::State& state, SimTK::Vector_<SpatialVec
     // A smooth ramp (cubic smoothstep): a step in force would ring the stiff contact.
     const double tau = c.push_ramp > 0.0 ? std::clamp((state.getTime() - c.push_start) / c.push_ramp, 0.0, 1.0) : 1.0;
     const double force = c.push_force * tau * tau * (3.0 - 2.0 * tau);
-    const auto& brick = bricks_[static_cast<std::size_t>(c.pushed)];
+    const auto& brick = bricks_[c.pushed];
     body_forces[brick.getMobilizedBodyIndex()] += SpatialVec(Vec3(0), Vec3(0, 0, -force));
     body_forces[carriage_.getMobilizedBodyIndex()] += SpatialVec(Vec3(0), Vec3(0, 0, force));
   }

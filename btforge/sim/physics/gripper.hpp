@@ -13,6 +13,8 @@
 
 #include <Simbody.h>
 
+#include "btforge/sim/physics/scene_config.hpp"
+
 namespace btforge::sim::physics {
 
 // A motion of the grasp point and the wrist yaw from `from` to `to`, starting at t0: minimum
@@ -61,7 +63,7 @@ struct SceneControl {
   int pushed = -1;          // brick index press pushes down, -1 = none
   double push_force = 0.0;  // N, reached smoothly over push_ramp seconds from push_start
   double push_start = 0.0, push_ramp = 0.05;
-  std::vector<Merge> merges;  // per brick
+  PerBrick<Merge> merges;
 };
 
 struct GripperGains {
@@ -69,7 +71,7 @@ struct GripperGains {
   double stiffness = 3000.0;    // N/m
   double wrist_inertia = 1e-4;  // kg m^2 about z
   double gravity = 9.81;
-  std::vector<double> brick_masses;  // per brick: added to the feed-forward while it is held
+  PerBrick<double> brick_masses;  // added to the feed-forward while the brick is held
 };
 
 class GripperDrive : public SimTK::Force::Custom::Implementation {
@@ -116,10 +118,10 @@ class Attachments : public SimTK::Force::Custom::Implementation {
   bool dependsOnlyOnPositions() const override { return false; }
 
  private:
-  std::vector<SimTK::MobilizedBody> bricks_;
+  PerBrick<SimTK::MobilizedBody> bricks_;
   SimTK::MobilizedBody wrist_, carriage_;
   const SceneControl* control_;
-  std::vector<WeldGains> grasp_, merge_;
+  PerBrick<WeldGains> grasp_, merge_;
 };
 
 }  // namespace btforge::sim::physics

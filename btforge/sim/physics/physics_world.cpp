@@ -110,13 +110,11 @@ void PhysicsWorld::Impl::advance_tick() {
 // ---- conditions and skills (bt::World) ----
 bool PhysicsWorld::Impl::evaluate(bt::LeafId condition) const {
   if (!fault_.empty()) return false;
-  const BoundLiteral& b = bindings.literals[static_cast<std::size_t>(condition)];
+  const BoundLiteral& b = bindings.literals[condition];
   return test_holds(b, geometry_, frozen ? *frozen : snapshot()) != b.negated;
 }
 
-std::string PhysicsWorld::Impl::action_name(bt::LeafId action) const {
-  return grounded.actions[static_cast<std::size_t>(action)].name;
-}
+std::string PhysicsWorld::Impl::action_name(bt::LeafId action) const { return grounded.action(action).name; }
 
 Status PhysicsWorld::Impl::finish(bt::LeafId action, Status s) {
   if (s != Status::Running) frozen.reset();
@@ -133,13 +131,12 @@ Status PhysicsWorld::Impl::finish(bt::LeafId action, Status s) {
 
 // C1: the grounded preconditions, on what the tree sees (frozen poses during a sub-motion).
 bool PhysicsWorld::Impl::preconditions_hold(bt::LeafId action) {
-  for (model::LiteralId l : grounded.actions[static_cast<std::size_t>(action)].pre)
+  for (model::LiteralId l : grounded.action(action).pre)
     if (!evaluate(l)) {
       // A skill's own failure reason stays: it says more than the note of a refused start.
       const bool note_only = last_failure_.empty() || last_failure_.find(": precondition ") != std::string::npos;
       if (note_only)
-        last_failure_ = action_name(action) + ": precondition " + grounded.literal_names[static_cast<std::size_t>(l)] +
-                        " does not hold";
+        last_failure_ = action_name(action) + ": precondition " + grounded.literal_name(l) + " does not hold";
       return false;
     }
   return true;
@@ -151,7 +148,7 @@ bool PhysicsWorld::Impl::preconditions_hold(bt::LeafId action) {
 Status PhysicsWorld::Impl::start(bt::LeafId action) {
   if (!fault_.empty()) return Status::Failure;
   if (!preconditions_hold(action)) return Status::Failure;
-  const BoundAction& b = bindings.actions[static_cast<std::size_t>(action)];
+  const BoundAction& b = bindings.actions[action];
   std::unique_ptr<Skill> skill;
   switch (b.skill) {
     case SkillKind::Pick: skill = make_pick(b.brick); break;
@@ -239,7 +236,7 @@ void PhysicsWorld::Impl::stop_active() {
   active.reset();
   frozen.reset();
   bool achieved = fault_.empty();
-  for (model::LiteralId l : grounded.actions[static_cast<std::size_t>(action)].add) achieved = achieved && evaluate(l);
+  for (model::LiteralId l : grounded.action(action).add) achieved = achieved && evaluate(l);
   if (achieved) executed.push_back(action);
 }
 
@@ -260,13 +257,13 @@ bool PhysicsWorld::Impl::set_brick_pose(const BodyPose& pose) {
   for (std::size_t i = 0; i < scene.brick_count(); ++i)
     if (scene.config().bricks[i].name == pose.name) brick = static_cast<int>(i);
   if (brick < 0 || brick == scene.control().grasped) return false;
-  const auto i = static_cast<std::size_t>(brick);
+  const std::size_t i = bt::to_index(brick);
   State s = editable();
   const auto& b = scene.brick(i);
   if (b.isLocked(s)) b.unlock(s);
   for (auto& m : scene.control().merges)
     if (m.below == brick) m.below = -1;
-  scene.control().merges[i].below = -1;
+  scene.control().merges[brick].below = -1;
   const SimTK::Quaternion q(
       SimTK::Vec4(pose.orientation[0], pose.orientation[1], pose.orientation[2], pose.orientation[3]));
   b.setQToFitTransform(s, Transform(SimTK::Rotation(q), Vec3(pose.position[0], pose.position[1], pose.position[2])));
@@ -317,29 +314,29 @@ PhysicsWorld::Created PhysicsWorld::create(const model::Grounded& grounded, cons
   world->reset(0);
   // Every init literal must hold in the scene; literals that hold but are not in init are
   // worth a warning (the planner would not know about them).
-  std::vector<bool> in_init(grounded.literals.size(), false);
+  bt::IdVector<bool, model::LiteralId> in_init(grounded.literals.size(), false);
   const std::string file = grounded.domain ? grounded.domain->file : std::string();
   for (model::LiteralId id : grounded.init) {
-    in_init[static_cast<std::size_t>(id)] = true;
+    in_init[id] = true;
     if (!world->evaluate(id)) {
       // The location of the literal in the domain's init: list.
-      const model::Atom& atom = grounded.literals[static_cast<std::size_t>(id)];
+      const model::Atom& atom = grounded.literal(id);
       model::SourceLoc loc = atom.loc;
       if (grounded.domain)
         for (const model::Atom& a : grounded.domain->init)
           if (a == atom) loc = a.loc;
       if (loc.file.empty()) loc.file = file;
       c.diagnostics.push_back({model::Severity::Error, loc,
-                               "init literal " + grounded.literal_names[static_cast<std::size_t>(id)] +
+                               "init literal " + grounded.literal_name(id) +
                                    " does not hold in the physics scene (check physics.bricks start poses)"});
     }
   }
-  for (std::size_t id = 0; id < grounded.literals.size(); ++id)
-    if (!in_init[id] && world->evaluate(static_cast<bt::LeafId>(id)))
+  for (model::LiteralId id = 0; id < static_cast<model::LiteralId>(grounded.literals.size()); ++id)
+    if (!in_init[id] && world->evaluate(id))
       c.diagnostics.push_back(
           {model::Severity::Warning,
            {file, 0, 0},
-           "literal " + grounded.literal_names[id] + " holds in the initial physics scene but is not in init"});
+           "literal " + grounded.literal_name(id) + " holds in the initial physics scene but is not in init"});
   if (!model::has_errors(c.diagnostics)) c.world = std::move(world);
   return c;
 }
@@ -363,7 +360,7 @@ void PhysicsWorld::report(EpisodeResult& result) const {
   result.action_cost = model::executed_cost(impl_->grounded, impl_->executed);
   result.unmet_goals.clear();
   for (model::LiteralId g : impl_->grounded.goal)
-    if (!impl_->evaluate(g)) result.unmet_goals.push_back(impl_->grounded.literal_names[static_cast<std::size_t>(g)]);
+    if (!impl_->evaluate(g)) result.unmet_goals.push_back(impl_->grounded.literal_name(g));
   result.goal_error_mm = impl_->goal_error_mm();
   result.final_poses = impl_->brick_poses();
   const bool tree_failed = result.outcome == Outcome::Failure || result.tree_failures > 0;
@@ -373,13 +370,12 @@ void PhysicsWorld::report(EpisodeResult& result) const {
   // Where the bricks of unmet on() goals came to rest: every failure names its outcome.
   if (result.outcome != Outcome::Success && result.outcome != Outcome::Error) {
     const PoseSnapshot s = impl_->snapshot();
-    std::vector<bool> told(impl_->scene.brick_count(), false);
+    PerBrick<bool> told(impl_->scene.brick_count(), false);
     std::string where;
     for (model::LiteralId g : impl_->grounded.goal) {
-      const BoundLiteral& b = impl_->bindings.literals[static_cast<std::size_t>(g)];
-      if (b.test != GeometricTest::On || b.brick < 0 || told[static_cast<std::size_t>(b.brick)] || impl_->evaluate(g))
-        continue;
-      told[static_cast<std::size_t>(b.brick)] = true;
+      const BoundLiteral& b = impl_->bindings.literals[g];
+      if (b.test != GeometricTest::On || b.brick < 0 || told[b.brick] || impl_->evaluate(g)) continue;
+      told[b.brick] = true;
       where += (where.empty() ? "" : "; ") + impl_->geometry_.describe(s, b.brick);
     }
     if (!where.empty()) result.reason += " [" + where + "]";

@@ -22,8 +22,8 @@ bool Geometry::held(const PoseSnapshot& s, int brick) const { return s.grasped =
 bool Geometry::on_brick(const PoseSnapshot& s, int brick, int below) const {
   if (brick == below || held(s, brick) || held(s, below)) return false;
   const auto& t = config_.tolerances;
-  const auto& a = s.bricks[static_cast<std::size_t>(brick)];
-  const auto& b = s.bricks[static_cast<std::size_t>(below)];
+  const auto& a = s.bricks[brick];
+  const auto& b = s.bricks[below];
   if (tilt_of(a.R()) > t.tilt || tilt_of(b.R()) > t.tilt) return false;
   const Vec3 d = a.p() - b.p();
   if (std::abs(d[2] - 0.5 * (config_.brick_height(brick) + config_.brick_height(below))) > t.z) return false;
@@ -33,14 +33,14 @@ bool Geometry::on_brick(const PoseSnapshot& s, int brick, int below) const {
 
 bool Geometry::resting_on_table(const PoseSnapshot& s, int brick) const {
   if (held(s, brick)) return false;
-  const auto& a = s.bricks[static_cast<std::size_t>(brick)];
+  const auto& a = s.bricks[brick];
   if (tilt_of(a.R()) > config_.tolerances.tilt) return false;
   return std::abs(a.p()[2] - (config_.table_height + config_.brick_height(brick) / 2)) <= config_.tolerances.z;
 }
 
 bool Geometry::on_spot(const PoseSnapshot& s, int brick, const PlaceConfig& spot) const {
   if (!resting_on_table(s, brick)) return false;
-  const auto& a = s.bricks[static_cast<std::size_t>(brick)];
+  const auto& a = s.bricks[brick];
   const double tolerance = spot.tolerance > 0.0 ? spot.tolerance : config_.tolerances.xy;
   if (std::hypot(a.p()[0] - spot.x, a.p()[1] - spot.y) > tolerance) return false;
   const double yaw_tolerance = spot.yaw_tolerance > 0.0 ? spot.yaw_tolerance : config_.tolerances.yaw;
@@ -49,16 +49,16 @@ bool Geometry::on_spot(const PoseSnapshot& s, int brick, const PlaceConfig& spot
 
 bool Geometry::on_table(const PoseSnapshot& s, int brick) const {
   if (held(s, brick)) return false;
-  for (std::size_t i = 0; i < s.bricks.size(); ++i)
-    if (on_brick(s, brick, static_cast<int>(i))) return false;
+  for (BrickIndex i = 0; i < s.brick_count(); ++i)
+    if (on_brick(s, brick, i)) return false;
   for (const auto& place : config_.places)
     if (place.kind == PlaceKind::Spot && on_spot(s, brick, place)) return false;
   return true;
 }
 
 bool Geometry::clear_brick(const PoseSnapshot& s, int brick) const {
-  for (std::size_t i = 0; i < s.bricks.size(); ++i)
-    if (on_brick(s, static_cast<int>(i), brick)) return false;
+  for (BrickIndex i = 0; i < s.brick_count(); ++i)
+    if (on_brick(s, i, brick)) return false;
   return true;
 }
 
@@ -66,7 +66,7 @@ bool Geometry::lies_on(const PoseSnapshot& s, int upper, int lower) const {
   if (upper == lower || held(s, upper) || held(s, lower)) return false;
   const double h = 0.5 * (config_.brick_height(upper) + config_.brick_height(lower));  // centres apart when stacked
   const double footprint = config_.footprint_radius(upper) + config_.footprint_radius(lower);
-  const Vec3 d = s.bricks[static_cast<std::size_t>(upper)].p() - s.bricks[static_cast<std::size_t>(lower)].p();
+  const Vec3 d = s.bricks[upper].p() - s.bricks[lower].p();
   // A brick resting on another has its centre over the lower one's footprint (within a corner's
   // reach, 0.71 footprints; 0.75 with slack): farther out it would tip off. A brick standing
   // beside a stack, a footprint away, does not lie on the bricks of the stack.
@@ -74,26 +74,25 @@ bool Geometry::lies_on(const PoseSnapshot& s, int upper, int lower) const {
 }
 
 int Geometry::rests_on_top(const PoseSnapshot& s, int brick, int except) const {
-  for (std::size_t i = 0; i < s.bricks.size(); ++i)
-    if (static_cast<int>(i) != except && lies_on(s, static_cast<int>(i), brick)) return static_cast<int>(i);
+  for (BrickIndex i = 0; i < s.brick_count(); ++i)
+    if (i != except && lies_on(s, i, brick)) return i;
   return -1;
 }
 
 int Geometry::footprint_occupant(const PoseSnapshot& s, double x, double y, int except) const {
-  for (std::size_t i = 0; i < s.bricks.size(); ++i) {
-    if (static_cast<int>(i) == except || held(s, static_cast<int>(i))) continue;
-    const int k = static_cast<int>(i);
+  for (BrickIndex k = 0; k < s.brick_count(); ++k) {
+    if (k == except || held(s, k)) continue;
     const double h = config_.brick_height(k);
     const double footprint =
         config_.footprint_radius(k) + (except >= 0 ? config_.footprint_radius(except) : config_.footprint_radius(k));
-    const Vec3& p = s.bricks[i].p();
-    if (p[2] < config_.table_height + 1.5 * h && std::hypot(p[0] - x, p[1] - y) < footprint) return static_cast<int>(i);
+    const Vec3& p = s.bricks[k].p();
+    if (p[2] < config_.table_height + 1.5 * h && std::hypot(p[0] - x, p[1] - y) < footprint) return k;
   }
   return -1;
 }
 
 std::string Geometry::describe(const PoseSnapshot& s, int brick) const {
-  const auto& a = s.bricks[static_cast<std::size_t>(brick)];
+  const auto& a = s.bricks[brick];
   char buf[160];
   const double tilt = tilt_of(a.R()) * 180.0 / SimTK::Pi;
   if (tilt > config_.tolerances.tilt * 180.0 / SimTK::Pi) {
@@ -102,15 +101,14 @@ std::string Geometry::describe(const PoseSnapshot& s, int brick) const {
   }
   // Upright: on the brick below it, if any, else on the table.
   const double h = config_.brick_height(brick);
-  for (std::size_t i = 0; i < s.bricks.size(); ++i) {
-    const int j = static_cast<int>(i);
+  for (BrickIndex j = 0; j < s.brick_count(); ++j) {
     if (!lies_on(s, brick, j)) continue;
     if (on_brick(s, brick, j)) {
       std::snprintf(buf, sizeof buf, "%s stands aligned on %s", name(brick).c_str(), name(j).c_str());
       return buf;
     }
-    const Vec3 d = a.p() - s.bricks[i].p();
-    const double yaw = yaw_difference_mod90(yaw_of(a.R()), yaw_of(s.bricks[i].R())) * 180.0 / SimTK::Pi;
+    const Vec3 d = a.p() - s.bricks[j].p();
+    const double yaw = yaw_difference_mod90(yaw_of(a.R()), yaw_of(s.bricks[j].R())) * 180.0 / SimTK::Pi;
     std::snprintf(buf, sizeof buf, "%s rests on %s %.1f mm off-centre, rotated %.0f degrees", name(brick).c_str(),
                   name(j).c_str(), 1000.0 * std::hypot(d[0], d[1]), std::abs(yaw));
     return buf;
@@ -127,18 +125,18 @@ std::string Geometry::describe(const PoseSnapshot& s, int brick) const {
 
 bool Geometry::clear_place(const PoseSnapshot& s, const PlaceConfig& place) const {
   if (place.kind == PlaceKind::Table) return true;  // the table always has room
-  for (std::size_t i = 0; i < s.bricks.size(); ++i)
-    if (on_spot(s, static_cast<int>(i), place)) return false;
+  for (BrickIndex i = 0; i < s.brick_count(); ++i)
+    if (on_spot(s, i, place)) return false;
   return true;
 }
 
 bool Geometry::holding(const PoseSnapshot& s, int brick) const {
   if (s.grasped != brick) return false;
-  return (s.bricks[static_cast<std::size_t>(brick)].p() - s.grasp_point).norm() <= config_.tolerances.grasp;
+  return (s.bricks[brick].p() - s.grasp_point).norm() <= config_.tolerances.grasp;
 }
 
 bool Geometry::pressed(const PoseSnapshot& s, int brick) const {
-  const int below = s.merges[static_cast<std::size_t>(brick)].below;
+  const int below = s.merges[brick].below;
   return below >= 0 && on_brick(s, brick, below);
 }
 

@@ -12,10 +12,12 @@
 namespace btforge::sim::physics {
 
 struct PoseSnapshot {
-  std::vector<SimTK::Transform> bricks;
+  PerBrick<SimTK::Transform> bricks;
   SimTK::Vec3 grasp_point{0};
   int grasped = -1;
-  std::vector<Merge> merges;
+  PerBrick<Merge> merges;
+
+  BrickIndex brick_count() const { return static_cast<BrickIndex>(bricks.size()); }
 };
 
 class Geometry {
@@ -75,7 +77,7 @@ class Geometry {
  private:
   bool resting_on_table(const PoseSnapshot& s, int brick) const;
   bool lies_on(const PoseSnapshot& s, int upper, int lower) const;
-  const std::string& name(int brick) const { return config_.bricks[static_cast<std::size_t>(brick)].name; }
+  const std::string& name(int brick) const { return config_.brick(brick).name; }
   const SceneConfig& config_;
 };
 

@@ -59,8 +59,8 @@ Scene::Scene(const SceneConfig& config) : config_(config), matter_(system_), for
 
   control_.merges.assign(bricks_.size(), Merge{});
   // A brick that starts pressed: its studs merged with the brick below, centred at its yaw.
-  for (std::size_t i = 0; i < bricks_.size(); ++i) {
-    const BrickConfig& b = config_.bricks[i];
+  for (BrickIndex i = 0; i < static_cast<BrickIndex>(bricks_.size()); ++i) {
+    const BrickConfig& b = config_.brick(i);
     if (!b.start_pressed) continue;
     const double up = 0.5 * (brick_height(b.start_brick) + b.size[2]);
     control_.merges[i] = Merge{b.start_brick, Transform(Vec3(0, 0, up))};

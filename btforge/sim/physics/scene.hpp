@@ -36,7 +36,7 @@ class Scene {
 
   // Geometry shortcuts.
   SimTK::Vec3 half_size(int brick) const {
-    const auto& s = config_.bricks[static_cast<std::size_t>(brick)].size;
+    const auto& s = config_.brick(brick).size;
     return SimTK::Vec3(s[0], s[1], s[2]) / 2;
   }
   // Half the largest brick's diagonal: a bound on how far apart touching brick centres are, halved.

@@ -283,7 +283,7 @@ void report_undeclared_objects(SectionReader& r, const model::Domain& domain, co
 // `places`). An undeclared object, or one whose entry had errors, was reported before, once,
 // by name.
 bool type_made_of(const model::Domain& domain, const SceneConfig& c, model::TypeId type, bool bricks, bool places) {
-  for (model::ObjectId o : domain.types[static_cast<std::size_t>(type)].objects) {
+  for (model::ObjectId o : domain.type(type).objects) {
     if (c.brick_index(o) < 0 && c.place_index(o) < 0) continue;
     const bool is_brick = c.brick_index(o) >= 0, is_place = c.place_index(o) >= 0;
     if (!((bricks && is_brick) || (places && is_place))) return false;
@@ -306,7 +306,7 @@ void read_predicate(SectionReader& r, const model::Domain& domain, const std::st
     r.error(v, "unknown geometric test '" + test_name + "' (expected on, clear, holding, hand_empty or pressed)");
     return;
   }
-  const auto& params = domain.predicates[static_cast<std::size_t>(*pid)].params;
+  const auto& params = domain.predicate(*pid).params;
   const std::size_t arity = *test == GeometricTest::On ? 2 : *test == GeometricTest::HandEmpty ? 0 : 1;
   if (params.size() != arity) {
     r.error(v, "test " + test_name + " takes " + std::to_string(arity) + " argument(s) but predicate " + name +
@@ -360,7 +360,7 @@ void read_action(SectionReader& r, const model::Domain& domain, const std::strin
     r.error(key, "'" + name + "' is not an action of domain " + domain.name);
     return;
   }
-  const auto& tmpl = domain.actions[static_cast<std::size_t>(*aid)];
+  const auto& tmpl = domain.action(*aid);
   ActionBinding b;
   b.template_index = *aid;
   bool has_skill = false;
@@ -401,7 +401,7 @@ void read_action(SectionReader& r, const model::Domain& domain, const std::strin
     r.error(key, "action " + name + " needs brick: <parameter>");
     return;
   }
-  if (!type_made_of(domain, c, tmpl.param_types[static_cast<std::size_t>(b.brick_param)], true, false)) {
+  if (!type_made_of(domain, c, tmpl.param_types[bt::to_index(b.brick_param)], true, false)) {
     r.error(key, "the brick parameter of action " + name + " must be of a type made of declared bricks");
     return;
   }
@@ -411,7 +411,7 @@ void read_action(SectionReader& r, const model::Domain& domain, const std::strin
       return;
     }
     const bool places_ok = b.skill == SkillKind::Place;
-    if (!type_made_of(domain, c, tmpl.param_types[static_cast<std::size_t>(b.support_param)], true, places_ok)) {
+    if (!type_made_of(domain, c, tmpl.param_types[bt::to_index(b.support_param)], true, places_ok)) {
       r.error(support_key, std::string("the onto parameter of action ") + name + " must be of a type made of " +
                                (places_ok ? "declared bricks and places" : "declared bricks"));
       return;

@@ -8,10 +8,19 @@
 #include <string>
 #include <vector>
 
+#include "btforge/bt/ids.hpp"
 #include "btforge/model/diagnostic.hpp"
 #include "btforge/model/domain.hpp"
 
 namespace btforge::sim::physics {
+
+// A brick's index into SceneConfig::bricks (and into every per-brick table of the scene), a
+// place's into SceneConfig::places; -1 means none.
+using BrickIndex = int;
+using PlaceIndex = int;
+// A table with an entry per brick, indexed by BrickIndex.
+template <class T>
+using PerBrick = bt::IdVector<T, BrickIndex>;
 
 struct BrickConfig {
   model::ObjectId object = -1;
@@ -151,6 +160,10 @@ struct SceneConfig {
   std::vector<PredicateBinding> predicates;  // one per domain predicate
   std::vector<ActionBinding> actions;        // one per domain action template
 
+  const BrickConfig& brick(BrickIndex i) const { return bt::IdSpan<BrickConfig, BrickIndex>(bricks)[i]; }
+  BrickConfig& brick(BrickIndex i) { return bricks[bt::to_index(i)]; }
+  const PlaceConfig& place(PlaceIndex p) const { return bt::IdSpan<PlaceConfig, PlaceIndex>(places)[p]; }
+
   // -1 when the object is not a brick / a place.
   int brick_index(model::ObjectId object) const;
   int place_index(model::ObjectId object) const;
@@ -158,7 +171,7 @@ struct SceneConfig {
   const ActionBinding* action_binding(int template_index) const;
   // Brick i's height, and the radius within which another brick's centre overlaps its footprint
   // (half its larger side).
-  double brick_height(int i) const { return bricks[static_cast<std::size_t>(i)].size[2]; }
+  double brick_height(int i) const { return brick(i).size[2]; }
   double footprint_radius(int i) const;
   // Every brick's start pose, in the order of `bricks` (supports resolved bottom up). The layout
   // must be acyclic, which parse_scene_config checks.

@@ -98,12 +98,12 @@ void PhysicsWorld::Impl::stop() {
 
 void PhysicsWorld::Impl::grasp(int brick) {
   SceneControl& c = scene.control();
-  c.merges[static_cast<std::size_t>(brick)].below = -1;  // picking a brick pulls its studs apart
+  c.merges[brick].below = -1;  // picking a brick pulls its studs apart
   c.grasped = brick;
   // A brick grasped tilted is held as it lay and turned upright in the middle of the lift
   // (gripper.hpp GraspTilt): snapping it upright at once flings it or drives it into the table.
   c.grasp_tilt = GraspTilt{};
-  const Transform X = brick_transform(static_cast<std::size_t>(brick));
+  const Transform X = brick_transform(bt::to_index(brick));
   if (Geometry::tilt_of(X.R()) > scene.config().tolerances.tilt) {
     const SimTK::Rotation R_wrist(scene.wrist().getAngle(state()), SimTK::ZAxis);
     const SimTK::Vec4 aa = (~R_wrist * X.R()).convertRotationToAngleAxis();
@@ -144,8 +144,8 @@ void PhysicsWorld::Impl::push(int brick, double force) {
 void PhysicsWorld::Impl::merge(int brick, int below) {
   State s = editable();
   scene.system().realize(s, SimTK::Stage::Velocity);
-  const auto& b = scene.brick(static_cast<std::size_t>(brick));
-  const auto& under = scene.brick(static_cast<std::size_t>(below));
+  const auto& b = scene.brick(bt::to_index(brick));
+  const auto& under = scene.brick(bt::to_index(below));
   const Transform X_under = under.getBodyTransform(s);
   const Transform X_brick = b.getBodyTransform(s);
   const double relative = std::remainder(Geometry::yaw_of(X_brick.R()) - Geometry::yaw_of(X_under.R()), SimTK::Pi / 2);
@@ -157,7 +157,7 @@ void PhysicsWorld::Impl::merge(int brick, int below) {
   // Read first, then write: after setQ the velocity cache of `s` is stale (docs/ARCHITECTURE.md, "Simbody facts").
   b.setQToFitTransform(s, X_under * X_rel);
   b.setUToFitVelocity(s, SimTK::SpatialVec(V_under[0], V_under[1]));
-  scene.control().merges[static_cast<std::size_t>(brick)] = Merge{below, X_rel};
+  scene.control().merges[brick] = Merge{below, X_rel};
   // Studs merged onto a resting brick: the two are one rigid body at rest, so the upper one
   // sleeps at once (it wakes with the lower one).
   if (under.isLocked(s)) {

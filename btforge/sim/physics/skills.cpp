@@ -68,12 +68,11 @@ std::optional<Vec3> free_table_position(const Geometry& g, const PoseSnapshot& s
   const auto clear_of_bricks = [&](double x, double y) {
     if (g.footprint_occupied(s, x, y, moving)) return false;
     if (!strict) return true;
-    for (std::size_t i = 0; i < s.bricks.size(); ++i) {
-      const int k = static_cast<int>(i);
+    for (BrickIndex k = 0; k < s.brick_count(); ++k) {
       if (k == moving || k == s.grasped) continue;
       // Two squares of any yaw do not overlap when their centres are their half-diagonals apart.
       const double apart = std::sqrt(2.0) * (r + c.footprint_radius(k)) + 2e-3;
-      if (std::hypot(s.bricks[i].p()[0] - x, s.bricks[i].p()[1] - y) < apart) return false;
+      if (std::hypot(s.bricks[k].p()[0] - x, s.bricks[k].p()[1] - y) < apart) return false;
     }
     return true;
   };
@@ -209,8 +208,8 @@ class GripperSkill : public Skill {
     const PoseSnapshot s = host.snapshot();
     const auto& g = host.geometry();
     const auto& c = host.config();
-    const auto b = static_cast<std::size_t>(op.brick);
-    const std::string lost = "moving " + c.bricks[b].name + " aside: the brick was lost from the grasp";
+    const BrickIndex b = op.brick;
+    const std::string lost = "moving " + c.brick(b).name + " aside: the brick was lost from the grasp";
     if (op.kind == Op::Fetch) {
       if (!op_started_) {
         op_started_ = true;
@@ -241,7 +240,7 @@ class GripperSkill : public Skill {
     }
     if (!op_started_) {
       const std::optional<Vec3> free = free_table_position(g, s, c, home_of(c, op.brick), op.brick, true);
-      if (!free) return block("moving " + c.bricks[b].name + " aside: no free table room");
+      if (!free) return block("moving " + c.brick(b).name + " aside: no free table room");
       op_started_ = true;
       op_target_ =
           Vec3((*free)[0], (*free)[1], c.table_height + c.brick_height(op.brick) / 2 + c.gripper.release_height);
@@ -280,7 +279,7 @@ class GripperSkill : public Skill {
   virtual int own_brick() const = 0;
   // A brick's table pose (its start, or home: for a stacked start): where it goes aside.
   static Vec3 home_of(const SceneConfig& c, int brick) {
-    const auto& b = c.bricks[static_cast<std::size_t>(brick)];
+    const auto& b = c.brick(brick);
     return Vec3(b.x, b.y, 0.0);
   }
   Status next_op(SkillHost& host) {
@@ -315,7 +314,7 @@ class Pick : public GripperSkill {
       return clear_way(host, top, -1, "something rests on the brick");
     }
     // Any pose the brick came to rest in: the fingers close about its centre at its yaw.
-    const auto& pose = s.bricks[static_cast<std::size_t>(brick_)];
+    const auto& pose = s.bricks[brick_];
     aim(host, Geometry::yaw_of(pose.R()));
     transit_above(host, pose.p());
     return Status::Running;
@@ -328,7 +327,7 @@ class Pick : public GripperSkill {
       case Phase::Transit: {
         if (in_transit(host)) return Status::Running;
         // The brick may have moved (a disturbance): aim at where it is now.
-        const auto& pose = s.bricks[static_cast<std::size_t>(brick_)];
+        const auto& pose = s.bricks[brick_];
         if ((above(host, pose.p()) - host.reference_end()).norm() > host.config().tolerances.xy) {
           aim(host, Geometry::yaw_of(pose.R()));
           transit_above(host, pose.p());
@@ -372,7 +371,7 @@ class Place : public GripperSkill {
         if (g.on_brick(s, top, support_brick_)) return block("target occupied (" + g.describe(s, top) + ")");
         return clear_way(host, top, brick_, "target occupied");
       }
-      const auto& below = s.bricks[static_cast<std::size_t>(support_brick_)];
+      const auto& below = s.bricks[support_brick_];
       if (Geometry::tilt_of(below.R()) > c.tolerances.tilt) return fail("the target brick is not upright");
       target_ = below.p() + Vec3(0, 0, 0.5 * (c.brick_height(support_brick_) + h));
       yaw = Geometry::yaw_of(below.R());
@@ -385,7 +384,7 @@ class Place : public GripperSkill {
       yaw = support_place_->yaw;
     } else {
       // On the table: back to the brick's start pose, or the nearest free place round it.
-      const auto& start = c.bricks[static_cast<std::size_t>(brick_)];
+      const auto& start = c.brick(brick_);
       const std::optional<Vec3> free = free_table_position(g, s, c, Vec3(start.x, start.y, 0.0), brick_, false);
       if (!free) return block("no free room on the table near the start pose");
       target_ = Vec3((*free)[0], (*free)[1], c.table_height + h / 2);
@@ -442,8 +441,8 @@ class Press : public GripperSkill {
       if (g.on_brick(s, top, brick_)) return block("something rests on the brick (" + g.describe(s, top) + ")");
       return clear_way(host, top, -1, "something rests on the brick");
     }
-    const auto& a = s.bricks[static_cast<std::size_t>(brick_)];
-    const auto& b = s.bricks[static_cast<std::size_t>(below_)];
+    const auto& a = s.bricks[brick_];
+    const auto& b = s.bricks[below_];
     const Vec3 d = a.p() - b.p();
     const double capture = c.tolerances.press_capture;
     if (std::hypot(d[0], d[1]) > capture ||
@@ -463,7 +462,7 @@ class Press : public GripperSkill {
       case Phase::Transit:
         if (in_transit(host)) return Status::Running;
         // The palm touches the top face: the grasp point sits at the brick's centre.
-        return descend(host, s.bricks[static_cast<std::size_t>(brick_)].p());
+        return descend(host, s.bricks[brick_].p());
       case Phase::Descend:
         if (!host.motion_done()) return Status::Running;
         host.push(brick_, c.gripper.press_force);

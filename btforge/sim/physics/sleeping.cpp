@@ -40,22 +40,22 @@ void PhysicsWorld::Impl::wake(int brick, bool touching) {
   while (!stack.empty()) {
     const int i = stack.back();
     stack.pop_back();
-    const auto& b = scene.brick(static_cast<std::size_t>(i));
+    const auto& b = scene.brick(bt::to_index(i));
     if (!b.isLocked(s)) {
       if (i != brick) continue;
     } else {
       b.unlock(s);
       changed = true;
     }
-    stillness.restart(static_cast<std::size_t>(i));
+    stillness.restart(bt::to_index(i));
     const auto& merges = scene.control().merges;
-    for (std::size_t j = 0; j < scene.brick_count(); ++j) {
-      if (static_cast<int>(j) == i || !scene.brick(j).isLocked(s)) continue;
-      const bool merged = merges[j].below == i || merges[static_cast<std::size_t>(i)].below == static_cast<int>(j);
-      const bool near = touching && (scene.brick(j).getBodyOriginLocation(state()) -
-                                     scene.brick(static_cast<std::size_t>(i)).getBodyOriginLocation(state()))
-                                            .norm() < reach;
-      if (merged || near) stack.push_back(static_cast<int>(j));
+    for (BrickIndex j = 0; j < static_cast<BrickIndex>(scene.brick_count()); ++j) {
+      const auto& other = scene.brick(bt::to_index(j));
+      if (j == i || !other.isLocked(s)) continue;
+      const bool merged = merges[j].below == i || merges[i].below == j;
+      const bool near =
+          touching && (other.getBodyOriginLocation(state()) - b.getBodyOriginLocation(state())).norm() < reach;
+      if (merged || near) stack.push_back(j);
     }
   }
   if (changed) restart(s);
@@ -110,7 +110,7 @@ void PhysicsWorld::Impl::put_still_bricks_to_sleep() {
   }
   if (sleepers.empty()) return;
   State s = editable();
-  for (int i : sleepers) scene.brick(static_cast<std::size_t>(i)).lock(s, SimTK::Motion::Position);
+  for (int i : sleepers) scene.brick(bt::to_index(i)).lock(s, SimTK::Motion::Position);
   restart(s);
 }
 

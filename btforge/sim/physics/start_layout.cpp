@@ -10,7 +10,7 @@
 namespace btforge::sim::physics {
 
 double SceneConfig::footprint_radius(int i) const {
-  const auto& size = bricks[static_cast<std::size_t>(i)].size;
+  const auto& size = brick(i).size;
   return 0.5 * std::max(size[0], size[1]);
 }
 
@@ -24,12 +24,12 @@ std::vector<StartPose> SceneConfig::start_layout() const {
     StartPose& p = poses[i];
     const double h = b.size[2];
     if (b.start_brick >= 0) {
-      const auto below = static_cast<std::size_t>(b.start_brick);
+      const std::size_t below = bt::to_index(b.start_brick);
       resolve(below);
       const StartPose& q = poses[below];
       p = StartPose{q.x, q.y, q.z + 0.5 * (bricks[below].size[2] + h), q.yaw, b.start_brick, -1};
     } else if (b.start_place >= 0) {
-      const PlaceConfig& spot = places[static_cast<std::size_t>(b.start_place)];
+      const PlaceConfig& spot = place(b.start_place);
       p = StartPose{spot.x, spot.y, table_height + 0.5 * h, spot.yaw, -1, b.start_place};
     } else {
       p = StartPose{b.x, b.y, table_height + 0.5 * h, b.yaw, -1, -1};
@@ -75,7 +75,7 @@ double footprint_overlap(const Footprint& a, const Footprint& b) {
 }
 
 Footprint footprint_of(const SceneConfig& c, int brick, double x, double y, double yaw) {
-  const auto& size = c.bricks[static_cast<std::size_t>(brick)].size;
+  const auto& size = c.brick(brick).size;
   return Footprint{x, y, 0.5 * size[0], 0.5 * size[1], yaw};
 }
 
@@ -94,9 +94,8 @@ std::string mm(double metres) {
 }
 
 std::string literal_name(const model::Domain& domain, const model::Atom& atom) {
-  std::string name = domain.predicates[static_cast<std::size_t>(atom.predicate)].name + "(";
-  for (std::size_t i = 0; i < atom.args.size(); ++i)
-    name += (i ? "," : "") + domain.objects[static_cast<std::size_t>(atom.args[i])].name;
+  std::string name = domain.predicate(atom.predicate).name + "(";
+  for (std::size_t i = 0; i < atom.args.size(); ++i) name += (i ? "," : "") + domain.object(atom.args[i]).name;
   return name + ")";
 }
 
@@ -124,8 +123,8 @@ void check_spots_apart(SectionReader& r, const SceneConfig& c, const PlaceConfig
   const double depth = footprint_overlap(footprint_of(c, smallest, earlier.x, earlier.y, earlier.yaw),
                                          footprint_of(c, smallest, later.x, later.y, later.yaw));
   if (depth > 1e-9)
-    r.error(key, both + "overlap (centres " + mm(apart) + " apart): bricks '" +
-                     c.bricks[static_cast<std::size_t>(smallest)].name + "' on both would overlap by " + mm(depth));
+    r.error(key, both + "overlap (centres " + mm(apart) + " apart): bricks '" + c.brick(smallest).name +
+                     "' on both would overlap by " + mm(depth));
 }
 
 void resolve_start_layout(SectionReader& r, SceneConfig& c, const std::set<model::ObjectId>& declared,
@@ -152,7 +151,7 @@ void resolve_start_layout(SectionReader& r, SceneConfig& c, const std::set<model
       r.error(*on[i]->pressed, "brick '" + b.name + "' starts on '" + support +
                                    "', not on a brick: only a brick on a brick can start pressed");
       ok = false;
-    } else if (place >= 0 && c.places[static_cast<std::size_t>(place)].kind == PlaceKind::Spot) {
+    } else if (place >= 0 && c.place(place).kind == PlaceKind::Spot) {
       b.start_place = place;
     } else if (id && place < 0 && declared.count(*id)) {
       ok = false;  // declared, but its entry has an error (reported there)
@@ -189,13 +188,13 @@ void resolve_start_layout(SectionReader& r, SceneConfig& c, const std::set<model
     std::size_t at = i;
     std::string chain = b.name;
     for (std::size_t step = 0; step <= n && c.bricks[at].start_brick >= 0; ++step) {
-      at = static_cast<std::size_t>(c.bricks[at].start_brick);
+      at = bt::to_index(c.bricks[at].start_brick);
       chain += " on " + c.bricks[at].name;
       if (at == i) {
         if (!reported[i]) r.error(on[i]->node, "the start layout has a cycle: " + chain);
         for (std::size_t k = i;;) {  // one error per cycle
           reported[k] = true;
-          k = static_cast<std::size_t>(c.bricks[k].start_brick);
+          k = bt::to_index(c.bricks[k].start_brick);
           if (k == i) break;
         }
         ok = false;
@@ -269,17 +268,16 @@ void check_init_against_layout(SectionReader& r, const SceneConfig& c) {
   const std::vector<StartPose> layout = c.start_layout();
   // The object a brick starts on: a brick, a spot or the table place (-1: none declared).
   auto support_of = [&](std::size_t i) -> model::ObjectId {
-    if (layout[i].on_brick >= 0) return c.bricks[static_cast<std::size_t>(layout[i].on_brick)].object;
-    if (layout[i].on_place >= 0) return c.places[static_cast<std::size_t>(layout[i].on_place)].object;
+    if (layout[i].on_brick >= 0) return c.brick(layout[i].on_brick).object;
+    if (layout[i].on_place >= 0) return c.place(layout[i].on_place).object;
     return -1;
   };
   auto starts = [&](std::size_t i) {
     const BrickConfig& b = c.bricks[i];
     const model::ObjectId s = support_of(i);
     std::string text = b.name + " starts ";
-    if (layout[i].on_brick >= 0 ||
-        (layout[i].on_place >= 0 && c.places[static_cast<std::size_t>(layout[i].on_place)].kind == PlaceKind::Spot))
-      text += "on " + domain.objects[static_cast<std::size_t>(s)].name;
+    if (layout[i].on_brick >= 0 || (layout[i].on_place >= 0 && c.place(layout[i].on_place).kind == PlaceKind::Spot))
+      text += "on " + domain.object(s).name;
     else
       text += "on the table at [" + number_text(b.x) + ", " + number_text(b.y) + "]";
     return text + " (physics.bricks." + b.name + " at " + where(b.loc) + ")";
@@ -293,24 +291,24 @@ void check_init_against_layout(SectionReader& r, const SceneConfig& c) {
     switch (binding->test) {
       case GeometricTest::On: {
         if (x < 0 || atom.args.size() != 2) break;
-        if (support_of(static_cast<std::size_t>(x)) != atom.args[1]) {
-          r.error_at(atom.loc, head + starts(static_cast<std::size_t>(x)));
-          misplaced[static_cast<std::size_t>(x)] = true;
+        if (support_of(bt::to_index(x)) != atom.args[1]) {
+          r.error_at(atom.loc, head + starts(bt::to_index(x)));
+          misplaced[bt::to_index(x)] = true;
         }
         break;
       }
       case GeometricTest::Clear: {
         if (atom.args.empty()) break;
         const int p = c.place_index(atom.args[0]);
-        if (p >= 0 && c.places[static_cast<std::size_t>(p)].kind == PlaceKind::Table) break;  // always clear
+        if (p >= 0 && c.place(p).kind == PlaceKind::Table) break;  // always clear
         for (std::size_t i = 0; i < layout.size(); ++i)
           if (support_of(i) == atom.args[0]) r.error_at(atom.loc, head + starts(i));
         break;
       }
       case GeometricTest::Holding: r.error_at(atom.loc, head + "every brick starts out of the hand"); break;
       case GeometricTest::Pressed:
-        if (x >= 0 && !c.bricks[static_cast<std::size_t>(x)].start_pressed)
-          r.error_at(atom.loc, head + c.bricks[static_cast<std::size_t>(x)].name +
+        if (x >= 0 && !c.brick(x).start_pressed)
+          r.error_at(atom.loc, head + c.brick(x).name +
                                    " starts with its studs apart (start: {on: BRICK, pressed: true} merges them)");
         break;
       case GeometricTest::HandEmpty: break;
@@ -323,9 +321,9 @@ void check_init_against_layout(SectionReader& r, const SceneConfig& c) {
     if (s < 0 || misplaced[i]) continue;
     for (const PredicateBinding& binding : c.predicates) {
       if (binding.test != GeometricTest::On) continue;
-      const auto& params = domain.predicates[static_cast<std::size_t>(binding.predicate)].params;
+      const auto& params = domain.predicate(binding.predicate).params;
       auto typed = [&](std::size_t k, model::ObjectId o) {
-        const auto& objects = domain.types[static_cast<std::size_t>(params[k])].objects;
+        const auto& objects = domain.type(params[k]).objects;
         return std::find(objects.begin(), objects.end(), o) != objects.end();
       };
       if (!typed(0, c.bricks[i].object) || !typed(1, s)) continue;
@@ -355,13 +353,13 @@ void check_init_against_layout(SectionReader& r, const SceneConfig& c) {
 void derive_carry_height(SectionReader& r, SceneConfig& c, const std::optional<YAML::Node>& given) {
   const model::Domain& domain = r.domain();
   const std::size_t n = c.bricks.size();
-  constexpr int kUnsaid = -2;               // the goal does not say where the brick goes
-  std::vector<int> goal_below(n, kUnsaid);  // else the brick below it, -1 for a place
+  constexpr int kUnsaid = -2;            // the goal does not say where the brick goes
+  PerBrick<int> goal_below(n, kUnsaid);  // else the brick below it, -1 for a place
   for (const model::Atom& atom : domain.goal) {
     const PredicateBinding* binding = c.predicate_binding(atom.predicate);
     if (!binding || binding->test != GeometricTest::On || atom.args.size() != 2) continue;
     const int x = c.brick_index(atom.args[0]);
-    if (x >= 0) goal_below[static_cast<std::size_t>(x)] = c.brick_index(atom.args[1]);
+    if (x >= 0) goal_below[x] = c.brick_index(atom.args[1]);
   }
   const std::vector<StartPose> layout = c.start_layout();
   double tallest = c.tallest_start_stack();
@@ -372,10 +370,10 @@ void derive_carry_height(SectionReader& r, SceneConfig& c, const std::optional<Y
     int at = static_cast<int>(i);
     for (std::size_t step = 0; at >= 0 && step < n; ++step) {  // a cyclic goal ends after n
       height += c.brick_height(at);
-      names = c.bricks[static_cast<std::size_t>(at)].name + (names.empty() ? "" : ", ") + names;
+      names = c.brick(at).name + (names.empty() ? "" : ", ") + names;
       // Below a brick the goal says nothing about is where it starts (it need not move).
-      const int below = goal_below[static_cast<std::size_t>(at)];
-      at = below != kUnsaid ? below : layout[static_cast<std::size_t>(at)].on_brick;
+      const int below = goal_below[at];
+      at = below != kUnsaid ? below : layout[bt::to_index(at)].on_brick;
     }
     if (height > tallest + 1e-12) {
       tallest = height;

@@ -9,7 +9,7 @@ namespace {
 
 bool is_table(const SceneConfig& config, model::ObjectId object) {
   const int p = config.place_index(object);
-  return p >= 0 && config.places[static_cast<std::size_t>(p)].kind == PlaceKind::Table;
+  return p >= 0 && config.place(p).kind == PlaceKind::Table;
 }
 
 // The tables a term can name: the constant itself, or every table of the parameter's type.
@@ -20,8 +20,8 @@ std::vector<model::ObjectId> tables_of(const SceneConfig& config, const model::D
     if (is_table(config, term.index)) out.push_back(term.index);
     return out;
   }
-  const model::TypeId type = action.param_types[static_cast<std::size_t>(term.index)];
-  for (model::ObjectId o : domain.types[static_cast<std::size_t>(type)].objects)
+  const model::TypeId type = action.param_types[bt::to_index(term.index)];
+  for (model::ObjectId o : domain.type(type).objects)
     if (is_table(config, o)) out.push_back(o);
   return out;
 }
@@ -35,10 +35,10 @@ void check_effects_against_physics(SectionReader& reader, const SceneConfig& con
       if (!binding || binding->test != GeometricTest::Clear || del.args.size() != 1) continue;
       const auto tables = tables_of(config, domain, action, del.args[0]);
       if (tables.empty()) continue;
-      const std::string& pred = domain.predicates[static_cast<std::size_t>(del.predicate)].name;
-      const std::string table = domain.objects[static_cast<std::size_t>(tables.front())].name;
+      const std::string& pred = domain.predicate(del.predicate).name;
+      const std::string table = domain.object(tables.front()).name;
       const model::Term& arg = del.args[0];
-      const std::string arg_name = arg.is_param ? action.param_names[static_cast<std::size_t>(arg.index)] : table;
+      const std::string arg_name = arg.is_param ? action.param_names[bt::to_index(arg.index)] : table;
       std::string how = arg.is_param ? " can be " + table + " (a place of kind table)" : " is a place of kind table";
       reader.error_at(
           del.loc,
