@@ -22,7 +22,7 @@ bool may_equal(const Term& a, const Term& b, const ActionTemplate& act, const Do
   if (!a.is_param && !b.is_param) return a.index == b.index;
   const Term& p = a.is_param ? a : b;
   const Term& c = a.is_param ? b : a;
-  return d.is_of_type(c.index, act.param_types[static_cast<std::size_t>(p.index)]);
+  return d.is_of_type(c.index, act.param_types[bt::to_index(p.index)]);
 }
 
 bool same_atom(const LiteralTemplate& a, const LiteralTemplate& b) {
@@ -47,7 +47,7 @@ bool surely_distinct(const LiteralTemplate& a, const LiteralTemplate& b, const A
 std::vector<Term> instance_terms(const LiteralTemplate& l, const InvariantPart& part) {
   std::vector<Term> out;
   out.reserve(part.param_positions.size());
-  for (int pos : part.param_positions) out.push_back(l.args[static_cast<std::size_t>(pos)]);
+  for (int pos : part.param_positions) out.push_back(l.args[bt::to_index(pos)]);
   return out;
 }
 
@@ -68,7 +68,7 @@ Key key_of(const Invariant& inv) {
 }
 
 const std::vector<model::ObjectId>& objects_of(const Term& t, const ActionTemplate& act, const Domain& d) {
-  return d.types[static_cast<std::size_t>(act.param_types[static_cast<std::size_t>(t.index)])].objects;
+  return d.type(act.param_types[bt::to_index(t.index)]).objects;
 }
 
 // The term at instance position j can only name objects the invariant does not cover.
@@ -206,7 +206,7 @@ Check check(const Invariant& inv, const Domain& d, std::vector<Invariant>& refin
           if (pd.predicate != del->predicate) continue;
           bool same = true;
           for (std::size_t j = 0; j < pd.param_positions.size() && same; ++j)
-            same = same_term(del->args[static_cast<std::size_t>(pd.param_positions[j])], e.inst[j]);
+            same = same_term(del->args[bt::to_index(pd.param_positions[j])], e.inst[j]);
           if (same) {
             balanced = true;
             break;
@@ -233,7 +233,7 @@ std::string Invariant::describe(const model::Domain& domain) const {
   std::string out = "at most one of ";
   for (std::size_t i = 0; i < parts.size(); ++i) {
     const auto& p = parts[i];
-    const auto& pred = domain.predicates[static_cast<std::size_t>(p.predicate)];
+    const auto& pred = domain.predicate(p.predicate);
     if (i) out += ", ";
     out += pred.name;
     if (pred.params.empty()) continue;
@@ -296,8 +296,7 @@ std::vector<Invariant> synthesize_invariants(const model::Domain& d, std::size_t
       // A single part with every argument fixed says nothing ("at most one of p(x)").
       const auto& only = inv.parts[0];
       const bool trivial =
-          inv.parts.size() == 1 &&
-          only.param_positions.size() == d.predicates[static_cast<std::size_t>(only.predicate)].params.size();
+          inv.parts.size() == 1 && only.param_positions.size() == d.predicate(only.predicate).params.size();
       if (!trivial) found.push_back(std::move(inv));
       continue;
     }
@@ -332,7 +331,7 @@ Mutexes::Mutexes(const model::Grounded& g, const model::State& init) {
         std::uint64_t key = 0;
         bool ok = true;
         for (std::size_t j = 0; j < part->param_positions.size(); ++j) {
-          const model::ObjectId arg = atom.args[static_cast<std::size_t>(part->param_positions[j])];
+          const model::ObjectId arg = atom.args[bt::to_index(part->param_positions[j])];
           if (j < inv.excluded.size() && std::binary_search(inv.excluded[j].begin(), inv.excluded[j].end(), arg))
             ok = false;
           const auto o = static_cast<std::uint64_t>(arg);

@@ -22,20 +22,18 @@ Reachability::Reachability(const model::Grounded& g, const model::State& from, c
   // Consumers of each literal (actions that need it), built once.
   std::vector<std::uint32_t> offsets(nl + 1, 0);
   for (std::size_t a = 0; a < nt; ++a)
-    for (model::LiteralId p : pre_of(a)) ++offsets[static_cast<std::size_t>(p) + 1];
+    for (model::LiteralId p : pre_of(a)) ++offsets[bt::to_index(p) + 1];
   for (std::size_t l = 0; l < nl; ++l) offsets[l + 1] += offsets[l];
   std::vector<model::ActionId> consumers(offsets[nl]);
   {
     std::vector<std::uint32_t> fill(offsets.begin(), offsets.end() - 1);
     for (std::size_t a = 0; a < nt; ++a)
-      for (model::LiteralId p : pre_of(a))
-        consumers[fill[static_cast<std::size_t>(p)]++] = static_cast<model::ActionId>(a);
+      for (model::LiteralId p : pre_of(a)) consumers[fill[bt::to_index(p)]++] = static_cast<model::ActionId>(a);
   }
   // Layer by layer, so levels are h_max values.
   std::vector<model::LiteralId> layer, next;
   for (std::size_t l = 0; l < nl; ++l)
-    if (from.test(l) ||
-        (g.literals[l].negated && g.domain->predicates[static_cast<std::size_t>(g.literals[l].predicate)].derived)) {
+    if (from.test(l) || (g.literals[l].negated && g.domain->predicate(g.literals[l].predicate).derived)) {
       level_[l] = 0;
       layer.push_back(static_cast<model::LiteralId>(l));
     }
@@ -45,18 +43,18 @@ Reachability::Reachability(const model::Grounded& g, const model::State& from, c
   std::int32_t depth = 0;
   while (!layer.empty() || !fired.empty()) {
     for (model::LiteralId l : layer)
-      for (std::uint32_t k = offsets[static_cast<std::size_t>(l)]; k < offsets[static_cast<std::size_t>(l) + 1]; ++k)
-        if (--missing[static_cast<std::size_t>(consumers[k])] == 0) fired.push_back(consumers[k]);
+      for (std::uint32_t k = offsets[bt::to_index(l)]; k < offsets[bt::to_index(l) + 1]; ++k)
+        if (--missing[bt::to_index(consumers[k])] == 0) fired.push_back(consumers[k]);
     next.clear();
     for (std::size_t i = 0; i < fired.size(); ++i) {
-      const auto a = static_cast<std::size_t>(fired[i]);
+      const std::size_t a = bt::to_index(fired[i]);
       if (a >= na) {
         // A rule's head holds in the layer its body does; its consumers may fire there too.
         const model::LiteralId e = g.axioms[a - na].head;
         if (level_[e] >= 0) continue;
         level_[e] = depth;
-        for (std::uint32_t k = offsets[static_cast<std::size_t>(e)]; k < offsets[static_cast<std::size_t>(e) + 1]; ++k)
-          if (--missing[static_cast<std::size_t>(consumers[k])] == 0) fired.push_back(consumers[k]);
+        for (std::uint32_t k = offsets[bt::to_index(e)]; k < offsets[bt::to_index(e) + 1]; ++k)
+          if (--missing[bt::to_index(consumers[k])] == 0) fired.push_back(consumers[k]);
         continue;
       }
       action_level_[a] = depth;

@@ -13,7 +13,7 @@ bool is_sequence(NodeKind k) { return k == NodeKind::Sequence || k == NodeKind::
 bool is_fallback(NodeKind k) { return k == NodeKind::Fallback || k == NodeKind::FallbackMemory; }
 
 bool adds(const model::Grounded& g, bt::LeafId action, model::LiteralId l) {
-  const auto& add = g.actions[static_cast<std::size_t>(action)].add;
+  const auto& add = g.action(action).add;
   return std::find(add.begin(), add.end(), l) != add.end();
 }
 
@@ -48,16 +48,15 @@ PlanTree PlanTree::adopt(Tree tree) {
   for (std::size_t i = 0; i < n.size(); ++i) {
     if (!is_fallback(n[i].kind) || n[i].size < 3) continue;
     const auto end = static_cast<std::int32_t>(i) + n[i].size;
-    for (std::int32_t c = static_cast<std::int32_t>(i) + 1; c + n[static_cast<std::size_t>(c)].size < end;
-         c += n[static_cast<std::size_t>(c)].size)
-      if (n[static_cast<std::size_t>(c)].kind == NodeKind::Condition) t.expanded[static_cast<std::size_t>(c)] = 1;
+    for (std::int32_t c = static_cast<std::int32_t>(i) + 1; c + tree.node(c).size < end; c += tree.node(c).size)
+      if (tree.node(c).kind == NodeKind::Condition) t.expanded[bt::to_index(c)] = 1;
   }
   t.tree = std::move(tree);
   return t;
 }
 
 void PlanTree::replace(std::int32_t i, const Tree& sub, const std::vector<std::uint8_t>& flags) {
-  const std::int32_t old = tree[static_cast<std::size_t>(i)].size;
+  const std::int32_t old = tree.node(i).size;
   tree.replace_subtree(i, sub);
   expanded.erase(expanded.begin() + i, expanded.begin() + i + old);
   expanded.insert(expanded.begin() + i, flags.begin(), flags.end());
@@ -65,7 +64,7 @@ void PlanTree::replace(std::int32_t i, const Tree& sub, const std::vector<std::u
 
 std::int32_t PlanTree::child_at(std::int32_t i, std::int32_t position) const {
   std::int32_t at = i + 1;
-  for (std::int32_t c = 0; c < position; ++c) at += tree[static_cast<std::size_t>(at)].size;
+  for (std::int32_t c = 0; c < position; ++c) at += tree.node(at).size;
   return at;
 }
 
@@ -77,7 +76,7 @@ void PlanTree::insert_child(std::int32_t parent, std::int32_t position, const Tr
 }
 
 void PlanTree::erase(std::int32_t i) {
-  const std::int32_t size = tree[static_cast<std::size_t>(i)].size;
+  const std::int32_t size = tree.node(i).size;
   tree.erase_subtree(i);
   expanded.erase(expanded.begin() + i, expanded.begin() + i + size);
 }
@@ -117,10 +116,10 @@ void Expander::compute_context(const Tree& t, std::int32_t node) {
       const model::LiteralId l = guarded_literal(t, g_, c);
       if (l >= 0 && is_sequence(kind)) {
         positive_.push_back(Protected{l, p, pos, c, static_cast<std::int32_t>(path_.size())});
-        pos_mark_[static_cast<std::size_t>(l)] = stamp_;
+        pos_mark_[l] = stamp_;
         for (const std::int32_t* grp = m.groups_begin(l); grp != m.groups_end(l); ++grp) {
-          group_mark_[static_cast<std::size_t>(*grp)] = stamp_;
-          group_owner_[static_cast<std::size_t>(*grp)] = l;
+          group_mark_[*grp] = stamp_;
+          group_owner_[*grp] = l;
         }
       } else if (l < 0 && is_sequence(kind) && is_fallback(n[c].kind)) {
         // A guarded requirement (Fallback(L1, ..., Lj, l), see increase_priority): l holds here
@@ -132,10 +131,10 @@ void Expander::compute_context(const Tree& t, std::int32_t node) {
           if (k + n[k].size < c + n[c].size) conditions = conditions && n[k].kind == NodeKind::Condition;
         }
         const model::LiteralId req = conditions && last != c + 1 ? guarded_literal(t, g_, last) : -1;
-        if (req >= 0) soft_mark_[static_cast<std::size_t>(req)] = stamp_;
+        if (req >= 0) soft_mark_[req] = stamp_;
       } else if (l >= 0 && is_fallback(kind)) {
         negative_.push_back(l);
-        neg_mark_[static_cast<std::size_t>(l)] = stamp_;
+        neg_mark_[l] = stamp_;
       }
       c += n[c].size;
       ++pos;
@@ -147,24 +146,23 @@ void Expander::compute_context(const Tree& t, std::int32_t node) {
   if (n[node].kind != NodeKind::Condition) return;
   const model::LiteralId self = n[node].leaf;
   negative_.push_back(self);
-  neg_mark_[static_cast<std::size_t>(self)] = stamp_;
+  neg_mark_[self] = stamp_;
 }
 
 bool Expander::resolve_conflict(PlanTree& t, std::int32_t action_node, model::LiteralId undone) {
   if (action_node < 0 || static_cast<std::size_t>(action_node) >= t.tree.size() ||
-      t.tree[static_cast<std::size_t>(action_node)].kind != NodeKind::Action)
+      t.tree.node(action_node).kind != NodeKind::Action)
     return false;
   compute_context(t.tree, action_node);
-  if (pos_mark_[static_cast<std::size_t>(undone)] != stamp_) return false;
+  if (pos_mark_[undone] != stamp_) return false;
   return increase_priority(t, action_node, {undone});
 }
 
 bool Expander::blocked_by(model::LiteralId p, model::LiteralId* by) const {
   const Mutexes& m = analysis_.mutexes();
   for (const std::int32_t* grp = m.groups_begin(p); grp != m.groups_end(p); ++grp) {
-    const auto gi = static_cast<std::size_t>(*grp);
-    if (group_mark_[gi] == stamp_ && group_owner_[gi] != p) {
-      *by = group_owner_[gi];
+    if (group_mark_[*grp] == stamp_ && group_owner_[*grp] != p) {
+      *by = group_owner_[*grp];
       return true;
     }
   }
@@ -173,19 +171,18 @@ bool Expander::blocked_by(model::LiteralId p, model::LiteralId* by) const {
 
 // No achiever of p can apply here: p is a guard, checked but never expanded usefully.
 bool Expander::is_guard(model::LiteralId p) const {
-  const auto i = static_cast<std::size_t>(p);
-  if (guard_stamp_[i] == stamp_) return guard_value_[i] != 0;
-  guard_stamp_[i] = stamp_;
-  guard_value_[i] = guard_uncached(p) ? 1 : 0;
-  return guard_value_[i] != 0;
+  if (guard_stamp_[p] == stamp_) return guard_value_[p] != 0;
+  guard_stamp_[p] = stamp_;
+  guard_value_[p] = guard_uncached(p) ? 1 : 0;
+  return guard_value_[p] != 0;
 }
 
 bool Expander::guard_uncached(model::LiteralId p) const {
-  for (model::ActionId b : g_.achievers[static_cast<std::size_t>(p)]) {
+  for (model::ActionId b : g_.achievers_of(p)) {
     if (!analysis_.usable(b)) continue;
     bool ok = true;
-    for (model::LiteralId q : g_.actions[static_cast<std::size_t>(b)].pre)
-      if (neg_mark_[static_cast<std::size_t>(q)] == stamp_) {
+    for (model::LiteralId q : g_.action(b).pre)
+      if (neg_mark_[q] == stamp_) {
         ok = false;
         break;
       }
@@ -195,8 +192,8 @@ bool Expander::guard_uncached(model::LiteralId p) const {
 }
 
 void Expander::collapse(PlanTree& t, std::int32_t i) {
-  if (bt::is_leaf(t.tree[static_cast<std::size_t>(i)].kind)) {
-    if (t.tree[static_cast<std::size_t>(i)].kind == NodeKind::Condition) t.expanded[static_cast<std::size_t>(i)] = 0;
+  if (bt::is_leaf(t.tree.node(i).kind)) {
+    if (t.tree.node(i).kind == NodeKind::Condition) t.expanded[bt::to_index(i)] = 0;
     return;
   }
   const model::LiteralId l = guarded_literal(t.tree, g_, i);
@@ -211,20 +208,18 @@ ExpandOutcome Expander::expand(PlanTree& t, std::int32_t node, const std::functi
 
 ExpandOutcome Expander::extend(PlanTree& t, std::int32_t fallback, const std::function<bool(model::LiteralId)>& holds,
                                std::size_t max_nodes) {
-  const auto& n = t.tree.nodes();
-  if (fallback < 0 || static_cast<std::size_t>(fallback) + 1 >= n.size() ||
-      !is_fallback(n[static_cast<std::size_t>(fallback)].kind) ||
-      n[static_cast<std::size_t>(fallback) + 1].kind != NodeKind::Condition ||
-      t.expanded[static_cast<std::size_t>(fallback) + 1] > 1)
+  if (fallback < 0 || static_cast<std::size_t>(fallback) + 1 >= t.tree.size() ||
+      !is_fallback(t.tree.node(fallback).kind) || t.tree.node(fallback + 1).kind != NodeKind::Condition ||
+      t.expanded[bt::to_index(fallback) + 1] > 1)
     return ExpandOutcome::Dead;
   const ExpandOutcome out = expand_impl(t, fallback + 1, holds, max_nodes, fallback);
-  if (out == ExpandOutcome::Dead) t.expanded[static_cast<std::size_t>(fallback) + 1] = 2;  // do not try again
+  if (out == ExpandOutcome::Dead) t.expanded[bt::to_index(fallback) + 1] = 2;  // do not try again
   return out;
 }
 
 ExpandOutcome Expander::expand_impl(PlanTree& t, std::int32_t node, const Holds& holds, std::size_t max_nodes,
                                     std::int32_t extend) {
-  const model::LiteralId c = t.tree[static_cast<std::size_t>(node)].leaf;
+  const model::LiteralId c = t.tree.node(node).leaf;
   compute_context(t.tree, node);
   Pruned why;
   gather_alternatives(t.tree, c, holds, why);
@@ -241,7 +236,7 @@ ExpandOutcome Expander::expand_impl(PlanTree& t, std::int32_t node, const Holds&
   ++stats_.expansions;
   if (kept.empty()) {
     dead_[c] = why_dead(c, why, extend >= 0);
-    t.expanded[static_cast<std::size_t>(node)] = 1;
+    t.expanded[bt::to_index(node)] = 1;
     return ExpandOutcome::Dead;
   }
   return insert_branches(t, node, extend, branches(c, kept), max_nodes);
@@ -251,22 +246,22 @@ ExpandOutcome Expander::expand_impl(PlanTree& t, std::int32_t node, const Holds&
 // cannot be achieved here (a guard) holds now.
 bool Expander::viable_now(const model::GroundAction& act, model::LiteralId except, const Holds& holds) const {
   for (model::LiteralId p : act.pre)
-    if (p != except && pos_mark_[static_cast<std::size_t>(p)] != stamp_ && !holds(p) && is_guard(p)) return false;
+    if (p != except && pos_mark_[p] != stamp_ && !holds(p) && is_guard(p)) return false;
   return true;
 }
 
 void Expander::gather_alternatives(const Tree& tree, model::LiteralId c, const Holds& holds, Pruned& why) {
   alts_.clear();
-  const auto& all = g_.achievers[static_cast<std::size_t>(c)];
+  const auto& all = g_.achievers_of(c);
   const auto& candidates = analysis_.candidate_achievers(c);
   for (model::ActionId a : all) why.statically_dominated += analysis_.usable(a) ? 1 : 0;
   why.unusable = all.size() - why.statically_dominated;
   why.statically_dominated -= candidates.size();
   for (model::ActionId a : candidates) {
-    const auto& act = g_.actions[static_cast<std::size_t>(a)];
+    const auto& act = g_.action(a);
     bool skip = false;
     for (model::LiteralId p : act.pre)
-      if (neg_mark_[static_cast<std::size_t>(p)] == stamp_) {
+      if (neg_mark_[p] == stamp_) {
         ++why.cyclic;
         why.cycle_pre = p;
         skip = true;
@@ -275,7 +270,7 @@ void Expander::gather_alternatives(const Tree& tree, model::LiteralId c, const H
     if (skip) continue;
     for (model::LiteralId p : act.pre) {
       model::LiteralId by = -1;
-      if (pos_mark_[static_cast<std::size_t>(p)] != stamp_ && blocked_by(p, &by)) {
+      if (pos_mark_[p] != stamp_ && blocked_by(p, &by)) {
         ++why.blocked;
         why.block_pre = p;
         why.blocker = by;
@@ -286,7 +281,7 @@ void Expander::gather_alternatives(const Tree& tree, model::LiteralId c, const H
         for (const Protected& pr : positive_) {
           if (pr.literal != by) continue;
           const bool goal = pr.level == 0;
-          const bool achieved = !bt::is_leaf(tree[static_cast<std::size_t>(pr.child)].kind);
+          const bool achieved = !bt::is_leaf(tree.node(pr.child).kind);
           const bool sibling = pr.level + 1 == static_cast<std::int32_t>(path_.size()) && !is_guard(by);
           if (goal || achieved || sibling) why.blocked_candidates.push_back({a, p, by});
         }
@@ -296,14 +291,14 @@ void Expander::gather_alternatives(const Tree& tree, model::LiteralId c, const H
     if (skip) continue;
     model::LiteralId conflict = -1;
     for (model::LiteralId d : act.del)
-      if ((pos_mark_[static_cast<std::size_t>(d)] == stamp_ || soft_mark_[static_cast<std::size_t>(d)] == stamp_) &&
+      if ((pos_mark_[d] == stamp_ || soft_mark_[d] == stamp_) &&
           std::find(act.add.begin(), act.add.end(), d) == act.add.end()) {
         conflict = d;
         break;
       }
     std::int32_t unmet = 0;
     for (model::LiteralId p : act.pre)
-      if (pos_mark_[static_cast<std::size_t>(p)] != stamp_ && !holds(p)) ++unmet;
+      if (pos_mark_[p] != stamp_ && !holds(p)) ++unmet;
     std::int32_t harm = 0;
     for (model::LiteralId d : act.del) harm += analysis_.goal_relevant(d) ? 1 : 0;
     alts_.push_back(Alternative{a, conflict, unmet, harm, static_cast<std::int32_t>(act.pre.size())});
@@ -325,8 +320,8 @@ std::vector<Expander::Alternative> Expander::drop_dominated(Pruned& why) {
   touched_.clear();
   auto effective = [&](model::ActionId a, std::vector<model::LiteralId>& out) {
     out.clear();
-    for (model::LiteralId p : g_.actions[static_cast<std::size_t>(a)].pre)
-      if (pos_mark_[static_cast<std::size_t>(p)] != stamp_) out.push_back(p);
+    for (model::LiteralId p : g_.action(a).pre)
+      if (pos_mark_[p] != stamp_) out.push_back(p);
     std::sort(out.begin(), out.end());
   };
   std::vector<model::LiteralId> eb, ea;
@@ -338,8 +333,8 @@ std::vector<Expander::Alternative> Expander::drop_dominated(Pruned& why) {
     effective(alt.action, eb);
     bool dom = false;
     for (model::LiteralId p : eb) {
-      for (std::int32_t k : bucket_[static_cast<std::size_t>(p)]) {
-        effective(kept[static_cast<std::size_t>(k)].action, ea);
+      for (std::int32_t k : bucket_[p]) {
+        effective(kept[bt::to_index(k)].action, ea);
         if (std::includes(eb.begin(), eb.end(), ea.begin(), ea.end())) {
           dom = true;
           break;
@@ -354,19 +349,19 @@ std::vector<Expander::Alternative> Expander::drop_dominated(Pruned& why) {
     if (eb.empty()) {
       always = true;
     } else {
-      auto& b = bucket_[static_cast<std::size_t>(eb.front())];
+      auto& b = bucket_[eb.front()];
       if (b.empty()) touched_.push_back(eb.front());
       b.push_back(static_cast<std::int32_t>(kept.size()));
     }
     kept.push_back(alt);
   }
-  for (model::LiteralId l : touched_) bucket_[static_cast<std::size_t>(l)].clear();
+  for (model::LiteralId l : touched_) bucket_[l].clear();
   return kept;
 }
 
 bool Expander::any_clean(const std::vector<Alternative>& kept, const Holds& holds) const {
   for (const Alternative& x : kept)
-    if (x.conflict < 0 && viable_now(g_.actions[static_cast<std::size_t>(x.action)], -1, holds)) return true;
+    if (x.conflict < 0 && viable_now(g_.action(x.action), -1, holds)) return true;
   return false;
 }
 
@@ -374,11 +369,10 @@ bool Expander::any_clean(const std::vector<Alternative>& kept, const Holds& hold
 void Expander::drop_present(const Tree& tree, std::int32_t fallback, std::vector<Alternative>& kept) const {
   std::vector<bt::LeafId> present;
   for (std::int32_t k : tree.children(fallback)) {
-    const std::int32_t act = tree[static_cast<std::size_t>(k)].kind == NodeKind::Action ? k
-                             : bt::is_control(tree[static_cast<std::size_t>(k)].kind)   ? tree.children(k).back()
-                                                                                        : -1;
-    if (act >= 0 && tree[static_cast<std::size_t>(act)].kind == NodeKind::Action)
-      present.push_back(tree[static_cast<std::size_t>(act)].leaf);
+    const std::int32_t act = tree.node(k).kind == NodeKind::Action ? k
+                             : bt::is_control(tree.node(k).kind)   ? tree.children(k).back()
+                                                                   : -1;
+    if (act >= 0 && tree.node(act).kind == NodeKind::Action) present.push_back(tree.node(act).leaf);
   }
   kept.erase(std::remove_if(kept.begin(), kept.end(),
                             [&](const Alternative& x) {
@@ -393,7 +387,7 @@ bool Expander::raise_priority(PlanTree& t, std::int32_t node, const std::vector<
                               const Holds& holds) {
   std::vector<model::LiteralId> triggers;
   for (const Pruned::BlockedBy& b : why.blocked_candidates)
-    if (viable_now(g_.actions[static_cast<std::size_t>(b.action)], b.pre, holds)) triggers.push_back(b.by);
+    if (viable_now(g_.action(b.action), b.pre, holds)) triggers.push_back(b.by);
   for (const Alternative& alt : kept) triggers.push_back(alt.conflict);
   std::sort(triggers.begin(), triggers.end());
   triggers.erase(std::unique(triggers.begin(), triggers.end()), triggers.end());
@@ -401,11 +395,9 @@ bool Expander::raise_priority(PlanTree& t, std::int32_t node, const std::vector<
 }
 
 std::string Expander::why_dead(model::LiteralId c, const Pruned& why, bool extending) const {
-  const auto& name = [&](model::LiteralId l) -> const std::string& {
-    return g_.literal_names[static_cast<std::size_t>(l)];
-  };
-  if (g_.achievers[static_cast<std::size_t>(c)].empty()) return "no action adds it";
-  if (why.unusable == g_.achievers[static_cast<std::size_t>(c)].size()) return "no action that adds it can ever apply";
+  const auto& name = [&](model::LiteralId l) -> const std::string& { return g_.literal_name(l); };
+  if (g_.achievers_of(c).empty()) return "no action adds it";
+  if (why.unusable == g_.achievers_of(c).size()) return "no action that adds it can ever apply";
   if (why.blocked > 0)
     return "every achiever that could apply there needs " + name(why.block_pre) + ", which cannot hold while " +
            name(why.blocker) + " does (" + analysis_.mutexes().explain(why.block_pre, why.blocker, g_) + ")";
@@ -428,7 +420,7 @@ std::vector<Tree> Expander::branches(model::LiteralId c, const std::vector<Alter
     guards.clear();
     rest.clear();
     for (model::LiteralId p : analysis_.precondition_order(alt.action)) {
-      if (pos_mark_[static_cast<std::size_t>(p)] == stamp_) continue;  // guaranteed here
+      if (pos_mark_[p] == stamp_) continue;  // guaranteed here
       (is_guard(p) ? guards : rest).push_back(p);
     }
     if (guards.empty() && rest.empty()) {
@@ -492,9 +484,9 @@ bool Expander::increase_priority(PlanTree& t, std::int32_t node, const std::vect
     for (const Protected& q : qs) {
       const std::int32_t s = q.owner;
       const auto lvl = static_cast<std::size_t>(q.level);
-      const std::int32_t m = path_pos_[lvl];  // position of the branch in the owner
-      std::vector<std::int32_t> kids = t.tree.children(s);
-      std::vector<model::LiteralId> lits;
+      const std::int32_t m = path_pos_[lvl];                                    // position of the branch in the owner
+      const bt::IdVector<std::int32_t, std::int32_t> kids(t.tree.children(s));  // by child position
+      bt::IdVector<model::LiteralId, std::int32_t> lits;
       for (std::int32_t k : kids) lits.push_back(guarded_literal(t.tree, g_, k));
       const model::LiteralId ql = q.literal;
       const auto fine_after = [&](model::LiteralId h, model::LiteralId l) {  // h achieved after l is held
@@ -502,15 +494,15 @@ bool Expander::increase_priority(PlanTree& t, std::int32_t node, const std::vect
                (!threats.breaks(h, l, nullptr, pass == 1) && !threats.blocked_while(h, l) &&
                 decided_.count({h, l}) == 0);
       };
-      const std::int32_t branch = kids[static_cast<std::size_t>(m)];
-      const model::LiteralId bl = lits[static_cast<std::size_t>(m)];
+      const std::int32_t branch = kids[m];
+      const model::LiteralId bl = lits[m];
       // 1. The whole branch before q.
       if (bl >= 0) {
         bool ok = true;
-        for (std::int32_t k = q.position; k < m && ok; ++k) ok = fine_after(lits[static_cast<std::size_t>(k)], bl);
+        for (std::int32_t k = q.position; k < m && ok; ++k) ok = fine_after(lits[k], bl);
         if (ok) {
           for (std::int32_t k = q.position; k < m; ++k)
-            if (lits[static_cast<std::size_t>(k)] >= 0) decided_.insert({bl, lits[static_cast<std::size_t>(k)]});
+            if (lits[k] >= 0) decided_.insert({bl, lits[k]});
           t.erase(branch);
           t.insert_child(s, q.position, Tree::make_leaf(Node::condition(bl)), {0});
           for (std::int32_t k = q.position + 1; k <= m; ++k) collapse(t, t.child_at(s, k));
@@ -520,13 +512,13 @@ bool Expander::increase_priority(PlanTree& t, std::int32_t node, const std::vect
         // 2. q after the branch.
         bool later = true;
         for (std::int32_t k = q.position + 1; k <= m && later; ++k) {
-          const model::LiteralId h = lits[static_cast<std::size_t>(k)];
+          const model::LiteralId h = lits[k];
           later = h < 0 || (!threats.breaks(ql, h, nullptr, pass == 1) && !threats.blocked_while(ql, h) &&
                             decided_.count({ql, h}) == 0);
         }
         if (later) {
           for (std::int32_t k = q.position + 1; k <= m; ++k)
-            if (lits[static_cast<std::size_t>(k)] >= 0) decided_.insert({lits[static_cast<std::size_t>(k)], ql});
+            if (lits[k] >= 0) decided_.insert({lits[k], ql});
           t.erase(q.child);
           t.insert_child(s, m, Tree::make_leaf(Node::condition(ql)), {0});
           for (std::int32_t k = q.position; k < m; ++k) collapse(t, t.child_at(s, k));
@@ -552,7 +544,7 @@ bool Expander::increase_priority(PlanTree& t, std::int32_t node, const std::vect
           if (h < 0) return true;
           for (model::ActionId a : analysis_.candidate_achievers(h)) {
             bool fine = true;
-            for (model::LiteralId p : g_.actions[static_cast<std::size_t>(a)].pre)
+            for (model::LiteralId p : g_.action(a).pre)
               if (analysis_.mutexes().mutex(p, l) && std::find(guards.begin(), guards.end(), p) == guards.end()) {
                 fine = false;
                 break;
@@ -563,13 +555,13 @@ bool Expander::increase_priority(PlanTree& t, std::int32_t node, const std::vect
         };
         bool ok = !guards.empty() && decided_.count({l, ql}) == 0 && compatible(bl);
         for (std::int32_t k = q.position; k < m && ok; ++k) {
-          const model::LiteralId h = lits[static_cast<std::size_t>(k)];
+          const model::LiteralId h = lits[k];
           ok = h < 0 ||
                (compatible(h) && (pass == 1 || !threats.breaks(h, l, nullptr, true)) && decided_.count({h, l}) == 0);
         }
         if (ok) {
           for (std::int32_t k = q.position; k < m; ++k)
-            if (lits[static_cast<std::size_t>(k)] >= 0) decided_.insert({l, lits[static_cast<std::size_t>(k)]});
+            if (lits[k] >= 0) decided_.insert({l, lits[k]});
           std::vector<Tree> alts;
           for (model::LiteralId gl : guards) alts.push_back(Tree::make_leaf(Node::condition(gl)));
           alts.push_back(Tree::make_leaf(Node::condition(l)));

@@ -136,15 +136,16 @@ class Expander {
   const model::Grounded& g_;
   Statistics& stats_;
   std::uint32_t stamp_ = 0;
-  std::vector<std::uint32_t> pos_mark_, soft_mark_, neg_mark_, group_mark_;
-  std::vector<model::LiteralId> group_owner_;
-  mutable std::vector<std::uint32_t> guard_stamp_;
-  mutable std::vector<std::uint8_t> guard_value_;
+  bt::IdVector<std::uint32_t, model::LiteralId> pos_mark_, soft_mark_, neg_mark_;
+  bt::IdVector<std::uint32_t, std::int32_t> group_mark_;      // mutex group -> stamp_
+  bt::IdVector<model::LiteralId, std::int32_t> group_owner_;  // mutex group -> its protected literal
+  mutable bt::IdVector<std::uint32_t, model::LiteralId> guard_stamp_;
+  mutable bt::IdVector<std::uint8_t, model::LiteralId> guard_value_;
   std::vector<std::int32_t> path_, path_pos_;
   std::vector<Protected> positive_;
   std::vector<model::LiteralId> negative_;
   std::vector<Alternative> alts_;
-  std::vector<std::vector<std::int32_t>> bucket_;  // dominance index: literal -> kept alternatives
+  bt::IdVector<std::vector<std::int32_t>, model::LiteralId> bucket_;  // dominance index: literal -> kept alternatives
   std::vector<model::LiteralId> touched_;
   std::set<std::pair<model::LiteralId, model::LiteralId>> decided_;  // (a, b): a was moved before b
   std::unordered_map<model::LiteralId, std::string> dead_;

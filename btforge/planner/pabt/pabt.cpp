@@ -261,8 +261,8 @@ Result plan(const Analysis& analysis, const Limits& limits) {
             free = false;
         if (free) ready.push_back(i);
       }
-      if (ready.empty()) ready.push_back(0);  // a cycle: take the earliest
-      const std::size_t pick = ready[static_cast<std::size_t>(rng() % ready.size())];
+      if (ready.empty()) ready.push_back(0);                 // a cycle: take the earliest
+      const std::size_t pick = ready[rng() % ready.size()];  // a 64-bit draw: no conversion
       out.push_back(rest[pick]);
       rest.erase(rest.begin() + static_cast<std::ptrdiff_t>(pick));
     }
