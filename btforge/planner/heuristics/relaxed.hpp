@@ -8,6 +8,7 @@
 #include <limits>
 #include <vector>
 
+#include "btforge/bt/ids.hpp"
 #include "btforge/model/grounding.hpp"
 
 namespace btforge::planner {
@@ -61,15 +62,15 @@ class RelaxedHeuristic {
   }
   int step_cost(std::size_t k) const {
     const std::int32_t o = owner(k);
-    return o < 0 ? 0 : costed_ ? step_cost_[static_cast<std::size_t>(o)] : 1;
+    return o < 0 ? 0 : costed_ ? step_cost_[bt::to_index(o)] : 1;
   }
   const std::vector<model::LiteralId>& pre_of(std::size_t k) const {
-    return k < real_        ? g_.actions[static_cast<std::size_t>(actions_[k])].pre
+    return k < real_        ? g_.action(actions_[k]).pre
            : k < rules_end_ ? g_.axioms[k - real_].body
                             : effect_pre_[k - rules_end_];
   }
   const std::vector<model::LiteralId>& add_of(std::size_t k) const {
-    return k < real_        ? g_.actions[static_cast<std::size_t>(actions_[k])].add
+    return k < real_        ? g_.action(actions_[k]).add
            : k < rules_end_ ? axiom_add_[k - real_]
                             : *effect_add_[k - rules_end_];
   }
@@ -83,13 +84,15 @@ class RelaxedHeuristic {
   std::vector<std::int32_t> effect_owner_;                // per conditional effect: its action's actions_ index
   std::vector<std::vector<model::LiteralId>> axiom_add_;  // per ground rule: its head
   std::vector<model::LiteralId> always_;                  // negated derived literals
-  std::vector<std::vector<std::int32_t>> needed_by_;      // literal -> indices into actions_
-  std::vector<std::int32_t> no_pre_;                      // actions_ indices without preconditions
-  std::vector<int> lit_cost_, act_cost_, unsat_;
-  std::vector<std::int32_t> supporter_;  // literal -> actions_ index, -1
-  std::vector<std::uint8_t> goal_mark_, plan_mark_;
+  bt::IdVector<std::vector<std::int32_t>, model::LiteralId> needed_by_;  // literal -> indices into actions_
+  std::vector<std::int32_t> no_pre_;                                     // actions_ indices without preconditions
+  bt::IdVector<int, model::LiteralId> lit_cost_;
+  std::vector<int> act_cost_, unsat_;                       // per actions_ index
+  bt::IdVector<std::int32_t, model::LiteralId> supporter_;  // literal -> actions_ index, -1
+  bt::IdVector<std::uint8_t, model::LiteralId> goal_mark_;
+  std::vector<std::uint8_t> plan_mark_;
   std::vector<std::pair<int, model::LiteralId>> heap_;
-  std::vector<std::vector<std::int32_t>> adders_;  // literal -> indices into actions_
+  bt::IdVector<std::vector<std::int32_t>, model::LiteralId> adders_;  // literal -> indices into actions_
   std::vector<model::LiteralId> stack_;
   std::uint64_t work_ = 0;
   std::vector<int> step_cost_;  // actions_ index -> cost + 1, when costed_
