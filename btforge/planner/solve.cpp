@@ -35,8 +35,7 @@ Result from_plan(const Problem& p, const std::vector<model::ActionId>& plan, Res
   base.literal = -1;
   base.reason.clear();
   std::uint64_t budget = 16;
-  for (model::ActionId a : plan)
-    budget += static_cast<std::uint64_t>(std::max(1, g.actions[static_cast<std::size_t>(a)].duration_ticks)) + 1;
+  for (model::ActionId a : plan) budget += static_cast<std::uint64_t>(std::max(1, g.action(a).duration_ticks)) + 1;
   const auto check = [&] {
     model::StripsWorld world(g);
     world.reset();

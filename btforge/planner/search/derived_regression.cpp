@@ -18,8 +18,8 @@ namespace {
 
 // When each derived atom became true in the least fixpoint of `s` (naive rounds, stratum by
 // stratum): a rule supports an atom only through atoms reached before it.
-std::vector<std::int32_t> derivation_rank(const model::Grounded& g, const model::State& s) {
-  std::vector<std::int32_t> rank(g.literal_count(), -1);
+bt::IdVector<std::int32_t, model::LiteralId> derivation_rank(const model::Grounded& g, const model::State& s) {
+  bt::IdVector<std::int32_t, model::LiteralId> rank(g.literal_count(), -1);
   const model::AxiomTables& t = g.axiom_tables;
   std::int32_t round = 0;
   for (std::size_t k = 0; k + 1 < t.stratum_begin.size(); ++k) {
@@ -28,16 +28,16 @@ std::vector<std::int32_t> derivation_rank(const model::Grounded& g, const model:
       ++round;
       for (std::uint32_t a = t.stratum_begin[k]; a < t.stratum_begin[k + 1]; ++a) {
         const model::GroundAxiom& ax = g.axioms[a];
-        if (rank[static_cast<std::size_t>(ax.head)] >= 0) continue;
+        if (rank[ax.head] >= 0) continue;
         bool fires = true;
-        for (std::int32_t i = 0; i < t.inner_count[a] && fires; ++i) {
-          const std::int32_t r = rank[static_cast<std::size_t>(ax.body[static_cast<std::size_t>(i)])];
+        const auto inner = static_cast<std::size_t>(t.inner_count[a]);
+        for (std::size_t i = 0; i < inner && fires; ++i) {
+          const std::int32_t r = rank[ax.body[i]];
           fires = r >= 0 && r < round;
         }
-        for (std::size_t i = static_cast<std::size_t>(t.inner_count[a]); i < ax.body.size() && fires; ++i)
-          fires = s.test(static_cast<std::size_t>(ax.body[i]));
+        for (std::size_t i = inner; i < ax.body.size() && fires; ++i) fires = s.test(bt::to_index(ax.body[i]));
         if (fires) {
-          rank[static_cast<std::size_t>(ax.head)] = round;
+          rank[ax.head] = round;
           more = true;
         }
       }
@@ -49,8 +49,7 @@ std::vector<std::int32_t> derivation_rank(const model::Grounded& g, const model:
 class Expander {
  public:
   Expander(const model::Grounded& g) : g_(g), rules_(g.literal_count()) {
-    for (std::size_t a = 0; a < g.axioms.size(); ++a)
-      rules_[static_cast<std::size_t>(g.axioms[a].head)].push_back(static_cast<std::int32_t>(a));
+    for (std::size_t a = 0; a < g.axioms.size(); ++a) rules_[g.axioms[a].head].push_back(static_cast<std::int32_t>(a));
   }
 
   // `cur` (true in `after`) with every derived literal false in `before` replaced as above.
@@ -58,31 +57,31 @@ class Expander {
                                        const model::State& after) {
     const model::AxiomTables& t = g_.axiom_tables;
     std::vector<model::LiteralId> out, todo(cur.rbegin(), cur.rend());
-    std::vector<std::int32_t> rank;
-    std::vector<char> seen(g_.literal_count(), 0);
+    bt::IdVector<std::int32_t, model::LiteralId> rank;
+    bt::IdVector<char, model::LiteralId> seen(g_.literal_count(), 0);
     while (!todo.empty()) {
       const model::LiteralId l = todo.back();
       todo.pop_back();
-      if (seen[static_cast<std::size_t>(l)]) continue;
-      seen[static_cast<std::size_t>(l)] = 1;
-      const model::Atom& atom = g_.literals[static_cast<std::size_t>(l)];
-      const bool derived = g_.domain->predicates[static_cast<std::size_t>(atom.predicate)].derived;
-      if (!derived || before.test(static_cast<std::size_t>(l)) || !after.test(static_cast<std::size_t>(l))) {
+      if (seen[l]) continue;
+      seen[l] = 1;
+      const model::Atom& atom = g_.literal(l);
+      const bool derived = g_.domain->predicate(atom.predicate).derived;
+      if (!derived || before.test(bt::to_index(l)) || !after.test(bt::to_index(l))) {
         out.push_back(l);
         continue;
       }
       if (!atom.negated) {
         if (rank.empty()) rank = derivation_rank(g_, after);
-        const std::int32_t mine = rank[static_cast<std::size_t>(l)];
-        for (std::int32_t a : rules_[static_cast<std::size_t>(l)]) {
-          const model::GroundAxiom& ax = g_.axioms[static_cast<std::size_t>(a)];
+        const std::int32_t mine = rank[l];
+        for (std::int32_t a : rules_[l]) {
+          const model::GroundAxiom& ax = g_.axioms[bt::to_index(a)];
           bool supports = true;
-          for (std::int32_t i = 0; i < t.inner_count[static_cast<std::size_t>(a)] && supports; ++i) {
-            const std::int32_t r = rank[static_cast<std::size_t>(ax.body[static_cast<std::size_t>(i)])];
+          const auto inner = static_cast<std::size_t>(t.inner_count[bt::to_index(a)]);
+          for (std::size_t i = 0; i < inner && supports; ++i) {
+            const std::int32_t r = rank[ax.body[i]];
             supports = r >= 0 && r < mine;
           }
-          for (std::size_t i = 0; i < ax.body.size() && supports; ++i)
-            supports = after.test(static_cast<std::size_t>(ax.body[i]));
+          for (std::size_t i = 0; i < ax.body.size() && supports; ++i) supports = after.test(bt::to_index(ax.body[i]));
           if (!supports) continue;
           todo.insert(todo.end(), ax.body.rbegin(), ax.body.rend());
           break;
@@ -91,14 +90,14 @@ class Expander {
       }
       // !d: every rule for d stays blocked by one of its literals that is false in `after`,
       // through that literal's complement (itself expanded when it is derived).
-      const model::LiteralId d = g_.complement[static_cast<std::size_t>(l)];
+      const model::LiteralId d = g_.complement_of(l);
       if (d < 0) continue;  // d was never grounded: !d always holds
-      for (std::int32_t a : rules_[static_cast<std::size_t>(d)]) {
-        const model::GroundAxiom& ax = g_.axioms[static_cast<std::size_t>(a)];
+      for (std::int32_t a : rules_[d]) {
+        const model::GroundAxiom& ax = g_.axioms[bt::to_index(a)];
         model::LiteralId block = -1;
         for (model::LiteralId b : ax.body)
-          if (!after.test(static_cast<std::size_t>(b)) && g_.complement[static_cast<std::size_t>(b)] >= 0) {
-            block = g_.complement[static_cast<std::size_t>(b)];
+          if (!after.test(bt::to_index(b)) && g_.complement_of(b) >= 0) {
+            block = g_.complement_of(b);
             break;
           }
         if (block >= 0) todo.push_back(block);
@@ -109,7 +108,7 @@ class Expander {
 
  private:
   const model::Grounded& g_;
-  std::vector<std::vector<std::int32_t>> rules_;  // derived atom -> the rules that derive it
+  bt::IdVector<std::vector<std::int32_t>, model::LiteralId> rules_;  // derived atom -> the rules that derive it
 };
 
 }  // namespace

@@ -15,7 +15,7 @@ int AlternatingOpenList::add_type_queue() {
 }
 
 void AlternatingOpenList::push(int queue, std::int64_t key, OpenEntry e) {
-  Sub& s = subs_[static_cast<std::size_t>(queue)];
+  Sub& s = subs_[bt::to_index(queue)];
   ++size_;
   ++s.count;
   if (!s.typed) {
@@ -33,13 +33,13 @@ void AlternatingOpenList::push(int queue, std::int64_t key, OpenEntry e) {
 int AlternatingOpenList::next_queue() const {
   int best = -1;
   for (std::size_t i = 0; i < subs_.size(); ++i)
-    if (subs_[i].count > 0 && (best < 0 || subs_[i].priority < subs_[static_cast<std::size_t>(best)].priority))
+    if (subs_[i].count > 0 && (best < 0 || subs_[i].priority < subs_[bt::to_index(best)].priority))
       best = static_cast<int>(i);
   return best;
 }
 
 OpenEntry AlternatingOpenList::pop() {
-  Sub& s = subs_[static_cast<std::size_t>(next_queue())];
+  Sub& s = subs_[bt::to_index(next_queue())];
   ++s.priority;
   --s.count;
   --size_;

@@ -29,7 +29,7 @@ std::vector<std::vector<model::LiteralId>> regress_plan_with(const model::Ground
   r[plan.size()] = cur;
   model::GroundAction fired;
   for (std::size_t i = plan.size(); i-- > 0;) {
-    const model::GroundAction* act = &g.actions[static_cast<std::size_t>(plan[i])];
+    const model::GroundAction* act = &g.action(plan[i]);
     // Conditional effects kept native: the action as it is in the plan's state.
     if (!act->conditional.empty() && states != nullptr) {
       fired = model::as_fired(g, plan[i], (*states)[i]);
@@ -85,22 +85,22 @@ class Builder {
       for (model::LiteralId l : set) top = std::max(top, l);
     tested_.assign(static_cast<std::size_t>(top + 1), 0);
     // run_end_[j][k]: the last step e such that R_j[k] is in every R_i, j <= i <= e.
-    std::vector<std::size_t> seen_at(tested_.size(), SIZE_MAX), end_of(tested_.size(), 0);
+    bt::IdVector<std::size_t, model::LiteralId> seen_at(tested_.size(), SIZE_MAX), end_of(tested_.size(), 0);
     for (std::size_t j = r.size(); j-- > 0;) {
       run_end_[j].resize(r[j].size());
       for (std::size_t k = 0; k < r[j].size(); ++k) {
-        const auto l = static_cast<std::size_t>(r[j][k]);
+        const model::LiteralId l = r[j][k];
         run_end_[j][k] = seen_at[l] == j + 1 ? end_of[l] : j;
         seen_at[l] = j;
         end_of[l] = run_end_[j][k];
       }
     }
-    std::vector<char> again(tested_.size(), 0);
+    bt::IdVector<char, model::LiteralId> again(tested_.size(), 0);
     for (model::LiteralId l : retest)
-      if (static_cast<std::size_t>(l) < again.size()) again[static_cast<std::size_t>(l)] = 1;
+      if (again.contains(l)) again[l] = 1;
     for (std::size_t j = 0; j < r.size(); ++j)
       for (std::size_t k = 0; k < r[j].size(); ++k)
-        if (again[static_cast<std::size_t>(r[j][k])]) run_end_[j][k] = j;
+        if (again[r[j][k]]) run_end_[j][k] = j;
   }
 
   // The children of a Sequence that behaves as Achieve(x, y): Success once R_y holds;
@@ -147,7 +147,7 @@ class Builder {
   bool cheap_chain(std::size_t x, std::size_t y) const {
     std::size_t total = 0;
     for (std::size_t j = x; j <= y; ++j)
-      for (model::LiteralId l : r_[j]) total += tested_[static_cast<std::size_t>(l)] ? 0 : 1;
+      for (model::LiteralId l : r_[j]) total += tested_[l] ? 0 : 1;
     return total <= 2 * (y - x + 1);
   }
   // The same with the conditions common to [x, y] tested first, as achieve() does.
@@ -159,8 +159,7 @@ class Builder {
   }
   std::size_t count_common(std::size_t x, std::size_t y) const {
     std::size_t n = 0;
-    for (std::size_t k = 0; k < r_[x].size(); ++k)
-      n += run_end_[x][k] >= y && !tested_[static_cast<std::size_t>(r_[x][k])] ? 1 : 0;
+    for (std::size_t k = 0; k < r_[x].size(); ++k) n += run_end_[x][k] >= y && !tested_[r_[x][k]] ? 1 : 0;
     return n;
   }
 
@@ -169,25 +168,24 @@ class Builder {
     std::vector<model::LiteralId> out;
     for (std::size_t k = 0; k < r_[x].size(); ++k) {
       const model::LiteralId l = r_[x][k];
-      if (run_end_[x][k] < y || tested_[static_cast<std::size_t>(l)]) continue;
-      tested_[static_cast<std::size_t>(l)] = 1;
+      if (run_end_[x][k] < y || tested_[l]) continue;
+      tested_[l] = 1;
       out.push_back(l);
     }
     return out;
   }
   void unmark(const std::vector<model::LiteralId>& ls) {
-    for (model::LiteralId l : ls) tested_[static_cast<std::size_t>(l)] = 0;
+    for (model::LiteralId l : ls) tested_[l] = 0;
   }
   // R_j's conditions not tested yet.
   std::vector<bt::Tree> residual(std::size_t j) const {
     std::vector<bt::Tree> out;
     for (model::LiteralId l : r_[j])
-      if (!tested_[static_cast<std::size_t>(l)]) out.push_back(condition(l));
+      if (!tested_[l]) out.push_back(condition(l));
     return out;
   }
   bool holds_already(std::size_t j) const {
-    return std::all_of(r_[j].begin(), r_[j].end(),
-                       [&](model::LiteralId l) { return tested_[static_cast<std::size_t>(l)] != 0; });
+    return std::all_of(r_[j].begin(), r_[j].end(), [&](model::LiteralId l) { return tested_[l] != 0; });
   }
 
   // Success exactly when some R_j, x <= j <= y, holds; nullopt when one always does (its
@@ -248,7 +246,7 @@ class Builder {
   const std::vector<std::vector<model::LiteralId>>& r_;
   const std::vector<model::ActionId>& plan_;
   std::vector<std::vector<std::size_t>> run_end_;
-  std::vector<char> tested_;
+  bt::IdVector<char, model::LiteralId> tested_;
 
  public:
   // Whether achieve() may cut a range into a long cheap chain and the rest, which makes the

@@ -27,7 +27,7 @@ class StateTable {
   explicit StateTable(std::size_t words) : words_(words), slots_(1024, -1) {}
   std::size_t words() const { return words_; }
   std::size_t size() const { return count_; }
-  const std::uint64_t* get(std::int32_t id) const { return arena_.data() + static_cast<std::size_t>(id) * words_; }
+  const std::uint64_t* get(std::int32_t id) const { return arena_.data() + bt::to_index(id) * words_; }
   // The id of `s`, and whether it was new. `s` must not point into the table.
   std::pair<std::int32_t, bool> insert(const std::uint64_t* s) {
     if ((count_ + 1) * 2 > slots_.size()) grow();
@@ -68,7 +68,7 @@ class StateTable {
 };
 
 bool bit(const std::uint64_t* s, model::LiteralId l) {
-  return (s[static_cast<std::size_t>(l) >> 6] >> (static_cast<std::size_t>(l) & 63)) & 1U;
+  return (s[bt::to_index(l) >> 6] >> (bt::to_index(l) & 63)) & 1U;
 }
 
 // The parts the searches share: packed states, applicability, successors, plan extraction.
@@ -81,10 +81,10 @@ struct Space {
       : g(*p.grounded), goal(p.goal), full_words((g.literal_count() + 63) / 64), table(stored_words(p, usable)) {
     // Successor generator: each action filed under its precondition with the fewest actions,
     // so a state only looks at the actions filed under the literals that hold in it.
-    std::vector<std::size_t> uses(g.literal_count(), 0);
+    bt::IdVector<std::size_t, model::LiteralId> uses(g.literal_count(), 0);
     for (std::size_t a = 0; a < g.action_count(); ++a)
       if (usable.empty() || usable[a])
-        for (model::LiteralId l : g.actions[a].pre) ++uses[static_cast<std::size_t>(l)];
+        for (model::LiteralId l : g.actions[a].pre) ++uses[l];
     by_key.resize(g.literal_count());
     for (std::size_t a = 0; a < g.action_count(); ++a) {
       if (!usable.empty() && !usable[a]) continue;
@@ -95,8 +95,8 @@ struct Space {
       }
       model::LiteralId key = pre.front();
       for (model::LiteralId l : pre)
-        if (uses[static_cast<std::size_t>(l)] < uses[static_cast<std::size_t>(key)]) key = l;
-      by_key[static_cast<std::size_t>(key)].push_back(static_cast<model::ActionId>(a));
+        if (uses[l] < uses[key]) key = l;
+      by_key[bt::to_index(key)].push_back(static_cast<model::ActionId>(a));
     }
     std::vector<std::uint64_t> init(full_words, 0);
     for (std::size_t l = 0; l < p.init.size(); ++l)
@@ -126,14 +126,13 @@ struct Space {
     for (std::size_t a = 0; a < g.action_count(); ++a) {
       if (!usable.empty() && !usable[a]) continue;
       const model::GroundAction& act = g.actions[a];
-      for (model::LiteralId l : act.add) changes[static_cast<std::size_t>(l)] = 1;
-      for (model::LiteralId l : act.del) changes[static_cast<std::size_t>(l)] = 1;
+      for (model::LiteralId l : act.add) changes[bt::to_index(l)] = 1;
+      for (model::LiteralId l : act.del) changes[bt::to_index(l)] = 1;
       if (act.conditional.empty()) continue;
       // model::apply_effects also sets the negation of every atom such an action touches.
       const auto touch = [&](model::LiteralId l) {
-        changes[static_cast<std::size_t>(l)] = 1;
-        if (const model::LiteralId c = g.complement[static_cast<std::size_t>(l)]; c >= 0)
-          changes[static_cast<std::size_t>(c)] = 1;
+        changes[bt::to_index(l)] = 1;
+        if (const model::LiteralId c = g.complement_of(l); c >= 0) changes[bt::to_index(c)] = 1;
       };
       for (model::LiteralId l : act.add) touch(l);
       for (model::LiteralId l : act.del) touch(l);
@@ -162,7 +161,7 @@ struct Space {
     std::copy(fixed.begin(), fixed.end(), out);
     for (std::size_t w = 0; w < table.words(); ++w)
       for (std::uint64_t bits = s[w]; bits != 0; bits &= bits - 1) {
-        const auto l = static_cast<std::size_t>(literal_of[w * 64 + static_cast<std::size_t>(__builtin_ctzll(bits))]);
+        const std::size_t l = bt::to_index(literal_of[w * 64 + static_cast<std::size_t>(__builtin_ctzll(bits))]);
         out[l >> 6] |= std::uint64_t{1} << (l & 63);
       }
   }
@@ -190,7 +189,7 @@ struct Space {
       }
   }
   bool applicable(const std::uint64_t* s, model::ActionId a) const {
-    for (model::LiteralId l : g.actions[static_cast<std::size_t>(a)].pre)
+    for (model::LiteralId l : g.action(a).pre)
       if (!bit(s, l)) return false;
     return true;
   }
@@ -202,7 +201,7 @@ struct Space {
       const std::uint64_t* s = table.get(id);
       std::copy(s, s + table.words(), buf.begin());
     }
-    const auto& act = g.actions[static_cast<std::size_t>(a)];
+    const auto& act = g.action(a);
     model::PackedBits bits{buf.data()};
     if (!act.conditional.empty()) {
       // Conditions are read before any effect is written, so buf is both the state before and after.
@@ -210,10 +209,8 @@ struct Space {
       model::evaluate_axioms(g, bits);
       return;
     }
-    for (model::LiteralId l : act.del)
-      buf[static_cast<std::size_t>(l) >> 6] &= ~(std::uint64_t{1} << (static_cast<std::size_t>(l) & 63));
-    for (model::LiteralId l : act.add)
-      buf[static_cast<std::size_t>(l) >> 6] |= std::uint64_t{1} << (static_cast<std::size_t>(l) & 63);
+    for (model::LiteralId l : act.del) buf[bt::to_index(l) >> 6] &= ~(std::uint64_t{1} << (bt::to_index(l) & 63));
+    for (model::LiteralId l : act.add) buf[bt::to_index(l) >> 6] |= std::uint64_t{1} << (bt::to_index(l) & 63);
     model::evaluate_axioms(g, bits);
   }
   // Stores buf; a new state gets `from` and `a` as its parent.
@@ -223,7 +220,7 @@ struct Space {
       std::fill(packed.begin(), packed.end(), 0);
       for (std::size_t w = 0; w < full_words; ++w)
         for (std::uint64_t bits = buf[w] & ~fixed[w]; bits != 0; bits &= bits - 1) {
-          const auto k = static_cast<std::size_t>(slot[w * 64 + static_cast<std::size_t>(__builtin_ctzll(bits))]);
+          const std::size_t k = bt::to_index(slot[w * 64 + static_cast<std::size_t>(__builtin_ctzll(bits))]);
           packed[k >> 6] |= std::uint64_t{1} << (k & 63);
         }
       s = packed.data();
@@ -237,8 +234,7 @@ struct Space {
   }
   std::vector<model::ActionId> plan_to(std::int32_t id) const {
     std::vector<model::ActionId> plan;
-    for (; parent[static_cast<std::size_t>(id)] >= 0; id = parent[static_cast<std::size_t>(id)])
-      plan.push_back(via[static_cast<std::size_t>(id)]);
+    for (; parent[id] >= 0; id = parent[id]) plan.push_back(via[id]);
     std::reverse(plan.begin(), plan.end());
     return plan;
   }
@@ -255,8 +251,8 @@ struct Space {
   std::vector<model::LiteralId> literal_of;
   std::vector<std::int32_t> slot;
   std::vector<std::uint64_t> fixed, packed;
-  std::vector<std::int32_t> parent;
-  std::vector<model::ActionId> via;
+  bt::IdVector<std::int32_t, std::int32_t> parent;  // state id -> its parent's, -1 for init
+  bt::IdVector<model::ActionId, std::int32_t> via;
   mutable std::uint64_t work = 0;  // actions looked at by applicable_actions, words scanned
 };
 
@@ -377,7 +373,7 @@ SearchResult greedy_search(const Problem& problem, const SearchLimits& limits, c
   const std::size_t lw = lm ? lm->words() : 0;
   std::vector<std::uint64_t> accepted(lw);  // state id -> its accepted landmarks, lw words each
   if (lm) lm->initial(sp.state(0), accepted.data());
-  std::vector<std::int32_t> depth{0};
+  bt::IdVector<std::int32_t, std::int32_t> depth{0};  // state id -> actions from init
   const std::vector<QueueSpec> queues = open_lists(options);
   AlternatingOpenList open(options.seed);
   std::vector<int> queue_ids;
@@ -391,7 +387,7 @@ SearchResult greedy_search(const Problem& problem, const SearchLimits& limits, c
   // whose action adds a literal unseen at its parent's value goes to the novelty queue too.
   std::vector<std::vector<std::uint8_t>> seen;
   std::vector<model::ActionId> helpful, lm_helpful, successors;
-  std::vector<std::uint8_t> is_preferred(sp.g.action_count(), 0);
+  bt::IdVector<std::uint8_t, model::ActionId> is_preferred(sp.g.action_count(), 0);
 
   // Evaluates state `id` and queues its successors; nothing when it is a relaxed dead end.
   const auto expand = [&](std::int32_t id) {
@@ -400,7 +396,7 @@ SearchResult greedy_search(const Problem& problem, const SearchLimits& limits, c
     ++r.evaluated;
     if (id == 0) r.initial_h = value;
     if (value == RelaxedHeuristic::kInfinite) return;
-    const std::uint64_t* acc = lm ? accepted.data() + static_cast<std::size_t>(id) * lw : nullptr;
+    const std::uint64_t* acc = lm ? accepted.data() + bt::to_index(id) * lw : nullptr;
     const int lm_value = lm ? lm->count(acc, state) : 0;
     bool progress = false;
     if (value < best_ff) best_ff = value, progress = true;
@@ -411,17 +407,18 @@ SearchResult greedy_search(const Problem& problem, const SearchLimits& limits, c
     sp.applicable_actions(state, successors);
     if (options.preferred) {
       if (lm) lm->preferred(acc, state, successors, lm_helpful);
-      for (model::ActionId a : helpful) is_preferred[static_cast<std::size_t>(a)] = 1;
-      for (model::ActionId a : lm_helpful) is_preferred[static_cast<std::size_t>(a)] = 1;
+      for (model::ActionId a : helpful) is_preferred[a] = 1;
+      for (model::ActionId a : lm_helpful) is_preferred[a] = 1;
     }
     // Keyed by the relaxed plan's length, which is FF's value without costs: with costs the
     // values spread over a range too wide for a bucket (or a literal table) each.
     const int steps = costed ? h.plan_actions() : value;
-    const std::int64_t type = (static_cast<std::int64_t>(steps) << 32) | depth[static_cast<std::size_t>(id)];
+    const std::int64_t type = (static_cast<std::int64_t>(steps) << 32) | depth[id];
     std::vector<std::uint8_t>* novel = nullptr;
     if (novelty) {
-      if (seen.size() <= static_cast<std::size_t>(steps)) seen.resize(static_cast<std::size_t>(steps) + 1);
-      novel = &seen[static_cast<std::size_t>(steps)];
+      const auto at = static_cast<std::size_t>(steps);
+      if (seen.size() <= at) seen.resize(at + 1);
+      novel = &seen[at];
       if (novel->empty()) novel->assign(sp.g.literal_count(), 0);
       for (std::size_t w = 0; w < sp.full_words; ++w)
         for (std::uint64_t bits = state[w]; bits != 0; bits &= bits - 1)
@@ -430,19 +427,18 @@ SearchResult greedy_search(const Problem& problem, const SearchLimits& limits, c
     const std::int64_t key_of[] = {value, lm_value, type};  // by QueueKey
     for (model::ActionId a : successors) {
       const OpenEntry e{id, a};
-      const bool preferred = is_preferred[static_cast<std::size_t>(a)] != 0;
+      const bool preferred = is_preferred[a] != 0;
       bool fresh = false;
       if (novel)
-        for (model::LiteralId q : sp.g.actions[static_cast<std::size_t>(a)].add)
-          fresh = fresh || !(*novel)[static_cast<std::size_t>(q)];
+        for (model::LiteralId q : sp.g.action(a).add) fresh = fresh || !(*novel)[bt::to_index(q)];
       for (std::size_t k = 0; k < queues.size(); ++k) {
         const QueueSpec& q = queues[k];
         if ((q.takes == QueueTakes::Preferred && !preferred) || (q.takes == QueueTakes::Novel && !fresh)) continue;
-        open.push(queue_ids[k], key_of[static_cast<std::size_t>(q.key)], e);
+        open.push(queue_ids[k], key_of[static_cast<int>(q.key)], e);
       }
     }
-    for (model::ActionId a : helpful) is_preferred[static_cast<std::size_t>(a)] = 0;
-    for (model::ActionId a : lm_helpful) is_preferred[static_cast<std::size_t>(a)] = 0;
+    for (model::ActionId a : helpful) is_preferred[a] = 0;
+    for (model::ActionId a : lm_helpful) is_preferred[a] = 0;
   };
 
   if (sp.is_goal(sp.state(0))) return finish(SearchOutcome::Found, {});
@@ -457,11 +453,11 @@ SearchResult greedy_search(const Problem& problem, const SearchLimits& limits, c
     sp.successor(e.parent, e.action);
     const auto [id, fresh] = sp.store(e.parent, e.action);
     if (!fresh) continue;  // an entry sits in several sub-queues; the state is made once
-    depth.push_back(depth[static_cast<std::size_t>(e.parent)] + 1);
+    depth.push_back(depth[e.parent] + 1);
     if (lm) {
       accepted.resize(accepted.size() + lw);
-      lm->progress(accepted.data() + static_cast<std::size_t>(e.parent) * lw, sp.state(id),
-                   accepted.data() + static_cast<std::size_t>(id) * lw);
+      lm->progress(accepted.data() + bt::to_index(e.parent) * lw, sp.state(id),
+                   accepted.data() + bt::to_index(id) * lw);
     }
     if (sp.is_goal(sp.state(id))) {
       r.plan = sp.plan_to(id);
@@ -510,7 +506,7 @@ SearchResult best_first(const Problem& problem, const SearchLimits& limits, cons
     if (std::string why = run.exceeded(); !why.empty()) return finish(SearchOutcome::GaveUp, why);
     const Entry e = open.top();
     open.pop();
-    const auto i = static_cast<std::size_t>(e.id);
+    const std::size_t i = bt::to_index(e.id);
     if (closed[i] || e.f != g_of[i] + static_cast<std::int64_t>(weight) * h_of[i]) continue;
     closed[i] = 1;
     if (sp.is_goal(sp.state(e.id))) {
@@ -522,8 +518,8 @@ SearchResult best_first(const Problem& problem, const SearchLimits& limits, cons
     for (model::ActionId a : successors) {
       sp.successor(e.id, a);
       const auto [id, fresh] = sp.store(e.id, a);
-      const auto j = static_cast<std::size_t>(id);
-      const std::int64_t gn = g_of[i] + (costs ? problem.grounded->actions[static_cast<std::size_t>(a)].cost : 1);
+      const std::size_t j = bt::to_index(id);
+      const std::int64_t gn = g_of[i] + (costs ? problem.grounded->action(a).cost : 1);
       if (fresh) {
         g_of.push_back(gn);
         closed.push_back(0);
@@ -531,8 +527,8 @@ SearchResult best_first(const Problem& problem, const SearchLimits& limits, cons
         ++r.evaluated;
       } else if (gn < g_of[j]) {
         g_of[j] = gn;
-        sp.parent[j] = e.id;
-        sp.via[j] = a;
+        sp.parent[id] = e.id;
+        sp.via[id] = a;
         closed[j] = 0;  // reopened (cannot happen with a consistent h, kept for safety)
       } else {
         continue;
@@ -567,7 +563,7 @@ SearchResult exhaustive_search(const Problem& problem, const SearchLimits& limit
       sp.successor(id, a);
       // Making the successor (the full layout, its effects), packing and hashing it: without a
       // heuristic these are most of a state's time.
-      const auto& act = sp.g.actions[static_cast<std::size_t>(a)];
+      const auto& act = sp.g.action(a);
       sp.work += sp.full_words + act.add.size() + act.del.size() + 2 * sp.table.words();
       const auto [child, fresh] = sp.store(id, a);
       if (fresh && sp.is_goal(sp.buf.data())) {
@@ -593,7 +589,7 @@ bool has_action_costs(const model::Grounded& g) { return g.domain && g.domain->a
 
 std::uint64_t plan_cost(const model::Grounded& g, const std::vector<model::ActionId>& plan) {
   std::uint64_t sum = 0;
-  for (model::ActionId a : plan) sum += static_cast<std::uint64_t>(g.actions[static_cast<std::size_t>(a)].cost);
+  for (model::ActionId a : plan) sum += static_cast<std::uint64_t>(g.action(a).cost);
   return sum;
 }
 
@@ -605,7 +601,7 @@ bool plan_reaches_goal(const model::Grounded& g, const model::State& init, const
     model::apply(g, a, s);
   }
   for (model::LiteralId l : goal)
-    if (!s.test(static_cast<std::size_t>(l))) return false;
+    if (!s.test(bt::to_index(l))) return false;
   return true;
 }
 
@@ -624,7 +620,7 @@ std::vector<model::ActionId> eliminate_redundant_actions(const model::Grounded& 
       trial.push_back(plan[k]);
     }
     bool reached = true;
-    for (model::LiteralId l : goal) reached = reached && s.test(static_cast<std::size_t>(l));
+    for (model::LiteralId l : goal) reached = reached && s.test(bt::to_index(l));
     if (reached)
       plan.swap(trial);  // plan[i] is now the next action: try it at the same index
     else
