@@ -100,11 +100,11 @@ Instance load_pddl(const std::string& domain_path, const std::string& problem_pa
   for (std::size_t l = 0; l < g.literal_count(); ++l) {
     const auto parts = split_literal(g.literal_names[l]);
     if (p.init.test(l) && parts.size() == 3 && parts[0] == "on")
-      in.init.below[static_cast<std::size_t>(id(parts[1]))] = id(parts[2]);
+      in.init.below[bt::to_index(id(parts[1]))] = id(parts[2]);
   }
   for (model::LiteralId l : p.goal) {
-    const auto parts = split_literal(g.literal_names[static_cast<std::size_t>(l)]);
-    if (parts.size() == 3 && parts[0] == "on") in.goal.below[static_cast<std::size_t>(id(parts[1]))] = id(parts[2]);
+    const auto parts = split_literal(g.literal_name(l));
+    if (parts.size() == 3 && parts[0] == "on") in.goal.below[bt::to_index(id(parts[1]))] = id(parts[2]);
   }
   in.blocks = static_cast<int>(index.size());
   return in;
@@ -208,7 +208,7 @@ int main(int argc, char** argv) {
   };
   if (!pddl_domain.empty()) {
     row("PDDL " + std::to_string(pddl_problems.size()) + " files", static_cast<int>(pddl_problems.size()),
-        [&](int k) { return load_pddl(pddl_domain, pddl_problems[static_cast<std::size_t>(k)]); });
+        [&](int k) { return load_pddl(pddl_domain, pddl_problems[bt::to_index(k)]); });
     return 0;
   }
   for (int blocks : sizes)

@@ -21,7 +21,7 @@ model::LiteralId lit(const model::Grounded& g, const std::string& name) {
 
 std::vector<std::string> names(const model::Grounded& g, const std::vector<model::LiteralId>& ls) {
   std::vector<std::string> out;
-  for (auto l : ls) out.push_back(g.literal_names[static_cast<std::size_t>(l)]);
+  for (auto l : ls) out.push_back(g.literal_name(l));
   return out;
 }
 
@@ -117,15 +117,15 @@ TEST(Reachability, LeftOutActionsNeverFire) {
   ASSERT_TRUE(l.ok()) << l.errors;
   const auto& g = *l.grounded;
   const model::LiteralId hand = lit(g, "hand_empty");
-  std::vector<char> allowed(g.action_count(), 1);
-  for (model::ActionId a : g.deleters[static_cast<std::size_t>(hand)]) allowed[static_cast<std::size_t>(a)] = 0;
+  std::vector<char> allowed(g.action_count(), 1);  // Reachability takes a std::vector
+  for (model::ActionId a : g.deleters_of(hand)) allowed[bt::to_index(a)] = 0;
   const Reachability all(g, l.problem().init), kept(g, l.problem().init, allowed);
   EXPECT_TRUE(all.reachable(lit(g, "holding(red)")));
   EXPECT_TRUE(all.reachable(lit(g, "on(red,target)")));
   EXPECT_FALSE(kept.reachable(lit(g, "holding(red)")));
   EXPECT_FALSE(kept.reachable(lit(g, "on(red,target)")));
   EXPECT_TRUE(kept.reachable(hand));
-  for (model::ActionId a : g.deleters[static_cast<std::size_t>(hand)]) EXPECT_FALSE(kept.applicable(a));
+  for (model::ActionId a : g.deleters_of(hand)) EXPECT_FALSE(kept.applicable(a));
 }
 
 TEST(GoalOrder, TowersBottomUp) {
@@ -209,8 +209,7 @@ TEST(Analysis, DominatedAchieversAreLeftOut) {
   const auto& g = *l.grounded;
   // hand_empty: putdown(x) needs a subset of stack(x,y)'s preconditions and deletes less.
   std::vector<std::string> cands;
-  for (model::ActionId x : a.candidate_achievers(lit(g, "hand_empty")))
-    cands.push_back(g.actions[static_cast<std::size_t>(x)].name);
+  for (model::ActionId x : a.candidate_achievers(lit(g, "hand_empty"))) cands.push_back(g.action(x).name);
   std::sort(cands.begin(), cands.end());
   EXPECT_EQ(cands, (std::vector<std::string>{"putdown(a)", "putdown(b)", "putdown(c)", "putdown(d)"}));
   // stack(x,y) needs clear(y) before holding(x): getting y clear needs an empty hand.

@@ -50,7 +50,7 @@ TEST(BlocksworldGenerator, DeterministicAndValid) {
             [&] {
               std::size_t clear = 0;
               for (auto i : l.grounded->init)
-                if (l.grounded->literal_names[static_cast<std::size_t>(i)].rfind("clear(", 0) == 0) ++clear;
+                if (l.grounded->literal_name(i).rfind("clear(", 0) == 0) ++clear;
               return clear;
             }(),
         static_cast<std::size_t>(blocks));

@@ -83,8 +83,7 @@ TEST(Blocking, MovesTheBoxAwayFirst) {
   for (int t = 0; t < 1000 && st == bt::Status::Running; ++t) st = ex.tick(world);
   ASSERT_EQ(st, bt::Status::Success);
   ASSERT_FALSE(world.executed().empty());
-  EXPECT_EQ(l.grounded->actions[static_cast<std::size_t>(world.executed().front())].template_index,
-            *l.domain->find_action("push"));
+  EXPECT_EQ(l.grounded->action(world.executed().front()).template_index, *l.domain->find_action("push"));
   // push, green off red and away, red onto the target, green back on red.
   EXPECT_EQ(world.executed().size(), 7u);
 }
@@ -102,7 +101,7 @@ TEST(Door, OpensTheDoorBeforeMovingThrough) {
   for (int t = 0; t < 1000 && st == bt::Status::Running; ++t) st = ex.tick(world);
   ASSERT_EQ(st, bt::Status::Success);
   std::vector<std::string> names;
-  for (model::ActionId a : world.executed()) names.push_back(l.grounded->actions[static_cast<std::size_t>(a)].name);
+  for (model::ActionId a : world.executed()) names.push_back(l.grounded->action(a).name);
   ASSERT_FALSE(names.empty());
   EXPECT_EQ(names.front(), "open_door(kitchen_door,hall,kitchen)");
   EXPECT_EQ(names.back(), "drop(cup,hall)");
@@ -118,8 +117,8 @@ TEST(Croissant, GoalOrderInTheFileIsNotTheBuildOrder) {
   const auto& tree = s.result.tree;
   ASSERT_EQ(tree[0].kind, bt::NodeKind::Sequence);
   const std::int32_t first = tree.children(0).front();
-  const std::int32_t cond = tree[static_cast<std::size_t>(first)].kind == bt::NodeKind::Condition ? first : first + 1;
-  const std::string name = g.literal_names[static_cast<std::size_t>(tree[static_cast<std::size_t>(cond)].leaf)];
+  const std::int32_t cond = tree.node(first).kind == bt::NodeKind::Condition ? first : first + 1;
+  const std::string name = g.literal_name(tree.node(cond).leaf);
   EXPECT_TRUE(name == "on(horn_left,spot_left)" || name == "on(horn_right,spot_right)") << name;
 }
 

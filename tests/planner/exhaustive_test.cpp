@@ -198,12 +198,12 @@ TEST(ExhaustiveSearch, CompactStatesKeepEveryStateApart) {
   }
   // A goal no action adds and init lacks: the search visits every reachable state.
   auto unreachable = l.problem();
-  std::vector<char> added(l.grounded->literal_count(), 0);
+  bt::IdVector<char, model::LiteralId> added(l.grounded->literal_count(), 0);
   for (const auto& a : l.grounded->actions)
-    for (model::LiteralId q : a.add) added[static_cast<std::size_t>(q)] = 1;
+    for (model::LiteralId q : a.add) added[q] = 1;
   unreachable.goal.clear();
-  for (std::size_t q = 0; q < added.size() && unreachable.goal.empty(); ++q)
-    if (!added[q] && !unreachable.init.test(q)) unreachable.goal = {static_cast<model::LiteralId>(q)};
+  for (model::LiteralId q = 0; added.contains(q) && unreachable.goal.empty(); ++q)
+    if (!added[q] && !unreachable.init.test(bt::to_index(q))) unreachable.goal = {q};
   ASSERT_EQ(unreachable.goal.size(), 1u);
   SearchLimits limits;
   const SearchResult all = exhaustive_search(unreachable, limits);

@@ -100,7 +100,7 @@ TEST(Landmarks, CountFallsAsLandmarksAreReachedAndRisesWhenOneIsNeededAgain) {
   auto w = packed(g, s);
   const LandmarkGraph lm(g, l.problem().goal, w.data());
   std::set<std::string> names;
-  for (std::size_t i = 0; i < lm.size(); ++i) names.insert(g.literal_names[static_cast<std::size_t>(lm.fact(i))]);
+  for (std::size_t i = 0; i < lm.size(); ++i) names.insert(g.literal_name(lm.fact(i)));
   // start never changes: grounding compiles it away (btforge/model/grounding.hpp).
   EXPECT_EQ(names, (std::set<std::string>{"inside", "open", "key"}));
   const std::int32_t open = lm.index_of(literal_named(g, "open"));

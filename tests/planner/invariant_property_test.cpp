@@ -74,12 +74,12 @@ class TaskGenerator {
 
 // The first group with two literals true in `s`, or -1.
 int violated_group(const Mutexes& m, const model::Grounded& g, const model::State& s, std::string* why) {
-  std::vector<int> count(m.group_count(), 0);
+  bt::IdVector<int, std::int32_t> count(m.group_count(), 0);  // per mutex group
   for (std::size_t l = 0; l < g.literal_count(); ++l) {
     if (!s.test(l)) continue;
     const auto lit = static_cast<model::LiteralId>(l);
     for (const std::int32_t* grp = m.groups_begin(lit); grp != m.groups_end(lit); ++grp)
-      if (++count[static_cast<std::size_t>(*grp)] > 1) {
+      if (++count[*grp] > 1) {
         *why = g.literal_names[l] + " in a group that already holds another true literal";
         return *grp;
       }
@@ -117,8 +117,7 @@ TEST(InvariantProperty, GroupsHoldInInitAndOnRandomWalksWithConditionalEffects) 
         const model::ActionId a = app[std::uniform_int_distribution<std::size_t>(0, app.size() - 1)(rng)];
         model::apply(g, a, s);
         ++steps;
-        ASSERT_EQ(violated_group(m, g, s, &why), -1)
-            << "after " << g.actions[static_cast<std::size_t>(a)].name << ": " << why;
+        ASSERT_EQ(violated_group(m, g, s, &why), -1) << "after " << g.action(a).name << ": " << why;
       }
     }
   }

@@ -55,7 +55,7 @@ TEST(Unreachable, NoActionAddsIt) {
   const Result r = plan(l.problem());
   EXPECT_EQ(r.status, Status::Unreachable);
   EXPECT_EQ(r.reason, "ready: no action adds it");
-  EXPECT_EQ(l.grounded->literal_names[static_cast<std::size_t>(r.literal)], "ready");
+  EXPECT_EQ(l.grounded->literal_name(r.literal), "ready");
   EXPECT_TRUE(r.tree.empty());
   EXPECT_EQ(r.stats.expansions, 0u);
 }
@@ -176,7 +176,7 @@ goal: [done(a), done(b), done(c)]
   const Result r = plan(l.problem());
   EXPECT_EQ(r.status, Status::GaveUp);
   EXPECT_EQ(r.reason.rfind("done(c): no way found (have(t1): no action adds it)", 0), 0u) << r.reason;
-  EXPECT_EQ(l.grounded->literal_names[static_cast<std::size_t>(r.literal)], "done(c)");
+  EXPECT_EQ(l.grounded->literal_name(r.literal), "done(c)");
 }
 
 }  // namespace

@@ -23,7 +23,7 @@ namespace {
 class FirstStart : public bt::World {
  public:
   explicit FirstStart(const model::State& s) : state_(s) {}
-  bool evaluate(bt::LeafId c) override { return state_.test(static_cast<std::size_t>(c)); }
+  bool evaluate(bt::LeafId c) override { return state_.test(bt::to_index(c)); }
   bt::Status start(bt::LeafId a) override {
     starts_.push_back(a);
     return bt::Status::Running;
@@ -40,7 +40,7 @@ class FirstStart : public bt::World {
 
 bool contains_all(const model::State& s, const std::vector<model::LiteralId>& ls) {
   for (model::LiteralId l : ls)
-    if (!s.test(static_cast<std::size_t>(l))) return false;
+    if (!s.test(bt::to_index(l))) return false;
   return true;
 }
 

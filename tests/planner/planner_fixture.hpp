@@ -61,7 +61,7 @@ inline bt::Status tick_from_init(const model::Grounded& g, const bt::Tree& tree,
 
 inline bool goal_holds(const Problem& p, const model::State& s) {
   for (model::LiteralId l : p.goal)
-    if (!s.test(static_cast<std::size_t>(l))) return false;
+    if (!s.test(bt::to_index(l))) return false;
   return true;
 }
 

@@ -16,6 +16,7 @@ namespace btforge::planner::testing {
 inline std::string random_strips_yaml(std::uint64_t seed, bool solvable_by_walk, int props = 10, int actions = 16) {
   std::mt19937_64 rng(seed * 0x2545f4914f6cdd1dULL + 7);
   const auto pick = [&](int n) { return static_cast<int>(rng() % static_cast<std::uint64_t>(n)); };
+  const auto pick_index = [&](std::size_t n) { return static_cast<std::size_t>(rng() % n); };  // same draw as pick
   struct Act {
     std::set<int> pre, add, del;
   };
@@ -43,14 +44,14 @@ inline std::string random_strips_yaml(std::uint64_t seed, bool solvable_by_walk,
     std::set<int> s = init;
     const int steps = 2 + pick(10);
     for (int k = 0; k < steps; ++k) {
-      std::vector<int> app;
-      for (int i = 0; i < actions; ++i) {
+      std::vector<std::size_t> app;  // indices into acts
+      for (std::size_t i = 0; i < acts.size(); ++i) {
         bool ok = true;
-        for (int p : acts[static_cast<std::size_t>(i)].pre) ok = ok && s.count(p);
+        for (int p : acts[i].pre) ok = ok && s.count(p);
         if (ok) app.push_back(i);
       }
       if (app.empty()) break;
-      const Act& a = acts[static_cast<std::size_t>(app[static_cast<std::size_t>(pick(static_cast<int>(app.size())))])];
+      const Act& a = acts[app[pick_index(app.size())]];
       for (int p : a.del) s.erase(p);
       for (int p : a.add) s.insert(p);
     }
@@ -59,8 +60,7 @@ inline std::string random_strips_yaml(std::uint64_t seed, bool solvable_by_walk,
       if (!init.count(p)) fresh.push_back(p);
     const std::vector<int>& from = fresh.empty() ? all : fresh;
     const int ng = 1 + pick(3);
-    for (int k = 0; k < ng && !from.empty(); ++k)
-      goal.insert(from[static_cast<std::size_t>(pick(static_cast<int>(from.size())))]);
+    for (int k = 0; k < ng && !from.empty(); ++k) goal.insert(from[pick_index(from.size())]);
     if (goal.empty()) goal.insert(*init.begin());
   } else {
     const int ng = 1 + pick(3);
@@ -79,8 +79,8 @@ inline std::string random_strips_yaml(std::uint64_t seed, bool solvable_by_walk,
                   "\ntypes:\n  thing: [token]\npredicates:\n";
   for (int p = 0; p < props; ++p) y += "  q" + std::to_string(p) + ": []\n";
   y += "actions:\n";
-  for (int i = 0; i < actions; ++i) {
-    const Act& a = acts[static_cast<std::size_t>(i)];
+  for (std::size_t i = 0; i < acts.size(); ++i) {
+    const Act& a = acts[i];
     y += "  act" + std::to_string(i) + ":\n    pre: " + list(a.pre) + "\n    add: " + list(a.add) + "\n";
     if (!a.del.empty()) y += "    del: " + list(a.del) + "\n";
   }

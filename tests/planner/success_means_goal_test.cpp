@@ -52,7 +52,7 @@ bool run_checked(const model::Grounded& g, const bt::Tree& tree, const model::St
     if (s == bt::Status::Success) {
       if (!world.goal_reached()) {
         problem = "Success at tick " + std::to_string(t) + " with " + std::to_string(world.unmet_goals().size()) +
-                  " goal literal(s) false, e.g. " + g.literal_names[static_cast<std::size_t>(world.unmet_goals()[0])];
+                  " goal literal(s) false, e.g. " + g.literal_name(world.unmet_goals()[0]);
         return false;
       }
       return true;
@@ -168,7 +168,7 @@ TEST(PlanTree, LongPlansStayShallowAndReachTheGoal) {
     // From the middle of the plan (a disturbance moved the counter on) it resumes there.
     for (int k : {1, 7, 150, 299}) {
       model::State s = model::initial_state(g);
-      for (int i = 0; i < k; ++i) model::apply(g, plan[static_cast<std::size_t>(i)], s);
+      for (std::size_t i = 0; i < static_cast<std::size_t>(k); ++i) model::apply(g, plan[i], s);
       model::StripsWorld world(g, timing);
       world.set_state(s);
       bt::Executor ex(tree);

@@ -74,7 +74,7 @@ TEST(TickerEqualsExecutor, OnRandomTreesTickByTick) {
       ASSERT_EQ(by_executor, by_ticker) << "tree " << k << " tick " << tick;
       ASSERT_EQ(a.log, b.log) << "tree " << k << " tick " << tick;
       for (std::int32_t i : ticker.visited())
-        ASSERT_EQ(executor.last_status()[static_cast<std::size_t>(i)], ticker.status(i))
+        ASSERT_EQ(executor.last_status()[bt::to_index(i)], ticker.status(i))
             << "tree " << k << " tick " << tick << " node " << i;
       saw_running = saw_running || !ticker.running().empty();
     }

@@ -43,8 +43,7 @@ std::vector<std::string> shape_problems(const bt::Tree& tree, const Analysis& a)
         // A PPA: a nested PPA for the same literal would be an expansion cycle.
         for (model::LiteralId up : ppa_stack)
           if (up == here)
-            out.push_back(at + "fallback for " + g.literal_names[static_cast<std::size_t>(here)] +
-                          " inside one for the same literal");
+            out.push_back(at + "fallback for " + g.literal_name(here) + " inside one for the same literal");
         // Each alternative: an action that adds the literal and can apply (usable: reachable,
         // preconditions not mutex with each other).
         std::set<bt::LeafId> actions;
@@ -53,10 +52,9 @@ std::vector<std::string> shape_problems(const bt::Tree& tree, const Analysis& a)
           const std::int32_t act = n[k].kind == NodeKind::Action ? k : tree.children(k).back();
           if (!actions.insert(n[act].leaf).second) out.push_back(at + "the same action twice");
           if (!a.usable(n[act].leaf))
-            out.push_back(at + "alternative " + g.actions[static_cast<std::size_t>(n[act].leaf)].name +
-                          " can never apply");
+            out.push_back(at + "alternative " + g.action(n[act].leaf).name + " can never apply");
           // No alternative needs the literal it is there to achieve.
-          const auto& pre = g.actions[static_cast<std::size_t>(n[act].leaf)].pre;
+          const auto& pre = g.action(n[act].leaf).pre;
           if (std::find(pre.begin(), pre.end(), here) != pre.end())
             out.push_back(at + "an alternative needs its own goal");
         }
