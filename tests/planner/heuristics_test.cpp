@@ -105,7 +105,7 @@ TEST(Landmarks, CountFallsAsLandmarksAreReachedAndRisesWhenOneIsNeededAgain) {
   EXPECT_EQ(names, (std::set<std::string>{"inside", "open", "key"}));
   const std::int32_t open = lm.index_of(literal_named(g, "open"));
   const std::int32_t key = lm.index_of(literal_named(g, "key"));
-  EXPECT_EQ(lm.parents(static_cast<std::size_t>(open)), std::vector<std::int32_t>{key});
+  EXPECT_EQ(lm.parents(bt::to_index(open)), std::vector<std::int32_t>{key});
   std::vector<std::uint64_t> acc(lm.words()), next(lm.words());
   lm.initial(w.data(), acc.data());
   EXPECT_EQ(lm.count(acc.data(), w.data()), 3);
@@ -136,7 +136,7 @@ TEST(Landmarks, ALandmarkMadeTrueBeforeItsParentIsNotAccepted) {
   const LandmarkGraph lm(g, l.problem().goal, w0.data());
   // A state where open holds although key was never reached (as a disturbance could make it).
   model::State s = l.problem().init;
-  s.set(static_cast<std::size_t>(literal_named(g, "open")));
+  s.set(bt::to_index(literal_named(g, "open")));
   const auto w = packed(g, s);
   std::vector<std::uint64_t> acc(lm.words()), next(lm.words());
   lm.initial(w0.data(), acc.data());

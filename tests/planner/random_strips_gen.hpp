@@ -16,7 +16,7 @@ namespace btforge::planner::testing {
 inline std::string random_strips_yaml(std::uint64_t seed, bool solvable_by_walk, int props = 10, int actions = 16) {
   std::mt19937_64 rng(seed * 0x2545f4914f6cdd1dULL + 7);
   const auto pick = [&](int n) { return static_cast<int>(rng() % static_cast<std::uint64_t>(n)); };
-  const auto pick_index = [&](std::size_t n) { return static_cast<std::size_t>(rng() % n); };  // same draw as pick
+  const auto pick_index = [&](std::size_t n) -> std::size_t { return rng() % n; };  // the draw pick makes
   struct Act {
     std::set<int> pre, add, del;
   };
