@@ -100,12 +100,12 @@ TEST(Landmarks, CountFallsAsLandmarksAreReachedAndRisesWhenOneIsNeededAgain) {
   auto w = packed(g, s);
   const LandmarkGraph lm(g, l.problem().goal, w.data());
   std::set<std::string> names;
-  for (std::size_t i = 0; i < lm.size(); ++i) names.insert(g.literal_names[static_cast<std::size_t>(lm.fact(i))]);
+  for (std::size_t i = 0; i < lm.size(); ++i) names.insert(g.literal_name(lm.fact(i)));
   // start never changes: grounding compiles it away (btforge/model/grounding.hpp).
   EXPECT_EQ(names, (std::set<std::string>{"inside", "open", "key"}));
   const std::int32_t open = lm.index_of(literal_named(g, "open"));
   const std::int32_t key = lm.index_of(literal_named(g, "key"));
-  EXPECT_EQ(lm.parents(static_cast<std::size_t>(open)), std::vector<std::int32_t>{key});
+  EXPECT_EQ(lm.parents(bt::to_index(open)), std::vector<std::int32_t>{key});
   std::vector<std::uint64_t> acc(lm.words()), next(lm.words());
   lm.initial(w.data(), acc.data());
   EXPECT_EQ(lm.count(acc.data(), w.data()), 3);
@@ -136,7 +136,7 @@ TEST(Landmarks, ALandmarkMadeTrueBeforeItsParentIsNotAccepted) {
   const LandmarkGraph lm(g, l.problem().goal, w0.data());
   // A state where open holds although key was never reached (as a disturbance could make it).
   model::State s = l.problem().init;
-  s.set(static_cast<std::size_t>(literal_named(g, "open")));
+  s.set(bt::to_index(literal_named(g, "open")));
   const auto w = packed(g, s);
   std::vector<std::uint64_t> acc(lm.words()), next(lm.words());
   lm.initial(w0.data(), acc.data());
