@@ -25,7 +25,7 @@ template <class Bits>
 void evaluate_axioms(const Grounded& g, Bits& bits) {
   const AxiomTables& t = g.axiom_tables;
   if (t.stratum_begin.empty()) return;
-  for (LiteralId l : t.derived) bits.reset(static_cast<std::size_t>(l));
+  for (LiteralId l : t.derived) bits.reset(bt::to_index(l));
   thread_local std::vector<std::int32_t> count;
   thread_local std::vector<LiteralId> queue;
   count.resize(g.axioms.size());
@@ -36,27 +36,25 @@ void evaluate_axioms(const Grounded& g, Bits& bits) {
       const auto inner = static_cast<std::size_t>(t.inner_count[a]);
       bool alive = true;
       // Literals of lower strata and basic ones are settled: one test each.
-      for (std::size_t i = inner; i < ax.body.size() && alive; ++i)
-        alive = bits.test(static_cast<std::size_t>(ax.body[i]));
+      for (std::size_t i = inner; i < ax.body.size() && alive; ++i) alive = bits.test(bt::to_index(ax.body[i]));
       count[a] = alive ? static_cast<std::int32_t>(inner) : -1;
       if (alive && inner == 0) queue.push_back(ax.head);
     }
     while (!queue.empty()) {
       const LiteralId l = queue.back();
       queue.pop_back();
-      if (bits.test(static_cast<std::size_t>(l))) continue;
-      bits.set(static_cast<std::size_t>(l));
-      for (std::uint32_t w = t.watch_begin[static_cast<std::size_t>(l)];
-           w < t.watch_begin[static_cast<std::size_t>(l) + 1]; ++w) {
-        const auto a = static_cast<std::size_t>(t.watch[w]);
+      if (bits.test(bt::to_index(l))) continue;
+      bits.set(bt::to_index(l));
+      for (std::uint32_t w = t.watch_begin[bt::to_index(l)]; w < t.watch_begin[bt::to_index(l) + 1]; ++w) {
+        const auto a = bt::to_index(t.watch[w]);
         if (count[a] > 0 && --count[a] == 0) queue.push_back(g.axioms[a].head);
       }
     }
     // The negations of this stratum's atoms, which higher strata (and actions) may test.
     for (std::uint32_t i = t.negated_begin[k]; i < t.negated_begin[k + 1]; ++i) {
       const LiteralId atom = t.negated_atom[i];
-      const auto n = static_cast<std::size_t>(t.negated[i]);
-      if (atom >= 0 && bits.test(static_cast<std::size_t>(atom)))
+      const auto n = bt::to_index(t.negated[i]);
+      if (atom >= 0 && bits.test(bt::to_index(atom)))
         bits.reset(n);
       else
         bits.set(n);

@@ -40,14 +40,14 @@ std::optional<int> Domain::find_action(const std::string& n) const {
 
 bool Domain::is_of_type(ObjectId object, TypeId type) const {
   if (type < 0 || static_cast<std::size_t>(type) >= types.size()) return false;
-  const auto& objs = types[static_cast<std::size_t>(type)].objects;
+  const auto& objs = types[bt::to_index(type)].objects;
   return std::find(objs.begin(), objs.end(), object) != objs.end();
 }
 
 std::string Domain::atom_name(const Atom& atom) const {
   std::string out = atom.negated ? std::string(1, bt::kNegationPrefix) : std::string();
   if (atom.predicate >= 0 && static_cast<std::size_t>(atom.predicate) < predicates.size())
-    out += predicates[static_cast<std::size_t>(atom.predicate)].name;
+    out += predicates[bt::to_index(atom.predicate)].name;
   else
     out += "?";
   if (atom.args.empty()) return out;
@@ -56,7 +56,7 @@ std::string Domain::atom_name(const Atom& atom) const {
     if (i) out += ',';
     const ObjectId o = atom.args[i];
     if (o >= 0 && static_cast<std::size_t>(o) < objects.size())
-      out += objects[static_cast<std::size_t>(o)].name;
+      out += objects[bt::to_index(o)].name;
     else
       out += '?';
   }

@@ -194,6 +194,7 @@ struct Domain {
   const Type& type(TypeId t) const { return types[bt::to_index(t)]; }
   const Predicate& predicate(PredicateId p) const { return predicates[bt::to_index(p)]; }
   const ActionTemplate& action(int template_index) const { return actions[bt::to_index(template_index)]; }
+  const Function& function(int function_index) const { return functions[bt::to_index(function_index)]; }
 
   std::optional<ObjectId> find_object(const std::string& name) const;
   std::optional<TypeId> find_type(const std::string& name) const;

@@ -29,27 +29,27 @@ void apply_effects(const Grounded& g, const GroundAction& a, const Before& befor
   fired.clear();
   for (const GroundEffect& e : a.conditional) {
     bool holds = true;
-    for (LiteralId l : e.condition) holds = holds && before.test(static_cast<std::size_t>(l));
+    for (LiteralId l : e.condition) holds = holds && before.test(bt::to_index(l));
     if (holds) fired.push_back(&e);
   }
-  for (LiteralId l : a.del) after.reset(static_cast<std::size_t>(l));
+  for (LiteralId l : a.del) after.reset(bt::to_index(l));
   for (const GroundEffect* e : fired)
-    for (LiteralId l : e->del) after.reset(static_cast<std::size_t>(l));
-  for (LiteralId l : a.add) after.set(static_cast<std::size_t>(l));
+    for (LiteralId l : e->del) after.reset(bt::to_index(l));
+  for (LiteralId l : a.add) after.set(bt::to_index(l));
   for (const GroundEffect* e : fired)
-    for (LiteralId l : e->add) after.set(static_cast<std::size_t>(l));
+    for (LiteralId l : e->add) after.set(bt::to_index(l));
   if (fired.empty()) return;
   // An atom one effect deletes and another adds holds (adds win), and its negation, which the
   // delete's completion added, must not: every touched atom's negation follows the atom.
   const auto follow = [&](const std::vector<LiteralId>& list) {
     for (LiteralId l : list) {
-      if (g.literals[static_cast<std::size_t>(l)].negated) continue;
-      const LiteralId c = g.complement[static_cast<std::size_t>(l)];
+      if (g.literal(l).negated) continue;
+      const LiteralId c = g.complement_of(l);
       if (c < 0) continue;
-      if (after.test(static_cast<std::size_t>(l)))
-        after.reset(static_cast<std::size_t>(c));
+      if (after.test(bt::to_index(l)))
+        after.reset(bt::to_index(c));
       else
-        after.set(static_cast<std::size_t>(c));
+        after.set(bt::to_index(c));
     }
   };
   follow(a.add);

@@ -8,11 +8,10 @@ namespace btforge::model {
 namespace {
 
 std::string atom_name(const Domain& d, const Atom& atom) {
-  std::string out = d.predicates[static_cast<std::size_t>(atom.predicate)].name;
+  std::string out = d.predicate(atom.predicate).name;
   if (atom.args.empty()) return out;
   out += '(';
-  for (std::size_t i = 0; i < atom.args.size(); ++i)
-    out += (i ? "," : "") + d.objects[static_cast<std::size_t>(atom.args[i])].name;
+  for (std::size_t i = 0; i < atom.args.size(); ++i) out += (i ? "," : "") + d.object(atom.args[i]).name;
   return out + ')';
 }
 

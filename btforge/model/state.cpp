@@ -9,14 +9,14 @@ namespace btforge::model {
 
 State initial_state(const Grounded& grounded) {
   State s(grounded.literal_count());
-  for (LiteralId l : grounded.init) s.set(static_cast<std::size_t>(l));
+  for (LiteralId l : grounded.init) s.set(bt::to_index(l));
   evaluate_axioms(grounded, s);
   return s;
 }
 
 bool applicable(const Grounded& grounded, ActionId action, const State& state) {
   for (LiteralId l : grounded.actions[action].pre)
-    if (!state.test(static_cast<std::size_t>(l))) return false;
+    if (!state.test(bt::to_index(l))) return false;
   return true;
 }
 
@@ -28,8 +28,8 @@ void apply(const Grounded& grounded, ActionId action, State& state) {
     evaluate_axioms(grounded, state);
     return;
   }
-  for (LiteralId l : a.del) state.reset(static_cast<std::size_t>(l));
-  for (LiteralId l : a.add) state.set(static_cast<std::size_t>(l));
+  for (LiteralId l : a.del) state.reset(bt::to_index(l));
+  for (LiteralId l : a.add) state.set(bt::to_index(l));
   evaluate_axioms(grounded, state);
 }
 
@@ -50,7 +50,7 @@ GroundAction as_fired(const Grounded& grounded, ActionId action, const State& be
   for (const GroundEffect& e : a.conditional) {
     LiteralId failing = -1;
     for (LiteralId l : e.condition)
-      if (!before.test(static_cast<std::size_t>(l))) {
+      if (!before.test(bt::to_index(l))) {
         failing = l;
         break;
       }
@@ -58,35 +58,33 @@ GroundAction as_fired(const Grounded& grounded, ActionId action, const State& be
       for (LiteralId l : e.condition) push_unique(out.pre, l);
       for (LiteralId l : e.add) push_unique(out.add, l);
       for (LiteralId l : e.del) push_unique(out.del, l);
-    } else if (const LiteralId c = grounded.complement[static_cast<std::size_t>(failing)]; c >= 0) {
+    } else if (const LiteralId c = grounded.complement_of(failing); c >= 0) {
       push_unique(out.pre, c);
     }
   }
   // Only what holds after the action is its add (an atom one effect deletes and another adds).
-  out.add.erase(std::remove_if(out.add.begin(), out.add.end(),
-                               [&](LiteralId l) { return !after.test(static_cast<std::size_t>(l)); }),
-                out.add.end());
-  out.del.erase(std::remove_if(out.del.begin(), out.del.end(),
-                               [&](LiteralId l) { return after.test(static_cast<std::size_t>(l)); }),
-                out.del.end());
+  out.add.erase(
+      std::remove_if(out.add.begin(), out.add.end(), [&](LiteralId l) { return !after.test(bt::to_index(l)); }),
+      out.add.end());
+  out.del.erase(
+      std::remove_if(out.del.begin(), out.del.end(), [&](LiteralId l) { return after.test(bt::to_index(l)); }),
+      out.del.end());
   return out;
 }
 
-bool is_auxiliary(const Grounded& g, ActionId a) {
-  return g.domain->actions[static_cast<std::size_t>(g.actions[static_cast<std::size_t>(a)].template_index)].auxiliary;
-}
+bool is_auxiliary(const Grounded& g, ActionId a) { return g.domain->action(g.action(a).template_index).auxiliary; }
 
 double executed_cost(const Grounded& grounded, const std::vector<ActionId>& executed) {
   if (!grounded.domain->action_costs) return 0.0;
   double cost = 0.0;
   for (ActionId a : executed)
-    if (!is_auxiliary(grounded, a)) cost += grounded.actions[static_cast<std::size_t>(a)].cost;
+    if (!is_auxiliary(grounded, a)) cost += grounded.action(a).cost;
   return cost;
 }
 
 bool goal_holds(const Grounded& grounded, const State& state) {
   bool all = true;
-  for (LiteralId l : grounded.goal) all = all && state.test(static_cast<std::size_t>(l));
+  for (LiteralId l : grounded.goal) all = all && state.test(bt::to_index(l));
   if (all) return true;
   for (ActionId a = 0; a < static_cast<ActionId>(grounded.action_count()); ++a)
     if (is_auxiliary(grounded, a) && applicable(grounded, a, state)) return true;
@@ -96,15 +94,15 @@ bool goal_holds(const Grounded& grounded, const State& state) {
 std::vector<LiteralId> unmet_goal_literals(const Grounded& grounded, const State& state) {
   std::vector<LiteralId> out;
   for (LiteralId l : grounded.goal)
-    if (!state.test(static_cast<std::size_t>(l))) out.push_back(l);
+    if (!state.test(bt::to_index(l))) out.push_back(l);
   if (out.empty()) return out;
   bool compiled = false;
   std::vector<LiteralId> best;
   for (ActionId a = 0; a < static_cast<ActionId>(grounded.action_count()); ++a) {
     if (!is_auxiliary(grounded, a)) continue;
     std::vector<LiteralId> missing;
-    for (LiteralId l : grounded.actions[static_cast<std::size_t>(a)].pre)
-      if (!state.test(static_cast<std::size_t>(l))) missing.push_back(l);
+    for (LiteralId l : grounded.action(a).pre)
+      if (!state.test(bt::to_index(l))) missing.push_back(l);
     if (missing.empty()) return {};
     if (!compiled || missing.size() < best.size()) best = std::move(missing);
     compiled = true;

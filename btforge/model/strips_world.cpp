@@ -61,7 +61,7 @@ ActionId StripsWorld::applicable_variant(ActionId action) {
     std::unordered_map<std::string, ActionId> first;
     for (std::size_t a = 0; any && a < grounded_.actions.size(); ++a) {
       const GroundAction& ga = grounded_.actions[a];
-      const ActionTemplate& t = d.actions[static_cast<std::size_t>(ga.template_index)];
+      const ActionTemplate& t = d.action(ga.template_index);
       std::string key = t.name;
       for (std::size_t i = 0; i < std::min(t.shown_count(), ga.args.size()); ++i)
         key += " " + std::to_string(ga.args[i]);
@@ -79,7 +79,7 @@ ActionId StripsWorld::applicable_variant(ActionId action) {
 bt::Status StripsWorld::start(bt::LeafId action) {
   // C1: a refused start touches nothing but the note of why.
   ActionId variant = action;
-  for (LiteralId l : grounded_.actions[static_cast<std::size_t>(action)].pre)
+  for (LiteralId l : grounded_.action(action).pre)
     if (!holds(l)) {
       variant = applicable_variant(action);
       if (variant >= 0) break;
@@ -107,7 +107,7 @@ bt::Status StripsWorld::resume(bt::LeafId action) {
   Running* r = find_running(action);
   if (r == nullptr) return start(action);
   ++tick_resumes_;
-  const ActionTiming& t = timings_[static_cast<std::size_t>(action)];
+  const ActionTiming& t = timings_[bt::to_index(action)];
   bt::Status s = bt::Status::Running;
   if (r->fate == Fate::OneAgent) {
     failed_ = Failed{Failed::Kind::OneAgent, action, r->blocker};
@@ -149,7 +149,7 @@ void StripsWorld::complete(const Running& r) {
 void StripsWorld::fail_later_starts() {
   const Running* first = nullptr;
   for (auto& r : running_) {
-    if (r.fate == Fate::OneAgent || r.advances >= timings_[static_cast<std::size_t>(r.action)].duration) continue;
+    if (r.fate == Fate::OneAgent || r.advances >= timings_[bt::to_index(r.action)].duration) continue;
     if (first == nullptr) {
       first = &r;
     } else {
@@ -165,7 +165,7 @@ void StripsWorld::advance() {
   bool event = false;
   for (auto& r : running_) {
     r.absorbs_halt = false;
-    const ActionTiming& t = timings_[static_cast<std::size_t>(r.action)];
+    const ActionTiming& t = timings_[bt::to_index(r.action)];
     if (r.fate == Fate::OneAgent || r.advances >= t.duration) continue;
     ++r.advances;
     event = event || r.advances == t.effects || r.advances == t.duration;
@@ -182,7 +182,7 @@ void StripsWorld::advance() {
 std::uint64_t StripsWorld::quiet_ticks() const {
   if (!last_tick_quiet_) return 0;
   const Running& r = running_.front();
-  const ActionTiming& t = timings_[static_cast<std::size_t>(r.action)];
+  const ActionTiming& t = timings_[bt::to_index(r.action)];
   if (r.fate == Fate::OneAgent) return 0;
   const int next_event = r.fate == Fate::FailsAtRandom || r.advances < t.effects ? t.effects : t.duration;
   return next_event > r.advances + 1 ? static_cast<std::uint64_t>(next_event - r.advances - 1) : 0;
@@ -197,12 +197,11 @@ void StripsWorld::skip(std::uint64_t ticks) {
 }
 
 std::string StripsWorld::last_failure() const {
-  const auto name = [&](ActionId a) { return grounded_.actions[static_cast<std::size_t>(a)].name; };
+  const auto name = [&](ActionId a) { return grounded_.action(a).name; };
   switch (failed_.kind) {
     case Failed::Kind::None: return {};
     case Failed::Kind::Precondition:
-      return name(failed_.action) + ": precondition " +
-             grounded_.literal_names[static_cast<std::size_t>(failed_.detail)] + " does not hold";
+      return name(failed_.action) + ": precondition " + grounded_.literal_name(failed_.detail) + " does not hold";
     case Failed::Kind::OneAgent: return name(failed_.action) + ": one agent: " + name(failed_.detail) + " is running";
     case Failed::Kind::Random: return name(failed_.action) + ": random action failure (disturbance)";
   }

@@ -69,7 +69,7 @@ class StripsWorld : public bt::World {
   // Advances `ticks` ticks at once (at most quiet_ticks()).
   void skip(std::uint64_t ticks);
 
-  bool holds(LiteralId literal) const { return state_.test(static_cast<std::size_t>(literal)); }
+  bool holds(LiteralId literal) const { return state_.test(bt::to_index(literal)); }
   std::vector<LiteralId> unmet_goals() const;
   bool goal_reached() const;
   // Actions whose effects were applied since reset, in order.

@@ -22,13 +22,12 @@ std::string name_text(const std::string& name) {
 }
 
 std::string term_text(const Domain& d, const ActionTemplate& a, const Term& t) {
-  return t.is_param ? a.param_names[static_cast<std::size_t>(t.index)]
-                    : d.objects[static_cast<std::size_t>(t.index)].name;
+  return t.is_param ? a.param_names[bt::to_index(t.index)] : d.object(t.index).name;
 }
 
 std::string literal_text(const Domain& d, const ActionTemplate& a, const LiteralTemplate& l) {
   std::string out = l.negated ? "not " : "";
-  out += d.predicates[static_cast<std::size_t>(l.predicate)].name;
+  out += d.predicate(l.predicate).name;
   if (l.args.empty()) return out;
   out += '(';
   for (std::size_t i = 0; i < l.args.size(); ++i) out += (i ? ", " : "") + term_text(d, a, l.args[i]);
@@ -37,11 +36,10 @@ std::string literal_text(const Domain& d, const ActionTemplate& a, const Literal
 
 std::string atom_text(const Domain& d, const Atom& atom) {
   std::string out = atom.negated ? "not " : "";
-  out += d.predicates[static_cast<std::size_t>(atom.predicate)].name;
+  out += d.predicate(atom.predicate).name;
   if (atom.args.empty()) return out;
   out += '(';
-  for (std::size_t i = 0; i < atom.args.size(); ++i)
-    out += (i ? ", " : "") + d.objects[static_cast<std::size_t>(atom.args[i])].name;
+  for (std::size_t i = 0; i < atom.args.size(); ++i) out += (i ? ", " : "") + d.object(atom.args[i]).name;
   return out + ')';
 }
 
@@ -75,8 +73,7 @@ std::string yaml_unwritable(const Domain& d) {
     if (!what.empty()) return where(a.loc) + "the YAML writer does not write " + what + " yet";
     // YAML's cost: is a number: writing 1 (or any one value) would plan another task.
     if (d.action_costs && a.cost.function >= 0)
-      return where(a.loc) + "action '" + a.name + "' costs " +
-             d.functions[static_cast<std::size_t>(a.cost.function)].name +
+      return where(a.loc) + "action '" + a.name + "' costs " + d.function(a.cost.function).name +
              " of its terms, which YAML cannot say (its cost: is a constant): no YAML would plan the same task";
   }
   // YAML refuses these names (its literals are genome-like text); PDDL reads them (conditions
@@ -110,15 +107,13 @@ std::string to_yaml(const Domain& d, const std::string& header) {
   out << "types:\n";
   for (const Type& t : d.types) {
     out << "  " << name_text(t.name) << ": [";
-    for (std::size_t i = 0; i < t.objects.size(); ++i)
-      out << (i ? ", " : "") << name_text(d.objects[static_cast<std::size_t>(t.objects[i])].name);
+    for (std::size_t i = 0; i < t.objects.size(); ++i) out << (i ? ", " : "") << name_text(d.object(t.objects[i]).name);
     out << "]\n";
   }
   out << "predicates:\n";
   for (const Predicate& p : d.predicates) {
     out << "  " << name_text(p.name) << ": [";
-    for (std::size_t i = 0; i < p.params.size(); ++i)
-      out << (i ? ", " : "") << name_text(d.types[static_cast<std::size_t>(p.params[i])].name);
+    for (std::size_t i = 0; i < p.params.size(); ++i) out << (i ? ", " : "") << name_text(d.type(p.params[i]).name);
     out << "]\n";
   }
   out << "actions:\n";
@@ -127,8 +122,7 @@ std::string to_yaml(const Domain& d, const std::string& header) {
     if (!a.param_names.empty()) {
       out << "    params: {";
       for (std::size_t i = 0; i < a.param_names.size(); ++i)
-        out << (i ? ", " : "") << name_text(a.param_names[i]) << ": "
-            << name_text(d.types[static_cast<std::size_t>(a.param_types[i])].name);
+        out << (i ? ", " : "") << name_text(a.param_names[i]) << ": " << name_text(d.type(a.param_types[i]).name);
       out << "}\n";
     }
     if (!all_distinct && a.distinct_params) out << "    distinct: true\n";
