@@ -13,21 +13,21 @@ namespace btforge::model::grounder {
 // ----- action templates compiled -----------------------------------------------------------------
 
 CompiledLiteral Grounder::compile(const LiteralTemplate& lt) const {
-  const Predicate& pred = d_.predicates[static_cast<std::size_t>(lt.predicate)];
-  const auto p = static_cast<std::size_t>(lt.predicate);
+  const Predicate& pred = d_.predicate(lt.predicate);
+  const auto p = bt::to_index(lt.predicate);
   CompiledLiteral c;
   // A negated literal of a predicate without a negated table cannot happen: every negated
   // precondition gave its predicate one (find_static_and_negated).
   c.base = lt.negated ? g_.first_negated_of[p] : g_.first_literal_of[p];
   c.block = lt.negated ? d_.predicates.size() + p : p;
-  c.is_static = static_[p] != 0;
+  c.is_static = static_[lt.predicate] != 0;
   c.args = lt.args;
   std::int64_t stride = 1;
   c.stride.assign(pred.params.size(), 0);
   c.position.assign(pred.params.size(), nullptr);
   for (std::size_t i = pred.params.size(); i-- > 0;) {
     c.stride[i] = stride;
-    c.position[i] = g_.position_in_type[static_cast<std::size_t>(pred.params[i])].data();
+    c.position[i] = g_.position_in_type[bt::to_index(pred.params[i])].data();
     stride *= static_cast<std::int64_t>(type_size(pred.params[i]));
   }
   return c;
@@ -55,7 +55,7 @@ void Grounder::compile_actions() {
 LiteralId Grounder::literal_of(const CompiledLiteral& c, const std::vector<ObjectId>& args) {
   std::int64_t id = c.base;
   for (std::size_t i = 0; i < c.args.size(); ++i) {
-    const ObjectId o = c.args[i].is_param ? args[static_cast<std::size_t>(c.args[i].index)] : c.args[i].index;
+    const ObjectId o = c.args[i].is_param ? args[bt::to_index(c.args[i].index)] : c.args[i].index;
     if (o < 0) return -1;
     const std::int32_t pos = c.position[i][o];
     if (pos < 0) return -1;

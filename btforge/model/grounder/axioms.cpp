@@ -18,15 +18,15 @@ void split_axioms(const Domain& d, Grounded& g) {
   std::vector<GroundAction> kept;
   kept.reserve(g.actions.size());
   for (GroundAction& ga : g.actions) {
-    const ActionTemplate& t = d.actions[static_cast<std::size_t>(ga.template_index)];
+    const ActionTemplate& t = d.action(ga.template_index);
     if (!t.axiom) {
       kept.push_back(std::move(ga));
       continue;
     }
     GroundAxiom ax;
-    ax.stratum = d.predicates[static_cast<std::size_t>(t.add.front().predicate)].stratum;
+    ax.stratum = d.predicate(t.add.front().predicate).stratum;
     for (LiteralId l : ga.add)
-      if (!g.literals[static_cast<std::size_t>(l)].negated) ax.head = l;
+      if (!g.literal(l).negated) ax.head = l;
     ax.body = std::move(ga.pre);
     std::sort(ax.body.begin(), ax.body.end());
     ax.body.erase(std::unique(ax.body.begin(), ax.body.end()), ax.body.end());

@@ -12,7 +12,7 @@ namespace btforge::model::grounder {
 // ----- binding checks ----------------------------------------------------------------------------
 
 ObjectId Grounder::value(const Term& t, const std::vector<ObjectId>& args) {
-  return t.is_param ? args[static_cast<std::size_t>(t.index)] : t.index;
+  return t.is_param ? args[bt::to_index(t.index)] : t.index;
 }
 
 // Whether the bound part of `args` meets the action's constraints (distinct parameters and
@@ -33,7 +33,7 @@ bool Grounder::consistent(std::size_t ai, const std::vector<ObjectId>& args) con
 }
 
 bool Grounder::of_type(ObjectId o, TypeId t) const {
-  return g_.position_in_type[static_cast<std::size_t>(t)][static_cast<std::size_t>(o)] >= 0;
+  return g_.position_in_type[bt::to_index(t)][bt::to_index(o)] >= 0;
 }
 
 // ----- every binding -----------------------------------------------------------------------------

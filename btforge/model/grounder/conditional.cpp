@@ -37,9 +37,9 @@ bool Grounder::in_init(LiteralId rid) {
   if (in_init_.empty()) {
     in_init_.assign(rid_count_, 0);
     for (const Atom& atom : d_.init)
-      if (const LiteralId l = g_.find_literal(atom); l >= 0) in_init_[static_cast<std::size_t>(l)] = 1;
+      if (const LiteralId l = g_.find_literal(atom); l >= 0) in_init_[l] = 1;
   }
-  return in_init_[static_cast<std::size_t>(rid)] != 0;
+  return in_init_[rid] != 0;
 }
 
 bool Grounder::split_conditional(std::size_t ai, const std::vector<ObjectId>& args, GroundAction& ga) {

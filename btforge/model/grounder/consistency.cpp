@@ -21,7 +21,7 @@ std::string inconsistency(const Domain& d) {
       if (t < 0 || t >= n_type) return "predicate '" + p.name + "' has an unknown parameter type";
   auto check_atom = [&](const Atom& a) -> bool {
     if (a.predicate < 0 || a.predicate >= n_pred) return false;
-    const auto& p = d.predicates[static_cast<std::size_t>(a.predicate)];
+    const auto& p = d.predicate(a.predicate);
     if (a.args.size() != p.params.size()) return false;
     for (ObjectId o : a.args)
       if (o < 0 || o >= n_obj) return false;
@@ -46,7 +46,7 @@ std::string inconsistency(const Domain& d) {
     if (a.cost.function >= static_cast<int>(d.functions.size()) || a.cost.constant < 0)
       return "action '" + a.name + "' has an unknown cost function or a negative cost";
     if (a.cost.function >= 0) {
-      if (a.cost.args.size() != d.functions[static_cast<std::size_t>(a.cost.function)].params.size())
+      if (a.cost.args.size() != d.function(a.cost.function).params.size())
         return "action '" + a.name + "' uses a cost function with the wrong arity";
       for (const auto& term : a.cost.args)
         if ((term.is_param && (term.index < 0 || term.index >= static_cast<int>(a.param_names.size()))) ||
@@ -67,7 +67,7 @@ std::string inconsistency(const Domain& d) {
     for (const auto* list : lists)
       for (const auto& lt : *list) {
         if (lt.predicate < 0 || lt.predicate >= n_pred) return "action '" + a.name + "' uses an unknown predicate";
-        if (lt.args.size() != d.predicates[static_cast<std::size_t>(lt.predicate)].params.size())
+        if (lt.args.size() != d.predicate(lt.predicate).params.size())
           return "action '" + a.name + "' uses a predicate with the wrong arity";
         for (const auto& term : lt.args) {
           if (term.is_param && (term.index < 0 || term.index >= static_cast<int>(a.param_names.size())))
@@ -79,7 +79,7 @@ std::string inconsistency(const Domain& d) {
   }
   for (const auto& v : d.function_values) {
     if (v.function < 0 || v.function >= static_cast<int>(d.functions.size()) || v.value < 0 ||
-        v.args.size() != d.functions[static_cast<std::size_t>(v.function)].params.size())
+        v.args.size() != d.function(v.function).params.size())
       return "a function value has an unknown function, the wrong arity or a negative value";
     for (ObjectId o : v.args)
       if (o < 0 || o >= n_obj) return "a function value names an unknown object";

@@ -17,7 +17,7 @@ namespace btforge::model::grounder {
 // ----- exploration from init ---------------------------------------------------------------------
 
 void Grounder::reach(LiteralId l) {
-  auto& order = order_[static_cast<std::size_t>(l)];
+  auto& order = order_[l];
   if (order >= 0) return;
   order = static_cast<std::int32_t>(queue_.size());
   queue_.push_back(l);
@@ -28,7 +28,7 @@ void Grounder::reach(LiteralId l) {
 }
 
 std::size_t Grounder::arg_slot(std::size_t block, std::size_t position, ObjectId o) const {
-  return block_arg_offset_[block] + position * d_.objects.size() + static_cast<std::size_t>(o);
+  return block_arg_offset_[block] + position * d_.objects.size() + bt::to_index(o);
 }
 
 void Grounder::explore() {
@@ -70,8 +70,8 @@ void Grounder::explore() {
   std::vector<std::size_t> perm(g_.actions.size());
   for (std::size_t i = 0; i < perm.size(); ++i) perm[i] = i;
   auto key = [&](const GroundAction& a, std::size_t i) {
-    const auto& types = d_.actions[static_cast<std::size_t>(a.template_index)].param_types;
-    return g_.position_in_type[static_cast<std::size_t>(types[i])][static_cast<std::size_t>(a.args[i])];
+    const auto& types = d_.action(a.template_index).param_types;
+    return g_.position_in_type[bt::to_index(types[i])][bt::to_index(a.args[i])];
   };
   // Stable: the variants of one binding (conditional.cpp) keep their order.
   std::stable_sort(perm.begin(), perm.end(), [&](std::size_t x, std::size_t y) {
@@ -90,11 +90,11 @@ void Grounder::explore() {
 
 std::vector<LiteralId> Grounder::initial_literals() const {
   std::vector<LiteralId> out;
-  std::vector<char> in_init(rid_count_, 0);
+  bt::IdVector<char, LiteralId> in_init(rid_count_, 0);
   for (const Atom& atom : d_.init) {
     const LiteralId l = g_.find_literal(atom);  // a radix id: nothing is materialized yet
-    if (l >= 0 && !in_init[static_cast<std::size_t>(l)]) {
-      in_init[static_cast<std::size_t>(l)] = 1;
+    if (l >= 0 && !in_init[l]) {
+      in_init[l] = 1;
       out.push_back(l);
     }
   }
@@ -102,7 +102,7 @@ std::vector<LiteralId> Grounder::initial_literals() const {
   for (std::size_t p = 0; p < d_.predicates.size(); ++p) {
     if (!negated_[p]) continue;
     for (LiteralId i = 0; i < block_size_[p]; ++i)
-      if (!in_init[static_cast<std::size_t>(g_.first_literal_of[p] + i)]) out.push_back(g_.first_negated_of[p] + i);
+      if (!in_init[g_.first_literal_of[p] + i]) out.push_back(g_.first_negated_of[p] + i);
   }
   return out;
 }
@@ -110,7 +110,7 @@ std::vector<LiteralId> Grounder::initial_literals() const {
 bool Grounder::goal_reached() const {
   for (const Atom& atom : d_.goal) {
     const LiteralId rid = g_.find_literal(atom);  // a radix id: nothing is materialized yet
-    if (rid < 0 || order_[static_cast<std::size_t>(rid)] < 0) return false;
+    if (rid < 0 || order_[rid] < 0) return false;
   }
   return true;
 }
@@ -128,9 +128,9 @@ bool Grounder::match(std::size_t ai, const CompiledLiteral& c, LiteralId l, std:
       if (t.index != o) return false;
       continue;
     }
-    ObjectId& slot = args[static_cast<std::size_t>(t.index)];
+    ObjectId& slot = args[bt::to_index(t.index)];
     if (slot == kUnbound) {
-      if (!of_type(o, types[static_cast<std::size_t>(t.index)])) return false;
+      if (!of_type(o, types[bt::to_index(t.index)])) return false;
       slot = o;
     } else if (slot != o) {
       return false;
@@ -149,7 +149,7 @@ void Grounder::extend(std::size_t ai, std::size_t trigger, std::int32_t latest, 
   for (std::size_t j = 0; j < pre.size(); ++j) {
     if (matched[j]) continue;
     int bound = 0;
-    for (const Term& t : pre[j].args) bound += !t.is_param || args[static_cast<std::size_t>(t.index)] != kUnbound;
+    for (const Term& t : pre[j].args) bound += !t.is_param || args[bt::to_index(t.index)] != kUnbound;
     if (bound > best_bound) {
       best_bound = bound;
       best = j;
@@ -166,7 +166,7 @@ void Grounder::extend(std::size_t ai, std::size_t trigger, std::int32_t latest, 
   if (best_bound == static_cast<int>(c.args.size())) {
     const LiteralId l = literal_of(c, args);
     if (l >= 0) {
-      const std::int32_t o = order_[static_cast<std::size_t>(l)];
+      const std::int32_t o = order_[l];
       if (o >= 0 && o <= limit) extend(ai, trigger, latest, args, matched);
     }
     matched[best] = 0;
@@ -176,7 +176,7 @@ void Grounder::extend(std::size_t ai, std::size_t trigger, std::int32_t latest, 
   const std::vector<LiteralId>* list = &by_block_[c.block];
   for (std::size_t i = 0; i < c.args.size(); ++i) {
     const Term& t = c.args[i];
-    const ObjectId o = t.is_param ? args[static_cast<std::size_t>(t.index)] : t.index;
+    const ObjectId o = t.is_param ? args[bt::to_index(t.index)] : t.index;
     if (o == kUnbound) continue;
     const auto& candidates = by_arg_[arg_slot(c.block, i, o)];
     if (candidates.size() < list->size()) list = &candidates;
@@ -185,7 +185,7 @@ void Grounder::extend(std::size_t ai, std::size_t trigger, std::int32_t latest, 
   // Indices, not iterators: emitting actions appends to these lists while they are walked.
   for (std::size_t i = 0; i < list->size() && !failed_; ++i) {
     const LiteralId l = (*list)[i];
-    if (order_[static_cast<std::size_t>(l)] > limit) break;  // lists are in reach order
+    if (order_[l] > limit) break;  // lists are in reach order
     if (match(ai, c, l, args)) extend(ai, trigger, latest, args, matched);
     args = saved;
   }

@@ -21,7 +21,7 @@ void Grounder::for_each_binding(std::size_t ai, std::vector<ObjectId>& args, std
     for_each_binding(ai, args, depth + 1, visit);
     return;
   }
-  for (ObjectId o : d_.types[static_cast<std::size_t>(a.param_types[depth])].objects) {
+  for (ObjectId o : d_.type(a.param_types[depth]).objects) {
     args[depth] = o;
     if (consistent(ai, args)) for_each_binding(ai, args, depth + 1, visit);
     if (failed_ || stop_enumeration_) break;

@@ -13,22 +13,22 @@ namespace btforge::model {
 
 LiteralId Grounded::find_literal(const Atom& atom) const {
   if (!domain || atom.predicate < 0 || static_cast<std::size_t>(atom.predicate) >= first_literal_of.size()) return -1;
-  const Predicate& p = domain->predicates[static_cast<std::size_t>(atom.predicate)];
+  const Predicate& p = domain->predicate(atom.predicate);
   if (atom.args.size() != p.params.size()) return -1;
-  const LiteralId base = atom.negated ? first_negated_of[static_cast<std::size_t>(atom.predicate)]
-                                      : first_literal_of[static_cast<std::size_t>(atom.predicate)];
+  const LiteralId base =
+      atom.negated ? first_negated_of[bt::to_index(atom.predicate)] : first_literal_of[bt::to_index(atom.predicate)];
   if (base < 0) return -1;
   std::int64_t id = 0;
   for (std::size_t i = 0; i < atom.args.size(); ++i) {
     const ObjectId o = atom.args[i];
-    const auto& row = position_in_type[static_cast<std::size_t>(p.params[i])];
-    if (o < 0 || static_cast<std::size_t>(o) >= row.size() || row[static_cast<std::size_t>(o)] < 0) return -1;
-    const auto size = static_cast<std::int64_t>(domain->types[static_cast<std::size_t>(p.params[i])].objects.size());
-    id = id * size + row[static_cast<std::size_t>(o)];
+    const auto& row = position_in_type[bt::to_index(p.params[i])];
+    if (o < 0 || static_cast<std::size_t>(o) >= row.size() || row[bt::to_index(o)] < 0) return -1;
+    const auto size = static_cast<std::int64_t>(domain->type(p.params[i]).objects.size());
+    id = id * size + row[bt::to_index(o)];
   }
   const std::int64_t rid = base + id;
   if (radix_to_id.empty()) return static_cast<LiteralId>(rid);
-  return rid < static_cast<std::int64_t>(radix_to_id.size()) ? radix_to_id[static_cast<std::size_t>(rid)] : -1;
+  return rid < static_cast<std::int64_t>(radix_to_id.size()) ? radix_to_id[bt::to_index(rid)] : -1;
 }
 
 GroundResult ground(std::shared_ptr<const Domain> d, const GroundLimits& limits) {

@@ -50,8 +50,6 @@ bool Grounder::fail(SourceLoc loc, std::string msg) {
   return false;
 }
 
-std::uint64_t Grounder::type_size(TypeId t) const {
-  return static_cast<std::uint64_t>(d_.types[static_cast<std::size_t>(t)].objects.size());
-}
+std::uint64_t Grounder::type_size(TypeId t) const { return static_cast<std::uint64_t>(d_.type(t).objects.size()); }
 
 }  // namespace btforge::model::grounder

@@ -162,7 +162,7 @@ class Grounder {
   bool reachable_ = true;                // grounding by reachability (false: every binding, as written)
   static constexpr std::uint64_t kFullFallbackActions = 100'000;
   std::uint64_t id_cap_ = 0;
-  std::vector<char> static_, negated_;  // per predicate
+  bt::IdVector<char, PredicateId> static_, negated_;  // per predicate
   // Static function values (Domain::function_values) as (function, args...) -> value.
   struct KeyHash {
     std::size_t operator()(const std::vector<int>& v) const {
@@ -174,14 +174,14 @@ class Grounder {
   std::unordered_map<std::vector<int>, int, KeyHash> function_values_;
   std::vector<int> cost_key_;  // emit's buffer
   std::vector<CompiledAction> compiled_;
-  std::vector<char> in_init_;  // radix id -> listed in init (conditional effects' static conditions)
+  bt::IdVector<char, LiteralId> in_init_;  // radix id -> listed in init (conditional effects' static conditions)
   // Radix ids: every type-correct literal's place in the mixed-radix layout (find_literal).
   std::size_t rid_count_ = 0;
   std::vector<LiteralId> block_size_;                            // per predicate
   std::vector<std::pair<LiteralId, std::size_t>> block_starts_;  // (first radix id, block), sorted
   std::vector<ObjectId> scratch_;                                // decode's output
   // Exploration state.
-  std::vector<std::int32_t> order_;               // LiteralId -> when reached, -1
+  bt::IdVector<std::int32_t, LiteralId> order_;   // LiteralId -> when reached, -1
   std::vector<LiteralId> queue_;                  // reached literals in order
   std::vector<std::vector<LiteralId>> by_block_;  // table -> its reached literals
   std::vector<std::size_t> block_arg_offset_;

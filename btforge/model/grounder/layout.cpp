@@ -24,22 +24,21 @@ void Grounder::find_static_and_negated() {
   negated_.assign(np, 0);
   for (const auto& a : d_.actions) {
     for (const auto* list : {&a.add, &a.del})
-      for (const auto& lt : *list) static_[static_cast<std::size_t>(lt.predicate)] = 0;
+      for (const auto& lt : *list) static_[lt.predicate] = 0;
     for (const auto& lt : a.pre)
-      if (lt.negated) negated_[static_cast<std::size_t>(lt.predicate)] = 1;
+      if (lt.negated) negated_[lt.predicate] = 1;
     for (const auto& ce : a.conditional)
       for (const auto* list : {&ce.add, &ce.del})
-        for (const auto& lt : *list) static_[static_cast<std::size_t>(lt.predicate)] = 0;
+        for (const auto& lt : *list) static_[lt.predicate] = 0;
   }
   // A conditional effect's condition splits its action into variants that require the literal
   // or its negation (conditional.cpp), so a fluent condition needs the negated table either way.
   for (const auto& a : d_.actions)
     for (const auto& ce : a.conditional)
       for (const auto& lt : ce.condition)
-        if (lt.negated || !static_[static_cast<std::size_t>(lt.predicate)])
-          negated_[static_cast<std::size_t>(lt.predicate)] = 1;
+        if (lt.negated || !static_[lt.predicate]) negated_[lt.predicate] = 1;
   for (const auto& atom : d_.goal)
-    if (atom.negated) negated_[static_cast<std::size_t>(atom.predicate)] = 1;
+    if (atom.negated) negated_[atom.predicate] = 1;
 }
 
 // ----- saturating counts and the full grounding's limit ------------------------------------------
@@ -118,7 +117,7 @@ bool Grounder::build_layout() {
   for (std::size_t t = 0; t < d_.types.size(); ++t) {
     const auto& objs = d_.types[t].objects;
     for (std::size_t i = 0; i < objs.size(); ++i) {
-      auto& slot = g_.position_in_type[t][static_cast<std::size_t>(objs[i])];
+      auto& slot = g_.position_in_type[t][bt::to_index(objs[i])];
       if (slot < 0) slot = static_cast<std::int32_t>(i);
     }
   }
@@ -158,9 +157,9 @@ void Grounder::decode(LiteralId rid, std::size_t block, std::vector<ObjectId>& a
   std::int64_t rest = rid - block_base(block);
   args.resize(pred.params.size());
   for (std::size_t i = pred.params.size(); i-- > 0;) {
-    const auto& objs = d_.types[static_cast<std::size_t>(pred.params[i])].objects;
+    const auto& objs = d_.type(pred.params[i]).objects;
     const auto size = static_cast<std::int64_t>(objs.size());
-    args[i] = objs[static_cast<std::size_t>(rest % size)];
+    args[i] = objs[bt::to_index(rest % size)];
     rest /= size;
   }
 }

@@ -24,16 +24,15 @@ namespace btforge::model::grounder {
 // them (an atom and its negation are both literals or neither). Ids keep the radix order.
 void Grounder::materialize() {
   const bool prune = reachable_ && rid_count_ > limits_.keep_all_literals_up_to;
-  std::vector<char> keep(rid_count_, prune ? 0 : 1);
+  bt::IdVector<char, LiteralId> keep(rid_count_, prune ? 0 : 1);
   if (prune) {
-    for (LiteralId rid : queue_) keep[static_cast<std::size_t>(rid)] = 1;
+    for (LiteralId rid : queue_) keep[rid] = 1;
     for (const auto* list : {&d_.init, &d_.goal})
       for (const Atom& atom : *list)
-        if (const LiteralId rid = g_.find_literal(atom); rid >= 0) keep[static_cast<std::size_t>(rid)] = 1;
+        if (const LiteralId rid = g_.find_literal(atom); rid >= 0) keep[rid] = 1;
     for (std::size_t rid = 0; rid < rid_count_; ++rid)
       if (keep[rid])
-        if (const LiteralId c = rid_complement(static_cast<LiteralId>(rid)); c >= 0)
-          keep[static_cast<std::size_t>(c)] = 1;
+        if (const LiteralId c = rid_complement(static_cast<LiteralId>(rid)); c >= 0) keep[c] = 1;
     g_.radix_to_id.assign(rid_count_, -1);
   }
   const auto kept = static_cast<std::size_t>(std::count(keep.begin(), keep.end(), 1));
@@ -55,7 +54,7 @@ void Grounder::materialize() {
     atom.negated = block >= np;
     atom.args = args;
     std::vector<std::string> arg_names(args.size());
-    for (std::size_t i = 0; i < args.size(); ++i) arg_names[i] = d_.objects[static_cast<std::size_t>(args[i])].name;
+    for (std::size_t i = 0; i < args.size(); ++i) arg_names[i] = d_.object(args[i]).name;
     // A PDDL predicate named like a genome control word (`p`, `s`, `f`, `sm`, `fm`, `pN`) would
     // read back as a control node: its conditions are NAME.0(...), a name no action leaf takes
     // (those are numbered from NAME.1) and no PDDL name can be.
@@ -69,9 +68,7 @@ void Grounder::materialize() {
     g_.literal_names.push_back(std::move(name));
     g_.literals.push_back(std::move(atom));
   }
-  auto id_of = [&](LiteralId rid) {
-    return g_.radix_to_id.empty() ? rid : g_.radix_to_id[static_cast<std::size_t>(rid)];
-  };
+  auto id_of = [&](LiteralId rid) { return g_.radix_to_id.empty() ? rid : g_.radix_to_id[bt::to_index(rid)]; };
   g_.complement.assign(g_.literals.size(), -1);
   for (std::size_t id = 0; id < rid_of_id.size(); ++id)
     if (const LiteralId c = rid_complement(rid_of_id[id]); c >= 0) g_.complement[id] = id_of(c);
@@ -106,7 +103,7 @@ void Grounder::finish() {
   const std::size_t nl = g_.literals.size();
   g_.achievers.assign(nl, {});
   g_.deleters.assign(nl, {});
-  std::vector<std::size_t> per_template(d_.actions.size(), 0);
+  bt::IdVector<std::size_t> per_template(d_.actions.size(), 0);  // by template index
   std::unordered_set<std::string> taken;
   taken.reserve(g_.actions.size());
   std::unordered_set<std::string> numbered_names;
@@ -115,11 +112,10 @@ void Grounder::finish() {
     if (bt::is_reserved_genome_word(t.name)) numbered_names.insert(t.name);
   for (std::size_t a = 0; a < g_.actions.size(); ++a) {
     GroundAction& ga = g_.actions[a];
-    const ActionTemplate& t = d_.actions[static_cast<std::size_t>(ga.template_index)];
-    ++per_template[static_cast<std::size_t>(ga.template_index)];
+    const ActionTemplate& t = d_.action(ga.template_index);
+    ++per_template[ga.template_index];
     std::vector<std::string> arg_names(ga.args.size());
-    for (std::size_t i = 0; i < ga.args.size(); ++i)
-      arg_names[i] = d_.objects[static_cast<std::size_t>(ga.args[i])].name;
+    for (std::size_t i = 0; i < ga.args.size(); ++i) arg_names[i] = d_.object(ga.args[i]).name;
     // The variants of one action (its disjuncts, its conditional effects' cases: docs/
     // ARCHITECTURE.md, "ADL") print alike in plans, but a tree names each leaf, so the second
     // and later get the head NAME.2, NAME.3, ... and every tree reads back to its own actions.
@@ -133,37 +129,36 @@ void Grounder::finish() {
       ga.name = leaf_name(head, arg_names);
     }
     g_.vocabulary.add_action(bt::LeafInfo{ga.name, head, std::move(arg_names), action_ports(t)});
-    for (LiteralId l : ga.add) g_.achievers[static_cast<std::size_t>(l)].push_back(static_cast<ActionId>(a));
-    for (LiteralId l : ga.del) g_.deleters[static_cast<std::size_t>(l)].push_back(static_cast<ActionId>(a));
+    for (LiteralId l : ga.add) g_.achievers[bt::to_index(l)].push_back(static_cast<ActionId>(a));
+    for (LiteralId l : ga.del) g_.deleters[bt::to_index(l)].push_back(static_cast<ActionId>(a));
     // An action that may add (delete) a literal under a condition is among its achievers
     // (deleters), once.
     const auto file = [&](std::vector<ActionId>& to) {
       if (to.empty() || to.back() != static_cast<ActionId>(a)) to.push_back(static_cast<ActionId>(a));
     };
     for (const GroundEffect& e : ga.conditional) {
-      for (LiteralId l : e.add) file(g_.achievers[static_cast<std::size_t>(l)]);
-      for (LiteralId l : e.del) file(g_.deleters[static_cast<std::size_t>(l)]);
+      for (LiteralId l : e.add) file(g_.achievers[bt::to_index(l)]);
+      for (LiteralId l : e.del) file(g_.deleters[bt::to_index(l)]);
     }
   }
-  std::vector<char> in_init(nl, 0);
+  bt::IdVector<char, LiteralId> in_init(nl, 0);
   for (const Atom& atom : d_.init) {
     const LiteralId l = g_.find_literal(atom);
-    if (l >= 0 && !in_init[static_cast<std::size_t>(l)]) {
-      in_init[static_cast<std::size_t>(l)] = 1;
+    if (l >= 0 && !in_init[l]) {
+      in_init[l] = 1;
       g_.init.push_back(l);
     }
   }
   for (std::size_t l = 0; l < nl; ++l)
-    if (g_.literals[l].negated && !in_init[static_cast<std::size_t>(g_.complement[l])])
-      g_.init.push_back(static_cast<LiteralId>(l));
+    if (g_.literals[l].negated && !in_init[g_.complement[l]]) g_.init.push_back(static_cast<LiteralId>(l));
   for (const Atom& atom : d_.goal) {
     const LiteralId l = g_.find_literal(atom);
     if (l >= 0 && std::find(g_.goal.begin(), g_.goal.end(), l) == g_.goal.end()) g_.goal.push_back(l);
   }
   const std::vector<char> applicable = relaxed_applicable();
-  std::vector<char> any_applicable(d_.actions.size(), 0);
+  bt::IdVector<char> any_applicable(d_.actions.size(), 0);  // by template index
   for (std::size_t a = 0; a < g_.actions.size(); ++a)
-    if (applicable[a]) any_applicable[static_cast<std::size_t>(g_.actions[a].template_index)] = 1;
+    if (applicable[a]) any_applicable[g_.actions[a].template_index] = 1;
   // One warning per action name: the variants of a disjunctive precondition share it, and one
   // that never applies is no news while another does.
   std::unordered_set<std::string> named;
@@ -192,17 +187,18 @@ void Grounder::finish() {
 // Delete relaxation over the ground actions from init: which can ever apply.
 std::vector<char> Grounder::relaxed_applicable() const {
   const std::size_t nl = g_.literals.size(), na = g_.actions.size();
-  std::vector<char> reached(nl, 0), applicable(na, 0);
-  std::vector<std::vector<ActionId>> consumers(nl);
-  std::vector<std::size_t> missing(na, 0);
+  bt::IdVector<char, LiteralId> reached(nl, 0);
+  std::vector<char> applicable(na, 0);
+  bt::IdVector<std::vector<ActionId>, LiteralId> consumers(nl);
+  bt::IdVector<std::size_t, ActionId> missing(na, 0);
   std::vector<LiteralId> queue;
   for (std::size_t a = 0; a < na; ++a) {
     missing[a] = g_.actions[a].pre.size();
-    for (LiteralId l : g_.actions[a].pre) consumers[static_cast<std::size_t>(l)].push_back(static_cast<ActionId>(a));
+    for (LiteralId l : g_.actions[a].pre) consumers[l].push_back(static_cast<ActionId>(a));
   }
   auto reach_literal = [&](LiteralId l) {
-    if (!reached[static_cast<std::size_t>(l)]) {
-      reached[static_cast<std::size_t>(l)] = 1;
+    if (!reached[l]) {
+      reached[l] = 1;
       queue.push_back(l);
     }
   };
@@ -213,11 +209,11 @@ std::vector<char> Grounder::relaxed_applicable() const {
       for (LiteralId l : e.add) reach_literal(l);
   };
   // The rules of derived predicates (axioms.cpp) reach their heads; their negations hold at first.
-  std::vector<std::vector<std::size_t>> rules_of(nl);
+  bt::IdVector<std::vector<std::size_t>, LiteralId> rules_of(nl);
   std::vector<std::size_t> rule_missing(g_.axioms.size());
   for (std::size_t x = 0; x < g_.axioms.size(); ++x) {
     rule_missing[x] = g_.axioms[x].body.size();
-    for (LiteralId l : g_.axioms[x].body) rules_of[static_cast<std::size_t>(l)].push_back(x);
+    for (LiteralId l : g_.axioms[x].body) rules_of[l].push_back(x);
   }
   for (LiteralId l : g_.init) reach_literal(l);
   for (std::size_t a = 0; a < na; ++a)
@@ -227,9 +223,9 @@ std::vector<char> Grounder::relaxed_applicable() const {
   while (!queue.empty()) {
     const LiteralId l = queue.back();
     queue.pop_back();
-    for (ActionId a : consumers[static_cast<std::size_t>(l)])
-      if (--missing[static_cast<std::size_t>(a)] == 0) reach_action(static_cast<std::size_t>(a));
-    for (std::size_t x : rules_of[static_cast<std::size_t>(l)])
+    for (ActionId a : consumers[l])
+      if (--missing[a] == 0) reach_action(bt::to_index(a));
+    for (std::size_t x : rules_of[l])
       if (--rule_missing[x] == 0) reach_literal(g_.axioms[x].head);
   }
   return applicable;
@@ -269,7 +265,7 @@ std::string leaf_name(const std::string& head, const std::vector<std::string>& a
 // (`<On block="a" support="b"/>` reads better than arg1/arg2), else arg1..argN.
 std::vector<std::string> predicate_ports(const Domain& d, const Predicate& p) {
   std::vector<std::string> names;
-  for (TypeId t : p.params) names.push_back(d.types[static_cast<std::size_t>(t)].name);
+  for (TypeId t : p.params) names.push_back(d.type(t).name);
   bool ok = std::all_of(names.begin(), names.end(), usable_port_name);
   for (std::size_t i = 0; ok && i < names.size(); ++i)
     for (std::size_t j = i + 1; j < names.size(); ++j)
