@@ -58,11 +58,11 @@ std::optional<Term> Reader::resolve_term(const SExpr& e, const Scope& scope) {
 
 TypeId Reader::term_type(const Term& t, const Scope& scope) const {
   if (t.is_param) {
-    const auto i = static_cast<std::size_t>(t.index);
+    const auto i = bt::to_index(t.index);
     // Beyond the parameters: a quantified variable of an ADL condition or effect (formulas.cpp).
     return i < scope.action->param_types.size() ? scope.action->param_types[i] : var_types_[i];
   }
-  return object_type_of_[static_cast<std::size_t>(t.index)];
+  return object_type_of_[bt::to_index(t.index)];
 }
 
 // (pred t1 ... tn) as a literal template; nullopt after an error.
@@ -79,7 +79,7 @@ std::optional<LiteralTemplate> Reader::read_atom(const SExpr& e, const Scope& sc
     error(head.loc, "unknown predicate " + shown(head) + hint);
     return std::nullopt;
   }
-  const Predicate& p = domain_.predicates[static_cast<std::size_t>(it->second)];
+  const Predicate& p = domain_.predicate(it->second);
   const std::size_t n = e.items.size() - 1;
   if (n != p.params.size()) {
     error(n > p.params.size() ? e.items[p.params.size() + 1].loc : head.loc,
@@ -284,7 +284,7 @@ std::optional<std::pair<int, std::vector<Term>>> Reader::function_term(const SEx
                      " (functions are declared in :functions)");
     return std::nullopt;
   }
-  const Function& fn = domain_.functions[static_cast<std::size_t>(it->second)];
+  const Function& fn = domain_.function(it->second);
   if (x.items.size() - 1 != fn.params.size()) {
     error(x.loc, "wrong arity: function '" + fn.name + "' takes " + std::to_string(fn.params.size()) + " argument" +
                      (fn.params.size() == 1 ? "" : "s") + ", got " + std::to_string(x.items.size() - 1));

@@ -30,7 +30,7 @@ void Reader::read_derived(const SExpr& s) {
     return;
   }
   const PredicateId pid = it->second;
-  const Predicate& pred = domain_.predicates[static_cast<std::size_t>(pid)];
+  const Predicate& pred = domain_.predicate(pid);
   ActionTemplate a;
   param_index_.clear();
   a.name = pred.name;
@@ -84,7 +84,7 @@ void Reader::read_derived(const SExpr& s) {
   PendingAction pending;
   pending.pre = read_formula(s.items[2], Scope{&a, "condition of the derived predicate"});
   if (!pending.pre) return;
-  domain_.predicates[static_cast<std::size_t>(pid)].derived = true;
+  domain_.predicates[bt::to_index(pid)].derived = true;
   pending.index = domain_.actions.size();
   pending.var_types = std::move(var_types_);
   pending.var_names = std::move(var_names_);
@@ -95,14 +95,12 @@ void Reader::read_derived(const SExpr& s) {
 // A derived predicate holds by its rules alone: no effect may change it and :init may not list
 // it (Fast Downward's translator refuses both too).
 void Reader::check_derived_uses() {
-  const auto derived = [&](const LiteralTemplate& l) {
-    return domain_.predicates[static_cast<std::size_t>(l.predicate)].derived;
-  };
+  const auto derived = [&](const LiteralTemplate& l) { return domain_.predicate(l.predicate).derived; };
   const auto check = [&](const std::vector<LiteralTemplate>& list, const std::string& action) {
     for (const LiteralTemplate& l : list)
       if (derived(l))
-        error(l.loc, "derived predicate '" + domain_.predicates[static_cast<std::size_t>(l.predicate)].name +
-                         "' in an effect of action '" + action + "': a derived predicate holds by its rules only");
+        error(l.loc, "derived predicate '" + domain_.predicate(l.predicate).name + "' in an effect of action '" +
+                         action + "': a derived predicate holds by its rules only");
   };
   for (const ActionTemplate& a : domain_.actions) {
     if (a.axiom) continue;
@@ -121,8 +119,8 @@ void Reader::check_derived_uses() {
 
 void Reader::check_derived_init() {
   for (const Atom& atom : domain_.init)
-    if (domain_.predicates[static_cast<std::size_t>(atom.predicate)].derived)
-      error(atom.loc, "derived predicate '" + domain_.predicates[static_cast<std::size_t>(atom.predicate)].name +
+    if (domain_.predicate(atom.predicate).derived)
+      error(atom.loc, "derived predicate '" + domain_.predicate(atom.predicate).name +
                           "' in :init: a derived predicate holds by its rules only");
 }
 
@@ -142,8 +140,7 @@ void Reader::stratify() {
     if (!a.axiom) continue;
     const PredicateId head = a.add.front().predicate;
     for (const LiteralTemplate& l : a.pre)
-      if (domain_.predicates[static_cast<std::size_t>(l.predicate)].derived)
-        edges.push_back(Edge{l.predicate, head, l.negated, l.loc});
+      if (domain_.predicate(l.predicate).derived) edges.push_back(Edge{l.predicate, head, l.negated, l.loc});
   }
   // Without a cycle through a negation no stratum exceeds the number of derived predicates;
   // with one they grow without bound, so this ends either way.
@@ -151,23 +148,23 @@ void Reader::stratify() {
   for (bool raised = true; raised;) {
     raised = false;
     for (const Edge& e : edges) {
-      const int need = stratum[static_cast<std::size_t>(e.from)] + (e.negative ? 1 : 0);
-      if (stratum[static_cast<std::size_t>(e.to)] >= need) continue;
-      stratum[static_cast<std::size_t>(e.to)] = need;
+      const int need = stratum[bt::to_index(e.from)] + (e.negative ? 1 : 0);
+      if (stratum[bt::to_index(e.to)] >= need) continue;
+      stratum[bt::to_index(e.to)] = need;
       raised = true;
       if (need <= static_cast<int>(derived_count)) continue;
       // Name a negated body literal whose predicate depends on the rule's head again.
       const auto reaches = [&](PredicateId from, PredicateId to) {
         std::vector<char> seen(domain_.predicates.size(), 0);
         std::vector<PredicateId> todo{from};
-        seen[static_cast<std::size_t>(from)] = 1;
+        seen[bt::to_index(from)] = 1;
         while (!todo.empty()) {
           const PredicateId q = todo.back();
           todo.pop_back();
           if (q == to) return true;
           for (const Edge& f : edges)
-            if (f.from == q && !seen[static_cast<std::size_t>(f.to)]) {
-              seen[static_cast<std::size_t>(f.to)] = 1;
+            if (f.from == q && !seen[bt::to_index(f.to)]) {
+              seen[bt::to_index(f.to)] = 1;
               todo.push_back(f.to);
             }
         }
@@ -179,8 +176,8 @@ void Reader::stratify() {
           bad = &f;
           break;
         }
-      const std::string head = domain_.predicates[static_cast<std::size_t>(bad->to)].name;
-      const std::string body = domain_.predicates[static_cast<std::size_t>(bad->from)].name;
+      const std::string head = domain_.predicate(bad->to).name;
+      const std::string body = domain_.predicate(bad->from).name;
       error(bad->loc, "derived predicate '" + head + "' depends on the negation of '" + body + "', which depends on '" +
                           head + "' again: the rules cannot be stratified (a derived predicate may be negated only " +
                           "by predicates of a higher stratum)");

@@ -259,8 +259,8 @@ void Reader::read_adl_effect(const SExpr& e, const Scope& scope, ActionTemplate&
     }
     EffectPart opened;
     if (part >= 0) {
-      opened.vars = pending.parts[static_cast<std::size_t>(part)].vars;
-      opened.conditions = pending.parts[static_cast<std::size_t>(part)].conditions;
+      opened.vars = pending.parts[bt::to_index(part)].vars;
+      opened.conditions = pending.parts[bt::to_index(part)].conditions;
     }
     opened.loc = at;
     std::vector<std::pair<std::string, std::optional<int>>> shadowed;
@@ -278,7 +278,7 @@ void Reader::read_adl_effect(const SExpr& e, const Scope& scope, ActionTemplate&
   }
   auto target = [&](bool add) -> std::vector<LiteralTemplate>& {
     if (part < 0) return add ? a.add : a.del;
-    EffectPart& p = pending.parts[static_cast<std::size_t>(part)];
+    EffectPart& p = pending.parts[bt::to_index(part)];
     return add ? p.add : p.del;
   };
   if (head == "not") {
@@ -305,7 +305,7 @@ void Reader::read_adl_effect(const SExpr& e, const Scope& scope, ActionTemplate&
 
 Term Reader::substituted(const Term& t, const std::vector<Term>& subst) const {
   if (!t.is_param || static_cast<std::size_t>(t.index) >= subst.size()) return t;
-  const Term& s = subst[static_cast<std::size_t>(t.index)];
+  const Term& s = subst[bt::to_index(t.index)];
   return s.index < 0 ? t : s;
 }
 
@@ -332,7 +332,7 @@ Formula Reader::expand(const Formula& f, bool positive, bool hidden, std::vector
       }
       // A ground atom no action changes is decided by init: what keeps a forall over a
       // static relation from a disjunction per object.
-      if (ground && !static_pred_.empty() && static_pred_[static_cast<std::size_t>(g.atom.predicate)]) {
+      if (ground && !static_pred_.empty() && static_pred_[bt::to_index(g.atom.predicate)]) {
         std::vector<int> key{g.atom.predicate, 0};
         for (const Term& t : g.atom.args) key.push_back(t.index);
         return constant((static_init_.count(key) > 0) == positive);
@@ -372,34 +372,31 @@ Formula Reader::expand(const Formula& f, bool positive, bool hidden, std::vector
       if (!universal && hidden) {
         for (int v : f.vars) {
           const int id = static_cast<int>(var_types_.size());
-          const TypeId type = var_types_[static_cast<std::size_t>(v)];
-          const std::string name = var_names_[static_cast<std::size_t>(v)];
+          const TypeId type = var_types_[bt::to_index(v)];
+          const std::string name = var_names_[bt::to_index(v)];
           var_types_.push_back(type);
           var_names_.push_back(name);
           subst.resize(var_types_.size(), Term{true, -1});
-          subst[static_cast<std::size_t>(v)] = Term{true, id};
+          subst[bt::to_index(v)] = Term{true, id};
         }
         Formula body = expand(f.kids[0], positive, hidden, subst);
-        for (int v : f.vars) subst[static_cast<std::size_t>(v)] = Term{true, -1};
+        for (int v : f.vars) subst[bt::to_index(v)] = Term{true, -1};
         return body;
       }
       // Every assignment of the variables to objects of their types, last variable fastest.
       std::vector<Formula> kids;
       std::vector<std::size_t> at(f.vars.size(), 0);
       for (int v : f.vars)
-        if (domain_.types[static_cast<std::size_t>(var_types_[static_cast<std::size_t>(v)])].objects.empty())
-          return constant(universal);
+        if (domain_.type(var_types_[bt::to_index(v)]).objects.empty()) return constant(universal);
       for (bool more = true; more && !failed();) {
         for (std::size_t i = 0; i < f.vars.size(); ++i) {
-          const auto& objs =
-              domain_.types[static_cast<std::size_t>(var_types_[static_cast<std::size_t>(f.vars[i])])].objects;
-          subst[static_cast<std::size_t>(f.vars[i])] = Term{false, objs[at[i]]};
+          const auto& objs = domain_.type(var_types_[bt::to_index(f.vars[i])]).objects;
+          subst[bt::to_index(f.vars[i])] = Term{false, objs[at[i]]};
         }
         kids.push_back(expand(f.kids[0], positive, hidden, subst));
         more = false;
         for (std::size_t i = f.vars.size(); i-- > 0;) {
-          const auto& objs =
-              domain_.types[static_cast<std::size_t>(var_types_[static_cast<std::size_t>(f.vars[i])])].objects;
+          const auto& objs = domain_.type(var_types_[bt::to_index(f.vars[i])]).objects;
           if (++at[i] < objs.size()) {
             more = true;
             break;
@@ -407,7 +404,7 @@ Formula Reader::expand(const Formula& f, bool positive, bool hidden, std::vector
           at[i] = 0;
         }
       }
-      for (int v : f.vars) subst[static_cast<std::size_t>(v)] = Term{true, -1};
+      for (int v : f.vars) subst[bt::to_index(v)] = Term{true, -1};
       return junction(universal ? Kind::And : Kind::Or, std::move(kids));
     }
   }
@@ -479,11 +476,11 @@ void Reader::add_disjunct(const Conjunct& c, std::size_t shown, ActionTemplate& 
   std::vector<int> renumber(var_types_.size(), -1);
   auto term = [&](Term t) {
     if (!t.is_param || static_cast<std::size_t>(t.index) < shown) return t;
-    int& r = renumber[static_cast<std::size_t>(t.index)];
+    int& r = renumber[bt::to_index(t.index)];
     if (r < 0) {
       r = static_cast<int>(a.param_names.size());
-      a.param_names.push_back(var_names_[static_cast<std::size_t>(t.index)]);
-      a.param_types.push_back(var_types_[static_cast<std::size_t>(t.index)]);
+      a.param_names.push_back(var_names_[bt::to_index(t.index)]);
+      a.param_types.push_back(var_types_[bt::to_index(t.index)]);
     }
     return Term{true, r};
   };
@@ -502,15 +499,15 @@ void Reader::compile_adl() {
   static_pred_.assign(domain_.predicates.size(), 1);
   for (const ActionTemplate& a : domain_.actions)
     for (const auto* list : {&a.add, &a.del})
-      for (const LiteralTemplate& l : *list) static_pred_[static_cast<std::size_t>(l.predicate)] = 0;
+      for (const LiteralTemplate& l : *list) static_pred_[bt::to_index(l.predicate)] = 0;
   for (const PendingAction& p : pending_)
     for (const EffectPart& part : p.parts)
       for (const auto* list : {&part.add, &part.del})
-        for (const LiteralTemplate& l : *list) static_pred_[static_cast<std::size_t>(l.predicate)] = 0;
+        for (const LiteralTemplate& l : *list) static_pred_[bt::to_index(l.predicate)] = 0;
   // Init's atoms of the static predicates, which expand() decides.
   if (!pending_.empty() || pending_goal_)
     for (const Atom& atom : domain_.init)
-      if (static_pred_[static_cast<std::size_t>(atom.predicate)]) {
+      if (static_pred_[bt::to_index(atom.predicate)]) {
         std::vector<int> key{atom.predicate, 0};
         key.insert(key.end(), atom.args.begin(), atom.args.end());
         static_init_.insert(std::move(key));
@@ -549,9 +546,9 @@ void Reader::compile_action(const PendingAction& p, ActionTemplate a, std::vecto
   }
   std::vector<char> fixed(n, 0);
   auto mark = [&](auto&& self, const Formula& f) -> void {
-    if (f.kind == Kind::Atom && static_pred_[static_cast<std::size_t>(f.atom.predicate)])
+    if (f.kind == Kind::Atom && static_pred_[bt::to_index(f.atom.predicate)])
       for (const Term& t : f.atom.args)
-        if (t.is_param && static_cast<std::size_t>(t.index) < n) fixed[static_cast<std::size_t>(t.index)] = 1;
+        if (t.is_param && static_cast<std::size_t>(t.index) < n) fixed[bt::to_index(t.index)] = 1;
     for (const Formula& k : f.kids) self(self, k);
   };
   if (p.pre) mark(mark, *p.pre);
@@ -562,7 +559,7 @@ void Reader::compile_action(const PendingAction& p, ActionTemplate a, std::vecto
   for (std::size_t i = 0; i < n; ++i)
     if (fixed[i]) {
       params.push_back(i);
-      count *= std::max<std::size_t>(1, domain_.types[static_cast<std::size_t>(a.param_types[i])].objects.size());
+      count *= std::max<std::size_t>(1, domain_.type(a.param_types[i]).objects.size());
       count = std::min<std::uint64_t>(count, 1u << 30);
     }
   // Still too many disjuncts for one instance: its exists variables (which static atoms may name
@@ -586,12 +583,12 @@ void Reader::compile_action(const PendingAction& p, ActionTemplate a, std::vecto
   }
   std::vector<std::size_t> at(params.size(), 0);
   for (const std::size_t i : params)
-    if (domain_.types[static_cast<std::size_t>(a.param_types[i])].objects.empty()) return;
+    if (domain_.type(a.param_types[i]).objects.empty()) return;
   for (bool more = true; more && !failed();) {
     std::vector<Term> subst(var_types_.size(), Term{true, -1});
     std::vector<TermConstraint> pins;
     for (std::size_t k = 0; k < params.size(); ++k) {
-      const ObjectId o = domain_.types[static_cast<std::size_t>(a.param_types[params[k]])].objects[at[k]];
+      const ObjectId o = domain_.type(a.param_types[params[k]]).objects[at[k]];
       subst[params[k]] = Term{false, o};
       pins.push_back(TermConstraint{Term{true, static_cast<int>(params[k])}, Term{false, o}, true, a.loc});
     }
@@ -603,7 +600,7 @@ void Reader::compile_action(const PendingAction& p, ActionTemplate a, std::vecto
     }
     more = false;
     for (std::size_t k = params.size(); k-- > 0;) {
-      if (++at[k] < domain_.types[static_cast<std::size_t>(a.param_types[params[k]])].objects.size()) {
+      if (++at[k] < domain_.type(a.param_types[params[k]]).objects.size()) {
         more = true;
         break;
       }
@@ -620,16 +617,14 @@ void Reader::compile_instance(const PendingAction& p, ActionTemplate a, const st
   for (const EffectPart& part : p.parts) {
     std::vector<std::size_t> at(part.vars.size(), 0);
     bool empty = false;
-    for (int v : part.vars)
-      empty = empty || domain_.types[static_cast<std::size_t>(var_types_[static_cast<std::size_t>(v)])].objects.empty();
+    for (int v : part.vars) empty = empty || domain_.type(var_types_[bt::to_index(v)]).objects.empty();
     if (empty || (part.add.empty() && part.del.empty())) continue;
     subst = fixed;
     subst.resize(var_types_.size(), Term{true, -1});
     for (bool more = true; more && !failed();) {
       for (std::size_t i = 0; i < part.vars.size(); ++i)
-        subst[static_cast<std::size_t>(part.vars[i])] = Term{
-            false,
-            domain_.types[static_cast<std::size_t>(var_types_[static_cast<std::size_t>(part.vars[i])])].objects[at[i]]};
+        subst[bt::to_index(part.vars[i])] =
+            Term{false, domain_.type(var_types_[bt::to_index(part.vars[i])]).objects[at[i]]};
       std::vector<Formula> conds;
       for (const Formula& c : part.conditions) conds.push_back(expand(c, true, false, subst));
       const Formula condition = junction(Kind::And, std::move(conds));
@@ -655,8 +650,7 @@ void Reader::compile_instance(const PendingAction& p, ActionTemplate a, const st
       }
       more = false;
       for (std::size_t i = part.vars.size(); i-- > 0;) {
-        const auto& objs =
-            domain_.types[static_cast<std::size_t>(var_types_[static_cast<std::size_t>(part.vars[i])])].objects;
+        const auto& objs = domain_.type(var_types_[bt::to_index(part.vars[i])]).objects;
         if (++at[i] < objs.size()) {
           more = true;
           break;

@@ -41,7 +41,7 @@ void Reader::read_types(const SExpr& section) {
     }
     const std::string parent = t.type.empty() ? "object" : t.type[0];
     const TypeId pid = declare_type(parent, t.type_loc);
-    auto& ps = parents_[static_cast<std::size_t>(id)];
+    auto& ps = parents_[bt::to_index(id)];
     // "area - object" then "area - surface": object adds nothing beside another parent.
     if (pid == object_type_ && !ps.empty()) continue;
     if (ps.size() == 1 && ps[0] == object_type_) ps.clear();
@@ -72,7 +72,7 @@ void Reader::break_type_cycles() {
         stack.pop_back();
         continue;
       }
-      const auto p = static_cast<std::size_t>(parents_[t][k++]);
+      const auto p = bt::to_index(parents_[t][k++]);
       if (colour[p] == 0) {
         colour[p] = 1;
         stack.emplace_back(p, 0);
@@ -106,7 +106,7 @@ void Reader::index_types() {
     if (parents_[t].empty())
       roots.push_back(static_cast<TypeId>(t));
     else
-      children[static_cast<std::size_t>(parents_[t][0])].push_back(static_cast<TypeId>(t));
+      children[bt::to_index(parents_[t][0])].push_back(static_cast<TypeId>(t));
   }
   pre_.assign(n, -1);
   post_.assign(n, -1);
@@ -115,20 +115,20 @@ void Reader::index_types() {
   std::vector<std::pair<TypeId, std::size_t>> stack;
   for (TypeId r : roots) {
     stack.emplace_back(r, 0);
-    pre_[static_cast<std::size_t>(r)] = clock++;
-    next_multi_[static_cast<std::size_t>(r)] = -1;
+    pre_[bt::to_index(r)] = clock++;
+    next_multi_[bt::to_index(r)] = -1;
     while (!stack.empty()) {
       auto& [t, k] = stack.back();
-      const auto& kids = children[static_cast<std::size_t>(t)];
+      const auto& kids = children[bt::to_index(t)];
       if (k == kids.size()) {
-        post_[static_cast<std::size_t>(t)] = clock++;
+        post_[bt::to_index(t)] = clock++;
         stack.pop_back();
         continue;
       }
       const TypeId c = kids[k++];
-      const auto ci = static_cast<std::size_t>(c);
+      const auto ci = bt::to_index(c);
       pre_[ci] = clock++;
-      next_multi_[ci] = parents_[ci].size() > 1 ? c : next_multi_[static_cast<std::size_t>(t)];
+      next_multi_[ci] = parents_[ci].size() > 1 ? c : next_multi_[bt::to_index(t)];
       stack.emplace_back(c, 0);
     }
   }
@@ -157,7 +157,7 @@ TypeId Reader::resolve_type(const std::vector<std::string>& names, const SourceL
   for (const std::string& n : names) name += "-" + n;
   const bool fresh = !type_ids_.count(name);
   const TypeId id = declare_type(name, loc);
-  if (fresh) either_of_[static_cast<std::size_t>(id)] = ids;
+  if (fresh) either_of_[bt::to_index(id)] = ids;
   return id;
 }
 
@@ -173,14 +173,14 @@ bool Reader::descends(TypeId sub, TypeId super) const {
   std::unordered_set<TypeId> seen{sub};
   std::vector<TypeId> todo{sub};
   while (!todo.empty()) {
-    const auto x = static_cast<std::size_t>(todo.back());
+    const auto x = bt::to_index(todo.back());
     todo.pop_back();
     if (below(x)) return true;
     for (TypeId y = next_multi_[x]; y >= 0;) {
-      const auto& ps = parents_[static_cast<std::size_t>(y)];
+      const auto& ps = parents_[bt::to_index(y)];
       for (std::size_t k = 1; k < ps.size(); ++k)
         if (seen.insert(ps[k]).second) todo.push_back(ps[k]);
-      y = next_multi_[static_cast<std::size_t>(ps[0])];
+      y = next_multi_[bt::to_index(ps[0])];
     }
   }
   return false;
@@ -192,9 +192,9 @@ bool Reader::descends(TypeId sub, TypeId super) const {
 // `(at ?v - (either car bike))` read with `?v - vehicle` is such a domain's way of saying so.
 bool Reader::subtype(TypeId sub, TypeId super) {
   if (sub < 0 || super < 0 || sub == super || super == object_type_) return true;
-  const auto& members = either_of_[static_cast<std::size_t>(sub)];
+  const auto& members = either_of_[bt::to_index(sub)];
   if (!members.empty()) return std::all_of(members.begin(), members.end(), [&](TypeId m) { return subtype(m, super); });
-  auto& options = either_of_[static_cast<std::size_t>(super)];
+  auto& options = either_of_[bt::to_index(super)];
   if (options.empty()) return descends(sub, super);
   if (std::any_of(options.begin(), options.end(), [&](TypeId o) { return subtype(sub, o); })) return true;
   if (std::none_of(options.begin(), options.end(), [&](TypeId o) { return descends(o, sub); })) return false;
@@ -202,14 +202,14 @@ bool Reader::subtype(TypeId sub, TypeId super) {
   return true;
 }
 
-std::string Reader::type_name(TypeId t) const { return t >= 0 ? domain_.types[static_cast<std::size_t>(t)].name : "?"; }
+std::string Reader::type_name(TypeId t) const { return t >= 0 ? domain_.type(t).name : "?"; }
 
 // The plain types `t` belongs to, itself included, each once (a walk over its ancestors).
 std::vector<TypeId> Reader::ancestors(TypeId t) const {
   std::vector<TypeId> out{t};
   std::unordered_set<TypeId> seen{t};
   for (std::size_t i = 0; i < out.size(); ++i)
-    for (TypeId p : parents_[static_cast<std::size_t>(out[i])])
+    for (TypeId p : parents_[bt::to_index(out[i])])
       if (seen.insert(p).second) out.push_back(p);
   return out;
 }
@@ -221,14 +221,14 @@ void Reader::finish_types() {
   const std::size_t n = domain_.types.size();
   std::vector<std::vector<TypeId>> eithers_with(n);  // plain type -> either types naming it
   for (std::size_t e = 0; e < n; ++e)
-    for (TypeId m : either_of_[e]) eithers_with[static_cast<std::size_t>(m)].push_back(static_cast<TypeId>(e));
+    for (TypeId m : either_of_[e]) eithers_with[bt::to_index(m)].push_back(static_cast<TypeId>(e));
   std::unordered_map<TypeId, std::vector<TypeId>> memberships;
   auto of = [&](TypeId declared) -> const std::vector<TypeId>& {
     auto it = memberships.find(declared);
     if (it != memberships.end()) return it->second;
     std::vector<TypeId> out;
     std::vector<TypeId> candidates;
-    const auto& members = either_of_[static_cast<std::size_t>(declared)];
+    const auto& members = either_of_[bt::to_index(declared)];
     // An object of (either a b) is of the types above both a and b, and of the either types
     // that hold all of it; candidates come from a's ancestors and are checked one by one.
     candidates = ancestors(members.empty() ? declared : members[0]);
@@ -237,21 +237,20 @@ void Reader::finish_types() {
     std::unordered_set<TypeId> seen(candidates.begin(), candidates.end());
     if (seen.insert(object_type_).second) candidates.push_back(object_type_);
     for (std::size_t i = 0, plain = candidates.size(); i < plain; ++i)
-      for (TypeId e : eithers_with[static_cast<std::size_t>(candidates[i])])
+      for (TypeId e : eithers_with[bt::to_index(candidates[i])])
         if (seen.insert(e).second) candidates.push_back(e);
     for (TypeId c : candidates)
       if (members.empty() || subtype(declared, c)) out.push_back(c);
     return memberships.emplace(declared, std::move(out)).first->second;
   };
   for (std::size_t o = 0; o < domain_.objects.size(); ++o)
-    for (TypeId t : of(object_type_of_[o]))
-      domain_.types[static_cast<std::size_t>(t)].objects.push_back(static_cast<ObjectId>(o));
+    for (TypeId t : of(object_type_of_[o])) domain_.types[bt::to_index(t)].objects.push_back(static_cast<ObjectId>(o));
 }
 
 void Reader::declare_objects(const std::vector<Typed>& list, const char* what) {
   for (const Typed& t : list) {
     if (object_ids_.count(t.name)) {
-      const SourceLoc& first = domain_.objects[static_cast<std::size_t>(object_ids_[t.name])].loc;
+      const SourceLoc& first = domain_.object(object_ids_[t.name]).loc;
       error(t.loc, std::string(what) + " " + shown_name(t.name) + " is already declared at " + first.file.str() + ":" +
                        std::to_string(first.line) + ":" + std::to_string(first.column));
       continue;

@@ -207,7 +207,7 @@ std::optional<Term> Reader::resolve_term(const std::string& name, const SourceLo
                                          const std::string& action, std::vector<char>& used) {
   auto pi = std::find(a.param_names.begin(), a.param_names.end(), name);
   if (pi != a.param_names.end()) {
-    used[static_cast<std::size_t>(pi - a.param_names.begin())] = 1;
+    used[bt::to_index(pi - a.param_names.begin())] = 1;
     return Term{true, static_cast<int>(pi - a.param_names.begin())};
   }
   auto oi = object_ids_.find(name);
@@ -233,11 +233,11 @@ std::optional<LiteralTemplate> Reader::resolve_template_literal(const ParsedLite
   // error does not also surface as an "unused parameter" warning.
   for (const auto& arg : lit.args) {
     auto pi = std::find(a.param_names.begin(), a.param_names.end(), arg);
-    if (pi != a.param_names.end()) used[static_cast<std::size_t>(pi - a.param_names.begin())] = 1;
+    if (pi != a.param_names.end()) used[bt::to_index(pi - a.param_names.begin())] = 1;
   }
   const auto pid = resolve_head(lit);
   if (!pid) return std::nullopt;
-  const Predicate& p = domain_.predicates[static_cast<std::size_t>(*pid)];
+  const Predicate& p = domain_.predicate(*pid);
   LiteralTemplate out;
   out.predicate = *pid;
   out.loc = lit.head_loc;

@@ -24,16 +24,15 @@ namespace {
 void each_assignment(const Domain& d, const std::vector<TypeId>& types,
                      const std::function<void(const std::vector<ObjectId>&)>& visit) {
   for (TypeId t : types)
-    if (d.types[static_cast<std::size_t>(t)].objects.empty()) return;
+    if (d.type(t).objects.empty()) return;
   std::vector<std::size_t> at(types.size(), 0);
   std::vector<ObjectId> objects(types.size());
   for (bool more = true; more;) {
-    for (std::size_t i = 0; i < types.size(); ++i)
-      objects[i] = d.types[static_cast<std::size_t>(types[i])].objects[at[i]];
+    for (std::size_t i = 0; i < types.size(); ++i) objects[i] = d.type(types[i]).objects[at[i]];
     visit(objects);
     more = false;
     for (std::size_t i = types.size(); i-- > 0;) {
-      if (++at[i] < d.types[static_cast<std::size_t>(types[i])].objects.size()) {
+      if (++at[i] < d.type(types[i]).objects.size()) {
         more = true;
         break;
       }
@@ -44,7 +43,7 @@ void each_assignment(const Domain& d, const std::vector<TypeId>& types,
 
 Term bound(Term t, std::size_t n, const std::vector<ObjectId>& objects) {
   if (!t.is_param || static_cast<std::size_t>(t.index) < n) return t;
-  return Term{false, objects[static_cast<std::size_t>(t.index) - n]};
+  return Term{false, objects[bt::to_index(t.index) - n]};
 }
 
 }  // namespace
@@ -137,7 +136,7 @@ void Reader::parse_when(const std::string& name, const std::pair<YAML::Node, YAM
         ok = false;
         continue;
       }
-      parts[static_cast<std::size_t>(at - keys.begin())] = {it->first, it->second};
+      parts[bt::to_index(at - keys.begin())] = {it->first, it->second};
     }
     // The forall variables are parameters while the entry's literals are read.
     ok = declare_variables(name, parts[0].second, a) && ok;

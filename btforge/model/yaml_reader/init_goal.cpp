@@ -29,7 +29,7 @@ void Reader::parse_ground_list(const YAML::Node& key, const YAML::Node& value, c
     }
     const auto pid = resolve_head(*lit);
     if (!pid) continue;
-    const Predicate& p = domain_.predicates[static_cast<std::size_t>(*pid)];
+    const Predicate& p = domain_.predicate(*pid);
     Atom atom;
     atom.predicate = *pid;
     atom.loc = lit->head_loc;

@@ -71,8 +71,8 @@ std::optional<PredicateId> Reader::resolve_head(const ParsedLiteral& lit) {
     return std::nullopt;
   }
   const PredicateId pid = it->second;
-  predicate_used_[static_cast<std::size_t>(pid)] = 1;
-  const Predicate& p = domain_.predicates[static_cast<std::size_t>(pid)];
+  predicate_used_[bt::to_index(pid)] = 1;
+  const Predicate& p = domain_.predicate(pid);
   if (lit.args.size() != p.params.size()) {
     const std::string msg = "wrong arity: '" + p.name + "' takes " + std::to_string(p.params.size()) + " argument" +
                             (p.params.size() == 1 ? "" : "s") + ", got " + std::to_string(lit.args.size());

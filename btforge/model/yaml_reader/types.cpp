@@ -95,8 +95,8 @@ void Reader::flatten_types() {
     std::vector<ObjectId> flat;
     std::vector<char> in_flat(domain_.objects.size(), 0);
     auto add = [&](ObjectId o) {
-      if (!in_flat[static_cast<std::size_t>(o)]) {
-        in_flat[static_cast<std::size_t>(o)] = 1;
+      if (!in_flat[bt::to_index(o)]) {
+        in_flat[bt::to_index(o)] = 1;
         flat.push_back(o);
       }
     };
@@ -105,12 +105,11 @@ void Reader::flatten_types() {
         add(m.id);
         continue;
       }
-      const auto sub = static_cast<std::size_t>(m.id);
+      const auto sub = bt::to_index(m.id);
       if (state[sub] == 1) {
         std::string path;
         auto from = std::find(stack.begin(), stack.end(), m.id);
-        for (auto it = from; it != stack.end(); ++it)
-          path += domain_.types[static_cast<std::size_t>(*it)].name + " -> ";
+        for (auto it = from; it != stack.end(); ++it) path += domain_.type(*it).name + " -> ";
         path += domain_.types[sub].name;
         error(m.loc, "type '" + domain_.types[sub].name + "' is part of a cycle: " + path);
         continue;
@@ -129,17 +128,17 @@ void Reader::flatten_types() {
 void Reader::build_membership() {
   member_of_.assign(domain_.types.size(), std::vector<char>(domain_.objects.size(), 0));
   for (std::size_t t = 0; t < domain_.types.size(); ++t)
-    for (ObjectId o : domain_.types[t].objects) member_of_[t][static_cast<std::size_t>(o)] = 1;
+    for (ObjectId o : domain_.types[t].objects) member_of_[t][bt::to_index(o)] = 1;
 }
 
 bool Reader::member(ObjectId o, TypeId t) const {
-  return t >= 0 && o >= 0 && member_of_[static_cast<std::size_t>(t)][static_cast<std::size_t>(o)];
+  return t >= 0 && o >= 0 && member_of_[bt::to_index(t)][bt::to_index(o)];
 }
 
 // Every object of `sub` is also of `super`.
 bool Reader::subtype(TypeId sub, TypeId super) const {
   if (sub == super) return true;
-  for (ObjectId o : domain_.types[static_cast<std::size_t>(sub)].objects)
+  for (ObjectId o : domain_.type(sub).objects)
     if (!member(o, super)) return false;
   return true;
 }
@@ -164,8 +163,6 @@ TypeId Reader::resolve_type(const YAML::Node& node, const YAML::Node& holder) {
   return -1;
 }
 
-std::string Reader::type_name(TypeId t) const {
-  return t >= 0 ? domain_.types[static_cast<std::size_t>(t)].name : std::string("?");
-}
+std::string Reader::type_name(TypeId t) const { return t >= 0 ? domain_.type(t).name : std::string("?"); }
 
 }  // namespace btforge::model::yaml_reader
