@@ -15,10 +15,10 @@ namespace btforge::bt {
 
 namespace {
 
-std::uint64_t get_little_endian(std::string_view bytes, std::size_t at, int count) {
+std::uint64_t get_little_endian(std::string_view bytes, std::size_t at, std::size_t count) {
   std::uint64_t value = 0;
-  for (int b = 0; b < count; ++b)
-    value |= static_cast<std::uint64_t>(static_cast<unsigned char>(bytes[at + static_cast<std::size_t>(b)])) << (8 * b);
+  for (std::size_t b = 0; b < count; ++b)
+    value |= static_cast<std::uint64_t>(static_cast<unsigned char>(bytes[at + b])) << (8 * b);
   return value;
 }
 
