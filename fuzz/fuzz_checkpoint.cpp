@@ -57,7 +57,7 @@ void write_file(const std::string& path, const std::string& text) {
 std::string hex64(std::uint64_t h) {
   static const char kHex[] = "0123456789abcdef";
   std::string out(16, '0');
-  for (int k = 15; k >= 0; --k, h >>= 4) out[static_cast<std::size_t>(k)] = kHex[h & 15];
+  for (std::size_t k = 16; k-- > 0; h >>= 4) out[k] = kHex[h & 15];
   return out;
 }
 

@@ -56,7 +56,7 @@ void check_names(const model::Domain& d) {
     };
     auto literal_ok = [&](const model::LiteralTemplate& l) {
       if (l.predicate < 0 || static_cast<std::size_t>(l.predicate) >= d.predicates.size()) return false;
-      if (l.args.size() != d.predicates[static_cast<std::size_t>(l.predicate)].params.size()) return false;
+      if (l.args.size() != d.predicate(l.predicate).params.size()) return false;
       for (const auto& term : l.args)
         if (!term_ok(term)) return false;
       return true;
@@ -75,8 +75,7 @@ void check_names(const model::Domain& d) {
     for (const auto& atom : *atoms) {
       fuzz::require(atom.predicate >= 0 && static_cast<std::size_t>(atom.predicate) < d.predicates.size(),
                     "atom predicates in range");
-      fuzz::require(atom.args.size() == d.predicates[static_cast<std::size_t>(atom.predicate)].params.size(),
-                    "atom arity matches its predicate");
+      fuzz::require(atom.args.size() == d.predicate(atom.predicate).params.size(), "atom arity matches its predicate");
       for (model::ObjectId o : atom.args)
         fuzz::require(o >= 0 && static_cast<std::size_t>(o) < d.objects.size(), "atom objects in range");
       (void)d.atom_name(atom);

@@ -46,7 +46,7 @@ int main(int argc, char** argv) {
     unsigned long long full = 0;
     for (const auto& a : loaded.domain->actions) {
       unsigned long long c = 1;
-      for (TypeId t : a.param_types) c *= loaded.domain->types[static_cast<std::size_t>(t)].objects.size();
+      for (TypeId t : a.param_types) c *= loaded.domain->type(t).objects.size();
       full += c;
     }
     std::printf("%-60s %9.1f %9.1f %10zu %9zu %12llu\n", argv[i + 1], read_ms, ground_ms,

@@ -302,14 +302,14 @@ TEST(Properties, ExecutorStaysConsistentOnRandomTrees) {
         }
         if (st[i] == Status::Idle) continue;
         const std::int32_t parent = t.parent(static_cast<std::int32_t>(i));
-        if (parent >= 0 && st[static_cast<std::size_t>(parent)] == Status::Idle) {
+        if (parent >= 0 && st[bt::to_index(parent)] == Status::Idle) {
           // Only a finished Parallel sets reached nodes back to Idle (it halted them): the
           // nearest non-Idle ancestor must be one.
           std::int32_t a = parent;
-          while (a >= 0 && st[static_cast<std::size_t>(a)] == Status::Idle) a = t.parent(a);
+          while (a >= 0 && st[bt::to_index(a)] == Status::Idle) a = t.parent(a);
           ASSERT_GE(a, 0) << "reached without its parent";
-          ASSERT_EQ(t[static_cast<std::size_t>(a)].kind, NodeKind::Parallel) << "reached without its parent";
-          ASSERT_NE(st[static_cast<std::size_t>(a)], Status::Running);
+          ASSERT_EQ(t.node(a).kind, NodeKind::Parallel) << "reached without its parent";
+          ASSERT_NE(st[bt::to_index(a)], Status::Running);
         }
       }
     }

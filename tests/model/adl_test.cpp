@@ -35,7 +35,7 @@ class Generator {
       if (need == "obj" || t == need) c.push_back(v);
     if (need == "obj" || need == "t1") c.insert(c.end(), {"a", "b"});
     if (need == "obj") c.push_back("c");
-    return c[static_cast<std::size_t>(pick(static_cast<int>(c.size())))];
+    return c[bt::to_index(pick(static_cast<int>(c.size())))];
   }
 
   std::string atom(const Vars& vars, bool effect) {
@@ -142,8 +142,8 @@ class Generator {
 };
 
 std::string atom_text(const Domain& d, const Atom& a) {
-  std::string out = d.predicates[static_cast<std::size_t>(a.predicate)].name;
-  for (ObjectId o : a.args) out += " " + d.objects[static_cast<std::size_t>(o)].name;
+  std::string out = d.predicate(a.predicate).name;
+  for (ObjectId o : a.args) out += " " + d.object(o).name;
   return out;
 }
 
@@ -160,7 +160,7 @@ PddlSemantics::State from_state(const Grounded& g, const State& st) {
   PddlSemantics::State s;
   for (std::size_t l = 0; l < g.literals.size(); ++l) {
     const Atom& a = g.literals[l];
-    if (g.domain->predicates[static_cast<std::size_t>(a.predicate)].name.rfind("goal-reached", 0) == 0) continue;
+    if (g.domain->predicate(a.predicate).name.rfind("goal-reached", 0) == 0) continue;
     if (!a.negated && st.test(l)) s.insert(atom_text(*g.domain, a));
   }
   return s;
@@ -169,7 +169,7 @@ PddlSemantics::State from_state(const Grounded& g, const State& st) {
 // Negated literals stay the complements of their atoms.
 bool complements_agree(const Grounded& g, const State& st) {
   for (std::size_t l = 0; l < g.literals.size(); ++l)
-    if (g.complement[l] >= 0 && st.test(l) == st.test(static_cast<std::size_t>(g.complement[l]))) return false;
+    if (g.complement[l] >= 0 && st.test(l) == st.test(bt::to_index(g.complement[l]))) return false;
   return true;
 }
 
@@ -203,8 +203,7 @@ int check_against_interpreter(std::size_t max_variants) {
       std::vector<const std::vector<LiteralTemplate>*> lists = {&a.add, &a.del};
       for (const auto& ce : a.conditional) lists.insert(lists.end(), {&ce.add, &ce.del});
       for (const auto* list : lists)
-        for (const auto& l : *list)
-          fluent.insert(loaded.domain->predicates[static_cast<std::size_t>(l.predicate)].name);
+        for (const auto& l : *list) fluent.insert(loaded.domain->predicate(l.predicate).name);
     }
     for (int k = 0; k < 40; ++k) {
       PddlSemantics::State s;
@@ -224,7 +223,7 @@ int check_against_interpreter(std::size_t max_variants) {
       EXPECT_EQ(expected, got) << "state #" << k;
       if (expected != got) return -1;
       bool goal = true;
-      for (LiteralId l : g.goal) goal = goal && st.test(static_cast<std::size_t>(l));
+      for (LiteralId l : g.goal) goal = goal && st.test(bt::to_index(l));
       const bool via_action = loaded.domain->actions.back().auxiliary;
       EXPECT_EQ(sem.goal_holds(s), via_action ? goal_by_action : goal) << "goal, state #" << k;
       ++states;
@@ -429,7 +428,7 @@ TEST(Adl, GoalWithExistsGetsAnAuxiliaryAction) {
   EXPECT_TRUE(aux.auxiliary);
   EXPECT_EQ(aux.shown_count(), 0u);
   ASSERT_EQ(r.domain->goal.size(), 1u);
-  EXPECT_EQ(r.domain->predicates[static_cast<std::size_t>(r.domain->goal[0].predicate)].name, "goal-reached");
+  EXPECT_EQ(r.domain->predicate(r.domain->goal[0].predicate).name, "goal-reached");
 }
 
 TEST(Adl, ForallGoalIsAPlainConjunction) {
@@ -591,7 +590,7 @@ TEST(Adl, PrunedLiteralsKeepTheVariantsExclusive) {
   const State init = initial_state(*g.grounded);
   std::set<std::vector<ObjectId>> seen;
   for (ActionId a = 0; a < static_cast<ActionId>(g.grounded->action_count()); ++a) {
-    const GroundAction& ga = g.grounded->actions[static_cast<std::size_t>(a)];
+    const GroundAction& ga = g.grounded->actions[bt::to_index(a)];
     if (ga.template_index != 0 || !applicable(*g.grounded, a, init)) continue;
     EXPECT_TRUE(seen.insert(ga.args).second) << ga.name;
   }
@@ -662,21 +661,21 @@ TEST(AdlGoal, CompiledGoalHoldsWhenItsFormulaHoldsWithoutGoalReached) {
   ASSERT_TRUE(gr.grounded);
   const Grounded& g = *gr.grounded;
   ASSERT_EQ(g.goal.size(), 1u);
-  ASSERT_EQ(g.literal_names[static_cast<std::size_t>(g.goal[0])], "goal-reached");
+  ASSERT_EQ(g.literal_name(g.goal[0]), "goal-reached");
   State s = initial_state(g);
   EXPECT_FALSE(goal_holds(g, s));
   const std::vector<LiteralId> unmet = unmet_goal_literals(g, s);
   ASSERT_FALSE(unmet.empty());
-  for (LiteralId l : unmet) EXPECT_NE(g.literal_names[static_cast<std::size_t>(l)], "goal-reached");
+  for (LiteralId l : unmet) EXPECT_NE(g.literal_name(l), "goal-reached");
   for (const char* step : {"go.3(r1,r2)", "take(k1,r2)", "go(r2,r3)", "take(k2,r3)"}) {
     ActionId id = -1;
     for (ActionId a = 0; a < static_cast<ActionId>(g.action_count()); ++a)
-      if (g.actions[static_cast<std::size_t>(a)].name == step) id = a;
+      if (g.action(a).name == step) id = a;
     ASSERT_GE(id, 0) << step;
     ASSERT_TRUE(applicable(g, id, s)) << step;
     apply(g, id, s);
   }
-  EXPECT_FALSE(s.test(static_cast<std::size_t>(g.goal[0])));
+  EXPECT_FALSE(s.test(bt::to_index(g.goal[0])));
   EXPECT_TRUE(goal_holds(g, s));
   EXPECT_TRUE(unmet_goal_literals(g, s).empty());
   StripsWorld world(g);
@@ -713,7 +712,7 @@ TEST(AdlToggle, WhenNotLAddLStaysConditionalBesideADeleteOfL) {
     if (applicable(g, a, s)) {
       State next = s;
       apply(g, a, next);
-      EXPECT_TRUE(goal_holds(g, next)) << g.actions[static_cast<std::size_t>(a)].name;
+      EXPECT_TRUE(goal_holds(g, next)) << g.action(a).name;
       ++applied;
     }
   EXPECT_EQ(applied, 1);

@@ -46,7 +46,7 @@ inline std::set<Transition> btforge_successors(const Grounded& g, const State& s
   for (ActionId id = 0; id < static_cast<ActionId>(g.action_count()); ++id) {
     if (!applicable(g, id, st)) continue;
     const GroundAction& ga = g.action(id);
-    const ActionTemplate& t = g.domain->actions[static_cast<std::size_t>(ga.template_index)];
+    const ActionTemplate& t = g.domain->action(ga.template_index);
     if (t.auxiliary) {
       *goal_by_action = true;
       continue;
@@ -54,8 +54,7 @@ inline std::set<Transition> btforge_successors(const Grounded& g, const State& s
     State next = st;
     apply(g, id, next);
     std::string key = t.name;
-    for (std::size_t i = 0; i < t.shown_count(); ++i)
-      key += " " + g.domain->objects[static_cast<std::size_t>(ga.args[i])].name;
+    for (std::size_t i = 0; i < t.shown_count(); ++i) key += " " + g.domain->object(ga.args[i]).name;
     out.insert({key, atoms(next)});
   }
   return out;
@@ -72,11 +71,10 @@ inline std::optional<test::PddlSemantics::State> replay_in_interpreter(const tes
   *steps = 0;
   for (ActionId id : plan) {
     const GroundAction& ga = g.action(id);
-    const ActionTemplate& t = g.domain->actions[static_cast<std::size_t>(ga.template_index)];
+    const ActionTemplate& t = g.domain->action(ga.template_index);
     if (t.auxiliary) continue;
     std::vector<std::string> args;
-    for (std::size_t i = 0; i < t.shown_count(); ++i)
-      args.push_back(g.domain->objects[static_cast<std::size_t>(ga.args[i])].name);
+    for (std::size_t i = 0; i < t.shown_count(); ++i) args.push_back(g.domain->object(ga.args[i]).name);
     const auto* a = sem.find(t.name);
     EXPECT_NE(a, nullptr) << t.name;
     if (!a) return std::nullopt;

@@ -71,11 +71,11 @@ TEST(Derived, RulesAreReadAsAxiomTemplatesWithStrata) {
   const LoadResult r = load_pair(read_text("reach-domain.pddl"), read_text("reach-problem.pddl"));
   ASSERT_TRUE(r.domain) << first_error(r);
   const Domain& d = *r.domain;
-  const Predicate& reachable = d.predicates[static_cast<std::size_t>(*d.find_predicate("reachable"))];
-  const Predicate& cut = d.predicates[static_cast<std::size_t>(*d.find_predicate("cut-off"))];
+  const Predicate& reachable = d.predicate(*d.find_predicate("reachable"));
+  const Predicate& cut = d.predicate(*d.find_predicate("cut-off"));
   EXPECT_TRUE(reachable.derived);
   EXPECT_TRUE(cut.derived);
-  EXPECT_FALSE(d.predicates[static_cast<std::size_t>(*d.find_predicate("open"))].derived);
+  EXPECT_FALSE(d.predicate(*d.find_predicate("open")).derived);
   // cut-off negates reachable: one stratum above it.
   EXPECT_EQ(reachable.stratum, 0);
   EXPECT_EQ(cut.stratum, 1);
@@ -151,17 +151,17 @@ TEST(Derived, StatesHoldTheLeastFixpointAfterEveryChange) {
   const Grounded g = ground_pair("reach-domain.pddl", "reach-problem.pddl");
   EXPECT_FALSE(g.axioms.empty());
   State s = initial_state(g);
-  EXPECT_TRUE(s.test(static_cast<std::size_t>(literal(g, "reachable(n1)"))));
-  EXPECT_FALSE(s.test(static_cast<std::size_t>(literal(g, "reachable(n2)"))));
-  EXPECT_TRUE(s.test(static_cast<std::size_t>(literal(g, "cut-off(n4)"))));
+  EXPECT_TRUE(s.test(bt::to_index(literal(g, "reachable(n1)"))));
+  EXPECT_FALSE(s.test(bt::to_index(literal(g, "reachable(n2)"))));
+  EXPECT_TRUE(s.test(bt::to_index(literal(g, "cut-off(n4)"))));
   apply(g, action(g, "open-edge(n1,n2)"), s);
   apply(g, action(g, "open-edge(n2,n3)"), s);
-  EXPECT_TRUE(s.test(static_cast<std::size_t>(literal(g, "reachable(n3)"))));
-  EXPECT_FALSE(s.test(static_cast<std::size_t>(literal(g, "cut-off(n3)"))));
+  EXPECT_TRUE(s.test(bt::to_index(literal(g, "reachable(n3)"))));
+  EXPECT_FALSE(s.test(bt::to_index(literal(g, "cut-off(n3)"))));
   EXPECT_FALSE(applicable(g, action(g, "seal(n3)"), s));
   EXPECT_TRUE(applicable(g, action(g, "seal(n4)"), s));
   apply(g, action(g, "open-edge(n3,n4)"), s);
-  EXPECT_TRUE(s.test(static_cast<std::size_t>(literal(g, "reachable(n4)"))));
+  EXPECT_TRUE(s.test(bt::to_index(literal(g, "reachable(n4)"))));
   EXPECT_FALSE(goal_holds(g, s));  // n3 was not sealed while cut off
 }
 
@@ -212,7 +212,7 @@ TEST(Derived, WorldsEvaluateDerivedConditionsAndRecomputeOnSetState) {
   EXPECT_FALSE(w.evaluate(cut2));
   // A state set from outside gets its derived atoms from its basic ones, whatever it said.
   State s = initial_state(g);
-  s.set(static_cast<std::size_t>(literal(g, "reachable(n4)")));
+  s.set(bt::to_index(literal(g, "reachable(n4)")));
   w.set_state(s);
   EXPECT_FALSE(w.evaluate(literal(g, "reachable(n4)")));
   EXPECT_TRUE(w.evaluate(literal(g, "cut-off(n4)")));
@@ -221,17 +221,17 @@ TEST(Derived, WorldsEvaluateDerivedConditionsAndRecomputeOnSetState) {
 TEST(Derived, TransitiveAboveOverOn) {
   const Grounded g = ground_pair("tower-domain.pddl", "tower-problem.pddl");
   State s = initial_state(g);
-  EXPECT_TRUE(s.test(static_cast<std::size_t>(literal(g, "above(c,a)"))));
+  EXPECT_TRUE(s.test(bt::to_index(literal(g, "above(c,a)"))));
   for (const char* a : {"pickup(b)", "stack(b,d)", "unstack(c,a)", "putdown(c)", "pickup(a)", "stack(a,b)"}) {
     ASSERT_TRUE(applicable(g, action(g, a), s)) << a;
     apply(g, action(g, a), s);
   }
-  EXPECT_TRUE(s.test(static_cast<std::size_t>(literal(g, "above(a,d)"))));
-  EXPECT_FALSE(s.test(static_cast<std::size_t>(literal(g, "above(c,a)"))));
+  EXPECT_TRUE(s.test(bt::to_index(literal(g, "above(a,d)"))));
+  EXPECT_FALSE(s.test(bt::to_index(literal(g, "above(c,a)"))));
   EXPECT_FALSE(goal_holds(g, s));
   apply(g, action(g, "pickup(c)"), s);
   apply(g, action(g, "stack(c,a)"), s);
-  EXPECT_TRUE(s.test(static_cast<std::size_t>(literal(g, "above(c,d)"))));
+  EXPECT_TRUE(s.test(bt::to_index(literal(g, "above(c,d)"))));
   EXPECT_TRUE(goal_holds(g, s));
 }
 
@@ -246,7 +246,7 @@ class RuleGen {
   std::string obj(const std::vector<std::string>& vars) {
     std::vector<std::string> c = vars;
     c.insert(c.end(), {"a", "b"});
-    return c[static_cast<std::size_t>(pick(static_cast<int>(c.size())))];
+    return c[bt::to_index(pick(static_cast<int>(c.size())))];
   }
   // A condition over the basic predicates and the derived ones of `level` (0: none).
   std::string cond(int depth, std::vector<std::string> vars, int level, bool positive_dd_only = false) {
@@ -327,8 +327,8 @@ class RuleGen {
 };
 
 std::string atom_text(const Domain& d, const Atom& a) {
-  std::string out = d.predicates[static_cast<std::size_t>(a.predicate)].name;
-  for (ObjectId o : a.args) out += " " + d.objects[static_cast<std::size_t>(o)].name;
+  std::string out = d.predicate(a.predicate).name;
+  for (ObjectId o : a.args) out += " " + d.object(o).name;
   return out;
 }
 
@@ -337,7 +337,7 @@ std::set<std::string> atoms_of(const Grounded& g, const State& st) {
   std::set<std::string> s;
   for (std::size_t l = 0; l < g.literals.size(); ++l) {
     const Atom& a = g.literals[l];
-    if (g.domain->predicates[static_cast<std::size_t>(a.predicate)].name.rfind("goal-reached", 0) == 0) continue;
+    if (g.domain->predicate(a.predicate).name.rfind("goal-reached", 0) == 0) continue;
     if (!a.negated && st.test(l)) s.insert(atom_text(*g.domain, a));
   }
   return s;
@@ -367,14 +367,14 @@ TEST(DerivedProperty, GroundRulesAndActionsMatchPddlSemanticsInRandomStates) {
       State st(g.literal_count());
       for (std::size_t l = 0; l < g.literals.size(); ++l) {
         const Atom& a = g.literals[l];
-        if (g.domain->predicates[static_cast<std::size_t>(a.predicate)].derived) continue;
+        if (g.domain->predicate(a.predicate).derived) continue;
         if ((basic.count(atom_text(*g.domain, a)) > 0) != a.negated) st.set(l);
       }
       evaluate_axioms(g, st);
       ASSERT_EQ(atoms_of(g, st), s) << "derived atoms, state #" << k;
       for (std::size_t l = 0; l < g.literals.size(); ++l)
         if (g.complement[l] >= 0) {
-          ASSERT_NE(st.test(l), st.test(static_cast<std::size_t>(g.complement[l]))) << g.literal_names[l];
+          ASSERT_NE(st.test(l), st.test(bt::to_index(g.complement[l]))) << g.literal_names[l];
         }
       const std::set<Transition> expected = interpreter_successors(sem, s);
       bool goal_by_action = false;
@@ -382,7 +382,7 @@ TEST(DerivedProperty, GroundRulesAndActionsMatchPddlSemanticsInRandomStates) {
           g, st, [&](const State& next) { return atoms_of(g, next); }, &goal_by_action);
       ASSERT_EQ(expected, got) << "state #" << k;
       bool goal = true;
-      for (LiteralId l : g.goal) goal = goal && st.test(static_cast<std::size_t>(l));
+      for (LiteralId l : g.goal) goal = goal && st.test(bt::to_index(l));
       ASSERT_EQ(sem.goal_holds(s), goal || goal_by_action) << "goal, state #" << k;
       ASSERT_EQ(goal_holds(g, st), sem.goal_holds(s)) << "goal_holds, state #" << k;
       for (const std::string& x : s) derived_true += x.rfind("dd", 0) == 0 || x.rfind("ee", 0) == 0 || x == "ff";

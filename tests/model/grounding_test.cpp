@@ -100,30 +100,28 @@ TEST_F(BaseGrounding, ActionsBindDistinctObjectsInParameterOrder) {
     EXPECT_NE(a.args[0], a.args[1]) << a.name;
     EXPECT_EQ(a.duration_ticks, 1);
   }
-  EXPECT_EQ(g.actions[static_cast<std::size_t>(act("place(b,a)"))].template_index, 1);
+  EXPECT_EQ(g.action(act("place(b,a)")).template_index, 1);
 }
 
 TEST_F(BaseGrounding, PreAddDelAreLiteralIds) {
-  const GroundAction& pick = g.actions[static_cast<std::size_t>(act("pick(a,b)"))];
+  const GroundAction& pick = g.action(act("pick(a,b)"));
   EXPECT_EQ(pick.pre, (std::vector<LiteralId>{lit("hand_empty"), lit("clear(a)"), lit("on(a,b)")}));
   EXPECT_EQ(pick.add, (std::vector<LiteralId>{lit("holding(a)"), lit("clear(b)")}));
   EXPECT_EQ(pick.del, (std::vector<LiteralId>{lit("hand_empty"), lit("on(a,b)")}));
-  const GroundAction& place = g.actions[static_cast<std::size_t>(act("place(b,table)"))];
+  const GroundAction& place = g.action(act("place(b,table)"));
   EXPECT_EQ(place.add, (std::vector<LiteralId>{lit("on(b,table)"), lit("hand_empty")}));
 }
 
 TEST_F(BaseGrounding, AchieversAndDeleters) {
   ASSERT_EQ(g.achievers.size(), g.literal_count());
   ASSERT_EQ(g.deleters.size(), g.literal_count());
-  EXPECT_EQ(g.achievers[static_cast<std::size_t>(lit("on(a,b)"))], (std::vector<ActionId>{act("place(a,b)")}));
-  EXPECT_EQ(g.deleters[static_cast<std::size_t>(lit("on(a,b)"))], (std::vector<ActionId>{act("pick(a,b)")}));
+  EXPECT_EQ(g.achievers_of(lit("on(a,b)")), (std::vector<ActionId>{act("place(a,b)")}));
+  EXPECT_EQ(g.deleters_of(lit("on(a,b)")), (std::vector<ActionId>{act("pick(a,b)")}));
   // clear(table) is added by picking either block off the table, deleted by placing on it.
-  EXPECT_EQ(g.achievers[static_cast<std::size_t>(lit("clear(table)"))],
-            (std::vector<ActionId>{act("pick(a,table)"), act("pick(b,table)")}));
-  EXPECT_EQ(g.deleters[static_cast<std::size_t>(lit("clear(table)"))],
-            (std::vector<ActionId>{act("place(a,table)"), act("place(b,table)")}));
-  EXPECT_TRUE(g.achievers[static_cast<std::size_t>(lit("on(a,a)"))].empty());
-  EXPECT_EQ(g.achievers[static_cast<std::size_t>(lit("hand_empty"))].size(), 4u);
+  EXPECT_EQ(g.achievers_of(lit("clear(table)")), (std::vector<ActionId>{act("pick(a,table)"), act("pick(b,table)")}));
+  EXPECT_EQ(g.deleters_of(lit("clear(table)")), (std::vector<ActionId>{act("place(a,table)"), act("place(b,table)")}));
+  EXPECT_TRUE(g.achievers_of(lit("on(a,a)")).empty());
+  EXPECT_EQ(g.achievers_of(lit("hand_empty")).size(), 4u);
 }
 
 TEST_F(BaseGrounding, InitAndGoal) {
@@ -145,15 +143,15 @@ TEST_F(BaseGrounding, VocabularyMatchesIds) {
   ASSERT_TRUE(place.has_value());
   EXPECT_EQ(place->kind, bt::NodeKind::Action);
   EXPECT_EQ(place->leaf, act("place(b,table)"));
-  const bt::LeafInfo& on_info = g.vocabulary.conditions()[static_cast<std::size_t>(lit("on(a,table)"))];
+  const bt::LeafInfo& on_info = g.vocabulary.conditions()[bt::to_index(lit("on(a,table)"))];
   EXPECT_EQ(on_info.head, "on");
   EXPECT_EQ(on_info.args, (std::vector<std::string>{"a", "table"}));
   EXPECT_EQ(on_info.port_names, (std::vector<std::string>{"block", "support"}));
-  const bt::LeafInfo& pick_info = g.vocabulary.actions()[static_cast<std::size_t>(act("pick(b,a)"))];
+  const bt::LeafInfo& pick_info = g.vocabulary.actions()[bt::to_index(act("pick(b,a)"))];
   EXPECT_EQ(pick_info.head, "pick");
   EXPECT_EQ(pick_info.args, (std::vector<std::string>{"b", "a"}));
   EXPECT_EQ(pick_info.port_names, (std::vector<std::string>{"x", "s"}));
-  EXPECT_TRUE(g.vocabulary.conditions()[static_cast<std::size_t>(lit("hand_empty"))].port_names.empty());
+  EXPECT_TRUE(g.vocabulary.conditions()[bt::to_index(lit("hand_empty"))].port_names.empty());
 }
 
 TEST(Grounding, RepeatedSlotTypesGetNumberedPorts) {
@@ -162,7 +160,7 @@ TEST(Grounding, RepeatedSlotTypesGetNumberedPorts) {
   ASSERT_TRUE(r.grounded);
   const auto above = r.grounded->vocabulary.find("above(b,a)");
   ASSERT_TRUE(above.has_value());
-  const auto& info = r.grounded->vocabulary.conditions()[static_cast<std::size_t>(above->leaf)];
+  const auto& info = r.grounded->vocabulary.conditions()[bt::to_index(above->leaf)];
   EXPECT_EQ(info.args, (std::vector<std::string>{"b", "a"}));
   EXPECT_EQ(info.port_names, (std::vector<std::string>{"arg1", "arg2"}));
 }

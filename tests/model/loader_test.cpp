@@ -27,7 +27,7 @@ TEST(Loader, BaseDomainLoadsWithoutDiagnostics) {
   EXPECT_EQ(d.objects[2].name, "table");
   ASSERT_EQ(d.types.size(), 3u);
   const TypeId support = *d.find_type("support");
-  ASSERT_EQ(d.types[static_cast<std::size_t>(support)].objects.size(), 3u);
+  ASSERT_EQ(d.type(support).objects.size(), 3u);
   EXPECT_TRUE(d.is_of_type(*d.find_object("table"), support));
   EXPECT_FALSE(d.is_of_type(*d.find_object("table"), *d.find_type("block")));
   ASSERT_EQ(d.predicates.size(), 4u);
@@ -472,8 +472,7 @@ TEST(Loader, UnionsFlattenInFileOrderWithoutDuplicates) {
   const Domain& d = *r.domain;
   auto names = [&](const char* type) {
     std::vector<std::string> out;
-    for (ObjectId o : d.types[static_cast<std::size_t>(*d.find_type(type))].objects)
-      out.push_back(d.objects[static_cast<std::size_t>(o)].name);
+    for (ObjectId o : d.type(*d.find_type(type)).objects) out.push_back(d.object(o).name);
     return out;
   };
   EXPECT_EQ(names("support"), (std::vector<std::string>{"table", "a", "b"}));

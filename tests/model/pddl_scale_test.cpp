@@ -72,7 +72,7 @@ TEST(PddlScale, AChainOfFortyThousandTypesGivesEachTypeItsObject) {
   std::size_t memberships = 0;
   for (const Type& t : r.domain->types) memberships += t.objects.size();
   EXPECT_EQ(memberships, static_cast<std::size_t>(n + 1) + 2);
-  const Type& t0 = r.domain->types[static_cast<std::size_t>(*r.domain->find_type("t0"))];
+  const Type& t0 = r.domain->type(*r.domain->find_type("t0"));
   EXPECT_EQ(t0.objects.size(), 2u);
 }
 
@@ -135,7 +135,7 @@ TEST(PddlScale, ATreeIsOneArrayOfSmallNodesWithEachListsElementsSideBySide) {
   const pddl::SExpr& flat = tree.root().items[1];
   ASSERT_EQ(flat.items.size(), static_cast<std::size_t>(n + 1));
   int wrong = 0, seen = 0;
-  for (int i = 0; i < n; ++i) wrong += flat.items[static_cast<std::size_t>(i) + 1].atom != "a" + std::to_string(i);
+  for (int i = 0; i < n; ++i) wrong += flat.items[bt::to_index(i) + 1].atom != "a" + std::to_string(i);
   for (const pddl::SExpr& e : tree.root().items) {
     if (!e.has_head("x")) continue;
     wrong += e.items.size() != 2 || e.items[1].atom != "b" + std::to_string(seen);

@@ -55,14 +55,14 @@ TEST(Pddl, DoorDomainReadsTypesConstantsNegationAndEquality) {
   // item covers its subtype key: cup and brass-key.
   const auto item = d.find_type("item");
   ASSERT_TRUE(item);
-  EXPECT_EQ(d.types[static_cast<std::size_t>(*item)].objects.size(), 2u);
+  EXPECT_EQ(d.type(*item).objects.size(), 2u);
   const auto open = d.find_action("open-door");
   ASSERT_TRUE(open);
-  const ActionTemplate& a = d.actions[static_cast<std::size_t>(*open)];
+  const ActionTemplate& a = d.action(*open);
   EXPECT_FALSE(a.distinct_params);
   ASSERT_EQ(a.pre.size(), 4u);
   EXPECT_TRUE(a.pre[2].negated);
-  const ActionTemplate& move = d.actions[static_cast<std::size_t>(*d.find_action("move"))];
+  const ActionTemplate& move = d.action(*d.find_action("move"));
   ASSERT_EQ(move.constraints.size(), 1u);
   EXPECT_FALSE(move.constraints[0].equal);
   ASSERT_EQ(d.goal.size(), 2u);
@@ -77,8 +77,8 @@ TEST(Pddl, NegatedLiteralsAreAddedByTheActionsThatDeleteTheAtom) {
   const LiteralId unlocked = literal(g, "!locked(kitchen-door)");
   ASSERT_GE(locked, 0);
   ASSERT_GE(unlocked, 0);
-  EXPECT_EQ(g.complement[static_cast<std::size_t>(locked)], unlocked);
-  EXPECT_EQ(g.find_literal(g.literals[static_cast<std::size_t>(unlocked)]), unlocked);
+  EXPECT_EQ(g.complement_of(locked), unlocked);
+  EXPECT_EQ(g.find_literal(g.literal(unlocked)), unlocked);
   // Locked in init: its negation is not.
   EXPECT_NE(std::find(g.init.begin(), g.init.end(), locked), g.init.end());
   EXPECT_EQ(std::find(g.init.begin(), g.init.end(), unlocked), g.init.end());
@@ -88,7 +88,7 @@ TEST(Pddl, NegatedLiteralsAreAddedByTheActionsThatDeleteTheAtom) {
   ASSERT_NE(unlock, nullptr);
   EXPECT_NE(std::find(unlock->add.begin(), unlock->add.end(), unlocked), unlock->add.end());
   EXPECT_NE(std::find(unlock->del.begin(), unlock->del.end(), locked), unlock->del.end());
-  const auto& achievers = g.achievers[static_cast<std::size_t>(unlocked)];
+  const auto& achievers = g.achievers_of(unlocked);
   EXPECT_EQ(achievers.size(), 2u);  // unlock from either side of the door
   const GroundAction* open = action(g, "open-door(kitchen-door,hall,kitchen)");
   ASSERT_NE(open, nullptr);
@@ -209,8 +209,7 @@ TEST(Pddl, ATypeDeclaredTwiceGetsBothParents) {
   const Domain d = load_pair(domain, problem);
   auto members = [&](const std::string& type) {
     std::vector<std::string> out;
-    for (ObjectId o : d.types[static_cast<std::size_t>(*d.find_type(type))].objects)
-      out.push_back(d.objects[static_cast<std::size_t>(o)].name);
+    for (ObjectId o : d.type(*d.find_type(type)).objects) out.push_back(d.object(o).name);
     return out;
   };
   EXPECT_EQ(members("surface"), (std::vector<std::string>{"c", "sa"}));

@@ -29,8 +29,8 @@ std::string random_domain(std::mt19937& rng) {
     const int n = pick(1, 4);
     text += "  " + type_names.back() + ": [";
     for (int i = 0; i < n; ++i) {
-      objects[static_cast<std::size_t>(t)].push_back("o" + std::to_string(obj_counter++));
-      text += (i ? ", " : "") + objects[static_cast<std::size_t>(t)].back();
+      objects[bt::to_index(t)].push_back("o" + std::to_string(obj_counter++));
+      text += (i ? ", " : "") + objects[bt::to_index(t)].back();
     }
     text += "]\n";
   }
@@ -51,14 +51,14 @@ std::string random_domain(std::mt19937& rng) {
     text += "  q" + std::to_string(p) + ": [";
     for (int i = 0; i < arity; ++i) {
       pred_types.back().push_back(pick(0, n_types - 1));
-      text += (i ? ", " : "") + type_names[static_cast<std::size_t>(pred_types.back().back())];
+      text += (i ? ", " : "") + type_names[bt::to_index(pred_types.back().back())];
     }
     text += "]\n";
   }
   auto random_literal = [&](const std::vector<std::pair<std::string, int>>& params) {
     const int p = pick(0, n_preds - 1);
     std::string lit = "q" + std::to_string(p);
-    const auto& slots = pred_types[static_cast<std::size_t>(p)];
+    const auto& slots = pred_types[bt::to_index(p)];
     if (slots.empty()) return lit;
     lit += "(";
     for (std::size_t i = 0; i < slots.size(); ++i) {
@@ -66,10 +66,10 @@ std::string random_domain(std::mt19937& rng) {
       for (const auto& [name, type] : params)
         if (type == slots[i]) choices.push_back(name);
       if (choices.empty() || pick(0, 4) == 0) {
-        const auto& objs = objects[static_cast<std::size_t>(slots[i])];
-        choices.push_back(objs[static_cast<std::size_t>(pick(0, static_cast<int>(objs.size()) - 1))]);
+        const auto& objs = objects[bt::to_index(slots[i])];
+        choices.push_back(objs[bt::to_index(pick(0, static_cast<int>(objs.size()) - 1))]);
       }
-      lit += (i ? ", " : "") + choices[static_cast<std::size_t>(pick(0, static_cast<int>(choices.size()) - 1))];
+      lit += (i ? ", " : "") + choices[bt::to_index(pick(0, static_cast<int>(choices.size()) - 1))];
     }
     return lit + ")";
   };
@@ -87,7 +87,7 @@ std::string random_domain(std::mt19937& rng) {
     text += "  act" + std::to_string(a) + ":\n    params: {";
     for (int i = 0; i < n_params; ++i) {
       params.emplace_back("v" + std::to_string(i), pick(0, n_types - 1));
-      text += (i ? ", " : "") + params.back().first + ": " + type_names[static_cast<std::size_t>(params.back().second)];
+      text += (i ? ", " : "") + params.back().first + ": " + type_names[bt::to_index(params.back().second)];
     }
     text += "}\n    pre: " + literal_list(params, 0, 3) + "\n    add: " + literal_list(params, 0, 3) +
             "\n    del: " + literal_list(params, 0, 2) + "\n";
@@ -111,7 +111,7 @@ void check_consistent(const Domain& d, const Grounded& g) {
   std::size_t expected_literals = 0;
   for (std::size_t p = 0; p < d.predicates.size(); ++p) {
     std::size_t c = 1;
-    for (TypeId t : d.predicates[p].params) c *= d.types[static_cast<std::size_t>(t)].objects.size();
+    for (TypeId t : d.predicates[p].params) c *= d.type(t).objects.size();
     expected_literals += negated.count(static_cast<PredicateId>(p)) ? 2 * c : c;
   }
   ASSERT_EQ(g.literal_count(), expected_literals);
@@ -121,7 +121,7 @@ void check_consistent(const Domain& d, const Grounded& g) {
   std::set<std::string> names;
   for (std::size_t i = 0; i < g.literal_count(); ++i) {
     const Atom& atom = g.literals[i];
-    const Predicate& p = d.predicates[static_cast<std::size_t>(atom.predicate)];
+    const Predicate& p = d.predicate(atom.predicate);
     ASSERT_EQ(atom.args.size(), p.params.size());
     for (std::size_t k = 0; k < atom.args.size(); ++k) EXPECT_TRUE(d.is_of_type(atom.args[k], p.params[k]));
     EXPECT_EQ(g.literal_names[i], d.atom_name(atom));
@@ -137,7 +137,7 @@ void check_consistent(const Domain& d, const Grounded& g) {
         ++expected_actions;
         return;
       }
-      for (ObjectId o : d.types[static_cast<std::size_t>(a.param_types[k])].objects) {
+      for (ObjectId o : d.type(a.param_types[k]).objects) {
         if (std::find(used.begin(), used.end(), o) != used.end()) continue;
         used.push_back(o);
         count(k + 1, used);
@@ -151,12 +151,12 @@ void check_consistent(const Domain& d, const Grounded& g) {
   auto instantiate = [&](const LiteralTemplate& lt, const std::vector<ObjectId>& args) {
     Atom atom{lt.predicate, {}, {}};
     atom.negated = lt.negated;
-    for (const Term& t : lt.args) atom.args.push_back(t.is_param ? args[static_cast<std::size_t>(t.index)] : t.index);
+    for (const Term& t : lt.args) atom.args.push_back(t.is_param ? args[bt::to_index(t.index)] : t.index);
     return g.find_literal(atom);
   };
   for (std::size_t i = 0; i < g.action_count(); ++i) {
     const GroundAction& ga = g.actions[i];
-    const ActionTemplate& a = d.actions[static_cast<std::size_t>(ga.template_index)];
+    const ActionTemplate& a = d.action(ga.template_index);
     ASSERT_EQ(ga.args.size(), a.param_types.size());
     for (std::size_t k = 0; k < ga.args.size(); ++k) {
       EXPECT_TRUE(d.is_of_type(ga.args[k], a.param_types[k]));

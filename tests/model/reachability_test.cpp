@@ -29,7 +29,7 @@ Domain random_domain(std::mt19937& rng) {
   const int n_objects = 2 + pick(3);
   for (int o = 0; o < n_objects; ++o) {
     d.objects.push_back(Object{"o" + std::to_string(o), {}});
-    d.types[static_cast<std::size_t>(o % n_types)].objects.push_back(o);
+    d.types[bt::to_index(o % n_types)].objects.push_back(o);
   }
   const int n_preds = 2 + pick(3);
   for (int p = 0; p < n_preds; ++p) {
@@ -51,15 +51,15 @@ Domain random_domain(std::mt19937& rng) {
     auto literal = [&]() -> std::optional<LiteralTemplate> {
       LiteralTemplate l;
       l.predicate = pick(n_preds);
-      for (TypeId slot : d.predicates[static_cast<std::size_t>(l.predicate)].params) {
+      for (TypeId slot : d.predicate(l.predicate).params) {
         std::vector<int> params;
         for (int i = 0; i < n_params; ++i)
-          if (a.param_types[static_cast<std::size_t>(i)] == slot) params.push_back(i);
-        const auto& objs = d.types[static_cast<std::size_t>(slot)].objects;
+          if (a.param_types[bt::to_index(i)] == slot) params.push_back(i);
+        const auto& objs = d.type(slot).objects;
         if (!params.empty() && !chance(0.15)) {
-          l.args.push_back(Term{true, params[static_cast<std::size_t>(pick(static_cast<int>(params.size())))]});
+          l.args.push_back(Term{true, params[bt::to_index(pick(static_cast<int>(params.size())))]});
         } else if (!objs.empty()) {
-          l.args.push_back(Term{false, objs[static_cast<std::size_t>(pick(static_cast<int>(objs.size())))]});
+          l.args.push_back(Term{false, objs[bt::to_index(pick(static_cast<int>(objs.size())))]});
         } else {
           return std::nullopt;
         }
@@ -84,12 +84,12 @@ Domain random_domain(std::mt19937& rng) {
     Atom atom;
     atom.predicate = pick(n_preds);
     bool ok = true;
-    for (TypeId slot : d.predicates[static_cast<std::size_t>(atom.predicate)].params) {
-      const auto& objs = d.types[static_cast<std::size_t>(slot)].objects;
+    for (TypeId slot : d.predicate(atom.predicate).params) {
+      const auto& objs = d.type(slot).objects;
       if (objs.empty())
         ok = false;
       else
-        atom.args.push_back(objs[static_cast<std::size_t>(pick(static_cast<int>(objs.size())))]);
+        atom.args.push_back(objs[bt::to_index(pick(static_cast<int>(objs.size())))]);
     }
     if (ok && std::find(d.init.begin(), d.init.end(), atom) == d.init.end()) d.init.push_back(atom);
   }
@@ -107,7 +107,7 @@ struct Signature {
 
 std::set<std::string> names(const Grounded& g, const std::vector<LiteralId>& ids) {
   std::set<std::string> out;
-  for (LiteralId l : ids) out.insert(g.literal_names[static_cast<std::size_t>(l)]);
+  for (LiteralId l : ids) out.insert(g.literal_name(l));
   return out;
 }
 
@@ -118,23 +118,21 @@ std::vector<Signature> pruned_full(const Domain& d, const Grounded& g, bool& goa
   std::vector<char> is_static(d.predicates.size(), 1);
   for (const auto& a : d.actions)
     for (const auto* list : {&a.add, &a.del})
-      for (const auto& l : *list) is_static[static_cast<std::size_t>(l.predicate)] = 0;
+      for (const auto& l : *list) is_static[bt::to_index(l.predicate)] = 0;
   std::vector<char> reached(g.literal_count(), 0), applied(g.action_count(), 0);
-  for (LiteralId l : g.init) reached[static_cast<std::size_t>(l)] = 1;
+  for (LiteralId l : g.init) reached[bt::to_index(l)] = 1;
   for (bool changed = true; changed;) {
     changed = false;
     for (std::size_t a = 0; a < g.action_count(); ++a) {
       if (applied[a]) continue;
       const auto& pre = g.actions[a].pre;
-      if (!std::all_of(pre.begin(), pre.end(), [&](LiteralId l) { return reached[static_cast<std::size_t>(l)] != 0; }))
-        continue;
+      if (!std::all_of(pre.begin(), pre.end(), [&](LiteralId l) { return reached[bt::to_index(l)] != 0; })) continue;
       applied[a] = 1;
       changed = true;
-      for (LiteralId l : g.actions[a].add) reached[static_cast<std::size_t>(l)] = 1;
+      for (LiteralId l : g.actions[a].add) reached[bt::to_index(l)] = 1;
     }
   }
-  goal_reached =
-      std::all_of(g.goal.begin(), g.goal.end(), [&](LiteralId l) { return reached[static_cast<std::size_t>(l)] != 0; });
+  goal_reached = std::all_of(g.goal.begin(), g.goal.end(), [&](LiteralId l) { return reached[bt::to_index(l)] != 0; });
   std::vector<Signature> out;
   for (std::size_t a = 0; a < g.action_count(); ++a) {
     if (!applied[a] && goal_reached) continue;
@@ -145,7 +143,7 @@ std::vector<Signature> pruned_full(const Domain& d, const Grounded& g, bool& goa
     }
     std::vector<LiteralId> pre;
     for (LiteralId l : g.actions[a].pre)
-      if (!is_static[static_cast<std::size_t>(g.literals[static_cast<std::size_t>(l)].predicate)]) pre.push_back(l);
+      if (!is_static[bt::to_index(g.literal(l).predicate)]) pre.push_back(l);
     out.push_back(Signature{g.actions[a].name, names(g, pre), names(g, g.actions[a].add), names(g, g.actions[a].del)});
   }
   return out;

@@ -13,13 +13,13 @@ namespace btforge::model::testing {
 class StripsWorld : public bt::World {
  public:
   explicit StripsWorld(const Grounded& g) : g_(g), state_(g.literal_count(), 0) {
-    for (LiteralId l : g.init) state_[static_cast<std::size_t>(l)] = 1;
+    for (LiteralId l : g.init) state_[l] = 1;
   }
-  bool evaluate(bt::LeafId c) override { return state_[static_cast<std::size_t>(c)] != 0; }
+  bool evaluate(bt::LeafId c) override { return state_[c] != 0; }
   bt::Status start(bt::LeafId a) override {
-    for (LiteralId l : g_.actions[static_cast<std::size_t>(a)].pre)
-      if (!state_[static_cast<std::size_t>(l)]) return bt::Status::Failure;
-    running_[a] = g_.actions[static_cast<std::size_t>(a)].duration_ticks;
+    for (LiteralId l : g_.action(a).pre)
+      if (!state_[l]) return bt::Status::Failure;
+    running_[a] = g_.action(a).duration_ticks;
     return bt::Status::Running;
   }
   bt::Status resume(bt::LeafId a) override {
@@ -33,22 +33,22 @@ class StripsWorld : public bt::World {
   void advance() override {
     for (auto& [a, left] : running_) {
       if (left <= 0 || --left > 0) continue;
-      const GroundAction& ga = g_.actions[static_cast<std::size_t>(a)];
-      for (LiteralId l : ga.del) state_[static_cast<std::size_t>(l)] = 0;
-      for (LiteralId l : ga.add) state_[static_cast<std::size_t>(l)] = 1;
+      const GroundAction& ga = g_.action(a);
+      for (LiteralId l : ga.del) state_[l] = 0;
+      for (LiteralId l : ga.add) state_[l] = 1;
       ++completed;
     }
   }
   bool goal_reached() const {
     for (LiteralId l : g_.goal)
-      if (!state_[static_cast<std::size_t>(l)]) return false;
+      if (!state_[l]) return false;
     return true;
   }
   int completed = 0;
 
  private:
   const Grounded& g_;
-  std::vector<char> state_;
+  bt::IdVector<char, LiteralId> state_;
   std::map<bt::LeafId, int> running_;
 };
 

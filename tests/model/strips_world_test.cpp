@@ -181,11 +181,11 @@ TEST(StripsWorldContract, C3EffectsBeforeTheEndStayWhenHaltedInTheTail) {
 TEST(StripsWorldContract, C3DeclaredDurationIsTheDefaultTiming) {
   model::Grounded slow = tower().grounded;
   const auto pick = act("pick(red,table)");
-  slow.actions[static_cast<std::size_t>(pick)].duration_ticks = 3;
+  slow.actions[bt::to_index(pick)].duration_ticks = 3;
   StripsWorld w(slow);
-  EXPECT_EQ(w.timings()[static_cast<std::size_t>(pick)].effects, 3);
-  EXPECT_EQ(w.timings()[static_cast<std::size_t>(pick)].duration, 3);
-  EXPECT_EQ(w.timings()[static_cast<std::size_t>(act("pick(green,table)"))].duration, 1);
+  EXPECT_EQ(w.timings()[bt::to_index(pick)].effects, 3);
+  EXPECT_EQ(w.timings()[bt::to_index(pick)].duration, 3);
+  EXPECT_EQ(w.timings()[bt::to_index(act("pick(green,table)"))].duration, 1);
 }
 
 TEST(StripsWorldContract, C4HaltBeforeCompletionCancels) {

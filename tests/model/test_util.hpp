@@ -50,9 +50,9 @@ inline std::string join_lines(const std::vector<std::string>& lines) {
 inline std::string base_text() { return join_lines(base_lines()); }
 
 // The base domain with line `n` (1-based) replaced by `text` (which may hold several lines).
-inline std::string with_line(int n, const std::string& text) {
+inline std::string with_line(std::size_t n, const std::string& text) {
   auto lines = base_lines();
-  lines.at(static_cast<std::size_t>(n - 1)) = text;
+  lines.at(n - 1) = text;
   return join_lines(lines);
 }
 
