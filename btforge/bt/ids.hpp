@@ -1,7 +1,7 @@
 #pragma once
 // Tables indexed by dense ids. Ids are signed (-1 means "none": a control node's leaf, a literal
-// without a complement), tables are contiguous, so every read used to be
-// `v[static_cast<std::size_t>(id)]`: noise that hid which kind of id indexed which table, and a
+// without a complement), tables are contiguous, so every read used to cast
+// the id to std::size_t at the subscript: noise that hid which kind of id indexed which table, and a
 // negative id turned into a huge index without a word. IdVector and IdSpan take the id itself,
 // name the id kind in their type, and check that it is not negative and in range when
 // BTFORGE_CHECKED_IDS is defined: the Debug configuration defines it (the sanitizer build of
