@@ -189,7 +189,7 @@ TEST(Derived, ExistsNamedByStaticAtomsUnderForallCollapsesByInit) {
   const GroundResult gr = ground(*r.domain);
   ASSERT_TRUE(gr.grounded);
   const Grounded& g = *gr.grounded;
-  const auto blocked = static_cast<std::size_t>(literal(g, "blocked(p1)"));
+  const auto blocked = bt::to_index(literal(g, "blocked(p1)"));
   State s = initial_state(g);
   EXPECT_FALSE(s.test(blocked));
   apply(g, action(g, "block(p1,t1)"), s);

@@ -362,12 +362,13 @@ TEST(StripsWorldVariants, TheActionsNameRunsTheVariantThatApplies) {
   ASSERT_GE(first, 0);
   ASSERT_GE(second, 0);
   ASSERT_GE(id(g.literal_names, "on(l)"), 0);
-  const auto on = static_cast<std::size_t>(id(g.literal_names, "on(l)"));
+  const model::LiteralId on_id = id(g.literal_names, "on(l)");
+  const auto on = bt::to_index(on_id);
   for (bool lit : {false, true}) {
     StripsWorld w(g);
     model::State s = w.state();
     s.set(on, lit);
-    if (g.complement[on] >= 0) s.set(static_cast<std::size_t>(g.complement[on]), !lit);
+    if (g.complement_of(on_id) >= 0) s.set(bt::to_index(g.complement_of(on_id)), !lit);
     w.set_state(s);
     ASSERT_EQ(w.start(first), Status::Running) << "on(l) " << lit;
     w.advance();
