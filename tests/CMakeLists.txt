@@ -25,5 +25,10 @@ add_test(NAME dependency_rule COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/dependency_rul
 add_test(NAME dependency_rule.self_test COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/dependency_rule.sh --self-test
                                                 ${PROJECT_SOURCE_DIR})
 
+# Tables are read by the id, never through a cast at the subscript (docs/ARCHITECTURE.md).
+add_test(NAME id_tables_rule COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/id_tables_rule.sh ${PROJECT_SOURCE_DIR})
+add_test(NAME id_tables_rule.self_test COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/id_tables_rule.sh --self-test
+                                                ${PROJECT_SOURCE_DIR})
+
 # docs/commands.md quotes every command's --help: the quotes must be what the binary prints.
 add_test(NAME docs_help COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/docs_help.sh $<TARGET_FILE:btforge>)
