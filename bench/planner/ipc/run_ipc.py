@@ -72,13 +72,16 @@ def limits(cpu, mem_mb):
     return apply
 
 
-def run(cmd, cpu, mem_mb, cwd=None):
+def run(cmd, cpu, mem_mb, cwd=None, stdout_path=None):
     """Runs cmd under the limits; returns (exit code, CPU seconds, wall, stderr)."""
     start = time.time()
+    out = open(stdout_path, "wb") if stdout_path else subprocess.DEVNULL
     with tempfile.TemporaryFile() as err:
-        proc = subprocess.Popen(cmd, stdout=subprocess.DEVNULL, stderr=err, cwd=cwd,
+        proc = subprocess.Popen(cmd, stdout=out, stderr=err, cwd=cwd,
                                 preexec_fn=limits(cpu, mem_mb))
         _, status, usage = os.wait4(proc.pid, 0)
+        if stdout_path:
+            out.close()
         proc.returncode = os.waitstatus_to_exitcode(status)
         err.seek(0)
         text = err.read().decode("utf-8", "replace")
@@ -115,9 +118,19 @@ def run_fd(args, domain, problem, work):
     os.makedirs(fd_work)
     cmd = [sys.executable, os.path.join(args.fd, "fast-downward.py"), "--alias", "lama-first",
            os.path.abspath(domain), os.path.abspath(problem)]
-    code, cpu, wall, err = run(cmd, args.cpu, args.mem_mb, cwd=fd_work)
+    log_path = os.path.join(fd_work, "fd.log")
+    code, cpu, wall, err = run(cmd, args.fd_cpu or args.cpu, args.mem_mb, cwd=fd_work,
+                               stdout_path=log_path)
     plan_path = os.path.join(fd_work, "sas_plan")
     row = {"fd_code": code, "fd_cpu": round(cpu, 3)}
+    # The search component's own clock (translator excluded) and the translator's CPU,
+    # from Fast Downward's log, beside the whole process's CPU.
+    with open(log_path, errors="replace") as f:
+        log = f.read()
+    found = re.findall(r"^(?:\[t=[^]]*\] )?Total time: ([0-9.]+)s", log, re.M)
+    row["fd_search"] = float(found[-1]) if found else None
+    found = re.findall(r"^Done! \[([0-9.]+)s CPU", log, re.M)
+    row["fd_translate"] = float(found[-1]) if found else None
     if os.path.exists(plan_path):
         ok, msg, length, cost = check(domain, problem, plan_path)
         row.update(fd_valid=ok, fd_msg=msg, fd_len=length, fd_cost=cost)
@@ -186,22 +199,155 @@ def table(rows, with_fd):
     return "\n".join(lines)
 
 
-def instances(args):
+def ratio_table(rows, flag=1.3):
+    """Per domain, over the instances both planners solve with a valid plan: CPU (whole
+    process) and plan length and cost of btforge over Fast Downward's, and the instances
+    whose length ratio is over `flag`."""
+    domains = []
+    for r in rows:
+        if r["domain"] not in domains:
+            domains.append(r["domain"])
+    lines = ["| domain | both valid | median CPU bt / FD | median of CPU ratios | "
+             "length / FD median | max | cost / FD median | max | length ratio > %.1f |" % flag,
+             "|---|---:|---:|---:|---:|---:|---:|---:|---|"]
+
+    def ratios(both, key):
+        return [r["bt_" + key] / r["fd_" + key] for r in both if r.get("fd_" + key)]
+
+    def line(name, rs, list_flagged):
+        both = [r for r in rs if r.get("bt_valid") and r.get("fd_valid")]
+        bt_cpu = median([r["bt_cpu"] for r in both])
+        fd_cpu = median([r["fd_cpu"] for r in both])
+        cpu = [r["bt_cpu"] / r["fd_cpu"] for r in both if r.get("fd_cpu")]
+        length, cost = ratios(both, "len"), ratios(both, "cost")
+        over = [r for r in both if r.get("fd_len") and r["bt_len"] / r["fd_len"] > flag]
+        flagged = ", ".join("%s %d/%d" % (re.sub(r"\.pddl$", "", r["problem"]), r["bt_len"],
+                                          r["fd_len"]) for r in over) if list_flagged \
+            else str(len(over))
+        cells = [name, len(both),
+                 fmt(bt_cpu / fd_cpu if bt_cpu is not None and fd_cpu else None),
+                 fmt(median(cpu)), fmt(median(length)), fmt(max(length) if length else None),
+                 fmt(median(cost)), fmt(max(cost) if cost else None), flagged or "-"]
+        lines.append("| " + " | ".join(str(c) for c in cells) + " |")
+
+    for d in domains:
+        line(d, [r for r in rows if r["domain"] == d], True)
+    line("**all**", rows, False)
+    return "\n".join(lines)
+
+
+def fd_fast(r, under):
+    """Fast Downward found a valid plan in under `under` s: whole process, or its search
+    component's own clock (translator excluded)."""
+    return bool(r.get("fd_valid")) and (
+        (r.get("fd_cpu") is not None and r["fd_cpu"] < under) or
+        (r.get("fd_search") is not None and r["fd_search"] < under))
+
+
+def fast_check(rows, under=1.0, within=10.0):
+    """The instances Fast Downward solves in under `under` s that btforge does not solve
+    with a valid plan within `within` s CPU, and a per-domain count."""
+    domains = []
+    for r in rows:
+        if r["domain"] not in domains:
+            domains.append(r["domain"])
+    out = ["| domain | instances | FD valid | FD under %g s (whole process) | FD under %g s "
+           "(search component) | of those, btforge valid within %g s | misses |"
+           % (under, under, within), "|---|---:|---:|---:|---:|---:|---|"]
+    misses = []
+
+    def ok(r):
+        return r.get("bt_code") == 0 and r.get("bt_valid") and r["bt_cpu"] <= within
+
+    for d in domains + [None]:
+        rs = [r for r in rows if d is None or r["domain"] == d]
+        fast = [r for r in rs if fd_fast(r, under)]
+        bad = [r for r in fast if not ok(r)]
+        if d is not None:
+            misses += bad
+        out.append("| %s | %d | %d | %d | %d | %d | %s |" % (
+            d or "**all**", len(rs), len([r for r in rs if r.get("fd_valid")]),
+            len([r for r in fast if r["fd_cpu"] < under]), len(fast), len(fast) - len(bad),
+            ", ".join(re.sub(r"\.pddl$", "", r["problem"]) for r in bad)
+            if d is not None else str(len(bad))))
+    out += ["", "| domain | problem | FD CPU s (whole / search) | FD length | btforge exit | "
+            "btforge CPU s | btforge length | btforge message |", "|---|---|---:|---:|---:|---:|---:|---|"]
+    for r in misses:
+        out.append("| %s | %s | %s / %s | %s | %s | %s | %s | %s |" % (
+            r["domain"], r["problem"], fmt(r.get("fd_cpu")), fmt(r.get("fd_search")),
+            fmt(r.get("fd_len")), fmt(r.get("bt_code")), fmt(r.get("bt_cpu")),
+            fmt(r.get("bt_len")), (r.get("bt_msg") or "").replace("|", "/")))
+    return "\n".join(out)
+
+
+def strips_folders(root):
+    """Folders whose domain files use no feature beyond STRIPS, typing, negative and
+    equality preconditions: no action costs, ADL, conditional effects, derived predicates,
+    numbers or durations (the requirements and the constructs both looked at)."""
+    bad = re.compile(r"(:action-costs|:adl|:conditional-effects|:derived|:fluents|"
+                     r":numeric-fluents|:durative|:quantified|:disjunctive|:universal|"
+                     r":existential|\(\s*(forall|exists|when|increase|imply|or)\b)", re.I)
+    chosen = []
+    for d in sorted(os.listdir(root)):
+        path = os.path.join(root, d)
+        if not os.path.isdir(path) or d.startswith(".") or d == "unofficial-reformulations":
+            continue
+        domains = [f for f in os.listdir(path) if "domain" in f and f.endswith(".pddl")]
+        if not domains:
+            continue
+        texts = []
+        for f in domains:
+            with open(os.path.join(path, f)) as fh:
+                texts.append(re.sub(r";[^\n]*", "", fh.read()))
+        if not any(bad.search(t) for t in texts):
+            chosen.append(d)
+    return chosen
+
+
+def folders(args):
+    """The suite's (folder, first N problems; 0 = all), in the order they run."""
     if args.suite == "strips230":
         chosen = STRIPS230
     elif args.suite == "costs":
         chosen = [(d, args.per_domain) for d in COSTS]
+    elif args.suite == "strips":
+        chosen = [(d, args.per_domain) for d in strips_folders(args.root)]
+        if args.domains:
+            # --domains orders (and restricts to) the STRIPS folders it names first.
+            named = args.domains.split(",")
+            chosen = [(d, c) for d in named for (e, c) in chosen if e == d] + \
+                ([] if args.only_named else [(d, c) for (d, c) in chosen if d not in named])
     elif args.suite == "first":
         chosen = [(d, 1) for d in sorted(os.listdir(args.root))
                   if os.path.isdir(os.path.join(args.root, d)) and not d.startswith(".")
                   and d != "unofficial-reformulations"]
     else:
         chosen = [(d, args.per_domain) for d in args.domains.split(",")]
-    for folder, count in chosen:
+    return chosen
+
+
+def instances(args):
+    skip = set()
+    for path in args.skip:
+        with open(path) as f:
+            skip |= {(r["domain"], r["problem"]) for r in csv.DictReader(f)}
+    for folder, count in folders(args):
         path = os.path.join(args.root, folder)
         probs = problems(path)
         for prob in probs[:count] if count else probs:
-            yield folder, os.path.join(path, prob)
+            if (folder, prob) not in skip:
+                yield folder, os.path.join(path, prob)
+
+
+def write_csv(path, rows):
+    keys = []
+    for r in rows:
+        keys += [k for k in r if k not in keys]
+    with open(path + ".tmp", "w", newline="") as f:
+        w = csv.DictWriter(f, fieldnames=keys)
+        w.writeheader()
+        w.writerows(rows)
+    os.replace(path + ".tmp", path)
 
 
 def main():
@@ -209,8 +355,22 @@ def main():
                                  formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--btforge")
     ap.add_argument("--root", default="/work/ipc", help="the extracted benchmarks")
-    ap.add_argument("--suite", choices=["strips230", "costs", "first", "domains"],
-                    default="domains")
+    ap.add_argument("--suite", choices=["strips230", "costs", "first", "domains", "strips"],
+                    default="domains",
+                    help="strips: every folder whose domain is plain STRIPS (no costs, no ADL); "
+                         "with --domains, those named run first")
+    ap.add_argument("--only-named", action="store_true",
+                    help="--suite strips: only the folders --domains names")
+    ap.add_argument("--list", action="store_true", help="print the suite's folders and stop")
+    ap.add_argument("--fd-cpu", type=int, help="CPU seconds per Fast Downward run (--cpu)")
+    ap.add_argument("--bt-if-fd-under", type=float, metavar="S",
+                    help="run Fast Downward first and btforge only where FD's plan is valid "
+                         "and took under S s (whole process or search component)")
+    ap.add_argument("--skip", nargs="+", default=[], metavar="CSV",
+                    help="skip the instances these earlier runs' CSV files hold")
+    ap.add_argument("--fast-check", nargs="*", type=float, metavar=("UNDER", "WITHIN"),
+                    help="also print the instances FD solves in under UNDER s (1) that btforge "
+                         "does not solve within WITHIN s CPU (10)")
     ap.add_argument("--domains", default="", help="comma-separated folders (--suite domains)")
     ap.add_argument("--per-domain", type=int, default=10, help="first N problems; 0 = all")
     ap.add_argument("--cpu", type=int, default=30, help="CPU seconds per run")
@@ -230,7 +390,19 @@ def main():
                 for r in csv.DictReader(f):
                     merged[(r["domain"], r["problem"])] = {k: parse_cell(v) for k, v in r.items()}
         rows = list(merged.values())
-        print(table(rows, any("fd_cpu" in r and r["fd_cpu"] is not None for r in rows)))
+        with_fd = any("fd_cpu" in r and r["fd_cpu"] is not None for r in rows)
+        print(table(rows, with_fd))
+        if with_fd:
+            print()
+            print(ratio_table(rows))
+        if args.fast_check is not None:
+            print()
+            print(fast_check(rows, *args.fast_check))
+        return 0
+    if args.list:
+        for folder, count in folders(args):
+            total = len(problems(os.path.join(args.root, folder)))
+            print(folder, min(count, total) if count else total)
         return 0
     if not args.btforge:
         ap.error("--btforge is required")
@@ -244,11 +416,20 @@ def main():
             row = {"domain": folder, "problem": os.path.basename(problem)}
             if domain is None:
                 row.update(bt_code=-1, bt_cpu=0, bt_msg="no domain file")
+            elif args.bt_if_fd_under is not None:
+                row.update(run_fd(args, domain, problem, work))
+                if fd_fast(row, args.bt_if_fd_under):
+                    row.update(run_btforge(args, domain, problem, work))
+                else:
+                    row.update(bt_code=-2, bt_cpu=0,
+                               bt_msg="not run: FD not under %g s" % args.bt_if_fd_under)
             else:
                 row.update(run_btforge(args, domain, problem, work))
                 if args.fd:
                     row.update(run_fd(args, domain, problem, work))
             rows.append(row)
+            if args.csv:
+                write_csv(args.csv, rows)  # after every instance: a stopped run keeps its rows
             print("%-28s %-28s bt %s cpu %.2f len %s cost %s %s%s" % (
                 folder, row["problem"], row["bt_code"], row["bt_cpu"], row.get("bt_len"),
                 row.get("bt_cost"), "" if row.get("bt_valid") else row.get("bt_msg", ""),
@@ -257,14 +438,14 @@ def main():
                     "" if row.get("fd_valid") else row.get("fd_msg", ""))
                 if "fd_cpu" in row else ""), file=sys.stderr, flush=True)
     if args.csv:
-        keys = []
-        for r in rows:
-            keys += [k for k in r if k not in keys]
-        with open(args.csv, "w", newline="") as f:
-            w = csv.DictWriter(f, fieldnames=keys)
-            w.writeheader()
-            w.writerows(rows)
+        write_csv(args.csv, rows)
     print(table(rows, bool(args.fd)))
+    if args.fd:
+        print()
+        print(ratio_table(rows))
+    if args.fast_check is not None:
+        print()
+        print(fast_check(rows, *args.fast_check))
     invalid = [r for r in rows if r.get("bt_valid") is False]
     return 1 if invalid else 0
 
