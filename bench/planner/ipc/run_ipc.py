@@ -199,17 +199,18 @@ def table(rows, with_fd):
     return "\n".join(lines)
 
 
-def ratio_table(rows, flag=1.3):
+def ratio_table(rows, flag=1.3, cost_flag=1.1):
     """Per domain, over the instances both planners solve with a valid plan: CPU (whole
     process) and plan length and cost of btforge over Fast Downward's, and the instances
-    whose length ratio is over `flag`."""
+    whose length ratio is over `flag` and those whose cost ratio is over `cost_flag`."""
     domains = []
     for r in rows:
         if r["domain"] not in domains:
             domains.append(r["domain"])
     lines = ["| domain | both valid | median CPU bt / FD | median of CPU ratios | "
-             "length / FD median | max | cost / FD median | max | length ratio > %.1f |" % flag,
-             "|---|---:|---:|---:|---:|---:|---:|---:|---|"]
+             "length / FD median | max | cost / FD median | max | length ratio > %.1f | "
+             "cost ratio > %.1f |" % (flag, cost_flag),
+             "|---|---:|---:|---:|---:|---:|---:|---:|---|---|"]
 
     def ratios(both, key):
         return [r["bt_" + key] / r["fd_" + key] for r in both if r.get("fd_" + key)]
@@ -220,14 +221,17 @@ def ratio_table(rows, flag=1.3):
         fd_cpu = median([r["fd_cpu"] for r in both])
         cpu = [r["bt_cpu"] / r["fd_cpu"] for r in both if r.get("fd_cpu")]
         length, cost = ratios(both, "len"), ratios(both, "cost")
-        over = [r for r in both if r.get("fd_len") and r["bt_len"] / r["fd_len"] > flag]
-        flagged = ", ".join("%s %d/%d" % (re.sub(r"\.pddl$", "", r["problem"]), r["bt_len"],
-                                          r["fd_len"]) for r in over) if list_flagged \
-            else str(len(over))
+        def listed(key, limit):
+            over = [r for r in both if r.get("fd_" + key) and r["bt_" + key] / r["fd_" + key] > limit]
+            if not list_flagged:
+                return str(len(over))
+            return ", ".join("%s %d/%d" % (re.sub(r"\.pddl$", "", r["problem"]), r["bt_" + key],
+                                           r["fd_" + key]) for r in over)
         cells = [name, len(both),
                  fmt(bt_cpu / fd_cpu if bt_cpu is not None and fd_cpu else None),
                  fmt(median(cpu)), fmt(median(length)), fmt(max(length) if length else None),
-                 fmt(median(cost)), fmt(max(cost) if cost else None), flagged or "-"]
+                 fmt(median(cost)), fmt(max(cost) if cost else None),
+                 listed("len", flag) or "-", listed("cost", cost_flag) or "-"]
         lines.append("| " + " | ".join(str(c) for c in cells) + " |")
 
     for d in domains:
