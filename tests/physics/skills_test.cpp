@@ -275,6 +275,37 @@ TEST_F(SkillsTest, DropDisturbanceLetsTheCarriedBrickFall) {
   EXPECT_LT(pose(world->brick_poses(), "blue").position[2], 0.5 * 0.0192 + 0.003);
 }
 
+// A drop comes anywhere in a carry's transit, never in the last descent onto the target: let go
+// there, a few centimetres above its target, the brick lands on it aligned and counts as placed,
+// which is no disturbance.
+TEST_F(SkillsTest, ACarriedBrickIsNeverDroppedInTheDescentOntoTheTarget) {
+  auto world = tower->world();
+  model::Disturbances d;
+  d.drop_probability = 1.0;
+  world->set_disturbances(d);
+  const double carry_z = tower->config.table_height + tower->config.gripper.carry_height;
+  const auto place = tower->action("place(blue,target)");
+  int drops = 0;
+  for (std::uint64_t seed = 0; seed < 30; ++seed) {
+    world->reset(seed);
+    ASSERT_EQ(run_action(*world, tower->action("pick(blue,table)")), Status::Success) << world->last_failure();
+    Status s = world->start(place);
+    for (int t = 0; t < 200 && s == Status::Running; ++t) {
+      // The descent starts at a tick's resume, so the hand is below carry height at the start
+      // of the tick in which the brick is let go exactly when the descent had begun.
+      const double hand_z = world->gripper_pose().position[2];
+      const auto before = world->stats().drops;
+      world->advance();
+      if (world->stats().drops > before) {
+        ++drops;
+        EXPECT_GE(hand_z, carry_z - 1e-3) << "seed " << seed << ": let go in the descent";
+      }
+      s = world->resume(place);
+    }
+  }
+  EXPECT_EQ(drops, 30);
+}
+
 // A brick let go keeps the hand's velocity, and dropped at the minimum-jerk peak of a carry
 // (1.875 x 0.25 m/s) from carry height it flew and tumbled 0.16-0.22 m: the carry across at
 // carry height cruises at 1.2 x the average speed instead, in the same time.

@@ -392,8 +392,10 @@ class Place : public GripperSkill {
     }
     aim(host, yaw);
     target_[2] += c.gripper.release_height;
-    const double transit = transit_above(host, target_);
-    host.carry_started(transit + host.motion_duration(above(host, target_), target_, 0.0));
+    // A drop may come anywhere in the transit (the rise, if any, and the move across at carry
+    // height), not in the descent onto the target: let go there, the brick falls a few
+    // centimetres onto its target, lands aligned and counts as placed, which disturbs nothing.
+    host.carry_started(transit_above(host, target_));
     return Status::Running;
   }
 
