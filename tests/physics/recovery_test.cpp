@@ -273,9 +273,10 @@ TEST_F(RecoveryTest, ABrickOnItsSideAcrossTheTargetIsMovedAside) {
   EXPECT_TRUE(holds(*world, "on(blue,table)"));
 }
 
-TEST_F(RecoveryTest, ALooseBrickCarryingAnAlignedOneIsNotMovedAsideAndEndsTheEpisodeNamingBoth) {
-  // Green lies loose on red (9 mm off) and blue stands aligned on green: moving green aside
-  // would undo on(blue, green), so pick(red, target) is blocked and names both.
+TEST_F(RecoveryTest, ABrickAlignedOnALooseOneIsLooseTooAndBothAreMovedAside) {
+  // Green lies loose on red (9 mm off) and blue stands aligned on green: the tower is wrong from
+  // green up, so blue is loose as well (on(blue, table), not on(blue, green)) and pick(red,
+  // target) moves blue, then green, aside and picks red.
   auto world = tower->world();
   for (const char* a : {"pick(red,table)", "place(red,target)"})
     ASSERT_EQ(run_action(*world, tower->action(a)), Status::Success) << a << ": " << world->last_failure();
@@ -283,10 +284,47 @@ TEST_F(RecoveryTest, ALooseBrickCarryingAnAlignedOneIsNotMovedAsideAndEndsTheEpi
   settle(*world);
   ASSERT_TRUE(world->set_brick_pose(on_top_of(*world, "blue", "green", 0.0, 0.0)));
   settle(*world);
-  ASSERT_TRUE(holds(*world, "on(blue,green)"));
-  EXPECT_EQ(run_action(*world, tower->action("pick(red,target)")), Status::Failure);
-  EXPECT_NE(world->dead_end().find("green rests on red 9"), std::string::npos) << world->dead_end();
-  EXPECT_NE(world->dead_end().find("blue stands aligned on green"), std::string::npos) << world->dead_end();
+  EXPECT_FALSE(holds(*world, "on(blue,green)"));
+  EXPECT_TRUE(holds(*world, "on(blue,table)"));
+  EXPECT_TRUE(holds(*world, "clear(green)"));
+  EXPECT_TRUE(holds(*world, "clear(red)"));
+  EXPECT_EQ(run_action(*world, tower->action("pick(red,target)"), 1500), Status::Success) << world->last_failure();
+  EXPECT_TRUE(world->dead_end().empty()) << world->dead_end();
+  EXPECT_TRUE(holds(*world, "holding(red)"));
+  settle(*world);
+  EXPECT_TRUE(holds(*world, "on(green,table)"));
+  EXPECT_TRUE(holds(*world, "on(blue,table)"));
+}
+
+// reverse4's planner's-tree failures (bench seed 211, episodes 41 and 68): a dropped brick struck
+// the tower and left a middle brick 1.3 mm off (or 2 degrees rotated) on the one below with the
+// next one still aligned on it. Counted on the loose one, that brick made it unclear, and the
+// static tree has no branch for clear() of a brick it has already placed: stuck. A brick aligned
+// on a loose one is loose, so the tree picks the loose one (moving the other aside) and rebuilds.
+TEST_F(RecoveryTest, ThePlannersTreeRebuildsATowerWhoseMiddleBrickWasKnockedLooseUnderAnAlignedOne) {
+  auto world = tower->world();
+  for (const char* a : {"pick(red,table)", "place(red,target)"})
+    ASSERT_EQ(run_action(*world, tower->action(a)), Status::Success) << a << ": " << world->last_failure();
+  ASSERT_TRUE(world->set_brick_pose(on_top_of(*world, "green", "red", 0.0013, 0.0)));
+  settle(*world);
+  ASSERT_TRUE(world->set_brick_pose(on_top_of(*world, "blue", "green", 0.0, 0.0)));
+  settle(*world);
+  ASSERT_FALSE(holds(*world, "on(green,red)"));
+  EXPECT_EQ(tick_until_done(planned(), *world, 3000), Status::Success) << world->last_failure() << world->fault();
+  expect_tower_built(*world);
+}
+
+// A brick placed on a loose one would be loose itself: place fails at once, naming the target.
+TEST_F(RecoveryTest, APlaceOntoALooseBrickFailsNamingIt) {
+  auto world = tower->world();
+  for (const char* a : {"pick(red,table)", "place(red,target)"})
+    ASSERT_EQ(run_action(*world, tower->action(a)), Status::Success) << a << ": " << world->last_failure();
+  ASSERT_TRUE(world->set_brick_pose(on_top_of(*world, "green", "red", 0.009, 0.0)));
+  settle(*world);
+  ASSERT_EQ(run_action(*world, tower->action("pick(blue,table)")), Status::Success) << world->last_failure();
+  EXPECT_EQ(run_action(*world, tower->action("place(blue,green)")), Status::Failure);
+  EXPECT_NE(world->last_failure().find("the target brick does not stand (green rests on red 9"), std::string::npos)
+      << world->last_failure();
 }
 
 TEST_F(RecoveryTest, ABrickRotatedEighteenDegreesOnTheTableIsPickedWhereItLies) {

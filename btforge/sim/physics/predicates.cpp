@@ -20,6 +20,24 @@ double Geometry::tilt_of(const SimTK::Rotation& R) { return std::acos(std::min(1
 bool Geometry::held(const PoseSnapshot& s, int brick) const { return s.grasped == brick; }
 
 bool Geometry::on_brick(const PoseSnapshot& s, int brick, int below) const {
+  return aligned_on(s, brick, below) && stands(s, below);
+}
+
+bool Geometry::stands(const PoseSnapshot& s, int brick) const {
+  // An aligned brick is a brick height above its support, so the chain goes down and ends
+  // within the tower; the bound only guards against a pose no scene makes.
+  for (int depth = 0; depth <= s.brick_count(); ++depth) {
+    if (resting_on_table(s, brick)) return true;
+    int below = -1;
+    for (BrickIndex i = 0; i < s.brick_count() && below < 0; ++i)
+      if (aligned_on(s, brick, i)) below = i;
+    if (below < 0) return false;
+    brick = below;
+  }
+  return false;
+}
+
+bool Geometry::aligned_on(const PoseSnapshot& s, int brick, int below) const {
   if (brick == below || held(s, brick) || held(s, below)) return false;
   const auto& t = config_.tolerances;
   const auto& a = s.bricks[brick];
@@ -103,8 +121,10 @@ std::string Geometry::describe(const PoseSnapshot& s, int brick) const {
   const double h = config_.brick_height(brick);
   for (BrickIndex j = 0; j < s.brick_count(); ++j) {
     if (!lies_on(s, brick, j)) continue;
-    if (on_brick(s, brick, j)) {
-      std::snprintf(buf, sizeof buf, "%s stands aligned on %s", name(brick).c_str(), name(j).c_str());
+    if (aligned_on(s, brick, j)) {
+      std::snprintf(buf, sizeof buf,
+                    stands(s, j) ? "%s stands aligned on %s" : "%s stands aligned on %s, which is loose",
+                    name(brick).c_str(), name(j).c_str());
       return buf;
     }
     const Vec3 d = a.p() - s.bricks[j].p();

@@ -35,8 +35,10 @@ class Geometry {
   // What the predicates mean in physics (docs/file-formats.md "Physics predicates"). Every brick that is not
   // held is on exactly one support, so a brick at rest is always somewhere a pick applies:
   //   on(x, b)      x rests on brick b *aligned*: centre within tolerances.xy of b's top centre,
-  //                 at one brick height, yaw within tolerances.yaw (mod 90), both upright. The
-  //                 pose place(x, b) makes and a goal demands.
+  //                 at one brick height, yaw within tolerances.yaw (mod 90), both upright, and b
+  //                 stands (below). The pose place(x, b) makes and a goal demands. A brick
+  //                 aligned on a loose one is loose too: the tower is wrong from the loose one
+  //                 up, and the skill that picks the loose one moves what lies on it aside.
   //   on(x, spot)   x stands on the table aligned on the spot (its tolerance and yaw tolerance).
   //   on(x, table)  x is loose: anywhere else at any yaw (flat on the table, off-centre or
   //                 rotated on another brick or a spot, leaning, on its side). pick(x, table)
@@ -48,6 +50,9 @@ class Geometry {
   //                 with the brick named when one is in the way.
   //   clear(spot)   no brick is aligned on the spot; clear(table) always holds.
   bool on_brick(const PoseSnapshot& s, int brick, int below) const;
+  // Upright on the table, or aligned on a brick that stands: a support a brick placed on it is
+  // on. A brick lying off-centre or rotated on another, and everything aligned above it, does not.
+  bool stands(const PoseSnapshot& s, int brick) const;
   bool on_spot(const PoseSnapshot& s, int brick, const PlaceConfig& spot) const;
   // Not held and aligned on no brick and no spot: loose.
   bool on_table(const PoseSnapshot& s, int brick) const;
@@ -77,6 +82,8 @@ class Geometry {
  private:
   bool resting_on_table(const PoseSnapshot& s, int brick) const;
   bool lies_on(const PoseSnapshot& s, int upper, int lower) const;
+  // on_brick's geometric test alone, whether or not `below` stands.
+  bool aligned_on(const PoseSnapshot& s, int brick, int below) const;
   const std::string& name(int brick) const { return config_.brick(brick).name; }
   const SceneConfig& config_;
 };

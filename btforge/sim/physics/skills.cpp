@@ -373,6 +373,9 @@ class Place : public GripperSkill {
       }
       const auto& below = s.bricks[support_brick_];
       if (Geometry::tilt_of(below.R()) > c.tolerances.tilt) return fail("the target brick is not upright");
+      // Placed on a loose brick, it would be loose itself: on() could never hold.
+      if (!g.stands(s, support_brick_))
+        return fail("the target brick does not stand (" + g.describe(s, support_brick_) + ")");
       target_ = below.p() + Vec3(0, 0, 0.5 * (c.brick_height(support_brick_) + h));
       yaw = Geometry::yaw_of(below.R());
     } else if (support_place_->kind == PlaceKind::Spot) {
