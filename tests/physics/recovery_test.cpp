@@ -44,6 +44,11 @@ struct RecoveryTest : Tower3PhysicsTest {
     for (int k = 0; k < 4; ++k) p.orientation[k] = q[k];
     return p;
   }
+  // Red picked and placed on the target, and settled there.
+  static void red_on_target(sim::physics::PhysicsWorld& world) {
+    for (const char* a : {"pick(red,table)", "place(red,target)"})
+      ASSERT_EQ(run_action(world, tower->action(a)), Status::Success) << a << ": " << world.last_failure();
+  }
   // Advances until every brick rests again.
   static void settle(sim::physics::PhysicsWorld& world) {
     for (int t = 0; t < 50 && !world.at_rest(); ++t) world.advance();
@@ -278,8 +283,7 @@ TEST_F(RecoveryTest, ABrickAlignedOnALooseOneIsLooseTooAndBothAreMovedAside) {
   // green up, so blue is loose as well (on(blue, table), not on(blue, green)) and pick(red,
   // target) moves blue, then green, aside and picks red.
   auto world = tower->world();
-  for (const char* a : {"pick(red,table)", "place(red,target)"})
-    ASSERT_EQ(run_action(*world, tower->action(a)), Status::Success) << a << ": " << world->last_failure();
+  red_on_target(*world);
   ASSERT_TRUE(world->set_brick_pose(on_top_of(*world, "green", "red", 0.009, 0.0)));
   settle(*world);
   ASSERT_TRUE(world->set_brick_pose(on_top_of(*world, "blue", "green", 0.0, 0.0)));
@@ -303,8 +307,7 @@ TEST_F(RecoveryTest, ABrickAlignedOnALooseOneIsLooseTooAndBothAreMovedAside) {
 // on a loose one is loose, so the tree picks the loose one (moving the other aside) and rebuilds.
 TEST_F(RecoveryTest, ThePlannersTreeRebuildsATowerWhoseMiddleBrickWasKnockedLooseUnderAnAlignedOne) {
   auto world = tower->world();
-  for (const char* a : {"pick(red,table)", "place(red,target)"})
-    ASSERT_EQ(run_action(*world, tower->action(a)), Status::Success) << a << ": " << world->last_failure();
+  red_on_target(*world);
   ASSERT_TRUE(world->set_brick_pose(on_top_of(*world, "green", "red", 0.0013, 0.0)));
   settle(*world);
   ASSERT_TRUE(world->set_brick_pose(on_top_of(*world, "blue", "green", 0.0, 0.0)));
@@ -317,8 +320,7 @@ TEST_F(RecoveryTest, ThePlannersTreeRebuildsATowerWhoseMiddleBrickWasKnockedLoos
 // A brick placed on a loose one would be loose itself: place fails at once, naming the target.
 TEST_F(RecoveryTest, APlaceOntoALooseBrickFailsNamingIt) {
   auto world = tower->world();
-  for (const char* a : {"pick(red,table)", "place(red,target)"})
-    ASSERT_EQ(run_action(*world, tower->action(a)), Status::Success) << a << ": " << world->last_failure();
+  red_on_target(*world);
   ASSERT_TRUE(world->set_brick_pose(on_top_of(*world, "green", "red", 0.009, 0.0)));
   settle(*world);
   ASSERT_EQ(run_action(*world, tower->action("pick(blue,table)")), Status::Success) << world->last_failure();
