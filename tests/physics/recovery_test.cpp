@@ -342,14 +342,33 @@ TEST_F(RecoveryTest, ABrickRotatedEighteenDegreesOnTheTableIsPickedWhereItLies) 
   expect_tower_built(*world);
 }
 
+// Red knocked partly off the target with green still aligned on it (tower3 benchmark episodes 28
+// and 88; towers4x3's towers struck by a dropped brick): a base partly on a spot does not stand,
+// so green is loose, clear(red) holds and the planner's tree picks red (moving green aside).
+TEST_F(RecoveryTest, ABaseKnockedPartlyOffItsSpotUnderAnAlignedBrickIsRebuiltByThePlannersTree) {
+  auto world = tower->world();
+  world->reset(1);
+  sim::BodyPose red = pose_of(*world, "red");
+  red.position[0] = 0.012;
+  red.position[1] = -0.004;
+  ASSERT_TRUE(world->set_brick_pose(red));
+  ASSERT_TRUE(world->set_brick_pose(on_top_of(*world, "green", "red", 0.0, 0.0)));
+  settle(*world);
+  ASSERT_TRUE(holds(*world, "on(red,table)"));
+  EXPECT_TRUE(holds(*world, "on(green,table)"));
+  EXPECT_TRUE(holds(*world, "clear(red)"));
+  EXPECT_EQ(tick_until_done(planned(), *world, 3000), Status::Success) << world->last_failure() << world->fault();
+  expect_tower_built(*world);
+}
+
 TEST_F(RecoveryTest, ALooseBaseCarryingAnAlignedBrickIsRecoveredByReplanning) {
-  // Red knocked off the target with green still aligned on it (tower3 benchmark episodes 28 and
-  // 88): clear(red) is false, which held while planning, so the static tree has no branch for
+  // Red clear of the target on the table with green aligned on it: a two-brick stack that
+  // stands, so clear(red) is false, which held while planning; the static tree has no branch for
   // it and fails; `--replan` expands clear(red) at run time and builds the tower.
   const auto disturb = [](sim::EpisodeWorld& w) {
     auto& world = static_cast<sim::physics::PhysicsWorld&>(w);
     sim::BodyPose red = pose_of(world, "red");
-    red.position[0] = 0.012;
+    red.position[0] = -0.045;
     red.position[1] = -0.004;
     ASSERT_TRUE(world.set_brick_pose(red));
     ASSERT_TRUE(world.set_brick_pose(on_top_of(world, "green", "red", 0.0, 0.0)));

@@ -27,7 +27,7 @@ bool Geometry::stands(const PoseSnapshot& s, int brick) const {
   // An aligned brick is a brick height above its support, so the chain goes down and ends
   // within the tower; the bound only guards against a pose no scene makes.
   for (int depth = 0; depth <= s.brick_count(); ++depth) {
-    if (resting_on_table(s, brick)) return true;
+    if (resting_on_table(s, brick)) return !partly_on_a_spot(s, brick);
     int below = -1;
     for (BrickIndex i = 0; i < s.brick_count() && below < 0; ++i)
       if (aligned_on(s, brick, i)) below = i;
@@ -54,6 +54,17 @@ bool Geometry::resting_on_table(const PoseSnapshot& s, int brick) const {
   const auto& a = s.bricks[brick];
   if (tilt_of(a.R()) > config_.tolerances.tilt) return false;
   return std::abs(a.p()[2] - (config_.table_height + config_.brick_height(brick) / 2)) <= config_.tolerances.z;
+}
+
+bool Geometry::partly_on_a_spot(const PoseSnapshot& s, int brick) const {
+  const Vec3& p = s.bricks[brick].p();
+  for (const PlaceConfig& spot : config_.places) {
+    if (spot.kind != PlaceKind::Spot || on_spot(s, brick, spot)) continue;
+    // The footprints of any two bricks are apart beyond the sum of their half larger sides, as
+    // start_layout.cpp checks a table pose against the spots.
+    if (std::hypot(p[0] - spot.x, p[1] - spot.y) < config_.footprint_radius(brick) + largest_footprint_) return true;
+  }
+  return false;
 }
 
 bool Geometry::on_spot(const PoseSnapshot& s, int brick, const PlaceConfig& spot) const {

@@ -1,6 +1,7 @@
 #pragma once
 // The geometric tests predicates are bound to (scene_config.hpp GeometricTest), on a snapshot of
 // the bodies' poses. Tolerances come from the physics: section (0.1-1 mm, as in the thesis).
+#include <algorithm>
 #include <string>
 #include <vector>
 
@@ -22,7 +23,10 @@ struct PoseSnapshot {
 
 class Geometry {
  public:
-  explicit Geometry(const SceneConfig& config) : config_(config) {}
+  explicit Geometry(const SceneConfig& config) : config_(config) {
+    for (BrickIndex i = 0; i < static_cast<BrickIndex>(config.bricks.size()); ++i)
+      largest_footprint_ = std::max(largest_footprint_, config.footprint_radius(i));
+  }
 
   // Yaw of a brick about z, and the difference of two yaws modulo the square footprint's 90 degrees.
   static double yaw_of(const SimTK::Rotation& R);
@@ -50,8 +54,10 @@ class Geometry {
   //                 with the brick named when one is in the way.
   //   clear(spot)   no brick is aligned on the spot; clear(table) always holds.
   bool on_brick(const PoseSnapshot& s, int brick, int below) const;
-  // Upright on the table, or aligned on a brick that stands: a support a brick placed on it is
-  // on. A brick lying off-centre or rotated on another, and everything aligned above it, does not.
+  // Upright on the table (on a spot aligned or clear of every spot), or aligned on a brick that
+  // stands: a support a brick placed on it is on. A brick lying off-centre or rotated on
+  // another, or on the table partly on a spot (a tower knocked off its spot), and everything
+  // aligned above it, do not.
   bool stands(const PoseSnapshot& s, int brick) const;
   bool on_spot(const PoseSnapshot& s, int brick, const PlaceConfig& spot) const;
   // Not held and aligned on no brick and no spot: loose.
@@ -84,8 +90,11 @@ class Geometry {
   bool lies_on(const PoseSnapshot& s, int upper, int lower) const;
   // on_brick's geometric test alone, whether or not `below` stands.
   bool aligned_on(const PoseSnapshot& s, int brick, int below) const;
+  // Resting on the table with its footprint over a spot it is not aligned on.
+  bool partly_on_a_spot(const PoseSnapshot& s, int brick) const;
   const std::string& name(int brick) const { return config_.brick(brick).name; }
   const SceneConfig& config_;
+  double largest_footprint_ = 0.0;  // the largest brick's footprint_radius
 };
 
 }  // namespace btforge::sim::physics
