@@ -373,6 +373,9 @@ class Place : public GripperSkill {
       }
       const auto& below = s.bricks[support_brick_];
       if (Geometry::tilt_of(below.R()) > c.tolerances.tilt) return fail("the target brick is not upright");
+      // Placed on a loose brick, it would be loose itself: on() could never hold.
+      if (!g.stands(s, support_brick_))
+        return fail("the target brick does not stand (" + g.describe(s, support_brick_) + ")");
       target_ = below.p() + Vec3(0, 0, 0.5 * (c.brick_height(support_brick_) + h));
       yaw = Geometry::yaw_of(below.R());
     } else if (support_place_->kind == PlaceKind::Spot) {
@@ -392,8 +395,10 @@ class Place : public GripperSkill {
     }
     aim(host, yaw);
     target_[2] += c.gripper.release_height;
-    const double transit = transit_above(host, target_);
-    host.carry_started(transit + host.motion_duration(above(host, target_), target_, 0.0));
+    // A drop may come anywhere in the transit (the rise, if any, and the move across at carry
+    // height), not in the descent onto the target: let go there, the brick falls a few
+    // centimetres onto its target, lands aligned and counts as placed, which disturbs nothing.
+    host.carry_started(transit_above(host, target_));
     return Status::Running;
   }
 
