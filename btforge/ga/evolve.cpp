@@ -69,6 +69,12 @@ std::optional<bool> EvolveResult::beats_planner() const {
   return b.goal_rate() >= p.goal_rate() && b.success_rate() >= p.success_rate() && b.mean() < p.mean();
 }
 
+const char* EvolveResult::held_out_winner() const {
+  const std::optional<bool> beats = beats_planner();
+  if (!beats) return nullptr;
+  return *beats ? "best" : "planner";
+}
+
 std::uint64_t vocabulary_hash(const bt::Vocabulary& v) {
   std::string all;
   for (const auto& c : v.conditions()) all += "c:" + c.name + ";";
@@ -114,6 +120,9 @@ std::uint64_t task_hash(const model::Grounded& g) {
 namespace {
 
 using Clock = std::chrono::steady_clock;
+
+// The held-out episodes run in this many slices, each a progress step.
+constexpr std::uint32_t kHeldOutSlices = 10;
 
 double median_of(std::vector<double> v) {
   if (v.empty()) return 0.0;
@@ -522,26 +531,48 @@ class Engine {
     return r;
   }
 
-  // The final figures of the run's best and the planner's tree: kHeldOutEpisodes episodes the run
-  // never used in a disturbed world (1 in a deterministic one, where every episode is the same),
-  // the same draws for both, seeded as `btforge run --seed held_out_seed` seeds its episodes, and
-  // their costs as that command reports them (without the GA's terms).
+  // The final figures of the run's best and the planner's tree: RunOptions::held_out_episodes
+  // episodes the run never used in a disturbed world (1 in a deterministic one, where every
+  // episode is the same), the same draws for both, seeded as `btforge run --seed held_out_seed`
+  // seeds its episodes, and their costs as that command reports them (without the GA's terms).
+  // Run in slices, for the progress callback: episode k's seed depends on k alone, so the figures
+  // are those of one batch. Their wall time goes into the result's counters.
   void held_out(EvolveResult& r) {
-    if (r.best_genome.empty()) return;
-    const std::uint32_t episodes = s_.deterministic ? 1 : kHeldOutEpisodes;
-    EvaluationBatch batch;
-    batch.run_seed = sim::mix_seed(s_.config.seed, sim::stable_hash("held-out episodes"));
-    batch.common_draws = true;
-    batch.run_seeds = true;
-    batch.tasks.push_back({r.best_genome, r.best, 0, episodes});
+    const std::uint32_t episodes = std::min(options_.held_out_episodes, s_.deterministic ? 1u : ~0u);
+    if (r.best_genome.empty() || episodes == 0) return;
+    const Clock::time_point start = Clock::now();
+    // Also when Ctrl-C cuts them short: the wall time is what the run took.
+    const auto account = [&] {
+      r.held_out_seconds = std::chrono::duration<double>(Clock::now() - start).count();
+      r.counters.wall_seconds += r.held_out_seconds;
+    };
+    std::vector<EvaluationTask> trees{{r.best_genome, r.best, 0, 0}};
     if (r.planner_genome) {
       bt::Tree planner;
-      if (tree_of(*r.planner_genome, planner).empty()) batch.tasks.push_back({*r.planner_genome, planner, 0, episodes});
+      if (tree_of(*r.planner_genome, planner).empty()) trees.push_back({*r.planner_genome, planner, 0, 0});
     }
-    // Ctrl-C here (2 x 200 physics episodes take minutes) skips the held-out figures: the run's
-    // results are still written, without them.
-    const auto results = evaluator_->evaluate(batch, options_.stop);
-    if (results.size() != batch.tasks.size()) return;
+    const std::uint64_t seed = sim::mix_seed(s_.config.seed, sim::stable_hash("held-out episodes"));
+    std::vector<std::vector<EpisodeSample>> samples(trees.size());
+    const std::uint32_t slice = std::max(1u, (episodes + kHeldOutSlices - 1) / kHeldOutSlices);
+    if (options_.held_out_progress) options_.held_out_progress(0, episodes);
+    for (std::uint32_t first = 0; first < episodes; first += slice) {
+      EvaluationBatch batch;
+      batch.run_seed = seed;
+      batch.common_draws = true;
+      batch.run_seeds = true;
+      for (EvaluationTask t : trees) {
+        t.first_episode = first;
+        t.episodes = std::min(slice, episodes - first);
+        batch.tasks.push_back(std::move(t));
+      }
+      // Ctrl-C here (2 x 200 physics episodes take minutes) skips the held-out figures: the run's
+      // results are still written, without them.
+      auto results = evaluator_->evaluate(batch, options_.stop);
+      if (results.size() != batch.tasks.size()) return account();
+      for (std::size_t t = 0; t < results.size(); ++t)
+        samples[t].insert(samples[t].end(), results[t].begin(), results[t].end());
+      if (options_.held_out_progress) options_.held_out_progress(first + batch.tasks[0].episodes, episodes);
+    }
     auto stats = [](const std::vector<EpisodeSample>& samples) {
       CostStats s;
       for (EpisodeSample e : samples) {
@@ -550,9 +581,10 @@ class Engine {
       }
       return s;
     };
-    r.held_out_seed = batch.run_seed;
-    r.held_out_best = stats(results[0]);
-    if (results.size() > 1) r.held_out_planner = stats(results[1]);
+    r.held_out_seed = seed;
+    r.held_out_best = stats(samples[0]);
+    if (samples.size() > 1) r.held_out_planner = stats(samples[1]);
+    account();
   }
 
   // The final checkpoint, fsync'ed. Empty on success.

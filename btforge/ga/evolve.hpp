@@ -58,9 +58,15 @@ Problem make_problem(const model::Grounded& grounded, const model::Domain& domai
 Problem symbolic_problem(const model::Grounded& grounded, const model::Domain& domain);
 bool is_deterministic(const model::Disturbances& disturbances);
 
+// Episodes on which a disturbed run's final best tree and the planner's tree are evaluated again
+// at the end, with seeds the run never used (EvolveResult::held_out_best); a deterministic run
+// evaluates them once. The default of RunOptions::held_out_episodes (`evolve --held-out`).
+inline constexpr std::uint32_t kHeldOutEpisodes = 200;
+
 struct RunOptions {
   // When set: DIR/checkpoint.json after every generation, and at the end (also when interrupted)
-  // generations.csv, best.genome, best.xml and summary.json (btforge/ga/output.hpp).
+  // generations.csv, best.genome, best.xml, planner.genome, planner.xml and summary.json
+  // (btforge/ga/output.hpp).
   std::string out_dir;
   // Polled between generations and before every episode, from the evaluation threads too, so
   // it must be thread-safe (ga::stop_requested is). true: the run ends Interrupted at the last
@@ -72,15 +78,17 @@ struct RunOptions {
   // 10 ms here, more than a symbolic generation. A killed process loses nothing either way; a
   // crashed machine loses at most this many seconds.
   double sync_seconds = 5.0;
+  // Episodes of the final held-out check of the best and the planner's tree in a disturbed world
+  // (EvolveResult::held_out_best; a deterministic world runs one, all being alike); 0 skips it.
+  std::uint32_t held_out_episodes = kHeldOutEpisodes;
+  // Called with (0, total) before the held-out episodes and with (done, total) as they complete
+  // (`total` counts episodes per tree), so that a caller can show their progress: in physics they
+  // take longer than a short run's generations.
+  std::function<void(std::uint64_t done, std::uint64_t total)> held_out_progress;
 };
 
 enum class EvolveStatus { Finished, Interrupted, InvalidInput, IoError };
 const char* to_string(EvolveStatus status);
-
-// Episodes on which a disturbed run's final best tree and the planner's tree are evaluated again
-// at the end, with seeds the run never used (EvolveResult::held_out_best); a deterministic run
-// evaluates them once.
-inline constexpr std::uint32_t kHeldOutEpisodes = 200;
 
 struct EvolveResult {
   EvolveStatus status = EvolveStatus::InvalidInput;
@@ -93,17 +101,25 @@ struct EvolveResult {
   std::optional<CostStats> planner_stats;  // when seeded: its goal and success rates beside the cost
   std::optional<std::string> planner_genome;
   std::size_t planner_nodes = 0;  // when seeded
-  // The run's best and the planner's tree on the same fresh episodes (kHeldOutEpisodes in a
+  // The run's best and the planner's tree on the same fresh episodes (RunOptions::held_out_episodes in a
   // disturbed world, 1 in a deterministic one), with their costs as `btforge run --seed
   // held_out_seed --until <config.until> --max-ticks <config.max_ticks>` prints them: without the
   // GA's terms. The run's own means (best_stats) are its fitness, from few episodes, and favour
   // the lucky (selection bias).
   std::optional<CostStats> held_out_best, held_out_planner;
   std::uint64_t held_out_seed = 0;
+  // Wall seconds of the held-out episodes (also of a part cut short by a stop), which
+  // counters.wall_seconds includes (the checkpoint's counters do not: a resumed run runs them
+  // again).
+  double held_out_seconds = 0.0;
   // Whether the best tree is better than the planner's: held out, it reaches the goal and
   // succeeds at least as often and costs less. nullopt without a planner's tree or held-out
   // figures. Nothing prints "better than the planner" otherwise.
   std::optional<bool> beats_planner() const;
+  // The tree that won the held-out episodes: "best" (the GA's, best.genome) when beats_planner(),
+  // else "planner" (planner.genome: the GA found nothing better, and its best may be worse there);
+  // nullptr without a planner's tree or held-out figures.
+  const char* held_out_winner() const;
   int generations = 0;  // completed, generation 0 included
   RunCounters counters;
   std::vector<GenerationStats> history;

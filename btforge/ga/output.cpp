@@ -2,6 +2,7 @@
 
 #include <filesystem>
 
+#include "btforge/bt/genome.hpp"
 #include "btforge/bt/tree_file.hpp"
 #include "btforge/bt/xml.hpp"
 #include "btforge/io/atomic_file.hpp"
@@ -64,6 +65,8 @@ nlohmann::json summary_json(const EvolveResult& r) {
       {"held_out_best", r.held_out_best ? held_out(*r.held_out_best) : nlohmann::json(nullptr)},
       {"held_out_planner", r.held_out_planner ? held_out(*r.held_out_planner) : nlohmann::json(nullptr)},
       {"beats_planner", or_null(r.beats_planner())},
+      {"held_out_winner", r.held_out_winner() ? nlohmann::json(r.held_out_winner()) : nlohmann::json(nullptr)},
+      {"held_out_seconds", r.held_out_seconds},
       {"generations", r.generations},
       {"evaluations", r.counters.evaluations},
       {"cache_hits", r.counters.cache_hits},
@@ -101,19 +104,40 @@ std::string write_summary_json(const std::string& path, const EvolveResult& resu
   return io::write_file_atomically(path, summary_json(result).dump(2) + "\n");
 }
 
+namespace {
+// DIR/STEM.genome and, unless the tree is deeper than XML reads back, DIR/STEM.xml (else a stale
+// one goes: the genome holds the tree either way).
+std::string write_tree_files(const std::string& dir, const std::string& stem, const std::string& genome,
+                             const bt::Tree& tree, const bt::Vocabulary& vocabulary) {
+  const std::string xml = in_dir(dir, (stem + ".xml").c_str());
+  if (std::string e = io::write_file_atomically(in_dir(dir, (stem + ".genome").c_str()), genome + "\n"); !e.empty())
+    return e;
+  if (!bt::write_problem(tree, bt::TreeFormat::Xml).empty()) {
+    std::error_code ec;
+    std::filesystem::remove(xml, ec);
+    return {};
+  }
+  return io::write_file_atomically(xml, bt::to_btcpp_xml(tree, vocabulary));
+}
+}  // namespace
+
 std::string write_outputs(const std::string& dir, const EvolveResult& result, const bt::Vocabulary& vocabulary) {
   std::error_code ec;
   std::filesystem::create_directories(dir, ec);
   if (ec) return "cannot create directory " + dir + ": " + ec.message();
   if (std::string e = write_generations_csv(in_dir(dir, "generations.csv"), result.history); !e.empty()) return e;
-  if (!result.best.empty()) {
-    if (std::string e = write_best_genome(in_dir(dir, "best.genome"), result); !e.empty()) return e;
-    // A tree deeper than XML reads back has best.genome only (no stale best.xml either).
-    if (bt::write_problem(result.best, bt::TreeFormat::Xml).empty()) {
-      if (std::string e = write_best_xml(in_dir(dir, "best.xml"), result, vocabulary); !e.empty()) return e;
-    } else {
-      std::filesystem::remove(in_dir(dir, "best.xml"), ec);
-    }
+  if (!result.best.empty())
+    if (std::string e = write_tree_files(dir, "best", result.best_genome, result.best, vocabulary); !e.empty())
+      return e;
+  // The planner's tree beside the best: the held-out episodes may find it the better one
+  // (summary.json's held_out_winner).
+  const bt::GenomeParse planner =
+      result.planner_genome ? bt::parse_genome(*result.planner_genome, vocabulary) : bt::GenomeParse{};
+  if (result.planner_genome && planner.ok()) {
+    if (std::string e = write_tree_files(dir, "planner", *result.planner_genome, planner.tree, vocabulary); !e.empty())
+      return e;
+  } else {
+    for (const char* f : {"planner.genome", "planner.xml"}) std::filesystem::remove(in_dir(dir, f), ec);
   }
   return write_summary_json(in_dir(dir, "summary.json"), result);
 }

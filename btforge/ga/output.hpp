@@ -1,5 +1,6 @@
 #pragma once
-// The files of a GA run in --out DIR: generations.csv, best.genome, best.xml, summary.json.
+// The files of a GA run in --out DIR: generations.csv, best.genome, best.xml, planner.genome,
+// planner.xml (when seeded), summary.json.
 #include <string>
 #include <vector>
 
@@ -21,8 +22,10 @@ std::string generations_csv(const std::vector<GenerationStats>& history);
 //  best_goal_rate (every goal literal held at the end), best_cost_stddev, planner_fitness
 //  (= planner_cost; when seeded), planner_genome, planner_nodes, held_out_episodes, held_out_seed,
 //  held_out_best and held_out_planner ({cost as `btforge run` prints it, goal_rate, success_rate,
-//  episodes}), beats_planner, generations, evaluations, cache_hits, episodes, wall_seconds,
-//  deterministic, config}. The CLI's `--json` prints this.
+//  episodes}), beats_planner, held_out_winner ("best" or "planner": the tree that won the
+//  held-out episodes, in best.genome or planner.genome; null without both figures),
+//  held_out_seconds, generations, evaluations, cache_hits, episodes, wall_seconds (the held-out
+//  episodes included), deterministic, config}. The CLI's `--json` prints this.
 nlohmann::json summary_json(const EvolveResult& result);
 
 // Each writes atomically; empty string on success, else the reason.
@@ -30,7 +33,8 @@ std::string write_generations_csv(const std::string& path, const std::vector<Gen
 std::string write_best_genome(const std::string& path, const EvolveResult& result);
 std::string write_best_xml(const std::string& path, const EvolveResult& result, const bt::Vocabulary& vocabulary);
 std::string write_summary_json(const std::string& path, const EvolveResult& result);
-// All four into `dir` (created if needed).
+// All of them into `dir` (created if needed); the planner's tree when the run has one (else a
+// stale planner.* goes).
 std::string write_outputs(const std::string& dir, const EvolveResult& result, const bt::Vocabulary& vocabulary);
 
 }  // namespace btforge::ga

@@ -11,6 +11,7 @@
 #include "btforge/ga/checkpoint.hpp"
 #include "btforge/ga/evolve.hpp"
 #include "btforge/ga/output.hpp"
+#include "btforge/ga/random_genome.hpp"
 #include "ga_fixture.hpp"
 #include "btforge/planner/pabt/pabt.hpp"
 #include "run_compare.hpp"
@@ -329,6 +330,92 @@ CostStats figures(int episodes, int goals, int successes, double cost) {
   for (int k = 0; k < episodes; ++k)
     s.add({cost, k < successes ? sim::Outcome::Success : sim::Outcome::Failure, 10, k < goals, cost});
   return s;
+}
+
+// The held-out episodes are the caller's count (0: none), reported as they complete, and counted
+// in the run's wall time.
+TEST(Evolve, HeldOutEpisodesAreTheCallersCountReportedAsTheyRunAndInTheWallTime) {
+  GaConfig c = small(4, 3);
+  c.episodes = 2;
+  RunOptions options;
+  options.held_out_episodes = 23;
+  std::vector<std::pair<std::uint64_t, std::uint64_t>> steps;
+  options.held_out_progress = [&](std::uint64_t done, std::uint64_t total) { steps.emplace_back(done, total); };
+  const EvolveResult r = evolve(tower().problem(0.2), c, options);
+  ASSERT_EQ(r.status, EvolveStatus::Finished) << r.message;
+  ASSERT_TRUE(r.held_out_best && r.held_out_planner);
+  EXPECT_EQ(r.held_out_best->episodes, 23u);
+  EXPECT_EQ(r.held_out_planner->episodes, 23u);
+  ASSERT_GT(steps.size(), 2u) << "a step before the first episode, one at the end, and some between";
+  EXPECT_EQ(steps.front(), (std::pair<std::uint64_t, std::uint64_t>{0, 23}));
+  EXPECT_EQ(steps.back(), (std::pair<std::uint64_t, std::uint64_t>{23, 23}));
+  for (std::size_t i = 1; i < steps.size(); ++i) {
+    EXPECT_GT(steps[i].first, steps[i - 1].first);
+    EXPECT_EQ(steps[i].second, 23u);
+  }
+  EXPECT_GT(r.held_out_seconds, 0.0);
+  EXPECT_GE(r.counters.wall_seconds, r.history.back().wall_seconds + r.held_out_seconds);
+  // The same run without them: the same GA, no figures, no steps, no time.
+  options.held_out_episodes = 0;
+  steps.clear();
+  const EvolveResult none = evolve(tower().problem(0.2), c, options);
+  ASSERT_EQ(none.status, EvolveStatus::Finished) << none.message;
+  EXPECT_EQ(none.best_genome, r.best_genome);
+  EXPECT_FALSE(none.held_out_best || none.held_out_planner);
+  EXPECT_TRUE(steps.empty());
+  EXPECT_EQ(none.held_out_seconds, 0.0);
+  EXPECT_EQ(none.held_out_winner(), nullptr);
+  // A deterministic world runs one, whatever the count.
+  options.held_out_episodes = 50;
+  const EvolveResult clean = evolve(tower().problem(), small(4, 2), options);
+  ASSERT_TRUE(clean.held_out_best);
+  EXPECT_EQ(clean.held_out_best->episodes, 1u);
+}
+
+TEST(Evolve, TheHeldOutWinnerIsTheBestOnlyWhenItBeatsThePlannersTree) {
+  EvolveResult r;
+  EXPECT_EQ(r.held_out_winner(), nullptr);
+  r.held_out_best = figures(10, 10, 10, 2.0);
+  EXPECT_EQ(r.held_out_winner(), nullptr);  // no planner's tree to compare with
+  r.held_out_planner = figures(10, 10, 10, 6.0);
+  EXPECT_STREQ(r.held_out_winner(), "best");
+  r.held_out_best = figures(10, 10, 10, 6.0);  // no cheaper: the planner's tree stays the one to use
+  EXPECT_STREQ(r.held_out_winner(), "planner");
+  r.held_out_best = figures(10, 8, 8, 1.0);  // cheaper, but it fails more often
+  EXPECT_STREQ(r.held_out_winner(), "planner");
+}
+
+// The planner's tree is written beside the best, so the held-out winner is a file either way, and
+// summary.json names it; a run without a planner's tree leaves no stale planner files.
+TEST(Evolve, OutputsHoldThePlannersTreeAndNameTheHeldOutWinner) {
+  const std::string dir = temp_dir("winner");
+  EvolveResult r;
+  r.status = EvolveStatus::Finished;
+  Rng rng(3);
+  r.best = random_genome(tower().genes(), {8, 0.5, 1000}, rng);
+  r.best_genome = tower().text(r.best);
+  r.planner_genome = tower().text(tower().solution());
+  r.held_out_best = figures(10, 4, 4, 150.0);
+  r.held_out_planner = figures(10, 10, 10, 6.4);
+  ASSERT_EQ(write_outputs(dir, r, tower().vocabulary()), "");
+  EXPECT_EQ(testing::slurp(dir + "/best.genome"), r.best_genome + "\n");
+  EXPECT_EQ(testing::slurp(dir + "/planner.genome"), *r.planner_genome + "\n");
+  const auto xml = bt::parse_btcpp_xml(testing::slurp(dir + "/planner.xml"), tower().vocabulary());
+  ASSERT_TRUE(xml.ok());
+  EXPECT_EQ(xml.tree, tower().solution());
+  auto summary = nlohmann::json::parse(testing::slurp(dir + "/summary.json"));
+  EXPECT_EQ(summary["held_out_winner"], "planner");
+  EXPECT_EQ(summary["beats_planner"], false);
+  r.held_out_best = figures(10, 10, 10, 2.0);
+  ASSERT_EQ(write_outputs(dir, r, tower().vocabulary()), "");
+  EXPECT_EQ(nlohmann::json::parse(testing::slurp(dir + "/summary.json"))["held_out_winner"], "best");
+  r.planner_genome.reset();
+  r.held_out_planner.reset();
+  ASSERT_EQ(write_outputs(dir, r, tower().vocabulary()), "");
+  EXPECT_FALSE(std::filesystem::exists(dir + "/planner.genome"));
+  EXPECT_FALSE(std::filesystem::exists(dir + "/planner.xml"));
+  EXPECT_TRUE(nlohmann::json::parse(testing::slurp(dir + "/summary.json"))["held_out_winner"].is_null());
+  std::filesystem::remove_all(dir);
 }
 
 TEST(Evolve, BetterThanThePlannerNeedsItsGoalAndSuccessRatesHeldOutAndALowerCost) {
