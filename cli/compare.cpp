@@ -255,6 +255,9 @@ int compare_command(const CompareOptions& opt) {
       problem.planner_tree = seeded ? std::optional<bt::Tree>(planned.tree) : std::nullopt;
       ga::RunOptions run;
       run.stop = [] { return ga::stop_requested(); };
+      // compare evaluates every method's tree on its own episodes (below): evolve's held-out check
+      // would be minutes of physics episodes whose figures nobody reads.
+      run.held_out_episodes = 0;
       const int done = r * variants + (seeded || !solved ? 0 : 1);
       const std::uint64_t before = static_cast<std::uint64_t>(done) * static_cast<std::uint64_t>(config.generations);
       run.progress = [&, before, method, r](const ga::GenerationStats& g) {

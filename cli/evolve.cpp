@@ -3,6 +3,7 @@
 #include <iomanip>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <sstream>
 
 #include <nlohmann/json.hpp>
@@ -38,6 +39,7 @@ struct EvolveOptions {
   bool world_given = false, seed_given = false, keep_baseline_given = false, json = false, mpi = false;
   bool force = false, quiet = false;
   double mpi_timeout = 120.0;
+  std::uint32_t held_out = ga::kHeldOutEpisodes;  // --held-out
   double drop = -1.0, knock = -1.0, action_failure = -1.0;
   std::size_t max_ground = model::GroundLimits::kDefaultMaxGroundActions;
   std::size_t max_variants = model::GroundLimits{}.max_effect_variants;
@@ -151,8 +153,8 @@ bool resume_flags_agree(const EvolveOptions& opt, const ga::RunState& checkpoint
 // unless --force says to start over in it (then its old files go first, so that an interrupted
 // new run never mixes with the old one). Prints; false on refusal.
 bool claim_run_directory(const EvolveOptions& opt, const std::string& dir) {
-  const char* files[] = {ga::kCheckpointFile, ga::kJournalFile, "generations.csv",
-                         "best.genome",       "best.xml",       "summary.json"};
+  const char* files[] = {ga::kCheckpointFile, ga::kJournalFile, "generations.csv", "best.genome",
+                         "best.xml",          "planner.genome", "planner.xml",     "summary.json"};
   const std::filesystem::path d(dir);
   std::error_code ec;
   const bool holds_run =
@@ -172,7 +174,7 @@ bool claim_run_directory(const EvolveOptions& opt, const std::string& dir) {
 // that reproduce them given), and whether the best is better than the planner's tree. "Better"
 // is said only when it reaches the goal and succeeds at least as often and costs less there.
 void print_figures(const ga::EvolveResult& result, const ga::WorldChoice& world, const model::Domain& domain,
-                   bool replan) {
+                   bool replan, const std::string& run_dir) {
   // A cost alone hides a tree that never reaches the goal: the rates go beside it.
   const auto rates = [](const ga::CostStats& s) {
     std::ostringstream out;
@@ -232,6 +234,12 @@ void print_figures(const ga::EvolveResult& result, const ga::WorldChoice& world,
       std::cout << "  no tree better than the planner's found: the planner's tree succeeds more often\n";
     else
       std::cout << "  no tree better than the planner's found: it costs no more than the best\n";
+  }
+  if (const char* winner = result.held_out_winner()) {
+    const bool best_won = std::string(winner) == "best";
+    std::cout << "  held-out winner: " << (best_won ? "the best tree" : "the planner's tree");
+    if (!run_dir.empty()) std::cout << ", " << run_dir << (best_won ? "/best.genome" : "/planner.genome");
+    std::cout << '\n';
   }
 }
 
@@ -368,6 +376,16 @@ int evolve(const EvolveOptions& opt, MpiSession* mpi) {
       return detail.str();
     });
   };
+  run.held_out_episodes = opt.held_out;
+  // The held-out episodes get a line of their own once the generations' line is done.
+  std::optional<ProgressReporter> held_out_progress;
+  run.held_out_progress = [&](std::uint64_t done, std::uint64_t total) {
+    if (!held_out_progress) {
+      progress.finish();
+      held_out_progress.emplace(std::cerr, progress_style(opt.quiet), "evolve: held-out episode", total);
+    }
+    held_out_progress->update(done);
+  };
   ga::EvolveResult result;
   if (opt.resume.empty()) {
     result = ga::evolve(problem, config, run);
@@ -378,6 +396,7 @@ int evolve(const EvolveOptions& opt, MpiSession* mpi) {
     result = ga::resume(problem, opt.resume, run, overrides);
   }
   progress.finish();
+  if (held_out_progress) held_out_progress->finish();
   // An MPI job that lost its workers stops like an interrupted run (checkpoint written), but it
   // is a runtime failure (exit 1), not the user's Ctrl-C (130).
   bool evaluator_failed = false;
@@ -425,14 +444,18 @@ int evolve(const EvolveOptions& opt, MpiSession* mpi) {
               << result.config.population() << " in the " << world->name << " world, seed " << result.config.seed
               << ", from " << ga::to_string(result.config.from) << ", fitness episodes "
               << policy_name(result.config.until, replan) << '\n';
-    if (!result.best_genome.empty()) print_figures(result, *world, loaded->domain(), replan);
+    if (!result.best_genome.empty()) print_figures(result, *world, loaded->domain(), replan, run_dir);
     std::cout << "  " << result.counters.evaluations << " evaluations, " << result.counters.cache_hits
               << " cache hits, " << result.counters.episodes << " episodes, " << std::fixed << std::setprecision(2)
-              << result.counters.wall_seconds << " s wall\n";
+              << result.counters.wall_seconds << " s wall";
+    if (result.held_out_best) std::cout << " (" << result.held_out_seconds << " s of it the held-out episodes)";
+    std::cout << '\n';
     if (!result.best_genome.empty()) std::cout << "  best: " << result.best_genome << '\n';
     if (!run_dir.empty())
       std::cout << "  written to " << run_dir << "/ (checkpoint.json, run.journal, generations.csv, "
-                << (result.best_genome.empty() ? "" : "best.genome, best.xml, ") << "summary.json)\n";
+                << (result.best_genome.empty() ? "" : "best.genome, best.xml, ")
+                << (result.best_genome.empty() || !result.planner_genome ? "" : "planner.genome, planner.xml, ")
+                << "summary.json)\n";
   }
   return interrupted || held_out_cut ? interrupted_exit : kExitOk;
 }
@@ -495,6 +518,11 @@ CommandRun add_evolve_command(CLI::App& app) {
   sub->add_option("--episodes", opt->ga.episodes, "Episodes per evaluation (disturbed worlds)")
       ->check(count_in(1, ga::kMaxEpisodes));
   auto* seed = sub->add_option("--seed", opt->seed, "Run seed")->check(seed_value());
+  sub->add_option("--held-out", opt->held_out,
+                  "Episodes of the final check of the best and the planner's tree on fresh draws (disturbed worlds; "
+                  "a deterministic one runs 1; 0 skips it)")
+      ->capture_default_str()
+      ->check(count_in(0, ga::kMaxEpisodes));
   sub->add_option("--selection", opt->ga.selection, "tournament or elitist")
       ->transform(one_of({"tournament", "elitist"}));
   sub->add_option("--objective", opt->ga.objective,
@@ -506,9 +534,10 @@ CommandRun add_evolve_command(CLI::App& app) {
   sub->add_option("--drop", opt->drop, "Drop probability per carry (physics)")->check(probability());
   sub->add_option("--knock", opt->knock, "Knock-back probability per placed brick (physics)")->check(probability());
   sub->add_option("--action-failure", opt->action_failure, "Random action failure probability")->check(probability());
-  sub->add_option("--out", opt->out,
-                  "Directory for checkpoints, generations.csv, best.genome, best.xml, summary.json (locked while the "
-                  "run lasts; one holding a run is refused without --resume or --force)");
+  sub->add_option(
+      "--out", opt->out,
+      "Directory for checkpoints, generations.csv, best.genome, best.xml, planner.genome, planner.xml, "
+      "summary.json (locked while the run lasts; one holding a run is refused without --resume or --force)");
   sub->add_flag("--force", opt->force, "Start a new run in an --out directory that holds one (its files are removed)");
   sub->add_option("--resume", opt->resume,
                   "Continue the run checkpointed in DIR (in its world, with its disturbances)");

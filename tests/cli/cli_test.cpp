@@ -517,12 +517,24 @@ TEST(CliEvolve, HeldOutFiguresAreWhatRunPrintsAndAWinNeedsThePlannersRates) {
                        best["cost"] < planner["cost"]);
   EXPECT_EQ(text.out.find("better than the planner's tree") != std::string::npos, beats) << text.out;
   EXPECT_EQ(text.out.find("no tree better than the planner's found") != std::string::npos, !beats) << text.out;
+  // The winner is named, and both trees are files: best.genome, planner.genome.
+  EXPECT_EQ(j["held_out_winner"], beats ? "best" : "planner");
+  EXPECT_NE(text.out.find(beats ? "held-out winner: the best tree, " + dir + "/best.genome\n"
+                                : "held-out winner: the planner's tree, " + dir + "/planner.genome\n"),
+            std::string::npos)
+      << text.out;
+  EXPECT_EQ(testing::read_all(dir + "/planner.genome"), j["planner_genome"].get<std::string>() + "\n");
+  EXPECT_NE(text.out.find("planner.genome, planner.xml, summary.json)"), std::string::npos) << text.out;
+  // The wall time counts the held-out episodes.
+  EXPECT_GT(j["held_out_seconds"].get<double>(), 0.0);
+  EXPECT_GE(j["wall_seconds"].get<double>(), j["held_out_seconds"].get<double>());
+  EXPECT_NE(text.out.find(" s of it the held-out episodes)"), std::string::npos) << text.out;
   const std::string episodes = " --seed " + std::to_string(j["held_out_seed"].get<std::uint64_t>()) +
                                " --episodes 200 --until status --max-ticks 1000 --action-failure 0.1 --json";
   EXPECT_NE(text.out.find("btforge run --world symbolic" + episodes.substr(0, episodes.size() - 7)), std::string::npos)
       << text.out;
-  for (const auto& [tree, figures] :
-       {std::pair<std::string, nlohmann::json>{" --tree " + dir + "/best.genome", best}, {"", planner}}) {
+  for (const auto& [tree, figures] : {std::pair<std::string, nlohmann::json>{" --tree " + dir + "/best.genome", best},
+                                      {" --tree " + dir + "/planner.genome", planner}}) {
     const auto ran = run_cli("run domains/tower3.yaml" + tree + episodes);
     ASSERT_EQ(ran.exit_code, 0) << ran.err;
     const auto r = nlohmann::json::parse(ran.out);
@@ -530,6 +542,29 @@ TEST(CliEvolve, HeldOutFiguresAreWhatRunPrintsAndAWinNeedsThePlannersRates) {
     EXPECT_EQ(r["successes"].get<double>() / 200.0, figures["success_rate"].get<double>()) << tree;
   }
   std::filesystem::remove_all(dir);
+}
+
+// --held-out sets how many held-out episodes run (the flags printed for `run` say it); 0 skips them.
+TEST(CliEvolve, HeldOutEpisodesAreAnOption) {
+  const std::string flags =
+      "evolve domains/tower3.yaml --generations 3 --population 6 --seed 3 --action-failure 0.1 -q";
+  const auto some = run_cli(flags + " --held-out 30");
+  ASSERT_EQ(some.exit_code, 0) << some.err;
+  EXPECT_NE(some.out.find(" --episodes 30 --until status"), std::string::npos) << some.out;
+  EXPECT_NE(some.out.find("over 30 episode(s)"), std::string::npos) << some.out;
+  const auto j = nlohmann::json::parse(run_cli(flags + " --held-out 30 --json").out);
+  EXPECT_EQ(j["held_out_best"]["episodes"], 30);
+  EXPECT_EQ(j["held_out_planner"]["episodes"], 30);
+  const auto none = run_cli(flags + " --held-out 0 --json");
+  ASSERT_EQ(none.exit_code, 0) << none.err;
+  const auto n = nlohmann::json::parse(none.out);
+  EXPECT_TRUE(n["held_out_best"].is_null());
+  EXPECT_TRUE(n["held_out_winner"].is_null());
+  EXPECT_EQ(n["held_out_seconds"], 0.0);
+  EXPECT_EQ(n["best_genome"], j["best_genome"]) << "the GA itself does not change";
+  const auto text = run_cli(flags + " --held-out 0");
+  EXPECT_EQ(text.out.find("held out"), std::string::npos) << text.out;
+  EXPECT_EQ(run_cli(flags + " --held-out -1").exit_code, 2);
 }
 
 TEST(CliEvolve, ResumeContinuesToTheSameResult) {

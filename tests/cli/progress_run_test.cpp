@@ -43,4 +43,24 @@ TEST(EverydayProgress, ALongRunWritesProgressLinesToAStderrThatIsNoTerminal) {
   std::filesystem::remove_all(dir);
 }
 
+// The held-out episodes at the end of `evolve` have a progress line of their own, and Ctrl-C
+// during them still writes the run (without their figures).
+TEST(EverydayProgress, EvolvesHeldOutEpisodesHaveAProgressLine) {
+  const std::string dir = btforge::testing::fresh_test_dir("held_out_progress");
+  const std::string domain = std::string(BTFORGE_SOURCE_DIR) + "/domains/tower3.yaml";
+  const auto r = run_shell(
+      kBinary + " evolve " + domain + " --generations 2 --population 4 --action-failure 0.1 --held-out 1000000 --out " +
+      dir + "/run >" + dir + "/out 2>" + dir + "/err & p=$!; i=0; until grep -q 'held-out episode' " + dir +
+      "/err || [ $i -ge 2400 ]; do sleep 0.05; i=$((i+1)); done; kill -INT $p; wait $p; "
+      "echo \"code=$?\"");
+  EXPECT_NE(r.out.find("code=130"), std::string::npos) << r.out;
+  const std::string err = read_all(dir + "/err");
+  EXPECT_NE(err.find("evolve: held-out episode "), std::string::npos) << err;
+  EXPECT_NE(err.find("/1000000 ("), std::string::npos) << err;
+  EXPECT_NE(err.find("interrupted during the held-out episodes"), std::string::npos) << err;
+  EXPECT_TRUE(std::filesystem::exists(dir + "/run/best.genome"));
+  EXPECT_TRUE(std::filesystem::exists(dir + "/run/planner.genome"));
+  std::filesystem::remove_all(dir);
+}
+
 }  // namespace
