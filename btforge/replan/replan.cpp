@@ -9,8 +9,13 @@
 #include "btforge/sim/symbolic_world.hpp"
 
 #include "btforge/bt/executor.hpp"
+#include "btforge/model/axioms.hpp"
+#include "btforge/model/effects.hpp"
+#include "btforge/model/strips_world.hpp"
 #include "btforge/planner/pabt/expansion.hpp"
 #include "btforge/planner/pabt/livelock.hpp"
+#include "btforge/planner/search/plan_tree.hpp"
+#include "btforge/planner/solve.hpp"
 
 namespace btforge::replan {
 
@@ -18,6 +23,184 @@ using planner::Expander;
 using planner::ExpandOutcome;
 using planner::PlanTree;
 using planner::Statistics;
+
+namespace {
+
+bool is_sequence(bt::NodeKind k) { return k == bt::NodeKind::Sequence || k == bt::NodeKind::SequenceMemory; }
+
+// A condition expanded by a plan: Fallback(c, Sequence(T, c)) whose fallback carries this flag
+// in PlanTree::expanded, so that when it fails (the world left the plan) it is planned again.
+constexpr std::uint8_t kPlanned = 2;
+
+// What the tree wants where condition `node` sits: the literals its ancestor Sequences test
+// before it (they hold there and must keep holding), the condition itself, and those they test
+// after it, in tree order. A plan for all of them from the current state is the cost-aware
+// choice `btforge plan` makes for a goals-only tree; the protected ones alone are the fallback.
+struct PathGoal {
+  std::vector<model::LiteralId> before, after;
+};
+
+// `required`: every ancestor is a Sequence, so the tree needs the condition (a goal-like test,
+// not the precondition of one alternative among others).
+PathGoal path_goal(const bt::Tree& tree, const model::Grounded& g, std::int32_t node, bool& required) {
+  PathGoal out;
+  required = true;
+  std::int32_t p = 0;
+  while (p != node) {
+    const bool seq = is_sequence(tree.node(p).kind);
+    required = required && seq;
+    std::int32_t next = -1;
+    for (const std::int32_t c : tree.children(p)) {
+      if (c <= node && node < c + tree.node(c).size) {
+        next = c;
+        continue;
+      }
+      if (!seq) continue;
+      const model::LiteralId l = planner::guarded_literal(tree, g, c);
+      if (l >= 0) (next < 0 ? out.before : out.after).push_back(l);
+    }
+    p = next;
+  }
+  return out;
+}
+
+// The last plan replanning found, with the states along it, so that the expansions that follow
+// on its way continue it instead of planning again: in an undisturbed world a tree of goal
+// conditions then executes exactly that plan.
+struct PlanCache {
+  std::vector<model::ActionId> plan;
+  std::vector<model::State> states;  // states[i] before plan[i]; states.back() at its end
+  // regressed[i]: what must hold before plan[i] for the rest of the plan to reach its goal.
+  std::vector<std::vector<model::LiteralId>> regressed;
+};
+
+bool holds_all(const model::State& s, const std::vector<model::LiteralId>& ls) {
+  for (const model::LiteralId l : ls)
+    if (!s.test(bt::to_index(l))) return false;
+  return true;
+}
+
+// A plan from `now` for `goal` (the planner's own solve(), on a budget for run time), with the
+// states along it, or nothing when none was found or it does not reach the goal.
+bool plan_for(const model::Grounded& g, const model::State& now, const std::vector<model::LiteralId>& goal,
+              double seconds, PlanCache& out) {
+  planner::Problem sub;
+  sub.grounded = &g;
+  sub.init = now;
+  sub.goal = goal;
+  planner::SolveOptions o;
+  o.limits.max_work = 40'000'000;
+  o.limits.max_seconds = std::max(0.05, seconds);
+  o.search.max_seconds = o.limits.max_seconds;
+  o.search_work = 80'000'000;
+  o.exhaustive_work = 20'000'000;
+  const planner::Result r = planner::solve(sub, o);
+  if (r.status != planner::Status::Solved) return false;
+  PlanCache c;
+  c.plan = planner::executed_plan(sub, r.tree);
+  c.states.push_back(now);
+  for (const model::ActionId a : c.plan) {
+    if (!model::applicable(g, a, c.states.back())) return false;
+    model::State next = c.states.back();
+    model::apply(g, a, next);
+    c.states.push_back(std::move(next));
+  }
+  if (!holds_all(c.states.back(), goal)) return false;
+  c.regressed = !model::has_derived(g) && !model::has_conditional(g)
+                    ? planner::regress_plan(g, goal, c.plan)
+                    : planner::regress_plan_derived(g, now, goal, c.plan);
+  if (c.regressed.size() != c.states.size()) return false;
+  out = std::move(c);
+  return true;
+}
+
+// The tree that makes c hold by plan[k..m) from states[k]: the plan's regression tree, checked
+// in the symbolic world; where regression is not sufficient off the plan (conditional
+// effects), the steps themselves in a Sequence with memory.
+bt::Tree segment_tree(const model::Grounded& g, const PlanCache& cache, std::size_t k, std::size_t m,
+                      model::LiteralId c) {
+  const std::vector<model::ActionId> steps(cache.plan.begin() + static_cast<std::ptrdiff_t>(k),
+                                           cache.plan.begin() + static_cast<std::ptrdiff_t>(m));
+  // The rest of the plan's needs at m with c: every step of the segment serves them, so the
+  // tree executes the segment itself and not only the steps c needs (which would leave the
+  // plan's states, and the next expansion would plan anew).
+  std::vector<model::LiteralId> want = cache.regressed[m];
+  if (std::find(want.begin(), want.end(), c) == want.end()) want.push_back(c);
+  std::sort(want.begin(), want.end());
+  bt::Tree tree = planner::tree_from_plan(g, want, steps, &cache.states[k]);
+  std::uint64_t budget = 16;
+  for (const model::ActionId a : steps)
+    budget += static_cast<std::uint64_t>(std::max(1, g.action(a).duration_ticks)) + 1;
+  model::StripsWorld world(g);
+  world.reset();
+  world.set_state(cache.states[k]);
+  bt::Executor ex(tree);
+  bt::Status st = bt::Status::Running;
+  for (std::uint64_t i = 0; i < budget && st == bt::Status::Running; ++i) st = ex.tick(world);
+  if (st == bt::Status::Success && world.holds(c)) return tree;
+  std::vector<bt::Tree> actions;
+  for (const model::ActionId a : steps) actions.push_back(bt::Tree::make_leaf(bt::Node::action(a)));
+  return actions.size() == 1 ? actions.front() : bt::Tree::make_control(bt::NodeKind::SequenceMemory, actions);
+}
+
+// Expands condition `node` of `t` by a plan from `now` for what the tree wants there
+// (path_goal): Fallback(c, Sequence(T, c)), T the part of the plan up to where c first holds.
+// The plan is kept: the next condition that fails on its way continues it. False when no plan
+// was found (the caller falls back to one PA-BT expansion).
+planner::ExpandOutcome expand_by_plan(PlanTree& t, std::int32_t node, const model::Grounded& g, const model::State& now,
+                                      PlanCache& cache, double seconds, std::size_t max_nodes, bool& planned) {
+  planned = false;
+  const model::LiteralId c = t.tree.node(node).leaf;
+  bool required = false;
+  const PathGoal pg = path_goal(t.tree, g, node, required);
+  // Inside a Fallback the condition is one alternative's precondition: a plan for it would
+  // fight the alternatives around it (a livelock on sussman's planned tree under disturbances),
+  // so PA-BT's one-level expansion keeps those.
+  if (!required) return planner::ExpandOutcome::Dead;
+  std::vector<model::LiteralId> goal;
+  const auto add = [&](model::LiteralId l) {
+    if (std::find(goal.begin(), goal.end(), l) == goal.end()) goal.push_back(l);
+  };
+  for (const model::LiteralId l : pg.before) add(l);
+  add(c);
+  std::vector<std::vector<model::LiteralId>> goals{goal};
+  for (const model::LiteralId l : pg.after) add(l);
+  if (goal.size() > goals.front().size()) goals.insert(goals.begin(), goal);
+  for (const auto& want : goals) {
+    std::size_t k = cache.states.size();
+    if (!cache.plan.empty() && holds_all(cache.states.back(), want))
+      for (std::size_t i = 0; i < cache.plan.size(); ++i)
+        if (cache.states[i] == now) {
+          k = i;
+          break;
+        }
+    if (k >= cache.plan.size()) {
+      PlanCache fresh;
+      if (!plan_for(g, now, want, seconds, fresh)) continue;
+      cache = std::move(fresh);
+      k = 0;
+    }
+    // Up to where c holds for good: a plan that undoes c and makes it again later would
+    // otherwise have c's branch redo it by itself when the plan undoes it.
+    if (!cache.states.back().test(bt::to_index(c))) continue;
+    std::size_t m = cache.states.size() - 1;
+    while (m > k + 1 && cache.states[m - 1].test(bt::to_index(c))) --m;
+    const bt::Tree steps = segment_tree(g, cache, k, m, c);
+    const bt::Tree sub = bt::Tree::make_control(
+        bt::NodeKind::Fallback,
+        {bt::Tree::make_leaf(bt::Node::condition(c)),
+         bt::Tree::make_control(bt::NodeKind::Sequence, {steps, bt::Tree::make_leaf(bt::Node::condition(c))})});
+    if (t.tree.size() + sub.size() - 1 > max_nodes) return planner::ExpandOutcome::TooBig;
+    std::vector<std::uint8_t> flags(sub.size(), 1);
+    flags[0] = kPlanned;
+    t.replace(node, sub, flags);
+    planned = true;
+    return planner::ExpandOutcome::Expanded;
+  }
+  return planner::ExpandOutcome::Dead;
+}
+
+}  // namespace
 
 sim::EpisodeRunner episode_runner(const model::Grounded& grounded) {
   struct Analyses {
@@ -87,6 +270,8 @@ sim::EpisodeResult run_episode_with_replanning(const planner::Analysis& analysis
     return true;
   };
   std::vector<std::size_t> running_applicable;  // tree nodes, see the loop
+  PlanCache cache;
+  model::State now;
   // As sim::run_episode reports them (traces, the viewer); indices are t.tree's at that tick.
   if (options.episode.on_status_change)
     executor.on_status_change = [&](std::int32_t node, bt::Status from, bt::Status to) {
@@ -187,12 +372,22 @@ sim::EpisodeResult run_episode_with_replanning(const planner::Analysis& analysis
     }
     // The tree failed: expand the first failing condition it does not cover, then go on.
     const auto& last = executor.last_status();
+    // A condition expanded by a plan that failed (the world left the plan) counts as
+    // unexpanded: it is planned again from here.
     std::int32_t node = -1;
-    for (std::size_t i = 0; i < last.size(); ++i)
-      if (last[i] == bt::Status::Failure && t.tree[i].kind == bt::NodeKind::Condition && !t.expanded[i]) {
+    bool replanned = false;
+    for (std::size_t i = 0; i < last.size(); ++i) {
+      if (last[i] != bt::Status::Failure) continue;
+      if (t.tree[i].kind == bt::NodeKind::Condition && !t.expanded[i]) {
         node = static_cast<std::int32_t>(i);
         break;
       }
+      if (t.tree[i].kind == bt::NodeKind::Fallback && t.expanded[i] == kPlanned) {
+        node = static_cast<std::int32_t>(i);
+        replanned = true;
+        break;
+      }
+    }
     // A condition the tree did expand, but not with every achiever that applies there (a tree
     // built elsewhere): extend that fallback instead.
     std::int32_t extend = -1;
@@ -232,8 +427,25 @@ sim::EpisodeResult run_episode_with_replanning(const planner::Analysis& analysis
     }
     if (stop.empty()) {
       const std::int32_t at = node;
+      if (replanned) {
+        const bt::Tree leaf = bt::Tree::make_leaf(t.tree.node(at + 1));
+        t.replace(at, leaf, {0});
+      }
+      // The planner's own choice from the state the world is in (cost-aware, whole plans);
+      // one PA-BT expansion where it finds no plan.
+      if (symbolic != nullptr) {
+        now = symbolic->state();
+      } else {
+        now.resize(g.literal_count());
+        for (std::size_t l = 0; l < g.literal_count(); ++l) now[l] = world.evaluate(static_cast<model::LiteralId>(l));
+      }
+      const double left =
+          options.limits.max_seconds - std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      bool planned = false;
+      ExpandOutcome out = expand_by_plan(t, at, g, now, cache, std::min(left, 2.0), options.limits.max_nodes, planned);
+      if (planned) ++planning.expansions;
       // Expand until the tree changes (a dead condition only changes a flag: look for the next).
-      const ExpandOutcome out = expander.expand(t, at, holds, options.limits.max_nodes);
+      if (!planned && out != ExpandOutcome::TooBig) out = expander.expand(t, at, holds, options.limits.max_nodes);
       if (out == ExpandOutcome::TooBig)
         stop = "replanning node limit " + std::to_string(options.limits.max_nodes) + " reached";
       else {

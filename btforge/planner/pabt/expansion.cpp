@@ -33,7 +33,10 @@ model::LiteralId guarded_literal(const Tree& t, const model::Grounded& g, std::i
     if (!is_sequence(n[a].kind)) return -1;
     std::int32_t last = a + 1;
     for (std::int32_t k = a + 1; k < a + n[a].size; k += n[k].size) last = k;
-    if (n[last].kind != NodeKind::Action || !adds(g, n[last].leaf, c)) return -1;
+    // An alternative ending in the test of c (run-time replanning's plan for c) also succeeds
+    // only where c holds.
+    const bool tests_c = n[last].kind == NodeKind::Condition && n[last].leaf == c;
+    if (!tests_c && (n[last].kind != NodeKind::Action || !adds(g, n[last].leaf, c))) return -1;
   }
   return c;
 }

@@ -50,7 +50,8 @@ struct PlanTree {
 };
 
 // The literal a node stands for in its parent: a condition, or a Fallback(c, ...) whose
-// alternatives all end in an action that adds c (so its Success means c holds). -1 otherwise.
+// alternatives all end in an action that adds c or in the test of c (so its Success means c
+// holds). -1 otherwise.
 model::LiteralId guarded_literal(const bt::Tree& tree, const model::Grounded& grounded, std::int32_t node);
 
 enum class ExpandOutcome {
