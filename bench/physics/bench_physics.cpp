@@ -130,6 +130,10 @@ Totals run(const bt::Tree& tree, sim::physics::PhysicsWorld& world, const model:
           stats.farthest_landing_rest, stats.farthest_drop_flight, stats.farthest_drop_speed,
           stats.farthest_drop_height, r.reason.empty() ? "" : ": ", r.reason.c_str());
     if (verbose && only_episode >= 0) {
+      if (stats.drops > 0)
+        std::printf("    farthest drop: %s, first struck %s with its centre %.3f m up\n",
+                    stats.farthest_drop_brick.c_str(), stats.farthest_drop_struck.c_str(),
+                    stats.farthest_drop_strike_height);
       for (const auto& a : r.executed_actions) std::printf("    executed %s\n", a.c_str());
       for (const auto& p : r.final_poses) {
         const double* q = p.orientation;

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include <Simbody.h>
 
@@ -11,6 +12,7 @@
 
 namespace btforge::sim::physics {
 
+using SimTK::Transform;
 using SimTK::Vec3;
 
 void DisturbanceDraws::reset(std::uint64_t seed) {
@@ -77,12 +79,24 @@ void PhysicsWorld::Impl::drop_if_due() {
 
 void PhysicsWorld::Impl::note_drop_landings() {
   constexpr double kLeftFreeFall = 0.05;  // m/s off the free-fall velocity
+  constexpr double kStruckTable = 3e-3;   // m: a lowest point this near the table struck it
   for (std::size_t i = 0; i < dropped.size(); ++i) {
     if (!dropped[i] || dropped[i]->landed || !free_awake(i)) continue;
     const DroppedBrick& d = *dropped[i];
     const Vec3 falling = d.velocity + Vec3(0, 0, -9.81 * (now() - d.time));
-    if ((scene.brick(i).getBodyOriginVelocity(state()) - falling).norm() > kLeftFreeFall)
-      dropped[i]->landed = brick_transform(i).p();
+    if ((scene.brick(i).getBodyOriginVelocity(state()) - falling).norm() <= kLeftFreeFall) continue;
+    const Transform X = brick_transform(i);
+    dropped[i]->landed = X.p();
+    // The table when its lowest point is there, else the nearest brick.
+    if (X.p()[2] - box_half_extents(static_cast<int>(i), X.R())[2] <= scene.table_z() + kStruckTable) continue;
+    double nearest = std::numeric_limits<double>::infinity();
+    for (std::size_t j = 0; j < scene.brick_count(); ++j) {
+      const double apart = (brick_transform(j).p() - X.p()).norm();
+      if (j != i && apart < nearest) {
+        nearest = apart;
+        dropped[i]->struck = static_cast<int>(j);
+      }
+    }
   }
 }
 
@@ -99,6 +113,9 @@ void PhysicsWorld::Impl::note_drop_rests() {
       stats.farthest_drop_flight = std::hypot(flight[0], flight[1]);
       stats.farthest_drop_speed = std::hypot(drop.velocity[0], drop.velocity[1]);
       stats.farthest_drop_height = drop.released[2] - scene.table_z();
+      stats.farthest_drop_brick = scene.config().bricks[i].name;
+      stats.farthest_drop_struck = drop.struck < 0 ? "the table" : scene.config().brick(drop.struck).name;
+      stats.farthest_drop_strike_height = drop.landed.value_or(p)[2] - scene.table_z();
     }
     stats.farthest_landing_rest = std::max(stats.farthest_landing_rest, std::hypot(l[0], l[1]));
     dropped[i].reset();

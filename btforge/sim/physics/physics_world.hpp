@@ -40,6 +40,10 @@ struct PhysicsStats {
   double farthest_drop_flight = 0.0;
   double farthest_drop_speed = 0.0;
   double farthest_drop_height = 0.0;
+  // Which brick that was, what it first struck ("the table" or a brick's name) and its centre's
+  // height above the table then (m).
+  std::string farthest_drop_brick, farthest_drop_struck;
+  double farthest_drop_strike_height = 0.0;
   // The most state realizations the integration of one simulated second took: what the crawl
   // guard (physics.integrator.max_second_realizations) compares with its limit.
   std::uint64_t slowest_second_realizations = 0;

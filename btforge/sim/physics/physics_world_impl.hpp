@@ -161,6 +161,7 @@ struct PhysicsWorld::Impl final : public SkillHost {
     double time = 0.0;                  // when
     SimTK::Vec3 velocity{0};            // its velocity then (the carry's)
     std::optional<SimTK::Vec3> landed;  // where it first struck something
+    int struck = -1;                    // what: a brick, or -1 for the table
   };
   std::vector<std::optional<DroppedBrick>> dropped;  // per brick, from the drop until it rests
   SimTK::State kinematic_state;
