@@ -20,6 +20,7 @@
 #include "btforge/sim/physics/physics_world.hpp"
 #endif
 #include "cli/flag_checks.hpp"
+#include "btforge/io/text.hpp"
 
 namespace btforge::cli {
 
@@ -201,7 +202,7 @@ CommandRun add_check_command(CLI::App& app) {
                           {"places", physics.config->places.size()},
                           {"carry_height", physics.config->gripper.carry_height}};
 #endif
-      std::cout << out.dump(2) << '\n';
+      std::cout << io::dump_json(out, 2) << '\n';
     } else {
       // The compiled counts only where they differ from what the file says.
       std::string compiled;

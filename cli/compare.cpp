@@ -33,6 +33,7 @@
 #include "btforge/sim/episode.hpp"
 #include "btforge/sim/episode_batch.hpp"
 #include "btforge/sim/seed.hpp"
+#include "btforge/io/text.hpp"
 
 namespace btforge::cli {
 namespace {
@@ -328,15 +329,23 @@ int compare_command(const CompareOptions& opt) {
   for (std::size_t i = 0; i < c.results.size(); ++i) fill_figures(c.results[i], episodes[i]);
 
   int exit_code = solved ? kExitOk : kExitNoPlan;
+  // The report, table and JSON are built before any file is written, naming the pictures about to
+  // be drawn: a failure to build them leaves the directory as it was, never pictures beside an
+  // earlier report. Built again without the pictures when gnuplot fails.
+  c.plots.clear();
+  for (const char* ext : {".png", ".svg"}) c.plots.push_back(std::string(compare::kPlotBase) + ext);
+  std::string report = compare::report_markdown(c), csv = compare::comparison_csv(c);
+  std::string json = io::dump_json(compare::comparison_json(c), 2);
   if (std::string error = draw_plots(opt.out, c); !error.empty()) {
     std::cerr << "btforge compare: error: plots not drawn: " << error << '\n';
     exit_code = kExitRuntime;
+    c.plots.clear();
+    report = compare::report_markdown(c);
+    json = io::dump_json(compare::comparison_json(c), 2);
   }
-  const std::string report = compare::report_markdown(c);
-  const nlohmann::json json = compare::comparison_json(c);
   for (const auto& [name, text] : {std::pair<std::string, std::string>{compare::kReportFile, report},
-                                   {compare::kCsvFile, compare::comparison_csv(c)},
-                                   {compare::kJsonFile, json.dump(2) + "\n"}}) {
+                                   {compare::kCsvFile, csv},
+                                   {compare::kJsonFile, json + "\n"}}) {
     if (std::string e = io::write_file_atomically(in_dir(opt.out, name), text); !e.empty()) {
       std::cerr << "btforge compare: error: " << e << '\n';
       return kExitRuntime;
@@ -344,7 +353,7 @@ int compare_command(const CompareOptions& opt) {
   }
 
   if (opt.json) {
-    std::cout << json.dump(2) << '\n';
+    std::cout << json << '\n';
     return exit_code;
   }
   std::cout << terminal_text(c.domain) << ": planner vs GA, " << opt.runs << " run(s) of " << c.generations

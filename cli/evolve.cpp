@@ -20,6 +20,7 @@
 #include "btforge/ga/evolve.hpp"
 #include "btforge/ga/output.hpp"
 #include "btforge/io/run_lock.hpp"
+#include "btforge/io/text.hpp"
 #include "btforge/sim/episode.hpp"
 #ifdef BTFORGE_HAS_MPI
 #include <mpi.h>
@@ -402,7 +403,7 @@ int evolve(const EvolveOptions& opt, MpiSession* mpi) {
         // Nothing complete to report or to write: say so, not "best cost 0.00".
         std::cerr << "btforge evolve: interrupted before generation 0 was complete; nothing was written"
                   << (opt.resume.empty() ? "" : " (the run in " + opt.resume + " is as it was)") << '\n';
-        if (opt.json) std::cout << ga::summary_json(result).dump(2) << '\n';
+        if (opt.json) std::cout << io::dump_json(ga::summary_json(result), 2) << '\n';
         return interrupted_exit;
       }
       std::cerr << "btforge evolve: interrupted after generation " << result.generations - 1 << " ("
@@ -419,7 +420,7 @@ int evolve(const EvolveOptions& opt, MpiSession* mpi) {
     std::cerr << "btforge evolve: interrupted during the held-out episodes; the run's results are written without "
                  "the held-out figures\n";
   if (opt.json) {
-    std::cout << ga::summary_json(result).dump(2) << '\n';
+    std::cout << io::dump_json(ga::summary_json(result), 2) << '\n';
   } else {
     std::cout << task_label(loaded->domain()) << ": " << result.generations << " generation(s) of "
               << result.config.population() << " in the " << world->name << " world, seed " << result.config.seed

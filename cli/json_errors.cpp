@@ -8,6 +8,8 @@
 #include <vector>
 
 #include "cli/exit_codes.hpp"
+#include "btforge/io/interrupt.hpp"
+#include "btforge/io/text.hpp"
 
 namespace btforge::cli {
 
@@ -191,7 +193,7 @@ void JsonErrorReport::finish(int exit_code) {
   if (!buffers_ || exit_code == kExitOk || buffers_->out->written()) return;
   std::cerr.flush();
   const nlohmann::json object = error_object(exit_code);
-  std::cout << object.dump(2) << '\n' << std::flush;
+  std::cout << io::dump_json(object, 2) << '\n' << std::flush;
 }
 
 bool wants_json(int argc, char** argv) {

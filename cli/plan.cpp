@@ -17,6 +17,7 @@
 #include "cli/tree_output.hpp"
 #include "btforge/io/atomic_file.hpp"
 #include "btforge/planner/search/search.hpp"
+#include "btforge/io/text.hpp"
 
 namespace btforge::cli {
 
@@ -143,7 +144,7 @@ CommandRun add_plan_command(CLI::App& app) {
       } else {
         out["reason"] = result.reason;
       }
-      std::cout << out.dump(2) << '\n';
+      std::cout << io::dump_json(out, 2) << '\n';
     }
     if (!solved) return kExitNoPlan;
     if (!opt->output.empty() || !opt->json) {

@@ -23,6 +23,7 @@
 #include "btforge/sim/episode_batch.hpp"
 #include "btforge/sim/symbolic_world.hpp"
 #include "btforge/viewer/record.hpp"
+#include "btforge/io/text.hpp"
 
 namespace btforge::cli {
 namespace {
@@ -202,7 +203,7 @@ void print_json(const RunReport& r) {
                         {"results", r.shown.results}};
   if (replanning) out["failures_recovered"] = s.failures_recovered;
   if (!r.domain.problem_name.empty()) out["problem"] = r.domain.problem_name;
-  std::cout << out.dump(2) << '\n';
+  std::cout << io::dump_json(out, 2) << '\n';
 }
 
 // One short line per episode: a reason or a goal list of a big task can run to thousands of
@@ -216,7 +217,7 @@ void print_failure_lines(const ShownEpisodes& shown) {
     if (const auto& unmet = r["unmet_goals"]; !unmet.empty()) {
       nlohmann::json listed = nlohmann::json::array();
       for (std::size_t k = 0; k < unmet.size() && k < kShownUnmetGoals; ++k) listed.push_back(unmet[k]);
-      std::cout << "; unmet goals " << listed.dump();
+      std::cout << "; unmet goals " << io::dump_json(listed);
       if (unmet.size() > kShownUnmetGoals)
         std::cout << " and " << unmet.size() - kShownUnmetGoals << " more (--json lists all)";
     }

@@ -5,6 +5,7 @@
 #include <cctype>
 
 #include "btforge/bt/tree_parse.hpp"
+#include "btforge/io/text.hpp"
 
 namespace btforge::bt {
 namespace {
@@ -27,8 +28,11 @@ bool next_genome_token(std::string_view text, std::size_t& i, std::string& tok, 
   // "!locked(door)": a negated condition's name starts with the negation prefix.
   const bool negated = c == kNegationPrefix && i + 1 < n && is_name_char(text[i + 1]);
   if (!negated && (c == ')' || !is_name_char(c))) {
-    tok.assign(1, c);
-    ++i;
+    // A whole character, so that a message quotes a typographic quote as it was typed, not the
+    // first byte of it (a stray byte stays one byte, shown as \xNN).
+    const std::size_t length = std::max<std::size_t>(1, io::utf8_length(text, i));
+    tok.assign(text.substr(i, length));
+    i += length;
     return true;
   }
   if (negated) ++i;
@@ -133,7 +137,8 @@ GenomeParse parse_genome(std::string_view text, const Vocabulary& vocabulary) {
       return fail(t, "no ')' closes the arguments of " + shown_token(tok) + ", and '" + shown_token(head, false) +
                          "' is not a control node (s f sm fm p pN)");
     }
-    if (tok.size() == 1 && !is_name_char(tok[0])) return fail(t, "unexpected character " + shown_token(tok));
+    if (!is_name_char(tok[0]) && std::max<std::size_t>(1, io::utf8_length(tok, 0)) == tok.size())
+      return fail(t, "unexpected character " + shown_token(tok));
     auto leaf = vocabulary.find(tok);
     if (!leaf) {
       // "p0( x )" reads as a leaf p0(x), since p0 is no control word; the user meant a Parallel.

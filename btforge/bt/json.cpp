@@ -3,6 +3,8 @@
 #include <optional>
 #include <vector>
 
+#include "btforge/io/text.hpp"
+
 namespace btforge::bt {
 namespace {
 
@@ -283,8 +285,8 @@ json to_json(const Tree& tree, const Vocabulary& vocabulary) {
 
 std::string to_json_text(const Tree& tree, const Vocabulary& vocabulary) {
   const json document = to_json(tree, vocabulary);
-  std::string text = document.dump(2);
-  if (text.size() > kMaxIndentedTreeBytes) text = document.dump();
+  std::string text = io::dump_json(document, 2);
+  if (text.size() > kMaxIndentedTreeBytes) text = io::dump_json(document);
   return text + "\n";
 }
 

@@ -10,6 +10,7 @@
 #include "btforge/bt/world.hpp"
 #include "btforge/bt/xml.hpp"
 #include "btforge/io/atomic_file.hpp"
+#include "btforge/io/text.hpp"
 
 namespace btforge::bt {
 
@@ -78,7 +79,7 @@ std::string trace_jsonl(const Tree& tree, const Vocabulary& vocabulary, const st
     line["kind"] = std::string(json_type_name(node.kind));
     line["from"] = std::string(to_string(t.from));
     line["to"] = std::string(to_string(t.to));
-    out += line.dump();
+    out += io::dump_json(line);
     out += '\n';
   }
   return out;

@@ -2,23 +2,13 @@
 
 #include <algorithm>
 
+#include "btforge/io/text.hpp"
+
 namespace btforge::bt {
 
 std::string shown_token(std::string_view token, bool quoted) {
-  static const char kHex[] = "0123456789abcdef";
   std::string out = quoted ? "'" : "";
-  const std::size_t n = std::min(token.size(), kMaxShownToken);
-  for (std::size_t i = 0; i < n; ++i) {
-    const auto u = static_cast<unsigned char>(token[i]);
-    if (u < 0x20 || u == 0x7f) {
-      out += "\\x";
-      out += kHex[u >> 4];
-      out += kHex[u & 15];
-    } else {
-      out += token[i];
-    }
-  }
-  if (token.size() > n) out += "...";
+  if (io::escape_bytes(token, true, kMaxShownToken, out) < token.size()) out += "...";
   if (quoted) out += "'";
   return out;
 }

@@ -39,8 +39,9 @@ struct TreeParse {
 };
 
 // A token of the input as an error message echoes it: in single quotes (unless `quoted` is
-// false), control bytes written as \xNN, cut to kMaxShownToken characters with "..." after, so
-// that a hostile file cannot flood the terminal or move its cursor.
+// false), control bytes and bytes of no UTF-8 character written as \xNN (io::escape_bytes), cut
+// to kMaxShownToken bytes, never inside a character, with "..." after, so that a hostile file
+// cannot flood the terminal or move its cursor, and a message stays valid UTF-8.
 constexpr std::size_t kMaxShownToken = 80;
 std::string shown_token(std::string_view token, bool quoted = true);
 

@@ -9,6 +9,8 @@
 #include <optional>
 #include <tuple>
 
+#include "btforge/io/text.hpp"
+
 namespace btforge::bt {
 namespace {
 
@@ -32,6 +34,14 @@ constexpr const char* kStructureNames[] = {
     "root",    "Root",      "BehaviorTree", "TreeNodesModel", "include",     "Action",     "Condition",
     "Control", "Decorator", "SubTree",      "input_port",     "output_port", "inout_port",
 };
+
+// A message may quote a name or tinyxml2's detail, which hold what the file held: stray bytes
+// and control bytes become \xNN, so the message is valid UTF-8 (a JSON error object holds it).
+std::string clean_message(std::string_view message) {
+  std::string out;
+  io::escape_bytes(message, true, std::string::npos, out);
+  return out;
+}
 
 bool is_ascii_alpha(char c) { return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z'); }
 bool is_ascii_alnum(char c) { return is_ascii_alpha(c) || (c >= '0' && c <= '9'); }
@@ -137,7 +147,7 @@ class XmlReader {
  private:
   bool fail(const tinyxml2::XMLElement* e, std::string message) {
     const auto line = static_cast<std::size_t>(std::max(e->GetLineNum(), 0));
-    error = ParseError{line, column_of(line, e->Name()), std::move(message)};
+    error = ParseError{line, column_of(line, e->Name()), clean_message(message)};
     return false;
   }
   std::size_t column_of(std::size_t line, const char* tag) const { return tag_column(xml_, line, tag); }
@@ -273,7 +283,7 @@ bool XmlReader::read_leaf(const tinyxml2::XMLElement* e, const std::string& type
 
 TreeParse fail_at(int line, std::string message) {
   TreeParse out;
-  out.error = ParseError{static_cast<std::size_t>(std::max(line, 0)), 0, std::move(message)};
+  out.error = ParseError{static_cast<std::size_t>(std::max(line, 0)), 0, clean_message(message)};
   return out;
 }
 

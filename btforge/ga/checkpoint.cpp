@@ -16,6 +16,7 @@
 #include "btforge/io/input_file.hpp"
 #include "btforge/io/interrupt.hpp"
 #include "btforge/sim/seed.hpp"
+#include "btforge/io/text.hpp"
 
 namespace btforge::ga {
 
@@ -188,7 +189,7 @@ nlohmann::json to_json(const RunState& s) {
 }
 
 std::string checkpoint_file_text(const nlohmann::json& body) {
-  std::string text = body.dump();
+  std::string text = io::dump_json(body);
   const std::string sum = hex64(sim::stable_hash(text));
   text.pop_back();  // the closing brace: the checksum goes last, outside what it sums
   return text + kChecksumKey + sum + "\"}";
@@ -247,7 +248,7 @@ std::string save_checkpoint(const std::string& dir, RunState& state, bool sync) 
   std::uint64_t hash = state.journal_hash;
   auto add_line = [&](nlohmann::json j) {
     encode_non_finite(j);
-    const std::string line = j.dump();
+    const std::string line = io::dump_json(j);
     hash = journal_hash_step(hash, line);
     lines += line;
     lines += '\n';
@@ -376,9 +377,9 @@ CheckpointLoad load_checkpoint(const std::string& dir) {
       cache_entries = given["journal"]["cache_entries"].get<std::uint64_t>();
     }
     // Compared as text: nlohmann's == takes -1 and 18446744073709551615 for the same number.
-    if (again.dump() != given.dump()) {
+    if (io::dump_json(again) != io::dump_json(given)) {
       for (auto it = given.begin(); it != given.end(); ++it)
-        if (!again.contains(it.key()) || again[it.key()].dump() != it.value().dump())
+        if (!again.contains(it.key()) || io::dump_json(again[it.key()]) != io::dump_json(it.value()))
           return damaged(path, "field '" + it.key() + "' does not hold a valid value");
       return damaged(path, "a field is missing or invalid");
     }

@@ -5,6 +5,7 @@
 #include "btforge/bt/tree_file.hpp"
 #include "btforge/bt/xml.hpp"
 #include "btforge/io/atomic_file.hpp"
+#include "btforge/io/text.hpp"
 
 namespace btforge::ga {
 namespace {
@@ -98,7 +99,7 @@ std::string write_best_xml(const std::string& path, const EvolveResult& result, 
 }
 
 std::string write_summary_json(const std::string& path, const EvolveResult& result) {
-  return io::write_file_atomically(path, summary_json(result).dump(2) + "\n");
+  return io::write_file_atomically(path, io::dump_json(summary_json(result), 2) + "\n");
 }
 
 std::string write_outputs(const std::string& dir, const EvolveResult& result, const bt::Vocabulary& vocabulary) {

@@ -3,6 +3,7 @@
 #include <mutex>
 #include <unordered_set>
 
+#include "btforge/io/text.hpp"
 #include "btforge/model/diagnostic_list.hpp"
 
 namespace btforge::model {
@@ -20,45 +21,8 @@ const std::string& FileName::empty_name() {
   return empty;
 }
 
-namespace {
-
-// Length of the valid UTF-8 sequence starting at s[i] (0 when none starts there).
-std::size_t utf8_length(std::string_view s, std::size_t i) {
-  const auto b = [&](std::size_t k) { return static_cast<unsigned char>(s[k]); };
-  const unsigned char c = b(i);
-  std::size_t n = c < 0x80 ? 1 : (c >> 5) == 6 ? 2 : (c >> 4) == 14 ? 3 : (c >> 3) == 30 ? 4 : 0;
-  if (n == 0 || i + n > s.size()) return 0;
-  for (std::size_t k = 1; k < n; ++k)
-    if ((b(i + k) >> 6) != 2) return 0;
-  // Overlong forms and surrogates are not UTF-8 either.
-  if (n == 2 && c < 0xc2) return 0;
-  if (n == 3 && ((c == 0xe0 && b(i + 1) < 0xa0) || (c == 0xed && b(i + 1) >= 0xa0))) return 0;
-  if (n == 4 && ((c == 0xf0 && b(i + 1) < 0x90) || c > 0xf4 || (c == 0xf4 && b(i + 1) >= 0x90))) return 0;
-  return n;
-}
-
-}  // namespace
-
 std::size_t escape_bytes(std::string_view text, bool controls, std::size_t max_bytes, std::string& out) {
-  static const char kHex[] = "0123456789abcdef";
-  const std::size_t start = out.size();
-  std::size_t i = 0;
-  while (i < text.size()) {
-    const auto u = static_cast<unsigned char>(text[i]);
-    const std::size_t n = utf8_length(text, i);
-    const bool hex = n == 0 || (controls && ((u < 0x20 && u != '\n') || u == 0x7f));
-    if (out.size() - start + (hex ? 4 : n) > max_bytes) break;
-    if (hex) {
-      out += "\\x";
-      out += kHex[u >> 4];
-      out += kHex[u & 15];
-      ++i;
-    } else {
-      out.append(text, i, n);
-      i += n;
-    }
-  }
-  return i;
+  return io::escape_bytes(text, controls, max_bytes, out);
 }
 
 std::string Diagnostic::str() const {

@@ -67,7 +67,8 @@ bool has_errors(const std::vector<Diagnostic>& diagnostics);
 // form) as \xNN, and with `controls` control bytes too (but line breaks): a message may quote a
 // raw byte of the input (docs/commands.md). Stops before what would take `out` past `max_bytes`
 // more bytes, never inside a character or an escape; returns how many bytes of `text` it took.
-// The one place for both Diagnostic::str and the PDDL lexer's tokens.
+// The one place for both Diagnostic::str and the PDDL lexer's tokens: io::escape_bytes
+// (btforge/io/text.hpp), which bt's readers use too.
 std::size_t escape_bytes(std::string_view text, bool controls, std::size_t max_bytes, std::string& out);
 
 }  // namespace btforge::model

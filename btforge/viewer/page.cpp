@@ -24,6 +24,7 @@
 #include "btforge/bt/json.hpp"
 #include "btforge/bt/world.hpp"
 #include "btforge/viewer/page_assets.hpp"
+#include "btforge/io/text.hpp"
 
 namespace btforge::viewer {
 namespace {
@@ -104,7 +105,7 @@ std::string page(const std::string& title, const nlohmann::json& data, const Thr
 <div id="timeline-panel" class="panel"><h2>Timeline <span id="event-count" class="legend"></span><span class="legend">click an event or the bar to jump to its tick</span></h2><div id="bar"><div id="cursor"></div></div><div id="events"></div></div>
 )html";
   html += "<script type=\"application/json\" id=\"btforge-data\">";
-  html += script_safe(data.dump());
+  html += script_safe(io::dump_json(data));
   html += "</script>\n";
   if (three != nullptr) {
     html += "<script>\n" + script_text_safe(three->three) + "\n</script>\n";

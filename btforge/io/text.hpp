@@ -1,0 +1,26 @@
+#pragma once
+// Text that comes from outside (file names are bytes on Linux, a genome pasted from a web page,
+// an XML attribute) may hold bytes of no UTF-8 character. Messages quote such bytes as \xNN, and
+// every JSON document btforge writes goes through dump_json, which never throws on them.
+#include <cstddef>
+#include <string>
+#include <string_view>
+
+#include <nlohmann/json.hpp>
+
+namespace btforge::io {
+
+// Length of the valid UTF-8 sequence starting at s[i] (0 when none starts there: a lone or cut
+// byte, an overlong form, a surrogate).
+std::size_t utf8_length(std::string_view s, std::size_t i);
+
+// Appends `text` to `out` with bytes of no valid UTF-8 character as \xNN, and with `controls`
+// control bytes too (but line breaks). Stops before what would take `out` past `max_bytes` more
+// bytes, never inside a character or an escape; returns how many bytes of `text` it took.
+std::size_t escape_bytes(std::string_view text, bool controls, std::size_t max_bytes, std::string& out);
+
+// j.dump(indent), with every string (and key) that is not valid UTF-8 written with its stray
+// bytes as the text \xNN (escape_bytes) instead of throwing nlohmann's type_error 316.
+std::string dump_json(const nlohmann::json& j, int indent = -1);
+
+}  // namespace btforge::io
