@@ -72,16 +72,21 @@ class WatchingBuf : public std::streambuf {
  protected:
   int overflow(int c) override {
     if (c == traits_type::eof()) return traits_type::not_eof(c);
-    written_ = true;
+    note_written();
     return target_->sputc(static_cast<char>(c));
   }
   std::streamsize xsputn(const char* s, std::streamsize n) override {
-    written_ = written_ || n > 0;
+    if (n > 0) note_written();
     return target_->sputn(s, n);
   }
   int sync() override { return target_->pubsync(); }
 
  private:
+  // An answer has begun: a signal must not add the interrupted object after it.
+  void note_written() {
+    if (!written_) io::stdout_written();
+    written_ = true;
+  }
   std::streambuf* target_;
   bool written_ = false;
 };
@@ -159,6 +164,11 @@ JsonErrorReport::JsonErrorReport(std::string command, bool active) : command_(st
   buffers_->out = std::make_unique<WatchingBuf>(buffers_->cout_before);
   std::cerr.rdbuf(buffers_->err.get());
   std::cout.rdbuf(buffers_->out.get());
+  // A signal where the command polls no stop flag (the planner) ends the process at once: the
+  // object it then leaves on stdout is written now (btforge/io/interrupt.hpp).
+  nlohmann::json interrupted = error_object(io::kExitInterrupted);
+  interrupted["errors"].push_back(diagnostic_json({model::Severity::Error, {}, "interrupted"}));
+  io::set_interrupt_stdout_note(io::dump_json(interrupted, 2) + "\n");
 }
 
 JsonErrorReport::~JsonErrorReport() {

@@ -1,7 +1,11 @@
 // btforge: plan, run, evolve and compare behavior trees for robot tasks.
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
 #include <exception>
 #include <iostream>
 #include <map>
+#include <string>
 #include <string_view>
 
 #include <CLI/CLI.hpp>
@@ -74,6 +78,21 @@ int run_command(int argc, char** argv) {
   return kExitInvalid;
 }
 
+// Standard output may be a full disk or a closed file: a command whose answer was not written
+// has failed (exit 1, docs/commands.md), whatever it computed.
+int check_stdout(int code) {
+  std::cout.flush();
+  const bool failed = !std::cout || std::fflush(stdout) != 0 || std::ferror(stdout);
+  if (!failed) return code;
+  // The write that failed may have been long before: errno is named only when it is a write's.
+  const int error = errno;
+  const bool known = error == ENOSPC || error == EIO || error == EPIPE || error == EFBIG || error == EDQUOT ||
+                     error == EBADF;
+  std::cerr << "btforge: error: cannot write standard output" << (known ? ": " : "")
+            << (known ? std::strerror(error) : "") << '\n';
+  return code == btforge::cli::kExitOk ? btforge::cli::kExitRuntime : code;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -82,8 +101,10 @@ int main(int argc, char** argv) {
   // The lean front runs `plan` only; everything else is btforge-full's (cli/full_binary.hpp).
   if constexpr (kLeanBinary)
     if (argc < 2 || std::string_view(argv[1]) != "plan") return run_full_binary();
-  JsonErrorReport report(argc >= 2 && argv[1][0] != '-' ? argv[1] : "", wants_json(argc, argv));
+  const std::string command = argc >= 2 && argv[1][0] != '-' ? argv[1] : "";
+  btforge::io::set_interrupt_stderr_note("btforge" + (command.empty() ? "" : " " + command) + ": interrupted\n");
+  JsonErrorReport report(command, wants_json(argc, argv));
   const int code = run_command(argc, argv);
   report.finish(code);
-  return code;
+  return check_stdout(code);
 }

@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
 #include <csignal>
 #include <cstring>
@@ -20,9 +21,35 @@ std::atomic<bool> g_graceful{false};
 std::atomic<bool> g_stop{false};
 std::atomic<bool> g_installed{false};
 
+constexpr std::size_t kNoteMax = 4096;
+struct Note {
+  char text[kNoteMax];
+  std::atomic<std::size_t> size{0};
+};
+Note g_out_note, g_err_note;
+
+void set_note(Note& note, const std::string& text) {
+  note.size = 0;
+  const std::size_t n = std::min(text.size(), kNoteMax);
+  std::memcpy(note.text, text.data(), n);
+  note.size = n;
+}
+
+void write_note(int fd, const Note& note) {
+  std::size_t done = 0;
+  const std::size_t n = note.size.load();
+  while (done < n) {
+    const ssize_t k = ::write(fd, note.text + done, n - done);
+    if (k <= 0) return;
+    done += static_cast<std::size_t>(k);
+  }
+}
+
 extern "C" void on_interrupt(int) {
   if (g_graceful.load() && !g_stop.exchange(true)) return;  // the loops see it and stop cleanly
   remove_pending_temporaries();
+  write_note(STDERR_FILENO, g_err_note);
+  write_note(STDOUT_FILENO, g_out_note);
   ::_exit(kExitInterrupted);
 }
 
@@ -41,6 +68,11 @@ void install_interrupt_handlers() {
 void set_graceful_stop(bool on) { g_graceful = on; }
 bool stop_requested() { return g_stop.load(std::memory_order_relaxed); }
 void clear_stop_request() { g_stop = false; }
+
+void set_interrupt_stderr_note(const std::string& text) { set_note(g_err_note, text); }
+void set_interrupt_stdout_note(const std::string& text) { set_note(g_out_note, text); }
+
+void stdout_written() { g_out_note.size = 0; }
 
 void remove_pending_temporaries() {
   for (int i = 0; i < kSlots; ++i)

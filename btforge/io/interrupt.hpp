@@ -4,6 +4,8 @@
 // once: result files are replaced atomically, so nothing torn is left. A long run that can stop
 // cleanly (evolve) turns on graceful mode: the first signal only sets a flag that its loops poll,
 // so it ends at a consistent point and writes what is complete; a second signal exits at once.
+#include <string>
+
 namespace btforge::io {
 
 inline constexpr int kExitInterrupted = 130;  // 128 + SIGINT, as a shell reports Ctrl-C
@@ -17,6 +19,14 @@ bool stop_requested();
 void clear_stop_request();
 // Async-signal-safe: unlinks every temporary being written now.
 void remove_pending_temporaries();
+
+// What a signal that ends the process at once writes first (a command busy where it polls no stop
+// flag, the planner, still answers): the stderr note, and the stdout note unless stdout_written()
+// was called, so that it never follows a partial answer. Each is cut to 4 KiB.
+void set_interrupt_stderr_note(const std::string& text);
+void set_interrupt_stdout_note(const std::string& text);
+// Something was written on stdout: the stdout note is no longer written.
+void stdout_written();
 
 namespace detail {
 // A temporary in flight; -1 when the table (16 slots) is full, then it is not removed on a signal.

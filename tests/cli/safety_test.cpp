@@ -226,6 +226,50 @@ TEST(SafeSignals, GenerationZeroOfALargePopulationStopsOnASignalAndClaimsNothing
   fs::remove_all(dir);
 }
 
+// A signal while planning (where no stop flag is polled: the process ends at once) still
+// answers: the interrupted object with --json, a note on stderr without it.
+TEST(SafeSignals, ASignalWhilePlanningGivesTheInterruptedAnswer) {
+  const std::string dir = fresh_dir("plan_signal");
+  // 400 blocks in one tower to reverse: planning takes far longer than the delay.
+  std::ofstream problem(dir + "/p.pddl");
+  problem << "(define (problem big) (:domain blocksworld) (:objects";
+  for (int i = 0; i < 400; ++i) problem << " b" << i;
+  problem << ") (:init (handempty) (ontable b0) (clear b399)";
+  for (int i = 1; i < 400; ++i) problem << " (on b" << i << " b" << i - 1 << ")";
+  problem << ") (:goal (and (ontable b399)";
+  for (int i = 0; i < 399; ++i) problem << " (on b" << i << " b" << i + 1 << ")";
+  problem << ")))\n";
+  problem.close();
+  const std::string task = "domains/pddl/blocksworld-domain.pddl " + dir + "/p.pddl";
+  for (const std::string command : {"plan", "run"}) {
+    const auto json = stop_after(command + " " + task + " --json", "INT", 1.0);
+    EXPECT_EQ(json.exit_code, 130) << command;
+    const nlohmann::json j = nlohmann::json::parse(json.out, nullptr, false);
+    ASSERT_TRUE(j.is_object()) << command << ": " << json.out;
+    EXPECT_EQ(j["status"], "interrupted");
+    EXPECT_EQ(j["exit_code"], 130);
+    EXPECT_EQ(j["command"], command);
+    const auto text = stop_after(command + " " + task, "TERM", 1.0);
+    EXPECT_EQ(text.exit_code, 130) << command;
+    EXPECT_NE(text.err.find("btforge " + command + ": interrupted"), std::string::npos) << text.err;
+    EXPECT_TRUE(text.out.empty()) << text.out;
+  }
+}
+
+// A full disk on standard output is a failure with a message, for every command.
+TEST(SafeOutput, AFailedWriteToStandardOutputIsExit1WithAMessage) {
+  for (const std::string& args : std::vector<std::string>{
+           "check domains/tower3.yaml --json", "plan domains/tower3.yaml --json", "plan domains/tower3.yaml",
+           "run domains/tower3.yaml --episodes 2 --json", "show domains/tower3.yaml --format json",
+           "convert domains/pddl/logistics-domain.pddl domains/pddl/logistics-problem.pddl",
+           "evolve domains/tower3.yaml --generations 1 --json --out " + fresh_dir("full_evolve")}) {
+    const auto r = script(kBinary + " " + args + " > /dev/full");
+    EXPECT_EQ(r.exit_code, 1) << args << ": " << r.err;
+    EXPECT_NE(r.err.find("btforge: error: cannot write standard output: No space left on device"), std::string::npos)
+        << args << ": " << r.err;
+  }
+}
+
 // ----- inputs and flags ------------------------------------------------------------------------
 
 TEST(SafeInputs, EndlessAndHugeInputsStopAtTheCap) {
