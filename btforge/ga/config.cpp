@@ -145,7 +145,7 @@ ConfigParse read_ga_config(const YAML::Node& ga, const std::string& file, GaConf
         }
         dst = static_cast<int>(x);
       } catch (const YAML::Exception&) {
-        error(v, "ga." + key + " must be an integer");
+        error(v, "ga." + key + " must be an integer from " + std::to_string(lo) + " to " + std::to_string(hi));
       }
     };
     auto as_u64 = [&](std::uint64_t& dst, unsigned long long lo, unsigned long long hi) {

@@ -79,6 +79,11 @@ struct TermConstraint {
   SourceLoc loc;
 };
 
+// The one bound of an action's cost and of a function value, in YAML and PDDL alike (convert
+// writes only what the YAML reader takes), and of a YAML duration: plans sum them in 64 bits.
+constexpr long long kMaxActionCost = 1'000'000'000;
+constexpr long long kMaxDurationTicks = 1'000'000'000;
+
 // What an action costs (PDDL :action-costs, `(increase (total-cost) X)`; YAML `cost:`): a
 // constant, or a static numeric function of the action's terms whose values :init gives
 // (Domain::functions). Used only when Domain::action_costs is set; otherwise every action costs 1.

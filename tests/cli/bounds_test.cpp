@@ -5,6 +5,7 @@
 
 #include <sys/resource.h>
 
+#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <string>
@@ -104,6 +105,36 @@ TEST(CliBounds, NonsenseLimitIsAUsageError) {
   // CLI11 would wrap -5 to 2^64 - 5 (no limit at all): the option takes positive numbers only.
   EXPECT_EQ(run_cli("check domains/tower3.yaml --max-ground -5").exit_code, 2);
   EXPECT_EQ(run_cli("run domains/tower3.yaml --max-ground 0").exit_code, 2);
+}
+
+// One bound for an action's cost in YAML and PDDL: what convert writes, btforge reads back, and a
+// value past the bound is refused with the range in the message.
+TEST(CliBounds, ActionCostsHaveOneBoundInYamlAndPddl) {
+  const std::string dir = ::testing::TempDir() + "cost_bound_" + std::to_string(::getpid());
+  std::filesystem::create_directories(dir);
+  std::ofstream(dir + "/d.pddl") << "(define (domain cc) (:requirements :strips :action-costs)\n"
+                                    "  (:predicates (a) (b)) (:functions (total-cost))\n"
+                                    "  (:action go :parameters () :precondition (a)\n"
+                                    "    :effect (and (b) (increase (total-cost) 1000000000))))\n";
+  std::ofstream(dir + "/p.pddl") << "(define (problem p) (:domain cc) (:init (a) (= (total-cost) 0)) (:goal (b))\n"
+                                    "  (:metric minimize (total-cost)))\n";
+  const auto converted = run_cli("convert " + dir + "/d.pddl " + dir + "/p.pddl -o " + dir + "/cc.yaml");
+  ASSERT_EQ(converted.exit_code, 0) << converted.err;
+  const auto back = run_cli("plan " + dir + "/cc.yaml --format plan");
+  EXPECT_EQ(back.exit_code, 0) << back.err;
+  EXPECT_NE(back.out.find("cost = 1000000000"), std::string::npos) << back.out;
+
+  std::ofstream(dir + "/over.yaml")
+      << "domain: o\npredicates:\n  b: []\nactions:\n"
+         "  go: {add: [b], cost: 1000000001, duration: 1000000001}\ninit: []\ngoal: [b]\n";
+  const auto over = run_cli("check " + dir + "/over.yaml");
+  EXPECT_EQ(over.exit_code, 2);
+  EXPECT_NE(over.err.find("cost of action 'go' must be a whole number from 0 to 1000000000, not '1000000001'"),
+            std::string::npos)
+      << over.err;
+  EXPECT_NE(over.err.find("duration of action 'go' must be a whole number of ticks from 1 to 1000000000"),
+            std::string::npos)
+      << over.err;
 }
 
 }  // namespace

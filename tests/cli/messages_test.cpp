@@ -146,5 +146,12 @@ TEST(CliMessages, AGoalWithALiteralAndItsNegationIsAnError) {
       << r.err;
 }
 
+TEST(CliMessages, AGaIntegerTooBigForItsTypeStatesTheRange) {
+  const std::string path = write_domain("ga_huge", "[clean(cup)]", "ga:\n  population: 99999999999999999999999\n");
+  const auto r = run_cli("check " + path);
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("ga.population must be an integer from 2 to "), std::string::npos) << r.err;
+}
+
 }  // namespace
 }  // namespace btforge

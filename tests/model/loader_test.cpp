@@ -378,7 +378,7 @@ TEST(LoaderErrors, NegativeCostWeight) {
 
 TEST(LoaderErrors, DurationZero) {
   EXPECT_TRUE(first_error_is(with_line(16, "    del: [hand_empty, on(x, s)]\n    duration: 0"), 17, 15, "0",
-                             "duration of action 'pick' must be a whole number of ticks >= 1"));
+                             "duration of action 'pick' must be a whole number of ticks from 1 to 1000000000"));
 }
 
 TEST(LoaderErrors, DurationNotAnInteger) {

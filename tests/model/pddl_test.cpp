@@ -442,7 +442,8 @@ goal: [at(b)]
   bad.replace(bad.find("cost: 5"), 7, "cost: -5");
   const LoadResult b = load_domain_text(bad, "c.yaml");
   ASSERT_FALSE(b.domain);
-  EXPECT_NE(b.diagnostics.front().message.find("cost of action 'walk' must be a whole number >= 0"), std::string::npos)
+  EXPECT_NE(b.diagnostics.front().message.find("cost of action 'walk' must be a whole number from 0 to 1000000000"),
+            std::string::npos)
       << b.diagnostics.front().str();
 }
 

@@ -214,8 +214,7 @@ void Reader::read_effect(const SExpr& e, const Scope& scope, ActionTemplate& a) 
 }
 
 namespace {
-// Amounts (costs, function values) are summed over plans of many steps in 64 bits.
-constexpr long long kMaxAmount = 1'000'000'000;
+constexpr long long kMaxAmount = kMaxActionCost;
 }  // namespace
 
 // A non-negative integer written in the file ("5", "5.0"), at most kMaxAmount; nullopt otherwise.

@@ -147,11 +147,11 @@ ActionTemplate Reader::parse_action_body(const std::string& name, const YAML::No
   }
   if (auto p = parts.find("duration"); p != parts.end()) {
     const YAML::Node& v = p->second.second;
-    long ticks = 0;
-    if (!parse_ticks(v, ticks)) {
-      error(value_loc(p->second.first, v), "duration of action '" + name +
-                                               "' must be a whole number of ticks >= 1, not " +
-                                               (v.IsScalar() ? "'" + v.Scalar() + "'" : kind_name(v)));
+    long long ticks = 0;
+    if (!parse_whole(v, 1, kMaxDurationTicks, ticks)) {
+      error(value_loc(p->second.first, v),
+            "duration of action '" + name + "' must be a whole number of ticks from 1 to " +
+                std::to_string(kMaxDurationTicks) + ", not " + (v.IsScalar() ? "'" + v.Scalar() + "'" : kind_name(v)));
     } else {
       a.duration_ticks = static_cast<int>(ticks);
       a.duration_declared = true;
@@ -160,9 +160,10 @@ ActionTemplate Reader::parse_action_body(const std::string& name, const YAML::No
   if (auto p = parts.find("cost"); p != parts.end()) {
     // A cost makes plans minimise the sum of costs; actions without one cost 1.
     const YAML::Node& v = p->second.second;
-    long cost = 0;
-    if (!parse_ticks(v, cost) && !(v.IsScalar() && v.Scalar() == "0")) {
-      error(value_loc(p->second.first, v), "cost of action '" + name + "' must be a whole number >= 0, not " +
+    long long cost = 0;
+    if (!parse_whole(v, 0, kMaxActionCost, cost)) {
+      error(value_loc(p->second.first, v), "cost of action '" + name + "' must be a whole number from 0 to " +
+                                               std::to_string(kMaxActionCost) + ", not " +
                                                (v.IsScalar() ? "'" + v.Scalar() + "'" : kind_name(v)));
     } else {
       a.cost.constant = static_cast<int>(cost);

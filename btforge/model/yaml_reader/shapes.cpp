@@ -63,14 +63,14 @@ bool parse_bool(const YAML::Node& v, bool& out) {
   return true;
 }
 
-bool parse_ticks(const YAML::Node& v, long& out) {
+bool parse_whole(const YAML::Node& v, long long lo, long long hi, long long& out) {
   if (!v.IsScalar()) return false;
   const std::string& s = v.Scalar();
-  if (s.empty() || s.size() > 9) return false;
+  if (s.empty() || s.size() > 18) return false;  // 18 digits fit in 64 bits
   if (!std::all_of(s.begin(), s.end(), [](char c) { return std::isdigit(static_cast<unsigned char>(c)) != 0; }))
     return false;
-  out = std::stol(s);
-  return out >= 1;
+  out = std::stoll(s);
+  return out >= lo && out <= hi;
 }
 
 bool parse_number(const YAML::Node& v, double& out) {

@@ -25,8 +25,8 @@ std::string join(const std::vector<std::string>& parts, const std::string& sep);
 
 // `true` or `false` exactly; false (out untouched) for anything else.
 bool parse_bool(const YAML::Node& v, bool& out);
-// A whole number of ticks, 1 to 999999999, digits only.
-bool parse_ticks(const YAML::Node& v, long& out);
+// A whole number from lo to hi, digits only.
+bool parse_whole(const YAML::Node& v, long long lo, long long hi, long long& out);
 // A finite number, the whole scalar (strtod syntax, no leading space).
 bool parse_number(const YAML::Node& v, double& out);
 
