@@ -1,6 +1,10 @@
 #include "btforge/ga/config.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <optional>
+#include <tuple>
+#include <utility>
 
 #include "btforge/bt/genome.hpp"
 #include "btforge/model/yaml_location.hpp"
@@ -113,6 +117,51 @@ std::vector<std::string> validate(const GaConfig& c) {
   return e;
 }
 
+namespace {
+
+// A ga: section that gives the population and some of elites, crossovers and mutations: the parts
+// given are kept, those left out share what remains as set_population would split it, and parts
+// that cannot add up to the population are an error (the message; "" when they fit), never a
+// silent rescale.
+std::string split_population(int p, const std::set<std::string>& given, GaConfig& c) {
+  const bool e = given.count("elites") > 0, x = given.count("crossovers") > 0, m = given.count("mutations") > 0;
+  if (!e && !x && !m) {
+    c.set_population(p);
+    return "";
+  }
+  const long long sum = (e ? c.elites : 0LL) + (x ? c.crossovers : 0LL) + (m ? c.mutations : 0LL);
+  const auto parts = [&] {
+    std::string names, values;
+    for (const auto& [is_given, name, value] :
+         {std::tuple{e, "elites", c.elites}, std::tuple{x, "crossovers", c.crossovers},
+          std::tuple{m, "mutations", c.mutations}}) {
+      if (!is_given) continue;
+      names += (names.empty() ? "" : " + ") + std::string(name);
+      values += (values.empty() ? "" : " + ") + std::to_string(value);
+    }
+    return names + " = " + values + (values == std::to_string(sum) ? "" : " = " + std::to_string(sum));
+  };
+  if (sum > p || (e && x && m && sum != p))
+    return "ga.population is " + std::to_string(p) + " but " + parts() +
+           " (population = elites + crossovers + mutations): make them agree, or leave population out";
+  // The last part left out takes what remains.
+  long long rest = p - sum;
+  if (!e) {
+    GaConfig split;
+    split.set_population(p);
+    c.elites = static_cast<int>(x && m ? rest : std::min<long long>(rest, split.elites));
+    rest -= c.elites;
+  }
+  if (!x) {
+    c.crossovers = static_cast<int>(m ? rest : (rest / 2) & ~1LL);
+    rest -= c.crossovers;
+  }
+  if (!m) c.mutations = static_cast<int>(rest);
+  return "";
+}
+
+}  // namespace
+
 ConfigParse read_ga_config(const YAML::Node& ga, const std::string& file, GaConfig base) {
   ConfigParse out;
   out.config = base;
@@ -125,6 +174,7 @@ ConfigParse read_ga_config(const YAML::Node& ga, const std::string& file, GaConf
     return out;
   }
   GaConfig& c = out.config;
+  std::optional<std::pair<int, YAML::Node>> population;  // applied after the loop: keys come in any order
   for (const auto& kv : ga) {
     if (!kv.first.IsScalar()) {
       error(kv.first, "a ga: key is a parameter name, not a " + std::string(kv.first.IsSequence() ? "list"
@@ -196,7 +246,7 @@ ConfigParse read_ga_config(const YAML::Node& ga, const std::string& file, GaConf
       int p = 0;
       const auto before = out.diagnostics.size();
       as_int(p, 2, kMaxPopulation);
-      if (out.diagnostics.size() == before) c.set_population(p);
+      if (out.diagnostics.size() == before) population = {p, v};
     } else if (key == "elites") {
       as_int(c.elites, 0, kMaxPopulation);
     } else if (key == "crossovers") {
@@ -291,6 +341,8 @@ ConfigParse read_ga_config(const YAML::Node& ga, const std::string& file, GaConf
                           "cache_generations threads seed)");
     }
   }
+  if (out.ok() && population)
+    if (std::string m = split_population(population->first, out.given, c); !m.empty()) error(population->second, m);
   if (out.ok()) {
     for (const std::string& m : validate(c)) error(ga, "ga: " + m);
   }

@@ -146,6 +146,32 @@ TEST(CliMessages, AGoalWithALiteralAndItsNegationIsAnError) {
       << r.err;
 }
 
+// A ga: section whose split contradicts its population is an error where the population is
+// written, in check as in evolve, never a silent rescale.
+TEST(CliMessages, AGaSplitThatContradictsThePopulationIsAnError) {
+  for (const auto& [ga, column] :
+       {std::pair{std::string("ga:\n  elites: 2\n  crossovers: 6\n  mutations: 8\n  population: 10\n"), 15},
+        std::pair{std::string("ga:\n  population: 4\n  elites: 20\n"), 15}}) {
+    const std::string path = write_domain("ga_split", "[clean(cup)]", ga);
+    for (const std::string command : {"check", "evolve"}) {
+      const auto r =
+          run_cli(command + " " + path + (command == "evolve" ? " --generations 1 --out " + path + ".d" : ""));
+      EXPECT_EQ(r.exit_code, 2) << command << ": " << r.err;
+      const std::string line = ga.rfind("population: 10") != std::string::npos ? ":15:" : ":12:";
+      EXPECT_NE(r.err.find(path + line + std::to_string(column) + ": error: ga.population is "), std::string::npos)
+          << command << ": " << r.err;
+      EXPECT_NE(r.err.find("elites + crossovers + mutations"), std::string::npos) << r.err;
+    }
+  }
+  // Parts that fit are kept, the rest share what remains, whatever the order of the keys.
+  const std::string fits = write_domain("ga_split_fits", "[clean(cup)]", "ga:\n  elites: 3\n  population: 10\n");
+  const auto r = run_cli("evolve " + fits + " --generations 1 --json --out " + fits + ".d");
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("\"elites\": 3"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("\"crossovers\": 2"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("\"mutations\": 5"), std::string::npos) << r.out;
+}
+
 TEST(CliMessages, AGaIntegerTooBigForItsTypeStatesTheRange) {
   const std::string path = write_domain("ga_huge", "[clean(cup)]", "ga:\n  population: 99999999999999999999999\n");
   const auto r = run_cli("check " + path);
