@@ -91,6 +91,7 @@ struct CostTemplate {
   int constant = 1;
   int function = -1;  // into Domain::functions; -1: the constant
   std::vector<Term> args;
+  SourceLoc loc;  // where the cost is written (PDDL: the `increase`)
 };
 
 // An effect that happens only when its condition holds in the state the action starts in (PDDL

@@ -179,5 +179,26 @@ TEST(CliMessages, AGaIntegerTooBigForItsTypeStatesTheRange) {
   EXPECT_NE(r.err.find("ga.population must be an integer from 2 to "), std::string::npos) << r.err;
 }
 
+// A grounding dropped because :init gives its cost no value is named where the cost is written,
+// not hidden behind "can never apply".
+TEST(CliMessages, AnUndefinedActionCostIsNamedAtTheIncrease) {
+  const std::string dir = testing::fresh_test_dir("undefined_cost");
+  std::ofstream(dir + "/d.pddl") << "(define (domain roads)\n  (:requirements :typing :action-costs)\n"
+                                    "  (:types city)\n  (:predicates (at ?c - city) (road ?a ?b - city))\n"
+                                    "  (:functions (total-cost) - number (dist ?a ?b - city) - number)\n"
+                                    "  (:action drive :parameters (?a ?b - city)\n"
+                                    "    :precondition (and (at ?a) (road ?a ?b))\n"
+                                    "    :effect (and (at ?b) (not (at ?a)) (increase (total-cost) (dist ?a ?b)))))\n";
+  std::ofstream(dir + "/p.pddl") << "(define (problem r) (:domain roads)\n  (:objects s g - city)\n"
+                                    "  (:init (at s) (road s g) (= (total-cost) 0))\n"
+                                    "  (:goal (at g)) (:metric minimize (total-cost)))\n";
+  const auto r = run_cli("plan " + dir + "/d.pddl " + dir + "/p.pddl");
+  EXPECT_EQ(r.exit_code, 3) << r.err;
+  EXPECT_NE(r.err.find(dir + "/d.pddl:8:41: warning: the cost (dist s g) of drive(s,g) is undefined"),
+            std::string::npos)
+      << r.err;
+  EXPECT_EQ(r.err.find("can never apply"), std::string::npos) << r.err;
+}
+
 }  // namespace
 }  // namespace btforge

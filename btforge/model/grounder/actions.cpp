@@ -145,7 +145,9 @@ int Grounder::cost_of(std::size_t ai, const std::vector<ObjectId>& args) {
   cost_key_.assign(1, c.function);
   for (const Term& t : c.args) cost_key_.push_back(value(t, args));
   auto it = function_values_.find(cost_key_);
-  return it == function_values_.end() ? -1 : it->second;
+  if (it != function_values_.end()) return it->second;
+  undefined_cost_.try_emplace(ai, args);
+  return -1;
 }
 
 }  // namespace btforge::model::grounder

@@ -26,6 +26,7 @@
 #include <memory>
 #include <string>
 #include <utility>
+#include <map>
 #include <unordered_map>
 #include <vector>
 
@@ -173,6 +174,9 @@ class Grounder {
   };
   std::unordered_map<std::vector<int>, int, KeyHash> function_values_;
   std::vector<int> cost_key_;  // emit's buffer
+  // Per action template, the first grounding left out because :init gives its cost no value:
+  // named in a warning (tables.cpp), not hidden behind "can never apply".
+  std::map<std::size_t, std::vector<ObjectId>> undefined_cost_;
   std::vector<CompiledAction> compiled_;
   std::vector<char> in_init_;  // radix id -> listed in init (conditional effects' static conditions)
   // Radix ids: every type-correct literal's place in the mixed-radix layout (find_literal).

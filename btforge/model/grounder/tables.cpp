@@ -171,6 +171,20 @@ void Grounder::finish() {
     if (any_applicable[ai]) named.insert(d_.actions[ai].name);
   }
   std::unordered_set<std::string> warned;
+  for (const auto& [ai, args] : undefined_cost_) {
+    const ActionTemplate& a = d_.action(static_cast<int>(ai));
+    std::string term = "(" + d_.functions.at(static_cast<std::size_t>(a.cost.function)).name;
+    for (const Term& t : a.cost.args) term += " " + d_.object(value(t, args)).name;
+    term += ")";
+    std::string grounding = a.name + "(";
+    for (std::size_t i = 0; i < args.size(); ++i) grounding += (i ? "," : "") + d_.object(args[i]).name;
+    grounding += ")";
+    result_.diagnostics.push_back(
+        Diagnostic{Severity::Warning, a.cost.loc.line > 0 ? a.cost.loc : a.loc,
+                   "the cost " + term + " of " + grounding + " is undefined (:init gives it no value): " + grounding +
+                       " is left out, as is every grounding of '" + a.name + "' whose cost is undefined"});
+    if (!any_applicable[ai]) warned.insert(a.name);  // not "can never apply": this is why
+  }
   for (std::size_t ai = 0; ai < d_.actions.size(); ++ai) {
     if (d_.actions[ai].axiom || any_applicable[ai] || named.count(d_.actions[ai].name) ||
         !warned.insert(d_.actions[ai].name).second)

@@ -272,6 +272,7 @@ void Reader::read_cost(const SExpr& e, const Scope& scope, ActionTemplate& a) {
   if (!f) return;
   a.cost.function = f->first;
   a.cost.args = f->second;
+  a.cost.loc = e.items[0].loc;
 }
 
 // "(f t1 ... tn)" of a declared static function: its id and terms; nullopt after an error.
