@@ -225,6 +225,8 @@ int compare_command(const CompareOptions& opt) {
   c.planner_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - plan_start).count();
   c.planner_status = planner::to_string(planned.status);
   c.planner_reason = planned.reason;
+  c.planner_method = planned.method;
+  c.cost_terms = sim::cost_terms(loaded->domain());
   const bool solved = planned.status == planner::Status::Solved;
   std::vector<bt::Tree> trees;  // the trees to evaluate, parallel to c.results
   if (solved) {

@@ -117,7 +117,7 @@ std::vector<const MethodRun*> rows_of(const Comparison& c, const std::string& me
 }
 
 const char* method_label(const std::string& method) {
-  if (method == "planner") return "PA-BT planner";
+  if (method == "planner") return "the planner's tree";
   if (method == "ga_seeded") return "GA seeded with the planner's tree";
   if (method == "ga_random") return "GA from random trees";
   return "unknown method";
@@ -233,7 +233,12 @@ nlohmann::json comparison_json(const Comparison& c) {
             {"episodes_per_evaluation", c.ga_episodes_per_evaluation},
             {"selection", c.selection},
             {"config", c.ga_config}}},
-          {"planner", {{"status", c.planner_status}, {"reason", c.planner_reason}, {"seconds", c.planner_seconds}}},
+          {"cost_terms", c.cost_terms},
+          {"planner",
+           {{"status", c.planner_status},
+            {"reason", c.planner_reason},
+            {"method", c.planner_method},
+            {"seconds", c.planner_seconds}}},
           {"summary", std::move(summary)},
           {"results", std::move(results)},
           {"plots", c.plots}};
@@ -275,7 +280,8 @@ std::string report_markdown(const Comparison& c) {
     const auto rows = rows_of(c, method);
     if (rows.empty()) continue;
     const bool ga = std::string(method) != "planner";
-    out += std::string("\n## ") + method + ": " + method_label(method) + "\n\n| run | seed |";
+    out += std::string("\n## ") + method + ": " + method_label(method) +
+           (ga || c.planner_method.empty() ? "" : " (" + markdown_text(c.planner_method) + ")") + "\n\n| run | seed |";
     for (const Figure& f : figures) out += std::string(" ") + f.title + " |";
     if (ga) out += " GA's fitness | generations | evaluations | GA episodes |";
     out += "\n|---:|---:|";
@@ -306,7 +312,9 @@ std::string report_markdown(const Comparison& c) {
 
   out += "\n## What was run\n\n";
   if (has_plan(c))
-    out += "- **planner**: PA-BT once (it is deterministic), " + fixed(1000.0 * c.planner_seconds, 1) + " ms.\n";
+    out += "- **planner**: once (it is deterministic), its tree made by " +
+           (c.planner_method.empty() ? std::string("PA-BT") : "`" + markdown_text(c.planner_method) + "`") +
+           " (the `method` of `btforge plan --json`), " + fixed(1000.0 * c.planner_seconds, 1) + " ms.\n";
   else
     out +=
         "- **planner**: no plan (" + markdown_text(c.planner_status) + "): " + markdown_text(c.planner_reason) + ".\n";
@@ -319,15 +327,16 @@ std::string report_markdown(const Comparison& c) {
   out += "- **Evaluation**: every final tree and the planner's ran the same " + std::to_string(c.episodes) +
          " episodes, episode i seeded with sim::episode_seed(" + std::to_string(c.evaluation_seed) +
          ", i) (seeds the GA never used), at most " + std::to_string(c.max_ticks) + " ticks each.\n";
-  out +=
-      "- **Columns**: *cost* is the mean over the evaluation episodes of the domain's cost (mm of brick error "
-      "or 100 per unmet goal literal in the symbolic world, + 0.1 per node, + the cost: section's "
-      "penalties); *success rate* the share of episodes in which the tree returned Success; *goal rate* the "
-      "share that ended with every goal literal holding; *ticks to success* the mean ticks (0.1 s each) of "
-      "the successful episodes; *wall ms* the planning time or the GA run's time (evaluation not included). "
-      "*GA's fitness* is what the GA ranked its final tree by, from its own episodes: the episode's cost plus "
-      "the GA's terms (the goal agenda's distance below the goal, one unmet goal literal's cost for a goal "
-      "reached without the root's Success), so it is not the *cost* column's figure.\n";
+  out += "- **Columns**: *cost* is the mean over the evaluation episodes of the episode's cost, here " +
+         markdown_text(c.cost_terms.empty() ? std::string("0") : c.cost_terms) +
+         " (the executed actions' costs when the domain has them, then the weights of its cost: section, as "
+         "`btforge run` prints them); *success rate* the share of episodes in which the tree returned "
+         "Success; *goal rate* the share that ended with every goal literal holding; *ticks to success* the "
+         "mean ticks (0.1 s each) of "
+         "the successful episodes; *wall ms* the planning time or the GA run's time (evaluation not included). "
+         "*GA's fitness* is what the GA ranked its final tree by, from its own episodes: the episode's cost plus "
+         "the GA's terms (the goal agenda's distance below the goal, one unmet goal literal's cost for a goal "
+         "reached without the root's Success), so it is not the *cost* column's figure.\n";
   out +=
       "- **Files**: comparison.csv (one row per method and run), comparison.json (schema " + std::string(kSchema) + ")";
   if (!c.plots.empty()) {

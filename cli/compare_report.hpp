@@ -69,7 +69,9 @@ struct Comparison {
   nlohmann::json ga_config;    // ga::to_json of the seeded run's configuration
   std::string planner_status;  // "solved", "unreachable", "gave_up" (planner::to_string)
   std::string planner_reason;  // empty when solved
+  std::string planner_method;  // how the planner made its tree (planner::Result::method, plan --json's)
   double planner_seconds = 0.0;
+  std::string cost_terms;          // what an episode's cost adds up (sim::cost_terms: action costs, per node, ...)
   std::vector<MethodRun> results;  // planner first (when solved), then per run: ga_seeded, ga_random
   std::vector<std::string> plots;  // file names written into DIR (empty when gnuplot failed)
 };
@@ -85,7 +87,7 @@ double quantile(std::vector<double> sorted_values, double p);  // sorted ascendi
 
 // The rows of one method, in run order.
 std::vector<const MethodRun*> rows_of(const Comparison& c, const std::string& method);
-// "planner" -> "PA-BT planner", ...
+// "planner" -> "the planner's tree", ... (the planner's method is Comparison::planner_method)
 const char* method_label(const std::string& method);
 
 // The figures of each row by name, as the CSV, JSON and report use them. A row without a value

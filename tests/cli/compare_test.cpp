@@ -251,6 +251,24 @@ TEST(CompareReport, SummaryCellsAreMediansWithTheInterQuartileRange) {
   ASSERT_EQ(planner_table.size(), 2u);
 }
 
+// The legend says what the cost adds up (action costs too) and which method made the planner's
+// tree, not always "PA-BT".
+TEST(CompareReport, TheReportNamesTheCostTermsAndThePlannersMethod) {
+  compare::Comparison c = sample_comparison();
+  c.planner_method = "search-gbfs-ff-costs";
+  c.cost_terms = "action costs + 0.1 per node + 100 per unmet goal literal";
+  const std::string report = compare::report_markdown(c);
+  EXPECT_NE(report.find("## planner: the planner's tree (search-gbfs-ff-costs)"), std::string::npos) << report;
+  EXPECT_NE(report.find("made by `search-gbfs-ff-costs`"), std::string::npos) << report;
+  EXPECT_EQ(report.find("PA-BT"), std::string::npos) << report;
+  EXPECT_NE(report.find("episode's cost, here action costs + 0.1 per node + 100 per unmet goal literal"),
+            std::string::npos)
+      << report;
+  const nlohmann::json j = compare::comparison_json(c);
+  EXPECT_EQ(j["planner"]["method"], "search-gbfs-ff-costs");
+  EXPECT_EQ(j["cost_terms"], c.cost_terms);
+}
+
 TEST(CompareReport, CsvQuotesGenomesAndHasOneRowPerMethodAndRun) {
   const auto rows = parse_csv(compare::comparison_csv(sample_comparison()));
   ASSERT_EQ(rows.size(), 5u);
