@@ -8,7 +8,20 @@ namespace btforge::bt {
 
 std::string shown_token(std::string_view token, bool quoted) {
   std::string out = quoted ? "'" : "";
-  if (io::escape_bytes(token, true, kMaxShownToken, out) < token.size()) out += "...";
+  const std::size_t start = out.size();
+  std::size_t i = 0;
+  // io::escape_bytes keeps line breaks; a quoted token shows them as \x0a, on one line.
+  while (i < token.size()) {
+    const std::size_t room = kMaxShownToken - (out.size() - start);
+    const std::size_t line_end = std::min(token.find('\n', i), token.size());
+    const std::size_t taken = io::escape_bytes(token.substr(i, line_end - i), true, room, out);
+    i += taken;
+    if (i < line_end || i == token.size()) break;
+    if (out.size() - start + 4 > kMaxShownToken) break;
+    out += "\\x0a";
+    ++i;
+  }
+  if (i < token.size()) out += "...";
   if (quoted) out += "'";
   return out;
 }
