@@ -2,23 +2,26 @@
 
 #include <algorithm>
 
+#include "btforge/io/text.hpp"
+
 namespace btforge::bt {
 
 std::string shown_token(std::string_view token, bool quoted) {
-  static const char kHex[] = "0123456789abcdef";
   std::string out = quoted ? "'" : "";
-  const std::size_t n = std::min(token.size(), kMaxShownToken);
-  for (std::size_t i = 0; i < n; ++i) {
-    const auto u = static_cast<unsigned char>(token[i]);
-    if (u < 0x20 || u == 0x7f) {
-      out += "\\x";
-      out += kHex[u >> 4];
-      out += kHex[u & 15];
-    } else {
-      out += token[i];
-    }
+  const std::size_t start = out.size();
+  std::size_t i = 0;
+  // io::escape_bytes keeps line breaks; a quoted token shows them as \x0a, on one line.
+  while (i < token.size()) {
+    const std::size_t room = kMaxShownToken - (out.size() - start);
+    const std::size_t line_end = std::min(token.find('\n', i), token.size());
+    const std::size_t taken = io::escape_bytes(token.substr(i, line_end - i), true, room, out);
+    i += taken;
+    if (i < line_end || i == token.size()) break;
+    if (out.size() - start + 4 > kMaxShownToken) break;
+    out += "\\x0a";
+    ++i;
   }
-  if (token.size() > n) out += "...";
+  if (i < token.size()) out += "...";
   if (quoted) out += "'";
   return out;
 }

@@ -214,8 +214,7 @@ void Reader::read_effect(const SExpr& e, const Scope& scope, ActionTemplate& a) 
 }
 
 namespace {
-// Amounts (costs, function values) are summed over plans of many steps in 64 bits.
-constexpr long long kMaxAmount = 1'000'000'000;
+constexpr long long kMaxAmount = kMaxActionCost;
 }  // namespace
 
 // A non-negative integer written in the file ("5", "5.0"), at most kMaxAmount; nullopt otherwise.
@@ -273,6 +272,7 @@ void Reader::read_cost(const SExpr& e, const Scope& scope, ActionTemplate& a) {
   if (!f) return;
   a.cost.function = f->first;
   a.cost.args = f->second;
+  a.cost.loc = e.items[0].loc;
 }
 
 // "(f t1 ... tn)" of a declared static function: its id and terms; nullopt after an error.
