@@ -365,6 +365,24 @@ void boost_if_promising(const Task& t, const SolveOptions& options, const Greedy
                               ? 1.0 - static_cast<double>(s.best_h) / static_cast<double>(s.initial_h)
                               : 0.0;
   b.suspicious = found || progress * options.suspicious_boost >= options.boost_margin;
+  if (!b.suspicious && options.explore_work > 0 && !greedy.landmarks) {
+    // The focused pass (FF and its helpful actions) crawls across FF's plateaus: on visitall
+    // each cell left far away is one, and PA-BT's plan walks the grid to and fro (1.6-2x LAMA's
+    // length). The complete search's configuration, whose landmark and novelty queues leave a
+    // plateau, gets the boosted budget but stops once explore_work passes without a new best
+    // value, so that where it cannot pay (tall Blocksworld) it costs little.
+    GreedyOptions full = options.greedy;
+    full.stall_work = options.explore_work;
+    SearchResult e = greedy_search(t.p, b.boosted, full, t.usable);
+    passes.account(e);
+    ++passes.searches;
+    if (e.outcome == SearchOutcome::Found) {
+      search.s = std::move(e);
+      search.method = "search-gbfs-ff-explore";
+      b.suspicious = true;
+    }
+    return;
+  }
   if (!b.suspicious) return;
   passes.quality = b.boosted;
   if (found) return;

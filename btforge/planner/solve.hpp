@@ -10,7 +10,9 @@
 // shorter plans. They share one budget of counted work (quality_pass_work, or more when PA-BT
 // itself worked harder), never time, so a task gets the same tree on an idle or a loaded
 // machine; ten times it when PA-BT's plan is over suspicious_ratio x the FF estimate of init and
-// the greedy pass shows it can use it (boost_margin). A CPU-time limit far above
+// the greedy pass shows it can use it (boost_margin); when it does not, the complete search's
+// greedy configuration runs on the boosted budget until explore_work passes without progress
+// (method "search-gbfs-ff-explore", visitall). A CPU-time limit far above
 // (quality_safety_seconds) is only a safety net, counted in Statistics::time_limits. With
 // PA-BT's own executed actions they are candidates, each after removing redundant actions; the
 // shortest is then shortened window by window (btforge/planner/search/plan_improve.hpp) when PA-BT's plan was
@@ -111,6 +113,9 @@ struct SolveOptions {
   // there (1 - best FF / FF(init)) times suspicious_boost reaches boost_margin; then it runs
   // again with the boosted budget.
   double boost_margin = 1.5;
+  // ... and otherwise, the complete search's greedy configuration (greedy) on the boosted
+  // budget, stopped once this much work passes without a new best heuristic value; 0: never.
+  std::uint64_t explore_work = 12'000'000;
   // Before the passes: no plan is shorter than LM-cut of init, so when quality_ratio x LM-cut
   // reaches PA-BT's executed actions they are skipped. LM-cut's work (action visits) is capped
   // at 200000 + lmcut_work_per_pabt x PA-BT's ticks x nodes, small next to PA-BT itself.
