@@ -114,8 +114,10 @@ struct SolveOptions {
   // again with the boosted budget.
   double boost_margin = 1.5;
   // ... and otherwise, the complete search's greedy configuration (greedy) on the boosted
-  // budget, stopped once this much work passes without a new best heuristic value; 0: never.
-  std::uint64_t explore_work = 12'000'000;
+  // budget, stopped once this much work passes without a new best heuristic value (visitall
+  // finds one every few cells; on zenotravel p19-p20, where it finds no plan, 12 M doubled the
+  // CPU time); 0: never.
+  std::uint64_t explore_work = 3'000'000;
   // Before the passes: no plan is shorter than LM-cut of init, so when quality_ratio x LM-cut
   // reaches PA-BT's executed actions they are skipped. LM-cut's work (action visits) is capped
   // at 200000 + lmcut_work_per_pabt x PA-BT's ticks x nodes, small next to PA-BT itself.
