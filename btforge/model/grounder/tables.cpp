@@ -168,7 +168,7 @@ void Grounder::finish() {
   std::unordered_set<std::string> warned;
   for (const auto& [ai, args] : undefined_cost_) {
     const ActionTemplate& a = d_.action(static_cast<int>(ai));
-    std::string term = "(" + d_.functions.at(static_cast<std::size_t>(a.cost.function)).name;
+    std::string term = "(" + d_.function(a.cost.function).name;
     for (const Term& t : a.cost.args) term += " " + d_.object(value(t, args)).name;
     term += ")";
     std::string grounding = a.name + "(";
