@@ -256,7 +256,7 @@ def fast_check(rows, under=1.0, within=10.0):
         if r["domain"] not in domains:
             domains.append(r["domain"])
     out = ["| domain | instances | FD valid | FD under %g s (whole process) | FD under %g s "
-           "(search component) | of those, btforge valid within %g s | misses |"
+           "(whole process or search component) | of those, btforge valid within %g s | misses |"
            % (under, under, within), "|---|---:|---:|---:|---:|---:|---|"]
     misses = []
 
