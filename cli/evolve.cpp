@@ -20,6 +20,7 @@
 #include "btforge/ga/config.hpp"
 #include "btforge/ga/evolve.hpp"
 #include "btforge/ga/output.hpp"
+#include "btforge/io/interrupt.hpp"
 #include "btforge/io/run_lock.hpp"
 #include "btforge/io/text.hpp"
 #include "btforge/sim/episode.hpp"
@@ -329,11 +330,15 @@ int evolve(const EvolveOptions& opt, MpiSession* mpi) {
   ga::Problem problem =
       ga::make_problem(loaded->grounded, loaded->domain(), factory, *world, episode_runner(*loaded, replan));
 #ifdef BTFORGE_HAS_MPI
-  if (mpi && mpi->rank > 0)  // a worker: evaluates what rank 0 sends until it says stop
+  if (mpi && mpi->rank > 0) {  // a worker: evaluates what rank 0 sends until it says stop
+    // The job's stdout and stderr are rank 0's: a worker stopped by mpirun says nothing there.
+    io::set_interrupt_stdout_note("");
+    io::set_interrupt_stderr_note("");
     return ga::mpi::run_worker(MPI_COMM_WORLD, loaded->grounded.vocabulary, factory,
                                ga::mpi::WorkerFaults::from_environment(mpi->rank), problem.distance) == 0
                ? kExitOk
                : kExitRuntime;
+  }
   if (mpi && mpi->size == 1) std::cerr << "btforge evolve: --mpi with one rank: evaluating on rank 0 alone\n";
   if (mpi && mpi->size > 1) {
     ga::mpi::MpiOptions mo;

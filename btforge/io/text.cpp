@@ -46,30 +46,35 @@ std::string valid_utf8(const std::string& s) {
   return out;
 }
 
-nlohmann::json with_valid_strings(const nlohmann::json& j) {
-  if (j.is_string()) return valid_utf8(j.get_ref<const std::string&>());
+template <class Json>
+Json with_valid_strings(const Json& j) {
+  if (j.is_string()) return valid_utf8(j.template get_ref<const std::string&>());
   if (j.is_array()) {
-    nlohmann::json out = nlohmann::json::array();
+    Json out = Json::array();
     for (const auto& item : j) out.push_back(with_valid_strings(item));
     return out;
   }
   if (j.is_object()) {
-    nlohmann::json out = nlohmann::json::object();
+    Json out = Json::object();
     for (auto it = j.begin(); it != j.end(); ++it) out[valid_utf8(it.key())] = with_valid_strings(it.value());
     return out;
   }
   return j;
 }
 
-}  // namespace
-
-std::string dump_json(const nlohmann::json& j, int indent) {
-  // Nearly every document is valid UTF-8 already: the copy is made only for the rare one that is not.
+// Nearly every document is valid UTF-8 already: the copy is made only for the rare one that is not.
+template <class Json>
+std::string dump_valid(const Json& j, int indent) {
   try {
     return j.dump(indent);
-  } catch (const nlohmann::json::type_error&) {
+  } catch (const typename Json::type_error&) {
     return with_valid_strings(j).dump(indent);
   }
 }
+
+}  // namespace
+
+std::string dump_json(const nlohmann::json& j, int indent) { return dump_valid(j, indent); }
+std::string dump_json(const nlohmann::ordered_json& j, int indent) { return dump_valid(j, indent); }
 
 }  // namespace btforge::io

@@ -22,5 +22,7 @@ std::size_t escape_bytes(std::string_view text, bool controls, std::size_t max_b
 // j.dump(indent), with every string (and key) that is not valid UTF-8 written with its stray
 // bytes as the text \xNN (escape_bytes) instead of throwing nlohmann's type_error 316.
 std::string dump_json(const nlohmann::json& j, int indent = -1);
+// Same for a document that keeps its keys in insertion order (trace lines).
+std::string dump_json(const nlohmann::ordered_json& j, int indent = -1);
 
 }  // namespace btforge::io
