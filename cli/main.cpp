@@ -86,8 +86,8 @@ int check_stdout(int code) {
   if (!failed) return code;
   // The write that failed may have been long before: errno is named only when it is a write's.
   const int error = errno;
-  const bool known = error == ENOSPC || error == EIO || error == EPIPE || error == EFBIG || error == EDQUOT ||
-                     error == EBADF;
+  const bool known =
+      error == ENOSPC || error == EIO || error == EPIPE || error == EFBIG || error == EDQUOT || error == EBADF;
   std::cerr << "btforge: error: cannot write standard output" << (known ? ": " : "")
             << (known ? std::strerror(error) : "") << '\n';
   return code == btforge::cli::kExitOk ? btforge::cli::kExitRuntime : code;
