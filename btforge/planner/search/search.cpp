@@ -257,7 +257,8 @@ struct Space {
 };
 
 std::string seconds_text(double s) {
-  std::string t = std::to_string(s);
+  // A later stage's share is what the earlier ones left, which is below 0 once they overran it.
+  std::string t = std::to_string(std::max(0.0, s));
   while (!t.empty() && t.back() == '0') t.pop_back();
   if (!t.empty() && t.back() == '.') t.pop_back();
   return t;
