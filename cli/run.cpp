@@ -178,6 +178,9 @@ struct RunReport {
 void print_json(const RunReport& r) {
   const sim::EpisodeSummary& s = r.summary;
   const bool replanning = r.opt.policy.replan;
+  // A rate or mean of no episode (a run stopped before its first one ended) is no figure: null,
+  // so a script averaging runs cannot read it as a perfect 0 cost.
+  const auto measured = [&s](double v) { return s.episodes == 0 ? nlohmann::json(nullptr) : nlohmann::json(v); };
   nlohmann::json out = {{"domain", r.domain.name},
                         {"world", r.opt.world},
                         {"seed", r.opt.seed},
@@ -192,11 +195,11 @@ void print_json(const RunReport& r) {
                         {"episodes_requested", s.requested},
                         {"interrupted", s.interrupted},
                         {"successes", s.successes},
-                        {"success_rate", s.success_rate()},
+                        {"success_rate", measured(s.success_rate())},
                         {"goals_reached", s.goals_reached},
-                        {"goal_rate", s.goal_rate()},
-                        {"mean_ticks", s.mean_ticks()},
-                        {"mean_cost", s.mean_cost()},
+                        {"goal_rate", measured(s.goal_rate())},
+                        {"mean_ticks", measured(s.mean_ticks())},
+                        {"mean_cost", measured(s.mean_cost())},
                         {"cost_terms", sim::cost_terms(r.domain)},
                         {"sim_seconds", s.sim_seconds},
                         {"wall_seconds", r.wall_seconds},
@@ -239,10 +242,13 @@ void print_text(const RunReport& r) {
   if (r.disturbances.knock_probability > 0) std::cout << ", knock " << r.disturbances.knock_probability;
   if (r.disturbances.action_failure_probability > 0)
     std::cout << ", action failure " << r.disturbances.action_failure_probability;
-  std::cout << '\n'
-            << std::fixed << std::setprecision(1) << "  success rate " << 100.0 * s.success_rate() << "% ("
-            << s.successes << '/' << s.episodes << "), goal reached in " << s.goals_reached << ", mean ticks "
-            << s.mean_ticks() << ", mean cost " << std::setprecision(2) << s.mean_cost() << '\n';
+  std::cout << '\n' << std::fixed << std::setprecision(1);
+  if (s.episodes == 0)
+    std::cout << "  no episode finished: no success rate, ticks or cost to report\n";
+  else
+    std::cout << "  success rate " << 100.0 * s.success_rate() << "% (" << s.successes << '/' << s.episodes
+              << "), goal reached in " << s.goals_reached << ", mean ticks " << s.mean_ticks() << ", mean cost "
+              << std::setprecision(2) << s.mean_cost() << '\n';
   // A costed task's cost is mostly its actions' (the plan's metric): say what it adds up.
   if (r.domain.action_costs) std::cout << "  cost: " << sim::cost_terms(r.domain) << '\n';
   std::cout << "  simulated " << std::setprecision(1) << s.sim_seconds << " s in " << std::setprecision(3)

@@ -58,6 +58,26 @@ TEST(EverydayInterrupt, CtrlCInRunPrintsAndWritesTheSummaryOfTheEpisodesDone) {
   fs::remove_all(dir);
 }
 
+TEST(EverydayInterrupt, ARunStoppedBeforeItsFirstEpisodeEndedReportsNoFigures) {
+  const std::string dir = fresh_dir("interrupt_none");
+  // Every action fails and the tick limit is out of reach: the one episode cannot end in a
+  // second, so the stop comes before any episode is done.
+  const std::string args = "run domains/tower3.yaml --action-failure 1 --max-ticks 1000000000 --episodes 1";
+  auto r = interrupt_when(args + " --json", dir, "[ $i -ge 20 ]");
+  EXPECT_NE(r.out.find("code=130"), std::string::npos) << r.out;
+  const nlohmann::json j = nlohmann::json::parse(read_all(dir + "/out"));
+  EXPECT_EQ(j.at("episodes").get<std::uint64_t>(), 0u);
+  for (const char* key : {"success_rate", "goal_rate", "mean_ticks", "mean_cost"})
+    EXPECT_TRUE(j.at(key).is_null()) << key << ": " << j.at(key);
+
+  r = interrupt_when(args, dir, "[ $i -ge 20 ]");
+  EXPECT_NE(r.out.find("code=130"), std::string::npos) << r.out;
+  const std::string text = read_all(dir + "/out");
+  EXPECT_NE(text.find("no episode finished: no success rate, ticks or cost to report"), std::string::npos) << text;
+  EXPECT_EQ(text.find("mean cost"), std::string::npos) << text;
+  fs::remove_all(dir);
+}
+
 // ----- the command line suggests ------------------------------------------------------------------
 
 TEST(EverydaySuggestions, MisspeltOptionsCommandsAndValuesGetTheClosestName) {
