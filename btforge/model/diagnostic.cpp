@@ -21,10 +21,6 @@ const std::string& FileName::empty_name() {
   return empty;
 }
 
-std::size_t escape_bytes(std::string_view text, bool controls, std::size_t max_bytes, std::string& out) {
-  return io::escape_bytes(text, controls, max_bytes, out);
-}
-
 std::string Diagnostic::str() const {
   std::string out = loc.file.str();
   if (loc.line > 0) {
@@ -33,7 +29,7 @@ std::string Diagnostic::str() const {
   }
   if (!out.empty()) out += ": ";
   out += severity == Severity::Error ? "error: " : "warning: ";
-  escape_bytes(message, true, std::string::npos, out);
+  io::escape_bytes(message, true, std::string::npos, out);
   return out;
 }
 

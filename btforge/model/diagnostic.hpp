@@ -63,12 +63,4 @@ struct Diagnostic {
 
 bool has_errors(const std::vector<Diagnostic>& diagnostics);
 
-// Appends `text` to `out` with bytes of no valid UTF-8 character (half a character, an overlong
-// form) as \xNN, and with `controls` control bytes too (but line breaks): a message may quote a
-// raw byte of the input (docs/commands.md). Stops before what would take `out` past `max_bytes`
-// more bytes, never inside a character or an escape; returns how many bytes of `text` it took.
-// The one place for both Diagnostic::str and the PDDL lexer's tokens: io::escape_bytes
-// (btforge/io/text.hpp), which bt's readers use too.
-std::size_t escape_bytes(std::string_view text, bool controls, std::size_t max_bytes, std::string& out);
-
 }  // namespace btforge::model

@@ -5,13 +5,14 @@
 #include <new>
 
 #include "btforge/bt/tree_parse.hpp"
+#include "btforge/io/text.hpp"
 
 namespace btforge::model::pddl {
 
 std::string shown(const std::string& token, bool quoted) {
   // Cut here, at a character boundary, so shown_token never splits a UTF-8 sequence or an escape.
   std::string clean;
-  const std::size_t taken = escape_bytes(token, false, bt::kMaxShownToken, clean);
+  const std::size_t taken = io::escape_bytes(token, false, bt::kMaxShownToken, clean);
   std::string out = bt::shown_token(clean, quoted);
   if (taken < token.size()) out.insert(out.size() - (quoted ? 1 : 0), "...");
   return out;
