@@ -337,8 +337,7 @@ FirstSearch first_search(const Task& t, const SolveOptions& options, const Greed
     // spends it on successors only, so it exhausts a reachable space many times larger (mystery
     // prob12: no relaxed dead end at init, yet no plan). Its own budget: it runs only where
     // everything else gave up.
-    SearchLimits blind = complete;
-    blind.max_seconds = complete.max_seconds - (clocks.cpu_spent() - search_start);
+    SearchLimits blind = rest(1.0);
     blind.max_work = options.exhaustive_work;
     SearchResult e = exhaustive_search(t.p, blind, t.usable);
     passes.account(e);
