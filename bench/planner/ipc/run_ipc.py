@@ -164,11 +164,13 @@ def fmt(value, digits=2):
     return str(value)
 
 
+def domains_in_order(rows):
+    """The rows' domains, each once, in the order they first appear."""
+    return list(dict.fromkeys(r["domain"] for r in rows))
+
+
 def table(rows, with_fd):
-    domains = []
-    for r in rows:
-        if r["domain"] not in domains:
-            domains.append(r["domain"])
+    domains = domains_in_order(rows)
     head = "| domain | n | solved | valid | median CPU s | median length | median cost |"
     sep = "|---|---:|---:|---:|---:|---:|---:|"
     if with_fd:
@@ -203,10 +205,7 @@ def ratio_table(rows, flag=1.3, cost_flag=1.1):
     """Per domain, over the instances both planners solve with a valid plan: CPU (whole
     process) and plan length and cost of btforge over Fast Downward's, and the instances
     whose length ratio is over `flag` and those whose cost ratio is over `cost_flag`."""
-    domains = []
-    for r in rows:
-        if r["domain"] not in domains:
-            domains.append(r["domain"])
+    domains = domains_in_order(rows)
     lines = ["| domain | both valid | median CPU bt / FD | median of CPU ratios | "
              "length / FD median | max | cost / FD median | max | length ratio > %.1f | "
              "cost ratio > %.1f |" % (flag, cost_flag),
@@ -251,10 +250,7 @@ def fd_fast(r, under):
 def fast_check(rows, under=1.0, within=10.0):
     """The instances Fast Downward solves in under `under` s that btforge does not solve
     with a valid plan within `within` s CPU, and a per-domain count."""
-    domains = []
-    for r in rows:
-        if r["domain"] not in domains:
-            domains.append(r["domain"])
+    domains = domains_in_order(rows)
     out = ["| domain | instances | FD valid | FD under %g s (whole process) | FD under %g s "
            "(whole process or search component) | of those, btforge valid within %g s | misses |"
            % (under, under, within), "|---|---:|---:|---:|---:|---:|---|"]
