@@ -59,6 +59,7 @@ void Reader::parse_actions(const YAML::Node& key, const YAML::Node& value) {
 ActionTemplate Reader::parse_action_body(const std::string& name, const YAML::Node& key, const YAML::Node& body) {
   ActionTemplate a;
   param_locs_.clear();
+  closed_params_.clear();
   if (body.IsNull()) {
     warning(loc_of(key), "action '" + name + "' has no params, pre, add or del");
     return a;
@@ -206,10 +207,9 @@ void Reader::parse_params(const std::string& action, const std::pair<YAML::Node,
 // A term of a constraint: a parameter or an object.
 std::optional<Term> Reader::resolve_term(const std::string& name, const SourceLoc& loc, const ActionTemplate& a,
                                          const std::string& action, std::vector<char>& used) {
-  auto pi = std::find(a.param_names.begin(), a.param_names.end(), name);
-  if (pi != a.param_names.end()) {
-    used[bt::to_index(pi - a.param_names.begin())] = 1;
-    return Term{true, static_cast<int>(pi - a.param_names.begin())};
+  if (const int pi = param_index(a, name); pi >= 0) {
+    used[bt::to_index(pi)] = 1;
+    return Term{true, pi};
   }
   auto oi = object_ids_.find(name);
   if (oi != object_ids_.end()) return Term{false, oi->second};
@@ -232,10 +232,8 @@ std::optional<LiteralTemplate> Reader::resolve_template_literal(const ParsedLite
                                                                 const std::string& action, std::vector<char>& used) {
   // A parameter named in a literal counts as used even when the literal has an error, so an
   // error does not also surface as an "unused parameter" warning.
-  for (const auto& arg : lit.args) {
-    auto pi = std::find(a.param_names.begin(), a.param_names.end(), arg);
-    if (pi != a.param_names.end()) used[bt::to_index(pi - a.param_names.begin())] = 1;
-  }
+  for (const auto& arg : lit.args)
+    if (const int pi = param_index(a, arg); pi >= 0) used[bt::to_index(pi)] = 1;
   const auto pid = resolve_head(lit);
   if (!pid) return std::nullopt;
   const Predicate& p = domain_.predicate(*pid);
@@ -248,9 +246,8 @@ std::optional<LiteralTemplate> Reader::resolve_template_literal(const ParsedLite
     const std::string& arg = lit.args[i];
     const SourceLoc& loc = lit.arg_locs[i];
     const TypeId slot = p.params[i];
-    auto pi = std::find(a.param_names.begin(), a.param_names.end(), arg);
-    if (pi != a.param_names.end()) {
-      const auto index = static_cast<std::size_t>(pi - a.param_names.begin());
+    if (const int pi = param_index(a, arg); pi >= 0) {
+      const auto index = bt::to_index(pi);
       used[index] = 1;
       const TypeId pt = a.param_types[index];
       if (pt >= 0 && slot >= 0 && !subtype(pt, slot)) {

@@ -11,6 +11,7 @@
 // parameters (ActionTemplate::shown_params), bound to any objects, also equal to the others.
 #include <algorithm>
 #include <functional>
+#include <set>
 
 #include "btforge/model/names.hpp"
 #include "btforge/model/yaml_reader/reader.hpp"
@@ -48,6 +49,19 @@ Term bound(Term t, std::size_t n, const std::vector<ObjectId>& objects) {
 
 }  // namespace
 
+int Reader::param_index(const ActionTemplate& a, const std::string& name) const {
+  for (std::size_t i = 0; i < a.param_names.size(); ++i)
+    if (a.param_names[i] == name && !(i < closed_params_.size() && closed_params_[i])) return static_cast<int>(i);
+  return -1;
+}
+
+void Reader::truncate_params(ActionTemplate& a, std::size_t n, std::vector<char>& used) {
+  a.param_names.resize(n);
+  a.param_types.resize(n);
+  used.resize(n);
+  if (closed_params_.size() > n) closed_params_.resize(n);
+}
+
 bool Reader::declare_variables(const std::string& name, const YAML::Node& vars, ActionTemplate& a) {
   if (!vars || vars.IsNull()) return true;
   if (!vars.IsMap()) {
@@ -62,8 +76,17 @@ bool Reader::declare_variables(const std::string& name, const YAML::Node& vars, 
       ok = false;
       continue;
     }
-    if (std::find(a.param_names.begin(), a.param_names.end(), v) != a.param_names.end()) {
-      error(loc_of(it->first), "variable '" + v + "' of action '" + name + "' is declared twice");
+    // A name is taken where the variable is read: by a parameter of the action or by a variable
+    // of an enclosing quantifier. A quantifier that has ended frees its names.
+    if (const int taken = param_index(a, v); taken >= 0) {
+      const auto at = bt::to_index(taken);
+      const bool parameter = at < param_locs_.size();
+      error(loc_of(it->first),
+            "variable '" + v + "' of action '" + name + "' has the name of " +
+                (parameter ? "parameter '" + v + "' of the action (" + std::to_string(param_locs_[at].line) + ":" +
+                                 std::to_string(param_locs_[at].column) + ")"
+                           : "a variable of an enclosing quantifier") +
+                "; give it a name of its own");
       ok = false;
       continue;
     }
@@ -153,9 +176,7 @@ void Reader::parse_when(const std::string& name, const std::pair<YAML::Node, YAM
                            part == 1 ? ce.constraints : unused) &&
              ok;
     const std::vector<TypeId> types(a.param_types.begin() + static_cast<std::ptrdiff_t>(n), a.param_types.end());
-    a.param_names.resize(n);
-    a.param_types.resize(n);
-    used.resize(n);
+    truncate_params(a, n, used);
     if (!ok) continue;
     each_assignment(domain_, types, [&](const std::vector<ObjectId>& objects) {
       ConditionalEffect e = ce;
@@ -173,51 +194,88 @@ void Reader::parse_when(const std::string& name, const std::pair<YAML::Node, YAM
 
 void Reader::parse_quantified(const std::string& name, const YAML::Node& entry, ActionTemplate& a,
                               std::vector<char>& used) {
+  std::vector<LiteralTemplate> lits;
+  std::vector<TermConstraint> constraints;
+  if (!read_quantified(name, entry, a, used, false, lits, constraints)) return;
+  a.pre.insert(a.pre.end(), lits.begin(), lits.end());
+  a.constraints.insert(a.constraints.end(), constraints.begin(), constraints.end());
+}
+
+bool Reader::read_quantified(const std::string& name, const YAML::Node& entry, ActionTemplate& a,
+                             std::vector<char>& used, bool in_forall, std::vector<LiteralTemplate>& out,
+                             std::vector<TermConstraint>& out_constraints) {
   const bool universal = static_cast<bool>(entry["forall"]);
   if (universal == static_cast<bool>(entry["exists"]) || !entry["pre"] || entry.size() != 2) {
     error(loc_of(entry), "a quantified condition of action '" + name +
                              "' is {forall: {b: ball}, pre: [...]} or {exists: {b: ball}, pre: [...]}");
-    return;
+    return false;
   }
-  const std::size_t n = a.param_names.size();
-  bool ok = declare_variables(name, entry[universal ? "forall" : "exists"], a);
-  std::vector<LiteralTemplate> lits;
-  std::vector<TermConstraint> constraints;
+  YAML::Node vars_key;
   YAML::Node key;
   for (auto it = entry.begin(); it != entry.end(); ++it)
-    if (it->first.IsScalar() && it->first.Scalar() == "pre") key = it->first;
-  ok = read_literals(name, key, entry["pre"], "'pre' of a quantified condition of action '" + name + "'", false, a,
-                     used, lits, constraints) &&
-       ok;
-  if (!universal) {
-    // Hidden parameters: the shown ones stay first (a plan prints those only).
-    if (!ok) {
-      a.param_names.resize(n);
-      a.param_types.resize(n);
-      used.resize(n);
-      return;
-    }
-    if (a.shown_params < 0) a.shown_params = static_cast<int>(n);
-    a.pre.insert(a.pre.end(), lits.begin(), lits.end());
-    a.constraints.insert(a.constraints.end(), constraints.begin(), constraints.end());
-    return;
+    if (it->first.IsScalar()) (it->first.Scalar() == "pre" ? key : vars_key) = it->first;
+  bool ok = true;
+  if (in_forall && !universal) {
+    // Hidden parameters would pick one object for every object of the forall.
+    error(loc_of(vars_key), "an exists inside a forall (action '" + name +
+                                "') is not supported in YAML; a PDDL domain has it, or give the action a parameter");
+    ok = false;
   }
+  const std::size_t n = a.param_names.size();
+  ok = declare_variables(name, entry[universal ? "forall" : "exists"], a) && ok;
+  // Nested quantified conditions (maps in pre) after the literals, as at the top of an action.
+  YAML::Node list = entry["pre"];
+  std::vector<YAML::Node> nested;
+  if (list.IsSequence()) {
+    YAML::Node plain(YAML::NodeType::Sequence);
+    plain.SetStyle(list.Style());
+    for (const YAML::Node& item : list) (item.IsMap() ? nested.push_back(item) : plain.push_back(item));
+    if (!nested.empty()) list = plain;
+  }
+  std::vector<LiteralTemplate> lits;
+  std::vector<TermConstraint> constraints;
+  ok = read_literals(name, key, list, "'pre' of a quantified condition of action '" + name + "'", false, a, used, lits,
+                     constraints) &&
+       ok;
+  for (const YAML::Node& q : nested)
+    ok = read_quantified(name, q, a, used, in_forall || universal, lits, constraints) && ok;
+  if (!universal) {
+    if (!ok) {
+      truncate_params(a, n, used);
+      return false;
+    }
+    // Hidden parameters: the shown ones stay first (a plan prints those only). Their names end
+    // with this condition.
+    if (a.shown_params < 0) a.shown_params = static_cast<int>(n);
+    closed_params_.resize(a.param_names.size(), 0);
+    std::fill(closed_params_.begin() + static_cast<std::ptrdiff_t>(n), closed_params_.end(), 1);
+    out.insert(out.end(), lits.begin(), lits.end());
+    out_constraints.insert(out_constraints.end(), constraints.begin(), constraints.end());
+    return true;
+  }
+  // No exists inside (refused above), so the parameters from n on are this forall's variables.
   const std::vector<TypeId> types(a.param_types.begin() + static_cast<std::ptrdiff_t>(n), a.param_types.end());
-  a.param_names.resize(n);
-  a.param_types.resize(n);
-  used.resize(n);
-  if (!ok) return;
+  truncate_params(a, n, used);
+  if (!ok) return false;
+  // A literal of a nested forall that names none of this one's variables comes out once per
+  // object: kept once, as it was written once (check warns of a precondition written twice).
+  std::set<std::vector<int>> expanded;
   each_assignment(domain_, types, [&](const std::vector<ObjectId>& objects) {
     for (LiteralTemplate l : lits) {
-      for (Term& t : l.args) t = bound(t, n, objects);
-      a.pre.push_back(std::move(l));
+      std::vector<int> key = {l.predicate, l.negated ? 1 : 0, l.loc.line, l.loc.column};
+      for (Term& t : l.args) {
+        t = bound(t, n, objects);
+        key.insert(key.end(), {t.is_param ? 1 : 0, t.index});
+      }
+      if (expanded.insert(std::move(key)).second) out.push_back(std::move(l));
     }
     for (TermConstraint c : constraints) {
       c.left = bound(c.left, n, objects);
       c.right = bound(c.right, n, objects);
-      a.constraints.push_back(c);
+      out_constraints.push_back(c);
     }
   });
+  return true;
 }
 
 }  // namespace btforge::model::yaml_reader

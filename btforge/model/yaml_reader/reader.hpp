@@ -95,6 +95,16 @@ class Reader {
   void parse_when(const std::string& name, const std::pair<YAML::Node, YAML::Node>& kv, ActionTemplate& a,
                   std::vector<char>& used);
   void parse_quantified(const std::string& name, const YAML::Node& entry, ActionTemplate& a, std::vector<char>& used);
+  // One quantified condition (nested ones inside its pre too) as literals over `a`'s parameters,
+  // an exists' variables kept as hidden parameters; `in_forall`: inside a forall, where an exists
+  // cannot become hidden parameters.
+  bool read_quantified(const std::string& name, const YAML::Node& entry, ActionTemplate& a, std::vector<char>& used,
+                       bool in_forall, std::vector<LiteralTemplate>& lits, std::vector<TermConstraint>& constraints);
+  // The index of the parameter `name` names where it is read (an exists' hidden parameters are
+  // out of scope after their condition), or -1.
+  int param_index(const ActionTemplate& a, const std::string& name) const;
+  // Drops the parameters from `n` on (a quantifier's variables after its literals are read).
+  void truncate_params(ActionTemplate& a, std::size_t n, std::vector<char>& used);
   // Quantified variables appended to `a`'s parameters while their literals are read.
   bool declare_variables(const std::string& name, const YAML::Node& vars, ActionTemplate& a);
   bool read_literals(const std::string& name, const YAML::Node& key, const YAML::Node& list, const std::string& what,
@@ -130,7 +140,10 @@ class Reader {
   std::vector<std::vector<char>> member_of_;  // [type][object]
   std::vector<char> predicate_used_;
   std::vector<SourceLoc> param_locs_;  // of the action being parsed
-  bool distinct_default_ = true;       // distinct_parameters
+  // [parameter] of the action being parsed: a hidden parameter whose exists has ended, so its
+  // name is free again for another quantifier, as in PDDL.
+  std::vector<char> closed_params_;
+  bool distinct_default_ = true;  // distinct_parameters
 };
 
 }  // namespace btforge::model::yaml_reader
