@@ -116,5 +116,15 @@ TEST(YamlConditions, ExistsInsideForallIsRefusedByName) {
   EXPECT_EQ(find_diag(r, Severity::Warning, "'charging' is never used"), nullptr) << all(r);
 }
 
+TEST(YamlConditions, OrInAPreconditionIsNamedAsUnsupported) {
+  const LoadResult r = load_domain_text(drones("[{or: [ready, not ready]}]"), "or.yaml");
+  ASSERT_FALSE(r.domain);
+  const Diagnostic* d = find_diag(r, Severity::Error, "disjunctive preconditions are not supported");
+  ASSERT_NE(d, nullptr) << all(r);
+  EXPECT_EQ(d->loc.line, 12);
+  EXPECT_EQ(d->loc.column, 12);
+  EXPECT_EQ(find_diag(r, Severity::Error, "quantified condition"), nullptr) << all(r);
+}
+
 }  // namespace
 }  // namespace btforge::model

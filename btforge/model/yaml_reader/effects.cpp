@@ -206,6 +206,20 @@ bool Reader::read_quantified(const std::string& name, const YAML::Node& entry, A
                              std::vector<TermConstraint>& out_constraints) {
   const bool universal = static_cast<bool>(entry["forall"]);
   if (universal == static_cast<bool>(entry["exists"]) || !entry["pre"] || entry.size() != 2) {
+    // A connective PDDL has but YAML has not is named, not taken for a malformed quantifier.
+    for (auto it = entry.begin(); it != entry.end(); ++it) {
+      const std::string k = it->first.IsScalar() ? it->first.Scalar() : "";
+      if (k == "or" || k == "imply" || k == "and" || k == "not") {
+        error(loc_of(it->first),
+              "'" + k + "' in a precondition of action '" + name + "': " +
+                  (k == "and" ? "a list of literals already is their conjunction"
+                   : k == "not"
+                       ? "write not before a literal (not door_open); a negated formula is not supported"
+                       : std::string("disjunctive preconditions are not supported in YAML (one action per case, or "
+                                     "a PDDL domain, which has them)")));
+        return false;
+      }
+    }
     error(loc_of(entry), "a quantified condition of action '" + name +
                              "' is {forall: {b: ball}, pre: [...]} or {exists: {b: ball}, pre: [...]}");
     return false;
