@@ -126,5 +126,18 @@ TEST(YamlConditions, OrInAPreconditionIsNamedAsUnsupported) {
   EXPECT_EQ(find_diag(r, Severity::Error, "quantified condition"), nullptr) << all(r);
 }
 
+TEST(YamlConditions, APreconditionWithALiteralAndItsNegationIsWarnedAtTheSecond) {
+  const LoadResult r = load_domain_text(drones("[not ready, airborne(d1), ready]"), "contra.yaml");
+  ASSERT_TRUE(r.domain) << all(r);
+  const Diagnostic* d = find_diag(r, Severity::Warning, "'ready' contradicts 'not ready' at 12:15");
+  ASSERT_NE(d, nullptr) << all(r);
+  EXPECT_NE(d->message.find("action 'act' can never apply"), std::string::npos);
+  EXPECT_EQ(d->loc.line, 12);
+  EXPECT_EQ(d->loc.column, 36);
+  // Different arguments do not contradict.
+  const LoadResult fine = load_domain_text(drones("[not airborne(d2), airborne(d1)]"), "fine.yaml");
+  EXPECT_EQ(find_diag(fine, Severity::Warning, "contradicts"), nullptr) << all(fine);
+}
+
 }  // namespace
 }  // namespace btforge::model

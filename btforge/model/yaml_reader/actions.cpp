@@ -131,6 +131,7 @@ ActionTemplate Reader::parse_action_body(const std::string& name, const YAML::No
   // After the plain literals, so those never see a quantified variable.
   for (const YAML::Node& q : quantified) parse_quantified(name, q, a, used);
   if (auto p = parts.find("when"); p != parts.end()) parse_when(name, p->second, a, used);
+  warn_contradictory_pre(name, a);
   for (std::size_t i = 0; i < std::min(a.param_names.size(), param_locs_.size()); ++i)
     if (!used[i])
       warning(param_locs_[i], "parameter '" + a.param_names[i] + "' of action '" + name + "' is never used");
@@ -172,6 +173,37 @@ ActionTemplate Reader::parse_action_body(const std::string& name, const YAML::No
     }
   }
   return a;
+}
+
+// As the goal check does (btforge/model/goal_checks.hpp), at the later literal; a warning, since
+// the file still means something: an action that never applies.
+void Reader::warn_contradictory_pre(const std::string& action, const ActionTemplate& a) {
+  const auto text = [&](const LiteralTemplate& l) {
+    std::string out = std::string(l.negated ? "not " : "") + domain_.predicate(l.predicate).name;
+    for (std::size_t i = 0; i < l.args.size(); ++i)
+      out += std::string(i ? ", " : "(") +
+             (l.args[i].is_param ? a.param_names[bt::to_index(l.args[i].index)] : domain_.object(l.args[i].index).name);
+    return out + (l.args.empty() ? "" : ")");
+  };
+  const auto same_atom = [](const LiteralTemplate& x, const LiteralTemplate& y) {
+    if (x.predicate != y.predicate || x.args.size() != y.args.size()) return false;
+    for (std::size_t i = 0; i < x.args.size(); ++i)
+      if (x.args[i].is_param != y.args[i].is_param || x.args[i].index != y.args[i].index) return false;
+    return true;
+  };
+  // A forall repeats its literals' location: one warning per written literal.
+  std::vector<std::pair<int, int>> warned;
+  for (std::size_t j = 0; j < a.pre.size(); ++j)
+    for (std::size_t i = 0; i < j; ++i)
+      if (a.pre[i].negated != a.pre[j].negated && same_atom(a.pre[i], a.pre[j])) {
+        const std::pair<int, int> at{a.pre[j].loc.line, a.pre[j].loc.column};
+        if (std::find(warned.begin(), warned.end(), at) != warned.end()) break;
+        warned.push_back(at);
+        warning(a.pre[j].loc, "'" + text(a.pre[j]) + "' contradicts '" + text(a.pre[i]) + "' at " +
+                                  std::to_string(a.pre[i].loc.line) + ":" + std::to_string(a.pre[i].loc.column) +
+                                  ": action '" + action + "' can never apply");
+        break;
+      }
 }
 
 void Reader::parse_params(const std::string& action, const std::pair<YAML::Node, YAML::Node>& kv, ActionTemplate& a) {

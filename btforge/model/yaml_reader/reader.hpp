@@ -83,6 +83,7 @@ class Reader {
   void collect_action_names(const YAML::Node& value);
   void parse_actions(const YAML::Node& key, const YAML::Node& value);
   ActionTemplate parse_action_body(const std::string& name, const YAML::Node& key, const YAML::Node& body);
+  void warn_contradictory_pre(const std::string& action, const ActionTemplate& a);
   void parse_params(const std::string& action, const std::pair<YAML::Node, YAML::Node>& kv, ActionTemplate& a);
   std::optional<Term> resolve_term(const std::string& name, const SourceLoc& loc, const ActionTemplate& a,
                                    const std::string& action, std::vector<char>& used);
