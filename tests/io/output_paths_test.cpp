@@ -215,5 +215,20 @@ TEST(InputFile, ADirectoryAndAnEndlessDeviceAreErrors) {
   fs::remove_all(dir);
 }
 
+// A link's message is about the link the user named, not only its target.
+TEST(InputFile, ALinkToNothingOrToADirectoryIsNamedAsALink) {
+  std::string content;
+  const std::string dir = fresh_dir("input_links");
+  fs::create_directory(dir + "/sub");
+  fs::create_symlink(dir + "/nowhere", dir + "/dangling.yaml");
+  fs::create_symlink("sub", dir + "/to-dir.yaml");
+  EXPECT_EQ(io::read_input_file(dir + "/dangling.yaml", content),
+            "is a symbolic link to nothing ('" + dir + "/nowhere' does not exist)");
+  EXPECT_EQ(io::read_input_file(dir + "/to-dir.yaml", content),
+            "is a symbolic link to a directory ('sub'), not a file");
+  EXPECT_EQ(io::read_input_file(dir + "/missing.yaml", content), "cannot open: No such file or directory");
+  fs::remove_all(dir);
+}
+
 }  // namespace
 }  // namespace btforge
