@@ -104,12 +104,23 @@ std::string to_yaml(const Domain& d, const std::string& header) {
   const bool all_distinct =
       std::all_of(d.actions.begin(), d.actions.end(), [](const ActionTemplate& a) { return a.distinct_params; });
   if (!all_distinct) out << "distinct_parameters: false\n";
-  out << "types:\n";
-  for (const Type& t : d.types) {
-    out << "  " << name_text(t.name) << ": [";
-    for (std::size_t i = 0; i < t.objects.size(); ++i) out << (i ? ", " : "") << name_text(d.object(t.objects[i]).name);
-    out << "]\n";
+  // A type without objects that nothing names (PDDL's implicit `object` of a task without
+  // objects) is left out: in YAML it would only earn a "type has no objects" warning.
+  std::vector<char> named(d.types.size(), 0);
+  for (const Predicate& p : d.predicates)
+    for (TypeId t : p.params) named[bt::to_index(t)] = 1;
+  for (const ActionTemplate& a : d.actions)
+    for (TypeId t : a.param_types) named[bt::to_index(t)] = 1;
+  std::ostringstream types;
+  for (std::size_t ti = 0; ti < d.types.size(); ++ti) {
+    const Type& t = d.types[ti];
+    if (t.objects.empty() && !named[ti]) continue;
+    types << "  " << name_text(t.name) << ": [";
+    for (std::size_t i = 0; i < t.objects.size(); ++i)
+      types << (i ? ", " : "") << name_text(d.object(t.objects[i]).name);
+    types << "]\n";
   }
+  out << (types.str().empty() ? "types: {}\n" : "types:\n" + types.str());
   out << "predicates:\n";
   for (const Predicate& p : d.predicates) {
     out << "  " << name_text(p.name) << ": [";

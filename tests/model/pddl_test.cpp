@@ -184,6 +184,22 @@ TEST(Pddl, ConvertedYamlGroundsToTheSameTask) {
   }
 }
 
+// PDDL's implicit `object` of a task without objects names nothing: the converted YAML leaves it
+// out rather than earn a "type 'object' has no objects" warning.
+TEST(Pddl, ConvertedTaskWithoutObjectsHasNoEmptyObjectType) {
+  const LoadResult p =
+      load_pddl_text(R"((define (domain cc) (:requirements :strips)
+    (:predicates (a) (b)) (:action go :parameters () :precondition (a) :effect (b))))",
+                     "cc-domain.pddl", "(define (problem p) (:domain cc) (:init (a)) (:goal (b)))", "cc-p.pddl");
+  ASSERT_TRUE(p.domain.has_value()) << p.diagnostics.front().str();
+  const std::string yaml = to_yaml(*p.domain, "converted");
+  EXPECT_EQ(yaml.find("object"), std::string::npos) << yaml;
+  const LoadResult y = load_domain_text(yaml, "converted.yaml");
+  ASSERT_TRUE(y.domain.has_value()) << yaml;
+  for (const auto& d : y.diagnostics) ADD_FAILURE() << d.str();
+  expect_same_grounding(ground_ok(*p.domain), ground_ok(*y.domain));
+}
+
 }  // namespace
 }  // namespace btforge::model
 
