@@ -191,6 +191,8 @@ void print_figures(const ga::EvolveResult& result, const ga::WorldChoice& world,
     std::cout << "; planner's tree: fitness " << *result.planner_cost << " ("
               << (result.planner_stats ? rates(*result.planner_stats) : std::string("no rates")) << "), "
               << result.planner_nodes << " nodes";
+  else if (!result.planner_genome)
+    std::cout << "; planner's tree " << ga::planner_absent_reason(result);
   std::cout << '\n';
   const auto number = [](double x) {
     std::ostringstream out;

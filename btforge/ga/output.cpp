@@ -39,6 +39,14 @@ nlohmann::json or_null(const std::optional<T>& x) {
 }
 }  // namespace
 
+std::string planner_absent_reason(const EvolveResult& r) {
+  if (r.planner_genome) return {};
+  if (r.config.from == Seeding::Random && !r.config.keep_baseline)
+    return "not run: --from random starts without the planner's tree (--keep-baseline runs the planner and keeps "
+           "its tree in every generation; compare runs both)";
+  return "the planner gave no tree for this task";
+}
+
 nlohmann::json summary_json(const EvolveResult& r) {
   nlohmann::json j{
       {"status", to_string(r.status)},
@@ -66,6 +74,8 @@ nlohmann::json summary_json(const EvolveResult& r) {
       {"held_out_best", r.held_out_best ? held_out(*r.held_out_best) : nlohmann::json(nullptr)},
       {"held_out_planner", r.held_out_planner ? held_out(*r.held_out_planner) : nlohmann::json(nullptr)},
       {"beats_planner", or_null(r.beats_planner())},
+      // Why the planner_* and held_out_planner figures are null, null when they are not.
+      {"planner_absent_reason", r.planner_genome ? nlohmann::json(nullptr) : nlohmann::json(planner_absent_reason(r))},
       {"held_out_winner", r.held_out_winner() ? nlohmann::json(r.held_out_winner()) : nlohmann::json(nullptr)},
       {"held_out_seconds", r.held_out_seconds},
       {"generations", r.generations},

@@ -24,9 +24,13 @@ std::string generations_csv(const std::vector<GenerationStats>& history);
 //  held_out_best and held_out_planner ({cost as `btforge run` prints it, goal_rate, success_rate,
 //  episodes}), beats_planner, held_out_winner ("best" or "planner": the tree that won the
 //  held-out episodes, in best.genome or planner.genome; null without both figures),
+//  planner_absent_reason (why the planner's figures are null; null when they are not),
 //  held_out_seconds, generations, evaluations, cache_hits, episodes, wall_seconds (the held-out
 //  episodes included), deterministic, config}. The CLI's `--json` prints this.
 nlohmann::json summary_json(const EvolveResult& result);
+// Why `result` has no planner's tree (--from random without --keep-baseline, or no plan); empty
+// when it has one.
+std::string planner_absent_reason(const EvolveResult& result);
 
 // Each writes atomically; empty string on success, else the reason.
 std::string write_generations_csv(const std::string& path, const std::vector<GenerationStats>& history);

@@ -206,6 +206,11 @@ TEST(Evolve, RandomSeedingNeedsNoPlanner) {
   // min_length (2) keeps the GA from collapsing to a single leaf, which deletes can reach.
   for (const auto& row : r.history) EXPECT_GE(tower().tree(row.best_genome).size(), 2u) << row.best_genome;
   EXPECT_LT(r.history.back().best, r.history.front().best + 1e-9);
+  // The summary says why the planner's figures are null.
+  const nlohmann::json j = summary_json(r);
+  EXPECT_TRUE(j["planner_fitness"].is_null());
+  ASSERT_TRUE(j.contains("planner_absent_reason") && j.at("planner_absent_reason").is_string()) << j.dump();
+  EXPECT_NE(j.at("planner_absent_reason").get<std::string>().find("--from random"), std::string::npos);
   c.from = Seeding::Planner;
   const EvolveResult bad = evolve(p, c);
   EXPECT_EQ(bad.status, EvolveStatus::InvalidInput);
@@ -254,6 +259,9 @@ TEST(Evolve, RandomStartWithKeepBaselineHoldsThePlannersTree) {
   ASSERT_EQ(r.status, EvolveStatus::Finished) << r.message;
   ASSERT_TRUE(r.planner_cost.has_value());
   EXPECT_LE(r.best_cost, *r.planner_cost);
+  const nlohmann::json j = summary_json(r);
+  ASSERT_TRUE(j.contains("planner_absent_reason"));
+  EXPECT_TRUE(j.at("planner_absent_reason").is_null());
   Problem no_tree = tower().problem();
   no_tree.planner_tree.reset();
   EXPECT_EQ(evolve(no_tree, c).status, EvolveStatus::InvalidInput);
