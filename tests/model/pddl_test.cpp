@@ -184,6 +184,29 @@ TEST(Pddl, ConvertedYamlGroundsToTheSameTask) {
   }
 }
 
+// One bad name is one error: the '-' after it has a name before it, a refused one.
+TEST(Pddl, ARefusedObjectNameIsOneError) {
+  const std::string domain = "(define (domain d) (:predicates (p)) (:action a :parameters () :effect (p)))";
+  for (const std::string objects : {"b\xc3\xa9"
+                                    "b - object",
+                                    "x b\xc3\xa9"
+                                    "b - object",
+                                    "(q) - object"}) {
+    SCOPED_TRACE(objects);
+    const LoadResult r = load_pddl_text(
+        domain, "d.pddl", "(define (problem q) (:domain d) (:objects " + objects + ") (:init) (:goal (p)))", "q.pddl");
+    ASSERT_FALSE(r.domain.has_value());
+    int errors = 0;
+    for (const auto& d : r.diagnostics) errors += d.severity == Severity::Error;
+    EXPECT_EQ(errors, 1) << r.diagnostics.back().str();
+  }
+  // A '-' with nothing at all before it is still an error of its own.
+  const LoadResult r = load_pddl_text(
+      domain, "d.pddl", "(define (problem q) (:domain d) (:objects - object) (:init) (:goal (p)))", "q.pddl");
+  ASSERT_FALSE(r.domain.has_value());
+  EXPECT_NE(r.diagnostics.front().message.find("with no name before it"), std::string::npos);
+}
+
 // PDDL's implicit `object` of a task without objects names nothing: the converted YAML leaves it
 // out rather than earn a "type 'object' has no objects" warning.
 TEST(Pddl, ConvertedTaskWithoutObjectsHasNoEmptyObjectType) {

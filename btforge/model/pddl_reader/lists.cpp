@@ -74,6 +74,9 @@ std::string Reader::read_header(const SExpr& root, const char* kind) {
 std::vector<Typed> Reader::typed_list(const SExpr& list, std::size_t from, const char* what, bool variables) {
   std::vector<Typed> out;
   std::size_t pending = 0;  // entries of `out` still waiting for a type
+  // The entry before was a refused name: a '-' after it has its name, only a bad one (one error
+  // for one bad token).
+  bool refused = false;
   for (std::size_t i = from; i < list.items.size(); ++i) {
     const SExpr& e = list.items[i];
     if (e.is_atom("-")) {
@@ -90,7 +93,8 @@ std::vector<Typed> Reader::typed_list(const SExpr& list, std::size_t from, const
       } else if (check_name(t, "type")) {
         type.push_back(t.atom);
       }
-      if (pending == 0) error(e.loc, std::string("'-' with no name before it in the ") + what);
+      if (pending == 0 && !refused) error(e.loc, std::string("'-' with no name before it in the ") + what);
+      refused = false;
       for (std::size_t k = out.size() - pending; k < out.size(); ++k) {
         out[k].type = type;
         out[k].type_loc = t.loc;
@@ -98,6 +102,7 @@ std::vector<Typed> Reader::typed_list(const SExpr& list, std::size_t from, const
       pending = 0;
       continue;
     }
+    refused = true;
     if (e.is_list) {
       error(e.loc, std::string("expected a name in the ") + what + ", found a list");
       continue;
@@ -116,6 +121,7 @@ std::vector<Typed> Reader::typed_list(const SExpr& list, std::size_t from, const
     } else if (!check_name(e, what)) {
       continue;
     }
+    refused = false;
     out.push_back(Typed{name, e.loc, {}, e.loc});
     ++pending;
   }
