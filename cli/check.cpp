@@ -44,7 +44,10 @@ PhysicsCheck check_physics(const LoadedDomain& loaded) {
   out.present = true;
 #ifdef BTFORGE_HAS_PHYSICS
   auto parsed = sim::physics::parse_scene_config(loaded.domain());
-  for (const auto& d : parsed.diagnostics) std::cerr << d.str() << '\n';
+  for (const auto& d : parsed.diagnostics) {
+    std::cerr << d.str() << '\n';
+    if (d.severity == model::Severity::Warning) out.warnings.push_back(d);
+  }
   if (!parsed.config) {
     out.valid = false;
     return out;

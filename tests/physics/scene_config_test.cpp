@@ -236,3 +236,37 @@ TEST(SceneConfig, NoPhysicsSectionIsAnError) {
 
 }  // namespace
 }  // namespace btforge::testing
+
+namespace btforge::testing {
+namespace {
+
+// A unit mistake (millimetres written as metres) still makes a valid scene, one the gripper
+// needs minutes to cross: a warning at the pose, naming the distance and the travel time.
+TEST(SceneConfig, APoseFarFromTheGrippersHomeIsWarnedAtItsLocation) {
+  std::string physics = kValid;
+  const auto replace = [&](const std::string& from, const std::string& to) {
+    physics.replace(physics.find(from), from.size(), to);
+  };
+  replace("green: {start: [0.10, 0.0, 0]}", "green: {start: [50.0, 0.0, 0]}");
+  replace("target: {kind: spot, at: [0.0, 0.0, 0]}", "target: {kind: spot, at: [0.0, -3.0, 0]}");
+  const auto r = parse_text(tower_with_physics(physics));
+  ASSERT_TRUE(r.config) << first_error(r);
+  std::vector<model::Diagnostic> far;
+  for (const auto& d : r.diagnostics)
+    if (d.severity == model::Severity::Warning && d.message.find("from the gripper's home") != std::string::npos)
+      far.push_back(d);
+  ASSERT_EQ(far.size(), 2u);
+  EXPECT_NE(far[0].message.find("the start of brick 'green' is 50 m"), std::string::npos) << far[0].str();
+  EXPECT_NE(far[0].message.find("200 s"), std::string::npos) << far[0].str();  // at 0.25 m/s
+  EXPECT_NE(far[1].message.find("place 'target' is 3 m"), std::string::npos) << far[1].str();
+  const std::string text = tower_with_physics(physics);
+  const int line = static_cast<int>(std::count(text.begin(), text.begin() + text.find("green: {start"), '\n')) + 1;
+  EXPECT_EQ(far[0].loc.line, line);
+  EXPECT_EQ(far[0].loc.column, 20);  // the [ of the start
+  // The shipped scale has no such warning.
+  for (const auto& d : parse_text(tower_with_physics(kValid)).diagnostics)
+    EXPECT_EQ(d.message.find("from the gripper's home"), std::string::npos) << d.str();
+}
+
+}  // namespace
+}  // namespace btforge::testing

@@ -1,5 +1,6 @@
 #include "btforge/sim/physics/scene_config.hpp"
 
+#include "btforge/sim/physics/number_text.hpp"
 #include "btforge/sim/physics/scene_sections.hpp"
 #include "btforge/sim/physics/section_reader.hpp"
 #include "btforge/sim/physics/start_layout.hpp"
@@ -125,6 +126,22 @@ void read_start_map(SectionReader& r, const YAML::Node& f, const std::string& wh
   if (!on_given) r.error(f, what + ".start needs on: <brick or spot> (or give start: [x, y, yaw_deg])");
 }
 
+// The scene is a table top and its positions are metres: a pose farther than this from the
+// gripper's home (above the origin) is more likely millimetres or centimetres written as metres
+// than a scene. A warning, not an error: such a scene still runs, only slowly (the s11 trial's
+// brick at x = 50 m timed out while the gripper travelled).
+constexpr double kFarFromHome = 2.0;  // m
+
+void warn_if_far(SectionReader& r, const YAML::Node& at, const std::string& what, double x, double y,
+                 const SceneConfig& c) {
+  const double d = std::hypot(x, y);
+  if (!(d > kFarFromHome)) return;
+  r.warning(at, what + " is " + fmt("%.3g", d) + " m from the gripper's home above (0, 0), more than " +
+                    fmt("%.0f", kFarFromHome) + " m: positions are in metres (millimetres written as metres?); " +
+                    "the gripper needs " + fmt("%.0f", d / c.gripper.speed) + " s to get there at " +
+                    fmt("%.3g", c.gripper.speed) + " m/s");
+}
+
 // One entry of physics.bricks, added to c.bricks (and `starts`) when valid.
 void read_brick(SectionReader& r, const std::string& name, const YAML::Node& key, const YAML::Node& v,
                 model::ObjectId id, SceneConfig& c, BrickStarts& starts) {
@@ -148,6 +165,7 @@ void read_brick(SectionReader& r, const std::string& name, const YAML::Node& key
                } else if (k == "home") {
                  if (r.numbers(f, what + ".home", 3, p)) home = f;
                  if (home) b.x = p[0], b.y = p[1], b.yaw = p[2] * kDegree;
+                 if (home) warn_if_far(r, f, "the home of brick '" + name + "'", p[0], p[1], c);
                } else if (f.IsMap()) {
                  start_given = true;
                  read_start_map(r, f, what, b, on);
@@ -157,6 +175,7 @@ void read_brick(SectionReader& r, const std::string& name, const YAML::Node& key
                  b.y = p[1];
                  b.yaw = p[2] * kDegree;
                  has_start = true;
+                 warn_if_far(r, f, "the start of brick '" + name + "'", p[0], p[1], c);
                }
              });
   if (!has_start) {
@@ -220,6 +239,7 @@ void read_place(SectionReader& r, const std::string& name, const YAML::Node& key
                    p.y = at[1];
                    p.yaw = at[2] * kDegree;
                    has_at = true;
+                   warn_if_far(r, f, "place '" + name + "'", at[0], at[1], c);
                  }
                }
              });
