@@ -460,11 +460,17 @@ std::string gnuplot_script(const Comparison& c) {
          gnuplot_string(c.domain + ", " + c.world + " world, " + disturbance_text(c) + ": median over " +
                         std::to_string(c.runs) + " runs") +
          "\n"
-         "set xlabel 'episodes run by the GA (cumulative)' offset 0,0.3\n"
+         "set xlabel 'episodes run by the GA (cumulative)'\n"
          "set ylabel 'cost (lower is better)'\n";
   if (log_y) out += "set logscale y\n";
   // A little room right of the last generation for the final trees' error bars.
   if (right > 0.0) out += "set xrange [0:" + number(std::ceil(right * 1.04)) + "]\n";
+  // gnuplot's automatic margin leaves the key box below the plot over the x label (the s11
+  // trial's hangar plot): the margin is the key's lines, the label's and the tics', in
+  // character heights.
+  const auto entries = std::count_if(plots.begin(), plots.end(),
+                                     [](const std::string& p) { return p.find(" title ") != std::string::npos; });
+  out += "set bmargin " + std::to_string(entries + 6) + "\n";
   out +=
       "set grid\n"
       "set key below box height 1.5\n"

@@ -293,6 +293,21 @@ TEST(CompareReport, GnuplotScriptDrawsBothVariantsThePlannerAndBothTerminals) {
   EXPECT_EQ(script.find("planner_cost"), std::string::npos);
 }
 
+// The key box below the plot covered half the x label: the bottom margin holds the key's lines
+// (one per titled plot) and the label, and the label is not moved up into the key.
+TEST(CompareReport, TheKeyBelowThePlotLeavesRoomForTheXLabel) {
+  const compare::Comparison c = sample_comparison();
+  const std::string script = compare::gnuplot_script(c);
+  std::size_t titled = 0;
+  for (std::size_t at = script.find(" title "); at != std::string::npos; at = script.find(" title ", at + 1)) ++titled;
+  titled /= 2;  // the plot command is written twice, for the PNG and the SVG
+  ASSERT_GT(titled, 0u) << script;
+  const std::size_t margin = script.find("set bmargin ");
+  ASSERT_NE(margin, std::string::npos) << script;
+  EXPECT_GE(std::stoul(script.substr(margin + 12)), titled + 5) << script;
+  EXPECT_EQ(script.find("set xlabel 'episodes run by the GA (cumulative)' offset"), std::string::npos) << script;
+}
+
 // A name that reached the script raw ran `!touch PWNED` through gnuplot, and ESC bytes reached
 // report.md. The readers refuse such names; the writers escape whatever they are given anyway.
 TEST(CompareReport, HostileTextStaysInertInTheScriptAndTheReport) {
