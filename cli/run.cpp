@@ -56,6 +56,11 @@ nlohmann::json episode_json(const sim::EpisodeResult& r, std::uint64_t seed) {
                       {"executed_actions", r.executed_actions},
                       {"reason", r.reason},
                       {"tree_failures", r.tree_failures}};
+  // A long episode's list is cut (sim::kListedActions): say so, and how many there were.
+  if (r.executed_count > r.executed_actions.size()) {
+    j["executed_truncated"] = true;
+    j["executed_count"] = r.executed_count;
+  }
   if (!r.final_poses.empty()) {
     nlohmann::json poses = nlohmann::json::object();
     for (const auto& p : r.final_poses)

@@ -202,6 +202,31 @@ TERM_AFTER=3 check "compare: SIGTERM while evaluating" 130 "nothing written" "$B
 TERM_AFTER=3 check "compare: SIGTERM in the GA" 130 "interrupted in" "$BOX/c4" -- compare "$D" --runs 1 --generations 10000000 --population 2 --threads 1 --out "$BOX/c4"
 written=$(ls -A "$BOX/c4" 2>/dev/null | grep -vx run.lock)
 selected "compare: SIGTERM" && [ -n "$written" ] && { echo "FAIL an interrupted compare wrote files: $written"; failures=$((failures + 1)); }
+# s12 H1: a tree that acts for ever runs its whole --max-ticks (up to a billion); a SIGTERM cuts the
+# episode where it is, in run and in the GA's symbolic episodes, and nothing grows with its ticks.
+cat >"$BOX/toggle.yaml" <<'YAML'
+domain: toggle
+types:
+  lamp: [l1]
+predicates:
+  on: [lamp]
+  touched: []
+actions:
+  flip:
+    params: {x: lamp}
+    add: [touched]
+    when:
+      - {if: [not on(x)], add: [on(x)]}
+      - {if: [on(x)], del: [on(x)]}
+init: []
+goal: [not on(l1), touched]
+ga: {max_ticks: 1000000000, elites: 1, crossovers: 1, mutations: 2, generations: 1000, episodes: 1, until: goal}
+YAML
+TOGGLING='s( f( s( on(l1) flip(l1) ) s( !on(l1) flip.2(l1) ) ) on(l1) !on(l1) )'
+TERM_AFTER=3 check "run: SIGTERM in an episode of a billion ticks" 130 "interrupted after 0 of 1" none -- \
+  run "$BOX/toggle.yaml" --genome "$TOGGLING" --max-ticks 1000000000 --episodes 1
+TERM_AFTER=3 check "evolve: SIGTERM in a GA episode of a billion ticks" 130 "interrupted" "$BOX/ev-toggle" -- \
+  evolve "$BOX/toggle.yaml" --from random --seed 4 --held-out 1 --out "$BOX/ev-toggle" -q
 # 3: compare locks --out as evolve does; a second one on the directory is refused up front.
 mkdir -p "$BOX/c3"
 flock -n "$BOX/c3/run.lock" sleep 30 &

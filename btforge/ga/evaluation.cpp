@@ -10,6 +10,7 @@
 #include <tbb/enumerable_thread_specific.h>
 
 #include "btforge/sim/seed.hpp"
+#include "btforge/sim/symbolic_world.hpp"
 
 namespace btforge::ga {
 
@@ -74,9 +75,13 @@ std::vector<std::vector<EpisodeSample>> LocalEvaluator::evaluate(const Evaluatio
         sim::EpisodeOptions options =
             s.options(batch.common_draws && batch.run_seeds ? sim::episode_seed(batch.run_seed, k)
                                                             : sim::episode_seed(batch.run_seed, hashes[job.task], k));
-        // A physics episode runs for seconds: Ctrl-C must not wait for it. A symbolic one is over
-        // in microseconds, and the GA's hot loop does not poll per tick.
-        if (cancel && world.symbolic() == nullptr) options.stop = cancel;
+        // Ctrl-C must not wait for an episode to end: a physics one runs for seconds, and a
+        // symbolic one may run max_ticks (up to a billion) ticks when its tree never ends. A
+        // symbolic tick takes tens of nanoseconds, so that episode polls only every so often.
+        if (cancel) {
+          options.stop = cancel;
+          if (world.symbolic() != nullptr) options.stop_interval = sim::kSymbolicStopInterval;
+        }
         const sim::EpisodeResult r = s.run(task.tree, world, options);
         if (r.interrupted) {
           cut = true;

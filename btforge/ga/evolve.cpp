@@ -196,7 +196,11 @@ class Engine {
     sim::EpisodeOptions o;
     o.max_ticks = s_.config.max_ticks;
     o.until = s_.config.until;
-    sim::run_episode(t, *observer_, o, problem_.weights);
+    // A tree that never ends runs max_ticks (up to a billion) ticks here: a stop must cut it. A cut
+    // episode observed nothing, and is not kept (the generation is abandoned anyway).
+    o.stop = options_.stop;
+    o.stop_interval = sim::kSymbolicStopInterval;
+    if (sim::run_episode(t, *observer_, o, problem_.weights).interrupted) return {};
     std::vector<bt::Node> out;
     for (std::size_t i = 0; i < genes_.conditions.size(); ++i)
       if (!at_start_[i] && observer_->evaluate(genes_.conditions[i].leaf)) out.push_back(genes_.conditions[i]);

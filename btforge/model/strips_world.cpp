@@ -48,6 +48,9 @@ void StripsWorld::reset() {
   state_ = initial_state(grounded_);
   running_.clear();
   executed_.clear();
+  executed_count_ = 0;
+  last_executed_ = -1;
+  executed_cost_ = 0.0;
   failed_ = Failed{};
   ticks_ = 0;
   tick_changed_ = false;
@@ -154,7 +157,11 @@ void StripsWorld::halt(bt::LeafId action) {
 
 void StripsWorld::complete(const Running& r) {
   apply(grounded_, r.variant, state_);
-  executed_.push_back(r.variant);
+  if (executed_.size() < executed_limit_) executed_.push_back(r.variant);
+  ++executed_count_;
+  last_executed_ = r.variant;
+  if (grounded_.domain && grounded_.domain->action_costs && !is_auxiliary(grounded_, r.variant))
+    executed_cost_ += grounded_.action(r.variant).cost;
 }
 
 // C2: of the runs still in progress, the first started goes on and the others fail.

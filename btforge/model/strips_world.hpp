@@ -81,8 +81,15 @@ class StripsWorld : public bt::World {
   bool holds(LiteralId literal) const { return state_.test(bt::to_index(literal)); }
   std::vector<LiteralId> unmet_goals() const;
   bool goal_reached() const;
-  // Actions whose effects were applied since reset, in order.
+  // Actions whose effects were applied since reset, in order: all of them, or the first
+  // `most` after set_executed_limit(most), so that an episode of a billion ticks does not keep a
+  // billion ids (sim::SymbolicWorld). The count, the last one and their cost cover them all.
   const std::vector<ActionId>& executed() const { return executed_; }
+  void set_executed_limit(std::size_t most) { executed_limit_ = most; }
+  std::uint64_t executed_count() const { return executed_count_; }
+  ActionId last_executed() const { return last_executed_; }  // -1 when none was
+  // model::executed_cost of every executed action, added in the same order (the same value).
+  double executed_action_cost() const { return executed_cost_; }
   // Why the last action that failed did ("" when none did since reset): "precondition <literal>"
   // for a start refused by C1, "one agent: <A> is running" (C2), "action failure" (C5).
   std::string last_failure() const;
@@ -130,6 +137,10 @@ class StripsWorld : public bt::World {
   std::unordered_map<ActionId, std::vector<ActionId>> variants_;
   bool variants_built_ = false;
   std::vector<ActionId> executed_;
+  std::size_t executed_limit_ = SIZE_MAX;
+  std::uint64_t executed_count_ = 0;
+  ActionId last_executed_ = -1;
+  double executed_cost_ = 0.0;
   Failed failed_;
   std::uint64_t ticks_ = 0;
   // What the current tick did, for quiet_ticks().

@@ -255,7 +255,7 @@ sim::EpisodeResult run_episode_with_replanning(const planner::Analysis& analysis
   bt::Executor executor(t.tree);
   // Through world.symbolic(), not a cast: the viewer's recorder passes the world through.
   const sim::SymbolicWorld* symbolic = world.symbolic();
-  std::size_t executed = 0;
+  std::uint64_t executed = 0;
   planner::LivelockWatch livelock;
   model::State before;
   sim::EpisodeResult result;
@@ -342,9 +342,9 @@ sim::EpisodeResult run_episode_with_replanning(const planner::Analysis& analysis
       if (status == bt::Status::Success) break;
       // In the symbolic world a state that repeats after the same action with the same tree
       // repeats forever: resolve the conflict as the planner does (pabt.cpp), or stop.
-      if (symbolic != nullptr && symbolic->executed().size() != executed) {
-        executed = symbolic->executed().size();
-        const model::ActionId done = symbolic->executed().back();
+      if (symbolic != nullptr && symbolic->executed_count() != executed) {
+        executed = symbolic->executed_count();
+        const model::ActionId done = symbolic->last_executed();
         std::int32_t at = -1;
         const auto& now = executor.last_status();
         for (std::size_t i = 0; i < now.size(); ++i)

@@ -1,5 +1,6 @@
 #include "btforge/sim/episode.hpp"
 
+#include <algorithm>
 #include <sstream>
 #include <utility>
 
@@ -75,8 +76,9 @@ EpisodeResult run_episode(const bt::Tree& tree, EpisodeWorld& world, const Episo
   bt::Status before = bt::Status::Idle;  // and after the one before it
   SettlePause settle(options.settle_ticks);
   std::uint64_t skipped_visits = 0;  // the visits the skipped ticks would have made
-  while (result.ticks < options.max_ticks) {
-    if (options.stop && options.stop()) {
+  const std::uint64_t stop_interval = std::max<std::uint64_t>(1, options.stop_interval);
+  for (std::uint64_t pass = 0; result.ticks < options.max_ticks; ++pass) {
+    if (options.stop && pass % stop_interval == 0 && options.stop()) {
       result.interrupted = true;
       result.reason = "interrupted";
       break;

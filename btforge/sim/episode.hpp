@@ -1,5 +1,6 @@
 #pragma once
 // Episodes: run a tree from a reset state until it succeeds, fails, or hits the tick limit.
+#include <cstddef>
 #include <cstdint>
 #include <functional>
 #include <string>
@@ -44,6 +45,9 @@ struct EpisodeOptions {
   // Polled before every tick (Ctrl-C: a physics episode can run for many seconds); true ends the
   // episode at once with EpisodeResult::interrupted set, and it counts as no episode. May be empty.
   std::function<bool()> stop;
+  // Polled before every stop_interval-th tick only (0 counts as 1): the GA's symbolic episodes,
+  // whose ticks take tens of nanoseconds, still end within a few thousand ticks of a Ctrl-C.
+  std::uint64_t stop_interval = 1;
 };
 
 // Pose of a body at the end of an episode (physics world).
@@ -53,15 +57,21 @@ struct BodyPose {
   double orientation[4] = {1.0, 0.0, 0.0, 0.0};  // unit quaternion w, x, y, z
 };
 
+// The most executed actions an EpisodeResult names (EpisodeResult::executed_count counts them all).
+inline constexpr std::size_t kListedActions = 10000;
+
 struct EpisodeResult {
   Outcome outcome = Outcome::Failure;
   bool interrupted = false;  // EpisodeOptions::stop ended it before its end: not a result
   std::uint64_t ticks = 0;
   double sim_seconds = 0.0;
   std::uint64_t node_visits = 0;
-  std::vector<std::string> executed_actions;  // ground names, in order
-  std::vector<std::string> unmet_goals;       // ground names
-  double goal_error_mm = 0.0;                 // physics: brick position error against goal poses
+  // The executed actions' ground names, in order: the first kListedActions of them. An episode
+  // of a billion ticks may execute a billion actions, and a name takes tens of bytes.
+  std::vector<std::string> executed_actions;
+  std::uint64_t executed_count = 0;      // all of them: more than executed_actions holds when it was cut
+  std::vector<std::string> unmet_goals;  // ground names
+  double goal_error_mm = 0.0;            // physics: brick position error against goal poses
   // The executed actions' declared costs (model::executed_cost): 0 unless the domain declares them.
   double action_cost = 0.0;
   std::string reason;                    // why it failed / errored, when it did ("unrecoverable: ..." for a dead end)
@@ -89,7 +99,8 @@ class EpisodeWorld : public bt::World {
   // domain can move it from, e.g. across the target of a place): the episode ends with
   // Outcome::Failure and the reason "unrecoverable: " + this.
   virtual std::string dead_end() const { return {}; }
-  // Fills executed_actions, unmet_goals and goal_error_mm after the episode.
+  // Fills executed_actions (at most kListedActions), executed_count, action_cost, unmet_goals and
+  // goal_error_mm after the episode.
   virtual void report(EpisodeResult& result) const = 0;
   // False while something moves on its own (a dropped brick falling or settling).
   virtual bool at_rest() const { return true; }

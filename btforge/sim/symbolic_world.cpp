@@ -73,9 +73,11 @@ bool SymbolicWorld::Failing::fails_on_start(model::ActionId) {
 
 void SymbolicWorld::report(EpisodeResult& result) const {
   const model::Grounded& g = strips_.grounded();
+  // strips_ keeps the first kListedActions only (the constructor's limit).
   result.executed_actions.clear();
-  for (model::ActionId a : strips_.executed()) result.executed_actions.push_back(g.actions[a].name);
-  result.action_cost = model::executed_cost(g, strips_.executed());
+  for (model::ActionId a : strips_.executed()) result.executed_actions.push_back(g.action(a).name);
+  result.executed_count = strips_.executed_count();
+  result.action_cost = strips_.executed_action_cost();
   result.unmet_goals.clear();
   for (model::LiteralId g_lit : strips_.unmet_goals()) result.unmet_goals.push_back(g.literal_names[g_lit]);
   result.goal_error_mm = 0.0;

@@ -29,12 +29,18 @@ inline constexpr model::ActionTiming kPlaceTiming{9, 12};
 inline constexpr model::ActionTiming kPressTiming{7, 9};
 std::vector<model::ActionTiming> default_timings(const model::Grounded& grounded);
 
+// EpisodeOptions::stop_interval for a symbolic episode that is polled for a stop (the GA's): a tick
+// takes tens of nanoseconds here, so polling this seldom costs nothing and still answers a Ctrl-C
+// within a millisecond or so.
+inline constexpr std::uint64_t kSymbolicStopInterval = 4096;
+
 class SymbolicWorld : public EpisodeWorld {
  public:
   explicit SymbolicWorld(const model::Grounded& grounded,
                          model::EffectTiming timing = model::EffectTiming::AtCompletion)
       : strips_(grounded, timing) {
     strips_.set_timings(default_timings(grounded));
+    strips_.set_executed_limit(kListedActions);
   }
 
   // Back to the domain's init state; disturbances draw from a generator seeded with `seed`.
@@ -66,8 +72,11 @@ class SymbolicWorld : public EpisodeWorld {
   bool holds(model::LiteralId literal) const { return strips_.holds(literal); }
   std::vector<model::LiteralId> unmet_goals() const { return strips_.unmet_goals(); }
   bool goal_reached() const { return strips_.goal_reached(); }
-  // Actions that completed (effects applied) since reset, in order.
+  // Actions that completed (effects applied) since reset, in order: the first kListedActions.
   const std::vector<model::ActionId>& executed() const { return strips_.executed(); }
+  // All of them, and the latest (-1 when none).
+  std::uint64_t executed_count() const { return strips_.executed_count(); }
+  model::ActionId last_executed() const { return strips_.last_executed(); }
   std::uint64_t ticks() const { return strips_.ticks(); }
 
  private:

@@ -159,6 +159,27 @@ TEST(CliRun, TowerSolutionSucceedsInEveryEpisode) {
   EXPECT_EQ(j["results"][0]["executed_actions"].size(), 8u);
 }
 
+// A tree that acts for ever: its episode's JSON names the first sim::kListedActions (10,000)
+// executed actions, says the list was cut and counts them all; a short episode's has no such field.
+TEST(CliRun, ALongEpisodeListsTheFirstActionsAndCountsThemAll) {
+  const std::string genome = "'s( f( s( holding(red) place_on_table(red,table) ) pick(red,table) ) on(red,target) )'";
+  const auto r = run_cli("run domains/tower3.yaml --genome " + genome + " --max-ticks 1000000 --json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto e = nlohmann::json::parse(r.out)["results"][0];
+  EXPECT_EQ(e["outcome"], "timeout");
+  EXPECT_EQ(e["executed_actions"].size(), 10000u);
+  EXPECT_EQ(e["executed_truncated"], true);
+  EXPECT_GT(e["executed_count"].get<std::uint64_t>(), 10000u);
+  const auto shorter = run_cli("run domains/tower3.yaml --genome " + genome + " --max-ticks 1000 --json");
+  ASSERT_EQ(shorter.exit_code, 0) << shorter.err;
+  const auto s = nlohmann::json::parse(shorter.out)["results"][0];
+  EXPECT_FALSE(s.contains("executed_truncated"));
+  EXPECT_FALSE(s.contains("executed_count"));
+  ASSERT_GT(s["executed_actions"].size(), 10u);
+  for (std::size_t i = 0; i < s["executed_actions"].size(); ++i)
+    EXPECT_EQ(s["executed_actions"][i], e["executed_actions"][i]) << i;
+}
+
 TEST(CliRun, RandomActionFailuresAreReproducibleFromTheSeed) {
   const std::string cmd =
       "run domains/tower3.yaml --tree tests/data/tower3.solution.genome --episodes 20 "

@@ -356,7 +356,9 @@ bool PhysicsWorld::quiescent() const {
 
 void PhysicsWorld::report(EpisodeResult& result) const {
   result.executed_actions.clear();
-  for (model::ActionId a : impl_->executed) result.executed_actions.push_back(impl_->action_name(a));
+  for (std::size_t i = 0; i < impl_->executed.size() && i < kListedActions; ++i)
+    result.executed_actions.push_back(impl_->action_name(impl_->executed[i]));
+  result.executed_count = impl_->executed.size();
   result.action_cost = model::executed_cost(impl_->grounded, impl_->executed);
   result.unmet_goals.clear();
   for (model::LiteralId g : impl_->grounded.goal)
