@@ -33,7 +33,7 @@ struct RunOptions {
   PolicyFlags policy;  // --until (default goal), --replan
   std::size_t episodes = 1, list_failures = 20;
   std::uint64_t seed = 1;
-  double drop = -1.0, knock = -1.0, action_failure = -1.0;
+  DisturbanceFlags disturbances;
   std::uint64_t max_ticks = 0;  // 0: sim::task_max_ticks of the tree
   std::size_t max_ground = model::GroundLimits::kDefaultMaxGroundActions;
   std::size_t max_variants = model::GroundLimits{}.max_effect_variants;
@@ -271,7 +271,7 @@ sim::BatchSettings batch_settings(const RunOptions& opt, const LoadedDomain& loa
   sim::BatchSettings batch;
   batch.seed = opt.seed;
   batch.episodes = opt.episodes;
-  batch.episode.max_ticks = opt.max_ticks > 0 ? opt.max_ticks : sim::task_max_ticks(tree, loaded.grounded);
+  batch.episode.max_ticks = max_ticks_of(opt.max_ticks, tree, loaded.grounded);
   batch.episode.until = until;
   batch.episode.weights = loaded.domain().cost;
   batch.episode.run_episode = episode_runner(loaded, opt.policy.replan);
@@ -288,8 +288,7 @@ int run(const RunOptions& opt) {
   const RunTree& tree = std::get<RunTree>(chosen);
   if (!outputs_ok(opt, tree.tree)) return kExitInvalid;  // after the inputs are known
 
-  const model::Disturbances disturbances =
-      effective_disturbances(loaded->domain(), opt.world, {opt.drop, opt.knock, opt.action_failure});
+  const model::Disturbances disturbances = effective_disturbances(loaded->domain(), opt.world, opt.disturbances);
   const WorldFactory factory = world_factory(*loaded, opt.world, disturbances);
   if (!factory) return kExitInvalid;
   sim::EpisodePool pool(factory, 1);
@@ -347,17 +346,8 @@ CommandRun add_run_command(CLI::App& app) {
   sub->add_option("--seed", opt->seed, "Run seed; episode i uses a seed derived from it")
       ->capture_default_str()
       ->check(seed_value());
-  sub->add_option("--drop", opt->drop, "Probability that a carried brick is dropped, per carry (physics)")
-      ->check(probability());
-  sub->add_option("--knock", opt->knock, "Probability that a placed brick is knocked back to its start (physics)")
-      ->check(probability());
-  sub->add_option("--action-failure", opt->action_failure, "Probability that an action fails at random")
-      ->check(probability());
-  sub->add_option("--max-ticks", opt->max_ticks,
-                  "Tick limit per episode (default: " + std::to_string(sim::kBudgetMargin) +
-                      "x the ticks the tree takes to the goal in the undisturbed symbolic world, at least " +
-                      std::to_string(sim::kMinMaxTicks) + ")")
-      ->check(count_in(1, 1'000'000'000));
+  add_disturbance_flags(*sub, opt->disturbances);
+  add_max_ticks_flag(*sub, opt->max_ticks);
   add_policy_flags(*sub, opt->policy, "Default: goal");
   sub->add_option("--trace", opt->trace, "Record the first episode: FILE.btlog (Groot2 replay) or FILE.jsonl");
   sub->add_option("--record", opt->record,

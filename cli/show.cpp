@@ -22,8 +22,11 @@ CommandRun add_show_command(CLI::App& app) {
     std::size_t max_variants = model::GroundLimits{}.max_effect_variants;
     int depth = 0;
     bool episode = false;
-    std::uint64_t seed = 1, max_ticks = 1000;
+    std::uint64_t seed = 1, max_ticks = 0;  // 0: run's default, sim::task_max_ticks of the tree
     std::string world = "symbolic";
+    // As `run` takes them, so that an episode `run` lists by its seed replays identically.
+    DisturbanceFlags disturbances;
+    PolicyFlags policy;  // --until only
   };
   auto opt = std::make_shared<Options>();
   CLI::App* sub = app.add_subcommand("show", "Print a tree in another format, or draw it");
@@ -42,9 +45,9 @@ CommandRun add_show_command(CLI::App& app) {
       ->capture_default_str()
       ->check(seed_value());
   sub->add_option("--world", opt->world, "With --episode: symbolic or physics")->capture_default_str();
-  sub->add_option("--max-ticks", opt->max_ticks, "With --episode: tick limit")
-      ->capture_default_str()
-      ->check(count_in(1, 1'000'000'000));
+  add_max_ticks_flag(*sub, opt->max_ticks, "With --episode: ");
+  add_disturbance_flags(*sub, opt->disturbances, "With --episode: ");
+  add_until_flag(*sub, opt->policy.until, "With --episode; default: goal");
   sub->add_option("--max-ground", opt->max_ground, "Largest number of ground actions to allow")
       ->capture_default_str()
       ->check(count_in(1, 1'000'000'000));
@@ -78,13 +81,14 @@ CommandRun add_show_command(CLI::App& app) {
     std::vector<bt::Status> status;
     if (opt->episode) {
       const WorldFactory factory =
-          world_factory(*loaded, opt->world, effective_disturbances(loaded->domain(), opt->world, {}));
+          world_factory(*loaded, opt->world, effective_disturbances(loaded->domain(), opt->world, opt->disturbances));
       if (!factory) return kExitInvalid;
       const auto world = factory();
       status.assign(tree->size(), bt::Status::Idle);
       sim::EpisodeOptions episode;
       episode.seed = opt->seed;
-      episode.max_ticks = opt->max_ticks;
+      episode.max_ticks = max_ticks_of(opt->max_ticks, *tree, loaded->grounded);
+      episode.until = until_of(opt->policy, sim::Until::Goal);
       // Transitions include those back to Idle, so the last one per node is its final status.
       episode.on_status_change = [&status](std::uint64_t, std::int32_t node, bt::Status, bt::Status now) {
         status[bt::to_index(node)] = now;

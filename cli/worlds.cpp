@@ -1,5 +1,6 @@
 #include "cli/worlds.hpp"
 
+#include <cctype>
 #include <iostream>
 
 #include "cli/flag_checks.hpp"
@@ -12,13 +13,53 @@
 
 namespace btforge::cli {
 
-void add_policy_flags(CLI::App& sub, PolicyFlags& flags, const std::string& default_note) {
-  sub.add_option("--until", flags.until,
+namespace {
+
+// "With --episode: probability ..." from a prefix and "Probability ...".
+std::string help_text(const std::string& prefix, std::string text) {
+  if (prefix.empty() || text.empty()) return text;
+  text[0] = static_cast<char>(std::tolower(static_cast<unsigned char>(text[0])));
+  return prefix + text;
+}
+
+}  // namespace
+
+void add_disturbance_flags(CLI::App& sub, DisturbanceFlags& flags, const std::string& prefix) {
+  sub.add_option("--drop", flags.drop,
+                 help_text(prefix, "Probability that a carried brick is dropped, per carry (physics)"))
+      ->check(probability());
+  sub.add_option("--knock", flags.knock,
+                 help_text(prefix, "Probability that a placed brick is knocked back to its start (physics)"))
+      ->check(probability());
+  sub.add_option("--action-failure", flags.action_failure,
+                 help_text(prefix, "Probability that an action fails at random"))
+      ->check(probability());
+}
+
+void add_max_ticks_flag(CLI::App& sub, std::uint64_t& max_ticks, const std::string& prefix) {
+  sub.add_option("--max-ticks", max_ticks,
+                 help_text(prefix, "Tick limit per episode (default: " + std::to_string(sim::kBudgetMargin) +
+                                       "x the ticks the tree takes to the goal in the undisturbed symbolic world, "
+                                       "at least " +
+                                       std::to_string(sim::kMinMaxTicks) + ")"))
+      ->check(count_in(1, 1'000'000'000));
+}
+
+std::uint64_t max_ticks_of(std::uint64_t flag, const bt::Tree& tree, const model::Grounded& grounded) {
+  return flag > 0 ? flag : sim::task_max_ticks(tree, grounded);
+}
+
+void add_until_flag(CLI::App& sub, std::string& until, const std::string& default_note) {
+  sub.add_option("--until", until,
                  "When an episode ends: goal, when the tree succeeds (a failed tree is ticked again; it ends at "
                  "once when nothing can change, as 'stuck'); status, at the tree's first Success or Failure (the "
                  "thesis's rule). " +
                      default_note)
       ->transform(one_of({"status", "goal"}));
+}
+
+void add_policy_flags(CLI::App& sub, PolicyFlags& flags, const std::string& default_note) {
+  add_until_flag(sub, flags.until, default_note);
   sub.add_flag("--replan", flags.replan,
                "Let the planner expand conditions that fail at run time and the tree does not cover");
 }

@@ -17,6 +17,15 @@ struct DisturbanceFlags {
   double drop = -1.0, knock = -1.0, action_failure = -1.0;
 };
 
+// Adds --drop, --knock and --action-failure as `run` has them; `show --episode` takes the same, so
+// that it replays an episode `run` lists by its seed. A non-empty `prefix` ("With --episode: ")
+// begins each help text.
+void add_disturbance_flags(CLI::App& sub, DisturbanceFlags& flags, const std::string& prefix = "");
+// Adds --max-ticks as `run` has it: 0 (not given) is max_ticks_of's default.
+void add_max_ticks_flag(CLI::App& sub, std::uint64_t& max_ticks, const std::string& prefix = "");
+// --max-ticks as given, else sim::task_max_ticks of the tree.
+std::uint64_t max_ticks_of(std::uint64_t flag, const bt::Tree& tree, const model::Grounded& grounded);
+
 // The domain's disturbances: section with the flags over it. The symbolic world has no bricks, so
 // the section's drops and knocks are left out there unless a flag asks for them (then
 // world_factory says why it cannot).
@@ -37,6 +46,8 @@ struct PolicyFlags {
 };
 // Adds --until and --replan; `default_note` ends the --until help ("default: goal").
 void add_policy_flags(CLI::App& sub, PolicyFlags& flags, const std::string& default_note);
+// Adds --until alone (`show --episode` ticks the tree it draws, which replanning would change).
+void add_until_flag(CLI::App& sub, std::string& until, const std::string& default_note);
 // --until as given, else `fallback`.
 sim::Until until_of(const PolicyFlags& flags, sim::Until fallback);
 // With `replan`, replan::episode_runner; else empty (sim::run_episode). `loaded` must outlive it.

@@ -180,6 +180,28 @@ TEST(CliRun, ALongEpisodeListsTheFirstActionsAndCountsThemAll) {
     EXPECT_EQ(s["executed_actions"][i], e["executed_actions"][i]) << i;
 }
 
+// `show --episode` takes run's disturbance flags and --until, with run's defaults: every episode run
+// lists by its seed replays there to the same outcome, ticks and reason.
+TEST(CliShow, EpisodeReplaysTheFailedEpisodesRunListsBySeed) {
+  const std::string flags = " --action-failure 0.1 --until status";
+  const auto r = run_cli("run domains/tower3.yaml --episodes 20 --seed 1 --json" + flags);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  std::size_t failed = 0;
+  for (const auto& e : j["results"]) {
+    if (e["outcome"] == "success" || ++failed > 3) continue;
+    const std::string seed = std::to_string(e["seed"].get<std::uint64_t>());
+    const auto s = run_cli("show domains/tower3.yaml --episode --seed " + seed + flags);
+    ASSERT_EQ(s.exit_code, 0) << s.err;
+    EXPECT_NE(s.err.find("episode seed " + seed + ": " + e["outcome"].get<std::string>() + " after " +
+                         std::to_string(e["ticks"].get<std::uint64_t>()) + " ticks: " + e["reason"].get<std::string>()),
+              std::string::npos)
+        << s.err;
+    EXPECT_NE(s.out.find("[-]"), std::string::npos) << s.out;
+  }
+  EXPECT_GT(failed, 0u);
+}
+
 TEST(CliRun, RandomActionFailuresAreReproducibleFromTheSeed) {
   const std::string cmd =
       "run domains/tower3.yaml --tree tests/data/tower3.solution.genome --episodes 20 "
