@@ -38,6 +38,44 @@ std::size_t escape_bytes(std::string_view text, bool controls, std::size_t max_b
   return i;
 }
 
+std::string binary_kind(std::string_view text) {
+  struct Signature {
+    std::string_view magic;
+    const char* kind;
+  };
+  using namespace std::string_view_literals;
+  static const Signature kSignatures[] = {
+      {"\x89PNG\r\n\x1a\n"sv, "a PNG image"},
+      {"\x1f\x8b"sv, "gzip data"},
+      {"PK\x03\x04"sv, "a zip archive"},
+      {"\x7f"
+       "ELF"sv,
+       "an ELF executable"},
+      {"\xff\xd8\xff"sv, "a JPEG image"},
+      {"GIF8"sv, "a GIF image"},
+      {"%PDF-"sv, "a PDF document"},
+      {"\xfd"
+       "7zXZ\x00"sv,
+       "xz data"},
+      {"\x28\xb5\x2f\xfd"sv, "zstd data"},
+  };
+  for (const Signature& s : kSignatures)
+    if (text.substr(0, s.magic.size()) == s.magic) return s.kind;
+  // A text file with one stray NUL is still text; a binary file of no known kind has NULs among
+  // many other bytes no text holds (git's heuristic looks at the same first few kilobytes).
+  constexpr std::size_t kSample = 8192;
+  const std::string_view head = text.substr(0, kSample);
+  if (head.find('\0') == std::string_view::npos) return "";
+  std::size_t odd = 0;
+  for (std::size_t i = 0; i < head.size();) {
+    const auto u = static_cast<unsigned char>(head[i]);
+    const std::size_t n = utf8_length(head, i);
+    if (n == 0 || (u < 0x20 && u != '\n' && u != '\r' && u != '\t')) ++odd;
+    i += n == 0 ? 1 : n;
+  }
+  return odd * 10 > head.size() ? "binary data" : "";
+}
+
 namespace {
 
 std::string valid_utf8(const std::string& s) {

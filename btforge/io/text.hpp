@@ -19,6 +19,13 @@ std::size_t utf8_length(std::string_view s, std::size_t i);
 // bytes, never inside a character or an escape; returns how many bytes of `text` it took.
 std::size_t escape_bytes(std::string_view text, bool controls, std::size_t max_bytes, std::string& out);
 
+// What a reader of a text format is handed when the user named a binary file (an image, an
+// archive): "a PNG image", "gzip data", ... for a known signature, "binary data" when the first
+// bytes hold a NUL among mostly non-text bytes, "" for text (which may still hold a stray NUL:
+// the caller reports that one at its place). Decided before a parser sees the bytes, whose own
+// messages about them would be about escapes the user never wrote.
+std::string binary_kind(std::string_view text);
+
 // j.dump(indent), with every string (and key) that is not valid UTF-8 written with its stray
 // bytes as the text \xNN (escape_bytes) instead of throwing nlohmann's type_error 316.
 std::string dump_json(const nlohmann::json& j, int indent = -1);

@@ -3,6 +3,8 @@
 // shows the expected token at that column, so a wrong expectation cannot pass silently.
 #include <gtest/gtest.h>
 
+#include <utility>
+
 #include "btforge/bt/genome.hpp"
 #include "btforge/model/domain.hpp"
 #include "btforge/model/yaml_section.hpp"
@@ -75,6 +77,34 @@ TEST(LoaderErrors, RawBytesInMessagesAreEscaped) {
   const std::string shown = r.diagnostics[0].str();
   EXPECT_EQ(shown.find('\x16'), std::string::npos) << shown;
   EXPECT_NE(shown.find("\\x16"), std::string::npos) << shown;
+}
+
+// yaml-cpp reads a NUL as the start of an escape ("\0f" echoed as a form feed, "\0h" an unknown
+// escape): the loader names the NUL itself, at its place, and shows it as \x00.
+TEST(LoaderErrors, NulByteIsNamedAtItsPlace) {
+  for (const char* tail : {"free", "xyz", "h"}) {
+    const std::string text = with_line(14, std::string("    pre: [hand_empty, clear(x), on(x, s") + '\0' + tail + ")]");
+    EXPECT_TRUE(first_error_is(text, 14, 40, std::string(1, '\0'), "NUL byte (\\x00)")) << tail;
+    const LoadResult r = load_domain_text(text, "d.yaml");
+    ASSERT_EQ(r.diagnostics.size(), 1u);
+    EXPECT_NE(r.diagnostics[0].str().find(std::string("'s\\x00") + tail + ")'"), std::string::npos)
+        << r.diagnostics[0].str();
+    EXPECT_EQ(r.diagnostics[0].str().find("escape"), std::string::npos) << r.diagnostics[0].str();
+  }
+}
+
+// An image or an archive named as a domain is said to be one, not read as YAML escapes.
+TEST(LoaderErrors, BinaryFileIsNotText) {
+  const std::string png = std::string("\x89PNG\r\n\x1a\n\0\0\0\rIHDR\0\0\x0f\x1f", 20) + "\n  a: b\n";
+  const std::string gz = std::string("\x1f\x8b\x08\x08n\xff,k\0\x03warehouse.yaml\0\x9d", 26);
+  std::string odd = "k: ";
+  for (int i = 0; i < 200; ++i) odd += static_cast<char>(i % 7 == 0 ? 0 : 0x80 + i % 64);
+  for (const auto& [text, kind] : {std::pair{png, "a PNG image"}, {gz, "gzip data"}, {odd, "binary data"}}) {
+    const LoadResult r = load_domain_text(text, "d.yaml");
+    ASSERT_EQ(r.diagnostics.size(), 1u) << kind;
+    EXPECT_EQ(r.diagnostics[0].str(), std::string("d.yaml: error: binary content (") + kind +
+                                          "), not a text file: a domain is a YAML text file");
+  }
 }
 
 // Tools read FILE:LINE:COL from the start of a line, so a file name keeps the diagnostic on one

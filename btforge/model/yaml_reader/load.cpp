@@ -3,16 +3,52 @@
 // over the text, and load_domain_file (the file read through read_source_file). Anyone may call these.
 #include "btforge/model/domain.hpp"
 
+#include <optional>
 #include <string>
+#include <string_view>
+#include <utility>
 #include <vector>
 
 #include <yaml-cpp/yaml.h>
 
+#include "btforge/bt/tree_parse.hpp"
+#include "btforge/io/text.hpp"
 #include "btforge/model/yaml_reader/reader.hpp"
 
 namespace btforge::model {
 
+namespace {
+
+// yaml-cpp's scanner takes a NUL for the start of an escape and reports the bytes after it as
+// one ("unknown escape character", a form feed echoed for "\0f"), and a binary file as its
+// first such escape: both are named here, before it sees them.
+std::optional<Diagnostic> not_text(const std::string& text, const std::string& file) {
+  const std::string kind = io::binary_kind(text);
+  if (!kind.empty())
+    return Diagnostic{Severity::Error, SourceLoc{file, 0, 0},
+                      "binary content (" + kind + "), not a text file: a domain is a YAML text file"};
+  const std::size_t nul = text.find('\0');
+  if (nul == std::string::npos) return std::nullopt;
+  // The word around the NUL, as the line shows it: a NUL may stand inside a name or a list.
+  static const char kDelimiters[] = " \t\r\n[]{},\"'";
+  const std::size_t before = text.find_last_of(kDelimiters, nul);
+  const std::size_t from = before == std::string::npos ? 0 : before + 1;
+  const std::size_t after = text.find_first_of(kDelimiters, nul);
+  const std::size_t to = after == std::string::npos ? text.size() : after;
+  const bt::ParseError at = bt::error_at_offset(text, nul, "");
+  return Diagnostic{Severity::Error, SourceLoc{file, static_cast<int>(at.line), static_cast<int>(at.column)},
+                    "NUL byte (\\x00) in " + bt::shown_token(std::string_view(text).substr(from, to - from)) +
+                        ": a domain file is text, which holds no NUL byte"};
+}
+
+}  // namespace
+
 LoadResult load_domain_text(const std::string& text, const std::string& file) {
+  if (std::optional<Diagnostic> d = not_text(text, file)) {
+    LoadResult r;
+    r.diagnostics.push_back(std::move(*d));
+    return r;
+  }
   // A second YAML document would be ignored silently: name it instead.
   if (text.find("\n---") != std::string::npos || text.find("\n...") != std::string::npos) {
     try {
