@@ -130,6 +130,10 @@ struct WrittenCounts {
 WrittenCounts written_counts(const model::Domain& d) {
   std::set<std::string> names;
   std::set<model::PredicateId> goal_atoms;
+  // An unsatisfiable goal compiles to its atom alone, which no action adds; it is declared in
+  // the problem file, where no predicate of the user's is.
+  for (model::PredicateId p = 0; p < static_cast<model::PredicateId>(d.predicates.size()); ++p)
+    if (!d.problem_file.empty() && d.predicate(p).loc.file == d.problem_file) goal_atoms.insert(p);
   for (const model::ActionTemplate& a : d.actions) {
     if (a.auxiliary)
       for (const model::LiteralTemplate& l : a.add) goal_atoms.insert(l.predicate);

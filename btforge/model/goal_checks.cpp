@@ -22,9 +22,13 @@ std::string place(const SourceLoc& l) {
 }  // namespace
 
 std::vector<Diagnostic> contradictory_goal_literals(const Domain& domain) {
+  return contradictory_goal_literals(domain, domain.goal);
+}
+
+std::vector<Diagnostic> contradictory_goal_literals(const Domain& domain, const std::vector<Atom>& literals) {
   std::vector<Diagnostic> out;
   std::map<std::pair<PredicateId, std::vector<ObjectId>>, const Atom*> seen[2];  // [negated]
-  for (const Atom& atom : domain.goal) {
+  for (const Atom& atom : literals) {
     const auto key = std::make_pair(atom.predicate, atom.args);
     seen[atom.negated ? 1 : 0].emplace(key, &atom);
     const auto other = seen[atom.negated ? 0 : 1].find(key);

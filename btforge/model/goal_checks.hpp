@@ -11,6 +11,9 @@ namespace btforge::model {
 // clean(cup)"), at the later of the two: no state satisfies such a goal, which the planner
 // would otherwise only find by exhausting the reachable states.
 std::vector<Diagnostic> contradictory_goal_literals(const Domain& domain);
+// The same over `literals`, ground literals every state that satisfies the goal satisfies (the
+// PDDL reader's conjuncts of a goal with quantifiers, before static atoms are decided by init).
+std::vector<Diagnostic> contradictory_goal_literals(const Domain& domain, const std::vector<Atom>& literals);
 
 // The message for an empty goal, the same from both readers.
 std::string empty_goal_message();

@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include <fstream>
+#include <set>
 #include <string>
 
 #include "tests/cli/run_cli.hpp"
@@ -255,6 +256,34 @@ TEST(CliPddl, MaxVariantsFlagSetsTheCapPastWhichEffectsStayNative) {
   const auto split = run_cli("check " + rooms + " --max-variants 3");
   EXPECT_EQ(split.exit_code, 0) << split.err;
   EXPECT_NE(capped.out, split.out);  // "N ground actions": fewer when kept native
+}
+
+// A goal beyond a conjunction that no state satisfies (a static atom init denies, beside a
+// forall) compiles to a goal atom no action adds: `check` counts the predicates the user
+// declared, and the variants of an action do not repeat one warning.
+TEST(CliPddl, AnUnsatisfiableQuantifiedGoalAddsNoPredicateAndNoRepeatedWarning) {
+  const std::string dir = fresh_test_dir("unsat_goal");
+  const std::string domain = dir + "/d.pddl", problem = dir + "/p.pddl";
+  std::ofstream(domain) << R"((define (domain r)
+  (:requirements :adl :typing :action-costs)
+  (:types area)
+  (:predicates (at ?a - area) (link ?a ?b - area) (flooded ?a - area))
+  (:functions (total-cost) - number (dist ?a ?b - area) - number)
+  (:action fly :parameters (?from ?to - area)
+    :precondition (and (at ?from) (link ?from ?to) (or (flooded ?to) (at ?from)))
+    :effect (and (not (at ?from)) (at ?to) (increase (total-cost) (dist ?from ?to))))))";
+  std::ofstream(problem) << R"((define (problem r1) (:domain r)
+  (:objects x y - area)
+  (:init (at x) (link x y) (link y x) (= (dist x y) 1) (= (dist y x) 1) (= (total-cost) 0))
+  (:goal (and (link x x) (forall (?a - area) (at ?a))))
+  (:metric minimize (total-cost))))";
+  const auto checked = run_cli("check " + domain + " " + problem + " --json");
+  ASSERT_EQ(checked.exit_code, 0) << checked.err;
+  const auto j = nlohmann::json::parse(checked.out);
+  EXPECT_EQ(j["predicates"], 3) << checked.out;
+  std::set<std::string> seen;
+  for (const auto& w : j["warnings"])
+    EXPECT_TRUE(seen.insert(w["message"].get<std::string>()).second) << "repeated: " << w["message"];
 }
 
 }  // namespace

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "btforge/bt/ids.hpp"
+#include "btforge/model/pddl_reader.hpp"
 
 namespace btforge::test {
 
@@ -112,6 +113,20 @@ class AdlGenerator {
       if (pick(2)) init += " (" + atom + ")";
     return "(define (problem rp) (:domain rnd) (:objects d - t2)\n (:init" + init + ")\n (:goal " + formula(2, {}) +
            "))\n";
+  }
+
+  // problem() drawn again while the reader refuses its goal for a literal and its negation
+  // among the goal's conjuncts (an error, docs/file-formats.md), which the draw may produce.
+  std::string accepted_problem(const std::string& domain) {
+    std::string p = problem();
+    for (int redraw = 0; redraw < 20; ++redraw) {
+      const model::LoadResult r = model::load_pddl_text(domain, "d.pddl", p, "p.pddl");
+      if (r.domain || r.diagnostics.empty() ||
+          r.diagnostics.front().message.find("no state satisfies both") == std::string::npos)
+        break;
+      p = problem();
+    }
+    return p;
   }
 
   // Every ground atom, as the semantics names it ("rr a d").

@@ -61,7 +61,7 @@ int check_against_interpreter(std::size_t max_variants) {
   int tasks = 0, states = 0, transitions = 0, conditional = 0, native = 0;
   for (unsigned seed = 1; seed <= 150; ++seed) {
     AdlGenerator gen(seed);
-    const std::string domain = gen.domain(), problem = gen.problem();
+    const std::string domain = gen.domain(), problem = gen.accepted_problem(domain);
     SCOPED_TRACE("seed " + std::to_string(seed) + "\n" + domain + problem);
     const LoadResult loaded = load_pddl_text(domain, "d.pddl", problem, "p.pddl");
     EXPECT_TRUE(loaded.domain) << (loaded.diagnostics.empty() ? "" : loaded.diagnostics[0].message);

@@ -517,5 +517,38 @@ TEST(Pddl, ConvertRefusesNamesYamlReserves) {
   EXPECT_NE(why.find("predicate 'p' is named like a genome control word"), std::string::npos) << why;
 }
 
+// A goal with a literal and its negation is an error at the later one whatever else the goal
+// holds: a quantifier beside them, a derived literal, or a static atom (which init decides).
+TEST(Pddl, ContradictoryGoalLiteralsAreAnErrorBesideAQuantifier) {
+  const std::string domain = R"((define (domain c)
+  (:requirements :adl :typing :derived-predicates)
+  (:types thing)
+  (:predicates (p ?x - thing) (fixed ?x - thing) (seen ?x - thing))
+  (:derived (seen ?x - thing) (p ?x))
+  (:action set :parameters (?x - thing) :precondition (fixed ?x) :effect (p ?x))))";
+  const std::string head = "(define (problem c1) (:domain c) (:objects a b - thing) (:init (fixed a))\n";
+  const struct {
+    std::string goal;
+    int column;
+  } cases[] = {
+      {"(:goal (and (forall (?x - thing) (fixed ?x)) (p a) (not (p a)))))", 58},
+      {"(:goal (and (forall (?x - thing) (fixed ?x)) (not (seen a)) (seen a))))", 62},
+      {"(:goal (and (fixed b) (exists (?x - thing) (p ?x)) (not (fixed b)))))", 58},
+      {"(:goal (and (fixed a) (not (fixed a)) (forall (?x - thing) (p ?x)))))", 29},
+  };
+  for (const auto& c : cases) {
+    SCOPED_TRACE(c.goal);
+    const LoadResult r = load_pddl_text(domain, "d.pddl", head + c.goal, "p.pddl");
+    EXPECT_FALSE(r.domain.has_value());
+    ASSERT_FALSE(r.diagnostics.empty());
+    const Diagnostic& e = r.diagnostics.front();
+    EXPECT_EQ(e.severity, Severity::Error) << e.str();
+    EXPECT_EQ(e.loc.file, "p.pddl");
+    EXPECT_EQ(e.loc.line, 2) << e.str();
+    EXPECT_EQ(e.loc.column, c.column) << e.str();
+    EXPECT_NE(e.message.find("no state satisfies both"), std::string::npos) << e.str();
+  }
+}
+
 }  // namespace
 }  // namespace btforge::model

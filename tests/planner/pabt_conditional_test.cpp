@@ -101,7 +101,7 @@ TEST(PabtConditionalProperty, RandomAdlTasksSolvedOnlyWhenTheTreeReachesTheGoal)
   int native_tasks = 0, solved = 0, conditional_solved = 0;
   for (unsigned seed = 1; seed <= 150; ++seed) {
     test::AdlGenerator gen(seed);
-    const std::string domain = gen.domain(), problem = gen.problem();
+    const std::string domain = gen.domain(), problem = gen.accepted_problem(domain);
     SCOPED_TRACE("seed " + std::to_string(seed) + "\n" + domain + problem);
     const Loaded l = load_native(domain, problem);
     if (!l.ground.grounded) continue;

@@ -183,14 +183,18 @@ void Grounder::finish() {
     if (any_applicable[ai]) named.insert(d_.actions[ai].name);
   }
   std::unordered_set<std::string> warned;
+  // The variants of one action share its cost term: the same grounding is named once.
+  std::unordered_set<std::string> cost_warnings;
   for (const auto& [ai, args] : undefined_cost_) {
     const ActionTemplate& a = d_.action(static_cast<int>(ai));
     const auto [term, grounding] = cost_names(ai, args);
-    result_.diagnostics.push_back(
-        Diagnostic{Severity::Warning, a.cost.loc.line > 0 ? a.cost.loc : a.loc,
-                   "the cost " + term + " of " + grounding + " is undefined (:init gives it no value): " + grounding +
-                       " is left out, as is every grounding of '" + a.name + "' whose cost is undefined"});
     if (!any_applicable[ai]) warned.insert(a.name);  // not "can never apply": this is why
+    std::string message = "the cost " + term + " of " + grounding +
+                          " is undefined (:init gives it no value): " + grounding +
+                          " is left out, as is every grounding of '" + a.name + "' whose cost is undefined";
+    if (!cost_warnings.insert(message).second) continue;
+    result_.diagnostics.push_back(
+        Diagnostic{Severity::Warning, a.cost.loc.line > 0 ? a.cost.loc : a.loc, std::move(message)});
   }
   for (std::size_t ai = 0; ai < d_.actions.size(); ++ai) {
     if (d_.actions[ai].axiom || any_applicable[ai] || named.count(d_.actions[ai].name) ||

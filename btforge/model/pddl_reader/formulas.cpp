@@ -11,6 +11,7 @@
 #include <utility>
 
 #include "btforge/model/pddl_reader/features.hpp"
+#include "btforge/model/goal_checks.hpp"
 #include "btforge/model/names.hpp"
 #include "btforge/model/pddl_reader/reader.hpp"
 
@@ -62,6 +63,16 @@ Formula junction(Kind kind, std::vector<Formula> kids) {
   if (f.kids.empty()) return constant(kind == Kind::And);
   if (f.kids.size() == 1) return std::move(f.kids[0]);
   return f;
+}
+
+// The literals `f` (an expanded formula) is a conjunction of, besides its other conjuncts.
+std::vector<const Formula*> conjunct_atoms(const Formula& f) {
+  if (f.kind == Kind::Atom) return {&f};
+  std::vector<const Formula*> out;
+  if (f.kind == Kind::And)
+    for (const Formula& k : f.kids)
+      if (k.kind == Kind::Atom) out.push_back(&k);
+  return out;
 }
 
 // A conjunct with duplicate literals merged; false when it contradicts itself.
@@ -694,7 +705,35 @@ void Reader::compile_goal() {
   var_types_ = p.var_types;
   var_names_ = p.var_names;
   std::vector<Term> subst(var_types_.size(), Term{true, -1});
+  const std::size_t expanded_before = expanded_;
   const Formula goal = expand(*p.pre, true, true, subst);
+  if (failed()) return;
+  // A literal and its negation among the goal's conjuncts are an error at the later one, as in a
+  // plain conjunction (problem_file.cpp). Static atoms are decided by init in `goal`, which loses
+  // the pair, so the conjuncts are read from the same expansion without that step.
+  {
+    const std::vector<char> statics = std::exchange(static_pred_, {});
+    const std::vector<TypeId> types = var_types_;
+    const std::vector<std::string> names = var_names_;
+    const std::size_t expanded_after = std::exchange(expanded_, expanded_before);
+    std::vector<Term> raw_subst(p.var_types.size(), Term{true, -1});
+    var_types_ = p.var_types;
+    var_names_ = p.var_names;
+    const Formula raw = expand(*p.pre, true, true, raw_subst);
+    static_pred_ = statics;
+    var_types_ = types;
+    var_names_ = names;
+    expanded_ = expanded_after;
+    std::vector<Atom> conjuncts;
+    for (const Formula* f : conjunct_atoms(raw)) {
+      bool ground = true;
+      for (const Term& t : f->atom.args) ground = ground && !t.is_param;
+      if (ground) conjuncts.push_back(ground_atom(f->atom));
+    }
+    const std::vector<Diagnostic> contradictions = contradictory_goal_literals(domain_, conjuncts);
+    for (const Diagnostic& d : contradictions) error(d.loc, d.message);
+    if (!contradictions.empty()) return;
+  }
   const SourceLoc loc = p.pre->loc;
   std::vector<Conjunct> disjuncts = normal_form(goal, loc, "the goal");
   if (failed()) return;
