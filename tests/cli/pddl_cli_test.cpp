@@ -282,8 +282,12 @@ TEST(CliPddl, AnUnsatisfiableQuantifiedGoalAddsNoPredicateAndNoRepeatedWarning) 
   const auto j = nlohmann::json::parse(checked.out);
   EXPECT_EQ(j["predicates"], 3) << checked.out;
   std::set<std::string> seen;
-  for (const auto& w : j["warnings"])
-    EXPECT_TRUE(seen.insert(w["message"].get<std::string>()).second) << "repeated: " << w["message"];
+  for (const auto& w : j["warnings"]) {
+    const std::string message = w["message"];
+    EXPECT_TRUE(seen.insert(message).second) << "repeated: " << message;
+    // fly(x,x) needs link(x,x), which init denies: no diagnostic names it.
+    EXPECT_EQ(message.find("fly(x,x)"), std::string::npos) << message;
+  }
 }
 
 }  // namespace

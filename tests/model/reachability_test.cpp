@@ -113,7 +113,8 @@ std::set<std::string> names(const Grounded& g, const std::vector<LiteralId>& ids
 
 // The full grounding pruned by hand: the delete relaxation from init over ground actions,
 // then static preconditions dropped; when the relaxation does not reach the goal, the full
-// grounding itself (ground() falls back to it on small tasks so the planner can explain).
+// grounding itself (ground() falls back to it on small tasks so the planner can explain) but
+// the actions whose objects make a static precondition over parameters false in init.
 std::vector<Signature> pruned_full(const Domain& d, const Grounded& g, bool& goal_reached) {
   std::vector<char> is_static(d.predicates.size(), 1);
   for (const auto& a : d.actions)
@@ -137,6 +138,19 @@ std::vector<Signature> pruned_full(const Domain& d, const Grounded& g, bool& goa
   for (std::size_t a = 0; a < g.action_count(); ++a) {
     if (!applied[a] && goal_reached) continue;
     if (!goal_reached) {  // ground() falls back to the full grounding, preconditions as written
+      const GroundAction& ga = g.actions[a];
+      bool denied = false;
+      for (const LiteralTemplate& lt : d.action(ga.template_index).pre) {
+        if (!is_static[bt::to_index(lt.predicate)] ||
+            std::none_of(lt.args.begin(), lt.args.end(), [](const Term& t) { return t.is_param; }))
+          continue;
+        Atom atom{lt.predicate, {}, {}, false};
+        for (const Term& t : lt.args) atom.args.push_back(t.is_param ? ga.args[bt::to_index(t.index)] : t.index);
+        const LiteralId l = g.find_literal(atom);
+        const bool in_init = l >= 0 && std::find(g.init.begin(), g.init.end(), l) != g.init.end();
+        denied = denied || in_init == lt.negated;
+      }
+      if (denied) continue;
       out.push_back(Signature{g.actions[a].name, names(g, g.actions[a].pre), names(g, g.actions[a].add),
                               names(g, g.actions[a].del)});
       continue;

@@ -72,6 +72,11 @@ LiteralId Grounder::literal_of(const CompiledLiteral& c, const std::vector<Objec
 void Grounder::emit(std::size_t ai, const std::vector<ObjectId>& args) {
   if (failed_) return;
   const CompiledAction& ca = compiled_[ai];
+  // The fallback grounds every binding so that the planner can say why the goal is unreachable;
+  // a binding whose objects init's static facts rule out can never apply and would only name a
+  // false cause (a cycle through it, its undefined cost). A static precondition false whatever
+  // the binding (`ready`) is the action's own cause, which the explanation names.
+  if (fallback_ && !static_pre_holds(ai, args)) return;
   GroundAction ga;
   ga.cost = cost_of(ai, args);
   if (ga.cost < 0) return;
@@ -101,6 +106,18 @@ void Grounder::emit(std::size_t ai, const std::vector<ObjectId>& args) {
     return;
   }
   record(ai, std::move(ga));
+}
+
+bool Grounder::static_pre_holds(std::size_t ai, const std::vector<ObjectId>& args) {
+  const std::size_t np = d_.predicates.size();
+  for (const CompiledLiteral& c : compiled_[ai].pre) {
+    if (!c.is_static || std::none_of(c.args.begin(), c.args.end(), [](const Term& t) { return t.is_param; })) continue;
+    const LiteralId l = literal_of(c, args);
+    if (l < 0) continue;  // emit() drops the binding
+    const bool positive = rid_block(l) < np;
+    if (in_init(positive ? l : rid_complement(l)) != positive) return false;
+  }
+  return true;
 }
 
 void Grounder::complete(std::vector<LiteralId>& add, std::vector<LiteralId>& del) const {

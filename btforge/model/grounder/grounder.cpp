@@ -27,10 +27,12 @@ bool Grounder::run() {
   if (reachable_) {
     explore();
     // A goal the relaxation never reaches makes the task unsolvable; a small task is then
-    // grounded in full, so the planner can say which precondition no action provides
-    // (btforge/planner/analysis/reachability.cpp explains through the unreachable actions).
+    // grounded in full (but the bindings static facts rule out, emit()), so the planner can say
+    // which precondition no action provides (btforge/planner/analysis/reachability.cpp explains
+    // through the unreachable actions).
     if (!failed_ && !goal_reached() && full_action_count() <= kFullFallbackActions) {
       reachable_ = false;
+      fallback_ = true;
       record_left_out_ = cost_left_out_.empty();
       g_.actions.clear();
       enumerate_all();

@@ -113,6 +113,8 @@ class Grounder {
   void compile_actions();
   static LiteralId literal_of(const CompiledLiteral& c, const std::vector<ObjectId>& args);
   void emit(std::size_t ai, const std::vector<ObjectId>& args);
+  // Whether init satisfies the action's static preconditions over its parameters under `args`.
+  bool static_pre_holds(std::size_t ai, const std::vector<ObjectId>& args);
   // The ground action's effects completed (negated literals following their atoms), the limit
   // checked, and the action recorded (and its adds reached when exploring).
   void record(std::size_t ai, GroundAction ga);
@@ -162,6 +164,7 @@ class Grounder {
   bool stop_enumeration_ = false;
   std::vector<ObjectId> binding_probe_;  // has_binding's argument buffer
   bool reachable_ = true;                // grounding by reachability (false: every binding, as written)
+  bool fallback_ = false;                // the full grounding after an unreachable goal (run())
   static constexpr std::uint64_t kFullFallbackActions = 100'000;
   std::uint64_t id_cap_ = 0;
   bt::IdVector<char, PredicateId> static_, negated_;  // per predicate
