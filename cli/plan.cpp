@@ -93,7 +93,9 @@ CommandRun add_plan_command(CLI::App& app) {
   sub->add_flag("--retry-failed-steps", opt->retry_failed_steps,
                 "Leave PA-BT's fallback branch out where the plan's tree acts in every state it would: a step "
                 "that fails at random is retried next tick instead of a costlier route taken now (cheaper ticked "
-                "until the goal; Failure at once ticked until the status, as in BehaviorTree.CPP)");
+                "until the goal; Failure at once ticked until the status, as in BehaviorTree.CPP). The branch "
+                "stays when one of its actions is outside the plan's regression, or the task has derived "
+                "predicates or conditional effects; a note says so");
   return [opt]() {
     // Nothing is read or written yet: a format the lean front does not write goes to btforge-full.
     const bool plan_format = opt->format == "plan";
@@ -122,6 +124,17 @@ CommandRun add_plan_command(CLI::App& app) {
     const std::size_t auxiliary = executed.size() - steps.size();
     const std::size_t plan_length = result.plan_length >= auxiliary ? result.plan_length - auxiliary : 0;
     const std::size_t executed_count = s.executed_actions >= auxiliary ? s.executed_actions - auxiliary : 0;
+    // --retry-failed-steps leaves PA-BT's branch out only where the plan's tree covers it; the
+    // user is told when it changed nothing, and why.
+    std::string retry_unused;
+    if (opt->retry_failed_steps && solved) {
+      if (!result.fallback_kept.empty())
+        retry_unused = "PA-BT's branch kept (" + result.fallback_kept + ")";
+      else if (!options.use_pabt)
+        retry_unused = "the tree has no PA-BT branch (--method search)";
+      else if (result.method.rfind("pabt", 0) == 0)
+        retry_unused = "the tree is PA-BT's own, with no search plan's tree before it";
+    }
 
     if (opt->json) {
       nlohmann::json out = {{"domain", loaded->domain().name},
@@ -149,6 +162,10 @@ CommandRun add_plan_command(CLI::App& app) {
                             {"executed_actions", executed_count},
                             {"action_costs", planner::has_action_costs(loaded->grounded)}};
       if (!loaded->domain().problem_name.empty()) out["problem"] = loaded->domain().problem_name;
+      if (opt->retry_failed_steps && solved) {
+        out["retry_failed_steps"] = {{"applied", retry_unused.empty()}};
+        if (!retry_unused.empty()) out["retry_failed_steps"]["why_not"] = retry_unused;
+      }
       if (solved) out["plan_cost"] = cost;
       if (solved) {
         out["genome"] = bt::to_genome(result.tree, vocabulary);
@@ -172,6 +189,8 @@ CommandRun add_plan_command(CLI::App& app) {
                 << s.depth << ", " << s.expansions << " expansions, " << s.conflicts_resolved
                 << " conflicts resolved in " << std::fixed << std::setprecision(3) << s.planning_seconds * 1000.0
                 << " ms; executes " << executed_count << " actions from init, cost " << cost << '\n';
+      if (!retry_unused.empty())
+        std::cerr << "btforge: note: --retry-failed-steps changed nothing: " << retry_unused << '\n';
     }
     return kExitOk;
   };

@@ -61,6 +61,9 @@ struct Result {
   // "search-wastar-ff", "pabt-plan" (PA-BT's executed actions as a regression tree)
   std::string method = "pabt";
   std::size_t plan_length = 0;  // search methods: the plan's actions (0 for pabt)
+  // SolveOptions::retry_covered_steps asked for and PA-BT's branch kept as the tree's last
+  // branch: why, e.g. "fix(a) is outside the plan's regression" (empty otherwise; `plan` says it).
+  std::string fallback_kept;
 };
 
 }  // namespace btforge::planner

@@ -82,9 +82,11 @@ Result from_plan(const Problem& p, const std::vector<model::ActionId>& plan, Res
 // adds no state the tree recovers from and turns a random failure of a cheap step (rule 5), which
 // would be retried on the next tick, into a run of the costlier alternative in the same tick.
 // Derived and conditional regressions hold along the plan's states only: kept.
-bool plan_tree_covers(const Problem& p, const std::vector<model::ActionId>& plan, const bt::Tree& fallback) {
+// Returns "" when it does, else why not (Result::fallback_kept).
+std::string plan_tree_uncovered(const Problem& p, const std::vector<model::ActionId>& plan, const bt::Tree& fallback) {
   const model::Grounded& g = *p.grounded;
-  if (model::has_derived(g) || model::has_conditional(g)) return false;
+  if (model::has_derived(g)) return "the regression of a plan with derived predicates holds along its states only";
+  if (model::has_conditional(g)) return "the regression of a plan with conditional effects holds along its states only";
   const auto regions = regress_plan(g, p.goal, plan);
   for (const bt::Node& n : fallback.nodes()) {
     if (n.kind != bt::NodeKind::Action) continue;
@@ -93,20 +95,24 @@ bool plan_tree_covers(const Problem& p, const std::vector<model::ActionId>& plan
     const auto inside = [&](const std::vector<model::LiteralId>& r) {
       return std::includes(pre.begin(), pre.end(), r.begin(), r.end());
     };
-    if (std::none_of(regions.begin(), regions.end(), inside)) return false;
+    if (std::none_of(regions.begin(), regions.end(), inside))
+      return g.action(n.leaf).name + " is outside the plan's regression";
   }
-  return true;
+  return "";
 }
 
 // Appends `fallback` as the last branch of r's tree (a Fallback at the root, as the plan's
 // regression tree is), and updates the tree statistics. A fallback too deep to read back (PA-BT's
 // tree on visitall is 1,631 levels deep) is left out: the plan's tree alone is the one shipped.
-// So is one the plan's tree covers (plan_tree_covers) when `retry_covered` (SolveOptions::
-// retry_covered_steps).
+// So is one the plan's tree covers (plan_tree_uncovered) when `retry_covered` (SolveOptions::
+// retry_covered_steps); otherwise r.fallback_kept says why it stays.
 void with_fallback(Result& r, const bt::Tree& fallback, const Problem& p, const std::vector<model::ActionId>& plan,
                    bool retry_covered) {
   if (fallback.empty() || r.tree.empty() || !fits_as_last_branch(fallback)) return;
-  if (retry_covered && plan_tree_covers(p, plan, fallback)) return;
+  if (retry_covered) {
+    r.fallback_kept = plan_tree_uncovered(p, plan, fallback);
+    if (r.fallback_kept.empty()) return;
+  }
   if (r.tree[0].kind == bt::NodeKind::Fallback)
     r.tree.insert_child(0, r.tree.child_count(0), fallback);
   else

@@ -141,12 +141,12 @@ struct SolveOptions {
   // bounded by the best plan so far (and each with the quality budget).
   std::vector<int> quality_weights = {2, 1};
   // Leave PA-BT's last branch out of the search's tree where the plan's regression acts in every
-  // state PA-BT's tree can start an action in (solve.cpp, plan_tree_covers). Then a random failure
-  // of a cheap step is retried on the next tick instead of running a costlier alternative in the
-  // same tick: ticked until the goal the cost falls (costtrap: mean action cost 55-62 -> 3), but a
-  // tree ticked until its status, as BehaviorTree.CPP's tickWhileRunning does, returns Failure at
-  // the first random failure (costtrap's goal rate 1.00 -> 0.29-0.41). Off by default: the tree
-  // keeps reaching the goal wherever it is ticked (`plan --retry-failed-steps`).
+  // state PA-BT's tree can start an action in (solve.cpp, plan_tree_uncovered; Result::fallback_kept says why it
+  // stays). Then a random failure of a cheap step is retried on the next tick instead of running a costlier alternative
+  // in the same tick: ticked until the goal the cost falls (costtrap: mean action cost 55-62 -> 3), but a tree ticked
+  // until its status, as BehaviorTree.CPP's tickWhileRunning does, returns Failure at the first random failure
+  // (costtrap's goal rate 1.00 -> 0.29-0.41). Off by default: the tree keeps reaching the goal wherever it is ticked
+  // (`plan --retry-failed-steps`).
   bool retry_covered_steps = false;
   // The closing pass over the combined tree (the plan's regression tree with PA-BT's as its
   // last branch) under random action failures (btforge/planner/failure_closure.hpp).

@@ -4,6 +4,9 @@
 
 #include <nlohmann/json.hpp>
 
+#include <fstream>
+#include <string>
+
 #include "run_cli.hpp"
 
 namespace btforge {
@@ -45,6 +48,60 @@ TEST(CliPlanSearch, ReplanRecoversTheSearchTreeFromRandomActionFailures) {
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto j = nlohmann::json::parse(r.out);
   EXPECT_EQ(j["successes"], 10) << r.out;
+}
+
+// --retry-failed-steps says whether it changed the tree: on costtrap PA-BT's branch goes; where
+// a PA-BT action lies outside the plan's regression (toolbot's fix by hand) it stays, and where
+// PA-BT's tree is the one planned there is nothing to leave out. Each "why" is in --json and in
+// a note on stderr.
+TEST(CliPlanSearch, RetryFailedStepsSaysWhenItChangedNothing) {
+  const std::string dir = testing::fresh_test_dir("retry_note");
+  std::ofstream(dir + "/costtrap.yaml") << R"(domain: costtrap
+types: {thing: [t]}
+predicates: {g: [thing], m1: [thing], m2: [thing]}
+actions:
+  direct: {params: {x: thing}, pre: [], add: [g(x)], cost: 100}
+  step1:  {params: {x: thing}, pre: [], add: [m1(x)], cost: 1}
+  step2:  {params: {x: thing}, pre: [m1(x)], add: [m2(x)], cost: 1}
+  step3:  {params: {x: thing}, pre: [m2(x)], add: [g(x)], cost: 1}
+init: []
+goal: [g(t)]
+)";
+  std::ofstream(dir + "/toolbot.yaml") << R"(domain: toolbot
+types: {tool: [driver], panel: [left, top], loc: [bench, wall, roof]}
+predicates: {robot_at: [loc], tool_at: [tool, loc], has: [tool], panel_at: [panel, loc], fixed: [panel],
+             empty_hand: []}
+actions:
+  go: {params: {a: loc, b: loc}, pre: [robot_at(a)], add: [robot_at(b)], del: [robot_at(a)], cost: 4}
+  take: {params: {t: tool, l: loc}, pre: [robot_at(l), tool_at(t, l), empty_hand], add: [has(t)],
+         del: [tool_at(t, l), empty_hand], cost: 1}
+  put: {params: {t: tool, l: loc}, pre: [robot_at(l), has(t)], add: [tool_at(t, l), empty_hand], del: [has(t)],
+        cost: 1}
+  fix_with_driver: {params: {p: panel, l: loc}, pre: [robot_at(l), panel_at(p, l), has(driver)], add: [fixed(p)],
+                    cost: 2}
+  fix_by_hand: {params: {p: panel, l: loc}, pre: [robot_at(l), panel_at(p, l), empty_hand], add: [fixed(p)],
+                cost: 30}
+init: [robot_at(bench), tool_at(driver, bench), empty_hand, panel_at(left, wall), panel_at(top, roof)]
+goal: [fixed(left), fixed(top), tool_at(driver, bench), robot_at(bench)]
+)";
+  const auto applied = run_cli("plan " + dir + "/costtrap.yaml --retry-failed-steps --json");
+  ASSERT_EQ(applied.exit_code, 0) << applied.err;
+  const auto a = nlohmann::json::parse(applied.out)["retry_failed_steps"];
+  EXPECT_EQ(a["applied"], true) << applied.out;
+  EXPECT_FALSE(a.contains("why_not"));
+  const auto kept = run_cli("plan " + dir + "/toolbot.yaml --retry-failed-steps --json");
+  ASSERT_EQ(kept.exit_code, 0) << kept.err;
+  const auto k = nlohmann::json::parse(kept.out)["retry_failed_steps"];
+  EXPECT_EQ(k["applied"], false) << kept.out;
+  EXPECT_NE(k["why_not"].get<std::string>().find("is outside the plan's regression"), std::string::npos) << k;
+  const auto text = run_cli("plan " + dir + "/toolbot.yaml --retry-failed-steps --format genome");
+  EXPECT_NE(text.err.find("note: --retry-failed-steps changed nothing: PA-BT's branch kept ("), std::string::npos)
+      << text.err;
+  const auto pabt = run_cli("plan " + dir + "/toolbot.yaml --retry-failed-steps --method pabt --format genome");
+  EXPECT_NE(pabt.err.find("the tree is PA-BT's own"), std::string::npos) << pabt.err;
+  // Without the option nothing is said.
+  const auto plain = run_cli("plan " + dir + "/toolbot.yaml --json");
+  EXPECT_FALSE(nlohmann::json::parse(plain.out).contains("retry_failed_steps"));
 }
 
 }  // namespace

@@ -1,6 +1,6 @@
 // The planner's tree under random action failures on a task with action costs: PA-BT's tree,
 // appended after the plan's regression tree, is left out where the plan's tree acts in every
-// state PA-BT's could start an action in (btforge/planner/solve.cpp, plan_tree_covers). Then a
+// state PA-BT's could start an action in (btforge/planner/solve.cpp, plan_tree_uncovered). Then a
 // failed cheap step is retried on the next tick instead of running the costly alternative in
 // the same tick, and the tree still recovers from every state PA-BT's tree recovers from.
 #include <gtest/gtest.h>
