@@ -50,22 +50,21 @@ TEST(CliPlanSearch, ReplanRecoversTheSearchTreeFromRandomActionFailures) {
   EXPECT_EQ(j["successes"], 10) << r.out;
 }
 
-// --retry-failed-steps says whether it changed the tree: on costtrap PA-BT's branch goes; where
+// --retry-failed-steps says whether it changed the tree: on a costtrap PA-BT's branch goes; where
 // a PA-BT action lies outside the plan's regression (toolbot's fix by hand) it stays, and where
 // PA-BT's tree is the one planned there is nothing to leave out. Each "why" is in --json and in
 // a note on stderr.
 TEST(CliPlanSearch, RetryFailedStepsSaysWhenItChangedNothing) {
   const std::string dir = testing::fresh_test_dir("retry_note");
-  std::ofstream(dir + "/costtrap.yaml") << R"(domain: costtrap
+  std::ofstream(dir + "/costtrap.yaml") << R"(domain: cheap_way
 types: {thing: [t]}
-predicates: {g: [thing], m1: [thing], m2: [thing]}
+predicates: {done: [thing], half: [thing]}
 actions:
-  direct: {params: {x: thing}, pre: [], add: [g(x)], cost: 100}
-  step1:  {params: {x: thing}, pre: [], add: [m1(x)], cost: 1}
-  step2:  {params: {x: thing}, pre: [m1(x)], add: [m2(x)], cost: 1}
-  step3:  {params: {x: thing}, pre: [m2(x)], add: [g(x)], cost: 1}
+  costly: {params: {x: thing}, pre: [], add: [done(x)], cost: 50}
+  first: {params: {x: thing}, pre: [], add: [half(x)], cost: 1}
+  second: {params: {x: thing}, pre: [half(x)], add: [done(x)], cost: 1}
 init: []
-goal: [g(t)]
+goal: [done(t)]
 )";
   std::ofstream(dir + "/toolbot.yaml") << R"(domain: toolbot
 types: {tool: [driver], panel: [left, top], loc: [bench, wall, roof]}
