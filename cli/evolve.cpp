@@ -371,6 +371,19 @@ int evolve(const EvolveOptions& opt, MpiSession* mpi) {
   ga::install_stop_signal_handlers();
   ga::RunOptions run;
   run.out_dir = opt.out;
+  // What `btforge run` needs besides held_out_seed and config to reproduce the held-out figures.
+  run.task = {{"domain", loaded->domain().name},
+              {"domain_file", opt.domain},
+              {"world", world->name},
+              {"disturbances",
+               {{"drop_probability", world->disturbances.drop_probability},
+                {"knock_probability", world->disturbances.knock_probability},
+                {"action_failure_probability", world->disturbances.action_failure_probability}}},
+              {"policy", policy_name(until, replan)}};
+  if (!opt.problem.empty()) {
+    run.task["problem"] = loaded->domain().problem_name;
+    run.task["problem_file"] = opt.problem;
+  }
   run.stop = [] { return ga::stop_requested(); };
   ProgressReporter progress(std::cerr, progress_style(opt.quiet), "evolve: generation",
                             static_cast<std::uint64_t>(generations_total),

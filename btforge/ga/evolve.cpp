@@ -628,6 +628,7 @@ EvolveResult run_engine(const Problem& problem, RunState& state, const RunOption
     }
   }
   EvolveResult r = engine.result(status, message);
+  r.task = options.task;
   if (status == EvolveStatus::Finished) engine.held_out(r);
   if (!options.out_dir.empty() && status != EvolveStatus::InvalidInput && state.generation >= 0) {
     if (std::string e = write_outputs(options.out_dir, r, *problem.vocabulary);

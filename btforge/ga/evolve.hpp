@@ -8,6 +8,8 @@
 #include <string>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
 #include "btforge/bt/tree.hpp"
 #include "btforge/bt/vocabulary.hpp"
 #include "btforge/ga/config.hpp"
@@ -85,6 +87,10 @@ struct RunOptions {
   // (`total` counts episodes per tree), so that a caller can show their progress: in physics they
   // take longer than a short run's generations.
   std::function<void(std::uint64_t done, std::uint64_t total)> held_out_progress;
+  // What was run, as the caller names it (an object: the domain and its files, the world and its
+  // disturbances, the episode policy): EvolveResult::task, and so summary.json, hold it, so that
+  // the held-out figures can be reproduced from that file alone. The GA never reads it.
+  nlohmann::json task = nlohmann::json::object();
 };
 
 enum class EvolveStatus { Finished, Interrupted, InvalidInput, IoError };
@@ -125,6 +131,7 @@ struct EvolveResult {
   std::vector<GenerationStats> history;
   GaConfig config;
   bool deterministic = true;
+  nlohmann::json task = nlohmann::json::object();  // RunOptions::task
 };
 
 // A fresh run.

@@ -83,6 +83,8 @@ nlohmann::json summary_json(const EvolveResult& r) {
       j[key] = nullptr;
   }
   if (!r.message.empty()) j["message"] = r.message;
+  if (r.task.is_object())
+    for (auto it = r.task.begin(); it != r.task.end(); ++it) j[it.key()] = it.value();
   return j;
 }
 

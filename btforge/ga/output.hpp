@@ -25,7 +25,9 @@ std::string generations_csv(const std::vector<GenerationStats>& history);
 //  episodes}), beats_planner, held_out_winner ("best" or "planner": the tree that won the
 //  held-out episodes, in best.genome or planner.genome; null without both figures),
 //  held_out_seconds, generations, evaluations, cache_hits, episodes, wall_seconds (the held-out
-//  episodes included), deterministic, config}. The CLI's `--json` prints this.
+//  episodes included), deterministic, config} and the keys of EvolveResult::task (the CLI's:
+//  domain, problem, domain_file, problem_file, world, disturbances, policy). The CLI's `--json`
+//  prints this.
 nlohmann::json summary_json(const EvolveResult& result);
 
 // Each writes atomically; empty string on success, else the reason.

@@ -140,6 +140,30 @@ TEST(CliEvolve, MoreThreadsThanCoresPrintNoTbbWarning) {
   EXPECT_EQ(r.err.find("TBB"), std::string::npos) << r.err;
 }
 
+// summary.json and --json say what was run: the held-out figures are `btforge run` on these
+// files, in this world, under these disturbances and this policy, with held_out_seed.
+TEST(CliEvolve, SummaryNamesTheTaskTheWorldAndTheDisturbances) {
+  const std::string dir = testing::fresh_test_dir("evolve_task");
+  const auto r = run_cli(
+      "evolve domains/pddl/door-domain.pddl domains/pddl/door-problem.pddl --generations 1 --population 4 "
+      "--episodes 2 --action-failure 0.2 --until goal --held-out 3 -q --json --out " +
+      dir + "/run");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto printed = nlohmann::json::parse(r.out);
+  const auto written = nlohmann::json::parse(testing::read_all(dir + "/run/summary.json"));
+  for (const nlohmann::json* p : {&printed, &written}) {
+    const nlohmann::json& j = *p;
+    EXPECT_EQ(j["domain"], "door");
+    EXPECT_EQ(j["problem"], "fetch-cup");
+    EXPECT_EQ(j["domain_file"], "domains/pddl/door-domain.pddl");
+    EXPECT_EQ(j["problem_file"], "domains/pddl/door-problem.pddl");
+    EXPECT_EQ(j["world"], "symbolic");
+    EXPECT_EQ(j["disturbances"]["action_failure_probability"], 0.2);
+    EXPECT_EQ(j["disturbances"]["drop_probability"], 0.0);
+    EXPECT_EQ(j["policy"], "until goal");
+  }
+}
+
 TEST(CliRun, TowerSolutionSucceedsInEveryEpisode) {
   const auto r =
       run_cli("run domains/tower3.yaml --tree tests/data/tower3.solution.genome --episodes 5 --seed 3 --json");
