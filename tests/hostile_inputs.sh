@@ -81,6 +81,7 @@ printf 'x%.0s' $(seq 5000) >"$BOX/long.genome"
 printf 's( \033[2J\033[H )' >"$BOX/escape.genome"
 head -c $((17 << 20)) /dev/zero | tr '\0' '(' >"$BOX/parens.genome"
 { cat "$D"; printf '\n---\ndomain: second\n'; } >"$BOX/two-documents.yaml"
+sed 's/^domain: .*/domain: ware\x00house/' "$D" >"$BOX/nul.yaml"
 
 # 1-3: output paths
 cat "$BOX/fifo" >/dev/null &
@@ -118,6 +119,9 @@ check "terminal escapes in a token" 2 "\\x1b" none -- run "$D" --tree "$BOX/esca
 check "a directory as domain" 2 "is a directory, not a file" none -- check "$BOX/dir"
 check "a status file as domain stops early" 2 "not a btforge domain?" none -- check /proc/self/status
 check "two YAML documents" 2 "this is document 2" none -- check "$BOX/two-documents.yaml"
+# yaml-cpp reads a NUL as an escape ("unknown escape character: h"): named at its place instead.
+check "a NUL byte in a YAML domain" 2 "NUL byte (\\x00) in 'ware\\x00house'" none -- check "$BOX/nul.yaml"
+check "a PNG as domain" 2 "binary content (a PNG image), not a text file" none -- check docs/tower3_plan.png
 # 11-12: flags
 check "--episodes 1e23" 2 "--episodes must be a whole number" none -- run "$D" --episodes 1e23
 check "--drop nan" 2 "--drop must be a probability" none -- run "$D" --drop nan
