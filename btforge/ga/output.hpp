@@ -26,7 +26,9 @@ std::string generations_csv(const std::vector<GenerationStats>& history);
 //  held-out episodes, in best.genome or planner.genome; null without both figures),
 //  planner_absent_reason (why the planner's figures are null; null when they are not),
 //  held_out_seconds, generations, evaluations, cache_hits, episodes, wall_seconds (the held-out
-//  episodes included), deterministic, config}. The CLI's `--json` prints this.
+//  episodes included), deterministic, config} and the keys of EvolveResult::task (the CLI's:
+//  domain, problem, domain_file, problem_file, world, disturbances, policy). The CLI's `--json`
+//  prints this.
 nlohmann::json summary_json(const EvolveResult& result);
 // Why `result` has no planner's tree (--from random without --keep-baseline, or no plan); empty
 // when it has one.
