@@ -17,3 +17,8 @@ target_include_directories(bench_planner_suite PRIVATE ${PROJECT_SOURCE_DIR})
 add_executable(bench_pddl_read bench_pddl_read.cpp)
 target_link_libraries(bench_pddl_read PRIVATE btforge_model)
 target_include_directories(bench_pddl_read PRIVATE ${PROJECT_SOURCE_DIR})
+
+# One greedy search with options from the command line (studying the complete search's stages).
+add_executable(greedy_probe greedy_probe.cpp)
+target_link_libraries(greedy_probe PRIVATE btforge_planner)
+target_include_directories(greedy_probe PRIVATE ${PROJECT_SOURCE_DIR})

@@ -344,6 +344,8 @@ FirstSearch first_search(const Task& t, const SolveOptions& options, const Greed
     GreedyOptions helpful = greedy;
     helpful.landmark_preferred = false;
     helpful.id_order = true;
+    helpful.type_based = false;
+    helpful.novelty = false;
     if (stage(helpful, options.helpful_share, "search-gbfs-ff-helpful", "with FF's helpful actions only")) return out;
   }
   if (options.unpreferred_share > 0.0 && greedy.preferred) {

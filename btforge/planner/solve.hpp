@@ -72,7 +72,7 @@ struct SolveOptions {
   GreedyOptions greedy;    // the complete search's configuration when PA-BT gave up
   // When PA-BT gave up: the share of the complete search's work kept for the goal agenda
   // (btforge/planner/search/agenda.hpp), tried when the greedy search on the whole task stops at its limit.
-  double agenda_share = 0.3;
+  double agenda_share = 0.6;
   // Of that share, at most this much of the complete search's work goes first to the same greedy
   // search without preferred operators (method "search-gbfs-ff-unpreferred"), which escapes the
   // low-FF regions preferred operators lead into (mystery).
@@ -80,7 +80,7 @@ struct SolveOptions {
   // Before that, at most this much goes to the same greedy search with only FF's helpful
   // actions preferred and successors in action-id order (Fast Downward's LAMA-first, method
   // "search-gbfs-ff-helpful"): it solves pipesworld-tankage p19 and p34, the default p17 and p25.
-  double helpful_share = 0.1;
+  double helpful_share = 0.35;
   // ... and the first greedy search stops when this share of the complete search's work passes
   // without a new best heuristic value (GreedyOptions::stall_work), leaving the rest to them:
   // mystery prob10 finds its last new FF value after 4 M work and would spend 1.75 G more.
