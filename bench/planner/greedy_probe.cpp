@@ -21,19 +21,34 @@ int main(int argc, char** argv) {
   for (int i = 3; i < argc; ++i) {
     std::string a = argv[i];
     auto v = [&] { return std::string(argv[++i]); };
-    if (a == "--nolm") o.landmarks = false;
-    else if (a == "--nopref") o.preferred = false;
-    else if (a == "--nolmpref") o.landmark_preferred = false;
-    else if (a == "--idorder") o.id_order = true;
-    else if (a == "--notype") o.type_based = false;
-    else if (a == "--nonovel") o.novelty = false;
-    else if (a == "--boost") o.boost = std::atoi(v().c_str());
-    else if (a == "--work") l.max_work = std::strtoull(v().c_str(), nullptr, 10);
-    else if (a == "--states") l.max_states = std::strtoull(v().c_str(), nullptr, 10);
-    else if (a == "--seconds") l.max_seconds = std::atof(v().c_str());
-    else if (a == "--seed") o.seed = std::strtoull(v().c_str(), nullptr, 10);
-    else if (a == "--stall") o.stall_work = std::strtoull(v().c_str(), nullptr, 10);
-    else { std::fprintf(stderr, "unknown %s\n", a.c_str()); return 2; }
+    if (a == "--nolm")
+      o.landmarks = false;
+    else if (a == "--nopref")
+      o.preferred = false;
+    else if (a == "--nolmpref")
+      o.landmark_preferred = false;
+    else if (a == "--idorder")
+      o.id_order = true;
+    else if (a == "--notype")
+      o.type_based = false;
+    else if (a == "--nonovel")
+      o.novelty = false;
+    else if (a == "--boost")
+      o.boost = std::atoi(v().c_str());
+    else if (a == "--work")
+      l.max_work = std::strtoull(v().c_str(), nullptr, 10);
+    else if (a == "--states")
+      l.max_states = std::strtoull(v().c_str(), nullptr, 10);
+    else if (a == "--seconds")
+      l.max_seconds = std::atof(v().c_str());
+    else if (a == "--seed")
+      o.seed = std::strtoull(v().c_str(), nullptr, 10);
+    else if (a == "--stall")
+      o.stall_work = std::strtoull(v().c_str(), nullptr, 10);
+    else {
+      std::fprintf(stderr, "unknown %s\n", a.c_str());
+      return 2;
+    }
   }
   const model::LoadResult lr = model::load_pddl_files(argv[1], argv[2]);
   if (!lr.domain) return 1;

@@ -337,10 +337,12 @@ FirstSearch first_search(const Task& t, const SolveOptions& options, const Greed
     return false;
   };
   if (options.helpful_share > 0.0 && greedy.preferred && greedy.landmarks && greedy.landmark_preferred) {
-    // Fast Downward's LAMA-first prefers FF's helpful actions only and breaks ties in operator
-    // order; neither setting wins alone (pipesworld-tankage p19 and p34 need it, p17 and p25 lose
-    // with it: bench/RESULTS.md, "Pipesworld-tankage p19 and p34"), so it gets a share after the
-    // default one stops.
+    // Fast Downward's LAMA-first prefers FF's helpful actions only, breaks ties in operator
+    // order and has no exploration queue; neither configuration wins alone (pipesworld-tankage
+    // p19 and p34 and hiking need LAMA-first's, p17 and p25 lose with it: bench/RESULTS.md,
+    // "Pipesworld-tankage p19 and p34"), so it gets a share after the default one stops. The
+    // type-based and novelty queues take pops from its boosted queues: on hiking's ptesting-2-4-8
+    // it needs 1.77 G work with them, 0.83 G without.
     GreedyOptions helpful = greedy;
     helpful.landmark_preferred = false;
     helpful.id_order = true;

@@ -24,7 +24,8 @@
 // condition has its own fallback of achievers), so they are kept unless the plan is clearly
 // shorter. When PA-BT gives up, the greedy search runs with the full limits but for time, of
 // which agenda_share is kept; when the greedy search stops at a limit, the same search with only
-// FF's helpful actions preferred and successors in id order gets helpful_share of it (method
+// FF's helpful actions preferred, successors in id order and no exploration queue (LAMA-first's
+// own configuration) gets helpful_share of it (method
 // "search-gbfs-ff-helpful"), the same search without
 // preferred operators unpreferred_share (method "search-gbfs-ff-unpreferred"), the
 // goal agenda (btforge/planner/search/agenda.hpp, method "search-agenda-ff") the rest, and when both stop
@@ -70,16 +71,20 @@ struct SolveOptions {
   bool use_pabt = true;    // false: search only (tests, the benchmark's quality reference)
   bool use_search = true;  // false: PA-BT only (its result as planner::plan gives it, reasons reworded)
   GreedyOptions greedy;    // the complete search's configuration when PA-BT gave up
-  // When PA-BT gave up: the share of the complete search's work kept for the goal agenda
-  // (btforge/planner/search/agenda.hpp), tried when the greedy search on the whole task stops at its limit.
+  // When PA-BT gave up: the share of the complete search's work kept for the stages after the
+  // first greedy search (the helpful, unpreferred and goal agenda ones below, in that order),
+  // tried when it stops at a limit. 0.6: the helpful stage needs a third of the work (hiking
+  // ptesting-2-4-8: 829 M of 2.5 G) where the first search does not stall.
   double agenda_share = 0.6;
   // Of that share, at most this much of the complete search's work goes first to the same greedy
   // search without preferred operators (method "search-gbfs-ff-unpreferred"), which escapes the
   // low-FF regions preferred operators lead into (mystery).
   double unpreferred_share = 0.1;
-  // Before that, at most this much goes to the same greedy search with only FF's helpful
-  // actions preferred and successors in action-id order (Fast Downward's LAMA-first, method
-  // "search-gbfs-ff-helpful"): it solves pipesworld-tankage p19 and p34, the default p17 and p25.
+  // Before that, at most this much goes to Fast Downward's LAMA-first itself: the same greedy
+  // search with only FF's helpful actions preferred, successors in action-id order and no
+  // type-based or novelty queue (method "search-gbfs-ff-helpful"). It solves pipesworld-tankage
+  // p19 and p34 and hiking's ptesting tasks, the default p17 and p25 (bench/RESULTS.md,
+  // "Hiking: the helpful stage's share").
   double helpful_share = 0.35;
   // ... and the first greedy search stops when this share of the complete search's work passes
   // without a new best heuristic value (GreedyOptions::stall_work), leaving the rest to them:

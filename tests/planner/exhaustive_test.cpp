@@ -300,5 +300,36 @@ TEST(LandmarkTrap, SolveTriesFFsHelpfulActionsOnlyAfterTheFirstSearchGivesUp) {
   EXPECT_EQ(same.stats.search_work, first.stats.search_work);
 }
 
+// The helpful stage is LAMA-first's search (no type-based or novelty queue) and gets a third of
+// the work, not a tenth: on hiking's ptesting-2-4-8 it needs 829 M work of the 2.5 G and the
+// first search had left it 250 M (bench/RESULTS.md, "Hiking: the helpful stage's share").
+TEST(LandmarkTrap, TheHelpfulStageGetsAThirdOfTheWork) {
+  const auto l = testing::load_text(landmark_trap_task(14));
+  ASSERT_TRUE(l.ok()) << l.errors;
+  GreedyOptions fd;
+  fd.landmark_preferred = false;
+  fd.id_order = true;
+  fd.type_based = false;
+  fd.novelty = false;
+  const SearchResult helpful = greedy_search(l.problem(), {}, fd);
+  ASSERT_EQ(helpful.outcome, SearchOutcome::Found) << helpful.reason;
+  const SearchResult achievers = greedy_search(l.problem(), {}, GreedyOptions{});
+  ASSERT_EQ(achievers.outcome, SearchOutcome::Found) << achievers.reason;
+  // A budget of which a tenth is too little for the helpful search and a third enough, while
+  // the first search stops (at its stall or its limit) before its plan.
+  SolveOptions o;
+  o.use_pabt = false;
+  o.exhaustive_work = 0;
+  o.search_work = static_cast<std::uint64_t>(static_cast<double>(helpful.work) / 0.25);
+  const auto share = [&](double f) { return f * static_cast<double>(o.search_work); };
+  ASSERT_GT(static_cast<double>(achievers.work), share(1.0 - o.agenda_share));
+  ASSERT_LT(share(0.1), 0.8 * static_cast<double>(helpful.work));
+  ASSERT_GT(share(o.helpful_share), 1.2 * static_cast<double>(helpful.work));
+  const Result r = solve(l.problem(), o);
+  ASSERT_EQ(r.status, Status::Solved) << r.reason;
+  EXPECT_EQ(r.method, "search-gbfs-ff-helpful");
+  EXPECT_EQ(r.plan_length, 3u);
+}
+
 }  // namespace
 }  // namespace btforge::planner
