@@ -1,5 +1,7 @@
 // btforge plan DOMAIN: build a reactive tree with PA-BT, or from a complete search's plan when
 // PA-BT gives up (btforge/planner/solve.hpp).
+#include <algorithm>
+#include <ctime>
 #include <iomanip>
 #include <iostream>
 #include <memory>
@@ -102,8 +104,12 @@ CommandRun add_plan_command(CLI::App& app) {
     if (!loaded) return kExitInvalid;
     planner::SolveOptions options;
     options.limits = opt->limits;
+    // --max-seconds is a wall on the whole process's CPU time (what RLIMIT_CPU counts): reading
+    // and grounding have taken their part of it already.
+    options.limits.max_seconds =
+        std::max(0.01, opt->limits.max_seconds - static_cast<double>(std::clock()) / CLOCKS_PER_SEC);
     options.retry_covered_steps = opt->retry_failed_steps;
-    options.search.max_seconds = opt->limits.max_seconds;
+    options.search.max_seconds = options.limits.max_seconds;
     options.search.max_states = opt->max_states;
     options.use_pabt = opt->method != "search";
     options.use_search = opt->method != "pabt";

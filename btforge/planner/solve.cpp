@@ -116,11 +116,15 @@ void with_fallback(Result& r, const bt::Tree& fallback, const Problem& p, const 
 }
 
 // The solve's clocks: Statistics::planning_seconds on the wall clock, the safety nets in CPU
-// seconds of the planning thread.
+// seconds of the planning thread. `wall` (Limits::max_seconds) is a hard one: every stage's net
+// is at most what is left of it, so a solve stops near it whatever the work budgets allow.
 struct Clocks {
+  explicit Clocks(double wall_seconds) : wall(wall_seconds) {}
   Clock::time_point start = Clock::now();
   double cpu_start = thread_cpu_seconds();
+  double wall;
   double cpu_spent() const { return thread_cpu_seconds() - cpu_start; }
+  double left() const { return wall - cpu_spent(); }
   double elapsed() const { return std::chrono::duration<double>(Clock::now() - start).count(); }
 };
 
@@ -170,7 +174,10 @@ PabtStage try_pabt(const Analysis& analysis, const SolveOptions& options) {
     }
     return out;
   }
-  pabt = plan(analysis, options.limits);
+  // Within the hard wall the complete search keeps its share of the net.
+  Limits limits = options.limits;
+  if (options.use_search) limits.max_seconds *= 1.0 - options.search_time_share;
+  pabt = plan(analysis, limits);
   if (pabt.status == Status::Unreachable) {
     pabt.reason = "unsolvable (proved: " + pabt.reason + ")";
     out.final = true;
@@ -192,11 +199,10 @@ struct Budgets {
   std::size_t lower_bound = 0;  // no plan is shorter (h_max or LM-cut of init, when computed)
 };
 
-// Time is only the safety net: what remains of the solve's, but never less than the search's
-// share of it, so that a PA-BT stopped by its own net leaves the search its time.
+// Time is only the safety net: what remains of the solve's (PA-BT's own net left the search its
+// share of it).
 Budgets search_budgets(const SolveOptions& options, double cpu_spent) {
-  const double remaining =
-      std::max({0.05, options.limits.max_seconds - cpu_spent, options.search_time_share * options.limits.max_seconds});
+  const double remaining = std::max(0.0, options.limits.max_seconds - cpu_spent);
   Budgets b;
   b.quality.max_seconds = std::min(remaining, options.search.max_seconds);
   b.quality.max_states = options.quality_max_states;
@@ -269,6 +275,8 @@ struct Candidates {
 // The passes' one budget (quality.max_work in all, and with PA-BT's tree in hand the safety
 // net, quality.max_seconds of CPU time in all) and what every search spent.
 struct Passes {
+  explicit Passes(const Clocks& c) : clocks(c) {}
+  const Clocks& clocks;  // every net ends at the solve's hard wall
   SearchLimits quality;
   bool timed = false;  // the safety net counts from `start` (PA-BT has a tree)
   double start = thread_cpu_seconds();
@@ -285,6 +293,7 @@ struct Passes {
   SearchLimits left() const {
     SearchLimits l = quality;
     if (timed) l.max_seconds -= thread_cpu_seconds() - start;
+    l.max_seconds = std::min(l.max_seconds, clocks.left());
     l.max_work = l.max_work > work_spent ? l.max_work - work_spent : 0;
     return l;
   }
@@ -316,7 +325,7 @@ FirstSearch first_search(const Task& t, const SolveOptions& options, const Greed
   std::uint64_t spent = s.work;
   const auto rest = [&](double share) {
     SearchLimits l = complete;
-    l.max_seconds = complete.max_seconds - (clocks.cpu_spent() - search_start);
+    l.max_seconds = std::min(complete.max_seconds - (clocks.cpu_spent() - search_start), clocks.left());
     l.max_work = complete.max_work > spent ? complete.max_work - spent : 0;
     if (share < 1.0) l.max_work = std::min(l.max_work, static_cast<std::uint64_t>(share * complete.max_work));
     return l;
@@ -466,6 +475,7 @@ void shorten(const Task& t, const ShortenLimits& limits, std::uint64_t cap, std:
              Passes& passes) {
   ShortenLimits sl = limits;
   sl.max_work = std::min(sl.max_work, cap);
+  sl.max_seconds = std::min(sl.max_seconds, passes.clocks.left());
   ShortenStats ss;
   // Windows end at a regressed condition, which says nothing sound about a derived atom.
   if (c.best.size() > lower_bound && sl.max_work > 0 && !model::has_derived(t.g) && !model::has_conditional(t.g)) {
@@ -482,8 +492,10 @@ void improve_in_neighbourhood(const Task& t, const NeighbourhoodLimits& limits, 
   if (c.best.size() <= lower_bound || limits.max_work == 0 || model::has_derived(t.g) || model::has_conditional(t.g))
     return;
   NeighbourhoodStats ns;
+  NeighbourhoodLimits within = limits;
+  within.max_seconds = std::min(within.max_seconds, passes.clocks.left());
   std::vector<model::ActionId> better =
-      neighbourhood_search(t.g, t.p.init, t.p.goal, c.best, limits, t.costs, t.usable, &ns);
+      neighbourhood_search(t.g, t.p.init, t.p.goal, c.best, within, t.costs, t.usable, &ns);
   if (t.measure(better) <= t.measure(c.best)) c.best = std::move(better);
   passes.search_work += ns.work;
   passes.time_limits += ns.time_limit ? 1 : 0;
@@ -566,7 +578,7 @@ Result solve(const Problem& problem, const SolveOptions& options) {
 }
 
 Result solve(const Analysis& analysis, const SolveOptions& options) {
-  const Clocks clocks;
+  const Clocks clocks(options.limits.max_seconds);
   const auto done = [&](Result r) {
     r.stats.planning_seconds = clocks.elapsed();
     return r;
@@ -585,7 +597,7 @@ Result solve(const Analysis& analysis, const SolveOptions& options) {
   if (pabt_solved && !passes_can_help(t, options, pabt, pabt_units, b)) return done(std::move(pabt));
 
   Candidates c{t, {}, {}};
-  Passes passes;
+  Passes passes(clocks);
   passes.quality = b.quality;
   passes.timed = pabt_solved;
   const GreedyOptions& greedy = pabt_solved ? options.quality_greedy : options.greedy;

@@ -15,6 +15,11 @@ instance under the same limits, and its plan goes through the same validator.
 
     run_ipc.py --btforge build/cli/btforge --suite costs --per-domain 10
     run_ipc.py --btforge ... --domains mystery,mprime --per-domain 0   (0 = all)
+
+--fd-from CSV... reuses Fast Downward's columns of earlier runs instead of running it again;
+with --bt-if-fd-under 1 it reruns btforge on the instances FD solved in under 1 s only:
+    run_ipc.py --btforge B --suite strips --only-named --domains hiking-sat14-strips
+        --per-domain 0 --cpu 10 --fd-from old1.csv old2.csv --bt-if-fd-under 1
 """
 import argparse
 import csv
@@ -366,6 +371,11 @@ def main():
     ap.add_argument("--bt-if-fd-under", type=float, metavar="S",
                     help="run Fast Downward first and btforge only where FD's plan is valid "
                          "and took under S s (whole process or search component)")
+    ap.add_argument("--fd-from", nargs="+", default=[], metavar="CSV",
+                    help="take Fast Downward's columns (fd_*) from these earlier runs' CSV files "
+                         "instead of running it (a later file's row replaces an earlier one); an "
+                         "instance they do not hold runs FD only with --fd, and with "
+                         "--bt-if-fd-under btforge does not run there either")
     ap.add_argument("--skip", nargs="+", default=[], metavar="CSV",
                     help="skip the instances these earlier runs' CSV files hold")
     ap.add_argument("--fast-check", nargs="*", type=float, metavar=("UNDER", "WITHIN"),
@@ -409,6 +419,20 @@ def main():
     if args.suite == "domains" and not args.domains:
         ap.error("--domains is required with --suite domains")
 
+    fd_known = {}
+    for path in args.fd_from:
+        with open(path) as f:
+            for r in csv.DictReader(f):
+                if r.get("fd_code") not in (None, "", "-2"):  # -2: FD was not run there
+                    fd_known[(r["domain"], r["problem"])] = {
+                        k: parse_cell(v) for k, v in r.items() if k.startswith("fd_")}
+
+    def fd_columns(folder, domain, problem, work):
+        known = fd_known.get((folder, os.path.basename(problem)))
+        if known is not None:
+            return known
+        return run_fd(args, domain, problem, work) if args.fd else None
+
     rows = []
     with tempfile.TemporaryDirectory(prefix="ipc_") as work:
         for folder, problem in instances(args):
@@ -417,7 +441,7 @@ def main():
             if domain is None:
                 row.update(bt_code=-1, bt_cpu=0, bt_msg="no domain file")
             elif args.bt_if_fd_under is not None:
-                row.update(run_fd(args, domain, problem, work))
+                row.update(fd_columns(folder, domain, problem, work) or {})
                 if fd_fast(row, args.bt_if_fd_under):
                     row.update(run_btforge(args, domain, problem, work))
                 else:
@@ -425,8 +449,7 @@ def main():
                                bt_msg="not run: FD not under %g s" % args.bt_if_fd_under)
             else:
                 row.update(run_btforge(args, domain, problem, work))
-                if args.fd:
-                    row.update(run_fd(args, domain, problem, work))
+                row.update(fd_columns(folder, domain, problem, work) or {})
             rows.append(row)
             if args.csv:
                 write_csv(args.csv, rows)  # after every instance: a stopped run keeps its rows
@@ -439,8 +462,9 @@ def main():
                 if "fd_cpu" in row else ""), file=sys.stderr, flush=True)
     if args.csv:
         write_csv(args.csv, rows)
-    print(table(rows, bool(args.fd)))
-    if args.fd:
+    with_fd = bool(args.fd or fd_known)
+    print(table(rows, with_fd))
+    if with_fd:
         print()
         print(ratio_table(rows))
     if args.fast_check is not None:
