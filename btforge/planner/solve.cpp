@@ -357,7 +357,9 @@ FirstSearch first_search(const Task& t, const SolveOptions& options, const Greed
     helpful.id_order = true;
     helpful.type_based = false;
     helpful.novelty = false;
-    if (stage(helpful, options.helpful_share, "search-gbfs-ff-helpful", "with FF's helpful actions only")) return out;
+    const double share =
+        s.stalled ? std::min(options.helpful_share, options.helpful_stalled_share) : options.helpful_share;
+    if (stage(helpful, share, "search-gbfs-ff-helpful", "with FF's helpful actions only")) return out;
   }
   if (options.unpreferred_share > 0.0 && greedy.preferred) {
     // Preferred operators can lead the search into a region of low FF values it must exhaust

@@ -86,6 +86,11 @@ struct SolveOptions {
   // p19 and p34 and hiking's ptesting tasks, the default p17 and p25 (bench/RESULTS.md,
   // "Hiking: the helpful stage's share").
   double helpful_share = 0.35;
+  // ... but only this much when the first search stalled (stall_share without a new best
+  // value): it has then spent more, and the later stages need the rest (thoughtful-sat14
+  // target-typed-22: the goal agenda solves it with the some 1 G left, hiking's ptesting-2-2-8
+  // needs 330 M here).
+  double helpful_stalled_share = 0.15;
   // ... and the first greedy search stops when this share of the complete search's work passes
   // without a new best heuristic value (GreedyOptions::stall_work), leaving the rest to them:
   // mystery prob10 finds its last new FF value after 4 M work and would spend 1.75 G more.

@@ -449,8 +449,10 @@ SearchResult greedy_search(const Problem& problem, const SearchLimits& limits, c
     return finish(SearchOutcome::Unsolvable, "a goal literal is unreachable even ignoring delete effects");
   while (!open.empty()) {
     if (std::string why = run.exceeded(); !why.empty()) return finish(SearchOutcome::GaveUp, why);
-    if (options.stall_work > 0 && run.work() - progress_work > options.stall_work)
+    if (options.stall_work > 0 && run.work() - progress_work > options.stall_work) {
+      r.stalled = true;
       return finish(SearchOutcome::GaveUp, "no progress in " + std::to_string(options.stall_work) + " work");
+    }
     const OpenEntry e = open.pop();
     sp.successor(e.parent, e.action);
     const auto [id, fresh] = sp.store(e.parent, e.action);

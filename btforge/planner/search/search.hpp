@@ -52,6 +52,7 @@ struct SearchResult {
   // deterministic, about proportional to the search's time.
   std::uint64_t work = 0;
   bool time_limit = false;  // stopped by max_seconds (the only load-dependent outcome)
+  bool stalled = false;     // greedy search: stopped by GreedyOptions::stall_work
   int initial_h = 0;        // the heuristic of init (h_max for A*: a lower bound)
   int best_h = 0;           // greedy search: the least FF value of an expanded state
   double seconds = 0.0;
