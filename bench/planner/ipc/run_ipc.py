@@ -15,6 +15,16 @@ instance under the same limits, and its plan goes through the same validator.
 
     run_ipc.py --btforge build/cli/btforge --suite costs --per-domain 10
     run_ipc.py --btforge ... --domains mystery,mprime --per-domain 0   (0 = all)
+
+--fd-from CSV [CSV ...] takes Fast Downward's columns (fd_*) of an instance from
+earlier runs' CSV files instead of running it again (a later file's row
+replaces an earlier one's); with --bt-if-fd-under, btforge then runs only where
+that earlier plan was valid and under the bound. An instance those files do not
+hold gets a fresh FD run with --fd DIR, else it is left out under
+--bt-if-fd-under (and runs btforge alone otherwise):
+
+    run_ipc.py --btforge B --suite strips --per-domain 0 --cpu 10
+        --bt-if-fd-under 1 --fd-from s230.csv fast_rest.csv --csv again.csv --fast-check
 """
 import argparse
 import csv
@@ -137,6 +147,23 @@ def run_fd(args, domain, problem, work):
     else:
         row.update(fd_valid=None, fd_msg="exit %d" % code)
     return row
+
+
+def fd_columns(args, folder, domain, problem, work):
+    """Fast Downward's columns for one instance: the --fd-from files' row if they hold
+    it, else a fresh run with --fd, else None."""
+    if args.fd_from and not hasattr(args, "fd_earlier"):
+        args.fd_earlier = {}
+        for path in args.fd_from:
+            with open(path) as f:
+                for r in csv.DictReader(f):
+                    if r.get("fd_cpu") not in (None, ""):
+                        args.fd_earlier[(r["domain"], r["problem"])] = {
+                            k: parse_cell(v) for k, v in r.items() if k.startswith("fd_")}
+    earlier = getattr(args, "fd_earlier", {}).get((folder, os.path.basename(problem)))
+    if earlier is not None:
+        return dict(earlier)
+    return run_fd(args, domain, problem, work) if args.fd else None
 
 
 def parse_cell(text):
@@ -366,6 +393,10 @@ def main():
     ap.add_argument("--bt-if-fd-under", type=float, metavar="S",
                     help="run Fast Downward first and btforge only where FD's plan is valid "
                          "and took under S s (whole process or search component)")
+    ap.add_argument("--fd-from", nargs="+", default=[], metavar="CSV",
+                    help="take Fast Downward's columns from these earlier runs' CSV files "
+                         "instead of running it (a fresh run with --fd where they lack the "
+                         "instance)")
     ap.add_argument("--skip", nargs="+", default=[], metavar="CSV",
                     help="skip the instances these earlier runs' CSV files hold")
     ap.add_argument("--fast-check", nargs="*", type=float, metavar=("UNDER", "WITHIN"),
@@ -417,7 +448,10 @@ def main():
             if domain is None:
                 row.update(bt_code=-1, bt_cpu=0, bt_msg="no domain file")
             elif args.bt_if_fd_under is not None:
-                row.update(run_fd(args, domain, problem, work))
+                fd = fd_columns(args, folder, domain, problem, work)
+                if fd is None:
+                    continue  # no FD row to decide by: left out
+                row.update(fd)
                 if fd_fast(row, args.bt_if_fd_under):
                     row.update(run_btforge(args, domain, problem, work))
                 else:
@@ -425,8 +459,7 @@ def main():
                                bt_msg="not run: FD not under %g s" % args.bt_if_fd_under)
             else:
                 row.update(run_btforge(args, domain, problem, work))
-                if args.fd:
-                    row.update(run_fd(args, domain, problem, work))
+                row.update(fd_columns(args, folder, domain, problem, work) or {})
             rows.append(row)
             if args.csv:
                 write_csv(args.csv, rows)  # after every instance: a stopped run keeps its rows
@@ -439,8 +472,9 @@ def main():
                 if "fd_cpu" in row else ""), file=sys.stderr, flush=True)
     if args.csv:
         write_csv(args.csv, rows)
-    print(table(rows, bool(args.fd)))
-    if args.fd:
+    with_fd = any("fd_cpu" in r for r in rows)
+    print(table(rows, with_fd))
+    if with_fd:
         print()
         print(ratio_table(rows))
     if args.fast_check is not None:
