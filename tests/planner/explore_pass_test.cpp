@@ -10,8 +10,8 @@
 namespace btforge::planner {
 namespace {
 
-// A small quality budget, so that on a 6x6 grid the focused pass stalls (PA-BT's 61 actions
-// stay; the pass finds 35) as it does on the IPC's visitall-sat grids with the default budget.
+// A small quality budget, so that on a 7x7 grid the focused pass stalls (61 actions stay; the
+// pass finds 49) as it does on the IPC's visitall-sat grids with the default budget.
 SolveOptions tight(std::uint64_t explore_work) {
   SolveOptions o;
   o.quality_pass_work = 100'000;
@@ -21,7 +21,7 @@ SolveOptions tight(std::uint64_t explore_work) {
 }
 
 TEST(ExplorePass, ShortensVisitallWhereTheFocusedPassStalls) {
-  const auto l = testing::load_text(bench::visitall_yaml(6, 1));
+  const auto l = testing::load_text(bench::visitall_yaml(7, 1));
   ASSERT_TRUE(l.ok()) << l.errors;
   const Result before = solve(l.problem(), tight(0));
   const Result after = solve(l.problem(), tight(100'000));

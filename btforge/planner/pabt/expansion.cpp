@@ -250,7 +250,146 @@ ExpandOutcome Expander::expand_impl(PlanTree& t, std::int32_t node, const Holds&
     t.expanded[bt::to_index(node)] = 1;
     return ExpandOutcome::Dead;
   }
-  return insert_branches(t, node, extend, branches(c, kept), max_nodes);
+  std::vector<Tree> children = branches(c, kept);
+  std::size_t guarded = 0;
+  if (opportunistic_ && extend < 0) {
+    std::vector<Tree> first;
+    guarded = opportunistic_branches(c, holds, kept, first);
+    children.insert(children.begin() + 1, std::make_move_iterator(first.begin()), std::make_move_iterator(first.end()));
+  }
+  return insert_branches(t, node, extend, children, max_nodes, guarded);
+}
+
+void Expander::set_opportunities(const std::vector<model::LiteralId>& goal,
+                                 const std::vector<std::pair<model::LiteralId, model::LiteralId>>& edges) {
+  opportunistic_ = true;
+  is_goal_.assign(g_.literal_count(), 0);
+  ready_when_.assign(g_.literal_count(), {});
+  adds_goal_.assign(g_.action_count(), 0);
+  for (model::LiteralId l : goal) is_goal_[l] = 1;
+  bt::IdVector<std::vector<model::LiteralId>, model::LiteralId> before(g_.literal_count());
+  for (const auto& [h, l] : edges)
+    if (h != l && is_goal_[h] && is_goal_[l]) before[l].push_back(h);
+  // Transitive predecessors, each goal's found by a walk of its own (the edges may hold cycles).
+  bt::IdVector<std::uint32_t, model::LiteralId> seen(g_.literal_count(), 0);
+  std::uint32_t walk = 0;
+  std::vector<model::LiteralId> stack;
+  for (model::LiteralId l : goal) {
+    ++walk;
+    seen[l] = walk;
+    stack.assign(before[l].begin(), before[l].end());
+    while (!stack.empty()) {
+      const model::LiteralId h = stack.back();
+      stack.pop_back();
+      if (seen[h] == walk) continue;
+      seen[h] = walk;
+      ready_when_[l].push_back(h);
+      stack.insert(stack.end(), before[h].begin(), before[h].end());
+    }
+  }
+  for (model::LiteralId l : goal)
+    for (model::ActionId a : g_.achievers_of(l)) adds_goal_[a] = 1;
+}
+
+bool Expander::within_two_steps(model::LiteralId l, const Holds& holds) const {
+  const auto harmless = [&](const model::GroundAction& a, const model::GroundAction* after) {
+    for (model::LiteralId d : a.del)
+      if (is_goal_[d] && holds(d) && !contains(a.add, d)) return false;
+    if (after) {
+      for (model::LiteralId d : after->del)
+        if (is_goal_[d] && (holds(d) || contains(a.add, d)) && !contains(after->add, d)) return false;
+    }
+    return true;
+  };
+  for (model::ActionId a : g_.achievers_of(l)) {
+    const model::GroundAction& act = g_.action(a);
+    if (!analysis_.usable(a) || !act.conditional.empty() || !contains(act.add, l)) continue;
+    model::LiteralId unmet = -1;
+    for (model::LiteralId p : act.pre)
+      if (!holds(p)) {
+        unmet = p;
+        break;
+      }
+    if (unmet < 0) {
+      if (harmless(act, nullptr)) return true;
+      continue;
+    }
+    for (model::ActionId b : g_.achievers_of(unmet)) {
+      const model::GroundAction& first = g_.action(b);
+      if (!analysis_.usable(b) || !first.conditional.empty()) continue;
+      if (!std::all_of(first.pre.begin(), first.pre.end(), holds)) continue;
+      const auto after = [&](model::LiteralId p) {
+        return contains(first.add, p) || (holds(p) && !contains(first.del, p));
+      };
+      if (std::all_of(act.pre.begin(), act.pre.end(), after) && harmless(first, &act)) return true;
+    }
+  }
+  return false;
+}
+
+bool Expander::promote_ready_goal(PlanTree& t, std::int32_t node, const Holds& holds) {
+  if (!opportunistic_ || t.tree.empty() || t.tree.node(0).kind != NodeKind::Sequence) return false;
+  const std::vector<std::int32_t> kids = t.tree.children(0);
+  const auto at = std::find(kids.begin(), kids.end(), node);
+  if (at == kids.end() || t.tree.node(node).kind != NodeKind::Condition) return false;
+  const model::LiteralId c = t.tree.node(node).leaf;
+  if (!is_goal_[c] || within_two_steps(c, holds)) return false;
+  const auto k = static_cast<std::size_t>(at - kids.begin());
+  const ThreatModel& threats = analysis_.threats();
+  for (std::size_t j = k + 1; j < kids.size(); ++j) {
+    const std::int32_t child = kids[j];
+    if (t.tree.node(child).kind != NodeKind::Condition || t.expanded[bt::to_index(child)]) continue;
+    const model::LiteralId l = t.tree.node(child).leaf;
+    if (!is_goal_[l] || holds(l) || !std::all_of(ready_when_[l].begin(), ready_when_[l].end(), holds)) continue;
+    bool fine = true;  // what comes after it now is achieved while it holds
+    for (std::size_t m = k; m < j && fine; ++m) {
+      const model::LiteralId h = guarded_literal(t.tree, g_, kids[m]);
+      fine = h < 0 || (!threats.breaks(h, l) && !threats.blocked_while(h, l));
+    }
+    if (!fine || !within_two_steps(l, holds)) continue;
+    t.erase(child);
+    t.insert_child(0, static_cast<std::int32_t>(k), Tree::make_leaf(Node::condition(l)), {0});
+    ++opportunities_taken_;
+    return true;
+  }
+  return false;
+}
+
+std::size_t Expander::opportunistic_branches(model::LiteralId c, const Holds& holds,
+                                             const std::vector<Alternative>& kept, std::vector<Tree>& out) {
+  const auto sure = [&](model::LiteralId p) { return pos_mark_[p] == stamp_ || holds(p); };
+  std::size_t made = 0;
+  for (model::ActionId a : g_.achievers_of(c)) {
+    if (!adds_goal_[a] || !analysis_.usable(a)) continue;
+    const model::GroundAction& act = g_.action(a);
+    if (!act.conditional.empty() || !contains(act.add, c)) continue;
+    if (std::any_of(kept.begin(), kept.end(), [&](const Alternative& x) { return x.action == a; })) continue;
+    if (!std::all_of(act.pre.begin(), act.pre.end(), sure)) continue;
+    if (std::any_of(act.pre.begin(), act.pre.end(), [&](model::LiteralId p) { return neg_mark_[p] == stamp_; }))
+      continue;
+    bool harmless = true;
+    for (model::LiteralId d : act.del)
+      if (!contains(act.add, d) && (pos_mark_[d] == stamp_ || soft_mark_[d] == stamp_ || (is_goal_[d] && holds(d))))
+        harmless = false;
+    if (!harmless) continue;
+    model::LiteralId final_goal = -1;
+    for (model::LiteralId l : act.add)
+      if (l != c && is_goal_[l] && !holds(l) && std::all_of(ready_when_[l].begin(), ready_when_[l].end(), sure)) {
+        final_goal = l;
+        break;
+      }
+    if (final_goal < 0) continue;
+    std::vector<Tree> seq;
+    for (model::LiteralId h : ready_when_[final_goal])
+      if (pos_mark_[h] != stamp_) seq.push_back(Tree::make_leaf(Node::condition(h)));
+    for (model::LiteralId p : analysis_.precondition_order(a))
+      if (pos_mark_[p] != stamp_) seq.push_back(Tree::make_leaf(Node::condition(p)));
+    seq.push_back(Tree::make_leaf(Node::action(a)));
+    out.push_back(seq.size() == 1 ? seq.front() : Tree::make_control(NodeKind::Sequence, seq));
+    ++made;
+  }
+  opportunities_taken_ += made;
+  return made;
 }
 
 // Could it apply from here without changing what the tree has done: every precondition that
@@ -568,7 +707,7 @@ std::vector<Tree> Expander::branches(model::LiteralId c, const std::vector<Alter
 // The condition at `node` replaced by the fallback, or (extending the fallback at `extend`)
 // the branches appended to it; TooBig beyond max_nodes.
 ExpandOutcome Expander::insert_branches(PlanTree& t, std::int32_t node, std::int32_t extend,
-                                        const std::vector<Tree>& children, std::size_t max_nodes) {
+                                        const std::vector<Tree>& children, std::size_t max_nodes, std::size_t guarded) {
   if (extend >= 0) {
     std::size_t added = 0;
     for (std::size_t k = 1; k < children.size(); ++k) added += children[k].size();
@@ -581,6 +720,13 @@ ExpandOutcome Expander::insert_branches(PlanTree& t, std::int32_t node, std::int
   if (t.tree.size() + sub.size() - 1 > max_nodes) return ExpandOutcome::TooBig;
   std::vector<std::uint8_t> flags(sub.size(), 0);
   flags[1] = 1;
+  // An opportunistic alternative applies where it applies: its conditions are never expanded.
+  std::size_t at = 1 + children[0].size();
+  for (std::size_t k = 1; k <= guarded; ++k) {
+    for (std::size_t i = at; i < at + children[k].size(); ++i)
+      if (sub[i].kind == NodeKind::Condition) flags[i] = 1;
+    at += children[k].size();
+  }
   t.replace(node, sub, flags);
   return ExpandOutcome::Expanded;
 }

@@ -87,6 +87,23 @@ class Expander {
   // Why the condition could not be expanded the last time it was found dead (empty if never).
   std::string dead_reason(model::LiteralId l) const;
 
+  // Opportunistic achievers (off until called): an achiever of c that applies now, undoes
+  // nothing protected and also adds a goal literal g whose goal-order predecessors all hold
+  // (`edges` as GoalOrder::edges, (h, g): h first, transitively) becomes a first alternative,
+  // guarded by those predecessors and its preconditions, none of them expanded. A block put
+  // straight on its final place instead of on the table on its way there.
+  void set_opportunities(const std::vector<model::LiteralId>& goal,
+                         const std::vector<std::pair<model::LiteralId, model::LiteralId>>& edges);
+  // With opportunities on, when the condition at `node` is a goal at the root Sequence that no
+  // action sequence of at most two steps achieves now: a later goal there, not expanded yet,
+  // whose goal-order predecessors hold and which such a short sequence achieves now without
+  // undoing a goal that holds, moves before it (when nothing between them breaks it, as
+  // increase_priority checks). True when the tree changed. The US strategy's "a block that
+  // can go to its final place goes there first", for any goal.
+  bool promote_ready_goal(PlanTree& t, std::int32_t node, const std::function<bool(model::LiteralId)>& holds);
+  // Opportunistic alternatives and promoted goals so far.
+  std::size_t opportunities_taken() const { return opportunities_taken_; }
+
  private:
   struct Protected {
     model::LiteralId literal;
@@ -149,7 +166,14 @@ class Expander {
   std::string why_dead(model::LiteralId c, const Pruned& why, bool extending) const;
   std::vector<bt::Tree> branches(model::LiteralId c, const std::vector<Alternative>& kept) const;
   ExpandOutcome insert_branches(PlanTree& t, std::int32_t node, std::int32_t extend,
-                                const std::vector<bt::Tree>& children, std::size_t max_nodes);
+                                const std::vector<bt::Tree>& children, std::size_t max_nodes, std::size_t guarded = 0);
+  // The opportunistic alternatives for c (set_opportunities), as branches: appended to
+  // `children` after c; returns how many.
+  // At most two steps achieve l from the state `holds` describes without undoing a goal literal
+  // that holds there (and is not added again).
+  bool within_two_steps(model::LiteralId l, const Holds& holds) const;
+  std::size_t opportunistic_branches(model::LiteralId c, const Holds& holds, const std::vector<Alternative>& kept,
+                                     std::vector<bt::Tree>& out);
   void compute_context(const bt::Tree& tree, std::int32_t node);
   bool blocked_by(model::LiteralId p, model::LiteralId* by) const;
   bool is_guard(model::LiteralId p) const;  // memoised per expansion
@@ -177,6 +201,13 @@ class Expander {
   mutable std::map<std::pair<model::ActionId, std::int32_t>, Requirement> requirements_;
   std::vector<std::pair<model::ActionId, std::int32_t>> candidates_;
   std::vector<model::LiteralId> deletes_;
+  // set_opportunities: per goal literal its predecessors (transitive), empty for non-goals;
+  // per action whether it adds a goal literal.
+  bool opportunistic_ = false;
+  bt::IdVector<char, model::LiteralId> is_goal_;
+  bt::IdVector<std::vector<model::LiteralId>, model::LiteralId> ready_when_;
+  bt::IdVector<char, model::ActionId> adds_goal_;
+  std::size_t opportunities_taken_ = 0;
 };
 
 }  // namespace btforge::planner

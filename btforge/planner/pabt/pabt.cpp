@@ -26,6 +26,11 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
+// Opportunistic planning from this many further goal orders (plan(), below); their tie draws
+// are seeded apart from the restarts'.
+constexpr std::uint32_t kOrderVariants = 4;
+constexpr std::uint32_t kVariantSeed = 1000;
+
 // The goal literal planning is stuck on: the first one in tree order that does not hold.
 model::LiteralId first_unmet_goal(const Problem& p, const model::State& s, const bt::Tree& tree,
                                   const model::Grounded& g) {
@@ -46,14 +51,26 @@ model::LiteralId first_unmet_goal(const Problem& p, const model::State& s, const
 
 // One planning attempt from a given top-level goal order. `retryable` is set when it stopped on
 // a dead end or a livelock (not on a bound): another goal order may get through.
+// With `opportunities` (the goal order's edges) the expander places achievers opportunistically
+// (Expander::set_opportunities); `run` receives the executed actions of a solved attempt and
+// how many opportunistic alternatives and promoted goals it took.
+using Edges = std::vector<std::pair<model::LiteralId, model::LiteralId>>;
+struct AttemptRun {
+  std::vector<model::ActionId> executed;
+  std::size_t opportunities = 0;
+};
+
 Result attempt(const Analysis& analysis, const Limits& limits, const std::vector<model::LiteralId>& goal_order,
-               Clock::time_point start, double cpu_start, const Statistics& carried, bool& retryable) {
+               Clock::time_point start, double cpu_start, const Statistics& carried, bool& retryable,
+               const Edges* opportunities, AttemptRun& run) {
   const Problem& problem = analysis.problem();
   const model::Grounded& g = analysis.grounded();
   Result result;
   result.stats = carried;
   retryable = false;
   PlanTree t;
+  const Expander* taken_by = nullptr;
+  const auto expander_taken = [&]() -> std::size_t { return taken_by ? taken_by->opportunities_taken() : 0; };
   auto finish = [&](Status status, std::string reason, model::LiteralId literal) {
     result.status = status;
     result.reason = std::move(reason);
@@ -65,6 +82,7 @@ Result attempt(const Analysis& analysis, const Limits& limits, const std::vector
     result.stats.nodes = result.tree.size();
     result.stats.depth = result.tree.depth();
     result.stats.planning_seconds = std::chrono::duration<double>(Clock::now() - start).count();
+    run.opportunities += expander_taken();
     return result;
   };
   const auto name = [&](model::LiteralId l) { return l < 0 ? std::string("the goal") : g.literal_name(l); };
@@ -77,6 +95,8 @@ Result attempt(const Analysis& analysis, const Limits& limits, const std::vector
   }
 
   Expander expander(analysis, result.stats);
+  taken_by = &expander;
+  if (opportunities) expander.set_opportunities(problem.goal, *opportunities);
   model::StripsWorld world(g);
   Ticker executor(t.tree);
   LivelockWatch livelock;  // the actions completed since the tree last changed
@@ -177,6 +197,11 @@ Result attempt(const Analysis& analysis, const Limits& limits, const std::vector
       }
       executor.reset();  // before the tree changes: it clears the statuses it set
       result.stats.work += t.tree.size();
+      if (opportunities && expander.promote_ready_goal(t, node, holds)) {
+        ++changes;
+        livelock.clear();
+        continue;
+      }
       const ExpandOutcome outcome = expander.expand(t, node, holds, limits.max_nodes);
       if (outcome == ExpandOutcome::TooBig) {
         const model::LiteralId l = first_unmet_goal(problem, world.state(), t.tree, g);
@@ -195,6 +220,7 @@ Result attempt(const Analysis& analysis, const Limits& limits, const std::vector
     }
     if (changes == 0) {
       result.stats.executed_actions = world.executed().size();
+      run.executed = world.executed();
       result.tree = std::move(t.tree);
       return finish(Status::Solved, {}, -1);
     }
@@ -276,31 +302,72 @@ Result plan(const Analysis& analysis, const Limits& limits) {
   // goals each of which has to undo the next one in some state); then the attempt ends in a dead
   // end or a livelock. A new attempt starts from the order the last one had reached, with the
   // goal it was stuck on moved first (goal agenda learning, bounded by max_restarts).
-  std::vector<std::vector<model::LiteralId>> tried{first};
-  std::vector<model::LiteralId> order = first;
-  Statistics stats;
-  for (std::uint32_t restart = 0; restart <= limits.max_restarts; ++restart) {
-    bool retryable = false;
-    result = attempt(analysis, limits, order, start, cpu_start, stats, retryable);
-    result.stats.restarts = restart;
-    if (result.status == Status::Solved || !retryable) return result;
-    stats = result.stats;
-    std::vector<model::LiteralId> next = top_level_goals(result.partial_tree, g, problem, order);
-    const auto move_first = [&](std::vector<model::LiteralId> v) {
-      auto it = std::find(v.begin(), v.end(), result.literal);
-      if (it != v.end()) std::rotate(v.begin(), it, it + 1);
-      return v;
-    };
-    next = move_first(next);
-    if (std::find(tried.begin(), tried.end(), next) != tried.end()) next = move_first(order);
-    for (std::uint32_t k = 0; k < 8 && std::find(tried.begin(), tried.end(), next) != tried.end(); ++k)
-      next = shuffled(restart * 8 + k);
-    if (std::find(tried.begin(), tried.end(), next) != tried.end()) break;
-    tried.push_back(next);
-    order = std::move(next);
+  const auto attempts = [&](const Edges* opportunities, AttemptRun& run,
+                            const std::vector<model::LiteralId>& start_order) {
+    Result out;
+    std::vector<std::vector<model::LiteralId>> tried{start_order};
+    std::vector<model::LiteralId> order = start_order;
+    Statistics stats;
+    for (std::uint32_t restart = 0; restart <= limits.max_restarts; ++restart) {
+      bool retryable = false;
+      out = attempt(analysis, limits, order, start, cpu_start, stats, retryable, opportunities, run);
+      out.stats.restarts = restart;
+      if (out.status == Status::Solved || !retryable) return out;
+      stats = out.stats;
+      std::vector<model::LiteralId> next = top_level_goals(out.partial_tree, g, problem, order);
+      const auto move_first = [&](std::vector<model::LiteralId> v) {
+        auto it = std::find(v.begin(), v.end(), out.literal);
+        if (it != v.end()) std::rotate(v.begin(), it, it + 1);
+        return v;
+      };
+      next = move_first(next);
+      if (std::find(tried.begin(), tried.end(), next) != tried.end()) next = move_first(order);
+      for (std::uint32_t k = 0; k < 8 && std::find(tried.begin(), tried.end(), next) != tried.end(); ++k)
+        next = shuffled(restart * 8 + k);
+      if (std::find(tried.begin(), tried.end(), next) != tried.end()) break;
+      tried.push_back(next);
+      order = std::move(next);
+    }
+    out.reason += " (after " + std::to_string(out.stats.restarts) + " restarts with other goal orders)";
+    return out;
+  };
+  // First with opportunistic achievers and promoted goals (Expander::set_opportunities,
+  // promote_ready_goal). Where none was ever taken every expansion was the plain one, so that is
+  // PA-BT's tree. Otherwise which goal a digging step serves decides which blocks can go
+  // straight to their final place, and the threat graph leaves many orders open: the same
+  // opportunistic planning from kOrderVariants other topological orders of it (ties drawn as
+  // the restarts draw them), then PA-BT without opportunities. The tree whose executed plan is
+  // shortest (cheapest, with action costs) is kept, the plain one on a tie, the first on a tie
+  // among the others. All are PA-BT trees, equally reactive; the choice reads counted figures
+  // only, and the variants stop once their work together reaches limits.max_work.
+  const Edges& edges = graph.edges;
+  AttemptRun best_run;
+  Result best = attempts(&edges, best_run, first);
+  if (best_run.opportunities == 0) return best;
+  const bool costs = has_action_costs(g);
+  const auto measure = [&](const AttemptRun& r) { return costs ? plan_cost(g, r.executed) : r.executed.size(); };
+  std::uint64_t work = best.stats.work;
+  const auto offer = [&](Result r, AttemptRun run, bool on_tie) {
+    work += r.stats.work;
+    const bool better =
+        r.status == Status::Solved && (best.status != Status::Solved || measure(run) < measure(best_run) ||
+                                       (on_tie && measure(run) == measure(best_run)));
+    if (!better) return;
+    best = std::move(r);
+    best_run = std::move(run);
+  };
+  for (std::uint32_t k = 0; k < kOrderVariants && work < limits.max_work; ++k) {
+    const std::vector<model::LiteralId> order = shuffled(kVariantSeed + k);
+    AttemptRun run;
+    Result r = attempts(&edges, run, order);
+    offer(std::move(r), std::move(run), false);
   }
-  result.reason += " (after " + std::to_string(result.stats.restarts) + " restarts with other goal orders)";
-  return result;
+  AttemptRun plain_run;
+  Result plain = attempts(nullptr, plain_run, first);
+  offer(std::move(plain), std::move(plain_run), true);
+  best.stats.work = work;
+  best.stats.planning_seconds = std::chrono::duration<double>(Clock::now() - start).count();
+  return best;
 }
 
 }  // namespace btforge::planner
