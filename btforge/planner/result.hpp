@@ -24,9 +24,15 @@ struct Statistics {
   std::uint64_t rounds = 0;               // runs from init (the last one verifies the tree)
   std::uint64_t restarts = 0;             // fresh attempts with another goal order
   std::uint64_t executed_actions = 0;     // actions the final tree executes from init
-  std::uint64_t work = 0;                 // PA-BT's counted work (Limits::max_work)
-  std::uint64_t search_work = 0;          // the searches' counted work (SearchResult::work), all together
-  std::uint32_t searches = 0;             // complete or quality searches planner::solve ran (btforge/planner/solve.hpp)
+  // When PA-BT planned its plain tree besides an opportunistic one (btforge/planner/pabt/pabt.hpp):
+  // what the plain tree executes from init, actions and their cost, and its ticks times its nodes
+  // (planner::solve sizes its passes by it); 0 when it was not planned or failed.
+  std::uint64_t plain_executed_actions = 0;
+  std::uint64_t plain_executed_cost = 0;
+  double plain_work_units = 0.0;
+  std::uint64_t work = 0;         // PA-BT's counted work (Limits::max_work)
+  std::uint64_t search_work = 0;  // the searches' counted work (SearchResult::work), all together
+  std::uint32_t searches = 0;     // complete or quality searches planner::solve ran (btforge/planner/solve.hpp)
   // PA-BT, searches, quality passes and window shortening that stopped at their time safety net
   // rather than their work budget: only then can the result depend on the machine's load.
   std::uint32_t time_limits = 0;

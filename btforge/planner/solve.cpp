@@ -225,7 +225,7 @@ Budgets search_budgets(const SolveOptions& options, double cpu_spent) {
 // (Statistics::time_limits counts it). False when the passes cannot help: a candidate
 // replaces PA-BT's tree only when quality_ratio times its length is below PA-BT's, and no plan
 // is shorter than an admissible bound of init (on small tasks PA-BT's plans are often optimal).
-bool passes_can_help(const Task& t, const SolveOptions& options, const Result& pabt, double pabt_units, Budgets& b) {
+bool passes_can_help(const Task& t, const SolveOptions& options, double pabt_units, double executed, Budgets& b) {
   b.quality.max_work = std::max<std::uint64_t>(options.quality_pass_work,
                                                static_cast<std::uint64_t>(options.quality_work_per_pabt * pabt_units));
   b.quality.max_seconds = std::min(b.quality.max_seconds, options.quality_safety_seconds);
@@ -234,7 +234,6 @@ bool passes_can_help(const Task& t, const SolveOptions& options, const Result& p
   std::vector<std::uint64_t> words((t.g.literal_count() + 63) / 64, 0);
   for (std::size_t l = 0; l < t.p.init.size(); ++l)
     if (t.p.init.test(l)) words[l >> 6] |= std::uint64_t{1} << (l & 63);
-  const double executed = static_cast<double>(pabt.stats.executed_actions);
   if (!t.costs) {
     const int hmax0 = ff.hmax(words.data());
     if (hmax0 != RelaxedHeuristic::kInfinite && static_cast<double>(hmax0) * options.quality_ratio >= executed)
@@ -521,14 +520,15 @@ void stamp(Result& r, const Passes& passes, std::uint32_t pabt_time_limits) {
 // along the shorter plan only; a disturbance that leaves them (a dropped brick on the table)
 // would fail it. PA-BT's tree, as its last branch, covers the rest, so the tree is as reactive
 // as PA-BT's and as short from init as the plan (its branches come first).
-Result choose_tree(const Task& t, const SolveOptions& options, Result pabt, double pabt_measure, const Candidates& c,
-                   const Passes& passes) {
+Result choose_tree(const Task& t, const SolveOptions& options, Result pabt, double pabt_measure, double judged,
+                   const Candidates& c, const Passes& passes) {
   Result base = pabt;
   base.partial_tree = bt::Tree();
   const std::uint32_t pabt_time_limits = pabt.stats.time_limits;
   stamp(pabt, passes, pabt_time_limits);
   stamp(base, passes, pabt_time_limits);
-  if (static_cast<double>(t.measure(c.best)) * options.quality_ratio >= pabt_measure) return pabt;
+  const auto best = static_cast<double>(t.measure(c.best));
+  if (best * options.quality_ratio >= judged || best >= pabt_measure) return pabt;
   Result r = from_plan(t.p, c.best, std::move(base), c.method);
   if (r.status != Status::Solved) return pabt;
   const std::size_t plan_nodes = r.tree.size();
@@ -599,10 +599,19 @@ Result solve(const Analysis& analysis, const SolveOptions& options) {
   const std::vector<model::ActionId> pabt_plan =
       pabt_solved ? executed_plan(t.p, pabt.tree) : std::vector<model::ActionId>{};
   const auto pabt_measure = static_cast<double>(t.measure(pabt_plan));
+  // PA-BT's opportunistic tree may be shorter than its plain one (btforge/planner/pabt/pabt.hpp):
+  // the passes' budgets and the quality rule judge the task by the plain tree, so a search plan
+  // replaces PA-BT's tree wherever it replaced the plain one, and only when it is shorter still.
+  const double judged = std::max(
+      pabt_measure, static_cast<double>(t.costs ? pabt.stats.plain_executed_cost : pabt.stats.plain_executed_actions));
+  const double judged_actions =
+      static_cast<double>(std::max(pabt.stats.executed_actions, pabt.stats.plain_executed_actions));
   Budgets b = search_budgets(options, clocks.cpu_spent());
-  // PA-BT's own work, deterministic: ticks times tree size bounds the conditions it ticked.
-  const double pabt_units = static_cast<double>(pabt.stats.ticks) * static_cast<double>(pabt.stats.nodes);
-  if (pabt_solved && !passes_can_help(t, options, pabt, pabt_units, b)) return done(std::move(pabt));
+  // PA-BT's own work, deterministic: ticks times tree size bounds the conditions it ticked (the
+  // plain tree's, when PA-BT also planned one).
+  const double pabt_units = std::max(pabt.stats.plain_work_units,
+                                     static_cast<double>(pabt.stats.ticks) * static_cast<double>(pabt.stats.nodes));
+  if (pabt_solved && !passes_can_help(t, options, pabt_units, judged_actions, b)) return done(std::move(pabt));
 
   Candidates c{t, {}, {}};
   Passes passes(clocks);
@@ -618,7 +627,7 @@ Result solve(const Analysis& analysis, const SolveOptions& options) {
   }
   if (b.suspicious) boost_if_promising(t, options, greedy, b, search, passes);
   if (search.s.outcome == SearchOutcome::Found) {
-    const std::size_t replaces = pabt_solved ? static_cast<std::size_t>(std::ceil(pabt_measure / options.quality_ratio))
+    const std::size_t replaces = pabt_solved ? static_cast<std::size_t>(std::ceil(judged / options.quality_ratio))
                                              : std::numeric_limits<std::size_t>::max();
     improve(t, options, greedy, search, replaces, b.lower_bound, passes, c);
   }
@@ -627,7 +636,7 @@ Result solve(const Analysis& analysis, const SolveOptions& options) {
     // Where PA-BT's plan looks fine (Blocksworld) shortening never found anything in the suite.
     if (b.suspicious) shorten(t, options.shorten, passes.quality.max_work, b.lower_bound, c, passes);
     improve_in_neighbourhood(t, options.neighbourhood, b.lower_bound, c, passes);
-    return done(choose_tree(t, options, std::move(pabt), pabt_measure, c, passes));
+    return done(choose_tree(t, options, std::move(pabt), pabt_measure, judged, c, passes));
   }
   if (search.s.outcome == SearchOutcome::Found) {
     shorten(t, options.shorten, options.shorten.max_work, b.lower_bound, c, passes);

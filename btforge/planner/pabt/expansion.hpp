@@ -16,7 +16,11 @@
 // alternative tests pre + the effect's condition, and its conflicts are the deletes of the
 // effects expected to fire there (docs/ARCHITECTURE.md, "Conditional effects kept native").
 //
-// Order: alternatives that undo no protected literal first; then fewer preconditions unmet now
+// Order: with opportunities on (set_opportunities), first the opportunistic alternatives:
+// achievers that apply now, undo nothing protected and also add a goal literal whose
+// goal-order predecessors all hold, guarded by those predecessors (a block lifted on the way
+// goes straight to its final place, where PA-BT would put it on the table). Then alternatives
+// that undo no protected literal; then fewer preconditions unmet now
 // (most likely to apply), fewer deleted goal-relevant literals (Analysis::goal_relevant),
 // fewer preconditions, action id. Inside an alternative the
 // preconditions that cannot be achieved here come first (guards such as on(x,s) for

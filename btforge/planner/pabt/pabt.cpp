@@ -364,7 +364,15 @@ Result plan(const Analysis& analysis, const Limits& limits) {
   }
   AttemptRun plain_run;
   Result plain = attempts(nullptr, plain_run, first);
+  const bool plain_solved = plain.status == Status::Solved;
+  const std::uint64_t plain_actions = plain_run.executed.size(), plain_cost = plan_cost(g, plain_run.executed);
+  const double plain_units = static_cast<double>(plain.stats.ticks) * static_cast<double>(plain.stats.nodes);
   offer(std::move(plain), std::move(plain_run), true);
+  if (plain_solved) {
+    best.stats.plain_executed_actions = plain_actions;
+    best.stats.plain_executed_cost = plain_cost;
+    best.stats.plain_work_units = plain_units;
+  }
   best.stats.work = work;
   best.stats.planning_seconds = std::chrono::duration<double>(Clock::now() - start).count();
   return best;

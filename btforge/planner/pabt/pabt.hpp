@@ -12,6 +12,12 @@
 // Before searching, relaxed reachability and goal mutexes prove unreachable goals; a state
 // that repeats between two tree changes (the world and the tree are deterministic, so it would
 // repeat forever) ends planning with the literal that keeps being undone.
+//
+// The loop runs first with opportunities (btforge/planner/pabt/expansion.hpp: an achiever that
+// also puts a goal literal in its final place comes first; a later goal two steps away whose
+// predecessors hold is achieved before a costly one). When it took one, it runs again from four
+// other topological orders of the goal graph and once without opportunities, and the tree
+// whose executed plan is shortest (cheapest) is returned, the plain one on a tie.
 #include "btforge/planner/analysis/analysis.hpp"
 #include "btforge/planner/limits.hpp"
 #include "btforge/planner/problem.hpp"
