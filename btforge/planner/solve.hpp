@@ -22,7 +22,10 @@
 // quality_ratio is shorter than PA-BT's executed actions, its regression tree is used (method
 // "search-gbfs-ff", "search-wastar-ff" or "pabt-plan"). PA-BT's trees cover more states (each
 // condition has its own fallback of achievers), so they are kept unless the plan is clearly
-// shorter. When PA-BT gives up, the greedy search runs with the full limits but for time, of
+// shorter. When PA-BT kept an opportunistic tree shorter than its plain one (pabt.hpp), the
+// budgets and the rule read the plain tree's figures (Statistics::plain_*) and a candidate must
+// also be shorter than the kept tree's plan. When PA-BT gives up, the greedy search runs with the
+// full limits but for time, of
 // which agenda_share is kept; when the greedy search stops at a limit, the same search with only
 // FF's helpful actions preferred, successors in id order and no exploration queue (LAMA-first's
 // own configuration) gets helpful_share of it (method
