@@ -26,8 +26,11 @@ struct ClosureOptions {
   bool enabled = true;
   // Counted work of the whole pass: node visits of the exploration's ticks plus the counted
   // work (Statistics::work + search_work) of the plans from holes. Never time: the same task
-  // gives the same tree on an idle or a loaded machine.
-  std::uint64_t work = 60'000'000;
+  // gives the same tree on an idle or a loaded machine. 20 M: the 4-part paint shop closes its
+  // holes in 12 M; on the IPC STRIPS set, where the pass rarely completes, 60 M cost a quarter
+  // of the median planning time and changed no executed plan (bench/RESULTS.md, "The failure
+  // closure's budget").
+  std::uint64_t work = 20'000'000;
   std::size_t max_plans = 32;  // plans from holes, all rounds
   // Failures enumerated in one tick (a tick that starts several actions; the rest succeed).
   int max_failures_per_tick = 2;
