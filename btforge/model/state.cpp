@@ -74,11 +74,13 @@ GroundAction as_fired(const Grounded& grounded, ActionId action, const State& be
 
 bool is_auxiliary(const Grounded& g, ActionId a) { return g.domain->action(g.action(a).template_index).auxiliary; }
 
+double metric_cost(const Grounded& grounded, ActionId action) {
+  return grounded.domain->action_costs && !is_auxiliary(grounded, action) ? grounded.action(action).cost : 0.0;
+}
+
 double executed_cost(const Grounded& grounded, const std::vector<ActionId>& executed) {
-  if (!grounded.domain->action_costs) return 0.0;
   double cost = 0.0;
-  for (ActionId a : executed)
-    if (!is_auxiliary(grounded, a)) cost += grounded.action(a).cost;
+  for (ActionId a : executed) cost += metric_cost(grounded, a);
   return cost;
 }
 

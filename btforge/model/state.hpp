@@ -35,8 +35,9 @@ bool goal_holds(const Grounded& grounded, const State& state);
 bool is_auxiliary(const Grounded& grounded, ActionId action);
 // What these executed actions cost by the task's metric (GroundAction::cost, auxiliary ones 0)
 // when the domain declares action costs (Domain::action_costs); 0 for a unit-cost domain, whose
-// episode cost has no action term.
+// episode cost has no action term. metric_cost is one action's share of it.
 double executed_cost(const Grounded& grounded, const std::vector<ActionId>& executed);
+double metric_cost(const Grounded& grounded, ActionId action);
 // What keeps the goal from holding (empty when it holds): the unmet goal literals; for a
 // compiled goal, the unmet precondition literals of the reach-goal variant with fewest.
 std::vector<LiteralId> unmet_goal_literals(const Grounded& grounded, const State& state);

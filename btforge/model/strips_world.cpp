@@ -160,8 +160,7 @@ void StripsWorld::complete(const Running& r) {
   if (executed_.size() < executed_limit_) executed_.push_back(r.variant);
   ++executed_count_;
   last_executed_ = r.variant;
-  if (grounded_.domain && grounded_.domain->action_costs && !is_auxiliary(grounded_, r.variant))
-    executed_cost_ += grounded_.action(r.variant).cost;
+  if (grounded_.domain) executed_cost_ += metric_cost(grounded_, r.variant);
 }
 
 // C2: of the runs still in progress, the first started goes on and the others fail.
