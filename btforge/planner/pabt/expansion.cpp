@@ -190,7 +190,9 @@ bool Expander::is_guard(model::LiteralId p) const {
 
 bool Expander::guard_uncached(model::LiteralId p) const {
   for (model::ActionId b : g_.achievers_of(p)) {
+    count(1);
     if (!analysis_.usable(b)) continue;
+    count(g_.action(b).pre.size());
     bool ok = true;
     for (model::LiteralId q : g_.action(b).pre)
       if (neg_mark_[q] == stamp_) {
@@ -303,7 +305,9 @@ bool Expander::within_two_steps(model::LiteralId l, const Holds& holds) const {
   };
   for (model::ActionId a : g_.achievers_of(l)) {
     const model::GroundAction& act = g_.action(a);
+    count(1);
     if (!analysis_.usable(a) || !act.conditional.empty() || !contains(act.add, l)) continue;
+    count(act.pre.size() + act.del.size());
     model::LiteralId unmet = -1;
     for (model::LiteralId p : act.pre)
       if (!holds(p)) {
@@ -316,7 +320,9 @@ bool Expander::within_two_steps(model::LiteralId l, const Holds& holds) const {
     }
     for (model::ActionId b : g_.achievers_of(unmet)) {
       const model::GroundAction& first = g_.action(b);
+      count(1);
       if (!analysis_.usable(b) || !first.conditional.empty()) continue;
+      count(first.pre.size() + act.pre.size());
       if (!std::all_of(first.pre.begin(), first.pre.end(), holds)) continue;
       const auto after = [&](model::LiteralId p) {
         return contains(first.add, p) || (holds(p) && !contains(first.del, p));
@@ -360,8 +366,10 @@ std::size_t Expander::opportunistic_branches(model::LiteralId c, const Holds& ho
   const auto sure = [&](model::LiteralId p) { return pos_mark_[p] == stamp_ || holds(p); };
   std::size_t made = 0;
   for (model::ActionId a : g_.achievers_of(c)) {
+    count(1);
     if (!adds_goal_[a] || !analysis_.usable(a)) continue;
     const model::GroundAction& act = g_.action(a);
+    count(act.pre.size() + act.del.size() + kept.size());
     if (!act.conditional.empty() || !contains(act.add, c)) continue;
     if (std::any_of(kept.begin(), kept.end(), [&](const Alternative& x) { return x.action == a; })) continue;
     if (!std::all_of(act.pre.begin(), act.pre.end(), sure)) continue;
@@ -409,9 +417,11 @@ void Expander::gather_alternatives(const Tree& tree, model::LiteralId c, const H
   why.unusable = all.size() - usable;
   // Under conditions one action may give several candidates, or none (an inconsistent condition).
   why.statically_dominated = usable > candidates_.size() ? usable - candidates_.size() : 0;
+  count(all.size());
   for (const auto& [a, effect] : candidates_) {
     const Alternative candidate{a, effect, -1, 0, 0, 0};
     const std::vector<model::LiteralId>& pre = pre_of(candidate);
+    count(2 * pre.size() + g_.action(a).del.size() + 1);
     bool skip = false;
     for (model::LiteralId p : pre)
       if (neg_mark_[p] == stamp_) {
@@ -475,6 +485,7 @@ std::vector<Expander::Alternative> Expander::drop_dominated(Pruned& why) {
   touched_.clear();
   auto effective = [&](const Alternative& a, std::vector<model::LiteralId>& out) {
     out.clear();
+    count(pre_of(a).size() + 1);
     for (model::LiteralId p : pre_of(a))
       if (pos_mark_[p] != stamp_) out.push_back(p);
     std::sort(out.begin(), out.end());

@@ -188,6 +188,10 @@ class Expander {
   const Analysis& analysis_;
   const model::Grounded& g_;
   Statistics& stats_;
+  // The expander's own loops are counted into Statistics::work, so that PA-BT's work budget,
+  // not the CPU safety net, ends planning where actions have thousands of achievers (conditional
+  // effects compiled into variants): a state's tick is cheap, scanning achievers is not.
+  void count(std::size_t units) const { stats_.work += units; }
   std::uint32_t stamp_ = 0;
   bt::IdVector<std::uint32_t, model::LiteralId> pos_mark_, soft_mark_, neg_mark_;
   bt::IdVector<std::uint32_t, std::int32_t> group_mark_;      // mutex group -> stamp_
