@@ -188,8 +188,7 @@ CommandRun add_check_command(CLI::App& app) {
     const WrittenCounts written = written_counts(d);
     if (opt->json) {
       nlohmann::json out = {
-          {"domain", d.name},
-          {"file", opt->domain},
+          {"file", opt->domain},  // domain_file's older name
           {"types", d.types.size()},
           {"objects", d.objects.size()},
           {"predicates", written.predicates},
@@ -201,6 +200,7 @@ CommandRun add_check_command(CLI::App& app) {
           {"warnings", nlohmann::json::array()},
           {"valid", true},
       };
+      out.update(task_json(d, opt->domain, opt->problem));
       for (const auto& w : warnings) out["warnings"].push_back(diagnostic_json(w));
 #ifdef BTFORGE_HAS_PHYSICS
       if (physics.config)

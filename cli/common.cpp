@@ -32,6 +32,15 @@ std::string task_label(const model::Domain& domain) {
   return domain.problem_name.empty() ? domain.name : domain.name + "/" + domain.problem_name;
 }
 
+nlohmann::json task_json(const model::Domain& domain, const std::string& domain_file, const std::string& problem_file) {
+  nlohmann::json j = {{"domain", domain.name}, {"domain_file", domain_file}};
+  if (!problem_file.empty()) {
+    j["problem"] = domain.problem_name;
+    j["problem_file"] = problem_file;
+  }
+  return j;
+}
+
 bool run_directory_ok(const std::string& command, const std::string& dir) {
   if (dir != "-") return true;
   std::cerr << "btforge " << command << ": error: --out - would be a directory named '-': " << command

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
 
 #include "btforge/bt/tree.hpp"
 #include "btforge/model/domain.hpp"
@@ -42,6 +43,10 @@ bool output_path_ok(const std::string& path);
 // How the commands name a task: the domain's name, and for PDDL the problem's after it
 // ("logistics/two-cities"), since one domain file serves many problems.
 std::string task_label(const model::Domain& domain);
+// How every JSON output names the task, in one place (docs/file-formats.md "Run files"):
+// `domain` (the domain's name) and `domain_file` (the path given), and for PDDL `problem` (the
+// problem's name) and `problem_file`; a YAML task has neither of the last two.
+nlohmann::json task_json(const model::Domain& domain, const std::string& domain_file, const std::string& problem_file);
 
 // Whether DIR may be the --out run directory of `command` (evolve, compare); prints why not
 // (the caller exits 2). "-" is refused: a directory of files has no place on standard output.

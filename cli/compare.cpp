@@ -43,7 +43,7 @@ struct CompareOptions {
   int runs = 5, episodes = 100;
   GaFlags ga;  // --generations, --population, --threads, --ga-episodes
   std::uint64_t seed = 1;
-  double drop = -1.0, knock = -1.0, action_failure = -1.0;
+  DisturbanceFlags disturbances;  // --drop, --knock, --action-failure
   std::size_t max_ground = model::GroundLimits::kDefaultMaxGroundActions;
   std::size_t max_variants = model::GroundLimits{}.max_effect_variants;
   bool json = false, quiet = false, force = false;
@@ -150,10 +150,9 @@ int compare_command(const CompareOptions& opt) {
   if (!run_directory_ok("compare", opt.out)) return kExitInvalid;
   auto loaded = load_domain(opt.domain, opt.max_ground, opt.problem, opt.max_variants);
   if (!loaded) return kExitInvalid;
-  model::Disturbances disturbances =
-      effective_disturbances(loaded->domain(), opt.world, {opt.drop, opt.knock, opt.action_failure});
-  if (opt.action_failure < 0.0 && disturbances.drop_probability <= 0.0 && disturbances.knock_probability <= 0.0 &&
-      disturbances.action_failure_probability <= 0.0)
+  model::Disturbances disturbances = effective_disturbances(loaded->domain(), opt.world, opt.disturbances);
+  if (opt.disturbances.action_failure < 0.0 && disturbances.drop_probability <= 0.0 &&
+      disturbances.knock_probability <= 0.0 && disturbances.action_failure_probability <= 0.0)
     disturbances.action_failure_probability = kDefaultActionFailure;
   GaFlags flags = opt.ga;
   if (const YAML::Node& section = model::yaml_of(loaded->domain().ga);  // const: a lookup must not add the key
@@ -200,8 +199,12 @@ int compare_command(const CompareOptions& opt) {
 
   const ProgressStyle style = progress_style(opt.quiet);
   compare::Comparison c;
-  c.domain = task_label(loaded->domain());
+  c.domain = loaded->domain().name;
   c.domain_file = opt.domain;
+  if (!opt.problem.empty()) {  // as task_json names them
+    c.problem = loaded->domain().problem_name;
+    c.problem_file = opt.problem;
+  }
   c.world = opt.world;
   c.drop_probability = disturbances.drop_probability;
   c.knock_probability = disturbances.knock_probability;
@@ -362,7 +365,7 @@ int compare_command(const CompareOptions& opt) {
     std::cout << json << '\n';
     return exit_code;
   }
-  std::cout << terminal_text(c.domain) << ": planner vs GA, " << opt.runs << " run(s) of " << c.generations
+  std::cout << terminal_text(c.task()) << ": planner vs GA, " << opt.runs << " run(s) of " << c.generations
             << " generations x " << c.population << ", every tree on the same " << opt.episodes << " episodes in the "
             << c.world << " world, " << c.policy << " (GA fitness " << c.ga_policy << ")";
   if (c.action_failure_probability > 0) std::cout << ", action failure " << c.action_failure_probability;
@@ -401,12 +404,9 @@ CommandRun add_compare_command(CLI::App& app) {
                   "Episodes per GA evaluation K (default: the ga: section, else 5 in a disturbed world, which "
                   "compare's always is unless the ga: section makes it deterministic, else 1)")
       ->check(count_in(1, 1000000));
-  sub->add_option("--world", opt->world, "symbolic or physics")->capture_default_str();
-  sub->add_option("--drop", opt->drop, "Drop probability per carry (physics)")->check(probability());
-  sub->add_option("--knock", opt->knock, "Knock-back probability per placed brick (physics)")->check(probability());
-  sub->add_option("--action-failure", opt->action_failure,
-                  "Random action failure probability (default: the domain's; 0.1 when nothing else disturbs the world)")
-      ->check(probability());
+  add_world_flag(*sub, opt->world);
+  add_disturbance_flags(*sub, opt->disturbances, "",
+                        "default: the domain's disturbances: section; 0.1 when nothing else disturbs the world");
   sub->add_option("--seed", opt->seed, "Seed of the GA runs and the evaluation episodes")
       ->capture_default_str()
       ->check(seed_value());

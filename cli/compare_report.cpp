@@ -1,6 +1,7 @@
 #include "cli/compare_report.hpp"
 
 #include "cli/text_escape.hpp"
+#include "cli/worlds.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -212,36 +213,39 @@ nlohmann::json comparison_json(const Comparison& c) {
       results.push_back(std::move(j));
     }
   }
-  return {{"schema", kSchema},
-          {"domain", c.domain},
-          {"domain_file", c.domain_file},
-          {"world", c.world},
-          {"disturbances",
-           {{"drop_probability", c.drop_probability},
-            {"knock_probability", c.knock_probability},
-            {"action_failure_probability", c.action_failure_probability}}},
-          {"seed", c.seed},
-          {"evaluation_seed", c.evaluation_seed},
-          {"runs", c.runs},
-          {"episodes", c.episodes},
-          {"max_ticks", c.max_ticks},
-          {"policy", c.policy},
-          {"ga",
-           {{"policy", c.ga_policy},
-            {"population", c.population},
-            {"generations", c.generations},
-            {"episodes_per_evaluation", c.ga_episodes_per_evaluation},
-            {"selection", c.selection},
-            {"config", c.ga_config}}},
-          {"cost_terms", c.cost_terms},
-          {"planner",
-           {{"status", c.planner_status},
-            {"reason", c.planner_reason},
-            {"method", c.planner_method},
-            {"seconds", c.planner_seconds}}},
-          {"summary", std::move(summary)},
-          {"results", std::move(results)},
-          {"plots", c.plots}};
+  nlohmann::json j = {
+      {"schema", kSchema},
+      {"domain", c.domain},
+      {"domain_file", c.domain_file},
+      {"world", c.world},
+      {"disturbances", disturbances_json({c.drop_probability, c.knock_probability, c.action_failure_probability})},
+      {"seed", c.seed},
+      {"evaluation_seed", c.evaluation_seed},
+      {"runs", c.runs},
+      {"episodes", c.episodes},
+      {"max_ticks", c.max_ticks},
+      {"policy", c.policy},
+      {"ga",
+       {{"policy", c.ga_policy},
+        {"population", c.population},
+        {"generations", c.generations},
+        {"episodes_per_evaluation", c.ga_episodes_per_evaluation},
+        {"selection", c.selection},
+        {"config", c.ga_config}}},
+      {"cost_terms", c.cost_terms},
+      {"planner",
+       {{"status", c.planner_status},
+        {"reason", c.planner_reason},
+        {"method", c.planner_method},
+        {"seconds", c.planner_seconds}}},
+      {"summary", std::move(summary)},
+      {"results", std::move(results)},
+      {"plots", c.plots}};
+  if (!c.problem_file.empty()) {
+    j["problem"] = c.problem;
+    j["problem_file"] = c.problem_file;
+  }
+  return j;
 }
 
 std::string summary_table(const Comparison& c) {
@@ -263,10 +267,11 @@ std::string summary_table(const Comparison& c) {
 
 std::string report_markdown(const Comparison& c) {
   const auto& figures = summary_figures();
-  std::string out = "# btforge compare: " + markdown_text(c.domain) + "\n\n";
-  out += markdown_text(c.domain_file) + " in the " + markdown_text(c.world) + " world, " + disturbance_text(c) +
-         "; seed " + std::to_string(c.seed) + ". Every tree was evaluated on the same " + std::to_string(c.episodes) +
-         " episodes, " + c.policy + " (the GA's fitness episodes: " + c.ga_policy + ").\n\n";
+  std::string out = "# btforge compare: " + markdown_text(c.task()) + "\n\n";
+  out += markdown_text(c.domain_file) + (c.problem_file.empty() ? "" : " " + markdown_text(c.problem_file)) +
+         " in the " + markdown_text(c.world) + " world, " + disturbance_text(c) + "; seed " + std::to_string(c.seed) +
+         ". Every tree was evaluated on the same " + std::to_string(c.episodes) + " episodes, " + c.policy +
+         " (the GA's fitness episodes: " + c.ga_policy + ").\n\n";
   if (!has_plan(c))
     out += "**The planner found no plan** (" + markdown_text(c.planner_status) +
            "): " + markdown_text(c.planner_reason) + ". Only the GA from random trees was run.\n\n";
@@ -444,7 +449,7 @@ std::string gnuplot_script(const Comparison& c) {
   // Seeded runs sit near the planner's cost, unseeded ones hundreds above it: a log axis shows both.
   const bool log_y = low > 0.0 && high / low > 20.0;
 
-  std::string out = "# btforge compare: " + gnuplot_string(c.domain) +
+  std::string out = "# btforge compare: " + gnuplot_string(c.task()) +
                     ", cost against cumulative episodes.\n"
                     "# Redraw (or restyle, then redraw) in this directory: gnuplot " +
                     std::string(kScriptFile) +
@@ -457,7 +462,7 @@ std::string gnuplot_script(const Comparison& c) {
   if (planner) out += "planner_cost = " + number(*planner) + "\n";
   out += blocks;
   out += "set title " +
-         gnuplot_string(c.domain + ", " + c.world + " world, " + disturbance_text(c) + ": median over " +
+         gnuplot_string(c.task() + ", " + c.world + " world, " + disturbance_text(c) + ": median over " +
                         std::to_string(c.runs) + " runs") +
          "\n"
          "set xlabel 'episodes run by the GA (cumulative)'\n"

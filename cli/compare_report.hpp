@@ -14,7 +14,9 @@
 
 namespace btforge::cli::compare {
 
-inline constexpr const char* kSchema = "btforge.compare/2";
+// 3: `domain` is the domain's name, as in every JSON output, and a PDDL task adds `problem` and
+// `problem_file` (2 gave "domain/problem" in `domain`).
+inline constexpr const char* kSchema = "btforge.compare/3";
 inline constexpr const char* kMethods[] = {"planner", "ga_seeded", "ga_random"};
 
 // One row of the GA's per-generation log (ga::GenerationStats), cumulative episodes included.
@@ -55,7 +57,9 @@ struct MethodRun {
 };
 
 struct Comparison {
-  std::string domain, domain_file, world;
+  // The task as cli::task_json names it; problem and problem_file are empty for a YAML task.
+  std::string domain, problem, domain_file, problem_file, world;
+  std::string task() const { return problem.empty() ? domain : domain + "/" + problem; }  // cli::task_label
   double drop_probability = 0.0, knock_probability = 0.0, action_failure_probability = 0.0;
   std::uint64_t seed = 1;             // --seed
   std::uint64_t evaluation_seed = 0;  // episode i of the evaluation: sim::episode_seed(evaluation_seed, i)
@@ -112,7 +116,7 @@ std::string summary_table(const Comparison& c);
 // comparison.csv: header, then one row per method x run (columns in csv_columns()).
 std::string comparison_csv(const Comparison& c);
 const std::vector<std::string>& csv_columns();
-// comparison.json (schema "btforge.compare/2", docs/file-formats.md "compare --out DIR").
+// comparison.json (schema "btforge.compare/3", docs/file-formats.md "compare --out DIR").
 nlohmann::json comparison_json(const Comparison& c);
 
 // The GA variant's cost curve against cumulative episodes: each run's best cost is a step

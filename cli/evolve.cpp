@@ -42,7 +42,7 @@ struct EvolveOptions {
   bool force = false, quiet = false;
   double mpi_timeout = 120.0;
   std::uint32_t held_out = ga::kHeldOutEpisodes;  // --held-out
-  double drop = -1.0, knock = -1.0, action_failure = -1.0;
+  DisturbanceFlags disturbances;                  // --drop, --knock, --action-failure
   std::size_t max_ground = model::GroundLimits::kDefaultMaxGroundActions;
   std::size_t max_variants = model::GroundLimits{}.max_effect_variants;
   PolicyFlags policy;  // of the fitness episodes: --until (default: the ga: section's, else status), --replan
@@ -86,12 +86,11 @@ bool flags_agree(const FlagCheck (&checks)[N], const std::string& file) {
 // A checkpoint that cannot be read is left to ga::resume to report.
 std::optional<ga::WorldChoice> choose_world(const EvolveOptions& opt, const model::Domain& domain,
                                             const ga::RunState* checkpoint, bool notes) {
-  const ga::WorldChoice from_flags{
-      opt.world, effective_disturbances(domain, opt.world, {opt.drop, opt.knock, opt.action_failure})};
+  const ga::WorldChoice from_flags{opt.world, effective_disturbances(domain, opt.world, opt.disturbances)};
   if (!checkpoint) return from_flags;
   const std::string file = (std::filesystem::path(opt.resume) / ga::kCheckpointFile).string();
   if (!checkpoint->world) {
-    const bool flags_given = opt.world_given || opt.drop >= 0.0 || opt.knock >= 0.0 || opt.action_failure >= 0.0;
+    const bool flags_given = opt.world_given || opt.disturbances.any_given();
     if (notes)
       std::cerr << "btforge evolve: note: " << file
                 << " does not record the world and its disturbances (an older btforge wrote it); resuming in "
@@ -103,12 +102,13 @@ std::optional<ga::WorldChoice> choose_world(const EvolveOptions& opt, const mode
   const model::Disturbances& d = stored.disturbances;
   // nlohmann writes the shortest text that reads back to the same double.
   auto exact = [](double x) { return nlohmann::json(x).dump(); };
+  const DisturbanceFlags& f = opt.disturbances;
   const FlagCheck checks[] = {
       {"--world", opt.world_given && opt.world != stored.name, stored.name, opt.world},
-      {"--drop", opt.drop >= 0.0 && opt.drop != d.drop_probability, exact(d.drop_probability), exact(opt.drop)},
-      {"--knock", opt.knock >= 0.0 && opt.knock != d.knock_probability, exact(d.knock_probability), exact(opt.knock)},
-      {"--action-failure", opt.action_failure >= 0.0 && opt.action_failure != d.action_failure_probability,
-       exact(d.action_failure_probability), exact(opt.action_failure)},
+      {"--drop", f.drop >= 0.0 && f.drop != d.drop_probability, exact(d.drop_probability), exact(f.drop)},
+      {"--knock", f.knock >= 0.0 && f.knock != d.knock_probability, exact(d.knock_probability), exact(f.knock)},
+      {"--action-failure", f.action_failure >= 0.0 && f.action_failure != d.action_failure_probability,
+       exact(d.action_failure_probability), exact(f.action_failure)},
   };
   if (!flags_agree(checks, file)) return std::nullopt;
   return stored;
@@ -262,6 +262,13 @@ int evolve(const EvolveOptions& opt, MpiSession* mpi) {
   if (!loaded) return kExitInvalid;
   const std::optional<ga::GaConfig> configured = ga_config_with_flags(loaded->domain(), opt.ga, "btforge evolve");
   if (!configured) return kExitInvalid;
+  // A new run's world is the flags': one world_factory would refuse makes no run directory.
+  if (opt.resume.empty())
+    if (std::string e = world_problem(opt.world, effective_disturbances(loaded->domain(), opt.world, opt.disturbances));
+        !e.empty()) {
+      std::cerr << "btforge: error: " << e << '\n';
+      return kExitInvalid;
+    }
   io::RunLock lock;
   if (!worker && !run_dir.empty()) {
     std::error_code ec;
@@ -374,18 +381,10 @@ int evolve(const EvolveOptions& opt, MpiSession* mpi) {
   ga::RunOptions run;
   run.out_dir = opt.out;
   // What `btforge run` needs besides held_out_seed and config to reproduce the held-out figures.
-  run.task = {{"domain", loaded->domain().name},
-              {"domain_file", opt.domain},
-              {"world", world->name},
-              {"disturbances",
-               {{"drop_probability", world->disturbances.drop_probability},
-                {"knock_probability", world->disturbances.knock_probability},
-                {"action_failure_probability", world->disturbances.action_failure_probability}}},
+  run.task = {{"world", world->name},
+              {"disturbances", disturbances_json(world->disturbances)},
               {"policy", policy_name(until, replan)}};
-  if (!opt.problem.empty()) {
-    run.task["problem"] = loaded->domain().problem_name;
-    run.task["problem_file"] = opt.problem;
-  }
+  run.task.update(task_json(loaded->domain(), opt.domain, opt.problem));
   run.stop = [] { return ga::stop_requested(); };
   ProgressReporter progress(std::cerr, progress_style(opt.quiet), "evolve: generation",
                             static_cast<std::uint64_t>(generations_total),
@@ -552,10 +551,8 @@ CommandRun add_evolve_command(CLI::App& app) {
       ->transform(one_of({"cost", "robust"}));
   auto* keep_baseline =
       sub->add_flag("--keep-baseline", opt->keep_baseline, "Keep the planner's tree in every generation");
-  auto* world = sub->add_option("--world", opt->world, "symbolic or physics")->capture_default_str();
-  sub->add_option("--drop", opt->drop, "Drop probability per carry (physics)")->check(probability());
-  sub->add_option("--knock", opt->knock, "Knock-back probability per placed brick (physics)")->check(probability());
-  sub->add_option("--action-failure", opt->action_failure, "Random action failure probability")->check(probability());
+  auto* world = add_world_flag(*sub, opt->world);
+  add_disturbance_flags(*sub, opt->disturbances);
   sub->add_option(
       "--out", opt->out,
       "Directory for checkpoints, generations.csv, best.genome, best.xml, planner.genome, planner.xml, "

@@ -143,8 +143,7 @@ CommandRun add_plan_command(CLI::App& app) {
     }
 
     if (opt->json) {
-      nlohmann::json out = {{"domain", loaded->domain().name},
-                            {"status", planner::to_string(result.status)},
+      nlohmann::json out = {{"status", planner::to_string(result.status)},
                             {"method", result.method},
                             {"plan_length", plan_length},
                             {"nodes", s.nodes},
@@ -167,7 +166,7 @@ CommandRun add_plan_command(CLI::App& app) {
                               {"work", s.closure_work}}},
                             {"executed_actions", executed_count},
                             {"action_costs", planner::has_action_costs(loaded->grounded)}};
-      if (!loaded->domain().problem_name.empty()) out["problem"] = loaded->domain().problem_name;
+      out.update(task_json(loaded->domain(), opt->domain, opt->problem));
       if (opt->retry_failed_steps && solved) {
         out["retry_failed_steps"] = {{"applied", retry_unused.empty()}};
         if (!retry_unused.empty()) out["retry_failed_steps"]["why_not"] = retry_unused;

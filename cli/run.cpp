@@ -187,10 +187,11 @@ void print_json(const RunReport& r) {
   // A rate or mean of no episode (a run stopped before its first one ended) is no figure: null,
   // so a script averaging runs cannot read it as a perfect 0 cost.
   const auto measured = [&s](double v) { return s.episodes == 0 ? nlohmann::json(nullptr) : nlohmann::json(v); };
-  nlohmann::json out = {{"domain", r.domain.name},
-                        {"world", r.opt.world},
+  nlohmann::json out = {{"world", r.opt.world},
                         {"seed", r.opt.seed},
                         {"nodes", r.tree.tree.size()},
+                        {"disturbances", disturbances_json(r.disturbances)},
+                        // The same three under the names run --json gave them first.
                         {"drop_probability", r.disturbances.drop_probability},
                         {"knock_probability", r.disturbances.knock_probability},
                         {"action_failure_probability", r.disturbances.action_failure_probability},
@@ -211,7 +212,7 @@ void print_json(const RunReport& r) {
                         {"wall_seconds", r.wall_seconds},
                         {"results", r.shown.results}};
   if (replanning) out["failures_recovered"] = s.failures_recovered;
-  if (!r.domain.problem_name.empty()) out["problem"] = r.domain.problem_name;
+  out.update(task_json(r.domain, r.opt.domain, r.opt.problem));
   std::cout << io::dump_json(out, 2) << '\n';
 }
 
@@ -339,7 +340,7 @@ CommandRun add_run_command(CLI::App& app) {
   add_domain_arguments(*sub, opt->domain, opt->problem);
   sub->add_option("--tree", opt->tree_file, "Tree file: genome text, BT.CPP XML or JSON");
   sub->add_option("--genome", opt->genome, "Tree as genome text");
-  sub->add_option("--world", opt->world, "symbolic or physics")->capture_default_str();
+  add_world_flag(*sub, opt->world);
   sub->add_option("--episodes", opt->episodes, "Number of episodes")
       ->capture_default_str()
       ->check(count_in(1, 1'000'000'000));

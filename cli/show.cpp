@@ -44,7 +44,7 @@ CommandRun add_show_command(CLI::App& app) {
   sub->add_option("--seed", opt->seed, "With --episode: the episode's seed")
       ->capture_default_str()
       ->check(seed_value());
-  sub->add_option("--world", opt->world, "With --episode: symbolic or physics")->capture_default_str();
+  add_world_flag(*sub, opt->world, "With --episode: ");
   add_max_ticks_flag(*sub, opt->max_ticks, "With --episode: ");
   add_disturbance_flags(*sub, opt->disturbances, "With --episode: ");
   add_until_flag(*sub, opt->policy.until, "With --episode; default: goal");

@@ -1,5 +1,6 @@
 #include "cli/worlds.hpp"
 
+#include <algorithm>
 #include <cctype>
 #include <iostream>
 
@@ -24,16 +25,25 @@ std::string help_text(const std::string& prefix, std::string text) {
 
 }  // namespace
 
-void add_disturbance_flags(CLI::App& sub, DisturbanceFlags& flags, const std::string& prefix) {
+void add_disturbance_flags(CLI::App& sub, DisturbanceFlags& flags, const std::string& prefix,
+                           const std::string& action_failure_default) {
+  // The symbolic world has no bricks: the section's drops and knocks apply in physics only.
+  const std::string section = "default: the domain's disturbances: section, else 0";
   sub.add_option("--drop", flags.drop,
-                 help_text(prefix, "Probability that a carried brick is dropped, per carry (physics)"))
+                 help_text(prefix, "Probability that a carried brick is dropped, per carry (physics; " + section + ")"))
       ->check(probability());
-  sub.add_option("--knock", flags.knock,
-                 help_text(prefix, "Probability that a placed brick is knocked back to its start (physics)"))
+  sub.add_option(
+         "--knock", flags.knock,
+         help_text(prefix, "Probability that a placed brick is knocked back to its start (physics; " + section + ")"))
       ->check(probability());
   sub.add_option("--action-failure", flags.action_failure,
-                 help_text(prefix, "Probability that an action fails at random"))
+                 help_text(prefix, "Probability that an action fails at random (" +
+                                       (action_failure_default.empty() ? section : action_failure_default) + ")"))
       ->check(probability());
+}
+
+CLI::Option* add_world_flag(CLI::App& sub, std::string& world, const std::string& prefix) {
+  return sub.add_option("--world", world, help_text(prefix, "symbolic or physics"))->capture_default_str();
 }
 
 void add_max_ticks_flag(CLI::App& sub, std::uint64_t& max_ticks, const std::string& prefix) {
@@ -99,15 +109,33 @@ model::Disturbances effective_disturbances(const model::Domain& domain, const st
   return d;
 }
 
+nlohmann::json disturbances_json(const model::Disturbances& disturbances) {
+  return {{"drop_probability", disturbances.drop_probability},
+          {"knock_probability", disturbances.knock_probability},
+          {"action_failure_probability", disturbances.action_failure_probability}};
+}
+
+std::string world_problem(const std::string& name, const model::Disturbances& disturbances) {
+  const std::vector<std::string> names = world_names();
+  if (std::find(names.begin(), names.end(), name) == names.end()) {
+    std::string e = "unknown world '" + name + "' (choose from:";
+    for (const auto& n : names) e += ' ' + n;
+    return e + ")";
+  }
+  if (name == "symbolic" && (disturbances.drop_probability > 0.0 || disturbances.knock_probability > 0.0))
+    return "drops and knocks need --world physics (the symbolic world has no bricks to drop); set them to 0 or "
+           "choose the physics world";
+  return {};
+}
+
 WorldFactory world_factory(const LoadedDomain& loaded, const std::string& name,
                            const model::Disturbances& disturbances) {
+  if (std::string e = world_problem(name, disturbances); !e.empty()) {
+    std::cerr << "btforge: error: " << e << '\n';
+    return nullptr;
+  }
   const model::Grounded* grounded = &loaded.grounded;
   if (name == "symbolic") {
-    if (disturbances.drop_probability > 0.0 || disturbances.knock_probability > 0.0) {
-      std::cerr << "btforge: error: drops and knocks need --world physics (the symbolic world has no bricks to "
-                   "drop); set them to 0 or choose the physics world\n";
-      return nullptr;
-    }
     const double failure = disturbances.action_failure_probability;
     return [grounded, failure]() -> std::unique_ptr<sim::EpisodeWorld> {
       auto world = std::make_unique<sim::SymbolicWorld>(*grounded);
@@ -140,10 +168,7 @@ WorldFactory world_factory(const LoadedDomain& loaded, const std::string& name,
     };
   }
 #endif
-  std::cerr << "btforge: error: unknown world '" << name << "' (choose from:";
-  for (const auto& n : world_names()) std::cerr << ' ' << n;
-  std::cerr << ")\n";
-  return nullptr;
+  return nullptr;  // world_problem named every other world unknown
 }
 
 }  // namespace btforge::cli

@@ -277,6 +277,14 @@ check "show --depth 0x10" 2 "--depth must be a whole number" none -- show "$D" -
 check "--action-failure 0x1p-1" 2 "--action-failure must be a probability" none -- run "$D" --action-failure 0x1p-1
 check "--action-failure ' 0.5'" 2 "--action-failure must be a probability" none -- run "$D" --action-failure " 0.5"
 check "--action-failure 1e-400" 2 "--action-failure must be a probability" none -- run "$D" --action-failure 1e-400
+# 14: evolve and compare take run's disturbance flags (cli/worlds.hpp): the same check, the same
+# message, refused before a run directory is made.
+check "evolve --drop nan" 2 "--drop must be a probability" none -- evolve "$D" --drop nan --out "$BOX/ev-nan"
+check "compare --knock 2" 2 "--knock must be a probability" none -- compare "$D" --knock 2 --out "$BOX/cmp-knock"
+check "compare --action-failure 0x1p-1" 2 "--action-failure must be a probability" none -- compare "$D" --action-failure 0x1p-1 --out "$BOX/cmp-hex"
+check "evolve --drop in the symbolic world" 2 "drops and knocks need --world physics" none -- evolve "$D" --drop 0.2 --out "$BOX/ev-drop"
+check "compare --knock in the symbolic world" 2 "drops and knocks need --world physics" none -- compare "$D" --knock 0.1 --out "$BOX/cmp-drop"
+check "evolve --world nowhere" 2 "unknown world 'nowhere'" none -- evolve "$D" --world nowhere --out "$BOX/ev-world"
 
 echo "$((cases - failures))/$cases hostile-input cases passed"
 [ "$failures" = 0 ]

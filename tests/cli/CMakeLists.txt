@@ -55,3 +55,15 @@ target_compile_definitions(test_cli_progress_run PRIVATE BTFORGE_SOURCE_DIR="${P
                                                          BTFORGE_BINARY="$<TARGET_FILE:btforge>")
 add_dependencies(test_cli_progress_run btforge)
 gtest_discover_tests(test_cli_progress_run TEST_PREFIX "cli." PROPERTIES LABELS slow)
+
+# One definition, one name: the disturbance flags every command shares, and every JSON field
+# documented in docs/file-formats.md "Run files".
+add_executable(test_cli_contract json_fields_test.cpp shared_flags_test.cpp)
+target_link_libraries(test_cli_contract PRIVATE GTest::gtest_main nlohmann_json::nlohmann_json)
+target_compile_definitions(test_cli_contract PRIVATE BTFORGE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                                                     BTFORGE_BINARY="$<TARGET_FILE:btforge>")
+add_dependencies(test_cli_contract btforge)
+if(TARGET btforge_physics)
+  target_compile_definitions(test_cli_contract PRIVATE BTFORGE_HAS_PHYSICS=1)
+endif()
+gtest_discover_tests(test_cli_contract TEST_PREFIX "cli.")

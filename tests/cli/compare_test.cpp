@@ -454,7 +454,7 @@ TEST(CliCompare, JsonHasTheDocumentedFields) {
   ASSERT_EQ(run.result.exit_code, 0) << run.result.err;
   const auto j = nlohmann::json::parse(read_all(run.dir + "/comparison.json"));
   EXPECT_EQ(nlohmann::json::parse(run.result.out), j);  // --json prints the same document
-  EXPECT_EQ(j["schema"], "btforge.compare/2");
+  EXPECT_EQ(j["schema"], "btforge.compare/3");
   for (const char* key : {"domain", "domain_file", "world", "disturbances", "seed", "evaluation_seed", "runs",
                           "episodes", "max_ticks", "ga", "planner", "summary", "results", "plots"})
     EXPECT_TRUE(j.contains(key)) << key;
