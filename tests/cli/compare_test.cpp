@@ -269,6 +269,26 @@ TEST(CompareReport, TheReportNamesTheCostTermsAndThePlannersMethod) {
   EXPECT_EQ(j["cost_terms"], c.cost_terms);
 }
 
+// A PDDL task is named as every JSON output names it: the domain's name in `domain`, the problem
+// beside it; the report's title and legend name both.
+TEST(CompareReport, APddlTaskIsNamedAsEveryCommandNamesIt) {
+  compare::Comparison c = sample_comparison();
+  c.domain = "blocksworld";
+  c.domain_file = "bw-domain.pddl";
+  c.problem = "p1";
+  c.problem_file = "bw-p1.pddl";
+  const nlohmann::json j = compare::comparison_json(c);
+  EXPECT_EQ(j["domain"], "blocksworld");
+  EXPECT_EQ(j["problem"], "p1");
+  EXPECT_EQ(j["domain_file"], "bw-domain.pddl");
+  EXPECT_EQ(j["problem_file"], "bw-p1.pddl");
+  const std::string report = compare::report_markdown(c);
+  EXPECT_EQ(report.rfind("# btforge compare: blocksworld/p1\n", 0), 0u) << report;
+  EXPECT_NE(report.find("bw-domain.pddl bw-p1.pddl in the symbolic world"), std::string::npos) << report;
+  // A YAML task has no problem fields.
+  EXPECT_FALSE(compare::comparison_json(sample_comparison()).contains("problem_file"));
+}
+
 TEST(CompareReport, CsvQuotesGenomesAndHasOneRowPerMethodAndRun) {
   const auto rows = parse_csv(compare::comparison_csv(sample_comparison()));
   ASSERT_EQ(rows.size(), 5u);
