@@ -69,6 +69,21 @@ TEST(SceneConfig, MinimalSectionTakesDefaultsAndDegrees) {
   EXPECT_NEAR(r.config->bricks[2].yaw, 3.14159265358979 / 2, 1e-12);
   EXPECT_DOUBLE_EQ(r.config->contact.stiffness, 1.0e4);
   EXPECT_EQ(r.config->places[1].kind, sim::physics::PlaceKind::Spot);
+  // The carry's approach, unless the file gives it: its last 6 cm at 0.1 m/s, stopping over 0.1 s.
+  EXPECT_DOUBLE_EQ(r.config->gripper.approach_distance, 0.06);
+  EXPECT_DOUBLE_EQ(r.config->gripper.approach_speed, 0.1);
+  EXPECT_DOUBLE_EQ(r.config->gripper.approach_stop, 0.1);
+}
+
+TEST(SceneConfig, TheCarrysApproachIsReadFromTheGripperSection) {
+  std::string physics = kValid;
+  physics.insert(physics.find("  bricks:"),
+                 "  gripper: {approach_distance: 0.04, approach_speed: 0.05, approach_stop: 0.2}\n");
+  const auto r = parse_text(tower_with_physics(physics));
+  ASSERT_TRUE(r.config) << first_error(r);
+  EXPECT_DOUBLE_EQ(r.config->gripper.approach_distance, 0.04);
+  EXPECT_DOUBLE_EQ(r.config->gripper.approach_speed, 0.05);
+  EXPECT_DOUBLE_EQ(r.config->gripper.approach_stop, 0.2);
 }
 
 struct BadSection {
@@ -133,6 +148,14 @@ INSTANTIATE_TEST_SUITE_P(
         BadSection{"TickWorkBudgetTooSmall",
                    replace(kValid, "  brick: {", "  integrator: {max_tick_realizations: 0}\n  brick: {"),
                    R"(t\.yaml:\d+:\d+: error: physics.integrator.max_tick_realizations must be in \[100, )"},
+        BadSection{"ApproachSpeedZero", replace(kValid, "  brick: {", "  gripper: {approach_speed: 0}\n  brick: {"),
+                   R"(t\.yaml:\d+:\d+: error: physics.gripper.approach_speed must be in \[0.001, 5\])"},
+        BadSection{"ApproachDistanceNegative",
+                   replace(kValid, "  brick: {", "  gripper: {approach_distance: -0.06}\n  brick: {"),
+                   R"(t\.yaml:\d+:\d+: error: physics.gripper.approach_distance must be in \[0, 1\])"},
+        BadSection{"ApproachStopNotANumber",
+                   replace(kValid, "  brick: {", "  gripper: {approach_stop: soon}\n  brick: {"),
+                   R"(t\.yaml:\d+:\d+: error: physics.gripper.approach_stop must be a number)"},
         BadSection{"NoTablePlace", replace(kValid, "    table:  {kind: table}\n", ""),
                    R"(t\.yaml:\d+:\d+: error: object 'table' \(declared at t\.yaml:\d+:\d+\) is neither a brick nor a )"
                    R"(place of the physics scene: add it to physics\.places)"}),

@@ -356,35 +356,62 @@ TEST(GripperPathTest, ACruiseReachesItsTargetInTheDurationAndHoldsItsSpeed) {
   EXPECT_LE(fastest, 1.2 * average + 1e-12);
 }
 
+// Carries blue from its start to the target in `world` and measures its horizontal speed over
+// the ticks that end within `radius` of the target: the fastest and how many moved.
+struct NearTarget {
+  double fastest = 0.0;  // m/s
+  int moving_ticks = 0;
+};
+NearTarget carry_near_target(const PhysicsDomain& tower, sim::physics::PhysicsWorld& world, double radius) {
+  NearTarget out;
+  EXPECT_EQ(run_action(world, tower.action("pick(blue,table)")), Status::Success) << world.last_failure();
+  const auto place = tower.action("place(blue,target)");
+  const auto& target = tower.config.place(tower.config.place_index(*tower.domain.find_object("target")));
+  const auto blue = [&world] {
+    for (const auto& p : world.brick_poses())
+      if (p.name == "blue") return p;
+    throw std::runtime_error("no brick blue");
+  };
+  Status s = world.start(place);
+  world.advance();
+  sim::BodyPose last = blue();
+  for (int t = 0; t < 200 && s == Status::Running; ++t) {
+    s = world.resume(place);
+    world.advance();
+    const sim::BodyPose p = blue();
+    const double to_target = std::hypot(p.position[0] - target.x, p.position[1] - target.y);
+    const double speed = std::hypot(p.position[0] - last.position[0], p.position[1] - last.position[1]) / 0.1;
+    if (to_target < radius && speed > 1e-3) {
+      out.fastest = std::max(out.fastest, speed);
+      ++out.moving_ticks;
+    }
+    last = p;
+  }
+  EXPECT_EQ(s, Status::Success) << world.last_failure();
+  return out;
+}
+
 // A brick let go in the last centimetres before its target tower lands on the tower's top edge
 // with the hand's velocity: at the cruise's 0.3 m/s it tipped over the edge and tumbled off,
 // 0.15-0.20 m from its release (mixed16). The carry slows to its approach speed (0.1 m/s)
 // over its last 6 cm, as an arm approaching where it sets a brick down does.
 TEST_F(SkillsTest, ACarriedBrickApproachesItsTargetSlowly) {
   auto world = tower->world();
-  ASSERT_EQ(run_action(*world, tower->action("pick(blue,table)")), Status::Success) << world->last_failure();
-  const auto place = tower->action("place(blue,target)");
-  const auto& target = tower->config.place(tower->config.place_index(*tower->domain.find_object("target")));
-  Status s = world->start(place);
-  world->advance();
-  sim::BodyPose last = pose(world->brick_poses(), "blue");
-  double fastest_near = 0.0;  // m/s over a tick that ends within 6 cm (horizontally) of the target
-  int near_ticks = 0;
-  for (int t = 0; t < 200 && s == Status::Running; ++t) {
-    s = world->resume(place);
-    world->advance();
-    const sim::BodyPose p = pose(world->brick_poses(), "blue");
-    const double to_target = std::hypot(p.position[0] - target.x, p.position[1] - target.y);
-    const double speed = std::hypot(p.position[0] - last.position[0], p.position[1] - last.position[1]) / 0.1;
-    if (to_target < 0.06 && speed > 1e-3) {
-      fastest_near = std::max(fastest_near, speed);
-      ++near_ticks;
-    }
-    last = p;
-  }
-  EXPECT_EQ(s, Status::Success) << world->last_failure();
-  EXPECT_GE(near_ticks, 3);
-  EXPECT_LE(fastest_near, 0.1 + 2e-3);
+  const NearTarget near = carry_near_target(*tower, *world, 0.06);
+  EXPECT_GE(near.moving_ticks, 3);
+  EXPECT_LE(near.fastest, 0.1 + 2e-3);
+}
+
+// The approach is the scene's (physics.gripper approach_distance, approach_speed): a slower one
+// over a longer distance is what the carry does.
+TEST_F(SkillsTest, TheApproachSpeedAndDistanceAreTheScenes) {
+  sim::physics::SceneConfig slow = tower->config;
+  slow.gripper.approach_distance = 0.08;
+  slow.gripper.approach_speed = 0.05;
+  auto world = tower->world(&slow);
+  const NearTarget near = carry_near_target(*tower, *world, 0.08);
+  EXPECT_GE(near.moving_ticks, 6);
+  EXPECT_LE(near.fastest, 0.05 + 2e-3);
 }
 
 // The approach profile: from rest to rest in its phases' time, the cruise before the approach,

@@ -115,8 +115,18 @@ struct GripperConfig {
   // tallest stack in the start layout and the goal (see parse_scene_config).
   double carry_height = 0.10;
   double approach_clearance = 0.02;  // m: gripper waits this high above a brick before descending
-  double release_height = 0.5e-3;    // m: a placed brick is let go this high above its rest
-  double grasp_stiffness = 3.0e4;    // N/m: the soft weld between fingers and brick
+  // A carry at carry height covers its last approach_distance at approach_speed and stops over
+  // approach_stop (gripper.hpp approach_profile). A brick let go over the last centimetres before
+  // its target tower lands on the tower's top edge with the hand's velocity; at the cruise's
+  // 0.3 m/s a `tall` brick tips forward over the edge and tumbles off (0.15-0.20 m from its
+  // release in mixed16), at 0.1 m/s it stays within 0.05 m (tests/physics/material_test.cpp,
+  // bench/RESULTS.md "Far drops against ABS"). 6 cm covers the 3-5 cm before the target those
+  // drops came from and a fall's flight; 0.1 s stops at 1.9 m/s^2 at most.
+  double approach_distance = 0.06;  // m
+  double approach_speed = 0.1;      // m/s
+  double approach_stop = 0.1;       // s
+  double release_height = 0.5e-3;   // m: a placed brick is let go this high above its rest
+  double grasp_stiffness = 3.0e4;   // N/m: the soft weld between fingers and brick
   double grasp_damping_ratio = 0.3;
   double press_force = 3.0;  // N: press pushes until it reaches this
   double press_hold = 0.03;  // s: and holds it this long before the studs merge

@@ -19,16 +19,6 @@ constexpr double kWristTurnRate = 2.0;    // rad/s: average wrist turn rate of a
 constexpr double kRestSpeed = 0.01;       // m/s: the gripper is at rest when slower
 constexpr double kWristTolerance = 0.01;  // rad
 constexpr double kCarryRamp = 1.0 / 6.0;  // of a carry's duration to reach its cruise speed, and to stop
-// The carry's approach (gripper.hpp approach_profile): its last kApproachDistance at
-// kApproachSpeed, stopping over kStopSeconds. A brick let go over the last centimetres before its
-// target tower lands on the tower's top edge with the hand's velocity; at the cruise's 0.3 m/s a
-// `tall` brick tips forward over the edge and tumbles off (0.15-0.20 m from its release in
-// mixed16), at 0.1 m/s it stays within 0.05 m (tests/physics/material_test.cpp, bench/RESULTS.md
-// "Far drops against ABS"). The distance covers the 3-5 cm before the target those drops came
-// from and a fall's flight.
-constexpr double kApproachDistance = 0.06;  // m
-constexpr double kApproachSpeed = 0.1;      // m/s
-constexpr double kStopSeconds = 0.1;        // s: 1.9 m/s^2 at most
 
 }  // namespace
 
@@ -65,8 +55,9 @@ int PhysicsWorld::Impl::carry_phases(const Vec3& from, const Vec3& to, double tu
   const auto& g = scene.config().gripper;
   const double distance = (to - from).norm();
   const double cruise = std::max(
-      {g.min_motion_seconds, std::max(0.0, distance - kApproachDistance) / g.speed, std::abs(turn) / kWristTurnRate});
-  return approach_profile(distance, cruise, kCarryRamp, kApproachDistance, kApproachSpeed, kStopSeconds, phases);
+      {g.min_motion_seconds, std::max(0.0, distance - g.approach_distance) / g.speed, std::abs(turn) / kWristTurnRate});
+  // The approach's constants are the scene's (GripperConfig: why a carry slows before its target).
+  return approach_profile(distance, cruise, kCarryRamp, g.approach_distance, g.approach_speed, g.approach_stop, phases);
 }
 
 double PhysicsWorld::Impl::motion_duration(const Vec3& from, const Vec3& to, double turn) const {
