@@ -50,7 +50,7 @@ goal: [on(long1, spot_1), on(square1, long1), on(tall1, square1), on(small1, tal
        pressed(small1), pressed(square2), pressed(tall2), pressed(small2), pressed(square3),
        pressed(tall3), pressed(small3), pressed(square4), pressed(tall4), pressed(small4)]
 
-# The Simbody scene (btforge/sim/physics/scene_config.hpp, docs/file-formats.md "The physics: section").
+# The Simbody scene (btforge/sim/scene_config.hpp, docs/file-formats.md "The physics: section").
 physics:
   brick: {size: [0.0318, 0.0318, 0.0192], mass: 0.006}     # a 2x2 Duplo brick, studs excluded
   table: {height: 0.0}

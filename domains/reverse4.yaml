@@ -34,7 +34,7 @@ init: [hand_empty, on(red, spot_a), on(green, red), on(blue, green), on(yellow, 
        clear(yellow), clear(table), clear(spot_b)]
 goal: [on(yellow, spot_b), on(blue, yellow), on(green, blue), on(red, green)]
 
-# The Simbody scene (btforge/sim/physics/scene_config.hpp, docs/file-formats.md "The physics: section").
+# The Simbody scene (btforge/sim/scene_config.hpp, docs/file-formats.md "The physics: section").
 physics:
   brick: {size: [0.0318, 0.0318, 0.0192], mass: 0.006}     # a 2x2 Duplo brick, studs excluded
   table: {height: 0.0}

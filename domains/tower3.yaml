@@ -39,7 +39,7 @@ init: [hand_empty, on(red, table), on(green, table), on(blue, table),
        clear(red), clear(green), clear(blue), clear(table), clear(target)]
 goal: [on(red, target), on(green, red), on(blue, green), pressed(green), pressed(blue)]
 
-# The Simbody scene for `--world physics` (btforge/sim/physics/scene_config.hpp). SI units: m, kg, N/m,
+# The Simbody scene for `--world physics` (btforge/sim/scene_config.hpp). SI units: m, kg, N/m,
 # s; angles in degrees. Poses are [x, y, yaw_deg] on the table top.
 physics:
   brick: {size: [0.0318, 0.0318, 0.0192], mass: 0.006}     # a 2x2 Duplo brick, studs excluded

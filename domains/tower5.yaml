@@ -41,7 +41,7 @@ init: [hand_empty, on(red, table), on(green, table), on(blue, table), on(yellow,
 goal: [on(red, target), on(green, red), on(blue, green), on(yellow, blue), on(white, yellow),
        pressed(green), pressed(blue), pressed(yellow), pressed(white)]
 
-# The Simbody scene (btforge/sim/physics/scene_config.hpp, docs/file-formats.md "The physics: section").
+# The Simbody scene (btforge/sim/scene_config.hpp, docs/file-formats.md "The physics: section").
 physics:
   brick: {size: [0.0318, 0.0318, 0.0192], mass: 0.006}     # a 2x2 Duplo brick, studs excluded
   table: {height: 0.0}

@@ -44,7 +44,7 @@ goal: [on(r1, spot_1), on(g1, r1), on(b1, g1), on(r2, spot_2), on(g2, r2), on(b2
        on(g3, r3), on(b3, g3), on(r4, spot_4), on(g4, r4), on(b4, g4), pressed(g1), pressed(b1),
        pressed(g2), pressed(b2), pressed(g3), pressed(b3), pressed(g4), pressed(b4)]
 
-# The Simbody scene (btforge/sim/physics/scene_config.hpp, docs/file-formats.md "The physics: section").
+# The Simbody scene (btforge/sim/scene_config.hpp, docs/file-formats.md "The physics: section").
 physics:
   brick: {size: [0.0318, 0.0318, 0.0192], mass: 0.006}     # a 2x2 Duplo brick, studs excluded
   table: {height: 0.0}

@@ -3,8 +3,9 @@
 //   bench_conformance calibrate [--domain D]...
 //       runs the planner's plan action by action in physics (no disturbances) and prints, per
 //       action, the ticks until each add and delete literal of the action holds its new value
-//       and until the skill returns Success; then the per-skill figures sim::SymbolicWorld's
-//       default timings come from.
+//       and until the skill returns Success, beside the symbolic world's timing of that action
+//       (sim::default_timings: effects/success); then per skill the ranges, and by how many ticks
+//       the symbolic world is off (symbolic minus physics).
 //   bench_conformance agree [--domain D]... [--trees N] [--seed S] [--max-ticks T]
 //                           [--until goal|status] [--timing calibrated|unit] [--verbose]
 //       N trees per scene (the planner's; mutants of it, 1-4 GA mutations; random genomes; trees
@@ -145,8 +146,9 @@ int calibrate(std::vector<Scene>& scenes) {
     w.reset(0);
     std::printf("%s: the planner's plan, action by action in physics (ticks counted from the start's advance)\n",
                 s.domain.name.c_str());
-    std::printf("  %-22s %9s %9s %9s  %s\n", "action", "deletes", "adds", "success", "per literal (tick it flips)");
-    std::map<std::string, std::vector<int>> del_ticks, add_ticks, success_ticks;
+    std::printf("  %-22s %9s %9s %9s %9s  %s\n", "action", "deletes", "adds", "success", "symbolic",
+                "per literal (tick it flips)");
+    std::map<std::string, std::vector<int>> del_ticks, add_ticks, success_ticks, effects_off, success_off;
     for (const std::string& name : plan.executed_actions) {
       const auto node = s.grounded.vocabulary.find(name);
       const model::ActionId a = node->leaf;
@@ -179,11 +181,17 @@ int calibrate(std::vector<Scene>& scenes) {
         last_add = std::max(last_add, t);
         detail += " +" + s.grounded.literal_name(l) + "@" + std::to_string(t);
       }
-      std::printf("  %-22s %9d %9d %9d %s\n", name.c_str(), last_del, last_add, k, detail.c_str());
+      // The symbolic world's timing of this action (sim::default_timings), effects / success.
+      const model::ActionTiming sym = symbolic.timing(a);
+      const std::string sym_text = std::to_string(sym.effects) + "/" + std::to_string(sym.duration);
+      std::printf("  %-22s %9d %9d %9d %9s %s\n", name.c_str(), last_del, last_add, k, sym_text.c_str(),
+                  detail.c_str());
       const std::string skill = skill_of(s, a);
       del_ticks[skill].push_back(last_del);
       add_ticks[skill].push_back(last_add);
       success_ticks[skill].push_back(k);
+      effects_off[skill].push_back(sym.effects - std::max(last_del, last_add));
+      success_off[skill].push_back(sym.duration - k);
     }
     const auto range = [](std::vector<int> v) {
       std::sort(v.begin(), v.end());
@@ -194,13 +202,10 @@ int calibrate(std::vector<Scene>& scenes) {
     for (const auto& [skill, v] : success_ticks)
       std::printf("  %-6s x%-2zu  deletes by tick %s, adds by tick %s, success at tick %s\n", skill.c_str(), v.size(),
                   range(del_ticks[skill]).c_str(), range(add_ticks[skill]).c_str(), range(v).c_str());
-    sim::SymbolicWorld defaults(s.grounded);
-    std::map<std::string, model::ActionTiming> shown;
-    for (std::size_t a = 0; a < s.grounded.actions.size(); ++a)
-      shown[skill_of(s, static_cast<model::ActionId>(a))] = defaults.timings()[a];
-    for (const auto& [skill, t] : shown)
-      std::printf("  symbolic default %-6s effects at advance %d, success after %d\n", skill.c_str(), t.effects,
-                  t.duration);
+    // Symbolic minus physics, per action of the plan: 0 is the same tick.
+    for (const auto& [skill, v] : effects_off)
+      std::printf("  %-6s symbolic - physics: effects %s, success %s\n", skill.c_str(), range(v).c_str(),
+                  range(success_off[skill]).c_str());
   }
   return 0;
 }
@@ -310,6 +315,7 @@ int agree(std::vector<Scene>& scenes, int n, std::uint64_t seed, std::uint64_t m
     Counts total;
     std::vector<std::string> disagreements;
     double sym_cpu = 0.0, phys_cpu = 0.0;
+    std::pair<std::uint64_t, std::uint64_t> planner_ticks{0, 0};  // its episode's ticks: symbolic, physics
     for (const Tree& t : trees) {
       double c = cpu_seconds();
       const sim::EpisodeResult rs = sim::run_episode(t.tree, sym_world, options, s.domain.cost);
@@ -317,6 +323,7 @@ int agree(std::vector<Scene>& scenes, int n, std::uint64_t seed, std::uint64_t m
       c = cpu_seconds();
       const sim::EpisodeResult rp = sim::run_episode(t.tree, phys_world, options, s.domain.cost);
       phys_cpu += cpu_seconds() - c;
+      if (t.group == "planner") planner_ticks = {rs.ticks, rp.ticks};
       const bool gs = goal_holds(rs), gp = goal_holds(rp);
       total.add(gs, gp);
       by_group[t.group].add(gs, gp);
@@ -341,6 +348,9 @@ int agree(std::vector<Scene>& scenes, int n, std::uint64_t seed, std::uint64_t m
     for (const auto& [g, c] : by_group)
       std::printf("    %-22s %4d trees: symbolic %4d, physics %4d, both %4d, agree %4d\n", g.c_str(), c.trees, c.sym,
                   c.phys, c.both, c.agree);
+    std::printf("  the planner's tree: %llu ticks symbolic, %llu in physics\n",
+                static_cast<unsigned long long>(planner_ticks.first),
+                static_cast<unsigned long long>(planner_ticks.second));
     std::printf("  CPU: symbolic %.2f s (%.0f episodes per CPU s), physics %.1f s\n", sym_cpu,
                 total.trees / std::max(sym_cpu, 1e-9), phys_cpu);
     std::printf("  %zu disagreements:\n", disagreements.size());

@@ -1,7 +1,7 @@
 #pragma once
 // Where a YAML node sits in its file, as diagnostics print it (1-based line and column). The one
 // reader of yaml-cpp marks: the domain loader, the GA's `ga:` section (btforge/ga/config.cpp) and the
-// physics section (btforge/sim/physics/section_reader.hpp) all report locations through it.
+// physics section (btforge/sim/section_reader.hpp) all report locations through it.
 #include <string>
 
 #include <yaml-cpp/yaml.h>

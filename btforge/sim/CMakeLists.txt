@@ -1,8 +1,17 @@
+# The scene of a domain's physics: section (scene_config.hpp and the files it reads with) and
+# the gripper's motions are Simbody-free and live here: the symbolic world derives the durations
+# of the skills' actions from them (skill_timing.hpp), and the physics world moves by them.
 add_library(btforge_sim
   episode.cpp
   episode_batch.cpp
   episode_pool.cpp
   symbolic_world.cpp
+  scene_config.cpp
+  scene_sections.cpp
+  start_layout.cpp
+  world_agreement.cpp
+  gripper_motion.cpp
+  skill_timing.cpp
 )
 target_link_libraries(btforge_sim PUBLIC btforge_model btforge_bt Boost::headers PRIVATE TBB::tbb)
 
@@ -17,4 +26,7 @@ btforge_public_headers(btforge_sim
   episode_pool.hpp
   seed.hpp
   symbolic_world.hpp
+  scene_config.hpp
+  gripper_motion.hpp
+  skill_timing.hpp
 )

@@ -1,63 +1,37 @@
 #include "btforge/sim/symbolic_world.hpp"
 
 #include <algorithm>
-#include <map>
+#include <optional>
 #include <string>
 
 #include "btforge/bt/ids.hpp"
-#include "btforge/model/yaml_section.hpp"
+#include "btforge/sim/scene_config.hpp"
 #include "btforge/sim/seed.hpp"
+#include "btforge/sim/skill_timing.hpp"
 
 namespace btforge::sim {
 
-namespace {
-
-// Action template name -> skill name, from `physics: actions:` (btforge/sim/physics/scene_config.cpp
-// validates the section; here anything malformed just binds nothing).
-std::map<std::string, std::string> skills_of(const model::Domain& domain) {
-  std::map<std::string, std::string> out;
-  try {
-    const YAML::Node& physics = model::yaml_of(domain.physics);
-    if (!physics.IsMap() || !physics["actions"] || !physics["actions"].IsMap()) return out;
-    for (const auto& kv : physics["actions"]) {
-      const YAML::Node& skill = kv.second.IsMap() ? kv.second["skill"] : YAML::Node();
-      if (kv.first.IsScalar() && skill && skill.IsScalar()) out[kv.first.Scalar()] = skill.Scalar();
-    }
-  } catch (const YAML::Exception&) {
-    out.clear();
-  }
-  return out;
-}
-
-}  // namespace
-
 std::vector<model::ActionTiming> default_timings(const model::Grounded& grounded) {
-  std::map<std::string, std::string> skills;
-  if (grounded.domain) skills = skills_of(*grounded.domain);
+  // The skills' ticks from the scene, when the domain has one that reads (btforge/sim/skill_timing.hpp).
+  std::vector<std::optional<physics::SkillTicks>> skills(grounded.actions.size());
+  if (grounded.domain && grounded.domain->physics.present()) {
+    const physics::SceneConfigResult scene = physics::parse_scene_config(*grounded.domain);
+    if (scene.config) skills = physics::skill_ticks(*scene.config, grounded);
+  }
   std::vector<model::ActionTiming> out;
   out.reserve(grounded.actions.size());
-  for (const model::GroundAction& a : grounded.actions) {
+  for (std::size_t i = 0; i < grounded.actions.size(); ++i) {
+    const model::GroundAction& a = grounded.actions[i];
     const int d = std::max(1, a.duration_ticks);
     const model::ActionTemplate* t =
         grounded.domain && bt::IdSpan<model::ActionTemplate, int>(grounded.domain->actions).contains(a.template_index)
             ? &grounded.domain->action(a.template_index)
             : nullptr;
     // A duration given in the file, or set on the grounded action, wins.
-    if ((t && t->duration_declared) || a.duration_ticks != 1 || !t) {
+    if ((t && t->duration_declared) || a.duration_ticks != 1 || !t || !skills[i])
       out.push_back({d, d});
-      continue;
-    }
-    const auto s = skills.find(t->name);
-    if (s == skills.end())
-      out.push_back({d, d});
-    else if (s->second == "pick")
-      out.push_back(kPickTiming);
-    else if (s->second == "place")
-      out.push_back(kPlaceTiming);
-    else if (s->second == "press")
-      out.push_back(kPressTiming);
     else
-      out.push_back({d, d});
+      out.push_back(skills[i]->timing());
   }
   return out;
 }

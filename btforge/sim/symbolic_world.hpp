@@ -1,7 +1,8 @@
 #pragma once
 // The STRIPS world of episodes: model::StripsWorld's ticking rules (btforge/model/strips_world.hpp) plus
-// random action failures drawn from the episode's seed, the calibrated default timings
-// (default_timings below), and the episode report. Deterministic unless disturbances are on.
+// random action failures drawn from the episode's seed, the default timings of the skills'
+// actions derived from the scene (default_timings below), and the episode report. Deterministic unless disturbances are
+// on.
 #include <algorithm>
 #include <cstdint>
 #include <optional>
@@ -21,12 +22,11 @@ using model::State;  // btforge/model/state.hpp
 
 // Ticks of a ground action in the symbolic world (the action contract's C3): a declared
 // `duration: d` is {d, d}; an action the domain's `physics:` section binds to a skill takes what
-// that skill takes in the physics world, its effects at the grasp, release or merge and its
-// Success after the lift or retreat (kPickTiming...; measured by `bench_conformance calibrate`,
-// docs/ARCHITECTURE.md "The action contract, as the worlds implement it"); any other, one tick.
-inline constexpr model::ActionTiming kPickTiming{9, 13};
-inline constexpr model::ActionTiming kPlaceTiming{9, 12};
-inline constexpr model::ActionTiming kPressTiming{7, 9};
+// that skill takes in the physics world, derived from the scene's distances, heights and speeds
+// (btforge/sim/skill_timing.hpp), its effects at the grasp, release or merge and its Success
+// after the lift or retreat (docs/ARCHITECTURE.md "The action contract, as the worlds implement
+// it"; `bench_conformance calibrate` measures them against physics); any other, and every action
+// of a domain whose physics: section does not read, one tick.
 std::vector<model::ActionTiming> default_timings(const model::Grounded& grounded);
 
 // EpisodeOptions::stop_interval for a symbolic episode that is polled for a stop (the GA's): a tick
@@ -95,10 +95,11 @@ class SymbolicWorld : public EpisodeWorld {
 
 // The tick budget of an episode of `tree` when none is given (`--max-ticks`): kBudgetMargin
 // times the ticks it takes to the goal in the undisturbed symbolic world, that is the plan's
-// length in the skills' calibrated durations (default_timings); never less than kMinMaxTicks,
-// and kMinMaxTicks when the tree does not reach the goal there. The margin: the
-// calibration is tower3's, and a scene with tall towers carries higher and longer (mixed16's
-// 44 actions take 373 ticks here and 680-790 in physics without drops), and every drop or knock
+// length in the skills' durations in this scene (default_timings); never less than kMinMaxTicks,
+// and kMinMaxTicks when the tree does not reach the goal there. The margin: the symbolic world
+// ends each action at its effects where a reactive tree halts the lift or retreat, but physics
+// stops the hand over ticks (mixed16's 44 actions take 513 ticks here and 680-790 in physics
+// without drops), and every drop or knock
 // repeats a carry (with drops 0.2 and knocks 0.3, episodes of up to 1,189 ticks, which a flat
 // 1000 would time out).
 inline constexpr std::uint64_t kMinMaxTicks = 1000;

@@ -175,10 +175,10 @@ TEST(CliRun, TowerSolutionSucceedsInEveryEpisode) {
   EXPECT_EQ(j["episodes"], 5);
   EXPECT_EQ(j["successes"], 5);
   EXPECT_DOUBLE_EQ(j["success_rate"].get<double>(), 1.0);
-  // Each action until its effects (sim::default_timings: pick and place 9 ticks, press 7), then
-  // the tick that finds the goal.
-  EXPECT_DOUBLE_EQ(j["mean_ticks"].get<double>(), 69.0);
-  EXPECT_NEAR(j["sim_seconds"].get<double>(), 5 * 6.9, 1e-9);
+  // Each action until its effects (sim::default_timings from the scene: pick 9 ticks, place 14
+  // onto the target and 13 onto a brick, press 7), then the tick that finds the goal.
+  EXPECT_DOUBLE_EQ(j["mean_ticks"].get<double>(), 82.0);
+  EXPECT_NEAR(j["sim_seconds"].get<double>(), 5 * 8.2, 1e-9);
   ASSERT_EQ(j["results"].size(), 5u);
   EXPECT_EQ(j["results"][0]["executed_actions"].size(), 8u);
 }
@@ -236,7 +236,7 @@ TEST(CliRun, RandomActionFailuresAreReproducibleFromTheSeed) {
   EXPECT_EQ(a["mean_cost"], b["mean_cost"]);
   // A failed action fails its Fallback and so the root: those episodes end early as failures.
   EXPECT_LT(a["successes"].get<int>(), 20);
-  EXPECT_LT(a["mean_ticks"].get<double>(), 69.0);
+  EXPECT_LT(a["mean_ticks"].get<double>(), 82.0);  // the 82 of an episode without failures
   bool saw_failure = false;
   for (const auto& e : a["results"])
     if (e["outcome"] == "failure") {
@@ -662,15 +662,15 @@ namespace {
 using testing::run_cli;
 
 TEST(CliShow, EpisodeMarksEveryNodeWithItsLastStatus) {
-  // After 30 ticks of the tower tree red stands on the target and green is being placed (pick and
-  // place take 9 ticks to their effects, sim::default_timings).
-  const auto r = run_cli("show domains/tower3.yaml --tree tests/data/tower3.solution.genome --episode --max-ticks 30");
+  // After 40 ticks of the tower tree red stands on the target and green is being placed (pick
+  // takes 9 ticks to its effects, place 14 onto the target and 13 onto red, sim::default_timings).
+  const auto r = run_cli("show domains/tower3.yaml --tree tests/data/tower3.solution.genome --episode --max-ticks 40");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.out.find("[+]     condition on(red,target)"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("[-]     condition on(green,red)"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("[~]       action place(green,red)"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("[ ]     condition on(blue,green)"), std::string::npos) << r.out;
-  EXPECT_NE(r.err.find("timeout after 30 ticks"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("timeout after 40 ticks"), std::string::npos) << r.err;
   const auto dot = run_cli("show domains/tower3.yaml --tree tests/data/tower3.solution.genome --episode --format dot");
   ASSERT_EQ(dot.exit_code, 0) << dot.err;
   EXPECT_NE(dot.out.find("green"), std::string::npos);  // success outlines

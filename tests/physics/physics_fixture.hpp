@@ -8,7 +8,7 @@
 
 #include "btforge/sim/episode.hpp"
 #include "btforge/sim/physics/physics_world.hpp"
-#include "btforge/sim/physics/scene_config.hpp"
+#include "btforge/sim/scene_config.hpp"
 #include "tests/common/domain_fixture.hpp"
 
 namespace btforge::testing {

@@ -1,11 +1,11 @@
-// Scenes for real tasks (btforge/sim/physics/scene_config.hpp): stacked starts, per-brick sizes and
+// Scenes for real tasks (btforge/sim/scene_config.hpp): stacked starts, per-brick sizes and
 // masses, the start layout checked against init, the derived carry height, and one located error
 // per problem. Simbody-free except where a world is built.
 #include <gtest/gtest.h>
 
 #include <regex>
 
-#include "btforge/sim/physics/start_layout.hpp"
+#include "btforge/sim/start_layout.hpp"
 #include "tests/physics/physics_fixture.hpp"
 
 namespace btforge::testing {

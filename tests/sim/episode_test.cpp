@@ -48,7 +48,7 @@ TEST(Episode, TreeThatFailsReportsUnmetGoalsAndPenalties) {
   options.until = sim::Until::Status;
   const auto r = sim::run_episode(tree, world, options, w);
   EXPECT_EQ(r.outcome, sim::Outcome::Failure);
-  EXPECT_EQ(r.ticks, static_cast<std::uint64_t>(sim::kPickTiming.duration) + 2);
+  EXPECT_EQ(r.ticks, static_cast<std::uint64_t>(world.timing(tower().action("pick(red,table)")).duration) + 2);
   EXPECT_EQ(r.executed_actions, (std::vector<std::string>{"pick(red,table)"}));
   EXPECT_EQ(r.unmet_goals, (std::vector<std::string>{"on(red,target)", "on(green,red)", "on(blue,green)",
                                                      "pressed(green)", "pressed(blue)"}));
@@ -210,7 +210,7 @@ TEST(EpisodeUntil, GoalEndsAtOnceWhenTheTreeIsStuck) {
   const auto r = sim::run_episode(tower().tree("s( pick(red,table) place(red,target) on(green,red) )"), world, options,
                                   tower().domain.cost);
   EXPECT_EQ(r.outcome, sim::Outcome::Failure);
-  EXPECT_EQ(r.ticks, static_cast<std::uint64_t>(sim::kPickTiming.duration) + 3);
+  EXPECT_EQ(r.ticks, static_cast<std::uint64_t>(world.timing(tower().action("pick(red,table)")).duration) + 3);
   EXPECT_EQ(r.tree_failures, 2u);
   EXPECT_EQ(r.reason, sim::stuck_reason());
 }

@@ -118,13 +118,21 @@ TEST(SymbolicWorld, RandomFailuresAreReproducibleFromTheSeed) {
   EXPECT_LT(fails, 54);
 }
 
+// tower3's timings as the scene gives them (btforge/sim/skill_timing.hpp), which are what its
+// physics takes (`bench_conformance calibrate`, bench/RESULTS.md): pick(red) 4 ticks to above
+// red (0.1 m at 0.25 m/s), 4 down (0.0904 m), the grasp, 4 up; place(red,target) 9 ticks of
+// carry (its last 6 cm at 0.1 m/s), 4 down, the release, 4 up; place(green,red) 3 down onto red;
+// press(blue,green) 2 ticks of the shortest motion, 3 down, a tick of push, 3 up.
 TEST(SymbolicWorld, DefaultTimingsAreThePhysicsSkillsUnlessADurationIsDeclared) {
   sim::SymbolicWorld world(tower().grounded);
-  const auto timing = [&](const char* action) { return world.timing(tower().action(action)); };
-  EXPECT_EQ(timing("pick(red,table)").effects, sim::kPickTiming.effects);
-  EXPECT_EQ(timing("pick(red,table)").duration, sim::kPickTiming.duration);
-  EXPECT_EQ(timing("place(green,red)").duration, sim::kPlaceTiming.duration);
-  EXPECT_EQ(timing("press(blue,green)").effects, sim::kPressTiming.effects);
+  const auto timing = [&](const char* action) {
+    const model::ActionTiming t = world.timing(tower().action(action));
+    return std::make_pair(t.effects, t.duration);
+  };
+  EXPECT_EQ(timing("pick(red,table)"), std::make_pair(9, 13));
+  EXPECT_EQ(timing("place(red,target)"), std::make_pair(14, 18));
+  EXPECT_EQ(timing("place(green,red)"), std::make_pair(13, 16));
+  EXPECT_EQ(timing("press(blue,green)"), std::make_pair(7, 9));
   // A declared duration wins, even a declared 1.
   std::string text = testing::slurp(testing::source_path("domains/tower3.yaml"));
   const std::string pick_params = "params: {x: brick, s: support}\n";
@@ -139,13 +147,55 @@ TEST(SymbolicWorld, DefaultTimingsAreThePhysicsSkillsUnlessADurationIsDeclared) 
   const auto place = g.grounded->vocabulary.find("place(red,target)")->leaf;
   EXPECT_EQ(declared[pick].effects, 1);
   EXPECT_EQ(declared[pick].duration, 1);
-  EXPECT_EQ(declared[place].duration, sim::kPlaceTiming.duration);
+  EXPECT_EQ(declared[place].duration, 18);
   // A domain without a physics: section keeps one tick.
   auto sussman = model::load_domain_file(testing::source_path("domains/sussman.yaml"));
   ASSERT_TRUE(sussman.domain);
   auto gs = model::ground(*sussman.domain);
   ASSERT_TRUE(gs.grounded);
   for (const auto& t : sim::default_timings(*gs.grounded)) EXPECT_EQ(t.duration, 1);
+}
+
+// The timings follow the scene: a slower gripper, a longer approach, taller bricks and a longer
+// press each lengthen what they should, as the physics world's motions do.
+TEST(SymbolicWorld, DefaultTimingsFollowTheScenesDistancesHeightsAndSpeeds) {
+  const std::string tower3 = testing::slurp(testing::source_path("domains/tower3.yaml"));
+  const auto timings_of = [](const std::string& text) {
+    auto loaded = model::load_domain_text(text, "t.yaml");
+    EXPECT_TRUE(loaded.domain);
+    auto g = model::ground(*loaded.domain);
+    EXPECT_TRUE(g.grounded);
+    const auto t = sim::default_timings(*g.grounded);
+    const auto at = [&](const char* a) { return t[bt::to_index(g.grounded->vocabulary.find(a)->leaf)]; };
+    return std::array<model::ActionTiming, 3>{at("pick(red,table)"), at("place(red,target)"), at("press(blue,green)")};
+  };
+  const auto with = [&](const std::string& from, const std::string& to) {
+    std::string text = tower3;
+    const auto at = text.find(from);
+    EXPECT_NE(at, std::string::npos) << from;
+    return text.replace(at, from.size(), to);
+  };
+  const auto base = timings_of(tower3);
+  // Half the speed: every motion takes twice as long (pick: 8 ticks across, 8 down, 8 up).
+  const auto slow = timings_of(with("speed: 0.25,", "speed: 0.125,"));
+  EXPECT_EQ(slow[0].effects, 17);
+  EXPECT_EQ(slow[0].duration, 25);
+  // The last 6 cm of the carry at 0.05 m/s instead of 0.1: 6 ticks more.
+  const auto approach = timings_of(with("speed: 0.25,", "speed: 0.25, approach_speed: 0.05,"));
+  EXPECT_EQ(approach[1].effects, base[1].effects + 6);
+  EXPECT_EQ(approach[0].duration, base[0].duration);
+  // Bricks twice as tall, the carry height derived (3 x 0.0384 + 0.0384 + 0.02 m): pick(red) 7
+  // ticks down to its centre and 7 up.
+  std::string tall_text =
+      with("size: [0.0318, 0.0318, 0.0192], mass: 0.006", "size: [0.0318, 0.0318, 0.0384], mass: 0.012");
+  tall_text.erase(tall_text.find("carry_height: 0.10, "), std::string("carry_height: 0.10, ").size());
+  const auto tall = timings_of(tall_text);
+  EXPECT_EQ(tall[0].effects, 12);
+  EXPECT_EQ(tall[0].duration, 19);
+  // A press held 0.2 s longer: two more ticks of push, before the merge.
+  const auto held = timings_of(with("press_force: 3.0", "press_force: 3.0, press_hold: 0.23"));
+  EXPECT_EQ(held[2].effects, base[2].effects + 2);
+  EXPECT_EQ(held[2].duration, base[2].duration + 2);
 }
 
 TEST(SymbolicWorld, ApplicableAndApplyAgreeWithTheWorld) {

@@ -3,10 +3,6 @@
 # built with asserts on and client code built with NDEBUG segfaults in realizeTopology()
 # (layout mismatch); cmake/btforge_install.cmake adds -UNDEBUG to this target and its users.
 add_library(btforge_physics
-  scene_config.cpp
-  world_agreement.cpp
-  scene_sections.cpp
-  start_layout.cpp
   box_contact.cpp
   gripper.cpp
   scene.cpp
@@ -29,5 +25,4 @@ target_link_libraries(btforge_physics PUBLIC btforge_sim ${Simbody_LIBRARIES})
 # The headers a consumer includes (cmake/btforge_headers.cmake); the others here are internal.
 btforge_public_headers(btforge_physics
   physics_world.hpp
-  scene_config.hpp
 )

@@ -8,7 +8,7 @@
 
 #include "btforge/model/grounding.hpp"
 #include "btforge/sim/physics/predicates.hpp"
-#include "btforge/sim/physics/scene_config.hpp"
+#include "btforge/sim/scene_config.hpp"
 
 namespace btforge::sim::physics {
 

@@ -3,7 +3,7 @@
 #include <algorithm>
 
 #include "btforge/bt/world.hpp"
-#include "btforge/sim/physics/number_text.hpp"
+#include "btforge/sim/number_text.hpp"
 
 namespace btforge::sim::physics {
 

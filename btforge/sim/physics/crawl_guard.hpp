@@ -13,7 +13,7 @@
 #include <deque>
 #include <string>
 
-#include "btforge/sim/physics/scene_config.hpp"
+#include "btforge/sim/scene_config.hpp"
 
 namespace btforge::sim::physics {
 

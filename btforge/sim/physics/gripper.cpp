@@ -82,38 +82,6 @@ GripperPath::Reference GripperPath::at(double t) const {
   return r;
 }
 
-int approach_profile(double distance, double cruise_seconds, double ramp, double approach_distance,
-                     double approach_speed, double stop_seconds, std::array<GripperPath::Phase, 5>& out) {
-  using Phase = GripperPath::Phase;
-  const double stop_distance = 0.5 * approach_speed * stop_seconds;
-  if (approach_speed <= 0.0 || stop_seconds <= 0.0 || distance < 2.0 * stop_distance) return 0;
-  const double before = distance - approach_distance;
-  const double t_ramp = ramp * cruise_seconds;
-  // The cruise that covers `before` in cruise_seconds, its last ramp ending at the approach speed.
-  const double cruise = before > 0.0 && cruise_seconds > t_ramp
-                            ? (before - 0.5 * approach_speed * t_ramp) / (cruise_seconds - t_ramp)
-                            : 0.0;
-  if (cruise <= approach_speed || t_ramp <= 0.0) {
-    // At the approach speed throughout: up, hold, stop.
-    out[0] = Phase{stop_seconds, 0.0, approach_speed};
-    out[1] = Phase{(distance - 2.0 * stop_distance) / approach_speed, approach_speed, approach_speed};
-    out[2] = Phase{stop_seconds, approach_speed, 0.0};
-    return 3;
-  }
-  out[0] = Phase{t_ramp, 0.0, cruise};
-  out[1] = Phase{cruise_seconds - 2.0 * t_ramp, cruise, cruise};
-  out[2] = Phase{t_ramp, cruise, approach_speed};
-  out[3] = Phase{std::max(0.0, approach_distance - stop_distance) / approach_speed, approach_speed, approach_speed};
-  out[4] = Phase{stop_seconds, approach_speed, 0.0};
-  return 5;
-}
-
-double profile_seconds(const std::array<GripperPath::Phase, 5>& phases, int count) {
-  double total = 0.0;
-  for (std::size_t i = 0; i < static_cast<std::size_t>(count); ++i) total += phases[i].seconds;
-  return total;
-}
-
 namespace {
 // Fraction of the turn upright done at height z: a smoothstep, so the turn starts and ends at rest.
 double upright_fraction(const GraspTilt& t, double z, double* rate_per_metre = nullptr) {

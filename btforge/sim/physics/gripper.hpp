@@ -14,7 +14,8 @@
 
 #include <Simbody.h>
 
-#include "btforge/sim/physics/scene_config.hpp"
+#include "btforge/sim/gripper_motion.hpp"
+#include "btforge/sim/scene_config.hpp"
 
 namespace btforge::sim::physics {
 
@@ -31,10 +32,8 @@ struct GripperPath {
   // A speed profile along the line in phases (m/s), each turning the speed from v0 to v1 along a
   // smoothstep (or holding it) over `seconds`; when phase_count > 0 it replaces `ramp` and
   // minimum jerk, and `duration` is the phases' sum (approach_profile builds one).
-  struct Phase {
-    double seconds = 0.0, v0 = 0.0, v1 = 0.0;
-  };
-  std::array<Phase, 5> phases{};
+  using Phase = MotionPhase;
+  MotionPhases phases{};
   int phase_count = 0;
 
   struct Reference {
@@ -44,18 +43,6 @@ struct GripperPath {
   Reference at(double t) const;
   double end_time() const { return t0 + duration; }
 };
-
-// A carry that slows before its target, as an arm approaching where it will set a brick down
-// does: over its first `cruise_seconds` it ramps up (over `ramp` of that time) and cruises to
-// cover all but the last `approach_distance`, which it travels at `approach_speed`, and stops
-// along a smoothstep over `stop_seconds`. The cruise speed is what covers the distance before
-// the approach in cruise_seconds; a carry too short for a cruise faster than the approach is
-// travelled at the approach speed throughout. Returns the phases' count (0: too short for
-// either, use minimum jerk) and writes them to `out`.
-int approach_profile(double distance, double cruise_seconds, double ramp, double approach_distance,
-                     double approach_speed, double stop_seconds, std::array<GripperPath::Phase, 5>& out);
-// The sum of the phases' durations.
-double profile_seconds(const std::array<GripperPath::Phase, 5>& phases, int count);
 
 // A brick held in the pose X_below_brick relative to the brick below (merged studs).
 struct Merge {
@@ -83,7 +70,7 @@ struct SceneControl {
   GraspTilt grasp_tilt;     // of the brick held
   int pushed = -1;          // brick index press pushes down, -1 = none
   double push_force = 0.0;  // N, reached smoothly over push_ramp seconds from push_start
-  double push_start = 0.0, push_ramp = 0.05;
+  double push_start = 0.0, push_ramp = kPressRampSeconds;
   PerBrick<Merge> merges;
 };
 

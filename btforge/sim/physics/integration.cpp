@@ -9,7 +9,7 @@
 #include <utility>
 #include <vector>
 
-#include "btforge/sim/physics/number_text.hpp"
+#include "btforge/sim/number_text.hpp"
 #include "btforge/sim/physics/physics_world_impl.hpp"
 
 namespace btforge::sim::physics {

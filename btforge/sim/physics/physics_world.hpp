@@ -13,7 +13,7 @@
 
 #include "btforge/model/grounding.hpp"
 #include "btforge/sim/episode.hpp"
-#include "btforge/sim/physics/scene_config.hpp"
+#include "btforge/sim/scene_config.hpp"
 
 namespace btforge::sim::physics {
 

@@ -94,8 +94,7 @@ struct PhysicsWorld::Impl final : public SkillHost {
   double motion_duration(const SimTK::Vec3& from, const SimTK::Vec3& to, double turn) const override;
   // A brick held, from carry height to carry height: the carry's profile (approach_profile).
   bool carries_across(const SimTK::Vec3& from, const SimTK::Vec3& to) const;
-  int carry_phases(const SimTK::Vec3& from, const SimTK::Vec3& to, double turn,
-                   std::array<GripperPath::Phase, 5>& phases) const;
+  int carry_phases(const SimTK::Vec3& from, const SimTK::Vec3& to, double turn, MotionPhases& phases) const;
   double move_to(const SimTK::Vec3& target, double yaw) override;
   SimTK::Vec3 reference_end() const override;
   bool motion_done() const override;

@@ -15,10 +15,8 @@ using SimTK::Vec3;
 
 namespace {
 
-constexpr double kWristTurnRate = 2.0;    // rad/s: average wrist turn rate of a motion
 constexpr double kRestSpeed = 0.01;       // m/s: the gripper is at rest when slower
 constexpr double kWristTolerance = 0.01;  // rad
-constexpr double kCarryRamp = 1.0 / 6.0;  // of a carry's duration to reach its cruise speed, and to stop
 
 }  // namespace
 
@@ -49,22 +47,13 @@ bool PhysicsWorld::Impl::carries_across(const Vec3& from, const Vec3& to) const 
   return scene.control().grasped >= 0 && std::abs(from[2] - carry_z) <= tol && std::abs(to[2] - carry_z) <= tol;
 }
 
-int PhysicsWorld::Impl::carry_phases(const Vec3& from, const Vec3& to, double turn,
-                                     std::array<GripperPath::Phase, 5>& phases) const {
+int PhysicsWorld::Impl::carry_phases(const Vec3& from, const Vec3& to, double turn, MotionPhases& phases) const {
   if (!carries_across(from, to)) return 0;
-  const auto& g = scene.config().gripper;
-  const double distance = (to - from).norm();
-  const double cruise = std::max(
-      {g.min_motion_seconds, std::max(0.0, distance - g.approach_distance) / g.speed, std::abs(turn) / kWristTurnRate});
-  // The approach's constants are the scene's (GripperConfig: why a carry slows before its target).
-  return approach_profile(distance, cruise, kCarryRamp, g.approach_distance, g.approach_speed, g.approach_stop, phases);
+  return carry_profile(scene.config().gripper, (to - from).norm(), turn, phases);
 }
 
 double PhysicsWorld::Impl::motion_duration(const Vec3& from, const Vec3& to, double turn) const {
-  std::array<GripperPath::Phase, 5> phases;
-  if (const int n = carry_phases(from, to, turn, phases)) return profile_seconds(phases, n);
-  const auto& g = scene.config().gripper;
-  return std::max({g.min_motion_seconds, (to - from).norm() / g.speed, std::abs(turn) / kWristTurnRate});
+  return motion_seconds(scene.config().gripper, (to - from).norm(), turn, carries_across(from, to));
 }
 
 double PhysicsWorld::Impl::move_to(const Vec3& target, double yaw) {

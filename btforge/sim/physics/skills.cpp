@@ -475,8 +475,8 @@ class Press : public GripperSkill {
         phase_ = Phase::Act;
         return Status::Running;
       case Phase::Act:
-        // The force ramps up over 50 ms, then holds press_hold.
-        if (host.now() - push_started_ < 0.05 + c.gripper.press_hold - 1e-9) return Status::Running;
+        // The force ramps up (gripper_motion.hpp kPressRampSeconds), then holds press_hold.
+        if (host.now() - push_started_ < kPressRampSeconds + c.gripper.press_hold - 1e-9) return Status::Running;
         host.push(brick_, 0.0);
         host.merge(brick_, below_);
         return rise(host);

@@ -17,7 +17,7 @@
 
 #include "btforge/bt/status.hpp"
 #include "btforge/sim/physics/predicates.hpp"
-#include "btforge/sim/physics/scene_config.hpp"
+#include "btforge/sim/scene_config.hpp"
 
 namespace btforge::sim::physics {
 

@@ -15,7 +15,7 @@
 
 #include <Simbody.h>
 
-#include "btforge/sim/physics/scene_config.hpp"
+#include "btforge/sim/scene_config.hpp"
 
 namespace btforge::sim::physics {
 

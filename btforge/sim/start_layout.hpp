@@ -1,13 +1,13 @@
 #pragma once
-// The start layout of the physics: section (btforge/sim/physics/scene_config.hpp): stacked starts
+// The start layout of the physics: section (btforge/sim/scene_config.hpp): stacked starts
 // resolved and checked, the layout checked against init, and the derived carry height.
 #include <optional>
 #include <set>
 #include <string>
 #include <vector>
 
-#include "btforge/sim/physics/scene_config.hpp"
-#include "btforge/sim/physics/section_reader.hpp"
+#include "btforge/sim/scene_config.hpp"
+#include "btforge/sim/section_reader.hpp"
 
 namespace btforge::sim::physics {
 
@@ -46,6 +46,15 @@ void resolve_start_layout(SectionReader& r, SceneConfig& c, const std::set<model
 // Every init literal whose predicate is bound to a geometric test must hold in the start layout,
 // and every brick's support (and pressed start) must be a literal of init.
 void check_init_against_layout(SectionReader& r, const SceneConfig& c);
+
+// What the goal's on() literals put a brick on: a brick (index into c.bricks) or a place (index
+// into c.places); neither when the goal does not say.
+struct GoalSupport {
+  int brick = -1;
+  int place = -1;
+  bool said() const { return brick >= 0 || place >= 0; }
+};
+PerBrick<GoalSupport> goal_supports(const SceneConfig& c, const model::Domain& domain);
 
 // Sets c.gripper.carry_height unless `given`; a given one below the tallest stack is an error.
 void derive_carry_height(SectionReader& r, SceneConfig& c, const std::optional<YAML::Node>& given);

@@ -1,7 +1,7 @@
 // The readers of the physics: section's scalar sub-sections (brick, table, contact, gripper,
-// integrator, tolerances), one per sub-section; btforge/sim/physics/scene_config.cpp reads the objects
+// integrator, tolerances), one per sub-section; btforge/sim/scene_config.cpp reads the objects
 // and bindings and calls these.
-#include "btforge/sim/physics/scene_sections.hpp"
+#include "btforge/sim/scene_sections.hpp"
 
 #include <map>
 #include <set>

@@ -1,4 +1,4 @@
-#include "btforge/sim/physics/world_agreement.hpp"
+#include "btforge/sim/world_agreement.hpp"
 
 #include <string>
 #include <vector>

@@ -1,4 +1,4 @@
-#include "btforge/sim/physics/start_layout.hpp"
+#include "btforge/sim/start_layout.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -346,21 +346,24 @@ void check_init_against_layout(SectionReader& r, const SceneConfig& c) {
   }
 }
 
+PerBrick<GoalSupport> goal_supports(const SceneConfig& c, const model::Domain& domain) {
+  PerBrick<GoalSupport> out(c.bricks.size());
+  for (const model::Atom& atom : domain.goal) {
+    const PredicateBinding* binding = c.predicate_binding(atom.predicate);
+    if (!binding || binding->test != GeometricTest::On || atom.args.size() != 2) continue;
+    const int x = c.brick_index(atom.args[0]);
+    if (x >= 0) out[x] = GoalSupport{c.brick_index(atom.args[1]), c.place_index(atom.args[1])};
+  }
+  return out;
+}
+
 // The grasp point's transit height: the tallest stack of the start layout or of the goal's
 // on(brick, brick) chains (below a brick the goal does not place: what it starts on), plus the
 // tallest brick (the carried one), must pass below it. Unless given, it is that plus
 // gripper.approach_clearance; a given one that is lower is an error.
 void derive_carry_height(SectionReader& r, SceneConfig& c, const std::optional<YAML::Node>& given) {
-  const model::Domain& domain = r.domain();
   const std::size_t n = c.bricks.size();
-  constexpr int kUnsaid = -2;            // the goal does not say where the brick goes
-  PerBrick<int> goal_below(n, kUnsaid);  // else the brick below it, -1 for a place
-  for (const model::Atom& atom : domain.goal) {
-    const PredicateBinding* binding = c.predicate_binding(atom.predicate);
-    if (!binding || binding->test != GeometricTest::On || atom.args.size() != 2) continue;
-    const int x = c.brick_index(atom.args[0]);
-    if (x >= 0) goal_below[x] = c.brick_index(atom.args[1]);
-  }
+  const PerBrick<GoalSupport> goal = goal_supports(c, r.domain());
   const std::vector<StartPose> layout = c.start_layout();
   double tallest = c.tallest_start_stack();
   std::string stack = "the start layout's";
@@ -372,8 +375,7 @@ void derive_carry_height(SectionReader& r, SceneConfig& c, const std::optional<Y
       height += c.brick_height(at);
       names = c.brick(at).name + (names.empty() ? "" : ", ") + names;
       // Below a brick the goal says nothing about is where it starts (it need not move).
-      const int below = goal_below[at];
-      at = below != kUnsaid ? below : layout[bt::to_index(at)].on_brick;
+      at = goal[at].said() ? goal[at].brick : layout[bt::to_index(at)].on_brick;
     }
     if (height > tallest + 1e-12) {
       tallest = height;

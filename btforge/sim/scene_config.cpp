@@ -1,10 +1,10 @@
-#include "btforge/sim/physics/scene_config.hpp"
+#include "btforge/sim/scene_config.hpp"
 
-#include "btforge/sim/physics/number_text.hpp"
-#include "btforge/sim/physics/scene_sections.hpp"
-#include "btforge/sim/physics/section_reader.hpp"
-#include "btforge/sim/physics/start_layout.hpp"
-#include "btforge/sim/physics/world_agreement.hpp"
+#include "btforge/sim/number_text.hpp"
+#include "btforge/sim/scene_sections.hpp"
+#include "btforge/sim/section_reader.hpp"
+#include "btforge/sim/start_layout.hpp"
+#include "btforge/sim/world_agreement.hpp"
 
 #include <algorithm>
 #include <cmath>

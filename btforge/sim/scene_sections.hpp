@@ -5,8 +5,8 @@
 #include <array>
 #include <string>
 
-#include "btforge/sim/physics/scene_config.hpp"
-#include "btforge/sim/physics/section_reader.hpp"
+#include "btforge/sim/scene_config.hpp"
+#include "btforge/sim/section_reader.hpp"
 
 namespace btforge::sim::physics {
 

@@ -1,6 +1,6 @@
 #pragma once
 // Reads the physics: section of a domain with locations: every problem becomes a Diagnostic at
-// the offending node's file:line:col (btforge/sim/physics/scene_config.cpp and start_layout.cpp share it).
+// the offending node's file:line:col (btforge/sim/scene_config.cpp and start_layout.cpp share it).
 #include <cmath>
 #include <cstdio>
 #include <functional>

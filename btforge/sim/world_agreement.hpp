@@ -2,8 +2,8 @@
 // Effects of a domain that the physics world can never carry out, so the two worlds would
 // disagree on the same tree (docs/file-formats.md "Physics predicates").
 #include "btforge/model/domain.hpp"
-#include "btforge/sim/physics/scene_config.hpp"
-#include "btforge/sim/physics/section_reader.hpp"
+#include "btforge/sim/scene_config.hpp"
+#include "btforge/sim/section_reader.hpp"
 
 namespace btforge::sim::physics {
 

@@ -1,0 +1,42 @@
+#pragma once
+// How long the gripper's motions take (Simbody-free): the physics world moves by these
+// (btforge/sim/physics/skill_host.cpp move_to), and the symbolic world times the skills' actions
+// by them (skill_timing.hpp), so the two agree on a scene's geometry and speeds.
+#include <array>
+
+#include "btforge/sim/scene_config.hpp"
+
+namespace btforge::sim::physics {
+
+// One phase of a speed profile along a straight line (m/s): the speed turns from v0 to v1
+// along a smoothstep (or holds) over `seconds`.
+struct MotionPhase {
+  double seconds = 0.0, v0 = 0.0, v1 = 0.0;
+};
+using MotionPhases = std::array<MotionPhase, 5>;
+
+inline constexpr double kWristTurnRate = 2.0;      // rad/s: average wrist turn rate of a motion
+inline constexpr double kCarryRamp = 1.0 / 6.0;    // of a carry's duration to reach its cruise speed, and to stop
+inline constexpr double kPressRampSeconds = 0.05;  // press's force ramps up over this, then holds press_hold
+
+// A carry that slows before its target, as an arm approaching where it will set a brick down
+// does: over its first `cruise_seconds` it ramps up (over `ramp` of that time) and cruises to
+// cover all but the last `approach_distance`, which it travels at `approach_speed`, and stops
+// along a smoothstep over `stop_seconds`. The cruise speed is what covers the distance before
+// the approach in cruise_seconds; a carry too short for a cruise faster than the approach is
+// travelled at the approach speed throughout. Returns the phases' count (0: too short for
+// either, use minimum jerk) and writes them to `out`.
+int approach_profile(double distance, double cruise_seconds, double ramp, double approach_distance,
+                     double approach_speed, double stop_seconds, MotionPhases& out);
+// The sum of the phases' durations.
+double profile_seconds(const MotionPhases& phases, int count);
+
+// A brick carried across at carry height (GripperConfig's approach): the phases of its motion
+// over `distance`, the wrist turning `turn` rad; 0 when too short for a profile.
+int carry_profile(const GripperConfig& g, double distance, double turn, MotionPhases& out);
+// Seconds of a motion over `distance` turning `turn`: a carry across at carry height
+// (`carried_across`) takes its profile's time; any other motion (minimum jerk) takes
+// distance / speed, turn / kWristTurnRate, and never less than min_motion_seconds.
+double motion_seconds(const GripperConfig& g, double distance, double turn, bool carried_across);
+
+}  // namespace btforge::sim::physics
