@@ -76,7 +76,10 @@ BenchEpisode mixed16_bench_episode(std::uint64_t run_seed, std::uint64_t episode
   return bench_episode("domains/mixed16.yaml", run_seed, episode, true);
 }
 
-// The episode that threw a brick 0.64 m, and a few more of the scene.
+// The episode that threw a brick 0.64 m, and a few more of the scene. Since the carry's slow
+// approach episode 1 still drops a 6 g brick (blue) from 0.135 m onto the table (`bench_physics
+// reliability --verbose --rows planner --episodes 2 --only 1 --drop 0.2 --seed 7 --domain
+// domains/split5.yaml`), which rests where it lands.
 TEST(DropRest, Split5DroppedBricksRestNearWhereTheyFell) { expect_drops_rest_near({"domains/split5.yaml", 7, 2, 0.2}); }
 
 // Half the carries drop their brick, many onto the tall tower, off which they tumble.
@@ -91,20 +94,36 @@ TEST(DropRest, Towers2x3WithEveryCarryDroppedRestsNear) {
 
 // A 1.5 g brick dropped onto a tower came to rest on its top, tipped over the edge at 3 cm/s,
 // and the switch of the contact face there threw it off at 1 m/s and 100 rad/s, 0.23 m away
-// (bench seed 7, episode 0): an interval that gains energy is redone, its gain taken out.
+// (bench seed 7, episode 0): an interval that gains energy is redone, its gain taken out. Since
+// the carry's slow approach that episode's drops fall elsewhere; this one (`bench_physics
+// reliability --verbose --rows planner --episodes 8 --only 7 --drop 0.2 --seed 7 --domain
+// domains/mixed16.yaml`) drops small3 onto tall3's tower, off which it comes to rest 0.12 m from
+// where it landed, a gain taken out: the checks below confirm it is still that event.
 TEST(DropRest, Mixed16ABrickTippingOverATowerEdgeIsNotThrown) {
-  expect_drops_rest_near({"domains/mixed16.yaml", 7, 1, 0.2});
+  const BenchEpisode e = bench_episode("domains/mixed16.yaml", 7, 7, false);
+  EXPECT_EQ(e.stats.farthest_drop_brick, "small3");
+  EXPECT_EQ(e.stats.farthest_drop_struck, "tall3");
+  EXPECT_GT(e.stats.slowed_bricks, 0u);
+  EXPECT_GT(e.stats.farthest_landing_rest, 0.05);  // it came off the tower
+  EXPECT_LT(e.stats.farthest_drop_rest, 0.15);
+  EXPECT_LE(e.stats.farthest_landing_rest, e.stats.farthest_drop_rest + 0.04);
 }
 
 // A `square` brick dropped onto a `long` one came to rest tilted across its edge, where the two
 // boxes' top and bottom overlaps tie; the contact took either face alone, its force jumped a
 // thousandfold between them, and the crawl guard ended the episode at t = 9.29 s after 121,287
 // realizations in one tick (bench seed 43, episode 24, drop 0.2, knock 0.3). The work is
-// counted, so the bound is the same on every machine.
+// counted, so the bound is the same on every machine. Since the carry's slow approach episode 24
+// drops no square onto a long; episode 0 of that run (`bench_physics reliability --verbose
+// --rows planner --episodes 1 --only 0 --drop 0.2 --knock 0.3 --until goal --seed 43 --domain
+// domains/mixed16.yaml`) drops square1 onto long1, from which it slides 0.05 m off where it
+// landed: the checks below confirm it is still that event.
 TEST(DropRest, Mixed16ASquareTiltedAcrossALongBricksEdgeDoesNotCrawl) {
-  const BenchEpisode e = mixed16_bench_episode(43, 24);
+  const BenchEpisode e = mixed16_bench_episode(43, 0);
   EXPECT_EQ(e.result.outcome, sim::Outcome::Success) << e.result.reason;
-  EXPECT_GT(e.stats.drops, 0u);
+  EXPECT_EQ(e.stats.farthest_drop_brick, "square1");
+  EXPECT_EQ(e.stats.farthest_drop_struck, "long1");
+  EXPECT_GT(e.stats.farthest_landing_rest, 0.02);
   // The slowest healthy tick seen in any scene took 39,123 realizations.
   EXPECT_LT(e.stats.slowest_tick_realizations, 40000u);
 }
@@ -112,10 +131,17 @@ TEST(DropRest, Mixed16ASquareTiltedAcrossALongBricksEdgeDoesNotCrawl) {
 // A 1.5 g `small` brick dropped onto a tower struck its corner spinning at 39 rad/s and leapt
 // off at 0.7 m/s with more energy than it had, 0.18 m from where it landed (bench seed 101,
 // episode 21): the energy check's slack was a millimetre's fall of every awake brick, and the
-// heavier ones' share hid the light brick's gain.
+// heavier ones' share hid the light brick's gain. Since the carry's slow approach that episode's
+// farthest drop is a square onto a long; episode 11 at seed 43 (`bench_physics reliability
+// --verbose --rows planner --episodes 12 --only 11 --drop 0.2 --knock 0.3 --until goal --seed 43
+// --domain domains/mixed16.yaml`) drops small1 onto tall1's tower and off it, its gains taken
+// out: the checks below confirm it is still that event.
 TEST(DropRest, Mixed16ALightBricksGainIsNotHiddenByTheHeavyBricksAwake) {
-  const BenchEpisode e = mixed16_bench_episode(101, 21);
+  const BenchEpisode e = mixed16_bench_episode(43, 11);
   EXPECT_EQ(e.result.outcome, sim::Outcome::Success) << e.result.reason;
+  EXPECT_EQ(e.stats.farthest_drop_brick, "small1");
+  EXPECT_EQ(e.stats.farthest_drop_struck, "tall1");
+  EXPECT_GT(e.stats.slowed_bricks, 0u);
   EXPECT_LT(e.stats.farthest_landing_rest, 0.15);
 }
 
@@ -123,7 +149,10 @@ TEST(DropRest, Mixed16ALightBricksGainIsNotHiddenByTheHeavyBricksAwake) {
 // through the table at its falling speed, 1.62 m/s, while the table pushed up with 400-1,000 N,
 // until the world called it a blow-up ("brick tall1 moves at 7.13 m/s", bench seed 103, episode
 // 68): CPodes had accepted steps whose Newton iteration, on a Jacobian taken at the instant of
-// touch, had not converged. The stepper now redoes such a step (stepper.cpp).
+// touch, had not converged. The stepper now redoes such a step (stepper.cpp). Since the carry's
+// slow approach the episode still has a step CPodes did not solve (unsolved_steps, 1 of 2,731;
+// `bench_physics reliability --verbose --rows planner --episodes 69 --only 68 --drop 0.2 --knock
+// 0.3 --until goal --seed 103 --domain domains/mixed16.yaml`), which is the event checked here.
 TEST(DropRest, Mixed16ABrickDroppedOntoTheTableDoesNotSinkThroughIt) {
   const BenchEpisode e = mixed16_bench_episode(103, 68);
   EXPECT_EQ(e.result.outcome, sim::Outcome::Success) << e.result.reason;
