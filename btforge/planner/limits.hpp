@@ -17,6 +17,10 @@ struct Limits {
   // CPU seconds of the planning thread: a safety net far above what max_work takes. When it
   // stops PA-BT, Statistics::time_limits says so (only then can the result depend on the load).
   double max_seconds = 10.0;
+  // The clock that net reads, given PA-BT's counted work so far (nullptr: thread_cpu_seconds,
+  // btforge/planner/search/search.hpp, which needs no argument). Tests put a machine of known
+  // speed here: the seconds it takes for that work.
+  double (*cpu_clock)(std::uint64_t work) = nullptr;
   std::size_t max_nodes = 2'000'000;  // size of the tree
   // Planning acts in the symbolic world from init until the tree succeeds; the tree is solved
   // once a whole run from init succeeds without changing it. Each run is one round.

@@ -24,7 +24,7 @@ gtest_discover_tests(test_planner TEST_PREFIX "planner.")
 
 # Random Blocksworld, 4 to 50 blocks, many seeds: the big sizes are slow scenario tests; PA-BT's
 # opportunistic achievers against the Blocksworld optimum.
-add_executable(test_planner_blocksworld blocksworld_test.cpp opportunistic_test.cpp)
+add_executable(test_planner_blocksworld blocksworld_test.cpp opportunistic_test.cpp pabt_budget_test.cpp)
 target_link_libraries(test_planner_blocksworld PRIVATE btforge_planner btforge_test_support GTest::gtest_main)
 target_compile_definitions(test_planner_blocksworld PRIVATE BTFORGE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(test_planner_blocksworld TEST_PREFIX "planner." TEST_FILTER "-*Slow*")

@@ -30,6 +30,21 @@ using Clock = std::chrono::steady_clock;
 // are seeded apart from the restarts'.
 constexpr std::uint32_t kOrderVariants = 4;
 constexpr std::uint32_t kVariantSeed = 1000;
+// After a solved first run, each further one (plain PA-BT, then the order variants) works at most
+// this many times as much as it did, and never beyond what is left of Limits::max_work. On the
+// Blocksworld bench (random 10-50 blocks, tall 40-50) a further run needs 1.0x the first's work
+// at the median, 2.6x at the 97th percentile, 4.1x at most; 4 keeps every figure of that bench
+// (bench/RESULTS.md, "PA-BT's further runs on counted work").
+constexpr std::uint64_t kVariantWorkFactor = 4;
+
+// The safety net reads its clock once this much counted work has passed since it last did: a
+// tick of a large tree is worth many of a small one.
+constexpr std::uint64_t kNetPollWork = 16'384;
+
+// What the safety net reads (Limits::cpu_clock), PA-BT's counted work so far being `work`.
+double cpu_seconds(const Limits& limits, std::uint64_t work) {
+  return limits.cpu_clock ? limits.cpu_clock(work) : thread_cpu_seconds();
+}
 
 // The goal literal planning is stuck on: the first one in tree order that does not hold.
 model::LiteralId first_unmet_goal(const Problem& p, const model::State& s, const bt::Tree& tree,
@@ -61,8 +76,8 @@ struct AttemptRun {
 };
 
 Result attempt(const Analysis& analysis, const Limits& limits, const std::vector<model::LiteralId>& goal_order,
-               Clock::time_point start, double cpu_start, const Statistics& carried, bool& retryable,
-               const Edges* opportunities, AttemptRun& run) {
+               Clock::time_point start, double cpu_start, std::uint64_t work_before, const Statistics& carried,
+               bool& retryable, const Edges* opportunities, AttemptRun& run) {
   const Problem& problem = analysis.problem();
   const model::Grounded& g = analysis.grounded();
   Result result;
@@ -101,6 +116,7 @@ Result attempt(const Analysis& analysis, const Limits& limits, const std::vector
   Ticker executor(t.tree);
   LivelockWatch livelock;  // the actions completed since the tree last changed
   const auto holds = [&](model::LiteralId l) { return world.holds(l); };
+  std::uint64_t next_poll = result.stats.work;  // the net's next reading, in counted work
 
   for (std::uint32_t round = 0; round < limits.max_rounds; ++round) {
     ++result.stats.rounds;
@@ -118,11 +134,15 @@ Result attempt(const Analysis& analysis, const Limits& limits, const std::vector
                       "work limit " + std::to_string(limits.max_work) + " reached while achieving " + name(l), l);
       }
       // The safety net counts the thread's CPU time: other processes on the machine do not eat it.
-      if ((result.stats.ticks & 63) == 0 && thread_cpu_seconds() - cpu_start > limits.max_seconds) {
-        ++result.stats.time_limits;
-        const model::LiteralId l = first_unmet_goal(problem, world.state(), t.tree, g);
-        return finish(Status::GaveUp,
-                      "time limit " + std::to_string(limits.max_seconds) + " s reached while achieving " + name(l), l);
+      if (result.stats.work >= next_poll) {
+        next_poll = result.stats.work + kNetPollWork;
+        if (cpu_seconds(limits, work_before + result.stats.work) - cpu_start > limits.max_seconds) {
+          ++result.stats.time_limits;
+          const model::LiteralId l = first_unmet_goal(problem, world.state(), t.tree, g);
+          return finish(Status::GaveUp,
+                        "time limit " + std::to_string(limits.max_seconds) + " s reached while achieving " + name(l),
+                        l);
+        }
       }
       const bt::Status st = executor.tick(world);
       ++result.stats.ticks;
@@ -258,7 +278,7 @@ Result plan(const Problem& problem, const Limits& limits) {
 
 Result plan(const Analysis& analysis, const Limits& limits) {
   const auto start = Clock::now();
-  const double cpu_start = thread_cpu_seconds();
+  const double cpu_start = cpu_seconds(limits, 0);
   const Problem& problem = analysis.problem();
   const model::Grounded& g = analysis.grounded();
   Result result;
@@ -302,15 +322,15 @@ Result plan(const Analysis& analysis, const Limits& limits) {
   // goals each of which has to undo the next one in some state); then the attempt ends in a dead
   // end or a livelock. A new attempt starts from the order the last one had reached, with the
   // goal it was stuck on moved first (goal agenda learning, bounded by max_restarts).
-  const auto attempts = [&](const Edges* opportunities, AttemptRun& run,
-                            const std::vector<model::LiteralId>& start_order) {
+  const auto attempts = [&](const Limits& within, std::uint64_t work_before, const Edges* opportunities,
+                            AttemptRun& run, const std::vector<model::LiteralId>& start_order) {
     Result out;
     std::vector<std::vector<model::LiteralId>> tried{start_order};
     std::vector<model::LiteralId> order = start_order;
     Statistics stats;
-    for (std::uint32_t restart = 0; restart <= limits.max_restarts; ++restart) {
+    for (std::uint32_t restart = 0; restart <= within.max_restarts; ++restart) {
       bool retryable = false;
-      out = attempt(analysis, limits, order, start, cpu_start, stats, retryable, opportunities, run);
+      out = attempt(analysis, within, order, start, cpu_start, work_before, stats, retryable, opportunities, run);
       out.stats.restarts = restart;
       if (out.status == Status::Solved || !retryable) return out;
       stats = out.stats;
@@ -334,21 +354,40 @@ Result plan(const Analysis& analysis, const Limits& limits) {
   // First with opportunistic achievers and promoted goals (Expander::set_opportunities,
   // promote_ready_goal). Where none was ever taken every expansion was the plain one, so that is
   // PA-BT's tree. Otherwise which goal a digging step serves decides which blocks can go
-  // straight to their final place, and the threat graph leaves many orders open: the same
-  // opportunistic planning from kOrderVariants other topological orders of it (ties drawn as
-  // the restarts draw them), then PA-BT without opportunities. The tree whose executed plan is
-  // shortest (cheapest, with action costs) is kept, the plain one on a tie, the first on a tie
-  // among the others. All are PA-BT trees, equally reactive; the choice reads counted figures
-  // only, and the variants stop once their work together reaches limits.max_work.
+  // straight to their final place, and the threat graph leaves many orders open: PA-BT without
+  // opportunities, then the same opportunistic planning from kOrderVariants other topological
+  // orders of it (ties drawn as the restarts draw them). The tree whose executed plan is shortest
+  // (cheapest, with action costs) is kept, the plain one on a tie with the first, the earliest on
+  // a tie among the others. All are PA-BT trees, equally reactive.
+  //
+  // The choice reads counted figures only, and so does every further run's budget: what is left
+  // of limits.max_work, at most kVariantWorkFactor times the first run's work. All of PA-BT thus
+  // stays within max_work, far below its CPU safety net, so the net never decides which tree is
+  // kept on a task PA-BT solves within its budget. Where it fires anyway (a machine far slower
+  // than the budget assumes) the run it cut is dropped, nothing more runs, and
+  // Statistics::time_limits says so.
   const Edges& edges = graph.edges;
   AttemptRun best_run;
-  Result best = attempts(&edges, best_run, first);
-  if (best_run.opportunities == 0) return best;
+  Result best = attempts(limits, 0, &edges, best_run, first);
+  if (best_run.opportunities == 0 || best.stats.time_limits > 0) return best;
   const bool costs = has_action_costs(g);
   const auto measure = [&](const AttemptRun& r) { return costs ? plan_cost(g, r.executed) : r.executed.size(); };
+  // A first run that gave up is no measure of what the others need: they may use all that is left.
+  const std::uint64_t cap = best.status == Status::Solved ? kVariantWorkFactor * best.stats.work : limits.max_work;
   std::uint64_t work = best.stats.work;
+  std::uint32_t time_limits = 0;
+  // One further run on its budget; false when it cannot run or the net cut it.
+  const auto run_on_budget = [&](const Edges* opportunities, const std::vector<model::LiteralId>& order, Result& out,
+                                 AttemptRun& run) {
+    Limits within = limits;
+    within.max_work = std::min(limits.max_work > work ? limits.max_work - work : 0, cap);
+    if (within.max_work == 0) return false;
+    out = attempts(within, work, opportunities, run, order);
+    work += out.stats.work;
+    time_limits += out.stats.time_limits;
+    return out.stats.time_limits == 0;
+  };
   const auto offer = [&](Result r, AttemptRun run, bool on_tie) {
-    work += r.stats.work;
     const bool better =
         r.status == Status::Solved && (best.status != Status::Solved || measure(run) < measure(best_run) ||
                                        (on_tie && measure(run) == measure(best_run)));
@@ -356,24 +395,26 @@ Result plan(const Analysis& analysis, const Limits& limits) {
     best = std::move(r);
     best_run = std::move(run);
   };
-  for (std::uint32_t k = 0; k < kOrderVariants && work < limits.max_work; ++k) {
-    const std::vector<model::LiteralId> order = shuffled(kVariantSeed + k);
-    AttemptRun run;
-    Result r = attempts(&edges, run, order);
-    offer(std::move(r), std::move(run), false);
-  }
+  Result plain;
   AttemptRun plain_run;
-  Result plain = attempts(nullptr, plain_run, first);
-  const bool plain_solved = plain.status == Status::Solved;
+  bool go_on = run_on_budget(nullptr, first, plain, plain_run);
+  const bool plain_solved = go_on && plain.status == Status::Solved;
   const std::uint64_t plain_actions = plain_run.executed.size(), plain_cost = plan_cost(g, plain_run.executed);
   const double plain_units = static_cast<double>(plain.stats.ticks) * static_cast<double>(plain.stats.nodes);
-  offer(std::move(plain), std::move(plain_run), true);
+  if (go_on) offer(std::move(plain), std::move(plain_run), true);
+  for (std::uint32_t k = 0; go_on && k < kOrderVariants; ++k) {
+    Result r;
+    AttemptRun run;
+    go_on = run_on_budget(&edges, shuffled(kVariantSeed + k), r, run);
+    if (go_on) offer(std::move(r), std::move(run), false);
+  }
   if (plain_solved) {
     best.stats.plain_executed_actions = plain_actions;
     best.stats.plain_executed_cost = plain_cost;
     best.stats.plain_work_units = plain_units;
   }
   best.stats.work = work;
+  best.stats.time_limits = time_limits;
   best.stats.planning_seconds = std::chrono::duration<double>(Clock::now() - start).count();
   return best;
 }

@@ -15,9 +15,11 @@
 //
 // The loop runs first with opportunities (btforge/planner/pabt/expansion.hpp: an achiever that
 // also puts a goal literal in its final place comes first; a later goal two steps away whose
-// predecessors hold is achieved before a costly one). When it took one, it runs again from four
-// other topological orders of the goal graph and once without opportunities, and the tree
-// whose executed plan is shortest (cheapest) is returned, the plain one on a tie.
+// predecessors hold is achieved before a costly one). When it took one, it runs again once
+// without opportunities and from four other topological orders of the goal graph, and the tree
+// whose executed plan is shortest (cheapest) is returned, the plain one on a tie. Each further
+// run is bounded by counted work (what is left of Limits::max_work, at most a fixed multiple of
+// the first run's), so the CPU safety net never decides the tree on a task solved within it.
 #include "btforge/planner/analysis/analysis.hpp"
 #include "btforge/planner/limits.hpp"
 #include "btforge/planner/problem.hpp"
