@@ -21,6 +21,9 @@ struct Limits {
   // btforge/planner/search/search.hpp, which needs no argument). Tests put a machine of known
   // speed here: the seconds it takes for that work.
   double (*cpu_clock)(std::uint64_t work) = nullptr;
+  // The net reads its clock once this much counted work has passed since it last did (some
+  // 1-2 ms here: a reading of the thread's CPU time is a system call of about a microsecond).
+  std::uint64_t net_poll_work = 1 << 19;
   std::size_t max_nodes = 2'000'000;  // size of the tree
   // Planning acts in the symbolic world from init until the tree succeeds; the tree is solved
   // once a whole run from init succeeds without changing it. Each run is one round.

@@ -56,6 +56,7 @@ Limits on_a_slow_machine(std::uint64_t max_work, double net_seconds) {
   Limits lim;
   lim.max_work = max_work;
   lim.cpu_clock = machine;
+  lim.net_poll_work = 1024;
   lim.max_seconds = net_seconds;
   seconds_per_unit = 0.95 * net_seconds / static_cast<double>(max_work);
   most = 0;
@@ -94,6 +95,7 @@ TEST(PabtBudget, ARunCutByTheNetIsDroppedAndCounted) {
   // The first run fits in half the work (FurtherRunsStopAtTheWorkLeft); the net fires there.
   Limits cut;
   cut.cpu_clock = machine;
+  cut.net_poll_work = 1024;
   cut.max_seconds = 5.0;
   seconds_per_unit = 10.0 / static_cast<double>(full.stats.work);
   const Result r = plan(l.problem(), cut);

@@ -37,10 +37,6 @@ constexpr std::uint32_t kVariantSeed = 1000;
 // (bench/RESULTS.md, "PA-BT's further runs on counted work").
 constexpr std::uint64_t kVariantWorkFactor = 4;
 
-// The safety net reads its clock once this much counted work has passed since it last did: a
-// tick of a large tree is worth many of a small one.
-constexpr std::uint64_t kNetPollWork = 16'384;
-
 // What the safety net reads (Limits::cpu_clock), PA-BT's counted work so far being `work`.
 double cpu_seconds(const Limits& limits, std::uint64_t work) {
   return limits.cpu_clock ? limits.cpu_clock(work) : thread_cpu_seconds();
@@ -135,7 +131,7 @@ Result attempt(const Analysis& analysis, const Limits& limits, const std::vector
       }
       // The safety net counts the thread's CPU time: other processes on the machine do not eat it.
       if (result.stats.work >= next_poll) {
-        next_poll = result.stats.work + kNetPollWork;
+        next_poll = result.stats.work + std::max<std::uint64_t>(limits.net_poll_work, 1);
         if (cpu_seconds(limits, work_before + result.stats.work) - cpu_start > limits.max_seconds) {
           ++result.stats.time_limits;
           const model::LiteralId l = first_unmet_goal(problem, world.state(), t.tree, g);
