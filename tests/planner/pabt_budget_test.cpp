@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cstdint>
 #include <string>
+#include <vector>
 
 #include "btforge/planner/pabt/pabt.hpp"
 #include "btforge/planner/solve.hpp"
@@ -116,6 +117,46 @@ TEST(PabtBudget, ARunCutByTheNetIsDroppedAndCounted) {
   const Result solved = solve(l.problem(), options);
   ASSERT_EQ(solved.status, Status::Solved) << solved.reason;
   EXPECT_GE(solved.stats.time_limits, 1u);
+}
+
+// The work PA-BT had done each time the net read the clock.
+thread_local std::vector<std::uint64_t> readings;
+double record(std::uint64_t work) {
+  readings.push_back(work);
+  return 0.0;
+}
+
+// A further run that needs more than 4 times the first run's work (pabt.cpp's kVariantWorkFactor)
+// stops there, by work, at the same point every time: on 12 blocks (seed 8, half of them on the
+// table) the first run solves the task in 10.6 K units and the second variant would need 4.6
+// times that. The net, reading its clock only as each attempt starts, gives where every run
+// began (no run restarts here).
+TEST(PabtBudget, AFurtherRunStopsAtItsShareOfTheFirstRunsWork) {
+  const auto l = testing::load_text(testing::blocksworld_yaml(12, 8, 2), "blocksworld.yaml");
+  ASSERT_TRUE(l.ok()) << l.errors;
+  Limits lim;
+  lim.cpu_clock = record;
+  lim.net_poll_work = UINT64_MAX / 2;
+  readings.clear();
+  const Result r = plan(l.problem(), lim);
+  ASSERT_EQ(r.status, Status::Solved) << r.reason;
+  // The start, then the first run and five further ones, none restarted.
+  ASSERT_EQ(readings.size(), 7u);
+  std::vector<std::uint64_t> starts = readings;
+  starts.push_back(r.stats.work);
+  const std::uint64_t first = starts[2] - starts[1], cap = 4 * first;
+  int capped = 0;
+  for (std::size_t k = 2; k + 1 < starts.size(); ++k) {
+    const std::uint64_t run = starts[k + 1] - starts[k];
+    EXPECT_LE(run, cap + cap / 20) << "run " << k - 1;
+    capped += run >= cap ? 1 : 0;
+  }
+  EXPECT_EQ(capped, 1);
+  readings.clear();
+  const Result again = plan(l.problem(), lim);
+  EXPECT_EQ(again.tree, r.tree);
+  EXPECT_EQ(again.stats.work, r.stats.work);
+  EXPECT_EQ(readings, std::vector<std::uint64_t>(starts.begin(), starts.end() - 1));
 }
 
 }  // namespace
