@@ -41,6 +41,28 @@ std::vector<Diagnostic> contradictory_goal_literals(const Domain& domain, const 
   return out;
 }
 
+std::optional<bool> decided_constraint(const TermConstraint& c) {
+  const bool same = c.left.is_param == c.right.is_param && c.left.index == c.right.index;
+  if (same) return c.equal;
+  if (c.left.is_param || c.right.is_param) return std::nullopt;
+  return same == c.equal;
+}
+
+std::string constraint_text(const Domain& domain, const TermConstraint& c, const std::vector<std::string>& params) {
+  // A PDDL task has its problem file; each format's own spelling.
+  const bool pddl = !domain.problem_file.empty();
+  const auto term = [&](const Term& t) {
+    if (!t.is_param) return domain.object(t.index).name;
+    const auto i = bt::to_index(t.index);
+    return (pddl ? "?" : "") + (i < params.size() ? params[i] : std::string());
+  };
+  if (pddl) {
+    const std::string eq = "(= " + term(c.left) + " " + term(c.right) + ")";
+    return c.equal ? eq : "(not " + eq + ")";
+  }
+  return term(c.left) + (c.equal ? " == " : " != ") + term(c.right);
+}
+
 std::string empty_goal_message() {
   return "the goal is empty: list at least one literal (a goal that holds already is planned as its conditions)";
 }

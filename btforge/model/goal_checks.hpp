@@ -1,5 +1,6 @@
 #pragma once
 // Checks of a read goal both readers make (btforge/model/yaml_reader/, btforge/model/pddl_reader/).
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -14,6 +15,14 @@ std::vector<Diagnostic> contradictory_goal_literals(const Domain& domain);
 // The same over `literals`, ground literals every state that satisfies the goal satisfies (the
 // PDDL reader's conjuncts of a goal with quantifiers, before static atoms are decided by init).
 std::vector<Diagnostic> contradictory_goal_literals(const Domain& domain, const std::vector<Atom>& literals);
+
+// The value of an (in)equality that no binding can change: both sides objects, or one term on
+// both sides. nullopt when it depends on what a parameter binds. The one evaluation of a ground
+// (in)equality wherever one occurs (precondition, goal, effect condition, derived rule, quantified
+// body): the readers fold it into their formulas, the grounder decides an action's or an effect's.
+std::optional<bool> decided_constraint(const TermConstraint& c);
+// "l1 = l2" or "ra != ra", for messages; `params` names an action's parameters ("?x" in PDDL).
+std::string constraint_text(const Domain& domain, const TermConstraint& c, const std::vector<std::string>& params);
 
 // The message for an empty goal, the same from both readers.
 std::string empty_goal_message();

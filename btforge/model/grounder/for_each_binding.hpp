@@ -13,6 +13,10 @@ template <class Visit>
 void Grounder::for_each_binding(std::size_t ai, std::vector<ObjectId>& args, std::size_t depth, Visit&& visit) {
   const ActionTemplate& a = d_.actions[ai];
   if (failed_) return;
+  // Before any parameter is bound: an (in)equality of two objects, and one over parameters a
+  // caller bound already, rule the action out here or nowhere (an action without parameters
+  // never reaches the check below).
+  if (depth == 0 && !consistent(ai, args)) return;
   if (depth == a.param_types.size()) {
     visit(args);
     return;

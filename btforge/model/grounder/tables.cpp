@@ -9,11 +9,13 @@
 
 #include <algorithm>
 #include <cctype>
+#include <optional>
 #include <string>
 #include <unordered_set>
 
 #include "btforge/bt/genome.hpp"
 #include "btforge/bt/vocabulary.hpp"
+#include "btforge/model/goal_checks.hpp"
 
 namespace btforge::model::grounder {
 
@@ -201,6 +203,17 @@ void Grounder::finish() {
         !warned.insert(d_.actions[ai].name).second)
       continue;
     const ActionTemplate& a = d_.actions[ai];
+    const auto false_constraint = std::find_if(a.constraints.begin(), a.constraints.end(), [](const TermConstraint& c) {
+      const std::optional<bool> v = decided_constraint(c);
+      return v && !*v;
+    });
+    if (false_constraint != a.constraints.end()) {
+      result_.diagnostics.push_back(Diagnostic{Severity::Warning, false_constraint->loc,
+                                               "action '" + a.name + "' can never apply: its precondition " +
+                                                   constraint_text(d_, *false_constraint, a.param_names) +
+                                                   " is false"});
+      continue;
+    }
     if (per_template[ai] == 0 && !has_binding(ai)) {
       result_.diagnostics.push_back(Diagnostic{Severity::Warning, a.loc,
                                                "action '" + a.name + "' has no grounding: its parameters cannot bind " +

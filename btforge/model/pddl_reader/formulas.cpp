@@ -90,15 +90,10 @@ bool tidy(Conjunct& c) {
   }
   c.literals = std::move(lits);
   for (const TermConstraint& e : c.constraints)
-    if (!e.left.is_param && !e.right.is_param && (e.left.index == e.right.index) != e.equal) return false;
+    if (decided_constraint(e) == std::optional<bool>(false)) return false;
   c.constraints.erase(std::remove_if(c.constraints.begin(), c.constraints.end(),
-                                     [](const TermConstraint& e) {
-                                       return (!e.left.is_param && !e.right.is_param) ||
-                                              (same_term(e.left, e.right) && e.equal);
-                                     }),
+                                     [](const TermConstraint& e) { return decided_constraint(e).has_value(); }),
                       c.constraints.end());
-  for (const TermConstraint& e : c.constraints)
-    if (same_term(e.left, e.right) && !e.equal) return false;
   return true;
 }
 
@@ -356,9 +351,7 @@ Formula Reader::expand(const Formula& f, bool positive, bool hidden, std::vector
       g.equality.left = substituted(f.equality.left, subst);
       g.equality.right = substituted(f.equality.right, subst);
       g.equality.equal = positive;
-      const TermConstraint& q = g.equality;
-      if (!q.left.is_param && !q.right.is_param) return constant((q.left.index == q.right.index) == positive);
-      if (same_term(q.left, q.right)) return constant(positive);
+      if (const std::optional<bool> v = decided_constraint(g.equality)) return constant(*v);
       return g;
     }
     case Kind::Not: return expand(f.kids[0], !positive, hidden, subst);

@@ -1,0 +1,149 @@
+// Conditions that hold or fail whatever the state: ground (in)equalities wherever they are
+// written (btforge/model/goal_checks.hpp, decided_constraint), goals that ground to no literal,
+// literals no action can change. Each decided once, the same way in PDDL and YAML.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <string>
+#include <vector>
+
+#include "btforge/model/domain.hpp"
+#include "btforge/model/grounding.hpp"
+#include "btforge/model/pddl_reader.hpp"
+
+namespace btforge::model {
+namespace {
+
+// Lamps and a generator: `switch-on` needs power, which only `generator` gives.
+std::string lamps_domain(const std::string& generator_pre) {
+  return "(define (domain lamps) (:requirements :adl)\n"
+         "(:types lamp) (:constants l1 l2 - lamp)\n"
+         "(:predicates (power) (on ?l - lamp))\n"
+         "(:action generator :parameters () :precondition " +
+         generator_pre +
+         "\n :effect (power))\n"
+         "(:action switch-on :parameters (?l - lamp) :precondition (power) :effect (on ?l)))\n";
+}
+const char* kLampsProblem = "(define (problem p) (:domain lamps) (:init) (:goal (on l1)))\n";
+
+std::string messages(const std::vector<Diagnostic>& ds) {
+  std::string out;
+  for (const Diagnostic& d : ds) out += d.str() + "\n";
+  return out;
+}
+
+struct Loaded {
+  LoadResult load;
+  GroundResult ground;
+  std::string all;  // every message, reading and grounding
+};
+
+Loaded load_and_ground(const std::string& domain, const std::string& problem) {
+  Loaded out;
+  out.load = load_pddl_text(domain, "d.pddl", problem, "p.pddl");
+  out.all = messages(out.load.diagnostics);
+  if (out.load.domain) {
+    out.ground = ground(*out.load.domain);
+    out.all += messages(out.ground.diagnostics);
+  }
+  return out;
+}
+
+Loaded load_and_ground_yaml(const std::string& text) {
+  Loaded out;
+  out.load = load_domain_text(text, "t.yaml");
+  out.all = messages(out.load.diagnostics);
+  if (out.load.domain) {
+    out.ground = ground(*out.load.domain);
+    out.all += messages(out.ground.diagnostics);
+  }
+  return out;
+}
+
+std::size_t ground_actions_named(const Grounded& g, const std::string& name) {
+  return static_cast<std::size_t>(std::count_if(g.actions.begin(), g.actions.end(), [&](const GroundAction& a) {
+    return g.domain->action(a.template_index).name == name;
+  }));
+}
+
+// ----- H2: a ground (in)equality in a precondition ------------------------------------------
+
+TEST(GroundEquality, FalseInAPlainPreconditionRulesTheActionOut) {
+  for (const std::string pre :
+       {"(= l1 l2)", "(and (not (power)) (= l1 l2))", "(not (= l1 l1))", "(and (not (power)) (not (= l2 l2)))"}) {
+    const Loaded r = load_and_ground(lamps_domain(pre), kLampsProblem);
+    ASSERT_TRUE(r.ground.grounded) << pre << "\n" << r.all;
+    EXPECT_EQ(ground_actions_named(*r.ground.grounded, "generator"), 0u) << pre;
+    EXPECT_NE(r.all.find("warning: action 'generator' can never apply: its precondition"), std::string::npos)
+        << pre << "\n"
+        << r.all;
+  }
+  const Loaded r = load_and_ground(lamps_domain("(= l1 l2)"), kLampsProblem);
+  EXPECT_NE(r.all.find("d.pddl:4:50: warning: action 'generator' can never apply: its precondition (= l1 l2) is "
+                       "false"),
+            std::string::npos)
+      << r.all;
+}
+
+TEST(GroundEquality, TrueInAPlainPreconditionIsDropped) {
+  for (const std::string pre : {"(= l1 l1)", "(and (not (power)) (not (= l1 l2)))"}) {
+    const Loaded r = load_and_ground(lamps_domain(pre), kLampsProblem);
+    ASSERT_TRUE(r.ground.grounded) << pre << "\n" << r.all;
+    EXPECT_EQ(ground_actions_named(*r.ground.grounded, "generator"), 1u) << pre;
+    EXPECT_EQ(r.all.find("generator"), std::string::npos) << pre << "\n" << r.all;
+  }
+}
+
+TEST(GroundEquality, FalseWithAParameterBesideItStillRulesTheActionOut) {
+  std::string domain = lamps_domain("(power)");
+  const std::string plain = ":precondition (power) :effect (on ?l)";
+  domain.replace(domain.find(plain), plain.size(), ":precondition (and (power) (= l1 l2)) :effect (on ?l)");
+  const Loaded r = load_and_ground(domain, kLampsProblem);
+  ASSERT_TRUE(r.ground.grounded) << r.all;
+  EXPECT_EQ(ground_actions_named(*r.ground.grounded, "switch-on"), 0u) << r.all;
+  EXPECT_NE(r.all.find("action 'switch-on' can never apply: its precondition (= l1 l2) is false"), std::string::npos)
+      << r.all;
+}
+
+const char* kYamlRooms =
+    "domain: rooms\n"
+    "types:\n"
+    "  room: [ra, rb]\n"
+    "predicates:\n"
+    "  reported: []\n"
+    "  seen: [room]\n"
+    "actions:\n"
+    "  look:\n"
+    "    params: {x: room}\n"
+    "    add: [seen(x)]\n"
+    "  report:\n"
+    "    pre: [PRE]\n"
+    "    add: [reported]\n"
+    "init: []\n"
+    "goal: [reported]\n";
+
+std::string yaml_rooms(const std::string& pre) {
+  std::string text = kYamlRooms;
+  return text.replace(text.find("PRE"), 3, pre);
+}
+
+TEST(GroundEquality, YamlFalseComparisonOfObjectsRulesTheActionOut) {
+  for (const std::string pre : {"ra == rb", "ra != ra"}) {
+    const Loaded r = load_and_ground_yaml(yaml_rooms(pre));
+    ASSERT_TRUE(r.ground.grounded) << pre << "\n" << r.all;
+    EXPECT_EQ(ground_actions_named(*r.ground.grounded, "report"), 0u) << pre;
+    EXPECT_NE(
+        r.all.find("t.yaml:12:11: warning: action 'report' can never apply: its precondition " + pre + " is false"),
+        std::string::npos)
+        << pre << "\n"
+        << r.all;
+  }
+  for (const std::string pre : {"ra != rb", "rb == rb"}) {
+    const Loaded r = load_and_ground_yaml(yaml_rooms(pre));
+    ASSERT_TRUE(r.ground.grounded) << pre << "\n" << r.all;
+    EXPECT_EQ(ground_actions_named(*r.ground.grounded, "report"), 1u) << pre << "\n" << r.all;
+  }
+}
+
+}  // namespace
+}  // namespace btforge::model
