@@ -145,5 +145,58 @@ TEST(GroundEquality, YamlFalseComparisonOfObjectsRulesTheActionOut) {
   }
 }
 
+// ----- M6: a ground (in)equality in a goal -----------------------------------------------------
+
+const char* kTasksDomain =
+    "(define (domain tasks) (:types task ghost)\n"
+    "(:predicates (done ?t - task) (scared ?g - ghost))\n"
+    "(:action finish :parameters (?t - task) :effect (done ?t)))\n";
+
+std::string tasks_problem(const std::string& goal) {
+  return "(define (problem p) (:domain tasks) (:objects t1 t2 - task)\n(:init)\n(:goal " + goal + "))\n";
+}
+
+TEST(GroundEqualityInGoal, TrueIsDroppedInAPlainConjunction) {
+  for (const std::string goal : {"(and (done t1) (not (= t1 t2)))", "(and (= t2 t2) (done t1))"}) {
+    const Loaded r = load_and_ground(kTasksDomain, tasks_problem(goal));
+    ASSERT_TRUE(r.load.domain) << goal << "\n" << r.all;
+    ASSERT_EQ(r.load.domain->goal.size(), 1u) << goal;
+    EXPECT_EQ(r.load.domain->predicate(r.load.domain->goal[0].predicate).name, "done") << goal;
+    EXPECT_EQ(r.all, "") << goal;
+  }
+}
+
+TEST(GroundEqualityInGoal, FalseMakesTheGoalUnsatisfiableAtItsPlace) {
+  for (const std::string goal : {"(and (done t1) (= t1 t2))", "(not (= t1 t1))", "(or (= t1 t2) (not (= t2 t2)))"}) {
+    const Loaded r = load_and_ground(kTasksDomain, tasks_problem(goal));
+    ASSERT_TRUE(r.load.domain) << goal << "\n" << r.all;
+    ASSERT_TRUE(r.ground.grounded) << goal;
+    // No action reaches the goal.
+    bool reachable = true;
+    for (const Atom& atom : r.load.domain->goal) {
+      const LiteralId l = r.ground.grounded->find_literal(atom);
+      if (l < 0 || r.ground.grounded->achievers_of(l).empty()) reachable = false;
+    }
+    EXPECT_FALSE(reachable) << goal;
+    EXPECT_NE(r.all.find("p.pddl:3:"), std::string::npos) << goal << "\n" << r.all;
+    EXPECT_NE(r.all.find("warning: the goal can never hold: "), std::string::npos) << goal << "\n" << r.all;
+    EXPECT_EQ(r.all.find("only meaningful"), std::string::npos) << goal << "\n" << r.all;
+  }
+  const Loaded r = load_and_ground(kTasksDomain, tasks_problem("(and (done t1) (= t1 t2))"));
+  EXPECT_NE(r.all.find("p.pddl:3:24: warning: the goal can never hold: (= t1 t2) at 3:24 is false"), std::string::npos)
+      << r.all;
+}
+
+TEST(GroundEqualityInGoal, EveryFalseDisjunctIsNamed) {
+  const Loaded r =
+      load_and_ground(kTasksDomain, tasks_problem("(or (exists (?g - ghost) (scared ?g)) (and (done t1) (= t1 t2)))"));
+  ASSERT_TRUE(r.load.domain) << r.all;
+  EXPECT_NE(r.all.find("the goal can never hold: every disjunct is false: the exists at 3:13 ranges over type "
+                       "'ghost', which has no objects; (= t1 t2) at 3:62 is false"),
+            std::string::npos)
+      << r.all;
+  EXPECT_EQ(r.all.find("reach-goal"), std::string::npos) << r.all;
+}
+
 }  // namespace
 }  // namespace btforge::model

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cctype>
 
+#include "btforge/model/goal_checks.hpp"
 #include "btforge/model/names.hpp"
 #include "btforge/model/pddl_reader/features.hpp"
 
@@ -121,14 +122,31 @@ void Reader::read_equality(const SExpr& e, bool equal, const Scope& scope, Actio
     error(e.items[0].loc, unsupported("numeric fluents", ":numeric-fluents"));
     return;
   }
-  if (action == nullptr) {
-    error(e.items[0].loc, std::string("equality in the ") + scope.where +
-                              " is not supported (it is only meaningful between action parameters)");
-    return;
-  }
   const auto l = resolve_term(e.items[1], scope), r = resolve_term(e.items[2], scope);
   if (!l || !r) return;
-  action->constraints.push_back(TermConstraint{*l, *r, equal, e.items[0].loc});
+  const TermConstraint constraint{*l, *r, equal, e.items[0].loc};
+  if (action != nullptr) {
+    action->constraints.push_back(constraint);
+    return;
+  }
+  // A goal's terms are objects: the (in)equality is decided here, as under `or`. True, it asks
+  // nothing; false, no state satisfies the goal, which the compiled goal says at this place
+  // (formulas.cpp, compile_goal).
+  if (decided_constraint(constraint).value_or(true) || pending_goal_) return;
+  // As read_formula reads it: an equality, under a `not` for a disequality.
+  Formula f;
+  f.kind = Formula::Kind::Equal;
+  f.equality = constraint;
+  f.equality.equal = true;
+  f.loc = constraint.loc;
+  if (!equal) {
+    Formula negation;
+    negation.kind = Formula::Kind::Not;
+    negation.loc = f.loc;
+    negation.kids.push_back(std::move(f));
+    f = std::move(negation);
+  }
+  pending_goal_ = PendingAction{0, std::move(f), {}, {}, {}};
 }
 
 // The list inside (not LIST); null after an error.

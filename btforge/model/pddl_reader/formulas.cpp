@@ -97,6 +97,59 @@ bool tidy(Conjunct& c) {
   return true;
 }
 
+std::string at_place(const SourceLoc& l) {
+  return l.line > 0 ? " at " + std::to_string(l.line) + ":" + std::to_string(l.column) : "";
+}
+
+// Why `f` (a goal as written, or its negation when !positive) is false whatever the state: its
+// (in)equalities decided false and its quantifiers over types without objects, each named at its
+// place; "" when that is not what makes it false.
+std::string falsity(const Domain& d, const std::vector<TypeId>& var_types, const Formula& f, bool positive) {
+  const auto all_of = [&](bool positive_kids) {
+    std::string out;
+    for (const Formula& k : f.kids) {
+      const std::string why = falsity(d, var_types, k, positive_kids);
+      if (why.empty()) return std::string();
+      out += (out.empty() ? "" : "; ") + why;
+    }
+    return out;
+  };
+  const auto any_of = [&](bool positive_kids) {
+    for (const Formula& k : f.kids)
+      if (std::string why = falsity(d, var_types, k, positive_kids); !why.empty()) return why;
+    return std::string();
+  };
+  switch (f.kind) {
+    case Kind::Equal: {
+      TermConstraint c = f.equality;
+      c.equal = positive;
+      return decided_constraint(c) == std::optional<bool>(false)
+                 ? constraint_text(d, c, {}) + at_place(f.loc) + " is false"
+                 : std::string();
+    }
+    case Kind::Not: return falsity(d, var_types, f.kids[0], !positive);
+    case Kind::And: return positive ? any_of(true) : all_of(false);
+    case Kind::Or: return positive ? all_of(true) : any_of(false);
+    case Kind::Imply: {
+      if (positive) {
+        const std::string a = falsity(d, var_types, f.kids[0], false), b = falsity(d, var_types, f.kids[1], true);
+        return a.empty() || b.empty() ? std::string() : a + "; " + b;
+      }
+      std::string a = falsity(d, var_types, f.kids[0], true);
+      return a.empty() ? falsity(d, var_types, f.kids[1], false) : a;
+    }
+    case Kind::Forall:
+    case Kind::Exists:
+      if ((f.kind == Kind::Exists) == positive)
+        for (int v : f.vars)
+          if (d.type(var_types[bt::to_index(v)]).objects.empty())
+            return std::string(f.kind == Kind::Exists ? "the exists" : "the negated forall") + at_place(f.loc) +
+                   " ranges over type '" + d.type(var_types[bt::to_index(v)]).name + "', which has no objects";
+      return falsity(d, var_types, f.kids[0], positive);
+    default: return "";
+  }
+}
+
 }  // namespace
 
 // Whether a precondition or goal holds more than a conjunction of literals and (in)equalities.
@@ -371,6 +424,9 @@ Formula Reader::expand(const Formula& f, bool positive, bool hidden, std::vector
     case Kind::Forall:
     case Kind::Exists: {
       const bool universal = (f.kind == Kind::Forall) == positive;
+      // Over a type without objects a forall holds and an exists does not, hidden or not.
+      for (int v : f.vars)
+        if (domain_.type(var_types_[bt::to_index(v)]).objects.empty()) return constant(universal);
       const std::size_t top = std::max<std::size_t>(subst.size(), var_types_.size());
       subst.resize(top, Term{true, -1});
       if (!universal && hidden) {
@@ -390,8 +446,6 @@ Formula Reader::expand(const Formula& f, bool positive, bool hidden, std::vector
       // Every assignment of the variables to objects of their types, last variable fastest.
       std::vector<Formula> kids;
       std::vector<std::size_t> at(f.vars.size(), 0);
-      for (int v : f.vars)
-        if (domain_.type(var_types_[bt::to_index(v)]).objects.empty()) return constant(universal);
       for (bool more = true; more && !failed();) {
         for (std::size_t i = 0; i < f.vars.size(); ++i) {
           const auto& objs = domain_.type(var_types_[bt::to_index(f.vars[i])]).objects;
@@ -749,7 +803,12 @@ void Reader::compile_goal() {
   domain_.predicates.push_back(Predicate{pred, {}, loc});
   predicate_ids_.emplace(pred, pid);
   action_names_.insert(act);
-  if (disjuncts.empty()) warning(loc, "the goal is unsatisfiable");
+  if (disjuncts.empty()) {
+    const std::string why = falsity(domain_, p.var_types, *p.pre, true);
+    warning(loc, why.empty()               ? "the goal can never hold: no state satisfies it"
+                 : p.pre->kind == Kind::Or ? "the goal can never hold: every disjunct is false: " + why
+                                           : "the goal can never hold: " + why);
+  }
   for (Conjunct& c : disjuncts) {
     ActionTemplate a;
     a.name = act;
