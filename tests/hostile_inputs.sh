@@ -278,5 +278,24 @@ check "--action-failure 0x1p-1" 2 "--action-failure must be a probability" none 
 check "--action-failure ' 0.5'" 2 "--action-failure must be a probability" none -- run "$D" --action-failure " 0.5"
 check "--action-failure 1e-400" 2 "--action-failure must be a probability" none -- run "$D" --action-failure 1e-400
 
+# 14 (s13): conditions decided whatever the state. A goal that grounds to no literal holds in
+# init: the empty plan, exit 0, in plan, run and a converted file alike.
+printf '(define (domain e) (:types thing ghost)\n(:predicates (done ?t - thing) (scared ?g - ghost))\n(:action finish :parameters (?t - thing) :effect (done ?t)))\n' >"$BOX/e-domain.pddl"
+printf '(define (problem e1) (:domain e) (:objects t1 t2 - thing)\n(:init)\n(:goal (forall (?g - ghost) (scared ?g))))\n' >"$BOX/e-vacuous.pddl"
+printf '(define (problem e2) (:domain e) (:objects t1 t2 - thing)\n(:init)\n(:goal (and (= t1 t1) (not (= t1 t2)))))\n' >"$BOX/e-eqtrue.pddl"
+printf '(define (problem e3) (:domain e) (:objects t1 t2 - thing)\n(:init)\n(:goal (and (done t1) (= t1 t2))))\n' >"$BOX/e-eqfalse.pddl"
+check "s13 plan a vacuous goal" 0 "executes 0 actions from init, cost 0" none -- plan "$BOX/e-domain.pddl" "$BOX/e-vacuous.pddl" --format plan
+check "s13 run a vacuous goal" 0 "" none -- run "$BOX/e-domain.pddl" "$BOX/e-vacuous.pddl" --episodes 1
+check "s13 plan a goal of true equalities" 0 "executes 0 actions from init, cost 0" none -- plan "$BOX/e-domain.pddl" "$BOX/e-eqtrue.pddl" --format plan
+check "s13 convert a vacuous goal" 0 "" "$BOX/e-vacuous.yaml" -- convert "$BOX/e-domain.pddl" "$BOX/e-vacuous.pddl" -o "$BOX/e-vacuous.yaml"
+check "s13 plan the converted vacuous goal" 0 "executes 0 actions from init, cost 0" none -- plan "$BOX/e-vacuous.yaml" --format plan
+check "s13 a false equality in a plain goal" 3 "3:24: warning: the goal can never hold: (= t1 t2) at 3:24 is false" none -- plan "$BOX/e-domain.pddl" "$BOX/e-eqfalse.pddl"
+# A false ground (in)equality in a precondition: the action never applies.
+printf '(define (domain g) (:constants l1 l2 - object)\n(:predicates (power) (lit))\n(:action generator :parameters () :precondition (= l1 l2) :effect (power))\n(:action light :parameters () :precondition (power) :effect (lit)))\n' >"$BOX/g-domain.pddl"
+printf '(define (problem g1) (:domain g)\n(:init)\n(:goal (lit)))\n' >"$BOX/g-p1.pddl"
+check "s13 a false (= l1 l2) in a precondition" 3 "3:50: warning: action 'generator' can never apply: its precondition (= l1 l2) is false" none -- plan "$BOX/g-domain.pddl" "$BOX/g-p1.pddl"
+printf 'domain: y\ntypes:\n  room: [ra, rb]\npredicates:\n  reported: []\nactions:\n  report:\n    pre: [ra != ra]\n    add: [reported]\ninit: []\ngoal: [reported]\n' >"$BOX/y-neq.yaml"
+check "s13 a false ra != ra in a YAML pre" 3 "8:11: warning: action 'report' can never apply: its precondition ra != ra is false" none -- plan "$BOX/y-neq.yaml"
+
 echo "$((cases - failures))/$cases hostile-input cases passed"
 [ "$failures" = 0 ]

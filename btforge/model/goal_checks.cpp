@@ -1,6 +1,9 @@
 #include "btforge/model/goal_checks.hpp"
 
+#include "btforge/model/names.hpp"
+
 #include <map>
+#include <string>
 #include <utility>
 
 namespace btforge::model {
@@ -61,6 +64,17 @@ std::string constraint_text(const Domain& domain, const TermConstraint& c, const
     return c.equal ? eq : "(not " + eq + ")";
   }
   return term(c.left) + (c.equal ? " == " : " != ") + term(c.right);
+}
+
+void hold_empty_goal(Domain& domain, const SourceLoc& loc, const std::function<bool(const std::string&)>& taken) {
+  if (!domain.goal.empty()) return;
+  const auto pid = static_cast<PredicateId>(domain.predicates.size());
+  domain.predicates.push_back(Predicate{fresh_goal_names(taken).first, {}, loc});
+  Atom atom;
+  atom.predicate = pid;
+  atom.loc = loc;
+  domain.init.push_back(atom);
+  domain.goal.push_back(std::move(atom));
 }
 
 std::string empty_goal_message() {

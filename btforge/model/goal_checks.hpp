@@ -1,5 +1,6 @@
 #pragma once
 // Checks of a read goal both readers make (btforge/model/yaml_reader/, btforge/model/pddl_reader/).
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -23,6 +24,14 @@ std::vector<Diagnostic> contradictory_goal_literals(const Domain& domain, const 
 std::optional<bool> decided_constraint(const TermConstraint& c);
 // "l1 = l2" or "ra != ra", for messages; `params` names an action's parameters ("?x" in PDDL).
 std::string constraint_text(const Domain& domain, const TermConstraint& c, const std::vector<std::string>& params);
+
+// A goal that asks for nothing (a forall over a type without objects, tautologies, true
+// (in)equalities) holds in every state, init's too: it becomes a fresh 0-ary atom (named as an
+// `or` goal's, btforge/model/names.hpp) listed in init and in the goal, so the planner answers
+// with the empty plan and a tree that succeeds at once, and `convert` writes a goal YAML reads
+// back. `taken` says whether the domain has a predicate or action of that name; `loc` is where
+// the goal is written. Does nothing when the goal is not empty.
+void hold_empty_goal(Domain& domain, const SourceLoc& loc, const std::function<bool(const std::string&)>& taken);
 
 // The message for an empty goal, the same from both readers.
 std::string empty_goal_message();

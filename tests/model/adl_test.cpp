@@ -3,6 +3,7 @@
 // evaluates the text directly), and one test per construct and per refusal.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <random>
 #include <set>
 #include <string>
@@ -31,7 +32,12 @@ std::string atom_text(const Domain& d, const Atom& a) {
 State to_state(const Grounded& g, const PddlSemantics::State& s) {
   State st(g.literal_count());
   for (std::size_t l = 0; l < g.literals.size(); ++l) {
-    const bool in = s.count(atom_text(*g.domain, g.literals[l])) > 0;
+    bool in = s.count(atom_text(*g.domain, g.literals[l])) > 0;
+    // The atom a goal that asks for nothing compiles to (btforge/model/goal_checks.hpp,
+    // hold_empty_goal) is in init and no action changes it: it holds in every state.
+    if (g.domain->predicate(g.literals[l].predicate).name.rfind("goal-reached", 0) == 0 &&
+        std::find(g.init.begin(), g.init.end(), static_cast<LiteralId>(l)) != g.init.end())
+      in = !g.literals[l].negated;
     if (in != g.literals[l].negated) st.set(l);
   }
   return st;

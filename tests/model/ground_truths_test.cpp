@@ -198,5 +198,26 @@ TEST(GroundEqualityInGoal, EveryFalseDisjunctIsNamed) {
   EXPECT_EQ(r.all.find("reach-goal"), std::string::npos) << r.all;
 }
 
+// ----- H1: a goal that grounds to no literal ---------------------------------------------------
+
+TEST(EmptyGoal, AGoalThatAsksForNothingHoldsInInit) {
+  for (const std::string goal : {"(forall (?g - ghost) (scared ?g))", "(= t1 t1)", "(and (not (= t1 t2)) (= t2 t2))",
+                                 "(not (exists (?g - ghost) (scared ?g)))"}) {
+    const Loaded r = load_and_ground(kTasksDomain, tasks_problem(goal));
+    ASSERT_TRUE(r.ground.grounded) << goal << "\n" << r.all;
+    const Grounded& g = *r.ground.grounded;
+    ASSERT_FALSE(g.goal.empty()) << goal;
+    for (LiteralId l : g.goal) EXPECT_NE(std::find(g.init.begin(), g.init.end(), l), g.init.end()) << goal;
+  }
+}
+
+TEST(EmptyGoal, AGoalWithLiteralsIsLeftAlone) {
+  const Loaded r = load_and_ground(kTasksDomain, tasks_problem("(and (forall (?g - ghost) (scared ?g)) (done t2))"));
+  ASSERT_TRUE(r.load.domain) << r.all;
+  ASSERT_EQ(r.load.domain->goal.size(), 1u);
+  EXPECT_EQ(r.load.domain->predicate(r.load.domain->goal[0].predicate).name, "done");
+  EXPECT_TRUE(r.load.domain->init.empty());
+}
+
 }  // namespace
 }  // namespace btforge::model

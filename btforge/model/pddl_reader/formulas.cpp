@@ -585,6 +585,10 @@ void Reader::compile_adl() {
     pending_.clear();
   }
   if (pending_goal_) compile_goal();
+  if (!failed())
+    hold_empty_goal(
+        domain_, SourceLoc{domain_.problem_file.empty() ? domain_.file : domain_.problem_file},
+        [&](const std::string& name) { return predicate_ids_.count(name) > 0 || action_names_.count(name) > 0; });
 }
 
 // The action compiled; when a normal form overflows, once per assignment of the parameters that
@@ -793,6 +797,9 @@ void Reader::compile_goal() {
         Atom atom = ground_atom(l);
         if (goal_seen_.insert(atom_key(atom)).second) domain_.goal.push_back(std::move(atom));
       }
+      hold_empty_goal(domain_, loc, [&](const std::string& name) {
+        return predicate_ids_.count(name) > 0 || action_names_.count(name) > 0;
+      });
       return;
     }
   }
