@@ -220,7 +220,7 @@ TEST(Adl, StaticConditionDecidedFromInitAndImpliedConditionDropped) {
 TEST(Adl, FluentConditionSplitsIntoVariantsWithUniqueLeafNames) {
   const auto r =
       load(domain_with("move :parameters (?f ?t - room) :precondition (robot ?f)\n"
-                       ":effect (and (robot ?t) (not (robot ?f)) (when (at a ?f) (at a ?t))))"));
+                       ":effect (and (robot ?t) (not (robot ?f)) (when (at a ?f) (and (at a ?t) (not (at a ?f))))))"));
   ASSERT_TRUE(r.domain) << first_error(r);
   const GroundResult g = ground(*r.domain);
   ASSERT_TRUE(g.grounded);

@@ -219,5 +219,62 @@ TEST(EmptyGoal, AGoalWithLiteralsIsLeftAlone) {
   EXPECT_TRUE(r.load.domain->init.empty());
 }
 
+// ----- M5: literals no action can change ----------------------------------------------------------
+
+// `dock` needs every room clean; nothing makes a room dirty, only `mop` cleans one, and `key`
+// is never taken away. 40 spare rooms were never dirty.
+std::string cleaning_domain(int spare_rooms) {
+  std::string rooms = "ra, rb";
+  for (int i = 0; i < spare_rooms; ++i) rooms += ", x" + std::to_string(i);
+  return "domain: clean\n"
+         "types:\n"
+         "  room: [" +
+         rooms +
+         "]\n"
+         "predicates:\n"
+         "  dirty: [room]\n"
+         "  key: []\n"
+         "  docked: []\n"
+         "actions:\n"
+         "  mop:\n"
+         "    params: {x: room}\n"
+         "    pre: [dirty(x), key]\n"
+         "    del: [dirty(x)]\n"
+         "  dock:\n"
+         "    pre: [key, {forall: {q: room}, pre: [not dirty(q)]}]\n"
+         "    add: [docked]\n"
+         "init: [dirty(ra), key]\n"
+         "goal: [docked]\n";
+}
+
+TEST(InvariantLiterals, NeverAddedNegationsAndNeverDeletedAtomsLeaveThePreconditions) {
+  const Loaded r = load_and_ground_yaml(cleaning_domain(40));
+  ASSERT_TRUE(r.ground.grounded) << r.all;
+  const Grounded& g = *r.ground.grounded;
+  std::vector<std::string> dock_pre, mop_pre;
+  for (const GroundAction& a : g.actions) {
+    const std::string& name = g.domain->action(a.template_index).name;
+    for (LiteralId l : a.pre) (name == "dock" ? dock_pre : mop_pre).push_back(g.literal_name(l));
+  }
+  // !dirty(ra) can become true (mop deletes it); the spare rooms' and rb's always are, and key is
+  // never deleted.
+  EXPECT_EQ(dock_pre, std::vector<std::string>{"!dirty(ra)"});
+  EXPECT_EQ(mop_pre, std::vector<std::string>{"dirty(ra)"});
+}
+
+TEST(InvariantLiterals, KeptInTheFullGroundingAndWhenInitDisagrees) {
+  // Without reachability the preconditions stay as written.
+  const LoadResult load = load_domain_text(cleaning_domain(2), "t.yaml");
+  ASSERT_TRUE(load.domain);
+  GroundLimits full;
+  full.reachable_only = false;
+  const GroundResult r = ground(*load.domain, full);
+  ASSERT_TRUE(r.grounded);
+  std::size_t dock_pre = 0;
+  for (const GroundAction& a : r.grounded->actions)
+    if (r.grounded->domain->action(a.template_index).name == "dock") dock_pre = a.pre.size();
+  EXPECT_EQ(dock_pre, 5u);  // key and !dirty of the four rooms
+}
+
 }  // namespace
 }  // namespace btforge::model

@@ -116,10 +116,13 @@ std::set<std::string> names(const Grounded& g, const std::vector<LiteralId>& ids
 // grounding itself (ground() falls back to it on small tasks so the planner can explain) but
 // the actions whose objects make a static precondition over parameters false in init.
 std::vector<Signature> pruned_full(const Domain& d, const Grounded& g, bool& goal_reached) {
-  std::vector<char> is_static(d.predicates.size(), 1);
+  std::vector<char> is_static(d.predicates.size(), 1), added(d.predicates.size(), 0), deleted(d.predicates.size(), 0);
   for (const auto& a : d.actions)
     for (const auto* list : {&a.add, &a.del})
-      for (const auto& l : *list) is_static[bt::to_index(l.predicate)] = 0;
+      for (const auto& l : *list) {
+        is_static[bt::to_index(l.predicate)] = 0;
+        (list == &a.add ? added : deleted)[bt::to_index(l.predicate)] = 1;
+      }
   std::vector<char> reached(g.literal_count(), 0), applied(g.action_count(), 0);
   for (LiteralId l : g.init) reached[bt::to_index(l)] = 1;
   for (bool changed = true; changed;) {
@@ -155,9 +158,19 @@ std::vector<Signature> pruned_full(const Domain& d, const Grounded& g, bool& goa
                               names(g, g.actions[a].del)});
       continue;
     }
+    // Also dropped: a literal that holds in every reachable state, the negation of an atom no
+    // action adds and init lacks, or an atom no action deletes and init has.
+    const auto invariant = [&](LiteralId l) {
+      const Atom& atom = g.literal(l);
+      const auto p = bt::to_index(atom.predicate);
+      if (atom.negated ? added[p] : deleted[p]) return false;
+      const LiteralId positive = atom.negated ? g.complement_of(l) : l;
+      const bool in_init = std::find(g.init.begin(), g.init.end(), positive) != g.init.end();
+      return in_init != atom.negated;
+    };
     std::vector<LiteralId> pre;
     for (LiteralId l : g.actions[a].pre)
-      if (!is_static[bt::to_index(g.literal(l).predicate)]) pre.push_back(l);
+      if (!is_static[bt::to_index(g.literal(l).predicate)] && !invariant(l)) pre.push_back(l);
     out.push_back(Signature{g.actions[a].name, names(g, pre), names(g, g.actions[a].add), names(g, g.actions[a].del)});
   }
   return out;

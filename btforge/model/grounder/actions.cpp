@@ -21,6 +21,8 @@ CompiledLiteral Grounder::compile(const LiteralTemplate& lt) const {
   c.base = lt.negated ? g_.first_negated_of[p] : g_.first_literal_of[p];
   c.block = lt.negated ? d_.predicates.size() + p : p;
   c.is_static = static_[lt.predicate] != 0;
+  // A derived atom changes with the atoms its rules read, whatever adds or deletes it.
+  c.monotone = !c.is_static && !pred.derived && (lt.negated ? !added_[lt.predicate] : !deleted_[lt.predicate]);
   c.args = lt.args;
   std::int64_t stride = 1;
   c.stride.assign(pred.params.size(), 0);
@@ -88,7 +90,7 @@ void Grounder::emit(std::size_t ai, const std::vector<ObjectId>& args) {
   for (const auto& c : ca.pre) {
     const LiteralId l = literal_of(c, args);
     if (l < 0) return;
-    if (reachable_ && c.is_static) continue;
+    if (reachable_ && (c.is_static || invariant_holds(c, l))) continue;
     push_unique(ga.pre, l);
   }
   for (const auto& c : ca.add) {
@@ -106,6 +108,12 @@ void Grounder::emit(std::size_t ai, const std::vector<ObjectId>& args) {
     return;
   }
   record(ai, std::move(ga));
+}
+
+bool Grounder::invariant_holds(const CompiledLiteral& c, LiteralId l) {
+  if (!c.monotone) return false;
+  const bool positive = rid_block(l) < d_.predicates.size();
+  return in_init(positive ? l : rid_complement(l)) == positive;
 }
 
 bool Grounder::static_pre_holds(std::size_t ai, const std::vector<ObjectId>& args) {

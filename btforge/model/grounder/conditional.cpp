@@ -72,6 +72,7 @@ bool Grounder::split_conditional(std::size_t ai, const std::vector<ObjectId>& ar
         fires = in_init(test.first) == test.second;
         continue;
       }
+      if (reachable_ && invariant_holds(ce.condition[i], l)) continue;
       const int by_pre = lookup(known, test.first), own = lookup(g.condition, test.first);
       const int want = test.second ? 1 : 0;
       if ((by_pre >= 0 && by_pre != want) || (own >= 0 && own != want))

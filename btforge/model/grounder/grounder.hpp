@@ -41,6 +41,9 @@ struct CompiledLiteral {
   LiteralId base = 0;
   std::size_t block = 0;  // which literal table: predicate, or predicate count + predicate if negated
   bool is_static = false;
+  // Negated, of a predicate no action adds; positive, of one no action deletes: the literal
+  // holds in every reachable state where init has it (Grounder::invariant_holds).
+  bool monotone = false;
   std::vector<const std::int32_t*> position;  // per arg: position_in_type row of its slot type
   std::vector<std::int64_t> stride;
   std::vector<Term> args;
@@ -129,6 +132,10 @@ class Grounder {
   // (docs/ARCHITECTURE.md, "ADL"); false after an error.
   bool split_conditional(std::size_t ai, const std::vector<ObjectId>& args, GroundAction& ga);
   bool in_init(LiteralId rid);
+  // Whether literal `l` (a radix id) of compiled template `c` holds in every reachable state: it is
+  // monotone and init has it, so reachable mode leaves it out of preconditions and effect
+  // conditions, as it does a static one.
+  bool invariant_holds(const CompiledLiteral& c, LiteralId l);
   bool keep_native(std::size_t ai, const std::vector<TestedEffect>& effects, GroundAction& ga);
 
   // ----- bindings.cpp, for_each_binding.hpp ---------------------------------------------------
@@ -168,6 +175,7 @@ class Grounder {
   static constexpr std::uint64_t kFullFallbackActions = 100'000;
   std::uint64_t id_cap_ = 0;
   bt::IdVector<char, PredicateId> static_, negated_;  // per predicate
+  bt::IdVector<char, PredicateId> added_, deleted_;   // per predicate: some action (or rule) adds, deletes it
   // Static function values (Domain::function_values) as (function, args...) -> value.
   struct KeyHash {
     std::size_t operator()(const std::vector<int>& v) const {

@@ -22,15 +22,19 @@ void Grounder::find_static_and_negated() {
   const std::size_t np = d_.predicates.size();
   static_.assign(np, 1);
   negated_.assign(np, 0);
+  added_.assign(np, 0);
+  deleted_.assign(np, 0);
   for (const auto& a : d_.actions) {
-    for (const auto* list : {&a.add, &a.del})
-      for (const auto& lt : *list) static_[lt.predicate] = 0;
+    for (const auto& lt : a.add) added_[lt.predicate] = 1;
+    for (const auto& lt : a.del) deleted_[lt.predicate] = 1;
     for (const auto& lt : a.pre)
       if (lt.negated) negated_[lt.predicate] = 1;
-    for (const auto& ce : a.conditional)
-      for (const auto* list : {&ce.add, &ce.del})
-        for (const auto& lt : *list) static_[lt.predicate] = 0;
+    for (const auto& ce : a.conditional) {
+      for (const auto& lt : ce.add) added_[lt.predicate] = 1;
+      for (const auto& lt : ce.del) deleted_[lt.predicate] = 1;
+    }
   }
+  for (std::size_t p = 0; p < np; ++p) static_[p] = !added_[p] && !deleted_[p];
   // A conditional effect's condition splits its action into variants that require the literal
   // or its negation (conditional.cpp), so a fluent condition needs the negated table either way.
   for (const auto& a : d_.actions)
