@@ -276,5 +276,52 @@ TEST(InvariantLiterals, KeptInTheFullGroundingAndWhenInitDisagrees) {
   EXPECT_EQ(dock_pre, 5u);  // key and !dirty of the four rooms
 }
 
+// ----- L7: `when` items that do nothing ---------------------------------------------------------
+
+std::string with_when(const std::string& item) {
+  return "domain: w\n"
+         "types:\n"
+         "  room: [ra, rb]\n"
+         "predicates:\n"
+         "  dusty: [room]\n"
+         "  adj: [room, room]\n"
+         "actions:\n"
+         "  sweep:\n"
+         "    params: {x: room}\n"
+         "    del: [dusty(x)]\n"
+         "    when:\n"
+         "      - " +
+         item +
+         "\n"
+         "init: [dusty(ra), dusty(rb), adj(ra, rb)]\n"
+         "goal: [not dusty(ra)]\n";
+}
+
+TEST(IdleWhen, AWhenItemWithoutEffectsIsWarnedAbout) {
+  for (const std::string item : {"{forall: {y: room}, if: [adj(x, y), dusty(y)]}", "{if: [dusty(x)], add: []}"}) {
+    const Loaded r = load_and_ground_yaml(with_when(item));
+    ASSERT_TRUE(r.load.domain) << item << "\n" << r.all;
+    EXPECT_NE(r.all.find("t.yaml:12:9: warning: a conditional effect of action 'sweep' has no add or del: it does "
+                         "nothing"),
+              std::string::npos)
+        << item << "\n"
+        << r.all;
+  }
+}
+
+TEST(IdleWhen, AWhenItemThatAddsAndDeletesOneAtomIsWarnedAbout) {
+  const Loaded r =
+      load_and_ground_yaml(with_when("{forall: {y: room}, if: [adj(x, y)], add: [dusty(y)], del: [dusty(y)]}"));
+  ASSERT_TRUE(r.load.domain) << r.all;
+  EXPECT_NE(r.all.find("t.yaml:12:69: warning: a conditional effect of action 'sweep' adds and deletes dusty(y): the "
+                       "add wins, so the delete does nothing (also at 12:52)"),
+            std::string::npos)
+      << r.all;
+  // Different atoms: no warning.
+  const Loaded ok =
+      load_and_ground_yaml(with_when("{forall: {y: room}, if: [adj(x, y)], add: [dusty(y)], del: [dusty(x)]}"));
+  EXPECT_EQ(ok.all.find("conditional effect"), std::string::npos) << ok.all;
+}
+
 }  // namespace
 }  // namespace btforge::model
