@@ -323,5 +323,29 @@ TEST(IdleWhen, AWhenItemThatAddsAndDeletesOneAtomIsWarnedAbout) {
   EXPECT_EQ(ok.all.find("conditional effect"), std::string::npos) << ok.all;
 }
 
+// ----- M4: quantifiers where YAML has none --------------------------------------------------------
+
+TEST(YamlQuantifiers, AQuantifiedGoalIsRefusedByName) {
+  for (const std::string goal :
+       {"[{forall: {q: room}, pre: [not dusty(q)]}]", "[dusty(ra), {exists: {q: room}, pre: [dusty(q)]}]",
+        "{or: [[dusty(ra)], [{exists: {q: room}, pre: [dusty(q)]}]]}"}) {
+    std::string text = with_when("{if: [dusty(x)], add: [adj(x, x)]}");
+    const std::string plain = "goal: [not dusty(ra)]";
+    text.replace(text.find(plain), plain.size(), "goal: " + goal);
+    const Loaded r = load_and_ground_yaml(text);
+    EXPECT_FALSE(r.load.domain) << goal;
+    EXPECT_NE(r.all.find("error: quantified goals are not supported in YAML goals"), std::string::npos) << goal << "\n"
+                                                                                                        << r.all;
+  }
+}
+
+TEST(YamlQuantifiers, AQuantifierInAWhensIfIsRefusedByName) {
+  const Loaded r = load_and_ground_yaml(with_when("{if: [{exists: {y: room}, pre: [adj(x, y)]}], add: [dusty(x)]}"));
+  EXPECT_FALSE(r.load.domain);
+  EXPECT_NE(r.all.find("t.yaml:12:16: error: 'exists' is not supported in the 'if' of a conditional effect"),
+            std::string::npos)
+      << r.all;
+}
+
 }  // namespace
 }  // namespace btforge::model

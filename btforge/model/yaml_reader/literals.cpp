@@ -44,8 +44,19 @@ std::vector<std::vector<Fragment>> Reader::literal_groups(const YAML::Node& key,
   bool open = false;
   for (const auto& item : list) {
     if (!item.IsScalar()) {
-      error(value_loc(list, item),
-            "an entry of " + what + " must be a literal such as " + "on(a, b), not " + kind_name(item));
+      // A quantifier where YAML has none is refused by name, not as a map (docs/file-formats.md).
+      const YAML::Node head = item.IsMap() && item.size() > 0 ? item.begin()->first : YAML::Node();
+      const std::string q = head.IsScalar() ? head.Scalar() : "";
+      if ((q == "forall" || q == "exists") && what == "'goal'")
+        error(loc_of(head), "quantified goals are not supported in YAML goals ('" + q +
+                                "' here); list the literals, or write the task in PDDL, whose goals have them");
+      else if ((q == "forall" || q == "exists") && what.rfind("'if'", 0) == 0)
+        error(loc_of(head), "'" + q +
+                                "' is not supported in the 'if' of a conditional effect; the item's own forall: " +
+                                "binds variables for all of it (a PDDL (when ...) condition has quantifiers)");
+      else
+        error(value_loc(list, item),
+              "an entry of " + what + " must be a literal such as " + "on(a, b), not " + kind_name(item));
       open = false;
       depth = 0;
       continue;
