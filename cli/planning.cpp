@@ -1,8 +1,10 @@
 #include "cli/planning.hpp"
 
 #include <iostream>
+#include <set>
 
 #include "cli/text_escape.hpp"
+#include "btforge/model/goal_checks.hpp"
 #include "btforge/model/state.hpp"
 #include "btforge/planner/analysis/reachability.hpp"
 #include "btforge/planner/solve.hpp"
@@ -19,6 +21,28 @@ std::vector<model::Diagnostic> unreachable_goal_literals(const model::Domain& d,
     if (atom.negated) continue;  // (init holds no negated literal to test)
     const model::LiteralId l = g.find_literal(atom);
     if (l >= 0 && reach.reachable(l)) continue;
+    if (model::is_compiled_goal_predicate(d, atom.predicate)) {
+      // Without a disjunct left the reader said why at the goal already.
+      if (l < 0 || g.achievers_of(l).empty()) continue;
+      // Each disjunct by what it needs that never holds, not by the compiled action's name.
+      std::string why;
+      std::set<std::string> seen;
+      for (model::ActionId a : g.achievers_of(l)) {
+        std::string needs;
+        for (model::LiteralId p : g.action(a).pre)
+          if (!reach.reachable(p)) needs += (needs.empty() ? "" : ", ") + g.literal_name(p);
+        if (needs.empty() || !seen.insert(needs).second) continue;
+        if (seen.size() > 3) {
+          why += "; ...";
+          break;
+        }
+        why += std::string(why.empty() ? "" : "; ") + "a disjunct needs " + needs;
+      }
+      out.push_back({model::Severity::Warning, atom.loc,
+                     "the goal can never hold: none of its disjuncts can be reached from init" +
+                         (why.empty() ? std::string() : " (" + why + ")")});
+      continue;
+    }
     const bool derived = d.predicate(atom.predicate).derived;
     const std::string why = derived  ? (l >= 0 ? "its rules need what never holds" : "no rule derives it")
                             : l >= 0 ? reach.explain(l)

@@ -297,5 +297,12 @@ check "s13 a false (= l1 l2) in a precondition" 3 "3:50: warning: action 'genera
 printf 'domain: y\ntypes:\n  room: [ra, rb]\npredicates:\n  reported: []\nactions:\n  report:\n    pre: [ra != ra]\n    add: [reported]\ninit: []\ngoal: [reported]\n' >"$BOX/y-neq.yaml"
 check "s13 a false ra != ra in a YAML pre" 3 "8:11: warning: action 'report' can never apply: its precondition ra != ra is false" none -- plan "$BOX/y-neq.yaml"
 
+printf '(define (problem g2) (:domain g)\n(:init)\n(:goal (or (lit) (power))))\n' >"$BOX/g-p2.pddl"
+check "s13 an unreachable or goal is the goal" 0 "3:9: warning: the goal can never hold: none of its disjuncts can be reached from init (a disjunct needs lit; a disjunct needs power)" none -- check "$BOX/g-domain.pddl" "$BOX/g-p2.pddl"
+printf 'domain: w\ntypes:\n  room: [ra, rb]\npredicates:\n  dusty: [room]\nactions:\n  sweep:\n    params: {x: room}\n    del: [dusty(x)]\n    when:\n      - {if: [dusty(x)]}\ninit: [dusty(ra)]\ngoal: [not dusty(ra)]\n' >"$BOX/w-idle.yaml"
+check "s13 a when item without effects" 0 "11:9: warning: a conditional effect of action 'sweep' has no add or del: it does nothing" none -- check "$BOX/w-idle.yaml"
+printf 'domain: q\ntypes:\n  room: [ra, rb]\npredicates:\n  dusty: [room]\nactions:\n  sweep:\n    params: {x: room}\n    del: [dusty(x)]\ninit: [dusty(ra)]\ngoal: [{forall: {q: room}, pre: [not dusty(q)]}]\n' >"$BOX/q-goal.yaml"
+check "s13 a quantified YAML goal" 2 "11:9: error: quantified goals are not supported in YAML goals" none -- check "$BOX/q-goal.yaml"
+
 echo "$((cases - failures))/$cases hostile-input cases passed"
 [ "$failures" = 0 ]

@@ -77,6 +77,17 @@ void hold_empty_goal(Domain& domain, const SourceLoc& loc, const std::function<b
   domain.goal.push_back(std::move(atom));
 }
 
+bool is_compiled_goal_predicate(const Domain& domain, PredicateId p) {
+  if (p < 0 || bt::to_index(p) + 1 != domain.predicates.size()) return false;
+  const Predicate& pred = domain.predicate(p);
+  if (!pred.params.empty() || pred.name.rfind("goal-reached", 0) != 0) return false;
+  for (const ActionTemplate& a : domain.actions)
+    if (!a.auxiliary)
+      for (const LiteralTemplate& l : a.add)
+        if (l.predicate == p) return false;
+  return true;
+}
+
 std::string empty_goal_message() {
   return "the goal is empty: list at least one literal (a goal that holds already is planned as its conditions)";
 }

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "btforge/model/domain.hpp"
+#include "btforge/model/goal_checks.hpp"
 #include "btforge/model/grounding.hpp"
 #include "btforge/model/pddl_reader.hpp"
 
@@ -345,6 +346,20 @@ TEST(YamlQuantifiers, AQuantifierInAWhensIfIsRefusedByName) {
   EXPECT_NE(r.all.find("t.yaml:12:16: error: 'exists' is not supported in the 'if' of a conditional effect"),
             std::string::npos)
       << r.all;
+}
+
+// ----- M2: the goal's compilation keeps its names to itself ---------------------------------------
+
+TEST(CompiledGoal, AnUnreachableDisjunctiveGoalIsNotReportedByItsAuxiliaryAction) {
+  const Loaded r = load_and_ground(lamps_domain("(= l1 l2)"),
+                                   "(define (problem p) (:domain lamps) (:init) (:goal (or (on l1) (on l2))))\n");
+  ASSERT_TRUE(r.ground.grounded) << r.all;
+  EXPECT_EQ(r.all.find("reach-goal"), std::string::npos) << r.all;
+  EXPECT_EQ(r.all.find("goal-reached"), std::string::npos) << r.all;
+  const Domain& d = *r.load.domain;
+  ASSERT_EQ(d.goal.size(), 1u);
+  EXPECT_TRUE(is_compiled_goal_predicate(d, d.goal[0].predicate));
+  EXPECT_FALSE(is_compiled_goal_predicate(d, 0));
 }
 
 }  // namespace

@@ -199,7 +199,9 @@ void Grounder::finish() {
         Diagnostic{Severity::Warning, a.cost.loc.line > 0 ? a.cost.loc : a.loc, std::move(message)});
   }
   for (std::size_t ai = 0; ai < d_.actions.size(); ++ai) {
-    if (d_.actions[ai].axiom || any_applicable[ai] || named.count(d_.actions[ai].name) ||
+    // An auxiliary action is the goal's compilation, not the user's: the goal atom it adds is
+    // reported as the goal (cli/planning.cpp), not this action by its compiled name.
+    if (d_.actions[ai].axiom || d_.actions[ai].auxiliary || any_applicable[ai] || named.count(d_.actions[ai].name) ||
         !warned.insert(d_.actions[ai].name).second)
       continue;
     const ActionTemplate& a = d_.actions[ai];
