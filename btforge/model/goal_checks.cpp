@@ -1,6 +1,9 @@
 #include "btforge/model/goal_checks.hpp"
 
+#include "btforge/model/names.hpp"
+
 #include <map>
+#include <string>
 #include <utility>
 
 namespace btforge::model {
@@ -39,6 +42,50 @@ std::vector<Diagnostic> contradictory_goal_literals(const Domain& domain, const 
                        (atom.negated ? "" : "not ") + name + place(other->second->loc) + ": no state satisfies both"});
   }
   return out;
+}
+
+std::optional<bool> decided_constraint(const TermConstraint& c) {
+  const bool same = c.left.is_param == c.right.is_param && c.left.index == c.right.index;
+  if (same) return c.equal;
+  if (c.left.is_param || c.right.is_param) return std::nullopt;
+  return same == c.equal;
+}
+
+std::string constraint_text(const Domain& domain, const TermConstraint& c, const std::vector<std::string>& params) {
+  // A PDDL task has its problem file; each format's own spelling.
+  const bool pddl = !domain.problem_file.empty();
+  const auto term = [&](const Term& t) {
+    if (!t.is_param) return domain.object(t.index).name;
+    const auto i = bt::to_index(t.index);
+    return (pddl ? "?" : "") + (i < params.size() ? params[i] : std::string());
+  };
+  if (pddl) {
+    const std::string eq = "(= " + term(c.left) + " " + term(c.right) + ")";
+    return c.equal ? eq : "(not " + eq + ")";
+  }
+  return term(c.left) + (c.equal ? " == " : " != ") + term(c.right);
+}
+
+void hold_empty_goal(Domain& domain, const SourceLoc& loc, const std::function<bool(const std::string&)>& taken) {
+  if (!domain.goal.empty()) return;
+  const auto pid = static_cast<PredicateId>(domain.predicates.size());
+  domain.predicates.push_back(Predicate{fresh_goal_names(taken).first, {}, loc});
+  Atom atom;
+  atom.predicate = pid;
+  atom.loc = loc;
+  domain.init.push_back(atom);
+  domain.goal.push_back(std::move(atom));
+}
+
+bool is_compiled_goal_predicate(const Domain& domain, PredicateId p) {
+  if (p < 0 || bt::to_index(p) + 1 != domain.predicates.size()) return false;
+  const Predicate& pred = domain.predicate(p);
+  if (!pred.params.empty() || pred.name.rfind("goal-reached", 0) != 0) return false;
+  for (const ActionTemplate& a : domain.actions)
+    if (!a.auxiliary)
+      for (const LiteralTemplate& l : a.add)
+        if (l.predicate == p) return false;
+  return true;
 }
 
 std::string empty_goal_message() {

@@ -9,11 +9,13 @@
 
 #include <algorithm>
 #include <cctype>
+#include <optional>
 #include <string>
 #include <unordered_set>
 
 #include "btforge/bt/genome.hpp"
 #include "btforge/bt/vocabulary.hpp"
+#include "btforge/model/goal_checks.hpp"
 
 namespace btforge::model::grounder {
 
@@ -197,10 +199,23 @@ void Grounder::finish() {
         Diagnostic{Severity::Warning, a.cost.loc.line > 0 ? a.cost.loc : a.loc, std::move(message)});
   }
   for (std::size_t ai = 0; ai < d_.actions.size(); ++ai) {
-    if (d_.actions[ai].axiom || any_applicable[ai] || named.count(d_.actions[ai].name) ||
+    // An auxiliary action is the goal's compilation, not the user's: the goal atom it adds is
+    // reported as the goal (cli/planning.cpp), not this action by its compiled name.
+    if (d_.actions[ai].axiom || d_.actions[ai].auxiliary || any_applicable[ai] || named.count(d_.actions[ai].name) ||
         !warned.insert(d_.actions[ai].name).second)
       continue;
     const ActionTemplate& a = d_.actions[ai];
+    const auto false_constraint = std::find_if(a.constraints.begin(), a.constraints.end(), [](const TermConstraint& c) {
+      const std::optional<bool> v = decided_constraint(c);
+      return v && !*v;
+    });
+    if (false_constraint != a.constraints.end()) {
+      result_.diagnostics.push_back(Diagnostic{Severity::Warning, false_constraint->loc,
+                                               "action '" + a.name + "' can never apply: its precondition " +
+                                                   constraint_text(d_, *false_constraint, a.param_names) +
+                                                   " is false"});
+      continue;
+    }
     if (per_template[ai] == 0 && !has_binding(ai)) {
       result_.diagnostics.push_back(Diagnostic{Severity::Warning, a.loc,
                                                "action '" + a.name + "' has no grounding: its parameters cannot bind " +
