@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cstring>
 #include <new>
+#include <optional>
 
 #include "btforge/bt/tree_parse.hpp"
 #include "btforge/io/text.hpp"
@@ -110,14 +111,28 @@ bool parse_sexpr(const std::string& text, const FileName& file, Tree& out, std::
   std::vector<std::uint32_t> opened;
   std::size_t node_count = 1;  // the root
   bool have_root = false;
+  // Text after the definition's ')': the tree of what came before is still built, so the reader
+  // can name a mistake inside it first (btforge/model/pddl_reader/load.cpp).
+  std::optional<Diagnostic> trailing;
+  std::size_t root_open = 0;
   while ((i = skip_blank(s, i, n, note_newline)) < n) {
     const char c = s[i];
     if (c == ')' && opened.empty()) return error(at(i), "')' without a matching '('");
-    if (have_root && opened.empty()) return error(at(i), "unexpected text after the closing ')' of the definition");
+    if (have_root && opened.empty()) {
+      const SourceLoc open = at(root_open);
+      const SourceLoc close = at(t.lists[0].end);
+      trailing = Diagnostic{Severity::Error, at(i),
+                            "unexpected text after the closing ')' of the definition: the definition opened at " +
+                                std::to_string(open.line) + ":" + std::to_string(open.column) +
+                                " was closed by the ')' at " + std::to_string(close.line) + ":" +
+                                std::to_string(close.column) + " (one ')' too many before it?)"};
+      break;
+    }
     if (c == '(') {
       if (static_cast<int>(opened.size()) >= kMaxNesting)
         return error(at(i), "parentheses nested deeper than " + std::to_string(kMaxNesting) + " levels");
       if (!opened.empty()) ++t.lists[opened.back()].count;
+      if (opened.empty()) root_open = i;
       opened.push_back(static_cast<std::uint32_t>(t.lists.size()));
       t.lists.push_back(detail::ListSpan{0, 0, static_cast<std::uint32_t>(i)});
       ++i;
@@ -190,6 +205,10 @@ bool parse_sexpr(const std::string& text, const FileName& file, Tree& out, std::
     i = e;
   }
   out.data_ = std::move(data);
+  if (trailing) {
+    diags.push_back(std::move(*trailing));
+    return false;
+  }
   return true;
 }
 

@@ -255,6 +255,9 @@ constexpr int kMaxNesting = 200;
 
 // The single top-level list of `text`; false (with an error in `diags`) when the text is not
 // exactly one balanced list. Every location shares `file` (btforge/model/diagnostic.hpp, FileName).
+// When the only fault is text after the definition's ')', `out` still holds the definition (and
+// the error says where it opened and which ')' closed it), so a reader can look inside for the
+// mistake that closed it early.
 // `out` may point into `text` (see Tree).
 bool parse_sexpr(const std::string& text, const FileName& file, Tree& out, std::vector<Diagnostic>& diags);
 

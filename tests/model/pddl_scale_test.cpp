@@ -178,7 +178,8 @@ TEST(PddlScale, LocationsComputedOnDemandCountAsTheLexerDid) {
   EXPECT_EQ(first_error("(a\n  (b\n"),
             "x.pddl:2:3: error: '(' is never closed: a ')' is missing at the end or inside it");
   EXPECT_EQ(first_error("(a)\r\n  ; c\n x"),
-            "x.pddl:3:2: error: unexpected text after the closing ')' of the definition");
+            "x.pddl:3:2: error: unexpected text after the closing ')' of the definition: the definition opened at "
+            "1:1 was closed by the ')' at 1:3 (one ')' too many before it?)");
   EXPECT_EQ(first_error("\n\n Hello (a)"), "x.pddl:3:2: error: expected '(' to start the definition, found 'hello'");
   EXPECT_EQ(first_error(" ; only\n"), "x.pddl:1:1: error: empty PDDL file: expected (define ...)");
 }

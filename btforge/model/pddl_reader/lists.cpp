@@ -53,7 +53,10 @@ bool Reader::check_name(const SExpr& e, const char* what) {
 // "(define (KIND NAME) ...)": the name, or "" after an error.
 std::string Reader::read_header(const SExpr& root, const char* kind) {
   if (!root.has_head("define")) {
-    error(root.loc, std::string("expected (define (") + kind + " NAME) ...)");
+    const std::string head = root.head();
+    error(root.loc, std::string("expected (define (") + kind + " NAME) ...)" +
+                        (head.empty() ? std::string() : ", found (" + pddl::shown(head, false) + " ...)") +
+                        (head == "domain" || head == "problem" ? ": the 'define' is missing" : ""));
     return "";
   }
   if (root.items.size() < 2 || !root.items[1].has_head(kind) || root.items[1].items.size() != 2) {

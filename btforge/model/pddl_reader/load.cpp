@@ -17,11 +17,8 @@ LoadResult Reader::run(const std::string& domain_text, const std::string& domain
   domain_.problem_file = problem_file;
   pddl::Tree d, p;
   // One shared name per file: every location of its tokens and atoms points at it.
-  if (pddl::parse_sexpr(domain_text, FileName(domain_file), d, diags_)) {
-    read_domain(d);
-    check_derived_uses();
-  }
-  if (!has_errors(diags_) && pddl::parse_sexpr(problem_text, FileName(problem_file), p, diags_)) read_problem(p);
+  if (parse(domain_text, domain_file, d, &Reader::read_domain)) check_derived_uses();
+  if (!has_errors(diags_)) parse(problem_text, problem_file, p, &Reader::read_problem);
   p = pddl::Tree();  // :init's atoms are built once its s-expressions are freed
   build_init();
   check_derived_init();
@@ -33,6 +30,38 @@ LoadResult Reader::run(const std::string& domain_text, const std::string& domain
   if (!has_errors(diags_)) result.domain = std::move(domain_);
   result.diagnostics = std::move(diags_);
   return result;
+}
+
+// A definition closed early by a stray ')' leaves text after it; the mistake is often inside
+// (a dangling '-', a list closed too soon): the first error read there, before the ')' that
+// closed the definition, comes first, then where the definition opened and closed. Without
+// `define` the header's error says it all.
+bool Reader::parse(const std::string& text, const std::string& file, pddl::Tree& tree,
+                   void (Reader::*read)(const SExpr&)) {
+  std::vector<Diagnostic> lexed;
+  const bool ok = pddl::parse_sexpr(text, FileName(file), tree, lexed);
+  if (ok) {
+    (this->*read)(tree);
+    return true;
+  }
+  if (!tree.empty()) {
+    const SExpr& root = tree.root();
+    const SourceLoc close = root.end;
+    const std::size_t before = diags_.size();
+    (this->*read)(root);
+    auto inside =
+        std::find_if(diags_.begin() + static_cast<std::ptrdiff_t>(before), diags_.end(), [&](const Diagnostic& x) {
+          return x.severity == Severity::Error &&
+                 (x.loc.line < close.line || (x.loc.line == close.line && x.loc.column < close.column));
+        });
+    std::optional<Diagnostic> first;
+    if (inside != diags_.end()) first = *inside;
+    diags_.resize(before);
+    if (first) diags_.push_back(std::move(*first));
+    if (!root.has_head("define") && first) return false;
+  }
+  diags_.insert(diags_.end(), lexed.begin(), lexed.end());
+  return false;
 }
 
 }  // namespace btforge::model::pddl_reader

@@ -74,6 +74,10 @@ class Reader {
     const char* where = "";                  // "precondition", "effect", "goal"
   };
 
+  // ----- load.cpp -----------------------------------------------------------------------------
+  // parse_sexpr, then `read` (read_domain or read_problem); false when the text has an error.
+  bool parse(const std::string& text, const std::string& file, pddl::Tree& tree, void (Reader::*read)(const SExpr&));
+
   // ----- lists.cpp ----------------------------------------------------------------------------
   void error(const SourceLoc& loc, std::string msg);
   void warning(const SourceLoc& loc, std::string msg);

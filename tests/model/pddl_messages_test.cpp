@@ -1,0 +1,96 @@
+// What the PDDL reader says about a mistake: at the mistake, once, in the user's words (not
+// btforge's internal names), and nothing after a mistake that makes the rest meaningless.
+#include <gtest/gtest.h>
+
+#include <string>
+#include <vector>
+
+#include "btforge/model/pddl_reader.hpp"
+
+namespace btforge::model {
+namespace {
+
+const std::string kDomain = R"((define (domain post)
+  (:requirements :strips :typing)
+  (:types place parcel - object van bike - vehicle vehicle)
+  (:constants hub - place)
+  (:predicates (at ?x - (either parcel vehicle) ?l - place) (carried ?p - parcel))
+  (:action move
+    :parameters (?v - (either van bike) ?from ?to - place)
+    :precondition (at ?v ?from)
+    :effect (and (at ?v ?to) (not (at ?v ?from)))))
+)";
+
+const std::string kProblem = R"((define (problem post-1) (:domain post)
+  (:objects a b - place p1 p2 - parcel v - van)
+  (:init (at v hub) (at p1 a) (at p2 b))
+  (:goal (at v a)))
+)";
+
+// Every diagnostic as FILE:LINE:COL: SEVERITY: MESSAGE, one a line.
+std::string messages(const LoadResult& r) {
+  std::string all;
+  for (const auto& d : r.diagnostics) all += d.str() + "\n";
+  return all;
+}
+
+LoadResult load(const std::string& domain, const std::string& problem = kProblem) {
+  return load_pddl_text(domain, "d.pddl", problem, "p.pddl");
+}
+
+// `text` with the first `from` replaced by `to` (which must be there).
+std::string edited(std::string text, const std::string& from, const std::string& to) {
+  const auto at = text.find(from);
+  EXPECT_NE(at, std::string::npos) << from;
+  if (at != std::string::npos) text.replace(at, from.size(), to);
+  return text;
+}
+
+std::size_t count(const std::string& all, const std::string& part) {
+  std::size_t n = 0;
+  for (auto at = all.find(part); at != std::string::npos; at = all.find(part, at + 1)) ++n;
+  return n;
+}
+
+TEST(PddlMessages, TheBasePairLoads) {
+  const LoadResult r = load(kDomain);
+  EXPECT_TRUE(r.domain.has_value()) << messages(r);
+}
+
+// ----- parentheses -------------------------------------------------------------------------------
+
+TEST(PddlMessages, AMissingDefineIsNamedWhereTheDefinitionStarts) {
+  const LoadResult r = load(edited(kDomain, "(define (domain post)", "(domain post)"));
+  const std::string all = messages(r);
+  EXPECT_EQ(all,
+            "d.pddl:1:1: error: expected (define (domain NAME) ...), found (domain ...): the 'define' is "
+            "missing\n");
+}
+
+TEST(PddlMessages, AStrayCloseSaysWhereTheDefinitionOpenedAndWhichParenClosedIt) {
+  const LoadResult r = load(edited(kDomain, "(:constants hub - place)", "(:constants hub - place))"));
+  EXPECT_EQ(messages(r),
+            "d.pddl:5:3: error: unexpected text after the closing ')' of the definition: the definition opened at "
+            "1:1 was closed by the ')' at 4:27 (one ')' too many before it?)\n");
+}
+
+TEST(PddlMessages, AStrayCloseInAProblemToo) {
+  const LoadResult r = load(kDomain, edited(kProblem, "(at p2 b))", "(at p2 b)))"));
+  EXPECT_EQ(messages(r),
+            "p.pddl:4:3: error: unexpected text after the closing ')' of the definition: the definition opened at "
+            "1:1 was closed by the ')' at 3:41 (one ')' too many before it?)\n");
+}
+
+TEST(PddlMessages, TheFirstRealMistakeInsideADefinitionClosedEarlyComesFirst) {
+  // A dangling '-' and a ')' that closes :types (and then the definition) too soon.
+  const std::string domain = edited(kDomain, "(:types place parcel - object van bike - vehicle vehicle)",
+                                    "(:types place parcel - object - )\n van bike - vehicle vehicle)");
+  const LoadResult r = load(domain);
+  EXPECT_EQ(messages(r),
+            "d.pddl:3:33: error: '-' without a type after it in the :types\n"
+            "d.pddl:5:3: error: unexpected text after the closing ')' of the definition: the definition opened at "
+            "1:1 was closed by the ')' at 4:28 (one ')' too many before it?)\n");
+}
+
+}  // namespace
+}  // namespace btforge::model
