@@ -63,8 +63,8 @@ model::LoadResult read_domain_files(const std::string& path, const std::string& 
     return r;
   }
   if (pddl && problem.empty()) {
-    r.diagnostics.push_back({model::Severity::Error, model::SourceLoc{path, 0, 0},
-                             "a PDDL domain needs its problem file after it: DOMAIN.pddl PROBLEM.pddl"});
+    r.diagnostics.push_back(
+        {model::Severity::Error, model::SourceLoc{path, 0, 0}, model::pddl_file_alone_message(*text)});
     return r;
   }
   if (!pddl) return model::load_domain_text(*text, path);

@@ -28,4 +28,8 @@ bool is_pddl_file(const std::string& path);
 // (`<(cat d.yaml)`, /dev/stdin) or a FIFO cannot be read a second time.
 bool is_pddl_text(const std::string& path, const std::string& text);
 
+// The error for a PDDL file given without a problem file after it: a domain is told to add its
+// problem, a problem (define (problem ...)) that its domain goes first.
+std::string pddl_file_alone_message(const std::string& text);
+
 }  // namespace btforge::model

@@ -92,5 +92,18 @@ TEST(PddlMessages, TheFirstRealMistakeInsideADefinitionClosedEarlyComesFirst) {
             "1:1 was closed by the ')' at 4:28 (one ')' too many before it?)\n");
 }
 
+// ----- a file given alone ------------------------------------------------------------------------
+
+TEST(PddlMessages, AProblemGivenAloneIsCalledAProblem) {
+  EXPECT_EQ(pddl_file_alone_message(kProblem),
+            "this is a PDDL problem; give its domain file first: DOMAIN.pddl PROBLEM.pddl");
+  EXPECT_EQ(pddl_file_alone_message("; a comment\n(DEFINE (Problem x) (:domain post))"),
+            "this is a PDDL problem; give its domain file first: DOMAIN.pddl PROBLEM.pddl");
+  EXPECT_EQ(pddl_file_alone_message(kDomain),
+            "a PDDL domain needs its problem file after it: DOMAIN.pddl PROBLEM.pddl");
+  EXPECT_EQ(pddl_file_alone_message("(oops"),
+            "a PDDL domain needs its problem file after it: DOMAIN.pddl PROBLEM.pddl");
+}
+
 }  // namespace
 }  // namespace btforge::model

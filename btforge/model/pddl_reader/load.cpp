@@ -131,6 +131,16 @@ bool is_pddl_file(const std::string& path) {
   return first.answer();
 }
 
+std::string pddl_file_alone_message(const std::string& text) {
+  pddl::Tree tree;
+  std::vector<Diagnostic> ignored;
+  pddl::parse_sexpr(text, FileName(""), tree, ignored);
+  const bool problem = !tree.empty() && tree.root().has_head("define") && tree.root().items.size() >= 2 &&
+                       tree.root().items[1].has_head("problem");
+  return problem ? "this is a PDDL problem; give its domain file first: DOMAIN.pddl PROBLEM.pddl"
+                 : "a PDDL domain needs its problem file after it: DOMAIN.pddl PROBLEM.pddl";
+}
+
 bool is_pddl_text(const std::string& path, const std::string& text) {
   if (has_pddl_extension(path)) return true;
   FirstTokenIsParen first;
