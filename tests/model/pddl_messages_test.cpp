@@ -92,6 +92,17 @@ TEST(PddlMessages, TheFirstRealMistakeInsideADefinitionClosedEarlyComesFirst) {
             "1:1 was closed by the ')' at 4:28 (one ')' too many before it?)\n");
 }
 
+// ----- timed initial literals ------------------------------------------------------------------
+
+TEST(PddlMessages, ATimedInitialLiteralIsRefusedByNameEvenWithAPredicateAt) {
+  const LoadResult r = load(kDomain, edited(kProblem, "(at p2 b))", "(at p2 b) (at 10 (carried p1)))"));
+  const std::string all = messages(r);
+  EXPECT_EQ(count(all, "error"), 1u) << all;
+  EXPECT_NE(all.find("p.pddl:3:42: error: timed initial literals (:timed-initial-literals) are not supported"),
+            std::string::npos)
+      << all;
+}
+
 // ----- a file given alone ------------------------------------------------------------------------
 
 TEST(PddlMessages, AProblemGivenAloneIsCalledAProblem) {

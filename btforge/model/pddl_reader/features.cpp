@@ -116,7 +116,9 @@ bool Reader::refuse_construct(const SExpr& e, const std::string& head, bool effe
   } else if (head == "preference") {
     error(at, unsupported("preferences", ":preferences"));
   } else if (head == "at" && e.items.size() == 3 && !e.items[1].is_list &&
-             std::isdigit(static_cast<unsigned char>(e.items[1].atom[0])) && !predicate_ids_.count("at")) {
+             (std::isdigit(static_cast<unsigned char>(e.items[1].atom[0])) || e.items[1].atom[0] == '.')) {
+    // No object name starts with a digit: (at 10 ...) is a timed literal even where the domain
+    // has a predicate `at`.
     error(at, unsupported("timed initial literals", ":timed-initial-literals"));
   } else {
     return false;
