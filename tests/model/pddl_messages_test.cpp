@@ -2,6 +2,7 @@
 // btforge's internal names), and nothing after a mistake that makes the rest meaningless.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <string>
 #include <vector>
 
@@ -90,6 +91,52 @@ TEST(PddlMessages, TheFirstRealMistakeInsideADefinitionClosedEarlyComesFirst) {
             "d.pddl:3:33: error: '-' without a type after it in the :types\n"
             "d.pddl:5:3: error: unexpected text after the closing ')' of the definition: the definition opened at "
             "1:1 was closed by the ')' at 4:28 (one ')' too many before it?)\n");
+}
+
+// ----- section lists -----------------------------------------------------------------------------
+
+// The sections an "unknown section" message lists, from its "(expected A, B, ...)".
+std::vector<std::string> listed_sections(const std::string& message) {
+  std::vector<std::string> out;
+  const auto from = message.find("(expected ");
+  const auto to = message.find(')', from);
+  if (from == std::string::npos || to == std::string::npos) return out;
+  std::string list = message.substr(from + 10, to - from - 10);
+  for (std::size_t at = 0; at <= list.size();) {
+    const auto comma = list.find(", ", at);
+    out.push_back(list.substr(at, comma == std::string::npos ? std::string::npos : comma - at));
+    if (comma == std::string::npos) break;
+    at = comma + 2;
+  }
+  return out;
+}
+
+TEST(PddlMessages, AnUnknownDomainSectionListsEverySectionTheReaderTakes) {
+  const LoadResult r = load(edited(kDomain, "(:constants", "(:extends post)\n  (:constants"));
+  ASSERT_FALSE(r.diagnostics.empty());
+  const std::string message = r.diagnostics.front().message;
+  const auto sections = listed_sections(message);
+  for (const char* must : {":requirements", ":types", ":constants", ":predicates", ":functions", ":action", ":derived"})
+    EXPECT_NE(std::find(sections.begin(), sections.end(), must), sections.end()) << must << " in " << message;
+  // Each one listed is read as a section, not refused as unknown.
+  for (const std::string& section : sections) {
+    const LoadResult with = load(edited(kDomain, "(:constants", "(" + section + ")\n  (:constants"));
+    EXPECT_EQ(messages(with).find("unknown domain section"), std::string::npos) << section << "\n" << messages(with);
+  }
+}
+
+TEST(PddlMessages, AnUnknownProblemSectionListsEverySectionTheReaderTakesAndATypoIsNamed) {
+  const LoadResult r = load(kDomain, edited(kProblem, "(:goal", "(:goall"));
+  ASSERT_FALSE(r.diagnostics.empty());
+  const std::string message = r.diagnostics.front().message;
+  EXPECT_NE(message.find("did you mean ':goal'?"), std::string::npos) << message;
+  const auto sections = listed_sections(message);
+  for (const char* must : {":domain", ":requirements", ":objects", ":init", ":goal", ":metric"})
+    EXPECT_NE(std::find(sections.begin(), sections.end(), must), sections.end()) << must << " in " << message;
+  for (const std::string& section : sections) {
+    const LoadResult with = load(kDomain, edited(kProblem, "(:init", "(" + section + ")\n  (:init"));
+    EXPECT_EQ(messages(with).find("unknown problem section"), std::string::npos) << section << "\n" << messages(with);
+  }
 }
 
 // ----- timed initial literals ------------------------------------------------------------------

@@ -54,8 +54,7 @@ void Reader::read_domain(const SExpr& root) {
     } else if (head == ":constraints") {
       error(s.items[0].loc, unsupported("state trajectory constraints", ":constraints"));
     } else {
-      error(s.items[0].loc, "unknown domain section " + pddl::shown(head, false) +
-                                " (expected :requirements, :types, :constants, :predicates, :action)");
+      error(s.items[0].loc, unknown_section("domain", head, domain_sections()));
     }
   }
 }

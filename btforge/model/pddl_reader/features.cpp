@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "btforge/model/names.hpp"
+#include "btforge/model/pddl_lexer.hpp"
 #include "btforge/model/pddl_reader/reader.hpp"
 
 namespace btforge::model::pddl_reader {
@@ -43,6 +44,24 @@ const std::map<std::string, std::string>& unsupported_requirements() {
       {":constraints", "state trajectory constraints"},
   };
   return r;
+}
+
+const std::vector<std::string>& domain_sections() {
+  static const std::vector<std::string> s = {":requirements", ":types",  ":constants", ":predicates",
+                                             ":functions",    ":action", ":derived"};
+  return s;
+}
+
+const std::vector<std::string>& problem_sections() {
+  static const std::vector<std::string> s = {":domain", ":requirements", ":objects", ":init", ":goal", ":metric"};
+  return s;
+}
+
+std::string unknown_section(const char* kind, const std::string& head, const std::vector<std::string>& sections) {
+  std::string list;
+  for (const std::string& name : sections) list += (list.empty() ? "" : ", ") + name;
+  return std::string("unknown ") + kind + " section " + pddl::shown(head, false) + " (expected " + list + ")" +
+         suggestion(closest_name(head, sections));
 }
 
 // The features named must match supported_requirements(): a refusal that leaves one out sends

@@ -6,12 +6,20 @@
 #include <map>
 #include <set>
 #include <string>
+#include <vector>
 
 namespace btforge::model::pddl_reader {
 
 // Requirements btforge reads, and the ones it refuses with the feature's name.
 const std::set<std::string>& supported_requirements();
 const std::map<std::string, std::string>& unsupported_requirements();
+
+// The sections a domain or a problem file may hold, in the order messages list them: the one
+// table the "unknown section" messages are made from (read_domain and read_problem read each).
+const std::vector<std::string>& domain_sections();
+const std::vector<std::string>& problem_sections();
+// "unknown domain section :x (expected :requirements, ...)" with a "did you mean" when close.
+std::string unknown_section(const char* kind, const std::string& head, const std::vector<std::string>& sections);
 
 // "FEATURE (REQUIREMENT) are not supported; btforge reads STRIPS with ..."
 std::string unsupported(const std::string& feature, const std::string& requirement);

@@ -121,8 +121,7 @@ void Reader::read_problem(const SExpr& root) {
     } else if (head == ":constraints") {
       error(s.items[0].loc, unsupported("state trajectory constraints", ":constraints"));
     } else {
-      error(s.items[0].loc,
-            "unknown problem section " + pddl::shown(head, false) + " (expected :domain, :objects, :init, :goal)");
+      error(s.items[0].loc, unknown_section("problem", head, problem_sections()));
     }
   }
   if (!seen.count(":domain")) error(root.loc, "the problem has no (:domain NAME)");
