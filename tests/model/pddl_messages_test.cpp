@@ -139,6 +139,18 @@ TEST(PddlMessages, AnUnknownProblemSectionListsEverySectionTheReaderTakesAndATyp
   }
 }
 
+// ----- the metric --------------------------------------------------------------------------------
+
+TEST(PddlMessages, AMetricOnADomainWithoutCostsIsThePlanLengthWithAWarning) {
+  const LoadResult r =
+      load(kDomain, edited(kProblem, "(:goal (at v a)))", "(:goal (at v a)) (:metric minimize (total-cost)))"));
+  ASSERT_TRUE(r.domain.has_value()) << messages(r);
+  EXPECT_FALSE(r.domain->action_costs);
+  EXPECT_EQ(messages(r),
+            "p.pddl:4:38: warning: the domain has no action costs ((total-cost) is not among its :functions): the "
+            "metric is the plan length\n");
+}
+
 // ----- timed initial literals ------------------------------------------------------------------
 
 TEST(PddlMessages, ATimedInitialLiteralIsRefusedByNameEvenWithAPredicateAt) {

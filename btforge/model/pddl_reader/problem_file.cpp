@@ -177,7 +177,10 @@ void Reader::read_metric(const SExpr& s) {
     return;
   }
   if (!total_cost_declared_) {
-    error(s.items[2].loc, "(total-cost) is not declared: add (:functions (total-cost) - number) to the domain");
+    // As Fast Downward reads it: every action costs 1, so the plan minimises the steps.
+    warning(s.items[2].loc,
+            "the domain has no action costs ((total-cost) is not among its :functions): the metric is the plan "
+            "length");
     return;
   }
   domain_.action_costs = true;

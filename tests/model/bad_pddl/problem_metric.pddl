@@ -1,6 +1,0 @@
-(define (problem two)
-  (:domain bw)
-  (:objects a b - block)
-  (:init (ontable a) (ontable b) (clear a) (clear b) (handempty))
-  (:goal (on a b))
-  (:metric minimize (total-cost)))
