@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <iterator>
 
 namespace btforge::model {
 
@@ -42,6 +43,13 @@ std::string closest_name(const std::string& word, const std::vector<std::string>
 
 std::string suggestion(const std::string& best) {
   return best.empty() ? std::string() : "; did you mean '" + best + "'?";
+}
+
+bool is_pddl_keyword(const std::string& s) {
+  static const char* const kKeywords[] = {"and",      "or",     "not",      "imply",      "forall",
+                                          "exists",   "when",   "define",   "either",     "increase",
+                                          "decrease", "assign", "scale-up", "scale-down", "preference"};
+  return std::any_of(std::begin(kKeywords), std::end(kKeywords), [&](const char* k) { return s == k; });
 }
 
 bool is_identifier(const std::string& s) {

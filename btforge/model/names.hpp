@@ -22,6 +22,11 @@ std::string suggestion(const std::string& best);
 // Letters, digits, '_' and '-', starting with a letter or '_'.
 bool is_identifier(const std::string& s);
 
+// PDDL's own words for conditions, effects and the file's structure (and, or, not, forall,
+// when, define, either, ...): a predicate, action, type or object named so could not be told
+// from the construct, so the PDDL reader refuses them as names.
+bool is_pddl_keyword(const std::string& s);
+
 // Names for the atom and the auxiliary action a goal beyond a conjunction compiles to
 // ("goal-reached", "reach-goal", numbered from 2 while `taken` says a predicate or action has
 // the name), so they never meet the domain's own.

@@ -162,6 +162,34 @@ TEST(PddlMessages, ATimedInitialLiteralIsRefusedByNameEvenWithAPredicateAt) {
       << all;
 }
 
+// ----- keywords as names -----------------------------------------------------------------------
+
+TEST(PddlMessages, AKeywordCannotNameAPredicateAnActionATypeOrAnObject) {
+  struct Case {
+    std::string from, to, at, what;
+  };
+  const std::vector<Case> cases = {
+      {"(carried ?p - parcel)", "(carried ?p - parcel) (and ?x)", "d.pddl:5:84", "cannot name a predicate"},
+      {"(carried ?p - parcel)", "(carried ?p - parcel) (forall)", "d.pddl:5:84", "cannot name a predicate"},
+      {"(:action move", "(:action define", "d.pddl:6:12", "cannot name an action"},
+      {"van bike - vehicle", "van either - vehicle", "d.pddl:3:37", "cannot be a name in the :types"},
+      {"(:constants hub - place)", "(:constants hub when - place)", "d.pddl:4:19",
+       "cannot be a name in the :constants"},
+  };
+  for (const Case& c : cases) {
+    const LoadResult r = load(edited(kDomain, c.from, c.to));
+    const std::string all = messages(r);
+    EXPECT_FALSE(r.domain.has_value()) << c.to;
+    ASSERT_FALSE(r.diagnostics.empty()) << c.to;
+    EXPECT_EQ(r.diagnostics.front().str().rfind(c.at + ": error: ", 0), 0u) << all;
+    EXPECT_NE(all.find("is a PDDL keyword and " + c.what), std::string::npos) << all;
+  }
+  const LoadResult r = load(kDomain, edited(kProblem, "v - van", "v or - van"));
+  EXPECT_NE(messages(r).find("p.pddl:2:42: error: 'or' is a PDDL keyword and cannot be a name in the :objects"),
+            std::string::npos)
+      << messages(r);
+}
+
 // ----- a file given alone ------------------------------------------------------------------------
 
 TEST(PddlMessages, AProblemGivenAloneIsCalledAProblem) {

@@ -47,6 +47,16 @@ bool Reader::check_name(const SExpr& e, const char* what) {
                      ": names are letters, digits, '_' and '-', starting with a letter");
     return false;
   }
+  if (is_pddl_keyword(e.atom)) {
+    error(e.loc,
+          shown_name(e.atom) + " is a PDDL keyword and cannot " +
+              (what[0] == ':'
+                   ? std::string("be a name in the ") + what
+                   : std::string(std::string("aeiou").find(what[0]) == std::string::npos ? "name a " : "name an ") +
+                         what) +
+              ": a condition such as (" + e.atom.str() + " ...) could not be told from it");
+    return false;
+  }
   return true;
 }
 
