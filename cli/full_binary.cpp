@@ -28,6 +28,15 @@ std::string own_folder() {
 
 void remember_arguments(int argc, char** argv) { arguments.assign(argv, argv + argc); }
 
+bool hands_over(int argc, char** argv) {
+  if (argc >= 2 && std::string(argv[1]) == "plan") return false;
+  if (argc >= 2 && argv[1][0] != '-') return true;
+  // Not a command (--help, --version, nothing): btforge-full's answer lists every command.
+  return full_binary_present();
+}
+
+bool full_binary_present() { return ::access((own_folder() + "btforge-full").c_str(), X_OK) == 0; }
+
 int run_full_binary() {
   const std::string folder = own_folder();
   const std::string full = folder + "btforge-full";

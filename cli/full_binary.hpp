@@ -20,6 +20,13 @@ inline constexpr bool kLeanBinary = true;
 inline constexpr bool kLeanBinary = false;
 #endif
 
+// Whether the lean front hands these arguments to btforge-full: every command but `plan`, and
+// the bare `--help`/`--version` (and no arguments) only while btforge-full is there to answer:
+// without it the front answers them itself, so a copied lean binary still says what it is.
+bool hands_over(int argc, char** argv);
+// Whether btforge-full is an executable beside this one.
+bool full_binary_present();
+
 // Replaces this process with btforge-full and the remembered arguments. Returns only when that
 // fails, after printing why, with the exit code to end with.
 int run_full_binary();

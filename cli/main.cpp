@@ -28,6 +28,10 @@ int run_command(int argc, char** argv) {
   CLI::App app{"btforge: behavior trees for robot tasks, planned (PA-BT) and evolved (GA)"};
   app.require_subcommand(1);
   app.set_version_flag("--version", "btforge 0.1.0");
+  if (kLeanBinary && !full_binary_present())
+    app.footer(
+        "This is the lean btforge without btforge-full beside it: only `plan` runs (to text, genome, json "
+        "or dot); check, run, show, evolve, compare and convert need btforge-full in the same folder.");
   app.failure_message(flag_failure_message);
   std::map<const CLI::App*, CommandRun> commands;
   auto add = [&](CommandRun (*register_command)(CLI::App&)) {
@@ -100,7 +104,7 @@ int main(int argc, char** argv) {
   remember_arguments(argc, argv);
   // The lean front runs `plan` only; everything else is btforge-full's (cli/full_binary.hpp).
   if constexpr (kLeanBinary)
-    if (argc < 2 || std::string_view(argv[1]) != "plan") return run_full_binary();
+    if (hands_over(argc, argv)) return run_full_binary();
   const std::string command = argc >= 2 && argv[1][0] != '-' ? argv[1] : "";
   btforge::io::set_interrupt_stderr_note("btforge" + (command.empty() ? "" : " " + command) + ": interrupted\n");
   JsonErrorReport report(command, wants_json(argc, argv));

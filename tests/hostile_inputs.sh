@@ -277,6 +277,14 @@ check "show --depth 0x10" 2 "--depth must be a whole number" none -- show "$D" -
 check "--action-failure 0x1p-1" 2 "--action-failure must be a probability" none -- run "$D" --action-failure 0x1p-1
 check "--action-failure ' 0.5'" 2 "--action-failure must be a probability" none -- run "$D" --action-failure " 0.5"
 check "--action-failure 1e-400" 2 "--action-failure must be a probability" none -- run "$D" --action-failure 1e-400
+# 14: the lean btforge copied alone (no btforge-full beside it) still answers --version and
+# --help itself (the first things a user runs to check an install), and names what is missing.
+mkdir "$BOX/lean"
+cp "$BTFORGE" "$BOX/lean/btforge"
+BTFORGE="$BOX/lean/btforge" check "lean alone: --version" 0 "" none -- --version
+BTFORGE="$BOX/lean/btforge" check "lean alone: --help" 0 "" none -- --help
+[ -e "$(dirname "$BTFORGE")/btforge-full" ] &&
+  BTFORGE="$BOX/lean/btforge" check "lean alone: check needs btforge-full" 1 "btforge-full, which could not be started" none -- check "$D"
 
 echo "$((cases - failures))/$cases hostile-input cases passed"
 [ "$failures" = 0 ]
