@@ -93,6 +93,29 @@ TEST(PddlMessages, TheFirstRealMistakeInsideADefinitionClosedEarlyComesFirst) {
             "1:1 was closed by the ')' at 4:28 (one ')' too many before it?)\n");
 }
 
+// ----- one message per mistake -------------------------------------------------------------------
+
+TEST(PddlMessages, AnUnknownTypeOfATypedListIsOneErrorAndItsNamesStayDeclared) {
+  const LoadResult r = load(kDomain, edited(kProblem, "p1 p2 - parcel", "p1 p2 - parcl"));
+  EXPECT_EQ(messages(r), "p.pddl:2:33: error: unknown type 'parcl'; did you mean 'parcel'?\n");
+}
+
+TEST(PddlMessages, AnUnknownTypeOfAPredicateIsOneErrorNotOnePerUse) {
+  const LoadResult r = load(edited(kDomain, "(carried ?p - parcel)", "(carried ?p ?q - parcl)"),
+                            edited(kProblem, "(at p2 b))", "(at p2 b) (carried p1 p2) (carried p2 p1))"));
+  EXPECT_EQ(messages(r), "d.pddl:5:78: error: unknown type 'parcl'; did you mean 'parcel'?\n");
+}
+
+TEST(PddlMessages, AfterTheWrongDomainNothingElse) {
+  // Another domain's problem: its types, objects and predicates are all unknown here.
+  const LoadResult r = load(kDomain, R"((define (problem other-1) (:domain other)
+  (:objects r1 - robot x y - room)
+  (:init (in r1 x) (door x y))
+  (:goal (in r1 y)))
+)");
+  EXPECT_EQ(messages(r), "p.pddl:1:36: error: the problem is for domain 'other', the domain file defines 'post'\n");
+}
+
 // ----- section lists -----------------------------------------------------------------------------
 
 // The sections an "unknown section" message lists, from its "(expected A, B, ...)".

@@ -19,6 +19,12 @@ void Reader::report(Severity severity, const SourceLoc& loc, std::string msg) {
     ++(is_error ? errors_left_out_ : warnings_left_out_);
     return;
   }
+  // One message per place: "p1 p2 - packge" resolves its type once per name, at one token.
+  if (loc.line > 0 && !reported_at_
+                           .insert(loc.file.str() + ":" + std::to_string(loc.line) + ":" + std::to_string(loc.column) +
+                                   (is_error ? "e" : "w"))
+                           .second)
+    return;
   ++listed;
   diags_.push_back(Diagnostic{severity, loc, std::move(msg)});
 }

@@ -99,10 +99,13 @@ void Reader::read_problem(const SExpr& root) {
     if (head == ":domain") {
       if (s.items.size() != 2 || s.items[1].is_list)
         error(s.loc, "expected (:domain NAME)");
-      else if (s.items[1].atom != domain_.name)
-        // An error, as in Fast Downward: the pair is most likely the wrong two files.
+      else if (s.items[1].atom != domain_.name) {
+        // An error, as in Fast Downward: the pair is most likely the wrong two files, and every
+        // name of the problem would be another error, so the rest is not read.
         error(s.items[1].loc, "the problem is for domain " + shown_name(s.items[1].atom) +
                                   ", the domain file defines '" + domain_.name + "'");
+        return;
+      }
     } else if (head == ":requirements") {
       read_requirements(s);
     } else if (head == ":objects") {

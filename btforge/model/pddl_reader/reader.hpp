@@ -207,7 +207,8 @@ class Reader {
   std::unordered_set<std::vector<int>, IntsHash> static_init_;  // (predicate, 0, args...) in init
   std::size_t errors_listed_ = 0, warnings_listed_ = 0;
   std::size_t errors_left_out_ = 0, warnings_left_out_ = 0;
-  SourceLoc left_out_at_;  // the file of the first diagnostic left out
+  SourceLoc left_out_at_;                        // the file of the first diagnostic left out
+  std::unordered_set<std::string> reported_at_;  // "FILE:LINE:COLe" (or w): places with a message
 };
 
 }  // namespace btforge::model::pddl_reader

@@ -255,8 +255,9 @@ void Reader::declare_objects(const std::vector<Typed>& list, const char* what) {
                        std::to_string(first.line) + ":" + std::to_string(first.column));
       continue;
     }
+    // Declared even when its type is unknown (-1, which every argument type takes): the type's
+    // one error says it all, not one "unknown object" per use.
     const TypeId type = resolve_type(t.type, t.type_loc);
-    if (type < 0) continue;
     object_ids_.emplace(t.name, static_cast<ObjectId>(domain_.objects.size()));
     domain_.objects.push_back(Object{t.name, t.loc});
     object_type_of_.push_back(type);
