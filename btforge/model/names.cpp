@@ -45,6 +45,16 @@ std::string suggestion(const std::string& best) {
   return best.empty() ? std::string() : "; did you mean '" + best + "'?";
 }
 
+std::vector<Diagnostic> unused_predicate_warnings(const std::vector<Predicate>& predicates,
+                                                  const std::vector<char>& used) {
+  std::vector<Diagnostic> out;
+  for (std::size_t i = 0; i < predicates.size(); ++i)
+    if (i < used.size() && !used[i])
+      out.push_back(Diagnostic{Severity::Warning, predicates[i].loc,
+                               "predicate '" + predicates[i].name + "' is never used by any action, init or goal"});
+  return out;
+}
+
 bool is_pddl_keyword(const std::string& s) {
   static const char* const kKeywords[] = {"and",      "or",     "not",      "imply",      "forall",
                                           "exists",   "when",   "define",   "either",     "increase",

@@ -7,6 +7,8 @@
 #include <utility>
 #include <vector>
 
+#include "btforge/model/domain.hpp"
+
 namespace btforge::model {
 
 // Optimal string alignment distance: insertions, deletions, substitutions and swaps of
@@ -26,6 +28,12 @@ bool is_identifier(const std::string& s);
 // when, define, either, ...): a predicate, action, type or object named so could not be told
 // from the construct, so the PDDL reader refuses them as names.
 bool is_pddl_keyword(const std::string& s);
+
+// The warnings of both readers for the predicates nothing names (`used[p]` 0: no action, rule,
+// init or goal), one at each declaration, in declaration order. Predicates beyond `used` (a
+// reader's own, such as the goal's atom) are never warned about.
+std::vector<Diagnostic> unused_predicate_warnings(const std::vector<Predicate>& predicates,
+                                                  const std::vector<char>& used);
 
 // Names for the atom and the auxiliary action a goal beyond a conjunction compiles to
 // ("goal-reached", "reach-goal", numbered from 2 while `taken` says a predicate or action has

@@ -116,6 +116,21 @@ TEST(PddlMessages, AfterTheWrongDomainNothingElse) {
   EXPECT_EQ(messages(r), "p.pddl:1:36: error: the problem is for domain 'other', the domain file defines 'post'\n");
 }
 
+// ----- unused predicates ---------------------------------------------------------------------------
+
+TEST(PddlMessages, APredicateNothingNamesIsWarnedAboutAsInYaml) {
+  // `carried` is declared and used nowhere; `at` is used by the action, init and goal.
+  const LoadResult r = load(kDomain);
+  ASSERT_TRUE(r.domain.has_value());
+  EXPECT_EQ(messages(r), "d.pddl:5:62: warning: predicate 'carried' is never used by any action, init or goal\n");
+  // Named only in :init, or only in a :derived body, or only in the goal, it is used.
+  for (const auto& problem : {edited(kProblem, "(at p2 b))", "(at p2 b) (carried p1))"),
+                              edited(kProblem, "(:goal (at v a))", "(:goal (and (at v a) (not (carried p1))))")}) {
+    const LoadResult used = load(kDomain, problem);
+    EXPECT_EQ(messages(used), "") << problem;
+  }
+}
+
 // ----- section lists -----------------------------------------------------------------------------
 
 // The sections an "unknown section" message lists, from its "(expected A, B, ...)".
@@ -169,9 +184,10 @@ TEST(PddlMessages, AMetricOnADomainWithoutCostsIsThePlanLengthWithAWarning) {
       load(kDomain, edited(kProblem, "(:goal (at v a)))", "(:goal (at v a)) (:metric minimize (total-cost)))"));
   ASSERT_TRUE(r.domain.has_value()) << messages(r);
   EXPECT_FALSE(r.domain->action_costs);
-  EXPECT_EQ(messages(r),
-            "p.pddl:4:38: warning: the domain has no action costs ((total-cost) is not among its :functions): the "
-            "metric is the plan length\n");
+  EXPECT_NE(messages(r).find("p.pddl:4:38: warning: the domain has no action costs ((total-cost) is not among its "
+                             ":functions): the metric is the plan length\n"),
+            std::string::npos)
+      << messages(r);
 }
 
 // ----- timed initial literals ------------------------------------------------------------------

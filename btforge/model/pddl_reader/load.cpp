@@ -7,6 +7,7 @@
 #include <cctype>
 #include <fstream>
 
+#include "btforge/model/names.hpp"
 #include "btforge/model/pddl_reader/reader.hpp"
 
 namespace btforge::model::pddl_reader {
@@ -18,18 +19,51 @@ LoadResult Reader::run(const std::string& domain_text, const std::string& domain
   pddl::Tree d, p;
   // One shared name per file: every location of its tokens and atoms points at it.
   if (parse(domain_text, domain_file, d, &Reader::read_domain)) check_derived_uses();
-  if (!has_errors(diags_)) parse(problem_text, problem_file, p, &Reader::read_problem);
+  if (!has_errors(diags_) && parse(problem_text, problem_file, p, &Reader::read_problem) && !has_errors(diags_))
+    mark_used_predicates(d, p);
   p = pddl::Tree();  // :init's atoms are built once its s-expressions are freed
   build_init();
   check_derived_init();
   if (!has_errors(diags_)) finish_types();
   if (!has_errors(diags_)) compile_adl();
   if (!has_errors(diags_)) stratify();
+  // Last: a load that failed says what failed, not what else it would have warned about.
+  if (!has_errors(diags_))
+    for (Diagnostic& w : unused_predicate_warnings(domain_.predicates, predicate_used_))
+      warning(w.loc, std::move(w.message));
   finish_diagnostics();
   LoadResult result;
   if (!has_errors(diags_)) result.domain = std::move(domain_);
   result.diagnostics = std::move(diags_);
   return result;
+}
+
+// A predicate is used where a list in an action, a :derived body, :init or the goal has it as
+// its head: what the text names, as the YAML reader counts it, whatever the compilation keeps.
+void Reader::mark_used_predicates(const SExpr& domain, const SExpr& problem) {
+  std::vector<char>& used = predicate_used_;
+  // The goal's own atom (formulas.cpp, compile_goal) is declared later: used, never warned about.
+  used.assign(domain_.predicates.size(), 0);
+  std::vector<const SExpr*> todo;
+  for (std::size_t i = 2; i < domain.items.size(); ++i) {
+    const SExpr& s = domain.items[i];
+    if (s.has_head(":action"))
+      todo.push_back(&s);
+    else if (s.has_head(":derived") && s.items.size() >= 3)
+      todo.push_back(&s.items[2]);  // the head (items[1]) defines the predicate
+  }
+  for (std::size_t i = 2; i < problem.items.size(); ++i)
+    if (problem.items[i].has_head(":init") || problem.items[i].has_head(":goal")) todo.push_back(&problem.items[i]);
+  while (!todo.empty()) {
+    const SExpr& e = *todo.back();
+    todo.pop_back();
+    if (!e.is_list) continue;
+    if (!e.items.empty() && !e.items[0].is_list) {
+      const auto it = predicate_ids_.find(e.items[0].atom);
+      if (it != predicate_ids_.end()) used[bt::to_index(it->second)] = 1;
+    }
+    for (const SExpr& x : e.items) todo.push_back(&x);
+  }
 }
 
 // A definition closed early by a stray ')' leaves text after it; the mistake is often inside

@@ -77,6 +77,8 @@ class Reader {
   // ----- load.cpp -----------------------------------------------------------------------------
   // parse_sexpr, then `read` (read_domain or read_problem); false when the text has an error.
   bool parse(const std::string& text, const std::string& file, pddl::Tree& tree, void (Reader::*read)(const SExpr&));
+  // predicate_used_ from the texts of both files (load.cpp), for unused_predicate_warnings.
+  void mark_used_predicates(const SExpr& domain, const SExpr& problem);
 
   // ----- lists.cpp ----------------------------------------------------------------------------
   void error(const SourceLoc& loc, std::string msg);
@@ -208,6 +210,7 @@ class Reader {
   std::size_t errors_listed_ = 0, warnings_listed_ = 0;
   std::size_t errors_left_out_ = 0, warnings_left_out_ = 0;
   SourceLoc left_out_at_;                        // the file of the first diagnostic left out
+  std::vector<char> predicate_used_;             // [PredicateId] -> named by an action, rule, init or goal
   std::unordered_set<std::string> reported_at_;  // "FILE:LINE:COLe" (or w): places with a message
 };
 

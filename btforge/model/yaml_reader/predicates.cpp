@@ -50,10 +50,8 @@ void Reader::parse_predicates(const YAML::Node& key, const YAML::Node& value) {
 }
 
 void Reader::warn_unused_predicates() {
-  for (std::size_t i = 0; i < domain_.predicates.size(); ++i)
-    if (!predicate_used_[i])
-      warning(domain_.predicates[i].loc,
-              "predicate '" + domain_.predicates[i].name + "' is never used by any action, init or goal");
+  for (Diagnostic& d : unused_predicate_warnings(domain_.predicates, predicate_used_))
+    warning(d.loc, std::move(d.message));
 }
 
 // The predicate a literal names, after checking it exists and the arity matches.
