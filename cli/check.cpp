@@ -16,6 +16,7 @@
 #include "cli/json_errors.hpp"
 #include "cli/planning.hpp"
 #include "btforge/ga/config.hpp"
+#include "btforge/model/names.hpp"
 #ifdef BTFORGE_HAS_PHYSICS
 #include "btforge/sim/physics/physics_world.hpp"
 #endif
@@ -190,7 +191,7 @@ CommandRun add_check_command(CLI::App& app) {
       nlohmann::json out = {
           {"domain", d.name},
           {"file", opt->domain},
-          {"types", d.types.size()},
+          {"types", model::declared_type_count(d)},
           {"objects", d.objects.size()},
           {"predicates", written.predicates},
           {"actions", written.actions},
@@ -215,10 +216,10 @@ CommandRun add_check_command(CLI::App& app) {
       if (written.predicates != d.predicates.size() || written.actions != d.actions.size())
         compiled = " (compiled: " + std::to_string(d.predicates.size()) + " predicates, " +
                    std::to_string(d.actions.size()) + " action templates)";
-      std::cout << opt->domain << ": domain '" << d.name << "' is valid: " << d.types.size() << " types, "
-                << d.objects.size() << " objects, " << written.predicates << " predicates, " << written.actions
-                << " actions" << compiled << "; " << g.literal_count() << " ground literals, " << g.action_count()
-                << " ground actions; " << warnings.size() << " warning(s)\n";
+      std::cout << opt->domain << ": domain '" << d.name << "' is valid: " << model::declared_type_count(d)
+                << " types, " << d.objects.size() << " objects, " << written.predicates << " predicates, "
+                << written.actions << " actions" << compiled << "; " << g.literal_count() << " ground literals, "
+                << g.action_count() << " ground actions; " << warnings.size() << " warning(s)\n";
 #ifdef BTFORGE_HAS_PHYSICS
       if (physics.config)
         std::cout << opt->domain << ": physics scene: " << physics.config->bricks.size() << " bricks, "

@@ -45,6 +45,19 @@ std::string suggestion(const std::string& best) {
   return best.empty() ? std::string() : "; did you mean '" + best + "'?";
 }
 
+std::string union_type_name(const std::vector<std::string>& members) {
+  std::string name = "(either";
+  for (const std::string& m : members) name += " " + m;
+  return name + ")";
+}
+
+bool is_union_type_name(const std::string& name) { return name.rfind("(either ", 0) == 0; }
+
+std::size_t declared_type_count(const Domain& d) {
+  return static_cast<std::size_t>(
+      std::count_if(d.types.begin(), d.types.end(), [](const Type& t) { return !is_union_type_name(t.name); }));
+}
+
 std::vector<Diagnostic> unused_predicate_warnings(const std::vector<Predicate>& predicates,
                                                   const std::vector<char>& used) {
   std::vector<Diagnostic> out;

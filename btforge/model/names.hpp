@@ -29,6 +29,13 @@ bool is_identifier(const std::string& s);
 // from the construct, so the PDDL reader refuses them as names.
 bool is_pddl_keyword(const std::string& s);
 
+// A PDDL (either a b) parameter type is a type of the Domain of its own, named as the file
+// writes it, "(either a b)": messages quote it so, and no declared type (an identifier) can
+// have the name. Such a type was not declared: counts of the domain's types leave it out.
+std::string union_type_name(const std::vector<std::string>& members);
+bool is_union_type_name(const std::string& name);
+std::size_t declared_type_count(const Domain& d);
+
 // The warnings of both readers for the predicates nothing names (`used[p]` 0: no action, rule,
 // init or goal), one at each declaration, in declaration order. Predicates beyond `used` (a
 // reader's own, such as the goal's atom) are never warned about.

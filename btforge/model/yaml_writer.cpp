@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "btforge/bt/genome.hpp"
+#include "btforge/model/names.hpp"
 
 namespace btforge::model {
 namespace {
@@ -57,6 +58,29 @@ void write_list(std::ostringstream& out, const std::string& indent, const std::v
 std::string where(const SourceLoc& l) {
   if (l.file.empty()) return {};
   return l.file + ":" + std::to_string(l.line) + ":" + std::to_string(l.column) + ": ";
+}
+
+// The types' names as YAML writes them: a PDDL union "(either a b)" is no name YAML reads, so
+// it becomes a_or_b (numbered while a type or object has that name); its objects are listed.
+std::vector<std::string> yaml_type_names(const Domain& d) {
+  std::set<std::string> taken;
+  for (const Type& t : d.types) taken.insert(t.name);
+  for (const Object& o : d.objects) taken.insert(o.name);
+  std::vector<std::string> out;
+  for (const Type& t : d.types) {
+    if (!is_union_type_name(t.name)) {
+      out.push_back(t.name);
+      continue;
+    }
+    std::string joined;
+    for (char c : t.name.substr(8, t.name.size() - 9))  // the members of "(either a b)"
+      joined += c == ' ' ? std::string("_or_") : std::string(1, c);
+    std::string name = joined;
+    for (int k = 2; taken.count(name); ++k) name = joined + "_" + std::to_string(k);
+    taken.insert(name);
+    out.push_back(name);
+  }
+  return out;
 }
 
 }  // namespace
@@ -111,11 +135,12 @@ std::string to_yaml(const Domain& d, const std::string& header) {
     for (TypeId t : p.params) named[bt::to_index(t)] = 1;
   for (const ActionTemplate& a : d.actions)
     for (TypeId t : a.param_types) named[bt::to_index(t)] = 1;
+  const std::vector<std::string> type_names = yaml_type_names(d);
   std::ostringstream types;
   for (std::size_t ti = 0; ti < d.types.size(); ++ti) {
     const Type& t = d.types[ti];
     if (t.objects.empty() && !named[ti]) continue;
-    types << "  " << name_text(t.name) << ": [";
+    types << "  " << name_text(type_names[ti]) << ": [";
     for (std::size_t i = 0; i < t.objects.size(); ++i)
       types << (i ? ", " : "") << name_text(d.object(t.objects[i]).name);
     types << "]\n";
@@ -124,7 +149,8 @@ std::string to_yaml(const Domain& d, const std::string& header) {
   out << "predicates:\n";
   for (const Predicate& p : d.predicates) {
     out << "  " << name_text(p.name) << ": [";
-    for (std::size_t i = 0; i < p.params.size(); ++i) out << (i ? ", " : "") << name_text(d.type(p.params[i]).name);
+    for (std::size_t i = 0; i < p.params.size(); ++i)
+      out << (i ? ", " : "") << name_text(type_names[bt::to_index(p.params[i])]);
     out << "]\n";
   }
   out << "actions:\n";
@@ -133,7 +159,8 @@ std::string to_yaml(const Domain& d, const std::string& header) {
     if (!a.param_names.empty()) {
       out << "    params: {";
       for (std::size_t i = 0; i < a.param_names.size(); ++i)
-        out << (i ? ", " : "") << name_text(a.param_names[i]) << ": " << name_text(d.type(a.param_types[i]).name);
+        out << (i ? ", " : "") << name_text(a.param_names[i]) << ": "
+            << name_text(type_names[bt::to_index(a.param_types[i])]);
       out << "}\n";
     }
     if (!all_distinct && a.distinct_params) out << "    distinct: true\n";

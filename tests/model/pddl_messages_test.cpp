@@ -6,7 +6,9 @@
 #include <string>
 #include <vector>
 
+#include "btforge/model/names.hpp"
 #include "btforge/model/pddl_reader.hpp"
+#include "btforge/model/yaml_writer.hpp"
 
 namespace btforge::model {
 namespace {
@@ -91,6 +93,33 @@ TEST(PddlMessages, TheFirstRealMistakeInsideADefinitionClosedEarlyComesFirst) {
             "d.pddl:3:33: error: '-' without a type after it in the :types\n"
             "d.pddl:5:3: error: unexpected text after the closing ')' of the definition: the definition opened at "
             "1:1 was closed by the ')' at 4:28 (one ')' too many before it?)\n");
+}
+
+// ----- either types -------------------------------------------------------------------------------
+
+TEST(PddlMessages, AnEitherTypeIsNamedAsTheFileWritesIt) {
+  const std::string domain = edited(kDomain, ":effect (and (at ?v ?to) (not (at ?v ?from)))))",
+                                    ":effect (and (at ?v ?to) (carried ?v) (not (at ?v ?from)))))");
+  const LoadResult r = load(domain);
+  EXPECT_NE(messages(r).find("type mismatch: '?v' is a '(either van bike)' but argument 1 of 'carried' must be a "
+                             "'parcel'"),
+            std::string::npos)
+      << messages(r);
+  EXPECT_EQ(messages(r).find("either-"), std::string::npos) << messages(r);
+}
+
+TEST(PddlMessages, EitherTypesAreNotCountedAsDeclaredAndConvertNamesThemForYaml) {
+  const LoadResult r = load(kDomain);
+  ASSERT_TRUE(r.domain.has_value());
+  // object, place, parcel, van, bike, vehicle; the two unions are the reader's.
+  EXPECT_EQ(declared_type_count(*r.domain), 6u);
+  EXPECT_EQ(r.domain->types.size(), 8u);
+  const std::string yaml = to_yaml(*r.domain);
+  EXPECT_NE(yaml.find("parcel_or_vehicle: ["), std::string::npos) << yaml;
+  EXPECT_NE(yaml.find("v: van_or_bike"), std::string::npos) << yaml;
+  EXPECT_EQ(yaml.find("either"), std::string::npos) << yaml;
+  const LoadResult back = load_domain_text(yaml, "converted.yaml");
+  EXPECT_TRUE(back.domain.has_value()) << messages(back);
 }
 
 // ----- one message per mistake -------------------------------------------------------------------

@@ -153,8 +153,7 @@ TypeId Reader::resolve_type(const std::vector<std::string>& names, const SourceL
     ids.push_back(it->second);
   }
   if (ids.size() == 1) return ids[0];
-  std::string name = "either";
-  for (const std::string& n : names) name += "-" + n;
+  const std::string name = union_type_name(names);
   const bool fresh = !type_ids_.count(name);
   const TypeId id = declare_type(name, loc);
   if (fresh) either_of_[bt::to_index(id)] = ids;
