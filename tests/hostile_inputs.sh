@@ -312,5 +312,14 @@ check "s13 a when item without effects" 0 "11:9: warning: a conditional effect o
 printf 'domain: q\ntypes:\n  room: [ra, rb]\npredicates:\n  dusty: [room]\nactions:\n  sweep:\n    params: {x: room}\n    del: [dusty(x)]\ninit: [dusty(ra)]\ngoal: [{forall: {q: room}, pre: [not dusty(q)]}]\n' >"$BOX/q-goal.yaml"
 check "s13 a quantified YAML goal" 2 "11:9: error: quantified goals are not supported in YAML goals" none -- check "$BOX/q-goal.yaml"
 
+# 14: the lean btforge copied alone (no btforge-full beside it) still answers --version and
+# --help itself (the first things a user runs to check an install), and names what is missing.
+mkdir "$BOX/lean"
+cp "$BTFORGE" "$BOX/lean/btforge"
+BTFORGE="$BOX/lean/btforge" check "lean alone: --version" 0 "" none -- --version
+BTFORGE="$BOX/lean/btforge" check "lean alone: --help" 0 "" none -- --help
+[ -e "$(dirname "$BTFORGE")/btforge-full" ] &&
+  BTFORGE="$BOX/lean/btforge" check "lean alone: check needs btforge-full" 1 "btforge-full, which could not be started" none -- check "$D"
+
 echo "$((cases - failures))/$cases hostile-input cases passed"
 [ "$failures" = 0 ]

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <iterator>
 
 namespace btforge::model {
 
@@ -42,6 +43,36 @@ std::string closest_name(const std::string& word, const std::vector<std::string>
 
 std::string suggestion(const std::string& best) {
   return best.empty() ? std::string() : "; did you mean '" + best + "'?";
+}
+
+std::string union_type_name(const std::vector<std::string>& members) {
+  std::string name = "(either";
+  for (const std::string& m : members) name += " " + m;
+  return name + ")";
+}
+
+bool is_union_type_name(const std::string& name) { return name.rfind("(either ", 0) == 0; }
+
+std::size_t declared_type_count(const Domain& d) {
+  return static_cast<std::size_t>(
+      std::count_if(d.types.begin(), d.types.end(), [](const Type& t) { return !is_union_type_name(t.name); }));
+}
+
+std::vector<Diagnostic> unused_predicate_warnings(const std::vector<Predicate>& predicates,
+                                                  const std::vector<char>& used) {
+  std::vector<Diagnostic> out;
+  for (std::size_t i = 0; i < predicates.size(); ++i)
+    if (i < used.size() && !used[i])
+      out.push_back(Diagnostic{Severity::Warning, predicates[i].loc,
+                               "predicate '" + predicates[i].name + "' is never used by any action, init or goal"});
+  return out;
+}
+
+bool is_pddl_keyword(const std::string& s) {
+  static const char* const kKeywords[] = {"and",      "or",     "not",      "imply",      "forall",
+                                          "exists",   "when",   "define",   "either",     "increase",
+                                          "decrease", "assign", "scale-up", "scale-down", "preference"};
+  return std::any_of(std::begin(kKeywords), std::end(kKeywords), [&](const char* k) { return s == k; });
 }
 
 bool is_identifier(const std::string& s) {

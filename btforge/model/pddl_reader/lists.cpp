@@ -19,6 +19,12 @@ void Reader::report(Severity severity, const SourceLoc& loc, std::string msg) {
     ++(is_error ? errors_left_out_ : warnings_left_out_);
     return;
   }
+  // One message per place: "p1 p2 - packge" resolves its type once per name, at one token.
+  if (loc.line > 0 && !reported_at_
+                           .insert(loc.file.str() + ":" + std::to_string(loc.line) + ":" + std::to_string(loc.column) +
+                                   (is_error ? "e" : "w"))
+                           .second)
+    return;
   ++listed;
   diags_.push_back(Diagnostic{severity, loc, std::move(msg)});
 }
@@ -47,13 +53,26 @@ bool Reader::check_name(const SExpr& e, const char* what) {
                      ": names are letters, digits, '_' and '-', starting with a letter");
     return false;
   }
+  if (is_pddl_keyword(e.atom)) {
+    error(e.loc,
+          shown_name(e.atom) + " is a PDDL keyword and cannot " +
+              (what[0] == ':'
+                   ? std::string("be a name in the ") + what
+                   : std::string(std::string("aeiou").find(what[0]) == std::string::npos ? "name a " : "name an ") +
+                         what) +
+              ": a condition such as (" + e.atom.str() + " ...) could not be told from it");
+    return false;
+  }
   return true;
 }
 
 // "(define (KIND NAME) ...)": the name, or "" after an error.
 std::string Reader::read_header(const SExpr& root, const char* kind) {
   if (!root.has_head("define")) {
-    error(root.loc, std::string("expected (define (") + kind + " NAME) ...)");
+    const std::string head = root.head();
+    error(root.loc, std::string("expected (define (") + kind + " NAME) ...)" +
+                        (head.empty() ? std::string() : ", found (" + pddl::shown(head, false) + " ...)") +
+                        (head == "domain" || head == "problem" ? ": the 'define' is missing" : ""));
     return "";
   }
   if (root.items.size() < 2 || !root.items[1].has_head(kind) || root.items[1].items.size() != 2) {

@@ -99,10 +99,13 @@ void Reader::read_problem(const SExpr& root) {
     if (head == ":domain") {
       if (s.items.size() != 2 || s.items[1].is_list)
         error(s.loc, "expected (:domain NAME)");
-      else if (s.items[1].atom != domain_.name)
-        // An error, as in Fast Downward: the pair is most likely the wrong two files.
+      else if (s.items[1].atom != domain_.name) {
+        // An error, as in Fast Downward: the pair is most likely the wrong two files, and every
+        // name of the problem would be another error, so the rest is not read.
         error(s.items[1].loc, "the problem is for domain " + shown_name(s.items[1].atom) +
                                   ", the domain file defines '" + domain_.name + "'");
+        return;
+      }
     } else if (head == ":requirements") {
       read_requirements(s);
     } else if (head == ":objects") {
@@ -121,8 +124,7 @@ void Reader::read_problem(const SExpr& root) {
     } else if (head == ":constraints") {
       error(s.items[0].loc, unsupported("state trajectory constraints", ":constraints"));
     } else {
-      error(s.items[0].loc,
-            "unknown problem section " + pddl::shown(head, false) + " (expected :domain, :objects, :init, :goal)");
+      error(s.items[0].loc, unknown_section("problem", head, problem_sections()));
     }
   }
   if (!seen.count(":domain")) error(root.loc, "the problem has no (:domain NAME)");
@@ -178,7 +180,10 @@ void Reader::read_metric(const SExpr& s) {
     return;
   }
   if (!total_cost_declared_) {
-    error(s.items[2].loc, "(total-cost) is not declared: add (:functions (total-cost) - number) to the domain");
+    // As Fast Downward reads it: every action costs 1, so the plan minimises the steps.
+    warning(s.items[2].loc,
+            "the domain has no action costs ((total-cost) is not among its :functions): the metric is the plan "
+            "length");
     return;
   }
   domain_.action_costs = true;

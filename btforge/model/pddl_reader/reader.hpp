@@ -74,6 +74,12 @@ class Reader {
     const char* where = "";                  // "precondition", "effect", "goal"
   };
 
+  // ----- load.cpp -----------------------------------------------------------------------------
+  // parse_sexpr, then `read` (read_domain or read_problem); false when the text has an error.
+  bool parse(const std::string& text, const std::string& file, pddl::Tree& tree, void (Reader::*read)(const SExpr&));
+  // predicate_used_ from the texts of both files (load.cpp), for unused_predicate_warnings.
+  void mark_used_predicates(const SExpr& domain, const SExpr& problem);
+
   // ----- lists.cpp ----------------------------------------------------------------------------
   void error(const SourceLoc& loc, std::string msg);
   void warning(const SourceLoc& loc, std::string msg);
@@ -203,7 +209,9 @@ class Reader {
   std::unordered_set<std::vector<int>, IntsHash> static_init_;  // (predicate, 0, args...) in init
   std::size_t errors_listed_ = 0, warnings_listed_ = 0;
   std::size_t errors_left_out_ = 0, warnings_left_out_ = 0;
-  SourceLoc left_out_at_;  // the file of the first diagnostic left out
+  SourceLoc left_out_at_;                        // the file of the first diagnostic left out
+  std::vector<char> predicate_used_;             // [PredicateId] -> named by an action, rule, init or goal
+  std::unordered_set<std::string> reported_at_;  // "FILE:LINE:COLe" (or w): places with a message
 };
 
 }  // namespace btforge::model::pddl_reader

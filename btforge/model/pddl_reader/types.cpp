@@ -153,8 +153,7 @@ TypeId Reader::resolve_type(const std::vector<std::string>& names, const SourceL
     ids.push_back(it->second);
   }
   if (ids.size() == 1) return ids[0];
-  std::string name = "either";
-  for (const std::string& n : names) name += "-" + n;
+  const std::string name = union_type_name(names);
   const bool fresh = !type_ids_.count(name);
   const TypeId id = declare_type(name, loc);
   if (fresh) either_of_[bt::to_index(id)] = ids;
@@ -255,8 +254,9 @@ void Reader::declare_objects(const std::vector<Typed>& list, const char* what) {
                        std::to_string(first.line) + ":" + std::to_string(first.column));
       continue;
     }
+    // Declared even when its type is unknown (-1, which every argument type takes): the type's
+    // one error says it all, not one "unknown object" per use.
     const TypeId type = resolve_type(t.type, t.type_loc);
-    if (type < 0) continue;
     object_ids_.emplace(t.name, static_cast<ObjectId>(domain_.objects.size()));
     domain_.objects.push_back(Object{t.name, t.loc});
     object_type_of_.push_back(type);
