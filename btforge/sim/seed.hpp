@@ -45,4 +45,24 @@ inline double unit_interval(std::uint64_t bits) {
   return u < 1.0 ? u : 0x1.fffffffffffffp-1;
 }
 
+// The random-failure draws of one action start, shared by the symbolic and the physics world
+// (docs/ARCHITECTURE.md "The action contract"): start number `start` of an episode seeded with
+// `episode_seed` (counted from 0 at reset: every start that passes its preconditions, bookkeeping
+// actions excepted) has a sub-stream of its own, so the same seed fails the same starts in both
+// worlds whatever each draws for drops and knocks, and whatever the skills' timing.
+struct ActionFailureDraw {
+  bool fails = false;
+  // Physics only: where in the part of the skill before its effect the failure comes, in [0, 1).
+  double when = 0.0;
+};
+inline constexpr std::uint64_t kActionFailureStream = stable_hash("action failure");
+// Draw 0 says whether the start fails, draw 1 when: SplitMix64's outputs from the start's seed.
+inline ActionFailureDraw action_failure_draw(std::uint64_t episode_seed, std::uint64_t start, double probability) {
+  const std::uint64_t s = mix_seed(episode_seed ^ kActionFailureStream, start);
+  ActionFailureDraw d;
+  d.fails = probability > 0.0 && unit_interval(mix64(s)) < probability;
+  if (d.fails) d.when = unit_interval(mix64(s + 0x9e3779b97f4a7c15ULL));
+  return d;
+}
+
 }  // namespace btforge::sim

@@ -64,11 +64,14 @@ std::vector<model::ActionTiming> default_timings(const model::Grounded& grounded
 
 void SymbolicWorld::reset(std::uint64_t seed) {
   strips_.reset();
-  strips_.rng.seed(seed);
+  strips_.episode_seed = seed;
+  strips_.starts = 0;
 }
 
+// The run fails at its effects tick (model::StripsWorld), which is where physics fails at the
+// latest: both decide from the start's own draw.
 bool SymbolicWorld::Failing::fails_on_start(model::ActionId) {
-  return failure_probability > 0.0 && unit_interval(rng()) < failure_probability;
+  return action_failure_draw(episode_seed, starts++, failure_probability).fails;
 }
 
 void SymbolicWorld::report(EpisodeResult& result) const {

@@ -80,12 +80,14 @@ class SymbolicWorld : public EpisodeWorld {
   std::uint64_t ticks() const { return strips_.ticks(); }
 
  private:
-  // The STRIPS rules with a seeded failure draw per applicable start.
+  // The STRIPS rules with a seeded failure draw per applicable start (sim::action_failure_draw,
+  // the physics world's too).
   class Failing final : public model::StripsWorld {
    public:
     using model::StripsWorld::StripsWorld;
     double failure_probability = 0.0;
-    std::mt19937_64 rng{0};  // as after reset(0)
+    std::uint64_t episode_seed = 0;  // as after reset(0)
+    std::uint64_t starts = 0;        // applicable starts since reset
 
    private:
     bool fails_on_start(model::ActionId) override;

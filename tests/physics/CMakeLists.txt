@@ -12,6 +12,8 @@ add_executable(test_physics
   disturbances_test.cpp
   sleeping_test.cpp
   contract_test.cpp
+  random_failure_test.cpp
+  failure_draws_test.cpp
   old_scene_files_test.cpp
 )
 target_link_libraries(test_physics PRIVATE btforge_physics GTest::gtest_main)

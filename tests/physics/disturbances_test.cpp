@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "btforge/sim/physics/disturbances.hpp"
+#include "btforge/sim/seed.hpp"
 
 namespace btforge::testing {
 namespace {
@@ -81,6 +82,30 @@ TEST(DisturbanceDrawsTest, CertainDisturbancesAlwaysHappenWithinTheCarry) {
     ASSERT_TRUE(f);
     EXPECT_GE(*f, 0.0);
     EXPECT_LT(*f, 1.0);
+  }
+}
+
+// The k-th skill start of an episode fails as the k-th start of the symbolic episode of the same
+// seed (sim::action_failure_draw), whatever drops and knocks draw meanwhile.
+TEST(DisturbanceDrawsTest, FailuresAreEachStartsOwnDrawAndIgnoreDropsAndKnocks) {
+  DisturbanceDraws quiet = with(0.0, 0.0, 0.3);
+  DisturbanceDraws busy = with(0.7, 0.6, 0.3);
+  for (const std::uint64_t seed : {std::uint64_t{0}, std::uint64_t{11}, std::uint64_t{4001952043651136617u}}) {
+    quiet.reset(seed);
+    busy.reset(seed);
+    int fails = 0;
+    for (std::uint64_t k = 0; k < 60; ++k) {
+      busy.carry_started(1.0 * k, 2.0);
+      busy.knock();
+      const auto f = quiet.action_failure();
+      EXPECT_EQ(busy.action_failure(), f) << "seed " << seed << " start " << k;
+      const sim::ActionFailureDraw d = sim::action_failure_draw(seed, k, 0.3);
+      EXPECT_EQ(f.has_value(), d.fails);
+      if (f) EXPECT_EQ(*f, d.when);
+      fails += d.fails;
+    }
+    EXPECT_GT(fails, 5);
+    EXPECT_LT(fails, 40);
   }
 }
 

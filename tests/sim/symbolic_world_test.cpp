@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "btforge/model/pddl_reader.hpp"
+#include "btforge/sim/seed.hpp"
 #include "tests/sim/sim_fixture.hpp"
 
 namespace btforge {
@@ -116,6 +117,31 @@ TEST(SymbolicWorld, RandomFailuresAreReproducibleFromTheSeed) {
   const auto fails = std::count(f.begin(), f.end(), true);
   EXPECT_GT(fails, 10);
   EXPECT_LT(fails, 54);
+}
+
+// Start k of an episode fails as its own sub-stream of the seed says (sim::action_failure_draw),
+// the physics world's draw too (tests/physics/disturbances_test.cpp), so one seed fails the same
+// starts in both worlds.
+TEST(SymbolicWorld, EachStartFailsAsItsOwnDrawOfTheSeedSays) {
+  sim::SymbolicWorld world(tower().grounded);
+  testing::one_tick_actions(world);
+  world.set_action_failure_probability(0.4);
+  const auto pick = tower().action("pick(red,table)");
+  for (std::uint64_t seed : {0u, 5u, 977u}) {
+    world.reset(seed);
+    const auto init = world.state();
+    int fails = 0;
+    for (std::uint64_t k = 0; k < 40; ++k) {
+      ASSERT_EQ(world.start(pick), bt::Status::Running);
+      world.advance();
+      const bool failed = world.resume(pick) == bt::Status::Failure;
+      EXPECT_EQ(failed, sim::action_failure_draw(seed, k, 0.4).fails) << "seed " << seed << " start " << k;
+      fails += failed;
+      world.set_state(init);
+    }
+    EXPECT_GT(fails, 5);
+    EXPECT_LT(fails, 35);
+  }
 }
 
 TEST(SymbolicWorld, DefaultTimingsAreThePhysicsSkillsUnlessADurationIsDeclared) {

@@ -9,6 +9,7 @@
 #include <Simbody.h>
 
 #include "btforge/sim/physics/physics_world_impl.hpp"
+#include "btforge/sim/seed.hpp"
 
 namespace btforge::sim::physics {
 
@@ -17,6 +18,8 @@ using SimTK::Vec3;
 
 void DisturbanceDraws::reset(std::uint64_t seed) {
   rng_.seed(seed);
+  seed_ = seed;
+  starts_ = 0;
   drop_at_.reset();
 }
 
@@ -34,11 +37,9 @@ bool DisturbanceDraws::knock() {
 }
 
 std::optional<double> DisturbanceDraws::action_failure() {
-  if (probabilities.action_failure_probability <= 0.0) return std::nullopt;
-  const double draw = uniform01();
-  const double when = uniform01();
-  if (draw < probabilities.action_failure_probability) return when;
-  return std::nullopt;
+  const ActionFailureDraw d = action_failure_draw(seed_, starts_++, probabilities.action_failure_probability);
+  if (!d.fails) return std::nullopt;
+  return d.when;
 }
 
 void PhysicsWorld::Impl::carry_started(double seconds) { draws.carry_started(now(), seconds); }
@@ -63,7 +64,9 @@ void PhysicsWorld::Impl::placed(int brick) {
 void PhysicsWorld::Impl::maybe_fail(Skill& skill) {
   const std::optional<double> when = draws.action_failure();
   if (!when) return;
-  skill.fail_at(now() + *when * skill.nominal_seconds(*this));
+  // Within the skill's nominal time to its effect; Skill::fails_before_effect makes it come at
+  // the effect at the latest when the skill gets there sooner.
+  skill.fail_at(now() + *when * skill.nominal_seconds_to_effect(*this));
   ++stats.random_failures;
 }
 

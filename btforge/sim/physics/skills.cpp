@@ -28,7 +28,7 @@ Status Skill::update(SkillHost& host) {
   // which no condition of the tree describes: it waits for the sub-motion to end.
   if (fail_at_ && host.now() >= *fail_at_ && !in_sub_motion()) {
     host.stop();
-    return fail("random action failure (disturbance)");
+    return fail(kRandomFailure);
   }
   if (waiting_) {
     if (host.settling()) {
@@ -97,9 +97,10 @@ std::optional<Vec3> free_table_position(const Geometry& g, const PoseSnapshot& s
 //   release, push) and Rise (straight up to carry height: the lift or the retreat).
 class GripperSkill : public Skill {
  public:
-  double nominal_seconds(const SkillHost& host) const override {
+  // The transit and the descent, each taken as long as a rise to carry height.
+  double nominal_seconds_to_effect(const SkillHost& host) const override {
     const auto& c = host.config();
-    return 3.0 * host.motion_duration(Vec3(0), Vec3(0, 0, c.gripper.carry_height), 0.0);
+    return 2.0 * host.motion_duration(Vec3(0), Vec3(0, 0, c.gripper.carry_height), 0.0);
   }
 
  protected:
@@ -337,6 +338,7 @@ class Pick : public GripperSkill {
       }
       case Phase::Descend:
         if (!host.motion_done()) return Status::Running;
+        if (fails_before_effect()) return Status::Failure;
         host.grasp(brick_);
         return hold_a_tick(host);  // while the fingers close
       case Phase::Act: return rise(host);
@@ -413,6 +415,7 @@ class Place : public GripperSkill {
       case Phase::Descend:
         if (!host.geometry().holding(s, brick_)) return fail("the brick was lost from the grasp");
         if (!host.motion_done()) return Status::Running;
+        if (fails_before_effect()) return Status::Failure;
         host.release();
         host.placed(brick_);       // now: the tree moves on once on() holds, before the retreat
         return hold_a_tick(host);  // let it settle
@@ -435,6 +438,10 @@ class Place : public GripperSkill {
 class Press : public GripperSkill {
  public:
   Press(int brick, int below) : brick_(brick), below_(below) {}
+  // The merge comes after the push.
+  double nominal_seconds_to_effect(const SkillHost& host) const override {
+    return GripperSkill::nominal_seconds_to_effect(host) + 0.05 + host.config().gripper.press_hold;
+  }
 
  protected:
   Status on_start(SkillHost& host) override {
@@ -478,6 +485,7 @@ class Press : public GripperSkill {
         // The force ramps up over 50 ms, then holds press_hold.
         if (host.now() - push_started_ < 0.05 + c.gripper.press_hold - 1e-9) return Status::Running;
         host.push(brick_, 0.0);
+        if (fails_before_effect()) return Status::Failure;
         host.merge(brick_, below_);
         return rise(host);
       case Phase::Rise:

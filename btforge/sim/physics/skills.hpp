@@ -78,10 +78,11 @@ class Skill {
   // The failure was a brick lying in the way that no precondition of the domain describes (a
   // loose brick on the target or on the brick to pick): ticking the tree again cannot help.
   bool blocked() const { return blocked_; }
-  // The skill fails at this time (a random action failure), if set.
+  // The skill fails at this time (a random action failure), if set, or at its effect if that
+  // comes first (fails_before_effect).
   void fail_at(double time) { fail_at_ = time; }
-  // Nominal duration (for scheduling random failures).
-  virtual double nominal_seconds(const SkillHost& host) const = 0;
+  // Nominal time from the start to the effect (for scheduling random failures).
+  virtual double nominal_seconds_to_effect(const SkillHost& host) const = 0;
 
  protected:
   virtual bt::Status on_start(SkillHost& host) = 0;
@@ -94,6 +95,15 @@ class Skill {
     blocked_ = true;
     return fail(std::move(reason));
   }
+  // Asked right before the skill makes its effect (the grasp, the release, the merge): true
+  // when a random failure is set for this run, which then fails here, before its effect, as
+  // the action contract's C5 says (a failed run has no effects), whenever its time was drawn.
+  bool fails_before_effect() {
+    if (!fail_at_) return false;
+    fail(kRandomFailure);
+    return true;
+  }
+  static constexpr const char* kRandomFailure = "random action failure (disturbance)";
   // Starts the next motion and sets the phase deadline.
   void begin_motion(SkillHost& host, const SimTK::Vec3& target, double yaw);
   double phase_deadline_ = 0.0;
