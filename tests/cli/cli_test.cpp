@@ -495,7 +495,7 @@ TEST(CliRun, TheDefaultPolicyIsUntilGoalAndIsNamed) {
   ASSERT_EQ(text.exit_code, 0) << text.err;
   EXPECT_NE(text.out.find("symbolic world, until status, seed 5"), std::string::npos) << text.out;
   EXPECT_EQ(text.out.find("episode seed"), std::string::npos) << "--list-failures 0 lists none";
-  EXPECT_NE(text.out.find("\n  16 episode(s) that did not succeed"), std::string::npos) << text.out;
+  EXPECT_NE(text.out.find("\n  15 episode(s) that did not succeed"), std::string::npos) << text.out;
 }
 
 // A dead tree costs one tick under the default policy, not the tick limit.
