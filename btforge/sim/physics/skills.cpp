@@ -440,7 +440,7 @@ class Press : public GripperSkill {
   Press(int brick, int below) : brick_(brick), below_(below) {}
   // The merge comes after the push.
   double nominal_seconds_to_effect(const SkillHost& host) const override {
-    return GripperSkill::nominal_seconds_to_effect(host) + 0.05 + host.config().gripper.press_hold;
+    return GripperSkill::nominal_seconds_to_effect(host) + kPressRampSeconds + host.config().gripper.press_hold;
   }
 
  protected:
@@ -482,8 +482,8 @@ class Press : public GripperSkill {
         phase_ = Phase::Act;
         return Status::Running;
       case Phase::Act:
-        // The force ramps up over 50 ms, then holds press_hold.
-        if (host.now() - push_started_ < 0.05 + c.gripper.press_hold - 1e-9) return Status::Running;
+        // The force ramps up (gripper_motion.hpp kPressRampSeconds), then holds press_hold.
+        if (host.now() - push_started_ < kPressRampSeconds + c.gripper.press_hold - 1e-9) return Status::Running;
         host.push(brick_, 0.0);
         if (fails_before_effect()) return Status::Failure;
         host.merge(brick_, below_);

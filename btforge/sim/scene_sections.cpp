@@ -1,7 +1,7 @@
 // The readers of the physics: section's scalar sub-sections (brick, table, contact, gripper,
-// integrator, tolerances), one per sub-section; btforge/sim/physics/scene_config.cpp reads the objects
+// integrator, tolerances), one per sub-section; btforge/sim/scene_config.cpp reads the objects
 // and bindings and calls these.
-#include "btforge/sim/physics/scene_sections.hpp"
+#include "btforge/sim/scene_sections.hpp"
 
 #include <map>
 #include <set>
@@ -77,6 +77,9 @@ void read_gripper_section(SectionReader& r, const YAML::Node& value, SceneConfig
                 {"min_motion_seconds", {&g.min_motion_seconds, 0.01, 100.0}},
                 {"carry_height", {&g.carry_height, 0.0, 10.0}},
                 {"approach_clearance", {&g.approach_clearance, 0.0, 1.0}},
+                {"approach_distance", {&g.approach_distance, 0.0, 1.0}},
+                {"approach_speed", {&g.approach_speed, 1e-3, 5.0}},
+                {"approach_stop", {&g.approach_stop, 0.01, 10.0}},
                 {"release_height", {&g.release_height, 0.0, 0.05}},
                 {"grasp_stiffness", {&g.grasp_stiffness, 1.0, 1e9}},
                 {"grasp_damping_ratio", {&g.grasp_damping_ratio, 0.0, 10.0}},
