@@ -6,7 +6,8 @@
 //                the set changed
 //   events       [[tick, kind, text], ...]  kinds as viewer::to_string(Event::Kind)
 //   paused       ticks in which the tree was not ticked (the world settled)
-//   scene        physics only: {brick_size, table_height, bricks: names, spots: [{name, x, y, yaw}]}
+//   scene        physics only: {brick_size, table_height, bricks: names, brick_sizes: [[x, y, z]] one per
+//                brick, spots: [{name, x, y, yaw}]}
 //   initial      {bricks: [[x, y, z, qw, qx, qy, qz]], gripper: [x, y, z, yaw, grasped]}
 //   frames       [[tick, [[brick, x, y, z, qw, qx, qy, qz], ...], gripper or null], ...] at the
 //                ticks something moved, only the bodies that moved (metres)
@@ -201,8 +202,13 @@ nlohmann::json recording_json(const Recording& r) {
     nlohmann::json spots = nlohmann::json::array();
     for (const auto& spot : s.spots)
       spots.push_back({{"name", spot.name}, {"x", spot.x}, {"y", spot.y}, {"yaw", spot.yaw}});
-    j["scene"] = {
-        {"brick_size", s.brick_size}, {"table_height", s.table_height}, {"bricks", s.bricks}, {"spots", spots}};
+    std::vector<std::array<double, 3>> sizes = s.brick_sizes;
+    sizes.resize(s.bricks.size(), s.brick_size);
+    j["scene"] = {{"brick_size", s.brick_size},
+                  {"table_height", s.table_height},
+                  {"bricks", s.bricks},
+                  {"brick_sizes", sizes},
+                  {"spots", spots}};
     nlohmann::json initial_bricks = nlohmann::json::array();
     for (const Pose& p : r.initial.bricks) initial_bricks.push_back(pose_json(p));
     j["initial"] = {{"bricks", initial_bricks}, {"gripper", gripper_json(r.initial.gripper)}};

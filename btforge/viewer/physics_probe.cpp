@@ -15,7 +15,10 @@ class PhysicsProbe : public BodyProbe {
     SceneInfo info;
     info.brick_size = config.brick_size;
     info.table_height = config.table_height;
-    for (const auto& b : config.bricks) info.bricks.push_back(b.name);
+    for (const auto& b : config.bricks) {
+      info.bricks.push_back(b.name);
+      info.brick_sizes.push_back(b.size);
+    }
     for (const auto& p : config.places)
       if (p.kind == sim::physics::PlaceKind::Spot) info.spots.push_back({p.name, p.x, p.y, p.yaw});
     return info;

@@ -29,13 +29,16 @@ struct GripperState {
 
 // What a physics scene looks like, for the 3D view.
 struct SceneInfo {
-  std::array<double, 3> brick_size{0.0, 0.0, 0.0};  // m
+  std::array<double, 3> brick_size{0.0, 0.0, 0.0};  // m: the scene-wide default (physics.brick.size), a 2x2
   double table_height = 0.0;                        // m
   struct Spot {
     std::string name;
     double x = 0.0, y = 0.0, yaw = 0.0;
   };
   std::vector<std::string> bricks;  // names, in the world's brick order
+  // m: each brick's own footprint x, y and height, one per name; a brick without one (a probe
+  // that gives none) is brick_size.
+  std::vector<std::array<double, 3>> brick_sizes;
   std::vector<Spot> spots;
 };
 

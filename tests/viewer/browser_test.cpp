@@ -1,7 +1,7 @@
 // The episode page in a real browser: headless Chromium opens the file at a tick (#tick=K&check),
 // the page writes what it shows into <pre id="btforge-check"> (btforge/viewer/page/viewer.js), and
 // --dump-dom hands the DOM back. Checked against btforge's own executor and world, run again
-// without the recorder: node statuses at that tick, the bricks' drawn poses, no console errors
+// without the recorder: node statuses at that tick, the bricks' drawn poses and sizes, no console errors
 // or warnings, and (physics) that WebGL drew each brick in its colour. A screenshot of the drop
 // episode is written for people to look at. Skipped, saying so, only when Chromium is missing.
 #include <gtest/gtest.h>
@@ -12,6 +12,7 @@
 #include <cstdlib>
 #include <fstream>
 #include <iostream>
+#include <map>
 #include <sstream>
 
 #include "btforge/io/atomic_file.hpp"
@@ -282,6 +283,60 @@ TEST_F(Browser, PhysicsDropEpisodeDrawsTheRecordedPosesAndTheExecutorsStatuses) 
   ASSERT_GT(bytes.size(), 20'000u) << "no screenshot at " << png;
   EXPECT_EQ(bytes.substr(1, 3), "PNG");
   std::cout << "screenshot of the drop episode (seed " << seed << ", tick " << tick << "): " << png << '\n';
+}
+
+// Bricks of four sizes, some stacked, and names that contain a colour without naming one.
+const testing::LoadedTestDomain& mixed_sizes() {
+  static const testing::LoadedTestDomain d("tests/viewer/data/mixed_sizes.yaml");
+  return d;
+}
+
+class MixedSizes : public Browser {
+ protected:
+  // The page of a one-tick episode of the scene (its tree only looks), opened at tick 0.
+  nlohmann::json shown_at_start() {
+    const viewer::ThreeJsLoad three = viewer::load_three_js();
+    EXPECT_TRUE(three.js) << three.error;
+    if (!three.js) return nlohmann::json::object();
+    auto created = sim::physics::PhysicsWorld::create(mixed_sizes().grounded);
+    if (!created.world) throw std::runtime_error(created.diagnostics.front().str());
+    config_ = created.world->config();
+    const viewer::Recording rec =
+        testing::record_episode(mixed_sizes().grounded, mixed_sizes().tree("hand_empty"), *created.world, "physics", 1);
+    EXPECT_GE(rec.ticks, 1u);
+    return check(write_page("mixed_sizes.html", viewer::episode_page(rec, &*three.js)), 0);
+  }
+  sim::physics::SceneConfig config_;
+};
+
+TEST_F(MixedSizes, EachBrickIsDrawnAtItsOwnSizeWithItsStudsAndAStackedBrickRestsOnTheOneBelow) {
+  const nlohmann::json shown = shown_at_start();
+  ASSERT_TRUE(shown.contains("bricks")) << shown.dump();
+  ASSERT_EQ(shown["bricks"].size(), config_.bricks.size());
+  // Duplo studs: 2x4, double-height 2x2, 1x2, 1x1, 2x2, 2x2.
+  const std::map<std::string, int> studs = {{"base_blue", 8}, {"tall", 4}, {"shredder", 2},
+                                            {"predator", 1},  {"red2", 4}, {"greenhouse", 4}};
+  int stacked = 0;
+  for (std::size_t b = 0; b < config_.bricks.size(); ++b) {
+    const auto& brick = config_.bricks[b];
+    const auto& drawn = shown["bricks"][b];
+    SCOPED_TRACE(brick.name);
+    ASSERT_EQ(drawn["name"], brick.name);
+    // Millimetres in float32.
+    for (int k = 0; k < 3; ++k) EXPECT_NEAR(drawn["box"][k].get<double>(), brick.size[k], 1e-6) << "axis " << k;
+    EXPECT_EQ(drawn["studs"], studs.at(brick.name));
+    // The physics contact sinks a brick by micrometres; a brick drawn at the default height
+    // would be millimetres off.
+    const double bottom = drawn["z_range"][0].get<double>();
+    if (const sim::physics::BrickIndex below = brick.start_brick; below >= 0) {
+      ++stacked;
+      EXPECT_NEAR(bottom, shown["bricks"][bt::to_index(below)]["z_range"][1].get<double>(), 3e-4)
+          << "rests on " << config_.brick(below).name;
+    } else {
+      EXPECT_NEAR(bottom, config_.table_height, 3e-4) << "rests on the table";
+    }
+  }
+  EXPECT_EQ(stacked, 2);
 }
 #endif
 

@@ -80,6 +80,15 @@ TEST(Page, AFramePosesOnlyTheBodiesThatMovedRoundedToAHundredthOfAMillimetre) {
   EXPECT_NEAR(x * 1e5, std::round(x * 1e5), 1e-6);
 }
 
+TEST(Page, TheSceneGivesEveryBrickItsOwnSizeAndTheDefaultToOneWithout) {
+  viewer::Recording r = moving_recording(3, 1, 5);
+  r.scene->brick_sizes = {{0.0636, 0.0318, 0.0192}, {0.0318, 0.0318, 0.0384}};  // none for brick 2
+  const nlohmann::json scene = viewer::recording_json(r)["scene"];
+  using Size = std::array<double, 3>;
+  EXPECT_EQ(scene["brick_sizes"].get<std::vector<Size>>(),
+            (std::vector<Size>{{0.0636, 0.0318, 0.0192}, {0.0318, 0.0318, 0.0384}, {0.0318, 0.0318, 0.0192}}));
+}
+
 TEST(Page, APhysicsEpisodeOf200TicksAnd12BricksIsUnder2MB) {
   const viewer::ThreeJsLoad three = viewer::load_three_js();
   if (!three.js) GTEST_SKIP() << three.error;

@@ -85,23 +85,34 @@ var BtforgeScene3D = (function () {
       world.add(tag);
     });
 
-    // Bricks: a box with four studs on top (2x2 Duplo).
+    // Bricks: a box of the brick's own size with Duplo studs on top. The scene-wide brick is a 2x2,
+    // so half its footprint is the stud pitch, and a 2x4 gets eight studs, a 1x2 two.
     this.bricks = [];
     this.colours = [];
-    var box = new THREE.BoxGeometry(sx, sy, sz);
-    var stud = new THREE.CylinderGeometry(sx * 0.15, sx * 0.15, sz * 0.18, 20);
+    this.brickSizesMm = [];
+    var pitch = Math.min(sx, sy) / 2;
+    var studHeight = sz * 0.18;
+    var stud = new THREE.CylinderGeometry(pitch * 0.3, pitch * 0.3, studHeight, 20);
+    var boxes = {};
     for (var i = 0; i < scene.bricks.length; ++i) {
+      var own = (scene.brick_sizes && scene.brick_sizes[i]) || scene.brick_size;
+      var size = own.map(function (v) { return v * mm; });
+      this.brickSizesMm.push(size);
+      var key = size.join(' ');
+      if (!boxes[key]) boxes[key] = new THREE.BoxGeometry(size[0], size[1], size[2]);
       var colour = brickColour(scene.bricks[i], i);
       this.colours.push(colour);
       var material = new THREE.MeshLambertMaterial({ color: colour });
       var group = new THREE.Group();
       group.name = scene.bricks[i];
-      group.add(new THREE.Mesh(box, material));
-      for (var a = -1; a <= 1; a += 2)
-        for (var b = -1; b <= 1; b += 2) {
+      group.add(new THREE.Mesh(boxes[key], material));
+      var nx = Math.max(1, Math.round(size[0] / pitch)), ny = Math.max(1, Math.round(size[1] / pitch));
+      for (var a = 0; a < nx; ++a)
+        for (var b = 0; b < ny; ++b) {
           var s = new THREE.Mesh(stud, material);
           s.rotation.x = Math.PI / 2;  // cylinders stand along y in three.js
-          s.position.set(a * sx / 4, b * sy / 4, sz / 2 + sz * 0.09);
+          s.position.set((a - (nx - 1) / 2) * size[0] / nx, (b - (ny - 1) / 2) * size[1] / ny,
+                         size[2] / 2 + studHeight / 2);
           group.add(s);
         }
       world.add(group);
@@ -150,7 +161,7 @@ var BtforgeScene3D = (function () {
     this.camera.updateProjectionMatrix();
   };
 
-  var qa = new THREE.Quaternion(), qb = new THREE.Quaternion();
+  var qa = new THREE.Quaternion(), qb = new THREE.Quaternion(), axis = new THREE.Vector3();
   // Shows the bodies between frame a and frame b (alpha 0: a exactly).
   Scene3D.prototype.show = function (a, b, alpha) {
     var mm = 1000;
@@ -168,11 +179,23 @@ var BtforgeScene3D = (function () {
     this.gripper.position.set((ga[0] + (gb[0] - ga[0]) * alpha) * mm, (ga[1] + (gb[1] - ga[1]) * alpha) * mm,
                               (ga[2] + (gb[2] - ga[2]) * alpha) * mm);
     this.gripper.rotation.set(0, 0, ga[3] + (gb[3] - ga[3]) * alpha);
-    var closed = (alpha < 0.5 ? ga : gb)[4] >= 0;
-    var sx = this.sizeMm[0], sz = this.sizeMm[2];
+    var held = (alpha < 0.5 ? ga : gb)[4];
+    var closed = held >= 0;
+    var sz = this.sizeMm[2];
+    // The fingers close on the held brick's sides: its half extent along the wrist's x axis,
+    // whichever of its axes (a 2x4 is gripped across or along) lies there.
+    var half = this.sizeMm[0] / 2;
+    if (closed && held < this.bricks.length) {
+      var yaw = this.gripper.rotation.z, q = this.bricks[held].quaternion, size = this.brickSizesMm[held];
+      half = 0;
+      for (var k = 0; k < 3; ++k) {
+        axis.set(k === 0 ? 1 : 0, k === 1 ? 1 : 0, k === 2 ? 1 : 0).applyQuaternion(q);
+        half += Math.abs(axis.x * Math.cos(yaw) + axis.y * Math.sin(yaw)) * size[k] / 2;
+      }
+    }
     for (var f = 0; f < this.fingers.length; ++f) {
       var finger = this.fingers[f];
-      finger.position.set(finger.userData.side * (sx / 2 + 2 + (closed ? 0 : 9)), 0, sz / 4 + 5);  // from under the carriage down to 6 mm below the grasp point
+      finger.position.set(finger.userData.side * (half + 2 + (closed ? 0 : 9)), 0, sz / 4 + 5);  // from under the carriage down to 6 mm below the grasp point
     }
   };
 
@@ -180,7 +203,8 @@ var BtforgeScene3D = (function () {
     this.renderer.render(this.world, this.camera);
   };
 
-  // For the page's self-check: each brick's drawn pose (metres, w x y z) and the colour of the
+  // For the page's self-check: each brick's drawn pose (metres, w x y z), the size of its box and
+  // the z range it covers (metres, read back from the mesh), its studs, and the colour of the
   // pixel at its projected centre, read back from the canvas.
   Scene3D.prototype.probe = function () {
     this.render();
@@ -193,6 +217,10 @@ var BtforgeScene3D = (function () {
       g.updateMatrixWorld(true);
       g.getWorldPosition(v);
       var pos = [v.x / 1000, v.y / 1000, v.z / 1000];
+      var body = g.children[0];
+      body.geometry.computeBoundingBox();
+      var local = body.geometry.boundingBox.getSize(new THREE.Vector3());
+      var drawn = new THREE.Box3().setFromObject(body);
       v.project(this.camera);
       var px = Math.round((v.x + 1) / 2 * gl.drawingBufferWidth);
       var py = Math.round((v.y + 1) / 2 * gl.drawingBufferHeight);
@@ -202,6 +230,8 @@ var BtforgeScene3D = (function () {
       var c = this.colours[i];
       out.push({ name: g.name, position: pos,
                  quaternion: [g.quaternion.w, g.quaternion.x, g.quaternion.y, g.quaternion.z],
+                 box: [local.x / 1000, local.y / 1000, local.z / 1000],
+                 z_range: [drawn.min.z / 1000, drawn.max.z / 1000], studs: g.children.length - 1,
                  pixel: [pixel[0], pixel[1], pixel[2]], colour: [(c >> 16) & 255, (c >> 8) & 255, c & 255],
                  on_canvas: px >= 0 && py >= 0 && px < canvas.width && py < canvas.height });
     }
