@@ -338,6 +338,19 @@ TEST_F(MixedSizes, EachBrickIsDrawnAtItsOwnSizeWithItsStudsAndAStackedBrickRests
   }
   EXPECT_EQ(stacked, 2);
 }
+
+TEST_F(MixedSizes, ABrickIsDrawnInAColourItsNameHasAsAWordNotInsideAnotherWord) {
+  const nlohmann::json shown = shown_at_start();
+  ASSERT_TRUE(shown.contains("bricks")) << shown.dump();
+  std::map<std::string, std::vector<int>> colour;
+  for (const auto& b : shown["bricks"]) colour[b["name"].get<std::string>()] = b["colour"].get<std::vector<int>>();
+  const std::vector<int> red = {0xd0, 0x31, 0x2d}, green = {0x2e, 0x9e, 0x44}, blue = {0x1f, 0x5f, 0xbf};
+  EXPECT_EQ(colour["red2"], red);
+  EXPECT_EQ(colour["base_blue"], blue);
+  EXPECT_NE(colour["shredder"], red);
+  EXPECT_NE(colour["predator"], red);
+  EXPECT_NE(colour["greenhouse"], green);
+}
 #endif
 
 }  // namespace

@@ -11,11 +11,13 @@ var BtforgeScene3D = (function () {
   var PALETTE = [0xd0312d, 0x2e9e44, 0x1f5fbf, 0xf2c500, 0xf07f13, 0x7d3c98, 0x17becf, 0xe86aa6, 0x8b5a2b,
                  0x9bd11e, 0x23395d, 0x8a8a8a];
 
-  // A brick named after a colour ("red", "red2", "big_blue") is drawn in it; others by index.
+  // A brick named after a colour ("red", "red2", "big_blue", "dark-green") is drawn in it, the
+  // name's first colour word; others by index. Whole words only: "shredder" and "greenhouse" name
+  // no colour.
   function brickColour(name, index) {
-    var lower = name.toLowerCase();
-    var keys = Object.keys(NAMED);
-    for (var k = 0; k < keys.length; ++k) if (lower.indexOf(keys[k]) >= 0) return NAMED[keys[k]];
+    var words = name.toLowerCase().split(/[_\-0-9]+/);
+    for (var w = 0; w < words.length; ++w)
+      if (Object.prototype.hasOwnProperty.call(NAMED, words[w])) return NAMED[words[w]];
     return PALETTE[index % PALETTE.length];
   }
 
