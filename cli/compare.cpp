@@ -74,7 +74,7 @@ std::string in_dir(const std::string& dir, const std::string& name) {
 struct EpisodeFigures {
   double cost = 0.0;
   std::uint64_t ticks = 0;
-  bool success = false, goal_reached = false;
+  bool success = false, goal_reached = false, timeout = false;
 };
 
 // Runs every tree on episodes 0..N-1 of the evaluation seed (the same for every tree), in
@@ -92,7 +92,8 @@ std::vector<std::vector<EpisodeFigures>> evaluate(const std::vector<const bt::Tr
     figures.reserve(batch.episodes);
     callbacks.on_result = [&figures](std::size_t, std::uint64_t, const sim::EpisodeResult& e) {
       figures.push_back({e.cost, e.ticks, e.outcome == sim::Outcome::Success,
-                         e.unmet_goals.empty() && e.outcome != sim::Outcome::Error});
+                         e.unmet_goals.empty() && e.outcome != sim::Outcome::Error,
+                         e.outcome == sim::Outcome::Timeout});
     };
     const std::uint64_t before = tree * batch.episodes;
     callbacks.progress = [&progress, before](std::size_t done, std::size_t) { progress.update(before + done); };
@@ -111,6 +112,7 @@ void fill_figures(compare::MethodRun& row, const std::vector<EpisodeFigures>& ep
       ticks += static_cast<double>(e.ticks);
     }
     row.goals_reached += e.goal_reached;
+    row.timeouts += e.timeout;
   }
   row.cost = episodes.empty() ? 0.0 : cost / static_cast<double>(episodes.size());
   if (row.successes > 0) row.ticks_to_success = ticks / static_cast<double>(row.successes);
@@ -164,10 +166,9 @@ int compare_command(const CompareOptions& opt) {
   flags.from = "planner";
   const std::optional<ga::GaConfig> configured = ga_config_with_flags(loaded->domain(), flags, "btforge compare");
   if (!configured) return kExitInvalid;
-  const ga::GaConfig& config = *configured;
+  ga::GaConfig config = *configured;
   flags.from = "random";
-  const std::optional<ga::GaConfig> random_config =
-      ga_config_with_flags(loaded->domain(), flags, "btforge compare", false);
+  std::optional<ga::GaConfig> random_config = ga_config_with_flags(loaded->domain(), flags, "btforge compare", false);
   if (!random_config) return kExitInvalid;
 
   const WorldFactory factory = world_factory(*loaded, opt.world, disturbances);
@@ -213,7 +214,6 @@ int compare_command(const CompareOptions& opt) {
   c.evaluation_seed = evaluation_seed(opt.seed);
   c.runs = opt.runs;
   c.episodes = opt.episodes;
-  c.max_ticks = config.max_ticks;
   const sim::Until until = until_of(opt.policy, sim::Until::Goal);
   c.policy = policy_name(until, opt.policy.replan);
   c.ga_policy = policy_name(config.until, false);
@@ -232,6 +232,11 @@ int compare_command(const CompareOptions& opt) {
   c.cost_terms = sim::cost_terms(loaded->domain(), opt.world == "physics");
   const bool solved = planned.status == planner::Status::Solved;
   std::vector<bt::Tree> trees;  // the trees to evaluate, parallel to c.results
+  // run's budget for the planner's tree unless --max-ticks or the ga: section gives one: every
+  // tree, the GA's included, is judged with the limit `run` would give the task.
+  config.max_ticks = random_config->max_ticks =
+      ga_max_ticks(*loaded, flags, config.max_ticks, solved ? &planned.tree : nullptr);
+  c.max_ticks = config.max_ticks;
   if (solved) {
     tree_fits_ga_ticks(*loaded, planned.tree, config.max_ticks);
     compare::MethodRun row;
@@ -306,6 +311,8 @@ int compare_command(const CompareOptions& opt) {
       row.generations = result.generations;
       row.evaluations = result.counters.evaluations;
       row.ga_episodes = result.counters.episodes;
+      row.ga_fitness_episodes = result.best_stats.episodes;
+      row.ga_timeouts = result.best_stats.timeouts;
       for (const auto& g : result.history) row.history.push_back({g.generation, g.episodes, g.best, g.median});
       c.results.push_back(std::move(row));
       trees.push_back(std::move(result.best));
@@ -371,9 +378,9 @@ int compare_command(const CompareOptions& opt) {
   if (c.action_failure_probability > 0) std::cout << ", action failure " << c.action_failure_probability;
   if (c.drop_probability > 0) std::cout << ", drop " << c.drop_probability;
   if (c.knock_probability > 0) std::cout << ", knock " << c.knock_probability;
-  std::cout << ", seed " << opt.seed << "\n\n"
-            << compare::summary_table(c) << "\nwritten to " << terminal_text(opt.out)
-            << "/: report.md, comparison.csv, comparison.json";
+  std::cout << ", seed " << opt.seed << ", tick limit " << c.max_ticks << "\n\n" << compare::summary_table(c);
+  if (const std::string t = compare::tick_limit_text(c); !t.empty()) std::cout << '\n' << t << '\n';
+  std::cout << "\nwritten to " << terminal_text(opt.out) << "/: report.md, comparison.csv, comparison.json";
   for (const auto& p : c.plots) std::cout << ", " << p;
   if (!c.plots.empty()) std::cout << ", " << compare::kScriptFile;
   std::cout << '\n';
@@ -405,6 +412,7 @@ CommandRun add_compare_command(CLI::App& app) {
                   "compare's always is unless the ga: section makes it deterministic, else 1)")
       ->check(count_in(1, 1000000));
   add_world_flag(*sub, opt->world);
+  add_max_ticks_flag(*sub, opt->ga.max_ticks, "", true);
   add_disturbance_flags(*sub, opt->disturbances, "",
                         "default: the domain's disturbances: section; 0.1 when nothing else disturbs the world");
   sub->add_option("--seed", opt->seed, "Seed of the GA runs and the evaluation episodes")

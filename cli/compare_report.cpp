@@ -142,9 +142,9 @@ const std::vector<Figure>& summary_figures() {
 
 const std::vector<std::string>& csv_columns() {
   static const std::vector<std::string> columns = {
-      "method",           "run",          "seed",     "nodes",     "cost",          "success_rate", "goal_rate",
-      "ticks_to_success", "wall_seconds", "episodes", "successes", "goals_reached", "ga_fitness",   "generations",
-      "evaluations",      "ga_episodes",  "genome"};
+      "method",           "run",          "seed",     "nodes",       "cost",          "success_rate", "goal_rate",
+      "ticks_to_success", "wall_seconds", "episodes", "successes",   "goals_reached", "ga_fitness",   "generations",
+      "evaluations",      "ga_episodes",  "timeouts", "ga_timeouts", "genome"};
   return columns;
 }
 
@@ -161,6 +161,7 @@ std::string comparison_csv(const Comparison& c) {
              std::to_string(r->episodes) + "," + std::to_string(r->successes) + "," + std::to_string(r->goals_reached) +
              "," + csv_cell(r->ga_fitness) + "," + (ga ? std::to_string(r->generations) : "") + "," +
              (ga ? std::to_string(r->evaluations) : "") + "," + (ga ? std::to_string(r->ga_episodes) : "") + "," +
+             std::to_string(r->timeouts) + "," + (ga ? std::to_string(r->ga_timeouts) : "") + "," +
              csv_quoted(r->genome) + "\n";
     }
   }
@@ -204,7 +205,9 @@ nlohmann::json comparison_json(const Comparison& c) {
                           {"ga_fitness", optional_json(r->ga_fitness)},
                           {"generations", ga ? nlohmann::json(r->generations) : nlohmann::json(nullptr)},
                           {"evaluations", ga ? nlohmann::json(r->evaluations) : nlohmann::json(nullptr)},
-                          {"ga_episodes", ga ? nlohmann::json(r->ga_episodes) : nlohmann::json(nullptr)}};
+                          {"ga_episodes", ga ? nlohmann::json(r->ga_episodes) : nlohmann::json(nullptr)},
+                          {"timeouts", r->timeouts},
+                          {"ga_timeouts", ga ? nlohmann::json(r->ga_timeouts) : nlohmann::json(nullptr)}};
       nlohmann::json history = nlohmann::json::array();
       for (const auto& g : r->history)
         history.push_back(
@@ -265,6 +268,26 @@ std::string summary_table(const Comparison& c) {
   return out;
 }
 
+std::string tick_limit_text(const Comparison& c) {
+  std::uint64_t evaluation = 0, evaluated = 0, fitness = 0, fitness_episodes = 0;
+  bool most = false;
+  for (const MethodRun& r : c.results) {
+    evaluation += r.timeouts;
+    evaluated += r.episodes;
+    fitness += r.ga_timeouts;
+    fitness_episodes += r.ga_fitness_episodes;
+    most = most || (r.episodes > 0 && 2 * r.timeouts > r.episodes) ||
+           (r.ga_fitness_episodes > 0 && 2 * r.ga_timeouts > r.ga_fitness_episodes);
+  }
+  if (evaluation == 0 && fitness == 0) return {};
+  std::string out = "At the tick limit (" + std::to_string(c.max_ticks) + "): " + std::to_string(evaluation) + " of " +
+                    std::to_string(evaluated) + " evaluation episodes, " + std::to_string(fitness) + " of " +
+                    std::to_string(fitness_episodes) + " fitness episodes of the GA's final trees.";
+  if (most)
+    out += " Most episodes of a tree ended there: its figures measure the limit, not the tree; raise --max-ticks.";
+  return out;
+}
+
 std::string report_markdown(const Comparison& c) {
   const auto& figures = summary_figures();
   std::string out = "# btforge compare: " + markdown_text(c.task()) + "\n\n";
@@ -272,6 +295,7 @@ std::string report_markdown(const Comparison& c) {
          " in the " + markdown_text(c.world) + " world, " + disturbance_text(c) + "; seed " + std::to_string(c.seed) +
          ". Every tree was evaluated on the same " + std::to_string(c.episodes) + " episodes, " + c.policy +
          " (the GA's fitness episodes: " + c.ga_policy + ").\n\n";
+  if (const std::string t = tick_limit_text(c); !t.empty()) out += "**" + t + "**\n\n";
   if (!has_plan(c))
     out += "**The planner found no plan** (" + markdown_text(c.planner_status) +
            "): " + markdown_text(c.planner_reason) + ". Only the GA from random trees was run.\n\n";
@@ -331,7 +355,8 @@ std::string report_markdown(const Comparison& c) {
          std::to_string(c.seed) + ", stable_hash(\"ga\")), r). The final tree of a run is the best it found.\n";
   out += "- **Evaluation**: every final tree and the planner's ran the same " + std::to_string(c.episodes) +
          " episodes, episode i seeded with sim::episode_seed(" + std::to_string(c.evaluation_seed) +
-         ", i) (seeds the GA never used), at most " + std::to_string(c.max_ticks) + " ticks each.\n";
+         ", i) (seeds the GA never used), at most " + std::to_string(c.max_ticks) +
+         " ticks each (--max-ticks; the GA's fitness episodes too).\n";
   out += "- **Columns**: *cost* is the mean over the evaluation episodes of the episode's cost, here " +
          markdown_text(c.cost_terms.empty() ? std::string("0") : c.cost_terms) +
          " (the executed actions' costs when the domain has them, then the weights of its cost: section, as "

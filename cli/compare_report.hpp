@@ -39,6 +39,7 @@ struct MethodRun {
   std::size_t goals_reached = 0;           // every goal literal held at the end
   double cost = 0.0;                       // mean cost over the evaluation episodes
   std::optional<double> ticks_to_success;  // mean ticks of the successful episodes
+  std::size_t timeouts = 0;                // evaluation episodes that ended at the tick limit
   double wall_seconds = 0.0;               // planning time, or the GA run's wall time
   // GA only.
   std::optional<double>
@@ -46,6 +47,8 @@ struct MethodRun {
   int generations = 0;
   std::uint64_t evaluations = 0;
   std::uint64_t ga_episodes = 0;  // episodes the GA ran (its budget)
+  // Of the best tree's fitness episodes (ga::CostStats): how many there were, how many timed out.
+  std::uint64_t ga_fitness_episodes = 0, ga_timeouts = 0;
   std::vector<GenerationPoint> history;
 
   double success_rate() const {
@@ -106,6 +109,11 @@ struct Figure {
   std::optional<double> (*value)(const MethodRun&);
 };
 const std::vector<Figure>& summary_figures();  // cost, success_rate, goal_rate, nodes, ticks_to_success, wall_seconds
+
+// What the tick limit did: "" when no episode reached it, else how many evaluation and fitness
+// episodes ended there, with "raise --max-ticks" when most of some tree's did (one line, no
+// newline; the report and compare's stdout print it).
+std::string tick_limit_text(const Comparison& c);
 
 // report.md: a summary table (median [q1-q3] over runs per method), one table per method with a
 // row per run, and a legend of what was run.

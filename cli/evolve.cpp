@@ -141,6 +141,8 @@ bool resume_flags_agree(const EvolveOptions& opt, const ga::RunState& checkpoint
       {"--replan", opt.policy.replan && !c.replan, "off", "on"},
       {"--until", !opt.policy.until.empty() && opt.policy.until != sim::to_string(c.until), sim::to_string(c.until),
        opt.policy.until},
+      {"--max-ticks", opt.ga.max_ticks > 0 && opt.ga.max_ticks != c.max_ticks, std::to_string(c.max_ticks),
+       std::to_string(opt.ga.max_ticks)},
   };
   bool agree = flags_agree(checks, file);
   if (opt.ga.generations > 0 && opt.ga.generations < done) {
@@ -171,6 +173,22 @@ bool claim_run_directory(const EvolveOptions& opt, const std::string& dir) {
   return true;
 }
 
+// The tick limit of every episode, and when most episodes of the best or the planner's tree ended
+// there (fitness or held out), that the figures measure the limit rather than the trees.
+void tick_limit_note(const ga::EvolveResult& result, std::ostream& out) {
+  const std::uint64_t limit = result.config.max_ticks;
+  out << "  tick limit " << limit << " per episode (--max-ticks)\n";
+  const ga::CostStats* stats[] = {&result.best_stats, result.planner_stats ? &*result.planner_stats : nullptr,
+                                  result.held_out_best ? &*result.held_out_best : nullptr,
+                                  result.held_out_planner ? &*result.held_out_planner : nullptr};
+  for (const ga::CostStats* s : stats)
+    if (s && s->mostly_timeouts()) {
+      out << "  warning: most episodes ended at the tick limit " << limit
+          << ": the figures measure the limit, not the trees; raise --max-ticks\n";
+      return;
+    }
+}
+
 // The run's figures: the GA's fitness of the best and the planner's tree (what it ranked by),
 // then both on the same fresh episodes with the costs `btforge run` prints for them (the flags
 // that reproduce them given), and whether the best is better than the planner's tree. "Better"
@@ -182,6 +200,7 @@ void print_figures(const ga::EvolveResult& result, const ga::WorldChoice& world,
     std::ostringstream out;
     out << std::fixed << std::setprecision(2) << "goal rate " << s.goal_rate() << ", success rate " << s.success_rate()
         << " over " << s.episodes << " episode(s)";
+    if (s.timeouts > 0) out << ", " << s.timeouts << " at the tick limit";
     return out.str();
   };
   const ga::GaConfig& c = result.config;
@@ -210,6 +229,7 @@ void print_figures(const ga::EvolveResult& result, const ga::WorldChoice& world,
   if (!result.deterministic)
     std::cout << "  " << c.episodes << " episode(s) per evaluation (--episodes), up to " << c.episode_cap()
               << " per tree\n";
+  tick_limit_note(result, std::cout);
   if (!result.held_out_best) return;
   const ga::CostStats& best = *result.held_out_best;
   std::ostringstream flags;
@@ -338,6 +358,22 @@ int evolve(const EvolveOptions& opt, MpiSession* mpi) {
 
   ga::Problem problem =
       ga::make_problem(loaded->grounded, loaded->domain(), factory, *world, episode_runner(*loaded, replan));
+  // The planner's tree seeds the run and, on a new run given no tick limit, sizes it as `run` sizes
+  // its own (ga_max_ticks): a slow scene's working tree must not score as a timeout.
+  const bool seeded = opt.resume.empty() ? config.from != ga::Seeding::Random || config.keep_baseline : true;
+  const bool size_ticks = opt.resume.empty() && max_ticks_from_planner(*loaded, opt.ga);
+  if (!worker && (seeded || size_ticks)) {
+    planner::Result planned = plan_domain(*loaded, {});
+    if (planned.status == planner::Status::Solved) {
+      if (size_ticks) max_ticks = config.max_ticks = ga_max_ticks(*loaded, opt.ga, config.max_ticks, &planned.tree);
+      if (seeded) {
+        problem.planner_tree = planned.tree;
+        tree_fits_ga_ticks(*loaded, planned.tree, max_ticks);
+      }
+    } else if (opt.resume.empty() && config.from == ga::Seeding::Planner) {
+      return kExitNoPlan;  // plan_domain said why; --from random still works
+    }
+  }
 #ifdef BTFORGE_HAS_MPI
   if (mpi && mpi->rank > 0) {  // a worker: evaluates what rank 0 sends until it says stop
     // The job's stdout and stderr are rank 0's: a worker stopped by mpirun says nothing there.
@@ -366,16 +402,6 @@ int evolve(const EvolveOptions& opt, MpiSession* mpi) {
 #else
   (void)mpi;
 #endif
-  const bool seeded = opt.resume.empty() ? config.from != ga::Seeding::Random || config.keep_baseline : true;
-  if (seeded) {
-    planner::Result planned = plan_domain(*loaded, {});
-    if (planned.status == planner::Status::Solved) {
-      problem.planner_tree = planned.tree;
-      tree_fits_ga_ticks(*loaded, planned.tree, max_ticks);
-    } else if (opt.resume.empty() && config.from == ga::Seeding::Planner) {
-      return kExitNoPlan;  // plan_domain said why; --from random still works
-    }
-  }
 
   ga::install_stop_signal_handlers();
   ga::RunOptions run;
@@ -553,6 +579,7 @@ CommandRun add_evolve_command(CLI::App& app) {
       sub->add_flag("--keep-baseline", opt->keep_baseline, "Keep the planner's tree in every generation");
   auto* world = add_world_flag(*sub, opt->world);
   add_disturbance_flags(*sub, opt->disturbances);
+  add_max_ticks_flag(*sub, opt->ga.max_ticks, "", true);
   sub->add_option(
       "--out", opt->out,
       "Directory for checkpoints, generations.csv, best.genome, best.xml, planner.genome, planner.xml, "

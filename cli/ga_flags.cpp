@@ -1,5 +1,6 @@
 #include "cli/ga_flags.hpp"
 
+#include <algorithm>
 #include <iostream>
 
 #include "btforge/sim/symbolic_world.hpp"
@@ -19,6 +20,7 @@ std::optional<ga::GaConfig> ga_config_with_flags(const model::Domain& domain, co
   if (flags.episodes > 0) config.episodes = flags.episodes;
   if (flags.seed) config.seed = *flags.seed;
   if (flags.keep_baseline) config.keep_baseline = *flags.keep_baseline;
+  if (flags.max_ticks > 0) config.max_ticks = flags.max_ticks;
   if (!flags.from.empty() && !ga::parse_seeding(flags.from, config.from)) {
     std::cerr << command << ": error: --from wants planner, random or mixed, not '" << flags.from << "'\n";
     return std::nullopt;
@@ -42,6 +44,16 @@ std::optional<ga::GaConfig> ga_config_with_flags(const model::Domain& domain, co
   return config;
 }
 
+bool max_ticks_from_planner(const LoadedDomain& loaded, const GaFlags& flags) {
+  return flags.max_ticks == 0 && ga::read_ga_config(loaded.domain()).given.count("max_ticks") == 0;
+}
+
+std::uint64_t ga_max_ticks(const LoadedDomain& loaded, const GaFlags& flags, std::uint64_t configured,
+                           const bt::Tree* planner_tree) {
+  if (!max_ticks_from_planner(loaded, flags) || !planner_tree) return configured;
+  return std::max(configured, sim::task_max_ticks(*planner_tree, loaded.grounded));
+}
+
 bool tree_fits_ga_ticks(const LoadedDomain& loaded, const bt::Tree& planner_tree, std::uint64_t max_ticks) {
   const std::optional<std::uint64_t> ticks = sim::ticks_to_goal(planner_tree, loaded.grounded);
   if (!ticks || *ticks <= max_ticks) return true;
@@ -49,8 +61,8 @@ bool tree_fits_ga_ticks(const LoadedDomain& loaded, const bt::Tree& planner_tree
       model::Severity::Warning, model::SourceLoc{loaded.domain().file},
       "the planner's tree takes " + std::to_string(*ticks) + " ticks to the goal undisturbed, more than the GA's " +
           "max_ticks " + std::to_string(max_ticks) + ": every episode of a tree like it ends at the tick limit; " +
-          "set max_ticks: in the ga: section (" + std::to_string(sim::kBudgetMargin * *ticks) + " leaves room for " +
-          "disturbances)"};
+          "give --max-ticks or set max_ticks: in the ga: section (" + std::to_string(sim::kBudgetMargin * *ticks) +
+          " leaves room for " + "disturbances)"};
   std::cerr << warning.str() << '\n';
   return false;
 }

@@ -46,10 +46,13 @@ CLI::Option* add_world_flag(CLI::App& sub, std::string& world, const std::string
   return sub.add_option("--world", world, help_text(prefix, "symbolic or physics"))->capture_default_str();
 }
 
-void add_max_ticks_flag(CLI::App& sub, std::uint64_t& max_ticks, const std::string& prefix) {
+void add_max_ticks_flag(CLI::App& sub, std::uint64_t& max_ticks, const std::string& prefix, bool ga_section) {
   sub.add_option("--max-ticks", max_ticks,
-                 help_text(prefix, "Tick limit per episode (default: " + std::to_string(sim::kBudgetMargin) +
-                                       "x the ticks the tree takes to the goal in the undisturbed symbolic world, "
+                 help_text(prefix, std::string("Tick limit per episode (default: ") +
+                                       (ga_section ? "the ga: section's max_ticks, else " : "") +
+                                       std::to_string(sim::kBudgetMargin) + "x the ticks the " +
+                                       (ga_section ? "planner's " : "") +
+                                       "tree takes to the goal in the undisturbed symbolic world, "
                                        "at least " +
                                        std::to_string(sim::kMinMaxTicks) + ")"))
       ->check(count_in(1, 1'000'000'000));

@@ -29,8 +29,10 @@ void add_disturbance_flags(CLI::App& sub, DisturbanceFlags& flags, const std::st
                            const std::string& action_failure_default = "");
 // Adds --world (symbolic or physics, default symbolic) with the same `prefix`.
 CLI::Option* add_world_flag(CLI::App& sub, std::string& world, const std::string& prefix = "");
-// Adds --max-ticks as `run` has it: 0 (not given) is max_ticks_of's default.
-void add_max_ticks_flag(CLI::App& sub, std::uint64_t& max_ticks, const std::string& prefix = "");
+// Adds --max-ticks as `run` has it: 0 (not given) is max_ticks_of's default. `ga_section` (evolve,
+// compare): the help says that the ga: section's max_ticks comes before that default.
+void add_max_ticks_flag(CLI::App& sub, std::uint64_t& max_ticks, const std::string& prefix = "",
+                        bool ga_section = false);
 // --max-ticks as given, else sim::task_max_ticks of the tree.
 std::uint64_t max_ticks_of(std::uint64_t flag, const bt::Tree& tree, const model::Grounded& grounded);
 

@@ -114,6 +114,7 @@ void CostStats::add(const EpisodeSample& s) {
   ++episodes;
   if (s.outcome == sim::Outcome::Success) ++successes;
   if (s.goal_reached) ++goals_reached;
+  if (s.outcome == sim::Outcome::Timeout) ++timeouts;
   sum += s.cost;
   sum_squares += s.cost * s.cost;
   min = std::min(min, s.cost);
@@ -128,14 +129,21 @@ double CostStats::stddev() const {
 }
 
 bool CostStats::operator==(const CostStats& o) const {
-  return episodes == o.episodes && successes == o.successes && goals_reached == o.goals_reached && sum == o.sum &&
-         sum_squares == o.sum_squares && min == o.min && max == o.max && generation == o.generation;
+  return episodes == o.episodes && successes == o.successes && goals_reached == o.goals_reached &&
+         timeouts == o.timeouts && sum == o.sum && sum_squares == o.sum_squares && min == o.min && max == o.max &&
+         generation == o.generation;
 }
 
 nlohmann::json to_json(const CostStats& s) {
-  return nlohmann::json{{"episodes", s.episodes}, {"successes", s.successes},     {"goals_reached", s.goals_reached},
-                        {"sum", s.sum},           {"sum_squares", s.sum_squares}, {"min", s.min},
-                        {"max", s.max},           {"generation", s.generation}};
+  return nlohmann::json{{"episodes", s.episodes},
+                        {"successes", s.successes},
+                        {"goals_reached", s.goals_reached},
+                        {"timeouts", s.timeouts},
+                        {"sum", s.sum},
+                        {"sum_squares", s.sum_squares},
+                        {"min", s.min},
+                        {"max", s.max},
+                        {"generation", s.generation}};
 }
 
 CostStats cost_stats_from_json(const nlohmann::json& j) {
@@ -147,6 +155,8 @@ CostStats cost_stats_from_json(const nlohmann::json& j) {
   s.sum_squares = j.at("sum_squares").get<double>();
   s.min = j.at("min").get<double>();
   s.max = j.at("max").get<double>();
+  // Journals written before timeouts were counted have none: 0, as the figures of that time said.
+  if (j.contains("timeouts")) s.timeouts = j.at("timeouts").get<std::uint64_t>();
   // Journals written before the cache had a bound have none (their runs never prune).
   if (j.contains("generation")) s.generation = j.at("generation").get<std::int64_t>();
   return s;

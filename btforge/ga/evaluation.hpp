@@ -118,6 +118,9 @@ struct CostStats {
   std::uint64_t episodes = 0;
   std::uint64_t successes = 0;      // episodes where the tree returned Success
   std::uint64_t goals_reached = 0;  // episodes that ended with every goal literal holding
+  // Episodes that ended at the tick limit: when most do, the figures measure the limit, not the
+  // tree (a slow scene's working tree scores as a failure), which the reports say.
+  std::uint64_t timeouts = 0;
   double sum = 0.0;
   double sum_squares = 0.0;
   double min = std::numeric_limits<double>::infinity();
@@ -136,6 +139,8 @@ struct CostStats {
   double goal_rate() const {
     return episodes ? static_cast<double>(goals_reached) / static_cast<double>(episodes) : 0.0;
   }
+  // More than half of the episodes ended at the tick limit.
+  bool mostly_timeouts() const { return episodes > 0 && 2 * timeouts > episodes; }
   bool operator==(const CostStats& o) const;
 };
 

@@ -30,8 +30,11 @@ std::string generations_csv(const std::vector<GenerationStats>& history) {
 
 namespace {
 nlohmann::json held_out(const CostStats& s) {
-  return {
-      {"cost", s.mean()}, {"goal_rate", s.goal_rate()}, {"success_rate", s.success_rate()}, {"episodes", s.episodes}};
+  return {{"cost", s.mean()},
+          {"goal_rate", s.goal_rate()},
+          {"success_rate", s.success_rate()},
+          {"episodes", s.episodes},
+          {"timeouts", s.timeouts}};
 }
 template <typename T>
 nlohmann::json or_null(const std::optional<T>& x) {
@@ -61,6 +64,7 @@ nlohmann::json summary_json(const EvolveResult& r) {
       {"best_success_rate", r.best_stats.success_rate()},
       {"best_goal_rate", r.best_stats.goal_rate()},
       {"best_cost_stddev", r.best_stats.stddev()},
+      {"best_timeouts", r.best_stats.timeouts},
       {"planner_fitness", or_null(r.planner_cost)},
       {"planner_cost", or_null(r.planner_cost)},
       {"planner_nodes", r.planner_genome ? nlohmann::json(r.planner_nodes) : nlohmann::json(nullptr)},
@@ -69,6 +73,7 @@ nlohmann::json summary_json(const EvolveResult& r) {
       {"planner_goal_rate", r.planner_stats ? nlohmann::json(r.planner_stats->goal_rate()) : nlohmann::json(nullptr)},
       {"planner_success_rate",
        r.planner_stats ? nlohmann::json(r.planner_stats->success_rate()) : nlohmann::json(nullptr)},
+      {"planner_timeouts", r.planner_stats ? nlohmann::json(r.planner_stats->timeouts) : nlohmann::json(nullptr)},
       {"held_out_episodes", r.held_out_best ? nlohmann::json(r.held_out_best->episodes) : nlohmann::json(nullptr)},
       {"held_out_seed", r.held_out_best ? nlohmann::json(r.held_out_seed) : nlohmann::json(nullptr)},
       {"held_out_best", r.held_out_best ? held_out(*r.held_out_best) : nlohmann::json(nullptr)},
@@ -89,7 +94,7 @@ nlohmann::json summary_json(const EvolveResult& r) {
   if (r.best_genome.empty()) {
     // Nothing was evaluated (interrupted before generation 0 was complete): no best to report.
     for (const char* key : {"best_fitness", "best_cost", "best_genome", "best_nodes", "best_episodes",
-                            "best_success_rate", "best_goal_rate", "best_cost_stddev"})
+                            "best_success_rate", "best_goal_rate", "best_cost_stddev", "best_timeouts"})
       j[key] = nullptr;
   }
   if (!r.message.empty()) j["message"] = r.message;

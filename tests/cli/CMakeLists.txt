@@ -1,4 +1,4 @@
-add_executable(test_cli cli_test.cpp evolve_resume_test.cpp evolve_scratch_test.cpp check_physics_test.cpp plan_search_test.cpp pddl_cli_test.cpp
+add_executable(test_cli cli_test.cpp evolve_resume_test.cpp evolve_scratch_test.cpp tick_budget_test.cpp check_physics_test.cpp plan_search_test.cpp pddl_cli_test.cpp
                         lean_front_test.cpp json_errors_test.cpp messages_test.cpp
                         non_utf8_test.cpp)
 target_link_libraries(test_cli PRIVATE GTest::gtest_main nlohmann_json::nlohmann_json)
