@@ -331,11 +331,24 @@ std::string report_markdown(const Comparison& c) {
            ".png)\n\nEach GA variant's line is the median over its " + std::to_string(c.runs) +
            " runs of the best fitness in the population (the GA's figure: the cost plus its own terms, see Columns), "
            "as the GA estimated it from its own episodes, against the "
-           "episodes the run had spent; the band is the inter-quartile range. The point with error bars at the "
-           "end is the same runs' final trees on the evaluation episodes (median and IQR): in a disturbed world "
-           "the GA's estimate of its best tree is optimistic (it kept the tree that was lucky), the point is not. ";
+           "episodes the run had spent, its episodes " +
+           c.ga_policy +
+           "; the band is the inter-quartile range. The point with error bars at the "
+           "end is the same runs' final trees' cost on the evaluation episodes, " +
+           c.policy + " (median and IQR)";
+    if (c.policy == c.ga_policy)
+      out +=
+          ": both under one policy, so in a disturbed world the GA's estimate of its best tree is optimistic (it kept "
+          "the tree that was lucky), the point is not. ";
+    else
+      out += ". **The line and the points are under different policies** (the line " + c.ga_policy + ", the points " +
+             c.policy +
+             "), and the line is the fitness, not the cost: an episode that ends at the tree's first Failure pays "
+             "for it where a retried one goes on to the goal, so the line may lie far above the points (or below "
+             "them) and is no estimate of them; compare the points with the planner's line. ";
     if (const auto p = planner_cost(c))
-      out += "The dashed line is the planner's tree on the evaluation episodes (" + fixed(*p, 2) + "). ";
+      out += "The dashed line is the planner's tree's cost on the evaluation episodes, " + c.policy + " (" +
+             fixed(*p, 2) + "). ";
     out += "Redraw with `gnuplot " + std::string(kScriptFile) + "` in this directory.\n";
   }
 
@@ -445,9 +458,9 @@ std::string gnuplot_script(const Comparison& c) {
     }
     const std::string file = gnuplot_string(curve_file(s.method));
     plots.push_back(file + " using 1:3:4 with filledcurves lc rgb '" + s.colour + "' notitle");
-    plots.push_back(
-        file + " using 1:2 with lines lw 2 lc rgb '" + s.colour + "' title " +
-        gnuplot_string(std::string(s.method) + ": " + method_label(s.method) + ", GA's fitness (median, IQR)"));
+    plots.push_back(file + " using 1:2 with lines lw 2 lc rgb '" + s.colour + "' title " +
+                    gnuplot_string(std::string(s.method) + ": " + method_label(s.method) + ", GA's fitness " +
+                                   c.ga_policy + " (median, IQR)"));
     // The final trees on the evaluation episodes, where the GA's budget ended.
     std::vector<double> costs, budgets;
     for (const MethodRun* r : rows_of(c, s.method)) {
@@ -459,17 +472,18 @@ std::string gnuplot_script(const Comparison& c) {
     high = std::max(high, final_cost.q3);
     blocks += "$final_" + std::string(s.method) + " << EOD\n" + number(spread(budgets).median) + " " +
               number(final_cost.median) + " " + number(final_cost.q1) + " " + number(final_cost.q3) + "\nEOD\n";
-    plots.push_back("$final_" + std::string(s.method) + " using 1:2:3:4 with yerrorbars pt 7 ps 1.5 lw 2 lc rgb '" +
-                    s.colour + "' title " +
-                    gnuplot_string(std::string(s.method) + ": final trees on the evaluation episodes"));
+    plots.push_back(
+        "$final_" + std::string(s.method) + " using 1:2:3:4 with yerrorbars pt 7 ps 1.5 lw 2 lc rgb '" + s.colour +
+        "' title " +
+        gnuplot_string(std::string(s.method) + ": final trees' cost on the evaluation episodes, " + c.policy));
   }
   const auto planner = planner_cost(c);
   if (planner) {
     low = std::min(low, *planner);
     high = std::max(high, *planner);
-    plots.push_back(
-        "planner_cost with lines dt 2 lw 2 lc rgb '#d62728' title sprintf('planner on the evaluation episodes (%.2f)', "
-        "planner_cost)");
+    plots.push_back("planner_cost with lines dt 2 lw 2 lc rgb '#d62728' title sprintf(" +
+                    gnuplot_string("planner's tree's cost on the evaluation episodes, " + c.policy + " (%.2f)") +
+                    ", planner_cost)");
   }
   // Seeded runs sit near the planner's cost, unseeded ones hundreds above it: a log axis shows both.
   const bool log_y = low > 0.0 && high / low > 20.0;
@@ -488,7 +502,8 @@ std::string gnuplot_script(const Comparison& c) {
   out += blocks;
   out += "set title " +
          gnuplot_string(c.task() + ", " + c.world + " world, " + disturbance_text(c) + ": median over " +
-                        std::to_string(c.runs) + " runs") +
+                        std::to_string(c.runs) + " runs; lines: GA's fitness " + c.ga_policy +
+                        ", points and dashes: cost " + c.policy) +
          "\n"
          "set xlabel 'episodes run by the GA (cumulative)'\n"
          "set ylabel 'cost (lower is better)'\n";

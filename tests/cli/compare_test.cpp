@@ -211,6 +211,22 @@ compare::Comparison sample_comparison() {
   return c;
 }
 
+// The "optimistic" reading of the curve holds only when the curve and the points share a policy.
+TEST(CompareReport, TheOptimisticSentenceNeedsOnePolicy) {
+  compare::Comparison c = sample_comparison();
+  c.plots = {"cost_vs_episodes.png"};
+  c.policy = "until goal";
+  c.ga_policy = "until status";
+  const std::string differ = compare::report_markdown(c);
+  EXPECT_EQ(differ.find("optimistic"), std::string::npos) << differ;
+  EXPECT_NE(differ.find("under different policies"), std::string::npos) << differ;
+  EXPECT_NE(compare::gnuplot_script(c).find("fitness until status (median"), std::string::npos);
+  c.policy = "until status";
+  const std::string same = compare::report_markdown(c);
+  EXPECT_NE(same.find("optimistic"), std::string::npos) << same;
+  EXPECT_EQ(same.find("under different policies"), std::string::npos) << same;
+}
+
 TEST(CompareReport, CostCurveIsTheMedianOfStepFunctions) {
   const auto curve = compare::cost_curve(sample_comparison(), "ga_seeded");
   // Breakpoints 10, 12, 20, 25, 30; the curve starts once both runs have a generation 0 (12).
@@ -463,7 +479,10 @@ TEST(CliCompare, PlotsAreValidPngAndSvg) {
   EXPECT_STREQ(svg.RootElement()->Name(), "svg");
   // The legend names both GA variants and the planner's line.
   const std::string svg_text = read_all(run.dir + "/cost_vs_episodes.svg");
-  for (const char* label : {"ga_seeded", "ga_random", "planner on the evaluation episodes ("})
+  // Each series names its policy: the curves are the GA's fitness until status, the points and the
+  // planner's line the cost until goal.
+  for (const char* label :
+       {"ga_seeded", "ga_random", "fitness until status (median", "evaluation episodes, until goal ("})
     EXPECT_NE(svg_text.find(label), std::string::npos) << label;
   // The data files hold the curve the JSON's histories give.
   EXPECT_NE(read_all(run.dir + "/curve_ga_seeded.dat").find("# episodes median q1 q3 min max"), std::string::npos);
