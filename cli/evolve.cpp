@@ -157,8 +157,9 @@ bool resume_flags_agree(const EvolveOptions& opt, const ga::RunState& checkpoint
 // unless --force says to start over in it (then its old files go first, so that an interrupted
 // new run never mixes with the old one). Prints; false on refusal.
 bool claim_run_directory(const EvolveOptions& opt, const std::string& dir) {
-  const char* files[] = {ga::kCheckpointFile, ga::kJournalFile, "generations.csv", "best.genome",
-                         "best.xml",          "planner.genome", "planner.xml",     "summary.json"};
+  const char* files[] = {ga::kCheckpointFile, ga::kJournalFile, ga::kCompactJournalFile,
+                         "generations.csv",   "best.genome",    "best.xml",
+                         "planner.genome",    "planner.xml",    "summary.json"};
   const std::filesystem::path d(dir);
   std::error_code ec;
   const bool holds_run =

@@ -237,6 +237,7 @@ RunState run_state_from_json(const nlohmann::json& j) {
 namespace {
 
 std::string journal_path(const std::string& dir) { return (std::filesystem::path(dir) / kJournalFile).string(); }
+std::string compact_path(const std::string& dir) { return (std::filesystem::path(dir) / kCompactJournalFile).string(); }
 
 }  // namespace
 
@@ -244,6 +245,12 @@ std::string save_checkpoint(const std::string& dir, RunState& state, bool sync) 
   std::error_code ec;
   std::filesystem::create_directories(dir, ec);
   if (ec) return "cannot create directory " + dir + ": " + ec.message();
+  // A commit loading found in the compacted file goes into place before anything is appended.
+  if (state.journal_in_compact) {
+    std::filesystem::rename(compact_path(dir), journal_path(dir), ec);
+    if (ec) return "cannot rename " + compact_path(dir) + " to " + journal_path(dir) + ": " + ec.message();
+    state.journal_in_compact = false;
+  }
   std::string lines;
   std::uint64_t hash = state.journal_hash;
   auto add_line = [&](nlohmann::json j) {
@@ -253,7 +260,33 @@ std::string save_checkpoint(const std::string& dir, RunState& state, bool sync) 
     lines += line;
     lines += '\n';
   };
-  for (const std::string& genome : state.cache.take_changes()) {
+  const std::vector<std::string> changes = state.cache.take_changes();
+  const auto checkpoint = [&] {
+    return io::write_file_atomically((std::filesystem::path(dir) / kCheckpointFile).string(),
+                                     checkpoint_file_text(to_json(state)),
+                                     sync ? io::Durability::Machine : io::Durability::Process);
+  };
+  // Decided by counts of the state alone, so a resumed run compacts where an uninterrupted one does.
+  if (state.journal_cache_lines + changes.size() > 2 * state.cache.size() + kCompactSlack) {
+    hash = kJournalHashStart;
+    const nlohmann::json entries = state.cache.to_json();  // sorted by genome
+    for (const auto& e : entries) add_line(nlohmann::json{{"cache", e}});
+    for (const auto& row : state.history) add_line(nlohmann::json{{"generation", row_json(row)}});
+    if (std::string e = io::write_file_atomically(compact_path(dir), lines,
+                                                  sync ? io::Durability::Machine : io::Durability::Process);
+        !e.empty())
+      return e;
+    state.journal_bytes = lines.size();
+    state.journaled_rows = state.history.size();
+    state.journal_hash = hash;
+    state.journal_cache_lines = entries.size();
+    if (std::string e = checkpoint(); !e.empty()) return e;
+    std::filesystem::rename(compact_path(dir), journal_path(dir), ec);
+    // The checkpoint commits the compacted file already: loading finds it under either name.
+    if (ec) state.journal_in_compact = true;
+    return {};
+  }
+  for (const std::string& genome : changes) {
     nlohmann::json e = to_json(*state.cache.find(genome));
     e["genome"] = genome;
     add_line(nlohmann::json{{"cache", std::move(e)}});
@@ -265,9 +298,8 @@ std::string save_checkpoint(const std::string& dir, RunState& state, bool sync) 
   state.journal_bytes += lines.size();
   state.journaled_rows = state.history.size();
   state.journal_hash = hash;
-  return io::write_file_atomically((std::filesystem::path(dir) / kCheckpointFile).string(),
-                                   checkpoint_file_text(to_json(state)),
-                                   sync ? io::Durability::Machine : io::Durability::Process);
+  state.journal_cache_lines += changes.size();
+  return checkpoint();
 }
 
 namespace {
@@ -388,30 +420,47 @@ CheckpointLoad load_checkpoint(const std::string& dir) {
     return out;
   }
   if (std::string why = state_problem(state); !why.empty()) return damaged(path, why);
-  const std::string jpath = journal_path(dir);
-  // The size first: journal.bytes comes from the file, and memory is allocated only for bytes
-  // that are there (a journal.bytes of 2^46 must not end in std::bad_alloc).
-  const bool regular = std::filesystem::is_regular_file(jpath, ec);  // before opening: a FIFO would block
-  const auto journal_size = regular ? std::filesystem::file_size(jpath, ec) : 0;
-  std::ifstream journal;
-  if (regular) journal.open(jpath, std::ios::binary);
-  if (!regular || ec || !journal || journal_size < state.journal_bytes) {
-    out.error = jpath + ": shorter than the " + std::to_string(state.journal_bytes) + " bytes the checkpoint commits";
-    return out;
+  std::string jpath = journal_path(dir);
+  std::string lines;
+  // The committed bytes of `path` into `lines`; "" when they match the checkpoint's hash, else why
+  // not (`is_damage`: the bytes are there but differ).
+  const auto read_committed = [&](const std::string& path, bool& is_damage) -> std::string {
+    is_damage = false;
+    // The size first: journal.bytes comes from the file, and memory is allocated only for bytes
+    // that are there (a journal.bytes of 2^46 must not end in std::bad_alloc).
+    const bool regular = std::filesystem::is_regular_file(path, ec);  // before opening: a FIFO would block
+    const auto journal_size = regular ? std::filesystem::file_size(path, ec) : 0;
+    std::ifstream journal;
+    if (regular) journal.open(path, std::ios::binary);
+    const std::string shorter =
+        path + ": shorter than the " + std::to_string(state.journal_bytes) + " bytes the checkpoint commits";
+    if (!regular || ec || !journal || journal_size < state.journal_bytes) return shorter;
+    lines.assign(static_cast<std::size_t>(state.journal_bytes), '\0');
+    if (!journal.read(lines.data(), static_cast<std::streamsize>(lines.size()))) return shorter;
+    // The hash before any value is read: an edited line is damage, and its values (1e99 where a
+    // count goes) never reach a conversion unless the file was resealed.
+    std::uint64_t hash = kJournalHashStart;
+    for (std::size_t start = 0, end; start < lines.size() && (end = lines.find('\n', start)) != std::string::npos;
+         start = end + 1)
+      hash = journal_hash_step(hash, std::string_view(lines.data() + start, end - start));
+    if (hash == state.journal_hash) return {};
+    is_damage = true;
+    return "its committed lines do not match the checkpoint's checksum (edited or corrupted)";
+  };
+  bool is_damage = false;
+  if (std::string why = read_committed(jpath, is_damage); !why.empty()) {
+    // A save killed between committing a compacted journal and renaming it into place.
+    bool compact_damage = false;
+    if (std::filesystem::exists(compact_path(dir), ec) && read_committed(compact_path(dir), compact_damage).empty()) {
+      state.journal_in_compact = true;
+      jpath = compact_path(dir);
+    } else if (is_damage) {
+      return damaged(jpath, why);
+    } else {
+      out.error = why;
+      return out;
+    }
   }
-  std::string lines(static_cast<std::size_t>(state.journal_bytes), '\0');
-  if (!journal.read(lines.data(), static_cast<std::streamsize>(lines.size()))) {
-    out.error = jpath + ": shorter than the " + std::to_string(state.journal_bytes) + " bytes the checkpoint commits";
-    return out;
-  }
-  // The hash before any value is read: an edited line is damage, and its values (1e99 where a
-  // count goes) never reach a conversion unless the file was resealed.
-  std::uint64_t hash = kJournalHashStart;
-  for (std::size_t start = 0, end; start < lines.size() && (end = lines.find('\n', start)) != std::string::npos;
-       start = end + 1)
-    hash = journal_hash_step(hash, std::string_view(lines.data() + start, end - start));
-  if (hash != state.journal_hash)
-    return damaged(jpath, "its committed lines do not match the checkpoint's checksum (edited or corrupted)");
   std::size_t line_no = 0;
   try {
     std::size_t start = 0;
@@ -428,6 +477,7 @@ CheckpointLoad load_checkpoint(const std::string& dir) {
       if (j.contains("cache")) {
         const auto& e = j.at("cache");
         state.cache.restore(e.at("genome").get<std::string>(), cost_stats_from_json(e));
+        ++state.journal_cache_lines;
       } else {
         state.history.push_back(row_from_json(j.at("generation")));
       }

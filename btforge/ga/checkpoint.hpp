@@ -4,7 +4,12 @@
 //   run.journal      JSON Lines, append-only: a line per cache entry that changed and per
 //                    generation row. Only appended to, so a generation costs what it added, not
 //                    the whole cache again. A number that overflowed is the string "inf",
-//                    "-inf" or "nan" (JSON has none).
+//                    "-inf" or "nan" (JSON has none). Compacted when it holds more than twice
+//                    the cache's entries (plus kCompactSlack lines): rewritten as the cache and
+//                    every row, so its size follows the bounded cache, not the generations.
+//                    The rewrite goes to run.journal.compact, then checkpoint.json commits it,
+//                    then it is renamed over run.journal: a kill at any step leaves a checkpoint
+//                    whose hash matches one of the two files, and loading takes that one.
 //   checkpoint.json  the rest (config, world and disturbances, RNG state, population, counters)
 //                    and the journal's committed length; replaced atomically
 //                    (io::write_file_atomically). Version 1 files (before the checksum, and
@@ -23,6 +28,9 @@ namespace btforge::ga {
 
 inline constexpr const char* kCheckpointFile = "checkpoint.json";
 inline constexpr const char* kJournalFile = "run.journal";
+inline constexpr const char* kCompactJournalFile = "run.journal.compact";
+// Cache lines a journal may hold beyond twice the cache's entries before it is compacted.
+inline constexpr std::size_t kCompactSlack = 64;
 
 // checkpoint.json's content: everything but the cache and the history (those are journaled).
 nlohmann::json to_json(const RunState& state);

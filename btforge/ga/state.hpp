@@ -69,6 +69,10 @@ struct RunState {
   std::uint64_t journal_bytes = 0;
   std::size_t journaled_rows = 0;
   std::uint64_t journal_hash = kJournalHashStart;  // over the committed lines (checkpoint.json holds it)
+  // Cache lines in the committed journal (counted on loading; what compaction is decided by), and
+  // whether loading found the commit in run.journal.compact (the next save renames it into place).
+  std::size_t journal_cache_lines = 0;
+  bool journal_in_compact = false;
 
   double cost_of(const std::string& genome) const;
   // What selection and the best minimise (config.objective): the mean cost, or with Robust the

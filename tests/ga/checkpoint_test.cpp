@@ -75,6 +75,61 @@ TEST(Checkpoint, ABoundedCacheResumesAsAnUninterruptedRun) {
   EXPECT_LE(a.state->cache.size(), static_cast<std::size_t>(4 * c.population() + 2));
 }
 
+// Cache lines in DIR/run.journal.
+std::size_t journal_cache_lines(const std::string& dir) {
+  std::ifstream in(dir + "/" + kJournalFile);
+  std::size_t n = 0;
+  for (std::string line; std::getline(in, line);) n += line.rfind("{\"cache\"", 0) == 0;
+  return n;
+}
+
+TEST(Checkpoint, TheJournalStaysBoundedOverManyGenerations) {
+  // Appended only, the journal would hold every evaluation ever made (about P lines a
+  // generation); compacted, it holds at most twice what the bounded cache does, plus the slack.
+  const Problem p = tower().problem(0.2);
+  GaConfig c = disturbed_config(120);
+  c.cache_generations = 3;
+  const std::string dir = temp_dir("jbound");
+  RunOptions o;
+  o.out_dir = dir;
+  const EvolveResult r = evolve(p, c, o);
+  ASSERT_EQ(r.status, EvolveStatus::Finished) << r.message;
+  const auto loaded = load_checkpoint(dir);
+  ASSERT_TRUE(loaded.state) << loaded.error;
+  const std::size_t bound = 2 * (4 * static_cast<std::size_t>(c.population()) + 2) + kCompactSlack;
+  EXPECT_LE(journal_cache_lines(dir), bound);
+  EXPECT_GT(r.counters.evaluations, 3 * bound) << "the run evaluated too little to test the bound";
+  EXPECT_EQ(loaded.state->history.size(), 120u);
+  EXPECT_FALSE(std::filesystem::exists(dir + "/" + kCompactJournalFile));
+  std::filesystem::remove_all(dir);
+}
+
+TEST(Checkpoint, ACompactedJournalNotYetRenamedIsFound) {
+  // A kill after the checkpoint committed run.journal.compact and before the rename: the old
+  // journal is still run.journal; loading takes the compacted file, and the resumed run ends as
+  // an uninterrupted one.
+  const Problem p = tower().problem(0.2);
+  GaConfig c = disturbed_config(30);
+  c.cache_generations = 3;
+  const std::string whole = temp_dir("cwhole"), parts = temp_dir("cparts");
+  RunOptions o1;
+  o1.out_dir = whole;
+  const EvolveResult reference = evolve(p, c, o1);
+  ASSERT_EQ(reference.status, EvolveStatus::Finished) << reference.message;
+  ASSERT_EQ(stopped_after(20, p, c, parts).status, EvolveStatus::Interrupted);
+  std::filesystem::rename(parts + "/" + kJournalFile, parts + "/" + kCompactJournalFile);
+  std::ofstream(parts + "/" + kJournalFile) << "{\"generation\": \"an older journal\"}\n";
+  const EvolveResult resumed = resume(p, parts);
+  ASSERT_EQ(resumed.status, EvolveStatus::Finished) << resumed.message;
+  testing::expect_same_run(reference, resumed);
+  EXPECT_FALSE(std::filesystem::exists(parts + "/" + kCompactJournalFile));
+  const auto a = load_checkpoint(whole), b = load_checkpoint(parts);
+  ASSERT_TRUE(a.state && b.state) << a.error << b.error;
+  EXPECT_TRUE(a.state->cache == b.state->cache);
+  std::filesystem::remove_all(whole);
+  std::filesystem::remove_all(parts);
+}
+
 TEST(Checkpoint, StopAndResumeEqualsAnUninterruptedRun) {
   const Problem p = tower().problem(0.2);
   const GaConfig c = disturbed_config(30);
