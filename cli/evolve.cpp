@@ -249,10 +249,20 @@ void print_figures(const ga::EvolveResult& result, const ga::WorldChoice& world,
     std::cout << "; planner's tree " << result.held_out_planner->mean() << " (" << rates(*result.held_out_planner)
               << ")";
   std::cout << '\n';
+  const std::string fitness_policy = std::string("until ") + sim::to_string(c.until);
+  if (result.held_out_goal_best) {
+    std::cout << "  the same episodes until goal (`--until goal`, run's default): best tree "
+              << result.held_out_goal_best->mean() << " (" << rates(*result.held_out_goal_best) << ")";
+    if (result.held_out_goal_planner)
+      std::cout << "; planner's tree " << result.held_out_goal_planner->mean() << " ("
+                << rates(*result.held_out_goal_planner) << ")";
+    std::cout << '\n';
+  }
   if (const std::optional<bool> beats = result.beats_planner()) {
     const ga::CostStats& planner = *result.held_out_planner;
     if (*beats)
-      std::cout << "  better than the planner's tree: as often at the goal and successful or more, and cheaper\n";
+      std::cout << "  better than the planner's tree " << fitness_policy
+                << ": as often at the goal and successful or more, and cheaper\n";
     else if (best.goal_rate() < planner.goal_rate())
       std::cout << "  no tree better than the planner's found: the planner's tree reaches the goal more often\n";
     else if (best.success_rate() < planner.success_rate())
@@ -262,9 +272,14 @@ void print_figures(const ga::EvolveResult& result, const ga::WorldChoice& world,
   }
   if (const char* winner = result.held_out_winner()) {
     const bool best_won = std::string(winner) == "best";
-    std::cout << "  held-out winner: " << (best_won ? "the best tree" : "the planner's tree");
+    std::cout << "  held-out winner " << fitness_policy << ": " << (best_won ? "the best tree" : "the planner's tree");
     if (!run_dir.empty()) std::cout << ", " << run_dir << (best_won ? "/best.genome" : "/planner.genome");
     std::cout << '\n';
+    if (result.ranking_flips())
+      std::cout << "  warning: until goal (run's default, a robot that ticks its tree until it succeeds) the "
+                << (best_won ? "planner's tree" : "best tree")
+                << " wins: the ranking flips between the two policies; choose the tree for the policy it will run "
+                   "under\n";
   }
 }
 

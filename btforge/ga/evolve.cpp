@@ -63,10 +63,26 @@ Problem symbolic_problem(const model::Grounded& grounded, const model::Domain& d
       WorldChoice{"symbolic", model::Disturbances{0.0, 0.0, failure}});
 }
 
+namespace {
+// The held-out rule: the best reaches the goal and succeeds at least as often, and costs less.
+bool beats(const CostStats& b, const CostStats& p) {
+  return b.goal_rate() >= p.goal_rate() && b.success_rate() >= p.success_rate() && b.mean() < p.mean();
+}
+}  // namespace
+
 std::optional<bool> EvolveResult::beats_planner() const {
   if (!held_out_best || !held_out_planner) return std::nullopt;
-  const CostStats &b = *held_out_best, &p = *held_out_planner;
-  return b.goal_rate() >= p.goal_rate() && b.success_rate() >= p.success_rate() && b.mean() < p.mean();
+  return beats(*held_out_best, *held_out_planner);
+}
+
+std::optional<bool> EvolveResult::beats_planner_until_goal() const {
+  if (!held_out_goal_best || !held_out_goal_planner) return std::nullopt;
+  return beats(*held_out_goal_best, *held_out_goal_planner);
+}
+
+bool EvolveResult::ranking_flips() const {
+  const std::optional<bool> status = beats_planner(), goal = beats_planner_until_goal();
+  return status && goal && *status != *goal;
 }
 
 const char* EvolveResult::held_out_winner() const {
@@ -556,27 +572,44 @@ class Engine {
       if (tree_of(*r.planner_genome, planner).empty()) trees.push_back({*r.planner_genome, planner, 0, 0});
     }
     const std::uint64_t seed = sim::mix_seed(s_.config.seed, sim::stable_hash("held-out episodes"));
-    std::vector<std::vector<EpisodeSample>> samples(trees.size());
-    const std::uint32_t slice = std::max(1u, (episodes + kHeldOutSlices - 1) / kHeldOutSlices);
-    if (options_.held_out_progress) options_.held_out_progress(0, episodes);
-    for (std::uint32_t first = 0; first < episodes; first += slice) {
-      EvaluationBatch batch;
-      batch.run_seed = seed;
-      batch.common_draws = true;
-      batch.run_seeds = true;
-      for (EvaluationTask t : trees) {
-        t.first_episode = first;
-        t.episodes = std::min(slice, episodes - first);
-        batch.tasks.push_back(std::move(t));
-      }
-      // Ctrl-C here (2 x 200 physics episodes take minutes) skips the held-out figures: the run's
-      // results are still written, without them.
-      auto results = evaluator_->evaluate(batch, options_.stop);
-      if (results.size() != batch.tasks.size()) return account();
-      for (std::size_t t = 0; t < results.size(); ++t)
-        samples[t].insert(samples[t].end(), results[t].begin(), results[t].end());
-      if (options_.held_out_progress) options_.held_out_progress(first + batch.tasks[0].episodes, episodes);
+    // Under until status, the same episodes again until goal (run's default), on an evaluator of
+    // its own: the ranking a robot that retries sees may differ (docs/user-guide.md).
+    std::unique_ptr<LocalEvaluator> goal_evaluator;
+    if (s_.config.until != sim::Until::Goal && problem_.make_world) {
+      EpisodeSettings settings;
+      settings.weights = problem_.weights;
+      settings.max_ticks = s_.config.max_ticks;
+      settings.until = sim::Until::Goal;
+      settings.run_episode = problem_.run_episode;
+      goal_evaluator = std::make_unique<LocalEvaluator>(problem_.make_world, settings, s_.config.threads);
     }
+    const std::uint64_t total = goal_evaluator ? 2ull * episodes : episodes;
+    if (options_.held_out_progress) options_.held_out_progress(0, total);
+    // Empty when a stop cut it short.
+    auto run = [&](Evaluator& evaluator, std::uint64_t done_before) {
+      std::vector<std::vector<EpisodeSample>> samples(trees.size());
+      const std::uint32_t slice = std::max(1u, (episodes + kHeldOutSlices - 1) / kHeldOutSlices);
+      for (std::uint32_t first = 0; first < episodes; first += slice) {
+        EvaluationBatch batch;
+        batch.run_seed = seed;
+        batch.common_draws = true;
+        batch.run_seeds = true;
+        for (EvaluationTask t : trees) {
+          t.first_episode = first;
+          t.episodes = std::min(slice, episodes - first);
+          batch.tasks.push_back(std::move(t));
+        }
+        // Ctrl-C here (2 x 200 physics episodes take minutes) skips the held-out figures: the
+        // run's results are still written, without them.
+        auto results = evaluator.evaluate(batch, options_.stop);
+        if (results.size() != batch.tasks.size()) return std::vector<std::vector<EpisodeSample>>{};
+        for (std::size_t t = 0; t < results.size(); ++t)
+          samples[t].insert(samples[t].end(), results[t].begin(), results[t].end());
+        if (options_.held_out_progress)
+          options_.held_out_progress(done_before + first + batch.tasks[0].episodes, total);
+      }
+      return samples;
+    };
     auto stats = [](const std::vector<EpisodeSample>& samples) {
       CostStats s;
       for (EpisodeSample e : samples) {
@@ -585,9 +618,20 @@ class Engine {
       }
       return s;
     };
+    const auto samples = run(*evaluator_, 0);
+    if (samples.empty()) return account();
+    std::vector<std::vector<EpisodeSample>> goal_samples;
+    if (goal_evaluator) {
+      goal_samples = run(*goal_evaluator, episodes);
+      if (goal_samples.empty()) return account();
+    }
     r.held_out_seed = seed;
     r.held_out_best = stats(samples[0]);
     if (samples.size() > 1) r.held_out_planner = stats(samples[1]);
+    if (!goal_samples.empty()) {
+      r.held_out_goal_best = stats(goal_samples[0]);
+      if (goal_samples.size() > 1) r.held_out_goal_planner = stats(goal_samples[1]);
+    }
     account();
   }
 

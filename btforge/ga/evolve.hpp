@@ -113,6 +113,11 @@ struct EvolveResult {
   // GA's terms. The run's own means (best_stats) are its fitness, from few episodes, and favour
   // the lucky (selection bias).
   std::optional<CostStats> held_out_best, held_out_planner;
+  // When the fitness episodes end at the first status (config.until Status): the same trees on
+  // the same episodes under `until goal`, run's default, which a robot that ticks its tree until
+  // it succeeds sees. The winner (beats_planner) is the fitness policy's; the two may disagree
+  // (ranking_flips).
+  std::optional<CostStats> held_out_goal_best, held_out_goal_planner;
   std::uint64_t held_out_seed = 0;
   // Wall seconds of the held-out episodes (also of a part cut short by a stop), which
   // counters.wall_seconds includes (the checkpoint's counters do not: a resumed run runs them
@@ -126,6 +131,10 @@ struct EvolveResult {
   // else "planner" (planner.genome: the GA found nothing better, and its best may be worse there);
   // nullptr without a planner's tree or held-out figures.
   const char* held_out_winner() const;
+  // beats_planner under until goal; nullopt without those figures.
+  std::optional<bool> beats_planner_until_goal() const;
+  // The winner differs between the two policies (false without both).
+  bool ranking_flips() const;
   int generations = 0;  // completed, generation 0 included
   RunCounters counters;
   std::vector<GenerationStats> history;

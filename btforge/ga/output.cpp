@@ -78,7 +78,12 @@ nlohmann::json summary_json(const EvolveResult& r) {
       {"held_out_seed", r.held_out_best ? nlohmann::json(r.held_out_seed) : nlohmann::json(nullptr)},
       {"held_out_best", r.held_out_best ? held_out(*r.held_out_best) : nlohmann::json(nullptr)},
       {"held_out_planner", r.held_out_planner ? held_out(*r.held_out_planner) : nlohmann::json(nullptr)},
+      {"held_out_policy", sim::to_string(r.config.until)},
+      {"held_out_goal_best", r.held_out_goal_best ? held_out(*r.held_out_goal_best) : nlohmann::json(nullptr)},
+      {"held_out_goal_planner", r.held_out_goal_planner ? held_out(*r.held_out_goal_planner) : nlohmann::json(nullptr)},
       {"beats_planner", or_null(r.beats_planner())},
+      {"beats_planner_until_goal", or_null(r.beats_planner_until_goal())},
+      {"ranking_flips", r.ranking_flips()},
       // Why the planner_* and held_out_planner figures are null, null when they are not.
       {"planner_absent_reason", r.planner_genome ? nlohmann::json(nullptr) : nlohmann::json(planner_absent_reason(r))},
       {"held_out_winner", r.held_out_winner() ? nlohmann::json(r.held_out_winner()) : nlohmann::json(nullptr)},

@@ -586,8 +586,8 @@ TEST(CliEvolve, HeldOutFiguresAreWhatRunPrintsAndAWinNeedsThePlannersRates) {
   EXPECT_EQ(text.out.find("no tree better than the planner's found") != std::string::npos, !beats) << text.out;
   // The winner is named, and both trees are files: best.genome, planner.genome.
   EXPECT_EQ(j["held_out_winner"], beats ? "best" : "planner");
-  EXPECT_NE(text.out.find(beats ? "held-out winner: the best tree, " + dir + "/best.genome\n"
-                                : "held-out winner: the planner's tree, " + dir + "/planner.genome\n"),
+  EXPECT_NE(text.out.find(beats ? "held-out winner until status: the best tree, " + dir + "/best.genome\n"
+                                : "held-out winner until status: the planner's tree, " + dir + "/planner.genome\n"),
             std::string::npos)
       << text.out;
   EXPECT_EQ(testing::read_all(dir + "/planner.genome"), j["planner_genome"].get<std::string>() + "\n");
@@ -607,6 +607,26 @@ TEST(CliEvolve, HeldOutFiguresAreWhatRunPrintsAndAWinNeedsThePlannersRates) {
     const auto r = nlohmann::json::parse(ran.out);
     EXPECT_DOUBLE_EQ(r["mean_cost"].get<double>(), figures["cost"].get<double>()) << tree;
     EXPECT_EQ(r["successes"].get<double>() / 200.0, figures["success_rate"].get<double>()) << tree;
+  }
+  // The same episodes until goal, run's default, for both trees, and whether the ranking flips.
+  EXPECT_EQ(j["held_out_policy"], "status");
+  const auto& goal_best = j["held_out_goal_best"];
+  const auto& goal_planner = j["held_out_goal_planner"];
+  ASSERT_TRUE(goal_best.is_object() && goal_planner.is_object()) << j.dump(1);
+  EXPECT_NE(text.out.find("the same episodes until goal"), std::string::npos) << text.out;
+  const bool goal_beats = j["beats_planner_until_goal"].get<bool>();
+  EXPECT_EQ(j["ranking_flips"].get<bool>(), goal_beats != beats);
+  EXPECT_EQ(text.out.find("the ranking flips") != std::string::npos, goal_beats != beats) << text.out;
+  std::string goal_episodes = episodes;
+  goal_episodes.replace(goal_episodes.find("--until status"), 14, "--until goal");
+  for (const auto& [tree, figures] :
+       {std::pair<std::string, nlohmann::json>{" --tree " + dir + "/best.genome", goal_best},
+        {" --tree " + dir + "/planner.genome", goal_planner}}) {
+    const auto ran = run_cli("run domains/tower3.yaml" + tree + goal_episodes);
+    ASSERT_EQ(ran.exit_code, 0) << ran.err;
+    const auto r = nlohmann::json::parse(ran.out);
+    EXPECT_DOUBLE_EQ(r["mean_cost"].get<double>(), figures["cost"].get<double>()) << tree;
+    EXPECT_EQ(r["goals_reached"].get<double>() / 200.0, figures["goal_rate"].get<double>()) << tree;
   }
   std::filesystem::remove_all(dir);
 }

@@ -109,8 +109,8 @@ TEST(Evolve, NoGenomeIsEvaluatedTwiceInADeterministicWorld) {
   const auto checkpoint = load_checkpoint(dir);
   ASSERT_TRUE(checkpoint.state) << checkpoint.error;
   // Plus the final episode of the best and of the planner's tree (their costs as `run` prints them),
-  // which are not the run's evaluations.
-  EXPECT_EQ(r.counters.episodes + 2, resets.load());
+  // which are not the run's evaluations, under until status and again until goal.
+  EXPECT_EQ(r.counters.episodes + 4, resets.load());
   EXPECT_EQ(r.counters.evaluations, r.counters.episodes);
   EXPECT_EQ(r.counters.evaluations, checkpoint.state->cache.size()) << "one evaluation per distinct genome";
   EXPECT_GT(r.counters.cache_hits, 0u) << "offspring that had been seen before";
@@ -354,12 +354,15 @@ TEST(Evolve, HeldOutEpisodesAreTheCallersCountReportedAsTheyRunAndInTheWallTime)
   ASSERT_TRUE(r.held_out_best && r.held_out_planner);
   EXPECT_EQ(r.held_out_best->episodes, 23u);
   EXPECT_EQ(r.held_out_planner->episodes, 23u);
+  // Under until status (the fitness policy), then the same episodes until goal: 46 in all.
+  ASSERT_TRUE(r.held_out_goal_best && r.held_out_goal_planner);
+  EXPECT_EQ(r.held_out_goal_best->episodes, 23u);
   ASSERT_GT(steps.size(), 2u) << "a step before the first episode, one at the end, and some between";
-  EXPECT_EQ(steps.front(), (std::pair<std::uint64_t, std::uint64_t>{0, 23}));
-  EXPECT_EQ(steps.back(), (std::pair<std::uint64_t, std::uint64_t>{23, 23}));
+  EXPECT_EQ(steps.front(), (std::pair<std::uint64_t, std::uint64_t>{0, 46}));
+  EXPECT_EQ(steps.back(), (std::pair<std::uint64_t, std::uint64_t>{46, 46}));
   for (std::size_t i = 1; i < steps.size(); ++i) {
     EXPECT_GT(steps[i].first, steps[i - 1].first);
-    EXPECT_EQ(steps[i].second, 23u);
+    EXPECT_EQ(steps[i].second, 46u);
   }
   EXPECT_GT(r.held_out_seconds, 0.0);
   EXPECT_GE(r.counters.wall_seconds, r.history.back().wall_seconds + r.held_out_seconds);
