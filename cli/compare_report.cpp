@@ -142,9 +142,9 @@ const std::vector<Figure>& summary_figures() {
 
 const std::vector<std::string>& csv_columns() {
   static const std::vector<std::string> columns = {
-      "method",           "run",          "seed",     "nodes",     "cost",          "success_rate", "goal_rate",
-      "ticks_to_success", "wall_seconds", "episodes", "successes", "goals_reached", "ga_fitness",   "generations",
-      "evaluations",      "ga_episodes",  "genome"};
+      "method",           "run",          "seed",     "nodes",       "cost",          "success_rate", "goal_rate",
+      "ticks_to_success", "wall_seconds", "episodes", "successes",   "goals_reached", "ga_fitness",   "generations",
+      "evaluations",      "ga_episodes",  "timeouts", "ga_timeouts", "genome"};
   return columns;
 }
 
@@ -161,6 +161,7 @@ std::string comparison_csv(const Comparison& c) {
              std::to_string(r->episodes) + "," + std::to_string(r->successes) + "," + std::to_string(r->goals_reached) +
              "," + csv_cell(r->ga_fitness) + "," + (ga ? std::to_string(r->generations) : "") + "," +
              (ga ? std::to_string(r->evaluations) : "") + "," + (ga ? std::to_string(r->ga_episodes) : "") + "," +
+             std::to_string(r->timeouts) + "," + (ga ? std::to_string(r->ga_timeouts) : "") + "," +
              csv_quoted(r->genome) + "\n";
     }
   }
@@ -204,7 +205,9 @@ nlohmann::json comparison_json(const Comparison& c) {
                           {"ga_fitness", optional_json(r->ga_fitness)},
                           {"generations", ga ? nlohmann::json(r->generations) : nlohmann::json(nullptr)},
                           {"evaluations", ga ? nlohmann::json(r->evaluations) : nlohmann::json(nullptr)},
-                          {"ga_episodes", ga ? nlohmann::json(r->ga_episodes) : nlohmann::json(nullptr)}};
+                          {"ga_episodes", ga ? nlohmann::json(r->ga_episodes) : nlohmann::json(nullptr)},
+                          {"timeouts", r->timeouts},
+                          {"ga_timeouts", ga ? nlohmann::json(r->ga_timeouts) : nlohmann::json(nullptr)}};
       nlohmann::json history = nlohmann::json::array();
       for (const auto& g : r->history)
         history.push_back(
@@ -265,6 +268,26 @@ std::string summary_table(const Comparison& c) {
   return out;
 }
 
+std::string tick_limit_text(const Comparison& c) {
+  std::uint64_t evaluation = 0, evaluated = 0, fitness = 0, fitness_episodes = 0;
+  bool most = false;
+  for (const MethodRun& r : c.results) {
+    evaluation += r.timeouts;
+    evaluated += r.episodes;
+    fitness += r.ga_timeouts;
+    fitness_episodes += r.ga_fitness_episodes;
+    most = most || (r.episodes > 0 && 2 * r.timeouts > r.episodes) ||
+           (r.ga_fitness_episodes > 0 && 2 * r.ga_timeouts > r.ga_fitness_episodes);
+  }
+  if (evaluation == 0 && fitness == 0) return {};
+  std::string out = "At the tick limit (" + std::to_string(c.max_ticks) + "): " + std::to_string(evaluation) + " of " +
+                    std::to_string(evaluated) + " evaluation episodes, " + std::to_string(fitness) + " of " +
+                    std::to_string(fitness_episodes) + " fitness episodes of the GA's final trees.";
+  if (most)
+    out += " Most episodes of a tree ended there: its figures measure the limit, not the tree; raise --max-ticks.";
+  return out;
+}
+
 std::string report_markdown(const Comparison& c) {
   const auto& figures = summary_figures();
   std::string out = "# btforge compare: " + markdown_text(c.task()) + "\n\n";
@@ -272,6 +295,7 @@ std::string report_markdown(const Comparison& c) {
          " in the " + markdown_text(c.world) + " world, " + disturbance_text(c) + "; seed " + std::to_string(c.seed) +
          ". Every tree was evaluated on the same " + std::to_string(c.episodes) + " episodes, " + c.policy +
          " (the GA's fitness episodes: " + c.ga_policy + ").\n\n";
+  if (const std::string t = tick_limit_text(c); !t.empty()) out += "**" + t + "**\n\n";
   if (!has_plan(c))
     out += "**The planner found no plan** (" + markdown_text(c.planner_status) +
            "): " + markdown_text(c.planner_reason) + ". Only the GA from random trees was run.\n\n";
@@ -307,11 +331,24 @@ std::string report_markdown(const Comparison& c) {
            ".png)\n\nEach GA variant's line is the median over its " + std::to_string(c.runs) +
            " runs of the best fitness in the population (the GA's figure: the cost plus its own terms, see Columns), "
            "as the GA estimated it from its own episodes, against the "
-           "episodes the run had spent; the band is the inter-quartile range. The point with error bars at the "
-           "end is the same runs' final trees on the evaluation episodes (median and IQR): in a disturbed world "
-           "the GA's estimate of its best tree is optimistic (it kept the tree that was lucky), the point is not. ";
+           "episodes the run had spent, its episodes " +
+           c.ga_policy +
+           "; the band is the inter-quartile range. The point with error bars at the "
+           "end is the same runs' final trees' cost on the evaluation episodes, " +
+           c.policy + " (median and IQR)";
+    if (c.policy == c.ga_policy)
+      out +=
+          ": both under one policy, so in a disturbed world the GA's estimate of its best tree is optimistic (it kept "
+          "the tree that was lucky), the point is not. ";
+    else
+      out += ". **The line and the points are under different policies** (the line " + c.ga_policy + ", the points " +
+             c.policy +
+             "), and the line is the fitness, not the cost: an episode that ends at the tree's first Failure pays "
+             "for it where a retried one goes on to the goal, so the line may lie far above the points (or below "
+             "them) and is no estimate of them; compare the points with the planner's line. ";
     if (const auto p = planner_cost(c))
-      out += "The dashed line is the planner's tree on the evaluation episodes (" + fixed(*p, 2) + "). ";
+      out += "The dashed line is the planner's tree's cost on the evaluation episodes, " + c.policy + " (" +
+             fixed(*p, 2) + "). ";
     out += "Redraw with `gnuplot " + std::string(kScriptFile) + "` in this directory.\n";
   }
 
@@ -331,7 +368,8 @@ std::string report_markdown(const Comparison& c) {
          std::to_string(c.seed) + ", stable_hash(\"ga\")), r). The final tree of a run is the best it found.\n";
   out += "- **Evaluation**: every final tree and the planner's ran the same " + std::to_string(c.episodes) +
          " episodes, episode i seeded with sim::episode_seed(" + std::to_string(c.evaluation_seed) +
-         ", i) (seeds the GA never used), at most " + std::to_string(c.max_ticks) + " ticks each.\n";
+         ", i) (seeds the GA never used), at most " + std::to_string(c.max_ticks) +
+         " ticks each (--max-ticks; the GA's fitness episodes too).\n";
   out += "- **Columns**: *cost* is the mean over the evaluation episodes of the episode's cost, here " +
          markdown_text(c.cost_terms.empty() ? std::string("0") : c.cost_terms) +
          " (the executed actions' costs when the domain has them, then the weights of its cost: section, as "
@@ -420,9 +458,9 @@ std::string gnuplot_script(const Comparison& c) {
     }
     const std::string file = gnuplot_string(curve_file(s.method));
     plots.push_back(file + " using 1:3:4 with filledcurves lc rgb '" + s.colour + "' notitle");
-    plots.push_back(
-        file + " using 1:2 with lines lw 2 lc rgb '" + s.colour + "' title " +
-        gnuplot_string(std::string(s.method) + ": " + method_label(s.method) + ", GA's fitness (median, IQR)"));
+    plots.push_back(file + " using 1:2 with lines lw 2 lc rgb '" + s.colour + "' title " +
+                    gnuplot_string(std::string(s.method) + ": " + method_label(s.method) + ", GA's fitness " +
+                                   c.ga_policy + " (median, IQR)"));
     // The final trees on the evaluation episodes, where the GA's budget ended.
     std::vector<double> costs, budgets;
     for (const MethodRun* r : rows_of(c, s.method)) {
@@ -434,17 +472,18 @@ std::string gnuplot_script(const Comparison& c) {
     high = std::max(high, final_cost.q3);
     blocks += "$final_" + std::string(s.method) + " << EOD\n" + number(spread(budgets).median) + " " +
               number(final_cost.median) + " " + number(final_cost.q1) + " " + number(final_cost.q3) + "\nEOD\n";
-    plots.push_back("$final_" + std::string(s.method) + " using 1:2:3:4 with yerrorbars pt 7 ps 1.5 lw 2 lc rgb '" +
-                    s.colour + "' title " +
-                    gnuplot_string(std::string(s.method) + ": final trees on the evaluation episodes"));
+    plots.push_back(
+        "$final_" + std::string(s.method) + " using 1:2:3:4 with yerrorbars pt 7 ps 1.5 lw 2 lc rgb '" + s.colour +
+        "' title " +
+        gnuplot_string(std::string(s.method) + ": final trees' cost on the evaluation episodes, " + c.policy));
   }
   const auto planner = planner_cost(c);
   if (planner) {
     low = std::min(low, *planner);
     high = std::max(high, *planner);
-    plots.push_back(
-        "planner_cost with lines dt 2 lw 2 lc rgb '#d62728' title sprintf('planner on the evaluation episodes (%.2f)', "
-        "planner_cost)");
+    plots.push_back("planner_cost with lines dt 2 lw 2 lc rgb '#d62728' title sprintf(" +
+                    gnuplot_string("planner's tree's cost on the evaluation episodes, " + c.policy + " (%.2f)") +
+                    ", planner_cost)");
   }
   // Seeded runs sit near the planner's cost, unseeded ones hundreds above it: a log axis shows both.
   const bool log_y = low > 0.0 && high / low > 20.0;
@@ -463,7 +502,8 @@ std::string gnuplot_script(const Comparison& c) {
   out += blocks;
   out += "set title " +
          gnuplot_string(c.task() + ", " + c.world + " world, " + disturbance_text(c) + ": median over " +
-                        std::to_string(c.runs) + " runs") +
+                        std::to_string(c.runs) + " runs; lines: GA's fitness " + c.ga_policy +
+                        ", points and dashes: cost " + c.policy) +
          "\n"
          "set xlabel 'episodes run by the GA (cumulative)'\n"
          "set ylabel 'cost (lower is better)'\n";

@@ -141,6 +141,8 @@ bool resume_flags_agree(const EvolveOptions& opt, const ga::RunState& checkpoint
       {"--replan", opt.policy.replan && !c.replan, "off", "on"},
       {"--until", !opt.policy.until.empty() && opt.policy.until != sim::to_string(c.until), sim::to_string(c.until),
        opt.policy.until},
+      {"--max-ticks", opt.ga.max_ticks > 0 && opt.ga.max_ticks != c.max_ticks, std::to_string(c.max_ticks),
+       std::to_string(opt.ga.max_ticks)},
   };
   bool agree = flags_agree(checks, file);
   if (opt.ga.generations > 0 && opt.ga.generations < done) {
@@ -155,8 +157,9 @@ bool resume_flags_agree(const EvolveOptions& opt, const ga::RunState& checkpoint
 // unless --force says to start over in it (then its old files go first, so that an interrupted
 // new run never mixes with the old one). Prints; false on refusal.
 bool claim_run_directory(const EvolveOptions& opt, const std::string& dir) {
-  const char* files[] = {ga::kCheckpointFile, ga::kJournalFile, "generations.csv", "best.genome",
-                         "best.xml",          "planner.genome", "planner.xml",     "summary.json"};
+  const char* files[] = {ga::kCheckpointFile, ga::kJournalFile, ga::kCompactJournalFile,
+                         "generations.csv",   "best.genome",    "best.xml",
+                         "planner.genome",    "planner.xml",    "summary.json"};
   const std::filesystem::path d(dir);
   std::error_code ec;
   const bool holds_run =
@@ -171,6 +174,22 @@ bool claim_run_directory(const EvolveOptions& opt, const std::string& dir) {
   return true;
 }
 
+// The tick limit of every episode, and when most episodes of the best or the planner's tree ended
+// there (fitness or held out), that the figures measure the limit rather than the trees.
+void tick_limit_note(const ga::EvolveResult& result, std::ostream& out) {
+  const std::uint64_t limit = result.config.max_ticks;
+  out << "  tick limit " << limit << " per episode (--max-ticks)\n";
+  const ga::CostStats* stats[] = {&result.best_stats, result.planner_stats ? &*result.planner_stats : nullptr,
+                                  result.held_out_best ? &*result.held_out_best : nullptr,
+                                  result.held_out_planner ? &*result.held_out_planner : nullptr};
+  for (const ga::CostStats* s : stats)
+    if (s && s->mostly_timeouts()) {
+      out << "  warning: most episodes ended at the tick limit " << limit
+          << ": the figures measure the limit, not the trees; raise --max-ticks\n";
+      return;
+    }
+}
+
 // The run's figures: the GA's fitness of the best and the planner's tree (what it ranked by),
 // then both on the same fresh episodes with the costs `btforge run` prints for them (the flags
 // that reproduce them given), and whether the best is better than the planner's tree. "Better"
@@ -182,6 +201,7 @@ void print_figures(const ga::EvolveResult& result, const ga::WorldChoice& world,
     std::ostringstream out;
     out << std::fixed << std::setprecision(2) << "goal rate " << s.goal_rate() << ", success rate " << s.success_rate()
         << " over " << s.episodes << " episode(s)";
+    if (s.timeouts > 0) out << ", " << s.timeouts << " at the tick limit";
     return out.str();
   };
   const ga::GaConfig& c = result.config;
@@ -210,6 +230,7 @@ void print_figures(const ga::EvolveResult& result, const ga::WorldChoice& world,
   if (!result.deterministic)
     std::cout << "  " << c.episodes << " episode(s) per evaluation (--episodes), up to " << c.episode_cap()
               << " per tree\n";
+  tick_limit_note(result, std::cout);
   if (!result.held_out_best) return;
   const ga::CostStats& best = *result.held_out_best;
   std::ostringstream flags;
@@ -228,10 +249,20 @@ void print_figures(const ga::EvolveResult& result, const ga::WorldChoice& world,
     std::cout << "; planner's tree " << result.held_out_planner->mean() << " (" << rates(*result.held_out_planner)
               << ")";
   std::cout << '\n';
+  const std::string fitness_policy = std::string("until ") + sim::to_string(c.until);
+  if (result.held_out_goal_best) {
+    std::cout << "  the same episodes until goal (`--until goal`, run's default): best tree "
+              << result.held_out_goal_best->mean() << " (" << rates(*result.held_out_goal_best) << ")";
+    if (result.held_out_goal_planner)
+      std::cout << "; planner's tree " << result.held_out_goal_planner->mean() << " ("
+                << rates(*result.held_out_goal_planner) << ")";
+    std::cout << '\n';
+  }
   if (const std::optional<bool> beats = result.beats_planner()) {
     const ga::CostStats& planner = *result.held_out_planner;
     if (*beats)
-      std::cout << "  better than the planner's tree: as often at the goal and successful or more, and cheaper\n";
+      std::cout << "  better than the planner's tree " << fitness_policy
+                << ": as often at the goal and successful or more, and cheaper\n";
     else if (best.goal_rate() < planner.goal_rate())
       std::cout << "  no tree better than the planner's found: the planner's tree reaches the goal more often\n";
     else if (best.success_rate() < planner.success_rate())
@@ -241,9 +272,14 @@ void print_figures(const ga::EvolveResult& result, const ga::WorldChoice& world,
   }
   if (const char* winner = result.held_out_winner()) {
     const bool best_won = std::string(winner) == "best";
-    std::cout << "  held-out winner: " << (best_won ? "the best tree" : "the planner's tree");
+    std::cout << "  held-out winner " << fitness_policy << ": " << (best_won ? "the best tree" : "the planner's tree");
     if (!run_dir.empty()) std::cout << ", " << run_dir << (best_won ? "/best.genome" : "/planner.genome");
     std::cout << '\n';
+    if (result.ranking_flips())
+      std::cout << "  warning: until goal (run's default, a robot that ticks its tree until it succeeds) the "
+                << (best_won ? "planner's tree" : "best tree")
+                << " wins: the ranking flips between the two policies; choose the tree for the policy it will run "
+                   "under\n";
   }
 }
 
@@ -338,6 +374,22 @@ int evolve(const EvolveOptions& opt, MpiSession* mpi) {
 
   ga::Problem problem =
       ga::make_problem(loaded->grounded, loaded->domain(), factory, *world, episode_runner(*loaded, replan));
+  // The planner's tree seeds the run and, on a new run given no tick limit, sizes it as `run` sizes
+  // its own (ga_max_ticks): a slow scene's working tree must not score as a timeout.
+  const bool seeded = opt.resume.empty() ? config.from != ga::Seeding::Random || config.keep_baseline : true;
+  const bool size_ticks = opt.resume.empty() && max_ticks_from_planner(*loaded, opt.ga);
+  if (!worker && (seeded || size_ticks)) {
+    planner::Result planned = plan_domain(*loaded, {});
+    if (planned.status == planner::Status::Solved) {
+      if (size_ticks) max_ticks = config.max_ticks = ga_max_ticks(*loaded, opt.ga, config.max_ticks, &planned.tree);
+      if (seeded) {
+        problem.planner_tree = planned.tree;
+        tree_fits_ga_ticks(*loaded, planned.tree, max_ticks);
+      }
+    } else if (opt.resume.empty() && config.from == ga::Seeding::Planner) {
+      return kExitNoPlan;  // plan_domain said why; --from random still works
+    }
+  }
 #ifdef BTFORGE_HAS_MPI
   if (mpi && mpi->rank > 0) {  // a worker: evaluates what rank 0 sends until it says stop
     // The job's stdout and stderr are rank 0's: a worker stopped by mpirun says nothing there.
@@ -366,16 +418,6 @@ int evolve(const EvolveOptions& opt, MpiSession* mpi) {
 #else
   (void)mpi;
 #endif
-  const bool seeded = opt.resume.empty() ? config.from != ga::Seeding::Random || config.keep_baseline : true;
-  if (seeded) {
-    planner::Result planned = plan_domain(*loaded, {});
-    if (planned.status == planner::Status::Solved) {
-      problem.planner_tree = planned.tree;
-      tree_fits_ga_ticks(*loaded, planned.tree, max_ticks);
-    } else if (opt.resume.empty() && config.from == ga::Seeding::Planner) {
-      return kExitNoPlan;  // plan_domain said why; --from random still works
-    }
-  }
 
   ga::install_stop_signal_handlers();
   ga::RunOptions run;
@@ -553,6 +595,7 @@ CommandRun add_evolve_command(CLI::App& app) {
       sub->add_flag("--keep-baseline", opt->keep_baseline, "Keep the planner's tree in every generation");
   auto* world = add_world_flag(*sub, opt->world);
   add_disturbance_flags(*sub, opt->disturbances);
+  add_max_ticks_flag(*sub, opt->ga.max_ticks, "", true);
   sub->add_option(
       "--out", opt->out,
       "Directory for checkpoints, generations.csv, best.genome, best.xml, planner.genome, planner.xml, "
