@@ -121,6 +121,8 @@ int main(int argc, char** argv) {
       o.landmarks = false;
     else if (a == "--nopref")
       o.preferred = false;
+    else if (a == "--disj")
+      o.disjunctive_landmarks = true;
     else if (a == "--nolmpref")
       o.landmark_preferred = false;
     else if (a == "--idorder")

@@ -16,31 +16,38 @@ constexpr std::size_t kMaxLandmarks = 4096;
 }  // namespace
 
 LandmarkGraph::LandmarkGraph(const model::Grounded& g, const std::vector<model::LiteralId>& goal,
-                             const std::uint64_t* init, const std::vector<char>& usable)
-    : g_(g), index_(g.literal_count(), -1) {
+                             const std::uint64_t* init, const std::vector<char>& usable, bool disjunctive)
+    : g_(g), index_(g.literal_count(), -1), in_disjunction_(g.literal_count()) {
   const std::size_t n = g.literal_count();
   const auto use = [&](model::ActionId a) { return usable.empty() || usable[bt::to_index(a)] != 0; };
   bt::IdVector<std::vector<model::ActionId>, model::LiteralId> needed_by(n);
   for (std::size_t a = 0; a < g.action_count(); ++a)
     if (use(a))
       for (model::LiteralId p : g.actions[a].pre) needed_by[p].push_back(static_cast<model::ActionId>(a));
+  const auto new_landmark = [&](std::vector<model::LiteralId> lits) {
+    facts_.push_back(std::move(lits));
+    parents_.emplace_back();
+    goal_.push_back(0);
+    return facts_.size() - 1;
+  };
   const auto add = [&](model::LiteralId l) {
     auto& k = index_[l];
-    if (k < 0) {
-      k = static_cast<std::int32_t>(facts_.size());
-      facts_.push_back(l);
-      parents_.emplace_back();
-      goal_.push_back(0);
-    }
+    if (k < 0) k = static_cast<std::int32_t>(new_landmark({l}));
     return bt::to_index(k);
+  };
+  const auto order = [&](std::size_t parent, std::size_t child) {
+    auto& ps = parents_[child];
+    if (std::find(ps.begin(), ps.end(), static_cast<std::int32_t>(parent)) == ps.end())
+      ps.push_back(static_cast<std::int32_t>(parent));
   };
   for (model::LiteralId l : goal) goal_[add(l)] = 1;
 
-  // Relaxed reachability from init with the achievers of `without` left out.
-  bt::IdVector<std::uint8_t, model::LiteralId> reached(n);
+  // Relaxed reachability from init with the achievers of the literals marked in `excluded` left
+  // out.
+  bt::IdVector<std::uint8_t, model::LiteralId> reached(n), excluded(n, 0);
   bt::IdVector<int, model::ActionId> unsat(g.action_count());
   std::vector<model::LiteralId> queue;
-  const auto explore = [&](model::LiteralId without) {
+  const auto explore = [&] {
     std::fill(reached.begin(), reached.end(), 0);
     queue.clear();
     for (std::size_t l = 0; l < n; ++l)
@@ -49,7 +56,7 @@ LandmarkGraph::LandmarkGraph(const model::Grounded& g, const std::vector<model::
         queue.push_back(static_cast<model::LiteralId>(l));
       }
     const auto reach_all = [&](const std::vector<model::LiteralId>& add) {
-      if (std::find(add.begin(), add.end(), without) != add.end()) return false;
+      if (std::any_of(add.begin(), add.end(), [&](model::LiteralId q) { return excluded[q] != 0; })) return false;
       for (model::LiteralId q : add)
         if (!reached[q]) {
           reached[q] = 1;
@@ -71,21 +78,59 @@ LandmarkGraph::LandmarkGraph(const model::Grounded& g, const std::vector<model::
       for (model::ActionId a : needed_by[queue[head]])
         if (--unsat[a] == 0) fire(a);
   };
+  // A disjunctive landmark's atoms share a predicate, as in RHW: positive, not derived.
+  const auto disjunction_class = [&](model::LiteralId l) -> std::int32_t {
+    const model::Atom& atom = g.literals[bt::to_index(l)];
+    if (atom.negated || g.domain->predicate(atom.predicate).derived) return -1;
+    return static_cast<std::int32_t>(atom.predicate);
+  };
+  // RHW's limit: larger disjunctions are rarely informative and many.
+  constexpr std::size_t kMaxDisjunction = 4;
+  const auto add_disjunction = [&](std::vector<model::LiteralId> lits, std::size_t child) {
+    std::sort(lits.begin(), lits.end());
+    lits.erase(std::unique(lits.begin(), lits.end()), lits.end());
+    if (lits.size() < 2 || lits.size() > kMaxDisjunction) return;
+    for (model::LiteralId l : lits)
+      if (bit(init, bt::to_index(l)) || index_[l] >= 0) return;  // true at once, or implied by a simple one
+    for (model::LiteralId l : lits)
+      for (std::int32_t d : in_disjunction_[l]) {
+        if (facts_[bt::to_index(d)] == lits) return order(bt::to_index(d), child);
+        return;  // overlaps another disjunction
+      }
+    const std::size_t k = new_landmark(lits);
+    for (model::LiteralId l : facts_[k]) in_disjunction_[l].push_back(static_cast<std::int32_t>(k));
+    order(k, child);
+  };
 
   std::vector<model::LiteralId> shared;
+  std::vector<model::ActionId> achievers;
+  // Per disjunction class: the atoms the possible first achievers need, and how many achievers
+  // need one.
+  std::vector<std::pair<std::int32_t, model::LiteralId>> class_atoms;
+  std::vector<std::int32_t> classes_seen, common, both_classes;
   for (std::size_t i = 0; i < facts_.size() && facts_.size() < kMaxLandmarks; ++i) {
-    const model::LiteralId l = facts_[i];
-    if (bit(init, bt::to_index(l))) continue;  // holds from the start: nothing before it
-    explore(l);
+    const std::vector<model::LiteralId> lits = facts_[i];
+    if (std::any_of(lits.begin(), lits.end(), [&](model::LiteralId l) { return bit(init, bt::to_index(l)); }))
+      continue;  // holds from the start: nothing before it
+    for (model::LiteralId l : lits) excluded[l] = 1;
+    explore();
+    for (model::LiteralId l : lits) excluded[l] = 0;
+    achievers.clear();
+    for (model::LiteralId l : lits)
+      for (model::ActionId a : g.achievers_of(l)) {
+        if (!use(a)) continue;
+        const auto& pre = g.action(a).pre;
+        if (std::all_of(pre.begin(), pre.end(), [&](model::LiteralId p) { return reached[p] != 0; }))
+          achievers.push_back(a);
+      }
+    if (lits.size() > 1) {
+      std::sort(achievers.begin(), achievers.end());
+      achievers.erase(std::unique(achievers.begin(), achievers.end()), achievers.end());
+    }
     bool first = true;
     shared.clear();
-    for (model::ActionId a : g.achievers_of(l)) {
-      const auto& act = g.action(a);
-      if (!use(a)) continue;
-      bool possible = true;
-      for (model::LiteralId p : act.pre) possible = possible && reached[p];
-      if (!possible) continue;
-      std::vector<model::LiteralId> pre = act.pre;
+    for (model::ActionId a : achievers) {
+      std::vector<model::LiteralId> pre = g.action(a).pre;
       std::sort(pre.begin(), pre.end());
       if (first) {
         shared = std::move(pre);
@@ -97,12 +142,37 @@ LandmarkGraph::LandmarkGraph(const model::Grounded& g, const std::vector<model::
       }
       if (shared.empty()) break;
     }
-    for (model::LiteralId p : shared) {
-      if (p == l) continue;
-      const std::size_t k = add(p);
-      auto& ps = parents_[i];
-      if (std::find(ps.begin(), ps.end(), static_cast<std::int32_t>(k)) == ps.end())
-        ps.push_back(static_cast<std::int32_t>(k));
+    for (model::LiteralId p : shared)
+      if (std::find(lits.begin(), lits.end(), p) == lits.end()) order(add(p), i);
+    if (!disjunctive || achievers.empty()) continue;
+    // Classes every possible first achiever needs an atom of, those atoms not simple landmarks.
+    class_atoms.clear();
+    for (std::size_t x = 0; x < achievers.size(); ++x) {
+      classes_seen.clear();
+      for (model::LiteralId p : g.action(achievers[x]).pre) {
+        const std::int32_t c = disjunction_class(p);
+        if (c < 0 || index_[p] >= 0) continue;
+        class_atoms.emplace_back(c, p);
+        classes_seen.push_back(c);
+      }
+      std::sort(classes_seen.begin(), classes_seen.end());
+      classes_seen.erase(std::unique(classes_seen.begin(), classes_seen.end()), classes_seen.end());
+      // A class missing from one achiever is no landmark: drop it from the candidates.
+      if (x == 0) {
+        common = classes_seen;
+      } else {
+        both_classes.clear();
+        std::set_intersection(common.begin(), common.end(), classes_seen.begin(), classes_seen.end(),
+                              std::back_inserter(both_classes));
+        common.swap(both_classes);
+      }
+      if (common.empty()) break;
+    }
+    for (std::int32_t c : common) {
+      std::vector<model::LiteralId> atoms;
+      for (const auto& [cls, p] : class_atoms)
+        if (cls == c) atoms.push_back(p);
+      add_disjunction(std::move(atoms), i);
     }
   }
   // Orderings into init-true landmarks would make them unreachable-looking: a landmark true in
@@ -110,11 +180,12 @@ LandmarkGraph::LandmarkGraph(const model::Grounded& g, const std::vector<model::
   weight_.assign(facts_.size(), 1);
   for (std::size_t i = 0; i < facts_.size(); ++i) {
     int least = -1;
-    for (model::ActionId a : g.achievers_of(facts_[i]))
-      if (use(a)) {
-        const int c = std::clamp(g.action(a).cost, 0, 1 << 18);
-        least = least < 0 ? c : std::min(least, c);
-      }
+    for (model::LiteralId l : facts_[i])
+      for (model::ActionId a : g.achievers_of(l))
+        if (use(a)) {
+          const int c = std::clamp(g.action(a).cost, 0, 1 << 18);
+          least = least < 0 ? c : std::min(least, c);
+        }
     if (least >= 0) weight_[i] = least + 1;
   }
   children_.resize(facts_.size());
@@ -122,16 +193,22 @@ LandmarkGraph::LandmarkGraph(const model::Grounded& g, const std::vector<model::
     for (std::int32_t p : parents_[i]) children_[bt::to_index(p)].push_back(static_cast<std::int32_t>(i));
 }
 
+bool LandmarkGraph::holds(std::size_t i, const std::uint64_t* state) const {
+  for (model::LiteralId l : facts_[i])
+    if (bit(state, bt::to_index(l))) return true;
+  return false;
+}
+
 void LandmarkGraph::initial(const std::uint64_t* state, std::uint64_t* accepted) const {
   std::fill(accepted, accepted + words(), 0);
   for (std::size_t i = 0; i < facts_.size(); ++i)
-    if (parents_[i].empty() && bit(state, bt::to_index(facts_[i]))) set_bit(accepted, i);
+    if (parents_[i].empty() && holds(i, state)) set_bit(accepted, i);
 }
 
 void LandmarkGraph::progress(const std::uint64_t* from, const std::uint64_t* state, std::uint64_t* accepted) const {
   std::copy(from, from + words(), accepted);
   for (std::size_t i = 0; i < facts_.size(); ++i) {
-    if (bit(from, i) || !bit(state, bt::to_index(facts_[i]))) continue;
+    if (bit(from, i) || !holds(i, state)) continue;
     bool ready = true;
     for (std::int32_t p : parents_[i]) ready = ready && bit(from, bt::to_index(p));
     if (ready) set_bit(accepted, i);
@@ -139,7 +216,7 @@ void LandmarkGraph::progress(const std::uint64_t* from, const std::uint64_t* sta
 }
 
 bool LandmarkGraph::required_again(std::size_t i, const std::uint64_t* accepted, const std::uint64_t* state) const {
-  if (!bit(accepted, i) || bit(state, bt::to_index(facts_[i]))) return false;
+  if (!bit(accepted, i) || holds(i, state)) return false;
   if (goal_[i]) return true;
   for (std::int32_t c : children_[i])
     if (!bit(accepted, bt::to_index(c))) return true;
@@ -166,8 +243,11 @@ void LandmarkGraph::preferred(const std::uint64_t* accepted, const std::uint64_t
   out.clear();
   const auto wanted_add = [&](const std::vector<model::LiteralId>& add) {
     for (model::LiteralId q : add) {
+      if (bit(state, bt::to_index(q))) continue;
       const std::int32_t k = index_[q];
-      if (k >= 0 && !bit(state, bt::to_index(q)) && wanted(bt::to_index(k), accepted, state)) return true;
+      if (k >= 0 && wanted(bt::to_index(k), accepted, state)) return true;
+      for (std::int32_t d : in_disjunction_[q])
+        if (!holds(bt::to_index(d), state) && wanted(bt::to_index(d), accepted, state)) return true;
     }
     return false;
   };

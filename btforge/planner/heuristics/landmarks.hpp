@@ -6,6 +6,13 @@
 // possible first achievers are the achievers of L applicable in the delete relaxation from init
 // without any action that adds L; a precondition they all share is a landmark P, ordered
 // greedy-necessarily before L (P holds whenever L is first made true).
+// Disjunctive landmarks as in LAMA's RHW method (Richter, Helmert and Westphal 2008): where the
+// possible first achievers share no precondition but each needs some atom of one predicate (every
+// way to serve a child at a table needs some tray there), the set of those atoms, at most four, is
+// a landmark, true where any of them holds, and is backchained like the others. Without them the
+// count cannot tell a state with a tray at every table from one with none (Fast Downward's
+// lama-first without them does not solve childsnack pfile11-2 either; bench/RESULTS.md,
+// "Childsnack: disjunctive landmarks").
 //
 // The count is path-dependent: a state carries the set of accepted landmarks, those reached on
 // the way to it (true in a state whose predecessor had accepted all their parents). Its value is
@@ -22,16 +29,21 @@ namespace btforge::planner {
 
 class LandmarkGraph {
  public:
-  // `usable`: actions the relaxation may use (empty: all). `init`: packed state.
+  // `usable`: actions the relaxation may use (empty: all). `init`: packed state. `disjunctive`:
+  // whether disjunctive landmarks are looked for.
   LandmarkGraph(const model::Grounded& g, const std::vector<model::LiteralId>& goal, const std::uint64_t* init,
-                const std::vector<char>& usable = {});
+                const std::vector<char>& usable = {}, bool disjunctive = true);
 
   std::size_t size() const { return facts_.size(); }
-  model::LiteralId fact(std::size_t i) const { return facts_[i]; }
+  // Landmark i's literal; a disjunctive landmark's first.
+  model::LiteralId fact(std::size_t i) const { return facts_[i].front(); }
+  // Its literals: one, or the atoms of a disjunctive landmark (sorted), any of which reaches it.
+  const std::vector<model::LiteralId>& facts(std::size_t i) const { return facts_[i]; }
+  bool is_disjunctive(std::size_t i) const { return facts_[i].size() > 1; }
   // Landmarks that must hold when landmark i is first made true (indices).
   const std::vector<std::int32_t>& parents(std::size_t i) const { return parents_[i]; }
   bool is_goal(std::size_t i) const { return goal_[i] != 0; }
-  // The index of the landmark on literal l, -1 when l is none.
+  // The index of the (simple) landmark on literal l, -1 when l is none.
   std::int32_t index_of(model::LiteralId l) const { return index_[l]; }
 
   // 64-bit words of an accepted set.
@@ -50,15 +62,19 @@ class LandmarkGraph {
                  const std::vector<model::ActionId>& applicable, std::vector<model::ActionId>& out) const;
 
  private:
+  bool holds(std::size_t i, const std::uint64_t* state) const;
   bool required_again(std::size_t i, const std::uint64_t* accepted, const std::uint64_t* state) const;
   bool wanted(std::size_t i, const std::uint64_t* accepted, const std::uint64_t* state) const;
 
   const model::Grounded& g_;
-  std::vector<model::LiteralId> facts_;
+  std::vector<std::vector<model::LiteralId>> facts_;
   std::vector<std::vector<std::int32_t>> parents_, children_;
   std::vector<std::uint8_t> goal_;
-  bt::IdVector<std::int32_t, model::LiteralId> index_;  // literal -> landmark, -1
-  std::vector<int> weight_;                             // landmark -> least cost + 1 of its usable achievers
+  bt::IdVector<std::int32_t, model::LiteralId> index_;  // literal -> simple landmark, -1
+  // literal -> the disjunctive landmarks it is in (one, unless a simple landmark found later
+  // overlaps them: both stay, each a landmark)
+  bt::IdVector<std::vector<std::int32_t>, model::LiteralId> in_disjunction_;
+  std::vector<int> weight_;  // landmark -> least cost + 1 of its usable achievers
   bool costed_ = false;
 };
 

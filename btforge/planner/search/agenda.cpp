@@ -32,7 +32,8 @@ std::vector<model::LiteralId> landmarks_of(const model::Grounded& g, model::Lite
                                            const std::vector<char>& usable) {
   std::vector<std::uint64_t> packed;
   boost::to_block_range(state, std::back_inserter(packed));
-  const LandmarkGraph graph(g, {goal}, packed.data(), usable);
+  // Simple landmarks only: the agenda orders literals.
+  const LandmarkGraph graph(g, {goal}, packed.data(), usable, false);
   std::vector<model::LiteralId> out;
   for (std::size_t i = 0; i < graph.size(); ++i) out.push_back(graph.fact(i));
   return out;

@@ -63,6 +63,12 @@ struct SearchResult {
 // boosted by 1000 on progress, plus a type-based exploration queue.
 struct GreedyOptions {
   bool landmarks = true;  // the landmark-count heuristic's two queues (btforge/planner/heuristics/landmarks.hpp)
+  // Disjunctive landmarks in the count too (LandmarkGraph's, as Fast Downward's lm_rhw finds
+  // them). Off by default: on the 230 set's quality passes they lengthen visitall's plans by a
+  // fifth and cost construction time; LAMA-first's own configuration (the helpful stage of
+  // btforge/planner/solve) has them, and childsnack pfile11-2 needs them (bench/RESULTS.md,
+  // "Childsnack: disjunctive landmarks").
+  bool disjunctive_landmarks = false;
   bool preferred = true;  // preferred-operator queues: FF's helpful actions, landmark achievers
   // Whether the landmark achievers (LandmarkGraph::preferred) count as preferred too. Fast
   // Downward's LAMA-first says no (landmark_sum with pref=false); here they help or hurt by the

@@ -1,0 +1,120 @@
+// Disjunctive landmarks (btforge/planner/heuristics/landmarks.hpp): on a small serving task where
+// every way to serve a child needs some tray at its table, the landmark count sees a tray reach
+// the table and leave it again, as Fast Downward's lm_rhw does; a graph of simple landmarks only
+// gives every such state the same value (the guidance lama-first has on childsnack and btforge
+// lacked: bench/RESULTS.md, "Childsnack: disjunctive landmarks").
+#include <gtest/gtest.h>
+
+#include <string>
+#include <vector>
+
+#include "btforge/model/pddl_reader.hpp"
+#include "btforge/model/state.hpp"
+#include "btforge/planner/heuristics/landmarks.hpp"
+#include "planner_fixture.hpp"
+
+namespace btforge::planner {
+namespace {
+
+// Two trays in the kitchen, two children at one table: serving needs a tray at the table, any of
+// the two (the achievers of served(c) share no precondition).
+const char* const kDomain = R"(
+(define (domain serve)
+  (:requirements :strips :typing)
+  (:types tray place child)
+  (:predicates (at ?t - tray ?p - place) (waiting ?c - child ?p - place) (served ?c - child))
+  (:action move
+    :parameters (?t - tray ?from ?to - place)
+    :precondition (at ?t ?from)
+    :effect (and (not (at ?t ?from)) (at ?t ?to)))
+  (:action serve
+    :parameters (?c - child ?t - tray ?p - place)
+    :precondition (and (at ?t ?p) (waiting ?c ?p))
+    :effect (served ?c)))
+)";
+const char* const kProblem = R"(
+(define (problem two)
+  (:domain serve)
+  (:objects t1 t2 - tray kitchen table - place c1 c2 - child)
+  (:init (at t1 kitchen) (at t2 kitchen) (waiting c1 table) (waiting c2 table))
+  (:goal (and (served c1) (served c2))))
+)";
+
+std::vector<std::uint64_t> packed(const model::Grounded& g, const model::State& s) {
+  std::vector<std::uint64_t> w((g.literal_count() + 63) / 64, 0);
+  for (std::size_t l = 0; l < s.size(); ++l)
+    if (s.test(l)) w[l >> 6] |= std::uint64_t{1} << (l & 63);
+  return w;
+}
+
+model::ActionId action_named(const model::Grounded& g, const std::string& name) {
+  for (std::size_t a = 0; a < g.action_count(); ++a)
+    if (g.actions[a].name == name) return static_cast<model::ActionId>(a);
+  ADD_FAILURE() << "no action " << name;
+  return -1;
+}
+
+struct Served {
+  testing::Loaded l = testing::from_load(model::load_pddl_text(kDomain, "d.pddl", kProblem, "p.pddl"));
+};
+
+TEST(DisjunctiveLandmarks, SomeTrayAtTheTableIsALandmarkOrderedBeforeEachChild) {
+  const Served t;
+  ASSERT_TRUE(t.l.ok()) << t.l.errors;
+  const model::Grounded& g = *t.l.grounded;
+  const auto init = packed(g, t.l.problem().init);
+  const LandmarkGraph lm(g, t.l.problem().goal, init.data());
+  ASSERT_EQ(lm.size(), 3u);
+  std::size_t disjunctive = 0;
+  for (std::size_t i = 0; i < lm.size(); ++i)
+    if (lm.is_disjunctive(i)) disjunctive = i;
+  ASSERT_TRUE(lm.is_disjunctive(disjunctive));
+  std::vector<std::string> names;
+  for (model::LiteralId l : lm.facts(disjunctive)) names.push_back(g.literal_name(l));
+  EXPECT_EQ(names, (std::vector<std::string>{"at(t1,table)", "at(t2,table)"}));
+  for (std::size_t i = 0; i < lm.size(); ++i) {
+    if (lm.is_goal(i)) {
+      EXPECT_EQ(lm.parents(i), std::vector<std::int32_t>{static_cast<std::int32_t>(disjunctive)});
+    }
+  }
+
+  // The goal agenda asks for simple landmarks only.
+  const LandmarkGraph simple(g, t.l.problem().goal, init.data(), {}, false);
+  EXPECT_EQ(simple.size(), 2u);
+}
+
+TEST(DisjunctiveLandmarks, TheCountSeesATrayReachAndLeaveTheTable) {
+  const Served t;
+  ASSERT_TRUE(t.l.ok()) << t.l.errors;
+  const model::Grounded& g = *t.l.grounded;
+  model::State s = t.l.problem().init;
+  auto w = packed(g, s);
+  const LandmarkGraph lm(g, t.l.problem().goal, w.data());
+  std::vector<std::uint64_t> acc(lm.words()), next(lm.words());
+  lm.initial(w.data(), acc.data());
+  const auto step = [&](const std::string& name) {
+    model::apply(g, action_named(g, name), s);
+    w = packed(g, s);
+    lm.progress(acc.data(), w.data(), next.data());
+    acc = next;
+    return lm.count(acc.data(), w.data());
+  };
+  // Two children and some tray at the table.
+  EXPECT_EQ(lm.count(acc.data(), w.data()), 3);
+  // Preferred from init: moving either tray to the table, nothing else.
+  std::vector<model::ActionId> app{action_named(g, "move(t1,kitchen,table)"), action_named(g, "move(t2,kitchen,table)"),
+                                   action_named(g, "move(t1,kitchen,kitchen)")},
+      pref;
+  lm.preferred(acc.data(), w.data(), app, pref);
+  EXPECT_EQ(pref, (std::vector<model::ActionId>{app[0], app[1]}));
+  EXPECT_EQ(step("move(t1,kitchen,table)"), 2);
+  EXPECT_EQ(step("serve(c1,t1,table)"), 1);
+  // The tray leaves while c2 waits: the table needs a tray again.
+  EXPECT_EQ(step("move(t1,table,kitchen)"), 2);
+  EXPECT_EQ(step("move(t2,kitchen,table)"), 1);  // the other tray reaches it as well
+  EXPECT_EQ(step("serve(c2,t2,table)"), 0);
+  EXPECT_EQ(step("move(t2,table,kitchen)"), 0);  // every child served: no tray needed
+}
+
+}  // namespace
+}  // namespace btforge::planner
