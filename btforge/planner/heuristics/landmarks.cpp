@@ -115,14 +115,14 @@ LandmarkGraph::LandmarkGraph(const model::Grounded& g, const std::vector<model::
     for (model::LiteralId l : lits) excluded[l] = 1;
     explore();
     for (model::LiteralId l : lits) excluded[l] = 0;
+    const auto possible = [&](model::ActionId a) {
+      const auto& pre = g.action(a).pre;
+      return use(a) && std::all_of(pre.begin(), pre.end(), [&](model::LiteralId p) { return reached[p] != 0; });
+    };
     achievers.clear();
     for (model::LiteralId l : lits)
-      for (model::ActionId a : g.achievers_of(l)) {
-        if (!use(a)) continue;
-        const auto& pre = g.action(a).pre;
-        if (std::all_of(pre.begin(), pre.end(), [&](model::LiteralId p) { return reached[p] != 0; }))
-          achievers.push_back(a);
-      }
+      for (model::ActionId a : g.achievers_of(l))
+        if (possible(a)) achievers.push_back(a);
     if (lits.size() > 1) {
       std::sort(achievers.begin(), achievers.end());
       achievers.erase(std::unique(achievers.begin(), achievers.end()), achievers.end());
@@ -191,9 +191,16 @@ LandmarkGraph::LandmarkGraph(const model::Grounded& g, const std::vector<model::
   children_.resize(facts_.size());
   for (std::size_t i = 0; i < facts_.size(); ++i)
     for (std::int32_t p : parents_[i]) children_[bt::to_index(p)].push_back(static_cast<std::int32_t>(i));
+  for (const auto& lits : facts_) {
+    first_.push_back(lits.front());
+    disjunctive_.push_back(lits.size() > 1 ? 1 : 0);
+    any_disjunctive_ = any_disjunctive_ || lits.size() > 1;
+  }
 }
 
 bool LandmarkGraph::holds(std::size_t i, const std::uint64_t* state) const {
+  if (bit(state, bt::to_index(first_[i]))) return true;
+  if (!disjunctive_[i]) return false;
   for (model::LiteralId l : facts_[i])
     if (bit(state, bt::to_index(l))) return true;
   return false;
@@ -246,6 +253,7 @@ void LandmarkGraph::preferred(const std::uint64_t* accepted, const std::uint64_t
       if (bit(state, bt::to_index(q))) continue;
       const std::int32_t k = index_[q];
       if (k >= 0 && wanted(bt::to_index(k), accepted, state)) return true;
+      if (!any_disjunctive_) continue;
       for (std::int32_t d : in_disjunction_[q])
         if (!holds(bt::to_index(d), state) && wanted(bt::to_index(d), accepted, state)) return true;
     }

@@ -36,10 +36,10 @@ class LandmarkGraph {
 
   std::size_t size() const { return facts_.size(); }
   // Landmark i's literal; a disjunctive landmark's first.
-  model::LiteralId fact(std::size_t i) const { return facts_[i].front(); }
+  model::LiteralId fact(std::size_t i) const { return first_[i]; }
   // Its literals: one, or the atoms of a disjunctive landmark (sorted), any of which reaches it.
   const std::vector<model::LiteralId>& facts(std::size_t i) const { return facts_[i]; }
-  bool is_disjunctive(std::size_t i) const { return facts_[i].size() > 1; }
+  bool is_disjunctive(std::size_t i) const { return disjunctive_[i] != 0; }
   // Landmarks that must hold when landmark i is first made true (indices).
   const std::vector<std::int32_t>& parents(std::size_t i) const { return parents_[i]; }
   bool is_goal(std::size_t i) const { return goal_[i] != 0; }
@@ -68,6 +68,10 @@ class LandmarkGraph {
 
   const model::Grounded& g_;
   std::vector<std::vector<model::LiteralId>> facts_;
+  // Per landmark: its first literal and whether it has more, what the per-state code reads.
+  std::vector<model::LiteralId> first_;
+  std::vector<std::uint8_t> disjunctive_;
+  bool any_disjunctive_ = false;
   std::vector<std::vector<std::int32_t>> parents_, children_;
   std::vector<std::uint8_t> goal_;
   bt::IdVector<std::int32_t, model::LiteralId> index_;  // literal -> simple landmark, -1
