@@ -323,13 +323,6 @@ FirstSearch first_search(const Task& t, const SolveOptions& options, const Greed
   GreedyOptions first = greedy;
   if (!pabt_solved && options.unpreferred_share > 0.0)
     first.stall_work = static_cast<std::uint64_t>(options.stall_share * static_cast<double>(complete.max_work));
-  const bool helpful_stage =
-      options.helpful_share > 0.0 && greedy.preferred && greedy.landmarks && greedy.landmark_preferred;
-  // Where the work under-counts the time (childsnack's 4,500 successors a state, each queued
-  // uncounted), the time net, not the work, stops the first search: it gets the same share of
-  // the net as of the work, so the later stages keep theirs (bench/RESULTS.md, "Childsnack:
-  // disjunctive landmarks").
-  if (!pabt_solved && helpful_stage) whole.max_seconds *= 1.0 - options.agenda_share;
   s = greedy_search(t.p, whole, first, t.usable);
   passes.account(s);
   passes.searches = 1;
@@ -357,7 +350,7 @@ FirstSearch first_search(const Task& t, const SolveOptions& options, const Greed
     s.reason += std::string("; ") + label + ": " + u.reason;
     return false;
   };
-  if (helpful_stage) {
+  if (options.helpful_share > 0.0 && greedy.preferred && greedy.landmarks && greedy.landmark_preferred) {
     // Fast Downward's LAMA-first prefers FF's helpful actions only, breaks ties in operator
     // order and has no exploration queue; neither configuration wins alone (pipesworld-tankage
     // p19 and p34 and hiking need LAMA-first's, p17 and p25 lose with it: bench/RESULTS.md,
@@ -369,7 +362,6 @@ FirstSearch first_search(const Task& t, const SolveOptions& options, const Greed
     helpful.id_order = true;
     helpful.type_based = false;
     helpful.novelty = false;
-    helpful.disjunctive_landmarks = true;  // as lm_rhw
     const double share =
         s.stalled ? std::min(options.helpful_share, options.helpful_stalled_share) : options.helpful_share;
     if (stage(helpful, share, "search-gbfs-ff-helpful", "with FF's helpful actions only")) return out;

@@ -64,10 +64,10 @@ struct SearchResult {
 struct GreedyOptions {
   bool landmarks = true;  // the landmark-count heuristic's two queues (btforge/planner/heuristics/landmarks.hpp)
   // Disjunctive landmarks in the count too (LandmarkGraph's, as Fast Downward's lm_rhw finds
-  // them). Off by default: on the 230 set's quality passes they lengthen visitall's plans by a
-  // fifth and cost construction time; LAMA-first's own configuration (the helpful stage of
-  // btforge/planner/solve) has them, and childsnack pfile11-2 needs them (bench/RESULTS.md,
-  // "Childsnack: disjunctive landmarks").
+  // them). Off by default, nowhere on yet: in every greedy search they lengthen the 230 set's
+  // visitall plans by a fifth (the quality passes); in LAMA-first's configuration (the helpful
+  // stage of btforge/planner/solve) they solve childsnack pfile11-2 in 618 states but lose hiking
+  // ptesting-2-2-8 (bench/RESULTS.md, "Childsnack: disjunctive landmarks").
   bool disjunctive_landmarks = false;
   bool preferred = true;  // preferred-operator queues: FF's helpful actions, landmark achievers
   // Whether the landmark achievers (LandmarkGraph::preferred) count as preferred too. Fast
