@@ -63,6 +63,12 @@ struct SearchResult {
 // boosted by 1000 on progress, plus a type-based exploration queue.
 struct GreedyOptions {
   bool landmarks = true;  // the landmark-count heuristic's two queues (btforge/planner/heuristics/landmarks.hpp)
+  // Disjunctive landmarks in the count too (LandmarkGraph's, as Fast Downward's lm_rhw finds
+  // them). Off by default, nowhere on yet: in every greedy search they lengthen the 230 set's
+  // visitall plans by a fifth (the quality passes); in LAMA-first's configuration (the helpful
+  // stage of btforge/planner/solve) they solve childsnack pfile11-2 in 618 states but lose hiking
+  // ptesting-2-2-8 (bench/RESULTS.md, "Childsnack: disjunctive landmarks").
+  bool disjunctive_landmarks = false;
   bool preferred = true;  // preferred-operator queues: FF's helpful actions, landmark achievers
   // Whether the landmark achievers (LandmarkGraph::preferred) count as preferred too. Fast
   // Downward's LAMA-first says no (landmark_sum with pref=false); here they help or hurt by the
