@@ -122,16 +122,47 @@ std::size_t child_element_count(const tinyxml2::XMLElement* e) {
 
 // tinyxml2 gives lines only: the column is where "<TAG" first starts on that line (0 when it
 // does not, e.g. a tag split over lines).
-std::size_t tag_column(std::string_view xml, std::size_t line, std::string_view tag) {
+// The text of line LINE (1-based), without its newline; empty past the end.
+std::string_view line_text(std::string_view xml, std::size_t line) {
   std::size_t start = 0;
   for (std::size_t l = 1; l < line && start != std::string_view::npos; ++l) {
     start = xml.find('\n', start);
     if (start != std::string_view::npos) ++start;
   }
-  if (start == std::string_view::npos) return 0;
-  const std::size_t end = std::min(xml.find('\n', start), xml.size());
-  const std::size_t at = xml.substr(start, end - start).find("<" + std::string(tag));
+  if (start == std::string_view::npos) return {};
+  return xml.substr(start, std::min(xml.find('\n', start), xml.size()) - start);
+}
+
+std::size_t tag_column(std::string_view xml, std::size_t line, std::string_view tag) {
+  const std::size_t at = line_text(xml, line).find("<" + std::string(tag));
   return at == std::string_view::npos ? 0 : at + 1;
+}
+
+// The column where the attribute NAME starts on that line (the first "NAME=" after a space), 0 when
+// it is not found there (an attribute split over lines).
+std::size_t attribute_column(std::string_view xml, std::size_t line, std::string_view name) {
+  const std::string_view text = line_text(xml, line);
+  for (std::size_t at = text.find(name); at != std::string_view::npos; at = text.find(name, at + 1)) {
+    if (at == 0 || !std::isspace(static_cast<unsigned char>(text[at - 1]))) continue;
+    std::size_t after = at + name.size();
+    while (after < text.size() && std::isspace(static_cast<unsigned char>(text[after]))) ++after;
+    if (after < text.size() && text[after] == '=') return at + 1;
+  }
+  return 0;
+}
+
+// BT.CPP's pre- and post-condition scripts (kReservedAttributes without name, ID and the
+// metadata BT.CPP itself ignores on a leaf).
+bool is_btcpp_script_attribute(std::string_view name) {
+  return is_btcpp_reserved_attribute(name) && name != "name" && name != "ID" && name != "_autoremap" &&
+         name != "_description" && name != "__shared_blackboard";
+}
+
+std::string port_list(const std::vector<std::string>& ports) {
+  if (ports.empty()) return "(it has no ports)";
+  std::string out = "(ports: ";
+  for (std::size_t k = 0; k < ports.size(); ++k) out += (k ? ", " : "") + ports[k];
+  return out + ")";
 }
 
 class XmlReader {
@@ -150,7 +181,15 @@ class XmlReader {
     error = ParseError{line, column_of(line, e->Name()), clean_message(message)};
     return false;
   }
+  bool fail(const tinyxml2::XMLAttribute* a, std::string message) {
+    const auto line = static_cast<std::size_t>(std::max(a->GetLineNum(), 0));
+    error = ParseError{line, attribute_column(xml_, line, a->Name()), clean_message(message)};
+    return false;
+  }
   std::size_t column_of(std::size_t line, const char* tag) const { return tag_column(xml_, line, tag); }
+  // REQUIRED: the ports must all be given (a leaf's), so a missing one is named with an unknown one.
+  bool check_attributes(const tinyxml2::XMLElement* e, const std::string& type, const std::vector<std::string>& ports,
+                        bool required);
   bool read_parallel_thresholds(const tinyxml2::XMLElement* e, std::size_t index);
   bool read_leaf(const tinyxml2::XMLElement* e, const std::string& type, std::optional<NodeKind> required);
 
@@ -189,6 +228,8 @@ bool XmlReader::read(const tinyxml2::XMLElement* e, int depth) {
       control = NodeKind::Parallel;
   }
   if (control) {
+    static const std::vector<std::string> no_ports, parallel_ports = {"success_count", "failure_count"};
+    if (!check_attributes(e, type, *control == NodeKind::Parallel ? parallel_ports : no_ports, false)) return false;
     if (child_element_count(e) == 0) return fail(e, "<" + type + "> must have 1 or more children");
     const std::size_t index = nodes.size();
     nodes.push_back(Node::control(*control));
@@ -208,6 +249,32 @@ bool XmlReader::read(const tinyxml2::XMLElement* e, int depth) {
     if (id_attribute) return fail(e, "attribute ID is not allowed in <" + type + "> (compact form)");
   }
   return read_leaf(e, type, required_leaf);
+}
+
+// BT.CPP's XMLParser (src/xml_parsing.cpp) refuses an attribute that IsAllowedPortName() (it
+// starts with a letter and is not name/ID) but the node's model does not declare, and keeps the
+// other ones (`_uid`, ...) as metadata. Scripts are refused here: btforge does not run them.
+bool XmlReader::check_attributes(const tinyxml2::XMLElement* e, const std::string& type,
+                                 const std::vector<std::string>& ports, bool required) {
+  for (const tinyxml2::XMLAttribute* a = e->FirstAttribute(); a; a = a->Next()) {
+    const std::string name = a->Name();
+    if (is_btcpp_script_attribute(name))
+      return fail(a, "<" + type + ">: the script attribute '" + name +
+                         "' has no btforge equivalent (btforge runs no BT.CPP scripts)");
+    if (name.empty() || !is_ascii_alpha(name[0]) || is_btcpp_reserved_attribute(name)) continue;
+    if (std::find(ports.begin(), ports.end(), name) != ports.end()) continue;
+    std::vector<std::string> missing;
+    for (const std::string& port : ports)
+      if (required && !e->Attribute(port.c_str())) missing.push_back("'" + port + "'");
+    std::string message = "<" + type + "> has no port " + shown_token(name);
+    if (missing.size() == 1) message += " and misses the port " + missing[0];
+    if (missing.size() > 1) {
+      message += " and misses the ports ";
+      for (std::size_t k = 0; k < missing.size(); ++k) message += (k ? ", " : "") + missing[k];
+    }
+    return fail(a, message + " " + port_list(ports));
+  }
+  return true;
 }
 
 bool XmlReader::read_parallel_thresholds(const tinyxml2::XMLElement* e, std::size_t index) {
@@ -248,6 +315,7 @@ bool XmlReader::read_leaf(const tinyxml2::XMLElement* e, const std::string& type
     if (name) message += " with name " + shown_token(name) + " (no leaf of the domain has this ID)";
     return fail(e, message);
   }
+  if (!check_attributes(e, type, model->ports, true)) return false;
   std::string ground = model->head;
   if (!model->ports.empty()) {
     ground += '(';

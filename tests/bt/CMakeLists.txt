@@ -10,6 +10,7 @@ add_executable(test_bt
   negated_leaf_test.cpp
   tree_edit_test.cpp
   ids_test.cpp
+  xml_ports_test.cpp
 )
 # The id tables' checks (BTFORGE_CHECKED_IDS, btforge/bt/ids.hpp) stay on here in every build.
 set_source_files_properties(ids_test.cpp PROPERTIES COMPILE_OPTIONS "-UNDEBUG;-DBTFORGE_CHECKED_IDS")
