@@ -322,6 +322,14 @@ bool XmlReader::read_leaf(const tinyxml2::XMLElement* e, const std::string& type
     for (std::size_t k = 0; k < model->ports.size(); ++k) {
       const char* value = e->Attribute(model->ports[k].c_str());
       if (!value) return fail(e, "<" + type + "> misses the port '" + model->ports[k] + "'");
+      // tinyxml2 keeps the value's spaces, and so does BT.CPP when it hands it to the node; the
+      // vocabulary would drop them (canonical_leaf_name) and judge another leaf.
+      const std::string_view v(value);
+      if (std::any_of(v.begin(), v.end(), [](char c) { return std::isspace(static_cast<unsigned char>(c)); }))
+        return fail(e->FindAttribute(model->ports[k].c_str()),
+                    "port " + model->ports[k] + "=\"" + value + "\" of <" + type +
+                        "> has spaces in its value; BT.CPP hands the value to the node as it is: write " +
+                        model->ports[k] + "=\"" + canonical_leaf_name(v) + "\"");
       if (k) ground += ',';
       ground += value;
     }

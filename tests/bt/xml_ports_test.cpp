@@ -71,3 +71,25 @@ TEST(XmlPorts, ScriptAttributesAreRefused) {
 
 }  // namespace
 }  // namespace btforge::bt
+
+namespace btforge::bt {
+namespace {
+
+// BT.CPP hands a port's string to the node as it is: " a" is another object than "a" there, so
+// btforge must not trim it and judge the tree with "a".
+TEST(XmlPorts, APortValueWithSpacesIsRefusedAtTheAttribute) {
+  const Vocabulary v = testing::make_test_vocabulary();
+  const TreeParse p = parse_btcpp_xml(in_tree("<On x=\" a\" s=\"b\"/>"), v);
+  ASSERT_FALSE(p.ok());
+  EXPECT_EQ(p.error->line, 3u);
+  EXPECT_EQ(p.error->column, 5u);
+  EXPECT_EQ(p.error->message,
+            "port x=\" a\" of <On> has spaces in its value; BT.CPP hands the value to the node as it is: write "
+            "x=\"a\"");
+  EXPECT_FALSE(parse_btcpp_xml(in_tree("<On x=\"a\" s=\"b \"/>"), v).ok());
+  EXPECT_FALSE(parse_btcpp_xml(in_tree("<On x=\"a\" s=\"\tb\"/>"), v).ok());
+  EXPECT_FALSE(parse_btcpp_xml(in_tree("<On x=\"a\" s=\"b c\"/>"), v).ok());
+}
+
+}  // namespace
+}  // namespace btforge::bt
