@@ -285,6 +285,11 @@ check "compare --action-failure 0x1p-1" 2 "--action-failure must be a probabilit
 check "evolve --drop in the symbolic world" 2 "drops and knocks need --world physics" none -- evolve "$D" --drop 0.2 --out "$BOX/ev-drop"
 check "compare --knock in the symbolic world" 2 "drops and knocks need --world physics" none -- compare "$D" --knock 0.1 --out "$BOX/cmp-drop"
 check "evolve --world nowhere" 2 "unknown world 'nowhere'" none -- evolve "$D" --world nowhere --out "$BOX/ev-world"
+# 15: the "did you mean" for a leaf: the argument the template does not take and the leaf with the
+# same arguments, not another template; a wrong-case object gets its own spelling.
+check "a leaf with an argument of the wrong type" 2 "place takes no 'table' as argument 2 (s); did you mean 'place_on_table(red,table)'?" none -- run "$D" --genome "s( place(red,table) )"
+printf '<root BTCPP_format="4">\n<BehaviorTree ID="Main">\n<Pick x="GREEN" s="table"/>\n</BehaviorTree>\n</root>\n' >"$BOX/case.xml"
+check "an XML port in the wrong case" 2 "did you mean 'pick(green,table)'?" none -- run "$D" --tree "$BOX/case.xml"
 
 echo "$((cases - failures))/$cases hostile-input cases passed"
 [ "$failures" = 0 ]
