@@ -222,7 +222,9 @@ void print_figures(const ga::EvolveResult& result, const ga::WorldChoice& world,
   if (replan) flags << " --replan";
   std::cout << "  " << (result.deterministic ? "its episode" : "held out") << " (cost as `btforge run " << flags.str()
             << "` prints it"
-            << (result.deterministic ? "; the world is deterministic" : ": fresh episodes, the same for both")
+            << (result.deterministic      ? "; the world is deterministic"
+                : result.held_out_planner ? ": fresh episodes, the same for both"
+                                          : ": fresh episodes")
             << "): best tree " << best.mean() << " (" << rates(best) << ")";
   if (result.held_out_planner)
     std::cout << "; planner's tree " << result.held_out_planner->mean() << " (" << rates(*result.held_out_planner)

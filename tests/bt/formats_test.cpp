@@ -402,3 +402,16 @@ TEST(TreeFile, XmlAndJsonErrorsKeepTheirLines) {
 
 }  // namespace
 }  // namespace btforge::bt
+
+namespace btforge::bt {
+namespace {
+
+TEST(Json, ErrorsSayAnActionNode) {
+  const Vocabulary v = testing::make_test_vocabulary();
+  const TreeParse p = parse_json_tree(R"({"type": "action", "name": "wait", "children": []})", v);
+  ASSERT_FALSE(p.ok());
+  EXPECT_EQ(p.error->message, "unexpected key 'children' in an action node");
+}
+
+}  // namespace
+}  // namespace btforge::bt
