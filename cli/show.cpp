@@ -95,7 +95,11 @@ CommandRun add_show_command(CLI::App& app) {
       };
       const sim::EpisodeResult r = sim::run_episode(*tree, *world, episode, loaded->domain().cost);
       std::cerr << task_label(loaded->domain()) << ": episode seed " << opt->seed << ": " << sim::to_string(r.outcome)
-                << " after " << r.ticks << " ticks" << (r.reason.empty() ? "" : ": " + r.reason) << '\n';
+                << " after " << r.ticks << " ticks"
+                << (r.reason.empty()                     ? ""
+                    : r.outcome == sim::Outcome::Success ? " (" + r.reason + ")"
+                                                         : ": " + r.reason)
+                << '\n';
     }
     return write_tree_output(*tree, loaded->grounded.vocabulary, opt->format, opt->output, status, opt->depth,
                              task_label(loaded->domain()));

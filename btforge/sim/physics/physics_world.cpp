@@ -367,8 +367,13 @@ void PhysicsWorld::report(EpisodeResult& result) const {
   result.final_poses = impl_->brick_poses();
   const bool tree_failed = result.outcome == Outcome::Failure || result.tree_failures > 0;
   const bool named = result.reason.rfind("unrecoverable: ", 0) == 0;  // names the failure already
-  if (tree_failed && !named && !impl_->last_failure_.empty())
-    result.reason += " (last skill failure: " + impl_->last_failure_ + ")";
+  if (tree_failed && !named && !impl_->last_failure_.empty()) {
+    // A success has no reason of its own: the failure it got over is the whole reason.
+    if (result.outcome == Outcome::Success)
+      result.reason = "recovered from a failure of " + impl_->last_failure_;
+    else
+      result.reason += (result.reason.empty() ? "" : " ") + ("(last skill failure: " + impl_->last_failure_ + ")");
+  }
   // Where the bricks of unmet on() goals came to rest: every failure names its outcome.
   if (result.outcome != Outcome::Success && result.outcome != Outcome::Error) {
     const PoseSnapshot s = impl_->snapshot();
