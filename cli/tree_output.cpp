@@ -16,6 +16,7 @@
 #include "cli/external_tools.hpp"
 #endif
 #include "btforge/io/atomic_file.hpp"
+#include "btforge/io/input_file.hpp"
 #ifndef BTFORGE_LEAN
 #include "btforge/viewer/page.hpp"
 #endif
@@ -151,6 +152,11 @@ int write_tree_output(const bt::Tree& tree, const bt::Vocabulary& vocabulary, co
     }
     content = *text;
     if (content.empty() || content.back() != '\n') content += '\n';
+    // A tree file over the default input limit is refused by `run --tree` unless it is raised.
+    if ((format == "genome" || format == "xml" || format == "json") && content.size() > io::kDefaultMaxInputBytes)
+      std::cerr << "btforge: warning: the tree is " << io::size_text(content.size()) << " of " << format
+                << ", over the " << io::size_text(io::kDefaultMaxInputBytes)
+                << " default input limit: read it back with --max-input-mb " << ((content.size() >> 20) + 1) << '\n';
   }
   if (to_stdout) {
     std::cout.write(content.data(), static_cast<std::streamsize>(content.size()));

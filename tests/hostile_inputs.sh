@@ -290,6 +290,10 @@ check "evolve --world nowhere" 2 "unknown world 'nowhere'" none -- evolve "$D" -
 check "a leaf with an argument of the wrong type" 2 "place takes no 'table' as argument 2 (s); did you mean 'place_on_table(red,table)'?" none -- run "$D" --genome "s( place(red,table) )"
 printf '<root BTCPP_format="4">\n<BehaviorTree ID="Main">\n<Pick x="GREEN" s="table"/>\n</BehaviorTree>\n</root>\n' >"$BOX/case.xml"
 check "an XML port in the wrong case" 2 "did you mean 'pick(green,table)'?" none -- run "$D" --tree "$BOX/case.xml"
+# 16: a tree written over the default input limit says how to read it back.
+{ printf 's( '; for _ in $(seq 600); do printf 'hand_empty %.0s' $(seq 1000); done; printf ')\n'; } >"$BOX/huge.genome"
+check "a written tree over the input limit" 0 "default input limit: read it back with --max-input-mb" "$BOX/huge.xml" -- show "$D" --tree "$BOX/huge.genome" --format xml -o "$BOX/huge.xml"
+rm -f "$BOX/huge.genome" "$BOX/huge.xml"
 
 echo "$((cases - failures))/$cases hostile-input cases passed"
 [ "$failures" = 0 ]
