@@ -4,6 +4,7 @@
 #include <poll.h>
 #include <signal.h>
 #include <sys/wait.h>
+#include <sys/mman.h>
 #include <unistd.h>
 
 #include <cerrno>
@@ -53,8 +54,10 @@ std::string run_with_input(const std::string& program, const std::string& args, 
 }
 
 std::string run_capturing(const std::string& program, const std::string& args, const std::string& input,
-                          std::string& output) {
+                          std::string& output, std::string* diagnostics) {
   output.clear();
+  // A file, not a pipe: the child's few lines of warnings need no draining while it runs.
+  const int errors_fd = diagnostics ? ::memfd_create("btforge-stderr", MFD_CLOEXEC) : -1;
   if (std::string e = missing(program); !e.empty()) return e;
   int to_child[2], from_child[2];
   if (::pipe2(to_child, O_CLOEXEC) != 0) return "cannot start '" + program + "'";
@@ -68,6 +71,7 @@ std::string run_capturing(const std::string& program, const std::string& args, c
   if (child == 0) {
     ::dup2(to_child[0], STDIN_FILENO);
     ::dup2(from_child[1], STDOUT_FILENO);
+    if (errors_fd >= 0) ::dup2(errors_fd, STDERR_FILENO);
     ::execl("/bin/sh", "sh", "-c", command.c_str(), static_cast<char*>(nullptr));
     ::_exit(127);
   }
@@ -116,6 +120,13 @@ std::string run_capturing(const std::string& program, const std::string& args, c
   ::close(from_child[0]);
   int status = 0;
   while (::waitpid(child, &status, 0) < 0 && errno == EINTR) {}
+  if (errors_fd >= 0) {
+    diagnostics->clear();
+    ::lseek(errors_fd, 0, SEEK_SET);
+    for (ssize_t n; (n = ::read(errors_fd, buffer, sizeof buffer)) > 0;)
+      diagnostics->append(buffer, static_cast<std::size_t>(n));
+    ::close(errors_fd);
+  }
   return exit_problem(program, status);
 }
 

@@ -123,9 +123,16 @@ int write_tree_output(const bt::Tree& tree, const bt::Vocabulary& vocabulary, co
     }
     // dot writes to a pipe, never to the user's path: the bytes then go through the same safe
     // write as every other format (devices written through, no torn or planted files).
-    if (std::string error = run_capturing("dot", "-T" + format,
-                                          bt::to_dot(tree, vocabulary, status, max_depth, left_to_right), content);
-        !error.empty()) {
+    std::string diagnostics;
+    const std::string error = run_capturing(
+        "dot", "-T" + format, bt::to_dot(tree, vocabulary, status, max_depth, left_to_right), content, &diagnostics);
+    // dot's own lines ("graph is too large for cairo-renderer bitmaps...") carry btforge's prefix.
+    for (std::size_t from = 0; from < diagnostics.size();) {
+      const std::size_t end = std::min(diagnostics.find('\n', from), diagnostics.size());
+      if (end > from) std::cerr << "btforge: warning: " << diagnostics.substr(from, end - from) << '\n';
+      from = end + 1;
+    }
+    if (!error.empty()) {
       std::cerr << "btforge: error: " << error << '\n';
       return kExitRuntime;
     }

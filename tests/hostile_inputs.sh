@@ -294,6 +294,12 @@ check "an XML port in the wrong case" 2 "did you mean 'pick(green,table)'?" none
 { printf 's( '; for _ in $(seq 600); do printf 'hand_empty %.0s' $(seq 1000); done; printf ')\n'; } >"$BOX/huge.genome"
 check "a written tree over the input limit" 0 "default input limit: read it back with --max-input-mb" "$BOX/huge.xml" -- show "$D" --tree "$BOX/huge.genome" --format xml -o "$BOX/huge.xml"
 rm -f "$BOX/huge.genome" "$BOX/huge.xml"
+# 17: Graphviz's own warnings on a large picture carry btforge's prefix.
+{ for _ in $(seq 999); do printf 's( '; done; printf 'hand_empty '; for _ in $(seq 999); do printf ') '; done; echo; } >"$BOX/deep.genome"
+if command -v dot >/dev/null; then
+  check "dot's warning is prefixed" 0 "btforge: warning: dot: graph is too large" "$BOX/deep.png" -- show "$D" --tree "$BOX/deep.genome" --format png -o "$BOX/deep.png"
+fi
+rm -f "$BOX/deep.genome" "$BOX/deep.png"
 
 echo "$((cases - failures))/$cases hostile-input cases passed"
 [ "$failures" = 0 ]
