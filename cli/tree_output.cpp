@@ -16,6 +16,7 @@
 #include "cli/external_tools.hpp"
 #endif
 #include "btforge/io/atomic_file.hpp"
+#include "btforge/io/input_file.hpp"
 #ifndef BTFORGE_LEAN
 #include "btforge/viewer/page.hpp"
 #endif
@@ -122,9 +123,16 @@ int write_tree_output(const bt::Tree& tree, const bt::Vocabulary& vocabulary, co
     }
     // dot writes to a pipe, never to the user's path: the bytes then go through the same safe
     // write as every other format (devices written through, no torn or planted files).
-    if (std::string error = run_capturing("dot", "-T" + format,
-                                          bt::to_dot(tree, vocabulary, status, max_depth, left_to_right), content);
-        !error.empty()) {
+    std::string diagnostics;
+    const std::string error = run_capturing(
+        "dot", "-T" + format, bt::to_dot(tree, vocabulary, status, max_depth, left_to_right), content, &diagnostics);
+    // dot's own lines ("graph is too large for cairo-renderer bitmaps...") carry btforge's prefix.
+    for (std::size_t from = 0; from < diagnostics.size();) {
+      const std::size_t end = std::min(diagnostics.find('\n', from), diagnostics.size());
+      if (end > from) std::cerr << "btforge: warning: " << diagnostics.substr(from, end - from) << '\n';
+      from = end + 1;
+    }
+    if (!error.empty()) {
       std::cerr << "btforge: error: " << error << '\n';
       return kExitRuntime;
     }
@@ -151,6 +159,11 @@ int write_tree_output(const bt::Tree& tree, const bt::Vocabulary& vocabulary, co
     }
     content = *text;
     if (content.empty() || content.back() != '\n') content += '\n';
+    // A tree file over the default input limit is refused by `run --tree` unless it is raised.
+    if ((format == "genome" || format == "xml" || format == "json") && content.size() > io::kDefaultMaxInputBytes)
+      std::cerr << "btforge: warning: the tree is " << io::size_text(content.size()) << " of " << format
+                << ", over the " << io::size_text(io::kDefaultMaxInputBytes)
+                << " default input limit: read it back with --max-input-mb " << ((content.size() >> 20) + 1) << '\n';
   }
   if (to_stdout) {
     std::cout.write(content.data(), static_cast<std::streamsize>(content.size()));

@@ -285,6 +285,21 @@ check "compare --action-failure 0x1p-1" 2 "--action-failure must be a probabilit
 check "evolve --drop in the symbolic world" 2 "drops and knocks need --world physics" none -- evolve "$D" --drop 0.2 --out "$BOX/ev-drop"
 check "compare --knock in the symbolic world" 2 "drops and knocks need --world physics" none -- compare "$D" --knock 0.1 --out "$BOX/cmp-drop"
 check "evolve --world nowhere" 2 "unknown world 'nowhere'" none -- evolve "$D" --world nowhere --out "$BOX/ev-world"
+# 15: the "did you mean" for a leaf: the argument the template does not take and the leaf with the
+# same arguments, not another template; a wrong-case object gets its own spelling.
+check "a leaf with an argument of the wrong type" 2 "place takes no 'table' as argument 2 (s); did you mean 'place_on_table(red,table)'?" none -- run "$D" --genome "s( place(red,table) )"
+printf '<root BTCPP_format="4">\n<BehaviorTree ID="Main">\n<Pick x="GREEN" s="table"/>\n</BehaviorTree>\n</root>\n' >"$BOX/case.xml"
+check "an XML port in the wrong case" 2 "did you mean 'pick(green,table)'?" none -- run "$D" --tree "$BOX/case.xml"
+# 16: a tree written over the default input limit says how to read it back.
+{ printf 's( '; for _ in $(seq 600); do printf 'hand_empty %.0s' $(seq 1000); done; printf ')\n'; } >"$BOX/huge.genome"
+check "a written tree over the input limit" 0 "default input limit: read it back with --max-input-mb" "$BOX/huge.xml" -- show "$D" --tree "$BOX/huge.genome" --format xml -o "$BOX/huge.xml"
+rm -f "$BOX/huge.genome" "$BOX/huge.xml"
+# 17: Graphviz's own warnings on a large picture carry btforge's prefix.
+{ for _ in $(seq 999); do printf 's( '; done; printf 'hand_empty '; for _ in $(seq 999); do printf ') '; done; echo; } >"$BOX/deep.genome"
+if command -v dot >/dev/null; then
+  check "dot's warning is prefixed" 0 "btforge: warning: dot: graph is too large" "$BOX/deep.png" -- show "$D" --tree "$BOX/deep.genome" --format png -o "$BOX/deep.png"
+fi
+rm -f "$BOX/deep.genome" "$BOX/deep.png"
 
 # 14 (s13): conditions decided whatever the state. A goal that grounds to no literal holds in
 # init: the empty plan, exit 0, in plan, run and a converted file alike.
