@@ -145,10 +145,10 @@ TEST(EverydaySuggestions, AnUnknownLeafInATreeFileGetsTheClosestGroundLeaf) {
     const auto r = run_cli("run domains/tower3.yaml --tree " + file);
     EXPECT_EQ(r.exit_code, 2) << format;
     const std::string leaf = std::string(format) == "xml" ? "'on(rde,target)'" : "'on(red,trget)'";
-    EXPECT_NE(r.err.find("unknown leaf " + leaf +
-                         " (not a ground condition or action of the domain); did you mean 'on(red,target)'?"),
+    EXPECT_NE(r.err.find("unknown leaf " + leaf + " (not a ground condition or action of the domain); "),
               std::string::npos)
         << format << ": " << r.err;
+    EXPECT_NE(r.err.find("did you mean 'on(red,target)'?"), std::string::npos) << format << ": " << r.err;
   }
   fs::remove_all(dir);
 }

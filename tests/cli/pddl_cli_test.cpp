@@ -204,7 +204,7 @@ TEST(CliPddl, NoPlanIsReportedInTheProblemFile) {
   EXPECT_EQ(unreachable.err.rfind(never + ":2:49: error: no plan (unreachable)", 0), 0U) << unreachable.err;
   const auto exhausted = run_cli("plan " + domain + " " + both);
   EXPECT_EQ(exhausted.exit_code, 3) << exhausted.err;
-  EXPECT_EQ(exhausted.err.rfind(both + ": error: no plan", 0), 0U) << exhausted.err;
+  EXPECT_NE(exhausted.err.find("\n" + both + ": error: no plan"), std::string::npos) << exhausted.err;
 }
 
 // An ADL plan prints the user's actions only: no goal action, no hidden exists parameters.

@@ -56,7 +56,8 @@ TEST(EverydayProgress, EvolvesHeldOutEpisodesHaveAProgressLine) {
   EXPECT_NE(r.out.find("code=130"), std::string::npos) << r.out;
   const std::string err = read_all(dir + "/err");
   EXPECT_NE(err.find("evolve: held-out episode "), std::string::npos) << err;
-  EXPECT_NE(err.find("/1000000 ("), std::string::npos) << err;
+  // Under --until status the held-out episodes also run until goal: twice --held-out in all.
+  EXPECT_NE(err.find("/2000000 ("), std::string::npos) << err;
   EXPECT_NE(err.find("interrupted during the held-out episodes"), std::string::npos) << err;
   EXPECT_TRUE(std::filesystem::exists(dir + "/run/best.genome"));
   EXPECT_TRUE(std::filesystem::exists(dir + "/run/planner.genome"));

@@ -163,7 +163,8 @@ TEST(GroundEqualityInGoal, TrueIsDroppedInAPlainConjunction) {
     ASSERT_TRUE(r.load.domain) << goal << "\n" << r.all;
     ASSERT_EQ(r.load.domain->goal.size(), 1u) << goal;
     EXPECT_EQ(r.load.domain->predicate(r.load.domain->goal[0].predicate).name, "done") << goal;
-    EXPECT_EQ(r.all, "") << goal;
+    // The domain's `scared` is for the vacuous-goal tests: its unused-predicate warning is expected.
+    EXPECT_EQ(r.all, "d.pddl:2:32: warning: predicate 'scared' is never used by any action, init or goal\n") << goal;
   }
 }
 
