@@ -101,7 +101,9 @@ TEST(DisturbanceDrawsTest, FailuresAreEachStartsOwnDrawAndIgnoreDropsAndKnocks) 
       EXPECT_EQ(busy.action_failure(), f) << "seed " << seed << " start " << k;
       const sim::ActionFailureDraw d = sim::action_failure_draw(seed, k, 0.3);
       EXPECT_EQ(f.has_value(), d.fails);
-      if (f) EXPECT_EQ(*f, d.when);
+      if (f) {
+        EXPECT_EQ(*f, d.when);
+      }
       fails += d.fails;
     }
     EXPECT_GT(fails, 5);
