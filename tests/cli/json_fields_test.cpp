@@ -5,7 +5,6 @@
 #include <gtest/gtest.h>
 
 #include <fstream>
-#include <regex>
 #include <set>
 #include <string>
 
@@ -19,10 +18,34 @@ using btforge::testing::fresh_test_dir;
 using btforge::testing::read_all;
 using btforge::testing::run_cli;
 
+// A field path as the tables write it between backquotes: names of [a-z_], joined by '.', each
+// optionally followed by "[]" (`results[].action_cost`). (No std::regex: GCC 12's -O1 sanitizer
+// build warns inside <regex>, and CI builds with -Werror.)
+bool is_field_path(const std::string& s) {
+  if (s.empty() || s.front() == '.' || s.back() == '.') return false;
+  char prev = '.';
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    const char c = s[i];
+    if ((c >= 'a' && c <= 'z') || c == '_') {
+      if (prev == ']') return false;
+    } else if (c == '.') {
+      if (prev == '.') return false;
+    } else if (c == '[') {
+      if (prev == '.' || prev == ']' || i + 1 >= s.size() || s[i + 1] != ']') return false;
+      ++i;
+      prev = ']';
+      continue;
+    } else {
+      return false;
+    }
+    prev = c;
+  }
+  return true;
+}
+
 // The field paths the table under `heading` (a whole line, "### run --json") names.
 std::set<std::string> documented_fields(const std::string& heading) {
   std::ifstream in(std::string(BTFORGE_SOURCE_DIR) + "/docs/file-formats.md");
-  static const std::regex name("`([a-z_]+(\\[\\])?(\\.[a-z_]+(\\[\\])?)*)`");
   std::set<std::string> fields;
   bool inside = false;
   for (std::string line; std::getline(in, line);) {
@@ -33,8 +56,13 @@ std::set<std::string> documented_fields(const std::string& heading) {
     }
     if (!inside || line.rfind("| ", 0) != 0) continue;
     const std::string first_cell = line.substr(2, line.find(" | ", 2) - 2);
-    for (std::sregex_iterator m(first_cell.begin(), first_cell.end(), name), end; m != end; ++m)
-      fields.insert((*m)[1].str());
+    for (auto open = first_cell.find('`'); open != std::string::npos;) {
+      const auto close = first_cell.find('`', open + 1);
+      if (close == std::string::npos) break;
+      const std::string quoted = first_cell.substr(open + 1, close - open - 1);
+      if (is_field_path(quoted)) fields.insert(quoted);
+      open = first_cell.find('`', close + 1);
+    }
   }
   return fields;
 }

@@ -5,7 +5,6 @@
 
 #include <filesystem>
 #include <fstream>
-#include <regex>
 #include <string>
 
 #include <nlohmann/json.hpp>
@@ -23,7 +22,9 @@ using testing::run_cli;
 // GaConfig default of 1000 ticks to reach the goal.
 std::string slow_door(const std::string& dir) {
   std::string text = read_all(std::string(BTFORGE_SOURCE_DIR) + "/domains/door.yaml");
-  text = std::regex_replace(text, std::regex("duration: 5"), "duration: 1500");
+  const std::string from = "duration: 5";
+  for (auto at = text.find(from); at != std::string::npos; at = text.find(from, at + 1))
+    text.replace(at, from.size(), "duration: 1500");
   const std::string path = dir + "/slow_door.yaml";
   std::ofstream(path) << text;
   return path;
