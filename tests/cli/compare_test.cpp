@@ -382,6 +382,7 @@ const CompareRun& tower_run() {
   static const CompareRun run = [] {
     CompareRun r;
     r.dir = ::testing::TempDir() + "compare_tower3_" + std::to_string(::getpid());
+    std::filesystem::remove_all(r.dir);  // a run of another process with this pid may have left it
     r.result = run_cli(
         "compare domains/tower3.yaml --runs 3 --generations 40 --episodes 30 --seed 7 --threads 2 --json --out " +
         r.dir);
