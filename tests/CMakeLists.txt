@@ -30,5 +30,10 @@ add_test(NAME id_tables_rule COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/id_tables_rule.
 add_test(NAME id_tables_rule.self_test COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/id_tables_rule.sh --self-test
                                                 ${PROJECT_SOURCE_DIR})
 
+# Every repository path docs/ARCHITECTURE.md cites names a file or folder of the tree, and the
+# self-test: planted wrong paths in a copy of the document must fail the check.
+add_test(NAME docs_paths COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/docs_paths.sh ${PROJECT_SOURCE_DIR})
+add_test(NAME docs_paths.self_test COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/docs_paths.sh --self-test ${PROJECT_SOURCE_DIR})
+
 # docs/commands.md quotes every command's --help: the quotes must be what the binary prints.
 add_test(NAME docs_help COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/docs_help.sh $<TARGET_FILE:btforge>)

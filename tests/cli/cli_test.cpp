@@ -654,18 +654,6 @@ TEST(CliEvolve, HeldOutEpisodesAreAnOption) {
   EXPECT_EQ(run_cli(flags + " --held-out -1").exit_code, 2);
 }
 
-TEST(CliEvolve, ResumeContinuesToTheSameResult) {
-  const std::string dir = ::testing::TempDir() + "evolve_resume_" + std::to_string(::getpid());
-  ASSERT_EQ(run_cli("evolve domains/tower3.yaml --generations 10 --seed 9 --out " + dir).exit_code, 0);
-  const auto resumed = run_cli("evolve domains/tower3.yaml --resume " + dir + " --generations 25 --json");
-  ASSERT_EQ(resumed.exit_code, 0) << resumed.err;
-  const auto straight = run_cli("evolve domains/tower3.yaml --generations 25 --seed 9 --json");
-  ASSERT_EQ(straight.exit_code, 0) << straight.err;
-  const auto a = nlohmann::json::parse(resumed.out), b = nlohmann::json::parse(straight.out);
-  EXPECT_EQ(a["best_cost"], b["best_cost"]);
-  EXPECT_EQ(a["generations"], b["generations"]);
-}
-
 TEST(CliEvolve, BadOptionsAreUsageErrors) {
   EXPECT_EQ(run_cli("evolve domains/tower3.yaml --from nowhere").exit_code, 2);
   EXPECT_EQ(run_cli("evolve domains/tower3.yaml --selection lottery").exit_code, 2);

@@ -38,29 +38,49 @@ void expect_same_summary(const nlohmann::json& a, const nlohmann::json& b) {
     EXPECT_EQ(a[key], b[key]) << key;
 }
 
+// tower3 with `flags`: run 10 generations into `parts` and resumed to 25, and the same 25
+// generations run straight into `whole`.
+struct ResumedAndStraight {
+  nlohmann::json resumed, straight;  // their --json summaries
+  std::string resumed_err;
+};
+ResumedAndStraight resumed_and_straight(const std::string& flags, const std::string& parts, const std::string& whole) {
+  const std::string evolve = "evolve domains/tower3.yaml --seed 9 " + flags;
+  const auto first = run_cli(evolve + " --generations 10 --out " + parts);
+  EXPECT_EQ(first.exit_code, 0) << first.err;
+  // The resume names neither the seed nor the flags: the checkpoint has them.
+  const auto resumed = run_cli("evolve domains/tower3.yaml --resume " + parts + " --generations 25 --json");
+  EXPECT_EQ(resumed.exit_code, 0) << resumed.err;
+  const auto straight = run_cli(evolve + " --generations 25 --json --out " + whole);
+  EXPECT_EQ(straight.exit_code, 0) << straight.err;
+  return {nlohmann::json::parse(resumed.out, nullptr, false), nlohmann::json::parse(straight.out, nullptr, false),
+          resumed.err};
+}
+
+TEST(CliEvolveResume, ContinuesToTheSameResult) {
+  const std::string parts = run_dir("resume"), whole = run_dir("straight");
+  const ResumedAndStraight r = resumed_and_straight("", parts, whole);
+  expect_same_summary(r.resumed, r.straight);
+  EXPECT_TRUE(r.straight["deterministic"].get<bool>());
+  EXPECT_EQ(csv_without_wall_time(parts + "/generations.csv"), csv_without_wall_time(whole + "/generations.csv"));
+  std::filesystem::remove_all(parts);
+  std::filesystem::remove_all(whole);
+}
+
 TEST(CliEvolveResume, KeepsTheDisturbancesWithoutRepeatingTheFlags) {
   const std::string parts = run_dir("resume_disturbed"), whole = run_dir("straight_disturbed");
-  const auto first =
-      run_cli("evolve domains/tower3.yaml --generations 10 --seed 9 --action-failure 0.1 --out " + parts);
-  ASSERT_EQ(first.exit_code, 0) << first.err;
+  const ResumedAndStraight r = resumed_and_straight("--action-failure 0.1", parts, whole);
   const auto cp = nlohmann::json::parse(testing::read_all(parts + "/checkpoint.json"));
   EXPECT_EQ(cp["world"]["name"], "symbolic");
   EXPECT_EQ(cp["world"]["action_failure_probability"], 0.1);
-
-  const auto resumed = run_cli("evolve domains/tower3.yaml --resume " + parts + " --generations 25 --json");
-  ASSERT_EQ(resumed.exit_code, 0) << resumed.err;
-  EXPECT_EQ(resumed.err.find("note"), std::string::npos) << resumed.err;
-  const auto straight =
-      run_cli("evolve domains/tower3.yaml --generations 25 --seed 9 --action-failure 0.1 --json --out " + whole);
-  ASSERT_EQ(straight.exit_code, 0) << straight.err;
-  const auto a = nlohmann::json::parse(resumed.out), b = nlohmann::json::parse(straight.out);
-  expect_same_summary(a, b);
-  EXPECT_FALSE(b["deterministic"].get<bool>());
+  EXPECT_EQ(r.resumed_err.find("note"), std::string::npos) << r.resumed_err;
+  expect_same_summary(r.resumed, r.straight);
+  EXPECT_FALSE(r.straight["deterministic"].get<bool>());
   EXPECT_EQ(csv_without_wall_time(parts + "/generations.csv"), csv_without_wall_time(whole + "/generations.csv"));
   // The domain has no disturbances: without the stored 0.1 the resumed run would differ.
   const auto undisturbed =
       nlohmann::json::parse(run_cli("evolve domains/tower3.yaml --generations 25 --seed 9 --json").out);
-  EXPECT_NE(undisturbed["best_cost"], b["best_cost"]);
+  EXPECT_NE(undisturbed["best_cost"], r.straight["best_cost"]);
 
   // Repeating the stored values is fine.
   const auto repeated = run_cli("evolve domains/tower3.yaml --resume " + parts +

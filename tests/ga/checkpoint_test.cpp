@@ -6,6 +6,8 @@
 #include <csignal>
 #include <filesystem>
 #include <fstream>
+#include <functional>
+#include <optional>
 #include <thread>
 
 #include <sys/wait.h>
@@ -54,25 +56,42 @@ EvolveResult stopped_after(int generations, const Problem& p, const GaConfig& c,
   return evolve(p, c, o);
 }
 
+// `c` run uninterrupted (checkpointed in `whole` unless it is empty) and again in `parts`, stopped
+// after `stop_at` generations, handed to `between`, resumed with `overrides`: the resumed run
+// ends as the uninterrupted one, and with `whole` their checkpoints hold the same evaluations.
+void expect_resumed_as_whole(const Problem& p, const GaConfig& c, int stop_at, const std::string& whole,
+                             const std::string& parts, const ResumeOverrides& overrides = {},
+                             const std::function<void(const EvolveResult& stopped)>& between = {}) {
+  const EvolveResult reference = whole.empty() ? evolve(p, c) : testing::evolve_in(whole, p, c);
+  ASSERT_EQ(reference.status, EvolveStatus::Finished) << reference.message;
+  const EvolveResult stopped = stopped_after(stop_at, p, c, parts);
+  ASSERT_EQ(stopped.status, EvolveStatus::Interrupted);
+  if (between) between(stopped);
+  const EvolveResult resumed = resume(p, parts, {}, overrides);
+  ASSERT_EQ(resumed.status, EvolveStatus::Finished) << resumed.message;
+  testing::expect_same_run(reference, resumed);
+  if (whole.empty()) return;
+  const auto a = load_checkpoint(whole), b = load_checkpoint(parts);
+  ASSERT_TRUE(a.state && b.state) << a.error << b.error;
+  EXPECT_TRUE(a.state->cache == b.state->cache);
+}
+
+// Resuming on two threads never changes the result.
+const ResumeOverrides kTwoThreads{/*threads=*/2, /*generations=*/std::nullopt};
+
 TEST(Checkpoint, ABoundedCacheResumesAsAnUninterruptedRun) {
   // Entries evicted before the stop are in the journal: loading must evict them again.
   const Problem p = tower().problem(0.2);
   GaConfig c = disturbed_config(30);
   c.cache_generations = 3;
   const std::string whole = temp_dir("bwhole"), parts = temp_dir("bparts");
-  RunOptions o1;
-  o1.out_dir = whole;
-  const EvolveResult reference = evolve(p, c, o1);
-  ASSERT_EQ(reference.status, EvolveStatus::Finished) << reference.message;
-  ASSERT_EQ(stopped_after(12, p, c, parts).status, EvolveStatus::Interrupted);
-  const EvolveResult resumed = resume(p, parts);
-  ASSERT_EQ(resumed.status, EvolveStatus::Finished) << resumed.message;
-  testing::expect_same_run(reference, resumed);
-  const auto a = load_checkpoint(whole), b = load_checkpoint(parts);
-  ASSERT_TRUE(a.state && b.state) << a.error << b.error;
-  EXPECT_TRUE(a.state->cache == b.state->cache);
+  ASSERT_NO_FATAL_FAILURE(expect_resumed_as_whole(p, c, 12, whole, parts));
   // Bounded: at most the last 3 generations' offspring plus the population, best and baseline.
+  const auto a = load_checkpoint(whole);
+  ASSERT_TRUE(a.state) << a.error;
   EXPECT_LE(a.state->cache.size(), static_cast<std::size_t>(4 * c.population() + 2));
+  std::filesystem::remove_all(whole);
+  std::filesystem::remove_all(parts);
 }
 
 // Cache lines in DIR/run.journal.
@@ -90,9 +109,7 @@ TEST(Checkpoint, TheJournalStaysBoundedOverManyGenerations) {
   GaConfig c = disturbed_config(120);
   c.cache_generations = 3;
   const std::string dir = temp_dir("jbound");
-  RunOptions o;
-  o.out_dir = dir;
-  const EvolveResult r = evolve(p, c, o);
+  const EvolveResult r = testing::evolve_in(dir, p, c);
   ASSERT_EQ(r.status, EvolveStatus::Finished) << r.message;
   const auto loaded = load_checkpoint(dir);
   ASSERT_TRUE(loaded.state) << loaded.error;
@@ -112,20 +129,11 @@ TEST(Checkpoint, ACompactedJournalNotYetRenamedIsFound) {
   GaConfig c = disturbed_config(30);
   c.cache_generations = 3;
   const std::string whole = temp_dir("cwhole"), parts = temp_dir("cparts");
-  RunOptions o1;
-  o1.out_dir = whole;
-  const EvolveResult reference = evolve(p, c, o1);
-  ASSERT_EQ(reference.status, EvolveStatus::Finished) << reference.message;
-  ASSERT_EQ(stopped_after(20, p, c, parts).status, EvolveStatus::Interrupted);
-  std::filesystem::rename(parts + "/" + kJournalFile, parts + "/" + kCompactJournalFile);
-  std::ofstream(parts + "/" + kJournalFile) << "{\"generation\": \"an older journal\"}\n";
-  const EvolveResult resumed = resume(p, parts);
-  ASSERT_EQ(resumed.status, EvolveStatus::Finished) << resumed.message;
-  testing::expect_same_run(reference, resumed);
+  ASSERT_NO_FATAL_FAILURE(expect_resumed_as_whole(p, c, 20, whole, parts, {}, [&](const EvolveResult&) {
+    std::filesystem::rename(parts + "/" + kJournalFile, parts + "/" + kCompactJournalFile);
+    std::ofstream(parts + "/" + kJournalFile) << "{\"generation\": \"an older journal\"}\n";
+  }));
   EXPECT_FALSE(std::filesystem::exists(parts + "/" + kCompactJournalFile));
-  const auto a = load_checkpoint(whole), b = load_checkpoint(parts);
-  ASSERT_TRUE(a.state && b.state) << a.error << b.error;
-  EXPECT_TRUE(a.state->cache == b.state->cache);
   std::filesystem::remove_all(whole);
   std::filesystem::remove_all(parts);
 }
@@ -134,25 +142,13 @@ TEST(Checkpoint, StopAndResumeEqualsAnUninterruptedRun) {
   const Problem p = tower().problem(0.2);
   const GaConfig c = disturbed_config(30);
   const std::string whole = temp_dir("whole"), parts = temp_dir("parts");
-  RunOptions o1;
-  o1.out_dir = whole;
-  const EvolveResult reference = evolve(p, c, o1);
-  ASSERT_EQ(reference.status, EvolveStatus::Finished) << reference.message;
-
-  const EvolveResult first = stopped_after(7, p, c, parts);
-  ASSERT_EQ(first.status, EvolveStatus::Interrupted);
-  EXPECT_EQ(first.generations, 7);
-  EXPECT_TRUE(std::filesystem::exists(parts + "/summary.json")) << "outputs are written when interrupted too";
-
-  ResumeOverrides threads2;
-  threads2.threads = 2;
-  const EvolveResult resumed = resume(p, parts, {}, threads2);
-  ASSERT_EQ(resumed.status, EvolveStatus::Finished) << resumed.message;
-  testing::expect_same_run(reference, resumed);
+  ASSERT_NO_FATAL_FAILURE(expect_resumed_as_whole(p, c, 7, whole, parts, kTwoThreads, [&](const EvolveResult& first) {
+    EXPECT_EQ(first.generations, 7);
+    EXPECT_TRUE(std::filesystem::exists(parts + "/summary.json")) << "outputs are written when interrupted too";
+  }));
   const auto a = load_checkpoint(whole), b = load_checkpoint(parts);
   ASSERT_TRUE(a.state && b.state);
   EXPECT_EQ(comparable(to_json(*a.state)), comparable(to_json(*b.state)));
-  EXPECT_TRUE(a.state->cache == b.state->cache);
   EXPECT_EQ(a.state->history.size(), b.state->history.size());
   std::filesystem::remove_all(whole);
   std::filesystem::remove_all(parts);
@@ -167,16 +163,8 @@ TEST(Checkpoint, AScratchRunResumesAsAnUninterruptedOneOnAnyThreadCount) {
   c.generations = 25;
   c.threads = 1;
   c.seed = 5;
-  const EvolveResult reference = evolve(p, c);
-  ASSERT_EQ(reference.status, EvolveStatus::Finished) << reference.message;
   const std::string parts = temp_dir("scratch_parts");
-  const EvolveResult first = stopped_after(9, p, c, parts);
-  ASSERT_EQ(first.status, EvolveStatus::Interrupted);
-  ResumeOverrides threads2;
-  threads2.threads = 2;
-  const EvolveResult resumed = resume(p, parts, {}, threads2);
-  ASSERT_EQ(resumed.status, EvolveStatus::Finished) << resumed.message;
-  testing::expect_same_run(reference, resumed);
+  ASSERT_NO_FATAL_FAILURE(expect_resumed_as_whole(p, c, 9, "", parts, kTwoThreads));
   std::filesystem::remove_all(parts);
 }
 
@@ -257,9 +245,7 @@ TEST(Checkpoint, ResumingAFinishedRunGivesItsResult) {
   const Problem p = tower().problem();
   GaConfig c = disturbed_config(8);
   const std::string dir = temp_dir("finished");
-  RunOptions o;
-  o.out_dir = dir;
-  const EvolveResult a = evolve(p, c, o);
+  const EvolveResult a = testing::evolve_in(dir, p, c);
   const EvolveResult b = resume(p, dir);
   testing::expect_same_run(a, b);
   // ... and more generations continue it.
@@ -276,9 +262,7 @@ TEST(Checkpoint, ATornJournalTailIsIgnoredAndOverwritten) {
   const Problem p = tower().problem(0.2);
   GaConfig c = disturbed_config(8);
   const std::string dir = temp_dir("torn");
-  RunOptions o;
-  o.out_dir = dir;
-  ASSERT_EQ(evolve(p, c, o).status, EvolveStatus::Finished);
+  ASSERT_EQ(testing::evolve_in(dir, p, c).status, EvolveStatus::Finished);
   const auto committed = std::filesystem::file_size(dir + "/run.journal");
   {
     // What a kill in the middle of an append leaves behind.
@@ -306,9 +290,7 @@ TEST(Checkpoint, ATornJournalTailIsIgnoredAndOverwritten) {
 // task: a resume would mix fitness values that meant two things.
 TEST(Checkpoint, RefusesTheSameLeavesWithAnotherGoal) {
   const std::string dir = temp_dir("edited_goal");
-  RunOptions o;
-  o.out_dir = dir;
-  ASSERT_EQ(evolve(tower().problem(), disturbed_config(3), o).status, EvolveStatus::Finished);
+  ASSERT_EQ(testing::evolve_in(dir, tower().problem(), disturbed_config(3)).status, EvolveStatus::Finished);
   std::string text = testing::slurp(std::string(BTFORGE_SOURCE_DIR) + "/domains/tower3.yaml");
   const std::string goal = ", pressed(green), pressed(blue)]";
   ASSERT_NE(text.find(goal), std::string::npos);
@@ -328,9 +310,7 @@ TEST(Checkpoint, RefusesTheSameLeavesWithAnotherGoal) {
 
 TEST(Checkpoint, RefusesAnotherDomainOrGarbage) {
   const std::string dir = temp_dir("other");
-  RunOptions o;
-  o.out_dir = dir;
-  ASSERT_EQ(evolve(tower().problem(), disturbed_config(3), o).status, EvolveStatus::Finished);
+  ASSERT_EQ(testing::evolve_in(dir, tower().problem(), disturbed_config(3)).status, EvolveStatus::Finished);
   testing::Tower blocks("domains/blocksworld4.yaml");
   Problem other = symbolic_problem(blocks.grounded, blocks.domain);
   const EvolveResult r = resume(other, dir);
@@ -344,9 +324,7 @@ TEST(Checkpoint, RefusesAnotherDomainOrGarbage) {
 
 TEST(Checkpoint, RecordsTheWorldAndRefusesToResumeInAnother) {
   const std::string dir = temp_dir("world");
-  RunOptions o;
-  o.out_dir = dir;
-  ASSERT_EQ(evolve(tower().problem(0.2), disturbed_config(3), o).status, EvolveStatus::Finished);
+  ASSERT_EQ(testing::evolve_in(dir, tower().problem(0.2), disturbed_config(3)).status, EvolveStatus::Finished);
   const auto cp = load_checkpoint(dir);
   ASSERT_TRUE(cp.state) << cp.error;
   ASSERT_TRUE(cp.state->world);

@@ -33,9 +33,7 @@ GaConfig small_config() {
 
 std::string finished_run(const std::string& name) {
   const std::string dir = temp_dir(name);
-  RunOptions o;
-  o.out_dir = dir;
-  EXPECT_EQ(evolve(tower().problem(), small_config(), o).status, EvolveStatus::Finished);
+  EXPECT_EQ(testing::evolve_in(dir, tower().problem(), small_config()).status, EvolveStatus::Finished);
   return dir;
 }
 
@@ -188,9 +186,7 @@ TEST(CheckpointValidation, InfiniteCostsAreJournalledAndResumed) {
   // per unmet goal literal for one that does not (btforge/ga/evaluation.cpp counts nodes only then).
   p.weights.per_node = 1e200;
   p.weights.per_unmet_goal = 1e200;
-  RunOptions o;
-  o.out_dir = dir;
-  ASSERT_EQ(evolve(p, small_config(), o).status, EvolveStatus::Finished);
+  ASSERT_EQ(testing::evolve_in(dir, p, small_config()).status, EvolveStatus::Finished);
   EXPECT_EQ(testing::slurp(dir + "/run.journal").find("null"), std::string::npos);
   const auto loaded = load_checkpoint(dir);
   ASSERT_TRUE(loaded.state) << loaded.error;

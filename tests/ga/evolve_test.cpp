@@ -100,11 +100,9 @@ TEST(Evolve, NoGenomeIsEvaluatedTwiceInADeterministicWorld) {
     return std::make_unique<CountingWorld>(tower().grounded, resets);
   };
   const std::string dir = temp_dir("cache");
-  RunOptions options;
-  options.out_dir = dir;
   GaConfig c = small(3, 60);
   c.cache_generations = 0;  // no bound: every genome stays known
-  const EvolveResult r = evolve(p, c, options);
+  const EvolveResult r = testing::evolve_in(dir, p, c);
   ASSERT_EQ(r.status, EvolveStatus::Finished) << r.message;
   const auto checkpoint = load_checkpoint(dir);
   ASSERT_TRUE(checkpoint.state) << checkpoint.error;
@@ -123,9 +121,7 @@ TEST(Evolve, DisturbedWorldAccumulatesEpisodesUpToTheCap) {
   c.episodes = 3;
   c.max_episodes = 9;
   const std::string dir = temp_dir("accumulate");
-  RunOptions options;
-  options.out_dir = dir;
-  const EvolveResult r = evolve(p, c, options);
+  const EvolveResult r = testing::evolve_in(dir, p, c);
   ASSERT_EQ(r.status, EvolveStatus::Finished) << r.message;
   EXPECT_FALSE(r.deterministic);
   const auto checkpoint = load_checkpoint(dir);

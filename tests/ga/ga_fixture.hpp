@@ -55,4 +55,11 @@ inline std::string temp_dir(const std::string& name) {
   return dir.string();
 }
 
+// A run of `c` on `p` that checkpoints and writes its outputs in `dir`.
+inline EvolveResult evolve_in(const std::string& dir, const Problem& p, const GaConfig& c) {
+  RunOptions o;
+  o.out_dir = dir;
+  return evolve(p, c, o);
+}
+
 }  // namespace btforge::ga::testing

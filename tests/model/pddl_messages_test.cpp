@@ -62,37 +62,36 @@ TEST(PddlMessages, TheBasePairLoads) {
 
 // ----- parentheses -------------------------------------------------------------------------------
 
-TEST(PddlMessages, AMissingDefineIsNamedWhereTheDefinitionStarts) {
-  const LoadResult r = load(edited(kDomain, "(define (domain post)", "(domain post)"));
-  const std::string all = messages(r);
-  EXPECT_EQ(all,
-            "d.pddl:1:1: error: expected (define (domain NAME) ...), found (domain ...): the 'define' is "
-            "missing\n");
-}
-
-TEST(PddlMessages, AStrayCloseSaysWhereTheDefinitionOpenedAndWhichParenClosedIt) {
-  const LoadResult r = load(edited(kDomain, "(:constants hub - place)", "(:constants hub - place))"));
-  EXPECT_EQ(messages(r),
-            "d.pddl:5:3: error: unexpected text after the closing ')' of the definition: the definition opened at "
-            "1:1 was closed by the ')' at 4:27 (one ')' too many before it?)\n");
-}
-
-TEST(PddlMessages, AStrayCloseInAProblemToo) {
-  const LoadResult r = load(kDomain, edited(kProblem, "(at p2 b))", "(at p2 b)))"));
-  EXPECT_EQ(messages(r),
-            "p.pddl:4:3: error: unexpected text after the closing ')' of the definition: the definition opened at "
-            "1:1 was closed by the ')' at 3:41 (one ')' too many before it?)\n");
-}
-
-TEST(PddlMessages, TheFirstRealMistakeInsideADefinitionClosedEarlyComesFirst) {
-  // A dangling '-' and a ')' that closes :types (and then the definition) too soon.
-  const std::string domain = edited(kDomain, "(:types place parcel - object van bike - vehicle vehicle)",
-                                    "(:types place parcel - object - )\n van bike - vehicle vehicle)");
-  const LoadResult r = load(domain);
-  EXPECT_EQ(messages(r),
-            "d.pddl:3:33: error: '-' without a type after it in the :types\n"
-            "d.pddl:5:3: error: unexpected text after the closing ')' of the definition: the definition opened at "
-            "1:1 was closed by the ')' at 4:28 (one ')' too many before it?)\n");
+// Each mistake in the parentheses gives exactly these messages and nothing else.
+TEST(PddlMessages, ParenthesisMistakesAreNamedWhereTheyAreAndOnlyThere) {
+  struct Case {
+    const char* what;
+    std::string domain, problem, expected;
+  };
+  const std::vector<Case> cases = {
+      {"a missing define is named where the definition starts",
+       edited(kDomain, "(define (domain post)", "(domain post)"), kProblem,
+       "d.pddl:1:1: error: expected (define (domain NAME) ...), found (domain ...): the 'define' is missing\n"},
+      {"a stray ')' says where the definition opened and which ')' closed it",
+       edited(kDomain, "(:constants hub - place)", "(:constants hub - place))"), kProblem,
+       "d.pddl:5:3: error: unexpected text after the closing ')' of the definition: the definition opened at "
+       "1:1 was closed by the ')' at 4:27 (one ')' too many before it?)\n"},
+      {"a stray ')' in a problem too", kDomain, edited(kProblem, "(at p2 b))", "(at p2 b)))"),
+       "p.pddl:4:3: error: unexpected text after the closing ')' of the definition: the definition opened at "
+       "1:1 was closed by the ')' at 3:41 (one ')' too many before it?)\n"},
+      // A dangling '-' and a ')' that closes :types (and then the definition) too soon.
+      {"the first real mistake inside a definition closed early comes first",
+       edited(kDomain, "(:types place parcel - object van bike - vehicle vehicle)",
+              "(:types place parcel - object - )\n van bike - vehicle vehicle)"),
+       kProblem,
+       "d.pddl:3:33: error: '-' without a type after it in the :types\n"
+       "d.pddl:5:3: error: unexpected text after the closing ')' of the definition: the definition opened at "
+       "1:1 was closed by the ')' at 4:28 (one ')' too many before it?)\n"},
+  };
+  for (const Case& c : cases) {
+    SCOPED_TRACE(c.what);
+    EXPECT_EQ(messages(load(c.domain, c.problem)), c.expected);
+  }
 }
 
 // ----- either types -------------------------------------------------------------------------------

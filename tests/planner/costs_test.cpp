@@ -45,13 +45,6 @@ goal: [at(t)]
 )";
 }
 
-std::vector<std::uint64_t> packed_init(const Problem& p) {
-  std::vector<std::uint64_t> w((p.grounded->literal_count() + 63) / 64, 0);
-  for (std::size_t l = 0; l < p.init.size(); ++l)
-    if (p.init.test(l)) w[l >> 6] |= std::uint64_t{1} << (l & 63);
-  return w;
-}
-
 TEST(SearchCosts, GreedySearchFindsTheCheaperLongerPlan) {
   const auto l = testing::load_text(roads_yaml(true));
   ASSERT_TRUE(l.ok()) << l.errors;
@@ -86,7 +79,7 @@ TEST(SearchCosts, CostAwareFfCountsCostPlusOne) {
   const auto l = testing::load_text(roads_yaml(true));
   ASSERT_TRUE(l.ok()) << l.errors;
   const Problem p = l.problem();
-  const auto init = packed_init(p);
+  const auto init = testing::packed(*p.grounded, p.init);
   RelaxedHeuristic h(*l.grounded, p.goal);
   EXPECT_EQ(h.ff(init.data()), 2);  // unit: the express road's two moves
   h.use_action_costs(true);

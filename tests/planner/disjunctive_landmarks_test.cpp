@@ -40,19 +40,8 @@ const char* const kProblem = R"(
   (:goal (and (served c1) (served c2))))
 )";
 
-std::vector<std::uint64_t> packed(const model::Grounded& g, const model::State& s) {
-  std::vector<std::uint64_t> w((g.literal_count() + 63) / 64, 0);
-  for (std::size_t l = 0; l < s.size(); ++l)
-    if (s.test(l)) w[l >> 6] |= std::uint64_t{1} << (l & 63);
-  return w;
-}
-
-model::ActionId action_named(const model::Grounded& g, const std::string& name) {
-  for (std::size_t a = 0; a < g.action_count(); ++a)
-    if (g.actions[a].name == name) return static_cast<model::ActionId>(a);
-  ADD_FAILURE() << "no action " << name;
-  return -1;
-}
+using testing::action_named;
+using testing::packed;
 
 struct Served {
   testing::Loaded l = testing::from_load(model::load_pddl_text(kDomain, "d.pddl", kProblem, "p.pddl"));

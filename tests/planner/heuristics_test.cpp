@@ -16,26 +16,9 @@
 namespace btforge::planner {
 namespace {
 
-std::vector<std::uint64_t> packed(const model::Grounded& g, const model::State& s) {
-  std::vector<std::uint64_t> w((g.literal_count() + 63) / 64, 0);
-  for (std::size_t l = 0; l < s.size(); ++l)
-    if (s.test(l)) w[l >> 6] |= std::uint64_t{1} << (l & 63);
-  return w;
-}
-
-model::ActionId action_named(const model::Grounded& g, const std::string& name) {
-  for (std::size_t a = 0; a < g.action_count(); ++a)
-    if (g.actions[a].name == name) return static_cast<model::ActionId>(a);
-  ADD_FAILURE() << "no action " << name;
-  return -1;
-}
-
-model::LiteralId literal_named(const model::Grounded& g, const std::string& name) {
-  for (std::size_t l = 0; l < g.literal_count(); ++l)
-    if (g.literal_names[l] == name) return static_cast<model::LiteralId>(l);
-  ADD_FAILURE() << "no literal " << name;
-  return -1;
-}
+using testing::action_named;
+using testing::literal_named;
+using testing::packed;
 
 // The room is reached by enter (needs open) or climb (needs ladder): neither is a landmark, and
 // backchaining stops at inside (key, needed by both ways, is a landmark it does not find: the

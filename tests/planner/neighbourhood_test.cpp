@@ -31,11 +31,7 @@ init: [at(l0), link(l0, l1), link(l1, l0), link(l1, l2), link(l2, l1), link(l2, 
 goal: [at(l3)]
 )";
 
-model::ActionId action_named(const model::Grounded& g, const std::string& name) {
-  for (std::size_t a = 0; a < g.action_count(); ++a)
-    if (g.action(static_cast<model::ActionId>(a)).name == name) return static_cast<model::ActionId>(a);
-  return -1;
-}
+using testing::action_named;
 
 // The detour l1 -> s -> l2 is no redundant action (dropping either step breaks the plan), so
 // action elimination keeps it; the graph joins l1 to l2 directly.

@@ -85,4 +85,27 @@ inline bool goal_holds(const Problem& p, const model::State& s) {
   return true;
 }
 
+// `s` as the words the heuristics read (bit l of word l / 64 is literal l).
+inline std::vector<std::uint64_t> packed(const model::Grounded& g, const model::State& s) {
+  std::vector<std::uint64_t> w((g.literal_count() + 63) / 64, 0);
+  for (std::size_t l = 0; l < s.size(); ++l)
+    if (s.test(l)) w[l >> 6] |= std::uint64_t{1} << (l & 63);
+  return w;
+}
+
+// The ground action or literal the tests name as the grounding prints it ("move(t1,a,b)"); a
+// name that is not there fails the test and gives -1.
+inline model::ActionId action_named(const model::Grounded& g, const std::string& name) {
+  for (std::size_t a = 0; a < g.action_count(); ++a)
+    if (g.action(static_cast<model::ActionId>(a)).name == name) return static_cast<model::ActionId>(a);
+  ADD_FAILURE() << "no action " << name;
+  return -1;
+}
+inline model::LiteralId literal_named(const model::Grounded& g, const std::string& name) {
+  for (std::size_t l = 0; l < g.literal_count(); ++l)
+    if (g.literal_name(static_cast<model::LiteralId>(l)) == name) return static_cast<model::LiteralId>(l);
+  ADD_FAILURE() << "no literal " << name;
+  return -1;
+}
+
 }  // namespace btforge::planner::testing
