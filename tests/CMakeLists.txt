@@ -1,5 +1,27 @@
 # Code shared by tests and benchmarks (bench/CMakeLists.txt adds it when the tests are off).
 add_subdirectory(support)
+# A test program of whole commands (tests/cli, tests/viewer): it runs the btforge binary, built
+# first, on files of the source tree, knows whether the physics world is built, and its tests are
+# named after its folder. SLOW labels them slow (the sanitizer run leaves them out).
+#   btforge_command_test(NAME SOURCE... [LIBS LIBRARY...] [SLOW])
+function(btforge_command_test name)
+  cmake_parse_arguments(PARSE_ARGV 1 arg "SLOW" "" "LIBS")
+  add_executable(${name} ${arg_UNPARSED_ARGUMENTS})
+  target_link_libraries(${name} PRIVATE ${arg_LIBS} GTest::gtest_main nlohmann_json::nlohmann_json)
+  target_compile_definitions(${name} PRIVATE BTFORGE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                                             BTFORGE_BINARY="$<TARGET_FILE:btforge>")
+  add_dependencies(${name} btforge)
+  if(TARGET btforge_physics)
+    target_compile_definitions(${name} PRIVATE BTFORGE_HAS_PHYSICS=1)
+  endif()
+  get_filename_component(folder ${CMAKE_CURRENT_SOURCE_DIR} NAME)
+  if(arg_SLOW)
+    gtest_discover_tests(${name} TEST_PREFIX "${folder}." PROPERTIES LABELS slow TIMEOUT 600)
+  else()
+    gtest_discover_tests(${name} TEST_PREFIX "${folder}.")
+  endif()
+endfunction()
+
 # One folder per module; each adds its own GoogleTest executables. Physics and MPI tests exist
 # only in builds that have those worlds (the sanitizer build has neither physics nor MPI).
 foreach(module io bt model sim planner replan physics ga viewer cli mpi)

@@ -6,6 +6,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
+#include <functional>
 #include <map>
 #include <string>
 
@@ -114,39 +115,34 @@ int main(int argc, char** argv) {
   l.cpu_time = true;
   l.max_seconds = 30;
   const char* along_file = nullptr;
+  // A switch sets its option; a valued flag reads the next argument.
+  const std::map<std::string, std::function<void()>> switches = {
+      {"--nolm", [&] { o.landmarks = false; }},
+      {"--nopref", [&] { o.preferred = false; }},
+      {"--disj", [&] { o.disjunctive_landmarks = true; }},
+      {"--nolmpref", [&] { o.landmark_preferred = false; }},
+      {"--idorder", [&] { o.id_order = true; }},
+      {"--notype", [&] { o.type_based = false; }},
+      {"--nonovel", [&] { o.novelty = false; }},
+  };
+  const auto count = [](const char* v) { return std::strtoull(v, nullptr, 10); };
+  const std::map<std::string, std::function<void(const char*)>> valued = {
+      {"--boost", [&](const char* v) { o.boost = std::atoi(v); }},
+      {"--work", [&](const char* v) { l.max_work = count(v); }},
+      {"--states", [&](const char* v) { l.max_states = count(v); }},
+      {"--seconds", [&](const char* v) { l.max_seconds = std::atof(v); }},
+      {"--seed", [&](const char* v) { o.seed = count(v); }},
+      {"--stall", [&](const char* v) { o.stall_work = count(v); }},
+      {"--along", [&](const char* v) { along_file = v; }},
+  };
   for (int i = 3; i < argc; ++i) {
-    std::string a = argv[i];
-    auto v = [&] { return std::string(argv[++i]); };
-    if (a == "--nolm")
-      o.landmarks = false;
-    else if (a == "--nopref")
-      o.preferred = false;
-    else if (a == "--disj")
-      o.disjunctive_landmarks = true;
-    else if (a == "--nolmpref")
-      o.landmark_preferred = false;
-    else if (a == "--idorder")
-      o.id_order = true;
-    else if (a == "--notype")
-      o.type_based = false;
-    else if (a == "--nonovel")
-      o.novelty = false;
-    else if (a == "--boost")
-      o.boost = std::atoi(v().c_str());
-    else if (a == "--work")
-      l.max_work = std::strtoull(v().c_str(), nullptr, 10);
-    else if (a == "--states")
-      l.max_states = std::strtoull(v().c_str(), nullptr, 10);
-    else if (a == "--seconds")
-      l.max_seconds = std::atof(v().c_str());
-    else if (a == "--seed")
-      o.seed = std::strtoull(v().c_str(), nullptr, 10);
-    else if (a == "--along")
-      along_file = argv[++i];
-    else if (a == "--stall")
-      o.stall_work = std::strtoull(v().c_str(), nullptr, 10);
-    else {
-      std::fprintf(stderr, "unknown %s\n", a.c_str());
+    const std::string a = argv[i];
+    if (const auto s = switches.find(a); s != switches.end()) {
+      s->second();
+    } else if (const auto v = valued.find(a); v != valued.end() && i + 1 < argc) {
+      v->second(argv[++i]);
+    } else {
+      std::fprintf(stderr, "unknown %s%s\n", a.c_str(), v != valued.end() ? " (without its value)" : "");
       return 2;
     }
   }

@@ -15,23 +15,7 @@ endif()
 gtest_discover_tests(test_viewer_browser TEST_PREFIX "viewer." PROPERTIES LABELS slow TIMEOUT 600)
 
 # The commands end to end: run --record, show --format html, show --depth.
-add_executable(test_viewer_cli record_cli_test.cpp)
-target_link_libraries(test_viewer_cli PRIVATE GTest::gtest_main nlohmann_json::nlohmann_json)
-target_compile_definitions(test_viewer_cli PRIVATE BTFORGE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-                                                   BTFORGE_BINARY="$<TARGET_FILE:btforge>")
-add_dependencies(test_viewer_cli btforge)
-if(TARGET btforge_physics)
-  target_compile_definitions(test_viewer_cli PRIVATE BTFORGE_HAS_PHYSICS=1)
-endif()
-gtest_discover_tests(test_viewer_cli TEST_PREFIX "viewer.")
+btforge_command_test(test_viewer_cli record_cli_test.cpp)
 
 # Recording changes no episode: 20 seeds and both worlds, a process per run (slow).
-add_executable(test_viewer_same record_same_test.cpp)
-target_link_libraries(test_viewer_same PRIVATE GTest::gtest_main nlohmann_json::nlohmann_json)
-target_compile_definitions(test_viewer_same PRIVATE BTFORGE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-                                                    BTFORGE_BINARY="$<TARGET_FILE:btforge>")
-add_dependencies(test_viewer_same btforge)
-if(TARGET btforge_physics)
-  target_compile_definitions(test_viewer_same PRIVATE BTFORGE_HAS_PHYSICS=1)
-endif()
-gtest_discover_tests(test_viewer_same TEST_PREFIX "viewer." PROPERTIES LABELS slow TIMEOUT 600)
+btforge_command_test(test_viewer_same record_same_test.cpp SLOW)
