@@ -24,16 +24,18 @@ names_something() {
   compgen -G "$path.*" >/dev/null
 }
 
-# Every member of a path with at most one brace list.
+# Every member of a path with at most one brace list, into the array MEMBERS (no subshell: the
+# check runs once per cited path).
 members() {
   local path=$1
+  MEMBERS=()
   if [[ $path =~ ^([^{]*)\{([^}]*)\}(.*)$ ]]; then
-    local head=${BASH_REMATCH[1]} list=${BASH_REMATCH[2]} tail=${BASH_REMATCH[3]} item
+    local head=${BASH_REMATCH[1]} tail=${BASH_REMATCH[3]} item
     local -a items
-    IFS=, read -r -a items <<<"$list"
-    for item in "${items[@]}"; do printf '%s\n' "$head$item$tail"; done
+    IFS=, read -r -a items <<<"${BASH_REMATCH[2]}"
+    for item in "${items[@]}"; do MEMBERS+=("$head$item$tail"); done
   else
-    printf '%s\n' "$path"
+    MEMBERS=("$path")
   fi
 }
 
@@ -45,14 +47,16 @@ check() {
     # A placeholder (angle brackets, or a segment in capitals) names no file.
     [[ $token == *"<"* ]] && continue
     [[ $token =~ /[A-Z][A-Z]+(/|\.|$) ]] && continue
-    path=$(sed -E 's/[.,:;)>]+$//' <<<"$token")
+    path=$token
+    [[ $path =~ ^(.*[^.,:\;\)\>])[.,:\;\)\>]+$ ]] && path=${BASH_REMATCH[1]}
     count=$((count + 1))
-    while IFS= read -r member; do
+    members "$path"
+    for member in "${MEMBERS[@]}"; do
       if ! names_something "$member"; then
         echo "$doc:$line: $token   <- no such file or folder ($member)"
         missing=$((missing + 1))
       fi
-    done < <(members "$path")
+    done
   done < <(grep -onP "$TOKEN" "$doc")
   if [ $missing -gt 0 ]; then
     echo "docs_paths: $missing of the $count path(s) $doc cites name nothing in the tree"
