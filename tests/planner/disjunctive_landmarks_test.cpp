@@ -76,33 +76,23 @@ TEST(DisjunctiveLandmarks, TheCountSeesATrayReachAndLeaveTheTable) {
   const Served t;
   ASSERT_TRUE(t.l.ok()) << t.l.errors;
   const model::Grounded& g = *t.l.grounded;
-  model::State s = t.l.problem().init;
-  auto w = packed(g, s);
-  const LandmarkGraph lm(g, t.l.problem().goal, w.data());
-  std::vector<std::uint64_t> acc(lm.words()), next(lm.words());
-  lm.initial(w.data(), acc.data());
-  const auto step = [&](const std::string& name) {
-    model::apply(g, action_named(g, name), s);
-    w = packed(g, s);
-    lm.progress(acc.data(), w.data(), next.data());
-    acc = next;
-    return lm.count(acc.data(), w.data());
-  };
+  const auto init = packed(g, t.l.problem().init);
+  const LandmarkGraph lm(g, t.l.problem().goal, init.data());
+  testing::LandmarkWalk walk(g, lm, t.l.problem().init);
   // Two children and some tray at the table.
-  EXPECT_EQ(lm.count(acc.data(), w.data()), 3);
+  EXPECT_EQ(walk.count(), 3);
   // Preferred from init: moving either tray to the table, nothing else.
-  std::vector<model::ActionId> app{action_named(g, "move(t1,kitchen,table)"), action_named(g, "move(t2,kitchen,table)"),
-                                   action_named(g, "move(t1,kitchen,kitchen)")},
-      pref;
-  lm.preferred(acc.data(), w.data(), app, pref);
-  EXPECT_EQ(pref, (std::vector<model::ActionId>{app[0], app[1]}));
-  EXPECT_EQ(step("move(t1,kitchen,table)"), 2);
-  EXPECT_EQ(step("serve(c1,t1,table)"), 1);
+  const std::vector<model::ActionId> app{action_named(g, "move(t1,kitchen,table)"),
+                                         action_named(g, "move(t2,kitchen,table)"),
+                                         action_named(g, "move(t1,kitchen,kitchen)")};
+  EXPECT_EQ(walk.preferred(app), (std::vector<model::ActionId>{app[0], app[1]}));
+  EXPECT_EQ(walk.step("move(t1,kitchen,table)"), 2);
+  EXPECT_EQ(walk.step("serve(c1,t1,table)"), 1);
   // The tray leaves while c2 waits: the table needs a tray again.
-  EXPECT_EQ(step("move(t1,table,kitchen)"), 2);
-  EXPECT_EQ(step("move(t2,kitchen,table)"), 1);  // the other tray reaches it as well
-  EXPECT_EQ(step("serve(c2,t2,table)"), 0);
-  EXPECT_EQ(step("move(t2,table,kitchen)"), 0);  // every child served: no tray needed
+  EXPECT_EQ(walk.step("move(t1,table,kitchen)"), 2);
+  EXPECT_EQ(walk.step("move(t2,kitchen,table)"), 1);  // the other tray reaches it as well
+  EXPECT_EQ(walk.step("serve(c2,t2,table)"), 0);
+  EXPECT_EQ(walk.step("move(t2,table,kitchen)"), 0);  // every child served: no tray needed
 }
 
 }  // namespace

@@ -79,9 +79,8 @@ TEST(Landmarks, CountFallsAsLandmarksAreReachedAndRisesWhenOneIsNeededAgain) {
   const auto l = testing::load_text(kChain);
   ASSERT_TRUE(l.ok()) << l.errors;
   const model::Grounded& g = *l.grounded;
-  model::State s = l.problem().init;
-  auto w = packed(g, s);
-  const LandmarkGraph lm(g, l.problem().goal, w.data());
+  const auto init = packed(g, l.problem().init);
+  const LandmarkGraph lm(g, l.problem().goal, init.data());
   std::set<std::string> names;
   for (std::size_t i = 0; i < lm.size(); ++i) names.insert(g.literal_name(lm.fact(i)));
   // start never changes: grounding compiles it away (btforge/model/grounding.hpp).
@@ -89,26 +88,17 @@ TEST(Landmarks, CountFallsAsLandmarksAreReachedAndRisesWhenOneIsNeededAgain) {
   const std::int32_t open = lm.index_of(literal_named(g, "open"));
   const std::int32_t key = lm.index_of(literal_named(g, "key"));
   EXPECT_EQ(lm.parents(bt::to_index(open)), std::vector<std::int32_t>{key});
-  std::vector<std::uint64_t> acc(lm.words()), next(lm.words());
-  lm.initial(w.data(), acc.data());
-  EXPECT_EQ(lm.count(acc.data(), w.data()), 3);
-  const auto step = [&](const std::string& name) {
-    model::apply(g, action_named(g, name), s);
-    w = packed(g, s);
-    lm.progress(acc.data(), w.data(), next.data());
-    acc = next;
-    return lm.count(acc.data(), w.data());
-  };
+  testing::LandmarkWalk walk(g, lm, l.problem().init);
+  EXPECT_EQ(walk.count(), 3);
   // Preferred: the action making the next landmark true.
-  std::vector<model::ActionId> app{action_named(g, "take_key")}, pref;
-  lm.preferred(acc.data(), w.data(), app, pref);
-  EXPECT_EQ(pref, app);
-  EXPECT_EQ(step("take_key"), 2);
-  EXPECT_EQ(step("drop_key"), 3);  // key is reached but false, and open still needs it
-  EXPECT_EQ(step("take_key"), 2);
-  EXPECT_EQ(step("unlock"), 1);
-  EXPECT_EQ(step("drop_key"), 1);  // open is reached: key is not needed again
-  EXPECT_EQ(step("enter"), 0);
+  const std::vector<model::ActionId> app{action_named(g, "take_key")};
+  EXPECT_EQ(walk.preferred(app), app);
+  EXPECT_EQ(walk.step("take_key"), 2);
+  EXPECT_EQ(walk.step("drop_key"), 3);  // key is reached but false, and open still needs it
+  EXPECT_EQ(walk.step("take_key"), 2);
+  EXPECT_EQ(walk.step("unlock"), 1);
+  EXPECT_EQ(walk.step("drop_key"), 1);  // open is reached: key is not needed again
+  EXPECT_EQ(walk.step("enter"), 0);
 }
 
 TEST(Landmarks, ALandmarkMadeTrueBeforeItsParentIsNotAccepted) {

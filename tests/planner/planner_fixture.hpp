@@ -11,6 +11,7 @@
 #include "btforge/model/domain.hpp"
 #include "btforge/model/grounding.hpp"
 #include "btforge/model/state.hpp"
+#include "btforge/planner/heuristics/landmarks.hpp"
 #include "btforge/planner/pabt/pabt.hpp"
 #include "btforge/model/strips_world.hpp"
 
@@ -107,5 +108,35 @@ inline model::LiteralId literal_named(const model::Grounded& g, const std::strin
   ADD_FAILURE() << "no literal " << name;
   return -1;
 }
+
+// A walk from `start` along named actions that keeps `lm`'s accepted landmarks as the search
+// does: step() applies an action and gives the landmark count of the state it reaches.
+class LandmarkWalk {
+ public:
+  LandmarkWalk(const model::Grounded& g, const LandmarkGraph& lm, model::State start)
+      : g_(g), lm_(lm), state_(std::move(start)), words_(packed(g, state_)), accepted_(lm.words()) {
+    lm_.initial(words_.data(), accepted_.data());
+  }
+  int count() const { return lm_.count(accepted_.data(), words_.data()); }
+  int step(const std::string& action) {
+    model::apply(g_, action_named(g_, action), state_);
+    words_ = packed(g_, state_);
+    std::vector<std::uint64_t> next(lm_.words());
+    lm_.progress(accepted_.data(), words_.data(), next.data());
+    accepted_.swap(next);
+    return count();
+  }
+  std::vector<model::ActionId> preferred(const std::vector<model::ActionId>& applicable) const {
+    std::vector<model::ActionId> out;
+    lm_.preferred(accepted_.data(), words_.data(), applicable, out);
+    return out;
+  }
+
+ private:
+  const model::Grounded& g_;
+  const LandmarkGraph& lm_;
+  model::State state_;
+  std::vector<std::uint64_t> words_, accepted_;
+};
 
 }  // namespace btforge::planner::testing
