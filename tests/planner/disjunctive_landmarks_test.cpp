@@ -5,6 +5,7 @@
 // lacked: bench/RESULTS.md, "Childsnack: disjunctive landmarks").
 #include <gtest/gtest.h>
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -43,16 +44,22 @@ const char* const kProblem = R"(
 using testing::action_named;
 using testing::packed;
 
-struct Served {
-  testing::Loaded l = testing::from_load(model::load_pddl_text(kDomain, "d.pddl", kProblem, "p.pddl"));
+// The serving task, grounded, and its landmark graph from the initial state.
+class DisjunctiveLandmarks : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    ASSERT_TRUE(l.ok()) << l.errors;
+    init = packed(*l.grounded, l.problem().init);
+    lm.emplace(*l.grounded, l.problem().goal, init.data());
+  }
+  const testing::Loaded l = testing::from_load(model::load_pddl_text(kDomain, "d.pddl", kProblem, "p.pddl"));
+  std::vector<std::uint64_t> init;
+  std::optional<LandmarkGraph> lm;
 };
 
-TEST(DisjunctiveLandmarks, SomeTrayAtTheTableIsALandmarkOrderedBeforeEachChild) {
-  const Served t;
-  ASSERT_TRUE(t.l.ok()) << t.l.errors;
-  const model::Grounded& g = *t.l.grounded;
-  const auto init = packed(g, t.l.problem().init);
-  const LandmarkGraph lm(g, t.l.problem().goal, init.data());
+TEST_F(DisjunctiveLandmarks, SomeTrayAtTheTableIsALandmarkOrderedBeforeEachChild) {
+  const model::Grounded& g = *l.grounded;
+  const LandmarkGraph& lm = *this->lm;
   ASSERT_EQ(lm.size(), 3u);
   std::size_t disjunctive = 0;
   for (std::size_t i = 0; i < lm.size(); ++i)
@@ -68,17 +75,13 @@ TEST(DisjunctiveLandmarks, SomeTrayAtTheTableIsALandmarkOrderedBeforeEachChild) 
   }
 
   // The goal agenda asks for simple landmarks only.
-  const LandmarkGraph simple(g, t.l.problem().goal, init.data(), {}, false);
+  const LandmarkGraph simple(g, l.problem().goal, init.data(), {}, false);
   EXPECT_EQ(simple.size(), 2u);
 }
 
-TEST(DisjunctiveLandmarks, TheCountSeesATrayReachAndLeaveTheTable) {
-  const Served t;
-  ASSERT_TRUE(t.l.ok()) << t.l.errors;
-  const model::Grounded& g = *t.l.grounded;
-  const auto init = packed(g, t.l.problem().init);
-  const LandmarkGraph lm(g, t.l.problem().goal, init.data());
-  testing::LandmarkWalk walk(g, lm, t.l.problem().init);
+TEST_F(DisjunctiveLandmarks, TheCountSeesATrayReachAndLeaveTheTable) {
+  const model::Grounded& g = *l.grounded;
+  testing::LandmarkWalk walk(g, *lm, l.problem().init);
   // Two children and some tray at the table.
   EXPECT_EQ(walk.count(), 3);
   // Preferred from init: moving either tray to the table, nothing else.
