@@ -316,8 +316,14 @@ FirstSearch first_search(const Task& t, const SolveOptions& options, const Greed
                          const SearchLimits& complete, const Clocks& clocks, Passes& passes) {
   const double search_start = clocks.cpu_spent();
   SearchLimits whole = complete;
-  if (!pabt_solved)
+  if (!pabt_solved) {
     whole.max_work = static_cast<std::uint64_t>(static_cast<double>(complete.max_work) * (1.0 - options.agenda_share));
+    // Its safety net keeps the later stages' share of the time as its budget keeps their share of
+    // the work: where its work is undercounted (childsnack's 4,500 successors a state, 18,000
+    // uncounted queue pushes) the net, not the work, stopped it at 9.6 s of 10 and left them
+    // nothing (bench/RESULTS.md, "IPC: the last FD-under-1-s misses").
+    whole.max_seconds = complete.max_seconds * (1.0 - options.agenda_share);
+  }
   FirstSearch out;
   SearchResult& s = out.s;
   GreedyOptions first = greedy;
@@ -350,18 +356,33 @@ FirstSearch first_search(const Task& t, const SolveOptions& options, const Greed
     s.reason += std::string("; ") + label + ": " + u.reason;
     return false;
   };
-  if (options.helpful_share > 0.0 && greedy.preferred && greedy.landmarks && greedy.landmark_preferred) {
+  // LAMA-first's configuration (the helpful stage's below), optionally with disjunctive landmarks.
+  const auto lama_first = [&](bool disjunctive) {
+    GreedyOptions o = greedy;
+    o.landmark_preferred = false;
+    o.id_order = true;
+    o.type_based = false;
+    o.novelty = false;
+    o.disjunctive_landmarks = disjunctive;
+    return o;
+  };
+  const bool lama_differs = greedy.preferred && greedy.landmarks && greedy.landmark_preferred;
+  if (options.disjunctive_share > 0.0 && lama_differs && !greedy.disjunctive_landmarks) {
+    // A disjunctive landmark (some tray at the table) tells states apart that its simple ones
+    // count alike (btforge/planner/heuristics/landmarks.hpp); a short probe, before the stages
+    // that need a third of the work, since in the helpful stage's place they lose other tasks.
+    if (stage(lama_first(true), options.disjunctive_share, "search-gbfs-ff-disjunctive",
+              "LAMA-first with disjunctive landmarks"))
+      return out;
+  }
+  if (options.helpful_share > 0.0 && lama_differs) {
     // Fast Downward's LAMA-first prefers FF's helpful actions only, breaks ties in operator
     // order and has no exploration queue; neither configuration wins alone (pipesworld-tankage
     // p19 and p34 and hiking need LAMA-first's, p17 and p25 lose with it: bench/RESULTS.md,
     // "Pipesworld-tankage p19 and p34"), so it gets a share after the default one stops. The
     // type-based and novelty queues take pops from its boosted queues: on hiking's ptesting-2-4-8
     // it needs 1.77 G work with them, 0.83 G without.
-    GreedyOptions helpful = greedy;
-    helpful.landmark_preferred = false;
-    helpful.id_order = true;
-    helpful.type_based = false;
-    helpful.novelty = false;
+    const GreedyOptions helpful = lama_first(greedy.disjunctive_landmarks);
     const double share =
         s.stalled ? std::min(options.helpful_share, options.helpful_stalled_share) : options.helpful_share;
     if (stage(helpful, share, "search-gbfs-ff-helpful", "with FF's helpful actions only")) return out;

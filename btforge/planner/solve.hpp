@@ -75,14 +75,21 @@ struct SolveOptions {
   bool use_search = true;  // false: PA-BT only (its result as planner::plan gives it, reasons reworded)
   GreedyOptions greedy;    // the complete search's configuration when PA-BT gave up
   // When PA-BT gave up: the share of the complete search's work kept for the stages after the
-  // first greedy search (the helpful, unpreferred and goal agenda ones below, in that order),
-  // tried when it stops at a limit. 0.6: the helpful stage needs a third of the work (hiking
-  // ptesting-2-4-8: 829 M of 2.5 G) where the first search does not stall.
+  // first greedy search (the disjunctive, helpful, unpreferred and goal agenda ones below, in that
+  // order), tried when it stops at a limit; the first search's CPU net is split as its work is. 0.6: the helpful stage
+  // needs a third of the work (hiking ptesting-2-4-8: 829 M of 2.5 G) where the first search does not stall.
   double agenda_share = 0.6;
   // Of that share, at most this much of the complete search's work goes first to the same greedy
   // search without preferred operators (method "search-gbfs-ff-unpreferred"), which escapes the
   // low-FF regions preferred operators lead into (mystery).
   double unpreferred_share = 0.1;
+  // Before the helpful stage below, at most this much goes to its configuration (LAMA-first's) with disjunctive
+  // landmarks in the count (GreedyOptions::disjunctive_landmarks, method "search-gbfs-ff-disjunctive"): where serving a
+  // child needs some tray at its table, only they tell the search a tray's move from another; childsnack pfile11-2
+  // needs 18 M work with them and is not solved in 15 s without. A small share: in every greedy search they lengthen
+  // visitall's plans, in the helpful stage's place they lose hiking ptesting-2-2-8 (bench/RESULTS.md, "Childsnack:
+  // disjunctive landmarks" and "IPC: the last FD-under-1-s misses").
+  double disjunctive_share = 0.02;
   // Before that, at most this much goes to Fast Downward's LAMA-first itself: the same greedy
   // search with only FF's helpful actions preferred, successors in action-id order and no
   // type-based or novelty queue (method "search-gbfs-ff-helpful"). It solves pipesworld-tankage

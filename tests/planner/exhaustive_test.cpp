@@ -331,5 +331,75 @@ TEST(LandmarkTrap, TheHelpfulStageGetsAThirdOfTheWork) {
   EXPECT_EQ(r.plan_length, 3u);
 }
 
+// Before the helpful stage, LAMA-first's configuration with disjunctive landmarks gets a short
+// probe of its own (SolveOptions::disjunctive_share): childsnack pfile11-2 needs 18 M work with
+// them (bench/RESULTS.md, "IPC: the last FD-under-1-s misses"). It runs first, on its share only.
+TEST(LandmarkTrap, TheDisjunctiveStageRunsBeforeTheHelpfulOneOnItsShare) {
+  const auto l = testing::load_text(landmark_trap_task(12));
+  ASSERT_TRUE(l.ok()) << l.errors;
+  GreedyOptions fd;
+  fd.landmark_preferred = false;
+  fd.id_order = true;
+  fd.type_based = false;
+  fd.novelty = false;
+  fd.disjunctive_landmarks = true;
+  const SearchResult disjunctive = greedy_search(l.problem(), {}, fd);
+  ASSERT_EQ(disjunctive.outcome, SearchOutcome::Found) << disjunctive.reason;
+  const SearchResult achievers = greedy_search(l.problem(), {}, GreedyOptions{});
+  ASSERT_EQ(achievers.outcome, SearchOutcome::Found) << achievers.reason;
+  // The first search gets a fifth of four times its work: too little.
+  SolveOptions o;
+  o.use_pabt = false;
+  o.exhaustive_work = 0;
+  o.search_work = 4 * achievers.work;
+  o.agenda_share = 0.8;
+  o.helpful_share = 0.7;
+  o.disjunctive_share = 1.05 * static_cast<double>(disjunctive.work) / static_cast<double>(o.search_work);
+  ASSERT_LT(o.disjunctive_share, 0.2);
+  const Result r = solve(l.problem(), o);
+  ASSERT_EQ(r.status, Status::Solved) << r.reason;
+  EXPECT_EQ(r.method, "search-gbfs-ff-disjunctive");
+  EXPECT_EQ(r.plan_length, 3u);
+  // Too little for it: the helpful stage after it, on its own share.
+  o.disjunctive_share *= 0.5;
+  const Result after = solve(l.problem(), o);
+  ASSERT_EQ(after.status, Status::Solved) << after.reason;
+  EXPECT_EQ(after.method, "search-gbfs-ff-helpful");
+  EXPECT_GT(after.stats.search_work, r.stats.search_work);
+  o.disjunctive_share = 0.0;
+  const Result without = solve(l.problem(), o);
+  EXPECT_EQ(without.method, "search-gbfs-ff-helpful");
+}
+
+// The first search's CPU net is split as its work is (1 - agenda_share of it): where its work
+// runs slower than counted, the net stopped it, not its budget, and the stages after it got no
+// time (childsnack pfile11-2 at 9.6 s of 10). In a dead region of 2^40 states no budget of work
+// ends the first search within the net; the search without preferred operators after it still
+// finds the plan.
+TEST(TrapTask, TheFirstSearchLeavesTheLaterStagesTheirShareOfTheNet) {
+  const auto l = testing::load_text(trap_task(40));
+  ASSERT_TRUE(l.ok()) << l.errors;
+  SolveOptions o;
+  o.use_pabt = false;
+  o.greedy = ff_queues(true);
+  o.exhaustive_work = 0;
+  o.limits.max_seconds = 0.5;
+  o.search.max_seconds = 0.5;
+  const Result r = solve(l.problem(), o);
+  ASSERT_EQ(r.status, Status::Solved) << r.reason;
+  EXPECT_EQ(r.method, "search-gbfs-ff-unpreferred");
+  EXPECT_EQ(r.plan_length, 3u);
+  EXPECT_GE(r.stats.time_limits, 1u);
+  // Nothing after it: the reason names its net, 40% of the 0.5 s.
+  o.unpreferred_share = 0.0;
+  o.agenda_share = 0.6;
+  const Result alone = solve(l.problem(), o);
+  ASSERT_EQ(alone.status, Status::GaveUp);
+  const std::string key = "search time limit ";
+  const std::size_t at = alone.reason.find(key);
+  ASSERT_NE(at, std::string::npos) << alone.reason;
+  EXPECT_LT(std::stod(alone.reason.substr(at + key.size())), 0.21) << alone.reason;
+}
+
 }  // namespace
 }  // namespace btforge::planner
