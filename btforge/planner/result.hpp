@@ -61,7 +61,8 @@ struct Result {
   bt::Tree partial_tree;          // when not Solved: the tree as it was when planning stopped (diagnosis)
   // What produced the tree (btforge/planner/solve.hpp): "pabt", or "search-gbfs-ff" for a plan found by
   // the complete search and turned into a tree by regression (btforge/planner/search/plan_tree.hpp).
-  // also "search-gbfs-ff-helpful" (FF's helpful actions only preferred, successors in id order),
+  // also "search-gbfs-ff-disjunctive" (the helpful one with disjunctive landmarks, a short stage
+  // before it), "search-gbfs-ff-helpful" (FF's helpful actions only preferred, successors in id order),
   // "search-gbfs-ff-unpreferred" (the greedy search without preferred operators),
   // "search-agenda-ff" (btforge/planner/search/agenda.hpp), "search-bfs" (the blind breadth-first search),
   // "search-wastar-ff", "pabt-plan" (PA-BT's executed actions as a regression tree)

@@ -26,7 +26,9 @@
 // budgets and the rule read the plain tree's figures (Statistics::plain_*) and a candidate must
 // also be shorter than the kept tree's plan. When PA-BT gives up, the greedy search runs with the
 // full limits but for time, of
-// which agenda_share is kept; when the greedy search stops at a limit, the same search with only
+// which agenda_share is kept (of its CPU net too); when the greedy search stops at a limit,
+// LAMA-first's configuration below with disjunctive landmarks gets disjunctive_share (method
+// "search-gbfs-ff-disjunctive"), then the same search with only
 // FF's helpful actions preferred, successors in id order and no exploration queue (LAMA-first's
 // own configuration) gets helpful_share of it (method
 // "search-gbfs-ff-helpful"), the same search without
