@@ -303,15 +303,21 @@ TEST(LandmarkTrap, SolveTriesFFsHelpfulActionsOnlyAfterTheFirstSearchGivesUp) {
 // The helpful stage is LAMA-first's search (no type-based or novelty queue) and gets a third of
 // the work, not a tenth: on hiking's ptesting-2-4-8 it needs 829 M work of the 2.5 G and the
 // first search had left it 250 M (bench/RESULTS.md, "Hiking: the helpful stage's share").
-TEST(LandmarkTrap, TheHelpfulStageGetsAThirdOfTheWork) {
-  const auto l = testing::load_text(landmark_trap_task(14));
-  ASSERT_TRUE(l.ok()) << l.errors;
+// LAMA-first's configuration, the helpful stage's (with disjunctive landmarks: the stage before).
+GreedyOptions lama_first(bool disjunctive) {
   GreedyOptions fd;
   fd.landmark_preferred = false;
   fd.id_order = true;
   fd.type_based = false;
   fd.novelty = false;
-  const SearchResult helpful = greedy_search(l.problem(), {}, fd);
+  fd.disjunctive_landmarks = disjunctive;
+  return fd;
+}
+
+TEST(LandmarkTrap, TheHelpfulStageGetsAThirdOfTheWork) {
+  const auto l = testing::load_text(landmark_trap_task(14));
+  ASSERT_TRUE(l.ok()) << l.errors;
+  const SearchResult helpful = greedy_search(l.problem(), {}, lama_first(false));
   ASSERT_EQ(helpful.outcome, SearchOutcome::Found) << helpful.reason;
   const SearchResult achievers = greedy_search(l.problem(), {}, GreedyOptions{});
   ASSERT_EQ(achievers.outcome, SearchOutcome::Found) << achievers.reason;
@@ -337,13 +343,7 @@ TEST(LandmarkTrap, TheHelpfulStageGetsAThirdOfTheWork) {
 TEST(LandmarkTrap, TheDisjunctiveStageRunsBeforeTheHelpfulOneOnItsShare) {
   const auto l = testing::load_text(landmark_trap_task(12));
   ASSERT_TRUE(l.ok()) << l.errors;
-  GreedyOptions fd;
-  fd.landmark_preferred = false;
-  fd.id_order = true;
-  fd.type_based = false;
-  fd.novelty = false;
-  fd.disjunctive_landmarks = true;
-  const SearchResult disjunctive = greedy_search(l.problem(), {}, fd);
+  const SearchResult disjunctive = greedy_search(l.problem(), {}, lama_first(true));
   ASSERT_EQ(disjunctive.outcome, SearchOutcome::Found) << disjunctive.reason;
   const SearchResult achievers = greedy_search(l.problem(), {}, GreedyOptions{});
   ASSERT_EQ(achievers.outcome, SearchOutcome::Found) << achievers.reason;
