@@ -149,6 +149,7 @@ CommandRun add_plan_command(CLI::App& app) {
                             {"nodes", s.nodes},
                             {"depth", s.depth},
                             {"planning_seconds", s.planning_seconds},
+                            {"wall_seconds", s.wall_seconds},
                             {"expansions", s.expansions},
                             {"conflicts_resolved", s.conflicts_resolved},
                             {"alternatives_pruned", s.alternatives_pruned},
@@ -193,7 +194,7 @@ CommandRun add_plan_command(CLI::App& app) {
       std::cerr << task_label(loaded->domain()) << ": planned (" << result.method << ") " << s.nodes << " nodes, depth "
                 << s.depth << ", " << s.expansions << " expansions, " << s.conflicts_resolved
                 << " conflicts resolved in " << std::fixed << std::setprecision(3) << s.planning_seconds * 1000.0
-                << " ms; executes " << executed_count << " actions from init, cost " << cost << '\n';
+                << " ms CPU; executes " << executed_count << " actions from init, cost " << cost << '\n';
       if (!retry_unused.empty())
         std::cerr << "btforge: note: --retry-failed-steps changed nothing: " << retry_unused << '\n';
     }

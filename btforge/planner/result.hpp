@@ -11,7 +11,8 @@ namespace btforge::planner {
 
 enum class Status {
   Solved,       // the tree, ticked in the symbolic world from init, reaches Success
-  Unreachable,  // proved before searching: some goal literal can never hold
+  Unreachable,  // proved: before searching a goal literal can never hold (method "pabt"), or a
+                // search exhausted the reachable states (`method` names it)
   GaveUp,       // a bound was hit, or the search found no way on; `reason` says which
 };
 const char* to_string(Status status);
@@ -38,14 +39,18 @@ struct Statistics {
   std::uint32_t time_limits = 0;
   // The closing pass under random failures (btforge/planner/failure_closure.hpp): holes met,
   // closed by an alternative, left; complete when its last exploration was exhaustive and found
-  // none; ran false where it did not run (trees other than the combined one).
+  // none; ran false where it did not run (the pass off, derived predicates or conditional
+  // effects kept native, no tree).
   bool closure_ran = false;
   bool closure_complete = false;
   std::uint32_t holes_found = 0;
   std::uint32_t holes_closed = 0;
   std::uint32_t holes_left = 0;
   std::uint64_t closure_work = 0;
+  // Planning's CPU seconds (the planning thread's), and the same on the wall clock, which a loaded
+  // machine stretches.
   double planning_seconds = 0.0;
+  double wall_seconds = 0.0;
   std::size_t nodes = 0;   // tree size
   std::int32_t depth = 0;  // tree depth (a single leaf: 1)
 };

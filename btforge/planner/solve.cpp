@@ -121,8 +121,8 @@ void with_fallback(Result& r, const bt::Tree& fallback, const Problem& p, const 
   r.stats.depth = r.tree.depth();
 }
 
-// The solve's clocks: Statistics::planning_seconds on the wall clock, the safety nets in CPU
-// seconds of the planning thread. `wall` (Limits::max_seconds) is a hard one: every stage's net
+// The solve's clocks: Statistics::planning_seconds in CPU seconds of the planning thread, as the
+// safety nets are (wall_seconds on the wall clock). `wall` (Limits::max_seconds) is a hard one: every stage's net
 // is at most what is left of it, so a solve stops near it whatever the work budgets allow.
 struct Clocks {
   explicit Clocks(double wall_seconds) : wall(wall_seconds) {}
@@ -540,7 +540,7 @@ Result choose_tree(const Task& t, const SolveOptions& options, Result pabt, doub
 // Stage 5 without it: the search's tree, or why there is none (with PA-BT's reason and partial
 // tree when it ran).
 Result report_search(const Task& t, const SolveOptions& options, const Result& pabt, const SearchResult& s,
-                     const Candidates& c, const Passes& passes) {
+                     const char* method, const Candidates& c, const Passes& passes) {
   Result base = pabt;
   base.partial_tree = bt::Tree();
   stamp(base, passes, pabt.stats.time_limits);
@@ -553,6 +553,7 @@ Result report_search(const Task& t, const SolveOptions& options, const Result& p
     }
     case SearchOutcome::Unsolvable:
       base.status = Status::Unreachable;
+      base.method = method;  // the search proved it, not PA-BT
       base.reason = "unsolvable (proved: " + s.reason + ")";
       return base;
     case SearchOutcome::GaveUp: break;
@@ -579,16 +580,24 @@ std::vector<model::ActionId> executed_plan(const Problem& p, const bt::Tree& tre
 
 Result solve(const Problem& problem, const SolveOptions& options) {
   const auto start = Clock::now();
+  const double cpu_start = thread_cpu_seconds();
   const Analysis analysis(problem);
   Result r = solve(analysis, options);
-  r.stats.planning_seconds = std::chrono::duration<double>(Clock::now() - start).count();
+  r.stats.planning_seconds = thread_cpu_seconds() - cpu_start;
+  r.stats.wall_seconds = std::chrono::duration<double>(Clock::now() - start).count();
   return r;
 }
 
 Result solve(const Analysis& analysis, const SolveOptions& options) {
   const Clocks clocks(options.limits.max_seconds);
   const auto done = [&](Result r) {
-    r.stats.planning_seconds = clocks.elapsed();
+    // Every tree shipped goes through the failure closure, whichever stage made it: PA-BT's tree
+    // alone dead-ends too where a random failure moves a Fallback on to a second achiever that
+    // adds less (tests/planner/failure_closure_test.cpp, kits). choose_tree closes the combined
+    // tree itself, with PA-BT's branch kept last.
+    if (!r.stats.closure_ran) close_failures(analysis.problem(), options, r, false);
+    r.stats.planning_seconds = clocks.cpu_spent();
+    r.stats.wall_seconds = clocks.elapsed();
     return r;
   };
   PabtStage stage = try_pabt(analysis, options);
@@ -642,7 +651,7 @@ Result solve(const Analysis& analysis, const SolveOptions& options) {
     shorten(t, options.shorten, options.shorten.max_work, b.lower_bound, c, passes);
     improve_in_neighbourhood(t, options.neighbourhood, b.lower_bound, c, passes);
   }
-  return done(report_search(t, options, pabt, search.s, c, passes));
+  return done(report_search(t, options, pabt, search.s, search.method, c, passes));
 }
 
 }  // namespace btforge::planner

@@ -63,6 +63,12 @@ Result solve_without_closure(const Problem& p) {
   return solve(p, open);
 }
 
+// The exploration finds holes in `tree`, and episodes with random failures hit them.
+void expect_holes(const Problem& p, const bt::Tree& tree, double failure) {
+  EXPECT_FALSE(explore_failures(p, tree, 100'000'000).holes.empty());
+  EXPECT_LT(goal_episodes(p, tree, failure, 200), 200);
+}
+
 // The paint shop of the trial with four parts and two colours (tests/planner/data/paintshop4.yaml): the search's
 // plan paints in another order than PA-BT's tree, so a random failure in the plan's branch hands
 // the tick to PA-BT's and the two can take turns into a state neither covers.
@@ -73,9 +79,7 @@ TEST(FailureClosure, CombinedTreeReachesTheGoalUnderRandomFailures) {
   const Result before = solve_without_closure(p);
   ASSERT_EQ(before.status, Status::Solved) << before.reason;
   ASSERT_NE(before.method, "pabt") << "the task no longer ships the combined tree";
-  // The exploration finds what the episodes hit.
-  EXPECT_FALSE(explore_failures(p, before.tree, 100'000'000).holes.empty());
-  EXPECT_LT(goal_episodes(p, before.tree, 0.2, 200), 200);
+  expect_holes(p, before.tree, 0.2);
 
   const Result r = solve(p);
   ASSERT_EQ(r.status, Status::Solved) << r.reason;
@@ -87,6 +91,60 @@ TEST(FailureClosure, CombinedTreeReachesTheGoalUnderRandomFailures) {
   EXPECT_EQ(goal_episodes(p, r.tree, 0.2, 200), 200);
   // Undisturbed, the tree executes the same plan.
   EXPECT_EQ(executed_plan(p, r.tree), executed_plan(p, before.tree));
+}
+
+// A tree PA-BT made alone has holes too (tests/planner/data/kits.yaml): a random failure of
+// fit_all moves the root's first Fallback on to fit_one(k1), after which the bare conditions
+// fitted(k2..k4) fail on every tick. solve closes PA-BT's tree as it closes the combined one,
+// whether the search ran or not.
+TEST(FailureClosure, PabtTreeAloneIsClosed) {
+  const auto l = testing::load_file("tests/planner/data/kits.yaml");
+  ASSERT_TRUE(l.ok()) << l.errors;
+  const Problem p = l.problem();
+  SolveOptions pabt_only;
+  pabt_only.use_search = false;
+  const Result before = solve_without_closure(p);
+  ASSERT_EQ(before.status, Status::Solved) << before.reason;
+  ASSERT_EQ(before.method, "pabt") << "the task no longer ships PA-BT's tree";
+  expect_holes(p, before.tree, 0.3);
+
+  for (const SolveOptions& o : {SolveOptions{}, pabt_only}) {
+    const Result r = solve(p, o);
+    ASSERT_EQ(r.status, Status::Solved) << r.reason;
+    EXPECT_EQ(r.method, "pabt");
+    EXPECT_TRUE(r.stats.closure_ran);
+    EXPECT_TRUE(r.stats.closure_complete);
+    EXPECT_GT(r.stats.holes_closed, 0u);
+    EXPECT_EQ(r.stats.holes_left, 0u);
+    EXPECT_LE(r.stats.closure_work, o.failure_closure.work);
+    EXPECT_EQ(goal_episodes(p, r.tree, 0.1, 200), 200);
+    EXPECT_EQ(goal_episodes(p, r.tree, 0.3, 200), 200);
+    EXPECT_EQ(executed_plan(p, r.tree), executed_plan(p, before.tree));
+  }
+
+  // Where the pass cannot close a hole (here: no plan allowed) the tree shipped is PA-BT's own.
+  SolveOptions no_plans;
+  no_plans.failure_closure.max_plans = 0;
+  const Result open = solve(p, no_plans);
+  ASSERT_EQ(open.status, Status::Solved) << open.reason;
+  EXPECT_TRUE(open.stats.closure_ran);
+  EXPECT_GT(open.stats.holes_left, 0u);
+  EXPECT_TRUE(open.tree == before.tree);
+}
+
+// The pass leaves a tree without a hole as it was: tower3's and door's PA-BT trees, where a
+// random failure leaves the state unchanged and the root retries.
+TEST(FailureClosure, TreeWithoutHoleIsUnchanged) {
+  for (const char* domain : {"domains/tower3.yaml", "domains/door.yaml"}) {
+    const auto l = testing::load_file(domain);
+    ASSERT_TRUE(l.ok()) << l.errors;
+    const Result r = solve(l.problem());
+    ASSERT_EQ(r.status, Status::Solved) << domain << ": " << r.reason;
+    EXPECT_TRUE(r.stats.closure_ran) << domain;
+    EXPECT_TRUE(r.stats.closure_complete) << domain;
+    EXPECT_EQ(r.stats.holes_found, 0u) << domain;
+    EXPECT_TRUE(r.tree == solve_without_closure(l.problem()).tree) << domain;
+  }
 }
 
 // The pass stops on its budget of counted work, and says the closure is not complete.

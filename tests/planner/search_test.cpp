@@ -88,6 +88,39 @@ TEST(Solve, ProvesUnsolvableByExhaustiveSearch) {
   EXPECT_NE(r.reason.find("exhausted"), std::string::npos) << r.reason;
   EXPECT_TRUE(r.tree.empty());
   EXPECT_EQ(astar_search(l.problem(), {}).outcome, SearchOutcome::Unsolvable);
+  // The search proved it (PA-BT's analysis saw nothing): the method names the search.
+  EXPECT_EQ(r.method.rfind("search-", 0), 0u) << r.method;
+}
+
+// Statistics::planning_seconds is the planning thread's CPU time, as docs/file-formats.md says
+// (it was the wall clock, which a loaded machine stretches); wall_seconds is the wall clock.
+TEST(Solve, PlanningSecondsIsCpuTime) {
+  const auto l = testing::load_file("domains/mixed16.yaml");
+  ASSERT_TRUE(l.ok()) << l.errors;
+  const double cpu_before = thread_cpu_seconds();
+  const Result r = solve(l.problem());
+  const double cpu = thread_cpu_seconds() - cpu_before;
+  ASSERT_EQ(r.status, Status::Solved) << r.reason;
+  EXPECT_GT(r.stats.planning_seconds, 0.0);
+  EXPECT_LE(r.stats.planning_seconds, cpu);
+  EXPECT_GT(r.stats.planning_seconds, 0.5 * cpu);
+  EXPECT_LE(r.stats.planning_seconds, r.stats.wall_seconds + 1e-6);
+}
+
+// A stage whose share of the time is gone says so, not "time limit 0 s CPU" (a limit nobody set).
+TEST(GreedySearch, NoTimeLeftIsNotALimitOfZero) {
+  const auto l = testing::load_text(bench::storage_yaml(8, 6));
+  ASSERT_TRUE(l.ok()) << l.errors;
+  SearchLimits limits;
+  limits.max_seconds = -0.5;  // what an earlier stage's overrun leaves a later one
+  limits.cpu_time = true;
+  const SearchResult r = greedy_search(l.problem(), limits, GreedyOptions{});
+  ASSERT_EQ(r.outcome, SearchOutcome::GaveUp) << r.reason;
+  EXPECT_TRUE(r.time_limit);
+  EXPECT_EQ(r.reason, "no time left (the stages before it spent the time limit)");
+  limits.max_seconds = 0.0;
+  EXPECT_EQ(greedy_search(l.problem(), limits, GreedyOptions{}).reason,
+            "no time left (the stages before it spent the time limit)");
 }
 
 TEST(Solve, NamesTheLimitWhenTheSearchGivesUp) {

@@ -92,7 +92,8 @@ Result attempt(const Analysis& analysis, const Limits& limits, const std::vector
     }
     result.stats.nodes = result.tree.size();
     result.stats.depth = result.tree.depth();
-    result.stats.planning_seconds = std::chrono::duration<double>(Clock::now() - start).count();
+    result.stats.planning_seconds = cpu_seconds(limits, work_before + result.stats.work) - cpu_start;
+    result.stats.wall_seconds = std::chrono::duration<double>(Clock::now() - start).count();
     run.opportunities += expander_taken();
     return result;
   };
@@ -266,9 +267,11 @@ std::vector<model::LiteralId> top_level_goals(const bt::Tree& tree, const model:
 
 Result plan(const Problem& problem, const Limits& limits) {
   const auto start = Clock::now();
+  const double cpu_start = cpu_seconds(limits, 0);
   Analysis analysis(problem);
   Result r = plan(analysis, limits);
-  r.stats.planning_seconds = std::chrono::duration<double>(Clock::now() - start).count();
+  r.stats.planning_seconds = cpu_seconds(limits, r.stats.work) - cpu_start;
+  r.stats.wall_seconds = std::chrono::duration<double>(Clock::now() - start).count();
   return r;
 }
 
@@ -282,7 +285,8 @@ Result plan(const Analysis& analysis, const Limits& limits) {
     result.status = status;
     result.reason = std::move(reason);
     result.literal = literal;
-    result.stats.planning_seconds = std::chrono::duration<double>(Clock::now() - start).count();
+    result.stats.planning_seconds = cpu_seconds(limits, 0) - cpu_start;
+    result.stats.wall_seconds = std::chrono::duration<double>(Clock::now() - start).count();
     return result;
   };
   if (problem.goal.empty()) return stop(Status::GaveUp, "the goal is empty: there is nothing to plan", -1);
@@ -411,7 +415,8 @@ Result plan(const Analysis& analysis, const Limits& limits) {
   }
   best.stats.work = work;
   best.stats.time_limits = time_limits;
-  best.stats.planning_seconds = std::chrono::duration<double>(Clock::now() - start).count();
+  best.stats.planning_seconds = cpu_seconds(limits, work) - cpu_start;
+  best.stats.wall_seconds = std::chrono::duration<double>(Clock::now() - start).count();
   return best;
 }
 

@@ -279,7 +279,11 @@ struct Budget {
     if (work >= limits.max_work) return "work limit " + std::to_string(limits.max_work);
     if ((++polls & 3) == 0 && spent() > limits.max_seconds) {
       time_limit = true;
-      return "time limit " + seconds_text(limits.max_seconds) + (limits.cpu_time ? " s CPU" : " s");
+      // A later stage's share rounds to 0 when the earlier ones spent the time: "time limit 0 s"
+      // would read as a limit someone set.
+      const std::string t = seconds_text(limits.max_seconds);
+      if (t == "0") return "no time left (the stages before it spent the time limit)";
+      return "time limit " + t + (limits.cpu_time ? " s CPU" : " s");
     }
     return {};
   }
