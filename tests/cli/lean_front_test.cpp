@@ -30,8 +30,10 @@ TEST(LeanFront, PlanWritesWhatBtforgeFullWritesInEveryFormatItKeeps) {
   // --json's statistics and tree, all but the time planning took.
   auto lean = nlohmann::json::parse(run_cli("plan domains/tower3.yaml --json").out);
   auto full = nlohmann::json::parse(run_shell(kFull + " plan domains/tower3.yaml --json").out);
-  lean.erase("planning_seconds");
-  full.erase("planning_seconds");
+  for (const char* clock : {"planning_seconds", "wall_seconds"}) {
+    lean.erase(clock);
+    full.erase(clock);
+  }
   EXPECT_EQ(lean, full);
 }
 
