@@ -38,7 +38,8 @@ struct EvolveOptions {
   GaFlags ga;  // --from, --population, --generations, --threads, --episodes, --seed, --selection, --keep-baseline
   std::uint64_t seed = 0;      // --seed as parsed; into ga.seed when given
   bool keep_baseline = false;  // --keep-baseline as parsed; into ga.keep_baseline when given
-  bool world_given = false, seed_given = false, keep_baseline_given = false, json = false, mpi = false;
+  bool world_given = false, seed_given = false, keep_baseline_given = false, held_out_given = false, json = false,
+       mpi = false;
   bool force = false, quiet = false;
   double mpi_timeout = 120.0;
   std::uint32_t held_out = ga::kHeldOutEpisodes;  // --held-out
@@ -143,6 +144,10 @@ bool resume_flags_agree(const EvolveOptions& opt, const ga::RunState& checkpoint
        opt.policy.until},
       {"--max-ticks", opt.ga.max_ticks > 0 && opt.ga.max_ticks != c.max_ticks, std::to_string(c.max_ticks),
        std::to_string(opt.ga.max_ticks)},
+      // A checkpoint older than the field takes the flag (default ga::kHeldOutEpisodes).
+      {"--held-out",
+       opt.held_out_given && checkpoint.held_out_episodes && opt.held_out != *checkpoint.held_out_episodes,
+       checkpoint.held_out_episodes ? std::to_string(*checkpoint.held_out_episodes) : "", std::to_string(opt.held_out)},
   };
   bool agree = flags_agree(checks, file);
   if (opt.ga.generations > 0 && opt.ga.generations < done) {
@@ -300,6 +305,7 @@ int evolve(const EvolveOptions& opt, MpiSession* mpi) {
   if (!loaded) return kExitInvalid;
   const std::optional<ga::GaConfig> configured = ga_config_with_flags(loaded->domain(), opt.ga, "btforge evolve");
   if (!configured) return kExitInvalid;
+  if (!scene_reads(loaded->domain())) return kExitInvalid;
   // A new run's world is the flags': one world_factory would refuse makes no run directory.
   if (opt.resume.empty())
     if (std::string e = world_problem(opt.world, effective_disturbances(loaded->domain(), opt.world, opt.disturbances));
@@ -441,7 +447,7 @@ int evolve(const EvolveOptions& opt, MpiSession* mpi) {
       return detail.str();
     });
   };
-  run.held_out_episodes = opt.held_out;
+  run.held_out_episodes = opt.held_out;  // on --resume, the checkpoint's (ga::resume)
   // The held-out episodes get a line of their own once the generations' line is done.
   std::optional<ProgressReporter> held_out_progress;
   run.held_out_progress = [&](std::uint64_t done, std::uint64_t total) {
@@ -583,11 +589,13 @@ CommandRun add_evolve_command(CLI::App& app) {
   sub->add_option("--episodes", opt->ga.episodes, "Episodes per evaluation (disturbed worlds)")
       ->check(count_in(1, ga::kMaxEpisodes));
   auto* seed = sub->add_option("--seed", opt->seed, "Run seed")->check(seed_value());
-  sub->add_option("--held-out", opt->held_out,
-                  "Episodes of the final check of the best and the planner's tree on fresh draws (disturbed worlds; "
-                  "a deterministic one runs 1; 0 skips it)")
-      ->capture_default_str()
-      ->check(count_in(0, ga::kMaxEpisodes));
+  auto* held_out =
+      sub->add_option(
+             "--held-out", opt->held_out,
+             "Episodes of the final check of the best and the planner's tree on fresh draws (disturbed worlds; "
+             "a deterministic one runs 1; 0 skips it)")
+          ->capture_default_str()
+          ->check(count_in(0, ga::kMaxEpisodes));
   sub->add_option("--selection", opt->ga.selection, "tournament or elitist")
       ->transform(one_of({"tournament", "elitist"}));
   sub->add_option("--objective", opt->ga.objective,
@@ -621,8 +629,9 @@ CommandRun add_evolve_command(CLI::App& app) {
   sub->add_option("--mpi-timeout", opt->mpi_timeout, "With --mpi: seconds a worker may hold work without answering")
       ->check(positive_seconds())
       ->capture_default_str();
-  return [opt, seed, world, keep_baseline]() {
+  return [opt, seed, world, keep_baseline, held_out]() {
     opt->world_given = world->count() > 0;
+    opt->held_out_given = held_out->count() > 0;
     opt->seed_given = seed->count() > 0;
     opt->keep_baseline_given = keep_baseline->count() > 0;
     if (seed->count() > 0) opt->ga.seed = opt->seed;

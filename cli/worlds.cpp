@@ -7,6 +7,7 @@
 #include "cli/flag_checks.hpp"
 #include "btforge/replan/replan.hpp"
 
+#include "btforge/sim/scene_config.hpp"
 #include "btforge/sim/symbolic_world.hpp"
 #ifdef BTFORGE_HAS_PHYSICS
 #include "btforge/sim/physics/physics_world.hpp"
@@ -131,6 +132,14 @@ std::string world_problem(const std::string& name, const model::Disturbances& di
   return {};
 }
 
+bool scene_reads(const model::Domain& domain) {
+  if (!domain.physics.present()) return true;
+  const sim::physics::SceneConfigResult scene = sim::physics::parse_scene_config(domain);
+  if (scene.config) return true;
+  for (const auto& d : scene.diagnostics) std::cerr << d.str() << '\n';
+  return false;
+}
+
 WorldFactory world_factory(const LoadedDomain& loaded, const std::string& name,
                            const model::Disturbances& disturbances) {
   if (std::string e = world_problem(name, disturbances); !e.empty()) {
@@ -138,6 +147,7 @@ WorldFactory world_factory(const LoadedDomain& loaded, const std::string& name,
     return nullptr;
   }
   const model::Grounded* grounded = &loaded.grounded;
+  if (!scene_reads(loaded.domain())) return nullptr;
   if (name == "symbolic") {
     const double failure = disturbances.action_failure_probability;
     return [grounded, failure]() -> std::unique_ptr<sim::EpisodeWorld> {
@@ -148,15 +158,15 @@ WorldFactory world_factory(const LoadedDomain& loaded, const std::string& name,
   }
 #ifdef BTFORGE_HAS_PHYSICS
   if (name == "physics") {
-    auto config = sim::physics::parse_scene_config(loaded.domain());
-    if (!config.config) {
-      for (const auto& d : config.diagnostics) std::cerr << d.str() << '\n';
+    const sim::physics::SceneConfigResult scene = sim::physics::parse_scene_config(loaded.domain());
+    if (!scene.config) {
+      for (const auto& d : scene.diagnostics) std::cerr << d.str() << '\n';
       return nullptr;
     }
-    auto probe = sim::physics::PhysicsWorld::create(*grounded, *config.config);
+    auto probe = sim::physics::PhysicsWorld::create(*grounded, *scene.config);
     for (const auto& d : probe.diagnostics) std::cerr << d.str() << '\n';
     if (!probe.world) return nullptr;
-    auto shared_config = std::make_shared<sim::physics::SceneConfig>(*config.config);
+    auto shared_config = std::make_shared<sim::physics::SceneConfig>(*scene.config);
     // The probe built above is handed out first, so a single-world run builds the scene once.
     auto first = std::make_shared<std::unique_ptr<sim::physics::PhysicsWorld>>(std::move(probe.world));
     return [grounded, shared_config, disturbances, first]() -> std::unique_ptr<sim::EpisodeWorld> {

@@ -169,6 +169,7 @@ nlohmann::json to_json(const RunState& s) {
       {"vocabulary_hash", s.vocabulary_hash},
       {"task_hash", s.task_hash},
       {"world", s.world ? world_json(*s.world) : nlohmann::json(nullptr)},
+      {"held_out_episodes", s.held_out_episodes ? nlohmann::json(*s.held_out_episodes) : nlohmann::json(nullptr)},
       {"generation", s.generation},
       {"rng", {r[0], r[1], r[2], r[3]}},
       {"population", s.population},
@@ -211,6 +212,8 @@ RunState run_state_from_json(const nlohmann::json& j) {
   s.task_hash = j.contains("task_hash") ? j.at("task_hash").get<std::uint64_t>() : 0;
   // Absent in checkpoints written before the world was recorded: they still load.
   if (j.contains("world") && !j.at("world").is_null()) s.world = world_from_json(j.at("world"));
+  if (j.contains("held_out_episodes") && !j.at("held_out_episodes").is_null())
+    s.held_out_episodes = j.at("held_out_episodes").get<std::uint32_t>();
   s.generation = j.at("generation").get<int>();
   const auto& r = j.at("rng");
   s.rng.set_state({r.at(0).get<std::uint64_t>(), r.at(1).get<std::uint64_t>(), r.at(2).get<std::uint64_t>(),
@@ -341,6 +344,8 @@ std::string state_problem(const RunState& s) {
                      s.world->disturbances.action_failure_probability})
       if (!(p >= 0.0 && p <= 1.0)) return "a world probability is not in [0, 1]";
   }
+  if (s.held_out_episodes && *s.held_out_episodes > static_cast<std::uint32_t>(kMaxEpisodes))
+    return "held_out_episodes " + std::to_string(*s.held_out_episodes) + " is above " + std::to_string(kMaxEpisodes);
   return {};
 }
 
@@ -382,6 +387,7 @@ CheckpointLoad load_checkpoint(const std::string& dir) {
     {
       RunState shape;  // optional parts present, so that their numbers have a shape too
       shape.world = WorldChoice{};
+      shape.held_out_episodes = 0;
       shape.baseline = "";
       const nlohmann::json shape_json = to_json(shape);
       if (j.is_object())
@@ -401,6 +407,7 @@ CheckpointLoad load_checkpoint(const std::string& dir) {
       if (given.contains("config") && given["config"].is_object() && !given["config"].contains(key))
         again["config"].erase(key);
     if (!given.contains("task_hash")) again.erase("task_hash");
+    if (!given.contains("held_out_episodes")) again.erase("held_out_episodes");
     // The cache is journaled: its size is checked once the journal is read.
     if (given.contains("journal") && given["journal"].contains("cache_entries")) {
       again["journal"]["cache_entries"] = given["journal"]["cache_entries"];

@@ -695,6 +695,7 @@ EvolveResult evolve(const Problem& problem, const GaConfig& config, const RunOpt
   state.config = config;
   state.deterministic = problem.deterministic;
   state.world = problem.world;
+  state.held_out_episodes = options.held_out_episodes;
   state.rng.reseed(config.seed);
   if (problem.vocabulary) state.vocabulary_hash = vocabulary_hash(*problem.vocabulary);
   state.task_hash = problem.task_hash;
@@ -759,6 +760,11 @@ EvolveResult resume(const Problem& problem, const std::string& dir, const RunOpt
   if (overrides.generations) state.config.generations = *overrides.generations;
   RunOptions opts = options;
   if (opts.out_dir.empty()) opts.out_dir = dir;
+  // The final check is the run's, as its episodes are; a checkpoint without it takes the caller's.
+  if (state.held_out_episodes)
+    opts.held_out_episodes = *state.held_out_episodes;
+  else
+    state.held_out_episodes = opts.held_out_episodes;
   return run_engine(problem, state, opts);
 }
 

@@ -82,6 +82,7 @@ struct RunOptions {
   double sync_seconds = 5.0;
   // Episodes of the final held-out check of the best and the planner's tree in a disturbed world
   // (EvolveResult::held_out_best; a deterministic world runs one, all being alike); 0 skips it.
+  // The checkpoint keeps it: resume() runs the number the run began with (RunState::held_out_episodes).
   std::uint32_t held_out_episodes = kHeldOutEpisodes;
   // Called with (0, total) before the held-out episodes and with (done, total) as they complete
   // (`total` counts episodes per tree), so that a caller can show their progress: in physics they

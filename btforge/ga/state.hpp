@@ -56,7 +56,10 @@ struct RunState {
   std::uint64_t vocabulary_hash = 0;  // the domain's leaves; a resume on another domain is refused
   std::uint64_t task_hash = 0;        // ga::task_hash; 0 in checkpoints older than the field
   std::optional<WorldChoice> world;   // Problem::world; nullopt in checkpoints older than the field
-  int generation = -1;                // last completed generation
+  // RunOptions::held_out_episodes of the run's start: the final check a resumed run ends with is
+  // the one it began with. nullopt in checkpoints older than the field.
+  std::optional<std::uint32_t> held_out_episodes;
+  int generation = -1;  // last completed generation
   Rng rng;
   std::vector<std::string> population;  // canonical genome texts
   EvaluationCache cache;

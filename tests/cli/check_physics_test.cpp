@@ -4,6 +4,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <filesystem>
 #include <fstream>
 #include <regex>
 
@@ -99,6 +100,30 @@ TEST(CliCheckPhysics, BadPhysicsValueIsReportedByCheckNotOnlyByRun) {
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_TRUE(std::regex_search(r.err, std::regex(R"(:\d+:\d+: error: physics\.brick\.mass must be a number)")))
       << r.err;
+}
+
+// A scene check refuses (here two bricks start at one place) is refused by every command that
+// runs the domain, in the symbolic world too, with check's own message and exit code: that world
+// would otherwise take one tick per action instead of the scene's skills, and say nothing.
+TEST(CliCheckPhysics, EveryRunningCommandRefusesASceneCheckRefuses) {
+  const std::string path =
+      edited("domains/tower3.yaml", "green: {start: [0.10, 0.0, 0]}", "green: {start: [0.05, 0.0866, 0]}");
+  const auto checked = run_cli("check " + path);
+  ASSERT_EQ(checked.exit_code, 2);
+  ASSERT_NE(checked.err.find(path + ":"), std::string::npos) << checked.err;
+  ASSERT_NE(checked.err.find("overlap at the start"), std::string::npos) << checked.err;
+  const std::string dir = testing::fresh_test_dir("scene_refused");
+  for (const std::string& command : {"run " + path + " --episodes 1", "run " + path + " --world physics --episodes 1",
+                                     "evolve " + path + " --generations 1 --out " + dir + "/evolve",
+                                     "compare " + path + " --runs 1 --generations 1 --out " + dir + "/compare",
+                                     "show " + path + " --episode --format text"}) {
+    const auto r = run_cli(command);
+    EXPECT_EQ(r.exit_code, 2) << command << ": " << r.out;
+    EXPECT_EQ(r.err, checked.err) << command;
+  }
+  // Refused before a run directory is made.
+  EXPECT_FALSE(std::filesystem::exists(dir + "/evolve"));
+  EXPECT_FALSE(std::filesystem::exists(dir + "/compare"));
 }
 
 #endif

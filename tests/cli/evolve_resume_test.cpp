@@ -95,6 +95,38 @@ TEST(CliEvolveResume, AContradictingFlagExitsTwoNamingFlagStoredAndGivenValue) {
   std::filesystem::remove_all(dir);
 }
 
+// --held-out shapes the summary as --episodes does: a resumed run ends with the final check the
+// run began with (not the flag's default), and a contradicting --held-out is refused.
+TEST(CliEvolveResume, KeepsTheHeldOutEpisodes) {
+  const std::string parts = run_dir("resume_held_out"), whole = run_dir("straight_held_out");
+  const std::string task = "evolve domains/tower3.yaml --seed 5 --action-failure 0.2 --held-out 7";
+  ASSERT_EQ(run_cli(task + " --generations 4 --out " + parts).exit_code, 0);
+  nlohmann::json cp = nlohmann::json::parse(testing::read_all(parts + "/checkpoint.json"));
+  EXPECT_EQ(cp["held_out_episodes"], 7);
+  const std::string before = testing::read_all(parts + "/checkpoint.json");
+  const auto refused = run_cli("evolve domains/tower3.yaml --resume " + parts + " --generations 8 --held-out 9");
+  EXPECT_EQ(refused.exit_code, 2);
+  EXPECT_NE(
+      refused.err.find("--held-out 9 contradicts the run in " + parts + "/checkpoint.json, which has --held-out 7"),
+      std::string::npos)
+      << refused.err;
+  EXPECT_TRUE(testing::read_all(parts + "/checkpoint.json") == before) << "a refused resume must not touch the run";
+
+  const auto resumed = run_cli("evolve domains/tower3.yaml --resume " + parts + " --generations 8 --json");
+  ASSERT_EQ(resumed.exit_code, 0) << resumed.err;
+  const auto straight = run_cli(task + " --generations 8 --json --out " + whole);
+  ASSERT_EQ(straight.exit_code, 0) << straight.err;
+  nlohmann::json a = nlohmann::json::parse(resumed.out), b = nlohmann::json::parse(straight.out);
+  expect_same_summary(a, b);
+  for (const char* key : {"held_out_episodes", "held_out_seed", "held_out_best", "held_out_planner"})
+    EXPECT_EQ(a[key], b[key]) << key;
+  EXPECT_EQ(a["held_out_episodes"], 7);
+  // Repeating the stored value is fine.
+  EXPECT_EQ(run_cli("evolve domains/tower3.yaml --resume " + parts + " --generations 9 --held-out 7 -q").exit_code, 0);
+  std::filesystem::remove_all(parts);
+  std::filesystem::remove_all(whole);
+}
+
 // A checkpoint without a checksum (version 1) would let anyone edit the journal: refused, exit 2.
 TEST(CliEvolveResume, AVersionOneCheckpointIsRefused) {
   const std::string dir = run_dir("resume_old_checkpoint");
