@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cctype>
 #include <charconv>
+#include <limits>
 #include <map>
 #include <optional>
 #include <tuple>
@@ -363,13 +364,16 @@ TreeParse fail_at(int line, std::string message) {
   return out;
 }
 
-// An element whose end tag never comes (a truncated file): the innermost one still open at the
-// end of the text, with its line and column. tinyxml2 reports this as a bare XML_ERROR_PARSING.
+// The first element that opens `depth_limit` deep (the root is 1 deep), with its line and column;
+// else, an element whose end tag never comes (a truncated file): the innermost one still open at
+// the end of the text. tinyxml2 reports the latter as a bare XML_ERROR_PARSING, the former
+// (nesting too deep) with a line only.
 struct OpenElement {
   std::string name;
   std::size_t line = 0, column = 0;
 };
-std::optional<OpenElement> unclosed_element(std::string_view xml) {
+std::optional<OpenElement> unclosed_element(std::string_view xml,
+                                            std::size_t depth_limit = std::numeric_limits<std::size_t>::max()) {
   std::vector<OpenElement> open;
   std::size_t line = 1, line_start = 0;
   auto skip_to = [&](std::size_t from, std::string_view end) {
@@ -414,6 +418,7 @@ std::optional<OpenElement> unclosed_element(std::string_view xml) {
         if (!open.empty() && open.back().name == name) open.pop_back();
       } else if (xml[n - 1] != '/') {
         open.push_back({name, tag_line, tag_column});
+        if (open.size() >= depth_limit) return open.back();
       }
     }
     for (std::size_t k = i; k < end && k < xml.size(); ++k)
@@ -462,6 +467,25 @@ TreeParse xml_syntax_error(const tinyxml2::XMLDocument& doc, std::string_view xm
       }
       what = detail.empty() ? "the document is not well formed" : detail;
       break;
+    case tinyxml2::XML_ELEMENT_DEPTH_EXCEEDED:
+      // tinyxml2 stops at the element that opens TINYXML2_MAX_ELEMENT_DEPTH - 1 deep; where the
+      // scan finds it on another line than tinyxml2 says, the first tag on tinyxml2's line.
+      what = detail.empty() ? "elements are nested too deep" : detail;
+      if (const std::optional<OpenElement> deep =
+              unclosed_element(xml, static_cast<std::size_t>(TINYXML2_MAX_ELEMENT_DEPTH - 1));
+          deep && deep->line == static_cast<std::size_t>(line)) {
+        TreeParse out = fail_at(line, "XML syntax: " + what + " (<" + deep->name + "> here is " +
+                                          std::to_string(TINYXML2_MAX_ELEMENT_DEPTH - 1) + " deep)");
+        out.error->column = deep->column;
+        return out;
+      }
+      if (line > 0) {
+        TreeParse out = fail_at(line, "XML syntax: " + what);
+        const std::size_t at = line_text(xml, static_cast<std::size_t>(line)).find('<');
+        out.error->column = at == std::string_view::npos ? 0 : at + 1;
+        return out;
+      }
+      break;
     default: what = detail.empty() ? std::string(doc.ErrorName()) : detail; break;
   }
   TreeParse out = fail_at(line, "XML syntax: " + what);
@@ -474,12 +498,23 @@ TreeParse parse_xml_impl(std::string_view xml, const Vocabulary& vocabulary) {
   if (doc.Parse(xml.data(), xml.size()) != tinyxml2::XML_SUCCESS) return xml_syntax_error(doc, xml);
   const tinyxml2::XMLElement* root = doc.RootElement();
   if (!root) return fail_at(0, "no root element");
-  if (std::string_view(root->Name()) != "root") return fail_at(root->GetLineNum(), "the root element must be <root>");
-  if (const char* format = root->Attribute("BTCPP_format"); format && std::string_view(format) != "4")
-    return fail_at(root->GetLineNum(), std::string("BTCPP_format=\"") + format + "\": only version 4 is supported");
+  // tinyxml2 gives lines only: the columns are found in the text (tag_column, attribute_column).
+  const auto at_element = [xml](const tinyxml2::XMLElement* e, std::string message) {
+    TreeParse out = fail_at(e->GetLineNum(), std::move(message));
+    out.error->column = tag_column(xml, out.error->line, e->Name());
+    return out;
+  };
+  const auto at_attribute = [xml](const tinyxml2::XMLAttribute* a, std::string message) {
+    TreeParse out = fail_at(a->GetLineNum(), std::move(message));
+    out.error->column = attribute_column(xml, out.error->line, a->Name());
+    return out;
+  };
+  if (std::string_view(root->Name()) != "root") return at_element(root, "the root element must be <root>");
+  if (const tinyxml2::XMLAttribute* format = root->FindAttribute("BTCPP_format");
+      format && std::string_view(format->Value()) != "4")
+    return at_attribute(format, std::string("BTCPP_format=\"") + format->Value() + "\": only version 4 is supported");
   if (auto* model = root->FirstChildElement("TreeNodesModel"); model && model->NextSiblingElement("TreeNodesModel"))
-    return fail_at(model->NextSiblingElement("TreeNodesModel")->GetLineNum(),
-                   "only a single <TreeNodesModel> is supported");
+    return at_element(model->NextSiblingElement("TreeNodesModel"), "only a single <TreeNodesModel> is supported");
 
   const tinyxml2::XMLElement* tree = nullptr;
   std::size_t tree_count = 0;
@@ -488,15 +523,18 @@ TreeParse parse_xml_impl(std::string_view xml, const Vocabulary& vocabulary) {
     for (auto* t = root->FirstChildElement("BehaviorTree"); t; t = t->NextSiblingElement("BehaviorTree"))
       if (const char* id = t->Attribute("ID"); id && std::string_view(id) == main) tree = t;
     if (!tree)
-      return fail_at(root->GetLineNum(), std::string("main_tree_to_execute=\"") + main + "\" names no <BehaviorTree>");
+      return at_attribute(root->FindAttribute("main_tree_to_execute"),
+                          std::string("main_tree_to_execute=\"") + main + "\" names no <BehaviorTree>");
   } else {
+    // At the second tree when there are more, else at the root.
+    const tinyxml2::XMLElement* first = root->FirstChildElement("BehaviorTree");
     if (tree_count != 1)
-      return fail_at(root->GetLineNum(),
-                     "without main_tree_to_execute the file must hold exactly one <BehaviorTree>, it holds " +
-                         std::to_string(tree_count));
-    tree = root->FirstChildElement("BehaviorTree");
+      return at_element(tree_count > 1 ? first->NextSiblingElement("BehaviorTree") : root,
+                        "without main_tree_to_execute the file must hold exactly one <BehaviorTree>, it holds " +
+                            std::to_string(tree_count));
+    tree = first;
   }
-  if (child_element_count(tree) != 1) return fail_at(tree->GetLineNum(), "<BehaviorTree> must have exactly 1 child");
+  if (child_element_count(tree) != 1) return at_element(tree, "<BehaviorTree> must have exactly 1 child");
   const char* tree_id = tree->Attribute("ID");
 
   const BtcppNames names(vocabulary, tree_id ? tree_id : "MainTree");
@@ -510,7 +548,7 @@ TreeParse parse_xml_impl(std::string_view xml, const Vocabulary& vocabulary) {
   out.tree = Tree::from_preorder(std::move(reader.nodes), reader.child_counts);
   if (std::string problem = out.tree.structure_error(); !problem.empty()) {
     out.tree = Tree{};
-    out.error = ParseError{static_cast<std::size_t>(tree->GetLineNum()), 0, "invalid tree: " + problem};
+    out.error = at_element(tree, "invalid tree: " + problem).error;
   }
   return out;
 }

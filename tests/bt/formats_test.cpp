@@ -175,6 +175,45 @@ TEST(Xml, ImportErrorsCarryTheLine) {
   }
 }
 
+// The errors tinyxml2 gives a line only (nesting too deep) and the checks of the root's attributes
+// and trees carry a column as every other XML error does: of the offending element or attribute.
+TEST(Xml, RootAndNestingErrorsCarryTheColumn) {
+  const Vocabulary v = make_test_vocabulary();
+  struct Case {
+    std::string xml;
+    std::size_t line, column;
+    const char* message_part;
+  };
+  std::string deep = "<root BTCPP_format=\"4\"><BehaviorTree ID=\"Main\">\n";
+  for (int k = 0; k < 120; ++k) deep += "<Sequence>\n";
+  // All on one line: the element 99 deep is the 97th <Sequence>, after <root> and <BehaviorTree>.
+  std::string flat = "<root><BehaviorTree>";
+  for (int k = 0; k < 120; ++k) flat += "<Sequence>";
+  const Case cases[] = {
+      {"<tree/>", 1, 1, "must be <root>"},
+      {"<root BTCPP_format=\"3\"><BehaviorTree><Wait/></BehaviorTree></root>", 1, 7, "only version 4"},
+      {"<root>\n  <BehaviorTree ID=\"A\"><Wait/></BehaviorTree>\n  <BehaviorTree "
+       "ID=\"B\"><Wait/></BehaviorTree>\n</root>",
+       3, 3, "it holds 2"},
+      {"<root>\n</root>", 1, 1, "it holds 0"},
+      {"<root BTCPP_format=\"4\" main_tree_to_execute=\"X\">\n<BehaviorTree ID=\"Y\"><Wait/></BehaviorTree></root>", 1,
+       24, "names no <BehaviorTree>"},
+      {"<root>\n  <BehaviorTree>\n<Wait/><Wait/></BehaviorTree></root>", 2, 3, "exactly 1 child"},
+      {"<root><BehaviorTree><Wait/></BehaviorTree>\n<TreeNodesModel/>\n  <TreeNodesModel/></root>", 3, 3,
+       "single <TreeNodesModel>"},
+      {deep, 98, 1, "too deep"},
+      {flat, 1, 21 + 10 * 96, "too deep"},
+  };
+  for (const Case& c : cases) {
+    SCOPED_TRACE(c.xml.substr(0, 120));
+    const TreeParse p = parse_btcpp_xml(c.xml, v);
+    ASSERT_FALSE(p.ok());
+    EXPECT_EQ(p.error->line, c.line) << p.error->message;
+    EXPECT_EQ(p.error->column, c.column) << p.error->message;
+    EXPECT_TRUE(contains(p.error->message, c.message_part)) << p.error->message;
+  }
+}
+
 // A hand-edited file that leaves an element open gets tinyxml2's error in plain words, at the
 // element's line and column, not its internal error code.
 TEST(Xml, SyntaxErrorsNameTheElementAndColumn) {
