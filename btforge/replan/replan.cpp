@@ -74,6 +74,13 @@ struct PlanCache {
   std::vector<std::vector<model::LiteralId>> regressed;
 };
 
+// Whether a condition of `tree` failed in the tick `last` holds the statuses of.
+bool failing_condition(const bt::Tree& tree, const std::vector<bt::Status>& last) {
+  for (std::size_t i = 0; i < last.size(); ++i)
+    if (last[i] == bt::Status::Failure && tree[i].kind == bt::NodeKind::Condition) return true;
+  return false;
+}
+
 bool holds_all(const model::State& s, const std::vector<model::LiteralId>& ls) {
   for (const model::LiteralId l : ls)
     if (!s.test(bt::to_index(l))) return false;
@@ -409,6 +416,22 @@ sim::EpisodeResult run_episode_with_replanning(const planner::Analysis& analysis
         status = bt::Status::Running;
         continue;
       }
+    } else if (node < 0 && !failing_condition(t.tree, last)) {
+      // Replanning expands conditions: a tree whose failure no condition saw (an action
+      // ticked before its precondition holds, with no condition in front of it) gives it none.
+      stop =
+          "the tree returned failure with no failing condition to expand (replanning expands conditions, not "
+          "actions)";
+      for (std::size_t i = 0; i < last.size(); ++i)
+        if (last[i] == bt::Status::Failure && t.tree[i].kind == bt::NodeKind::Action) {
+          stop += ": " + g.action(t.tree[i].leaf).name + " failed";
+          for (model::LiteralId p : g.action(t.tree[i].leaf).pre)
+            if (!world.evaluate(p)) {
+              stop += ", its precondition " + g.literal_name(p) + " does not hold";
+              break;
+            }
+          break;
+        }
     } else if (node < 0) {
       stop = "the tree returned failure and every failing condition is already expanded";
       for (std::size_t i = 0; i < last.size(); ++i)

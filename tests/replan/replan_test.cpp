@@ -42,6 +42,28 @@ model::State disturbed(const model::Grounded& g) {
   return s;
 }
 
+// A tree with no condition in front of an action that fails on its precondition gives
+// replanning nothing to expand: the reason says so, and names the action and the precondition
+// (it said "every failing condition is already expanded", with none there).
+TEST(Replan, AFailingActionWithoutAConditionSaysWhyNothingWasExpanded) {
+  const auto l = testing::load_file("domains/tower3.yaml");
+  ASSERT_TRUE(l.ok()) << l.errors;
+  const auto parse = bt::parse_genome("s( place(red,target) pick(red,table) )", l.grounded->vocabulary);
+  ASSERT_TRUE(parse.ok());
+  bt::Tree tree = parse.tree;
+  sim::SymbolicWorld world(*l.grounded);
+  ReplanOptions opt;
+  opt.episode.max_ticks = 50;
+  ReplanStats stats;
+  const sim::EpisodeResult r = run_episode_with_replanning(l.problem(), tree, world, opt, l.domain->cost, &stats);
+  EXPECT_EQ(r.outcome, sim::Outcome::Failure) << r.reason;
+  EXPECT_EQ(stats.failures_recovered, 0u);
+  EXPECT_NE(r.reason.find("no failing condition to expand"), std::string::npos) << r.reason;
+  EXPECT_NE(r.reason.find("place(red,target) failed, its precondition holding(red) does not hold"), std::string::npos)
+      << r.reason;
+  EXPECT_EQ(r.reason.find("already expanded"), std::string::npos) << r.reason;
+}
+
 TEST(Replan, RecoversFromAStateTheTreeNeverSaw) {
   const auto l = testing::load_file("domains/tower3.yaml");
   ASSERT_TRUE(l.ok()) << l.errors;
