@@ -351,6 +351,20 @@ TEST_F(MixedSizes, ABrickIsDrawnInAColourItsNameHasAsAWordNotInsideAnotherWord) 
   EXPECT_NE(colour["predator"], red);
   EXPECT_NE(colour["greenhouse"], green);
 }
+
+// A brick whose name names no colour gets one no other brick has: drawn by its index, `shredder`
+// (the third brick) was blue like `base_blue`, two bricks nothing told apart.
+TEST_F(MixedSizes, EveryBrickIsDrawnInAColourOfItsOwn) {
+  const nlohmann::json shown = shown_at_start();
+  ASSERT_TRUE(shown.contains("bricks")) << shown.dump();
+  std::map<std::vector<int>, std::string> owner;
+  for (const auto& b : shown["bricks"]) {
+    const auto name = b["name"].get<std::string>();
+    const auto [at, fresh] = owner.emplace(b["colour"].get<std::vector<int>>(), name);
+    EXPECT_TRUE(fresh) << name << " is drawn in the colour of " << at->second;
+  }
+  EXPECT_EQ(owner.size(), 6u);
+}
 #endif
 
 }  // namespace

@@ -11,14 +11,29 @@ var BtforgeScene3D = (function () {
   var PALETTE = [0xd0312d, 0x2e9e44, 0x1f5fbf, 0xf2c500, 0xf07f13, 0x7d3c98, 0x17becf, 0xe86aa6, 0x8b5a2b,
                  0x9bd11e, 0x23395d, 0x8a8a8a];
 
-  // A brick named after a colour ("red", "red2", "big_blue", "dark-green") is drawn in it, the
-  // name's first colour word; others by index. Whole words only: "shredder" and "greenhouse" name
-  // no colour.
-  function brickColour(name, index) {
+  // The colour a brick's name names ("red", "red2", "big_blue", "dark-green": its first colour
+  // word), else null. Whole words only: "shredder" and "greenhouse" name no colour.
+  function namedColour(name) {
     var words = name.toLowerCase().split(/[_\-0-9]+/);
     for (var w = 0; w < words.length; ++w)
       if (Object.prototype.hasOwnProperty.call(NAMED, words[w])) return NAMED[words[w]];
-    return PALETTE[index % PALETTE.length];
+    return null;
+  }
+
+  // Each brick's colour: the one its name names; the others, in order, the palette's colours no
+  // brick has yet (a `junk` drawn red beside a brick named `red` could not be told from it), and
+  // by index once the palette runs out.
+  function brickColours(names) {
+    var colours = names.map(namedColour);
+    var taken = colours.filter(function (c) { return c !== null; });
+    var next = 0;
+    for (var i = 0; i < names.length; ++i) {
+      if (colours[i] !== null) continue;
+      while (next < PALETTE.length && taken.indexOf(PALETTE[next]) >= 0) ++next;
+      colours[i] = next < PALETTE.length ? PALETTE[next] : PALETTE[i % PALETTE.length];
+      taken.push(colours[i]);
+    }
+    return colours;
   }
 
   // A text label as a sprite; the canvas is a power of two so WebGL1 mipmaps it without warning.
@@ -96,13 +111,14 @@ var BtforgeScene3D = (function () {
     var studHeight = sz * 0.18;
     var stud = new THREE.CylinderGeometry(pitch * 0.3, pitch * 0.3, studHeight, 20);
     var boxes = {};
+    var colours = brickColours(scene.bricks);
     for (var i = 0; i < scene.bricks.length; ++i) {
       var own = (scene.brick_sizes && scene.brick_sizes[i]) || scene.brick_size;
       var size = own.map(function (v) { return v * mm; });
       this.brickSizesMm.push(size);
       var key = size.join(' ');
       if (!boxes[key]) boxes[key] = new THREE.BoxGeometry(size[0], size[1], size[2]);
-      var colour = brickColour(scene.bricks[i], i);
+      var colour = colours[i];
       this.colours.push(colour);
       var material = new THREE.MeshLambertMaterial({ color: colour });
       var group = new THREE.Group();
