@@ -110,10 +110,10 @@ bt::Status StripsWorld::start(bt::LeafId action) {
   // latest start, so it goes last (C2 fails the later of two runs).
   bool restart = false;
   if (Running* r = find_running(action)) {
-    running_.erase(running_.begin() + (r - running_.data()));
+    end_run(*r);
     restart = true;
   }
-  running_.push_back(Running{action, 0, false, fate, restart, -1, variant});
+  running_.push_back(Running{action, 0, false, fate, restart, -1, variant, timings_[bt::to_index(action)], false});
   tick_changed_ = true;
   return bt::Status::Running;
 }
@@ -122,7 +122,7 @@ bt::Status StripsWorld::resume(bt::LeafId action) {
   Running* r = find_running(action);
   if (r == nullptr) return start(action);
   ++tick_resumes_;
-  const ActionTiming& t = timings_[bt::to_index(action)];
+  const ActionTiming& t = r->timing;
   bt::Status s = bt::Status::Running;
   if (r->fate == Fate::OneAgent) {
     failed_ = Failed{Failed::Kind::OneAgent, action, r->blocker};
@@ -133,11 +133,14 @@ bt::Status StripsWorld::resume(bt::LeafId action) {
       s = bt::Status::Failure;
     }
   } else if (r->advances >= t.duration) {
-    if (!r->applied) complete(*r);  // EffectTiming::AtSuccess
+    if (!r->applied) {  // EffectTiming::AtSuccess
+      r->applied = true;
+      complete(*r);
+    }
     s = bt::Status::Success;
   }
   if (s != bt::Status::Running) {
-    running_.erase(running_.begin() + (r - running_.data()));
+    end_run(*r);
     tick_changed_ = true;
   }
   return s;
@@ -152,7 +155,12 @@ void StripsWorld::halt(bt::LeafId action) {
     return;
   }
   // C4: before its effects the run is cancelled; after them they stay (what was done stays).
-  running_.erase(running_.begin() + (r - running_.data()));
+  end_run(*r);
+}
+
+void StripsWorld::end_run(const Running& r) {
+  if (r.timed) run_ended(r.action, r.advances, r.applied);
+  running_.erase(running_.begin() + (&r - running_.data()));
 }
 
 void StripsWorld::complete(const Running& r) {
@@ -167,7 +175,7 @@ void StripsWorld::complete(const Running& r) {
 void StripsWorld::fail_later_starts() {
   const Running* first = nullptr;
   for (auto& r : running_) {
-    if (r.fate == Fate::OneAgent || r.advances >= timings_[bt::to_index(r.action)].duration) continue;
+    if (r.fate == Fate::OneAgent || r.advances >= r.timing.duration) continue;
     if (first == nullptr) {
       first = &r;
     } else {
@@ -183,8 +191,14 @@ void StripsWorld::advance() {
   bool event = false;
   for (auto& r : running_) {
     r.absorbs_halt = false;
-    const ActionTiming& t = timings_[bt::to_index(r.action)];
-    if (r.fate == Fate::OneAgent || r.advances >= t.duration) continue;
+    if (r.fate == Fate::OneAgent) continue;
+    if (r.advances == 0 && !r.timed && times_run(r.action, r.timing)) {
+      r.timed = true;
+      r.timing.effects = std::max(1, r.timing.effects);
+      r.timing.duration = std::max(r.timing.effects, r.timing.duration);
+    }
+    const ActionTiming& t = r.timing;
+    if (r.advances >= t.duration) continue;
     ++r.advances;
     event = event || r.advances == t.effects || r.advances == t.duration;
     if (r.advances == t.effects && r.fate == Fate::Runs && effect_timing_ == EffectTiming::AtCompletion) {
@@ -200,7 +214,7 @@ void StripsWorld::advance() {
 std::uint64_t StripsWorld::quiet_ticks() const {
   if (!last_tick_quiet_) return 0;
   const Running& r = running_.front();
-  const ActionTiming& t = timings_[bt::to_index(r.action)];
+  const ActionTiming& t = r.timing;
   if (r.fate == Fate::OneAgent) return 0;
   const int next_event = r.fate == Fate::FailsAtRandom || r.advances < t.effects ? t.effects : t.duration;
   return next_event > r.advances + 1 ? static_cast<std::uint64_t>(next_event - r.advances - 1) : 0;

@@ -102,6 +102,14 @@ class StripsWorld : public bt::World {
   // fail, so a world that draws random numbers here draws one per applicable start, in tick order.
   // Never asked for an auxiliary action (model::is_auxiliary): bookkeeping is no robot action.
   virtual bool fails_on_start(ActionId) { return false; }
+  // A world whose actions' times depend on where the previous ones left off (sim::SymbolicWorld:
+  // where the hand is): asked at a run's first advance, once C2 has decided it is the one agent's,
+  // whether to time it otherwise than timings()' entry (written to `timing`). run_ended() then
+  // tells when that run leaves after `advances` advances (done, failed, halted or restarted),
+  // `applied` if its effects are in the state. A run that is asked about owns the agent until the
+  // next one is. Never asked by this class itself: the planner's timings are timings()'.
+  virtual bool times_run(ActionId, ActionTiming&) { return false; }
+  virtual void run_ended(ActionId, int /*advances*/, bool /*applied*/) {}
 
  private:
   enum class Fate : std::uint8_t { Runs, FailsAtRandom, OneAgent };
@@ -116,10 +124,14 @@ class StripsWorld : public bt::World {
     int advances;  // advance() calls since the start
     bool applied;  // its effects are in the state
     Fate fate;
-    bool absorbs_halt;  // restarted this tick: the halt of the node it ran at does not cancel it
-    ActionId blocker;   // Fate::OneAgent: the action that was running
-    ActionId variant;   // the ground action whose effects apply: `action`, or its variant
+    bool absorbs_halt;    // restarted this tick: the halt of the node it ran at does not cancel it
+    ActionId blocker;     // Fate::OneAgent: the action that was running
+    ActionId variant;     // the ground action whose effects apply: `action`, or its variant
+    ActionTiming timing;  // timings()' entry, or what times_run() gave
+    bool timed;           // times_run() gave it: run_ended() is told
   };
+  // Takes `r` out of the runs, telling run_ended() when it was timed.
+  void end_run(const Running& r);
   Running* find_running(ActionId action);
   // The variant of `action`'s ADL action that applies in the state, for a leaf that names the
   // action itself (its first variant): -1 when none does or `action` names no such group.

@@ -51,4 +51,67 @@ double motion_seconds(const GripperConfig& g, double distance, double turn, bool
   return std::max({g.min_motion_seconds, distance / g.speed, std::abs(turn) / kWristTurnRate});
 }
 
+MotionProgress motion_progress(double elapsed, double duration, double length, double ramp, const MotionPhases& phases,
+                               int count) {
+  MotionProgress m;
+  if (duration <= 0.0 || elapsed >= duration) {
+    m.s = 1.0;
+    return m;
+  }
+  const double tau = std::max(0.0, elapsed / duration);
+  if (count > 0 && length > 0.0) {
+    // Each phase's smoothstep between its speeds.
+    double start = 0.0, covered = 0.0;
+    const auto n = static_cast<std::size_t>(count);
+    for (std::size_t i = 0; i < n; ++i) {
+      const MotionPhase& ph = phases[i];
+      const bool last = i + 1 == n;
+      if (ph.seconds <= 0.0 && !last) continue;
+      if (elapsed < start + ph.seconds || last) {
+        const double x = ph.seconds > 0.0 ? std::clamp((elapsed - start) / ph.seconds, 0.0, 1.0) : 1.0, x2 = x * x,
+                     x3 = x2 * x;
+        const double shape = x3 * (10.0 - 15.0 * x + 6.0 * x2);
+        const double slope = 30.0 * x2 * (1.0 - 2.0 * x + x2);
+        const double area = x2 * x2 * (2.5 - 3.0 * x + x2);
+        const double dv = ph.v1 - ph.v0;
+        m.s = (covered + ph.seconds * (ph.v0 * x + dv * area)) / length;
+        m.ds = (ph.v0 + dv * shape) / length;
+        m.dds = ph.seconds > 0.0 ? dv * slope / (ph.seconds * length) : 0.0;
+        break;
+      }
+      covered += ph.seconds * 0.5 * (ph.v0 + ph.v1);
+      start += ph.seconds;
+    }
+  } else if (ramp > 0.0 && ramp < 0.5) {
+    // Cruise: the speed rises along a smoothstep (10 x^3 - 15 x^4 + 6 x^5) over the first
+    // `ramp`, holds, and falls symmetrically; v = 1 / (1 - ramp) keeps the duration.
+    const double v = 1.0 / (1.0 - ramp);
+    const bool falling = tau > 1.0 - ramp;
+    const double u = falling ? 1.0 - tau : tau;
+    if (u < ramp) {
+      const double x = u / ramp, x2 = x * x, x3 = x2 * x;
+      const double shape = x3 * (10.0 - 15.0 * x + 6.0 * x2);  // speed / v
+      const double slope = 30.0 * x2 * (1.0 - 2.0 * x + x2);   // d shape / dx
+      const double area = x2 * x2 * (2.5 - 3.0 * x + x2);      // integral of shape over [0, x]
+      m.s = v * ramp * area;
+      m.ds = v * shape / duration;
+      m.dds = v * slope / (ramp * duration * duration);
+    } else {
+      m.s = v * (0.5 * ramp + (u - ramp));
+      m.ds = v / duration;
+    }
+    if (falling) {
+      m.s = 1.0 - m.s;
+      m.dds = -m.dds;
+    }
+  } else {
+    // Minimum jerk: s = 10 tau^3 - 15 tau^4 + 6 tau^5.
+    const double tau2 = tau * tau, tau3 = tau2 * tau;
+    m.s = tau3 * (10.0 - 15.0 * tau + 6.0 * tau2);
+    m.ds = 30.0 * tau2 * (1.0 - 2.0 * tau + tau2) / duration;
+    m.dds = 60.0 * tau * (1.0 - 3.0 * tau + 2.0 * tau2) / (duration * duration);
+  }
+  return m;
+}
+
 }  // namespace btforge::sim::physics

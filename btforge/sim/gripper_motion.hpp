@@ -39,4 +39,16 @@ int carry_profile(const GripperConfig& g, double distance, double turn, MotionPh
 // distance / speed, turn / kWristTurnRate, and never less than min_motion_seconds.
 double motion_seconds(const GripperConfig& g, double distance, double turn, bool carried_across);
 
+// How far a motion of `duration` s over `length` m has come `elapsed` s after its start, as
+// fractions of the line: s (done), ds (per s) and dds (per s^2). Its profile: `count` > 0 phases
+// (approach_profile), else a cruise between ramps each `ramp` of the duration (0 < ramp < 0.5),
+// else minimum jerk. The physics world's reference follows it (btforge/sim/physics/gripper.cpp
+// GripperPath::at), and the symbolic world finds where a halted skill stopped the hand by it
+// (skill_timing.hpp HandClock).
+struct MotionProgress {
+  double s = 0.0, ds = 0.0, dds = 0.0;
+};
+MotionProgress motion_progress(double elapsed, double duration, double length, double ramp, const MotionPhases& phases,
+                               int count);
+
 }  // namespace btforge::sim::physics

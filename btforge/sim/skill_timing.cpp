@@ -51,7 +51,72 @@ PerBrick<Spot> goal_layout(const SceneConfig& c, const model::Domain& domain) {
 
 int ticks(double seconds) { return std::max(1, static_cast<int>(std::ceil(seconds / bt::kTickSeconds - 1e-9))); }
 
+constexpr double kQuarterTurn = 3.14159265358979323846 / 2;
+
 }  // namespace
+
+SkillRun plan_skill(const SceneConfig& c, SkillKind skill, const HandPlace& from, const HandPlace& target) {
+  const GripperConfig& g = c.gripper;
+  const double carry_z = c.table_height + g.carry_height;
+  const bool carrying = skill == SkillKind::Place;
+  SkillRun run;
+  int tick = 0;
+  // A motion as the physics world's move_to starts it (btforge/sim/physics/skill_host.cpp): a
+  // carry across at carry height takes the approach profile, any other minimum jerk.
+  const auto move = [&](const HandPlace& a, const HandPlace& b) {
+    SkillMotion& m = run.motions[static_cast<std::size_t>(run.motion_count++)];
+    const double length = std::sqrt((b.x - a.x) * (b.x - a.x) + (b.y - a.y) * (b.y - a.y) + (b.z - a.z) * (b.z - a.z));
+    const double turn = b.yaw - a.yaw;
+    const bool across =
+        carrying && std::abs(a.z - carry_z) <= c.tolerances.z && std::abs(b.z - carry_z) <= c.tolerances.z;
+    m.start = tick;
+    m.from = a;
+    m.to = b;
+    m.seconds = motion_seconds(g, length, turn, across);
+    m.phase_count = across ? carry_profile(g, length, turn, m.phases) : 0;
+    m.ramp = m.phase_count == 0 && across ? kCarryRamp : 0.0;
+    const int n = ticks(m.seconds);
+    tick += n;
+    return n;
+  };
+  // skills.cpp aim: the target's yaw nearest the wrist's, under the footprint's symmetry.
+  const double yaw = from.yaw + std::remainder(target.yaw - from.yaw, kQuarterTurn);
+  const HandPlace above{target.x, target.y, carry_z, yaw};
+  const HandPlace bottom{target.x, target.y, target.z + (carrying ? g.release_height : 0.0), yaw};
+  SkillTicks& t = run.ticks;
+  // transit_above: from below carry height and elsewhere, straight up first (turning), then across.
+  if (from.z < carry_z - c.tolerances.z && std::hypot(above.x - from.x, above.y - from.y) > c.tolerances.xy) {
+    const HandPlace up{from.x, from.y, carry_z, yaw};
+    t.transit = move(from, up);
+    t.transit += move(up, above);
+  } else {
+    t.transit = move(from, above);
+  }
+  t.descend = move(above, bottom);
+  // The act holds the bottom: a tick while the fingers close or open, the push's ramp and hold.
+  SkillMotion& act = run.motions[static_cast<std::size_t>(run.motion_count++)];
+  act.start = tick;
+  act.from = act.to = bottom;
+  t.act = skill == SkillKind::Press ? ticks(kPressRampSeconds + g.press_hold) : 1;
+  t.effects_after_act = skill == SkillKind::Press;
+  tick += t.act;
+  t.rise = move(bottom, above);
+  return run;
+}
+
+HandPlace SkillRun::where(int advances, bool applied) const {
+  // Without its effects the run ended at the bottom at the latest: its rise never began.
+  const int n = applied ? advances : std::min(advances, ticks.transit + ticks.descend);
+  std::size_t i = 0;
+  while (i + 1 < static_cast<std::size_t>(motion_count) && motions[i + 1].start <= n) ++i;
+  const SkillMotion& m = motions[i];
+  const HandPlace& a = m.from;
+  const HandPlace& b = m.to;
+  const double length = std::sqrt((b.x - a.x) * (b.x - a.x) + (b.y - a.y) * (b.y - a.y) + (b.z - a.z) * (b.z - a.z));
+  const double s =
+      motion_progress((n - m.start) * bt::kTickSeconds, m.seconds, length, m.ramp, m.phases, m.phase_count).s;
+  return HandPlace{a.x + s * (b.x - a.x), a.y + s * (b.y - a.y), a.z + s * (b.z - a.z), a.yaw + s * (b.yaw - a.yaw)};
+}
 
 std::vector<std::optional<SkillTicks>> skill_ticks(const SceneConfig& c, const model::Grounded& grounded) {
   std::vector<std::optional<SkillTicks>> out(grounded.actions.size());
@@ -63,8 +128,7 @@ std::vector<std::optional<SkillTicks>> skill_ticks(const SceneConfig& c, const m
     const StartPose& s = start_poses[bt::to_index(b)];
     return Spot{s.x, s.y, s.z, s.yaw};
   };
-  const GripperConfig& g = c.gripper;
-  const double carry_z = c.table_height + g.carry_height;
+  const double carry_z = c.table_height + c.gripper.carry_height;
   // Brick b lying on the support object `support` (a brick where the goal puts it, a spot, the
   // table place: b's table pose); where b starts when the action names no support.
   const auto on_support = [&](int b, model::ObjectId support) {
@@ -82,11 +146,8 @@ std::vector<std::optional<SkillTicks>> skill_ticks(const SceneConfig& c, const m
     }
     return start(b);
   };
-  const auto across = [&](const Spot& from, const Spot& to, bool carrying) {
-    const double turn = std::remainder(to.yaw - from.yaw, 3.14159265358979323846 / 2);
-    return ticks(motion_seconds(g, std::hypot(to.x - from.x, to.y - from.y), turn, carrying));
-  };
-  const auto vertical = [&](double z) { return ticks(motion_seconds(g, std::max(0.0, carry_z - z), 0.0, false)); };
+  const auto at_carry = [&](const Spot& s) { return HandPlace{s.x, s.y, carry_z, s.yaw}; };
+  const auto centre = [](const Spot& s) { return HandPlace{s.x, s.y, s.z, s.yaw}; };
   for (std::size_t i = 0; i < grounded.actions.size(); ++i) {
     const model::GroundAction& a = grounded.actions[i];
     const ActionBinding* binding = c.action_binding(a.template_index);
@@ -96,35 +157,85 @@ std::vector<std::optional<SkillTicks>> skill_ticks(const SceneConfig& c, const m
     const model::ObjectId support = binding->support_param >= 0 && bt::to_index(binding->support_param) < a.args.size()
                                         ? a.args[bt::to_index(binding->support_param)]
                                         : -1;
-    SkillTicks t;
+    const Spot at = on_support(b, support);
+    // The hand at carry height where the plan's order leaves it (above).
+    HandPlace from;
     switch (binding->skill) {
-      case SkillKind::Pick: {
-        const Spot at = on_support(b, support);
-        const Spot from = goal_support[b].said() ? goal[b] : Spot{0.0, 0.0, 0.0, at.yaw};
-        t.transit = across(from, at, false);
-        t.descend = t.rise = vertical(at.z);
-        t.act = 1;
+      case SkillKind::Pick:
+        from = goal_support[b].said() ? at_carry(goal[b]) : HandPlace{0.0, 0.0, carry_z, at.yaw};
         break;
-      }
-      case SkillKind::Place: {
-        const Spot to = on_support(b, support);
-        t.transit = across(start(b), to, true);
-        t.descend = t.rise = vertical(to.z + g.release_height);
-        t.act = 1;
-        break;
-      }
-      case SkillKind::Press: {
-        const Spot at = on_support(b, support);
-        t.transit = across(at, at, false);
-        t.descend = t.rise = vertical(at.z);
-        t.act = ticks(kPressRampSeconds + g.press_hold);
-        t.effects_after_act = true;
-        break;
-      }
+      case SkillKind::Place: from = at_carry(start(b)); break;
+      case SkillKind::Press: from = at_carry(at); break;
     }
+    const SkillTicks t = plan_skill(c, binding->skill, from, centre(at)).ticks;
     out[i] = t;
   }
   return out;
+}
+
+HandClock::HandClock(SceneConfig c, const model::Grounded& grounded, const std::vector<bool>& timed)
+    : c_(std::move(c)), actions_(grounded.actions.size()) {
+  for (std::size_t i = 0; i < grounded.actions.size() && i < timed.size(); ++i) {
+    if (!timed[i]) continue;
+    const model::GroundAction& a = grounded.actions[i];
+    const ActionBinding* binding = c_.action_binding(a.template_index);
+    if (!binding || binding->brick_param < 0 || bt::to_index(binding->brick_param) >= a.args.size()) continue;
+    Bound bound;
+    bound.skill = binding->skill;
+    bound.brick = c_.brick_index(a.args[bt::to_index(binding->brick_param)]);
+    if (bound.brick < 0) continue;
+    if (binding->support_param >= 0 && bt::to_index(binding->support_param) < a.args.size()) {
+      const model::ObjectId support = a.args[bt::to_index(binding->support_param)];
+      bound.support_brick = c_.brick_index(support);
+      bound.support_place = c_.place_index(support);
+    }
+    actions_[i] = bound;
+  }
+  for (const StartPose& p : c_.start_layout()) start_.push_back(HandPlace{p.x, p.y, p.z, p.yaw});
+  reset();
+}
+
+void HandClock::reset() {
+  hand_ = HandPlace{0.0, 0.0, c_.table_height + c_.gripper.carry_height, 0.0};  // physics' Scene::home
+  bricks_ = start_;
+  running_ = -1;
+}
+
+// Where the skill acts: the brick where it lies (pick, press), or where a place puts it (on the
+// support brick where that lies, on a spot, on the brick's table pose).
+HandPlace HandClock::target_of(const Bound& b) const {
+  if (b.skill != SkillKind::Place) return bricks_[b.brick];
+  const double h = c_.brick_height(b.brick);
+  if (b.support_brick >= 0) {
+    const HandPlace& below = bricks_[b.support_brick];
+    return HandPlace{below.x, below.y, below.z + 0.5 * (c_.brick_height(b.support_brick) + h), below.yaw};
+  }
+  if (b.support_place >= 0 && c_.place(b.support_place).kind == PlaceKind::Spot) {
+    const PlaceConfig& spot = c_.place(b.support_place);
+    return HandPlace{spot.x, spot.y, c_.table_height + 0.5 * h, spot.yaw};
+  }
+  const BrickConfig& brick = c_.brick(b.brick);
+  return HandPlace{brick.x, brick.y, c_.table_height + 0.5 * h, brick.yaw};
+}
+
+bool HandClock::start(model::ActionId a, model::ActionTiming& timing) {
+  const std::optional<Bound>& bound = actions_[bt::to_index(a)];
+  if (!bound) return false;
+  // One agent: a run still open when another is timed has ended (model::StripsWorld's C2).
+  if (running_ >= 0) end(running_, run_.ticks.timing().duration, true);
+  run_target_ = target_of(*bound);
+  run_ = plan_skill(c_, bound->skill, hand_, run_target_);
+  running_ = a;
+  timing = run_.ticks.timing();
+  return true;
+}
+
+void HandClock::end(model::ActionId a, int advances, bool applied) {
+  if (a != running_) return;
+  hand_ = run_.where(advances, applied);
+  const Bound& bound = *actions_[bt::to_index(a)];
+  if (applied && bound.skill == SkillKind::Place) bricks_[bound.brick] = run_target_;
+  running_ = -1;
 }
 
 }  // namespace btforge::sim::physics

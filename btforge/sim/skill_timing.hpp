@@ -4,11 +4,13 @@
 // world times it (gripper_motion.hpp) over the distances and heights of the scene's layout, in
 // whole 0.1 s ticks. So a scene with other brick sizes, tower heights, distances, speeds or
 // approach gets the timings its physics takes (docs/file-formats.md "Symbolic durations of skills").
+#include <array>
 #include <optional>
 #include <vector>
 
 #include "btforge/model/grounding.hpp"
 #include "btforge/model/strips_world.hpp"
+#include "btforge/sim/gripper_motion.hpp"
 #include "btforge/sim/scene_config.hpp"
 
 namespace btforge::sim::physics {
@@ -28,6 +30,38 @@ struct SkillTicks {
   }
 };
 
+// Where the gripper's reference is (at rest, or where a halt stopped it) and its wrist's yaw.
+struct HandPlace {
+  double x = 0.0, y = 0.0, z = 0.0, yaw = 0.0;
+};
+
+// One motion of a skill: from its start tick (advances since the skill's start) over `seconds`,
+// its profile as the physics world's GripperPath has it (gripper_motion.hpp motion_progress).
+struct SkillMotion {
+  int start = 0;
+  double seconds = 0.0, ramp = 0.0;
+  MotionPhases phases{};
+  int phase_count = 0;
+  HandPlace from, to;
+};
+
+// A skill's run as the physics world's skills move the hand (btforge/sim/physics/skills.cpp):
+// from `from`, a transit to carry height above the target (rising straight up first when below
+// it and elsewhere: transit_above), the descent, the act held at the bottom, the rise.
+struct SkillRun {
+  SkillTicks ticks;
+  std::array<SkillMotion, 5> motions{};
+  int motion_count = 0;
+  // Where the run leaves the hand after `advances` ticks: the reference then, as the physics
+  // world's stop() holds it. `applied`: its effects hold; one that ends without them (a halt
+  // before them, a random failure) never began its rise.
+  HandPlace where(int advances, bool applied) const;
+};
+
+// The run of `skill` from the hand at `from` onto the brick whose centre is (or, placed, comes to
+// be) at `target`, turning the wrist to its yaw under the footprint's symmetry, in scene `c`.
+SkillRun plan_skill(const SceneConfig& c, SkillKind skill, const HandPlace& from, const HandPlace& target);
+
 // Per ground action of `grounded` (whose domain's physics: section `c` is), its skill's ticks;
 // none for an action bound to no skill, or whose brick parameter names no brick. Where the hand
 // comes from and goes, in a plan that builds the goal's towers:
@@ -39,5 +73,40 @@ struct SkillTicks {
 //   press(b, s): where the place onto s left the hand, so no transit but the shortest motion.
 // Heights are those of the brick on its support there; the hand travels at carry height.
 std::vector<std::optional<SkillTicks>> skill_ticks(const SceneConfig& c, const model::Grounded& grounded);
+
+// The symbolic world's gripper (docs/ARCHITECTURE.md "Symbolic timings from the hand's place"):
+// where the hand is and where each brick lies, so that each skill's action is timed when it
+// starts from where the hand actually is (plan_skill), as the physics world's skills move it:
+// home at reset, where the last action ended, or where a halt stopped it (inside its descent,
+// its lift or retreat). Bricks lie where they start until a place's effects put them on its target.
+class HandClock {
+ public:
+  // `timed`: per ground action, whether it takes its skill's time (sim::default_timings).
+  HandClock(SceneConfig c, const model::Grounded& grounded, const std::vector<bool>& timed);
+  // The hand at home (carry height above the scene's origin, wrist at 0), bricks at their start.
+  void reset();
+  // Times the run of `a` that starts now; false (nothing changes) for an action it does not time.
+  // A run still open (done, not yet resumed) leaves the hand where it ended.
+  bool start(model::ActionId a, model::ActionTiming& timing);
+  // The run of `a` ends after `advances` ticks (`applied`: its effects hold); another's changes nothing.
+  void end(model::ActionId a, int advances, bool applied);
+  const HandPlace& hand() const { return hand_; }
+
+ private:
+  struct Bound {
+    SkillKind skill = SkillKind::Pick;
+    int brick = -1, support_brick = -1, support_place = -1;
+  };
+  HandPlace target_of(const Bound& b) const;
+
+  SceneConfig c_;
+  std::vector<std::optional<Bound>> actions_;
+  PerBrick<HandPlace> start_;
+  PerBrick<HandPlace> bricks_;
+  HandPlace hand_;
+  SkillRun run_;
+  model::ActionId running_ = -1;
+  HandPlace run_target_;
+};
 
 }  // namespace btforge::sim::physics

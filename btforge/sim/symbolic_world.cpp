@@ -11,33 +11,66 @@
 
 namespace btforge::sim {
 
-std::vector<model::ActionTiming> default_timings(const model::Grounded& grounded) {
-  // The skills' ticks from the scene, when the domain has one that reads (btforge/sim/skill_timing.hpp).
+namespace {
+
+// The scene of the domain's physics: section, when it has one that reads.
+std::optional<physics::SceneConfig> scene_of(const model::Grounded& grounded) {
+  if (!grounded.domain || !grounded.domain->physics.present()) return std::nullopt;
+  physics::SceneConfigResult scene = physics::parse_scene_config(*grounded.domain);
+  if (!scene.config) return std::nullopt;
+  return std::move(*scene.config);
+}
+
+// Per ground action, the skill's ticks where it takes them (btforge/sim/skill_timing.hpp): bound
+// to a skill, no duration declared in the file or set on the grounded action.
+std::vector<std::optional<physics::SkillTicks>> skill_timed(const model::Grounded& grounded,
+                                                            const physics::SceneConfig* scene) {
   std::vector<std::optional<physics::SkillTicks>> skills(grounded.actions.size());
-  if (grounded.domain && grounded.domain->physics.present()) {
-    const physics::SceneConfigResult scene = physics::parse_scene_config(*grounded.domain);
-    if (scene.config) skills = physics::skill_ticks(*scene.config, grounded);
-  }
-  std::vector<model::ActionTiming> out;
-  out.reserve(grounded.actions.size());
+  if (!scene) return skills;
+  skills = physics::skill_ticks(*scene, grounded);
   for (std::size_t i = 0; i < grounded.actions.size(); ++i) {
     const model::GroundAction& a = grounded.actions[i];
-    const int d = std::max(1, a.duration_ticks);
     const model::ActionTemplate* t =
         grounded.domain && bt::IdSpan<model::ActionTemplate, int>(grounded.domain->actions).contains(a.template_index)
             ? &grounded.domain->action(a.template_index)
             : nullptr;
     // A duration given in the file, or set on the grounded action, wins.
-    if ((t && t->duration_declared) || a.duration_ticks != 1 || !t || !skills[i])
-      out.push_back({d, d});
-    else
-      out.push_back(skills[i]->timing());
+    if ((t && t->duration_declared) || a.duration_ticks != 1 || !t) skills[i].reset();
+  }
+  return skills;
+}
+
+std::vector<model::ActionTiming> timings_of(const model::Grounded& grounded,
+                                            const std::vector<std::optional<physics::SkillTicks>>& skills) {
+  std::vector<model::ActionTiming> out;
+  out.reserve(grounded.actions.size());
+  for (std::size_t i = 0; i < grounded.actions.size(); ++i) {
+    const int d = std::max(1, grounded.actions[i].duration_ticks);
+    out.push_back(skills[i] ? skills[i]->timing() : model::ActionTiming{d, d});
   }
   return out;
 }
 
+}  // namespace
+
+std::vector<model::ActionTiming> default_timings(const model::Grounded& grounded) {
+  const std::optional<physics::SceneConfig> scene = scene_of(grounded);
+  return timings_of(grounded, skill_timed(grounded, scene ? &*scene : nullptr));
+}
+
+void SymbolicWorld::init_timings(const model::Grounded& grounded) {
+  std::optional<physics::SceneConfig> scene = scene_of(grounded);
+  const std::vector<std::optional<physics::SkillTicks>> skills = skill_timed(grounded, scene ? &*scene : nullptr);
+  strips_.set_timings(timings_of(grounded, skills));
+  if (!scene) return;
+  std::vector<bool> timed(skills.size());
+  for (std::size_t i = 0; i < skills.size(); ++i) timed[i] = skills[i].has_value();
+  strips_.clock.emplace(std::move(*scene), grounded, timed);
+}
+
 void SymbolicWorld::reset(std::uint64_t seed) {
   strips_.reset();
+  if (strips_.clock) strips_.clock->reset();
   strips_.episode_seed = seed;
   strips_.starts = 0;
 }

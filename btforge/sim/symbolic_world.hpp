@@ -15,6 +15,7 @@
 #include "btforge/model/state.hpp"
 #include "btforge/model/strips_world.hpp"
 #include "btforge/sim/episode.hpp"
+#include "btforge/sim/skill_timing.hpp"
 
 namespace btforge::sim {
 
@@ -39,7 +40,7 @@ class SymbolicWorld : public EpisodeWorld {
   explicit SymbolicWorld(const model::Grounded& grounded,
                          model::EffectTiming timing = model::EffectTiming::AtCompletion)
       : strips_(grounded, timing) {
-    strips_.set_timings(default_timings(grounded));
+    init_timings(grounded);
     strips_.set_executed_limit(kListedActions);
   }
 
@@ -54,9 +55,18 @@ class SymbolicWorld : public EpisodeWorld {
   // Probability that a running action fails at random instead of completing.
   void set_action_failure_probability(double p) { strips_.failure_probability = p; }
   void set_effect_timing(model::EffectTiming timing) { strips_.set_effect_timing(timing); }
-  void set_timings(std::vector<model::ActionTiming> timings) { strips_.set_timings(std::move(timings)); }
+  // Timings given fix each action's (a declared or unit timing): the hand's place no longer times them.
+  void set_timings(std::vector<model::ActionTiming> timings) {
+    strips_.set_timings(std::move(timings));
+    strips_.clock.reset();
+  }
   const std::vector<model::ActionTiming>& timings() const { return strips_.timings(); }
+  // An action's timing where the plan's order leaves the hand (default_timings); a run of it is
+  // timed from where the hand is when it starts (hand_clock()).
   const model::ActionTiming& timing(model::ActionId a) const { return strips_.timings()[bt::to_index(a)]; }
+  // The gripper the skills' actions are timed by (physics::HandClock); none without a scene's
+  // skills or after set_timings.
+  const physics::HandClock* hand_clock() const { return strips_.clock ? &*strips_.clock : nullptr; }
   // model::StripsWorld::quiet_ticks and skip: ticks an episode may jump over exactly.
   std::uint64_t quiet_ticks() const { return strips_.quiet_ticks(); }
   void skip(std::uint64_t ticks) { strips_.skip(ticks); }
@@ -88,10 +98,18 @@ class SymbolicWorld : public EpisodeWorld {
     double failure_probability = 0.0;
     std::uint64_t episode_seed = 0;  // as after reset(0)
     std::uint64_t starts = 0;        // applicable starts since reset
+    // Times each skill's run from the hand's place (C3, docs/ARCHITECTURE.md "Symbolic timings
+    // from the hand's place").
+    std::optional<physics::HandClock> clock;
 
    private:
     bool fails_on_start(model::ActionId) override;
+    bool times_run(model::ActionId a, model::ActionTiming& timing) override { return clock && clock->start(a, timing); }
+    void run_ended(model::ActionId a, int advances, bool applied) override {
+      if (clock) clock->end(a, advances, applied);
+    }
   };
+  void init_timings(const model::Grounded& grounded);
   Failing strips_;
 };
 
