@@ -175,10 +175,11 @@ TEST(CliRun, TowerSolutionSucceedsInEveryEpisode) {
   EXPECT_EQ(j["episodes"], 5);
   EXPECT_EQ(j["successes"], 5);
   EXPECT_DOUBLE_EQ(j["success_rate"].get<double>(), 1.0);
-  // Each action until its effects (sim::default_timings from the scene: pick 9 ticks, place 14
-  // onto the target and 13 onto a brick, press 7), then the tick that finds the goal.
-  EXPECT_DOUBLE_EQ(j["mean_ticks"].get<double>(), 82.0);
-  EXPECT_NEAR(j["sim_seconds"].get<double>(), 5 * 8.2, 1e-9);
+  // Each action until its effects, timed from where the one before left the hand (the lift or
+  // retreat it was halted in first: physics::HandClock), then the tick that finds the goal: the
+  // 103 ticks physics takes (`bench_conformance agree --domain domains/tower3.yaml`).
+  EXPECT_DOUBLE_EQ(j["mean_ticks"].get<double>(), 103.0);
+  EXPECT_NEAR(j["sim_seconds"].get<double>(), 5 * 10.3, 1e-9);
   ASSERT_EQ(j["results"].size(), 5u);
   EXPECT_EQ(j["results"][0]["executed_actions"].size(), 8u);
 }
@@ -229,14 +230,14 @@ TEST(CliShow, EpisodeReplaysTheFailedEpisodesRunListsBySeed) {
 TEST(CliRun, RandomActionFailuresAreReproducibleFromTheSeed) {
   const std::string cmd =
       "run domains/tower3.yaml --tree tests/data/tower3.solution.genome --episodes 20 "
-      "--action-failure 0.3 --max-ticks 100 --until status --json --seed ";
+      "--action-failure 0.3 --max-ticks 125 --until status --json --seed ";
   const auto a = nlohmann::json::parse(run_cli(cmd + "11").out);
   const auto b = nlohmann::json::parse(run_cli(cmd + "11").out);
   EXPECT_EQ(a["results"], b["results"]);
   EXPECT_EQ(a["mean_cost"], b["mean_cost"]);
   // A failed action fails its Fallback and so the root: those episodes end early as failures.
   EXPECT_LT(a["successes"].get<int>(), 20);
-  EXPECT_LT(a["mean_ticks"].get<double>(), 82.0);  // the 82 of an episode without failures
+  EXPECT_LT(a["mean_ticks"].get<double>(), 103.0);  // the 103 of an episode without failures
   bool saw_failure = false;
   for (const auto& e : a["results"])
     if (e["outcome"] == "failure") {

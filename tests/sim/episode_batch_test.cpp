@@ -38,7 +38,7 @@ sim::BatchSettings settings(std::size_t episodes = kEpisodes) {
   sim::BatchSettings batch;
   batch.seed = 11;
   batch.episodes = episodes;
-  batch.episode.max_ticks = 100;  // some episodes time out (82 ticks without a failure)
+  batch.episode.max_ticks = 125;  // some episodes time out (103 ticks without a failure)
   batch.episode.until = sim::Until::Status;
   batch.episode.weights = tower().domain.cost;
   return batch;

@@ -24,12 +24,15 @@ TEST(Episode, HandWrittenTowerTreeSucceedsWithTheExpectedActions) {
                                              "place(green,red)",  "press(green,red)",  "pick(blue,table)",
                                              "place(blue,green)", "press(blue,green)"};
   EXPECT_EQ(r.executed_actions, expected);
-  // Each action runs until its effects hold (sim::default_timings: the grasp, release or merge),
-  // when the reactive tree moves on and halts it in its lift or retreat; then the final tick
-  // that finds every goal condition true.
+  // Each action runs until its effects hold (the grasp, release or merge), when the reactive tree
+  // moves on and halts it in its lift or retreat, which the next one first finishes (the hand's
+  // place times each run: physics::HandClock); then the final tick that finds every goal
+  // condition true. More than the actions' timings where the plan's order leaves the hand; the
+  // 103 ticks the physics world takes (`bench_conformance agree --domain domains/tower3.yaml`).
   std::uint64_t ticks = 1;
   for (const auto& a : expected) ticks += static_cast<std::uint64_t>(world.timing(tower().action(a)).effects);
-  EXPECT_EQ(r.ticks, ticks);
+  EXPECT_GT(r.ticks, ticks);
+  EXPECT_EQ(r.ticks, 103u);
   EXPECT_DOUBLE_EQ(r.sim_seconds, static_cast<double>(r.ticks) * bt::kTickSeconds);
   // Thesis cost: no brick error in the symbolic world, 0.1 per node.
   EXPECT_NEAR(r.cost, 0.1 * static_cast<double>(tree.size()), 1e-9);

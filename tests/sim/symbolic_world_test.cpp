@@ -2,7 +2,12 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <string>
+
 #include "btforge/model/pddl_reader.hpp"
+#include "btforge/sim/gripper_motion.hpp"
+#include "btforge/sim/scene_config.hpp"
 #include "btforge/sim/seed.hpp"
 #include "tests/sim/sim_fixture.hpp"
 
@@ -380,6 +385,99 @@ TEST(TaskMaxTicks, MeasuresPlansOfVerySlowActions) {
   EXPECT_GT(*ticks, 8'000'000u);  // 8 actions of a million ticks
   EXPECT_EQ(sim::task_max_ticks(tree, slow), sim::kBudgetMargin * *ticks);
   EXPECT_FALSE(sim::ticks_to_goal(tower().tree("s( place(red,target) )"), tower().grounded));
+}
+
+// ---- the hand's place times each run (docs/ARCHITECTURE.md "Symbolic timings from the hand's
+// place"): these fail where an action's timing is fixed per ground action. ----
+
+// Drives one action as a tree does: started, resumed each tick, `halt_after` ticks after its
+// effects hold (`effect`) halted (-1: resumed until it returns Success). Returns the ticks from
+// its start until its effects hold.
+int run_action(sim::SymbolicWorld& world, const char* action, const char* effect, int halt_after = -1) {
+  const bt::LeafId a = tower().action(action);
+  const model::LiteralId e = tower().literal(effect);
+  EXPECT_EQ(world.start(a), bt::Status::Running);
+  int ticks = 0, effects_at = -1;
+  for (int tick = 1; tick < 200; ++tick) {
+    world.advance();
+    if (effects_at < 0 && world.holds(e)) effects_at = tick;
+    if (halt_after >= 0 && effects_at >= 0 && tick == effects_at + halt_after) {
+      world.halt(a);
+      return effects_at;
+    }
+    if (world.resume(a) != bt::Status::Running) return effects_at;
+    ticks = tick;
+  }
+  ADD_FAILURE() << action << " still running after " << ticks << " ticks";
+  return effects_at;
+}
+
+// A reactive tree halts pick at the grasp; place then first lifts the brick from there (the physics
+// world's transit_above rises first): the whole lift, or what a later halt left of it.
+TEST(SymbolicWorld, AHaltedPicksLiftAddsToThePlacesTime) {
+  sim::SymbolicWorld world(tower().grounded);
+  const model::ActionTiming pick = world.timing(tower().action("pick(red,table)"));
+  const model::ActionTiming place = world.timing(tower().action("place(red,target)"));
+  const int lift = pick.duration - pick.effects;
+  ASSERT_GT(lift, 2);
+  // pick ran to Success: the hand waits at carry height above red, as the timing assumes.
+  world.reset();
+  EXPECT_EQ(run_action(world, "pick(red,table)", "holding(red)"), pick.effects);
+  const int after_success = run_action(world, "place(red,target)", "on(red,target)");
+  EXPECT_EQ(after_success, place.effects);
+  // Halted at the grasp: the place lifts the brick the whole way first.
+  world.reset();
+  run_action(world, "pick(red,table)", "holding(red)", 0);
+  EXPECT_EQ(run_action(world, "place(red,target)", "on(red,target)"), after_success + lift);
+  // Halted two ticks into the lift: less of it is left.
+  world.reset();
+  run_action(world, "pick(red,table)", "holding(red)", 2);
+  const int partway = run_action(world, "place(red,target)", "on(red,target)");
+  EXPECT_GT(partway, after_success);
+  EXPECT_LT(partway, after_success + lift);
+  // A place halted at its release leaves the hand down there too: the next pick rises first.
+  const model::ActionTiming pick_green = world.timing(tower().action("pick(green,table)"));
+  world.reset();
+  run_action(world, "pick(red,table)", "holding(red)");
+  run_action(world, "place(red,target)", "on(red,target)", 0);
+  const int retreat = place.duration - place.effects;
+  EXPECT_EQ(run_action(world, "pick(green,table)", "holding(green)"), pick_green.effects + retreat);
+  // Unit timings given: every run takes its tick, wherever the hand is.
+  testing::one_tick_actions(world).reset();
+  run_action(world, "pick(red,table)", "holding(red)", 0);
+  EXPECT_EQ(run_action(world, "place(red,target)", "on(red,target)"), 1);
+}
+
+// The first pick starts from the gripper's home (the scene's origin at carry height), not from
+// above the brick's goal tower: with tower3's target moved off the origin, they differ.
+TEST(SymbolicWorld, AFirstPickFromHomeTakesTheHomeDistance) {
+  std::string text = testing::slurp(testing::source_path("domains/tower3.yaml"));
+  const std::string spot = "at: [0.0, 0.0, 0]";
+  ASSERT_NE(text.find(spot), std::string::npos);
+  text.replace(text.find(spot), spot.size(), "at: [0.10, 0.10, 0]");
+  auto loaded = model::load_domain_text(text, "tower3-off-origin.yaml");
+  ASSERT_TRUE(loaded.domain);
+  auto g = model::ground(*loaded.domain);
+  ASSERT_TRUE(g.grounded);
+  const auto scene = sim::physics::parse_scene_config(*loaded.domain);
+  ASSERT_TRUE(scene.config);
+  const sim::physics::GripperConfig& gripper = scene.config->gripper;
+  const auto ticks = [](double seconds) { return static_cast<int>(std::ceil(seconds / bt::kTickSeconds - 1e-9)); };
+  // red starts at (0.05, -0.0866): 0.1 m from home, 0.193 m from the target.
+  const int from_home = ticks(sim::physics::motion_seconds(gripper, std::hypot(0.05, -0.0866), 0.0, false));
+  const int from_goal = ticks(sim::physics::motion_seconds(gripper, std::hypot(0.05, -0.1866), 0.0, false));
+  ASSERT_LT(from_home, from_goal);
+  sim::SymbolicWorld world(*g.grounded);
+  const bt::LeafId pick = g.grounded->vocabulary.find("pick(red,table)")->leaf;
+  const model::LiteralId holding = g.grounded->vocabulary.find("holding(red)")->leaf;
+  EXPECT_EQ(world.start(pick), bt::Status::Running);
+  int effects_at = 0;
+  while (!world.holds(holding) && effects_at < 100) {
+    world.advance();
+    ++effects_at;
+    EXPECT_EQ(world.resume(pick), bt::Status::Running);
+  }
+  EXPECT_EQ(effects_at, world.timing(pick).effects - from_goal + from_home);
 }
 
 }  // namespace
