@@ -64,7 +64,7 @@ SkillRun plan_skill(const SceneConfig& c, SkillKind skill, const HandPlace& from
   // A motion as the physics world's move_to starts it (btforge/sim/physics/skill_host.cpp): a
   // carry across at carry height takes the approach profile, any other minimum jerk.
   const auto move = [&](const HandPlace& a, const HandPlace& b) {
-    SkillMotion& m = run.motions[static_cast<std::size_t>(run.motion_count++)];
+    SkillMotion& m = run.motions[run.motion_count++];
     const double length = std::sqrt((b.x - a.x) * (b.x - a.x) + (b.y - a.y) * (b.y - a.y) + (b.z - a.z) * (b.z - a.z));
     const double turn = b.yaw - a.yaw;
     const bool across =
@@ -94,7 +94,7 @@ SkillRun plan_skill(const SceneConfig& c, SkillKind skill, const HandPlace& from
   }
   t.descend = move(above, bottom);
   // The act holds the bottom: a tick while the fingers close or open, the push's ramp and hold.
-  SkillMotion& act = run.motions[static_cast<std::size_t>(run.motion_count++)];
+  SkillMotion& act = run.motions[run.motion_count++];
   act.start = tick;
   act.from = act.to = bottom;
   t.act = skill == SkillKind::Press ? ticks(kPressRampSeconds + g.press_hold) : 1;
@@ -108,7 +108,7 @@ HandPlace SkillRun::where(int advances, bool applied) const {
   // Without its effects the run ended at the bottom at the latest: its rise never began.
   const int n = applied ? advances : std::min(advances, ticks.transit + ticks.descend);
   std::size_t i = 0;
-  while (i + 1 < static_cast<std::size_t>(motion_count) && motions[i + 1].start <= n) ++i;
+  while (i + 1 < motion_count && motions[i + 1].start <= n) ++i;
   const SkillMotion& m = motions[i];
   const HandPlace& a = m.from;
   const HandPlace& b = m.to;

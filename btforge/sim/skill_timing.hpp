@@ -5,6 +5,7 @@
 // whole 0.1 s ticks. So a scene with other brick sizes, tower heights, distances, speeds or
 // approach gets the timings its physics takes (docs/file-formats.md "Symbolic durations of skills").
 #include <array>
+#include <cstddef>
 #include <optional>
 #include <vector>
 
@@ -51,7 +52,7 @@ struct SkillMotion {
 struct SkillRun {
   SkillTicks ticks;
   std::array<SkillMotion, 5> motions{};
-  int motion_count = 0;
+  std::size_t motion_count = 0;
   // Where the run leaves the hand after `advances` ticks: the reference then, as the physics
   // world's stop() holds it. `applied`: its effects hold; one that ends without them (a halt
   // before them, a random failure) never began its rise.

@@ -27,7 +27,9 @@ using model::State;  // btforge/model/state.hpp
 // (btforge/sim/skill_timing.hpp), its effects at the grasp, release or merge and its Success
 // after the lift or retreat (docs/ARCHITECTURE.md "The action contract, as the worlds implement
 // it"; `bench_conformance calibrate` measures them against physics); any other, and every action
-// of a domain whose physics: section does not read, one tick.
+// of a domain whose physics: section does not read, one tick. The skill's ticks here are those
+// from where the plan's order leaves the hand; SymbolicWorld times each run of it from where the
+// hand is when it starts (physics::HandClock).
 std::vector<model::ActionTiming> default_timings(const model::Grounded& grounded);
 
 // EpisodeOptions::stop_interval for a symbolic episode that is polled for a stop (the GA's): a tick
@@ -115,13 +117,12 @@ class SymbolicWorld : public EpisodeWorld {
 
 // The tick budget of an episode of `tree` when none is given (`--max-ticks`): kBudgetMargin
 // times the ticks it takes to the goal in the undisturbed symbolic world, that is the plan's
-// length in the skills' durations in this scene (default_timings); never less than kMinMaxTicks,
-// and kMinMaxTicks when the tree does not reach the goal there. The margin: the symbolic world
-// ends each action at its effects where a reactive tree halts the lift or retreat, but physics
-// stops the hand over ticks (mixed16's 44 actions take 513 ticks here and 680-790 in physics
-// without drops), and every drop or knock
-// repeats a carry (with drops 0.2 and knocks 0.3, episodes of up to 1,189 ticks, which a flat
-// 1000 would time out).
+// length in the skills' runs in this scene (physics::HandClock); never less than kMinMaxTicks,
+// and kMinMaxTicks when the tree does not reach the goal there. The margin: undisturbed, the
+// symbolic world takes physics' ticks (each run timed from the hand's place: mixed16's 44
+// actions take 751 ticks in both, bench/RESULTS.md "Symbolic timings from the hand's place"),
+// but every drop or knock repeats a carry (with drops 0.2 and knocks 0.3, episodes of up to
+// 1,189 ticks, which a flat 1000 would time out).
 inline constexpr std::uint64_t kMinMaxTicks = 1000;
 inline constexpr std::uint64_t kBudgetMargin = 5;
 std::uint64_t task_max_ticks(const bt::Tree& tree, const model::Grounded& grounded);

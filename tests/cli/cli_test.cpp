@@ -683,15 +683,16 @@ namespace {
 using testing::run_cli;
 
 TEST(CliShow, EpisodeMarksEveryNodeWithItsLastStatus) {
-  // After 40 ticks of the tower tree red stands on the target and green is being placed (pick
-  // takes 9 ticks to its effects, place 14 onto the target and 13 onto red, sim::default_timings).
-  const auto r = run_cli("show domains/tower3.yaml --tree tests/data/tower3.solution.genome --episode --max-ticks 40");
+  // After 50 ticks of the tower tree red stands on the target and green is being placed (pick
+  // takes 9 ticks to its effects, place 14 onto the target plus the 4 of the lift pick was halted
+  // in, pick(green) 13 with place's retreat, and place onto red 17 with the lift: physics::HandClock).
+  const auto r = run_cli("show domains/tower3.yaml --tree tests/data/tower3.solution.genome --episode --max-ticks 50");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.out.find("[+]     condition on(red,target)"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("[-]     condition on(green,red)"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("[~]       action place(green,red)"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("[ ]     condition on(blue,green)"), std::string::npos) << r.out;
-  EXPECT_NE(r.err.find("timeout after 40 ticks"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("timeout after 50 ticks"), std::string::npos) << r.err;
   const auto dot = run_cli("show domains/tower3.yaml --tree tests/data/tower3.solution.genome --episode --format dot");
   ASSERT_EQ(dot.exit_code, 0) << dot.err;
   EXPECT_NE(dot.out.find("green"), std::string::npos);  // success outlines
