@@ -73,7 +73,7 @@ SkillRun plan_skill(const SceneConfig& c, SkillKind skill, const HandPlace& from
     m.from = a;
     m.to = b;
     m.seconds = motion_seconds(g, length, turn, across);
-    m.phase_count = across ? carry_profile(g, length, turn, m.phases) : 0;
+    m.phase_count = across ? carry_profile(g, length, turn, run.carry) : 0;
     m.ramp = m.phase_count == 0 && across ? kCarryRamp : 0.0;
     const int n = ticks(m.seconds);
     tick += n;
@@ -81,11 +81,12 @@ SkillRun plan_skill(const SceneConfig& c, SkillKind skill, const HandPlace& from
   };
   // skills.cpp aim: the target's yaw nearest the wrist's, under the footprint's symmetry.
   const double yaw = from.yaw + std::remainder(target.yaw - from.yaw, kQuarterTurn);
+  const double dx = target.x - from.x, dy = target.y - from.y;
   const HandPlace above{target.x, target.y, carry_z, yaw};
   const HandPlace bottom{target.x, target.y, target.z + (carrying ? g.release_height : 0.0), yaw};
   SkillTicks& t = run.ticks;
   // transit_above: from below carry height and elsewhere, straight up first (turning), then across.
-  if (from.z < carry_z - c.tolerances.z && std::hypot(above.x - from.x, above.y - from.y) > c.tolerances.xy) {
+  if (from.z < carry_z - c.tolerances.z && dx * dx + dy * dy > c.tolerances.xy * c.tolerances.xy) {
     const HandPlace up{from.x, from.y, carry_z, yaw};
     t.transit = move(from, up);
     t.transit += move(up, above);
@@ -107,14 +108,14 @@ SkillRun plan_skill(const SceneConfig& c, SkillKind skill, const HandPlace& from
 HandPlace SkillRun::where(int advances, bool applied) const {
   // Without its effects the run ended at the bottom at the latest: its rise never began.
   const int n = applied ? advances : std::min(advances, ticks.transit + ticks.descend);
+  if (n >= ticks.timing().duration) return motions[motion_count - 1].to;
   std::size_t i = 0;
   while (i + 1 < motion_count && motions[i + 1].start <= n) ++i;
   const SkillMotion& m = motions[i];
   const HandPlace& a = m.from;
   const HandPlace& b = m.to;
   const double length = std::sqrt((b.x - a.x) * (b.x - a.x) + (b.y - a.y) * (b.y - a.y) + (b.z - a.z) * (b.z - a.z));
-  const double s =
-      motion_progress((n - m.start) * bt::kTickSeconds, m.seconds, length, m.ramp, m.phases, m.phase_count).s;
+  const double s = motion_progress((n - m.start) * bt::kTickSeconds, m.seconds, length, m.ramp, carry, m.phase_count).s;
   return HandPlace{a.x + s * (b.x - a.x), a.y + s * (b.y - a.y), a.z + s * (b.z - a.z), a.yaw + s * (b.yaw - a.yaw)};
 }
 
@@ -174,7 +175,7 @@ std::vector<std::optional<SkillTicks>> skill_ticks(const SceneConfig& c, const m
 }
 
 HandClock::HandClock(SceneConfig c, const model::Grounded& grounded, const std::vector<bool>& timed)
-    : c_(std::move(c)), actions_(grounded.actions.size()) {
+    : c_(std::move(c)), actions_(grounded.actions.size()), planned_(grounded.actions.size()) {
   for (std::size_t i = 0; i < grounded.actions.size() && i < timed.size(); ++i) {
     if (!timed[i]) continue;
     const model::GroundAction& a = grounded.actions[i];
@@ -222,19 +223,35 @@ bool HandClock::start(model::ActionId a, model::ActionTiming& timing) {
   const std::optional<Bound>& bound = actions_[bt::to_index(a)];
   if (!bound) return false;
   // One agent: a run still open when another is timed has ended (model::StripsWorld's C2).
-  if (running_ >= 0) end(running_, run_.ticks.timing().duration, true);
-  run_target_ = target_of(*bound);
-  run_ = plan_skill(c_, bound->skill, hand_, run_target_);
+  if (running_ >= 0) end(running_, planned_[bt::to_index(running_)].run.ticks.timing().duration, true);
+  const HandPlace target = target_of(*bound);
+  Planned& p = planned_[bt::to_index(a)];
+  const auto same = [](const HandPlace& u, const HandPlace& v) {
+    return u.x == v.x && u.y == v.y && u.z == v.z && u.yaw == v.yaw;
+  };
+  if (!p.valid || !same(p.from, hand_) || !same(p.target, target)) {
+    p.run = plan_skill(c_, bound->skill, hand_, target);
+    p.from = hand_;
+    p.target = target;
+    p.valid = true;
+    p.ended_after = -1;
+  }
   running_ = a;
-  timing = run_.ticks.timing();
+  timing = p.run.ticks.timing();
   return true;
 }
 
 void HandClock::end(model::ActionId a, int advances, bool applied) {
   if (a != running_) return;
-  hand_ = run_.where(advances, applied);
+  Planned& p = planned_[bt::to_index(a)];
+  if (p.ended_after != advances || p.ended_applied != applied) {
+    p.ended = p.run.where(advances, applied);
+    p.ended_after = advances;
+    p.ended_applied = applied;
+  }
+  hand_ = p.ended;
   const Bound& bound = *actions_[bt::to_index(a)];
-  if (applied && bound.skill == SkillKind::Place) bricks_[bound.brick] = run_target_;
+  if (applied && bound.skill == SkillKind::Place) bricks_[bound.brick] = p.target;
   running_ = -1;
 }
 

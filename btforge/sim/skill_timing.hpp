@@ -38,11 +38,11 @@ struct HandPlace {
 
 // One motion of a skill: from its start tick (advances since the skill's start) over `seconds`,
 // its profile as the physics world's GripperPath has it (gripper_motion.hpp motion_progress).
+// A carry's phases are the run's (one carry at most).
 struct SkillMotion {
   int start = 0;
-  double seconds = 0.0, ramp = 0.0;
-  MotionPhases phases{};
   int phase_count = 0;
+  double seconds = 0.0, ramp = 0.0;
   HandPlace from, to;
 };
 
@@ -53,6 +53,7 @@ struct SkillRun {
   SkillTicks ticks;
   std::array<SkillMotion, 5> motions{};
   std::size_t motion_count = 0;
+  MotionPhases carry{};  // the phases of the motion with phase_count > 0
   // Where the run leaves the hand after `advances` ticks: the reference then, as the physics
   // world's stop() holds it. `applied`: its effects hold; one that ends without them (a halt
   // before them, a random failure) never began its rise.
@@ -99,15 +100,25 @@ class HandClock {
     int brick = -1, support_brick = -1, support_place = -1;
   };
   HandPlace target_of(const Bound& b) const;
+  // A run planned from a hand place onto a target: an episode that repeats another (the GA's)
+  // starts each action from the same places, so each action keeps its last plan.
+  struct Planned {
+    bool valid = false;
+    HandPlace from, target;
+    SkillRun run;
+    // Its last end (advances, applied) and where that left the hand (SkillRun::where).
+    int ended_after = -1;
+    bool ended_applied = false;
+    HandPlace ended;
+  };
 
   SceneConfig c_;
   std::vector<std::optional<Bound>> actions_;
   PerBrick<HandPlace> start_;
   PerBrick<HandPlace> bricks_;
+  std::vector<Planned> planned_;  // per ground action
   HandPlace hand_;
-  SkillRun run_;
-  model::ActionId running_ = -1;
-  HandPlace run_target_;
+  model::ActionId running_ = -1;  // its run: planned_'s
 };
 
 }  // namespace btforge::sim::physics
