@@ -107,7 +107,7 @@ class StripsWorld : public bt::World {
   // whether to time it otherwise than timings()' entry (written to `timing`). run_ended() then
   // tells when that run leaves after `advances` advances (done, failed, halted or restarted),
   // `applied` if its effects are in the state. A run that is asked about owns the agent until the
-  // next one is. Never asked by this class itself: the planner's timings are timings()'.
+  // next one is. Here nothing is timed otherwise: the planner's timings are timings()'.
   virtual bool times_run(ActionId, ActionTiming&) { return false; }
   virtual void run_ended(ActionId, int /*advances*/, bool /*applied*/) {}
 
