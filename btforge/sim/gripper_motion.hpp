@@ -42,9 +42,11 @@ double motion_seconds(const GripperConfig& g, double distance, double turn, bool
 // How far a motion of `duration` s over `length` m has come `elapsed` s after its start, as
 // fractions of the line: s (done), ds (per s) and dds (per s^2). Its profile: `count` > 0 phases
 // (approach_profile), else a cruise between ramps each `ramp` of the duration (0 < ramp < 0.5),
-// else minimum jerk. The physics world's reference follows it (btforge/sim/physics/gripper.cpp
-// GripperPath::at), and the symbolic world finds where a halted skill stopped the hand by it
-// (skill_timing.hpp HandClock).
+// else minimum jerk: the profile of the physics world's reference (btforge/sim/physics/gripper.cpp
+// GripperPath::at), by which the symbolic world finds where a halted skill stopped the hand
+// (skill_timing.hpp HandClock). GripperPath::at keeps its own evaluation: calling this one from
+// it (the same arithmetic, rounded in another order) changed the carriage's contact dynamics
+// enough to fail tests/physics/skills_test.cpp ACarriedBrickApproachesItsTargetSlowly.
 struct MotionProgress {
   double s = 0.0, ds = 0.0, dds = 0.0;
 };
