@@ -15,6 +15,7 @@
 #include "btforge/model/state.hpp"
 #include "btforge/model/strips_world.hpp"
 #include "btforge/sim/episode.hpp"
+#include "btforge/sim/skill_timing.hpp"
 
 namespace btforge::sim {
 
@@ -26,7 +27,9 @@ using model::State;  // btforge/model/state.hpp
 // (btforge/sim/skill_timing.hpp), its effects at the grasp, release or merge and its Success
 // after the lift or retreat (docs/ARCHITECTURE.md "The action contract, as the worlds implement
 // it"; `bench_conformance calibrate` measures them against physics); any other, and every action
-// of a domain whose physics: section does not read, one tick.
+// of a domain whose physics: section does not read, one tick. The skill's ticks here are those
+// from where the plan's order leaves the hand; SymbolicWorld times each run of it from where the
+// hand is when it starts (physics::HandClock).
 std::vector<model::ActionTiming> default_timings(const model::Grounded& grounded);
 
 // EpisodeOptions::stop_interval for a symbolic episode that is polled for a stop (the GA's): a tick
@@ -39,7 +42,7 @@ class SymbolicWorld : public EpisodeWorld {
   explicit SymbolicWorld(const model::Grounded& grounded,
                          model::EffectTiming timing = model::EffectTiming::AtCompletion)
       : strips_(grounded, timing) {
-    strips_.set_timings(default_timings(grounded));
+    init_timings(grounded);
     strips_.set_executed_limit(kListedActions);
   }
 
@@ -54,9 +57,18 @@ class SymbolicWorld : public EpisodeWorld {
   // Probability that a running action fails at random instead of completing.
   void set_action_failure_probability(double p) { strips_.failure_probability = p; }
   void set_effect_timing(model::EffectTiming timing) { strips_.set_effect_timing(timing); }
-  void set_timings(std::vector<model::ActionTiming> timings) { strips_.set_timings(std::move(timings)); }
+  // Timings given fix each action's (a declared or unit timing): the hand's place no longer times them.
+  void set_timings(std::vector<model::ActionTiming> timings) {
+    strips_.set_timings(std::move(timings));
+    strips_.clock.reset();
+  }
   const std::vector<model::ActionTiming>& timings() const { return strips_.timings(); }
+  // An action's timing where the plan's order leaves the hand (default_timings); a run of it is
+  // timed from where the hand is when it starts (hand_clock()).
   const model::ActionTiming& timing(model::ActionId a) const { return strips_.timings()[bt::to_index(a)]; }
+  // The gripper the skills' actions are timed by (physics::HandClock); none without a scene's
+  // skills or after set_timings.
+  const physics::HandClock* hand_clock() const { return strips_.clock ? &*strips_.clock : nullptr; }
   // model::StripsWorld::quiet_ticks and skip: ticks an episode may jump over exactly.
   std::uint64_t quiet_ticks() const { return strips_.quiet_ticks(); }
   void skip(std::uint64_t ticks) { strips_.skip(ticks); }
@@ -88,22 +100,29 @@ class SymbolicWorld : public EpisodeWorld {
     double failure_probability = 0.0;
     std::uint64_t episode_seed = 0;  // as after reset(0)
     std::uint64_t starts = 0;        // applicable starts since reset
+    // Times each skill's run from the hand's place (C3, docs/ARCHITECTURE.md "Symbolic timings
+    // from the hand's place").
+    std::optional<physics::HandClock> clock;
 
    private:
     bool fails_on_start(model::ActionId) override;
+    bool times_run(model::ActionId a, model::ActionTiming& timing) override { return clock && clock->start(a, timing); }
+    void run_ended(model::ActionId a, int advances, bool applied) override {
+      if (clock) clock->end(a, advances, applied);
+    }
   };
+  void init_timings(const model::Grounded& grounded);
   Failing strips_;
 };
 
 // The tick budget of an episode of `tree` when none is given (`--max-ticks`): kBudgetMargin
 // times the ticks it takes to the goal in the undisturbed symbolic world, that is the plan's
-// length in the skills' durations in this scene (default_timings); never less than kMinMaxTicks,
-// and kMinMaxTicks when the tree does not reach the goal there. The margin: the symbolic world
-// ends each action at its effects where a reactive tree halts the lift or retreat, but physics
-// stops the hand over ticks (mixed16's 44 actions take 513 ticks here and 680-790 in physics
-// without drops), and every drop or knock
-// repeats a carry (with drops 0.2 and knocks 0.3, episodes of up to 1,189 ticks, which a flat
-// 1000 would time out).
+// length in the skills' runs in this scene (physics::HandClock); never less than kMinMaxTicks,
+// and kMinMaxTicks when the tree does not reach the goal there. The margin: undisturbed, the
+// symbolic world takes physics' ticks (each run timed from the hand's place: mixed16's 44
+// actions take 751 ticks in both, bench/RESULTS.md "Symbolic timings from the hand's place"),
+// but every drop or knock repeats a carry (with drops 0.2 and knocks 0.3, episodes of up to
+// 1,189 ticks, which a flat 1000 would time out).
 inline constexpr std::uint64_t kMinMaxTicks = 1000;
 inline constexpr std::uint64_t kBudgetMargin = 5;
 std::uint64_t task_max_ticks(const bt::Tree& tree, const model::Grounded& grounded);
