@@ -16,6 +16,7 @@
 #include "cli/json_errors.hpp"
 #include "cli/planning.hpp"
 #include "btforge/ga/config.hpp"
+#include "btforge/model/diagnostic_list.hpp"
 #include "btforge/model/names.hpp"
 #ifdef BTFORGE_HAS_PHYSICS
 #include "btforge/sim/physics/physics_world.hpp"
@@ -219,7 +220,8 @@ CommandRun add_check_command(CLI::App& app) {
       std::cout << opt->domain << ": domain '" << d.name << "' is valid: " << model::declared_type_count(d)
                 << " types, " << d.objects.size() << " objects, " << written.predicates << " predicates, "
                 << written.actions << " actions" << compiled << "; " << g.literal_count() << " ground literals, "
-                << g.action_count() << " ground actions; " << warnings.size() << " warning(s)\n";
+                << g.action_count() << " ground actions; " << model::counted(warnings, model::Severity::Warning)
+                << " warning(s)\n";
 #ifdef BTFORGE_HAS_PHYSICS
       if (physics.config)
         std::cout << opt->domain << ": physics scene: " << physics.config->bricks.size() << " bricks, "

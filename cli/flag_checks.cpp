@@ -62,6 +62,20 @@ void unknown_options(const CLI::App& app, std::vector<std::string>& out) {
   for (const CLI::App* sub : app.get_subcommands()) unknown_options(*sub, out);
 }
 
+// The known name closest to the unknown flag `u`: within a typo (model::closest_name), or else
+// the longest known flag that `u` extends by more words ("--action-failure-probability" for
+// --action-failure, as the YAML key action_failure_probability reads), which no edit distance
+// reaches.
+std::string closest_flag(const std::string& u, const std::vector<std::string>& names) {
+  std::string best = model::closest_name(u, names);
+  if (!best.empty()) return best;
+  for (const std::string& n : names)
+    if (n.size() > 3 && n.size() > best.size() && u.size() > n.size() && u.compare(0, n.size(), n) == 0 &&
+        (u[n.size()] == '-' || u[n.size()] == '_'))
+      best = n;
+  return best;
+}
+
 }  // namespace
 
 CLI::Validator non_empty() {
@@ -154,7 +168,7 @@ std::string flag_failure_message(const CLI::App* app, const CLI::Error& e) {
     unknown_options(*app, unknown);
     option_names(*app, names);
     for (const auto& u : unknown)
-      if (std::string best = model::closest_name(u, names); !best.empty()) {
+      if (std::string best = closest_flag(u, names); !best.empty()) {
         what = "unknown option " + shown(u) + model::suggestion(best);
         break;
       }

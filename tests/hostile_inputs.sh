@@ -117,6 +117,8 @@ check "a 17 MiB run of ( under a raised cap" 2 "unexpected character '('" none -
 check "a 5000-character token" 2 "xxxxxxxx...'" none -- run "$D" --tree "$BOX/long.genome"
 check "terminal escapes in a token" 2 "\\x1b" none -- run "$D" --tree "$BOX/escape.genome"
 check "a directory as domain" 2 "is a directory, not a file" none -- check "$BOX/dir"
+# Refused by name: opening a FIFO for reading waits for a writer.
+check "a FIFO as domain" 2 "is a named pipe (FIFO), not a regular file" none -- check "$BOX/fifo"
 check "a dangling link as domain" 2 "is a symbolic link to nothing" none -- check "$BOX/dangling.xml"
 ln -s dir "$BOX/link-to-dir.yaml"
 check "a link to a directory as domain" 2 "is a symbolic link to a directory ('dir')" none -- check "$BOX/link-to-dir.yaml"

@@ -10,11 +10,6 @@ namespace {
 
 using nlohmann::json;
 
-// "an action", "a sequence".
-std::string with_article(const std::string& type) {
-  return (type.empty() || std::string_view("aeiou").find(type[0]) == std::string_view::npos ? "a " : "an ") + type;
-}
-
 std::optional<NodeKind> kind_from_type(std::string_view type) {
   if (type == "sequence") return NodeKind::Sequence;
   if (type == "fallback") return NodeKind::Fallback;
@@ -119,12 +114,13 @@ bool JsonReader::read_node(const json& value, const json*& children_out) {
     const std::string& key = it.key();
     const bool allowed = key == "type" || (is_leaf(*kind) ? key == "name" : key == "children") ||
                          (*kind == NodeKind::Parallel && key == "threshold");
-    if (!allowed) return fail(key, "unexpected key " + shown_token(key) + " in " + with_article(type) + " node", true);
+    if (!allowed)
+      return fail(key, "unexpected key " + shown_token(key) + " in " + io::with_article(type) + " node", true);
   }
 
   if (is_leaf(*kind)) {
     auto name_it = value.find("name");
-    if (name_it == value.end()) return fail("", with_article(type) + " needs a \"name\"");
+    if (name_it == value.end()) return fail("", io::with_article(type) + " needs a \"name\"");
     if (!name_it->is_string()) return fail("name", "\"name\" must be a string");
     const std::string name = name_it->get<std::string>();
     auto leaf = vocabulary_.find(name);
@@ -141,10 +137,10 @@ bool JsonReader::read_node(const json& value, const json*& children_out) {
   }
 
   auto children_it = value.find("children");
-  if (children_it == value.end()) return fail("", with_article(type) + " needs \"children\"");
+  if (children_it == value.end()) return fail("", io::with_article(type) + " needs \"children\"");
   if (!children_it->is_array()) return fail("children", "\"children\" must be an array");
   const json& children = *children_it;
-  if (children.empty()) return fail("children", with_article(type) + " needs at least one child");
+  if (children.empty()) return fail("children", io::with_article(type) + " needs at least one child");
   Node node = Node::control(*kind);
   if (*kind == NodeKind::Parallel) {
     auto threshold_it = value.find("threshold");

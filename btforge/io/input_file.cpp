@@ -44,10 +44,31 @@ std::string link_target(const std::string& path) {
   return out;
 }
 
+// A name for a descriptor the caller already holds (a shell pipe: `cat d.yaml | btforge check
+// /dev/stdin`, `<(...)`): whatever it is, it is open at the other end, and reading it never blocks
+// in open().
+bool names_a_descriptor(const std::string& path) {
+  return path == "/dev/stdin" || path.rfind("/dev/fd/", 0) == 0 || path.rfind("/proc/self/fd/", 0) == 0;
+}
+
+// What a file that no input can be is, for the error: a FIFO blocks open() until a writer comes,
+// a socket cannot be opened, a disk holds no domain. A character device is read up to the cap
+// (/dev/zero is an error after the cap, /dev/null an empty file: input_file.hpp).
+const char* special_kind(mode_t mode) {
+  if (S_ISFIFO(mode)) return "a named pipe (FIFO)";
+  if (S_ISBLK(mode)) return "a block device";
+  if (S_ISSOCK(mode)) return "a socket";
+  return nullptr;
+}
+
 }  // namespace
 
 std::string read_input_file(const std::string& path, std::string& content) {
   content.clear();
+  // Decided by name, before open(), which on a FIFO waits for a writer that may never come.
+  if (struct stat named{}; !names_a_descriptor(path) && ::stat(path.c_str(), &named) == 0)
+    if (const char* kind = special_kind(named.st_mode))
+      return std::string("is ") + kind + ", not a regular file (give the file itself, or /dev/stdin for a pipe)";
   const int fd = ::open(path.c_str(), O_RDONLY | O_NOCTTY | O_CLOEXEC);
   if (fd < 0) {
     const int error = errno;

@@ -13,10 +13,13 @@ inline constexpr std::uint64_t kDefaultMaxInputBytes = 16ull << 20;
 void set_max_input_bytes(std::uint64_t bytes);
 std::uint64_t max_input_bytes();
 
-// Reads the whole of `path` into `content` (FIFOs and character devices too, up to the cap).
-// Empty string on success, else the reason without the path: "is a directory", "cannot open:
-// No such file or directory", "is larger than the 16 MiB input limit (raise it with
-// --max-input-mb)". A UTF-8 byte-order mark is kept (the readers skip it).
+// Reads the whole of `path` into `content`, up to the cap. Empty string on success, else the
+// reason without the path: "is a directory", "is a named pipe (FIFO), not a regular file ...",
+// "cannot open: No such file or directory", "is larger than the 16 MiB input limit (raise it with
+// --max-input-mb)". Character devices are read up to the cap; FIFOs, sockets and block devices
+// are refused by name unless the name is a descriptor's (/dev/stdin, /dev/fd/N,
+// /proc/self/fd/N: a shell pipe), which is read as it comes.
+// A UTF-8 byte-order mark is kept (the readers skip it).
 std::string read_input_file(const std::string& path, std::string& content);
 
 // "16 MiB", "512 KiB", "100 bytes".

@@ -38,6 +38,11 @@ std::size_t escape_bytes(std::string_view text, bool controls, std::size_t max_b
   return i;
 }
 
+std::string with_article(const std::string& word, bool quoted) {
+  const bool vowel = !word.empty() && std::string_view("aeiouAEIOU").find(word[0]) != std::string_view::npos;
+  return (vowel ? "an " : "a ") + (quoted ? "'" + word + "'" : word);
+}
+
 std::string binary_kind(std::string_view text) {
   struct Signature {
     std::string_view magic;

@@ -19,6 +19,11 @@ std::size_t utf8_length(std::string_view s, std::size_t i);
 // bytes, never inside a character or an escape; returns how many bytes of `text` it took.
 std::size_t escape_bytes(std::string_view text, bool controls, std::size_t max_bytes, std::string& out);
 
+// "an action", "a sequence"; with `quoted`, the word in single quotes: "an 'object'". The
+// article goes by the word's first letter (a vowel: "an"), which the names of btforge's node kinds
+// and of most types follow.
+std::string with_article(const std::string& word, bool quoted = false);
+
 // What a reader of a text format is handed when the user named a binary file (an image, an
 // archive): "a PNG image", "gzip data", ... for a known signature, "binary data" when the first
 // bytes hold a NUL among mostly non-text bytes, "" for text (which may still hold a stray NUL:

@@ -1,5 +1,6 @@
 #include "btforge/model/diagnostic.hpp"
 
+#include <cstring>
 #include <mutex>
 #include <string_view>
 #include <unordered_set>
@@ -69,14 +70,41 @@ void cap_diagnostics(std::vector<Diagnostic>& diagnostics, const FileName& file)
     ++listed;
     kept.push_back(std::move(d));
   }
-  auto more = [&](std::size_t k, Severity severity, const char* what) {
-    if (k > 0)
-      kept.push_back(
-          {severity, SourceLoc{file, 0, 0}, "... and " + std::to_string(k) + " more " + what + (k == 1 ? "" : "s")});
-  };
-  more(errors_left_out, Severity::Error, "error");
-  more(warnings_left_out, Severity::Warning, "warning");
+  if (errors_left_out > 0) kept.push_back(left_out_line(errors_left_out, Severity::Error, SourceLoc{file, 0, 0}));
+  if (warnings_left_out > 0) kept.push_back(left_out_line(warnings_left_out, Severity::Warning, SourceLoc{file, 0, 0}));
   diagnostics = std::move(kept);
+}
+
+namespace {
+constexpr char kLeftOutPrefix[] = "... and ";
+}  // namespace
+
+Diagnostic left_out_line(std::size_t k, Severity severity, const SourceLoc& at) {
+  const std::string what = severity == Severity::Error ? "error" : "warning";
+  return Diagnostic{severity, at, kLeftOutPrefix + std::to_string(k) + " more " + what + (k == 1 ? "" : "s")};
+}
+
+std::optional<Diagnostic> binary_content(const std::string& text, const FileName& file, const std::string& expected) {
+  const std::string kind = io::binary_kind(text);
+  if (kind.empty()) return std::nullopt;
+  return Diagnostic{Severity::Error, SourceLoc{file, 0, 0},
+                    "binary content (" + kind + "), not a text file: " + expected};
+}
+
+std::size_t counted(const std::vector<Diagnostic>& diagnostics, Severity severity) {
+  const std::size_t prefix = std::strlen(kLeftOutPrefix);
+  const std::string tail = std::string(" more ") + (severity == Severity::Error ? "error" : "warning");
+  std::size_t total = 0;
+  for (const Diagnostic& d : diagnostics) {
+    if (d.severity != severity) continue;
+    // Only a left_out_line has this shape: it has no line of its own.
+    const std::string& m = d.message;
+    std::size_t k = 0, i = prefix;
+    if (d.loc.line == 0 && m.compare(0, prefix, kLeftOutPrefix) == 0)
+      while (i < m.size() && m[i] >= '0' && m[i] <= '9') k = k * 10 + static_cast<std::size_t>(m[i++] - '0');
+    total += i > prefix && m.compare(i, tail.size(), tail) == 0 ? k : 1;
+  }
+  return total;
 }
 
 }  // namespace btforge::model

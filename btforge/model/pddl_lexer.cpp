@@ -115,6 +115,21 @@ bool parse_sexpr(const std::string& text, const FileName& file, Tree& out, std::
   // can name a mistake inside it first (btforge/model/pddl_reader/load.cpp).
   std::optional<Diagnostic> trailing;
   std::size_t root_open = 0;
+  // Whether each open list (parallel to `opened`) is an action's, whose elements are the
+  // :parameters, :precondition and :effect keywords.
+  std::vector<bool> action_list;
+  // The first place where a token stands in a list that cannot hold it (a section such as
+  // (:action or (:objects inside anything but the definition, an action's keyword inside a
+  // literal): if the file then ends with lists open, the innermost list open there is the one a
+  // ')' is most likely missing from, not the definition that the shifted ')'s leave open.
+  struct Misplaced {
+    std::uint32_t list;   // the '(' of the innermost list open at the token
+    std::uint32_t token;  // where the token starts
+  };
+  std::optional<Misplaced> misplaced;
+  const auto is_keyword = [&](std::size_t from, std::size_t to, const char* word) {
+    return to - from == std::strlen(word) && std::memcmp(s + from, word, to - from) == 0;
+  };
   while ((i = skip_blank(s, i, n, note_newline)) < n) {
     const char c = s[i];
     if (c == ')' && opened.empty()) return error(at(i), "')' without a matching '('");
@@ -133,7 +148,10 @@ bool parse_sexpr(const std::string& text, const FileName& file, Tree& out, std::
         return error(at(i), "parentheses nested deeper than " + std::to_string(kMaxNesting) + " levels");
       if (!opened.empty()) ++t.lists[opened.back()].count;
       if (opened.empty()) root_open = i;
+      if (opened.size() >= 2 && !misplaced && i + 1 < n && s[i + 1] == ':')
+        misplaced = Misplaced{t.lists[opened.back()].end, static_cast<std::uint32_t>(i)};
       opened.push_back(static_cast<std::uint32_t>(t.lists.size()));
+      action_list.push_back(false);
       t.lists.push_back(detail::ListSpan{0, 0, static_cast<std::uint32_t>(i)});
       ++i;
       continue;
@@ -141,6 +159,7 @@ bool parse_sexpr(const std::string& text, const FileName& file, Tree& out, std::
     if (c == ')') {
       t.lists[opened.back()].end = static_cast<std::uint32_t>(i);
       opened.pop_back();
+      action_list.pop_back();
       have_root = opened.empty();
       ++i;
       continue;
@@ -148,8 +167,27 @@ bool parse_sexpr(const std::string& text, const FileName& file, Tree& out, std::
     const std::size_t e = atom_end(s, i, n);
     if (opened.empty())
       return error(at(i), "expected '(' to start the definition, found " + shown(std::string(s + i, e - i)));
-    ++t.lists[opened.back()].count;
+    detail::ListSpan& list = t.lists[opened.back()];
+    if (s[i] == ':') {
+      if (list.count == 0) action_list.back() = is_keyword(i, e, ":action") || is_keyword(i, e, ":durative-action");
+      if (!action_list.back() && opened.size() >= 2 && !misplaced &&
+          (is_keyword(i, e, ":parameters") || is_keyword(i, e, ":precondition") || is_keyword(i, e, ":effect")))
+        misplaced = Misplaced{list.end, static_cast<std::uint32_t>(i)};
+    }
+    ++list.count;
     i = e;
+  }
+  if (!opened.empty() && misplaced) {
+    const SourceLoc token = at(misplaced->token);
+    const std::size_t token_end =
+        s[misplaced->token] == '(' ? atom_end(s, misplaced->token + 1, n) : atom_end(s, misplaced->token, n);
+    const SourceLoc open = at(t.lists[opened.front()].end);
+    return error(at(misplaced->list),
+                 "'(' is never closed: " + shown(std::string(s + misplaced->token, token_end - misplaced->token)) +
+                     " at " + std::to_string(token.line) + ":" + std::to_string(token.column) +
+                     " cannot stand inside the list opened here, so a ')' is missing before it (the file ends "
+                     "with the definition opened at " +
+                     std::to_string(open.line) + ":" + std::to_string(open.column) + " still open)");
   }
   if (!opened.empty())
     return error(at(t.lists[opened.back()].end), "'(' is never closed: a ')' is missing at the end or inside it");

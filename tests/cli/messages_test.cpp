@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cstdlib>
 #include <fstream>
 #include <string>
 
@@ -12,6 +13,7 @@ namespace btforge {
 namespace {
 
 using testing::run_cli;
+using testing::run_shell;
 
 // A small valid domain, with `extra` appended (a section or a replaced goal).
 std::string write_domain(const std::string& name, const std::string& goal, const std::string& extra = "") {
@@ -198,6 +200,51 @@ TEST(CliMessages, AnUndefinedActionCostIsNamedAtTheIncrease) {
             std::string::npos)
       << r.err;
   EXPECT_EQ(r.err.find("can never apply"), std::string::npos) << r.err;
+}
+
+// ----- session 14 ---------------------------------------------------------------------------------
+
+// The summary counts every warning, also those the list leaves out ("... and K more warnings").
+TEST(CliMessages, CheckCountsTheWarningsItLeavesOut) {
+  const std::string dir = testing::fresh_test_dir("many_warnings");
+  std::ofstream domain(dir + "/d.pddl");
+  domain << "(define (domain d) (:requirements :strips)\n (:predicates (p)";
+  for (int i = 0; i < 150; ++i) domain << " (unused" << i << ")";
+  domain << ")\n (:action a :parameters () :precondition () :effect (p)))\n";
+  domain.close();
+  std::ofstream(dir + "/p.pddl") << "(define (problem q) (:domain d) (:init) (:goal (p)))\n";
+  const auto r = run_cli("check " + dir + "/d.pddl " + dir + "/p.pddl");
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.err.find("warning: ... and 50 more warnings"), std::string::npos) << r.err.substr(0, 400);
+  EXPECT_NE(r.out.find("; 150 warning(s)"), std::string::npos) << r.out;
+}
+
+// A flag that a known flag begins ("--action-failure" of "--action-failure-probability", as the
+// YAML key reads) is too far for a typo's edit distance, and still the likely meaning.
+TEST(CliMessages, AFlagThatExtendsAKnownFlagGetsADidYouMean) {
+  const auto r = run_cli("run domains/tower3.yaml --action-failure-probability 0.2");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("unknown option '--action-failure-probability'; did you mean '--action-failure'?"),
+            std::string::npos)
+      << r.err;
+  const auto plan = run_cli("plan domains/tower3.yaml --max-seconds-total 3");
+  EXPECT_NE(plan.err.find("did you mean '--max-seconds'?"), std::string::npos) << plan.err;
+}
+
+// A named pipe as an input is refused by its name: open() would wait for a writer for ever. A
+// shell pipe through /dev/stdin is still read (tests/cli/safety_test.cpp).
+TEST(CliMessages, ANamedPipeAsDomainIsRefusedNotWaitedFor) {
+  const std::string dir = testing::fresh_test_dir("fifo_domain");
+  ASSERT_EQ(std::system(("mkfifo " + dir + "/d.yaml").c_str()), 0);
+  const auto r = run_shell("timeout 20 " + std::string(BTFORGE_BINARY) + " check " + dir + "/d.yaml");
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_NE(r.err.find("d.yaml: error: cannot read domain file: is a named pipe (FIFO), not a regular file"),
+            std::string::npos)
+      << r.err;
+  const auto tree =
+      run_shell("timeout 20 " + std::string(BTFORGE_BINARY) + " run domains/tower3.yaml --tree " + dir + "/d.yaml");
+  EXPECT_EQ(tree.exit_code, 2) << tree.err;
+  EXPECT_NE(tree.err.find("is a named pipe (FIFO)"), std::string::npos) << tree.err;
 }
 
 }  // namespace

@@ -550,5 +550,57 @@ TEST(Loader, BrokenTypesSectionDoesNotCascade) {
   EXPECT_EQ(r.diagnostics[0].loc.column, 8);
 }
 
+// ----- session 14: one error for one mistake -------------------------------------------------------
+
+const char kLab[] =
+    "domain: lab\ntypes:\n  robot: [r]\n  room: [a, b]\npredicates:\n  at: [robot, room]\n  lit: [room]\n"
+    "actions:\n  go:\n    params: {x: robot, f: room, t: room}\n    pre: [at(x, f)]\n    add: [at(x, t)]\n"
+    "    del: [at(x, f)]\n  light:\n    params: {x: robot, p: room}\n    pre: [at(x, p)]\n    add: [lit(p)]\n"
+    "init: [at(r, a)]\ngoal: [lit(b)]\n";
+
+std::string all_messages(const LoadResult& r) {
+  std::string all;
+  for (const auto& d : r.diagnostics) all += d.str() + "\n";
+  return all;
+}
+
+std::string lab_with(const std::string& from, const std::string& to) {
+  std::string text = kLab;
+  const auto at = text.find(from);
+  EXPECT_NE(at, std::string::npos) << from;
+  if (at != std::string::npos) text.replace(at, from.size(), to);
+  return text;
+}
+
+// A quantifier's variable named like a parameter is one error: its own uses read it, of no
+// type, and are no type mismatch against the parameter's type.
+TEST(LoaderErrors, AShadowingVariableIsOneError) {
+  const LoadResult r =
+      load_domain_text(lab_with("pre: [at(x, f)]", "pre: [at(x, f), {forall: {x: room}, pre: [lit(x)]}]"), "d.yaml");
+  EXPECT_EQ(all_messages(r),
+            "d.yaml:11:34: error: variable 'x' of action 'go' has the name of parameter 'x' of the action (10:14); "
+            "give it a name of its own\n");
+}
+
+// An object named like the type that lists it is no cycle of one type.
+TEST(LoaderErrors, ATypeThatListsItselfIsNamedAsSuch) {
+  const LoadResult r = load_domain_text(lab_with("room: [a, b]", "room: [a, b, room]"), "d.yaml");
+  EXPECT_EQ(all_messages(r),
+            "d.yaml:4:16: error: type 'room' lists itself: a name in a type's list is an object or another type, "
+            "and an object cannot take the name of a type ('room')\n");
+}
+
+// The article goes by the type's name: "must be an 'item'".
+TEST(LoaderErrors, ATypeMismatchTakesTheArticleOfTheTypesName) {
+  const std::string text = lab_with("  room: [a, b]\npredicates:\n  at: [robot, room]\n  lit: [room]\n",
+                                    "  room: [a, b]\n  item: [i]\npredicates:\n  at: [robot, room]\n  lit: [room]\n"
+                                    "  held: [item]\n");
+  const std::string edited_text = text.substr(0, text.rfind("pre: [at(x, p)]")) + "pre: [held(p)]" +
+                                  text.substr(text.rfind("pre: [at(x, p)]") + std::string("pre: [at(x, p)]").size());
+  EXPECT_EQ(all_messages(load_domain_text(edited_text, "d.yaml")),
+            "d.yaml:17:16: error: type mismatch: parameter 'p' is a 'room' but argument 1 of 'held' must be an "
+            "'item'\n");
+}
+
 }  // namespace
 }  // namespace btforge::model

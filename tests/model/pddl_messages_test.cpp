@@ -271,5 +271,71 @@ TEST(PddlMessages, AProblemGivenAloneIsCalledAProblem) {
             "a PDDL domain needs its problem file after it: DOMAIN.pddl PROBLEM.pddl");
 }
 
+// ----- session 14: the list left open, binary files, follow-on errors ------------------------------
+
+// A ')' swallowed by a comment shifts every ')' after it, so the file ends with only the
+// definition open; the list left open is the one where an action's keyword first stands inside a
+// literal.
+TEST(PddlMessages, AnUnclosedLiteralIsNamedWhereTheNextKeywordStandsInsideIt) {
+  const LoadResult r = load(edited(kDomain, ":precondition (at ?v ?from)", ":precondition (at ?v ?from ; from)"));
+  EXPECT_EQ(messages(r),
+            "d.pddl:8:19: error: '(' is never closed: ':effect' at 9:5 cannot stand inside the list opened here, "
+            "so a ')' is missing before it (the file ends with the definition opened at 1:1 still open)\n");
+}
+
+// A problem's name list left open holds the sections that follow it.
+TEST(PddlMessages, AnUnclosedNameListIsNamedWhereTheFirstSectionStandsInsideIt) {
+  const LoadResult r = load(kDomain, edited(kProblem, "(problem post-1)", "(problem post-1"));
+  EXPECT_EQ(messages(r),
+            "p.pddl:1:9: error: '(' is never closed: '(:domain' at 1:25 cannot stand inside the list opened here, so "
+            "a ')' is missing before it (the file ends with the definition opened at 1:1 still open)\n");
+  // An init atom left open: the goal is read inside it.
+  const LoadResult atom = load(kDomain, edited(kProblem, "(at p2 b))", "(at p2 b)"));
+  EXPECT_EQ(messages(atom),
+            "p.pddl:3:3: error: '(' is never closed: '(:goal' at 4:3 cannot stand inside the list opened here, so a "
+            "')' is missing before it (the file ends with the definition opened at 1:1 still open)\n");
+}
+
+// Without a misplaced section or keyword there is no better guess than the list still open.
+TEST(PddlMessages, AListOpenAtTheEndIsStillNamedWhenNothingPointsElsewhere) {
+  const LoadResult r = load(kDomain, edited(kProblem, "(:goal (at v a)))", "(:goal (at v a))"));
+  EXPECT_EQ(messages(r), "p.pddl:1:1: error: '(' is never closed: a ')' is missing at the end or inside it\n");
+}
+
+// As the YAML reader says it (tests/model/loader_test.cpp), before the lexer reads the bytes
+// as a token.
+TEST(PddlMessages, ABinaryFileIsNotText) {
+  const std::string gz = std::string("\x1f\x8b\x08\x08n\xff,k\0\x03post.pddl\0\x9d", 21);
+  std::string odd = "(define ";
+  for (int i = 0; i < 200; ++i) odd += static_cast<char>(i % 7 == 0 ? 0 : 0x80 + i % 64);
+  EXPECT_EQ(messages(load(gz)),
+            "d.pddl: error: binary content (gzip data), not a text file: a PDDL domain or problem is a text file\n");
+  EXPECT_EQ(messages(load(kDomain, odd)),
+            "p.pddl: error: binary content (binary data), not a text file: a PDDL domain or problem is a text file\n");
+}
+
+// A second (:predicates is one error; what it declares is still declared, so its uses are not
+// an "unknown predicate" each.
+TEST(PddlMessages, ADuplicateDeclaringSectionIsOneError) {
+  const LoadResult r =
+      load(edited(kDomain, "(:predicates (at ?x - (either parcel vehicle) ?l - place) (carried ?p - parcel))",
+                  "(:predicates (carried ?p - parcel))\n  (:predicates (at ?x - (either parcel vehicle) ?l - place))"));
+  EXPECT_EQ(messages(r), "d.pddl:6:4: error: duplicate section :predicates\n");
+}
+
+// A '-' with no type after it is one error: its variables take no type, and their uses are no
+// "type mismatch" against 'object'.
+TEST(PddlMessages, ADanglingDashIsOneErrorNotOnePerUse) {
+  const LoadResult r = load(edited(kDomain, "(?v - (either van bike) ?from ?to - place)", "(?from ?to - place ?v -)"));
+  EXPECT_EQ(messages(r), "d.pddl:7:35: error: '-' without a type after it in the action's parameters\n");
+}
+
+// "an 'object'", "a 'place'": the article goes by the type's name.
+TEST(PddlMessages, ATypeMismatchTakesTheArticleOfTheTypesName) {
+  const LoadResult r = load(edited(kDomain, "?from ?to - place)", "?from ?to)"));
+  EXPECT_EQ(messages(r),
+            "d.pddl:8:25: error: type mismatch: '?from' is an 'object' but argument 2 of 'at' must be a 'place'\n");
+}
+
 }  // namespace
 }  // namespace btforge::model

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cctype>
 
+#include "btforge/io/text.hpp"
 #include "btforge/model/goal_checks.hpp"
 #include "btforge/model/names.hpp"
 #include "btforge/model/pddl_reader/features.hpp"
@@ -100,9 +101,9 @@ std::optional<LiteralTemplate> Reader::read_atom(const SExpr& e, const Scope& sc
     }
     const TypeId have = term_type(*term, scope);
     if (!subtype(have, p.params[i])) {
-      error(e.items[i + 1].loc, "type mismatch: " + shown(e.items[i + 1]) + " is a '" + type_name(have) +
-                                    "' but argument " + std::to_string(i + 1) + " of '" + p.name + "' must be a '" +
-                                    type_name(p.params[i]) + "'");
+      error(e.items[i + 1].loc, "type mismatch: " + shown(e.items[i + 1]) + " is " +
+                                    io::with_article(type_name(have), true) + " but argument " + std::to_string(i + 1) +
+                                    " of '" + p.name + "' must be " + io::with_article(type_name(p.params[i]), true));
       ok = false;
       continue;
     }
@@ -314,9 +315,9 @@ std::optional<std::pair<int, std::vector<Term>>> Reader::function_term(const SEx
     if (!term) return std::nullopt;
     const TypeId have = term_type(*term, scope);
     if (!subtype(have, fn.params[i - 1])) {
-      error(x.items[i].loc, "type mismatch: " + shown(x.items[i]) + " is a '" + type_name(have) + "' but argument " +
-                                std::to_string(i) + " of function '" + fn.name + "' must be a '" +
-                                type_name(fn.params[i - 1]) + "'");
+      error(x.items[i].loc, "type mismatch: " + shown(x.items[i]) + " is " + io::with_article(type_name(have), true) +
+                                " but argument " + std::to_string(i) + " of function '" + fn.name + "' must be " +
+                                io::with_article(type_name(fn.params[i - 1]), true));
       return std::nullopt;
     }
     args.push_back(*term);

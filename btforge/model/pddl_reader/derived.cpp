@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <string>
 
+#include "btforge/io/text.hpp"
 #include "btforge/model/pddl_reader/reader.hpp"
 
 namespace btforge::model::pddl_reader {
@@ -59,9 +60,9 @@ void Reader::read_derived(const SExpr& s) {
       if (t == -2 || subtype(declared, t)) {
         t = declared;
       } else if (!subtype(t, declared)) {
-        error(v.type_loc, "type mismatch: " + shown_name("?" + v.name) + " is a '" + type_name(t) + "' but argument " +
-                              std::to_string(i + 1) + " of '" + pred.name + "' must be a '" + type_name(declared) +
-                              "'");
+        error(v.type_loc, "type mismatch: " + shown_name("?" + v.name) + " is " + io::with_article(type_name(t), true) +
+                              " but argument " + std::to_string(i + 1) + " of '" + pred.name + "' must be " +
+                              io::with_article(type_name(declared), true));
         ok = false;
       }
     }

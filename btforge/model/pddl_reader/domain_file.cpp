@@ -23,12 +23,14 @@ void Reader::read_domain(const SExpr& root) {
       error(s.loc, "expected a section such as (:predicates ...) or (:action ...), found " + shown(s));
       continue;
     }
-    if (head != ":action" && head != ":derived" && !seen_sections.insert(head).second) {
-      error(s.items[0].loc, "duplicate section " + pddl::shown(head, false));
-      continue;
-    }
     const bool declares = head == ":requirements" || head == ":types" || head == ":constants" ||
                           head == ":predicates" || head == ":functions";
+    if (head != ":action" && head != ":derived" && !seen_sections.insert(head).second) {
+      error(s.items[0].loc, "duplicate section " + pddl::shown(head, false));
+      // A second declaring section is still read (a name it repeats is an error of its own),
+      // so that every use of what it declares is not an "unknown" error after this one.
+      if (!declares) continue;
+    }
     if (declares && seen_actions) {
       error(s.items[0].loc, head + " must come before the actions");
       continue;

@@ -3,6 +3,7 @@
 // "a b - t c - (either u v)" of names or variables.
 #include "btforge/model/pddl_reader/reader.hpp"
 
+#include "btforge/model/diagnostic_list.hpp"
 #include "btforge/model/names.hpp"
 
 namespace btforge::model::pddl_reader {
@@ -30,13 +31,8 @@ void Reader::report(Severity severity, const SourceLoc& loc, std::string msg) {
 }
 
 void Reader::finish_diagnostics() {
-  auto more = [&](std::size_t k, Severity severity, const char* what) {
-    if (k == 0) return;
-    diags_.push_back(
-        Diagnostic{severity, left_out_at_, "... and " + std::to_string(k) + " more " + what + (k == 1 ? "" : "s")});
-  };
-  more(errors_left_out_, Severity::Error, "error");
-  more(warnings_left_out_, Severity::Warning, "warning");
+  if (errors_left_out_ > 0) diags_.push_back(left_out_line(errors_left_out_, Severity::Error, left_out_at_));
+  if (warnings_left_out_ > 0) diags_.push_back(left_out_line(warnings_left_out_, Severity::Warning, left_out_at_));
 }
 
 std::string Reader::shown(const SExpr& e) { return e.is_list ? "a list" : shown_name(e.atom); }
@@ -101,6 +97,10 @@ std::vector<Typed> Reader::typed_list(const SExpr& list, std::size_t from, const
     if (e.is_atom("-")) {
       if (i + 1 >= list.items.size()) {
         error(e.loc, std::string("'-' without a type after it in the ") + what);
+        // The variables before it take the unknown type, as after an unknown type's error, so
+        // that their uses add no type mismatch against 'object' to this one error.
+        if (variables)
+          for (std::size_t k = out.size() - pending; k < out.size(); ++k) out[k].type = {kTypeLeftOut};
         return out;
       }
       const SExpr& t = list.items[++i];

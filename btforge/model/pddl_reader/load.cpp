@@ -7,6 +7,7 @@
 #include <cctype>
 #include <fstream>
 
+#include "btforge/model/diagnostic_list.hpp"
 #include "btforge/model/names.hpp"
 #include "btforge/model/pddl_reader/reader.hpp"
 
@@ -72,6 +73,10 @@ void Reader::mark_used_predicates(const SExpr& domain, const SExpr& problem) {
 // `define` the header's error says it all.
 bool Reader::parse(const std::string& text, const std::string& file, pddl::Tree& tree,
                    void (Reader::*read)(const SExpr&)) {
+  if (std::optional<Diagnostic> binary = binary_content(text, file, "a PDDL domain or problem is a text file")) {
+    diags_.push_back(std::move(*binary));
+    return false;
+  }
   std::vector<Diagnostic> lexed;
   const bool ok = pddl::parse_sexpr(text, FileName(file), tree, lexed);
   if (ok) {

@@ -36,10 +36,14 @@ namespace btforge::model::pddl_reader {
 using pddl::SExpr;
 
 // A name with the type it was declared with, from a typed list "a b - t c - (either u v)".
+// The type of variables whose '-' has no type after it: no type name is "-", and resolve_type
+// takes it for the unknown type (-1) without a second error.
+constexpr char kTypeLeftOut[] = "-";
+
 struct Typed {
   std::string name;
   SourceLoc loc;
-  std::vector<std::string> type;  // empty: object; one name; or the members of an either
+  std::vector<std::string> type;  // empty: object; one name; or the members of an either; kTypeLeftOut
   SourceLoc type_loc;
 };
 

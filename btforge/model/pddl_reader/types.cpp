@@ -137,6 +137,7 @@ void Reader::index_types() {
 // The type a declaration names; either types get a union type of their own. -1 when unknown.
 TypeId Reader::resolve_type(const std::vector<std::string>& names, const SourceLoc& loc) {
   if (names.empty()) return object_type_;
+  if (names.size() == 1 && names[0] == kTypeLeftOut) return -1;  // typed_list reported it
   std::vector<TypeId> ids;
   for (const std::string& n : names) {
     auto it = type_ids_.find(n);

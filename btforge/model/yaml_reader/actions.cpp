@@ -8,6 +8,7 @@
 #include <unordered_set>
 
 #include "btforge/bt/genome.hpp"
+#include "btforge/io/text.hpp"
 #include "btforge/model/names.hpp"
 #include "btforge/model/yaml_reader/shapes.hpp"
 
@@ -283,8 +284,9 @@ std::optional<LiteralTemplate> Reader::resolve_template_literal(const ParsedLite
       used[index] = 1;
       const TypeId pt = a.param_types[index];
       if (pt >= 0 && slot >= 0 && !subtype(pt, slot)) {
-        error(loc, "type mismatch: parameter '" + arg + "' is a '" + type_name(pt) + "' but " + "argument " +
-                       std::to_string(i + 1) + " of '" + p.name + "' must be a '" + type_name(slot) + "'");
+        error(loc, "type mismatch: parameter '" + arg + "' is " + io::with_article(type_name(pt), true) +
+                       " but argument " + std::to_string(i + 1) + " of '" + p.name + "' must be " +
+                       io::with_article(type_name(slot), true));
         ok = false;
       }
       out.args.push_back(Term{true, static_cast<int>(index)});
@@ -293,8 +295,8 @@ std::optional<LiteralTemplate> Reader::resolve_template_literal(const ParsedLite
     auto oi = object_ids_.find(arg);
     if (oi != object_ids_.end()) {
       if (slot >= 0 && !member(oi->second, slot)) {
-        error(loc, "type mismatch: object '" + arg + "' is not a '" + type_name(slot) + "' (argument " +
-                       std::to_string(i + 1) + " of '" + p.name + "')");
+        error(loc, "type mismatch: object '" + arg + "' is not " + io::with_article(type_name(slot), true) +
+                       " (argument " + std::to_string(i + 1) + " of '" + p.name + "')");
         ok = false;
       }
       out.args.push_back(Term{false, oi->second});

@@ -81,7 +81,9 @@ std::vector<std::pair<SourceLoc, std::string>> idle_effect(const Domain& d, cons
 }  // namespace
 
 int Reader::param_index(const ActionTemplate& a, const std::string& name) const {
-  for (std::size_t i = 0; i < a.param_names.size(); ++i)
+  // The innermost first: a name is declared twice only after declare_variables' error, and the
+  // quantifier's own uses then read its variable, not the parameter it shadows.
+  for (std::size_t i = a.param_names.size(); i-- > 0;)
     if (a.param_names[i] == name && !(i < closed_params_.size() && closed_params_[i])) return static_cast<int>(i);
   return -1;
 }
@@ -119,6 +121,9 @@ bool Reader::declare_variables(const std::string& name, const YAML::Node& vars, 
                            : "a variable of an enclosing quantifier") +
                 "; give it a name of its own");
       ok = false;
+      // Declared all the same, of no type, so that its uses add no type mismatch to this error.
+      a.param_names.push_back(v);
+      a.param_types.push_back(-1);
       continue;
     }
     const TypeId t = resolve_type(it->second, it->first);

@@ -7,6 +7,7 @@
 
 #include <algorithm>
 
+#include "btforge/io/text.hpp"
 #include "btforge/model/names.hpp"
 
 namespace btforge::model::yaml_reader {
@@ -53,8 +54,8 @@ void Reader::parse_ground_list(const YAML::Node& key, const YAML::Node& value, c
       }
       const TypeId slot = p.params[i];
       if (slot >= 0 && !member(oi->second, slot)) {
-        error(loc, "type mismatch: object '" + arg + "' is not a '" + type_name(slot) + "' (argument " +
-                       std::to_string(i + 1) + " of '" + p.name + "')");
+        error(loc, "type mismatch: object '" + arg + "' is not " + io::with_article(type_name(slot), true) +
+                       " (argument " + std::to_string(i + 1) + " of '" + p.name + "')");
         ok = false;
         continue;
       }

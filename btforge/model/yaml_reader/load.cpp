@@ -12,7 +12,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include "btforge/bt/tree_parse.hpp"
-#include "btforge/io/text.hpp"
+#include "btforge/model/diagnostic_list.hpp"
 #include "btforge/model/yaml_reader/reader.hpp"
 
 namespace btforge::model {
@@ -23,10 +23,7 @@ namespace {
 // one ("unknown escape character", a form feed echoed for "\0f"), and a binary file as its
 // first such escape: both are named here, before it sees them.
 std::optional<Diagnostic> not_text(const std::string& text, const std::string& file) {
-  const std::string kind = io::binary_kind(text);
-  if (!kind.empty())
-    return Diagnostic{Severity::Error, SourceLoc{file, 0, 0},
-                      "binary content (" + kind + "), not a text file: a domain is a YAML text file"};
+  if (std::optional<Diagnostic> binary = binary_content(text, file, "a domain is a YAML text file")) return binary;
   const std::size_t nul = text.find('\0');
   if (nul == std::string::npos) return std::nullopt;
   // The word around the NUL, as the line shows it: a NUL may stand inside a name or a list.

@@ -63,6 +63,12 @@ void Reader::parse_types(const YAML::Node& key, const YAML::Node& value) {
         continue;
       }
       auto ti = type_ids_.find(name);
+      if (ti != type_ids_.end() && bt::to_index(ti->second) == t) {
+        // Most often an object meant to be called like its type: a cycle of one says neither.
+        error(loc, "type '" + tname + "' lists itself: a name in a type's list is an object or another type, and an " +
+                       "object cannot take the name of a type ('" + name + "')");
+        continue;
+      }
       if (ti != type_ids_.end()) {
         members_[t].push_back(Member{true, ti->second, loc});
         continue;
