@@ -224,7 +224,7 @@ TEST(CliMessages, CheckCountsTheWarningsItLeavesOut) {
 TEST(CliMessages, AFlagThatExtendsAKnownFlagGetsADidYouMean) {
   const auto r = run_cli("run domains/tower3.yaml --action-failure-probability 0.2");
   EXPECT_EQ(r.exit_code, 2);
-  EXPECT_NE(r.err.find("unknown option '--action-failure-probability'; did you mean '--action-failure'?"),
+  EXPECT_NE(r.err.find("unknown option --action-failure-probability; did you mean '--action-failure'?"),
             std::string::npos)
       << r.err;
   const auto plan = run_cli("plan domains/tower3.yaml --max-seconds-total 3");
