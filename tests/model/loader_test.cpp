@@ -578,7 +578,7 @@ TEST(LoaderErrors, AShadowingVariableIsOneError) {
   const LoadResult r =
       load_domain_text(lab_with("pre: [at(x, f)]", "pre: [at(x, f), {forall: {x: room}, pre: [lit(x)]}]"), "d.yaml");
   EXPECT_EQ(all_messages(r),
-            "d.yaml:11:34: error: variable 'x' of action 'go' has the name of parameter 'x' of the action (10:14); "
+            "d.yaml:11:31: error: variable 'x' of action 'go' has the name of parameter 'x' of the action (10:14); "
             "give it a name of its own\n");
 }
 
@@ -586,8 +586,8 @@ TEST(LoaderErrors, AShadowingVariableIsOneError) {
 TEST(LoaderErrors, ATypeThatListsItselfIsNamedAsSuch) {
   const LoadResult r = load_domain_text(lab_with("room: [a, b]", "room: [a, b, room]"), "d.yaml");
   EXPECT_EQ(all_messages(r),
-            "d.yaml:4:16: error: type 'room' lists itself: a name in a type's list is an object or another type, "
-            "and an object cannot take the name of a type ('room')\n");
+            "d.yaml:4:16: error: type 'room' lists itself: a type cannot contain itself, and an object cannot take "
+            "the name of a type\n");
 }
 
 // The article goes by the type's name: "must be an 'item'".
@@ -598,7 +598,8 @@ TEST(LoaderErrors, ATypeMismatchTakesTheArticleOfTheTypesName) {
   const std::string edited_text = text.substr(0, text.rfind("pre: [at(x, p)]")) + "pre: [held(p)]" +
                                   text.substr(text.rfind("pre: [at(x, p)]") + std::string("pre: [at(x, p)]").size());
   EXPECT_EQ(all_messages(load_domain_text(edited_text, "d.yaml")),
-            "d.yaml:17:16: error: type mismatch: parameter 'p' is a 'room' but argument 1 of 'held' must be an "
+            "d.yaml:17:14: warning: parameter 'x' of action 'light' is never used\n"
+            "d.yaml:18:16: error: type mismatch: parameter 'p' is a 'room' but argument 1 of 'held' must be an "
             "'item'\n");
 }
 

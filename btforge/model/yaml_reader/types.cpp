@@ -65,8 +65,8 @@ void Reader::parse_types(const YAML::Node& key, const YAML::Node& value) {
       auto ti = type_ids_.find(name);
       if (ti != type_ids_.end() && bt::to_index(ti->second) == t) {
         // Most often an object meant to be called like its type: a cycle of one says neither.
-        error(loc, "type '" + tname + "' lists itself: a name in a type's list is an object or another type, and an " +
-                       "object cannot take the name of a type ('" + name + "')");
+        error(loc, "type '" + tname + "' lists itself: a type cannot contain itself, and an object cannot take the " +
+                       "name of a type");
         continue;
       }
       if (ti != type_ids_.end()) {
