@@ -5,6 +5,8 @@
 #include <iomanip>
 #include <iostream>
 #include <memory>
+#include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -142,6 +144,13 @@ CommandRun add_plan_command(CLI::App& app) {
         retry_unused = "the tree is PA-BT's own, with no search plan's tree before it";
     }
 
+    // What text mode notes on stderr, which --json's `notes` repeats.
+    std::vector<std::string> notes;
+    if (solved && !result.pabt_stopped.empty())
+      notes.push_back("PA-BT stopped without a tree (" + result.pabt_stopped +
+                      "); the tree is the complete search's (" + result.method + ")");
+    if (!retry_unused.empty()) notes.push_back("--retry-failed-steps changed nothing: " + retry_unused);
+
     if (opt->json) {
       nlohmann::json out = {{"status", planner::to_string(result.status)},
                             {"method", result.method},
@@ -165,7 +174,8 @@ CommandRun add_plan_command(CLI::App& app) {
                               {"holes_left", s.holes_left},
                               {"work", s.closure_work}}},
                             {"executed_actions", executed_count},
-                            {"action_costs", planner::has_action_costs(loaded->grounded)}};
+                            {"action_costs", planner::has_action_costs(loaded->grounded)},
+                            {"notes", notes}};
       out.update(task_json(loaded->domain(), opt->domain, opt->problem));
       if (opt->retry_failed_steps && solved) {
         out["retry_failed_steps"] = {{"applied", retry_unused.empty()}};
@@ -194,8 +204,7 @@ CommandRun add_plan_command(CLI::App& app) {
                 << s.depth << ", " << s.expansions << " expansions, " << s.conflicts_resolved
                 << " conflicts resolved in " << std::fixed << std::setprecision(3) << s.planning_seconds * 1000.0
                 << " ms; executes " << executed_count << " actions from init, cost " << cost << '\n';
-      if (!retry_unused.empty())
-        std::cerr << "btforge: note: --retry-failed-steps changed nothing: " << retry_unused << '\n';
+      for (const std::string& note : notes) std::cerr << "btforge: note: " << note << '\n';
     }
     return kExitOk;
   };

@@ -1,7 +1,6 @@
 #include "cli/planning.hpp"
 
 #include <iostream>
-#include <set>
 
 #include "cli/text_escape.hpp"
 #include "btforge/model/goal_checks.hpp"
@@ -24,23 +23,7 @@ std::vector<model::Diagnostic> unreachable_goal_literals(const model::Domain& d,
     if (model::is_compiled_goal_predicate(d, atom.predicate)) {
       // Without a disjunct left the reader said why at the goal already.
       if (l < 0 || g.achievers_of(l).empty()) continue;
-      // Each disjunct by what it needs that never holds, not by the compiled action's name.
-      std::string why;
-      std::set<std::string> seen;
-      for (model::ActionId a : g.achievers_of(l)) {
-        std::string needs;
-        for (model::LiteralId p : g.action(a).pre)
-          if (!reach.reachable(p)) needs += (needs.empty() ? "" : ", ") + g.literal_name(p);
-        if (needs.empty() || !seen.insert(needs).second) continue;
-        if (seen.size() > 3) {
-          why += "; ...";
-          break;
-        }
-        why += std::string(why.empty() ? "" : "; ") + "a disjunct needs " + needs;
-      }
-      out.push_back({model::Severity::Warning, atom.loc,
-                     "the goal can never hold: none of its disjuncts can be reached from init" +
-                         (why.empty() ? std::string() : " (" + why + ")")});
+      out.push_back({model::Severity::Warning, atom.loc, "the goal can never hold: " + reach.explain_goal(l)});
       continue;
     }
     const bool derived = d.predicate(atom.predicate).derived;

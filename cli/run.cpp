@@ -4,7 +4,9 @@
 #include <iomanip>
 #include <iostream>
 #include <memory>
+#include <string>
 #include <variant>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -138,10 +140,22 @@ class FirstEpisodeRecording : public sim::EpisodeObserver {
   }
 
   std::string after(std::size_t, const sim::EpisodeResult& result, std::uint64_t seed) override {
+    finished_ = true;
     if (record_)
       if (std::string error = record_->write(result, seed); !error.empty()) return error;
     if (!opt_.trace.empty()) return bt::write_trace_file(opt_.trace, tree_, grounded_.vocabulary, trace_);
     return {};
+  }
+
+  // A first episode that Ctrl-C stopped has no after(): what it would have written, which the
+  // user is told of rather than left to find missing.
+  std::vector<std::string> unwritten_notes() const {
+    std::vector<std::string> out;
+    if (finished_) return out;
+    for (const std::string* file : {&opt_.record, &opt_.trace})
+      if (!file->empty())
+        out.push_back("the first episode was interrupted before it ended: no recording was written to " + *file);
+    return out;
   }
 
  private:
@@ -150,6 +164,7 @@ class FirstEpisodeRecording : public sim::EpisodeObserver {
   const bt::Tree& tree_;
   bt::TraceRecorder trace_;
   std::unique_ptr<viewer::RecordSession> record_;
+  bool finished_ = false;
 };
 
 // The episodes the summary shows: every one with --json (memory grows with it), else the first
@@ -179,6 +194,7 @@ struct RunReport {
   const sim::EpisodeSummary& summary;
   const ShownEpisodes& shown;
   double wall_seconds;
+  const std::vector<std::string>& notes;  // as on stderr
 };
 
 void print_json(const RunReport& r) {
@@ -210,7 +226,8 @@ void print_json(const RunReport& r) {
                         {"cost_terms", sim::cost_terms(r.domain, r.opt.world == "physics")},
                         {"sim_seconds", s.sim_seconds},
                         {"wall_seconds", r.wall_seconds},
-                        {"results", r.shown.results}};
+                        {"results", r.shown.results},
+                        {"notes", r.notes}};
   if (replanning) out["failures_recovered"] = s.failures_recovered;
   out.update(task_json(r.domain, r.opt.domain, r.opt.problem));
   std::cout << io::dump_json(out, 2) << '\n';
@@ -323,8 +340,10 @@ int run(const RunOptions& opt) {
   if (summary.interrupted)
     std::cerr << "btforge run: interrupted after " << summary.episodes << " of " << summary.requested
               << " episode(s); the summary covers those\n";
+  const std::vector<std::string> notes = summary.interrupted ? recording.unwritten_notes() : std::vector<std::string>{};
+  for (const std::string& note : notes) std::cerr << "btforge run: note: " << note << '\n';
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
-  const RunReport report{opt, loaded->domain(), tree, disturbances, until, summary, shown, wall};
+  const RunReport report{opt, loaded->domain(), tree, disturbances, until, summary, shown, wall, notes};
   if (opt.json)
     print_json(report);
   else

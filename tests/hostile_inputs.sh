@@ -301,7 +301,7 @@ if command -v dot >/dev/null; then
 fi
 rm -f "$BOX/deep.genome" "$BOX/deep.png"
 
-# 14 (s13): conditions decided whatever the state. A goal that grounds to no literal holds in
+# 18 (s13): conditions decided whatever the state. A goal that grounds to no literal holds in
 # init: the empty plan, exit 0, in plan, run and a converted file alike.
 printf '(define (domain e) (:types thing ghost)\n(:predicates (done ?t - thing) (scared ?g - ghost))\n(:action finish :parameters (?t - thing) :effect (done ?t)))\n' >"$BOX/e-domain.pddl"
 printf '(define (problem e1) (:domain e) (:objects t1 t2 - thing)\n(:init)\n(:goal (forall (?g - ghost) (scared ?g))))\n' >"$BOX/e-vacuous.pddl"
@@ -324,10 +324,13 @@ printf '(define (problem g2) (:domain g)\n(:init)\n(:goal (or (lit) (power))))\n
 check "s13 an unreachable or goal is the goal" 0 "3:9: warning: the goal can never hold: none of its disjuncts can be reached from init (a disjunct needs lit; a disjunct needs power)" none -- check "$BOX/g-domain.pddl" "$BOX/g-p2.pddl"
 printf 'domain: w\ntypes:\n  room: [ra, rb]\npredicates:\n  dusty: [room]\nactions:\n  sweep:\n    params: {x: room}\n    del: [dusty(x)]\n    when:\n      - {if: [dusty(x)]}\ninit: [dusty(ra)]\ngoal: [not dusty(ra)]\n' >"$BOX/w-idle.yaml"
 check "s13 a when item without effects" 0 "11:9: warning: a conditional effect of action 'sweep' has no add or del: it does nothing" none -- check "$BOX/w-idle.yaml"
+printf '(define (domain w) (:requirements :adl) (:types room)\n(:predicates (dusty ?r - room))\n(:action sweep :parameters (?x - room) :effect (and (not (dusty ?x)) (when (dusty ?x) (and)))))\n' >"$BOX/w-idle-domain.pddl"
+printf '(define (problem w1) (:domain w) (:objects ra - room)\n(:init (dusty ra))\n(:goal (not (dusty ra))))\n' >"$BOX/w-idle-p.pddl"
+check "s14 a PDDL when without effects" 0 "3:71: warning: a conditional effect of action 'sweep' has no add or del: it does nothing" none -- check "$BOX/w-idle-domain.pddl" "$BOX/w-idle-p.pddl"
 printf 'domain: q\ntypes:\n  room: [ra, rb]\npredicates:\n  dusty: [room]\nactions:\n  sweep:\n    params: {x: room}\n    del: [dusty(x)]\ninit: [dusty(ra)]\ngoal: [{forall: {q: room}, pre: [not dusty(q)]}]\n' >"$BOX/q-goal.yaml"
 check "s13 a quantified YAML goal" 2 "11:9: error: quantified goals are not supported in YAML goals" none -- check "$BOX/q-goal.yaml"
 
-# 14: the lean btforge copied alone (no btforge-full beside it) still answers --version and
+# 19: the lean btforge copied alone (no btforge-full beside it) still answers --version and
 # --help itself (the first things a user runs to check an install), and names what is missing.
 mkdir "$BOX/lean"
 cp "$BTFORGE" "$BOX/lean/btforge"

@@ -55,6 +55,10 @@ struct Predicate {
   // `stratum` orders the rules' evaluation (negation only of lower strata).
   bool derived = false;
   int stratum = 0;
+  // The parameters' names as declared (PDDL's, without '?'), which name the ports of its XML
+  // condition nodes (btforge/model/grounder/tables.cpp); empty when the file gives only types
+  // (YAML's `on: [brick, support]`).
+  std::vector<std::string> param_names{};
 };
 
 // An argument of a literal inside an action template: a parameter (index into the action's

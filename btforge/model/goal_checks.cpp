@@ -88,6 +88,38 @@ bool is_compiled_goal_predicate(const Domain& domain, PredicateId p) {
   return true;
 }
 
+std::vector<Diagnostic> idle_effect_warnings(const Domain& domain, const std::string& action,
+                                             const std::vector<std::string>& vars,
+                                             const std::vector<LiteralTemplate>& add,
+                                             const std::vector<LiteralTemplate>& del, const SourceLoc& loc) {
+  std::vector<Diagnostic> out;
+  if (add.empty() && del.empty()) {
+    out.push_back(
+        {Severity::Warning, loc, "a conditional effect of action '" + action + "' has no add or del: it does nothing"});
+    return out;
+  }
+  const auto text = [&](const LiteralTemplate& l) {
+    std::string t = domain.predicate(l.predicate).name;
+    for (std::size_t i = 0; i < l.args.size(); ++i)
+      t += std::string(i ? ", " : "(") +
+           (l.args[i].is_param ? vars[bt::to_index(l.args[i].index)] : domain.object(l.args[i].index).name);
+    return t + (l.args.empty() ? "" : ")");
+  };
+  for (const LiteralTemplate& d : del)
+    for (const LiteralTemplate& a : add) {
+      bool same = a.predicate == d.predicate && a.args.size() == d.args.size();
+      for (std::size_t i = 0; same && i < a.args.size(); ++i)
+        same = a.args[i].is_param == d.args[i].is_param && a.args[i].index == d.args[i].index;
+      if (!same) continue;
+      out.push_back({Severity::Warning, d.loc,
+                     "a conditional effect of action '" + action + "' adds and deletes " + text(d) +
+                         ": the add wins, so the delete does nothing (also at " + std::to_string(a.loc.line) + ":" +
+                         std::to_string(a.loc.column) + ")"});
+      break;
+    }
+  return out;
+}
+
 std::string empty_goal_message() {
   return "the goal is empty: list at least one literal (a goal that holds already is planned as its conditions)";
 }

@@ -1,5 +1,6 @@
 #pragma once
-// Checks of a read goal both readers make (btforge/model/yaml_reader/, btforge/model/pddl_reader/).
+// Checks of a read goal, and of a read conditional effect, both readers make
+// (btforge/model/yaml_reader/, btforge/model/pddl_reader/).
 #include <functional>
 #include <optional>
 #include <string>
@@ -37,6 +38,15 @@ void hold_empty_goal(Domain& domain, const SourceLoc& loc, const std::function<b
 // last predicate, 0-ary, named by fresh_goal_names, added by auxiliary actions only), which
 // messages call "the goal" rather than by its name.
 bool is_compiled_goal_predicate(const Domain& domain, PredicateId p);
+
+// What a plain effect is warned about (cli/check.cpp), for one conditional effect as read (a
+// YAML `when` item, a PDDL (when ...), its forall variables still variables): no add or del, so
+// it does nothing; or one atom both added and deleted, so the delete does nothing (the add wins,
+// as in PDDL). `vars` names the variables its terms index; `loc` is where the effect is written.
+std::vector<Diagnostic> idle_effect_warnings(const Domain& domain, const std::string& action,
+                                             const std::vector<std::string>& vars,
+                                             const std::vector<LiteralTemplate>& add,
+                                             const std::vector<LiteralTemplate>& del, const SourceLoc& loc);
 
 // The message for an empty goal, the same from both readers.
 std::string empty_goal_message();

@@ -70,6 +70,9 @@ struct Result {
   // SolveOptions::retry_covered_steps asked for and PA-BT's branch kept as the tree's last
   // branch: why, e.g. "fix(a) is outside the plan's regression" (empty otherwise; `plan` says it).
   std::string fallback_kept;
+  // Solved by the complete search after PA-BT stopped without a tree (it gave up, or does not
+  // plan the task): why PA-BT stopped, which `plan` notes in text and --json alike; else empty.
+  std::string pabt_stopped;
 };
 
 }  // namespace btforge::planner

@@ -549,6 +549,7 @@ Result report_search(const Task& t, const SolveOptions& options, const Result& p
       Result r = from_plan(t.p, c.best, std::move(base), c.method);
       if ((model::has_derived(t.g) || model::has_conditional(t.g)) && r.status == Status::Solved)
         r.reason = pabt.reason;
+      if (options.use_pabt && r.status == Status::Solved) r.pabt_stopped = pabt.reason;
       return r;
     }
     case SearchOutcome::Unsolvable:

@@ -4,6 +4,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <fstream>
 #include <string>
 
@@ -27,8 +28,19 @@ TEST(CliPlanSearch, TreeFromTheSearchWherePabtGivesUp) {
   EXPECT_EQ(j["executed_actions"], j["plan_length"]);
   EXPECT_GE(j["searches"].get<int>(), 1);
   EXPECT_EQ(j["time_limits"], 0);  // the search stopped on its own, not at the CPU-time safety net
+  // Why PA-BT's tree is not the one planned: a note in text mode, the same in --json's notes.
+  ASSERT_EQ(j["notes"].size(), 1u) << r.out;
+  const std::string note = j["notes"][0];
+  EXPECT_EQ(note.rfind("PA-BT stopped without a tree (q7: no way found (", 0), 0u) << note;
+  EXPECT_NE(note.find("an expansion cycle"), std::string::npos) << note;
+  const std::string tail = "; the tree is the complete search's (search-gbfs-ff)";
+  EXPECT_EQ(note.substr(note.size() - std::min(note.size(), tail.size())), tail) << note;
+  const auto text = run_cli("plan tests/planner/data/pabt_gives_up.yaml");
+  EXPECT_NE(text.err.find("planned (search-gbfs-ff)"), std::string::npos) << text.err;
+  EXPECT_NE(text.err.find("btforge: note: " + note + "\n"), std::string::npos) << text.err;
   const auto d = nlohmann::json::parse(run_cli("plan domains/door.yaml --json").out);
   EXPECT_EQ(d["method"], "pabt");
+  EXPECT_TRUE(d["notes"].empty()) << d;
   // tower3: PA-BT's plan equals the lower bound, so no quality search runs.
   EXPECT_EQ(nlohmann::json::parse(run_cli("plan domains/tower3.yaml --json").out)["searches"], 0);
 }

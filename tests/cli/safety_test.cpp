@@ -226,6 +226,35 @@ TEST(SafeSignals, GenerationZeroOfALargePopulationStopsOnASignalAndClaimsNothing
   fs::remove_all(dir);
 }
 
+// Ctrl-C during the first episode (a tree that never reaches the goal, 10^9 ticks allowed) stops
+// it before its end, where the recording is written: run says that none was, on stderr and in
+// --json's notes, rather than leaving the user to find the file missing.
+TEST(SafeSignals, AFirstEpisodeStoppedByASignalSaysNoRecordingWasWritten) {
+  const std::string dir = fresh_dir("record_signal");
+  const std::string trace = dir + "/first.jsonl";
+  const std::string note = "the first episode was interrupted before it ended: no recording was written to " + trace;
+  for (const bool json : {false, true}) {
+    const auto s = stop_after("run domains/tower3.yaml --genome 'on(red,green)' --max-ticks 1000000000 --trace " +
+                                  trace + (json ? " --json" : ""),
+                              "INT", 1.0);
+    EXPECT_EQ(s.exit_code, 130) << s.err;
+    EXPECT_NE(s.err.find("btforge run: note: " + note + "\n"), std::string::npos) << s.err;
+    EXPECT_FALSE(fs::exists(trace));
+    if (json) {
+      const nlohmann::json j = nlohmann::json::parse(s.out, nullptr, false);
+      ASSERT_TRUE(j.is_object()) << s.out;
+      EXPECT_EQ(j["interrupted"], true);
+      EXPECT_EQ(j["notes"], nlohmann::json::array({note})) << s.out;
+    }
+  }
+  // A first episode that ended wrote its file: no note.
+  const auto done = run_cli("run domains/tower3.yaml --episodes 1 --trace " + trace + " --json");
+  ASSERT_EQ(done.exit_code, 0) << done.err;
+  EXPECT_TRUE(fs::exists(trace));
+  EXPECT_TRUE(nlohmann::json::parse(done.out)["notes"].empty()) << done.out;
+  fs::remove_all(dir);
+}
+
 // A signal while planning (where no stop flag is polled: the process ends at once) still
 // answers: the interrupted object with --json, a note on stderr without it.
 TEST(SafeSignals, ASignalWhilePlanningGivesTheInterruptedAnswer) {

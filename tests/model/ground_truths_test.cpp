@@ -325,6 +325,58 @@ TEST(IdleWhen, AWhenItemThatAddsAndDeletesOneAtomIsWarnedAbout) {
   EXPECT_EQ(ok.all.find("conditional effect"), std::string::npos) << ok.all;
 }
 
+// The same warnings for PDDL's (when ...), from the same function (model::idle_effect_warnings).
+std::string with_pddl_when(const std::string& effect) {
+  return "(define (domain w) (:requirements :adl)\n"
+         "(:types room)\n"
+         "(:predicates (dusty ?r - room) (adj ?a ?b - room))\n"
+         "(:action sweep :parameters (?x - room)\n"
+         " :effect (and (not (dusty ?x))\n"
+         "  " +
+         effect + "))\n";
+}
+const char* kWhenProblem =
+    "(define (problem p) (:domain w) (:objects ra rb - room)\n"
+    "(:init (dusty ra) (dusty rb) (adj ra rb)) (:goal (not (dusty ra))))\n";
+
+TEST(IdleWhen, APddlWhenWithoutEffectsIsWarnedAboutOnce) {
+  for (const std::string effect :
+       {"(when (dusty ?x) (and))", "(forall (?y - room) (when (adj ?x ?y) (and)))",
+        "(when (dusty ?x) (forall (?y - room) (and)))", "(when (dusty ?x) (when (adj ?x ?x) (and)))"}) {
+    const Loaded r = load_and_ground(with_pddl_when(effect), kWhenProblem);
+    ASSERT_TRUE(r.load.domain) << effect << "\n" << r.all;
+    const std::string warning = "warning: a conditional effect of action 'sweep' has no add or del: it does nothing";
+    const std::size_t at = r.all.find(warning);
+    EXPECT_NE(at, std::string::npos) << effect << "\n" << r.all;
+    EXPECT_EQ(r.all.find(warning, at + 1), std::string::npos) << effect << "\n" << r.all;
+  }
+  const Loaded at = load_and_ground(with_pddl_when("(when (dusty ?x) (and))"), kWhenProblem);
+  EXPECT_NE(at.all.find("d.pddl:6:4: warning: a conditional effect of action 'sweep' has no add or del"),
+            std::string::npos)
+      << at.all;
+  // Effects under an inner forall or when, or beside them: no warning.
+  for (const std::string effect : {"(when (dusty ?x) (forall (?y - room) (adj ?x ?y)))",
+                                   "(and (when (dusty ?x) (adj ?x ?x)) (when (adj ?x ?x) (dusty ?x)))",
+                                   "(when (dusty ?x) (and (adj ?x ?x) (when (adj ?x ?x) (dusty ?x))))"}) {
+    const Loaded ok = load_and_ground(with_pddl_when(effect), kWhenProblem);
+    ASSERT_TRUE(ok.load.domain) << effect << "\n" << ok.all;
+    EXPECT_EQ(ok.all.find("conditional effect"), std::string::npos) << effect << "\n" << ok.all;
+  }
+}
+
+TEST(IdleWhen, APddlWhenThatAddsAndDeletesOneAtomIsWarnedAbout) {
+  const Loaded r = load_and_ground(
+      with_pddl_when("(forall (?y - room) (when (adj ?x ?y) (and (dusty ?y) (not (dusty ?y)))))"), kWhenProblem);
+  ASSERT_TRUE(r.load.domain) << r.all;
+  EXPECT_NE(r.all.find("d.pddl:6:52: warning: a conditional effect of action 'sweep' adds and deletes dusty(y): the "
+                       "add wins, so the delete does nothing (also at 6:41)"),
+            std::string::npos)
+      << r.all;
+  const Loaded ok = load_and_ground(
+      with_pddl_when("(forall (?y - room) (when (adj ?x ?y) (and (dusty ?y) (not (dusty ?x)))))"), kWhenProblem);
+  EXPECT_EQ(ok.all.find("conditional effect"), std::string::npos) << ok.all;
+}
+
 // ----- M4: quantifiers where YAML has none --------------------------------------------------------
 
 TEST(YamlQuantifiers, AQuantifiedGoalIsRefusedByName) {

@@ -7,7 +7,10 @@
 #include <optional>
 #include <string>
 
+#include "btforge/bt/genome.hpp"
+#include "btforge/bt/xml.hpp"
 #include "btforge/model/grounding.hpp"
+#include "btforge/model/pddl_reader.hpp"
 #include "tests/model/test_util.hpp"
 #include "tests/support/blocksworld_yaml.hpp"
 
@@ -163,6 +166,42 @@ TEST(Grounding, RepeatedSlotTypesGetNumberedPorts) {
   const auto& info = r.grounded->vocabulary.conditions()[bt::to_index(above->leaf)];
   EXPECT_EQ(info.args, (std::vector<std::string>{"b", "a"}));
   EXPECT_EQ(info.port_names, (std::vector<std::string>{"arg1", "arg2"}));
+}
+
+// PDDL names a predicate's parameters: its XML condition nodes' ports are those names, as an
+// action's are its parameters (YAML lists types only and keeps the type names above). The XML
+// written so reads back, ports checked as BT.CPP checks them.
+TEST(Grounding, PddlPredicatePortsAreTheDeclaredParameterNames) {
+  const LoadResult l = load_pddl_text(
+      "(define (domain w) (:types room)\n"
+      " (:predicates (dusty ?r - room) (adj ?from ?to - room) (label ?name - room))\n"
+      " (:action sweep :parameters (?x - room) :precondition (adj ?x ?x) :effect (not (dusty ?x))))\n",
+      "d.pddl",
+      "(define (problem p) (:domain w) (:objects ra rb - room)\n"
+      " (:init (dusty ra) (adj ra ra) (adj ra rb) (label ra)) (:goal (not (dusty ra))))\n",
+      "p.pddl");
+  ASSERT_TRUE(l.domain);
+  const GroundResult r = ground(*l.domain);
+  ASSERT_TRUE(r.grounded);
+  const bt::Vocabulary& v = r.grounded->vocabulary;
+  const auto ports = [&](const std::string& leaf) {
+    const auto node = v.find(leaf);
+    return node ? v.info(*node).port_names : std::vector<std::string>{"(no leaf)"};
+  };
+  EXPECT_EQ(ports("dusty(ra)"), (std::vector<std::string>{"r"}));
+  EXPECT_EQ(ports("adj(ra,rb)"), (std::vector<std::string>{"from", "to"}));
+  // A parameter named `name` (BT.CPP's reserved attribute): the type's name instead.
+  EXPECT_EQ(ports("label(ra)"), (std::vector<std::string>{"room"}));
+  EXPECT_EQ(ports("sweep(ra)"), (std::vector<std::string>{"x"}));
+  const bt::GenomeParse tree = bt::parse_genome("s( adj(ra,rb) dusty(ra) sweep(ra) )", v);
+  ASSERT_TRUE(tree.ok());
+  const std::string xml = bt::to_btcpp_xml(tree.tree, v);
+  EXPECT_NE(xml.find("<Adj name=\"adj(ra,rb)\" from=\"ra\" to=\"rb\"/>"), std::string::npos) << xml;
+  EXPECT_NE(xml.find("<input_port name=\"from\""), std::string::npos) << xml;
+  EXPECT_NE(xml.find("<Dusty name=\"dusty(ra)\" r=\"ra\"/>"), std::string::npos) << xml;
+  const bt::TreeParse back = bt::parse_btcpp_xml(xml, v);
+  ASSERT_TRUE(back.ok()) << back.error->message;
+  EXPECT_EQ(bt::to_genome(back.tree, v), bt::to_genome(tree.tree, v));
 }
 
 TEST(Grounding, FullGroundingLimitIsCheckedBeforeAllocating) {

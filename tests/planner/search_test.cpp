@@ -2,6 +2,7 @@
 // tree for tasks PA-BT gives up on, proofs of unsolvability, and property tests on seeded random tasks.
 #include <gtest/gtest.h>
 
+#include "btforge/model/pddl_reader.hpp"
 #include "btforge/planner/pabt/pabt.hpp"
 #include "btforge/planner/search/plan_improve.hpp"
 #include "btforge/planner/search/plan_tree.hpp"
@@ -88,6 +89,37 @@ TEST(Solve, ProvesUnsolvableByExhaustiveSearch) {
   EXPECT_NE(r.reason.find("exhausted"), std::string::npos) << r.reason;
   EXPECT_TRUE(r.tree.empty());
   EXPECT_EQ(astar_search(l.problem(), {}).outcome, SearchOutcome::Unsolvable);
+}
+
+// A goal beyond a conjunction compiles to an atom of the reader's own (model::fresh_goal_names):
+// the proof names the goal as written, by what its disjuncts need, never that atom or its
+// auxiliary action.
+TEST(Solve, TheProofOfAnUnreachableCompiledGoalNamesItsDisjuncts) {
+  const std::string domain =
+      "(define (domain lamps) (:requirements :typing :negative-preconditions :disjunctive-preconditions "
+      ":existential-preconditions)\n"
+      "  (:types lamp) (:predicates (on ?l - lamp) (fixed ?l - lamp))\n"
+      "  (:action switch :parameters (?l - lamp) :precondition (fixed ?l) :effect (on ?l)))\n";
+  const auto problem = [](const std::string& goal) {
+    return "(define (problem p) (:domain lamps) (:objects l1 l2 - lamp) (:init) (:goal " + goal + "))\n";
+  };
+  for (const std::string goal : {"(or (on l1) (on l2))", "(exists (?l - lamp) (on ?l))"}) {
+    const auto l = testing::from_load(model::load_pddl_text(domain, "d.pddl", problem(goal), "p.pddl"));
+    ASSERT_TRUE(l.ok()) << l.errors;
+    const Result r = solve(l.problem());
+    EXPECT_EQ(r.status, Status::Unreachable) << goal;
+    EXPECT_EQ(r.reason,
+              "unsolvable (proved: the goal can never hold: none of its disjuncts can be reached from init (a "
+              "disjunct needs on(l1); a disjunct needs on(l2)))")
+        << goal;
+  }
+  // Every disjunct contradicts itself: no achiever of the atom is left.
+  const auto none = testing::from_load(model::load_pddl_text(
+      domain, "d.pddl", problem("(or (and (on l1) (not (on l1))) (and (on l2) (not (on l2))))"), "p.pddl"));
+  ASSERT_TRUE(none.ok()) << none.errors;
+  const Result r = solve(none.problem());
+  EXPECT_EQ(r.status, Status::Unreachable);
+  EXPECT_EQ(r.reason, "unsolvable (proved: the goal can never hold: every disjunct of it is false whatever the state)");
 }
 
 TEST(Solve, NamesTheLimitWhenTheSearchGivesUp) {

@@ -306,16 +306,22 @@ std::string leaf_name(const std::string& head, const std::vector<std::string>& a
   return out;
 }
 
-// Ports of a predicate leaf: the slot types' names when they are distinct and usable
-// (`<On block="a" support="b"/>` reads better than arg1/arg2), else arg1..argN.
+// Ports of a predicate leaf: its parameters' names as declared (PDDL's `(on ?x ?y - block)`
+// gives x, y, as an action's ports are its parameters), else the slot types' names when they are
+// distinct (`<On block="a" support="b"/>` reads better than arg1/arg2), else arg1..argN; a list
+// is taken only when every name is usable and distinct.
 std::vector<std::string> predicate_ports(const Domain& d, const Predicate& p) {
+  const auto usable = [](const std::vector<std::string>& names) {
+    if (!std::all_of(names.begin(), names.end(), usable_port_name)) return false;
+    for (std::size_t i = 0; i < names.size(); ++i)
+      for (std::size_t j = i + 1; j < names.size(); ++j)
+        if (names[i] == names[j]) return false;
+    return true;
+  };
+  if (p.param_names.size() == p.params.size() && usable(p.param_names)) return p.param_names;
   std::vector<std::string> names;
   for (TypeId t : p.params) names.push_back(d.type(t).name);
-  bool ok = std::all_of(names.begin(), names.end(), usable_port_name);
-  for (std::size_t i = 0; ok && i < names.size(); ++i)
-    for (std::size_t j = i + 1; j < names.size(); ++j)
-      if (names[i] == names[j]) ok = false;
-  if (!ok)
+  if (!usable(names))
     for (std::size_t i = 0; i < names.size(); ++i) names[i] = "arg" + std::to_string(i + 1);
   return names;
 }

@@ -75,8 +75,10 @@ void Reader::read_predicates(const SExpr& section) {
     Predicate pred{name.atom, {}, name.loc};
     // Declared even with an unknown type (-1, which every argument takes): the type's error
     // says it all, not one "unknown predicate" per use.
-    for (const Typed& v : typed_list(p, 1, "predicate's parameters", true))
+    for (const Typed& v : typed_list(p, 1, "predicate's parameters", true)) {
       pred.params.push_back(resolve_type(v.type, v.type_loc));
+      pred.param_names.push_back(v.name);
+    }
     predicate_ids_.emplace(name.atom, static_cast<PredicateId>(domain_.predicates.size()));
     domain_.predicates.push_back(std::move(pred));
   }

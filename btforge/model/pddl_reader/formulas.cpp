@@ -330,8 +330,11 @@ void Reader::read_adl_effect(const SExpr& e, const Scope& scope, ActionTemplate&
       if (!condition) return;
       opened.conditions.push_back(std::move(*condition));
     }
+    opened.when = head == "when";
     pending.parts.push_back(std::move(opened));
-    read_adl_effect(e.items[2], scope, a, pending, static_cast<int>(pending.parts.size() - 1));
+    const std::size_t index = pending.parts.size() - 1, errors = errors_listed_ + errors_left_out_;
+    read_adl_effect(e.items[2], scope, a, pending, static_cast<int>(index));
+    if (errors == errors_listed_ + errors_left_out_) warn_idle_effect(a, pending, index);
     restore_variables(shadowed);
     return;
   }
@@ -360,6 +363,22 @@ void Reader::read_adl_effect(const SExpr& e, const Scope& scope, ActionTemplate&
   }
   if (refuse_construct(e, head, true, false)) return;
   if (auto lit = read_atom(e, scope)) target(true).push_back(std::move(*lit));
+}
+
+// The YAML reader's warnings for a `when` item (model::idle_effect_warnings), for the part just
+// read at `index`, whose nested parts follow it: a `when` with no literal under it, at the
+// innermost such `when` only; one atom added and deleted under a condition, once for each part.
+void Reader::warn_idle_effect(const ActionTemplate& a, const PendingAction& pending, std::size_t index) {
+  const EffectPart& part = pending.parts[index];
+  bool idle = true, inner_when = false;
+  for (std::size_t i = index; i < pending.parts.size(); ++i) {
+    idle = idle && pending.parts[i].add.empty() && pending.parts[i].del.empty();
+    inner_when = inner_when || (i > index && pending.parts[i].when);
+  }
+  if (idle && (!part.when || inner_when)) return;
+  if (!idle && (part.conditions.empty() || part.add.empty() || part.del.empty())) return;
+  for (Diagnostic& w : idle_effect_warnings(domain_, a.name, var_names_, part.add, part.del, part.loc))
+    warning(w.loc, std::move(w.message));
 }
 
 Term Reader::substituted(const Term& t, const std::vector<Term>& subst) const {

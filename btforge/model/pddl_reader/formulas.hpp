@@ -33,6 +33,7 @@ struct EffectPart {
   std::vector<Formula> conditions;
   std::vector<LiteralTemplate> add, del;
   SourceLoc loc;
+  bool when = false;  // opened by (when ...), not by (forall ...)
 };
 
 // An action (or the goal) whose condition or effect needs more than STRIPS, kept until the

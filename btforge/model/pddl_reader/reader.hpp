@@ -150,6 +150,7 @@ class Reader {
                          std::vector<std::pair<std::string, std::optional<int>>>& shadowed);
   void restore_variables(const std::vector<std::pair<std::string, std::optional<int>>>& shadowed);
   void read_adl_effect(const SExpr& e, const Scope& scope, ActionTemplate& a, PendingAction& pending, int part);
+  void warn_idle_effect(const ActionTemplate& a, const PendingAction& pending, std::size_t index);
   Formula expand(const Formula& f, bool positive, bool hidden, std::vector<Term>& subst);
   // `overflow` set: too many disjuncts set it instead of an error.
   std::vector<Conjunct> normal_form(const Formula& f, const SourceLoc& loc, const std::string& what,

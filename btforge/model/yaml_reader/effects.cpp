@@ -13,6 +13,7 @@
 #include <functional>
 #include <set>
 
+#include "btforge/model/goal_checks.hpp"
 #include "btforge/model/names.hpp"
 #include "btforge/model/yaml_reader/reader.hpp"
 #include "btforge/model/yaml_reader/shapes.hpp"
@@ -45,37 +46,6 @@ void each_assignment(const Domain& d, const std::vector<TypeId>& types,
 Term bound(Term t, std::size_t n, const std::vector<ObjectId>& objects) {
   if (!t.is_param || static_cast<std::size_t>(t.index) < n) return t;
   return Term{false, objects[bt::to_index(t.index) - n]};
-}
-
-// What a plain effect is warned about (cli/check.cpp), for one `when` item as read (its forall
-// variables still parameters of `a`): no add or del, so it does nothing; or one atom both added
-// and deleted, so the delete does nothing (the add wins, as in PDDL).
-std::vector<std::pair<SourceLoc, std::string>> idle_effect(const Domain& d, const std::string& action,
-                                                           const ActionTemplate& a, const ConditionalEffect& ce) {
-  std::vector<std::pair<SourceLoc, std::string>> out;
-  if (ce.add.empty() && ce.del.empty()) {
-    out.emplace_back(ce.loc, "a conditional effect of action '" + action + "' has no add or del: it does nothing");
-    return out;
-  }
-  const auto text = [&](const LiteralTemplate& l) {
-    std::string t = d.predicate(l.predicate).name;
-    for (std::size_t i = 0; i < l.args.size(); ++i)
-      t += std::string(i ? ", " : "(") +
-           (l.args[i].is_param ? a.param_names[bt::to_index(l.args[i].index)] : d.object(l.args[i].index).name);
-    return t + (l.args.empty() ? "" : ")");
-  };
-  for (const LiteralTemplate& del : ce.del)
-    for (const LiteralTemplate& add : ce.add) {
-      bool same = add.predicate == del.predicate && add.args.size() == del.args.size();
-      for (std::size_t i = 0; same && i < add.args.size(); ++i)
-        same = add.args[i].is_param == del.args[i].is_param && add.args[i].index == del.args[i].index;
-      if (!same) continue;
-      out.emplace_back(del.loc, "a conditional effect of action '" + action + "' adds and deletes " + text(del) +
-                                    ": the add wins, so the delete does nothing (also at " +
-                                    std::to_string(add.loc.line) + ":" + std::to_string(add.loc.column) + ")");
-      break;
-    }
-  return out;
 }
 
 }  // namespace
@@ -207,7 +177,8 @@ void Reader::parse_when(const std::string& name, const std::pair<YAML::Node, YAM
                            part == 1 ? ce.constraints : unused) &&
              ok;
     if (ok)
-      for (auto& [loc, message] : idle_effect(domain_, name, a, ce)) warning(loc, message);
+      for (Diagnostic& w : idle_effect_warnings(domain_, name, a.param_names, ce.add, ce.del, ce.loc))
+        warning(w.loc, std::move(w.message));
     const std::vector<TypeId> types(a.param_types.begin() + static_cast<std::ptrdiff_t>(n), a.param_types.end());
     truncate_params(a, n, used);
     if (!ok) continue;

@@ -130,6 +130,7 @@ std::string Analysis::unreachable_goal(model::LiteralId* literal) const {
   for (model::LiteralId l : problem_.goal) {
     if (reachability_.reachable(l)) continue;
     if (literal) *literal = l;
+    if (std::string goal = reachability_.explain_goal(l); !goal.empty()) return "the goal can never hold: " + goal;
     return g.literal_name(l) + ": " + reachability_.explain(l);
   }
   for (std::size_t i = 0; i < problem_.goal.size(); ++i)

@@ -1,6 +1,9 @@
 #include "btforge/planner/analysis/reachability.hpp"
 
 #include <algorithm>
+#include <set>
+
+#include "btforge/model/goal_checks.hpp"
 
 namespace btforge::planner {
 
@@ -75,8 +78,31 @@ Reachability::Reachability(const model::Grounded& g, const model::State& from, c
   }
 }
 
+std::string Reachability::explain_goal(model::LiteralId l) const {
+  if (grounded_ == nullptr || l < 0 || reachable(l)) return {};
+  const model::Grounded& g = *grounded_;
+  if (!g.domain || !model::is_compiled_goal_predicate(*g.domain, g.literal(l).predicate)) return {};
+  // Without a disjunct left the reader said why at the goal already.
+  if (g.achievers_of(l).empty()) return "every disjunct of it is false whatever the state";
+  std::string why;
+  std::set<std::string> seen;
+  for (model::ActionId a : g.achievers_of(l)) {
+    std::string needs;
+    for (model::LiteralId p : g.action(a).pre)
+      if (!reachable(p)) needs += (needs.empty() ? "" : ", ") + g.literal_name(p);
+    if (needs.empty() || !seen.insert(needs).second) continue;
+    if (seen.size() > 3) {
+      why += "; ...";
+      break;
+    }
+    why += std::string(why.empty() ? "" : "; ") + "a disjunct needs " + needs;
+  }
+  return "none of its disjuncts can be reached from init" + (why.empty() ? std::string() : " (" + why + ")");
+}
+
 std::string Reachability::explain(model::LiteralId l) const {
   if (grounded_ == nullptr || reachable(l)) return {};
+  if (std::string goal = explain_goal(l); !goal.empty()) return goal;
   const model::Grounded& g = *grounded_;
   const auto& first = g.achievers_of(l);
   if (first.empty()) return g.why_no_achiever(l);

@@ -29,7 +29,12 @@ class Reachability {
   // Why an unreachable literal can never hold, e.g. "no action adds it" or
   // "stack(a,b) needs holding(a), which no action adds" (follows the first missing
   // precondition a few steps down). Empty when the literal is reachable.
+  // The atom a goal compiles to (model::is_compiled_goal_predicate) by what its disjuncts need,
+  // never by its own or its auxiliary actions' names, which the user did not write.
   std::string explain(model::LiteralId l) const;
+  // Why that atom can never hold: "none of its disjuncts can be reached from init (a disjunct
+  // needs on(l1); a disjunct needs on(l2))". Empty when `l` is not that atom or is reachable.
+  std::string explain_goal(model::LiteralId l) const;
 
  private:
   const model::Grounded* grounded_ = nullptr;
