@@ -31,7 +31,7 @@ TEST(CliPlanSearch, TreeFromTheSearchWherePabtGivesUp) {
   // Why PA-BT's tree is not the one planned: a note in text mode, the same in --json's notes.
   ASSERT_EQ(j["notes"].size(), 1u) << r.out;
   const std::string note = j["notes"][0];
-  EXPECT_EQ(note.rfind("PA-BT stopped without a tree (q7: no way found (", 0), 0u) << note;
+  EXPECT_EQ(note.rfind("PA-BT made no tree (q7: no way found (", 0), 0u) << note;
   EXPECT_NE(note.find("an expansion cycle"), std::string::npos) << note;
   const std::string tail = "; the tree is the complete search's (search-gbfs-ff)";
   EXPECT_EQ(note.substr(note.size() - std::min(note.size(), tail.size())), tail) << note;

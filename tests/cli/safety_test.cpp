@@ -226,31 +226,38 @@ TEST(SafeSignals, GenerationZeroOfALargePopulationStopsOnASignalAndClaimsNothing
   fs::remove_all(dir);
 }
 
-// Ctrl-C during the first episode (a tree that never reaches the goal, 10^9 ticks allowed) stops
-// it before its end, where the recording is written: run says that none was, on stderr and in
-// --json's notes, rather than leaving the user to find the file missing.
+// Ctrl-C during the first episode (a physics episode of a tree that puts a brick back as soon as
+// it picks it, 10^9 ticks allowed) stops it before its end, where the recordings are written: run
+// says that none was, on stderr and in --json's notes, rather than leaving the user to find the
+// files missing.
 TEST(SafeSignals, AFirstEpisodeStoppedByASignalSaysNoRecordingWasWritten) {
   const std::string dir = fresh_dir("record_signal");
-  const std::string trace = dir + "/first.jsonl";
-  const std::string note = "the first episode was interrupted before it ended: no recording was written to " + trace;
+  const std::string record = dir + "/first.html", trace = dir + "/first.jsonl";
+  const auto note = [](const std::string& file) {
+    return "the first episode was interrupted before it ended: no recording was written to " + file;
+  };
   for (const bool json : {false, true}) {
-    const auto s = stop_after("run domains/tower3.yaml --genome 'on(red,green)' --max-ticks 1000000000 --trace " +
-                                  trace + (json ? " --json" : ""),
-                              "INT", 1.0);
+    const auto s = stop_after(
+        "run domains/tower3.yaml --world physics --genome 'f( s( hand_empty pick(red,table) ) "
+        "place_on_table(red,table) )' --max-ticks 1000000000 --record " +
+            record + " --trace " + trace + (json ? " --json" : ""),
+        "INT", 2.0);
     EXPECT_EQ(s.exit_code, 130) << s.err;
-    EXPECT_NE(s.err.find("btforge run: note: " + note + "\n"), std::string::npos) << s.err;
+    EXPECT_NE(s.err.find("btforge run: note: " + note(record) + "\n"), std::string::npos) << s.err;
+    EXPECT_NE(s.err.find("btforge run: note: " + note(trace) + "\n"), std::string::npos) << s.err;
+    EXPECT_FALSE(fs::exists(record));
     EXPECT_FALSE(fs::exists(trace));
     if (json) {
       const nlohmann::json j = nlohmann::json::parse(s.out, nullptr, false);
       ASSERT_TRUE(j.is_object()) << s.out;
       EXPECT_EQ(j["interrupted"], true);
-      EXPECT_EQ(j["notes"], nlohmann::json::array({note})) << s.out;
+      EXPECT_EQ(j["notes"], nlohmann::json::array({note(record), note(trace)})) << s.out;
     }
   }
-  // A first episode that ended wrote its file: no note.
-  const auto done = run_cli("run domains/tower3.yaml --episodes 1 --trace " + trace + " --json");
+  // A first episode that ended wrote its files: no note.
+  const auto done = run_cli("run domains/tower3.yaml --episodes 1 --record " + record + " --json");
   ASSERT_EQ(done.exit_code, 0) << done.err;
-  EXPECT_TRUE(fs::exists(trace));
+  EXPECT_TRUE(fs::exists(record));
   EXPECT_TRUE(nlohmann::json::parse(done.out)["notes"].empty()) << done.out;
   fs::remove_all(dir);
 }

@@ -368,8 +368,8 @@ TEST(IdleWhen, APddlWhenThatAddsAndDeletesOneAtomIsWarnedAbout) {
   const Loaded r = load_and_ground(
       with_pddl_when("(forall (?y - room) (when (adj ?x ?y) (and (dusty ?y) (not (dusty ?y)))))"), kWhenProblem);
   ASSERT_TRUE(r.load.domain) << r.all;
-  EXPECT_NE(r.all.find("d.pddl:6:52: warning: a conditional effect of action 'sweep' adds and deletes dusty(y): the "
-                       "add wins, so the delete does nothing (also at 6:41)"),
+  EXPECT_NE(r.all.find("d.pddl:6:63: warning: a conditional effect of action 'sweep' adds and deletes dusty(y): the "
+                       "add wins, so the delete does nothing (also at 6:47)"),
             std::string::npos)
       << r.all;
   const Loaded ok = load_and_ground(
