@@ -333,7 +333,7 @@ std::string with_pddl_when(const std::string& effect) {
          "(:action sweep :parameters (?x - room)\n"
          " :effect (and (not (dusty ?x))\n"
          "  " +
-         effect + "))\n";
+         effect + ")))\n";
 }
 const char* kWhenProblem =
     "(define (problem p) (:domain w) (:objects ra rb - room)\n"
