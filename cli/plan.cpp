@@ -147,8 +147,8 @@ CommandRun add_plan_command(CLI::App& app) {
     // What text mode notes on stderr, which --json's `notes` repeats.
     std::vector<std::string> notes;
     if (solved && !result.pabt_stopped.empty())
-      notes.push_back("PA-BT made no tree (" + result.pabt_stopped +
-                      "); the tree is the complete search's (" + result.method + ")");
+      notes.push_back("PA-BT made no tree (" + result.pabt_stopped + "); the tree is the complete search's (" +
+                      result.method + ")");
     if (!retry_unused.empty()) notes.push_back("--retry-failed-steps changed nothing: " + retry_unused);
 
     if (opt->json) {
