@@ -126,7 +126,7 @@ std::vector<model::Diagnostic> suspicious_actions(const model::Domain& d) {
 }
 
 // What the user wrote: actions by name (an ADL action compiles into variants, a goal beyond a
-// conjunction into an auxiliary action, a derived predicate's rules into templates) and
+// conjunction into the rules of a derived goal atom, a derived predicate's rules into templates) and
 // predicates but the compiled goal atom.
 struct WrittenCounts {
   std::size_t actions = 0, predicates = 0;

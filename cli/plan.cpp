@@ -124,12 +124,9 @@ CommandRun add_plan_command(CLI::App& app) {
     const planner::Problem problem = planner::Problem::from_grounded(loaded->grounded);
     const std::vector<model::ActionId> executed =
         solved ? planner::executed_plan(problem, result.tree) : std::vector<model::ActionId>{};
-    const std::vector<model::ActionId> steps = cli::user_steps(loaded->grounded, executed);
-    const std::uint64_t cost = planner::plan_cost(loaded->grounded, steps);
-    // The planner's lengths count reach-goal; the user's plan has no such step.
-    const std::size_t auxiliary = executed.size() - steps.size();
-    const std::size_t plan_length = result.plan_length >= auxiliary ? result.plan_length - auxiliary : 0;
-    const std::size_t executed_count = s.executed_actions >= auxiliary ? s.executed_actions - auxiliary : 0;
+    const std::uint64_t cost = planner::plan_cost(loaded->grounded, executed);
+    const std::size_t plan_length = result.plan_length;
+    const std::size_t executed_count = s.executed_actions;
     // --retry-failed-steps leaves PA-BT's branch out only where the plan's tree covers it; the
     // user is told when it changed nothing, and why.
     std::string retry_unused;

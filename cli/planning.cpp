@@ -1,5 +1,6 @@
 #include "cli/planning.hpp"
 
+#include <algorithm>
 #include <iostream>
 #include <set>
 
@@ -23,13 +24,15 @@ std::vector<model::Diagnostic> unreachable_goal_literals(const model::Domain& d,
     if (l >= 0 && reach.reachable(l)) continue;
     if (model::is_compiled_goal_predicate(d, atom.predicate)) {
       // Without a disjunct left the reader said why at the goal already.
-      if (l < 0 || g.achievers_of(l).empty()) continue;
-      // Each disjunct by what it needs that never holds, not by the compiled action's name.
+      const auto rule_of_goal = [&](const model::GroundAxiom& ax) { return ax.head == l; };
+      if (l < 0 || std::none_of(g.axioms.begin(), g.axioms.end(), rule_of_goal)) continue;
+      // Each disjunct (a rule of the goal's derived atom) by what it needs that never holds.
       std::string why;
       std::set<std::string> seen;
-      for (model::ActionId a : g.achievers_of(l)) {
+      for (const model::GroundAxiom& ax : g.axioms) {
+        if (!rule_of_goal(ax)) continue;
         std::string needs;
-        for (model::LiteralId p : g.action(a).pre)
+        for (model::LiteralId p : ax.body)
           if (!reach.reachable(p)) needs += (needs.empty() ? "" : ", ") + g.literal_name(p);
         if (needs.empty() || !seen.insert(needs).second) continue;
         if (seen.size() > 3) {
@@ -80,17 +83,9 @@ planner::Result solve_domain(const LoadedDomain& loaded, const planner::SolveOpt
   return result;
 }
 
-std::vector<model::ActionId> user_steps(const model::Grounded& g, const std::vector<model::ActionId>& plan) {
-  std::vector<model::ActionId> out;
-  for (model::ActionId a : plan)
-    if (!g.domain->action(g.action(a).template_index).auxiliary) out.push_back(a);
-  return out;
-}
-
 std::string ipc_plan_text(const model::Grounded& g, const std::vector<model::ActionId>& plan) {
   std::string out;
-  const std::vector<model::ActionId> steps = user_steps(g, plan);
-  for (model::ActionId a : steps) {
+  for (model::ActionId a : plan) {
     const model::GroundAction& ga = g.action(a);
     // Hidden parameters (an exists of the precondition) are not the action's.
     const model::ActionTemplate& t = g.domain->action(ga.template_index);
@@ -98,7 +93,7 @@ std::string ipc_plan_text(const model::Grounded& g, const std::vector<model::Act
     for (std::size_t i = 0; i < t.shown_count(); ++i) out += ' ' + g.domain->object(ga.args[i]).name;
     out += ")\n";
   }
-  const std::uint64_t cost = planner::plan_cost(g, steps);
+  const std::uint64_t cost = planner::plan_cost(g, plan);
   out += "; cost = " + std::to_string(cost) + (planner::has_action_costs(g) ? " (general cost)\n" : " (unit cost)\n");
   return out;
 }

@@ -22,9 +22,6 @@ planner::Result solve_domain(const LoadedDomain& loaded, const planner::SolveOpt
 
 // A plan as IPC planners write one (Fast Downward's sas_plan): "(pick a b)" per action, then
 // "; cost = N (unit cost)" or "(general cost)" when the task has action costs.
-// The plan without the reader's auxiliary actions (an ADL goal's reach-goal, docs/ARCHITECTURE.md
-// "ADL"): no step of the user's plan, so no reported length or cost counts them.
-std::vector<model::ActionId> user_steps(const model::Grounded& g, const std::vector<model::ActionId>& plan);
 
 std::string ipc_plan_text(const model::Grounded& g, const std::vector<model::ActionId>& plan);
 

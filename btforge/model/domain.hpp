@@ -123,8 +123,8 @@ struct ActionTemplate {
   // Parameters a plan shows (`(move a b)`); the ones after them are hidden, bound by an `exists`
   // of the precondition. -1: all of them.
   int shown_params = -1;
-  // Added by the reader for a goal that is no conjunction of literals: it adds the goal atom
-  // and is no step of the user's plan (`plan --format plan` leaves it out; it costs 0).
+  // Added by the reader for a goal that is no conjunction of literals: a rule (with `axiom`) of
+  // the derived goal atom, no action of the user's (docs/ARCHITECTURE.md, "ADL", Goals).
   bool auxiliary = false;
   // A rule of a derived predicate (PDDL :derived, one disjunct of its condition): `pre` is the
   // body, `add` the head alone. The grounder grounds it as an action and moves the ground rules

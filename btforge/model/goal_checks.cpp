@@ -69,7 +69,7 @@ std::string constraint_text(const Domain& domain, const TermConstraint& c, const
 void hold_empty_goal(Domain& domain, const SourceLoc& loc, const std::function<bool(const std::string&)>& taken) {
   if (!domain.goal.empty()) return;
   const auto pid = static_cast<PredicateId>(domain.predicates.size());
-  domain.predicates.push_back(Predicate{fresh_goal_names(taken).first, {}, loc});
+  domain.predicates.push_back(Predicate{fresh_goal_name(taken), {}, loc});
   Atom atom;
   atom.predicate = pid;
   atom.loc = loc;

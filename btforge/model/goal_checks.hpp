@@ -34,7 +34,7 @@ std::string constraint_text(const Domain& domain, const TermConstraint& c, const
 void hold_empty_goal(Domain& domain, const SourceLoc& loc, const std::function<bool(const std::string&)>& taken);
 
 // Whether `p` is the atom a goal compiles to (an `or` goal's, hold_empty_goal's: the readers'
-// last predicate, 0-ary, named by fresh_goal_names, added by auxiliary actions only), which
+// last predicate, 0-ary, named by fresh_goal_name, derived by the reader's rules only), which
 // messages call "the goal" rather than by its name.
 bool is_compiled_goal_predicate(const Domain& domain, PredicateId p);
 

@@ -130,6 +130,11 @@ struct Grounded {
   // Why no action adds l (achievers_of(l) empty): "no action adds it", or the grounding that
   // would have and was left out for an undefined cost.
   std::string why_no_achiever(LiteralId l) const;
+  // Action `a` for messages: its name, or, when an exists of the precondition bound hidden
+  // parameters (ActionTemplate::shown_params), its shown arguments and then the variables as the
+  // file names them: "move(rooma,roomb) with ?b = b1, ?b = b1". (GroundAction::name keeps every
+  // argument: it must tell variants apart for trees to read back.)
+  std::string action_text(ActionId a) const;
 };
 
 struct GroundResult {

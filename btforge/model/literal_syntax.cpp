@@ -63,6 +63,19 @@ class LiteralParser {
          (toks[0].kind == LitToken::Bad && toks[0].text == "!"))) {
       lit.negated = true;
       toks.erase(toks.begin());
+      // "not not p" is p in PDDL's semantics, but a list entry is one literal with one sign: a
+      // second one is far likelier a slip than meant, so it is refused by name (docs/file-formats.md).
+      if (toks.size() >= 2 && toks[1].kind == LitToken::Name &&
+          ((toks[0].kind == LitToken::Name && toks[0].text == "not") ||
+           (toks[0].kind == LitToken::Bad && toks[0].text == "!"))) {
+        std::string positive;
+        for (std::size_t k = 1; k < toks.size(); ++k)
+          positive += toks[k].text + (toks[k].kind == LitToken::Comma ? " " : "");
+        error(toks[0].loc, "double negation in literal '" + lit.text +
+                               "': a literal takes one 'not' (or '!'); write '" + positive +
+                               "' for the atom itself, 'not " + positive + "' for its negation");
+        return std::nullopt;
+      }
     }
     // "x != y", "x == y": a constraint between two terms.
     if (!lit.negated && toks.size() >= 3 && toks[0].kind == LitToken::Name && toks.back().kind == LitToken::Name) {

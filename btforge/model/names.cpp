@@ -83,11 +83,10 @@ bool is_identifier(const std::string& s) {
                      [](char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-'; });
 }
 
-std::pair<std::string, std::string> fresh_goal_names(const std::function<bool(const std::string&)>& taken) {
-  std::string pred = "goal-reached", act = "reach-goal";
+std::string fresh_goal_name(const std::function<bool(const std::string&)>& taken) {
+  std::string pred = "goal-reached";
   for (int k = 2; taken(pred); ++k) pred = "goal-reached-" + std::to_string(k);
-  for (int k = 2; taken(act) || act == pred; ++k) act = "reach-goal-" + std::to_string(k);
-  return {pred, act};
+  return pred;
 }
 
 }  // namespace btforge::model

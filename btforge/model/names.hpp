@@ -42,9 +42,8 @@ std::size_t declared_type_count(const Domain& d);
 std::vector<Diagnostic> unused_predicate_warnings(const std::vector<Predicate>& predicates,
                                                   const std::vector<char>& used);
 
-// Names for the atom and the auxiliary action a goal beyond a conjunction compiles to
-// ("goal-reached", "reach-goal", numbered from 2 while `taken` says a predicate or action has
-// the name), so they never meet the domain's own.
-std::pair<std::string, std::string> fresh_goal_names(const std::function<bool(const std::string&)>& taken);
+// The name of the derived atom a goal beyond a conjunction compiles to ("goal-reached", numbered
+// from 2 while `taken` says a predicate or action has the name), so it never meets the domain's.
+std::string fresh_goal_name(const std::function<bool(const std::string&)>& taken);
 
 }  // namespace btforge::model

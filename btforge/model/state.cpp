@@ -4,6 +4,7 @@
 
 #include "btforge/model/axioms.hpp"
 #include "btforge/model/effects.hpp"
+#include "btforge/model/goal_checks.hpp"
 
 namespace btforge::model {
 
@@ -72,10 +73,8 @@ GroundAction as_fired(const Grounded& grounded, ActionId action, const State& be
   return out;
 }
 
-bool is_auxiliary(const Grounded& g, ActionId a) { return g.domain->action(g.action(a).template_index).auxiliary; }
-
 double metric_cost(const Grounded& grounded, ActionId action) {
-  return grounded.domain->action_costs && !is_auxiliary(grounded, action) ? grounded.action(action).cost : 0.0;
+  return grounded.domain->action_costs ? grounded.action(action).cost : 0.0;
 }
 
 double executed_cost(const Grounded& grounded, const std::vector<ActionId>& executed) {
@@ -87,10 +86,7 @@ double executed_cost(const Grounded& grounded, const std::vector<ActionId>& exec
 bool goal_holds(const Grounded& grounded, const State& state) {
   bool all = true;
   for (LiteralId l : grounded.goal) all = all && state.test(bt::to_index(l));
-  if (all) return true;
-  for (ActionId a = 0; a < static_cast<ActionId>(grounded.action_count()); ++a)
-    if (is_auxiliary(grounded, a) && applicable(grounded, a, state)) return true;
-  return false;
+  return all;
 }
 
 std::vector<LiteralId> unmet_goal_literals(const Grounded& grounded, const State& state) {
@@ -98,14 +94,16 @@ std::vector<LiteralId> unmet_goal_literals(const Grounded& grounded, const State
   for (LiteralId l : grounded.goal)
     if (!state.test(bt::to_index(l))) out.push_back(l);
   if (out.empty()) return out;
+  // A compiled goal's atom is derived: what it misses is the unmet body of its rule with fewest.
   bool compiled = false;
   std::vector<LiteralId> best;
-  for (ActionId a = 0; a < static_cast<ActionId>(grounded.action_count()); ++a) {
-    if (!is_auxiliary(grounded, a)) continue;
+  for (const GroundAxiom& ax : grounded.axioms) {
+    if (out.size() != 1 || ax.head != out.front() ||
+        !is_compiled_goal_predicate(*grounded.domain, grounded.literal(ax.head).predicate))
+      continue;
     std::vector<LiteralId> missing;
-    for (LiteralId l : grounded.action(a).pre)
+    for (LiteralId l : ax.body)
       if (!state.test(bt::to_index(l))) missing.push_back(l);
-    if (missing.empty()) return {};
     if (!compiled || missing.size() < best.size()) best = std::move(missing);
     compiled = true;
   }

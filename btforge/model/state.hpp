@@ -25,21 +25,17 @@ State initial_state(const Grounded& grounded);
 // effects, so regression along a plan may use it. The action itself when it has none.
 GroundAction as_fired(const Grounded& grounded, ActionId action, const State& before);
 
-// Whether the task's goal formula holds in `state`: every goal literal holds, or, for a goal
-// compiled through an auxiliary action (docs/ARCHITECTURE.md, "ADL": reach-goal adds
-// goal-reached), the precondition of some reach-goal variant holds. The one goal test of
-// every world, episode and distance.
+// Whether the task's goal formula holds in `state`: every goal literal holds (a goal beyond a
+// conjunction is one derived atom, recomputed from the formula in every state: docs/ARCHITECTURE.md,
+// "ADL", Goals). The one goal test of every world, episode and distance.
 bool goal_holds(const Grounded& grounded, const State& state);
-// An action the reader added as bookkeeping (ActionTemplate::auxiliary: a compiled goal's
-// reach-goal), no robot action: no disturbance touches it and it costs nothing.
-bool is_auxiliary(const Grounded& grounded, ActionId action);
-// What these executed actions cost by the task's metric (GroundAction::cost, auxiliary ones 0)
+// What these executed actions cost by the task's metric (GroundAction::cost)
 // when the domain declares action costs (Domain::action_costs); 0 for a unit-cost domain, whose
 // episode cost has no action term. metric_cost is one action's share of it.
 double executed_cost(const Grounded& grounded, const std::vector<ActionId>& executed);
 double metric_cost(const Grounded& grounded, ActionId action);
 // What keeps the goal from holding (empty when it holds): the unmet goal literals; for a
-// compiled goal, the unmet precondition literals of the reach-goal variant with fewest.
+// compiled goal, the unmet body literals of its rule with fewest.
 std::vector<LiteralId> unmet_goal_literals(const Grounded& grounded, const State& state);
 
 }  // namespace btforge::model

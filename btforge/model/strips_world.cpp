@@ -101,10 +101,7 @@ bt::Status StripsWorld::start(bt::LeafId action) {
       failed_ = Failed{Failed::Kind::Precondition, action, l};
       return bt::Status::Failure;
     }
-  // Bookkeeping actions (a compiled goal's reach-goal) are no robot actions: no random failure
-  // and no draw for them, so the draws of the robot's actions stay those of the same tree
-  // without them.
-  const Fate fate = !is_auxiliary(grounded_, action) && fails_on_start(action) ? Fate::FailsAtRandom : Fate::Runs;
+  const Fate fate = fails_on_start(action) ? Fate::FailsAtRandom : Fate::Runs;
   // The same ground action can sit at two places of a tree; a start there while the other one
   // is about to be halted restarts the one execution instead of running it twice. It is the
   // latest start, so it goes last (C2 fails the later of two runs).

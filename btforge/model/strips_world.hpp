@@ -100,7 +100,6 @@ class StripsWorld : public bt::World {
   // Asked once per start of an applicable action: true makes this run end in Failure, without
   // effects, when its effects would have applied. Never asked for an action whose preconditions
   // fail, so a world that draws random numbers here draws one per applicable start, in tick order.
-  // Never asked for an auxiliary action (model::is_auxiliary): bookkeeping is no robot action.
   virtual bool fails_on_start(ActionId) { return false; }
 
  private:

@@ -88,8 +88,8 @@ std::vector<std::string> yaml_type_names(const Domain& d) {
 std::string yaml_unwritable(const Domain& d) {
   std::set<std::string> names;
   for (const ActionTemplate& a : d.actions) {
-    const std::string what = a.axiom                        ? "derived predicates ('" + a.name + "')"
-                             : a.auxiliary                  ? "a goal that is no conjunction of literals"
+    const std::string what = a.auxiliary                    ? "a goal that is no conjunction of literals"
+                             : a.axiom                      ? "derived predicates ('" + a.name + "')"
                              : !a.conditional.empty()       ? "conditional effects (action '" + a.name + "')"
                              : a.shown_params >= 0          ? "existential preconditions (action '" + a.name + "')"
                              : !names.insert(a.name).second ? "disjunctive preconditions (action '" + a.name + "')"

@@ -16,6 +16,7 @@
 #include "btforge/planner/heuristics/relaxed.hpp"
 #include "btforge/model/axioms.hpp"
 #include "btforge/model/effects.hpp"
+#include "btforge/model/goal_checks.hpp"
 #include "btforge/model/strips_world.hpp"
 
 namespace btforge::planner {
@@ -160,13 +161,66 @@ struct PabtStage {
   bool final = false;
 };
 
+// A goal beyond a conjunction is one derived atom (docs/ARCHITECTURE.md, "ADL", Goals). When it is
+// the task's only derived predicate, each of its rules' bodies is a conjunction of basic literals,
+// a goal PA-BT plans for: the bodies, fewest unmet in init first. Empty for any other task.
+std::vector<std::vector<model::LiteralId>> compiled_goal_bodies(const Analysis& analysis) {
+  const model::Grounded& g = analysis.grounded();
+  const std::vector<model::LiteralId>& goal = analysis.problem().goal;
+  if (goal.size() != 1 || !model::is_compiled_goal_predicate(*g.domain, g.literal(goal.front()).predicate)) return {};
+  std::vector<std::pair<std::size_t, std::vector<model::LiteralId>>> ranked;
+  for (const model::GroundAxiom& ax : g.axioms) {
+    if (ax.head != goal.front()) return {};
+    std::size_t unmet = 0;
+    for (model::LiteralId l : ax.body) unmet += analysis.problem().init.test(bt::to_index(l)) ? 0 : 1;
+    ranked.emplace_back(unmet, ax.body);
+  }
+  std::stable_sort(ranked.begin(), ranked.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+  std::vector<std::vector<model::LiteralId>> out;
+  for (auto& r : ranked) out.push_back(std::move(r.second));
+  return out;
+}
+
+// PA-BT for a compiled goal: the tree of the first body it solves (of the first few), under a
+// root that tests the goal atom first, Fallback(goal-reached, tree). The atom is re-evaluated in
+// every state, so the root succeeds wherever some disjunct holds, and the body's tree succeeds
+// only where its body, hence the atom, holds. Never Unreachable: another body may still be
+// reachable, so the complete search decides.
+Result pabt_for_compiled_goal(const Analysis& analysis, const std::vector<std::vector<model::LiteralId>>& bodies,
+                              const Limits& limits) {
+  constexpr std::size_t kMaxBodies = 4;
+  const model::LiteralId atom = analysis.problem().goal.front();
+  Result last;
+  for (std::size_t k = 0; k < std::min(kMaxBodies, bodies.size()); ++k) {
+    Problem sub = analysis.problem();
+    sub.goal = bodies[k];
+    const Analysis body_analysis(sub);
+    Result r = sub.goal.empty() ? Result{} : plan(body_analysis, limits);
+    if (sub.goal.empty()) r.status = Status::Solved;
+    if (r.status != Status::Solved) {
+      last = std::move(r);
+      continue;
+    }
+    const bt::Tree test = bt::Tree::make_leaf(bt::Node::condition(atom));
+    r.tree = r.tree.empty() ? test : bt::Tree::make_control(bt::NodeKind::Fallback, {test, r.tree});
+    return r;
+  }
+  last.status = Status::GaveUp;
+  last.reason = "PA-BT found no tree for the first " + std::to_string(std::min(kMaxBodies, bodies.size())) +
+                " disjunct(s) of the goal: " + last.reason;
+  return last;
+}
+
 PabtStage try_pabt(const Analysis& analysis, const SolveOptions& options) {
   PabtStage out;
   Result& pabt = out.result;
   const bool empty_goal = analysis.problem().goal.empty();
+  const std::vector<std::vector<model::LiteralId>> goal_bodies =
+      options.use_pabt ? compiled_goal_bodies(analysis) : std::vector<std::vector<model::LiteralId>>{};
   // PA-BT expands a condition into the actions that add it; no action adds a derived atom (its
-  // rules do), so a task with derived predicates goes to the complete search.
-  if (options.use_pabt && model::has_derived(analysis.grounded())) {
+  // rules do), so a task with derived predicates goes to the complete search, unless the only
+  // one is a compiled goal's atom (pabt_for_compiled_goal).
+  if (options.use_pabt && model::has_derived(analysis.grounded()) && goal_bodies.empty()) {
     pabt.status = Status::GaveUp;
     pabt.reason = "PA-BT does not expand derived predicates; the complete search plans this task";
     out.final = !options.use_search;
@@ -183,7 +237,7 @@ PabtStage try_pabt(const Analysis& analysis, const SolveOptions& options) {
   // Within the hard wall the complete search keeps its share of the net.
   Limits limits = options.limits;
   if (options.use_search) limits.max_seconds *= 1.0 - options.search_time_share;
-  pabt = plan(analysis, limits);
+  pabt = goal_bodies.empty() ? plan(analysis, limits) : pabt_for_compiled_goal(analysis, goal_bodies, limits);
   if (pabt.status == Status::Unreachable) {
     pabt.reason = "unsolvable (proved: " + pabt.reason + ")";
     out.final = true;

@@ -207,11 +207,15 @@ TEST(CliPddl, NoPlanIsReportedInTheProblemFile) {
   EXPECT_NE(exhausted.err.find("\n" + both + ": error: no plan"), std::string::npos) << exhausted.err;
 }
 
-// An ADL plan prints the user's actions only: no goal action, no hidden exists parameters.
+// An ADL plan prints the user's actions only: no goal action, no hidden exists parameters; nor
+// does the tree's XML hold an action for the goal (its `goal-reached` is a derived condition).
 TEST(CliPddl, AdlPlanFormatShowsTheUsersActions) {
   const auto planned = run_cli("plan tests/model/adl/keys-domain.pddl tests/model/adl/keys-problem.pddl --format plan");
   ASSERT_EQ(planned.exit_code, 0) << planned.err;
   EXPECT_EQ(planned.out.find("reach-goal"), std::string::npos) << planned.out;
+  const auto xml = run_cli("plan tests/model/adl/keys-domain.pddl tests/model/adl/keys-problem.pddl --format xml");
+  ASSERT_EQ(xml.exit_code, 0) << xml.err;
+  EXPECT_EQ(xml.out.find("ReachGoal"), std::string::npos) << xml.out;
   EXPECT_NE(planned.out.find("(unlock d2)\n"), std::string::npos) << planned.out;
   EXPECT_NE(planned.out.find("; cost = 5 (unit cost)"), std::string::npos) << planned.out;
 }
@@ -222,10 +226,9 @@ TEST(CliPddl, AdlPlanFormatShowsTheUsersActions) {
 namespace btforge::testing {
 namespace {
 
-// reach-goal (a compiled ADL goal's auxiliary action) is no step of the user's plan: the
-// reported length and cost agree with `--format plan`'s, and a tree reaching the goal's
-// formula reaches the goal.
-TEST(CliPddl, AuxiliaryGoalActionIsLeftOutOfLengthAndCost) {
+// A compiled ADL goal is a derived atom, no step of the user's plan: the reported length and
+// cost agree with `--format plan`'s, and a tree reaching the goal's formula reaches the goal.
+TEST(CliPddl, CompiledGoalAddsNoStepToLengthAndCost) {
   const std::string rooms = "tests/model/adl/rooms-domain.pddl tests/model/adl/rooms-p1.pddl";
   const auto planned = run_cli("plan " + rooms + " --method search --json");
   ASSERT_EQ(planned.exit_code, 0) << planned.err;

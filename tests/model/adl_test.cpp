@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "btforge/model/axioms.hpp"
 #include "btforge/model/grounding.hpp"
 #include "btforge/model/pddl_reader.hpp"
 #include "btforge/model/state.hpp"
@@ -40,6 +41,8 @@ State to_state(const Grounded& g, const PddlSemantics::State& s) {
       in = !g.literals[l].negated;
     if (in != g.literals[l].negated) st.set(l);
   }
+  // A compiled goal's atom is derived: recomputed from the formula, as every state of btforge's.
+  evaluate_axioms(g, st);
   return st;
 }
 
@@ -99,20 +102,15 @@ int check_against_interpreter(std::size_t max_variants) {
           s.insert(atom);
       const std::set<Transition> expected = interpreter_successors(sem, s);
       const State st = to_state(g, s);
-      bool goal_by_action = false;
-      const std::set<Transition> got = btforge_successors(
-          g, st,
-          [&](const State& next) {
-            EXPECT_TRUE(complements_agree(g, next));
-            return from_state(g, next);
-          },
-          &goal_by_action);
+      const std::set<Transition> got = btforge_successors(g, st, [&](const State& next) {
+        EXPECT_TRUE(complements_agree(g, next));
+        return from_state(g, next);
+      });
       EXPECT_EQ(expected, got) << "state #" << k;
       if (expected != got) return -1;
       bool goal = true;
       for (LiteralId l : g.goal) goal = goal && st.test(bt::to_index(l));
-      const bool via_action = loaded.domain->actions.back().auxiliary;
-      EXPECT_EQ(sem.goal_holds(s), via_action ? goal_by_action : goal) << "goal, state #" << k;
+      EXPECT_EQ(sem.goal_holds(s), goal) << "goal, state #" << k;
       ++states;
       transitions += static_cast<int>(expected.size());
     }
@@ -305,17 +303,42 @@ TEST(Adl, EqualityInADisjunctIsAConstraint) {
   EXPECT_TRUE(r.domain->actions[0].constraints[0].equal);
 }
 
-TEST(Adl, GoalWithExistsGetsAnAuxiliaryAction) {
+TEST(Adl, GoalWithExistsBecomesADerivedAtom) {
   const std::string problem =
       "(define (problem p) (:domain d) (:objects r1 r2 - room)\n"
       "(:init (at a r1)) (:goal (exists (?b - ball) (at ?b r2))))";
   const auto r = load(domain_with("go :parameters (?t - room) :effect (robot ?t))"), problem);
   ASSERT_TRUE(r.domain) << first_error(r);
-  const ActionTemplate& aux = r.domain->actions.back();
-  EXPECT_TRUE(aux.auxiliary);
-  EXPECT_EQ(aux.shown_count(), 0u);
+  const ActionTemplate& rule = r.domain->actions.back();
+  EXPECT_TRUE(rule.auxiliary);
+  EXPECT_TRUE(rule.axiom);  // a rule of the goal atom, no action a plan or a tree could hold
   ASSERT_EQ(r.domain->goal.size(), 1u);
   EXPECT_EQ(r.domain->predicate(r.domain->goal[0].predicate).name, "goal-reached");
+  EXPECT_TRUE(r.domain->predicate(r.domain->goal[0].predicate).derived);
+  const auto gr = ground(*r.domain);
+  ASSERT_TRUE(gr.grounded);
+  for (const GroundAction& a : gr.grounded->actions)
+    EXPECT_FALSE(gr.grounded->domain->action(a.template_index).auxiliary);
+  EXPECT_FALSE(gr.grounded->axioms.empty());
+}
+
+// Messages name an action's exists witnesses as the file names the variables, after the shown
+// arguments, not as extra arguments (the ground name keeps them all, to tell variants apart).
+TEST(Adl, ActionTextNamesHiddenParametersByTheirVariables) {
+  const auto r =
+      load(domain_with("go :parameters (?f ?t - room) :precondition (and (robot ?f) (exists (?x - ball) "
+                       "(at ?x ?t))) :effect (robot ?t))"));
+  ASSERT_TRUE(r.domain) << first_error(r);
+  const auto gr = ground(*r.domain);
+  ASSERT_TRUE(gr.grounded);
+  const Grounded& g = *gr.grounded;
+  bool seen = false;
+  for (ActionId a = 0; a < static_cast<ActionId>(g.action_count()); ++a) {
+    if (g.action(a).name != "go(r1,r1,b)") continue;
+    EXPECT_EQ(g.action_text(a), "go(r1,r1) with ?x = b");
+    seen = true;
+  }
+  EXPECT_TRUE(seen);
 }
 
 TEST(Adl, ForallGoalIsAPlainConjunction) {
@@ -540,9 +563,9 @@ TEST(Adl, YamlQuantifiedPreconditions) {
 namespace btforge::model {
 namespace {
 
-// A goal compiled through reach-goal holds once its formula does, before any reach-goal runs:
-// a tree that reaches the real goal must count as reaching it.
-TEST(AdlGoal, CompiledGoalHoldsWhenItsFormulaHoldsWithoutGoalReached) {
+// A compiled goal holds once its formula does: its atom is derived, with no action to run, and a
+// tree that reaches the real goal counts as reaching it.
+TEST(AdlGoal, CompiledGoalHoldsWhenItsFormulaHolds) {
   const std::string dir = std::string(BTFORGE_SOURCE_DIR) + "/tests/model/adl/";
   const LoadResult loaded = load_pddl_files(dir + "rooms-domain.pddl", dir + "rooms-p1.pddl");
   ASSERT_TRUE(loaded.domain);
@@ -564,7 +587,7 @@ TEST(AdlGoal, CompiledGoalHoldsWhenItsFormulaHoldsWithoutGoalReached) {
     ASSERT_TRUE(applicable(g, id, s)) << step;
     apply(g, id, s);
   }
-  EXPECT_FALSE(s.test(bt::to_index(g.goal[0])));
+  EXPECT_TRUE(s.test(bt::to_index(g.goal[0])));
   EXPECT_TRUE(goal_holds(g, s));
   EXPECT_TRUE(unmet_goal_literals(g, s).empty());
   StripsWorld world(g);

@@ -35,22 +35,15 @@ inline std::set<Transition> interpreter_successors(const test::PddlSemantics& se
   return out;
 }
 
-// btforge's successors of `st`, each named by `atoms` as the interpreter names states. An
-// auxiliary action (a compiled goal's reach-goal) is no step of the task: it only sets
-// `*goal_by_action` when it applies.
+// btforge's successors of `st`, each named by `atoms` as the interpreter names states. (A
+// compiled goal is a derived atom, no action: every successor is a step of the task.)
 inline std::set<Transition> btforge_successors(const Grounded& g, const State& st,
-                                               const std::function<test::PddlSemantics::State(const State&)>& atoms,
-                                               bool* goal_by_action) {
+                                               const std::function<test::PddlSemantics::State(const State&)>& atoms) {
   std::set<Transition> out;
-  *goal_by_action = false;
   for (ActionId id = 0; id < static_cast<ActionId>(g.action_count()); ++id) {
     if (!applicable(g, id, st)) continue;
     const GroundAction& ga = g.action(id);
     const ActionTemplate& t = g.domain->action(ga.template_index);
-    if (t.auxiliary) {
-      *goal_by_action = true;
-      continue;
-    }
     State next = st;
     apply(g, id, next);
     std::string key = t.name;
@@ -60,7 +53,7 @@ inline std::set<Transition> btforge_successors(const Grounded& g, const State& s
   return out;
 }
 
-// Replays the plan's task actions (auxiliary ones skipped) in the interpreter, each by its name and
+// Replays the plan's actions in the interpreter, each by its name and
 // shown arguments, and expects every one to apply. The state reached, counting the steps into
 // `*steps`; nothing when the interpreter has no action of a step's name.
 inline std::optional<test::PddlSemantics::State> replay_in_interpreter(const test::PddlSemantics& sem,
@@ -72,7 +65,6 @@ inline std::optional<test::PddlSemantics::State> replay_in_interpreter(const tes
   for (ActionId id : plan) {
     const GroundAction& ga = g.action(id);
     const ActionTemplate& t = g.domain->action(ga.template_index);
-    if (t.auxiliary) continue;
     std::vector<std::string> args;
     for (std::size_t i = 0; i < t.shown_count(); ++i) args.push_back(g.domain->object(ga.args[i]).name);
     const auto* a = sem.find(t.name);

@@ -377,13 +377,11 @@ TEST(DerivedProperty, GroundRulesAndActionsMatchPddlSemanticsInRandomStates) {
           ASSERT_NE(st.test(l), st.test(bt::to_index(g.complement[l]))) << g.literal_names[l];
         }
       const std::set<Transition> expected = interpreter_successors(sem, s);
-      bool goal_by_action = false;
-      const std::set<Transition> got = btforge_successors(
-          g, st, [&](const State& next) { return atoms_of(g, next); }, &goal_by_action);
+      const std::set<Transition> got = btforge_successors(g, st, [&](const State& next) { return atoms_of(g, next); });
       ASSERT_EQ(expected, got) << "state #" << k;
       bool goal = true;
       for (LiteralId l : g.goal) goal = goal && st.test(bt::to_index(l));
-      ASSERT_EQ(sem.goal_holds(s), goal || goal_by_action) << "goal, state #" << k;
+      ASSERT_EQ(sem.goal_holds(s), goal) << "goal, state #" << k;
       ASSERT_EQ(goal_holds(g, st), sem.goal_holds(s)) << "goal_holds, state #" << k;
       for (const std::string& x : s) derived_true += x.rfind("dd", 0) == 0 || x.rfind("ee", 0) == 0 || x == "ff";
       ++states;

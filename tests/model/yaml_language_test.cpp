@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <string>
 
+#include "btforge/model/axioms.hpp"
 #include "btforge/model/grounding.hpp"
 #include "btforge/model/state.hpp"
 #include "tests/model/test_util.hpp"
@@ -54,8 +55,8 @@ TEST(YamlLanguage, NegatedPreconditionAndGoal) {
 }
 
 // `goal: {or: [...]}`: alternatives, each a list of literals, compiled as a PDDL `or` goal is
-// (one auxiliary reach-goal action per alternative adds the one goal atom); the goal test holds
-// where some alternative does.
+// (one rule per alternative of the one derived goal atom); the goal test holds where some
+// alternative does.
 TEST(YamlLanguage, DisjunctiveGoal) {
   Domain d;
   const Grounded g = ground_text(with_line(23, "goal: {or: [[on(a, b)], [holding(a), not on(b, a)]]}"), d);
@@ -69,10 +70,20 @@ TEST(YamlLanguage, DisjunctiveGoal) {
   State s = initial_state(g);
   EXPECT_FALSE(goal_holds(g, s));
   s.set(lit("on(a,b)"));
+  evaluate_axioms(g, s);  // as every change of btforge's does
   EXPECT_TRUE(goal_holds(g, s));
   const LoadResult bad = load_domain_text(with_line(23, "goal: {or: hand_empty}"), "d.yaml");
   EXPECT_FALSE(bad.domain);
   EXPECT_TRUE(first_error_is(with_line(23, "goal: {or: hand_empty}"), 23, 8, "or", "alternatives"));
+}
+
+// `not not p` is refused by name at the second sign (a list entry is one literal with one sign),
+// and says what to write instead.
+TEST(YamlLanguage, DoubleNegationIsNamed) {
+  EXPECT_TRUE(first_error_is(with_line(19, "    pre: [holding(x), not not clear(s)]"), 19, 27, "not",
+                             "double negation in literal 'not not clear(s)': a literal takes one 'not'"));
+  EXPECT_TRUE(first_error_is(with_line(19, "    pre: [holding(x), \"not !clear(s)\"]"), 19, 28, "!",
+                             "write 'clear(s)' for the atom itself, 'not clear(s)' for its negation"));
 }
 
 TEST(YamlLanguage, QuotedBangIsANegationAndATagIsNamed) {

@@ -138,6 +138,77 @@ TEST(RandomTasks, SuccessOnlyWhenTheGoalHolds) {
   }
 }
 
+// An ADL goal (exists, forall) after a disturbance: once the tree has reached it, a sensor reading
+// (StripsWorld::set_state) reopens a window, so the goal formula is false again. The root must not
+// go on returning Success, the world must not report the goal, and the tree must reach it again.
+// The goal compiles to a derived atom (docs/ARCHITECTURE.md, "ADL", Goals); an atom added once by
+// an action would stay true. Neither the tree nor its XML may hold an action that is not the task's.
+TEST(AdlGoal, SuccessOnlyWhileTheFormulaHoldsAfterADisturbance) {
+  const auto l = testing::from_load(model::load_pddl_text(
+      "(define (domain museum) (:requirements :adl) (:types window key)\n"
+      " (:predicates (open ?w - window) (armed) (left) (have ?k - key) (vip ?k - key))\n"
+      " (:action close :parameters (?w - window) :precondition (open ?w) :effect (not (open ?w)))\n"
+      " (:action arm :parameters () :precondition (forall (?w - window) (not (open ?w))) :effect (armed))\n"
+      " (:action leave :parameters () :precondition (armed) :effect (left))\n"
+      " (:action take-key :parameters (?k - key) :precondition (and (not (left)) (imply (vip ?k) (armed)))\n"
+      "  :effect (have ?k)))\n",
+      "museum-d.pddl",
+      "(define (problem p) (:domain museum) (:objects w1 w2 - window k1 k2 - key)\n"
+      " (:init (open w1) (open w2) (vip k1))\n"
+      " (:goal (and (left) (exists (?k - key) (and (have ?k) (vip ?k))) (forall (?w - window) (not (open ?w))))))\n",
+      "museum-p.pddl"));
+  ASSERT_TRUE(l.ok()) << l.errors;
+  const model::Grounded& g = *l.grounded;
+  for (std::size_t a = 0; a < g.actions.size(); ++a)
+    EXPECT_FALSE(g.domain->action(g.actions[a].template_index).auxiliary) << g.actions[a].name;
+  model::LiteralId open_w1 = -1;
+  for (std::size_t i = 0; i < g.literal_count(); ++i)
+    if (g.literal_name(static_cast<model::LiteralId>(i)) == "open(w1)") open_w1 = static_cast<model::LiteralId>(i);
+  ASSERT_GE(open_w1, 0);
+  check_task(g, "museum", true);
+  const Problem p = Problem::from_grounded(g);
+  for (const Method& m : methods()) {
+    const Result r = solve(p, m.options);
+    if (r.status != Status::Solved) {
+      EXPECT_STRNE(m.name, "solve") << r.reason;
+      continue;
+    }
+    const std::string xml = bt::to_btcpp_xml(r.tree, g.vocabulary);
+    EXPECT_EQ(xml.find("ReachGoal"), std::string::npos) << m.name << ":\n" << xml;
+    const bt::TreeParse back = bt::parse_btcpp_xml(xml, g.vocabulary);
+    ASSERT_TRUE(back.ok()) << m.name << ": " << back.error->message;
+    for (const bt::Tree* tree : {&r.tree, &back.tree})
+      for (EffectTiming timing : {EffectTiming::AtCompletion, EffectTiming::AtSuccess}) {
+        const std::string where = std::string(m.name) + (tree == &r.tree ? " tree" : " xml") +
+                                  (timing == EffectTiming::AtSuccess ? ", effects at Success" : "");
+        model::StripsWorld world(g, timing);
+        world.reset();
+        bt::Executor ex(*tree);
+        bt::Status st = bt::Status::Running;
+        for (int t = 0; t < 400 && st == bt::Status::Running; ++t) st = ex.tick(world);
+        ASSERT_EQ(st, bt::Status::Success) << where;
+        ASSERT_TRUE(world.goal_reached()) << where;
+        model::State disturbed = world.state();
+        disturbed.set(bt::to_index(open_w1));
+        world.set_state(disturbed);
+        EXPECT_FALSE(world.goal_reached()) << where << ": the goal test missed the reopened window";
+        bool again = false;
+        for (int t = 0; t < 400 && !again; ++t) {
+          st = ex.tick(world);
+          if (st == bt::Status::Failure) break;
+          if (st != bt::Status::Success) continue;
+          EXPECT_FALSE(world.state().test(bt::to_index(open_w1))) << where << ": Success with w1 open at tick " << t;
+          EXPECT_TRUE(world.goal_reached()) << where;
+          again = true;
+        }
+        // PA-BT's tree closes the window again; a plan's tree may fail off its plan, never succeed.
+        if (std::string(m.name) == "pabt") {
+          EXPECT_TRUE(again) << where;
+        }
+      }
+  }
+}
+
 // A plan too long for a chain within kPlanTreeMaxDepth is split, and the tree still succeeds
 // exactly at the goal and exports within the XML depth limit.
 TEST(PlanTree, LongPlansStayShallowAndReachTheGoal) {

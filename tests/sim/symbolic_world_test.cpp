@@ -334,9 +334,9 @@ bt::Status run_to_end(sim::SymbolicWorld& world, model::ActionId action) {
   return s;
 }
 
-// A goal that is no conjunction is reached through an auxiliary action (reach-goal): bookkeeping,
-// not a robot action, so no disturbance may fail it, while the robot's actions still fail.
-TEST(SymbolicWorld, AuxiliaryActionsNeverFailAtRandom) {
+// A goal that is no conjunction is a derived atom (docs/ARCHITECTURE.md, "ADL", Goals): the world
+// has no bookkeeping action to run for it, and its goal test follows the formula.
+TEST(SymbolicWorld, DisjunctiveGoalNeedsNoActionOfItsOwn) {
   const auto loaded = model::load_pddl_text(
       "(define (domain d) (:requirements :adl) (:predicates (ready) (done))\n"
       " (:action a :parameters () :precondition (ready) :effect (and (done) (not (ready)))))\n",
@@ -345,20 +345,17 @@ TEST(SymbolicWorld, AuxiliaryActionsNeverFailAtRandom) {
   const auto ground = model::ground(*loaded.domain);
   ASSERT_TRUE(ground.grounded);
   const model::Grounded& g = *ground.grounded;
-  model::ActionId aux = -1, robot = -1;
-  const model::State init = model::initial_state(g);
-  for (model::ActionId a = 0; a < static_cast<model::ActionId>(g.action_count()); ++a)
-    if (model::applicable(g, a, init)) (model::is_auxiliary(g, a) ? aux : robot) = a;  // reach-goal via ready
-  ASSERT_GE(aux, 0);
-  ASSERT_GE(robot, 0);
+  ASSERT_EQ(g.action_count(), 1u);  // `a` alone: no reach-goal
   sim::SymbolicWorld world(g);
-  world.set_action_failure_probability(1.0);
-  for (std::uint64_t seed = 0; seed < 20; ++seed) {
+  for (std::uint64_t seed = 0; seed < 5; ++seed) {
     world.reset(seed);
-    EXPECT_EQ(run_to_end(world, aux), bt::Status::Success) << "seed " << seed << ": " << world.last_failure();
-    world.reset(seed);
-    EXPECT_EQ(run_to_end(world, robot), bt::Status::Failure);
+    EXPECT_TRUE(world.goal_reached());
+    EXPECT_EQ(run_to_end(world, 0), bt::Status::Success) << world.last_failure();
+    EXPECT_TRUE(world.goal_reached());  // by (done) now
   }
+  world.set_action_failure_probability(1.0);
+  world.reset(0);
+  EXPECT_EQ(run_to_end(world, 0), bt::Status::Failure);
 }
 
 }  // namespace

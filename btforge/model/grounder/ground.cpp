@@ -4,6 +4,7 @@
 // these.
 #include "btforge/model/grounding.hpp"
 
+#include <algorithm>
 #include <memory>
 #include <utility>
 
@@ -42,6 +43,21 @@ std::string Grounded::why_no_achiever(LiteralId l) const {
            " is undefined in the problem's init";
   return "no action adds it: its " + std::to_string(n) + " achievers (" + first->action +
          ", ...) were left out because their costs (" + first->cost + ", ...) are undefined in the problem's init";
+}
+
+std::string Grounded::action_text(ActionId a) const {
+  const GroundAction& ga = action(a);
+  const ActionTemplate& t = domain->action(ga.template_index);
+  const std::size_t shown = std::min(t.shown_count(), ga.args.size());
+  if (shown == ga.args.size()) return ga.name;
+  std::string out = ga.name.substr(0, ga.name.find('(')) + "(";
+  for (std::size_t i = 0; i < shown; ++i) out += (i ? "," : "") + domain->object(ga.args[i]).name;
+  out += ") with ";
+  // PDDL's problem file is the one a YAML domain does not have: its variables are written "?b".
+  const std::string mark = domain->problem_file.empty() ? "" : "?";
+  for (std::size_t i = shown; i < ga.args.size(); ++i)
+    out += (i > shown ? ", " : "") + mark + t.param_names[i] + " = " + domain->object(ga.args[i]).name;
+  return out;
 }
 
 GroundResult ground(std::shared_ptr<const Domain> d, const GroundLimits& limits) {

@@ -748,8 +748,11 @@ void Reader::compile_instance(const PendingAction& p, ActionTemplate a, const st
   }
 }
 
-// A goal beyond a conjunction of literals: one auxiliary action per disjunct, adding a fresh
-// atom that becomes the goal (its hidden parameters are the goal's exists variables).
+// A goal beyond a conjunction of literals: a fresh derived atom that becomes the goal, one rule
+// per disjunct (its hidden parameters are the goal's exists variables). Derived, so every state
+// recomputes it from the formula: a tree's goal test and the world's goal_holds see a disturbance
+// that falsifies the formula, which an action adding the atom once would not (docs/ARCHITECTURE.md,
+// "ADL", Goals).
 void Reader::compile_goal() {
   PendingAction p = std::move(*pending_goal_);
   pending_goal_.reset();
@@ -803,13 +806,13 @@ void Reader::compile_goal() {
       return;
     }
   }
-  // Fresh names: the goal atom and its action must not meet the domain's.
-  const auto [pred, act] = fresh_goal_names(
+  // A fresh name: the goal atom must not meet the domain's names.
+  const std::string pred = fresh_goal_name(
       [&](const std::string& name) { return predicate_ids_.count(name) > 0 || action_names_.count(name) > 0; });
   const auto pid = static_cast<PredicateId>(domain_.predicates.size());
   domain_.predicates.push_back(Predicate{pred, {}, loc});
+  domain_.predicates.back().derived = true;
   predicate_ids_.emplace(pred, pid);
-  action_names_.insert(act);
   if (disjuncts.empty()) {
     const std::string why = falsity(domain_, p.var_types, *p.pre, true);
     warning(loc, why.empty()               ? "the goal can never hold: no state satisfies it"
@@ -818,10 +821,11 @@ void Reader::compile_goal() {
   }
   for (Conjunct& c : disjuncts) {
     ActionTemplate a;
-    a.name = act;
+    a.name = pred;
     a.loc = loc;
     a.distinct_params = false;
     a.auxiliary = true;
+    a.axiom = true;
     a.shown_params = 0;
     a.cost.constant = 0;
     add_disjunct(c, 0, a);

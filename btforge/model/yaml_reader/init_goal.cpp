@@ -71,8 +71,8 @@ void Reader::parse_ground_list(const YAML::Node& key, const YAML::Node& value, c
 
 // `goal: {or: [[on(a, b)], [on(b, a), not clear(a)]]}`: some alternative, each a list of
 // literals, must hold. Compiled as the PDDL reader compiles an `or` goal
-// (btforge/model/pddl_reader/formulas.cpp, compile_goal): one auxiliary action per alternative,
-// its literals the precondition, adds a fresh 0-ary atom that becomes the goal.
+// (btforge/model/pddl_reader/formulas.cpp, compile_goal): a fresh 0-ary derived atom becomes the
+// goal, one rule per alternative, its literals the body.
 void Reader::parse_goal(const YAML::Node& key, const YAML::Node& value) {
   if (value.IsNull() || ((value.IsSequence() || value.IsMap()) && value.size() == 0)) {
     error(value_loc(key, value), empty_goal_message());
@@ -91,7 +91,7 @@ void Reader::parse_goal(const YAML::Node& key, const YAML::Node& value) {
           "{or: [[on(a, b)], [on(b, a)]]}");
     return;
   }
-  const auto [pred, act] = fresh_goal_names(
+  const std::string pred = fresh_goal_name(
       [&](const std::string& name) { return predicate_ids_.count(name) > 0 || action_names_.count(name) > 0; });
   const auto pid = static_cast<PredicateId>(domain_.predicates.size());
   std::vector<ActionTemplate> reach;
@@ -99,10 +99,11 @@ void Reader::parse_goal(const YAML::Node& key, const YAML::Node& value) {
     std::vector<Atom> atoms;
     parse_ground_list(or_key, alternative, "goal", atoms);
     ActionTemplate a;
-    a.name = act;
+    a.name = pred;
     a.loc = loc_of(alternative);
     a.distinct_params = false;
     a.auxiliary = true;
+    a.axiom = true;
     a.cost.constant = 0;
     for (const Atom& atom : atoms) {
       LiteralTemplate l{atom.predicate, {}, atom.loc, atom.negated};
@@ -113,9 +114,9 @@ void Reader::parse_goal(const YAML::Node& key, const YAML::Node& value) {
     reach.push_back(std::move(a));
   }
   domain_.predicates.push_back(Predicate{pred, {}, loc});
+  domain_.predicates.back().derived = true;
   predicate_used_.push_back(1);  // the reader's own atom: used by the goal, never warned about
   predicate_ids_.emplace(pred, pid);
-  action_names_.insert(act);
   for (ActionTemplate& a : reach) domain_.actions.push_back(std::move(a));
   Atom atom;
   atom.predicate = pid;

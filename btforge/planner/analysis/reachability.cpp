@@ -97,7 +97,7 @@ std::string Reachability::explain(model::LiteralId l) const {
       }
     if (missing < 0) return out;  // cannot happen for an unreachable literal
     if (step > 0) out += ach.size() == 1 ? ", whose only achiever " : ", whose achiever ";
-    out += g.action(a).name + " needs " + g.literal_name(missing);
+    out += g.action_text(a) + " needs " + g.literal_name(missing);
     if (std::find(seen.begin(), seen.end(), missing) != seen.end()) return out + " (a cycle)";
     seen.push_back(missing);
     cur = missing;
