@@ -57,25 +57,23 @@ class LiteralParser {
     std::vector<LitToken> toks = tokenize(frags);
     const SourceLoc start = loc_in(frags.front(), 0);
     if (!refuse_unsupported(toks, lit.text, what)) return std::nullopt;
+    // "not not p" is p in PDDL's semantics, but a list entry is one literal with one sign: a
+    // second one is far likelier a slip than meant, so it is refused by name (docs/file-formats.md).
+    const auto sign = [](const LitToken& t) {
+      return (t.kind == LitToken::Name && t.text == "not") || (t.kind == LitToken::Bad && t.text == "!");
+    };
+    if (toks.size() >= 3 && sign(toks[0]) && sign(toks[1]) && toks[2].kind == LitToken::Name) {
+      std::string positive;
+      for (std::size_t k = 2; k < toks.size(); ++k)
+        positive += toks[k].text + (toks[k].kind == LitToken::Comma ? " " : "");
+      error(toks[1].loc, "double negation in literal '" + lit.text + "': a literal takes one 'not' (or '!'); write '" +
+                             positive + "' for the atom itself, 'not " + positive + "' for its negation");
+      return std::nullopt;
+    }
     // "not on(a, b)" / "!on(a, b)" (quoted): a negated literal.
-    if (toks.size() >= 2 && toks[1].kind == LitToken::Name &&
-        ((toks[0].kind == LitToken::Name && toks[0].text == "not") ||
-         (toks[0].kind == LitToken::Bad && toks[0].text == "!"))) {
+    if (toks.size() >= 2 && toks[1].kind == LitToken::Name && sign(toks[0])) {
       lit.negated = true;
       toks.erase(toks.begin());
-      // "not not p" is p in PDDL's semantics, but a list entry is one literal with one sign: a
-      // second one is far likelier a slip than meant, so it is refused by name (docs/file-formats.md).
-      if (toks.size() >= 2 && toks[1].kind == LitToken::Name &&
-          ((toks[0].kind == LitToken::Name && toks[0].text == "not") ||
-           (toks[0].kind == LitToken::Bad && toks[0].text == "!"))) {
-        std::string positive;
-        for (std::size_t k = 1; k < toks.size(); ++k)
-          positive += toks[k].text + (toks[k].kind == LitToken::Comma ? " " : "");
-        error(toks[0].loc, "double negation in literal '" + lit.text +
-                               "': a literal takes one 'not' (or '!'); write '" + positive +
-                               "' for the atom itself, 'not " + positive + "' for its negation");
-        return std::nullopt;
-      }
     }
     // "x != y", "x == y": a constraint between two terms.
     if (!lit.negated && toks.size() >= 3 && toks[0].kind == LitToken::Name && toks.back().kind == LitToken::Name) {

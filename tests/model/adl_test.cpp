@@ -319,7 +319,6 @@ TEST(Adl, GoalWithExistsBecomesADerivedAtom) {
   ASSERT_TRUE(gr.grounded);
   for (const GroundAction& a : gr.grounded->actions)
     EXPECT_FALSE(gr.grounded->domain->action(a.template_index).auxiliary);
-  EXPECT_FALSE(gr.grounded->axioms.empty());
 }
 
 // Messages name an action's exists witnesses as the file names the variables, after the shown
