@@ -129,9 +129,11 @@ TEST(PabtConditionalProperty, RandomAdlTasksSolvedOnlyWhenTheTreeReachesTheGoal)
     EXPECT_TRUE(sem.goal_holds(*end)) << "the executed plan does not reach the goal";
   }
   // The generator must give native effects, and PA-BT must plan those tasks itself (37 of the 67
-  // are solvable, 24 of them with actions; the rest are proved unsolvable).
+  // are solvable; PA-BT alone plans 14 of them with actions since a compiled goal is PA-BT's for
+  // one disjunct at a time (solve.cpp, pabt_for_compiled_goal), 24 when reach-goal's variants were
+  // its achievers; planner::solve hands what PA-BT leaves to the complete search).
   EXPECT_GT(native_tasks, 50);
-  EXPECT_GE(conditional_solved, 20) << solved << " solved";
+  EXPECT_GE(conditional_solved, 14) << solved << " solved";
 }
 
 }  // namespace
