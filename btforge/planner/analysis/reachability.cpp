@@ -82,13 +82,17 @@ std::string Reachability::explain_goal(model::LiteralId l) const {
   if (grounded_ == nullptr || l < 0 || reachable(l)) return {};
   const model::Grounded& g = *grounded_;
   if (!g.domain || !model::is_compiled_goal_predicate(*g.domain, g.literal(l).predicate)) return {};
-  // Without a disjunct left the reader said why at the goal already.
-  if (g.achievers_of(l).empty()) return "every disjunct of it is false whatever the state";
+  // The goal's derived atom has one rule per disjunct (btforge/model/pddl_reader/formulas.cpp).
+  // Without a rule left the reader said why at the goal already.
+  const auto rule_of_goal = [&](const model::GroundAxiom& ax) { return ax.head == l; };
+  if (std::none_of(g.axioms.begin(), g.axioms.end(), rule_of_goal))
+    return "every disjunct of it is false whatever the state";
   std::string why;
   std::set<std::string> seen;
-  for (model::ActionId a : g.achievers_of(l)) {
+  for (const model::GroundAxiom& ax : g.axioms) {
+    if (!rule_of_goal(ax)) continue;
     std::string needs;
-    for (model::LiteralId p : g.action(a).pre)
+    for (model::LiteralId p : ax.body)
       if (!reachable(p)) needs += (needs.empty() ? "" : ", ") + g.literal_name(p);
     if (needs.empty() || !seen.insert(needs).second) continue;
     if (seen.size() > 3) {
@@ -123,7 +127,7 @@ std::string Reachability::explain(model::LiteralId l) const {
       }
     if (missing < 0) return out;  // cannot happen for an unreachable literal
     if (step > 0) out += ach.size() == 1 ? ", whose only achiever " : ", whose achiever ";
-    out += g.action(a).name + " needs " + g.literal_name(missing);
+    out += g.action_text(a) + " needs " + g.literal_name(missing);
     if (std::find(seen.begin(), seen.end(), missing) != seen.end()) return out + " (a cycle)";
     seen.push_back(missing);
     cur = missing;
