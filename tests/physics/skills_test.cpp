@@ -275,15 +275,23 @@ TEST_F(SkillsTest, DropDisturbanceLetsTheCarriedBrickFall) {
   EXPECT_LT(pose(world->brick_poses(), "blue").position[2], 0.5 * 0.0192 + 0.003);
 }
 
-// A drop comes anywhere in a carry's transit, never in the last descent onto the target: let go
-// there, a few centimetres above its target, the brick lands on it aligned and counts as placed,
-// which is no disturbance.
+// A drop comes in a carry's transit, never in the last descent onto the target: let go there, a
+// few centimetres above its target, the brick lands on it aligned and counts as placed, which is
+// no disturbance. Nor in the slow approach above the target (the last gripper.approach_distance
+// of the carry across), which is the same case: a QA scene had a brick let go there land 0.8 mm
+// off the centre of its target, and the tree skipped the rest of the place. Every carry still
+// drops (probability 1), in the rise or the move across before the approach.
 TEST_F(SkillsTest, ACarriedBrickIsNeverDroppedInTheDescentOntoTheTarget) {
   auto world = tower->world();
   model::Disturbances d;
   d.drop_probability = 1.0;
   world->set_disturbances(d);
   const double carry_z = tower->config.table_height + tower->config.gripper.carry_height;
+  const auto& places = tower->config.places;
+  const auto target = std::find_if(places.begin(), places.end(), [](const auto& p) { return p.name == "target"; });
+  ASSERT_NE(target, places.end());
+  const double approach = tower->config.gripper.approach_distance;
+  ASSERT_GT(approach, 0.03);  // the test needs an approach longer than a tick of cruise
   const auto place = tower->action("place(blue,target)");
   int drops = 0;
   for (std::uint64_t seed = 0; seed < 30; ++seed) {
@@ -293,15 +301,21 @@ TEST_F(SkillsTest, ACarriedBrickIsNeverDroppedInTheDescentOntoTheTarget) {
     for (int t = 0; t < 200 && s == Status::Running; ++t) {
       // The descent starts at a tick's resume, so the hand is below carry height at the start
       // of the tick in which the brick is let go exactly when the descent had begun.
-      const double hand_z = world->gripper_pose().position[2];
+      // The hand only comes nearer the target in the transit: where it was at the tick's start,
+      // it was at least as far when the brick was let go in that tick.
+      const auto hand = world->gripper_pose();
+      const double off = std::hypot(hand.position[0] - target->x, hand.position[1] - target->y);
       const auto before = world->stats().drops;
       world->advance();
       if (world->stats().drops > before) {
         ++drops;
-        EXPECT_GE(hand_z, carry_z - 1e-3) << "seed " << seed << ": let go in the descent";
+        EXPECT_GE(hand.position[2], carry_z - 1e-3) << "seed " << seed << ": let go in the descent";
+        EXPECT_GE(off, approach) << "seed " << seed << ": let go " << off << " m from the target, in the approach";
       }
       s = world->resume(place);
     }
+    for (int i = 0; i < 20; ++i) world->advance();  // let it land and settle
+    EXPECT_FALSE(world->evaluate(tower->literal("on(blue,target)"))) << "seed " << seed << ": the drop placed it";
   }
   EXPECT_EQ(drops, 30);
 }

@@ -28,7 +28,9 @@ void DisturbanceDraws::carry_started(double now, double seconds) {
   if (probabilities.drop_probability <= 0.0) return;
   const double draw = uniform01();
   const double when = uniform01();
-  if (draw < probabilities.drop_probability) drop_at_ = now + when * seconds;
+  // A carry with no room for a drop (place's transit that starts within the approach zone, see
+  // btforge/sim/physics/skills.cpp) draws all the same, so the later draws do not depend on it.
+  if (draw < probabilities.drop_probability && seconds > 0.0) drop_at_ = now + when * seconds;
 }
 
 bool DisturbanceDraws::knock() {

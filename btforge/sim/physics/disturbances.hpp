@@ -23,7 +23,8 @@ class DisturbanceDraws {
   // A new episode: the generator restarts from `seed` and no drop is due.
   void reset(std::uint64_t seed);
   // A carry of `seconds` starts at `now`: a drop is due within it with drop_probability (two draws
-  // when that is positive, none otherwise); any earlier drop is called off.
+  // when that is positive, none otherwise; none is due when `seconds` is 0); any earlier drop is
+  // called off.
   void carry_started(double now, double seconds);
   // The brick in the hand was let go: a drop scheduled for it is called off.
   void cancel_drop() { drop_at_.reset(); }

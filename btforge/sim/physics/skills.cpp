@@ -4,6 +4,8 @@
 #include <cmath>
 #include <vector>
 
+#include "btforge/sim/gripper_motion.hpp"
+
 namespace btforge::sim::physics {
 
 using bt::Status;
@@ -116,7 +118,8 @@ class GripperSkill : public Skill {
   // Transit: starts the motion to carry height above `p`. From below carry height (a skill that
   // was halted on its way down or up) it rises straight up first: a diagonal path would drag the
   // hand, or the brick in it, through whatever stands in between.
-  // Returns how long the transit will take.
+  // Returns how long the transit will take; before_approach_ is how long until the hand comes
+  // within the approach zone above `p` (seconds_outside_approach).
   double transit_above(SkillHost& host, const Vec3& p) {
     transit_goal_ = above(host, p);
     const Vec3 from = host.reference_end();
@@ -127,11 +130,48 @@ class GripperSkill : public Skill {
     phase_ = Phase::Transit;
     if (!rising_first_) {
       begin_motion(host, transit_goal_, yaw_);
+      before_approach_ = seconds_outside_approach(host, from, transit_goal_, turn);
       return host.motion_duration(from, transit_goal_, turn);
     }
     const Vec3 up(from[0], from[1], transit_goal_[2]);
     begin_motion(host, up, yaw_);
-    return host.motion_duration(from, up, turn) + host.motion_duration(up, transit_goal_, 0.0);
+    const double rise = host.motion_duration(from, up, turn);
+    const double across = seconds_outside_approach(host, up, transit_goal_, 0.0);
+    before_approach_ = std::hypot(dx, dy) > host.config().gripper.approach_distance ? rise + across : 0.0;
+    return rise + host.motion_duration(up, transit_goal_, 0.0);
+  }
+  // Seconds from the start of the hand's motion from `from` to `to` (turning `turn`) until it is
+  // within the approach zone of `to`: horizontally closer than gripper.approach_distance, the
+  // stretch a carry covers slowly before its target (btforge/sim/gripper_motion.hpp
+  // approach_profile). A brick let go there falls onto the target about aligned: a place, no
+  // disturbance, so place schedules its drops before it.
+  static double seconds_outside_approach(const SkillHost& host, const Vec3& from, const Vec3& to, double turn) {
+    const auto& c = host.config();
+    const double across = std::hypot(to[0] - from[0], to[1] - from[1]);
+    const double before = across - c.gripper.approach_distance;
+    if (before <= 0.0) return 0.0;
+    MotionPhases phases;
+    const int n = std::abs(to[2] - from[2]) <= c.tolerances.z ? carry_profile(c.gripper, across, turn, phases) : 0;
+    // The ramp, the cruise and the ramp down to the approach speed cover all but approach_distance.
+    if (n == 5) return phases[0].seconds + phases[1].seconds + phases[2].seconds;
+    if (n == 3) {
+      // At the approach speed throughout, after a ramp up that covers half its speed's distance.
+      // Within the ramp, the time in proportion is earlier than the hand's (it speeds up).
+      const double ramp = phases[0].seconds, ramp_distance = 0.5 * phases[0].v1 * ramp;
+      return before >= ramp_distance ? ramp + (before - ramp_distance) / phases[0].v1 : ramp * before / ramp_distance;
+    }
+    // Minimum jerk along the line: the fraction s = 10 u^3 - 15 u^4 + 6 u^5 of it at u of the
+    // duration, increasing; bisection for s = before / across.
+    const double f = before / across;
+    double lo = 0.0, hi = 1.0;
+    for (int k = 0; k < 50; ++k) {
+      const double u = 0.5 * (lo + hi);
+      if (u * u * u * (10.0 - 15.0 * u + 6.0 * u * u) < f)
+        lo = u;
+      else
+        hi = u;
+    }
+    return lo * host.motion_duration(from, to, turn);
   }
   // True while the transit goes on (the rise first, then the move across).
   bool in_transit(SkillHost& host) {
@@ -269,6 +309,7 @@ class GripperSkill : public Skill {
 
   double yaw_ = 0.0;
   Phase phase_ = Phase::Transit;
+  double before_approach_ = 0.0;  // of the last transit_above
 
  private:
   static constexpr int kMaxAsides = 6;  // per skill: bricks that keep coming back end it
@@ -398,9 +439,11 @@ class Place : public GripperSkill {
     aim(host, yaw);
     target_[2] += c.gripper.release_height;
     // A drop may come anywhere in the transit (the rise, if any, and the move across at carry
-    // height), not in the descent onto the target: let go there, the brick falls a few
-    // centimetres onto its target, lands aligned and counts as placed, which disturbs nothing.
-    host.carry_started(transit_above(host, target_));
+    // height) until the hand enters the approach zone above the target, and never in the slow
+    // approach or the descent: let go there, the brick falls onto its target, lands aligned and
+    // counts as placed, which disturbs nothing (seconds_outside_approach).
+    transit_above(host, target_);
+    host.carry_started(before_approach_);
     return Status::Running;
   }
 

@@ -46,7 +46,8 @@ class SkillHost {
   // Snap `brick` onto `below`'s stud grid and attach it.
   virtual void merge(int brick, int below) = 0;
   // A carry of `seconds` is about to start: the world may schedule a drop within it. Place
-  // passes its transit only, so no drop comes in its descent onto the target.
+  // passes its transit until the approach zone above the target only (gripper.approach_distance),
+  // so no drop comes in its slow approach or its descent onto the target.
   virtual void carry_started(double seconds) = 0;
   // A place just let its brick go on the target: the world may knock the brick back to its
   // start. Called at the release, not at the end of the retreat: a reactive tree halts the
