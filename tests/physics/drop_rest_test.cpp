@@ -113,13 +113,14 @@ TEST(DropRest, Mixed16ABrickTippingOverATowerEdgeIsNotThrown) {
 // boxes' top and bottom overlaps tie; the contact took either face alone, its force jumped a
 // thousandfold between them, and the crawl guard ended the episode at t = 9.29 s after 121,287
 // realizations in one tick (bench seed 43, episode 24, drop 0.2, knock 0.3). The work is
-// counted, so the bound is the same on every machine. Since the carry's slow approach episode 24
-// drops no square onto a long; episode 0 of that run (`bench_physics reliability --verbose
-// --rows planner --episodes 1 --only 0 --drop 0.2 --knock 0.3 --until goal --seed 43 --domain
-// domains/mixed16.yaml`) drops square1 onto long1, from which it slides 0.05 m off where it
-// landed: the checks below confirm it is still that event.
+// counted, so the bound is the same on every machine. Since drops end where place's approach
+// above the target begins (btforge/sim/physics/skills.cpp seconds_outside_approach) episode 24
+// of that run (`bench_physics reliability --verbose --rows planner --episodes 25 --only 24 --drop
+// 0.2 --knock 0.3 --until goal --seed 43 --domain domains/mixed16.yaml`) again drops square1
+// onto long1, from which it slides 0.05 m off where it landed (slowest tick 4,906
+// realizations): the checks below confirm it is still that event.
 TEST(DropRest, Mixed16ASquareTiltedAcrossALongBricksEdgeDoesNotCrawl) {
-  const BenchEpisode e = mixed16_bench_episode(43, 0);
+  const BenchEpisode e = mixed16_bench_episode(43, 24);
   EXPECT_EQ(e.result.outcome, sim::Outcome::Success) << e.result.reason;
   EXPECT_EQ(e.stats.farthest_drop_brick, "square1");
   EXPECT_EQ(e.stats.farthest_drop_struck, "long1");
@@ -131,16 +132,18 @@ TEST(DropRest, Mixed16ASquareTiltedAcrossALongBricksEdgeDoesNotCrawl) {
 // A 1.5 g `small` brick dropped onto a tower struck its corner spinning at 39 rad/s and leapt
 // off at 0.7 m/s with more energy than it had, 0.18 m from where it landed (bench seed 101,
 // episode 21): the energy check's slack was a millimetre's fall of every awake brick, and the
-// heavier ones' share hid the light brick's gain. Since the carry's slow approach that episode's
-// farthest drop is a square onto a long; episode 11 at seed 43 (`bench_physics reliability
-// --verbose --rows planner --episodes 12 --only 11 --drop 0.2 --knock 0.3 --until goal --seed 43
-// --domain domains/mixed16.yaml`) drops small1 onto tall1's tower and off it, its gains taken
-// out: the checks below confirm it is still that event.
+// heavier ones' share hid the light brick's gain. Since drops end where place's approach above
+// the target begins (btforge/sim/physics/skills.cpp seconds_outside_approach) a small brick
+// rarely lands on a tower: of 150 episodes at seed 43 none, of 150 at seed 101 one, episode 44
+// (`bench_physics reliability --verbose --rows planner --episodes 45 --only 44 --drop 0.2
+// --knock 0.3 --until goal --seed 101 --domain domains/mixed16.yaml`), which drops small4 onto
+// square4's tower, its gain taken out (the run's only one): the checks below confirm it is
+// still that event.
 TEST(DropRest, Mixed16ALightBricksGainIsNotHiddenByTheHeavyBricksAwake) {
-  const BenchEpisode e = mixed16_bench_episode(43, 11);
+  const BenchEpisode e = mixed16_bench_episode(101, 44);
   EXPECT_EQ(e.result.outcome, sim::Outcome::Success) << e.result.reason;
-  EXPECT_EQ(e.stats.farthest_drop_brick, "small1");
-  EXPECT_EQ(e.stats.farthest_drop_struck, "tall1");
+  EXPECT_EQ(e.stats.farthest_drop_brick, "small4");
+  EXPECT_EQ(e.stats.farthest_drop_struck, "square4");
   EXPECT_GT(e.stats.slowed_bricks, 0u);
   EXPECT_LT(e.stats.farthest_landing_rest, 0.15);
 }
@@ -165,21 +168,23 @@ TEST(DropRest, Mixed16ABrickDroppedOntoTheTableDoesNotSinkThroughIt) {
 // things made drops expensive and are checked here: the empty gripper's 8 variables integrated
 // with the bricks (every Jacobian of CPodes takes one realization per variable), and each 2 ms
 // interval that gained energy redone as the same chunk before its gain was taken out (towers4x3
-// seed 7 episode 2 cost 36,626 realizations so, 27,158 without). Since the carry's slow approach
-// (docs/ARCHITECTURE.md, "Physics: a carry approaches its target slowly") that episode gains no
-// energy; this one does: towers4x3's bench episode 5 at seed 307 with knocks
-// (`bench_physics reliability --episodes 150 --only 5 --drop 0.2 --knock 0.3 --seed 307
-// --domain domains/towers4x3.yaml --rows planner --until goal`): two gains taken out, none
-// redone, 21,895 realizations on the code that introduced this test.
-TEST(DropWork, Towers4x3AGainTakenOutIsNotRedoneFirst) {
-  const BenchEpisode e = bench_episode("domains/towers4x3.yaml", 307, 5, true);
+// seed 7 episode 2 cost 36,626 realizations so, 27,158 without). Since drops end where place's
+// approach above the target begins (btforge/sim/physics/skills.cpp seconds_outside_approach)
+// towers4x3 gains no energy at all: its drops land on the table (`bench_physics reliability
+// --episodes 150 --drop 0.2 --knock 0.3 --until goal --domain domains/towers4x3.yaml --rows
+// planner` at seed 307, and 300 episodes at seed 101: every episode a success, 0 energy gains
+// taken out, no dropped brick at rest farther than 0.013 m from its release). mixed16's bench
+// episode 44 at seed 101 with knocks (the one of DropRest.Mixed16ALightBricksGainIsNotHidden
+// ByTheHeavyBricksAwake) takes a gain out, none redone, at 23,620 realizations.
+TEST(DropWork, Mixed16AGainTakenOutIsNotRedoneFirst) {
+  const BenchEpisode e = mixed16_bench_episode(101, 44);
   const auto& stats = e.stats;
   EXPECT_EQ(e.result.outcome, sim::Outcome::Success) << e.result.reason;
   EXPECT_GT(stats.drops, 0u);
-  // Its gains are taken out of the chunks that gained, none redone first.
+  // Its gain is taken out of the chunk that gained, not redone first.
   EXPECT_GT(stats.slowed_bricks, 0u);
   EXPECT_EQ(stats.retried_steps, 0u);
-  EXPECT_LT(stats.realizations, 24000u);
+  EXPECT_LT(stats.realizations, 26000u);
 }
 
 }  // namespace
