@@ -95,15 +95,19 @@ TEST(DropRest, Towers2x3WithEveryCarryDroppedRestsNear) {
 // A 1.5 g brick dropped onto a tower came to rest on its top, tipped over the edge at 3 cm/s,
 // and the switch of the contact face there threw it off at 1 m/s and 100 rad/s, 0.23 m away
 // (bench seed 7, episode 0): an interval that gains energy is redone, its gain taken out. Since
-// the carry's slow approach that episode's drops fall elsewhere; this one (`bench_physics
-// reliability --verbose --rows planner --episodes 8 --only 7 --drop 0.2 --seed 7 --domain
-// domains/mixed16.yaml`) drops small3 onto tall3's tower, off which it comes to rest 0.12 m from
-// where it landed, a gain taken out: the checks below confirm it is still that event.
+// drops end where place's approach above the target begins (btforge/sim/physics/skills.cpp
+// seconds_outside_approach) no episode has a brick come off a tower with a gain taken out
+// (`bench_physics reliability --verbose --rows planner --drop 0.2 --domain domains/mixed16.yaml`:
+// 0 energy gains in 40 episodes at seed 7, 150 at seed 43, 300 at seed 101; the one gain with
+// knocks, DropRest.Mixed16ALightBricksGainIsNotHiddenByTheHeavyBricksAwake, stays on the tower),
+// so the gain removal is checked there and in DropWork. What is left to check here is the
+// tipping: episode 28 at seed 7 (`--episodes 29 --only 28 --seed 7`) drops tall2 onto square2's
+// tower, off whose edge it tips, at rest 0.055 m from where it landed and 0.040 m from its
+// release: the checks below confirm it is still that event.
 TEST(DropRest, Mixed16ABrickTippingOverATowerEdgeIsNotThrown) {
-  const BenchEpisode e = bench_episode("domains/mixed16.yaml", 7, 7, false);
-  EXPECT_EQ(e.stats.farthest_drop_brick, "small3");
-  EXPECT_EQ(e.stats.farthest_drop_struck, "tall3");
-  EXPECT_GT(e.stats.slowed_bricks, 0u);
+  const BenchEpisode e = bench_episode("domains/mixed16.yaml", 7, 28, false);
+  EXPECT_EQ(e.stats.farthest_drop_brick, "tall2");
+  EXPECT_EQ(e.stats.farthest_drop_struck, "square2");
   EXPECT_GT(e.stats.farthest_landing_rest, 0.05);  // it came off the tower
   EXPECT_LT(e.stats.farthest_drop_rest, 0.15);
   EXPECT_LE(e.stats.farthest_landing_rest, e.stats.farthest_drop_rest + 0.04);
