@@ -98,7 +98,7 @@ TEST(DropRest, Towers2x3WithEveryCarryDroppedRestsNear) {
 // drops end where place's approach above the target begins (btforge/sim/physics/skills.cpp
 // seconds_outside_approach) no episode has a brick come off a tower with a gain taken out
 // (`bench_physics reliability --verbose --rows planner --drop 0.2 --domain domains/mixed16.yaml`:
-// 0 energy gains in 40 episodes at seed 7, 150 at seed 43, 300 at seed 101; the one gain with
+// 0 energy gains in 40 episodes at seed 7, 150 at seed 43, 300 at seed 101, 146 at seed 103; the one gain with
 // knocks, DropRest.Mixed16ALightBricksGainIsNotHiddenByTheHeavyBricksAwake, stays on the tower),
 // so the gain removal is checked there and in DropWork. What is left to check here is the
 // tipping: episode 28 at seed 7 (`--episodes 29 --only 28 --seed 7`) drops tall2 onto square2's
