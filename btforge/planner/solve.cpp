@@ -191,6 +191,13 @@ Result pabt_for_compiled_goal(const Analysis& analysis, const std::vector<std::v
   constexpr std::size_t kMaxBodies = 4;
   const model::LiteralId atom = analysis.problem().goal.front();
   Result last;
+  // A goal no disjunct of which is reachable is proved so here, as plan() proves a plain goal,
+  // naming the disjuncts (Reachability::explain_goal) instead of leaving it to the search.
+  if (std::string why = analysis.unreachable_goal(&last.literal); !why.empty()) {
+    last.status = Status::Unreachable;
+    last.reason = std::move(why);
+    return last;
+  }
   for (std::size_t k = 0; k < std::min(kMaxBodies, bodies.size()); ++k) {
     Problem sub = analysis.problem();
     sub.goal = bodies[k];
@@ -221,6 +228,17 @@ PabtStage try_pabt(const Analysis& analysis, const SolveOptions& options) {
   // rules do), so a task with derived predicates goes to the complete search, unless the only
   // one is a compiled goal's atom (pabt_for_compiled_goal).
   if (options.use_pabt && model::has_derived(analysis.grounded()) && goal_bodies.empty()) {
+    // A compiled goal none of whose disjuncts is left (each contradicts itself) is proved here,
+    // by what the goal says, as plan() proves a plain goal.
+    const std::vector<model::LiteralId>& goal = analysis.problem().goal;
+    if (goal.size() == 1 && model::is_compiled_goal_predicate(*analysis.grounded().domain,
+                                                              analysis.grounded().literal(goal.front()).predicate))
+      if (std::string why = analysis.unreachable_goal(&pabt.literal); !why.empty()) {
+        pabt.status = Status::Unreachable;
+        pabt.reason = "unsolvable (proved: " + why + ")";
+        out.final = true;
+        return out;
+      }
     pabt.status = Status::GaveUp;
     pabt.reason = "PA-BT does not expand derived predicates; the complete search plans this task";
     out.final = !options.use_search;

@@ -349,9 +349,10 @@ TEST(SafeInputs, DirectoriesMultipleDocumentsAndByteOrderMarks) {
   fs::remove_all(dir);
 }
 
-// A domain given as a pipe or a FIFO is read once: judging YAML against PDDL must not consume
-// it ("empty domain file"), and a FIFO opened a second time would wait for ever for a writer.
-TEST(SafeInputs, ADomainFromAPipeOrAFifoIsReadOnce) {
+// A domain given as a pipe is read once: judging YAML against PDDL must not consume it ("empty
+// domain file"). A named FIFO is refused by name before it is opened, since an open with no writer
+// waits for ever (btforge/io/input_file.cpp); process substitution's /dev/fd/N is a pipe and read.
+TEST(SafeInputs, ADomainFromAPipeIsReadOnceAndANamedFifoIsRefused) {
   const std::string bin = BTFORGE_BINARY;
   auto r = run_shell("sh -c 'cat domains/tower3.yaml | " + bin + " check /dev/stdin'");
   EXPECT_EQ(r.exit_code, 0) << r.err;
@@ -360,11 +361,14 @@ TEST(SafeInputs, ADomainFromAPipeOrAFifoIsReadOnce) {
   r = run_shell("sh -c 'cat " + pddl + "door-domain.pddl | " + bin + " check /dev/stdin " + pddl +
                 "door-problem.pddl'");
   EXPECT_EQ(r.exit_code, 0) << r.err;
+  r = run_shell("bash -c '" + bin + " check <(cat domains/tower3.yaml)'");
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("is valid"), std::string::npos) << r.out << r.err;
   const std::string dir = fresh_dir("fifo_domain");
   ASSERT_EQ(::mkfifo((dir + "/d.yaml").c_str(), 0600), 0);
-  r = run_shell("(cat domains/tower3.yaml > " + dir + "/d.yaml &) ; timeout 20 " + bin + " check " + dir + "/d.yaml");
-  EXPECT_EQ(r.exit_code, 0) << r.err;  // 124 when the second open waited for a writer
-  EXPECT_NE(r.out.find("is valid"), std::string::npos) << r.out << r.err;
+  r = run_shell("timeout 20 " + bin + " check " + dir + "/d.yaml");
+  EXPECT_EQ(r.exit_code, 2) << r.err;  // 124 when the open waited for a writer
+  EXPECT_NE(r.err.find("is a named pipe (FIFO), not a regular file"), std::string::npos) << r.err;
   fs::remove_all(dir);
 }
 

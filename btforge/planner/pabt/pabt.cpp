@@ -72,8 +72,8 @@ struct AttemptRun {
 };
 
 Result attempt(const Analysis& analysis, const Limits& limits, const std::vector<model::LiteralId>& goal_order,
-               Clock::time_point start, double cpu_start, std::uint64_t work_before, const Statistics& carried,
-               bool& retryable, const Edges* opportunities, AttemptRun& run) {
+               Clock::time_point start, double cpu_start, double stats_start, std::uint64_t work_before,
+               const Statistics& carried, bool& retryable, const Edges* opportunities, AttemptRun& run) {
   const Problem& problem = analysis.problem();
   const model::Grounded& g = analysis.grounded();
   Result result;
@@ -92,7 +92,7 @@ Result attempt(const Analysis& analysis, const Limits& limits, const std::vector
     }
     result.stats.nodes = result.tree.size();
     result.stats.depth = result.tree.depth();
-    result.stats.planning_seconds = cpu_seconds(limits, work_before + result.stats.work) - cpu_start;
+    result.stats.planning_seconds = thread_cpu_seconds() - stats_start;
     result.stats.wall_seconds = std::chrono::duration<double>(Clock::now() - start).count();
     run.opportunities += expander_taken();
     return result;
@@ -267,10 +267,12 @@ std::vector<model::LiteralId> top_level_goals(const bt::Tree& tree, const model:
 
 Result plan(const Problem& problem, const Limits& limits) {
   const auto start = Clock::now();
-  const double cpu_start = cpu_seconds(limits, 0);
+  // Statistics read the thread's CPU clock itself, never Limits::cpu_clock: that seam is the net's
+  // clock, whose readings tests/planner/pabt_budget_test.cpp counts.
+  const double stats_start = thread_cpu_seconds();
   Analysis analysis(problem);
   Result r = plan(analysis, limits);
-  r.stats.planning_seconds = cpu_seconds(limits, r.stats.work) - cpu_start;
+  r.stats.planning_seconds = thread_cpu_seconds() - stats_start;
   r.stats.wall_seconds = std::chrono::duration<double>(Clock::now() - start).count();
   return r;
 }
@@ -278,6 +280,7 @@ Result plan(const Problem& problem, const Limits& limits) {
 Result plan(const Analysis& analysis, const Limits& limits) {
   const auto start = Clock::now();
   const double cpu_start = cpu_seconds(limits, 0);
+  const double stats_start = thread_cpu_seconds();  // as in plan(Problem) above
   const Problem& problem = analysis.problem();
   const model::Grounded& g = analysis.grounded();
   Result result;
@@ -285,7 +288,7 @@ Result plan(const Analysis& analysis, const Limits& limits) {
     result.status = status;
     result.reason = std::move(reason);
     result.literal = literal;
-    result.stats.planning_seconds = cpu_seconds(limits, 0) - cpu_start;
+    result.stats.planning_seconds = thread_cpu_seconds() - stats_start;
     result.stats.wall_seconds = std::chrono::duration<double>(Clock::now() - start).count();
     return result;
   };
@@ -330,7 +333,8 @@ Result plan(const Analysis& analysis, const Limits& limits) {
     Statistics stats;
     for (std::uint32_t restart = 0; restart <= within.max_restarts; ++restart) {
       bool retryable = false;
-      out = attempt(analysis, within, order, start, cpu_start, work_before, stats, retryable, opportunities, run);
+      out = attempt(analysis, within, order, start, cpu_start, stats_start, work_before, stats, retryable,
+                    opportunities, run);
       out.stats.restarts = restart;
       if (out.status == Status::Solved || !retryable) return out;
       stats = out.stats;
@@ -415,7 +419,7 @@ Result plan(const Analysis& analysis, const Limits& limits) {
   }
   best.stats.work = work;
   best.stats.time_limits = time_limits;
-  best.stats.planning_seconds = cpu_seconds(limits, work) - cpu_start;
+  best.stats.planning_seconds = thread_cpu_seconds() - stats_start;
   best.stats.wall_seconds = std::chrono::duration<double>(Clock::now() - start).count();
   return best;
 }
