@@ -335,11 +335,14 @@ check "s13 a quantified YAML goal" 2 "11:9: error: quantified goals are not supp
 # 19 (s14): a physics: section check refuses is refused by every command that runs the domain, in
 # the symbolic world too (it would take one tick per action instead of the scene's skills), with
 # check's message, before a run directory is made.
-sed 's/green: {start: \[0.10, 0.0, 0\]}/green: {start: [0.05, 0.0866, 0]}/' "$D" >"$BOX/same-start.yaml"
-check "s14 check: two bricks at one start" 2 "overlap at the start" none -- check "$BOX/same-start.yaml"
-check "s14 run: two bricks at one start" 2 "overlap at the start" none -- run "$BOX/same-start.yaml" --episodes 1
-check "s14 evolve: two bricks at one start" 2 "overlap at the start" none -- evolve "$BOX/same-start.yaml" --generations 1 --out "$BOX/ev-same-start"
-check "s14 compare: two bricks at one start" 2 "overlap at the start" none -- compare "$BOX/same-start.yaml" --runs 1 --generations 1 --out "$BOX/cmp-same-start"
+# (A build without the physics world reads no physics: section, so it has nothing to refuse.)
+if "$BTFORGE" run "$D" --world physics --episodes 1 --max-ticks 1 >/dev/null 2>&1; then
+  sed 's/green: {start: \[0.10, 0.0, 0\]}/green: {start: [0.05, 0.0866, 0]}/' "$D" >"$BOX/same-start.yaml"
+  check "s14 check: two bricks at one start" 2 "overlap at the start" none -- check "$BOX/same-start.yaml"
+  check "s14 run: two bricks at one start" 2 "overlap at the start" none -- run "$BOX/same-start.yaml" --episodes 1
+  check "s14 evolve: two bricks at one start" 2 "overlap at the start" none -- evolve "$BOX/same-start.yaml" --generations 1 --out "$BOX/ev-same-start"
+  check "s14 compare: two bricks at one start" 2 "overlap at the start" none -- compare "$BOX/same-start.yaml" --runs 1 --generations 1 --out "$BOX/cmp-same-start"
+fi
 
 # 20: the lean btforge copied alone (no btforge-full beside it) still answers --version and
 # --help itself (the first things a user runs to check an install), and names what is missing.

@@ -231,6 +231,9 @@ TEST(SafeSignals, GenerationZeroOfALargePopulationStopsOnASignalAndClaimsNothing
 // says that none was, on stderr and in --json's notes, rather than leaving the user to find the
 // files missing.
 TEST(SafeSignals, AFirstEpisodeStoppedByASignalSaysNoRecordingWasWritten) {
+#ifndef BTFORGE_HAS_PHYSICS
+  GTEST_SKIP() << "needs the physics world: a symbolic episode ends before a signal can stop it";
+#endif
   const std::string dir = fresh_dir("record_signal");
   const std::string record = dir + "/first.html", trace = dir + "/first.jsonl";
   const auto note = [](const std::string& file) {
