@@ -43,9 +43,10 @@ struct Run {
   char fails;
 };
 
+// The ticker is not part of a configuration: what a tick reads of it is the running nodes,
+// which `runs` holds (Ticker::continue_from).
 struct Config {
   ScriptedWorld world;
-  Ticker ticker;
   std::vector<Run> runs;
 };
 
@@ -77,19 +78,24 @@ Exploration explore_failures(const Problem& p, const bt::Tree& tree, std::uint64
   std::deque<Config> queue;
   std::unordered_set<std::string> seen, hole_states;
   {
-    Config c{ScriptedWorld(g), Ticker(tree), {}};
+    Config c{ScriptedWorld(g), {}};
     c.world.reset();
     c.world.set_state(p.init);
     seen.insert(key_of(c));
     queue.push_back(std::move(c));
   }
-  // A configuration copies the ticker's per-node statuses too.
+  // Counted as if a configuration copied the ticker's per-node statuses too (it once did; the
+  // count decides where the pass stops, so the trees stay those it gave).
   const std::uint64_t per_copy = 1 + tree.size() / 16;
+  Ticker ticker(tree);
+  std::vector<std::int32_t> running;
   while (!queue.empty()) {
     if (out.work >= work) return out;
     const Config from = std::move(queue.front());
     queue.pop_front();
     ++out.configurations;
+    running.clear();
+    for (const Run& r : from.runs) running.push_back(r.node);
     // Every failure script with at most max_failures_per_tick failures: run with one, and the
     // starts it asked about beyond the script give the scripts that fail one more of them.
     std::vector<std::vector<char>> scripts{{}};
@@ -98,8 +104,9 @@ Exploration explore_failures(const Problem& p, const bt::Tree& tree, std::uint64
       c.world.script = scripts[i];
       c.world.asked = 0;
       c.world.fates.clear();
-      const bt::Status st = c.ticker.tick(c.world);
-      out.work += c.ticker.visited().size() + per_copy + c.world.state().num_blocks();
+      ticker.continue_from(running);
+      const bt::Status st = ticker.tick(c.world);
+      out.work += ticker.visited().size() + per_copy + c.world.state().num_blocks();
       const auto failures = std::count(scripts[i].begin(), scripts[i].end(), char{1});
       if (c.world.asked > scripts[i].size() && failures < max_failures_per_tick)
         for (std::size_t k = scripts[i].size(); k < c.world.asked; ++k) {
@@ -119,7 +126,7 @@ Exploration explore_failures(const Problem& p, const bt::Tree& tree, std::uint64
         continue;
       }
       std::vector<Run> runs;
-      for (const std::int32_t n : c.ticker.running()) {
+      for (const std::int32_t n : ticker.running()) {
         Run r{n, 1, 0};
         const auto before = std::find_if(from.runs.begin(), from.runs.end(), [&](const Run& x) { return x.node == n; });
         if (before != from.runs.end()) {

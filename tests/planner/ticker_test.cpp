@@ -84,5 +84,39 @@ TEST(TickerEqualsExecutor, OnRandomTreesTickByTick) {
   EXPECT_GT(trees_with_running, 100);
 }
 
+// The failure closure ticks one ticker from many configurations (btforge/planner/failure_closure.cpp):
+// continue_from(the running nodes a copy was left with) must make the same calls, statuses and
+// running set as ticking that copy, whichever configuration the shared ticker ticked last.
+TEST(TickerEqualsExecutor, ContinueFromEqualsACopy) {
+  const bt::Vocabulary v = bt::testing::make_test_vocabulary();
+  std::mt19937_64 rng(20261224);
+  int resumed = 0;
+  for (int k = 0; k < 200; ++k) {
+    const bt::Tree tree = random_planner_tree(rng, v);
+    Ticker copied(tree), shared(tree), other(tree);
+    ScriptedWorld w0(k);
+    for (int tick = 0; tick < 12; ++tick) {
+      // Another configuration's tick in between: the shared ticker carries its statuses.
+      ScriptedWorld wo(k + 1000 + tick);
+      shared.continue_from(other.running());
+      other.tick(wo);
+      const std::vector<std::int32_t> running = copied.running();
+      ScriptedWorld a(k * 100 + tick), b(k * 100 + tick);
+      Ticker before = copied;
+      const bt::Status by_copy = before.tick(a);
+      shared.continue_from(running);
+      const bt::Status by_shared = shared.tick(b);
+      ASSERT_EQ(by_copy, by_shared) << "tree " << k << " tick " << tick;
+      ASSERT_EQ(a.log, b.log) << "tree " << k << " tick " << tick;
+      ASSERT_EQ(before.visited(), shared.visited());
+      for (std::int32_t i : before.visited()) ASSERT_EQ(before.status(i), shared.status(i));
+      ASSERT_EQ(before.running(), shared.running());
+      resumed += running.empty() ? 0 : 1;
+      copied.tick(w0);
+    }
+  }
+  EXPECT_GT(resumed, 100);
+}
+
 }  // namespace
 }  // namespace btforge::planner

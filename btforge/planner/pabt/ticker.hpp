@@ -44,6 +44,15 @@ class Ticker {
   // Action nodes that returned Running on the last tick.
   const std::vector<std::int32_t>& running() const { return running_now_; }
 
+  // The next tick continues from a configuration in which the last tick left `running` (action
+  // nodes in tick order) Running: the failure closure (btforge/planner/failure_closure.cpp)
+  // ticks one ticker from many configurations instead of copying its per-node statuses, which a
+  // tick clears before it reads them.
+  void continue_from(const std::vector<std::int32_t>& running) {
+    clear_visited();
+    running_now_ = running;
+  }
+
   // The tree changed (only between ticks that ran no action): forget everything.
   void reset() {
     clear_visited();
