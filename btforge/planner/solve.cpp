@@ -574,7 +574,7 @@ void improve(const Task& t, const SolveOptions& options, const GreedyOptions& gr
 void shorten(const Task& t, const ShortenLimits& limits, std::uint64_t cap, std::size_t lower_bound, Candidates& c,
              Passes& passes) {
   ShortenLimits sl = limits;
-  sl.max_work = std::min(sl.max_work, cap);
+  sl.max_work = std::min(std::max(sl.max_work, sl.work_per_action * c.best.size()), cap);
   sl.max_seconds = std::min(sl.max_seconds, passes.clocks.left());
   ShortenStats ss;
   // Windows end at a regressed condition, which says nothing sound about a derived atom.

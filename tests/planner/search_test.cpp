@@ -497,6 +497,24 @@ TEST(SolveQuality, SameTreeWhateverTheMachineLoad) {
   }
 }
 
+// Gripper with 30 balls: PA-BT carries one ball per trip (119 actions), so does the greedy pass,
+// and window shortening pairs the trips. There is a window per action, each searched on the whole
+// task, so the fixed 40 M work of shorten.max_work ran out part of the way along (101 executed);
+// with the passes' boosted budget at hand it gets work_per_action per action of the plan (91, the
+// optimum being 3n - 1 = 89; bench/RESULTS.md, "Closure cost and Gripper quality").
+TEST(SolveQuality, ShorteningBudgetGrowsWithThePlan) {
+  const auto l = testing::load_text(bench::gripper_yaml(30));
+  ASSERT_TRUE(l.ok()) << l.errors;
+  const Result r = solve(l.problem());
+  ASSERT_EQ(r.status, Status::Solved) << r.reason;
+  EXPECT_LE(r.stats.executed_actions, 91u);
+  SolveOptions fixed;
+  fixed.shorten.work_per_action = 0;  // the former budget: shorten.max_work alone
+  const Result before = solve(l.problem(), fixed);
+  ASSERT_EQ(before.status, Status::Solved) << before.reason;
+  EXPECT_GE(before.stats.executed_actions, 101u);
+}
+
 // When the safety net does fire (here at once: a machine so loaded that no step fits), the
 // result says so, and the tree still reaches the goal.
 TEST(SolveQuality, NamesTheTimeSafetyNetWhenItFires) {

@@ -20,6 +20,11 @@ struct ShortenLimits {
   // All windows together: the searches' work (SearchResult::work), so that the result does not
   // depend on the machine's load; and CPU seconds of the thread, a safety net far above it.
   std::uint64_t max_work = 40'000'000;
+  // With a larger budget at hand (solve's quality passes when PA-BT's plan looks poor), up to
+  // this much per action of the plan: there is a window per action, and each costs the more the
+  // larger the task (every state's FF). At 40 M gripper's windows reached the 70th action of 93
+  // at 24 balls, the 14th of 237 at 60 (bench/RESULTS.md, "Closure cost and Gripper quality").
+  std::uint64_t work_per_action = 1'000'000;
   double max_seconds = 2.0;
 };
 struct ShortenStats {
