@@ -30,6 +30,11 @@ struct Limits {
   std::uint32_t max_rounds = 64;
   // Fresh attempts with another goal order after a dead end or a livelock (pabt.hpp).
   std::uint32_t max_restarts = 16;
+  // A goal literal that held wherever the solved tree tested it is expanded into its achievers
+  // after planning, so that the tree re-achieves it after a disturbance (pabt.cpp,
+  // expand_bare_goals). false: the tree as the runs left it (the failure closure's tests need
+  // trees with holes, tests/planner/failure_closure_test.cpp).
+  bool expand_bare_goals = true;
 };
 
 }  // namespace btforge::planner

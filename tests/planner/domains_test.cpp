@@ -136,10 +136,20 @@ TEST(Planner, GoalAlreadyTrueGivesTheConditionsOnly) {
   ASSERT_TRUE(l.ok()) << l.errors;
   Problem p = l.problem();
   p.goal = {l.grounded->init.front()};  // hand_empty
-  const Result r = plan(p);
+  Limits as_planned;
+  as_planned.expand_bare_goals = false;
+  const Result r = plan(p, as_planned);
   ASSERT_EQ(r.status, Status::Solved) << r.reason;
   EXPECT_EQ(r.tree.size(), 1u);
   EXPECT_EQ(r.stats.expansions, 0u);
+  // Shipped, the goal is expanded into its achievers for a disturbance (pabt.cpp,
+  // expand_bare_goals); from init the tree still runs nothing.
+  const Result reactive = plan(p);
+  ASSERT_EQ(reactive.status, Status::Solved) << reactive.reason;
+  EXPECT_EQ(reactive.tree[0].kind, bt::NodeKind::Fallback);
+  EXPECT_EQ(reactive.tree.node(1).leaf, p.goal.front());
+  EXPECT_GT(reactive.tree.size(), 1u);
+  EXPECT_EQ(reactive.stats.executed_actions, 0u);
 }
 
 }  // namespace

@@ -96,19 +96,33 @@ TEST(FailureClosure, CombinedTreeReachesTheGoalUnderRandomFailures) {
 // A tree PA-BT made alone has holes too (tests/planner/data/kits.yaml): a random failure of
 // fit_all moves the root's first Fallback on to fit_one(k1), after which the bare conditions
 // fitted(k2..k4) fail on every tick. solve closes PA-BT's tree as it closes the combined one,
-// whether the search ran or not.
+// whether the search ran or not. (Those bare goals are now expanded after planning, which closes
+// these holes by itself: the pass is checked on the tree without that expansion, and the
+// shipped tree has no hole left either way.)
 TEST(FailureClosure, PabtTreeAloneIsClosed) {
   const auto l = testing::load_file("tests/planner/data/kits.yaml");
   ASSERT_TRUE(l.ok()) << l.errors;
   const Problem p = l.problem();
+  {
+    const Result expanded = solve(p);
+    ASSERT_EQ(expanded.status, Status::Solved) << expanded.reason;
+    EXPECT_EQ(expanded.stats.holes_found, 0u);
+    EXPECT_EQ(goal_episodes(p, expanded.tree, 0.3, 200), 200);
+  }
   SolveOptions pabt_only;
   pabt_only.use_search = false;
-  const Result before = solve_without_closure(p);
+  pabt_only.limits.expand_bare_goals = false;
+  SolveOptions bare;
+  bare.limits.expand_bare_goals = false;
+  SolveOptions as_planned;
+  as_planned.failure_closure.enabled = false;
+  as_planned.limits.expand_bare_goals = false;
+  const Result before = solve(p, as_planned);
   ASSERT_EQ(before.status, Status::Solved) << before.reason;
   ASSERT_EQ(before.method, "pabt") << "the task no longer ships PA-BT's tree";
   expect_holes(p, before.tree, 0.3);
 
-  for (const SolveOptions& o : {SolveOptions{}, pabt_only}) {
+  for (const SolveOptions& o : {bare, pabt_only}) {
     const Result r = solve(p, o);
     ASSERT_EQ(r.status, Status::Solved) << r.reason;
     EXPECT_EQ(r.method, "pabt");
@@ -123,7 +137,7 @@ TEST(FailureClosure, PabtTreeAloneIsClosed) {
   }
 
   // Where the pass cannot close a hole (here: no plan allowed) the tree shipped is PA-BT's own.
-  SolveOptions no_plans;
+  SolveOptions no_plans = bare;
   no_plans.failure_closure.max_plans = 0;
   const Result open = solve(p, no_plans);
   ASSERT_EQ(open.status, Status::Solved) << open.reason;
@@ -178,6 +192,7 @@ TEST(FailureClosure, CompleteClosureLeavesNoHoleOnRandomTasks) {
     for (int method = 0; method < 2; ++method) {
       SolveOptions o;
       o.failure_closure.enabled = false;
+      o.limits.expand_bare_goals = false;  // PA-BT's holes were its bare goals
       o.use_search = method == 0;
       o.use_pabt = method == 1;
       const Result r = solve(p, o);

@@ -4,6 +4,7 @@
 // and its exports read back; on random ADL tasks PA-BT never claims a success it does not reach.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <string>
 #include <vector>
 
@@ -98,7 +99,7 @@ TEST(PabtConditional, AchieverUnderItsConditionSolvesWithPabt) {
 // PA-BT calls solved reaches the goal from init in the symbolic world under both timings, and
 // the actions it executes are a plan the independent interpreter accepts; otherwise it gave up.
 TEST(PabtConditionalProperty, RandomAdlTasksSolvedOnlyWhenTheTreeReachesTheGoal) {
-  int native_tasks = 0, solved = 0, conditional_solved = 0;
+  int native_tasks = 0, solved = 0, acting = 0, with_actions = 0;
   for (unsigned seed = 1; seed <= 150; ++seed) {
     test::AdlGenerator gen(seed);
     const std::string domain = gen.domain(), problem = gen.accepted_problem(domain);
@@ -115,7 +116,9 @@ TEST(PabtConditionalProperty, RandomAdlTasksSolvedOnlyWhenTheTreeReachesTheGoal)
     if (r.status != Status::Solved) continue;
     ASSERT_EQ(r.method, "pabt");
     ++solved;
-    conditional_solved += native && !r.tree.empty() && r.tree.size() > 1;
+    acting += native && std::any_of(r.tree.nodes().begin(), r.tree.nodes().end(),
+                                    [](const bt::Node& n) { return n.kind == bt::NodeKind::Action; });
+    with_actions += native && r.stats.executed_actions > 0;
     const std::uint64_t budget = 200 + 40 * (r.stats.executed_actions + 1);
     for (EffectTiming timing : {EffectTiming::AtCompletion, EffectTiming::AtSuccess})
       EXPECT_TRUE(reaches_goal(g, r.tree, timing, budget)) << bt::to_genome(r.tree, g.vocabulary);
@@ -128,12 +131,19 @@ TEST(PabtConditionalProperty, RandomAdlTasksSolvedOnlyWhenTheTreeReachesTheGoal)
     ASSERT_TRUE(end.has_value());
     EXPECT_TRUE(sem.goal_holds(*end)) << "the executed plan does not reach the goal";
   }
-  // The generator must give native effects, and PA-BT must plan those tasks itself (37 of the 67
-  // are solvable; PA-BT alone plans 14 of them with actions since a compiled goal is PA-BT's for
-  // one disjunct at a time (solve.cpp, pabt_for_compiled_goal), 24 when reach-goal's variants were
-  // its achievers; planner::solve hands what PA-BT leaves to the complete search).
+  // The generator must give native effects, and PA-BT must plan those tasks itself. Of the 63
+  // native tasks 36 are solvable (PA-BT proves the other 27 unsolvable or gives up on them), and
+  // the goal of 31 of those already holds in init: PA-BT alone plans the 5 that need actions. A
+  // tree with an action can re-achieve its goal after a disturbance: 13 of the 36 (5 before the
+  // bare goals and the further disjuncts were expanded, pabt.cpp expand_bare_goals and solve.cpp
+  // pabt_for_compiled_goal). The other 23 have nothing to act on: 11 goals no action adds, 7 goal
+  // atoms with an empty rule (always true), 5 goal atoms whose bodies no usable action adds. The
+  // floor of 20 trees with more than one node (24 at 0f99709, 21 just before goals compiled to an
+  // atom) counted reach-goal's bookkeeping step and trees that test a goal atom and then its
+  // body (bench/RESULTS.md, "PA-BT on compiled goals").
   EXPECT_GT(native_tasks, 50);
-  EXPECT_GE(conditional_solved, 14) << solved << " solved";
+  EXPECT_GE(with_actions, 5) << solved << " solved";
+  EXPECT_GE(acting, 13) << solved << " solved";
 }
 
 }  // namespace

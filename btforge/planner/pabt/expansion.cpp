@@ -219,6 +219,12 @@ ExpandOutcome Expander::expand(PlanTree& t, std::int32_t node, const std::functi
   return expand_impl(t, node, holds, max_nodes, -1);
 }
 
+ExpandOutcome Expander::expand_without_moves(PlanTree& t, std::int32_t node,
+                                             const std::function<bool(model::LiteralId)>& holds,
+                                             std::size_t max_nodes) {
+  return expand_impl(t, node, holds, max_nodes, -1, false);
+}
+
 ExpandOutcome Expander::extend(PlanTree& t, std::int32_t fallback, const std::function<bool(model::LiteralId)>& holds,
                                std::size_t max_nodes) {
   if (fallback < 0 || static_cast<std::size_t>(fallback) + 1 >= t.tree.size() ||
@@ -231,7 +237,7 @@ ExpandOutcome Expander::extend(PlanTree& t, std::int32_t fallback, const std::fu
 }
 
 ExpandOutcome Expander::expand_impl(PlanTree& t, std::int32_t node, const Holds& holds, std::size_t max_nodes,
-                                    std::int32_t extend) {
+                                    std::int32_t extend, bool may_move) {
   const model::LiteralId c = t.tree.node(node).leaf;
   compute_context(t.tree, node);
   Pruned why;
@@ -245,7 +251,7 @@ ExpandOutcome Expander::expand_impl(PlanTree& t, std::int32_t node, const Holds&
     drop_present(t.tree, extend, kept);
     conflict = false;  // no priority increase on a tree built elsewhere
   }
-  if (conflict && raise_priority(t, node, kept, why, holds)) return ExpandOutcome::Moved;
+  if (conflict && may_move && raise_priority(t, node, kept, why, holds)) return ExpandOutcome::Moved;
   ++stats_.expansions;
   if (kept.empty()) {
     dead_[c] = why_dead(c, why, extend >= 0);

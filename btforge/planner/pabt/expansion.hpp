@@ -77,6 +77,12 @@ class Expander {
   ExpandOutcome expand(PlanTree& t, std::int32_t node, const std::function<bool(model::LiteralId)>& holds,
                        std::size_t max_nodes);
 
+  // As expand, never by a priority increase: for a condition that holds wherever the solved tree
+  // ticks it (a goal true from init), so that the tree can re-achieve it after a disturbance
+  // (pabt.cpp, expand_bare_goals). Moves there would reorder a tree already verified from init.
+  ExpandOutcome expand_without_moves(PlanTree& t, std::int32_t node, const std::function<bool(model::LiteralId)>& holds,
+                                     std::size_t max_nodes);
+
   // For trees built elsewhere (run-time replanning of a hand-written or evolved tree): the
   // fallback at `fallback` guards a condition but lacks achievers that apply where it sits;
   // appends them as further alternatives. Dead when there is nothing to add (then not again).
@@ -143,7 +149,7 @@ class Expander {
   // the candidate achievers that can apply here, ordered (alts_); the dominated ones dropped;
   // a conflict resolved by a priority increase; a dead end explained; the branches inserted.
   ExpandOutcome expand_impl(PlanTree& t, std::int32_t node, const Holds& holds, std::size_t max_nodes,
-                            std::int32_t extend);
+                            std::int32_t extend, bool may_move = true);
   void gather_alternatives(const bt::Tree& tree, model::LiteralId c, const Holds& holds, Pruned& why);
   std::vector<Alternative> drop_dominated(Pruned& why);
   // An achiever under a condition: what must hold for `action` to add the literal through

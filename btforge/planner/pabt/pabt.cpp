@@ -2,6 +2,7 @@
 
 #include "btforge/planner/search/search.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <random>
 
@@ -30,12 +31,6 @@ using Clock = std::chrono::steady_clock;
 // are seeded apart from the restarts'.
 constexpr std::uint32_t kOrderVariants = 4;
 constexpr std::uint32_t kVariantSeed = 1000;
-// After a solved first run, each further one (plain PA-BT, then the order variants) works at most
-// this many times as much as it did, and never beyond what is left of Limits::max_work. On the
-// Blocksworld bench (random 10-50 blocks, tall 40-50) a further run needs 1.0x the first's work
-// at the median, 2.6x at the 97th percentile, 4.1x at most; 4 keeps every figure of that bench
-// (bench/RESULTS.md, "PA-BT's further runs on counted work").
-constexpr std::uint64_t kVariantWorkFactor = 4;
 
 // What the safety net reads (Limits::cpu_clock), PA-BT's counted work so far being `work`.
 double cpu_seconds(const Limits& limits, std::uint64_t work) {
@@ -69,6 +64,7 @@ using Edges = std::vector<std::pair<model::LiteralId, model::LiteralId>>;
 struct AttemptRun {
   std::vector<model::ActionId> executed;
   std::size_t opportunities = 0;
+  model::State reached;  // the state a solved attempt's last run ended in (the goal holds)
 };
 
 Result attempt(const Analysis& analysis, const Limits& limits, const std::vector<model::LiteralId>& goal_order,
@@ -238,6 +234,7 @@ Result attempt(const Analysis& analysis, const Limits& limits, const std::vector
     if (changes == 0) {
       result.stats.executed_actions = world.executed().size();
       run.executed = world.executed();
+      run.reached = world.state();
       result.tree = std::move(t.tree);
       return finish(Status::Solved, {}, -1);
     }
@@ -261,6 +258,48 @@ std::vector<model::LiteralId> top_level_goals(const bt::Tree& tree, const model:
     for (std::int32_t k : tree.children(0)) add(guarded_literal(tree, g, k));
   for (model::LiteralId l : fallback) add(l);
   return out;
+}
+
+// A goal literal that holds wherever the solved tree tests it (true from init, never undone on
+// the way) stays a bare condition: no failure ever asked for its expansion, so after a
+// disturbance that falsifies it (a sensor reading through StripsWorld::set_state) nothing in the
+// tree could achieve it again. Each such top-level goal that an action adds becomes its PPA,
+// Fallback(g, achievers...), expanded as it would be right after the disturbance: in the state
+// the tree reached with g false, under the goals before it, never by a priority increase. The
+// run from init is unchanged, since g held each time it was ticked there and the fallback then
+// succeeds at its first child as the condition did; the expansion's work is counted.
+void expand_bare_goals(const Analysis& analysis, const Limits& limits, const model::State& reached, Result& r) {
+  const Problem& problem = analysis.problem();
+  const model::Grounded& g = analysis.grounded();
+  if (!limits.expand_bare_goals || r.status != Status::Solved || r.tree.empty()) return;
+  const auto bare_goal = [&](std::int32_t node) {
+    const bt::Node& n = r.tree.node(node);
+    return n.kind == bt::NodeKind::Condition &&
+           std::find(problem.goal.begin(), problem.goal.end(), n.leaf) != problem.goal.end() &&
+           !g.achievers_of(n.leaf).empty();
+  };
+  std::vector<std::int32_t> bare;
+  if (r.tree[0].kind == bt::NodeKind::Sequence) {
+    for (std::int32_t k : r.tree.children(0))
+      if (bare_goal(k)) bare.push_back(k);
+  } else if (bare_goal(0)) {
+    bare.push_back(0);
+  }
+  if (bare.empty()) return;
+  PlanTree t = PlanTree::adopt(std::move(r.tree));
+  Expander expander(analysis, r.stats);
+  // From the last goal back, so that the earlier goals' node indices stay valid.
+  for (auto it = bare.rbegin(); it != bare.rend(); ++it) {
+    const model::LiteralId c = t.tree.node(*it).leaf;
+    const model::LiteralId not_c = g.complement_of(c);
+    const auto holds = [&](model::LiteralId l) {
+      return l == c ? false : l == not_c ? true : reached.test(bt::to_index(l));
+    };
+    if (expander.expand_without_moves(t, *it, holds, limits.max_nodes) == ExpandOutcome::TooBig) break;
+  }
+  r.tree = std::move(t.tree);
+  r.stats.nodes = r.tree.size();
+  r.stats.depth = r.tree.depth();
 }
 
 }  // namespace
@@ -365,7 +404,7 @@ Result plan(const Analysis& analysis, const Limits& limits) {
   // a tie among the others. All are PA-BT trees, equally reactive.
   //
   // The choice reads counted figures only, and so does every further run's budget: what is left
-  // of limits.max_work, at most kVariantWorkFactor times the first run's work. All of PA-BT thus
+  // of limits.max_work, at most kFurtherRunWorkFactor times the first run's work. All of PA-BT thus
   // stays within max_work, far below its CPU safety net, so the net never decides which tree is
   // kept on a task PA-BT solves within its budget. Where it fires anyway (a machine far slower
   // than the budget assumes) the run it cut is dropped, nothing more runs, and
@@ -373,11 +412,14 @@ Result plan(const Analysis& analysis, const Limits& limits) {
   const Edges& edges = graph.edges;
   AttemptRun best_run;
   Result best = attempts(limits, 0, &edges, best_run, first);
-  if (best_run.opportunities == 0 || best.stats.time_limits > 0) return best;
+  if (best_run.opportunities == 0 || best.stats.time_limits > 0) {
+    expand_bare_goals(analysis, limits, best_run.reached, best);
+    return best;
+  }
   const bool costs = has_action_costs(g);
   const auto measure = [&](const AttemptRun& r) { return costs ? plan_cost(g, r.executed) : r.executed.size(); };
   // A first run that gave up is no measure of what the others need: they may use all that is left.
-  const std::uint64_t cap = best.status == Status::Solved ? kVariantWorkFactor * best.stats.work : limits.max_work;
+  const std::uint64_t cap = best.status == Status::Solved ? kFurtherRunWorkFactor * best.stats.work : limits.max_work;
   std::uint64_t work = best.stats.work;
   std::uint32_t time_limits = 0;
   // One further run on its budget; false when it cannot run or the net cut it.
@@ -419,6 +461,7 @@ Result plan(const Analysis& analysis, const Limits& limits) {
   }
   best.stats.work = work;
   best.stats.time_limits = time_limits;
+  expand_bare_goals(analysis, limits, best_run.reached, best);
   best.stats.planning_seconds = thread_cpu_seconds() - stats_start;
   best.stats.wall_seconds = std::chrono::duration<double>(Clock::now() - start).count();
   return best;
