@@ -20,6 +20,9 @@
 // whose executed plan is shortest (cheapest) is returned, the plain one on a tie. Each further
 // run is bounded by counted work (what is left of Limits::max_work, at most a fixed multiple of
 // the first run's), so the CPU safety net never decides the tree on a task solved within it.
+// The tree kept then has each top-level goal that stayed a bare condition (it held wherever it
+// was tested) expanded into its achievers, so that it re-achieves the goal after a disturbance
+// (Limits::expand_bare_goals).
 #include <cstdint>
 
 #include "btforge/planner/analysis/analysis.hpp"
