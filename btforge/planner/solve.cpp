@@ -181,20 +181,15 @@ std::vector<std::vector<model::LiteralId>> compiled_goal_bodies(const Analysis& 
   return out;
 }
 
-// PA-BT for a compiled goal: a tree per body it solves (of the first few), under a root that
-// tests the goal atom first, Fallback(goal-reached, tree1, tree2, ...). The atom is re-evaluated
-// in every state, so the root succeeds wherever some disjunct holds, and a body's tree succeeds
-// only where its body, hence the atom, holds. From init the first tree never fails (PA-BT
-// verified it there), so the others never run there; they are the goal's other achievers, for a
-// disturbance after which the first body cannot be had again (a literal no action adds) but
-// another can. A later tree that runs no action is left out: where its body holds the atom does.
-// Never Unreachable: another body may still be reachable, so the complete search decides.
+// PA-BT for a compiled goal: the tree of the first body it solves (of the first few), under a
+// root that tests the goal atom first, Fallback(goal-reached, tree). The atom is re-evaluated in
+// every state, so the root succeeds wherever some disjunct holds, and the body's tree succeeds
+// only where its body, hence the atom, holds. Never Unreachable: another body may still be
+// reachable, so the complete search decides.
 //
 // The bodies share the one budget, as PA-BT's further runs share theirs (pabt.cpp): each runs on
-// what the earlier ones left of `limits` (counted work, ticks, expansions, CPU net), a body after
-// the first solved one on at most kFurtherRunWorkFactor times that one's work (or its even share
-// of what is left, below), and the result counts them all, so a compiled goal costs at most what
-// a plain one may
+// what the earlier ones left of `limits` (counted work, ticks, expansions, CPU net), and the
+// result counts them all, so a compiled goal costs at most what a plain one may
 // (tests/planner/pabt_compiled_test.cpp).
 Result pabt_for_compiled_goal(const Analysis& analysis, const std::vector<std::vector<model::LiteralId>>& bodies,
                               const Limits& limits) {
@@ -209,15 +204,8 @@ Result pabt_for_compiled_goal(const Analysis& analysis, const std::vector<std::v
     return last;
   }
   const auto left = [](std::uint64_t budget, std::uint64_t spent) { return budget > spent ? budget - spent : 0; };
-  const auto acts = [](const bt::Tree& t) {
-    return std::any_of(t.nodes().begin(), t.nodes().end(),
-                       [](const bt::Node& n) { return n.kind == bt::NodeKind::Action; });
-  };
   Statistics spent;
   std::size_t tried = 0;
-  Result first;
-  bool found = false;
-  std::vector<bt::Tree> alternatives{bt::Tree::make_leaf(bt::Node::condition(atom))};
   const auto counted = [&](Result r) {
     r.stats.work = spent.work;
     r.stats.ticks = spent.ticks;
@@ -230,17 +218,8 @@ Result pabt_for_compiled_goal(const Analysis& analysis, const std::vector<std::v
     return r;
   };
   for (std::size_t k = 0; k < std::min(kMaxBodies, bodies.size()); ++k) {
-    if (std::find(bodies.begin(), bodies.begin() + static_cast<std::ptrdiff_t>(k), bodies[k]) !=
-        bodies.begin() + static_cast<std::ptrdiff_t>(k))
-      continue;  // the same body again: its tree would be the same
     Limits within = limits;
     within.max_work = left(limits.max_work, spent.work);
-    // A first tree that ran no action (its body held in init) is no measure of what another body
-    // needs: then the later ones share what is left evenly.
-    if (found)
-      within.max_work = first.stats.executed_actions > 0
-                            ? std::min(within.max_work, kFurtherRunWorkFactor * first.stats.work)
-                            : within.max_work / (std::min(kMaxBodies, bodies.size()) - k);
     within.max_ticks = left(limits.max_ticks, spent.ticks);
     within.max_expansions = left(limits.max_expansions, spent.expansions + spent.conflicts_resolved);
     within.max_seconds = limits.max_seconds - spent.planning_seconds;
@@ -262,24 +241,14 @@ Result pabt_for_compiled_goal(const Analysis& analysis, const std::vector<std::v
     spent.planning_seconds += r.stats.planning_seconds;
     spent.wall_seconds += r.stats.wall_seconds;
     if (r.status != Status::Solved) {
-      if (!found) last = std::move(r);
+      last = std::move(r);
       continue;
     }
-    if (!found) {
-      found = true;
-      if (!r.tree.empty()) alternatives.push_back(r.tree);
-      first = std::move(r);
-      if (first.tree.empty()) break;  // an empty body: the atom always holds
-    } else if (r.stats.time_limits == 0 && acts(r.tree)) {
-      alternatives.push_back(std::move(r.tree));
-    }
-  }
-  if (found) {
-    first.tree = alternatives.size() == 1 ? std::move(alternatives.front())
-                                          : bt::Tree::make_control(bt::NodeKind::Fallback, alternatives);
-    first.stats.nodes = first.tree.size();
-    first.stats.depth = first.tree.depth();
-    return counted(std::move(first));
+    const bt::Tree test = bt::Tree::make_leaf(bt::Node::condition(atom));
+    r.tree = r.tree.empty() ? test : bt::Tree::make_control(bt::NodeKind::Fallback, {test, r.tree});
+    r.stats.nodes = r.tree.size();
+    r.stats.depth = r.tree.depth();
+    return counted(std::move(r));
   }
   last.status = Status::GaveUp;
   last.reason = "PA-BT found no tree for the first " + std::to_string(tried) + " of " + std::to_string(bodies.size()) +

@@ -177,12 +177,5 @@ TEST(PabtReactiveGoal, CompiledGoalReachievedAfterADisturbance) {
   check_house("(and (left) (exists (?k - key) (and (have ?k) (vip ?k))) (forall (?w - window) (not (open ?w))))", true);
 }
 
-// The floor, dry from init, is the first disjunct and PA-BT's tree for it a mere test; a sensor
-// reports it wet, which no action undoes. The other disjunct, have(k1), is still reachable: its
-// tree is the goal atom's second alternative.
-TEST(PabtReactiveGoal, AnotherDisjunctTakesOverWhenTheFirstCannotBeHadAgain) {
-  check_house("(or (dry) (have k1))", true, "!dry");
-}
-
 }  // namespace
 }  // namespace btforge::planner

@@ -134,16 +134,16 @@ TEST(PabtConditionalProperty, RandomAdlTasksSolvedOnlyWhenTheTreeReachesTheGoal)
   // The generator must give native effects, and PA-BT must plan those tasks itself. Of the 63
   // native tasks 36 are solvable (PA-BT proves the other 27 unsolvable or gives up on them), and
   // the goal of 31 of those already holds in init: PA-BT alone plans the 5 that need actions. A
-  // tree with an action can re-achieve its goal after a disturbance: 13 of the 36 (5 before the
-  // bare goals and the further disjuncts were expanded, pabt.cpp expand_bare_goals and solve.cpp
-  // pabt_for_compiled_goal). The other 23 have nothing to act on: 11 goals no action adds, 7 goal
-  // atoms with an empty rule (always true), 5 goal atoms whose bodies no usable action adds. The
-  // floor of 20 trees with more than one node (24 at 0f99709, 21 just before goals compiled to an
-  // atom) counted reach-goal's bookkeeping step and trees that test a goal atom and then its
-  // body (bench/RESULTS.md, "PA-BT on compiled goals").
+  // tree with an action can re-achieve its goal after a disturbance: 12 of the 36 (5 before the
+  // bare goals were expanded, pabt.cpp expand_bare_goals). The other 24 have nothing to act on:
+  // 11 goals no action adds, 7 goal atoms with an empty rule (always true), 6 goal atoms whose
+  // chosen body no usable action adds (seed 126's other body could be had: solve.cpp plans one
+  // body). The floor of 20 trees with more than one node (24 at 0f99709, 21 just before goals
+  // compiled to an atom) counted reach-goal's bookkeeping step and trees that test a goal atom
+  // and then its body (bench/RESULTS.md, "PA-BT on compiled goals").
   EXPECT_GT(native_tasks, 50);
   EXPECT_GE(with_actions, 5) << solved << " solved";
-  EXPECT_GE(acting, 13) << solved << " solved";
+  EXPECT_GE(acting, 12) << solved << " solved";
 }
 
 }  // namespace

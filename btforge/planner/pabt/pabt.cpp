@@ -31,6 +31,12 @@ using Clock = std::chrono::steady_clock;
 // are seeded apart from the restarts'.
 constexpr std::uint32_t kOrderVariants = 4;
 constexpr std::uint32_t kVariantSeed = 1000;
+// After a solved first run, each further one (plain PA-BT, then the order variants) works at most
+// this many times as much as it did, and never beyond what is left of Limits::max_work. On the
+// Blocksworld bench (random 10-50 blocks, tall 40-50) a further run needs 1.0x the first's work
+// at the median, 2.6x at the 97th percentile, 4.1x at most; 4 keeps every figure of that bench
+// (bench/RESULTS.md, "PA-BT's further runs on counted work").
+constexpr std::uint64_t kVariantWorkFactor = 4;
 
 // What the safety net reads (Limits::cpu_clock), PA-BT's counted work so far being `work`.
 double cpu_seconds(const Limits& limits, std::uint64_t work) {
@@ -404,7 +410,7 @@ Result plan(const Analysis& analysis, const Limits& limits) {
   // a tie among the others. All are PA-BT trees, equally reactive.
   //
   // The choice reads counted figures only, and so does every further run's budget: what is left
-  // of limits.max_work, at most kFurtherRunWorkFactor times the first run's work. All of PA-BT thus
+  // of limits.max_work, at most kVariantWorkFactor times the first run's work. All of PA-BT thus
   // stays within max_work, far below its CPU safety net, so the net never decides which tree is
   // kept on a task PA-BT solves within its budget. Where it fires anyway (a machine far slower
   // than the budget assumes) the run it cut is dropped, nothing more runs, and
@@ -419,7 +425,7 @@ Result plan(const Analysis& analysis, const Limits& limits) {
   const bool costs = has_action_costs(g);
   const auto measure = [&](const AttemptRun& r) { return costs ? plan_cost(g, r.executed) : r.executed.size(); };
   // A first run that gave up is no measure of what the others need: they may use all that is left.
-  const std::uint64_t cap = best.status == Status::Solved ? kFurtherRunWorkFactor * best.stats.work : limits.max_work;
+  const std::uint64_t cap = best.status == Status::Solved ? kVariantWorkFactor * best.stats.work : limits.max_work;
   std::uint64_t work = best.stats.work;
   std::uint32_t time_limits = 0;
   // One further run on its budget; false when it cannot run or the net cut it.

@@ -23,22 +23,12 @@
 // The tree kept then has each top-level goal that stayed a bare condition (it held wherever it
 // was tested) expanded into its achievers, so that it re-achieves the goal after a disturbance
 // (Limits::expand_bare_goals).
-#include <cstdint>
-
 #include "btforge/planner/analysis/analysis.hpp"
 #include "btforge/planner/limits.hpp"
 #include "btforge/planner/problem.hpp"
 #include "btforge/planner/result.hpp"
 
 namespace btforge::planner {
-
-// After a solved first run, each further one (plain PA-BT, then the order variants; a compiled
-// goal's further disjuncts, btforge/planner/solve.cpp) works at most this many times as much as
-// it did, and never beyond what is left of Limits::max_work. On the Blocksworld bench (random
-// 10-50 blocks, tall 40-50) a further run needs 1.0x the first's work at the median, 2.6x at the
-// 97th percentile, 4.1x at most; 4 keeps every figure of that bench (bench/RESULTS.md, "PA-BT's
-// further runs on counted work").
-inline constexpr std::uint64_t kFurtherRunWorkFactor = 4;
 
 // Plans `problem` within `limits`. Never throws for a well-formed problem; never prints.
 Result plan(const Problem& problem, const Limits& limits = {});
