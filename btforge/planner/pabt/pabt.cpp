@@ -2,6 +2,7 @@
 
 #include "btforge/planner/search/search.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <random>
 
@@ -69,6 +70,7 @@ using Edges = std::vector<std::pair<model::LiteralId, model::LiteralId>>;
 struct AttemptRun {
   std::vector<model::ActionId> executed;
   std::size_t opportunities = 0;
+  model::State reached;  // the state a solved attempt's last run ended in (the goal holds)
 };
 
 Result attempt(const Analysis& analysis, const Limits& limits, const std::vector<model::LiteralId>& goal_order,
@@ -238,6 +240,7 @@ Result attempt(const Analysis& analysis, const Limits& limits, const std::vector
     if (changes == 0) {
       result.stats.executed_actions = world.executed().size();
       run.executed = world.executed();
+      run.reached = world.state();
       result.tree = std::move(t.tree);
       return finish(Status::Solved, {}, -1);
     }
@@ -261,6 +264,48 @@ std::vector<model::LiteralId> top_level_goals(const bt::Tree& tree, const model:
     for (std::int32_t k : tree.children(0)) add(guarded_literal(tree, g, k));
   for (model::LiteralId l : fallback) add(l);
   return out;
+}
+
+// A goal literal that holds wherever the solved tree tests it (true from init, never undone on
+// the way) stays a bare condition: no failure ever asked for its expansion, so after a
+// disturbance that falsifies it (a sensor reading through StripsWorld::set_state) nothing in the
+// tree could achieve it again. Each such top-level goal that an action adds becomes its PPA,
+// Fallback(g, achievers...), expanded as it would be right after the disturbance: in the state
+// the tree reached with g false, under the goals before it, never by a priority increase. The
+// run from init is unchanged, since g held each time it was ticked there and the fallback then
+// succeeds at its first child as the condition did; the expansion's work is counted.
+void expand_bare_goals(const Analysis& analysis, const Limits& limits, const model::State& reached, Result& r) {
+  const Problem& problem = analysis.problem();
+  const model::Grounded& g = analysis.grounded();
+  if (!limits.expand_bare_goals || r.status != Status::Solved || r.tree.empty()) return;
+  const auto bare_goal = [&](std::int32_t node) {
+    const bt::Node& n = r.tree.node(node);
+    return n.kind == bt::NodeKind::Condition &&
+           std::find(problem.goal.begin(), problem.goal.end(), n.leaf) != problem.goal.end() &&
+           !g.achievers_of(n.leaf).empty();
+  };
+  std::vector<std::int32_t> bare;
+  if (r.tree[0].kind == bt::NodeKind::Sequence) {
+    for (std::int32_t k : r.tree.children(0))
+      if (bare_goal(k)) bare.push_back(k);
+  } else if (bare_goal(0)) {
+    bare.push_back(0);
+  }
+  if (bare.empty()) return;
+  PlanTree t = PlanTree::adopt(std::move(r.tree));
+  Expander expander(analysis, r.stats);
+  // From the last goal back, so that the earlier goals' node indices stay valid.
+  for (auto it = bare.rbegin(); it != bare.rend(); ++it) {
+    const model::LiteralId c = t.tree.node(*it).leaf;
+    const model::LiteralId not_c = g.complement_of(c);
+    const auto holds = [&](model::LiteralId l) {
+      return l == c ? false : l == not_c ? true : reached.test(bt::to_index(l));
+    };
+    if (expander.expand_without_moves(t, *it, holds, limits.max_nodes) == ExpandOutcome::TooBig) break;
+  }
+  r.tree = std::move(t.tree);
+  r.stats.nodes = r.tree.size();
+  r.stats.depth = r.tree.depth();
 }
 
 }  // namespace
@@ -373,7 +418,10 @@ Result plan(const Analysis& analysis, const Limits& limits) {
   const Edges& edges = graph.edges;
   AttemptRun best_run;
   Result best = attempts(limits, 0, &edges, best_run, first);
-  if (best_run.opportunities == 0 || best.stats.time_limits > 0) return best;
+  if (best_run.opportunities == 0 || best.stats.time_limits > 0) {
+    expand_bare_goals(analysis, limits, best_run.reached, best);
+    return best;
+  }
   const bool costs = has_action_costs(g);
   const auto measure = [&](const AttemptRun& r) { return costs ? plan_cost(g, r.executed) : r.executed.size(); };
   // A first run that gave up is no measure of what the others need: they may use all that is left.
@@ -419,6 +467,7 @@ Result plan(const Analysis& analysis, const Limits& limits) {
   }
   best.stats.work = work;
   best.stats.time_limits = time_limits;
+  expand_bare_goals(analysis, limits, best_run.reached, best);
   best.stats.planning_seconds = thread_cpu_seconds() - stats_start;
   best.stats.wall_seconds = std::chrono::duration<double>(Clock::now() - start).count();
   return best;
