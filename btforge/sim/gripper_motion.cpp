@@ -51,24 +51,25 @@ double motion_seconds(const GripperConfig& g, double distance, double turn, bool
   return std::max({g.min_motion_seconds, distance / g.speed, std::abs(turn) / kWristTurnRate});
 }
 
-MotionProgress motion_progress(double elapsed, double duration, double length, double ramp, const MotionPhases& phases,
-                               int count) {
+MotionProgress motion_progress(double t, double t0, double duration, double length, double ramp,
+                               const MotionPhases& phases, int count) {
   MotionProgress m;
-  if (duration <= 0.0 || elapsed >= duration) {
+  if (duration <= 0.0 || t >= t0 + duration) {
     m.s = 1.0;
     return m;
   }
-  const double tau = std::max(0.0, elapsed / duration);
+  const double tau = std::max(0.0, (t - t0) / duration);
   if (count > 0 && length > 0.0) {
-    // Each phase's smoothstep between its speeds.
-    double start = 0.0, covered = 0.0;
+    // Each phase's smoothstep between its speeds. The phases' starts are clock times from t0,
+    // not times since t0: the physics world's carries have always been rounded so (gripper_motion.hpp).
+    double start = t0, covered = 0.0;
     const auto n = static_cast<std::size_t>(count);
     for (std::size_t i = 0; i < n; ++i) {
       const MotionPhase& ph = phases[i];
       const bool last = i + 1 == n;
       if (ph.seconds <= 0.0 && !last) continue;
-      if (elapsed < start + ph.seconds || last) {
-        const double x = ph.seconds > 0.0 ? std::clamp((elapsed - start) / ph.seconds, 0.0, 1.0) : 1.0, x2 = x * x,
+      if (t < start + ph.seconds || last) {
+        const double x = ph.seconds > 0.0 ? std::clamp((t - start) / ph.seconds, 0.0, 1.0) : 1.0, x2 = x * x,
                      x3 = x2 * x;
         const double shape = x3 * (10.0 - 15.0 * x + 6.0 * x2);
         const double slope = 30.0 * x2 * (1.0 - 2.0 * x + x2);

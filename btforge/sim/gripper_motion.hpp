@@ -39,18 +39,21 @@ int carry_profile(const GripperConfig& g, double distance, double turn, MotionPh
 // distance / speed, turn / kWristTurnRate, and never less than min_motion_seconds.
 double motion_seconds(const GripperConfig& g, double distance, double turn, bool carried_across);
 
-// How far a motion of `duration` s over `length` m has come `elapsed` s after its start, as
-// fractions of the line: s (done), ds (per s) and dds (per s^2). Its profile: `count` > 0 phases
-// (approach_profile), else a cruise between ramps each `ramp` of the duration (0 < ramp < 0.5),
-// else minimum jerk: the profile of the physics world's reference (btforge/sim/physics/gripper.cpp
-// GripperPath::at), by which the symbolic world finds where a halted skill stopped the hand
-// (skill_timing.hpp HandClock). GripperPath::at keeps its own evaluation: calling this one from
-// it (the same arithmetic, rounded in another order) changed the carriage's contact dynamics
-// enough to fail tests/physics/skills_test.cpp ACarriedBrickApproachesItsTargetSlowly.
+// How far a motion of `duration` s over `length` m that started at clock time `t0` has come at
+// time `t`, as fractions of the line: s (done), ds (per s) and dds (per s^2). Its profile:
+// `count` > 0 phases (approach_profile), else a cruise between ramps each `ramp` of the duration
+// (0 < ramp < 0.5), else minimum jerk. The one evaluation of the profile: the physics world's
+// reference (btforge/sim/physics/gripper.cpp GripperPath::at, t0 the motion's start in simulated
+// time) and the symbolic world's hand at a halt (skill_timing.hpp SkillRun::where, t0 = 0) call
+// it. A phase's start is t0 plus the phases before it, and its progress t minus that start: so
+// GripperPath::at rounds as it always has. Passing (t - t0, 0) instead gives the same figures to
+// a few ulps, and a carry's reference then sits on the other side of an exact boundary: the tick
+// that ends where the approach begins lands 0.06 m from its target in one rounding and 1.4e-17 m
+// closer in the other (docs/ARCHITECTURE.md "Symbolic timings from the hand's place").
 struct MotionProgress {
   double s = 0.0, ds = 0.0, dds = 0.0;
 };
-MotionProgress motion_progress(double elapsed, double duration, double length, double ramp, const MotionPhases& phases,
-                               int count);
+MotionProgress motion_progress(double t, double t0, double duration, double length, double ramp,
+                               const MotionPhases& phases, int count);
 
 }  // namespace btforge::sim::physics

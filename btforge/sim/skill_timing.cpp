@@ -115,7 +115,9 @@ HandPlace SkillRun::where(int advances, bool applied) const {
   const HandPlace& a = m.from;
   const HandPlace& b = m.to;
   const double length = std::sqrt((b.x - a.x) * (b.x - a.x) + (b.y - a.y) * (b.y - a.y) + (b.z - a.z) * (b.z - a.z));
-  const double s = motion_progress((n - m.start) * bt::kTickSeconds, m.seconds, length, m.ramp, carry, m.phase_count).s;
+  // On the motion's own clock: from 0 at its start.
+  const double s =
+      motion_progress((n - m.start) * bt::kTickSeconds, 0.0, m.seconds, length, m.ramp, carry, m.phase_count).s;
   return HandPlace{a.x + s * (b.x - a.x), a.y + s * (b.y - a.y), a.z + s * (b.z - a.z), a.yaw + s * (b.yaw - a.yaw)};
 }
 

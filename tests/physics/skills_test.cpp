@@ -4,7 +4,9 @@
 #include <algorithm>
 #include <cmath>
 
+#include "btforge/bt/world.hpp"
 #include "btforge/sim/physics/gripper.hpp"
+#include "btforge/sim/skill_timing.hpp"
 
 #include "tests/physics/physics_fixture.hpp"
 
@@ -414,6 +416,72 @@ TEST_F(SkillsTest, ACarriedBrickApproachesItsTargetSlowly) {
   const NearTarget near = carry_near_target(*tower, *world, 0.06);
   EXPECT_GE(near.moving_ticks, 3);
   EXPECT_LE(near.fastest, 0.1 + 2e-3);
+}
+
+// One motion profile for both worlds (gripper_motion.hpp motion_progress): the physics world's
+// reference is the shared profile on its own clock to the bit, and the symbolic world's hand
+// after n ticks of a run (SkillRun::where, where a halt leaves it) is the physics reference n
+// ticks into the same motions: to the bit when the motion starts at time 0, within rounding on
+// a clock that started at another time. A caller of its own fails here: GripperPath::at passing
+// (t - t0) on a clock from 0, as session 14 tried, differs in the last bits (and then fails
+// ACarriedBrickApproachesItsTargetSlowly, docs/ARCHITECTURE.md "Symbolic timings from
+// the hand's place");
+// tests/sim/motion_profile_test.cpp pins the profile's figures.
+TEST_F(SkillsTest, BothWorldsMoveTheHandByOneProfile) {
+  namespace ph = sim::physics;
+  const ph::SceneConfig& c = tower->config;
+  const double carry_z = c.table_height + c.gripper.carry_height;
+  const int blue = tower->brick("blue");
+  const ph::BrickConfig& b = c.brick(blue);
+  const auto& spot = c.place(c.place_index(*tower->domain.find_object("target")));
+  const ph::HandPlace home{0.0, 0.0, carry_z, 0.0};
+  const ph::HandPlace brick{b.x, b.y, c.table_height + 0.5 * c.brick_height(blue), b.yaw};
+  const ph::HandPlace above_brick{b.x, b.y, carry_z, 0.3};
+  const ph::HandPlace on_spot{spot.x, spot.y, c.table_height + 0.5 * c.brick_height(blue), spot.yaw};
+  const ph::SkillRun pick = ph::plan_skill(c, ph::SkillKind::Pick, home, brick);
+  const ph::SkillRun place = ph::plan_skill(c, ph::SkillKind::Place, above_brick, on_spot);
+  int carries = 0, compared = 0;
+  for (const ph::SkillRun* run : {&pick, &place}) {
+    for (std::size_t i = 0; i < run->motion_count; ++i) {
+      const ph::SkillMotion& m = run->motions[i];
+      const int end = i + 1 < run->motion_count ? run->motions[i + 1].start : run->ticks.timing().duration;
+      carries += m.phase_count > 0;
+      ph::GripperPath path;
+      path.from = SimTK::Vec3(m.from.x, m.from.y, m.from.z);
+      path.to = SimTK::Vec3(m.to.x, m.to.y, m.to.z);
+      path.yaw_from = m.from.yaw;
+      path.yaw_to = m.to.yaw;
+      path.duration = m.seconds;
+      path.ramp = m.ramp;
+      path.phases = run->carry;
+      path.phase_count = m.phase_count;
+      for (const double t0 : {0.0, 1.4, 12.3}) {
+        path.t0 = t0;
+        for (int n = m.start; n < end; ++n) {
+          const double t = t0 + (n - m.start) * bt::kTickSeconds;
+          const ph::GripperPath::Reference r = path.at(t);
+          if (t < path.end_time()) {
+            const ph::MotionProgress mp =
+                ph::motion_progress(t, t0, m.seconds, (path.to - path.from).norm(), m.ramp, run->carry, m.phase_count);
+            const SimTK::Vec3 dp = path.to - path.from;
+            for (int k = 0; k < 3; ++k) {
+              EXPECT_EQ(r.p[k], path.from[k] + mp.s * dp[k]) << i << " " << n << " " << t0;
+              EXPECT_EQ(r.v[k], mp.ds * dp[k]) << i << " " << n << " " << t0;
+            }
+          }
+          const ph::HandPlace h = run->where(n, true);
+          const double tolerance = t0 == 0.0 && t < path.end_time() ? 0.0 : 1e-12;
+          EXPECT_NEAR(h.x, r.p[0], tolerance) << i << " " << n << " " << t0;
+          EXPECT_NEAR(h.y, r.p[1], tolerance) << i << " " << n << " " << t0;
+          EXPECT_NEAR(h.z, r.p[2], tolerance) << i << " " << n << " " << t0;
+          EXPECT_NEAR(h.yaw, r.yaw, tolerance) << i << " " << n << " " << t0;
+          ++compared;
+        }
+      }
+    }
+  }
+  EXPECT_EQ(carries, 1);  // the place's carry across: the approach profile
+  EXPECT_GE(compared, 3 * 30);
 }
 
 // The approach is the scene's (physics.gripper approach_distance, approach_speed): a slower one

@@ -16,61 +16,9 @@ GripperPath::Reference GripperPath::at(double t) const {
     r.yaw = yaw_to;
     return r;
   }
-  const double tau = std::max(0.0, (t - t0) / duration);
-  double s = 0.0, ds = 0.0, dds = 0.0;
-  const double length = (to - from).norm();
-  if (phase_count > 0 && length > 0.0) {
-    // s, ds, dds as fractions of the distance: each phase's smoothstep between its speeds.
-    double start = t0, covered = 0.0;
-    const auto count = static_cast<std::size_t>(phase_count);
-    for (std::size_t i = 0; i < count; ++i) {
-      const Phase& ph = phases[i];
-      const bool last = i + 1 == count;
-      if (ph.seconds <= 0.0 && !last) continue;
-      if (t < start + ph.seconds || last) {
-        const double x = ph.seconds > 0.0 ? std::clamp((t - start) / ph.seconds, 0.0, 1.0) : 1.0, x2 = x * x,
-                     x3 = x2 * x;
-        const double shape = x3 * (10.0 - 15.0 * x + 6.0 * x2);
-        const double slope = 30.0 * x2 * (1.0 - 2.0 * x + x2);
-        const double area = x2 * x2 * (2.5 - 3.0 * x + x2);
-        const double dv = ph.v1 - ph.v0;
-        s = (covered + ph.seconds * (ph.v0 * x + dv * area)) / length;
-        ds = (ph.v0 + dv * shape) / length;
-        dds = ph.seconds > 0.0 ? dv * slope / (ph.seconds * length) : 0.0;
-        break;
-      }
-      covered += ph.seconds * 0.5 * (ph.v0 + ph.v1);
-      start += ph.seconds;
-    }
-  } else if (ramp > 0.0 && ramp < 0.5) {
-    // Cruise: the speed rises along a smoothstep (10 x^3 - 15 x^4 + 6 x^5) over the first
-    // `ramp`, holds, and falls symmetrically; v = 1 / (1 - ramp) keeps the duration.
-    const double v = 1.0 / (1.0 - ramp);
-    const bool falling = tau > 1.0 - ramp;
-    const double u = falling ? 1.0 - tau : tau;
-    if (u < ramp) {
-      const double x = u / ramp, x2 = x * x, x3 = x2 * x;
-      const double shape = x3 * (10.0 - 15.0 * x + 6.0 * x2);  // speed / v
-      const double slope = 30.0 * x2 * (1.0 - 2.0 * x + x2);   // d shape / dx
-      const double area = x2 * x2 * (2.5 - 3.0 * x + x2);      // integral of shape over [0, x]
-      s = v * ramp * area;
-      ds = v * shape / duration;
-      dds = v * slope / (ramp * duration * duration);
-    } else {
-      s = v * (0.5 * ramp + (u - ramp));
-      ds = v / duration;
-    }
-    if (falling) {
-      s = 1.0 - s;
-      dds = -dds;
-    }
-  } else {
-    // Minimum jerk: s = 10 tau^3 - 15 tau^4 + 6 tau^5.
-    const double tau2 = tau * tau, tau3 = tau2 * tau;
-    s = tau3 * (10.0 - 15.0 * tau + 6.0 * tau2);
-    ds = 30.0 * tau2 * (1.0 - 2.0 * tau + tau2) / duration;
-    dds = 60.0 * tau * (1.0 - 3.0 * tau + 2.0 * tau2) / (duration * duration);
-  }
+  // The one profile both worlds evaluate (gripper_motion.hpp motion_progress).
+  const MotionProgress m = motion_progress(t, t0, duration, (to - from).norm(), ramp, phases, phase_count);
+  const double s = m.s, ds = m.ds, dds = m.dds;
   const Vec3 dp = to - from;
   const double dyaw = yaw_to - yaw_from;
   r.p = from + s * dp;
