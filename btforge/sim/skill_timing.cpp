@@ -177,7 +177,10 @@ std::vector<std::optional<SkillTicks>> skill_ticks(const SceneConfig& c, const m
 }
 
 HandClock::HandClock(SceneConfig c, const model::Grounded& grounded, const std::vector<bool>& timed)
-    : c_(std::move(c)), actions_(grounded.actions.size()), planned_(grounded.actions.size()) {
+    : c_(std::move(c)),
+      actions_(grounded.actions.size()),
+      planned_(grounded.actions.size()),
+      runs_(grounded.actions.size()) {
   for (std::size_t i = 0; i < grounded.actions.size() && i < timed.size(); ++i) {
     if (!timed[i]) continue;
     const model::GroundAction& a = grounded.actions[i];
@@ -187,10 +190,23 @@ HandClock::HandClock(SceneConfig c, const model::Grounded& grounded, const std::
     bound.skill = binding->skill;
     bound.brick = c_.brick_index(a.args[bt::to_index(binding->brick_param)]);
     if (bound.brick < 0) continue;
+    int support_place = -1;
     if (binding->support_param >= 0 && bt::to_index(binding->support_param) < a.args.size()) {
       const model::ObjectId support = a.args[bt::to_index(binding->support_param)];
       bound.support_brick = c_.brick_index(support);
-      bound.support_place = c_.place_index(support);
+      support_place = c_.place_index(support);
+    }
+    // Where a place puts its brick (target_of): on the support brick where that lies, on a spot,
+    // on the brick's table pose.
+    const double h = c_.brick_height(bound.brick);
+    if (bound.support_brick >= 0) {
+      bound.on_brick = 0.5 * (c_.brick_height(bound.support_brick) + h);
+    } else if (support_place >= 0 && c_.place(support_place).kind == PlaceKind::Spot) {
+      const PlaceConfig& spot = c_.place(support_place);
+      bound.fixed = HandPlace{spot.x, spot.y, c_.table_height + 0.5 * h, spot.yaw};
+    } else {
+      const BrickConfig& brick = c_.brick(bound.brick);
+      bound.fixed = HandPlace{brick.x, brick.y, c_.table_height + 0.5 * h, brick.yaw};
     }
     actions_[i] = bound;
   }
@@ -204,42 +220,35 @@ void HandClock::reset() {
   running_ = -1;
 }
 
-// Where the skill acts: the brick where it lies (pick, press), or where a place puts it (on the
-// support brick where that lies, on a spot, on the brick's table pose).
+// Where the skill acts: the brick where it lies (pick, press), or where a place puts it (Bound).
 HandPlace HandClock::target_of(const Bound& b) const {
   if (b.skill != SkillKind::Place) return bricks_[b.brick];
-  const double h = c_.brick_height(b.brick);
-  if (b.support_brick >= 0) {
-    const HandPlace& below = bricks_[b.support_brick];
-    return HandPlace{below.x, below.y, below.z + 0.5 * (c_.brick_height(b.support_brick) + h), below.yaw};
-  }
-  if (b.support_place >= 0 && c_.place(b.support_place).kind == PlaceKind::Spot) {
-    const PlaceConfig& spot = c_.place(b.support_place);
-    return HandPlace{spot.x, spot.y, c_.table_height + 0.5 * h, spot.yaw};
-  }
-  const BrickConfig& brick = c_.brick(b.brick);
-  return HandPlace{brick.x, brick.y, c_.table_height + 0.5 * h, brick.yaw};
+  if (b.support_brick < 0) return b.fixed;
+  const HandPlace& below = bricks_[b.support_brick];
+  return HandPlace{below.x, below.y, below.z + b.on_brick, below.yaw};
 }
 
 bool HandClock::start(model::ActionId a, model::ActionTiming& timing) {
   const std::optional<Bound>& bound = actions_[bt::to_index(a)];
   if (!bound) return false;
   // One agent: a run still open when another is timed has ended (model::StripsWorld's C2).
-  if (running_ >= 0) end(running_, planned_[bt::to_index(running_)].run.ticks.timing().duration, true);
+  if (running_ >= 0) end(running_, planned_[bt::to_index(running_)].timing.duration, true);
   const HandPlace target = target_of(*bound);
   Planned& p = planned_[bt::to_index(a)];
   const auto same = [](const HandPlace& u, const HandPlace& v) {
     return u.x == v.x && u.y == v.y && u.z == v.z && u.yaw == v.yaw;
   };
   if (!p.valid || !same(p.from, hand_) || !same(p.target, target)) {
-    p.run = plan_skill(c_, bound->skill, hand_, target);
+    SkillRun& run = runs_[bt::to_index(a)];
+    run = plan_skill(c_, bound->skill, hand_, target);
+    p.timing = run.ticks.timing();
     p.from = hand_;
     p.target = target;
     p.valid = true;
     p.ended_after = -1;
   }
   running_ = a;
-  timing = p.run.ticks.timing();
+  timing = p.timing;
   return true;
 }
 
@@ -247,13 +256,13 @@ void HandClock::end(model::ActionId a, int advances, bool applied) {
   if (a != running_) return;
   Planned& p = planned_[bt::to_index(a)];
   if (p.ended_after != advances || p.ended_applied != applied) {
-    p.ended = p.run.where(advances, applied);
+    p.ended = runs_[bt::to_index(a)].where(advances, applied);
     p.ended_after = advances;
     p.ended_applied = applied;
   }
   hand_ = p.ended;
-  const Bound& bound = *actions_[bt::to_index(a)];
-  if (applied && bound.skill == SkillKind::Place) bricks_[bound.brick] = p.target;
+  if (applied && actions_[bt::to_index(a)]->skill == SkillKind::Place)
+    bricks_[actions_[bt::to_index(a)]->brick] = p.target;
   running_ = -1;
 }
 

@@ -95,21 +95,25 @@ class HandClock {
   const HandPlace& hand() const { return hand_; }
 
  private:
+  // What a place puts where is the scene's, fixed when the clock is made: a place onto a brick
+  // puts its brick `on_brick` above where that one lies, any other onto `fixed`.
   struct Bound {
     SkillKind skill = SkillKind::Pick;
-    int brick = -1, support_brick = -1, support_place = -1;
+    int brick = -1, support_brick = -1;
+    double on_brick = 0.0;
+    HandPlace fixed;
   };
   HandPlace target_of(const Bound& b) const;
   // A run planned from a hand place onto a target: an episode that repeats another (the GA's)
-  // starts each action from the same places, so each action keeps its last plan.
+  // starts each action from the same places, so each action keeps its last plan. What start()
+  // and end() read per run is here, the plan itself (SkillRun, read when the run ends where it
+  // did not end last time) in runs_: the GA's episodes start and end runs by the million.
   struct Planned {
     bool valid = false;
-    HandPlace from, target;
-    SkillRun run;
-    // Its last end (advances, applied) and where that left the hand (SkillRun::where).
-    int ended_after = -1;
     bool ended_applied = false;
-    HandPlace ended;
+    int ended_after = -1;  // its last end (advances, applied) and where that left the hand
+    model::ActionTiming timing;
+    HandPlace from, target, ended;
   };
 
   SceneConfig c_;
@@ -117,6 +121,7 @@ class HandClock {
   PerBrick<HandPlace> start_;
   PerBrick<HandPlace> bricks_;
   std::vector<Planned> planned_;  // per ground action
+  std::vector<SkillRun> runs_;    // per ground action: its last plan
   HandPlace hand_;
   model::ActionId running_ = -1;  // its run: planned_'s
 };
