@@ -238,18 +238,22 @@ bool HandClock::start(model::ActionId a, model::ActionTiming& timing) {
   const auto same = [](const HandPlace& u, const HandPlace& v) {
     return u.x == v.x && u.y == v.y && u.z == v.z && u.yaw == v.yaw;
   };
-  if (!p.valid || !same(p.from, hand_) || !same(p.target, target)) {
-    SkillRun& run = runs_[bt::to_index(a)];
-    run = plan_skill(c_, bound->skill, hand_, target);
-    p.timing = run.ticks.timing();
-    p.from = hand_;
-    p.target = target;
-    p.valid = true;
-    p.ended_after = -1;
-  }
+  if (!p.valid || !same(p.from, hand_) || !same(p.target, target)) replan(a, bound->skill, target);
   running_ = a;
   timing = p.timing;
   return true;
+}
+
+// Out of start(): the GA's repeated episodes seldom plan, and start() stays small without it.
+void HandClock::replan(model::ActionId a, SkillKind skill, const HandPlace& target) {
+  SkillRun& run = runs_[bt::to_index(a)];
+  run = plan_skill(c_, skill, hand_, target);
+  Planned& p = planned_[bt::to_index(a)];
+  p.timing = run.ticks.timing();
+  p.from = hand_;
+  p.target = target;
+  p.valid = true;
+  p.ended_after = -1;
 }
 
 void HandClock::end(model::ActionId a, int advances, bool applied) {
