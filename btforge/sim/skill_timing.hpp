@@ -105,7 +105,7 @@ class HandClock {
   };
   HandPlace target_of(const Bound& b) const;
   // Plans the run of `a` from the hand onto `target` (runs_) and keeps its keys (planned_).
-  [[gnu::noinline]] void replan(model::ActionId a, SkillKind skill, const HandPlace& target);
+  void replan(model::ActionId a, SkillKind skill, const HandPlace& target);
   // A run planned from a hand place onto a target: an episode that repeats another (the GA's)
   // starts each action from the same places, so each action keeps its last plan. What start()
   // and end() read per run is here, the plan itself (SkillRun, read when the run ends where it
