@@ -7,6 +7,7 @@
 
 #include "btforge/planner/pabt/pabt.hpp"
 #include "btforge/planner/problem.hpp"
+#include "btforge/planner/solve.hpp"
 #include "btforge/sim/seed.hpp"
 #include "tests/physics/physics_fixture.hpp"
 
@@ -189,6 +190,59 @@ TEST(DropWork, Mixed16AGainTakenOutIsNotRedoneFirst) {
   EXPECT_GT(stats.slowed_bricks, 0u);
   EXPECT_EQ(stats.retried_steps, 0u);
   EXPECT_LT(stats.realizations, 26000u);
+}
+
+// split5's tree first takes green off the tower and puts it on the table at its home
+// (place_on_table(green,table)). A drop in that carry left green where it fell, which is
+// on(green,table) too: the place done for free, and sooner. `btforge run domains/split5.yaml
+// --world physics --drop 0.2 --episodes 20 --seed 1` had episodes 9 and 14 reach the goal in 166
+// and 172 ticks, fewer than the 180 of an undisturbed episode; episode 2 took 205, now 194 with
+// its drop on a later carry (bench/RESULTS.md "Drops and broken scenes"). These are those
+// episodes: the carry onto the table now always puts green at its home, and the other carries
+// still drop.
+TEST(TableDrop, Split5sCarryOntoTheTableIsNoFreePlace) {
+  PhysicsDomain d("domains/split5.yaml");
+  planner::SolveOptions solve;  // as `btforge run` plans (cli/planning.cpp plan_domain)
+  solve.search.max_seconds = solve.limits.max_seconds;
+  const planner::Result plan = planner::solve(planner::Problem::from_grounded(d.grounded), solve);
+  ASSERT_EQ(plan.status, planner::Status::Solved) << plan.reason;
+  const model::ActionId onto_table = d.action("place_on_table(green,table)");
+  const auto& green = d.config.bricks[bt::to_index(d.brick("green"))];
+  auto world = d.world();
+  model::Disturbances disturbances = d.domain.disturbances;
+  disturbances.drop_probability = 0.2;
+  world->set_disturbances(disturbances);
+  std::uint64_t drops = 0;
+  for (const std::uint64_t e : {2u, 9u, 14u}) {
+    // The carry's drops, and how far from its home green is when the tree leaves the action
+    // (halted once on(green,table) holds, Success after the retreat, Failure when it fell).
+    int carries = 0;
+    std::uint64_t carry_drops = 0, drops_at_start = 0;
+    double off_home = 0.0;
+    sim::EpisodeOptions options;
+    options.seed = sim::episode_seed(1, e);
+    options.max_ticks = 1000;
+    options.on_status_change = [&](std::uint64_t, std::int32_t node, bt::Status before, bt::Status now) {
+      const bt::Node& n = plan.tree.node(node);
+      if (n.kind != bt::NodeKind::Action || n.leaf != onto_table) return;
+      if (now == bt::Status::Running) drops_at_start = world->stats().drops;
+      if (before != bt::Status::Running || now == bt::Status::Running) return;
+      ++carries;
+      carry_drops += world->stats().drops - drops_at_start;
+      for (const sim::BodyPose& p : world->brick_poses())
+        if (p.name == "green")
+          off_home = std::max(off_home, std::hypot(p.position[0] - green.x, p.position[1] - green.y));
+    };
+    const sim::EpisodeResult r = sim::run_episode(plan.tree, *world, options, d.domain.cost);
+    EXPECT_EQ(r.outcome, sim::Outcome::Success) << "episode " << e << ": " << r.reason;
+    EXPECT_GE(carries, 1) << "episode " << e;
+    EXPECT_EQ(carry_drops, 0u) << "episode " << e << ": the carry onto the table was dropped";
+    EXPECT_LE(off_home, d.config.tolerances.xy) << "episode " << e << ": green is not where the place puts it";
+    // Ticking until the goal, the undisturbed episode's 180 ticks are the least a drop leaves.
+    EXPECT_GE(r.ticks, 180u) << "episode " << e;
+    drops += world->stats().drops;
+  }
+  EXPECT_GT(drops, 0u);
 }
 
 }  // namespace

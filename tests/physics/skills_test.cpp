@@ -320,6 +320,38 @@ TEST_F(SkillsTest, ACarriedBrickIsNeverDroppedInTheDescentOntoTheTarget) {
   EXPECT_EQ(drops, 30);
 }
 
+// A carry onto the table has no drop: a brick let go anywhere is on(x, table), so a drop there
+// was the place done for free, earlier and wherever the brick fell (Place::on_start). red, taken
+// off the target, goes back to its start 0.1 m away, beyond the approach zone, with every carry
+// dropped: before, it fell near the target and place failed with on(red,table) true all the same.
+TEST_F(SkillsTest, ACarryOntoTheTableIsNeverDropped) {
+  auto world = tower->world();
+  model::Disturbances certain;
+  certain.drop_probability = 1.0;
+  const auto& red = tower->config.bricks[bt::to_index(tower->brick("red"))];
+  for (std::uint64_t seed = 0; seed < 3; ++seed) {
+    world->reset(seed);
+    world->set_disturbances({});
+    ASSERT_EQ(run_action(*world, tower->action("pick(red,table)")), Status::Success) << world->last_failure();
+    ASSERT_EQ(run_action(*world, tower->action("place(red,target)")), Status::Success) << world->last_failure();
+    ASSERT_EQ(run_action(*world, tower->action("pick(red,target)")), Status::Success) << world->last_failure();
+    world->set_disturbances(certain);
+    EXPECT_EQ(run_action(*world, tower->action("place_on_table(red,table)")), Status::Success)
+        << "seed " << seed << ": " << world->last_failure();
+    EXPECT_EQ(world->stats().drops, 0u) << "seed " << seed;
+    for (int i = 0; i < 10; ++i) world->advance();
+    const auto poses = world->brick_poses();
+    const sim::BodyPose& at = pose(poses, "red");
+    EXPECT_LE(std::hypot(at.position[0] - red.x, at.position[1] - red.y), tower->config.tolerances.xy)
+        << "seed " << seed << ": red is not where place_on_table puts it";
+    EXPECT_TRUE(world->evaluate(tower->literal("on(red,table)")));
+    // The carry after it, onto the target, still drops (the draws go on as before).
+    ASSERT_EQ(run_action(*world, tower->action("pick(red,table)")), Status::Success) << world->last_failure();
+    EXPECT_EQ(run_action(*world, tower->action("place(red,target)")), Status::Failure) << "seed " << seed;
+    EXPECT_EQ(world->stats().drops, 1u) << "seed " << seed;
+  }
+}
+
 // A brick let go keeps the hand's velocity, and dropped at the minimum-jerk peak of a carry
 // (1.875 x 0.25 m/s) from carry height it flew and tumbled 0.16-0.22 m: the carry across at
 // carry height cruises at 1.2 x the average speed instead, in the same time.

@@ -409,6 +409,7 @@ class Place : public GripperSkill {
     if (!g.holding(s, brick_)) return fail("not holding the brick");
     const double h = c.brick_height(brick_);
     double yaw = 0.0;
+    bool onto_table = false;
     if (support_brick_ >= 0) {
       if (const int top = g.rests_on_top(s, support_brick_, brick_); top >= 0) {
         if (g.on_brick(s, top, support_brick_)) return block("target occupied (" + g.describe(s, top) + ")");
@@ -430,6 +431,7 @@ class Place : public GripperSkill {
       yaw = support_place_->yaw;
     } else {
       // On the table: back to the brick's start pose, or the nearest free place round it.
+      onto_table = true;
       const auto& start = c.brick(brick_);
       const std::optional<Vec3> free = free_table_position(g, s, c, Vec3(start.x, start.y, 0.0), brick_, false);
       if (!free) return block("no free room on the table near the start pose");
@@ -442,8 +444,13 @@ class Place : public GripperSkill {
     // height) until the hand enters the approach zone above the target, and never in the slow
     // approach or the descent: let go there, the brick falls onto its target, lands aligned and
     // counts as placed, which disturbs nothing (seconds_outside_approach).
+    // A carry onto the table has no such stretch at all: a brick let go anywhere lies loose,
+    // which is on(x, table) wherever it lands (docs/file-formats.md "Physics predicates"), so a
+    // drop there would be this place done, only sooner and wherever the fall takes the brick.
+    // It draws all the same (DisturbanceDraws::carry_started), so the later draws stay as they
+    // were (docs/ARCHITECTURE.md "Drops").
     transit_above(host, target_);
-    host.carry_started(before_approach_);
+    host.carry_started(onto_table ? 0.0 : before_approach_);
     return Status::Running;
   }
 
