@@ -142,6 +142,21 @@ void warn_if_far(SectionReader& r, const YAML::Node& at, const std::string& what
                     fmt("%.3g", c.gripper.speed) + " m/s");
 }
 
+// A table pose as every pose of the section is written, [x, y, yaw_deg] (metres, degrees), at
+// `path`: into `into`'s x, y and yaw (radians) when it is three numbers, else the reader's error
+// at the list and `into` unchanged. `label` names the pose in warn_if_far's warning.
+template <class Posed>
+bool read_pose(SectionReader& r, const YAML::Node& f, const std::string& path, const std::string& label,
+               const SceneConfig& c, Posed& into) {
+  std::vector<double> p;
+  if (!r.numbers(f, path, 3, p)) return false;
+  into.x = p[0];
+  into.y = p[1];
+  into.yaw = p[2] * kDegree;
+  warn_if_far(r, f, label, p[0], p[1], c);
+  return true;
+}
+
 // One entry of physics.bricks, added to c.bricks (and `starts`) when valid.
 void read_brick(SectionReader& r, const std::string& name, const YAML::Node& key, const YAML::Node& v,
                 model::ObjectId id, SceneConfig& c, BrickStarts& starts) {
@@ -157,25 +172,19 @@ void read_brick(SectionReader& r, const std::string& name, const YAML::Node& key
   std::optional<YAML::Node> home;
   r.for_each(v, what, {"start", "home", "size", "mass"},
              [&](const std::string& k, const YAML::Node&, const YAML::Node& f) {
-               std::vector<double> p;
                if (k == "size") {
                  read_size(r, f, what + ".size", b.size);
                } else if (k == "mass") {
                  r.number(f, what + ".mass", b.mass, 1e-4, 10.0);
                } else if (k == "home") {
-                 if (r.numbers(f, what + ".home", 3, p)) home = f;
-                 if (home) b.x = p[0], b.y = p[1], b.yaw = p[2] * kDegree;
-                 if (home) warn_if_far(r, f, "the home of brick '" + name + "'", p[0], p[1], c);
+                 if (read_pose(r, f, what + ".home", "the home of brick '" + name + "'", c, b)) home = f;
                } else if (f.IsMap()) {
                  start_given = true;
                  read_start_map(r, f, what, b, on);
                  has_start = on.has_value();
-               } else if (start_given = true; r.numbers(f, what + ".start", 3, p)) {
-                 b.x = p[0];
-                 b.y = p[1];
-                 b.yaw = p[2] * kDegree;
-                 has_start = true;
-                 warn_if_far(r, f, "the start of brick '" + name + "'", p[0], p[1], c);
+               } else {
+                 start_given = true;
+                 has_start = read_pose(r, f, what + ".start", "the start of brick '" + name + "'", c, b);
                }
              });
   if (!has_start) {
@@ -233,14 +242,7 @@ void read_place(SectionReader& r, const std::string& name, const YAML::Node& key
                    r.error(f, "place kind must be table or spot, got '" + kind + "'");
                  }
                } else {
-                 std::vector<double> at;
-                 if (r.numbers(f, "physics.places." + name + ".at", 3, at)) {
-                   p.x = at[0];
-                   p.y = at[1];
-                   p.yaw = at[2] * kDegree;
-                   has_at = true;
-                   warn_if_far(r, f, "place '" + name + "'", at[0], at[1], c);
-                 }
+                 has_at = read_pose(r, f, "physics.places." + name + ".at", "place '" + name + "'", c, p);
                }
              });
   if (!has_kind) {
