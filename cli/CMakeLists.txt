@@ -58,7 +58,7 @@ add_executable(btforge main.cpp plan.cpp planning.cpp common.cpp tree_output.cpp
 target_compile_definitions(btforge PRIVATE BTFORGE_LEAN=1)
 target_include_directories(btforge PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(btforge PRIVATE CLI11::CLI11 nlohmann_json::nlohmann_json)
-add_dependencies(btforge btforge-full btforge_planner btforge_model btforge_bt btforge_io)
+add_dependencies(btforge btforge-full btforge_planner btforge_sim btforge_model btforge_bt btforge_io)
 # Static archives of yaml-cpp and Boost.Graph where the system has them (Debian does); a fully
 # static executable then loads no shared library at all (bench/RESULTS.md, "Start-up").
 find_library(BTFORGE_YAML_CPP_ARCHIVE NAMES libyaml-cpp.a)
@@ -71,6 +71,8 @@ if(BTFORGE_YAML_CPP_ARCHIVE AND BTFORGE_BOOST_GRAPH_ARCHIVE AND NOT BTFORGE_SANI
 else()
   set(_lean_system yaml-cpp Boost::graph)
 endif()
+# Of btforge_sim only the physics: section's reader is linked (cli/common.hpp scene_reads): plan
+# refuses a domain whose section check refuses, as every other command does.
 target_link_libraries(btforge PRIVATE
-  $<TARGET_FILE:btforge_planner> $<TARGET_FILE:btforge_model>
+  $<TARGET_FILE:btforge_planner> $<TARGET_FILE:btforge_sim> $<TARGET_FILE:btforge_model>
   $<TARGET_FILE:btforge_bt> $<TARGET_FILE:btforge_io> ${_lean_system} Threads::Threads)

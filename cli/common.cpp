@@ -7,6 +7,7 @@
 #include "btforge/model/pddl_reader.hpp"
 #include "btforge/io/atomic_file.hpp"
 #include "btforge/io/input_file.hpp"
+#include "btforge/sim/scene_config.hpp"
 
 namespace btforge::cli {
 
@@ -105,6 +106,14 @@ std::unique_ptr<LoadedDomain> load_domain(const std::string& path, std::size_t m
     if (d.severity == model::Severity::Warning) out->warnings.push_back(d);
   out->grounded = std::move(*grounded.grounded);
   return out;
+}
+
+bool scene_reads(const model::Domain& domain) {
+  if (!domain.physics.present()) return true;
+  const sim::physics::SceneConfigResult scene = sim::physics::parse_scene_config(domain);
+  if (scene.config) return true;
+  for (const auto& d : scene.diagnostics) std::cerr << d.str() << '\n';
+  return false;
 }
 
 }  // namespace btforge::cli

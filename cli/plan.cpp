@@ -105,7 +105,7 @@ CommandRun add_plan_command(CLI::App& app) {
     const bool plan_format = opt->format == "plan";
     if (!plan_format && !tree_output_available(opt->format)) return run_full_binary();
     auto loaded = load_domain(opt->domain, opt->max_ground, opt->problem, opt->max_variants);
-    if (!loaded) return kExitInvalid;
+    if (!loaded || !scene_reads(loaded->domain())) return kExitInvalid;
     planner::SolveOptions options;
     options.limits = opt->limits;
     // --max-seconds is a wall on the whole process's CPU time (what RLIMIT_CPU counts): reading

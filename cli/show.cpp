@@ -67,7 +67,7 @@ CommandRun add_show_command(CLI::App& app) {
       return kExitInvalid;
     }
     auto loaded = load_domain(opt->domain, opt->max_ground, opt->problem, opt->max_variants);
-    if (!loaded) return kExitInvalid;
+    if (!loaded || !scene_reads(loaded->domain())) return kExitInvalid;
     // Neither given: the planner's tree, as `run` takes it.
     std::optional<bt::Tree> tree;
     if (opt->tree_file.empty() && opt->genome.empty()) {

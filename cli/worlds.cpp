@@ -132,14 +132,6 @@ std::string world_problem(const std::string& name, const model::Disturbances& di
   return {};
 }
 
-bool scene_reads(const model::Domain& domain) {
-  if (!domain.physics.present()) return true;
-  const sim::physics::SceneConfigResult scene = sim::physics::parse_scene_config(domain);
-  if (scene.config) return true;
-  for (const auto& d : scene.diagnostics) std::cerr << d.str() << '\n';
-  return false;
-}
-
 WorldFactory world_factory(const LoadedDomain& loaded, const std::string& name,
                            const model::Disturbances& disturbances) {
   if (std::string e = world_problem(name, disturbances); !e.empty()) {

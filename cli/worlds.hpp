@@ -74,13 +74,6 @@ std::string policy_name(sim::Until until, bool replan);
 // creates a run directory asks first, so that a refused world leaves none behind.
 std::string world_problem(const std::string& name, const model::Disturbances& disturbances);
 
-// Whether the domain's physics: section, when it has one, reads; prints its errors (check's own,
-// at file:line:col) when not. The symbolic world takes its skills' ticks from the scene and falls
-// back to one tick per action on a section that does not read (sim::default_timings): a domain
-// `check` refuses must not run on that silent default, in either world. world_factory asks it;
-// a command that creates a run directory asks first, as for world_problem.
-bool scene_reads(const model::Domain& domain);
-
 // A factory for the named world with these disturbances, or nullptr after printing why (an
 // unknown name, a disturbance the world cannot apply, a physics: section error or an init
 // literal that does not hold in the scene). Each call of the factory builds an independent world.

@@ -344,6 +344,22 @@ if "$BTFORGE" run "$D" --world physics --episodes 1 --max-ticks 1 >/dev/null 2>&
   check "s14 compare: two bricks at one start" 2 "overlap at the start" none -- compare "$BOX/same-start.yaml" --runs 1 --generations 1 --out "$BOX/cmp-same-start"
 fi
 
+# 19b (s15): the commands that only read the domain refuse it too, plan in the lean front
+# included (a tree planned from it would meet the error only at run), and a pose that is not
+# three numbers is refused at its line and column by each.
+if "$BTFORGE" run "$D" --world physics --episodes 1 --max-ticks 1 >/dev/null 2>&1; then
+  sed 's/green: {start: \[0.10, 0.0, 0\]}/green: {start: [0.05, 0.0866, 0]}/' "$D" >"$BOX/same-start.yaml"
+  check "s15 plan: two bricks at one start" 2 "overlap at the start" none -- plan "$BOX/same-start.yaml"
+  check "s15 plan --format dot: two bricks at one start" 2 "overlap at the start" none -- plan "$BOX/same-start.yaml" --format dot
+  check "s15 plan -o: two bricks at one start" 2 "overlap at the start" none -- plan "$BOX/same-start.yaml" -o "$BOX/same-start.genome"
+  check "s15 show: two bricks at one start" 2 "overlap at the start" none -- show "$BOX/same-start.yaml"
+  rm -f "$BOX/same-start.yaml"
+  sed 's/green: {start: \[0.10, 0.0, 0\]}/green: {start: [0.10, 0.0]}/' "$D" >"$BOX/short-pose.yaml"
+  check "s15 check: a start of two numbers" 2 "short-pose.yaml:53:20: error: physics.bricks.green.start must be a list of 3 numbers" none -- check "$BOX/short-pose.yaml"
+  check "s15 plan: a start of two numbers" 2 "short-pose.yaml:53:20: error: physics.bricks.green.start must be a list of 3 numbers" none -- plan "$BOX/short-pose.yaml" --json
+  rm -f "$BOX/short-pose.yaml"
+fi
+
 # 20: the lean btforge copied alone (no btforge-full beside it) still answers --version and
 # --help itself (the first things a user runs to check an install), and names what is missing.
 mkdir "$BOX/lean"

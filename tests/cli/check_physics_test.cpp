@@ -126,6 +126,35 @@ TEST(CliCheckPhysics, EveryRunningCommandRefusesASceneCheckRefuses) {
   EXPECT_FALSE(std::filesystem::exists(dir + "/compare"));
 }
 
+// The commands that only read the domain refuse it too, the lean front's plan included: a tree
+// planned from a domain check refuses would meet the error only at `run` (it did, before).
+TEST(CliCheckPhysics, PlanAndShowRefuseASceneCheckRefuses) {
+  const std::string path =
+      edited("domains/tower3.yaml", "green: {start: [0.10, 0.0, 0]}", "green: {start: [0.05, 0.0866, 0]}");
+  const auto checked = run_cli("check " + path);
+  ASSERT_EQ(checked.exit_code, 2);
+  const std::string picture = testing::fresh_test_dir("scene_refused_plan") + "/tree.svg";
+  for (const std::string& command :
+       {"plan " + path, "plan " + path + " --format dot", "plan " + path + " --json",
+        "plan " + path + " --format svg -o " + picture, "show " + path, "show " + path + " --format json"}) {
+    const auto r = run_cli(command);
+    EXPECT_EQ(r.exit_code, 2) << command << ": " << r.out;
+    EXPECT_EQ(r.err, checked.err) << command;
+  }
+  EXPECT_FALSE(std::filesystem::exists(picture));
+  // --json answers on stdout with check's located error.
+  const auto json = run_cli("plan " + path + " --json");
+  const nlohmann::json j = nlohmann::json::parse(json.out);
+  EXPECT_NE(j.dump().find("overlap at the start"), std::string::npos) << json.out;
+  // A bad value in the section, refused at its line and column as check does.
+  const std::string mass = edited("domains/tower3.yaml", "mass: 0.006}", "mass: heavy}");
+  const auto plan = run_cli("plan " + mass + " --format genome");
+  EXPECT_EQ(plan.exit_code, 2);
+  EXPECT_TRUE(std::regex_search(plan.err, std::regex(R"(:45:\d+: error: physics\.brick\.mass must be a number)")))
+      << plan.err;
+  EXPECT_EQ(plan.out, "");
+}
+
 #endif
 
 }  // namespace

@@ -448,7 +448,7 @@ class Place : public GripperSkill {
     // which is on(x, table) wherever it lands (docs/file-formats.md "Physics predicates"), so a
     // drop there would be this place done, only sooner and wherever the fall takes the brick.
     // It draws all the same (DisturbanceDraws::carry_started), so the later draws stay as they
-    // were (docs/ARCHITECTURE.md "Drops").
+    // were (docs/ARCHITECTURE.md "Physics: no drop in a carry onto the table").
     transit_above(host, target_);
     host.carry_started(onto_table ? 0.0 : before_approach_);
     return Status::Running;
