@@ -29,12 +29,12 @@ std::unique_ptr<LoadedDomain> load_domain(const std::string& path, std::size_t m
                                           const std::string& problem = "", std::size_t max_variants = 256);
 
 // Whether the domain's physics: section, when it has one, reads; prints its errors (check's own,
-// at file:line:col) when not. Every command that reads a domain asks it right after load_domain
-// (check reports the section itself), so that a domain `check` refuses is refused everywhere:
-// the symbolic world takes its skills' ticks from the scene and would fall back to one tick per
-// action on a section that does not read (sim::default_timings), and a tree planned from it
-// would only meet the error at `run`. world_factory asks it too; a command that creates a run
-// directory asks before making it.
+// at file:line:col) when not. Every command that reads a domain asks it (plan and show right
+// after load_domain, run and compare through world_factory, evolve before it makes its run
+// directory; check reports the section itself), so that a domain `check` refuses is refused
+// everywhere: the symbolic world takes its skills' ticks from the scene and would fall back to
+// one tick per action on a section that does not read (sim::default_timings), and a tree planned
+// from it would only meet the error at `run`.
 bool scene_reads(const model::Domain& domain);
 
 // Registers the positional DOMAIN [PROBLEM] of every command that reads a domain: a YAML file,
