@@ -53,7 +53,7 @@ target_link_libraries(btforge-full PRIVATE btforge_cli)
 # tinyxml2, Simbody, MPI) comes along. btforge/bt/tree_file.cpp is compiled here too: the archive's copy
 # would pull in the XML reader.
 add_executable(btforge main.cpp plan.cpp planning.cpp common.cpp tree_output.cpp flag_checks.cpp full_binary.cpp text_escape.cpp
-                       json_errors.cpp
+                       json_errors.cpp progress.cpp
                        ${PROJECT_SOURCE_DIR}/btforge/bt/tree_file.cpp)
 target_compile_definitions(btforge PRIVATE BTFORGE_LEAN=1)
 target_include_directories(btforge PRIVATE ${PROJECT_SOURCE_DIR})

@@ -18,8 +18,10 @@
 #include "cli/flag_checks.hpp"
 #include "cli/full_binary.hpp"
 #include "cli/planning.hpp"
+#include "cli/progress.hpp"
 #include "cli/tree_output.hpp"
 #include "btforge/io/atomic_file.hpp"
+#include "btforge/io/interrupt.hpp"
 #include "btforge/planner/search/search.hpp"
 #include "btforge/io/text.hpp"
 
@@ -118,7 +120,21 @@ CommandRun add_plan_command(CLI::App& app) {
     options.use_pabt = opt->method != "search";
     options.use_search = opt->method != "pabt";
     options.quality_check = opt->method == "auto";
+    // A long solve is not silent on a terminal: the stage and the work so far, redrawn in place
+    // (run's line, cli/progress.hpp). Elsewhere (a pipe, a log) nothing: stderr keeps only the
+    // summary and the notes. A signal still ends the process at once; its note starts a line.
+    ProgressStyle style = progress_style(false);
+    style.enabled = style.terminal;
+    ProgressReporter progress(std::cerr, style, "plan: work", 0);
+    if (style.enabled) {
+      options.progress = [&progress](const planner::SolveProgress& p) {
+        progress.update(p.work, [&p] { return std::string(p.stage); });
+      };
+      io::set_interrupt_stderr_note("\nbtforge plan: interrupted\n");
+    }
     const planner::Result result = solve_domain(*loaded, options);
+    progress.finish();
+    if (style.enabled) io::set_interrupt_stderr_note("btforge plan: interrupted\n");
     const planner::Statistics& s = result.stats;
     const bt::Vocabulary& vocabulary = loaded->grounded.vocabulary;
     const bool solved = result.status == planner::Status::Solved;

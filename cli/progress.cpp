@@ -54,8 +54,9 @@ ProgressReporter::ProgressReporter(std::ostream& out, ProgressStyle style, std::
 ProgressReporter::~ProgressReporter() { finish(); }
 
 std::string ProgressReporter::line(std::uint64_t done, const std::string& detail, double now) const {
-  std::string text = label_ + ' ' + std::to_string(done) + '/' + std::to_string(total_);
-  if (total_ > 0) text += " (" + std::to_string(done * 100 / total_) + "%)";
+  // A total of 0 is unknown (plan's work): the count alone, with no share and no time left.
+  std::string text = label_ + ' ' + std::to_string(done);
+  if (total_ > 0) text += '/' + std::to_string(total_) + " (" + std::to_string(done * 100 / total_) + "%)";
   if (!detail.empty()) text += ", " + detail;
   const double elapsed = now - start_;
   text += "; " + duration_text(elapsed) + " elapsed";

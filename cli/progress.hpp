@@ -39,7 +39,7 @@ class ProgressReporter {
  public:
   // `label` starts every line ("run: episode"); `total` units of work, `done_before` of them
   // complete when this process started (a resumed run), so the time left is estimated from the
-  // rate of this process alone.
+  // rate of this process alone. A total of 0: unknown, the count is shown alone.
   ProgressReporter(std::ostream& out, ProgressStyle style, std::string label, std::uint64_t total,
                    std::uint64_t done_before = 0, ProgressClock clock = steady_seconds);
   ~ProgressReporter();

@@ -134,6 +134,11 @@ struct ActionTemplate {
   // body, `add` the head alone. The grounder grounds it as an action and moves the ground rules
   // to Grounded::axioms (docs/ARCHITECTURE.md, "Derived predicates"); it is no action.
   bool axiom = false;
+  // PDDL: the connective that made this action one of several variants of its name (one per
+  // disjunct of its precondition: "'or'", "'imply'", ...) and where it is written; empty when
+  // none did. YAML has no disjunction, so convert refuses the action there.
+  std::string disjunction;
+  SourceLoc disjunction_loc;
   std::size_t shown_count() const {
     return shown_params < 0 ? param_names.size() : static_cast<std::size_t>(shown_params);
   }

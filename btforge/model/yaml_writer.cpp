@@ -22,18 +22,33 @@ std::string name_text(const std::string& name) {
   return name;
 }
 
-std::string term_text(const Domain& d, const ActionTemplate& a, const Term& t) {
-  return t.is_param ? a.param_names[bt::to_index(t.index)] : d.object(t.index).name;
-}
+// An action's terms as YAML names them: its parameters, then its hidden ones (an exists's
+// variables), renamed where PDDL let one shadow a name before it (YAML refuses that).
+struct ActionText {
+  const Domain& d;
+  std::vector<std::string> params;
 
-std::string literal_text(const Domain& d, const ActionTemplate& a, const LiteralTemplate& l) {
-  std::string out = l.negated ? "not " : "";
-  out += d.predicate(l.predicate).name;
-  if (l.args.empty()) return out;
-  out += '(';
-  for (std::size_t i = 0; i < l.args.size(); ++i) out += (i ? ", " : "") + term_text(d, a, l.args[i]);
-  return out + ')';
-}
+  ActionText(const Domain& domain, const ActionTemplate& a) : d(domain), params(a.param_names) {
+    std::set<std::string> taken(params.begin(), params.begin() + static_cast<std::ptrdiff_t>(a.shown_count()));
+    for (std::size_t i = a.shown_count(); i < params.size(); ++i) {
+      const std::string base = params[i];
+      for (int k = 2; taken.count(params[i]); ++k) params[i] = base + "_" + std::to_string(k);
+      taken.insert(params[i]);
+    }
+  }
+  std::string term(const Term& t) const { return t.is_param ? params[bt::to_index(t.index)] : d.object(t.index).name; }
+  std::string literal(const LiteralTemplate& l) const {
+    std::string out = l.negated ? "not " : "";
+    out += d.predicate(l.predicate).name;
+    if (l.args.empty()) return out;
+    out += '(';
+    for (std::size_t i = 0; i < l.args.size(); ++i) out += (i ? ", " : "") + term(l.args[i]);
+    return out + ')';
+  }
+  std::string constraint(const TermConstraint& c) const {
+    return term(c.left) + (c.equal ? " == " : " != ") + term(c.right);
+  }
+};
 
 std::string atom_text(const Domain& d, const Atom& atom) {
   std::string out = atom.negated ? "not " : "";
@@ -88,16 +103,28 @@ std::vector<std::string> yaml_type_names(const Domain& d) {
 std::string yaml_unwritable(const Domain& d) {
   std::set<std::string> names;
   for (const ActionTemplate& a : d.actions) {
-    const std::string what = a.auxiliary                    ? "a goal that is no conjunction of literals"
-                             : a.axiom                      ? "derived predicates ('" + a.name + "')"
-                             : !a.conditional.empty()       ? "conditional effects (action '" + a.name + "')"
-                             : a.shown_params >= 0          ? "existential preconditions (action '" + a.name + "')"
-                             : !names.insert(a.name).second ? "disjunctive preconditions (action '" + a.name + "')"
-                                                            : "";
-    if (!what.empty()) return where(a.loc) + "the YAML writer does not write " + what + " yet";
+    // A goal formula's rules and derived predicates are rules, which YAML has not; an action of
+    // several variants is a disjunction, which YAML has not either (one action per name).
+    // A goal formula's rules without variables are YAML's `goal: {or: [...]}` alternatives.
+    if (a.auxiliary) {
+      if (!a.param_names.empty() || !a.constraints.empty())
+        return where(a.loc) + "YAML cannot say this goal: an 'exists' in it needs variables, and YAML's goal " +
+               "alternatives ({or: [[...], ...]}) list ground literals";
+      continue;
+    }
+    if (a.axiom) return where(a.loc) + "YAML cannot say derived predicates ('" + a.name + "'): it has no rules";
+    if (!names.insert(a.name).second) {
+      const ActionTemplate& first = d.action(*d.find_action(a.name));
+      const bool placed = !first.disjunction.empty() && !first.disjunction_loc.file.empty();
+      return where(placed ? first.disjunction_loc : a.loc) + "YAML cannot say " +
+             (first.disjunction.empty() ? std::string("a disjunctive precondition")
+                                        : "the disjunctive precondition " + first.disjunction) +
+             " of action '" + a.name + "' (it has no disjunction: write one action per case)";
+    }
     // YAML's cost: is a number: writing 1 (or any one value) would plan another task.
     if (d.action_costs && a.cost.function >= 0)
-      return where(a.loc) + "action '" + a.name + "' costs " + d.function(a.cost.function).name +
+      return where(a.cost.loc.file.empty() ? a.loc : a.cost.loc) + "action '" + a.name + "' costs " +
+             d.function(a.cost.function).name +
              " of its terms, which YAML cannot say (its cost: is a constant): no YAML would plan the same task";
   }
   // YAML refuses these names (its literals are genome-like text); PDDL reads them (conditions
@@ -120,8 +147,21 @@ std::string yaml_unwritable(const Domain& d) {
   return {};
 }
 
+namespace {
+
+// The derived atom a goal formula compiles into (the auxiliary rules' head), or -1.
+PredicateId compiled_goal(const Domain& d) {
+  for (const ActionTemplate& a : d.actions)
+    if (a.auxiliary && !a.add.empty()) return a.add.front().predicate;
+  return -1;
+}
+
+}  // namespace
+
 std::string to_yaml(const Domain& d, const std::string& header) {
   std::ostringstream out;
+  // Written as goal: {or: [...]}, which the reader compiles into the same atom and rules.
+  const PredicateId goal_atom = compiled_goal(d);
   std::istringstream lines(header);
   for (std::string line; std::getline(lines, line);) out << "# " << line << '\n';
   out << "domain: " << name_text(d.name) << '\n';
@@ -148,6 +188,7 @@ std::string to_yaml(const Domain& d, const std::string& header) {
   out << (types.str().empty() ? "types: {}\n" : "types:\n" + types.str());
   out << "predicates:\n";
   for (const Predicate& p : d.predicates) {
+    if (goal_atom >= 0 && &p == &d.predicate(goal_atom)) continue;
     out << "  " << name_text(p.name) << ": [";
     for (std::size_t i = 0; i < p.params.size(); ++i)
       out << (i ? ", " : "") << name_text(type_names[bt::to_index(p.params[i])]);
@@ -155,6 +196,7 @@ std::string to_yaml(const Domain& d, const std::string& header) {
   }
   out << "actions:\n";
   for (const ActionTemplate& a : d.actions) {
+    if (a.auxiliary) continue;
     out << "  " << name_text(a.name) << ":\n";
     if (!a.param_names.empty()) {
       out << "    params: {";
@@ -164,19 +206,63 @@ std::string to_yaml(const Domain& d, const std::string& header) {
       out << "}\n";
     }
     if (!all_distinct && a.distinct_params) out << "    distinct: true\n";
-    std::vector<std::string> pre;
-    for (const auto& l : a.pre) pre.push_back(literal_text(d, a, l));
-    for (const auto& c : a.constraints)
-      pre.push_back(term_text(d, a, c.left) + (c.equal ? " == " : " != ") + term_text(d, a, c.right));
+    const ActionText text(d, a);
+    // An exists's variables (the hidden parameters) are known inside it only: the literals from
+    // the first that names one on go into it, so that reading keeps their order.
+    const auto hidden = [&](const std::vector<Term>& terms) {
+      return std::any_of(terms.begin(), terms.end(), [&](const Term& t) {
+        return t.is_param && static_cast<std::size_t>(t.index) >= a.shown_count();
+      });
+    };
+    std::vector<std::string> pre, inner;
+    bool inside = false;
+    for (const auto& l : a.pre) {
+      inside = inside || hidden(l.args);
+      (inside ? inner : pre).push_back(text.literal(l));
+    }
+    std::vector<std::string> constraints;
+    inside = false;
+    for (const auto& c : a.constraints) {
+      inside = inside || hidden({c.left, c.right});
+      (inside ? inner : constraints).push_back(text.constraint(c));
+    }
+    pre.insert(pre.end(), constraints.begin(), constraints.end());
     std::vector<std::string> add, del;
-    for (const auto& l : a.add) add.push_back(literal_text(d, a, l));
-    for (const auto& l : a.del) del.push_back(literal_text(d, a, l));
+    for (const auto& l : a.add) add.push_back(text.literal(l));
+    for (const auto& l : a.del) del.push_back(text.literal(l));
     out << "    pre:";
-    write_list(out, "      ", pre);
+    if (a.shown_count() < a.param_names.size()) {
+      std::string vars;
+      for (std::size_t i = a.shown_count(); i < a.param_names.size(); ++i)
+        vars += (vars.empty() ? "" : ", ") + name_text(text.params[i]) + ": " +
+                name_text(type_names[bt::to_index(a.param_types[i])]);
+      out << '\n';
+      for (const std::string& item : pre) out << "      - " << item << '\n';
+      out << "      - exists: {" << vars << "}\n        pre:";
+      write_list(out, "          ", inner);
+    } else {
+      write_list(out, "      ", pre);
+    }
     out << "    add:";
     write_list(out, "      ", add);
     out << "    del:";
     write_list(out, "      ", del);
+    if (!a.conditional.empty()) {
+      out << "    when:\n";
+      for (const ConditionalEffect& e : a.conditional) {
+        std::vector<std::string> condition, effect_add, effect_del;
+        for (const auto& l : e.condition) condition.push_back(text.literal(l));
+        for (const auto& c : e.constraints) condition.push_back(text.constraint(c));
+        for (const auto& l : e.add) effect_add.push_back(text.literal(l));
+        for (const auto& l : e.del) effect_del.push_back(text.literal(l));
+        out << "      - if:";
+        write_list(out, "          ", condition);
+        out << "        add:";
+        write_list(out, "          ", effect_add);
+        out << "        del:";
+        write_list(out, "          ", effect_del);
+      }
+    }
     if (a.duration_declared || a.duration_ticks != 1) out << "    duration: " << a.duration_ticks << '\n';
     // Every action's cost, 1 included: one `cost:` is what tells the reader the task has costs.
     // (A cost from a function is refused by yaml_unwritable.)
@@ -187,8 +273,19 @@ std::string to_yaml(const Domain& d, const std::string& header) {
   for (const Atom& atom : d.goal) goal.push_back(atom_text(d, atom));
   out << "init:";
   write_list(out, "  ", init);
-  out << "goal:";
-  write_list(out, "  ", goal);
+  if (goal_atom < 0) {
+    out << "goal:";
+    write_list(out, "  ", goal);
+    return out.str();
+  }
+  out << "goal:\n  or:\n";
+  for (const ActionTemplate& a : d.actions) {
+    if (!a.auxiliary) continue;
+    const ActionText text(d, a);
+    for (std::size_t i = 0; i < a.pre.size(); ++i)
+      out << (i ? "      - " : "    - - ") << text.literal(a.pre[i]) << '\n';
+    if (a.pre.empty()) out << "    - []\n";
+  }
   return out.str();
 }
 

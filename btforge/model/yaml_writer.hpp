@@ -7,10 +7,11 @@
 
 namespace btforge::model {
 
-// Why to_yaml cannot write `domain` (empty: it can): YAML has no conditional effects, hidden
-// parameters, several actions of one name (a disjunctive precondition's) or a goal action yet;
-// it cannot say an action cost from a function, nor tell an object from a type of the same name.
-// The message starts with the FILE:LINE:COL of what it names when that has a place.
+// Why to_yaml cannot write `domain` (empty: it can). YAML has no disjunction (several actions
+// of one name: a disjunctive precondition's variants), no rules (derived predicates, a goal that
+// is no conjunction of literals), no action cost from a function, and cannot tell an object from
+// a type of the same name. Conditional effects (`when:`) and hidden parameters (an `exists` in
+// pre) it writes. The message starts with the FILE:LINE:COL of the construct it names.
 std::string yaml_unwritable(const Domain& domain);
 
 // `header` becomes comment lines at the top.

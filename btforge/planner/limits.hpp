@@ -4,6 +4,7 @@
 // the bound in the reason.
 #include <cstddef>
 #include <cstdint>
+#include <functional>
 
 namespace btforge::planner {
 
@@ -24,6 +25,9 @@ struct Limits {
   // The net reads its clock once this much counted work has passed since it last did (some
   // 1-2 ms here: a reading of the thread's CPU time is a system call of about a microsecond).
   std::uint64_t net_poll_work = 1 << 19;
+  // Told PA-BT's counted work so far where the net polls (SolveOptions::progress); it changes
+  // nothing PA-BT does. Empty: not called.
+  std::function<void(std::uint64_t work)> on_work;
   std::size_t max_nodes = 2'000'000;  // size of the tree
   // Planning acts in the symbolic world from init until the tree succeeds; the tree is solved
   // once a whole run from init succeeds without changing it. Each run is one round.

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <functional>
 #include <limits>
 #include <string>
 #include <utility>
@@ -133,6 +134,34 @@ struct Clocks {
   double cpu_spent() const { return thread_cpu_seconds() - cpu_start; }
   double left() const { return wall - cpu_spent(); }
   double elapsed() const { return std::chrono::duration<double>(Clock::now() - start).count(); }
+};
+
+// SolveOptions::progress: the stage that runs and the work of the whole solve so far, added up
+// from what PA-BT and each search count of themselves (a count below the one before is a new
+// search's: the old one's is kept). Empty without a progress callback.
+class ProgressSink {
+ public:
+  explicit ProgressSink(std::function<void(const SolveProgress&)> report) : report_(std::move(report)) {}
+  void stage(const char* name) {
+    if (!report_) return;
+    base_ += last_;
+    last_ = 0;
+    stage_ = name;
+    report_(SolveProgress{stage_, base_});
+  }
+  std::function<void(std::uint64_t)> counter() {
+    if (!report_) return {};
+    return [this](std::uint64_t work) {
+      if (work < last_) base_ += last_;
+      last_ = work;
+      report_(SolveProgress{stage_, base_ + last_});
+    };
+  }
+
+ private:
+  std::function<void(const SolveProgress&)> report_;
+  const char* stage_ = "";
+  std::uint64_t base_ = 0, last_ = 0;
 };
 
 // What every stage after PA-BT reads: the task, the actions the searches may apply, and the
@@ -284,6 +313,7 @@ Budgets search_budgets(const SolveOptions& options, double cpu_spent) {
   Budgets b;
   b.quality.max_seconds = std::min(remaining, options.search.max_seconds);
   b.quality.max_states = options.quality_max_states;
+  b.quality.on_work = options.search.on_work;
   b.complete = options.search;
   b.complete.max_seconds = std::min(options.search.max_seconds, remaining);
   b.complete.cpu_time = true;
@@ -682,18 +712,30 @@ Result solve(const Problem& problem, const SolveOptions& options) {
   return r;
 }
 
-Result solve(const Analysis& analysis, const SolveOptions& options) {
-  const Clocks clocks(options.limits.max_seconds);
+Result solve(const Analysis& analysis, const SolveOptions& given) {
+  const Clocks clocks(given.limits.max_seconds);
+  ProgressSink progress(given.progress);
+  SolveOptions wired;
+  if (given.progress) {
+    wired = given;
+    wired.limits.on_work = progress.counter();
+    wired.search.on_work = progress.counter();
+  }
+  const SolveOptions& options = given.progress ? wired : given;
   const auto done = [&](Result r) {
     // Every tree shipped goes through the failure closure, whichever stage made it: PA-BT's tree
     // alone dead-ends too where a random failure moves a Fallback on to a second achiever that
     // adds less (tests/planner/failure_closure_test.cpp, kits). choose_tree closes the combined
     // tree itself, with PA-BT's branch kept last.
-    if (!r.stats.closure_ran) close_failures(analysis.problem(), options, r, false);
+    if (!r.stats.closure_ran) {
+      progress.stage("failure closure");
+      close_failures(analysis.problem(), options, r, false);
+    }
     r.stats.planning_seconds = clocks.cpu_spent();
     r.stats.wall_seconds = clocks.elapsed();
     return r;
   };
+  progress.stage(options.use_pabt ? "pabt" : "search");
   PabtStage stage = try_pabt(analysis, options);
   if (stage.final) return done(std::move(stage.result));
   Result& pabt = stage.result;
@@ -721,6 +763,7 @@ Result solve(const Analysis& analysis, const SolveOptions& options) {
   passes.quality = b.quality;
   passes.timed = pabt_solved;
   const GreedyOptions& greedy = pabt_solved ? options.quality_greedy : options.greedy;
+  progress.stage(pabt_solved ? "improve" : "search");
   FirstSearch search = first_search(t, options, greedy, pabt_solved, b.complete, clocks, passes);
   if (!pabt_solved) {
     // The complete search's plan: the passes after it get the boosted budget of work, their own.
@@ -732,17 +775,23 @@ Result solve(const Analysis& analysis, const SolveOptions& options) {
   if (search.s.outcome == SearchOutcome::Found) {
     const std::size_t replaces = pabt_solved ? static_cast<std::size_t>(std::ceil(judged / options.quality_ratio))
                                              : std::numeric_limits<std::size_t>::max();
+    progress.stage("improve");
     improve(t, options, greedy, search, replaces, b.lower_bound, passes, c);
   }
   if (pabt_solved) {
     c.offer(pabt_plan, "pabt-plan");
     // Where PA-BT's plan looks fine (Blocksworld) shortening never found anything in the suite.
+    progress.stage("shorten");
     if (b.suspicious) shorten(t, options.shorten, passes.quality.max_work, b.lower_bound, c, passes);
+    progress.stage("neighbourhood");
     improve_in_neighbourhood(t, options.neighbourhood, b.lower_bound, c, passes);
+    progress.stage("failure closure");
     return done(choose_tree(t, options, std::move(pabt), pabt_measure, judged, c, passes));
   }
   if (search.s.outcome == SearchOutcome::Found) {
+    progress.stage("shorten");
     shorten(t, options.shorten, options.shorten.max_work, b.lower_bound, c, passes);
+    progress.stage("neighbourhood");
     improve_in_neighbourhood(t, options.neighbourhood, b.lower_bound, c, passes);
   }
   return done(report_search(t, options, pabt, search.s, search.method, c, passes));

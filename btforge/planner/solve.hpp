@@ -48,6 +48,8 @@
 // - Status::Unreachable, reason "unsolvable (proved: WHY)": PA-BT's analysis proved a goal
 //   unreachable, or the search exhausted every reachable state;
 // - Status::GaveUp, reason "gave up (limit WHICH): ..." with what PA-BT and the search hit.
+#include <cstdint>
+#include <functional>
 #include <vector>
 
 #include "btforge/planner/analysis/analysis.hpp"
@@ -61,7 +63,20 @@
 
 namespace btforge::planner {
 
+// Where a solve is, for a progress line: the stage that runs ("pabt", "search", "improve",
+// "shorten", "neighbourhood", "failure closure") and the counted work of the whole solve so far
+// (PA-BT's work units and the searches' SearchResult::work added up), never less than at the
+// call before.
+struct SolveProgress {
+  const char* stage = "";
+  std::uint64_t work = 0;
+};
+
 struct SolveOptions {
+  // Called when a stage starts and, inside PA-BT and the searches, every so often as their work
+  // is counted (Limits::on_work, SearchLimits::on_work). Only told: the result is the same with
+  // or without it. On the solving thread; empty: nothing is called.
+  std::function<void(const SolveProgress&)> progress;
   // PA-BT's bounds (its budget is max_work); max_seconds is the whole solve's safety net in CPU
   // seconds of the thread, except that the complete search always keeps search_time_share of it.
   Limits limits;

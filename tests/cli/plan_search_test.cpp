@@ -15,6 +15,24 @@ namespace {
 
 using testing::run_cli;
 
+// The progress line of plan (SolveOptions::progress) is drawn on a terminal only: a stderr
+// that is a file or a pipe keeps the summary line alone.
+TEST(CliPlanProgress, OnATerminalOnly) {
+  const auto file = run_cli("plan domains/tower3.yaml --format genome");
+  ASSERT_EQ(file.exit_code, 0) << file.err;
+  EXPECT_EQ(file.err.find("plan: work"), std::string::npos) << file.err;
+  EXPECT_EQ(file.err.find('\r'), std::string::npos) << file.err;
+  EXPECT_NE(file.err.find(": planned ("), std::string::npos) << file.err;
+  // script(1) gives the command a terminal; its stdout is what the terminal showed.
+  if (testing::run_shell("command -v script").exit_code != 0) GTEST_SKIP() << "no script(1) here";
+  const auto tty = testing::run_shell("script -qec '" + std::string(BTFORGE_BINARY) +
+                                      " plan domains/tower3.yaml --format genome >/dev/null' /dev/null");
+  ASSERT_EQ(tty.exit_code, 0) << tty.out << tty.err;
+  EXPECT_NE(tty.out.find("\rplan: work "), std::string::npos) << tty.out;
+  EXPECT_NE(tty.out.find(", pabt; "), std::string::npos) << tty.out;
+  EXPECT_NE(tty.out.find(": planned ("), std::string::npos) << tty.out;
+}
+
 TEST(CliPlanSearch, TreeFromTheSearchWherePabtGivesUp) {
   const auto pabt = run_cli("plan tests/planner/data/pabt_gives_up.yaml --method pabt");
   EXPECT_EQ(pabt.exit_code, 3);

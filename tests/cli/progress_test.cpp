@@ -84,6 +84,14 @@ TEST(Progress, NoTimeLeftFromLessThanASecondOfWork) {
             "compare: evaluation episode 1000/100000 (1%); 1 s elapsed, about 1 min 39 s left");
 }
 
+// plan's work has no total: the count alone, with no share and no time left.
+TEST(Progress, AnUnknownTotalShowsTheCountAlone) {
+  FakeClock t;
+  std::ostringstream out;
+  const ProgressReporter p(out, lines(5.0), "plan: work", 0, 0, t.clock());
+  EXPECT_EQ(p.line(123456, "pabt", t.now + 12.0), "plan: work 123456, pabt; 12 s elapsed");
+}
+
 TEST(Progress, QuietWritesNothingAndNeverReadsTheClock) {
   int reads = 0;
   std::ostringstream out;

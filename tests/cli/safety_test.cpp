@@ -295,6 +295,29 @@ TEST(SafeSignals, ASignalWhilePlanningGivesTheInterruptedAnswer) {
   }
 }
 
+// On a terminal, where plan draws its progress line, Ctrl-C still ends planning at once with
+// 130, and the note starts a line of its own rather than trail the progress line.
+TEST(SafeSignals, CtrlCWhilePlanningOnATerminalStopsAtOnce) {
+  if (run_shell("command -v script").exit_code != 0) GTEST_SKIP() << "no script(1) here";
+  const std::string dir = fresh_dir("plan_tty_signal");
+  std::ofstream problem(dir + "/p.pddl");  // as above: far longer to plan than the delay
+  problem << "(define (problem big) (:domain blocksworld) (:objects";
+  for (int i = 0; i < 400; ++i) problem << " b" << i;
+  problem << ") (:init (handempty) (ontable b0) (clear b399)";
+  for (int i = 1; i < 400; ++i) problem << " (on b" << i << " b" << i - 1 << ")";
+  problem << ") (:goal (and (ontable b399)";
+  for (int i = 0; i < 399; ++i) problem << " (on b" << i << " b" << i + 1 << ")";
+  problem << ")))\n";
+  problem.close();
+  const auto r = run_shell("script -qec '" + kBinary + " plan domains/pddl/blocksworld-domain.pddl " + dir +
+                           "/p.pddl >/dev/null & p=$!; sleep 1.5; kill -INT $p; (sleep 60; kill -KILL $p 2>/dev/null) "
+                           "& g=$!; wait $p; c=$?; kill $g 2>/dev/null; echo code=$c' /dev/null");
+  EXPECT_NE(r.out.find("plan: work "), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("\nbtforge plan: interrupted"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("code=130"), std::string::npos) << r.out;
+  fs::remove_all(dir);
+}
+
 // A full disk on standard output is a failure with a message, for every command.
 TEST(SafeOutput, AFailedWriteToStandardOutputIsExit1WithAMessage) {
   for (const std::string& args : std::vector<std::string>{

@@ -17,6 +17,7 @@ add_executable(test_model
   yaml_conditions_test.cpp
   ground_truths_test.cpp
   pddl_messages_test.cpp
+  yaml_writer_test.cpp
 )
 target_link_libraries(test_model PRIVATE btforge_model btforge_bt btforge_test_support GTest::gtest_main)
 target_compile_definitions(test_model PRIVATE

@@ -8,6 +8,7 @@
 // that is no conjunction of literals becomes an auxiliary action that adds a fresh goal atom.
 #include <algorithm>
 #include <cstdint>
+#include <optional>
 #include <utility>
 
 #include "btforge/model/pddl_reader/features.hpp"
@@ -38,6 +39,36 @@ bool same_atom(const LiteralTemplate& a, const LiteralTemplate& b) {
   for (std::size_t i = 0; i < a.args.size(); ++i)
     if (!same_term(a.args[i], b.args[i])) return false;
   return true;
+}
+
+// The first connective of `f` (negated when !positive) that the normal form splits into
+// disjuncts, for convert's refusal (YAML has no disjunction): an `or`, an `imply`, a `not` over
+// an `and`, an `exists` (or a negated `forall`) taken as a disjunction over the objects (`exists_or`).
+std::optional<std::pair<SourceLoc, std::string>> first_disjunction(const Formula& f, bool positive, bool exists_or) {
+  switch (f.kind) {
+    case Kind::Or:
+      if (positive) return std::make_pair(f.loc, std::string("'or'"));
+      break;
+    case Kind::Imply:
+      if (positive) return std::make_pair(f.loc, std::string("'imply'"));
+      if (auto d = first_disjunction(f.kids[0], true, exists_or)) return d;
+      return first_disjunction(f.kids[1], false, exists_or);
+    case Kind::Not: {
+      const Formula& k = f.kids[0];
+      if (positive && k.kind == Kind::And) return std::make_pair(f.loc, std::string("a negated 'and'"));
+      return first_disjunction(k, !positive, exists_or);
+    }
+    case Kind::Exists:
+    case Kind::Forall:
+      if (exists_or && (f.kind == Kind::Exists) == positive)
+        return std::make_pair(f.loc, std::string("'exists' (taken as a disjunction over the objects)"));
+      break;
+    default: break;
+  }
+  if (f.kind == Kind::Imply) return std::nullopt;
+  for (const Formula& k : f.kids)
+    if (auto d = first_disjunction(k, positive, exists_or)) return d;
+  return std::nullopt;
 }
 
 Formula constant(bool value) {
@@ -759,6 +790,11 @@ void Reader::compile_instance(const PendingAction& p, ActionTemplate a, const st
                          : "action '" + a.name + "' can never apply: its precondition is unsatisfiable");
     return;
   }
+  if (disjuncts.size() > 1)
+    if (auto d = first_disjunction(*p.pre, true, exists_as_or_)) {
+      a.disjunction = d->second;
+      a.disjunction_loc = d->first;
+    }
   for (const Conjunct& c : disjuncts) {
     ActionTemplate v = a;
     add_disjunct(c, n, v);

@@ -133,6 +133,7 @@ Result attempt(const Analysis& analysis, const Limits& limits, const std::vector
       // The safety net counts the thread's CPU time: other processes on the machine do not eat it.
       if (result.stats.work >= next_poll) {
         next_poll = result.stats.work + std::max<std::uint64_t>(limits.net_poll_work, 1);
+        if (limits.on_work) limits.on_work(work_before + result.stats.work);
         if (cpu_seconds(limits, work_before + result.stats.work) - cpu_start > limits.max_seconds) {
           ++result.stats.time_limits;
           const model::LiteralId l = first_unmet_goal(problem, world.state(), t.tree, g);

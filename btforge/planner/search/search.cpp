@@ -277,6 +277,7 @@ struct Budget {
   std::string exceeded(std::size_t stored, std::uint64_t work) {
     if (stored >= limits.max_states) return "state limit " + std::to_string(limits.max_states);
     if (work >= limits.max_work) return "work limit " + std::to_string(limits.max_work);
+    if ((polls & 255) == 0 && limits.on_work) limits.on_work(work);
     if ((++polls & 3) == 0 && spent() > limits.max_seconds) {
       time_limit = true;
       // A later stage's share rounds to 0 when the earlier ones spent the time: "time limit 0 s"

@@ -19,6 +19,7 @@
 // - eliminate_redundant_actions: greedy action elimination (Nakhost and Müller 2010): drop an
 //   action and every later one that no longer applies whenever the goal still holds at the end.
 #include <cstdint>
+#include <functional>
 #include <limits>
 #include <string>
 #include <vector>
@@ -33,6 +34,9 @@ struct SearchLimits {
   std::uint64_t max_work = std::numeric_limits<std::uint64_t>::max();
   double max_seconds = 10.0;  // wall-clock time, or CPU time of the thread if cpu_time
   bool cpu_time = false;      // a budget other processes do not eat (still load-dependent)
+  // Told the search's work so far every 256 limit checks (SolveOptions::progress); it
+  // changes nothing the search does. Empty: not called.
+  std::function<void(std::uint64_t work)> on_work;
 };
 
 enum class SearchOutcome {
