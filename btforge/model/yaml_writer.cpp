@@ -198,9 +198,10 @@ std::string to_yaml(const Domain& d, const std::string& header) {
   for (const ActionTemplate& a : d.actions) {
     if (a.auxiliary) continue;
     out << "  " << name_text(a.name) << ":\n";
-    if (!a.param_names.empty()) {
+    // The hidden parameters are the exists item's variables (below).
+    if (a.shown_count() > 0) {
       out << "    params: {";
-      for (std::size_t i = 0; i < a.param_names.size(); ++i)
+      for (std::size_t i = 0; i < a.shown_count(); ++i)
         out << (i ? ", " : "") << name_text(a.param_names[i]) << ": "
             << name_text(type_names[bt::to_index(a.param_types[i])]);
       out << "}\n";

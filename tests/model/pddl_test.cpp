@@ -526,7 +526,7 @@ TEST(Pddl, ConvertRefusesFunctionCostsAndObjectsNamedLikeTypes) {
       "p.pddl");
   ASSERT_TRUE(costed.domain.has_value()) << costed.diagnostics.front().str();
   const std::string cost_why = yaml_unwritable(*costed.domain);
-  EXPECT_EQ(cost_why.rfind("d.pddl:3:", 0), 0u) << cost_why;
+  EXPECT_EQ(cost_why.rfind("d.pddl:4:39:", 0), 0u) << cost_why;  // at its increase
   EXPECT_NE(cost_why.find("action 'drive' costs dist"), std::string::npos) << cost_why;
 
   const LoadResult named = load_pddl_text(

@@ -127,6 +127,7 @@ TEST(YamlWriter, QuantifiedConditionsReadBack) {
   const std::string domain = R"((define (domain keys)
  (:requirements :adl)
  (:types door key)
+ (:constants k1 - key)
  (:predicates (locked ?d - door) (fits ?k - key ?d - door) (have ?k - key) (open ?d - door) (alarm) (quiet))
  (:action unlock :parameters (?d - door)
    :precondition (and (locked ?d) (exists (?k - key) (and (have ?k) (fits ?k ?d))))
@@ -140,7 +141,7 @@ TEST(YamlWriter, QuantifiedConditionsReadBack) {
                 (forall (?k - key) (when (and (have ?k) (not (alarm))) (not (have ?k)))))))
 )";
   const std::string problem = R"((define (problem keys-p) (:domain keys)
- (:objects d1 d2 - door k1 k2 k3 - key)
+ (:objects d1 d2 - door k2 k3 - key)
  (:init (locked d1) (locked d2) (fits k1 d1) (fits k2 d2) (have k1) (have k2))
  (:goal (and (open d1) (open d2) (quiet))))
 )";
@@ -158,22 +159,22 @@ TEST(YamlWriter, QuantifiedConditionsReadBack) {
 TEST(YamlWriter, GoalAlternativesReadBackAndAnExistsGoalIsRefused) {
   const std::string domain = R"((define (domain g) (:requirements :adl)
  (:types thing)
- (:predicates (p ?x - thing) (q ?x - thing))
- (:action set :parameters (?x - thing) :precondition (not (p ?x)) :effect (p ?x))
- (:action mark :parameters (?x - thing) :precondition (p ?x) :effect (q ?x)))
+ (:predicates (pa ?x - thing) (qa ?x - thing))
+ (:action set :parameters (?x - thing) :precondition (not (pa ?x)) :effect (pa ?x))
+ (:action mark :parameters (?x - thing) :precondition (pa ?x) :effect (qa ?x)))
 )";
   const std::string head = "(define (problem g1) (:domain g) (:objects a b - thing) (:init)\n";
   const LoadResult alternatives =
-      load_pddl_text(domain, "d.pddl", head + " (:goal (or (and (q a) (not (p b))) (q b))))\n", "p.pddl");
+      load_pddl_text(domain, "d.pddl", head + " (:goal (or (and (qa a) (not (pa b))) (qa b))))\n", "p.pddl");
   ASSERT_TRUE(alternatives.domain.has_value()) << diagnostics_text(alternatives);
   EXPECT_EQ(yaml_unwritable(*alternatives.domain), "");
-  EXPECT_NE(to_yaml(*alternatives.domain).find("goal:\n  or:\n    - - q(a)\n      - not p(b)\n    - - q(b)\n"),
+  EXPECT_NE(to_yaml(*alternatives.domain).find("goal:\n  or:\n    - - qa(a)\n      - not pa(b)\n    - - qa(b)\n"),
             std::string::npos)
       << to_yaml(*alternatives.domain);
   expect_round_trip(*alternatives.domain);
 
   const LoadResult exists =
-      load_pddl_text(domain, "d.pddl", head + " (:goal (exists (?x - thing) (q ?x))))\n", "p.pddl");
+      load_pddl_text(domain, "d.pddl", head + " (:goal (exists (?x - thing) (qa ?x))))\n", "p.pddl");
   ASSERT_TRUE(exists.domain.has_value()) << diagnostics_text(exists);
   const std::string why = yaml_unwritable(*exists.domain);
   EXPECT_EQ(why.rfind("p.pddl:2:10:", 0), 0u) << why;
