@@ -265,11 +265,9 @@ TEST(SafeSignals, AFirstEpisodeStoppedByASignalSaysNoRecordingWasWritten) {
   fs::remove_all(dir);
 }
 
-// A signal while planning (where no stop flag is polled: the process ends at once) still
-// answers: the interrupted object with --json, a note on stderr without it.
-TEST(SafeSignals, ASignalWhilePlanningGivesTheInterruptedAnswer) {
-  const std::string dir = fresh_dir("plan_signal");
-  // 400 blocks in one tower to reverse: planning takes far longer than the delay.
+// 400 blocks in one tower to reverse, written in `dir`: planning takes far longer than a
+// signal's delay. The domain and problem arguments.
+std::string tower_task(const std::string& dir) {
   std::ofstream problem(dir + "/p.pddl");
   problem << "(define (problem big) (:domain blocksworld) (:objects";
   for (int i = 0; i < 400; ++i) problem << " b" << i;
@@ -279,7 +277,14 @@ TEST(SafeSignals, ASignalWhilePlanningGivesTheInterruptedAnswer) {
   for (int i = 0; i < 399; ++i) problem << " (on b" << i << " b" << i + 1 << ")";
   problem << ")))\n";
   problem.close();
-  const std::string task = "domains/pddl/blocksworld-domain.pddl " + dir + "/p.pddl";
+  return "domains/pddl/blocksworld-domain.pddl " + dir + "/p.pddl";
+}
+
+// A signal while planning (where no stop flag is polled: the process ends at once) still
+// answers: the interrupted object with --json, a note on stderr without it.
+TEST(SafeSignals, ASignalWhilePlanningGivesTheInterruptedAnswer) {
+  const std::string dir = fresh_dir("plan_signal");
+  const std::string task = tower_task(dir);
   for (const std::string command : {"plan", "run"}) {
     const auto json = stop_after(command + " " + task + " --json", "INT", 1.0);
     EXPECT_EQ(json.exit_code, 130) << command;
@@ -300,17 +305,9 @@ TEST(SafeSignals, ASignalWhilePlanningGivesTheInterruptedAnswer) {
 TEST(SafeSignals, CtrlCWhilePlanningOnATerminalStopsAtOnce) {
   if (run_shell("command -v script").exit_code != 0) GTEST_SKIP() << "no script(1) here";
   const std::string dir = fresh_dir("plan_tty_signal");
-  std::ofstream problem(dir + "/p.pddl");  // as above: far longer to plan than the delay
-  problem << "(define (problem big) (:domain blocksworld) (:objects";
-  for (int i = 0; i < 400; ++i) problem << " b" << i;
-  problem << ") (:init (handempty) (ontable b0) (clear b399)";
-  for (int i = 1; i < 400; ++i) problem << " (on b" << i << " b" << i - 1 << ")";
-  problem << ") (:goal (and (ontable b399)";
-  for (int i = 0; i < 399; ++i) problem << " (on b" << i << " b" << i + 1 << ")";
-  problem << ")))\n";
-  problem.close();
-  const auto r = run_shell("script -qec '" + kBinary + " plan domains/pddl/blocksworld-domain.pddl " + dir +
-                           "/p.pddl >/dev/null & p=$!; sleep 1.5; kill -INT $p; (sleep 60; kill -KILL $p 2>/dev/null) "
+  const std::string task = tower_task(dir);
+  const auto r = run_shell("script -qec '" + kBinary + " plan " + task +
+                           " >/dev/null & p=$!; sleep 1.5; kill -INT $p; (sleep 60; kill -KILL $p 2>/dev/null) "
                            "& g=$!; wait $p; c=$?; kill $g 2>/dev/null; echo code=$c' /dev/null");
   EXPECT_NE(r.out.find("plan: work "), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("\nbtforge plan: interrupted"), std::string::npos) << r.out;

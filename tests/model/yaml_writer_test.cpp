@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "btforge/bt/ids.hpp"
 #include "btforge/model/grounding.hpp"
 #include "btforge/model/pddl_reader.hpp"
 #include "btforge/model/yaml_writer.hpp"
@@ -222,7 +223,7 @@ class AdlGen {
     std::vector<std::string> c = {type == "obj" ? "a" : "h"};
     for (const Var& v : vars)
       if (v.type == type) c.push_back(v.name);
-    return c[static_cast<std::size_t>(pick(static_cast<int>(c.size())))];
+    return c[bt::to_index(pick(static_cast<int>(c.size())))];
   }
   std::string atom(const std::vector<Var>& vars) {
     switch (pick(4)) {
@@ -324,7 +325,7 @@ class AdlGen {
     const auto conjunction = [&] {
       std::string goal = "(and";
       for (int i = 0, n = 1 + pick(3); i < n; ++i) {
-        const std::string& atom = atoms[static_cast<std::size_t>(pick(static_cast<int>(atoms.size())))];
+        const std::string& atom = atoms[bt::to_index(pick(static_cast<int>(atoms.size())))];
         goal += " " + (pick(3) ? atom : "(not " + atom + ")");
       }
       return goal + ")";

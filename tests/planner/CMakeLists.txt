@@ -19,6 +19,7 @@ add_executable(test_planner
   expansion_work_test.cpp
   disjunctive_landmarks_test.cpp
   solve_progress_test.cpp
+  convert_plan_test.cpp
 )
 target_link_libraries(test_planner PRIVATE btforge_planner btforge_test_support GTest::gtest_main)
 target_compile_definitions(test_planner PRIVATE BTFORGE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
