@@ -705,6 +705,8 @@ std::vector<model::ActionId> executed_plan(const Problem& p, const bt::Tree& tre
 Result solve(const Problem& problem, const SolveOptions& options) {
   const auto start = Clock::now();
   const double cpu_start = thread_cpu_seconds();
+  // The analysis (reachability, mutexes) takes seconds of a big task before any stage counts.
+  if (options.progress) options.progress(SolveProgress{"analysis", 0});
   const Analysis analysis(problem);
   Result r = solve(analysis, options);
   r.stats.planning_seconds = thread_cpu_seconds() - cpu_start;

@@ -63,7 +63,7 @@
 
 namespace btforge::planner {
 
-// Where a solve is, for a progress line: the stage that runs ("pabt", "search", "improve",
+// Where a solve is, for a progress line: the stage that runs ("analysis", "pabt", "search", "improve",
 // "shorten", "neighbourhood", "failure closure") and the counted work of the whole solve so far
 // (PA-BT's work units and the searches' SearchResult::work added up), never less than at the
 // call before.

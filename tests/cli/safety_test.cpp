@@ -306,12 +306,16 @@ TEST(SafeSignals, CtrlCWhilePlanningOnATerminalStopsAtOnce) {
   if (run_shell("command -v script").exit_code != 0) GTEST_SKIP() << "no script(1) here";
   const std::string dir = fresh_dir("plan_tty_signal");
   const std::string task = tower_task(dir);
-  const auto r = run_shell("script -qec '" + kBinary + " plan " + task +
-                           " >/dev/null & p=$!; sleep 1.5; kill -INT $p; (sleep 60; kill -KILL $p 2>/dev/null) "
-                           "& g=$!; wait $p; c=$?; kill $g 2>/dev/null; echo code=$c' /dev/null");
-  EXPECT_NE(r.out.find("plan: work "), std::string::npos) << r.out;
-  EXPECT_NE(r.out.find("\nbtforge plan: interrupted"), std::string::npos) << r.out;
-  EXPECT_NE(r.out.find("code=130"), std::string::npos) << r.out;
+  // script(1) gives plan a terminal and logs what it shows; the signal comes once the progress
+  // line is there (the task is read and grounded by then).
+  const auto r = run_shell("script -qfec 'echo $$ >" + dir + "/pid; exec " + kBinary + " plan " + task +
+                           " >/dev/null' " + dir + "/log >/dev/null & s=$!; i=0; until grep -q 'plan: work' " + dir +
+                           "/log || [ $i -ge 2400 ]; do sleep 0.05; i=$((i+1)); done; kill -INT $(cat " + dir +
+                           "/pid); wait $s; echo code=$?");
+  const std::string log = read_all(dir + "/log");
+  EXPECT_NE(log.find("plan: work "), std::string::npos) << log;
+  EXPECT_NE(log.find("\nbtforge plan: interrupted"), std::string::npos) << log;
+  EXPECT_NE(r.out.find("code=130"), std::string::npos) << r.out << log;
   fs::remove_all(dir);
 }
 

@@ -55,12 +55,13 @@ TEST(SolveProgress, ToldIncreasingWorkAndChangesNothing) {
     Result with;
     const Told told = solve_told(p, options, with);
     expect_same(plain, with, *l.grounded);
-    ASSERT_FALSE(told.work.empty());
-    EXPECT_EQ(told.stages.front(), search_only ? "search" : "pabt");
+    ASSERT_GT(told.work.size(), 1u);
+    EXPECT_EQ(told.stages[0], "analysis");
+    EXPECT_EQ(told.stages[1], search_only ? "search" : "pabt");
     for (std::size_t i = 1; i < told.work.size(); ++i) EXPECT_LE(told.work[i - 1], told.work[i]) << "call " << i;
-    // Told inside the first stage, not only at its boundaries, and of work that grows.
+    // Told inside the first planning stage, not only at its boundaries, and of work that grows.
     std::size_t first_stage_calls = 0;
-    while (first_stage_calls < told.stages.size() && told.stages[first_stage_calls] == told.stages.front())
+    while (1 + first_stage_calls < told.stages.size() && told.stages[1 + first_stage_calls] == told.stages[1])
       ++first_stage_calls;
     EXPECT_GT(first_stage_calls, 2u);
     EXPECT_GT(told.work.back(), told.work.front());
