@@ -103,9 +103,9 @@ std::vector<std::string> yaml_type_names(const Domain& d) {
 std::string yaml_unwritable(const Domain& d) {
   std::set<std::string> names;
   for (const ActionTemplate& a : d.actions) {
-    // A goal formula's rules and derived predicates are rules, which YAML has not; an action of
-    // several variants is a disjunction, which YAML has not either (one action per name).
-    // A goal formula's rules without variables are YAML's `goal: {or: [...]}` alternatives.
+    // A goal formula's rules without variables are YAML's `goal: {or: [...]}` alternatives;
+    // other rules (derived predicates) YAML has not, nor a disjunction (several actions of one
+    // name, the variants of a disjunctive precondition).
     if (a.auxiliary) {
       if (!a.param_names.empty() || !a.constraints.empty())
         return where(a.loc) + "YAML cannot say this goal: an 'exists' in it needs variables, and YAML's goal " +
