@@ -111,17 +111,28 @@ TEST(CliMessages, P0IsAParallelWithoutAThreshold) {
   EXPECT_EQ(r.err.find("unknown leaf"), std::string::npos) << r.err;
 }
 
-TEST(CliMessages, ConvertRefusalsNameTheActionsPlace) {
+// A conditional effect converts (YAML's when:); a disjunction, which YAML has not, is refused
+// at its connective, not at the action's name.
+TEST(CliMessages, ConvertRefusalsNameTheConstructsPlace) {
   const std::string dir = testing::fresh_test_dir("convert_when");
-  std::ofstream(dir + "/d.pddl") << "(define (domain d) (:requirements :conditional-effects)\n (:predicates (ok) (q))\n"
-                                    " (:action a :parameters () :effect (when (ok) (q)))\n"
-                                    " (:action b :parameters () :effect (not (ok))))\n";
+  std::ofstream(dir + "/d.pddl")
+      << "(define (domain d) (:requirements :adl)\n (:predicates (ok) (q) (r))\n"
+         " (:action a :parameters () :effect (when (ok) (q)))\n"
+         " (:action b :parameters () :precondition (or (ok) (q)) :effect (and (not (ok)) (r)))\n"
+         " (:action c :parameters () :effect (not (q))))\n";
   std::ofstream(dir + "/p.pddl") << "(define (problem q) (:domain d) (:init (ok)) (:goal (q)))\n";
-  const auto r = run_cli("convert " + dir + "/d.pddl " + dir + "/p.pddl");
-  EXPECT_EQ(r.exit_code, 2);
-  EXPECT_NE(r.err.find(dir + "/d.pddl:3:"), std::string::npos) << r.err;
-  EXPECT_NE(r.err.find(": error: the YAML writer does not write conditional effects (action 'a')"), std::string::npos)
-      << r.err;
+  const auto when = run_cli("convert " + dir + "/d.pddl " + dir + "/p.pddl");
+  EXPECT_EQ(when.exit_code, 2) << when.err;  // b's or
+  EXPECT_NE(when.err.find(dir + "/d.pddl:4:43: error: YAML cannot say the disjunctive precondition 'or' of action 'b'"),
+            std::string::npos)
+      << when.err;
+  std::ofstream(dir + "/d.pddl") << "(define (domain d) (:requirements :adl)\n (:predicates (ok) (q) (r))\n"
+                                    " (:action a :parameters () :effect (when (ok) (q)))\n"
+                                    " (:action c :parameters () :effect (not (ok))))\n";
+  const auto ok = run_cli("convert " + dir + "/d.pddl " + dir + "/p.pddl");
+  EXPECT_EQ(ok.exit_code, 0) << ok.err;
+  EXPECT_NE(ok.out.find("    when:\n      - if:\n          - ok\n        add:\n          - q\n"), std::string::npos)
+      << ok.out;
 }
 
 // An empty goal is an error of the file, so check and plan agree (both exit 2 at the goal).
