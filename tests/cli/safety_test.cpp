@@ -309,7 +309,7 @@ TEST(SafeSignals, CtrlCWhilePlanningOnATerminalStopsAtOnce) {
   // script(1) gives plan a terminal and logs what it shows; the signal comes once the progress
   // line is there (the task is read and grounded by then).
   const auto r = run_shell("script -qfec 'echo $$ >" + dir + "/pid; exec " + kBinary + " plan " + task +
-                           " >/dev/null' " + dir + "/log >/dev/null & s=$!; i=0; until grep -q 'plan: work' " + dir +
+                           " >/dev/null' " + dir + "/log >/dev/null & s=$!; i=0; until grep -qs 'plan: work' " + dir +
                            "/log || [ $i -ge 2400 ]; do sleep 0.05; i=$((i+1)); done; kill -INT $(cat " + dir +
                            "/pid); wait $s; echo code=$?");
   const std::string log = read_all(dir + "/log");
