@@ -94,27 +94,8 @@ std::string word_at(const std::string& message, const std::string& file, const s
 }
 
 TEST(YamlWriter, ConditionalForallEffectsReadBack) {
-  const std::string domain = R"((define (domain brief)
- (:requirements :strips :typing :conditional-effects :negative-preconditions :equality)
- (:types loc obj)
- (:predicates (bat ?l - loc) (at ?o - obj ?l - loc) (in ?o - obj))
- (:action move :parameters (?f ?t - loc)
-   :precondition (and (bat ?f) (not (= ?f ?t)))
-   :effect (and (bat ?t) (not (bat ?f))
-     (forall (?o - obj) (when (in ?o) (and (at ?o ?t) (not (at ?o ?f)))))))
- (:action put-in :parameters (?o - obj ?l - loc)
-   :precondition (and (at ?o ?l) (bat ?l) (not (in ?o)))
-   :effect (in ?o))
- (:action take-out :parameters (?o - obj)
-   :precondition (in ?o)
-   :effect (not (in ?o))))
-)";
-  const std::string problem = R"((define (problem brief-p) (:domain brief)
- (:objects home office - loc p1 p2 dict - obj)
- (:init (bat home) (at p1 home) (at p2 home) (at dict home))
- (:goal (and (at p1 office) (at p2 office) (at dict home) (bat home) (not (in p1)))))
-)";
-  const LoadResult p = load_pddl_text(domain, "d.pddl", problem, "p.pddl");
+  const std::string dir = std::string(BTFORGE_SOURCE_DIR) + "/tests/data/convert/";
+  const LoadResult p = load_pddl_files(dir + "brief-domain.pddl", dir + "brief-problem.pddl");
   ASSERT_TRUE(p.domain.has_value()) << diagnostics_text(p);
   EXPECT_EQ(yaml_unwritable(*p.domain), "");
   const std::string yaml = to_yaml(*p.domain);

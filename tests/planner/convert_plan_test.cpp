@@ -14,8 +14,8 @@
 namespace btforge::planner {
 namespace {
 
-void expect_same_plan(const std::string& domain, const std::string& problem) {
-  const auto pddl = testing::from_load(model::load_pddl_text(domain, "d.pddl", problem, "p.pddl"));
+void expect_same_plan(model::LoadResult loaded) {
+  const auto pddl = testing::from_load(std::move(loaded));
   ASSERT_TRUE(pddl.ok()) << pddl.errors;
   ASSERT_EQ(model::yaml_unwritable(*pddl.domain), "");
   const std::string yaml = model::to_yaml(*pddl.domain, "converted");
@@ -33,34 +33,16 @@ void expect_same_plan(const std::string& domain, const std::string& problem) {
   EXPECT_FALSE(plan_a.empty());
 }
 
-// The briefcase of the brief (move carries what is in it: a forall of when effects).
+// A briefcase: move carries what is in it (a forall of when effects).
 TEST(ConvertPlan, ForallWhenEffects) {
-  expect_same_plan(R"((define (domain brief)
- (:requirements :strips :typing :conditional-effects :negative-preconditions)
- (:types loc obj)
- (:predicates (bat ?l - loc) (at ?o - obj ?l - loc) (in ?o - obj))
- (:action move :parameters (?f ?t - loc)
-   :precondition (and (bat ?f) (not (= ?f ?t)))
-   :effect (and (bat ?t) (not (bat ?f))
-     (forall (?o - obj) (when (in ?o) (and (at ?o ?t) (not (at ?o ?f)))))))
- (:action put-in :parameters (?o - obj ?l - loc)
-   :precondition (and (at ?o ?l) (bat ?l) (not (in ?o)))
-   :effect (in ?o))
- (:action take-out :parameters (?o - obj)
-   :precondition (in ?o)
-   :effect (not (in ?o))))
-)",
-                   R"((define (problem brief-p) (:domain brief)
- (:objects home office - loc p1 p2 dict - obj)
- (:init (bat home) (at p1 home) (at p2 home) (at dict home))
- (:goal (and (at p1 office) (at p2 office) (at dict home) (bat home) (not (in p1)))))
-)");
+  const std::string dir = std::string(BTFORGE_SOURCE_DIR) + "/tests/data/convert/";
+  expect_same_plan(model::load_pddl_files(dir + "brief-domain.pddl", dir + "brief-problem.pddl"));
 }
 
 // Keys: an exists precondition (hidden parameters), a forall precondition, and a goal of
 // alternatives.
 TEST(ConvertPlan, ExistsForallAndGoalAlternatives) {
-  expect_same_plan(R"((define (domain keys)
+  expect_same_plan(model::load_pddl_text(R"((define (domain keys)
  (:requirements :adl)
  (:types door key room)
  (:predicates (locked ?d - door) (fits ?k - key ?d - door) (have ?k - key) (open ?d - door)
@@ -73,11 +55,12 @@ TEST(ConvertPlan, ExistsForallAndGoalAlternatives) {
    :precondition (and (at ?a) (forall (?d - door) (open ?d)))
    :effect (and (at ?b) (not (at ?a)))))
 )",
-                   R"((define (problem keys-p) (:domain keys)
+                                         "d.pddl", R"((define (problem keys-p) (:domain keys)
  (:objects d1 d2 - door k1 k2 k3 - key r1 r2 - room)
  (:init (locked d1) (locked d2) (fits k1 d1) (fits k2 d2) (fits k3 d2) (free k1) (free k3) (at r1))
  (:goal (or (and (at r2) (have k3)) (and (at r2) (have k2)))))
-)");
+)",
+                                         "p.pddl"));
 }
 
 }  // namespace
