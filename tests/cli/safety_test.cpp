@@ -265,11 +265,9 @@ TEST(SafeSignals, AFirstEpisodeStoppedByASignalSaysNoRecordingWasWritten) {
   fs::remove_all(dir);
 }
 
-// A signal while planning (where no stop flag is polled: the process ends at once) still
-// answers: the interrupted object with --json, a note on stderr without it.
-TEST(SafeSignals, ASignalWhilePlanningGivesTheInterruptedAnswer) {
-  const std::string dir = fresh_dir("plan_signal");
-  // 400 blocks in one tower to reverse: planning takes far longer than the delay.
+// 400 blocks in one tower to reverse, written in `dir`: planning takes far longer than a
+// signal's delay. The domain and problem arguments.
+std::string tower_task(const std::string& dir) {
   std::ofstream problem(dir + "/p.pddl");
   problem << "(define (problem big) (:domain blocksworld) (:objects";
   for (int i = 0; i < 400; ++i) problem << " b" << i;
@@ -279,7 +277,14 @@ TEST(SafeSignals, ASignalWhilePlanningGivesTheInterruptedAnswer) {
   for (int i = 0; i < 399; ++i) problem << " (on b" << i << " b" << i + 1 << ")";
   problem << ")))\n";
   problem.close();
-  const std::string task = "domains/pddl/blocksworld-domain.pddl " + dir + "/p.pddl";
+  return "domains/pddl/blocksworld-domain.pddl " + dir + "/p.pddl";
+}
+
+// A signal while planning (where no stop flag is polled: the process ends at once) still
+// answers: the interrupted object with --json, a note on stderr without it.
+TEST(SafeSignals, ASignalWhilePlanningGivesTheInterruptedAnswer) {
+  const std::string dir = fresh_dir("plan_signal");
+  const std::string task = tower_task(dir);
   for (const std::string command : {"plan", "run"}) {
     const auto json = stop_after(command + " " + task + " --json", "INT", 1.0);
     EXPECT_EQ(json.exit_code, 130) << command;
@@ -293,6 +298,25 @@ TEST(SafeSignals, ASignalWhilePlanningGivesTheInterruptedAnswer) {
     EXPECT_NE(text.err.find("btforge " + command + ": interrupted"), std::string::npos) << text.err;
     EXPECT_TRUE(text.out.empty()) << text.out;
   }
+}
+
+// On a terminal, where plan draws its progress line, Ctrl-C still ends planning at once with
+// 130, and the note starts a line of its own rather than trail the progress line.
+TEST(SafeSignals, CtrlCWhilePlanningOnATerminalStopsAtOnce) {
+  if (run_shell("command -v script").exit_code != 0) GTEST_SKIP() << "no script(1) here";
+  const std::string dir = fresh_dir("plan_tty_signal");
+  const std::string task = tower_task(dir);
+  // script(1) gives plan a terminal and logs what it shows; the signal comes once the progress
+  // line is there (the task is read and grounded by then).
+  const auto r = run_shell("script -qfec 'echo $$ >" + dir + "/pid; exec " + kBinary + " plan " + task +
+                           " >/dev/null' " + dir + "/log >/dev/null & s=$!; i=0; until grep -qs 'plan: work' " + dir +
+                           "/log || [ $i -ge 2400 ]; do sleep 0.05; i=$((i+1)); done; kill -INT $(cat " + dir +
+                           "/pid); wait $s; echo code=$?");
+  const std::string log = read_all(dir + "/log");
+  EXPECT_NE(log.find("plan: work "), std::string::npos) << log;
+  EXPECT_NE(log.find("\nbtforge plan: interrupted"), std::string::npos) << log;
+  EXPECT_NE(r.out.find("code=130"), std::string::npos) << r.out << log;
+  fs::remove_all(dir);
 }
 
 // A full disk on standard output is a failure with a message, for every command.
