@@ -4,6 +4,8 @@
 #include <cmath>
 #include <cstdio>
 
+#include "btforge/sim/start_layout.hpp"
+
 namespace btforge::sim::physics {
 
 using SimTK::Vec3;
@@ -91,15 +93,50 @@ bool Geometry::clear_brick(const PoseSnapshot& s, int brick) const {
   return true;
 }
 
+namespace {
+
+// The table area a brick at `pose` covers: the rectangle along the horizontal direction of its
+// x axis that bounds the projection of its box (exact for an upright brick, its sides and yaw;
+// a tilted brick's projection grows by its height's share), and how far the box reaches above
+// and below its centre.
+struct Extent {
+  Footprint footprint;
+  double half_z = 0.0;
+};
+
+Extent extent_of(const SceneConfig& c, int brick, const SimTK::Transform& pose) {
+  const auto& size = c.brick(brick).size;
+  const SimTK::Rotation& R = pose.R();
+  const double yaw = Geometry::yaw_of(R);
+  const Vec3 u(std::cos(yaw), std::sin(yaw), 0.0), v(-std::sin(yaw), std::cos(yaw), 0.0), z(0.0, 0.0, 1.0);
+  Extent e;
+  e.footprint = Footprint{pose.p()[0], pose.p()[1], 0.0, 0.0, yaw};
+  for (std::size_t i = 0; i < size.size(); ++i) {
+    const Vec3 axis(R.col(static_cast<int>(i)));
+    const double half = 0.5 * size[i];
+    e.footprint.half_x += half * std::abs(SimTK::dot(axis, u));
+    e.footprint.half_y += half * std::abs(SimTK::dot(axis, v));
+    e.half_z += half * std::abs(SimTK::dot(axis, z));
+  }
+  return e;
+}
+
+}  // namespace
+
 bool Geometry::lies_on(const PoseSnapshot& s, int upper, int lower) const {
   if (upper == lower || held(s, upper) || held(s, lower)) return false;
   const double h = 0.5 * (config_.brick_height(upper) + config_.brick_height(lower));  // centres apart when stacked
-  const double footprint = config_.footprint_radius(upper) + config_.footprint_radius(lower);
   const Vec3 d = s.bricks[upper].p() - s.bricks[lower].p();
-  // A brick resting on another has its centre over the lower one's footprint (within a corner's
-  // reach, 0.71 footprints; 0.75 with slack): farther out it would tip off. A brick standing
-  // beside a stack, a footprint away, does not lie on the bricks of the stack.
-  return d[2] > 0.5 * h && d[2] < 1.5 * h && std::hypot(d[0], d[1]) < 0.75 * footprint;
+  if (d[2] <= 0.5 * h || d[2] >= 1.5 * h) return false;
+  // Support is contact: the upper brick reaches down to the lower one's top (a brick one height
+  // up on a tower beside does too, so height alone does not tell them apart) ...
+  const Extent a = extent_of(config_, upper, s.bricks[upper]);
+  const Extent b = extent_of(config_, lower, s.bricks[lower]);
+  if (d[2] - a.half_z - b.half_z > config_.tolerances.z) return false;
+  // ... over the lower one's real footprint, sides and yaw: a 2x4 lying beside a tower reaches
+  // within a circle of its half length of the tower's bricks without touching them. An overlap
+  // within the xy tolerance is a brick that stands beside, flush, not on.
+  return footprint_overlap(a.footprint, b.footprint) > config_.tolerances.xy;
 }
 
 int Geometry::rests_on_top(const PoseSnapshot& s, int brick, int except) const {

@@ -72,8 +72,9 @@ class Geometry {
   bool pressed(const PoseSnapshot& s, int brick) const;
 
   // A free brick (not `except`, not held) lies on top of `brick` in any pose (support contact:
-  // its centre between half and one and a half brick heights above and over the footprint).
-  // The first such brick, or -1.
+  // its centre between half and one and a half brick heights above, its underside down at the
+  // other's top within tolerances.z, and the two real footprints, oriented rectangles, overlapping
+  // by more than tolerances.xy). The first such brick, or -1.
   int rests_on_top(const PoseSnapshot& s, int brick, int except = -1) const;
   // Another brick (not `except`, not held) overlaps the footprint at (x, y) on the table: the
   // first such brick, or -1.

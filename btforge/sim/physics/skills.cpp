@@ -213,6 +213,11 @@ class GripperSkill : public Skill {
     const auto& c = host.config();
     int top = obstacle;
     for (std::size_t n = 0; n < s.bricks.size(); ++n) {
+      // Only a loose brick goes aside: one that is on() a brick or a spot satisfies an atom the
+      // tree may have made true on purpose (a tower beside), and moving it would undo that, the
+      // tree would put it back and this skill would take it again (docs/ARCHITECTURE.md
+      // "Physics: only a loose brick is moved aside").
+      if (!g.on_table(s, top)) return block(what + " (" + g.describe(s, top) + "): moving it aside would undo that");
       const int above = g.rests_on_top(s, top, own);
       if (above < 0) break;
       if (g.on_brick(s, above, top))
