@@ -15,6 +15,7 @@ add_executable(test_physics
   random_failure_test.cpp
   failure_draws_test.cpp
   old_scene_files_test.cpp
+  support_test.cpp
 )
 target_link_libraries(test_physics PRIVATE btforge_physics GTest::gtest_main)
 target_compile_definitions(test_physics PRIVATE BTFORGE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
