@@ -33,14 +33,16 @@ struct SupportTest : Tower3PhysicsTest {
     return SimTK::Transform(SimTK::Rotation(yaw_deg * kDeg, SimTK::ZAxis), SimTK::Vec3(x, y, z));
   }
   // Blue (2x4) flat on the table at the origin turned `yaw_deg`, red one brick height up at
-  // `along` m along blue's long axis and `across` m across it, turned as blue; green far away.
-  static PoseSnapshot long_blue_and_red_above(double yaw_deg, double along, double across) {
+  // `along` m along blue's long axis and `across` m across it, turned `red_yaw_deg`; green far
+  // away.
+  static PoseSnapshot long_blue_and_red_above(double yaw_deg, double along, double across, double red_yaw_deg) {
     PoseSnapshot s;
     s.bricks = sim::physics::PerBrick<SimTK::Transform>(tower->config.bricks.size());
     s.merges = sim::physics::PerBrick<sim::physics::Merge>(tower->config.bricks.size());
     const double c = std::cos(yaw_deg * kDeg), sn = std::sin(yaw_deg * kDeg);
     s.bricks[tower->brick("blue")] = upright(0.0, 0.0, kHeight / 2, yaw_deg);
-    s.bricks[tower->brick("red")] = upright(along * c - across * sn, along * sn + across * c, 1.5 * kHeight, yaw_deg);
+    s.bricks[tower->brick("red")] =
+        upright(along * c - across * sn, along * sn + across * c, 1.5 * kHeight, red_yaw_deg);
     s.bricks[tower->brick("green")] = upright(0.2, 0.2, kHeight / 2, 0.0);
     return s;
   }
@@ -71,27 +73,33 @@ TEST_F(SupportTest, ABrickLiesOnAnotherExactlyWhereTheirRectanglesOverlap) {
   const sim::physics::SceneConfig c = with_long_blue();
   const Geometry g(c);
   const int red = tower->brick("red"), blue = tower->brick("blue");
-  // (yaw, along, across, lies on): each case one a circle round the centres gets wrong. Red's
-  // side and blue's half width are 31.8 mm together across, red's half side and blue's half
-  // length 47.7 mm along.
+  // Each case one a circle round the centres gets wrong. Red's side and blue's half width are
+  // 31.8 mm together across, red's half side and blue's half length 47.7 mm along.
   struct Case {
-    double yaw, along, across;
+    double yaw, along, across, red_yaw;  // blue's yaw; red's place in blue's frame; red's yaw
     bool on;
   };
-  for (const Case& k : {Case{0, 0.0, 0.033, false},    // beside blue's long side, 1.2 mm off
-                        Case{0, 0.010, 0.033, false},  // the bridge scene: 34.5 mm between centres
-                        Case{90, 0.040, 0.0, true},    // over blue's end, 7.7 mm deep
-                        Case{90, 0.0, 0.034, false}, Case{30, 0.041, 0.0, true},  // turned with blue, over its end
-                        Case{30, 0.0, 0.033, false}}) {
-    const std::string what =
-        "yaw " + std::to_string(k.yaw) + ", along " + std::to_string(k.along) + ", across " + std::to_string(k.across);
+  const Case cases[] = {
+      {0, 0.0, 0.033, 0, false},    // beside blue's long side, 1.2 mm off
+      {0, 0.010, 0.033, 0, false},  // the bridge scene: 34.5 mm between centres
+      {90, 0.040, 0.0, 90, true},   // over blue's end, 7.7 mm deep
+      {90, 0.0, 0.034, 90, false},  // beside it, 2.2 mm off
+      {30, 0.041, 0.0, 30, true},   // turned with blue, over its end
+      {30, 0.0, 0.033, 30, false},  // turned with blue, beside it
+      // Red square to the table, blue at 30 degrees, 40 mm off at 45 degrees to blue's long
+      // axis: a corner of red 6.9 mm deep over blue.
+      {30, 0.028284, 0.028284, 0, true},
+  };
+  for (const Case& k : cases) {
+    const std::string what = "yaw " + std::to_string(k.yaw) + ", along " + std::to_string(k.along) + ", across " +
+                             std::to_string(k.across) + ", red's yaw " + std::to_string(k.red_yaw);
     ASSERT_NE(circle_says_on(k.along, k.across), k.on) << what << ": not a case the circle gets wrong";
-    const PoseSnapshot s = long_blue_and_red_above(k.yaw, k.along, k.across);
+    const PoseSnapshot s = long_blue_and_red_above(k.yaw, k.along, k.across, k.red_yaw);
     EXPECT_EQ(g.rests_on_top(s, blue), k.on ? red : -1) << what;
   }
-  // A brick stacked centred lies on the one below at any yaw, and nothing lies on it.
+  // A brick stacked centred lies on the one below at any yaw of either, and nothing lies on it.
   for (double yaw : {0.0, 30.0, 90.0}) {
-    const PoseSnapshot s = long_blue_and_red_above(yaw, 0.0, 0.0);
+    const PoseSnapshot s = long_blue_and_red_above(yaw, 0.0, 0.0, yaw + 45.0);
     EXPECT_EQ(g.rests_on_top(s, blue), red) << yaw;
     EXPECT_EQ(g.rests_on_top(s, red), -1) << yaw;
   }
@@ -100,7 +108,7 @@ TEST_F(SupportTest, ABrickLiesOnAnotherExactlyWhereTheirRectanglesOverlap) {
 TEST_F(SupportTest, ABrickOverTheFootprintButAboveTheTopFaceDoesNotLieOnIt) {
   const sim::physics::SceneConfig c = with_long_blue();
   const Geometry g(c);
-  PoseSnapshot s = long_blue_and_red_above(0, 0.020, 0.0);
+  PoseSnapshot s = long_blue_and_red_above(0, 0.020, 0.0, 0);
   ASSERT_EQ(g.rests_on_top(s, tower->brick("blue")), tower->brick("red"));
   // 5 mm clear of blue's top (held up by something else): no contact.
   s.bricks[tower->brick("red")].updP()[2] += 0.005;
