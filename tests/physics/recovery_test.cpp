@@ -396,5 +396,31 @@ TEST_F(RecoveryTest, ALooseBaseCarryingAnAlignedBrickIsRecoveredByReplanning) {
   expect_tower_built(*world);
 }
 
+TEST_F(RecoveryTest, A2x4LyingBesideTheTowerIsPlacedWithoutTakingTheTowerApart) {
+  // The bridge scene's state of QA session 15 (M2) built by hand: blue made a 2x4 and lying on
+  // the table 1.2 mm beside red, which stands on the target with green aligned on it; green's
+  // centre is 34.5 mm from blue's, one brick height up. Green does not lie on blue, so
+  // pick(blue, table) leaves it there (before, the pick moved green aside, the tree put it back,
+  // and so on to the tick limit).
+  sim::physics::SceneConfig long_blue = tower->config;
+  const double side = tower->config.brick_size[0], h = tower->config.brick_size[2];
+  long_blue.brick(tower->brick("blue")).size = {2 * side, side, h};
+  auto world = tower->world(&long_blue);
+  sim::BodyPose red = pose_of(*world, "red");
+  red.position[0] = red.position[1] = 0.0;  // the target spot's centre
+  ASSERT_TRUE(world->set_brick_pose(red));
+  ASSERT_TRUE(world->set_brick_pose(on_top_of(*world, "green", "red", 0.0, 0.0)));
+  sim::BodyPose blue = pose_of(*world, "blue");
+  blue.position[0] = 0.010;
+  blue.position[1] = side + 0.0012;
+  ASSERT_TRUE(world->set_brick_pose(blue));
+  settle(*world);
+  ASSERT_TRUE(holds(*world, "on(red,target)"));
+  ASSERT_TRUE(holds(*world, "on(green,red)"));
+  ASSERT_TRUE(holds(*world, "on(blue,table)"));
+  EXPECT_EQ(tick_until_done(planned(), *world), Status::Success) << world->last_failure() << world->fault();
+  for (model::LiteralId g : tower->grounded.goal) EXPECT_TRUE(world->evaluate(g)) << tower->grounded.literal_name(g);
+}
+
 }  // namespace
 }  // namespace btforge::testing
