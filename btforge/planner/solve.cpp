@@ -186,6 +186,11 @@ std::vector<std::vector<model::LiteralId>> compiled_goal_bodies(const Analysis& 
 // every state, so the root succeeds wherever some disjunct holds, and the body's tree succeeds
 // only where its body, hence the atom, holds. Never Unreachable: another body may still be
 // reachable, so the complete search decides.
+//
+// The bodies share the one budget, as PA-BT's further runs share theirs (pabt.cpp): each runs on
+// what the earlier ones left of `limits` (counted work, ticks, expansions, CPU net), and the
+// result counts them all, so a compiled goal costs at most what a plain one may
+// (tests/planner/pabt_compiled_test.cpp).
 Result pabt_for_compiled_goal(const Analysis& analysis, const std::vector<std::vector<model::LiteralId>>& bodies,
                               const Limits& limits) {
   constexpr std::size_t kMaxBodies = 4;
@@ -198,24 +203,57 @@ Result pabt_for_compiled_goal(const Analysis& analysis, const std::vector<std::v
     last.reason = std::move(why);
     return last;
   }
+  const auto left = [](std::uint64_t budget, std::uint64_t spent) { return budget > spent ? budget - spent : 0; };
+  Statistics spent;
+  std::size_t tried = 0;
+  const auto counted = [&](Result r) {
+    r.stats.work = spent.work;
+    r.stats.ticks = spent.ticks;
+    r.stats.expansions = spent.expansions;
+    r.stats.conflicts_resolved = spent.conflicts_resolved;
+    r.stats.alternatives_pruned = spent.alternatives_pruned;
+    r.stats.time_limits = spent.time_limits;
+    r.stats.planning_seconds = spent.planning_seconds;
+    r.stats.wall_seconds = spent.wall_seconds;
+    return r;
+  };
   for (std::size_t k = 0; k < std::min(kMaxBodies, bodies.size()); ++k) {
+    Limits within = limits;
+    within.max_work = left(limits.max_work, spent.work);
+    within.max_ticks = left(limits.max_ticks, spent.ticks);
+    within.max_expansions = left(limits.max_expansions, spent.expansions + spent.conflicts_resolved);
+    within.max_seconds = limits.max_seconds - spent.planning_seconds;
+    if (within.max_work == 0 || within.max_ticks == 0 || within.max_expansions == 0 || within.max_seconds <= 0.0 ||
+        spent.time_limits > 0)
+      break;
+    ++tried;
     Problem sub = analysis.problem();
     sub.goal = bodies[k];
     const Analysis body_analysis(sub);
-    Result r = sub.goal.empty() ? Result{} : plan(body_analysis, limits);
+    Result r = sub.goal.empty() ? Result{} : plan(body_analysis, within);
     if (sub.goal.empty()) r.status = Status::Solved;
+    spent.work += r.stats.work;
+    spent.ticks += r.stats.ticks;
+    spent.expansions += r.stats.expansions;
+    spent.conflicts_resolved += r.stats.conflicts_resolved;
+    spent.alternatives_pruned += r.stats.alternatives_pruned;
+    spent.time_limits += r.stats.time_limits;
+    spent.planning_seconds += r.stats.planning_seconds;
+    spent.wall_seconds += r.stats.wall_seconds;
     if (r.status != Status::Solved) {
       last = std::move(r);
       continue;
     }
     const bt::Tree test = bt::Tree::make_leaf(bt::Node::condition(atom));
     r.tree = r.tree.empty() ? test : bt::Tree::make_control(bt::NodeKind::Fallback, {test, r.tree});
-    return r;
+    r.stats.nodes = r.tree.size();
+    r.stats.depth = r.tree.depth();
+    return counted(std::move(r));
   }
   last.status = Status::GaveUp;
-  last.reason = "PA-BT found no tree for the first " + std::to_string(std::min(kMaxBodies, bodies.size())) +
-                " disjunct(s) of the goal: " + last.reason;
-  return last;
+  last.reason = "PA-BT found no tree for the first " + std::to_string(tried) + " of " + std::to_string(bodies.size()) +
+                " disjunct(s) of the goal within its budget: " + last.reason;
+  return counted(std::move(last));
 }
 
 PabtStage try_pabt(const Analysis& analysis, const SolveOptions& options) {
@@ -574,7 +612,7 @@ void improve(const Task& t, const SolveOptions& options, const GreedyOptions& gr
 void shorten(const Task& t, const ShortenLimits& limits, std::uint64_t cap, std::size_t lower_bound, Candidates& c,
              Passes& passes) {
   ShortenLimits sl = limits;
-  sl.max_work = std::min(sl.max_work, cap);
+  sl.max_work = std::min(std::max(sl.max_work, sl.work_per_action * c.best.size()), cap);
   sl.max_seconds = std::min(sl.max_seconds, passes.clocks.left());
   ShortenStats ss;
   // Windows end at a regressed condition, which says nothing sound about a derived atom.
