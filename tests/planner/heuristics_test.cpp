@@ -6,6 +6,8 @@
 #include <set>
 #include <string>
 
+#include "btforge/model/pddl_reader.hpp"
+#include "btforge/model/state.hpp"
 #include "btforge/planner/heuristics/landmarks.hpp"
 #include "btforge/planner/search/open_list.hpp"
 #include "btforge/planner/heuristics/relaxed.hpp"
@@ -20,9 +22,9 @@ using testing::action_named;
 using testing::literal_named;
 using testing::packed;
 
-// The room is reached by enter (needs open) or climb (needs ladder): neither is a landmark, and
-// backchaining stops at inside (key, needed by both ways, is a landmark it does not find: the
-// graph is sound, not complete).
+// The room is reached by enter (needs open) or climb (needs ladder): neither is a landmark. key,
+// which unlock and fetch_ladder both need, is one: every way in needs it one step back, so it
+// is true before inside (a natural ordering), though not necessarily when inside is reached.
 // A door task: take a key from the start, `actions` (YAML lines) do the rest; goal inside.
 std::string door_task(const std::string& actions) {
   return "domain: door\ntypes:\n  thing: [token]\npredicates:\n  start: []\n  key: []\n  open: []\n  ladder: []\n"
@@ -57,17 +59,111 @@ TEST(RelaxedHeuristic, NativeConditionalEffectIsAnAchieverUnderItsCondition) {
   EXPECT_EQ(h.lmcut(init.data()), 2);
 }
 
-TEST(Landmarks, AlternativeAchieversShareNoLandmark) {
+TEST(Landmarks, AlternativeAchieversShareTheirPreconditionsPrecondition) {
   const auto l = testing::load_text(kKeyDoor);
   ASSERT_TRUE(l.ok()) << l.errors;
   const model::Grounded& g = *l.grounded;
   const auto init = packed(g, l.problem().init);
   const LandmarkGraph lm(g, l.problem().goal, init.data());
-  ASSERT_EQ(lm.size(), 1u);
+  ASSERT_EQ(lm.size(), 2u);
   EXPECT_EQ(lm.fact(0), literal_named(g, "inside"));
   EXPECT_TRUE(lm.is_goal(0));
   EXPECT_TRUE(lm.parents(0).empty());
   EXPECT_EQ(lm.index_of(literal_named(g, "open")), -1);
+  EXPECT_EQ(lm.index_of(literal_named(g, "ladder")), -1);
+  const std::int32_t key = lm.index_of(literal_named(g, "key"));
+  ASSERT_GE(key, 0);
+  EXPECT_EQ(lm.natural_parents(0), std::vector<std::int32_t>{key});
+  // inside and key are both ahead at init.
+  testing::LandmarkWalk walk(g, lm, l.problem().init);
+  EXPECT_EQ(walk.count(), 2);
+  EXPECT_EQ(walk.step("take_key"), 1);
+}
+
+// A freecell-like task (Fast Downward's lm_rhw finds clear(c) before home(c) in freecell through
+// the domain transition graph of c's top): card b is under a; b goes home from the column, which
+// needs it clear, or from a cell, which it enters only when clear. So clear(b) is a landmark
+// before home(b), two ways: the count at init is 2 (home(b), clear(b)); unstacking a reaches
+// clear(b) (1), and when b then goes to the cell clear(b) is not needed again: a natural
+// ordering, not a greedy-necessary one (still 1, not 2).
+const char* const kCells = R"(
+(define (domain cells)
+  (:requirements :strips)
+  (:predicates (on ?x ?y) (clear ?x) (table ?x) (incell ?x) (home ?x))
+  (:action unstack :parameters (?x ?y)
+    :precondition (and (on ?x ?y) (clear ?x))
+    :effect (and (clear ?y) (table ?x) (not (on ?x ?y))))
+  (:action tocell :parameters (?x)
+    :precondition (clear ?x)
+    :effect (and (incell ?x) (not (clear ?x))))
+  (:action tohome :parameters (?x)
+    :precondition (clear ?x)
+    :effect (and (home ?x) (not (clear ?x))))
+  (:action cellhome :parameters (?x)
+    :precondition (incell ?x)
+    :effect (and (home ?x) (not (incell ?x)))))
+)";
+const char* const kCellsProblem = R"(
+(define (problem one) (:domain cells) (:objects a b)
+  (:init (on a b) (clear a)) (:goal (home b)))
+)";
+
+TEST(Landmarks, APreconditionEveryWayNeedsOneStepBackIsANaturalLandmark) {
+  const testing::Loaded l = testing::from_load(model::load_pddl_text(kCells, "d.pddl", kCellsProblem, "p.pddl"));
+  ASSERT_TRUE(l.ok()) << l.errors;
+  const model::Grounded& g = *l.grounded;
+  const auto init = packed(g, l.problem().init);
+  const LandmarkGraph lm(g, l.problem().goal, init.data());
+  const std::int32_t home = lm.index_of(literal_named(g, "home(b)"));
+  const std::int32_t clear = lm.index_of(literal_named(g, "clear(b)"));
+  ASSERT_GE(home, 0);
+  ASSERT_GE(clear, 0);
+  EXPECT_TRUE(lm.parents(bt::to_index(home)).empty());
+  EXPECT_EQ(lm.natural_parents(bt::to_index(home)), std::vector<std::int32_t>{clear});
+  // clear(b) is backchained in turn: unstack(a,b) needs on(a,b) and clear(a), both true at init.
+  EXPECT_EQ(lm.parents(bt::to_index(clear)).size(), 2u);
+  EXPECT_EQ(lm.index_of(literal_named(g, "incell(b)")), -1);
+  testing::LandmarkWalk walk(g, lm, l.problem().init);
+  EXPECT_EQ(walk.count(), 2);
+  EXPECT_EQ(walk.step("unstack(a,b)"), 1);
+  EXPECT_EQ(walk.step("tocell(b)"), 1);
+  EXPECT_EQ(walk.step("cellhome(b)"), 0);
+}
+
+// Every landmark holds somewhere on every plan, and a natural parent no later than its child
+// first does: checked on the optimal plans of random tasks, where the look one step back finds
+// landmarks on some.
+TEST(Landmarks, NaturalLandmarksHoldBeforeTheirChildrenOnRandomPlans) {
+  int with_natural = 0;
+  for (std::uint64_t seed = 0; seed < 300; ++seed) {
+    const auto l = testing::load_text(testing::random_strips_yaml(seed, true, 10, 20));
+    ASSERT_TRUE(l.ok()) << l.errors;
+    const model::Grounded& g = *l.grounded;
+    const Problem p = l.problem();
+    const auto w = packed(g, p.init);
+    const LandmarkGraph lm(g, p.goal, w.data());
+    const SearchResult a = astar_search(p, {});
+    if (a.outcome != SearchOutcome::Found) continue;
+    // first[i]: the index of the first state of the plan's trajectory where landmark i holds.
+    std::vector<std::size_t> first(lm.size(), a.plan.size() + 1);
+    model::State s = p.init;
+    for (std::size_t t = 0; t <= a.plan.size(); ++t) {
+      for (std::size_t i = 0; i < lm.size(); ++i)
+        for (model::LiteralId f : lm.facts(i))
+          if (first[i] > a.plan.size() && s.test(bt::to_index(f))) first[i] = t;
+      if (t < a.plan.size()) model::apply(g, a.plan[t], s);
+    }
+    bool any = false;
+    for (std::size_t i = 0; i < lm.size(); ++i) {
+      EXPECT_LE(first[i], a.plan.size()) << "seed " << seed << ": " << g.literal_name(lm.fact(i));
+      for (std::int32_t q : lm.natural_parents(i)) {
+        any = true;
+        EXPECT_LT(first[bt::to_index(q)], first[i]) << "seed " << seed;
+      }
+    }
+    with_natural += any ? 1 : 0;
+  }
+  EXPECT_GT(with_natural, 5);
 }
 
 // key -> open -> inside, one way only: every step is a landmark, ordered.

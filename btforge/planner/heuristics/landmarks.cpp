@@ -12,6 +12,9 @@ void set_bit(std::uint64_t* s, std::size_t i) { s[i >> 6] |= std::uint64_t{1} <<
 // Backchaining looks at every landmark once; past this many the graph stops growing (each one
 // costs a relaxed exploration of the whole task).
 constexpr std::size_t kMaxLandmarks = 4096;
+// The look one step further back (LandmarkGraph's constructor) visits each possible first
+// achiever's preconditions' achievers; past this many achievers of one landmark it is skipped.
+constexpr std::size_t kMaxLookaheadAchievers = 2048;
 
 }  // namespace
 
@@ -27,6 +30,7 @@ LandmarkGraph::LandmarkGraph(const model::Grounded& g, const std::vector<model::
   const auto new_landmark = [&](std::vector<model::LiteralId> lits) {
     facts_.push_back(std::move(lits));
     parents_.emplace_back();
+    natural_parents_.emplace_back();
     goal_.push_back(0);
     return facts_.size() - 1;
   };
@@ -37,6 +41,11 @@ LandmarkGraph::LandmarkGraph(const model::Grounded& g, const std::vector<model::
   };
   const auto order = [&](std::size_t parent, std::size_t child) {
     auto& ps = parents_[child];
+    if (std::find(ps.begin(), ps.end(), static_cast<std::int32_t>(parent)) == ps.end())
+      ps.push_back(static_cast<std::int32_t>(parent));
+  };
+  const auto natural = [&](std::size_t parent, std::size_t child) {
+    auto& ps = natural_parents_[child];
     if (std::find(ps.begin(), ps.end(), static_cast<std::int32_t>(parent)) == ps.end())
       ps.push_back(static_cast<std::int32_t>(parent));
   };
@@ -102,8 +111,43 @@ LandmarkGraph::LandmarkGraph(const model::Grounded& g, const std::vector<model::
     order(k, child);
   };
 
-  std::vector<model::LiteralId> shared;
+  std::vector<model::LiteralId> shared, implied, need;
   std::vector<model::ActionId> achievers;
+  // Per literal q, for the landmark being backchained (its round): the preconditions every
+  // achiever of q possible before the landmark shares (sorted; none when q is unreachable).
+  bt::IdVector<std::uint32_t, model::LiteralId> stamp(n, 0);
+  bt::IdVector<std::vector<model::LiteralId>, model::LiteralId> before_of(n);
+  std::uint32_t stamp_round = 0;
+  const auto needed_before = [&](model::LiteralId q, const std::vector<model::LiteralId>& lits,
+                                 std::uint32_t round) -> const std::vector<model::LiteralId>& {
+    std::vector<model::LiteralId>& out = before_of[q];
+    if (stamp[q] == round) return out;
+    stamp[q] = round;
+    out.clear();
+    bool first = true;
+    for (model::ActionId b : g.achievers_of(q)) {
+      const auto& pre = g.action(b).pre;
+      if (!use(b) || !std::all_of(pre.begin(), pre.end(), [&](model::LiteralId p) { return reached[p] != 0; }))
+        continue;
+      // An action that adds the landmark too cannot come before its first achiever.
+      const auto& add_b = g.action(b).add;
+      if (std::any_of(add_b.begin(), add_b.end(),
+                      [&](model::LiteralId x) { return std::find(lits.begin(), lits.end(), x) != lits.end(); }))
+        continue;
+      std::vector<model::LiteralId> sorted(pre.begin(), pre.end());
+      std::sort(sorted.begin(), sorted.end());
+      if (first) {
+        out.swap(sorted);
+        first = false;
+      } else {
+        std::vector<model::LiteralId> both;
+        std::set_intersection(out.begin(), out.end(), sorted.begin(), sorted.end(), std::back_inserter(both));
+        out.swap(both);
+      }
+      if (out.empty()) break;
+    }
+    return out;
+  };
   // Per disjunction class: the atoms the possible first achievers need, and how many achievers
   // need one.
   std::vector<std::pair<std::int32_t, model::LiteralId>> class_atoms;
@@ -144,6 +188,39 @@ LandmarkGraph::LandmarkGraph(const model::Grounded& g, const std::vector<model::
     }
     for (model::LiteralId p : shared)
       if (std::find(lits.begin(), lits.end(), p) == lits.end()) order(add(p), i);
+    // One step further back: what every possible first achiever needs either itself or through a
+    // precondition false in init whose possible achievers all need it (clear(c) before home(c) in
+    // freecell, where one achiever needs incell(c) instead and every way into the cell needs
+    // clear(c)). True before the landmark, not necessarily at the same time: an ordering that
+    // neither delays acceptance nor makes it required again.
+    if (!achievers.empty() && achievers.size() <= kMaxLookaheadAchievers) {
+      stamp_round += 1;
+      bool first_need = true;
+      implied.clear();
+      for (model::ActionId a : achievers) {
+        need.assign(g.action(a).pre.begin(), g.action(a).pre.end());
+        for (model::LiteralId q : g.action(a).pre)
+          if (!bit(init, bt::to_index(q))) {
+            const std::vector<model::LiteralId>& before = needed_before(q, lits, stamp_round);
+            need.insert(need.end(), before.begin(), before.end());
+          }
+        std::sort(need.begin(), need.end());
+        need.erase(std::unique(need.begin(), need.end()), need.end());
+        if (first_need) {
+          implied.swap(need);
+          first_need = false;
+        } else {
+          std::vector<model::LiteralId> both;
+          std::set_intersection(implied.begin(), implied.end(), need.begin(), need.end(), std::back_inserter(both));
+          implied.swap(both);
+        }
+        if (implied.empty()) break;
+      }
+      for (model::LiteralId p : implied)
+        if (std::find(lits.begin(), lits.end(), p) == lits.end() &&
+            !std::binary_search(shared.begin(), shared.end(), p) && !bit(init, bt::to_index(p)))
+          natural(add(p), i);
+    }
     if (!disjunctive || achievers.empty()) continue;
     // Classes every possible first achiever needs an atom of, those atoms not simple landmarks.
     class_atoms.clear();

@@ -42,6 +42,9 @@ class LandmarkGraph {
   bool is_disjunctive(std::size_t i) const { return disjunctive_[i] != 0; }
   // Landmarks that must hold when landmark i is first made true (indices).
   const std::vector<std::int32_t>& parents(std::size_t i) const { return parents_[i]; }
+  // Landmarks that are true at some point before landmark i is first made true, not necessarily
+  // then (natural orderings): they neither gate its acceptance nor are required again for it.
+  const std::vector<std::int32_t>& natural_parents(std::size_t i) const { return natural_parents_[i]; }
   bool is_goal(std::size_t i) const { return goal_[i] != 0; }
   // The index of the (simple) landmark on literal l, -1 when l is none.
   std::int32_t index_of(model::LiteralId l) const { return index_[l]; }
@@ -72,7 +75,7 @@ class LandmarkGraph {
   std::vector<model::LiteralId> first_;
   std::vector<std::uint8_t> disjunctive_;
   bool any_disjunctive_ = false;
-  std::vector<std::vector<std::int32_t>> parents_, children_;
+  std::vector<std::vector<std::int32_t>> parents_, children_, natural_parents_;
   std::vector<std::uint8_t> goal_;
   bt::IdVector<std::int32_t, model::LiteralId> index_;  // literal -> simple landmark, -1
   // literal -> the disjunctive landmarks it is in (one, unless a simple landmark found later
