@@ -504,6 +504,7 @@ FirstSearch first_search(const Task& t, const SolveOptions& options, const Greed
     o.type_based = false;
     o.novelty = false;
     o.disjunctive_landmarks = disjunctive;
+    o.one_step_landmarks = true;
     return o;
   };
   const bool lama_differs = greedy.preferred && greedy.landmarks && greedy.landmark_preferred;

@@ -19,7 +19,8 @@ constexpr std::size_t kMaxLookaheadAchievers = 2048;
 }  // namespace
 
 LandmarkGraph::LandmarkGraph(const model::Grounded& g, const std::vector<model::LiteralId>& goal,
-                             const std::uint64_t* init, const std::vector<char>& usable, bool disjunctive)
+                             const std::uint64_t* init, const std::vector<char>& usable, bool disjunctive,
+                             bool one_step_back)
     : g_(g), index_(g.literal_count(), -1), in_disjunction_(g.literal_count()) {
   const std::size_t n = g.literal_count();
   const auto use = [&](model::ActionId a) { return usable.empty() || usable[bt::to_index(a)] != 0; };
@@ -193,7 +194,7 @@ LandmarkGraph::LandmarkGraph(const model::Grounded& g, const std::vector<model::
     // freecell, where one achiever needs incell(c) instead and every way into the cell needs
     // clear(c)). True before the landmark, not necessarily at the same time: an ordering that
     // neither delays acceptance nor makes it required again.
-    if (!achievers.empty() && achievers.size() <= kMaxLookaheadAchievers) {
+    if (one_step_back && !achievers.empty() && achievers.size() <= kMaxLookaheadAchievers) {
       stamp_round += 1;
       bool first_need = true;
       implied.clear();

@@ -30,9 +30,11 @@ namespace btforge::planner {
 class LandmarkGraph {
  public:
   // `usable`: actions the relaxation may use (empty: all). `init`: packed state. `disjunctive`:
-  // whether disjunctive landmarks are looked for.
+  // whether disjunctive landmarks are looked for. `one_step_back`: whether backchaining also
+  // looks one step behind the possible first achievers (natural_parents), as Fast Downward's
+  // lm_rhw finds such landmarks in its domain transition graphs.
   LandmarkGraph(const model::Grounded& g, const std::vector<model::LiteralId>& goal, const std::uint64_t* init,
-                const std::vector<char>& usable = {}, bool disjunctive = true);
+                const std::vector<char>& usable = {}, bool disjunctive = true, bool one_step_back = true);
 
   std::size_t size() const { return facts_.size(); }
   // Landmark i's literal; a disjunctive landmark's first.

@@ -32,8 +32,9 @@ std::vector<model::LiteralId> landmarks_of(const model::Grounded& g, model::Lite
                                            const std::vector<char>& usable) {
   std::vector<std::uint64_t> packed;
   boost::to_block_range(state, std::back_inserter(packed));
-  // Simple landmarks only: the agenda orders literals.
-  const LandmarkGraph graph(g, {goal}, packed.data(), usable, false);
+  // Simple landmarks only: the agenda orders literals; backchained as before the look one step
+  // back, which the agenda was measured without.
+  const LandmarkGraph graph(g, {goal}, packed.data(), usable, false, false);
   std::vector<model::LiteralId> out;
   for (std::size_t i = 0; i < graph.size(); ++i) out.push_back(graph.fact(i));
   return out;

@@ -370,10 +370,10 @@ SearchResult greedy_search(const Problem& problem, const SearchLimits& limits, c
   };
   // Lazy (deferred) evaluation: an entry is (parent, action), queued under the parent's values,
   // and the state it leads to is made and evaluated only when popped.
-  std::optional<LandmarkGraph> lm = options.landmarks
-                                        ? std::optional<LandmarkGraph>(std::in_place, sp.g, problem.goal, sp.state(0),
-                                                                       usable, options.disjunctive_landmarks)
-                                        : std::nullopt;
+  std::optional<LandmarkGraph> lm =
+      options.landmarks ? std::optional<LandmarkGraph>(std::in_place, sp.g, problem.goal, sp.state(0), usable,
+                                                       options.disjunctive_landmarks, options.one_step_landmarks)
+                        : std::nullopt;
   const bool costed = options.costs && has_action_costs(sp.g);
   h.use_action_costs(costed);
   if (lm && costed) lm->use_action_costs(true);

@@ -73,6 +73,12 @@ struct GreedyOptions {
   // stage of btforge/planner/solve) they solve childsnack pfile11-2 in 618 states but lose hiking
   // ptesting-2-2-8 (bench/RESULTS.md, "Childsnack: disjunctive landmarks").
   bool disjunctive_landmarks = false;
+  // Landmarks found one step behind the possible first achievers too (LandmarkGraph's
+  // one_step_back): with them the count matches Fast Downward's lm_rhw on freecell (p20: 96 at
+  // init, not 52), so LAMA-first's stages (btforge/planner/solve) take them. Off by default: in
+  // the default configuration they cost freecell p15 and p18 their first search
+  // (bench/RESULTS.md, "Freecell p20: LAMA-first's difference").
+  bool one_step_landmarks = false;
   bool preferred = true;  // preferred-operator queues: FF's helpful actions, landmark achievers
   // Whether the landmark achievers (LandmarkGraph::preferred) count as preferred too. Fast
   // Downward's LAMA-first says no (landmark_sum with pref=false); here they help or hurt by the
