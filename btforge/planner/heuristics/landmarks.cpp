@@ -9,6 +9,19 @@ namespace {
 bool bit(const std::uint64_t* s, std::size_t i) { return (s[i >> 6] >> (i & 63)) & 1U; }
 void set_bit(std::uint64_t* s, std::size_t i) { s[i >> 6] |= std::uint64_t{1} << (i & 63); }
 
+// Narrows `common` to the literals also in `sorted` (sorted too); the first set (`first`) is
+// taken whole. Backchaining intersects the preconditions of alternative achievers with it.
+void keep_common(std::vector<model::LiteralId>& common, std::vector<model::LiteralId>& sorted, bool& first) {
+  if (first) {
+    common.swap(sorted);
+    first = false;
+    return;
+  }
+  std::vector<model::LiteralId> both;
+  std::set_intersection(common.begin(), common.end(), sorted.begin(), sorted.end(), std::back_inserter(both));
+  common.swap(both);
+}
+
 // Backchaining looks at every landmark once; past this many the graph stops growing (each one
 // costs a relaxed exploration of the whole task).
 constexpr std::size_t kMaxLandmarks = 4096;
@@ -137,14 +150,7 @@ LandmarkGraph::LandmarkGraph(const model::Grounded& g, const std::vector<model::
         continue;
       std::vector<model::LiteralId> sorted(pre.begin(), pre.end());
       std::sort(sorted.begin(), sorted.end());
-      if (first) {
-        out.swap(sorted);
-        first = false;
-      } else {
-        std::vector<model::LiteralId> both;
-        std::set_intersection(out.begin(), out.end(), sorted.begin(), sorted.end(), std::back_inserter(both));
-        out.swap(both);
-      }
+      keep_common(out, sorted, first);
       if (out.empty()) break;
     }
     return out;
@@ -177,14 +183,7 @@ LandmarkGraph::LandmarkGraph(const model::Grounded& g, const std::vector<model::
     for (model::ActionId a : achievers) {
       std::vector<model::LiteralId> pre = g.action(a).pre;
       std::sort(pre.begin(), pre.end());
-      if (first) {
-        shared = std::move(pre);
-        first = false;
-      } else {
-        std::vector<model::LiteralId> both;
-        std::set_intersection(shared.begin(), shared.end(), pre.begin(), pre.end(), std::back_inserter(both));
-        shared.swap(both);
-      }
+      keep_common(shared, pre, first);
       if (shared.empty()) break;
     }
     for (model::LiteralId p : shared)
@@ -207,14 +206,7 @@ LandmarkGraph::LandmarkGraph(const model::Grounded& g, const std::vector<model::
           }
         std::sort(need.begin(), need.end());
         need.erase(std::unique(need.begin(), need.end()), need.end());
-        if (first_need) {
-          implied.swap(need);
-          first_need = false;
-        } else {
-          std::vector<model::LiteralId> both;
-          std::set_intersection(implied.begin(), implied.end(), need.begin(), need.end(), std::back_inserter(both));
-          implied.swap(both);
-        }
+        keep_common(implied, need, first_need);
         if (implied.empty()) break;
       }
       for (model::LiteralId p : implied)
