@@ -163,12 +163,12 @@ CommandRun add_check_command(CLI::App& app) {
   sub->add_flag("--json", opt->json, "Print a machine-readable summary on stdout");
   sub->add_option("--max-ground", opt->max_ground, "Largest number of ground actions to allow")
       ->capture_default_str()
-      ->check(count_in(1, 1'000'000'000));
+      ->transform(count_in(1, 1'000'000'000));
   sub->add_option(
          "--max-variants", opt->max_variants,
          "Most variants one ground action's conditional effects compile into; past it they stay native (one leaf)")
       ->capture_default_str()
-      ->check(count_in(1, 1'000'000));
+      ->transform(count_in(1, 1'000'000));
   return [opt]() {
     auto loaded = load_domain(opt->domain, opt->max_ground, opt->problem, opt->max_variants);
     if (!loaded) return kExitInvalid;

@@ -399,35 +399,35 @@ CommandRun add_compare_command(CLI::App& app) {
       ->required();
   sub->add_option("--runs", opt->runs, "Runs (seeds) of each GA variant")
       ->capture_default_str()
-      ->check(count_in(1, 1000));
+      ->transform(count_in(1, 1000));
   sub->add_option("--generations", opt->ga.generations, "GA generations (default: the ga: section, else 200)")
-      ->check(count_in(1, ga::kMaxGenerations));
+      ->transform(count_in(1, ga::kMaxGenerations));
   sub->add_option("--population", opt->ga.population, "GA population P (default: the ga: section, else 16)")
-      ->check(count_in(2, ga::kMaxPopulation));
+      ->transform(count_in(2, ga::kMaxPopulation));
   sub->add_option("--episodes", opt->episodes, "Evaluation episodes per final tree (the same seeds for every tree)")
       ->capture_default_str()
-      ->check(count_in(1, 1000000));
+      ->transform(count_in(1, 1000000));
   sub->add_option("--ga-episodes", opt->ga.episodes,
                   "Episodes per GA evaluation K (default: the ga: section, else 5 in a disturbed world, which "
                   "compare's always is unless the ga: section makes it deterministic, else 1)")
-      ->check(count_in(1, 1000000));
+      ->transform(count_in(1, 1000000));
   add_world_flag(*sub, opt->world);
   add_max_ticks_flag(*sub, opt->ga.max_ticks, "", true);
   add_disturbance_flags(*sub, opt->disturbances, "",
                         "default: the domain's disturbances: section; 0.1 when nothing else disturbs the world");
   sub->add_option("--seed", opt->seed, "Seed of the GA runs and the evaluation episodes")
       ->capture_default_str()
-      ->check(seed_value());
+      ->transform(seed_value());
   sub->add_option("--threads", opt->ga.threads, "Threads for the GA and the evaluation (never changes the result)")
-      ->check(count_in(1, 1024));
+      ->transform(count_in(1, 1024));
   sub->add_option("--max-ground", opt->max_ground, "Largest number of ground actions to allow")
       ->capture_default_str()
-      ->check(count_in(1, 1'000'000'000));
+      ->transform(count_in(1, 1'000'000'000));
   sub->add_option(
          "--max-variants", opt->max_variants,
          "Most variants one ground action's conditional effects compile into; past it they stay native (one leaf)")
       ->capture_default_str()
-      ->check(count_in(1, 1'000'000));
+      ->transform(count_in(1, 1'000'000));
   add_policy_flags(*sub, opt->policy,
                    "Default: goal, for the evaluation episodes; the GA's fitness episodes follow the ga: section's "
                    "until (default status)");

@@ -581,21 +581,21 @@ CommandRun add_evolve_command(CLI::App& app) {
                   "Initial population: planner, random or mixed (default: the ga: section, else planner)")
       ->transform(one_of({"planner", "random", "mixed"}));
   sub->add_option("--population", opt->ga.population, "Population size P (elites + crossovers + mutations)")
-      ->check(count_in(2, ga::kMaxPopulation));
+      ->transform(count_in(2, ga::kMaxPopulation));
   sub->add_option("--generations", opt->ga.generations, "Generations, the initial one included")
-      ->check(count_in(1, ga::kMaxGenerations));
+      ->transform(count_in(1, ga::kMaxGenerations));
   sub->add_option("--threads", opt->ga.threads, "Evaluation threads (never changes the result)")
-      ->check(count_in(1, ga::kMaxThreads));
+      ->transform(count_in(1, ga::kMaxThreads));
   sub->add_option("--episodes", opt->ga.episodes, "Episodes per evaluation (disturbed worlds)")
-      ->check(count_in(1, ga::kMaxEpisodes));
-  auto* seed = sub->add_option("--seed", opt->seed, "Run seed")->check(seed_value());
+      ->transform(count_in(1, ga::kMaxEpisodes));
+  auto* seed = sub->add_option("--seed", opt->seed, "Run seed")->transform(seed_value());
   auto* held_out =
       sub->add_option(
              "--held-out", opt->held_out,
              "Episodes of the final check of the best and the planner's tree on fresh draws (disturbed worlds; "
              "a deterministic one runs 1; 0 skips it)")
           ->capture_default_str()
-          ->check(count_in(0, ga::kMaxEpisodes));
+          ->transform(count_in(0, ga::kMaxEpisodes));
   sub->add_option("--selection", opt->ga.selection, "tournament or elitist")
       ->transform(one_of({"tournament", "elitist"}));
   sub->add_option("--objective", opt->ga.objective,
@@ -615,12 +615,12 @@ CommandRun add_evolve_command(CLI::App& app) {
                   "Continue the run checkpointed in DIR (in its world, with its disturbances)");
   sub->add_option("--max-ground", opt->max_ground, "Largest number of ground actions to allow")
       ->capture_default_str()
-      ->check(count_in(1, 1'000'000'000));
+      ->transform(count_in(1, 1'000'000'000));
   sub->add_option(
          "--max-variants", opt->max_variants,
          "Most variants one ground action's conditional effects compile into; past it they stay native (one leaf)")
       ->capture_default_str()
-      ->check(count_in(1, 1'000'000));
+      ->transform(count_in(1, 1'000'000));
   add_policy_flags(*sub, opt->policy,
                    "Default: the ga: section's until, else status (a tree that ever fails pays for it)");
   sub->add_flag("--json", opt->json, "Print the summary as JSON on stdout");

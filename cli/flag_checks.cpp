@@ -6,6 +6,7 @@
 #include <string>
 
 #include "btforge/bt/tree_parse.hpp"
+#include "btforge/io/text.hpp"
 #include "btforge/model/names.hpp"
 
 namespace btforge::cli {
@@ -14,25 +15,17 @@ namespace {
 // The value as the user typed it, cut and with control bytes escaped, for the message.
 std::string shown(const std::string& text) { return bt::shown_token(text, false); }
 
+// A leading '+' is allowed on a flag (a shell script's "+$n"); the digits are decimal.
 bool whole_number(const std::string& text, std::uint64_t& value) {
-  const char* begin = text.data();
-  const char* end = begin + text.size();
-  if (begin != end && *begin == '+') ++begin;
-  if (begin == end) return false;
-  auto [ptr, ec] = std::from_chars(begin, end, value);
-  return ptr == end && ec == std::errc();
+  return io::decimal_whole(!text.empty() && text[0] == '+' ? std::string_view(text).substr(1) : std::string_view(text),
+                           value);
 }
 
-// Decimal notation only, as docs/commands.md "Files and safety" promises: strtod would also take leading
-// blanks, hexadecimal floats ("0x1p-1") and an underflow to 0 ("1e-400").
+// Decimal notation only, as docs/commands.md "Files and safety" promises (io::decimal_number); a
+// leading '+' as for whole numbers.
 bool finite_number(const std::string& text, double& value) {
-  const char* begin = text.data();
-  const char* end = begin + text.size();
-  if (begin != end && *begin == '+') ++begin;
-  if (begin == end || !(std::isdigit(static_cast<unsigned char>(*begin)) || *begin == '.' || *begin == '-'))
-    return false;
-  auto [ptr, ec] = std::from_chars(begin, end, value, std::chars_format::general);
-  return ptr == end && ec == std::errc() && std::isfinite(value);
+  return io::decimal_number(!text.empty() && text[0] == '+' ? std::string_view(text).substr(1) : std::string_view(text),
+                            value);
 }
 
 std::string joined(const std::vector<std::string>& values, const char* separator) {
@@ -86,6 +79,17 @@ CLI::Validator non_empty() {
       "", "non-empty");
 }
 
+CLI::Validator spelled_as(std::vector<std::string> values) {
+  return CLI::Validator(
+      [values](std::string& text) -> std::string {
+        const std::string lower = lower_case(text);
+        for (const auto& v : values)
+          if (lower_case(v) == lower) text = v;
+        return {};
+      },
+      "");
+}
+
 CLI::Validator one_of(std::vector<std::string> values) {
   const std::string description = "{" + joined(values, ",") + "}";
   return CLI::Validator(
@@ -123,6 +127,9 @@ CLI::Validator count_in(std::uint64_t lo, std::uint64_t hi) {
         }
         if (v < lo) return "must be at least " + std::to_string(lo);
         if (v > hi) return "must be at most " + std::to_string(hi);
+        // CLI11 converts the text again, reading "010" as octal eight and refusing "08" in its
+        // own words: hand it the number in the notation this check read.
+        text = std::to_string(v);
         return {};
       },
       "INT in [" + std::to_string(lo) + " - " + std::to_string(hi) + "]");
@@ -156,6 +163,7 @@ CLI::Validator seed_value() {
         std::uint64_t v = 0;
         if (!whole_number(text, v))
           return "must be a whole number from 0 to 18446744073709551615, not '" + shown(text) + "'";
+        text = std::to_string(v);  // as count_in: CLI11 would read "010" as octal
         return {};
       },
       "UINT64");

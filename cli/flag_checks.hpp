@@ -10,7 +10,9 @@
 
 namespace btforge::cli {
 
-// A whole number in [lo, hi], digits only.
+// A whole number in [lo, hi], decimal digits only. It rewrites the text to the number it read, so
+// CLI11's own conversion after it never reads "010" as octal: add it with ->transform, not
+// ->check (CLI11 hands a check a copy of the text). The same holds for seed_value.
 CLI::Validator count_in(std::uint64_t lo, std::uint64_t hi);
 // A finite number in [0, 1], in decimal notation (no blanks, no hexadecimal, no underflow).
 CLI::Validator probability();
@@ -22,6 +24,10 @@ CLI::Validator seed_value();
 // Not the empty string: `--tree "$UNSET"` must not read as "no --tree" (the planner's tree, a
 // run saved nowhere). main.cpp adds it to every option that takes a value.
 CLI::Validator non_empty();
+
+// A value that is one of `values` but for its case is rewritten to its spelling there; anything
+// else passes unchanged, for a later check that knows more (cli/worlds.cpp world_problem).
+CLI::Validator spelled_as(std::vector<std::string> values);
 
 // One of `values`, in any case ("PNG" is png): the value is rewritten to its spelling in
 // `values`; anything else is refused with the list and the closest value.

@@ -51,7 +51,9 @@ bool max_ticks_from_planner(const LoadedDomain& loaded, const GaFlags& flags) {
 std::uint64_t ga_max_ticks(const LoadedDomain& loaded, const GaFlags& flags, std::uint64_t configured,
                            const bt::Tree* planner_tree) {
   if (!max_ticks_from_planner(loaded, flags) || !planner_tree) return configured;
-  return std::max(configured, sim::task_max_ticks(*planner_tree, loaded.grounded));
+  // Capped at the GA's bound: a domain of long durations gives a derived limit past it, which the
+  // GA's validation would then refuse in words about a max_ticks the user never set.
+  return std::min(std::max(configured, sim::task_max_ticks(*planner_tree, loaded.grounded)), ga::kMaxTicks);
 }
 
 bool tree_fits_ga_ticks(const LoadedDomain& loaded, const bt::Tree& planner_tree, std::uint64_t max_ticks) {

@@ -54,7 +54,7 @@ int run_command(int argc, char** argv) {
     sub->failure_message(flag_failure_message);
     sub->add_option("--max-input-mb", max_input_mb, "Largest input file (domain, tree) to read, in MiB")
         ->capture_default_str()
-        ->check(count_in(1, 1u << 20));
+        ->transform(count_in(1, 1u << 20));
     for (CLI::Option* o : sub->get_options())
       if (o->get_type_size_max() > 0) o->check(non_empty());
   }

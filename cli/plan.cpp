@@ -72,7 +72,7 @@ CommandRun add_plan_command(CLI::App& app) {
   sub->add_flag("--json", opt->json, "Print statistics and the tree as JSON on stdout");
   sub->add_option("--max-expansions", opt->limits.max_expansions, "Planner bound: condition expansions")
       ->capture_default_str()
-      ->check(count_in(1, 1'000'000'000));
+      ->transform(count_in(1, 1'000'000'000));
   sub->add_option("--max-seconds", opt->limits.max_seconds,
                   "Planner safety net: CPU seconds (the budgets are counted work; --json's time_limits "
                   "counts the nets that fired)")
@@ -85,15 +85,15 @@ CommandRun add_plan_command(CLI::App& app) {
       ->transform(one_of({"auto", "pabt", "search"}));
   sub->add_option("--max-states", opt->max_states, "Search bound: distinct states stored")
       ->capture_default_str()
-      ->check(count_in(1, 1'000'000'000));
+      ->transform(count_in(1, 1'000'000'000));
   sub->add_option("--max-ground", opt->max_ground, "Largest number of ground actions to allow")
       ->capture_default_str()
-      ->check(count_in(1, 1'000'000'000));
+      ->transform(count_in(1, 1'000'000'000));
   sub->add_option(
          "--max-variants", opt->max_variants,
          "Most variants one ground action's conditional effects compile into; past it they stay native (one leaf)")
       ->capture_default_str()
-      ->check(count_in(1, 1'000'000));
+      ->transform(count_in(1, 1'000'000));
   sub->add_flag("--retry-failed-steps", opt->retry_failed_steps,
                 "Leave PA-BT's fallback branch out where the plan's tree acts in every state it would: a step "
                 "that fails at random is retried next tick instead of a costlier route taken now (cheaper ticked "

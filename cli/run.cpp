@@ -362,10 +362,10 @@ CommandRun add_run_command(CLI::App& app) {
   add_world_flag(*sub, opt->world);
   sub->add_option("--episodes", opt->episodes, "Number of episodes")
       ->capture_default_str()
-      ->check(count_in(1, 1'000'000'000));
+      ->transform(count_in(1, 1'000'000'000));
   sub->add_option("--seed", opt->seed, "Run seed; episode i uses a seed derived from it")
       ->capture_default_str()
-      ->check(seed_value());
+      ->transform(seed_value());
   add_disturbance_flags(*sub, opt->disturbances);
   add_max_ticks_flag(*sub, opt->max_ticks);
   add_policy_flags(*sub, opt->policy, "Default: goal");
@@ -375,16 +375,16 @@ CommandRun add_run_command(CLI::App& app) {
                   "self-contained page");
   sub->add_option("--max-ground", opt->max_ground, "Largest number of ground actions to allow")
       ->capture_default_str()
-      ->check(count_in(1, 1'000'000'000));
+      ->transform(count_in(1, 1'000'000'000));
   sub->add_option(
          "--max-variants", opt->max_variants,
          "Most variants one ground action's conditional effects compile into; past it they stay native (one leaf)")
       ->capture_default_str()
-      ->check(count_in(1, 1'000'000));
+      ->transform(count_in(1, 1'000'000));
   sub->add_option("--list-failures", opt->list_failures,
                   "Without --json: list this many episodes that did not succeed, then count the rest")
       ->capture_default_str()
-      ->check(count_in(0, 1'000'000'000));
+      ->transform(count_in(0, 1'000'000'000));
   sub->add_flag("--json", opt->json, "Print the results as JSON on stdout");
   add_quiet_flag(*sub, opt->quiet);
   return [opt]() { return run(*opt); };

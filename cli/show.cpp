@@ -43,19 +43,19 @@ CommandRun add_show_command(CLI::App& app) {
                 "Run one episode first and mark every node with its status on the last tick (colours in pictures)");
   sub->add_option("--seed", opt->seed, "With --episode: the episode's seed")
       ->capture_default_str()
-      ->check(seed_value());
+      ->transform(seed_value());
   add_world_flag(*sub, opt->world, "With --episode: ");
   add_max_ticks_flag(*sub, opt->max_ticks, "With --episode: ");
   add_disturbance_flags(*sub, opt->disturbances, "With --episode: ");
   add_until_flag(*sub, opt->policy.until, "With --episode; default: goal");
   sub->add_option("--max-ground", opt->max_ground, "Largest number of ground actions to allow")
       ->capture_default_str()
-      ->check(count_in(1, 1'000'000'000));
+      ->transform(count_in(1, 1'000'000'000));
   sub->add_option(
          "--max-variants", opt->max_variants,
          "Most variants one ground action's conditional effects compile into; past it they stay native (one leaf)")
       ->capture_default_str()
-      ->check(count_in(1, 1'000'000));
+      ->transform(count_in(1, 1'000'000));
   return [opt]() {
     if (!opt->tree_file.empty() && !opt->genome.empty()) {
       std::cerr << "btforge show: error: give at most one of --tree FILE or --genome TEXT\n";

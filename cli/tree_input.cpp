@@ -5,6 +5,7 @@
 #include <iostream>
 #include <utility>
 
+#include "btforge/bt/tree_parse.hpp"
 #include "btforge/bt/tree_file.hpp"
 #include "btforge/bt/vocabulary.hpp"
 #include "btforge/model/names.hpp"
@@ -53,7 +54,8 @@ std::string argument_hint(const std::string& head, const std::vector<std::string
   if (!head_known) return out;
   for (std::size_t k = 0; k < args.size(); ++k) {
     if (taken[k]) continue;
-    out += "; " + head + " takes no '" + args[k] + "' as argument " + std::to_string(k + 1);
+    out += "; " + bt::shown_token(head, false) + " takes no " + bt::shown_token(args[k]) + " as argument " +
+           std::to_string(k + 1);
     if (ports && ports->size() == args.size()) out += " (" + (*ports)[k] + ")";
   }
   return out;

@@ -79,7 +79,7 @@ void add_depth_option(CLI::App& sub, int& depth) {
                  "dot/png/svg: draw only the first N levels (hidden subtrees are counted on their root; png and svg "
                  "of a big tree default to the levels that fit about 4000 px); html: show N levels, deeper subtrees "
                  "collapsed (default 4)")
-      ->check(count_in(1, 1000));
+      ->transform(count_in(1, 1000));
 }
 
 bool tree_output_available(const std::string& format) {

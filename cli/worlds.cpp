@@ -5,6 +5,7 @@
 #include <iostream>
 
 #include "cli/flag_checks.hpp"
+#include "btforge/bt/tree_parse.hpp"
 #include "btforge/replan/replan.hpp"
 
 #include "btforge/sim/scene_config.hpp"
@@ -30,8 +31,10 @@ void add_disturbance_flags(CLI::App& sub, DisturbanceFlags& flags, const std::st
                            const std::string& action_failure_default) {
   // The symbolic world has no bricks: the section's drops and knocks apply in physics only.
   const std::string section = "default: the domain's disturbances: section, else 0";
-  sub.add_option("--drop", flags.drop,
-                 help_text(prefix, "Probability that a carried brick is dropped, per carry (physics; " + section + ")"))
+  sub.add_option(
+         "--drop", flags.drop,
+         help_text(prefix, "Probability that a carried brick is dropped, per carry onto a brick or spot (physics; " +
+                               section + ")"))
       ->check(probability());
   sub.add_option(
          "--knock", flags.knock,
@@ -44,7 +47,11 @@ void add_disturbance_flags(CLI::App& sub, DisturbanceFlags& flags, const std::st
 }
 
 CLI::Option* add_world_flag(CLI::App& sub, std::string& world, const std::string& prefix) {
-  return sub.add_option("--world", world, help_text(prefix, "symbolic or physics"))->capture_default_str();
+  // "Physics" is read as physics, as --until and --format take any case; any other word is left to
+  // world_problem, which names the worlds this build has.
+  return sub.add_option("--world", world, help_text(prefix, "symbolic or physics"))
+      ->capture_default_str()
+      ->transform(spelled_as({"symbolic", "physics"}));
 }
 
 void add_max_ticks_flag(CLI::App& sub, std::uint64_t& max_ticks, const std::string& prefix, bool ga_section) {
@@ -56,7 +63,7 @@ void add_max_ticks_flag(CLI::App& sub, std::uint64_t& max_ticks, const std::stri
                                        "tree takes to the goal in the undisturbed symbolic world, "
                                        "at least " +
                                        std::to_string(sim::kMinMaxTicks) + ")"))
-      ->check(count_in(1, 1'000'000'000));
+      ->transform(count_in(1, 1'000'000'000));
 }
 
 std::uint64_t max_ticks_of(std::uint64_t flag, const bt::Tree& tree, const model::Grounded& grounded) {
@@ -122,7 +129,7 @@ nlohmann::json disturbances_json(const model::Disturbances& disturbances) {
 std::string world_problem(const std::string& name, const model::Disturbances& disturbances) {
   const std::vector<std::string> names = world_names();
   if (std::find(names.begin(), names.end(), name) == names.end()) {
-    std::string e = "unknown world '" + name + "' (choose from:";
+    std::string e = "unknown world " + bt::shown_token(name) + " (choose from:";
     for (const auto& n : names) e += ' ' + n;
     return e + ")";
   }

@@ -2,12 +2,15 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <optional>
 #include <tuple>
 #include <utility>
 
 #include "btforge/bt/genome.hpp"
+#include "btforge/io/text.hpp"
 #include "btforge/model/yaml_location.hpp"
+#include "btforge/model/yaml_scalars.hpp"
 #include "btforge/model/yaml_section.hpp"
 
 namespace btforge::ga {
@@ -187,60 +190,55 @@ ConfigParse read_ga_config(const YAML::Node& ga, const std::string& file, GaConf
     out.given.insert(key);
     // The range in the message, so the fix is in it.
     auto as_int = [&](int& dst, long long lo, long long hi) {
-      try {
-        const long long x = v.as<long long>();
-        if (x < lo || x > hi) {
-          error(v, "ga." + key + " must be an integer from " + std::to_string(lo) + " to " + std::to_string(hi));
-          return;
-        }
-        dst = static_cast<int>(x);
-      } catch (const YAML::Exception&) {
+      // Decimal digits, as the flags read them: yaml-cpp's as<long long> takes "010" as octal
+      // eight and "0x10" as sixteen. Every lower bound here is 0 or more, so no sign is needed.
+      std::uint64_t x = 0;
+      if (!v.IsScalar() || !io::decimal_whole(v.Scalar(), x) || x < static_cast<std::uint64_t>(lo) ||
+          x > static_cast<std::uint64_t>(hi)) {
         error(v, "ga." + key + " must be an integer from " + std::to_string(lo) + " to " + std::to_string(hi));
+        return;
       }
+      dst = static_cast<int>(x);
     };
     auto as_u64 = [&](std::uint64_t& dst, unsigned long long lo, unsigned long long hi) {
-      try {
-        if (!v.IsScalar() || (!v.Scalar().empty() && v.Scalar()[0] == '-')) throw YAML::Exception(v.Mark(), "");
-        const auto x = v.as<unsigned long long>();
-        if (x < lo || x > hi) {
-          error(v, "ga." + key + " must be from " + std::to_string(lo) + " to " + std::to_string(hi));
-          return;
-        }
-        dst = x;
-      } catch (const YAML::Exception&) {
+      std::uint64_t x = 0;
+      if (!v.IsScalar() || !io::decimal_whole(v.Scalar(), x)) {
         error(v, "ga." + key + " must be an integer from " + std::to_string(lo) + " to " + std::to_string(hi));
+        return;
       }
+      if (x < lo || x > hi) {
+        error(v, "ga." + key + " must be from " + std::to_string(lo) + " to " + std::to_string(hi));
+        return;
+      }
+      dst = x;
     };
     auto as_prob = [&](double& dst) {
-      try {
-        const double x = v.as<double>();
-        if (!(x >= 0.0 && x <= 1.0)) {
-          error(v, "ga." + key + " must be a probability within 0..1");
-          return;
-        }
-        dst = x;
-      } catch (const YAML::Exception&) {
+      double x = 0;
+      if (!model::parse_number(v, x)) {
         error(v, "ga." + key + " must be a number");
+        return;
       }
+      if (!(x >= 0.0 && x <= 1.0)) {
+        error(v, "ga." + key + " must be a probability within 0..1");
+        return;
+      }
+      dst = x;
     };
     auto as_nonnegative = [&](double& dst) {
-      try {
-        const double x = v.as<double>();
-        if (!(x >= 0.0 && std::isfinite(x))) {
-          error(v, "ga." + key + " must be a number >= 0");
-          return;
-        }
-        dst = x;
-      } catch (const YAML::Exception&) {
+      double x = 0;
+      if (!model::parse_number(v, x)) {
         error(v, "ga." + key + " must be a number");
+        return;
       }
+      if (!(x >= 0.0)) {
+        error(v, "ga." + key + " must be a number >= 0");
+        return;
+      }
+      dst = x;
     };
     auto as_bool = [&](bool& dst) {
-      try {
-        dst = v.as<bool>();
-      } catch (const YAML::Exception&) {
-        error(v, "ga." + key + " must be true or false");
-      }
+      // `true` or `false` only, as an action's `distinct:` (yaml-cpp would also take yes/off).
+      if (!model::parse_bool(v, dst)) error(v, "ga." + key + " must be true or false");
     };
     if (key == "population") {
       int p = 0;

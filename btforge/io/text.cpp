@@ -1,6 +1,25 @@
 #include "btforge/io/text.hpp"
 
+#include <charconv>
+#include <cmath>
+
 namespace btforge::io {
+
+bool decimal_whole(std::string_view text, std::uint64_t& value) {
+  if (text.empty() || text.front() < '0' || text.front() > '9') return false;
+  const char* end = text.data() + text.size();
+  auto [ptr, ec] = std::from_chars(text.data(), end, value);  // base 10, unsigned: digits only
+  return ptr == end && ec == std::errc();
+}
+
+bool decimal_number(std::string_view text, double& value) {
+  if (text.empty()) return false;
+  const char c = text.front();
+  if (!((c >= '0' && c <= '9') || c == '.' || c == '-')) return false;
+  const char* end = text.data() + text.size();
+  auto [ptr, ec] = std::from_chars(text.data(), end, value, std::chars_format::general);
+  return ptr == end && ec == std::errc() && std::isfinite(value);
+}
 
 std::size_t utf8_length(std::string_view s, std::size_t i) {
   const auto b = [&](std::size_t k) { return static_cast<unsigned char>(s[k]); };

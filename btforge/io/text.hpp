@@ -3,6 +3,7 @@
 // an XML attribute) may hold bytes of no UTF-8 character. Messages quote such bytes as \xNN, and
 // every JSON document btforge writes goes through dump_json, which never throws on them.
 #include <cstddef>
+#include <cstdint>
 #include <string>
 #include <string_view>
 
@@ -30,6 +31,16 @@ std::string with_article(const std::string& word, bool quoted = false);
 // the caller reports that one at its place). Decided before a parser sees the bytes, whose own
 // messages about them would be about escapes the user never wrote.
 std::string binary_kind(std::string_view text);
+
+// A whole number written in decimal digits only: no sign, no blank, and no prefix read as
+// another base, so "010" is ten and "0x10" is refused (std::stoull and yaml-cpp's as<int> read
+// those as eight and sixteen). False when `text` is not such a number or does not fit in 64 bits.
+// Every reader of a count or a seed (flags, a domain's sections) goes through this one.
+bool decimal_whole(std::string_view text, std::uint64_t& value);
+// A finite number in decimal notation ("-0.5", "2e-3", ".5"): no leading blank or '+', no
+// hexadecimal float ("0x1p-1"), no inf or nan, and no underflow to 0 ("1e-400"), all of which
+// strtod and yaml-cpp's as<double> take. The readers of flags and of domain sections share it.
+bool decimal_number(std::string_view text, double& value);
 
 // j.dump(indent), with every string (and key) that is not valid UTF-8 written with its stray
 // bytes as the text \xNN (escape_bytes) instead of throwing nlohmann's type_error 316.

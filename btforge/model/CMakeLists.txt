@@ -40,6 +40,7 @@ add_library(btforge_model
   strips_world.cpp
   literal_syntax.cpp
   yaml_location.cpp
+  yaml_scalars.cpp
   yaml_section.cpp
 )
 target_link_libraries(btforge_model PUBLIC btforge_bt yaml-cpp PRIVATE btforge_io)

@@ -12,6 +12,7 @@
 #include "btforge/model/diagnostic.hpp"
 #include "btforge/model/domain.hpp"
 #include "btforge/model/yaml_location.hpp"
+#include "btforge/model/yaml_scalars.hpp"
 #include "btforge/model/yaml_section.hpp"
 
 namespace btforge::sim::physics {
@@ -71,14 +72,11 @@ class SectionReader {
 
   bool number(const YAML::Node& node, const std::string& what, double& out, double min, double max) {
     double value = 0.0;
-    try {
-      if (!node.IsScalar()) throw std::runtime_error("not a scalar");
-      value = node.as<double>();
-    } catch (const std::exception&) {
+    if (!model::parse_number(node, value)) {  // decimal notation, finite: as every other section
       error(node, what + " must be a number");
       return false;
     }
-    if (!std::isfinite(value) || value < min || value > max) {
+    if (value < min || value > max) {
       error(node, what + " must be in [" + fmt(min) + ", " + fmt(max) + "], got " + node.as<std::string>());
       return false;
     }

@@ -1,7 +1,7 @@
 # Each program runs the btforge binary (btforge_command_test, tests/CMakeLists.txt).
 btforge_command_test(test_cli cli_test.cpp evolve_resume_test.cpp evolve_scratch_test.cpp tick_budget_test.cpp
                      check_physics_test.cpp plan_search_test.cpp pddl_cli_test.cpp lean_front_test.cpp
-                     json_errors_test.cpp messages_test.cpp non_utf8_test.cpp)
+                     json_errors_test.cpp messages_test.cpp non_utf8_test.cpp numbers_as_written_test.cpp)
 
 btforge_command_test(test_cli_bounds bounds_test.cpp)
 

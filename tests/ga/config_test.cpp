@@ -125,6 +125,27 @@ TEST(GaConfig, ErrorsNameLineAndColumn) {
   EXPECT_NE(p.diagnostics.front().message.find("p_add + p_delete"), std::string::npos);
 }
 
+// A domain's numbers mean what the flags' do (cli/flag_checks.cpp): "010" is ten, not yaml-cpp's
+// octal eight; hexadecimal, yes/off and an underflow to 0 are refused, as for a flag.
+TEST(GaConfig, NumbersAndBooleansReadAsTheFlagsReadThem) {
+  auto p = parse("ga:\n  generations: 010\n  population: 016\n  seed: 011\n");
+  ASSERT_TRUE(p.ok()) << p.diagnostics.front().str();
+  EXPECT_EQ(p.config.generations, 10);
+  EXPECT_EQ(p.config.population(), 16);
+  EXPECT_EQ(p.config.seed, 11u);
+  for (const char* bad : {"ga:\n  generations: 0x10\n", "ga:\n  seed: 0x11\n", "ga:\n  keep_baseline: yes\n",
+                          "ga:\n  keep_baseline: off\n", "ga:\n  distance_weight: 1e-400\n", "ga:\n  p_add: 0x1p-2\n",
+                          "ga:\n  generations: +5\n"}) {
+    p = parse(bad);
+    ASSERT_FALSE(p.ok()) << bad;
+    EXPECT_EQ(p.diagnostics.front().loc.line, 2) << bad;
+  }
+  p = parse("ga:\n  keep_baseline: false\n  distance_weight: 2.5e-3\n");
+  ASSERT_TRUE(p.ok());
+  EXPECT_FALSE(p.config.keep_baseline);
+  EXPECT_DOUBLE_EQ(p.config.distance_weight, 0.0025);
+}
+
 TEST(GaConfig, ARandomStartGetsTheScratchOperatorsUnlessTheSectionChoseSome) {
   const GaConfig scratch = scratch_operators({});
   // Nothing said about the operators: a random start gets the scratch ones, a seeded one not.

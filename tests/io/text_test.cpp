@@ -1,4 +1,4 @@
-// dump_json: valid JSON for any bytes (btforge/io/text.hpp).
+// dump_json: valid JSON for any bytes; numbers read in decimal notation only (btforge/io/text.hpp).
 #include <gtest/gtest.h>
 
 #include "btforge/io/text.hpp"
@@ -19,6 +19,32 @@ TEST(IoText, DumpJsonEscapesStrayBytesInValuesAndKeys) {
 TEST(IoText, DumpJsonOfValidTextIsNlohmannsDump) {
   const nlohmann::json j = {{"a", {1, 2.5, "x\xc3\xa9"}}, {"b", nullptr}};
   EXPECT_EQ(dump_json(j, 2), j.dump(2));
+}
+
+TEST(IoText, DecimalWholeReadsALeadingZeroAsDecimalAndRefusesOtherBases) {
+  std::uint64_t v = 0;
+  EXPECT_TRUE(decimal_whole("010", v));
+  EXPECT_EQ(v, 10u);  // std::stoull(s, nullptr, 0) and yaml-cpp read eight
+  EXPECT_TRUE(decimal_whole("08", v));
+  EXPECT_EQ(v, 8u);
+  EXPECT_TRUE(decimal_whole("18446744073709551615", v));
+  EXPECT_EQ(v, 18446744073709551615u);
+  for (const char* bad : {"", "0x10", "+5", "-1", " 5", "5 ", "1e3", "18446744073709551616", "12a"})
+    EXPECT_FALSE(decimal_whole(bad, v)) << bad;
+}
+
+TEST(IoText, DecimalNumberRefusesHexFloatsInfinityAndUnderflow) {
+  double x = 0;
+  EXPECT_TRUE(decimal_number("-0.5", x));
+  EXPECT_DOUBLE_EQ(x, -0.5);
+  EXPECT_TRUE(decimal_number(".25", x));
+  EXPECT_DOUBLE_EQ(x, 0.25);
+  EXPECT_TRUE(decimal_number("2e-3", x));
+  EXPECT_DOUBLE_EQ(x, 0.002);
+  EXPECT_TRUE(decimal_number("010", x));
+  EXPECT_DOUBLE_EQ(x, 10.0);
+  for (const char* bad : {"", "0x1p-1", "inf", "nan", "-inf", "1e-400", "1e400", " 1", "+1", "1,5", "1.5x"})
+    EXPECT_FALSE(decimal_number(bad, x)) << bad;
 }
 
 }  // namespace

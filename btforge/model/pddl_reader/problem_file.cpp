@@ -257,7 +257,10 @@ void Reader::read_init(const SExpr& s) {
     read.flat.push_back(lit->negated ? 1 : 0);
     for (const Term& t : lit->args) read.flat.push_back(t.index);
     if (!seen.insert(static_cast<std::uint32_t>(read.start.size() - 1))) {
-      warning(lit->loc, "the atom is listed twice in :init");
+      std::string atom = "(";  // as written, so that a long :init shows which one
+      for (std::size_t k = 0; k < e.items.size(); ++k)
+        atom += (k ? " " : "") + (e.items[k].is_list ? std::string("(...)") : e.items[k].atom.str());
+      warning(lit->loc, shown_name(atom + ")") + " is listed twice in :init");
       read.flat.resize(read.start.back());
       read.start.pop_back();
       continue;

@@ -8,6 +8,7 @@
 #include <unordered_set>
 
 #include "btforge/bt/genome.hpp"
+#include "btforge/bt/tree_parse.hpp"
 #include "btforge/io/text.hpp"
 #include "btforge/model/names.hpp"
 #include "btforge/model/yaml_reader/shapes.hpp"
@@ -38,16 +39,17 @@ void Reader::parse_actions(const YAML::Node& key, const YAML::Node& value) {
     const SourceLoc loc = loc_of(k);
     bool name_ok = check_identifier(name, loc, "action");
     if (name_ok && bt::is_reserved_genome_word(name)) {
-      error(loc,
-            "'" + name + "' is reserved by the genome syntax (s, f, p, pN, sm, fm) and " + "cannot name an action");
+      error(loc, bt::shown_token(name) + " is reserved by the genome syntax (s, f, p, pN, sm, fm) and " +
+                     "cannot name an action");
       name_ok = false;
     }
     if (name_ok && predicate_ids_.count(name)) {
-      error(loc, "'" + name + "' names both a predicate and an action; leaf names must say " + "which they are");
+      error(loc,
+            bt::shown_token(name) + " names both a predicate and an action; leaf names must say " + "which they are");
       name_ok = false;
     }
     if (name_ok && !seen.insert(name).second) {
-      error(loc, "duplicate action '" + name + "'");
+      error(loc, "duplicate action " + bt::shown_token(name));
       name_ok = false;
     }
     ActionTemplate a = parse_action_body(name, k, it->second);
@@ -62,31 +64,31 @@ ActionTemplate Reader::parse_action_body(const std::string& name, const YAML::No
   param_locs_.clear();
   closed_params_.clear();
   if (body.IsNull()) {
-    warning(loc_of(key), "action '" + name + "' has no params, pre, add or del");
+    warning(loc_of(key), "action " + bt::shown_token(name) + " has no params, pre, add or del");
     return a;
   }
   if (!body.IsMap()) {
-    error(loc_of(body),
-          "action '" + name + "' must be a map with params, pre, add, del (and duration), not " + kind_name(body));
+    error(loc_of(body), "action " + bt::shown_token(name) +
+                            " must be a map with params, pre, add, del (and duration), not " + kind_name(body));
     return a;
   }
   std::map<std::string, std::pair<YAML::Node, YAML::Node>> parts;
   for (auto it = body.begin(); it != body.end(); ++it) {
     const YAML::Node k = it->first;
     if (!k.IsScalar()) {
-      error(loc_of(k), "a key of action '" + name + "' must be a plain name, not " + kind_name(k));
+      error(loc_of(k), "a key of action " + bt::shown_token(name) + " must be a plain name, not " + kind_name(k));
       continue;
     }
     const std::string& part = k.Scalar();
     const auto& keys = action_keys();
     if (std::find(keys.begin(), keys.end(), part) == keys.end()) {
       const std::string best = closest_name(part, keys);
-      error(loc_of(k), "unknown key '" + part + "' in action '" + name + "'" +
+      error(loc_of(k), "unknown key " + bt::shown_token(part) + " in action " + bt::shown_token(name) +
                            (best.empty() ? " (expected params, pre, add, del, duration)" : suggestion(best)));
       continue;
     }
     if (parts.count(part)) {
-      error(loc_of(k), "duplicate key '" + part + "' in action '" + name + "'");
+      error(loc_of(k), "duplicate key " + bt::shown_token(part) + " in action " + bt::shown_token(name));
       continue;
     }
     parts.emplace(part, std::make_pair(k, it->second));
@@ -98,7 +100,7 @@ ActionTemplate Reader::parse_action_body(const std::string& name, const YAML::No
     auto p = parts.find(part);
     if (p == parts.end()) continue;
     auto& out = part[0] == 'p' ? a.pre : part[0] == 'a' ? a.add : a.del;
-    const std::string what = std::string("'") + part + "' of action '" + name + "'";
+    const std::string what = std::string("'") + part + "' of action " + bt::shown_token(name);
     // Quantified conditions (maps in pre) are read after the literals (effects.cpp).
     YAML::Node list = p->second.second;
     if (part[0] == 'p' && list.IsSequence()) {
@@ -117,7 +119,7 @@ ActionTemplate Reader::parse_action_body(const std::string& name, const YAML::No
       if (!lit) continue;
       if (part[0] != 'p' && (lit->negated || lit->kind != ParsedLiteral::Atom)) {
         error(lit->negated ? loc_in(group.front(), 0) : lit->head_loc,
-              "'" + lit->text + "' cannot be an effect: " + what + " lists atoms" +
+              bt::shown_token(lit->text) + " cannot be an effect: " + what + " lists atoms" +
                   (lit->negated ? "; to make an atom false, list it in del" : ""));
         continue;
       }
@@ -135,14 +137,15 @@ ActionTemplate Reader::parse_action_body(const std::string& name, const YAML::No
   warn_contradictory_pre(name, a);
   for (std::size_t i = 0; i < std::min(a.param_names.size(), param_locs_.size()); ++i)
     if (!used[i])
-      warning(param_locs_[i], "parameter '" + a.param_names[i] + "' of action '" + name + "' is never used");
+      warning(param_locs_[i], "parameter " + bt::shown_token(a.param_names[i]) + " of action " + bt::shown_token(name) +
+                                  " is never used");
   if (auto p = parts.find("distinct"); p != parts.end()) {
     const YAML::Node& v = p->second.second;
     bool b = true;
     if (!parse_bool(v, b))
       error(value_loc(p->second.first, v),
-            "distinct of action '" + name + "' must be true (parameters bind different objects) or " +
-                "false (they may coincide), not " + (v.IsScalar() ? "'" + v.Scalar() + "'" : kind_name(v)));
+            "distinct of action " + bt::shown_token(name) + " must be true (parameters bind different objects) or " +
+                "false (they may coincide), not " + (v.IsScalar() ? bt::shown_token(v.Scalar()) : kind_name(v)));
     else
       a.distinct_params = b;
   } else {
@@ -152,9 +155,10 @@ ActionTemplate Reader::parse_action_body(const std::string& name, const YAML::No
     const YAML::Node& v = p->second.second;
     long long ticks = 0;
     if (!parse_whole(v, 1, kMaxDurationTicks, ticks)) {
-      error(value_loc(p->second.first, v),
-            "duration of action '" + name + "' must be a whole number of ticks from 1 to " +
-                std::to_string(kMaxDurationTicks) + ", not " + (v.IsScalar() ? "'" + v.Scalar() + "'" : kind_name(v)));
+      error(value_loc(p->second.first, v), "duration of action " + bt::shown_token(name) +
+                                               " must be a whole number of ticks from 1 to " +
+                                               std::to_string(kMaxDurationTicks) + ", not " +
+                                               (v.IsScalar() ? bt::shown_token(v.Scalar()) : kind_name(v)));
     } else {
       a.duration_ticks = static_cast<int>(ticks);
       a.duration_declared = true;
@@ -165,9 +169,9 @@ ActionTemplate Reader::parse_action_body(const std::string& name, const YAML::No
     const YAML::Node& v = p->second.second;
     long long cost = 0;
     if (!parse_whole(v, 0, kMaxActionCost, cost)) {
-      error(value_loc(p->second.first, v), "cost of action '" + name + "' must be a whole number from 0 to " +
-                                               std::to_string(kMaxActionCost) + ", not " +
-                                               (v.IsScalar() ? "'" + v.Scalar() + "'" : kind_name(v)));
+      error(value_loc(p->second.first, v), "cost of action " + bt::shown_token(name) +
+                                               " must be a whole number from 0 to " + std::to_string(kMaxActionCost) +
+                                               ", not " + (v.IsScalar() ? bt::shown_token(v.Scalar()) : kind_name(v)));
     } else {
       a.cost.constant = static_cast<int>(cost);
       domain_.action_costs = true;
@@ -200,9 +204,10 @@ void Reader::warn_contradictory_pre(const std::string& action, const ActionTempl
         const std::pair<int, int> at{a.pre[j].loc.line, a.pre[j].loc.column};
         if (std::find(warned.begin(), warned.end(), at) != warned.end()) break;
         warned.push_back(at);
-        warning(a.pre[j].loc, "'" + text(a.pre[j]) + "' contradicts '" + text(a.pre[i]) + "' at " +
-                                  std::to_string(a.pre[i].loc.line) + ":" + std::to_string(a.pre[i].loc.column) +
-                                  ": action '" + action + "' can never apply");
+        warning(a.pre[j].loc, bt::shown_token(text(a.pre[j])) + " contradicts " + bt::shown_token(text(a.pre[i])) +
+                                  " at " + std::to_string(a.pre[i].loc.line) + ":" +
+                                  std::to_string(a.pre[i].loc.column) + ": action " + bt::shown_token(action) +
+                                  " can never apply");
         break;
       }
 }
@@ -212,8 +217,8 @@ void Reader::parse_params(const std::string& action, const std::pair<YAML::Node,
   const YAML::Node& params = kv.second;
   if (params.IsNull()) return;
   if (!params.IsMap()) {
-    error(loc_of(params), "params of action '" + action + "' must map parameter names to types, e.g. {x: block}, not " +
-                              kind_name(params));
+    error(loc_of(params), "params of action " + bt::shown_token(action) +
+                              " must map parameter names to types, e.g. {x: block}, not " + kind_name(params));
     return;
   }
   for (auto it = params.begin(); it != params.end(); ++it) {
@@ -226,7 +231,7 @@ void Reader::parse_params(const std::string& action, const std::pair<YAML::Node,
     const SourceLoc loc = loc_of(k);
     if (!check_identifier(pname, loc, "parameter")) continue;
     if (std::find(a.param_names.begin(), a.param_names.end(), pname) != a.param_names.end()) {
-      error(loc, "duplicate parameter '" + pname + "' in action '" + action + "'");
+      error(loc, "duplicate parameter " + bt::shown_token(pname) + " in action " + bt::shown_token(action));
       continue;
     }
     const TypeId t = resolve_type(it->second, k);
@@ -248,7 +253,7 @@ std::optional<Term> Reader::resolve_term(const std::string& name, const SourceLo
   if (oi != object_ids_.end()) return Term{false, oi->second};
   std::vector<std::string> names = a.param_names;
   for (const auto& o : domain_.objects) names.push_back(o.name);
-  error(loc, "unknown parameter or object '" + name + "' in action '" + action + "'" +
+  error(loc, "unknown parameter or object " + bt::shown_token(name) + " in action " + bt::shown_token(action) +
                  suggestion(closest_name(name, names)));
   return std::nullopt;
 }
@@ -284,8 +289,8 @@ std::optional<LiteralTemplate> Reader::resolve_template_literal(const ParsedLite
       used[index] = 1;
       const TypeId pt = a.param_types[index];
       if (pt >= 0 && slot >= 0 && !subtype(pt, slot)) {
-        error(loc, "type mismatch: parameter '" + arg + "' is " + io::with_article(type_name(pt), true) +
-                       " but argument " + std::to_string(i + 1) + " of '" + p.name + "' must be " +
+        error(loc, "type mismatch: parameter " + bt::shown_token(arg) + " is " + io::with_article(type_name(pt), true) +
+                       " but argument " + std::to_string(i + 1) + " of " + bt::shown_token(p.name) + " must be " +
                        io::with_article(type_name(slot), true));
         ok = false;
       }
@@ -295,8 +300,9 @@ std::optional<LiteralTemplate> Reader::resolve_template_literal(const ParsedLite
     auto oi = object_ids_.find(arg);
     if (oi != object_ids_.end()) {
       if (slot >= 0 && !member(oi->second, slot)) {
-        error(loc, "type mismatch: object '" + arg + "' is not " + io::with_article(type_name(slot), true) +
-                       " (argument " + std::to_string(i + 1) + " of '" + p.name + "')");
+        error(loc, "type mismatch: object " + bt::shown_token(arg) + " is not " +
+                       io::with_article(type_name(slot), true) + " (argument " + std::to_string(i + 1) + " of " +
+                       bt::shown_token(p.name) + ")");
         ok = false;
       }
       out.args.push_back(Term{false, oi->second});
@@ -305,12 +311,13 @@ std::optional<LiteralTemplate> Reader::resolve_template_literal(const ParsedLite
     ok = false;
     if (!types_usable_) continue;
     if (type_ids_.count(arg)) {
-      error(loc, "'" + arg + "' is a type; declare a parameter of that type in params of " + "action '" + action + "'");
+      error(loc, bt::shown_token(arg) + " is a type; declare a parameter of that type in params of " + "action " +
+                     bt::shown_token(action));
       continue;
     }
     std::vector<std::string> names = a.param_names;
     for (const auto& o : domain_.objects) names.push_back(o.name);
-    error(loc, "unknown parameter or object '" + arg + "' in action '" + action + "'" +
+    error(loc, "unknown parameter or object " + bt::shown_token(arg) + " in action " + bt::shown_token(action) +
                    suggestion(closest_name(arg, names)));
   }
   if (!ok) return std::nullopt;

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <unordered_set>
 
+#include "btforge/bt/tree_parse.hpp"
 #include "btforge/model/names.hpp"
 #include "btforge/model/yaml_reader/shapes.hpp"
 
@@ -20,7 +21,7 @@ void Reader::parse_number_map(const YAML::Node& key, const YAML::Node& value, co
   if (value.IsNull()) return;
   if (!value.IsMap()) {
     error(value_loc(key, value),
-          "'" + section + "' must be a map of " + join(keys, ", ") + ", not " + kind_name(value));
+          bt::shown_token(section) + " must be a map of " + join(keys, ", ") + ", not " + kind_name(value));
     return;
   }
   std::unordered_set<std::string> seen;
@@ -28,22 +29,22 @@ void Reader::parse_number_map(const YAML::Node& key, const YAML::Node& value, co
     const YAML::Node k = it->first;
     const YAML::Node v = it->second;
     if (!k.IsScalar()) {
-      error(loc_of(k), "a key of '" + section + "' must be a plain name, not " + kind_name(k));
+      error(loc_of(k), "a key of " + bt::shown_token(section) + " must be a plain name, not " + kind_name(k));
       continue;
     }
     const std::string& name = k.Scalar();
     if (std::find(keys.begin(), keys.end(), name) == keys.end()) {
       const std::string best = closest_name(name, keys);
-      error(loc_of(k), "unknown key '" + name + "' in '" + section + "'" +
+      error(loc_of(k), "unknown key " + bt::shown_token(name) + " in " + bt::shown_token(section) +
                            (best.empty() ? " (expected " + join(keys, ", ") + ")" : suggestion(best)));
       continue;
     }
     if (!seen.insert(name).second) {
-      error(loc_of(k), "duplicate key '" + name + "' in '" + section + "'");
+      error(loc_of(k), "duplicate key " + bt::shown_token(name) + " in " + bt::shown_token(section));
       continue;
     }
     double x = 0;
-    const std::string shown = v.IsScalar() ? "'" + v.Scalar() + "'" : kind_name(v);
+    const std::string shown = v.IsScalar() ? bt::shown_token(v.Scalar()) : kind_name(v);
     if (!parse_number(v, x)) {
       error(value_loc(k, v), name + " must be a number, not " + shown);
       continue;

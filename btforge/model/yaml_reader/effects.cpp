@@ -13,6 +13,7 @@
 #include <functional>
 #include <set>
 
+#include "btforge/bt/tree_parse.hpp"
 #include "btforge/model/goal_checks.hpp"
 #include "btforge/model/names.hpp"
 #include "btforge/model/yaml_reader/reader.hpp"
@@ -68,8 +69,8 @@ void Reader::truncate_params(ActionTemplate& a, std::size_t n, std::vector<char>
 bool Reader::declare_variables(const std::string& name, const YAML::Node& vars, ActionTemplate& a) {
   if (!vars || vars.IsNull()) return true;
   if (!vars.IsMap()) {
-    error(loc_of(vars),
-          "the variables of action '" + name + "' must map names to types, e.g. {b: ball}, not " + kind_name(vars));
+    error(loc_of(vars), "the variables of action " + bt::shown_token(name) +
+                            " must map names to types, e.g. {b: ball}, not " + kind_name(vars));
     return false;
   }
   bool ok = true;
@@ -84,12 +85,13 @@ bool Reader::declare_variables(const std::string& name, const YAML::Node& vars, 
     if (const int taken = param_index(a, v); taken >= 0) {
       const auto at = bt::to_index(taken);
       const bool parameter = at < param_locs_.size();
-      error(loc_of(it->first),
-            "variable '" + v + "' of action '" + name + "' has the name of " +
-                (parameter ? "parameter '" + v + "' of the action (" + std::to_string(param_locs_[at].line) + ":" +
-                                 std::to_string(param_locs_[at].column) + ")"
-                           : "a variable of an enclosing quantifier") +
-                "; give it a name of its own");
+      error(
+          loc_of(it->first),
+          "variable " + bt::shown_token(v) + " of action " + bt::shown_token(name) + " has the name of " +
+              (parameter ? "parameter " + bt::shown_token(v) + " of the action (" +
+                               std::to_string(param_locs_[at].line) + ":" + std::to_string(param_locs_[at].column) + ")"
+                         : "a variable of an enclosing quantifier") +
+              "; give it a name of its own");
       ok = false;
       // Declared all the same, of no type, so that its uses add no type mismatch to this error.
       a.param_names.push_back(v);
@@ -116,7 +118,7 @@ bool Reader::read_literals(const std::string& name, const YAML::Node& key, const
       continue;
     }
     if (atoms_only && (lit->negated || lit->kind != ParsedLiteral::Atom)) {
-      error(lit->head_loc, "'" + lit->text + "' cannot be an effect: " + what + " lists atoms");
+      error(lit->head_loc, bt::shown_token(lit->text) + " cannot be an effect: " + what + " lists atoms");
       ok = false;
       continue;
     }
@@ -160,8 +162,8 @@ void Reader::parse_when(const std::string& name, const std::pair<YAML::Node, YAM
       const std::string k = it->first.IsScalar() ? it->first.Scalar() : "";
       const auto at = std::find(keys.begin(), keys.end(), k);
       if (at == keys.end()) {
-        error(loc_of(it->first), "unknown key '" + k + "' in a conditional effect of action '" + name + "'" +
-                                     suggestion(closest_name(k, keys)));
+        error(loc_of(it->first), "unknown key " + bt::shown_token(k) + " in a conditional effect of action " +
+                                     bt::shown_token(name) + suggestion(closest_name(k, keys)));
         ok = false;
         continue;
       }
@@ -175,7 +177,8 @@ void Reader::parse_when(const std::string& name, const std::pair<YAML::Node, YAM
     for (std::size_t part = 1; part < keys.size(); ++part)
       if (parts[part].first)
         ok = read_literals(name, parts[part].first, parts[part].second,
-                           "'" + keys[part] + "' of a conditional effect of action '" + name + "'", part > 1, a, used,
+                           bt::shown_token(keys[part]) + " of a conditional effect of action " + bt::shown_token(name),
+                           part > 1, a, used,
                            part == 1   ? ce.condition
                            : part == 2 ? ce.add
                                        : ce.del,
@@ -220,7 +223,7 @@ bool Reader::read_quantified(const std::string& name, const YAML::Node& entry, A
       const std::string k = it->first.IsScalar() ? it->first.Scalar() : "";
       if (k == "or" || k == "imply" || k == "and" || k == "not") {
         error(loc_of(it->first),
-              "'" + k + "' in a precondition of action '" + name + "': " +
+              bt::shown_token(k) + " in a precondition of action " + bt::shown_token(name) + ": " +
                   (k == "and" ? "a list of literals already is their conjunction"
                    : k == "not"
                        ? "write not before a literal (not door_open); a negated formula is not supported"
@@ -257,8 +260,8 @@ bool Reader::read_quantified(const std::string& name, const YAML::Node& entry, A
   }
   std::vector<LiteralTemplate> lits;
   std::vector<TermConstraint> constraints;
-  ok = read_literals(name, key, list, "'pre' of a quantified condition of action '" + name + "'", false, a, used, lits,
-                     constraints) &&
+  ok = read_literals(name, key, list, "'pre' of a quantified condition of action " + bt::shown_token(name), false, a,
+                     used, lits, constraints) &&
        ok;
   for (const YAML::Node& q : nested)
     ok = read_quantified(name, q, a, used, in_forall || universal, lits, constraints) && ok;

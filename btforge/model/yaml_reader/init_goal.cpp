@@ -7,6 +7,7 @@
 
 #include <algorithm>
 
+#include "btforge/bt/tree_parse.hpp"
 #include "btforge/io/text.hpp"
 #include "btforge/model/names.hpp"
 
@@ -16,16 +17,16 @@ void Reader::parse_ground_list(const YAML::Node& key, const YAML::Node& value, c
                                std::vector<Atom>& out) {
   std::vector<std::string> object_names;
   for (const auto& o : domain_.objects) object_names.push_back(o.name);
-  for (const auto& group : literal_groups(key, value, "'" + what + "'")) {
-    auto lit = parse_literal(group, "'" + what + "'");
+  for (const auto& group : literal_groups(key, value, bt::shown_token(what))) {
+    auto lit = parse_literal(group, bt::shown_token(what));
     if (!lit) continue;
     if (lit->kind != ParsedLiteral::Atom) {
-      error(lit->head_loc, "'" + lit->text + "' compares objects; (in)equalities belong in an action's pre");
+      error(lit->head_loc, bt::shown_token(lit->text) + " compares objects; (in)equalities belong in an action's pre");
       continue;
     }
     if (lit->negated && what == "init") {
-      error(loc_in(group.front(), 0),
-            "'" + lit->text + "' in init: init lists the atoms that hold; " + "every other atom is false already");
+      error(loc_in(group.front(), 0), bt::shown_token(lit->text) + " in init: init lists the atoms that hold; " +
+                                          "every other atom is false already");
       continue;
     }
     const auto pid = resolve_head(*lit);
@@ -44,18 +45,21 @@ void Reader::parse_ground_list(const YAML::Node& key, const YAML::Node& value, c
         ok = false;
         if (!types_usable_) continue;
         if (all_param_names_.count(arg))
-          error(loc,
-                what + " literal '" + lit->text + "' is not ground: '" + arg + "' is a parameter name, not an object");
+          error(loc, what + " literal " + bt::shown_token(lit->text) + " is not ground: " + bt::shown_token(arg) +
+                         " is a parameter name, not an object");
         else if (type_ids_.count(arg))
-          error(loc, what + " literal '" + lit->text + "' is not ground: '" + arg + "' is a type, not an object");
+          error(loc, what + " literal " + bt::shown_token(lit->text) + " is not ground: " + bt::shown_token(arg) +
+                         " is a type, not an object");
         else
-          error(loc, "unknown object '" + arg + "' in " + what + suggestion(closest_name(arg, object_names)));
+          error(loc,
+                "unknown object " + bt::shown_token(arg) + " in " + what + suggestion(closest_name(arg, object_names)));
         continue;
       }
       const TypeId slot = p.params[i];
       if (slot >= 0 && !member(oi->second, slot)) {
-        error(loc, "type mismatch: object '" + arg + "' is not " + io::with_article(type_name(slot), true) +
-                       " (argument " + std::to_string(i + 1) + " of '" + p.name + "')");
+        error(loc, "type mismatch: object " + bt::shown_token(arg) + " is not " +
+                       io::with_article(type_name(slot), true) + " (argument " + std::to_string(i + 1) + " of " +
+                       bt::shown_token(p.name) + ")");
         ok = false;
         continue;
       }
@@ -63,7 +67,7 @@ void Reader::parse_ground_list(const YAML::Node& key, const YAML::Node& value, c
     }
     if (!ok) continue;
     if (std::find(out.begin(), out.end(), atom) != out.end()) {
-      warning(atom.loc, "'" + lit->text + "' is listed twice in " + what);
+      warning(atom.loc, bt::shown_token(lit->text) + " is listed twice in " + what);
       continue;
     }
     out.push_back(std::move(atom));

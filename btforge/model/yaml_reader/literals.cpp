@@ -3,6 +3,7 @@
 // position, then handed to btforge/model/literal_syntax.hpp for the literal's own syntax.
 #include "btforge/model/yaml_reader/reader.hpp"
 
+#include "btforge/bt/tree_parse.hpp"
 #include "btforge/model/yaml_reader/shapes.hpp"
 
 namespace btforge::model::yaml_reader {
@@ -64,8 +65,8 @@ std::vector<std::vector<Fragment>> Reader::literal_groups(const YAML::Node& key,
     const std::string& tag = item.Tag();
     if (tag.size() > 1 && tag[0] == '!' && tag != "!!str") {
       // `- !locked(d)`: YAML takes a leading '!' for a tag, and the literal would vanish.
-      error(loc_of(item), "YAML reads '" + tag + "' as a tag, not a literal; write a negated " + "literal as 'not " +
-                              tag.substr(1) + "' (or quote it: \"" + tag + "\")");
+      error(loc_of(item), "YAML reads " + bt::shown_token(tag) + " as a tag, not a literal; write a negated " +
+                              "literal as 'not " + tag.substr(1) + "' (or quote it: \"" + tag + "\")");
       open = false;
       depth = 0;
       continue;

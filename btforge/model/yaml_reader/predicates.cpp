@@ -4,6 +4,7 @@
 #include "btforge/model/yaml_reader/reader.hpp"
 
 #include "btforge/bt/genome.hpp"
+#include "btforge/bt/tree_parse.hpp"
 #include "btforge/model/names.hpp"
 #include "btforge/model/yaml_reader/shapes.hpp"
 
@@ -28,17 +29,17 @@ void Reader::parse_predicates(const YAML::Node& key, const YAML::Node& value) {
     if (!check_identifier(name, loc, "predicate")) continue;
     // Declared all the same (the load fails anyway), so its uses raise no "unknown predicate".
     if (bt::is_reserved_genome_word(name))
-      error(loc,
-            "'" + name + "' is reserved by the genome syntax (s, f, p, pN, sm, fm) and " + "cannot name a predicate");
+      error(loc, bt::shown_token(name) + " is reserved by the genome syntax (s, f, p, pN, sm, fm) and " +
+                     "cannot name a predicate");
     if (predicate_ids_.count(name)) {
-      error(loc, "duplicate predicate '" + name + "'");
+      error(loc, "duplicate predicate " + bt::shown_token(name));
       continue;
     }
     Predicate p{name, {}, loc};
     if (!body.IsNull()) {
       if (!body.IsSequence()) {
-        error(loc_of(body),
-              "predicate '" + name + "' must list its parameter types, e.g. [block, support], not " + kind_name(body));
+        error(loc_of(body), "predicate " + bt::shown_token(name) +
+                                " must list its parameter types, e.g. [block, support], not " + kind_name(body));
       } else {
         for (const auto& t : body) p.params.push_back(resolve_type(t, body));
       }
@@ -60,11 +61,11 @@ std::optional<PredicateId> Reader::resolve_head(const ParsedLiteral& lit) {
   if (it == predicate_ids_.end()) {
     if (!predicates_usable_) return std::nullopt;
     if (action_names_.count(lit.head)) {
-      error(lit.head_loc, "'" + lit.head + "' is an action, not a predicate");
+      error(lit.head_loc, bt::shown_token(lit.head) + " is an action, not a predicate");
     } else {
       std::vector<std::string> names;
       for (const auto& p : domain_.predicates) names.push_back(p.name);
-      error(lit.head_loc, "unknown predicate '" + lit.head + "'" + suggestion(closest_name(lit.head, names)));
+      error(lit.head_loc, "unknown predicate " + bt::shown_token(lit.head) + suggestion(closest_name(lit.head, names)));
     }
     return std::nullopt;
   }
@@ -72,8 +73,9 @@ std::optional<PredicateId> Reader::resolve_head(const ParsedLiteral& lit) {
   predicate_used_[bt::to_index(pid)] = 1;
   const Predicate& p = domain_.predicate(pid);
   if (lit.args.size() != p.params.size()) {
-    const std::string msg = "wrong arity: '" + p.name + "' takes " + std::to_string(p.params.size()) + " argument" +
-                            (p.params.size() == 1 ? "" : "s") + ", got " + std::to_string(lit.args.size());
+    const std::string msg = "wrong arity: " + bt::shown_token(p.name) + " takes " + std::to_string(p.params.size()) +
+                            " argument" + (p.params.size() == 1 ? "" : "s") + ", got " +
+                            std::to_string(lit.args.size());
     // Too many: the first extra argument is the offending token; too few: the name.
     if (lit.args.size() > p.params.size())
       error(lit.arg_locs[p.params.size()], msg);

@@ -112,7 +112,7 @@ void Reader::parse() {
     auto it = root.begin();
     for (std::size_t listed = 0; listed < kForeignKeysListed; ++it, ++listed)
       error(loc_of(it->first), it->first.IsScalar()
-                                   ? "unknown section '" + it->first.Scalar() + "'"
+                                   ? "unknown section " + bt::shown_token(it->first.Scalar())
                                    : "a section name must be a plain name, not " + kind_name(it->first));
     error(loc_of(it->first), "not a btforge domain? none of its " + std::to_string(root.size()) +
                                  " top-level keys is a section; the other " +
@@ -131,10 +131,10 @@ void Reader::parse() {
     if (std::find(known.begin(), known.end(), name) == known.end()) {
       const std::string best = closest_name(name, known);
       if (best.empty()) {
-        error(loc_of(key), "unknown section '" + name + "' (known sections: " + join(known, ", ") + ")");
+        error(loc_of(key), "unknown section " + bt::shown_token(name) + " (known sections: " + join(known, ", ") + ")");
         continue;
       }
-      error(loc_of(key), "unknown section '" + name + "'" + suggestion(best));
+      error(loc_of(key), "unknown section " + bt::shown_token(name) + suggestion(best));
       if (present.count(best)) continue;
       // Read it as the section it was meant to be: its content still gets checked, and the
       // typo does not also surface as "missing section" and a cascade of unknown names.
@@ -142,13 +142,13 @@ void Reader::parse() {
       name = best;
     }
     if (sections_.count(name)) {
-      error(loc_of(key), "duplicate section '" + name + "'");
+      error(loc_of(key), "duplicate section " + bt::shown_token(name));
       continue;
     }
     sections_.emplace(name, std::make_pair(key, it->second));
   }
   for (const auto& req : required_sections())
-    if (!sections_.count(req)) error(root_loc_, "missing required section '" + req + "'");
+    if (!sections_.count(req)) error(root_loc_, "missing required section " + bt::shown_token(req));
 
   // Without a usable types or predicates section every name that refers to them would be
   // "unknown": report the section once and keep quiet about the cascade.

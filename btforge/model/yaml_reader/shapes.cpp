@@ -4,7 +4,11 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <cstdint>
 #include <cstdlib>
+
+#include "btforge/bt/tree_parse.hpp"
+#include "btforge/io/text.hpp"
 
 namespace btforge::model::yaml_reader {
 
@@ -36,7 +40,7 @@ std::string kind_name(const YAML::Node& n) {
   switch (n.Type()) {
     case YAML::NodeType::Map: return "a map";
     case YAML::NodeType::Sequence: return "a list";
-    case YAML::NodeType::Scalar: return "a scalar '" + n.Scalar() + "'";
+    case YAML::NodeType::Scalar: return "a scalar " + bt::shown_token(n.Scalar());
     case YAML::NodeType::Null: return "nothing";
     default: return "an undefined node";
   }
@@ -49,37 +53,6 @@ std::string join(const std::vector<std::string>& parts, const std::string& sep) 
     out += parts[i];
   }
   return out;
-}
-
-bool parse_bool(const YAML::Node& v, bool& out) {
-  if (!v.IsScalar()) return false;
-  const std::string& s = v.Scalar();
-  if (s == "true")
-    out = true;
-  else if (s == "false")
-    out = false;
-  else
-    return false;
-  return true;
-}
-
-bool parse_whole(const YAML::Node& v, long long lo, long long hi, long long& out) {
-  if (!v.IsScalar()) return false;
-  const std::string& s = v.Scalar();
-  if (s.empty() || s.size() > 18) return false;  // 18 digits fit in 64 bits
-  if (!std::all_of(s.begin(), s.end(), [](char c) { return std::isdigit(static_cast<unsigned char>(c)) != 0; }))
-    return false;
-  out = std::stoll(s);
-  return out >= lo && out <= hi;
-}
-
-bool parse_number(const YAML::Node& v, double& out) {
-  if (!v.IsScalar()) return false;
-  const std::string& s = v.Scalar();
-  if (s.empty() || std::isspace(static_cast<unsigned char>(s[0]))) return false;
-  char* end = nullptr;
-  out = std::strtod(s.c_str(), &end);
-  return end == s.c_str() + s.size() && std::isfinite(out);
 }
 
 }  // namespace btforge::model::yaml_reader

@@ -7,6 +7,7 @@
 #include <functional>
 #include <unordered_set>
 
+#include "btforge/bt/tree_parse.hpp"
 #include "btforge/model/names.hpp"
 #include "btforge/model/yaml_reader/shapes.hpp"
 
@@ -28,7 +29,7 @@ void Reader::parse_types(const YAML::Node& key, const YAML::Node& value) {
     const std::string& name = k.Scalar();
     if (!check_identifier(name, loc_of(k), "type")) continue;
     if (type_ids_.count(name)) {
-      error(loc_of(k), "duplicate type '" + name + "'");
+      error(loc_of(k), "duplicate type " + bt::shown_token(name));
       continue;
     }
     type_ids_.emplace(name, static_cast<TypeId>(domain_.types.size()));
@@ -40,32 +41,33 @@ void Reader::parse_types(const YAML::Node& key, const YAML::Node& value) {
     const YAML::Node& body = bodies[t];
     const std::string& tname = domain_.types[t].name;
     if (body.IsNull()) {
-      warning(domain_.types[t].loc, "type '" + tname + "' has no objects");
+      warning(domain_.types[t].loc, "type " + bt::shown_token(tname) + " has no objects");
       continue;
     }
     if (!body.IsSequence()) {
-      error(loc_of(body),
-            "type '" + tname + "' must list its objects and member types, e.g. [a, b], not " + kind_name(body));
+      error(loc_of(body), "type " + bt::shown_token(tname) +
+                              " must list its objects and member types, e.g. [a, b], not " + kind_name(body));
       continue;
     }
     std::unordered_set<std::string> seen;
     for (const auto& item : body) {
       if (!item.IsScalar()) {
         error(value_loc(body, item),
-              "an entry of type '" + tname + "' must be an object or type name, not " + kind_name(item));
+              "an entry of type " + bt::shown_token(tname) + " must be an object or type name, not " + kind_name(item));
         continue;
       }
       const std::string& name = item.Scalar();
       const SourceLoc loc = loc_of(item);
       if (!check_identifier(name, loc, "object")) continue;
       if (!seen.insert(name).second) {
-        error(loc, "'" + name + "' is listed twice in type '" + tname + "'");
+        error(loc, bt::shown_token(name) + " is listed twice in type " + bt::shown_token(tname));
         continue;
       }
       auto ti = type_ids_.find(name);
       if (ti != type_ids_.end() && bt::to_index(ti->second) == t) {
         // Most often an object meant to be called like its type: a cycle of one says neither.
-        error(loc, "type '" + tname + "' lists itself: a type cannot contain itself, and an object cannot take the " +
+        error(loc, "type " + bt::shown_token(tname) +
+                       " lists itself: a type cannot contain itself, and an object cannot take the " +
                        "name of a type");
         continue;
       }
@@ -84,7 +86,7 @@ void Reader::parse_types(const YAML::Node& key, const YAML::Node& value) {
       }
       members_[t].push_back(Member{false, oid, loc});
     }
-    if (body.size() == 0) warning(domain_.types[t].loc, "type '" + tname + "' has no objects");
+    if (body.size() == 0) warning(domain_.types[t].loc, "type " + bt::shown_token(tname) + " has no objects");
   }
   flatten_types();
 }
@@ -117,7 +119,7 @@ void Reader::flatten_types() {
         auto from = std::find(stack.begin(), stack.end(), m.id);
         for (auto it = from; it != stack.end(); ++it) path += domain_.type(*it).name + " -> ";
         path += domain_.types[sub].name;
-        error(m.loc, "type '" + domain_.types[sub].name + "' is part of a cycle: " + path);
+        error(m.loc, "type " + bt::shown_token(domain_.types[sub].name) + " is part of a cycle: " + path);
         continue;
       }
       if (state[sub] == 0) visit(sub);
@@ -159,13 +161,13 @@ TypeId Reader::resolve_type(const YAML::Node& node, const YAML::Node& holder) {
   auto it = type_ids_.find(name);
   if (it != type_ids_.end()) return it->second;
   if (object_ids_.count(name)) {
-    error(loc_of(node), "'" + name + "' is an object, not a type");
+    error(loc_of(node), bt::shown_token(name) + " is an object, not a type");
     return -1;
   }
   if (!types_usable_) return -1;
   std::vector<std::string> names;
   for (const auto& t : domain_.types) names.push_back(t.name);
-  error(loc_of(node), "unknown type '" + name + "'" + suggestion(closest_name(name, names)));
+  error(loc_of(node), "unknown type " + bt::shown_token(name) + suggestion(closest_name(name, names)));
   return -1;
 }
 
