@@ -69,15 +69,12 @@ MotionProgress motion_progress(double t, double t0, double duration, double leng
       const bool last = i + 1 == n;
       if (ph.seconds <= 0.0 && !last) continue;
       if (t < start + ph.seconds || last) {
-        const double x = ph.seconds > 0.0 ? std::clamp((t - start) / ph.seconds, 0.0, 1.0) : 1.0, x2 = x * x,
-                     x3 = x2 * x;
-        const double shape = x3 * (10.0 - 15.0 * x + 6.0 * x2);
-        const double slope = 30.0 * x2 * (1.0 - 2.0 * x + x2);
-        const double area = x2 * x2 * (2.5 - 3.0 * x + x2);
+        const double x = ph.seconds > 0.0 ? std::clamp((t - start) / ph.seconds, 0.0, 1.0) : 1.0;
+        const Smoothstep f = smoothstep(x);
         const double dv = ph.v1 - ph.v0;
-        m.s = (covered + ph.seconds * (ph.v0 * x + dv * area)) / length;
-        m.ds = (ph.v0 + dv * shape) / length;
-        m.dds = ph.seconds > 0.0 ? dv * slope / (ph.seconds * length) : 0.0;
+        m.s = (covered + ph.seconds * (ph.v0 * x + dv * f.area)) / length;
+        m.ds = (ph.v0 + dv * f.shape) / length;
+        m.dds = ph.seconds > 0.0 ? dv * f.slope / (ph.seconds * length) : 0.0;
         break;
       }
       covered += ph.seconds * 0.5 * (ph.v0 + ph.v1);
@@ -90,13 +87,10 @@ MotionProgress motion_progress(double t, double t0, double duration, double leng
     const bool falling = tau > 1.0 - ramp;
     const double u = falling ? 1.0 - tau : tau;
     if (u < ramp) {
-      const double x = u / ramp, x2 = x * x, x3 = x2 * x;
-      const double shape = x3 * (10.0 - 15.0 * x + 6.0 * x2);  // speed / v
-      const double slope = 30.0 * x2 * (1.0 - 2.0 * x + x2);   // d shape / dx
-      const double area = x2 * x2 * (2.5 - 3.0 * x + x2);      // integral of shape over [0, x]
-      m.s = v * ramp * area;
-      m.ds = v * shape / duration;
-      m.dds = v * slope / (ramp * duration * duration);
+      const Smoothstep f = smoothstep(u / ramp);  // shape: speed / v
+      m.s = v * ramp * f.area;
+      m.ds = v * f.shape / duration;
+      m.dds = v * f.slope / (ramp * duration * duration);
     } else {
       m.s = v * (0.5 * ramp + (u - ramp));
       m.ds = v / duration;
@@ -107,9 +101,10 @@ MotionProgress motion_progress(double t, double t0, double duration, double leng
     }
   } else {
     // Minimum jerk: s = 10 tau^3 - 15 tau^4 + 6 tau^5.
-    const double tau2 = tau * tau, tau3 = tau2 * tau;
-    m.s = tau3 * (10.0 - 15.0 * tau + 6.0 * tau2);
-    m.ds = 30.0 * tau2 * (1.0 - 2.0 * tau + tau2) / duration;
+    const double tau2 = tau * tau;
+    const Smoothstep f = smoothstep(tau);
+    m.s = f.shape;
+    m.ds = f.slope / duration;
     m.dds = 60.0 * tau * (1.0 - 3.0 * tau + 2.0 * tau2) / (duration * duration);
   }
   return m;

@@ -39,6 +39,17 @@ int carry_profile(const GripperConfig& g, double distance, double turn, MotionPh
 // distance / speed, turn / kWristTurnRate, and never less than min_motion_seconds.
 double motion_seconds(const GripperConfig& g, double distance, double turn, bool carried_across);
 
+// The smoothstep 10 x^3 - 15 x^4 + 6 x^5 on x in [0, 1], its slope, and its integral over [0, x]:
+// the shape of a minimum-jerk move (its position) and of a ramp between two speeds (the speed).
+// One evaluation, so that every caller rounds alike (motion_progress, physics' drop timing).
+struct Smoothstep {
+  double shape = 0.0, slope = 0.0, area = 0.0;
+};
+inline Smoothstep smoothstep(double x) {
+  const double x2 = x * x, x3 = x2 * x;
+  return {x3 * (10.0 - 15.0 * x + 6.0 * x2), 30.0 * x2 * (1.0 - 2.0 * x + x2), x2 * x2 * (2.5 - 3.0 * x + x2)};
+}
+
 // How far a motion of `duration` s over `length` m that started at clock time `t0` has come at
 // time `t`, as fractions of the line: s (done), ds (per s) and dds (per s^2). Its profile:
 // `count` > 0 phases (approach_profile), else a cruise between ramps each `ramp` of the duration

@@ -166,7 +166,7 @@ class GripperSkill : public Skill {
     double lo = 0.0, hi = 1.0;
     for (int k = 0; k < 50; ++k) {
       const double u = 0.5 * (lo + hi);
-      if (u * u * u * (10.0 - 15.0 * u + 6.0 * u * u) < f)
+      if (smoothstep(u).shape < f)
         lo = u;
       else
         hi = u;
